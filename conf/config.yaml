@@ -1,0 +1,24 @@
+# Composed experiment: scenario + vehicle + detector.  Units as in the documents.
+defaults:
+  - base_config
+  - scenario: case1_head_on
+  - vehicle: b788
+  - detector: do365
+  - _self_
+
+cache:
+  enabled: true
+  dir: null          # absolute path; null -> <project>/.cache/pipeline; env PIPELINE_CACHE_DIR overrides
+
+plot:
+  enabled: true
+  dpi: 120
+
+hydra:
+  run:
+    dir: outputs/runs/${scenario.name}/${now:%Y-%m-%d_%H-%M-%S}
+  sweep:
+    dir: outputs/multirun/${now:%Y-%m-%d_%H-%M-%S}
+    subdir: ${hydra.job.num}_${scenario.name}
+  job:
+    chdir: false

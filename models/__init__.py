@@ -1,0 +1,1 @@
+"""Domain mathematics: SI units, numpy arrays, no configuration framework."""

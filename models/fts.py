@@ -1,0 +1,98 @@
+"""Fast-time simulation on one shared clock (thesis ch. 3.3, Fig. 25).
+
+At every step every aircraft moves (guidance -> point-mass dynamics), then
+the joint state is recorded for detection.  Aircraft start at their first
+waypoint at t = 0, heading for the second; an aircraft that reaches its last
+waypoint leaves the simulation (its later states are NaN).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from models import guidance, pointmass
+from models.aircraft import Performance
+
+
+@dataclass(frozen=True)
+class Trajectories:
+    """Recorded states, arrays of shape (T, n) in SI (NaN when inactive)."""
+
+    t: np.ndarray  # (T,)
+    ids: tuple[str, ...]
+    x: np.ndarray
+    y: np.ndarray
+    h: np.ndarray
+    trk: np.ndarray
+    tas: np.ndarray
+    vs: np.ndarray
+
+    @property
+    def active(self):
+        return np.isfinite(self.x)
+
+    def velocity(self):
+        gs = np.sqrt(np.maximum(self.tas**2 - self.vs**2, 0.0))
+        return gs * np.sin(self.trk), gs * np.cos(self.trk), self.vs
+
+    def closest_approach(self, i, j):
+        """(step, range m) of the smallest simulated horizontal separation of i and j."""
+        d = np.hypot(self.x[:, i] - self.x[:, j], self.y[:, i] - self.y[:, j])
+        if not np.isfinite(d).any():
+            return None, np.nan
+        k = int(np.nanargmin(d))
+        return k, float(d[k])
+
+    def states_at(self, k):
+        """(n, 6) array x, y, h, vx, vy, vz at step k."""
+        vx, vy, vz = self.velocity()
+        return np.column_stack([self.x[k], self.y[k], self.h[k], vx[k], vy[k], vz[k]])
+
+
+def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t_max: float) -> Trajectories:
+    """Fly every route from its first waypoint until all have finished or t_max."""
+    n = len(ids)
+    idx = np.arange(n)
+    limits = pointmass.Limits(
+        max_bank=np.array([p.max_bank for p in perf]),
+        max_accel=np.array([p.max_accel for p in perf]),
+        max_climb=np.array([p.max_climb for p in perf]),
+        max_descent=np.array([p.max_descent for p in perf]),
+    )
+    trk0 = np.mod(np.arctan2(routes.x[idx, 1] - routes.x[idx, 0], routes.y[idx, 1] - routes.y[idx, 0]), 2 * np.pi)
+    state = pointmass.State(x=routes.x[:, 0].copy(), y=routes.y[:, 0].copy(), h=routes.h[:, 0].copy(),
+                            trk=trk0, tas=routes.tas[:, 0].copy(), vs=np.zeros(n))
+    groups = [(p, np.array([q == p for q in perf])) for p in dict.fromkeys(perf)]
+    wp = np.ones(n, dtype=np.int64)
+    alive = np.ones(n, dtype=bool)
+    steps = int(np.floor(t_max / dt + 1e-9))
+    rec = {k: np.full((steps + 1, n), np.nan) for k in ("x", "y", "h", "trk", "tas", "vs")}
+
+    def record(i):
+        for k in rec:
+            rec[k][i] = np.where(alive, getattr(state, k), np.nan)
+
+    record(0)
+    last = 0
+    for i in range(1, steps + 1):
+        wp, done = guidance.advance_waypoints(state, routes, wp, limits.max_bank, dt)
+        alive &= ~done
+        if not alive.any():
+            break
+        trk_cmd, tas_cmd, vs_cmd = guidance.commands(state, routes, wp)
+        bounds = _speed_bounds(groups, state.h)
+        state = pointmass.step(state, trk_cmd, tas_cmd, vs_cmd, limits, bounds, dt)
+        record(i)
+        last = i
+    t = np.arange(last + 1) * dt
+    return Trajectories(t=t, ids=tuple(ids), **{k: v[: last + 1] for k, v in rec.items()})
+
+
+def _speed_bounds(groups, h):
+    """Envelope speed limits, one vectorised call per distinct aircraft type."""
+    lo = np.empty(len(h))
+    hi = np.empty(len(h))
+    for perf, mask in groups:
+        lo[mask], hi[mask] = perf.speed_limits(h[mask])
+    return lo, hi

@@ -1,0 +1,1 @@
+"""Orchestration: config schema, stage chains, cache, outputs, tables, replay."""

@@ -1,0 +1,194 @@
+"""Readers for encounter snapshots: DAIDALUS ``.daa`` files and pairs CSVs.
+
+Both give an :class:`Encounters` table: one row per (case, intruder) with the
+ownship and intruder state in a local East-North-Up frame, SI units.
+
+* pairs CSV (the format of ``oracle/daidalus/pairs_input.csv``): Euclidean
+  x East / y North in nmi, altitude ft, track deg, ground speed kt, vertical
+  speed fpm; one row per case.
+* ``.daa``: a header of column names, a units line, then one line per
+  aircraft per time; the first aircraft at each time is the ownship.  Lat/lon
+  files are projected per time step onto the tangent plane at the ownship
+  (:class:`models.geo.TangentPlane`); Euclidean files (sx, sy, sz) are used as
+  they are.  Velocities come as trk/gs/vs or vx/vy/vz.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from models import units as u
+from models.geo import TangentPlane, track_and_speed
+from pipeline.errors import InputError
+
+_UNIT = {
+    "deg": 1.0, "rad": 1.0,  # angles handled separately
+    "ft": u.FT, "m": 1.0, "nmi": u.NMI, "nm": u.NMI, "km": 1000.0,
+    "knot": u.KT, "kts": u.KT, "kt": u.KT, "m/s": 1.0, "fpm": u.FPM, "ft/min": u.FPM,
+    "s": 1.0, "none": 1.0, "unitless": 1.0, "": 1.0,
+}
+
+PAIRS_COLUMNS = (
+    "encounter_id", "own_x_nmi", "own_y_nmi", "own_alt_ft", "own_trk_deg", "own_gs_kt", "own_vs_fpm",
+    "intr_x_nmi", "intr_y_nmi", "intr_alt_ft", "intr_trk_deg", "intr_gs_kt", "intr_vs_fpm",
+)
+
+
+@dataclass(frozen=True)
+class Encounters:
+    """Ownship/intruder states per (case, intruder) row, SI, local ENU frame."""
+
+    case_id: np.ndarray  # str
+    time: np.ndarray
+    ownship: np.ndarray  # str
+    traffic: np.ndarray  # str
+    alerter: np.ndarray  # int, 1-based
+    own: np.ndarray  # (n, 6): x, y, z, vx, vy, vz
+    intr: np.ndarray  # (n, 6)
+
+    def __len__(self):
+        return len(self.case_id)
+
+
+def _velocity_from_track(trk_deg, gs, vs):
+    t = np.radians(trk_deg)
+    return gs * np.sin(t), gs * np.cos(t), vs
+
+
+def read_pairs_csv(path: Path) -> Encounters:
+    try:
+        df = pd.read_csv(path)
+    except (OSError, pd.errors.ParserError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path}: cannot read pairs CSV ({exc})") from None
+    missing = [c for c in PAIRS_COLUMNS if c not in df.columns]
+    if missing:
+        raise InputError(f"{path}: missing column(s) {', '.join(missing)}; expected the pairs_input.csv format")
+    if df.empty:
+        raise InputError(f"{path}: no encounter rows")
+    num = df[list(PAIRS_COLUMNS[1:])]
+    bad = num.apply(pd.to_numeric, errors="coerce").isna() & num.notna()
+    if bad.values.any() or num.isna().values.any():
+        r, c = np.argwhere(bad.values | num.isna().values)[0]
+        raise InputError(f"{path}: row {r + 2} column {num.columns[c]}: expected a number")
+    num = num.astype(float)
+
+    def state(prefix):
+        vx, vy, vz = _velocity_from_track(num[f"{prefix}_trk_deg"], num[f"{prefix}_gs_kt"] * u.KT,
+                                          num[f"{prefix}_vs_fpm"] * u.FPM)
+        return np.column_stack([num[f"{prefix}_x_nmi"] * u.NMI, num[f"{prefix}_y_nmi"] * u.NMI,
+                                num[f"{prefix}_alt_ft"] * u.FT, vx, vy, vz])
+
+    n = len(df)
+    alerter = df["intr_alerter"].astype(int).to_numpy() if "intr_alerter" in df else np.ones(n, int)
+    return Encounters(
+        case_id=df["encounter_id"].astype(str).to_numpy(),
+        time=np.zeros(n),
+        ownship=np.full(n, "Ownship"),
+        traffic=np.full(n, "Intruder"),
+        alerter=alerter,
+        own=state("own"),
+        intr=state("intr"),
+    )
+
+
+def _split(line: str) -> list[str]:
+    return [t for t in re.split(r"[,\s]+", line.strip()) if t]
+
+
+def read_daa(path: Path) -> Encounters:
+    try:
+        text = Path(path).read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path}: cannot read .daa file ({exc})") from None
+    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    if len(lines) < 3:
+        raise InputError(f"{path}: a .daa file needs a header line, a units line and data lines")
+    names = [n.lower() for n in _split(lines[0])]
+    units = [t.strip("[]").lower() for t in _split(lines[1])]
+    if len(units) != len(names):
+        raise InputError(f"{path}: units line has {len(units)} entries for {len(names)} columns")
+    col = {n: i for i, n in enumerate(names)}
+    latlon = "lat" in col and "lon" in col
+    pos_cols = ("lat", "lon", "alt") if latlon else ("sx", "sy", "sz")
+    vel_cols = ("trk", "gs", "vs") if "trk" in col else ("vx", "vy", "vz")
+    for c in ("name", *pos_cols, *vel_cols, "time"):
+        if c not in col:
+            raise InputError(f"{path}: missing column '{c}' (have {', '.join(names)})")
+    rows = [_split(ln) for ln in lines[2:]]
+    bad = [i for i, r in enumerate(rows) if len(r) < len(names)]
+    if bad:
+        raise InputError(f"{path}: data line {bad[0] + 3} has fewer fields than the header")
+
+    def num(name):
+        j = col[name]
+        unit = units[j]
+        if unit not in _UNIT:
+            raise InputError(f"{path}: column '{name}' has unknown unit [{unit}]")
+        try:
+            vals = np.array([float(r[j]) for r in rows])
+        except ValueError:
+            raise InputError(f"{path}: column '{name}' holds a non-number") from None
+        if unit == "rad" and name in ("lat", "lon", "trk"):
+            return np.degrees(vals)
+        return vals * _UNIT[unit]
+
+    ident = np.array([r[col["name"]] for r in rows])
+    t = num("time")
+    p = [num(c) for c in pos_cols]
+    if vel_cols[0] == "trk":
+        trk = np.radians(num("trk"))
+        gs, vs = num("gs"), num("vs")
+    else:
+        vx, vy, vs = (num(c) for c in vel_cols)
+        trk, gs = track_and_speed(vx, vy)
+    alerter = num("alerter").astype(int) if "alerter" in col else np.ones(len(rows), int)
+
+    # time blocks: consecutive rows with the same time; the first is the ownship
+    starts = np.flatnonzero(np.r_[True, t[1:] != t[:-1]])
+    ends = np.r_[starts[1:], len(rows)]
+    recs = {k: [] for k in ("case", "time", "own_id", "intr_id", "alerter", "own", "intr")}
+    stem = Path(path).name
+    for step, (a, b) in enumerate(zip(starts, ends)):
+        if b - a < 2:
+            continue
+        if latlon:
+            plane = TangentPlane(p[0][a], p[1][a])
+            x, y = plane.forward(p[0][a:b], p[1][a:b])
+            vx_, vy_ = plane.velocity(p[0][a:b], p[1][a:b], trk[a:b], gs[a:b])
+        else:
+            x, y = p[0][a:b], p[1][a:b]
+            vx_, vy_ = gs[a:b] * np.sin(trk[a:b]), gs[a:b] * np.cos(trk[a:b])
+        z = p[2][a:b]
+        st = np.column_stack([x, y, z, vx_, vy_, vs[a:b]])
+        for k in range(1, b - a):
+            recs["case"].append(f"{stem}#{step}")
+            recs["time"].append(t[a])
+            recs["own_id"].append(ident[a])
+            recs["intr_id"].append(ident[a + k])
+            recs["alerter"].append(alerter[a + k])
+            recs["own"].append(st[0])
+            recs["intr"].append(st[k])
+    if not recs["case"]:
+        raise InputError(f"{path}: no time step holds an ownship and at least one intruder")
+    return Encounters(
+        case_id=np.array(recs["case"]),
+        time=np.array(recs["time"]),
+        ownship=np.array(recs["own_id"]),
+        traffic=np.array(recs["intr_id"]),
+        alerter=np.array(recs["alerter"], dtype=int),
+        own=np.array(recs["own"]),
+        intr=np.array(recs["intr"]),
+    )
+
+
+def read_encounters(path) -> Encounters:
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{path}: no such file")
+    if path.suffix.lower() == ".csv":
+        return read_pairs_csv(path)
+    return read_daa(path)

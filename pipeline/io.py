@@ -1,0 +1,42 @@
+"""Atomic file writes: temp file in the target folder, then rename.
+
+A killed run never leaves a half-written table that looks whole.
+"""
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+
+
+def atomic_write(path, write) -> Path:
+    """Call ``write(tmp_path)`` and move the result onto ``path`` atomically."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        write(Path(tmp))
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+def write_text(path, text: str) -> Path:
+    return atomic_write(path, lambda p: p.write_text(text))
+
+
+def write_csv(path, frame, **kwargs) -> Path:
+    return atomic_write(path, lambda p: frame.to_csv(p, index=False, **kwargs))
+
+
+def write_json(path, obj) -> Path:
+    return write_text(path, json.dumps(obj, indent=2, sort_keys=True, default=str) + "\n")
+
+
+def write_figure(path, fig, dpi: int) -> Path:
+    # fixed metadata keeps the PNG bytes identical between runs
+    return atomic_write(path, lambda p: fig.savefig(p, dpi=dpi, format="png", metadata={"Software": None}))

@@ -1,0 +1,323 @@
+"""Config schema (structured configs in Hydra's ConfigStore) and the unit boundary.
+
+YAML files speak the documents' units; every field name carries its unit.
+Hydra checks keys and types while composing; :func:`validate` checks ranges
+and cross-field rules before any stage runs, naming the field's full path.
+The ``*_si`` helpers at the bottom are the one place where config units are
+converted to the SI values that ``models`` use.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields, is_dataclass
+from enum import Enum
+from typing import List, Optional
+
+import numpy as np
+from hydra.core.config_store import ConfigStore
+from omegaconf import MISSING
+
+from models import units as u
+from models.aircraft import Performance, available_types, from_openap
+from models.geo import Box
+from models.wellclear import Alerter, WCVThresholds
+from pipeline.errors import ConfigError
+
+
+class ScenarioKind(Enum):
+    air = "air"
+
+
+class Role(Enum):
+    ownship = "ownship"
+    intruder = "intruder"
+
+
+class DetectorKind(Enum):
+    dwc = "dwc"  # DO-365 DAA Well Clear, DAIDALUS semantics
+    ca = "ca"  # thesis' conflict alert (cylinder CPA criterion)
+
+
+class NeighbourMethod(Enum):
+    reach = "reach"  # grid whose neighbourhood covers the detection reach (exact)
+    thesis = "thesis"  # thesis' literal grid: fixed cells, adjacent cells only
+    brute = "brute"  # all pairs
+
+
+class CAMode(Enum):
+    continuous = "continuous"  # exact CPA inside (R, H) within the horizon
+    sampled = "sampled"  # thesis' HiTL form: samples every sample_s over the horizon
+
+
+@dataclass
+class WaypointConf:
+    lat_deg: float = MISSING
+    lon_deg: float = MISSING
+    alt_ft: float = MISSING
+    track_deg: float = MISSING
+    tas_kt: float = MISSING
+
+
+@dataclass
+class AircraftConf:
+    id: str = MISSING
+    role: Role = Role.intruder
+    waypoints: List[WaypointConf] = field(default_factory=list)
+
+
+@dataclass
+class BoxConf:
+    lat_min_deg: float = 30.0
+    lat_max_deg: float = 38.633333
+    lon_min_deg: float = 124.0
+    lon_max_deg: float = 133.65
+
+
+@dataclass
+class ScenarioConf:
+    name: str = MISSING
+    kind: ScenarioKind = ScenarioKind.air
+    title: str = ""
+    table_number: Optional[int] = None  # thesis table holding the waypoints
+    dt_s: float = 1.0
+    duration_s: Optional[float] = None  # None: until every aircraft has finished
+    max_duration_s: float = 14400.0
+    projection: BoxConf = field(default_factory=BoxConf)
+    aircraft: List[AircraftConf] = field(default_factory=list)
+
+
+@dataclass
+class VehicleConf:
+    name: str = MISSING
+    openap_type: str = MISSING
+    max_bank_deg: float = 25.0
+    max_accel_mps2: float = 0.5
+    v_min_kt: Optional[float] = None  # None: from OpenAP
+    v_max_kt: Optional[float] = None
+    max_climb_fpm: Optional[float] = None
+    max_descent_fpm: Optional[float] = None
+    ceiling_ft: Optional[float] = None
+
+
+@dataclass
+class LevelConf:
+    name: str = MISSING  # Preventive / Corrective / Warning
+    score: int = MISSING  # thesis WCS
+    severity: str = MISSING  # Caution / Warning
+    region: str = MISSING  # DAIDALUS band region NONE / MID / NEAR
+    dthr_nmi: float = MISSING
+    zthr_ft: float = MISSING
+    tthr_s: float = MISSING
+    tcoa_s: float = 0.0
+    alerting_time_s: float = MISSING
+    early_alerting_time_s: float = MISSING
+    table1_late_s: Optional[float] = None  # thesis Table 1 values, for the table only
+    table1_early_s: Optional[float] = None
+
+
+@dataclass
+class AlerterConf:
+    name: str = MISSING
+    levels: List[LevelConf] = field(default_factory=list)
+
+
+@dataclass
+class NeighbourConf:
+    method: NeighbourMethod = NeighbourMethod.reach
+    thesis_cell_nmi: float = 5.0
+
+
+@dataclass
+class CAConf:
+    mode: CAMode = CAMode.continuous
+    distance_nmi: float = 5.0
+    height_ft: float = 1000.0
+    horizon_s: float = 300.0
+    sample_s: float = 10.0
+
+
+@dataclass
+class DetectorConf:
+    name: str = MISSING
+    kind: DetectorKind = DetectorKind.dwc
+    lookahead_s: float = 180.0
+    alerter_index: int = 1  # 1-based index into alerters used by the pipeline
+    corrective_level: int = 2
+    lowc_score: int = 4
+    alerters: List[AlerterConf] = field(default_factory=list)
+    ca: CAConf = field(default_factory=CAConf)
+    neighbours: NeighbourConf = field(default_factory=NeighbourConf)
+
+
+@dataclass
+class CacheConf:
+    enabled: bool = True
+    dir: Optional[str] = None  # absolute; None -> <project>/.cache/pipeline; env PIPELINE_CACHE_DIR wins
+
+
+@dataclass
+class PlotConf:
+    enabled: bool = True
+    dpi: int = 120
+
+
+@dataclass
+class Config:
+    scenario: ScenarioConf = MISSING
+    vehicle: VehicleConf = MISSING
+    detector: DetectorConf = MISSING
+    cache: CacheConf = field(default_factory=CacheConf)
+    plot: PlotConf = field(default_factory=PlotConf)
+
+
+def register() -> None:
+    cs = ConfigStore.instance()
+    cs.store(name="base_config", node=Config)
+
+
+# --------------------------------------------------------------------------
+# range and cross-field checks
+
+
+def _check(cond: bool, path: str, value, expected: str):
+    if not cond:
+        raise ConfigError(f"{path}: got {value!r}; expected {expected}")
+
+
+def _positive(path, value):
+    _check(value is not None and np.isfinite(value) and value > 0, path, value, "a positive number")
+
+
+def _non_negative(path, value):
+    _check(value is not None and np.isfinite(value) and value >= 0, path, value, "a number >= 0")
+
+
+def _optional_positive(path, value):
+    if value is not None:
+        _positive(path, value)
+
+
+def validate_scenario(sc: ScenarioConf, prefix="scenario"):
+    _positive(f"{prefix}.dt_s", sc.dt_s)
+    _optional_positive(f"{prefix}.duration_s", sc.duration_s)
+    _positive(f"{prefix}.max_duration_s", sc.max_duration_s)
+    b = sc.projection
+    _check(-90 <= b.lat_min_deg < b.lat_max_deg <= 90, f"{prefix}.projection", (b.lat_min_deg, b.lat_max_deg),
+           "-90 <= lat_min_deg < lat_max_deg <= 90")
+    _check(-180 <= b.lon_min_deg < b.lon_max_deg <= 180, f"{prefix}.projection", (b.lon_min_deg, b.lon_max_deg),
+           "-180 <= lon_min_deg < lon_max_deg <= 180")
+    _check(len(sc.aircraft) >= 2, f"{prefix}.aircraft", len(sc.aircraft), "at least two aircraft")
+    ids = [a.id for a in sc.aircraft]
+    _check(len(set(ids)) == len(ids), f"{prefix}.aircraft", ids, "unique aircraft ids")
+    owners = [a.id for a in sc.aircraft if a.role == Role.ownship]
+    _check(len(owners) <= 1, f"{prefix}.aircraft", owners, "at most one aircraft with role ownship")
+    for i, ac in enumerate(sc.aircraft):
+        p = f"{prefix}.aircraft[{i}]"
+        _check(len(ac.waypoints) >= 2, f"{p}.waypoints", len(ac.waypoints), "a route of at least two waypoints")
+        for j, wp in enumerate(ac.waypoints):
+            q = f"{p}.waypoints[{j}]"
+            _check(-90 <= wp.lat_deg <= 90, f"{q}.lat_deg", wp.lat_deg, "a latitude in [-90, 90] deg")
+            _check(-180 <= wp.lon_deg <= 180, f"{q}.lon_deg", wp.lon_deg, "a longitude in [-180, 180] deg")
+            _check(-2000 <= wp.alt_ft <= 60000, f"{q}.alt_ft", wp.alt_ft, "an altitude in [-2000, 60000] ft")
+            _check(0 <= wp.track_deg <= 360, f"{q}.track_deg", wp.track_deg, "a track in [0, 360] deg")
+            _positive(f"{q}.tas_kt", wp.tas_kt)
+        lat = [w.lat_deg for w in ac.waypoints]
+        lon = [w.lon_deg for w in ac.waypoints]
+        moves = np.hypot(np.diff(lat), np.diff(lon))
+        _check(bool(np.all(moves > 0)), f"{p}.waypoints", "repeated position", "consecutive waypoints at different positions")
+
+
+def validate_vehicle(v: VehicleConf, prefix="vehicle"):
+    types = available_types()
+    _check(v.openap_type.lower() in types, f"{prefix}.openap_type", v.openap_type,
+           "an OpenAP aircraft type, one of " + ", ".join(types))
+    _check(0 < v.max_bank_deg < 90, f"{prefix}.max_bank_deg", v.max_bank_deg, "a bank angle in (0, 90) deg")
+    _positive(f"{prefix}.max_accel_mps2", v.max_accel_mps2)
+    for name in ("v_min_kt", "v_max_kt", "max_climb_fpm", "max_descent_fpm", "ceiling_ft"):
+        _optional_positive(f"{prefix}.{name}", getattr(v, name))
+    if v.v_min_kt is not None and v.v_max_kt is not None:
+        _check(v.v_min_kt < v.v_max_kt, f"{prefix}.v_min_kt", v.v_min_kt, f"less than v_max_kt ({v.v_max_kt})")
+
+
+def validate_detector(d: DetectorConf, prefix="detector"):
+    _positive(f"{prefix}.lookahead_s", d.lookahead_s)
+    if d.kind == DetectorKind.dwc:
+        _check(len(d.alerters) >= 1, f"{prefix}.alerters", len(d.alerters), "at least one alerter")
+        _check(1 <= d.alerter_index <= len(d.alerters), f"{prefix}.alerter_index", d.alerter_index,
+               f"an index in [1, {len(d.alerters)}]")
+        for a, al in enumerate(d.alerters):
+            _check(len(al.levels) >= 1, f"{prefix}.alerters[{a}].levels", 0, "at least one level")
+            _check(1 <= d.corrective_level <= len(al.levels), f"{prefix}.corrective_level", d.corrective_level,
+                   f"a level in [1, {len(al.levels)}]")
+            for k, lv in enumerate(al.levels):
+                p = f"{prefix}.alerters[{a}].levels[{k}]"
+                _positive(f"{p}.dthr_nmi", lv.dthr_nmi)
+                _positive(f"{p}.zthr_ft", lv.zthr_ft)
+                _non_negative(f"{p}.tthr_s", lv.tthr_s)
+                _non_negative(f"{p}.tcoa_s", lv.tcoa_s)
+                _positive(f"{p}.alerting_time_s", lv.alerting_time_s)
+                _positive(f"{p}.early_alerting_time_s", lv.early_alerting_time_s)
+                _check(lv.region in ("NONE", "FAR", "MID", "NEAR"), f"{p}.region", lv.region,
+                       "one of NONE, FAR, MID, NEAR")
+    ca = d.ca
+    _positive(f"{prefix}.ca.distance_nmi", ca.distance_nmi)
+    _positive(f"{prefix}.ca.height_ft", ca.height_ft)
+    _positive(f"{prefix}.ca.horizon_s", ca.horizon_s)
+    _positive(f"{prefix}.ca.sample_s", ca.sample_s)
+    _positive(f"{prefix}.neighbours.thesis_cell_nmi", d.neighbours.thesis_cell_nmi)
+
+
+def validate(cfg: Config) -> Config:
+    """Range checks on a composed config object; raises ConfigError."""
+    validate_scenario(cfg.scenario)
+    validate_vehicle(cfg.vehicle)
+    validate_detector(cfg.detector)
+    return cfg
+
+
+def allowed_keys(node) -> list[str]:
+    """Field names of a schema dataclass (for error messages)."""
+    return [f.name for f in fields(node)] if is_dataclass(node) else []
+
+
+# --------------------------------------------------------------------------
+# the unit boundary: config (documents' units) -> models (SI)
+
+
+def box_of(sc: ScenarioConf) -> Box:
+    b = sc.projection
+    return Box(b.lat_min_deg, b.lat_max_deg, b.lon_min_deg, b.lon_max_deg)
+
+
+def performance_of(v: VehicleConf) -> Performance:
+    def conv(value, factor):
+        return None if value is None else value * factor
+
+    return from_openap(
+        v.openap_type,
+        max_bank=v.max_bank_deg * u.DEG,
+        max_accel=v.max_accel_mps2,
+        v_min_tas=conv(v.v_min_kt, u.KT),
+        v_max_tas=conv(v.v_max_kt, u.KT),
+        max_climb=conv(v.max_climb_fpm, u.FPM),
+        max_descent=conv(v.max_descent_fpm, u.FPM),
+        ceiling=conv(v.ceiling_ft, u.FT),
+    )
+
+
+def thresholds_of(lv: LevelConf) -> WCVThresholds:
+    return WCVThresholds(
+        dthr=lv.dthr_nmi * u.NMI,
+        zthr=lv.zthr_ft * u.FT,
+        tthr=float(lv.tthr_s),
+        tcoa=float(lv.tcoa_s),
+        alerting_time=float(lv.alerting_time_s),
+        early_alerting_time=float(lv.early_alerting_time_s),
+        region=lv.region,
+    )
+
+
+def alerter_of(d: DetectorConf, index: Optional[int] = None) -> Alerter:
+    """SI alerter for the 1-based alerter index (default: the pipeline's)."""
+    al = d.alerters[(index or d.alerter_index) - 1]
+    return Alerter(levels=tuple(thresholds_of(lv) for lv in al.levels), lookahead=float(d.lookahead_s),
+                   corrective_level=d.corrective_level)

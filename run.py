@@ -1,0 +1,16 @@
+"""Entry point: ``python run.py [overrides]`` (``-m`` for a multirun sweep)."""
+import hydra
+from omegaconf import DictConfig
+
+from pipeline import app, schema
+
+schema.register()
+
+
+@hydra.main(version_base="1.3", config_path="conf", config_name="config")
+def _main(cfg: DictConfig):
+    return app.execute(cfg)
+
+
+if __name__ == "__main__":
+    app.main(_main)

@@ -1,0 +1,1 @@
+"""Pipeline stages: pure functions of plain data (config dataclasses, arrays)."""

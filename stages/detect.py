@@ -1,0 +1,99 @@
+"""detect: pairwise detection on the joint state at every step.
+
+For each step the neighbour search (models.neighbours) proposes the pairs
+that can meet the detector's criterion within its horizon; the detector then
+evaluates them, vectorised over all (step, pair) rows at once:
+
+* ``dwc``: DO-365 DAA Well Clear with DAIDALUS semantics (models.wellclear):
+  levels 1-3, times in/out, LoWC, tau_mod, t_CPA, HMD; WCS 0-4.
+* ``ca``: the thesis' conflict alert, continuous or sampled; WCS 0/1.
+
+WCS(t) of an aircraft is the highest score over its pairs at t.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from models import conflict_alert, fts, neighbours, wellclear
+from models import units as u
+from pipeline import alerts_table, schema
+
+DEPENDS = (conflict_alert, neighbours, wellclear, u, alerts_table, schema)
+
+
+@dataclass(frozen=True)
+class Detection:
+    pairs: pd.DataFrame  # one row per evaluated (step, pair), documents' units
+    wcs: np.ndarray  # (T, n) int8, highest score per aircraft and step
+    n_candidates: int
+
+
+def _search(states, det: schema.DetectorConf, R, H, T, kh, kv):
+    method = det.neighbours.method
+    if method == schema.NeighbourMethod.brute:
+        return neighbours.brute_force_pairs(states, R, H, T, kh, kv)
+    if method == schema.NeighbourMethod.thesis:
+        return neighbours.grid_pairs(states, R, H, T, kh, kv, cell=det.neighbours.thesis_cell_nmi * u.NMI, sub=1)
+    return neighbours.grid_pairs(states, R, H, T, kh, kv)
+
+
+def _criterion(det: schema.DetectorConf):
+    """(R, H, T, k_h, k_v) of the neighbour prefilter for this detector."""
+    if det.kind == schema.DetectorKind.ca:
+        c = det.ca
+        return c.distance_nmi * u.NMI, c.height_ft * u.FT, c.horizon_s, 0.0, 0.0
+    al = schema.alerter_of(det)
+    return (max(t.dthr for t in al.levels), max(t.zthr for t in al.levels), al.lookahead,
+            max(t.tthr for t in al.levels), max(t.tcoa for t in al.levels))
+
+
+def candidate_rows(traj: fts.Trajectories, det: schema.DetectorConf):
+    """(step, i, j) of every pair the neighbour search proposes."""
+    R, H, T, kh, kv = _criterion(det)
+    steps, ii, jj = [], [], []
+    for k in range(len(traj.t)):
+        st = traj.states_at(k)
+        alive = np.flatnonzero(np.isfinite(st[:, 0]))
+        if len(alive) < 2:
+            continue
+        i, j = _search(st[alive], det, R, H, T, kh, kv)
+        steps.append(np.full(len(i), k))
+        ii.append(alive[i])
+        jj.append(alive[j])
+    if not steps:
+        z = np.empty(0, np.int64)
+        return z, z, z
+    return np.concatenate(steps), np.concatenate(ii), np.concatenate(jj)
+
+
+def run(sim, det: schema.DetectorConf) -> Detection:
+    traj = sim.traj
+    step, i, j = candidate_rows(traj, det)
+    vx, vy, vz = traj.velocity()
+    full = np.stack([traj.x, traj.y, traj.h, vx, vy, vz], axis=-1)  # (T, n, 6)
+    own, intr = full[step, i], full[step, j]
+    ids = np.array(traj.ids)
+    base = {"step": step, "time_s": traj.t[step], "ownship": ids[i], "traffic": ids[j]}
+    if det.kind == schema.DetectorKind.dwc:
+        alerter = schema.alerter_of(det)
+        res = alerts_table.evaluate_states(own, intr, alerter)
+        wcs = np.where(res.wcv_violation, det.lowc_score, res.alert_level).astype(np.int8)
+        cols = {**base, "wcs": wcs, **alerts_table.dwc_columns(res, own, intr, alerts_table.regions_of(alerter))}
+    else:
+        c = det.ca
+        s = tuple(own[:, k] - intr[:, k] for k in range(3))
+        v = tuple(own[:, k] - intr[:, k] for k in range(3, 6))
+        R, H = c.distance_nmi * u.NMI, c.height_ft * u.FT
+        t_in, t_out, hit = conflict_alert.cylinder_interval(s, v, R, H, c.horizon_s)
+        if c.mode == schema.CAMode.sampled:
+            hit = conflict_alert.sampled_alert(s, v, R, H, c.horizon_s, c.sample_s)
+        wcs = hit.astype(np.int8)
+        cols = {**base, "wcs": wcs, "ca_alert": hit.astype(int), "time_in_s": t_in, "time_out_s": t_out,
+                "hsep_nmi": np.hypot(s[0], s[1]) / u.NMI, "vsep_ft": np.abs(s[2]) / u.FT}
+    per_ac = np.zeros(traj.x.shape, np.int8)
+    np.maximum.at(per_ac, (step, i), wcs)
+    np.maximum.at(per_ac, (step, j), wcs)
+    return Detection(pairs=pd.DataFrame(cols), wcs=per_ac, n_candidates=len(step))
