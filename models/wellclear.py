@@ -89,7 +89,8 @@ def almost_equals(a, b):
 
 def _safe_div(num, den, fill):
     den_ok = den != 0
-    return np.where(den_ok, num / np.where(den_ok, den, 1.0), fill)
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        return np.where(den_ok, num / np.where(den_ok, den, 1.0), fill)
 
 
 # --------------------------------------------------------------------------

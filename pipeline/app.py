@@ -24,6 +24,7 @@ log = logging.getLogger("pipeline")
 
 def to_schema(cfg: DictConfig) -> schema.Config:
     """DictConfig -> validated plain dataclasses (the stages never see DictConfig)."""
+    schema.check_keys(OmegaConf.to_container(cfg, resolve=False), schema.Config)
     try:
         obj = OmegaConf.to_object(cfg)
     except OmegaConfBaseException as exc:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, fields, is_dataclass
 from enum import Enum
-from typing import List, Optional
+from typing import List, Optional, get_args, get_origin, get_type_hints
 
 import numpy as np
 from hydra.core.config_store import ConfigStore
@@ -272,6 +272,27 @@ def validate(cfg: Config) -> Config:
     validate_vehicle(cfg.vehicle)
     validate_detector(cfg.detector)
     return cfg
+
+
+def check_keys(data, cls, path=""):
+    """Reject keys that the schema does not define (also ones added with ``+``)."""
+    if not (isinstance(data, dict) and is_dataclass(cls)):
+        return
+    hints = get_type_hints(cls)
+    names = [f.name for f in fields(cls)]
+    for key, value in data.items():
+        where = f"{path}.{key}" if path else str(key)
+        if key not in names:
+            raise ConfigError(f"{where}: unknown key; allowed keys: {', '.join(names)}")
+        hint = hints[key]
+        args = [a for a in get_args(hint) if a is not type(None)]
+        if is_dataclass(hint):
+            check_keys(value, hint, where)
+        elif get_origin(hint) in (list, List) and args and is_dataclass(args[0]) and isinstance(value, list):
+            for i, item in enumerate(value):
+                check_keys(item, args[0], f"{where}[{i}]")
+        elif args and is_dataclass(args[0]):
+            check_keys(value, args[0], where)
 
 
 def allowed_keys(node) -> list[str]:

@@ -1,0 +1,88 @@
+"""Composed configs: snapshots per scenario, and one-line errors for bad input."""
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_dir
+from omegaconf import OmegaConf
+
+from pipeline import app, schema
+from tests.conftest import ROOT
+
+SCENARIOS = ["case1_head_on", "case2_acute", "case3_obtuse", "case4_climb", "case5_descent"]
+schema.register()
+
+
+def composed(overrides=()):
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        return compose("config", overrides=list(overrides))
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_composed_config_snapshot(name, data_regression):
+    cfg = composed([f"scenario={name}"])
+    data = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
+    data_regression.check(data)
+    app.to_schema(cfg)  # validates
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_scenarios_hold_the_thesis_waypoints(name):
+    """Spot values from SPEC A8 (Tables 4-12), transcribed independently of the YAML."""
+    spec = {
+        "case1_head_on": [("OWN", 0, 36.62521, 128.3375, 33975, 306, 392), ("INT", 3, 36.62521, 128.3375, 33975, 126, 392)],
+        "case2_acute": [("OWN", 1, 37.25893, 129.0416, 25000, 45, 255), ("INT", 0, 36.12763, 128.1057, 25000, 0, 240)],
+        "case3_obtuse": [("OWN", 0, 36.358989, 127.4211, 25000, 45, 270), ("INT", 1, 37.20762, 127.292, 25000, 315, 240)],
+        "case4_climb": [("INT", 0, 36.54889, 129.1865, 18000, 315, 240), ("INT", 2, 37.20762, 127.292, 30000, 315, 240)],
+        "case5_descent": [("INT", 0, 36.54889, 129.1865, 30000, 315, 240), ("INT", 1, 36.85774, 128.3114, 25000, 315, 240)],
+    }[name]
+    sc = app.to_schema(composed([f"scenario={name}"])).scenario
+    by_id = {a.id: a for a in sc.aircraft}
+    for ac, k, lat, lon, alt, trk, tas in spec:
+        wp = by_id[ac].waypoints[k]
+        assert (wp.lat_deg, wp.lon_deg, wp.alt_ft, wp.track_deg, wp.tas_kt) == (lat, lon, alt, trk, tas)
+
+
+def run_cli(tmp_path, *overrides):
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
+    env.pop("HYDRA_FULL_ERROR", None)
+    out = tmp_path / "run"
+    flags = list(overrides[:2]) if overrides and overrides[0].startswith("--") else []
+    rest = list(overrides[len(flags):])
+    return subprocess.run([sys.executable, str(ROOT / "run.py"), *flags, f"hydra.run.dir={out}", *rest],
+                          capture_output=True, text=True, cwd=tmp_path, env=env, timeout=300), out
+
+
+BAD = [
+    (["scenario=case9_nowhere"], ["scenario=case9_nowhere", "case1_head_on"]),
+    (["+scenario.foo=1"], ["scenario.foo", "unknown key", "aircraft"]),
+    (["scenario.foo=1"], ["scenario.foo"]),
+    (["--config-dir", "{user_conf}", "scenario=typo"], ["scenario.aircrafts", "unknown key", "aircraft"]),
+    (["scenario.dt_s=fast"], ["scenario.dt_s", "fast"]),
+    (["scenario.aircraft.0.waypoints.0.lat_deg=95"], ["scenario.aircraft[0].waypoints[0].lat_deg", "[-90, 90]"]),
+    (["scenario.aircraft.1.waypoints.0.tas_kt=-250"], ["scenario.aircraft[1].waypoints[0].tas_kt", "positive"]),
+    (["scenario=case2_acute", "scenario.aircraft.1.waypoints=[{lat_deg:36.1,lon_deg:128.1,alt_ft:25000,track_deg:0,tas_kt:240}]"],
+     ["scenario.aircraft[1].waypoints", "at least two waypoints"]),
+    (["vehicle.openap_type=x999"], ["vehicle.openap_type", "x999", "b788"]),
+    (["detector.neighbours.method=quadtree"], ["detector.neighbours.method", "quadtree", "reach"]),
+]
+
+
+@pytest.mark.parametrize("overrides,words", BAD, ids=[b[0][-1][:40] for b in BAD])
+def test_bad_input_gives_one_clear_line(tmp_path, overrides, words):
+    user_conf = tmp_path / "user_conf" / "scenario"
+    user_conf.mkdir(parents=True)
+    (user_conf / "typo.yaml").write_text("name: typo\naircrafts: []\n")
+    overrides = [o.replace("{user_conf}", str(user_conf.parent)) for o in overrides]
+    proc, out = run_cli(tmp_path, *overrides)
+    assert proc.returncode != 0
+    lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1, proc.stderr
+    assert lines[0].startswith("error: ")
+    for w in words:
+        assert w in lines[0], (w, lines[0])
+    assert "Traceback" not in proc.stderr
+    assert not (out / "manifest.json").exists()
+    assert not out.exists()  # nothing left behind that looks like a run

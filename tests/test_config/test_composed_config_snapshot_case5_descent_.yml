@@ -1,0 +1,154 @@
+cache:
+  dir: null
+  enabled: true
+detector:
+  alerter_index: 1
+  alerters:
+  - levels:
+    - alerting_time_s: 55.0
+      dthr_nmi: 0.66
+      early_alerting_time_s: 75.0
+      name: Preventive
+      region: NONE
+      score: 1
+      severity: Caution
+      table1_early_s: 75.0
+      table1_late_s: 20.0
+      tcoa_s: 0.0
+      tthr_s: 35.0
+      zthr_ft: 700.0
+    - alerting_time_s: 55.0
+      dthr_nmi: 0.66
+      early_alerting_time_s: 75.0
+      name: Corrective
+      region: MID
+      score: 2
+      severity: Caution
+      table1_early_s: 75.0
+      table1_late_s: 20.0
+      tcoa_s: 0.0
+      tthr_s: 35.0
+      zthr_ft: 450.0
+    - alerting_time_s: 25.0
+      dthr_nmi: 0.66
+      early_alerting_time_s: 55.0
+      name: Warning
+      region: NEAR
+      score: 3
+      severity: Warning
+      table1_early_s: 35.0
+      table1_late_s: 15.0
+      tcoa_s: 0.0
+      tthr_s: 35.0
+      zthr_ft: 450.0
+    name: DWC_Phase_I
+  - levels:
+    - alerting_time_s: 45.0
+      dthr_nmi: 0.2468683
+      early_alerting_time_s: 75.0
+      name: Preventive
+      region: NONE
+      score: 1
+      severity: Caution
+      table1_early_s: null
+      table1_late_s: null
+      tcoa_s: 0.0
+      tthr_s: 0.0
+      zthr_ft: 450.0
+    - alerting_time_s: 45.0
+      dthr_nmi: 0.2468683
+      early_alerting_time_s: 75.0
+      name: Corrective
+      region: MID
+      score: 2
+      severity: Caution
+      table1_early_s: null
+      table1_late_s: null
+      tcoa_s: 0.0
+      tthr_s: 0.0
+      zthr_ft: 450.0
+    - alerting_time_s: 45.0
+      dthr_nmi: 0.2468683
+      early_alerting_time_s: 75.0
+      name: Warning
+      region: NEAR
+      score: 3
+      severity: Warning
+      table1_early_s: null
+      table1_late_s: null
+      tcoa_s: 0.0
+      tthr_s: 0.0
+      zthr_ft: 450.0
+    name: DWC_Phase_II
+  ca:
+    distance_nmi: 5.0
+    height_ft: 1000.0
+    horizon_s: 300.0
+    mode: continuous
+    sample_s: 10.0
+  corrective_level: 2
+  kind: dwc
+  lookahead_s: 180.0
+  lowc_score: 4
+  name: do365
+  neighbours:
+    method: reach
+    thesis_cell_nmi: 5.0
+plot:
+  dpi: 120
+  enabled: true
+scenario:
+  aircraft:
+  - id: OWN
+    role: ownship
+    waypoints:
+    - alt_ft: 25000.0
+      lat_deg: 36.358989
+      lon_deg: 127.4211
+      tas_kt: 270.0
+      track_deg: 45.0
+    - alt_ft: 25000.0
+      lat_deg: 37.25893
+      lon_deg: 129.0416
+      tas_kt: 270.0
+      track_deg: 45.0
+  - id: INT
+    role: intruder
+    waypoints:
+    - alt_ft: 30000.0
+      lat_deg: 36.54889
+      lon_deg: 129.1865
+      tas_kt: 240.0
+      track_deg: 315.0
+    - alt_ft: 25000.0
+      lat_deg: 36.85774
+      lon_deg: 128.3114
+      tas_kt: 240.0
+      track_deg: 315.0
+    - alt_ft: 18000.0
+      lat_deg: 37.20762
+      lon_deg: 127.292
+      tas_kt: 240.0
+      track_deg: 315.0
+  dt_s: 1.0
+  duration_s: null
+  kind: air
+  max_duration_s: 14400.0
+  name: case5_descent
+  projection:
+    lat_max_deg: 38.633333
+    lat_min_deg: 30.0
+    lon_max_deg: 133.65
+    lon_min_deg: 124.0
+  table_number: 12
+  title: 'Case 5: cruise vs descending intruder'
+vehicle:
+  ceiling_ft: null
+  max_accel_mps2: 0.5
+  max_bank_deg: 25.0
+  max_climb_fpm: null
+  max_descent_fpm: null
+  name: b788
+  openap_type: b788
+  v_max_kt: null
+  v_min_kt: null

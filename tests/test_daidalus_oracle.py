@@ -1,0 +1,73 @@
+"""DWC alerting against NASA DAIDALUS v2.0.4 (shared/oracle/daidalus), no hysteresis."""
+import numpy as np
+import pandas as pd
+import pytest
+
+from pipeline import replay
+
+TIME_COLS = [f"L{k}_{w}" for k in (1, 2, 3) for w in ("time_in_s", "time_out_s")] + ["time_to_corrective_volume_s"]
+FLAG_COLS = ["alert_level", "wcv_violation"] + [f"L{k}_{w}" for k in (1, 2, 3) for w in ("conflict", "violation_now")]
+GEOM_COLS = ["hsep_nmi", "vsep_ft", "hclosure_kt", "vclosure_fpm", "hmd_lookahead_nmi", "vmd_lookahead_ft",
+             "tcpa_s", "dcpa_nmi", "tcoa_s", "taumod_s"]
+STATE_COLS = [f"{p}_{c}" for p in ("own", "intr") for c in ("sx_nmi", "sy_nmi", "sz_ft", "vx_kt", "vy_kt", "vz_fpm")]
+
+
+def _replay(tmp_path, src):
+    out = tmp_path / src.stem
+    assert replay.main(["daa", str(src), "--out", str(out)]) == 0
+    return pd.read_csv(out / "alerts.csv")
+
+
+def _same_sentinels(a, b):
+    """inf/-inf/NaN in the same places."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    assert np.array_equal(np.isposinf(a), np.isposinf(b))
+    assert np.array_equal(np.isneginf(a), np.isneginf(b))
+    assert np.array_equal(np.isnan(a), np.isnan(b))
+    fin = np.isfinite(a)
+    return a[fin], b[fin]
+
+
+def _check(ours: pd.DataFrame, ref: pd.DataFrame, time_tol=0.01, geom_tol=1e-5):
+    assert list(ours.case_id) == list(ref.case_id)
+    for c in FLAG_COLS:
+        mism = ours.case_id[ours[c].values != ref[c].values].tolist()
+        assert not mism, f"{c} differs on {mism[:5]}"
+    for c in TIME_COLS:
+        a, b = _same_sentinels(ours[c], ref[c])
+        assert np.abs(a - b).max(initial=0) <= time_tol, c
+    for c in GEOM_COLS + STATE_COLS:
+        a, b = _same_sentinels(ours[c], ref[c])
+        assert np.abs(a - b).max(initial=0) <= geom_tol * max(1.0, np.abs(b).max(initial=1)), c
+    assert (ours.alert_region.values == ref.alert_region.values).all()
+
+
+def test_public_pairs_match_daidalus(oracle_dir, tmp_path):
+    ours = _replay(tmp_path, oracle_dir / "pairs_input.csv")
+    ref = pd.read_csv(oracle_dir / "pairs_alerts.csv")
+    assert len(ours) == 40
+    _check(ours, ref)
+    # the public subset exercises every level and current violations
+    assert set(ours.alert_level) == {0, 1, 2, 3}
+    assert ours.wcv_violation.sum() == 3
+
+
+@pytest.mark.parametrize("name", ["H1.daa", "C1_0_120.daa"])
+def test_scenarios_every_step_match_daidalus_nohyst(oracle_dir, tmp_path, name):
+    ours = _replay(tmp_path, oracle_dir / "scenarios" / name)
+    ref = pd.read_csv(oracle_dir / "scenarios_alerts_nohyst.csv")
+    ref = ref[ref.case_id.str.startswith(name + "#")].reset_index(drop=True)
+    assert len(ours) == len(ref) > 100
+    _check(ours, ref)
+    assert ours.alert_level.max() == 3
+
+
+def test_replay_writes_oracle_sentinels(oracle_dir, tmp_path):
+    replay.main(["daa", str(oracle_dir / "pairs_input.csv"), "--out", str(tmp_path)])
+    text = (tmp_path / "alerts.csv").read_text().splitlines()
+    header = text[0].split(",")
+    for col in ("case_id", "alert_level", "wcv_violation", "time_to_corrective_volume_s", "L1_conflict",
+                "L3_time_out_s", "tcpa_s", "dcpa_nmi", "taumod_s"):
+        assert col in header
+    row0 = dict(zip(header, text[1].split(",")))  # P0000: no conflict, diverging vertically
+    assert row0["L1_time_in_s"] == "inf" and row0["L1_time_out_s"] == "-inf" and row0["tcoa_s"] == ""

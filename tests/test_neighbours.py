@@ -1,0 +1,61 @@
+"""Grid neighbour search == brute force; the thesis' 5 nmi grid misses pairs."""
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from models import neighbours as nb
+from models import units as u
+from tests.helpers import traffic
+
+CA = dict(R=5 * u.NMI, H=1000 * u.FT, T=300.0)
+DWC = dict(R=0.66 * u.NMI, H=700 * u.FT, T=180.0, kh=35.0)
+
+
+def same(a, b):
+    return np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+
+
+@pytest.mark.parametrize("crit", [CA, DWC], ids=["ca", "dwc-prefilter"])
+@pytest.mark.parametrize("density", [100.0, 20.0])
+def test_grid_equals_brute_force_on_random_traffic(crit, density):
+    st_ = traffic(1500, density_nmi2=density, seed=7)
+    g, b = nb.grid_pairs(st_, **crit), nb.brute_force_pairs(st_, **crit)
+    assert len(b[0]) > 50 and same(g, b)
+
+
+@settings(max_examples=60, deadline=None)
+@given(n=st.integers(2, 120), seed=st.integers(0, 10**6), density=st.sampled_from([5.0, 50.0, 400.0]),
+       sub=st.integers(1, 3), stacked=st.booleans())
+def test_grid_equals_brute_force_property(n, seed, density, sub, stacked):
+    s = traffic(n, density_nmi2=density, seed=seed, climbing=0.5)
+    if stacked:  # duplicates, identical positions and zero velocities
+        s[: n // 3] = s[0]
+        s[n // 3: n // 2, 3:] = 0.0
+    for crit in (CA, DWC):
+        assert same(nb.grid_pairs(s, sub=sub, **crit), nb.brute_force_pairs(s, **crit))
+
+
+def test_numba_and_numpy_pair_tests_agree():
+    s = traffic(400, density_nmi2=10.0, seed=3, climbing=0.5)
+    i, j = np.triu_indices(len(s), 1)
+    d = s[i] - s[j]
+    ref = nb.pair_test_numpy(d[:, :3].T, d[:, 3:].T, **CA)
+    got = np.array([nb._pair_test(*d[k, :3], *d[k, 3:], CA["R"], 0.0, CA["H"], 0.0, CA["T"]) for k in range(0, len(d), 37)])
+    assert np.array_equal(got, ref[::37])
+
+
+def test_thesis_grid_is_a_subset_that_misses_lookahead_conflicts():
+    s = traffic(3000, seed=11)
+    full = set(zip(*nb.brute_force_pairs(s, **CA)))
+    thesis = set(zip(*nb.grid_pairs(s, cell=5 * u.NMI, sub=1, **CA)))
+    assert thesis <= full
+    missed = 1 - len(thesis) / len(full)
+    assert 0.5 < missed < 0.9  # SPEC A2 measured about 75 %
+
+
+def test_small_inputs():
+    assert len(nb.grid_pairs(np.zeros((1, 6)), **CA)[0]) == 0
+    two = np.array([[0, 0, 0, 100, 0, 0], [1000, 0, 0, -100, 0, 0]], float)
+    i, j = nb.grid_pairs(two, **CA)
+    assert list(i) == [0] and list(j) == [1]
