@@ -44,10 +44,10 @@ class Trajectories:
         k = int(np.nanargmin(d))
         return k, float(d[k])
 
-    def states_at(self, k):
-        """(n, 6) array x, y, h, vx, vy, vz at step k."""
+    def stacked(self):
+        """(T, n, 6) array of x, y, h, vx, vy, vz."""
         vx, vy, vz = self.velocity()
-        return np.column_stack([self.x[k], self.y[k], self.h[k], vx[k], vy[k], vz[k]])
+        return np.stack([self.x, self.y, self.h, vx, vy, vz], axis=-1)
 
 
 def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t_max: float) -> Trajectories:
@@ -63,7 +63,7 @@ def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t
     trk0 = np.mod(np.arctan2(routes.x[idx, 1] - routes.x[idx, 0], routes.y[idx, 1] - routes.y[idx, 0]), 2 * np.pi)
     state = pointmass.State(x=routes.x[:, 0].copy(), y=routes.y[:, 0].copy(), h=routes.h[:, 0].copy(),
                             trk=trk0, tas=routes.tas[:, 0].copy(), vs=np.zeros(n))
-    groups = [(p, np.array([q == p for q in perf])) for p in dict.fromkeys(perf)]
+    groups = [(_speed_table(p), np.array([q == p for q in perf])) for p in dict.fromkeys(perf)]
     wp = np.ones(n, dtype=np.int64)
     alive = np.ones(n, dtype=bool)
     steps = int(np.floor(t_max / dt + 1e-9))
@@ -89,10 +89,20 @@ def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t
     return Trajectories(t=t, ids=tuple(ids), **{k: v[: last + 1] for k, v in rec.items()})
 
 
+_TABLE_H = np.arange(-1000.0, 20000.0, 10.0)  # m
+
+
+def _speed_table(perf: Performance):
+    """Envelope speed limits tabulated every 10 m of altitude (interpolated per step)."""
+    lo, hi = perf.speed_limits(_TABLE_H)
+    return np.asarray(lo, float), np.asarray(hi, float)
+
+
 def _speed_bounds(groups, h):
-    """Envelope speed limits, one vectorised call per distinct aircraft type."""
+    """Envelope speed limits per aircraft, one interpolation per distinct aircraft type."""
     lo = np.empty(len(h))
     hi = np.empty(len(h))
-    for perf, mask in groups:
-        lo[mask], hi[mask] = perf.speed_limits(h[mask])
+    for (tab_lo, tab_hi), mask in groups:
+        lo[mask] = np.interp(h[mask], _TABLE_H, tab_lo)
+        hi[mask] = np.interp(h[mask], _TABLE_H, tab_hi)
     return lo, hi

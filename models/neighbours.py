@@ -90,8 +90,7 @@ def _bin(x, y, cell, sub):
     return order, key[order], start, stride
 
 
-@njit(cache=True, parallel=True)
-def _grid_pairs(x, y, z, vx, vy, vz, R, kh, H, kv, T, cell, sub, cap_chunk):
+def _grid_pairs_py(x, y, z, vx, vy, vz, R, kh, H, kv, T, cell, sub, cap_chunk):
     """Pairs from cells within ``sub`` cells of each other on both axes.
 
     Work is split into chunks of sorted positions run in parallel; each chunk
@@ -140,6 +139,11 @@ def _grid_pairs(x, y, z, vx, vy, vz, R, kh, H, kv, T, cell, sub, cap_chunk):
     return out_i, out_j, overflow
 
 
+_grid_pairs_parallel = njit(cache=True, parallel=True)(_grid_pairs_py)
+_grid_pairs_serial = njit(cache=True)(_grid_pairs_py)
+PARALLEL_FROM = 4000  # below this many aircraft the thread start-up costs more than it saves
+
+
 def reach(R: float, kh: float, T: float, max_speed: float) -> float:
     """Largest current horizontal range (m) from which a pair can still meet
     the criterion: R + (T + k_h) * 2 * max ground speed."""
@@ -174,7 +178,8 @@ def grid_pairs(states, R, H, T, kh=0.0, kv=0.0, cell=None, sub=2):
         cell = max(reach(R, kh, T, vmax), 1.0) / sub
     cap = max(64, 8 * len(x) // 256)
     while True:
-        i, j, overflow = _grid_pairs(x, y, z, vx, vy, vz, float(R), float(kh), float(H), float(kv),
+        kernel = _grid_pairs_parallel if len(x) >= PARALLEL_FROM else _grid_pairs_serial
+        i, j, overflow = kernel(x, y, z, vx, vy, vz, float(R), float(kh), float(H), float(kv),
                                      float(T), float(cell), int(sub), cap)
         if not overflow:
             return _sorted_pairs(i, j)

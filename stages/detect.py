@@ -50,12 +50,30 @@ def _criterion(det: schema.DetectorConf):
             max(t.tthr for t in al.levels), max(t.tcoa for t in al.levels))
 
 
+SMALL_TRAFFIC = 64  # up to this many aircraft, all pairs of all steps are tested in one numpy pass
+
+
+def _all_steps_brute(full, R, H, T, kh, kv):
+    """Every pair at every step in one vectorised pass (small traffic)."""
+    i, j = np.triu_indices(full.shape[1], 1)
+    d = full[:, i] - full[:, j]  # (T, P, 6)
+    alive = np.isfinite(d[..., 0])
+    ok = np.zeros(alive.shape, bool)
+    dd = d[alive]
+    ok[alive] = neighbours.pair_test_numpy(dd[:, :3].T, dd[:, 3:].T, R, H, T, kh, kv)
+    step, p = np.nonzero(ok)
+    return step, i[p], j[p]
+
+
 def candidate_rows(traj: fts.Trajectories, det: schema.DetectorConf):
     """(step, i, j) of every pair the neighbour search proposes."""
     R, H, T, kh, kv = _criterion(det)
+    full = traj.stacked()
+    if len(traj.ids) <= SMALL_TRAFFIC and det.neighbours.method != schema.NeighbourMethod.thesis:
+        return _all_steps_brute(full, R, H, T, kh, kv)  # the same pairs as the grid, without per-step calls
     steps, ii, jj = [], [], []
     for k in range(len(traj.t)):
-        st = traj.states_at(k)
+        st = full[k]
         alive = np.flatnonzero(np.isfinite(st[:, 0]))
         if len(alive) < 2:
             continue
@@ -72,8 +90,7 @@ def candidate_rows(traj: fts.Trajectories, det: schema.DetectorConf):
 def run(sim, det: schema.DetectorConf) -> Detection:
     traj = sim.traj
     step, i, j = candidate_rows(traj, det)
-    vx, vy, vz = traj.velocity()
-    full = np.stack([traj.x, traj.y, traj.h, vx, vy, vz], axis=-1)  # (T, n, 6)
+    full = traj.stacked()
     own, intr = full[step, i], full[step, j]
     ids = np.array(traj.ids)
     base = {"step": step, "time_s": traj.t[step], "ownship": ids[i], "traffic": ids[j]}

@@ -1,0 +1,139 @@
+"""End to end: Case 1 through simulate -> detect -> plot, cache behaviour, tables."""
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+from hydra import compose, initialize_config_dir
+
+from pipeline import app, cache, schema
+from pipeline import run as pipeline_run
+from tests.conftest import ROOT
+
+schema.register()
+
+
+def cfg_for(*overrides):
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        return app.to_schema(compose("config", overrides=list(overrides)))
+
+
+@pytest.fixture(scope="module")
+def case1_run(tmp_path_factory):
+    d = tmp_path_factory.mktemp("case1")
+    mp = pytest.MonkeyPatch()
+    mp.setenv("PIPELINE_CACHE_DIR", str(d / "cache"))
+    manifest = pipeline_run.run(cfg_for(), d / "run")
+    yield d / "run", json.loads(manifest.read_text())
+    mp.undo()
+
+
+def test_run_dir_is_complete(case1_run):
+    run_dir, manifest = case1_run
+    for rel in ("results/trajectories.csv", "results/pair_alerts.csv", "results/wcs.csv", "results/summary.json",
+                "tables/thesis_table01_wcs_thresholds.csv", "tables/thesis_table01_wcs_thresholds.md",
+                "tables/thesis_table04_case1_waypoints.csv", "tables/thesis_table04_case1_waypoints.md",
+                "figures/case1_head_on_trajectories.png", "figures/case1_head_on_wcs.png", "config_resolved.yaml"):
+        assert rel in manifest["files"], rel
+        assert (run_dir / rel).stat().st_size > 0
+    assert manifest["chain"] == ["simulate", "detect", "plot"]
+    assert not list(run_dir.rglob("*.tmp"))
+
+
+def test_case1_head_on_encounter_physics(case1_run):
+    run_dir, _ = case1_run
+    summ = json.loads((run_dir / "results" / "summary.json").read_text())
+    enc = summ["encounters"][0]
+    # same route flown in reverse at the same altitude: a near-collision at the route's middle
+    assert enc["cpa_hsep_nmi"] < 0.2 and enc["cpa_vsep_ft"] < 1.0
+    assert enc["max_wcs"] == 4
+    # the corrective alert leads the CPA by its 55 s alerting time plus the ~35 s tau_mod volume
+    lead = enc["cpa_time_s"] - enc["first_alert_time_s"]
+    assert 75 <= lead <= 110
+    wcs = pd.read_csv(run_dir / "results" / "wcs.csv")
+    w = wcs["wcs_OWN"].to_numpy()
+    # scores only rise on the approach: 2 (corrective) -> 3 (warning) -> 4 (LoWC)
+    first, peak = np.flatnonzero(w > 0)[0], np.argmax(w)
+    assert np.all(np.diff(w[first:peak + 1]) >= 0) and w[first] == 2
+
+
+def test_pair_alerts_use_daidalus_columns(case1_run):
+    run_dir, _ = case1_run
+    df = pd.read_csv(run_dir / "results" / "pair_alerts.csv")
+    for col in ("time_s", "ownship", "traffic", "wcs", "alert_level", "wcv_violation", "L1_time_in_s",
+                "L3_time_out_s", "tcpa_s", "dcpa_nmi", "taumod_s", "hmd_lookahead_nmi"):
+        assert col in df.columns
+    assert (df.wcs == np.where(df.wcv_violation == 1, 4, df.alert_level)).all()
+
+
+def test_same_config_gives_same_bytes(case1_run, tmp_path, monkeypatch):
+    run_dir, manifest = case1_run
+    monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path / "fresh"))
+    again = json.loads(pipeline_run.run(cfg_for(), tmp_path / "again").read_text())
+    assert again["files"] == manifest["files"]
+
+
+def test_warm_rerun_comes_from_cache(tmp_path, monkeypatch, caplog):
+    monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path / "c"))
+    cfg = cfg_for("plot.enabled=false")
+    with caplog.at_level("INFO", logger="pipeline"):
+        pipeline_run.run(cfg, tmp_path / "a")
+        caplog.clear()
+        pipeline_run.run(cfg, tmp_path / "b")
+    hits = [r.message for r in caplog.records if "cache hit" in r.message]
+    assert any("[simulate]" in m for m in hits) and any("[detect]" in m for m in hits)
+    assert (tmp_path / "c").is_dir()
+
+
+def test_code_version_tracks_model_sources(tmp_path, monkeypatch):
+    """Editing a model a stage depends on changes the stage's cache key."""
+    import shutil
+    import sys
+
+    fake_root = tmp_path / "proj"
+    for pkg in ("models", "pipeline", "stages"):
+        shutil.copytree(ROOT / pkg, fake_root / pkg, ignore=shutil.ignore_patterns("__pycache__"))
+    code = f"""
+import sys; sys.path.insert(0, {str(fake_root)!r})
+from pipeline import cache
+print(cache.code_version('stages.detect'), cache.code_version('stages.simulate'))
+"""
+    import subprocess
+    before = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    with open(fake_root / "models" / "wellclear.py", "a") as fh:
+        fh.write("\n# edited\n")
+    after = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert before[0] != after[0]  # detect depends on wellclear
+    assert before[1] == after[1]  # simulate does not
+
+
+def test_cache_dir_from_env_wins(monkeypatch, tmp_path):
+    monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path / "env"))
+    assert cache.cache_dir("/somewhere/else") == (tmp_path / "env").resolve()
+    monkeypatch.delenv("PIPELINE_CACHE_DIR")
+    assert cache.cache_dir(str(tmp_path / "cfg")) == (tmp_path / "cfg").resolve()
+    assert cache.cache_dir(None).is_absolute()
+
+
+@pytest.mark.parametrize("method", ["reach", "brute"])
+def test_neighbour_methods_agree_on_case1(method, tmp_path, monkeypatch):
+    monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path))
+    from stages import detect, simulate
+    cfg = cfg_for(f"detector.neighbours.method={method}")
+    sim = simulate.run(cfg.scenario, cfg.vehicle)
+    ref = detect.run(sim, cfg_for("detector.neighbours.method=brute").detector)
+    got = detect.run(sim, cfg.detector)
+    assert np.array_equal(got.wcs, ref.wcs)
+
+
+def test_ca_detector_runs_both_modes(tmp_path, monkeypatch):
+    from stages import detect, simulate
+    cfg = cfg_for("detector=ca")
+    sim = simulate.run(cfg.scenario, cfg.vehicle)
+    cont = detect.run(sim, cfg.detector)
+    samp = detect.run(sim, cfg_for("detector=ca", "detector.ca.mode=sampled").detector)
+    assert cont.wcs.max() == 1
+    # every sampled alarm is also a continuous one; the continuous form alarms no later
+    assert np.all(samp.wcs <= cont.wcs)
+    first = lambda d: np.flatnonzero(d.wcs[:, 0])[0]
+    assert first(cont) <= first(samp)

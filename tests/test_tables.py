@@ -1,0 +1,47 @@
+"""Config-derived tables: regression with tolerances, and the thesis' own values."""
+import pandas as pd
+import pytest
+from hydra import compose, initialize_config_dir
+
+from pipeline import app, schema, tables
+from tests.conftest import ROOT
+
+schema.register()
+CASES = {"case1_head_on": 4, "case2_acute": 6, "case3_obtuse": 8, "case4_climb": 10, "case5_descent": 12}
+
+
+def cfg_for(*overrides):
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        return app.to_schema(compose("config", overrides=list(overrides)))
+
+
+def test_table01_matches_thesis_table1(dataframe_regression):
+    t = tables.thesis_table01(cfg_for().detector)
+    assert list(t.alert) == ["Preventive", "Corrective", "Warning", "LoWC"]
+    assert list(t.score) == [1, 2, 3, 4]
+    assert list(t.level) == ["Caution", "Caution", "Warning", "Warning"]
+    assert list(t.h_ft) == [700, 450, 450, 450]
+    assert list(t.tau_mod_s) == [35, 35, 35, 35]
+    assert list(t.min_avg_alert_time_s[:3]) == [55, 55, 25]
+    assert list(t.late_s[:3]) == [20, 20, 15] and list(t.early_s[:3]) == [75, 75, 35]
+    # HMD* is DAIDALUS' 0.66 nmi (4010 ft); the thesis rounds it to 4000 ft
+    assert t.hmd_ft.between(4000, 4011).all()
+    dataframe_regression.check(t, default_tolerance=dict(atol=1e-6, rtol=1e-9))
+
+
+@pytest.mark.parametrize("name,number", CASES.items())
+def test_waypoint_tables(name, number, tmp_path, dataframe_regression):
+    cfg = cfg_for(f"scenario={name}")
+    paths = tables.config_tables(cfg, tmp_path)
+    stem = f"thesis_table{number:02d}_{name.split('_')[0]}_waypoints"
+    assert {p.name for p in paths} >= {f"{stem}.csv", f"{stem}.md"}
+    t = pd.read_csv(tmp_path / f"{stem}.csv")
+    assert list(t.columns) == ["aircraft", "role", "waypoint", "latitude_deg", "longitude_deg", "altitude_ft",
+                               "track_deg", "tas_kt"]
+    dataframe_regression.check(t, default_tolerance=dict(atol=1e-9))
+
+
+def test_table_names_follow_the_convention():
+    assert tables.table_stem("groundrisk", 4, "path_risk") == "groundrisk_table04_path_risk"
+    with pytest.raises(ValueError):
+        tables.table_stem("paper", 1, "x")
