@@ -24,12 +24,10 @@ log = logging.getLogger("pipeline")
 
 def to_schema(cfg: DictConfig) -> schema.Config:
     """DictConfig -> validated plain dataclasses (the stages never see DictConfig)."""
-    schema.check_keys(OmegaConf.to_container(cfg, resolve=False), schema.Config)
     try:
-        obj = OmegaConf.to_object(cfg)
+        return schema.build(cfg)
     except OmegaConfBaseException as exc:
         raise UserError(describe(exc)) from None
-    return schema.validate(obj)
 
 
 def _run_dir() -> Path:

@@ -32,7 +32,9 @@ def load_detector(path=DEFAULT_DETECTOR) -> schema.DetectorConf:
     if not path.is_file():
         raise UserError(f"--detector: no such file {path}")
     try:
-        merged = OmegaConf.merge(OmegaConf.structured(schema.DetectorConf), OmegaConf.load(path))
+        data = OmegaConf.load(path)
+        data.pop("defaults", None)  # the Hydra schema reference of group files
+        merged = OmegaConf.merge(OmegaConf.structured(schema.DetectorConf), data)
         det = OmegaConf.to_object(merged)
     except OmegaConfBaseException as exc:
         raise ConfigError(f"{path}: {getattr(exc, 'full_key', '')}: {one_line(getattr(exc, 'msg', str(exc)))}") from None

@@ -16,7 +16,7 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from pipeline import cache, io, results, schema, tables
-from stages import detect, plot, simulate
+from stages.air import detect, plot, simulate
 
 log = logging.getLogger("pipeline")
 

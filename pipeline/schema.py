@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, fields, is_dataclass
 from enum import Enum
-from typing import List, Optional, get_args, get_origin, get_type_hints
+from typing import Any, List, Optional, get_args, get_origin, get_type_hints
 
 import numpy as np
 from hydra.core.config_store import ConfigStore
@@ -162,16 +162,85 @@ class PlotConf:
 
 @dataclass
 class Config:
-    scenario: ScenarioConf = MISSING
-    vehicle: VehicleConf = MISSING
-    detector: DetectorConf = MISSING
+    """Composed experiment.  ``scenario``, ``vehicle``, ``detector`` and
+    ``solver`` are typed by the scenario's kind (see :data:`KINDS`) and
+    checked in :func:`build`; Hydra only composes them."""
+
+    scenario: Any = MISSING
+    vehicle: Any = MISSING
+    detector: Any = None
+    solver: Any = None
+    seed: int = 0
     cache: CacheConf = field(default_factory=CacheConf)
     plot: PlotConf = field(default_factory=PlotConf)
 
 
 def register() -> None:
+    """Root schema plus one schema per group option kind; every group YAML starts
+    from its schema (``defaults: [<schema>, _self_]``) so Hydra type-checks
+    keys and values while composing."""
+    from pipeline import schema_ground as g
+
     cs = ConfigStore.instance()
     cs.store(name="base_config", node=Config)
+    cs.store(group="scenario", name="schema_air", node=ScenarioConf)
+    cs.store(group="scenario", name="schema_ground", node=g.GroundScenarioConf)
+    cs.store(group="vehicle", name="schema_aircraft", node=VehicleConf)
+    cs.store(group="vehicle", name="schema_uav", node=g.UAVConf)
+    cs.store(group="detector", name="schema_detector", node=DetectorConf)
+    cs.store(group="solver", name="schema_risk_route", node=g.RiskRouteConf)
+
+
+def _kinds():
+    from pipeline import schema_ground
+
+    return {
+        "air": {"scenario": ScenarioConf, "vehicle": VehicleConf, "detector": DetectorConf},
+        "ground": {"scenario": schema_ground.GroundScenarioConf, "vehicle": schema_ground.UAVConf,
+                   "solver": schema_ground.RiskRouteConf},
+    }
+
+
+def build(cfg) -> Config:
+    """Composed DictConfig -> Config whose groups are the kind's dataclasses.
+
+    Every group the kind uses is merged into its schema (types, enums,
+    unknown keys, missing values), then range-checked by the kind's
+    ``validate_*``; a problem raises ConfigError naming the full key.
+    """
+    from omegaconf import OmegaConf
+    from omegaconf.errors import OmegaConfBaseException
+
+    raw = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
+    check_keys({k: v for k, v in raw.items() if k in ("cache", "plot", "seed")}, Config)
+    unknown = sorted(set(raw) - {f.name for f in fields(Config)})
+    if unknown:
+        raise ConfigError(f"{unknown[0]}: unknown key; allowed keys: {', '.join(f.name for f in fields(Config))}")
+    scen = raw.get("scenario") or {}
+    kind = scen.get("kind", "air") if isinstance(scen, dict) else "air"
+    kinds = _kinds()
+    _check(kind in kinds, "scenario.kind", kind, "one of " + ", ".join(kinds))
+    groups = {}
+    for name, cls in kinds[kind].items():
+        if raw.get(name) is None:
+            raise ConfigError(f"{name}: missing; the '{kind}' scenario kind needs a {name} config group")
+        check_keys(raw[name], cls, name)
+        try:
+            groups[name] = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), cfg[name]))
+        except OmegaConfBaseException as exc:
+            key = getattr(exc, "full_key", "") or ""
+            msg = (getattr(exc, "msg", None) or str(exc)).splitlines()[0]
+            raise ConfigError(f"{name}.{key}: {msg}" if key else f"{name}: {msg}") from None
+    try:
+        base = Config(
+            scenario=groups.get("scenario"), vehicle=groups.get("vehicle"), detector=groups.get("detector"),
+            solver=groups.get("solver"), seed=int(raw.get("seed", 0)),
+            cache=OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(CacheConf), cfg.get("cache") or {})),
+            plot=OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(PlotConf), cfg.get("plot") or {})),
+        )
+    except OmegaConfBaseException as exc:
+        raise ConfigError(f"{getattr(exc, 'full_key', '')}: {(getattr(exc, 'msg', None) or str(exc)).splitlines()[0]}") from None
+    return validate(base)
 
 
 # --------------------------------------------------------------------------
@@ -267,10 +336,15 @@ def validate_detector(d: DetectorConf, prefix="detector"):
 
 
 def validate(cfg: Config) -> Config:
-    """Range checks on a composed config object; raises ConfigError."""
-    validate_scenario(cfg.scenario)
-    validate_vehicle(cfg.vehicle)
-    validate_detector(cfg.detector)
+    """Range checks on a built config object; raises ConfigError."""
+    if isinstance(cfg.scenario, ScenarioConf):
+        validate_scenario(cfg.scenario)
+        validate_vehicle(cfg.vehicle)
+        validate_detector(cfg.detector)
+    else:
+        from pipeline import schema_ground
+
+        schema_ground.validate(cfg)
     return cfg
 
 

@@ -22,10 +22,9 @@ def composed(overrides=()):
 
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_composed_config_snapshot(name, data_regression):
-    cfg = composed([f"scenario={name}"])
-    data = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
+    built = app.to_schema(composed([f"scenario={name}"]))  # typed and validated
+    data = OmegaConf.to_container(OmegaConf.structured(built), resolve=True, enum_to_str=True)
     data_regression.check(data)
-    app.to_schema(cfg)  # validates
 
 
 @pytest.mark.parametrize("name", SCENARIOS)

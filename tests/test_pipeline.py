@@ -96,7 +96,7 @@ def test_code_version_tracks_model_sources(tmp_path, monkeypatch):
     code = f"""
 import sys; sys.path.insert(0, {str(fake_root)!r})
 from pipeline import cache
-print(cache.code_version('stages.detect'), cache.code_version('stages.simulate'))
+print(cache.code_version('stages.air.detect'), cache.code_version('stages.air.simulate'))
 """
     import subprocess
     before = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
@@ -118,7 +118,7 @@ def test_cache_dir_from_env_wins(monkeypatch, tmp_path):
 @pytest.mark.parametrize("method", ["reach", "brute"])
 def test_neighbour_methods_agree_on_case1(method, tmp_path, monkeypatch):
     monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path))
-    from stages import detect, simulate
+    from stages.air import detect, simulate
     cfg = cfg_for(f"detector.neighbours.method={method}")
     sim = simulate.run(cfg.scenario, cfg.vehicle)
     ref = detect.run(sim, cfg_for("detector.neighbours.method=brute").detector)
@@ -127,7 +127,7 @@ def test_neighbour_methods_agree_on_case1(method, tmp_path, monkeypatch):
 
 
 def test_ca_detector_runs_both_modes(tmp_path, monkeypatch):
-    from stages import detect, simulate
+    from stages.air import detect, simulate
     cfg = cfg_for("detector=ca")
     sim = simulate.run(cfg.scenario, cfg.vehicle)
     cont = detect.run(sim, cfg.detector)

@@ -1,6 +1,10 @@
 # Thesis HiTL conflict alert (CA): 5 nmi / 1000 ft within 5 min.
 # mode continuous = exact CPA criterion (BlueSky's state-based detection);
 # mode sampled    = the thesis' form, straight-line samples every sample_s over the horizon.
+defaults:
+  - schema_detector
+  - _self_
+
 name: ca
 kind: ca
 lookahead_s: 300.0

@@ -1,6 +1,10 @@
 # RTCA DO-365A DAA Well Clear as NASA DAIDALUS v2.0.4 DO_365A_no_SUM.conf (detector WCV_TAUMOD).
 # Level order: 1 preventive, 2 corrective, 3 warning.  Thesis Table 1 columns kept beside them:
 # the thesis lists the warning early alerting time as 35 s where DAIDALUS uses 55 s.
+defaults:
+  - schema_detector
+  - _self_
+
 name: do365
 kind: dwc
 lookahead_s: 180.0

@@ -1,4 +1,8 @@
 # Thesis Case 1, head-on cruise (Table 4): B788 ADS-B route, intruder on the same route reversed.
+defaults:
+  - schema_air
+  - _self_
+
 name: case1_head_on
 title: "Case 1: head-on cruise"
 table_number: 4

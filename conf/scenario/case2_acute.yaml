@@ -1,4 +1,8 @@
 # Thesis Case 2, acute-angle crossing (Table 6).
+defaults:
+  - schema_air
+  - _self_
+
 name: case2_acute
 title: "Case 2: acute crossing"
 table_number: 6

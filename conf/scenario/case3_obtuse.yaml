@@ -1,4 +1,8 @@
 # Thesis Case 3, obtuse-angle crossing (Table 8).
+defaults:
+  - schema_air
+  - _self_
+
 name: case3_obtuse
 title: "Case 3: obtuse crossing"
 table_number: 8

@@ -1,4 +1,8 @@
 # Thesis Case 4, cruising ownship vs climbing intruder (Table 10).
+defaults:
+  - schema_air
+  - _self_
+
 name: case4_climb
 title: "Case 4: cruise vs climbing intruder"
 table_number: 10

@@ -1,4 +1,8 @@
 # Thesis Case 5, cruising ownship vs descending intruder (Table 12).
+defaults:
+  - schema_air
+  - _self_
+
 name: case5_descent
 title: "Case 5: cruise vs descending intruder"
 table_number: 12

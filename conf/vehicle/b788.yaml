@@ -1,4 +1,8 @@
 # Boeing 787-8, performance envelope from OpenAP (null = take OpenAP's value).
+defaults:
+  - schema_aircraft
+  - _self_
+
 name: b788
 openap_type: b788
 max_bank_deg: 25.0        # airliner bank limit (not in OpenAP)

@@ -157,6 +157,8 @@ scenario:
     lon_min_deg: 124.0
   table_number: 4
   title: 'Case 1: head-on cruise'
+seed: 0
+solver: null
 vehicle:
   ceiling_ft: null
   max_accel_mps2: 0.5

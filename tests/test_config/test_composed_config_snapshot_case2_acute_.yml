@@ -137,6 +137,8 @@ scenario:
     lon_min_deg: 124.0
   table_number: 6
   title: 'Case 2: acute crossing'
+seed: 0
+solver: null
 vehicle:
   ceiling_ft: null
   max_accel_mps2: 0.5

@@ -142,6 +142,8 @@ scenario:
     lon_min_deg: 124.0
   table_number: 12
   title: 'Case 5: cruise vs descending intruder'
+seed: 0
+solver: null
 vehicle:
   ceiling_ft: null
   max_accel_mps2: 0.5

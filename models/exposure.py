@@ -1,0 +1,111 @@
+"""People exposed to a falling UAV, per grid cell (SPEC B, paper Figs. 7-10).
+
+* Residents: each census zone's population spread over its cells by a
+  dasymetric weight w = building cover + w0 (w0 keeps some residents in
+  cells without buildings):  N_res(k) = Pop_zone * w(k) / sum_zone w.
+* Shelter: people indoors are safe; the unsheltered share is
+  S(k) = 1 - s_b * cover(k).
+* People in cars (unsheltered): a road carrying AADT vehicles/day at speed v
+  holds AADT/86400 * (a / v) vehicles in a cell of side a at any time, times
+  the occupancy.
+* Exposed people: N_exp(k) = S(k) N_res(k) + N_car(k).
+
+No open building-cover or traffic raster exists for this city here, so both
+have seeded synthetic generators (documented below); real rasters can be
+passed instead (GeoTIFF, see pipeline.geodata).
+
+Synthetic building cover (at the paper's 100 m): the mean cover of a zone
+rises linearly with the log of its population density, from
+``cover_min`` (sparsest zone) to ``cover_max`` (densest); a smooth lognormal
+texture (Gaussian-filtered white noise, length scale ``correlation``) varies
+it inside zones; values are clipped to the legal maximum.  Synthetic roads:
+``n_arterials`` straight arterials between random points on the map edge
+and short (1 km) collectors placed in the densest zones.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+
+def zone_density_index(zone, zone_pop, zone_area):
+    """Per cell, the zone's log population density scaled to [0, 1] (0 outside zones)."""
+    dens = np.log(np.maximum(zone_pop / np.maximum(zone_area, 1.0), 1e-9))
+    lo, hi = dens[1:].min(), dens[1:].max()
+    u = (dens - lo) / max(hi - lo, 1e-12)
+    u[0] = 0.0
+    return u[zone]
+
+
+def synthetic_cover(zone_coarse, u_coarse, *, seed, correlation_cells, cover_min, cover_max, max_cover,
+                    texture_sigma=0.6):
+    """Building-to-land ratio on a coarse grid (see module docstring)."""
+    rng = np.random.default_rng(seed)
+    z = ndimage.gaussian_filter(rng.standard_normal(zone_coarse.shape), correlation_cells, mode="reflect")
+    z /= max(z.std(), 1e-12)
+    texture = np.exp(texture_sigma * z - 0.5 * texture_sigma**2)
+    mean = cover_min + (cover_max - cover_min) * u_coarse
+    cover = np.clip(mean * texture, 0.0, max_cover)
+    return np.where(zone_coarse > 0, cover, 0.0)
+
+
+def upsample(coarse, factor: int, shape):
+    """Nearest-neighbour refinement of a coarse raster onto the fine grid."""
+    fine = np.repeat(np.repeat(coarse, factor, axis=0), factor, axis=1)
+    out = np.zeros(shape, dtype=fine.dtype)
+    r, c = min(shape[0], fine.shape[0]), min(shape[1], fine.shape[1])
+    out[:r, :c] = fine[:r, :c]
+    return out
+
+
+def dasymetric(zone, zone_pop, weight):
+    """Residents per cell: zone populations spread in proportion to ``weight``."""
+    nz = len(zone_pop)
+    total = np.bincount(zone.ravel(), weights=weight.ravel(), minlength=nz)
+    share = np.where(total > 0, zone_pop / np.where(total > 0, total, 1.0), 0.0)
+    res = weight * share[zone]
+    res[zone == 0] = 0.0
+    return res
+
+
+def car_occupants(aadt, speed_mps, cell, occupancy):
+    """People in cars in one road cell at any moment."""
+    return aadt / 86400.0 * (cell / speed_mps) * occupancy
+
+
+def synthetic_roads(inside, urban, *, seed, cell, n_arterials, collectors, arterial_occupants,
+                    collector_occupants):
+    """People in cars per cell from a seeded synthetic road layer."""
+    from skimage.draw import line
+
+    rng = np.random.default_rng(seed)
+    nr, nc = inside.shape
+    cars = np.zeros(inside.shape)
+
+    def edge_point():
+        side = rng.integers(4)
+        t = rng.uniform()
+        return [(0, t * (nc - 1)), (nr - 1, t * (nc - 1)), (t * (nr - 1), 0), (t * (nr - 1), nc - 1)][side]
+
+    for _ in range(n_arterials):
+        (r0, c0), (r1, c1) = edge_point(), edge_point()
+        rr, cc = line(int(r0), int(c0), int(r1), int(c1))
+        cars[rr, cc] += arterial_occupants
+    cand = np.flatnonzero(urban.ravel())
+    half = 500.0 / cell
+    for _ in range(int(collectors) if len(cand) else 0):
+        k = cand[rng.integers(len(cand))]
+        r, c = divmod(k, nc)
+        ang = rng.uniform(0, np.pi)
+        r0, c0 = r - half * np.cos(ang), c - half * np.sin(ang)
+        r1, c1 = r + half * np.cos(ang), c + half * np.sin(ang)
+        rr, cc = line(int(np.clip(r0, 0, nr - 1)), int(np.clip(c0, 0, nc - 1)),
+                      int(np.clip(r1, 0, nr - 1)), int(np.clip(c1, 0, nc - 1)))
+        cars[rr, cc] += collector_occupants
+    return np.where(inside, cars, 0.0)
+
+
+def exposed(residents, cover, cars, building_shelter=1.0):
+    """N_exp = S * N_res + N_car with S = 1 - s_b * cover."""
+    shelter = np.clip(1.0 - building_shelter * cover, 0.0, 1.0)
+    return shelter * residents + cars

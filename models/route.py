@@ -1,0 +1,62 @@
+"""Flight paths over a ground risk map (SPEC B, paper eq. 1, Figs. 12-13, Tables 4-5).
+
+Risk of one operation along a path flown at speed V with failure rate
+lambda (per second):
+
+    Risk = sum over path samples of P_event * P_fat|event,   P_event = lambda * ds / V
+
+Risk-minimised path: a minimum-cost path on the grid (scikit-image
+``MCP_Geometric``, 8-connected, diagonal steps weighted by sqrt 2) with the
+per-cell traversal cost (lambda * P_fat|event + mu) * a / V, i.e. risk plus
+mu fatalities per second of flight time; mu is the named trade-off weight.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+def least_cost_path(cost, start, goal, fully_connected=True):
+    """Cells (row, col) of the minimum-cost path from ``start`` to ``goal``."""
+    from skimage.graph import MCP_Geometric
+
+    mcp = MCP_Geometric(cost, fully_connected=fully_connected)
+    mcp.find_costs(starts=[tuple(start)], ends=[tuple(goal)])
+    return np.array(mcp.traceback(tuple(goal)))
+
+
+def traversal_cost(risk, cell, speed, rate_per_s, time_weight_per_s):
+    return (rate_per_s * risk + time_weight_per_s) * cell / speed
+
+
+@dataclass(frozen=True)
+class PathRisk:
+    s: np.ndarray  # distance along the path at each sample, m
+    x: np.ndarray
+    y: np.ndarray
+    risk: np.ndarray  # P_event * P_fat|event of each sample
+    total: float  # fatalities per operation
+    length: float  # m
+    time: float  # s
+
+
+def along(xs, ys, step):
+    """Points every ``step`` metres (sample midpoints) along a polyline."""
+    seg = np.hypot(np.diff(xs), np.diff(ys))
+    cum = np.r_[0.0, np.cumsum(seg)]
+    length = cum[-1]
+    n = max(int(np.ceil(length / step)), 1)
+    ds = length / n
+    s = (np.arange(n) + 0.5) * ds
+    return s, np.interp(s, cum, xs), np.interp(s, cum, ys), ds, length
+
+
+def path_risk(xs, ys, grid, risk, speed, rate_per_s, step=1.0) -> PathRisk:
+    s, x, y, ds, length = along(np.asarray(xs, float), np.asarray(ys, float), step)
+    r, c = grid.index(x, y)
+    inside = (r >= 0) & (r < grid.nrows) & (c >= 0) & (c < grid.ncols)
+    val = np.zeros(len(s))
+    val[inside] = risk[r[inside], c[inside]]
+    per = rate_per_s * (ds / speed) * val
+    return PathRisk(s=s, x=x, y=y, risk=per, total=float(per.sum()), length=float(length), time=float(length / speed))

@@ -1,0 +1,1 @@
+"""Stages of the air kind: simulate -> detect -> plot."""

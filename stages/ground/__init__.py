@@ -1,0 +1,1 @@
+"""Stages of the ground kind: simulate -> detect -> resolve -> score -> plot."""
