@@ -1,14 +1,19 @@
-# Composed experiment: scenario + vehicle + detector.  Units as in the documents.
+# Composed experiment: scenario + vehicle + detector (+ solver).  Units as in the documents.
+# Other kinds come as experiments, e.g. experiment=groundrisk_daejeon.
 defaults:
   - base_config
   - scenario: case1_head_on
   - vehicle: b788
   - detector: do365
+  - solver: null
   - _self_
+  - experiment: null
 
 cache:
   enabled: true
   dir: null          # absolute path; null -> <project>/.cache/pipeline; env PIPELINE_CACHE_DIR overrides
+
+seed: 0
 
 plot:
   enabled: true

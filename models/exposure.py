@@ -14,11 +14,14 @@ No open building-cover or traffic raster exists for this city here, so both
 have seeded synthetic generators (documented below); real rasters can be
 passed instead (GeoTIFF, see pipeline.geodata).
 
-Synthetic building cover (at the paper's 100 m): the mean cover of a zone
-rises linearly with the log of its population density, from
-``cover_min`` (sparsest zone) to ``cover_max`` (densest); a smooth lognormal
-texture (Gaussian-filtered white noise, length scale ``correlation``) varies
-it inside zones; values are clipped to the legal maximum.  Synthetic roads:
+Synthetic building cover (at the paper's 100 m): a share of every zone is
+open land (no buildings), from ``open_max`` of the sparsest zone down to
+``open_min`` of the densest, placed where a smooth random field (length
+scale ``correlation``) is lowest, so open land forms connected patches and
+corridors, plus ``rivers`` meandering open corridors crossing the city
+from south to north (the city's streams and their banks); on built land the mean cover rises linearly with the log of the
+zone's population density, from ``cover_min`` to ``cover_max``, with a
+smooth lognormal texture; values are clipped to the legal maximum.  Synthetic roads:
 ``n_arterials`` straight arterials between random points on the map edge
 and short (1 km) collectors placed in the densest zones.
 """
@@ -37,16 +40,56 @@ def zone_density_index(zone, zone_pop, zone_area):
     return u[zone]
 
 
-def synthetic_cover(zone_coarse, u_coarse, *, seed, correlation_cells, cover_min, cover_max, max_cover,
-                    texture_sigma=0.6):
-    """Building-to-land ratio on a coarse grid (see module docstring)."""
+def river_mask(shape, *, seed, rivers, width_cells, meander=0.35):
+    """Open corridors of ``rivers`` meandering streams crossing the map south to north."""
+    from skimage.draw import line
+
     rng = np.random.default_rng(seed)
-    z = ndimage.gaussian_filter(rng.standard_normal(zone_coarse.shape), correlation_cells, mode="reflect")
-    z /= max(z.std(), 1e-12)
-    texture = np.exp(texture_sigma * z - 0.5 * texture_sigma**2)
+    nr, nc = shape
+    mask = np.zeros(shape, bool)
+    for _ in range(rivers):
+        c = rng.uniform(0.15, 0.85) * (nc - 1)
+        drift = 0.0
+        rows = np.arange(nr - 1, -1, -1)
+        cols = np.empty(nr)
+        for k in range(nr):
+            drift = 0.9 * drift + meander * rng.standard_normal()
+            c = float(np.clip(c + drift, 0, nc - 1))
+            cols[k] = c
+        for k in range(nr - 1):
+            rr, cc = line(int(rows[k]), int(cols[k]), int(rows[k + 1]), int(cols[k + 1]))
+            mask[rr, cc] = True
+    grow = int(round((width_cells - 1) / 2))
+    if grow >= 1:  # (iterations=0 would mean "until nothing changes" in scipy)
+        mask = ndimage.binary_dilation(mask, iterations=grow)
+    return mask
+
+
+def synthetic_cover(zone_coarse, u_coarse, *, seed, correlation_cells, cover_min, cover_max, max_cover,
+                    open_min, open_max, rivers=0, river_width_cells=2, texture_sigma=0.6):
+    """Building-to-land ratio on a coarse grid (see module docstring).
+
+    One smooth standard-normal field z decides both where land is open (no
+    buildings: parks, rivers, fields) - the cells whose z falls below the
+    open-land quantile of their zone's density - and the cover of built
+    cells, mean(u) * exp(sigma z' - sigma^2/2) with an independent smooth z'.
+    """
+    from scipy.special import ndtri
+
+    rng = np.random.default_rng(seed)
+
+    def field():
+        z = ndimage.gaussian_filter(rng.standard_normal(zone_coarse.shape), correlation_cells, mode="reflect")
+        return (z - z.mean()) / max(z.std(), 1e-12)
+
+    z_open, z_tex = field(), field()
+    open_frac = open_min + (open_max - open_min) * (1.0 - u_coarse)
+    is_open = z_open < ndtri(np.clip(open_frac, 1e-6, 1 - 1e-6))
+    if rivers:
+        is_open |= river_mask(zone_coarse.shape, seed=seed + 1, rivers=rivers, width_cells=river_width_cells)
     mean = cover_min + (cover_max - cover_min) * u_coarse
-    cover = np.clip(mean * texture, 0.0, max_cover)
-    return np.where(zone_coarse > 0, cover, 0.0)
+    cover = np.clip(mean * np.exp(texture_sigma * z_tex - 0.5 * texture_sigma**2), 0.0, max_cover)
+    return np.where((zone_coarse > 0) & ~is_open, cover, 0.0)
 
 
 def upsample(coarse, factor: int, shape):

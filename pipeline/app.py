@@ -46,6 +46,7 @@ def execute(cfg: DictConfig) -> str:
     try:
         manifest = __import__("pipeline.run", fromlist=["run"]).run(obj, run_dir)
     except UserError as exc:
+        _discard(run_dir)
         fail(exc)
     print(f"results: {run_dir / 'results'}")
     print(f"tables:  {run_dir / 'tables'}")
@@ -55,8 +56,11 @@ def execute(cfg: DictConfig) -> str:
 
 
 def _discard(run_dir: Path):
-    """Remove a run dir that holds nothing but Hydra's own bookkeeping."""
-    if run_dir.is_dir() and all(p.name in (".hydra",) or p.suffix == ".log" for p in run_dir.iterdir()):
+    """Remove a run dir that holds no result yet (only Hydra's bookkeeping and
+    the config snapshot); anything else stays, without a manifest."""
+    keep = (".hydra", "config_resolved.yaml")
+    if run_dir.is_dir() and all(p.name in keep or p.suffix == ".log" or (p.is_dir() and not any(p.iterdir()))
+                                for p in run_dir.iterdir()):
         shutil.rmtree(run_dir, ignore_errors=True)
 
 

@@ -1,6 +1,7 @@
 """Replay recorded encounters through the project's detectors.
 
     python -m pipeline.replay daa INPUT --out DIR [--detector PATH]
+    python -m pipeline.replay descent INPUT.csv --out OUT.csv [--model casex|ode]
 
 INPUT is a pairs CSV (the format of ``oracle/daidalus/pairs_input.csv``) or a
 DAIDALUS ``.daa`` file (lat/lon states projected per step onto the tangent
@@ -8,6 +9,11 @@ plane at the ownship, as DAIDALUS does).  ``DIR/alerts.csv`` gets one row per
 (case, intruder) with DAIDALUS' column names, units and sentinels, without
 hysteresis (each step evaluated on its own, as DAIDALUS with hysteresis,
 persistence and M-of-N off).
+
+``descent`` reads the casex reference format (mass_kg, area_m2, cd,
+height_m, vx_mps, vy_down_mps; positive vy is downward) and writes the
+impact distance, fall time, impact speed and angle of every row, with the
+closed form (default) or the coupled ODE.
 """
 from __future__ import annotations
 
@@ -78,6 +84,45 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT_DETECTOR) -> Path:
     return io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
 
 
+DESCENT_COLUMNS = ("mass_kg", "area_m2", "cd", "height_m", "vx_mps", "vy_down_mps")
+
+
+def replay_descent(input_path, out_path, model="casex") -> Path:
+    """Ballistic descent of every row: distance_m, time_s, speed_mps, angle_deg."""
+    from models import descent
+
+    path = Path(input_path)
+    if not path.is_file():
+        raise UserError(f"{path}: no such file")
+    try:
+        df = pd.read_csv(path)
+    except (pd.errors.ParserError, UnicodeDecodeError, pd.errors.EmptyDataError) as exc:
+        raise UserError(f"{path}: cannot read CSV ({one_line(str(exc))})") from None
+    missing = [c for c in DESCENT_COLUMNS if c not in df.columns]
+    if missing:
+        raise UserError(f"{path}: missing column(s) {', '.join(missing)}; expected {', '.join(DESCENT_COLUMNS)}")
+    num = df[list(DESCENT_COLUMNS)].apply(pd.to_numeric, errors="coerce")
+    if num.isna().values.any():
+        r, c = np.argwhere(num.isna().values)[0]
+        raise UserError(f"{path}: row {r + 2} column {DESCENT_COLUMNS[c]}: expected a number")
+    for col in ("mass_kg", "area_m2", "cd", "height_m"):
+        bad = num[col] <= 0
+        if bad.any():
+            raise UserError(f"{path}: row {int(np.flatnonzero(bad)[0]) + 2} column {col}: expected a positive number")
+    if (num.vx_mps < 0).any():
+        raise UserError(f"{path}: column vx_mps: expected horizontal speeds >= 0")
+    args = [num[c].to_numpy(float) for c in DESCENT_COLUMNS]
+    if model == "casex":
+        if (args[4] < args[5]).any():
+            raise UserError(f"{path}: column vy_down_mps: the closed form needs vx_mps >= vy_down_mps (use --model ode)")
+        out = descent.closed_form(*args)
+    else:
+        out = descent.ode(*args)
+    frame = pd.DataFrame({"distance_m": out.distance, "time_s": out.time, "speed_mps": out.speed,
+                          "angle_deg": np.degrees(out.angle)})
+    return io.atomic_write(Path(out_path), lambda p: frame.to_csv(p, index=False, float_format="%.10g"))
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m pipeline.replay", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="tool", required=True)
@@ -85,6 +130,10 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("input", help="pairs CSV or .daa file")
     d.add_argument("--out", required=True, help="output folder (alerts.csv is written there)")
     d.add_argument("--detector", default=str(DEFAULT_DETECTOR), help="detector YAML (default: conf/detector/do365.yaml)")
+    b = sub.add_parser("descent", help="ballistic descent of every row of a casex-format CSV")
+    b.add_argument("input", help="CSV with mass_kg, area_m2, cd, height_m, vx_mps, vy_down_mps")
+    b.add_argument("--out", required=True, help="output CSV (distance_m, time_s, speed_mps, angle_deg)")
+    b.add_argument("--model", choices=["casex", "ode"], default="casex")
     return p
 
 
@@ -94,6 +143,8 @@ def main(argv=None) -> int:
         if args.tool == "daa":
             path = replay_daa(args.input, args.out, args.detector)
             print(f"alerts: {path}")
+        elif args.tool == "descent":
+            print(f"descent: {replay_descent(args.input, args.out, args.model)}")
     except UserError as exc:
         sys.stderr.write(f"error: {one_line(str(exc))}\n")
         return exc.exit_code

@@ -21,7 +21,8 @@ from stages.air import detect, plot, simulate
 log = logging.getLogger("pipeline")
 
 CHAINS = {
-    schema.ScenarioKind.air: ("simulate", "detect", "plot"),
+    "air": ("simulate", "detect", "plot"),
+    "ground": ("simulate", "detect", "resolve", "score", "plot"),
 }
 
 
@@ -46,7 +47,44 @@ def run_air(cfg: schema.Config, run_dir: Path) -> list[Path]:
     return files
 
 
-RUNNERS = {schema.ScenarioKind.air: run_air}
+def run_ground(cfg: schema.Config, run_dir: Path) -> list[Path]:
+    from pipeline import ground_results
+    from stages.ground import detect as gdetect
+    from stages.ground import plot as gplot
+    from stages.ground import resolve as gresolve
+    from stages.ground import score as gscore
+    from stages.ground import simulate as gsimulate
+
+    sc, veh, sol = cfg.scenario, cfg.vehicle, cfg.solver
+    mem = cache.memory(cfg.cache.enabled, cfg.cache.dir)
+    model = cache.run_stage(mem, "simulate", gsimulate.run, veh, sc.monte_carlo, sc.cell_m, cfg.seed)
+    log.info("[simulate] %d descents (%s), kernel %dx%d cells, mean P_fat|impact %.3f", len(model.distance),
+             sc.monte_carlo.model.value, *model.kernel.p_fall.shape, model.mean_p_fat)
+    exp = cache.run_stage(mem, "detect:exposure", gdetect.exposure, sc)
+    log.info("[detect] exposure: %d x %d cells, %.0f residents, %.0f in cars, max %.1f exposed per cell",
+             *exp.grid.shape, float(exp.residents.sum()), float(exp.cars.sum()), float(exp.exposed.max()))
+    risk = cache.run_stage(mem, "detect:risk", gdetect.risk, exp, model.kernel, veh)
+    paths = cache.run_stage(mem, "resolve", gresolve.run, exp.grid, risk, sc, veh, sol)
+    scores = cache.run_stage(mem, "score", gscore.run, paths, exp.grid, risk, veh, sol)
+    for name, s in scores.items():
+        log.info("[score] %s: %.4e fatalities per operation, %.1f s, %.0f m", name, s.total, s.time, s.length)
+    files = ground_results.write(run_dir, exp, risk, model, scores)
+    files += tables.groundrisk_tables(veh, scores, run_dir / "tables")
+    if cfg.plot.enabled:
+        t0 = time.perf_counter()
+        ends = gresolve.endpoints(sc, exp.grid)
+        files += gplot.run(model, exp, risk, paths, scores, veh, ends, sc.title or sc.name, run_dir / "figures",
+                           cfg.plot.dpi)
+        log.info("[plot] %.3f s", time.perf_counter() - t0)
+    return files
+
+
+RUNNERS = {"air": run_air, "ground": run_ground}
+
+
+def kind_of(cfg: schema.Config) -> str:
+    kind = cfg.scenario.kind
+    return getattr(kind, "value", kind)
 
 
 def run(cfg: schema.Config, run_dir) -> Path:
@@ -54,11 +92,11 @@ def run(cfg: schema.Config, run_dir) -> Path:
     run_dir = Path(run_dir)
     (run_dir / "manifest.json").unlink(missing_ok=True)
     io.write_text(run_dir / "config_resolved.yaml", OmegaConf.to_yaml(OmegaConf.structured(cfg)))
-    files = RUNNERS[cfg.scenario.kind](cfg, run_dir)
+    files = RUNNERS[kind_of(cfg)](cfg, run_dir)
     files.append(run_dir / "config_resolved.yaml")
     manifest = {
         "scenario": cfg.scenario.name,
-        "chain": list(CHAINS[cfg.scenario.kind]),
+        "chain": list(CHAINS[kind_of(cfg)]),
         "files": {str(p.relative_to(run_dir)): _sha256(p) for p in sorted(files)},
     }
     return io.write_json(run_dir / "manifest.json", manifest)

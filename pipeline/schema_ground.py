@@ -41,8 +41,12 @@ class BuildingConf:
     seed: int = 11
     resolution_m: float = 100.0
     correlation_m: float = 300.0  # length scale of the synthetic cover field
-    cover_at_max_density: float = 0.6  # mean cover in the densest dong
-    cover_at_min_density: float = 0.02  # mean cover in the sparsest dong
+    cover_at_max_density: float = 0.6  # mean cover of built cells in the densest dong
+    cover_at_min_density: float = 0.05  # mean cover of built cells in the sparsest dong
+    open_at_max_density: float = 0.3  # share of open land (no buildings) in the densest dong
+    open_at_min_density: float = 0.9  # share of open land in the sparsest dong
+    rivers: int = 3  # synthetic open stream corridors crossing the city south to north
+    river_width_m: float = 200.0  # channel plus banks
     max_cover: float = 0.9  # legal maximum building-to-land ratio in Korea
 
 
@@ -122,7 +126,7 @@ class UAVConf:
 @dataclass
 class RiskRouteConf:
     name: str = "risk_route"
-    time_weight_per_s: float = 1.0e-12  # fatalities that one second of flight is worth
+    time_weight_per_s: float = 1.0e-10  # fatalities that one second of flight is worth
     fully_connected: bool = True  # 8-neighbour moves on the grid
     sample_step_m: float = 1.0  # step along a path when summing its risk
 
@@ -167,7 +171,11 @@ def validate(cfg) -> None:
     b = sc.building
     _positive("scenario.building.resolution_m", b.resolution_m)
     _positive("scenario.building.correlation_m", b.correlation_m)
-    for name in ("cover_at_max_density", "cover_at_min_density", "max_cover"):
+    _non_negative("scenario.building.river_width_m", b.river_width_m)
+    if b.rivers < 0:
+        raise ConfigError(f"scenario.building.rivers: got {b.rivers!r}; expected a count >= 0")
+    for name in ("cover_at_max_density", "cover_at_min_density", "max_cover", "open_at_max_density",
+                 "open_at_min_density"):
         val = getattr(b, name)
         if not 0 <= val <= 1:
             raise ConfigError(f"scenario.building.{name}: got {val!r}; expected a ratio in [0, 1]")

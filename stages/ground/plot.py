@@ -1,0 +1,155 @@
+"""plot (ground): the paper's figure families, maps in metres with a scale bar.
+
+Fig. 4 impact PDF, Fig. 5 fatality curve, Figs. 7-11 population, building
+cover, people in cars, exposed people and the ground risk map, Fig. 12 the
+two paths, Fig. 13 the risk along each path.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.colors import LogNorm  # noqa: E402
+
+from models import fatality  # noqa: E402
+from pipeline import io  # noqa: E402
+
+PATH_STYLE = {"direct": dict(color="#1f77b4", lw=2.0, ls="-"), "risk_minimised": dict(color="#2ca02c", lw=2.0, ls="-")}
+LABEL = {"direct": "direct path", "risk_minimised": "risk-minimised path"}
+
+
+def _extent_km(grid):
+    xmin, ymin, xmax, ymax = grid.bounds
+    return [xmin / 1e3, xmax / 1e3, ymin / 1e3, ymax / 1e3]
+
+
+def _scale_bar(ax, km=5.0):
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    xs, ys = x0 + 0.06 * (x1 - x0), y0 + 0.05 * (y1 - y0)
+    ax.plot([xs, xs + km], [ys, ys], color="k", lw=3)
+    ax.text(xs + km / 2, ys + 0.015 * (y1 - y0), f"{km:g} km", ha="center", va="bottom", fontsize=8)
+
+
+def _map(grid, data, title, label, path, dpi, norm=None, cmap="viridis", mask=None, paths=None, ends=None):
+    fig, ax = plt.subplots(figsize=(7.2, 8.2))
+    shown = np.ma.masked_where(mask, data) if mask is not None else data
+    im = ax.imshow(shown, extent=_extent_km(grid), origin="upper", cmap=cmap, norm=norm, interpolation="nearest")
+    if paths is not None:
+        for name, xs, ys in zip(paths.names, paths.xs, paths.ys):
+            ax.plot(np.asarray(xs) / 1e3, np.asarray(ys) / 1e3, label=LABEL.get(name, name), **PATH_STYLE.get(name, {}))
+    if ends is not None:
+        ax.plot(ends[0][0] / 1e3, ends[1][0] / 1e3, "o", color="white", mec="k", ms=8, label="start")
+        ax.plot(ends[0][1] / 1e3, ends[1][1] / 1e3, "*", color="white", mec="k", ms=13, label="goal")
+        ax.legend(loc="upper right", fontsize=8)
+    cb = fig.colorbar(im, ax=ax, shrink=0.75)
+    cb.set_label(label)
+    ax.set_xlabel(f"Easting [km] ({grid.crs})")
+    ax.set_ylabel(f"Northing [km] ({grid.crs})")
+    ax.set_title(title)
+    _scale_bar(ax)
+    fig.tight_layout()
+    io.write_figure(path, fig, dpi)
+    plt.close(fig)
+
+
+def impact_pdf(model, title, path, dpi):
+    k = model.kernel
+    half = (k.half + 0.5) * k.cell
+    fig, ax = plt.subplots(figsize=(6.4, 5.4))
+    pdf = k.p_fall / (k.cell * k.cell)
+    im = ax.imshow(np.ma.masked_equal(pdf, 0), extent=[-half, half, -half, half], origin="upper", cmap="magma_r",
+                   interpolation="nearest")
+    ax.plot(0, 0, "+", color="k", ms=12, label="failure point")
+    circ = np.median(model.distance)
+    t = np.linspace(0, 2 * np.pi, 200)
+    ax.plot(circ * np.sin(t), circ * np.cos(t), "k--", lw=0.8, label=f"median distance {circ:.0f} m")
+    fig.colorbar(im, ax=ax).set_label("impact probability density [1/m$^2$]")
+    ax.set_xlabel("East offset [m]")
+    ax.set_ylabel("North offset [m]")
+    ax.set_title(f"{title}\nimpact point PDF, {len(model.distance):,} samples, {k.cell:g} m cells")
+    ax.legend(fontsize=8, loc="upper right")
+    fig.tight_layout()
+    io.write_figure(path, fig, dpi)
+    plt.close(fig)
+
+
+def fatality_curve(model, vehicle, title, path, dpi):
+    e = np.linspace(0, 600, 601)
+    fig, ax = plt.subplots(figsize=(7, 4.6))
+    ax.plot(e, fatality.p_fatality(e, vehicle.fatality_alpha_per_j, vehicle.fatality_e0_j), "k", lw=2,
+            label=f"P_fat|impact, alpha={vehicle.fatality_alpha_per_j}/J, E0={vehicle.fatality_e0_j:g} J")
+    ax.axvline(vehicle.fatality_e0_j, color="grey", ls=":", lw=1)
+    ax2 = ax.twinx()
+    ax2.hist(model.energy, bins=80, color="#ff7f0e", alpha=0.45, density=True, label="impact energies (MC)")
+    ax2.set_ylabel("density of impact energy [1/J]")
+    ax.set_xlabel("impact kinetic energy E [J]")
+    ax.set_ylabel("probability of fatality")
+    ax.set_ylim(0, 1.02)
+    ax.set_xlim(0, max(600, float(np.percentile(model.energy, 99.5))))
+    ax.set_title(f"{title}\nprobability of fatality vs impact energy")
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = ax2.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="center right")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    io.write_figure(path, fig, dpi)
+    plt.close(fig)
+
+
+def risk_along(scores, title, path, dpi):
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6.4), sharex=True)
+    for name, pr in scores.items():
+        st = PATH_STYLE.get(name, {})
+        per_m = pr.risk / np.maximum(np.gradient(pr.s), 1e-9)
+        a1.plot(pr.s / 1e3, per_m, color=st.get("color"), lw=1.0, label=f"{LABEL.get(name, name)}")
+        a2.plot(pr.s / 1e3, np.cumsum(pr.risk), color=st.get("color"), lw=1.6,
+                label=f"{LABEL.get(name, name)}: {pr.total:.3e} in {pr.time:.1f} s")
+    a1.set_yscale("log")
+    a1.set_ylabel("risk per metre flown [fatalities/m]")
+    a1.set_title(f"{title}\nrisk along the path (P_event x P_fat|event)")
+    a1.grid(alpha=0.3, which="both")
+    a1.legend(fontsize=8)
+    a2.set_xlabel("distance along path [km]")
+    a2.set_ylabel("cumulative risk [fatalities]")
+    a2.grid(alpha=0.3)
+    a2.legend(fontsize=8)
+    fig.tight_layout()
+    io.write_figure(path, fig, dpi)
+    plt.close(fig)
+
+
+def run(model, exp, risk, paths, scores, vehicle, ends, title, folder, dpi) -> list[Path]:
+    folder = Path(folder)
+    g = exp.grid
+    outside = exp.zone == 0
+    out = []
+
+    def p(name):
+        out.append(folder / name)
+        return out[-1]
+
+    impact_pdf(model, title, p("groundrisk_fig04_impact_pdf.png"), dpi)
+    fatality_curve(model, vehicle, title, p("groundrisk_fig05_fatality_curve.png"), dpi)
+    def pos(a):
+        vmax = float(a.max())
+        return LogNorm(vmin=max(float(np.percentile(a[a > 0], 2)), vmax * 1e-4), vmax=vmax)
+
+    _map(g, exp.residents, f"{title}\nresidents per {g.cell:g} m cell (2020 census, dasymetric)",
+         "people per cell", p("groundrisk_fig07_population.png"), dpi, norm=pos(exp.residents), mask=outside)
+    _map(g, exp.cover, f"{title}\nbuilding-to-land ratio (synthetic unless a GeoTIFF is given)", "cover ratio [-]",
+         p("groundrisk_fig08_building_cover.png"), dpi, cmap="cividis", mask=outside)
+    _map(g, exp.cars, f"{title}\npeople in cars per {g.cell:g} m cell (synthetic road layer)", "people per cell",
+         p("groundrisk_fig09_traffic.png"), dpi, cmap="inferno", mask=outside | (exp.cars <= 0))
+    _map(g, exp.exposed, f"{title}\npeople exposed to a falling UAV per {g.cell:g} m cell", "people per cell",
+         p("groundrisk_fig10_exposure.png"), dpi, norm=pos(exp.exposed), mask=outside)
+    _map(g, risk, f"{title}\nground risk map P_fat|event", "fatalities per event",
+         p("groundrisk_fig11_risk_map.png"), dpi, norm=pos(risk), cmap="magma", mask=outside)
+    _map(g, risk, f"{title}\nflight paths over the ground risk map", "P_fat|event",
+         p("groundrisk_fig12_paths.png"), dpi, norm=pos(risk), cmap="magma", mask=outside, paths=paths, ends=ends)
+    risk_along(scores, title, p("groundrisk_fig13_risk_along_path.png"), dpi)
+    return out
