@@ -62,12 +62,12 @@ def impact_pdf(model, title, path, dpi):
     half = (k.half + 0.5) * k.cell
     fig, ax = plt.subplots(figsize=(6.4, 5.4))
     pdf = k.p_fall / (k.cell * k.cell)
-    im = ax.imshow(np.ma.masked_equal(pdf, 0), extent=[-half, half, -half, half], origin="upper", cmap="magma_r",
+    im = ax.imshow(np.ma.masked_equal(pdf, 0), extent=[-half, half, -half, half], origin="upper", cmap="viridis",
                    interpolation="nearest")
-    ax.plot(0, 0, "+", color="k", ms=12, label="failure point")
+    ax.plot(0, 0, "+", color="w", ms=14, mew=2, label="failure point")
     circ = np.median(model.distance)
     t = np.linspace(0, 2 * np.pi, 200)
-    ax.plot(circ * np.sin(t), circ * np.cos(t), "k--", lw=0.8, label=f"median distance {circ:.0f} m")
+    ax.plot(circ * np.sin(t), circ * np.cos(t), "w--", lw=1.2, zorder=3, label=f"median distance {circ:.0f} m")
     fig.colorbar(im, ax=ax).set_label("impact probability density [1/m$^2$]")
     ax.set_xlabel("East offset [m]")
     ax.set_ylabel("North offset [m]")
