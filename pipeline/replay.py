@@ -2,6 +2,7 @@
 
     python -m pipeline.replay daa INPUT --out DIR [--detector PATH]
     python -m pipeline.replay descent INPUT.csv --out OUT.csv [--model casex|ode]
+    python -m pipeline.replay pdaf MEASUREMENTS.csv --out ESTIMATES.csv [--meta meta.json]
 
 INPUT is a pairs CSV (the format of ``oracle/daidalus/pairs_input.csv``) or a
 DAIDALUS ``.daa`` file (lat/lon states projected per step onto the tangent
@@ -123,6 +124,50 @@ def replay_descent(input_path, out_path, model="casex") -> Path:
     return io.atomic_write(Path(out_path), lambda p: frame.to_csv(p, index=False, float_format="%.10g"))
 
 
+def replay_pdaf(measurements, out_path, meta=None) -> Path:
+    """PDAF estimates for every run and scan of a measurements CSV (Stone Soup oracle format)."""
+    import json
+
+    from scipy.stats import chi2
+
+    from models import pdaf
+
+    mpath = Path(measurements)
+    if not mpath.is_file():
+        raise UserError(f"{mpath}: no such file")
+    meta_path = Path(meta) if meta else mpath.with_name("meta.json")
+    if not meta_path.is_file():
+        raise UserError(f"--meta: no such file {meta_path} (the filter parameters; see pdaf_stonesoup/meta.json)")
+    try:
+        prm = json.loads(meta_path.read_text())["params"]
+        p = pdaf.PDAFParams(F=np.array(prm["F"], float), Q=np.array(prm["Q"], float), H=np.array(prm["H"], float),
+                            R=np.array(prm["R"], float), p_detect=float(prm["P_D"]), p_gate=float(prm["P_G"]),
+                            gate=float(chi2.ppf(prm["P_G"], np.array(prm["H"]).shape[0])),
+                            clutter_density=float(prm["clutter_density"]))
+        x0, P0, n_steps, ts = np.array(prm["x0"], float), np.array(prm["P0"], float), int(prm["n_steps"]), float(prm["Ts"])
+    except (KeyError, ValueError, TypeError, json.JSONDecodeError) as exc:
+        raise UserError(f"{meta_path}: not a PDAF parameter file ({one_line(str(exc))})") from None
+    try:
+        df = pd.read_csv(mpath)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise UserError(f"{mpath}: cannot read CSV ({one_line(str(exc))})") from None
+    need = ("run", "step", "zx", "zy")
+    missing = [c for c in need if c not in df.columns]
+    if missing:
+        raise UserError(f"{mpath}: missing column(s) {', '.join(missing)}; expected run, step, t_s, idx, zx, zy")
+    rows = []
+    for run_id in sorted(df.run.unique()):
+        d = df[df.run == run_id]
+        groups = {k: g[["zx", "zy"]].to_numpy(float) for k, g in d.groupby("step")}
+        scans = [groups.get(k, np.empty((0, 2))) for k in range(1, n_steps + 1)]
+        for k, st in enumerate(pdaf.run(x0, P0, scans, p), start=1):
+            rows.append({"run": run_id, "step": k, "t_s": k * ts, "x": st.x[0], "y": st.x[1], "vx": st.x[2],
+                         "vy": st.x[3], "P_xx": st.P[0, 0], "P_yy": st.P[1, 1], "P_vxvx": st.P[2, 2],
+                         "P_vyvy": st.P[3, 3], "P_xy": st.P[0, 1], "n_validated": st.n_validated, "beta0": st.beta0})
+    frame = pd.DataFrame(rows)
+    return io.atomic_write(Path(out_path), lambda q: frame.to_csv(q, index=False, float_format="%.17g"))
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m pipeline.replay", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="tool", required=True)
@@ -134,6 +179,10 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("input", help="CSV with mass_kg, area_m2, cd, height_m, vx_mps, vy_down_mps")
     b.add_argument("--out", required=True, help="output CSV (distance_m, time_s, speed_mps, angle_deg)")
     b.add_argument("--model", choices=["casex", "ode"], default="casex")
+    f = sub.add_parser("pdaf", help="PDAF estimates for a Stone Soup-format measurements CSV")
+    f.add_argument("input", help="measurements CSV (run, step, t_s, idx, zx, zy, is_target)")
+    f.add_argument("--out", required=True, help="output estimates CSV")
+    f.add_argument("--meta", default=None, help="parameter JSON (default: meta.json beside the input)")
     return p
 
 
@@ -145,6 +194,8 @@ def main(argv=None) -> int:
             print(f"alerts: {path}")
         elif args.tool == "descent":
             print(f"descent: {replay_descent(args.input, args.out, args.model)}")
+        elif args.tool == "pdaf":
+            print(f"estimates: {replay_pdaf(args.input, args.out, args.meta)}")
     except UserError as exc:
         sys.stderr.write(f"error: {one_line(str(exc))}\n")
         return exc.exit_code
