@@ -23,6 +23,8 @@ log = logging.getLogger("pipeline")
 CHAINS = {
     "air": ("simulate", "detect", "plot"),
     "ground": ("simulate", "detect", "resolve", "score", "plot"),
+    # the sea loop runs detect, resolve and recover inside simulate, every radar scan / control step
+    "sea": ("simulate", "detect", "resolve", "recover", "score", "plot"),
 }
 
 
@@ -79,7 +81,44 @@ def run_ground(cfg: schema.Config, run_dir: Path) -> list[Path]:
     return files
 
 
-RUNNERS = {"air": run_air, "ground": run_ground}
+def run_sea(cfg: schema.Config, run_dir: Path) -> list[Path]:
+    import numpy as np
+
+    from stages.sea import plot as splot
+    from stages.sea import score as sscore
+    from stages.sea import simulate as ssim
+
+    sc = cfg.scenario
+    mem = cache.memory(cfg.cache.enabled, cfg.cache.dir)
+    sim = cache.run_stage(mem, "simulate", ssim.run, sc, cfg.vehicle, cfg.solver, cfg.detector, cfg.seed)
+    fails = int((~sim.solve_ok).sum())
+    log.info("[simulate] %d control steps, NMPC median %.1f ms, p95 %.1f ms, %d failed solves (fallback used), "
+             "%d trigger events", len(sim.t), float(np.median(sim.solve_ms)), float(np.percentile(sim.solve_ms, 95)),
+             fails, len(sim.events))
+    metrics = sscore.metrics(sim, sc.name)
+    for _, row in metrics.iterrows():
+        log.info("[score] %s: min distance %.1f m (safety %.0f m), collision %s, COLREGs %s", row.encounter,
+                 row.min_distance_m, row.safety_radius_m, row.collision, row.colregs_compliant)
+    rmse = cache.run_stage(mem, "score:pdaf_validation", sscore.pdaf_validation_rmse, cfg.detector)
+    res = run_dir / "results"
+    files = [io.write_csv(res / "ship_encounter_metrics.csv", metrics),
+             io.write_csv(res / "pdaf_validation_rmse.csv", rmse),
+             io.write_json(res / "events.json", {"events": sim.events, "arrived_t": sim.arrived_t,
+                                                  "nmpc_failed_solves": fails,
+                                                  "nmpc_solve_ms": {"median": float(np.median(sim.solve_ms)),
+                                                                    "p95": float(np.percentile(sim.solve_ms, 95)),
+                                                                    "max": float(sim.solve_ms.max())}})]
+    files += tables.ship_tables(cfg, rmse, run_dir / "tables")
+    if cfg.plot.enabled:
+        files += splot.run(sim, sc.name, sc.title or sc.name, run_dir / "figures", cfg.plot.dpi)
+        truth, est, scans = sscore.pdaf_validation_run(cfg.detector, 0)
+        fig = run_dir / "figures" / "ship_fig11_pdaf.png"
+        splot.pdaf_figure(truth, est, scans, "PDAF validation (Table 3), seed 0", fig, cfg.plot.dpi)
+        files.append(fig)
+    return files
+
+
+RUNNERS = {"air": run_air, "ground": run_ground, "sea": run_sea}
 
 
 def kind_of(cfg: schema.Config) -> str:

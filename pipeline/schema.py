@@ -189,16 +189,43 @@ def register() -> None:
     cs.store(group="vehicle", name="schema_uav", node=g.UAVConf)
     cs.store(group="detector", name="schema_detector", node=DetectorConf)
     cs.store(group="solver", name="schema_risk_route", node=g.RiskRouteConf)
+    from pipeline import schema_sea as sea
+
+    cs.store(group="scenario", name="schema_sea", node=sea.SeaScenarioConf)
+    cs.store(group="vehicle", name="schema_usv", node=sea.USVConf)
+    cs.store(group="solver", name="schema_nmpc", node=sea.NMPCConf)
+    cs.store(group="detector", name="schema_radar", node=sea.RadarConf)
 
 
 def _kinds():
-    from pipeline import schema_ground
+    from pipeline import schema_ground, schema_sea
 
     return {
         "air": {"scenario": ScenarioConf, "vehicle": VehicleConf, "detector": DetectorConf},
         "ground": {"scenario": schema_ground.GroundScenarioConf, "vehicle": schema_ground.UAVConf,
                    "solver": schema_ground.RiskRouteConf},
+        "sea": {"scenario": schema_sea.SeaScenarioConf, "vehicle": schema_sea.USVConf,
+                "solver": schema_sea.NMPCConf, "detector": schema_sea.RadarConf},
     }
+
+
+# default group options of each kind, used when the composed group is the air default
+KIND_DEFAULTS = {
+    "ground": {"vehicle": "talon_3p75kg", "solver": "risk_route"},
+    "sea": {"vehicle": "usv_abdelaal", "solver": "nmpc_colregs", "detector": "pdaf_radar"},
+}
+AIR_DEFAULTS = {"vehicle": "b788", "detector": "do365", "solver": None}
+
+
+def _kind_default(group: str, option: str):
+    """A group option file of conf/, without its Hydra defaults list."""
+    from pathlib import Path
+
+    from omegaconf import OmegaConf
+
+    data = OmegaConf.load(Path(__file__).resolve().parent.parent / "conf" / group / f"{option}.yaml")
+    data.pop("defaults", None)
+    return data
 
 
 def build(cfg) -> Config:
@@ -222,11 +249,17 @@ def build(cfg) -> Config:
     _check(kind in kinds, "scenario.kind", kind, "one of " + ", ".join(kinds))
     groups = {}
     for name, cls in kinds[kind].items():
+        current = raw.get(name)
+        current_name = current.get("name") if isinstance(current, dict) else None
+        source = cfg[name]
+        if name in KIND_DEFAULTS.get(kind, {}) and current_name == AIR_DEFAULTS.get(name):
+            source = _kind_default(name, KIND_DEFAULTS[kind][name])  # the kind's own default option
+            raw[name] = OmegaConf.to_container(source)
         if raw.get(name) is None:
             raise ConfigError(f"{name}: missing; the '{kind}' scenario kind needs a {name} config group")
         check_keys(raw[name], cls, name)
         try:
-            groups[name] = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), cfg[name]))
+            groups[name] = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), source))
         except OmegaConfBaseException as exc:
             key = getattr(exc, "full_key", "") or ""
             msg = (getattr(exc, "msg", None) or str(exc)).splitlines()[0]
@@ -337,13 +370,15 @@ def validate_detector(d: DetectorConf, prefix="detector"):
 
 def validate(cfg: Config) -> Config:
     """Range checks on a built config object; raises ConfigError."""
+    from pipeline import schema_ground, schema_sea
+
     if isinstance(cfg.scenario, ScenarioConf):
         validate_scenario(cfg.scenario)
         validate_vehicle(cfg.vehicle)
         validate_detector(cfg.detector)
+    elif isinstance(cfg.scenario, schema_sea.SeaScenarioConf):
+        schema_sea.validate(cfg)
     else:
-        from pipeline import schema_ground
-
         schema_ground.validate(cfg)
     return cfg
 

@@ -1,0 +1,31 @@
+# Event-triggered NMPC with COLREGs starboard tangent waypoints (paper Table 5).
+defaults:
+  - schema_nmpc
+  - _self_
+
+name: nmpc_colregs
+horizon: 60                # N
+ts_s: 0.1                  # Ts
+# Q_MPC = diag[1e5, 1, 1, 1e5, 1e5, 1e5] read in state order (u, v, r, x, y, psi): the printed order
+# (x, y, psi, u, v, r) would weight north 1e5 and east 1, which cannot steer a ship; named here.
+q_u: 1.0e5
+q_v: 1.0
+q_r: 1.0
+q_x: 1.0e5
+q_y: 1.0e5
+q_psi: 1.0e5
+r_tau_u: 1.0e-8            # R_MPC = diag[1e-8, 1e-8]
+r_tau_r: 1.0e-8
+safety_boundary_m: 5.0     # S_b
+target_radius_m: 5.0       # d_B
+d_cpa_m: 15.0              # D_cpa
+t_cpa_s: 10.0              # T_cpa
+d_th_m: 15.0               # D_th
+tangent_margin_m: 5.0
+tangent_reached_m: 8.0
+return_requires_diverging: true
+return_clear_range_m: 30.0     # the target must also be this far away before the return
+goal_reached_m: 5.0
+slack_weight: 1.0e6        # soft clearance constraint (0 = hard); keeps IPOPT feasible
+max_iter: 200
+tol: 1.0e-6

@@ -1,0 +1,88 @@
+"""COLREGs encounter classification, collision risk and the starboard tangent waypoint.
+
+Positions x north / y east (m); headings clockwise from north (rad).
+
+Risk (SPEC C): with relative position p = p_A - p_B and velocity w = v_A - v_B,
+t_cpa = -p.w/|w|^2, d_cpa = |p + w t_cpa|, R = |p|;
+risk iff R <= D_th or (d_cpa <= D_cpa and 0 <= t_cpa <= T_cpa).
+
+Encounter (Rules 13-17), from the own ship's view: relative bearing beta of
+the target from the own bow and aspect alpha of the own ship from the
+target's bow, both clockwise in [0, 360) deg:
+
+* head-on (Rule 14): |beta| <= 22.5 and |alpha| <= 22.5 (folded to +-180);
+* overtaking (Rule 13, own ship gives way): alpha in [112.5, 247.5] and the
+  own ship is faster;
+* being overtaken (own ship stands on): beta in [112.5, 247.5], target faster;
+* crossing (Rule 15): target on the starboard side, beta in (0, 112.5): give
+  way; on the port side, beta in (247.5, 360): stand on (Rule 17).
+
+Give-way action is a turn to starboard toward the right tangent point of the
+circle of radius R_s around the target (eqs. 22-25):
+  D = |p_B - p_A|, theta = bearing A->B, alpha_t = asin(R_s / D),
+  waypoint = p_A + sqrt(D^2 - R_s^2) * (cos(theta + alpha_t), sin(theta + alpha_t)).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+HEAD_ON = "head_on"
+OVERTAKING = "overtaking"
+OVERTAKEN = "overtaken"
+GIVE_WAY = "crossing_give_way"
+STAND_ON = "crossing_stand_on"
+GIVE_WAY_TYPES = (HEAD_ON, OVERTAKING, GIVE_WAY)
+
+
+def cpa(pa, va, pb, vb):
+    """(t_cpa, d_cpa, range) of ships A and B (2-vectors)."""
+    p = np.asarray(pa, float) - np.asarray(pb, float)
+    w = np.asarray(va, float) - np.asarray(vb, float)
+    ww = float(w @ w)
+    t = -float(p @ w) / ww if ww > 0 else 0.0
+    return t, float(np.linalg.norm(p + w * t)), float(np.linalg.norm(p))
+
+
+def at_risk(pa, va, pb, vb, d_cpa_max, t_cpa_max, d_th):
+    t, d, r = cpa(pa, va, pb, vb)
+    return r <= d_th or (d <= d_cpa_max and 0.0 <= t <= t_cpa_max)
+
+
+def _bearing(frm, to):
+    d = np.asarray(to, float) - np.asarray(frm, float)
+    return np.arctan2(d[1], d[0])
+
+
+def _deg360(a):
+    return float(np.degrees(a) % 360.0)
+
+
+def relative_bearing(p_own, psi_own, p_tgt):
+    return _deg360(_bearing(p_own, p_tgt) - psi_own)
+
+
+def classify(p_own, psi_own, speed_own, p_tgt, psi_tgt, speed_tgt) -> str:
+    beta = relative_bearing(p_own, psi_own, p_tgt)
+    alpha = relative_bearing(p_tgt, psi_tgt, p_own)
+    fold = lambda a: min(a, 360.0 - a)  # noqa: E731
+    if fold(beta) <= 22.5 and fold(alpha) <= 22.5:
+        return HEAD_ON
+    if 112.5 <= alpha <= 247.5 and speed_own > speed_tgt:
+        return OVERTAKING
+    if 112.5 <= beta <= 247.5 and speed_tgt > speed_own:
+        return OVERTAKEN
+    if 0.0 < beta < 112.5:
+        return GIVE_WAY
+    return STAND_ON
+
+
+def starboard_tangent(p_own, p_tgt, radius):
+    """Right tangent point from the own ship to the circle around the target."""
+    p_own, p_tgt = np.asarray(p_own, float), np.asarray(p_tgt, float)
+    D = float(np.linalg.norm(p_tgt - p_own))
+    theta = _bearing(p_own, p_tgt)
+    if D <= radius:  # already inside: step out abeam to starboard
+        return p_own + radius * np.array([np.cos(theta + np.pi / 2), np.sin(theta + np.pi / 2)])
+    a = np.arcsin(radius / D)
+    L = np.sqrt(D * D - radius * radius)
+    return p_own + L * np.array([np.cos(theta + a), np.sin(theta + a)])

@@ -1,0 +1,138 @@
+"""Nonlinear MPC of the USV with moving-obstacle constraints (CasADi + IPOPT).
+
+Multiple shooting over N steps of Ts (RK4 of models.usv):
+
+    min  sum_k ||x_{k+1} - x_ref,k||^2_Q + ||u_k - u_ref||^2_R
+    s.t. x_0 = x(t),  x_{k+1} = RK4(x_k, u_k),  u_min <= u_k <= u_max,
+         (x_{k+1} - xo_j(t_{k+1}))^2 + (y_{k+1} - yo_j(t_{k+1}))^2 + e_kj >= (r_own + r_j + S_b)^2,
+         e_kj >= 0, with w_e * sum e_kj added to the cost
+
+with every obstacle j predicted at constant velocity.  The slack e keeps the
+problem feasible when the clearance cannot be met any more (a heavy penalty,
+not a hard wall: w_e = 0 restores the hard constraint).  Built once with CasADi
+SX symbols; each solve warm-starts from the previous solution shifted by
+one step (primal and dual).  A failed solve (IPOPT status other than success
+or acceptable) is reported, and the controller falls back to the previous
+plan's next input, or to holding the surge force with zero yaw moment.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from models import usv
+
+OK_STATUS = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+
+
+@dataclass(frozen=True)
+class NMPCSettings:
+    horizon: int
+    ts: float
+    q: tuple  # weights on (x, y, psi, u, v, r)
+    r: tuple  # weights on (tau_u, tau_r)
+    u_min: tuple
+    u_max: tuple
+    n_obstacles: int
+    clearance: float  # r_own + r_obs + S_b, m
+    slack_weight: float = 1.0e6  # cost per m^2 of clearance shortfall (soft constraint; 0 = hard)
+    max_iter: int = 100
+    tol: float = 1e-6
+
+
+@dataclass
+class SolveResult:
+    tau: np.ndarray
+    ok: bool
+    status: str
+    fallback: bool
+    plan: np.ndarray  # (6, N+1) predicted states
+
+
+class NMPC:
+    """One compiled NMPC problem with its warm-start memory."""
+
+    def __init__(self, params: usv.USVParams, s: NMPCSettings):
+        import casadi as ca
+
+        self.s = s
+        N, n_obs = s.horizon, s.n_obstacles
+        X = ca.SX.sym("X", 6, N + 1)
+        U = ca.SX.sym("U", 2, N)
+        soft = s.slack_weight > 0 and n_obs > 0
+        E = ca.SX.sym("E", n_obs * N if soft else 0)
+        P = ca.SX.sym("P", 6 + 6 * N + 2 + 4 * n_obs)
+        x0 = P[0:6]
+        refs = ca.reshape(P[6:6 + 6 * N], 6, N)
+        uref = P[6 + 6 * N:8 + 6 * N]
+        obs = ca.reshape(P[8 + 6 * N:], 4, n_obs) if n_obs else None
+        Q, R = ca.DM(list(s.q)), ca.DM(list(s.r))
+        g, lbg, ubg, J = [X[:, 0] - x0], [0.0] * 6, [0.0] * 6, 0
+        stack = lambda items: ca.vertcat(*items)  # noqa: E731
+        for k in range(N):
+            g.append(X[:, k + 1] - usv.rk4(X[:, k], U[:, k], params, s.ts, lib=ca, vstack=stack))
+            lbg += [0.0] * 6
+            ubg += [0.0] * 6
+            e = X[:, k + 1] - refs[:, k]
+            J += ca.sum1(Q * e**2) + ca.sum1(R * (U[:, k] - uref) ** 2)
+            for j in range(n_obs):
+                t = s.ts * (k + 1)
+                ox, oy = obs[0, j] + obs[2, j] * t, obs[1, j] + obs[3, j] * t
+                gap = (X[0, k + 1] - ox) ** 2 + (X[1, k + 1] - oy) ** 2
+                if soft:
+                    e = E[k * n_obs + j]
+                    gap = gap + e
+                    J += s.slack_weight * e
+                g.append(gap)
+                lbg.append(s.clearance**2)
+                ubg.append(ca.inf)
+        w = ca.vertcat(ca.reshape(X, -1, 1), ca.reshape(U, -1, 1), E)
+        self._n_slack = E.shape[0]
+        opts = {"ipopt.print_level": 0, "print_time": 0, "ipopt.max_iter": s.max_iter, "ipopt.tol": s.tol,
+                "ipopt.warm_start_init_point": "yes", "ipopt.mu_init": 1e-3, "ipopt.sb": "yes"}
+        self._solver = ca.nlpsol("nmpc", "ipopt", {"x": w, "f": J, "g": ca.vertcat(*g), "p": P}, opts)
+        self._lbg, self._ubg = lbg, ubg
+        self._lbx = [-np.inf] * (6 * (N + 1)) + list(s.u_min) * N + [0.0] * self._n_slack
+        self._ubx = [np.inf] * (6 * (N + 1)) + list(s.u_max) * N + [np.inf] * self._n_slack
+        self._w0 = None
+        self._lam = None
+        self._last_plan_u = None
+
+    def reset(self):
+        """Forget the warm start (the next solve starts cold)."""
+        self._w0, self._lam, self._last_plan_u = None, None, None
+
+    def solve(self, state, refs, u_ref, obstacles) -> SolveResult:
+        """refs (6, N): reference states at t+Ts..t+N Ts; obstacles (n_obs, 4): x, y, vx, vy."""
+        s = self.s
+        N = s.horizon
+        obs = np.asarray(obstacles, float).reshape(s.n_obstacles, 4)
+        p = np.concatenate([state, np.asarray(refs).T.ravel(), u_ref, obs.ravel()])
+        if self._w0 is None:
+            xs = np.tile(np.asarray(state, float), N + 1)
+            self._w0 = np.concatenate([xs, np.tile(u_ref, N), np.zeros(self._n_slack)])
+        args = dict(x0=self._w0, p=p, lbx=self._lbx, ubx=self._ubx, lbg=self._lbg, ubg=self._ubg)
+        if self._lam is not None:
+            args.update(lam_x0=self._lam[0], lam_g0=self._lam[1])
+        sol = self._solver(**args)
+        status = self._solver.stats()["return_status"]
+        wopt = np.array(sol["x"]).ravel()
+        ok = status in OK_STATUS and np.all(np.isfinite(wopt))
+        Xo = wopt[:6 * (N + 1)].reshape(N + 1, 6).T
+        Uo = wopt[6 * (N + 1):6 * (N + 1) + 2 * N].reshape(N, 2).T
+        if ok:
+            self._w0 = np.concatenate([np.hstack([Xo[:, 1:], Xo[:, -1:]]).T.ravel(),
+                                       np.hstack([Uo[:, 1:], Uo[:, -1:]]).T.ravel(), np.zeros(self._n_slack)])
+            self._lam = (sol["lam_x"], sol["lam_g"])
+            self._last_plan_u = Uo
+            return SolveResult(tau=Uo[:, 0].copy(), ok=True, status=status, fallback=False, plan=Xo)
+        # fallback: the previous plan's next input, else keep surge force and no yaw moment
+        self._w0, self._lam = None, None
+        if self._last_plan_u is not None and self._last_plan_u.shape[1] > 1:
+            tau = self._last_plan_u[:, 1].copy()
+            self._last_plan_u = self._last_plan_u[:, 1:]
+        else:
+            tau = np.array([u_ref[0], 0.0])
+        tau = np.clip(np.nan_to_num(tau), s.u_min, s.u_max)
+        return SolveResult(tau=tau, ok=False, status=status, fallback=True, plan=np.tile(np.asarray(state)[:, None], N + 1))

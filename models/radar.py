@@ -1,0 +1,25 @@
+"""Radar detections of a target in Poisson clutter (SPEC C, paper eqs. 26-27).
+
+Per scan: the target-originated measurement z = H x + v, v ~ N(0, R), is
+drawn every scan and kept with probability P_D; the clutter count is
+Poisson(lambda * A) with points uniform in a square of side ``2 * half`` (A
+its area) centred on z (``center='measurement'``) or on the true position
+(``center='truth'``).  Draw order per scan: measurement noise, detection,
+count, clutter points, then a random permutation.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+def scan(rng: np.random.Generator, pos, R_chol, p_detect, clutter_density, half, center="measurement"):
+    """(m, 2) detections of one scan and the index of the target's (-1 if missed)."""
+    z = np.asarray(pos, float) + R_chol @ rng.standard_normal(2)
+    detected = rng.random() < p_detect
+    n = rng.poisson(clutter_density * (2 * half) ** 2)
+    c = z if center == "measurement" else np.asarray(pos, float)
+    clutter = c + rng.uniform(-half, half, (n, 2))
+    pts = np.vstack([z[None, :], clutter]) if detected else clutter
+    order = rng.permutation(len(pts))
+    target_idx = int(np.flatnonzero(order == 0)[0]) if detected else -1
+    return pts[order], target_idx

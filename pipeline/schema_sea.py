@@ -1,0 +1,192 @@
+"""Config schema of the ``sea`` scenario kind (ship collision avoidance, SPEC C).
+
+Positions in metres, x north / y east; headings in degrees clockwise from
+north; forces in N and moments in N m.  Corrections of the paper's typos are
+named fields (``v_coupling_sign``, ``q_factor``, ``clutter_center``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+from omegaconf import MISSING
+
+from pipeline.errors import ConfigError
+
+
+@dataclass
+class XYConf:
+    x_m: float = MISSING
+    y_m: float = MISSING
+
+
+@dataclass
+class OwnShipConf:
+    x_m: float = 0.0
+    y_m: float = 0.0
+    heading_deg: float = 0.0
+    speed_mps: float = 3.0
+    waypoints: List[XYConf] = field(default_factory=list)  # global path, after the start point
+
+
+@dataclass
+class TargetConf:
+    id: str = MISSING
+    x_m: float = MISSING
+    y_m: float = MISSING
+    heading_deg: float = MISSING
+    speed_mps: float = MISSING
+
+
+@dataclass
+class SeaScenarioConf:
+    name: str = MISSING
+    kind: str = "sea"
+    title: str = ""
+    duration_s: float = 200.0
+    seed: int = 3
+    own: OwnShipConf = field(default_factory=OwnShipConf)
+    targets: List[TargetConf] = field(default_factory=list)
+    file: Optional[str] = None  # Imazu-format CSV; when set, own ship and targets come from it
+    case: Optional[int] = None
+    scale_m_per_nm: float = 25.0  # Imazu geometry scaled to the USV's 15 m thresholds
+    speed_mps_per_kn: float = 0.25  # 12 kn -> 3 m/s; arrival times scale consistently
+
+
+@dataclass
+class USVConf:
+    name: str = MISSING
+    m1_kg: float = 120.0e3
+    m2_kg: float = 172.9e3
+    m3_kgm2: float = 636.0e5
+    d1_kgps: float = 215.0e2
+    d2_kgps: float = 97.0e3
+    d3_kgm2ps: float = 802.0e4
+    v_coupling_sign: float = -1.0  # the paper prints +(m1/m2) u r in v'; the standard model has -
+    radius_m: float = 5.0
+    tau_u_min_n: float = 0.0
+    tau_u_max_n: float = 2.0e5
+    tau_r_max_nm: float = 1.0e7
+
+
+@dataclass
+class NMPCConf:
+    name: str = "nmpc_colregs"
+    horizon: int = 60
+    ts_s: float = 0.1
+    q_u: float = 1.0e5  # Table 5 Q_MPC = diag[1e5, 1, 1, 1e5, 1e5, 1e5], read in state order (u, v, r, x, y, psi)
+    q_v: float = 1.0
+    q_r: float = 1.0
+    q_x: float = 1.0e5
+    q_y: float = 1.0e5
+    q_psi: float = 1.0e5
+    r_tau_u: float = 1.0e-8
+    r_tau_r: float = 1.0e-8
+    safety_boundary_m: float = 5.0  # S_b
+    target_radius_m: float = 5.0
+    d_cpa_m: float = 15.0
+    t_cpa_s: float = 10.0
+    d_th_m: float = 15.0
+    tangent_margin_m: float = 5.0  # tangent circle radius = r_own + r_target + S_b + margin
+    tangent_reached_m: float = 8.0  # event trigger: back to the global path inside this radius
+    return_requires_diverging: bool = True  # risk cleared counts only once the target is past CPA
+    return_clear_range_m: float = 30.0  # ... and at least this far away
+    goal_reached_m: float = 5.0
+    slack_weight: float = 1.0e6  # soft clearance constraint, cost per m^2 of shortfall
+    max_iter: int = 200
+    tol: float = 1.0e-6
+
+
+@dataclass
+class PDAFValidationConf:
+    """Paper Table 3 scenario (used for Tables 3 and 4)."""
+
+    ts_s: float = 1.0
+    steps: int = 50
+    x0: List[float] = field(default_factory=lambda: [0.0, -50.0, 0.0, 2.0])
+    p0: float = 0.1
+    accel_sd_mps2: float = 0.1
+    q_factor: float = 10.0  # the factor 10 of Table 3 (validation only)
+    r_sd_m: float = 10.0
+    p_detect: float = 0.95
+    p_gate: float = 0.99
+    gate_gamma: float = 9.21
+    clutter_density: float = 0.05
+    clutter_half_width_m: float = 15.0
+    clutter_center: str = "measurement"  # measurement | truth (the paper is ambiguous)
+    truth_process_noise: bool = True
+    runs: int = 200
+    base_seed: int = 20240601
+
+
+@dataclass
+class RadarConf:
+    name: str = "pdaf_radar"
+    period_s: float = 1.0
+    p_detect: float = 0.95
+    p_gate: float = 0.99
+    gate_gamma: float = 9.21
+    clutter_density: float = 0.01  # Table 5 lambda
+    clutter_half_width_m: float = 15.0
+    clutter_center: str = "measurement"
+    r_sd_m: float = 1.2  # Table 5 R = diag(1.2^2, 1.2^2)
+    accel_sd_mps2: float = 0.1  # Table 5 Q = G diag(0.1^2, 0.1^2) G^T
+    q_factor: float = 1.0
+    p0: float = 0.1
+    validation: PDAFValidationConf = field(default_factory=PDAFValidationConf)
+
+
+def _pos(path, v):
+    if v is None or not np.isfinite(v) or v <= 0:
+        raise ConfigError(f"{path}: got {v!r}; expected a positive number")
+
+
+def _nonneg(path, v):
+    if v is None or not np.isfinite(v) or v < 0:
+        raise ConfigError(f"{path}: got {v!r}; expected a number >= 0")
+
+
+def validate(cfg) -> None:
+    sc, v, s, d = cfg.scenario, cfg.vehicle, cfg.solver, cfg.detector
+    _pos("scenario.duration_s", sc.duration_s)
+    if sc.file is None:
+        if not sc.own.waypoints:
+            raise ConfigError("scenario.own.waypoints: empty; expected at least one global waypoint")
+        if not sc.targets:
+            raise ConfigError("scenario.targets: empty; expected at least one target ship")
+        ids = [t.id for t in sc.targets]
+        if len(set(ids)) != len(ids):
+            raise ConfigError(f"scenario.targets: got ids {ids}; expected unique ids")
+        for k, t in enumerate(sc.targets):
+            _nonneg(f"scenario.targets[{k}].speed_mps", t.speed_mps)
+        _nonneg("scenario.own.speed_mps", sc.own.speed_mps)
+    elif sc.case is None:
+        raise ConfigError("scenario.case: missing; expected the Imazu case number to load from scenario.file")
+    _pos("scenario.scale_m_per_nm", sc.scale_m_per_nm)
+    _pos("scenario.speed_mps_per_kn", sc.speed_mps_per_kn)
+    for name in ("m1_kg", "m2_kg", "m3_kgm2", "d1_kgps", "d2_kgps", "d3_kgm2ps", "radius_m", "tau_u_max_n",
+                 "tau_r_max_nm"):
+        _pos(f"vehicle.{name}", getattr(v, name))
+    if v.v_coupling_sign not in (-1.0, 1.0):
+        raise ConfigError(f"vehicle.v_coupling_sign: got {v.v_coupling_sign!r}; expected -1 (standard) or +1 (as printed)")
+    if not v.tau_u_min_n < v.tau_u_max_n:
+        raise ConfigError(f"vehicle.tau_u_min_n: got {v.tau_u_min_n!r}; expected less than tau_u_max_n")
+    if s.horizon < 2:
+        raise ConfigError(f"solver.horizon: got {s.horizon!r}; expected at least 2 steps")
+    for name in ("ts_s", "d_cpa_m", "t_cpa_s", "d_th_m", "tangent_reached_m", "goal_reached_m"):
+        _pos(f"solver.{name}", getattr(s, name))
+    for name in ("q_u", "q_v", "q_r", "q_x", "q_y", "q_psi", "r_tau_u", "r_tau_r", "safety_boundary_m",
+                 "target_radius_m", "tangent_margin_m"):
+        _nonneg(f"solver.{name}", getattr(s, name))
+    for name in ("period_s", "clutter_half_width_m", "r_sd_m", "p0"):
+        _pos(f"detector.{name}", getattr(d, name))
+    for name in ("p_detect", "p_gate"):
+        val = getattr(d, name)
+        if not 0 < val <= 1:
+            raise ConfigError(f"detector.{name}: got {val!r}; expected a probability in (0, 1]")
+    if d.clutter_center not in ("measurement", "truth"):
+        raise ConfigError(f"detector.clutter_center: got {d.clutter_center!r}; expected measurement or truth")
+    if d.validation.clutter_center not in ("measurement", "truth"):
+        raise ConfigError(f"detector.validation.clutter_center: got {d.validation.clutter_center!r}; "
+                          "expected measurement or truth")

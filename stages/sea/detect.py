@@ -1,0 +1,41 @@
+"""detect (sea, per radar scan): radar detections -> PDAF track of each target -> CPA risk."""
+from __future__ import annotations
+
+import numpy as np
+
+from models import colregs, pdaf, radar
+
+DEPENDS = (colregs, pdaf, radar)
+
+
+def filter_params(det, ts: float, q_factor=None, r_sd=None, clutter=None, p_detect=None, p_gate=None, gamma=None):
+    F, Q = pdaf.cv_model(ts, [det.accel_sd_mps2] * 2, det.q_factor if q_factor is None else q_factor)
+    r = det.r_sd_m if r_sd is None else r_sd
+    return pdaf.PDAFParams(F=F, Q=Q, H=np.array([[1.0, 0, 0, 0], [0, 1.0, 0, 0]]), R=np.diag([r * r, r * r]),
+                           p_detect=det.p_detect if p_detect is None else p_detect,
+                           p_gate=det.p_gate if p_gate is None else p_gate,
+                           gate=det.gate_gamma if gamma is None else gamma,
+                           clutter_density=det.clutter_density if clutter is None else clutter)
+
+
+def scan_and_track(rng, tracks, truths, det, params):
+    """One radar scan of every target and the PDAF update of its track; returns new tracks and scans."""
+    chol = np.linalg.cholesky(params.R)
+    out, scans = [], []
+    for (x, P), truth in zip(tracks, truths):
+        pts, _ = radar.scan(rng, truth[:2], chol, det.p_detect, det.clutter_density, det.clutter_half_width_m,
+                            det.clutter_center)
+        st = pdaf.step(x, P, pts, params)
+        out.append((st.x, st.P))
+        scans.append(pts)
+    return out, scans
+
+
+def risks(own_pos, own_vel, tracks, solver):
+    """Per target: (at_risk, t_cpa, d_cpa, range) from the track estimates."""
+    res = []
+    for x, _ in tracks:
+        t, d, r = colregs.cpa(own_pos, own_vel, x[:2], x[2:])
+        risk = r <= solver.d_th_m or (d <= solver.d_cpa_m and 0.0 <= t <= solver.t_cpa_s)
+        res.append((risk, t, d, r))
+    return res

@@ -1,0 +1,91 @@
+"""plot (sea): PDAF truth vs estimate in clutter (Fig. 11), encounter trajectories with
+tangent waypoints, safety circles and trigger events (Figs. 12-14), distance to target over time."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from pipeline import io  # noqa: E402
+
+
+def trajectories(run, title, path, dpi):
+    fig, ax = plt.subplots(figsize=(7.5, 7.5))
+    ax.plot(run.own[:, 1], run.own[:, 0], color="C0", lw=2, label="own ship")
+    gp = np.vstack([run.start, run.waypoints])
+    ax.plot(gp[:, 1], gp[:, 0], "k:", lw=1, label="global path")
+    for j, tid in enumerate(run.target_ids):
+        ax.plot(run.targets[:, j, 1], run.targets[:, j, 0], color=f"C{j + 1}", lw=1.6, ls="--", label=f"{tid} (true)")
+        ax.plot(run.tracks[:, j, 1], run.tracks[:, j, 0], color=f"C{j + 1}", lw=0.7, alpha=0.6, label=f"{tid} PDAF track")
+        k = int(np.argmin(np.hypot(run.own[:, 0] - run.targets[:, j, 0], run.own[:, 1] - run.targets[:, j, 1])))
+        c = plt.Circle((run.targets[k, j, 1], run.targets[k, j, 0]), run.clearance, color=f"C{j + 1}", fill=False,
+                       lw=1, alpha=0.8)
+        ax.add_patch(c)
+        ax.plot([run.own[k, 1], run.targets[k, j, 1]], [run.own[k, 0], run.targets[k, j, 0]], color="grey", lw=0.8)
+    first = True
+    for e in run.events:
+        k = int(np.searchsorted(run.t, e["t"]))
+        k = min(k, len(run.t) - 1)
+        if e["kind"] == "avoid":
+            ax.plot(e["waypoint"][1], e["waypoint"][0], "r*", ms=12, label="tangent waypoint" if first else None)
+            ax.plot(run.own[k, 1], run.own[k, 0], "r^", ms=7, label="avoidance trigger" if first else None)
+            first = False
+        else:
+            ax.plot(run.own[k, 1], run.own[k, 0], "gs", ms=6)
+    ax.plot([], [], "gs", ms=6, label="return to global path")
+    ax.set_aspect("equal")
+    ax.set_xlabel("East [m]")
+    ax.set_ylabel("North [m]")
+    ax.set_title(f"{title}\ntrajectories; circles: {run.clearance:g} m safety radius at closest approach")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    io.write_figure(path, fig, dpi)
+    plt.close(fig)
+
+
+def distance(run, title, path, dpi):
+    fig, ax = plt.subplots(figsize=(8, 4.2))
+    for j, tid in enumerate(run.target_ids):
+        d = np.hypot(run.own[:, 0] - run.targets[:, j, 0], run.own[:, 1] - run.targets[:, j, 1])
+        ax.plot(run.t, d, label=f"own ship to {tid}")
+    ax.axhline(run.clearance, color="r", ls="--", lw=1, label=f"safety radius {run.clearance:g} m")
+    for e in run.events:
+        ax.axvline(e["t"], color="r" if e["kind"] == "avoid" else "g", lw=0.6, alpha=0.6)
+    ax.set_yscale("log")
+    ax.set_xlabel("Time [s]")
+    ax.set_ylabel("Distance [m]")
+    ax.set_title(f"{title}\ndistance to target (red: avoidance trigger, green: return)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    io.write_figure(path, fig, dpi)
+    plt.close(fig)
+
+
+def pdaf_figure(truth, est, scans, title, path, dpi):
+    fig, ax = plt.subplots(figsize=(6.5, 7))
+    pts = np.vstack([s for s in scans if len(s)]) if scans else np.empty((0, 2))
+    ax.scatter(pts[:, 0], pts[:, 1], s=2, color="grey", alpha=0.35, label="detections (target + clutter)")
+    ax.plot(truth[:, 0], truth[:, 1], "k-", lw=2, label="truth")
+    ax.plot(est[:, 0], est[:, 1], "C3.-", lw=1.2, ms=4, label="PDAF estimate")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(f"{title}\nPDAF: truth vs estimate in clutter")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    io.write_figure(path, fig, dpi)
+    plt.close(fig)
+
+
+def run(sim, name, title, folder, dpi) -> list[Path]:
+    folder = Path(folder)
+    out = [folder / f"{name}_trajectories.png", folder / f"{name}_distance.png"]
+    trajectories(sim, title, out[0], dpi)
+    distance(sim, title, out[1], dpi)
+    return out

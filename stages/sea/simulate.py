@@ -1,0 +1,159 @@
+"""simulate (sea): closed loop of radar, PDAF, COLREGs, event trigger and NMPC.
+
+Every control step (Ts): the own ship follows its reference - the global
+waypoint, or the tangent waypoint while avoiding - with the NMPC
+(models.nmpc) under moving-obstacle constraints on every tracked target;
+target ships move at constant velocity.  Every radar period the detect stage
+scans and tracks each target; a risk on a target starts avoidance (resolve:
+COLREGs encounter, starboard tangent waypoint); recover decides the return
+to the global path.  Everything is recorded for score and plot.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from models import colregs, nmpc, pdaf, radar, usv
+from pipeline import imazu, schema_sea
+from stages.sea import detect, recover, resolve
+
+DEPENDS = (colregs, nmpc, pdaf, radar, usv, imazu, schema_sea, detect, recover, resolve)
+
+
+@dataclass
+class Run:
+    name: str
+    t: np.ndarray
+    own: np.ndarray  # (T, 6) x, y, psi, u, v, r
+    tau: np.ndarray  # (T, 2)
+    targets: np.ndarray  # (T, n, 4) true x, y, vx, vy
+    tracks: np.ndarray  # (T, n, 4) PDAF estimates
+    target_ids: tuple
+    mode: np.ndarray  # (T,) 0 path, 1 avoid
+    solve_ms: np.ndarray
+    solve_ok: np.ndarray
+    start: np.ndarray
+    waypoints: np.ndarray  # (W, 2) global path after the start
+    events: list = field(default_factory=list)  # dicts: t, kind, target, encounter, waypoint
+    arrived_t: float = float("nan")
+    radar_scans: list = field(default_factory=list)  # (t, target index, (m, 2) points), first target only
+    speed: float = 2.0
+    clearance: float = 15.0
+
+
+def ships_of(sc: schema_sea.SeaScenarioConf):
+    if sc.file is not None:
+        own, targets = imazu.load_case(sc.file, int(sc.case), sc.scale_m_per_nm, sc.speed_mps_per_kn)
+        return own, targets
+    own = {"x_m": sc.own.x_m, "y_m": sc.own.y_m, "heading_deg": sc.own.heading_deg, "speed_mps": sc.own.speed_mps,
+           "waypoints": [{"x_m": w.x_m, "y_m": w.y_m} for w in sc.own.waypoints]}
+    targets = [{"id": t.id, "x_m": t.x_m, "y_m": t.y_m, "heading_deg": t.heading_deg, "speed_mps": t.speed_mps}
+               for t in sc.targets]
+    return own, targets
+
+
+def usv_params(v: schema_sea.USVConf) -> usv.USVParams:
+    return usv.USVParams(v.m1_kg, v.m2_kg, v.m3_kgm2, v.d1_kgps, v.d2_kgps, v.d3_kgm2ps, v.v_coupling_sign)
+
+
+def reference(state, target_pt, speed, N, ts):
+    """Line-of-sight reference: advance at ``speed`` toward ``target_pt``, stopping there."""
+    d = target_pt - state[:2]
+    dist = float(np.linalg.norm(d))
+    e = d / dist if dist > 1e-9 else np.array([np.cos(state[2]), np.sin(state[2])])
+    bearing = float(np.arctan2(e[1], e[0]))
+    psi_ref = state[2] + (bearing - state[2] + np.pi) % (2 * np.pi) - np.pi
+    s = np.minimum(speed * ts * np.arange(1, N + 1), dist)
+    refs = np.zeros((6, N))
+    refs[0] = state[0] + s * e[0]
+    refs[1] = state[1] + s * e[1]
+    refs[2] = psi_ref
+    refs[3] = np.where(s < dist, speed, 0.0)
+    return refs
+
+
+def run(sc: schema_sea.SeaScenarioConf, vehicle: schema_sea.USVConf, solver: schema_sea.NMPCConf,
+        det: schema_sea.RadarConf, seed: int) -> Run:
+    own, targets = ships_of(sc)
+    p = usv_params(vehicle)
+    n = len(targets)
+    ts, N = solver.ts_s, solver.horizon
+    clearance = vehicle.radius_m + solver.target_radius_m + solver.safety_boundary_m
+    ctrl = nmpc.NMPC(p, nmpc.NMPCSettings(
+        horizon=N, ts=ts, q=(solver.q_x, solver.q_y, solver.q_psi, solver.q_u, solver.q_v, solver.q_r),
+        r=(solver.r_tau_u, solver.r_tau_r), u_min=(vehicle.tau_u_min_n, -vehicle.tau_r_max_nm),
+        u_max=(vehicle.tau_u_max_n, vehicle.tau_r_max_nm), n_obstacles=n, clearance=clearance,
+        max_iter=solver.max_iter, tol=solver.tol, slack_weight=solver.slack_weight))
+    psi0 = np.radians(own["heading_deg"])
+    speed = own["speed_mps"]
+    s = np.array([own["x_m"], own["y_m"], psi0, speed, 0.0, 0.0])
+    tgt = np.array([[t["x_m"], t["y_m"], t["speed_mps"] * np.cos(np.radians(t["heading_deg"])),
+                     t["speed_mps"] * np.sin(np.radians(t["heading_deg"]))] for t in targets], float).reshape(n, 4)
+    wps = np.array([[w["x_m"], w["y_m"]] for w in own["waypoints"]], float)
+    rng = np.random.default_rng([seed, sc.seed])
+    params = detect.filter_params(det, det.period_s)
+    tracks = [(tgt[j].copy(), det.p0 * np.eye(4)) for j in range(n)]
+    every = max(int(round(det.period_s / ts)), 1)
+    u_ref = np.array([usv.steady_surge_force(speed, p), 0.0])
+
+    steps = int(round(sc.duration_s / ts))
+    rec = {"t": [], "own": [], "tau": [], "tg": [], "tr": [], "mode": [], "ms": [], "ok": []}
+    out = Run(name=sc.name, t=None, own=None, tau=None, targets=None, tracks=None,
+              target_ids=tuple(t["id"] for t in targets), mode=None, solve_ms=None, solve_ok=None,
+              start=s[:2].copy(), waypoints=wps, speed=speed, clearance=clearance)
+    mode, wp_idx, avoid_wp, avoid_target = 0, 0, None, -1
+    for k in range(steps + 1):
+        t = k * ts
+        if k % every == 0 and k > 0:
+            tracks, scans = detect.scan_and_track(rng, tracks, tgt, det, params)
+            if n:
+                out.radar_scans.append((t, scans[0]))
+        vel = np.array([s[3] * np.cos(s[2]) - s[4] * np.sin(s[2]), s[3] * np.sin(s[2]) + s[4] * np.cos(s[2])])
+        rk = detect.risks(s[:2], vel, tracks, solver)
+        if mode == 0:
+            at = [j for j in range(n) if rk[j][0]]
+            if at:
+                j = min(at, key=lambda q: rk[q][3])
+                kind, avoid_wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], vehicle, solver)
+                mode, avoid_target = 1, j
+                out.events.append({"t": t, "kind": "avoid", "target": out.target_ids[j], "encounter": kind,
+                                   "waypoint": avoid_wp.tolist(), "psi": float(s[2])})
+        else:
+            why = recover.should_return(s[:2], avoid_wp, rk[avoid_target][0], rk[avoid_target][1], rk[avoid_target][3],
+                                        solver)
+            if why:
+                out.events.append({"t": t, "kind": "return", "target": out.target_ids[avoid_target],
+                                   "reason": why, "waypoint": wps[wp_idx].tolist(), "psi": float(s[2])})
+                mode, avoid_wp, avoid_target = 0, None, -1
+        goal = avoid_wp if mode == 1 else wps[wp_idx]
+        if mode == 0 and np.linalg.norm(s[:2] - wps[wp_idx]) <= solver.goal_reached_m:
+            if wp_idx == len(wps) - 1:
+                out.arrived_t = t
+                break
+            wp_idx += 1
+            goal = wps[wp_idx]
+        refs = reference(s, goal, speed, N, ts)
+        obstacles = np.array([tr[0] for tr in tracks]).reshape(n, 4)
+        t0 = time.perf_counter()
+        res = ctrl.solve(s, refs, u_ref, obstacles)
+        rec["ms"].append((time.perf_counter() - t0) * 1e3)
+        rec["ok"].append(res.ok)
+        rec["t"].append(t)
+        rec["own"].append(s.copy())
+        rec["tau"].append(res.tau)
+        rec["tg"].append(tgt.copy())
+        rec["tr"].append(np.array([tr[0] for tr in tracks]).reshape(n, 4))
+        rec["mode"].append(mode)
+        s = usv.rk4(s, res.tau, p, ts)
+        tgt[:, :2] += tgt[:, 2:] * ts
+    out.t = np.array(rec["t"])
+    out.own = np.array(rec["own"])
+    out.tau = np.array(rec["tau"])
+    out.targets = np.array(rec["tg"])
+    out.tracks = np.array(rec["tr"])
+    out.mode = np.array(rec["mode"])
+    out.solve_ms = np.array(rec["ms"])
+    out.solve_ok = np.array(rec["ok"])
+    return out
