@@ -27,23 +27,13 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from models import neighbours as nb  # noqa: E402
+from models.traffic import random_traffic as traffic  # noqa: E402
 from models import units as u  # noqa: E402
 from models import wellclear as wc  # noqa: E402
 from pipeline import schema  # noqa: E402
 from pipeline.replay import load_detector  # noqa: E402
 
 CA = dict(R=5 * u.NMI, H=1000 * u.FT, T=300.0)
-
-
-def traffic(n, density_nmi2=100.0, seed=0):
-    rng = np.random.default_rng(seed)
-    side = np.sqrt(n * density_nmi2) * u.NMI
-    x, y = rng.uniform(0, side, n), rng.uniform(0, side, n)
-    z = rng.uniform(30000, 40000, n) * u.FT
-    hdg = rng.uniform(0, 2 * np.pi, n)
-    gs = rng.uniform(380, 500, n) * u.KT
-    vs = np.where(rng.random(n) < 0.2, rng.choice([-1, 1], n) * rng.uniform(500, 2500, n), 0.0) * u.FPM
-    return np.column_stack([x, y, z, gs * np.sin(hdg), gs * np.cos(hdg), vs])
 
 
 def timed(fn, repeat):

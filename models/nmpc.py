@@ -13,7 +13,9 @@ not a hard wall: w_e = 0 restores the hard constraint).  Built once with CasADi
 SX symbols; each solve warm-starts from the previous solution shifted by
 one step (primal and dual).  A failed solve (IPOPT status other than success
 or acceptable) is reported, and the controller falls back to the previous
-plan's next input, or to holding the surge force with zero yaw moment.
+plan's next input, or to holding the surge force with zero yaw moment.  An
+iterate returned at the iteration limit is used when it satisfies every
+constraint to ``accept_violation``.
 """
 from __future__ import annotations
 
@@ -39,6 +41,7 @@ class NMPCSettings:
     slack_weight: float = 1.0e6  # cost per m^2 of clearance shortfall (soft constraint; 0 = hard)
     max_iter: int = 100
     tol: float = 1e-6
+    accept_violation: float = 1e-6  # a max-iteration iterate this feasible is used (dynamics defects, m and rad)
 
 
 @dataclass
@@ -119,6 +122,10 @@ class NMPC:
         status = self._solver.stats()["return_status"]
         wopt = np.array(sol["x"]).ravel()
         ok = status in OK_STATUS and np.all(np.isfinite(wopt))
+        if not ok and status == "Maximum_Iterations_Exceeded" and np.all(np.isfinite(wopt)):
+            g = np.array(sol["g"]).ravel()
+            violation = np.maximum(np.asarray(self._lbg) - g, 0) + np.maximum(g - np.asarray(self._ubg), 0)
+            ok = bool(violation.max() <= self.s.accept_violation)  # a feasible last iterate is still a plan
         Xo = wopt[:6 * (N + 1)].reshape(N + 1, 6).T
         Uo = wopt[6 * (N + 1):6 * (N + 1) + 2 * N].reshape(N, 2).T
         if ok:

@@ -20,6 +20,10 @@ from models import units as u
 from models.aircraft import Performance, available_types, from_openap
 from models.geo import Box
 from models.wellclear import Alerter, WCVThresholds
+from pipeline.checks import expect as _check
+from pipeline.checks import non_negative as _non_negative
+from pipeline.checks import optional_positive as _optional_positive
+from pipeline.checks import positive as _positive
 from pipeline.errors import ConfigError
 
 
@@ -278,24 +282,6 @@ def build(cfg) -> Config:
 
 # --------------------------------------------------------------------------
 # range and cross-field checks
-
-
-def _check(cond: bool, path: str, value, expected: str):
-    if not cond:
-        raise ConfigError(f"{path}: got {value!r}; expected {expected}")
-
-
-def _positive(path, value):
-    _check(value is not None and np.isfinite(value) and value > 0, path, value, "a positive number")
-
-
-def _non_negative(path, value):
-    _check(value is not None and np.isfinite(value) and value >= 0, path, value, "a number >= 0")
-
-
-def _optional_positive(path, value):
-    if value is not None:
-        _positive(path, value)
 
 
 def validate_scenario(sc: ScenarioConf, prefix="scenario"):

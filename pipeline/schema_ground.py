@@ -10,9 +10,10 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import List, Optional
 
-import numpy as np
 from omegaconf import MISSING
 
+from pipeline.checks import non_negative as _non_negative
+from pipeline.checks import positive as _positive
 from pipeline.errors import ConfigError
 
 
@@ -129,16 +130,6 @@ class RiskRouteConf:
     time_weight_per_s: float = 1.0e-10  # fatalities that one second of flight is worth
     fully_connected: bool = True  # 8-neighbour moves on the grid
     sample_step_m: float = 1.0  # step along a path when summing its risk
-
-
-def _positive(path, v):
-    if v is None or not np.isfinite(v) or v <= 0:
-        raise ConfigError(f"{path}: got {v!r}; expected a positive number")
-
-
-def _non_negative(path, v):
-    if v is None or not np.isfinite(v) or v < 0:
-        raise ConfigError(f"{path}: got {v!r}; expected a number >= 0")
 
 
 def weight_class_of(v: UAVConf) -> WeightClassConf:

@@ -9,9 +9,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import List, Optional
 
-import numpy as np
 from omegaconf import MISSING
 
+from pipeline.checks import non_negative as _nonneg
+from pipeline.checks import positive as _pos
 from pipeline.errors import ConfigError
 
 
@@ -88,6 +89,7 @@ class NMPCConf:
     d_cpa_m: float = 15.0
     t_cpa_s: float = 10.0
     d_th_m: float = 15.0
+    clearance_margin_m: float = 2.0  # NMPC plans this far outside the safety radius (tracking error, soft constraint)
     tangent_margin_m: float = 5.0  # tangent circle radius = r_own + r_target + S_b + margin
     tangent_reached_m: float = 8.0  # event trigger: back to the global path inside this radius
     return_requires_diverging: bool = True  # risk cleared counts only once the target is past CPA
@@ -137,16 +139,6 @@ class RadarConf:
     validation: PDAFValidationConf = field(default_factory=PDAFValidationConf)
 
 
-def _pos(path, v):
-    if v is None or not np.isfinite(v) or v <= 0:
-        raise ConfigError(f"{path}: got {v!r}; expected a positive number")
-
-
-def _nonneg(path, v):
-    if v is None or not np.isfinite(v) or v < 0:
-        raise ConfigError(f"{path}: got {v!r}; expected a number >= 0")
-
-
 def validate(cfg) -> None:
     sc, v, s, d = cfg.scenario, cfg.vehicle, cfg.solver, cfg.detector
     _pos("scenario.duration_s", sc.duration_s)
@@ -177,7 +169,7 @@ def validate(cfg) -> None:
     for name in ("ts_s", "d_cpa_m", "t_cpa_s", "d_th_m", "tangent_reached_m", "goal_reached_m"):
         _pos(f"solver.{name}", getattr(s, name))
     for name in ("q_u", "q_v", "q_r", "q_x", "q_y", "q_psi", "r_tau_u", "r_tau_r", "safety_boundary_m",
-                 "target_radius_m", "tangent_margin_m"):
+                 "target_radius_m", "tangent_margin_m", "clearance_margin_m"):
         _nonneg(f"solver.{name}", getattr(s, name))
     for name in ("period_s", "clutter_half_width_m", "r_sd_m", "p0"):
         _pos(f"detector.{name}", getattr(d, name))

@@ -1,5 +1,4 @@
-"""Shared test helpers: DWC thresholds as DAIDALUS ships them, traffic generators."""
-import numpy as np
+"""Shared test helpers: DWC thresholds as DAIDALUS ships them, config composition, traffic."""
 
 from models import units as u
 from models.wellclear import Alerter, WCVThresholds
@@ -15,13 +14,19 @@ PHASE_I = Alerter(
 )
 
 
+def compose_config(*overrides):
+    """Compose conf/config.yaml with overrides and build the typed, validated config."""
+    from hydra import compose, initialize_config_dir
+
+    from pipeline import app, schema
+    from tests.conftest import ROOT
+
+    schema.register()
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        return app.to_schema(compose("config", overrides=list(overrides)))
+
+
 def traffic(n, density_nmi2=100.0, seed=0, climbing=0.2):
-    """BlueSky-style random traffic: uniform square, 1 aircraft per density_nmi2."""
-    rng = np.random.default_rng(seed)
-    side = np.sqrt(n * density_nmi2) * u.NMI
-    x, y = rng.uniform(0, side, n), rng.uniform(0, side, n)
-    z = rng.uniform(30000, 40000, n) * u.FT
-    hdg = rng.uniform(0, 2 * np.pi, n)
-    gs = rng.uniform(380, 500, n) * u.KT
-    vs = np.where(rng.random(n) < climbing, rng.choice([-1, 1], n) * rng.uniform(500, 2500, n), 0.0) * u.FPM
-    return np.column_stack([x, y, z, gs * np.sin(hdg), gs * np.cos(hdg), vs])
+    from models.traffic import random_traffic
+
+    return random_traffic(n, density_nmi2, seed, climbing)

@@ -4,18 +4,17 @@ import json
 import numpy as np
 import pandas as pd
 import pytest
-from hydra import compose, initialize_config_dir
 
-from pipeline import app, cache, schema
+from pipeline import cache, schema
 from pipeline import run as pipeline_run
 from tests.conftest import ROOT
+from tests.helpers import compose_config
 
 schema.register()
 
 
 def cfg_for(*overrides):
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        return app.to_schema(compose("config", overrides=list(overrides)))
+    return compose_config(*overrides)
 
 
 @pytest.fixture(scope="module")

@@ -1,18 +1,16 @@
 """Config-derived tables: regression with tolerances, and the thesis' own values."""
 import pandas as pd
 import pytest
-from hydra import compose, initialize_config_dir
 
-from pipeline import app, schema, tables
-from tests.conftest import ROOT
+from pipeline import schema, tables
+from tests.helpers import compose_config
 
 schema.register()
 CASES = {"case1_head_on": 4, "case2_acute": 6, "case3_obtuse": 8, "case4_climb": 10, "case5_descent": 12}
 
 
 def cfg_for(*overrides):
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        return app.to_schema(compose("config", overrides=list(overrides)))
+    return compose_config(*overrides)
 
 
 def test_table01_matches_thesis_table1(dataframe_regression):

@@ -21,6 +21,7 @@ target_radius_m: 5.0       # d_B
 d_cpa_m: 15.0              # D_cpa
 t_cpa_s: 10.0              # T_cpa
 d_th_m: 15.0               # D_th
+clearance_margin_m: 2.0    # the NMPC keeps r_own + d_B + S_b + this margin (PDAF error, soft constraint)
 tangent_margin_m: 5.0
 tangent_reached_m: 8.0
 return_requires_diverging: true

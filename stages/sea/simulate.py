@@ -84,7 +84,8 @@ def run(sc: schema_sea.SeaScenarioConf, vehicle: schema_sea.USVConf, solver: sch
     ctrl = nmpc.NMPC(p, nmpc.NMPCSettings(
         horizon=N, ts=ts, q=(solver.q_x, solver.q_y, solver.q_psi, solver.q_u, solver.q_v, solver.q_r),
         r=(solver.r_tau_u, solver.r_tau_r), u_min=(vehicle.tau_u_min_n, -vehicle.tau_r_max_nm),
-        u_max=(vehicle.tau_u_max_n, vehicle.tau_r_max_nm), n_obstacles=n, clearance=clearance,
+        u_max=(vehicle.tau_u_max_n, vehicle.tau_r_max_nm), n_obstacles=n,
+        clearance=clearance + solver.clearance_margin_m,
         max_iter=solver.max_iter, tol=solver.tol, slack_weight=solver.slack_weight))
     psi0 = np.radians(own["heading_deg"])
     speed = own["speed_mps"]

@@ -1,0 +1,53 @@
+"""Collect per-run result tables of a sweep into one table.
+
+    python -m pipeline.aggregate SWEEP_DIR [--table results/ship_encounter_metrics.csv]
+
+Every run dir below SWEEP_DIR that has a manifest contributes its rows; a
+run dir without one (failed or unfinished) becomes a row with its error.
+The summary is written atomically next to the runs.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from pipeline import io
+
+
+def aggregate(sweep: Path, table: str) -> Path:
+    sweep = Path(sweep)
+    frames = []
+    for run in sorted(p for p in sweep.iterdir() if p.is_dir()):
+        f = run / table
+        if (run / "manifest.json").is_file() and f.is_file():
+            frames.append(pd.read_csv(f).assign(run=run.name))
+        else:
+            log = next(run.glob("*.log"), None)
+            err = "no manifest (run failed or unfinished)"
+            if log is not None:
+                lines = [ln for ln in log.read_text().splitlines() if "error" in ln.lower()]
+                err = lines[-1] if lines else err
+            frames.append(pd.DataFrame([{"run": run.name, "error": err}]))
+    if not frames:
+        raise SystemExit(f"error: {sweep}: no run dirs found")
+    out = sweep / Path(table).name
+    return io.write_csv(out, pd.concat(frames, ignore_index=True))
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m pipeline.aggregate", description=__doc__.split("\n\n")[0])
+    ap.add_argument("sweep", help="a Hydra multirun dir")
+    ap.add_argument("--table", default="results/ship_encounter_metrics.csv")
+    args = ap.parse_args(argv)
+    if not Path(args.sweep).is_dir():
+        sys.stderr.write(f"error: {args.sweep}: no such folder\n")
+        return 2
+    print(f"summary: {aggregate(Path(args.sweep), args.table)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

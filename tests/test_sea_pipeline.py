@@ -1,0 +1,90 @@
+"""Ship collision avoidance end to end (crossing, give-way), the Imazu loader, and input errors."""
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from pipeline import imazu, schema
+from pipeline import run as pipeline_run
+from pipeline.errors import InputError
+from tests.conftest import SHARED
+from tests.helpers import compose_config
+from tests.test_config import run_cli
+
+schema.register()
+IMAZU = SHARED / "oracle" / "maritime" / "imazu" / "imazu_cases_1_11.csv"
+
+
+def cfg_for(*overrides):
+    return compose_config(*overrides)
+
+
+@pytest.fixture(scope="module")
+def crossing(tmp_path_factory):
+    d = tmp_path_factory.mktemp("sea")
+    mp = pytest.MonkeyPatch()
+    mp.setenv("PIPELINE_CACHE_DIR", str(d / "cache"))
+    manifest = pipeline_run.run(cfg_for("scenario=ship_crossing", "detector=pdaf_radar",
+                                        "detector.validation.runs=20", "plot.dpi=60"), d / "run")
+    yield d / "run", json.loads(manifest.read_text())
+    mp.undo()
+
+
+def test_crossing_gives_way_to_starboard_without_collision(crossing):
+    run_dir, manifest = crossing
+    m = pd.read_csv(run_dir / "results" / "ship_encounter_metrics.csv")
+    assert list(m.columns) == ["scenario", "encounter", "min_distance_m", "safety_radius_m", "collision",
+                               "colregs_compliant", "path_deviation_m", "time_lost_s"]
+    row = m.iloc[0]
+    assert "crossing_give_way" in row.encounter
+    assert not row.collision and row.min_distance_m >= row.safety_radius_m
+    assert row.colregs_compliant
+    ev = json.loads((run_dir / "results" / "events.json").read_text())
+    kinds = [e["kind"] for e in ev["events"]]
+    assert kinds[0] == "avoid" and "return" in kinds  # event-triggered avoidance and return
+    assert np.isfinite(ev["arrived_t"])  # back on the global path, goal reached
+    assert ev["nmpc_solve_ms"]["median"] < 100  # real time at Ts = 0.1 s
+
+
+def test_ship_tables(crossing):
+    run_dir, manifest = crossing
+    for n, slug in ((1, "usv_parameters"), (2, "cnz"), (3, "pdaf_parameters"), (4, "pdaf_rmse"),
+                    (5, "simulation_parameters")):
+        assert f"tables/ship_table{n:02d}_{slug}.csv" in manifest["files"]
+    t4 = pd.read_csv(run_dir / "tables" / "ship_table04_pdaf_rmse.csv")
+    assert t4.rmse_paper_m.tolist() == [5.78, 5.34] and (t4.runs == 20).all()
+    assert t4.rmse_mean_m.between(2.0, 8.0).all()  # the paper's single run lies inside the spread
+    t1 = pd.read_csv(run_dir / "tables" / "ship_table01_usv_parameters.csv")
+    assert dict(zip(t1.parameter, t1.value))["m3"] == 636.0e5
+
+
+def test_imazu_loader_scales_the_geometry():
+    if not IMAZU.is_file():
+        pytest.skip("shared/oracle not present")
+    own, targets = imazu.load_case(IMAZU, 2, 25.0, 0.25)
+    assert own["x_m"] == -150.0 and own["waypoints"] == [{"x_m": 150.0, "y_m": -0.0}]
+    assert len(targets) == 1 and targets[0]["y_m"] == 150.0 and targets[0]["speed_mps"] == 3.0
+    with pytest.raises(InputError, match="scenario.case"):
+        imazu.load_case(IMAZU, 99, 25.0, 0.25)
+
+
+def test_imazu_scenario_config_composes():
+    cfg = cfg_for("scenario=imazu", "scenario.case=5")
+    assert cfg.scenario.case == 5 and cfg.vehicle.name == "usv_abdelaal" and cfg.solver.name == "nmpc_colregs"
+
+
+@pytest.mark.parametrize("overrides,words", [
+    (["scenario=imazu", "scenario.case=42"], ["scenario.case", "42"]),
+    (["scenario=imazu", "scenario.file=/nonexistent/imazu.csv"], ["scenario.file", "no such file"]),
+    (["scenario=ship_head_on", "scenario.targets=[]"], ["scenario.targets", "at least one target"]),
+])
+def test_bad_sea_input_gives_one_line(tmp_path, overrides, words):
+    proc, out = run_cli(tmp_path, "plot.enabled=false", *overrides)
+    lines = [ln for ln in proc.stderr.splitlines() if ln.strip() and "Ipopt" not in ln and not ln.startswith("*")]
+    assert proc.returncode != 0
+    err = [ln for ln in lines if ln.startswith("error: ")]
+    assert len(err) == 1, proc.stderr
+    for w in words:
+        assert w in err[0]
+    assert not out.exists()
