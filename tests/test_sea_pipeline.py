@@ -88,3 +88,19 @@ def test_bad_sea_input_gives_one_line(tmp_path, overrides, words):
     for w in words:
         assert w in err[0]
     assert not out.exists()
+
+
+def test_aggregate_collects_runs_and_reports_failures(tmp_path):
+    from pipeline import aggregate
+
+    ok = tmp_path / "0_a" / "results"
+    ok.mkdir(parents=True)
+    (tmp_path / "0_a" / "manifest.json").write_text("{}")
+    pd.DataFrame([{"scenario": "a", "min_distance_m": 20.0}]).to_csv(ok / "ship_encounter_metrics.csv", index=False)
+    bad = tmp_path / "1_b"
+    bad.mkdir()
+    (bad / "run.log").write_text("[pipeline][ERROR] - error: scenario.case: got 42\n")
+    out = aggregate.aggregate(tmp_path, "results/ship_encounter_metrics.csv")
+    df = pd.read_csv(out)
+    assert df.run.tolist() == ["0_a", "1_b"]
+    assert df.min_distance_m.iloc[0] == 20.0 and "scenario.case" in df.error.iloc[1]

@@ -79,7 +79,8 @@ def impact_pdf(model, title, path, dpi):
 
 
 def fatality_curve(model, vehicle, title, path, dpi):
-    e = np.linspace(0, 600, 601)
+    e_max = max(600.0, float(np.percentile(model.energy, 99.5)))
+    e = np.linspace(0, e_max, 1201)
     fig, ax = plt.subplots(figsize=(7, 4.6))
     ax.plot(e, fatality.p_fatality(e, vehicle.fatality_alpha_per_j, vehicle.fatality_e0_j), "k", lw=2,
             label=f"P_fat|impact, alpha={vehicle.fatality_alpha_per_j}/J, E0={vehicle.fatality_e0_j:g} J")
@@ -90,7 +91,7 @@ def fatality_curve(model, vehicle, title, path, dpi):
     ax.set_xlabel("impact kinetic energy E [J]")
     ax.set_ylabel("probability of fatality")
     ax.set_ylim(0, 1.02)
-    ax.set_xlim(0, max(600, float(np.percentile(model.energy, 99.5))))
+    ax.set_xlim(0, e_max)
     ax.set_title(f"{title}\nprobability of fatality vs impact energy")
     h1, l1 = ax.get_legend_handles_labels()
     h2, l2 = ax2.get_legend_handles_labels()

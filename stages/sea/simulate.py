@@ -122,6 +122,14 @@ def run(sc: schema_sea.SeaScenarioConf, vehicle: schema_sea.USVConf, solver: sch
                 out.events.append({"t": t, "kind": "avoid", "target": out.target_ids[j], "encounter": kind,
                                    "waypoint": avoid_wp.tolist(), "psi": float(s[2])})
         else:
+            # a closer target coming into risk takes over the avoidance
+            others = [j for j in range(n) if j != avoid_target and rk[j][0] and rk[j][3] < rk[avoid_target][3]]
+            if others:
+                j = min(others, key=lambda q: rk[q][3])
+                kind, avoid_wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], vehicle, solver)
+                avoid_target = j
+                out.events.append({"t": t, "kind": "avoid", "target": out.target_ids[j], "encounter": kind,
+                                   "waypoint": avoid_wp.tolist(), "psi": float(s[2])})
             why = recover.should_return(s[:2], avoid_wp, rk[avoid_target][0], rk[avoid_target][1], rk[avoid_target][3],
                                         solver)
             if why:
