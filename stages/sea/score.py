@@ -2,8 +2,9 @@
 
 Metrics: minimum distance, collision (distance below the safety radius
 r_own + r_target + S_b), COLREGs compliance (for a give-way encounter the
-first avoidance turns to starboard: the heading grows clockwise after the
-trigger), path deviation (largest cross-track distance from the global
+own ship passes the target turned to starboard: at the pair's closest
+approach its heading is clockwise of the course held before the first
+avoidance), path deviation (largest cross-track distance from the global
 path), time lost (arrival time minus path length / cruise speed).
 """
 from __future__ import annotations
@@ -27,11 +28,13 @@ def _cross_track(points, start, waypoints):
     return best
 
 
-def _starboard_turn(run, ev, window=5.0):
-    k0 = int(np.searchsorted(run.t, ev["t"]))
-    k1 = int(np.searchsorted(run.t, ev["t"] + window))
-    psi = np.unwrap(run.own[k0:max(k1, k0 + 2), 2])
-    return bool(psi.max() - psi[0] > 1e-3 and psi.max() - psi[0] >= psi[0] - psi.min())
+def _starboard_turn(run, k_cpa):
+    """At the pair's closest approach the heading has turned clockwise (to starboard)
+    from the course held before the run's first avoidance."""
+    first = next(e for e in run.events if e["kind"] == "avoid")
+    k0 = int(np.searchsorted(run.t, first["t"]))
+    psi = np.unwrap(run.own[:, 2])
+    return bool(psi[max(k_cpa, k0)] - psi[k0] > 1e-3)
 
 
 def metrics(run, scenario_name: str) -> pd.DataFrame:
@@ -44,7 +47,7 @@ def metrics(run, scenario_name: str) -> pd.DataFrame:
         evs = [e for e in run.events if e["kind"] == "avoid" and e["target"] == tid]
         enc = evs[0]["encounter"] if evs else "none (no risk)"
         if evs and enc in colregs.GIVE_WAY_TYPES:
-            compliant = _starboard_turn(run, evs[0])
+            compliant = _starboard_turn(run, int(np.argmin(d)))
         else:
             compliant = True  # stand-on, or never at risk: keeping course is compliant
         rows.append({"scenario": scenario_name, "encounter": f"OS-{tid}: {enc}", "min_distance_m": float(d.min()),
