@@ -89,7 +89,7 @@ class NMPCConf:
     d_cpa_m: float = 15.0
     t_cpa_s: float = 10.0
     d_th_m: float = 15.0
-    clearance_margin_m: float = 4.0  # NMPC plans this far outside the safety radius (tracking error, soft constraint)
+    clearance_margin_m: float = 2.0  # NMPC plans this far outside the safety radius (tracking error, soft constraint)
     tangent_margin_m: float = 5.0  # tangent circle radius = r_own + r_target + S_b + margin
     tangent_reached_m: float = 8.0  # event trigger: back to the global path inside this radius
     return_requires_diverging: bool = True  # risk cleared counts only once the target is past CPA

@@ -30,3 +30,23 @@ def traffic(n, density_nmi2=100.0, seed=0, climbing=0.2):
     from models.traffic import random_traffic
 
     return random_traffic(n, density_nmi2, seed, climbing)
+
+
+def run_pipeline(tmp_path_factory, name, *overrides):
+    """Run one composed config into a fresh dir with its own cache; (run_dir, manifest dict)."""
+    import json
+    import os
+
+    from pipeline import run as pipeline_run
+
+    d = tmp_path_factory.mktemp(name)
+    old = os.environ.get("PIPELINE_CACHE_DIR")
+    os.environ["PIPELINE_CACHE_DIR"] = str(d / "cache")
+    try:
+        manifest = pipeline_run.run(compose_config(*overrides), d / "run")
+    finally:
+        if old is None:
+            os.environ.pop("PIPELINE_CACHE_DIR", None)
+        else:
+            os.environ["PIPELINE_CACHE_DIR"] = old
+    return d / "run", json.loads(manifest.read_text())

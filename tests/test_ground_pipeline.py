@@ -6,8 +6,7 @@ import pandas as pd
 import pytest
 
 from pipeline import schema
-from pipeline import run as pipeline_run
-from tests.helpers import compose_config
+from tests.helpers import compose_config, run_pipeline
 from tests.test_config import run_cli
 
 schema.register()
@@ -19,12 +18,8 @@ def cfg_for(*overrides):
 
 @pytest.fixture(scope="module")
 def ground_run(tmp_path_factory):
-    d = tmp_path_factory.mktemp("ground")
-    mp = pytest.MonkeyPatch()
-    mp.setenv("PIPELINE_CACHE_DIR", str(d / "cache"))
-    manifest = pipeline_run.run(cfg_for("scenario.monte_carlo.samples=40000", "plot.dpi=60"), d / "run")
-    yield d / "run", json.loads(manifest.read_text())
-    mp.undo()
+    return run_pipeline(tmp_path_factory, "ground", "experiment=groundrisk_daejeon",
+                        "scenario.monte_carlo.samples=40000", "plot.dpi=60")
 
 
 def test_ground_run_dir_is_complete(ground_run):

@@ -8,7 +8,7 @@ import pytest
 from pipeline import cache, schema
 from pipeline import run as pipeline_run
 from tests.conftest import ROOT
-from tests.helpers import compose_config
+from tests.helpers import compose_config, run_pipeline
 
 schema.register()
 
@@ -19,12 +19,7 @@ def cfg_for(*overrides):
 
 @pytest.fixture(scope="module")
 def case1_run(tmp_path_factory):
-    d = tmp_path_factory.mktemp("case1")
-    mp = pytest.MonkeyPatch()
-    mp.setenv("PIPELINE_CACHE_DIR", str(d / "cache"))
-    manifest = pipeline_run.run(cfg_for(), d / "run")
-    yield d / "run", json.loads(manifest.read_text())
-    mp.undo()
+    return run_pipeline(tmp_path_factory, "case1")
 
 
 def test_run_dir_is_complete(case1_run):

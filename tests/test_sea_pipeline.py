@@ -6,10 +6,9 @@ import pandas as pd
 import pytest
 
 from pipeline import imazu, schema
-from pipeline import run as pipeline_run
 from pipeline.errors import InputError
 from tests.conftest import SHARED
-from tests.helpers import compose_config
+from tests.helpers import compose_config, run_pipeline
 from tests.test_config import run_cli
 
 schema.register()
@@ -22,13 +21,8 @@ def cfg_for(*overrides):
 
 @pytest.fixture(scope="module")
 def crossing(tmp_path_factory):
-    d = tmp_path_factory.mktemp("sea")
-    mp = pytest.MonkeyPatch()
-    mp.setenv("PIPELINE_CACHE_DIR", str(d / "cache"))
-    manifest = pipeline_run.run(cfg_for("scenario=ship_crossing", "detector=pdaf_radar",
-                                        "detector.validation.runs=20", "plot.dpi=60"), d / "run")
-    yield d / "run", json.loads(manifest.read_text())
-    mp.undo()
+    return run_pipeline(tmp_path_factory, "sea", "scenario=ship_crossing", "detector=pdaf_radar",
+                        "detector.validation.runs=20", "plot.dpi=60")
 
 
 def test_crossing_gives_way_to_starboard_without_collision(crossing):
