@@ -110,7 +110,10 @@ def run_sea(cfg: schema.Config, run_dir: Path) -> list[Path]:
                                                                     "max": float(sim.solve_ms.max())}})]
     files += tables.ship_tables(cfg, rmse, run_dir / "tables")
     if cfg.plot.enabled:
-        files += splot.run(sim, sc.name, sc.title or sc.name, run_dir / "figures", cfg.plot.dpi)
+        name, title = sc.name, sc.title or sc.name
+        if sc.file is not None:
+            name, title = f"{sc.name}_case{int(sc.case):02d}", f"{title} {int(sc.case)} ({Path(sc.file).name})"
+        files += splot.run(sim, name, title, run_dir / "figures", cfg.plot.dpi)
         truth, est, scans = sscore.pdaf_validation_run(cfg.detector, 0)
         fig = run_dir / "figures" / "ship_fig11_pdaf.png"
         splot.pdaf_figure(truth, est, scans, "PDAF validation (Table 3), seed 0", fig, cfg.plot.dpi)
