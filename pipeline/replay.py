@@ -9,7 +9,8 @@ DAIDALUS ``.daa`` file (lat/lon states projected per step onto the tangent
 plane at the ownship, as DAIDALUS does).  ``DIR/alerts.csv`` gets one row per
 (case, intruder) with DAIDALUS' column names, units and sentinels, without
 hysteresis (each step evaluated on its own, as DAIDALUS with hysteresis,
-persistence and M-of-N off).
+persistence and M-of-N off); ``--hysteresis`` filters each pair's levels in
+time order with DAIDALUS' M-of-N and persistence logic (models.alerting).
 
 ``descent`` reads the casex reference format (mass_kg, area_m2, cd,
 height_m, vx_mps, vy_down_mps; positive vy is downward) and writes the
@@ -78,10 +79,17 @@ def alerts(encounters, det: schema.DetectorConf) -> pd.DataFrame:
     return out
 
 
-def replay_daa(input_path, out_dir, detector_path=DEFAULT_DETECTOR) -> Path:
+def replay_daa(input_path, out_dir, detector_path=DEFAULT_DETECTOR, hysteresis=False) -> Path:
     det = load_detector(detector_path)
     enc = read_encounters(input_path)
     frame = alerts(enc, det)
+    if hysteresis or det.alerting_hysteresis:
+        from models.alerting import filter_series
+
+        frame["alert_level"] = filter_series(frame.alert_level, frame.time_s, frame.ownship + "|" + frame.traffic,
+                                             det.hysteresis_s, det.persistence_s, det.alerting_m, det.alerting_n)
+        regions = {i: alerts_table.regions_of(schema.alerter_of(det, i)) for i in np.unique(frame.alerter_idx)}
+        frame["alert_region"] = [regions[a][lv] for a, lv in zip(frame.alerter_idx, frame.alert_level)]
     return io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
 
 
@@ -175,6 +183,8 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("input", help="pairs CSV or .daa file")
     d.add_argument("--out", required=True, help="output folder (alerts.csv is written there)")
     d.add_argument("--detector", default=str(DEFAULT_DETECTOR), help="detector YAML (default: conf/detector/do365.yaml)")
+    d.add_argument("--hysteresis", action="store_true",
+                   help="apply M-of-N and persistence over each pair's steps (DAIDALUS as configured)")
     b = sub.add_parser("descent", help="ballistic descent of every row of a casex-format CSV")
     b.add_argument("input", help="CSV with mass_kg, area_m2, cd, height_m, vx_mps, vy_down_mps")
     b.add_argument("--out", required=True, help="output CSV (distance_m, time_s, speed_mps, angle_deg)")
@@ -190,7 +200,7 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         if args.tool == "daa":
-            path = replay_daa(args.input, args.out, args.detector)
+            path = replay_daa(args.input, args.out, args.detector, args.hysteresis)
             print(f"alerts: {path}")
         elif args.tool == "descent":
             print(f"descent: {replay_descent(args.input, args.out, args.model)}")

@@ -147,6 +147,11 @@ class DetectorConf:
     alerter_index: int = 1  # 1-based index into alerters used by the pipeline
     corrective_level: int = 2
     lowc_score: int = 4
+    alerting_hysteresis: bool = False  # M-of-N + persistence on each pair's level series (DAIDALUS conf)
+    hysteresis_s: float = 5.0
+    persistence_s: float = 4.0
+    alerting_m: int = 2
+    alerting_n: int = 4
     alerters: List[AlerterConf] = field(default_factory=list)
     ca: CAConf = field(default_factory=CAConf)
     neighbours: NeighbourConf = field(default_factory=NeighbourConf)
@@ -328,6 +333,10 @@ def validate_vehicle(v: VehicleConf, prefix="vehicle"):
 
 def validate_detector(d: DetectorConf, prefix="detector"):
     _positive(f"{prefix}.lookahead_s", d.lookahead_s)
+    _non_negative(f"{prefix}.hysteresis_s", d.hysteresis_s)
+    _non_negative(f"{prefix}.persistence_s", d.persistence_s)
+    _check(1 <= d.alerting_m <= d.alerting_n, f"{prefix}.alerting_m", d.alerting_m,
+           f"an M with 1 <= M <= alerting_n ({d.alerting_n})")
     if d.kind == DetectorKind.dwc:
         _check(len(d.alerters) >= 1, f"{prefix}.alerters", len(d.alerters), "at least one alerter")
         _check(1 <= d.alerter_index <= len(d.alerters), f"{prefix}.alerter_index", d.alerter_index,

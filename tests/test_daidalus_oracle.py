@@ -71,3 +71,18 @@ def test_replay_writes_oracle_sentinels(oracle_dir, tmp_path):
         assert col in header
     row0 = dict(zip(header, text[1].split(",")))  # P0000: no conflict, diverging vertically
     assert row0["L1_time_in_s"] == "inf" and row0["L1_time_out_s"] == "-inf" and row0["tcoa_s"] == ""
+
+
+@pytest.mark.parametrize("name", ["H1.daa", "C1_0_120.daa"])
+def test_scenarios_with_hysteresis_match_daidalus_conf(oracle_dir, tmp_path, name):
+    """M-of-N (2 of 4), persistence 4 s and hysteresis 5 s, as DAIDALUS runs its configuration."""
+    out = tmp_path / "conf"
+    assert replay.main(["daa", str(oracle_dir / "scenarios" / name), "--out", str(out), "--hysteresis"]) == 0
+    ours = pd.read_csv(out / "alerts.csv")
+    ref = pd.read_csv(oracle_dir / "scenarios_alerts_conf.csv")
+    ref = ref[ref.case_id.str.startswith(name + "#")].reset_index(drop=True)
+    raw = pd.read_csv(oracle_dir / "scenarios_alerts_nohyst.csv")
+    raw = raw[raw.case_id.str.startswith(name + "#")].reset_index(drop=True)
+    assert (ref.alert_level.values != raw.alert_level.values).sum() >= 4  # the filter matters here
+    assert list(ours.alert_level) == list(ref.alert_level)
+    assert list(ours.alert_region) == list(ref.alert_region)

@@ -131,3 +131,15 @@ def test_ca_detector_runs_both_modes(tmp_path, monkeypatch):
     assert np.all(samp.wcs <= cont.wcs)
     first = lambda d: np.flatnonzero(d.wcs[:, 0])[0]
     assert first(cont) <= first(samp)
+
+
+def test_alerting_hysteresis_option_delays_onset_by_m_of_n():
+    from stages.air import detect, simulate
+
+    raw_cfg = cfg_for()
+    sim = simulate.run(raw_cfg.scenario, raw_cfg.vehicle)
+    raw = detect.run(sim, raw_cfg.detector)
+    hyst = detect.run(sim, cfg_for("detector.alerting_hysteresis=true").detector)
+    first = lambda d: int(np.flatnonzero(d.wcs[:, 0] > 0)[0])  # noqa: E731
+    assert first(hyst) == first(raw) + 1  # 2 of 4: the second alerting step raises it
+    assert hyst.wcs.max() == 4  # LoWC is a current violation, not filtered

@@ -11,6 +11,11 @@ lookahead_s: 180.0
 alerter_index: 1          # 1 = DWC_Phase_I (en route), 2 = DWC_Phase_II (terminal)
 corrective_level: 2       # its volume, violated now, is the thesis' LoWC
 lowc_score: 4
+alerting_hysteresis: false  # true: M-of-N and persistence per pair, as DAIDALUS with its configuration
+hysteresis_s: 5.0
+persistence_s: 4.0
+alerting_m: 2
+alerting_n: 4
 alerters:
   - name: DWC_Phase_I
     levels:

@@ -17,11 +17,11 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from models import conflict_alert, fts, neighbours, wellclear
+from models import alerting, conflict_alert, fts, neighbours, wellclear
 from models import units as u
 from pipeline import alerts_table, schema
 
-DEPENDS = (conflict_alert, neighbours, wellclear, u, alerts_table, schema)
+DEPENDS = (alerting, conflict_alert, neighbours, wellclear, u, alerts_table, schema)
 
 
 @dataclass(frozen=True)
@@ -97,8 +97,18 @@ def run(sim, det: schema.DetectorConf) -> Detection:
     if det.kind == schema.DetectorKind.dwc:
         alerter = schema.alerter_of(det)
         res = alerts_table.evaluate_states(own, intr, alerter)
-        wcs = np.where(res.wcv_violation, det.lowc_score, res.alert_level).astype(np.int8)
-        cols = {**base, "wcs": wcs, **alerts_table.dwc_columns(res, own, intr, alerts_table.regions_of(alerter))}
+        cols = {**base, **alerts_table.dwc_columns(res, own, intr, alerts_table.regions_of(alerter))}
+        level = res.alert_level
+        if det.alerting_hysteresis:
+            order = np.lexsort((step, j, i))  # each pair's rows in time order
+            filtered = np.empty(len(level), int)
+            filtered[order] = alerting.filter_series(level[order], traj.t[step][order],
+                                                     list(zip(i[order], j[order])), det.hysteresis_s,
+                                                     det.persistence_s, det.alerting_m, det.alerting_n)
+            level = filtered
+            cols["alert_level"] = level
+        wcs = np.where(res.wcv_violation, det.lowc_score, level).astype(np.int8)
+        cols = {**base, "wcs": wcs, **{k: v for k, v in cols.items() if k not in base}}
     else:
         c = det.ca
         s = tuple(own[:, k] - intr[:, k] for k in range(3))

@@ -80,6 +80,9 @@ detector:
       tthr_s: 0.0
       zthr_ft: 450.0
     name: DWC_Phase_II
+  alerting_hysteresis: false
+  alerting_m: 2
+  alerting_n: 4
   ca:
     distance_nmi: 5.0
     height_ft: 1000.0
@@ -87,6 +90,7 @@ detector:
     mode: continuous
     sample_s: 10.0
   corrective_level: 2
+  hysteresis_s: 5.0
   kind: dwc
   lookahead_s: 180.0
   lowc_score: 4
@@ -94,6 +98,7 @@ detector:
   neighbours:
     method: reach
     thesis_cell_nmi: 5.0
+  persistence_s: 4.0
 plot:
   dpi: 120
   enabled: true
