@@ -15,7 +15,8 @@ one step (primal and dual).  A failed solve (IPOPT status other than success
 or acceptable) is reported, and the controller falls back to the previous
 plan's next input, or to holding the surge force with zero yaw moment.  An
 iterate returned at the iteration limit is used when it satisfies every
-constraint to ``accept_violation``.
+constraint to ``accept_violation``; a failed solve is retried once from a
+cold start that turns to starboard before falling back.
 """
 from __future__ import annotations
 
@@ -102,6 +103,17 @@ class NMPC:
         self._lam = None
         self._last_plan_u = None
 
+    def _attempt(self, args):
+        sol = self._solver(**args)
+        status = self._solver.stats()["return_status"]
+        wopt = np.array(sol["x"]).ravel()
+        ok = status in OK_STATUS and bool(np.all(np.isfinite(wopt)))
+        if not ok and status == "Maximum_Iterations_Exceeded" and np.all(np.isfinite(wopt)):
+            g = np.array(sol["g"]).ravel()
+            violation = np.maximum(np.asarray(self._lbg) - g, 0) + np.maximum(g - np.asarray(self._ubg), 0)
+            ok = bool(violation.max() <= self.s.accept_violation)  # a feasible last iterate is still a plan
+        return sol, status, wopt, ok
+
     def reset(self):
         """Forget the warm start (the next solve starts cold)."""
         self._w0, self._lam, self._last_plan_u = None, None, None
@@ -118,14 +130,14 @@ class NMPC:
         args = dict(x0=self._w0, p=p, lbx=self._lbx, ubx=self._ubx, lbg=self._lbg, ubg=self._ubg)
         if self._lam is not None:
             args.update(lam_x0=self._lam[0], lam_g0=self._lam[1])
-        sol = self._solver(**args)
-        status = self._solver.stats()["return_status"]
-        wopt = np.array(sol["x"]).ravel()
-        ok = status in OK_STATUS and np.all(np.isfinite(wopt))
-        if not ok and status == "Maximum_Iterations_Exceeded" and np.all(np.isfinite(wopt)):
-            g = np.array(sol["g"]).ravel()
-            violation = np.maximum(np.asarray(self._lbg) - g, 0) + np.maximum(g - np.asarray(self._ubg), 0)
-            ok = bool(violation.max() <= self.s.accept_violation)  # a feasible last iterate is still a plan
+        sol, status, wopt, ok = self._attempt(args)
+        if not ok:  # retry once from a cold start that turns to starboard
+            xs = np.tile(np.asarray(state, float), N + 1)
+            turn = np.tile([u_ref[0], 0.5 * s.u_max[1]], N)
+            args.update(x0=np.concatenate([xs, turn, np.zeros(self._n_slack)]))
+            args.pop("lam_x0", None)
+            args.pop("lam_g0", None)
+            sol, status, wopt, ok = self._attempt(args)
         Xo = wopt[:6 * (N + 1)].reshape(N + 1, 6).T
         Uo = wopt[6 * (N + 1):6 * (N + 1) + 2 * N].reshape(N, 2).T
         if ok:
