@@ -35,8 +35,12 @@ def _scale_bar(ax, km=5.0):
     ax.text(xs + km / 2, ys + 0.015 * (y1 - y0), f"{km:g} km", ha="center", va="bottom", fontsize=8)
 
 
-def _map(grid, data, title, label, path, dpi, norm=None, cmap="viridis", mask=None, paths=None, ends=None):
+def _map(grid, data, title, label, path, dpi, norm=None, cmap="viridis", mask=None, paths=None, ends=None,
+         backdrop=None):
     fig, ax = plt.subplots(figsize=(7.2, 8.2))
+    if backdrop is not None:  # the city's extent in light grey
+        ax.imshow(np.ma.masked_where(~backdrop, np.ones(backdrop.shape)), extent=_extent_km(grid), origin="upper",
+                  cmap="Greys", vmin=0, vmax=6, interpolation="nearest")
     shown = np.ma.masked_where(mask, data) if mask is not None else data
     im = ax.imshow(shown, extent=_extent_km(grid), origin="upper", cmap=cmap, norm=norm, interpolation="nearest")
     if paths is not None:
@@ -144,8 +148,12 @@ def run(model, exp, risk, paths, scores, vehicle, ends, title, folder, dpi) -> l
          "people per cell", p("groundrisk_fig07_population.png"), dpi, norm=pos(exp.residents), mask=outside)
     _map(g, exp.cover, f"{title}\nbuilding-to-land ratio (synthetic unless a GeoTIFF is given)", "cover ratio [-]",
          p("groundrisk_fig08_building_cover.png"), dpi, cmap="cividis", mask=outside)
-    _map(g, exp.cars, f"{title}\npeople in cars per {g.cell:g} m cell (synthetic road layer)", "people per cell",
-         p("groundrisk_fig09_traffic.png"), dpi, cmap="inferno", mask=outside | (exp.cars <= 0))
+    from scipy import ndimage
+
+    wide = ndimage.maximum_filter(exp.cars, size=5)  # roads are one cell wide: drawn 5 cells wide
+    _map(g, wide, f"{title}\npeople in cars per {g.cell:g} m cell (synthetic road layer, drawn 5 cells wide)",
+         "people per cell", p("groundrisk_fig09_traffic.png"), dpi, cmap="plasma", mask=outside | (wide <= 0),
+         backdrop=~outside)
     _map(g, exp.exposed, f"{title}\npeople exposed to a falling UAV per {g.cell:g} m cell", "people per cell",
          p("groundrisk_fig10_exposure.png"), dpi, norm=pos(exp.exposed), mask=outside)
     _map(g, risk, f"{title}\nground risk map P_fat|event", "fatalities per event",
