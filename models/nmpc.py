@@ -40,6 +40,7 @@ class NMPCSettings:
     n_obstacles: int
     clearance: float  # r_own + r_obs + S_b, m
     slack_weight: float = 1.0e6  # cost per m^2 of clearance shortfall (soft constraint; 0 = hard)
+    cost_scale: float = 1.0  # every cost term is multiplied by this (conditioning only; same optimum)
     max_iter: int = 100
     tol: float = 1e-6
     accept_violation: float = 1e-6  # a max-iteration iterate this feasible is used (dynamics defects, m and rad)
@@ -71,7 +72,7 @@ class NMPC:
         refs = ca.reshape(P[6:6 + 6 * N], 6, N)
         uref = P[6 + 6 * N:8 + 6 * N]
         obs = ca.reshape(P[8 + 6 * N:], 4, n_obs) if n_obs else None
-        Q, R = ca.DM(list(s.q)), ca.DM(list(s.r))
+        Q, R = ca.DM(list(s.q)) * s.cost_scale, ca.DM(list(s.r)) * s.cost_scale
         g, lbg, ubg, J = [X[:, 0] - x0], [0.0] * 6, [0.0] * 6, 0
         stack = lambda items: ca.vertcat(*items)  # noqa: E731
         for k in range(N):
@@ -87,7 +88,7 @@ class NMPC:
                 if soft:
                     e = E[k * n_obs + j]
                     gap = gap + e
-                    J += s.slack_weight * e
+                    J += s.slack_weight * s.cost_scale * e
                 g.append(gap)
                 lbg.append(s.clearance**2)
                 ubg.append(ca.inf)

@@ -95,8 +95,9 @@ class NMPCConf:
     return_requires_diverging: bool = True  # risk cleared counts only once the target is past CPA
     return_clear_range_m: float = 30.0  # ... and at least this far away
     goal_reached_m: float = 5.0
-    slack_weight: float = 1.0e6  # soft clearance constraint, cost per m^2 of shortfall
-    max_iter: int = 200
+    slack_weight: float = 1.0e9  # soft clearance constraint, cost per m^2 of shortfall
+    cost_scale: float = 1.0e-5  # multiplies every NMPC cost term (IPOPT conditioning; the optimum is unchanged)
+    max_iter: int = 500
     tol: float = 1.0e-6
 
 

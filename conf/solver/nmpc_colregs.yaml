@@ -27,6 +27,7 @@ tangent_reached_m: 8.0
 return_requires_diverging: true
 return_clear_range_m: 30.0     # the target must also be this far away before the return
 goal_reached_m: 5.0
-slack_weight: 1.0e6        # soft clearance constraint (0 = hard); keeps IPOPT feasible
-max_iter: 200
+slack_weight: 1.0e9        # soft clearance constraint (0 = hard), per m^2 of squared-distance shortfall
+cost_scale: 1.0e-5         # multiplies every cost term: IPOPT conditioning (Q ~ 1e5), same optimum
+max_iter: 500
 tol: 1.0e-6

@@ -2,9 +2,8 @@
 
 Metrics: minimum distance, collision (distance below the safety radius
 r_own + r_target + S_b), COLREGs compliance (for a give-way encounter the
-own ship passes the target turned to starboard: at the pair's closest
-approach its heading is clockwise of the course held before the first
-avoidance), path deviation (largest cross-track distance from the global
+avoidance manoeuvre is a starboard turn: from the trigger to the return, the
+heading swings further clockwise than counter-clockwise), path deviation (largest cross-track distance from the global
 path), time lost (arrival time minus path length / cruise speed).
 """
 from __future__ import annotations
@@ -28,13 +27,15 @@ def _cross_track(points, start, waypoints):
     return best
 
 
-def _starboard_turn(run, k_cpa):
-    """At the pair's closest approach the heading has turned clockwise (to starboard)
-    from the course held before the run's first avoidance."""
-    first = next(e for e in run.events if e["kind"] == "avoid")
-    k0 = int(np.searchsorted(run.t, first["t"]))
-    psi = np.unwrap(run.own[:, 2])
-    return bool(psi[max(k_cpa, k0)] - psi[k0] > 1e-3)
+def _starboard_turn(run, ev, horizon=30.0):
+    """The avoidance manoeuvre for ``ev`` turns to starboard: over the phase from the
+    trigger to the next return (at most ``horizon`` s), the heading's clockwise
+    excursion from its value at the trigger exceeds its counter-clockwise one."""
+    t_end = next((e["t"] for e in run.events if e["kind"] == "return" and e["t"] > ev["t"]), ev["t"] + horizon)
+    k0 = int(np.searchsorted(run.t, ev["t"]))
+    k1 = max(int(np.searchsorted(run.t, min(t_end, ev["t"] + horizon))), k0 + 2)
+    dpsi = np.unwrap(run.own[k0:k1, 2]) - run.own[k0, 2]
+    return bool(dpsi.max() > 1e-3 and dpsi.max() >= -dpsi.min())
 
 
 def metrics(run, scenario_name: str) -> pd.DataFrame:
@@ -47,7 +48,7 @@ def metrics(run, scenario_name: str) -> pd.DataFrame:
         evs = [e for e in run.events if e["kind"] == "avoid" and e["target"] == tid]
         enc = evs[0]["encounter"] if evs else "none (no risk)"
         if evs and enc in colregs.GIVE_WAY_TYPES:
-            compliant = _starboard_turn(run, int(np.argmin(d)))
+            compliant = _starboard_turn(run, evs[0])
         else:
             compliant = True  # stand-on, or never at risk: keeping course is compliant
         rows.append({"scenario": scenario_name, "encounter": f"OS-{tid}: {enc}", "min_distance_m": float(d.min()),

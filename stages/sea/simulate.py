@@ -86,7 +86,8 @@ def run(sc: schema_sea.SeaScenarioConf, vehicle: schema_sea.USVConf, solver: sch
         r=(solver.r_tau_u, solver.r_tau_r), u_min=(vehicle.tau_u_min_n, -vehicle.tau_r_max_nm),
         u_max=(vehicle.tau_u_max_n, vehicle.tau_r_max_nm), n_obstacles=n,
         clearance=clearance + solver.clearance_margin_m,
-        max_iter=solver.max_iter, tol=solver.tol, slack_weight=solver.slack_weight))
+        max_iter=solver.max_iter, tol=solver.tol, slack_weight=solver.slack_weight,
+        cost_scale=solver.cost_scale))
     psi0 = np.radians(own["heading_deg"])
     speed = own["speed_mps"]
     s = np.array([own["x_m"], own["y_m"], psi0, speed, 0.0, 0.0])
