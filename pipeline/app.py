@@ -16,6 +16,7 @@ from pathlib import Path
 from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
+from pipeline import run as pipeline_run
 from pipeline import schema
 from pipeline.errors import UserError, one_line
 
@@ -44,7 +45,7 @@ def execute(cfg: DictConfig) -> str:
         _discard(run_dir)
         fail(exc)
     try:
-        manifest = __import__("pipeline.run", fromlist=["run"]).run(obj, run_dir)
+        manifest = pipeline_run.run(obj, run_dir)
     except UserError as exc:
         _discard(run_dir)
         fail(exc)
@@ -85,10 +86,8 @@ def describe(exc: BaseException) -> str:
         if isinstance(e, OmegaConfBaseException) and getattr(e, "full_key", None):
             msg = getattr(e, "msg", None) or str(e).splitlines()[0]
             msg = msg.splitlines()[0]
-            if "not in" in msg or "Key '" in msg and "not" in msg:
+            if "not in" in msg:  # "Key 'x' not in 'ScenarioConf'" / "... is not in struct"
                 return f"{e.full_key}: unknown key{_allowed_keys(getattr(e, 'object_type', None))}"
-            if "Invalid value" in msg or "could not be converted" in msg or "is not a valid" in msg:
-                return f"{e.full_key}: {msg}"
             return f"{e.full_key}: {msg}"
     text = str(exc)
     m = re.search(r"Could not find '([^']+)'", text)

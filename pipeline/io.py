@@ -40,3 +40,14 @@ def write_json(path, obj) -> Path:
 def write_figure(path, fig, dpi: int) -> Path:
     # fixed metadata keeps the PNG bytes identical between runs
     return atomic_write(path, lambda p: fig.savefig(p, dpi=dpi, format="png", metadata={"Software": None}))
+
+
+def save_figure(path, fig, dpi: int) -> Path:
+    """Lay out, write atomically and close a matplotlib figure."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    try:
+        return write_figure(path, fig, dpi)
+    finally:
+        plt.close(fig)

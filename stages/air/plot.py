@@ -62,9 +62,7 @@ def trajectory_map(sim, det, title: str, path: Path, dpi: int):
     ax.set_title(f"{title}: trajectories (dots: start)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="best")
-    fig.tight_layout()
-    io.write_figure(path, fig, dpi)
-    plt.close(fig)
+    io.save_figure(path, fig, dpi)
 
 
 def wcs_timeseries(sim, det, title: str, path: Path, dpi: int):
@@ -98,9 +96,7 @@ def wcs_timeseries(sim, det, title: str, path: Path, dpi: int):
     h1, l1 = a2.get_legend_handles_labels()
     h2, l2 = a2b.get_legend_handles_labels()
     a2.legend(h1 + h2, l1 + l2, fontsize=8, loc="upper right")
-    fig.tight_layout()
-    io.write_figure(path, fig, dpi)
-    plt.close(fig)
+    io.save_figure(path, fig, dpi)
 
 
 def run(sim, det, name: str, title: str, folder: Path, dpi: int) -> list[Path]:

@@ -56,9 +56,7 @@ def _map(grid, data, title, label, path, dpi, norm=None, cmap="viridis", mask=No
     ax.set_ylabel(f"Northing [km] ({grid.crs})")
     ax.set_title(title)
     _scale_bar(ax)
-    fig.tight_layout()
-    io.write_figure(path, fig, dpi)
-    plt.close(fig)
+    io.save_figure(path, fig, dpi)
 
 
 def impact_pdf(model, title, path, dpi):
@@ -77,9 +75,7 @@ def impact_pdf(model, title, path, dpi):
     ax.set_ylabel("North offset [m]")
     ax.set_title(f"{title}\nimpact point PDF, {len(model.distance):,} samples, {k.cell:g} m cells")
     ax.legend(fontsize=8, loc="upper right")
-    fig.tight_layout()
-    io.write_figure(path, fig, dpi)
-    plt.close(fig)
+    io.save_figure(path, fig, dpi)
 
 
 def fatality_curve(model, vehicle, title, path, dpi):
@@ -101,9 +97,7 @@ def fatality_curve(model, vehicle, title, path, dpi):
     h2, l2 = ax2.get_legend_handles_labels()
     ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="center right")
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    io.write_figure(path, fig, dpi)
-    plt.close(fig)
+    io.save_figure(path, fig, dpi)
 
 
 def risk_along(scores, title, path, dpi):
@@ -123,9 +117,7 @@ def risk_along(scores, title, path, dpi):
     a2.set_ylabel("cumulative risk [fatalities]")
     a2.grid(alpha=0.3)
     a2.legend(fontsize=8)
-    fig.tight_layout()
-    io.write_figure(path, fig, dpi)
-    plt.close(fig)
+    io.save_figure(path, fig, dpi)
 
 
 def run(model, exp, risk, paths, scores, vehicle, ends, title, folder, dpi) -> list[Path]:

@@ -43,9 +43,7 @@ def trajectories(run, title, path, dpi):
     ax.set_title(f"{title}\ntrajectories; circles: {run.clearance:g} m safety radius at closest approach")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    io.write_figure(path, fig, dpi)
-    plt.close(fig)
+    io.save_figure(path, fig, dpi)
 
 
 def distance(run, title, path, dpi):
@@ -62,9 +60,7 @@ def distance(run, title, path, dpi):
     ax.set_title(f"{title}\ndistance to target (red: avoidance trigger, green: return)")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    io.write_figure(path, fig, dpi)
-    plt.close(fig)
+    io.save_figure(path, fig, dpi)
 
 
 def pdaf_figure(truth, est, scans, title, path, dpi):
@@ -78,9 +74,7 @@ def pdaf_figure(truth, est, scans, title, path, dpi):
     ax.set_title(f"{title}\nPDAF: truth vs estimate in clutter")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    io.write_figure(path, fig, dpi)
-    plt.close(fig)
+    io.save_figure(path, fig, dpi)
 
 
 def run(sim, name, title, folder, dpi) -> list[Path]:
