@@ -1,0 +1,837 @@
+"""DAIDALUS-style manoeuvre guidance bands for one ownship against N intruders.
+
+For each dimension -- track (hdir), ground speed (hs), vertical speed (vs),
+altitude (alt) -- the candidate values own + k*step (absolute min + j*step for
+altitude) are tested by flying the ownship manoeuvre that reaches them and
+projecting every intruder at constant velocity (NASA DAIDALUS v2.0.4,
+``DaidalusIntegerBands``/``DaidalusRealBands``, re-derived here):
+
+* kinematic candidate k: the manoeuvre is flown for t_k = k*step/rate (turn
+  rate, horizontal or vertical acceleration; altitude: a level-out at the
+  vertical rate); candidate k is *green* for an intruder when no loss of the
+  region's volume is predicted from the manoeuvre point t_k on (linear
+  projection over [max(B, t_k), T]) and no loss occurs *during* the manoeuvre
+  up to k (the first loss along the path closes the rest of that side);
+* instantaneous: the new value is applied at t = 0.
+
+Regions are computed from the most severe (NEAR, then MID): a region's
+*none set* is the intersection over the intruders that alert at that level
+(loss predicted before the alerting time, horizon = early alerting time) and
+the *peripheral* intruders (no conflict on the current path within the
+alerting time, but some manoeuvre of this dimension gives one).  When the
+none set of a region at least as severe as the corrective one is empty,
+recovery bands are searched: the earliest time B (bisection to 0.5 s) after
+which the regular volume can be kept while staying outside a recovery
+cylinder (0.66 nmi / 450 ft, shrunk by (1 - ca_factor) per step down to the
+NMAC cylinder 500 ft / 100 ft) until B; bands then carry the RECOVERY colour.
+
+Resolutions are the none-set edges next to the current value in each
+direction (NaN without conflict, +-inf when none exists within range);
+the preferred direction is the nearer one.  The arrays are vectorised over
+candidates x intruders; no Python loop runs over band steps.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from models import maneuvers, wellclear
+from models.wellclear import WCVThresholds
+
+TWO_PI = 2.0 * math.pi
+REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
+CONFLICT_REGIONS = ("NEAR", "MID", "FAR")  # DAIDALUS conflict-region index 0, 1, 2
+DIMENSIONS = ("hdir", "hs", "vs", "alt")
+_TOL = 1e-9
+
+
+@dataclass(frozen=True)
+class BandsParams:
+    """Band ranges, steps and kinematics (SI: m, m/s, m/s^2, rad, s)."""
+
+    lookahead: float = 180.0
+    left_hdir: float = math.pi
+    right_hdir: float = math.pi
+    hs_min: float = 10 * 1852 / 3600
+    hs_max: float = 700 * 1852 / 3600
+    vs_min: float = -6000 * 0.3048 / 60
+    vs_max: float = 6000 * 0.3048 / 60
+    alt_min: float = 100 * 0.3048
+    alt_max: float = 50000 * 0.3048
+    hdir_step: float = math.radians(1.0)
+    hs_step: float = 5 * 1852 / 3600
+    vs_step: float = 100 * 0.3048 / 60
+    alt_step: float = 100 * 0.3048
+    turn_rate: float = math.radians(3.0)
+    horizontal_accel: float = 2.0
+    vertical_accel: float = 0.25 * 9.80665
+    vertical_rate: float = 500 * 0.3048 / 60
+    recovery: tuple = (True, True, True, True)  # hdir, hs, vs, alt
+    min_horizontal_recovery: float = 0.66 * 1852
+    min_vertical_recovery: float = 450 * 0.3048
+    ca_bands: bool = True
+    ca_factor: float = 0.1
+    horizontal_nmac: float = 500 * 0.3048
+    vertical_nmac: float = 100 * 0.3048
+    recovery_stability: float = 3.0
+    corrective_region: str = "MID"
+
+    def instantaneous(self) -> "BandsParams":
+        """The same bands assuming instant manoeuvres (DAIDALUS setInstantaneousBands)."""
+        return replace(self, turn_rate=0.0, horizontal_accel=0.0, vertical_accel=0.0, vertical_rate=0.0)
+
+
+# --------------------------------------------------------------------------
+# detectors on relative states (arrays of any common shape)
+
+
+class WCV:
+    """A DWC level volume (WCV_TAUMOD + WCV_TCOA); thresholds may be per-intruder arrays."""
+
+    def __init__(self, th: WCVThresholds):
+        self.th = th
+
+    def violation(self, s, v):
+        return wellclear.violation(s, v, self.th)
+
+    def conflict(self, s, v, B, T):
+        return wellclear.loss_interval(s, v, self.th, T, B)[2]
+
+
+class Cylinder:
+    """Cylinder of radius D and half-height H (DAIDALUS CDCylinder / CD3D)."""
+
+    def __init__(self, D: float, H: float):
+        self.D, self.H = float(D), float(H)
+
+    def violation(self, s, v):
+        return (s[0] ** 2 + s[1] ** 2 < self.D ** 2) & (np.abs(s[2]) < self.H)
+
+    def conflict(self, s, v, B, T):
+        sx, sy, sz = s
+        vx, vy, vz = v
+        a = vx * vx + vy * vy
+        b = sx * vx + sy * vy
+        c = sx * sx + sy * sy - self.D ** 2
+        disc = b * b - a * c
+        moving = a > 0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            r = np.sqrt(np.maximum(disc, 0.0))
+            h_in = np.where(moving, (-b - r) / np.where(moving, a, 1.0), np.where(c < 0, -np.inf, np.inf))
+            h_out = np.where(moving, (-b + r) / np.where(moving, a, 1.0), np.where(c < 0, np.inf, -np.inf))
+            h_in = np.where(moving & (disc <= 0), np.inf, h_in)
+            h_out = np.where(moving & (disc <= 0), -np.inf, h_out)
+            vmov = vz != 0
+            z1 = (-self.H - sz) / np.where(vmov, vz, 1.0)
+            z2 = (self.H - sz) / np.where(vmov, vz, 1.0)
+            inside_z = np.abs(sz) < self.H
+            v_in = np.where(vmov, np.minimum(z1, z2), np.where(inside_z, -np.inf, np.inf))
+            v_out = np.where(vmov, np.maximum(z1, z2), np.where(inside_z, np.inf, -np.inf))
+        t_in = np.maximum(np.maximum(h_in, v_in), B)
+        t_out = np.minimum(np.minimum(h_out, v_out), T)
+        return t_in < t_out
+
+
+def _rel(pos, vel, si, vi):
+    """Relative state (own - intruder) tuples for candidate states (K,3) x intruders (N,3)."""
+    s = pos[:, None, :] - si[None, :, :]
+    v = vel[:, None, :] - vi[None, :, :]
+    return (s[..., 0], s[..., 1], s[..., 2]), (v[..., 0], v[..., 1], v[..., 2])
+
+
+def _shift(s, v, t):
+    return tuple(a + t * b for a, b in zip(s, v))
+
+
+def cd_future(det, s, v, B, T, tsk, lookahead=math.inf):
+    """DAIDALUS CD_future_traj: loss within [max(B, tsk), min(T, lookahead)] of the state (s, v) at t = 0.
+
+    False when tsk > T or B > T; a degenerate window tests the violation at its start.
+    """
+    T = np.minimum(T, lookahead)
+    shape = np.broadcast(s[0], np.maximum(B, tsk), T).shape
+    lo = np.broadcast_to(np.maximum(B, tsk), shape)
+    T = np.broadcast_to(T, shape)
+    valid = (tsk <= T) & (B <= T)
+    point = wellclear.almost_equals(lo, T)
+    with np.errstate(invalid="ignore", over="ignore"):
+        at = det.violation(_shift(s, v, lo), v)
+        win = det.conflict(s, v, lo, T)
+    return valid & np.where(point, at, win)
+
+
+@dataclass(frozen=True)
+class Check:
+    """One none-band evaluation: the conflict volume over [B, T] and, optionally,
+    a recovery volume that must not be entered over [0, B] (T per intruder)."""
+
+    det: object
+    B: float
+    T: np.ndarray
+    rec: object = None
+
+
+# --------------------------------------------------------------------------
+# dimensions: candidate grids and green masks (intruders x candidates)
+
+
+class Dimension:
+    """Common grid logic for the relative dimensions (hdir, hs, vs)."""
+
+    name = ""
+    mod = 0.0
+    index_of_recovery = 0
+
+    def __init__(self, prm: BandsParams):
+        self.prm = prm
+
+    # grid -----------------------------------------------------------------
+    def own_value(self, own) -> float:
+        raise NotImplementedError
+
+    def value_range(self, own):
+        raise NotImplementedError
+
+    def step(self) -> float:
+        raise NotImplementedError
+
+    def instantaneous(self) -> bool:
+        raise NotImplementedError
+
+    def max_steps(self, own):
+        """(max steps down/left, max steps up/right) as DAIDALUS maxdown/maxup."""
+        val = self.own_value(own)
+        lo, hi = self.value_range(own)
+        st = self.step()
+        if self.mod:
+            rel_lo, rel_hi = self.prm.left_hdir, self.prm.right_hdir
+            if abs(((lo - hi) + math.pi) % TWO_PI - math.pi) < 1e-9:
+                rel_lo = rel_hi = math.pi
+        else:
+            rel_lo, rel_hi = val - lo, hi - val
+        out = []
+        for rel in (rel_lo, rel_hi):
+            n = int(math.ceil(rel / st - 1e-12))
+            if self.mod and n * st > self.mod / 2.0 + 1e-9:
+                n -= 1
+            out.append(max(n, 0))
+        return tuple(out)
+
+    def valid(self, own) -> bool:
+        val = self.own_value(own)
+        lo, hi = self.value_range(own)
+        return bool(self.mod) or (lo - 1e-9 <= val <= hi + 1e-9)
+
+    # trajectories ---------------------------------------------------------
+    def rate(self) -> float:
+        raise NotImplementedError
+
+    def trajectory(self, own, t, d):
+        raise NotImplementedError
+
+    def instant_velocity(self, own, delta):
+        raise NotImplementedError
+
+    # masks ------------------------------------------------------------------
+    def masks(self, own, si, vi, chk: Check):
+        """Green candidates (N, n_left + n_right + 1) in signed step order, and red_exists (N,).
+
+        red_exists is DAIDALUS ``any_red``: some candidate of either side predicts a loss.
+        """
+        maxl, maxr = self.max_steps(own)
+        sides = []
+        red = np.zeros(len(si), dtype=bool)
+        for d, mx in ((-1, maxl), (1, maxr)):
+            g, r = (self._instant_side if self.instantaneous() else self._kinematic_side)(own, si, vi, chk, d, mx)
+            sides.append(g)
+            red |= r
+        left, right = sides
+        return np.concatenate([left[:, :0:-1], right], axis=1), red
+
+    def _instant_side(self, own, si, vi, chk: Check, d, mx):
+        k = np.arange(mx + 1)
+        vel = self.instant_velocity(own, d * k * self.step())
+        pos = np.broadcast_to(np.asarray(own[:3], dtype=float), vel.shape)
+        s, v = _rel(pos, vel, si, vi)
+        red = self._no_cd(s, v, chk, 0.0, 0.0)
+        return (~red).T, red.any(axis=0)
+
+    def _no_cd(self, s, v, chk: Check, tsk, extend):
+        """Negation of DAIDALUS no_CD_future_traj from manoeuvre time tsk (horizon T + extend)."""
+        la = self.prm.lookahead
+        red = cd_future(chk.det, s, v, chk.B, chk.T[None, :] + extend, tsk, la)
+        if chk.rec is not None:
+            red |= cd_future(chk.rec, s, v, 0.0, chk.B, tsk, la)
+        return red
+
+    def _kinematic_side(self, own, si, vi, chk: Check, d, mx):
+        ts = self.step() / self.rate()
+        la = self.prm.lookahead
+        k = np.arange(mx + 1)
+        t = k * ts
+        pos, vel = self.trajectory(own, t, d)
+        sat = pos - t[:, None] * vel
+        s, v = _rel(sat, vel, si, vi)
+        tk = t[:, None]
+        red = self._no_cd(s, v, chk, tk, tk)  # the horizon counts from the manoeuvre point
+        ahead = tk < la
+        t_next = tk + ts  # loss anywhere on the step to the next sample
+        los = (tk >= chk.B) & ahead & chk.det.conflict(s, v, tk, t_next)
+        if chk.rec is not None:
+            los |= (tk <= chk.B) & ahead & chk.rec.conflict(s, v, tk, np.minimum(t_next, chk.B))
+        first_los = np.where(los.any(axis=0), los.argmax(axis=0), mx + 1)
+        green = (k[:, None] < first_los[None, :]) & ~red
+        return green.T, red.any(axis=0)
+
+    # values -------------------------------------------------------------------
+    def none_intervals(self, own, mask):
+        """Closed value intervals of the green runs (>= 2 candidates) of a combined mask."""
+        maxl, _ = self.max_steps(own)
+        val, st = self.own_value(own), self.step()
+        runs = _runs(mask)
+        lo, hi = self.value_range(own)
+        out = []
+        for a, b in runs:
+            lb, ub = val + (a - maxl) * st, val + (b - maxl) * st
+            out.extend(self._clip(lb, ub, lo, hi))
+        return _union(out)
+
+    def _clip(self, lb, ub, lo, hi):
+        if self.mod:
+            if ub - lb >= TWO_PI - 1e-9:
+                return [(0.0, TWO_PI)]
+            lb, ub = lb % TWO_PI, ub % TWO_PI
+            if abs(lb - ub) < _TOL:
+                return []
+            return [(lb, ub)] if lb < ub else [(0.0, ub), (lb, TWO_PI)]
+        lb, ub = max(lo, lb), min(hi, ub)
+        return [(lb, ub)] if ub - lb > _TOL else []
+
+    def domain(self, own):
+        return (0.0, TWO_PI) if self.mod else self.value_range(own)
+
+
+class DirBands(Dimension):
+    name, mod, index_of_recovery = "hdir", TWO_PI, 0
+
+    def own_value(self, own):
+        return maneuvers.track_of(own)
+
+    def value_range(self, own):
+        val = self.own_value(own)
+        return (val - self.prm.left_hdir) % TWO_PI, (val + self.prm.right_hdir) % TWO_PI
+
+    def step(self):
+        return self.prm.hdir_step
+
+    def instantaneous(self):
+        return self.prm.turn_rate == 0.0
+
+    def rate(self):
+        return self.prm.turn_rate
+
+    def trajectory(self, own, t, d):
+        return maneuvers.turn(own, t, self.prm.turn_rate, d)
+
+    def instant_velocity(self, own, delta):
+        gs = math.hypot(own[3], own[4])
+        trk = self.own_value(own) + delta
+        return np.stack([gs * np.sin(trk), gs * np.cos(trk), np.full_like(trk, own[5])], axis=-1)
+
+
+class HsBands(Dimension):
+    name, index_of_recovery = "hs", 1
+
+    def own_value(self, own):
+        return math.hypot(own[3], own[4])
+
+    def value_range(self, own):
+        return self.prm.hs_min, self.prm.hs_max
+
+    def step(self):
+        return self.prm.hs_step
+
+    def instantaneous(self):
+        return self.prm.horizontal_accel == 0.0
+
+    def rate(self):
+        return self.prm.horizontal_accel
+
+    def trajectory(self, own, t, d):
+        return maneuvers.gs_accel(own, t, self.prm.horizontal_accel, d)
+
+    def instant_velocity(self, own, delta):
+        trk = maneuvers.track_of(own)
+        gs = self.own_value(own) + delta
+        return np.stack([gs * math.sin(trk), gs * math.cos(trk), np.full_like(gs, own[5])], axis=-1)
+
+
+class VsBands(Dimension):
+    name, index_of_recovery = "vs", 2
+
+    def own_value(self, own):
+        return float(own[5])
+
+    def value_range(self, own):
+        return self.prm.vs_min, self.prm.vs_max
+
+    def step(self):
+        return self.prm.vs_step
+
+    def instantaneous(self):
+        return self.prm.vertical_accel == 0.0
+
+    def rate(self):
+        return self.prm.vertical_accel
+
+    def trajectory(self, own, t, d):
+        return maneuvers.vs_accel(own, t, self.prm.vertical_accel, d)
+
+    def instant_velocity(self, own, delta):
+        delta = np.asarray(delta, dtype=float)
+        return np.stack([np.full_like(delta, own[3]), np.full_like(delta, own[4]), own[5] + delta], axis=-1)
+
+
+class AltBands(Dimension):
+    """Absolute altitude grid min + j*step; a level-out at the vertical rate per target."""
+
+    name, index_of_recovery = "alt", 3
+
+    def own_value(self, own):
+        return float(own[2])
+
+    def value_range(self, own):
+        return self.prm.alt_min, self.prm.alt_max
+
+    def step(self):
+        return self.prm.alt_step
+
+    def instantaneous(self):
+        return self.prm.vertical_rate == 0.0 or self.prm.vertical_accel == 0.0
+
+    def n_targets(self):
+        return int(math.floor((self.prm.alt_max - self.prm.alt_min) / self.prm.alt_step + 1e-9)) + 1
+
+    def targets(self):
+        return self.prm.alt_min + np.arange(self.n_targets() + 1) * self.prm.alt_step
+
+    def masks(self, own, si, vi, chk: Check):
+        tgt = self.targets()
+        own = np.asarray(own, dtype=float)
+        la = self.prm.lookahead
+        level_pos = np.stack([np.full_like(tgt, own[0]), np.full_like(tgt, own[1]), tgt], axis=-1)
+        level_vel = np.stack([np.full_like(tgt, own[3]), np.full_like(tgt, own[4]), np.zeros_like(tgt)], axis=-1)
+        s_lv, v_lv = _rel(level_pos, level_vel, si, vi)
+        if self.instantaneous():
+            red = self._no_cd(s_lv, v_lv, chk, 0.0, 0.0)
+            return (~red).T, red.any(axis=0)
+        p = self.prm
+        times = maneuvers.level_out_times(own[2], own[5], p.vertical_rate, tgt, p.vertical_accel)
+        t1, t2, t3 = times[:3]
+        ok = t1 >= 0  # no level-out time: DAIDALUS jumps to the level state
+        t1c, t2c, t3c = (np.where(ok, x, 0.0) for x in (t1, t2, t3))
+        times = (t1c, t2c, t3c, times[3], times[4])
+        # loss of separation sampled at whole seconds during both acceleration phases
+        n_a = np.floor(t1c).astype(int) + 1
+        c_lo = np.ceil(t2c).astype(int)
+        n_c = np.maximum(np.floor(t3c + 1.0).astype(int) - c_lo + 1, 0)
+        m = int(max(n_a.max(initial=1), 1) + n_c.max(initial=0))
+        col = np.arange(m)[None, :]
+        in_a = col < n_a[:, None]
+        in_c = (col >= n_a[:, None]) & (col < (n_a + n_c)[:, None])
+        ts = np.where(in_a, col, np.where(in_c, c_lo[:, None] + col - n_a[:, None], 0)).astype(float)
+        used = (in_a | in_c) & ok[:, None]
+        pos, vel = maneuvers.level_out(own, ts, tgt, times)
+        rel_s = pos[:, :, None, :] - (si[None, None, :, :] + ts[:, :, None, None] * vi[None, None, :, :])
+        rel_v = vel[:, :, None, :] - vi[None, None, :, :]
+        s = tuple(rel_s[..., i] for i in range(3))
+        v = tuple(rel_v[..., i] for i in range(3))
+        tt = ts[:, :, None]
+        s0 = _shift(s, v, -tt)  # back-projected so that the detectors take windows from t = 0
+        los = (tt >= chk.B) & (tt < la) & chk.det.conflict(s0, v, tt, tt + 1.0)
+        if chk.rec is not None:
+            los |= (tt <= chk.B) & (tt < la) & chk.rec.conflict(s0, v, tt, np.minimum(tt + 1.0, chk.B))
+        red = (los & used[:, :, None]).any(axis=1)
+        # constant-rate segment, projected from its start t1 (horizon counted from t1)
+        p1, v1 = maneuvers.level_out(own, t1c[:, None], tgt, times)
+        p1, v1 = p1[:, 0, :], v1[:, 0, :]
+        s, v = _rel(p1 - t1c[:, None] * v1, v1, si, vi)
+        t1k, t2k = np.maximum(t1c, 0.0)[:, None], t2c[:, None]
+        seg = (t2k >= chk.B) & cd_future(chk.det, s, v, chk.B, np.minimum(chk.T[None, :] + t1k, t2k), t1k, la)
+        if chk.rec is not None:
+            seg |= (t2k >= 0.0) & cd_future(chk.rec, s, v, 0.0, np.minimum(chk.B, t2k), t1k, la)
+        red |= seg & ok[:, None]
+        # level at the target from t3 + 1 s on
+        t_end = np.where(ok, np.maximum(t3c + 1.0, 0.0), 0.0)[:, None]
+        red |= self._no_cd(s_lv, v_lv, chk, t_end, t_end)
+        return (~red).T, red.any(axis=0)
+
+    def none_intervals(self, own, mask):
+        st, lo, hi = self.prm.alt_step, self.prm.alt_min, self.prm.alt_max
+        out = []
+        for a, b in _runs(mask):
+            out.extend(self._clip(lo + a * st, lo + b * st, lo, hi))
+        return _union(out)
+
+
+def dimensions(prm: BandsParams):
+    return {"hdir": DirBands(prm), "hs": HsBands(prm), "vs": VsBands(prm), "alt": AltBands(prm)}
+
+
+# --------------------------------------------------------------------------
+# interval helpers
+
+
+def _runs(mask):
+    """(start, end) of runs of True with at least two elements."""
+    m = np.concatenate([[False], np.asarray(mask, dtype=bool), [False]])
+    d = np.diff(m.astype(np.int8))
+    starts = np.flatnonzero(d == 1)
+    ends = np.flatnonzero(d == -1) - 1
+    return [(int(a), int(b)) for a, b in zip(starts, ends) if b > a]
+
+
+def _empty(mask) -> bool:
+    """True when no none interval survives (DAIDALUS drops single-candidate runs)."""
+    m = np.asarray(mask, dtype=bool)
+    return not (m[1:] & m[:-1]).any()
+
+
+def _union(intervals):
+    out = []
+    for lo, hi in sorted(intervals):
+        if out and lo <= out[-1][1] + _TOL:
+            out[-1] = (out[-1][0], max(out[-1][1], hi))
+        else:
+            out.append((lo, hi))
+    return out
+
+
+def _inside(x, intervals):
+    return any(lo - _TOL <= x <= hi + _TOL for lo, hi in intervals)
+
+
+def color(domain, none_sets, green, recovery_set=None):
+    """Tile the domain: outside a region's none set that region's colour, most severe wins.
+
+    ``none_sets`` is a list of (region, intervals) from most to least severe;
+    a ``recovery_set`` is painted RECOVERY over every colour.  Returns
+    [(low, up, region)] with adjacent equal colours merged.
+    """
+    lo, hi = domain
+    pts = [lo, hi]
+    for _, ivs in none_sets + ([("RECOVERY", recovery_set)] if recovery_set else []):
+        for a, b in ivs:
+            pts.extend([a, b])
+    pts = sorted(p for p in set(pts) if lo - _TOL <= p <= hi + _TOL)
+    brk = [pts[0]]
+    for p in pts[1:]:
+        if p - brk[-1] > _TOL:
+            brk.append(p)
+    out = []
+    for a, b in zip(brk[:-1], brk[1:]):
+        mid = 0.5 * (a + b)
+        reg = green
+        for region, ivs in none_sets:
+            if not _inside(mid, ivs):
+                reg = region
+                break
+        if recovery_set and _inside(mid, recovery_set):
+            reg = "RECOVERY"
+        if out and out[-1][2] == reg:
+            out[-1] = (out[-1][0], b, reg)
+        else:
+            out.append((a, b, reg))
+    return out
+
+
+# --------------------------------------------------------------------------
+# the band computation
+
+
+@dataclass
+class DimensionBands:
+    dimension: str
+    intervals: list  # [(low, up, region)] SI (rad, m/s, m)
+    own_value: float
+    own_region: str
+    preferred_up: bool
+    resolution_up: float  # NaN: no conflict; +inf: none in that direction
+    resolution_low: float
+    recovery_time: float = float("nan")  # s; NaN not computed, -inf saturated
+    recovery_nfactor: int = -1
+    recovery_h: float = float("nan")
+    recovery_v: float = float("nan")
+
+    @property
+    def recovery_computed(self) -> bool:
+        return not math.isnan(self.recovery_time)
+
+
+@dataclass
+class _Aircraft:
+    """Intruders contributing to one conflict region's bands."""
+
+    idx: np.ndarray
+    T: np.ndarray
+    th: WCVThresholds  # stacked per-intruder thresholds of the region's level
+
+
+def _stack_thresholds(ths):
+    f = lambda name: np.array([getattr(t, name) for t in ths], dtype=float)  # noqa: E731
+    return WCVThresholds(dthr=f("dthr"), zthr=f("zthr"), tthr=f("tthr"), tcoa=f("tcoa"),
+                         alerting_time=0.0, early_alerting_time=0.0)
+
+
+def _level_for_region(alerter: wellclear.Alerter, region: str) -> int:
+    for k, lv in enumerate(alerter.levels, start=1):
+        if lv.region == region:
+            return k
+    return 0
+
+
+class BandsSolver:
+    """Bands of one ownship against intruders, all four dimensions."""
+
+    def __init__(self, prm: BandsParams):
+        self.prm = prm
+        self.dims = dimensions(prm)
+
+    def compute(self, own, intr, alerters, dims=DIMENSIONS) -> dict:
+        """``own`` (6,), ``intr`` (N, 6) SI ENU; ``alerters`` one per intruder."""
+        own = np.asarray(own, dtype=float)
+        intr = np.asarray(intr, dtype=float).reshape(-1, 6)
+        prm = self.prm
+        regions = {r: [_level_for_region(a, r) for a in alerters] for r in CONFLICT_REGIONS}
+        tiov_low, conflict_acs, early = {}, {}, {}
+        for r in CONFLICT_REGIONS:
+            idx, T, ths, cands = [], [], [], []
+            tiov_low[r] = math.inf
+            for n, (a, lv) in enumerate(zip(alerters, regions[r])):
+                if lv == 0:
+                    continue
+                th = a.levels[lv - 1]
+                t_in, conf = _conflict(own, intr[n], th, prm.lookahead)
+                if conf:
+                    tiov_low[r] = min(tiov_low[r], t_in)
+                if conf and t_in < min(prm.lookahead, th.alerting_time):
+                    idx.append(n)
+                    T.append(prm.lookahead)
+                    ths.append(th)
+                else:
+                    cands.append(n)
+            conflict_acs[r] = (idx, T, ths)
+            early[r] = cands
+        return {name: self._dimension(self.dims[name], own, intr, alerters, regions, conflict_acs, early, tiov_low)
+                for name in dims}
+
+    # ------------------------------------------------------------------
+    def _region_aircraft(self, dim, own, intr, alerters, regions, conflict_acs, cand, r):
+        """Conflict aircraft (horizon: lookahead) plus peripheral ones (horizon: alerting time)."""
+        idx, T, ths = (list(x) for x in conflict_acs[r])
+        if cand:
+            th_c = [alerters[n].levels[regions[r][n] - 1] for n in cand]
+            at = np.array([min(self.prm.lookahead, t.alerting_time) for t in th_c])
+            sub = np.array(cand)
+            _, red = dim.masks(own, intr[sub, :3], intr[sub, 3:], Check(WCV(_stack_thresholds(th_c)), 0.0, at))
+            for j, n in enumerate(cand):
+                if red[j]:
+                    idx.append(n)
+                    T.append(at[j])
+                    ths.append(th_c[j])
+        order = np.argsort(idx, kind="stable")
+        return _Aircraft(idx=np.array(idx, dtype=int)[order], T=np.array(T, dtype=float)[order],
+                         th=_stack_thresholds([ths[i] for i in order]) if ths else None)
+
+    def _none_mask(self, dim, own, intr, acs: _Aircraft, det=None, rec=None, B=0.0):
+        """DAIDALUS compute_none_bands: intersection of every contributing intruder's green candidates."""
+        width = sum(dim.max_steps(own)) + 1 if dim.name != "alt" else dim.n_targets() + 1
+        mask = np.ones(width, dtype=bool)
+        if len(acs.idx) == 0:
+            return mask
+        si, vi = intr[acs.idx, :3], intr[acs.idx, 3:]
+        level_det = det if det is not None else WCV(acs.th)
+        late = B > acs.T
+        if (~late).any():
+            sel = ~late
+            d = level_det if det is not None else WCV(_select(acs.th, sel))
+            g, _ = dim.masks(own, si[sel], vi[sel], Check(d, B, acs.T[sel], rec))
+            mask &= g.all(axis=0)
+        if late.any() and rec is not None:
+            g, _ = dim.masks(own, si[late], vi[late], Check(rec, 0.0, acs.T[late]))
+            mask &= g.all(axis=0)
+        return mask
+
+    def _recovery(self, dim, own, intr, acs: _Aircraft):
+        """DAIDALUS compute_recovery_bands; returns (mask, time, nfactor, h, v) or mask None."""
+        prm = self.prm
+        T = prm.lookahead
+        nmac = Cylinder(prm.horizontal_nmac, prm.vertical_nmac)
+        mask = self._none_mask(dim, own, intr, acs, det=nmac)
+        if _empty(mask):
+            return mask, -math.inf, 0, -math.inf, -math.inf
+        D, H = prm.min_horizontal_recovery, prm.min_vertical_recovery
+        nfactor = 0
+        factor = 1.0 - prm.ca_factor
+        while D > prm.horizontal_nmac or H > prm.vertical_nmac:
+            cyl = Cylinder(D, H)
+            mask = self._none_mask(dim, own, intr, acs, det=cyl)
+            solid = _empty(mask)
+            if solid and not prm.ca_bands:
+                break
+            if not solid:
+                red_t, green_t = 0.0, T + 1.0
+                pivot = green_t - 1.0
+                while green_t - red_t > 0.5:
+                    m = self._none_mask(dim, own, intr, acs, rec=cyl, B=pivot)
+                    if not _empty(m):
+                        green_t = pivot
+                    else:
+                        red_t = pivot
+                    pivot = 0.5 * (red_t + green_t)
+                rt = min(T, green_t + prm.recovery_stability) if green_t <= T else red_t
+                mask = self._none_mask(dim, own, intr, acs, rec=cyl, B=rt)
+                if not _empty(mask):
+                    return mask, rt, nfactor, D, H
+                if not prm.ca_bands:
+                    break
+            nfactor += 1
+            D = max(prm.horizontal_nmac, D * factor)
+            H = max(prm.vertical_nmac, H * factor)
+        return mask, -math.inf, nfactor, -math.inf, -math.inf
+
+    def _dimension(self, dim, own, intr, alerters, regions, conflict_acs, early, tiov_low) -> DimensionBands:
+        prm = self.prm
+        val = dim.own_value(own)
+        if not dim.valid(own):
+            lo, hi = dim.domain(own)
+            return DimensionBands(dim.name, [(lo, hi, "UNKNOWN")], val, "UNKNOWN", False, math.nan, math.nan)
+        active = [r for r in CONFLICT_REGIONS if any(regions[r])]
+        corrective = prm.corrective_region
+        corr_i = CONFLICT_REGIONS.index(corrective)
+        acs = {r: self._region_aircraft(dim, own, intr, alerters, regions, conflict_acs, early[r], r)
+               for r in active}
+        none = {}
+        recovery = False
+        rec_info = (math.nan, -1, math.nan, math.nan)
+        last = None
+        for i, r in enumerate(CONFLICT_REGIONS):
+            if r not in active:
+                continue
+            last = r
+            none[r] = self._none_mask(dim, own, intr, acs[r])
+            if prm.recovery[dim.index_of_recovery]:
+                if _empty(none[r]) and i <= corr_i and corrective in acs:
+                    mask, rt, nf, h, v = self._recovery(dim, own, intr, acs[corrective])
+                    none[corrective] = mask
+                    rec_info = (rt, nf, h, v)
+                    recovery, last = True, corrective
+                    break
+                if dim.instantaneous() and r == corrective and tiov_low.get(r, math.inf) == 0.0:
+                    rec_info = (0.0, 0, prm.min_horizontal_recovery, prm.min_vertical_recovery)
+                    recovery = True
+                    break
+            if _empty(none[r]):
+                break
+        none_iv = {r: dim.none_intervals(own, m) for r, m in none.items()}
+        layers = []
+        if last is not None:
+            for r in CONFLICT_REGIONS[: CONFLICT_REGIONS.index(last) + 1]:
+                if r in none_iv:
+                    layers.append((r, none_iv[r]))
+                    if not none_iv[r]:
+                        break
+        intervals = color(dim.domain(own), layers, "NONE", none_iv[last] if recovery else None)
+        k = _index_of(intervals, val, dim.mod)
+        up, low = _resolutions(intervals, k, val, dim.mod, corrective)
+        return DimensionBands(
+            dimension=dim.name, intervals=intervals, own_value=val,
+            own_region=intervals[k][2] if k >= 0 else "UNKNOWN",
+            preferred_up=_preferred(dim, val, up, low), resolution_up=up, resolution_low=low,
+            recovery_time=rec_info[0], recovery_nfactor=rec_info[1], recovery_h=rec_info[2], recovery_v=rec_info[3])
+
+
+def _conflict(own, intr, th, lookahead):
+    """(time_in, conflict) of one pair over [0, lookahead]."""
+    s = tuple(np.array([own[k] - intr[k]]) for k in range(3))
+    v = tuple(np.array([own[k + 3] - intr[k + 3]]) for k in range(3))
+    t_in, _, conf = wellclear.loss_interval(s, v, th, lookahead)
+    return float(np.ravel(t_in)[0]), bool(np.ravel(conf)[0])
+
+
+def _select(th: WCVThresholds, sel) -> WCVThresholds:
+    return WCVThresholds(dthr=th.dthr[sel], zthr=th.zthr[sel], tthr=th.tthr[sel], tcoa=th.tcoa[sel],
+                         alerting_time=0.0, early_alerting_time=0.0)
+
+
+def _modv(dim, x):
+    return x % dim.mod if dim.mod else x
+
+
+def _resolutions(intervals, k, val, mod, corrective):
+    """Resolutions from the coloured bands (DAIDALUS BandsHysteresis, no persistence).
+
+    In conflict (the current band at or above the corrective region) the
+    resolution on each side is the edge of the first band below the corrective
+    region, walking over adjacent conflict bands that start (end) within half
+    a turn; NaN when not in conflict, +-inf when the walk runs out.
+    """
+    corr = REGION_ORDER[corrective]
+    n = len(intervals)
+    conflict = lambda i: REGION_ORDER[intervals[i][2]] >= corr and intervals[i][2] not in ("NONE", "RECOVERY")  # noqa
+    if k < 0 or not conflict(k):
+        return math.nan, math.nan
+
+    def left_of(a, b):
+        if abs(a - b) < 1e-9:
+            return True
+        return ((b - a) % mod) < mod / 2 - 1e-12 if mod else a < b
+
+    il = k
+    while il >= 0 and conflict(il):
+        if left_of(intervals[il][0], val):
+            il = (n - 1 if (il == 0 and mod) else il - 1)
+        else:
+            il = -1
+        if il == k:
+            il = -1
+    low = -math.inf
+    if il >= 0 and intervals[il][2] != "UNKNOWN":
+        low = 0.0 if (il == n - 1 and mod) else intervals[il][1]
+    iu = k
+    while iu <= n - 1 and conflict(iu):
+        if left_of(val, intervals[iu][1]):
+            iu = (0 if (iu == n - 1 and mod) else iu + 1)
+        else:
+            iu = n
+        if iu == k:
+            iu = n
+    up = math.inf
+    if iu <= n - 1 and intervals[iu][2] != "UNKNOWN":
+        up = intervals[iu][0]
+    return up, low
+
+
+def _preferred(dim, val, up, low) -> bool:
+    if not math.isfinite(up):
+        return False
+    if not math.isfinite(low):
+        return True
+    return _modv(dim, up - val) <= _modv(dim, val - low) + 1e-12
+
+
+def _index_of(intervals, val, mod):
+    """Index of the band holding the current value (none bands closed, conflict bands by severity)."""
+    if mod:
+        val = val % mod
+    n = len(intervals)
+    for i, (lo, hi, reg) in enumerate(intervals):
+        none = reg in ("NONE", "RECOVERY")
+        order = REGION_ORDER[reg]
+        lb = none or order <= REGION_ORDER[intervals[i - 1][2]]
+        ub = none or order <= REGION_ORDER[intervals[(i + 1) % n][2]]
+        if (lo < val < hi) or (lb and abs(val - lo) < 1e-9) or (ub and abs(val - hi) < 1e-9):
+            return i
+    return 0 if (mod and n and abs(val) < 1e-9) else -1
