@@ -204,6 +204,10 @@ def register() -> None:
     cs.store(group="vehicle", name="schema_usv", node=sea.USVConf)
     cs.store(group="solver", name="schema_nmpc", node=sea.NMPCConf)
     cs.store(group="detector", name="schema_radar", node=sea.RadarConf)
+    from pipeline import schema_daa as daa
+
+    cs.store(group="solver", name="schema_bands", node=daa.BandsConf)
+    cs.store(group="solver", name="schema_tcas", node=daa.TCASConf)
 
 
 def _kinds():
@@ -273,6 +277,8 @@ def build(cfg) -> Config:
             key = getattr(exc, "full_key", "") or ""
             msg = (getattr(exc, "msg", None) or str(exc)).splitlines()[0]
             raise ConfigError(f"{name}.{key}: {msg}" if key else f"{name}: {msg}") from None
+    if kind == "air" and isinstance(raw.get("solver"), dict):
+        groups["solver"] = _air_solver(raw["solver"], cfg["solver"])
     try:
         base = Config(
             scenario=groups.get("scenario"), vehicle=groups.get("vehicle"), detector=groups.get("detector"),
@@ -283,6 +289,24 @@ def build(cfg) -> Config:
     except OmegaConfBaseException as exc:
         raise ConfigError(f"{getattr(exc, 'full_key', '')}: {(getattr(exc, 'msg', None) or str(exc)).splitlines()[0]}") from None
     return validate(base)
+
+
+def _air_solver(raw_solver: dict, source):
+    """The airspace resolver config: DAIDALUS bands or TCAS II, chosen by its ``kind``."""
+    from omegaconf import OmegaConf
+    from omegaconf.errors import OmegaConfBaseException
+
+    from pipeline import schema_daa
+
+    classes = {"daidalus_bands": schema_daa.BandsConf, "tcas2": schema_daa.TCASConf}
+    kind = raw_solver.get("kind")
+    _check(kind in classes, "solver.kind", kind, "one of " + ", ".join(classes))
+    check_keys(raw_solver, classes[kind], "solver")
+    try:
+        return OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(classes[kind]), source))
+    except OmegaConfBaseException as exc:
+        key = getattr(exc, "full_key", "") or ""
+        raise ConfigError(f"solver.{key}: {(getattr(exc, 'msg', None) or str(exc)).splitlines()[0]}") from None
 
 
 # --------------------------------------------------------------------------
@@ -371,6 +395,13 @@ def validate(cfg: Config) -> Config:
         validate_scenario(cfg.scenario)
         validate_vehicle(cfg.vehicle)
         validate_detector(cfg.detector)
+        if cfg.solver is not None:
+            from pipeline import schema_daa
+
+            if isinstance(cfg.solver, schema_daa.TCASConf):
+                schema_daa.validate_tcas(cfg.solver)
+            else:
+                schema_daa.validate_bands(cfg.solver)
     elif isinstance(cfg.scenario, schema_sea.SeaScenarioConf):
         schema_sea.validate(cfg)
     else:
