@@ -194,25 +194,50 @@ def projected_separation(own_z, own_vz, intr_z, intr_vz, target_vs, tcpa, delay,
 
 
 def _candidates(sense: int, own_vz: float, logic: RALogic, strengthen: bool):
-    """(limit, target, kind, corrective) from weakest to strongest for one sense."""
+    """(limit, target, kind, corrective) from weakest to strongest for one sense.
+
+    Initial RAs: the preventive vertical-speed limits (corrective "Limit" /
+    "Level Off" when the current rate breaks them), then the RA rate; a
+    strengthening RA is the increased rate.
+    """
     word = "Climb" if sense > 0 else "Descend"
     other = "Descend" if sense > 0 else "Climb"
+    if strengthen:
+        return [(sense * logic.increase_rate, sense * logic.increase_rate, f"Increase {word}", True)]
     out = []
-    if not strengthen:
-        for lim in logic.limits:
-            limit = sense * lim
-            if sense * own_vz >= sense * limit:
-                out.append((limit, own_vz, f"Monitor VS (do not {other.lower()} more than {abs(lim) / u.FPM:.0f} fpm)"
-                            if lim else f"Do Not {other}", False))
-            else:
-                out.append((limit, limit, f"Reduce {other} to {abs(lim) / u.FPM:.0f} fpm" if lim else f"Level Off",
-                            True))
-        rate = sense * logic.ra_rate
-        if sense * own_vz >= logic.ra_rate:
-            out.append((rate, own_vz, f"Maintain {word}", False))
+    for lim in logic.limits:
+        limit = sense * lim
+        fpm = f"{abs(lim) / u.FPM:.0f} fpm"
+        if sense * own_vz >= sense * limit:
+            out.append((limit, own_vz, f"Do Not {other} > {fpm}" if lim else f"Do Not {other}", False))
         else:
-            out.append((rate, rate, word, True))
-    out.append((sense * logic.increase_rate, sense * logic.increase_rate, f"Increase {word}", True))
+            out.append((limit, limit, f"Limit {'Descent' if sense > 0 else 'Climb'} {fpm}" if lim else "Level Off", True))
+    rate = sense * logic.ra_rate
+    if sense * own_vz >= logic.ra_rate:
+        out.append((rate, own_vz, f"Maintain {word}", False))
+    else:
+        out.append((rate, rate, word, True))
+    return out
+
+
+def ra_types(logic: RALogic):
+    """Every RA the logic can issue (SPEC Table 3): kind, sense, limit, corrective, delay, acceleration."""
+    rows = []
+    for sense in (1, -1):
+        for strengthen, delay, acc in ((False, logic.delay_initial, logic.accel_initial),
+                                       (True, logic.delay_change, logic.accel_change)):
+            for own_vz in ((-sense * 3000 * u.FPM, sense * 3000 * u.FPM) if not strengthen else (0.0,)):
+                for limit, target, kind, corr in _candidates(sense, own_vz, logic, strengthen):
+                    rows.append({"ra": kind, "sense": "up" if sense > 0 else "down", "vs_limit_fpm": limit / u.FPM,
+                                 "corrective": corr, "pilot_delay_s": delay, "accel_g": acc / u.G0})
+        rows.append({"ra": f"Reversal {'Climb' if sense > 0 else 'Descend'}", "sense": "up" if sense > 0 else "down",
+                     "vs_limit_fpm": sense * logic.ra_rate / u.FPM, "corrective": True,
+                     "pilot_delay_s": logic.delay_change, "accel_g": logic.accel_change / u.G0})
+    seen, out = set(), []
+    for r in rows:
+        if r["ra"] not in seen:
+            seen.add(r["ra"])
+            out.append(r)
     return out
 
 
@@ -235,11 +260,15 @@ def select_ra(own, intr, now: float, logic: RALogic, alim: float, current: Advis
     def sep(target, delay, accel):
         return projected_separation(z, vz, zi, vzi, target, tcpa, delay, accel)
 
-    def evaluate(sense, delay, accel, strengthen, kind_prefix=""):
+    def evaluate(sense, delay, accel, strengthen, reversal=False):
         best = None
-        for limit, target, kind, corr in _candidates(sense, vz, logic, strengthen):
+        cands = _candidates(sense, vz, logic, strengthen)
+        if reversal:  # a reversal is always the corrective RA rate of the new sense
+            rate = sense * logic.ra_rate
+            cands = [(rate, rate, f"Reversal {'Climb' if sense > 0 else 'Descend'}", True)]
+        for limit, target, kind, corr in cands:
             d = sense * sep(target, delay, accel)
-            adv = Advisory(sense, limit, target, kind_prefix + kind, corr, _crosses(sense, z, zi, vzi, tcpa),
+            adv = Advisory(sense, limit, target, kind, corr, _crosses(sense, z, zi, vzi, tcpa),
                            now, delay, accel, d)
             if d >= alim:
                 return adv, True
@@ -264,7 +293,7 @@ def select_ra(own, intr, now: float, logic: RALogic, alim: float, current: Advis
     stronger, ok = evaluate(current.sense, logic.delay_change, logic.accel_change, True)
     if ok or reversals >= logic.max_reversals:
         return stronger if stronger.separation > d_now else replace(current, separation=d_now)
-    rev, rev_ok = evaluate(-current.sense, logic.delay_change, logic.accel_change, False, "Reversal ")
+    rev, rev_ok = evaluate(-current.sense, logic.delay_change, logic.accel_change, False, reversal=True)
     if rev_ok and (z > logic.descend_inhibit_alt or rev.sense > 0):
         return rev
     return stronger if stronger.separation > d_now else replace(current, separation=d_now)

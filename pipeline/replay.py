@@ -1,6 +1,6 @@
 """Replay recorded encounters through the project's detectors.
 
-    python -m pipeline.replay daa INPUT --out DIR [--detector PATH]
+    python -m pipeline.replay daa INPUT --out DIR [--detector PATH|tcas2] [--bands kinematic|instantaneous]
     python -m pipeline.replay descent INPUT.csv --out OUT.csv [--model casex|ode]
     python -m pipeline.replay pdaf MEASUREMENTS.csv --out ESTIMATES.csv [--meta meta.json]
 
@@ -11,6 +11,11 @@ plane at the ownship, as DAIDALUS does).  ``DIR/alerts.csv`` gets one row per
 hysteresis (each step evaluated on its own, as DAIDALUS with hysteresis,
 persistence and M-of-N off); ``--hysteresis`` filters each pair's levels in
 time order with DAIDALUS' M-of-N and persistence logic (models.alerting).
+``--bands`` also writes ``DIR/bands.csv`` (one row per band interval) and
+``DIR/resolutions.csv`` (one row per case and dimension) from the bands of
+``conf/solver/daidalus_bands.yaml`` (``--solver`` for another file), kinematic or
+instantaneous; ``--plot CASE`` draws the bands of one case.  ``--detector tcas2``
+(or a TCAS solver YAML) writes TCAS II alerts instead: level 1 TA, 2 RA.
 
 ``descent`` reads the casex reference format (mass_kg, area_m2, cd,
 height_m, vx_mps, vy_down_mps; positive vy is downward) and writes the
@@ -32,7 +37,10 @@ from pipeline import alerts_table, io, schema
 from pipeline.daa_input import read_encounters
 from pipeline.errors import ConfigError, UserError, one_line
 
-DEFAULT_DETECTOR = Path(__file__).resolve().parent.parent / "conf" / "detector" / "do365.yaml"
+CONF = Path(__file__).resolve().parent.parent / "conf"
+DEFAULT_DETECTOR = CONF / "detector" / "do365.yaml"
+DEFAULT_BANDS = CONF / "solver" / "daidalus_bands.yaml"
+DEFAULT_TCAS = CONF / "solver" / "tcas2.yaml"
 
 
 def load_detector(path=DEFAULT_DETECTOR) -> schema.DetectorConf:
@@ -79,7 +87,10 @@ def alerts(encounters, det: schema.DetectorConf) -> pd.DataFrame:
     return out
 
 
-def replay_daa(input_path, out_dir, detector_path=DEFAULT_DETECTOR, hysteresis=False) -> Path:
+def replay_daa(input_path, out_dir, detector_path=DEFAULT_DETECTOR, hysteresis=False, bands_mode=None,
+               solver_path=DEFAULT_BANDS, plot_case=None) -> Path:
+    if str(detector_path) == "tcas2" or _is_tcas(detector_path):
+        return replay_tcas(input_path, out_dir, DEFAULT_TCAS if str(detector_path) == "tcas2" else detector_path)
     det = load_detector(detector_path)
     enc = read_encounters(input_path)
     frame = alerts(enc, det)
@@ -90,6 +101,48 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT_DETECTOR, hysteresis=F
                                              det.hysteresis_s, det.persistence_s, det.alerting_m, det.alerting_n)
         regions = {i: alerts_table.regions_of(schema.alerter_of(det, i)) for i in np.unique(frame.alerter_idx)}
         frame["alert_region"] = [regions[a][lv] for a, lv in zip(frame.alerter_idx, frame.alert_level)]
+    out = io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
+    if bands_mode:
+        _replay_bands(enc, det, frame, out_dir, bands_mode, solver_path, plot_case)
+    return out
+
+
+def _is_tcas(path) -> bool:
+    p = Path(path)
+    return p.suffix in (".yaml", ".yml") and p.is_file() and "kind: tcas2" in p.read_text()
+
+
+def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case):
+    from models import bands
+    from pipeline import bands_table, schema_daa
+
+    conf = schema_daa.load(solver_path, schema_daa.BandsConf, schema_daa.validate_bands)
+    solver = bands.BandsSolver(schema_daa.bands_params_of(conf, kinematic=(mode == "kinematic")))
+    al = {i: schema.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
+    b, r = bands_table.bands_frames(enc, [al[a] for a in enc.alerter], solver, mode,
+                                    dwc_levels=frame.alert_level.to_numpy())
+    io.write_text(Path(out_dir) / "bands.csv", bands_table.to_csv_text(b))
+    io.write_text(Path(out_dir) / "resolutions.csv", bands_table.to_csv_text(r))
+    if plot_case is not None:
+        from stages.air.plot import bands_figure
+
+        sel = b[b.case_id == plot_case]
+        if sel.empty:
+            raise UserError(f"--plot: no case {plot_case!r} in the input")
+        bands_figure(sel, r[r.case_id == plot_case], f"Bands, {plot_case} ({mode})",
+                     Path(out_dir) / f"bands_{_safe(plot_case)}.png", 120)
+
+
+def _safe(name: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
+
+
+def replay_tcas(input_path, out_dir, solver_path=DEFAULT_TCAS) -> Path:
+    from pipeline import bands_table, schema_daa
+
+    conf = schema_daa.load(solver_path, schema_daa.TCASConf, schema_daa.validate_tcas)
+    enc = read_encounters(input_path)
+    frame = bands_table.tcas_frame(enc, schema_daa.tcas_table_of(conf), schema_daa.ra_logic_of(conf), conf.lookahead_s)
     return io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
 
 
@@ -182,7 +235,12 @@ def build_parser() -> argparse.ArgumentParser:
     d = sub.add_parser("daa", help="DWC alerts for a pairs CSV or a .daa file")
     d.add_argument("input", help="pairs CSV or .daa file")
     d.add_argument("--out", required=True, help="output folder (alerts.csv is written there)")
-    d.add_argument("--detector", default=str(DEFAULT_DETECTOR), help="detector YAML (default: conf/detector/do365.yaml)")
+    d.add_argument("--detector", default=str(DEFAULT_DETECTOR),
+                   help="detector YAML (default: conf/detector/do365.yaml), or tcas2 for TCAS II TA/RA alerts")
+    d.add_argument("--bands", choices=["kinematic", "instantaneous"], default=None,
+                   help="also write bands.csv and resolutions.csv")
+    d.add_argument("--solver", default=str(DEFAULT_BANDS), help="bands YAML (default: conf/solver/daidalus_bands.yaml)")
+    d.add_argument("--plot", default=None, metavar="CASE", help="draw the bands of one case id (with --bands)")
     d.add_argument("--hysteresis", action="store_true",
                    help="apply M-of-N and persistence over each pair's steps (DAIDALUS as configured)")
     b = sub.add_parser("descent", help="ballistic descent of every row of a casex-format CSV")
@@ -200,8 +258,13 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         if args.tool == "daa":
-            path = replay_daa(args.input, args.out, args.detector, args.hysteresis)
+            if args.plot is not None and not args.bands:
+                raise UserError("--plot: needs --bands kinematic|instantaneous")
+            path = replay_daa(args.input, args.out, args.detector, args.hysteresis, args.bands, args.solver,
+                              args.plot)
             print(f"alerts: {path}")
+            if args.bands:
+                print(f"bands: {Path(args.out) / 'bands.csv'}, {Path(args.out) / 'resolutions.csv'}")
         elif args.tool == "descent":
             print(f"descent: {replay_descent(args.input, args.out, args.model)}")
         elif args.tool == "pdaf":

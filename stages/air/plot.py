@@ -1,4 +1,6 @@
-"""plot: trajectory map with the CPA marked, and WCS(t) with separations.
+"""plot: trajectory map with the CPA marked, WCS(t) with separations, and the
+DAIDALUS-style guidance bands of one step (track compass rose, bars for ground
+speed, vertical speed and altitude, coloured by region).
 
 Figures are written atomically as PNG with fixed metadata, so the same
 config gives the same bytes.
@@ -97,6 +99,58 @@ def wcs_timeseries(sim, det, title: str, path: Path, dpi: int):
     h2, l2 = a2b.get_legend_handles_labels()
     a2.legend(h1 + h2, l1 + l2, fontsize=8, loc="upper right")
     io.save_figure(path, fig, dpi)
+
+
+REGION_COLOURS = {"NONE": "#cfe8cf", "FAR": "#f7e27a", "MID": "#f2a93b", "NEAR": "#d7301f", "RECOVERY": "#2ca25f",
+                  "UNKNOWN": "#999999"}
+BAR_DIMS = (("hs", "Ground speed [kt]"), ("vs", "Vertical speed [fpm]"), ("alt", "Altitude [ft]"))
+
+
+def bands_figure(bands_rows, res_rows, title: str, path: Path, dpi: int) -> Path:
+    """Bands of one snapshot from the bands/resolutions tables (deg, kt, fpm, ft)."""
+    from matplotlib.patches import Patch
+
+    fig = plt.figure(figsize=(11, 5.2))
+    ax = fig.add_subplot(1, 2, 1, projection="polar")
+    ax.set_theta_zero_location("N")
+    ax.set_theta_direction(-1)
+    own = {r.dimension: r for r in res_rows.itertuples()}
+    for r in bands_rows[bands_rows.dimension == "hdir"].itertuples():
+        th = np.radians(np.linspace(r.low, r.up, max(2, int(r.up - r.low) + 2)))
+        ax.fill_between(th, 0.75, 1.0, color=REGION_COLOURS.get(r.region, "#999999"), linewidth=0)
+    if "hdir" in own:
+        o = own["hdir"]
+        ax.annotate("", xy=(np.radians(o.ownship_value), 0.95), xytext=(0, 0),
+                    arrowprops=dict(arrowstyle="-|>", color="k", lw=2))
+        for val, style in ((o.resolution_up_or_right, "--"), (o.resolution_down_or_left, ":")):
+            if np.isfinite(val):
+                ax.plot([np.radians(val)] * 2, [0.6, 1.0], style, color="#3182bd", lw=2)
+    ax.set_ylim(0, 1.0)
+    ax.set_yticks([])
+    ax.set_title("Track [deg]: ownship arrow, resolutions dashed (right) / dotted (left)", fontsize=9)
+    for k, (dim, label) in enumerate(BAR_DIMS):
+        bx = fig.add_axes([0.56, 0.70 - 0.27 * k, 0.40, 0.12])
+        for r in bands_rows[bands_rows.dimension == dim].itertuples():
+            bx.barh(0, r.up - r.low, left=r.low, color=REGION_COLOURS.get(r.region, "#999999"), height=1.0)
+        if dim in own:
+            o = own[dim]
+            bx.axvline(o.ownship_value, color="k", lw=2)
+            for val, style in ((o.resolution_up_or_right, "--"), (o.resolution_down_or_left, ":")):
+                if np.isfinite(val):
+                    bx.axvline(val, color="#3182bd", ls=style, lw=2)
+        sub = bands_rows[bands_rows.dimension == dim]
+        if len(sub):
+            bx.set_xlim(sub.low.min(), sub.up.max())
+        bx.set_yticks([])
+        bx.set_xlabel(label, fontsize=9)
+    handles = [Patch(color=c, label=n) for n, c in REGION_COLOURS.items() if n != "UNKNOWN"]
+    fig.legend(handles=handles, loc="lower center", ncol=5, fontsize=8)
+    fig.suptitle(title)
+    fig.subplots_adjust(left=0.03, right=0.98, top=0.86, bottom=0.14)
+    try:
+        return io.write_figure(path, fig, dpi)
+    finally:
+        plt.close(fig)
 
 
 def run(sim, det, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
