@@ -748,7 +748,7 @@ class BandsSolver:
         up, low = _resolutions(intervals, k, val, dim.mod, corrective)
         return DimensionBands(
             dimension=dim.name, intervals=intervals, own_value=val,
-            own_region=intervals[k][2] if k >= 0 else "UNKNOWN",
+            own_region=_region_of(intervals, val, dim.mod),
             preferred_up=_preferred(dim, val, up, low), resolution_up=up, resolution_low=low,
             recovery_time=rec_info[0], recovery_nfactor=rec_info[1], recovery_h=rec_info[2], recovery_v=rec_info[3])
 
@@ -823,7 +823,8 @@ def _preferred(dim, val, up, low) -> bool:
 
 
 def _index_of(intervals, val, mod):
-    """Index of the band holding the current value (none bands closed, conflict bands by severity)."""
+    """Index of the band holding the current value (none bands closed; a conflict band holds
+    its edge when it is not more severe than its neighbour there), as DAIDALUS' index_of."""
     if mod:
         val = val % mod
     n = len(intervals)
@@ -835,3 +836,15 @@ def _index_of(intervals, val, mod):
         if (lo < val < hi) or (lb and abs(val - lo) < 1e-9) or (ub and abs(val - hi) < 1e-9):
             return i
     return 0 if (mod and n and abs(val) < 1e-9) else -1
+
+
+def _region_of(intervals, val, mod) -> str:
+    """Region at the current value; on a shared edge the least severe band (DAIDALUS region_of)."""
+    if mod:
+        val = val % mod
+    best = None
+    for lo, hi, reg in intervals:
+        if lo - 1e-9 <= val <= hi + 1e-9 or (mod and lo - 1e-9 <= val + mod <= hi + 1e-9):
+            if best is None or REGION_ORDER[reg] < REGION_ORDER[best]:
+                best = reg
+    return best or "UNKNOWN"

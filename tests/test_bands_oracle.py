@@ -1,0 +1,90 @@
+"""Guidance bands and resolutions against NASA DAIDALUS v2.0.4 (shared/oracle/daidalus).
+
+Every band interval edge within one step of DAIDALUS and the same regions;
+resolutions within one step, the same preferred direction and recovery flags.
+"""
+import numpy as np
+import pandas as pd
+import pytest
+
+from pipeline import replay
+
+STEP = {"hdir": 1.0, "hs": 5.0, "vs": 100.0, "alt": 100.0}
+
+
+def _replay(tmp_path, src, mode):
+    out = tmp_path / f"{src.stem}_{mode}"
+    assert replay.main(["daa", str(src), "--out", str(out), "--bands", mode]) == 0
+    return pd.read_csv(out / "bands.csv"), pd.read_csv(out / "resolutions.csv")
+
+
+def _angle_diff(a, b, dim):
+    d = np.abs(np.asarray(a, float) - np.asarray(b, float))
+    return np.minimum(d, 360.0 - d) if dim == "hdir" else d
+
+
+def _check_bands(ours, ref, case_ids):
+    for cid in case_ids:
+        for dim in STEP:
+            a = ours[(ours.case_id == cid) & (ours.dimension == dim)]
+            b = ref[(ref.case_id == cid) & (ref.dimension == dim)]
+            assert list(a.region) == list(b.region), f"{cid} {dim}: regions {list(a.region)} vs {list(b.region)}"
+            for col in ("low", "up"):
+                assert (np.abs(a[col].values - b[col].values) <= STEP[dim] * 1.0001).all(), f"{cid} {dim} {col}"
+
+
+def _check_resolutions(ours, ref, raw_cols=False):
+    assert list(ours.case_id) == list(ref.case_id) and list(ours.dimension) == list(ref.dimension)
+    up, low = ("raw_resolution_up_or_right", "raw_resolution_down_or_left") if raw_cols else \
+        ("resolution_up_or_right", "resolution_down_or_left")
+    for col in (up, low):
+        a, b = ours[col].to_numpy(float), ref[col].to_numpy(float)
+        assert np.array_equal(np.isnan(a), np.isnan(b)), col
+        assert np.array_equal(np.isposinf(a), np.isposinf(b)) and np.array_equal(np.isneginf(a), np.isneginf(b))
+        fin = np.isfinite(b)
+        for dim in STEP:
+            sel = fin & (ours.dimension.values == dim)
+            assert (_angle_diff(a[sel], b[sel], dim) <= STEP[dim] * 1.0001).all(), f"{col} {dim}"
+    for col in ("preferred_up_or_right", "ownship_region", "recovery_computed", "recovery_saturated",
+                "alert_level_all_traffic", "in_corrective_conflict"):
+        bad = ours.case_id[ours[col].values != ref[col].values].tolist()
+        assert not bad, f"{col} differs on {bad[:5]}"
+
+
+@pytest.mark.parametrize("mode", ["kinematic", "instantaneous"])
+def test_public_pairs_bands_match_daidalus(oracle_dir, tmp_path, mode):
+    ours_b, ours_r = _replay(tmp_path, oracle_dir / "pairs_input.csv", mode)
+    ref_b = pd.read_csv(oracle_dir / f"pairs_bands_{mode}.csv")
+    ref_r = pd.read_csv(oracle_dir / f"pairs_resolutions_{mode}.csv")
+    _check_bands(ours_b, ref_b, ref_r.case_id.unique())
+    _check_resolutions(ours_r, ref_r)
+    # recovery time within the 0.5 s bisection, the same number of cylinder reductions
+    rec = ref_r.recovery_computed == 1
+    assert np.allclose(ours_r.time_to_recovery_s[rec], ref_r.time_to_recovery_s[rec], atol=0.5)
+    assert (ours_r.recovery_n_factor.values == ref_r.recovery_n_factor.values).all()
+
+
+@pytest.mark.parametrize("name", ["H1.daa", "C1_0_120.daa"])
+def test_scenario_bands_every_step_match_daidalus_nohyst(oracle_dir, tmp_path, name):
+    ours_b, ours_r = _replay(tmp_path, oracle_dir / "scenarios" / name, "kinematic")
+    ref_b = pd.read_csv(oracle_dir / "scenarios_bands_nohyst.csv")
+    ref_r = pd.read_csv(oracle_dir / "scenarios_resolutions_nohyst.csv")
+    ref_b = ref_b[ref_b.case_id.str.startswith(name + "#")]
+    ref_r = ref_r[ref_r.case_id.str.startswith(name + "#")].reset_index(drop=True)
+    ours_b = ours_b.assign(case_id=[f"{name}#{k}" for k in pd.factorize(ours_b.time_s)[0]])
+    ours_r = ours_r.assign(case_id=[f"{name}#{k}" for k in pd.factorize(ours_r.time_s)[0]])
+    _check_bands(ours_b, ref_b, ref_r.case_id.unique())
+    _check_resolutions(ours_r, ref_r, raw_cols=True)
+
+
+def test_tcas_levels_match_daidalus(oracle_dir, tmp_path):
+    out = tmp_path / "tcas"
+    assert replay.main(["daa", str(oracle_dir / "pairs_input.csv"), "--out", str(out), "--detector", "tcas2"]) == 0
+    ours = pd.read_csv(out / "alerts.csv")
+    ref = pd.read_csv(oracle_dir / "tcas3d_pairs_alerts.csv")
+    assert list(ours.case_id) == list(ref.case_id)
+    assert (ours.alert_level.values == ref.alert_level.values).all()
+    assert (ours.L1_violation_now.values == ref.L1_violation_now.values).all()
+    assert (ours.L2_violation_now.values == ref.L2_violation_now.values).all()
+    # every RA row names the advisory the logic would issue
+    assert (ours.ra.fillna("").astype(str).str.len()[ours.alert_level == 2] > 0).all()
