@@ -37,6 +37,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from models import bands_kernels as bk
 from models import maneuvers, wellclear
 from models.wellclear import WCVThresholds
 
@@ -90,76 +91,40 @@ class BandsParams:
 class WCV:
     """A DWC level volume (WCV_TAUMOD + WCV_TCOA); thresholds may be per-intruder arrays."""
 
+    kind = 0
+
     def __init__(self, th: WCVThresholds):
         self.th = th
+        self._p = (th.dthr, th.zthr, th.tthr, th.tcoa)
+        self.params = np.column_stack(np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, float)) for x in self._p)))
 
     def violation(self, s, v):
-        return wellclear.violation(s, v, self.th)
+        return bk.wcv_violation(*s, *v, *self._p)
 
     def conflict(self, s, v, B, T):
-        return wellclear.loss_interval(s, v, self.th, T, B)[2]
+        return bk.wcv_conflict(*s, *v, *self._p, B, T)
+
+    def cd(self, s, v, B, T, tsk, lookahead):
+        return bk.wcv_cd(*s, *v, *self._p, B, T, tsk, lookahead)
 
 
 class Cylinder:
     """Cylinder of radius D and half-height H (DAIDALUS CDCylinder / CD3D)."""
 
+    kind = 1
+
     def __init__(self, D: float, H: float):
         self.D, self.H = float(D), float(H)
+        self.params = np.array([[self.D, self.H]])
 
     def violation(self, s, v):
-        return (s[0] ** 2 + s[1] ** 2 < self.D ** 2) & (np.abs(s[2]) < self.H)
+        return bk.cyl_violation(*s, *v, self.D, self.H)
 
     def conflict(self, s, v, B, T):
-        sx, sy, sz = s
-        vx, vy, vz = v
-        a = vx * vx + vy * vy
-        b = sx * vx + sy * vy
-        c = sx * sx + sy * sy - self.D ** 2
-        disc = b * b - a * c
-        moving = a > 0
-        with np.errstate(divide="ignore", invalid="ignore"):
-            r = np.sqrt(np.maximum(disc, 0.0))
-            h_in = np.where(moving, (-b - r) / np.where(moving, a, 1.0), np.where(c < 0, -np.inf, np.inf))
-            h_out = np.where(moving, (-b + r) / np.where(moving, a, 1.0), np.where(c < 0, np.inf, -np.inf))
-            h_in = np.where(moving & (disc <= 0), np.inf, h_in)
-            h_out = np.where(moving & (disc <= 0), -np.inf, h_out)
-            vmov = vz != 0
-            z1 = (-self.H - sz) / np.where(vmov, vz, 1.0)
-            z2 = (self.H - sz) / np.where(vmov, vz, 1.0)
-            inside_z = np.abs(sz) < self.H
-            v_in = np.where(vmov, np.minimum(z1, z2), np.where(inside_z, -np.inf, np.inf))
-            v_out = np.where(vmov, np.maximum(z1, z2), np.where(inside_z, np.inf, -np.inf))
-        t_in = np.maximum(np.maximum(h_in, v_in), B)
-        t_out = np.minimum(np.minimum(h_out, v_out), T)
-        return t_in < t_out
+        return bk.cyl_conflict(*s, *v, self.D, self.H, B, T)
 
-
-def _rel(pos, vel, si, vi):
-    """Relative state (own - intruder) tuples for candidate states (K,3) x intruders (N,3)."""
-    s = pos[:, None, :] - si[None, :, :]
-    v = vel[:, None, :] - vi[None, :, :]
-    return (s[..., 0], s[..., 1], s[..., 2]), (v[..., 0], v[..., 1], v[..., 2])
-
-
-def _shift(s, v, t):
-    return tuple(a + t * b for a, b in zip(s, v))
-
-
-def cd_future(det, s, v, B, T, tsk, lookahead=math.inf):
-    """DAIDALUS CD_future_traj: loss within [max(B, tsk), min(T, lookahead)] of the state (s, v) at t = 0.
-
-    False when tsk > T or B > T; a degenerate window tests the violation at its start.
-    """
-    T = np.minimum(T, lookahead)
-    shape = np.broadcast(s[0], np.maximum(B, tsk), T).shape
-    lo = np.broadcast_to(np.maximum(B, tsk), shape)
-    T = np.broadcast_to(T, shape)
-    valid = (tsk <= T) & (B <= T)
-    point = wellclear.almost_equals(lo, T)
-    with np.errstate(invalid="ignore", over="ignore"):
-        at = det.violation(_shift(s, v, lo), v)
-        win = det.conflict(s, v, lo, T)
-    return valid & np.where(point, at, win)
+    def cd(self, s, v, B, T, tsk, lookahead):
+        return bk.cyl_cd(*s, *v, self.D, self.H, B, T, tsk, lookahead)
 
 
 @dataclass(frozen=True)
@@ -253,37 +218,30 @@ class Dimension:
     def _instant_side(self, own, si, vi, chk: Check, d, mx):
         k = np.arange(mx + 1)
         vel = self.instant_velocity(own, d * k * self.step())
-        pos = np.broadcast_to(np.asarray(own[:3], dtype=float), vel.shape)
-        s, v = _rel(pos, vel, si, vi)
-        red = self._no_cd(s, v, chk, 0.0, 0.0)
-        return (~red).T, red.any(axis=0)
+        pos = np.ascontiguousarray(np.broadcast_to(np.asarray(own[:3], dtype=float), vel.shape))
+        return bk.instant_side(pos, np.ascontiguousarray(vel), si, vi, *_kernel_args(chk, self.prm.lookahead))
 
-    def _no_cd(self, s, v, chk: Check, tsk, extend):
-        """Negation of DAIDALUS no_CD_future_traj from manoeuvre time tsk (horizon T + extend)."""
-        la = self.prm.lookahead
-        red = cd_future(chk.det, s, v, chk.B, chk.T[None, :] + extend, tsk, la)
-        if chk.rec is not None:
-            red |= cd_future(chk.rec, s, v, 0.0, chk.B, tsk, la)
-        return red
+    def _memo(self, own, key, make):
+        """Ownship-only geometry, computed once per ownship state (cleared by BandsSolver.compute)."""
+        cache = self.__dict__.setdefault("_cache", {})
+        full = (np.asarray(own, dtype=float).tobytes(), key)
+        if full not in cache:
+            cache[full] = make()
+        return cache[full]
 
-    def _kinematic_side(self, own, si, vi, chk: Check, d, mx):
+    def clear(self):
+        self.__dict__["_cache"] = {}
+
+    def _side_geometry(self, own, d, mx):
         ts = self.step() / self.rate()
-        la = self.prm.lookahead
         k = np.arange(mx + 1)
         t = k * ts
         pos, vel = self.trajectory(own, t, d)
-        sat = pos - t[:, None] * vel
-        s, v = _rel(sat, vel, si, vi)
-        tk = t[:, None]
-        red = self._no_cd(s, v, chk, tk, tk)  # the horizon counts from the manoeuvre point
-        ahead = tk < la
-        t_next = tk + ts  # loss anywhere on the step to the next sample
-        los = (tk >= chk.B) & ahead & chk.det.conflict(s, v, tk, t_next)
-        if chk.rec is not None:
-            los |= (tk <= chk.B) & ahead & chk.rec.conflict(s, v, tk, np.minimum(t_next, chk.B))
-        first_los = np.where(los.any(axis=0), los.argmax(axis=0), mx + 1)
-        green = (k[:, None] < first_los[None, :]) & ~red
-        return green.T, red.any(axis=0)
+        return ts, k, t, pos - t[:, None] * vel, vel
+
+    def _kinematic_side(self, own, si, vi, chk: Check, d, mx):
+        ts, k, t, sat, vel = self._memo(own, ("side", d, mx), lambda: self._side_geometry(own, d, mx))
+        return bk.kinematic_side(sat, vel, t, ts, si, vi, *_kernel_args(chk, self.prm.lookahead))
 
     # values -------------------------------------------------------------------
     def none_intervals(self, own, mask):
@@ -423,17 +381,21 @@ class AltBands(Dimension):
         la = self.prm.lookahead
         level_pos = np.stack([np.full_like(tgt, own[0]), np.full_like(tgt, own[1]), tgt], axis=-1)
         level_vel = np.stack([np.full_like(tgt, own[3]), np.full_like(tgt, own[4]), np.zeros_like(tgt)], axis=-1)
-        s_lv, v_lv = _rel(level_pos, level_vel, si, vi)
         if self.instantaneous():
-            red = self._no_cd(s_lv, v_lv, chk, 0.0, 0.0)
-            return (~red).T, red.any(axis=0)
+            return bk.instant_side(level_pos, level_vel, si, vi, *_kernel_args(chk, la))
+        times, ts, used, pos, vel, p1, v1 = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
+        t1c, t2c, t3c, _, _, ok = times
+        return bk.altitude_targets(ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, level_pos, level_vel, si, vi,
+                                   *_kernel_args(chk, la))
+
+    def _alt_geometry(self, own, tgt):
+        """Level-out phase times, the whole-second samples of both acceleration phases and
+        their states, and the state at the start of the constant-rate phase, per target."""
         p = self.prm
         times = maneuvers.level_out_times(own[2], own[5], p.vertical_rate, tgt, p.vertical_accel)
-        t1, t2, t3 = times[:3]
-        ok = t1 >= 0  # no level-out time: DAIDALUS jumps to the level state
-        t1c, t2c, t3c = (np.where(ok, x, 0.0) for x in (t1, t2, t3))
-        times = (t1c, t2c, t3c, times[3], times[4])
-        # loss of separation sampled at whole seconds during both acceleration phases
+        ok = times[0] >= 0  # no level-out time: DAIDALUS jumps to the level state
+        t1c, t2c, t3c = (np.where(ok, x, 0.0) for x in times[:3])
+        times = (t1c, t2c, t3c, times[3], times[4], ok)
         n_a = np.floor(t1c).astype(int) + 1
         c_lo = np.ceil(t2c).astype(int)
         n_c = np.maximum(np.floor(t3c + 1.0).astype(int) - c_lo + 1, 0)
@@ -443,30 +405,9 @@ class AltBands(Dimension):
         in_c = (col >= n_a[:, None]) & (col < (n_a + n_c)[:, None])
         ts = np.where(in_a, col, np.where(in_c, c_lo[:, None] + col - n_a[:, None], 0)).astype(float)
         used = (in_a | in_c) & ok[:, None]
-        pos, vel = maneuvers.level_out(own, ts, tgt, times)
-        rel_s = pos[:, :, None, :] - (si[None, None, :, :] + ts[:, :, None, None] * vi[None, None, :, :])
-        rel_v = vel[:, :, None, :] - vi[None, None, :, :]
-        s = tuple(rel_s[..., i] for i in range(3))
-        v = tuple(rel_v[..., i] for i in range(3))
-        tt = ts[:, :, None]
-        s0 = _shift(s, v, -tt)  # back-projected so that the detectors take windows from t = 0
-        los = (tt >= chk.B) & (tt < la) & chk.det.conflict(s0, v, tt, tt + 1.0)
-        if chk.rec is not None:
-            los |= (tt <= chk.B) & (tt < la) & chk.rec.conflict(s0, v, tt, np.minimum(tt + 1.0, chk.B))
-        red = (los & used[:, :, None]).any(axis=1)
-        # constant-rate segment, projected from its start t1 (horizon counted from t1)
-        p1, v1 = maneuvers.level_out(own, t1c[:, None], tgt, times)
-        p1, v1 = p1[:, 0, :], v1[:, 0, :]
-        s, v = _rel(p1 - t1c[:, None] * v1, v1, si, vi)
-        t1k, t2k = np.maximum(t1c, 0.0)[:, None], t2c[:, None]
-        seg = (t2k >= chk.B) & cd_future(chk.det, s, v, chk.B, np.minimum(chk.T[None, :] + t1k, t2k), t1k, la)
-        if chk.rec is not None:
-            seg |= (t2k >= 0.0) & cd_future(chk.rec, s, v, 0.0, np.minimum(chk.B, t2k), t1k, la)
-        red |= seg & ok[:, None]
-        # level at the target from t3 + 1 s on
-        t_end = np.where(ok, np.maximum(t3c + 1.0, 0.0), 0.0)[:, None]
-        red |= self._no_cd(s_lv, v_lv, chk, t_end, t_end)
-        return (~red).T, red.any(axis=0)
+        pos, vel = maneuvers.level_out(own, ts, tgt, times[:5])
+        p1, v1 = maneuvers.level_out(own, t1c[:, None], tgt, times[:5])
+        return times, ts, used, pos, vel, p1[:, 0, :], v1[:, 0, :]
 
     def none_intervals(self, own, mask):
         st, lo, hi = self.prm.alt_step, self.prm.alt_min, self.prm.alt_max
@@ -474,6 +415,14 @@ class AltBands(Dimension):
         for a, b in _runs(mask):
             out.extend(self._clip(lo + a * st, lo + b * st, lo, hi))
         return _union(out)
+
+
+def _kernel_args(chk: Check, lookahead: float):
+    """Detector kinds and parameter rows, window and recovery volume for the compiled loops."""
+    rec = chk.rec
+    return (chk.det.kind, chk.det.params, float(chk.B), np.asarray(chk.T, dtype=float),
+            rec.kind if rec is not None else 1, rec.params if rec is not None else np.zeros((1, 2)),
+            rec is not None, float(lookahead))
 
 
 def dimensions(prm: BandsParams):
@@ -577,6 +526,7 @@ class _Aircraft:
     idx: np.ndarray
     T: np.ndarray
     th: WCVThresholds  # stacked per-intruder thresholds of the region's level
+    known: dict = None  # intruder -> green candidates already computed (peripheral test)
 
 
 def _stack_thresholds(ths):
@@ -604,6 +554,8 @@ class BandsSolver:
         own = np.asarray(own, dtype=float)
         intr = np.asarray(intr, dtype=float).reshape(-1, 6)
         prm = self.prm
+        for d in self.dims.values():
+            d.clear()
         regions = {r: [_level_for_region(a, r) for a in alerters] for r in CONFLICT_REGIONS}
         tiov_low, conflict_acs, early = {}, {}, {}
         for r in CONFLICT_REGIONS:
@@ -635,15 +587,19 @@ class BandsSolver:
             th_c = [alerters[n].levels[regions[r][n] - 1] for n in cand]
             at = np.array([min(self.prm.lookahead, t.alerting_time) for t in th_c])
             sub = np.array(cand)
-            _, red = dim.masks(own, intr[sub, :3], intr[sub, 3:], Check(WCV(_stack_thresholds(th_c)), 0.0, at))
+            green, red = dim.masks(own, intr[sub, :3], intr[sub, 3:], Check(WCV(_stack_thresholds(th_c)), 0.0, at))
+            known = {}
             for j, n in enumerate(cand):
                 if red[j]:
                     idx.append(n)
                     T.append(at[j])
                     ths.append(th_c[j])
+                    known[n] = green[j]
+        else:
+            known = {}
         order = np.argsort(idx, kind="stable")
         return _Aircraft(idx=np.array(idx, dtype=int)[order], T=np.array(T, dtype=float)[order],
-                         th=_stack_thresholds([ths[i] for i in order]) if ths else None)
+                         th=_stack_thresholds([ths[i] for i in order]) if ths else None, known=known)
 
     def _none_mask(self, dim, own, intr, acs: _Aircraft, det=None, rec=None, B=0.0):
         """DAIDALUS compute_none_bands: intersection of every contributing intruder's green candidates."""
@@ -654,8 +610,15 @@ class BandsSolver:
         si, vi = intr[acs.idx, :3], intr[acs.idx, 3:]
         level_det = det if det is not None else WCV(acs.th)
         late = B > acs.T
-        if (~late).any():
-            sel = ~late
+        todo = ~late
+        if det is None and rec is None and B == 0.0 and acs.known:
+            # peripheral aircraft: their regular green candidates are known from the peripheral test
+            reuse = np.array([n in acs.known for n in acs.idx])
+            for n in acs.idx[reuse]:
+                mask &= acs.known[int(n)]
+            todo &= ~reuse
+        if todo.any():
+            sel = todo
             d = level_det if det is not None else WCV(_select(acs.th, sel))
             g, _ = dim.masks(own, si[sel], vi[sel], Check(d, B, acs.T[sel], rec))
             mask &= g.all(axis=0)

@@ -1,0 +1,150 @@
+"""Benchmark: DAIDALUS-style bands for one ownship against 1, 10 and 50 intruders.
+
+Random encounters around one ownship (seeded): intruders uniform within
+10 nmi and +-2000 ft, half of them placed to pass close (as the DAIDALUS
+oracle's cpa_seeded draws), so most snapshots have corrective or warning
+bands and some need recovery bands.  All four dimensions, DO_365A_no_SUM
+parameters (conf/solver/daidalus_bands.yaml), kinematic and instantaneous.
+
+Baseline, measured in the same run on the first --baseline-cases snapshots:
+the regular (corrective-region) green masks of track, ground speed and
+vertical speed, both sides, computed by the compiled loops
+(models.bands_kernels) and by plain numpy over candidates x intruders with
+the DWC model of models.wellclear.  Target: 1 intruder, all four dimensions
+<= 5 ms (median of the whole band computation).
+
+    python bench/bands.py [--cases 30] [--sizes 1 10 50]
+"""
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from models import bands  # noqa: E402
+from models import units as u  # noqa: E402
+from models import wellclear  # noqa: E402
+from pipeline import schema, schema_daa  # noqa: E402
+from pipeline.replay import DEFAULT_BANDS, load_detector  # noqa: E402
+
+
+def encounter(rng, n):
+    own = np.array([0.0, 0.0, rng.uniform(8000, 12000) * u.FT, 0, 0, rng.uniform(-3000, 3000) * u.FPM])
+    trk, gs = rng.uniform(0, 2 * np.pi), rng.uniform(100, 500) * u.KT
+    own[3:5] = gs * np.sin(trk), gs * np.cos(trk)
+    intr = np.zeros((n, 6))
+    for k in range(n):
+        trk, gs = rng.uniform(0, 2 * np.pi), rng.uniform(100, 500) * u.KT
+        v = np.array([gs * np.sin(trk), gs * np.cos(trk), rng.uniform(-3000, 3000) * u.FPM])
+        if k % 2 == 0:  # passes close at t_c
+            tc = rng.uniform(10, 150)
+            off = np.array([*rng.uniform(-0.8, 0.8, 2) * u.NMI, rng.uniform(-600, 600) * u.FT])
+            p = own[:3] + tc * own[3:] + off - tc * v
+        else:
+            r, a = 10 * u.NMI * np.sqrt(rng.uniform()), rng.uniform(0, 2 * np.pi)
+            p = own[:3] + np.array([r * np.sin(a), r * np.cos(a), rng.uniform(-2000, 2000) * u.FT])
+        intr[k] = [*p, *v]
+    return own, intr
+
+
+def _np_cd(th, s, v, B, T, tsk, lookahead):
+    """CD_future_traj with the numpy DWC model."""
+    T = np.minimum(T, lookahead)
+    shape = np.broadcast(s[0], np.maximum(B, tsk), T).shape
+    lo = np.broadcast_to(np.maximum(B, tsk), shape)
+    T = np.broadcast_to(T, shape)
+    at = wellclear.violation(tuple(a + lo * b for a, b in zip(s, v)), v, th)
+    win = wellclear.loss_interval(s, v, th, T, lo)[2]
+    return (tsk <= T) & (B <= T) & np.where(wellclear.almost_equals(lo, T), at, win)
+
+
+def numpy_side(dim, own, si, vi, chk, d, mx):
+    """Baseline: one side of a regular (no recovery) band search in plain numpy over candidates x intruders."""
+    th, la = chk.det.th, dim.prm.lookahead
+    k = np.arange(mx + 1)
+    if dim.instantaneous():
+        vel = dim.instant_velocity(own, d * k * dim.step())
+        pos = np.broadcast_to(own[:3], vel.shape)
+        t = np.zeros(mx + 1)
+    else:
+        t = k * dim.step() / dim.rate()
+        pos, vel = dim.trajectory(own, t, d)
+        pos = pos - t[:, None] * vel
+    s = tuple(pos[:, None, i] - si[None, :, i] for i in range(3))
+    v = tuple(vel[:, None, i] - vi[None, :, i] for i in range(3))
+    tk = t[:, None]
+    red = _np_cd(th, s, v, chk.B, chk.T[None, :] + (0 if dim.instantaneous() else tk), tk, la)
+    if dim.instantaneous():
+        return ~red.T
+    los = (tk < la) & wellclear.loss_interval(s, v, th, tk + dim.step() / dim.rate(), tk)[2]
+    first = np.where(los.any(axis=0), los.argmax(axis=0), mx + 1)
+    return ((k[:, None] < first[None, :]) & ~red).T
+
+
+def regular_masks(solver, cases, al, side):
+    """Median time of the conflict-region masks of hdir, hs and vs (both sides) per snapshot."""
+    times = []
+    for own, intr in cases:
+        chk = bands.Check(bands.WCV(al.levels[1]), 0.0, np.full(len(intr), 180.0))
+        t0 = time.perf_counter()
+        for name in ("hdir", "hs", "vs"):
+            dim = solver.dims[name]
+            maxl, maxr = dim.max_steps(own)
+            for d, mx in ((-1, maxl), (1, maxr)):
+                side(dim, own, intr[:, :3], intr[:, 3:], chk, d, mx)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def timed(solver, cases, al):
+    times, rec = [], 0
+    for own, intr in cases:
+        t0 = time.perf_counter()
+        res = solver.compute(own, intr, [al] * len(intr))
+        times.append(time.perf_counter() - t0)
+        rec += any(r.recovery_computed for r in res.values())
+    return statistics.median(times), float(np.percentile(times, 95)), rec
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--cases", type=int, default=30)
+    ap.add_argument("--sizes", type=int, nargs="+", default=[1, 10, 50])
+    ap.add_argument("--baseline-cases", type=int, default=10)
+    args = ap.parse_args(argv)
+    conf = schema_daa.load(DEFAULT_BANDS, schema_daa.BandsConf, schema_daa.validate_bands)
+    al = schema.alerter_of(load_detector(), 1)
+    rng = np.random.default_rng(365)
+    warm = encounter(rng, 2)
+    rows = []
+    for mode in ("kinematic", "instantaneous"):
+        prm = schema_daa.bands_params_of(conf, kinematic=(mode == "kinematic"))
+        solver = bands.BandsSolver(prm)
+        solver.compute(warm[0], warm[1], [al, al])  # compile the kernels
+        base = None
+        for n in args.sizes:
+            cases = [encounter(rng, n) for _ in range(args.cases)]
+            med, p95, rec = timed(solver, cases, al)
+            sub = cases[: args.baseline_cases]
+            ours = regular_masks(solver, sub, al, lambda dim, *a: dim.masks.__self__._kinematic_side(*a)
+                                 if not dim.instantaneous() else dim._instant_side(*a))
+            base = regular_masks(solver, sub, al, numpy_side)
+            rows.append((mode, n, med * 1e3, p95 * 1e3, rec, args.cases,
+                         f"{ours * 1e3:.2f} / {base * 1e3:.2f} ms ({base / ours:.0f}x)"))
+    print(f"{'bands':<14} {'intruders':>9} {'median ms':>10} {'p95 ms':>8} {'recovery':>9} "
+          f"{'masks compiled / numpy':>30}")
+    for mode, n, med, p95, rec, nc, ratio in rows:
+        print(f"{mode:<14} {n:>9} {med:>10.2f} {p95:>8.2f} {rec:>5}/{nc:<3} {ratio:>30}")
+    one = [r for r in rows if r[0] == "kinematic" and r[1] == 1]
+    if one:
+        print(f"target: 1 intruder, all four dimensions <= 5 ms (kinematic median {one[0][2]:.2f} ms)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,329 @@
+"""Compiled element-wise detectors for the band search (numba ufuncs).
+
+The band search evaluates a detector on arrays of candidate x intruder
+states many times per step; numpy's per-operation overhead dominates at
+those sizes, so the same equations as :mod:`models.wellclear` (DWC,
+WCV_TAUMOD + WCV_TCOA) and a cylinder (DAIDALUS CD3D) are compiled here as
+broadcasting ufuncs.  Every function takes the relative state
+(own - intruder) at t = 0 and the volume, and answers for the window
+[B, T]:
+
+* ``*_violation``   -- inside the volume at t = 0;
+* ``*_conflict``    -- a loss of the volume within [B, T] (DAIDALUS
+  ``LossData.conflict``: time_in < time_out, not almost equal);
+* ``*_cd``          -- DAIDALUS ``CD_future_traj`` from manoeuvre time tsk:
+  T clipped to the lookahead, false when tsk > T or B > T, the window
+  [max(B, tsk), T], a degenerate window tested as a violation at its start.
+
+``tests/test_bands_kernels.py`` checks them against the numpy model.
+"""
+from __future__ import annotations
+
+import math
+
+import numba as nb
+import numpy as np
+
+_ULPS = 16348.0
+
+
+@nb.njit(cache=True)
+def almost_equals(a, b):
+    """a ~= b within 16348 units in the last place (DAIDALUS PRECISION13)."""
+    if a == b:
+        return True
+    if (a == 0.0 or b == 0.0) and abs(a) < 1e-13 and abs(b) < 1e-13:
+        return True
+    if not (math.isfinite(a) and math.isfinite(b)) or (a < 0.0) != (b < 0.0):
+        return False
+    m, e = math.frexp(max(abs(a), abs(b)))
+    return abs(a - b) <= _ULPS * math.ldexp(1.0, e - 53)
+
+
+@nb.njit(cache=True)
+def _h_violation(sx, sy, vx, vy, dthr, tthr):
+    if math.hypot(sx, sy) <= dthr:
+        return True
+    sdotv = sx * vx + sy * vy
+    if sdotv >= 0.0:
+        return False
+    tm = (dthr * dthr - (sx * sx + sy * sy)) / sdotv
+    vv = vx * vx + vy * vy
+    t = -sdotv / vv if vv != 0.0 else 0.0
+    return math.hypot(sx + t * vx, sy + t * vy) <= dthr and 0.0 <= tm <= tthr
+
+
+@nb.njit(cache=True)
+def _v_violation(sz, vz, zthr, tcoa):
+    if abs(sz) <= zthr:
+        return True
+    if almost_equals(vz, 0.0):
+        return False
+    return sz * vz <= 0.0 and -sz / vz <= tcoa
+
+
+@nb.njit(cache=True)
+def _wcv_interval(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
+    """(time_in, time_out) of the loss within [B, T]; empty is (T, B)."""
+    # vertical
+    if almost_equals(vz, 0.0):
+        if abs(sz) <= zthr:
+            v_in, v_out = B, T
+        else:
+            return T, B
+    else:
+        act_h = max(zthr, abs(vz) * tcoa)
+        sign = 1.0 if vz >= 0.0 else -1.0
+        t_entry = (-sign * act_h - sz) / vz
+        t_exit = (sign * zthr - sz) / vz
+        if T < t_entry or t_exit < B:
+            return T, B
+        v_in, v_out = max(B, t_entry), min(T, t_exit)
+    if v_in > v_out:
+        return T, B
+    stx, sty = sx + v_in * vx, sy + v_in * vy
+    if almost_equals(v_in, v_out):
+        if _h_violation(stx, sty, vx, vy, dthr, tthr):
+            return v_in, v_out
+        return T, B
+    # horizontal within [0, v_out - v_in] from the vertical entry
+    Th = v_out - v_in
+    sqs = stx * stx + sty * sty
+    sdotv = stx * vx + sty * vy
+    sq_d = dthr * dthr
+    a = vx * vx + vy * vy
+    cross = stx * vy - sty * vx
+    delta = sq_d * a - cross * cross
+    t_exit_h = (-sdotv + math.sqrt(delta)) / a if (delta >= 0.0 and a != 0.0) else math.nan
+    if almost_equals(a, 0.0) and sqs <= sq_d:
+        return v_in, v_in + Th
+    if sqs <= sq_d:
+        return v_in, v_in + min(Th, t_exit_h)
+    b = 2.0 * sdotv + tthr * a
+    c = sqs + tthr * sdotv - sq_d
+    discr = b * b - 4.0 * a * c
+    if sdotv < 0.0 and discr >= 0.0 and delta >= 0.0:
+        t_ent = (-b - math.sqrt(max(discr, 0.0))) / (2.0 * a) if a != 0.0 else math.inf
+        if t_ent <= Th:
+            return v_in + max(0.0, t_ent), v_in + min(Th, t_exit_h)
+    return T, B
+
+
+@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
+def wcv_violation(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa):
+    return _h_violation(sx, sy, vx, vy, dthr, tthr) and _v_violation(sz, vz, zthr, tcoa)
+
+
+@nb.njit(cache=True)
+def _wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
+    t_in, t_out = _wcv_interval(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T)
+    return t_in < t_out and not almost_equals(t_in, t_out)
+
+
+@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
+def wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
+    return _wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T)
+
+
+@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
+def wcv_cd(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T, tsk, lookahead):
+    T = min(T, lookahead)
+    if tsk > T or B > T:
+        return False
+    lo = max(B, tsk)
+    if almost_equals(lo, T):
+        return (_h_violation(sx + lo * vx, sy + lo * vy, vx, vy, dthr, tthr)
+                and _v_violation(sz + lo * vz, vz, zthr, tcoa))
+    return _wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, lo, T)
+
+
+@nb.njit(cache=True)
+def _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T):
+    a = vx * vx + vy * vy
+    b = sx * vx + sy * vy
+    c = sx * sx + sy * sy - D * D
+    if a > 0.0:
+        disc = b * b - a * c
+        if disc <= 0.0:
+            return False
+        r = math.sqrt(disc)
+        h_in, h_out = (-b - r) / a, (-b + r) / a
+    elif c < 0.0:
+        h_in, h_out = -math.inf, math.inf
+    else:
+        return False
+    if vz != 0.0:
+        z1, z2 = (-H - sz) / vz, (H - sz) / vz
+        v_in, v_out = min(z1, z2), max(z1, z2)
+    elif abs(sz) < H:
+        v_in, v_out = -math.inf, math.inf
+    else:
+        return False
+    return max(h_in, v_in, B) < min(h_out, v_out, T)
+
+
+@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
+def cyl_violation(sx, sy, sz, vx, vy, vz, D, H):
+    return sx * sx + sy * sy < D * D and abs(sz) < H
+
+
+@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
+def cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T):
+    return _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T)
+
+
+@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
+def cyl_cd(sx, sy, sz, vx, vy, vz, D, H, B, T, tsk, lookahead):
+    T = min(T, lookahead)
+    if tsk > T or B > T:
+        return False
+    lo = max(B, tsk)
+    if almost_equals(lo, T):
+        x, y, z = sx + lo * vx, sy + lo * vy, sz + lo * vz
+        return x * x + y * y < D * D and abs(z) < H
+    return _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, lo, T)
+
+
+# --------------------------------------------------------------------------
+# whole green-mask loops (one call per side / dimension): detectors by kind,
+# 0 = DWC volume with per-intruder rows (dthr, zthr, tthr, tcoa), 1 = cylinder (D, H)
+
+
+@nb.njit(cache=True)
+def _det_violation(kind, p, n, sx, sy, sz, vx, vy, vz):
+    q = p[min(n, p.shape[0] - 1)]
+    if kind == 0:
+        return _h_violation(sx, sy, vx, vy, q[0], q[2]) and _v_violation(sz, vz, q[1], q[3])
+    return sx * sx + sy * sy < q[0] * q[0] and abs(sz) < q[1]
+
+
+@nb.njit(cache=True)
+def _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, B, T):
+    q = p[min(n, p.shape[0] - 1)]
+    if kind == 0:
+        return _wcv_conflict(sx, sy, sz, vx, vy, vz, q[0], q[1], q[2], q[3], B, T)
+    return _cyl_conflict(sx, sy, sz, vx, vy, vz, q[0], q[1], B, T)
+
+
+@nb.njit(cache=True)
+def _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
+    T = min(T, lookahead)
+    if tsk > T or B > T:
+        return False
+    lo = max(B, tsk)
+    if almost_equals(lo, T):
+        return _det_violation(kind, p, n, sx + lo * vx, sy + lo * vy, sz + lo * vz, vx, vy, vz)
+    return _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, lo, T)
+
+
+@nb.njit(cache=True)
+def _red_from(kind, p, rkind, rp, has_rec, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
+    """Negation of DAIDALUS no_CD_future_traj: the conflict volume over [max(B, tsk), T] or,
+    with a recovery volume, that one over [tsk, B]."""
+    if _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
+        return True
+    return has_rec and _det_cd(rkind, rp, n, sx, sy, sz, vx, vy, vz, 0.0, B, tsk, lookahead)
+
+
+@nb.njit(cache=True)
+def kinematic_side(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
+    """Green candidates (N, K) of one manoeuvre side and whether any candidate is red (N,).
+
+    Candidate k is flown for t[k]; from there the state (sat[k], vel[k]) is
+    projected linearly (sat is back-projected to t = 0) over [max(B, t_k), T + t_k];
+    a loss on the path itself -- on [t_k, t_k + ts] for any sample up to k --
+    closes the rest of the side.
+    """
+    K, N = t.shape[0], si.shape[0]
+    green = np.zeros((N, K), dtype=np.bool_)
+    red_any = np.zeros(N, dtype=np.bool_)
+    for n in range(N):
+        first_los = K
+        for k in range(K):
+            tk = t[k]
+            if tk >= lookahead:
+                break
+            sx, sy, sz = sat[k, 0] - si[n, 0], sat[k, 1] - si[n, 1], sat[k, 2] - si[n, 2]
+            vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
+            los = tk >= B and _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, tk, tk + ts)
+            if not los and has_rec and tk <= B:
+                los = _det_conflict(rkind, rp, n, sx, sy, sz, vx, vy, vz, tk, min(tk + ts, B))
+            if los:
+                first_los = k
+                break
+        for k in range(K):
+            tk = t[k]
+            sx, sy, sz = sat[k, 0] - si[n, 0], sat[k, 1] - si[n, 1], sat[k, 2] - si[n, 2]
+            vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
+            red = _red_from(kind, p, rkind, rp, has_rec, n, sx, sy, sz, vx, vy, vz, B, T[n] + tk, tk, lookahead)
+            red_any[n] |= red
+            green[n, k] = k < first_los and not red
+    return green, red_any
+
+
+@nb.njit(cache=True)
+def instant_side(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
+    """Green candidates (N, K) of instantaneous velocity changes vel[k] from pos."""
+    K, N = vel.shape[0], si.shape[0]
+    green = np.zeros((N, K), dtype=np.bool_)
+    red_any = np.zeros(N, dtype=np.bool_)
+    for n in range(N):
+        for k in range(K):
+            red = _red_from(kind, p, rkind, rp, has_rec, n, pos[k, 0] - si[n, 0], pos[k, 1] - si[n, 1],
+                            pos[k, 2] - si[n, 2], vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1],
+                            vel[k, 2] - vi[n, 2], B, T[n], 0.0, lookahead)
+            red_any[n] |= red
+            green[n, k] = not red
+    return green, red_any
+
+
+@nb.njit(cache=True)
+def altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
+                     rkind, rp, has_rec, lookahead):
+    """Green level-out targets (N, J): no loss at the whole-second samples of both acceleration
+    phases (each on [t_i, t_i + 1]), none on the constant-rate phase from t1 to
+    min(T + t1, t2), none level at the target from t3 + 1 s (horizon T + that time)."""
+    J, M, N = ts.shape[0], ts.shape[1], si.shape[0]
+    green = np.zeros((N, J), dtype=np.bool_)
+    red_any = np.zeros(N, dtype=np.bool_)
+    for n in range(N):
+        for j in range(J):
+            red = False
+            if ok[j]:
+                for m in range(M):
+                    if not used[j, m]:
+                        continue
+                    tt = ts[j, m]
+                    if tt >= lookahead:
+                        continue
+                    vx, vy, vz = vel[j, m, 0] - vi[n, 0], vel[j, m, 1] - vi[n, 1], vel[j, m, 2] - vi[n, 2]
+                    sx = pos[j, m, 0] - (si[n, 0] + tt * vi[n, 0]) - tt * vx
+                    sy = pos[j, m, 1] - (si[n, 1] + tt * vi[n, 1]) - tt * vy
+                    sz = pos[j, m, 2] - (si[n, 2] + tt * vi[n, 2]) - tt * vz
+                    if tt >= B and _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, tt, tt + 1.0):
+                        red = True
+                        break
+                    if has_rec and tt <= B and _det_conflict(rkind, rp, n, sx, sy, sz, vx, vy, vz, tt,
+                                                            min(tt + 1.0, B)):
+                        red = True
+                        break
+                if not red:
+                    t1k = max(t1[j], 0.0)
+                    vx, vy, vz = v1[j, 0] - vi[n, 0], v1[j, 1] - vi[n, 1], v1[j, 2] - vi[n, 2]
+                    sx = p1[j, 0] - t1[j] * v1[j, 0] - si[n, 0]
+                    sy = p1[j, 1] - t1[j] * v1[j, 1] - si[n, 1]
+                    sz = p1[j, 2] - t1[j] * v1[j, 2] - si[n, 2]
+                    if t2[j] >= B and _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, min(T[n] + t1k, t2[j]),
+                                              t1k, lookahead):
+                        red = True
+                    elif has_rec and t2[j] >= 0.0 and _det_cd(rkind, rp, n, sx, sy, sz, vx, vy, vz, 0.0,
+                                                              min(B, t2[j]), t1k, lookahead):
+                        red = True
+            if not red:
+                t_end = max(t3[j] + 1.0, 0.0) if ok[j] else 0.0
+                red = _red_from(kind, p, rkind, rp, has_rec, n, lpos[j, 0] - si[n, 0], lpos[j, 1] - si[n, 1],
+                                lpos[j, 2] - si[n, 2], lvel[j, 0] - vi[n, 0], lvel[j, 1] - vi[n, 1],
+                                lvel[j, 2] - vi[n, 2], B, T[n] + t_end, t_end, lookahead)
+            red_any[n] |= red
+            green[n, j] = not red
+    return green, red_any
