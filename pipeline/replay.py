@@ -39,7 +39,7 @@ from pipeline.errors import ConfigError, UserError, one_line
 
 CONF = Path(__file__).resolve().parent.parent / "conf"
 DEFAULT_DETECTOR = CONF / "detector" / "do365.yaml"
-DEFAULT_BANDS = CONF / "solver" / "daidalus_bands.yaml"
+DEFAULT_BANDS = CONF / "solver" / "daidalus_bands.yaml"  # = schema_daa.DEFAULT_BANDS
 DEFAULT_TCAS = CONF / "solver" / "tcas2.yaml"
 
 

@@ -40,11 +40,30 @@ def run_air(cfg: schema.Config, run_dir: Path) -> list[Path]:
     log.info("[detect] %s: %d pair-steps evaluated, max WCS %d", cfg.detector.name, det.n_candidates,
              int(det.wcs.max()) if det.wcs.size else 0)
     files = results.write(run_dir, sim, det)
+    snap = None
+    if cfg.detector.kind == schema.DetectorKind.dwc:
+        from pipeline import schema_daa
+        from stages.air import bands as abands
+
+        conf = cfg.solver if isinstance(cfg.solver, schema_daa.BandsConf) else schema_daa.load(
+            schema_daa.DEFAULT_BANDS, schema_daa.BandsConf, schema_daa.validate_bands)
+        snap = cache.run_stage(mem, "bands", abands.run, sim, det.wcs, cfg.detector, conf, cfg.plot.bands_time_s)
+        if snap is not None:
+            from pipeline import bands_table
+
+            files += [io.write_text(run_dir / "results" / "bands.csv", bands_table.to_csv_text(snap.bands)),
+                      io.write_text(run_dir / "results" / "resolutions.csv",
+                                    bands_table.to_csv_text(snap.resolutions))]
+            log.info("[bands] ownship at t = %.0f s: %d intervals over 4 dimensions", snap.time_s, len(snap.bands))
     files += tables.config_tables(cfg, run_dir / "tables")
     if cfg.plot.enabled:
         t0 = time.perf_counter()
-        files += plot.run(sim, det, cfg.scenario.name, cfg.scenario.title or cfg.scenario.name,
-                          run_dir / "figures", cfg.plot.dpi)
+        title = cfg.scenario.title or cfg.scenario.name
+        files += plot.run(sim, det, cfg.scenario.name, title, run_dir / "figures", cfg.plot.dpi)
+        if snap is not None:
+            files.append(plot.bands_figure(snap.bands, snap.resolutions,
+                                           f"{title}: ownship bands at t = {snap.time_s:.0f} s",
+                                           run_dir / "figures" / f"{cfg.scenario.name}_bands.png", cfg.plot.dpi))
         log.info("[plot] %.3f s", time.perf_counter() - t0)
     return files
 

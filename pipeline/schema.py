@@ -167,6 +167,7 @@ class CacheConf:
 class PlotConf:
     enabled: bool = True
     dpi: int = 120
+    bands_time_s: Optional[float] = None  # air runs: bands at this time (default: first corrective alert)
 
 
 @dataclass

@@ -14,6 +14,9 @@ from models.tcas import RALogic, SensitivityLevel, TCASTable
 from pipeline.checks import expect, non_negative, positive
 
 REGIONS = ("NEAR", "MID", "FAR")
+_CONF = __import__("pathlib").Path(__file__).resolve().parent.parent / "conf" / "solver"
+DEFAULT_BANDS = _CONF / "daidalus_bands.yaml"
+DEFAULT_TCAS = _CONF / "tcas2.yaml"
 
 
 @dataclass

@@ -52,9 +52,43 @@ def thesis_waypoints(sc: schema.ScenarioConf) -> pd.DataFrame:
     ])
 
 
+def thesis_table02(t) -> pd.DataFrame:
+    """Table 2: TCAS II sensitivity levels (TA and RA thresholds, ALIM, the RA HMD filter)."""
+    rows, lower = [], None
+    for lv in t.levels:
+        rows.append({"sl": lv.sl, "own_alt_ft": (f"<= {lv.alt_max_ft:g}" if lower is None else
+                                                 f"{lower:g}-{lv.alt_max_ft:g}" if lv.alt_max_ft != float("inf")
+                                                 else f"> {lower:g}"),
+                     "tau_ta_s": lv.tau_ta_s, "tau_ra_s": lv.tau_ra_s or None,
+                     "dmod_ta_nmi": lv.dmod_ta_nmi, "dmod_ra_nmi": lv.dmod_ra_nmi or None,
+                     "zthr_ta_ft": lv.zthr_ta_ft, "zthr_ra_ft": lv.zthr_ra_ft or None,
+                     "alim_ft": lv.alim_ft or None, "hmd_ra_ft": lv.hmd_ra_ft or None})
+        lower = lv.alt_max_ft
+    return pd.DataFrame(rows)
+
+
+def thesis_table03(t) -> pd.DataFrame:
+    """Table 3: the RA types the TCAS II logic issues, with vertical-speed limits and pilot response."""
+    from models.tcas import ra_types
+    from pipeline.schema_daa import ra_logic_of
+
+    frame = pd.DataFrame(ra_types(ra_logic_of(t)))
+    frame["vs_limit_fpm"] = frame.vs_limit_fpm.round(0) + 0.0
+    frame["type"] = frame.corrective.map({True: "corrective", False: "preventive"})
+    return frame[["ra", "sense", "vs_limit_fpm", "type", "pilot_delay_s", "accel_g"]]
+
+
 def config_tables(cfg: schema.Config, folder: Path) -> list[Path]:
     """Every table that comes straight from the composed config."""
+    from pipeline import schema_daa
+
     out = []
+    tcas_conf = cfg.solver if isinstance(cfg.solver, schema_daa.TCASConf) else schema_daa.load(
+        schema_daa.DEFAULT_TCAS, schema_daa.TCASConf, schema_daa.validate_tcas)
+    out += write_table(thesis_table02(tcas_conf), folder, "thesis", 2, "tcas_sensitivity_levels",
+                       "Table 2: TCAS II sensitivity levels and thresholds")
+    out += write_table(thesis_table03(tcas_conf), folder, "thesis", 3, "tcas_ra_types",
+                       "Table 3: TCAS II resolution advisories")
     if cfg.detector.kind == schema.DetectorKind.dwc:
         out += write_table(thesis_table01(cfg.detector), folder, "thesis", 1, "wcs_thresholds",
                            "Table 1: DO-365 DWC alert thresholds and Well Clear Scores")

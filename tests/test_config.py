@@ -26,6 +26,13 @@ def test_composed_config_snapshot(name, data_regression):
     data_regression.check(data)
 
 
+@pytest.mark.parametrize("solver", ["daidalus_bands", "tcas2"])
+def test_air_solver_config_snapshot(solver, data_regression):
+    built = app.to_schema(composed([f"solver={solver}"]))
+    data = OmegaConf.to_container(OmegaConf.structured(built.solver), resolve=True, enum_to_str=True)
+    data_regression.check(data)
+
+
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_scenarios_hold_the_thesis_waypoints(name):
     """Spot values from SPEC A8 (Tables 4-12), transcribed independently of the YAML."""
@@ -65,6 +72,11 @@ BAD = [
      ["scenario.aircraft[1].waypoints", "at least two waypoints"]),
     (["vehicle.openap_type=x999"], ["vehicle.openap_type", "x999", "b788"]),
     (["detector.neighbours.method=quadtree"], ["detector.neighbours.method", "quadtree", "reach"]),
+    (["solver=tcas2", "solver.levels.2.alt_max_ft=500"], ["solver.levels[2].alt_max_ft", "greater than"]),
+    (["solver=tcas2", "solver.ra.rate_fpm=fast"], ["solver.ra.rate_fpm", "fast"]),
+    (["solver=daidalus_bands", "solver.step_hdir_deg=-1"], ["solver.step_hdir_deg", "positive"]),
+    (["solver=daidalus_bands", "+solver.bank_deg=25"], ["solver.bank_deg", "unknown key"]),
+    (["solver=daidalus_bands", "solver.corrective_region=RED"], ["solver.corrective_region", "NEAR, MID, FAR"]),
 ]
 
 

@@ -127,7 +127,7 @@ def bands_figure(bands_rows, res_rows, title: str, path: Path, dpi: int) -> Path
                 ax.plot([np.radians(val)] * 2, [0.6, 1.0], style, color="#3182bd", lw=2)
     ax.set_ylim(0, 1.0)
     ax.set_yticks([])
-    ax.set_title("Track [deg]: ownship arrow, resolutions dashed (right) / dotted (left)", fontsize=9)
+    ax.set_title("Track [deg]: ownship arrow, resolutions dashed (right) / dotted (left)", fontsize=9, pad=16)
     for k, (dim, label) in enumerate(BAR_DIMS):
         bx = fig.add_axes([0.56, 0.70 - 0.27 * k, 0.40, 0.12])
         for r in bands_rows[bands_rows.dimension == dim].itertuples():

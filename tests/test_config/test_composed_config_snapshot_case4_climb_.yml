@@ -100,6 +100,7 @@ detector:
     thesis_cell_nmi: 5.0
   persistence_s: 4.0
 plot:
+  bands_time_s: null
   dpi: 120
   enabled: true
 scenario:

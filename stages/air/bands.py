@@ -1,0 +1,60 @@
+"""bands: DAIDALUS-style guidance bands of the ownship at one step of the run.
+
+The step is the first one at which the ownship's WCS reaches the corrective
+level (or the step nearest ``plot.bands_time_s``); every other live aircraft
+is an intruder, alerted with the detector's alerter.  The bands parameters
+are the composed ``solver`` when it is ``daidalus_bands``, otherwise
+``conf/solver/daidalus_bands.yaml``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+import pandas as pd
+
+from models import bands, bands_kernels, maneuvers, wellclear
+from models import units as u
+from pipeline import bands_table, schema, schema_daa
+from pipeline.daa_input import Encounters
+
+DEPENDS = (bands, bands_kernels, maneuvers, wellclear, u, bands_table, schema, schema_daa)
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    time_s: float
+    bands: pd.DataFrame
+    resolutions: pd.DataFrame
+
+
+def pick_step(t, wcs_own, corrective: int, at_time: Optional[float]) -> Optional[int]:
+    if at_time is not None:
+        return int(np.argmin(np.abs(t - at_time)))
+    hit = np.flatnonzero(wcs_own >= corrective)
+    return int(hit[0]) if hit.size else None
+
+
+def run(sim, wcs, det: schema.DetectorConf, conf: schema_daa.BandsConf, at_time: Optional[float]) -> Optional[Snapshot]:
+    own_i = sim.ownship
+    k = pick_step(sim.traj.t, wcs[:, own_i], det.corrective_level, at_time)
+    if k is None:
+        return None
+    states = sim.traj.stacked()[k]
+    others = [j for j in range(states.shape[0]) if j != own_i and np.isfinite(states[j]).all()]
+    if not others or not np.isfinite(states[own_i]).all():
+        return None
+    n = len(others)
+    enc = Encounters(case_id=np.full(n, f"t={sim.traj.t[k]:.0f}s"), time=np.full(n, float(sim.traj.t[k])),
+                     ownship=np.full(n, sim.traj.ids[own_i]), traffic=np.array([sim.traj.ids[j] for j in others]),
+                     alerter=np.full(n, det.alerter_index), own=np.repeat(states[own_i][None, :], n, axis=0),
+                     intr=states[others])
+    al = schema.alerter_of(det)
+    s = tuple(enc.own[:, c] - enc.intr[:, c] for c in range(3))
+    v = tuple(enc.own[:, c] - enc.intr[:, c] for c in range(3, 6))
+    levels = wellclear.evaluate(s, v, al).alert_level
+    solver = bands.BandsSolver(schema_daa.bands_params_of(conf))
+    b, r = bands_table.bands_frames(enc, [al] * n, solver, "kinematic" if conf.kinematic else "instantaneous",
+                                    dwc_levels=levels)
+    return Snapshot(time_s=float(sim.traj.t[k]), bands=b, resolutions=r)
