@@ -43,3 +43,27 @@ def test_table_names_follow_the_convention():
     assert tables.table_stem("groundrisk", 4, "path_risk") == "groundrisk_table04_path_risk"
     with pytest.raises(ValueError):
         tables.table_stem("paper", 1, "x")
+
+
+def test_table02_holds_spec_table2(dataframe_regression):
+    t = tables.thesis_table02(cfg_for("solver=tcas2").solver)
+    by_sl = t.set_index("sl")
+    # SPEC A4 Table 2, transcribed independently of the YAML: SL -> tau TA/RA, DMOD TA/RA, ZTHR TA/RA, ALIM
+    spec = {3: (25, 15, 0.33, 0.20, 850, 600, 300), 4: (30, 20, 0.48, 0.35, 850, 600, 300),
+            5: (40, 25, 0.75, 0.55, 850, 600, 350), 6: (45, 30, 1.00, 0.80, 850, 600, 400),
+            7: (48, 35, 1.30, 1.10, 850, 700, 600), 8: (48, 35, 1.30, 1.10, 1200, 800, 700)}
+    for sl, row in spec.items():
+        r = by_sl.loc[sl]
+        assert (r.tau_ta_s, r.tau_ra_s, r.dmod_ta_nmi, r.dmod_ra_nmi, r.zthr_ta_ft, r.zthr_ra_ft, r.alim_ft) == row
+    assert by_sl.loc[2, "tau_ta_s"] == 20 and pd.isna(by_sl.loc[2, "tau_ra_s"])  # no RA below 1000 ft
+    dataframe_regression.check(t.astype({"own_alt_ft": str}), default_tolerance=dict(atol=1e-9))
+
+
+def test_table03_lists_the_ra_types(dataframe_regression):
+    t = tables.thesis_table03(cfg_for("solver=tcas2").solver)
+    assert {"Climb", "Descend", "Do Not Climb", "Do Not Descend", "Level Off", "Increase Climb",
+            "Reversal Climb"} <= set(t.ra)
+    assert set(t[t.type == "preventive"].ra) >= {"Do Not Climb", "Do Not Descend", "Maintain Climb"}
+    limits = sorted(t[t.ra.str.startswith("Do Not Descend")].vs_limit_fpm)
+    assert limits == [-2000, -1000, -500, 0]  # SPEC Table 3: limits 0/500/1000/2000 fpm
+    dataframe_regression.check(t, default_tolerance=dict(atol=1e-9))
