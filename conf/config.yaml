@@ -6,8 +6,14 @@ defaults:
   - vehicle: b788
   - detector: do365
   - solver: null
+  - cost: thesis
   - _self_
   - experiment: null
+
+recover:               # return to the route after a resolution (SPEC A6)
+  step_s: 5.0          # return-time search step around the CPA
+  max_steps: 24        # search bound in each direction
+  rejoin_ahead_s: 60.0 # the rejoin waypoint is the route position this long after the return starts
 
 cache:
   enabled: true

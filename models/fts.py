@@ -27,6 +27,7 @@ class Trajectories:
     trk: np.ndarray
     tas: np.ndarray
     vs: np.ndarray
+    wp: np.ndarray = None  # (T, n) active waypoint index after each step
 
     @property
     def active(self):
@@ -68,10 +69,12 @@ def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t
     alive = np.ones(n, dtype=bool)
     steps = int(np.floor(t_max / dt + 1e-9))
     rec = {k: np.full((steps + 1, n), np.nan) for k in ("x", "y", "h", "trk", "tas", "vs")}
+    wps = np.zeros((steps + 1, n), dtype=np.int64)
 
     def record(i):
         for k in rec:
             rec[k][i] = np.where(alive, getattr(state, k), np.nan)
+        wps[i] = wp
 
     record(0)
     last = 0
@@ -86,7 +89,13 @@ def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t
         record(i)
         last = i
     t = np.arange(last + 1) * dt
-    return Trajectories(t=t, ids=tuple(ids), **{k: v[: last + 1] for k, v in rec.items()})
+    return Trajectories(t=t, ids=tuple(ids), wp=wps[: last + 1], **{k: v[: last + 1] for k, v in rec.items()})
+
+
+def envelope(perf: Performance):
+    """h (array) -> (TAS min, TAS max) of one aircraft type's envelope."""
+    table = _speed_table(perf)
+    return lambda h: _speed_bounds([(table, np.ones(len(h), dtype=bool))], h)
 
 
 _TABLE_H = np.arange(-1000.0, 20000.0, 10.0)  # m

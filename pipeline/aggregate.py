@@ -17,24 +17,54 @@ import pandas as pd
 from pipeline import io
 
 
-def aggregate(sweep: Path, table: str) -> Path:
+def _overrides(run: Path) -> dict:
+    """The job's command-line overrides (Hydra's .hydra/overrides.yaml) as columns."""
+    f = run / ".hydra" / "overrides.yaml"
+    if not f.is_file():
+        return {}
+    from omegaconf import OmegaConf
+
+    out = {}
+    for item in OmegaConf.load(f):
+        key, _, value = str(item).partition("=")
+        out[key.lstrip("+~")] = value
+    return out
+
+
+def aggregate(sweep: Path, table: str, out_name: str | None = None) -> Path:
     sweep = Path(sweep)
     frames = []
-    for run in sorted(p for p in sweep.iterdir() if p.is_dir()):
+    for run in sorted(p for p in sweep.iterdir() if p.is_dir() and not p.name.startswith(".")):
         f = run / table
+        extra = {"run": run.name, **_overrides(run)}
         if (run / "manifest.json").is_file() and f.is_file():
-            frames.append(pd.read_csv(f).assign(run=run.name))
+            frames.append(pd.read_csv(f).assign(**extra))
         else:
-            log = next(run.glob("*.log"), None)
             err = "no manifest (run failed or unfinished)"
-            if log is not None:
-                lines = [ln for ln in log.read_text().splitlines() if "error" in ln.lower()]
-                err = lines[-1] if lines else err
-            frames.append(pd.DataFrame([{"run": run.name, "error": err}]))
+            if (run / "error.txt").is_file():
+                err = (run / "error.txt").read_text().strip()
+            else:
+                log = next(run.glob("*.log"), None)
+                if log is not None:
+                    lines = [ln for ln in log.read_text().splitlines() if "error" in ln.lower()]
+                    err = lines[-1] if lines else err
+            frames.append(pd.DataFrame([{**extra, "error": err}]))
     if not frames:
         raise SystemExit(f"error: {sweep}: no run dirs found")
-    out = sweep / Path(table).name
+    out = sweep / (out_name or Path(table).name)
     return io.write_csv(out, pd.concat(frames, ignore_index=True))
+
+
+class SweepSummary:
+    """Hydra callback: aggregate the sweep's tables when the multirun ends."""
+
+    def __init__(self, table: str, out: str):
+        self.table, self.out = table, out
+
+    def on_multirun_end(self, config, **kwargs) -> None:
+        sweep = Path(config.hydra.sweep.dir)
+        if sweep.is_dir():
+            print(f"summary: {aggregate(sweep, self.table, self.out)}")
 
 
 def main(argv=None) -> int:

@@ -37,16 +37,24 @@ def _run_dir() -> Path:
     return Path(HydraConfig.get().runtime.output_dir)
 
 
+def _multirun() -> bool:
+    from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
+
+    return HydraConfig.get().mode == RunMode.MULTIRUN
+
+
 def execute(cfg: DictConfig) -> str:
     run_dir = _run_dir()
     try:
         obj = to_schema(cfg)
-    except UserError as exc:
-        _discard(run_dir)
-        fail(exc)
-    try:
         manifest = pipeline_run.run(obj, run_dir)
     except UserError as exc:
+        if _multirun():  # one failed job of a sweep: a row with its error, the sweep goes on
+            sys.stderr.write(f"error: {one_line(str(exc))}\n")
+            run_dir.mkdir(parents=True, exist_ok=True)
+            (run_dir / "error.txt").write_text(one_line(str(exc)) + "\n")
+            return str(run_dir)
         _discard(run_dir)
         fail(exc)
     print(f"results: {run_dir / 'results'}")

@@ -56,6 +56,10 @@ def run_air(cfg: schema.Config, run_dir: Path) -> list[Path]:
                                     bands_table.to_csv_text(snap.resolutions))]
             log.info("[bands] ownship at t = %.0f s: %d intervals over 4 dimensions", snap.time_s, len(snap.bands))
     files += tables.config_tables(cfg, run_dir / "tables")
+    outcome = None
+    if cfg.solver is not None:
+        outcome = _resolve_air(cfg, mem, sim, det, run_dir)
+        files += outcome["files"]
     if cfg.plot.enabled:
         t0 = time.perf_counter()
         title = cfg.scenario.title or cfg.scenario.name
@@ -64,8 +68,53 @@ def run_air(cfg: schema.Config, run_dir: Path) -> list[Path]:
             files.append(plot.bands_figure(snap.bands, snap.resolutions,
                                            f"{title}: ownship bands at t = {snap.time_s:.0f} s",
                                            run_dir / "figures" / f"{cfg.scenario.name}_bands.png", cfg.plot.dpi))
+        if outcome is not None and outcome["recovered"]:
+            files += plot.resolution_figures(sim, det, outcome, cfg.scenario.name, title, run_dir / "figures",
+                                             cfg.plot.dpi)
         log.info("[plot] %.3f s", time.perf_counter() - t0)
     return files
+
+
+def _resolve_air(cfg: schema.Config, mem, sim, det, run_dir: Path) -> dict:
+    """resolve -> recover -> score for an air run with a solver; the cost tables."""
+    from stages.air import recover as arecover
+    from stages.air import resolve as aresolve
+    from stages.air import score as ascore
+
+    sc = cfg.scenario
+    resolved = cache.run_stage(mem, "resolve", aresolve.run, sim, det.wcs, sc, cfg.vehicle, cfg.detector,
+                               cfg.solver, cfg.cost, cfg.recover)
+    if not resolved.candidates:
+        log.info("[resolve] %s", resolved.reason)
+        return {"files": [], "recovered": (), "resolved": resolved, "costs": None}
+    log.info("[resolve] %d candidates from t = %.0f s (CPA at %.0f s): %s", len(resolved.candidates),
+             resolved.ctx.t_alert, resolved.ctx.t_cpa,
+             ", ".join(f"{c.name} {c.value:.1f}{' (conflict)' if c.conflict else ''}" for c in resolved.candidates))
+    recovered = cache.run_stage(mem, "recover", arecover.run, sim, resolved, sc, cfg.vehicle, cfg.detector,
+                                cfg.cost, cfg.recover)
+    case_key = sc.name.split("_")[0]
+    costs = cache.run_stage(mem, "score", ascore.run, recovered, resolved, case_key, cfg.cost)
+    chosen = costs[costs.chosen].iloc[0]
+    log.info("[score] chosen %s (cost %.4g, return at CPA %+.0f s)", chosen.resolution, chosen.cost,
+             chosen.return_offset_s)
+    files = tables.resolution_tables(costs, recovered, sc, run_dir / "tables")
+    summary = costs.assign(case=sc.name, solver=cfg.solver.name, t_alert_s=resolved.ctx.t_alert,
+                           t_cpa_s=resolved.ctx.t_cpa)
+    files.append(io.write_csv(run_dir / "results" / "resolution_summary.csv", summary))
+    return {"files": files, "recovered": recovered, "resolved": resolved, "costs": costs,
+            "offsets": _offset_wcs(cfg, sim, resolved, recovered, costs)}
+
+
+def _offset_wcs(cfg, sim, resolved, recovered, costs):
+    """The chosen resolution's WCS with its return at CPA, CPA-5 s and CPA-10 s (thesis Figs. 37-38)."""
+    from stages.air import recover as arecover
+
+    name = costs[costs.chosen].resolution.iloc[0]
+    rec = next(r for r in recovered if r.name == name)
+    offsets = [0.0, -cfg.recover.step_s, -2 * cfg.recover.step_s]
+    flight, w = arecover.offset_flights(sim, resolved, rec, cfg.scenario, cfg.vehicle, cfg.detector, cfg.recover,
+                                        offsets)
+    return {"name": name, "offsets": offsets, "t": flight.t, "wcs": w}
 
 
 def run_ground(cfg: schema.Config, run_dir: Path) -> list[Path]:

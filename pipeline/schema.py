@@ -183,6 +183,8 @@ class Config:
     seed: int = 0
     cache: CacheConf = field(default_factory=CacheConf)
     plot: PlotConf = field(default_factory=PlotConf)
+    cost: Any = None  # air resolution: schema_daa.CostConf (group cost/)
+    recover: Any = None  # air resolution: schema_daa.RecoverConf
 
 
 def register() -> None:
@@ -209,6 +211,7 @@ def register() -> None:
 
     cs.store(group="solver", name="schema_bands", node=daa.BandsConf)
     cs.store(group="solver", name="schema_tcas", node=daa.TCASConf)
+    cs.store(group="cost", name="schema_cost", node=daa.CostConf)
 
 
 def _kinds():
@@ -254,6 +257,11 @@ def build(cfg) -> Config:
 
     raw = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
     check_keys({k: v for k, v in raw.items() if k in ("cache", "plot", "seed")}, Config)
+    from pipeline import schema_daa
+
+    for key, cls in (("cost", schema_daa.CostConf), ("recover", schema_daa.RecoverConf)):
+        if isinstance(raw.get(key), dict):
+            check_keys(raw[key], cls, key)
     unknown = sorted(set(raw) - {f.name for f in fields(Config)})
     if unknown:
         raise ConfigError(f"{unknown[0]}: unknown key; allowed keys: {', '.join(f.name for f in fields(Config))}")
@@ -286,6 +294,10 @@ def build(cfg) -> Config:
             solver=groups.get("solver"), seed=int(raw.get("seed", 0)),
             cache=OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(CacheConf), cfg.get("cache") or {})),
             plot=OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(PlotConf), cfg.get("plot") or {})),
+            cost=OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(schema_daa.CostConf),
+                                                     cfg.get("cost") or {})),
+            recover=OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(schema_daa.RecoverConf),
+                                                        cfg.get("recover") or {})),
         )
     except OmegaConfBaseException as exc:
         raise ConfigError(f"{getattr(exc, 'full_key', '')}: {(getattr(exc, 'msg', None) or str(exc)).splitlines()[0]}") from None
@@ -403,6 +415,8 @@ def validate(cfg: Config) -> Config:
                 schema_daa.validate_tcas(cfg.solver)
             else:
                 schema_daa.validate_bands(cfg.solver)
+        schema_daa.validate_cost(cfg.cost)
+        schema_daa.validate_recover(cfg.recover)
     elif isinstance(cfg.scenario, schema_sea.SeaScenarioConf):
         schema_sea.validate(cfg)
     else:

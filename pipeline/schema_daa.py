@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import List
+from typing import Dict, List
 
 from omegaconf import MISSING
 
@@ -17,6 +17,17 @@ REGIONS = ("NEAR", "MID", "FAR")
 _CONF = __import__("pathlib").Path(__file__).resolve().parent.parent / "conf" / "solver"
 DEFAULT_BANDS = _CONF / "daidalus_bands.yaml"
 DEFAULT_TCAS = _CONF / "tcas2.yaml"
+
+
+@dataclass
+class StepConf:
+    """How far a still-conflicting resolution is pushed per re-simulation (SPEC A6)."""
+
+    alt_ft: float = 100.0
+    track_deg: float = 1.0
+    gs_kt: float = 5.0
+    vs_fpm: float = 100.0
+    max_steps: int = 40
 
 
 @dataclass
@@ -53,6 +64,7 @@ class BandsConf:
     vertical_nmac_ft: float = 100.0
     recovery_stability_time_s: float = 3.0
     corrective_region: str = "MID"
+    step: StepConf = field(default_factory=StepConf)
 
 
 @dataclass
@@ -90,6 +102,60 @@ class TCASConf:
     hmd_filter: bool = True
     levels: List[SLConf] = field(default_factory=list)
     ra: RAConf = field(default_factory=RAConf)
+    step: StepConf = field(default_factory=StepConf)
+
+
+@dataclass
+class RankConf:
+    """F_rank per resolution (thesis ch. 4 after NASA GRACE; altitude and TCAS ranks are ours)."""
+
+    track_right: float = 0.0
+    track_left: float = 1.0
+    vs_up: float = 2.0
+    vs_down: float = 3.0
+    gs_down: float = 4.0
+    gs_up: float = 5.0
+    alt_up: float = 2.0
+    alt_down: float = 3.0
+    tcas_ra: float = 2.0
+
+
+@dataclass
+class CostConf:
+    name: str = "thesis"
+    w_rank: float = 0.1
+    w_ht: float = 0.5
+    w_wcs: float = 1.0
+    lookahead_s: float = 180.0  # T_lookahead of F_ht
+    conflict_wcs: int = 4  # a flight "still conflicts" when its WCS reaches this score after the alert
+    rank: RankConf = field(default_factory=RankConf)
+    published: Dict[str, Dict[str, float]] = field(default_factory=dict)  # thesis Tables 5-13 costs
+
+
+@dataclass
+class RecoverConf:
+    step_s: float = 5.0  # return-time search step around the CPA
+    max_steps: int = 24  # bound of the search in each direction
+    rejoin_ahead_s: float = 60.0  # rejoin waypoint: the route position this long after the return starts
+
+
+def validate_step(st: StepConf, prefix):
+    for name in ("alt_ft", "track_deg", "gs_kt", "vs_fpm"):
+        positive(f"{prefix}.step.{name}", getattr(st, name))
+    expect(st.max_steps >= 0, f"{prefix}.step.max_steps", st.max_steps, "a count >= 0")
+
+
+def validate_cost(c: CostConf, prefix="cost"):
+    for name in ("w_rank", "w_ht", "w_wcs"):
+        non_negative(f"{prefix}.{name}", getattr(c, name))
+    positive(f"{prefix}.lookahead_s", c.lookahead_s)
+    expect(1 <= c.conflict_wcs <= 4, f"{prefix}.conflict_wcs", c.conflict_wcs, "a WCS in 1..4")
+
+
+def validate_recover(r: RecoverConf, prefix="recover"):
+    positive(f"{prefix}.step_s", r.step_s)
+    non_negative(f"{prefix}.rejoin_ahead_s", r.rejoin_ahead_s)
+    expect(r.max_steps >= 0, f"{prefix}.max_steps", r.max_steps, "a count >= 0")
 
 
 def validate_bands(b: BandsConf, prefix="solver"):
@@ -109,6 +175,7 @@ def validate_bands(b: BandsConf, prefix="solver"):
     expect(0 <= b.ca_factor < 1, f"{prefix}.ca_factor", b.ca_factor, "a value in [0, 1)")
     expect(b.corrective_region in REGIONS, f"{prefix}.corrective_region", b.corrective_region,
            "one of NEAR, MID, FAR")
+    validate_step(b.step, prefix)
 
 
 def validate_tcas(t: TCASConf, prefix="solver"):
@@ -132,6 +199,7 @@ def validate_tcas(t: TCASConf, prefix="solver"):
     expect(all(x >= 0 for x in r.limits_fpm) and list(r.limits_fpm) == sorted(r.limits_fpm, reverse=True),
            f"{prefix}.ra.limits_fpm", list(r.limits_fpm), "non-negative limits, weakest (largest) first")
     expect(r.max_reversals >= 0, f"{prefix}.ra.max_reversals", r.max_reversals, "a count >= 0")
+    validate_step(t.step, prefix)
 
 
 def bands_params_of(b: BandsConf, kinematic=None) -> BandsParams:

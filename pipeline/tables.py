@@ -180,3 +180,18 @@ def ship_tables(cfg, rmse: pd.DataFrame, folder: Path) -> list[Path]:
     out += write_table(t4, folder, "ship", 4, "pdaf_rmse", "Table 4: PDAF RMSE over seeds, beside the paper's single run")
     out += write_table(t5, folder, "ship", 5, "simulation_parameters", "Table 5: simulation parameters")
     return out
+
+
+def resolution_tables(costs: pd.DataFrame, recovered, sc, folder: Path) -> list[Path]:
+    """Tables 5, 7, 9, 11, 13 (cost per resolution) and the return-time search of each resolution."""
+    out = []
+    case = sc.name.split("_")[0]
+    number = (sc.table_number or 0) + 1
+    cols = [c for c in costs.columns if c != "conflict"]
+    out += write_table(costs[cols], folder, "thesis", number, f"{case}_costs",
+                       f"Table {number}: {sc.title}, cost of each resolution (ours beside the thesis')")
+    rows = [{"resolution": r.name, "return_offset_s": off, "conflict": conf, "max_wcs": mw}
+            for r in recovered for off, conf, mw in r.tried]
+    frame = pd.DataFrame(rows, columns=["resolution", "return_offset_s", "conflict", "max_wcs"])
+    out.append(io.write_csv(Path(folder) / f"thesis_recovery_search_{case}.csv", frame))
+    return out

@@ -159,3 +159,84 @@ def run(sim, det, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
     trajectory_map(sim, det, title, paths[0], dpi)
     wcs_timeseries(sim, det, title, paths[1], dpi)
     return paths
+
+
+RES_COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#ff7f0e"]
+
+
+def resolution_figures(sim, det, outcome, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
+    """Resolutions' trajectories with their recovery (map), WCS(t) per resolution against the
+    nominal, the chosen trajectory, and the chosen one's WCS with earlier returns."""
+    folder = Path(folder)
+    recovered, costs, resolved = outcome["recovered"], outcome["costs"], outcome["resolved"]
+    chosen = costs[costs.chosen].resolution.iloc[0]
+    own = sim.ownship
+    t = sim.traj.t
+    paths = []
+    # map of every resolution
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5.6))
+    for ax, only in zip(axes, (None, chosen)):
+        for j in range(len(sim.traj.ids)):
+            style = "-" if j == own else "--"
+            ax.plot(sim.traj.x[:, j] / u.NMI, sim.traj.y[:, j] / u.NMI, style, color="#444444" if j == own
+                    else "#d62728", lw=1.2, label=f"{sim.traj.ids[j]} nominal")
+        for c, r in enumerate(recovered):
+            if only is not None and r.name != only:
+                continue
+            ok = np.isfinite(r.states[:, 0])
+            ax.plot(r.states[ok, 0] / u.NMI, r.states[ok, 1] / u.NMI, color=RES_COLOURS[c % len(RES_COLOURS)],
+                    lw=1.6, label=f"{r.name} ({r.value:.0f}), return CPA{r.return_offset_s:+.0f} s")
+            kr = np.searchsorted(r.t, r.t_return)
+            if kr < len(r.t) and ok[kr]:
+                ax.plot(r.states[kr, 0] / u.NMI, r.states[kr, 1] / u.NMI, "o", color=RES_COLOURS[c % len(RES_COLOURS)],
+                        ms=4)
+        ka = resolved.ctx.k_alert
+        ax.plot(sim.traj.x[ka, own] / u.NMI, sim.traj.y[ka, own] / u.NMI, "k^", ms=7, label="manoeuvre start")
+        win = (t >= resolved.ctx.t_alert - 60) & (t <= resolved.ctx.t_cpa + 120)  # zoom on the encounter
+        xs = np.concatenate([sim.traj.x[win].ravel()] + [r.states[(r.t <= resolved.ctx.t_cpa + 120), 0]
+                                                         for r in recovered]) / u.NMI
+        ys = np.concatenate([sim.traj.y[win].ravel()] + [r.states[(r.t <= resolved.ctx.t_cpa + 120), 1]
+                                                         for r in recovered]) / u.NMI
+        if np.isfinite(xs).any():
+            pad = 2.0
+            ax.set_xlim(np.nanmin(xs) - pad, np.nanmax(xs) + pad)
+            ax.set_ylim(np.nanmin(ys) - pad, np.nanmax(ys) + pad)
+        ax.set_xlabel("East [nmi]")
+        ax.set_ylabel("North [nmi]")
+        ax.set_aspect("equal", adjustable="box")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+        ax.set_title("every resolution (dots: return start)" if only is None else f"chosen: {chosen}")
+    fig.suptitle(f"{title}: resolutions and recovery")
+    paths.append(io.save_figure(folder / f"{name}_resolutions_map.png", fig, dpi))
+    # WCS per resolution
+    fig, ax = plt.subplots(figsize=(11, 4.8))
+    ax.step(t, det.wcs[:, own], where="post", color="k", lw=2, label="nominal")
+    for c, r in enumerate(recovered):
+        ax.step(r.t, r.wcs + 0.06 * (c + 1), where="post", color=RES_COLOURS[c % len(RES_COLOURS)], lw=1.3,
+                label=f"{r.name}{' (chosen)' if r.name == chosen else ''}")
+    ax.set_yticks(range(5), SCORE_NAMES)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("WCS (offset per resolution)")
+    ax.set_xlim(resolved.ctx.t_alert - 60, min(t[-1], resolved.ctx.t_cpa + 240))
+    ax.axvline(resolved.ctx.t_cpa, color="grey", ls=":", label="nominal CPA")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    ax.set_title(f"{title}: WCS(t) of each resolution against the nominal flight")
+    paths.append(io.save_figure(folder / f"{name}_resolutions_wcs.png", fig, dpi))
+    # earlier returns of the chosen resolution
+    off = outcome.get("offsets")
+    if off is not None:
+        fig, ax = plt.subplots(figsize=(11, 4.2))
+        for c, o in enumerate(off["offsets"]):
+            ax.step(off["t"], off["wcs"][:, c] + 0.06 * c, where="post", lw=1.5,
+                    label=f"return at CPA{o:+.0f} s" if o else "return at CPA")
+        ax.set_yticks(range(5), SCORE_NAMES)
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("WCS")
+        ax.set_xlim(resolved.ctx.t_alert - 30, min(t[-1], resolved.ctx.t_cpa + 240))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        ax.set_title(f"{title}: {off['name']}, WCS with the return started at and before the CPA")
+        paths.append(io.save_figure(folder / f"{name}_return_offsets_wcs.png", fig, dpi))
+    return paths

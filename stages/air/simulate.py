@@ -41,8 +41,12 @@ def routes_of(sc: schema.ScenarioConf, plane: geo.PlaneProjection) -> guidance.R
     return guidance.Routes(count=count, **arr)
 
 
+def plane_of(sc: schema.ScenarioConf) -> geo.PlaneProjection:
+    return geo.PlaneProjection(schema.box_of(sc))
+
+
 def run(sc: schema.ScenarioConf, vehicle: schema.VehicleConf) -> Simulation:
-    plane = geo.PlaneProjection(schema.box_of(sc))
+    plane = plane_of(sc)
     routes = routes_of(sc, plane)
     perf = schema.performance_of(vehicle)
     t_max = sc.duration_s if sc.duration_s is not None else sc.max_duration_s

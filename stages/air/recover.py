@@ -1,0 +1,93 @@
+"""recover: the return-time search of each resolution (SPEC A6).
+
+The return first starts at the nominal CPA.  If that flight is conflict-free
+the start moves earlier in ``recover.step_s`` steps while it stays
+conflict-free; if it conflicts it moves later until it is conflict-free (each
+up to ``recover.max_steps`` steps; never before the manoeuvre starts).  Every
+offset the search visits is kept with its conflict flag and highest WCS.
+All offsets a search may visit are flown in one vectorised batch.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from stages.air import resolve as res
+
+DEPENDS = res.DEPENDS + (res,)
+
+
+@dataclass(frozen=True)
+class Recovered:
+    name: str
+    kind: str
+    value: float  # documents' units
+    value_si: float
+    return_offset_s: float  # chosen return start relative to the CPA
+    t_return: float
+    conflict: bool
+    tried: tuple  # (offset s, conflict, max WCS after the alert)
+    t: np.ndarray  # flight times
+    states: np.ndarray  # (T', 6) the chosen flight
+    wcs: np.ndarray  # (T',) its WCS
+    attempts: tuple  # the resolve stage's value steps
+
+
+def search(conflict_of, offsets_early, offsets_late):
+    """Visited (index list) and chosen index of the return-time search.
+
+    ``conflict_of[i]`` for the offsets 0, -1, -2, ... (early) and +1, +2, ... (late) steps.
+    """
+    visited = [0]
+    if not conflict_of[0]:
+        chosen = 0
+        for i in offsets_early:
+            visited.append(i)
+            if conflict_of[i]:
+                break
+            chosen = i
+        return visited, chosen
+    for i in offsets_late:
+        visited.append(i)
+        if not conflict_of[i]:
+            return visited, i
+    return visited, 0
+
+
+def run(sim, resolved: res.Resolve, sc, vehicle, det, cost, recover) -> tuple:
+    if not resolved.candidates:
+        return ()
+    from pipeline import schema
+
+    ctx = resolved.ctx
+    al = schema.alerter_of(det)
+    dt = float(sim.traj.t[1] - sim.traj.t[0])
+    st = recover.step_s
+    n_early = int(max(0, min(recover.max_steps, np.floor((ctx.t_cpa - ctx.t_alert - dt) / st))))
+    offs = np.concatenate([[0.0], -st * np.arange(1, n_early + 1), st * np.arange(1, recover.max_steps + 1)])
+    early = list(range(1, n_early + 1))
+    late = list(range(n_early + 1, len(offs)))
+    out = []
+    for c in resolved.candidates:
+        flight, w = res.fly(sim, sc, vehicle, ctx, [c.kind] * len(offs), [c.value_si] * len(offs),
+                            ctx.t_cpa + offs, recover.rejoin_ahead_s, al)
+        after = w[1:]
+        conflict = (after >= cost.conflict_wcs).any(axis=0)
+        visited, k = search(conflict, early, late)
+        out.append(Recovered(
+            name=c.name, kind=c.kind, value=c.value, value_si=c.value_si, return_offset_s=float(offs[k]),
+            t_return=float(ctx.t_cpa + offs[k]), conflict=bool(conflict[k]),
+            tried=tuple((float(offs[i]), bool(conflict[i]), int(after[:, i].max(initial=0))) for i in visited),
+            t=flight.t, states=flight.states[:, k, :], wcs=w[:, k], attempts=c.attempts))
+    return tuple(out)
+
+
+def offset_flights(sim, resolved: res.Resolve, rec: Recovered, sc, vehicle, det, recover, offsets):
+    """WCS (T', len(offsets)) of one resolution with its return at the CPA + the given offsets."""
+    from pipeline import schema
+
+    ctx = resolved.ctx
+    flight, w = res.fly(sim, sc, vehicle, ctx, [rec.kind] * len(offsets), [rec.value_si] * len(offsets),
+                        ctx.t_cpa + np.asarray(offsets, float), recover.rejoin_ahead_s, schema.alerter_of(det))
+    return flight, w

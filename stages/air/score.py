@@ -1,0 +1,61 @@
+"""score: the thesis cost of every resolution and the selection (SPEC A7, A6).
+
+cost = W_rank F_rank + W_ht F_ht + W_wcs F_wcs with F_rank the manoeuvre's
+rank, F_ht = (T_end - T_start) / T_lookahead (T_start the manoeuvre start,
+T_end the start of the return) and F_wcs = sum over the flight's steps after
+the manoeuvre start of WCS x w, w = 1 except LoWC where w = T_end - T_start.
+Selection: the first candidate is the best so far; a conflict-free candidate
+beats a conflicting one; of two conflict-free ones the lower cost wins.
+"""
+from __future__ import annotations
+
+import pandas as pd
+
+from stages.air import recover as rec_stage
+from stages.air import resolve as res
+
+DEPENDS = rec_stage.DEPENDS + (rec_stage,)
+
+COLUMNS = ["resolution", "cost", "cost_thesis", "cost_rank", "cost_holding", "cost_wcs", "n_preventive",
+           "n_corrective", "n_warning", "n_lowc", "value", "return_offset_s", "chosen"]
+
+
+def components(r: rec_stage.Recovered, t_start: float, cost) -> dict:
+    hold = r.t_return - t_start
+    w = r.wcs[1:]
+    n = [int((w == s).sum()) for s in (1, 2, 3, 4)]
+    f_wcs = n[0] * 1 + n[1] * 2 + n[2] * 3 + n[3] * 4 * hold
+    c_rank = cost.w_rank * getattr(cost.rank, res.RANK_KEY[r.name])
+    c_hold = cost.w_ht * hold / cost.lookahead_s
+    c_wcs = cost.w_wcs * f_wcs
+    return {"cost_rank": c_rank, "cost_holding": c_hold, "cost_wcs": c_wcs, "cost": c_rank + c_hold + c_wcs,
+            "n_preventive": n[0], "n_corrective": n[1], "n_warning": n[2], "n_lowc": n[3]}
+
+
+def select(rows) -> int:
+    """Index of the chosen row (the thesis' three rules)."""
+    best = None
+    for i, r in enumerate(rows):
+        if best is None:
+            best = i
+        elif rows[best]["conflict"] and not r["conflict"]:
+            best = i
+        elif not rows[best]["conflict"] and not r["conflict"] and r["cost"] < rows[best]["cost"]:
+            best = i
+    return best
+
+
+def run(recovered: tuple, resolved: res.Resolve, case_key: str, cost) -> pd.DataFrame:
+    if not recovered:
+        return pd.DataFrame(columns=COLUMNS)
+    published = (cost.published or {}).get(case_key, {})
+    rows = []
+    for r in recovered:
+        row = {"resolution": r.name, **components(r, resolved.ctx.t_alert, cost),
+               "cost_thesis": published.get(res.THESIS_TYPE.get(r.kind, ""), float("nan")),
+               "value": r.value, "return_offset_s": r.return_offset_s, "conflict": r.conflict}
+        rows.append(row)
+    k = select(rows)
+    frame = pd.DataFrame(rows)
+    frame["chosen"] = [i == k for i in range(len(rows))]
+    return frame[COLUMNS + ["conflict"]]
