@@ -33,3 +33,6 @@ hydra:
     subdir: ${hydra.job.num}_${scenario.name}
   job:
     chdir: false
+  callbacks:
+    sweep_check:  # a multirun composes and validates every job before the first one runs
+      _target_: pipeline.aggregate.SweepSummary

@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 import pandas as pd
+from hydra.experimental.callback import Callback
 
 from pipeline import io
 
@@ -55,15 +56,38 @@ def aggregate(sweep: Path, table: str, out_name: str | None = None) -> Path:
     return io.write_csv(out, pd.concat(frames, ignore_index=True))
 
 
-class SweepSummary:
-    """Hydra callback: aggregate the sweep's tables when the multirun ends."""
+class SweepSummary(Callback):
+    """Hydra callback: check every job's config before the sweep starts (a bad value stops it
+    with one line), and aggregate the sweep's tables when it ends."""
 
-    def __init__(self, table: str, out: str):
+    def __init__(self, table: str | None = None, out: str | None = None):
         self.table, self.out = table, out
+
+    def on_multirun_start(self, config, **kwargs) -> None:
+        from hydra import compose
+        from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
+        from hydra.core.override_parser.overrides_parser import OverridesParser
+
+        from hydra.errors import HydraException
+        from omegaconf.errors import OmegaConfBaseException
+
+        from pipeline import app
+        from pipeline.errors import UserError
+
+        parser = OverridesParser.create()
+        task = [str(o) for o in config.hydra.overrides.task]
+        for batch in BasicSweeper.split_arguments(parser.parse_overrides(task), None):
+            for job in batch:
+                try:
+                    app.to_schema(compose(config.hydra.job.config_name, overrides=list(job)))
+                except UserError as exc:
+                    app.fail(UserError(f"{exc} (sweep job {' '.join(job)})"))
+                except (HydraException, OmegaConfBaseException) as exc:
+                    app.fail(UserError(f"{app.describe(exc)} (sweep job {' '.join(job)})"))
 
     def on_multirun_end(self, config, **kwargs) -> None:
         sweep = Path(config.hydra.sweep.dir)
-        if sweep.is_dir():
+        if self.table and sweep.is_dir():
             print(f"summary: {aggregate(sweep, self.table, self.out)}")
 
 

@@ -1,0 +1,107 @@
+"""Thesis resolution search, recovery and cost (Tables 5, 7, 9, 11, 13) on the five cases."""
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from tests.conftest import ROOT
+from tests.helpers import run_pipeline
+
+CASES = {"case1_head_on": 5, "case2_acute": 7, "case3_obtuse": 9, "case4_climb": 11, "case5_descent": 13}
+COLUMNS = ["resolution", "cost", "cost_thesis", "cost_rank", "cost_holding", "cost_wcs", "n_preventive",
+           "n_corrective", "n_warning", "n_lowc", "value", "return_offset_s", "chosen"]
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    out = {}
+    for name in CASES:
+        run_dir, manifest = run_pipeline(tmp_path_factory, name, f"scenario={name}", "solver=daidalus_bands",
+                                         "plot.enabled=false")
+        out[name] = run_dir
+    return out
+
+
+def costs(runs, name):
+    case = name.split("_")[0]
+    return pd.read_csv(runs[name] / "tables" / f"thesis_table{CASES[name]:02d}_{case}_costs.csv")
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_cost_tables(runs, name, dataframe_regression):
+    t = costs(runs, name)
+    assert list(t.columns) == COLUMNS
+    assert t.chosen.sum() == 1
+    # every component as defined: cost = rank + holding + wcs, rank = 0.1 x F_rank
+    assert np.allclose(t.cost, t.cost_rank + t.cost_holding + t.cost_wcs)
+    ranks = {"track_right": 0, "track_left": 1, "vs_up": 2, "vs_down": 3, "gs_down": 4, "gs_up": 5, "alt_up": 2,
+             "alt_down": 3}
+    assert np.allclose(t.cost_rank, [0.1 * ranks[r] for r in t.resolution])
+    dataframe_regression.check(t, default_tolerance=dict(rtol=1e-6, atol=1e-6))
+
+
+def test_track_is_chosen_in_all_five_cases(runs):
+    # thesis finding: horizontal (track) manoeuvres are the most efficient in every case
+    for name in CASES:
+        t = costs(runs, name)
+        assert t[t.chosen].resolution.iloc[0].startswith("track"), name
+
+
+def test_case4_altitude_resolution_keeps_preventive_alerts(runs):
+    t = costs(runs, "case4_climb").set_index("resolution")
+    alt = [r for r in t.index if r.startswith("alt")]
+    assert alt
+    for r in alt:
+        assert t.loc[r, "n_preventive"] > 10 and t.loc[r, "n_lowc"] == 0
+        assert t.loc[r, "cost"] > 5 * t.loc["track_right", "cost"]
+
+
+def test_case1_returning_before_the_cpa_brings_alerts_back(runs):
+    search = pd.read_csv(runs["case1_head_on"] / "tables" / "thesis_recovery_search_case1.csv")
+    tr = search[search.resolution == "track_right"].set_index("return_offset_s")
+    assert not tr.loc[0.0, "conflict"]  # returning at the CPA is safe
+    assert tr.loc[-10.0, "conflict"] and tr.loc[-10.0, "max_wcs"] == 4  # 10 s earlier loses well clear
+    assert list(tr.index[:3]) == [0.0, -5.0, -10.0]  # the search walks earlier in 5 s steps
+
+
+def test_a_conflicting_speed_resolution_carries_the_lowc_weight(runs):
+    t = costs(runs, "case2_acute").set_index("resolution")
+    gs = t.loc["gs_up"]
+    assert gs.n_lowc > 0 and gs.cost > 1000 * t.loc["track_right", "cost"]
+
+
+def _cli(tmp_path, *args):
+    import os
+
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
+    return subprocess.run([sys.executable, str(ROOT / "run.py"), *args], capture_output=True, text=True,
+                          cwd=tmp_path, env=env, timeout=600)
+
+
+def test_sweep_writes_a_summary_per_setting(tmp_path):
+    sweep = tmp_path / "sweep"
+    proc = _cli(tmp_path, "-m", "experiment=thesis_tables", "scenario=case2_acute", "cost.w_rank=0.05,0.2",
+                "plot.enabled=false", f"hydra.sweep.dir={sweep}")
+    assert proc.returncode == 0, proc.stderr
+    summary = pd.read_csv(sweep / "thesis_summary.csv")
+    assert sorted(summary["cost.w_rank"].unique()) == [0.05, 0.2]
+    chosen = summary[summary.chosen]
+    assert len(chosen) == 2 and set(chosen.resolution) == {"track_right"}
+    # the rank part scales with the weight
+    left = summary[summary.resolution == "track_left"].set_index("cost.w_rank").cost_rank
+    assert left[0.2] == pytest.approx(4 * left[0.05])
+
+
+@pytest.mark.parametrize("bad,words", [("solver.step.track_deg=1,-2", ["solver.step.track_deg", "positive"]),
+                                       ("cost.w_rank=0.1,heavy", ["cost.w_rank", "heavy"])])
+def test_bad_sweep_values_fail_before_any_job(tmp_path, bad, words):
+    sweep = tmp_path / "sweep"
+    proc = _cli(tmp_path, "-m", "experiment=thesis_tables", "scenario=case1_head_on", bad, f"hydra.sweep.dir={sweep}")
+    assert proc.returncode == 2
+    lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1 and lines[0].startswith("error: ")
+    for w in words:
+        assert w in lines[0]
+    assert not any(sweep.glob("*/manifest.json"))
