@@ -16,6 +16,7 @@ import importlib
 import inspect
 import logging
 import os
+import pickle
 import time
 from functools import lru_cache
 from pathlib import Path
@@ -53,8 +54,15 @@ def _invoke(module_name: str, func_name: str, code: str, args: tuple, kwargs: di
 
 
 def run_stage(mem: Memory, name: str, func, *args, **kwargs):
-    """Run ``func`` through the cache, logging whether it was recomputed."""
+    """Run ``func`` through the cache, logging whether it was recomputed.
+
+    The inputs go through a pickle round trip first, so that an array handed
+    on from a computed stage and the same array loaded from the cache (whose
+    strides pickling normalises) give the same key.
+    """
     cached = mem.cache(_invoke, ignore=[])
+    if mem.location is not None:
+        args, kwargs = pickle.loads(pickle.dumps((args, kwargs), protocol=pickle.HIGHEST_PROTOCOL))
     key = (func.__module__, func.__name__, code_version(func.__module__), args, kwargs)
     t0 = time.perf_counter()
     hit = mem.location is not None and cached.check_call_in_cache(*key)

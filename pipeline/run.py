@@ -61,17 +61,11 @@ def run_air(cfg: schema.Config, run_dir: Path) -> list[Path]:
         outcome = _resolve_air(cfg, mem, sim, det, run_dir)
         files += outcome["files"]
     if cfg.plot.enabled:
-        t0 = time.perf_counter()
         title = cfg.scenario.title or cfg.scenario.name
-        files += plot.run(sim, det, cfg.scenario.name, title, run_dir / "figures", cfg.plot.dpi)
-        if snap is not None:
-            files.append(plot.bands_figure(snap.bands, snap.resolutions,
-                                           f"{title}: ownship bands at t = {snap.time_s:.0f} s",
-                                           run_dir / "figures" / f"{cfg.scenario.name}_bands.png", cfg.plot.dpi))
-        if outcome is not None and outcome["recovered"]:
-            files += plot.resolution_figures(sim, det, outcome, cfg.scenario.name, title, run_dir / "figures",
-                                             cfg.plot.dpi)
-        log.info("[plot] %.3f s", time.perf_counter() - t0)
+        figs = {k: v for k, v in (outcome or {}).items() if k != "files"}
+        pngs = cache.run_stage(mem, "plot", plot.render, sim, det, snap, figs, cfg.scenario.name, title, cfg.plot.dpi)
+        for fname, data in pngs.items():
+            files.append(io.atomic_write(run_dir / "figures" / fname, lambda p, d=data: p.write_bytes(d)))
     return files
 
 
@@ -112,9 +106,9 @@ def _offset_wcs(cfg, sim, resolved, recovered, costs):
     name = costs[costs.chosen].resolution.iloc[0]
     rec = next(r for r in recovered if r.name == name)
     offsets = [0.0, -cfg.recover.step_s, -2 * cfg.recover.step_s]
-    flight, w = arecover.offset_flights(sim, resolved, rec, cfg.scenario, cfg.vehicle, cfg.detector, cfg.recover,
-                                        offsets)
-    return {"name": name, "offsets": offsets, "t": flight.t, "wcs": w}
+    t, w = cache.run_stage(cache.memory(cfg.cache.enabled, cfg.cache.dir), "recover:offsets", arecover.offset_flights,
+                           sim, resolved, rec, cfg.scenario, cfg.vehicle, cfg.detector, cfg.recover, offsets)
+    return {"name": name, "offsets": offsets, "t": t, "wcs": w}
 
 
 def run_ground(cfg: schema.Config, run_dir: Path) -> list[Path]:

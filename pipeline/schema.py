@@ -402,15 +402,13 @@ def validate_detector(d: DetectorConf, prefix="detector"):
 
 def validate(cfg: Config) -> Config:
     """Range checks on a built config object; raises ConfigError."""
-    from pipeline import schema_ground, schema_sea
+    from pipeline import schema_daa, schema_ground, schema_sea
 
     if isinstance(cfg.scenario, ScenarioConf):
         validate_scenario(cfg.scenario)
         validate_vehicle(cfg.vehicle)
         validate_detector(cfg.detector)
         if cfg.solver is not None:
-            from pipeline import schema_daa
-
             if isinstance(cfg.solver, schema_daa.TCASConf):
                 schema_daa.validate_tcas(cfg.solver)
             else:

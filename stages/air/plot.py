@@ -18,6 +18,8 @@ import numpy as np  # noqa: E402
 from models import units as u  # noqa: E402
 from pipeline import io  # noqa: E402
 
+DEPENDS = (u, io)
+
 SCORE_NAMES = ["None", "Preventive", "Corrective", "Warning", "LoWC"]
 SCORE_COLOURS = ["#bbbbbb", "#f2c744", "#f08c2b", "#d7301f", "#7a0177"]
 
@@ -151,6 +153,21 @@ def bands_figure(bands_rows, res_rows, title: str, path: Path, dpi: int) -> Path
         return io.write_figure(path, fig, dpi)
     finally:
         plt.close(fig)
+
+
+def render(sim, det, snap, outcome, name: str, title: str, dpi: int) -> dict:
+    """Every figure of an air run as PNG bytes by file name (cached as one stage)."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        paths = run(sim, det, name, title, folder, dpi)
+        if snap is not None:
+            paths.append(bands_figure(snap.bands, snap.resolutions, f"{title}: ownship bands at t = {snap.time_s:.0f} s",
+                                      folder / f"{name}_bands.png", dpi))
+        if outcome and outcome.get("recovered"):
+            paths += resolution_figures(sim, det, outcome, name, title, folder, dpi)
+        return {p.name: p.read_bytes() for p in paths}
 
 
 def run(sim, det, name: str, title: str, folder: Path, dpi: int) -> list[Path]:

@@ -79,15 +79,16 @@ def run(sim, resolved: res.Resolve, sc, vehicle, det, cost, recover) -> tuple:
             name=c.name, kind=c.kind, value=c.value, value_si=c.value_si, return_offset_s=float(offs[k]),
             t_return=float(ctx.t_cpa + offs[k]), conflict=bool(conflict[k]),
             tried=tuple((float(offs[i]), bool(conflict[i]), int(after[:, i].max(initial=0))) for i in visited),
-            t=flight.t, states=flight.states[:, k, :], wcs=w[:, k], attempts=c.attempts))
+            t=flight.t, states=np.ascontiguousarray(flight.states[:, k, :]), wcs=np.ascontiguousarray(w[:, k]),
+            attempts=c.attempts))
     return tuple(out)
 
 
 def offset_flights(sim, resolved: res.Resolve, rec: Recovered, sc, vehicle, det, recover, offsets):
-    """WCS (T', len(offsets)) of one resolution with its return at the CPA + the given offsets."""
+    """Times and WCS (T', len(offsets)) of one resolution with its return at the CPA + the given offsets."""
     from pipeline import schema
 
     ctx = resolved.ctx
     flight, w = res.fly(sim, sc, vehicle, ctx, [rec.kind] * len(offsets), [rec.value_si] * len(offsets),
                         ctx.t_cpa + np.asarray(offsets, float), recover.rejoin_ahead_s, schema.alerter_of(det))
-    return flight, w
+    return flight.t, w

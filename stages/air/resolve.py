@@ -93,7 +93,7 @@ def context(sim, wcs, sc) -> Context:
     k_cpa, _ = traj.closest_approach(own, worst)
     states = traj.stacked()
     return Context(k_alert=k, t_alert=float(traj.t[k]), t_cpa=float(traj.t[k_cpa]), t_end=float(traj.t[-1]),
-                   intruders=states[k:, others], wp=traj.wp[:, own])
+                   intruders=np.array(states[k:, others], order="C"), wp=np.ascontiguousarray(traj.wp[:, own]))
 
 
 def fly(sim, sc, vehicle, ctx: Context, kind, value, t_return, rejoin_ahead, alerter, k_start=None):
@@ -153,7 +153,7 @@ def run(sim, wcs, sc, vehicle, det, solver, cost, recover) -> Resolve:
             return Resolve(ctx=ctx, reason="no band resolution while alerted")
     # the manoeuvre starts at the step the resolution is taken from
     ctx = Context(k_alert=k_res, t_alert=float(sim.traj.t[k_res]), t_cpa=ctx.t_cpa, t_end=ctx.t_end,
-                  intruders=ctx.intruders[k_res - ctx.k_alert:], wp=ctx.wp)
+                  intruders=np.array(ctx.intruders[k_res - ctx.k_alert:], order="C"), wp=ctx.wp)
     step = _steps(solver)
     n = solver.step.max_steps
     out = []

@@ -22,6 +22,12 @@ recovery_hs: true
 recovery_stability_time_s: 3.0
 recovery_vs: true
 right_hdir_deg: 180.0
+step:
+  alt_ft: 100.0
+  gs_kt: 5.0
+  max_steps: 40
+  track_deg: 1.0
+  vs_fpm: 100.0
 step_alt_ft: 100.0
 step_hdir_deg: 1.0
 step_hs_kt: 5.0

@@ -97,3 +97,9 @@ ra:
   - 0.0
   max_reversals: 1
   rate_fpm: 1500.0
+step:
+  alt_ft: 100.0
+  gs_kt: 5.0
+  max_steps: 40
+  track_deg: 1.0
+  vs_fpm: 100.0

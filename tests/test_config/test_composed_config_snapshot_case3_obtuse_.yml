@@ -1,6 +1,49 @@
 cache:
   dir: null
   enabled: true
+cost:
+  conflict_wcs: 4
+  lookahead_s: 180.0
+  name: thesis
+  published:
+    case1:
+      altitude: 8.70976
+      ground_speed: 856538.0
+      track: 8.41112
+      vertical_speed: 8.61112
+    case2:
+      altitude: 8.6223
+      ground_speed: 8.6223
+      track: 8.425
+      vertical_speed: 8.6112
+    case3:
+      altitude: 8.6333
+      ground_speed: 9.025
+      track: 8.4334
+      vertical_speed: 8.6333
+    case4:
+      altitude: 61.6333
+      ground_speed: 8.6333
+      track: 8.4362
+      vertical_speed: 9.0277
+    case5:
+      altitude: 8.6333
+      ground_speed: 9.0277
+      track: 8.4361
+      vertical_speed: 8.6333
+  rank:
+    alt_down: 3.0
+    alt_up: 2.0
+    gs_down: 4.0
+    gs_up: 5.0
+    tcas_ra: 2.0
+    track_left: 1.0
+    track_right: 0.0
+    vs_down: 3.0
+    vs_up: 2.0
+  w_ht: 0.5
+  w_rank: 0.1
+  w_wcs: 1.0
 detector:
   alerter_index: 1
   alerters:
@@ -103,6 +146,10 @@ plot:
   bands_time_s: null
   dpi: 120
   enabled: true
+recover:
+  max_steps: 24
+  rejoin_ahead_s: 60.0
+  step_s: 5.0
 scenario:
   aircraft:
   - id: OWN
