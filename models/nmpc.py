@@ -44,6 +44,8 @@ class NMPCSettings:
     max_iter: int = 100
     tol: float = 1e-6
     accept_violation: float = 1e-6  # a max-iteration iterate this feasible is used (dynamics defects, m and rad)
+    mu_init: float = 1e-4  # IPOPT initial barrier parameter (small: the warm start is near the optimum)
+    warm_start_push: float = 1e-6  # IPOPT warm_start_(mult_)bound_push: keep the warm start where it is
 
 
 @dataclass
@@ -95,11 +97,14 @@ class NMPC:
         w = ca.vertcat(ca.reshape(X, -1, 1), ca.reshape(U, -1, 1), E)
         self._n_slack = E.shape[0]
         opts = {"ipopt.print_level": 0, "print_time": 0, "ipopt.max_iter": s.max_iter, "ipopt.tol": s.tol,
-                "ipopt.warm_start_init_point": "yes", "ipopt.mu_init": 1e-3, "ipopt.sb": "yes"}
+                "ipopt.warm_start_init_point": "yes", "ipopt.mu_init": s.mu_init, "ipopt.sb": "yes",
+                "ipopt.warm_start_bound_push": s.warm_start_push, "ipopt.warm_start_mult_bound_push": s.warm_start_push}
         self._solver = ca.nlpsol("nmpc", "ipopt", {"x": w, "f": J, "g": ca.vertcat(*g), "p": P}, opts)
-        self._lbg, self._ubg = lbg, ubg
-        self._lbx = [-np.inf] * (6 * (N + 1)) + list(s.u_min) * N + [0.0] * self._n_slack
-        self._ubx = [np.inf] * (6 * (N + 1)) + list(s.u_max) * N + [np.inf] * self._n_slack
+        self._lbg, self._ubg = np.array(lbg, float), np.array(ubg, float)
+        self._lbx = np.array([-np.inf] * (6 * (N + 1)) + list(s.u_min) * N + [0.0] * self._n_slack)
+        self._ubx = np.array([np.inf] * (6 * (N + 1)) + list(s.u_max) * N + [np.inf] * self._n_slack)
+        self._lbx_starboard = self._lbx.copy()  # yaw moment bounded to [0, tau_r_max]
+        self._lbx_starboard[6 * (N + 1) + 1:6 * (N + 1) + 2 * N:2] = max(0.0, s.u_min[1])
         self._w0 = None
         self._lam = None
         self._last_plan_u = None
@@ -111,7 +116,7 @@ class NMPC:
         ok = status in OK_STATUS and bool(np.all(np.isfinite(wopt)))
         if not ok and status == "Maximum_Iterations_Exceeded" and np.all(np.isfinite(wopt)):
             g = np.array(sol["g"]).ravel()
-            violation = np.maximum(np.asarray(self._lbg) - g, 0) + np.maximum(g - np.asarray(self._ubg), 0)
+            violation = np.maximum(self._lbg - g, 0) + np.maximum(g - self._ubg, 0)
             ok = bool(violation.max() <= self.s.accept_violation)  # a feasible last iterate is still a plan
         return sol, status, wopt, ok
 
@@ -119,8 +124,12 @@ class NMPC:
         """Forget the warm start (the next solve starts cold)."""
         self._w0, self._lam, self._last_plan_u = None, None, None
 
-    def solve(self, state, refs, u_ref, obstacles) -> SolveResult:
-        """refs (6, N): reference states at t+Ts..t+N Ts; obstacles (n_obs, 4): x, y, vx, vy."""
+    def solve(self, state, refs, u_ref, obstacles, starboard_only=False) -> SolveResult:
+        """refs (6, N): reference states at t+Ts..t+N Ts; obstacles (n_obs, 4): x, y, vx, vy.
+
+        ``starboard_only`` bounds the yaw moment to [0, tau_r_max] over the
+        horizon (a give-way or Rule 17 manoeuvre never turns to port).
+        """
         s = self.s
         N = s.horizon
         obs = np.asarray(obstacles, float).reshape(s.n_obstacles, 4)
@@ -128,7 +137,8 @@ class NMPC:
         if self._w0 is None:
             xs = np.tile(np.asarray(state, float), N + 1)
             self._w0 = np.concatenate([xs, np.tile(u_ref, N), np.zeros(self._n_slack)])
-        args = dict(x0=self._w0, p=p, lbx=self._lbx, ubx=self._ubx, lbg=self._lbg, ubg=self._ubg)
+        lbx = self._lbx_starboard if starboard_only else self._lbx
+        args = dict(x0=self._w0, p=p, lbx=lbx, ubx=self._ubx, lbg=self._lbg, ubg=self._ubg)
         if self._lam is not None:
             args.update(lam_x0=self._lam[0], lam_g0=self._lam[1])
         sol, status, wopt, ok = self._attempt(args)

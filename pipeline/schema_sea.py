@@ -99,6 +99,9 @@ class NMPCConf:
     cost_scale: float = 1.0e-5  # multiplies every NMPC cost term (IPOPT conditioning; the optimum is unchanged)
     max_iter: int = 500
     tol: float = 1.0e-6
+    starboard_only_avoidance: bool = True  # no port yaw moment while avoiding (COLREGs Rules 8, 14, 15, 17(c))
+    ipopt_mu_init: float = 1.0e-4  # initial barrier parameter of the warm-started solves
+    ipopt_warm_start_push: float = 1.0e-6  # warm_start_bound_push and warm_start_mult_bound_push
 
 
 @dataclass
@@ -167,7 +170,8 @@ def validate(cfg) -> None:
         raise ConfigError(f"vehicle.tau_u_min_n: got {v.tau_u_min_n!r}; expected less than tau_u_max_n")
     if s.horizon < 2:
         raise ConfigError(f"solver.horizon: got {s.horizon!r}; expected at least 2 steps")
-    for name in ("ts_s", "d_cpa_m", "t_cpa_s", "d_th_m", "tangent_reached_m", "goal_reached_m"):
+    for name in ("ts_s", "d_cpa_m", "t_cpa_s", "d_th_m", "tangent_reached_m", "goal_reached_m", "ipopt_mu_init",
+                 "ipopt_warm_start_push"):
         _pos(f"solver.{name}", getattr(s, name))
     for name in ("q_u", "q_v", "q_r", "q_x", "q_y", "q_psi", "r_tau_u", "r_tau_r", "safety_boundary_m",
                  "target_radius_m", "tangent_margin_m", "clearance_margin_m"):

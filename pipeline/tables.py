@@ -100,6 +100,9 @@ def config_tables(cfg: schema.Config, folder: Path) -> list[Path]:
     return out
 
 
+# Table 5 values of the ship paper where ours differ (named in conf/solver/nmpc_colregs.yaml)
+SHIP_PAPER_TABLE5 = {"T_cpa [s]": "10"}
+
 # published values of the ground-risk paper (Tables 4 and 5), shown beside ours
 GROUNDRISK_PAPER = {
     "direct": {"risk": 3.8376e-08, "time_s": 254.4},
@@ -174,6 +177,7 @@ def ship_tables(cfg, rmse: pd.DataFrame, folder: Path) -> list[Path]:
                        ("Q_MPC (u, v, r, x, y, psi)", f"diag[{s.q_u:g}, {s.q_v:g}, {s.q_r:g}, {s.q_x:g}, {s.q_y:g}, {s.q_psi:g}]"),
                        ("R_MPC", f"diag[{s.r_tau_u:g}, {s.r_tau_r:g}]"), ("Ts [s]", s.ts_s)],
                       columns=["parameter", "value"])
+    t5["paper"] = t5.parameter.map(SHIP_PAPER_TABLE5).fillna("as ours")
     out = write_table(t1, folder, "ship", 1, "usv_parameters", "Table 1: USV model parameters")
     out += write_table(t2, folder, "ship", 2, "cnz", "Table 2: unit-ball constant c_nz of the validation volume")
     out += write_table(t3, folder, "ship", 3, "pdaf_parameters", "Table 3: PDAF validation parameters")

@@ -19,7 +19,8 @@ r_tau_r: 1.0e-8
 safety_boundary_m: 5.0     # S_b
 target_radius_m: 5.0       # d_B
 d_cpa_m: 15.0              # D_cpa
-t_cpa_s: 10.0              # T_cpa
+t_cpa_s: 20.0              # T_cpa; the paper uses 10 s: with this hull (yaw time constant m3/d3 = 7.9 s)
+                           # and starboard-only turns, 10 s leaves 6 Imazu pairs under the 15 m radius (measured)
 d_th_m: 15.0               # D_th
 clearance_margin_m: 2.0    # the NMPC keeps r_own + d_B + S_b + this margin (PDAF error, soft constraint)
 tangent_margin_m: 5.0
@@ -31,3 +32,6 @@ slack_weight: 1.0e9        # soft clearance constraint (0 = hard), per m^2 of sq
 cost_scale: 1.0e-5         # multiplies every cost term: IPOPT conditioning (Q ~ 1e5), same optimum
 max_iter: 500
 tol: 1.0e-6
+ipopt_mu_init: 1.0e-4         # IPOPT options of the warm-started solves (about 5 iterations per step)
+ipopt_warm_start_push: 1.0e-6 # warm_start_bound_push and warm_start_mult_bound_push
+starboard_only_avoidance: true   # while avoiding, the yaw moment is bounded to [0, tau_r_max]: no turn to port

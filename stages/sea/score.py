@@ -27,15 +27,21 @@ def _cross_track(points, start, waypoints):
     return best
 
 
-def _starboard_turn(run, ev, horizon=30.0):
-    """The avoidance manoeuvre for ``ev`` turns to starboard: over the phase from the
-    trigger to the next return (at most ``horizon`` s), the heading's clockwise
-    excursion from its value at the trigger exceeds its counter-clockwise one."""
+def _phase_turn(run, ev, horizon=30.0):
+    """(clockwise, counter-clockwise) heading excursion of one avoidance phase: from the
+    trigger to the next return (at most ``horizon`` s), relative to the heading at the trigger."""
     t_end = next((e["t"] for e in run.events if e["kind"] == "return" and e["t"] > ev["t"]), ev["t"] + horizon)
     k0 = int(np.searchsorted(run.t, ev["t"]))
     k1 = max(int(np.searchsorted(run.t, min(t_end, ev["t"] + horizon))), k0 + 2)
     dpsi = np.unwrap(run.own[k0:k1, 2]) - run.own[k0, 2]
-    return bool(dpsi.max() > 1e-3 and dpsi.max() >= -dpsi.min())
+    return float(max(dpsi.max(), 0.0)), float(max(-dpsi.min(), 0.0))
+
+
+def _starboard_turns(run, evs, tol=1e-3):
+    """Give-way compliance over every avoidance phase against one target: no phase turns
+    more to port than to starboard, and at least one turns to starboard."""
+    turns = [_phase_turn(run, ev) for ev in evs]
+    return bool(all(cw >= ccw or ccw <= tol for cw, ccw in turns) and any(cw > tol for cw, _ in turns))
 
 
 def metrics(run, scenario_name: str) -> pd.DataFrame:
@@ -48,7 +54,7 @@ def metrics(run, scenario_name: str) -> pd.DataFrame:
         evs = [e for e in run.events if e["kind"] == "avoid" and e["target"] == tid]
         enc = evs[0]["encounter"] if evs else "none (no risk)"
         if evs and enc in colregs.GIVE_WAY_TYPES:
-            compliant = _starboard_turn(run, evs[0])
+            compliant = _starboard_turns(run, evs)
         else:
             compliant = True  # stand-on, or never at risk: keeping course is compliant
         rows.append({"scenario": scenario_name, "encounter": f"OS-{tid}: {enc}", "min_distance_m": float(d.min()),

@@ -43,6 +43,11 @@ class Run:
     clearance: float = 15.0
 
 
+# encounters whose avoidance may not turn to port: head-on (Rule 14), crossing give-way (Rules 15, 16)
+# and stand-on action (Rule 17(c)); an overtaking ship may pass on either side (Rule 13)
+STARBOARD_ONLY = (colregs.HEAD_ON, colregs.GIVE_WAY, colregs.STAND_ON)
+
+
 def ships_of(sc: schema_sea.SeaScenarioConf):
     if sc.file is not None:
         own, targets = imazu.load_case(sc.file, int(sc.case), sc.scale_m_per_nm, sc.speed_mps_per_kn)
@@ -87,7 +92,7 @@ def run(sc: schema_sea.SeaScenarioConf, vehicle: schema_sea.USVConf, solver: sch
         u_max=(vehicle.tau_u_max_n, vehicle.tau_r_max_nm), n_obstacles=n,
         clearance=clearance + solver.clearance_margin_m,
         max_iter=solver.max_iter, tol=solver.tol, slack_weight=solver.slack_weight,
-        cost_scale=solver.cost_scale))
+        cost_scale=solver.cost_scale, mu_init=solver.ipopt_mu_init, warm_start_push=solver.ipopt_warm_start_push))
     psi0 = np.radians(own["heading_deg"])
     speed = own["speed_mps"]
     s = np.array([own["x_m"], own["y_m"], psi0, speed, 0.0, 0.0])
@@ -105,7 +110,7 @@ def run(sc: schema_sea.SeaScenarioConf, vehicle: schema_sea.USVConf, solver: sch
     out = Run(name=sc.name, t=None, own=None, tau=None, targets=None, tracks=None,
               target_ids=tuple(t["id"] for t in targets), mode=None, solve_ms=None, solve_ok=None,
               start=s[:2].copy(), waypoints=wps, speed=speed, clearance=clearance)
-    mode, wp_idx, avoid_wp, avoid_target = 0, 0, None, -1
+    mode, wp_idx, avoid_wp, avoid_target, avoid_kind = 0, 0, None, -1, None
     for k in range(steps + 1):
         t = k * ts
         if k % every == 0 and k > 0:
@@ -119,7 +124,7 @@ def run(sc: schema_sea.SeaScenarioConf, vehicle: schema_sea.USVConf, solver: sch
             if at:
                 j = min(at, key=lambda q: rk[q][3])
                 kind, avoid_wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], vehicle, solver)
-                mode, avoid_target = 1, j
+                mode, avoid_target, avoid_kind = 1, j, kind
                 out.events.append({"t": t, "kind": "avoid", "target": out.target_ids[j], "encounter": kind,
                                    "waypoint": avoid_wp.tolist(), "psi": float(s[2])})
         else:
@@ -128,7 +133,7 @@ def run(sc: schema_sea.SeaScenarioConf, vehicle: schema_sea.USVConf, solver: sch
             if others:
                 j = min(others, key=lambda q: rk[q][3])
                 kind, avoid_wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], vehicle, solver)
-                avoid_target = j
+                avoid_target, avoid_kind = j, kind
                 out.events.append({"t": t, "kind": "avoid", "target": out.target_ids[j], "encounter": kind,
                                    "waypoint": avoid_wp.tolist(), "psi": float(s[2])})
             why = recover.should_return(s[:2], avoid_wp, rk[avoid_target][0], rk[avoid_target][1], rk[avoid_target][3],
@@ -147,7 +152,8 @@ def run(sc: schema_sea.SeaScenarioConf, vehicle: schema_sea.USVConf, solver: sch
         refs = reference(s, goal, speed, N, ts)
         obstacles = np.array([tr[0] for tr in tracks]).reshape(n, 4)
         t0 = time.perf_counter()
-        res = ctrl.solve(s, refs, u_ref, obstacles)
+        starboard = mode == 1 and solver.starboard_only_avoidance and avoid_kind in STARBOARD_ONLY
+        res = ctrl.solve(s, refs, u_ref, obstacles, starboard_only=starboard)
         rec["ms"].append((time.perf_counter() - t0) * 1e3)
         rec["ok"].append(res.ok)
         rec["t"].append(t)
