@@ -89,42 +89,25 @@ class BandsParams:
 
 
 class WCV:
-    """A DWC level volume (WCV_TAUMOD + WCV_TCOA); thresholds may be per-intruder arrays."""
+    """A DWC level volume (WCV_TAUMOD + WCV_TCOA) for the compiled loops; thresholds may be
+    per-intruder arrays (one parameter row per intruder)."""
 
     kind = 0
 
     def __init__(self, th: WCVThresholds):
         self.th = th
-        self._p = (th.dthr, th.zthr, th.tthr, th.tcoa)
-        self.params = np.column_stack(np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, float)) for x in self._p)))
-
-    def violation(self, s, v):
-        return bk.wcv_violation(*s, *v, *self._p)
-
-    def conflict(self, s, v, B, T):
-        return bk.wcv_conflict(*s, *v, *self._p, B, T)
-
-    def cd(self, s, v, B, T, tsk, lookahead):
-        return bk.wcv_cd(*s, *v, *self._p, B, T, tsk, lookahead)
+        cols = (th.dthr, th.zthr, th.tthr, th.tcoa)
+        self.params = np.column_stack(np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, float)) for x in cols)))
 
 
 class Cylinder:
-    """Cylinder of radius D and half-height H (DAIDALUS CDCylinder / CD3D)."""
+    """Cylinder of radius D and half-height H (DAIDALUS CDCylinder / CD3D) for the compiled loops."""
 
     kind = 1
 
     def __init__(self, D: float, H: float):
         self.D, self.H = float(D), float(H)
         self.params = np.array([[self.D, self.H]])
-
-    def violation(self, s, v):
-        return bk.cyl_violation(*s, *v, self.D, self.H)
-
-    def conflict(self, s, v, B, T):
-        return bk.cyl_conflict(*s, *v, self.D, self.H, B, T)
-
-    def cd(self, s, v, B, T, tsk, lookahead):
-        return bk.cyl_cd(*s, *v, self.D, self.H, B, T, tsk, lookahead)
 
 
 @dataclass(frozen=True)

@@ -1,21 +1,22 @@
-"""Compiled element-wise detectors for the band search (numba ufuncs).
+"""Compiled detectors and green-mask loops of the band search (numba).
 
-The band search evaluates a detector on arrays of candidate x intruder
-states many times per step; numpy's per-operation overhead dominates at
-those sizes, so the same equations as :mod:`models.wellclear` (DWC,
-WCV_TAUMOD + WCV_TCOA) and a cylinder (DAIDALUS CD3D) are compiled here as
-broadcasting ufuncs.  Every function takes the relative state
-(own - intruder) at t = 0 and the volume, and answers for the window
-[B, T]:
+The band search evaluates a detector on candidate x intruder states many
+times per step; numpy's per-operation overhead dominates at those sizes, so
+the same equations as :mod:`models.wellclear` (DWC, WCV_TAUMOD + WCV_TCOA)
+and a cylinder (DAIDALUS CD3D) are compiled here.  The detectors take the
+relative state (own - intruder) at t = 0 and the volume:
 
-* ``*_violation``   -- inside the volume at t = 0;
-* ``*_conflict``    -- a loss of the volume within [B, T] (DAIDALUS
+* violation -- inside the volume at t = 0;
+* conflict  -- a loss of the volume within [B, T] (DAIDALUS
   ``LossData.conflict``: time_in < time_out, not almost equal);
-* ``*_cd``          -- DAIDALUS ``CD_future_traj`` from manoeuvre time tsk:
-  T clipped to the lookahead, false when tsk > T or B > T, the window
-  [max(B, tsk), T], a degenerate window tested as a violation at its start.
+* cd        -- DAIDALUS ``CD_future_traj`` from manoeuvre time tsk: T clipped
+  to the lookahead, false when tsk > T or B > T, the window [max(B, tsk), T],
+  a degenerate window tested as a violation at its start.
 
-``tests/test_bands_kernels.py`` checks them against the numpy model.
+``wcv_violation``, ``wcv_conflict`` and ``cyl_conflict`` are broadcasting
+ufuncs of the first two, checked against the numpy model in
+``tests/test_bands_kernels.py``; the loops at the bottom build whole green
+masks per manoeuvre side.
 """
 from __future__ import annotations
 
@@ -125,18 +126,6 @@ def wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
     return _wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T)
 
 
-@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
-def wcv_cd(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T, tsk, lookahead):
-    T = min(T, lookahead)
-    if tsk > T or B > T:
-        return False
-    lo = max(B, tsk)
-    if almost_equals(lo, T):
-        return (_h_violation(sx + lo * vx, sy + lo * vy, vx, vy, dthr, tthr)
-                and _v_violation(sz + lo * vz, vz, zthr, tcoa))
-    return _wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, lo, T)
-
-
 @nb.njit(cache=True)
 def _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T):
     a = vx * vx + vy * vy
@@ -162,26 +151,9 @@ def _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T):
     return max(h_in, v_in, B) < min(h_out, v_out, T)
 
 
-@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
-def cyl_violation(sx, sy, sz, vx, vy, vz, D, H):
-    return sx * sx + sy * sy < D * D and abs(sz) < H
-
-
 @nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
 def cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T):
     return _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T)
-
-
-@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
-def cyl_cd(sx, sy, sz, vx, vy, vz, D, H, B, T, tsk, lookahead):
-    T = min(T, lookahead)
-    if tsk > T or B > T:
-        return False
-    lo = max(B, tsk)
-    if almost_equals(lo, T):
-        x, y, z = sx + lo * vx, sy + lo * vy, sz + lo * vz
-        return x * x + y * y < D * D and abs(z) < H
-    return _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, lo, T)
 
 
 # --------------------------------------------------------------------------
