@@ -96,17 +96,17 @@ def _resolve_air(cfg: schema.Config, mem, sim, det, run_dir: Path) -> dict:
                            t_cpa_s=resolved.ctx.t_cpa)
     files.append(io.write_csv(run_dir / "results" / "resolution_summary.csv", summary))
     return {"files": files, "recovered": recovered, "resolved": resolved, "costs": costs,
-            "offsets": _offset_wcs(cfg, sim, resolved, recovered, costs)}
+            "offsets": _offset_wcs(cfg, mem, sim, resolved, recovered, costs)}
 
 
-def _offset_wcs(cfg, sim, resolved, recovered, costs):
+def _offset_wcs(cfg, mem, sim, resolved, recovered, costs):
     """The chosen resolution's WCS with its return at CPA, CPA-5 s and CPA-10 s (thesis Figs. 37-38)."""
     from stages.air import recover as arecover
 
     name = costs[costs.chosen].resolution.iloc[0]
     rec = next(r for r in recovered if r.name == name)
     offsets = [0.0, -cfg.recover.step_s, -2 * cfg.recover.step_s]
-    t, w = cache.run_stage(cache.memory(cfg.cache.enabled, cfg.cache.dir), "recover:offsets", arecover.offset_flights,
+    t, w = cache.run_stage(mem, "recover:offsets", arecover.offset_flights,
                            sim, resolved, rec, cfg.scenario, cfg.vehicle, cfg.detector, cfg.recover, offsets)
     return {"name": name, "offsets": offsets, "t": t, "wcs": w}
 
