@@ -409,6 +409,8 @@ def validate(cfg: Config) -> Config:
         validate_vehicle(cfg.vehicle)
         validate_detector(cfg.detector)
         if cfg.solver is not None:
+            _check(cfg.detector.kind == DetectorKind.dwc, "solver", cfg.solver.name,
+                   "a resolver only with the DWC detector (detector=do365; the resolution cost needs WCS)")
             if isinstance(cfg.solver, schema_daa.TCASConf):
                 schema_daa.validate_tcas(cfg.solver)
             else:

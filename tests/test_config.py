@@ -77,6 +77,9 @@ BAD = [
     (["solver=daidalus_bands", "solver.step_hdir_deg=-1"], ["solver.step_hdir_deg", "positive"]),
     (["solver=daidalus_bands", "+solver.bank_deg=25"], ["solver.bank_deg", "unknown key"]),
     (["solver=daidalus_bands", "solver.corrective_region=RED"], ["solver.corrective_region", "NEAR, MID, FAR"]),
+    (["solver=daidalus_bands", "detector=ca"], ["solver", "detector=do365"]),
+    (["solver=daidalus_bands", "recover.step_s=0"], ["recover.step_s", "positive"]),
+    (["cost.w_rank=-1"], ["cost.w_rank", ">= 0"]),
 ]
 
 
