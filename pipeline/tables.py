@@ -187,7 +187,8 @@ def ship_tables(cfg, rmse: pd.DataFrame, folder: Path) -> list[Path]:
 
 
 def resolution_tables(costs: pd.DataFrame, recovered, sc, folder: Path) -> list[Path]:
-    """Tables 5, 7, 9, 11, 13 (cost per resolution) and the return-time search of each resolution."""
+    """Tables 5, 7, 9, 11, 13 (cost per resolution), every value step tried (flown with the return
+    at the CPA) and the return-time search of each resolution."""
     out = []
     case = sc.name.split("_")[0]
     number = (sc.table_number or 0) + 1
@@ -198,4 +199,8 @@ def resolution_tables(costs: pd.DataFrame, recovered, sc, folder: Path) -> list[
             for r in recovered for off, conf, mw in r.tried]
     frame = pd.DataFrame(rows, columns=["resolution", "return_offset_s", "conflict", "max_wcs"])
     out.append(io.write_csv(Path(folder) / f"thesis_recovery_search_{case}.csv", frame))
+    rows = [{"resolution": r.name, "attempt": k, "value": a.value, "conflict": a.conflict,
+             "n_preventive": a.counts[0], "n_corrective": a.counts[1], "n_warning": a.counts[2],
+             "n_lowc": a.counts[3]} for r in recovered for k, a in enumerate(r.attempts)]
+    out.append(io.write_csv(Path(folder) / f"thesis_resolution_attempts_{case}.csv", pd.DataFrame(rows)))
     return out

@@ -66,6 +66,17 @@ def test_case1_returning_before_the_cpa_brings_alerts_back(runs):
     assert list(tr.index[:3]) == [0.0, -5.0, -10.0]  # the search walks earlier in 5 s steps
 
 
+def test_every_value_step_is_kept(runs):
+    att = pd.read_csv(runs["case2_acute"] / "tables" / "thesis_resolution_attempts_case2.csv")
+    t = costs(runs, "case2_acute").set_index("resolution")
+    for name, g in att.groupby("resolution"):
+        assert list(g.attempt) == list(range(len(g)))
+        assert g.conflict.iloc[:-1].all()  # stepped only while the flight still conflicts
+        assert g.value.iloc[-1] == pytest.approx(t.loc[name, "value"])
+    steps = att[att.resolution == "gs_up"].value.diff().dropna()
+    assert np.allclose(steps, 5.0)  # ground speed stepped by 5 kt
+
+
 def test_a_conflicting_speed_resolution_carries_the_lowc_weight(runs):
     t = costs(runs, "case2_acute").set_index("resolution")
     gs = t.loc["gs_up"]

@@ -138,6 +138,13 @@ def _steps(solver):
     return {"track": s.track_deg * u.DEG, "gs": s.gs_kt * u.KT, "vs": s.vs_fpm * u.FPM, "alt": s.alt_ft * u.FT}
 
 
+def _ranges(solver):
+    """Value ranges a stepped resolution stays inside (the bands' ranges; TCAS uses the defaults)."""
+    b = solver if isinstance(solver, schema_daa.BandsConf) else schema_daa.BandsConf(name="ranges")
+    return {"gs": (b.min_hs_kt * u.KT, b.max_hs_kt * u.KT), "vs": (b.min_vs_fpm * u.FPM, b.max_vs_fpm * u.FPM),
+            "alt": (b.min_alt_ft * u.FT, b.max_alt_ft * u.FT)}
+
+
 def run(sim, wcs, sc, vehicle, det, solver, cost, recover) -> Resolve:
     ctx = context(sim, wcs, sc)
     if ctx is None:
@@ -154,7 +161,7 @@ def run(sim, wcs, sc, vehicle, det, solver, cost, recover) -> Resolve:
     # the manoeuvre starts at the step the resolution is taken from
     ctx = Context(k_alert=k_res, t_alert=float(sim.traj.t[k_res]), t_cpa=ctx.t_cpa, t_end=ctx.t_end,
                   intruders=np.array(ctx.intruders[k_res - ctx.k_alert:], order="C"), wp=ctx.wp)
-    step = _steps(solver)
+    step, ranges = _steps(solver), _ranges(solver)
     n = solver.step.max_steps
     out = []
     for name, kind, d, v0 in found:
@@ -162,6 +169,11 @@ def run(sim, wcs, sc, vehicle, det, solver, cost, recover) -> Resolve:
         vals = v0 + d * j * step[kind]
         if kind == "track":
             vals = np.mod(vals, 2 * math.pi)
+        else:  # stepping stops at the end of the range
+            lo, hi = ranges[kind]
+            vals = np.unique(np.clip(vals, lo, hi))
+            vals = vals if d > 0 else vals[::-1]
+            j = np.arange(len(vals))
         flight, w = fly(sim, sc, vehicle, ctx, [kind] * len(j), vals, [ctx.t_cpa] * len(j),
                         recover.rejoin_ahead_s, al)
         after = w[1:]
