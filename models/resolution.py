@@ -8,6 +8,8 @@ manoeuvre --
 * ``gs``: change ground speed (acceleration-limited) to the value and hold;
 * ``vs``: fly the resolution vertical speed (climb/descent-limited);
 * ``alt``: climb or descend to the resolution altitude and level off;
+* ``ra``: fly the vertical speed a closed-loop controller gives each step
+  (a TCAS II RA, with its pilot delays, strengthening and reversal);
 
 the other dimensions keep their alert-time values.  At its return time a
 candidate heads for a rejoin waypoint generated on its original route
@@ -24,7 +26,7 @@ import numpy as np
 
 from models import guidance, pointmass
 
-KINDS = ("track", "gs", "vs", "alt")
+KINDS = ("track", "gs", "vs", "alt", "ra")
 
 
 @dataclass(frozen=True)
@@ -64,12 +66,14 @@ def _rejoin_routes(nominal, routes: guidance.Routes, own: int, wp_nominal, t_joi
 
 
 def fly(nominal, routes: guidance.Routes, own: int, wp_nominal, k_start: int, cand: Candidates,
-        limits_one: pointmass.Limits, speed_bounds, rejoin_ahead: float, t_end: float) -> Flight:
+        limits_one: pointmass.Limits, speed_bounds, rejoin_ahead: float, t_end: float, vs_control=None) -> Flight:
     """Fly every candidate from step ``k_start`` of the nominal run until ``t_end``.
 
     ``wp_nominal`` is the ownship's active waypoint index per nominal step;
     ``speed_bounds(h)`` gives the envelope TAS limits; ``limits_one`` the
-    ownship's limits (broadcast to every candidate).
+    ownship's limits (broadcast to every candidate).  Candidates of kind
+    ``vs_control`` take their vertical speed from ``vs_control(i, t, states)``
+    (states (K, 6) at step i) during the manoeuvre -- a closed-loop RA.
     """
     K = len(cand.kind)
     dt = float(nominal.t[1] - nominal.t[0])
@@ -104,6 +108,10 @@ def fly(nominal, routes: guidance.Routes, own: int, wp_nominal, k_start: int, ca
         trk_r, tas_r, vs_r = guidance.commands(state, rj, wp)
         gs_cmd = np.where(kind == "gs", val, np.sqrt(np.maximum(tas0 ** 2 - vs0 ** 2, 0.0)))
         vs_hold = np.where(kind == "vs", val, np.where(kind == "alt", (val - state.h) / 10.0, vs0))
+        if vs_control is not None:
+            vx, vy, vz = state.velocity()
+            vs_hold = np.where(kind == "ra", vs_control(i - 1, t - dt, np.stack(
+                [state.x, state.y, state.h, vx, vy, vz], axis=-1)), vs_hold)
         trk_m = np.where(kind == "track", val, trk0)
         tas_m = np.sqrt(gs_cmd ** 2 + vs_hold ** 2)
         trk_cmd = np.where(back, trk_r, trk_m)

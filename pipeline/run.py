@@ -85,7 +85,7 @@ def _resolve_air(cfg: schema.Config, mem, sim, det, run_dir: Path) -> dict:
              resolved.ctx.t_alert, resolved.ctx.t_cpa,
              ", ".join(f"{c.name} {c.value:.1f}{' (conflict)' if c.conflict else ''}" for c in resolved.candidates))
     recovered = cache.run_stage(mem, "recover", arecover.run, sim, resolved, sc, cfg.vehicle, cfg.detector,
-                                cfg.cost, cfg.recover)
+                                cfg.cost, cfg.recover, cfg.solver)
     case_key = sc.name.split("_")[0]
     costs = cache.run_stage(mem, "score", ascore.run, recovered, resolved, case_key, cfg.cost)
     chosen = costs[costs.chosen].iloc[0]
@@ -107,7 +107,8 @@ def _offset_wcs(cfg, mem, sim, resolved, recovered, costs):
     rec = next(r for r in recovered if r.name == name)
     offsets = [0.0, -cfg.recover.step_s, -2 * cfg.recover.step_s]
     t, w = cache.run_stage(mem, "recover:offsets", arecover.offset_flights,
-                           sim, resolved, rec, cfg.scenario, cfg.vehicle, cfg.detector, cfg.recover, offsets)
+                           sim, resolved, rec, cfg.scenario, cfg.vehicle, cfg.detector, cfg.recover, offsets,
+                           cfg.solver)
     return {"name": name, "offsets": offsets, "t": t, "wcs": w}
 
 

@@ -116,3 +116,26 @@ def test_bad_sweep_values_fail_before_any_job(tmp_path, bad, words):
     for w in words:
         assert w in lines[0]
     assert not any(sweep.glob("*/manifest.json"))
+
+
+def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
+    from models import units as u
+    from pipeline import schema
+    from stages.air import detect, resolve, simulate
+    from tests.helpers import compose_config
+
+    cfg = compose_config("solver=tcas2")
+    sim = simulate.run(cfg.scenario, cfg.vehicle)
+    det = detect.run(sim, cfg.detector)
+    r = resolve.run(sim, det.wcs, cfg.scenario, cfg.vehicle, cfg.detector, cfg.solver, cfg.cost, cfg.recover)
+    (c,) = r.candidates
+    assert c.name == "tcas_ra" and c.value == pytest.approx(1500.0)  # an initial climb or descend RA
+    ctx = r.ctx
+    assert ctx.t_cpa - ctx.t_alert == pytest.approx(35, abs=1.5)  # RA tau at SL 7 (33975 ft)
+    fl, _ = resolve.fly(sim, cfg.scenario, cfg.vehicle, ctx, ["ra"], [c.value_si], [ctx.t_cpa + 60], 60.0,
+                        schema.alerter_of(cfg.detector), ra=resolve.ra_model(cfg.solver))
+    d = np.hypot(*(fl.states[:, 0, :2] - ctx.intruders[: len(fl.t), 0, :2]).T)
+    k = int(np.nanargmin(d))
+    assert abs(fl.states[k, 0, 2] - ctx.intruders[k, 0, 2]) >= 600 * u.FT  # ALIM at SL 7, met at the CPA
+    vs = fl.states[:, 0, 5]
+    assert vs[4] == pytest.approx(0.0, abs=1e-6)  # the pilot responds after 5 s

@@ -55,7 +55,7 @@ def search(conflict_of, offsets_early, offsets_late):
     return visited, 0
 
 
-def run(sim, resolved: res.Resolve, sc, vehicle, det, cost, recover) -> tuple:
+def run(sim, resolved: res.Resolve, sc, vehicle, det, cost, recover, solver=None) -> tuple:
     if not resolved.candidates:
         return ()
     from pipeline import schema
@@ -71,7 +71,7 @@ def run(sim, resolved: res.Resolve, sc, vehicle, det, cost, recover) -> tuple:
     out = []
     for c in resolved.candidates:
         flight, w = res.fly(sim, sc, vehicle, ctx, [c.kind] * len(offs), [c.value_si] * len(offs),
-                            ctx.t_cpa + offs, recover.rejoin_ahead_s, al)
+                            ctx.t_cpa + offs, recover.rejoin_ahead_s, al, ra=res.ra_model(solver))
         after = w[1:]
         conflict = (after >= cost.conflict_wcs).any(axis=0)
         visited, k = search(conflict, early, late)
@@ -84,11 +84,12 @@ def run(sim, resolved: res.Resolve, sc, vehicle, det, cost, recover) -> tuple:
     return tuple(out)
 
 
-def offset_flights(sim, resolved: res.Resolve, rec: Recovered, sc, vehicle, det, recover, offsets):
+def offset_flights(sim, resolved: res.Resolve, rec: Recovered, sc, vehicle, det, recover, offsets, solver=None):
     """Times and WCS (T', len(offsets)) of one resolution with its return at the CPA + the given offsets."""
     from pipeline import schema
 
     ctx = resolved.ctx
     flight, w = res.fly(sim, sc, vehicle, ctx, [rec.kind] * len(offsets), [rec.value_si] * len(offsets),
-                        ctx.t_cpa + np.asarray(offsets, float), recover.rejoin_ahead_s, schema.alerter_of(det))
+                        ctx.t_cpa + np.asarray(offsets, float), recover.rejoin_ahead_s, schema.alerter_of(det),
+                        ra=res.ra_model(solver))
     return flight.t, w

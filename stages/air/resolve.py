@@ -37,7 +37,8 @@ CANDIDATES = {
     "alt_down": ("alt", "alt", -1, "alt_down"),
 }
 RANK_KEY = {name: spec[3] for name, spec in CANDIDATES.items()} | {"tcas_ra": "tcas_ra"}
-THESIS_TYPE = {"track": "track", "gs": "ground_speed", "vs": "vertical_speed", "alt": "altitude"}
+THESIS_TYPE = {"track": "track", "gs": "ground_speed", "vs": "vertical_speed", "alt": "altitude",
+               "ra": "vertical_speed"}
 DOC_UNIT = {"track": 1 / u.DEG, "gs": 1 / u.KT, "vs": 1 / u.FPM, "alt": 1 / u.FT}
 
 
@@ -96,8 +97,38 @@ def context(sim, wcs, sc) -> Context:
                    intruders=np.array(states[k:, others], order="C"), wp=np.ascontiguousarray(traj.wp[:, own]))
 
 
-def fly(sim, sc, vehicle, ctx: Context, kind, value, t_return, rejoin_ahead, alerter, k_start=None):
-    """Flights and their WCS (T', K) for candidate arrays, from the alert step."""
+class RAControl:
+    """Closed-loop TCAS II RA per candidate: each step the RA logic (models.tcas.RATracker)
+    against the nearest intruder; the pilot follows the RA's target vertical speed after its
+    delay at its acceleration, and levels off once the RA clears."""
+
+    def __init__(self, table, logic, intruders, t0, dt, n):
+        self.trackers = [tcas.RATracker(logic, table) for _ in range(n)]
+        self.intr, self.t0, self.dt = intruders, t0, dt
+
+    def __call__(self, i, t, states):
+        out = np.zeros(len(states))
+        intr = self.intr[min(i, len(self.intr) - 1)]
+        for c, (tr, own) in enumerate(zip(self.trackers, states)):
+            if not np.isfinite(own).all():
+                continue
+            alive = np.isfinite(intr).all(axis=1)
+            if not alive.any():
+                continue
+            j = np.flatnonzero(alive)[np.argmin(np.hypot(*(intr[alive, :2] - own[:2]).T))]
+            ra = tr.update(t, own, intr[j])
+            if ra is None:
+                target, delay, acc, since = 0.0, 0.0, tr.logic.accel_initial, np.inf
+            else:
+                target, delay, acc, since = ra.target_vs, ra.delay, ra.accel, t - ra.issued_at
+            out[c] = own[5] if since < delay else own[5] + np.clip(target - own[5], -acc * self.dt, acc * self.dt)
+        return out
+
+
+def fly(sim, sc, vehicle, ctx: Context, kind, value, t_return, rejoin_ahead, alerter, k_start=None, ra=None):
+    """Flights and their WCS (T', K) for candidate arrays, from the alert step.
+
+    ``ra`` = (table, logic) flies candidates of kind ``ra`` with the closed-loop TCAS II RA."""
     plane_routes = simulate.routes_of(sc, simulate.plane_of(sc))
     perf = schema.performance_of(vehicle)
     lim = pointmass.Limits(max_bank=perf.max_bank, max_accel=perf.max_accel, max_climb=perf.max_climb,
@@ -105,8 +136,10 @@ def fly(sim, sc, vehicle, ctx: Context, kind, value, t_return, rejoin_ahead, ale
     cand = resolution.Candidates(kind=np.asarray(kind), value=np.asarray(value, float),
                                  t_return=np.asarray(t_return, float))
     k0 = ctx.k_alert if k_start is None else k_start
+    dt = float(sim.traj.t[1] - sim.traj.t[0])
+    control = RAControl(*ra, ctx.intruders, ctx.t_alert, dt, len(cand.kind)) if ra is not None else None
     flight = resolution.fly(sim.traj, plane_routes, sim.ownship, ctx.wp, k0, cand, lim, fts.envelope(perf),
-                            rejoin_ahead, ctx.t_end)
+                            rejoin_ahead, ctx.t_end, vs_control=control)
     return flight, resolution.wcs_of(flight, ctx.intruders[: len(flight.t)], alerter)
 
 
@@ -163,8 +196,16 @@ def run(sim, wcs, sc, vehicle, det, solver, cost, recover) -> Resolve:
                   intruders=np.array(ctx.intruders[k_res - ctx.k_alert:], order="C"), wp=ctx.wp)
     step, ranges = _steps(solver), _ranges(solver)
     n = solver.step.max_steps
+    ra = ra_model(solver)
     out = []
     for name, kind, d, v0 in found:
+        if kind == "ra":  # the closed-loop RA is flown as issued (the logic strengthens or reverses it)
+            flight, w = fly(sim, sc, vehicle, ctx, [kind], [v0], [ctx.t_cpa], recover.rejoin_ahead_s, al, ra=ra)
+            after = w[1:, 0]
+            conf = bool((after >= cost.conflict_wcs).any())
+            out.append(Candidate(name=name, kind=kind, value_si=v0, value=v0 / u.FPM, conflict=conf,
+                                 attempts=(Attempt(value=v0 / u.FPM, conflict=conf, counts=_counts(after)),)))
+            continue
         j = np.arange(n + 1)
         vals = v0 + d * j * step[kind]
         if kind == "track":
@@ -187,6 +228,13 @@ def run(sim, wcs, sc, vehicle, det, solver, cost, recover) -> Resolve:
     return Resolve(ctx=ctx, candidates=tuple(out))
 
 
+def ra_model(solver):
+    """(table, logic) of a TCAS solver, None for the bands solver."""
+    if isinstance(solver, schema_daa.TCASConf):
+        return schema_daa.tcas_table_of(solver), schema_daa.ra_logic_of(solver)
+    return None
+
+
 def _tcas_candidate(sim, ctx, solver):
     """The first RA of the TCAS logic on the nominal encounter, as a vertical-speed resolution."""
     table, logic = schema_daa.tcas_table_of(solver), schema_daa.ra_logic_of(solver)
@@ -201,5 +249,5 @@ def _tcas_candidate(sim, ctx, solver):
             if np.isfinite(states[k, j]).all() and np.isfinite(states[k, own_i]).all():
                 ra = tracker.update(float(sim.traj.t[k]), states[k, own_i], states[k, j])
                 if ra is not None:
-                    return k, [("tcas_ra", "vs", int(ra.sense), float(ra.target_vs))]
+                    return k, [("tcas_ra", "ra", int(ra.sense), float(ra.target_vs))]
     return None, []
