@@ -119,6 +119,7 @@ class Check:
     B: float
     T: np.ndarray
     rec: object = None
+    los_step: bool = True  # a loss on the manoeuvre path: over each sample step (bands) or at the sample
 
 
 # --------------------------------------------------------------------------
@@ -405,7 +406,7 @@ def _kernel_args(chk: Check, lookahead: float):
     rec = chk.rec
     return (chk.det.kind, chk.det.params, float(chk.B), np.asarray(chk.T, dtype=float),
             rec.kind if rec is not None else 1, rec.params if rec is not None else np.zeros((1, 2)),
-            rec is not None, float(lookahead))
+            rec is not None, float(lookahead), bool(chk.los_step))
 
 
 def dimensions(prm: BandsParams):
@@ -561,6 +562,43 @@ class BandsSolver:
             early[r] = cands
         return {name: self._dimension(self.dims[name], own, intr, alerters, regions, conflict_acs, early, tiov_low)
                 for name in dims}
+
+    def last_time_to_maneuver(self, own, intr, alerter, dims=DIMENSIONS) -> dict:
+        """Latest time (s) from now to start a manoeuvre of each dimension that still avoids the
+        corrective volume of one intruder (DAIDALUS last_time_to_maneuver): bisection to 0.5 s
+        on t in [0, time in], red when the pair, projected to t, is in violation or has no green
+        candidate.  +inf without a corrective conflict, -inf when it is already too late."""
+        own = np.asarray(own, dtype=float)
+        intr = np.asarray(intr, dtype=float)
+        th = alerter.corrective
+        t_in, conf = _conflict(own, intr, th, self.prm.lookahead)
+        if not conf:
+            return {d: math.inf for d in dims}
+        if t_in == 0.0:
+            return {d: -math.inf for d in dims}
+        det = WCV(_stack_thresholds([th]))
+        out = {}
+        for name in dims:
+            dim = self.dims[name]
+            red_t, green_t, pivot = t_in, 0.0, 0.0
+            while red_t - green_t > 0.5:
+                o = np.concatenate([own[:3] + pivot * own[3:], own[3:]])
+                i = np.concatenate([intr[:3] + pivot * intr[3:], intr[3:]])
+                s = tuple(np.array([o[k] - i[k]]) for k in range(3))
+                v = tuple(np.array([o[k + 3] - i[k + 3]]) for k in range(3))
+                red = bool(np.ravel(wellclear.violation(s, v, th))[0])
+                if not red and dim.valid(o):
+                    green, _ = dim.masks(o, i[None, :3], i[None, 3:],
+                                         Check(det, 0.0, np.array([self.prm.lookahead]), los_step=False))
+                    red = not green.any()
+                dim.clear()
+                if red:
+                    red_t = pivot
+                else:
+                    green_t = pivot
+                pivot = 0.5 * (red_t + green_t)
+            out[name] = -math.inf if green_t == 0.0 else green_t
+        return out
 
     # ------------------------------------------------------------------
     def _region_aircraft(self, dim, own, intr, alerters, regions, conflict_acs, cand, r):

@@ -189,6 +189,16 @@ def _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
 
 
 @nb.njit(cache=True)
+def _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, t0, t1, step):
+    """DAIDALUS LOS_at a manoeuvre sample: a loss anywhere on [t0, t1] of the projection from the
+    sample (``step``; what the oracle's bands show) or a violation at t0 itself (what its
+    last-time-to-manoeuvre shows)."""
+    if step:
+        return _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, t0, t1)
+    return _det_violation(kind, p, n, sx + t0 * vx, sy + t0 * vy, sz + t0 * vz, vx, vy, vz)
+
+
+@nb.njit(cache=True)
 def _red_from(kind, p, rkind, rp, has_rec, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
     """Negation of DAIDALUS no_CD_future_traj: the conflict volume over [max(B, tsk), T] or,
     with a recovery volume, that one over [tsk, B]."""
@@ -198,13 +208,12 @@ def _red_from(kind, p, rkind, rp, has_rec, n, sx, sy, sz, vx, vy, vz, B, T, tsk,
 
 
 @nb.njit(cache=True)
-def kinematic_side(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
+def kinematic_side(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step):
     """Green candidates (N, K) of one manoeuvre side and whether any candidate is red (N,).
 
     Candidate k is flown for t[k]; from there the state (sat[k], vel[k]) is
     projected linearly (sat is back-projected to t = 0) over [max(B, t_k), T + t_k];
-    a loss on the path itself -- on [t_k, t_k + ts] for any sample up to k --
-    closes the rest of the side.
+    a loss on the path itself at any sample up to k (``_loss_on_step``) closes the rest of the side.
     """
     K, N = t.shape[0], si.shape[0]
     green = np.zeros((N, K), dtype=np.bool_)
@@ -217,9 +226,9 @@ def kinematic_side(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, l
                 break
             sx, sy, sz = sat[k, 0] - si[n, 0], sat[k, 1] - si[n, 1], sat[k, 2] - si[n, 2]
             vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
-            los = tk >= B and _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, tk, tk + ts)
+            los = tk >= B and _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, tk, tk + ts, step)
             if not los and has_rec and tk <= B:
-                los = _det_conflict(rkind, rp, n, sx, sy, sz, vx, vy, vz, tk, min(tk + ts, B))
+                los = _loss_on_step(rkind, rp, n, sx, sy, sz, vx, vy, vz, tk, min(tk + ts, B), step)
             if los:
                 first_los = k
                 break
@@ -234,7 +243,7 @@ def kinematic_side(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, l
 
 
 @nb.njit(cache=True)
-def instant_side(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
+def instant_side(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step):
     """Green candidates (N, K) of instantaneous velocity changes vel[k] from pos."""
     K, N = vel.shape[0], si.shape[0]
     green = np.zeros((N, K), dtype=np.bool_)
@@ -251,7 +260,7 @@ def instant_side(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead)
 
 @nb.njit(cache=True)
 def altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
-                     rkind, rp, has_rec, lookahead):
+                     rkind, rp, has_rec, lookahead, step):
     """Green level-out targets (N, J): no loss at the whole-second samples of both acceleration
     phases (each on [t_i, t_i + 1]), none on the constant-rate phase from t1 to
     min(T + t1, t2), none level at the target from t3 + 1 s (horizon T + that time)."""
@@ -272,11 +281,11 @@ def altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si,
                     sx = pos[j, m, 0] - (si[n, 0] + tt * vi[n, 0]) - tt * vx
                     sy = pos[j, m, 1] - (si[n, 1] + tt * vi[n, 1]) - tt * vy
                     sz = pos[j, m, 2] - (si[n, 2] + tt * vi[n, 2]) - tt * vz
-                    if tt >= B and _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, tt, tt + 1.0):
+                    if tt >= B and _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, tt, tt + 1.0, step):
                         red = True
                         break
-                    if has_rec and tt <= B and _det_conflict(rkind, rp, n, sx, sy, sz, vx, vy, vz, tt,
-                                                            min(tt + 1.0, B)):
+                    if has_rec and tt <= B and _loss_on_step(rkind, rp, n, sx, sy, sz, vx, vy, vz, tt,
+                                                             min(tt + 1.0, B), step):
                         red = True
                         break
                 if not red:

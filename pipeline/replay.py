@@ -101,10 +101,26 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT_DETECTOR, hysteresis=F
                                              det.hysteresis_s, det.persistence_s, det.alerting_m, det.alerting_n)
         regions = {i: alerts_table.regions_of(schema.alerter_of(det, i)) for i in np.unique(frame.alerter_idx)}
         frame["alert_region"] = [regions[a][lv] for a, lv in zip(frame.alerter_idx, frame.alert_level)]
+    frame = _with_last_times(frame, enc, det)
     out = io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
     if bands_mode:
         _replay_bands(enc, det, frame, out_dir, bands_mode, solver_path, plot_case)
     return out
+
+
+def _with_last_times(frame, enc, det):
+    """DAIDALUS' last_time_to_maneuver_{hdir,hs,vs,alt}_s (kinematic bands), after taumod_s."""
+    from models import bands
+    from pipeline import schema_daa
+
+    conf = schema_daa.load(DEFAULT_BANDS, schema_daa.BandsConf, schema_daa.validate_bands)
+    solver = bands.BandsSolver(schema_daa.bands_params_of(conf, kinematic=True))
+    als = {i: schema.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
+    rows = [solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[enc.alerter[i]]) for i in range(len(enc))]
+    at = list(frame.columns).index("taumod_s") + 1
+    for k, dim in enumerate(bands.DIMENSIONS):
+        frame.insert(at + k, f"last_time_to_maneuver_{dim}_s", [r[dim] for r in rows])
+    return frame
 
 
 def _is_tcas(path) -> bool:

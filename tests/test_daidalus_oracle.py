@@ -10,6 +10,7 @@ FLAG_COLS = ["alert_level", "wcv_violation"] + [f"L{k}_{w}" for k in (1, 2, 3) f
 GEOM_COLS = ["hsep_nmi", "vsep_ft", "hclosure_kt", "vclosure_fpm", "hmd_lookahead_nmi", "vmd_lookahead_ft",
              "tcpa_s", "dcpa_nmi", "tcoa_s", "taumod_s"]
 STATE_COLS = [f"{p}_{c}" for p in ("own", "intr") for c in ("sx_nmi", "sy_nmi", "sz_ft", "vx_kt", "vy_kt", "vz_fpm")]
+LAST_COLS = [f"last_time_to_maneuver_{d}_s" for d in ("hdir", "hs", "vs", "alt")]
 
 
 def _replay(tmp_path, src):
@@ -28,8 +29,11 @@ def _same_sentinels(a, b):
     return a[fin], b[fin]
 
 
-def _check(ours: pd.DataFrame, ref: pd.DataFrame, time_tol=0.01, geom_tol=1e-5):
+def _check(ours: pd.DataFrame, ref: pd.DataFrame, time_tol=0.01, geom_tol=1e-5, last_tol=0.5):
     assert list(ours.case_id) == list(ref.case_id)
+    for c in LAST_COLS:  # +inf no conflict, -inf too late; otherwise within the 0.5 s bisection
+        a, b = _same_sentinels(ours[c], ref[c])
+        assert np.abs(a - b).max(initial=0) <= last_tol, c
     for c in FLAG_COLS:
         mism = ours.case_id[ours[c].values != ref[c].values].tolist()
         assert not mism, f"{c} differs on {mism[:5]}"
@@ -50,6 +54,10 @@ def test_public_pairs_match_daidalus(oracle_dir, tmp_path):
     # the public subset exercises every level and current violations
     assert set(ours.alert_level) == {0, 1, 2, 3}
     assert ours.wcv_violation.sum() == 3
+    for c in LAST_COLS:  # on the pairs the bisection lands on DAIDALUS' own values
+        a, b = _same_sentinels(ours[c], ref[c])
+        assert np.abs(a - b).max(initial=0) <= 1e-5, c
+        assert np.isfinite(b).sum() >= 2
 
 
 @pytest.mark.parametrize("name", ["H1.daa", "C1_0_120.daa"])
