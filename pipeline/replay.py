@@ -93,6 +93,8 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT_DETECTOR, hysteresis=F
         return replay_tcas(input_path, out_dir, DEFAULT_TCAS if str(detector_path) == "tcas2" else detector_path)
     det = load_detector(detector_path)
     enc = read_encounters(input_path)
+    if plot_case is not None and plot_case not in set(enc.case_id):
+        raise UserError(f"--plot: no case {plot_case!r} in the input")
     frame = alerts(enc, det)
     if hysteresis or det.alerting_hysteresis:
         from models.alerting import filter_series

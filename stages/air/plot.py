@@ -129,7 +129,8 @@ def bands_figure(bands_rows, res_rows, title: str, path: Path, dpi: int) -> Path
                 ax.plot([np.radians(val)] * 2, [0.6, 1.0], style, color="#3182bd", lw=2)
     ax.set_ylim(0, 1.0)
     ax.set_yticks([])
-    ax.set_title("Track [deg]: ownship arrow, resolutions dashed (right) / dotted (left)", fontsize=9, pad=16)
+    ax.text(0.5, -0.14, "Track [deg]: ownship arrow, resolutions dashed (right) / dotted (left)", fontsize=9,
+            ha="center", transform=ax.transAxes)
     for k, (dim, label) in enumerate(BAR_DIMS):
         bx = fig.add_axes([0.56, 0.70 - 0.27 * k, 0.40, 0.12])
         for r in bands_rows[bands_rows.dimension == dim].itertuples():
@@ -148,7 +149,7 @@ def bands_figure(bands_rows, res_rows, title: str, path: Path, dpi: int) -> Path
     handles = [Patch(color=c, label=n) for n, c in REGION_COLOURS.items() if n != "UNKNOWN"]
     fig.legend(handles=handles, loc="lower center", ncol=5, fontsize=8)
     fig.suptitle(title)
-    fig.subplots_adjust(left=0.03, right=0.98, top=0.86, bottom=0.14)
+    fig.subplots_adjust(left=0.03, right=0.98, top=0.88, bottom=0.16)
     try:
         return io.write_figure(path, fig, dpi)
     finally:
