@@ -31,7 +31,7 @@ from models import bands  # noqa: E402
 from models import units as u  # noqa: E402
 from models import wellclear  # noqa: E402
 from pipeline import schema, schema_daa  # noqa: E402
-from pipeline.replay import DEFAULT_BANDS, load_detector  # noqa: E402
+from pipeline.replay import load_bands, load_detector  # noqa: E402
 
 
 def encounter(rng, n):
@@ -118,7 +118,7 @@ def main(argv=None):
     ap.add_argument("--sizes", type=int, nargs="+", default=[1, 10, 50])
     ap.add_argument("--baseline-cases", type=int, default=10)
     args = ap.parse_args(argv)
-    conf = schema_daa.load(DEFAULT_BANDS, schema_daa.BandsConf, schema_daa.validate_bands)
+    conf = load_bands()
     al = schema.alerter_of(load_detector(), 1)
     rng = np.random.default_rng(365)
     warm = encounter(rng, 2)

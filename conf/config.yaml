@@ -1,19 +1,18 @@
 # Composed experiment: scenario + vehicle + detector (+ solver).  Units as in the documents.
-# Other kinds come as experiments, e.g. experiment=groundrisk_daejeon.
+# The groups below are the air kind's; a sea or ground scenario selects its own kind's groups in its
+# defaults list (conf/kind/<kind>.yaml), so the scenario comes after the groups it overrides.
 defaults:
   - base_config
-  - scenario: case1_head_on
   - vehicle: b788
   - detector: do365
-  - solver: null
+  - bands: do365a      # the ownship's guidance bands at the first corrective alert
+  - tcas: v71          # TCAS II tables (thesis Tables 2 and 3)
+  - solver: null       # resolver: daidalus_bands | tcas2 (air), chosen by the kind for sea / ground
   - cost: thesis
+  - recover: rejoin
+  - scenario: case1_head_on
   - _self_
   - experiment: null
-
-recover:               # return to the route after a resolution (SPEC A6)
-  step_s: 5.0          # return-time search step around the CPA
-  max_steps: 24        # search bound in each direction
-  rejoin_ahead_s: 60.0 # the rejoin waypoint is the route position this long after the return starts
 
 cache:
   enabled: true
@@ -24,6 +23,7 @@ seed: 0
 plot:
   enabled: true
   dpi: 120
+  bands_time_s: null   # air runs: the bands snapshot at this time; null: the first corrective alert
 
 hydra:
   run:
@@ -34,5 +34,7 @@ hydra:
   job:
     chdir: false
   callbacks:
+    job_info:   # .hydra/config.pickle: python run.py --experimental-rerun RUN_DIR/.hydra/config.pickle
+      _target_: hydra.experimental.callbacks.PickleJobInfoCallback
     sweep_check:  # a multirun composes and validates every job before the first one runs
       _target_: pipeline.aggregate.SweepSummary

@@ -83,6 +83,17 @@ def _allowed_keys(object_type) -> str:
     return f"; allowed keys: {', '.join(keys)}" if keys else ""
 
 
+def _of_kind(object_type) -> str:
+    """" of the 'sea' scenario kind's USVConf" for a group schema, else ""."""
+    if not isinstance(object_type, type):
+        return ""
+    for kind, groups in schema.kinds().items():
+        for cls in groups.values():
+            if cls is object_type:
+                return f" of the '{kind}' scenario kind's {object_type.__name__}"
+    return ""
+
+
 def describe(exc: BaseException) -> str:
     """One line naming the field and what was expected, from Hydra/OmegaConf errors."""
     chain = []
@@ -95,7 +106,8 @@ def describe(exc: BaseException) -> str:
             msg = getattr(e, "msg", None) or str(e).splitlines()[0]
             msg = msg.splitlines()[0]
             if "not in" in msg:  # "Key 'x' not in 'ScenarioConf'" / "... is not in struct"
-                return f"{e.full_key}: unknown key{_allowed_keys(getattr(e, 'object_type', None))}"
+                obj = getattr(e, "object_type", None)
+                return f"{e.full_key}: unknown key{_of_kind(obj)}{_allowed_keys(obj)}"
             return f"{e.full_key}: {msg}"
     text = str(exc)
     m = re.search(r"Could not find '([^']+)'", text)

@@ -1,30 +1,47 @@
-"""Stage cache: one joblib.Memory, keyed by the stage's inputs and its code.
+"""Stage cache: each stage's result stored under a key computed from what it used.
 
-Stages are module-level pure functions of plain data (dataclasses, arrays);
-the key also holds a *code version*: a hash of the source files of the
-stage's module and of every model module it lists in ``DEPENDS``, so editing
-a stage or a model it uses invalidates its cached results.
+The key of one stage call is the SHA-256 of
+
+* the stage's name and function;
+* a *code fingerprint*: the source of the stage's module and of every project
+  module it imports, transitively, found by parsing the import statements
+  (:func:`import_closure`) -- nobody maintains a dependency list;
+* the call's inputs (:func:`joblib.hash` after a pickle round trip, so an array
+  handed on from a computed stage and the same array loaded from the cache give
+  one key);
+* the SHA-256 of the bytes of every existing file named by a string or path
+  anywhere in those inputs (an Imazu CSV, a GeoTIFF), so editing an input file
+  recomputes the stages that read it.
+
+Entries are ``<dir>/<stage>/<key>.pkl`` written by :func:`joblib.dump` to a
+temp file and renamed, so parallel multirun jobs can share one directory.  An
+entry that cannot be read, or that holds another key, is recomputed with one
+warning line.
 
 Location: ``cache.dir`` from the config (made absolute), overridden by the
 environment variable ``PIPELINE_CACHE_DIR``; default ``<project>/.cache/pipeline``.
-joblib writes each entry atomically, so parallel multirun jobs can share it.
 """
 from __future__ import annotations
 
+import ast
+import dataclasses
 import hashlib
-import importlib
-import inspect
+import importlib.util
 import logging
 import os
 import pickle
+import re
+import tempfile
 import time
+from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
-from joblib import Memory
+import joblib
 
 log = logging.getLogger("pipeline")
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
+PROJECT_PACKAGES = ("models", "pipeline", "stages")
 
 
 def cache_dir(configured: str | None) -> Path:
@@ -33,39 +50,190 @@ def cache_dir(configured: str | None) -> Path:
     return Path(raw).expanduser().resolve()
 
 
-def memory(enabled: bool, configured: str | None) -> Memory:
-    return Memory(str(cache_dir(configured)) if enabled else None, verbose=0)
+# --------------------------------------------------------------------------
+# code fingerprint from the import graph
+
+
+def _module_file(name: str, root: Path) -> Path | None:
+    parts = name.split(".")
+    if parts[0] not in PROJECT_PACKAGES:
+        return None
+    base = root.joinpath(*parts)
+    for cand in (base.with_suffix(".py"), base / "__init__.py"):
+        if cand.is_file():
+            return cand
+    return None
+
+
+def _imports(path: Path, name: str, root: Path) -> set[str]:
+    """Project modules named by the import statements of one source file
+    (top level and inside functions: lazy imports count too)."""
+    tree = ast.parse(path.read_bytes(), filename=str(path))
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[: len(base) - node.level + 1]
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            found.add(mod)
+            found.update(f"{mod}.{a.name}" for a in node.names)  # ``from models import bands``
+    out = set()
+    for mod in found:
+        parts = mod.split(".")
+        for k in range(1, len(parts) + 1):  # a module imports its parent packages too
+            sub = ".".join(parts[:k])
+            if _module_file(sub, root) is not None:
+                out.add(sub)
+    return out
+
+
+def import_closure(module_name: str, root: Path = PROJECT_ROOT) -> dict[str, Path]:
+    """Every project module ``module_name`` imports, directly or not (itself included)."""
+    seen: dict[str, Path] = {}
+    todo = [module_name]
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        path = _module_file(name, root)
+        if path is None:
+            continue
+        seen[name] = path
+        todo.extend(_imports(path, name, root) - seen.keys())
+    return dict(sorted(seen.items()))
 
 
 @lru_cache(maxsize=None)
 def code_version(module_name: str) -> str:
-    """Hash of a stage module's source and of its declared model dependencies."""
-    mod = importlib.import_module(module_name)
+    """Hash of the source of a module and of every project module it imports, transitively."""
     h = hashlib.sha256()
-    for dep in (mod, *getattr(mod, "DEPENDS", ())):
-        h.update(dep.__name__.encode())
-        h.update(Path(inspect.getsourcefile(dep)).read_bytes())
+    for name, path in import_closure(module_name).items():
+        h.update(name.encode() + b"\0")
+        h.update(path.read_bytes())
     return h.hexdigest()[:16]
 
 
-def _invoke(module_name: str, func_name: str, code: str, args: tuple, kwargs: dict):
-    del code  # part of the cache key only
-    return getattr(importlib.import_module(module_name), func_name)(*args, **kwargs)
+# --------------------------------------------------------------------------
+# input files named by the inputs
 
 
-def run_stage(mem: Memory, name: str, func, *args, **kwargs):
-    """Run ``func`` through the cache, logging whether it was recomputed.
+_PATHLIKE = re.compile(r"[/\\.]")
 
-    The inputs go through a pickle round trip first, so that an array handed
-    on from a computed stage and the same array loaded from the cache (whose
-    strides pickling normalises) give the same key.
-    """
-    cached = mem.cache(_invoke, ignore=[])
-    if mem.location is not None:
+
+def _file_digest(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def input_files(obj, _depth=0) -> dict[str, str]:
+    """``{path: sha256}`` of every existing file named by a string or Path inside ``obj``."""
+    out: dict[str, str] = {}
+    if _depth > 12:
+        return out
+    if isinstance(obj, (str, Path)):
+        text = str(obj)
+        if isinstance(obj, Path) or (0 < len(text) < 4096 and _PATHLIKE.search(text)):
+            p = Path(text).expanduser()
+            if p.is_file():
+                out[str(p.resolve())] = _file_digest(p)
+        return out
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        items = (getattr(obj, f.name) for f in dataclasses.fields(obj))
+    elif isinstance(obj, dict):
+        items = list(obj.keys()) + list(obj.values())
+    elif isinstance(obj, (list, tuple)):
+        items = obj
+    else:
+        return out
+    for item in items:
+        out.update(input_files(item, _depth + 1))
+    return out
+
+
+# --------------------------------------------------------------------------
+# the store
+
+
+@dataclass
+class Record:
+    """One stage call of a run: what the manifest lists."""
+
+    stage: str
+    key: str
+    hit: bool
+    seconds: float
+
+
+@dataclass
+class Cache:
+    """Runs stage functions through the on-disk store and records each call."""
+
+    enabled: bool = True
+    configured_dir: str | None = None
+    records: list[Record] = field(default_factory=list)
+    timings: dict = field(default_factory=dict)  # other wall-clock measurements a chain reports
+
+    @property
+    def dir(self) -> Path:
+        return cache_dir(self.configured_dir)
+
+    def key(self, name: str, func, args: tuple, kwargs: dict) -> str:
         args, kwargs = pickle.loads(pickle.dumps((args, kwargs), protocol=pickle.HIGHEST_PROTOCOL))
-    key = (func.__module__, func.__name__, code_version(func.__module__), args, kwargs)
-    t0 = time.perf_counter()
-    hit = mem.location is not None and cached.check_call_in_cache(*key)
-    result = cached(*key)
-    log.info("[%s] %s in %.3f s", name, "cache hit" if hit else "computed", time.perf_counter() - t0)
-    return result
+        files = input_files((args, kwargs))
+        parts = (name, func.__module__, func.__qualname__, code_version(func.__module__),
+                 joblib.hash((args, kwargs)), sorted(files.items()))
+        return hashlib.sha256(repr(parts).encode()).hexdigest()
+
+    def _path(self, name: str, key: str) -> Path:
+        return self.dir / re.sub(r"[^A-Za-z0-9_.-]", "_", name) / f"{key}.pkl"
+
+    def _load(self, name: str, key: str, path: Path):
+        """(True, result) for a readable entry of this key; (False, None) otherwise."""
+        if not path.is_file():
+            return False, None
+        try:
+            entry = joblib.load(path)
+            if not (isinstance(entry, dict) and entry.get("key") == key and "result" in entry):
+                raise ValueError("entry holds another key")
+            return True, entry["result"]
+        except Exception as exc:  # noqa: BLE001 - any unreadable entry is recomputed
+            log.warning("[%s] cache entry %s unreadable (%s: %s); recomputing", name, path.name,
+                        type(exc).__name__, " ".join(str(exc).split())[:120])
+            return False, None
+
+    def _store(self, path: Path, key: str, result) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.stem[:16]}.", suffix=".tmp", dir=path.parent)
+        os.close(fd)
+        try:
+            joblib.dump({"key": key, "result": result}, tmp)
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+
+    def run(self, name: str, func, *args, **kwargs):
+        """``func(*args, **kwargs)`` from the store when its key is there, else computed and stored."""
+        t0 = time.perf_counter()
+        key = self.key(name, func, args, kwargs)
+        hit, result = False, None
+        if self.enabled:
+            path = self._path(name, key)
+            hit, result = self._load(name, key, path)
+        if not hit:
+            result = func(*args, **kwargs)
+            if self.enabled:
+                self._store(path, key, result)
+        dt = time.perf_counter() - t0
+        self.records.append(Record(name, key, hit, dt))
+        log.info("[%s] %s in %.3f s", name, "cache hit" if hit else "computed", dt)
+        return result

@@ -51,3 +51,16 @@ def save_figure(path, fig, dpi: int) -> Path:
         return write_figure(path, fig, dpi)
     finally:
         plt.close(fig)
+
+
+def render_pngs(draw, *args, dpi: int) -> dict:
+    """``draw(*args, folder, dpi)`` into a temporary folder; the PNGs it wrote as bytes by file name
+    (so a figure stage can be cached like any other)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        paths = draw(*args, Path(tmp), dpi)
+        return {Path(p).name: Path(p).read_bytes() for p in paths}
+
+
+def write_pngs(folder, pngs: dict) -> list:
+    """Write rendered PNG bytes (``{file name: bytes}``) atomically into ``folder``."""
+    return [atomic_write(Path(folder) / name, lambda p, d=data: p.write_bytes(d)) for name, data in sorted(pngs.items())]

@@ -12,10 +12,12 @@ hysteresis (each step evaluated on its own, as DAIDALUS with hysteresis,
 persistence and M-of-N off); ``--hysteresis`` filters each pair's levels in
 time order with DAIDALUS' M-of-N and persistence logic (models.alerting).
 ``--bands`` also writes ``DIR/bands.csv`` (one row per band interval) and
-``DIR/resolutions.csv`` (one row per case and dimension) from the bands of
-``conf/solver/daidalus_bands.yaml`` (``--solver`` for another file), kinematic or
-instantaneous; ``--plot CASE`` draws the bands of one case.  ``--detector tcas2``
-(or a TCAS solver YAML) writes TCAS II alerts instead: level 1 TA, 2 RA.
+``DIR/resolutions.csv`` (one row per case and dimension) from the project's
+composed ``bands`` group (``conf/bands/do365a.yaml``; ``--solver FILE`` for a file of
+the same keys), kinematic or instantaneous; ``--plot CASE`` draws the bands of one
+case.  ``--detector tcas2`` (the composed ``tcas`` group, or a file of its keys)
+writes TCAS II alerts instead: level 1 TA, 2 RA.  The default detector is the
+composed ``detector`` group (``conf/detector/do365.yaml``).
 
 ``descent`` reads the casex reference format (mass_kg, area_m2, cd,
 height_m, vx_mps, vy_down_mps; positive vy is downward) and writes the
@@ -26,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -37,13 +40,23 @@ from pipeline import alerts_table, io, schema
 from pipeline.daa_input import read_encounters
 from pipeline.errors import ConfigError, UserError, one_line
 
-CONF = Path(__file__).resolve().parent.parent / "conf"
-DEFAULT_DETECTOR = CONF / "detector" / "do365.yaml"
-DEFAULT_BANDS = CONF / "solver" / "daidalus_bands.yaml"  # = schema_daa.DEFAULT_BANDS
-DEFAULT_TCAS = CONF / "solver" / "tcas2.yaml"
+DEFAULT = "project"  # the project's composed group (conf/), as a run gets it
 
 
-def load_detector(path=DEFAULT_DETECTOR) -> schema.DetectorConf:
+@lru_cache(maxsize=None)
+def _project_config():
+    from pipeline.compose import project_config
+
+    return project_config()
+
+
+def _project(group: str):
+    return getattr(_project_config(), group)
+
+
+def load_detector(path=DEFAULT) -> schema.DetectorConf:
+    if str(path) == DEFAULT:
+        return _project("detector")
     path = Path(path)
     if not path.is_file():
         raise UserError(f"--detector: no such file {path}")
@@ -87,11 +100,31 @@ def alerts(encounters, det: schema.DetectorConf) -> pd.DataFrame:
     return out
 
 
-def replay_daa(input_path, out_dir, detector_path=DEFAULT_DETECTOR, hysteresis=False, bands_mode=None,
-               solver_path=DEFAULT_BANDS, plot_case=None) -> Path:
+def load_bands(path=DEFAULT):
+    """Band parameters: the composed ``bands`` group, or a user's file of the same keys."""
+    from pipeline import schema_daa
+
+    if str(path) == DEFAULT:
+        return _project("bands")
+    return schema_daa.load(path, schema_daa.BandsParamsConf, schema_daa.validate_bands, prefix="--solver")
+
+
+def load_tcas(path=DEFAULT):
+    """TCAS II table: the composed ``tcas`` group, or a user's file of the same keys."""
+    from pipeline import schema_daa
+
+    if str(path) in (DEFAULT, "tcas2"):
+        return _project("tcas")
+    return schema_daa.load(path, schema_daa.TCASTableConf, schema_daa.validate_tcas, prefix="--detector")
+
+
+def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, bands_mode=None,
+               solver_path=DEFAULT, plot_case=None) -> Path:
     if str(detector_path) == "tcas2" or _is_tcas(detector_path):
-        return replay_tcas(input_path, out_dir, DEFAULT_TCAS if str(detector_path) == "tcas2" else detector_path)
+        return replay_tcas(input_path, out_dir, detector_path)
     det = load_detector(detector_path)
+    if bands_mode:
+        load_bands(solver_path)  # a bad --solver is reported before anything is written
     enc = read_encounters(input_path)
     if plot_case is not None and plot_case not in set(enc.case_id):
         raise UserError(f"--plot: no case {plot_case!r} in the input")
@@ -115,8 +148,7 @@ def _with_last_times(frame, enc, det):
     from models import bands
     from pipeline import schema_daa
 
-    conf = schema_daa.load(DEFAULT_BANDS, schema_daa.BandsConf, schema_daa.validate_bands)
-    solver = bands.BandsSolver(schema_daa.bands_params_of(conf, kinematic=True))
+    solver = bands.BandsSolver(schema_daa.bands_params_of(load_bands(), kinematic=True))
     als = {i: schema.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
     rows = [solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[enc.alerter[i]]) for i in range(len(enc))]
     at = list(frame.columns).index("taumod_s") + 1
@@ -126,16 +158,22 @@ def _with_last_times(frame, enc, det):
 
 
 def _is_tcas(path) -> bool:
+    """A YAML file of TCAS II table keys (sensitivity ``levels`` and ``ra`` logic)."""
     p = Path(path)
-    return p.suffix in (".yaml", ".yml") and p.is_file() and "kind: tcas2" in p.read_text()
+    if str(path) == DEFAULT or p.suffix not in (".yaml", ".yml") or not p.is_file():
+        return False
+    try:
+        data = OmegaConf.load(p)
+    except Exception:  # noqa: BLE001 - not YAML: load_detector reports it
+        return False
+    return OmegaConf.is_dict(data) and "levels" in data and "ra" in data
 
 
 def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case):
     from models import bands
     from pipeline import bands_table, schema_daa
 
-    conf = schema_daa.load(solver_path, schema_daa.BandsConf, schema_daa.validate_bands)
-    solver = bands.BandsSolver(schema_daa.bands_params_of(conf, kinematic=(mode == "kinematic")))
+    solver = bands.BandsSolver(schema_daa.bands_params_of(load_bands(solver_path), kinematic=(mode == "kinematic")))
     al = {i: schema.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
     b, r = bands_table.bands_frames(enc, [al[a] for a in enc.alerter], solver, mode,
                                     dwc_levels=frame.alert_level.to_numpy())
@@ -155,10 +193,10 @@ def _safe(name: str) -> str:
     return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
 
 
-def replay_tcas(input_path, out_dir, solver_path=DEFAULT_TCAS) -> Path:
+def replay_tcas(input_path, out_dir, solver_path=DEFAULT) -> Path:
     from pipeline import bands_table, schema_daa
 
-    conf = schema_daa.load(solver_path, schema_daa.TCASConf, schema_daa.validate_tcas)
+    conf = load_tcas(solver_path)
     enc = read_encounters(input_path)
     frame = bands_table.tcas_frame(enc, schema_daa.tcas_table_of(conf), schema_daa.ra_logic_of(conf), conf.lookahead_s)
     return io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
@@ -253,11 +291,13 @@ def build_parser() -> argparse.ArgumentParser:
     d = sub.add_parser("daa", help="DWC alerts for a pairs CSV or a .daa file")
     d.add_argument("input", help="pairs CSV or .daa file")
     d.add_argument("--out", required=True, help="output folder (alerts.csv is written there)")
-    d.add_argument("--detector", default=str(DEFAULT_DETECTOR),
-                   help="detector YAML (default: conf/detector/do365.yaml), or tcas2 for TCAS II TA/RA alerts")
+    d.add_argument("--detector", default=DEFAULT,
+                   help="detector YAML (default: the composed detector group, conf/detector/do365.yaml), "
+                        "or tcas2 (or a file of the tcas group's keys) for TCAS II TA/RA alerts")
     d.add_argument("--bands", choices=["kinematic", "instantaneous"], default=None,
                    help="also write bands.csv and resolutions.csv")
-    d.add_argument("--solver", default=str(DEFAULT_BANDS), help="bands YAML (default: conf/solver/daidalus_bands.yaml)")
+    d.add_argument("--solver", default=DEFAULT,
+                   help="band parameters YAML (default: the composed bands group, conf/bands/do365a.yaml)")
     d.add_argument("--plot", default=None, metavar="CASE", help="draw the bands of one case id (with --bands)")
     d.add_argument("--hysteresis", action="store_true",
                    help="apply M-of-N and persistence over each pair's steps (DAIDALUS as configured)")

@@ -64,42 +64,52 @@ class WaypointConf:
 @dataclass
 class AircraftConf:
     id: str = MISSING
-    role: Role = Role.intruder
-    waypoints: List[WaypointConf] = field(default_factory=list)
+    role: Role = MISSING
+    waypoints: List[WaypointConf] = MISSING
 
 
 @dataclass
 class BoxConf:
-    lat_min_deg: float = 30.0
-    lat_max_deg: float = 38.633333
-    lon_min_deg: float = 124.0
-    lon_max_deg: float = 133.65
+    lat_min_deg: float = MISSING
+    lat_max_deg: float = MISSING
+    lon_min_deg: float = MISSING
+    lon_max_deg: float = MISSING
+
+
+@dataclass
+class TablesConf:
+    """Which document tables a scenario reproduces (names and titles of its table files)."""
+
+    doc: str = MISSING  # thesis
+    label: str = MISSING  # the document's name of the case, e.g. case1
+    waypoints: int = MISSING  # table number of the waypoint table
+    costs: int = MISSING  # table number of the resolution cost table (solver=daidalus_bands)
 
 
 @dataclass
 class ScenarioConf:
     name: str = MISSING
-    kind: ScenarioKind = ScenarioKind.air
-    title: str = ""
-    table_number: Optional[int] = None  # thesis table holding the waypoints
-    dt_s: float = 1.0
-    duration_s: Optional[float] = None  # None: until every aircraft has finished
-    max_duration_s: float = 14400.0
-    projection: BoxConf = field(default_factory=BoxConf)
-    aircraft: List[AircraftConf] = field(default_factory=list)
+    kind: ScenarioKind = MISSING
+    title: str = MISSING
+    tables: Optional[TablesConf] = MISSING  # None: tables named by the scenario's own name
+    dt_s: float = MISSING
+    duration_s: Optional[float] = MISSING  # None: until every aircraft has finished
+    max_duration_s: float = MISSING
+    projection: BoxConf = MISSING
+    aircraft: List[AircraftConf] = MISSING
 
 
 @dataclass
 class VehicleConf:
     name: str = MISSING
     openap_type: str = MISSING
-    max_bank_deg: float = 25.0
-    max_accel_mps2: float = 0.5
-    v_min_kt: Optional[float] = None  # None: from OpenAP
-    v_max_kt: Optional[float] = None
-    max_climb_fpm: Optional[float] = None
-    max_descent_fpm: Optional[float] = None
-    ceiling_ft: Optional[float] = None
+    max_bank_deg: float = MISSING
+    max_accel_mps2: float = MISSING
+    v_min_kt: Optional[float] = MISSING  # None: from OpenAP
+    v_max_kt: Optional[float] = MISSING
+    max_climb_fpm: Optional[float] = MISSING
+    max_descent_fpm: Optional[float] = MISSING
+    ceiling_ft: Optional[float] = MISSING
 
 
 @dataclass
@@ -111,138 +121,144 @@ class LevelConf:
     dthr_nmi: float = MISSING
     zthr_ft: float = MISSING
     tthr_s: float = MISSING
-    tcoa_s: float = 0.0
+    tcoa_s: float = MISSING
     alerting_time_s: float = MISSING
     early_alerting_time_s: float = MISSING
-    table1_late_s: Optional[float] = None  # thesis Table 1 values, for the table only
-    table1_early_s: Optional[float] = None
+    table1_late_s: Optional[float] = MISSING  # thesis Table 1 values, for the table only
+    table1_early_s: Optional[float] = MISSING
 
 
 @dataclass
 class AlerterConf:
     name: str = MISSING
-    levels: List[LevelConf] = field(default_factory=list)
+    levels: List[LevelConf] = MISSING
 
 
 @dataclass
 class NeighbourConf:
-    method: NeighbourMethod = NeighbourMethod.reach
-    thesis_cell_nmi: float = 5.0
+    method: NeighbourMethod = MISSING
+    thesis_cell_nmi: float = MISSING
 
 
 @dataclass
 class CAConf:
-    mode: CAMode = CAMode.continuous
-    distance_nmi: float = 5.0
-    height_ft: float = 1000.0
-    horizon_s: float = 300.0
-    sample_s: float = 10.0
+    mode: CAMode = MISSING
+    distance_nmi: float = MISSING
+    height_ft: float = MISSING
+    horizon_s: float = MISSING
+    sample_s: float = MISSING
 
 
 @dataclass
 class DetectorConf:
     name: str = MISSING
-    kind: DetectorKind = DetectorKind.dwc
-    lookahead_s: float = 180.0
-    alerter_index: int = 1  # 1-based index into alerters used by the pipeline
-    corrective_level: int = 2
-    lowc_score: int = 4
-    alerting_hysteresis: bool = False  # M-of-N + persistence on each pair's level series (DAIDALUS conf)
-    hysteresis_s: float = 5.0
-    persistence_s: float = 4.0
-    alerting_m: int = 2
-    alerting_n: int = 4
-    alerters: List[AlerterConf] = field(default_factory=list)
-    ca: CAConf = field(default_factory=CAConf)
-    neighbours: NeighbourConf = field(default_factory=NeighbourConf)
+    kind: DetectorKind = MISSING
+    lookahead_s: float = MISSING
+    alerter_index: int = MISSING  # 1-based index into alerters used by the pipeline
+    corrective_level: int = MISSING
+    lowc_score: int = MISSING
+    alerting_hysteresis: bool = MISSING  # M-of-N + persistence on each pair's level series (DAIDALUS conf)
+    hysteresis_s: float = MISSING
+    persistence_s: float = MISSING
+    alerting_m: int = MISSING
+    alerting_n: int = MISSING
+    alerters: List[AlerterConf] = MISSING
+    ca: Optional[CAConf] = MISSING  # detector=ca
+    neighbours: NeighbourConf = MISSING
 
 
 @dataclass
 class CacheConf:
-    enabled: bool = True
-    dir: Optional[str] = None  # absolute; None -> <project>/.cache/pipeline; env PIPELINE_CACHE_DIR wins
+    enabled: bool = MISSING
+    dir: Optional[str] = MISSING  # absolute; None -> <project>/.cache/pipeline; env PIPELINE_CACHE_DIR wins
 
 
 @dataclass
 class PlotConf:
-    enabled: bool = True
-    dpi: int = 120
-    bands_time_s: Optional[float] = None  # air runs: bands at this time (default: first corrective alert)
+    enabled: bool = MISSING
+    dpi: int = MISSING
+    bands_time_s: Optional[float] = MISSING  # air runs: bands at this time (default: first corrective alert)
 
 
 @dataclass
 class Config:
-    """Composed experiment.  ``scenario``, ``vehicle``, ``detector`` and
-    ``solver`` are typed by the scenario's kind (see :data:`KINDS`) and
-    checked in :func:`build`; Hydra only composes them."""
+    """Composed experiment.  The groups are typed by the scenario's kind (see
+    :func:`kinds`) and checked in :func:`build`; Hydra composes them, each
+    kind choosing its own options in ``conf/kind/<kind>.yaml``."""
 
     scenario: Any = MISSING
     vehicle: Any = MISSING
     detector: Any = None
+    bands: Any = None  # air: guidance band parameters (schema_daa.BandsParamsConf)
+    tcas: Any = None  # air: TCAS II table for Tables 2-3 (schema_daa.TCASTableConf)
     solver: Any = None
-    seed: int = 0
-    cache: CacheConf = field(default_factory=CacheConf)
-    plot: PlotConf = field(default_factory=PlotConf)
     cost: Any = None  # air resolution: schema_daa.CostConf (group cost/)
-    recover: Any = None  # air resolution: schema_daa.RecoverConf
+    recover: Any = None  # air resolution: schema_daa.RecoverConf (group recover/)
+    seed: int = MISSING
+    cache: CacheConf = MISSING
+    plot: PlotConf = MISSING
+
+
+GROUPS = ("scenario", "vehicle", "detector", "bands", "tcas", "solver", "cost", "recover")
 
 
 def register() -> None:
     """Root schema plus one schema per group option kind; every group YAML starts
     from its schema (``defaults: [<schema>, _self_]``) so Hydra type-checks
     keys and values while composing."""
+    from pipeline import schema_daa as daa
     from pipeline import schema_ground as g
+    from pipeline import schema_sea as sea
 
     cs = ConfigStore.instance()
     cs.store(name="base_config", node=Config)
-    cs.store(group="scenario", name="schema_air", node=ScenarioConf)
-    cs.store(group="scenario", name="schema_ground", node=g.GroundScenarioConf)
-    cs.store(group="vehicle", name="schema_aircraft", node=VehicleConf)
-    cs.store(group="vehicle", name="schema_uav", node=g.UAVConf)
-    cs.store(group="detector", name="schema_detector", node=DetectorConf)
-    cs.store(group="solver", name="schema_risk_route", node=g.RiskRouteConf)
+    for group, name, node in (
+            ("scenario", "schema_air", ScenarioConf), ("scenario", "schema_ground", g.GroundScenarioConf),
+            ("scenario", "schema_sea", sea.SeaScenarioConf),
+            ("vehicle", "schema_aircraft", VehicleConf), ("vehicle", "schema_uav", g.UAVConf),
+            ("vehicle", "schema_usv", sea.USVConf),
+            ("detector", "schema_detector", DetectorConf), ("detector", "schema_radar", sea.RadarConf),
+            ("solver", "schema_risk_route", g.RiskRouteConf), ("solver", "schema_nmpc", sea.NMPCConf),
+            ("solver", "schema_bands", daa.BandsConf), ("solver", "schema_tcas", daa.TCASConf),
+            ("cost", "schema_cost", daa.CostConf), ("recover", "schema_recover", daa.RecoverConf)):
+        cs.store(group=group, name=name, node=node)
+
+
+def kinds() -> dict:
+    """The groups each scenario kind takes, with their schema; a group absent here must be null."""
+    from pipeline import schema_daa as daa
+    from pipeline import schema_ground as g
     from pipeline import schema_sea as sea
 
-    cs.store(group="scenario", name="schema_sea", node=sea.SeaScenarioConf)
-    cs.store(group="vehicle", name="schema_usv", node=sea.USVConf)
-    cs.store(group="solver", name="schema_nmpc", node=sea.NMPCConf)
-    cs.store(group="detector", name="schema_radar", node=sea.RadarConf)
-    from pipeline import schema_daa as daa
-
-    cs.store(group="solver", name="schema_bands", node=daa.BandsConf)
-    cs.store(group="solver", name="schema_tcas", node=daa.TCASConf)
-    cs.store(group="cost", name="schema_cost", node=daa.CostConf)
-
-
-def _kinds():
-    from pipeline import schema_ground, schema_sea
-
     return {
-        "air": {"scenario": ScenarioConf, "vehicle": VehicleConf, "detector": DetectorConf},
-        "ground": {"scenario": schema_ground.GroundScenarioConf, "vehicle": schema_ground.UAVConf,
-                   "solver": schema_ground.RiskRouteConf},
-        "sea": {"scenario": schema_sea.SeaScenarioConf, "vehicle": schema_sea.USVConf,
-                "solver": schema_sea.NMPCConf, "detector": schema_sea.RadarConf},
+        "air": {"scenario": ScenarioConf, "vehicle": VehicleConf, "detector": DetectorConf,
+                "bands": daa.BandsParamsConf, "tcas": daa.TCASTableConf, "cost": daa.CostConf,
+                "recover": daa.RecoverConf, "solver": AIR_SOLVERS},
+        "ground": {"scenario": g.GroundScenarioConf, "vehicle": g.UAVConf, "solver": g.RiskRouteConf},
+        "sea": {"scenario": sea.SeaScenarioConf, "vehicle": sea.USVConf, "solver": sea.NMPCConf,
+                "detector": sea.RadarConf},
     }
 
 
-# default group options of each kind, used when the composed group is the air default
-KIND_DEFAULTS = {
-    "ground": {"vehicle": "talon_3p75kg", "solver": "risk_route"},
-    "sea": {"vehicle": "usv_abdelaal", "solver": "nmpc_colregs", "detector": "pdaf_radar"},
-}
-AIR_DEFAULTS = {"vehicle": "b788", "detector": "do365", "solver": None}
+# air resolvers by ``solver.kind`` (optional: an air run without a solver detects only)
+AIR_SOLVERS = {"daidalus_bands": "BandsConf", "tcas2": "TCASConf"}
+# air groups that a solver of this kind carries inside itself (composed with ``/<group>@solver``)
+CARRIED = {"daidalus_bands": "bands", "tcas2": "tcas"}
 
 
-def _kind_default(group: str, option: str):
-    """A group option file of conf/, without its Hydra defaults list."""
-    from pathlib import Path
-
+def _merge(cls, source, name: str, kind: str):
     from omegaconf import OmegaConf
+    from omegaconf.errors import OmegaConfBaseException
 
-    data = OmegaConf.load(Path(__file__).resolve().parent.parent / "conf" / group / f"{option}.yaml")
-    data.pop("defaults", None)
-    return data
+    check_keys(source, cls, name, kind)
+    try:
+        return OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), source))
+    except OmegaConfBaseException as exc:
+        key = getattr(exc, "full_key", "") or ""
+        msg = (getattr(exc, "msg", None) or str(exc)).splitlines()[0]
+        if "missing mandatory value" in msg.lower():
+            msg = "missing value (every value lives in the group's YAML; none is defaulted in code)"
+        raise ConfigError(f"{name}.{key}: {msg}" if key else f"{name}: {msg}") from None
 
 
 def build(cfg) -> Config:
@@ -250,76 +266,65 @@ def build(cfg) -> Config:
 
     Every group the kind uses is merged into its schema (types, enums,
     unknown keys, missing values), then range-checked by the kind's
-    ``validate_*``; a problem raises ConfigError naming the full key.
+    ``validate_*``; a group the kind does not use must be null.  A problem
+    raises ConfigError naming the full key.
     """
     from omegaconf import OmegaConf
-    from omegaconf.errors import OmegaConfBaseException
 
-    raw = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
-    check_keys({k: v for k, v in raw.items() if k in ("cache", "plot", "seed")}, Config)
     from pipeline import schema_daa
 
-    for key, cls in (("cost", schema_daa.CostConf), ("recover", schema_daa.RecoverConf)):
-        if isinstance(raw.get(key), dict):
-            check_keys(raw[key], cls, key)
+    raw = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
     unknown = sorted(set(raw) - {f.name for f in fields(Config)})
     if unknown:
         raise ConfigError(f"{unknown[0]}: unknown key; allowed keys: {', '.join(f.name for f in fields(Config))}")
-    scen = raw.get("scenario") or {}
-    kind = scen.get("kind", "air") if isinstance(scen, dict) else "air"
-    kinds = _kinds()
-    _check(kind in kinds, "scenario.kind", kind, "one of " + ", ".join(kinds))
+    scen = raw.get("scenario")
+    _check(isinstance(scen, dict), "scenario", scen, "a scenario config group (scenario=NAME)")
+    kind = scen.get("kind", "air")
+    table = kinds()
+    _check(kind in table, "scenario.kind", kind, "one of " + ", ".join(table))
     groups = {}
-    for name, cls in kinds[kind].items():
-        current = raw.get(name)
-        current_name = current.get("name") if isinstance(current, dict) else None
-        source = cfg[name]
-        if name in KIND_DEFAULTS.get(kind, {}) and current_name == AIR_DEFAULTS.get(name):
-            source = _kind_default(name, KIND_DEFAULTS[kind][name])  # the kind's own default option
-            raw[name] = OmegaConf.to_container(source)
-        if raw.get(name) is None:
+    for name in GROUPS:
+        value = raw.get(name)
+        cls = table[kind].get(name)
+        if cls is None:
+            _check(value is None, name, _label(value), f"no {name} group for the '{kind}' scenario kind "
+                   f"(it takes {', '.join(table[kind])})")
+            continue
+        if cls is AIR_SOLVERS:
+            if value is None:
+                continue
+            _check(isinstance(value, dict) and value.get("kind") in AIR_SOLVERS, "solver.kind",
+                   value.get("kind") if isinstance(value, dict) else value,
+                   "one of " + ", ".join(AIR_SOLVERS) + " for the 'air' scenario kind")
+            cls = getattr(schema_daa, AIR_SOLVERS[value["kind"]])
+        if value is None:
+            if name in ("bands", "tcas") and CARRIED.get((raw.get("solver") or {}).get("kind")) == name:
+                continue  # carried by the solver
             raise ConfigError(f"{name}: missing; the '{kind}' scenario kind needs a {name} config group")
-        check_keys(raw[name], cls, name)
-        try:
-            groups[name] = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), source))
-        except OmegaConfBaseException as exc:
-            key = getattr(exc, "full_key", "") or ""
-            msg = (getattr(exc, "msg", None) or str(exc)).splitlines()[0]
-            raise ConfigError(f"{name}.{key}: {msg}" if key else f"{name}: {msg}") from None
-    if kind == "air" and isinstance(raw.get("solver"), dict):
-        groups["solver"] = _air_solver(raw["solver"], cfg["solver"])
-    try:
-        base = Config(
-            scenario=groups.get("scenario"), vehicle=groups.get("vehicle"), detector=groups.get("detector"),
-            solver=groups.get("solver"), seed=int(raw.get("seed", 0)),
-            cache=OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(CacheConf), cfg.get("cache") or {})),
-            plot=OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(PlotConf), cfg.get("plot") or {})),
-            cost=OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(schema_daa.CostConf),
-                                                     cfg.get("cost") or {})),
-            recover=OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(schema_daa.RecoverConf),
-                                                        cfg.get("recover") or {})),
-        )
-    except OmegaConfBaseException as exc:
-        raise ConfigError(f"{getattr(exc, 'full_key', '')}: {(getattr(exc, 'msg', None) or str(exc)).splitlines()[0]}") from None
+        groups[name] = _merge(cls, value, name, kind)
+    check_keys({k: v for k, v in raw.items() if k in ("cache", "plot", "seed")}, Config, "", kind)
+    base = Config(seed=int(raw["seed"]), cache=_merge(CacheConf, raw["cache"], "cache", kind),
+                  plot=_merge(PlotConf, raw["plot"], "plot", kind),
+                  **{g: groups.get(g) for g in GROUPS})
     return validate(base)
 
 
-def _air_solver(raw_solver: dict, source):
-    """The airspace resolver config: DAIDALUS bands or TCAS II, chosen by its ``kind``."""
-    from omegaconf import OmegaConf
-    from omegaconf.errors import OmegaConfBaseException
+def _label(value):
+    return value.get("name", "a group") if isinstance(value, dict) else value
 
+
+def bands_of(cfg: Config):
+    """The band parameters of an air run: the solver's when it is the bands solver, else group ``bands``."""
     from pipeline import schema_daa
 
-    classes = {"daidalus_bands": schema_daa.BandsConf, "tcas2": schema_daa.TCASConf}
-    kind = raw_solver.get("kind")
-    _check(kind in classes, "solver.kind", kind, "one of " + ", ".join(classes))
-    check_keys(raw_solver, classes[kind], "solver")
-    try:
-        return OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(classes[kind]), source))
-    except OmegaConfBaseException as exc:
-        key = getattr(exc, "full_key", "") or ""
-        raise ConfigError(f"solver.{key}: {(getattr(exc, 'msg', None) or str(exc)).splitlines()[0]}") from None
+    return cfg.solver if isinstance(cfg.solver, schema_daa.BandsConf) else cfg.bands
+
+
+def tcas_of(cfg: Config):
+    """The TCAS II table of an air run: the solver's when it is TCAS, else group ``tcas``."""
+    from pipeline import schema_daa
+
+    return cfg.solver if isinstance(cfg.solver, schema_daa.TCASConf) else cfg.tcas
 
 
 # --------------------------------------------------------------------------
@@ -392,11 +397,13 @@ def validate_detector(d: DetectorConf, prefix="detector"):
                 _positive(f"{p}.early_alerting_time_s", lv.early_alerting_time_s)
                 _check(lv.region in ("NONE", "FAR", "MID", "NEAR"), f"{p}.region", lv.region,
                        "one of NONE, FAR, MID, NEAR")
-    ca = d.ca
-    _positive(f"{prefix}.ca.distance_nmi", ca.distance_nmi)
-    _positive(f"{prefix}.ca.height_ft", ca.height_ft)
-    _positive(f"{prefix}.ca.horizon_s", ca.horizon_s)
-    _positive(f"{prefix}.ca.sample_s", ca.sample_s)
+    _check(d.ca is not None or d.kind != DetectorKind.ca, f"{prefix}.ca", None, "the conflict-alert parameters")
+    if d.ca is not None:
+        ca = d.ca
+        _positive(f"{prefix}.ca.distance_nmi", ca.distance_nmi)
+        _positive(f"{prefix}.ca.height_ft", ca.height_ft)
+        _positive(f"{prefix}.ca.horizon_s", ca.horizon_s)
+        _positive(f"{prefix}.ca.sample_s", ca.sample_s)
     _positive(f"{prefix}.neighbours.thesis_cell_nmi", d.neighbours.thesis_cell_nmi)
 
 
@@ -415,6 +422,10 @@ def validate(cfg: Config) -> Config:
                 schema_daa.validate_tcas(cfg.solver)
             else:
                 schema_daa.validate_bands(cfg.solver)
+        if cfg.bands is not None:
+            schema_daa.validate_bands(cfg.bands, prefix="bands")
+        if cfg.tcas is not None:
+            schema_daa.validate_tcas(cfg.tcas, prefix="tcas")
         schema_daa.validate_cost(cfg.cost)
         schema_daa.validate_recover(cfg.recover)
     elif isinstance(cfg.scenario, schema_sea.SeaScenarioConf):
@@ -424,7 +435,7 @@ def validate(cfg: Config) -> Config:
     return cfg
 
 
-def check_keys(data, cls, path=""):
+def check_keys(data, cls, path="", kind=None):
     """Reject keys that the schema does not define (also ones added with ``+``)."""
     if not (isinstance(data, dict) and is_dataclass(cls)):
         return
@@ -433,16 +444,17 @@ def check_keys(data, cls, path=""):
     for key, value in data.items():
         where = f"{path}.{key}" if path else str(key)
         if key not in names:
-            raise ConfigError(f"{where}: unknown key; allowed keys: {', '.join(names)}")
+            of = f" of the '{kind}' scenario kind's {cls.__name__}" if kind else ""
+            raise ConfigError(f"{where}: unknown key{of}; allowed keys: {', '.join(names)}")
         hint = hints[key]
         args = [a for a in get_args(hint) if a is not type(None)]
         if is_dataclass(hint):
-            check_keys(value, hint, where)
+            check_keys(value, hint, where, kind)
         elif get_origin(hint) in (list, List) and args and is_dataclass(args[0]) and isinstance(value, list):
             for i, item in enumerate(value):
-                check_keys(item, args[0], f"{where}[{i}]")
+                check_keys(item, args[0], f"{where}[{i}]", kind)
         elif args and is_dataclass(args[0]):
-            check_keys(value, args[0], where)
+            check_keys(value, args[0], where, kind)
 
 
 def allowed_keys(node) -> list[str]:

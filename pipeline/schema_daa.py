@@ -14,57 +14,62 @@ from models.tcas import RALogic, SensitivityLevel, TCASTable
 from pipeline.checks import expect, non_negative, positive
 
 REGIONS = ("NEAR", "MID", "FAR")
-_CONF = __import__("pathlib").Path(__file__).resolve().parent.parent / "conf" / "solver"
-DEFAULT_BANDS = _CONF / "daidalus_bands.yaml"
-DEFAULT_TCAS = _CONF / "tcas2.yaml"
 
 
 @dataclass
 class StepConf:
     """How far a still-conflicting resolution is pushed per re-simulation (SPEC A6)."""
 
-    alt_ft: float = 100.0
-    track_deg: float = 1.0
-    gs_kt: float = 5.0
-    vs_fpm: float = 100.0
-    max_steps: int = 40
+    alt_ft: float = MISSING
+    track_deg: float = MISSING
+    gs_kt: float = MISSING
+    vs_fpm: float = MISSING
+    max_steps: int = MISSING
 
 
 @dataclass
-class BandsConf:
+class BandsParamsConf:
+    """DAIDALUS band parameters (group ``bands``; composed into ``solver=daidalus_bands`` too)."""
+
+    kinematic: bool = MISSING
+    lookahead_s: float = MISSING
+    left_hdir_deg: float = MISSING
+    right_hdir_deg: float = MISSING
+    min_hs_kt: float = MISSING
+    max_hs_kt: float = MISSING
+    min_vs_fpm: float = MISSING
+    max_vs_fpm: float = MISSING
+    min_alt_ft: float = MISSING
+    max_alt_ft: float = MISSING
+    step_hdir_deg: float = MISSING
+    step_hs_kt: float = MISSING
+    step_vs_fpm: float = MISSING
+    step_alt_ft: float = MISSING
+    turn_rate_deg_s: float = MISSING
+    horizontal_accel_mps2: float = MISSING
+    vertical_accel_g: float = MISSING
+    vertical_rate_fpm: float = MISSING
+    recovery_hdir: bool = MISSING
+    recovery_hs: bool = MISSING
+    recovery_vs: bool = MISSING
+    recovery_alt: bool = MISSING
+    min_horizontal_recovery_nmi: float = MISSING
+    min_vertical_recovery_ft: float = MISSING
+    ca_bands: bool = MISSING
+    ca_factor: float = MISSING
+    horizontal_nmac_ft: float = MISSING
+    vertical_nmac_ft: float = MISSING
+    recovery_stability_time_s: float = MISSING
+    corrective_region: str = MISSING
+
+
+@dataclass
+class BandsConf(BandsParamsConf):
+    """``solver=daidalus_bands``: the band parameters plus the resolution stepping."""
+
     name: str = MISSING
-    kind: str = "daidalus_bands"
-    kinematic: bool = True
-    lookahead_s: float = 180.0
-    left_hdir_deg: float = 180.0
-    right_hdir_deg: float = 180.0
-    min_hs_kt: float = 10.0
-    max_hs_kt: float = 700.0
-    min_vs_fpm: float = -6000.0
-    max_vs_fpm: float = 6000.0
-    min_alt_ft: float = 100.0
-    max_alt_ft: float = 50000.0
-    step_hdir_deg: float = 1.0
-    step_hs_kt: float = 5.0
-    step_vs_fpm: float = 100.0
-    step_alt_ft: float = 100.0
-    turn_rate_deg_s: float = 3.0
-    horizontal_accel_mps2: float = 2.0
-    vertical_accel_g: float = 0.25
-    vertical_rate_fpm: float = 500.0
-    recovery_hdir: bool = True
-    recovery_hs: bool = True
-    recovery_vs: bool = True
-    recovery_alt: bool = True
-    min_horizontal_recovery_nmi: float = 0.66
-    min_vertical_recovery_ft: float = 450.0
-    ca_bands: bool = True
-    ca_factor: float = 0.1
-    horizontal_nmac_ft: float = 500.0
-    vertical_nmac_ft: float = 100.0
-    recovery_stability_time_s: float = 3.0
-    corrective_region: str = "MID"
-    step: StepConf = field(default_factory=StepConf)
+    kind: str = MISSING
+    step: StepConf = MISSING
 
 
 @dataclass
@@ -83,60 +88,68 @@ class SLConf:
 
 @dataclass
 class RAConf:
-    rate_fpm: float = 1500.0
-    increase_rate_fpm: float = 2500.0
-    limits_fpm: List[float] = field(default_factory=lambda: [2000.0, 1000.0, 500.0, 0.0])
-    delay_initial_s: float = 5.0
-    delay_change_s: float = 2.5
-    accel_initial_g: float = 0.25
-    accel_change_g: float = 0.35
-    descend_inhibit_ft: float = 1100.0
-    max_reversals: int = 1
+    rate_fpm: float = MISSING
+    increase_rate_fpm: float = MISSING
+    limits_fpm: List[float] = MISSING
+    delay_initial_s: float = MISSING
+    delay_change_s: float = MISSING
+    accel_initial_g: float = MISSING
+    accel_change_g: float = MISSING
+    descend_inhibit_ft: float = MISSING
+    max_reversals: int = MISSING
 
 
 @dataclass
-class TCASConf:
+class TCASTableConf:
+    """TCAS II thresholds and RA logic (group ``tcas``; composed into ``solver=tcas2`` too)."""
+
+    lookahead_s: float = MISSING
+    hmd_filter: bool = MISSING
+    levels: List[SLConf] = MISSING
+    ra: RAConf = MISSING
+
+
+@dataclass
+class TCASConf(TCASTableConf):
+    """``solver=tcas2``: the TCAS II table plus the resolution stepping."""
+
     name: str = MISSING
-    kind: str = "tcas2"
-    lookahead_s: float = 60.0
-    hmd_filter: bool = True
-    levels: List[SLConf] = field(default_factory=list)
-    ra: RAConf = field(default_factory=RAConf)
-    step: StepConf = field(default_factory=StepConf)
+    kind: str = MISSING
+    step: StepConf = MISSING
 
 
 @dataclass
 class RankConf:
     """F_rank per resolution (thesis ch. 4 after NASA GRACE; altitude and TCAS ranks are ours)."""
 
-    track_right: float = 0.0
-    track_left: float = 1.0
-    vs_up: float = 2.0
-    vs_down: float = 3.0
-    gs_down: float = 4.0
-    gs_up: float = 5.0
-    alt_up: float = 2.0
-    alt_down: float = 3.0
-    tcas_ra: float = 2.0
+    track_right: float = MISSING
+    track_left: float = MISSING
+    vs_up: float = MISSING
+    vs_down: float = MISSING
+    gs_down: float = MISSING
+    gs_up: float = MISSING
+    alt_up: float = MISSING
+    alt_down: float = MISSING
+    tcas_ra: float = MISSING
 
 
 @dataclass
 class CostConf:
-    name: str = "thesis"
-    w_rank: float = 0.1
-    w_ht: float = 0.5
-    w_wcs: float = 1.0
-    lookahead_s: float = 180.0  # T_lookahead of F_ht
-    conflict_wcs: int = 4  # a flight "still conflicts" when its WCS reaches this score after the alert
-    rank: RankConf = field(default_factory=RankConf)
-    published: Dict[str, Dict[str, float]] = field(default_factory=dict)  # thesis Tables 5-13 costs
+    name: str = MISSING
+    w_rank: float = MISSING
+    w_ht: float = MISSING
+    w_wcs: float = MISSING
+    lookahead_s: float = MISSING  # T_lookahead of F_ht
+    conflict_wcs: int = MISSING  # a flight "still conflicts" when its WCS reaches this score after the alert
+    rank: RankConf = MISSING
+    published: Dict[str, Dict[str, float]] = MISSING  # thesis Tables 5-13 costs
 
 
 @dataclass
 class RecoverConf:
-    step_s: float = 5.0  # return-time search step around the CPA
-    max_steps: int = 24  # bound of the search in each direction
-    rejoin_ahead_s: float = 60.0  # rejoin waypoint: the route position this long after the return starts
+    step_s: float = MISSING  # return-time search step around the CPA
+    max_steps: int = MISSING  # bound of the search in each direction
+    rejoin_ahead_s: float = MISSING  # rejoin waypoint: the route position this long after the return starts
 
 
 def validate_step(st: StepConf, prefix):
@@ -158,7 +171,7 @@ def validate_recover(r: RecoverConf, prefix="recover"):
     expect(r.max_steps >= 0, f"{prefix}.max_steps", r.max_steps, "a count >= 0")
 
 
-def validate_bands(b: BandsConf, prefix="solver"):
+def validate_bands(b: BandsParamsConf, prefix="solver"):
     for name in ("lookahead_s", "step_hdir_deg", "step_hs_kt", "step_vs_fpm", "step_alt_ft",
                  "min_horizontal_recovery_nmi", "min_vertical_recovery_ft", "horizontal_nmac_ft",
                  "vertical_nmac_ft"):
@@ -175,10 +188,11 @@ def validate_bands(b: BandsConf, prefix="solver"):
     expect(0 <= b.ca_factor < 1, f"{prefix}.ca_factor", b.ca_factor, "a value in [0, 1)")
     expect(b.corrective_region in REGIONS, f"{prefix}.corrective_region", b.corrective_region,
            "one of NEAR, MID, FAR")
-    validate_step(b.step, prefix)
+    if isinstance(b, BandsConf):
+        validate_step(b.step, prefix)
 
 
-def validate_tcas(t: TCASConf, prefix="solver"):
+def validate_tcas(t: TCASTableConf, prefix="solver"):
     positive(f"{prefix}.lookahead_s", t.lookahead_s)
     expect(len(t.levels) >= 1, f"{prefix}.levels", len(t.levels), "at least one sensitivity level")
     last = -math.inf
@@ -199,7 +213,8 @@ def validate_tcas(t: TCASConf, prefix="solver"):
     expect(all(x >= 0 for x in r.limits_fpm) and list(r.limits_fpm) == sorted(r.limits_fpm, reverse=True),
            f"{prefix}.ra.limits_fpm", list(r.limits_fpm), "non-negative limits, weakest (largest) first")
     expect(r.max_reversals >= 0, f"{prefix}.ra.max_reversals", r.max_reversals, "a count >= 0")
-    validate_step(t.step, prefix)
+    if isinstance(t, TCASConf):
+        validate_step(t.step, prefix)
 
 
 def bands_params_of(b: BandsConf, kinematic=None) -> BandsParams:
@@ -237,24 +252,45 @@ def ra_logic_of(t: TCASConf) -> RALogic:
                    max_reversals=r.max_reversals)
 
 
-def load(path, cls, validator):
-    """A group YAML file (its Hydra defaults list dropped) merged into ``cls`` and validated."""
+def load(path, cls, validator, prefix=None):
+    """A user's parameter file (YAML of one group's values, e.g. ``replay daa --solver``) merged
+    into ``cls`` and validated.  Project configs are composed by Hydra, never read here."""
     from pathlib import Path
 
     from omegaconf import OmegaConf
     from omegaconf.errors import OmegaConfBaseException
 
-    from pipeline.errors import ConfigError, UserError, one_line
+    from pipeline.errors import ConfigError, InputError, one_line
 
     path = Path(path)
     if not path.is_file():
-        raise UserError(f"{path}: no such file")
+        raise InputError(f"{path}: no such file")
     try:
         data = OmegaConf.load(path)
+        if not isinstance(data, dict) and not OmegaConf.is_dict(data):
+            raise InputError(f"{path}: expected a YAML mapping of {cls.__name__} values")
         data.pop("defaults", None)
         obj = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), data))
     except OmegaConfBaseException as exc:
         raise ConfigError(f"{path.name}: {getattr(exc, 'full_key', '')}: {one_line(getattr(exc, 'msg', str(exc)))}") \
             from None
-    validator(obj, prefix=path.stem)
+    except (UnicodeDecodeError, ValueError) as exc:
+        raise InputError(f"{path}: not a YAML file of {cls.__name__} values ({type(exc).__name__})") from None
+    validator(obj, prefix=prefix or path.stem)
+    return obj
+
+
+def from_container(data: dict, cls, validator, prefix: str):
+    """A composed group (plain dict) as a validated ``cls`` instance."""
+    from omegaconf import OmegaConf
+    from omegaconf.errors import OmegaConfBaseException
+
+    from pipeline.errors import ConfigError, one_line
+
+    try:
+        obj = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), data))
+    except OmegaConfBaseException as exc:
+        raise ConfigError(f"{prefix}.{getattr(exc, 'full_key', '')}: {one_line(getattr(exc, 'msg', str(exc)))}") \
+            from None
+    validator(obj, prefix=prefix)
     return obj

@@ -24,11 +24,11 @@ class XYConf:
 
 @dataclass
 class OwnShipConf:
-    x_m: float = 0.0
-    y_m: float = 0.0
-    heading_deg: float = 0.0
-    speed_mps: float = 3.0
-    waypoints: List[XYConf] = field(default_factory=list)  # global path, after the start point
+    x_m: float = MISSING
+    y_m: float = MISSING
+    heading_deg: float = MISSING
+    speed_mps: float = MISSING
+    waypoints: List[XYConf] = MISSING  # global path, after the start point
 
 
 @dataclass
@@ -43,104 +43,104 @@ class TargetConf:
 @dataclass
 class SeaScenarioConf:
     name: str = MISSING
-    kind: str = "sea"
-    title: str = ""
-    duration_s: float = 200.0
-    seed: int = 3
-    own: OwnShipConf = field(default_factory=OwnShipConf)
-    targets: List[TargetConf] = field(default_factory=list)
-    file: Optional[str] = None  # Imazu-format CSV; when set, own ship and targets come from it
-    case: Optional[int] = None
-    scale_m_per_nm: float = 25.0  # Imazu geometry scaled to the USV's 15 m thresholds
-    speed_mps_per_kn: float = 0.25  # 12 kn -> 3 m/s; arrival times scale consistently
+    kind: str = MISSING
+    title: str = MISSING
+    duration_s: float = MISSING
+    seed: int = MISSING
+    own: Optional[OwnShipConf] = MISSING  # None: from the Imazu file
+    targets: List[TargetConf] = MISSING
+    file: Optional[str] = MISSING  # Imazu-format CSV; when set, own ship and targets come from it
+    case: Optional[int] = MISSING
+    scale_m_per_nm: float = MISSING  # Imazu geometry scaled to the USV's 15 m thresholds
+    speed_mps_per_kn: float = MISSING  # 12 kn -> 3 m/s; arrival times scale consistently
 
 
 @dataclass
 class USVConf:
     name: str = MISSING
-    m1_kg: float = 120.0e3
-    m2_kg: float = 172.9e3
-    m3_kgm2: float = 636.0e5
-    d1_kgps: float = 215.0e2
-    d2_kgps: float = 97.0e3
-    d3_kgm2ps: float = 802.0e4
-    v_coupling_sign: float = -1.0  # the paper prints +(m1/m2) u r in v'; the standard model has -
-    radius_m: float = 5.0
-    tau_u_min_n: float = 0.0
-    tau_u_max_n: float = 2.0e5
-    tau_r_max_nm: float = 1.0e7
+    m1_kg: float = MISSING
+    m2_kg: float = MISSING
+    m3_kgm2: float = MISSING
+    d1_kgps: float = MISSING
+    d2_kgps: float = MISSING
+    d3_kgm2ps: float = MISSING
+    v_coupling_sign: float = MISSING  # the paper prints +(m1/m2) u r in v'; the standard model has -
+    radius_m: float = MISSING
+    tau_u_min_n: float = MISSING
+    tau_u_max_n: float = MISSING
+    tau_r_max_nm: float = MISSING
 
 
 @dataclass
 class NMPCConf:
-    name: str = "nmpc_colregs"
-    horizon: int = 60
-    ts_s: float = 0.1
-    q_u: float = 1.0e5  # Table 5 Q_MPC = diag[1e5, 1, 1, 1e5, 1e5, 1e5], read in state order (u, v, r, x, y, psi)
-    q_v: float = 1.0
-    q_r: float = 1.0
-    q_x: float = 1.0e5
-    q_y: float = 1.0e5
-    q_psi: float = 1.0e5
-    r_tau_u: float = 1.0e-8
-    r_tau_r: float = 1.0e-8
-    safety_boundary_m: float = 5.0  # S_b
-    target_radius_m: float = 5.0
-    d_cpa_m: float = 15.0
-    t_cpa_s: float = 10.0
-    d_th_m: float = 15.0
-    clearance_margin_m: float = 2.0  # NMPC plans this far outside the safety radius (tracking error, soft constraint)
-    tangent_margin_m: float = 5.0  # tangent circle radius = r_own + r_target + S_b + margin
-    tangent_reached_m: float = 8.0  # event trigger: back to the global path inside this radius
-    return_requires_diverging: bool = True  # risk cleared counts only once the target is past CPA
-    return_clear_range_m: float = 30.0  # ... and at least this far away
-    goal_reached_m: float = 5.0
-    slack_weight: float = 1.0e9  # soft clearance constraint, cost per m^2 of shortfall
-    cost_scale: float = 1.0e-5  # multiplies every NMPC cost term (IPOPT conditioning; the optimum is unchanged)
-    max_iter: int = 500
-    tol: float = 1.0e-6
-    starboard_only_avoidance: bool = True  # no port yaw moment while avoiding (COLREGs Rules 8, 14, 15, 17(c))
-    ipopt_mu_init: float = 1.0e-4  # initial barrier parameter of the warm-started solves
-    ipopt_warm_start_push: float = 1.0e-6  # warm_start_bound_push and warm_start_mult_bound_push
+    name: str = MISSING
+    horizon: int = MISSING
+    ts_s: float = MISSING
+    q_u: float = MISSING  # Table 5 Q_MPC = diag[1e5, 1, 1, 1e5, 1e5, 1e5], read in state order (u, v, r, x, y, psi)
+    q_v: float = MISSING
+    q_r: float = MISSING
+    q_x: float = MISSING
+    q_y: float = MISSING
+    q_psi: float = MISSING
+    r_tau_u: float = MISSING
+    r_tau_r: float = MISSING
+    safety_boundary_m: float = MISSING  # S_b
+    target_radius_m: float = MISSING
+    d_cpa_m: float = MISSING
+    t_cpa_s: float = MISSING
+    d_th_m: float = MISSING
+    clearance_margin_m: float = MISSING  # NMPC plans this far outside the safety radius (tracking error, soft constraint)
+    tangent_margin_m: float = MISSING  # tangent circle radius = r_own + r_target + S_b + margin
+    tangent_reached_m: float = MISSING  # event trigger: back to the global path inside this radius
+    return_requires_diverging: bool = MISSING  # risk cleared counts only once the target is past CPA
+    return_clear_range_m: float = MISSING  # ... and at least this far away
+    goal_reached_m: float = MISSING
+    slack_weight: float = MISSING  # soft clearance constraint, cost per m^2 of shortfall
+    cost_scale: float = MISSING  # multiplies every NMPC cost term (IPOPT conditioning; the optimum is unchanged)
+    max_iter: int = MISSING
+    tol: float = MISSING
+    starboard_only_avoidance: bool = MISSING  # no port yaw moment while avoiding (COLREGs Rules 8, 14, 15, 17(c))
+    ipopt_mu_init: float = MISSING  # initial barrier parameter of the warm-started solves
+    ipopt_warm_start_push: float = MISSING  # warm_start_bound_push and warm_start_mult_bound_push
 
 
 @dataclass
 class PDAFValidationConf:
     """Paper Table 3 scenario (used for Tables 3 and 4)."""
 
-    ts_s: float = 1.0
-    steps: int = 50
-    x0: List[float] = field(default_factory=lambda: [0.0, -50.0, 0.0, 2.0])
-    p0: float = 0.1
-    accel_sd_mps2: float = 0.1
-    q_factor: float = 10.0  # the factor 10 of Table 3 (validation only)
-    r_sd_m: float = 10.0
-    p_detect: float = 0.95
-    p_gate: float = 0.99
-    gate_gamma: float = 9.21
-    clutter_density: float = 0.05
-    clutter_half_width_m: float = 15.0
-    clutter_center: str = "measurement"  # measurement | truth (the paper is ambiguous)
-    truth_process_noise: bool = True
-    runs: int = 200
-    base_seed: int = 20240601
+    ts_s: float = MISSING
+    steps: int = MISSING
+    x0: List[float] = MISSING
+    p0: float = MISSING
+    accel_sd_mps2: float = MISSING
+    q_factor: float = MISSING  # the factor 10 of Table 3 (validation only)
+    r_sd_m: float = MISSING
+    p_detect: float = MISSING
+    p_gate: float = MISSING
+    gate_gamma: float = MISSING
+    clutter_density: float = MISSING
+    clutter_half_width_m: float = MISSING
+    clutter_center: str = MISSING  # measurement | truth (the paper is ambiguous)
+    truth_process_noise: bool = MISSING
+    runs: int = MISSING
+    base_seed: int = MISSING
 
 
 @dataclass
 class RadarConf:
-    name: str = "pdaf_radar"
-    period_s: float = 1.0
-    p_detect: float = 0.95
-    p_gate: float = 0.99
-    gate_gamma: float = 9.21
-    clutter_density: float = 0.01  # Table 5 lambda
-    clutter_half_width_m: float = 15.0
-    clutter_center: str = "measurement"
-    r_sd_m: float = 1.2  # Table 5 R = diag(1.2^2, 1.2^2)
-    accel_sd_mps2: float = 0.1  # Table 5 Q = G diag(0.1^2, 0.1^2) G^T
-    q_factor: float = 1.0
-    p0: float = 0.1
-    validation: PDAFValidationConf = field(default_factory=PDAFValidationConf)
+    name: str = MISSING
+    period_s: float = MISSING
+    p_detect: float = MISSING
+    p_gate: float = MISSING
+    gate_gamma: float = MISSING
+    clutter_density: float = MISSING  # Table 5 lambda
+    clutter_half_width_m: float = MISSING
+    clutter_center: str = MISSING
+    r_sd_m: float = MISSING  # Table 5 R = diag(1.2^2, 1.2^2)
+    accel_sd_mps2: float = MISSING  # Table 5 Q = G diag(0.1^2, 0.1^2) G^T
+    q_factor: float = MISSING
+    p0: float = MISSING
+    validation: PDAFValidationConf = MISSING
 
 
 def validate(cfg) -> None:

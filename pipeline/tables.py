@@ -23,9 +23,7 @@ def table_stem(doc: str, number: int, slug: str) -> str:
 
 
 def write_table(frame: pd.DataFrame, folder: Path, doc: str, number: int, slug: str, title: str = "") -> list[Path]:
-    stem = table_stem(doc, number, slug)
-    md = (f"**{title}**\n\n" if title else "") + frame.to_markdown(index=False) + "\n"
-    return [io.write_csv(Path(folder) / f"{stem}.csv", frame), io.write_text(Path(folder) / f"{stem}.md", md)]
+    return write_named(frame, folder, table_stem(doc, number, slug), title)
 
 
 def thesis_table01(det: schema.DetectorConf) -> pd.DataFrame:
@@ -78,13 +76,16 @@ def thesis_table03(t) -> pd.DataFrame:
     return frame[["ra", "sense", "vs_limit_fpm", "type", "pilot_delay_s", "accel_g"]]
 
 
+def write_named(frame: pd.DataFrame, folder: Path, stem: str, title: str = "") -> list[Path]:
+    """A table that is not one of the documents' (a user scenario's): CSV + Markdown under ``stem``."""
+    md = (f"**{title}**\n\n" if title else "") + frame.to_markdown(index=False) + "\n"
+    return [io.write_csv(Path(folder) / f"{stem}.csv", frame), io.write_text(Path(folder) / f"{stem}.md", md)]
+
+
 def config_tables(cfg: schema.Config, folder: Path) -> list[Path]:
     """Every table that comes straight from the composed config."""
-    from pipeline import schema_daa
-
     out = []
-    tcas_conf = cfg.solver if isinstance(cfg.solver, schema_daa.TCASConf) else schema_daa.load(
-        schema_daa.DEFAULT_TCAS, schema_daa.TCASConf, schema_daa.validate_tcas)
+    tcas_conf = schema.tcas_of(cfg)
     out += write_table(thesis_table02(tcas_conf), folder, "thesis", 2, "tcas_sensitivity_levels",
                        "Table 2: TCAS II sensitivity levels and thresholds")
     out += write_table(thesis_table03(tcas_conf), folder, "thesis", 3, "tcas_ra_types",
@@ -93,10 +94,12 @@ def config_tables(cfg: schema.Config, folder: Path) -> list[Path]:
         out += write_table(thesis_table01(cfg.detector), folder, "thesis", 1, "wcs_thresholds",
                            "Table 1: DO-365 DWC alert thresholds and Well Clear Scores")
     sc = cfg.scenario
-    if sc.table_number is not None:
-        slug = f"{sc.name.split('_')[0]}_waypoints"
-        out += write_table(thesis_waypoints(sc), folder, "thesis", sc.table_number, slug,
-                           f"Table {sc.table_number}: {sc.title} waypoints")
+    if sc.tables is not None:
+        tb = sc.tables
+        out += write_table(thesis_waypoints(sc), folder, tb.doc, tb.waypoints, f"{tb.label}_waypoints",
+                           f"Table {tb.waypoints}: {sc.title} waypoints")
+    else:
+        out += write_named(thesis_waypoints(sc), folder, f"{sc.name}_waypoints", f"{sc.title or sc.name}: waypoints")
     return out
 
 
@@ -186,21 +189,31 @@ def ship_tables(cfg, rmse: pd.DataFrame, folder: Path) -> list[Path]:
     return out
 
 
-def resolution_tables(costs: pd.DataFrame, recovered, sc, folder: Path) -> list[Path]:
+def resolution_tables(costs: pd.DataFrame, recovered, sc, solver, folder: Path) -> list[Path]:
     """Tables 5, 7, 9, 11, 13 (cost per resolution), every value step tried (flown with the return
-    at the CPA) and the return-time search of each resolution."""
+    at the CPA) and the return-time search of each resolution.
+
+    Only a scenario that names its document tables (``scenario.tables``) with the bands solver
+    writes the document's cost table; any other run names its files by scenario and solver.
+    """
     out = []
-    case = sc.name.split("_")[0]
-    number = (sc.table_number or 0) + 1
     cols = [c for c in costs.columns if c != "conflict"]
-    out += write_table(costs[cols], folder, "thesis", number, f"{case}_costs",
-                       f"Table {number}: {sc.title}, cost of each resolution (ours beside the thesis')")
+    tb = sc.tables
+    if tb is not None and solver.kind == "daidalus_bands":
+        out += write_table(costs[cols], folder, tb.doc, tb.costs, f"{tb.label}_costs",
+                           f"Table {tb.costs}: {sc.title}, cost of each resolution (ours beside the thesis')")
+        search, attempts = f"{tb.doc}_recovery_search_{tb.label}", f"{tb.doc}_resolution_attempts_{tb.label}"
+    else:
+        stem = f"{sc.name}_{solver.name}"
+        out += write_named(costs[cols], folder, f"{stem}_costs",
+                           f"{sc.title or sc.name} ({solver.name}): cost of each resolution")
+        search, attempts = f"{stem}_recovery_search", f"{stem}_resolution_attempts"
     rows = [{"resolution": r.name, "return_offset_s": off, "conflict": conf, "max_wcs": mw}
             for r in recovered for off, conf, mw in r.tried]
     frame = pd.DataFrame(rows, columns=["resolution", "return_offset_s", "conflict", "max_wcs"])
-    out.append(io.write_csv(Path(folder) / f"thesis_recovery_search_{case}.csv", frame))
+    out.append(io.write_csv(Path(folder) / f"{search}.csv", frame))
     rows = [{"resolution": r.name, "attempt": k, "value": a.value, "conflict": a.conflict,
              "n_preventive": a.counts[0], "n_corrective": a.counts[1], "n_warning": a.counts[2],
              "n_lowc": a.counts[3]} for r in recovered for k, a in enumerate(r.attempts)]
-    out.append(io.write_csv(Path(folder) / f"thesis_resolution_attempts_{case}.csv", pd.DataFrame(rows)))
+    out.append(io.write_csv(Path(folder) / f"{attempts}.csv", pd.DataFrame(rows)))
     return out

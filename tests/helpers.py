@@ -16,14 +16,10 @@ PHASE_I = Alerter(
 
 def compose_config(*overrides):
     """Compose conf/config.yaml with overrides and build the typed, validated config."""
-    from hydra import compose, initialize_config_dir
+    from pipeline import app
+    from pipeline.compose import compose_raw
 
-    from pipeline import app, schema
-    from tests.conftest import ROOT
-
-    schema.register()
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        return app.to_schema(compose("config", overrides=list(overrides)))
+    return app.to_schema(compose_raw(overrides))
 
 
 def traffic(n, density_nmi2=100.0, seed=0, climbing=0.2):

@@ -19,18 +19,39 @@ def composed(overrides=()):
         return compose("config", overrides=list(overrides))
 
 
-@pytest.mark.parametrize("name", SCENARIOS)
+# every shipped scenario of every kind, and every solver / detector option of the air kind
+SNAPSHOTS = {
+    **{name: [f"scenario={name}"] for name in SCENARIOS},
+    "case1_daidalus_bands": ["solver=daidalus_bands"],
+    "case1_tcas2": ["solver=tcas2"],
+    "case1_ca": ["detector=ca"],
+    "ship_head_on": ["scenario=ship_head_on"],
+    "ship_crossing": ["scenario=ship_crossing"],
+    "ship_overtaking": ["scenario=ship_overtaking"],
+    "imazu": ["scenario=imazu"],
+    "groundrisk_daejeon": ["experiment=groundrisk_daejeon"],
+}
+
+
+@pytest.mark.parametrize("name", SNAPSHOTS)
 def test_composed_config_snapshot(name, data_regression):
-    built = app.to_schema(composed([f"scenario={name}"]))  # typed and validated
+    """The whole typed, validated config of each shipped composition: any changed value shows here."""
+    built = app.to_schema(composed(SNAPSHOTS[name]))
     data = OmegaConf.to_container(OmegaConf.structured(built), resolve=True, enum_to_str=True)
     data_regression.check(data)
 
 
-@pytest.mark.parametrize("solver", ["daidalus_bands", "tcas2"])
-def test_air_solver_config_snapshot(solver, data_regression):
-    built = app.to_schema(composed([f"solver={solver}"]))
-    data = OmegaConf.to_container(OmegaConf.structured(built.solver), resolve=True, enum_to_str=True)
-    data_regression.check(data)
+@pytest.mark.parametrize("overrides,check", [
+    (["scenario=ship_head_on", "solver.horizon=30"], lambda c: c.solver.horizon == 30),
+    (["scenario=ship_head_on", "vehicle.tau_r_max_nm=5e6"], lambda c: c.vehicle.tau_r_max_nm == 5e6),
+    (["experiment=groundrisk_daejeon", "solver.time_weight_per_s=3e-10"],
+     lambda c: c.solver.time_weight_per_s == 3e-10),
+    (["scenario=ship_head_on"], lambda c: c.cost is None and c.bands is None and c.recover is None),
+    (["solver=daidalus_bands", "solver.kinematic=false"], lambda c: c.bands is None and not c.solver.kinematic),
+])
+def test_kind_groups_are_chosen_while_composing(overrides, check):
+    """A scenario kind selects its groups inside Hydra's composition, so the kind's fields take overrides."""
+    assert check(app.to_schema(composed(overrides)))
 
 
 @pytest.mark.parametrize("name", SCENARIOS)
@@ -80,6 +101,13 @@ BAD = [
     (["solver=daidalus_bands", "detector=ca"], ["solver", "detector=do365"]),
     (["solver=daidalus_bands", "recover.step_s=0"], ["recover.step_s", "positive"]),
     (["cost.w_rank=-1"], ["cost.w_rank", ">= 0"]),
+    # a field of another kind is an error naming the field and the composed kind
+    (["scenario=ship_head_on", "vehicle.max_bank_deg=30"], ["vehicle.max_bank_deg", "unknown key", "'sea'"]),
+    (["scenario=ship_head_on", "+vehicle.draft_m=3"], ["vehicle.draft_m", "unknown key", "'sea'"]),
+    (["scenario=ship_head_on", "+solver.foo=1"], ["solver.foo", "unknown key"]),
+    (["experiment=groundrisk_daejeon", "detector.lookahead_s=-5"], ["detector"]),
+    (["scenario=ship_head_on", "cost.w_rank=0.2"], ["cost"]),
+    (["scenario=ship_head_on", "vehicle=b788"], ["vehicle", "'sea'"]),
 ]
 
 

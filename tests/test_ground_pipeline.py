@@ -24,7 +24,9 @@ def ground_run(tmp_path_factory):
 
 def test_ground_run_dir_is_complete(ground_run):
     run_dir, manifest = ground_run
-    assert manifest["chain"] == ["simulate", "detect", "resolve", "score", "plot"]
+    assert [s["stage"] for s in manifest["stages"]] == ["simulate", "detect:exposure", "detect:risk", "resolve",
+                                                         "score", "plot"]
+    assert all(len(s["key"]) == 64 for s in manifest["stages"])
     for stem in ("groundrisk_table02_failure_rates", "groundrisk_table03_parameters", "groundrisk_table04_path_risk",
                  "groundrisk_table05_flight_time"):
         assert f"tables/{stem}.csv" in manifest["files"] and f"tables/{stem}.md" in manifest["files"]

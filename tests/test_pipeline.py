@@ -30,7 +30,7 @@ def test_run_dir_is_complete(case1_run):
                 "figures/case1_head_on_trajectories.png", "figures/case1_head_on_wcs.png", "config_resolved.yaml"):
         assert rel in manifest["files"], rel
         assert (run_dir / rel).stat().st_size > 0
-    assert manifest["chain"] == ["simulate", "detect", "plot"]
+    assert [s["stage"] for s in manifest["stages"]] == ["simulate", "detect", "bands", "plot"]
     assert not list(run_dir.rglob("*.tmp"))
 
 

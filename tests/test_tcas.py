@@ -5,12 +5,12 @@ import pytest
 from models import tcas
 from models import units as u
 from pipeline import schema_daa
-from tests.conftest import ROOT
+from pipeline.compose import project_config
 
 
 @pytest.fixture(scope="module")
 def tcas_conf():
-    conf = schema_daa.load(ROOT / "conf" / "solver" / "tcas2.yaml", schema_daa.TCASConf, schema_daa.validate_tcas)
+    conf = project_config().tcas
     return schema_daa.tcas_table_of(conf), schema_daa.ra_logic_of(conf)
 
 

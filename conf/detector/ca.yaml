@@ -3,6 +3,7 @@
 # mode sampled    = the thesis' form, straight-line samples every sample_s over the horizon.
 defaults:
   - schema_detector
+  - do365   # pair-level alerting options and the neighbour search as the DWC detector's
   - _self_
 
 name: ca

@@ -28,11 +28,12 @@ alerters:
   - name: DWC_Phase_II
     levels:
       - {name: Preventive, score: 1, severity: Caution, region: NONE, dthr_nmi: 0.2468683, zthr_ft: 450, tthr_s: 0, tcoa_s: 0,
-         alerting_time_s: 45, early_alerting_time_s: 75}
+         alerting_time_s: 45, early_alerting_time_s: 75, table1_late_s: null, table1_early_s: null}
       - {name: Corrective, score: 2, severity: Caution, region: MID, dthr_nmi: 0.2468683, zthr_ft: 450, tthr_s: 0, tcoa_s: 0,
-         alerting_time_s: 45, early_alerting_time_s: 75}
+         alerting_time_s: 45, early_alerting_time_s: 75, table1_late_s: null, table1_early_s: null}
       - {name: Warning, score: 3, severity: Warning, region: NEAR, dthr_nmi: 0.2468683, zthr_ft: 450, tthr_s: 0, tcoa_s: 0,
-         alerting_time_s: 45, early_alerting_time_s: 75}
+         alerting_time_s: 45, early_alerting_time_s: 75, table1_late_s: null, table1_early_s: null}
 neighbours:
   method: reach           # reach (exact grid) | thesis (5 nmi cells, adjacent only) | brute
   thesis_cell_nmi: 5.0
+ca: null                  # the conflict-alert parameters (detector=ca)

@@ -1,11 +1,12 @@
 # Thesis Case 1, head-on cruise (Table 4): B788 ADS-B route, intruder on the same route reversed.
 defaults:
   - schema_air
+  - /kind: air
   - _self_
 
 name: case1_head_on
 title: "Case 1: head-on cruise"
-table_number: 4
+tables: {doc: thesis, label: case1, waypoints: 4, costs: 5}  # thesis Tables 4 and 5
 aircraft:
   - id: OWN
     role: ownship

@@ -1,11 +1,12 @@
 # Thesis Case 2, acute-angle crossing (Table 6).
 defaults:
   - schema_air
+  - /kind: air
   - _self_
 
 name: case2_acute
 title: "Case 2: acute crossing"
-table_number: 6
+tables: {doc: thesis, label: case2, waypoints: 6, costs: 7}  # thesis Tables 6 and 7
 aircraft:
   - id: OWN
     role: ownship

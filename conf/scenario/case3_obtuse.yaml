@@ -1,11 +1,12 @@
 # Thesis Case 3, obtuse-angle crossing (Table 8).
 defaults:
   - schema_air
+  - /kind: air
   - _self_
 
 name: case3_obtuse
 title: "Case 3: obtuse crossing"
-table_number: 8
+tables: {doc: thesis, label: case3, waypoints: 8, costs: 9}  # thesis Tables 8 and 9
 aircraft:
   - id: OWN
     role: ownship

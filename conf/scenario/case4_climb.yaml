@@ -1,11 +1,12 @@
 # Thesis Case 4, cruising ownship vs climbing intruder (Table 10).
 defaults:
   - schema_air
+  - /kind: air
   - _self_
 
 name: case4_climb
 title: "Case 4: cruise vs climbing intruder"
-table_number: 10
+tables: {doc: thesis, label: case4, waypoints: 10, costs: 11}  # thesis Tables 10 and 11
 aircraft:
   - id: OWN
     role: ownship

@@ -1,11 +1,12 @@
 # Thesis Case 5, cruising ownship vs descending intruder (Table 12).
 defaults:
   - schema_air
+  - /kind: air
   - _self_
 
 name: case5_descent
 title: "Case 5: cruise vs descending intruder"
-table_number: 12
+tables: {doc: thesis, label: case5, waypoints: 12, costs: 13}  # thesis Tables 12 and 13
 aircraft:
   - id: OWN
     role: ownship

@@ -1,38 +1,19 @@
-# DAIDALUS v2.0.4 guidance bands as configured by DO_365A_no_SUM.conf (SPEC A5): ranges, steps,
-# kinematics and recovery.  kinematic: false gives DAIDALUS' instantaneous bands.
+# @package _global_
+# Resolutions from DAIDALUS v2.0.4 guidance bands (SPEC A5, A6): the band parameters of bands/do365a
+# composed into the solver (solver.kinematic=false: instantaneous bands), plus the value stepping of a
+# resolution that still conflicts.
 defaults:
-  - schema_bands
+  - schema_bands@solver
+  - /bands@solver: do365a
+  - override /bands: null
   - _self_
 
-name: daidalus_bands
-kind: daidalus_bands
-kinematic: true
-lookahead_s: 180.0
-left_hdir_deg: 180.0
-right_hdir_deg: 180.0
-min_hs_kt: 10.0
-max_hs_kt: 700.0
-min_vs_fpm: -6000.0
-max_vs_fpm: 6000.0
-min_alt_ft: 100.0
-max_alt_ft: 50000.0
-step_hdir_deg: 1.0
-step_hs_kt: 5.0
-step_vs_fpm: 100.0
-step_alt_ft: 100.0
-turn_rate_deg_s: 3.0
-horizontal_accel_mps2: 2.0
-vertical_accel_g: 0.25
-vertical_rate_fpm: 500.0
-recovery_hdir: true
-recovery_hs: true
-recovery_vs: true
-recovery_alt: true
-min_horizontal_recovery_nmi: 0.66
-min_vertical_recovery_ft: 450.0
-ca_bands: true
-ca_factor: 0.1
-horizontal_nmac_ft: 500.0
-vertical_nmac_ft: 100.0
-recovery_stability_time_s: 3.0
-corrective_region: MID
+solver:
+  name: daidalus_bands
+  kind: daidalus_bands
+  step:            # how far a still-conflicting resolution is pushed per re-simulation (SPEC A6)
+    alt_ft: 100.0
+    track_deg: 1.0
+    gs_kt: 5.0
+    vs_fpm: 100.0
+    max_steps: 40

@@ -19,7 +19,6 @@ from models import units as u
 from pipeline import bands_table, schema, schema_daa
 from pipeline.daa_input import Encounters
 
-DEPENDS = (bands, bands_kernels, maneuvers, wellclear, u, bands_table, schema, schema_daa)
 
 
 @dataclass(frozen=True)

@@ -21,7 +21,6 @@ from models import alerting, conflict_alert, fts, neighbours, wellclear
 from models import units as u
 from pipeline import alerts_table, schema
 
-DEPENDS = (alerting, conflict_alert, neighbours, wellclear, u, alerts_table, schema)
 
 
 @dataclass(frozen=True)

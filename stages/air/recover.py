@@ -15,7 +15,6 @@ import numpy as np
 
 from stages.air import resolve as res
 
-DEPENDS = res.DEPENDS + (res,)
 
 
 @dataclass(frozen=True)
@@ -55,7 +54,7 @@ def search(conflict_of, offsets_early, offsets_late):
     return visited, 0
 
 
-def run(sim, resolved: res.Resolve, sc, vehicle, det, cost, recover, solver=None) -> tuple:
+def run(sim, resolved: res.Resolve, sc, vehicle, det, conflict_wcs: int, recover, solver=None) -> tuple:
     if not resolved.candidates:
         return ()
     from pipeline import schema
@@ -73,7 +72,7 @@ def run(sim, resolved: res.Resolve, sc, vehicle, det, cost, recover, solver=None
         flight, w = res.fly(sim, sc, vehicle, ctx, [c.kind] * len(offs), [c.value_si] * len(offs),
                             ctx.t_cpa + offs, recover.rejoin_ahead_s, al, ra=res.ra_model(solver))
         after = w[1:]
-        conflict = (after >= cost.conflict_wcs).any(axis=0)
+        conflict = (after >= conflict_wcs).any(axis=0)
         visited, k = search(conflict, early, late)
         out.append(Recovered(
             name=c.name, kind=c.kind, value=c.value, value_si=c.value_si, return_offset_s=float(offs[k]),

@@ -5,7 +5,7 @@ With ``solver/daidalus_bands`` the candidates are the band resolutions of the
 first step at which the ownship's WCS > 0 and a band resolution exists: track
 right/left, vertical speed up/down, ground speed down/up and altitude up/down
 (each where it exists).  Each is flown from that step with its return at the
-nominal CPA; a candidate whose flight still reaches ``cost.conflict_wcs``
+nominal CPA; a candidate whose flight still reaches ``conflict_wcs``
 after the alert is pushed by ``solver.step`` (1 deg, 100 fpm, 5 kt, 100 ft)
 and re-flown, up to ``solver.step.max_steps`` times (all steps are flown in
 one vectorised batch).  With ``solver/tcas2`` the candidate is the RA
@@ -23,7 +23,6 @@ from models import units as u
 from pipeline import schema, schema_daa
 from stages.air import simulate
 
-DEPENDS = (bands, fts, guidance, pointmass, resolution, tcas, wellclear, u, schema, schema_daa, simulate)
 
 # name -> (band dimension, kind, direction, rank key)
 CANDIDATES = {
@@ -171,14 +170,15 @@ def _steps(solver):
     return {"track": s.track_deg * u.DEG, "gs": s.gs_kt * u.KT, "vs": s.vs_fpm * u.FPM, "alt": s.alt_ft * u.FT}
 
 
-def _ranges(solver):
-    """Value ranges a stepped resolution stays inside (the bands' ranges; TCAS uses the defaults)."""
-    b = solver if isinstance(solver, schema_daa.BandsConf) else schema_daa.BandsConf(name="ranges")
+def _ranges(b):
+    """Value ranges a stepped resolution stays inside: those of the band parameters ``b``."""
     return {"gs": (b.min_hs_kt * u.KT, b.max_hs_kt * u.KT), "vs": (b.min_vs_fpm * u.FPM, b.max_vs_fpm * u.FPM),
             "alt": (b.min_alt_ft * u.FT, b.max_alt_ft * u.FT)}
 
 
-def run(sim, wcs, sc, vehicle, det, solver, cost, recover) -> Resolve:
+def run(sim, wcs, sc, vehicle, det, solver, bands, conflict_wcs: int, recover) -> Resolve:
+    """Candidates of the solver at the first alert; ``bands`` gives the value ranges (for TCAS: the
+    run's guidance bands), ``conflict_wcs`` the WCS at which a flight still conflicts."""
     ctx = context(sim, wcs, sc)
     if ctx is None:
         return Resolve(reason="no alert: the nominal flight keeps well clear")
@@ -194,7 +194,7 @@ def run(sim, wcs, sc, vehicle, det, solver, cost, recover) -> Resolve:
     # the manoeuvre starts at the step the resolution is taken from
     ctx = Context(k_alert=k_res, t_alert=float(sim.traj.t[k_res]), t_cpa=ctx.t_cpa, t_end=ctx.t_end,
                   intruders=np.array(ctx.intruders[k_res - ctx.k_alert:], order="C"), wp=ctx.wp)
-    step, ranges = _steps(solver), _ranges(solver)
+    step, ranges = _steps(solver), _ranges(bands)
     n = solver.step.max_steps
     ra = ra_model(solver)
     out = []
@@ -202,7 +202,7 @@ def run(sim, wcs, sc, vehicle, det, solver, cost, recover) -> Resolve:
         if kind == "ra":  # the closed-loop RA is flown as issued (the logic strengthens or reverses it)
             flight, w = fly(sim, sc, vehicle, ctx, [kind], [v0], [ctx.t_cpa], recover.rejoin_ahead_s, al, ra=ra)
             after = w[1:, 0]
-            conf = bool((after >= cost.conflict_wcs).any())
+            conf = bool((after >= conflict_wcs).any())
             out.append(Candidate(name=name, kind=kind, value_si=v0, value=v0 / u.FPM, conflict=conf,
                                  attempts=(Attempt(value=v0 / u.FPM, conflict=conf, counts=_counts(after)),)))
             continue
@@ -218,7 +218,7 @@ def run(sim, wcs, sc, vehicle, det, solver, cost, recover) -> Resolve:
         flight, w = fly(sim, sc, vehicle, ctx, [kind] * len(j), vals, [ctx.t_cpa] * len(j),
                         recover.rejoin_ahead_s, al)
         after = w[1:]
-        conflict = (after >= cost.conflict_wcs).any(axis=0)
+        conflict = (after >= conflict_wcs).any(axis=0)
         free = np.flatnonzero(~conflict)
         last = int(free[0]) if free.size else n
         attempts = tuple(Attempt(value=float(vals[i] * DOC_UNIT[kind]), conflict=bool(conflict[i]),

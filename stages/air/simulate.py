@@ -14,7 +14,6 @@ from models import aircraft, fts, geo, guidance, pointmass
 from models import units as u
 from pipeline import schema
 
-DEPENDS = (fts, guidance, pointmass, aircraft, geo, u, schema)
 
 
 @dataclass(frozen=True)

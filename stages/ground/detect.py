@@ -16,7 +16,6 @@ from models import fatality, raster, riskmap
 from pipeline import geodata, schema_ground
 from pipeline.schema_ground import Source
 
-DEPENDS = (ex, fatality, raster, riskmap, geodata, schema_ground)
 
 
 @dataclass(frozen=True)

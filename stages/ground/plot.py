@@ -154,3 +154,8 @@ def run(model, exp, risk, paths, scores, vehicle, ends, title, folder, dpi) -> l
          p("groundrisk_fig12_paths.png"), dpi, norm=pos(risk), cmap="magma", mask=outside, paths=paths, ends=ends)
     risk_along(scores, title, p("groundrisk_fig13_risk_along_path.png"), dpi)
     return out
+
+
+def render(model, exp, risk, paths, scores, vehicle, ends, title: str, dpi: int) -> dict:
+    """Every figure of a ground run as PNG bytes by file name (cached as one stage)."""
+    return io.render_pngs(run, model, exp, risk, paths, scores, vehicle, ends, title, dpi=dpi)

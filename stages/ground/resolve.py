@@ -14,7 +14,6 @@ from models import route
 from pipeline import geodata, schema_ground
 from pipeline.errors import ConfigError
 
-DEPENDS = (route, geodata, schema_ground)
 
 
 @dataclass(frozen=True)

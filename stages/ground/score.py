@@ -4,7 +4,6 @@ from __future__ import annotations
 from models import route
 from pipeline import schema_ground
 
-DEPENDS = (route, schema_ground)
 
 
 def run(paths, grid, risk, vehicle: schema_ground.UAVConf, solver: schema_ground.RiskRouteConf) -> dict:

@@ -13,7 +13,6 @@ import numpy as np
 from models import descent, fatality, impact
 from pipeline import schema_ground
 
-DEPENDS = (descent, fatality, impact, schema_ground)
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,6 @@ import numpy as np
 
 from models import colregs, pdaf, radar
 
-DEPENDS = (colregs, pdaf, radar)
 
 
 def filter_params(det, ts: float, q_factor=None, r_sd=None, clutter=None, p_detect=None, p_gate=None, gamma=None):

@@ -83,3 +83,18 @@ def run(sim, name, title, folder, dpi) -> list[Path]:
     trajectories(sim, title, out[0], dpi)
     distance(sim, title, out[1], dpi)
     return out
+
+
+def _all(sim, detector, name, title, folder, dpi) -> list[Path]:
+    from stages.sea import score
+
+    out = run(sim, name, title, folder, dpi)
+    truth, est, scans = score.pdaf_validation_run(detector, 0)
+    fig11 = Path(folder) / "ship_fig11_pdaf.png"
+    pdaf_figure(truth, est, scans, "PDAF validation (Table 3), seed 0", fig11, dpi)
+    return out + [fig11]
+
+
+def render(sim, detector, name: str, title: str, dpi: int) -> dict:
+    """Every figure of a sea run as PNG bytes by file name (cached as one stage)."""
+    return io.render_pngs(_all, sim, detector, name, title, dpi=dpi)

@@ -11,7 +11,6 @@ import numpy as np
 
 from models import colregs
 
-DEPENDS = (colregs,)
 
 
 def avoidance_waypoint(own_pos, own_psi, own_speed, track_x, vehicle, solver):

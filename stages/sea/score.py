@@ -14,7 +14,6 @@ import pandas as pd
 from models import colregs, pdaf, radar
 from stages.sea import detect
 
-DEPENDS = (colregs, pdaf, radar, detect)
 
 
 def _cross_track(points, start, waypoints):

@@ -19,7 +19,6 @@ from models import colregs, nmpc, pdaf, radar, usv
 from pipeline import imazu, schema_sea
 from stages.sea import detect, recover, resolve
 
-DEPENDS = (colregs, nmpc, pdaf, radar, usv, imazu, schema_sea, detect, recover, resolve)
 
 
 @dataclass

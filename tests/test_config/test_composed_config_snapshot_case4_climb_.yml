@@ -1,3 +1,34 @@
+bands:
+  ca_bands: true
+  ca_factor: 0.1
+  corrective_region: MID
+  horizontal_accel_mps2: 2.0
+  horizontal_nmac_ft: 500.0
+  kinematic: true
+  left_hdir_deg: 180.0
+  lookahead_s: 180.0
+  max_alt_ft: 50000.0
+  max_hs_kt: 700.0
+  max_vs_fpm: 6000.0
+  min_alt_ft: 100.0
+  min_horizontal_recovery_nmi: 0.66
+  min_hs_kt: 10.0
+  min_vertical_recovery_ft: 450.0
+  min_vs_fpm: -6000.0
+  recovery_alt: true
+  recovery_hdir: true
+  recovery_hs: true
+  recovery_stability_time_s: 3.0
+  recovery_vs: true
+  right_hdir_deg: 180.0
+  step_alt_ft: 100.0
+  step_hdir_deg: 1.0
+  step_hs_kt: 5.0
+  step_vs_fpm: 100.0
+  turn_rate_deg_s: 3.0
+  vertical_accel_g: 0.25
+  vertical_nmac_ft: 100.0
+  vertical_rate_fpm: 500.0
 cache:
   dir: null
   enabled: true
@@ -126,12 +157,7 @@ detector:
   alerting_hysteresis: false
   alerting_m: 2
   alerting_n: 4
-  ca:
-    distance_nmi: 5.0
-    height_ft: 1000.0
-    horizon_s: 300.0
-    mode: continuous
-    sample_s: 10.0
+  ca: null
   corrective_level: 2
   hysteresis_s: 5.0
   kind: dwc
@@ -193,10 +219,112 @@ scenario:
     lat_min_deg: 30.0
     lon_max_deg: 133.65
     lon_min_deg: 124.0
-  table_number: 10
+  tables:
+    costs: 11
+    doc: thesis
+    label: case4
+    waypoints: 10
   title: 'Case 4: cruise vs climbing intruder'
 seed: 0
 solver: null
+tcas:
+  hmd_filter: true
+  levels:
+  - alim_ft: 0.0
+    alt_max_ft: 0.0
+    dmod_ra_nmi: 0.0
+    dmod_ta_nmi: 0.0
+    hmd_ra_ft: 0.0
+    sl: 1
+    tau_ra_s: 0.0
+    tau_ta_s: 0.0
+    zthr_ra_ft: 0.0
+    zthr_ta_ft: 0.0
+  - alim_ft: 0.0
+    alt_max_ft: 1000.0
+    dmod_ra_nmi: 0.0
+    dmod_ta_nmi: 0.3
+    hmd_ra_ft: 0.0
+    sl: 2
+    tau_ra_s: 0.0
+    tau_ta_s: 20.0
+    zthr_ra_ft: 0.0
+    zthr_ta_ft: 850.0
+  - alim_ft: 300.0
+    alt_max_ft: 2350.0
+    dmod_ra_nmi: 0.2
+    dmod_ta_nmi: 0.33
+    hmd_ra_ft: 1215.0
+    sl: 3
+    tau_ra_s: 15.0
+    tau_ta_s: 25.0
+    zthr_ra_ft: 600.0
+    zthr_ta_ft: 850.0
+  - alim_ft: 300.0
+    alt_max_ft: 5000.0
+    dmod_ra_nmi: 0.35
+    dmod_ta_nmi: 0.48
+    hmd_ra_ft: 2126.0
+    sl: 4
+    tau_ra_s: 20.0
+    tau_ta_s: 30.0
+    zthr_ra_ft: 600.0
+    zthr_ta_ft: 850.0
+  - alim_ft: 350.0
+    alt_max_ft: 10000.0
+    dmod_ra_nmi: 0.55
+    dmod_ta_nmi: 0.75
+    hmd_ra_ft: 3342.0
+    sl: 5
+    tau_ra_s: 25.0
+    tau_ta_s: 40.0
+    zthr_ra_ft: 600.0
+    zthr_ta_ft: 850.0
+  - alim_ft: 400.0
+    alt_max_ft: 20000.0
+    dmod_ra_nmi: 0.8
+    dmod_ta_nmi: 1.0
+    hmd_ra_ft: 4861.0
+    sl: 6
+    tau_ra_s: 30.0
+    tau_ta_s: 45.0
+    zthr_ra_ft: 600.0
+    zthr_ta_ft: 850.0
+  - alim_ft: 600.0
+    alt_max_ft: 42000.0
+    dmod_ra_nmi: 1.1
+    dmod_ta_nmi: 1.3
+    hmd_ra_ft: 6683.0
+    sl: 7
+    tau_ra_s: 35.0
+    tau_ta_s: 48.0
+    zthr_ra_ft: 700.0
+    zthr_ta_ft: 850.0
+  - alim_ft: 700.0
+    alt_max_ft: .inf
+    dmod_ra_nmi: 1.1
+    dmod_ta_nmi: 1.3
+    hmd_ra_ft: 6683.0
+    sl: 8
+    tau_ra_s: 35.0
+    tau_ta_s: 48.0
+    zthr_ra_ft: 800.0
+    zthr_ta_ft: 1200.0
+  lookahead_s: 60.0
+  ra:
+    accel_change_g: 0.35
+    accel_initial_g: 0.25
+    delay_change_s: 2.5
+    delay_initial_s: 5.0
+    descend_inhibit_ft: 1100.0
+    increase_rate_fpm: 2500.0
+    limits_fpm:
+    - 2000.0
+    - 1000.0
+    - 500.0
+    - 0.0
+    max_reversals: 1
+    rate_fpm: 1500.0
 vehicle:
   ceiling_ft: null
   max_accel_mps2: 0.5

@@ -1,0 +1,42 @@
+"""The project's configuration as Hydra composes it, for tools that are not Hydra apps
+(``pipeline.replay``, the benchmarks, the tests): no project YAML is read any other way."""
+from __future__ import annotations
+
+from pathlib import Path
+
+CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
+
+
+def compose_raw(overrides=()):
+    """The composed DictConfig of ``conf/config.yaml`` with ``overrides``."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    from pipeline import schema
+
+    schema.register()
+    if GlobalHydra.instance().is_initialized():
+        GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        return compose("config", overrides=list(overrides))
+
+
+def project_config(overrides=()):
+    """The composed and validated config (``schema.Config``) a run with ``overrides`` would get;
+    a bad override raises a UserError naming the field."""
+    from omegaconf.errors import OmegaConfBaseException
+
+    from pipeline import app
+    from pipeline.errors import UserError
+
+    try:
+        raw = compose_raw(overrides)
+    except (OmegaConfBaseException, Exception) as exc:  # Hydra's composition errors
+        if isinstance(exc, UserError):
+            raise
+        from hydra.errors import HydraException
+
+        if isinstance(exc, (HydraException, OmegaConfBaseException)):
+            raise UserError(app.describe(exc)) from None
+        raise
+    return app.to_schema(raw)

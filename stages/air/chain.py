@@ -1,0 +1,84 @@
+"""The air chain: simulate -> detect -> bands -> [resolve -> recover -> score] -> plot.
+
+``run`` is called by the pipeline driver with the validated config, the stage
+cache (``store.run(name, func, *args)``) and the run dir; it returns the files
+it wrote.  Every stage call goes through the cache and receives only what it uses.
+"""
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+from pipeline import bands_table, io, results, schema, tables
+from stages.air import bands as abands
+from stages.air import detect, plot, simulate
+from stages.air import recover as arecover
+from stages.air import resolve as aresolve
+from stages.air import score as ascore
+
+log = logging.getLogger("pipeline")
+
+
+def run(cfg: schema.Config, store, run_dir: Path) -> list[Path]:
+    sim = store.run("simulate", simulate.run, cfg.scenario, cfg.vehicle)
+    log.info("[simulate] %d aircraft, %d steps of %.1f s", len(sim.traj.ids), len(sim.traj.t), cfg.scenario.dt_s)
+    det = store.run("detect", detect.run, sim, cfg.detector)
+    log.info("[detect] %s: %d pair-steps evaluated, max WCS %d", cfg.detector.name, det.n_candidates,
+             int(det.wcs.max()) if det.wcs.size else 0)
+    files = results.write(run_dir, sim, det)
+    snap = None
+    if cfg.detector.kind == schema.DetectorKind.dwc:
+        snap = store.run("bands", abands.run, sim, det.wcs, cfg.detector, schema.bands_of(cfg), cfg.plot.bands_time_s)
+        if snap is not None:
+            files += [io.write_text(run_dir / "results" / "bands.csv", bands_table.to_csv_text(snap.bands)),
+                      io.write_text(run_dir / "results" / "resolutions.csv",
+                                    bands_table.to_csv_text(snap.resolutions))]
+            log.info("[bands] ownship at t = %.0f s: %d intervals over 4 dimensions", snap.time_s, len(snap.bands))
+    files += tables.config_tables(cfg, run_dir / "tables")
+    outcome = None
+    if cfg.solver is not None:
+        outcome = _resolve(cfg, store, sim, det, run_dir)
+        files += outcome["files"]
+    if cfg.plot.enabled:
+        title = cfg.scenario.title or cfg.scenario.name
+        figs = {k: v for k, v in (outcome or {}).items() if k != "files"}
+        pngs = store.run("plot", plot.render, sim, det, snap, figs, cfg.scenario.name, title, cfg.plot.dpi)
+        files += io.write_pngs(run_dir / "figures", pngs)
+    return files
+
+
+def _resolve(cfg: schema.Config, store, sim, det, run_dir: Path) -> dict:
+    """resolve -> recover -> score for an air run with a solver; the cost tables."""
+    sc = cfg.scenario
+    conflict_wcs = cfg.cost.conflict_wcs
+    resolved = store.run("resolve", aresolve.run, sim, det.wcs, sc, cfg.vehicle, cfg.detector, cfg.solver,
+                         schema.bands_of(cfg), conflict_wcs, cfg.recover)
+    if not resolved.candidates:
+        log.info("[resolve] %s", resolved.reason)
+        return {"files": [], "recovered": (), "resolved": resolved, "costs": None}
+    log.info("[resolve] %d candidates from t = %.0f s (CPA at %.0f s): %s", len(resolved.candidates),
+             resolved.ctx.t_alert, resolved.ctx.t_cpa,
+             ", ".join(f"{c.name} {c.value:.1f}{' (conflict)' if c.conflict else ''}" for c in resolved.candidates))
+    recovered = store.run("recover", arecover.run, sim, resolved, sc, cfg.vehicle, cfg.detector, conflict_wcs,
+                          cfg.recover, cfg.solver)
+    label = sc.tables.label if sc.tables is not None else None
+    costs = store.run("score", ascore.run, recovered, resolved, label, cfg.cost)
+    chosen = costs[costs.chosen].iloc[0]
+    log.info("[score] chosen %s (cost %.4g, return at CPA %+.0f s)", chosen.resolution, chosen.cost,
+             chosen.return_offset_s)
+    files = tables.resolution_tables(costs, recovered, sc, cfg.solver, run_dir / "tables")
+    summary = costs.assign(case=sc.name, solver=cfg.solver.name, t_alert_s=resolved.ctx.t_alert,
+                           t_cpa_s=resolved.ctx.t_cpa)
+    files.append(io.write_csv(run_dir / "results" / "resolution_summary.csv", summary))
+    return {"files": files, "recovered": recovered, "resolved": resolved, "costs": costs,
+            "offsets": _offset_wcs(cfg, store, sim, resolved, recovered, costs)}
+
+
+def _offset_wcs(cfg, store, sim, resolved, recovered, costs):
+    """The chosen resolution's WCS with its return at CPA, CPA-5 s and CPA-10 s (thesis Figs. 37-38)."""
+    name = costs[costs.chosen].resolution.iloc[0]
+    rec = next(r for r in recovered if r.name == name)
+    offsets = [0.0, -cfg.recover.step_s, -2 * cfg.recover.step_s]
+    t, w = store.run("recover:offsets", arecover.offset_flights, sim, resolved, rec, cfg.scenario, cfg.vehicle,
+                     cfg.detector, cfg.recover, offsets, cfg.solver)
+    return {"name": name, "offsets": offsets, "t": t, "wcs": w}

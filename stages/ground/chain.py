@@ -1,0 +1,34 @@
+"""The ground chain: simulate (descent Monte Carlo, impact kernel) -> detect (exposure, risk map)
+-> resolve (routes) -> score -> plot; called by the pipeline driver with the stage cache."""
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+from pipeline import ground_results, io, schema, tables
+from stages.ground import detect, plot, resolve, score, simulate
+
+log = logging.getLogger("pipeline")
+
+
+def run(cfg: schema.Config, store, run_dir: Path) -> list[Path]:
+    sc, veh, sol = cfg.scenario, cfg.vehicle, cfg.solver
+    model = store.run("simulate", simulate.run, veh, sc.monte_carlo, sc.cell_m, cfg.seed)
+    log.info("[simulate] %d descents (%s), kernel %dx%d cells, mean P_fat|impact %.3f", len(model.distance),
+             sc.monte_carlo.model.value, *model.kernel.p_fall.shape, model.mean_p_fat)
+    exp = store.run("detect:exposure", detect.exposure, sc)
+    log.info("[detect] exposure: %d x %d cells, %.0f residents, %.0f in cars, max %.1f exposed per cell",
+             *exp.grid.shape, float(exp.residents.sum()), float(exp.cars.sum()), float(exp.exposed.max()))
+    risk = store.run("detect:risk", detect.risk, exp, model.kernel, veh)
+    paths = store.run("resolve", resolve.run, exp.grid, risk, sc, veh, sol)
+    scores = store.run("score", score.run, paths, exp.grid, risk, veh, sol)
+    for name, s in scores.items():
+        log.info("[score] %s: %.4e fatalities per operation, %.1f s, %.0f m", name, s.total, s.time, s.length)
+    files = ground_results.write(run_dir, exp, risk, model, scores)
+    files += tables.groundrisk_tables(veh, scores, run_dir / "tables")
+    if cfg.plot.enabled:
+        ends = resolve.endpoints(sc, exp.grid)
+        pngs = store.run("plot", plot.render, model, exp, risk, paths, scores, veh, ends, sc.title or sc.name,
+                         cfg.plot.dpi)
+        files += io.write_pngs(run_dir / "figures", pngs)
+    return files

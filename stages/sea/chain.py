@@ -1,0 +1,43 @@
+"""The sea chain: the closed loop (radar + PDAF detect, COLREGs resolve, recover, NMPC, every scan and
+control step) -> score -> plot; called by the pipeline driver with the stage cache."""
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+import numpy as np
+
+from pipeline import io, schema, tables
+from stages.sea import plot, score, simulate
+
+log = logging.getLogger("pipeline")
+
+
+def run(cfg: schema.Config, store, run_dir: Path) -> list[Path]:
+    sc = cfg.scenario
+    sim = store.run("simulate", simulate.run, sc, cfg.vehicle, cfg.solver, cfg.detector, cfg.seed)
+    fails = int((~sim.solve_ok).sum())
+    log.info("[simulate] %d control steps, NMPC median %.1f ms, p95 %.1f ms, %d failed solves (fallback used), "
+             "%d trigger events", len(sim.t), float(np.median(sim.solve_ms)), float(np.percentile(sim.solve_ms, 95)),
+             fails, len(sim.events))
+    metrics = store.run("score", score.metrics, sim, sc.name)
+    for _, row in metrics.iterrows():
+        log.info("[score] %s: min distance %.1f m (safety %.0f m), collision %s, COLREGs %s", row.encounter,
+                 row.min_distance_m, row.safety_radius_m, row.collision, row.colregs_compliant)
+    rmse = store.run("score:pdaf_validation", score.pdaf_validation_rmse, cfg.detector)
+    res = run_dir / "results"
+    # wall-clock solve times differ between runs: they go to the run log, outside the byte-identity promise
+    store.timings["nmpc_solve_ms"] = {"median": float(np.median(sim.solve_ms)),
+                                      "p95": float(np.percentile(sim.solve_ms, 95)), "max": float(sim.solve_ms.max())}
+    files = [io.write_csv(res / "ship_encounter_metrics.csv", metrics),
+             io.write_csv(res / "pdaf_validation_rmse.csv", rmse),
+             io.write_json(res / "events.json", {"events": sim.events, "arrived_t": sim.arrived_t,
+                                                  "nmpc_failed_solves": fails})]
+    files += tables.ship_tables(cfg, rmse, run_dir / "tables")
+    if cfg.plot.enabled:
+        name, title = sc.name, sc.title or sc.name
+        if sc.file is not None:
+            name, title = f"{sc.name}_case{int(sc.case):02d}", f"{title} {int(sc.case)} ({Path(sc.file).name})"
+        pngs = store.run("plot", plot.render, sim, cfg.detector, name, title, cfg.plot.dpi)
+        files += io.write_pngs(run_dir / "figures", pngs)
+    return files
