@@ -2,9 +2,10 @@
 import hydra
 from omegaconf import DictConfig
 
-from pipeline import app, schema
+from pipeline import app
+from config import air, experiment
 
-schema.register()
+experiment.register()
 
 
 @hydra.main(version_base="1.3", config_path="conf", config_name="config")

@@ -27,10 +27,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from models import bands  # noqa: E402
+from models.air import bands  # noqa: E402
 from models import units as u  # noqa: E402
-from models import wellclear  # noqa: E402
-from pipeline import schema, schema_daa  # noqa: E402
+from models.air import wellclear  # noqa: E402
+from config import air, experiment, resolvers  # noqa: E402
 from pipeline.replay import load_bands, load_detector  # noqa: E402
 
 
@@ -119,12 +119,12 @@ def main(argv=None):
     ap.add_argument("--baseline-cases", type=int, default=10)
     args = ap.parse_args(argv)
     conf = load_bands()
-    al = schema.alerter_of(load_detector(), 1)
+    al = air.alerter_of(load_detector(), 1)
     rng = np.random.default_rng(365)
     warm = encounter(rng, 2)
     rows = []
     for mode in ("kinematic", "instantaneous"):
-        prm = schema_daa.bands_params_of(conf, kinematic=(mode == "kinematic"))
+        prm = resolvers.bands_params_of(conf, kinematic=(mode == "kinematic"))
         solver = bands.BandsSolver(prm)
         solver.compute(warm[0], warm[1], [al, al])  # compile the kernels
         base = None

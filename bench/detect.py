@@ -26,11 +26,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from models import neighbours as nb  # noqa: E402
-from models.traffic import random_traffic as traffic  # noqa: E402
+from models.air import neighbours as nb  # noqa: E402
+from models.air.traffic import random_traffic as traffic  # noqa: E402
 from models import units as u  # noqa: E402
-from models import wellclear as wc  # noqa: E402
-from pipeline import schema  # noqa: E402
+from models.air import wellclear as wc  # noqa: E402
+from config import air, experiment  # noqa: E402
 from pipeline.replay import load_detector  # noqa: E402
 
 CA = dict(R=5 * u.NMI, H=1000 * u.FT, T=300.0)
@@ -79,7 +79,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
 
     det = load_detector()
-    alerter = schema.alerter_of(det)
+    alerter = air.alerter_of(det)
     prefilter = dict(R=max(t.dthr for t in alerter.levels), H=max(t.zthr for t in alerter.levels),
                      T=alerter.lookahead, kh=max(t.tthr for t in alerter.levels))
     nb.grid_pairs(traffic(5000), **CA)  # compile / load the kernels

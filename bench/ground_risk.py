@@ -20,8 +20,8 @@ from scipy import ndimage
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from models import impact, riskmap, route  # noqa: E402
-from models.raster import Grid  # noqa: E402
+from models.ground import impact, riskmap, route  # noqa: E402
+from models.ground.raster import Grid  # noqa: E402
 
 PARAMS = dict(cd_mean=0.9, cd_sd=0.2, cd_min=0.05, speed_mean=18, speed_sd=2.5, vs_mean=0, vs_sd=1,
               height_mean=50, height_sd=5, wind_sigma=1.32565655311)

@@ -22,8 +22,8 @@ sys.path.insert(0, str(ROOT))
 
 from hydra import compose, initialize_config_dir  # noqa: E402
 
-from models import nmpc, usv  # noqa: E402
-from pipeline import schema  # noqa: E402
+from models.sea import nmpc, usv  # noqa: E402
+from config import air, experiment  # noqa: E402
 from stages.sea import simulate  # noqa: E402
 
 
@@ -52,12 +52,12 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--scenarios", nargs="+", default=["ship_head_on", "ship_crossing", "ship_overtaking"])
     args = ap.parse_args(argv)
-    schema.register()
+    experiment.register()
     print(f"{'scenario':<18} {'steps':>6} {'median ms':>10} {'p95 ms':>8} {'max ms':>8} {'failed':>7} "
           f"{'cold median ms':>15} {'ratio':>6}  target")
     for name in args.scenarios:
         with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-            cfg = schema.build(compose("config", overrides=[f"scenario={name}"]))
+            cfg = experiment.build(compose("config", overrides=[f"scenario={name}"]))
         run = simulate.run(cfg.scenario, cfg.vehicle, cfg.solver, cfg.detector, cfg.seed)
         med, p95, mx = np.median(run.solve_ms), np.percentile(run.solve_ms, 95), run.solve_ms.max()
         cold = np.median(cold_times(run, cfg))

@@ -2,7 +2,7 @@
 
 Configs speak ft, kt, fpm, deg, nmi; every model computes in metres, seconds
 and radians.  Conversion happens once, at the config boundary
-(``pipeline.schema``), through the constants below.
+(``config/``), through the constants below.
 """
 import math
 

@@ -15,7 +15,7 @@ from pathlib import Path
 import pandas as pd
 from hydra.experimental.callback import Callback
 
-from pipeline import io
+from reports import io
 
 
 def _overrides(run: Path) -> dict:
@@ -72,7 +72,7 @@ class SweepSummary(Callback):
         from omegaconf.errors import OmegaConfBaseException
 
         from pipeline import app
-        from pipeline.errors import UserError
+        from config.errors import UserError
 
         parser = OverridesParser.create()
         task = [str(o) for o in config.hydra.overrides.task]

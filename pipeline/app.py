@@ -17,16 +17,16 @@ from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
 from pipeline import run as pipeline_run
-from pipeline import schema
-from pipeline.errors import UserError, one_line
+from config import air, experiment
+from config.errors import UserError, one_line
 
 log = logging.getLogger("pipeline")
 
 
-def to_schema(cfg: DictConfig) -> schema.Config:
+def to_schema(cfg: DictConfig) -> experiment.Config:
     """DictConfig -> validated plain dataclasses (the stages never see DictConfig)."""
     try:
-        return schema.build(cfg)
+        return experiment.build(cfg)
     except OmegaConfBaseException as exc:
         raise UserError(describe(exc)) from None
 
@@ -79,7 +79,7 @@ def fail(exc: BaseException, code: int = 2):
 
 
 def _allowed_keys(object_type) -> str:
-    keys = schema.allowed_keys(object_type) if isinstance(object_type, type) else []
+    keys = experiment.allowed_keys(object_type) if isinstance(object_type, type) else []
     return f"; allowed keys: {', '.join(keys)}" if keys else ""
 
 
@@ -87,7 +87,7 @@ def _of_kind(object_type) -> str:
     """" of the 'sea' scenario kind's USVConf" for a group schema, else ""."""
     if not isinstance(object_type, type):
         return ""
-    for kind, groups in schema.kinds().items():
+    for kind, groups in experiment.kinds().items():
         for cls in groups.values():
             if cls is object_type:
                 return f" of the '{kind}' scenario kind's {object_type.__name__}"

@@ -41,7 +41,7 @@ import joblib
 
 log = logging.getLogger("pipeline")
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
-PROJECT_PACKAGES = ("models", "pipeline", "stages")
+PROJECT_PACKAGES = ("models", "config", "formats", "reports", "stages", "pipeline")
 
 
 def cache_dir(configured: str | None) -> Path:

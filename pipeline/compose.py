@@ -12,9 +12,9 @@ def compose_raw(overrides=()):
     from hydra import compose, initialize_config_dir
     from hydra.core.global_hydra import GlobalHydra
 
-    from pipeline import schema
+    from config import air, experiment
 
-    schema.register()
+    experiment.register()
     if GlobalHydra.instance().is_initialized():
         GlobalHydra.instance().clear()
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
@@ -22,12 +22,12 @@ def compose_raw(overrides=()):
 
 
 def project_config(overrides=()):
-    """The composed and validated config (``schema.Config``) a run with ``overrides`` would get;
+    """The composed and validated config (``experiment.Config``) a run with ``overrides`` would get;
     a bad override raises a UserError naming the field."""
     from omegaconf.errors import OmegaConfBaseException
 
     from pipeline import app
-    from pipeline.errors import UserError
+    from config.errors import UserError
 
     try:
         raw = compose_raw(overrides)

@@ -36,9 +36,10 @@ import pandas as pd
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from pipeline import alerts_table, io, schema
-from pipeline.daa_input import read_encounters
-from pipeline.errors import ConfigError, UserError, one_line
+from reports import alerts_table, io
+from config import air, experiment
+from formats.daa import read_encounters
+from config.errors import ConfigError, UserError, one_line
 
 DEFAULT = "project"  # the project's composed group (conf/), as a run gets it
 
@@ -54,7 +55,7 @@ def _project(group: str):
     return getattr(_project_config(), group)
 
 
-def load_detector(path=DEFAULT) -> schema.DetectorConf:
+def load_detector(path=DEFAULT) -> air.DetectorConf:
     if str(path) == DEFAULT:
         return _project("detector")
     path = Path(path)
@@ -63,17 +64,17 @@ def load_detector(path=DEFAULT) -> schema.DetectorConf:
     try:
         data = OmegaConf.load(path)
         data.pop("defaults", None)  # the Hydra schema reference of group files
-        merged = OmegaConf.merge(OmegaConf.structured(schema.DetectorConf), data)
+        merged = OmegaConf.merge(OmegaConf.structured(air.DetectorConf), data)
         det = OmegaConf.to_object(merged)
     except OmegaConfBaseException as exc:
         raise ConfigError(f"{path}: {getattr(exc, 'full_key', '')}: {one_line(getattr(exc, 'msg', str(exc)))}") from None
-    schema.validate_detector(det, prefix=f"{path.name}")
-    if det.kind != schema.DetectorKind.dwc:
+    air.validate_detector(det, prefix=f"{path.name}")
+    if det.kind != air.DetectorKind.dwc:
         raise ConfigError(f"{path.name}: kind: got {det.kind.value!r}; expected 'dwc' for the daa replay")
     return det
 
 
-def alerts(encounters, det: schema.DetectorConf) -> pd.DataFrame:
+def alerts(encounters, det: air.DetectorConf) -> pd.DataFrame:
     """One DWC alerts row per (case, intruder), grouped by each row's alerter."""
     n = len(encounters)
     frames = []
@@ -81,7 +82,7 @@ def alerts(encounters, det: schema.DetectorConf) -> pd.DataFrame:
         if not 1 <= idx <= len(det.alerters):
             raise UserError(f"alerter index {idx} in the input; the detector defines 1..{len(det.alerters)}")
         rows = np.flatnonzero(encounters.alerter == idx)
-        alerter = schema.alerter_of(det, int(idx))
+        alerter = air.alerter_of(det, int(idx))
         own, intr = encounters.own[rows], encounters.intr[rows]
         res = alerts_table.evaluate_states(own, intr, alerter)
         cols = {
@@ -102,20 +103,20 @@ def alerts(encounters, det: schema.DetectorConf) -> pd.DataFrame:
 
 def load_bands(path=DEFAULT):
     """Band parameters: the composed ``bands`` group, or a user's file of the same keys."""
-    from pipeline import schema_daa
+    from config import resolvers
 
     if str(path) == DEFAULT:
         return _project("bands")
-    return schema_daa.load(path, schema_daa.BandsParamsConf, schema_daa.validate_bands, prefix="--solver")
+    return resolvers.load(path, resolvers.BandsParamsConf, resolvers.validate_bands, prefix="--solver")
 
 
 def load_tcas(path=DEFAULT):
     """TCAS II table: the composed ``tcas`` group, or a user's file of the same keys."""
-    from pipeline import schema_daa
+    from config import resolvers
 
     if str(path) in (DEFAULT, "tcas2"):
         return _project("tcas")
-    return schema_daa.load(path, schema_daa.TCASTableConf, schema_daa.validate_tcas, prefix="--detector")
+    return resolvers.load(path, resolvers.TCASTableConf, resolvers.validate_tcas, prefix="--detector")
 
 
 def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, bands_mode=None,
@@ -130,11 +131,11 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
         raise UserError(f"--plot: no case {plot_case!r} in the input")
     frame = alerts(enc, det)
     if hysteresis or det.alerting_hysteresis:
-        from models.alerting import filter_series
+        from models.air.alerting import filter_series
 
         frame["alert_level"] = filter_series(frame.alert_level, frame.time_s, frame.ownship + "|" + frame.traffic,
                                              det.hysteresis_s, det.persistence_s, det.alerting_m, det.alerting_n)
-        regions = {i: alerts_table.regions_of(schema.alerter_of(det, i)) for i in np.unique(frame.alerter_idx)}
+        regions = {i: alerts_table.regions_of(air.alerter_of(det, i)) for i in np.unique(frame.alerter_idx)}
         frame["alert_region"] = [regions[a][lv] for a, lv in zip(frame.alerter_idx, frame.alert_level)]
     frame = _with_last_times(frame, enc, det)
     out = io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
@@ -145,11 +146,11 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
 
 def _with_last_times(frame, enc, det):
     """DAIDALUS' last_time_to_maneuver_{hdir,hs,vs,alt}_s (kinematic bands), after taumod_s."""
-    from models import bands
-    from pipeline import schema_daa
+    from models.air import bands
+    from config import resolvers
 
-    solver = bands.BandsSolver(schema_daa.bands_params_of(load_bands(), kinematic=True))
-    als = {i: schema.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
+    solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
+    als = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
     rows = [solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[enc.alerter[i]]) for i in range(len(enc))]
     at = list(frame.columns).index("taumod_s") + 1
     for k, dim in enumerate(bands.DIMENSIONS):
@@ -170,11 +171,12 @@ def _is_tcas(path) -> bool:
 
 
 def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case):
-    from models import bands
-    from pipeline import bands_table, schema_daa
+    from models.air import bands
+    from reports import bands_table
+    from config import resolvers
 
-    solver = bands.BandsSolver(schema_daa.bands_params_of(load_bands(solver_path), kinematic=(mode == "kinematic")))
-    al = {i: schema.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
+    solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(solver_path), kinematic=(mode == "kinematic")))
+    al = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
     b, r = bands_table.bands_frames(enc, [al[a] for a in enc.alerter], solver, mode,
                                     dwc_levels=frame.alert_level.to_numpy())
     io.write_text(Path(out_dir) / "bands.csv", bands_table.to_csv_text(b))
@@ -194,11 +196,12 @@ def _safe(name: str) -> str:
 
 
 def replay_tcas(input_path, out_dir, solver_path=DEFAULT) -> Path:
-    from pipeline import bands_table, schema_daa
+    from reports import bands_table
+    from config import resolvers
 
     conf = load_tcas(solver_path)
     enc = read_encounters(input_path)
-    frame = bands_table.tcas_frame(enc, schema_daa.tcas_table_of(conf), schema_daa.ra_logic_of(conf), conf.lookahead_s)
+    frame = bands_table.tcas_frame(enc, resolvers.tcas_table_of(conf), resolvers.ra_logic_of(conf), conf.lookahead_s)
     return io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
 
 
@@ -207,7 +210,7 @@ DESCENT_COLUMNS = ("mass_kg", "area_m2", "cd", "height_m", "vx_mps", "vy_down_mp
 
 def replay_descent(input_path, out_path, model="casex") -> Path:
     """Ballistic descent of every row: distance_m, time_s, speed_mps, angle_deg."""
-    from models import descent
+    from models.ground import descent
 
     path = Path(input_path)
     if not path.is_file():
@@ -247,7 +250,7 @@ def replay_pdaf(measurements, out_path, meta=None) -> Path:
 
     from scipy.stats import chi2
 
-    from models import pdaf
+    from models.sea import pdaf
 
     mpath = Path(measurements)
     if not mpath.is_file():

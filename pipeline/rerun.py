@@ -18,7 +18,7 @@ from pathlib import Path
 
 from omegaconf import OmegaConf
 
-from pipeline.errors import InputError, UserError, one_line
+from config.errors import InputError, UserError, one_line
 
 
 def rerun(run_dir, out_dir=None) -> tuple[Path, list[str]]:
@@ -34,9 +34,9 @@ def rerun(run_dir, out_dir=None) -> tuple[Path, list[str]]:
     out = Path(out_dir) if out_dir else run_dir / "rerun"
     if (out / "manifest.json").exists():
         raise InputError(f"--out: {out} holds a finished run already; expected a new folder")
-    from pipeline import schema
+    from config import air, experiment
 
-    schema.register()
+    experiment.register()
     cfg = app.to_schema(OmegaConf.load(snap))
     new = pipeline_run.run(cfg, out)
     if new.read_bytes() == old.read_bytes():

@@ -18,7 +18,9 @@ from pathlib import Path
 
 from omegaconf import OmegaConf
 
-from pipeline import cache, io, schema
+from pipeline import cache
+from reports import io
+from config import air, experiment
 
 log = logging.getLogger("pipeline")
 
@@ -29,12 +31,12 @@ def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def kind_of(cfg: schema.Config) -> str:
+def kind_of(cfg: experiment.Config) -> str:
     kind = cfg.scenario.kind
     return getattr(kind, "value", kind)
 
 
-def run(cfg: schema.Config, run_dir) -> Path:
+def run(cfg: experiment.Config, run_dir) -> Path:
     """Run the chain for ``cfg`` into ``run_dir``; returns the manifest path."""
     run_dir = Path(run_dir)
     (run_dir / "manifest.json").unlink(missing_ok=True)

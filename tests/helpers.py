@@ -1,7 +1,7 @@
 """Shared test helpers: DWC thresholds as DAIDALUS ships them, config composition, traffic."""
 
 from models import units as u
-from models.wellclear import Alerter, WCVThresholds
+from models.air.wellclear import Alerter, WCVThresholds
 
 D = 0.66 * u.NMI
 PHASE_I = Alerter(
@@ -23,7 +23,7 @@ def compose_config(*overrides):
 
 
 def traffic(n, density_nmi2=100.0, seed=0, climbing=0.2):
-    from models.traffic import random_traffic
+    from models.air.traffic import random_traffic
 
     return random_traffic(n, density_nmi2, seed, climbing)
 

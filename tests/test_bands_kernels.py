@@ -3,8 +3,8 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from models import bands_kernels as bk
-from models import wellclear
+from models.air import bands_kernels as bk
+from models.air import wellclear
 from tests.helpers import PHASE_I
 
 

@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from models import bands
+from models.air import bands
 from models import units as u
 from tests.helpers import PHASE_I
 

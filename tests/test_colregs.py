@@ -3,7 +3,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from models import colregs
+from models.sea import colregs
 from tests.conftest import SHARED
 
 IMAZU = SHARED / "oracle" / "maritime" / "imazu" / "imazu_cases_1_11.csv"

@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from models import descent
+from models.ground import descent
 from pipeline import replay
 from tests.conftest import SHARED
 

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from models import aircraft, fts, guidance
+from models.air import aircraft, fts, guidance
 from models import units as u
 from models.geo import Box, PlaneProjection, TangentPlane
 

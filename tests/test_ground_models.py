@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 
-from models import exposure, fatality, impact, riskmap, route
-from models.raster import Grid
+from models.ground import exposure, fatality, impact, riskmap, route
+from models.ground.raster import Grid
 
 
 def _draws(n=40000, wind=0.0, seed=3):

@@ -5,11 +5,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline import schema
+from config import air, experiment
 from tests.helpers import compose_config, run_pipeline
 from tests.test_config import run_cli
 
-schema.register()
+experiment.register()
 
 
 def cfg_for(*overrides):
@@ -69,7 +69,7 @@ def test_tables_2_and_3_from_config(ground_run):
 
 
 def test_weight_class_follows_mass():
-    from pipeline.schema_ground import weight_class_of
+    from config.ground import weight_class_of
     assert weight_class_of(cfg_for().vehicle).name == "Limited"
     assert weight_class_of(cfg_for("vehicle.mass_kg=1.5").vehicle).name == "Mini"
 
@@ -95,8 +95,8 @@ def test_bad_ground_input_gives_one_line(tmp_path, overrides, words):
 
 
 def test_geotiff_with_wrong_crs_is_refused(tmp_path):
-    from models.raster import Grid
-    from pipeline import geodata
+    from models.ground.raster import Grid
+    from formats import geodata
 
     tif = tmp_path / "cover_wgs84.tif"
     geodata.write_geotiff(tif, Grid(127.2, 36.5, 0.001, 50, 50, "EPSG:4326"), np.full((50, 50), 0.3))
@@ -109,7 +109,7 @@ def test_geotiff_with_wrong_crs_is_refused(tmp_path):
 
 
 def test_geotiff_in_the_right_crs_is_used(tmp_path, monkeypatch):
-    from pipeline import geodata
+    from formats import geodata
     from stages.ground import detect
 
     monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path / "c"))

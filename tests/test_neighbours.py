@@ -4,7 +4,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from models import neighbours as nb
+from models.air import neighbours as nb
 from models import units as u
 from tests.helpers import traffic
 

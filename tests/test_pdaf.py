@@ -3,7 +3,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from models import pdaf
+from models.sea import pdaf
 from pipeline import replay
 from tests.conftest import SHARED
 

@@ -5,12 +5,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline import cache, schema
+from pipeline import cache
+from config import air, experiment
 from pipeline import run as pipeline_run
 from tests.conftest import ROOT
 from tests.helpers import compose_config, run_pipeline
 
-schema.register()
+experiment.register()
 
 
 def cfg_for(*overrides):

@@ -5,13 +5,14 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline import imazu, schema
-from pipeline.errors import InputError
+from formats import imazu
+from config import air, experiment
+from config.errors import InputError
 from tests.conftest import SHARED
 from tests.helpers import compose_config, run_pipeline
 from tests.test_config import run_cli
 
-schema.register()
+experiment.register()
 IMAZU = SHARED / "oracle" / "maritime" / "imazu" / "imazu_cases_1_11.csv"
 
 

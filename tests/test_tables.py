@@ -2,10 +2,11 @@
 import pandas as pd
 import pytest
 
-from pipeline import schema, tables
+from config import air, experiment
+from reports import tables
 from tests.helpers import compose_config
 
-schema.register()
+experiment.register()
 CASES = {"case1_head_on": 4, "case2_acute": 6, "case3_obtuse": 8, "case4_climb": 10, "case5_descent": 12}
 
 

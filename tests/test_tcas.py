@@ -2,16 +2,16 @@
 import numpy as np
 import pytest
 
-from models import tcas
+from models.air import tcas
 from models import units as u
-from pipeline import schema_daa
+from config import resolvers
 from pipeline.compose import project_config
 
 
 @pytest.fixture(scope="module")
 def tcas_conf():
     conf = project_config().tcas
-    return schema_daa.tcas_table_of(conf), schema_daa.ra_logic_of(conf)
+    return resolvers.tcas_table_of(conf), resolvers.ra_logic_of(conf)
 
 
 def state(x_nmi, y_nmi, alt_ft, trk_deg, gs_kt, vs_fpm):

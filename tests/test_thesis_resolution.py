@@ -120,7 +120,7 @@ def test_bad_sweep_values_fail_before_any_job(tmp_path, bad, words):
 
 def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
     from models import units as u
-    from pipeline import schema
+    from config import air, experiment
     from stages.air import detect, resolve, simulate
     from tests.helpers import compose_config
 
@@ -133,7 +133,7 @@ def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
     ctx = r.ctx
     assert ctx.t_cpa - ctx.t_alert == pytest.approx(35, abs=1.5)  # RA tau at SL 7 (33975 ft)
     fl, _ = resolve.fly(sim, cfg.scenario, cfg.vehicle, ctx, ["ra"], [c.value_si], [ctx.t_cpa + 60], 60.0,
-                        schema.alerter_of(cfg.detector), ra=resolve.ra_model(cfg.solver))
+                        air.alerter_of(cfg.detector), ra=resolve.ra_model(cfg.solver))
     d = np.hypot(*(fl.states[:, 0, :2] - ctx.intruders[: len(fl.t), 0, :2]).T)
     k = int(np.nanargmin(d))
     assert abs(fl.states[k, 0, 2] - ctx.intruders[k, 0, 2]) >= 600 * u.FT  # ALIM at SL 7, met at the CPA

@@ -5,7 +5,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from models import units as u
-from models import wellclear as wc
+from models.air import wellclear as wc
 from tests.helpers import PHASE_I
 
 

@@ -14,10 +14,11 @@ from typing import Optional
 import numpy as np
 import pandas as pd
 
-from models import bands, bands_kernels, maneuvers, wellclear
+from models.air import bands, bands_kernels, maneuvers, wellclear
 from models import units as u
-from pipeline import bands_table, schema, schema_daa
-from pipeline.daa_input import Encounters
+from reports import bands_table
+from config import air, experiment, resolvers
+from formats.daa import Encounters
 
 
 
@@ -35,7 +36,7 @@ def pick_step(t, wcs_own, corrective: int, at_time: Optional[float]) -> Optional
     return int(hit[0]) if hit.size else None
 
 
-def run(sim, wcs, det: schema.DetectorConf, conf: schema_daa.BandsConf, at_time: Optional[float]) -> Optional[Snapshot]:
+def run(sim, wcs, det: air.DetectorConf, conf: resolvers.BandsConf, at_time: Optional[float]) -> Optional[Snapshot]:
     own_i = sim.ownship
     k = pick_step(sim.traj.t, wcs[:, own_i], det.corrective_level, at_time)
     if k is None:
@@ -49,11 +50,11 @@ def run(sim, wcs, det: schema.DetectorConf, conf: schema_daa.BandsConf, at_time:
                      ownship=np.full(n, sim.traj.ids[own_i]), traffic=np.array([sim.traj.ids[j] for j in others]),
                      alerter=np.full(n, det.alerter_index), own=np.repeat(states[own_i][None, :], n, axis=0),
                      intr=states[others])
-    al = schema.alerter_of(det)
+    al = air.alerter_of(det)
     s = tuple(enc.own[:, c] - enc.intr[:, c] for c in range(3))
     v = tuple(enc.own[:, c] - enc.intr[:, c] for c in range(3, 6))
     levels = wellclear.evaluate(s, v, al).alert_level
-    solver = bands.BandsSolver(schema_daa.bands_params_of(conf))
+    solver = bands.BandsSolver(resolvers.bands_params_of(conf))
     b, r = bands_table.bands_frames(enc, [al] * n, solver, "kinematic" if conf.kinematic else "instantaneous",
                                     dwc_levels=levels)
     return Snapshot(time_s=float(sim.traj.t[k]), bands=b, resolutions=r)

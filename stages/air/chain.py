@@ -9,7 +9,8 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-from pipeline import bands_table, io, results, schema, tables
+from reports import bands_table, io, results, tables
+from config import air, experiment
 from stages.air import bands as abands
 from stages.air import detect, plot, simulate
 from stages.air import recover as arecover
@@ -19,7 +20,7 @@ from stages.air import score as ascore
 log = logging.getLogger("pipeline")
 
 
-def run(cfg: schema.Config, store, run_dir: Path) -> list[Path]:
+def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sim = store.run("simulate", simulate.run, cfg.scenario, cfg.vehicle)
     log.info("[simulate] %d aircraft, %d steps of %.1f s", len(sim.traj.ids), len(sim.traj.t), cfg.scenario.dt_s)
     det = store.run("detect", detect.run, sim, cfg.detector)
@@ -27,8 +28,8 @@ def run(cfg: schema.Config, store, run_dir: Path) -> list[Path]:
              int(det.wcs.max()) if det.wcs.size else 0)
     files = results.write(run_dir, sim, det)
     snap = None
-    if cfg.detector.kind == schema.DetectorKind.dwc:
-        snap = store.run("bands", abands.run, sim, det.wcs, cfg.detector, schema.bands_of(cfg), cfg.plot.bands_time_s)
+    if cfg.detector.kind == air.DetectorKind.dwc:
+        snap = store.run("bands", abands.run, sim, det.wcs, cfg.detector, experiment.bands_of(cfg), cfg.plot.bands_time_s)
         if snap is not None:
             files += [io.write_text(run_dir / "results" / "bands.csv", bands_table.to_csv_text(snap.bands)),
                       io.write_text(run_dir / "results" / "resolutions.csv",
@@ -47,12 +48,12 @@ def run(cfg: schema.Config, store, run_dir: Path) -> list[Path]:
     return files
 
 
-def _resolve(cfg: schema.Config, store, sim, det, run_dir: Path) -> dict:
+def _resolve(cfg: experiment.Config, store, sim, det, run_dir: Path) -> dict:
     """resolve -> recover -> score for an air run with a solver; the cost tables."""
     sc = cfg.scenario
     conflict_wcs = cfg.cost.conflict_wcs
     resolved = store.run("resolve", aresolve.run, sim, det.wcs, sc, cfg.vehicle, cfg.detector, cfg.solver,
-                         schema.bands_of(cfg), conflict_wcs, cfg.recover)
+                         experiment.bands_of(cfg), conflict_wcs, cfg.recover)
     if not resolved.candidates:
         log.info("[resolve] %s", resolved.reason)
         return {"files": [], "recovered": (), "resolved": resolved, "costs": None}

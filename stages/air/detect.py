@@ -17,9 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from models import alerting, conflict_alert, fts, neighbours, wellclear
+from models.air import alerting, conflict_alert, fts, neighbours, wellclear
 from models import units as u
-from pipeline import alerts_table, schema
+from reports import alerts_table
+from config import air, experiment
 
 
 
@@ -30,21 +31,21 @@ class Detection:
     n_candidates: int
 
 
-def _search(states, det: schema.DetectorConf, R, H, T, kh, kv):
+def _search(states, det: air.DetectorConf, R, H, T, kh, kv):
     method = det.neighbours.method
-    if method == schema.NeighbourMethod.brute:
+    if method == air.NeighbourMethod.brute:
         return neighbours.brute_force_pairs(states, R, H, T, kh, kv)
-    if method == schema.NeighbourMethod.thesis:
+    if method == air.NeighbourMethod.thesis:
         return neighbours.grid_pairs(states, R, H, T, kh, kv, cell=det.neighbours.thesis_cell_nmi * u.NMI, sub=1)
     return neighbours.grid_pairs(states, R, H, T, kh, kv)
 
 
-def _criterion(det: schema.DetectorConf):
+def _criterion(det: air.DetectorConf):
     """(R, H, T, k_h, k_v) of the neighbour prefilter for this detector."""
-    if det.kind == schema.DetectorKind.ca:
+    if det.kind == air.DetectorKind.ca:
         c = det.ca
         return c.distance_nmi * u.NMI, c.height_ft * u.FT, c.horizon_s, 0.0, 0.0
-    al = schema.alerter_of(det)
+    al = air.alerter_of(det)
     return (max(t.dthr for t in al.levels), max(t.zthr for t in al.levels), al.lookahead,
             max(t.tthr for t in al.levels), max(t.tcoa for t in al.levels))
 
@@ -64,11 +65,11 @@ def _all_steps_brute(full, R, H, T, kh, kv):
     return step, i[p], j[p]
 
 
-def candidate_rows(traj: fts.Trajectories, det: schema.DetectorConf):
+def candidate_rows(traj: fts.Trajectories, det: air.DetectorConf):
     """(step, i, j) of every pair the neighbour search proposes."""
     R, H, T, kh, kv = _criterion(det)
     full = traj.stacked()
-    if len(traj.ids) <= SMALL_TRAFFIC and det.neighbours.method != schema.NeighbourMethod.thesis:
+    if len(traj.ids) <= SMALL_TRAFFIC and det.neighbours.method != air.NeighbourMethod.thesis:
         return _all_steps_brute(full, R, H, T, kh, kv)  # the same pairs as the grid, without per-step calls
     steps, ii, jj = [], [], []
     for k in range(len(traj.t)):
@@ -86,15 +87,15 @@ def candidate_rows(traj: fts.Trajectories, det: schema.DetectorConf):
     return np.concatenate(steps), np.concatenate(ii), np.concatenate(jj)
 
 
-def run(sim, det: schema.DetectorConf) -> Detection:
+def run(sim, det: air.DetectorConf) -> Detection:
     traj = sim.traj
     step, i, j = candidate_rows(traj, det)
     full = traj.stacked()
     own, intr = full[step, i], full[step, j]
     ids = np.array(traj.ids)
     base = {"step": step, "time_s": traj.t[step], "ownship": ids[i], "traffic": ids[j]}
-    if det.kind == schema.DetectorKind.dwc:
-        alerter = schema.alerter_of(det)
+    if det.kind == air.DetectorKind.dwc:
+        alerter = air.alerter_of(det)
         res = alerts_table.evaluate_states(own, intr, alerter)
         cols = {**base, **alerts_table.dwc_columns(res, own, intr, alerts_table.regions_of(alerter))}
         level = res.alert_level
@@ -114,7 +115,7 @@ def run(sim, det: schema.DetectorConf) -> Detection:
         v = tuple(own[:, k] - intr[:, k] for k in range(3, 6))
         R, H = c.distance_nmi * u.NMI, c.height_ft * u.FT
         t_in, t_out, hit = conflict_alert.cylinder_interval(s, v, R, H, c.horizon_s)
-        if c.mode == schema.CAMode.sampled:
+        if c.mode == air.CAMode.sampled:
             hit = conflict_alert.sampled_alert(s, v, R, H, c.horizon_s, c.sample_s)
         wcs = hit.astype(np.int8)
         cols = {**base, "wcs": wcs, "ca_alert": hit.astype(int), "time_in_s": t_in, "time_out_s": t_out,

@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from models import units as u  # noqa: E402
-from pipeline import io  # noqa: E402
+from reports import io  # noqa: E402
 
 
 SCORE_NAMES = ["None", "Preventive", "Corrective", "Warning", "LoWC"]

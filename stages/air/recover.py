@@ -57,10 +57,10 @@ def search(conflict_of, offsets_early, offsets_late):
 def run(sim, resolved: res.Resolve, sc, vehicle, det, conflict_wcs: int, recover, solver=None) -> tuple:
     if not resolved.candidates:
         return ()
-    from pipeline import schema
+    from config import air, experiment
 
     ctx = resolved.ctx
-    al = schema.alerter_of(det)
+    al = air.alerter_of(det)
     dt = float(sim.traj.t[1] - sim.traj.t[0])
     st = recover.step_s
     n_early = int(max(0, min(recover.max_steps, np.floor((ctx.t_cpa - ctx.t_alert - dt) / st))))
@@ -85,10 +85,10 @@ def run(sim, resolved: res.Resolve, sc, vehicle, det, conflict_wcs: int, recover
 
 def offset_flights(sim, resolved: res.Resolve, rec: Recovered, sc, vehicle, det, recover, offsets, solver=None):
     """Times and WCS (T', len(offsets)) of one resolution with its return at the CPA + the given offsets."""
-    from pipeline import schema
+    from config import air, experiment
 
     ctx = resolved.ctx
     flight, w = res.fly(sim, sc, vehicle, ctx, [rec.kind] * len(offsets), [rec.value_si] * len(offsets),
-                        ctx.t_cpa + np.asarray(offsets, float), recover.rejoin_ahead_s, schema.alerter_of(det),
+                        ctx.t_cpa + np.asarray(offsets, float), recover.rejoin_ahead_s, air.alerter_of(det),
                         ra=res.ra_model(solver))
     return flight.t, w

@@ -18,9 +18,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from models import bands, fts, guidance, pointmass, resolution, tcas, wellclear
+from models.air import bands, fts, guidance, pointmass, resolution, tcas, wellclear
 from models import units as u
-from pipeline import schema, schema_daa
+from config import air, experiment, resolvers
 from stages.air import simulate
 
 
@@ -129,7 +129,7 @@ def fly(sim, sc, vehicle, ctx: Context, kind, value, t_return, rejoin_ahead, ale
 
     ``ra`` = (table, logic) flies candidates of kind ``ra`` with the closed-loop TCAS II RA."""
     plane_routes = simulate.routes_of(sc, simulate.plane_of(sc))
-    perf = schema.performance_of(vehicle)
+    perf = air.performance_of(vehicle)
     lim = pointmass.Limits(max_bank=perf.max_bank, max_accel=perf.max_accel, max_climb=perf.max_climb,
                            max_descent=perf.max_descent)
     cand = resolution.Candidates(kind=np.asarray(kind), value=np.asarray(value, float),
@@ -146,8 +146,8 @@ def _band_candidates(sim, wcs, ctx, det, solver):
     """(name, kind, direction, start value SI, band step SI) of each existing band resolution."""
     own_i = sim.ownship
     states = sim.traj.stacked()
-    al = schema.alerter_of(det)
-    solver_b = bands.BandsSolver(schema_daa.bands_params_of(solver))
+    al = air.alerter_of(det)
+    solver_b = bands.BandsSolver(resolvers.bands_params_of(solver))
     for k in range(ctx.k_alert, len(sim.traj.t)):
         st = states[k]
         others = [j for j in range(st.shape[0]) if j != own_i and np.isfinite(st[j]).all()]
@@ -182,8 +182,8 @@ def run(sim, wcs, sc, vehicle, det, solver, bands, conflict_wcs: int, recover) -
     ctx = context(sim, wcs, sc)
     if ctx is None:
         return Resolve(reason="no alert: the nominal flight keeps well clear")
-    al = schema.alerter_of(det)
-    if isinstance(solver, schema_daa.TCASConf):
+    al = air.alerter_of(det)
+    if isinstance(solver, resolvers.TCASConf):
         k_res, found = _tcas_candidate(sim, ctx, solver)
         if not found:
             return Resolve(ctx=ctx, reason="no TCAS RA before the CPA")
@@ -230,14 +230,14 @@ def run(sim, wcs, sc, vehicle, det, solver, bands, conflict_wcs: int, recover) -
 
 def ra_model(solver):
     """(table, logic) of a TCAS solver, None for the bands solver."""
-    if isinstance(solver, schema_daa.TCASConf):
-        return schema_daa.tcas_table_of(solver), schema_daa.ra_logic_of(solver)
+    if isinstance(solver, resolvers.TCASConf):
+        return resolvers.tcas_table_of(solver), resolvers.ra_logic_of(solver)
     return None
 
 
 def _tcas_candidate(sim, ctx, solver):
     """The first RA of the TCAS logic on the nominal encounter, as a vertical-speed resolution."""
-    table, logic = schema_daa.tcas_table_of(solver), schema_daa.ra_logic_of(solver)
+    table, logic = resolvers.tcas_table_of(solver), resolvers.ra_logic_of(solver)
     states = sim.traj.stacked()
     own_i = sim.ownship
     others = [j for j in range(states.shape[1]) if j != own_i]

@@ -10,9 +10,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models import aircraft, fts, geo, guidance, pointmass
+from models.air import aircraft, fts, guidance, pointmass
+from models import geo
 from models import units as u
-from pipeline import schema
+from config import air, experiment
 
 
 
@@ -24,7 +25,7 @@ class Simulation:
     ownship: int  # index of the ownship (first aircraft when none is marked)
 
 
-def routes_of(sc: schema.ScenarioConf, plane: geo.PlaneProjection) -> guidance.Routes:
+def routes_of(sc: air.ScenarioConf, plane: geo.PlaneProjection) -> guidance.Routes:
     n = len(sc.aircraft)
     w = max(len(a.waypoints) for a in sc.aircraft)
     arr = {k: np.full((n, w), np.nan) for k in ("x", "y", "h", "tas")}
@@ -40,17 +41,17 @@ def routes_of(sc: schema.ScenarioConf, plane: geo.PlaneProjection) -> guidance.R
     return guidance.Routes(count=count, **arr)
 
 
-def plane_of(sc: schema.ScenarioConf) -> geo.PlaneProjection:
-    return geo.PlaneProjection(schema.box_of(sc))
+def plane_of(sc: air.ScenarioConf) -> geo.PlaneProjection:
+    return geo.PlaneProjection(air.box_of(sc))
 
 
-def run(sc: schema.ScenarioConf, vehicle: schema.VehicleConf) -> Simulation:
+def run(sc: air.ScenarioConf, vehicle: air.VehicleConf) -> Simulation:
     plane = plane_of(sc)
     routes = routes_of(sc, plane)
-    perf = schema.performance_of(vehicle)
+    perf = air.performance_of(vehicle)
     t_max = sc.duration_s if sc.duration_s is not None else sc.max_duration_s
     ids = [a.id for a in sc.aircraft]
     traj = fts.simulate(ids, routes, [perf] * len(ids), sc.dt_s, t_max)
     lat, lon = plane.inverse(traj.x, traj.y)
-    owners = [i for i, a in enumerate(sc.aircraft) if a.role == schema.Role.ownship]
+    owners = [i for i, a in enumerate(sc.aircraft) if a.role == air.Role.ownship]
     return Simulation(traj=traj, lat=lat, lon=lon, ownship=owners[0] if owners else 0)

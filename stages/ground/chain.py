@@ -5,13 +5,14 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-from pipeline import ground_results, io, schema, tables
+from reports import ground_results, io, tables
+from config import air, experiment
 from stages.ground import detect, plot, resolve, score, simulate
 
 log = logging.getLogger("pipeline")
 
 
-def run(cfg: schema.Config, store, run_dir: Path) -> list[Path]:
+def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc, veh, sol = cfg.scenario, cfg.vehicle, cfg.solver
     model = store.run("simulate", simulate.run, veh, sc.monte_carlo, sc.cell_m, cfg.seed)
     log.info("[simulate] %d descents (%s), kernel %dx%d cells, mean P_fat|impact %.3f", len(model.distance),

@@ -11,10 +11,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models import exposure as ex
-from models import fatality, raster, riskmap
-from pipeline import geodata, schema_ground
-from pipeline.schema_ground import Source
+from models.ground import exposure as ex
+from models.ground import fatality, raster, riskmap
+from formats import geodata
+from config import ground
+from config.ground import Source
 
 
 
@@ -29,7 +30,7 @@ class Exposure:
     zone_population: np.ndarray
 
 
-def exposure(sc: schema_ground.GroundScenarioConf) -> Exposure:
+def exposure(sc: ground.GroundScenarioConf) -> Exposure:
     zones = geodata.load_zones(sc.region, sc.census_year, sc.crs)
     grid = geodata.zones_grid(zones, sc.cell_m, sc.crs)
     zone = geodata.rasterize_zones(zones, grid)
@@ -70,7 +71,7 @@ def exposure(sc: schema_ground.GroundScenarioConf) -> Exposure:
                     cars=cars.astype(np.float32), exposed=exposed, zone_population=zones.population)
 
 
-def risk(exp: Exposure, kernel, vehicle: schema_ground.UAVConf) -> np.ndarray:
+def risk(exp: Exposure, kernel, vehicle: ground.UAVConf) -> np.ndarray:
     """P_fat|event per cell."""
     a_exp = float(fatality.exposed_area(vehicle.mass_kg, vehicle.exposed_area_m2_per_kg))
     return riskmap.risk_map(exp.exposed, exp.grid.cell, kernel.k_fat, a_exp)

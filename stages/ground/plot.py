@@ -15,8 +15,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
-from models import fatality  # noqa: E402
-from pipeline import io  # noqa: E402
+from models.ground import fatality  # noqa: E402
+from reports import io  # noqa: E402
 
 PATH_STYLE = {"direct": dict(color="#1f77b4", lw=2.0, ls="-"), "risk_minimised": dict(color="#2ca02c", lw=2.0, ls="-")}
 LABEL = {"direct": "direct path", "risk_minimised": "risk-minimised path"}

@@ -10,9 +10,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models import route
-from pipeline import geodata, schema_ground
-from pipeline.errors import ConfigError
+from models.ground import route
+from formats import geodata
+from config import ground
+from config.errors import ConfigError
 
 
 
@@ -23,7 +24,7 @@ class Paths:
     ys: tuple[np.ndarray, ...]
 
 
-def endpoints(sc: schema_ground.GroundScenarioConf, grid):
+def endpoints(sc: ground.GroundScenarioConf, grid):
     x, y = geodata.to_crs([sc.start.lat_deg, sc.goal.lat_deg], [sc.start.lon_deg, sc.goal.lon_deg], sc.crs)
     inside = grid.contains(x, y)
     for k, name in enumerate(("start", "goal")):
@@ -35,9 +36,9 @@ def endpoints(sc: schema_ground.GroundScenarioConf, grid):
     return x, y
 
 
-def run(grid, risk, sc, vehicle: schema_ground.UAVConf, solver: schema_ground.RiskRouteConf) -> Paths:
+def run(grid, risk, sc, vehicle: ground.UAVConf, solver: ground.RiskRouteConf) -> Paths:
     x, y = endpoints(sc, grid)
-    rate = schema_ground.weight_class_of(vehicle).failure_rate_per_h / 3600.0
+    rate = ground.weight_class_of(vehicle).failure_rate_per_h / 3600.0
     cost = route.traversal_cost(risk, grid.cell, vehicle.speed_mean_mps, rate, solver.time_weight_per_s)
     r, c = grid.index(x, y)
     cells = route.least_cost_path(cost, (r[0], c[0]), (r[1], c[1]), solver.fully_connected)

@@ -10,8 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models import descent, fatality, impact
-from pipeline import schema_ground
+from models.ground import descent, fatality, impact
+from config import ground
 
 
 
@@ -24,7 +24,7 @@ class ImpactModel:
     mean_p_fat: float
 
 
-def run(vehicle: schema_ground.UAVConf, mc: schema_ground.MonteCarloConf, cell: float, seed: int) -> ImpactModel:
+def run(vehicle: ground.UAVConf, mc: ground.MonteCarloConf, cell: float, seed: int) -> ImpactModel:
     rng = np.random.default_rng([seed, mc.seed])
     d = impact.draw(rng, mc.samples, cd_mean=vehicle.cd_mean, cd_sd=vehicle.cd_sd, cd_min=vehicle.cd_min,
                     speed_mean=vehicle.speed_mean_mps, speed_sd=vehicle.speed_sd_mps, vs_mean=vehicle.vs_mean_mps,

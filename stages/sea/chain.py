@@ -7,13 +7,14 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline import io, schema, tables
+from reports import io, tables
+from config import air, experiment
 from stages.sea import plot, score, simulate
 
 log = logging.getLogger("pipeline")
 
 
-def run(cfg: schema.Config, store, run_dir: Path) -> list[Path]:
+def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
     sim = store.run("simulate", simulate.run, sc, cfg.vehicle, cfg.solver, cfg.detector, cfg.seed)
     fails = int((~sim.solve_ok).sum())

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from models import colregs, pdaf, radar
+from models.sea import colregs, pdaf, radar
 
 
 

@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from pipeline import io  # noqa: E402
+from reports import io  # noqa: E402
 
 
 def trajectories(run, title, path, dpi):

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from models import colregs
+from models.sea import colregs
 
 
 

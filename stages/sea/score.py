@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from models import colregs, pdaf, radar
+from models.sea import colregs, pdaf, radar
 from stages.sea import detect
 
 

@@ -15,8 +15,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from models import colregs, nmpc, pdaf, radar, usv
-from pipeline import imazu, schema_sea
+from models.sea import colregs, nmpc, pdaf, radar, usv
+from formats import imazu
+from config import sea
 from stages.sea import detect, recover, resolve
 
 
@@ -47,7 +48,7 @@ class Run:
 STARBOARD_ONLY = (colregs.HEAD_ON, colregs.GIVE_WAY, colregs.STAND_ON)
 
 
-def ships_of(sc: schema_sea.SeaScenarioConf):
+def ships_of(sc: sea.SeaScenarioConf):
     if sc.file is not None:
         own, targets = imazu.load_case(sc.file, int(sc.case), sc.scale_m_per_nm, sc.speed_mps_per_kn)
         return own, targets
@@ -58,7 +59,7 @@ def ships_of(sc: schema_sea.SeaScenarioConf):
     return own, targets
 
 
-def usv_params(v: schema_sea.USVConf) -> usv.USVParams:
+def usv_params(v: sea.USVConf) -> usv.USVParams:
     return usv.USVParams(v.m1_kg, v.m2_kg, v.m3_kgm2, v.d1_kgps, v.d2_kgps, v.d3_kgm2ps, v.v_coupling_sign)
 
 
@@ -78,8 +79,8 @@ def reference(state, target_pt, speed, N, ts):
     return refs
 
 
-def run(sc: schema_sea.SeaScenarioConf, vehicle: schema_sea.USVConf, solver: schema_sea.NMPCConf,
-        det: schema_sea.RadarConf, seed: int) -> Run:
+def run(sc: sea.SeaScenarioConf, vehicle: sea.USVConf, solver: sea.NMPCConf,
+        det: sea.RadarConf, seed: int) -> Run:
     own, targets = ships_of(sc)
     p = usv_params(vehicle)
     n = len(targets)

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models import guidance, pointmass
+from models.air import guidance, pointmass
 
 KINDS = ("track", "gs", "vs", "alt", "ra")
 
@@ -128,7 +128,7 @@ def wcs_of(flight: Flight, intruders: np.ndarray, alerter) -> np.ndarray:
 
     The highest score over intruders per step; 0 where either aircraft is inactive.
     """
-    from models import wellclear
+    from models.air import wellclear
 
     own = flight.states[:, :, None, :]  # (T, K, 1, 6)
     intr = intruders[:, None, :, :]  # (T, 1, m, 6)

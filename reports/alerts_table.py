@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 
 from models import units as u
-from models import wellclear
+from models.air import wellclear
 
 LEVEL_COLUMNS = ("conflict", "time_in_s", "time_out_s", "violation_now")
 

@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from models.raster import Grid, covering
-from pipeline.errors import InputError
+from models.ground.raster import Grid, covering
+from config.errors import InputError
 
 POP_COLUMN = "all households_total_per"
 

@@ -23,7 +23,7 @@ import pandas as pd
 
 from models import units as u
 from models.geo import TangentPlane, track_and_speed
-from pipeline.errors import InputError
+from config.errors import InputError
 
 _UNIT = {
     "deg": 1.0, "rad": 1.0,  # angles handled separately

@@ -11,7 +11,8 @@ from pathlib import Path
 import pandas as pd
 
 from models import units as u
-from pipeline import io, schema
+from reports import io
+from config import air, experiment
 
 DOCS = ("thesis", "groundrisk", "ship")
 
@@ -26,7 +27,7 @@ def write_table(frame: pd.DataFrame, folder: Path, doc: str, number: int, slug: 
     return write_named(frame, folder, table_stem(doc, number, slug), title)
 
 
-def thesis_table01(det: schema.DetectorConf) -> pd.DataFrame:
+def thesis_table01(det: air.DetectorConf) -> pd.DataFrame:
     """Table 1: DWC alert thresholds and Well Clear Scores (+ the LoWC row)."""
     al = det.alerters[det.alerter_index - 1]
     rows = [{
@@ -41,7 +42,7 @@ def thesis_table01(det: schema.DetectorConf) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def thesis_waypoints(sc: schema.ScenarioConf) -> pd.DataFrame:
+def thesis_waypoints(sc: air.ScenarioConf) -> pd.DataFrame:
     """Tables 4, 6, 8, 10, 12: the scenario's waypoints."""
     return pd.DataFrame([
         {"aircraft": ac.id, "role": ac.role.value, "waypoint": k + 1, "latitude_deg": wp.lat_deg,
@@ -67,8 +68,8 @@ def thesis_table02(t) -> pd.DataFrame:
 
 def thesis_table03(t) -> pd.DataFrame:
     """Table 3: the RA types the TCAS II logic issues, with vertical-speed limits and pilot response."""
-    from models.tcas import ra_types
-    from pipeline.schema_daa import ra_logic_of
+    from models.air.tcas import ra_types
+    from config.resolvers import ra_logic_of
 
     frame = pd.DataFrame(ra_types(ra_logic_of(t)))
     frame["vs_limit_fpm"] = frame.vs_limit_fpm.round(0) + 0.0
@@ -82,15 +83,15 @@ def write_named(frame: pd.DataFrame, folder: Path, stem: str, title: str = "") -
     return [io.write_csv(Path(folder) / f"{stem}.csv", frame), io.write_text(Path(folder) / f"{stem}.md", md)]
 
 
-def config_tables(cfg: schema.Config, folder: Path) -> list[Path]:
+def config_tables(cfg: experiment.Config, folder: Path) -> list[Path]:
     """Every table that comes straight from the composed config."""
     out = []
-    tcas_conf = schema.tcas_of(cfg)
+    tcas_conf = experiment.tcas_of(cfg)
     out += write_table(thesis_table02(tcas_conf), folder, "thesis", 2, "tcas_sensitivity_levels",
                        "Table 2: TCAS II sensitivity levels and thresholds")
     out += write_table(thesis_table03(tcas_conf), folder, "thesis", 3, "tcas_ra_types",
                        "Table 3: TCAS II resolution advisories")
-    if cfg.detector.kind == schema.DetectorKind.dwc:
+    if cfg.detector.kind == air.DetectorKind.dwc:
         out += write_table(thesis_table01(cfg.detector), folder, "thesis", 1, "wcs_thresholds",
                            "Table 1: DO-365 DWC alert thresholds and Well Clear Scores")
     sc = cfg.scenario
@@ -154,7 +155,7 @@ SHIP_PAPER_RMSE = {"x": 5.78, "y": 5.34}  # paper Table 4 (one run)
 
 
 def ship_tables(cfg, rmse: pd.DataFrame, folder: Path) -> list[Path]:
-    from models.pdaf import UNIT_BALL
+    from models.sea.pdaf import UNIT_BALL
 
     v, s, d = cfg.vehicle, cfg.solver, cfg.detector
     val = d.validation

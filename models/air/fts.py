@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models import guidance, pointmass
-from models.aircraft import Performance
+from models.air import guidance, pointmass
+from models.air.aircraft import Performance
 
 
 @dataclass(frozen=True)

@@ -12,9 +12,9 @@ from typing import List, Optional
 
 from omegaconf import MISSING
 
-from pipeline.checks import non_negative as _non_negative
-from pipeline.checks import positive as _positive
-from pipeline.errors import ConfigError
+from config.checks import non_negative as _non_negative
+from config.checks import positive as _positive
+from config.errors import ConfigError
 
 
 class Source(Enum):

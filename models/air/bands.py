@@ -37,9 +37,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from models import bands_kernels as bk
-from models import maneuvers, wellclear
-from models.wellclear import WCVThresholds
+from models.air import bands_kernels as bk
+from models.air import maneuvers, wellclear
+from models.air.wellclear import WCVThresholds
 
 TWO_PI = 2.0 * math.pi
 REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}

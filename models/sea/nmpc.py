@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models import usv
+from models.sea import usv
 
 OK_STATUS = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from pipeline.errors import InputError
+from config.errors import InputError
 
 COLUMNS = ("case", "ship", "x_north_nm", "y_east_nm", "heading_deg", "speed_kn")
 ROOT = Path(__file__).resolve().parent.parent

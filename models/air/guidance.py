@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.pointmass import State, wrap_pi
+from models.air.pointmass import State, wrap_pi
 from models.units import G0
 
 

@@ -6,7 +6,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline import geodata, io
+from formats import geodata
+from reports import io
 
 
 def write(run_dir: Path, exp, risk, model, scores) -> list[Path]:

@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 
 from models import units as u
-from pipeline import alerts_table, io
+from reports import alerts_table, io
 
 
 def trajectories_frame(sim) -> pd.DataFrame:

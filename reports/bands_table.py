@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from models import bands, tcas, wellclear
+from models.air import bands, tcas, wellclear
 from models import units as u
 
 UNITS = {"hdir": ("deg", 1 / u.DEG), "hs": ("knot", 1 / u.KT), "vs": ("fpm", 1 / u.FPM), "alt": ("ft", 1 / u.FT)}

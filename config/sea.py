@@ -11,9 +11,9 @@ from typing import List, Optional
 
 from omegaconf import MISSING
 
-from pipeline.checks import non_negative as _nonneg
-from pipeline.checks import positive as _pos
-from pipeline.errors import ConfigError
+from config.checks import non_negative as _nonneg
+from config.checks import positive as _pos
+from config.errors import ConfigError
 
 
 @dataclass

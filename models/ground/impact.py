@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models import descent, fatality
+from models.ground import descent, fatality
 
 
 @dataclass(frozen=True)

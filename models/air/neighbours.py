@@ -28,7 +28,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
-from models.conflict_alert import cylinder_interval
+from models.air.conflict_alert import cylinder_interval
 
 
 @njit(cache=True)

@@ -1,7 +1,7 @@
 """Range checks shared by the config schemas: each raises ConfigError naming the field."""
 import numpy as np
 
-from pipeline.errors import ConfigError
+from config.errors import ConfigError
 
 
 def expect(cond: bool, path: str, value, expected: str):

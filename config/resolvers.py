@@ -9,9 +9,9 @@ from typing import Dict, List
 from omegaconf import MISSING
 
 from models import units as u
-from models.bands import BandsParams
-from models.tcas import RALogic, SensitivityLevel, TCASTable
-from pipeline.checks import expect, non_negative, positive
+from models.air.bands import BandsParams
+from models.air.tcas import RALogic, SensitivityLevel, TCASTable
+from config.checks import expect, non_negative, positive
 
 REGIONS = ("NEAR", "MID", "FAR")
 
@@ -260,7 +260,7 @@ def load(path, cls, validator, prefix=None):
     from omegaconf import OmegaConf
     from omegaconf.errors import OmegaConfBaseException
 
-    from pipeline.errors import ConfigError, InputError, one_line
+    from config.errors import ConfigError, InputError, one_line
 
     path = Path(path)
     if not path.is_file():
@@ -285,7 +285,7 @@ def from_container(data: dict, cls, validator, prefix: str):
     from omegaconf import OmegaConf
     from omegaconf.errors import OmegaConfBaseException
 
-    from pipeline.errors import ConfigError, one_line
+    from config.errors import ConfigError, one_line
 
     try:
         obj = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), data))

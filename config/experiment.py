@@ -1,0 +1,236 @@
+"""The composed experiment: root schema, ConfigStore registration, the groups each scenario
+kind takes, and :func:`build` (composed DictConfig -> typed, range-checked config objects).
+
+Hydra checks keys and types while composing; :func:`build` merges each group into its kind's
+dataclass (unknown keys, types, missing values) and runs the kind's range checks, naming the
+field's full path.  A group the kind does not take must be null.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, is_dataclass
+from typing import Any, List, Optional, get_args, get_origin, get_type_hints
+
+from hydra.core.config_store import ConfigStore
+from omegaconf import MISSING
+
+from config.air import DetectorConf, DetectorKind, ScenarioConf, VehicleConf
+from config.air import validate_detector, validate_scenario, validate_vehicle
+from config.checks import expect as _check
+from config.errors import ConfigError
+
+
+@dataclass
+class CacheConf:
+    enabled: bool = MISSING
+    dir: Optional[str] = MISSING  # absolute; None -> <project>/.cache/pipeline; env PIPELINE_CACHE_DIR wins
+
+
+@dataclass
+class PlotConf:
+    enabled: bool = MISSING
+    dpi: int = MISSING
+    bands_time_s: Optional[float] = MISSING  # air runs: bands at this time (default: first corrective alert)
+
+
+@dataclass
+class Config:
+    """Composed experiment.  The groups are typed by the scenario's kind (see
+    :func:`kinds`) and checked in :func:`build`; Hydra composes them, each
+    kind choosing its own options in ``conf/kind/<kind>.yaml``."""
+
+    scenario: Any = MISSING
+    vehicle: Any = MISSING
+    detector: Any = None
+    bands: Any = None  # air: guidance band parameters (resolvers.BandsParamsConf)
+    tcas: Any = None  # air: TCAS II table for Tables 2-3 (resolvers.TCASTableConf)
+    solver: Any = None
+    cost: Any = None  # air resolution: resolvers.CostConf (group cost/)
+    recover: Any = None  # air resolution: resolvers.RecoverConf (group recover/)
+    seed: int = MISSING
+    cache: CacheConf = MISSING
+    plot: PlotConf = MISSING
+
+
+GROUPS = ("scenario", "vehicle", "detector", "bands", "tcas", "solver", "cost", "recover")
+
+
+def register() -> None:
+    """Root schema plus one schema per group option kind; every group YAML starts
+    from its schema (``defaults: [<schema>, _self_]``) so Hydra type-checks
+    keys and values while composing."""
+    from config import resolvers as daa
+    from config import ground as g
+    from config import sea as sea
+
+    cs = ConfigStore.instance()
+    cs.store(name="base_config", node=Config)
+    for group, name, node in (
+            ("scenario", "schema_air", ScenarioConf), ("scenario", "schema_ground", g.GroundScenarioConf),
+            ("scenario", "schema_sea", sea.SeaScenarioConf),
+            ("vehicle", "schema_aircraft", VehicleConf), ("vehicle", "schema_uav", g.UAVConf),
+            ("vehicle", "schema_usv", sea.USVConf),
+            ("detector", "schema_detector", DetectorConf), ("detector", "schema_radar", sea.RadarConf),
+            ("solver", "schema_risk_route", g.RiskRouteConf), ("solver", "schema_nmpc", sea.NMPCConf),
+            ("solver", "schema_bands", daa.BandsConf), ("solver", "schema_tcas", daa.TCASConf),
+            ("cost", "schema_cost", daa.CostConf), ("recover", "schema_recover", daa.RecoverConf)):
+        cs.store(group=group, name=name, node=node)
+
+
+def kinds() -> dict:
+    """The groups each scenario kind takes, with their schema; a group absent here must be null."""
+    from config import resolvers as daa
+    from config import ground as g
+    from config import sea as sea
+
+    return {
+        "air": {"scenario": ScenarioConf, "vehicle": VehicleConf, "detector": DetectorConf,
+                "bands": daa.BandsParamsConf, "tcas": daa.TCASTableConf, "cost": daa.CostConf,
+                "recover": daa.RecoverConf, "solver": AIR_SOLVERS},
+        "ground": {"scenario": g.GroundScenarioConf, "vehicle": g.UAVConf, "solver": g.RiskRouteConf},
+        "sea": {"scenario": sea.SeaScenarioConf, "vehicle": sea.USVConf, "solver": sea.NMPCConf,
+                "detector": sea.RadarConf},
+    }
+
+
+# air resolvers by ``solver.kind`` (optional: an air run without a solver detects only)
+AIR_SOLVERS = {"daidalus_bands": "BandsConf", "tcas2": "TCASConf"}
+# air groups that a solver of this kind carries inside itself (composed with ``/<group>@solver``)
+CARRIED = {"daidalus_bands": "bands", "tcas2": "tcas"}
+
+
+def _merge(cls, source, name: str, kind: str):
+    from omegaconf import OmegaConf
+    from omegaconf.errors import OmegaConfBaseException
+
+    check_keys(source, cls, name, kind)
+    try:
+        return OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), source))
+    except OmegaConfBaseException as exc:
+        key = getattr(exc, "full_key", "") or ""
+        msg = (getattr(exc, "msg", None) or str(exc)).splitlines()[0]
+        if "missing mandatory value" in msg.lower():
+            msg = "missing value (every value lives in the group's YAML; none is defaulted in code)"
+        raise ConfigError(f"{name}.{key}: {msg}" if key else f"{name}: {msg}") from None
+
+
+def build(cfg) -> Config:
+    """Composed DictConfig -> Config whose groups are the kind's dataclasses.
+
+    Every group the kind uses is merged into its schema (types, enums,
+    unknown keys, missing values), then range-checked by the kind's
+    ``validate_*``; a group the kind does not use must be null.  A problem
+    raises ConfigError naming the full key.
+    """
+    from omegaconf import OmegaConf
+
+    from config import resolvers
+
+    raw = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
+    unknown = sorted(set(raw) - {f.name for f in fields(Config)})
+    if unknown:
+        raise ConfigError(f"{unknown[0]}: unknown key; allowed keys: {', '.join(f.name for f in fields(Config))}")
+    scen = raw.get("scenario")
+    _check(isinstance(scen, dict), "scenario", scen, "a scenario config group (scenario=NAME)")
+    kind = scen.get("kind", "air")
+    table = kinds()
+    _check(kind in table, "scenario.kind", kind, "one of " + ", ".join(table))
+    groups = {}
+    for name in GROUPS:
+        value = raw.get(name)
+        cls = table[kind].get(name)
+        if cls is None:
+            _check(value is None, name, _label(value), f"no {name} group for the '{kind}' scenario kind "
+                   f"(it takes {', '.join(table[kind])})")
+            continue
+        if cls is AIR_SOLVERS:
+            if value is None:
+                continue
+            _check(isinstance(value, dict) and value.get("kind") in AIR_SOLVERS, "solver.kind",
+                   value.get("kind") if isinstance(value, dict) else value,
+                   "one of " + ", ".join(AIR_SOLVERS) + " for the 'air' scenario kind")
+            cls = getattr(resolvers, AIR_SOLVERS[value["kind"]])
+        if value is None:
+            if name in ("bands", "tcas") and CARRIED.get((raw.get("solver") or {}).get("kind")) == name:
+                continue  # carried by the solver
+            raise ConfigError(f"{name}: missing; the '{kind}' scenario kind needs a {name} config group")
+        groups[name] = _merge(cls, value, name, kind)
+    check_keys({k: v for k, v in raw.items() if k in ("cache", "plot", "seed")}, Config, "", kind)
+    base = Config(seed=int(raw["seed"]), cache=_merge(CacheConf, raw["cache"], "cache", kind),
+                  plot=_merge(PlotConf, raw["plot"], "plot", kind),
+                  **{g: groups.get(g) for g in GROUPS})
+    return validate(base)
+
+
+def _label(value):
+    return value.get("name", "a group") if isinstance(value, dict) else value
+
+
+def bands_of(cfg: Config):
+    """The band parameters of an air run: the solver's when it is the bands solver, else group ``bands``."""
+    from config import resolvers
+
+    return cfg.solver if isinstance(cfg.solver, resolvers.BandsConf) else cfg.bands
+
+
+def tcas_of(cfg: Config):
+    """The TCAS II table of an air run: the solver's when it is TCAS, else group ``tcas``."""
+    from config import resolvers
+
+    return cfg.solver if isinstance(cfg.solver, resolvers.TCASConf) else cfg.tcas
+
+
+def validate(cfg: Config) -> Config:
+    """Range checks on a built config object; raises ConfigError."""
+    from config import resolvers, ground, sea
+
+    if isinstance(cfg.scenario, ScenarioConf):
+        validate_scenario(cfg.scenario)
+        validate_vehicle(cfg.vehicle)
+        validate_detector(cfg.detector)
+        if cfg.solver is not None:
+            _check(cfg.detector.kind == DetectorKind.dwc, "solver", cfg.solver.name,
+                   "a resolver only with the DWC detector (detector=do365; the resolution cost needs WCS)")
+            if isinstance(cfg.solver, resolvers.TCASConf):
+                resolvers.validate_tcas(cfg.solver)
+            else:
+                resolvers.validate_bands(cfg.solver)
+        if cfg.bands is not None:
+            resolvers.validate_bands(cfg.bands, prefix="bands")
+        if cfg.tcas is not None:
+            resolvers.validate_tcas(cfg.tcas, prefix="tcas")
+        resolvers.validate_cost(cfg.cost)
+        resolvers.validate_recover(cfg.recover)
+    elif isinstance(cfg.scenario, sea.SeaScenarioConf):
+        sea.validate(cfg)
+    else:
+        ground.validate(cfg)
+    return cfg
+
+
+def check_keys(data, cls, path="", kind=None):
+    """Reject keys that the schema does not define (also ones added with ``+``)."""
+    if not (isinstance(data, dict) and is_dataclass(cls)):
+        return
+    hints = get_type_hints(cls)
+    names = [f.name for f in fields(cls)]
+    for key, value in data.items():
+        where = f"{path}.{key}" if path else str(key)
+        if key not in names:
+            of = f" of the '{kind}' scenario kind's {cls.__name__}" if kind else ""
+            raise ConfigError(f"{where}: unknown key{of}; allowed keys: {', '.join(names)}")
+        hint = hints[key]
+        args = [a for a in get_args(hint) if a is not type(None)]
+        if is_dataclass(hint):
+            check_keys(value, hint, where, kind)
+        elif get_origin(hint) in (list, List) and args and is_dataclass(args[0]) and isinstance(value, list):
+            for i, item in enumerate(value):
+                check_keys(item, args[0], f"{where}[{i}]", kind)
+        elif args and is_dataclass(args[0]):
+            check_keys(value, args[0], where, kind)
+
+
+def allowed_keys(node) -> list[str]:
+    """Field names of a schema dataclass (for error messages)."""
+    return [f.name for f in fields(node)] if is_dataclass(node) else []
+
+

@@ -1,0 +1,1 @@
+"""Ship mathematics (SPEC C): USV dynamics, NMPC, radar, PDAF, COLREGs."""
