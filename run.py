@@ -3,7 +3,7 @@ import hydra
 from omegaconf import DictConfig
 
 from pipeline import app
-from config import air, experiment
+from config import experiment
 
 experiment.register()
 
@@ -13,5 +13,10 @@ def _main(cfg: DictConfig):
     return app.execute(cfg)
 
 
-if __name__ == "__main__":
+def cli() -> None:
+    """Console entry point of an installed package (``daa-run [overrides]``)."""
     app.main(_main)
+
+
+if __name__ == "__main__":
+    cli()

@@ -20,6 +20,8 @@ from config.checks import optional_positive as _optional_positive
 from config.checks import positive as _positive
 from models import units as u
 from models.air.aircraft import Performance, available_types, from_openap
+from models.air.detection import AlertFilter, CACriterion, DetectorParams
+from models.air.plan import FlightPlans
 from models.air.wellclear import Alerter, WCVThresholds
 from models.geo import Box
 
@@ -286,3 +288,34 @@ def alerter_of(d: DetectorConf, index: Optional[int] = None) -> Alerter:
     al = d.alerters[(index or d.alerter_index) - 1]
     return Alerter(levels=tuple(thresholds_of(lv) for lv in al.levels), lookahead=float(d.lookahead_s),
                    corrective_level=d.corrective_level)
+
+
+def plan_of(sc: ScenarioConf) -> FlightPlans:
+    """The scenario's routes and clock in SI."""
+    n, w = len(sc.aircraft), max(len(a.waypoints) for a in sc.aircraft)
+    arr = {k: np.full((n, w), np.nan) for k in ("lat_deg", "lon_deg", "alt", "tas")}
+    for i, ac in enumerate(sc.aircraft):
+        k = len(ac.waypoints)
+        arr["lat_deg"][i, :k] = [p.lat_deg for p in ac.waypoints]
+        arr["lon_deg"][i, :k] = [p.lon_deg for p in ac.waypoints]
+        arr["alt"][i, :k] = [p.alt_ft * u.FT for p in ac.waypoints]
+        arr["tas"][i, :k] = [p.tas_kt * u.KT for p in ac.waypoints]
+    owners = [i for i, a in enumerate(sc.aircraft) if a.role == Role.ownship]
+    return FlightPlans(ids=tuple(a.id for a in sc.aircraft), ownship=owners[0] if owners else 0,
+                       count=np.array([len(a.waypoints) for a in sc.aircraft]), box=box_of(sc), dt=float(sc.dt_s),
+                       t_max=float(sc.duration_s if sc.duration_s is not None else sc.max_duration_s), **arr)
+
+
+def detector_of(d: DetectorConf) -> DetectorParams:
+    """The detector's parameters in SI."""
+    ca = None
+    if d.ca is not None:
+        ca = CACriterion(distance=d.ca.distance_nmi * u.NMI, height=d.ca.height_ft * u.FT,
+                         horizon=float(d.ca.horizon_s), sample=float(d.ca.sample_s),
+                         sampled=d.ca.mode == CAMode.sampled)
+    filt = AlertFilter(hysteresis=float(d.hysteresis_s), persistence=float(d.persistence_s), m=int(d.alerting_m),
+                       n=int(d.alerting_n)) if d.alerting_hysteresis else None
+    return DetectorParams(name=d.name, kind=d.kind.value, alerter=alerter_of(d) if d.kind == DetectorKind.dwc else None,
+                          alerter_index=int(d.alerter_index), corrective_level=int(d.corrective_level),
+                          lowc_score=int(d.lowc_score), ca=ca, alert_filter=filt, neighbours=d.neighbours.method.value,
+                          thesis_cell=d.neighbours.thesis_cell_nmi * u.NMI)

@@ -10,6 +10,7 @@ from omegaconf import MISSING
 
 from models import units as u
 from models.air.bands import BandsParams
+from models.air.resolution import RecoveryParams, ResolverParams
 from models.air.tcas import RALogic, SensitivityLevel, TCASTable
 from config.checks import expect, non_negative, positive
 
@@ -294,3 +295,21 @@ def from_container(data: dict, cls, validator, prefix: str):
             from None
     validator(obj, prefix=prefix)
     return obj
+
+
+def resolver_of(solver, bands: BandsParamsConf) -> ResolverParams:
+    """A solver config (bands or TCAS) in SI; ``bands`` gives the value ranges of the stepping."""
+    st = solver.step
+    steps = (("track", st.track_deg * u.DEG), ("gs", st.gs_kt * u.KT), ("vs", st.vs_fpm * u.FPM),
+             ("alt", st.alt_ft * u.FT))
+    ranges = (("gs", (bands.min_hs_kt * u.KT, bands.max_hs_kt * u.KT)),
+              ("vs", (bands.min_vs_fpm * u.FPM, bands.max_vs_fpm * u.FPM)),
+              ("alt", (bands.min_alt_ft * u.FT, bands.max_alt_ft * u.FT)))
+    tcas = isinstance(solver, TCASConf)
+    return ResolverParams(name=solver.name, kind=solver.kind, bands=bands_params_of(bands),
+                          ra=(tcas_table_of(solver), ra_logic_of(solver)) if tcas else None,
+                          steps=steps, max_steps=int(st.max_steps), ranges=ranges)
+
+
+def recovery_of(r: RecoverConf) -> RecoveryParams:
+    return RecoveryParams(step=float(r.step_s), max_steps=int(r.max_steps), rejoin_ahead=float(r.rejoin_ahead_s))

@@ -17,7 +17,7 @@ from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
 from pipeline import run as pipeline_run
-from config import air, experiment
+from config import experiment
 from config.errors import UserError, one_line
 
 log = logging.getLogger("pipeline")

@@ -45,8 +45,11 @@ PROJECT_PACKAGES = ("models", "config", "formats", "reports", "stages", "pipelin
 
 
 def cache_dir(configured: str | None) -> Path:
+    """``$PIPELINE_CACHE_DIR``, else ``cache.dir``, else ``.cache/pipeline`` in the checkout (in the
+    working directory for an installed package)."""
     env = os.environ.get("PIPELINE_CACHE_DIR")
-    raw = env or configured or str(PROJECT_ROOT / ".cache" / "pipeline")
+    home = PROJECT_ROOT if (PROJECT_ROOT / "pyproject.toml").is_file() else Path.cwd()
+    raw = env or configured or str(home / ".cache" / "pipeline")
     return Path(raw).expanduser().resolve()
 
 

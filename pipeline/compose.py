@@ -12,7 +12,7 @@ def compose_raw(overrides=()):
     from hydra import compose, initialize_config_dir
     from hydra.core.global_hydra import GlobalHydra
 
-    from config import air, experiment
+    from config import experiment
 
     experiment.register()
     if GlobalHydra.instance().is_initialized():

@@ -37,7 +37,7 @@ from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from reports import alerts_table, io
-from config import air, experiment
+from config import air
 from formats.daa import read_encounters
 from config.errors import ConfigError, UserError, one_line
 

@@ -34,7 +34,7 @@ def rerun(run_dir, out_dir=None) -> tuple[Path, list[str]]:
     out = Path(out_dir) if out_dir else run_dir / "rerun"
     if (out / "manifest.json").exists():
         raise InputError(f"--out: {out} holds a finished run already; expected a new folder")
-    from config import air, experiment
+    from config import experiment
 
     experiment.register()
     cfg = app.to_schema(OmegaConf.load(snap))

@@ -20,7 +20,7 @@ from omegaconf import OmegaConf
 
 from pipeline import cache
 from reports import io
-from config import air, experiment
+from config import experiment
 
 log = logging.getLogger("pipeline")
 

@@ -22,14 +22,31 @@ def compose_config(*overrides):
     return app.to_schema(compose_raw(overrides))
 
 
+def air_inputs(cfg):
+    """(plan, performance, detector parameters) in SI, as the air chain builds them."""
+    from config import air
+
+    return air.plan_of(cfg.scenario), air.performance_of(cfg.vehicle), air.detector_of(cfg.detector)
+
+
+def air_run(cfg):
+    """(simulation, detection) of an air config, without the cache."""
+    from stages.air import detect, simulate
+
+    plan, perf, det = air_inputs(cfg)
+    sim = simulate.run(plan, perf)
+    return sim, detect.run(sim, det)
+
+
 def traffic(n, density_nmi2=100.0, seed=0, climbing=0.2):
     from models.air.traffic import random_traffic
 
     return random_traffic(n, density_nmi2, seed, climbing)
 
 
-def run_pipeline(tmp_path_factory, name, *overrides):
-    """Run one composed config into a fresh dir with its own cache; (run_dir, manifest dict)."""
+def run_pipeline(tmp_path_factory, name, *overrides, keep_cache=False):
+    """Run one composed config into a fresh dir with its own cache (``keep_cache``: the
+    current ``PIPELINE_CACHE_DIR``); (run_dir, manifest dict)."""
     import json
     import os
 
@@ -37,7 +54,8 @@ def run_pipeline(tmp_path_factory, name, *overrides):
 
     d = tmp_path_factory.mktemp(name)
     old = os.environ.get("PIPELINE_CACHE_DIR")
-    os.environ["PIPELINE_CACHE_DIR"] = str(d / "cache")
+    if not keep_cache:
+        os.environ["PIPELINE_CACHE_DIR"] = str(d / "cache")
     try:
         manifest = pipeline_run.run(compose_config(*overrides), d / "run")
     finally:

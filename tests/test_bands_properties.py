@@ -8,10 +8,13 @@ from hypothesis import strategies as st
 
 from models.air import bands
 from models import units as u
+from config import resolvers
+from pipeline.compose import project_config
 from tests.helpers import PHASE_I
 
-KIN = bands.BandsSolver(bands.BandsParams())
-INST = bands.BandsSolver(bands.BandsParams().instantaneous())
+PRM = resolvers.bands_params_of(project_config().bands)  # DO-365A bands, conf/bands/do365a.yaml
+KIN = bands.BandsSolver(PRM)
+INST = bands.BandsSolver(PRM.instantaneous())
 REGIONS = {"NONE", "FAR", "MID", "NEAR", "RECOVERY"}
 
 
@@ -20,7 +23,7 @@ def state(x, y, alt_ft, trk, gs_kt, vs_fpm):
     return np.array([x, y, alt_ft * u.FT, gs_kt * u.KT * math.sin(t), gs_kt * u.KT * math.cos(t), vs_fpm * u.FPM])
 
 
-def check(res, prm=bands.BandsParams()):
+def check(res, prm=PRM):
     domains = {"hdir": (0.0, 2 * math.pi), "hs": (prm.hs_min, prm.hs_max), "vs": (prm.vs_min, prm.vs_max),
                "alt": (prm.alt_min, prm.alt_max)}
     for dim, r in res.items():

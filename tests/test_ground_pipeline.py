@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from config import air, experiment
+from config import experiment
 from tests.helpers import compose_config, run_pipeline
 from tests.test_config import run_cli
 

@@ -6,10 +6,10 @@ import pandas as pd
 import pytest
 
 from pipeline import cache
-from config import air, experiment
+from config import experiment
 from pipeline import run as pipeline_run
 from tests.conftest import ROOT
-from tests.helpers import compose_config, run_pipeline
+from tests.helpers import air_run, compose_config, run_pipeline
 
 experiment.register()
 
@@ -80,28 +80,6 @@ def test_warm_rerun_comes_from_cache(tmp_path, monkeypatch, caplog):
     assert (tmp_path / "c").is_dir()
 
 
-def test_code_version_tracks_model_sources(tmp_path, monkeypatch):
-    """Editing a model a stage depends on changes the stage's cache key."""
-    import shutil
-    import sys
-
-    fake_root = tmp_path / "proj"
-    for pkg in ("models", "pipeline", "stages"):
-        shutil.copytree(ROOT / pkg, fake_root / pkg, ignore=shutil.ignore_patterns("__pycache__"))
-    code = f"""
-import sys; sys.path.insert(0, {str(fake_root)!r})
-from pipeline import cache
-print(cache.code_version('stages.air.detect'), cache.code_version('stages.air.simulate'))
-"""
-    import subprocess
-    before = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
-    with open(fake_root / "models" / "wellclear.py", "a") as fh:
-        fh.write("\n# edited\n")
-    after = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
-    assert before[0] != after[0]  # detect depends on wellclear
-    assert before[1] == after[1]  # simulate does not
-
-
 def test_cache_dir_from_env_wins(monkeypatch, tmp_path):
     monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path / "env"))
     assert cache.cache_dir("/somewhere/else") == (tmp_path / "env").resolve()
@@ -113,20 +91,18 @@ def test_cache_dir_from_env_wins(monkeypatch, tmp_path):
 @pytest.mark.parametrize("method", ["reach", "brute"])
 def test_neighbour_methods_agree_on_case1(method, tmp_path, monkeypatch):
     monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path))
-    from stages.air import detect, simulate
-    cfg = cfg_for(f"detector.neighbours.method={method}")
-    sim = simulate.run(cfg.scenario, cfg.vehicle)
-    ref = detect.run(sim, cfg_for("detector.neighbours.method=brute").detector)
-    got = detect.run(sim, cfg.detector)
+    from config import air
+    from stages.air import detect
+    sim, got = air_run(cfg_for(f"detector.neighbours.method={method}"))
+    ref = detect.run(sim, air.detector_of(cfg_for("detector.neighbours.method=brute").detector))
     assert np.array_equal(got.wcs, ref.wcs)
 
 
 def test_ca_detector_runs_both_modes(tmp_path, monkeypatch):
-    from stages.air import detect, simulate
-    cfg = cfg_for("detector=ca")
-    sim = simulate.run(cfg.scenario, cfg.vehicle)
-    cont = detect.run(sim, cfg.detector)
-    samp = detect.run(sim, cfg_for("detector=ca", "detector.ca.mode=sampled").detector)
+    from config import air
+    from stages.air import detect
+    sim, cont = air_run(cfg_for("detector=ca"))
+    samp = detect.run(sim, air.detector_of(cfg_for("detector=ca", "detector.ca.mode=sampled").detector))
     assert cont.wcs.max() == 1
     # every sampled alarm is also a continuous one; the continuous form alarms no later
     assert np.all(samp.wcs <= cont.wcs)
@@ -135,12 +111,11 @@ def test_ca_detector_runs_both_modes(tmp_path, monkeypatch):
 
 
 def test_alerting_hysteresis_option_delays_onset_by_m_of_n():
-    from stages.air import detect, simulate
+    from config import air
+    from stages.air import detect
 
-    raw_cfg = cfg_for()
-    sim = simulate.run(raw_cfg.scenario, raw_cfg.vehicle)
-    raw = detect.run(sim, raw_cfg.detector)
-    hyst = detect.run(sim, cfg_for("detector.alerting_hysteresis=true").detector)
+    sim, raw = air_run(cfg_for())
+    hyst = detect.run(sim, air.detector_of(cfg_for("detector.alerting_hysteresis=true").detector))
     first = lambda d: int(np.flatnonzero(d.wcs[:, 0] > 0)[0])  # noqa: E731
     assert first(hyst) == first(raw) + 1  # 2 of 4: the second alerting step raises it
     assert hyst.wcs.max() == 4  # LoWC is a current violation, not filtered

@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from formats import imazu
-from config import air, experiment
+from config import experiment
 from config.errors import InputError
 from tests.conftest import SHARED
 from tests.helpers import compose_config, run_pipeline
@@ -39,7 +39,9 @@ def test_crossing_gives_way_to_starboard_without_collision(crossing):
     kinds = [e["kind"] for e in ev["events"]]
     assert kinds[0] == "avoid" and "return" in kinds  # event-triggered avoidance and return
     assert np.isfinite(ev["arrived_t"])  # back on the global path, goal reached
-    assert ev["nmpc_solve_ms"]["median"] < 100  # real time at Ts = 0.1 s
+    assert "nmpc_solve_ms" not in ev  # wall-clock times stay out of the byte-identical results ...
+    timings = json.loads((run_dir / "run_log.json").read_text())["timings"]
+    assert timings["nmpc_solve_ms"]["median"] > 0  # ... in the run log (speed: bench/nmpc.py)
 
 
 def test_ship_tables(crossing):

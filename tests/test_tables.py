@@ -2,7 +2,7 @@
 import pandas as pd
 import pytest
 
-from config import air, experiment
+from config import experiment
 from reports import tables
 from tests.helpers import compose_config
 

@@ -119,21 +119,23 @@ def test_bad_sweep_values_fail_before_any_job(tmp_path, bad, words):
 
 
 def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
+    from config import experiment, resolvers
     from models import units as u
-    from config import air, experiment
-    from stages.air import detect, resolve, simulate
-    from tests.helpers import compose_config
+    from stages.air import resolve
+    from tests.helpers import air_inputs, air_run, compose_config
 
     cfg = compose_config("solver=tcas2")
-    sim = simulate.run(cfg.scenario, cfg.vehicle)
-    det = detect.run(sim, cfg.detector)
-    r = resolve.run(sim, det.wcs, cfg.scenario, cfg.vehicle, cfg.detector, cfg.solver, cfg.cost, cfg.recover)
+    plan, perf, det_params = air_inputs(cfg)
+    sim, det = air_run(cfg)
+    solver = resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg))
+    r = resolve.run(sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs,
+                    resolvers.recovery_of(cfg.recover))
     (c,) = r.candidates
     assert c.name == "tcas_ra" and c.value == pytest.approx(1500.0)  # an initial climb or descend RA
     ctx = r.ctx
     assert ctx.t_cpa - ctx.t_alert == pytest.approx(35, abs=1.5)  # RA tau at SL 7 (33975 ft)
-    fl, _ = resolve.fly(sim, cfg.scenario, cfg.vehicle, ctx, ["ra"], [c.value_si], [ctx.t_cpa + 60], 60.0,
-                        air.alerter_of(cfg.detector), ra=resolve.ra_model(cfg.solver))
+    fl, _ = resolve.fly(sim, plan, perf, ctx, ["ra"], [c.value_si], [ctx.t_cpa + 60], 60.0, det_params.alerter,
+                        ra=solver.ra)
     d = np.hypot(*(fl.states[:, 0, :2] - ctx.intruders[: len(fl.t), 0, :2]).T)
     k = int(np.nanargmin(d))
     assert abs(fl.states[k, 0, 2] - ctx.intruders[k, 0, 2]) >= 600 * u.FT  # ALIM at SL 7, met at the CPA

@@ -50,34 +50,35 @@ _TOL = 1e-9
 
 @dataclass(frozen=True)
 class BandsParams:
-    """Band ranges, steps and kinematics (SI: m, m/s, m/s^2, rad, s)."""
+    """Band ranges, steps and kinematics (SI: m, m/s, m/s^2, rad, s); built from config by
+    ``config.resolvers.bands_params_of`` -- no values here."""
 
-    lookahead: float = 180.0
-    left_hdir: float = math.pi
-    right_hdir: float = math.pi
-    hs_min: float = 10 * 1852 / 3600
-    hs_max: float = 700 * 1852 / 3600
-    vs_min: float = -6000 * 0.3048 / 60
-    vs_max: float = 6000 * 0.3048 / 60
-    alt_min: float = 100 * 0.3048
-    alt_max: float = 50000 * 0.3048
-    hdir_step: float = math.radians(1.0)
-    hs_step: float = 5 * 1852 / 3600
-    vs_step: float = 100 * 0.3048 / 60
-    alt_step: float = 100 * 0.3048
-    turn_rate: float = math.radians(3.0)
-    horizontal_accel: float = 2.0
-    vertical_accel: float = 0.25 * 9.80665
-    vertical_rate: float = 500 * 0.3048 / 60
-    recovery: tuple = (True, True, True, True)  # hdir, hs, vs, alt
-    min_horizontal_recovery: float = 0.66 * 1852
-    min_vertical_recovery: float = 450 * 0.3048
-    ca_bands: bool = True
-    ca_factor: float = 0.1
-    horizontal_nmac: float = 500 * 0.3048
-    vertical_nmac: float = 100 * 0.3048
-    recovery_stability: float = 3.0
-    corrective_region: str = "MID"
+    lookahead: float
+    left_hdir: float
+    right_hdir: float
+    hs_min: float
+    hs_max: float
+    vs_min: float
+    vs_max: float
+    alt_min: float
+    alt_max: float
+    hdir_step: float
+    hs_step: float
+    vs_step: float
+    alt_step: float
+    turn_rate: float
+    horizontal_accel: float
+    vertical_accel: float
+    vertical_rate: float
+    recovery: tuple  # hdir, hs, vs, alt
+    min_horizontal_recovery: float
+    min_vertical_recovery: float
+    ca_bands: bool
+    ca_factor: float
+    horizontal_nmac: float
+    vertical_nmac: float
+    recovery_stability: float
+    corrective_region: str
 
     def instantaneous(self) -> "BandsParams":
         """The same bands assuming instant manoeuvres (DAIDALUS setInstantaneousBands)."""

@@ -30,6 +30,30 @@ KINDS = ("track", "gs", "vs", "alt", "ra")
 
 
 @dataclass(frozen=True)
+class ResolverParams:
+    """A resolver in SI (built by ``config.resolvers.resolver_of``): the DAIDALUS band resolutions
+    (``bands``, a ``models.air.bands.BandsParams``) or the TCAS II RA (``ra`` = (TCASTable, RALogic)),
+    and how a resolution that still conflicts is stepped."""
+
+    name: str
+    kind: str  # "daidalus_bands" | "tcas2"
+    bands: object  # BandsParams of the candidates (bands solver) or of the value ranges (TCAS)
+    ra: object  # (TCASTable, RALogic) for the TCAS II solver, else None
+    steps: tuple  # ((kind, step SI), ...) for track rad, gs m/s, vs m/s, alt m
+    max_steps: int
+    ranges: tuple  # ((kind, (low, high) SI), ...) the stepping stays inside, for gs, vs, alt
+
+
+@dataclass(frozen=True)
+class RecoveryParams:
+    """The return-time search around the CPA and the rejoin waypoint (SPEC A6)."""
+
+    step: float  # s
+    max_steps: int
+    rejoin_ahead: float  # s, the rejoin waypoint is the route position this long after the return starts
+
+
+@dataclass(frozen=True)
 class Candidates:
     """One row per candidate flight (SI)."""
 

@@ -17,7 +17,7 @@ import pandas as pd
 from models.air import bands, bands_kernels, maneuvers, wellclear
 from models import units as u
 from reports import bands_table
-from config import air, experiment, resolvers
+from models.air.detection import DetectorParams
 from formats.daa import Encounters
 
 
@@ -36,7 +36,7 @@ def pick_step(t, wcs_own, corrective: int, at_time: Optional[float]) -> Optional
     return int(hit[0]) if hit.size else None
 
 
-def run(sim, wcs, det: air.DetectorConf, conf: resolvers.BandsConf, at_time: Optional[float]) -> Optional[Snapshot]:
+def run(sim, wcs, det: DetectorParams, params: bands.BandsParams, at_time: Optional[float]) -> Optional[Snapshot]:
     own_i = sim.ownship
     k = pick_step(sim.traj.t, wcs[:, own_i], det.corrective_level, at_time)
     if k is None:
@@ -50,11 +50,12 @@ def run(sim, wcs, det: air.DetectorConf, conf: resolvers.BandsConf, at_time: Opt
                      ownship=np.full(n, sim.traj.ids[own_i]), traffic=np.array([sim.traj.ids[j] for j in others]),
                      alerter=np.full(n, det.alerter_index), own=np.repeat(states[own_i][None, :], n, axis=0),
                      intr=states[others])
-    al = air.alerter_of(det)
+    al = det.alerter
     s = tuple(enc.own[:, c] - enc.intr[:, c] for c in range(3))
     v = tuple(enc.own[:, c] - enc.intr[:, c] for c in range(3, 6))
     levels = wellclear.evaluate(s, v, al).alert_level
-    solver = bands.BandsSolver(resolvers.bands_params_of(conf))
-    b, r = bands_table.bands_frames(enc, [al] * n, solver, "kinematic" if conf.kinematic else "instantaneous",
+    solver = bands.BandsSolver(params)
+    mode = "instantaneous" if params == params.instantaneous() else "kinematic"
+    b, r = bands_table.bands_frames(enc, [al] * n, solver, mode,
                                     dwc_levels=levels)
     return Snapshot(time_s=float(sim.traj.t[k]), bands=b, resolutions=r)

@@ -2,7 +2,9 @@
 
 ``run`` is called by the pipeline driver with the validated config, the stage
 cache (``store.run(name, func, *args)``) and the run dir; it returns the files
-it wrote.  Every stage call goes through the cache and receives only what it uses.
+it wrote.  The config becomes SI parameter objects once, here (``config.air``,
+``config.resolvers``); every stage call goes through the cache and receives
+only those objects and arrays it uses.
 """
 from __future__ import annotations
 
@@ -10,7 +12,7 @@ import logging
 from pathlib import Path
 
 from reports import bands_table, io, results, tables
-from config import air, experiment
+from config import air, experiment, resolvers
 from stages.air import bands as abands
 from stages.air import detect, plot, simulate
 from stages.air import recover as arecover
@@ -21,15 +23,18 @@ log = logging.getLogger("pipeline")
 
 
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
-    sim = store.run("simulate", simulate.run, cfg.scenario, cfg.vehicle)
+    plan, perf = air.plan_of(cfg.scenario), air.performance_of(cfg.vehicle)
+    det_params = air.detector_of(cfg.detector)
+    sim = store.run("simulate", simulate.run, plan, perf)
     log.info("[simulate] %d aircraft, %d steps of %.1f s", len(sim.traj.ids), len(sim.traj.t), cfg.scenario.dt_s)
-    det = store.run("detect", detect.run, sim, cfg.detector)
+    det = store.run("detect", detect.run, sim, det_params)
     log.info("[detect] %s: %d pair-steps evaluated, max WCS %d", cfg.detector.name, det.n_candidates,
              int(det.wcs.max()) if det.wcs.size else 0)
     files = results.write(run_dir, sim, det)
     snap = None
     if cfg.detector.kind == air.DetectorKind.dwc:
-        snap = store.run("bands", abands.run, sim, det.wcs, cfg.detector, experiment.bands_of(cfg), cfg.plot.bands_time_s)
+        snap = store.run("bands", abands.run, sim, det.wcs, det_params, resolvers.bands_params_of(experiment.bands_of(cfg)),
+                         cfg.plot.bands_time_s)
         if snap is not None:
             files += [io.write_text(run_dir / "results" / "bands.csv", bands_table.to_csv_text(snap.bands)),
                       io.write_text(run_dir / "results" / "resolutions.csv",
@@ -38,7 +43,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     files += tables.config_tables(cfg, run_dir / "tables")
     outcome = None
     if cfg.solver is not None:
-        outcome = _resolve(cfg, store, sim, det, run_dir)
+        outcome = _resolve(cfg, store, sim, det, run_dir, plan, perf, det_params)
         files += outcome["files"]
     if cfg.plot.enabled:
         title = cfg.scenario.title or cfg.scenario.name
@@ -48,20 +53,22 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     return files
 
 
-def _resolve(cfg: experiment.Config, store, sim, det, run_dir: Path) -> dict:
+def _resolve(cfg: experiment.Config, store, sim, det, run_dir: Path, plan, perf, det_params) -> dict:
     """resolve -> recover -> score for an air run with a solver; the cost tables."""
     sc = cfg.scenario
-    conflict_wcs = cfg.cost.conflict_wcs
-    resolved = store.run("resolve", aresolve.run, sim, det.wcs, sc, cfg.vehicle, cfg.detector, cfg.solver,
-                         experiment.bands_of(cfg), conflict_wcs, cfg.recover)
+    conflict_wcs = cfg.cost.conflict_wcs  # the one cost value the flights depend on
+    solver = resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg))
+    recovery = resolvers.recovery_of(cfg.recover)
+    resolved = store.run("resolve", aresolve.run, sim, det.wcs, plan, perf, det_params, solver, conflict_wcs,
+                         recovery)
     if not resolved.candidates:
         log.info("[resolve] %s", resolved.reason)
         return {"files": [], "recovered": (), "resolved": resolved, "costs": None}
     log.info("[resolve] %d candidates from t = %.0f s (CPA at %.0f s): %s", len(resolved.candidates),
              resolved.ctx.t_alert, resolved.ctx.t_cpa,
              ", ".join(f"{c.name} {c.value:.1f}{' (conflict)' if c.conflict else ''}" for c in resolved.candidates))
-    recovered = store.run("recover", arecover.run, sim, resolved, sc, cfg.vehicle, cfg.detector, conflict_wcs,
-                          cfg.recover, cfg.solver)
+    recovered = store.run("recover", arecover.run, sim, resolved, plan, perf, det_params, conflict_wcs, recovery,
+                          solver)
     label = sc.tables.label if sc.tables is not None else None
     costs = store.run("score", ascore.run, recovered, resolved, label, cfg.cost)
     chosen = costs[costs.chosen].iloc[0]
@@ -72,14 +79,15 @@ def _resolve(cfg: experiment.Config, store, sim, det, run_dir: Path) -> dict:
                            t_cpa_s=resolved.ctx.t_cpa)
     files.append(io.write_csv(run_dir / "results" / "resolution_summary.csv", summary))
     return {"files": files, "recovered": recovered, "resolved": resolved, "costs": costs,
-            "offsets": _offset_wcs(cfg, store, sim, resolved, recovered, costs)}
+            "offsets": _offset_wcs(cfg, store, sim, resolved, recovered, costs, plan, perf, det_params, solver,
+                                   recovery)}
 
 
-def _offset_wcs(cfg, store, sim, resolved, recovered, costs):
+def _offset_wcs(cfg, store, sim, resolved, recovered, costs, plan, perf, det_params, solver, recovery):
     """The chosen resolution's WCS with its return at CPA, CPA-5 s and CPA-10 s (thesis Figs. 37-38)."""
     name = costs[costs.chosen].resolution.iloc[0]
     rec = next(r for r in recovered if r.name == name)
     offsets = [0.0, -cfg.recover.step_s, -2 * cfg.recover.step_s]
-    t, w = store.run("recover:offsets", arecover.offset_flights, sim, resolved, rec, cfg.scenario, cfg.vehicle,
-                     cfg.detector, cfg.recover, offsets, cfg.solver)
+    t, w = store.run("recover:offsets", arecover.offset_flights, sim, resolved, rec, plan, perf, det_params, recovery,
+                     offsets, solver)
     return {"name": name, "offsets": offsets, "t": t, "wcs": w}

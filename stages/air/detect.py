@@ -20,7 +20,7 @@ import pandas as pd
 from models.air import alerting, conflict_alert, fts, neighbours, wellclear
 from models import units as u
 from reports import alerts_table
-from config import air, experiment
+from models.air.detection import DetectorParams
 
 
 
@@ -31,21 +31,20 @@ class Detection:
     n_candidates: int
 
 
-def _search(states, det: air.DetectorConf, R, H, T, kh, kv):
-    method = det.neighbours.method
-    if method == air.NeighbourMethod.brute:
+def _search(states, det: DetectorParams, R, H, T, kh, kv):
+    if det.neighbours == "brute":
         return neighbours.brute_force_pairs(states, R, H, T, kh, kv)
-    if method == air.NeighbourMethod.thesis:
-        return neighbours.grid_pairs(states, R, H, T, kh, kv, cell=det.neighbours.thesis_cell_nmi * u.NMI, sub=1)
+    if det.neighbours == "thesis":
+        return neighbours.grid_pairs(states, R, H, T, kh, kv, cell=det.thesis_cell, sub=1)
     return neighbours.grid_pairs(states, R, H, T, kh, kv)
 
 
-def _criterion(det: air.DetectorConf):
+def _criterion(det: DetectorParams):
     """(R, H, T, k_h, k_v) of the neighbour prefilter for this detector."""
-    if det.kind == air.DetectorKind.ca:
+    if det.kind == "ca":
         c = det.ca
-        return c.distance_nmi * u.NMI, c.height_ft * u.FT, c.horizon_s, 0.0, 0.0
-    al = air.alerter_of(det)
+        return c.distance, c.height, c.horizon, 0.0, 0.0
+    al = det.alerter
     return (max(t.dthr for t in al.levels), max(t.zthr for t in al.levels), al.lookahead,
             max(t.tthr for t in al.levels), max(t.tcoa for t in al.levels))
 
@@ -65,11 +64,11 @@ def _all_steps_brute(full, R, H, T, kh, kv):
     return step, i[p], j[p]
 
 
-def candidate_rows(traj: fts.Trajectories, det: air.DetectorConf):
+def candidate_rows(traj: fts.Trajectories, det: DetectorParams):
     """(step, i, j) of every pair the neighbour search proposes."""
     R, H, T, kh, kv = _criterion(det)
     full = traj.stacked()
-    if len(traj.ids) <= SMALL_TRAFFIC and det.neighbours.method != air.NeighbourMethod.thesis:
+    if len(traj.ids) <= SMALL_TRAFFIC and det.neighbours != "thesis":
         return _all_steps_brute(full, R, H, T, kh, kv)  # the same pairs as the grid, without per-step calls
     steps, ii, jj = [], [], []
     for k in range(len(traj.t)):
@@ -87,24 +86,25 @@ def candidate_rows(traj: fts.Trajectories, det: air.DetectorConf):
     return np.concatenate(steps), np.concatenate(ii), np.concatenate(jj)
 
 
-def run(sim, det: air.DetectorConf) -> Detection:
+def run(sim, det: DetectorParams) -> Detection:
     traj = sim.traj
     step, i, j = candidate_rows(traj, det)
     full = traj.stacked()
     own, intr = full[step, i], full[step, j]
     ids = np.array(traj.ids)
     base = {"step": step, "time_s": traj.t[step], "ownship": ids[i], "traffic": ids[j]}
-    if det.kind == air.DetectorKind.dwc:
-        alerter = air.alerter_of(det)
+    if det.kind == "dwc":
+        alerter = det.alerter
         res = alerts_table.evaluate_states(own, intr, alerter)
         cols = {**base, **alerts_table.dwc_columns(res, own, intr, alerts_table.regions_of(alerter))}
         level = res.alert_level
-        if det.alerting_hysteresis:
+        f = det.alert_filter
+        if f is not None:
             order = np.lexsort((step, j, i))  # each pair's rows in time order
             filtered = np.empty(len(level), int)
             filtered[order] = alerting.filter_series(level[order], traj.t[step][order],
-                                                     list(zip(i[order], j[order])), det.hysteresis_s,
-                                                     det.persistence_s, det.alerting_m, det.alerting_n)
+                                                     list(zip(i[order], j[order])), f.hysteresis,
+                                                     f.persistence, f.m, f.n)
             level = filtered
             cols["alert_level"] = level
         wcs = np.where(res.wcv_violation, det.lowc_score, level).astype(np.int8)
@@ -113,10 +113,10 @@ def run(sim, det: air.DetectorConf) -> Detection:
         c = det.ca
         s = tuple(own[:, k] - intr[:, k] for k in range(3))
         v = tuple(own[:, k] - intr[:, k] for k in range(3, 6))
-        R, H = c.distance_nmi * u.NMI, c.height_ft * u.FT
-        t_in, t_out, hit = conflict_alert.cylinder_interval(s, v, R, H, c.horizon_s)
-        if c.mode == air.CAMode.sampled:
-            hit = conflict_alert.sampled_alert(s, v, R, H, c.horizon_s, c.sample_s)
+        R, H = c.distance, c.height
+        t_in, t_out, hit = conflict_alert.cylinder_interval(s, v, R, H, c.horizon)
+        if c.sampled:
+            hit = conflict_alert.sampled_alert(s, v, R, H, c.horizon, c.sample)
         wcs = hit.astype(np.int8)
         cols = {**base, "wcs": wcs, "ca_alert": hit.astype(int), "time_in_s": t_in, "time_out_s": t_out,
                 "hsep_nmi": np.hypot(s[0], s[1]) / u.NMI, "vsep_ft": np.abs(s[2]) / u.FT}

@@ -3,7 +3,7 @@
 The return first starts at the nominal CPA.  If that flight is conflict-free
 the start moves earlier in ``recover.step_s`` steps while it stays
 conflict-free; if it conflicts it moves later until it is conflict-free (each
-up to ``recover.max_steps`` steps; never before the manoeuvre starts).  Every
+up to ``recovery.max_steps`` steps; never before the manoeuvre starts).  Every
 offset the search visits is kept with its conflict flag and highest WCS.
 All offsets a search may visit are flown in one vectorised batch.
 """
@@ -54,23 +54,21 @@ def search(conflict_of, offsets_early, offsets_late):
     return visited, 0
 
 
-def run(sim, resolved: res.Resolve, sc, vehicle, det, conflict_wcs: int, recover, solver=None) -> tuple:
+def run(sim, resolved: res.Resolve, plan, perf, det, conflict_wcs: int, recovery, solver) -> tuple:
     if not resolved.candidates:
         return ()
-    from config import air, experiment
-
     ctx = resolved.ctx
-    al = air.alerter_of(det)
+    al = det.alerter
     dt = float(sim.traj.t[1] - sim.traj.t[0])
-    st = recover.step_s
-    n_early = int(max(0, min(recover.max_steps, np.floor((ctx.t_cpa - ctx.t_alert - dt) / st))))
-    offs = np.concatenate([[0.0], -st * np.arange(1, n_early + 1), st * np.arange(1, recover.max_steps + 1)])
+    st = recovery.step
+    n_early = int(max(0, min(recovery.max_steps, np.floor((ctx.t_cpa - ctx.t_alert - dt) / st))))
+    offs = np.concatenate([[0.0], -st * np.arange(1, n_early + 1), st * np.arange(1, recovery.max_steps + 1)])
     early = list(range(1, n_early + 1))
     late = list(range(n_early + 1, len(offs)))
     out = []
     for c in resolved.candidates:
-        flight, w = res.fly(sim, sc, vehicle, ctx, [c.kind] * len(offs), [c.value_si] * len(offs),
-                            ctx.t_cpa + offs, recover.rejoin_ahead_s, al, ra=res.ra_model(solver))
+        flight, w = res.fly(sim, plan, perf, ctx, [c.kind] * len(offs), [c.value_si] * len(offs),
+                            ctx.t_cpa + offs, recovery.rejoin_ahead, al, ra=solver.ra)
         after = w[1:]
         conflict = (after >= conflict_wcs).any(axis=0)
         visited, k = search(conflict, early, late)
@@ -83,12 +81,9 @@ def run(sim, resolved: res.Resolve, sc, vehicle, det, conflict_wcs: int, recover
     return tuple(out)
 
 
-def offset_flights(sim, resolved: res.Resolve, rec: Recovered, sc, vehicle, det, recover, offsets, solver=None):
+def offset_flights(sim, resolved: res.Resolve, rec: Recovered, plan, perf, det, recovery, offsets, solver):
     """Times and WCS (T', len(offsets)) of one resolution with its return at the CPA + the given offsets."""
-    from config import air, experiment
-
     ctx = resolved.ctx
-    flight, w = res.fly(sim, sc, vehicle, ctx, [rec.kind] * len(offsets), [rec.value_si] * len(offsets),
-                        ctx.t_cpa + np.asarray(offsets, float), recover.rejoin_ahead_s, air.alerter_of(det),
-                        ra=res.ra_model(solver))
+    flight, w = res.fly(sim, plan, perf, ctx, [rec.kind] * len(offsets), [rec.value_si] * len(offsets),
+                        ctx.t_cpa + np.asarray(offsets, float), recovery.rejoin_ahead, det.alerter, ra=solver.ra)
     return flight.t, w

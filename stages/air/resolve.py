@@ -20,7 +20,6 @@ import numpy as np
 
 from models.air import bands, fts, guidance, pointmass, resolution, tcas, wellclear
 from models import units as u
-from config import air, experiment, resolvers
 from stages.air import simulate
 
 
@@ -81,7 +80,7 @@ def _counts(w):
     return tuple(int((w == s).sum()) for s in (1, 2, 3, 4))
 
 
-def context(sim, wcs, sc) -> Context:
+def context(sim, wcs) -> Context:
     own = sim.ownship
     hits = np.flatnonzero(wcs[:, own] > 0)
     if not hits.size:
@@ -124,12 +123,11 @@ class RAControl:
         return out
 
 
-def fly(sim, sc, vehicle, ctx: Context, kind, value, t_return, rejoin_ahead, alerter, k_start=None, ra=None):
+def fly(sim, plan, perf, ctx: Context, kind, value, t_return, rejoin_ahead, alerter, k_start=None, ra=None):
     """Flights and their WCS (T', K) for candidate arrays, from the alert step.
 
     ``ra`` = (table, logic) flies candidates of kind ``ra`` with the closed-loop TCAS II RA."""
-    plane_routes = simulate.routes_of(sc, simulate.plane_of(sc))
-    perf = air.performance_of(vehicle)
+    plane_routes = simulate.routes_of(plan, simulate.plane_of(plan))
     lim = pointmass.Limits(max_bank=perf.max_bank, max_accel=perf.max_accel, max_climb=perf.max_climb,
                            max_descent=perf.max_descent)
     cand = resolution.Candidates(kind=np.asarray(kind), value=np.asarray(value, float),
@@ -146,8 +144,8 @@ def _band_candidates(sim, wcs, ctx, det, solver):
     """(name, kind, direction, start value SI, band step SI) of each existing band resolution."""
     own_i = sim.ownship
     states = sim.traj.stacked()
-    al = air.alerter_of(det)
-    solver_b = bands.BandsSolver(resolvers.bands_params_of(solver))
+    al = det.alerter
+    solver_b = bands.BandsSolver(solver.bands)
     for k in range(ctx.k_alert, len(sim.traj.t)):
         st = states[k]
         others = [j for j in range(st.shape[0]) if j != own_i and np.isfinite(st[j]).all()]
@@ -165,25 +163,14 @@ def _band_candidates(sim, wcs, ctx, det, solver):
     return None, []
 
 
-def _steps(solver):
-    s = solver.step
-    return {"track": s.track_deg * u.DEG, "gs": s.gs_kt * u.KT, "vs": s.vs_fpm * u.FPM, "alt": s.alt_ft * u.FT}
-
-
-def _ranges(b):
-    """Value ranges a stepped resolution stays inside: those of the band parameters ``b``."""
-    return {"gs": (b.min_hs_kt * u.KT, b.max_hs_kt * u.KT), "vs": (b.min_vs_fpm * u.FPM, b.max_vs_fpm * u.FPM),
-            "alt": (b.min_alt_ft * u.FT, b.max_alt_ft * u.FT)}
-
-
-def run(sim, wcs, sc, vehicle, det, solver, bands, conflict_wcs: int, recover) -> Resolve:
-    """Candidates of the solver at the first alert; ``bands`` gives the value ranges (for TCAS: the
-    run's guidance bands), ``conflict_wcs`` the WCS at which a flight still conflicts."""
-    ctx = context(sim, wcs, sc)
+def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resolve:
+    """Candidates of the solver (``models.air.resolution.ResolverParams``) at the first alert, each
+    stepped while its flight still reaches ``conflict_wcs``; ``det`` a ``DetectorParams``."""
+    ctx = context(sim, wcs)
     if ctx is None:
         return Resolve(reason="no alert: the nominal flight keeps well clear")
-    al = air.alerter_of(det)
-    if isinstance(solver, resolvers.TCASConf):
+    al = det.alerter
+    if solver.ra is not None:
         k_res, found = _tcas_candidate(sim, ctx, solver)
         if not found:
             return Resolve(ctx=ctx, reason="no TCAS RA before the CPA")
@@ -194,13 +181,13 @@ def run(sim, wcs, sc, vehicle, det, solver, bands, conflict_wcs: int, recover) -
     # the manoeuvre starts at the step the resolution is taken from
     ctx = Context(k_alert=k_res, t_alert=float(sim.traj.t[k_res]), t_cpa=ctx.t_cpa, t_end=ctx.t_end,
                   intruders=np.array(ctx.intruders[k_res - ctx.k_alert:], order="C"), wp=ctx.wp)
-    step, ranges = _steps(solver), _ranges(bands)
-    n = solver.step.max_steps
-    ra = ra_model(solver)
+    step, ranges = dict(solver.steps), dict(solver.ranges)
+    n = solver.max_steps
+    ra = solver.ra
     out = []
     for name, kind, d, v0 in found:
         if kind == "ra":  # the closed-loop RA is flown as issued (the logic strengthens or reverses it)
-            flight, w = fly(sim, sc, vehicle, ctx, [kind], [v0], [ctx.t_cpa], recover.rejoin_ahead_s, al, ra=ra)
+            flight, w = fly(sim, plan, perf, ctx, [kind], [v0], [ctx.t_cpa], recovery.rejoin_ahead, al, ra=ra)
             after = w[1:, 0]
             conf = bool((after >= conflict_wcs).any())
             out.append(Candidate(name=name, kind=kind, value_si=v0, value=v0 / u.FPM, conflict=conf,
@@ -215,8 +202,8 @@ def run(sim, wcs, sc, vehicle, det, solver, bands, conflict_wcs: int, recover) -
             vals = np.unique(np.clip(vals, lo, hi))
             vals = vals if d > 0 else vals[::-1]
             j = np.arange(len(vals))
-        flight, w = fly(sim, sc, vehicle, ctx, [kind] * len(j), vals, [ctx.t_cpa] * len(j),
-                        recover.rejoin_ahead_s, al)
+        flight, w = fly(sim, plan, perf, ctx, [kind] * len(j), vals, [ctx.t_cpa] * len(j),
+                        recovery.rejoin_ahead, al)
         after = w[1:]
         conflict = (after >= conflict_wcs).any(axis=0)
         free = np.flatnonzero(~conflict)
@@ -228,16 +215,9 @@ def run(sim, wcs, sc, vehicle, det, solver, bands, conflict_wcs: int, recover) -
     return Resolve(ctx=ctx, candidates=tuple(out))
 
 
-def ra_model(solver):
-    """(table, logic) of a TCAS solver, None for the bands solver."""
-    if isinstance(solver, resolvers.TCASConf):
-        return resolvers.tcas_table_of(solver), resolvers.ra_logic_of(solver)
-    return None
-
-
 def _tcas_candidate(sim, ctx, solver):
     """The first RA of the TCAS logic on the nominal encounter, as a vertical-speed resolution."""
-    table, logic = resolvers.tcas_table_of(solver), resolvers.ra_logic_of(solver)
+    table, logic = solver.ra
     states = sim.traj.stacked()
     own_i = sim.ownship
     others = [j for j in range(states.shape[1]) if j != own_i]

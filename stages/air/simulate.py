@@ -10,10 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.air import aircraft, fts, guidance, pointmass
+from models.air import aircraft, fts, guidance
 from models import geo
-from models import units as u
-from config import air, experiment
+from models.air.plan import FlightPlans
 
 
 
@@ -25,33 +24,22 @@ class Simulation:
     ownship: int  # index of the ownship (first aircraft when none is marked)
 
 
-def routes_of(sc: air.ScenarioConf, plane: geo.PlaneProjection) -> guidance.Routes:
-    n = len(sc.aircraft)
-    w = max(len(a.waypoints) for a in sc.aircraft)
-    arr = {k: np.full((n, w), np.nan) for k in ("x", "y", "h", "tas")}
-    for i, ac in enumerate(sc.aircraft):
-        lat = np.array([p.lat_deg for p in ac.waypoints])
-        lon = np.array([p.lon_deg for p in ac.waypoints])
-        x, y = plane.forward(lat, lon)
-        k = len(ac.waypoints)
-        arr["x"][i, :k], arr["y"][i, :k] = x, y
-        arr["h"][i, :k] = [p.alt_ft * u.FT for p in ac.waypoints]
-        arr["tas"][i, :k] = [p.tas_kt * u.KT for p in ac.waypoints]
-    count = np.array([len(a.waypoints) for a in sc.aircraft])
-    return guidance.Routes(count=count, **arr)
+def routes_of(plan: FlightPlans, plane: geo.PlaneProjection) -> guidance.Routes:
+    """The routes on the scenario's plane (x, y m; h m; TAS m/s), NaN-padded."""
+    x, y = np.full(plan.lat_deg.shape, np.nan), np.full(plan.lat_deg.shape, np.nan)
+    for i, k in enumerate(plan.count):
+        x[i, :k], y[i, :k] = plane.forward(plan.lat_deg[i, :k], plan.lon_deg[i, :k])
+    return guidance.Routes(count=np.asarray(plan.count), x=x, y=y, h=np.array(plan.alt), tas=np.array(plan.tas))
 
 
-def plane_of(sc: air.ScenarioConf) -> geo.PlaneProjection:
-    return geo.PlaneProjection(air.box_of(sc))
+def plane_of(plan: FlightPlans) -> geo.PlaneProjection:
+    return geo.PlaneProjection(plan.box)
 
 
-def run(sc: air.ScenarioConf, vehicle: air.VehicleConf) -> Simulation:
-    plane = plane_of(sc)
-    routes = routes_of(sc, plane)
-    perf = air.performance_of(vehicle)
-    t_max = sc.duration_s if sc.duration_s is not None else sc.max_duration_s
-    ids = [a.id for a in sc.aircraft]
-    traj = fts.simulate(ids, routes, [perf] * len(ids), sc.dt_s, t_max)
+def run(plan: FlightPlans, perf: aircraft.Performance) -> Simulation:
+    plane = plane_of(plan)
+    routes = routes_of(plan, plane)
+    ids = list(plan.ids)
+    traj = fts.simulate(ids, routes, [perf] * len(ids), plan.dt, plan.t_max)
     lat, lon = plane.inverse(traj.x, traj.y)
-    owners = [i for i, a in enumerate(sc.aircraft) if a.role == air.Role.ownship]
-    return Simulation(traj=traj, lat=lat, lon=lon, ownship=owners[0] if owners else 0)
+    return Simulation(traj=traj, lat=lat, lon=lon, ownship=plan.ownship)

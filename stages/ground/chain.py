@@ -6,7 +6,7 @@ import logging
 from pathlib import Path
 
 from reports import ground_results, io, tables
-from config import air, experiment
+from config import experiment
 from stages.ground import detect, plot, resolve, score, simulate
 
 log = logging.getLogger("pipeline")

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from reports import io, tables
-from config import air, experiment
+from config import experiment
 from stages.sea import plot, score, simulate
 
 log = logging.getLogger("pipeline")

@@ -1,0 +1,118 @@
+"""The stage cache: keys computed from the import graph, the inputs and the bytes of input files."""
+import json
+import shutil
+import subprocess
+import sys
+
+import joblib
+import pytest
+
+from pipeline import cache
+from tests.conftest import ROOT, SHARED
+from tests.helpers import run_pipeline
+
+AIR_STAGES = ["simulate", "detect", "bands", "resolve", "recover", "score", "plot"]
+PACKAGES = ("models", "config", "formats", "reports", "stages", "pipeline")
+
+
+def test_import_closure_is_transitive_and_sees_lazy_imports():
+    score = cache.import_closure("stages.air.score")
+    assert "models.air.bands_kernels" in score  # score -> recover -> resolve -> models.air.bands -> kernels
+    assert "models.air.maneuvers" in score and "models.geo" in score and "models.air.aircraft" in score
+    sim = cache.import_closure("stages.air.simulate")
+    assert "models.air.bands" not in sim and "models.air.wellclear" not in sim and "config.air" not in sim
+
+
+def _versions(root):
+    code = f"""
+import sys; sys.path.insert(0, {str(root)!r})
+from pipeline import cache
+print(*[cache.code_version('stages.air.' + s) for s in {AIR_STAGES!r}])
+"""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    return dict(zip(AIR_STAGES, out))
+
+
+@pytest.mark.parametrize("module,changed", [
+    ("models/air/bands_kernels.py", {"bands", "resolve", "recover", "score"}),
+    ("models/air/maneuvers.py", {"bands", "resolve", "recover", "score"}),
+    ("models/air/wellclear.py", {"detect", "bands", "resolve", "recover", "score"}),
+    ("models/air/aircraft.py", {"simulate", "detect", "resolve", "recover", "score"}),
+    ("reports/io.py", {"plot"}),
+])
+def test_editing_a_module_changes_exactly_the_stages_that_import_it(tmp_path, module, changed):
+    root = tmp_path / "proj"
+    for pkg in PACKAGES:
+        shutil.copytree(ROOT / pkg, root / pkg, ignore=shutil.ignore_patterns("__pycache__"))
+    before = _versions(root)
+    with open(root / module, "a") as fh:
+        fh.write("\n# an edit\n")
+    after = _versions(root)
+    assert {s for s in AIR_STAGES if before[s] != after[s]} == changed
+
+
+def _imazu_copy(tmp_path):
+    src = SHARED / "oracle" / "maritime" / "imazu" / "imazu_cases_1_11.csv"
+    if not src.is_file():
+        pytest.skip("shared/oracle not present beside the checkout")
+    dst = tmp_path / "imazu.csv"
+    shutil.copy(src, dst)
+    return dst
+
+
+def test_editing_an_input_file_recomputes(tmp_path):
+    from formats import imazu
+
+    path = _imazu_copy(tmp_path)
+    store = cache.Cache(True, str(tmp_path / "c"))
+    first = store.run("load", imazu.load_case, str(path), 1, 25.0, 0.25)
+    store.run("load", imazu.load_case, str(path), 1, 25.0, 0.25)
+    lines = path.read_text().splitlines()
+    hdr = lines[0].split(",")
+    col = hdr.index("speed_kn")
+    for k, ln in enumerate(lines[1:], 1):
+        cells = ln.split(",")
+        cells[col] = str(float(cells[col]) * 2)
+        lines[k] = ",".join(cells)
+    path.write_text("\n".join(lines) + "\n")
+    second = store.run("load", imazu.load_case, str(path), 1, 25.0, 0.25)
+    assert [r.hit for r in store.records] == [False, True, False]
+    assert second[0]["speed_mps"] == pytest.approx(2 * first[0]["speed_mps"])
+
+
+@pytest.mark.parametrize("entry", [b"not a pickle", "other-key"])
+def test_unreadable_or_foreign_entry_is_recomputed_with_a_warning(tmp_path, caplog, entry):
+    from formats import imazu
+
+    path = _imazu_copy(tmp_path)
+    store = cache.Cache(True, str(tmp_path / "c"))
+    good = store.run("load", imazu.load_case, str(path), 2, 25.0, 0.25)
+    (pkl,) = (tmp_path / "c" / "load").glob("*.pkl")
+    if isinstance(entry, bytes):
+        pkl.write_bytes(entry)
+    else:
+        joblib.dump({"key": entry, "result": "something else"}, pkl)
+    with caplog.at_level("WARNING", logger="pipeline"):
+        again = store.run("load", imazu.load_case, str(path), 2, 25.0, 0.25)
+    assert again == good and not store.records[-1].hit
+    assert len([r for r in caplog.records if r.levelname == "WARNING"]) == 1
+    assert store.run("load", imazu.load_case, str(path), 2, 25.0, 0.25) == good and store.records[-1].hit
+
+
+def _log(run_dir):
+    return {s["stage"]: s["cache"] for s in json.loads((run_dir / "run_log.json").read_text())["stages"]}
+
+
+def test_cost_sweep_recomputes_only_the_score(tmp_path_factory, monkeypatch):
+    shared = tmp_path_factory.mktemp("shared_cache")
+    monkeypatch.setenv("PIPELINE_CACHE_DIR", str(shared))
+    a, _ = run_pipeline(tmp_path_factory, "w1", "solver=daidalus_bands", "cost.w_rank=0.1", keep_cache=True)
+    b, mb = run_pipeline(tmp_path_factory, "w2", "solver=daidalus_bands", "cost.w_rank=0.2", keep_cache=True)
+    log = _log(b)
+    for stage in ("simulate", "detect", "bands", "resolve", "recover"):
+        assert log[stage] == "hit", (stage, log)
+    assert log["score"] == "computed"
+    assert [s["stage"] for s in mb["stages"]] == ["simulate", "detect", "bands", "resolve", "recover", "score",
+                                                   "recover:offsets", "plot"]
+    c, _ = run_pipeline(tmp_path_factory, "w3", "solver=daidalus_bands", "cost.w_rank=0.2", keep_cache=True)
+    assert set(_log(c).values()) == {"hit"}  # figures included
