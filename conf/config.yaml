@@ -27,9 +27,9 @@ plot:
 
 hydra:
   run:
-    dir: outputs/runs/${scenario.name}/${now:%Y-%m-%d_%H-%M-%S}
+    dir: outputs/runs/${scenario.name}/${now:%Y-%m-%d_%H-%M-%S-%f}_${pid:}   # unique per process
   sweep:
-    dir: outputs/multirun/${now:%Y-%m-%d_%H-%M-%S}
+    dir: outputs/multirun/${now:%Y-%m-%d_%H-%M-%S-%f}
     subdir: ${hydra.job.num}_${scenario.name}
   job:
     chdir: false

@@ -200,6 +200,33 @@ def validate_scenario(sc: ScenarioConf, prefix="scenario"):
         _check(bool(np.all(moves > 0)), f"{p}.waypoints", "repeated position", "consecutive waypoints at different positions")
 
 
+MAX_DT_S = 5.0  # s: the 1 s DAA steps and bank-limited turns of the thesis' FTS; coarser steps skip losses
+
+
+def validate_envelope(sc: ScenarioConf, v: VehicleConf, bands_time_s=None):
+    """Physical plausibility of the scenario for its vehicle: the time step against the dynamics,
+    waypoints inside the projection box, below the ceiling and at airspeeds the vehicle can fly."""
+    _check(sc.dt_s <= MAX_DT_S, "scenario.dt_s", sc.dt_s,
+           f"a step of at most {MAX_DT_S:g} s (DAA alerting and the turn dynamics are resolved per step)")
+    b = sc.projection
+    perf = performance_of(v)
+    for i, ac in enumerate(sc.aircraft):
+        for j, wp in enumerate(ac.waypoints):
+            q = f"scenario.aircraft[{i}].waypoints[{j}]"
+            _check(b.lat_min_deg <= wp.lat_deg <= b.lat_max_deg and b.lon_min_deg <= wp.lon_deg <= b.lon_max_deg,
+                   q, (wp.lat_deg, wp.lon_deg), f"a position inside scenario.projection ({b.lat_min_deg}..{b.lat_max_deg} N, "
+                   f"{b.lon_min_deg}..{b.lon_max_deg} E)")
+            _check(wp.alt_ft * u.FT <= perf.ceiling + 1e-6, f"{q}.alt_ft", wp.alt_ft,
+                   f"at most the {v.name} ceiling ({perf.ceiling / u.FT:.0f} ft)")
+            vmin, vmax = (float(x) for x in perf.speed_limits(max(wp.alt_ft, 0.0) * u.FT))
+            _check(0.5 * vmin <= wp.tas_kt * u.KT <= 1.2 * vmax, f"{q}.tas_kt", wp.tas_kt,
+                   f"a true airspeed the {v.name} can fly at {wp.alt_ft:g} ft ({0.5 * vmin / u.KT:.0f}-"
+                   f"{1.2 * vmax / u.KT:.0f} kt: half the minimum to 1.2 x the maximum)")
+    if bands_time_s is not None:
+        end = sc.duration_s if sc.duration_s is not None else sc.max_duration_s
+        _check(0 <= bands_time_s <= end, "plot.bands_time_s", bands_time_s, f"a time in [0, {end:g}] s of the run")
+
+
 def validate_vehicle(v: VehicleConf, prefix="vehicle"):
     types = available_types()
     _check(v.openap_type.lower() in types, f"{prefix}.openap_type", v.openap_type,

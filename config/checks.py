@@ -20,3 +20,93 @@ def non_negative(path, value):
 def optional_positive(path, value):
     if value is not None:
         positive(path, value)
+
+
+def finite_everywhere(obj, path: str, allow_inf=("alt_max_ft",)):
+    """Every float of a config object (dataclasses, lists) is finite -- NaN never passes a range
+    check into a verdict; ``+inf`` only where a field means 'no upper bound' (``allow_inf``)."""
+    import dataclasses
+    import math
+
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        for f in dataclasses.fields(obj):
+            finite_everywhere(getattr(obj, f.name), f"{path}.{f.name}" if path else f.name, allow_inf)
+    elif isinstance(obj, (list, tuple)):
+        for k, item in enumerate(obj):
+            finite_everywhere(item, f"{path}[{k}]", allow_inf)
+    elif isinstance(obj, dict):
+        for k, item in obj.items():
+            finite_everywhere(item, f"{path}.{k}", allow_inf)
+    elif isinstance(obj, float) and not math.isfinite(obj):
+        if not (obj == math.inf and path.rsplit(".", 1)[-1] in allow_inf):
+            raise ConfigError(f"{path}: got {obj!r}; expected a finite number")
+
+
+def seeds_non_negative(obj, path: str):
+    """Every integer field named ``seed`` / ``*_seed`` is >= 0 (numpy seeds must be)."""
+    import dataclasses
+
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        for f in dataclasses.fields(obj):
+            value, where = getattr(obj, f.name), f"{path}.{f.name}" if path else f.name
+            if (f.name == "seed" or f.name.endswith("_seed")) and isinstance(value, int):
+                expect(value >= 0, where, value, "a seed >= 0")
+            else:
+                seeds_non_negative(value, where)
+
+
+def count(path, value, low=0):
+    expect(isinstance(value, int) and value >= low, path, value, f"a whole number >= {low}")
+
+
+def types_match(obj, path: str):
+    """Every field holds a value of its declared type (numbers, strings, booleans, lists of them):
+    OmegaConf leaves a few through -- a list inside a ``List[float]`` -- that the range checks
+    would then trip over."""
+    import dataclasses
+    import enum
+    import typing
+
+    if not (dataclasses.is_dataclass(obj) and not isinstance(obj, type)):
+        return
+    hints = typing.get_type_hints(type(obj))
+    for f in dataclasses.fields(obj):
+        value, where = getattr(obj, f.name), f"{path}.{f.name}" if path else f.name
+        _match(value, hints[f.name], where)
+
+
+def _match(value, hint, where):
+    import dataclasses
+    import enum
+    import typing
+
+    origin, args = typing.get_origin(hint), [a for a in typing.get_args(hint) if a is not type(None)]
+    if origin is typing.Union:
+        if value is None:
+            return
+        hint, origin, args = args[0], typing.get_origin(args[0]), list(typing.get_args(args[0]))
+    if hint is typing.Any:
+        return
+    if origin in (list, tuple):
+        expect(isinstance(value, (list, tuple)), where, value, "a list")
+        for k, item in enumerate(value):
+            if args:
+                _match(item, args[0], f"{where}[{k}]")
+        return
+    if origin is dict:
+        expect(isinstance(value, dict), where, value, "a mapping")
+        return
+    if dataclasses.is_dataclass(hint):
+        expect(dataclasses.is_dataclass(value), where, value, f"a mapping of {hint.__name__} values")
+        types_match(value, where)
+        return
+    if hint is float:
+        expect(isinstance(value, (int, float)) and not isinstance(value, bool), where, value, "a number")
+    elif hint is int:
+        expect(isinstance(value, int) and not isinstance(value, bool), where, value, "a whole number")
+    elif hint is bool:
+        expect(isinstance(value, bool), where, value, "true or false")
+    elif hint is str:
+        expect(isinstance(value, str), where, value, "a string")
+    elif isinstance(hint, type) and issubclass(hint, enum.Enum):
+        expect(isinstance(value, hint), where, value, "one of " + ", ".join(m.value for m in hint))

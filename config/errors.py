@@ -7,9 +7,12 @@ traceback.
 
 
 class UserError(Exception):
-    """An error in the user's input; its message is printed as one line."""
+    """An error in the user's input; its message is one line (whitespace runs folded)."""
 
     exit_code = 2
+
+    def __init__(self, message="", *args):
+        super().__init__(" ".join(str(message).split()), *args)
 
 
 class ConfigError(UserError):
@@ -22,3 +25,17 @@ class InputError(UserError):
 
 def one_line(message: str) -> str:
     return " ".join(str(message).split())
+
+
+class ResultError(UserError):
+    """A computation gave a non-finite or implausible value: reported, never turned into a verdict."""
+
+
+def require_finite(path: str, values) -> None:
+    """Raise ResultError unless every value is finite (a NaN distance is never 'no collision')."""
+    import numpy as np
+
+    arr = np.asarray(values, dtype=float)
+    if not np.isfinite(arr).all():
+        raise ResultError(f"{path}: got a non-finite value ({arr[~np.isfinite(arr)][:3].tolist()}); expected finite "
+                          "numbers -- the inputs reached the computation unchecked")

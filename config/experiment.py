@@ -14,8 +14,9 @@ from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
 from config.air import DetectorConf, DetectorKind, ScenarioConf, VehicleConf
-from config.air import validate_detector, validate_scenario, validate_vehicle
+from config.air import validate_detector, validate_envelope, validate_scenario, validate_vehicle
 from config.checks import expect as _check
+from config.checks import finite_everywhere, seeds_non_negative, types_match
 from config.errors import ConfigError
 
 
@@ -62,6 +63,12 @@ def register() -> None:
     from config import ground as g
     from config import sea as sea
 
+    import os
+
+    from omegaconf import OmegaConf
+
+    if not OmegaConf.has_resolver("pid"):  # run dirs: ${now:...}_${pid:} is unique per process
+        OmegaConf.register_new_resolver("pid", os.getpid)
     cs = ConfigStore.instance()
     cs.store(name="base_config", node=Config)
     for group, name, node in (
@@ -102,6 +109,7 @@ def _merge(cls, source, name: str, kind: str):
     from omegaconf import OmegaConf
     from omegaconf.errors import OmegaConfBaseException
 
+    _check(isinstance(source, dict), name, source, f"a mapping of {cls.__name__} values (a {name} config group)")
     check_keys(source, cls, name, kind)
     try:
         return OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), source))
@@ -111,6 +119,8 @@ def _merge(cls, source, name: str, kind: str):
         if "missing mandatory value" in msg.lower():
             msg = "missing value (every value lives in the group's YAML; none is defaulted in code)"
         raise ConfigError(f"{name}.{key}: {msg}" if key else f"{name}: {msg}") from None
+    except (ValueError, TypeError) as exc:
+        raise ConfigError(f"{name}: {' '.join(str(exc).split())[:160]}") from None
 
 
 def build(cfg) -> Config:
@@ -133,7 +143,7 @@ def build(cfg) -> Config:
     _check(isinstance(scen, dict), "scenario", scen, "a scenario config group (scenario=NAME)")
     kind = scen.get("kind", "air")
     table = kinds()
-    _check(kind in table, "scenario.kind", kind, "one of " + ", ".join(table))
+    _check(isinstance(kind, str) and kind in table, "scenario.kind", kind, "one of " + ", ".join(table))
     groups = {}
     for name in GROUPS:
         value = raw.get(name)
@@ -145,19 +155,30 @@ def build(cfg) -> Config:
         if cls is AIR_SOLVERS:
             if value is None:
                 continue
-            _check(isinstance(value, dict) and value.get("kind") in AIR_SOLVERS, "solver.kind",
+            _check(isinstance(value, dict) and isinstance(value.get("kind"), str) and value["kind"] in AIR_SOLVERS,
+                   "solver.kind",
                    value.get("kind") if isinstance(value, dict) else value,
                    "one of " + ", ".join(AIR_SOLVERS) + " for the 'air' scenario kind")
             cls = getattr(resolvers, AIR_SOLVERS[value["kind"]])
         if value is None:
-            if name in ("bands", "tcas") and CARRIED.get((raw.get("solver") or {}).get("kind")) == name:
+            solver = raw.get("solver")
+            carried = CARRIED.get(solver.get("kind")) if isinstance(solver, dict) and isinstance(
+                solver.get("kind"), str) else None
+            if name in ("bands", "tcas") and carried == name:
                 continue  # carried by the solver
             raise ConfigError(f"{name}: missing; the '{kind}' scenario kind needs a {name} config group")
         groups[name] = _merge(cls, value, name, kind)
     check_keys({k: v for k, v in raw.items() if k in ("cache", "plot", "seed")}, Config, "", kind)
-    base = Config(seed=int(raw["seed"]), cache=_merge(CacheConf, raw["cache"], "cache", kind),
+    seed = raw.get("seed")
+    _check(type(seed) is int and seed >= 0, "seed", seed, "a whole-number seed >= 0")
+    base = Config(seed=seed, cache=_merge(CacheConf, raw["cache"], "cache", kind),
                   plot=_merge(PlotConf, raw["plot"], "plot", kind),
                   **{g: groups.get(g) for g in GROUPS})
+    for g in GROUPS:
+        types_match(getattr(base, g), g)
+    finite_everywhere(base, "")
+    seeds_non_negative(base, "")
+    _check(10 <= base.plot.dpi <= 1200, "plot.dpi", base.plot.dpi, "a resolution in [10, 1200] dots per inch")
     return validate(base)
 
 
@@ -186,6 +207,7 @@ def validate(cfg: Config) -> Config:
     if isinstance(cfg.scenario, ScenarioConf):
         validate_scenario(cfg.scenario)
         validate_vehicle(cfg.vehicle)
+        validate_envelope(cfg.scenario, cfg.vehicle, cfg.plot.bands_time_s)
         validate_detector(cfg.detector)
         if cfg.solver is not None:
             _check(cfg.detector.kind == DetectorKind.dwc, "solver", cfg.solver.name,

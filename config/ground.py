@@ -146,11 +146,34 @@ def weight_class_of(v: UAVConf) -> WeightClassConf:
                       "(the heaviest weight class)")
 
 
+def _crs_check(path, crs):
+    from pyproj import CRS
+    from pyproj.exceptions import CRSError
+
+    try:
+        c = CRS.from_user_input(crs)
+    except CRSError:
+        raise ConfigError(f"{path}: got {crs!r}; expected a coordinate reference system pyproj knows "
+                          "(a projected one in metres, e.g. EPSG:5179)") from None
+    if not c.is_projected:
+        raise ConfigError(f"{path}: got {crs!r}; expected a projected CRS in metres (e.g. EPSG:5179)")
+
+
 def validate(cfg) -> None:
     sc: GroundScenarioConf = cfg.scenario
     v: UAVConf = cfg.vehicle
     r: RiskRouteConf = cfg.solver
     _positive("scenario.cell_m", sc.cell_m)
+    _crs_check("scenario.crs", sc.crs)
+    if not 1900 <= sc.census_year <= 2100:
+        raise ConfigError(f"scenario.census_year: got {sc.census_year!r}; expected a census year such as 2020")
+    if (sc.start.lat_deg, sc.start.lon_deg) == (sc.goal.lat_deg, sc.goal.lon_deg):
+        raise ConfigError(f"scenario.goal: got the start position {(sc.goal.lat_deg, sc.goal.lon_deg)}; "
+                          "expected a goal away from the start")
+    if sc.monte_carlo.kernel_half_width_m is not None:
+        _positive("scenario.monte_carlo.kernel_half_width_m", sc.monte_carlo.kernel_half_width_m)
+    if sc.traffic.arterials < 0:
+        raise ConfigError(f"scenario.traffic.arterials: got {sc.traffic.arterials!r}; expected a count >= 0")
     for name in ("start", "goal"):
         p = getattr(sc, name)
         if not -90 <= p.lat_deg <= 90:

@@ -147,6 +147,8 @@ def validate(cfg) -> None:
     sc, v, s, d = cfg.scenario, cfg.vehicle, cfg.solver, cfg.detector
     _pos("scenario.duration_s", sc.duration_s)
     if sc.file is None:
+        if sc.own is None:
+            raise ConfigError("scenario.own: missing; expected the own ship, or an Imazu scenario.file")
         if not sc.own.waypoints:
             raise ConfigError("scenario.own.waypoints: empty; expected at least one global waypoint")
         if not sc.targets:
@@ -170,6 +172,29 @@ def validate(cfg) -> None:
         raise ConfigError(f"vehicle.tau_u_min_n: got {v.tau_u_min_n!r}; expected less than tau_u_max_n")
     if s.horizon < 2:
         raise ConfigError(f"solver.horizon: got {s.horizon!r}; expected at least 2 steps")
+    if s.max_iter < 1:
+        raise ConfigError(f"solver.max_iter: got {s.max_iter!r}; expected at least 1 IPOPT iteration")
+    _pos("solver.tol", s.tol)
+    _nonneg("solver.slack_weight", s.slack_weight)
+    _pos("solver.cost_scale", s.cost_scale)
+    for name in ("clutter_density", "accel_sd_mps2", "q_factor"):
+        _nonneg(f"detector.{name}", getattr(d, name))
+    _pos("detector.gate_gamma", d.gate_gamma)
+    val = d.validation
+    if val.runs < 1:
+        raise ConfigError(f"detector.validation.runs: got {val.runs!r}; expected at least 1 run")
+    if val.steps < 1:
+        raise ConfigError(f"detector.validation.steps: got {val.steps!r}; expected at least 1 step")
+    for name in ("clutter_density", "accel_sd_mps2", "q_factor", "clutter_half_width_m"):
+        _nonneg(f"detector.validation.{name}", getattr(val, name))
+    for name in ("ts_s", "r_sd_m", "p0", "gate_gamma"):
+        _pos(f"detector.validation.{name}", getattr(val, name))
+    for name in ("p_detect", "p_gate"):
+        pv = getattr(val, name)
+        if not 0 < pv <= 1:
+            raise ConfigError(f"detector.validation.{name}: got {pv!r}; expected a probability in (0, 1]")
+    if len(val.x0) != 4:
+        raise ConfigError(f"detector.validation.x0: got {list(val.x0)}; expected 4 values (x, y, vx, vy)")
     for name in ("ts_s", "d_cpa_m", "t_cpa_s", "d_th_m", "tangent_reached_m", "goal_reached_m", "ipopt_mu_init",
                  "ipopt_warm_start_push"):
         _pos(f"solver.{name}", getattr(s, name))

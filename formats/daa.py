@@ -32,6 +32,12 @@ _UNIT = {
     "s": 1.0, "none": 1.0, "unitless": 1.0, "": 1.0,
 }
 
+# what each column measures, and the units that measure it
+_ANGLE, _LENGTH, _SPEED, _TIME, _COUNT = ("deg", "rad"), ("ft", "m", "nmi", "nm", "km"), \
+    ("knot", "kts", "kt", "m/s", "fpm", "ft/min"), ("s",), ("none", "unitless", "")
+_KIND = {"lat": _ANGLE, "lon": _ANGLE, "trk": _ANGLE, "alt": _LENGTH, "sx": _LENGTH, "sy": _LENGTH, "sz": _LENGTH,
+         "gs": _SPEED, "vs": _SPEED, "vx": _SPEED, "vy": _SPEED, "vz": _SPEED, "time": _TIME, "alerter": _COUNT}
+
 PAIRS_COLUMNS = (
     "encounter_id", "own_x_nmi", "own_y_nmi", "own_alt_ft", "own_trk_deg", "own_gs_kt", "own_vs_fpm",
     "intr_x_nmi", "intr_y_nmi", "intr_alt_ft", "intr_trk_deg", "intr_gs_kt", "intr_vs_fpm",
@@ -75,6 +81,16 @@ def read_pairs_csv(path: Path) -> Encounters:
         r, c = np.argwhere(bad.values | num.isna().values)[0]
         raise InputError(f"{path}: row {r + 2} column {num.columns[c]}: expected a number")
     num = num.astype(float)
+    inf = ~np.isfinite(num.to_numpy())
+    if inf.any():
+        r, c = np.argwhere(inf)[0]
+        raise InputError(f"{path}: row {r + 2} column {num.columns[c]}: got {num.iat[r, c]}; expected a finite number")
+    for prefix in ("own", "intr"):
+        gs = num[f"{prefix}_gs_kt"]
+        if ((gs < 0) | (gs > 2000)).any():
+            r = int(np.flatnonzero(((gs < 0) | (gs > 2000)).to_numpy())[0])
+            raise InputError(f"{path}: row {r + 2} column {prefix}_gs_kt: got {gs.iat[r]}; expected a ground speed "
+                             "in [0, 2000] kt")
 
     def state(prefix):
         vx, vy, vz = _velocity_from_track(num[f"{prefix}_trk_deg"], num[f"{prefix}_gs_kt"] * u.KT,
@@ -83,7 +99,8 @@ def read_pairs_csv(path: Path) -> Encounters:
                                 num[f"{prefix}_alt_ft"] * u.FT, vx, vy, vz])
 
     n = len(df)
-    alerter = df["intr_alerter"].astype(int).to_numpy() if "intr_alerter" in df else np.ones(n, int)
+    alerter = _alerter_column(path, pd.to_numeric(df["intr_alerter"], errors="coerce").to_numpy(float), 2) \
+        if "intr_alerter" in df else np.ones(n, int)
     return Encounters(
         case_id=df["encounter_id"].astype(str).to_numpy(),
         time=np.zeros(n),
@@ -93,6 +110,15 @@ def read_pairs_csv(path: Path) -> Encounters:
         own=state("own"),
         intr=state("intr"),
     )
+
+
+def _alerter_column(path, vals, first_line: int) -> np.ndarray:
+    """Alerter indices: whole numbers >= 1 (1-based), never truncated."""
+    ok = np.isfinite(vals) & (vals >= 1) & (vals == np.round(vals))
+    if not ok.all():
+        r = int(np.flatnonzero(~ok)[0])
+        raise InputError(f"{path}: line {r + first_line} alerter: got {vals[r]}; expected a whole alerter index >= 1")
+    return vals.astype(int)
 
 
 def _split(line: str) -> list[str]:
@@ -128,13 +154,27 @@ def read_daa(path: Path) -> Encounters:
         unit = units[j]
         if unit not in _UNIT:
             raise InputError(f"{path}: column '{name}' has unknown unit [{unit}]")
+        if name in _KIND and unit not in _KIND[name]:
+            raise InputError(f"{path}: column '{name}' has unit [{unit}]; expected one of "
+                             f"{', '.join('[' + k + ']' for k in _KIND[name] if k)} for what it measures")
         try:
             vals = np.array([float(r[j]) for r in rows])
         except ValueError:
             raise InputError(f"{path}: column '{name}' holds a non-number") from None
+        bad = ~np.isfinite(vals)
+        if bad.any():
+            k = int(np.flatnonzero(bad)[0])
+            raise InputError(f"{path}: data line {k + 3} column '{name}': got {rows[k][j]}; expected a finite number")
         if unit == "rad" and name in ("lat", "lon", "trk"):
-            return np.degrees(vals)
-        return vals * _UNIT[unit]
+            vals = np.degrees(vals)
+        else:
+            vals = vals * _UNIT[unit]
+        limit = {"lat": 90.0, "lon": 180.0}.get(name)
+        if limit is not None and (np.abs(vals) > limit).any():
+            k = int(np.flatnonzero(np.abs(vals) > limit)[0])
+            raise InputError(f"{path}: data line {k + 3} column '{name}': got {rows[k][j]}; expected a "
+                             f"{'latitude' if name == 'lat' else 'longitude'} in [-{limit:g}, {limit:g}] deg")
+        return vals
 
     ident = np.array([r[col["name"]] for r in rows])
     t = num("time")
@@ -145,7 +185,7 @@ def read_daa(path: Path) -> Encounters:
     else:
         vx, vy, vs = (num(c) for c in vel_cols)
         trk, gs = track_and_speed(vx, vy)
-    alerter = num("alerter").astype(int) if "alerter" in col else np.ones(len(rows), int)
+    alerter = _alerter_column(path, num("alerter"), 3) if "alerter" in col else np.ones(len(rows), int)
 
     # time blocks: consecutive rows with the same time; the first is the ownship
     starts = np.flatnonzero(np.r_[True, t[1:] != t[:-1]])

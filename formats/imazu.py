@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from config.errors import InputError
@@ -40,12 +41,18 @@ def load_case(path, case: int, scale_m_per_nm: float, speed_mps_per_kn: float):
     if rows.empty:
         raise InputError(f"scenario.case: got {case}; {p.name} holds cases {sorted(df['case'].unique().tolist())}")
     num = rows[list(COLUMNS[2:])].apply(pd.to_numeric, errors="coerce")
-    if num.isna().values.any():
-        raise InputError(f"scenario.file: case {case} has a non-numeric position, heading or speed")
+    if not np.isfinite(num.to_numpy(float)).all():
+        raise InputError(f"scenario.file: case {case} has a non-numeric or non-finite position, heading or speed")
+    if (num.speed_kn < 0).any() or (num.speed_kn > 60).any():
+        raise InputError(f"scenario.file: case {case} has a speed outside [0, 60] kn "
+                         f"({num.speed_kn.tolist()})")
     own = rows[rows.ship == "OS"]
     if len(own) != 1:
         raise InputError(f"scenario.file: case {case} needs exactly one OS row")
     o = num.loc[own.index[0]]
+    if float(o.x_north_nm) == 0.0 and float(o.y_east_nm) == 0.0:
+        raise InputError(f"scenario.file: case {case} puts the own ship at the origin; expected it away from the "
+                         "encounter point (its goal is the start mirrored through the origin)")
 
     def ship(r, ident):
         return {"id": ident, "x_m": float(r.x_north_nm) * scale_m_per_nm, "y_m": float(r.y_east_nm) * scale_m_per_nm,

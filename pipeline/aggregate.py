@@ -32,38 +32,63 @@ def _overrides(run: Path) -> dict:
     return out
 
 
+def _error_of(run: Path) -> str:
+    if (run / "error.txt").is_file():
+        return (run / "error.txt").read_text().strip()
+    err = "no manifest (run failed or unfinished)"
+    log = next(run.glob("*.log"), None)
+    if log is not None:
+        lines = [ln for ln in log.read_text().splitlines() if "error" in ln.lower()]
+        err = lines[-1] if lines else err
+    return err
+
+
+def _runs(sweep: Path) -> list[Path]:
+    return sorted((p for p in sweep.iterdir() if p.is_dir() and not p.name.startswith(".")),
+                  key=lambda p: (len(p.name.split("_")[0]), p.name))
+
+
+def status(sweep: Path) -> Path:
+    """``SWEEP_DIR/sweep_summary.csv``: one row per job -- run, overrides, ok or failed, the error."""
+    rows = []
+    for run in _runs(Path(sweep)):
+        ok = (run / "manifest.json").is_file()
+        rows.append({"run": run.name, **_overrides(run), "status": "ok" if ok else "failed",
+                     "error": "" if ok else _error_of(run)})
+    return io.write_csv(Path(sweep) / "sweep_summary.csv", pd.DataFrame(rows))
+
+
 def aggregate(sweep: Path, table: str, out_name: str | None = None) -> Path:
     sweep = Path(sweep)
     frames = []
-    for run in sorted(p for p in sweep.iterdir() if p.is_dir() and not p.name.startswith(".")):
+    for run in _runs(sweep):
         f = run / table
         extra = {"run": run.name, **_overrides(run)}
         if (run / "manifest.json").is_file() and f.is_file():
             frames.append(pd.read_csv(f).assign(**extra))
         else:
-            err = "no manifest (run failed or unfinished)"
-            if (run / "error.txt").is_file():
-                err = (run / "error.txt").read_text().strip()
-            else:
-                log = next(run.glob("*.log"), None)
-                if log is not None:
-                    lines = [ln for ln in log.read_text().splitlines() if "error" in ln.lower()]
-                    err = lines[-1] if lines else err
-            frames.append(pd.DataFrame([{**extra, "error": err}]))
+            frames.append(pd.DataFrame([{**extra, "error": _error_of(run)}]))
     if not frames:
         raise SystemExit(f"error: {sweep}: no run dirs found")
     out = sweep / (out_name or Path(table).name)
     return io.write_csv(out, pd.concat(frames, ignore_index=True))
 
 
+FAILED_JOBS = 0  # set by SweepSummary at the end of a multirun: the process exits non-zero when > 0
+
+
 class SweepSummary(Callback):
-    """Hydra callback: check every job's config before the sweep starts (a bad value stops it
-    with one line), and aggregate the sweep's tables when it ends."""
+    """Hydra callback.  Without ``table`` (``sweep_check`` in conf/config.yaml): check every job's
+    config before the sweep starts (a bad value stops it with one line) and, at the end, write
+    ``sweep_summary.csv`` (one row per job, a failed one with its error) and make the process exit
+    non-zero when a job failed.  With ``table``: collect that result table of every job."""
 
     def __init__(self, table: str | None = None, out: str | None = None):
         self.table, self.out = table, out
 
     def on_multirun_start(self, config, **kwargs) -> None:
+        if self.table:  # the table collector of an experiment; the config's sweep_check validates
+            return
         from hydra import compose
         from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
         from hydra.core.override_parser.overrides_parser import OverridesParser
@@ -86,9 +111,19 @@ class SweepSummary(Callback):
                     app.fail(UserError(f"{app.describe(exc)} (sweep job {' '.join(job)})"))
 
     def on_multirun_end(self, config, **kwargs) -> None:
+        global FAILED_JOBS
         sweep = Path(config.hydra.sweep.dir)
-        if self.table and sweep.is_dir():
+        if not sweep.is_dir():
+            return
+        if self.table:
             print(f"summary: {aggregate(sweep, self.table, self.out)}")
+            return
+        frame = pd.read_csv(status(sweep))
+        failed = int((frame.status == "failed").sum())
+        print(f"sweep: {len(frame) - failed} of {len(frame)} jobs ok; {sweep / 'sweep_summary.csv'}")
+        if failed:
+            FAILED_JOBS += failed
+            sys.stderr.write(f"error: {failed} of {len(frame)} sweep jobs failed (see {sweep / 'sweep_summary.csv'})\n")
 
 
 def main(argv=None) -> int:

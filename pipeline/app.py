@@ -16,6 +16,7 @@ from pathlib import Path
 from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
+from pipeline import cache
 from pipeline import run as pipeline_run
 from config import experiment
 from config.errors import UserError, one_line
@@ -44,19 +45,82 @@ def _multirun() -> bool:
     return HydraConfig.get().mode == RunMode.MULTIRUN
 
 
+class RunDirLock:
+    """``RUN_DIR/.run.lock`` holding the writer's pid: a second run aimed at a dir that a live
+    process is writing refuses (one line, exit 2) instead of mixing its files in."""
+
+    def __init__(self, run_dir: Path):
+        self.path = run_dir / ".run.lock"
+
+    def __enter__(self):
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        for _ in range(2):
+            try:
+                fd = os.open(self.path, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
+            except FileExistsError:
+                try:
+                    pid = int(self.path.read_text().strip() or 0)
+                except (OSError, ValueError):
+                    pid = 0
+                if pid and _alive(pid):
+                    raise UserError(f"hydra.run.dir: {self.path.parent} is being written by process {pid}; "
+                                    "expected a run dir no other run is using") from None
+                self.path.unlink(missing_ok=True)  # left by a killed run
+                continue
+            os.write(fd, str(os.getpid()).encode())
+            os.close(fd)
+            return self
+        raise UserError(f"hydra.run.dir: cannot lock {self.path.parent}; expected a run dir no other run is using")
+
+    def __exit__(self, *exc):
+        self.path.unlink(missing_ok=True)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
 def execute(cfg: DictConfig) -> str:
     run_dir = _run_dir()
     try:
-        obj = to_schema(cfg)
-        manifest = pipeline_run.run(obj, run_dir)
+        with RunDirLock(run_dir):
+            return _execute(cfg, run_dir)
     except UserError as exc:
-        if _multirun():  # one failed job of a sweep: a row with its error, the sweep goes on
-            sys.stderr.write(f"error: {one_line(str(exc))}\n")
-            run_dir.mkdir(parents=True, exist_ok=True)
-            (run_dir / "error.txt").write_text(one_line(str(exc)) + "\n")
-            return str(run_dir)
+        if _multirun():
+            return _failed_job(run_dir, exc)
         _discard(run_dir)
         fail(exc)
+    except Exception as exc:  # a bug: in a sweep a row with its error, else the traceback
+        if _multirun():
+            import traceback
+
+            (run_dir / "traceback.txt").write_text(traceback.format_exc())
+            return _failed_job(run_dir, exc)
+        raise
+
+
+def _failed_job(run_dir: Path, exc: BaseException) -> str:
+    """One failed job of a sweep: ``error.txt`` for the summary, the sweep goes on."""
+    text = one_line(str(exc)) if isinstance(exc, UserError) else f"{type(exc).__name__}: {one_line(str(exc))}"
+    sys.stderr.write(f"error: {text}\n")
+    run_dir.mkdir(parents=True, exist_ok=True)
+    (run_dir / "error.txt").write_text(text + "\n")
+    return str(run_dir)
+
+
+def _execute(cfg: DictConfig, run_dir: Path) -> str:
+    obj = to_schema(cfg)
+    if obj.cache.enabled:
+        from reports.io import writable_dir
+
+        writable_dir(cache.cache_dir(obj.cache.dir), "cache dir (PIPELINE_CACHE_DIR or cache.dir)")
+    manifest = pipeline_run.run(obj, run_dir)
     print(f"results: {run_dir / 'results'}")
     print(f"tables:  {run_dir / 'tables'}")
     print(f"figures: {run_dir / 'figures'}")
@@ -126,6 +190,10 @@ def main(hydra_main) -> None:
 
     try:
         hydra_main()
+        from pipeline import aggregate
+
+        if aggregate.FAILED_JOBS:
+            sys.exit(1)
     except UserError as exc:
         fail(exc)
     except (HydraException, OmegaConfBaseException) as exc:

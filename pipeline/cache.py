@@ -6,9 +6,9 @@ The key of one stage call is the SHA-256 of
 * a *code fingerprint*: the source of the stage's module and of every project
   module it imports, transitively, found by parsing the import statements
   (:func:`import_closure`) -- nobody maintains a dependency list;
-* the call's inputs (:func:`joblib.hash` after a pickle round trip, so an array
-  handed on from a computed stage and the same array loaded from the cache give
-  one key);
+* the call's inputs, hashed by value (:func:`value_hash`: every leaf on its own, so an
+  object handed on from a computed stage and the same object loaded from the cache give
+  one key whatever their memory layout or shared references);
 * the SHA-256 of the bytes of every existing file named by a string or path
   anywhere in those inputs (an Imazu CSV, a GeoTIFF), so editing an input file
   recomputes the stages that read it.
@@ -29,7 +29,6 @@ import hashlib
 import importlib.util
 import logging
 import os
-import pickle
 import re
 import tempfile
 import time
@@ -38,6 +37,7 @@ from functools import lru_cache
 from pathlib import Path
 
 import joblib
+import numpy as np
 
 log = logging.getLogger("pipeline")
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
@@ -163,6 +163,46 @@ def input_files(obj, _depth=0) -> dict[str, str]:
 
 
 # --------------------------------------------------------------------------
+# inputs by value
+
+
+def value_hash(obj, h) -> None:
+    """Feed ``obj`` into the hash ``h`` by value: containers and dataclasses field by field, arrays
+    as dtype + shape + C-order bytes, any other leaf through :func:`joblib.hash`.  Unlike hashing
+    one pickle of everything, neither memory layout (strides of size-1 axes) nor which objects
+    happen to be shared between inputs changes the result."""
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        h.update(f"dc {type(obj).__module__}.{type(obj).__qualname__}".encode())
+        for f in dataclasses.fields(obj):
+            h.update(f.name.encode())
+            value_hash(getattr(obj, f.name), h)
+    elif isinstance(obj, (list, tuple)):
+        h.update(f"{type(obj).__name__} {len(obj)}".encode())
+        for item in obj:
+            value_hash(item, h)
+    elif isinstance(obj, dict):
+        h.update(f"dict {len(obj)}".encode())
+        for k, v in obj.items():
+            value_hash(k, h)
+            value_hash(v, h)
+    elif isinstance(obj, np.ndarray) and obj.dtype != object:
+        arr = np.array(obj, order="C", copy=True)
+        h.update(f"nd {arr.dtype.str} {arr.shape}".encode())
+        h.update(arr.tobytes())
+    elif type(obj).__name__ in ("DataFrame", "Series") and type(obj).__module__.startswith("pandas"):
+        import pandas as pd  # block layout differs between a built and an unpickled frame: hash the values
+
+        frame = obj.to_frame() if isinstance(obj, pd.Series) else obj
+        h.update(f"pd {list(frame.columns)} {list(map(str, frame.dtypes))}".encode())
+        try:
+            h.update(pd.util.hash_pandas_object(frame, index=True).to_numpy().tobytes())
+        except TypeError:  # unhashable cells (lists): by pickle
+            h.update(joblib.hash(frame).encode())
+    else:
+        h.update(joblib.hash(obj).encode())
+
+
+# --------------------------------------------------------------------------
 # the store
 
 
@@ -190,11 +230,13 @@ class Cache:
         return cache_dir(self.configured_dir)
 
     def key(self, name: str, func, args: tuple, kwargs: dict) -> str:
-        args, kwargs = pickle.loads(pickle.dumps((args, kwargs), protocol=pickle.HIGHEST_PROTOCOL))
-        files = input_files((args, kwargs))
-        parts = (name, func.__module__, func.__qualname__, code_version(func.__module__),
-                 joblib.hash((args, kwargs)), sorted(files.items()))
-        return hashlib.sha256(repr(parts).encode()).hexdigest()
+        h = hashlib.sha256()
+        for part in (name, func.__module__, func.__qualname__, code_version(func.__module__)):
+            h.update(part.encode() + b"\0")
+        value_hash((args, kwargs), h)
+        for path, digest in sorted(input_files((args, kwargs)).items()):
+            h.update(f"file {path} {digest}".encode())
+        return h.hexdigest()
 
     def _path(self, name: str, key: str) -> Path:
         return self.dir / re.sub(r"[^A-Za-z0-9_.-]", "_", name) / f"{key}.pkl"

@@ -33,13 +33,16 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import yaml
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from reports import alerts_table, io
 from config import air
-from formats.daa import read_encounters
+from config.checks import finite_everywhere
 from config.errors import ConfigError, UserError, one_line
+from formats.daa import read_encounters
+from reports import alerts_table, io
+from reports.io import writable_dir
 
 DEFAULT = "project"  # the project's composed group (conf/), as a run gets it
 
@@ -63,11 +66,16 @@ def load_detector(path=DEFAULT) -> air.DetectorConf:
         raise UserError(f"--detector: no such file {path}")
     try:
         data = OmegaConf.load(path)
+        if not OmegaConf.is_dict(data):
+            raise ConfigError(f"--detector: {path} is not a YAML mapping of detector values")
         data.pop("defaults", None)  # the Hydra schema reference of group files
         merged = OmegaConf.merge(OmegaConf.structured(air.DetectorConf), data)
         det = OmegaConf.to_object(merged)
     except OmegaConfBaseException as exc:
         raise ConfigError(f"{path}: {getattr(exc, 'full_key', '')}: {one_line(getattr(exc, 'msg', str(exc)))}") from None
+    except (UnicodeDecodeError, ValueError, yaml.YAMLError) as exc:
+        raise ConfigError(f"--detector: {path} is not a detector YAML file ({type(exc).__name__})") from None
+    finite_everywhere(det, path.name)
     air.validate_detector(det, prefix=f"{path.name}")
     if det.kind != air.DetectorKind.dwc:
         raise ConfigError(f"{path.name}: kind: got {det.kind.value!r}; expected 'dwc' for the daa replay")
@@ -318,6 +326,13 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
+        if args.tool == "daa":
+            writable_dir(args.out, "--out")
+        else:
+            out = Path(args.out)
+            if out.is_dir():
+                raise UserError(f"--out: {out} is a folder; expected the output CSV file name")
+            writable_dir(out.parent if str(out.parent) else ".", "--out")
         if args.tool == "daa":
             if args.plot is not None and not args.bands:
                 raise UserError("--plot: needs --bands kinematic|instantaneous")

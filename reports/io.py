@@ -9,6 +9,14 @@ import os
 import tempfile
 from pathlib import Path
 
+from config.errors import InputError
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
 
 def atomic_write(path, write) -> Path:
     """Call ``write(tmp_path)`` and move the result onto ``path`` atomically."""
@@ -16,6 +24,7 @@ def atomic_write(path, write) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
+    os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; outputs get the user's usual mode
     try:
         write(Path(tmp))
         os.replace(tmp, path)
@@ -64,3 +73,17 @@ def render_pngs(draw, *args, dpi: int) -> dict:
 def write_pngs(folder, pngs: dict) -> list:
     """Write rendered PNG bytes (``{file name: bytes}``) atomically into ``folder``."""
     return [atomic_write(Path(folder) / name, lambda p, d=data: p.write_bytes(d)) for name, data in sorted(pngs.items())]
+
+
+def writable_dir(path, what: str) -> Path:
+    """``path`` as a folder we can write into (made if missing), else a UserError naming ``what``."""
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise InputError(f"{what}: {p} is a file; expected a folder")
+    try:
+        p.mkdir(parents=True, exist_ok=True)
+        tempfile.TemporaryFile(dir=p).close()
+    except OSError as exc:
+        raise InputError(f"{what}: cannot write into {p} ({exc.strerror or type(exc).__name__}); "
+                        "expected a writable folder") from None
+    return p

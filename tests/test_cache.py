@@ -116,3 +116,24 @@ def test_cost_sweep_recomputes_only_the_score(tmp_path_factory, monkeypatch):
                                                    "recover:offsets", "plot"]
     c, _ = run_pipeline(tmp_path_factory, "w3", "solver=daidalus_bands", "cost.w_rank=0.2", keep_cache=True)
     assert set(_log(c).values()) == {"hit"}  # figures included
+
+
+def test_inputs_are_keyed_by_value_not_by_layout_or_sharing():
+    """An array with odd strides on a size-1 axis, or an object shared between two inputs (as a
+    computed stage hands it on) keys like its plain, unshared copy loaded from the cache."""
+    import copy
+
+    import numpy as np
+    from numpy.lib.stride_tricks import as_strided
+
+    from models.air import plan
+
+    store = cache.Cache(False, None)
+    base = np.arange(3.0)
+    odd = as_strided(base, shape=(3, 1), strides=(8, 4096))
+    assert store.key("s", plan.FlightPlans, (odd,), {}) == store.key("s", plan.FlightPlans, (base.reshape(3, 1),), {})
+    shared = (np.ones(4), "x")
+    a, b = {"attempts": shared}, [shared]
+    assert store.key("s", plan.FlightPlans, (a, b), {}) == \
+        store.key("s", plan.FlightPlans, (copy.deepcopy(a), copy.deepcopy(b)), {})
+    assert store.key("s", plan.FlightPlans, (a, b), {}) != store.key("s", plan.FlightPlans, (b, a), {})

@@ -124,3 +124,12 @@ def test_geotiff_in_the_right_crs_is_used(tmp_path, monkeypatch):
     # uniform cover: residents spread evenly within each zone, 75 % unsheltered
     z = exp.zone == exp.zone[inside][0]
     assert np.allclose(exp.residents[z], exp.residents[z].mean(), rtol=1e-5)
+
+
+@pytest.mark.parametrize("stem", ["groundrisk_table02_failure_rates", "groundrisk_table03_parameters",
+                                  "groundrisk_table04_path_risk", "groundrisk_table05_flight_time"])
+def test_ground_table_regression(ground_run, stem, dataframe_regression):
+    """Pinned tables (40,000 descents): a changed vehicle, weight, risk or route value shows here."""
+    run_dir, _ = ground_run
+    frame = pd.read_csv(run_dir / "tables" / f"{stem}.csv")
+    dataframe_regression.check(frame, default_tolerance=dict(rtol=1e-9))

@@ -101,3 +101,11 @@ def test_aggregate_collects_runs_and_reports_failures(tmp_path):
     df = pd.read_csv(out)
     assert df.run.tolist() == ["0_a", "1_b"]
     assert df.min_distance_m.iloc[0] == 20.0 and "scenario.case" in df.error.iloc[1]
+
+
+@pytest.mark.parametrize("stem", ["ship_table01_usv_parameters", "ship_table02_cnz", "ship_table03_pdaf_parameters",
+                                  "ship_table05_simulation_parameters"])
+def test_ship_table_regression(crossing, stem, dataframe_regression):
+    """Pinned config tables: a changed hull, PDAF or NMPC value (e.g. T_cpa) shows here."""
+    run_dir, _ = crossing
+    dataframe_regression.check(pd.read_csv(run_dir / "tables" / f"{stem}.csv").astype(str))

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from reports import ground_results, io, tables
 from config import experiment
+from config.errors import require_finite
 from stages.ground import detect, plot, resolve, score, simulate
 
 log = logging.getLogger("pipeline")
@@ -24,6 +25,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     paths = store.run("resolve", resolve.run, exp.grid, risk, sc, veh, sol)
     scores = store.run("score", score.run, paths, exp.grid, risk, veh, sol)
     for name, s in scores.items():
+        require_finite(f"results.{name} path risk", [s.total, s.time, s.length])
         log.info("[score] %s: %.4e fatalities per operation, %.1f s, %.0f m", name, s.total, s.time, s.length)
     files = ground_results.write(run_dir, exp, risk, model, scores)
     files += tables.groundrisk_tables(veh, scores, run_dir / "tables")

@@ -11,6 +11,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from config.errors import require_finite
+
 from models.sea import colregs, pdaf, radar
 from stages.sea import detect
 
@@ -43,6 +45,10 @@ def _starboard_turns(run, evs, tol=1e-3):
     return bool(all(cw >= ccw or ccw <= tol for cw, ccw in turns) and any(cw > tol for cw, _ in turns))
 
 
+METRICS_COLUMNS = ["scenario", "encounter", "min_distance_m", "safety_radius_m", "collision", "colregs_compliant",
+                   "path_deviation_m", "time_lost_s"]
+
+
 def metrics(run, scenario_name: str) -> pd.DataFrame:
     rows = []
     path_len = float(np.sum(np.linalg.norm(np.diff(np.vstack([run.start, run.waypoints]), axis=0), axis=1)))
@@ -50,6 +56,7 @@ def metrics(run, scenario_name: str) -> pd.DataFrame:
     lost = run.arrived_t - path_len / run.speed if np.isfinite(run.arrived_t) else float("nan")
     for j, tid in enumerate(run.target_ids):
         d = np.hypot(run.own[:, 0] - run.targets[:, j, 0], run.own[:, 1] - run.targets[:, j, 1])
+        require_finite(f"results.ship_encounter_metrics OS-{tid} separation", d)
         evs = [e for e in run.events if e["kind"] == "avoid" and e["target"] == tid]
         enc = evs[0]["encounter"] if evs else "none (no risk)"
         if evs and enc in colregs.GIVE_WAY_TYPES:
@@ -59,7 +66,7 @@ def metrics(run, scenario_name: str) -> pd.DataFrame:
         rows.append({"scenario": scenario_name, "encounter": f"OS-{tid}: {enc}", "min_distance_m": float(d.min()),
                      "safety_radius_m": run.clearance, "collision": bool(d.min() < run.clearance),
                      "colregs_compliant": compliant, "path_deviation_m": dev, "time_lost_s": float(lost)})
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows, columns=METRICS_COLUMNS)
 
 
 def pdaf_validation_run(det, r: int):

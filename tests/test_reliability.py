@@ -1,0 +1,113 @@
+"""Reliability: run dirs never shared, runs reproducible from their snapshot, bad values refused.
+
+Each case of the README's reliability table is here: before, these ran silently or ended in a
+traceback; now they give one line naming the field (exit 2, no run dir) or a correct run.
+"""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import ROOT, SHARED
+from tests.test_config import run_cli
+
+IMAZU = SHARED / "oracle" / "maritime" / "imazu" / "imazu_cases_1_11.csv"
+
+REFUSED = [
+    (["scenario=ship_head_on", "scenario.own.heading_deg=nan"], ["scenario.own.heading_deg", "finite"]),
+    (["scenario=ship_head_on", "scenario.targets.0.x_m=inf"], ["scenario.targets[0].x_m", "finite"]),
+    (["scenario=ship_head_on", "detector.accel_sd_mps2=nan"], ["detector.accel_sd_mps2", "finite"]),
+    (["scenario=ship_head_on", "scenario.seed=-1"], ["scenario.seed", ">= 0"]),
+    (["scenario=ship_head_on", "solver.tol=-1"], ["solver.tol", "positive"]),
+    (["scenario=ship_head_on", "solver.max_iter=0"], ["solver.max_iter"]),
+    (["scenario=ship_head_on", "detector.clutter_density=-0.01"], ["detector.clutter_density", ">= 0"]),
+    (["scenario=ship_head_on", "detector.gate_gamma=-1"], ["detector.gate_gamma", "positive"]),
+    (["scenario=ship_head_on", "detector.validation.runs=0"], ["detector.validation.runs"]),
+    (["experiment=groundrisk_daejeon", "scenario.monte_carlo.kernel_half_width_m=-5"],
+     ["scenario.monte_carlo.kernel_half_width_m", "positive"]),
+    (["experiment=groundrisk_daejeon", "scenario.crs=EPSG:99999"], ["scenario.crs", "EPSG:99999"]),
+    (["experiment=groundrisk_daejeon", "vehicle.vs_mean_mps=nan"], ["vehicle.vs_mean_mps", "finite"]),
+    (["experiment=groundrisk_daejeon", "scenario.monte_carlo.seed=-1"], ["scenario.monte_carlo.seed", ">= 0"]),
+    (["experiment=groundrisk_daejeon", "scenario.building.seed=-1"], ["scenario.building.seed", ">= 0"]),
+    (["experiment=groundrisk_daejeon", "scenario.traffic.arterials=-3"], ["scenario.traffic.arterials"]),
+    (["experiment=groundrisk_daejeon", "scenario.goal.lat_deg=36.35041", "scenario.goal.lon_deg=127.38483"],
+     ["scenario.goal", "away from the start"]),
+    (["scenario.aircraft.0.waypoints.0.tas_kt=1e6"], ["scenario.aircraft[0].waypoints[0].tas_kt", "airspeed"]),
+    (["scenario.dt_s=1000"], ["scenario.dt_s", "at most 5"]),
+    (["scenario.aircraft.0.waypoints.1.alt_ft=59000"], ["alt_ft", "ceiling"]),
+    (["scenario.aircraft.0.waypoints.0.lat_deg=45"], ["scenario.aircraft[0].waypoints[0]", "projection"]),
+    (["plot.bands_time_s=-10"], ["plot.bands_time_s"]),
+    (["plot.bands_time_s=nan"], ["plot.bands_time_s", "finite"]),
+    (["plot.bands_time_s=1e9"], ["plot.bands_time_s"]),
+    (["plot.dpi=0"], ["plot.dpi"]),
+]
+
+
+@pytest.mark.parametrize("overrides,words", REFUSED, ids=[" ".join(r[0])[-48:] for r in REFUSED])
+def test_unchecked_values_are_refused(tmp_path, overrides, words):
+    proc, out = run_cli(tmp_path, *overrides)
+    err = [ln for ln in proc.stderr.splitlines() if ln.startswith("error: ")]
+    assert proc.returncode == 2, proc.stderr[-2000:]
+    assert len(err) == 1 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
+    for w in words:
+        assert w in err[0], (w, err[0])
+    assert not out.exists()
+
+
+def test_imazu_file_with_infinite_speed_is_refused(tmp_path):
+    if not IMAZU.is_file():
+        pytest.skip("shared/oracle not present beside the checkout")
+    lines = IMAZU.read_text().splitlines()
+    col = lines[0].split(",").index("speed_kn")
+    cells = lines[1].split(",")
+    cells[col] = "inf"
+    lines[1] = ",".join(cells)
+    bad = tmp_path / "bad.csv"
+    bad.write_text("\n".join(lines) + "\n")
+    case = lines[1].split(",")[lines[0].split(",").index("case")]
+    proc, out = run_cli(tmp_path, "scenario=imazu", f"scenario.file={bad}", f"scenario.case={case}")
+    assert proc.returncode == 2 and "scenario.file" in proc.stderr and "finite" in proc.stderr, proc.stderr[-1500:]
+    assert not out.exists()
+
+
+def test_runs_started_together_keep_their_own_dirs(tmp_path):
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache"), "MPLBACKEND": "Agg"}
+    procs = [subprocess.Popen([sys.executable, str(ROOT / "run.py"), f"vehicle.max_bank_deg={b}",
+                               "plot.enabled=false"], cwd=tmp_path, env=env, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True) for b in (10, 20, 30)]
+    outs = [p.communicate(timeout=300) for p in procs]
+    assert all(p.returncode == 0 for p in procs), [o[1][-500:] for o in outs]
+    manifests = [next(ln.split(": ", 1)[1] for ln in o[0].splitlines() if ln.startswith("manifest: ")) for o in outs]
+    assert len(set(manifests)) == 3
+    for m, bank in zip(manifests, (10, 20, 30)):
+        run_dir = Path(m).parent
+        assert f"max_bank_deg: {bank}" in (run_dir / ".hydra" / "config.yaml").read_text()
+        assert f"max_bank_deg: {bank}" in (run_dir / "config_resolved.yaml").read_text()
+
+
+def test_a_run_dir_in_use_is_refused(tmp_path):
+    busy = tmp_path / "run"
+    busy.mkdir()
+    (busy / ".run.lock").write_text(str(os.getpid()))  # this test process is alive
+    proc, _ = run_cli(tmp_path, "plot.enabled=false")
+    assert proc.returncode == 2 and "being written by process" in proc.stderr, proc.stderr[-1500:]
+    assert not (busy / "manifest.json").exists()
+
+
+@pytest.mark.parametrize("overrides", [
+    ["plot.enabled=false"],
+    ["scenario=ship_head_on", "plot.enabled=false", "detector.validation.runs=3"],
+    ["experiment=groundrisk_daejeon", "plot.enabled=false", "scenario.monte_carlo.samples=20000"],
+], ids=["air", "sea", "ground"])
+def test_rerun_from_the_snapshot_reproduces_the_manifest(tmp_path, overrides):
+    proc, run_dir = run_cli(tmp_path, *overrides)
+    assert proc.returncode == 0, proc.stderr[-1500:]
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "fresh_cache"), "MPLBACKEND": "Agg"}
+    rr = subprocess.run([sys.executable, "-m", "pipeline.rerun", str(run_dir), "--out", str(tmp_path / "again")],
+                        cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+    assert rr.returncode == 0 and rr.stdout.startswith("identical"), rr.stdout + rr.stderr[-1500:]
+    log = json.loads((tmp_path / "again" / "run_log.json").read_text())
+    assert {s["cache"] for s in log["stages"]} == {"computed"}  # recomputed, not served from the first run
