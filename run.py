@@ -2,8 +2,8 @@
 import hydra
 from omegaconf import DictConfig
 
-from pipeline import app
 from config import experiment
+from pipeline import app
 
 experiment.register()
 

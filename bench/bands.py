@@ -27,10 +27,12 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from models.air import bands  # noqa: E402
-from models import units as u  # noqa: E402
-from models.air import wellclear  # noqa: E402
 from config import air, resolvers  # noqa: E402
+from models import units as u  # noqa: E402
+from models.air import (
+    bands,  # noqa: E402
+    wellclear,  # noqa: E402
+)
 from pipeline.replay import load_bands, load_detector  # noqa: E402
 
 

@@ -22,8 +22,8 @@ sys.path.insert(0, str(ROOT))
 
 from hydra import compose, initialize_config_dir  # noqa: E402
 
-from models.sea import nmpc, usv  # noqa: E402
 from config import experiment  # noqa: E402
+from models.sea import nmpc, usv  # noqa: E402
 from stages.sea import simulate  # noqa: E402
 
 

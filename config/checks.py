@@ -64,7 +64,6 @@ def types_match(obj, path: str):
     OmegaConf leaves a few through -- a list inside a ``List[float]`` -- that the range checks
     would then trip over."""
     import dataclasses
-    import enum
     import typing
 
     if not (dataclasses.is_dataclass(obj) and not isinstance(obj, type)):

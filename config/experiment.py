@@ -13,8 +13,16 @@ from typing import Any, List, Optional, get_args, get_origin, get_type_hints
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
-from config.air import DetectorConf, DetectorKind, ScenarioConf, VehicleConf
-from config.air import validate_detector, validate_envelope, validate_scenario, validate_vehicle
+from config.air import (
+    DetectorConf,
+    DetectorKind,
+    ScenarioConf,
+    VehicleConf,
+    validate_detector,
+    validate_envelope,
+    validate_scenario,
+    validate_vehicle,
+)
 from config.checks import expect as _check
 from config.checks import finite_everywhere, seeds_non_negative, types_match
 from config.errors import ConfigError
@@ -59,13 +67,13 @@ def register() -> None:
     """Root schema plus one schema per group option kind; every group YAML starts
     from its schema (``defaults: [<schema>, _self_]``) so Hydra type-checks
     keys and values while composing."""
-    from config import resolvers as daa
-    from config import ground as g
-    from config import sea as sea
-
     import os
 
     from omegaconf import OmegaConf
+
+    from config import ground as g
+    from config import resolvers as daa
+    from config import sea as sea
 
     if not OmegaConf.has_resolver("pid"):  # run dirs: ${now:...}_${pid:} is unique per process
         OmegaConf.register_new_resolver("pid", os.getpid)
@@ -85,8 +93,8 @@ def register() -> None:
 
 def kinds() -> dict:
     """The groups each scenario kind takes, with their schema; a group absent here must be null."""
-    from config import resolvers as daa
     from config import ground as g
+    from config import resolvers as daa
     from config import sea as sea
 
     return {
@@ -202,7 +210,7 @@ def tcas_of(cfg: Config):
 
 def validate(cfg: Config) -> Config:
     """Range checks on a built config object; raises ConfigError."""
-    from config import resolvers, ground, sea
+    from config import ground, resolvers, sea
 
     if isinstance(cfg.scenario, ScenarioConf):
         validate_scenario(cfg.scenario)

@@ -6,7 +6,7 @@ the small ``*_of`` helpers at the bottom (the values here are already SI).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from enum import Enum
 from typing import List, Optional
 

@@ -3,16 +3,16 @@ and TCAS II (``solver/tcas2``), their range checks and their SI conversion."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Dict, List
 
 from omegaconf import MISSING
 
+from config.checks import expect, non_negative, positive
 from models import units as u
 from models.air.bands import BandsParams
 from models.air.resolution import RecoveryParams, ResolverParams
 from models.air.tcas import RALogic, SensitivityLevel, TCASTable
-from config.checks import expect, non_negative, positive
 
 REGIONS = ("NEAR", "MID", "FAR")
 

@@ -6,7 +6,7 @@ named fields (``v_coupling_sign``, ``q_factor``, ``clutter_center``).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import List, Optional
 
 from omegaconf import MISSING

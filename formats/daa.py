@@ -21,9 +21,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from config.errors import InputError
 from models import units as u
 from models.geo import TangentPlane, track_and_speed
-from config.errors import InputError
 
 _UNIT = {
     "deg": 1.0, "rad": 1.0,  # angles handled separately

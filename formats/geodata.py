@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from models.ground.raster import Grid, covering
 from config.errors import InputError
+from models.ground.raster import Grid, covering
 
 POP_COLUMN = "all households_total_per"
 

@@ -92,12 +92,11 @@ class SweepSummary(Callback):
         from hydra import compose
         from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
         from hydra.core.override_parser.overrides_parser import OverridesParser
-
         from hydra.errors import HydraException
         from omegaconf.errors import OmegaConfBaseException
 
-        from pipeline import app
         from config.errors import UserError
+        from pipeline import app
 
         parser = OverridesParser.create()
         task = [str(o) for o in config.hydra.overrides.task]

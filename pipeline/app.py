@@ -16,10 +16,10 @@ from pathlib import Path
 from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
-from pipeline import cache
-from pipeline import run as pipeline_run
 from config import experiment
 from config.errors import UserError, one_line
+from pipeline import cache
+from pipeline import run as pipeline_run
 
 log = logging.getLogger("pipeline")
 

@@ -26,7 +26,6 @@ from __future__ import annotations
 import ast
 import dataclasses
 import hashlib
-import importlib.util
 import logging
 import os
 import re

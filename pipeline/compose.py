@@ -26,8 +26,8 @@ def project_config(overrides=()):
     a bad override raises a UserError naming the field."""
     from omegaconf.errors import OmegaConfBaseException
 
-    from pipeline import app
     from config.errors import UserError
+    from pipeline import app
 
     try:
         raw = compose_raw(overrides)

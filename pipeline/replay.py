@@ -154,8 +154,8 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
 
 def _with_last_times(frame, enc, det):
     """DAIDALUS' last_time_to_maneuver_{hdir,hs,vs,alt}_s (kinematic bands), after taumod_s."""
-    from models.air import bands
     from config import resolvers
+    from models.air import bands
 
     solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
     als = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
@@ -179,9 +179,9 @@ def _is_tcas(path) -> bool:
 
 
 def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case):
+    from config import resolvers
     from models.air import bands
     from reports import bands_table
-    from config import resolvers
 
     solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(solver_path), kinematic=(mode == "kinematic")))
     al = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
@@ -204,8 +204,8 @@ def _safe(name: str) -> str:
 
 
 def replay_tcas(input_path, out_dir, solver_path=DEFAULT) -> Path:
-    from reports import bands_table
     from config import resolvers
+    from reports import bands_table
 
     conf = load_tcas(solver_path)
     enc = read_encounters(input_path)

@@ -18,9 +18,9 @@ from pathlib import Path
 
 from omegaconf import OmegaConf
 
+from config import experiment
 from pipeline import cache
 from reports import io
-from config import experiment
 
 log = logging.getLogger("pipeline")
 

@@ -11,8 +11,8 @@ import math
 import numpy as np
 import pandas as pd
 
-from models.air import bands, tcas, wellclear
 from models import units as u
+from models.air import bands, tcas, wellclear
 
 UNITS = {"hdir": ("deg", 1 / u.DEG), "hs": ("knot", 1 / u.KT), "vs": ("fpm", 1 / u.FPM), "alt": ("ft", 1 / u.FT)}
 

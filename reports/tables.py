@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pandas as pd
 
+from config import air, experiment
 from models import units as u
 from reports import io
-from config import air, experiment
 
 DOCS = ("thesis", "groundrisk", "ship")
 
@@ -68,8 +68,8 @@ def thesis_table02(t) -> pd.DataFrame:
 
 def thesis_table03(t) -> pd.DataFrame:
     """Table 3: the RA types the TCAS II logic issues, with vertical-speed limits and pilot response."""
-    from models.air.tcas import ra_types
     from config.resolvers import ra_logic_of
+    from models.air.tcas import ra_types
 
     frame = pd.DataFrame(ra_types(ra_logic_of(t)))
     frame["vs_limit_fpm"] = frame.vs_limit_fpm.round(0) + 0.0

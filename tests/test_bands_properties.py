@@ -6,9 +6,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from models.air import bands
-from models import units as u
 from config import resolvers
+from models import units as u
+from models.air import bands
 from pipeline.compose import project_config
 from tests.helpers import PHASE_I
 

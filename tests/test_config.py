@@ -7,8 +7,8 @@ import pytest
 from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
-from pipeline import app
 from config import experiment
+from pipeline import app
 from tests.conftest import ROOT
 
 SCENARIOS = ["case1_head_on", "case2_acute", "case3_obtuse", "case4_climb", "case5_descent"]

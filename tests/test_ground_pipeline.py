@@ -95,8 +95,8 @@ def test_bad_ground_input_gives_one_line(tmp_path, overrides, words):
 
 
 def test_geotiff_with_wrong_crs_is_refused(tmp_path):
-    from models.ground.raster import Grid
     from formats import geodata
+    from models.ground.raster import Grid
 
     tif = tmp_path / "cover_wgs84.tif"
     geodata.write_geotiff(tif, Grid(127.2, 36.5, 0.001, 50, 50, "EPSG:4326"), np.full((50, 50), 0.3))

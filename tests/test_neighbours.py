@@ -4,8 +4,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from models.air import neighbours as nb
 from models import units as u
+from models.air import neighbours as nb
 from tests.helpers import traffic
 
 CA = dict(R=5 * u.NMI, H=1000 * u.FT, T=300.0)

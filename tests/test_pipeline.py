@@ -5,10 +5,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline import cache
 from config import experiment
+from pipeline import cache
 from pipeline import run as pipeline_run
-from tests.conftest import ROOT
 from tests.helpers import air_run, compose_config, run_pipeline
 
 experiment.register()

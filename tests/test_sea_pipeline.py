@@ -5,9 +5,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from formats import imazu
 from config import experiment
 from config.errors import InputError
+from formats import imazu
 from tests.conftest import SHARED
 from tests.helpers import compose_config, run_pipeline
 from tests.test_config import run_cli

@@ -2,9 +2,9 @@
 import numpy as np
 import pytest
 
-from models.air import tcas
-from models import units as u
 from config import resolvers
+from models import units as u
+from models.air import tcas
 from pipeline.compose import project_config
 
 

@@ -14,12 +14,10 @@ from typing import Optional
 import numpy as np
 import pandas as pd
 
-from models.air import bands, bands_kernels, maneuvers, wellclear
-from models import units as u
-from reports import bands_table
-from models.air.detection import DetectorParams
 from formats.daa import Encounters
-
+from models.air import bands, wellclear
+from models.air.detection import DetectorParams
+from reports import bands_table
 
 
 @dataclass(frozen=True)

@@ -11,8 +11,8 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-from reports import bands_table, io, results, tables
 from config import air, experiment, resolvers
+from reports import bands_table, io, results, tables
 from stages.air import bands as abands
 from stages.air import detect, plot, simulate
 from stages.air import recover as arecover

@@ -17,11 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from models.air import alerting, conflict_alert, fts, neighbours, wellclear
 from models import units as u
-from reports import alerts_table
+from models.air import alerting, conflict_alert, fts, neighbours
 from models.air.detection import DetectorParams
-
+from reports import alerts_table
 
 
 @dataclass(frozen=True)

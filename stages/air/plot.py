@@ -18,7 +18,6 @@ import numpy as np  # noqa: E402
 from models import units as u  # noqa: E402
 from reports import io  # noqa: E402
 
-
 SCORE_NAMES = ["None", "Preventive", "Corrective", "Warning", "LoWC"]
 SCORE_COLOURS = ["#bbbbbb", "#f2c744", "#f08c2b", "#d7301f", "#7a0177"]
 

@@ -16,7 +16,6 @@ import numpy as np
 from stages.air import resolve as res
 
 
-
 @dataclass(frozen=True)
 class Recovered:
     name: str

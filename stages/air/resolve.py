@@ -18,10 +18,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from models.air import bands, fts, guidance, pointmass, resolution, tcas, wellclear
 from models import units as u
+from models.air import bands, fts, pointmass, resolution, tcas
 from stages.air import simulate
-
 
 # name -> (band dimension, kind, direction, rank key)
 CANDIDATES = {

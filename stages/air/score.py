@@ -14,7 +14,6 @@ import pandas as pd
 from stages.air import recover as rec_stage
 from stages.air import resolve as res
 
-
 COLUMNS = ["resolution", "cost", "cost_thesis", "cost_rank", "cost_holding", "cost_wcs", "n_preventive",
            "n_corrective", "n_warning", "n_lowc", "value", "return_offset_s", "chosen"]
 

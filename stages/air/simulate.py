@@ -10,10 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.air import aircraft, fts, guidance
 from models import geo
+from models.air import aircraft, fts, guidance
 from models.air.plan import FlightPlans
-
 
 
 @dataclass(frozen=True)

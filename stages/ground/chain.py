@@ -5,9 +5,9 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-from reports import ground_results, io, tables
 from config import experiment
 from config.errors import require_finite
+from reports import ground_results, io, tables
 from stages.ground import detect, plot, resolve, score, simulate
 
 log = logging.getLogger("pipeline")

@@ -11,12 +11,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.ground import exposure as ex
-from models.ground import fatality, raster, riskmap
-from formats import geodata
 from config import ground
 from config.ground import Source
-
+from formats import geodata
+from models.ground import exposure as ex
+from models.ground import fatality, raster, riskmap
 
 
 @dataclass(frozen=True)

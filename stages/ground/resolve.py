@@ -10,11 +10,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.ground import route
-from formats import geodata
 from config import ground
 from config.errors import ConfigError
-
+from formats import geodata
+from models.ground import route
 
 
 @dataclass(frozen=True)

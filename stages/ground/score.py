@@ -1,9 +1,8 @@
 """score (ground): risk per operation and flight time of every path (paper Tables 4, 5)."""
 from __future__ import annotations
 
-from models.ground import route
 from config import ground
-
+from models.ground import route
 
 
 def run(paths, grid, risk, vehicle: ground.UAVConf, solver: ground.RiskRouteConf) -> dict:

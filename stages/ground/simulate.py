@@ -10,9 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.ground import descent, fatality, impact
 from config import ground
-
+from models.ground import impact
 
 
 @dataclass(frozen=True)

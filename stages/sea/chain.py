@@ -2,13 +2,14 @@
 control step) -> score -> plot; called by the pipeline driver with the stage cache."""
 from __future__ import annotations
 
+import dataclasses
 import logging
 from pathlib import Path
 
 import numpy as np
 
-from reports import io, tables
 from config import experiment
+from reports import io, tables
 from stages.sea import plot, score, simulate
 
 log = logging.getLogger("pipeline")
@@ -21,6 +22,9 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     log.info("[simulate] %d control steps, NMPC median %.1f ms, p95 %.1f ms, %d failed solves (fallback used), "
              "%d trigger events", len(sim.t), float(np.median(sim.solve_ms)), float(np.percentile(sim.solve_ms, 95)),
              fails, len(sim.events))
+    # wall-clock solve times vary run to run: the stages after simulate get the run without them,
+    # so their cache keys (and the manifest) depend on the physics only
+    timed, sim = sim, dataclasses.replace(sim, solve_ms=np.zeros(0))
     metrics = store.run("score", score.metrics, sim, sc.name)
     for _, row in metrics.iterrows():
         log.info("[score] %s: min distance %.1f m (safety %.0f m), collision %s, COLREGs %s", row.encounter,
@@ -28,8 +32,8 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     rmse = store.run("score:pdaf_validation", score.pdaf_validation_rmse, cfg.detector)
     res = run_dir / "results"
     # wall-clock solve times differ between runs: they go to the run log, outside the byte-identity promise
-    store.timings["nmpc_solve_ms"] = {"median": float(np.median(sim.solve_ms)),
-                                      "p95": float(np.percentile(sim.solve_ms, 95)), "max": float(sim.solve_ms.max())}
+    store.timings["nmpc_solve_ms"] = {"median": float(np.median(timed.solve_ms)),
+                                      "p95": float(np.percentile(timed.solve_ms, 95)), "max": float(timed.solve_ms.max())}
     files = [io.write_csv(res / "ship_encounter_metrics.csv", metrics),
              io.write_csv(res / "pdaf_validation_rmse.csv", rmse),
              io.write_json(res / "events.json", {"events": sim.events, "arrived_t": sim.arrived_t,

@@ -6,7 +6,6 @@ import numpy as np
 from models.sea import colregs, pdaf, radar
 
 
-
 def filter_params(det, ts: float, q_factor=None, r_sd=None, clutter=None, p_detect=None, p_gate=None, gamma=None):
     F, Q = pdaf.cv_model(ts, [det.accel_sd_mps2] * 2, det.q_factor if q_factor is None else q_factor)
     r = det.r_sd_m if r_sd is None else r_sd

@@ -12,7 +12,6 @@ import numpy as np
 from models.sea import colregs
 
 
-
 def avoidance_waypoint(own_pos, own_psi, own_speed, track_x, vehicle, solver):
     """(encounter type, tangent waypoint) against one tracked target."""
     psi_t = float(np.arctan2(track_x[3], track_x[2]))

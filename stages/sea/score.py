@@ -12,10 +12,8 @@ import numpy as np
 import pandas as pd
 
 from config.errors import require_finite
-
 from models.sea import colregs, pdaf, radar
 from stages.sea import detect
-
 
 
 def _cross_track(points, start, waypoints):

@@ -15,11 +15,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from models.sea import colregs, nmpc, pdaf, radar, usv
-from formats import imazu
 from config import sea
+from formats import imazu
+from models.sea import colregs, nmpc, usv
 from stages.sea import detect, recover, resolve
-
 
 
 @dataclass
