@@ -177,22 +177,15 @@ def validate(cfg) -> None:
     _pos("solver.tol", s.tol)
     _nonneg("solver.slack_weight", s.slack_weight)
     _pos("solver.cost_scale", s.cost_scale)
-    for name in ("clutter_density", "accel_sd_mps2", "q_factor"):
-        _nonneg(f"detector.{name}", getattr(d, name))
-    _pos("detector.gate_gamma", d.gate_gamma)
+    _validate_tracking(d, "detector")
+    _pos("detector.period_s", d.period_s)
     val = d.validation
+    _validate_tracking(val, "detector.validation")
+    _pos("detector.validation.ts_s", val.ts_s)
     if val.runs < 1:
         raise ConfigError(f"detector.validation.runs: got {val.runs!r}; expected at least 1 run")
     if val.steps < 1:
         raise ConfigError(f"detector.validation.steps: got {val.steps!r}; expected at least 1 step")
-    for name in ("clutter_density", "accel_sd_mps2", "q_factor", "clutter_half_width_m"):
-        _nonneg(f"detector.validation.{name}", getattr(val, name))
-    for name in ("ts_s", "r_sd_m", "p0", "gate_gamma"):
-        _pos(f"detector.validation.{name}", getattr(val, name))
-    for name in ("p_detect", "p_gate"):
-        pv = getattr(val, name)
-        if not 0 < pv <= 1:
-            raise ConfigError(f"detector.validation.{name}: got {pv!r}; expected a probability in (0, 1]")
     if len(val.x0) != 4:
         raise ConfigError(f"detector.validation.x0: got {list(val.x0)}; expected 4 values (x, y, vx, vy)")
     for name in ("ts_s", "d_cpa_m", "t_cpa_s", "d_th_m", "tangent_reached_m", "goal_reached_m", "ipopt_mu_init",
@@ -201,14 +194,17 @@ def validate(cfg) -> None:
     for name in ("q_u", "q_v", "q_r", "q_x", "q_y", "q_psi", "r_tau_u", "r_tau_r", "safety_boundary_m",
                  "target_radius_m", "tangent_margin_m", "clearance_margin_m"):
         _nonneg(f"solver.{name}", getattr(s, name))
-    for name in ("period_s", "clutter_half_width_m", "r_sd_m", "p0"):
-        _pos(f"detector.{name}", getattr(d, name))
+
+
+def _validate_tracking(p, prefix):
+    """Radar and PDAF values shared by the simulation's detector and the Table 3 validation run."""
+    for name in ("clutter_density", "accel_sd_mps2", "q_factor"):
+        _nonneg(f"{prefix}.{name}", getattr(p, name))
+    for name in ("clutter_half_width_m", "r_sd_m", "p0", "gate_gamma"):
+        _pos(f"{prefix}.{name}", getattr(p, name))
     for name in ("p_detect", "p_gate"):
-        val = getattr(d, name)
-        if not 0 < val <= 1:
-            raise ConfigError(f"detector.{name}: got {val!r}; expected a probability in (0, 1]")
-    if d.clutter_center not in ("measurement", "truth"):
-        raise ConfigError(f"detector.clutter_center: got {d.clutter_center!r}; expected measurement or truth")
-    if d.validation.clutter_center not in ("measurement", "truth"):
-        raise ConfigError(f"detector.validation.clutter_center: got {d.validation.clutter_center!r}; "
-                          "expected measurement or truth")
+        pv = getattr(p, name)
+        if not 0 < pv <= 1:
+            raise ConfigError(f"{prefix}.{name}: got {pv!r}; expected a probability in (0, 1]")
+    if p.clutter_center not in ("measurement", "truth"):
+        raise ConfigError(f"{prefix}.clutter_center: got {p.clutter_center!r}; expected measurement or truth")
