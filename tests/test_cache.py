@@ -60,9 +60,10 @@ def _imazu_copy(tmp_path):
     return dst
 
 
-def test_editing_an_input_file_recomputes(tmp_path):
+def test_editing_an_input_file_recomputes(tmp_path, monkeypatch):
     from formats import imazu
 
+    monkeypatch.delenv("PIPELINE_CACHE_DIR", raising=False)  # the store's own folder, not CI's
     path = _imazu_copy(tmp_path)
     store = cache.Cache(True, str(tmp_path / "c"))
     first = store.run("load", imazu.load_case, str(path), 1, 25.0, 0.25)
@@ -81,9 +82,10 @@ def test_editing_an_input_file_recomputes(tmp_path):
 
 
 @pytest.mark.parametrize("entry", [b"not a pickle", "other-key"])
-def test_unreadable_or_foreign_entry_is_recomputed_with_a_warning(tmp_path, caplog, entry):
+def test_unreadable_or_foreign_entry_is_recomputed_with_a_warning(tmp_path, caplog, monkeypatch, entry):
     from formats import imazu
 
+    monkeypatch.delenv("PIPELINE_CACHE_DIR", raising=False)  # the store's own folder, not CI's
     path = _imazu_copy(tmp_path)
     store = cache.Cache(True, str(tmp_path / "c"))
     good = store.run("load", imazu.load_case, str(path), 2, 25.0, 0.25)

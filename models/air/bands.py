@@ -33,12 +33,11 @@ candidates x intruders; no Python loop runs over band steps.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
-from models.air import bands_kernels as bk
-from models.air import maneuvers, wellclear
+from models.air import wellclear
 from models.air.wellclear import WCVThresholds
 
 TWO_PI = 2.0 * math.pi
@@ -48,437 +47,12 @@ DIMENSIONS = ("hdir", "hs", "vs", "alt")
 _TOL = 1e-9
 
 
-@dataclass(frozen=True)
-class BandsParams:
-    """Band ranges, steps and kinematics (SI: m, m/s, m/s^2, rad, s); built from config by
-    ``config.resolvers.bands_params_of`` -- no values here."""
-
-    lookahead: float
-    left_hdir: float
-    right_hdir: float
-    hs_min: float
-    hs_max: float
-    vs_min: float
-    vs_max: float
-    alt_min: float
-    alt_max: float
-    hdir_step: float
-    hs_step: float
-    vs_step: float
-    alt_step: float
-    turn_rate: float
-    horizontal_accel: float
-    vertical_accel: float
-    vertical_rate: float
-    recovery: tuple  # hdir, hs, vs, alt
-    min_horizontal_recovery: float
-    min_vertical_recovery: float
-    ca_bands: bool
-    ca_factor: float
-    horizontal_nmac: float
-    vertical_nmac: float
-    recovery_stability: float
-    corrective_region: str
-
-    def instantaneous(self) -> "BandsParams":
-        """The same bands assuming instant manoeuvres (DAIDALUS setInstantaneousBands)."""
-        return replace(self, turn_rate=0.0, horizontal_accel=0.0, vertical_accel=0.0, vertical_rate=0.0)
-
-
-# --------------------------------------------------------------------------
-# detectors on relative states (arrays of any common shape)
-
-
-class WCV:
-    """A DWC level volume (WCV_TAUMOD + WCV_TCOA) for the compiled loops; thresholds may be
-    per-intruder arrays (one parameter row per intruder)."""
-
-    kind = 0
-
-    def __init__(self, th: WCVThresholds):
-        self.th = th
-        cols = (th.dthr, th.zthr, th.tthr, th.tcoa)
-        self.params = np.column_stack(np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, float)) for x in cols)))
-
-
-class Cylinder:
-    """Cylinder of radius D and half-height H (DAIDALUS CDCylinder / CD3D) for the compiled loops."""
-
-    kind = 1
-
-    def __init__(self, D: float, H: float):
-        self.D, self.H = float(D), float(H)
-        self.params = np.array([[self.D, self.H]])
-
-
-@dataclass(frozen=True)
-class Check:
-    """One none-band evaluation: the conflict volume over [B, T] and, optionally,
-    a recovery volume that must not be entered over [0, B] (T per intruder)."""
-
-    det: object
-    B: float
-    T: np.ndarray
-    rec: object = None
-    los_step: bool = True  # a loss on the manoeuvre path: over each sample step (bands) or at the sample
-
-
-# --------------------------------------------------------------------------
-# dimensions: candidate grids and green masks (intruders x candidates)
-
-
-class Dimension:
-    """Common grid logic for the relative dimensions (hdir, hs, vs)."""
-
-    name = ""
-    mod = 0.0
-    index_of_recovery = 0
-
-    def __init__(self, prm: BandsParams):
-        self.prm = prm
-
-    # grid -----------------------------------------------------------------
-    def own_value(self, own) -> float:
-        raise NotImplementedError
-
-    def value_range(self, own):
-        raise NotImplementedError
-
-    def step(self) -> float:
-        raise NotImplementedError
-
-    def instantaneous(self) -> bool:
-        raise NotImplementedError
-
-    def max_steps(self, own):
-        """(max steps down/left, max steps up/right) as DAIDALUS maxdown/maxup."""
-        val = self.own_value(own)
-        lo, hi = self.value_range(own)
-        st = self.step()
-        if self.mod:
-            rel_lo, rel_hi = self.prm.left_hdir, self.prm.right_hdir
-            if abs(((lo - hi) + math.pi) % TWO_PI - math.pi) < 1e-9:
-                rel_lo = rel_hi = math.pi
-        else:
-            rel_lo, rel_hi = val - lo, hi - val
-        out = []
-        for rel in (rel_lo, rel_hi):
-            n = int(math.ceil(rel / st - 1e-12))
-            if self.mod and n * st > self.mod / 2.0 + 1e-9:
-                n -= 1
-            out.append(max(n, 0))
-        return tuple(out)
-
-    def valid(self, own) -> bool:
-        val = self.own_value(own)
-        lo, hi = self.value_range(own)
-        return bool(self.mod) or (lo - 1e-9 <= val <= hi + 1e-9)
-
-    # trajectories ---------------------------------------------------------
-    def rate(self) -> float:
-        raise NotImplementedError
-
-    def trajectory(self, own, t, d):
-        raise NotImplementedError
-
-    def instant_velocity(self, own, delta):
-        raise NotImplementedError
-
-    # masks ------------------------------------------------------------------
-    def masks(self, own, si, vi, chk: Check):
-        """Green candidates (N, n_left + n_right + 1) in signed step order, and red_exists (N,).
-
-        red_exists is DAIDALUS ``any_red``: some candidate of either side predicts a loss.
-        """
-        maxl, maxr = self.max_steps(own)
-        sides = []
-        red = np.zeros(len(si), dtype=bool)
-        for d, mx in ((-1, maxl), (1, maxr)):
-            g, r = (self._instant_side if self.instantaneous() else self._kinematic_side)(own, si, vi, chk, d, mx)
-            sides.append(g)
-            red |= r
-        left, right = sides
-        return np.concatenate([left[:, :0:-1], right], axis=1), red
-
-    def _instant_side(self, own, si, vi, chk: Check, d, mx):
-        k = np.arange(mx + 1)
-        vel = self.instant_velocity(own, d * k * self.step())
-        pos = np.ascontiguousarray(np.broadcast_to(np.asarray(own[:3], dtype=float), vel.shape))
-        return bk.instant_side(pos, np.ascontiguousarray(vel), si, vi, *_kernel_args(chk, self.prm.lookahead))
-
-    def _memo(self, own, key, make):
-        """Ownship-only geometry, computed once per ownship state (cleared by BandsSolver.compute)."""
-        cache = self.__dict__.setdefault("_cache", {})
-        full = (np.asarray(own, dtype=float).tobytes(), key)
-        if full not in cache:
-            cache[full] = make()
-        return cache[full]
-
-    def clear(self):
-        self.__dict__["_cache"] = {}
-
-    def _side_geometry(self, own, d, mx):
-        ts = self.step() / self.rate()
-        k = np.arange(mx + 1)
-        t = k * ts
-        pos, vel = self.trajectory(own, t, d)
-        return ts, k, t, pos - t[:, None] * vel, vel
-
-    def _kinematic_side(self, own, si, vi, chk: Check, d, mx):
-        ts, k, t, sat, vel = self._memo(own, ("side", d, mx), lambda: self._side_geometry(own, d, mx))
-        return bk.kinematic_side(sat, vel, t, ts, si, vi, *_kernel_args(chk, self.prm.lookahead))
-
-    # values -------------------------------------------------------------------
-    def none_intervals(self, own, mask):
-        """Closed value intervals of the green runs (>= 2 candidates) of a combined mask."""
-        maxl, _ = self.max_steps(own)
-        val, st = self.own_value(own), self.step()
-        runs = _runs(mask)
-        lo, hi = self.value_range(own)
-        out = []
-        for a, b in runs:
-            lb, ub = val + (a - maxl) * st, val + (b - maxl) * st
-            out.extend(self._clip(lb, ub, lo, hi))
-        return _union(out)
-
-    def _clip(self, lb, ub, lo, hi):
-        if self.mod:
-            if ub - lb >= TWO_PI - 1e-9:
-                return [(0.0, TWO_PI)]
-            lb, ub = lb % TWO_PI, ub % TWO_PI
-            if abs(lb - ub) < _TOL:
-                return []
-            return [(lb, ub)] if lb < ub else [(0.0, ub), (lb, TWO_PI)]
-        lb, ub = max(lo, lb), min(hi, ub)
-        return [(lb, ub)] if ub - lb > _TOL else []
-
-    def domain(self, own):
-        return (0.0, TWO_PI) if self.mod else self.value_range(own)
-
-
-class DirBands(Dimension):
-    name, mod, index_of_recovery = "hdir", TWO_PI, 0
-
-    def own_value(self, own):
-        return maneuvers.track_of(own)
-
-    def value_range(self, own):
-        val = self.own_value(own)
-        return (val - self.prm.left_hdir) % TWO_PI, (val + self.prm.right_hdir) % TWO_PI
-
-    def step(self):
-        return self.prm.hdir_step
-
-    def instantaneous(self):
-        return self.prm.turn_rate == 0.0
-
-    def rate(self):
-        return self.prm.turn_rate
-
-    def trajectory(self, own, t, d):
-        return maneuvers.turn(own, t, self.prm.turn_rate, d)
-
-    def instant_velocity(self, own, delta):
-        gs = math.hypot(own[3], own[4])
-        trk = self.own_value(own) + delta
-        return np.stack([gs * np.sin(trk), gs * np.cos(trk), np.full_like(trk, own[5])], axis=-1)
-
-
-class HsBands(Dimension):
-    name, index_of_recovery = "hs", 1
-
-    def own_value(self, own):
-        return math.hypot(own[3], own[4])
-
-    def value_range(self, own):
-        return self.prm.hs_min, self.prm.hs_max
-
-    def step(self):
-        return self.prm.hs_step
-
-    def instantaneous(self):
-        return self.prm.horizontal_accel == 0.0
-
-    def rate(self):
-        return self.prm.horizontal_accel
-
-    def trajectory(self, own, t, d):
-        return maneuvers.gs_accel(own, t, self.prm.horizontal_accel, d)
-
-    def instant_velocity(self, own, delta):
-        trk = maneuvers.track_of(own)
-        gs = self.own_value(own) + delta
-        return np.stack([gs * math.sin(trk), gs * math.cos(trk), np.full_like(gs, own[5])], axis=-1)
-
-
-class VsBands(Dimension):
-    name, index_of_recovery = "vs", 2
-
-    def own_value(self, own):
-        return float(own[5])
-
-    def value_range(self, own):
-        return self.prm.vs_min, self.prm.vs_max
-
-    def step(self):
-        return self.prm.vs_step
-
-    def instantaneous(self):
-        return self.prm.vertical_accel == 0.0
-
-    def rate(self):
-        return self.prm.vertical_accel
-
-    def trajectory(self, own, t, d):
-        return maneuvers.vs_accel(own, t, self.prm.vertical_accel, d)
-
-    def instant_velocity(self, own, delta):
-        delta = np.asarray(delta, dtype=float)
-        return np.stack([np.full_like(delta, own[3]), np.full_like(delta, own[4]), own[5] + delta], axis=-1)
-
-
-class AltBands(Dimension):
-    """Absolute altitude grid min + j*step; a level-out at the vertical rate per target."""
-
-    name, index_of_recovery = "alt", 3
-
-    def own_value(self, own):
-        return float(own[2])
-
-    def value_range(self, own):
-        return self.prm.alt_min, self.prm.alt_max
-
-    def step(self):
-        return self.prm.alt_step
-
-    def instantaneous(self):
-        return self.prm.vertical_rate == 0.0 or self.prm.vertical_accel == 0.0
-
-    def n_targets(self):
-        return int(math.floor((self.prm.alt_max - self.prm.alt_min) / self.prm.alt_step + 1e-9)) + 1
-
-    def targets(self):
-        return self.prm.alt_min + np.arange(self.n_targets() + 1) * self.prm.alt_step
-
-    def masks(self, own, si, vi, chk: Check):
-        tgt = self.targets()
-        own = np.asarray(own, dtype=float)
-        la = self.prm.lookahead
-        level_pos = np.stack([np.full_like(tgt, own[0]), np.full_like(tgt, own[1]), tgt], axis=-1)
-        level_vel = np.stack([np.full_like(tgt, own[3]), np.full_like(tgt, own[4]), np.zeros_like(tgt)], axis=-1)
-        if self.instantaneous():
-            return bk.instant_side(level_pos, level_vel, si, vi, *_kernel_args(chk, la))
-        times, ts, used, pos, vel, p1, v1 = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
-        t1c, t2c, t3c, _, _, ok = times
-        return bk.altitude_targets(ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, level_pos, level_vel, si, vi,
-                                   *_kernel_args(chk, la))
-
-    def _alt_geometry(self, own, tgt):
-        """Level-out phase times, the whole-second samples of both acceleration phases and
-        their states, and the state at the start of the constant-rate phase, per target."""
-        p = self.prm
-        times = maneuvers.level_out_times(own[2], own[5], p.vertical_rate, tgt, p.vertical_accel)
-        ok = times[0] >= 0  # no level-out time: DAIDALUS jumps to the level state
-        t1c, t2c, t3c = (np.where(ok, x, 0.0) for x in times[:3])
-        times = (t1c, t2c, t3c, times[3], times[4], ok)
-        n_a = np.floor(t1c).astype(int) + 1
-        c_lo = np.ceil(t2c).astype(int)
-        n_c = np.maximum(np.floor(t3c + 1.0).astype(int) - c_lo + 1, 0)
-        m = int(max(n_a.max(initial=1), 1) + n_c.max(initial=0))
-        col = np.arange(m)[None, :]
-        in_a = col < n_a[:, None]
-        in_c = (col >= n_a[:, None]) & (col < (n_a + n_c)[:, None])
-        ts = np.where(in_a, col, np.where(in_c, c_lo[:, None] + col - n_a[:, None], 0)).astype(float)
-        used = (in_a | in_c) & ok[:, None]
-        pos, vel = maneuvers.level_out(own, ts, tgt, times[:5])
-        p1, v1 = maneuvers.level_out(own, t1c[:, None], tgt, times[:5])
-        return times, ts, used, pos, vel, p1[:, 0, :], v1[:, 0, :]
-
-    def none_intervals(self, own, mask):
-        st, lo, hi = self.prm.alt_step, self.prm.alt_min, self.prm.alt_max
-        out = []
-        for a, b in _runs(mask):
-            out.extend(self._clip(lo + a * st, lo + b * st, lo, hi))
-        return _union(out)
-
-
-def _kernel_args(chk: Check, lookahead: float):
-    """Detector kinds and parameter rows, window and recovery volume for the compiled loops."""
-    rec = chk.rec
-    return (chk.det.kind, chk.det.params, float(chk.B), np.asarray(chk.T, dtype=float),
-            rec.kind if rec is not None else 1, rec.params if rec is not None else np.zeros((1, 2)),
-            rec is not None, float(lookahead), bool(chk.los_step))
-
-
-def dimensions(prm: BandsParams):
-    return {"hdir": DirBands(prm), "hs": HsBands(prm), "vs": VsBands(prm), "alt": AltBands(prm)}
-
-
-# --------------------------------------------------------------------------
-# interval helpers
-
-
-def _runs(mask):
-    """(start, end) of runs of True with at least two elements."""
-    m = np.concatenate([[False], np.asarray(mask, dtype=bool), [False]])
-    d = np.diff(m.astype(np.int8))
-    starts = np.flatnonzero(d == 1)
-    ends = np.flatnonzero(d == -1) - 1
-    return [(int(a), int(b)) for a, b in zip(starts, ends) if b > a]
-
-
-def _empty(mask) -> bool:
-    """True when no none interval survives (DAIDALUS drops single-candidate runs)."""
-    m = np.asarray(mask, dtype=bool)
-    return not (m[1:] & m[:-1]).any()
-
-
-def _union(intervals):
-    out = []
-    for lo, hi in sorted(intervals):
-        if out and lo <= out[-1][1] + _TOL:
-            out[-1] = (out[-1][0], max(out[-1][1], hi))
-        else:
-            out.append((lo, hi))
-    return out
-
-
-def _inside(x, intervals):
-    return any(lo - _TOL <= x <= hi + _TOL for lo, hi in intervals)
-
-
-def color(domain, none_sets, green, recovery_set=None):
-    """Tile the domain: outside a region's none set that region's colour, most severe wins.
-
-    ``none_sets`` is a list of (region, intervals) from most to least severe;
-    a ``recovery_set`` is painted RECOVERY over every colour.  Returns
-    [(low, up, region)] with adjacent equal colours merged.
-    """
-    lo, hi = domain
-    pts = [lo, hi]
-    for _, ivs in none_sets + ([("RECOVERY", recovery_set)] if recovery_set else []):
-        for a, b in ivs:
-            pts.extend([a, b])
-    pts = sorted(p for p in set(pts) if lo - _TOL <= p <= hi + _TOL)
-    brk = [pts[0]]
-    for p in pts[1:]:
-        if p - brk[-1] > _TOL:
-            brk.append(p)
-    out = []
-    for a, b in zip(brk[:-1], brk[1:]):
-        mid = 0.5 * (a + b)
-        reg = green
-        for region, ivs in none_sets:
-            if not _inside(mid, ivs):
-                reg = region
-                break
-        if recovery_set and _inside(mid, recovery_set):
-            reg = "RECOVERY"
-        if out and out[-1][2] == reg:
-            out[-1] = (out[-1][0], b, reg)
-        else:
-            out.append((a, b, reg))
-    return out
+from models.air.band_dimensions import dimensions
+from models.air.band_intervals import color, is_empty
+from models.air.band_params import BandsParams
+from models.air.band_volumes import WCV, Check, Cylinder
+
+__all__ = ["BandsParams", "BandsSolver", "Check", "Cylinder", "DIMENSIONS", "DimensionBands", "WCV", "dimensions"]
 
 
 # --------------------------------------------------------------------------
@@ -655,7 +229,7 @@ class BandsSolver:
         T = prm.lookahead
         nmac = Cylinder(prm.horizontal_nmac, prm.vertical_nmac)
         mask = self._none_mask(dim, own, intr, acs, det=nmac)
-        if _empty(mask):
+        if is_empty(mask):
             return mask, -math.inf, 0, -math.inf, -math.inf
         D, H = prm.min_horizontal_recovery, prm.min_vertical_recovery
         nfactor = 0
@@ -663,7 +237,7 @@ class BandsSolver:
         while D > prm.horizontal_nmac or H > prm.vertical_nmac:
             cyl = Cylinder(D, H)
             mask = self._none_mask(dim, own, intr, acs, det=cyl)
-            solid = _empty(mask)
+            solid = is_empty(mask)
             if solid and not prm.ca_bands:
                 break
             if not solid:
@@ -671,14 +245,14 @@ class BandsSolver:
                 pivot = green_t - 1.0
                 while green_t - red_t > 0.5:
                     m = self._none_mask(dim, own, intr, acs, rec=cyl, B=pivot)
-                    if not _empty(m):
+                    if not is_empty(m):
                         green_t = pivot
                     else:
                         red_t = pivot
                     pivot = 0.5 * (red_t + green_t)
                 rt = min(T, green_t + prm.recovery_stability) if green_t <= T else red_t
                 mask = self._none_mask(dim, own, intr, acs, rec=cyl, B=rt)
-                if not _empty(mask):
+                if not is_empty(mask):
                     return mask, rt, nfactor, D, H
                 if not prm.ca_bands:
                     break
@@ -708,7 +282,7 @@ class BandsSolver:
             last = r
             none[r] = self._none_mask(dim, own, intr, acs[r])
             if prm.recovery[dim.index_of_recovery]:
-                if _empty(none[r]) and i <= corr_i and corrective in acs:
+                if is_empty(none[r]) and i <= corr_i and corrective in acs:
                     mask, rt, nf, h, v = self._recovery(dim, own, intr, acs[corrective])
                     none[corrective] = mask
                     rec_info = (rt, nf, h, v)
@@ -718,7 +292,7 @@ class BandsSolver:
                     rec_info = (0.0, 0, prm.min_horizontal_recovery, prm.min_vertical_recovery)
                     recovery = True
                     break
-            if _empty(none[r]):
+            if is_empty(none[r]):
                 break
         none_iv = {r: dim.none_intervals(own, m) for r, m in none.items()}
         layers = []

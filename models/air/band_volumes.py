@@ -1,0 +1,43 @@
+"""The volumes a band candidate is checked against, for the compiled loops (models.air.bands_kernels):
+a DWC level volume, a recovery cylinder, and one none-band evaluation over [B, T]."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from models.air.wellclear import WCVThresholds
+
+
+class WCV:
+    """A DWC level volume (WCV_TAUMOD + WCV_TCOA) for the compiled loops; thresholds may be
+    per-intruder arrays (one parameter row per intruder)."""
+
+    kind = 0
+
+    def __init__(self, th: WCVThresholds):
+        self.th = th
+        cols = (th.dthr, th.zthr, th.tthr, th.tcoa)
+        self.params = np.column_stack(np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, float)) for x in cols)))
+
+
+class Cylinder:
+    """Cylinder of radius D and half-height H (DAIDALUS CDCylinder / CD3D) for the compiled loops."""
+
+    kind = 1
+
+    def __init__(self, D: float, H: float):
+        self.D, self.H = float(D), float(H)
+        self.params = np.array([[self.D, self.H]])
+
+
+@dataclass(frozen=True)
+class Check:
+    """One none-band evaluation: the conflict volume over [B, T] and, optionally,
+    a recovery volume that must not be entered over [0, B] (T per intruder)."""
+
+    det: object
+    B: float
+    T: np.ndarray
+    rec: object = None
+    los_step: bool = True  # a loss on the manoeuvre path: over each sample step (bands) or at the sample
