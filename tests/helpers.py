@@ -64,3 +64,21 @@ def run_pipeline(tmp_path_factory, name, *overrides, keep_cache=False):
         else:
             os.environ["PIPELINE_CACHE_DIR"] = old
     return d / "run", json.loads(manifest.read_text())
+
+
+def run_cli(tmp_path, *overrides):
+    """``python run.py [--flag value] hydra.run.dir=TMP/run overrides...`` in ``tmp_path`` with its own
+    cache; (completed process, run dir)."""
+    import os
+    import subprocess
+    import sys
+
+    from tests.conftest import ROOT
+
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
+    env.pop("HYDRA_FULL_ERROR", None)
+    out = tmp_path / "run"
+    flags = list(overrides[:2]) if overrides and overrides[0].startswith("--") else []
+    rest = list(overrides[len(flags):])
+    return subprocess.run([sys.executable, str(ROOT / "run.py"), *flags, f"hydra.run.dir={out}", *rest],
+                          capture_output=True, text=True, cwd=tmp_path, env=env, timeout=300), out

@@ -9,8 +9,7 @@ from config import experiment
 from config.errors import InputError
 from formats import imazu
 from tests.conftest import SHARED
-from tests.helpers import compose_config, run_pipeline
-from tests.test_config import run_cli
+from tests.helpers import compose_config, run_cli, run_pipeline
 
 experiment.register()
 IMAZU = SHARED / "oracle" / "maritime" / "imazu" / "imazu_cases_1_11.csv"

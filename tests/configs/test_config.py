@@ -1,7 +1,4 @@
 """Composed configs: snapshots per scenario, and one-line errors for bad input."""
-import os
-import subprocess
-import sys
 
 import pytest
 from hydra import compose, initialize_config_dir
@@ -10,6 +7,7 @@ from omegaconf import OmegaConf
 from config import experiment
 from pipeline import app
 from tests.conftest import ROOT
+from tests.helpers import run_cli
 
 SCENARIOS = ["case1_head_on", "case2_acute", "case3_obtuse", "case4_climb", "case5_descent"]
 experiment.register()
@@ -70,16 +68,6 @@ def test_scenarios_hold_the_thesis_waypoints(name):
     for ac, k, lat, lon, alt, trk, tas in spec:
         wp = by_id[ac].waypoints[k]
         assert (wp.lat_deg, wp.lon_deg, wp.alt_ft, wp.track_deg, wp.tas_kt) == (lat, lon, alt, trk, tas)
-
-
-def run_cli(tmp_path, *overrides):
-    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
-    env.pop("HYDRA_FULL_ERROR", None)
-    out = tmp_path / "run"
-    flags = list(overrides[:2]) if overrides and overrides[0].startswith("--") else []
-    rest = list(overrides[len(flags):])
-    return subprocess.run([sys.executable, str(ROOT / "run.py"), *flags, f"hydra.run.dir={out}", *rest],
-                          capture_output=True, text=True, cwd=tmp_path, env=env, timeout=300), out
 
 
 BAD = [

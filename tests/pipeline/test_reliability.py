@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from tests.conftest import ROOT, SHARED
-from tests.test_config import run_cli
+from tests.helpers import run_cli
 
 IMAZU = SHARED / "oracle" / "maritime" / "imazu" / "imazu_cases_1_11.csv"
 

@@ -6,8 +6,7 @@ import pandas as pd
 import pytest
 
 from config import experiment
-from tests.helpers import compose_config, run_pipeline
-from tests.test_config import run_cli
+from tests.helpers import compose_config, run_cli, run_pipeline
 
 experiment.register()
 
