@@ -44,8 +44,8 @@ def main(argv=None):
 
     def mc(n, model):
         d = impact.draw(np.random.default_rng(1), n, **PARAMS)
-        imp = impact.fall(d, 3.75, 0.1, model=model)
-        return impact.kernel(imp, 20.0)
+        imp = impact.fall(d, 3.75, 0.1, model=model, alpha=0.0397, e0=110.0)
+        return impact.kernel(imp, 20.0, None)
 
     k, t_cf = timed(lambda: mc(args.samples, "casex"))
     _, t_ode = timed(lambda: mc(args.ode_samples, "ode"))
@@ -63,8 +63,8 @@ def main(argv=None):
 
     g = Grid(0.0, n * 20.0, 20.0, n, n, "EPSG:5179")
     cost = route.traversal_cost(r, 20.0, 18.0, 1e-4 / 3600, 1e-10)
-    cells, t_route = timed(lambda: route.least_cost_path(cost, (n // 10, n // 10), (n - n // 10, n - n // 10)))
-    pr, t_score = timed(lambda: route.path_risk(*g.centre(cells[:, 0], cells[:, 1]), g, r, 18.0, 1e-4 / 3600))
+    cells, t_route = timed(lambda: route.least_cost_path(cost, (n // 10, n // 10), (n - n // 10, n - n // 10), True))
+    pr, t_score = timed(lambda: route.path_risk(*g.centre(cells[:, 0], cells[:, 1]), g, r, 18.0, 1e-4 / 3600, 1.0))
     rows.append(("one risk-minimised route (MCP) + path risk", f"{n}x{n}, {len(cells)} cells", t_route + t_score,
                  "-", float("nan")))
 

@@ -27,8 +27,56 @@ and short (1 km) collectors placed in the densest zones.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from scipy import ndimage
+
+
+@dataclass(frozen=True)
+class CoverLayer:
+    """Building cover: a GeoTIFF (``path``) or the seeded synthetic field."""
+
+    path: str | None
+    seed: int
+    resolution: float  # m, cell of the synthetic field
+    correlation: float  # m, its length scale
+    cover_at_max_density: float  # mean cover of built cells, densest zone
+    cover_at_min_density: float
+    open_at_max_density: float  # share of open land, densest zone
+    open_at_min_density: float
+    rivers: int  # open stream corridors
+    river_width: float  # m
+    max_cover: float
+
+
+@dataclass(frozen=True)
+class TrafficLayer:
+    """People in cars: a GeoTIFF (``path``) or the seeded synthetic road layer."""
+
+    path: str | None
+    seed: int
+    arterials: int
+    collectors_per_m2_of_urban: float
+    arterial_aadt: float  # vehicles per day, both directions
+    collector_aadt: float
+    speed: float  # m/s
+    occupancy: float  # people per vehicle
+
+
+@dataclass(frozen=True)
+class ExposureParams:
+    """Everything the exposure map is built from (``config.ground.exposure_of``)."""
+
+    region: str  # census ADM1 name
+    census_year: int
+    crs: str  # projected CRS of the grid
+    cell: float  # m
+    population_path: str | None  # GeoTIFF of residents instead of the census
+    residual_weight: float  # dasymetric weight of a cell without buildings
+    building_shelter: float  # S = 1 - building_shelter * cover
+    cover: CoverLayer
+    traffic: TrafficLayer
 
 
 def zone_density_index(zone, zone_pop, zone_area):
@@ -148,7 +196,7 @@ def synthetic_roads(inside, urban, *, seed, cell, n_arterials, collectors, arter
     return np.where(inside, cars, 0.0)
 
 
-def exposed(residents, cover, cars, building_shelter=1.0):
+def exposed(residents, cover, cars, building_shelter):
     """N_exp = S * N_res + N_car with S = 1 - s_b * cover."""
     shelter = np.clip(1.0 - building_shelter * cover, 0.0, 1.0)
     return shelter * residents + cars

@@ -11,11 +11,11 @@ def impact_energy(mass, speed):
     return 0.5 * np.asarray(mass, float) * np.asarray(speed, float) ** 2
 
 
-def p_fatality(energy, alpha=0.0397, e0=110.0):
+def p_fatality(energy, alpha, e0):
     """Logistic fatality probability of an impact with kinetic energy ``energy`` (J)."""
     return 1.0 / (1.0 + np.exp(-alpha * (np.asarray(energy, float) - e0)))
 
 
-def exposed_area(mass, factor=0.220464):
+def exposed_area(mass, factor):
     """Area (m^2) in which a person is struck, linear in the vehicle mass."""
     return factor * np.asarray(mass, float)

@@ -26,6 +26,16 @@ from models.ground import descent, fatality
 
 
 @dataclass(frozen=True)
+class MonteCarlo:
+    """How the impact PDF is sampled (built by ``config.ground.monte_carlo_of``)."""
+
+    samples: int
+    seed: int
+    model: str  # "casex" (closed form) | "ode" (coupled drag ODE)
+    kernel_half_width: float | None  # m; None: every sampled impact inside the kernel
+
+
+@dataclass(frozen=True)
 class Draws:
     cd: np.ndarray
     speed: np.ndarray  # air-relative horizontal speed, m/s
@@ -58,7 +68,7 @@ class Impacts:
     p_fat: np.ndarray  # P_fat|impact per sample
 
 
-def fall(d: Draws, mass, area, model="casex", alpha=0.0397, e0=110.0) -> Impacts:
+def fall(d: Draws, mass, area, *, model: str, alpha: float, e0: float) -> Impacts:
     """Impact point, speed and fatality probability of every draw."""
     if model == "casex":
         out = descent.closed_form(mass, area, d.cd, d.height, d.speed, d.vs_down)
@@ -86,7 +96,7 @@ class Kernel:
     cell: float
 
 
-def kernel(imp: Impacts, cell: float, half_width: float | None = None) -> Kernel:
+def kernel(imp: Impacts, cell: float, half_width: float | None) -> Kernel:
     """Histogram the impact offsets into grid cells centred on the failure cell."""
     reach = np.max(np.abs(np.concatenate([imp.dx, imp.dy]))) if half_width is None else half_width
     half = int(np.ceil(reach / cell - 0.5))

@@ -17,7 +17,16 @@ from dataclasses import dataclass
 import numpy as np
 
 
-def least_cost_path(cost, start, goal, fully_connected=True):
+@dataclass(frozen=True)
+class RouteParams:
+    """The routing trade-off (built by ``config.ground.route_of``)."""
+
+    time_weight: float  # fatalities one second of flight is worth
+    fully_connected: bool  # 8-connected grid moves
+    sample_step: float  # m, sampling step of the risk along a path
+
+
+def least_cost_path(cost, start, goal, fully_connected):
     """Cells (row, col) of the minimum-cost path from ``start`` to ``goal``."""
     from skimage.graph import MCP_Geometric
 
@@ -52,7 +61,7 @@ def along(xs, ys, step):
     return s, np.interp(s, cum, xs), np.interp(s, cum, ys), ds, length
 
 
-def path_risk(xs, ys, grid, risk, speed, rate_per_s, step=1.0) -> PathRisk:
+def path_risk(xs, ys, grid, risk, speed, rate_per_s, step) -> PathRisk:
     s, x, y, ds, length = along(np.asarray(xs, float), np.asarray(ys, float), step)
     r, c = grid.index(x, y)
     inside = (r >= 0) & (r < grid.nrows) & (c >= 0) & (c < grid.ncols)

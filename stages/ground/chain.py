@@ -5,7 +5,7 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-from config import experiment
+from config import experiment, ground
 from config.errors import require_finite
 from reports import ground_results, io, tables
 from stages.ground import detect, plot, resolve, score, simulate
@@ -14,24 +14,26 @@ log = logging.getLogger("pipeline")
 
 
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
-    sc, veh, sol = cfg.scenario, cfg.vehicle, cfg.solver
-    model = store.run("simulate", simulate.run, veh, sc.monte_carlo, sc.cell_m, cfg.seed)
+    sc = cfg.scenario
+    uav, rp = ground.uav_of(cfg.vehicle), ground.route_of(cfg.solver)
+    ends = ground.endpoints_of(sc)
+    model = store.run("simulate", simulate.run, uav, ground.monte_carlo_of(sc.monte_carlo), sc.cell_m, cfg.seed)
     log.info("[simulate] %d descents (%s), kernel %dx%d cells, mean P_fat|impact %.3f", len(model.distance),
              sc.monte_carlo.model.value, *model.kernel.p_fall.shape, model.mean_p_fat)
-    exp = store.run("detect:exposure", detect.exposure, sc)
+    exp = store.run("detect:exposure", detect.exposure, ground.exposure_of(sc))
     log.info("[detect] exposure: %d x %d cells, %.0f residents, %.0f in cars, max %.1f exposed per cell",
              *exp.grid.shape, float(exp.residents.sum()), float(exp.cars.sum()), float(exp.exposed.max()))
-    risk = store.run("detect:risk", detect.risk, exp, model.kernel, veh)
-    paths = store.run("resolve", resolve.run, exp.grid, risk, sc, veh, sol)
-    scores = store.run("score", score.run, paths, exp.grid, risk, veh, sol)
+    risk = store.run("detect:risk", detect.risk, exp, model.kernel, uav)
+    paths = store.run("resolve", resolve.run, exp.grid, risk, ends, uav, rp)
+    scores = store.run("score", score.run, paths, exp.grid, risk, uav, rp)
     for name, s in scores.items():
         require_finite(f"results.{name} path risk", [s.total, s.time, s.length])
         log.info("[score] %s: %.4e fatalities per operation, %.1f s, %.0f m", name, s.total, s.time, s.length)
     files = ground_results.write(run_dir, exp, risk, model, scores)
-    files += tables.groundrisk_tables(veh, scores, run_dir / "tables")
+    files += tables.groundrisk_tables(cfg.vehicle, scores, run_dir / "tables")
     if cfg.plot.enabled:
-        ends = resolve.endpoints(sc, exp.grid)
-        pngs = store.run("plot", plot.render, model, exp, risk, paths, scores, veh, ends, sc.title or sc.name,
+        xy = resolve.endpoints(ends, exp.grid)
+        pngs = store.run("plot", plot.render, model, exp, risk, paths, scores, uav, xy, sc.title or sc.name,
                          cfg.plot.dpi)
         files += io.write_pngs(run_dir / "figures", pngs)
     return files

@@ -82,9 +82,9 @@ def fatality_curve(model, vehicle, title, path, dpi):
     e_max = max(600.0, float(np.percentile(model.energy, 99.5)))
     e = np.linspace(0, e_max, 1201)
     fig, ax = plt.subplots(figsize=(7, 4.6))
-    ax.plot(e, fatality.p_fatality(e, vehicle.fatality_alpha_per_j, vehicle.fatality_e0_j), "k", lw=2,
-            label=f"P_fat|impact, alpha={vehicle.fatality_alpha_per_j}/J, E0={vehicle.fatality_e0_j:g} J")
-    ax.axvline(vehicle.fatality_e0_j, color="grey", ls=":", lw=1)
+    ax.plot(e, fatality.p_fatality(e, vehicle.fatality_alpha, vehicle.fatality_e0), "k", lw=2,
+            label=f"P_fat|impact, alpha={vehicle.fatality_alpha}/J, E0={vehicle.fatality_e0:g} J")
+    ax.axvline(vehicle.fatality_e0, color="grey", ls=":", lw=1)
     ax2 = ax.twinx()
     ax2.hist(model.energy, bins=80, color="#ff7f0e", alpha=0.45, density=True, label="impact energies (MC)")
     ax2.set_ylabel("density of impact energy [1/J]")

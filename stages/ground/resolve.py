@@ -10,10 +10,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from config import ground
 from config.errors import ConfigError
 from formats import geodata
 from models.ground import route
+from models.ground.vehicle import UAV
 
 
 @dataclass(frozen=True)
@@ -23,24 +23,24 @@ class Paths:
     ys: tuple[np.ndarray, ...]
 
 
-def endpoints(sc: ground.GroundScenarioConf, grid):
-    x, y = geodata.to_crs([sc.start.lat_deg, sc.goal.lat_deg], [sc.start.lon_deg, sc.goal.lon_deg], sc.crs)
+def endpoints(ends: dict, grid):
+    """Start and goal on the grid's plane; an error naming the field when one lies off the map."""
+    (lat0, lon0), (lat1, lon1) = ends["start"], ends["goal"]
+    x, y = geodata.to_crs([lat0, lat1], [lon0, lon1], ends["crs"])
     inside = grid.contains(x, y)
     for k, name in enumerate(("start", "goal")):
         if not inside[k]:
             xmin, ymin, xmax, ymax = grid.bounds
-            raise ConfigError(f"scenario.{name}: ({getattr(sc, name).lat_deg}, {getattr(sc, name).lon_deg}) is "
-                              f"outside the map; expected a point inside {sc.region} "
-                              f"({sc.crs} x {xmin:.0f}..{xmax:.0f}, y {ymin:.0f}..{ymax:.0f} m)")
+            raise ConfigError(f"scenario.{name}: {ends[name]} is outside the map; expected a point inside "
+                              f"{ends['region']} ({ends['crs']} x {xmin:.0f}..{xmax:.0f}, y {ymin:.0f}..{ymax:.0f} m)")
     return x, y
 
 
-def run(grid, risk, sc, vehicle: ground.UAVConf, solver: ground.RiskRouteConf) -> Paths:
-    x, y = endpoints(sc, grid)
-    rate = ground.weight_class_of(vehicle).failure_rate_per_h / 3600.0
-    cost = route.traversal_cost(risk, grid.cell, vehicle.speed_mean_mps, rate, solver.time_weight_per_s)
+def run(grid, risk, ends: dict, uav: UAV, rp: route.RouteParams) -> Paths:
+    x, y = endpoints(ends, grid)
+    cost = route.traversal_cost(risk, grid.cell, uav.speed_mean, uav.failure_rate, rp.time_weight)
     r, c = grid.index(x, y)
-    cells = route.least_cost_path(cost, (r[0], c[0]), (r[1], c[1]), solver.fully_connected)
+    cells = route.least_cost_path(cost, (r[0], c[0]), (r[1], c[1]), rp.fully_connected)
     px, py = grid.centre(cells[:, 0], cells[:, 1])
     # the path leaves from the start point itself and ends at the goal point
     px = np.r_[x[0], px[1:-1], x[1]]

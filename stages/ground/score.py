@@ -1,11 +1,10 @@
 """score (ground): risk per operation and flight time of every path (paper Tables 4, 5)."""
 from __future__ import annotations
 
-from config import ground
 from models.ground import route
+from models.ground.vehicle import UAV
 
 
-def run(paths, grid, risk, vehicle: ground.UAVConf, solver: ground.RiskRouteConf) -> dict:
-    rate = ground.weight_class_of(vehicle).failure_rate_per_h / 3600.0
-    return {name: route.path_risk(xs, ys, grid, risk, vehicle.speed_mean_mps, rate, solver.sample_step_m)
+def run(paths, grid, risk, uav: UAV, rp: route.RouteParams) -> dict:
+    return {name: route.path_risk(xs, ys, grid, risk, uav.speed_mean, uav.failure_rate, rp.sample_step)
             for name, xs, ys in zip(paths.names, paths.xs, paths.ys)}

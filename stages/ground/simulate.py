@@ -10,8 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from config import ground
 from models.ground import impact
+from models.ground.impact import MonteCarlo
+from models.ground.vehicle import UAV
 
 
 @dataclass(frozen=True)
@@ -23,15 +24,13 @@ class ImpactModel:
     mean_p_fat: float
 
 
-def run(vehicle: ground.UAVConf, mc: ground.MonteCarloConf, cell: float, seed: int) -> ImpactModel:
+def run(uav: UAV, mc: MonteCarlo, cell: float, seed: int) -> ImpactModel:
     rng = np.random.default_rng([seed, mc.seed])
-    d = impact.draw(rng, mc.samples, cd_mean=vehicle.cd_mean, cd_sd=vehicle.cd_sd, cd_min=vehicle.cd_min,
-                    speed_mean=vehicle.speed_mean_mps, speed_sd=vehicle.speed_sd_mps, vs_mean=vehicle.vs_mean_mps,
-                    vs_sd=vehicle.vs_sd_mps, height_mean=vehicle.height_mean_m, height_sd=vehicle.height_sd_m,
-                    wind_sigma=vehicle.wind_rayleigh_sigma_mps)
-    imp = impact.fall(d, vehicle.mass_kg, vehicle.frontal_area_m2, model=mc.model.value,
-                      alpha=vehicle.fatality_alpha_per_j, e0=vehicle.fatality_e0_j)
-    k = impact.kernel(imp, cell, mc.kernel_half_width_m)
+    d = impact.draw(rng, mc.samples, cd_mean=uav.cd_mean, cd_sd=uav.cd_sd, cd_min=uav.cd_min,
+                    speed_mean=uav.speed_mean, speed_sd=uav.speed_sd, vs_mean=uav.vs_mean, vs_sd=uav.vs_sd,
+                    height_mean=uav.height_mean, height_sd=uav.height_sd, wind_sigma=uav.wind_sigma)
+    imp = impact.fall(d, uav.mass, uav.frontal_area, model=mc.model, alpha=uav.fatality_alpha, e0=uav.fatality_e0)
+    k = impact.kernel(imp, cell, mc.kernel_half_width)
     return ImpactModel(kernel=k, distance=np.hypot(imp.dx, imp.dy).astype(np.float32),
                        energy=imp.energy.astype(np.float32), p_fat=imp.p_fat.astype(np.float32),
                        mean_p_fat=float(imp.p_fat.mean()))

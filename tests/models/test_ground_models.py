@@ -6,14 +6,16 @@ from models.ground import exposure, fatality, impact, riskmap, route
 from models.ground.raster import Grid
 
 
+PAPER = {"model": "casex", "alpha": 0.0397, "e0": 110.0}  # SPEC B: closed form, P_fat alpha and E0
+
 def _draws(n=40000, wind=0.0, seed=3):
     return impact.draw(np.random.default_rng(seed), n, cd_mean=0.9, cd_sd=0.2, cd_min=0.05, speed_mean=18,
                        speed_sd=2.5, vs_mean=0, vs_sd=1, height_mean=50, height_sd=5, wind_sigma=wind)
 
 
 def test_kernel_is_a_probability_and_weights_fatality():
-    imp = impact.fall(_draws(), 3.75, 0.1)
-    k = impact.kernel(imp, 20.0)
+    imp = impact.fall(_draws(), 3.75, 0.1, **PAPER)
+    k = impact.kernel(imp, 20.0, None)
     assert k.p_fall.sum() == pytest.approx(1.0)
     assert np.all(k.k_fat <= k.p_fall + 1e-15) and k.k_fat.sum() == pytest.approx(imp.p_fat.mean())
     # uniform headings, no wind: the impact ring is centred on the failure point
@@ -22,15 +24,15 @@ def test_kernel_is_a_probability_and_weights_fatality():
 
 
 def test_seeded_draws_are_reproducible():
-    a = impact.fall(_draws(seed=9), 3.75, 0.1)
-    b = impact.fall(_draws(seed=9), 3.75, 0.1)
+    a = impact.fall(_draws(seed=9), 3.75, 0.1, **PAPER)
+    b = impact.fall(_draws(seed=9), 3.75, 0.1, **PAPER)
     assert np.array_equal(a.dx, b.dx) and np.array_equal(a.energy, b.energy)
 
 
 def test_fatality_curve():
-    assert fatality.p_fatality(110.0) == pytest.approx(0.5)
-    assert fatality.p_fatality(0.0) < 0.02 and fatality.p_fatality(300.0) > 0.99
-    assert fatality.exposed_area(3.75) == pytest.approx(0.826740)
+    assert fatality.p_fatality(110.0, 0.0397, 110.0) == pytest.approx(0.5)
+    assert fatality.p_fatality(0.0, 0.0397, 110.0) < 0.02 and fatality.p_fatality(300.0, 0.0397, 110.0) > 0.99
+    assert fatality.exposed_area(3.75, 0.220464) == pytest.approx(0.826740)
     assert fatality.impact_energy(3.75, 20.0) == pytest.approx(750.0)
 
 
@@ -78,7 +80,7 @@ def test_route_avoids_a_high_risk_block_and_path_risk_integrates():
     risk = np.full(g.shape, 1e-6)
     risk[20:80, 45:55] = 1.0  # a wall of risk between start and goal
     cost = route.traversal_cost(risk, g.cell, 18.0, 1e-4 / 3600, 1e-12)
-    cells = route.least_cost_path(cost, (50, 10), (50, 90))
+    cells = route.least_cost_path(cost, (50, 10), (50, 90), True)
     assert not np.any((cells[:, 0] >= 20) & (cells[:, 0] < 80) & (cells[:, 1] >= 45) & (cells[:, 1] < 55))
     flat = np.full(g.shape, 2e-3)
     pr = route.path_risk([55.0, 855.0], [500.0, 500.0], g, flat, 20.0, 1e-4 / 3600, step=1.0)
