@@ -86,8 +86,33 @@ def _alive(pid: int) -> bool:
     return True
 
 
+def _watch_parent() -> None:
+    """In a worker of a parallel sweep (joblib/loky launcher): exit as soon as the process that
+    started the sweep is gone, instead of idling for minutes after a killed sweep."""
+    import threading
+    import time
+
+    from hydra.core.hydra_config import HydraConfig
+
+    launcher = str(HydraConfig.get().launcher.get("_target_", ""))
+    if "joblib" not in launcher or getattr(_watch_parent, "started", False):
+        return
+    parent = os.getppid()
+
+    def watch():
+        while True:
+            time.sleep(1.0)
+            if os.getppid() != parent:
+                os._exit(1)
+
+    threading.Thread(target=watch, name="parent-watch", daemon=True).start()
+    _watch_parent.started = True
+
+
 def execute(cfg: DictConfig) -> str:
     run_dir = _run_dir()
+    if _multirun():
+        _watch_parent()
     try:
         with RunDirLock(run_dir):
             return _execute(cfg, run_dir)
