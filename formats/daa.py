@@ -25,18 +25,27 @@ from config.errors import InputError
 from models import units as u
 from models.geo import TangentPlane, track_and_speed
 
+# DAIDALUS' unit names and spellings (its Units table) for what a .daa column can hold, to SI
 _UNIT = {
-    "deg": 1.0, "rad": 1.0,  # angles handled separately
-    "ft": u.FT, "m": 1.0, "nmi": u.NMI, "nm": u.NMI, "km": 1000.0,
-    "knot": u.KT, "kts": u.KT, "kt": u.KT, "m/s": 1.0, "fpm": u.FPM, "ft/min": u.FPM,
-    "s": 1.0, "none": 1.0, "unitless": 1.0, "": 1.0,
+    "deg": 1.0, "degree": 1.0, "rad": 1.0, "radian": 1.0,  # angles handled separately
+    "ft": u.FT, "foot": u.FT, "m": 1.0, "meter": 1.0, "metre": 1.0, "nmi": u.NMI, "nm": u.NMI, "km": 1000.0,
+    "mi": 1609.344, "mile": 1609.344,
+    "knot": u.KT, "knots": u.KT, "kn": u.KT, "kts": u.KT, "kt": u.KT, "m/s": 1.0, "fpm": u.FPM, "ft/min": u.FPM,
+    "ft/s": u.FT, "fps": u.FT, "km/h": 1 / 3.6, "kph": 1 / 3.6, "mph": 1609.344 / 3600, "m/min": 1 / 60,
+    "s": 1.0, "sec": 1.0, "second": 1.0, "ms": 1e-3, "min": 60.0, "h": 3600.0, "hr": 3600.0, "hour": 3600.0,
+    "none": 1.0, "unitless": 1.0, "unspecified": 1.0, "": 1.0,
 }
 
 # what each column measures, and the units that measure it
-_ANGLE, _LENGTH, _SPEED, _TIME, _COUNT = ("deg", "rad"), ("ft", "m", "nmi", "nm", "km"), \
-    ("knot", "kts", "kt", "m/s", "fpm", "ft/min"), ("s",), ("none", "unitless", "")
+_ANGLE = ("deg", "degree", "rad", "radian", "unspecified")
+_LENGTH = ("ft", "foot", "m", "meter", "metre", "nmi", "nm", "km", "mi", "mile", "unspecified")
+_SPEED = ("knot", "knots", "kn", "kts", "kt", "m/s", "fpm", "ft/min", "ft/s", "fps", "km/h", "kph", "mph", "m/min",
+          "unspecified")
+_TIME = ("s", "sec", "second", "ms", "min", "h", "hr", "hour", "unspecified")
+_COUNT = ("none", "unitless", "unspecified", "")
 _KIND = {"lat": _ANGLE, "lon": _ANGLE, "trk": _ANGLE, "alt": _LENGTH, "sx": _LENGTH, "sy": _LENGTH, "sz": _LENGTH,
-         "gs": _SPEED, "vs": _SPEED, "vx": _SPEED, "vy": _SPEED, "vz": _SPEED, "time": _TIME, "alerter": _COUNT}
+         "gs": _SPEED, "vs": _SPEED, "vx": _SPEED, "vy": _SPEED, "vz": _SPEED, "time": _TIME, "alerter": _COUNT,
+         "heading": _ANGLE, "airspeed": _SPEED}
 
 PAIRS_COLUMNS = (
     "encounter_id", "own_x_nmi", "own_y_nmi", "own_alt_ft", "own_trk_deg", "own_gs_kt", "own_vs_fpm",
@@ -55,6 +64,7 @@ class Encounters:
     alerter: np.ndarray  # int, 1-based
     own: np.ndarray  # (n, 6): x, y, z, vx, vy, vz
     intr: np.ndarray  # (n, 6)
+    lone: tuple = ()  # steps with the ownship only: (case_id, time, ownship id, state (6,)); DAIDALUS bands them
 
     def __len__(self):
         return len(self.case_id)
@@ -121,6 +131,19 @@ def _alerter_column(path, vals, first_line: int) -> np.ndarray:
     return vals.astype(int)
 
 
+def air_relative(trk, gs, heading, airspeed, starts, ends):
+    """Track and speed of every row relative to the air, as DAIDALUS' ``setOwnshipAirVelocity``:
+    at each time the wind is the ownship's ground velocity minus its air velocity (heading,
+    airspeed), and every aircraft flies its ground velocity minus that wind (the intruders'
+    own heading/airspeed columns are not used).  Returns (track rad, speed m/s, wind (n, 2) m/s)."""
+    ve, vn = gs * np.sin(trk), gs * np.cos(trk)
+    wind = np.zeros((len(trk), 2))
+    for a, b in zip(starts, ends):
+        wind[a:b] = (ve[a] - airspeed[a] * np.sin(heading[a]), vn[a] - airspeed[a] * np.cos(heading[a]))
+    trk_air, gs_air = track_and_speed(ve - wind[:, 0], vn - wind[:, 1])
+    return trk_air, gs_air, wind
+
+
 def _split(line: str) -> list[str]:
     return [t for t in re.split(r"[,\s]+", line.strip()) if t]
 
@@ -165,7 +188,7 @@ def read_daa(path: Path) -> Encounters:
         if bad.any():
             k = int(np.flatnonzero(bad)[0])
             raise InputError(f"{path}: data line {k + 3} column '{name}': got {rows[k][j]}; expected a finite number")
-        if unit == "rad" and name in ("lat", "lon", "trk"):
+        if unit in ("rad", "radian") and name in ("lat", "lon", "trk", "heading"):
             vals = np.degrees(vals)
         else:
             vals = vals * _UNIT[unit]
@@ -190,11 +213,13 @@ def read_daa(path: Path) -> Encounters:
     # time blocks: consecutive rows with the same time; the first is the ownship
     starts = np.flatnonzero(np.r_[True, t[1:] != t[:-1]])
     ends = np.r_[starts[1:], len(rows)]
+    wind = np.zeros((len(rows), 2))
+    if "heading" in col and "airspeed" in col:
+        trk, gs, wind = air_relative(trk, gs, np.radians(num("heading")), num("airspeed"), starts, ends)
     recs = {k: [] for k in ("case", "time", "own_id", "intr_id", "alerter", "own", "intr")}
     stem = Path(path).name
+    lone = []
     for step, (a, b) in enumerate(zip(starts, ends)):
-        if b - a < 2:
-            continue
         if latlon:
             plane = TangentPlane(p[0][a], p[1][a])
             x, y = plane.forward(p[0][a:b], p[1][a:b])
@@ -204,6 +229,8 @@ def read_daa(path: Path) -> Encounters:
             vx_, vy_ = gs[a:b] * np.sin(trk[a:b]), gs[a:b] * np.cos(trk[a:b])
         z = p[2][a:b]
         st = np.column_stack([x, y, z, vx_, vy_, vs[a:b]])
+        if b - a < 2:
+            lone.append((f"{stem}#{step}", float(t[a]), str(ident[a]), st[0]))
         for k in range(1, b - a):
             recs["case"].append(f"{stem}#{step}")
             recs["time"].append(t[a])
@@ -222,6 +249,7 @@ def read_daa(path: Path) -> Encounters:
         alerter=np.array(recs["alerter"], dtype=int),
         own=np.array(recs["own"]),
         intr=np.array(recs["intr"]),
+        lone=tuple(lone),
     )
 
 

@@ -22,6 +22,12 @@ def _conv(dim, x):
     return x * scale if math.isfinite(x) else x
 
 
+def _track_deg(x):
+    """An ownship track in [0, 360) as DAIDALUS prints it: one that would print as 360.000000 is 0."""
+    deg = _conv("hdir", x) % 360.0
+    return 0.0 if 360.0 - deg < 5e-7 else deg
+
+
 def case_groups(enc):
     """Row indices of each (case, time) snapshot in input order: one ownship, its intruders."""
     keys = list(zip(enc.case_id, enc.time))
@@ -42,10 +48,14 @@ def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc
     row alert levels) fills alert_level_all_traffic / in_corrective_conflict.
     """
     b_rows, r_rows = [], []
-    for (cid, t), rows in case_groups(enc):
+    snapshots = [(cid, t, enc.own[rows[0]], rows) for (cid, t), rows in case_groups(enc)]
+    if enc.lone:  # ownship-only steps: DAIDALUS writes their (all-NONE) bands too
+        snapshots = sorted(snapshots + [(cid, t, own, np.array([], int)) for cid, t, _, own in enc.lone],
+                           key=lambda s: s[1])
+    for cid, t, own, rows in snapshots:
         als = [alerters_of_rows[i] for i in rows]
-        res = solver.compute(enc.own[rows[0]], enc.intr[rows], als)
-        lvl = int(max(dwc_levels[rows])) if dwc_levels is not None else 0
+        res = solver.compute(own, enc.intr[rows], als)
+        lvl = int(max(dwc_levels[rows])) if dwc_levels is not None and len(rows) else 0
         in_corr = int(dwc_levels is not None and any(dwc_levels[i] >= a.corrective_level for i, a in zip(rows, als)))
         for dim, r in res.items():
             unit = UNITS[dim][0]
@@ -55,7 +65,8 @@ def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc
             up, low = _conv(dim, r.resolution_up), _conv(dim, r.resolution_low)
             r_rows.append({
                 "tag": tag, "case_id": cid, "time_s": t, "dimension": dim, "units": unit,
-                "ownship_value": _conv(dim, r.own_value), "ownship_region": r.own_region,
+                "ownship_value": _track_deg(r.own_value) if dim == "hdir" else _conv(dim, r.own_value),
+                "ownship_region": r.own_region,
                 "preferred_up_or_right": int(r.preferred_up), "resolution_up_or_right": up,
                 "resolution_down_or_left": low, "raw_resolution_up_or_right": up, "raw_resolution_down_or_left": low,
                 "recovery_computed": int(r.recovery_computed),

@@ -64,17 +64,21 @@ def test_public_pairs_bands_match_daidalus(oracle_dir, tmp_path, mode):
     assert (ours_r.recovery_n_factor.values == ref_r.recovery_n_factor.values).all()
 
 
-@pytest.mark.parametrize("name", ["H1.daa", "C1_0_120.daa"])
-def test_scenario_bands_every_step_match_daidalus_nohyst(oracle_dir, tmp_path, name):
+@pytest.mark.parametrize("name,prefix", [("H1.daa", "scenarios"), ("C1_0_120.daa", "scenarios"), ("H1_W.daa", "wind")])
+def test_scenario_bands_every_step_match_daidalus_nohyst(oracle_dir, tmp_path, name, prefix):
+    """Every step of the public scenarios; H1_W.daa with wind: heading / airspeed bands (air frame)."""
     ours_b, ours_r = _replay(tmp_path, oracle_dir / "scenarios" / name, "kinematic")
-    ref_b = pd.read_csv(oracle_dir / "scenarios_bands_nohyst.csv")
-    ref_r = pd.read_csv(oracle_dir / "scenarios_resolutions_nohyst.csv")
+    ref_b = pd.read_csv(oracle_dir / f"{prefix}_bands_nohyst.csv")
+    ref_r = pd.read_csv(oracle_dir / f"{prefix}_resolutions_nohyst.csv")
     ref_b = ref_b[ref_b.case_id.str.startswith(name + "#")]
     ref_r = ref_r[ref_r.case_id.str.startswith(name + "#")].reset_index(drop=True)
     ours_b = ours_b.assign(case_id=[f"{name}#{k}" for k in pd.factorize(ours_b.time_s)[0]])
     ours_r = ours_r.assign(case_id=[f"{name}#{k}" for k in pd.factorize(ours_r.time_s)[0]])
     _check_bands(ours_b, ref_b, ref_r.case_id.unique())
     _check_resolutions(ours_r, ref_r, raw_cols=True)
+    # the ownship's own values as DAIDALUS prints them: a northbound track is 0, never 360
+    assert np.allclose(ours_r.ownship_value, ref_r.ownship_value, rtol=0, atol=1e-5)
+    assert (ours_r.ownship_value[ours_r.dimension == "hdir"] < 360.0).all()
 
 
 def test_tcas_levels_match_daidalus(oracle_dir, tmp_path):
@@ -88,3 +92,28 @@ def test_tcas_levels_match_daidalus(oracle_dir, tmp_path):
     assert (ours.L2_violation_now.values == ref.L2_violation_now.values).all()
     # every RA row names the advisory the logic would issue
     assert (ours.ra.fillna("").astype(str).str.len()[ours.alert_level == 2] > 0).all()
+
+
+def test_ownship_only_steps_get_all_none_bands(oracle_dir, tmp_path):
+    """A step with the ownship alone: DAIDALUS writes its bands, every dimension one NONE interval over
+    the whole range; the other steps are unchanged."""
+    src = (oracle_dir / "scenarios" / "H1.daa").read_text().splitlines()
+    blocks = {}
+    for line in src[2:]:
+        if line.strip():
+            blocks.setdefault(line.split(",")[-1].strip(), []).append(line)
+    lines = src[:2]
+    for k, rows in enumerate(blocks.values()):
+        lines += rows[:1] if k < 3 else rows  # the first three steps without the intruder
+    f = tmp_path / "lone.daa"
+    f.write_text("\n".join(lines) + "\n")
+    b, r = _replay(tmp_path, f, "kinematic")
+    full_b, full_r = _replay(tmp_path / "full", oracle_dir / "scenarios" / "H1.daa", "kinematic")
+    lone = b[b.time_s < 3]
+    assert len(lone) == 12 and (lone.region == "NONE").all()
+    assert (lone.groupby(["time_s", "dimension"]).size() == 1).all()
+    assert np.allclose(lone[lone.dimension == "hdir"][["low", "up"]].to_numpy(), [[0.0, 360.0]] * 3)
+    assert r[r.time_s < 3].resolution_up_or_right.isna().all()
+    later = b[b.time_s >= 3].reset_index(drop=True)
+    ref = full_b[full_b.time_s >= 3].reset_index(drop=True)
+    assert later.drop(columns="case_id").equals(ref.drop(columns="case_id"))

@@ -94,3 +94,36 @@ def test_scenarios_with_hysteresis_match_daidalus_conf(oracle_dir, tmp_path, nam
     assert (ref.alert_level.values != raw.alert_level.values).sum() >= 4  # the filter matters here
     assert list(ours.alert_level) == list(ref.alert_level)
     assert list(ours.alert_region) == list(ref.alert_region)
+
+
+def test_wind_file_is_replayed_in_the_air_frame(oracle_dir, tmp_path):
+    """H1_W.daa (15 kt wind from heading/airspeed columns): DAIDALUS' setOwnshipAirVelocity semantics --
+    every velocity air-relative -- so alerting, states and last times agree as without wind."""
+    src = oracle_dir / "scenarios" / "H1_W.daa"
+    if not src.is_file():
+        pytest.skip("no wind scenario in the oracle")
+    ours = _replay(tmp_path, src)
+    ref = pd.read_csv(oracle_dir / "wind_alerts_nohyst.csv")
+    assert len(ours) == len(ref) == 230
+    _check(ours, ref)
+
+
+def test_daidalus_unit_spellings_read_the_same(oracle_dir, tmp_path):
+    """[ms] time and [kn] speeds (as nasa/daidalus' MultiAircraft.daa writes them) give the same alerts."""
+    src = (oracle_dir / "scenarios" / "H1.daa").read_text().splitlines()
+    header = src[0].split()
+    k_time = [n.lower() for n in header].index("time")
+    units = src[1].split()
+    units[k_time] = "[ms]"
+    units = [("[kn]" if x == "[knot]" else x) for x in units]
+    rows = []
+    for line in src[2:]:
+        cells = [c.strip() for c in line.replace(",", " ").split()]
+        if len(cells) == len(header):
+            cells[k_time] = repr(float(cells[k_time]) * 1000.0)
+            rows.append(", ".join(cells))
+    f = tmp_path / "H1_ms.daa"
+    f.write_text("\n".join([src[0], " ".join(units), *rows]) + "\n")
+    a = _replay(tmp_path / "a", f)
+    b = _replay(tmp_path / "b", oracle_dir / "scenarios" / "H1.daa")
+    assert list(a.alert_level) == list(b.alert_level) and np.allclose(a.hsep_nmi, b.hsep_nmi)
