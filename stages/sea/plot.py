@@ -13,14 +13,27 @@ import numpy as np  # noqa: E402
 from reports import io  # noqa: E402
 
 
+def _square_extent(ax, xs, ys, pad=0.08, min_ratio=0.6):
+    """Axis limits holding every point, the narrow axis widened to at least ``min_ratio`` of the
+    wide one, so that an encounter along one axis is not drawn as a thin strip."""
+    x0, x1, y0, y1 = np.nanmin(xs), np.nanmax(xs), np.nanmin(ys), np.nanmax(ys)
+    w, h = max(x1 - x0, 1.0), max(y1 - y0, 1.0)
+    big = max(w, h)
+    w2, h2 = max(w, min_ratio * big) * (1 + pad), max(h, min_ratio * big) * (1 + pad)
+    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+    ax.set_xlim(cx - w2 / 2, cx + w2 / 2)
+    ax.set_ylim(cy - h2 / 2, cy + h2 / 2)
+
+
 def trajectories(run, title, path, dpi):
-    fig, ax = plt.subplots(figsize=(7.5, 7.5))
+    fig, ax = plt.subplots(figsize=(10, 7.5))
     ax.plot(run.own[:, 1], run.own[:, 0], color="C0", lw=2, label="own ship")
     gp = np.vstack([run.start, run.waypoints])
     ax.plot(gp[:, 1], gp[:, 0], "k:", lw=1, label="global path")
     for j, tid in enumerate(run.target_ids):
         ax.plot(run.targets[:, j, 1], run.targets[:, j, 0], color=f"C{j + 1}", lw=1.6, ls="--", label=f"{tid} (true)")
-        ax.plot(run.tracks[:, j, 1], run.tracks[:, j, 0], color=f"C{j + 1}", lw=0.7, alpha=0.6, label=f"{tid} PDAF track")
+        ax.plot(run.tracks[:, j, 1], run.tracks[:, j, 0], color="k", lw=0.8, ls=":", marker="x", ms=3,
+                markevery=max(len(run.t) // 40, 1), label=f"{tid} PDAF track (estimate)")
         k = int(np.argmin(np.hypot(run.own[:, 0] - run.targets[:, j, 0], run.own[:, 1] - run.targets[:, j, 1])))
         c = plt.Circle((run.targets[k, j, 1], run.targets[k, j, 0]), run.clearance, color=f"C{j + 1}", fill=False,
                        lw=1, alpha=0.8)
@@ -37,12 +50,16 @@ def trajectories(run, title, path, dpi):
         else:
             ax.plot(run.own[k, 1], run.own[k, 0], "gs", ms=6)
     ax.plot([], [], "gs", ms=6, label="return to global path")
-    ax.set_aspect("equal")
+    r = run.clearance
+    xs = np.r_[run.own[:, 1], run.targets[:, :, 1].ravel(), gp[:, 1]]
+    ys = np.r_[run.own[:, 0], run.targets[:, :, 0].ravel(), gp[:, 0]]
+    _square_extent(ax, np.r_[xs - r, xs + r], np.r_[ys - r, ys + r])
+    ax.set_aspect("equal", adjustable="box")
     ax.set_xlabel("East [m]")
     ax.set_ylabel("North [m]")
     ax.set_title(f"{title}\ntrajectories; circles: {run.clearance:g} m safety radius at closest approach")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     io.save_figure(path, fig, dpi)
 
 
