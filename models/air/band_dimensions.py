@@ -9,12 +9,11 @@ import numpy as np
 
 from models.air import bands_kernels as bk
 from models.air import maneuvers
-from models.air.band_intervals import true_runs, union_of
+from models.air.band_intervals import TOL, true_runs, union_of
 from models.air.band_params import BandsParams
 from models.air.band_volumes import Check
 
 TWO_PI = 2.0 * math.pi
-_TOL = 1e-9
 
 
 class Dimension:
@@ -136,11 +135,11 @@ class Dimension:
             if ub - lb >= TWO_PI - 1e-9:
                 return [(0.0, TWO_PI)]
             lb, ub = lb % TWO_PI, ub % TWO_PI
-            if abs(lb - ub) < _TOL:
+            if abs(lb - ub) < TOL:
                 return []
             return [(lb, ub)] if lb < ub else [(0.0, ub), (lb, TWO_PI)]
         lb, ub = max(lo, lb), min(hi, ub)
-        return [(lb, ub)] if ub - lb > _TOL else []
+        return [(lb, ub)] if ub - lb > TOL else []
 
     def domain(self, own):
         return (0.0, TWO_PI) if self.mod else self.value_range(own)

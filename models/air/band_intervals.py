@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-_TOL = 1e-9
+TOL = 1e-9  # rad / m / m/s: interval edges this close are the same edge
 
 
 def true_runs(mask):
@@ -25,7 +25,7 @@ def is_empty(mask) -> bool:
 def union_of(intervals):
     out = []
     for lo, hi in sorted(intervals):
-        if out and lo <= out[-1][1] + _TOL:
+        if out and lo <= out[-1][1] + TOL:
             out[-1] = (out[-1][0], max(out[-1][1], hi))
         else:
             out.append((lo, hi))
@@ -33,7 +33,7 @@ def union_of(intervals):
 
 
 def inside_any(x, intervals):
-    return any(lo - _TOL <= x <= hi + _TOL for lo, hi in intervals)
+    return any(lo - TOL <= x <= hi + TOL for lo, hi in intervals)
 
 
 def color(domain, none_sets, green, recovery_set=None):
@@ -48,10 +48,10 @@ def color(domain, none_sets, green, recovery_set=None):
     for _, ivs in none_sets + ([("RECOVERY", recovery_set)] if recovery_set else []):
         for a, b in ivs:
             pts.extend([a, b])
-    pts = sorted(p for p in set(pts) if lo - _TOL <= p <= hi + _TOL)
+    pts = sorted(p for p in set(pts) if lo - TOL <= p <= hi + TOL)
     brk = [pts[0]]
     for p in pts[1:]:
-        if p - brk[-1] > _TOL:
+        if p - brk[-1] > TOL:
             brk.append(p)
     out = []
     for a, b in zip(brk[:-1], brk[1:]):

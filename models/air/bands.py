@@ -44,7 +44,6 @@ TWO_PI = 2.0 * math.pi
 REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
 CONFLICT_REGIONS = ("NEAR", "MID", "FAR")  # DAIDALUS conflict-region index 0, 1, 2
 DIMENSIONS = ("hdir", "hs", "vs", "alt")
-_TOL = 1e-9
 
 
 from models.air.band_dimensions import dimensions
