@@ -40,7 +40,6 @@ import numpy as np
 from models.air import wellclear
 from models.air.wellclear import WCVThresholds
 
-TWO_PI = 2.0 * math.pi
 REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
 CONFLICT_REGIONS = ("NEAR", "MID", "FAR")  # DAIDALUS conflict-region index 0, 1, 2
 DIMENSIONS = ("hdir", "hs", "vs", "alt")
