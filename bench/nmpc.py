@@ -31,11 +31,7 @@ def cold_times(run, cfg, every=10):
     v, s = cfg.vehicle, cfg.solver
     p = simulate.usv_params(v)
     n = len(run.target_ids)
-    ctrl = nmpc.NMPC(p, nmpc.NMPCSettings(
-        horizon=s.horizon, ts=s.ts_s, q=(s.q_x, s.q_y, s.q_psi, s.q_u, s.q_v, s.q_r), r=(s.r_tau_u, s.r_tau_r),
-        u_min=(v.tau_u_min_n, -v.tau_r_max_nm), u_max=(v.tau_u_max_n, v.tau_r_max_nm), n_obstacles=n,
-        clearance=run.clearance + s.clearance_margin_m, max_iter=s.max_iter, tol=s.tol, slack_weight=s.slack_weight,
-        cost_scale=s.cost_scale))
+    ctrl = nmpc.NMPC(p, simulate.settings_of(v, s, n, run.clearance))
     u_ref = np.array([usv.steady_surge_force(run.speed, p), 0.0])
     out = []
     for k in range(0, len(run.t), every):

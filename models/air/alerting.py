@@ -69,7 +69,7 @@ class AlertingHysteresis:
         return self.last_alert
 
 
-def filter_series(levels, times, keys, hysteresis=5.0, persistence=4.0, m=2, n=4):
+def filter_series(levels, times, keys, hysteresis, persistence, m, n):
     """Apply the logic per key (e.g. ownship+intruder) over rows given in time order."""
     out = np.empty(len(levels), dtype=int)
     state: dict = {}

@@ -57,7 +57,7 @@ class SensitivityLevel:
 @dataclass(frozen=True)
 class TCASTable:
     levels: tuple[SensitivityLevel, ...]
-    hmd_filter: bool = True
+    hmd_filter: bool  # the RA horizontal miss-distance filter (DAIDALUS TCAS3D)
 
     def level_of(self, alt):
         """Index into ``levels`` for each altitude (first level with alt <= alt_max)."""
@@ -130,17 +130,17 @@ def threats(own_alt, s, v, table: TCASTable) -> ThreatResult:
 
 @dataclass(frozen=True)
 class RALogic:
-    """Pilot-response model and RA rates (SI)."""
+    """Pilot-response model and RA rates (SI; built by ``config.resolvers.ra_logic_of``)."""
 
-    ra_rate: float = 1500 * u.FPM
-    increase_rate: float = 2500 * u.FPM
-    limits: tuple = (-2000 * u.FPM, -1000 * u.FPM, -500 * u.FPM, 0.0)  # preventive limits, weakest first
-    delay_initial: float = 5.0
-    delay_change: float = 2.5
-    accel_initial: float = 0.25 * u.G0
-    accel_change: float = 0.35 * u.G0
-    descend_inhibit_alt: float = 1100 * u.FT
-    max_reversals: int = 1
+    ra_rate: float  # m/s, initial climb / descend RA
+    increase_rate: float  # m/s, strengthened RA
+    limits: tuple  # m/s, preventive vertical-speed limits, weakest first (negative: descent limits)
+    delay_initial: float  # s, pilot response to the first RA
+    delay_change: float  # s, to a strengthening or reversal
+    accel_initial: float  # m/s^2
+    accel_change: float  # m/s^2
+    descend_inhibit_alt: float  # m, no descend RA below
+    max_reversals: int
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ one step (primal and dual).  A failed solve (IPOPT status other than success
 or acceptable) is reported, and the controller falls back to the previous
 plan's next input, or to holding the surge force with zero yaw moment.  An
 iterate returned at the iteration limit is used when it satisfies every
-constraint to ``accept_violation``; a failed solve is retried once from a
+constraint to ``ACCEPT_VIOLATION``; a failed solve is retried once from a
 cold start that turns to starboard before falling back.
 """
 from __future__ import annotations
@@ -29,6 +29,9 @@ from models.sea import usv
 OK_STATUS = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 
 
+ACCEPT_VIOLATION = 1e-6  # a max-iteration iterate this feasible is used (dynamics defects, m and rad)
+
+
 @dataclass(frozen=True)
 class NMPCSettings:
     horizon: int
@@ -39,13 +42,12 @@ class NMPCSettings:
     u_max: tuple
     n_obstacles: int
     clearance: float  # r_own + r_obs + S_b, m
-    slack_weight: float = 1.0e6  # cost per m^2 of clearance shortfall (soft constraint; 0 = hard)
-    cost_scale: float = 1.0  # every cost term is multiplied by this (conditioning only; same optimum)
-    max_iter: int = 100
-    tol: float = 1e-6
-    accept_violation: float = 1e-6  # a max-iteration iterate this feasible is used (dynamics defects, m and rad)
-    mu_init: float = 1e-4  # IPOPT initial barrier parameter (small: the warm start is near the optimum)
-    warm_start_push: float = 1e-6  # IPOPT warm_start_(mult_)bound_push: keep the warm start where it is
+    slack_weight: float  # cost per m^2 of clearance shortfall (soft constraint; 0 = hard)
+    cost_scale: float  # every cost term is multiplied by this (conditioning only; same optimum)
+    max_iter: int
+    tol: float
+    mu_init: float  # IPOPT initial barrier parameter (small: the warm start is near the optimum)
+    warm_start_push: float  # IPOPT warm_start_(mult_)bound_push: keep the warm start where it is
 
 
 @dataclass
@@ -117,7 +119,7 @@ class NMPC:
         if not ok and status == "Maximum_Iterations_Exceeded" and np.all(np.isfinite(wopt)):
             g = np.array(sol["g"]).ravel()
             violation = np.maximum(self._lbg - g, 0) + np.maximum(g - self._ubg, 0)
-            ok = bool(violation.max() <= self.s.accept_violation)  # a feasible last iterate is still a plan
+            ok = bool(violation.max() <= ACCEPT_VIOLATION)  # a feasible last iterate is still a plan
         return sol, status, wopt, ok
 
     def reset(self):

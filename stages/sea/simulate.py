@@ -62,6 +62,18 @@ def usv_params(v: sea.USVConf) -> usv.USVParams:
     return usv.USVParams(v.m1_kg, v.m2_kg, v.m3_kgm2, v.d1_kgps, v.d2_kgps, v.d3_kgm2ps, v.v_coupling_sign)
 
 
+def settings_of(vehicle, solver, n_obstacles: int, clearance: float) -> nmpc.NMPCSettings:
+    """The NMPC problem of the sea config: horizon, weights, input bounds, IPOPT options."""
+    return nmpc.NMPCSettings(
+        horizon=solver.horizon, ts=solver.ts_s,
+        q=(solver.q_x, solver.q_y, solver.q_psi, solver.q_u, solver.q_v, solver.q_r),
+        r=(solver.r_tau_u, solver.r_tau_r), u_min=(vehicle.tau_u_min_n, -vehicle.tau_r_max_nm),
+        u_max=(vehicle.tau_u_max_n, vehicle.tau_r_max_nm), n_obstacles=n_obstacles,
+        clearance=clearance + solver.clearance_margin_m, max_iter=solver.max_iter, tol=solver.tol,
+        slack_weight=solver.slack_weight, cost_scale=solver.cost_scale, mu_init=solver.ipopt_mu_init,
+        warm_start_push=solver.ipopt_warm_start_push)
+
+
 def reference(state, target_pt, speed, N, ts):
     """Line-of-sight reference: advance at ``speed`` toward ``target_pt``, stopping there."""
     d = target_pt - state[:2]
@@ -85,13 +97,7 @@ def run(sc: sea.SeaScenarioConf, vehicle: sea.USVConf, solver: sea.NMPCConf,
     n = len(targets)
     ts, N = solver.ts_s, solver.horizon
     clearance = vehicle.radius_m + solver.target_radius_m + solver.safety_boundary_m
-    ctrl = nmpc.NMPC(p, nmpc.NMPCSettings(
-        horizon=N, ts=ts, q=(solver.q_x, solver.q_y, solver.q_psi, solver.q_u, solver.q_v, solver.q_r),
-        r=(solver.r_tau_u, solver.r_tau_r), u_min=(vehicle.tau_u_min_n, -vehicle.tau_r_max_nm),
-        u_max=(vehicle.tau_u_max_n, vehicle.tau_r_max_nm), n_obstacles=n,
-        clearance=clearance + solver.clearance_margin_m,
-        max_iter=solver.max_iter, tol=solver.tol, slack_weight=solver.slack_weight,
-        cost_scale=solver.cost_scale, mu_init=solver.ipopt_mu_init, warm_start_push=solver.ipopt_warm_start_push))
+    ctrl = nmpc.NMPC(p, settings_of(vehicle, solver, n, clearance))
     psi0 = np.radians(own["heading_deg"])
     speed = own["speed_mps"]
     s = np.array([own["x_m"], own["y_m"], psi0, speed, 0.0, 0.0])
