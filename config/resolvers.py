@@ -97,6 +97,8 @@ class RAConf:
     accel_initial_g: float = MISSING
     accel_change_g: float = MISSING
     descend_inhibit_ft: float = MISSING
+    table3_climb_max_fpm: float = MISSING  # thesis Table 3: upper end of the climb / descend RA rate
+    table3_maintain_max_fpm: float = MISSING  # thesis Table 3: upper end of the maintain RA rate
     max_reversals: int = MISSING
 
 

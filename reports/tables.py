@@ -38,7 +38,7 @@ def thesis_table01(det: air.DetectorConf) -> pd.DataFrame:
     corr = al.levels[det.corrective_level - 1]
     rows.append({"alert": "LoWC", "score": det.lowc_score, "level": "Warning", "tau_mod_s": corr.tthr_s,
                  "hmd_ft": round(corr.dthr_nmi * u.NMI / u.FT, 1), "h_ft": corr.zthr_ft,
-                 "min_avg_alert_time_s": None, "late_s": None, "early_s": None})
+                 "min_avg_alert_time_s": "–", "late_s": "–", "early_s": "–"})
     return pd.DataFrame(rows)
 
 
@@ -67,7 +67,34 @@ def thesis_table02(t) -> pd.DataFrame:
 
 
 def thesis_table03(t) -> pd.DataFrame:
-    """Table 3: the RA types the TCAS II logic issues, with vertical-speed limits and pilot response."""
+    """Table 3 in the thesis' layout: RA type, upward and downward RA with the required vertical rate
+    (fpm), and the RA of this project's logic that issues it (``tcas_ra_logic`` lists them all)."""
+    r = t.ra
+    rate, climb_max, maintain_max = r.rate_fpm, r.table3_climb_max_fpm, r.table3_maintain_max_fpm
+    rows = [("Positive (Corrective)", "Climb", f"{rate:g} to {climb_max:g}", "Descend",
+             f"{-rate:g} to {-climb_max:g}", "Climb / Descend"),
+            ("Positive (Corrective)", "Crossing Climb", f"{rate:g} to {climb_max:g}", "Crossing Descend",
+             f"{-rate:g} to {-climb_max:g}", "Climb / Descend in the crossing sense"),
+            ("Positive (Corrective)", "Crossing Maintain Climb", f"{rate:g} to {maintain_max:g}",
+             "Crossing Maintain Descend", f"{-rate:g} to {-maintain_max:g}",
+             "Maintain Climb / Descend in the crossing sense"),
+            ("Positive (Corrective)", "Maintain Climb", f"{rate:g} to {maintain_max:g}", "Maintain Descend",
+             f"{-rate:g} to {-maintain_max:g}", "Maintain Climb / Descend")]
+    for lim in sorted(r.limits_fpm):
+        star = "*" if lim else ""
+        ours = "Reduce Descent / Reduce Climb" + (f" to {lim:g} fpm" if lim else "")
+        rows.append((f"{star}Negative (Corrective)", "Reduce Descent", f">{-lim:g}" if lim else "0", "Reduce Climb",
+                     f"<{lim:g}" if lim else "0", ours))
+    for lim in sorted(r.limits_fpm):
+        sfx = f" > {lim:g} fpm" if lim else ""
+        rows.append(("Negative (Preventive)", f"Do Not Descend{sfx}", f">{-lim:g}" if lim else ">0", f"Do Not Climb{sfx}",
+                     f"<{lim:g}" if lim else "<0", f"Do Not Descend / Do Not Climb{sfx}"))
+    return pd.DataFrame(rows, columns=["ra_type", "upward_ra", "upward_rate_fpm", "downward_ra", "downward_rate_fpm",
+                                       "our_logic"])
+
+
+def tcas_ra_logic(t) -> pd.DataFrame:
+    """Every RA this project's TCAS II logic issues: sense, vertical-speed limit, pilot delay, acceleration."""
     from config.resolvers import ra_logic_of
     from models.air.tcas import ra_types
 
@@ -78,7 +105,7 @@ def thesis_table03(t) -> pd.DataFrame:
 
 
 def write_named(frame: pd.DataFrame, folder: Path, stem: str, title: str = "") -> list[Path]:
-    """A table that is not one of the documents' (a user scenario's): CSV + Markdown under ``stem``."""
+    """A table under its own name (a user scenario's, or one that is not a document's): CSV + Markdown."""
     md = (f"**{title}**\n\n" if title else "") + frame.to_markdown(index=False) + "\n"
     return [io.write_csv(Path(folder) / f"{stem}.csv", frame), io.write_text(Path(folder) / f"{stem}.md", md)]
 
@@ -91,6 +118,8 @@ def config_tables(cfg: experiment.Config, folder: Path) -> list[Path]:
                        "Table 2: TCAS II sensitivity levels and thresholds")
     out += write_table(thesis_table03(tcas_conf), folder, "thesis", 3, "tcas_ra_types",
                        "Table 3: TCAS II resolution advisories")
+    out += write_named(tcas_ra_logic(tcas_conf), folder, "tcas_ra_logic",
+                       "The RAs this project's TCAS II logic issues (models/air/tcas.py)")
     if cfg.detector.kind == air.DetectorKind.dwc:
         out += write_table(thesis_table01(cfg.detector), folder, "thesis", 1, "wcs_thresholds",
                            "Table 1: DO-365 DWC alert thresholds and Well Clear Scores")

@@ -25,4 +25,6 @@ ra:
   accel_initial_g: 0.25
   accel_change_g: 0.35
   descend_inhibit_ft: 1100    # no descend RA below this altitude
+  table3_climb_max_fpm: 2000     # thesis Table 3: climb / descend RAs require 1500 to 2000 fpm (table only)
+  table3_maintain_max_fpm: 4400  # thesis Table 3: maintain RAs 1500 to 4400 fpm (table only)
   max_reversals: 1

@@ -196,9 +196,10 @@ def projected_separation(own_z, own_vz, intr_z, intr_vz, target_vs, tcpa, delay,
 def _candidates(sense: int, own_vz: float, logic: RALogic, strengthen: bool):
     """(limit, target, kind, corrective) from weakest to strongest for one sense.
 
-    Initial RAs: the preventive vertical-speed limits (corrective "Limit" /
-    "Level Off" when the current rate breaks them), then the RA rate; a
-    strengthening RA is the increased rate.
+    Initial RAs: the preventive vertical-speed limits (corrective "Reduce
+    Descent/Climb" when the current rate breaks them, to 0 fpm: level off),
+    then the RA rate; a strengthening RA is the increased rate.  Names as the
+    thesis' Table 3 (FAA TCAS II v7.1).
     """
     word = "Climb" if sense > 0 else "Descend"
     other = "Descend" if sense > 0 else "Climb"
@@ -211,7 +212,8 @@ def _candidates(sense: int, own_vz: float, logic: RALogic, strengthen: bool):
         if sense * own_vz >= sense * limit:
             out.append((limit, own_vz, f"Do Not {other} > {fpm}" if lim else f"Do Not {other}", False))
         else:
-            out.append((limit, limit, f"Limit {'Descent' if sense > 0 else 'Climb'} {fpm}" if lim else "Level Off", True))
+            reduce = f"Reduce {'Descent' if sense > 0 else 'Climb'}"
+            out.append((limit, limit, f"{reduce} to {fpm}" if lim else reduce, True))
     rate = sense * logic.ra_rate
     if sense * own_vz >= logic.ra_rate:
         out.append((rate, own_vz, f"Maintain {word}", False))

@@ -25,7 +25,8 @@ def test_table01_matches_thesis_table1(dataframe_regression):
     assert list(t.late_s[:3]) == [20, 20, 15] and list(t.early_s[:3]) == [75, 75, 35]
     # HMD* is DAIDALUS' 0.66 nmi (4010 ft); the thesis rounds it to 4000 ft
     assert t.hmd_ft.between(4000, 4011).all()
-    dataframe_regression.check(t, default_tolerance=dict(atol=1e-6, rtol=1e-9))
+    assert list(t.iloc[3][["min_avg_alert_time_s", "late_s", "early_s"]]) == ["–"] * 3  # as the thesis prints LoWC
+    dataframe_regression.check(t.astype(str))
 
 
 @pytest.mark.parametrize("name,number", CASES.items())
@@ -61,9 +62,22 @@ def test_table02_holds_spec_table2(dataframe_regression):
 
 
 def test_table03_lists_the_ra_types(dataframe_regression):
+    """Thesis Table 3 in its own layout (transcribed from the thesis, independently of the config)."""
     t = tables.thesis_table03(cfg_for("solver=tcas2").solver)
-    assert {"Climb", "Descend", "Do Not Climb", "Do Not Descend", "Level Off", "Increase Climb",
-            "Reversal Climb"} <= set(t.ra)
+    assert len(t) == 12
+    assert t.upward_ra.tolist()[:5] == ["Climb", "Crossing Climb", "Crossing Maintain Climb", "Maintain Climb",
+                                        "Reduce Descent"]
+    assert t.upward_rate_fpm.tolist()[:4] == ["1500 to 2000", "1500 to 2000", "1500 to 4400", "1500 to 4400"]
+    assert t.downward_rate_fpm.tolist()[4:8] == ["0", "<500", "<1000", "<2000"]
+    assert t.upward_rate_fpm.tolist()[8:] == [">0", ">-500", ">-1000", ">-2000"]
+    assert t.ra_type.tolist().count("*Negative (Corrective)") == 3
+    dataframe_regression.check(t)
+
+
+def test_ra_logic_lists_what_the_logic_issues(dataframe_regression):
+    t = tables.tcas_ra_logic(cfg_for("solver=tcas2").solver)
+    assert {"Climb", "Descend", "Do Not Climb", "Do Not Descend", "Reduce Descent", "Reduce Climb",
+            "Increase Climb", "Reversal Climb"} <= set(t.ra)
     assert set(t[t.type == "preventive"].ra) >= {"Do Not Climb", "Do Not Descend", "Maintain Climb"}
     limits = sorted(t[t.ra.str.startswith("Do Not Descend")].vs_limit_fpm)
     assert limits == [-2000, -1000, -500, 0]  # SPEC Table 3: limits 0/500/1000/2000 fpm

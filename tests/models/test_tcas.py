@@ -104,5 +104,6 @@ def test_no_descend_ra_near_the_ground(tcas_conf):
 def test_ra_types_table_lists_both_senses(tcas_conf):
     _, logic = tcas_conf
     kinds = [r["ra"] for r in tcas.ra_types(logic)]
-    for k in ("Climb", "Descend", "Do Not Climb", "Do Not Descend", "Increase Climb", "Reversal Descend", "Level Off"):
+    for k in ("Climb", "Descend", "Do Not Climb", "Do Not Descend", "Increase Climb", "Reversal Descend",
+              "Reduce Descent", "Reduce Climb to 500 fpm"):
         assert k in kinds

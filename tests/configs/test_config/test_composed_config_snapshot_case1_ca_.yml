@@ -345,6 +345,8 @@ tcas:
     - 0.0
     max_reversals: 1
     rate_fpm: 1500.0
+    table3_climb_max_fpm: 2000.0
+    table3_maintain_max_fpm: 4400.0
 vehicle:
   ceiling_ft: null
   max_accel_mps2: 0.5

@@ -341,6 +341,8 @@ solver:
     - 0.0
     max_reversals: 1
     rate_fpm: 1500.0
+    table3_climb_max_fpm: 2000.0
+    table3_maintain_max_fpm: 4400.0
   step:
     alt_ft: 100.0
     gs_kt: 5.0
