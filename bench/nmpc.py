@@ -22,16 +22,15 @@ sys.path.insert(0, str(ROOT))
 
 from hydra import compose, initialize_config_dir  # noqa: E402
 
-from config import experiment  # noqa: E402
+from config import experiment, sea  # noqa: E402
 from models.sea import nmpc, usv  # noqa: E402
 from stages.sea import simulate  # noqa: E402
 
 
 def cold_times(run, cfg, every=10):
     v, s = cfg.vehicle, cfg.solver
-    p = simulate.usv_params(v)
-    n = len(run.target_ids)
-    ctrl = nmpc.NMPC(p, simulate.settings_of(v, s, n, run.clearance))
+    p = sea.usv_of(v)
+    ctrl = nmpc.NMPC(p, sea.nmpc_of(v, s, len(run.target_ids)))  # the closed loop's own settings
     u_ref = np.array([usv.steady_surge_force(run.speed, p), 0.0])
     out = []
     for k in range(0, len(run.t), every):
@@ -54,7 +53,9 @@ def main(argv=None):
     for name in args.scenarios:
         with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
             cfg = experiment.build(compose("config", overrides=[f"scenario={name}"]))
-        run = simulate.run(cfg.scenario, cfg.vehicle, cfg.solver, cfg.detector, cfg.seed)
+        enc = simulate.encounter_of(cfg.scenario)
+        run = simulate.run(enc, sea.usv_of(cfg.vehicle), sea.nmpc_of(cfg.vehicle, cfg.solver, len(enc.targets)),
+                           sea.avoidance_of(cfg.vehicle, cfg.solver), sea.radar_of(cfg.detector), cfg.seed)
         med, p95, mx = np.median(run.solve_ms), np.percentile(run.solve_ms, 95), run.solve_ms.max()
         cold = np.median(cold_times(run, cfg))
         ok = "ok" if med <= 10 and p95 <= 50 else "MISS"

@@ -24,6 +24,8 @@ circle of radius R_s around the target (eqs. 22-25):
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 HEAD_ON = "head_on"
@@ -86,3 +88,26 @@ def starboard_tangent(p_own, p_tgt, radius):
     a = np.arcsin(radius / D)
     L = np.sqrt(D * D - radius * radius)
     return p_own + L * np.array([np.cos(theta + a), np.sin(theta + a)])
+
+
+@dataclass(frozen=True)
+class AvoidanceParams:
+    """Risk trigger, tangent waypoint and return of the COLREGs avoidance (paper Table 5, ours), SI."""
+
+    radius_m: float  # own-ship safety radius d_A
+    target_radius_m: float  # d_B
+    safety_boundary_m: float  # S_b
+    tangent_margin_m: float
+    d_cpa_m: float
+    t_cpa_s: float
+    d_th_m: float
+    tangent_reached_m: float
+    return_requires_diverging: bool
+    return_clear_range_m: float
+    goal_reached_m: float
+    starboard_only_avoidance: bool
+
+    @property
+    def clearance(self) -> float:
+        """r_own + r_target + S_b: the separation a pair must keep."""
+        return self.radius_m + self.target_radius_m + self.safety_boundary_m

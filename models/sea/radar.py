@@ -9,6 +9,8 @@ count, clutter points, then a random permutation.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 
@@ -23,3 +25,43 @@ def scan(rng: np.random.Generator, pos, R_chol, p_detect, clutter_density, half,
     order = rng.permutation(len(pts))
     target_idx = int(np.flatnonzero(order == 0)[0]) if detected else -1
     return pts[order], target_idx
+
+
+@dataclass(frozen=True)
+class ValidationRun:
+    """The PDAF validation scenario (paper Table 3), SI."""
+
+    ts_s: float
+    steps: int
+    x0: tuple  # (x, y, vx, vy) m, m/s
+    p0: float
+    accel_sd_mps2: float
+    q_factor: float
+    r_sd_m: float
+    p_detect: float
+    p_gate: float
+    gate_gamma: float
+    clutter_density: float  # 1/m^2
+    clutter_half_width_m: float
+    clutter_center: str  # measurement | truth
+    truth_process_noise: bool
+    runs: int
+    base_seed: int
+
+
+@dataclass(frozen=True)
+class RadarParams:
+    """Radar scans and the PDAF of every target in the closed loop (paper Table 5), SI."""
+
+    period_s: float
+    p_detect: float
+    p_gate: float
+    gate_gamma: float
+    clutter_density: float  # 1/m^2
+    clutter_half_width_m: float
+    clutter_center: str
+    r_sd_m: float
+    accel_sd_mps2: float
+    q_factor: float
+    p0: float
+    validation: ValidationRun

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from config import experiment
+from config import experiment, sea
 from reports import io, tables
 from stages.sea import plot, score, simulate
 
@@ -17,7 +17,10 @@ log = logging.getLogger("pipeline")
 
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
-    sim = store.run("simulate", simulate.run, sc, cfg.vehicle, cfg.solver, cfg.detector, cfg.seed)
+    enc = simulate.encounter_of(sc)
+    det = sea.radar_of(cfg.detector)
+    sim = store.run("simulate", simulate.run, enc, sea.usv_of(cfg.vehicle), sea.nmpc_of(cfg.vehicle, cfg.solver,
+                    len(enc.targets)), sea.avoidance_of(cfg.vehicle, cfg.solver), det, cfg.seed)
     fails = int((~sim.solve_ok).sum())
     log.info("[simulate] %d control steps, NMPC median %.1f ms, p95 %.1f ms, %d failed solves (fallback used), "
              "%d trigger events", len(sim.t), float(np.median(sim.solve_ms)), float(np.percentile(sim.solve_ms, 95)),
@@ -29,7 +32,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     for _, row in metrics.iterrows():
         log.info("[score] %s: min distance %.1f m (safety %.0f m), collision %s, COLREGs %s", row.encounter,
                  row.min_distance_m, row.safety_radius_m, row.collision, row.colregs_compliant)
-    rmse = store.run("score:pdaf_validation", score.pdaf_validation_rmse, cfg.detector)
+    rmse = store.run("score:pdaf_validation", score.pdaf_validation_rmse, det)
     res = run_dir / "results"
     # wall-clock solve times differ between runs: they go to the run log, outside the byte-identity promise
     store.timings["nmpc_solve_ms"] = {"median": float(np.median(timed.solve_ms)),
@@ -43,6 +46,6 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         name, title = sc.name, sc.title or sc.name
         if sc.file is not None:
             name, title = f"{sc.name}_case{int(sc.case):02d}", f"{title} {int(sc.case)} ({Path(sc.file).name})"
-        pngs = store.run("plot", plot.render, sim, cfg.detector, name, title, cfg.plot.dpi)
+        pngs = store.run("plot", plot.render, sim, det, name, title, cfg.plot.dpi)
         files += io.write_pngs(run_dir / "figures", pngs)
     return files

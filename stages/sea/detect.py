@@ -29,11 +29,11 @@ def scan_and_track(rng, tracks, truths, det, params):
     return out, scans
 
 
-def risks(own_pos, own_vel, tracks, solver):
+def risks(own_pos, own_vel, tracks, avoid):
     """Per target: (at_risk, t_cpa, d_cpa, range) from the track estimates."""
     res = []
     for x, _ in tracks:
         t, d, r = colregs.cpa(own_pos, own_vel, x[:2], x[2:])
-        risk = r <= solver.d_th_m or (d <= solver.d_cpa_m and 0.0 <= t <= solver.t_cpa_s)
+        risk = r <= avoid.d_th_m or (d <= avoid.d_cpa_m and 0.0 <= t <= avoid.t_cpa_s)
         res.append((risk, t, d, r))
     return res

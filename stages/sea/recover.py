@@ -11,9 +11,9 @@ from __future__ import annotations
 import numpy as np
 
 
-def should_return(own_pos, waypoint, risk_now, t_cpa, rng, solver) -> str | None:
-    if np.linalg.norm(np.asarray(own_pos) - waypoint) <= solver.tangent_reached_m:
+def should_return(own_pos, waypoint, risk_now, t_cpa, rng, avoid) -> str | None:
+    if np.linalg.norm(np.asarray(own_pos) - waypoint) <= avoid.tangent_reached_m:
         return "tangent waypoint reached"
-    if not risk_now and (not solver.return_requires_diverging or (t_cpa < 0 and rng >= solver.return_clear_range_m)):
+    if not risk_now and (not avoid.return_requires_diverging or (t_cpa < 0 and rng >= avoid.return_clear_range_m)):
         return "risk cleared"
     return None

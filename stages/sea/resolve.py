@@ -12,12 +12,12 @@ import numpy as np
 from models.sea import colregs
 
 
-def avoidance_waypoint(own_pos, own_psi, own_speed, track_x, vehicle, solver):
+def avoidance_waypoint(own_pos, own_psi, own_speed, track_x, avoid: colregs.AvoidanceParams):
     """(encounter type, tangent waypoint) against one tracked target."""
     psi_t = float(np.arctan2(track_x[3], track_x[2]))
     speed_t = float(np.hypot(track_x[2], track_x[3]))
     kind = colregs.classify(own_pos, own_psi, own_speed, track_x[:2], psi_t, speed_t)
-    radius = vehicle.radius_m + solver.target_radius_m + solver.safety_boundary_m + solver.tangent_margin_m
+    radius = avoid.clearance + avoid.tangent_margin_m
     beta = colregs.relative_bearing(own_pos, own_psi, track_x[:2])
     if 90.0 <= beta <= 270.0:
         a = own_psi + np.pi / 4

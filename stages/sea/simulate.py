@@ -15,9 +15,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from config import sea
 from formats import imazu
-from models.sea import colregs, nmpc, usv
+from models.sea import colregs, nmpc, radar, usv
 from stages.sea import detect, recover, resolve
 
 
@@ -47,31 +46,27 @@ class Run:
 STARBOARD_ONLY = (colregs.HEAD_ON, colregs.GIVE_WAY, colregs.STAND_ON)
 
 
-def ships_of(sc: sea.SeaScenarioConf):
+@dataclass(frozen=True)
+class Encounter:
+    """The ships of a sea scenario in SI: own ship (start, heading, speed, global path) and targets."""
+
+    name: str
+    duration_s: float
+    seed: int
+    own: dict  # x_m, y_m, heading_deg, speed_mps, waypoints [{x_m, y_m}]
+    targets: tuple  # ({id, x_m, y_m, heading_deg, speed_mps}, ...)
+
+
+def encounter_of(sc) -> Encounter:
+    """The scenario's ships, from its own/targets or from its Imazu file (read here, once)."""
     if sc.file is not None:
         own, targets = imazu.load_case(sc.file, int(sc.case), sc.scale_m_per_nm, sc.speed_mps_per_kn)
-        return own, targets
-    own = {"x_m": sc.own.x_m, "y_m": sc.own.y_m, "heading_deg": sc.own.heading_deg, "speed_mps": sc.own.speed_mps,
-           "waypoints": [{"x_m": w.x_m, "y_m": w.y_m} for w in sc.own.waypoints]}
-    targets = [{"id": t.id, "x_m": t.x_m, "y_m": t.y_m, "heading_deg": t.heading_deg, "speed_mps": t.speed_mps}
-               for t in sc.targets]
-    return own, targets
-
-
-def usv_params(v: sea.USVConf) -> usv.USVParams:
-    return usv.USVParams(v.m1_kg, v.m2_kg, v.m3_kgm2, v.d1_kgps, v.d2_kgps, v.d3_kgm2ps, v.v_coupling_sign)
-
-
-def settings_of(vehicle, solver, n_obstacles: int, clearance: float) -> nmpc.NMPCSettings:
-    """The NMPC problem of the sea config: horizon, weights, input bounds, IPOPT options."""
-    return nmpc.NMPCSettings(
-        horizon=solver.horizon, ts=solver.ts_s,
-        q=(solver.q_x, solver.q_y, solver.q_psi, solver.q_u, solver.q_v, solver.q_r),
-        r=(solver.r_tau_u, solver.r_tau_r), u_min=(vehicle.tau_u_min_n, -vehicle.tau_r_max_nm),
-        u_max=(vehicle.tau_u_max_n, vehicle.tau_r_max_nm), n_obstacles=n_obstacles,
-        clearance=clearance + solver.clearance_margin_m, max_iter=solver.max_iter, tol=solver.tol,
-        slack_weight=solver.slack_weight, cost_scale=solver.cost_scale, mu_init=solver.ipopt_mu_init,
-        warm_start_push=solver.ipopt_warm_start_push)
+    else:
+        own = {"x_m": sc.own.x_m, "y_m": sc.own.y_m, "heading_deg": sc.own.heading_deg, "speed_mps": sc.own.speed_mps,
+               "waypoints": [{"x_m": w.x_m, "y_m": w.y_m} for w in sc.own.waypoints]}
+        targets = [{"id": t.id, "x_m": t.x_m, "y_m": t.y_m, "heading_deg": t.heading_deg, "speed_mps": t.speed_mps}
+                   for t in sc.targets]
+    return Encounter(name=sc.name, duration_s=float(sc.duration_s), seed=int(sc.seed), own=own, targets=tuple(targets))
 
 
 def reference(state, target_pt, speed, N, ts):
@@ -90,29 +85,28 @@ def reference(state, target_pt, speed, N, ts):
     return refs
 
 
-def run(sc: sea.SeaScenarioConf, vehicle: sea.USVConf, solver: sea.NMPCConf,
-        det: sea.RadarConf, seed: int) -> Run:
-    own, targets = ships_of(sc)
-    p = usv_params(vehicle)
+def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: colregs.AvoidanceParams,
+        det: radar.RadarParams, seed: int) -> Run:
+    own, targets = enc.own, enc.targets
     n = len(targets)
-    ts, N = solver.ts_s, solver.horizon
-    clearance = vehicle.radius_m + solver.target_radius_m + solver.safety_boundary_m
-    ctrl = nmpc.NMPC(p, settings_of(vehicle, solver, n, clearance))
+    ts, N = settings.ts, settings.horizon
+    clearance = avoid.clearance
+    ctrl = nmpc.NMPC(p, settings)
     psi0 = np.radians(own["heading_deg"])
     speed = own["speed_mps"]
     s = np.array([own["x_m"], own["y_m"], psi0, speed, 0.0, 0.0])
     tgt = np.array([[t["x_m"], t["y_m"], t["speed_mps"] * np.cos(np.radians(t["heading_deg"])),
                      t["speed_mps"] * np.sin(np.radians(t["heading_deg"]))] for t in targets], float).reshape(n, 4)
     wps = np.array([[w["x_m"], w["y_m"]] for w in own["waypoints"]], float)
-    rng = np.random.default_rng([seed, sc.seed])
+    rng = np.random.default_rng([seed, enc.seed])
     params = detect.filter_params(det, det.period_s)
     tracks = [(tgt[j].copy(), det.p0 * np.eye(4)) for j in range(n)]
     every = max(int(round(det.period_s / ts)), 1)
     u_ref = np.array([usv.steady_surge_force(speed, p), 0.0])
 
-    steps = int(round(sc.duration_s / ts))
+    steps = int(round(enc.duration_s / ts))
     rec = {"t": [], "own": [], "tau": [], "tg": [], "tr": [], "mode": [], "ms": [], "ok": []}
-    out = Run(name=sc.name, t=None, own=None, tau=None, targets=None, tracks=None,
+    out = Run(name=enc.name, t=None, own=None, tau=None, targets=None, tracks=None,
               target_ids=tuple(t["id"] for t in targets), mode=None, solve_ms=None, solve_ok=None,
               start=s[:2].copy(), waypoints=wps, speed=speed, clearance=clearance)
     mode, wp_idx, avoid_wp, avoid_target, avoid_kind = 0, 0, None, -1, None
@@ -123,12 +117,12 @@ def run(sc: sea.SeaScenarioConf, vehicle: sea.USVConf, solver: sea.NMPCConf,
             if n:
                 out.radar_scans.append((t, scans[0]))
         vel = np.array([s[3] * np.cos(s[2]) - s[4] * np.sin(s[2]), s[3] * np.sin(s[2]) + s[4] * np.cos(s[2])])
-        rk = detect.risks(s[:2], vel, tracks, solver)
+        rk = detect.risks(s[:2], vel, tracks, avoid)
         if mode == 0:
             at = [j for j in range(n) if rk[j][0]]
             if at:
                 j = min(at, key=lambda q: rk[q][3])
-                kind, avoid_wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], vehicle, solver)
+                kind, avoid_wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], avoid)
                 mode, avoid_target, avoid_kind = 1, j, kind
                 out.events.append({"t": t, "kind": "avoid", "target": out.target_ids[j], "encounter": kind,
                                    "waypoint": avoid_wp.tolist(), "psi": float(s[2])})
@@ -137,18 +131,18 @@ def run(sc: sea.SeaScenarioConf, vehicle: sea.USVConf, solver: sea.NMPCConf,
             others = [j for j in range(n) if j != avoid_target and rk[j][0] and rk[j][3] < rk[avoid_target][3]]
             if others:
                 j = min(others, key=lambda q: rk[q][3])
-                kind, avoid_wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], vehicle, solver)
+                kind, avoid_wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], avoid)
                 avoid_target, avoid_kind = j, kind
                 out.events.append({"t": t, "kind": "avoid", "target": out.target_ids[j], "encounter": kind,
                                    "waypoint": avoid_wp.tolist(), "psi": float(s[2])})
             why = recover.should_return(s[:2], avoid_wp, rk[avoid_target][0], rk[avoid_target][1], rk[avoid_target][3],
-                                        solver)
+                                        avoid)
             if why:
                 out.events.append({"t": t, "kind": "return", "target": out.target_ids[avoid_target],
                                    "reason": why, "waypoint": wps[wp_idx].tolist(), "psi": float(s[2])})
                 mode, avoid_wp, avoid_target = 0, None, -1
         goal = avoid_wp if mode == 1 else wps[wp_idx]
-        if mode == 0 and np.linalg.norm(s[:2] - wps[wp_idx]) <= solver.goal_reached_m:
+        if mode == 0 and np.linalg.norm(s[:2] - wps[wp_idx]) <= avoid.goal_reached_m:
             if wp_idx == len(wps) - 1:
                 out.arrived_t = t
                 break
@@ -157,7 +151,7 @@ def run(sc: sea.SeaScenarioConf, vehicle: sea.USVConf, solver: sea.NMPCConf,
         refs = reference(s, goal, speed, N, ts)
         obstacles = np.array([tr[0] for tr in tracks]).reshape(n, 4)
         t0 = time.perf_counter()
-        starboard = mode == 1 and solver.starboard_only_avoidance and avoid_kind in STARBOARD_ONLY
+        starboard = mode == 1 and avoid.starboard_only_avoidance and avoid_kind in STARBOARD_ONLY
         res = ctrl.solve(s, refs, u_ref, obstacles, starboard_only=starboard)
         rec["ms"].append((time.perf_counter() - t0) * 1e3)
         rec["ok"].append(res.ok)
