@@ -143,6 +143,23 @@ GROUNDRISK_PAPER = {
 }
 
 
+# ground-risk paper Table 1: the EASA operation categories the paper places its risk model in (text, not a
+# result of the model): category, risk level, what it requires
+GROUNDRISK_TABLE1 = [
+    ("Open", "low", "no involvement of the aviation authority; limitations (visual line of sight, maximum altitude, "
+                    "distance from airports and sensitive zones)"),
+    ("Specific", "increased", "safety risk assessment (JARUS SORA); airworthiness of the drone and competence of the "
+                              "staff based on that assessment"),
+    ("Certified", "high", "comparable to manned aviation: type certificate, certificate of airworthiness, noise "
+                          "certificate, approved organisations, licences"),
+]
+
+
+def groundrisk_table01() -> pd.DataFrame:
+    """Table 1: the open / specific / certified operation categories (the paper's context table)."""
+    return pd.DataFrame(GROUNDRISK_TABLE1, columns=["operation_category", "risk", "summary"])
+
+
 def groundrisk_table02(vehicle) -> pd.DataFrame:
     """Table 2: failure rate per flight hour by weight class."""
     return pd.DataFrame([{"weight_category": c.name, "max_mass_kg": c.max_mass_kg,
@@ -167,7 +184,9 @@ def groundrisk_table03(vehicle) -> pd.DataFrame:
 
 
 def groundrisk_tables(vehicle, scores, folder: Path) -> list[Path]:
-    out = write_table(groundrisk_table02(vehicle), folder, "groundrisk", 2, "failure_rates",
+    out = write_table(groundrisk_table01(), folder, "groundrisk", 1, "operation_categories",
+                      "Table 1: open, specific and certified category operations")
+    out += write_table(groundrisk_table02(vehicle), folder, "groundrisk", 2, "failure_rates",
                       "Table 2: nominal failure rates by weight class")
     out += write_table(groundrisk_table03(vehicle), folder, "groundrisk", 3, "parameters",
                        "Table 3: vehicle and mission parameters")

@@ -26,7 +26,8 @@ def test_ground_run_dir_is_complete(ground_run):
     assert [s["stage"] for s in manifest["stages"]] == ["simulate", "detect:exposure", "detect:risk", "resolve",
                                                          "score", "plot"]
     assert all(len(s["key"]) == 64 for s in manifest["stages"])
-    for stem in ("groundrisk_table02_failure_rates", "groundrisk_table03_parameters", "groundrisk_table04_path_risk",
+    for stem in ("groundrisk_table01_operation_categories", "groundrisk_table02_failure_rates",
+                 "groundrisk_table03_parameters", "groundrisk_table04_path_risk",
                  "groundrisk_table05_flight_time"):
         assert f"tables/{stem}.csv" in manifest["files"] and f"tables/{stem}.md" in manifest["files"]
     figs = [f for f in manifest["files"] if f.startswith("figures/")]
@@ -126,7 +127,8 @@ def test_geotiff_in_the_right_crs_is_used(tmp_path, monkeypatch):
     assert np.allclose(exp.residents[z], exp.residents[z].mean(), rtol=1e-5)
 
 
-@pytest.mark.parametrize("stem", ["groundrisk_table02_failure_rates", "groundrisk_table03_parameters",
+@pytest.mark.parametrize("stem", ["groundrisk_table01_operation_categories", "groundrisk_table02_failure_rates",
+                                  "groundrisk_table03_parameters",
                                   "groundrisk_table04_path_risk", "groundrisk_table05_flight_time"])
 def test_ground_table_regression(ground_run, stem, dataframe_regression):
     """Pinned tables (40,000 descents): a changed vehicle, weight, risk or route value shows here."""
