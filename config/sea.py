@@ -236,7 +236,7 @@ def nmpc_of(v: USVConf, s: NMPCConf, n_obstacles: int):
     ``clearance_margin_m``."""
     from models.sea.nmpc import NMPCSettings
 
-    clearance = v.radius_m + s.target_radius_m + s.safety_boundary_m
+    clearance = avoidance_of(v, s).clearance  # r_own + r_target + S_b, defined once (AvoidanceParams)
     return NMPCSettings(horizon=s.horizon, ts=s.ts_s, q=(s.q_x, s.q_y, s.q_psi, s.q_u, s.q_v, s.q_r),
                         r=(s.r_tau_u, s.r_tau_r), u_min=(v.tau_u_min_n, -v.tau_r_max_nm),
                         u_max=(v.tau_u_max_n, v.tau_r_max_nm), n_obstacles=n_obstacles,
