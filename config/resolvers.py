@@ -10,6 +10,7 @@ from omegaconf import MISSING
 
 from config.checks import expect, non_negative, positive
 from models import units as u
+from models.air.band_hysteresis import HysteresisParams
 from models.air.bands import BandsParams
 from models.air.resolution import RecoveryParams, ResolverParams
 from models.air.tcas import RALogic, SensitivityLevel, TCASTable
@@ -62,6 +63,11 @@ class BandsParamsConf:
     vertical_nmac_ft: float = MISSING
     recovery_stability_time_s: float = MISSING
     corrective_region: str = MISSING
+    bands_persistence: bool = MISSING  # with alert hysteresis: bands persistence + resolution hysteresis
+    persistence_preferred_hdir_deg: float = MISSING
+    persistence_preferred_hs_kt: float = MISSING
+    persistence_preferred_vs_fpm: float = MISSING
+    persistence_preferred_alt_ft: float = MISSING
 
 
 @dataclass
@@ -188,6 +194,9 @@ def validate_bands(b: BandsParamsConf, prefix="solver"):
     expect(b.min_vs_fpm < b.max_vs_fpm, f"{prefix}.min_vs_fpm", b.min_vs_fpm, f"less than max_vs_fpm ({b.max_vs_fpm})")
     expect(b.min_alt_ft < b.max_alt_ft, f"{prefix}.min_alt_ft", b.min_alt_ft,
            f"less than max_alt_ft ({b.max_alt_ft})")
+    for name in ("persistence_preferred_hdir_deg", "persistence_preferred_hs_kt", "persistence_preferred_vs_fpm",
+                 "persistence_preferred_alt_ft"):
+        non_negative(f"{prefix}.{name}", getattr(b, name))
     expect(0 <= b.ca_factor < 1, f"{prefix}.ca_factor", b.ca_factor, "a value in [0, 1)")
     expect(b.corrective_region in REGIONS, f"{prefix}.corrective_region", b.corrective_region,
            "one of NEAR, MID, FAR")
@@ -236,6 +245,15 @@ def bands_params_of(b: BandsConf, kinematic=None) -> BandsParams:
         recovery_stability=b.recovery_stability_time_s, corrective_region=b.corrective_region)
     use_kin = b.kinematic if kinematic is None else kinematic
     return prm if use_kin else prm.instantaneous()
+
+
+def band_hysteresis_of(b: BandsParamsConf, det) -> HysteresisParams:
+    """Bands hysteresis (SI) from the bands group and the detector's hysteresis / M-of-N values."""
+    return HysteresisParams(
+        hysteresis=float(det.hysteresis_s), persistence=float(det.persistence_s),
+        bands_persistence=bool(b.bands_persistence), m=int(det.alerting_m), n=int(det.alerting_n),
+        delta={"hdir": b.persistence_preferred_hdir_deg * u.DEG, "hs": b.persistence_preferred_hs_kt * u.KT,
+               "vs": b.persistence_preferred_vs_fpm * u.FPM, "alt": b.persistence_preferred_alt_ft * u.FT})
 
 
 def tcas_table_of(t: TCASConf) -> TCASTable:

@@ -10,7 +10,10 @@ plane at the ownship, as DAIDALUS does).  ``DIR/alerts.csv`` gets one row per
 (case, intruder) with DAIDALUS' column names, units and sentinels, without
 hysteresis (each step evaluated on its own, as DAIDALUS with hysteresis,
 persistence and M-of-N off); ``--hysteresis`` filters each pair's levels in
-time order with DAIDALUS' M-of-N and persistence logic (models.alerting).
+time order with DAIDALUS' M-of-N and persistence logic (models.alerting) and,
+with ``--bands``, each case's bands with its bands M-of-N, bands persistence
+and resolution / preferred-direction hysteresis (models.band_hysteresis);
+``raw_resolution_*`` are then the resolutions before that filter.
 ``--bands`` also writes ``DIR/bands.csv`` (one row per band interval) and
 ``DIR/resolutions.csv`` (one row per case and dimension) from the project's
 composed ``bands`` group (``conf/bands/do365a.yaml``; ``--solver FILE`` for a file of
@@ -138,17 +141,20 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
     if plot_case is not None and plot_case not in set(enc.case_id):
         raise UserError(f"--plot: no case {plot_case!r} in the input")
     frame = alerts(enc, det)
-    if hysteresis or det.alerting_hysteresis:
+    early = None
+    hysteresis = hysteresis or det.alerting_hysteresis
+    if hysteresis:
         from models.air.alerting import filter_series
 
-        frame["alert_level"] = filter_series(frame.alert_level, frame.time_s, frame.ownship + "|" + frame.traffic,
-                                             det.hysteresis_s, det.persistence_s, det.alerting_m, det.alerting_n)
+        frame["alert_level"], early = filter_series(
+            frame.alert_level, frame.time_s, frame.ownship + "|" + frame.traffic, det.hysteresis_s,
+            det.persistence_s, det.alerting_m, det.alerting_n, with_early=True)
         regions = {i: alerts_table.regions_of(air.alerter_of(det, i)) for i in np.unique(frame.alerter_idx)}
         frame["alert_region"] = [regions[a][lv] for a, lv in zip(frame.alerter_idx, frame.alert_level)]
     frame = _with_last_times(frame, enc, det)
     out = io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
     if bands_mode:
-        _replay_bands(enc, det, frame, out_dir, bands_mode, solver_path, plot_case)
+        _replay_bands(enc, det, frame, out_dir, bands_mode, solver_path, plot_case, early if hysteresis else None)
     return out
 
 
@@ -178,15 +184,19 @@ def _is_tcas(path) -> bool:
     return OmegaConf.is_dict(data) and "levels" in data and "ra" in data
 
 
-def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case):
+def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case, early=None):
+    """Bands and resolutions of every step; with ``early`` (the alert levels raised before each row's
+    step, from the alert hysteresis) the bands get DAIDALUS' hysteresis and persistence too."""
     from config import resolvers
     from models.air import bands
     from reports import bands_table
 
-    solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(solver_path), kinematic=(mode == "kinematic")))
+    conf = load_bands(solver_path)
+    solver = bands.BandsSolver(resolvers.bands_params_of(conf, kinematic=(mode == "kinematic")))
     al = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
+    hyst = resolvers.band_hysteresis_of(conf, det) if early is not None else None
     b, r = bands_table.bands_frames(enc, [al[a] for a in enc.alerter], solver, mode,
-                                    dwc_levels=frame.alert_level.to_numpy())
+                                    dwc_levels=frame.alert_level.to_numpy(), hysteresis=hyst, early_levels=early)
     io.write_text(Path(out_dir) / "bands.csv", bands_table.to_csv_text(b))
     io.write_text(Path(out_dir) / "resolutions.csv", bands_table.to_csv_text(r))
     if plot_case is not None:
@@ -311,7 +321,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="band parameters YAML (default: the composed bands group, conf/bands/do365a.yaml)")
     d.add_argument("--plot", default=None, metavar="CASE", help="draw the bands of one case id (with --bands)")
     d.add_argument("--hysteresis", action="store_true",
-                   help="apply M-of-N and persistence over each pair's steps (DAIDALUS as configured)")
+                   help="apply M-of-N and persistence over each pair's steps, and the bands hysteresis with --bands "
+                        "(DAIDALUS as configured)")
     b = sub.add_parser("descent", help="ballistic descent of every row of a casex-format CSV")
     b.add_argument("input", help="CSV with mass_kg, area_m2, cd, height_m, vx_mps, vy_down_mps")
     b.add_argument("--out", required=True, help="output CSV (distance_m, time_s, speed_mps, angle_deg)")

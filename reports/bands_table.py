@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from models import units as u
-from models.air import bands, tcas, wellclear
+from models.air import band_hysteresis, bands, tcas, wellclear
 
 UNITS = {"hdir": ("deg", 1 / u.DEG), "hs": ("knot", 1 / u.KT), "vs": ("fpm", 1 / u.FPM), "alt": ("ft", 1 / u.FT)}
 
@@ -41,20 +41,32 @@ def case_groups(enc):
     return [(k, np.array(seen[k])) for k in order]
 
 
-def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc_levels=None):
+def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc_levels=None, hysteresis=None,
+                 early_levels=None):
     """(bands, resolutions) DataFrames for every snapshot of an Encounters table.
 
     ``alerters_of_rows`` gives the SI alerter of each row; ``dwc_levels`` (per
     row alert levels) fills alert_level_all_traffic / in_corrective_conflict.
+    ``hysteresis`` (models.band_hysteresis.HysteresisParams) filters the
+    bands in time order, one state per ownship and dimension (it resets
+    when time does not advance, so independent pairs stay independent);
+    ``early_levels`` (per row) are the alert levels raised before the step.
     """
     b_rows, r_rows = [], []
-    snapshots = [(cid, t, enc.own[rows[0]], rows) for (cid, t), rows in case_groups(enc)]
+    snapshots = [(cid, t, enc.own[rows[0]], rows, enc.ownship[rows[0]]) for (cid, t), rows in case_groups(enc)]
     if enc.lone:  # ownship-only steps: DAIDALUS writes their (all-NONE) bands too
-        snapshots = sorted(snapshots + [(cid, t, own, np.array([], int)) for cid, t, _, own in enc.lone],
+        snapshots = sorted(snapshots + [(cid, t, own, np.array([], int), name) for cid, t, name, own in enc.lone],
                            key=lambda s: s[1])
-    for cid, t, own, rows in snapshots:
+    states = {}
+    for cid, t, own, rows, ownship in snapshots:
         als = [alerters_of_rows[i] for i in rows]
-        res = solver.compute(own, enc.intr[rows], als)
+        early = None if early_levels is None else np.asarray(early_levels)[rows]
+        res = solver.compute(own, enc.intr[rows], als, early_levels=early)
+        if hysteresis is not None:
+            if ownship not in states:  # one state per ownship, as one DAIDALUS object walks a file
+                states[ownship] = {d: band_hysteresis.DimensionHysteresis(hysteresis, solver.dims[d].mod,
+                                                                      hysteresis.delta[d]) for d in bands.DIMENSIONS}
+            solver.with_hysteresis(res, states[ownship], float(t))
         lvl = int(max(dwc_levels[rows])) if dwc_levels is not None and len(rows) else 0
         in_corr = int(dwc_levels is not None and any(dwc_levels[i] >= a.corrective_level for i, a in zip(rows, als)))
         for dim, r in res.items():
@@ -63,12 +75,13 @@ def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc
                 b_rows.append({"tag": tag, "case_id": cid, "time_s": t, "dimension": dim, "units": unit, "index": k,
                                "low": _conv(dim, lo), "up": _conv(dim, hi), "region": reg})
             up, low = _conv(dim, r.resolution_up), _conv(dim, r.resolution_low)
+            raw_up, raw_low = _conv(dim, r.raw_up), _conv(dim, r.raw_low)
             r_rows.append({
                 "tag": tag, "case_id": cid, "time_s": t, "dimension": dim, "units": unit,
                 "ownship_value": _track_deg(r.own_value) if dim == "hdir" else _conv(dim, r.own_value),
                 "ownship_region": r.own_region,
                 "preferred_up_or_right": int(r.preferred_up), "resolution_up_or_right": up,
-                "resolution_down_or_left": low, "raw_resolution_up_or_right": up, "raw_resolution_down_or_left": low,
+                "resolution_down_or_left": low, "raw_resolution_up_or_right": raw_up, "raw_resolution_down_or_left": raw_low,
                 "recovery_computed": int(r.recovery_computed),
                 "recovery_saturated": int(r.recovery_computed and r.recovery_time == -math.inf),
                 "time_to_recovery_s": r.recovery_time, "recovery_n_factor": r.recovery_nfactor,

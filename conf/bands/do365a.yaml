@@ -32,3 +32,10 @@ horizontal_nmac_ft: 500.0
 vertical_nmac_ft: 100.0
 recovery_stability_time_s: 3.0
 corrective_region: MID
+# with alert hysteresis (detector.alerting_hysteresis or replay --hysteresis): DAIDALUS' bands persistence and
+# the resolution / preferred-direction persistence (kept within these deltas of the raw resolution)
+bands_persistence: true
+persistence_preferred_hdir_deg: 15.0
+persistence_preferred_hs_kt: 100.0
+persistence_preferred_vs_fpm: 250.0
+persistence_preferred_alt_ft: 250.0

@@ -69,12 +69,23 @@ class AlertingHysteresis:
         return self.last_alert
 
 
-def filter_series(levels, times, keys, hysteresis, persistence, m, n):
-    """Apply the logic per key (e.g. ownship+intruder) over rows given in time order."""
+def filter_series(levels, times, keys, hysteresis, persistence, m, n, with_early=False):
+    """Apply the logic per key (e.g. ownship+intruder) over rows given in time order.
+
+    ``with_early`` also returns, per row, the filtered level when it was
+    raised before that row's time (else 0): the level whose early alerting
+    time the bands use for their conflict aircraft (DAIDALUS
+    DaidalusCore.conflict_aircraft: init time < current time and last value
+    equal to the region's level).
+    """
     out = np.empty(len(levels), dtype=int)
+    early = np.zeros(len(levels), dtype=int)
     state: dict = {}
     for i, (lv, t, k) in enumerate(zip(levels, times, keys)):
         if k not in state:
             state[k] = AlertingHysteresis(hysteresis, persistence, m, n)
-        out[i] = state[k].update(int(lv), float(t))
-    return out
+        h = state[k]
+        out[i] = h.update(int(lv), float(t))
+        if not np.isnan(h.init_time) and h.init_time < float(t):
+            early[i] = out[i]
+    return (out, early) if with_early else out

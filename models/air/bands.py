@@ -37,7 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.air import wellclear
+from models.air import band_hysteresis, wellclear
 from models.air.wellclear import WCVThresholds
 
 REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
@@ -70,6 +70,9 @@ class DimensionBands:
     recovery_nfactor: int = -1
     recovery_h: float = float("nan")
     recovery_v: float = float("nan")
+    raw_up: float = float("nan")  # the resolutions before hysteresis (equal without it)
+    raw_low: float = float("nan")
+    recovery: bool = False  # the bands carry the RECOVERY colour
 
     @property
     def recovery_computed(self) -> bool:
@@ -106,8 +109,14 @@ class BandsSolver:
         self.prm = prm
         self.dims = dimensions(prm)
 
-    def compute(self, own, intr, alerters, dims=DIMENSIONS) -> dict:
-        """``own`` (6,), ``intr`` (N, 6) SI ENU; ``alerters`` one per intruder."""
+    def compute(self, own, intr, alerters, dims=DIMENSIONS, early_levels=None) -> dict:
+        """``own`` (6,), ``intr`` (N, 6) SI ENU; ``alerters`` one per intruder.
+
+        ``early_levels`` (per intruder, with alert hysteresis): the alert level
+        that was already raised before this step; a region of that level
+        collects its conflict aircraft over the level's early alerting time
+        (DAIDALUS DaidalusCore.conflict_aircraft).
+        """
         own = np.asarray(own, dtype=float)
         intr = np.asarray(intr, dtype=float).reshape(-1, 6)
         prm = self.prm
@@ -125,7 +134,9 @@ class BandsSolver:
                 t_in, conf = _conflict(own, intr[n], th, prm.lookahead)
                 if conf:
                     tiov_low[r] = min(tiov_low[r], t_in)
-                if conf and t_in < min(prm.lookahead, th.alerting_time):
+                horizon = th.early_alerting_time if early_levels is not None and early_levels[n] == lv \
+                    else th.alerting_time
+                if conf and t_in < min(prm.lookahead, horizon):
                     idx.append(n)
                     T.append(prm.lookahead)
                     ths.append(th)
@@ -177,6 +188,7 @@ class BandsSolver:
     def _region_aircraft(self, dim, own, intr, alerters, regions, conflict_acs, cand, r):
         """Conflict aircraft (horizon: lookahead) plus peripheral ones (horizon: alerting time)."""
         idx, T, ths = (list(x) for x in conflict_acs[r])
+        cand = [n for n, free in zip(cand, self._never_close(dim, own, intr, alerters, regions[r], cand)) if not free]
         if cand:
             th_c = [alerters[n].levels[regions[r][n] - 1] for n in cand]
             at = np.array([min(self.prm.lookahead, t.alerting_time) for t in th_c])
@@ -194,6 +206,27 @@ class BandsSolver:
         order = np.argsort(idx, kind="stable")
         return _Aircraft(idx=np.array(idx, dtype=int)[order], T=np.array(T, dtype=float)[order],
                          th=_stack_thresholds([ths[i] for i in order]) if ths else None, known=known)
+
+    def _never_close(self, dim, own, intr, alerters, levels, cand):
+        """Intruders that no manoeuvre of this dimension can bring into a loss within the lookahead.
+
+        A track or ground-speed manoeuvre leaves the vertical motion as it is, a vertical-speed or
+        altitude manoeuvre the horizontal one; an intruder whose unchanged axis never enters the
+        volume over [0, lookahead] (the longest horizon any candidate is tested on, manoeuvre phase
+        included) has no red candidate: the full candidate sweep is skipped for it.
+        """
+        if not cand:
+            return np.zeros(0, dtype=bool)
+        sub = np.array(cand)
+        th = _stack_thresholds([alerters[n].levels[levels[n] - 1] for n in cand])
+        s = own[:3] - intr[sub, :3]
+        v = own[3:] - intr[sub, 3:]
+        la = self.prm.lookahead
+        if dim.name in ("hdir", "hs"):
+            t_in, t_out = wellclear.vertical_interval(0.0, la, s[:, 2], v[:, 2], th)
+        else:
+            t_in, t_out = wellclear.horizontal_interval(la, s[:, 0], s[:, 1], v[:, 0], v[:, 1], th)
+        return (t_in > t_out) | wellclear.almost_equals(t_in, t_out)
 
     def _none_mask(self, dim, own, intr, acs: _Aircraft, det=None, rec=None, B=0.0):
         """DAIDALUS compute_none_bands: intersection of every contributing intruder's green candidates."""
@@ -301,13 +334,29 @@ class BandsSolver:
                     if not none_iv[r]:
                         break
         intervals = color(dim.domain(own), layers, "NONE", none_iv[last] if recovery else None)
-        k = _index_of(intervals, val, dim.mod)
-        up, low = _resolutions(intervals, k, val, dim.mod, corrective)
+        at = band_hysteresis.wrap_value(val, dim.mod)
+        k = band_hysteresis.index_of(intervals, at, dim.mod)
+        up, low, _, _ = band_hysteresis.raw_resolutions(intervals, k, at, dim.mod, corrective)
         return DimensionBands(
             dimension=dim.name, intervals=intervals, own_value=val,
             own_region=_region_of(intervals, val, dim.mod),
-            preferred_up=_preferred(dim, val, up, low), resolution_up=up, resolution_low=low,
-            recovery_time=rec_info[0], recovery_nfactor=rec_info[1], recovery_h=rec_info[2], recovery_v=rec_info[3])
+            preferred_up=band_hysteresis.preferred_up(up, low, at, dim.mod), resolution_up=up, resolution_low=low,
+            recovery_time=rec_info[0], recovery_nfactor=rec_info[1], recovery_h=rec_info[2], recovery_v=rec_info[3],
+            raw_up=up, raw_low=low, recovery=recovery)
+
+    def with_hysteresis(self, res: dict, states: dict, t: float) -> dict:
+        """Each dimension's bands filtered by its hysteresis state (models.band_hysteresis), in place."""
+        for name, b in res.items():
+            if b.own_region == "UNKNOWN":
+                continue
+            mod = self.dims[name].mod
+            nf = b.recovery_nfactor if b.recovery_computed else 0
+            ranges, up, low, raw_up, raw_low, pref = states[name].update(
+                t, b.intervals, b.own_value, b.recovery, nf, self.prm.corrective_region)
+            b.intervals, b.resolution_up, b.resolution_low, b.raw_up, b.raw_low, b.preferred_up = \
+                ranges, up, low, raw_up, raw_low, pref
+            b.own_region = _region_of(ranges, b.own_value, mod)
+        return res
 
 
 def _conflict(own, intr, th, lookahead):
@@ -321,78 +370,6 @@ def _conflict(own, intr, th, lookahead):
 def _select(th: WCVThresholds, sel) -> WCVThresholds:
     return WCVThresholds(dthr=th.dthr[sel], zthr=th.zthr[sel], tthr=th.tthr[sel], tcoa=th.tcoa[sel],
                          alerting_time=0.0, early_alerting_time=0.0)
-
-
-def _modv(dim, x):
-    return x % dim.mod if dim.mod else x
-
-
-def _resolutions(intervals, k, val, mod, corrective):
-    """Resolutions from the coloured bands (DAIDALUS BandsHysteresis, no persistence).
-
-    In conflict (the current band at or above the corrective region) the
-    resolution on each side is the edge of the first band below the corrective
-    region, walking over adjacent conflict bands that start (end) within half
-    a turn; NaN when not in conflict, +-inf when the walk runs out.
-    """
-    corr = REGION_ORDER[corrective]
-    n = len(intervals)
-    conflict = lambda i: REGION_ORDER[intervals[i][2]] >= corr and intervals[i][2] not in ("NONE", "RECOVERY")  # noqa
-    if k < 0 or not conflict(k):
-        return math.nan, math.nan
-
-    def left_of(a, b):
-        if abs(a - b) < 1e-9:
-            return True
-        return ((b - a) % mod) < mod / 2 - 1e-12 if mod else a < b
-
-    il = k
-    while il >= 0 and conflict(il):
-        if left_of(intervals[il][0], val):
-            il = (n - 1 if (il == 0 and mod) else il - 1)
-        else:
-            il = -1
-        if il == k:
-            il = -1
-    low = -math.inf
-    if il >= 0 and intervals[il][2] != "UNKNOWN":
-        low = 0.0 if (il == n - 1 and mod) else intervals[il][1]
-    iu = k
-    while iu <= n - 1 and conflict(iu):
-        if left_of(val, intervals[iu][1]):
-            iu = (0 if (iu == n - 1 and mod) else iu + 1)
-        else:
-            iu = n
-        if iu == k:
-            iu = n
-    up = math.inf
-    if iu <= n - 1 and intervals[iu][2] != "UNKNOWN":
-        up = intervals[iu][0]
-    return up, low
-
-
-def _preferred(dim, val, up, low) -> bool:
-    if not math.isfinite(up):
-        return False
-    if not math.isfinite(low):
-        return True
-    return _modv(dim, up - val) <= _modv(dim, val - low) + 1e-12
-
-
-def _index_of(intervals, val, mod):
-    """Index of the band holding the current value (none bands closed; a conflict band holds
-    its edge when it is not more severe than its neighbour there), as DAIDALUS' index_of."""
-    if mod:
-        val = val % mod
-    n = len(intervals)
-    for i, (lo, hi, reg) in enumerate(intervals):
-        none = reg in ("NONE", "RECOVERY")
-        order = REGION_ORDER[reg]
-        lb = none or order <= REGION_ORDER[intervals[i - 1][2]]
-        ub = none or order <= REGION_ORDER[intervals[(i + 1) % n][2]]
-        if (lo < val < hi) or (lb and abs(val - lo) < 1e-9) or (ub and abs(val - hi) < 1e-9):
-            return i
-    return 0 if (mod and n and abs(val) < 1e-9) else -1
 
 
 def _region_of(intervals, val, mod) -> str:

@@ -81,6 +81,30 @@ def test_scenario_bands_every_step_match_daidalus_nohyst(oracle_dir, tmp_path, n
     assert (ours_r.ownship_value[ours_r.dimension == "hdir"] < 360.0).all()
 
 
+@pytest.mark.parametrize("name,prefix", [("H1.daa", "scenarios"), ("C1_0_120.daa", "scenarios"), ("H1_W.daa", "wind")])
+def test_scenario_bands_with_hysteresis_match_daidalus_conf(oracle_dir, tmp_path, name, prefix):
+    """``--hysteresis``: bands M-of-N, bands persistence and resolution / preferred-direction hysteresis on
+    every step, the persistent resolution_* and the raw_resolution_* as DAIDALUS with its configuration."""
+    out = tmp_path / "conf"
+    src = oracle_dir / "scenarios" / name
+    assert replay.main(["daa", str(src), "--out", str(out), "--bands", "kinematic", "--hysteresis"]) == 0
+    ours_b, ours_r = pd.read_csv(out / "bands.csv"), pd.read_csv(out / "resolutions.csv")
+    ref_b = pd.read_csv(oracle_dir / f"{prefix}_bands_conf.csv")
+    ref_r = pd.read_csv(oracle_dir / f"{prefix}_resolutions_conf.csv")
+    ref_b = ref_b[ref_b.case_id.str.startswith(name + "#")]
+    ref_r = ref_r[ref_r.case_id.str.startswith(name + "#")].reset_index(drop=True)
+    ours_b = ours_b.assign(case_id=[f"{name}#{k}" for k in pd.factorize(ours_b.time_s)[0]])
+    ours_r = ours_r.assign(case_id=[f"{name}#{k}" for k in pd.factorize(ours_r.time_s)[0]])
+    _check_bands(ours_b, ref_b, ref_r.case_id.unique())
+    _check_resolutions(ours_r, ref_r)
+    _check_resolutions(ours_r, ref_r, raw_cols=True)
+    # the filter matters on these files: without it some steps' bands differ from DAIDALUS' conf output
+    nohyst = pd.read_csv(oracle_dir / f"{prefix}_bands_nohyst.csv")
+    nohyst = nohyst[nohyst.case_id.str.startswith(name + "#")]
+    sizes = lambda f: f.groupby(["case_id", "dimension"]).size()  # noqa: E731
+    assert (sizes(nohyst).reindex(sizes(ref_b).index) != sizes(ref_b)).any()
+
+
 def test_tcas_levels_match_daidalus(oracle_dir, tmp_path):
     out = tmp_path / "tcas"
     assert replay.main(["daa", str(oracle_dir / "pairs_input.csv"), "--out", str(out), "--detector", "tcas2"]) == 0

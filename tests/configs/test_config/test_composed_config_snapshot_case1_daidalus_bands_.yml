@@ -212,6 +212,7 @@ scenario:
   title: 'Case 1: head-on cruise'
 seed: 0
 solver:
+  bands_persistence: true
   ca_bands: true
   ca_factor: 0.1
   corrective_region: MID
@@ -230,6 +231,10 @@ solver:
   min_vertical_recovery_ft: 450.0
   min_vs_fpm: -6000.0
   name: daidalus_bands
+  persistence_preferred_alt_ft: 250.0
+  persistence_preferred_hdir_deg: 15.0
+  persistence_preferred_hs_kt: 100.0
+  persistence_preferred_vs_fpm: 250.0
   recovery_alt: true
   recovery_hdir: true
   recovery_hs: true

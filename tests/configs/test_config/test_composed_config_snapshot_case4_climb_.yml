@@ -1,4 +1,5 @@
 bands:
+  bands_persistence: true
   ca_bands: true
   ca_factor: 0.1
   corrective_region: MID
@@ -15,6 +16,10 @@ bands:
   min_hs_kt: 10.0
   min_vertical_recovery_ft: 450.0
   min_vs_fpm: -6000.0
+  persistence_preferred_alt_ft: 250.0
+  persistence_preferred_hdir_deg: 15.0
+  persistence_preferred_hs_kt: 100.0
+  persistence_preferred_vs_fpm: 250.0
   recovery_alt: true
   recovery_hdir: true
   recovery_hs: true

@@ -1,0 +1,451 @@
+"""Bands hysteresis: M-of-N per band edge, bands persistence and resolution /
+preferred-direction persistence over a time series of band snapshots
+(NASA DAIDALUS v2.0.4 ``BandsHysteresis``, ``BandsMofN``, ``ColorValue``;
+re-derived from the Java sources, classes named there).
+
+One ``DimensionHysteresis`` per ownship and dimension, updated once per step
+in time order; it resets when time goes backwards or more than
+``hysteresis`` seconds passed since the previous update.
+
+* **M of N per edge.** The bands are a list of colour points
+  ``[left, value, right]``.  Each edge keeps an M-of-N queue of the region
+  order (NONE 0, FAR 1, MID 2, NEAR 3, RECOVERY 4) on both sides; the colour
+  painted on each side is the highest order held by at least M of the last
+  N updates.  A new edge starts from the history of the interval it splits;
+  interior edges whose two queues agree are dropped.
+* **Bands persistence.** While the ownship's value lies in a conflict band,
+  that band (its edges and region) is remembered; for ``persistence``
+  seconds after it was (re)entered, a less severe region at the ownship's
+  value is painted over by the remembered band.
+* **Resolutions.** Raw resolutions are the edges of the first band below
+  the corrective region on each side.  A previous resolution on the same
+  side is kept while it is still reached through bands below the corrective
+  region, and either the persistence time has not run out, the recovery
+  factor grew, or it lies within ``delta`` (``persistence_preferred_*``) of
+  the raw one.
+* **Preferred direction.** The nearer raw resolution; a change of direction
+  waits ``persistence`` seconds and needs the two sides to differ by at
+  least ``delta``; it never switches to the side of the larger recovery
+  factor.
+"""
+from __future__ import annotations
+
+import math
+import struct
+from collections import deque
+from dataclasses import dataclass
+
+WRAP = 1e-9  # rad: a track this close to 0 / 2 pi is on the wrap edge (see index_of)
+ULPS = 1 << 40  # DAIDALUS' ALMOST_ (Util.PRECISION5), in units in the last place of a double
+
+ORDER = {"NONE": 0, "FAR": 1, "MID": 2, "NEAR": 3, "RECOVERY": 4, "UNKNOWN": -1}  # DAIDALUS orderOfRegion
+REGION = {v: k for k, v in ORDER.items()}
+CONFLICT_ORDER = {"NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3, "UNKNOWN": -1}  # orderOfConflictRegion
+
+
+@dataclass(frozen=True)
+class HysteresisParams:
+    """Time constants (s), M of N, and the resolution persistence deltas per dimension (SI)."""
+
+    hysteresis: float
+    persistence: float
+    bands_persistence: bool
+    m: int
+    n: int
+    delta: dict  # dimension -> rad / m/s / m/s / m
+
+
+def _valid(reg):
+    return reg != "UNKNOWN"
+
+
+def _resolution_band(reg):
+    return reg in ("NONE", "RECOVERY")
+
+
+def _conflict_band(reg):
+    return _valid(reg) and not _resolution_band(reg)
+
+
+def _ordered_bits(x: float) -> int:
+    i = struct.unpack("<q", struct.pack("<d", x))[0]
+    return i if i >= 0 else -(i & 0x7FFFFFFFFFFFFFFF)
+
+
+def _eq(a, b):
+    """DAIDALUS almost_equals at PRECISION5: within 2**40 units in the last place (about 2.4e-4 relative)."""
+    if a == b:
+        return True
+    if not (math.isfinite(a) and math.isfinite(b)):
+        return False
+    return abs(_ordered_bits(a) - _ordered_bits(b)) <= ULPS
+
+
+def _less(a, b):
+    return a < b and not _eq(a, b)
+
+
+def wrap_value(val, mod):
+    """``val`` modulo ``mod``; a circular value within ``WRAP`` of the wrap is 0 (see index_of)."""
+    val = _modulo(val, mod)
+    return 0.0 if mod > 0 and (val < WRAP or mod - val < WRAP) else val
+
+
+def _left_of(a, b, mod):
+    """a is to the left of b (modulo mod; an almost equal a is to the left)."""
+    if _eq(a, b):
+        return True
+    if mod == 0:
+        return _less(a, b)
+    return _less(_modulo(b - a, mod), mod / 2)
+
+
+def raw_resolutions(ranges, idx, val, mod, corrective):
+    """(up, low, index up, index low): the edge of the first band below the corrective region on each
+    side of the band ``idx`` when that band is a conflict at or above it (DAIDALUS bandsHysteresis,
+    adjacent conflict bands walked over); NaN without a conflict, +-inf when the walk runs out."""
+    n = len(ranges)
+    up_from = lambda i: _conflict_band(ranges[i][2]) and CONFLICT_ORDER[ranges[i][2]] >= CONFLICT_ORDER[corrective]  # noqa
+    il = iu = idx
+    if not (0 <= idx < n and up_from(idx)):
+        return math.nan, math.nan, iu, il
+    low = -math.inf
+    while il >= 0 and up_from(il):
+        il = (n - 1 if (il == 0 and mod > 0) else il - 1) if _left_of(ranges[il][0], val, mod) else -1
+        if il == idx:
+            il = -1
+    if il >= 0 and _valid(ranges[il][2]):
+        low = 0.0 if (il == n - 1 and mod > 0) else ranges[il][1]
+    up = math.inf
+    while iu <= n - 1 and up_from(iu):
+        iu = (0 if (iu == n - 1 and mod > 0) else iu + 1) if _left_of(val, ranges[iu][1], mod) else n
+        if iu == idx:
+            iu = n
+    if iu <= n - 1 and _valid(ranges[iu][2]):
+        up = ranges[iu][0]
+    return up, low, iu, il
+
+
+def preferred_up(up, low, val, mod) -> bool:
+    """The nearer raw resolution is up / right (DAIDALUS' actual direction)."""
+    if not math.isfinite(up):
+        return False
+    if not math.isfinite(low):
+        return True
+    d_up, d_down = _modulo(up - val, mod), _modulo(val - low, mod)
+    return d_up <= d_down or _eq(d_up, d_down)
+
+
+def index_of(ranges, val, mod):
+    """Index of the band holding ``val`` (DAIDALUS BandsRange.index_of): a resolution band holds its
+    closed edges; on an edge between two conflict bands the less severe one; -1 when none.
+
+    A circular value within ``WRAP`` of 0 / 360 deg is on the wrap edge: the
+    projected ownship velocity of a northbound track carries ~1e-13 rad of
+    noise whose sign decides the band in DAIDALUS too (-eps lands on the 360
+    edge, +eps strictly inside the first band); on the edge is the reading
+    that does not depend on that noise.
+    """
+    val = wrap_value(val, mod)
+    last = len(ranges) - 1
+    for i, (lo, up, reg) in enumerate(ranges):
+        inside = (_less(lo, val) or _eq(lo, val)) and (_less(val, up) or _eq(val, up))
+        if not (inside or (i == last and _eq(_modulo(up - val, mod), 0.0))):
+            continue
+        if _resolution_band(reg):
+            return i
+        if _eq(val, lo):
+            prev = i - 1 if i > 0 else (last if mod > 0 else -1)
+            if prev > 0 and _valid(reg):
+                p = ranges[prev][2]
+                return i if (not _valid(p) or CONFLICT_ORDER[reg] <= CONFLICT_ORDER[p]) else prev
+            return prev
+        if _less(val, up):
+            return i
+        nxt = i + 1 if i < last else (0 if mod > 0 else -1)
+        if nxt > 0 and _valid(reg):
+            q = ranges[nxt][2]
+            return i if (not _valid(q) or CONFLICT_ORDER[reg] <= CONFLICT_ORDER[q]) else nxt
+        return nxt
+    return -1
+
+
+def _modulo(x, mod):
+    return x % mod if mod > 0 else x
+
+
+class MofN:
+    """The last N region orders; the output is the highest order held by at least M of them."""
+
+    def __init__(self, m, n, value=-1):
+        self.m, self.n, self.max = m, n, value
+        self.queue = deque([value if i < m else -1 for i in range(n)], maxlen=n)
+
+    def copy(self):
+        c = MofN.__new__(MofN)
+        c.m, c.n, c.max, c.queue = self.m, self.n, self.max, deque(self.queue, maxlen=self.n)
+        return c
+
+    def update(self, value: int) -> int:
+        self.max = max(self.max, value)
+        self.queue.append(value)
+        if self.max < 0:
+            return self.max
+        for level in range(self.max, -1, -1):
+            if sum(1 for v in self.queue if v >= level) >= self.m:
+                return level
+        return -1
+
+    def same_as(self, other) -> bool:
+        if self.max != other.max and len(self.queue) != len(other.queue):
+            return False
+        return list(self.queue) == list(other.queue)
+
+
+class _EdgeMofN:
+    def __init__(self, val, left: MofN, right: MofN):
+        self.val, self.left, self.right = val, left, right
+
+
+def color_points(intervals, mod):
+    """[(low, up, region)] tiling the domain -> colour points [left, value, right]."""
+    first, last = intervals[0][2], intervals[-1][2]
+    circular = mod > 0 and _eq(intervals[0][0], 0.0) and _eq(intervals[-1][1], mod)
+    pts = [[last if circular else "UNKNOWN", intervals[0][0], first]]
+    for k, (lo, hi, reg) in enumerate(intervals):
+        right = intervals[k + 1][2] if k + 1 < len(intervals) else (first if circular else "UNKNOWN")
+        pts.append([reg, hi, right])
+    return pts
+
+
+def ranges_of(points, recovery):
+    """DAIDALUS makeRangesFromColorValues: merged [(low, up, region)]; NONE is RECOVERY in recovery."""
+    def res(reg):
+        return ("RECOVERY" if recovery else "NONE") if _resolution_band(reg) else reg
+
+    out, nxt = [], 0
+    for i in range(1, len(points)):
+        left, right = res(points[i][0]), res(points[i][2])
+        if left != right or i == len(points) - 1:
+            out.append((points[nxt][1], points[i][1], left))
+            nxt = i
+    return out
+
+
+def region_at(points, val):
+    """DAIDALUS ColorValue.region_of: the colour at a value; on a point the resolution side first."""
+    i = 0
+    while i < len(points) and _less(points[i][1], val):
+        i += 1
+    if i == len(points):
+        return "UNKNOWN"
+    left, v, right = points[i]
+    if not _eq(v, val):
+        return left
+    if _resolution_band(right) or not _valid(left):
+        return right
+    if _resolution_band(left) or not _valid(right) or CONFLICT_ORDER[left] < CONFLICT_ORDER[right]:
+        return left
+    return right
+
+
+def _insert(points, lb, ub, color):
+    """Paint (lb, ub) with ``color`` over weaker colours (DAIDALUS ColorValue.insert)."""
+    if not points or not _less(lb, ub) or not _less(points[0][1], ub) or not _less(lb, points[-1][1]):
+        return
+    lb, ub = max(lb, points[0][1]), min(ub, points[-1][1])
+    i = 0
+    while i + 1 < len(points) and not _less(lb, points[i + 1][1]):
+        i += 1
+    weaker = lambda c: c != "UNKNOWN" and ORDER[c] < ORDER[color]  # noqa: E731
+    if i < len(points) - 1 and not _eq(points[i][1], lb) and weaker(points[i][2]):
+        ext = points[i][2]
+        points.insert(i + 1, [ext, lb, ext])
+        i += 1
+    while i < len(points) - 1 and not _less(ub, points[i + 1][1]):
+        if weaker(points[i][2]):
+            points[i][2] = color
+            points[i + 1][0] = color
+        i += 1
+    if i < len(points) - 1 and not _eq(points[i][1], ub) and weaker(points[i][2]):
+        ext = points[i][2]
+        points[i][2] = color
+        points.insert(i + 1, [color, ub, ext])
+    if points[0][0] != "UNKNOWN":
+        points[0][0] = points[-1][0]
+    if points[-1][2] != "UNKNOWN":
+        points[-1][2] = points[0][2]
+
+
+def insert_with_mod(points, lb, ub, mod, color):
+    if lb < ub:
+        _insert(points, lb, ub, color)
+    elif mod > 0:
+        _insert(points, 0.0, ub, color)
+        _insert(points, lb, mod, color)
+
+
+class DimensionHysteresis:
+    """Hysteresis state of one dimension of one ownship's bands."""
+
+    def __init__(self, prm: HysteresisParams, mod: float, delta: float):
+        self.prm, self.mod, self.delta = prm, mod, delta
+        self.last_time = math.nan
+        self._reset()
+
+    def _reset(self):
+        self.edges: list[_EdgeMofN] = []
+        self.last_time = math.nan
+        self.preferred = False
+        self.time_of_dir = math.nan
+        self.conflict_region = "UNKNOWN"
+        self.conflict_low = self.conflict_up = math.nan
+        self.time_of_conflict = math.nan
+        self.resolution_up = self.resolution_low = math.nan
+        self.raw_up = self.raw_low = math.nan
+        self.nfactor_up = self.nfactor_low = 0
+
+    # -- M of N on the colour points ------------------------------------
+    def _m_of_n(self, points):
+        p = self.prm
+        if not (p.hysteresis > 0 and 0 < p.m <= p.n):
+            return
+        if not self.edges:
+            self.edges = [_EdgeMofN(v, MofN(p.m, p.n, ORDER[lc]), MofN(p.m, p.n, ORDER[rc])) for lc, v, rc in points]
+        i = j = 0
+        while i < len(self.edges) and j < len(points):
+            e = self.edges[i]
+            if _eq(e.val, points[j][1]):
+                points[j][0] = REGION[e.left.update(ORDER[points[j][0]])]
+                points[j][2] = REGION[e.right.update(ORDER[points[j][2]])]
+                i += 1
+                j += 1
+            elif _less(e.val, points[j][1]):
+                c = points[j][0]
+                points.insert(j, [c, e.val, c])
+            else:
+                hist = self.edges[i].left
+                self.edges.insert(i, _EdgeMofN(points[j][1], hist.copy(), hist.copy()))
+        i = 1
+        while i < len(self.edges) - 1:
+            if self.edges[i].left.same_as(self.edges[i].right):
+                del self.edges[i]
+            else:
+                i += 1
+
+    # -- bands persistence ----------------------------------------------
+    def _persistence(self, points, val, recovery):
+        p, t = self.prm, self.last_time
+        if p.hysteresis > 0 and p.persistence > 0 and p.bands_persistence:
+            if math.isfinite(self.conflict_low) and math.isfinite(self.conflict_up):
+                current = region_at(points, val)
+                if _valid(current) and _conflict_band(self.conflict_region):
+                    if (not math.isnan(self.time_of_conflict) and ORDER[current] < ORDER[self.conflict_region]
+                            and t >= self.time_of_conflict and t - self.time_of_conflict < p.persistence):
+                        insert_with_mod(points, self.conflict_low, self.conflict_up, self.mod, self.conflict_region)
+                    elif _conflict_band(current) and ORDER[current] > ORDER[self.conflict_region]:
+                        self.time_of_conflict = t
+            else:
+                self.time_of_conflict = t
+        ranges = ranges_of(points, recovery)
+        idx = index_of(ranges, val, self.mod)
+        if not math.isnan(self.time_of_conflict):
+            self._remember_conflict(ranges, idx)
+        return ranges, idx
+
+    def _remember_conflict(self, ranges, idx):
+        n = len(ranges)
+        if 0 <= idx < n and _conflict_band(ranges[idx][2]):
+            self.conflict_region = ranges[idx][2]
+            lo, up = ranges[idx][0], ranges[idx][1]
+            if self.mod > 0 and idx == 0 and ranges[0][2] == ranges[-1][2]:
+                lo = ranges[-1][0]
+            elif self.mod > 0 and idx == n - 1 and ranges[0][2] == ranges[idx][2]:
+                up = ranges[0][1]
+            self.conflict_low, self.conflict_up = lo, up
+        else:
+            self.time_of_conflict = math.nan
+            self.conflict_region = "UNKNOWN"
+            self.conflict_low = self.conflict_up = math.nan
+
+    # -- resolutions and preferred direction ----------------------------
+    def _below_corrective(self, reg, corrective):
+        return _valid(reg) and CONFLICT_ORDER[reg] < CONFLICT_ORDER[corrective]
+
+    def _contiguous(self, ranges, corrective, up, i_from, i_to):
+        """Every band from i_from to i_to (walking in the preferred direction) below the corrective region."""
+        n, i = len(ranges), i_from
+        while i != i_to and 0 <= i < n and self._below_corrective(ranges[i][2], corrective):
+            i += 1 if up else -1
+            if self.mod > 0:
+                i %= n
+        return 0 <= i < n and self._below_corrective(ranges[i][2], corrective)
+
+    def _resolutions(self, ranges, corrective, nfactor, val, il, iu):
+        p, t = self.prm, self.last_time
+        if p.hysteresis <= 0 or math.isnan(self.time_of_dir) or t <= self.time_of_dir or self.delta <= 0:
+            self.resolution_low, self.resolution_up = self.raw_low, self.raw_up
+            self.nfactor_low = self.nfactor_up = nfactor
+            self.time_of_dir = math.nan
+            return
+        keep_up = (math.isfinite(self.raw_up) and math.isfinite(self.resolution_up)
+                   and _left_of(val, self.resolution_up, self.mod)
+                   and (t - self.time_of_dir < p.persistence or self.nfactor_up < nfactor
+                        or _less(_modulo(self.resolution_up - self.raw_up, self.mod), self.delta)))
+        idx = index_of(ranges, self.resolution_up, self.mod) if keep_up else -1
+        if not (0 <= idx < len(ranges) and self._contiguous(ranges, corrective, self.preferred, iu, idx)):
+            self.resolution_up, self.nfactor_up = self.raw_up, nfactor
+        keep_low = (math.isfinite(self.raw_low) and math.isfinite(self.resolution_low)
+                    and _left_of(self.resolution_low, val, self.mod)
+                    and (t - self.time_of_dir < p.persistence or self.nfactor_low < nfactor
+                         or _less(_modulo(self.raw_low - self.resolution_low, self.mod), self.delta)))
+        idx = index_of(ranges, self.resolution_low, self.mod) if keep_low else -1
+        if not (0 <= idx < len(ranges) and self._contiguous(ranges, corrective, self.preferred, il, idx)):
+            self.resolution_low, self.nfactor_low = self.raw_low, nfactor
+
+    def _switch(self, up, nfactor):
+        self.preferred, self.time_of_dir = up, self.last_time
+        if nfactor <= self.nfactor_low:
+            self.resolution_low = self.raw_low
+        if nfactor <= self.nfactor_up:
+            self.resolution_up = self.raw_up
+
+    def _preferred_direction(self, nfactor, val):
+        p, t = self.prm, self.last_time
+        up_ok, low_ok = math.isfinite(self.raw_up), math.isfinite(self.raw_low)
+        if not up_ok and not low_ok:
+            self.time_of_dir, self.preferred = math.nan, False
+        elif not up_ok:
+            if self.preferred:
+                self._switch(False, nfactor)
+        elif not low_ok:
+            if not self.preferred:
+                self._switch(True, nfactor)
+        else:
+            d_up, d_down = _modulo(self.raw_up - val, self.mod), _modulo(val - self.raw_low, self.mod)
+            actual = preferred_up(self.raw_up, self.raw_low, val, self.mod)
+            if p.hysteresis <= 0 or math.isnan(self.time_of_dir) or t < self.time_of_dir or self.delta <= 0:
+                self.preferred, self.time_of_dir = actual, t
+            elif t - self.time_of_dir < p.persistence or abs(d_up - d_down) < self.delta:
+                pass  # persistence keeps the previous direction
+            elif (self.preferred and self.nfactor_low > self.nfactor_up) or \
+                    (not self.preferred and self.nfactor_up > self.nfactor_low):
+                pass  # never switch towards a larger recovery factor
+            elif self.preferred != actual:
+                self._switch(actual, nfactor)
+
+    # -- one step ---------------------------------------------------------
+    def update(self, t, intervals, val, recovery, nfactor, corrective):
+        """Filter one snapshot's [(low, up, region)]; returns (ranges, resolution_up, resolution_low,
+        raw_up, raw_low, preferred_up)."""
+        if math.isnan(self.last_time) or t <= self.last_time or t - self.last_time > self.prm.hysteresis:
+            self._reset()
+        self.last_time = t
+        val = wrap_value(val, self.mod)
+        points = color_points(intervals, self.mod)
+        self._m_of_n(points)
+        ranges, idx = self._persistence(points, val, recovery)
+        self.raw_up, self.raw_low, iu, il = raw_resolutions(ranges, idx, val, self.mod, corrective)
+        self._resolutions(ranges, corrective, nfactor, val, il, iu)
+        self._preferred_direction(nfactor, val)
+        return ranges, self.resolution_up, self.resolution_low, self.raw_up, self.raw_low, self.preferred
