@@ -13,7 +13,14 @@ vertical speed, both sides, computed by the compiled loops
 the DWC model of models.wellclear.  Target: 1 intruder, all four dimensions
 <= 5 ms (median of the whole band computation).
 
-    python bench/bands.py [--cases 30] [--sizes 1 10 50]
+Batch rows (``--batch N``, default 3000; 0 skips): N random pairs drawn the
+way the DAIDALUS oracle's pairs are (half uniform, half placed to pass close
+at t_c), written as a pairs CSV and replayed by the whole CLI command
+``python -m pipeline.replay daa PAIRS --bands kinematic`` (alerting, last
+times to manoeuvre, kinematic bands, resolutions) with one worker and with
+every CPU; wall seconds include start-up, and the outputs must be identical.
+
+    python bench/bands.py [--cases 30] [--sizes 1 10 50] [--batch 3000]
 """
 from __future__ import annotations
 
@@ -33,6 +40,7 @@ from models.air import (
     bands,  # noqa: E402
     wellclear,  # noqa: E402
 )
+from models.fork_pool import available_cpus  # noqa: E402
 from pipeline.replay import load_bands, load_detector  # noqa: E402
 
 
@@ -114,11 +122,71 @@ def timed(solver, cases, al):
     return statistics.median(times), float(np.percentile(times, 95)), rec
 
 
+PAIR_COLUMNS = ("encounter_id,gen_mode,own_x_nmi,own_y_nmi,own_alt_ft,own_trk_deg,own_gs_kt,own_vs_fpm,intr_x_nmi,"
+                "intr_y_nmi,intr_alt_ft,intr_trk_deg,intr_gs_kt,intr_vs_fpm,intr_alerter,seed_tc_s,seed_hoffset_nmi,"
+                "seed_voffset_ft")
+
+
+def random_pairs(n, seed=7):
+    """Pairs CSV text: ownship in a 5 nmi disc at 8000-12000 ft, tracks U(0, 360) deg, speeds U(100, 500) kt,
+    vertical speeds U(-3000, 3000) fpm; even rows an intruder uniform within 10 nmi / +-2000 ft, odd rows one
+    placed to be within 1.2 nmi / 600 ft at t_c ~ U(10, 150) s (redrawn beyond 10 nmi / 2000 ft)."""
+    import random
+
+    r = random.Random(seed)
+    rows = [PAIR_COLUMNS]
+    for i in range(n):
+        while True:
+            a, d = r.uniform(0, 2 * np.pi), 5 * np.sqrt(r.random())
+            ox, oy, oz = d * np.sin(a), d * np.cos(a), r.uniform(8000, 12000)
+            ot, og, ov = r.uniform(0, 360), r.uniform(100, 500), r.uniform(-3000, 3000)
+            it, ig, iv = r.uniform(0, 360), r.uniform(100, 500), r.uniform(-3000, 3000)
+            if i % 2 == 0:
+                a, d = r.uniform(0, 2 * np.pi), 10 * np.sqrt(r.random())
+                ix, iy, iz, tc, ho, vo = ox + d * np.sin(a), oy + d * np.cos(a), oz + r.uniform(-2000, 2000), *[np.nan] * 3
+                break
+            tc, a, ho, vo = r.uniform(10, 150), r.uniform(0, 2 * np.pi), 1.2 * np.sqrt(r.random()), r.uniform(-600, 600)
+            vo_, vi_ = (og / 3600 * np.array([np.sin(np.radians(ot)), np.cos(np.radians(ot))]),
+                        ig / 3600 * np.array([np.sin(np.radians(it)), np.cos(np.radians(it))]))
+            ix, iy = np.array([ox, oy]) + tc * vo_ + ho * np.array([np.sin(a), np.cos(a)]) - tc * vi_
+            iz = oz + tc * ov / 60 + vo - tc * iv / 60
+            if np.hypot(ix - ox, iy - oy) <= 10 and abs(iz - oz) <= 2000:
+                break
+        mode = "uniform" if i % 2 == 0 else "cpa_seeded"
+        vals = (ox, oy, oz, ot, og, ov, ix, iy, iz, it, ig, iv)
+        rows.append(f"B{i:05d},{mode}," + ",".join(f"{x:.6f}" for x in vals) + f",1,{tc:.6f},{ho:.6f},{vo:.6f}")
+    return "\n".join(rows) + "\n"
+
+
+def batch_rows(n):
+    """Whole replay command on n pairs, one worker and every CPU: (jobs, wall s, ms per pair)."""
+    import subprocess
+    import tempfile
+
+    out = []
+    with tempfile.TemporaryDirectory() as tmp:
+        src = Path(tmp) / "pairs.csv"
+        src.write_text(random_pairs(n))
+        texts = []
+        for jobs in (1, 0):
+            dst = Path(tmp) / f"out{jobs}"
+            t0 = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "pipeline.replay", "daa", str(src), "--out", str(dst), "--bands",
+                            "kinematic", "--jobs", str(jobs)], check=True, capture_output=True,
+                           cwd=Path(__file__).resolve().parent.parent)
+            wall = time.perf_counter() - t0
+            texts.append([(dst / f).read_bytes() for f in ("alerts.csv", "bands.csv", "resolutions.csv")])
+            out.append((jobs, wall))
+        assert texts[0] == texts[1], "the outputs depend on the number of workers"
+    return out
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--cases", type=int, default=30)
     ap.add_argument("--sizes", type=int, nargs="+", default=[1, 10, 50])
     ap.add_argument("--baseline-cases", type=int, default=10)
+    ap.add_argument("--batch", type=int, default=3000, help="pairs of the whole-command batch rows (0: skip)")
     args = ap.parse_args(argv)
     conf = load_bands()
     al = air.alerter_of(load_detector(), 1)
@@ -145,7 +213,17 @@ def main(argv=None):
         print(f"{mode:<14} {n:>9} {med:>10.2f} {p95:>8.2f} {rec:>5}/{nc:<3} {ratio:>30}")
     one = [r for r in rows if r[0] == "kinematic" and r[1] == 1]
     if one:
-        print(f"target: 1 intruder, all four dimensions <= 5 ms (kinematic median {one[0][2]:.2f} ms)")
+        print(f"target: 1 intruder, all four dimensions <= 2 ms (kinematic median {one[0][2]:.2f} ms)")
+    fifty = [r for r in rows if r[0] == "kinematic" and r[1] == 50]
+    if fifty:
+        print(f"target: 50 intruders <= 25 ms (kinematic median {fifty[0][2]:.2f} ms)")
+    if args.batch:
+        print(f"\nwhole command, {args.batch} pairs (alerts + last times + kinematic bands + resolutions), CLI wall s")
+        print(f"{'workers':>8} {'wall s':>8} {'ms/pair':>8}")
+        for jobs, wall in batch_rows(args.batch):
+            name = "1" if jobs == 1 else f"all ({available_cpus()})"
+            print(f"{name:>8} {wall:>8.2f} {wall / args.batch * 1e3:>8.2f}")
+        print("target: <= 5 s wall (DAIDALUS Java 11.1 s measured on this machine kind, see issue text)")
 
 
 if __name__ == "__main__":

@@ -131,7 +131,7 @@ def load_tcas(path=DEFAULT):
 
 
 def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, bands_mode=None,
-               solver_path=DEFAULT, plot_case=None) -> Path:
+               solver_path=DEFAULT, plot_case=None, jobs=0) -> Path:
     if str(detector_path) == "tcas2" or _is_tcas(detector_path):
         return replay_tcas(input_path, out_dir, detector_path)
     det = load_detector(detector_path)
@@ -151,21 +151,24 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
             det.persistence_s, det.alerting_m, det.alerting_n, with_early=True)
         regions = {i: alerts_table.regions_of(air.alerter_of(det, i)) for i in np.unique(frame.alerter_idx)}
         frame["alert_region"] = [regions[a][lv] for a, lv in zip(frame.alerter_idx, frame.alert_level)]
-    frame = _with_last_times(frame, enc, det)
+    frame = _with_last_times(frame, enc, det, jobs)
     out = io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
     if bands_mode:
-        _replay_bands(enc, det, frame, out_dir, bands_mode, solver_path, plot_case, early if hysteresis else None)
+        _replay_bands(enc, det, frame, out_dir, bands_mode, solver_path, plot_case, early if hysteresis else None,
+                      jobs)
     return out
 
 
-def _with_last_times(frame, enc, det):
+def _with_last_times(frame, enc, det, jobs=0):
     """DAIDALUS' last_time_to_maneuver_{hdir,hs,vs,alt}_s (kinematic bands), after taumod_s."""
     from config import resolvers
     from models.air import bands
+    from models.fork_pool import fork_map
 
     solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
     als = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
-    rows = [solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[enc.alerter[i]]) for i in range(len(enc))]
+    rows = fork_map(lambda i: solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[enc.alerter[i]]), len(enc),
+                    jobs)
     at = list(frame.columns).index("taumod_s") + 1
     for k, dim in enumerate(bands.DIMENSIONS):
         frame.insert(at + k, f"last_time_to_maneuver_{dim}_s", [r[dim] for r in rows])
@@ -184,7 +187,7 @@ def _is_tcas(path) -> bool:
     return OmegaConf.is_dict(data) and "levels" in data and "ra" in data
 
 
-def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case, early=None):
+def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case, early=None, jobs=0):
     """Bands and resolutions of every step; with ``early`` (the alert levels raised before each row's
     step, from the alert hysteresis) the bands get DAIDALUS' hysteresis and persistence too."""
     from config import resolvers
@@ -196,7 +199,8 @@ def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case, early=
     al = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
     hyst = resolvers.band_hysteresis_of(conf, det) if early is not None else None
     b, r = bands_table.bands_frames(enc, [al[a] for a in enc.alerter], solver, mode,
-                                    dwc_levels=frame.alert_level.to_numpy(), hysteresis=hyst, early_levels=early)
+                                    dwc_levels=frame.alert_level.to_numpy(), hysteresis=hyst, early_levels=early,
+                                    jobs=jobs)
     io.write_text(Path(out_dir) / "bands.csv", bands_table.to_csv_text(b))
     io.write_text(Path(out_dir) / "resolutions.csv", bands_table.to_csv_text(r))
     if plot_case is not None:
@@ -323,6 +327,8 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--hysteresis", action="store_true",
                    help="apply M-of-N and persistence over each pair's steps, and the bands hysteresis with --bands "
                         "(DAIDALUS as configured)")
+    d.add_argument("--jobs", type=int, default=0,
+                   help="worker processes for the bands and last times to manoeuvre (default 0: every CPU)")
     b = sub.add_parser("descent", help="ballistic descent of every row of a casex-format CSV")
     b.add_argument("input", help="CSV with mass_kg, area_m2, cd, height_m, vx_mps, vy_down_mps")
     b.add_argument("--out", required=True, help="output CSV (distance_m, time_s, speed_mps, angle_deg)")
@@ -347,8 +353,10 @@ def main(argv=None) -> int:
         if args.tool == "daa":
             if args.plot is not None and not args.bands:
                 raise UserError("--plot: needs --bands kinematic|instantaneous")
+            if args.jobs < 0:
+                raise UserError(f"--jobs: got {args.jobs}; expected 0 (every CPU) or a positive number of workers")
             path = replay_daa(args.input, args.out, args.detector, args.hysteresis, args.bands, args.solver,
-                              args.plot)
+                              args.plot, args.jobs)
             print(f"alerts: {path}")
             if args.bands:
                 print(f"bands: {Path(args.out) / 'bands.csv'}, {Path(args.out) / 'resolutions.csv'}")

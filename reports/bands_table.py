@@ -13,6 +13,7 @@ import pandas as pd
 
 from models import units as u
 from models.air import band_hysteresis, bands, tcas, wellclear
+from models.fork_pool import fork_map
 
 UNITS = {"hdir": ("deg", 1 / u.DEG), "hs": ("knot", 1 / u.KT), "vs": ("fpm", 1 / u.FPM), "alt": ("ft", 1 / u.FT)}
 
@@ -42,7 +43,7 @@ def case_groups(enc):
 
 
 def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc_levels=None, hysteresis=None,
-                 early_levels=None):
+                 early_levels=None, jobs=1):
     """(bands, resolutions) DataFrames for every snapshot of an Encounters table.
 
     ``alerters_of_rows`` gives the SI alerter of each row; ``dwc_levels`` (per
@@ -51,17 +52,25 @@ def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc
     bands in time order, one state per ownship and dimension (it resets
     when time does not advance, so independent pairs stay independent);
     ``early_levels`` (per row) are the alert levels raised before the step.
+    The snapshots are independent: ``jobs`` workers compute them
+    (models.fork_pool; 0 = every CPU), the hysteresis then runs in order.
     """
     b_rows, r_rows = [], []
     snapshots = [(cid, t, enc.own[rows[0]], rows, enc.ownship[rows[0]]) for (cid, t), rows in case_groups(enc)]
     if enc.lone:  # ownship-only steps: DAIDALUS writes their (all-NONE) bands too
         snapshots = sorted(snapshots + [(cid, t, own, np.array([], int), name) for cid, t, name, own in enc.lone],
                            key=lambda s: s[1])
+    early_all = None if early_levels is None else np.asarray(early_levels)
+
+    def one(k):
+        _, _, own, rows, _ = snapshots[k]
+        early = None if early_all is None else early_all[rows]
+        return solver.compute(own, enc.intr[rows], [alerters_of_rows[i] for i in rows], early_levels=early)
+
+    results = fork_map(one, len(snapshots), jobs)
     states = {}
-    for cid, t, own, rows, ownship in snapshots:
+    for (cid, t, own, rows, ownship), res in zip(snapshots, results):
         als = [alerters_of_rows[i] for i in rows]
-        early = None if early_levels is None else np.asarray(early_levels)[rows]
-        res = solver.compute(own, enc.intr[rows], als, early_levels=early)
         if hysteresis is not None:
             if ownship not in states:  # one state per ownship, as one DAIDALUS object walks a file
                 states[ownship] = {d: band_hysteresis.DimensionHysteresis(hysteresis, solver.dims[d].mod,

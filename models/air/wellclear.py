@@ -26,6 +26,8 @@ part.  The thesis' Well Clear Score (WCS) is the alert level, raised to 4
 """
 from __future__ import annotations
 
+import math
+import struct
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,6 +35,7 @@ import numpy as np
 _ULPS = 16348  # DAIDALUS PRECISION13: about 13 significant digits
 _ZERO_TOL = 1.0e-13
 _INT64_MIN = np.int64(-(2**63))
+_INT64_MIN_PY = -(2**63)
 
 
 @dataclass(frozen=True)
@@ -73,6 +76,9 @@ def almost_equals(a, b):
     """
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
+    if a.size == 1 and b.size == 1:  # one pair: the same test on Python floats, without array overhead
+        shape = np.broadcast_shapes(a.shape, b.shape)
+        return np.full(shape, _almost_equal_scalar(float(a.flat[0]), float(b.flat[0])))
     a, b = np.broadcast_arrays(a, b)
     same = a == b
     zero_case = ((a == 0.0) | (b == 0.0)) & (np.abs(a) < _ZERO_TOL) & (np.abs(b) < _ZERO_TOL)
@@ -85,6 +91,21 @@ def almost_equals(a, b):
         diff = np.abs(ai - bi)
     ulp_close = finite & (diff >= 0) & (diff <= _ULPS)
     return same | zero_case | ulp_close
+
+
+def _ordered_int(x: float) -> int:
+    i = struct.unpack("<q", struct.pack("<d", x))[0]
+    return _INT64_MIN_PY - i if i < 0 else i
+
+
+def _almost_equal_scalar(a: float, b: float) -> bool:
+    if a == b:
+        return True
+    if (a == 0.0 or b == 0.0) and abs(a) < _ZERO_TOL and abs(b) < _ZERO_TOL:
+        return True
+    if not (math.isfinite(a) and math.isfinite(b)):
+        return False
+    return abs(_ordered_int(a) - _ordered_int(b)) <= _ULPS
 
 
 def _safe_div(num, den, fill):

@@ -1,0 +1,43 @@
+"""Independent computations (band snapshots, last times to manoeuvre) over a pool of forked workers.
+
+The work function and its data are inherited by ``fork``: nothing but the
+item indices and the results cross process boundaries, and the compiled
+kernels are not recompiled.  Results come back in item order, so the output
+does not depend on the number of workers.  ``jobs=1`` (or a platform
+without ``fork``) runs in process.
+"""
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+
+_TASK = None  # the function of the running map, inherited by the forked workers
+
+
+def available_cpus() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        return os.cpu_count() or 1
+
+
+def _run(chunk):
+    return [_TASK(i) for i in chunk]
+
+
+def fork_map(fn, n_items: int, jobs: int = 0, min_per_job: int = 50) -> list:
+    """[fn(0), ..., fn(n_items - 1)]; ``jobs`` 0 = every available CPU."""
+    global _TASK
+    jobs = jobs or available_cpus()
+    jobs = max(1, min(jobs, n_items // max(1, min_per_job)))
+    if jobs == 1 or "fork" not in mp.get_all_start_methods():
+        return [fn(i) for i in range(n_items)]
+    size = -(-n_items // (4 * jobs))  # a few chunks per worker to even out the load
+    chunks = [range(a, min(a + size, n_items)) for a in range(0, n_items, size)]
+    _TASK = fn
+    try:
+        with mp.get_context("fork").Pool(jobs) as pool:
+            parts = pool.map(_run, chunks)
+    finally:
+        _TASK = None
+    return [r for part in parts for r in part]
