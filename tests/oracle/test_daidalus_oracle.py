@@ -127,3 +127,23 @@ def test_daidalus_unit_spellings_read_the_same(oracle_dir, tmp_path):
     a = _replay(tmp_path / "a", f)
     b = _replay(tmp_path / "b", oracle_dir / "scenarios" / "H1.daa")
     assert list(a.alert_level) == list(b.alert_level) and np.allclose(a.hsep_nmi, b.hsep_nmi)
+
+
+def test_uncertainty_columns_are_ignored_as_without_sum(oracle_dir, tmp_path):
+    """Position / velocity standard deviations (DAIDALUS' s_EW_std ... vz_std columns) are read past, as
+    DAIDALUS' no-SUM configuration ignores them: alerts and bands equal the file without them."""
+    src = (oracle_dir / "scenarios" / "C1_0_120.daa").read_text().splitlines()
+    extra = ["s_EW_std", "s_NS_std", "s_EN_std", "sz_std", "v_EW_std", "v_NS_std", "v_EN_std", "vz_std"]
+    units = ["[nmi]", "[nmi]", "[nmi]", "[ft]", "[knot]", "[knot]", "[knot]", "[fpm]"]
+    lines = [src[0] + ", " + ", ".join(extra), src[1] + ", " + ", ".join(units)]
+    for k, line in enumerate(src[2:]):
+        lines.append(line + (", " + ", ".join(f"{0.01 * (1 + (k + j) % 5):.3f}" for j in range(8)) if line.strip()
+                             and not line.lstrip().startswith("#") else ""))
+    f = tmp_path / "C1_std.daa"
+    f.write_text("\n".join(lines) + "\n")
+    outs = []
+    for name, path in (("std", f), ("plain", oracle_dir / "scenarios" / "C1_0_120.daa")):
+        assert replay.main(["daa", str(path), "--out", str(tmp_path / name), "--bands", "kinematic"]) == 0
+        outs.append([(tmp_path / name / x).read_text().replace("C1_std", "C1_0_120")
+                     for x in ("alerts.csv", "bands.csv", "resolutions.csv")])
+    assert outs[0] == outs[1]
