@@ -76,6 +76,14 @@ class BoxConf:
 
 
 @dataclass
+class WindConf:
+    """A constant wind over the whole scenario (the same for every aircraft)."""
+
+    speed_kt: float = MISSING
+    from_deg: float = MISSING  # where it blows from, clockwise from true north (meteorological)
+
+
+@dataclass
 class TablesConf:
     """Which document tables a scenario reproduces (names and titles of its table files)."""
 
@@ -95,6 +103,7 @@ class ScenarioConf:
     duration_s: Optional[float] = MISSING  # None: until every aircraft has finished
     max_duration_s: float = MISSING
     projection: BoxConf = MISSING
+    wind: WindConf = MISSING  # speed 0: still air (ground track = heading, ground speed = TAS)
     aircraft: List[AircraftConf] = MISSING
 
 
@@ -179,6 +188,8 @@ def validate_scenario(sc: ScenarioConf, prefix="scenario"):
            "-90 <= lat_min_deg < lat_max_deg <= 90")
     _check(-180 <= b.lon_min_deg < b.lon_max_deg <= 180, f"{prefix}.projection", (b.lon_min_deg, b.lon_max_deg),
            "-180 <= lon_min_deg < lon_max_deg <= 180")
+    _check(0 <= sc.wind.speed_kt <= 300, f"{prefix}.wind.speed_kt", sc.wind.speed_kt, "a wind speed in [0, 300] kt")
+    _check(0 <= sc.wind.from_deg <= 360, f"{prefix}.wind.from_deg", sc.wind.from_deg, "a direction in [0, 360] deg")
     _check(len(sc.aircraft) >= 2, f"{prefix}.aircraft", len(sc.aircraft), "at least two aircraft")
     ids = [a.id for a in sc.aircraft]
     _check(len(set(ids)) == len(ids), f"{prefix}.aircraft", ids, "unique aircraft ids")
@@ -330,7 +341,15 @@ def plan_of(sc: ScenarioConf) -> FlightPlans:
     owners = [i for i, a in enumerate(sc.aircraft) if a.role == Role.ownship]
     return FlightPlans(ids=tuple(a.id for a in sc.aircraft), ownship=owners[0] if owners else 0,
                        count=np.array([len(a.waypoints) for a in sc.aircraft]), box=box_of(sc), dt=float(sc.dt_s),
-                       t_max=float(sc.duration_s if sc.duration_s is not None else sc.max_duration_s), **arr)
+                       t_max=float(sc.duration_s if sc.duration_s is not None else sc.max_duration_s),
+                       wind=wind_of(sc.wind), **arr)
+
+
+def wind_of(w: WindConf) -> tuple:
+    """(east, north) m/s of a wind blowing from ``from_deg``: it moves toward from_deg + 180."""
+    to = np.radians(w.from_deg + 180.0)
+    speed = w.speed_kt * u.KT
+    return (float(speed * np.sin(to)) + 0.0, float(speed * np.cos(to)) + 0.0) if speed > 0 else (0.0, 0.0)
 
 
 def detector_of(d: DetectorConf) -> DetectorParams:

@@ -65,6 +65,7 @@ class Encounters:
     own: np.ndarray  # (n, 6): x, y, z, vx, vy, vz
     intr: np.ndarray  # (n, 6)
     lone: tuple = ()  # steps with the ownship only: (case_id, time, ownship id, state (6,)); DAIDALUS bands them
+    air_frame: bool = False  # velocities are air-relative (a wind from heading/airspeed columns)
 
     def __len__(self):
         return len(self.case_id)
@@ -250,6 +251,7 @@ def read_daa(path: Path) -> Encounters:
         own=np.array(recs["own"]),
         intr=np.array(recs["intr"]),
         lone=tuple(lone),
+        air_frame=bool(np.any(wind != 0.0)),
     )
 
 

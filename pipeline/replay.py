@@ -210,7 +210,7 @@ def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case, early=
         if sel.empty:
             raise UserError(f"--plot: no case {plot_case!r} in the input")
         bands_figure(sel, r[r.case_id == plot_case], f"Bands, {plot_case} ({mode})",
-                     Path(out_dir) / f"bands_{_safe(plot_case)}.png", 120)
+                     Path(out_dir) / f"bands_{_safe(plot_case)}.png", 120, air_frame=enc.air_frame)
 
 
 def _safe(name: str) -> str:

@@ -16,12 +16,17 @@ def trajectories_frame(sim) -> pd.DataFrame:
     k, a = np.meshgrid(np.arange(T), np.arange(n), indexing="ij")
     ok = np.isfinite(tr.x[k, a])
     vx, vy, _ = tr.velocity()
-    return pd.DataFrame({
+    windy = any(tr.wind)
+    track = np.degrees(np.arctan2(vx, vy)) % 360.0 if windy else np.degrees(tr.trk)  # ground track
+    cols = {
         "time_s": tr.t[k][ok], "aircraft": np.array(tr.ids)[a][ok],
         "lat_deg": sim.lat[ok], "lon_deg": sim.lon[ok], "x_nmi": tr.x[ok] / u.NMI, "y_nmi": tr.y[ok] / u.NMI,
-        "alt_ft": tr.h[ok] / u.FT, "trk_deg": np.degrees(tr.trk[ok]), "gs_kt": np.hypot(vx, vy)[ok] / u.KT,
+        "alt_ft": tr.h[ok] / u.FT, "trk_deg": track[ok], "gs_kt": np.hypot(vx, vy)[ok] / u.KT,
         "tas_kt": tr.tas[ok] / u.KT, "vs_fpm": tr.vs[ok] / u.FPM,
-    })
+    }
+    if windy:  # the heading differs from the track by the drift angle
+        cols["heading_deg"] = np.degrees(tr.trk[ok])
+    return pd.DataFrame(cols)
 
 
 def wcs_frame(sim, det) -> pd.DataFrame:

@@ -8,6 +8,7 @@ scenario:
   dt_s: 1.0
   duration_s: null      # null: until every aircraft has finished its route
   max_duration_s: 14400.0
+  wind: {speed_kt: 0.0, from_deg: 0.0}  # constant wind; with speed > 0 the bands are heading / airspeed
   projection:           # Lambert conformal conic over this box (the Incheon FIR)
     lat_min_deg: 30.0
     lat_max_deg: 38.633333

@@ -28,14 +28,24 @@ class Trajectories:
     tas: np.ndarray
     vs: np.ndarray
     wp: np.ndarray = None  # (T, n) active waypoint index after each step
+    wind: tuple = (0.0, 0.0)  # (east, north) m/s, constant; trk is then the heading
 
     @property
     def active(self):
         return np.isfinite(self.x)
 
     def velocity(self):
+        """Ground velocity (vx east, vy north, vz): the air velocity (heading trk, TAS) plus the wind."""
         gs = np.sqrt(np.maximum(self.tas**2 - self.vs**2, 0.0))
-        return gs * np.sin(self.trk), gs * np.cos(self.trk), self.vs
+        return gs * np.sin(self.trk) + self.wind[0], gs * np.cos(self.trk) + self.wind[1], self.vs
+
+    def air_relative(self, states):
+        """States (..., 6) with the wind taken out of the velocities: the air frame, where track and
+        ground speed read as heading and airspeed (DAIDALUS' bands under wind)."""
+        out = np.array(states, dtype=float, copy=True)
+        out[..., 3] -= self.wind[0]
+        out[..., 4] -= self.wind[1]
+        return out
 
     def closest_approach(self, i, j):
         """(step, range m) of the smallest simulated horizontal separation of i and j."""
@@ -51,8 +61,10 @@ class Trajectories:
         return np.stack([self.x, self.y, self.h, vx, vy, vz], axis=-1)
 
 
-def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t_max: float) -> Trajectories:
-    """Fly every route from its first waypoint until all have finished or t_max."""
+def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t_max: float,
+             wind=(0.0, 0.0)) -> Trajectories:
+    """Fly every route from its first waypoint until all have finished or t_max, in a constant wind
+    (east, north m/s) that drifts every aircraft; headings hold the course to the next waypoint."""
     n = len(ids)
     idx = np.arange(n)
     limits = pointmass.Limits(
@@ -61,7 +73,8 @@ def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t
         max_climb=np.array([p.max_climb for p in perf]),
         max_descent=np.array([p.max_descent for p in perf]),
     )
-    trk0 = np.mod(np.arctan2(routes.x[idx, 1] - routes.x[idx, 0], routes.y[idx, 1] - routes.y[idx, 0]), 2 * np.pi)
+    course0 = np.mod(np.arctan2(routes.x[idx, 1] - routes.x[idx, 0], routes.y[idx, 1] - routes.y[idx, 0]), 2 * np.pi)
+    trk0 = pointmass.heading_for_course(course0, routes.tas[:, 0], np.zeros(n), wind)
     state = pointmass.State(x=routes.x[:, 0].copy(), y=routes.y[:, 0].copy(), h=routes.h[:, 0].copy(),
                             trk=trk0, tas=routes.tas[:, 0].copy(), vs=np.zeros(n))
     groups = [(_speed_table(p), np.array([q == p for q in perf])) for p in dict.fromkeys(perf)]
@@ -83,13 +96,14 @@ def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t
         alive &= ~done
         if not alive.any():
             break
-        trk_cmd, tas_cmd, vs_cmd = guidance.commands(state, routes, wp)
+        trk_cmd, tas_cmd, vs_cmd = guidance.commands(state, routes, wp, wind)
         bounds = _speed_bounds(groups, state.h)
-        state = pointmass.step(state, trk_cmd, tas_cmd, vs_cmd, limits, bounds, dt)
+        state = pointmass.step(state, trk_cmd, tas_cmd, vs_cmd, limits, bounds, dt, wind)
         record(i)
         last = i
     t = np.arange(last + 1) * dt
-    return Trajectories(t=t, ids=tuple(ids), wp=wps[: last + 1], **{k: v[: last + 1] for k, v in rec.items()})
+    return Trajectories(t=t, ids=tuple(ids), wp=wps[: last + 1], wind=(float(wind[0]), float(wind[1])),
+                        **{k: v[: last + 1] for k, v in rec.items()})
 
 
 def envelope(perf: Performance):

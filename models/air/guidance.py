@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.air.pointmass import State, wrap_pi
+from models.air.pointmass import State, heading_for_course, wrap_pi
 from models.units import G0
 
 
@@ -63,12 +63,18 @@ def advance_waypoints(state: State, routes: Routes, active_wp, max_bank, dt):
     return k, done
 
 
-def commands(state: State, routes: Routes, active_wp):
-    """Commanded track (rad), TAS (m/s) and vertical speed (m/s) per aircraft."""
+def commands(state: State, routes: Routes, active_wp, wind=(0.0, 0.0)):
+    """Commanded heading (rad), TAS (m/s) and vertical speed (m/s) per aircraft.
+
+    The course to the active waypoint is made good in the wind (heading from the
+    wind triangle); the time to go uses the TAS plus the wind along that course.
+    """
     n = np.arange(len(routes.count))
     dx = routes.x[n, active_wp] - state.x
     dy = routes.y[n, active_wp] - state.y
-    trk_cmd = np.mod(np.arctan2(dx, dy), 2.0 * np.pi)
-    t_go = np.hypot(dx, dy) / np.maximum(state.tas, 1.0)
+    course = np.mod(np.arctan2(dx, dy), 2.0 * np.pi)
+    hdg_cmd = heading_for_course(course, state.tas, state.vs, wind)
+    tail = wind[0] * np.sin(course) + wind[1] * np.cos(course)  # the wind's component along the course
+    t_go = np.hypot(dx, dy) / np.maximum(state.tas + tail, 1.0)
     vs_cmd = (routes.h[n, active_wp] - state.h) / np.maximum(t_go, 1.0)
-    return trk_cmd, routes.tas[n, active_wp], vs_cmd
+    return hdg_cmd, routes.tas[n, active_wp], vs_cmd

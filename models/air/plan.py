@@ -24,3 +24,4 @@ class FlightPlans:
     box: Box  # projection box (LCC plane)
     dt: float  # s, simulation step
     t_max: float  # s, simulated time limit
+    wind: tuple  # (east, north) m/s, constant over the scenario

@@ -9,10 +9,12 @@ flight-path angle.  One step of length dt:
   inside the envelope [V_min(h), V_max(h)];
 * vertical: the commanded vertical speed is clipped to
   [-max_descent, max_climb]; gamma = asin(vs / V);
-* position: x += V cos(gamma) sin(psi) dt (east), y += V cos(gamma) cos(psi) dt
-  (north), h += vs dt, using the updated track, speed and vertical speed.
+* position: x += (V cos(gamma) sin(psi) + w_e) dt (east), y += (V cos(gamma)
+  cos(psi) + w_n) dt (north), h += vs dt, using the updated heading, speed and
+  vertical speed; (w_e, w_n) is a constant wind, the same for every aircraft.
 
-No wind: ground speed equals the horizontal true airspeed.
+``trk`` is the heading psi (air-relative): with no wind it is the ground track
+and the ground speed equals the horizontal true airspeed.
 """
 from __future__ import annotations
 
@@ -34,10 +36,10 @@ class State:
     tas: np.ndarray
     vs: np.ndarray
 
-    def velocity(self):
-        """(vx east, vy north, vz) in m/s."""
+    def velocity(self, wind=(0.0, 0.0)):
+        """Ground velocity (vx east, vy north, vz) in m/s: the air velocity plus the wind."""
         gs = np.sqrt(np.maximum(self.tas**2 - self.vs**2, 0.0))
-        return gs * np.sin(self.trk), gs * np.cos(self.trk), self.vs
+        return gs * np.sin(self.trk) + wind[0], gs * np.cos(self.trk) + wind[1], self.vs
 
 
 @dataclass(frozen=True)
@@ -60,8 +62,20 @@ def max_turn_rate(tas, max_bank):
     return G0 * np.tan(max_bank) / np.maximum(tas, 1.0)
 
 
-def step(state: State, trk_cmd, tas_cmd, vs_cmd, limits: Limits, speed_bounds, dt: float) -> State:
-    """Advance every aircraft by dt toward its commands within its limits."""
+def heading_for_course(course, tas, vs, wind):
+    """Heading that makes good ``course`` in a wind (wind triangle, rad):
+    psi = chi - asin((w_e cos chi - w_n sin chi) / V_h), V_h the horizontal airspeed; a crosswind
+    stronger than V_h is met with a 90 deg crab."""
+    if wind[0] == 0.0 and wind[1] == 0.0:
+        return course
+    vh = np.sqrt(np.maximum(tas**2 - vs**2, 1.0))
+    cross = (wind[0] * np.cos(course) - wind[1] * np.sin(course)) / vh
+    return np.mod(course - np.arcsin(np.clip(cross, -1.0, 1.0)), 2.0 * np.pi)
+
+
+def step(state: State, trk_cmd, tas_cmd, vs_cmd, limits: Limits, speed_bounds, dt: float,
+         wind=(0.0, 0.0)) -> State:
+    """Advance every aircraft by dt toward its commands (heading, TAS, vertical speed) within its limits."""
     rate = max_turn_rate(state.tas, limits.max_bank)
     dpsi = np.clip(wrap_pi(trk_cmd - state.trk), -rate * dt, rate * dt)
     trk = np.mod(state.trk + dpsi, 2.0 * np.pi)
@@ -74,8 +88,8 @@ def step(state: State, trk_cmd, tas_cmd, vs_cmd, limits: Limits, speed_bounds, d
     gs = np.sqrt(np.maximum(tas**2 - vs**2, 0.0))
     return replace(
         state,
-        x=state.x + gs * np.sin(trk) * dt,
-        y=state.y + gs * np.cos(trk) * dt,
+        x=state.x + (gs * np.sin(trk) + wind[0]) * dt,
+        y=state.y + (gs * np.cos(trk) + wind[1]) * dt,
         h=state.h + vs * dt,
         trk=trk,
         tas=tas,

@@ -115,8 +115,10 @@ def fly(nominal, routes: guidance.Routes, own: int, wp_nominal, k_start: int, ca
     steps = int(round((t_end - nominal.t[k_start]) / dt))
     out = np.full((steps + 1, K, 6), np.nan)
 
+    wind = nominal.wind
+
     def record(i):
-        vx, vy, vz = state.velocity()
+        vx, vy, vz = state.velocity(wind)
         st = np.stack([state.x, state.y, state.h, vx, vy, vz], axis=-1)
         out[i] = np.where(alive[:, None], st, np.nan)
 
@@ -129,11 +131,11 @@ def fly(nominal, routes: guidance.Routes, own: int, wp_nominal, k_start: int, ca
         alive &= ~(done & back)
         if not alive.any():
             break
-        trk_r, tas_r, vs_r = guidance.commands(state, rj, wp)
+        trk_r, tas_r, vs_r = guidance.commands(state, rj, wp, wind)
         gs_cmd = np.where(kind == "gs", val, np.sqrt(np.maximum(tas0 ** 2 - vs0 ** 2, 0.0)))
         vs_hold = np.where(kind == "vs", val, np.where(kind == "alt", (val - state.h) / 10.0, vs0))
         if vs_control is not None:
-            vx, vy, vz = state.velocity()
+            vx, vy, vz = state.velocity(wind)
             vs_hold = np.where(kind == "ra", vs_control(i - 1, t - dt, np.stack(
                 [state.x, state.y, state.h, vx, vy, vz], axis=-1)), vs_hold)
         trk_m = np.where(kind == "track", val, trk0)
@@ -141,7 +143,7 @@ def fly(nominal, routes: guidance.Routes, own: int, wp_nominal, k_start: int, ca
         trk_cmd = np.where(back, trk_r, trk_m)
         tas_cmd = np.where(back, tas_r, tas_m)
         vs_cmd = np.where(back, vs_r, vs_hold)
-        state = pointmass.step(state, trk_cmd, tas_cmd, vs_cmd, limits, speed_bounds(state.h), dt)
+        state = pointmass.step(state, trk_cmd, tas_cmd, vs_cmd, limits, speed_bounds(state.h), dt, wind)
         record(i)
     t = nominal.t[k_start] + np.arange(steps + 1) * dt
     return Flight(t=t, states=out)

@@ -2,7 +2,9 @@
 
 The step is the first one at which the ownship's WCS reaches the corrective
 level (or the step nearest ``plot.bands_time_s``); every other live aircraft
-is an intruder, alerted with the detector's alerter.  The bands parameters
+is an intruder, alerted with the detector's alerter.  Under a wind the bands
+are computed in the air frame (velocities less the wind), as DAIDALUS does
+once a wind is set: hdir is then the heading and hs the airspeed.  The bands parameters
 are the composed ``solver`` when it is ``daidalus_bands``, otherwise
 ``conf/solver/daidalus_bands.yaml``.
 """
@@ -25,6 +27,7 @@ class Snapshot:
     time_s: float
     bands: pd.DataFrame
     resolutions: pd.DataFrame
+    air_frame: bool = False  # a wind blows: hdir is the heading, hs the airspeed
 
 
 def pick_step(t, wcs_own, corrective: int, at_time: Optional[float]) -> Optional[int]:
@@ -39,7 +42,7 @@ def run(sim, wcs, det: DetectorParams, params: bands.BandsParams, at_time: Optio
     k = pick_step(sim.traj.t, wcs[:, own_i], det.corrective_level, at_time)
     if k is None:
         return None
-    states = sim.traj.stacked()[k]
+    states = sim.traj.air_relative(sim.traj.stacked()[k])  # bands in the air frame: heading / airspeed under wind
     others = [j for j in range(states.shape[0]) if j != own_i and np.isfinite(states[j]).all()]
     if not others or not np.isfinite(states[own_i]).all():
         return None
@@ -56,4 +59,4 @@ def run(sim, wcs, det: DetectorParams, params: bands.BandsParams, at_time: Optio
     mode = "instantaneous" if params == params.instantaneous() else "kinematic"
     b, r = bands_table.bands_frames(enc, [al] * n, solver, mode,
                                     dwc_levels=levels)
-    return Snapshot(time_s=float(sim.traj.t[k]), bands=b, resolutions=r)
+    return Snapshot(time_s=float(sim.traj.t[k]), bands=b, resolutions=r, air_frame=any(sim.traj.wind))

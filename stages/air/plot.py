@@ -106,8 +106,16 @@ REGION_COLOURS = {"NONE": "#cfe8cf", "FAR": "#f7e27a", "MID": "#f2a93b", "NEAR":
 BAR_DIMS = (("hs", "Ground speed [kt]"), ("vs", "Vertical speed [fpm]"), ("alt", "Altitude [ft]"))
 
 
-def bands_figure(bands_rows, res_rows, title: str, path: Path, dpi: int) -> Path:
-    """Bands of one snapshot from the bands/resolutions tables (deg, kt, fpm, ft)."""
+def _wind_label(wind) -> str:
+    """'wind 20 kt from 270 deg' of an (east, north) m/s wind vector."""
+    speed = float(np.hypot(*wind))
+    frm = float(np.degrees(np.arctan2(-wind[0], -wind[1])) % 360.0)
+    return f"wind {speed / u.KT:.0f} kt from {frm:03.0f} deg"
+
+
+def bands_figure(bands_rows, res_rows, title: str, path: Path, dpi: int, air_frame: bool = False) -> Path:
+    """Bands of one snapshot from the bands/resolutions tables (deg, kt, fpm, ft); ``air_frame``: the
+    bands were computed under wind, so the direction is the heading and the speed the airspeed."""
     from matplotlib.patches import Patch
 
     fig = plt.figure(figsize=(11, 5.2))
@@ -127,9 +135,11 @@ def bands_figure(bands_rows, res_rows, title: str, path: Path, dpi: int) -> Path
                 ax.plot([np.radians(val)] * 2, [0.6, 1.0], style, color="#3182bd", lw=2)
     ax.set_ylim(0, 1.0)
     ax.set_yticks([])
-    ax.text(0.5, -0.14, "Track [deg]: ownship arrow, resolutions dashed (right) / dotted (left)", fontsize=9,
-            ha="center", transform=ax.transAxes)
+    ax.text(0.5, -0.14, f"{'Heading' if air_frame else 'Track'} [deg]: ownship arrow, resolutions dashed (right) / "
+            "dotted (left)", fontsize=9, ha="center", transform=ax.transAxes)
     for k, (dim, label) in enumerate(BAR_DIMS):
+        if air_frame and dim == "hs":
+            label = "Airspeed [kt]"
         bx = fig.add_axes([0.56, 0.70 - 0.27 * k, 0.40, 0.12])
         for r in bands_rows[bands_rows.dimension == dim].itertuples():
             bx.barh(0, r.up - r.low, left=r.low, color=REGION_COLOURS.get(r.region, "#999999"), height=1.0)
@@ -162,8 +172,10 @@ def render(sim, det, snap, outcome, name: str, title: str, dpi: int) -> dict:
         folder = Path(tmp)
         paths = run(sim, det, name, title, folder, dpi)
         if snap is not None:
-            paths.append(bands_figure(snap.bands, snap.resolutions, f"{title}: ownship bands at t = {snap.time_s:.0f} s",
-                                      folder / f"{name}_bands.png", dpi))
+            frame = f", heading / airspeed in {_wind_label(sim.traj.wind)}" if snap.air_frame else ""
+            paths.append(bands_figure(snap.bands, snap.resolutions,
+                                      f"{title}: ownship bands at t = {snap.time_s:.0f} s{frame}",
+                                      folder / f"{name}_bands.png", dpi, air_frame=snap.air_frame))
         if outcome and outcome.get("recovered"):
             paths += resolution_figures(sim, det, outcome, name, title, folder, dpi)
         return {p.name: p.read_bytes() for p in paths}

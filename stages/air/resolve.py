@@ -142,7 +142,7 @@ def fly(sim, plan, perf, ctx: Context, kind, value, t_return, rejoin_ahead, aler
 def _band_candidates(sim, wcs, ctx, det, solver):
     """(name, kind, direction, start value SI, band step SI) of each existing band resolution."""
     own_i = sim.ownship
-    states = sim.traj.stacked()
+    states = sim.traj.air_relative(sim.traj.stacked())  # under wind: heading / airspeed resolutions
     al = det.alerter
     solver_b = bands.BandsSolver(solver.bands)
     for k in range(ctx.k_alert, len(sim.traj.t)):
@@ -206,7 +206,7 @@ def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resol
         after = w[1:]
         conflict = (after >= conflict_wcs).any(axis=0)
         free = np.flatnonzero(~conflict)
-        last = int(free[0]) if free.size else n
+        last = int(free[0]) if free.size else len(vals) - 1  # the range may end before max_steps
         attempts = tuple(Attempt(value=float(vals[i] * DOC_UNIT[kind]), conflict=bool(conflict[i]),
                                  counts=_counts(after[:, i])) for i in range(last + 1))
         out.append(Candidate(name=name, kind=kind, value_si=float(vals[last]), value=float(vals[last] * DOC_UNIT[kind]),

@@ -39,6 +39,6 @@ def run(plan: FlightPlans, perf: aircraft.Performance) -> Simulation:
     plane = plane_of(plan)
     routes = routes_of(plan, plane)
     ids = list(plan.ids)
-    traj = fts.simulate(ids, routes, [perf] * len(ids), plan.dt, plan.t_max)
+    traj = fts.simulate(ids, routes, [perf] * len(ids), plan.dt, plan.t_max, plan.wind)
     lat, lon = plane.inverse(traj.x, traj.y)
     return Simulation(traj=traj, lat=lat, lon=lon, ownship=plan.ownship)

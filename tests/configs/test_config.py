@@ -90,6 +90,9 @@ BAD = [
     (["solver=daidalus_bands", "detector=ca"], ["solver", "detector=do365"]),
     (["solver=daidalus_bands", "recover.step_s=0"], ["recover.step_s", "positive"]),
     (["cost.w_rank=-1"], ["cost.w_rank", ">= 0"]),
+    (["scenario.wind.speed_kt=-5"], ["scenario.wind.speed_kt", "[0, 300] kt"]),
+    (["scenario.wind.from_deg=400"], ["scenario.wind.from_deg", "[0, 360] deg"]),
+    (["solver=daidalus_bands", "solver.persistence_preferred_hs_kt=-1"], ["solver.persistence_preferred_hs_kt"]),
     # a field of another kind is an error naming the field and the composed kind
     (["scenario=ship_head_on", "vehicle.max_bank_deg=30"], ["vehicle.max_bank_deg", "unknown key", "'sea'"]),
     (["scenario=ship_head_on", "+vehicle.draft_m=3"], ["vehicle.draft_m", "unknown key", "'sea'"]),

@@ -92,3 +92,26 @@ def test_tangent_plane_is_orthographic():
     assert abs(x[0]) < 1e-6 and abs(y[0]) < 1e-6
     x, y = tp.forward(np.array([41.0]), np.array([-74.0]))  # 60 nmi north, foreshortened
     assert abs(x[0]) < 1e-6 and y[0] == pytest.approx(np.sin(np.radians(1.0)) * 1852 * 60 * 180 / np.pi)
+
+
+def test_a_crosswind_is_crabbed_into_and_the_route_is_kept():
+    """A 50 kt wind from the north across an eastbound leg: the heading points into the wind by
+    asin(50/400), the ground track stays on the leg, the ground speed is sqrt(400^2 - 50^2) kt."""
+    r = routes([(0, 0, 30000, 400), (100, 0, 30000, 400)])
+    wind = (0.0, -50 * u.KT)  # blowing toward the south
+    tr = fts.simulate(["A"], r, [PERF], 1.0, 600.0, wind)
+    k = 300
+    assert np.degrees(tr.trk[k, 0]) == pytest.approx(90 - np.degrees(np.arcsin(50 / 400)), abs=1e-6)
+    vx, vy, _ = tr.velocity()
+    assert abs(vy[k, 0]) < 1e-9 and abs(tr.y[k, 0]) < 1.0  # on the leg
+    assert np.hypot(vx[k, 0], vy[k, 0]) / u.KT == pytest.approx(np.sqrt(400**2 - 50**2), rel=1e-9)
+    air = tr.air_relative(tr.stacked())
+    assert np.hypot(air[k, 0, 3], air[k, 0, 4]) / u.KT == pytest.approx(400.0, rel=1e-9)  # airspeed
+
+
+def test_a_headwind_slows_the_ground_speed_and_still_reaches_the_end():
+    r = routes([(0, 0, 30000, 400), (30, 0, 30000, 400)])
+    calm = fts.simulate(["A"], r, [PERF], 1.0, 1200.0)
+    head = fts.simulate(["A"], r, [PERF], 1.0, 1200.0, (-60 * u.KT, 0.0))
+    assert len(head.t) > len(calm.t)  # later at the end of the leg
+    assert len(head.t) * 340 == pytest.approx(len(calm.t) * 400, rel=0.02)

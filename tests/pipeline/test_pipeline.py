@@ -118,3 +118,18 @@ def test_alerting_hysteresis_option_delays_onset_by_m_of_n():
     first = lambda d: int(np.flatnonzero(d.wcs[:, 0] > 0)[0])  # noqa: E731
     assert first(hyst) == first(raw) + 1  # 2 of 4: the second alerting step raises it
     assert hyst.wcs.max() == 4  # LoWC is a current violation, not filtered
+
+
+def test_wind_flies_the_air_mass_and_bands_read_heading_and_airspeed(tmp_path_factory):
+    """scenario.wind: ground tracks keep the route while the headings crab, and the ownship's bands
+    are DAIDALUS' air-frame bands -- hdir at the heading, hs at the airspeed, not track / ground speed."""
+    run, _ = run_pipeline(tmp_path_factory, "wind", "scenario.wind.speed_kt=40", "scenario.wind.from_deg=270")
+    tr = pd.read_csv(run / "results" / "trajectories.csv")
+    res = pd.read_csv(run / "results" / "resolutions.csv")
+    t = res.time_s.iloc[0]
+    own = tr[(tr.aircraft == "OWN") & (tr.time_s == t)].iloc[0]
+    hdir = res[res.dimension == "hdir"].ownship_value.iloc[0]
+    hs = res[res.dimension == "hs"].ownship_value.iloc[0]
+    assert hdir == pytest.approx(own.heading_deg, abs=1e-5) and abs(own.heading_deg - own.trk_deg) > 2.0
+    assert hs == pytest.approx(np.sqrt(own.tas_kt**2 - (own.vs_fpm / 101.2686) ** 2), abs=1e-4)
+    assert abs(own.gs_kt - own.tas_kt) > 10.0  # the wind changes the ground speed

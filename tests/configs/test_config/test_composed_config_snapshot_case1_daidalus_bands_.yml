@@ -210,6 +210,9 @@ scenario:
     label: case1
     waypoints: 4
   title: 'Case 1: head-on cruise'
+  wind:
+    from_deg: 0.0
+    speed_kt: 0.0
 seed: 0
 solver:
   bands_persistence: true

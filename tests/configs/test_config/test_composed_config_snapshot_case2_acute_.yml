@@ -225,6 +225,9 @@ scenario:
     label: case2
     waypoints: 6
   title: 'Case 2: acute crossing'
+  wind:
+    from_deg: 0.0
+    speed_kt: 0.0
 seed: 0
 solver: null
 tcas:

@@ -225,6 +225,9 @@ scenario:
     label: case3
     waypoints: 8
   title: 'Case 3: obtuse crossing'
+  wind:
+    from_deg: 0.0
+    speed_kt: 0.0
 seed: 0
 solver: null
 tcas:

@@ -230,6 +230,9 @@ scenario:
     label: case4
     waypoints: 10
   title: 'Case 4: cruise vs climbing intruder'
+  wind:
+    from_deg: 0.0
+    speed_kt: 0.0
 seed: 0
 solver: null
 tcas:

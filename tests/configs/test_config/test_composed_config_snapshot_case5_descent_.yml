@@ -230,6 +230,9 @@ scenario:
     label: case5
     waypoints: 12
   title: 'Case 5: cruise vs descending intruder'
+  wind:
+    from_deg: 0.0
+    speed_kt: 0.0
 seed: 0
 solver: null
 tcas:
