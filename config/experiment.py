@@ -74,6 +74,7 @@ def register() -> None:
     from config import ground as g
     from config import resolvers as daa
     from config import sea as sea
+    from config import traffic as tr
 
     if not OmegaConf.has_resolver("pid"):  # run dirs: ${now:...}_${pid:} is unique per process
         OmegaConf.register_new_resolver("pid", os.getpid)
@@ -81,7 +82,8 @@ def register() -> None:
     cs.store(name="base_config", node=Config)
     for group, name, node in (
             ("scenario", "schema_air", ScenarioConf), ("scenario", "schema_ground", g.GroundScenarioConf),
-            ("scenario", "schema_sea", sea.SeaScenarioConf),
+            ("scenario", "schema_sea", sea.SeaScenarioConf), ("scenario", "schema_traffic", tr.TrafficScenarioConf),
+            ("vehicle", "schema_traffic_mix", tr.TrafficMixConf),
             ("vehicle", "schema_aircraft", VehicleConf), ("vehicle", "schema_uav", g.UAVConf),
             ("vehicle", "schema_usv", sea.USVConf),
             ("detector", "schema_detector", DetectorConf), ("detector", "schema_radar", sea.RadarConf),
@@ -96,6 +98,7 @@ def kinds() -> dict:
     from config import ground as g
     from config import resolvers as daa
     from config import sea as sea
+    from config import traffic as tr
 
     return {
         "air": {"scenario": ScenarioConf, "vehicle": VehicleConf, "detector": DetectorConf,
@@ -104,6 +107,7 @@ def kinds() -> dict:
         "ground": {"scenario": g.GroundScenarioConf, "vehicle": g.UAVConf, "solver": g.RiskRouteConf},
         "sea": {"scenario": sea.SeaScenarioConf, "vehicle": sea.USVConf, "solver": sea.NMPCConf,
                 "detector": sea.RadarConf},
+        "traffic": {"scenario": tr.TrafficScenarioConf, "vehicle": tr.TrafficMixConf, "detector": DetectorConf},
     }
 
 
@@ -210,7 +214,7 @@ def tcas_of(cfg: Config):
 
 def validate(cfg: Config) -> Config:
     """Range checks on a built config object; raises ConfigError."""
-    from config import ground, resolvers, sea
+    from config import ground, resolvers, sea, traffic
 
     if isinstance(cfg.scenario, ScenarioConf):
         validate_scenario(cfg.scenario)
@@ -232,6 +236,12 @@ def validate(cfg: Config) -> Config:
         resolvers.validate_recover(cfg.recover)
     elif isinstance(cfg.scenario, sea.SeaScenarioConf):
         sea.validate(cfg)
+    elif isinstance(cfg.scenario, traffic.TrafficScenarioConf):
+        traffic.validate(cfg.scenario)
+        traffic.validate_mix(cfg.vehicle)
+        validate_detector(cfg.detector)
+        _check(cfg.detector.kind == DetectorKind.dwc, "detector", cfg.detector.name,
+               "the DWC detector (detector=do365): traffic runs score every aircraft's WCS")
     else:
         ground.validate(cfg)
     return cfg

@@ -24,7 +24,8 @@ from reports import io
 
 log = logging.getLogger("pipeline")
 
-CHAINS = {"air": "stages.air.chain", "ground": "stages.ground.chain", "sea": "stages.sea.chain"}
+CHAINS = {"air": "stages.air.chain", "ground": "stages.ground.chain", "sea": "stages.sea.chain",
+          "traffic": "stages.traffic.chain"}
 
 
 def _sha256(path: Path) -> str:

@@ -133,3 +133,24 @@ def test_wind_flies_the_air_mass_and_bands_read_heading_and_airspeed(tmp_path_fa
     assert hdir == pytest.approx(own.heading_deg, abs=1e-5) and abs(own.heading_deg - own.trk_deg) > 2.0
     assert hs == pytest.approx(np.sqrt(own.tas_kt**2 - (own.vs_fpm / 101.2686) ** 2), abs=1e-4)
     assert abs(own.gs_kt - own.tas_kt) > 10.0  # the wind changes the ground speed
+
+
+def test_traffic_run_writes_metrics_pairs_and_figures(tmp_path_factory):
+    """scenario=traffic: the metrics table, the per-step alert counts, every alerted pair in Parquet
+    (as many rows as the alert counts say) and the three figures; the manifest hashes them."""
+    import pyarrow.parquet as pq
+
+    run, manifest = run_pipeline(tmp_path_factory, "traffic", "scenario=traffic", "scenario.n_aircraft=200",
+                                 "scenario.duration_s=120", "scenario.density_nmi2=20")
+    over = pd.read_csv(run / "results" / "traffic_alerts_over_time.csv")
+    assert len(over) == 121 and over.pairs_preventive_or_above.sum() > 0
+    pairs = pq.read_table(run / "results" / "alerted_pairs.parquet").to_pandas()
+    assert len(pairs) == over.pairs_preventive_or_above.sum()
+    assert (pairs.groupby("time_s").size().reindex(over.time_s, fill_value=0).values
+            == over.pairs_preventive_or_above.values).all()
+    assert (pairs.alert_level >= 1).all() and (pairs.lowc == (pairs.alert_level >= 0) & pairs.lowc).all()
+    metrics = pd.read_csv(run / "tables" / "traffic_metrics.csv").set_index("metric")
+    assert metrics.loc["flight hours", "value"] == pytest.approx(200 * 120 / 3600)
+    assert metrics.loc["LoWC pair episodes", "value"] >= 1
+    for fig in ("traffic_density.png", "traffic_alerts.png", "traffic_separation.png"):
+        assert (run / "figures" / fig).stat().st_size > 10_000 and f"figures/{fig}" in manifest["files"]

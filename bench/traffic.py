@@ -1,0 +1,97 @@
+"""Benchmark: the whole traffic simulation (scenario=traffic) -- every aircraft's DWC on one clock.
+
+Rows: N = 1,000 / 5,000 / 20,000 aircraft, busy (1 per 100 nmi^2) and dense
+(1 per 20 nmi^2) traffic of shared/peers/bluesky.md, DWC every 1 s, alerted
+pairs streamed to Parquet.  Each row runs in its own process so that its
+peak memory (max RSS, imports included) is its own.  Reported: wall seconds
+of the simulation (start-up excluded), real-time factor (simulated s per wall
+s), peak memory and the profile split (dynamics / grid / DWC / output).
+
+Baseline, measured in the same run: the same simulation with every pair
+evaluated (no grid) at N = 1,000 busy over --baseline-s simulated seconds,
+against the grid over the same seconds.  Peer: BlueSky 1.1.1 runs its whole
+simulation with detection and MVP resolution at 0.16x real time at N = 5,000
+busy on this machine kind (shared/peers/bluesky.md).  Targets: N = 5,000
+busy with DWC every 1 s >= 100x real time; N = 20,000 busy >= 20x.
+
+    python bench/traffic.py [--sizes 1000 5000 20000] [--duration 1800] [--duration-20k 600]
+"""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+
+def one(n, density, duration, brute):
+    """Run one row in this process; prints a JSON line."""
+    from config import air, traffic
+    from models.air import traffic_sim
+    from pipeline import app
+    from pipeline.compose import compose_raw
+    from stages.traffic import simulate
+
+    cfg = app.to_schema(compose_raw(["scenario=traffic", f"scenario.n_aircraft={n}",
+                                     f"scenario.density_nmi2={density}", f"scenario.duration_s={duration}"]))
+    prm = traffic.traffic_of(cfg.scenario, cfg.vehicle)
+    al = air.alerter_of(cfg.detector)
+    warm = dataclasses.replace(prm, n_aircraft=200, duration=5.0)
+    traffic_sim.run(warm, al)  # load the compiled kernels
+    sink = simulate._PairSink()
+    t0 = time.perf_counter()
+    res = traffic_sim.run(prm, al, sink=sink, pair_finder=traffic_sim.all_pairs if brute else None)
+    data = sink.close()
+    wall = time.perf_counter() - t0
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # MiB (Linux: KiB)
+    print(json.dumps({"n": n, "density": density, "duration": duration, "wall": wall, "rss_mib": rss,
+                      "parts": res.seconds, "rows": sink.rows, "parquet_kib": len(data) / 1024.0,
+                      "lowc": len(res.lowc_durations), "steps": len(res.t)}))
+
+
+def row(n, density, duration, brute=False):
+    out = subprocess.run([sys.executable, __file__, "--one", str(n), str(density), str(duration)] +
+                         (["--brute"] if brute else []), capture_output=True, text=True, check=True, cwd=ROOT)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[1000, 5000, 20000])
+    ap.add_argument("--duration", type=float, default=1800.0, help="simulated s (N < 20,000)")
+    ap.add_argument("--duration-20k", type=float, default=600.0, help="simulated s at N >= 20,000")
+    ap.add_argument("--baseline-s", type=float, default=30.0)
+    ap.add_argument("--one", nargs=3, metavar=("N", "DENSITY", "DURATION"), help=argparse.SUPPRESS)
+    ap.add_argument("--brute", action="store_true", help=argparse.SUPPRESS)
+    args = ap.parse_args(argv)
+    if args.one:
+        n, d, s = args.one
+        return one(int(n), float(d), float(s), args.brute)
+    print(f"{'traffic':<7} {'N':>6} {'sim s':>6} {'wall s':>7} {'x real time':>11} {'peak MiB':>8} "
+          f"{'dynamics':>8} {'grid':>6} {'DWC':>6} {'output':>6} {'pair rows':>9} {'LoWC':>5}")
+    for density, name in ((100.0, "busy"), (20.0, "dense")):
+        for n in args.sizes:
+            dur = args.duration_20k if n >= 20000 else args.duration
+            r = row(n, density, dur)
+            p = r["parts"]
+            print(f"{name:<7} {n:>6} {dur:>6.0f} {r['wall']:>7.2f} {dur / r['wall']:>11.1f} {r['rss_mib']:>8.0f} "
+                  f"{p['dynamics']:>8.2f} {p['grid']:>6.2f} {p['dwc']:>6.2f} {p['output']:>6.2f} {r['rows']:>9} "
+                  f"{r['lowc']:>5}")
+    base = row(1000, 100.0, args.baseline_s, brute=True)
+    ours = row(1000, 100.0, args.baseline_s)
+    print(f"\nbaseline (same run): N = 1,000 busy, {args.baseline_s:.0f} s simulated: every pair "
+          f"{base['wall']:.2f} s ({args.baseline_s / base['wall']:.1f}x real time) vs grid {ours['wall']:.2f} s "
+          f"({args.baseline_s / ours['wall']:.1f}x); grid {base['wall'] / ours['wall']:.0f}x faster; "
+          f"LoWC episodes equal: {base['lowc'] == ours['lowc']}")
+    print("targets: N = 5,000 busy >= 100x real time; N = 20,000 busy >= 20x (BlueSky CD+MVP at 5,000: 0.16x)")
+
+
+if __name__ == "__main__":
+    main()

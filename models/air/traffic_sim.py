@@ -1,0 +1,221 @@
+"""Traffic-scale fast-time simulation: every aircraft is ownship and intruder at once, on one clock.
+
+Traffic (``models.air.traffic``' distributions): N aircraft uniform in a
+square that holds one aircraft per ``density_nmi2``; heading U[0, 360) deg,
+ground speed U[380, 500] kt clipped into each aircraft's OpenAP envelope,
+altitude U[FL300, FL400], a share climbing or descending at 500-2500 fpm
+(level again at the FL300 / FL400 limits).  Aircraft fly straight; one that
+leaves the square is replaced by a new flight entering at a random point of
+the boundary, heading inwards, so the density stays constant.
+
+Every ``detect_every`` seconds: grid candidates (``models.air.neighbours``,
+the exact reach of the current traffic) -> DO-365 DWC alert level per pair
+(``models.air.wellclear``; the volume is symmetric, so a pair's level is
+both aircraft's) -> WCS per aircraft (the highest over its pairs; 4 in a
+loss of DAA well clear).  Metrics kept in memory are per-step counts and
+per-pair episodes only; the alerted pairs of every detection step are
+handed to a ``sink`` (the stage streams them to Parquet), so memory does
+not grow with N x T.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from models import units as u
+from models.air import neighbours as nb
+from models.air import wellclear
+
+
+@dataclass(frozen=True)
+class TrafficParams:
+    """SI traffic definition (built by ``config.traffic.traffic_of``)."""
+
+    n_aircraft: int
+    side: float  # m, square side
+    duration: float  # s
+    dt: float  # s
+    detect_every: float  # s
+    seed: int
+    climbing_share: float
+    speed_range: tuple  # (min, max) m/s
+    alt_range: tuple  # (min, max) m
+    vs_range: tuple  # (min, max) m/s, magnitude of climbs / descents
+    type_names: tuple  # OpenAP types, drawn per flight
+    type_speed_limits: tuple  # per type (min, max) TAS m/s at cruise
+    nmac: tuple  # (horizontal, vertical) m
+
+
+@dataclass
+class Episodes:
+    """Open pair episodes (flight ids -> start time) and the closed durations."""
+
+    open: dict = field(default_factory=dict)
+    durations: list = field(default_factory=list)
+
+    def update(self, keys, t):
+        now = set(keys)
+        for k in list(self.open):
+            if k not in now:
+                self.durations.append(t - self.open.pop(k))
+        for k in now:
+            self.open.setdefault(k, t)
+
+    def close(self, t):
+        self.durations.extend(t - t0 for t0 in self.open.values())
+        self.open.clear()
+
+
+@dataclass
+class TrafficResult:
+    """Per detection step counts and the episode statistics (no per-aircraft history)."""
+
+    t: np.ndarray  # detection times (s)
+    alerts_by_level: np.ndarray  # (steps, levels + 1): pairs at level >= 1, 2, ... and in LoWC
+    wcs_share: np.ndarray  # (steps, 5): share of aircraft at WCS 0..4
+    nmac_pairs: np.ndarray  # (steps,)
+    candidates: np.ndarray  # (steps,) grid candidate pairs evaluated
+    flight_hours: float
+    flights: int
+    onsets: dict  # alert level (1-based) -> pair alert onsets at that level or above
+    lowc_durations: np.ndarray  # s, one per LoWC pair episode
+    nmac_durations: np.ndarray
+    min_separation: np.ndarray  # nmi, per alerted pair episode: the smallest horizontal separation seen
+    density_hist: np.ndarray  # (bins, bins) aircraft-steps per cell over the square
+    density_edges: np.ndarray  # nmi
+    seconds: dict  # wall seconds by part: dynamics, grid, dwc, output
+
+
+def _draw(rng, n, prm: TrafficParams):
+    """Headings, speeds, altitudes, vertical speeds and types of n new flights."""
+    hdg = rng.uniform(0, 2 * np.pi, n)
+    kind = rng.integers(0, len(prm.type_names), n)
+    lo = np.array([prm.type_speed_limits[k][0] for k in kind])
+    hi = np.array([prm.type_speed_limits[k][1] for k in kind])
+    gs = np.clip(rng.uniform(*prm.speed_range, n), lo, hi)
+    z = rng.uniform(*prm.alt_range, n)
+    climbing = rng.random(n) < prm.climbing_share
+    vs = np.where(climbing, rng.choice([-1.0, 1.0], n) * rng.uniform(*prm.vs_range, n), 0.0)
+    return hdg, gs, z, vs, kind
+
+
+def initial_states(prm: TrafficParams, rng):
+    n = prm.n_aircraft
+    hdg, gs, z, vs, kind = _draw(rng, n, prm)
+    x, y = rng.uniform(0, prm.side, n), rng.uniform(0, prm.side, n)
+    return np.column_stack([x, y, z, gs * np.sin(hdg), gs * np.cos(hdg), vs]), kind
+
+
+def _entering(prm: TrafficParams, rng, n):
+    """n flights entering at uniform points of the boundary, heading into the square (+-80 deg)."""
+    hdg, gs, z, vs, kind = _draw(rng, n, prm)
+    side = rng.integers(0, 4, n)
+    s = rng.uniform(0, prm.side, n)
+    x = np.select([side == 0, side == 1, side == 2], [s, np.full(n, prm.side), s], np.zeros(n))
+    y = np.select([side == 0, side == 1, side == 2], [np.zeros(n), s, np.full(n, prm.side)], s)
+    inward = np.array([0.0, 1.5 * np.pi, np.pi, 0.5 * np.pi])[side]  # north, west, south, east
+    hdg = inward + rng.uniform(-80, 80, n) * u.DEG
+    return np.column_stack([x, y, z, gs * np.sin(hdg), gs * np.cos(hdg), vs]), kind
+
+
+def all_pairs(states, **_):
+    """Every pair i < j (the brute-force baseline of the grid)."""
+    return np.triu_indices(len(states), 1)
+
+
+def run(prm: TrafficParams, alerter: wellclear.Alerter, sink=None, progress=None, timer=None,
+        pair_finder=None) -> TrafficResult:
+    """Fly the traffic for ``prm.duration``; ``sink(t, i_ids, j_ids, level, lowc, hsep, vsep)`` gets the
+    alerted pairs of each detection step; ``progress(dt)`` is told the simulated seconds done;
+    ``pair_finder`` (default: the grid, ``neighbours.grid_pairs``) gives the candidate pairs."""
+    import time
+
+    clock = timer or time.perf_counter
+    rng = np.random.default_rng(prm.seed)
+    st, kind = initial_states(prm, rng)
+    ids = np.arange(prm.n_aircraft)
+    next_id = prm.n_aircraft
+    n_steps = int(round(prm.duration / prm.dt))
+    every = max(1, int(round(prm.detect_every / prm.dt)))
+    pre = dict(R=max(t.dthr for t in alerter.levels), H=max(t.zthr for t in alerter.levels),
+               T=alerter.lookahead, kh=max(t.tthr for t in alerter.levels))
+    bins = 40
+    edges = np.linspace(0.0, prm.side, bins + 1)
+    dens = np.zeros((bins, bins))
+    rows = {k: [] for k in ("t", "lv", "wcs", "nmac", "cand")}
+    lowc_ep, nmac_ep, alert_ep = Episodes(), Episodes(), {lv: Episodes() for lv in range(1, len(alerter.levels) + 1)}
+    min_sep: dict = {}
+    min_sep_done: list = []
+    sec = {"dynamics": 0.0, "grid": 0.0, "dwc": 0.0, "output": 0.0}
+    zlo, zhi = prm.alt_range
+    flights, airborne_s = prm.n_aircraft, 0.0
+    for k in range(n_steps + 1):
+        t = k * prm.dt
+        if k > 0:
+            t0 = clock()
+            st[:, :3] += st[:, 3:] * prm.dt
+            level_off = ((st[:, 2] >= zhi) & (st[:, 5] > 0)) | ((st[:, 2] <= zlo) & (st[:, 5] < 0))
+            st[level_off, 5] = 0.0
+            st[:, 2] = np.clip(st[:, 2], zlo, zhi)
+            out = (st[:, 0] < 0) | (st[:, 0] > prm.side) | (st[:, 1] < 0) | (st[:, 1] > prm.side)
+            if out.any():
+                m = int(out.sum())
+                st[out], kind[out] = _entering(prm, rng, m)
+                ids[out] = np.arange(next_id, next_id + m)
+                next_id += m
+                flights += m
+            airborne_s += prm.n_aircraft * prm.dt
+            sec["dynamics"] += clock() - t0
+            if progress is not None:
+                progress(prm.dt)
+        if k % every:
+            continue
+        t0 = clock()
+        i, j = (pair_finder or nb.grid_pairs)(st, **pre)
+        t1 = clock()
+        d = st[i] - st[j]
+        s3, v3 = (d[:, 0], d[:, 1], d[:, 2]), (d[:, 3], d[:, 4], d[:, 5])
+        res = wellclear.evaluate(s3, v3, alerter)
+        lv, lowc = res.alert_level, res.wcv_violation
+        hsep, vsep = np.hypot(d[:, 0], d[:, 1]), np.abs(d[:, 2])
+        wcs = np.zeros(prm.n_aircraft, dtype=np.int8)
+        np.maximum.at(wcs, i, res.wcs.astype(np.int8))
+        np.maximum.at(wcs, j, res.wcs.astype(np.int8))
+        nmac = (hsep < prm.nmac[0]) & (vsep < prm.nmac[1])
+        t2 = clock()
+        pid = list(zip(ids[i].tolist(), ids[j].tolist()))
+        alerted = lv > 0
+        if sink is not None and alerted.any():
+            sink(t, ids[i][alerted], ids[j][alerted], lv[alerted], lowc[alerted], hsep[alerted], vsep[alerted])
+        for L, ep in alert_ep.items():
+            ep.update([p for p, a in zip(pid, lv >= L) if a], t)
+        lowc_ep.update([p for p, a in zip(pid, lowc) if a], t)
+        nmac_ep.update([p for p, a in zip(pid, nmac) if a], t)
+        for p, h, a in zip(pid, hsep, alerted):
+            if a:
+                min_sep[p] = min(min_sep.get(p, math.inf), h)
+        for p in [p for p in min_sep if p not in alert_ep[1].open]:
+            min_sep_done.append(min_sep.pop(p))
+        h2, _, _ = np.histogram2d(st[:, 0], st[:, 1], bins=[edges, edges])
+        dens += h2
+        rows["t"].append(t)
+        rows["lv"].append([int((lv >= L).sum()) for L in range(1, len(alerter.levels) + 1)] + [int(lowc.sum())])
+        rows["wcs"].append(np.bincount(wcs, minlength=5)[:5] / prm.n_aircraft)
+        rows["nmac"].append(int(nmac.sum()))
+        rows["cand"].append(len(i))
+        sec["grid"] += t1 - t0
+        sec["dwc"] += t2 - t1
+        sec["output"] += clock() - t2
+    t_end = n_steps * prm.dt
+    for ep in (lowc_ep, nmac_ep, *alert_ep.values()):
+        ep.close(t_end)
+    min_sep_done.extend(min_sep.values())
+    onsets = {L: len(ep.durations) for L, ep in alert_ep.items()}
+    return TrafficResult(
+        t=np.array(rows["t"]), alerts_by_level=np.array(rows["lv"]), wcs_share=np.array(rows["wcs"]),
+        nmac_pairs=np.array(rows["nmac"]), candidates=np.array(rows["cand"]), flight_hours=airborne_s / 3600.0,
+        flights=flights, onsets=onsets, lowc_durations=np.array(lowc_ep.durations),
+        nmac_durations=np.array(nmac_ep.durations), min_separation=np.array(min_sep_done) / u.NMI,
+        density_hist=dens, density_edges=edges / u.NMI, seconds=sec)

@@ -1,0 +1,60 @@
+"""plot: the traffic density map, alerts over time and the separation histogram."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from reports import io  # noqa: E402
+
+LEVEL_COLOURS = ("#f2c94c", "#f2994a", "#d7301f", "#6a1b9a")
+
+
+def draw(run, prm, level_names, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
+    r = run.result
+    out = []
+    fig, ax = plt.subplots(figsize=(6.4, 5.6))
+    e = r.density_edges
+    steps = max(len(r.t), 1)
+    cell = (e[1] - e[0]) ** 2
+    im = ax.pcolormesh(e, e, (r.density_hist / steps / cell * 100.0).T, cmap="viridis", shading="flat")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x east [nmi]")
+    ax.set_ylabel("y north [nmi]")
+    fig.colorbar(im, ax=ax, label="aircraft per 100 nmi² (time average)")
+    ax.set_title(f"{title}: density, N = {prm.n_aircraft}, {prm.duration:.0f} s simulated")
+    out.append(io.save_figure(folder / f"{name}_density.png", fig, dpi))
+
+    fig, ax = plt.subplots(figsize=(8.5, 4.2))
+    for k, lv in enumerate(level_names):
+        ax.plot(r.t, r.alerts_by_level[:, k], color=LEVEL_COLOURS[k], lw=1.2, label=f"{lv} or above")
+    ax.plot(r.t, r.alerts_by_level[:, len(level_names)], color=LEVEL_COLOURS[3], lw=1.6, label="LoWC")
+    ax.set_xlabel("simulated time [s]")
+    ax.set_ylabel("alerted pairs")
+    ax.set_title(f"{title}: DWC alerts over time (N = {prm.n_aircraft})")
+    ax.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.01, 0.5))
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    out.append(io.save_figure(folder / f"{name}_alerts.png", fig, dpi))
+
+    fig, ax = plt.subplots(figsize=(6.8, 4.2))
+    sep = r.min_separation
+    if len(sep):
+        ax.hist(sep, bins=np.linspace(0.0, max(1.0, float(sep.max())), 41), color="#3182bd")
+    ax.axvline(0.66, color="#d7301f", ls="--", lw=1.2, label="DTHR 0.66 nmi")
+    ax.axvline(500 / 6076.12, color="k", ls=":", lw=1.2, label="NMAC 500 ft")
+    ax.set_xlabel("smallest horizontal separation of an alert episode [nmi]")
+    ax.set_ylabel("alert episodes")
+    ax.set_title(f"{title}: separation of alerted pairs ({len(sep)} episodes)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    out.append(io.save_figure(folder / f"{name}_separation.png", fig, dpi))
+    return out
+
+
+def render(run, prm, level_names, name: str, title: str, dpi: int) -> dict:
+    return io.render_pngs(draw, run, prm, level_names, name, title, dpi=dpi)

@@ -1,0 +1,33 @@
+"""Traffic-scale simulation: the grid finds every alerting pair that evaluating all pairs finds."""
+import numpy as np
+
+from config import air, traffic
+from models.air import traffic_sim
+from tests.helpers import compose_config
+
+
+def _params(*overrides):
+    cfg = compose_config("scenario=traffic", *overrides)
+    return traffic.traffic_of(cfg.scenario, cfg.vehicle), air.alerter_of(cfg.detector)
+
+
+def test_grid_and_all_pairs_give_the_same_traffic_metrics():
+    prm, al = _params("scenario.n_aircraft=150", "scenario.duration_s=60", "scenario.density_nmi2=20")
+    rows = {}
+    for name, finder in (("grid", None), ("all", traffic_sim.all_pairs)):
+        got = []
+        res = traffic_sim.run(prm, al, sink=lambda *a: got.append(a), pair_finder=finder)
+        rows[name] = (res, got)
+    g, a = rows["grid"][0], rows["all"][0]
+    assert np.array_equal(g.alerts_by_level, a.alerts_by_level) and np.array_equal(g.nmac_pairs, a.nmac_pairs)
+    assert g.onsets == a.onsets and np.allclose(np.sort(g.lowc_durations), np.sort(a.lowc_durations))
+    assert (g.candidates < a.candidates).all()  # the grid evaluates fewer pairs
+    assert g.alerts_by_level[:, 0].sum() > 0  # dense traffic alerts: the comparison is not vacuous
+
+
+def test_the_density_stays_constant_as_flights_leave_and_enter():
+    prm, al = _params("scenario.n_aircraft=200", "scenario.duration_s=900")
+    res = traffic_sim.run(prm, al)
+    assert res.flights > 200  # flights left the square and were replaced
+    assert res.flight_hours == 200 * 900 / 3600.0
+    assert res.density_hist.sum() == 200 * len(res.t)  # every aircraft inside the square at every step
