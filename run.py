@@ -1,4 +1,7 @@
 """Entry point: ``python run.py [overrides]`` (``-m`` for a multirun sweep)."""
+import os
+from pathlib import Path
+
 import hydra
 from omegaconf import DictConfig
 
@@ -6,6 +9,9 @@ from config import experiment
 from pipeline import app
 
 experiment.register()
+# launchers that start fresh interpreters for their jobs (submitit local / SLURM) import the project there too
+os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(Path(__file__).resolve().parent),
+                                                       os.environ.get("PYTHONPATH")) if p)
 
 
 @hydra.main(version_base="1.3", config_path="conf", config_name="config")

@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 
-def one(n, density, duration, brute):
+def one(n, density, duration, brute, resolution=False):
     """Run one row in this process; prints a JSON line."""
     from config import air, traffic
     from models.air import traffic_sim
@@ -40,25 +40,28 @@ def one(n, density, duration, brute):
     from stages.traffic import simulate
 
     cfg = app.to_schema(compose_raw(["scenario=traffic", f"scenario.n_aircraft={n}",
-                                     f"scenario.density_nmi2={density}", f"scenario.duration_s={duration}"]))
+                                     f"scenario.density_nmi2={density}", f"scenario.duration_s={duration}"] +
+                                    (["solver=traffic_bands"] if resolution else [])))
+    resolver = traffic.resolver_of(cfg.solver) if resolution else None
     prm = traffic.traffic_of(cfg.scenario, cfg.vehicle)
     al = air.alerter_of(cfg.detector)
     warm = dataclasses.replace(prm, n_aircraft=200, duration=5.0)
     traffic_sim.run(warm, al)  # load the compiled kernels
     sink = simulate._PairSink()
     t0 = time.perf_counter()
-    res = traffic_sim.run(prm, al, sink=sink, pair_finder=traffic_sim.all_pairs if brute else None)
+    res = traffic_sim.run(prm, al, sink=sink, pair_finder=traffic_sim.all_pairs if brute else None, resolver=resolver)
     data = sink.close()
     wall = time.perf_counter() - t0
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # MiB (Linux: KiB)
     print(json.dumps({"n": n, "density": density, "duration": duration, "wall": wall, "rss_mib": rss,
                       "parts": res.seconds, "rows": sink.rows, "parquet_kib": len(data) / 1024.0,
-                      "lowc": len(res.lowc_durations), "steps": len(res.t)}))
+                      "lowc": len(res.lowc_durations), "steps": len(res.t), "resolution": res.resolution}))
 
 
-def row(n, density, duration, brute=False):
+def row(n, density, duration, brute=False, resolution=False):
     out = subprocess.run([sys.executable, __file__, "--one", str(n), str(density), str(duration)] +
-                         (["--brute"] if brute else []), capture_output=True, text=True, check=True, cwd=ROOT)
+                         (["--brute"] if brute else []) + (["--resolution"] if resolution else []),
+                         capture_output=True, text=True, check=True, cwd=ROOT)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -70,27 +73,34 @@ def main(argv=None):
     ap.add_argument("--baseline-s", type=float, default=30.0)
     ap.add_argument("--one", nargs=3, metavar=("N", "DENSITY", "DURATION"), help=argparse.SUPPRESS)
     ap.add_argument("--brute", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--resolution", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--resolution-sizes", type=int, nargs="*", default=[1000, 5000],
+                    help="busy-traffic rows with solver=traffic_bands")
     args = ap.parse_args(argv)
     if args.one:
         n, d, s = args.one
-        return one(int(n), float(d), float(s), args.brute)
-    print(f"{'traffic':<7} {'N':>6} {'sim s':>6} {'wall s':>7} {'x real time':>11} {'peak MiB':>8} "
-          f"{'dynamics':>8} {'grid':>6} {'DWC':>6} {'output':>6} {'pair rows':>9} {'LoWC':>5}")
-    for density, name in ((100.0, "busy"), (20.0, "dense")):
-        for n in args.sizes:
-            dur = args.duration_20k if n >= 20000 else args.duration
-            r = row(n, density, dur)
-            p = r["parts"]
-            print(f"{name:<7} {n:>6} {dur:>6.0f} {r['wall']:>7.2f} {dur / r['wall']:>11.1f} {r['rss_mib']:>8.0f} "
-                  f"{p['dynamics']:>8.2f} {p['grid']:>6.2f} {p['dwc']:>6.2f} {p['output']:>6.2f} {r['rows']:>9} "
-                  f"{r['lowc']:>5}")
+        return one(int(n), float(d), float(s), args.brute, args.resolution)
+    print(f"{'traffic':<7} {'DAA':<10} {'N':>6} {'sim s':>6} {'wall s':>7} {'x real time':>11} {'peak MiB':>8} "
+          f"{'dynamics':>8} {'grid':>6} {'DWC':>6} {'bands':>6} {'output':>6} {'pair rows':>9} {'LoWC':>5} "
+          f"{'resolutions':>11}")
+    todo = [(d, name, n, False) for d, name in ((100.0, "busy"), (20.0, "dense")) for n in args.sizes]
+    todo += [(100.0, "busy", n, True) for n in args.resolution_sizes]
+    for density, name, n, resolution in todo:
+        dur = args.duration_20k if n >= 20000 else args.duration
+        r = row(n, density, dur, resolution=resolution)
+        p = r["parts"]
+        res = r["resolution"]["issued"] if r["resolution"] else ""
+        print(f"{name:<7} {'resolution' if resolution else 'detection':<10} {n:>6} {dur:>6.0f} {r['wall']:>7.2f} "
+              f"{dur / r['wall']:>11.1f} {r['rss_mib']:>8.0f} {p['dynamics']:>8.2f} {p['grid']:>6.2f} "
+              f"{p['dwc']:>6.2f} {p['bands']:>6.2f} {p['output']:>6.2f} {r['rows']:>9} {r['lowc']:>5} {res:>11}")
     base = row(1000, 100.0, args.baseline_s, brute=True)
     ours = row(1000, 100.0, args.baseline_s)
     print(f"\nbaseline (same run): N = 1,000 busy, {args.baseline_s:.0f} s simulated: every pair "
           f"{base['wall']:.2f} s ({args.baseline_s / base['wall']:.1f}x real time) vs grid {ours['wall']:.2f} s "
           f"({args.baseline_s / ours['wall']:.1f}x); grid {base['wall'] / ours['wall']:.0f}x faster; "
           f"LoWC episodes equal: {base['lowc'] == ours['lowc']}")
-    print("targets: N = 5,000 busy >= 100x real time; N = 20,000 busy >= 20x (BlueSky CD+MVP at 5,000: 0.16x)")
+    print("targets: N = 5,000 busy >= 100x real time (with resolution >= 20x); N = 20,000 busy >= 20x "
+          "(BlueSky CD+MVP at 5,000: 0.16x)")
 
 
 if __name__ == "__main__":

@@ -83,7 +83,7 @@ def register() -> None:
     for group, name, node in (
             ("scenario", "schema_air", ScenarioConf), ("scenario", "schema_ground", g.GroundScenarioConf),
             ("scenario", "schema_sea", sea.SeaScenarioConf), ("scenario", "schema_traffic", tr.TrafficScenarioConf),
-            ("vehicle", "schema_traffic_mix", tr.TrafficMixConf),
+            ("vehicle", "schema_traffic_mix", tr.TrafficMixConf), ("solver", "schema_traffic_bands", tr.TrafficBandsConf),
             ("vehicle", "schema_aircraft", VehicleConf), ("vehicle", "schema_uav", g.UAVConf),
             ("vehicle", "schema_usv", sea.USVConf),
             ("detector", "schema_detector", DetectorConf), ("detector", "schema_radar", sea.RadarConf),
@@ -107,12 +107,14 @@ def kinds() -> dict:
         "ground": {"scenario": g.GroundScenarioConf, "vehicle": g.UAVConf, "solver": g.RiskRouteConf},
         "sea": {"scenario": sea.SeaScenarioConf, "vehicle": sea.USVConf, "solver": sea.NMPCConf,
                 "detector": sea.RadarConf},
-        "traffic": {"scenario": tr.TrafficScenarioConf, "vehicle": tr.TrafficMixConf, "detector": DetectorConf},
+        "traffic": {"scenario": tr.TrafficScenarioConf, "vehicle": tr.TrafficMixConf, "detector": DetectorConf,
+                    "solver": TRAFFIC_SOLVERS},
     }
 
 
 # air resolvers by ``solver.kind`` (optional: an air run without a solver detects only)
 AIR_SOLVERS = {"daidalus_bands": "BandsConf", "tcas2": "TCASConf"}
+TRAFFIC_SOLVERS = {"traffic_bands": "TrafficBandsConf"}  # optional: a traffic run without one detects only
 # air groups that a solver of this kind carries inside itself (composed with ``/<group>@solver``)
 CARRIED = {"daidalus_bands": "bands", "tcas2": "tcas"}
 
@@ -164,14 +166,16 @@ def build(cfg) -> Config:
             _check(value is None, name, _label(value), f"no {name} group for the '{kind}' scenario kind "
                    f"(it takes {', '.join(table[kind])})")
             continue
-        if cls is AIR_SOLVERS:
+        if cls is AIR_SOLVERS or cls is TRAFFIC_SOLVERS:
             if value is None:
                 continue
-            _check(isinstance(value, dict) and isinstance(value.get("kind"), str) and value["kind"] in AIR_SOLVERS,
+            _check(isinstance(value, dict) and isinstance(value.get("kind"), str) and value["kind"] in cls,
                    "solver.kind",
                    value.get("kind") if isinstance(value, dict) else value,
-                   "one of " + ", ".join(AIR_SOLVERS) + " for the 'air' scenario kind")
-            cls = getattr(resolvers, AIR_SOLVERS[value["kind"]])
+                   "one of " + ", ".join(cls) + f" for the '{kind}' scenario kind")
+            from config import traffic as tr
+
+            cls = getattr(resolvers if cls is AIR_SOLVERS else tr, cls[value["kind"]])
         if value is None:
             solver = raw.get("solver")
             carried = CARRIED.get(solver.get("kind")) if isinstance(solver, dict) and isinstance(
@@ -239,6 +243,10 @@ def validate(cfg: Config) -> Config:
     elif isinstance(cfg.scenario, traffic.TrafficScenarioConf):
         traffic.validate(cfg.scenario)
         traffic.validate_mix(cfg.vehicle)
+        if cfg.solver is not None:
+            traffic.validate_solver(cfg.solver)
+            _check(cfg.scenario.flights is None, "solver", cfg.solver.name,
+                   "no resolver with scenario.flights (flight-plan traffic is flown as planned; use the generator)")
         validate_detector(cfg.detector)
         _check(cfg.detector.kind == DetectorKind.dwc, "detector", cfg.detector.name,
                "the DWC detector (detector=do365): traffic runs score every aircraft's WCS")

@@ -77,6 +77,38 @@ def aggregate(sweep: Path, table: str, out_name: str | None = None) -> Path:
 FAILED_JOBS = 0  # set by SweepSummary at the end of a multirun: the process exits non-zero when > 0
 
 
+class SweepProgress:
+    """A progress bar (tqdm, stderr, silent off a terminal) over a sweep's jobs with its ETA, under any
+    launcher: a thread in the launching process counts the job folders that hold a finished run
+    (``manifest.json``) or a failure (``traceback.txt``)."""
+
+    def __init__(self, sweep: Path, n_jobs: int, every_s: float = 1.0):
+        import threading
+
+        from tqdm import tqdm
+
+        self.sweep, self.bar = sweep, tqdm(total=n_jobs, desc="sweep", unit="job", disable=None, leave=False)
+        self.done = threading.Event()
+        self.thread = threading.Thread(target=self._watch, args=(every_s,), daemon=True)
+        self.thread.start()
+
+    def _finished(self) -> int:
+        if not self.sweep.is_dir():
+            return 0
+        return sum(1 for d in self.sweep.iterdir() if d.is_dir() and
+                   ((d / "manifest.json").is_file() or (d / "traceback.txt").is_file()))
+
+    def _watch(self, every_s):
+        while not self.done.wait(every_s):
+            self.bar.update(max(0, self._finished() - self.bar.n))
+
+    def stop(self):
+        self.done.set()
+        self.thread.join(timeout=5)
+        self.bar.update(max(0, self._finished() - self.bar.n))
+        self.bar.close()
+
+
 class SweepSummary(Callback):
     """Hydra callback.  Without ``table`` (``sweep_check`` in conf/config.yaml): check every job's
     config before the sweep starts (a bad value stops it with one line) and, at the end, write
@@ -85,6 +117,7 @@ class SweepSummary(Callback):
 
     def __init__(self, table: str | None = None, out: str | None = None):
         self.table, self.out = table, out
+        self.progress = None
 
     def on_multirun_start(self, config, **kwargs) -> None:
         if self.table:  # the table collector of an experiment; the config's sweep_check validates
@@ -100,17 +133,22 @@ class SweepSummary(Callback):
 
         parser = OverridesParser.create()
         task = [str(o) for o in config.hydra.overrides.task]
+        n_jobs = 0
         for batch in BasicSweeper.split_arguments(parser.parse_overrides(task), None):
             for job in batch:
+                n_jobs += 1
                 try:
                     app.to_schema(compose(config.hydra.job.config_name, overrides=list(job)))
                 except UserError as exc:
                     app.fail(UserError(f"{exc} (sweep job {' '.join(job)})"))
                 except (HydraException, OmegaConfBaseException) as exc:
                     app.fail(UserError(f"{app.describe(exc)} (sweep job {' '.join(job)})"))
+        self.progress = SweepProgress(Path(config.hydra.sweep.dir), n_jobs)
 
     def on_multirun_end(self, config, **kwargs) -> None:
         global FAILED_JOBS
+        if self.progress is not None:
+            self.progress.stop()
         sweep = Path(config.hydra.sweep.dir)
         if not sweep.is_dir():
             return

@@ -9,6 +9,7 @@ defaults:
 scenario:
   name: traffic
   title: "Traffic"
+  flights: null          # a flight-plan CSV instead of the generator: scenario=traffic_flights
   n_aircraft: 1000
   density_nmi2: 100.0
   duration_s: 600.0

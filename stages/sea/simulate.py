@@ -110,7 +110,10 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
               target_ids=tuple(t["id"] for t in targets), mode=None, solve_ms=None, solve_ok=None,
               start=s[:2].copy(), waypoints=wps, speed=speed, clearance=clearance)
     mode, wp_idx, avoid_wp, avoid_target, avoid_kind = 0, 0, None, -1, None
-    for k in range(steps + 1):
+    from tqdm import tqdm  # progress over simulated steps, on stderr, silent off a terminal
+
+    for k in tqdm(range(steps + 1), desc=f"sea {enc.name}", unit="step", disable=None, mininterval=1.0,
+                  leave=False):
         t = k * ts
         if k % every == 0 and k > 0:
             tracks, scans = detect.scan_and_track(rng, tracks, tgt, det, params)

@@ -1,5 +1,6 @@
-"""The traffic chain: simulate (every aircraft's DWC on one clock, alerted pairs streamed to Parquet)
--> metrics table -> figures; called by the pipeline driver with the stage cache."""
+"""The traffic chain: simulate (every aircraft's DWC on one clock, alerted pairs streamed to Parquet;
+with solver=traffic_bands every corrective alert resolved, and the same traffic flown without
+resolutions beside it) -> metrics table -> figures; called by the pipeline driver with the stage cache."""
 from __future__ import annotations
 
 import logging
@@ -17,17 +18,21 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     prm = traffic.traffic_of(sc, cfg.vehicle)
     alerter = air.alerter_of(cfg.detector)
     levels = [lv.name for lv in cfg.detector.alerters[cfg.detector.alerter_index - 1].levels]
-    sim = store.run("simulate", simulate.run, prm, alerter, sc.record_pairs)
+    resolver = traffic.resolver_of(cfg.solver) if cfg.solver is not None else None
+    sim = store.run("simulate", simulate.run, prm, alerter, sc.record_pairs, resolver)
+    base = None
+    if resolver is not None:  # the same traffic without resolutions, for the side-by-side metrics
+        base = store.run("simulate:detection_only", simulate.run, prm, alerter, False, None)
     r = sim.result
-    log.info("[simulate] N=%d, %.0f s simulated, %d detection steps, %d flights, %d LoWC and %d NMAC pair "
-             "episodes", prm.n_aircraft, prm.duration, len(r.t), r.flights, len(r.lowc_durations),
+    log.info("[simulate] %d aircraft at most at once, %.0f s simulated, %d detection steps, %d flights, %d LoWC and "
+             "%d NMAC pair episodes", r.airborne_max, prm.duration, len(r.t), r.flights, len(r.lowc_durations),
              len(r.nmac_durations))
     store.timings["traffic_seconds"] = {k: round(v, 3) for k, v in r.seconds.items()}
     res = run_dir / "results"
     files = [io.write_csv(res / "traffic_alerts_over_time.csv", metrics.alerts_over_time(sim, levels))]
     if sc.record_pairs:
         files.append(io.atomic_write(res / "alerted_pairs.parquet", lambda p: p.write_bytes(sim.pairs_parquet)))
-    files += tables.write_named(metrics.table(sim, prm, levels), run_dir / "tables", f"{sc.name}_metrics",
+    files += tables.write_named(metrics.table(sim, prm, levels, base), run_dir / "tables", f"{sc.name}_metrics",
                                 f"{sc.title or sc.name}: traffic DAA metrics")
     if cfg.plot.enabled:
         pngs = store.run("plot", plot.render, sim, prm, levels, sc.name, sc.title or sc.name, cfg.plot.dpi)

@@ -5,14 +5,36 @@ import numpy as np
 import pandas as pd
 
 
-def table(run, prm, level_names) -> pd.DataFrame:
-    """One row per metric: name, value, unit, what it counts."""
+def table(run, prm, level_names, base=None) -> pd.DataFrame:
+    """One row per metric: name, value, unit, what it counts; with ``base`` (the same traffic without
+    resolutions) its value beside, and the resolution's own counts."""
+    out = _rows(run, prm, level_names)
+    if base is None:
+        return out
+    r = run.result.resolution
+    off = _rows(base, prm, level_names)
+    out.insert(2, "without_resolution", off.value.values)
+    extra = pd.DataFrame([
+        ("resolutions issued", r["issued"], np.nan, "", "band resolutions taken (a new one on each corrective alert)"),
+        ("resolution episodes", r["episodes"], np.nan, "", "from leaving the route to rejoining it"),
+        ("no resolution (saturated bands)", r["saturated"], np.nan, "", "corrective alerts left on their course"),
+        ("extra distance flown", r["extra_nmi"], np.nan, "nmi", "distance flown minus progress along the route"),
+    ], columns=["metric", "value", "without_resolution", "unit", "note"])
+    return pd.concat([out, extra], ignore_index=True)
+
+
+def _rows(run, prm, level_names) -> pd.DataFrame:
     r = run.result
     fh = max(r.flight_hours, 1e-12)
-    rows = [("aircraft (simultaneous)", prm.n_aircraft, "", "constant: a flight leaving the square is replaced"),
-            ("flights", r.flights, "", "including the replacements"),
+    if prm.plans is None:
+        rows = [("aircraft (simultaneous)", prm.n_aircraft, "", "constant: a flight leaving the square is replaced"),
+                ("flights", r.flights, "", "including the replacements")]
+    else:
+        rows = [("aircraft airborne at once (most)", r.airborne_max, "", "flights take off and land as planned"),
+                ("flights", r.flights, "", f"started, of {len(prm.plans.ids)} in the flights file")]
+    rows += [
             ("flight hours", r.flight_hours, "h", "simulated aircraft time"),
-            ("simulated time", prm.duration, "s", ""),
+             ("simulated time", prm.duration, "s", ""),
             ("detection steps", len(r.t), "", f"DWC over every candidate pair every {prm.detect_every:g} s"),
             ("candidate pairs per step (mean)", float(r.candidates.mean()) if len(r.candidates) else 0.0, "",
              "grid pairs whose reach allows a loss within the lookahead")]

@@ -18,15 +18,15 @@ def draw(run, prm, level_names, name: str, title: str, folder: Path, dpi: int) -
     r = run.result
     out = []
     fig, ax = plt.subplots(figsize=(6.4, 5.6))
-    e = r.density_edges
+    ex, ey = r.density_edges
     steps = max(len(r.t), 1)
-    cell = (e[1] - e[0]) ** 2
-    im = ax.pcolormesh(e, e, (r.density_hist / steps / cell * 100.0).T, cmap="viridis", shading="flat")
+    cell = (ex[1] - ex[0]) * (ey[1] - ey[0])
+    im = ax.pcolormesh(ex, ey, (r.density_hist / steps / cell * 100.0).T, cmap="viridis", shading="flat")
     ax.set_aspect("equal")
     ax.set_xlabel("x east [nmi]")
     ax.set_ylabel("y north [nmi]")
     fig.colorbar(im, ax=ax, label="aircraft per 100 nmi² (time average)")
-    ax.set_title(f"{title}: density, N = {prm.n_aircraft}, {prm.duration:.0f} s simulated")
+    ax.set_title(f"{title}: density, {r.flights} flights, {prm.duration:.0f} s simulated")
     out.append(io.save_figure(folder / f"{name}_density.png", fig, dpi))
 
     fig, ax = plt.subplots(figsize=(8.5, 4.2))
@@ -35,7 +35,7 @@ def draw(run, prm, level_names, name: str, title: str, folder: Path, dpi: int) -
     ax.plot(r.t, r.alerts_by_level[:, len(level_names)], color=LEVEL_COLOURS[3], lw=1.6, label="LoWC")
     ax.set_xlabel("simulated time [s]")
     ax.set_ylabel("alerted pairs")
-    ax.set_title(f"{title}: DWC alerts over time (N = {prm.n_aircraft})")
+    ax.set_title(f"{title}: DWC alerts over time ({r.flights} flights)")
     ax.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.01, 0.5))
     ax.grid(alpha=0.3)
     fig.tight_layout()

@@ -26,8 +26,6 @@ class TrafficRun:
 
 
 class _PairSink:
-    SCHEMA = None
-
     def __init__(self):
         import pyarrow as pa
         import pyarrow.parquet as pq
@@ -60,12 +58,14 @@ class _PairSink:
         return self.buf.getvalue().to_pybytes()
 
 
-def run(prm: traffic_sim.TrafficParams, alerter: wellclear.Alerter, record_pairs: bool) -> TrafficRun:
+def run(prm: traffic_sim.TrafficParams, alerter: wellclear.Alerter, record_pairs: bool, resolver=None) -> TrafficRun:
+    """The traffic run; ``resolver`` (models.air.traffic_resolution.TrafficResolver) or None: detection only."""
     from tqdm import tqdm
 
     sink = _PairSink() if record_pairs else None
-    with tqdm(total=prm.duration, unit="sim s", desc=f"traffic N={prm.n_aircraft}", disable=None,
+    what = "resolution" if resolver is not None else "detection"
+    with tqdm(total=prm.duration, unit="sim s", desc=f"traffic N={prm.n_aircraft} ({what})", disable=None,
               mininterval=1.0, leave=False) as bar:
-        res = traffic_sim.run(prm, alerter, sink=sink, progress=bar.update)
+        res = traffic_sim.run(prm, alerter, sink=sink, progress=bar.update, resolver=resolver)
     data = sink.close() if sink is not None else b""
     return TrafficRun(result=res, pairs_parquet=data, pair_rows=sink.rows if sink is not None else 0)

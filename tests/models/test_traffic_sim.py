@@ -31,3 +31,17 @@ def test_the_density_stays_constant_as_flights_leave_and_enter():
     assert res.flights > 200  # flights left the square and were replaced
     assert res.flight_hours == 200 * 900 / 3600.0
     assert res.density_hist.sum() == 200 * len(res.t)  # every aircraft inside the square at every step
+
+
+def test_resolving_every_corrective_alert_cuts_the_losses_and_costs_distance():
+    """solver=traffic_bands on dense traffic: fewer LoWC episodes than the same traffic unresolved, every
+    resolution is a band edge plus the margin, and the detours are longer than the routes."""
+    cfg = compose_config("scenario=traffic", "scenario.n_aircraft=300", "scenario.duration_s=400",
+                         "scenario.density_nmi2=20", "solver=traffic_bands")
+    prm, al = traffic.traffic_of(cfg.scenario, cfg.vehicle), air.alerter_of(cfg.detector)
+    off = traffic_sim.run(prm, al)
+    on = traffic_sim.run(prm, al, resolver=traffic.resolver_of(cfg.solver))
+    assert on.resolution["issued"] >= on.resolution["episodes"] > 0
+    assert len(on.lowc_durations) < len(off.lowc_durations)
+    assert on.resolution["extra_nmi"] > 0
+    assert off.resolution is None

@@ -1,0 +1,31 @@
+"""Sweeps on another launcher: submitit_local (hydra-submitit-launcher) runs a two-job sweep into the same
+tables, results and sweep summary as Hydra's basic launcher."""
+import json
+import os
+import subprocess
+import sys
+
+from tests.conftest import ROOT
+
+JOBS = ("0_case1_head_on", "1_case2_acute")
+
+
+def _sweep(tmp_path, name, *extra):
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / f"cache_{name}")}
+    out = tmp_path / name
+    proc = subprocess.run([sys.executable, str(ROOT / "run.py"), "-m", "scenario=case1_head_on,case2_acute",
+                           "plot.enabled=false", f"hydra.sweep.dir={out}", *extra], cwd=tmp_path, env=env,
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return out
+
+
+def test_submitit_local_sweep_equals_the_basic_launcher(tmp_path):
+    basic = _sweep(tmp_path, "basic")
+    local = _sweep(tmp_path, "submitit", "hydra/launcher=submitit_local")
+    assert (local / ".submitit").is_dir()  # the jobs really went through submitit
+    for job in JOBS:
+        a = json.loads((basic / job / "manifest.json").read_text())["files"]
+        b = json.loads((local / job / "manifest.json").read_text())["files"]
+        assert a == b and any(k.startswith("tables/") for k in a)
+    assert (basic / "sweep_summary.csv").read_text() == (local / "sweep_summary.csv").read_text()
