@@ -41,6 +41,21 @@ class TargetConf:
 
 
 @dataclass
+class RandomEncounterConf:
+    """``scenario=ship_random``: a seeded Imazu-style encounter (models.sea.encounters); seed = scenario.seed."""
+
+    n_targets: int = MISSING
+    own_speed_mps: float = MISSING
+    approach_m: float = MISSING  # own start to the encounter area
+    beyond_m: float = MISSING  # encounter area to the goal
+    speed_ratio_min: float = MISSING  # target / own speed
+    speed_ratio_max: float = MISSING
+    spread_m: float = MISSING  # CPA points along the own path in +-spread
+    miss_m: float = MISSING  # lateral miss at the CPA in +-miss
+    min_start_separation_m: float = MISSING
+
+
+@dataclass
 class SeaScenarioConf:
     name: str = MISSING
     kind: str = MISSING
@@ -51,6 +66,7 @@ class SeaScenarioConf:
     targets: List[TargetConf] = MISSING
     file: Optional[str] = MISSING  # Imazu-format CSV; when set, own ship and targets come from it
     case: Optional[int] = MISSING
+    random: Optional[RandomEncounterConf] = MISSING  # when set, own ship and targets are drawn from scenario.seed
     scale_m_per_nm: float = MISSING  # Imazu geometry scaled to the USV's 15 m thresholds
     speed_mps_per_kn: float = MISSING  # 12 kn -> 3 m/s; arrival times scale consistently
 
@@ -146,7 +162,21 @@ class RadarConf:
 def validate(cfg) -> None:
     sc, v, s, d = cfg.scenario, cfg.vehicle, cfg.solver, cfg.detector
     _pos("scenario.duration_s", sc.duration_s)
-    if sc.file is None:
+    if sc.random is not None:
+        r = sc.random
+        if sc.file is not None or sc.own is not None or sc.targets:
+            raise ConfigError("scenario.random: set with scenario.own / targets / file; expected only one source of "
+                              "ships (scenario=ship_random draws them)")
+        if not 1 <= r.n_targets <= 5:
+            raise ConfigError(f"scenario.random.n_targets: got {r.n_targets!r}; expected 1 to 5 target ships")
+        for name in ("own_speed_mps", "approach_m", "beyond_m", "speed_ratio_min", "min_start_separation_m"):
+            _pos(f"scenario.random.{name}", getattr(r, name))
+        for name in ("spread_m", "miss_m"):
+            _nonneg(f"scenario.random.{name}", getattr(r, name))
+        if not r.speed_ratio_min < r.speed_ratio_max:
+            raise ConfigError(f"scenario.random.speed_ratio_min: got {r.speed_ratio_min!r}; expected less than "
+                              f"speed_ratio_max ({r.speed_ratio_max!r})")
+    elif sc.file is None:
         if sc.own is None:
             raise ConfigError("scenario.own: missing; expected the own ship, or an Imazu scenario.file")
         if not sc.own.waypoints:

@@ -119,6 +119,9 @@ class SweepSummary(Callback):
         self.table, self.out = table, out
         self.progress = None
 
+    def __getstate__(self):  # launchers pickle the callbacks into their workers; the watcher stays here
+        return {**self.__dict__, "progress": None}
+
     def on_multirun_start(self, config, **kwargs) -> None:
         if self.table:  # the table collector of an experiment; the config's sweep_check validates
             return

@@ -17,5 +17,6 @@ scenario:
   targets: []
   file: null             # Imazu-format CSV; when set, own ship and targets come from it
   case: null
+  random: null           # scenario=ship_random: own ship and targets drawn from scenario.seed
   scale_m_per_nm: 25.0   # Imazu geometry scaled to the USV's 15 m thresholds (6 NM -> 150 m)
   speed_mps_per_kn: 0.25 # 12 kn -> 3 m/s; arrival times scale consistently

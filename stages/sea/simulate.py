@@ -58,8 +58,17 @@ class Encounter:
 
 
 def encounter_of(sc) -> Encounter:
-    """The scenario's ships, from its own/targets or from its Imazu file (read here, once)."""
-    if sc.file is not None:
+    """The scenario's ships, from its own/targets, its Imazu file (read here, once) or drawn by the
+    seeded generator (``scenario.random``)."""
+    if sc.random is not None:
+        from models.sea.encounters import GeneratorParams, random_encounter
+
+        r = sc.random
+        own, targets, _ = random_encounter(sc.seed, r.n_targets, GeneratorParams(
+            own_speed=r.own_speed_mps, approach=r.approach_m, beyond=r.beyond_m,
+            speed_ratio=(r.speed_ratio_min, r.speed_ratio_max), spread=r.spread_m, miss=r.miss_m,
+            min_start_separation=r.min_start_separation_m))
+    elif sc.file is not None:
         own, targets = imazu.load_case(sc.file, int(sc.case), sc.scale_m_per_nm, sc.speed_mps_per_kn)
     else:
         own = {"x_m": sc.own.x_m, "y_m": sc.own.y_m, "heading_deg": sc.own.heading_deg, "speed_mps": sc.own.speed_mps,

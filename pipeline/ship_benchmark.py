@@ -1,0 +1,135 @@
+"""The ship-avoidance benchmark report: one table and one figure over every job of a sweep.
+
+    python -m pipeline.ship_benchmark SWEEP_DIR
+
+Reads each job's ``results/ship_encounter_metrics.csv`` (one row per own
+ship / target pair), ``results/events.json`` (arrival, failed solves) and
+``run_log.json`` (NMPC solve times), and writes ``SWEEP_DIR/ship_benchmark.csv``
+and ``.md`` (overall and per encounter type: encounters, collision-free
+rate, COLREGs compliance, minimum separation, path deviation, time lost) and
+``ship_benchmark.png`` (minimum-separation histogram, compliance by type).
+An encounter is collision-free when every pair keeps the safety radius.
+NMPC times: the median of the per-run medians and the 95th percentile of
+the per-run p95 (per-step times are wall clock and stay in each run log).
+"""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from hydra.experimental.callback import Callback
+
+from reports import io
+
+
+def collect(sweep: Path):
+    pairs, runs = [], []
+    for job in sorted(p for p in sweep.iterdir() if p.is_dir() and (p / "manifest.json").is_file()):
+        m = pd.read_csv(job / "results" / "ship_encounter_metrics.csv")
+        ev = json.loads((job / "results" / "events.json").read_text())
+        log = json.loads((job / "run_log.json").read_text()).get("timings", {}).get("nmpc_solve_ms", {})
+        n_targets = len(m)
+        m = m.assign(job=job.name, n_targets=n_targets)
+        pairs.append(m)
+        runs.append({"job": job.name, "n_targets": n_targets, "collision_free": bool(not m.collision.any()),
+                     "min_distance_m": float(m.min_distance_m.min()), "arrived": bool(np.isfinite(ev["arrived_t"])),
+                     "failed_solves": int(ev["nmpc_failed_solves"]), "nmpc_median_ms": log.get("median", np.nan),
+                     "nmpc_p95_ms": log.get("p95", np.nan)})
+    failed = [p.name for p in sweep.iterdir() if p.is_dir() and (p / "traceback.txt").is_file()]
+    return (pd.concat(pairs, ignore_index=True) if pairs else pd.DataFrame()), pd.DataFrame(runs), failed
+
+
+def summary(pairs: pd.DataFrame, runs: pd.DataFrame, failed) -> pd.DataFrame:
+    pairs = pairs.assign(type=pairs.encounter.str.split(": ").str[-1])
+    rows = [{"group": "all encounters", "encounters": len(runs),
+             "collision_free_pct": 100 * runs.collision_free.mean(),
+             "goal_reached_pct": 100 * runs.arrived.mean(),
+             "min_separation_p5_m": float(np.percentile(runs.min_distance_m, 5)),
+             "min_separation_median_m": float(runs.min_distance_m.median()),
+             "colregs_compliant_pct": 100 * pairs.colregs_compliant.mean(),
+             "path_deviation_median_m": float(pairs.path_deviation_m.median()),
+             "time_lost_median_s": float(pairs.time_lost_s.median()),
+             "time_lost_min_s": float(pairs.time_lost_s.min()),
+             "nmpc_median_ms": float(runs.nmpc_median_ms.median()),
+             "nmpc_p95_ms": float(np.percentile(runs.nmpc_p95_ms, 95)),
+             "failed_solves": int(runs.failed_solves.sum()), "failed_runs": len(failed)}]
+    for n, g in runs.groupby("n_targets"):
+        rows.append({"group": f"{n} target{'s' if n > 1 else ''}", "encounters": len(g),
+                     "collision_free_pct": 100 * g.collision_free.mean(), "goal_reached_pct": 100 * g.arrived.mean(),
+                     "min_separation_p5_m": float(np.percentile(g.min_distance_m, 5)),
+                     "min_separation_median_m": float(g.min_distance_m.median())})
+    for t, g in pairs.groupby("type"):
+        rows.append({"group": f"pair: {t}", "encounters": len(g),
+                     "collision_free_pct": 100 * (~g.collision).mean(),
+                     "min_separation_p5_m": float(np.percentile(g.min_distance_m, 5)),
+                     "min_separation_median_m": float(g.min_distance_m.median()),
+                     "colregs_compliant_pct": 100 * g.colregs_compliant.mean(),
+                     "path_deviation_median_m": float(g.path_deviation_m.median()),
+                     "time_lost_median_s": float(g.time_lost_s.median())})
+    return pd.DataFrame(rows)
+
+
+def figure(pairs, runs, table, path: Path, dpi=120) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.6))
+    safety = float(pairs.safety_radius_m.iloc[0]) if len(pairs) else 15.0
+    a.hist(runs.min_distance_m, bins=np.arange(0, max(60.0, runs.min_distance_m.max() + 2.5), 2.5), color="#3182bd")
+    a.axvline(safety, color="#d7301f", ls="--", label=f"safety radius {safety:g} m")
+    a.set_xlabel("closest approach of an encounter (all targets) [m]")
+    a.set_ylabel("encounters")
+    a.set_title(f"Minimum separation, {len(runs)} encounters")
+    a.legend(fontsize=8)
+    per = table[table.group.str.startswith("pair: ")]
+    y = np.arange(len(per))
+    b.barh(y - 0.2, per.collision_free_pct, 0.4, color="#31a354", label="collision-free")
+    b.barh(y + 0.2, per.colregs_compliant_pct, 0.4, color="#756bb1", label="COLREGs-compliant")
+    b.set_yticks(y, [f"{g[6:]} ({n})" for g, n in zip(per.group, per.encounters)], fontsize=8)
+    b.set_xlim(0, 100)
+    b.set_xlabel("pairs [%]")
+    b.set_title("By encounter type (pairs)")
+    b.legend(fontsize=8, loc="lower left")
+    fig.suptitle("Ship avoidance benchmark (scenario=ship_random)")
+    fig.tight_layout()
+    return io.save_figure(path, fig, dpi)
+
+
+def report(sweep: Path) -> Path:
+    pairs, runs, failed = collect(sweep)
+    if runs.empty:
+        raise SystemExit(f"error: {sweep}: no finished ship_random runs")
+    table = summary(pairs, runs, failed)
+    io.write_csv(sweep / "ship_benchmark_pairs.csv", pairs)
+    io.write_csv(sweep / "ship_benchmark.csv", table)
+    shown = table.astype(object).where(table.notna(), "–")  # a value that does not apply to the group
+    io.write_text(sweep / "ship_benchmark.md", shown.to_markdown(index=False, floatfmt=".1f") + "\n")
+    figure(pairs, runs, table, sweep / "ship_benchmark.png")
+    return sweep / "ship_benchmark.csv"
+
+
+class BenchmarkReport(Callback):
+    """Hydra callback of ``experiment=ship_benchmark``: the report at the end of the multirun."""
+
+    def on_multirun_end(self, config, **kwargs) -> None:
+        sweep = Path(config.hydra.sweep.dir)
+        if sweep.is_dir():
+            print(f"benchmark: {report(sweep)}")
+
+
+def main(argv=None) -> int:
+    args = sys.argv[1:] if argv is None else argv
+    if len(args) != 1 or not Path(args[0]).is_dir():
+        sys.stderr.write("usage: python -m pipeline.ship_benchmark SWEEP_DIR (a finished ship_benchmark sweep)\n")
+        return 2
+    print(f"benchmark: {report(Path(args[0]))}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
