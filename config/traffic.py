@@ -130,19 +130,19 @@ def _generator(sc: TrafficScenarioConf, prefix):
 
 
 def traffic_of(sc: TrafficScenarioConf, mix: TrafficMixConf):
-    """SI traffic parameters; each type's TAS envelope at the mid flight level from OpenAP, or the
-    flights of ``scenario.flights``."""
+    """SI traffic parameters; each type's TAS envelope at the mid flight level from OpenAP (with
+    ``scenario.flights`` the clock and NMAC volume only; the chain adds the flights)."""
     import numpy as np
 
     from models.air.aircraft import from_openap
     from models.air.traffic_sim import TrafficParams
 
-    if sc.flights is not None:
+    if sc.flights is not None:  # the flights themselves are read by the chain (stages.traffic.flights)
         return TrafficParams(
             n_aircraft=0, side=0.0, duration=float(sc.duration_s), dt=float(sc.dt_s),
             detect_every=float(sc.detect_every_s), seed=int(sc.seed), climbing_share=0.0, speed_range=(0.0, 0.0),
             alt_range=(0.0, 0.0), vs_range=(0.0, 0.0), type_names=(), type_speed_limits=(),
-            nmac=(sc.nmac_horizontal_ft * u.FT, sc.nmac_vertical_ft * u.FT), plans=planned_flights(sc.flights, mix))
+            nmac=(sc.nmac_horizontal_ft * u.FT, sc.nmac_vertical_ft * u.FT))
 
     h_mid = np.array([0.5 * (sc.fl_min + sc.fl_max) * 100 * u.FT])
     limits = []
@@ -158,35 +158,3 @@ def traffic_of(sc: TrafficScenarioConf, mix: TrafficMixConf):
         vs_range=(sc.vs_min_fpm * u.FPM, sc.vs_max_fpm * u.FPM), type_names=tuple(t.lower() for t in mix.types),
         type_speed_limits=tuple(limits), nmac=(sc.nmac_horizontal_ft * u.FT, sc.nmac_vertical_ft * u.FT))
 
-
-def planned_flights(path, mix: TrafficMixConf):
-    """The flights file in SI on an LCC plane over its waypoints (models.air.traffic_sim.PlannedFlights);
-    every type must be an OpenAP type (the mix's bank and acceleration limits: 25 deg, 0.5 m/s^2)."""
-    import numpy as np
-
-    from formats.flights import read_flights
-    from models.air import guidance, pointmass
-    from models.air.aircraft import available_types, from_openap
-    from models.air.traffic_sim import PlannedFlights
-    from models.geo import Box, PlaneProjection
-
-    table = read_flights(path)
-    known = available_types()
-    for fid, t in zip(table.ids, table.types):
-        _check(t in known, "scenario.flights", f"{fid}: {t}", "an OpenAP aircraft type in the type column")
-    pad = 0.5
-    box = Box(lat_min=float(np.nanmin(table.lat)) - pad, lat_max=float(np.nanmax(table.lat)) + pad,
-              lon_min=float(np.nanmin(table.lon)) - pad, lon_max=float(np.nanmax(table.lon)) + pad)
-    plane = PlaneProjection(box)
-    x, y = np.full(table.lat.shape, np.nan), np.full(table.lat.shape, np.nan)
-    for i, k in enumerate(table.count):
-        x[i, :k], y[i, :k] = plane.forward(table.lat[i, :k], table.lon[i, :k])
-    routes = guidance.Routes(x=x, y=y, h=table.alt_ft * u.FT, tas=table.tas_kt * u.KT, count=table.count)
-    perf = {t: from_openap(t, max_bank=float(np.radians(mix.max_bank_deg)), max_accel=float(mix.max_accel_mps2))
-            for t in set(table.types)}
-    pick = lambda f: np.array([getattr(perf[t], f) for t in table.types])  # noqa: E731
-    limits = pointmass.Limits(max_bank=pick("max_bank"), max_accel=pick("max_accel"), max_climb=pick("max_climb"),
-                              max_descent=pick("max_descent"))
-    extent = (float(np.nanmin(x)), float(np.nanmax(x)), float(np.nanmin(y)), float(np.nanmax(y)))
-    return PlannedFlights(ids=table.ids, types=table.types, t_start=table.t_start, routes=routes, limits=limits,
-                          extent=extent)

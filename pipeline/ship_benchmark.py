@@ -107,7 +107,7 @@ def report(sweep: Path) -> Path:
     table = summary(pairs, runs, failed)
     io.write_csv(sweep / "ship_benchmark_pairs.csv", pairs)
     io.write_csv(sweep / "ship_benchmark.csv", table)
-    shown = table.astype(object).where(table.notna(), "–")  # a value that does not apply to the group
+    shown = table.round(1).astype(object).where(table.notna(), "–")  # "–": does not apply to the group
     io.write_text(sweep / "ship_benchmark.md", shown.to_markdown(index=False, floatfmt=".1f") + "\n")
     figure(pairs, runs, table, sweep / "ship_benchmark.png")
     return sweep / "ship_benchmark.csv"

@@ -3,12 +3,14 @@ with solver=traffic_bands every corrective alert resolved, and the same traffic 
 resolutions beside it) -> metrics table -> figures; called by the pipeline driver with the stage cache."""
 from __future__ import annotations
 
+import dataclasses
 import logging
 from pathlib import Path
 
 from config import air, experiment, traffic
+from models import units as u
 from reports import io, tables
-from stages.traffic import metrics, plot, simulate
+from stages.traffic import flights, metrics, plot, simulate
 
 log = logging.getLogger("pipeline")
 
@@ -16,6 +18,9 @@ log = logging.getLogger("pipeline")
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
     prm = traffic.traffic_of(sc, cfg.vehicle)
+    if sc.flights is not None:
+        prm = dataclasses.replace(prm, plans=flights.planned(sc.flights, cfg.vehicle.max_bank_deg * u.DEG,
+                                                             cfg.vehicle.max_accel_mps2))
     alerter = air.alerter_of(cfg.detector)
     levels = [lv.name for lv in cfg.detector.alerters[cfg.detector.alerter_index - 1].levels]
     resolver = traffic.resolver_of(cfg.solver) if cfg.solver is not None else None

@@ -1,0 +1,37 @@
+"""flights: a flight-plan table (formats.flights) on an LCC plane over its waypoints, in SI, for
+models.air.traffic_sim.PlannedTraffic; every type must be an OpenAP type."""
+from __future__ import annotations
+
+import numpy as np
+
+from config.errors import UserError
+from formats.flights import read_flights
+from models import units as u
+from models.air import guidance, pointmass
+from models.air.aircraft import available_types, from_openap
+from models.air.traffic_sim import PlannedFlights
+from models.geo import Box, PlaneProjection
+
+
+def planned(path, max_bank: float, max_accel: float) -> PlannedFlights:
+    """``max_bank`` (rad) and ``max_accel`` (m/s^2): the turn and speed-change limits of every flight."""
+    table = read_flights(path)
+    known = available_types()
+    for fid, t in zip(table.ids, table.types):
+        if t not in known:
+            raise UserError(f"scenario.flights: got {fid}: {t}; expected an OpenAP aircraft type in the type column")
+    pad = 0.5  # deg around the waypoints: the projection box
+    box = Box(lat_min=float(np.nanmin(table.lat)) - pad, lat_max=float(np.nanmax(table.lat)) + pad,
+              lon_min=float(np.nanmin(table.lon)) - pad, lon_max=float(np.nanmax(table.lon)) + pad)
+    plane = PlaneProjection(box)
+    x, y = np.full(table.lat.shape, np.nan), np.full(table.lat.shape, np.nan)
+    for i, k in enumerate(table.count):
+        x[i, :k], y[i, :k] = plane.forward(table.lat[i, :k], table.lon[i, :k])
+    routes = guidance.Routes(x=x, y=y, h=table.alt_ft * u.FT, tas=table.tas_kt * u.KT, count=table.count)
+    perf = {t: from_openap(t, max_bank=max_bank, max_accel=max_accel) for t in set(table.types)}
+    pick = lambda f: np.array([getattr(perf[t], f) for t in table.types])  # noqa: E731
+    limits = pointmass.Limits(max_bank=pick("max_bank"), max_accel=pick("max_accel"), max_climb=pick("max_climb"),
+                              max_descent=pick("max_descent"))
+    extent = (float(np.nanmin(x)), float(np.nanmax(x)), float(np.nanmin(y)), float(np.nanmax(y)))
+    return PlannedFlights(ids=table.ids, types=table.types, t_start=table.t_start, routes=routes, limits=limits,
+                          extent=extent)
