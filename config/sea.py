@@ -104,6 +104,7 @@ class NMPCConf:
     target_radius_m: float = MISSING
     d_cpa_m: float = MISSING
     t_cpa_s: float = MISSING
+    stand_on_act_s: float = MISSING  # Rule 17(a)(ii): a stand-on own ship acts alone this long before the clearance circle
     d_th_m: float = MISSING
     clearance_margin_m: float = MISSING  # NMPC plans this far outside the safety radius (tracking error, soft constraint)
     tangent_margin_m: float = MISSING  # tangent circle radius = r_own + r_target + S_b + margin
@@ -218,7 +219,7 @@ def validate(cfg) -> None:
         raise ConfigError(f"detector.validation.steps: got {val.steps!r}; expected at least 1 step")
     if len(val.x0) != 4:
         raise ConfigError(f"detector.validation.x0: got {list(val.x0)}; expected 4 values (x, y, vx, vy)")
-    for name in ("ts_s", "d_cpa_m", "t_cpa_s", "d_th_m", "tangent_reached_m", "goal_reached_m", "ipopt_mu_init",
+    for name in ("ts_s", "d_cpa_m", "t_cpa_s", "stand_on_act_s", "d_th_m", "tangent_reached_m", "goal_reached_m", "ipopt_mu_init",
                  "ipopt_warm_start_push"):
         _pos(f"solver.{name}", getattr(s, name))
     for name in ("q_u", "q_v", "q_r", "q_x", "q_y", "q_psi", "r_tau_u", "r_tau_r", "safety_boundary_m",
@@ -255,7 +256,8 @@ def avoidance_of(v: USVConf, s: NMPCConf):
 
     return AvoidanceParams(radius_m=v.radius_m, target_radius_m=s.target_radius_m,
                            safety_boundary_m=s.safety_boundary_m, tangent_margin_m=s.tangent_margin_m,
-                           d_cpa_m=s.d_cpa_m, t_cpa_s=s.t_cpa_s, d_th_m=s.d_th_m, tangent_reached_m=s.tangent_reached_m,
+                           d_cpa_m=s.d_cpa_m, t_cpa_s=s.t_cpa_s, stand_on_act_s=s.stand_on_act_s, d_th_m=s.d_th_m,
+                           tangent_reached_m=s.tangent_reached_m,
                            return_requires_diverging=s.return_requires_diverging,
                            return_clear_range_m=s.return_clear_range_m, goal_reached_m=s.goal_reached_m,
                            starboard_only_avoidance=s.starboard_only_avoidance)

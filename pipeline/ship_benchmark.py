@@ -94,7 +94,7 @@ def figure(pairs, runs, table, path: Path, dpi=120) -> Path:
     b.set_xlim(0, 100)
     b.set_xlabel("pairs [%]")
     b.set_title("By encounter type (pairs)")
-    b.legend(fontsize=8, loc="lower left")
+    b.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     fig.suptitle("Ship avoidance benchmark (scenario=ship_random)")
     fig.tight_layout()
     return io.save_figure(path, fig, dpi)

@@ -19,6 +19,7 @@ r_tau_r: 1.0e-8
 safety_boundary_m: 5.0     # S_b
 target_radius_m: 5.0       # d_B
 d_cpa_m: 15.0              # D_cpa
+stand_on_act_s: 20.0       # Rule 17(a)(ii): stand-on / being overtaken: act alone when the 15 m clearance circle is 20 s away
 t_cpa_s: 20.0              # T_cpa; the paper uses 10 s: with this hull (yaw time constant m3/d3 = 7.9 s)
                            # and starboard-only turns, 10 s leaves 6 Imazu pairs under the 15 m radius (measured)
 d_th_m: 15.0               # D_th

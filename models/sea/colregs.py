@@ -17,6 +17,14 @@ target's bow, both clockwise in [0, 360) deg:
 * crossing (Rule 15): target on the starboard side, beta in (0, 112.5): give
   way; on the port side, beta in (247.5, 360): stand on (Rule 17).
 
+Rule 17: against a target for which the own ship stands on (crossing
+stand-on, being overtaken), a non-cooperative give-way target never acts;
+the own ship then acts alone once the time to the clearance circle
+(r_own + r_target + S_b, on straight courses) falls to ``stand_on_act_s``
+with d_cpa <= D_cpa.  Timing on the circle rather than on the CPA keeps the
+lead when the closure is slow (a target overtaking at 0.2 m/s relative
+reaches the circle long before its CPA).
+
 Give-way action is a turn to starboard toward the right tangent point of the
 circle of radius R_s around the target (eqs. 22-25):
   D = |p_B - p_A|, theta = bearing A->B, alpha_t = asin(R_s / D),
@@ -43,6 +51,21 @@ def cpa(pa, va, pb, vb):
     ww = float(w @ w)
     t = -float(p @ w) / ww if ww > 0 else 0.0
     return t, float(np.linalg.norm(p + w * t)), float(np.linalg.norm(p))
+
+
+def time_to_range(pa, va, pb, vb, radius):
+    """First time (s) at which ships A and B come within ``radius`` on straight courses: 0 when already
+    inside, inf when they never do (|p + w t| = radius, the earlier root)."""
+    p = np.asarray(pa, float) - np.asarray(pb, float)
+    w = np.asarray(va, float) - np.asarray(vb, float)
+    c = float(p @ p) - radius * radius
+    if c <= 0.0:
+        return 0.0
+    a, b = float(w @ w), 2.0 * float(p @ w)
+    disc = b * b - 4.0 * a * c
+    if a == 0.0 or disc < 0.0 or b >= 0.0:
+        return np.inf
+    return (-b - np.sqrt(disc)) / (2.0 * a)
 
 
 def at_risk(pa, va, pb, vb, d_cpa_max, t_cpa_max, d_th):
@@ -100,6 +123,7 @@ class AvoidanceParams:
     tangent_margin_m: float
     d_cpa_m: float
     t_cpa_s: float
+    stand_on_act_s: float  # stand-on / being overtaken: act when the clearance circle is this close in time
     d_th_m: float
     tangent_reached_m: float
     return_requires_diverging: bool

@@ -29,11 +29,19 @@ def scan_and_track(rng, tracks, truths, det, params):
     return out, scans
 
 
-def risks(own_pos, own_vel, tracks, avoid):
-    """Per target: (at_risk, t_cpa, d_cpa, range) from the track estimates."""
+def risks(own_pos, own_vel, tracks, avoid, own_psi=None):
+    """Per target: (at_risk, t_cpa, d_cpa, range) from the track estimates.  With the own heading, a
+    target the own ship stands on for (crossing stand-on, being overtaken) is also a risk once the
+    clearance circle is ``stand_on_act_s`` away in time (Rule 17(a)(ii), models.sea.colregs)."""
     res = []
+    speed = float(np.hypot(own_vel[0], own_vel[1]))
     for x, _ in tracks:
         t, d, r = colregs.cpa(own_pos, own_vel, x[:2], x[2:])
         risk = r <= avoid.d_th_m or (d <= avoid.d_cpa_m and 0.0 <= t <= avoid.t_cpa_s)
+        if not risk and own_psi is not None and d <= avoid.d_cpa_m and t >= 0.0:
+            kind = colregs.classify(own_pos, own_psi, speed, x[:2], float(np.arctan2(x[3], x[2])),
+                                    float(np.hypot(x[2], x[3])))
+            if kind in (colregs.STAND_ON, colregs.OVERTAKEN):
+                risk = colregs.time_to_range(own_pos, own_vel, x[:2], x[2:], avoid.clearance) <= avoid.stand_on_act_s
         res.append((risk, t, d, r))
     return res

@@ -129,7 +129,7 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
             if n:
                 out.radar_scans.append((t, scans[0]))
         vel = np.array([s[3] * np.cos(s[2]) - s[4] * np.sin(s[2]), s[3] * np.sin(s[2]) + s[4] * np.cos(s[2])])
-        rk = detect.risks(s[:2], vel, tracks, avoid)
+        rk = detect.risks(s[:2], vel, tracks, avoid, own_psi=s[2])
         if mode == 0:
             at = [j for j in range(n) if rk[j][0]]
             if at:

@@ -49,6 +49,7 @@ scenario:
   kind: sea
   name: imazu
   own: null
+  random: null
   scale_m_per_nm: 25.0
   seed: 3
   speed_mps_per_kn: 0.25
@@ -78,6 +79,7 @@ solver:
   return_requires_diverging: true
   safety_boundary_m: 5.0
   slack_weight: 1000000000.0
+  stand_on_act_s: 20.0
   starboard_only_avoidance: true
   t_cpa_s: 20.0
   tangent_margin_m: 5.0

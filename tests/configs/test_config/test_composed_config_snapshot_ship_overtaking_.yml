@@ -56,6 +56,7 @@ scenario:
       y_m: 0.0
     x_m: -150.0
     y_m: 0.0
+  random: null
   scale_m_per_nm: 25.0
   seed: 3
   speed_mps_per_kn: 0.25
@@ -90,6 +91,7 @@ solver:
   return_requires_diverging: true
   safety_boundary_m: 5.0
   slack_weight: 1000000000.0
+  stand_on_act_s: 20.0
   starboard_only_avoidance: true
   t_cpa_s: 20.0
   tangent_margin_m: 5.0
