@@ -43,13 +43,16 @@ def draw(run, prm, level_names, name: str, title: str, folder: Path, dpi: int) -
 
     fig, ax = plt.subplots(figsize=(6.8, 4.2))
     sep = r.min_separation
+    top = 3.0  # nmi: the episodes beyond (alerts resolved or passing wide) are stacked in the last bin
     if len(sep):
-        ax.hist(sep, bins=np.linspace(0.0, max(1.0, float(sep.max())), 41), color="#3182bd")
+        ax.hist(np.minimum(sep, top), bins=np.linspace(0.0, top, 61), color="#3182bd")
     ax.axvline(0.66, color="#d7301f", ls="--", lw=1.2, label="DTHR 0.66 nmi")
     ax.axvline(500 / 6076.12, color="k", ls=":", lw=1.2, label="NMAC 500 ft")
     ax.set_xlabel("smallest horizontal separation of an alert episode [nmi]")
     ax.set_ylabel("alert episodes")
-    ax.set_title(f"{title}: separation of alerted pairs ({len(sep)} episodes)")
+    beyond = int((sep > top).sum())
+    ax.set_title(f"{title}: separation of alerted pairs ({len(sep)} episodes)"
+                 + (f"\n{beyond} beyond {top:.0f} nmi in the last bin" if beyond else ""), fontsize=11)
     ax.legend(fontsize=8)
     fig.tight_layout()
     out.append(io.save_figure(folder / f"{name}_separation.png", fig, dpi))
