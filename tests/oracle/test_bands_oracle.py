@@ -64,16 +64,27 @@ def test_public_pairs_bands_match_daidalus(oracle_dir, tmp_path, mode):
     assert (ours_r.recovery_n_factor.values == ref_r.recovery_n_factor.values).all()
 
 
-@pytest.mark.parametrize("name,prefix", [("H1.daa", "scenarios"), ("C1_0_120.daa", "scenarios"), ("H1_W.daa", "wind")])
-def test_scenario_bands_every_step_match_daidalus_nohyst(oracle_dir, tmp_path, name, prefix):
-    """Every step of the public scenarios; H1_W.daa with wind: heading / airspeed bands (air frame)."""
-    ours_b, ours_r = _replay(tmp_path, oracle_dir / "scenarios" / name, "kinematic")
-    ref_b = pd.read_csv(oracle_dir / f"{prefix}_bands_nohyst.csv")
-    ref_r = pd.read_csv(oracle_dir / f"{prefix}_resolutions_nohyst.csv")
+def _scenario(oracle_dir, tmp_path, name, prefix, variant):
+    """(our bands, our resolutions, DAIDALUS' bands, DAIDALUS' resolutions) of one scenario file and oracle
+    variant (``conf``: replayed with --hysteresis), our case ids numbered by step as the oracle's."""
+    out = tmp_path / variant
+    extra = ["--hysteresis"] if variant == "conf" else []
+    src = oracle_dir / "scenarios" / name
+    assert replay.main(["daa", str(src), "--out", str(out), "--bands", "kinematic", *extra]) == 0
+    ours_b, ours_r = pd.read_csv(out / "bands.csv"), pd.read_csv(out / "resolutions.csv")
+    ref_b = pd.read_csv(oracle_dir / f"{prefix}_bands_{variant}.csv")
+    ref_r = pd.read_csv(oracle_dir / f"{prefix}_resolutions_{variant}.csv")
     ref_b = ref_b[ref_b.case_id.str.startswith(name + "#")]
     ref_r = ref_r[ref_r.case_id.str.startswith(name + "#")].reset_index(drop=True)
     ours_b = ours_b.assign(case_id=[f"{name}#{k}" for k in pd.factorize(ours_b.time_s)[0]])
     ours_r = ours_r.assign(case_id=[f"{name}#{k}" for k in pd.factorize(ours_r.time_s)[0]])
+    return ours_b, ours_r, ref_b, ref_r
+
+
+@pytest.mark.parametrize("name,prefix", [("H1.daa", "scenarios"), ("C1_0_120.daa", "scenarios"), ("H1_W.daa", "wind")])
+def test_scenario_bands_every_step_match_daidalus_nohyst(oracle_dir, tmp_path, name, prefix):
+    """Every step of the public scenarios; H1_W.daa with wind: heading / airspeed bands (air frame)."""
+    ours_b, ours_r, ref_b, ref_r = _scenario(oracle_dir, tmp_path, name, prefix, "nohyst")
     _check_bands(ours_b, ref_b, ref_r.case_id.unique())
     _check_resolutions(ours_r, ref_r, raw_cols=True)
     # the ownship's own values as DAIDALUS prints them: a northbound track is 0, never 360
@@ -85,16 +96,7 @@ def test_scenario_bands_every_step_match_daidalus_nohyst(oracle_dir, tmp_path, n
 def test_scenario_bands_with_hysteresis_match_daidalus_conf(oracle_dir, tmp_path, name, prefix):
     """``--hysteresis``: bands M-of-N, bands persistence and resolution / preferred-direction hysteresis on
     every step, the persistent resolution_* and the raw_resolution_* as DAIDALUS with its configuration."""
-    out = tmp_path / "conf"
-    src = oracle_dir / "scenarios" / name
-    assert replay.main(["daa", str(src), "--out", str(out), "--bands", "kinematic", "--hysteresis"]) == 0
-    ours_b, ours_r = pd.read_csv(out / "bands.csv"), pd.read_csv(out / "resolutions.csv")
-    ref_b = pd.read_csv(oracle_dir / f"{prefix}_bands_conf.csv")
-    ref_r = pd.read_csv(oracle_dir / f"{prefix}_resolutions_conf.csv")
-    ref_b = ref_b[ref_b.case_id.str.startswith(name + "#")]
-    ref_r = ref_r[ref_r.case_id.str.startswith(name + "#")].reset_index(drop=True)
-    ours_b = ours_b.assign(case_id=[f"{name}#{k}" for k in pd.factorize(ours_b.time_s)[0]])
-    ours_r = ours_r.assign(case_id=[f"{name}#{k}" for k in pd.factorize(ours_r.time_s)[0]])
+    ours_b, ours_r, ref_b, ref_r = _scenario(oracle_dir, tmp_path, name, prefix, "conf")
     _check_bands(ours_b, ref_b, ref_r.case_id.unique())
     _check_resolutions(ours_r, ref_r)
     _check_resolutions(ours_r, ref_r, raw_cols=True)
