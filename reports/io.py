@@ -48,7 +48,8 @@ def write_json(path, obj) -> Path:
 
 def write_figure(path, fig, dpi: int) -> Path:
     # fixed metadata keeps the PNG bytes identical between runs
-    return atomic_write(path, lambda p: fig.savefig(p, dpi=dpi, format="png", metadata={"Software": None}))
+    return atomic_write(path, lambda p: fig.savefig(p, dpi=dpi, format="png", metadata={"Software": None},
+                                                          bbox_inches="tight", pad_inches=0.15))
 
 
 def save_figure(path, fig, dpi: int) -> Path:

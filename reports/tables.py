@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from config import air, experiment
@@ -104,10 +105,37 @@ def tcas_ra_logic(t) -> pd.DataFrame:
     return frame[["ra", "sense", "vs_limit_fpm", "type", "pilot_delay_s", "accel_g"]]
 
 
+_LATEX_SPECIAL = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_",
+                  "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}"}
+
+
+def latex_escape(text: str) -> str:
+    return "".join(_LATEX_SPECIAL.get(ch, ch) for ch in str(text))
+
+
+def to_latex(frame: pd.DataFrame, title: str = "") -> str:
+    """A booktabs table (pandas' ``Styler.to_latex``): numbers to 6 significant digits, text escaped,
+    a missing value as the documents' dash; numeric columns right-aligned."""
+    def cell(v):
+        if isinstance(v, (bool, np.bool_)):
+            return "yes" if v else "no"
+        if isinstance(v, float):
+            return "–" if v != v else f"{v:.6g}"
+        return latex_escape(v)
+
+    align = "".join("r" if pd.api.types.is_numeric_dtype(frame[c]) and not pd.api.types.is_bool_dtype(frame[c])
+                    else "l" for c in frame.columns)
+    styler = frame.style.hide(axis="index").format(cell).format_index(escape="latex", axis=1)
+    return styler.to_latex(hrules=True, column_format=align, caption=latex_escape(title) if title else None)
+
+
 def write_named(frame: pd.DataFrame, folder: Path, stem: str, title: str = "") -> list[Path]:
-    """A table under its own name (a user scenario's, or one that is not a document's): CSV + Markdown."""
+    """A table under its own name (a user scenario's, or one that is not a document's): CSV, Markdown
+    and LaTeX (booktabs)."""
     md = (f"**{title}**\n\n" if title else "") + frame.to_markdown(index=False) + "\n"
-    return [io.write_csv(Path(folder) / f"{stem}.csv", frame), io.write_text(Path(folder) / f"{stem}.md", md)]
+    folder = Path(folder)
+    return [io.write_csv(folder / f"{stem}.csv", frame), io.write_text(folder / f"{stem}.md", md),
+            io.write_text(folder / f"{stem}.tex", to_latex(frame, title))]
 
 
 def config_tables(cfg: experiment.Config, folder: Path) -> list[Path]:

@@ -56,14 +56,41 @@ def trajectory_map(sim, det, title: str, path: Path, dpi: int):
                    color="k", s=60, zorder=5, label="CPA" if other == (1 if own == 0 else 0) else None)
         ax.annotate(f"CPA {traj.ids[own]}-{traj.ids[other]}\nt = {traj.t[k]:.0f} s\n"
                     f"{d / u.NMI:.2f} nmi, {dz:.0f} ft", (sim.lon[k, own], sim.lat[k, own]),
-                    textcoords="offset points", xytext=(12, -36), fontsize=8,
-                    bbox=dict(boxstyle="round", fc="white", alpha=0.85))
+                    textcoords="offset points", xytext=(45, -70), fontsize=8,
+                    bbox=dict(boxstyle="round", fc="white", alpha=0.85),
+                    arrowprops=dict(arrowstyle="-", color="k", lw=0.6))
     ax.set_aspect(aspect)
     ax.set_xlabel("Longitude [deg]")
     ax.set_ylabel("Latitude [deg]")
     ax.set_title(f"{title}: trajectories (dots: start)")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="best")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    io.save_figure(path, fig, dpi)
+
+
+def vertical_profile(sim, det, title: str, path: Path, dpi: int):
+    """Altitude (ft) against time of every aircraft of the nominal flight, the ownship's alerts marked
+    by WCS (a climbing or descending intruder shows here, not on the map)."""
+    traj, own = sim.traj, sim.ownship
+    fig, ax = plt.subplots(figsize=(10, 4.2))
+    for n, name in enumerate(traj.ids):
+        ok = np.isfinite(traj.h[:, n])
+        style = dict(lw=2.4, ls="-") if n == own else dict(lw=1.4, ls="--")
+        ax.plot(traj.t[ok], traj.h[ok, n] / u.FT, label=f"{name} ({'ownship' if n == own else 'intruder'})", **style)
+    for s in range(1, 5):
+        m = np.isfinite(traj.h[:, own]) & (det.wcs[:, own] == s)
+        if m.any():
+            ax.scatter(traj.t[m], traj.h[m, own] / u.FT, s=10, color=SCORE_COLOURS[s], zorder=4,
+                       label=f"ownship WCS {s} ({SCORE_NAMES[s]})")
+    lo, hi = ax.get_ylim()
+    if hi - lo < 2000.0:  # level flight: a 2,000 ft window around it, not a 0.1 ft one
+        mid = 0.5 * (lo + hi)
+        ax.set_ylim(mid - 1000.0, mid + 1000.0)
+    ax.set_xlabel("Time [s]")
+    ax.set_ylabel("Altitude [ft]")
+    ax.set_title(f"{title}: vertical profile")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     io.save_figure(path, fig, dpi)
 
 
@@ -89,7 +116,8 @@ def wcs_timeseries(sim, det, title: str, path: Path, dpi: int):
         a2.plot(traj.t, dh, lw=1.4, color="C0", label=f"horizontal, {traj.ids[other]}")
         a2b.plot(traj.t, dz, lw=1.2, ls="--", color="C3", label=f"vertical, {traj.ids[other]}")
     lo, hi = a2b.get_ylim()
-    a2b.set_ylim(min(lo, 0.0), max(hi, 1000.0))
+    hi = max(hi, 1000.0)
+    a2b.set_ylim(min(lo, -0.04 * hi), hi)  # a 0 ft separation stays visible above the axis
     a2.set_yscale("log")
     a2.set_xlabel("Time [s]")
     a2.set_ylabel("Horizontal separation [nmi]")
@@ -183,88 +211,172 @@ def render(sim, det, snap, outcome, name: str, title: str, dpi: int) -> dict:
 
 def run(sim, det, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
     folder = Path(folder)
-    paths = [folder / f"{name}_trajectories.png", folder / f"{name}_wcs.png"]
+    paths = [folder / f"{name}_trajectories.png", folder / f"{name}_wcs.png", folder / f"{name}_vertical_profile.png"]
     trajectory_map(sim, det, title, paths[0], dpi)
     wcs_timeseries(sim, det, title, paths[1], dpi)
+    vertical_profile(sim, det, title, paths[2], dpi)
     return paths
 
 
 RES_COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#ff7f0e"]
+VALUE_UNIT = {"track": "deg", "gs": "kt", "vs": "fpm", "alt": "ft", "ra": "fpm"}
+
+
+def value_label(r) -> str:
+    """'track_right 61 deg, return CPA-5 s': a resolution with its value's unit."""
+    return f"{r.name} {r.value:,.0f} {VALUE_UNIT.get(r.kind, '')}, return CPA{r.return_offset_s:+.0f} s"
+
+
+def _encounter_window(sim, resolved, recovered, pad_nmi: float = 2.0):
+    """East/North limits (nmi) around the encounter: the alert - 60 s to the CPA + 120 s."""
+    t = sim.traj.t
+    win = (t >= resolved.ctx.t_alert - 60) & (t <= resolved.ctx.t_cpa + 120)
+    xs = np.concatenate([sim.traj.x[win].ravel()] + [r.states[r.t <= resolved.ctx.t_cpa + 120, 0] for r in recovered])
+    ys = np.concatenate([sim.traj.y[win].ravel()] + [r.states[r.t <= resolved.ctx.t_cpa + 120, 1] for r in recovered])
+    if not np.isfinite(xs).any():
+        return None
+    return ((np.nanmin(xs) / u.NMI - pad_nmi, np.nanmax(xs) / u.NMI + pad_nmi),
+            (np.nanmin(ys) / u.NMI - pad_nmi, np.nanmax(ys) / u.NMI + pad_nmi))
+
+
+def _nominal_paths(ax, sim, coord):
+    """The nominal flights (ownship solid grey, intruders dashed red) in ``coord(j) -> (x, y)``."""
+    own = sim.ownship
+    for j, name in enumerate(sim.traj.ids):
+        x, y = coord(j)
+        ax.plot(x, y, "-" if j == own else "--", color="#444444" if j == own else "#d62728", lw=1.2,
+                label=f"{name} nominal")
 
 
 def resolution_figures(sim, det, outcome, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
     """Resolutions' trajectories with their recovery (map), WCS(t) per resolution against the
-    nominal, the chosen trajectory, and the chosen one's WCS with earlier returns."""
+    nominal, one panel figure per resolution (map, vertical profile, WCS: the thesis' per-resolution
+    figures), and the chosen one's WCS with earlier returns."""
     folder = Path(folder)
     recovered, costs, resolved = outcome["recovered"], outcome["costs"], outcome["resolved"]
     chosen = costs[costs.chosen].resolution.iloc[0]
     own = sim.ownship
     t = sim.traj.t
+    lims = _encounter_window(sim, resolved, recovered)
     paths = []
     # map of every resolution
-    fig, axes = plt.subplots(1, 2, figsize=(13, 5.6))
+    fig, axes = plt.subplots(1, 2, figsize=(14, 6.4))
     for ax, only in zip(axes, (None, chosen)):
-        for j in range(len(sim.traj.ids)):
-            style = "-" if j == own else "--"
-            ax.plot(sim.traj.x[:, j] / u.NMI, sim.traj.y[:, j] / u.NMI, style, color="#444444" if j == own
-                    else "#d62728", lw=1.2, label=f"{sim.traj.ids[j]} nominal")
+        _nominal_paths(ax, sim, lambda j: (sim.traj.x[:, j] / u.NMI, sim.traj.y[:, j] / u.NMI))
         for c, r in enumerate(recovered):
             if only is not None and r.name != only:
                 continue
+            colour = RES_COLOURS[c % len(RES_COLOURS)]
             ok = np.isfinite(r.states[:, 0])
-            ax.plot(r.states[ok, 0] / u.NMI, r.states[ok, 1] / u.NMI, color=RES_COLOURS[c % len(RES_COLOURS)],
-                    lw=1.6, label=f"{r.name} ({r.value:.0f}), return CPA{r.return_offset_s:+.0f} s")
+            ax.plot(r.states[ok, 0] / u.NMI, r.states[ok, 1] / u.NMI, color=colour, lw=1.6, label=value_label(r))
             kr = np.searchsorted(r.t, r.t_return)
             if kr < len(r.t) and ok[kr]:
-                ax.plot(r.states[kr, 0] / u.NMI, r.states[kr, 1] / u.NMI, "o", color=RES_COLOURS[c % len(RES_COLOURS)],
-                        ms=4)
+                ax.plot(r.states[kr, 0] / u.NMI, r.states[kr, 1] / u.NMI, "o", color=colour, ms=4)
         ka = resolved.ctx.k_alert
         ax.plot(sim.traj.x[ka, own] / u.NMI, sim.traj.y[ka, own] / u.NMI, "k^", ms=7, label="manoeuvre start")
-        win = (t >= resolved.ctx.t_alert - 60) & (t <= resolved.ctx.t_cpa + 120)  # zoom on the encounter
-        xs = np.concatenate([sim.traj.x[win].ravel()] + [r.states[(r.t <= resolved.ctx.t_cpa + 120), 0]
-                                                         for r in recovered]) / u.NMI
-        ys = np.concatenate([sim.traj.y[win].ravel()] + [r.states[(r.t <= resolved.ctx.t_cpa + 120), 1]
-                                                         for r in recovered]) / u.NMI
-        if np.isfinite(xs).any():
-            pad = 2.0
-            ax.set_xlim(np.nanmin(xs) - pad, np.nanmax(xs) + pad)
-            ax.set_ylim(np.nanmin(ys) - pad, np.nanmax(ys) + pad)
+        if lims is not None:
+            ax.set_xlim(*lims[0])
+            ax.set_ylim(*lims[1])
         ax.set_xlabel("East [nmi]")
         ax.set_ylabel("North [nmi]")
         ax.set_aspect("equal", adjustable="box")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="best")
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
         ax.set_title("every resolution (dots: return start)" if only is None else f"chosen: {chosen}")
     fig.suptitle(f"{title}: resolutions and recovery")
     paths.append(io.save_figure(folder / f"{name}_resolutions_map.png", fig, dpi))
-    # WCS per resolution
-    fig, ax = plt.subplots(figsize=(11, 4.8))
+    # WCS per resolution (small offsets inside each score's band, so lines do not hide each other)
+    fig, ax = plt.subplots(figsize=(12, 4.8))
     ax.step(t, det.wcs[:, own], where="post", color="k", lw=2, label="nominal")
+    spread = np.linspace(-0.25, 0.25, len(recovered)) if len(recovered) > 1 else [0.0]
     for c, r in enumerate(recovered):
-        ax.step(r.t, r.wcs + 0.06 * (c + 1), where="post", color=RES_COLOURS[c % len(RES_COLOURS)], lw=1.3,
-                label=f"{r.name}{' (chosen)' if r.name == chosen else ''}")
-    ax.set_yticks(range(5), SCORE_NAMES)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("WCS (offset per resolution)")
+        ax.step(r.t, r.wcs + spread[c], where="post", color=RES_COLOURS[c % len(RES_COLOURS)], lw=1.3,
+                label=f"{value_label(r)}{' (chosen)' if r.name == chosen else ''}")
+    ax.set_yticks(range(5), [f"{s} {n}" for s, n in enumerate(SCORE_NAMES)])
+    ax.set_ylim(-0.4, 4.4)
+    ax.set_xlabel("Time [s]")
+    ax.set_ylabel("Well Clear Score")
     ax.set_xlim(resolved.ctx.t_alert - 60, min(t[-1], resolved.ctx.t_cpa + 240))
     ax.axvline(resolved.ctx.t_cpa, color="grey", ls=":", label="nominal CPA")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, ncol=2)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     ax.set_title(f"{title}: WCS(t) of each resolution against the nominal flight")
     paths.append(io.save_figure(folder / f"{name}_resolutions_wcs.png", fig, dpi))
+    for c, r in enumerate(recovered):
+        paths.append(resolution_panel(sim, det, resolved, lims, r, RES_COLOURS[c % len(RES_COLOURS)],
+                                      r.name == chosen, title, folder / f"{name}_resolution_{r.name}.png", dpi))
     # earlier returns of the chosen resolution
     off = outcome.get("offsets")
     if off is not None:
         fig, ax = plt.subplots(figsize=(11, 4.2))
+        spread = np.linspace(-0.12, 0.12, len(off["offsets"]))
         for c, o in enumerate(off["offsets"]):
-            ax.step(off["t"], off["wcs"][:, c] + 0.06 * c, where="post", lw=1.5,
+            ax.step(off["t"], off["wcs"][:, c] + spread[c], where="post", lw=1.5,
                     label=f"return at CPA{o:+.0f} s" if o else "return at CPA")
-        ax.set_yticks(range(5), SCORE_NAMES)
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel("WCS")
+        ax.set_yticks(range(5), [f"{s} {n}" for s, n in enumerate(SCORE_NAMES)])
+        ax.set_ylim(-0.4, 4.4)
+        ax.set_xlabel("Time [s]")
+        ax.set_ylabel("Well Clear Score")
         ax.set_xlim(resolved.ctx.t_alert - 30, min(t[-1], resolved.ctx.t_cpa + 240))
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
         ax.set_title(f"{title}: {off['name']}, WCS with the return started at and before the CPA")
         paths.append(io.save_figure(folder / f"{name}_return_offsets_wcs.png", fig, dpi))
     return paths
+
+
+def resolution_panel(sim, det, resolved, lims, r, colour: str, chosen: bool, title: str, path: Path, dpi: int) -> Path:
+    """One resolution as the thesis draws it: its map with the recovery, altitude against time (the
+    vertical resolutions and the RA in substance, the intruder's climb or descent) and its WCS(t)
+    against the nominal."""
+    own, traj = sim.ownship, sim.traj
+    ctx = resolved.ctx
+    t0, t1 = ctx.t_alert - 60.0, min(traj.t[-1], ctx.t_cpa + 240.0)
+    fig, (am, av, aw) = plt.subplots(1, 3, figsize=(16, 5.4), gridspec_kw={"width_ratios": [1.0, 1.25, 1.25]})
+    ok = np.isfinite(r.states[:, 0])
+    _nominal_paths(am, sim, lambda j: (traj.x[:, j] / u.NMI, traj.y[:, j] / u.NMI))
+    am.plot(r.states[ok, 0] / u.NMI, r.states[ok, 1] / u.NMI, color=colour, lw=1.8, label=f"{r.name} flown")
+    am.plot(traj.x[ctx.k_alert, own] / u.NMI, traj.y[ctx.k_alert, own] / u.NMI, "k^", ms=7, label="manoeuvre start")
+    kr = np.searchsorted(r.t, r.t_return)
+    if kr < len(r.t) and ok[kr]:
+        am.plot(r.states[kr, 0] / u.NMI, r.states[kr, 1] / u.NMI, "o", color=colour, ms=5, label="return start")
+    if lims is not None:
+        am.set_xlim(*lims[0])
+        am.set_ylim(*lims[1])
+    am.set_aspect("equal", adjustable="box")
+    am.set_xlabel("East [nmi]")
+    am.set_ylabel("North [nmi]")
+    am.set_title("map")
+    am.grid(alpha=0.3)
+    am.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)
+    win = (traj.t >= t0) & (traj.t <= t1)
+    _nominal_paths(av, sim, lambda j: (traj.t[win], traj.h[win, j] / u.FT))
+    rw = (r.t >= t0) & (r.t <= t1) & ok
+    av.plot(r.t[rw], r.states[rw, 2] / u.FT, color=colour, lw=1.8, label=f"{r.name} flown")
+    lo, hi = av.get_ylim()
+    if hi - lo < 1000.0:
+        mid = 0.5 * (lo + hi)
+        av.set_ylim(mid - 500.0, mid + 500.0)
+    for tv, style, lab in ((ctx.t_alert, "-", "manoeuvre start"), (r.t_return, "--", "return start"),
+                           (ctx.t_cpa, ":", "nominal CPA")):
+        av.axvline(tv, color="grey", ls=style, lw=1.0, label=lab)
+        aw.axvline(tv, color="grey", ls=style, lw=1.0)
+    av.set_xlim(t0, t1)
+    av.set_xlabel("Time [s]")
+    av.set_ylabel("Altitude [ft]")
+    av.set_title("vertical profile")
+    av.grid(alpha=0.3)
+    av.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3)
+    aw.step(traj.t, det.wcs[:, own], where="post", color="k", lw=1.6, label="nominal")
+    aw.step(r.t, r.wcs, where="post", color=colour, lw=1.8, label=f"{r.name}")
+    aw.set_yticks(range(5), [f"{s} {n}" for s, n in enumerate(SCORE_NAMES)])
+    aw.set_ylim(-0.3, 4.3)
+    aw.set_xlim(t0, t1)
+    aw.set_xlabel("Time [s]")
+    aw.set_ylabel("Well Clear Score")
+    aw.set_title("WCS(t)")
+    aw.grid(alpha=0.3)
+    aw.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2)
+    conflict = " -- still in conflict" if r.conflict else ""
+    fig.suptitle(f"{title}: {value_label(r)}{' (chosen)' if chosen else ''}{conflict}")
+    return io.save_figure(path, fig, dpi)
