@@ -48,7 +48,8 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     if cfg.plot.enabled:
         title = cfg.scenario.title or cfg.scenario.name
         figs = {k: v for k, v in (outcome or {}).items() if k != "files"}
-        pngs = store.run("plot", plot.render, sim, det, snap, figs, cfg.scenario.name, title, cfg.plot.dpi)
+        pngs = store.run("plot", plot.render, sim, det, snap, figs, cfg.scenario.name, title, cfg.plot.dpi,
+                         getattr(det_params, "thesis_cell", None))
         files += io.write_pngs(run_dir / "figures", pngs)
     return files
 

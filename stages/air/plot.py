@@ -192,13 +192,75 @@ def bands_figure(bands_rows, res_rows, title: str, path: Path, dpi: int, air_fra
         plt.close(fig)
 
 
-def render(sim, det, snap, outcome, name: str, title: str, dpi: int) -> dict:
-    """Every figure of an air run as PNG bytes by file name (cached as one stage)."""
+def dac_grid(sim, det, cell: float, title: str, path: Path, dpi: int) -> Path:
+    """The thesis' DAC (chapter 2.1, Fig. 6): aircraft binned into square cells of side ``cell`` from
+    the traffic's south-west corner at each step, each compared only with its own and the 8 adjacent
+    cells.  Three snapshots (the first alert, the first step the intruder enters the ownship's
+    neighbourhood, the CPA): cells, the ownship's 3 x 3 neighbourhood, positions and the last 120 s."""
+    from matplotlib.patches import Rectangle
+
+    traj, own = sim.traj, sim.ownship
+    t = traj.t
+    others = [j for j in range(len(traj.ids)) if j != own]
+
+    def cells(k):
+        ok = np.isfinite(traj.x[k])
+        x0, y0 = np.nanmin(traj.x[k, ok]), np.nanmin(traj.y[k, ok])
+        return x0, y0, np.floor((traj.x[k] - x0) / cell), np.floor((traj.y[k] - y0) / cell)
+
+    def adjacent(k):
+        _, _, ix, iy = cells(k)
+        return any(abs(ix[j] - ix[own]) <= 1 and abs(iy[j] - iy[own]) <= 1 for j in others)
+
+    alerts = np.flatnonzero(det.wcs[:, own] > 0)
+    near = [k for k in range(len(t)) if np.isfinite(traj.x[k, own]) and adjacent(k)]
+    k_cpa = traj.closest_approach(own, others[0])[0] if others else None
+    shots = [(int(alerts[0]), "first alert")] if alerts.size else []
+    shots += [(near[0], "intruder enters the neighbourhood")] if near else []
+    shots += [(k_cpa, "CPA")] if k_cpa is not None else []
+    shots = sorted({k: lab for k, lab in shots}.items())
+    fig, axes = plt.subplots(1, len(shots), figsize=(5.2 * len(shots), 5.6), squeeze=False)
+    for ax, (k, lab) in zip(axes[0], shots):
+        x0, y0, ix, iy = cells(k)
+        cx, cy = ix[own], iy[own]
+        span = 4
+        for gx in range(int(cx) - span, int(cx) + span + 2):
+            ax.axvline((x0 + gx * cell) / u.NMI, color="#bbbbbb", lw=0.6)
+        for gy in range(int(cy) - span, int(cy) + span + 2):
+            ax.axhline((y0 + gy * cell) / u.NMI, color="#bbbbbb", lw=0.6)
+        ax.add_patch(Rectangle(((x0 + (cx - 1) * cell) / u.NMI, (y0 + (cy - 1) * cell) / u.NMI), 3 * cell / u.NMI,
+                               3 * cell / u.NMI, color="#9ecae1", alpha=0.45, lw=0, label="ownship neighbourhood (3 x 3)"))
+        trail = (t >= t[k] - 120.0) & (t <= t[k])
+        for j, name in enumerate(traj.ids):
+            colour = "C0" if j == own else "C3"
+            ax.plot(traj.x[:, j] / u.NMI, traj.y[:, j] / u.NMI, color=colour, lw=0.6, alpha=0.5)
+            ax.plot(traj.x[trail, j] / u.NMI, traj.y[trail, j] / u.NMI, color=colour, lw=2.2,
+                    label=f"{name}, last 120 s")
+            ax.plot(traj.x[k, j] / u.NMI, traj.y[k, j] / u.NMI, "o", color=colour, ms=6)
+        ax.set_xlim((x0 + (cx - span) * cell) / u.NMI, (x0 + (cx + span + 1) * cell) / u.NMI)
+        ax.set_ylim((y0 + (cy - span) * cell) / u.NMI, (y0 + (cy + span + 1) * cell) / u.NMI)
+        ax.set_aspect("equal")
+        ax.set_xlabel("East [nmi]")
+        ax.set_ylabel("North [nmi]")
+        inside = "in" if adjacent(k) else "outside"
+        ax.set_title(f"t = {t[k]:.0f} s ({lab})\nintruder {inside} the neighbourhood, WCS {int(det.wcs[k, own])}",
+                     fontsize=10)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
+    fig.suptitle(f"{title}: DAC grid, {cell / u.NMI:g} nmi cells, adjacent cells only (the thesis' setting)",
+                 y=1.03)
+    return io.save_figure(path, fig, dpi)
+
+
+def render(sim, det, snap, outcome, name: str, title: str, dpi: int, dac_cell: float | None = None) -> dict:
+    """Every figure of an air run as PNG bytes by file name (cached as one stage); ``dac_cell`` (m):
+    also the thesis' DAC grid figure with cells of that side."""
     import tempfile
 
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         paths = run(sim, det, name, title, folder, dpi)
+        if dac_cell is not None and len(sim.traj.ids) > 1:
+            paths.append(dac_grid(sim, det, dac_cell, title, folder / f"{name}_dac_grid.png", dpi))
         if snap is not None:
             frame = f", heading / airspeed in {_wind_label(sim.traj.wind)}" if snap.air_frame else ""
             paths.append(bands_figure(snap.bands, snap.resolutions,
