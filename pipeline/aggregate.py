@@ -136,6 +136,11 @@ class SweepSummary(Callback):
 
         parser = OverridesParser.create()
         task = [str(o) for o in config.hydra.overrides.task]
+        # the sweep an experiment declares (hydra.sweeper.params) joins the command line's; a key given
+        # on the command line replaces the experiment's, as Hydra's basic sweeper does
+        given = {o.get_key_element() for o in parser.parse_overrides(task)}
+        params = config.hydra.sweeper.get("params") or {}
+        task += [f"{k}={v}" for k, v in params.items() if k not in given]
         n_jobs = 0
         for batch in BasicSweeper.split_arguments(parser.parse_overrides(task), None):
             for job in batch:

@@ -91,6 +91,13 @@ def markdown(rows: list[dict], sweep: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _link_or_copy(src, dst):
+    try:
+        os.link(src, dst)
+    except OSError:
+        shutil.copy2(src, dst)
+
+
 def build(sweep: Path, out: Path) -> Path:
     """Copy the jobs' tables and figures to ``out`` and write its index (swapped in whole)."""
     sweep, out = Path(sweep), Path(out)
@@ -103,8 +110,8 @@ def build(sweep: Path, out: Path) -> Path:
     try:
         for job, run in done.items():
             for sub in ("tables", "figures"):
-                if (run / sub).is_dir():
-                    shutil.copytree(run / sub, tmp / job / sub)
+                if (run / sub).is_dir():  # hard links where the file system allows (the run files never change)
+                    shutil.copytree(run / sub, tmp / job / sub, copy_function=_link_or_copy)
         rows = index_rows({job: tmp / job for job in done}, failed)  # judged on the copies the index links
         io.write_csv(tmp / "index.csv", pd.DataFrame(rows))
         io.write_text(tmp / "index.md", markdown(rows, sweep))
