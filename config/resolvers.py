@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import Enum
 from typing import Dict, List
 
 from omegaconf import MISSING
@@ -27,6 +28,23 @@ class StepConf:
     gs_kt: float = MISSING
     vs_fpm: float = MISSING
     max_steps: int = MISSING
+
+
+class ManoeuvreStart(Enum):
+    """Which alerted step the band resolution is taken from (the thesis does not say)."""
+
+    first_alert = "first_alert"  # the first step with WCS > 0 that has a band resolution
+    first_corrective = "first_corrective"  # the first step with WCS >= 2 (corrective) that has one
+
+
+@dataclass
+class ManoeuvreConf:
+    """When the bands resolution is flown and how far beyond the band edge (SPEC A6; unpublished in the
+    thesis, so named here: ``experiment=thesis_interpretation`` sweeps them)."""
+
+    start: ManoeuvreStart = MISSING
+    pilot_delay_s: float = MISSING  # the manoeuvre starts this long after the step it is taken from
+    edge_margin_steps: float = MISSING  # the first value flown: band edge + this many ``step`` increments
 
 
 @dataclass
@@ -77,6 +95,7 @@ class BandsConf(BandsParamsConf):
     name: str = MISSING
     kind: str = MISSING
     step: StepConf = MISSING
+    manoeuvre: ManoeuvreConf = MISSING
 
 
 @dataclass
@@ -150,6 +169,8 @@ class CostConf:
     w_wcs: float = MISSING
     lookahead_s: float = MISSING  # T_lookahead of F_ht
     conflict_wcs: int = MISSING  # a flight "still conflicts" when its WCS reaches this score after the alert
+    wcs_from: str = MISSING  # F_wcs counted from the manoeuvre start ("manoeuvre") or the first alert ("alert")
+    wcs_until: str = MISSING  # ... to the end of the flight ("end") or to the start of the return ("return")
     rank: RankConf = MISSING
     published: Dict[str, Dict[str, float]] = MISSING  # thesis Tables 5-13 costs
 
@@ -172,6 +193,8 @@ def validate_cost(c: CostConf, prefix="cost"):
         non_negative(f"{prefix}.{name}", getattr(c, name))
     positive(f"{prefix}.lookahead_s", c.lookahead_s)
     expect(1 <= c.conflict_wcs <= 4, f"{prefix}.conflict_wcs", c.conflict_wcs, "a WCS in 1..4")
+    expect(c.wcs_from in ("manoeuvre", "alert"), f"{prefix}.wcs_from", c.wcs_from, "manoeuvre or alert")
+    expect(c.wcs_until in ("end", "return"), f"{prefix}.wcs_until", c.wcs_until, "end or return")
 
 
 def validate_recover(r: RecoverConf, prefix="recover"):
@@ -202,6 +225,8 @@ def validate_bands(b: BandsParamsConf, prefix="solver"):
            "one of NEAR, MID, FAR")
     if isinstance(b, BandsConf):
         validate_step(b.step, prefix)
+        non_negative(f"{prefix}.manoeuvre.pilot_delay_s", b.manoeuvre.pilot_delay_s)
+        non_negative(f"{prefix}.manoeuvre.edge_margin_steps", b.manoeuvre.edge_margin_steps)
 
 
 def validate_tcas(t: TCASTableConf, prefix="solver"):
@@ -326,9 +351,13 @@ def resolver_of(solver, bands: BandsParamsConf) -> ResolverParams:
               ("vs", (bands.min_vs_fpm * u.FPM, bands.max_vs_fpm * u.FPM)),
               ("alt", (bands.min_alt_ft * u.FT, bands.max_alt_ft * u.FT)))
     tcas = isinstance(solver, TCASConf)
+    man = None if tcas else solver.manoeuvre  # the RA brings its own timing (ra.delay_initial_s)
     return ResolverParams(name=solver.name, kind=solver.kind, bands=bands_params_of(bands),
                           ra=(tcas_table_of(solver), ra_logic_of(solver)) if tcas else None,
-                          steps=steps, max_steps=int(st.max_steps), ranges=ranges)
+                          steps=steps, max_steps=int(st.max_steps), ranges=ranges,
+                          start_wcs=2 if man is not None and man.start == ManoeuvreStart.first_corrective else 1,
+                          pilot_delay=float(man.pilot_delay_s) if man is not None else 0.0,
+                          edge_margin_steps=float(man.edge_margin_steps) if man is not None else 0.0)
 
 
 def recovery_of(r: RecoverConf) -> RecoveryParams:

@@ -13,6 +13,8 @@ w_ht: 0.5
 w_wcs: 1.0
 lookahead_s: 180.0     # T_lookahead (the thesis does not print it; DAIDALUS' lookahead)
 conflict_wcs: 4        # a resolution still conflicts when it loses DAA well clear (WCS 4)
+wcs_from: manoeuvre    # F_wcs counted from the manoeuvre start (manoeuvre) or from the first alert (alert)
+wcs_until: end         # ... to the end of the re-simulated flight (end) or to the start of the return (return)
 rank:
   track_right: 0
   track_left: 1

@@ -17,3 +17,7 @@ solver:
     gs_kt: 5.0
     vs_fpm: 100.0
     max_steps: 40
+  manoeuvre:       # unpublished in the thesis (experiment=thesis_interpretation sweeps them)
+    start: first_alert      # first_alert | first_corrective: the alerted step the band resolution is taken from
+    pilot_delay_s: 0.0      # the manoeuvre starts this long after that step (nominal flight until then)
+    edge_margin_steps: 0.0  # first value flown: the band edge + this many step increments beyond it

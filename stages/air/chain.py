@@ -79,6 +79,8 @@ def _resolve(cfg: experiment.Config, store, sim, det, run_dir: Path, plan, perf,
     summary = costs.assign(case=sc.name, solver=cfg.solver.name, t_alert_s=resolved.ctx.t_alert,
                            t_cpa_s=resolved.ctx.t_cpa)
     files.append(io.write_csv(run_dir / "results" / "resolution_summary.csv", summary))
+    windows = store.run("score:variants", ascore.variants, recovered, resolved, label, cfg.cost)
+    files.append(io.write_csv(run_dir / "results" / "cost_variants.csv", windows))
     return {"files": files, "recovered": recovered, "resolved": resolved, "costs": costs,
             "offsets": _offset_wcs(cfg, store, sim, resolved, recovered, costs, plan, perf, det_params, solver,
                                    recovery)}

@@ -66,6 +66,7 @@ class Context:
     t_end: float
     intruders: np.ndarray  # (T', m, 6) nominal intruder states from the alert step
     wp: np.ndarray
+    pre_counts: tuple = (0, 0, 0, 0)  # nominal ownship steps at WCS 1..4 from the first alert to the manoeuvre
 
 
 @dataclass(frozen=True)
@@ -140,12 +141,17 @@ def fly(sim, plan, perf, ctx: Context, kind, value, t_return, rejoin_ahead, aler
 
 
 def _band_candidates(sim, wcs, ctx, det, solver):
-    """(name, kind, direction, start value SI, band step SI) of each existing band resolution."""
+    """(name, kind, direction, start value SI, band step SI) of each existing band resolution at the
+    first step from the alert with WCS >= ``solver.start_wcs`` that has one."""
     own_i = sim.ownship
     states = sim.traj.air_relative(sim.traj.stacked())  # under wind: heading / airspeed resolutions
     al = det.alerter
     solver_b = bands.BandsSolver(solver.bands)
     for k in range(ctx.k_alert, len(sim.traj.t)):
+        if wcs[k, own_i] < solver.start_wcs:
+            if wcs[k, own_i] == 0:
+                break
+            continue
         st = states[k]
         others = [j for j in range(st.shape[0]) if j != own_i and np.isfinite(st[j]).all()]
         res = solver_b.compute(st[own_i], st[others], [al] * len(others))
@@ -177,9 +183,12 @@ def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resol
         k_res, found = _band_candidates(sim, wcs, ctx, det, solver)
         if not found:
             return Resolve(ctx=ctx, reason="no band resolution while alerted")
-    # the manoeuvre starts at the step the resolution is taken from
-    ctx = Context(k_alert=k_res, t_alert=float(sim.traj.t[k_res]), t_cpa=ctx.t_cpa, t_end=ctx.t_end,
-                  intruders=np.array(ctx.intruders[k_res - ctx.k_alert:], order="C"), wp=ctx.wp)
+    # the manoeuvre starts at the step the resolution is taken from, or the pilot delay after it
+    dt = float(sim.traj.t[1] - sim.traj.t[0])
+    k_man = min(k_res + int(round(solver.pilot_delay / dt)), len(sim.traj.t) - 2)
+    ctx = Context(k_alert=k_man, t_alert=float(sim.traj.t[k_man]), t_cpa=ctx.t_cpa, t_end=ctx.t_end,
+                  intruders=np.array(ctx.intruders[k_man - ctx.k_alert:], order="C"), wp=ctx.wp,
+                  pre_counts=_counts(wcs[ctx.k_alert:k_man, sim.ownship]))
     step, ranges = dict(solver.steps), dict(solver.ranges)
     n = solver.max_steps
     ra = solver.ra
@@ -193,7 +202,7 @@ def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resol
                                  attempts=(Attempt(value=v0 / u.FPM, conflict=conf, counts=_counts(after)),)))
             continue
         j = np.arange(n + 1)
-        vals = v0 + d * j * step[kind]
+        vals = v0 + d * (j + solver.edge_margin_steps) * step[kind]
         if kind == "track":
             vals = np.mod(vals, 2 * math.pi)
         else:  # stepping stops at the end of the range

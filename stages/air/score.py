@@ -18,10 +18,17 @@ COLUMNS = ["resolution", "cost", "cost_thesis", "cost_rank", "cost_holding", "co
            "n_corrective", "n_warning", "n_lowc", "value", "return_offset_s", "chosen"]
 
 
-def components(r: rec_stage.Recovered, t_start: float, cost) -> dict:
+def components(r: rec_stage.Recovered, t_start: float, cost, pre_counts=(0, 0, 0, 0)) -> dict:
+    """The cost terms of one flown resolution; F_wcs over the steps after the manoeuvre start up to the
+    end of the flight (``cost.wcs_until = end``) or the return start (``return``), plus the nominal
+    steps from the first alert to the manoeuvre start when ``cost.wcs_from = alert``."""
     hold = r.t_return - t_start
     w = r.wcs[1:]
+    if cost.wcs_until == "return":
+        w = w[r.t[1:] < r.t_return]
     n = [int((w == s).sum()) for s in (1, 2, 3, 4)]
+    if cost.wcs_from == "alert":
+        n = [a + b for a, b in zip(n, pre_counts)]
     f_wcs = n[0] * 1 + n[1] * 2 + n[2] * 3 + n[3] * 4 * hold
     c_rank = cost.w_rank * getattr(cost.rank, res.RANK_KEY[r.name])
     c_hold = cost.w_ht * hold / cost.lookahead_s
@@ -49,7 +56,7 @@ def run(recovered: tuple, resolved: res.Resolve, case_key: str, cost) -> pd.Data
     published = (cost.published or {}).get(case_key, {})
     rows = []
     for r in recovered:
-        row = {"resolution": r.name, **components(r, resolved.ctx.t_alert, cost),
+        row = {"resolution": r.name, **components(r, resolved.ctx.t_alert, cost, resolved.ctx.pre_counts),
                "cost_thesis": published.get(res.THESIS_TYPE.get(r.kind, ""), float("nan")),
                "value": r.value, "return_offset_s": r.return_offset_s, "conflict": r.conflict}
         rows.append(row)
@@ -57,3 +64,16 @@ def run(recovered: tuple, resolved: res.Resolve, case_key: str, cost) -> pd.Data
     frame = pd.DataFrame(rows)
     frame["chosen"] = [i == k for i in range(len(rows))]
     return frame[COLUMNS + ["conflict"]]
+
+
+WCS_WINDOWS = (("manoeuvre", "end"), ("manoeuvre", "return"), ("alert", "end"), ("alert", "return"))
+
+
+def variants(recovered: tuple, resolved: res.Resolve, case_key: str, cost) -> pd.DataFrame:
+    """The cost table under every F_wcs window (``cost.wcs_from`` x ``cost.wcs_until``) for the same
+    flights: what ``experiment=thesis_interpretation`` scores without flying them again."""
+    from dataclasses import replace
+
+    frames = [run(recovered, resolved, case_key, replace(cost, wcs_from=f, wcs_until=t)).assign(wcs_from=f, wcs_until=t)
+              for f, t in WCS_WINDOWS]
+    return pd.concat(frames, ignore_index=True)

@@ -141,3 +141,45 @@ def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
     assert abs(fl.states[k, 0, 2] - ctx.intruders[k, 0, 2]) >= 600 * u.FT  # ALIM at SL 7, met at the CPA
     vs = fl.states[:, 0, 5]
     assert vs[4] == pytest.approx(0.0, abs=1e-6)  # the pilot responds after 5 s
+
+
+def _resolve(*overrides):
+    from config import experiment, resolvers
+    from stages.air import resolve
+    from tests.helpers import air_inputs, air_run, compose_config
+
+    cfg = compose_config("solver=daidalus_bands", *overrides)
+    plan, perf, det_params = air_inputs(cfg)
+    sim, det = air_run(cfg)
+    solver = resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg))
+    r = resolve.run(sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs,
+                    resolvers.recovery_of(cfg.recover))
+    return r, det.wcs[:, sim.ownship], sim.traj.t
+
+
+def test_the_unpublished_manoeuvre_choices_change_what_is_flown():
+    base, wcs, t = _resolve()
+    by = {c.name: c for c in base.candidates}
+    assert base.ctx.t_alert == t[np.flatnonzero(wcs > 0)[0]] and base.ctx.pre_counts == (0, 0, 0, 0)
+    late, _, _ = _resolve("solver.manoeuvre.pilot_delay_s=5")
+    assert late.ctx.t_alert == base.ctx.t_alert + 5
+    assert sum(late.ctx.pre_counts) == 5 and late.ctx.pre_counts == tuple(int((wcs[(t >= base.ctx.t_alert) & (
+        t < base.ctx.t_alert + 5)] == s).sum()) for s in (1, 2, 3, 4))
+    corr, _, _ = _resolve("solver.manoeuvre.start=first_corrective")
+    assert wcs[np.searchsorted(t, corr.ctx.t_alert)] >= 2
+    wide, _, _ = _resolve("solver.manoeuvre.edge_margin_steps=3")
+    w = {c.name: c for c in wide.candidates}
+    # the first value flown is 3 steps (1 deg each) beyond the band edge the default flies first
+    assert w["track_right"].attempts[0].value == pytest.approx((by["track_right"].attempts[0].value + 3) % 360)
+    assert w["vs_up"].attempts[0].value == pytest.approx(by["vs_up"].attempts[0].value + 300)
+
+
+def test_the_wcs_window_variants_score_the_same_flights(runs):
+    v = pd.read_csv(runs["case4_climb"] / "results" / "cost_variants.csv")
+    t = costs(runs, "case4_climb")
+    base = v[(v.wcs_from == "manoeuvre") & (v.wcs_until == "end")].reset_index(drop=True)
+    assert np.allclose(base.cost, t.cost) and list(base.chosen) == list(t.chosen)
+    short = v[(v.wcs_from == "manoeuvre") & (v.wcs_until == "return")].reset_index(drop=True)
+    counts = ["n_preventive", "n_corrective", "n_warning", "n_lowc"]
+    assert (short[counts].values <= base[counts].values).all()  # a shorter window never counts more steps
+    assert (short.cost_rank == base.cost_rank).all() and (short.cost_holding == base.cost_holding).all()
