@@ -148,9 +148,7 @@ def _band_candidates(sim, wcs, ctx, det, solver):
     al = det.alerter
     solver_b = bands.BandsSolver(solver.bands)
     for k in range(ctx.k_alert, len(sim.traj.t)):
-        if wcs[k, own_i] < solver.start_wcs:
-            if wcs[k, own_i] == 0:
-                break
+        if 0 < wcs[k, own_i] < solver.start_wcs:  # alerted, below the start level: wait
             continue
         st = states[k]
         others = [j for j in range(st.shape[0]) if j != own_i and np.isfinite(st[j]).all()]
