@@ -108,10 +108,24 @@ def report(sweep: Path) -> pd.DataFrame:
     return frame
 
 
+DEFAULT = {"cost.conflict_wcs": 4, "solver.manoeuvre.start": "first_alert", "solver.manoeuvre.pilot_delay_s": 0.0,
+           "solver.manoeuvre.edge_margin_steps": 0.0, "wcs_from": "manoeuvre", "wcs_until": "end"}  # the shipped
+
+
 def _label(r) -> str:
+    """'C4 alert+0s m3 manoe-end': conflict WCS, start + delay, margin steps, F_wcs window."""
     start = "corr" if r["solver.manoeuvre.start"] == "first_corrective" else "alert"
+    shipped = all(str(r[k]) == str(v) or _num(r[k]) == _num(v) for k, v in DEFAULT.items())
     return (f"C{r['cost.conflict_wcs']} {start}+{float(r['solver.manoeuvre.pilot_delay_s']):g}s "
-            f"m{float(r['solver.manoeuvre.edge_margin_steps']):g} {r.wcs_from[:5]}-{r.wcs_until}")
+            f"m{float(r['solver.manoeuvre.edge_margin_steps']):g} {r.wcs_from[:5]}-{r.wcs_until}"
+            f"{' [shipped]' if shipped else ''}")
+
+
+def _num(v):
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return v
 
 
 def figure(frame: pd.DataFrame, path: Path, dpi: int = 120) -> Path:
