@@ -71,6 +71,21 @@ def render_pngs(draw, *args, dpi: int) -> dict:
         return {Path(p).name: Path(p).read_bytes() for p in paths}
 
 
+def draw_all(tasks) -> dict:
+    """``{file name: PNG bytes}`` of ``tasks`` = [(file name, draw(path)), ...], drawn in forked workers
+    (``models.fork_pool``; the figures are independent and the bytes do not depend on the worker)."""
+    from models.fork_pool import fork_map
+
+    def drawn(i):
+        name, draw = tasks[i]
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / name
+            draw(path)
+            return name, path.read_bytes()
+
+    return dict(fork_map(drawn, len(tasks), min_per_job=2))
+
+
 def write_pngs(folder, pngs: dict) -> list:
     """Write rendered PNG bytes (``{file name: bytes}``) atomically into ``folder``."""
     return [atomic_write(Path(folder) / name, lambda p, d=data: p.write_bytes(d)) for name, data in sorted(pngs.items())]

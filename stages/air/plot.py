@@ -253,31 +253,20 @@ def dac_grid(sim, det, cell: float, title: str, path: Path, dpi: int) -> Path:
 
 def render(sim, det, snap, outcome, name: str, title: str, dpi: int, dac_cell: float | None = None) -> dict:
     """Every figure of an air run as PNG bytes by file name (cached as one stage); ``dac_cell`` (m):
-    also the thesis' DAC grid figure with cells of that side."""
-    import tempfile
-
-    with tempfile.TemporaryDirectory() as tmp:
-        folder = Path(tmp)
-        paths = run(sim, det, name, title, folder, dpi)
-        if dac_cell is not None and len(sim.traj.ids) > 1:
-            paths.append(dac_grid(sim, det, dac_cell, title, folder / f"{name}_dac_grid.png", dpi))
-        if snap is not None:
-            frame = f", heading / airspeed in {_wind_label(sim.traj.wind)}" if snap.air_frame else ""
-            paths.append(bands_figure(snap.bands, snap.resolutions,
-                                      f"{title}: ownship bands at t = {snap.time_s:.0f} s{frame}",
-                                      folder / f"{name}_bands.png", dpi, air_frame=snap.air_frame))
-        if outcome and outcome.get("recovered"):
-            paths += resolution_figures(sim, det, outcome, name, title, folder, dpi)
-        return {p.name: p.read_bytes() for p in paths}
-
-
-def run(sim, det, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
-    folder = Path(folder)
-    paths = [folder / f"{name}_trajectories.png", folder / f"{name}_wcs.png", folder / f"{name}_vertical_profile.png"]
-    trajectory_map(sim, det, title, paths[0], dpi)
-    wcs_timeseries(sim, det, title, paths[1], dpi)
-    vertical_profile(sim, det, title, paths[2], dpi)
-    return paths
+    also the thesis' DAC grid figure with cells of that side (drawn in forked workers: ``io.draw_all``)."""
+    tasks = [(f"{name}_trajectories.png", lambda p: trajectory_map(sim, det, title, p, dpi)),
+             (f"{name}_wcs.png", lambda p: wcs_timeseries(sim, det, title, p, dpi)),
+             (f"{name}_vertical_profile.png", lambda p: vertical_profile(sim, det, title, p, dpi))]
+    if dac_cell is not None and len(sim.traj.ids) > 1:
+        tasks.append((f"{name}_dac_grid.png", lambda p: dac_grid(sim, det, dac_cell, title, p, dpi)))
+    if snap is not None:
+        frame = f", heading / airspeed in {_wind_label(sim.traj.wind)}" if snap.air_frame else ""
+        tasks.append((f"{name}_bands.png", lambda p: bands_figure(
+            snap.bands, snap.resolutions, f"{title}: ownship bands at t = {snap.time_s:.0f} s{frame}", p, dpi,
+            air_frame=snap.air_frame)))
+    if outcome and outcome.get("recovered"):
+        tasks += resolution_tasks(sim, det, outcome, name, title, dpi)
+    return io.draw_all(tasks)
 
 
 RES_COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#ff7f0e"]
@@ -310,18 +299,29 @@ def _nominal_paths(ax, sim, coord):
                 label=f"{name} nominal")
 
 
-def resolution_figures(sim, det, outcome, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
-    """Resolutions' trajectories with their recovery (map), WCS(t) per resolution against the
-    nominal, one panel figure per resolution (map, vertical profile, WCS: the thesis' per-resolution
-    figures), and the chosen one's WCS with earlier returns."""
-    folder = Path(folder)
+def resolution_tasks(sim, det, outcome, name: str, title: str, dpi: int) -> list:
+    """(file name, draw(path)) of the resolution figures: every resolution with its recovery on one map,
+    WCS(t) per resolution against the nominal, one panel figure per resolution (map, vertical profile,
+    WCS: the thesis' per-resolution figures), and the chosen one's WCS with earlier returns."""
     recovered, costs, resolved = outcome["recovered"], outcome["costs"], outcome["resolved"]
     chosen = costs[costs.chosen].resolution.iloc[0]
-    own = sim.ownship
-    t = sim.traj.t
     lims = _encounter_window(sim, resolved, recovered)
-    paths = []
-    # map of every resolution
+    tasks = [(f"{name}_resolutions_map.png", lambda p: resolutions_map(sim, resolved, recovered, chosen, lims, title,
+                                                                       p, dpi)),
+             (f"{name}_resolutions_wcs.png", lambda p: resolutions_wcs(sim, det, resolved, recovered, chosen, title,
+                                                                       p, dpi))]
+    for c, r in enumerate(recovered):
+        tasks.append((f"{name}_resolution_{r.name}.png",
+                      lambda p, c=c, r=r: resolution_panel(sim, det, resolved, lims, r, RES_COLOURS[c % len(RES_COLOURS)],
+                                                           r.name == chosen, title, p, dpi)))
+    if outcome.get("offsets") is not None:
+        tasks.append((f"{name}_return_offsets_wcs.png",
+                      lambda p: return_offsets(sim, resolved, outcome["offsets"], title, p, dpi)))
+    return tasks
+
+
+def resolutions_map(sim, resolved, recovered, chosen, lims, title, path, dpi):
+    own = sim.ownship
     fig, axes = plt.subplots(1, 2, figsize=(14, 6.4))
     for ax, only in zip(axes, (None, chosen)):
         _nominal_paths(ax, sim, lambda j: (sim.traj.x[:, j] / u.NMI, sim.traj.y[:, j] / u.NMI))
@@ -346,10 +346,14 @@ def resolution_figures(sim, det, outcome, name: str, title: str, folder: Path, d
         ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
         ax.set_title("every resolution (dots: return start)" if only is None else f"chosen: {chosen}")
     fig.suptitle(f"{title}: resolutions and recovery")
-    paths.append(io.save_figure(folder / f"{name}_resolutions_map.png", fig, dpi))
-    # WCS per resolution (small offsets inside each score's band, so lines do not hide each other)
+    return io.save_figure(path, fig, dpi)
+
+
+def resolutions_wcs(sim, det, resolved, recovered, chosen, title, path, dpi):
+    """WCS per resolution, small offsets inside each score's band so lines do not hide each other."""
+    t = sim.traj.t
     fig, ax = plt.subplots(figsize=(12, 4.8))
-    ax.step(t, det.wcs[:, own], where="post", color="k", lw=2, label="nominal")
+    ax.step(t, det.wcs[:, sim.ownship], where="post", color="k", lw=2, label="nominal")
     spread = np.linspace(-0.25, 0.25, len(recovered)) if len(recovered) > 1 else [0.0]
     for c, r in enumerate(recovered):
         ax.step(r.t, r.wcs + spread[c], where="post", color=RES_COLOURS[c % len(RES_COLOURS)], lw=1.3,
@@ -363,28 +367,26 @@ def resolution_figures(sim, det, outcome, name: str, title: str, folder: Path, d
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     ax.set_title(f"{title}: WCS(t) of each resolution against the nominal flight")
-    paths.append(io.save_figure(folder / f"{name}_resolutions_wcs.png", fig, dpi))
-    for c, r in enumerate(recovered):
-        paths.append(resolution_panel(sim, det, resolved, lims, r, RES_COLOURS[c % len(RES_COLOURS)],
-                                      r.name == chosen, title, folder / f"{name}_resolution_{r.name}.png", dpi))
-    # earlier returns of the chosen resolution
-    off = outcome.get("offsets")
-    if off is not None:
-        fig, ax = plt.subplots(figsize=(11, 4.2))
-        spread = np.linspace(-0.12, 0.12, len(off["offsets"]))
-        for c, o in enumerate(off["offsets"]):
-            ax.step(off["t"], off["wcs"][:, c] + spread[c], where="post", lw=1.5,
-                    label=f"return at CPA{o:+.0f} s" if o else "return at CPA")
-        ax.set_yticks(range(5), [f"{s} {n}" for s, n in enumerate(SCORE_NAMES)])
-        ax.set_ylim(-0.4, 4.4)
-        ax.set_xlabel("Time [s]")
-        ax.set_ylabel("Well Clear Score")
-        ax.set_xlim(resolved.ctx.t_alert - 30, min(t[-1], resolved.ctx.t_cpa + 240))
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-        ax.set_title(f"{title}: {off['name']}, WCS with the return started at and before the CPA")
-        paths.append(io.save_figure(folder / f"{name}_return_offsets_wcs.png", fig, dpi))
-    return paths
+    return io.save_figure(path, fig, dpi)
+
+
+def return_offsets(sim, resolved, off, title, path, dpi):
+    """The chosen resolution's WCS with its return at the CPA and before it (thesis Figs. 37-38)."""
+    t = sim.traj.t
+    fig, ax = plt.subplots(figsize=(11, 4.2))
+    spread = np.linspace(-0.12, 0.12, len(off["offsets"]))
+    for c, o in enumerate(off["offsets"]):
+        ax.step(off["t"], off["wcs"][:, c] + spread[c], where="post", lw=1.5,
+                label=f"return at CPA{o:+.0f} s" if o else "return at CPA")
+    ax.set_yticks(range(5), [f"{s} {n}" for s, n in enumerate(SCORE_NAMES)])
+    ax.set_ylim(-0.4, 4.4)
+    ax.set_xlabel("Time [s]")
+    ax.set_ylabel("Well Clear Score")
+    ax.set_xlim(resolved.ctx.t_alert - 30, min(t[-1], resolved.ctx.t_cpa + 240))
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(f"{title}: {off['name']}, WCS with the return started at and before the CPA")
+    return io.save_figure(path, fig, dpi)
 
 
 def resolution_panel(sim, det, resolved, lims, r, colour: str, chosen: bool, title: str, path: Path, dpi: int) -> Path:

@@ -6,7 +6,6 @@ two paths, Fig. 13 the risk along each path.
 """
 from __future__ import annotations
 
-from pathlib import Path
 
 import matplotlib
 
@@ -120,42 +119,44 @@ def risk_along(scores, title, path, dpi):
     io.save_figure(path, fig, dpi)
 
 
-def run(model, exp, risk, paths, scores, vehicle, ends, title, folder, dpi) -> list[Path]:
-    folder = Path(folder)
+def tasks(model, exp, risk, paths, scores, vehicle, ends, title, dpi) -> list:
+    """(file name, draw(path)) of every ground figure (Figs. 4, 5, 7-13)."""
+    from scipy import ndimage
+
     g = exp.grid
     outside = exp.zone == 0
-    out = []
 
-    def p(name):
-        out.append(folder / name)
-        return out[-1]
-
-    impact_pdf(model, title, p("groundrisk_fig04_impact_pdf.png"), dpi)
-    fatality_curve(model, vehicle, title, p("groundrisk_fig05_fatality_curve.png"), dpi)
     def pos(a):
         vmax = float(a.max())
         return LogNorm(vmin=max(float(np.percentile(a[a > 0], 2)), vmax * 1e-4), vmax=vmax)
 
-    _map(g, exp.residents, f"{title}\nresidents per {g.cell:g} m cell (2020 census, dasymetric)",
-         "people per cell", p("groundrisk_fig07_population.png"), dpi, norm=pos(exp.residents), mask=outside)
-    _map(g, exp.cover, f"{title}\nbuilding-to-land ratio (synthetic unless a GeoTIFF is given)", "cover ratio [-]",
-         p("groundrisk_fig08_building_cover.png"), dpi, cmap="cividis", mask=outside)
-    from scipy import ndimage
-
     wide = ndimage.maximum_filter(exp.cars, size=5)  # roads are one cell wide: drawn 5 cells wide
-    _map(g, wide, f"{title}\npeople in cars per {g.cell:g} m cell (synthetic road layer, drawn 5 cells wide)",
-         "people per cell", p("groundrisk_fig09_traffic.png"), dpi, cmap="plasma", mask=outside | (wide <= 0),
-         backdrop=~outside)
-    _map(g, exp.exposed, f"{title}\npeople exposed to a falling UAV per {g.cell:g} m cell", "people per cell",
-         p("groundrisk_fig10_exposure.png"), dpi, norm=pos(exp.exposed), mask=outside)
-    _map(g, risk, f"{title}\nground risk map P_fat|event", "fatalities per event",
-         p("groundrisk_fig11_risk_map.png"), dpi, norm=pos(risk), cmap="magma", mask=outside)
-    _map(g, risk, f"{title}\nflight paths over the ground risk map", "P_fat|event",
-         p("groundrisk_fig12_paths.png"), dpi, norm=pos(risk), cmap="magma", mask=outside, paths=paths, ends=ends)
-    risk_along(scores, title, p("groundrisk_fig13_risk_along_path.png"), dpi)
-    return out
+    cell = f"{g.cell:g} m cell"
+    return [
+        ("groundrisk_fig04_impact_pdf.png", lambda p: impact_pdf(model, title, p, dpi)),
+        ("groundrisk_fig05_fatality_curve.png", lambda p: fatality_curve(model, vehicle, title, p, dpi)),
+        ("groundrisk_fig07_population.png", lambda p: _map(
+            g, exp.residents, f"{title}\nresidents per {cell} (2020 census, dasymetric)", "people per cell", p, dpi,
+            norm=pos(exp.residents), mask=outside)),
+        ("groundrisk_fig08_building_cover.png", lambda p: _map(
+            g, exp.cover, f"{title}\nbuilding-to-land ratio (synthetic unless a GeoTIFF is given)", "cover ratio [-]",
+            p, dpi, cmap="cividis", mask=outside)),
+        ("groundrisk_fig09_traffic.png", lambda p: _map(
+            g, wide, f"{title}\npeople in cars per {cell} (synthetic road layer, drawn 5 cells wide)",
+            "people per cell", p, dpi, cmap="plasma", mask=outside | (wide <= 0), backdrop=~outside)),
+        ("groundrisk_fig10_exposure.png", lambda p: _map(
+            g, exp.exposed, f"{title}\npeople exposed to a falling UAV per {cell}", "people per cell", p, dpi,
+            norm=pos(exp.exposed), mask=outside)),
+        ("groundrisk_fig11_risk_map.png", lambda p: _map(
+            g, risk, f"{title}\nground risk map P_fat|event", "fatalities per event", p, dpi, norm=pos(risk),
+            cmap="magma", mask=outside)),
+        ("groundrisk_fig12_paths.png", lambda p: _map(
+            g, risk, f"{title}\nflight paths over the ground risk map", "P_fat|event", p, dpi, norm=pos(risk),
+            cmap="magma", mask=outside, paths=paths, ends=ends)),
+        ("groundrisk_fig13_risk_along_path.png", lambda p: risk_along(scores, title, p, dpi)),
+    ]
 
 
 def render(model, exp, risk, paths, scores, vehicle, ends, title: str, dpi: int) -> dict:
     """Every figure of a ground run as PNG bytes by file name (cached as one stage)."""
-    return io.render_pngs(run, model, exp, risk, paths, scores, vehicle, ends, title, dpi=dpi)
+    return io.draw_all(tasks(model, exp, risk, paths, scores, vehicle, ends, title, dpi))
