@@ -80,6 +80,8 @@ cost:
   w_ht: 0.5
   w_rank: 0.1
   w_wcs: 1.0
+  wcs_from: manoeuvre
+  wcs_until: end
 detector:
   alerter_index: 1
   alerters:

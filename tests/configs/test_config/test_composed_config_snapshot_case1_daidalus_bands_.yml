@@ -45,6 +45,8 @@ cost:
   w_ht: 0.5
   w_rank: 0.1
   w_wcs: 1.0
+  wcs_from: manoeuvre
+  wcs_until: end
 detector:
   alerter_index: 1
   alerters:
@@ -225,6 +227,10 @@ solver:
   kinematic: true
   left_hdir_deg: 180.0
   lookahead_s: 180.0
+  manoeuvre:
+    edge_margin_steps: 0.0
+    pilot_delay_s: 0.0
+    start: first_alert
   max_alt_ft: 50000.0
   max_hs_kt: 700.0
   max_vs_fpm: 6000.0
