@@ -113,9 +113,9 @@ def test_cost_sweep_recomputes_only_the_score(tmp_path_factory, monkeypatch):
     log = _log(b)
     for stage in ("simulate", "detect", "bands", "resolve", "recover"):
         assert log[stage] == "hit", (stage, log)
-    assert log["score"] == "computed"
+    assert log["score"] == "computed" and log["score:variants"] == "computed"
     assert [s["stage"] for s in mb["stages"]] == ["simulate", "detect", "bands", "resolve", "recover", "score",
-                                                   "recover:offsets", "plot"]
+                                                   "score:variants", "recover:offsets", "plot"]
     c, _ = run_pipeline(tmp_path_factory, "w3", "solver=daidalus_bands", "cost.w_rank=0.2", keep_cache=True)
     assert set(_log(c).values()) == {"hit"}  # figures included
 
