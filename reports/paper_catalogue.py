@@ -288,7 +288,7 @@ def _ground() -> list[Entry]:
         out.append(Entry("groundrisk", "figure", k, t, note=CONCEPT))
     for k, (t, f) in GROUND_FIGS.items():
         out.append(Entry("groundrisk", "figure", k, t, g, (f,), drawn(GROUND_NOTES.get(k, ""))))
-    return sorted(out, key=lambda e: (e.what, e.number))
+    return sorted(out, key=lambda e: (e.what != "table", e.number))  # tables first, as for the thesis
 
 
 def _ship() -> list[Entry]:
@@ -311,7 +311,7 @@ def _ship() -> list[Entry]:
                         (14, ("ship_overtaking", "overtaking"))):
         out.append(Entry("ship", "figure", k, f"{t} encounter", job, (f"{job}_trajectories.png", f"{job}_distance.png"),
                          drawn("our own coordinates (the paper gives none): conf/scenario/" + job + ".yaml")))
-    return sorted(out, key=lambda e: (e.what, e.number))
+    return sorted(out, key=lambda e: (e.what != "table", e.number))  # tables first, as for the thesis
 
 
 def catalogue() -> list[Entry]:
