@@ -42,9 +42,9 @@ class ResolverParams:
     steps: tuple  # ((kind, step SI), ...) for track rad, gs m/s, vs m/s, alt m
     max_steps: int
     ranges: tuple  # ((kind, (low, high) SI), ...) the stepping stays inside, for gs, vs, alt
-    start_wcs: int = 1  # the resolution is taken at the first step with at least this WCS that has one
-    pilot_delay: float = 0.0  # s, the manoeuvre starts this long after that step
-    edge_margin_steps: float = 0.0  # the first value flown is the band edge + this many steps beyond it
+    start_wcs: int  # the resolution is taken at the first step with at least this WCS that has one
+    pilot_delay: float  # s, the manoeuvre starts this long after that step
+    edge_margin_steps: float  # the first value flown is the band edge + this many steps beyond it
 
 
 @dataclass(frozen=True)
