@@ -171,16 +171,25 @@ class SweepSummary(Callback):
             sys.stderr.write(f"error: {failed} of {len(frame)} sweep jobs failed (see {sweep / 'sweep_summary.csv'})\n")
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m pipeline.aggregate", description=__doc__.split("\n\n")[0])
-    ap.add_argument("sweep", help="a Hydra multirun dir")
-    ap.add_argument("--table", default="results/ship_encounter_metrics.csv")
+def sweep_main(argv, module: str, doc: str, sweep_help: str, action, **options) -> int:
+    """The command line of a tool over a finished sweep: ``python -m MODULE SWEEP_DIR [--option ...]``;
+    ``options`` are ``--name`` defaults; ``action(sweep, args)`` returns the line to print."""
+    ap = argparse.ArgumentParser(prog=f"python -m {module}", description=doc.split("\n\n")[0])
+    ap.add_argument("sweep", help=sweep_help)
+    for name, default in options.items():
+        ap.add_argument(f"--{name}", default=default)
     args = ap.parse_args(argv)
     if not Path(args.sweep).is_dir():
         sys.stderr.write(f"error: {args.sweep}: no such folder\n")
         return 2
-    print(f"summary: {aggregate(Path(args.sweep), args.table)}")
+    print(action(Path(args.sweep), args))
     return 0
+
+
+def main(argv=None) -> int:
+    return sweep_main(argv, "pipeline.aggregate", __doc__, "a Hydra multirun dir",
+                      lambda sweep, a: f"summary: {aggregate(sweep, a.table)}",
+                      table="results/ship_encounter_metrics.csv")
 
 
 if __name__ == "__main__":

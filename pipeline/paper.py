@@ -12,7 +12,6 @@ build leaves the previous index intact.
 """
 from __future__ import annotations
 
-import argparse
 import os
 import shutil
 import sys
@@ -21,7 +20,7 @@ from pathlib import Path
 import pandas as pd
 from hydra.experimental.callback import Callback
 
-from pipeline.aggregate import _error_of, _overrides, _runs
+from pipeline.aggregate import _error_of, _overrides, _runs, sweep_main
 from reports import io, paper_catalogue
 from reports.tables import DOCS
 
@@ -138,15 +137,8 @@ class PaperIndex(Callback):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m pipeline.paper", description=__doc__.split("\n\n")[0])
-    ap.add_argument("sweep", help="the multirun dir of python run.py -m experiment=paper")
-    ap.add_argument("--out", default="outputs/paper")
-    args = ap.parse_args(argv)
-    if not Path(args.sweep).is_dir():
-        sys.stderr.write(f"error: {args.sweep}: no such folder\n")
-        return 2
-    print(f"paper index: {build(Path(args.sweep), Path(args.out))}")
-    return 0
+    return sweep_main(argv, "pipeline.paper", __doc__, "the multirun dir of python run.py -m experiment=paper",
+                      lambda sweep, a: f"paper index: {build(sweep, Path(a.out))}", out="outputs/paper")
 
 
 if __name__ == "__main__":

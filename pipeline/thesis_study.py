@@ -25,7 +25,6 @@ Writes ``<sweep>/thesis_interpretation.csv|md`` (one row per combination, best f
 """
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -33,7 +32,7 @@ import numpy as np
 import pandas as pd
 from hydra.experimental.callback import Callback
 
-from pipeline.aggregate import _runs
+from pipeline.aggregate import _runs, sweep_main
 from reports import io
 from reports.paper_catalogue import TYPE_OF
 
@@ -157,14 +156,9 @@ class InterpretationReport(Callback):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m pipeline.thesis_study", description=__doc__.split("\n\n")[0])
-    ap.add_argument("sweep", help="the multirun dir of python run.py -m experiment=thesis_interpretation")
-    args = ap.parse_args(argv)
-    if not Path(args.sweep).is_dir():
-        sys.stderr.write(f"error: {args.sweep}: no such folder\n")
-        return 2
-    print(report(Path(args.sweep)).head(10).to_markdown(index=False, floatfmt=".3g"))
-    return 0
+    return sweep_main(argv, "pipeline.thesis_study", __doc__,
+                      "the multirun dir of python run.py -m experiment=thesis_interpretation",
+                      lambda sweep, a: report(sweep).head(10).to_markdown(index=False, floatfmt=".3g"))
 
 
 if __name__ == "__main__":
