@@ -13,6 +13,7 @@ defaults:
   - scenario: case1_head_on
   - _self_
   - experiment: null
+  - override hydra/sweeper: validating   # hydra_plugins/daa_workbench/sweeper.py: composes + checks every job once
 
 cache:
   enabled: true

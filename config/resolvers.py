@@ -12,7 +12,7 @@ from omegaconf import MISSING
 from config.checks import expect, non_negative, positive
 from models import units as u
 from models.air.band_hysteresis import HysteresisParams
-from models.air.bands import BandsParams
+from models.air.band_params import BandsParams
 from models.air.resolution import RecoveryParams, ResolverParams
 from models.air.tcas import RALogic, SensitivityLevel, TCASTable
 

@@ -109,6 +109,23 @@ class SweepProgress:
         self.bar.close()
 
 
+def check_job(composed, job) -> None:
+    """Validate one sweep job's config, ``composed()``, against the schema; a bad one stops the
+    process with one line naming the job."""
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    from config.errors import UserError
+    from pipeline import app
+
+    try:
+        app.to_schema(composed())
+    except UserError as exc:
+        app.fail(UserError(f"{exc} (sweep job {' '.join(job)})"))
+    except (HydraException, OmegaConfBaseException) as exc:
+        app.fail(UserError(f"{app.describe(exc)} (sweep job {' '.join(job)})"))
+
+
 class SweepSummary(Callback):
     """Hydra callback.  Without ``table`` (``sweep_check`` in conf/config.yaml): check every job's
     config before the sweep starts (a bad value stops it with one line) and, at the end, write
@@ -128,11 +145,6 @@ class SweepSummary(Callback):
         from hydra import compose
         from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
         from hydra.core.override_parser.overrides_parser import OverridesParser
-        from hydra.errors import HydraException
-        from omegaconf.errors import OmegaConfBaseException
-
-        from config.errors import UserError
-        from pipeline import app
 
         parser = OverridesParser.create()
         task = [str(o) for o in config.hydra.overrides.task]
@@ -141,17 +153,13 @@ class SweepSummary(Callback):
         given = {o.get_key_element() for o in parser.parse_overrides(task)}
         params = config.hydra.sweeper.get("params") or {}
         task += [f"{k}={v}" for k, v in params.items() if k not in given]
-        n_jobs = 0
-        for batch in BasicSweeper.split_arguments(parser.parse_overrides(task), None):
-            for job in batch:
-                n_jobs += 1
-                try:
-                    app.to_schema(compose(config.hydra.job.config_name, overrides=list(job)))
-                except UserError as exc:
-                    app.fail(UserError(f"{exc} (sweep job {' '.join(job)})"))
-                except (HydraException, OmegaConfBaseException) as exc:
-                    app.fail(UserError(f"{app.describe(exc)} (sweep job {' '.join(job)})"))
-        self.progress = SweepProgress(Path(config.hydra.sweep.dir), n_jobs)
+        jobs = [job for batch in BasicSweeper.split_arguments(parser.parse_overrides(task), None) for job in batch]
+        from hydra_plugins.daa_workbench.sweeper import TARGET
+
+        if config.hydra.sweeper.get("_target_") != TARGET:  # the project's sweeper checks while composing
+            for job in jobs:
+                check_job(lambda: compose(config.hydra.job.config_name, overrides=list(job)), job)
+        self.progress = SweepProgress(Path(config.hydra.sweep.dir), len(jobs))
 
     def on_multirun_end(self, config, **kwargs) -> None:
         global FAILED_JOBS

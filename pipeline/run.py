@@ -28,6 +28,16 @@ CHAINS = {"air": "stages.air.chain", "ground": "stages.ground.chain", "sea": "st
           "traffic": "stages.traffic.chain"}
 
 
+def preload() -> None:
+    """Import the chains of every kind and OpenAP's aircraft list: what a fresh job process spends
+    its first seconds on (a launcher's workers call it while the sweep's jobs are being checked)."""
+    from models.air.aircraft import available_types
+
+    for module in CHAINS.values():
+        importlib.import_module(module)
+    available_types()
+
+
 def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 

@@ -14,10 +14,13 @@ from pathlib import Path
 from config import air, experiment, resolvers
 from reports import bands_table, io, results, tables
 from stages.air import bands as abands
-from stages.air import detect, plot, simulate
+from stages.air import detect, simulate
 from stages.air import recover as arecover
 from stages.air import resolve as aresolve
 from stages.air import score as ascore
+from stages.deferred import Deferred
+
+PLOT = Deferred("stages.air.plot", "render")  # matplotlib only when the figures are drawn
 
 log = logging.getLogger("pipeline")
 
@@ -48,7 +51,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     if cfg.plot.enabled:
         title = cfg.scenario.title or cfg.scenario.name
         figs = {k: v for k, v in (outcome or {}).items() if k != "files"}
-        pngs = store.run("plot", plot.render, sim, det, snap, figs, cfg.scenario.name, title, cfg.plot.dpi,
+        pngs = store.run("plot", PLOT, sim, det, snap, figs, cfg.scenario.name, title, cfg.plot.dpi,
                          getattr(det_params, "thesis_cell", None))
         files += io.write_pngs(run_dir / "figures", pngs)
     return files

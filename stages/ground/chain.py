@@ -8,7 +8,10 @@ from pathlib import Path
 from config import experiment, ground
 from config.errors import require_finite
 from reports import ground_results, io, tables
-from stages.ground import detect, plot, resolve, score, simulate
+from stages.deferred import Deferred
+from stages.ground import detect, resolve, score, simulate
+
+PLOT = Deferred("stages.ground.plot", "render")  # matplotlib only when the figures are drawn
 
 log = logging.getLogger("pipeline")
 
@@ -33,7 +36,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     files += tables.groundrisk_tables(cfg.vehicle, scores, run_dir / "tables")
     if cfg.plot.enabled:
         xy = resolve.endpoints(ends, exp.grid)
-        pngs = store.run("plot", plot.render, model, exp, risk, paths, scores, uav, xy, sc.title or sc.name,
+        pngs = store.run("plot", PLOT, model, exp, risk, paths, scores, uav, xy, sc.title or sc.name,
                          cfg.plot.dpi)
         files += io.write_pngs(run_dir / "figures", pngs)
     return files

@@ -6,7 +6,6 @@ two paths, Fig. 13 the risk along each path.
 """
 from __future__ import annotations
 
-
 import matplotlib
 
 matplotlib.use("Agg")

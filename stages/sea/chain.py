@@ -10,7 +10,10 @@ import numpy as np
 
 from config import experiment, sea
 from reports import io, tables
-from stages.sea import plot, score, simulate
+from stages.deferred import Deferred
+from stages.sea import score, simulate
+
+PLOT = Deferred("stages.sea.plot", "render")  # matplotlib only when the figures are drawn
 
 log = logging.getLogger("pipeline")
 
@@ -46,6 +49,6 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         name, title = sc.name, sc.title or sc.name
         if sc.file is not None:
             name, title = f"{sc.name}_case{int(sc.case):02d}", f"{title} {int(sc.case)} ({Path(sc.file).name})"
-        pngs = store.run("plot", plot.render, sim, det, name, title, cfg.plot.dpi)
+        pngs = store.run("plot", PLOT, sim, det, name, title, cfg.plot.dpi)
         files += io.write_pngs(run_dir / "figures", pngs)
     return files

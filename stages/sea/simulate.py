@@ -119,7 +119,9 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
               target_ids=tuple(t["id"] for t in targets), mode=None, solve_ms=None, solve_ok=None,
               start=s[:2].copy(), waypoints=wps, speed=speed, clearance=clearance)
     mode, wp_idx, avoid_wp, avoid_target, avoid_kind = 0, 0, None, -1, None
-    from tqdm import tqdm  # progress over simulated steps, on stderr, silent off a terminal
+    from tqdm import (
+        tqdm,  # progress over simulated steps, on stderr, silent off a terminal
+    )
 
     for k in tqdm(range(steps + 1), desc=f"sea {enc.name}", unit="step", disable=None, mininterval=1.0,
                   leave=False):

@@ -10,7 +10,10 @@ from pathlib import Path
 from config import air, experiment, traffic
 from models import units as u
 from reports import io, tables
-from stages.traffic import flights, metrics, plot, simulate
+from stages.deferred import Deferred
+from stages.traffic import flights, metrics, simulate
+
+PLOT = Deferred("stages.traffic.plot", "render")  # matplotlib only when the figures are drawn
 
 log = logging.getLogger("pipeline")
 
@@ -40,6 +43,6 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     files += tables.write_named(metrics.table(sim, prm, levels, base), run_dir / "tables", f"{sc.name}_metrics",
                                 f"{sc.title or sc.name}: traffic DAA metrics")
     if cfg.plot.enabled:
-        pngs = store.run("plot", plot.render, sim, prm, levels, sc.name, sc.title or sc.name, cfg.plot.dpi)
+        pngs = store.run("plot", PLOT, sim, prm, levels, sc.name, sc.title or sc.name, cfg.plot.dpi)
         files += io.write_pngs(run_dir / "figures", pngs)
     return files

@@ -139,3 +139,24 @@ def test_inputs_are_keyed_by_value_not_by_layout_or_sharing():
     assert store.key("s", plan.FlightPlans, (a, b), {}) == \
         store.key("s", plan.FlightPlans, (copy.deepcopy(a), copy.deepcopy(b)), {})
     assert store.key("s", plan.FlightPlans, (a, b), {}) != store.key("s", plan.FlightPlans, (b, a), {})
+
+
+def test_a_deferred_stage_has_the_function_s_key_and_imports_nothing_until_called(tmp_path):
+    from stages.deferred import Deferred
+
+    store = cache.Cache(True, str(tmp_path))
+    fn = Deferred("json", "dumps")
+    assert store.key("x", fn, ([1, 2],), {}) == store.key("x", json.dumps, ([1, 2],), {})
+    assert fn([1, 2]) == "[1, 2]"
+    # importing a chain leaves matplotlib out (a warm run takes its figures from the cache); its
+    # deferred plot stage keys like the plot function itself
+    code = f"""
+import sys; sys.path.insert(0, {str(ROOT)!r})
+from pipeline import cache
+from stages.air import chain
+assert 'matplotlib' not in sys.modules, 'the air chain imports matplotlib'
+from stages.air import plot
+store = cache.Cache(True, {str(tmp_path)!r})
+assert store.key('plot', chain.PLOT, (1,), {{}}) == store.key('plot', plot.render, (1,), {{}})
+"""
+    subprocess.run([sys.executable, "-c", code], check=True)

@@ -107,15 +107,21 @@ def test_sweep_writes_a_summary_per_setting(tmp_path):
 
 @pytest.mark.parametrize("bad,words", [("solver.step.track_deg=1,-2", ["solver.step.track_deg", "positive"]),
                                        ("cost.w_rank=0.1,heavy", ["cost.w_rank", "heavy"])])
-def test_bad_sweep_values_fail_before_any_job(tmp_path, bad, words):
+@pytest.mark.parametrize("where", [[],  # the project's sweeper checks every job as it composes it
+                                   ["hydra/launcher=joblib"],  # ... while the launcher's workers start
+                                   ["hydra/sweeper=basic"]])  # Hydra's own sweeper: the callback checks
+def test_bad_sweep_values_fail_before_any_job(tmp_path, bad, words, where):
     sweep = tmp_path / "sweep"
-    proc = _cli(tmp_path, "-m", "experiment=thesis_tables", "scenario=case1_head_on", bad, f"hydra.sweep.dir={sweep}")
+    proc = _cli(tmp_path, "-m", "experiment=thesis_tables", "scenario=case1_head_on", bad, f"hydra.sweep.dir={sweep}",
+                *where)
     assert proc.returncode == 2
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1 and lines[0].startswith("error: ")
     for w in words:
         assert w in lines[0]
     assert not any(sweep.glob("*/manifest.json"))
+    if "hydra/sweeper=basic" not in where:
+        assert not sweep.exists()  # checked before the sweep folder is made
 
 
 def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():

@@ -1,0 +1,96 @@
+"""The project's Hydra sweeper (``hydra/sweeper: validating``, conf/config.yaml): the basic sweeper
+whose one composition of every job also validates it against the project's schema.
+
+Hydra's basic sweeper composes every job before launching it (``validate_batch_is_legal``) and
+throws the result away; checking the schema as well meant composing every job a second time
+(3-4 s of a warm ten-job ``experiment=paper``).  Here each job is composed once, by the same
+``config_loader.load_sweep_config`` the basic sweeper uses, and checked on the spot; every job of
+the sweep is checked before the sweep folder is created or the first job runs (a bad value stops
+the sweep with one line naming the job).  With the joblib launcher its workers are started, and
+import the project, while the jobs are checked (another 2-3 s of a warm ``experiment=paper``)."""
+
+from dataclasses import dataclass
+from typing import Any, Dict, List, Optional
+
+from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
+from hydra.core.config_store import ConfigStore
+from hydra.core.override_parser.overrides_parser import OverridesParser
+from omegaconf import open_dict
+
+TARGET = f"{__name__}.ValidatingSweeper"
+
+
+@dataclass
+class ValidatingSweeperConf:
+    _target_: str = TARGET
+    max_batch_size: Optional[int] = None
+    params: Optional[Dict[str, str]] = None
+
+
+ConfigStore.instance().store(group="hydra/sweeper", name="validating", node=ValidatingSweeperConf,
+                             provider="daa_workbench")
+
+
+def _job_part(cfg):
+    """The job's config without its ``hydra`` node (as ``hydra.compose`` returns it; the launcher
+    fills ``hydra.job.num`` and friends later)."""
+    with open_dict(cfg):
+        del cfg["hydra"]
+    return cfg
+
+
+class ValidatingSweeper(BasicSweeper):
+    def sweep(self, arguments: List[str]) -> Any:
+        from pipeline.aggregate import check_job
+
+        warm = self._start_workers()
+        loader = self.hydra_context.config_loader
+        parser = OverridesParser.create(config_loader=loader)
+        overrides = parser.parse_overrides(self._parse_config() + list(arguments))  # as BasicSweeper.sweep
+        try:
+            for batch in self.split_arguments(overrides, None):
+                for job in batch:
+                    check_job(lambda: _job_part(loader.load_sweep_config(master_config=self.config,
+                                                                         sweep_overrides=list(job))), job)
+        except SystemExit:  # a bad job: stop the workers at once rather than wait for their imports
+            if warm is not None:
+                from joblib.externals.loky import reusable_executor
+
+                if reusable_executor._executor is not None:  # the one the thread's Parallel started
+                    reusable_executor._executor.shutdown(wait=False, kill_workers=True)
+            raise
+        if warm is not None:
+            warm.join()
+        return super().sweep(arguments)
+
+    def _start_workers(self):
+        """With the joblib launcher: start its worker processes, each importing the project
+        (:func:`pipeline.run.preload`), in a thread while the jobs are checked here; the launcher's
+        ``Parallel`` with the same settings then reuses those workers (loky's reusable executor)."""
+        launcher = self.launcher
+        if type(launcher).__name__ != "JoblibLauncher":
+            return None
+        import threading
+
+        from hydra_plugins.hydra_joblib_launcher._core import process_joblib_cfg
+        from joblib import Parallel, delayed, effective_n_jobs
+
+        from pipeline.run import preload
+
+        params = dict(launcher.joblib)
+        params["backend"] = "loky"  # as the launcher does
+        process_joblib_cfg(params)
+        n = effective_n_jobs(params.get("n_jobs"))
+
+        def warm():
+            try:
+                Parallel(**params)(delayed(preload)() for _ in range(n))
+            except Exception:  # a head start only: the launcher's own Parallel reports what is wrong
+                pass
+
+        thread = threading.Thread(target=warm, daemon=True)
+        thread.start()
+        return thread
+
+    def validate_batch_is_legal(self, batch) -> None:
+        """Every job was composed and checked by :meth:`sweep` before the first batch."""
