@@ -37,6 +37,14 @@ class ManoeuvreStart(Enum):
     first_corrective = "first_corrective"  # the first step with WCS >= 2 (corrective) that has one
 
 
+class Hold(Enum):
+    """How long the resolution is held before the return starts (the thesis returns at the CPA and
+    5 s / 10 s before it, and does not say how the return time is chosen)."""
+
+    until_return = "until_return"  # the return-time search around the nominal CPA: earlier while conflict-free
+    until_clear = "until_clear"  # never before the CPA: the first conflict-free return at or after it
+
+
 @dataclass
 class ManoeuvreConf:
     """When the bands resolution is flown and how far beyond the band edge (SPEC A6; unpublished in the
@@ -180,6 +188,7 @@ class RecoverConf:
     step_s: float = MISSING  # return-time search step around the CPA
     max_steps: int = MISSING  # bound of the search in each direction
     rejoin_ahead_s: float = MISSING  # rejoin waypoint: the route position this long after the return starts
+    hold: Hold = MISSING  # until_return: search around the CPA (earlier while clear); until_clear: not before it
 
 
 def validate_step(st: StepConf, prefix):
@@ -361,4 +370,5 @@ def resolver_of(solver, bands: BandsParamsConf) -> ResolverParams:
 
 
 def recovery_of(r: RecoverConf) -> RecoveryParams:
-    return RecoveryParams(step=float(r.step_s), max_steps=int(r.max_steps), rejoin_ahead=float(r.rejoin_ahead_s))
+    return RecoveryParams(step=float(r.step_s), max_steps=int(r.max_steps), rejoin_ahead=float(r.rejoin_ahead_s),
+                          early=r.hold == Hold.until_return)

@@ -6,7 +6,8 @@
 The multirun flies the five cases under every combination of the choices that change the flights
 (``cost.conflict_wcs``: what "still in conflict" means for the value steps and the return search;
 ``solver.manoeuvre.start`` / ``pilot_delay_s``: when the manoeuvre starts; ``edge_margin_steps``:
-band edge or beyond it); each job's ``results/cost_variants.csv`` gives its costs under every F_wcs
+band edge or beyond it; ``recover.hold``: the return-time search around the CPA or hold until
+clear, never before the CPA); each job's ``results/cost_variants.csv`` gives its costs under every F_wcs
 window (``cost.wcs_from`` x ``cost.wcs_until``) for the same flights.  Each combination is scored
 against the published costs:
 
@@ -37,7 +38,7 @@ from reports import io
 from reports.paper_catalogue import TYPE_OF
 
 FLIGHT_KEYS = ("cost.conflict_wcs", "solver.manoeuvre.start", "solver.manoeuvre.pilot_delay_s",
-               "solver.manoeuvre.edge_margin_steps")
+               "solver.manoeuvre.edge_margin_steps", "recover.hold")
 CHOICES = (*FLIGHT_KEYS, "wcs_from", "wcs_until")
 TYPES = ("Altitude", "Track", "Vertical Speed", "Ground Speed")
 
@@ -108,15 +109,17 @@ def report(sweep: Path) -> pd.DataFrame:
 
 
 DEFAULT = {"cost.conflict_wcs": 4, "solver.manoeuvre.start": "first_alert", "solver.manoeuvre.pilot_delay_s": 0.0,
-           "solver.manoeuvre.edge_margin_steps": 0.0, "wcs_from": "manoeuvre", "wcs_until": "end"}  # the shipped
+           "solver.manoeuvre.edge_margin_steps": 0.0, "recover.hold": "until_return", "wcs_from": "manoeuvre",
+           "wcs_until": "end"}  # the shipped
 
 
 def _label(r) -> str:
-    """'C4 alert+0s m3 manoe-end': conflict WCS, start + delay, margin steps, F_wcs window."""
+    """'C4 alert+0s m3 ret manoe-end': conflict WCS, start + delay, margin steps, hold, F_wcs window."""
     start = "corr" if r["solver.manoeuvre.start"] == "first_corrective" else "alert"
     shipped = all(str(r[k]) == str(v) or _num(r[k]) == _num(v) for k, v in DEFAULT.items())
     return (f"C{r['cost.conflict_wcs']} {start}+{float(r['solver.manoeuvre.pilot_delay_s']):g}s "
-            f"m{float(r['solver.manoeuvre.edge_margin_steps']):g} {r.wcs_from[:5]}-{r.wcs_until}"
+            f"m{float(r['solver.manoeuvre.edge_margin_steps']):g} {'clr' if 'clear' in r['recover.hold'] else 'ret'} "
+            f"{r.wcs_from[:5]}-{r.wcs_until}"
             f"{' [shipped]' if shipped else ''}")
 
 

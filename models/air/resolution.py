@@ -54,6 +54,7 @@ class RecoveryParams:
     step: float  # s
     max_steps: int
     rejoin_ahead: float  # s, the rejoin waypoint is the route position this long after the return starts
+    early: bool  # the search may move the return before the CPA (False: hold at least until the CPA)
 
 
 @dataclass(frozen=True)

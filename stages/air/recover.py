@@ -3,7 +3,10 @@
 The return first starts at the nominal CPA.  If that flight is conflict-free
 the start moves earlier in ``recover.step_s`` steps while it stays
 conflict-free; if it conflicts it moves later until it is conflict-free (each
-up to ``recovery.max_steps`` steps; never before the manoeuvre starts).  Every
+up to ``recovery.max_steps`` steps; never before the manoeuvre starts).  With
+``recover.hold: until_clear`` (``RecoveryParams.early`` False) the start never moves
+before the CPA: the resolution is held until the first conflict-free return at
+or after it.  Every
 offset the search visits is kept with its conflict flag and highest WCS.
 All offsets a search may visit are flown in one vectorised batch.
 """
@@ -61,6 +64,7 @@ def run(sim, resolved: res.Resolve, plan, perf, det, conflict_wcs: int, recovery
     dt = float(sim.traj.t[1] - sim.traj.t[0])
     st = recovery.step
     n_early = int(max(0, min(recovery.max_steps, np.floor((ctx.t_cpa - ctx.t_alert - dt) / st))))
+    n_early = n_early if recovery.early else 0
     offs = np.concatenate([[0.0], -st * np.arange(1, n_early + 1), st * np.arange(1, recovery.max_steps + 1)])
     early = list(range(1, n_early + 1))
     late = list(range(n_early + 1, len(offs)))

@@ -149,7 +149,8 @@ def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
     assert vs[4] == pytest.approx(0.0, abs=1e-6)  # the pilot responds after 5 s
 
 
-def _resolve(*overrides):
+def _flown(*overrides):
+    """The config, nominal run and resolve stage of Case 1 with ``overrides``."""
     from config import experiment, resolvers
     from stages.air import resolve
     from tests.helpers import air_inputs, air_run, compose_config
@@ -160,6 +161,11 @@ def _resolve(*overrides):
     solver = resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg))
     r = resolve.run(sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs,
                     resolvers.recovery_of(cfg.recover))
+    return cfg, (sim, det, plan, perf, det_params, solver), r
+
+
+def _resolve(*overrides):
+    _, (sim, det, *_), r = _flown(*overrides)
     return r, det.wcs[:, sim.ownship], sim.traj.t
 
 
@@ -189,3 +195,20 @@ def test_the_wcs_window_variants_score_the_same_flights(runs):
     counts = ["n_preventive", "n_corrective", "n_warning", "n_lowc"]
     assert (short[counts].values <= base[counts].values).all()  # a shorter window never counts more steps
     assert (short.cost_rank == base.cost_rank).all() and (short.cost_holding == base.cost_holding).all()
+
+
+def test_holding_until_clear_never_returns_before_the_cpa():
+    from config import resolvers
+    from stages.air import recover
+
+    out = {}
+    for hold in ("until_return", "until_clear"):
+        cfg, (sim, _, plan, perf, det_params, solver), r = _flown(f"recover.hold={hold}")
+        out[hold] = {c.name: c for c in recover.run(sim, r, plan, perf, det_params, cfg.cost.conflict_wcs,
+                                                     resolvers.recovery_of(cfg.recover), solver)}
+    searched, held = out["until_return"], out["until_clear"]
+    assert any(c.return_offset_s < 0 for c in searched.values())  # Case 1: the search returns early
+    for name, c in held.items():
+        assert all(off >= 0 for off, _, _ in c.tried) and c.return_offset_s >= 0
+        if not searched[name].conflict and searched[name].return_offset_s <= 0:
+            assert c.return_offset_s == 0  # the CPA return is conflict-free: held exactly until the CPA

@@ -180,6 +180,7 @@ plot:
   dpi: 120
   enabled: true
 recover:
+  hold: until_return
   max_steps: 24
   rejoin_ahead_s: 60.0
   step_s: 5.0
