@@ -109,7 +109,7 @@ def report(sweep: Path) -> pd.DataFrame:
 
 
 DEFAULT = {"cost.conflict_wcs": 4, "solver.manoeuvre.start": "first_alert", "solver.manoeuvre.pilot_delay_s": 0.0,
-           "solver.manoeuvre.edge_margin_steps": 0.0, "recover.hold": "until_return", "wcs_from": "manoeuvre",
+           "solver.manoeuvre.edge_margin_steps": 3.0, "recover.hold": "until_return", "wcs_from": "manoeuvre",
            "wcs_until": "end"}  # the shipped
 
 

@@ -20,4 +20,7 @@ solver:
   manoeuvre:       # unpublished in the thesis (experiment=thesis_interpretation sweeps them)
     start: first_alert      # first_alert | first_corrective: the alerted step the band resolution is taken from
     pilot_delay_s: 0.0      # the manoeuvre starts this long after that step (nominal flight until then)
-    edge_margin_steps: 0.0  # first value flown: the band edge + this many step increments beyond it
+    edge_margin_steps: 3.0  # first value flown: the band edge + this many step increments beyond it; 3: the
+                            # reading that fits the thesis' Tables 5-13 best (experiment=thesis_interpretation:
+                            # mean |log10(ours/thesis)| 0.50 against 0.75 at the band edge); 0: the band edge
+                            # itself, the DAIDALUS resolution (experiment=thesis_daidalus)

@@ -94,3 +94,18 @@ def test_a_failed_job_marks_its_rows_missing_and_a_failed_build_keeps_the_old_in
         paper.build(sweep, out)
     assert (out / "index.md").read_bytes() == before
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".paper")]
+
+
+def test_the_shipped_thesis_reading_holds_its_findings(paper_run):
+    # the default reading (solver.manoeuvre.edge_margin_steps: 3, the best fit of the interpretation
+    # study): track chosen in all five cases, Case 4's altitude resolution the costliest altitude row
+    out = paper_run / "outputs" / "paper"
+    altitude = {}
+    for n, table in ((1, 5), (2, 7), (3, 9), (4, 11), (5, 13)):
+        costs = pd.read_csv(out / f"thesis_case{n}" / "tables" / f"thesis_table{table:02d}_case{n}_costs.csv")
+        assert costs[costs.chosen].resolution.iloc[0].startswith("track"), n
+        alt = costs[costs.resolution.str.startswith("alt")]
+        altitude[n] = alt.cost.min()
+        if n == 4:
+            assert (alt.n_preventive > 0).all()
+    assert max(altitude, key=altitude.get) == 4, altitude

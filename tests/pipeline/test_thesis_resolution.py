@@ -1,4 +1,6 @@
-"""Thesis resolution search, recovery and cost (Tables 5, 7, 9, 11, 13) on the five cases."""
+"""Thesis resolution search, recovery and cost (Tables 5, 7, 9, 11, 13) on the five cases, under the
+DAIDALUS-faithful reading (every resolution at its band edge: experiment=thesis_daidalus); the shipped
+reading (3 value steps beyond the edge) is checked by tests/pipeline/test_paper.py."""
 import subprocess
 import sys
 
@@ -9,6 +11,7 @@ import pytest
 from tests.conftest import ROOT
 from tests.helpers import run_pipeline
 
+FAITHFUL = "solver.manoeuvre.edge_margin_steps=0"  # as experiment=thesis_daidalus
 CASES = {"case1_head_on": 5, "case2_acute": 7, "case3_obtuse": 9, "case4_climb": 11, "case5_descent": 13}
 COLUMNS = ["resolution", "cost", "cost_thesis", "cost_rank", "cost_holding", "cost_wcs", "n_preventive",
            "n_corrective", "n_warning", "n_lowc", "value", "return_offset_s", "chosen"]
@@ -19,7 +22,7 @@ def runs(tmp_path_factory):
     out = {}
     for name in CASES:
         run_dir, manifest = run_pipeline(tmp_path_factory, name, f"scenario={name}", "solver=daidalus_bands",
-                                         "plot.enabled=false")
+                                         FAITHFUL, "plot.enabled=false")
         out[name] = run_dir
     return out
 
@@ -155,7 +158,7 @@ def _flown(*overrides):
     from stages.air import resolve
     from tests.helpers import air_inputs, air_run, compose_config
 
-    cfg = compose_config("solver=daidalus_bands", *overrides)
+    cfg = compose_config("solver=daidalus_bands", FAITHFUL, *overrides)
     plan, perf, det_params = air_inputs(cfg)
     sim, det = air_run(cfg)
     solver = resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg))

@@ -229,7 +229,7 @@ solver:
   left_hdir_deg: 180.0
   lookahead_s: 180.0
   manoeuvre:
-    edge_margin_steps: 0.0
+    edge_margin_steps: 3.0
     pilot_delay_s: 0.0
     start: first_alert
   max_alt_ft: 50000.0
