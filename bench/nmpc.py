@@ -55,7 +55,8 @@ def main(argv=None):
             cfg = experiment.build(compose("config", overrides=[f"scenario={name}"]))
         enc = simulate.encounter_of(cfg.scenario)
         run = simulate.run(enc, sea.usv_of(cfg.vehicle), sea.nmpc_of(cfg.vehicle, cfg.solver, len(enc.targets)),
-                           sea.avoidance_of(cfg.vehicle, cfg.solver), sea.radar_of(cfg.detector), cfg.seed)
+                           sea.avoidance_of(cfg.vehicle, cfg.solver), sea.radar_of(cfg.detector), cfg.seed,
+                           sea.emergency_of(cfg.vehicle, cfg.solver))
         med, p95, mx = np.median(run.solve_ms), np.percentile(run.solve_ms, 95), run.solve_ms.max()
         cold = np.median(cold_times(run, cfg))
         ok = "ok" if med <= 10 and p95 <= 50 else "MISS"

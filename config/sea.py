@@ -88,6 +88,23 @@ class USVConf:
 
 
 @dataclass
+class EmergencyConf:
+    """The last-resort layer (models.sea.emergency)."""
+
+    enabled: bool = MISSING
+    horizon_s: float = MISSING  # prediction horizon H of the check and of the escapes
+    dt_s: float = MISSING  # prediction step
+    trigger_margin_m: float = MISSING  # the NMPC plan predicted below clearance + this starts the layer
+    release_margin_m: float = MISSING  # ... which keeps control until the plan predicts clearance + this
+    goal_margin_m: float = MISSING  # escapes above clearance + this rank as equally safe
+    gain_m: float = MISSING  # an escape must beat the NMPC plan by this much
+    heading_offsets_deg: List[float] = MISSING  # escape headings from the heading at take-over (+ = starboard)
+    surge_fractions: List[float] = MISSING  # escape surge forces, fractions of vehicle.tau_u_max_n
+    k_p_nm_per_rad: float = MISSING  # heading law of the escapes
+    k_d_nms_per_rad: float = MISSING
+
+
+@dataclass
 class NMPCConf:
     name: str = MISSING
     horizon: int = MISSING
@@ -119,6 +136,7 @@ class NMPCConf:
     starboard_only_avoidance: bool = MISSING  # no port yaw moment while avoiding (COLREGs Rules 8, 14, 15, 17(c))
     ipopt_mu_init: float = MISSING  # initial barrier parameter of the warm-started solves
     ipopt_warm_start_push: float = MISSING  # warm_start_bound_push and warm_start_mult_bound_push
+    emergency: EmergencyConf = MISSING  # the last-resort layer over the NMPC
 
 
 @dataclass
@@ -225,6 +243,27 @@ def validate(cfg) -> None:
     for name in ("q_u", "q_v", "q_r", "q_x", "q_y", "q_psi", "r_tau_u", "r_tau_r", "safety_boundary_m",
                  "target_radius_m", "tangent_margin_m", "clearance_margin_m"):
         _nonneg(f"solver.{name}", getattr(s, name))
+    _validate_emergency(s.emergency)
+
+
+def _validate_emergency(e: EmergencyConf, prefix="solver.emergency"):
+    for name in ("horizon_s", "dt_s", "k_p_nm_per_rad"):
+        _pos(f"{prefix}.{name}", getattr(e, name))
+    for name in ("trigger_margin_m", "release_margin_m", "goal_margin_m", "gain_m", "k_d_nms_per_rad"):
+        _nonneg(f"{prefix}.{name}", getattr(e, name))
+    if e.dt_s > e.horizon_s:
+        raise ConfigError(f"{prefix}.dt_s: got {e.dt_s!r}; expected at most horizon_s ({e.horizon_s})")
+    if e.release_margin_m < e.trigger_margin_m:
+        raise ConfigError(f"{prefix}.release_margin_m: got {e.release_margin_m!r}; expected at least "
+                          f"trigger_margin_m ({e.trigger_margin_m})")
+    if e.goal_margin_m < e.trigger_margin_m:
+        raise ConfigError(f"{prefix}.goal_margin_m: got {e.goal_margin_m!r}; expected at least trigger_margin_m "
+                          f"({e.trigger_margin_m})")
+    if not e.heading_offsets_deg or any(not -180 <= a <= 180 for a in e.heading_offsets_deg):
+        raise ConfigError(f"{prefix}.heading_offsets_deg: got {list(e.heading_offsets_deg)}; expected angles in "
+                          "[-180, 180] deg")
+    if not e.surge_fractions or any(not 0 <= f <= 1 for f in e.surge_fractions):
+        raise ConfigError(f"{prefix}.surge_fractions: got {list(e.surge_fractions)}; expected fractions in [0, 1]")
 
 
 def _validate_tracking(p, prefix):
@@ -275,6 +314,18 @@ def nmpc_of(v: USVConf, s: NMPCConf, n_obstacles: int):
                         clearance=clearance + s.clearance_margin_m, max_iter=s.max_iter, tol=s.tol,
                         slack_weight=s.slack_weight, cost_scale=s.cost_scale, mu_init=s.ipopt_mu_init,
                         warm_start_push=s.ipopt_warm_start_push)
+
+
+def emergency_of(v: USVConf, s: NMPCConf):
+    from models.sea.emergency import EmergencyParams
+
+    e, clearance = s.emergency, avoidance_of(v, s).clearance
+    return EmergencyParams(enabled=bool(e.enabled), horizon_s=e.horizon_s, dt_s=e.dt_s,
+                           trigger_m=clearance + e.trigger_margin_m, release_m=clearance + e.release_margin_m,
+                           goal_m=clearance + e.goal_margin_m,
+                           gain_m=e.gain_m, heading_offsets_deg=tuple(e.heading_offsets_deg),
+                           surge_fractions=tuple(e.surge_fractions), k_p=e.k_p_nm_per_rad, k_d=e.k_d_nms_per_rad,
+                           tau_u_max=v.tau_u_max_n, tau_r_max=v.tau_r_max_nm)
 
 
 def radar_of(d: RadarConf):

@@ -6,7 +6,8 @@ Reads each job's ``results/ship_encounter_metrics.csv`` (one row per own
 ship / target pair), ``results/events.json`` (arrival, failed solves) and
 ``run_log.json`` (NMPC solve times), and writes ``SWEEP_DIR/ship_benchmark.csv``
 and ``.md`` (overall and per encounter type: encounters, collision-free
-rate, COLREGs compliance, minimum separation, path deviation, time lost) and
+rate, COLREGs compliance, minimum separation, path deviation, time lost; the
+share of runs in which the last-resort layer took over) and
 ``ship_benchmark.png`` (minimum-separation histogram, compliance by type).
 An encounter is collision-free when every pair keeps the safety radius.
 NMPC times: the median of the per-run medians and the 95th percentile of
@@ -37,6 +38,7 @@ def collect(sweep: Path):
         runs.append({"job": job.name, "n_targets": n_targets, "collision_free": bool(not m.collision.any()),
                      "min_distance_m": float(m.min_distance_m.min()), "arrived": bool(np.isfinite(ev["arrived_t"])),
                      "failed_solves": int(ev["nmpc_failed_solves"]), "nmpc_median_ms": log.get("median", np.nan),
+                     "last_resort": any(e["kind"] == "emergency" for e in ev["events"]),
                      "nmpc_p95_ms": log.get("p95", np.nan)})
     failed = [p.name for p in sweep.iterdir() if p.is_dir() and (p / "traceback.txt").is_file()]
     return (pd.concat(pairs, ignore_index=True) if pairs else pd.DataFrame()), pd.DataFrame(runs), failed
@@ -55,7 +57,8 @@ def summary(pairs: pd.DataFrame, runs: pd.DataFrame, failed) -> pd.DataFrame:
              "time_lost_min_s": float(pairs.time_lost_s.min()),
              "nmpc_median_ms": float(runs.nmpc_median_ms.median()),
              "nmpc_p95_ms": float(np.percentile(runs.nmpc_p95_ms, 95)),
-             "failed_solves": int(runs.failed_solves.sum()), "failed_runs": len(failed)}]
+             "failed_solves": int(runs.failed_solves.sum()), "failed_runs": len(failed),
+             "last_resort_pct": 100 * runs.last_resort.mean()}]
     for n, g in runs.groupby("n_targets"):
         rows.append({"group": f"{n} target{'s' if n > 1 else ''}", "encounters": len(g),
                      "collision_free_pct": 100 * g.collision_free.mean(), "goal_reached_pct": 100 * g.arrived.mean(),

@@ -36,3 +36,17 @@ tol: 1.0e-6
 ipopt_mu_init: 1.0e-4         # IPOPT options of the warm-started solves (about 5 iterations per step)
 ipopt_warm_start_push: 1.0e-6 # warm_start_bound_push and warm_start_mult_bound_push
 starboard_only_avoidance: true   # while avoiding, the yaw moment is bounded to [0, tau_r_max]: no turn to port
+emergency:                 # last-resort layer (models/sea/emergency.py): escapes when the NMPC plan runs short
+  enabled: true
+  horizon_s: 10.0          # the plan (6 s) continued straight, and every escape, checked this far ahead
+                           # (shorter than the COLREGs trigger's 20 s: a last resort, not the avoidance)
+  dt_s: 0.5
+  trigger_margin_m: 1.0    # plan predicted under clearance (15 m) + 1 m: the layer looks for an escape
+  release_margin_m: 3.0    # ... and keeps control until the plan predicts clearance + 3 m
+  goal_margin_m: 10.0      # escapes keeping clearance + 10 m rank as equally safe (then: least turn, starboard)
+  gain_m: 0.5              # ... and one must beat the plan by 0.5 m to take over
+  heading_offsets_deg: [0, 15, 30, 45, 60, 90, 120, 150, 180, -15, -30, -45, -60, -90, -120, -150]
+  surge_fractions: [0.0, 0.32]   # of vehicle.tau_u_max_n: stop, or ~3 m/s (0.3225); no full ahead: speeding
+                                 # away cost Imazu case 6 its 15 m (14.8 m) and made its time lost negative
+  k_p_nm_per_rad: 6.0e7    # heading law: about 1 rad/s natural frequency, damping 0.8 with the hull's d3
+  k_d_nms_per_rad: 9.0e7

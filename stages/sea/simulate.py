@@ -3,7 +3,10 @@
 Every control step (Ts): the own ship follows its reference - the global
 waypoint, or the tangent waypoint while avoiding - with the NMPC
 (models.nmpc) under moving-obstacle constraints on every tracked target;
-target ships move at constant velocity.  Every radar period the detect stage
+target ships move at constant velocity.  The last-resort layer
+(models.sea.emergency) checks the NMPC's plan over a longer horizon every
+control step and replaces its input by an escape when the plan runs short of
+the clearance.  Every radar period the detect stage
 scans and tracks each target; a risk on a target starts avoidance (resolve:
 COLREGs encounter, starboard tangent waypoint); recover decides the return
 to the global path.  Everything is recorded for score and plot.
@@ -16,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from formats import imazu
-from models.sea import colregs, nmpc, radar, usv
+from models.sea import colregs, emergency, nmpc, radar, usv
 from stages.sea import detect, recover, resolve
 
 
@@ -30,7 +33,8 @@ class Run:
     tracks: np.ndarray  # (T, n, 4) PDAF estimates
     target_ids: tuple
     mode: np.ndarray  # (T,) 0 path, 1 avoid
-    solve_ms: np.ndarray
+    emergency: np.ndarray  # (T,) bool: the last-resort layer's escape was applied
+    solve_ms: np.ndarray  # wall-clock ms of each control step's computation (NMPC + last-resort layer)
     solve_ok: np.ndarray
     start: np.ndarray
     waypoints: np.ndarray  # (W, 2) global path after the start
@@ -95,7 +99,7 @@ def reference(state, target_pt, speed, N, ts):
 
 
 def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: colregs.AvoidanceParams,
-        det: radar.RadarParams, seed: int) -> Run:
+        det: radar.RadarParams, seed: int, emerg: emergency.EmergencyParams) -> Run:
     own, targets = enc.own, enc.targets
     n = len(targets)
     ts, N = settings.ts, settings.horizon
@@ -114,11 +118,12 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
     u_ref = np.array([usv.steady_surge_force(speed, p), 0.0])
 
     steps = int(round(enc.duration_s / ts))
-    rec = {"t": [], "own": [], "tau": [], "tg": [], "tr": [], "mode": [], "ms": [], "ok": []}
+    rec = {"t": [], "own": [], "tau": [], "tg": [], "tr": [], "mode": [], "ms": [], "ok": [], "em": []}
     out = Run(name=enc.name, t=None, own=None, tau=None, targets=None, tracks=None,
-              target_ids=tuple(t["id"] for t in targets), mode=None, solve_ms=None, solve_ok=None,
+              target_ids=tuple(t["id"] for t in targets), mode=None, emergency=None, solve_ms=None, solve_ok=None,
               start=s[:2].copy(), waypoints=wps, speed=speed, clearance=clearance)
     mode, wp_idx, avoid_wp, avoid_target, avoid_kind = 0, 0, None, -1, None
+    anchor = None  # the heading when the last-resort layer took over
     from tqdm import (
         tqdm,  # progress over simulated steps, on stderr, silent off a terminal
     )
@@ -167,15 +172,23 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
         t0 = time.perf_counter()
         starboard = mode == 1 and avoid.starboard_only_avoidance and avoid_kind in STARBOARD_ONLY
         res = ctrl.solve(s, refs, u_ref, obstacles, starboard_only=starboard)
-        rec["ms"].append((time.perf_counter() - t0) * 1e3)
+        dec = emergency.decide(s, anchor, res.plan, ts, res.tau, obstacles, p, emerg)
+        rec["ms"].append((time.perf_counter() - t0) * 1e3)  # the control step: NMPC solve + last-resort check
+        if dec.active and anchor is None:
+            anchor = float(s[2])
+            out.events.append({"t": t, "kind": "emergency", "predicted_m": dec.d_planned, "escape_m": dec.d_chosen,
+                               "psi": anchor})
+        elif not dec.active:
+            anchor = None
+        rec["em"].append(dec.active)
         rec["ok"].append(res.ok)
         rec["t"].append(t)
         rec["own"].append(s.copy())
-        rec["tau"].append(res.tau)
+        rec["tau"].append(dec.tau)
         rec["tg"].append(tgt.copy())
         rec["tr"].append(np.array([tr[0] for tr in tracks]).reshape(n, 4))
         rec["mode"].append(mode)
-        s = usv.rk4(s, res.tau, p, ts)
+        s = usv.rk4(s, dec.tau, p, ts)
         tgt[:, :2] += tgt[:, 2:] * ts
     out.t = np.array(rec["t"])
     out.own = np.array(rec["own"])
@@ -183,6 +196,7 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
     out.targets = np.array(rec["tg"])
     out.tracks = np.array(rec["tr"])
     out.mode = np.array(rec["mode"])
+    out.emergency = np.array(rec["em"], dtype=bool)
     out.solve_ms = np.array(rec["ms"])
     out.solve_ok = np.array(rec["ok"])
     return out

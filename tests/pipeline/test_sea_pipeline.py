@@ -74,6 +74,10 @@ def test_imazu_scenario_config_composes():
     (["scenario=imazu", "scenario.case=42"], ["scenario.case", "42"]),
     (["scenario=imazu", "scenario.file=/nonexistent/imazu.csv"], ["scenario.file", "no such file"]),
     (["scenario=ship_head_on", "scenario.targets=[]"], ["scenario.targets", "at least one target"]),
+    (["scenario=ship_head_on", "solver.emergency.surge_fractions=[0.3,2.0]"], ["solver.emergency.surge_fractions",
+                                                                             "fractions in [0, 1]"]),
+    (["scenario=ship_head_on", "solver.emergency.release_margin_m=0.5"], ["solver.emergency.release_margin_m",
+                                                                         "trigger_margin_m"]),
 ])
 def test_bad_sea_input_gives_one_line(tmp_path, overrides, words):
     proc, out = run_cli(tmp_path, "plot.enabled=false", *overrides)

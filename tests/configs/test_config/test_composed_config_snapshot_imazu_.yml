@@ -61,6 +61,36 @@ solver:
   cost_scale: 1.0e-05
   d_cpa_m: 15.0
   d_th_m: 15.0
+  emergency:
+    dt_s: 0.5
+    enabled: true
+    gain_m: 0.5
+    goal_margin_m: 10.0
+    heading_offsets_deg:
+    - 0.0
+    - 15.0
+    - 30.0
+    - 45.0
+    - 60.0
+    - 90.0
+    - 120.0
+    - 150.0
+    - 180.0
+    - -15.0
+    - -30.0
+    - -45.0
+    - -60.0
+    - -90.0
+    - -120.0
+    - -150.0
+    horizon_s: 10.0
+    k_d_nms_per_rad: 90000000.0
+    k_p_nm_per_rad: 60000000.0
+    release_margin_m: 3.0
+    surge_fractions:
+    - 0.0
+    - 0.32
+    trigger_margin_m: 1.0
   goal_reached_m: 5.0
   horizon: 60
   ipopt_mu_init: 0.0001

@@ -1,0 +1,124 @@
+"""Last-resort collision avoidance of the USV: a sampled escape manoeuvre when the plan runs short.
+
+The NMPC (models.sea.nmpc) looks ``N Ts`` ahead (6 s with the paper's settings) and keeps its
+clearance as a soft constraint, so a slow, non-cooperative target can still close inside the safety
+radius.  This layer checks every control step, over a longer horizon H, what the NMPC's input would
+give and, when that falls short, replaces it by the best of a fan of escape manoeuvres:
+
+* the NMPC's plan (its N states, then straight on at its last velocity) is checked over H against
+  every tracked target at constant velocity: its predicted minimum separation ``d_plan``;
+* while ``d_plan >= trigger_m`` the NMPC keeps control; once the layer has taken over it keeps
+  control until ``d_plan >= release_m`` (hysteresis: no switching back and forth every step).
+  Otherwise candidates are flown with the USV
+  model (RK4, step ``dt_s``) over H: hold the heading ``psi_a + dpsi`` (``psi_a`` the heading when
+  the layer took over, ``dpsi`` from ``heading_offsets_deg``) with the surge force
+  ``f * tau_u_max`` (``f`` from ``surge_fractions``), steered by the heading law
+  ``tau_r = clip(k_p (psi_c - psi) - k_d r, +-tau_r_max)``;
+* the candidate with the largest ``min(d_min, goal_m)`` wins, ties broken by the smallest turn,
+  starboard (``dpsi >= 0``) first (Rule 17(c): no turn to port when it can be helped), then by the
+  surge force nearest the current one; it replaces the NMPC's input only if it beats ``d_plan`` by
+  ``gain_m``.
+
+Receding horizon: the check and the choice are made again every control step.  A port turn or a speed change is
+allowed here (COLREGs Rule 2(b) / 17(b): the action that best aids to avoid collision), so such
+steps are reported as emergency steps.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from models.sea import usv
+
+
+@dataclass(frozen=True)
+class EmergencyParams:
+    enabled: bool
+    horizon_s: float  # H
+    dt_s: float  # prediction step
+    trigger_m: float  # the NMPC's plan predicted below this separation starts the layer
+    release_m: float  # ... and once started, the layer keeps control until the plan predicts this much
+    goal_m: float  # separations above this count as equally safe when candidates are ranked
+    gain_m: float  # an escape must beat the NMPC's input by this much to take over
+    heading_offsets_deg: tuple  # candidate heading changes (clockwise positive = starboard)
+    surge_fractions: tuple  # candidate surge forces, fractions of tau_u_max
+    k_p: float  # heading law gains, N m per rad and N m per rad/s
+    k_d: float
+    tau_u_max: float  # N
+    tau_r_max: float  # N m
+
+
+@dataclass(frozen=True)
+class Decision:
+    active: bool  # an escape replaced the NMPC's input
+    tau: np.ndarray  # the input to apply
+    d_planned: float  # predicted minimum separation with the NMPC's input, m
+    d_chosen: float  # ... with the applied input, m
+
+
+def _wrap(a):
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+def _closest(x, y, t, targets):
+    """Minimum over time and targets of the distance from (x, y)(t) (shape (..., T)) to the targets
+    at constant velocity (targets (n, 4): x, y, vx, vy at t = 0)."""
+    tg = np.asarray(targets, float).reshape(-1, 4)
+    ox = tg[:, 0, None] + tg[:, 2, None] * t  # (n, T)
+    oy = tg[:, 1, None] + tg[:, 3, None] * t
+    d = np.hypot(x[..., None, :] - ox, y[..., None, :] - oy)  # (..., n, T)
+    return d.min(axis=(-2, -1))
+
+
+def planned_separation(plan, ts, targets, e: EmergencyParams) -> float:
+    """Minimum separation (m) over H of the NMPC's plan (states (6, N+1) every ``ts``), continued
+    at the velocity of its last state."""
+    t_plan = ts * np.arange(plan.shape[1])
+    t_more = np.arange(t_plan[-1] + e.dt_s, e.horizon_s + 1e-9, e.dt_s)
+    x_end, y_end, psi, u, v = plan[0, -1], plan[1, -1], plan[2, -1], plan[3, -1], plan[4, -1]
+    vx, vy = u * np.cos(psi) - v * np.sin(psi), u * np.sin(psi) + v * np.cos(psi)
+    dt = t_more - t_plan[-1]
+    x = np.concatenate([plan[0], x_end + vx * dt])
+    y = np.concatenate([plan[1], y_end + vy * dt])
+    return float(_closest(x, y, np.concatenate([t_plan, t_more]), targets))
+
+
+def escapes(state, anchor, p: usv.USVParams, e: EmergencyParams):
+    """The candidate escapes flown over H: x, y (C, T+1), t (T+1,), heading offsets from ``anchor``
+    (rad) and surge fractions (C,)."""
+    dpsi, frac = (a.ravel() for a in np.meshgrid(np.radians(np.asarray(e.heading_offsets_deg, float)),
+                                                 np.asarray(e.surge_fractions, float), indexing="ij"))
+    C = len(dpsi)
+    s = np.tile(np.asarray(state, float)[:, None], (1, C))  # (6, C)
+    psi_c, tau_u = anchor + dpsi, frac * e.tau_u_max
+    steps = int(np.ceil(e.horizon_s / e.dt_s))
+    xs, ys = [s[0]], [s[1]]
+    for _ in range(steps):
+        tau_r = np.clip(e.k_p * _wrap(psi_c - s[2]) - e.k_d * s[5], -e.tau_r_max, e.tau_r_max)
+        s = usv.rk4(s, np.vstack([tau_u, tau_r]), p, e.dt_s)
+        xs.append(s[0])
+        ys.append(s[1])
+    return np.array(xs).T, np.array(ys).T, e.dt_s * np.arange(steps + 1), dpsi, frac
+
+
+def decide(state, anchor, plan, ts, tau_nmpc, targets, p: usv.USVParams, e: EmergencyParams) -> Decision:
+    """Keep the NMPC's input or replace it by the best escape (see the module text); ``anchor`` is the
+    heading the escape headings are offsets from (the heading when the layer took over), None while
+    the NMPC has control."""
+    tau_nmpc = np.asarray(tau_nmpc, float)
+    if not e.enabled or len(targets) == 0:
+        return Decision(False, tau_nmpc, np.inf, np.inf)
+    d0 = planned_separation(plan, ts, targets, e)
+    if d0 >= (e.trigger_m if anchor is None else e.release_m):
+        return Decision(False, tau_nmpc, d0, d0)
+    anchor = float(state[2]) if anchor is None else anchor
+    x, y, t, dpsi, frac = escapes(state, anchor, p, e)
+    d = _closest(x, y, t, targets)
+    score = np.minimum(d, e.goal_m)
+    u_now = tau_nmpc[0] / e.tau_u_max
+    best = int(np.lexsort((np.abs(frac - u_now), dpsi < 0, np.abs(dpsi), -np.round(score, 3)))[0])
+    if d[best] < d0 + e.gain_m:
+        return Decision(False, tau_nmpc, d0, d0)
+    tau_r = np.clip(e.k_p * _wrap(anchor + dpsi[best] - state[2]) - e.k_d * state[5], -e.tau_r_max, e.tau_r_max)
+    return Decision(True, np.array([frac[best] * e.tau_u_max, tau_r]), d0, float(d[best]))
