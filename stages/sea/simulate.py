@@ -124,9 +124,7 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
               start=s[:2].copy(), waypoints=wps, speed=speed, clearance=clearance)
     mode, wp_idx, avoid_wp, avoid_target, avoid_kind = 0, 0, None, -1, None
     anchor = None  # the heading when the last-resort layer took over
-    from tqdm import (
-        tqdm,  # progress over simulated steps, on stderr, silent off a terminal
-    )
+    from tqdm import tqdm  # progress over simulated steps, on stderr, silent off a terminal
 
     for k in tqdm(range(steps + 1), desc=f"sea {enc.name}", unit="step", disable=None, mininterval=1.0,
                   leave=False):
