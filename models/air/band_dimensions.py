@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+import numba as nb
 import numpy as np
 
 from models.air import bands_kernels as bk
@@ -263,25 +264,8 @@ class AltBands(Dimension):
                                    *_kernel_args(chk, la))
 
     def _alt_geometry(self, own, tgt):
-        """Level-out phase times, the whole-second samples of both acceleration phases and
-        their states, and the state at the start of the constant-rate phase, per target."""
         p = self.prm
-        times = maneuvers.level_out_times(own[2], own[5], p.vertical_rate, tgt, p.vertical_accel)
-        ok = times[0] >= 0  # no level-out time: DAIDALUS jumps to the level state
-        t1c, t2c, t3c = (np.where(ok, x, 0.0) for x in times[:3])
-        times = (t1c, t2c, t3c, times[3], times[4], ok)
-        n_a = np.floor(t1c).astype(int) + 1
-        c_lo = np.ceil(t2c).astype(int)
-        n_c = np.maximum(np.floor(t3c + 1.0).astype(int) - c_lo + 1, 0)
-        m = int(max(n_a.max(initial=1), 1) + n_c.max(initial=0))
-        col = np.arange(m)[None, :]
-        in_a = col < n_a[:, None]
-        in_c = (col >= n_a[:, None]) & (col < (n_a + n_c)[:, None])
-        ts = np.where(in_a, col, np.where(in_c, c_lo[:, None] + col - n_a[:, None], 0)).astype(float)
-        used = (in_a | in_c) & ok[:, None]
-        pos, vel = maneuvers.level_out(own, ts, tgt, times[:5])
-        p1, v1 = maneuvers.level_out(own, t1c[:, None], tgt, times[:5])
-        return times, ts, used, pos, vel, p1[:, 0, :], v1[:, 0, :]
+        return _alt_samples(own, tgt, p.vertical_rate, p.vertical_accel)
 
     def none_intervals(self, own, mask):
         st, lo, hi = self.prm.alt_step, self.prm.alt_min, self.prm.alt_max
@@ -289,6 +273,35 @@ class AltBands(Dimension):
         for a, b in true_runs(mask):
             out.extend(self._clip(lo + a * st, lo + b * st, lo, hi))
         return union_of(out)
+
+
+@nb.njit(cache=True, error_model="numpy")
+def _alt_samples(own, tgt, rate, accel):
+    """Level-out phase times, the whole-second samples of both acceleration phases and
+    their states, and the state at the start of the constant-rate phase, per target.
+
+    A target without a level-out time (t1 < 0 or NaN) is not ``ok``: DAIDALUS jumps to
+    the level state; its times are 0.  Target j samples t = 0, 1, ..., floor(t1) (first
+    acceleration) and ceil(t2), ..., floor(t3 + 1) (deceleration)."""
+    t1, t2, t3, a1, a2 = maneuvers.level_out_times(own[2], own[5], rate, tgt, accel)
+    J = tgt.shape[0]
+    ok = t1 >= 0
+    t1c, t2c, t3c = np.where(ok, t1, 0.0), np.where(ok, t2, 0.0), np.where(ok, t3, 0.0)
+    n_a = np.floor(t1c).astype(np.int64) + 1
+    c_lo = np.ceil(t2c).astype(np.int64)
+    n_c = np.maximum(np.floor(t3c + 1.0).astype(np.int64) - c_lo + 1, 0)
+    m = max(max(n_a.max(), 1) + n_c.max(), 1) if J else 1
+    ts = np.zeros((J, m))
+    used = np.zeros((J, m), dtype=np.bool_)
+    for j in range(J):
+        for c in range(m):
+            if c < n_a[j]:
+                ts[j, c], used[j, c] = c, ok[j]
+            elif c < n_a[j] + n_c[j]:
+                ts[j, c], used[j, c] = c_lo[j] + c - n_a[j], ok[j]
+    pos, vel = maneuvers.level_out(own, ts, tgt, t1c, t2c, t3c, a1, a2)
+    p1, v1 = maneuvers.level_out(own, t1c.reshape(J, 1), tgt, t1c, t2c, t3c, a1, a2)
+    return (t1c, t2c, t3c, a1, a2, ok), ts, used, pos, vel, p1[:, 0, :], v1[:, 0, :]
 
 
 def _kernel_args(chk: Check, lookahead: float):

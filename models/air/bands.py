@@ -38,6 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from models.air import band_hysteresis, wellclear
+from models.air import bands_kernels as bk
 from models.air.wellclear import WCVThresholds
 
 REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
@@ -168,9 +169,8 @@ class BandsSolver:
             while red_t - green_t > 0.5:
                 o = np.concatenate([own[:3] + pivot * own[3:], own[3:]])
                 i = np.concatenate([intr[:3] + pivot * intr[3:], intr[3:]])
-                s = tuple(np.array([o[k] - i[k]]) for k in range(3))
-                v = tuple(np.array([o[k + 3] - i[k + 3]]) for k in range(3))
-                red = bool(np.ravel(wellclear.violation(s, v, th))[0])
+                d = o - i
+                red = bk.violation(d[0], d[1], d[2], d[3], d[4], d[5], th.dthr, th.zthr, th.tthr, th.tcoa)
                 if not red and dim.valid(o):
                     green, _ = dim.masks(o, i[None, :3], i[None, 3:],
                                          Check(det, 0.0, np.array([self.prm.lookahead]), los_step=False))
@@ -218,15 +218,9 @@ class BandsSolver:
         if not cand:
             return np.zeros(0, dtype=bool)
         sub = np.array(cand)
-        th = _stack_thresholds([alerters[n].levels[levels[n] - 1] for n in cand])
-        s = own[:3] - intr[sub, :3]
-        v = own[3:] - intr[sub, 3:]
-        la = self.prm.lookahead
-        if dim.name in ("hdir", "hs"):
-            t_in, t_out = wellclear.vertical_interval(0.0, la, s[:, 2], v[:, 2], th)
-        else:
-            t_in, t_out = wellclear.horizontal_interval(la, s[:, 0], s[:, 1], v[:, 0], v[:, 1], th)
-        return (t_in > t_out) | wellclear.almost_equals(t_in, t_out)
+        det = WCV(_stack_thresholds([alerters[n].levels[levels[n] - 1] for n in cand]))
+        return bk.axis_never_close(own[:3] - intr[sub, :3], own[3:] - intr[sub, 3:], det.params, self.prm.lookahead,
+                                   dim.name in ("hdir", "hs"))
 
     def _none_mask(self, dim, own, intr, acs: _Aircraft, det=None, rec=None, B=0.0):
         """DAIDALUS compute_none_bands: intersection of every contributing intruder's green candidates."""
@@ -361,10 +355,8 @@ class BandsSolver:
 
 def _conflict(own, intr, th, lookahead):
     """(time_in, conflict) of one pair over [0, lookahead]."""
-    s = tuple(np.array([own[k] - intr[k]]) for k in range(3))
-    v = tuple(np.array([own[k + 3] - intr[k + 3]]) for k in range(3))
-    t_in, _, conf = wellclear.loss_interval(s, v, th, lookahead)
-    return float(np.ravel(t_in)[0]), bool(np.ravel(conf)[0])
+    d = own - intr
+    return bk.loss_start(d[0], d[1], d[2], d[3], d[4], d[5], th.dthr, th.zthr, th.tthr, th.tcoa, lookahead)
 
 
 def _select(th: WCVThresholds, sel) -> WCVThresholds:

@@ -156,6 +156,79 @@ def cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T):
     return _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T)
 
 
+@nb.njit(cache=True)
+def violation(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa):
+    """Inside the DWC volume now (WCV_TAUMOD and WCV_TCOA), one pair."""
+    return _h_violation(sx, sy, vx, vy, dthr, tthr) and _v_violation(sz, vz, zthr, tcoa)
+
+
+@nb.njit(cache=True)
+def loss_start(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, T):
+    """(time_in, conflict) of the loss of the DWC volume within [0, T], one pair."""
+    t_in, t_out = _wcv_interval(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, 0.0, T)
+    return t_in, t_in < t_out and not almost_equals(t_in, t_out)
+
+
+@nb.njit(cache=True)
+def _nan_min(a, b):
+    """numpy's minimum: NaN when either is NaN."""
+    return math.nan if (math.isnan(a) or math.isnan(b)) else min(a, b)
+
+
+@nb.njit(cache=True)
+def _v_interval(B, T, sz, vz, zthr, tcoa):
+    """Vertical (WCV_TCOA) loss interval within [B, T]; empty is (T, B)
+    (models.wellclear.vertical_interval)."""
+    if almost_equals(vz, 0.0):
+        return (B, T) if abs(sz) <= zthr else (T, B)
+    act_h = max(zthr, abs(vz) * tcoa)
+    sign = 1.0 if vz >= 0.0 else -1.0
+    t_entry = (-sign * act_h - sz) / vz
+    t_exit = (sign * zthr - sz) / vz
+    if T < t_entry or t_exit < B:
+        return T, B
+    return max(B, t_entry), min(T, t_exit)
+
+
+@nb.njit(cache=True)
+def _h_interval(T, sx, sy, vx, vy, dthr, tthr):
+    """Horizontal (WCV_TAUMOD) loss interval within [0, T]; empty is (T, 0)
+    (models.wellclear.horizontal_interval)."""
+    sqs = sx * sx + sy * sy
+    sdotv = sx * vx + sy * vy
+    sq_d = dthr * dthr
+    a = vx * vx + vy * vy
+    cross = sx * vy - sy * vx
+    delta = sq_d * a - cross * cross
+    t_exit = ((-sdotv + math.sqrt(delta)) / a if a != 0.0 else math.nan) if delta >= 0.0 else math.nan
+    if sqs <= sq_d:
+        return (0.0, T) if almost_equals(a, 0.0) else (0.0, _nan_min(T, t_exit))
+    b = 2.0 * sdotv + tthr * a
+    c = sqs + tthr * sdotv - sq_d
+    discr = b * b - 4.0 * a * c
+    if sdotv < 0.0 and discr >= 0.0 and delta >= 0.0:
+        t_entry = (-b - math.sqrt(max(discr, 0.0))) / (2.0 * a) if a != 0.0 else math.inf
+        if t_entry <= T:
+            return max(0.0, t_entry), _nan_min(T, t_exit)
+    return T, 0.0
+
+
+@nb.njit(cache=True)
+def axis_never_close(s, v, params, lookahead, vertical):
+    """Per intruder: the vertical (``vertical``) or the horizontal relative motion never enters
+    its volume over [0, lookahead] (empty or point interval); params rows (dthr, zthr, tthr, tcoa)."""
+    n = s.shape[0]
+    out = np.empty(n, dtype=np.bool_)
+    for i in range(n):
+        q = params[min(i, params.shape[0] - 1)]
+        if vertical:
+            t_in, t_out = _v_interval(0.0, lookahead, s[i, 2], v[i, 2], q[1], q[3])
+        else:
+            t_in, t_out = _h_interval(lookahead, s[i, 0], s[i, 1], v[i, 0], v[i, 1], q[0], q[2])
+        out[i] = t_in > t_out or almost_equals(t_in, t_out)
+    return out
+
+
 # --------------------------------------------------------------------------
 # whole green-mask loops (one call per side / dimension): detectors by kind,
 # 0 = DWC volume with per-intruder rows (dthr, zthr, tthr, tcoa), 1 = cylinder (D, H)
