@@ -202,8 +202,7 @@ def main(argv=None):
             cases = [encounter(rng, n) for _ in range(args.cases)]
             med, p95, rec = timed(solver, cases, al)
             sub = cases[: args.baseline_cases]
-            ours = regular_masks(solver, sub, al, lambda dim, *a: dim.masks.__self__._kinematic_side(*a)
-                                 if not dim.instantaneous() else dim._instant_side(*a))
+            ours = regular_masks(solver, sub, al, lambda dim, *a: dim._side(*a, False))
             base = regular_masks(solver, sub, al, numpy_side)
             rows.append((mode, n, med * 1e3, p95 * 1e3, rec, args.cases,
                          f"{ours * 1e3:.2f} / {base * 1e3:.2f} ms ({base / ours:.0f}x)"))

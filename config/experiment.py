@@ -198,6 +198,35 @@ def build(cfg) -> Config:
     return validate(base)
 
 
+GROUP_CHECKS = {"detector": lambda c, name: validate_detector(c, prefix=name),
+                "bands": lambda c, name: _resolvers().validate_bands(c, prefix=name),
+                "tcas": lambda c, name: _resolvers().validate_tcas(c, prefix=name)}
+
+
+def _resolvers():
+    from config import resolvers
+
+    return resolvers
+
+
+def build_group(cfg, name: str):
+    """One air group (``detector``, ``bands``, ``tcas``) of a composed DictConfig, merged into its
+    schema and range-checked as :func:`build` checks it, without the whole-config checks (the
+    scenario's envelope needs OpenAP's performance model): for tools that use that group alone,
+    such as ``pipeline.replay``.  Equal to ``build(cfg).<name>`` (tests/configs/test_config.py)."""
+    from omegaconf import OmegaConf
+
+    value = OmegaConf.to_container(cfg[name], resolve=True, enum_to_str=True) if cfg.get(name) is not None \
+        else None
+    if value is None:
+        raise ConfigError(f"{name}: missing; the composed config has no {name} group")
+    group = _merge(kinds()["air"][name], value, name, "air")
+    types_match(group, name)
+    finite_everywhere(group, name)
+    GROUP_CHECKS[name](group, name)
+    return group
+
+
 def _label(value):
     return value.get("name", "a group") if isinstance(value, dict) else value
 

@@ -51,14 +51,21 @@ DEFAULT = "project"  # the project's composed group (conf/), as a run gets it
 
 
 @lru_cache(maxsize=None)
-def _project_config():
-    from pipeline.compose import project_config
+def _composed():
+    from pipeline.compose import compose_raw
 
-    return project_config()
+    return compose_raw()
 
 
+@lru_cache(maxsize=None)
 def _project(group: str):
-    return getattr(_project_config(), group)
+    """The project's composed ``group`` (conf/config.yaml's defaults), schema- and range-checked."""
+    from config import experiment
+
+    try:
+        return experiment.build_group(_composed(), group)
+    except OmegaConfBaseException as exc:
+        raise UserError(f"{group}: {one_line(getattr(exc, 'msg', str(exc)))}") from None
 
 
 def load_detector(path=DEFAULT) -> air.DetectorConf:

@@ -16,17 +16,25 @@ limit).
 """
 from __future__ import annotations
 
+import importlib.util
 from dataclasses import dataclass
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 
 
 @lru_cache(maxsize=None)
 def available_types() -> tuple[str, ...]:
-    from openap import prop
-
-    return tuple(sorted(prop.available_aircraft(use_synonym=False)))
+    """The aircraft types OpenAP has a performance file for (``openap/data/aircraft/*.yml``, the
+    list ``openap.prop.available_aircraft()`` gives), read without importing the ``openap``
+    package: its import (scipy.signal, its filters) costs seconds that checking a config must not
+    pay (``tests/models/test_aircraft.py`` keeps the two lists equal)."""
+    spec = importlib.util.find_spec("openap")
+    if spec is None or not spec.submodule_search_locations:
+        raise ImportError("openap is not installed (pip install -e .)")
+    folder = Path(spec.submodule_search_locations[0]) / "data" / "aircraft"
+    return tuple(sorted(p.stem for p in folder.glob("*.yml")))
 
 
 @dataclass(frozen=True)

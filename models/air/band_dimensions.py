@@ -81,20 +81,26 @@ class Dimension:
         red_exists is DAIDALUS ``any_red``: some candidate of either side predicts a loss.
         """
         maxl, maxr = self.max_steps(own)
-        sides = []
-        red = np.zeros(len(si), dtype=bool)
-        for d, mx in ((-1, maxl), (1, maxr)):
-            g, r = (self._instant_side if self.instantaneous() else self._kinematic_side)(own, si, vi, chk, d, mx)
-            sides.append(g)
-            red |= r
-        left, right = sides
-        return np.concatenate([left[:, :0:-1], right], axis=1), red
+        (left, red_l), (right, red_r) = (self._side(own, si, vi, chk, d, mx, False)
+                                         for d, mx in ((-1, maxl), (1, maxr)))
+        return np.concatenate([left[:, :0:-1], right], axis=1), red_l | red_r
 
-    def _instant_side(self, own, si, vi, chk: Check, d, mx):
-        k = np.arange(mx + 1)
-        vel = self.instant_velocity(own, d * k * self.step())
-        pos = np.ascontiguousarray(np.broadcast_to(np.asarray(own[:3], dtype=float), vel.shape))
-        return bk.instant_side(pos, np.ascontiguousarray(vel), si, vi, *_kernel_args(chk, self.prm.lookahead))
+    def green_all(self, own, si, vi, chk: Check):
+        """Candidates green for every intruder, ``masks(...)[0].all(axis=0)``: the compiled loops
+        stop testing a candidate at its first red intruder."""
+        maxl, maxr = self.max_steps(own)
+        left, right = (self._side(own, si, vi, chk, d, mx, True) for d, mx in ((-1, maxl), (1, maxr)))
+        return np.concatenate([left[:0:-1], right])
+
+    def _side(self, own, si, vi, chk: Check, d, mx, combined):
+        args = (si, vi, *_kernel_args(chk, self.prm.lookahead))
+        if self.instantaneous():
+            k = np.arange(mx + 1)
+            vel = np.ascontiguousarray(self.instant_velocity(own, d * k * self.step()))
+            pos = np.ascontiguousarray(np.broadcast_to(np.asarray(own[:3], dtype=float), vel.shape))
+            return (bk.instant_side_all if combined else bk.instant_side)(pos, vel, *args)
+        ts, k, t, sat, vel = self._memo(own, ("side", d, mx), lambda: self._side_geometry(own, d, mx))
+        return (bk.kinematic_side_all if combined else bk.kinematic_side)(sat, vel, t, ts, *args)
 
     def _memo(self, own, key, make):
         """Ownship-only geometry, computed once per ownship state (cleared by BandsSolver.compute)."""
@@ -113,10 +119,6 @@ class Dimension:
         t = k * ts
         pos, vel = self.trajectory(own, t, d)
         return ts, k, t, pos - t[:, None] * vel, vel
-
-    def _kinematic_side(self, own, si, vi, chk: Check, d, mx):
-        ts, k, t, sat, vel = self._memo(own, ("side", d, mx), lambda: self._side_geometry(own, d, mx))
-        return bk.kinematic_side(sat, vel, t, ts, si, vi, *_kernel_args(chk, self.prm.lookahead))
 
     # values -------------------------------------------------------------------
     def none_intervals(self, own, mask):
@@ -251,17 +253,24 @@ class AltBands(Dimension):
         return self.prm.alt_min + np.arange(self.n_targets() + 1) * self.prm.alt_step
 
     def masks(self, own, si, vi, chk: Check):
+        return self._targets(own, si, vi, chk, False)
+
+    def green_all(self, own, si, vi, chk: Check):
+        return self._targets(own, si, vi, chk, True)
+
+    def _targets(self, own, si, vi, chk: Check, combined):
         tgt = self.targets()
         own = np.asarray(own, dtype=float)
         la = self.prm.lookahead
         level_pos = np.stack([np.full_like(tgt, own[0]), np.full_like(tgt, own[1]), tgt], axis=-1)
         level_vel = np.stack([np.full_like(tgt, own[3]), np.full_like(tgt, own[4]), np.zeros_like(tgt)], axis=-1)
         if self.instantaneous():
-            return bk.instant_side(level_pos, level_vel, si, vi, *_kernel_args(chk, la))
+            return (bk.instant_side_all if combined else bk.instant_side)(level_pos, level_vel, si, vi,
+                                                                          *_kernel_args(chk, la))
         times, ts, used, pos, vel, p1, v1 = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
         t1c, t2c, t3c, _, _, ok = times
-        return bk.altitude_targets(ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, level_pos, level_vel, si, vi,
-                                   *_kernel_args(chk, la))
+        return (bk.altitude_targets_all if combined else bk.altitude_targets)(
+            ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, level_pos, level_vel, si, vi, *_kernel_args(chk, la))
 
     def _alt_geometry(self, own, tgt):
         p = self.prm

@@ -20,6 +20,22 @@ class WCV:
         cols = (th.dthr, th.zthr, th.tthr, th.tcoa)
         self.params = np.column_stack(np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, float)) for x in cols)))
 
+    @classmethod
+    def rows(cls, params: np.ndarray) -> "WCV":
+        """The volume of parameter rows (N, 4): dthr, zthr, tthr, tcoa per intruder."""
+        obj = cls.__new__(cls)
+        obj.th, obj.params = None, params
+        return obj
+
+    @classmethod
+    def of(cls, ths) -> "WCV":
+        """One row per WCVThresholds of ``ths`` (scalar thresholds, one per intruder)."""
+        return cls.rows(np.array([(t.dthr, t.zthr, t.tthr, t.tcoa) for t in ths], dtype=float).reshape(-1, 4))
+
+    def take(self, sel) -> "WCV":
+        """The rows of the intruders selected by ``sel`` (index or mask)."""
+        return WCV.rows(self.params[sel])
+
 
 class Cylinder:
     """Cylinder of radius D and half-height H (DAIDALUS CDCylinder / CD3D) for the compiled loops."""

@@ -39,7 +39,6 @@ import numpy as np
 
 from models.air import band_hysteresis, wellclear
 from models.air import bands_kernels as bk
-from models.air.wellclear import WCVThresholds
 
 REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
 CONFLICT_REGIONS = ("NEAR", "MID", "FAR")  # DAIDALUS conflict-region index 0, 1, 2
@@ -86,14 +85,8 @@ class _Aircraft:
 
     idx: np.ndarray
     T: np.ndarray
-    th: WCVThresholds  # stacked per-intruder thresholds of the region's level
+    det: WCV  # the region's level volume, one parameter row per intruder (None without intruders)
     known: dict = None  # intruder -> green candidates already computed (peripheral test)
-
-
-def _stack_thresholds(ths):
-    f = lambda name: np.array([getattr(t, name) for t in ths], dtype=float)  # noqa: E731
-    return WCVThresholds(dthr=f("dthr"), zthr=f("zthr"), tthr=f("tthr"), tcoa=f("tcoa"),
-                         alerting_time=0.0, early_alerting_time=0.0)
 
 
 def _level_for_region(alerter: wellclear.Alerter, region: str) -> int:
@@ -161,7 +154,7 @@ class BandsSolver:
             return {d: math.inf for d in dims}
         if t_in == 0.0:
             return {d: -math.inf for d in dims}
-        det = WCV(_stack_thresholds([th]))
+        det = WCV.of([th])
         out = {}
         for name in dims:
             dim = self.dims[name]
@@ -193,7 +186,7 @@ class BandsSolver:
             th_c = [alerters[n].levels[regions[r][n] - 1] for n in cand]
             at = np.array([min(self.prm.lookahead, t.alerting_time) for t in th_c])
             sub = np.array(cand)
-            green, red = dim.masks(own, intr[sub, :3], intr[sub, 3:], Check(WCV(_stack_thresholds(th_c)), 0.0, at))
+            green, red = dim.masks(own, intr[sub, :3], intr[sub, 3:], Check(WCV.of(th_c), 0.0, at))
             known = {}
             for j, n in enumerate(cand):
                 if red[j]:
@@ -205,7 +198,7 @@ class BandsSolver:
             known = {}
         order = np.argsort(idx, kind="stable")
         return _Aircraft(idx=np.array(idx, dtype=int)[order], T=np.array(T, dtype=float)[order],
-                         th=_stack_thresholds([ths[i] for i in order]) if ths else None, known=known)
+                         det=WCV.of([ths[i] for i in order]) if ths else None, known=known)
 
     def _never_close(self, dim, own, intr, alerters, levels, cand):
         """Intruders that no manoeuvre of this dimension can bring into a loss within the lookahead.
@@ -218,7 +211,7 @@ class BandsSolver:
         if not cand:
             return np.zeros(0, dtype=bool)
         sub = np.array(cand)
-        det = WCV(_stack_thresholds([alerters[n].levels[levels[n] - 1] for n in cand]))
+        det = WCV.of([alerters[n].levels[levels[n] - 1] for n in cand])
         return bk.axis_never_close(own[:3] - intr[sub, :3], own[3:] - intr[sub, 3:], det.params, self.prm.lookahead,
                                    dim.name in ("hdir", "hs"))
 
@@ -229,7 +222,6 @@ class BandsSolver:
         if len(acs.idx) == 0:
             return mask
         si, vi = intr[acs.idx, :3], intr[acs.idx, 3:]
-        level_det = det if det is not None else WCV(acs.th)
         late = B > acs.T
         todo = ~late
         if det is None and rec is None and B == 0.0 and acs.known:
@@ -240,12 +232,10 @@ class BandsSolver:
             todo &= ~reuse
         if todo.any():
             sel = todo
-            d = level_det if det is not None else WCV(_select(acs.th, sel))
-            g, _ = dim.masks(own, si[sel], vi[sel], Check(d, B, acs.T[sel], rec))
-            mask &= g.all(axis=0)
+            d = det if det is not None else acs.det.take(sel)
+            mask &= dim.green_all(own, si[sel], vi[sel], Check(d, B, acs.T[sel], rec))
         if late.any() and rec is not None:
-            g, _ = dim.masks(own, si[late], vi[late], Check(rec, 0.0, acs.T[late]))
-            mask &= g.all(axis=0)
+            mask &= dim.green_all(own, si[late], vi[late], Check(rec, 0.0, acs.T[late]))
         return mask
 
     def _recovery(self, dim, own, intr, acs: _Aircraft):
@@ -357,11 +347,6 @@ def _conflict(own, intr, th, lookahead):
     """(time_in, conflict) of one pair over [0, lookahead]."""
     d = own - intr
     return bk.loss_start(d[0], d[1], d[2], d[3], d[4], d[5], th.dthr, th.zthr, th.tthr, th.tcoa, lookahead)
-
-
-def _select(th: WCVThresholds, sel) -> WCVThresholds:
-    return WCVThresholds(dthr=th.dthr[sel], zthr=th.zthr[sel], tthr=th.tthr[sel], tcoa=th.tcoa[sel],
-                         alerting_time=0.0, early_alerting_time=0.0)
 
 
 def _region_of(intervals, val, mod) -> str:

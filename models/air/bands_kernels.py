@@ -110,7 +110,7 @@ def _wcv_interval(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
     return T, B
 
 
-@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
+@nb.vectorize(cache=True)
 def wcv_violation(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa):
     return _h_violation(sx, sy, vx, vy, dthr, tthr) and _v_violation(sz, vz, zthr, tcoa)
 
@@ -121,7 +121,7 @@ def _wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
     return t_in < t_out and not almost_equals(t_in, t_out)
 
 
-@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
+@nb.vectorize(cache=True)
 def wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
     return _wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T)
 
@@ -151,7 +151,7 @@ def _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T):
     return max(h_in, v_in, B) < min(h_out, v_out, T)
 
 
-@nb.vectorize(["boolean(f8, f8, f8, f8, f8, f8, f8, f8, f8, f8)"], cache=True)
+@nb.vectorize(cache=True)
 def cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T):
     return _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T)
 
@@ -281,6 +281,32 @@ def _red_from(kind, p, rkind, rp, has_rec, n, sx, sy, sz, vx, vy, vz, B, T, tsk,
 
 
 @nb.njit(cache=True)
+def _kin_first_los(n, sat, vel, t, ts, si, vi, kind, p, B, rkind, rp, has_rec, lookahead, step):
+    """First sample of a kinematic side with a loss on the manoeuvre path (K: none)."""
+    K = t.shape[0]
+    for k in range(K):
+        tk = t[k]
+        if tk >= lookahead:
+            break
+        sx, sy, sz = sat[k, 0] - si[n, 0], sat[k, 1] - si[n, 1], sat[k, 2] - si[n, 2]
+        vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
+        if tk >= B and _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, tk, tk + ts, step):
+            return k
+        if has_rec and tk <= B and _loss_on_step(rkind, rp, n, sx, sy, sz, vx, vy, vz, tk, min(tk + ts, B), step):
+            return k
+    return K
+
+
+@nb.njit(cache=True)
+def _kin_red(n, k, sat, vel, t, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
+    """Candidate k of a kinematic side is red for intruder n from its manoeuvre point on."""
+    tk = t[k]
+    sx, sy, sz = sat[k, 0] - si[n, 0], sat[k, 1] - si[n, 1], sat[k, 2] - si[n, 2]
+    vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
+    return _red_from(kind, p, rkind, rp, has_rec, n, sx, sy, sz, vx, vy, vz, B, T[n] + tk, tk, lookahead)
+
+
+@nb.njit(cache=True)
 def kinematic_side(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step):
     """Green candidates (N, K) of one manoeuvre side and whether any candidate is red (N,).
 
@@ -292,27 +318,39 @@ def kinematic_side(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, l
     green = np.zeros((N, K), dtype=np.bool_)
     red_any = np.zeros(N, dtype=np.bool_)
     for n in range(N):
-        first_los = K
+        first_los = _kin_first_los(n, sat, vel, t, ts, si, vi, kind, p, B, rkind, rp, has_rec, lookahead, step)
         for k in range(K):
-            tk = t[k]
-            if tk >= lookahead:
-                break
-            sx, sy, sz = sat[k, 0] - si[n, 0], sat[k, 1] - si[n, 1], sat[k, 2] - si[n, 2]
-            vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
-            los = tk >= B and _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, tk, tk + ts, step)
-            if not los and has_rec and tk <= B:
-                los = _loss_on_step(rkind, rp, n, sx, sy, sz, vx, vy, vz, tk, min(tk + ts, B), step)
-            if los:
-                first_los = k
-                break
-        for k in range(K):
-            tk = t[k]
-            sx, sy, sz = sat[k, 0] - si[n, 0], sat[k, 1] - si[n, 1], sat[k, 2] - si[n, 2]
-            vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
-            red = _red_from(kind, p, rkind, rp, has_rec, n, sx, sy, sz, vx, vy, vz, B, T[n] + tk, tk, lookahead)
+            red = _kin_red(n, k, sat, vel, t, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead)
             red_any[n] |= red
             green[n, k] = k < first_los and not red
     return green, red_any
+
+
+@nb.njit(cache=True)
+def kinematic_side_all(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step):
+    """Candidates (K,) green for every intruder: ``kinematic_side(...)[0].all(axis=0)``, each
+    candidate tested only until the first intruder that makes it red."""
+    K, N = t.shape[0], si.shape[0]
+    first = K
+    for n in range(N):
+        first = min(first, _kin_first_los(n, sat, vel, t, ts, si, vi, kind, p, B, rkind, rp, has_rec, lookahead,
+                                          step))
+    green = np.zeros(K, dtype=np.bool_)
+    for k in range(first):
+        ok = True
+        for n in range(N):
+            if _kin_red(n, k, sat, vel, t, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
+                ok = False
+                break
+        green[k] = ok
+    return green
+
+
+@nb.njit(cache=True)
+def _inst_red(n, k, pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
+    return _red_from(kind, p, rkind, rp, has_rec, n, pos[k, 0] - si[n, 0], pos[k, 1] - si[n, 1],
+                     pos[k, 2] - si[n, 2], vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1],
+                     vel[k, 2] - vi[n, 2], B, T[n], 0.0, lookahead)
 
 
 @nb.njit(cache=True)
@@ -323,61 +361,90 @@ def instant_side(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead,
     red_any = np.zeros(N, dtype=np.bool_)
     for n in range(N):
         for k in range(K):
-            red = _red_from(kind, p, rkind, rp, has_rec, n, pos[k, 0] - si[n, 0], pos[k, 1] - si[n, 1],
-                            pos[k, 2] - si[n, 2], vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1],
-                            vel[k, 2] - vi[n, 2], B, T[n], 0.0, lookahead)
+            red = _inst_red(n, k, pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead)
             red_any[n] |= red
             green[n, k] = not red
     return green, red_any
 
 
 @nb.njit(cache=True)
+def instant_side_all(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step):
+    """``instant_side(...)[0].all(axis=0)``, each candidate tested until its first red intruder."""
+    K, N = vel.shape[0], si.shape[0]
+    green = np.ones(K, dtype=np.bool_)
+    for k in range(K):
+        for n in range(N):
+            if _inst_red(n, k, pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
+                green[k] = False
+                break
+    return green
+
+
+@nb.njit(cache=True)
+def _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
+             rkind, rp, has_rec, lookahead, step):
+    """Level-out target j is red for intruder n: a loss at the whole-second samples of both
+    acceleration phases (each on [t_i, t_i + 1]), on the constant-rate phase from t1 to
+    min(T + t1, t2), or level at the target from t3 + 1 s (horizon T + that time)."""
+    M = ts.shape[1]
+    if ok[j]:
+        for m in range(M):
+            if not used[j, m]:
+                continue
+            tt = ts[j, m]
+            if tt >= lookahead:
+                continue
+            vx, vy, vz = vel[j, m, 0] - vi[n, 0], vel[j, m, 1] - vi[n, 1], vel[j, m, 2] - vi[n, 2]
+            sx = pos[j, m, 0] - (si[n, 0] + tt * vi[n, 0]) - tt * vx
+            sy = pos[j, m, 1] - (si[n, 1] + tt * vi[n, 1]) - tt * vy
+            sz = pos[j, m, 2] - (si[n, 2] + tt * vi[n, 2]) - tt * vz
+            if tt >= B and _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, tt, tt + 1.0, step):
+                return True
+            if has_rec and tt <= B and _loss_on_step(rkind, rp, n, sx, sy, sz, vx, vy, vz, tt,
+                                                     min(tt + 1.0, B), step):
+                return True
+        t1k = max(t1[j], 0.0)
+        vx, vy, vz = v1[j, 0] - vi[n, 0], v1[j, 1] - vi[n, 1], v1[j, 2] - vi[n, 2]
+        sx = p1[j, 0] - t1[j] * v1[j, 0] - si[n, 0]
+        sy = p1[j, 1] - t1[j] * v1[j, 1] - si[n, 1]
+        sz = p1[j, 2] - t1[j] * v1[j, 2] - si[n, 2]
+        if t2[j] >= B and _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, min(T[n] + t1k, t2[j]), t1k, lookahead):
+            return True
+        if has_rec and t2[j] >= 0.0 and _det_cd(rkind, rp, n, sx, sy, sz, vx, vy, vz, 0.0, min(B, t2[j]), t1k,
+                                                lookahead):
+            return True
+    t_end = max(t3[j] + 1.0, 0.0) if ok[j] else 0.0
+    return _red_from(kind, p, rkind, rp, has_rec, n, lpos[j, 0] - si[n, 0], lpos[j, 1] - si[n, 1],
+                     lpos[j, 2] - si[n, 2], lvel[j, 0] - vi[n, 0], lvel[j, 1] - vi[n, 1],
+                     lvel[j, 2] - vi[n, 2], B, T[n] + t_end, t_end, lookahead)
+
+
+@nb.njit(cache=True)
 def altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
                      rkind, rp, has_rec, lookahead, step):
-    """Green level-out targets (N, J): no loss at the whole-second samples of both acceleration
-    phases (each on [t_i, t_i + 1]), none on the constant-rate phase from t1 to
-    min(T + t1, t2), none level at the target from t3 + 1 s (horizon T + that time)."""
-    J, M, N = ts.shape[0], ts.shape[1], si.shape[0]
+    """Green level-out targets (N, J) (``_alt_red``) and whether any target is red (N,)."""
+    J, N = ts.shape[0], si.shape[0]
     green = np.zeros((N, J), dtype=np.bool_)
     red_any = np.zeros(N, dtype=np.bool_)
     for n in range(N):
         for j in range(J):
-            red = False
-            if ok[j]:
-                for m in range(M):
-                    if not used[j, m]:
-                        continue
-                    tt = ts[j, m]
-                    if tt >= lookahead:
-                        continue
-                    vx, vy, vz = vel[j, m, 0] - vi[n, 0], vel[j, m, 1] - vi[n, 1], vel[j, m, 2] - vi[n, 2]
-                    sx = pos[j, m, 0] - (si[n, 0] + tt * vi[n, 0]) - tt * vx
-                    sy = pos[j, m, 1] - (si[n, 1] + tt * vi[n, 1]) - tt * vy
-                    sz = pos[j, m, 2] - (si[n, 2] + tt * vi[n, 2]) - tt * vz
-                    if tt >= B and _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, tt, tt + 1.0, step):
-                        red = True
-                        break
-                    if has_rec and tt <= B and _loss_on_step(rkind, rp, n, sx, sy, sz, vx, vy, vz, tt,
-                                                             min(tt + 1.0, B), step):
-                        red = True
-                        break
-                if not red:
-                    t1k = max(t1[j], 0.0)
-                    vx, vy, vz = v1[j, 0] - vi[n, 0], v1[j, 1] - vi[n, 1], v1[j, 2] - vi[n, 2]
-                    sx = p1[j, 0] - t1[j] * v1[j, 0] - si[n, 0]
-                    sy = p1[j, 1] - t1[j] * v1[j, 1] - si[n, 1]
-                    sz = p1[j, 2] - t1[j] * v1[j, 2] - si[n, 2]
-                    if t2[j] >= B and _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, min(T[n] + t1k, t2[j]),
-                                              t1k, lookahead):
-                        red = True
-                    elif has_rec and t2[j] >= 0.0 and _det_cd(rkind, rp, n, sx, sy, sz, vx, vy, vz, 0.0,
-                                                              min(B, t2[j]), t1k, lookahead):
-                        red = True
-            if not red:
-                t_end = max(t3[j] + 1.0, 0.0) if ok[j] else 0.0
-                red = _red_from(kind, p, rkind, rp, has_rec, n, lpos[j, 0] - si[n, 0], lpos[j, 1] - si[n, 1],
-                                lpos[j, 2] - si[n, 2], lvel[j, 0] - vi[n, 0], lvel[j, 1] - vi[n, 1],
-                                lvel[j, 2] - vi[n, 2], B, T[n] + t_end, t_end, lookahead)
+            red = _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
+                           rkind, rp, has_rec, lookahead, step)
             red_any[n] |= red
             green[n, j] = not red
     return green, red_any
+
+
+@nb.njit(cache=True)
+def altitude_targets_all(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
+                         rkind, rp, has_rec, lookahead, step):
+    """``altitude_targets(...)[0].all(axis=0)``, each target tested until its first red intruder."""
+    J, N = ts.shape[0], si.shape[0]
+    green = np.ones(J, dtype=np.bool_)
+    for j in range(J):
+        for n in range(N):
+            if _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
+                        rkind, rp, has_rec, lookahead, step):
+                green[j] = False
+                break
+    return green

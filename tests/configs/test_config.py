@@ -124,3 +124,12 @@ def test_bad_input_gives_one_clear_line(tmp_path, overrides, words):
     assert "Traceback" not in proc.stderr
     assert not (out / "manifest.json").exists()
     assert not out.exists()  # nothing left behind that looks like a run
+
+
+@pytest.mark.parametrize("group", ["detector", "bands", "tcas"])
+def test_one_group_builds_as_the_whole_config(group):
+    """The replay's groups, built alone, equal the whole composed config's."""
+    from config import experiment
+    from pipeline.compose import compose_raw, project_config
+
+    assert experiment.build_group(compose_raw(), group) == getattr(project_config(), group)

@@ -37,3 +37,45 @@ def test_cylinder_kernel_against_dense_sampling():
     exact = bk.cyl_conflict(*s, *v, D, H, B, T)
     assert (exact | ~sampled).all()  # every sampled loss is found
     assert (exact & ~sampled).sum() <= 5  # and only grazing ones are found beyond the samples
+
+
+def test_interval_kernels_match_numpy_model():
+    """The axis intervals behind the never-close pre-filter and the pair conflict of the band search."""
+    th = PHASE_I.levels[1]
+    s, v = _random_states(11)
+    h_in, h_out = wellclear.horizontal_interval(180.0, s[0], s[1], v[0], v[1], th)
+    v_in, v_out = wellclear.vertical_interval(0.0, 180.0, s[2], v[2], th)
+    t_in, _, conf = wellclear.loss_interval(s, v, th, 180.0)
+    for i in range(0, len(s[0]), 7):
+        assert bk._h_interval(180.0, s[0][i], s[1][i], v[0][i], v[1][i], th.dthr, th.tthr) == (h_in[i], h_out[i])
+        assert bk._v_interval(0.0, 180.0, s[2][i], v[2][i], th.zthr, th.tcoa) == (v_in[i], v_out[i])
+        t, c = bk.loss_start(*(x[i] for x in s), *(x[i] for x in v), th.dthr, th.zthr, th.tthr, th.tcoa, 180.0)
+        assert c == conf[i] and (not c or t == t_in[i])
+
+
+def test_green_for_every_intruder_is_the_and_of_the_masks():
+    """The early-exit loops (a candidate tested until its first red intruder) equal the full masks
+    combined, in every dimension, kinematic and instantaneous, with and without a recovery volume."""
+    import importlib.util
+    from pathlib import Path
+
+    from config import resolvers
+    from models.air import bands
+    from pipeline.replay import load_bands
+
+    spec = importlib.util.spec_from_file_location("bench_bands", Path(__file__).resolve().parents[2] / "bench" / "bands.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    rng = np.random.default_rng(3)
+    th = PHASE_I.levels[1]
+    for kinematic in (True, False):
+        solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=kinematic))
+        for n in (1, 2, 4, 4, 8, 12):
+            own, intr = bench.encounter(rng, n)
+            T = np.full(len(intr), 180.0)
+            for chk in (bands.Check(bands.WCV.of([th] * len(intr)), 0.0, T),
+                        bands.Check(bands.WCV.of([th] * len(intr)), 40.0, T, bands.Cylinder(1200.0, 137.0))):
+                for dim in solver.dims.values():
+                    dim.clear()
+                    full, _ = dim.masks(own, intr[:, :3], intr[:, 3:], chk)
+                    assert np.array_equal(dim.green_all(own, intr[:, :3], intr[:, 3:], chk), full.all(axis=0))
