@@ -92,15 +92,21 @@ class Dimension:
         left, right = (self._side(own, si, vi, chk, d, mx, True) for d, mx in ((-1, maxl), (1, maxr)))
         return np.concatenate([left[:0:-1], right])
 
-    def _side(self, own, si, vi, chk: Check, d, mx, combined):
+    def any_green(self, own, si, vi, chk: Check) -> bool:
+        """Some candidate is green for every intruder (``green_all(...).any()``, stopping at the first)."""
+        maxl, maxr = self.max_steps(own)
+        return any(self._side(own, si, vi, chk, d, mx, True, stop=True).any() for d, mx in ((-1, maxl), (1, maxr)))
+
+    def _side(self, own, si, vi, chk: Check, d, mx, combined, stop=False):
         args = (si, vi, *_kernel_args(chk, self.prm.lookahead))
         if self.instantaneous():
             k = np.arange(mx + 1)
             vel = np.ascontiguousarray(self.instant_velocity(own, d * k * self.step()))
             pos = np.ascontiguousarray(np.broadcast_to(np.asarray(own[:3], dtype=float), vel.shape))
-            return (bk.instant_side_all if combined else bk.instant_side)(pos, vel, *args)
+            return bk.instant_side_all(pos, vel, *args, stop) if combined else bk.instant_side(pos, vel, *args)
         ts, k, t, sat, vel = self._memo(own, ("side", d, mx), lambda: self._side_geometry(own, d, mx))
-        return (bk.kinematic_side_all if combined else bk.kinematic_side)(sat, vel, t, ts, *args)
+        return bk.kinematic_side_all(sat, vel, t, ts, *args, stop) if combined else \
+            bk.kinematic_side(sat, vel, t, ts, *args)
 
     def _memo(self, own, key, make):
         """Ownship-only geometry, computed once per ownship state (cleared by BandsSolver.compute)."""
@@ -258,19 +264,22 @@ class AltBands(Dimension):
     def green_all(self, own, si, vi, chk: Check):
         return self._targets(own, si, vi, chk, True)
 
-    def _targets(self, own, si, vi, chk: Check, combined):
+    def any_green(self, own, si, vi, chk: Check) -> bool:
+        return bool(self._targets(own, si, vi, chk, True, stop=True).any())
+
+    def _targets(self, own, si, vi, chk: Check, combined, stop=False):
         tgt = self.targets()
         own = np.asarray(own, dtype=float)
         la = self.prm.lookahead
         level_pos = np.stack([np.full_like(tgt, own[0]), np.full_like(tgt, own[1]), tgt], axis=-1)
         level_vel = np.stack([np.full_like(tgt, own[3]), np.full_like(tgt, own[4]), np.zeros_like(tgt)], axis=-1)
         if self.instantaneous():
-            return (bk.instant_side_all if combined else bk.instant_side)(level_pos, level_vel, si, vi,
-                                                                          *_kernel_args(chk, la))
+            args = (level_pos, level_vel, si, vi, *_kernel_args(chk, la))
+            return bk.instant_side_all(*args, stop) if combined else bk.instant_side(*args)
         times, ts, used, pos, vel, p1, v1 = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
         t1c, t2c, t3c, _, _, ok = times
-        return (bk.altitude_targets_all if combined else bk.altitude_targets)(
-            ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, level_pos, level_vel, si, vi, *_kernel_args(chk, la))
+        args = (ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, level_pos, level_vel, si, vi, *_kernel_args(chk, la))
+        return bk.altitude_targets_all(*args, stop) if combined else bk.altitude_targets(*args)
 
     def _alt_geometry(self, own, tgt):
         p = self.prm

@@ -165,9 +165,8 @@ class BandsSolver:
                 d = o - i
                 red = bk.violation(d[0], d[1], d[2], d[3], d[4], d[5], th.dthr, th.zthr, th.tthr, th.tcoa)
                 if not red and dim.valid(o):
-                    green, _ = dim.masks(o, i[None, :3], i[None, 3:],
-                                         Check(det, 0.0, np.array([self.prm.lookahead]), los_step=False))
-                    red = not green.any()
+                    red = not dim.any_green(o, i[None, :3], i[None, 3:],
+                                            Check(det, 0.0, np.array([self.prm.lookahead]), los_step=False))
                 dim.clear()
                 if red:
                     red_t = pivot

@@ -327,9 +327,10 @@ def kinematic_side(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, l
 
 
 @nb.njit(cache=True)
-def kinematic_side_all(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step):
+def kinematic_side_all(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step, stop=False):
     """Candidates (K,) green for every intruder: ``kinematic_side(...)[0].all(axis=0)``, each
-    candidate tested only until the first intruder that makes it red."""
+    candidate tested only until the first intruder that makes it red; with ``stop`` the loop ends at
+    the first green candidate (the mask then answers only whether one exists)."""
     K, N = t.shape[0], si.shape[0]
     first = K
     for n in range(N):
@@ -343,6 +344,8 @@ def kinematic_side_all(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_re
                 ok = False
                 break
         green[k] = ok
+        if ok and stop:
+            break
     return green
 
 
@@ -368,15 +371,20 @@ def instant_side(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead,
 
 
 @nb.njit(cache=True)
-def instant_side_all(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step):
-    """``instant_side(...)[0].all(axis=0)``, each candidate tested until its first red intruder."""
+def instant_side_all(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step, stop=False):
+    """``instant_side(...)[0].all(axis=0)``, each candidate tested until its first red intruder
+    (``stop``: the loop ends at the first green candidate)."""
     K, N = vel.shape[0], si.shape[0]
-    green = np.ones(K, dtype=np.bool_)
+    green = np.zeros(K, dtype=np.bool_)
     for k in range(K):
+        ok = True
         for n in range(N):
             if _inst_red(n, k, pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
-                green[k] = False
+                ok = False
                 break
+        green[k] = ok
+        if ok and stop:
+            break
     return green
 
 
@@ -437,14 +445,19 @@ def altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si,
 
 @nb.njit(cache=True)
 def altitude_targets_all(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
-                         rkind, rp, has_rec, lookahead, step):
-    """``altitude_targets(...)[0].all(axis=0)``, each target tested until its first red intruder."""
+                         rkind, rp, has_rec, lookahead, step, stop=False):
+    """``altitude_targets(...)[0].all(axis=0)``, each target tested until its first red intruder
+    (``stop``: the loop ends at the first green target)."""
     J, N = ts.shape[0], si.shape[0]
-    green = np.ones(J, dtype=np.bool_)
+    green = np.zeros(J, dtype=np.bool_)
     for j in range(J):
+        good = True
         for n in range(N):
             if _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
                         rkind, rp, has_rec, lookahead, step):
-                green[j] = False
+                good = False
                 break
+        green[j] = good
+        if good and stop:
+            break
     return green

@@ -54,8 +54,8 @@ def test_interval_kernels_match_numpy_model():
 
 
 def test_green_for_every_intruder_is_the_and_of_the_masks():
-    """The early-exit loops (a candidate tested until its first red intruder) equal the full masks
-    combined, in every dimension, kinematic and instantaneous, with and without a recovery volume."""
+    """The early-exit loops (a candidate tested until its first red intruder; the search for one green
+    candidate) equal the full masks combined, in every dimension, kinematic and instantaneous, with and without a recovery volume."""
     import importlib.util
     from pathlib import Path
 
@@ -79,3 +79,4 @@ def test_green_for_every_intruder_is_the_and_of_the_masks():
                     dim.clear()
                     full, _ = dim.masks(own, intr[:, :3], intr[:, 3:], chk)
                     assert np.array_equal(dim.green_all(own, intr[:, :3], intr[:, 3:], chk), full.all(axis=0))
+                    assert dim.any_green(own, intr[:, :3], intr[:, 3:], chk) == full.all(axis=0).any()
