@@ -2,24 +2,44 @@
 of a dimension's domain by region (NONE / FAR / MID / NEAR / RECOVERY)."""
 from __future__ import annotations
 
+import numba as nb
 import numpy as np
 
 TOL = 1e-9  # rad / m / m/s: interval edges this close are the same edge
 
 
+@nb.njit(cache=True)
+def _runs(mask):
+    out = np.empty((mask.shape[0] // 2 + 1, 2), dtype=np.int64)
+    n, k, size = 0, 0, mask.shape[0]
+    while k < size:
+        if mask[k]:
+            a = k
+            while k + 1 < size and mask[k + 1]:
+                k += 1
+            if k > a:
+                out[n, 0], out[n, 1] = a, k
+                n += 1
+        k += 1
+    return out[:n]
+
+
 def true_runs(mask):
     """(start, end) of runs of True with at least two elements."""
-    m = np.concatenate([[False], np.asarray(mask, dtype=bool), [False]])
-    d = np.diff(m.astype(np.int8))
-    starts = np.flatnonzero(d == 1)
-    ends = np.flatnonzero(d == -1) - 1
-    return [(int(a), int(b)) for a, b in zip(starts, ends) if b > a]
+    return [(int(a), int(b)) for a, b in _runs(np.asarray(mask, dtype=np.bool_))]
+
+
+@nb.njit(cache=True)
+def _has_pair(mask):
+    for k in range(mask.shape[0] - 1):
+        if mask[k] and mask[k + 1]:
+            return True
+    return False
 
 
 def is_empty(mask) -> bool:
     """True when no none interval survives (DAIDALUS drops single-candidate runs)."""
-    m = np.asarray(mask, dtype=bool)
-    return not (m[1:] & m[:-1]).any()
+    return not _has_pair(np.asarray(mask, dtype=np.bool_))
 
 
 def union_of(intervals):

@@ -102,6 +102,7 @@ class BandsSolver:
     def __init__(self, prm: BandsParams):
         self.prm = prm
         self.dims = dimensions(prm)
+        self._free = {}  # never-close flags of the current step, by (region, axis)
 
     def compute(self, own, intr, alerters, dims=DIMENSIONS, early_levels=None) -> dict:
         """``own`` (6,), ``intr`` (N, 6) SI ENU; ``alerters`` one per intruder.
@@ -114,6 +115,7 @@ class BandsSolver:
         own = np.asarray(own, dtype=float)
         intr = np.asarray(intr, dtype=float).reshape(-1, 6)
         prm = self.prm
+        self._free = {}
         for d in self.dims.values():
             d.clear()
         regions = {r: [_level_for_region(a, r) for a in alerters] for r in CONFLICT_REGIONS}
@@ -180,7 +182,9 @@ class BandsSolver:
     def _region_aircraft(self, dim, own, intr, alerters, regions, conflict_acs, cand, r):
         """Conflict aircraft (horizon: lookahead) plus peripheral ones (horizon: alerting time)."""
         idx, T, ths = (list(x) for x in conflict_acs[r])
-        cand = [n for n, free in zip(cand, self._never_close(dim, own, intr, alerters, regions[r], cand)) if not free]
+        vertical = dim.name in ("hdir", "hs")  # the axis this dimension's manoeuvres leave unchanged
+        cand = [n for n, free in zip(cand, self._never_close(vertical, own, intr, alerters, regions[r], cand, r))
+                if not free]
         if cand:
             th_c = [alerters[n].levels[regions[r][n] - 1] for n in cand]
             at = np.array([min(self.prm.lookahead, t.alerting_time) for t in th_c])
@@ -199,20 +203,24 @@ class BandsSolver:
         return _Aircraft(idx=np.array(idx, dtype=int)[order], T=np.array(T, dtype=float)[order],
                          det=WCV.of([ths[i] for i in order]) if ths else None, known=known)
 
-    def _never_close(self, dim, own, intr, alerters, levels, cand):
+    def _never_close(self, vertical, own, intr, alerters, levels, cand, r):
         """Intruders that no manoeuvre of this dimension can bring into a loss within the lookahead.
 
         A track or ground-speed manoeuvre leaves the vertical motion as it is, a vertical-speed or
         altitude manoeuvre the horizontal one; an intruder whose unchanged axis never enters the
         volume over [0, lookahead] (the longest horizon any candidate is tested on, manoeuvre phase
-        included) has no red candidate: the full candidate sweep is skipped for it.
+        included) has no red candidate: the full candidate sweep is skipped for it.  Computed once per
+        step, region and axis (``compute`` empties the memo).
         """
         if not cand:
             return np.zeros(0, dtype=bool)
-        sub = np.array(cand)
-        det = WCV.of([alerters[n].levels[levels[n] - 1] for n in cand])
-        return bk.axis_never_close(own[:3] - intr[sub, :3], own[3:] - intr[sub, 3:], det.params, self.prm.lookahead,
-                                   dim.name in ("hdir", "hs"))
+        key = (r, vertical)
+        if key not in self._free:
+            sub = np.array(cand)
+            det = WCV.of([alerters[n].levels[levels[n] - 1] for n in cand])
+            self._free[key] = bk.axis_never_close(own[:3] - intr[sub, :3], own[3:] - intr[sub, 3:], det.params,
+                                                  self.prm.lookahead, vertical)
+        return self._free[key]
 
     def _none_mask(self, dim, own, intr, acs: _Aircraft, det=None, rec=None, B=0.0):
         """DAIDALUS compute_none_bands: intersection of every contributing intruder's green candidates."""
