@@ -10,7 +10,7 @@ import numpy as np
 
 from models.air import bands_kernels as bk
 from models.air import maneuvers
-from models.air.band_intervals import TOL, true_runs, union_of
+from models.air.band_intervals import TOL, is_empty, true_runs, union_of
 from models.air.band_params import BandsParams
 from models.air.band_volumes import Check
 
@@ -85,27 +85,48 @@ class Dimension:
                                          for d, mx in ((-1, maxl), (1, maxr)))
         return np.concatenate([left[:, :0:-1], right], axis=1), red_l | red_r
 
-    def green_all(self, own, si, vi, chk: Check):
-        """Candidates green for every intruder, ``masks(...)[0].all(axis=0)``: the compiled loops
-        stop testing a candidate at its first red intruder."""
+    def width(self, own) -> int:
+        """Number of candidates (both sides and the current value)."""
+        return sum(self.max_steps(own)) + 1
+
+    def green_all(self, own, si, vi, chk: Check, prior=None, run=0):
+        """Candidates green for every intruder and in ``prior`` (default: all),
+        ``prior & masks(...)[0].all(axis=0)``: the compiled loops skip candidates outside ``prior``
+        and stop testing one at its first red intruder.  ``run`` > 0: a side stops at ``run``
+        consecutive green candidates (then only :meth:`has_run` may read the result)."""
         maxl, maxr = self.max_steps(own)
-        left, right = (self._side(own, si, vi, chk, d, mx, True) for d, mx in ((-1, maxl), (1, maxr)))
+        if prior is None:
+            prior = np.ones(maxl + maxr + 1, dtype=np.bool_)
+        left = self._side(own, si, vi, chk, -1, maxl, True, np.ascontiguousarray(prior[maxl::-1]), run)
+        right = self._side(own, si, vi, chk, 1, maxr, True, np.ascontiguousarray(prior[maxl:]), run)
         return np.concatenate([left[:0:-1], right])
+
+    def has_run(self, own, si, vi, chk: Check, prior=None, run=2) -> bool:
+        """Some ``run`` consecutive candidates are green for every intruder and in ``prior``
+        (run 2: the none set is not empty; run 1: some candidate is green), stopping at the first."""
+        maxl, maxr = self.max_steps(own)
+        if prior is None:
+            prior = np.ones(maxl + maxr + 1, dtype=np.bool_)
+        left = self._side(own, si, vi, chk, -1, maxl, True, np.ascontiguousarray(prior[maxl::-1]), run)
+        if _has_run(left, run):
+            return True
+        right = self._side(own, si, vi, chk, 1, maxr, True, np.ascontiguousarray(prior[maxl:]), run)
+        # no early exit in the left side: its mask is whole, and a run may span both sides
+        return _has_run(np.concatenate([left[:0:-1], right]), run)
 
     def any_green(self, own, si, vi, chk: Check) -> bool:
         """Some candidate is green for every intruder (``green_all(...).any()``, stopping at the first)."""
-        maxl, maxr = self.max_steps(own)
-        return any(self._side(own, si, vi, chk, d, mx, True, stop=True).any() for d, mx in ((-1, maxl), (1, maxr)))
+        return self.has_run(own, si, vi, chk, run=1)
 
-    def _side(self, own, si, vi, chk: Check, d, mx, combined, stop=False):
+    def _side(self, own, si, vi, chk: Check, d, mx, combined, prior=None, run=0):
         args = (si, vi, *_kernel_args(chk, self.prm.lookahead))
         if self.instantaneous():
             k = np.arange(mx + 1)
             vel = np.ascontiguousarray(self.instant_velocity(own, d * k * self.step()))
             pos = np.ascontiguousarray(np.broadcast_to(np.asarray(own[:3], dtype=float), vel.shape))
-            return bk.instant_side_all(pos, vel, *args, stop) if combined else bk.instant_side(pos, vel, *args)
+            return bk.instant_side_all(pos, vel, *args, prior, run) if combined else bk.instant_side(pos, vel, *args)
         ts, k, t, sat, vel = self._memo(own, ("side", d, mx), lambda: self._side_geometry(own, d, mx))
-        return bk.kinematic_side_all(sat, vel, t, ts, *args, stop) if combined else \
+        return bk.kinematic_side_all(sat, vel, t, ts, *args, prior, run) if combined else \
             bk.kinematic_side(sat, vel, t, ts, *args)
 
     def _memo(self, own, key, make):
@@ -261,25 +282,33 @@ class AltBands(Dimension):
     def masks(self, own, si, vi, chk: Check):
         return self._targets(own, si, vi, chk, False)
 
-    def green_all(self, own, si, vi, chk: Check):
-        return self._targets(own, si, vi, chk, True)
+    def width(self, own) -> int:
+        return self.n_targets() + 1
+
+    def green_all(self, own, si, vi, chk: Check, prior=None, run=0):
+        return self._targets(own, si, vi, chk, True, prior, run)
+
+    def has_run(self, own, si, vi, chk: Check, prior=None, run=2) -> bool:
+        return _has_run(self._targets(own, si, vi, chk, True, prior, run), run)
 
     def any_green(self, own, si, vi, chk: Check) -> bool:
-        return bool(self._targets(own, si, vi, chk, True, stop=True).any())
+        return self.has_run(own, si, vi, chk, run=1)
 
-    def _targets(self, own, si, vi, chk: Check, combined, stop=False):
+    def _targets(self, own, si, vi, chk: Check, combined, prior=None, run=0):
         tgt = self.targets()
+        if combined and prior is None:
+            prior = np.ones(tgt.shape[0], dtype=np.bool_)
         own = np.asarray(own, dtype=float)
         la = self.prm.lookahead
         level_pos = np.stack([np.full_like(tgt, own[0]), np.full_like(tgt, own[1]), tgt], axis=-1)
         level_vel = np.stack([np.full_like(tgt, own[3]), np.full_like(tgt, own[4]), np.zeros_like(tgt)], axis=-1)
         if self.instantaneous():
             args = (level_pos, level_vel, si, vi, *_kernel_args(chk, la))
-            return bk.instant_side_all(*args, stop) if combined else bk.instant_side(*args)
+            return bk.instant_side_all(*args, prior, run) if combined else bk.instant_side(*args)
         times, ts, used, pos, vel, p1, v1 = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
         t1c, t2c, t3c, _, _, ok = times
         args = (ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, level_pos, level_vel, si, vi, *_kernel_args(chk, la))
-        return bk.altitude_targets_all(*args, stop) if combined else bk.altitude_targets(*args)
+        return bk.altitude_targets_all(*args, prior, run) if combined else bk.altitude_targets(*args)
 
     def _alt_geometry(self, own, tgt):
         p = self.prm
@@ -320,6 +349,11 @@ def _alt_samples(own, tgt, rate, accel):
     pos, vel = maneuvers.level_out(own, ts, tgt, t1c, t2c, t3c, a1, a2)
     p1, v1 = maneuvers.level_out(own, t1c.reshape(J, 1), tgt, t1c, t2c, t3c, a1, a2)
     return (t1c, t2c, t3c, a1, a2, ok), ts, used, pos, vel, p1[:, 0, :], v1[:, 0, :]
+
+
+def _has_run(mask, run) -> bool:
+    """``run`` consecutive True values in ``mask`` (run 1: any; run 2: a none interval, band_intervals.is_empty)."""
+    return bool(mask.any()) if run == 1 else not is_empty(mask)
 
 
 def _kernel_args(chk: Check, lookahead: float):

@@ -224,10 +224,26 @@ class BandsSolver:
 
     def _none_mask(self, dim, own, intr, acs: _Aircraft, det=None, rec=None, B=0.0):
         """DAIDALUS compute_none_bands: intersection of every contributing intruder's green candidates."""
-        width = sum(dim.max_steps(own)) + 1 if dim.name != "alt" else dim.n_targets() + 1
-        mask = np.ones(width, dtype=bool)
+        mask, groups = self._none_groups(dim, own, intr, acs, det, rec, B)
+        for si, vi, chk in groups:
+            mask = dim.green_all(own, si, vi, chk, prior=mask)
+        return mask
+
+    def _none_nonempty(self, dim, own, intr, acs: _Aircraft, det=None, rec=None, B=0.0) -> bool:
+        """``not is_empty(_none_mask(...))``, the last group's loops stopping at the first none interval."""
+        mask, groups = self._none_groups(dim, own, intr, acs, det, rec, B)
+        if not groups:
+            return not is_empty(mask)
+        for si, vi, chk in groups[:-1]:
+            mask = dim.green_all(own, si, vi, chk, prior=mask)
+        return dim.has_run(own, *groups[-1], prior=mask, run=2)
+
+    def _none_groups(self, dim, own, intr, acs: _Aircraft, det, rec, B):
+        """The candidates already known green (peripheral aircraft of the regular test) and the
+        groups of intruders whose green candidates are still to be intersected: (si, vi, Check)."""
+        mask = np.ones(dim.width(own), dtype=bool)
         if len(acs.idx) == 0:
-            return mask
+            return mask, []
         si, vi = intr[acs.idx, :3], intr[acs.idx, 3:]
         late = B > acs.T
         todo = ~late
@@ -237,13 +253,13 @@ class BandsSolver:
             for n in acs.idx[reuse]:
                 mask &= acs.known[int(n)]
             todo &= ~reuse
+        groups = []
         if todo.any():
-            sel = todo
-            d = det if det is not None else acs.det.take(sel)
-            mask &= dim.green_all(own, si[sel], vi[sel], Check(d, B, acs.T[sel], rec))
+            d = det if det is not None else acs.det.take(todo)
+            groups.append((si[todo], vi[todo], Check(d, B, acs.T[todo], rec)))
         if late.any() and rec is not None:
-            mask &= dim.green_all(own, si[late], vi[late], Check(rec, 0.0, acs.T[late]))
-        return mask
+            groups.append((si[late], vi[late], Check(rec, 0.0, acs.T[late])))
+        return mask, groups
 
     def _recovery(self, dim, own, intr, acs: _Aircraft):
         """DAIDALUS compute_recovery_bands; returns (mask, time, nfactor, h, v) or mask None."""
@@ -266,8 +282,7 @@ class BandsSolver:
                 red_t, green_t = 0.0, T + 1.0
                 pivot = green_t - 1.0
                 while green_t - red_t > 0.5:
-                    m = self._none_mask(dim, own, intr, acs, rec=cyl, B=pivot)
-                    if not is_empty(m):
+                    if self._none_nonempty(dim, own, intr, acs, rec=cyl, B=pivot):
                         green_t = pivot
                     else:
                         red_t = pivot

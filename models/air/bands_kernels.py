@@ -327,24 +327,28 @@ def kinematic_side(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, l
 
 
 @nb.njit(cache=True)
-def kinematic_side_all(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step, stop=False):
-    """Candidates (K,) green for every intruder: ``kinematic_side(...)[0].all(axis=0)``, each
-    candidate tested only until the first intruder that makes it red; with ``stop`` the loop ends at
-    the first green candidate (the mask then answers only whether one exists)."""
+def kinematic_side_all(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step, prior, run):
+    """Candidates (K,) green for every intruder and in ``prior`` (K,):
+    ``prior & kinematic_side(...)[0].all(axis=0)``, each candidate tested only until the first
+    intruder that makes it red.  ``run`` > 0: the loop ends once ``run`` consecutive candidates
+    are green (the mask then only answers whether such a run exists)."""
     K, N = t.shape[0], si.shape[0]
     first = K
     for n in range(N):
         first = min(first, _kin_first_los(n, sat, vel, t, ts, si, vi, kind, p, B, rkind, rp, has_rec, lookahead,
                                           step))
     green = np.zeros(K, dtype=np.bool_)
+    count = 0
     for k in range(first):
-        ok = True
-        for n in range(N):
-            if _kin_red(n, k, sat, vel, t, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
-                ok = False
-                break
+        ok = prior[k]
+        if ok:
+            for n in range(N):
+                if _kin_red(n, k, sat, vel, t, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
+                    ok = False
+                    break
         green[k] = ok
-        if ok and stop:
+        count = count + 1 if ok else 0
+        if run and count >= run:
             break
     return green
 
@@ -371,19 +375,21 @@ def instant_side(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead,
 
 
 @nb.njit(cache=True)
-def instant_side_all(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step, stop=False):
-    """``instant_side(...)[0].all(axis=0)``, each candidate tested until its first red intruder
-    (``stop``: the loop ends at the first green candidate)."""
+def instant_side_all(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step, prior, run):
+    """``prior & instant_side(...)[0].all(axis=0)`` with the early exits of ``kinematic_side_all``."""
     K, N = vel.shape[0], si.shape[0]
     green = np.zeros(K, dtype=np.bool_)
+    count = 0
     for k in range(K):
-        ok = True
-        for n in range(N):
-            if _inst_red(n, k, pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
-                ok = False
-                break
+        ok = prior[k]
+        if ok:
+            for n in range(N):
+                if _inst_red(n, k, pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
+                    ok = False
+                    break
         green[k] = ok
-        if ok and stop:
+        count = count + 1 if ok else 0
+        if run and count >= run:
             break
     return green
 
@@ -445,19 +451,21 @@ def altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si,
 
 @nb.njit(cache=True)
 def altitude_targets_all(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
-                         rkind, rp, has_rec, lookahead, step, stop=False):
-    """``altitude_targets(...)[0].all(axis=0)``, each target tested until its first red intruder
-    (``stop``: the loop ends at the first green target)."""
+                         rkind, rp, has_rec, lookahead, step, prior, run):
+    """``prior & altitude_targets(...)[0].all(axis=0)`` with the early exits of ``kinematic_side_all``."""
     J, N = ts.shape[0], si.shape[0]
     green = np.zeros(J, dtype=np.bool_)
+    count = 0
     for j in range(J):
-        good = True
-        for n in range(N):
-            if _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
-                        rkind, rp, has_rec, lookahead, step):
-                good = False
-                break
+        good = prior[j]
+        if good:
+            for n in range(N):
+                if _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
+                            rkind, rp, has_rec, lookahead, step):
+                    good = False
+                    break
         green[j] = good
-        if good and stop:
+        count = count + 1 if good else 0
+        if run and count >= run:
             break
     return green

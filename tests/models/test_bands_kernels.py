@@ -61,6 +61,7 @@ def test_green_for_every_intruder_is_the_and_of_the_masks():
 
     from config import resolvers
     from models.air import bands
+    from models.air.band_intervals import is_empty
     from pipeline.replay import load_bands
 
     spec = importlib.util.spec_from_file_location("bench_bands", Path(__file__).resolve().parents[2] / "bench" / "bands.py")
@@ -80,3 +81,7 @@ def test_green_for_every_intruder_is_the_and_of_the_masks():
                     full, _ = dim.masks(own, intr[:, :3], intr[:, 3:], chk)
                     assert np.array_equal(dim.green_all(own, intr[:, :3], intr[:, 3:], chk), full.all(axis=0))
                     assert dim.any_green(own, intr[:, :3], intr[:, 3:], chk) == full.all(axis=0).any()
+                    prior = np.random.default_rng(n).random(full.shape[1]) < 0.8
+                    both = prior & full.all(axis=0)
+                    assert np.array_equal(dim.green_all(own, intr[:, :3], intr[:, 3:], chk, prior=prior), both)
+                    assert dim.has_run(own, intr[:, :3], intr[:, 3:], chk, prior=prior) == (not is_empty(both))
