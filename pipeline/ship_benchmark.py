@@ -1,6 +1,7 @@
 """The ship-avoidance benchmark report: one table and one figure over every job of a sweep.
 
     python -m pipeline.ship_benchmark SWEEP_DIR
+    python -m pipeline.ship_benchmark SWEEP_DIR [SWEEP_DIR ...] --out DIR   # several sweeps as one benchmark
 
 Reads each job's ``results/ship_encounter_metrics.csv`` (one row per own
 ship / target pair), ``results/events.json`` (arrival, failed solves) and
@@ -103,10 +104,26 @@ def figure(pairs, runs, table, path: Path, dpi=120) -> Path:
     return io.save_figure(path, fig, dpi)
 
 
-def report(sweep: Path) -> Path:
-    pairs, runs, failed = collect(sweep)
+def collect_all(sweeps) -> tuple:
+    """``collect`` over several sweeps (e.g. seed ranges run apart); a job is named SWEEP/JOB."""
+    if len(sweeps) == 1:
+        return collect(sweeps[0])
+    parts = [collect(s) for s in sweeps]
+    name = lambda s, frame: frame.assign(job=s.name + "/" + frame.job) if not frame.empty else frame  # noqa: E731
+    pairs = pd.concat([name(s, p) for s, (p, _, _) in zip(sweeps, parts)], ignore_index=True)
+    runs = pd.concat([name(s, r) for s, (_, r, _) in zip(sweeps, parts)], ignore_index=True)
+    return pairs, runs, [f"{s.name}/{f}" for s, (_, _, fl) in zip(sweeps, parts) for f in fl]
+
+
+def report(sweep: Path, *more: Path, out: Path = None) -> Path:
+    """The report of one sweep (written into it) or of several together (written to ``out``)."""
+    sweeps = [sweep, *more]
+    out = Path(out) if out is not None else sweep
+    pairs, runs, failed = collect_all(sweeps)
     if runs.empty:
-        raise SystemExit(f"error: {sweep}: no finished ship_random runs")
+        raise SystemExit(f"error: {', '.join(map(str, sweeps))}: no finished ship_random runs")
+    out.mkdir(parents=True, exist_ok=True)
+    sweep = out
     table = summary(pairs, runs, failed)
     io.write_csv(sweep / "ship_benchmark_pairs.csv", pairs)
     io.write_csv(sweep / "ship_benchmark.csv", table)
@@ -126,11 +143,21 @@ class BenchmarkReport(Callback):
 
 
 def main(argv=None) -> int:
-    args = sys.argv[1:] if argv is None else argv
-    if len(args) != 1 or not Path(args[0]).is_dir():
-        sys.stderr.write("usage: python -m pipeline.ship_benchmark SWEEP_DIR (a finished ship_benchmark sweep)\n")
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="python -m pipeline.ship_benchmark",
+                                 description="the ship benchmark report of one or more finished sweeps")
+    ap.add_argument("sweeps", nargs="+", type=Path, help="ship_benchmark sweep folders")
+    ap.add_argument("--out", type=Path, help="where the report of several sweeps goes (default: the one sweep)")
+    args = ap.parse_args(sys.argv[1:] if argv is None else argv)
+    missing = [str(s) for s in args.sweeps if not s.is_dir()]
+    if missing:
+        sys.stderr.write(f"error: not a sweep folder: {missing[0]}\n")
         return 2
-    print(f"benchmark: {report(Path(args[0]))}")
+    if len(args.sweeps) > 1 and args.out is None:
+        sys.stderr.write("error: --out: needed with several sweeps (the folder the joint report goes to)\n")
+        return 2
+    print(f"benchmark: {report(*args.sweeps, out=args.out)}")
     return 0
 
 
