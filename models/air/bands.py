@@ -262,20 +262,19 @@ class BandsSolver:
         return mask, groups
 
     def _recovery(self, dim, own, intr, acs: _Aircraft):
-        """DAIDALUS compute_recovery_bands; returns (mask, time, nfactor, h, v) or mask None."""
+        """DAIDALUS compute_recovery_bands; returns (mask, time, nfactor, h, v).  Without a
+        recovery the mask is all red (only its none intervals, none, are used)."""
         prm = self.prm
         T = prm.lookahead
-        nmac = Cylinder(prm.horizontal_nmac, prm.vertical_nmac)
-        mask = self._none_mask(dim, own, intr, acs, det=nmac)
-        if is_empty(mask):
-            return mask, -math.inf, 0, -math.inf, -math.inf
+        red = np.zeros(dim.width(own), dtype=bool)
+        if not self._none_nonempty(dim, own, intr, acs, det=Cylinder(prm.horizontal_nmac, prm.vertical_nmac)):
+            return red, -math.inf, 0, -math.inf, -math.inf
         D, H = prm.min_horizontal_recovery, prm.min_vertical_recovery
         nfactor = 0
         factor = 1.0 - prm.ca_factor
         while D > prm.horizontal_nmac or H > prm.vertical_nmac:
             cyl = Cylinder(D, H)
-            mask = self._none_mask(dim, own, intr, acs, det=cyl)
-            solid = is_empty(mask)
+            solid = not self._none_nonempty(dim, own, intr, acs, det=cyl)
             if solid and not prm.ca_bands:
                 break
             if not solid:
@@ -296,7 +295,7 @@ class BandsSolver:
             nfactor += 1
             D = max(prm.horizontal_nmac, D * factor)
             H = max(prm.vertical_nmac, H * factor)
-        return mask, -math.inf, nfactor, -math.inf, -math.inf
+        return red, -math.inf, nfactor, -math.inf, -math.inf
 
     def _dimension(self, dim, own, intr, alerters, regions, conflict_acs, early, tiov_low) -> DimensionBands:
         prm = self.prm
