@@ -25,13 +25,19 @@ def _run(chunk):
     return [_TASK(i) for i in chunk]
 
 
-def fork_map(fn, n_items: int, jobs: int = 0, min_per_job: int = 50) -> list:
-    """[fn(0), ..., fn(n_items - 1)]; ``jobs`` 0 = every available CPU."""
+def fork_map(fn, n_items: int, jobs: int = 0, min_per_job: int = 50, warm=None) -> list:
+    """[fn(0), ..., fn(n_items - 1)]; ``jobs`` 0 = every available CPU.
+
+    ``warm`` (no arguments) runs in the parent before the workers fork, so that what it loads
+    (numba kernels from their cache, lazily on first call) is loaded once and inherited, not once
+    per worker."""
     global _TASK
     jobs = jobs or available_cpus()
     jobs = max(1, min(jobs, n_items // max(1, min_per_job)))
     if jobs == 1 or "fork" not in mp.get_all_start_methods():
         return [fn(i) for i in range(n_items)]
+    if warm is not None:
+        warm()
     size = -(-n_items // (4 * jobs))  # a few chunks per worker to even out the load
     chunks = [range(a, min(a + size, n_items)) for a in range(0, n_items, size)]
     _TASK = fn

@@ -175,7 +175,7 @@ def _with_last_times(frame, enc, det, jobs=0):
     solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
     als = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
     rows = fork_map(lambda i: solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[enc.alerter[i]]), len(enc),
-                    jobs)
+                    jobs, warm=lambda: solver.warm_up(next(iter(als.values()))))
     at = list(frame.columns).index("taumod_s") + 1
     for k, dim in enumerate(bands.DIMENSIONS):
         frame.insert(at + k, f"last_time_to_maneuver_{dim}_s", [r[dim] for r in rows])

@@ -67,7 +67,8 @@ def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc
         early = None if early_all is None else early_all[rows]
         return solver.compute(own, enc.intr[rows], [alerters_of_rows[i] for i in rows], early_levels=early)
 
-    results = fork_map(one, len(snapshots), jobs)
+    results = fork_map(one, len(snapshots), jobs,
+                       warm=(lambda: solver.warm_up(alerters_of_rows[0])) if len(alerters_of_rows) else None)
     states = {}
     for (cid, t, own, rows, ownship), res in zip(snapshots, results):
         als = [alerters_of_rows[i] for i in rows]

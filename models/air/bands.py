@@ -143,6 +143,15 @@ class BandsSolver:
         return {name: self._dimension(self.dims[name], own, intr, alerters, regions, conflict_acs, early, tiov_low)
                 for name in dims}
 
+    def warm_up(self, alerter) -> None:
+        """Bands (with recovery) and last times to manoeuvre of two canned head-on encounters: every
+        compiled kernel the band search calls is loaded (before forking workers, models.fork_pool)."""
+        own = np.array([0.0, 0.0, 3000.0, 0.0, 128.0, 0.0])
+        for gap in (1500.0, 20000.0):  # in violation (recovery bands); closing from afar (last times)
+            intr = np.array([0.0, gap, 3000.0, 0.0, -128.0, 0.0])
+            self.compute(own, intr[None], [alerter])
+            self.last_time_to_maneuver(own, intr, alerter)
+
     def last_time_to_maneuver(self, own, intr, alerter, dims=DIMENSIONS) -> dict:
         """Latest time (s) from now to start a manoeuvre of each dimension that still avoids the
         corrective volume of one intruder (DAIDALUS last_time_to_maneuver): bisection to 0.5 s
