@@ -36,6 +36,6 @@ hydra:
     chdir: false
   callbacks:
     job_info:   # .hydra/config.pickle: python run.py --experimental-rerun RUN_DIR/.hydra/config.pickle
-      _target_: hydra.experimental.callbacks.PickleJobInfoCallback
+      _target_: pipeline.job_pickle.JobInfoPickle
     sweep_check:  # a multirun composes and validates every job before the first one runs
       _target_: pipeline.aggregate.SweepSummary

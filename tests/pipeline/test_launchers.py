@@ -29,3 +29,22 @@ def test_submitit_local_sweep_equals_the_basic_launcher(tmp_path):
         b = json.loads((local / job / "manifest.json").read_text())["files"]
         assert a == b and any(k.startswith("tables/") for k in a)
     assert (basic / "sweep_summary.csv").read_text() == (local / "sweep_summary.csv").read_text()
+
+
+def test_joblib_jobs_keep_whole_job_pickles(tmp_path):
+    """Every job of a joblib sweep has a loadable .hydra/config.pickle and job_return.pickle, and
+    Hydra's --experimental-rerun runs the job again from it."""
+    import pickle
+
+    out = _sweep(tmp_path, "joblib", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2")
+    for job in JOBS:
+        cfg = pickle.loads((out / job / ".hydra" / "config.pickle").read_bytes())
+        assert cfg.scenario.name == job.split("_", 1)[1]
+        ret = pickle.loads((out / job / ".hydra" / "job_return.pickle").read_bytes())
+        assert ret.cfg.scenario.name == cfg.scenario.name
+        assert not list((out / job / ".hydra").glob(".*.tmp"))
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache_joblib")}
+    rerun = subprocess.run([sys.executable, str(ROOT / "run.py"), "--experimental-rerun",
+                            str(out / JOBS[0] / ".hydra" / "config.pickle")], cwd=tmp_path, env=env,
+                           capture_output=True, text=True, timeout=600)
+    assert rerun.returncode == 0, rerun.stderr[-2000:]
