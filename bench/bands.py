@@ -10,8 +10,8 @@ Baseline, measured in the same run on the first --baseline-cases snapshots:
 the regular (corrective-region) green masks of track, ground speed and
 vertical speed, both sides, computed by the compiled loops
 (models.bands_kernels) and by plain numpy over candidates x intruders with
-the DWC model of models.wellclear.  Target: 1 intruder, all four dimensions
-<= 5 ms (median of the whole band computation).
+the DWC model of models.wellclear.  Targets (median of the whole band
+computation, kinematic): 1 intruder <= 2 ms, 50 intruders <= 25 ms.
 
 Batch rows (``--batch N``, default 3000; 0 skips): N random pairs drawn the
 way the DAIDALUS oracle's pairs are (half uniform, half placed to pass close
@@ -222,7 +222,7 @@ def main(argv=None):
         for jobs, wall in batch_rows(args.batch):
             name = "1" if jobs == 1 else f"all ({available_cpus()})"
             print(f"{name:>8} {wall:>8.2f} {wall / args.batch * 1e3:>8.2f}")
-        print("target: <= 5 s wall (DAIDALUS Java 11.1 s measured on this machine kind, see issue text)")
+        print("target: <= 5 s wall (DAIDALUS Java: 11.1 s on this machine kind, a figure from the issue, not re-measured)")
 
 
 if __name__ == "__main__":
