@@ -253,7 +253,7 @@ def validate(cfg: Config) -> Config:
         validate_scenario(cfg.scenario)
         validate_vehicle(cfg.vehicle)
         validate_envelope(cfg.scenario, cfg.vehicle, cfg.plot.bands_time_s)
-        validate_detector(cfg.detector)
+        GROUP_CHECKS["detector"](cfg.detector, "detector")
         if cfg.solver is not None:
             _check(cfg.detector.kind == DetectorKind.dwc, "solver", cfg.solver.name,
                    "a resolver only with the DWC detector (detector=do365; the resolution cost needs WCS)")
@@ -262,9 +262,9 @@ def validate(cfg: Config) -> Config:
             else:
                 resolvers.validate_bands(cfg.solver)
         if cfg.bands is not None:
-            resolvers.validate_bands(cfg.bands, prefix="bands")
+            GROUP_CHECKS["bands"](cfg.bands, "bands")
         if cfg.tcas is not None:
-            resolvers.validate_tcas(cfg.tcas, prefix="tcas")
+            GROUP_CHECKS["tcas"](cfg.tcas, "tcas")
         resolvers.validate_cost(cfg.cost)
         resolvers.validate_recover(cfg.recover)
     elif isinstance(cfg.scenario, sea.SeaScenarioConf):
