@@ -100,6 +100,7 @@ class EmergencyConf:
     gain_m: float = MISSING  # an escape must beat the NMPC plan by this much
     heading_offsets_deg: List[float] = MISSING  # escape headings from the heading at take-over (+ = starboard)
     surge_fractions: List[float] = MISSING  # escape surge forces, fractions of vehicle.tau_u_max_n
+    overtaken_surge_fractions: List[float] = MISSING  # ... added while the nearest target overtakes from astern
     k_p_nm_per_rad: float = MISSING  # heading law of the escapes
     k_d_nms_per_rad: float = MISSING
 
@@ -128,6 +129,7 @@ class NMPCConf:
     tangent_reached_m: float = MISSING  # event trigger: back to the global path inside this radius
     return_requires_diverging: bool = MISSING  # risk cleared counts only once the target is past CPA
     return_clear_range_m: float = MISSING  # ... and at least this far away
+    return_checks_course: bool = MISSING  # no return onto a course that puts another target at risk: hand over
     goal_reached_m: float = MISSING
     slack_weight: float = MISSING  # soft clearance constraint, cost per m^2 of shortfall
     cost_scale: float = MISSING  # multiplies every NMPC cost term (IPOPT conditioning; the optimum is unchanged)
@@ -136,6 +138,7 @@ class NMPCConf:
     starboard_only_avoidance: bool = MISSING  # no port yaw moment while avoiding (COLREGs Rules 8, 14, 15, 17(c))
     ipopt_mu_init: float = MISSING  # initial barrier parameter of the warm-started solves
     ipopt_warm_start_push: float = MISSING  # warm_start_bound_push and warm_start_mult_bound_push
+    codegen: str = MISSING  # off | O0 | O1 | O2 | O3: the NLP's functions compiled to C at that gcc level
     emergency: EmergencyConf = MISSING  # the last-resort layer over the NMPC
 
 
@@ -226,6 +229,7 @@ def validate(cfg) -> None:
     _pos("solver.tol", s.tol)
     _nonneg("solver.slack_weight", s.slack_weight)
     _pos("solver.cost_scale", s.cost_scale)
+    _validate_codegen(s.codegen)
     _validate_tracking(d, "detector")
     _pos("detector.period_s", d.period_s)
     val = d.validation
@@ -246,6 +250,16 @@ def validate(cfg) -> None:
     _validate_emergency(s.emergency)
 
 
+def _validate_codegen(level):
+    from models.sea import nmpc_codegen
+
+    if level != "off" and level not in nmpc_codegen.LEVELS:
+        raise ConfigError(f"solver.codegen: got {level!r}; expected off or a gcc level ({', '.join(nmpc_codegen.LEVELS)})")
+    if level != "off" and nmpc_codegen.compiler() is None:
+        raise ConfigError(f"solver.codegen: {level} compiles the NMPC to C but no C compiler was found (cc/gcc on "
+                          "PATH, or $CC); install one or set solver.codegen=off")
+
+
 def _validate_emergency(e: EmergencyConf, prefix="solver.emergency"):
     for name in ("horizon_s", "dt_s", "k_p_nm_per_rad"):
         _pos(f"{prefix}.{name}", getattr(e, name))
@@ -264,6 +278,9 @@ def _validate_emergency(e: EmergencyConf, prefix="solver.emergency"):
                           "[-180, 180] deg")
     if not e.surge_fractions or any(not 0 <= f <= 1 for f in e.surge_fractions):
         raise ConfigError(f"{prefix}.surge_fractions: got {list(e.surge_fractions)}; expected fractions in [0, 1]")
+    if any(not 0 <= f <= 1 for f in e.overtaken_surge_fractions):
+        raise ConfigError(f"{prefix}.overtaken_surge_fractions: got {list(e.overtaken_surge_fractions)}; expected "
+                          "fractions in [0, 1] (or an empty list)")
 
 
 def _validate_tracking(p, prefix):
@@ -298,7 +315,8 @@ def avoidance_of(v: USVConf, s: NMPCConf):
                            d_cpa_m=s.d_cpa_m, t_cpa_s=s.t_cpa_s, stand_on_act_s=s.stand_on_act_s, d_th_m=s.d_th_m,
                            tangent_reached_m=s.tangent_reached_m,
                            return_requires_diverging=s.return_requires_diverging,
-                           return_clear_range_m=s.return_clear_range_m, goal_reached_m=s.goal_reached_m,
+                           return_clear_range_m=s.return_clear_range_m,
+                           return_checks_course=s.return_checks_course, goal_reached_m=s.goal_reached_m,
                            starboard_only_avoidance=s.starboard_only_avoidance)
 
 
@@ -313,7 +331,7 @@ def nmpc_of(v: USVConf, s: NMPCConf, n_obstacles: int):
                         u_max=(v.tau_u_max_n, v.tau_r_max_nm), n_obstacles=n_obstacles,
                         clearance=clearance + s.clearance_margin_m, max_iter=s.max_iter, tol=s.tol,
                         slack_weight=s.slack_weight, cost_scale=s.cost_scale, mu_init=s.ipopt_mu_init,
-                        warm_start_push=s.ipopt_warm_start_push)
+                        warm_start_push=s.ipopt_warm_start_push, codegen=s.codegen)
 
 
 def emergency_of(v: USVConf, s: NMPCConf):
@@ -324,7 +342,8 @@ def emergency_of(v: USVConf, s: NMPCConf):
                            trigger_m=clearance + e.trigger_margin_m, release_m=clearance + e.release_margin_m,
                            goal_m=clearance + e.goal_margin_m,
                            gain_m=e.gain_m, heading_offsets_deg=tuple(e.heading_offsets_deg),
-                           surge_fractions=tuple(e.surge_fractions), k_p=e.k_p_nm_per_rad, k_d=e.k_d_nms_per_rad,
+                           surge_fractions=tuple(e.surge_fractions),
+                           overtaken_surge_fractions=tuple(e.overtaken_surge_fractions), k_p=e.k_p_nm_per_rad, k_d=e.k_d_nms_per_rad,
                            tau_u_max=v.tau_u_max_n, tau_r_max=v.tau_r_max_nm)
 
 

@@ -28,6 +28,8 @@ tangent_margin_m: 5.0
 tangent_reached_m: 8.0
 return_requires_diverging: true
 return_clear_range_m: 30.0     # the target must also be this far away before the return
+return_checks_course: true     # a return whose course (own speed toward the path waypoint) puts another
+                               # target at risk hands the avoidance over to that target instead
 goal_reached_m: 5.0
 slack_weight: 1.0e9        # soft clearance constraint (0 = hard), per m^2 of squared-distance shortfall
 cost_scale: 1.0e-5         # multiplies every cost term: IPOPT conditioning (Q ~ 1e5), same optimum
@@ -35,6 +37,8 @@ max_iter: 500
 tol: 1.0e-6
 ipopt_mu_init: 1.0e-4         # IPOPT options of the warm-started solves (about 5 iterations per step)
 ipopt_warm_start_push: 1.0e-6 # warm_start_bound_push and warm_start_mult_bound_push
+codegen: O1                # the NLP's functions compiled to C (gcc -O1, once per problem; same results as
+                           # "off", CasADi's interpreter, bit for bit; about 40 % less time per solve)
 starboard_only_avoidance: true   # while avoiding, the yaw moment is bounded to [0, tau_r_max]: no turn to port
 emergency:                 # last-resort layer (models/sea/emergency.py): escapes when the NMPC plan runs short
   enabled: true
@@ -48,5 +52,6 @@ emergency:                 # last-resort layer (models/sea/emergency.py): escape
   heading_offsets_deg: [0, 15, 30, 45, 60, 90, 120, 150, 180, -15, -30, -45, -60, -90, -120, -150]
   surge_fractions: [0.0, 0.32]   # of vehicle.tau_u_max_n: stop, or ~3 m/s (0.3225); no full ahead: speeding
                                  # away cost Imazu case 6 its 15 m (14.8 m) and made its time lost negative
+  overtaken_surge_fractions: [1.0]  # full ahead, only while the nearest target overtakes from abaft the beam
   k_p_nm_per_rad: 6.0e7    # heading law: about 1 rad/s natural frequency, damping 0.8 with the hull's d3
   k_d_nms_per_rad: 9.0e7

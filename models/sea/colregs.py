@@ -128,6 +128,7 @@ class AvoidanceParams:
     tangent_reached_m: float
     return_requires_diverging: bool
     return_clear_range_m: float
+    return_checks_course: bool
     goal_reached_m: float
     starboard_only_avoidance: bool
 

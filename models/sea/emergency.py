@@ -17,7 +17,12 @@ give and, when that falls short, replaces it by the best of a fan of escape mano
 * the candidate with the largest ``min(d_min, goal_m)`` wins, ties broken by the smallest turn,
   starboard (``dpsi >= 0``) first (Rule 17(c): no turn to port when it can be helped), then by the
   surge force nearest the current one; it replaces the NMPC's input only if it beats ``d_plan`` by
-  ``gain_m``.
+  ``gain_m``;
+* being overtaken: when the target nearest to the plan (the one giving ``d_plan``) lies abaft the
+  beam (relative bearing in [112.5, 247.5] deg, the Rule 13 sector) and is faster than the own
+  ship, the fan also holds the surge forces of ``overtaken_surge_fractions`` (e.g. full ahead):
+  stopping or turning cannot outrun a faster target closing from astern, speeding up can.  Gated,
+  because full ahead against a target ahead or abeam (Imazu case 6) runs the own ship into it.
 
 Receding horizon: the check and the choice are made again every control step.  A port turn or a speed change is
 allowed here (COLREGs Rule 2(b) / 17(b): the action that best aids to avoid collision), so such
@@ -43,6 +48,7 @@ class EmergencyParams:
     gain_m: float  # an escape must beat the NMPC's input by this much to take over
     heading_offsets_deg: tuple  # candidate heading changes (clockwise positive = starboard)
     surge_fractions: tuple  # candidate surge forces, fractions of tau_u_max
+    overtaken_surge_fractions: tuple  # ... added while the nearest target overtakes from abaft the beam
     k_p: float  # heading law gains, N m per rad and N m per rad/s
     k_d: float
     tau_u_max: float  # N
@@ -61,19 +67,20 @@ def _wrap(a):
     return (a + np.pi) % (2 * np.pi) - np.pi
 
 
-def _closest(x, y, t, targets):
+def _closest(x, y, t, targets, per_target=False):
     """Minimum over time and targets of the distance from (x, y)(t) (shape (..., T)) to the targets
-    at constant velocity (targets (n, 4): x, y, vx, vy at t = 0)."""
+    at constant velocity (targets (n, 4): x, y, vx, vy at t = 0); over time only, shape (..., n),
+    with ``per_target``."""
     tg = np.asarray(targets, float).reshape(-1, 4)
     ox = tg[:, 0, None] + tg[:, 2, None] * t  # (n, T)
     oy = tg[:, 1, None] + tg[:, 3, None] * t
     d = np.hypot(x[..., None, :] - ox, y[..., None, :] - oy)  # (..., n, T)
-    return d.min(axis=(-2, -1))
+    return d.min(axis=-1) if per_target else d.min(axis=(-2, -1))
 
 
-def planned_separation(plan, ts, targets, e: EmergencyParams) -> float:
+def planned_separation(plan, ts, targets, e: EmergencyParams, per_target=False):
     """Minimum separation (m) over H of the NMPC's plan (states (6, N+1) every ``ts``), continued
-    at the velocity of its last state."""
+    at the velocity of its last state; per target (n,) with ``per_target``."""
     t_plan = ts * np.arange(plan.shape[1])
     t_more = np.arange(t_plan[-1] + e.dt_s, e.horizon_s + 1e-9, e.dt_s)
     x_end, y_end, psi, u, v = plan[0, -1], plan[1, -1], plan[2, -1], plan[3, -1], plan[4, -1]
@@ -81,14 +88,24 @@ def planned_separation(plan, ts, targets, e: EmergencyParams) -> float:
     dt = t_more - t_plan[-1]
     x = np.concatenate([plan[0], x_end + vx * dt])
     y = np.concatenate([plan[1], y_end + vy * dt])
-    return float(_closest(x, y, np.concatenate([t_plan, t_more]), targets))
+    d = _closest(x, y, np.concatenate([t_plan, t_more]), targets, per_target)
+    return d if per_target else float(d)
 
 
-def escapes(state, anchor, p: usv.USVParams, e: EmergencyParams):
+def overtaken_by(state, target) -> bool:
+    """The target (x, y, vx, vy) lies abaft the own ship's beam (relative bearing in [112.5, 247.5]
+    deg from the bow, the Rule 13 sector) and is faster over ground than the own ship."""
+    x, y, psi, u, v = state[:5]
+    beta = np.degrees(np.arctan2(target[1] - y, target[0] - x) - psi) % 360.0
+    return bool(112.5 <= beta <= 247.5 and np.hypot(target[2], target[3]) > np.hypot(u, v))
+
+
+def escapes(state, anchor, p: usv.USVParams, e: EmergencyParams, surge_fractions=None):
     """The candidate escapes flown over H: x, y (C, T+1), t (T+1,), heading offsets from ``anchor``
-    (rad) and surge fractions (C,)."""
+    (rad) and surge fractions (C,), from ``surge_fractions`` (default ``e.surge_fractions``)."""
+    fracs = e.surge_fractions if surge_fractions is None else surge_fractions
     dpsi, frac = (a.ravel() for a in np.meshgrid(np.radians(np.asarray(e.heading_offsets_deg, float)),
-                                                 np.asarray(e.surge_fractions, float), indexing="ij"))
+                                                 np.asarray(fracs, float), indexing="ij"))
     C = len(dpsi)
     s = np.tile(np.asarray(state, float)[:, None], (1, C))  # (6, C)
     psi_c, tau_u = anchor + dpsi, frac * e.tau_u_max
@@ -109,11 +126,15 @@ def decide(state, anchor, plan, ts, tau_nmpc, targets, p: usv.USVParams, e: Emer
     tau_nmpc = np.asarray(tau_nmpc, float)
     if not e.enabled or len(targets) == 0:
         return Decision(False, tau_nmpc, np.inf, np.inf)
-    d0 = planned_separation(plan, ts, targets, e)
+    per = planned_separation(plan, ts, targets, e, per_target=True)
+    d0 = float(per.min())
     if d0 >= (e.trigger_m if anchor is None else e.release_m):
         return Decision(False, tau_nmpc, d0, d0)
     anchor = float(state[2]) if anchor is None else anchor
-    x, y, t, dpsi, frac = escapes(state, anchor, p, e)
+    fracs = tuple(e.surge_fractions)
+    if e.overtaken_surge_fractions and overtaken_by(state, np.asarray(targets, float).reshape(-1, 4)[int(per.argmin())]):
+        fracs += tuple(f for f in e.overtaken_surge_fractions if f not in fracs)
+    x, y, t, dpsi, frac = escapes(state, anchor, p, e, fracs)
     d = _closest(x, y, t, targets)
     score = np.minimum(d, e.goal_m)
     u_now = tau_nmpc[0] / e.tau_u_max

@@ -99,12 +99,13 @@ def reference(state, target_pt, speed, N, ts):
 
 
 def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: colregs.AvoidanceParams,
-        det: radar.RadarParams, seed: int, emerg: emergency.EmergencyParams) -> Run:
+        det: radar.RadarParams, seed: int, emerg: emergency.EmergencyParams, library_dir=None) -> Run:
+    """The closed loop over the encounter; ``library_dir`` keeps the compiled NMPC (settings.codegen)."""
     own, targets = enc.own, enc.targets
     n = len(targets)
     ts, N = settings.ts, settings.horizon
     clearance = avoid.clearance
-    ctrl = nmpc.NMPC(p, settings)
+    ctrl = nmpc.NMPC(p, settings, library_dir)
     psi0 = np.radians(own["heading_deg"])
     speed = own["speed_mps"]
     s = np.array([own["x_m"], own["y_m"], psi0, speed, 0.0, 0.0])
@@ -126,6 +127,13 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
     anchor = None  # the heading when the last-resort layer took over
     from tqdm import tqdm  # progress over simulated steps, on stderr, silent off a terminal
 
+    def take_over(j, t, reason=None):
+        """Avoid target j from now on: its encounter type and tangent waypoint, logged as an event."""
+        kind, wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], avoid)
+        out.events.append({"t": t, "kind": "avoid", "target": out.target_ids[j], "encounter": kind,
+                           "waypoint": wp.tolist(), "psi": float(s[2]), **({"reason": reason} if reason else {})})
+        return j, kind, wp
+
     for k in tqdm(range(steps + 1), desc=f"sea {enc.name}", unit="step", disable=None, mininterval=1.0,
                   leave=False):
         t = k * ts
@@ -138,23 +146,19 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
         if mode == 0:
             at = [j for j in range(n) if rk[j][0]]
             if at:
-                j = min(at, key=lambda q: rk[q][3])
-                kind, avoid_wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], avoid)
-                mode, avoid_target, avoid_kind = 1, j, kind
-                out.events.append({"t": t, "kind": "avoid", "target": out.target_ids[j], "encounter": kind,
-                                   "waypoint": avoid_wp.tolist(), "psi": float(s[2])})
+                mode = 1
+                avoid_target, avoid_kind, avoid_wp = take_over(min(at, key=lambda q: rk[q][3]), t)
         else:
             # a closer target coming into risk takes over the avoidance
             others = [j for j in range(n) if j != avoid_target and rk[j][0] and rk[j][3] < rk[avoid_target][3]]
             if others:
-                j = min(others, key=lambda q: rk[q][3])
-                kind, avoid_wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], avoid)
-                avoid_target, avoid_kind = j, kind
-                out.events.append({"t": t, "kind": "avoid", "target": out.target_ids[j], "encounter": kind,
-                                   "waypoint": avoid_wp.tolist(), "psi": float(s[2])})
+                avoid_target, avoid_kind, avoid_wp = take_over(min(others, key=lambda q: rk[q][3]), t)
             why = recover.should_return(s[:2], avoid_wp, rk[avoid_target][0], rk[avoid_target][1], rk[avoid_target][3],
                                         avoid)
-            if why:
+            j = recover.course_blocker(s[:2], speed, wps[wp_idx], tracks, avoid_target, avoid) if why else None
+            if j is not None:
+                avoid_target, avoid_kind, avoid_wp = take_over(j, t, "return course")
+            elif why:
                 out.events.append({"t": t, "kind": "return", "target": out.target_ids[avoid_target],
                                    "reason": why, "waypoint": wps[wp_idx].tolist(), "psi": float(s[2])})
                 mode, avoid_wp, avoid_target = 0, None, -1

@@ -43,3 +43,29 @@ def test_cpa_risk():
     assert colregs.at_risk([0, 0], [0, 2], [0, 40], [0, -2], 15, 10, 15)
     assert not colregs.at_risk([0, 0], [0, 2], [0, 41], [0, -2], 15, 10, 15)  # t_cpa 10.25 s
     assert not colregs.at_risk([0, 0], [0, 2], [30, 0], [0, 2], 15, 10, 15)  # parallel, 30 m apart
+
+
+def test_a_return_course_into_another_target_hands_the_avoidance_over():
+    import dataclasses
+
+    from config import sea
+    from stages.sea import recover
+    from tests.helpers import compose_config
+
+    cfg = compose_config("scenario=ship_head_on")
+    avoid = sea.avoidance_of(cfg.vehicle, cfg.solver)
+    own, goal = np.array([0.0, 40.0]), np.array([40.0, 0.0])  # 40 m east of the path, heading back to it
+    passed = (np.array([-40.0, 40.0, -3.0, 0.0]), np.eye(4))  # the target just avoided, behind and opening
+    # a target crossing from the west that the return course (toward the goal) meets in 17 s, the
+    # present course (north) passes 38 m off
+    cross_x = np.array([36.1, -30.1, 0.0, 2.0])
+    ret = goal - own
+    t, d, _ = colregs.cpa(own, 3.0 * ret / np.linalg.norm(ret), cross_x[:2], cross_x[2:])
+    assert d <= avoid.d_cpa_m and 0 <= t <= avoid.t_cpa_s
+    assert not colregs.at_risk(own, [3.0, 0.0], cross_x[:2], cross_x[2:], avoid.d_cpa_m, avoid.t_cpa_s,
+                               avoid.d_th_m)  # no risk on the present course (north)
+    tracks = [passed, (cross_x, np.eye(4))]
+    assert recover.course_blocker(own, 3.0, goal, tracks, 0, avoid) == 1
+    assert recover.course_blocker(own, 3.0, goal, tracks[:1], 0, avoid) is None  # only the present target
+    off = dataclasses.replace(avoid, return_checks_course=False)
+    assert recover.course_blocker(own, 3.0, goal, tracks, 0, off) is None

@@ -82,3 +82,23 @@ def test_disabled_or_without_targets_it_passes_the_nmpc_input_through(setup):
     off = dataclasses.replace(e, enabled=False)
     assert not emergency.decide(own, None, _straight_plan(own, ts, n), ts, tau, near, p, off).active
     assert not emergency.decide(own, None, _straight_plan(own, ts, n), ts, tau, np.zeros((0, 4)), p, e).active
+
+
+def test_full_ahead_is_offered_only_against_a_faster_target_from_astern(setup):
+    p, e, ts, n, tau = setup
+    own = np.array([0.0, 0.0, 0.0, 3.0, 0.0, 0.0])
+    assert 1.0 in e.overtaken_surge_fractions and 1.0 not in e.surge_fractions
+    # a faster target 20 m astern on the own track, closing at 2 m/s: overtaking from abaft the beam
+    astern = np.array([[-20.0, 0.0, 5.0, 0.0]])
+    assert emergency.overtaken_by(own, astern[0])
+    assert not emergency.overtaken_by(own, np.array([-20.0, 0.0, 2.0, 0.0]))  # slower: not overtaking
+    assert not emergency.overtaken_by(own, np.array([20.0, 5.0, -5.0, 0.0]))  # ahead: not abaft the beam
+    dec = emergency.decide(own, None, _straight_plan(own, ts, n), ts, tau, astern, p, e)
+    assert dec.active and dec.tau[0] == pytest.approx(e.tau_u_max)  # speeding away wins
+    off = dataclasses.replace(e, overtaken_surge_fractions=())
+    held = emergency.decide(own, None, _straight_plan(own, ts, n), ts, tau, astern, p, off)
+    assert held.tau[0] < e.tau_u_max and held.d_chosen < dec.d_chosen
+    # the same closure from ahead (a head-on target) never gets full ahead
+    near = np.array([[40.0, 0.0, -3.0, 0.0]])
+    ahead = emergency.decide(own, None, _straight_plan(own, ts, n), ts, tau, near, p, e)
+    assert ahead.active and ahead.tau[0] <= max(e.surge_fractions) * e.tau_u_max

@@ -70,6 +70,7 @@ scenario:
 seed: 0
 solver:
   clearance_margin_m: 2.0
+  codegen: O1
   cost_scale: 1.0e-05
   d_cpa_m: 15.0
   d_th_m: 15.0
@@ -98,6 +99,8 @@ solver:
     horizon_s: 10.0
     k_d_nms_per_rad: 90000000.0
     k_p_nm_per_rad: 60000000.0
+    overtaken_surge_fractions:
+    - 1.0
     release_margin_m: 3.0
     surge_fractions:
     - 0.0
@@ -117,6 +120,7 @@ solver:
   q_y: 100000.0
   r_tau_r: 1.0e-08
   r_tau_u: 1.0e-08
+  return_checks_course: true
   return_clear_range_m: 30.0
   return_requires_diverging: true
   safety_boundary_m: 5.0
