@@ -9,7 +9,10 @@ ship / target pair), ``results/events.json`` (arrival, failed solves) and
 and ``.md`` (overall and per encounter type: encounters, collision-free
 rate, COLREGs compliance, minimum separation, path deviation, time lost; the
 share of runs in which the last-resort layer took over) and
-``ship_benchmark.png`` (minimum-separation histogram, compliance by type).
+``ship_benchmark.png`` (minimum-separation histogram, compliance by type), and
+``ship_benchmark_losses.csv``: every pair under the safety radius with its job's
+seed and target count (to re-run it) and the PDAF track's error at the closest
+approach.
 An encounter is collision-free when every pair keeps the safety radius.
 NMPC times: the median of the per-run medians and the 95th percentile of
 the per-run p95 (per-step times are wall clock and stay in each run log).
@@ -34,7 +37,8 @@ def collect(sweep: Path):
         ev = json.loads((job / "results" / "events.json").read_text())
         log = json.loads((job / "run_log.json").read_text()).get("timings", {}).get("nmpc_solve_ms", {})
         n_targets = len(m)
-        m = m.assign(job=job.name, n_targets=n_targets)
+        seed = _seed(job)
+        m = m.assign(job=job.name, n_targets=n_targets, seed=seed)
         pairs.append(m)
         runs.append({"job": job.name, "n_targets": n_targets, "collision_free": bool(not m.collision.any()),
                      "min_distance_m": float(m.min_distance_m.min()), "arrived": bool(np.isfinite(ev["arrived_t"])),
@@ -43,6 +47,24 @@ def collect(sweep: Path):
                      "nmpc_p95_ms": log.get("p95", np.nan)})
     failed = [p.name for p in sweep.iterdir() if p.is_dir() and (p / "traceback.txt").is_file()]
     return (pd.concat(pairs, ignore_index=True) if pairs else pd.DataFrame()), pd.DataFrame(runs), failed
+
+
+def _seed(job: Path):
+    """The job's scenario.seed, from its resolved config (None when absent)."""
+    import yaml
+
+    path = job / "config_resolved.yaml"
+    if not path.is_file():
+        return None
+    sc = (yaml.safe_load(path.read_text()) or {}).get("scenario") or {}
+    return sc.get("seed")
+
+
+def losses(pairs: pd.DataFrame) -> pd.DataFrame:
+    """Pairs under the safety radius, closest first: where to look, and whether the track was off."""
+    cols = [c for c in ("job", "seed", "n_targets", "encounter", "min_distance_m", "track_error_at_cpa_m",
+                        "colregs_compliant") if c in pairs.columns]
+    return pairs[pairs.collision][cols].sort_values("min_distance_m").reset_index(drop=True)
 
 
 def summary(pairs: pd.DataFrame, runs: pd.DataFrame, failed) -> pd.DataFrame:
@@ -127,6 +149,7 @@ def report(sweep: Path, *more: Path, out: Path = None) -> Path:
     table = summary(pairs, runs, failed)
     io.write_csv(sweep / "ship_benchmark_pairs.csv", pairs)
     io.write_csv(sweep / "ship_benchmark.csv", table)
+    io.write_csv(sweep / "ship_benchmark_losses.csv", losses(pairs))
     shown = table.round(1).astype(object).where(table.notna(), "–")  # "–": does not apply to the group
     io.write_text(sweep / "ship_benchmark.md", shown.to_markdown(index=False, floatfmt=".1f") + "\n")
     figure(pairs, runs, table, sweep / "ship_benchmark.png")

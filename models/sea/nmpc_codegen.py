@@ -9,8 +9,10 @@ their order are the graph's own, and IEEE double arithmetic without ``-ffast-mat
 (and without FMA contraction: the default x86-64 target has no FMA) gives the same bits
 as the virtual machine — the closed loop's trajectories are identical (tested).
 
-Libraries are kept in ``library_dir`` under the SHA-256 of the generated source, the
-compiler's version line and the flags, so a problem is compiled once per machine and
+Libraries are kept in ``library_dir`` (default: ``casadi-nmpc-<uid>`` in the temporary
+directory, shared by every run and stage cache of the machine) under the SHA-256 of the
+generated source, the compiler's version line and the flags: a library is only ever used
+for the exact source it was built from, a problem is compiled once per machine, and
 parallel jobs share it (a lock file serialises the build, the result is renamed into
 place).  Compile time grows with the horizon and the number of obstacles (about 26 s at
 -O1 for N = 60 and three obstacles on the 2-core reference machine; -O2 takes minutes

@@ -24,7 +24,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     det = sea.radar_of(cfg.detector)
     sim = store.run("simulate", simulate.run, enc, sea.usv_of(cfg.vehicle), sea.nmpc_of(cfg.vehicle, cfg.solver,
                     len(enc.targets)), sea.avoidance_of(cfg.vehicle, cfg.solver), det, cfg.seed,
-                    sea.emergency_of(cfg.vehicle, cfg.solver), library_dir=str(store.dir / "casadi"))
+                    sea.emergency_of(cfg.vehicle, cfg.solver))
     fails = int((~sim.solve_ok).sum())
     log.info("[simulate] %d control steps, NMPC median %.1f ms, p95 %.1f ms, %d failed solves (fallback used), "
              "%d trigger events", len(sim.t), float(np.median(sim.solve_ms)), float(np.percentile(sim.solve_ms, 95)),

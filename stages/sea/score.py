@@ -4,7 +4,10 @@ Metrics: minimum distance, collision (distance below the safety radius
 r_own + r_target + S_b), COLREGs compliance (for a give-way encounter the
 avoidance manoeuvre is a starboard turn: from the trigger to the return, the
 heading swings further clockwise than counter-clockwise), path deviation (largest cross-track distance from the global
-path), time lost (arrival time minus path length / cruise speed).
+path), time lost (arrival time minus path length / cruise speed), and the
+tracking error at the closest approach (distance of the PDAF track from the
+true target at that instant: a loss with a large one is the tracker's, not
+the avoidance's - the avoidance only sees tracks).
 """
 from __future__ import annotations
 
@@ -44,7 +47,7 @@ def _starboard_turns(run, evs, tol=1e-3):
 
 
 METRICS_COLUMNS = ["scenario", "encounter", "min_distance_m", "safety_radius_m", "collision", "colregs_compliant",
-                   "path_deviation_m", "time_lost_s"]
+                   "path_deviation_m", "time_lost_s", "track_error_at_cpa_m"]
 
 
 def metrics(run, scenario_name: str) -> pd.DataFrame:
@@ -61,9 +64,12 @@ def metrics(run, scenario_name: str) -> pd.DataFrame:
             compliant = _starboard_turns(run, evs)
         else:
             compliant = True  # stand-on, or never at risk: keeping course is compliant
+        k = int(np.argmin(d))
+        track_err = float(np.hypot(*(run.tracks[k, j, :2] - run.targets[k, j, :2])))
         rows.append({"scenario": scenario_name, "encounter": f"OS-{tid}: {enc}", "min_distance_m": float(d.min()),
                      "safety_radius_m": run.clearance, "collision": bool(d.min() < run.clearance),
-                     "colregs_compliant": compliant, "path_deviation_m": dev, "time_lost_s": float(lost)})
+                     "colregs_compliant": compliant, "path_deviation_m": dev, "time_lost_s": float(lost),
+                     "track_error_at_cpa_m": track_err})
     return pd.DataFrame(rows, columns=METRICS_COLUMNS)
 
 

@@ -99,13 +99,12 @@ def reference(state, target_pt, speed, N, ts):
 
 
 def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: colregs.AvoidanceParams,
-        det: radar.RadarParams, seed: int, emerg: emergency.EmergencyParams, library_dir=None) -> Run:
-    """The closed loop over the encounter; ``library_dir`` keeps the compiled NMPC (settings.codegen)."""
+        det: radar.RadarParams, seed: int, emerg: emergency.EmergencyParams) -> Run:
     own, targets = enc.own, enc.targets
     n = len(targets)
     ts, N = settings.ts, settings.horizon
     clearance = avoid.clearance
-    ctrl = nmpc.NMPC(p, settings, library_dir)
+    ctrl = nmpc.NMPC(p, settings)
     psi0 = np.radians(own["heading_deg"])
     speed = own["speed_mps"]
     s = np.array([own["x_m"], own["y_m"], psi0, speed, 0.0, 0.0])

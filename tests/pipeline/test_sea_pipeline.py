@@ -29,8 +29,9 @@ def test_crossing_gives_way_to_starboard_without_collision(crossing):
     run_dir, manifest = crossing
     m = pd.read_csv(run_dir / "results" / "ship_encounter_metrics.csv")
     assert list(m.columns) == ["scenario", "encounter", "min_distance_m", "safety_radius_m", "collision",
-                               "colregs_compliant", "path_deviation_m", "time_lost_s"]
+                               "colregs_compliant", "path_deviation_m", "time_lost_s", "track_error_at_cpa_m"]
     row = m.iloc[0]
+    assert 0 <= row.track_error_at_cpa_m < 5  # the PDAF holds this target
     assert "crossing_give_way" in row.encounter
     assert not row.collision and row.min_distance_m >= row.safety_radius_m
     assert row.colregs_compliant
