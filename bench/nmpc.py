@@ -1,18 +1,24 @@
-"""Benchmark: closed-loop NMPC solve time per control step on each ship scenario.
+"""Benchmark: closed-loop control step time (NMPC solve + last-resort check) per ship scenario.
 
-For every scenario the full closed loop runs (radar, PDAF, COLREGs, NMPC with
-warm start); the table gives the per-step IPOPT solve time (median, p95, max)
-and, as the baseline measured in the same run, a cold-start solve of the same
-problems on every 10th recorded state.  Target on this 2-core machine:
-median <= 10 ms, p95 <= 50 ms (real time needs < 100 ms at Ts = 0.1 s).
+For every scenario the full closed loop runs twice (radar, PDAF, COLREGs, NMPC with warm
+start, last-resort layer): with the shipped settings (the NLP compiled to C,
+``solver.codegen``) and, as the baseline measured in the same run, with CasADi's SX
+interpreter (``solver.codegen=off``).  The table gives the per-step wall time (median,
+p95, max) of both, their ratio, and whether the two closed loops flew identical
+trajectories (they must: compiled code evaluates the same graph).  Targets on this
+2-core machine (issue: ship avoidance that generalises): median <= 10 ms, p95 <= 30 ms.
+The first compiled run of a problem also builds its library (not timed: built before
+the loop starts).
 
-    python bench/nmpc.py [--scenarios ship_head_on ship_crossing ship_overtaking]
+    python bench/nmpc.py [--scenarios ship_head_on ship_crossing ship_overtaking] [--random 5]
+
+``--random N``: also seeds 0..N-1 of ``scenario=ship_random`` with three targets.
 """
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -23,45 +29,50 @@ sys.path.insert(0, str(ROOT))
 from hydra import compose, initialize_config_dir  # noqa: E402
 
 from config import experiment, sea  # noqa: E402
-from models.sea import nmpc, usv  # noqa: E402
+from models.sea import nmpc  # noqa: E402
 from stages.sea import simulate  # noqa: E402
 
 
-def cold_times(run, cfg, every=10):
-    v, s = cfg.vehicle, cfg.solver
-    p = sea.usv_of(v)
-    ctrl = nmpc.NMPC(p, sea.nmpc_of(v, s, len(run.target_ids)))  # the closed loop's own settings
-    u_ref = np.array([usv.steady_surge_force(run.speed, p), 0.0])
-    out = []
-    for k in range(0, len(run.t), every):
-        goal = run.waypoints[-1]
-        refs = simulate.reference(run.own[k], goal, run.speed, s.horizon, s.ts_s)
-        ctrl.reset()
-        t0 = time.perf_counter()
-        ctrl.solve(run.own[k], refs, u_ref, run.tracks[k])
-        out.append((time.perf_counter() - t0) * 1e3)
-    return np.array(out)
+def closed_loop(cfg, codegen=None):
+    enc = simulate.encounter_of(cfg.scenario)
+    settings = sea.nmpc_of(cfg.vehicle, cfg.solver, len(enc.targets))
+    if codegen is not None:
+        settings = dataclasses.replace(settings, codegen=codegen)
+    nmpc.NMPC(sea.usv_of(cfg.vehicle), settings)  # builds (or finds) the compiled library before timing
+    return simulate.run(enc, sea.usv_of(cfg.vehicle), settings, sea.avoidance_of(cfg.vehicle, cfg.solver),
+                        sea.radar_of(cfg.detector), cfg.seed, sea.emergency_of(cfg.vehicle, cfg.solver))
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--scenarios", nargs="+", default=["ship_head_on", "ship_crossing", "ship_overtaking"])
+    ap.add_argument("--random", type=int, default=5, help="ship_random seeds 0..N-1 with 3 targets (0: none)")
     args = ap.parse_args(argv)
     experiment.register()
-    print(f"{'scenario':<18} {'steps':>6} {'median ms':>10} {'p95 ms':>8} {'max ms':>8} {'failed':>7} "
-          f"{'cold median ms':>15} {'ratio':>6}  target")
-    for name in args.scenarios:
+    cases = [(name, [f"scenario={name}"]) for name in args.scenarios]
+    cases += [(f"ship_random s{k} n3", ["scenario=ship_random", f"scenario.seed={k}", "scenario.random.n_targets=3"])
+              for k in range(args.random)]
+    print(f"{'scenario':<20} {'steps':>6} {'median ms':>10} {'p95 ms':>8} {'max ms':>8} "
+          f"{'interp. median':>15} {'interp. p95':>12} {'ratio':>6} {'same':>5}  target")
+    all_c, all_i = [], []
+    for label, overrides in cases:
         with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-            cfg = experiment.build(compose("config", overrides=[f"scenario={name}"]))
-        enc = simulate.encounter_of(cfg.scenario)
-        run = simulate.run(enc, sea.usv_of(cfg.vehicle), sea.nmpc_of(cfg.vehicle, cfg.solver, len(enc.targets)),
-                           sea.avoidance_of(cfg.vehicle, cfg.solver), sea.radar_of(cfg.detector), cfg.seed,
-                           sea.emergency_of(cfg.vehicle, cfg.solver))
-        med, p95, mx = np.median(run.solve_ms), np.percentile(run.solve_ms, 95), run.solve_ms.max()
-        cold = np.median(cold_times(run, cfg))
-        ok = "ok" if med <= 10 and p95 <= 50 else "MISS"
-        print(f"{name:<18} {len(run.t):>6} {med:>10.2f} {p95:>8.2f} {mx:>8.1f} {int((~run.solve_ok).sum()):>7} "
-              f"{cold:>15.2f} {cold / med:>5.1f}x  median<=10, p95<=50: {ok}")
+            cfg = experiment.build(compose("config", overrides=overrides))
+        run = closed_loop(cfg)
+        base = closed_loop(cfg, codegen="off")
+        same = np.array_equal(run.own, base.own) and np.array_equal(run.tau, base.tau)
+        c, i = run.solve_ms, base.solve_ms
+        all_c.append(c)
+        all_i.append(i)
+        ok = "ok" if np.median(c) <= 10 and np.percentile(c, 95) <= 30 else "MISS"
+        print(f"{label:<20} {len(c):>6} {np.median(c):>10.2f} {np.percentile(c, 95):>8.2f} {c.max():>8.1f} "
+              f"{np.median(i):>15.2f} {np.percentile(i, 95):>12.2f} {np.median(i) / np.median(c):>5.2f}x "
+              f"{'yes' if same else 'NO':>5}  median<=10, p95<=30: {ok}")
+    c, i = np.concatenate(all_c), np.concatenate(all_i)
+    ok = "ok" if np.median(c) <= 10 and np.percentile(c, 95) <= 30 else "MISS"
+    print(f"{'all steps':<20} {len(c):>6} {np.median(c):>10.2f} {np.percentile(c, 95):>8.2f} {c.max():>8.1f} "
+          f"{np.median(i):>15.2f} {np.percentile(i, 95):>12.2f} {np.median(i) / np.median(c):>5.2f}x {'':>5}  "
+          f"median<=10, p95<=30: {ok}")
 
 
 if __name__ == "__main__":

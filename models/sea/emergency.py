@@ -22,7 +22,10 @@ give and, when that falls short, replaces it by the best of a fan of escape mano
   beam (relative bearing in [112.5, 247.5] deg, the Rule 13 sector) and is faster than the own
   ship, the fan also holds the surge forces of ``overtaken_surge_fractions`` (e.g. full ahead):
   stopping or turning cannot outrun a faster target closing from astern, speeding up can.  Gated,
-  because full ahead against a target ahead or abeam (Imazu case 6) runs the own ship into it.
+  because full ahead against a target ahead or abeam (Imazu case 6) runs the own ship into it;
+  and ranked after the regular surge forces at equal (capped) separation, so it is taken only
+  when nothing else is as safe (else the own ship races the overtaking target alongside and
+  away from its goal).
 
 Receding horizon: the check and the choice are made again every control step.  A port turn or a speed change is
 allowed here (COLREGs Rule 2(b) / 17(b): the action that best aids to avoid collision), so such
@@ -138,7 +141,8 @@ def decide(state, anchor, plan, ts, tau_nmpc, targets, p: usv.USVParams, e: Emer
     d = _closest(x, y, t, targets)
     score = np.minimum(d, e.goal_m)
     u_now = tau_nmpc[0] / e.tau_u_max
-    best = int(np.lexsort((np.abs(frac - u_now), dpsi < 0, np.abs(dpsi), -np.round(score, 3)))[0])
+    extra = ~np.isin(frac, np.asarray(e.surge_fractions, float))  # offered only while being overtaken
+    best = int(np.lexsort((np.abs(frac - u_now), dpsi < 0, np.abs(dpsi), extra, -np.round(score, 3)))[0])
     if d[best] < d0 + e.gain_m:
         return Decision(False, tau_nmpc, d0, d0)
     tau_r = np.clip(e.k_p * _wrap(anchor + dpsi[best] - state[2]) - e.k_d * state[5], -e.tau_r_max, e.tau_r_max)
