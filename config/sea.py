@@ -130,6 +130,7 @@ class NMPCConf:
     return_requires_diverging: bool = MISSING  # risk cleared counts only once the target is past CPA
     return_clear_range_m: float = MISSING  # ... and at least this far away
     return_checks_course: bool = MISSING  # no return onto a course that puts another target at risk: hand over
+    layer_starts_avoidance: bool = MISSING  # the last-resort layer acting on the path starts avoiding that target
     goal_reached_m: float = MISSING
     slack_weight: float = MISSING  # soft clearance constraint, cost per m^2 of shortfall
     cost_scale: float = MISSING  # multiplies every NMPC cost term (IPOPT conditioning; the optimum is unchanged)
@@ -316,7 +317,8 @@ def avoidance_of(v: USVConf, s: NMPCConf):
                            tangent_reached_m=s.tangent_reached_m,
                            return_requires_diverging=s.return_requires_diverging,
                            return_clear_range_m=s.return_clear_range_m,
-                           return_checks_course=s.return_checks_course, goal_reached_m=s.goal_reached_m,
+                           return_checks_course=s.return_checks_course,
+                           layer_starts_avoidance=s.layer_starts_avoidance, goal_reached_m=s.goal_reached_m,
                            starboard_only_avoidance=s.starboard_only_avoidance)
 
 

@@ -30,6 +30,9 @@ return_requires_diverging: true
 return_clear_range_m: 30.0     # the target must also be this far away before the return
 return_checks_course: true     # a return whose course (own speed toward the path waypoint) puts another
                                # target at risk hands the avoidance over to that target instead
+layer_starts_avoidance: true   # the last-resort layer taking over on the path is a risk event: avoidance of the
+                               # target nearest to the plan starts (its tangent waypoint), so a plan passing
+                               # between D_cpa and the layer's trigger cannot hand control back and forth
 goal_reached_m: 5.0
 slack_weight: 1.0e9        # soft clearance constraint (0 = hard), per m^2 of squared-distance shortfall
 cost_scale: 1.0e-5         # multiplies every cost term: IPOPT conditioning (Q ~ 1e5), same optimum

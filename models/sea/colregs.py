@@ -129,6 +129,7 @@ class AvoidanceParams:
     return_requires_diverging: bool
     return_clear_range_m: float
     return_checks_course: bool
+    layer_starts_avoidance: bool  # the last-resort layer taking over on the path starts avoidance of that target
     goal_reached_m: float
     starboard_only_avoidance: bool
 

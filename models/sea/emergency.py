@@ -64,6 +64,7 @@ class Decision:
     tau: np.ndarray  # the input to apply
     d_planned: float  # predicted minimum separation with the NMPC's input, m
     d_chosen: float  # ... with the applied input, m
+    nearest: int = -1  # the target nearest to the NMPC's plan (index), -1 without targets
 
 
 def _wrap(a):
@@ -130,12 +131,12 @@ def decide(state, anchor, plan, ts, tau_nmpc, targets, p: usv.USVParams, e: Emer
     if not e.enabled or len(targets) == 0:
         return Decision(False, tau_nmpc, np.inf, np.inf)
     per = planned_separation(plan, ts, targets, e, per_target=True)
-    d0 = float(per.min())
+    d0, near = float(per.min()), int(per.argmin())
     if d0 >= (e.trigger_m if anchor is None else e.release_m):
-        return Decision(False, tau_nmpc, d0, d0)
+        return Decision(False, tau_nmpc, d0, d0, near)
     anchor = float(state[2]) if anchor is None else anchor
     fracs = tuple(e.surge_fractions)
-    if e.overtaken_surge_fractions and overtaken_by(state, np.asarray(targets, float).reshape(-1, 4)[int(per.argmin())]):
+    if e.overtaken_surge_fractions and overtaken_by(state, np.asarray(targets, float).reshape(-1, 4)[near]):
         fracs += tuple(f for f in e.overtaken_surge_fractions if f not in fracs)
     x, y, t, dpsi, frac = escapes(state, anchor, p, e, fracs)
     d = _closest(x, y, t, targets)
@@ -144,6 +145,6 @@ def decide(state, anchor, plan, ts, tau_nmpc, targets, p: usv.USVParams, e: Emer
     extra = ~np.isin(frac, np.asarray(e.surge_fractions, float))  # offered only while being overtaken
     best = int(np.lexsort((np.abs(frac - u_now), dpsi < 0, np.abs(dpsi), extra, -np.round(score, 3)))[0])
     if d[best] < d0 + e.gain_m:
-        return Decision(False, tau_nmpc, d0, d0)
+        return Decision(False, tau_nmpc, d0, d0, near)
     tau_r = np.clip(e.k_p * _wrap(anchor + dpsi[best] - state[2]) - e.k_d * state[5], -e.tau_r_max, e.tau_r_max)
-    return Decision(True, np.array([frac[best] * e.tau_u_max, tau_r]), d0, float(d[best]))
+    return Decision(True, np.array([frac[best] * e.tau_u_max, tau_r]), d0, float(d[best]), near)

@@ -12,11 +12,15 @@ import numpy as np
 from models.sea import colregs
 
 
+def encounter_of(own_pos, own_psi, own_speed, track_x) -> str:
+    """The COLREGs encounter type of one tracked target (x, y, vx, vy) from the own ship's view."""
+    return colregs.classify(own_pos, own_psi, own_speed, track_x[:2], float(np.arctan2(track_x[3], track_x[2])),
+                            float(np.hypot(track_x[2], track_x[3])))
+
+
 def avoidance_waypoint(own_pos, own_psi, own_speed, track_x, avoid: colregs.AvoidanceParams):
     """(encounter type, tangent waypoint) against one tracked target."""
-    psi_t = float(np.arctan2(track_x[3], track_x[2]))
-    speed_t = float(np.hypot(track_x[2], track_x[3]))
-    kind = colregs.classify(own_pos, own_psi, own_speed, track_x[:2], psi_t, speed_t)
+    kind = encounter_of(own_pos, own_psi, own_speed, track_x)
     radius = avoid.clearance + avoid.tangent_margin_m
     beta = colregs.relative_bearing(own_pos, own_psi, track_x[:2])
     if 90.0 <= beta <= 270.0:

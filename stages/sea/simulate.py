@@ -179,6 +179,13 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
             anchor = float(s[2])
             out.events.append({"t": t, "kind": "emergency", "predicted_m": dec.d_planned, "escape_m": dec.d_chosen,
                                "psi": anchor})
+            if mode == 0 and avoid.layer_starts_avoidance and resolve.encounter_of(
+                    s[:2], s[2], s[3], tracks[dec.nearest][0]) != colregs.OVERTAKING:
+                # the layer acting on the path is a risk event: the NMPC gets that target's tangent waypoint
+                # (else a plan passing between D_cpa and the layer's trigger hands control back and forth);
+                # not for a target the own ship overtakes (Rule 13: either side; the layer's hold is enough)
+                mode = 1
+                avoid_target, avoid_kind, avoid_wp = take_over(dec.nearest, t, "last-resort layer")
         elif not dec.active:
             anchor = None
         rec["em"].append(dec.active)

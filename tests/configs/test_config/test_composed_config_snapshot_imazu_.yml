@@ -98,6 +98,7 @@ solver:
   horizon: 60
   ipopt_mu_init: 0.0001
   ipopt_warm_start_push: 1.0e-06
+  layer_starts_avoidance: true
   max_iter: 500
   name: nmpc_colregs
   q_psi: 100000.0
