@@ -52,7 +52,7 @@ class NMPCSettings:
     tol: float
     mu_init: float  # IPOPT initial barrier parameter (small: the warm start is near the optimum)
     warm_start_push: float  # IPOPT warm_start_(mult_)bound_push: keep the warm start where it is
-    codegen: str = "off"  # "off": CasADi's SX virtual machine; "O0".."O3": compiled C at that gcc level
+    codegen: str  # "off": CasADi's SX virtual machine; "O0".."O3": compiled C at that gcc level
 
 
 @dataclass
