@@ -305,14 +305,15 @@ class AltBands(Dimension):
         if self.instantaneous():
             args = (level_pos, level_vel, si, vi, *_kernel_args(chk, la))
             return bk.instant_side_all(*args, prior, run) if combined else bk.instant_side(*args)
-        times, ts, used, pos, vel, p1, v1 = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
+        times, ts, used, pos, vel, p1, v1, rep = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
         t1c, t2c, t3c, _, _, ok = times
-        args = (ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, level_pos, level_vel, si, vi, *_kernel_args(chk, la))
+        args = (ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, level_pos, level_vel, si, vi,
+                *_kernel_args(chk, la))
         return bk.altitude_targets_all(*args, prior, run) if combined else bk.altitude_targets(*args)
 
     def _alt_geometry(self, own, tgt):
         p = self.prm
-        return _alt_samples(own, tgt, p.vertical_rate, p.vertical_accel)
+        return _alt_samples(own, tgt, p.vertical_rate, p.vertical_accel, p.lookahead)
 
     def none_intervals(self, own, mask):
         st, lo, hi = self.prm.alt_step, self.prm.alt_min, self.prm.alt_max
@@ -323,13 +324,20 @@ class AltBands(Dimension):
 
 
 @nb.njit(cache=True, error_model="numpy")
-def _alt_samples(own, tgt, rate, accel):
+def _alt_samples(own, tgt, rate, accel, lookahead):
     """Level-out phase times, the whole-second samples of both acceleration phases and
-    their states, and the state at the start of the constant-rate phase, per target.
+    their states, and the state at the start of the constant-rate phase, per target; and
+    each target's representative ``rep``.
 
     A target without a level-out time (t1 < 0 or NaN) is not ``ok``: DAIDALUS jumps to
     the level state; its times are 0.  Target j samples t = 0, 1, ..., floor(t1) (first
-    acceleration) and ceil(t2), ..., floor(t3 + 1) (deceleration)."""
+    acceleration) and ceil(t2), ..., floor(t3 + 1) (deceleration).
+
+    Targets whose constant-rate phase lasts to the lookahead (t2 >= lookahead) fly, up to
+    the lookahead, the same manoeuvre whenever their first phase is the same (bit-equal t1
+    and a1): the deceleration samples and the level phase lie beyond the lookahead, where
+    no loss is tested, so the band loops test the first such target (``rep[j]``, else j
+    itself) and copy its result: the same mask, one test per climb or descent."""
     t1, t2, t3, a1, a2 = maneuvers.level_out_times(own[2], own[5], rate, tgt, accel)
     J = tgt.shape[0]
     ok = t1 >= 0
@@ -348,7 +356,14 @@ def _alt_samples(own, tgt, rate, accel):
                 ts[j, c], used[j, c] = c_lo[j] + c - n_a[j], ok[j]
     pos, vel = maneuvers.level_out(own, ts, tgt, t1c, t2c, t3c, a1, a2)
     p1, v1 = maneuvers.level_out(own, t1c.reshape(J, 1), tgt, t1c, t2c, t3c, a1, a2)
-    return (t1c, t2c, t3c, a1, a2, ok), ts, used, pos, vel, p1[:, 0, :], v1[:, 0, :]
+    rep = np.arange(J)
+    for j in range(J):
+        if ok[j] and t2c[j] >= lookahead:
+            for i in range(j):
+                if rep[i] == i and ok[i] and t2c[i] >= lookahead and t1c[i] == t1c[j] and a1[i] == a1[j]:
+                    rep[j] = i
+                    break
+    return (t1c, t2c, t3c, a1, a2, ok), ts, used, pos, vel, p1[:, 0, :], v1[:, 0, :], rep
 
 
 def _has_run(mask, run) -> bool:

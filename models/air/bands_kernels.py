@@ -434,36 +434,49 @@ def _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, v
 
 
 @nb.njit(cache=True)
-def altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
+def altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel, si, vi, kind, p, B, T,
                      rkind, rp, has_rec, lookahead, step):
-    """Green level-out targets (N, J) (``_alt_red``) and whether any target is red (N,)."""
+    """Green level-out targets (N, J) (``_alt_red``) and whether any target is red (N,); a target
+    with a representative ``rep[j] < j`` (the same manoeuvre up to the lookahead) takes its result."""
     J, N = ts.shape[0], si.shape[0]
     green = np.zeros((N, J), dtype=np.bool_)
     red_any = np.zeros(N, dtype=np.bool_)
+    shared = B <= lookahead  # the representatives' premise: no window reaches past the lookahead
     for n in range(N):
         for j in range(J):
-            red = _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
-                           rkind, rp, has_rec, lookahead, step)
+            if shared and rep[j] < j:
+                red = not green[n, rep[j]]
+            else:
+                red = _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
+                               rkind, rp, has_rec, lookahead, step)
             red_any[n] |= red
             green[n, j] = not red
     return green, red_any
 
 
 @nb.njit(cache=True)
-def altitude_targets_all(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
+def altitude_targets_all(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel, si, vi, kind, p, B, T,
                          rkind, rp, has_rec, lookahead, step, prior, run):
-    """``prior & altitude_targets(...)[0].all(axis=0)`` with the early exits of ``kinematic_side_all``."""
+    """``prior & altitude_targets(...)[0].all(axis=0)`` with the early exits of ``kinematic_side_all``;
+    a representative's result (``altitude_targets``) is computed once and shared."""
     J, N = ts.shape[0], si.shape[0]
     green = np.zeros(J, dtype=np.bool_)
+    known = np.full(J, -1, dtype=np.int8)  # a representative's result for every intruder: 1 green, 0 red
+    shared = B <= lookahead
     count = 0
     for j in range(J):
         good = prior[j]
         if good:
-            for n in range(N):
-                if _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
-                            rkind, rp, has_rec, lookahead, step):
-                    good = False
-                    break
+            r = rep[j] if shared else j
+            if known[r] >= 0:
+                good = known[r] == 1
+            else:
+                for n in range(N):
+                    if _alt_red(n, r, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B,
+                                T, rkind, rp, has_rec, lookahead, step):
+                        good = False
+                        break
+                known[r] = 1 if good else 0
         green[j] = good
         count = count + 1 if good else 0
         if run and count >= run:

@@ -85,3 +85,46 @@ def test_green_for_every_intruder_is_the_and_of_the_masks():
                     both = prior & full.all(axis=0)
                     assert np.array_equal(dim.green_all(own, intr[:, :3], intr[:, 3:], chk, prior=prior), both)
                     assert dim.has_run(own, intr[:, :3], intr[:, 3:], chk, prior=prior) == (not is_empty(both))
+
+
+def test_altitude_targets_sharing_a_manoeuvre_get_the_same_result_as_tested_one_by_one():
+    """Level-outs still climbing (or descending) at the lookahead share their representative's result
+    (``rep``); testing every target on its own gives the same masks, green-for-all and runs."""
+    import importlib.util
+    from pathlib import Path
+
+    from config import resolvers
+    from models.air import bands
+    from models.air.band_dimensions import _kernel_args
+    from pipeline.replay import load_bands
+
+    spec = importlib.util.spec_from_file_location("bench_bands", Path(__file__).resolve().parents[2] / "bench" / "bands.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
+    dim, la = solver.dims["alt"], solver.prm.lookahead
+    rng = np.random.default_rng(5)
+    th = PHASE_I.levels[1]
+    shared = 0
+    for n in (1, 1, 2, 3, 6, 10):
+        own, intr = bench.encounter(rng, n)
+        own[5] = rng.uniform(-15.0, 15.0)  # level, climbing or descending
+        tgt = dim.targets()
+        times, ts, used, pos, vel, p1, v1, rep = dim._alt_geometry(own, tgt)
+        shared += int((rep < np.arange(len(rep))).sum())
+        t1, t2, t3, _, _, ok = times
+        lpos = np.stack([np.full_like(tgt, own[0]), np.full_like(tgt, own[1]), tgt], axis=-1)
+        lvel = np.stack([np.full_like(tgt, own[3]), np.full_like(tgt, own[4]), np.zeros_like(tgt)], axis=-1)
+        T = np.full(n, la)
+        for chk in (bands.Check(bands.WCV.of([th] * n), 0.0, T),
+                    bands.Check(bands.WCV.of([th] * n), 40.0, T, bands.Cylinder(1200.0, 137.0))):
+            for r in (rep, np.arange(len(rep))):
+                args = (ts, used, pos, vel, p1, v1, t1, t2, t3, ok, r, lpos, lvel, intr[:, :3], intr[:, 3:],
+                        *_kernel_args(chk, la))
+                res = (bk.altitude_targets(*args), bk.altitude_targets_all(*args, np.ones(len(tgt), np.bool_), 0))
+                if r is rep:
+                    first = res
+                else:
+                    assert np.array_equal(first[0][0], res[0][0]) and np.array_equal(first[0][1], res[0][1])
+                    assert np.array_equal(first[1], res[1])
+    assert shared > 1000  # most of the 500-odd targets of each encounter share one of two manoeuvres
