@@ -25,6 +25,38 @@ def _run(chunk):
     return [_TASK(i) for i in chunk]
 
 
+def in_background(fn):
+    """Start ``fn()`` in a forked process while the caller goes on; returns a function that waits for
+    and returns its result (pickled back).  If the child fails, or cannot pickle its result, or the
+    platform has no ``fork``, ``fn`` runs again in process when the result is asked for, so its errors
+    are raised where they would be without the background."""
+    if "fork" not in mp.get_all_start_methods():
+        return fn
+    ctx = mp.get_context("fork")
+    recv, send = ctx.Pipe(duplex=False)
+
+    def child():
+        try:
+            send.send((True, fn()))
+        except BaseException:  # noqa: BLE001 - reported by the rerun in the parent
+            send.send((False, None))
+
+    proc = ctx.Process(target=child, daemon=True)
+    proc.start()
+    send.close()
+
+    def result():
+        try:
+            ok, value = recv.recv()
+        except EOFError:  # the child died
+            ok, value = False, None
+        recv.close()
+        proc.join()
+        return value if ok else fn()
+
+    return result
+
+
 def fork_map(fn, n_items: int, jobs: int = 0, min_per_job: int = 50, warm=None) -> list:
     """[fn(0), ..., fn(n_items - 1)]; ``jobs`` 0 = every available CPU.
 

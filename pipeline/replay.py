@@ -44,17 +44,37 @@ from config import air
 from config.checks import finite_everywhere
 from config.errors import ConfigError, UserError, one_line
 from formats.daa import read_encounters
+from models.fork_pool import in_background
 from reports import alerts_table, io
 from reports.io import writable_dir
 
 DEFAULT = "project"  # the project's composed group (conf/), as a run gets it
 
 
-@lru_cache(maxsize=None)
-def _composed():
+_COMPOSING = None  # the project config being composed in a forked process (_start_composing)
+
+
+def _start_composing():
+    """Compose the project config in a forked process (models.fork_pool.in_background) while this one
+    loads numba and the input; :func:`_composed` then takes the result."""
+    global _COMPOSING
     from pipeline.compose import compose_raw
 
-    return compose_raw()
+    if _COMPOSING is None and _composed.cache_info().currsize == 0:
+        _COMPOSING = in_background(compose_raw)
+
+
+@lru_cache(maxsize=None)
+def _composed():
+    global _COMPOSING
+    from config import experiment
+    from pipeline.compose import compose_raw
+
+    if _COMPOSING is None:
+        return compose_raw()
+    wait, _COMPOSING = _COMPOSING, None
+    experiment.register()  # the schemas and resolvers the child registered, here too
+    return wait()
 
 
 @lru_cache(maxsize=None)
@@ -141,6 +161,10 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
                solver_path=DEFAULT, plot_case=None, jobs=0) -> Path:
     if str(detector_path) == "tcas2" or _is_tcas(detector_path):
         return replay_tcas(input_path, out_dir, detector_path)
+    _start_composing()
+    from models.air import bands_kernels
+
+    bands_kernels.load_type_registry()  # numba's start-up, while the config composes
     det = load_detector(detector_path)
     if bands_mode:
         load_bands(solver_path)  # a bad --solver is reported before anything is written
@@ -158,24 +182,36 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
             det.persistence_s, det.alerting_m, det.alerting_n, with_early=True)
         regions = {i: alerts_table.regions_of(air.alerter_of(det, i)) for i in np.unique(frame.alerter_idx)}
         frame["alert_region"] = [regions[a][lv] for a, lv in zip(frame.alerter_idx, frame.alert_level)]
-    frame = _with_last_times(frame, enc, det, jobs)
+    ltm, warm_ltm = _last_times(enc, det)
+    if bands_mode:  # one worker pass: each snapshot's bands and its rows' last times to manoeuvre
+        computed, rows = _bands(enc, det, bands_mode, solver_path, early if hysteresis else None, jobs, ltm, warm_ltm)
+    else:
+        from models.fork_pool import fork_map
+
+        rows = fork_map(ltm, len(enc), jobs, warm=warm_ltm)
+    _insert_last_times(frame, rows)
     out = io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
     if bands_mode:
-        _replay_bands(enc, det, frame, out_dir, bands_mode, solver_path, plot_case, early if hysteresis else None,
-                      jobs)
+        _write_bands(enc, frame, computed, out_dir, bands_mode, plot_case)
     return out
 
 
-def _with_last_times(frame, enc, det, jobs=0):
-    """DAIDALUS' last_time_to_maneuver_{hdir,hs,vs,alt}_s (kinematic bands), after taumod_s."""
+def _last_times(enc, det):
+    """Row i -> DAIDALUS' last_time_to_maneuver of each dimension (kinematic bands), and the warm-up
+    of its kernels."""
     from config import resolvers
     from models.air import bands
-    from models.fork_pool import fork_map
 
     solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
     als = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
-    rows = fork_map(lambda i: solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[enc.alerter[i]]), len(enc),
-                    jobs, warm=lambda: solver.warm_up(next(iter(als.values()))))
+    return (lambda i: solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[enc.alerter[i]]),
+            lambda: solver.warm_up(next(iter(als.values()))) if als else None)
+
+
+def _insert_last_times(frame, rows):
+    """last_time_to_maneuver_{hdir,hs,vs,alt}_s columns after taumod_s."""
+    from models.air import bands
+
     at = list(frame.columns).index("taumod_s") + 1
     for k, dim in enumerate(bands.DIMENSIONS):
         frame.insert(at + k, f"last_time_to_maneuver_{dim}_s", [r[dim] for r in rows])
@@ -194,9 +230,10 @@ def _is_tcas(path) -> bool:
     return OmegaConf.is_dict(data) and "levels" in data and "ra" in data
 
 
-def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case, early=None, jobs=0):
-    """Bands and resolutions of every step; with ``early`` (the alert levels raised before each row's
-    step, from the alert hysteresis) the bands get DAIDALUS' hysteresis and persistence too."""
+def _bands(enc, det, mode, solver_path, early, jobs, per_row, warm):
+    """Bands of every snapshot (with ``early``, the alert levels raised before each row's step from the
+    alert hysteresis, the bands get DAIDALUS' hysteresis and persistence too) and ``per_row`` of every row,
+    in one pass; returns ((bands, resolutions) frames, per-row values)."""
     from config import resolvers
     from models.air import bands
     from reports import bands_table
@@ -204,10 +241,20 @@ def _replay_bands(enc, det, frame, out_dir, mode, solver_path, plot_case, early=
     conf = load_bands(solver_path)
     solver = bands.BandsSolver(resolvers.bands_params_of(conf, kinematic=(mode == "kinematic")))
     al = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
+    als = [al[a] for a in enc.alerter]
     hyst = resolvers.band_hysteresis_of(conf, det) if early is not None else None
-    b, r = bands_table.bands_frames(enc, [al[a] for a in enc.alerter], solver, mode,
-                                    dwc_levels=frame.alert_level.to_numpy(), hysteresis=hyst, early_levels=early,
-                                    jobs=jobs)
+    snapshots = bands_table.snapshots_of(enc)
+    results, rows = bands_table.compute_bands(enc, snapshots, als, solver, early, jobs, per_row, warm)
+    return (results, solver, als, hyst, early), rows
+
+
+def _write_bands(enc, frame, computed, out_dir, mode, plot_case):
+    """bands.csv and resolutions.csv (after the bands hysteresis, in time order), and the ``--plot`` figure."""
+    from reports import bands_table
+
+    results, solver, als, hyst, early = computed
+    b, r = bands_table.bands_frames(enc, als, solver, mode, dwc_levels=frame.alert_level.to_numpy(), hysteresis=hyst,
+                                    early_levels=early, results=results)
     io.write_text(Path(out_dir) / "bands.csv", bands_table.to_csv_text(b))
     io.write_text(Path(out_dir) / "resolutions.csv", bands_table.to_csv_text(r))
     if plot_case is not None:

@@ -42,8 +42,48 @@ def case_groups(enc):
     return [(k, np.array(seen[k])) for k in order]
 
 
+def snapshots_of(enc):
+    """Every (case, time) snapshot of an Encounters table in time order: (case id, time, ownship state,
+    row indices, ownship name); ownship-only steps (DAIDALUS writes their all-NONE bands too) have no rows."""
+    snapshots = [(cid, t, enc.own[rows[0]], rows, enc.ownship[rows[0]]) for (cid, t), rows in case_groups(enc)]
+    if enc.lone:
+        snapshots = sorted(snapshots + [(cid, t, own, np.array([], int), name) for cid, t, name, own in enc.lone],
+                           key=lambda s: s[1])
+    return snapshots
+
+
+def compute_bands(enc, snapshots, alerters_of_rows, solver: bands.BandsSolver, early_levels=None, jobs=1,
+                  per_row=None, warm=None):
+    """The bands of every snapshot (``snapshots_of``), and, with ``per_row`` (row index -> value), that
+    value of every row in the same task as its snapshot: one pass of ``jobs`` workers
+    (models.fork_pool; 0 = every CPU).  Returns (bands results, per-row values in row order or None);
+    ``warm`` also runs before the workers fork (the kernels ``per_row`` needs)."""
+    early_all = None if early_levels is None else np.asarray(early_levels)
+
+    def one(k):
+        _, _, own, rows, _ = snapshots[k]
+        early = None if early_all is None else early_all[rows]
+        res = solver.compute(own, enc.intr[rows], [alerters_of_rows[i] for i in rows], early_levels=early)
+        return res, None if per_row is None else [per_row(i) for i in rows]
+
+    def warm_all():
+        if len(alerters_of_rows):
+            solver.warm_up(alerters_of_rows[0])
+        if warm is not None:
+            warm()
+
+    out = fork_map(one, len(snapshots), jobs, warm=warm_all)
+    if per_row is None:
+        return [res for res, _ in out], None
+    values = [None] * len(enc)
+    for (_, _, _, rows, _), (_, vals) in zip(snapshots, out):
+        for i, v in zip(rows, vals):
+            values[i] = v
+    return [res for res, _ in out], values
+
+
 def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc_levels=None, hysteresis=None,
-                 early_levels=None, jobs=1):
+                 early_levels=None, jobs=1, results=None):
     """(bands, resolutions) DataFrames for every snapshot of an Encounters table.
 
     ``alerters_of_rows`` gives the SI alerter of each row; ``dwc_levels`` (per
@@ -53,22 +93,12 @@ def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc
     when time does not advance, so independent pairs stay independent);
     ``early_levels`` (per row) are the alert levels raised before the step.
     The snapshots are independent: ``jobs`` workers compute them
-    (models.fork_pool; 0 = every CPU), the hysteresis then runs in order.
+    (:func:`compute_bands`, unless ``results`` already holds them), the hysteresis then runs in order.
     """
     b_rows, r_rows = [], []
-    snapshots = [(cid, t, enc.own[rows[0]], rows, enc.ownship[rows[0]]) for (cid, t), rows in case_groups(enc)]
-    if enc.lone:  # ownship-only steps: DAIDALUS writes their (all-NONE) bands too
-        snapshots = sorted(snapshots + [(cid, t, own, np.array([], int), name) for cid, t, name, own in enc.lone],
-                           key=lambda s: s[1])
-    early_all = None if early_levels is None else np.asarray(early_levels)
-
-    def one(k):
-        _, _, own, rows, _ = snapshots[k]
-        early = None if early_all is None else early_all[rows]
-        return solver.compute(own, enc.intr[rows], [alerters_of_rows[i] for i in rows], early_levels=early)
-
-    results = fork_map(one, len(snapshots), jobs,
-                       warm=(lambda: solver.warm_up(alerters_of_rows[0])) if len(alerters_of_rows) else None)
+    snapshots = snapshots_of(enc)
+    if results is None:
+        results, _ = compute_bands(enc, snapshots, alerters_of_rows, solver, early_levels, jobs)
     states = {}
     for (cid, t, own, rows, ownship), res in zip(snapshots, results):
         als = [alerters_of_rows[i] for i in rows]

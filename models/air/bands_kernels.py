@@ -482,3 +482,9 @@ def altitude_targets_all(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, 
         if run and count >= run:
             break
     return green
+
+
+def load_type_registry() -> None:
+    """Numba's first call of any compiled function loads its type registry (about 0.4 s, scipy.linalg
+    included); one scalar call lets a caller do that while other work runs elsewhere."""
+    loss_start(0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 1.0)
