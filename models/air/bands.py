@@ -188,45 +188,55 @@ class BandsSolver:
         return out
 
     # ------------------------------------------------------------------
-    def _region_aircraft(self, dim, own, intr, alerters, regions, conflict_acs, cand, r):
-        """Conflict aircraft (horizon: lookahead) plus peripheral ones (horizon: alerting time)."""
+    def _region_aircraft(self, dim, own, intr, alerters, regions, conflict_acs, cand, r, clear=None):
+        """Conflict aircraft (horizon: lookahead) plus peripheral ones (horizon: alerting time).
+
+        ``clear`` (intruder -> (volume row, horizon)): intruders whose candidate sweep of this dimension
+        found no red candidate for that volume over that horizon (a less severe region's test).  The same
+        volume over a horizon no longer can have no red candidate either -- the windows are nested, the
+        floats the same --, so the sweep is skipped for them; the dict gains this region's clear ones."""
         idx, T, ths = (list(x) for x in conflict_acs[r])
         vertical = dim.name in ("hdir", "hs")  # the axis this dimension's manoeuvres leave unchanged
-        cand = [n for n, free in zip(cand, self._never_close(vertical, own, intr, alerters, regions[r], cand, r))
+        cand = [n for n, free in zip(cand, self._never_close(vertical, own, intr, alerters, regions[r], cand))
                 if not free]
+        th_c = [alerters[n].levels[regions[r][n] - 1] for n in cand]
+        at = [min(self.prm.lookahead, t.alerting_time) for t in th_c]
+        if clear is not None:
+            keep = [j for j, n in enumerate(cand) if not (n in clear and clear[n][0] == _volume(th_c[j])
+                                                          and at[j] <= clear[n][1])]
+            cand, th_c, at = [cand[j] for j in keep], [th_c[j] for j in keep], [at[j] for j in keep]
+        known = {}
         if cand:
-            th_c = [alerters[n].levels[regions[r][n] - 1] for n in cand]
-            at = np.array([min(self.prm.lookahead, t.alerting_time) for t in th_c])
+            at = np.array(at)
             sub = np.array(cand)
             green, red = dim.masks(own, intr[sub, :3], intr[sub, 3:], Check(WCV.of(th_c), 0.0, at))
-            known = {}
             for j, n in enumerate(cand):
                 if red[j]:
                     idx.append(n)
                     T.append(at[j])
                     ths.append(th_c[j])
                     known[n] = green[j]
-        else:
-            known = {}
+                elif clear is not None:
+                    clear[n] = (_volume(th_c[j]), float(at[j]))
         order = np.argsort(idx, kind="stable")
         return _Aircraft(idx=np.array(idx, dtype=int)[order], T=np.array(T, dtype=float)[order],
                          det=WCV.of([ths[i] for i in order]) if ths else None, known=known)
 
-    def _never_close(self, vertical, own, intr, alerters, levels, cand, r):
+    def _never_close(self, vertical, own, intr, alerters, levels, cand):
         """Intruders that no manoeuvre of this dimension can bring into a loss within the lookahead.
 
         A track or ground-speed manoeuvre leaves the vertical motion as it is, a vertical-speed or
         altitude manoeuvre the horizontal one; an intruder whose unchanged axis never enters the
         volume over [0, lookahead] (the longest horizon any candidate is tested on, manoeuvre phase
         included) has no red candidate: the full candidate sweep is skipped for it.  Computed once per
-        step, region and axis (``compute`` empties the memo).
+        step, axis and set of volumes (``compute`` empties the memo; regions of the same volume share it).
         """
         if not cand:
             return np.zeros(0, dtype=bool)
-        key = (r, vertical)
+        det = WCV.of([alerters[n].levels[levels[n] - 1] for n in cand])
+        key = (vertical, tuple(cand), det.params.tobytes())
         if key not in self._free:
             sub = np.array(cand)
-            det = WCV.of([alerters[n].levels[levels[n] - 1] for n in cand])
             self._free[key] = bk.axis_never_close(own[:3] - intr[sub, :3], own[3:] - intr[sub, 3:], det.params,
                                                   self.prm.lookahead, vertical)
         return self._free[key]
@@ -315,8 +325,9 @@ class BandsSolver:
         active = [r for r in CONFLICT_REGIONS if any(regions[r])]
         corrective = prm.corrective_region
         corr_i = CONFLICT_REGIONS.index(corrective)
-        acs = {r: self._region_aircraft(dim, own, intr, alerters, regions, conflict_acs, early[r], r)
-               for r in active}
+        clear = {}  # least severe region first: its clear intruders need no sweep in a nested region
+        acs = {r: self._region_aircraft(dim, own, intr, alerters, regions, conflict_acs, early[r], r, clear)
+               for r in reversed(active)}
         none = {}
         recovery = False
         rec_info = (math.nan, -1, math.nan, math.nan)
@@ -377,6 +388,11 @@ def _conflict(own, intr, th, lookahead):
     """(time_in, conflict) of one pair over [0, lookahead]."""
     d = own - intr
     return bk.loss_start(d[0], d[1], d[2], d[3], d[4], d[5], th.dthr, th.zthr, th.tthr, th.tcoa, lookahead)
+
+
+def _volume(th) -> tuple:
+    """The parameters of a level's volume (the candidate sweep's test; the horizon aside)."""
+    return th.dthr, th.zthr, th.tthr, th.tcoa
 
 
 def _region_of(intervals, val, mod) -> str:
