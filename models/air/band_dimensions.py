@@ -41,7 +41,10 @@ class Dimension:
         raise NotImplementedError
 
     def max_steps(self, own):
-        """(max steps down/left, max steps up/right) as DAIDALUS maxdown/maxup."""
+        """(max steps down/left, max steps up/right) as DAIDALUS maxdown/maxup (once per ownship state)."""
+        return self._memo(own, "steps", lambda: self._max_steps(own))
+
+    def _max_steps(self, own):
         val = self.own_value(own)
         lo, hi = self.value_range(own)
         st = self.step()

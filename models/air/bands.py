@@ -87,6 +87,8 @@ class _Aircraft:
     T: np.ndarray
     det: WCV  # the region's level volume, one parameter row per intruder (None without intruders)
     known: dict = None  # intruder -> green candidates already computed (peripheral test)
+    si: np.ndarray = None  # their positions and velocities (N, 3), set by BandsSolver._none_groups
+    vi: np.ndarray = None
 
 
 def _level_for_region(alerter: wellclear.Alerter, region: str) -> int:
@@ -263,7 +265,9 @@ class BandsSolver:
         mask = np.ones(dim.width(own), dtype=bool)
         if len(acs.idx) == 0:
             return mask, []
-        si, vi = intr[acs.idx, :3], intr[acs.idx, 3:]
+        if acs.si is None:
+            acs.si, acs.vi = intr[acs.idx, :3], intr[acs.idx, 3:]
+        si, vi = acs.si, acs.vi
         late = B > acs.T
         todo = ~late
         if det is None and rec is None and B == 0.0 and acs.known:
