@@ -190,9 +190,11 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
 
         rows = fork_map(ltm, len(enc), jobs, warm=warm_ltm)
     _insert_last_times(frame, rows)
-    out = io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
+    alerts_text = in_background(lambda: alerts_table.to_csv_text(frame))  # while the bands tables build
+    tables = _bands_tables(enc, frame, computed, bands_mode) if bands_mode else None
+    out = io.write_text(Path(out_dir) / "alerts.csv", alerts_text())
     if bands_mode:
-        _write_bands(enc, frame, computed, out_dir, bands_mode, plot_case)
+        _write_bands(enc, tables, out_dir, bands_mode, plot_case)
     return out
 
 
@@ -248,15 +250,23 @@ def _bands(enc, det, mode, solver_path, early, jobs, per_row, warm):
     return (results, solver, als, hyst, early), rows
 
 
-def _write_bands(enc, frame, computed, out_dir, mode, plot_case):
-    """bands.csv and resolutions.csv (after the bands hysteresis, in time order), and the ``--plot`` figure."""
+def _bands_tables(enc, frame, computed, mode):
+    """(bands, resolutions) frames after the bands hysteresis (in time order) and their CSV texts
+    (the resolutions' in a forked process while the parent formats the bands')."""
     from reports import bands_table
 
     results, solver, als, hyst, early = computed
     b, r = bands_table.bands_frames(enc, als, solver, mode, dwc_levels=frame.alert_level.to_numpy(), hysteresis=hyst,
                                     early_levels=early, results=results)
-    io.write_text(Path(out_dir) / "bands.csv", bands_table.to_csv_text(b))
-    io.write_text(Path(out_dir) / "resolutions.csv", bands_table.to_csv_text(r))
+    r_text = in_background(lambda: bands_table.to_csv_text(r))
+    return b, r, bands_table.to_csv_text(b), r_text()
+
+
+def _write_bands(enc, tables, out_dir, mode, plot_case):
+    """bands.csv, resolutions.csv and the ``--plot`` figure."""
+    b, r, b_text, r_text = tables
+    io.write_text(Path(out_dir) / "bands.csv", b_text)
+    io.write_text(Path(out_dir) / "resolutions.csv", r_text)
     if plot_case is not None:
         from stages.air.plot import bands_figure
 
