@@ -166,6 +166,18 @@ class PDAFValidationConf:
 
 
 @dataclass
+class TrackWindowConf:
+    """Track loss detection and re-initiation from the last scans (models.sea.track_window)."""
+
+    enabled: bool = MISSING
+    scans: int = MISSING  # K
+    min_support: int = MISSING  # M: fewer supporting scans make the track suspect
+    restart_support: int = MISSING  # M_new: scans a hypothesis needs to restart the track
+    inlier_sigma: float = MISSING  # inlier radius in measurement standard deviations (r_sd_m)
+    max_speed_mps: float = MISSING  # hypotheses faster than this are not ships
+
+
+@dataclass
 class RadarConf:
     name: str = MISSING
     period_s: float = MISSING
@@ -179,6 +191,7 @@ class RadarConf:
     accel_sd_mps2: float = MISSING  # Table 5 Q = G diag(0.1^2, 0.1^2) G^T
     q_factor: float = MISSING
     p0: float = MISSING
+    track_window: TrackWindowConf = MISSING  # the closed loop's track maintenance (not the validation run)
     validation: PDAFValidationConf = MISSING
 
 
@@ -233,6 +246,7 @@ def validate(cfg) -> None:
     _validate_codegen(s.codegen)
     _validate_tracking(d, "detector")
     _pos("detector.period_s", d.period_s)
+    _validate_window(d.track_window)
     val = d.validation
     _validate_tracking(val, "detector.validation")
     _pos("detector.validation.ts_s", val.ts_s)
@@ -249,6 +263,17 @@ def validate(cfg) -> None:
                  "target_radius_m", "tangent_margin_m", "clearance_margin_m"):
         _nonneg(f"solver.{name}", getattr(s, name))
     _validate_emergency(s.emergency)
+
+
+def _validate_window(w):
+    if w.scans < 3:
+        raise ConfigError(f"detector.track_window.scans: got {w.scans!r}; expected at least 3 scans")
+    for name in ("min_support", "restart_support"):
+        value = getattr(w, name)
+        if not 1 <= value <= w.scans:
+            raise ConfigError(f"detector.track_window.{name}: got {value!r}; expected 1 to scans ({w.scans})")
+    for name in ("inlier_sigma", "max_speed_mps"):
+        _pos(f"detector.track_window.{name}", getattr(w, name))
 
 
 def _validate_codegen(level):
@@ -349,6 +374,15 @@ def emergency_of(v: USVConf, s: NMPCConf):
                            tau_u_max=v.tau_u_max_n, tau_r_max=v.tau_r_max_nm)
 
 
+def track_window_of(d: RadarConf):
+    from models.sea.track_window import WindowParams
+
+    w = d.track_window
+    return WindowParams(enabled=bool(w.enabled), scans=w.scans, min_support=w.min_support,
+                        restart_support=w.restart_support, inlier_sigma=w.inlier_sigma, r_sd_m=d.r_sd_m,
+                        max_speed_mps=w.max_speed_mps)
+
+
 def radar_of(d: RadarConf):
     from models.sea.radar import RadarParams, ValidationRun
 
@@ -361,4 +395,4 @@ def radar_of(d: RadarConf):
     return RadarParams(period_s=d.period_s, p_detect=d.p_detect, p_gate=d.p_gate, gate_gamma=d.gate_gamma,
                        clutter_density=d.clutter_density, clutter_half_width_m=d.clutter_half_width_m,
                        clutter_center=d.clutter_center, r_sd_m=d.r_sd_m, accel_sd_mps2=d.accel_sd_mps2,
-                       q_factor=d.q_factor, p0=d.p0, validation=val)
+                       q_factor=d.q_factor, p0=d.p0, validation=val, track_window=track_window_of(d))

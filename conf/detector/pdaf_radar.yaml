@@ -15,6 +15,13 @@ r_sd_m: 1.2                # R = diag(1.2^2, 1.2^2)
 accel_sd_mps2: 0.1         # Q = G diag(0.1^2, 0.1^2) G^T
 q_factor: 1.0              # no factor 10 in the full simulation (Table 5)
 p0: 0.1
+track_window:              # track loss detection and re-initiation (models/sea/track_window.py)
+  enabled: true
+  scans: 12                # K: the last 12 scans (12 s)
+  min_support: 8           # a track near a detection in fewer than 8 of them is suspect
+  restart_support: 10      # a constant-velocity hypothesis supported by 10 of 12 restarts it
+  inlier_sigma: 2.5        # inlier radius 2.5 r_sd_m = 3 m
+  max_speed_mps: 10.0      # hypotheses faster than 10 m/s (2x the fastest target) are clutter
 validation:                # Table 3: the PDAF validation run (Tables 3 and 4)
   ts_s: 1.0
   steps: 50

@@ -65,3 +65,4 @@ class RadarParams:
     q_factor: float
     p0: float
     validation: ValidationRun
+    track_window: object = None  # models.sea.track_window.WindowParams (None: no track maintenance)

@@ -16,15 +16,21 @@ def filter_params(det, ts: float, q_factor=None, r_sd=None, clutter=None, p_dete
                            clutter_density=det.clutter_density if clutter is None else clutter)
 
 
-def scan_and_track(rng, tracks, truths, det, params):
-    """One radar scan of every target and the PDAF update of its track; returns new tracks and scans."""
+def scan_and_track(rng, tracks, truths, det, params, windows=None, t=None):
+    """One radar scan of every target and the PDAF update of its track; returns new tracks and scans.
+    With ``windows`` (one models.sea.track_window.TrackWindow per target) and the scan time ``t``, each
+    scan joins its target's window and a track the window finds lost restarts from it."""
     chol = np.linalg.cholesky(params.R)
     out, scans = [], []
-    for (x, P), truth in zip(tracks, truths):
+    for j, ((x, P), truth) in enumerate(zip(tracks, truths)):
         pts, _ = radar.scan(rng, truth[:2], chol, det.p_detect, det.clutter_density, det.clutter_half_width_m,
                             det.clutter_center)
         st = pdaf.step(x, P, pts, params)
-        out.append((st.x, st.P))
+        x, P = st.x, st.P
+        if windows is not None:
+            windows[j].add(t, pts)
+            x, P = windows[j].check(x, P, t)
+        out.append((x, P))
         scans.append(pts)
     return out, scans
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from formats import imazu
-from models.sea import colregs, emergency, nmpc, radar, usv
+from models.sea import colregs, emergency, nmpc, radar, track_window, usv
 from stages.sea import detect, recover, resolve
 
 
@@ -114,6 +114,7 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
     rng = np.random.default_rng([seed, enc.seed])
     params = detect.filter_params(det, det.period_s)
     tracks = [(tgt[j].copy(), det.p0 * np.eye(4)) for j in range(n)]
+    windows = [track_window.TrackWindow(det.track_window) for _ in range(n)] if det.track_window else None
     every = max(int(round(det.period_s / ts)), 1)
     u_ref = np.array([usv.steady_surge_force(speed, p), 0.0])
 
@@ -137,7 +138,11 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
                   leave=False):
         t = k * ts
         if k % every == 0 and k > 0:
-            tracks, scans = detect.scan_and_track(rng, tracks, tgt, det, params)
+            tracks, scans = detect.scan_and_track(rng, tracks, tgt, det, params, windows, t)
+            for j, w in enumerate(windows or ()):
+                if w.restarts and w.restarts[-1] == t:
+                    out.events.append({"t": t, "kind": "track restart", "target": out.target_ids[j],
+                                       "error_m": float(np.hypot(*(tracks[j][0][:2] - tgt[j, :2])))})
             if n:
                 out.radar_scans.append((t, scans[0]))
         vel = np.array([s[3] * np.cos(s[2]) - s[4] * np.sin(s[2]), s[3] * np.sin(s[2]) + s[4] * np.cos(s[2])])

@@ -16,6 +16,13 @@ detector:
   period_s: 1.0
   q_factor: 1.0
   r_sd_m: 1.2
+  track_window:
+    enabled: true
+    inlier_sigma: 2.5
+    max_speed_mps: 10.0
+    min_support: 8
+    restart_support: 10
+    scans: 12
   validation:
     accel_sd_mps2: 0.1
     base_seed: 20240601
