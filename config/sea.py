@@ -171,8 +171,9 @@ class TrackWindowConf:
 
     enabled: bool = MISSING
     scans: int = MISSING  # K
-    min_support: int = MISSING  # M: fewer supporting scans make the track suspect
-    restart_support: int = MISSING  # M_new: scans a hypothesis needs to restart the track
+    restart_margin: float = MISSING  # log-likelihood ratio the best hypothesis must beat the track by
+    restart_support: int = MISSING  # inlier scans the restarting hypothesis needs
+    refine_passes: int = MISSING  # least-squares refits of each hypothesis
     inlier_sigma: float = MISSING  # inlier radius in measurement standard deviations (r_sd_m)
     max_speed_mps: float = MISSING  # hypotheses faster than this are not ships
 
@@ -268,11 +269,12 @@ def validate(cfg) -> None:
 def _validate_window(w):
     if w.scans < 3:
         raise ConfigError(f"detector.track_window.scans: got {w.scans!r}; expected at least 3 scans")
-    for name in ("min_support", "restart_support"):
-        value = getattr(w, name)
-        if not 1 <= value <= w.scans:
-            raise ConfigError(f"detector.track_window.{name}: got {value!r}; expected 1 to scans ({w.scans})")
-    for name in ("inlier_sigma", "max_speed_mps"):
+    if not 2 <= w.restart_support <= w.scans:
+        raise ConfigError(f"detector.track_window.restart_support: got {w.restart_support!r}; expected 2 to scans "
+                          f"({w.scans})")
+    if w.refine_passes < 1:
+        raise ConfigError(f"detector.track_window.refine_passes: got {w.refine_passes!r}; expected at least 1")
+    for name in ("restart_margin", "inlier_sigma", "max_speed_mps"):
         _pos(f"detector.track_window.{name}", getattr(w, name))
 
 
@@ -378,9 +380,10 @@ def track_window_of(d: RadarConf):
     from models.sea.track_window import WindowParams
 
     w = d.track_window
-    return WindowParams(enabled=bool(w.enabled), scans=w.scans, min_support=w.min_support,
-                        restart_support=w.restart_support, inlier_sigma=w.inlier_sigma, r_sd_m=d.r_sd_m,
-                        max_speed_mps=w.max_speed_mps)
+    return WindowParams(enabled=bool(w.enabled), scans=w.scans, restart_margin=w.restart_margin,
+                        restart_support=w.restart_support, refine_passes=w.refine_passes,
+                        inlier_sigma=w.inlier_sigma, max_speed_mps=w.max_speed_mps,
+                        r_sd_m=d.r_sd_m, p_detect=d.p_detect, clutter_density=d.clutter_density)
 
 
 def radar_of(d: RadarConf):

@@ -18,9 +18,10 @@ p0: 0.1
 track_window:              # track loss detection and re-initiation (models/sea/track_window.py)
   enabled: true
   scans: 12                # K: the last 12 scans (12 s)
-  min_support: 8           # a track near a detection in fewer than 8 of them is suspect
-  restart_support: 10      # a constant-velocity hypothesis supported by 10 of 12 restarts it
-  inlier_sigma: 2.5        # inlier radius 2.5 r_sd_m = 3 m
+  restart_margin: 8.0      # the best constant-velocity fit must beat the track's log-likelihood ratio by 8 (e^8)
+  restart_support: 8       # ... with inliers in at least 8 of the 12 scans
+  refine_passes: 3         # least-squares refits of each hypothesis
+  inlier_sigma: 2.5        # the fit's inlier radius 2.5 r_sd_m = 3 m
   max_speed_mps: 10.0      # hypotheses faster than 10 m/s (2x the fastest target) are clutter
 validation:                # Table 3: the PDAF validation run (Tables 3 and 4)
   ts_s: 1.0

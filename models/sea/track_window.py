@@ -1,29 +1,35 @@
 """Track maintenance for a PDAF in clutter: loss detection and re-initiation from a window of scans.
 
 A PDAF track seduced by clutter keeps updating (the clutter in its gate has, on
-average, exactly the likelihood the filter expects of clutter, so beta_0 and an
-IPDA existence probability stay put) while the true detection lies outside the
-gate: nothing inside the filter says the track is lost.  The targets of an
-encounter hold course and speed, so the last K scans say it instead:
+average, the likelihood the filter expects of clutter, so beta_0 or an IPDA
+existence probability stay put) while the true detection lies outside the gate:
+nothing inside the filter says the track is lost.  The targets of an encounter
+hold course and speed, so the last K scans (times t_i, detections Z_i) say it:
 
-* support of a constant-velocity hypothesis (p, v) at time t: the number of
-  the window's scans (times t_i, detections Z_i) with a detection within the
-  inlier radius r = g * sigma_R of p + v (t_i - t);
-* the track (x, y, vx, vy) is *suspect* when its own support is below M;
-* then every pair of detections, one from each of the two newest scans and
-  one from each of the two oldest (so one missed detection at either end does
-  not hide the target), defines a hypothesis v = (z_a - z_b) / (t_a - t_b),
-  p = z_a + v (t - t_a); those faster than ``max_speed_mps`` are dropped;
-* the best-supported hypothesis restarts the track when its support is at
-  least M_new and above the track's: the least-squares constant-velocity fit of
-  its inliers (per axis z_i = p + v (t_i - t) + e_i, e_i ~ N(0, sigma_R^2))
-  gives x = (p, v) and P = sigma_R^2 (A^T A)^-1 per axis.
+* the score of a constant-velocity trajectory h(t) = p + v (t - t_K) is the
+  log-likelihood ratio of "a target on h" against "clutter only" over the
+  window (the per-scan ratio of the PDA model, SPEC C):
 
-With clutter density lambda and inlier area pi r^2, a scan supports a random
-hypothesis with probability 1 - exp(-lambda pi r^2) (0.25 for the paper's
-lambda = 0.01 m^-2, r = 3 m) and the true one with P_D (1 - exp(-g^2 / 2))
-(0.91): M_new of K separates them (tests/models/test_track_window.py measures
-both rates).  The PDAF itself (models.sea.pdaf) is unchanged.
+      L(h) = sum_i log( 1 - P_D + (P_D / lambda) sum_{z in Z_i} N(z; h(t_i), R) );
+
+* hypotheses: every pair of detections, one from each of the two newest scans
+  and one from each of the two oldest (one missed detection at either end does
+  not hide the target), v = (z_a - z_b) / (t_a - t_b), those faster than
+  ``max_speed_mps`` dropped; each is refined once by the least-squares
+  constant-velocity fit of its inliers (the nearest detection of a scan within
+  ``inlier_sigma`` sigma_R), ``refine_passes`` times, and scored; the track's
+  own trajectory is refined the same way as one more hypothesis (a track that
+  is right restarts onto its own fit, which moves it little);
+* the track (its position and velocity, extrapolated back) is scored the same
+  way; when the best hypothesis beats it by ``restart_margin`` (a likelihood
+  ratio of e^margin) with at least ``restart_support`` inlier scans, the track
+  restarts from that fit: x = (p, v), P = sigma_R^2 (A^T A)^-1 per axis
+  (A = [1, t_i - t_K] of the inliers).
+
+Counting scans with a detection near the track does not work: the clutter
+surrounds the target (density lambda around the detection) and a seduced track
+is near clutter in most scans; the likelihood ratio weighs how near.  The PDAF
+itself (models.sea.pdaf) is unchanged.
 """
 from __future__ import annotations
 
@@ -37,15 +43,18 @@ import numpy as np
 class WindowParams:
     enabled: bool
     scans: int  # K, the window length
-    min_support: int  # M: a track supported by fewer scans is suspect
-    restart_support: int  # M_new: a hypothesis needs this many supporting scans to restart the track
-    inlier_sigma: float  # g: the inlier radius in measurement standard deviations
-    r_sd_m: float  # sigma_R
+    restart_margin: float  # log-likelihood ratio the best hypothesis must beat the track by
+    restart_support: int  # inlier scans the restarting hypothesis needs
+    refine_passes: int  # least-squares refits of each hypothesis (inliers recomputed each time)
+    inlier_sigma: float  # the refinement's inlier radius, in sigma_R
     max_speed_mps: float  # hypotheses faster than this are not targets
+    r_sd_m: float  # sigma_R (R = sigma_R^2 I)
+    p_detect: float  # P_D
+    clutter_density: float  # lambda, 1/m^2
 
 
 class TrackWindow:
-    """The last K scans of one target and the support test on them."""
+    """The last K scans of one target, the trajectory score and the restart test on them."""
 
     def __init__(self, p: WindowParams):
         self.p = p
@@ -55,77 +64,104 @@ class TrackWindow:
     def add(self, t: float, points) -> None:
         self.scans.append((float(t), np.asarray(points, float).reshape(-1, 2)))
 
-    def support(self, pos, vel, t: float) -> int:
-        """Scans of the window with a detection within the inlier radius of pos + vel (t_i - t)."""
-        r2 = (self.p.inlier_sigma * self.p.r_sd_m) ** 2
-        n = 0
-        for ti, z in self.scans:
-            if len(z):
-                c = np.asarray(pos) + np.asarray(vel) * (ti - t)
-                n += bool((np.sum((z - c) ** 2, axis=1) <= r2).any())
-        return n
-
     def check(self, x, P, t: float):
         """(x, P) of the track after the test at time t (the newest scan's): unchanged, or restarted
-        from the best-supported constant-velocity hypothesis of the window."""
+        from the best constant-velocity fit of the window."""
         p = self.p
         if not p.enabled or len(self.scans) < p.scans:
             return x, P
-        own = self.support(x[:2], x[2:], t)
-        if own >= p.min_support:
-            return x, P
-        best = self._best(t)
-        if best is None:
-            return x, P
-        support, pos, vel = best
-        if support < p.restart_support or support <= own:
-            return x, P
-        fit = self._fit(pos, vel, t)
-        if fit is None:
+        tau, Z, m = self._stack(t)
+        own = float(self._score(x[None, :2], x[None, 2:], tau, Z, m)[0])
+        hyp = self._hypotheses(tau, Z, m)
+        pos, vel = (x[None, :2], x[None, 2:]) if hyp is None else \
+            (np.vstack([x[None, :2], hyp[0]]), np.vstack([x[None, 2:], hyp[1]]))
+        for k in range(p.refine_passes):
+            pos, vel, n_in = self._refine(pos, vel, tau, Z, m)
+            if k == 0:  # most pairs refine onto the same few lines: keep one of each
+                _, first = np.unique(np.round(np.hstack([pos, vel]), 3), axis=0, return_index=True)
+                first = np.sort(first)
+                pos, vel, n_in = pos[first], vel[first], n_in[first]
+        score = np.where(n_in >= p.restart_support, self._score(pos, vel, tau, Z, m), -np.inf)
+        k = int(np.argmax(score))
+        if not score[k] - own >= p.restart_margin:
             return x, P
         self.restarts.append(t)
-        return fit
+        return self._fit(pos[k], vel[k], tau, Z, m)
 
-    def _best(self, t: float):
-        """(support, p, v) of the best hypothesis from the window's end pairs, or None."""
-        scans = list(self.scans)
-        newest, oldest = scans[-2:], scans[:2]
-        best = None
-        for ta, za in newest:
-            for tb, zb in oldest:
-                if not len(za) or not len(zb) or ta == tb:
+    # ------------------------------------------------------------------
+    def _stack(self, t):
+        """Scan times relative to t (S,), detections padded to (S, M, 2) and their mask (S, M)."""
+        S = len(self.scans)
+        M = max(1, max(len(z) for _, z in self.scans))
+        tau = np.array([ti - t for ti, _ in self.scans])
+        Z = np.zeros((S, M, 2))
+        m = np.zeros((S, M), dtype=bool)
+        for i, (_, z) in enumerate(self.scans):
+            Z[i, : len(z)] = z
+            m[i, : len(z)] = True
+        return tau, Z, m
+
+    def _d2(self, pos, vel, tau, Z):
+        """Squared distances (H, S, M) of every detection to each trajectory's position at its scan."""
+        dx = Z[None, :, :, 0] - (pos[:, None, None, 0] + vel[:, None, None, 0] * tau[None, :, None])
+        dy = Z[None, :, :, 1] - (pos[:, None, None, 1] + vel[:, None, None, 1] * tau[None, :, None])
+        return dx * dx + dy * dy
+
+    def _score(self, pos, vel, tau, Z, m):
+        """L(h) of each trajectory (H,)."""
+        p = self.p
+        var = p.r_sd_m ** 2
+        lik = np.where(m[None], np.exp(-0.5 * self._d2(pos, vel, tau, Z) / var) / (2 * np.pi * var), 0.0)
+        return np.log(1.0 - p.p_detect + p.p_detect / p.clutter_density * lik.sum(axis=-1)).sum(axis=-1)
+
+    def _hypotheses(self, tau, Z, m):
+        """(pos, vel) at t of the end pairs' trajectories (H, 2) each, or None."""
+        S = len(tau)
+        pos, vel = [], []
+        for a in (S - 1, S - 2):
+            for b in (0, 1):
+                za, zb = Z[a][m[a]], Z[b][m[b]]
+                if not len(za) or not len(zb):
                     continue
-                v = (za[:, None, :] - zb[None, :, :]) / (ta - tb)  # (a, b, 2)
-                pos = za[:, None, :] + v * (t - ta)
-                ok = np.hypot(v[..., 0], v[..., 1]) <= self.p.max_speed_mps
-                for i, j in zip(*np.nonzero(ok)):
-                    s = self.support(pos[i, j], v[i, j], t)
-                    if best is None or s > best[0]:
-                        best = (s, pos[i, j], v[i, j])
-        return best
-
-    def _fit(self, pos, vel, t: float):
-        """Least-squares (p, v) at time t of the hypothesis' inliers (the nearest detection of each
-        supporting scan) and its covariance; None with fewer than two distinct times."""
-        r2 = (self.p.inlier_sigma * self.p.r_sd_m) ** 2
-        ts, zs = [], []
-        for ti, z in self.scans:
-            if len(z):
-                c = pos + vel * (ti - t)
-                d2 = np.sum((z - c) ** 2, axis=1)
-                k = int(np.argmin(d2))
-                if d2[k] <= r2:
-                    ts.append(ti - t)
-                    zs.append(z[k])
-        if len(set(ts)) < 2:
+                v = ((za[:, None, :] - zb[None, :, :]) / (tau[a] - tau[b])).reshape(-1, 2)
+                p0 = (za[:, None, :] - (za[:, None, :] - zb[None, :, :]) / (tau[a] - tau[b]) * tau[a]).reshape(-1, 2)
+                ok = np.hypot(v[:, 0], v[:, 1]) <= self.p.max_speed_mps
+                pos.append(p0[ok])
+                vel.append(v[ok])
+        if not pos or not sum(len(q) for q in pos):
             return None
-        A = np.column_stack([np.ones(len(ts)), ts])
-        Z = np.array(zs)
-        coef, *_ = np.linalg.lstsq(A, Z, rcond=None)  # rows: p, v; columns: x, y
-        C = self.p.r_sd_m ** 2 * np.linalg.inv(A.T @ A)  # per axis
-        x = np.array([coef[0, 0], coef[0, 1], coef[1, 0], coef[1, 1]])
+        return np.concatenate(pos), np.concatenate(vel)
+
+    def _inliers(self, pos, vel, tau, Z, m):
+        """Per trajectory and scan, the nearest detection (H, S, 2) and whether it is an inlier (H, S)."""
+        d2 = np.where(m[None], self._d2(pos, vel, tau, Z), np.inf)
+        k = np.argmin(d2, axis=-1)
+        near = np.take_along_axis(d2, k[..., None], axis=-1)[..., 0]
+        z = Z[np.arange(len(tau))[None, :], k]
+        return z, near <= (self.p.inlier_sigma * self.p.r_sd_m) ** 2
+
+    def _refine(self, pos, vel, tau, Z, m):
+        """Least-squares constant-velocity fits of each hypothesis' inliers: (pos, vel, inlier count);
+        a fit with fewer than two inlier times keeps the hypothesis."""
+        z, w = self._inliers(pos, vel, tau, Z, m)
+        w = w.astype(float)
+        s0, s1, s2 = w.sum(1), (w * tau).sum(1), (w * tau ** 2).sum(1)
+        zs, zt = (w[..., None] * z).sum(1), (w[..., None] * tau[None, :, None] * z).sum(1)
+        det = s0 * s2 - s1 ** 2
+        good = det > 1e-9
+        safe = np.where(good, det, 1.0)[:, None]
+        p_new = (s2[:, None] * zs - s1[:, None] * zt) / safe
+        v_new = (s0[:, None] * zt - s1[:, None] * zs) / safe
+        return (np.where(good[:, None], p_new, pos), np.where(good[:, None], v_new, vel),
+                w.sum(1).astype(int))
+
+    def _fit(self, pos, vel, tau, Z, m):
+        """x = (p, v) of one trajectory's least-squares fit and P = sigma_R^2 (A^T A)^-1 per axis."""
+        z, w = self._inliers(pos[None], vel[None], tau, Z, m)
+        A = np.column_stack([np.ones(int(w.sum())), tau[w[0]]])
+        coef, *_ = np.linalg.lstsq(A, z[0][w[0]], rcond=None)  # rows p, v; columns x, y
+        C = self.p.r_sd_m ** 2 * np.linalg.inv(A.T @ A)
         P = np.zeros((4, 4))
         for ax in (0, 1):
-            idx = [ax, 2 + ax]
-            P[np.ix_(idx, idx)] = C
-        return x, P
+            P[np.ix_([ax, 2 + ax], [ax, 2 + ax])] = C
+        return np.array([coef[0, 0], coef[0, 1], coef[1, 0], coef[1, 1]]), P
