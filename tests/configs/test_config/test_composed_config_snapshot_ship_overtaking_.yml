@@ -20,8 +20,9 @@ detector:
     enabled: true
     inlier_sigma: 2.5
     max_speed_mps: 10.0
-    min_support: 8
-    restart_support: 10
+    refine_passes: 3
+    restart_margin: 8.0
+    restart_support: 8
     scans: 12
   validation:
     accel_sd_mps2: 0.1
