@@ -44,7 +44,7 @@ from config import air
 from config.checks import finite_everywhere
 from config.errors import ConfigError, UserError, one_line
 from formats.daa import read_encounters
-from models.fork_pool import in_background
+from models.fork_pool import fork_map, in_background
 from reports import alerts_table, io
 from reports.io import writable_dir
 
@@ -186,8 +186,6 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
     if bands_mode:  # one worker pass: each snapshot's bands and its rows' last times to manoeuvre
         computed, rows = _bands(enc, det, bands_mode, solver_path, early if hysteresis else None, jobs, ltm, warm_ltm)
     else:
-        from models.fork_pool import fork_map
-
         rows = fork_map(ltm, len(enc), jobs, warm=warm_ltm)
     _insert_last_times(frame, rows)
     alerts_text = in_background(lambda: alerts_table.to_csv_text(frame))  # while the bands tables build
@@ -235,7 +233,8 @@ def _is_tcas(path) -> bool:
 def _bands(enc, det, mode, solver_path, early, jobs, per_row, warm):
     """Bands of every snapshot (with ``early``, the alert levels raised before each row's step from the
     alert hysteresis, the bands get DAIDALUS' hysteresis and persistence too) and ``per_row`` of every row,
-    in one pass; returns ((bands, resolutions) frames, per-row values)."""
+    in one pass; returns ((results, solver, alerters, hysteresis, early) for :func:`_bands_tables`,
+    per-row values)."""
     from config import resolvers
     from models.air import bands
     from reports import bands_table
