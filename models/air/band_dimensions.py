@@ -9,7 +9,7 @@ import numba as nb
 import numpy as np
 
 from models.air import bands_kernels as bk
-from models.air import maneuvers
+from models.air import maneuvers, recovery_search
 from models.air.band_intervals import TOL, is_empty, true_runs, union_of
 from models.air.band_params import BandsParams
 from models.air.band_volumes import Check
@@ -142,6 +142,15 @@ class Dimension:
 
     def clear(self):
         self.__dict__["_cache"] = {}
+
+    def recovery(self, own, si, vi, params, T):
+        """Recovery of the contributing intruders (models.air.recovery_search.recovery) on both sides'
+        manoeuvre samples (kinematic only): (none mask, time, n factor, D, H)."""
+        maxl, maxr = self.max_steps(own)
+        ts, _, tl, satl, vell = self._memo(own, ("side", -1, maxl), lambda: self._side_geometry(own, -1, maxl))
+        _, _, tr, satr, velr = self._memo(own, ("side", 1, maxr), lambda: self._side_geometry(own, 1, maxr))
+        return _recovery(self.prm, False, (satl, vell, tl, satr, velr, tr, ts), _NO_ALT, self.width(own), si, vi,
+                         params, T)
 
     def _side_geometry(self, own, d, mx):
         ts = self.step() / self.rate()
@@ -303,8 +312,7 @@ class AltBands(Dimension):
             prior = np.ones(tgt.shape[0], dtype=np.bool_)
         own = np.asarray(own, dtype=float)
         la = self.prm.lookahead
-        level_pos = np.stack([np.full_like(tgt, own[0]), np.full_like(tgt, own[1]), tgt], axis=-1)
-        level_vel = np.stack([np.full_like(tgt, own[3]), np.full_like(tgt, own[4]), np.zeros_like(tgt)], axis=-1)
+        level_pos, level_vel = _level(own, tgt)
         if self.instantaneous():
             args = (level_pos, level_vel, si, vi, *_kernel_args(chk, la))
             return bk.instant_side_all(*args, prior, run) if combined else bk.instant_side(*args)
@@ -314,9 +322,19 @@ class AltBands(Dimension):
                 *_kernel_args(chk, la))
         return bk.altitude_targets_all(*args, prior, run) if combined else bk.altitude_targets(*args)
 
+    def recovery(self, own, si, vi, params, T):
+        """Recovery of the contributing intruders (models.air.recovery_search.recovery) on the level-out
+        samples (kinematic only): (none mask, time, n factor, D, H)."""
+        tgt = self.targets()
+        own = np.asarray(own, dtype=float)
+        times, ts, used, pos, vel, p1, v1, rep = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
+        t1c, t2c, t3c, _, _, ok = times
+        altg = (ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, *_level(own, tgt))
+        return _recovery(self.prm, True, _NO_REL, altg, self.width(own), si, vi, params, T)
+
     def _alt_geometry(self, own, tgt):
         p = self.prm
-        return _alt_samples(own, tgt, p.vertical_rate, p.vertical_accel, p.lookahead)
+        return alt_samples(own, tgt, p.vertical_rate, p.vertical_accel, p.lookahead)
 
     def none_intervals(self, own, mask):
         st, lo, hi = self.prm.alt_step, self.prm.alt_min, self.prm.alt_max
@@ -327,7 +345,7 @@ class AltBands(Dimension):
 
 
 @nb.njit(cache=True, error_model="numpy")
-def _alt_samples(own, tgt, rate, accel, lookahead):
+def alt_samples(own, tgt, rate, accel, lookahead):
     """Level-out phase times, the whole-second samples of both acceleration phases and
     their states, and the state at the start of the constant-rate phase, per target; and
     each target's representative ``rep``.
@@ -367,6 +385,29 @@ def _alt_samples(own, tgt, rate, accel, lookahead):
                     rep[j] = i
                     break
     return (t1c, t2c, t3c, a1, a2, ok), ts, used, pos, vel, p1[:, 0, :], v1[:, 0, :], rep
+
+
+def _level(own, tgt):
+    """Positions and velocities (J, 3) of the ownship level at each target altitude, now."""
+    level_pos = np.stack([np.full_like(tgt, own[0]), np.full_like(tgt, own[1]), tgt], axis=-1)
+    level_vel = np.stack([np.full_like(tgt, own[3]), np.full_like(tgt, own[4]), np.zeros_like(tgt)], axis=-1)
+    return level_pos, level_vel
+
+
+# the geometry the recovery bisection does not use (the other kind of dimension's), with its types
+_NO_REL = (np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), 1.0)
+_NO_ALT = (np.zeros((1, 1)), np.zeros((1, 1), dtype=np.bool_), np.zeros((1, 1, 3)), np.zeros((1, 1, 3)),
+           np.zeros((1, 1, 3))[:, 0, :], np.zeros((1, 1, 3))[:, 0, :], np.zeros(1), np.zeros(1), np.zeros(1),
+           np.zeros(1, dtype=np.bool_), np.zeros(1, dtype=np.int64), np.zeros((1, 3)), np.zeros((1, 3)))
+
+
+def _recovery(prm: BandsParams, alt, rel, altg, width, si, vi, params, T):
+    nmac = np.array([[prm.horizontal_nmac, prm.vertical_nmac]], dtype=float)
+    rec = np.array([[prm.min_horizontal_recovery, prm.min_vertical_recovery]], dtype=float)
+    mask, rt, nf, h, v = recovery_search.recovery(alt, rel, altg, width, si, vi, params, T, nmac, rec,
+                                                  float(prm.ca_factor), bool(prm.ca_bands),
+                                                  float(prm.recovery_stability), float(prm.lookahead))
+    return mask, float(rt), int(nf), float(h), float(v)
 
 
 def _has_run(mask, run) -> bool:

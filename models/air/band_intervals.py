@@ -30,7 +30,8 @@ def true_runs(mask):
 
 
 @nb.njit(cache=True)
-def _has_pair(mask):
+def has_pair(mask):
+    """Two adjacent True values (a none interval of at least two candidates)."""
     for k in range(mask.shape[0] - 1):
         if mask[k] and mask[k + 1]:
             return True
@@ -39,7 +40,7 @@ def _has_pair(mask):
 
 def is_empty(mask) -> bool:
     """True when no none interval survives (DAIDALUS drops single-candidate runs)."""
-    return not _has_pair(np.asarray(mask, dtype=np.bool_))
+    return not has_pair(np.asarray(mask, dtype=np.bool_))
 
 
 def union_of(intervals):

@@ -39,10 +39,13 @@ import numpy as np
 
 from models.air import band_hysteresis, wellclear
 from models.air import bands_kernels as bk
+from models.air import last_time
 
 REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
 CONFLICT_REGIONS = ("NEAR", "MID", "FAR")  # DAIDALUS conflict-region index 0, 1, 2
 DIMENSIONS = ("hdir", "hs", "vs", "alt")
+_LAST_TIME_CODE = {"hdir": last_time.HDIR, "hs": last_time.HS, "vs": last_time.VS}
+_NO_TARGETS = np.zeros(0)
 
 
 from models.air.band_dimensions import dimensions
@@ -101,8 +104,12 @@ def _level_for_region(alerter: wellclear.Alerter, region: str) -> int:
 class BandsSolver:
     """Bands of one ownship against intruders, all four dimensions."""
 
-    def __init__(self, prm: BandsParams):
+    def __init__(self, prm: BandsParams, compiled: bool = True):
+        """``compiled``: the recovery and last-time searches of kinematic dimensions run compiled
+        (models.air.recovery_search, models.air.last_time); False runs them pivot by pivot in Python,
+        the reference the compiled searches are tested against (instantaneous dimensions always)."""
         self.prm = prm
+        self.compiled = compiled
         self.dims = dimensions(prm)
         self._free = {}  # never-close flags of the current step, by (region, axis)
 
@@ -168,26 +175,42 @@ class BandsSolver:
         if t_in == 0.0:
             return {d: -math.inf for d in dims}
         det = WCV.of([th])
-        out = {}
-        for name in dims:
-            dim = self.dims[name]
-            red_t, green_t, pivot = t_in, 0.0, 0.0
-            while red_t - green_t > 0.5:
-                o = np.concatenate([own[:3] + pivot * own[3:], own[3:]])
-                i = np.concatenate([intr[:3] + pivot * intr[3:], intr[3:]])
-                d = o - i
-                red = bk.violation(d[0], d[1], d[2], d[3], d[4], d[5], th.dthr, th.zthr, th.tthr, th.tcoa)
-                if not red and dim.valid(o):
-                    red = not dim.any_green(o, i[None, :3], i[None, 3:],
-                                            Check(det, 0.0, np.array([self.prm.lookahead]), los_step=False))
-                dim.clear()
-                if red:
-                    red_t = pivot
-                else:
-                    green_t = pivot
-                pivot = 0.5 * (red_t + green_t)
-            out[name] = -math.inf if green_t == 0.0 else green_t
-        return out
+        return {name: self._last_time(self.dims[name], own, intr, det, t_in) for name in dims}
+
+    def _last_time(self, dim, own, intr, det, t_in) -> float:
+        """One dimension's last time to manoeuvre: the compiled search (models.air.last_time) for a
+        kinematic dimension, the pivot-by-pivot one for an instantaneous dimension."""
+        prm = self.prm
+        if dim.instantaneous() or not self.compiled:
+            return self._last_time_search(dim, own, intr, det, t_in)
+        if dim.name == "alt":
+            return last_time.last_time(own, intr, t_in, det.params, prm.lookahead, last_time.ALT, True, 0, 0, 0.0,
+                                       prm.vertical_rate, dim.targets(), prm.alt_min, prm.alt_max, prm.vertical_accel)
+        maxl, maxr = dim.max_steps(own)  # the velocity, and with it the grid, is the same at every pivot
+        valid = dim.valid(own)
+        dim.clear()
+        return last_time.last_time(own, intr, t_in, det.params, prm.lookahead, _LAST_TIME_CODE[dim.name], valid,
+                                   maxl, maxr, dim.step(), dim.rate(), _NO_TARGETS, 0.0, 0.0, 0.0)
+
+    def _last_time_search(self, dim, own, intr, det, t_in) -> float:
+        """The bisection of :meth:`last_time_to_maneuver`, one candidate sweep per pivot in Python."""
+        th = det.params[0]
+        red_t, green_t, pivot = t_in, 0.0, 0.0
+        while red_t - green_t > 0.5:
+            o = np.concatenate([own[:3] + pivot * own[3:], own[3:]])
+            i = np.concatenate([intr[:3] + pivot * intr[3:], intr[3:]])
+            d = o - i
+            red = bk.violation(d[0], d[1], d[2], d[3], d[4], d[5], *th)
+            if not red and dim.valid(o):
+                red = not dim.any_green(o, i[None, :3], i[None, 3:],
+                                        Check(det, 0.0, np.array([self.prm.lookahead]), los_step=False))
+            dim.clear()
+            if red:
+                red_t = pivot
+            else:
+                green_t = pivot
+            pivot = 0.5 * (red_t + green_t)
+        return -math.inf if green_t == 0.0 else green_t
 
     # ------------------------------------------------------------------
     def _region_aircraft(self, dim, own, intr, alerters, regions, conflict_acs, cand, r, clear=None):
@@ -287,6 +310,10 @@ class BandsSolver:
     def _recovery(self, dim, own, intr, acs: _Aircraft):
         """DAIDALUS compute_recovery_bands; returns (mask, time, nfactor, h, v).  Without a
         recovery the mask is all red (only its none intervals, none, are used)."""
+        if self.compiled and not dim.instantaneous() and len(acs.idx):  # models.air.recovery_search
+            if acs.si is None:
+                acs.si, acs.vi = intr[acs.idx, :3], intr[acs.idx, 3:]
+            return dim.recovery(own, acs.si, acs.vi, acs.det.params, acs.T)
         prm = self.prm
         T = prm.lookahead
         red = np.zeros(dim.width(own), dtype=bool)

@@ -1,0 +1,114 @@
+"""The recovery bands search (DAIDALUS compute_recovery_bands) of one dimension, compiled.
+
+Recovery bands are searched when a region at least as severe as the corrective one
+has an empty none set.  From the cylinder (D, H) = minimum recovery distances down to
+the NMAC cylinder, each step shrinking both by (1 - ca_factor), the search wants the
+earliest time B after which the corrective volume can be kept while the cylinder is
+not entered before B: pivot B is *green* when the none set is not empty, the none set
+being the candidates green for
+
+* every intruder whose horizon T_n is not before B: corrective volume over [B, T_n],
+  recovery cylinder over [0, B] (the band loops' recovery test), and
+* every intruder with T_n < B: the cylinder over [0, T_n],
+
+intersected in that order (DAIDALUS' order of aircraft groups), "not empty" meaning
+two adjacent green candidates (models.air.band_intervals.is_empty).  Bisection from
+red 0, green lookahead + 1, first pivot the lookahead, to 0.5 s.  The candidate
+tests are the kinematic band loops of :mod:`models.air.bands_kernels` on the
+dimension's side geometry (track, ground speed, vertical speed: left / right
+manoeuvre samples) or level-out samples (altitude), with the arguments the band
+search in Python (``BandsSolver._none_mask``) gives them, so masks and times equal
+its results bit for bit; what is compiled is the search around the loops.
+"""
+from __future__ import annotations
+
+import numba as nb
+import numpy as np
+
+from models.air import bands_kernels as bk
+from models.air.band_intervals import has_pair
+
+_NO_REC = np.zeros((1, 2))
+
+
+@nb.njit(cache=True)
+def _combined(alt, rel, altg, si, vi, kind, p, B, T, rp, has_rec, lookahead, prior, run):
+    """Candidates (both sides, signed step order; or altitude targets) green for the group and in
+    ``prior``; ``run`` > 0 stops each side at that many consecutive green ones."""
+    if alt:
+        ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel = altg
+        return bk.altitude_targets_all(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel, si, vi, kind, p,
+                                       B, T, 1, rp, has_rec, lookahead, True, prior, run)
+    satl, vell, tl, satr, velr, tr, tstep = rel
+    maxl = tl.shape[0] - 1
+    left = bk.kinematic_side_all(satl, vell, tl, tstep, si, vi, kind, p, B, T, 1, rp, has_rec, lookahead, True,
+                                 prior[maxl::-1].copy(), run)
+    right = bk.kinematic_side_all(satr, velr, tr, tstep, si, vi, kind, p, B, T, 1, rp, has_rec, lookahead, True,
+                                  prior[maxl:].copy(), run)
+    out = np.empty(prior.shape[0], dtype=np.bool_)
+    for j in range(maxl):
+        out[j] = left[maxl - j]
+    out[maxl:] = right
+    return out
+
+
+@nb.njit(cache=True)
+def _none(alt, rel, altg, width, si, vi, kind, p, T, B, rec, has_rec, lookahead, run):
+    """The none set (BandsSolver._none_mask): the candidates green for the intruders whose horizon is
+    not before B (volume ``kind`` / ``p`` over [B, T_n]; with ``has_rec``, cylinder ``rec`` over [0, B]),
+    then, with ``has_rec``, for those with T_n < B (``rec`` over [0, T_n]).  ``run`` > 0: the last group
+    stops at that many consecutive green candidates (only whether such a run exists is then known)."""
+    late = np.flatnonzero(B > T)
+    todo = np.flatnonzero(~(B > T))
+    mask = np.ones(width, dtype=np.bool_)
+    last_todo = late.shape[0] == 0 or not has_rec
+    if todo.shape[0]:
+        mask = _combined(alt, rel, altg, si[todo], vi[todo], kind, p[todo] if kind == 0 else p, B, T[todo], rec,
+                         has_rec, lookahead, mask, run if last_todo else 0)
+    if late.shape[0] and has_rec:
+        mask = _combined(alt, rel, altg, si[late], vi[late], 1, rec, 0.0, T[late], _NO_REC, False, lookahead, mask,
+                         run)
+    return mask
+
+
+@nb.njit(cache=True)
+def recovery(alt, rel, altg, width, si, vi, p, T, nmac, min_recovery, ca_factor, ca_bands, stability, lookahead):
+    """Recovery of one dimension (BandsSolver._recovery): (none mask, recovery time, n factor, D, H).
+
+    The contributing intruders: si, vi (N, 3), corrective-volume rows p (N, 4), horizons T (N,).
+    Nothing when even the NMAC cylinder ``nmac`` (1, 2) cannot be kept out of; else from the
+    cylinder ``min_recovery`` (D, H) down, shrunk by (1 - ca_factor) per step to the NMAC one (with
+    ``ca_bands``; without, only the first): a cylinder some candidates keep out of gets the
+    bisection, and the recovery time t_r = min(lookahead, green + stability) (red when no pivot was
+    green) gives the none mask; the first with a none interval is the answer.  ``alt`` selects the
+    altitude geometry ``altg``, else the sides ``rel``."""
+    red = np.zeros(width, dtype=np.bool_)
+    if not has_pair(_none(alt, rel, altg, width, si, vi, 1, nmac, T, 0.0, _NO_REC, False, lookahead, 2)):
+        return red, -np.inf, 0, -np.inf, -np.inf
+    D, H = min_recovery[0, 0], min_recovery[0, 1]
+    nfactor = 0
+    factor = 1.0 - ca_factor
+    while D > nmac[0, 0] or H > nmac[0, 1]:
+        cyl = np.array([[D, H]])
+        solid = not has_pair(_none(alt, rel, altg, width, si, vi, 1, cyl, T, 0.0, _NO_REC, False, lookahead, 2))
+        if solid and not ca_bands:
+            break
+        if not solid:
+            red_t, green_t = 0.0, lookahead + 1.0
+            pivot = green_t - 1.0
+            while green_t - red_t > 0.5:
+                if has_pair(_none(alt, rel, altg, width, si, vi, 0, p, T, pivot, cyl, True, lookahead, 2)):
+                    green_t = pivot
+                else:
+                    red_t = pivot
+                pivot = 0.5 * (red_t + green_t)
+            rt = min(lookahead, green_t + stability) if green_t <= lookahead else red_t
+            mask = _none(alt, rel, altg, width, si, vi, 0, p, T, rt, cyl, True, lookahead, 0)
+            if has_pair(mask):
+                return mask, rt, nfactor, D, H
+            if not ca_bands:
+                break
+        nfactor += 1
+        D = max(nmac[0, 0], D * factor)
+        H = max(nmac[0, 1], H * factor)
+    return red, -np.inf, nfactor, -np.inf, -np.inf
