@@ -51,30 +51,40 @@ from reports.io import writable_dir
 DEFAULT = "project"  # the project's composed group (conf/), as a run gets it
 
 
-_COMPOSING = None  # the project config being composed in a forked process (_start_composing)
+_GROUPS = ("detector", "bands")  # the project groups a daa replay reads
+_BUILDING = None  # those groups being composed and built in a forked process (_start_building)
 
 
-def _start_composing():
-    """Compose the project config in a forked process (models.fork_pool.in_background) while this one
-    loads numba and the input; :func:`_composed` then takes the result."""
-    global _COMPOSING
-    from pipeline.compose import compose_raw
-
-    if _COMPOSING is None and _composed.cache_info().currsize == 0:
-        _COMPOSING = in_background(compose_raw)
-
-
-@lru_cache(maxsize=None)
-def _composed():
-    global _COMPOSING
+def _build_groups():
+    """Each group of :data:`_GROUPS` composed and built, or None where that raised (the group is then
+    built again in process, where its error is reported)."""
     from config import experiment
     from pipeline.compose import compose_raw
 
-    if _COMPOSING is None:
-        return compose_raw()
-    wait, _COMPOSING = _COMPOSING, None
-    experiment.register()  # the schemas and resolvers the child registered, here too
-    return wait()
+    cfg = compose_raw()
+    out = {}
+    for group in _GROUPS:
+        try:
+            out[group] = experiment.build_group(cfg, group)
+        except Exception:  # noqa: BLE001 - reported by the in-process build (_project)
+            out[group] = None
+    return out
+
+
+def _start_building():
+    """Compose the project config and build the replay's groups in a forked process
+    (models.fork_pool.in_background) while this one loads numba and the input; :func:`_project`
+    then takes the results (this process needs neither Hydra nor the config schemas)."""
+    global _BUILDING
+    if _BUILDING is None and _project.cache_info().currsize == 0:
+        _BUILDING = in_background(_build_groups)
+
+
+@lru_cache(maxsize=None)
+def _built_in_background():
+    global _BUILDING
+    wait, _BUILDING = _BUILDING, None
+    return wait() if wait is not None else {}
 
 
 @lru_cache(maxsize=None)
@@ -82,10 +92,19 @@ def _project(group: str):
     """The project's composed ``group`` (conf/config.yaml's defaults), schema- and range-checked."""
     from config import experiment
 
+    if _built_in_background().get(group) is not None:
+        return _built_in_background()[group]
     try:
-        return experiment.build_group(_composed(), group)
+        return experiment.build_group(_composed_here(), group)
     except OmegaConfBaseException as exc:
         raise UserError(f"{group}: {one_line(getattr(exc, 'msg', str(exc)))}") from None
+
+
+@lru_cache(maxsize=None)
+def _composed_here():
+    from pipeline.compose import compose_raw
+
+    return compose_raw()
 
 
 def load_detector(path=DEFAULT) -> air.DetectorConf:
@@ -161,7 +180,7 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
                solver_path=DEFAULT, plot_case=None, jobs=0) -> Path:
     if str(detector_path) == "tcas2" or _is_tcas(detector_path):
         return replay_tcas(input_path, out_dir, detector_path)
-    _start_composing()
+    _start_building()
     from models.air import bands_kernels
 
     bands_kernels.load_type_registry()  # numba's start-up, while the config composes
