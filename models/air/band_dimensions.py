@@ -9,7 +9,7 @@ import numba as nb
 import numpy as np
 
 from models.air import bands_kernels as bk
-from models.air import maneuvers, recovery_search
+from models.air import band_search, maneuvers
 from models.air.band_intervals import TOL, is_empty, true_runs, union_of
 from models.air.band_params import BandsParams
 from models.air.band_volumes import Check
@@ -143,14 +143,32 @@ class Dimension:
     def clear(self):
         self.__dict__["_cache"] = {}
 
-    def recovery(self, own, si, vi, params, T):
-        """Recovery of the contributing intruders (models.air.recovery_search.recovery) on both sides'
-        manoeuvre samples (kinematic only): (none mask, time, n factor, D, H)."""
+    # compiled searches (kinematic only) ------------------------------------------
+    def search_geometry(self, own):
+        """(is altitude, side samples, level-out samples) for models.air.band_search: both sides'
+        manoeuvre samples (left, right) here."""
         maxl, maxr = self.max_steps(own)
         ts, _, tl, satl, vell = self._memo(own, ("side", -1, maxl), lambda: self._side_geometry(own, -1, maxl))
         _, _, tr, satr, velr = self._memo(own, ("side", 1, maxr), lambda: self._side_geometry(own, 1, maxr))
-        return _recovery(self.prm, False, (satl, vell, tl, satr, velr, tr, ts), _NO_ALT, self.width(own), si, vi,
-                         params, T)
+        return False, (satl, vell, tl, satr, velr, tr, ts), _NO_ALT
+
+    def regular(self, own, si, vi, inputs):
+        """Every region's none set and contributing aircraft (models.air.band_search.regular) of the
+        intruders (si, vi (N, 3)) and the region inputs of one step (``bands._region_inputs``)."""
+        alt, rel, altg = self.search_geometry(own)
+        return band_search.regular(alt, rel, altg, self.width(own), si, vi, self.name in ("hdir", "hs"),
+                                   float(self.prm.lookahead), *inputs)
+
+    def recovery(self, own, si, vi, params, T):
+        """Recovery of the contributing intruders (models.air.band_search.recovery):
+        (none mask, time, n factor, D, H)."""
+        p = self.prm
+        nmac = np.array([[p.horizontal_nmac, p.vertical_nmac]], dtype=float)
+        rec = np.array([[p.min_horizontal_recovery, p.min_vertical_recovery]], dtype=float)
+        mask, rt, nf, h, v = band_search.recovery(*self.search_geometry(own), self.width(own), si, vi, params, T, nmac,
+                                                  rec, float(p.ca_factor), bool(p.ca_bands),
+                                                  float(p.recovery_stability), float(p.lookahead))
+        return mask, float(rt), int(nf), float(h), float(v)
 
     def _side_geometry(self, own, d, mx):
         ts = self.step() / self.rate()
@@ -322,15 +340,14 @@ class AltBands(Dimension):
                 *_kernel_args(chk, la))
         return bk.altitude_targets_all(*args, prior, run) if combined else bk.altitude_targets(*args)
 
-    def recovery(self, own, si, vi, params, T):
-        """Recovery of the contributing intruders (models.air.recovery_search.recovery) on the level-out
-        samples (kinematic only): (none mask, time, n factor, D, H)."""
+    def search_geometry(self, own):
+        """(is altitude, side samples, level-out samples) for models.air.band_search: the level-out
+        samples here."""
         tgt = self.targets()
         own = np.asarray(own, dtype=float)
         times, ts, used, pos, vel, p1, v1, rep = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
         t1c, t2c, t3c, _, _, ok = times
-        altg = (ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, *_level(own, tgt))
-        return _recovery(self.prm, True, _NO_REL, altg, self.width(own), si, vi, params, T)
+        return True, _NO_REL, (ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, *_level(own, tgt))
 
     def _alt_geometry(self, own, tgt):
         p = self.prm
@@ -399,15 +416,6 @@ _NO_REL = (np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), np.zeros((1, 3)), np
 _NO_ALT = (np.zeros((1, 1)), np.zeros((1, 1), dtype=np.bool_), np.zeros((1, 1, 3)), np.zeros((1, 1, 3)),
            np.zeros((1, 1, 3))[:, 0, :], np.zeros((1, 1, 3))[:, 0, :], np.zeros(1), np.zeros(1), np.zeros(1),
            np.zeros(1, dtype=np.bool_), np.zeros(1, dtype=np.int64), np.zeros((1, 3)), np.zeros((1, 3)))
-
-
-def _recovery(prm: BandsParams, alt, rel, altg, width, si, vi, params, T):
-    nmac = np.array([[prm.horizontal_nmac, prm.vertical_nmac]], dtype=float)
-    rec = np.array([[prm.min_horizontal_recovery, prm.min_vertical_recovery]], dtype=float)
-    mask, rt, nf, h, v = recovery_search.recovery(alt, rel, altg, width, si, vi, params, T, nmac, rec,
-                                                  float(prm.ca_factor), bool(prm.ca_bands),
-                                                  float(prm.recovery_stability), float(prm.lookahead))
-    return mask, float(rt), int(nf), float(h), float(v)
 
 
 def _has_run(mask, run) -> bool:

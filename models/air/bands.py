@@ -106,7 +106,7 @@ class BandsSolver:
 
     def __init__(self, prm: BandsParams, compiled: bool = True):
         """``compiled``: the recovery and last-time searches of kinematic dimensions run compiled
-        (models.air.recovery_search, models.air.last_time); False runs them pivot by pivot in Python,
+        (models.air.band_search, models.air.last_time); False runs them pivot by pivot in Python,
         the reference the compiled searches are tested against (instantaneous dimensions always)."""
         self.prm = prm
         self.compiled = compiled
@@ -149,6 +149,8 @@ class BandsSolver:
                     cands.append(n)
             conflict_acs[r] = (idx, T, ths)
             early[r] = cands
+        if self.compiled:
+            self._inputs = _region_inputs(own, intr, alerters, regions, conflict_acs, early, prm.lookahead)
         return {name: self._dimension(self.dims[name], own, intr, alerters, regions, conflict_acs, early, tiov_low)
                 for name in dims}
 
@@ -310,10 +312,6 @@ class BandsSolver:
     def _recovery(self, dim, own, intr, acs: _Aircraft):
         """DAIDALUS compute_recovery_bands; returns (mask, time, nfactor, h, v).  Without a
         recovery the mask is all red (only its none intervals, none, are used)."""
-        if self.compiled and not dim.instantaneous() and len(acs.idx):  # models.air.recovery_search
-            if acs.si is None:
-                acs.si, acs.vi = intr[acs.idx, :3], intr[acs.idx, 3:]
-            return dim.recovery(own, acs.si, acs.vi, acs.det.params, acs.T)
         prm = self.prm
         T = prm.lookahead
         red = np.zeros(dim.width(own), dtype=bool)
@@ -356,9 +354,21 @@ class BandsSolver:
         active = [r for r in CONFLICT_REGIONS if any(regions[r])]
         corrective = prm.corrective_region
         corr_i = CONFLICT_REGIONS.index(corrective)
-        clear = {}  # least severe region first: its clear intruders need no sweep in a nested region
-        acs = {r: self._region_aircraft(dim, own, intr, alerters, regions, conflict_acs, early[r], r, clear)
-               for r in reversed(active)}
+        if self.compiled and not dim.instantaneous():  # models.air.band_search
+            si, vi, inputs, swept = self._inputs
+            if swept[0 if dim.name in ("hdir", "hs") else 1]:
+                masks, count, ac_n, ac_T, ac_p = dim.regular(own, si, vi, inputs)
+            else:  # no conflict aircraft, no candidate that can come close: every candidate is green
+                masks, count = np.ones((3, dim.width(own)), dtype=bool), np.zeros(3, dtype=int)
+                ac_n, ac_T, ac_p = np.zeros((3, 0), dtype=int), np.zeros((3, 0)), np.zeros((3, 0, 4))
+            none_of = lambda i, r: masks[i]  # noqa: E731
+            recover = lambda: dim.recovery(own, *_contributing(si, vi, count, ac_n, ac_T, ac_p, corr_i))  # noqa: E731
+        else:
+            clear = {}  # least severe region first: its clear intruders need no sweep in a nested region
+            acs = {r: self._region_aircraft(dim, own, intr, alerters, regions, conflict_acs, early[r], r, clear)
+                   for r in reversed(active)}
+            none_of = lambda i, r: self._none_mask(dim, own, intr, acs[r])  # noqa: E731
+            recover = lambda: self._recovery(dim, own, intr, acs[corrective])  # noqa: E731
         none = {}
         recovery = False
         rec_info = (math.nan, -1, math.nan, math.nan)
@@ -367,10 +377,10 @@ class BandsSolver:
             if r not in active:
                 continue
             last = r
-            none[r] = self._none_mask(dim, own, intr, acs[r])
+            none[r] = none_of(i, r)
             if prm.recovery[dim.index_of_recovery]:
-                if is_empty(none[r]) and i <= corr_i and corrective in acs:
-                    mask, rt, nf, h, v = self._recovery(dim, own, intr, acs[corrective])
+                if is_empty(none[r]) and i <= corr_i and corrective in active:
+                    mask, rt, nf, h, v = recover()
                     none[corrective] = mask
                     rec_info = (rt, nf, h, v)
                     recovery, last = True, corrective
@@ -413,6 +423,49 @@ class BandsSolver:
                 ranges, up, low, raw_up, raw_low, pref
             b.own_region = _region_of(ranges, b.own_value, mod)
         return res
+
+
+def _region_inputs(own, intr, alerters, regions, conflict_acs, early, lookahead):
+    """The intruders (si, vi (N, 3)) and every region's conflict aircraft and candidates for
+    models.air.band_search.regular, flattened in region order NEAR, MID, FAR: (active, conf_off,
+    conf_idx, conf_p, cand_off, cand_idx, cand_p, cand_at, cand_free); the same for every dimension; and
+    whether a dimension leaving the vertical / the horizontal motion unchanged has anything to sweep."""
+    conf_idx, conf_p, cand_idx, cand_p, cand_at = [], [], [], [], []
+    conf_off, cand_off = [0], [0]
+    for r in CONFLICT_REGIONS:
+        idx, _, ths = conflict_acs[r]
+        conf_idx += idx
+        conf_p += [_volume(t) for t in ths]
+        conf_off.append(len(conf_idx))
+        for n in early[r]:
+            th = alerters[n].levels[regions[r][n] - 1]
+            cand_idx.append(n)
+            cand_p.append(_volume(th))
+            cand_at.append(min(lookahead, th.alerting_time))
+        cand_off.append(len(cand_idx))
+    cand_idx = np.array(cand_idx, dtype=np.int64)
+    cand_p = np.array(cand_p, dtype=float).reshape(-1, 4)
+    free = np.zeros((len(cand_idx), 2), dtype=np.bool_)
+    if len(cand_idx):
+        s, v = own[:3] - intr[cand_idx, :3], own[3:] - intr[cand_idx, 3:]
+        free[:, 0] = bk.axis_never_close(s, v, cand_p, lookahead, True)
+        free[:, 1] = bk.axis_never_close(s, v, cand_p, lookahead, False)
+    active = np.array([any(regions[r]) for r in CONFLICT_REGIONS], dtype=np.bool_)
+    inputs = (active, np.array(conf_off, dtype=np.int64), np.array(conf_idx, dtype=np.int64),
+              np.array(conf_p, dtype=float).reshape(-1, 4), np.array(cand_off, dtype=np.int64), cand_idx, cand_p,
+              np.array(cand_at, dtype=float), free)
+    on = np.repeat(active, np.diff(cand_off))  # the candidates of active regions
+    swept = [bool(len(conf_idx)) or bool((on & ~free[:, axis]).any()) for axis in (0, 1)]
+    return np.ascontiguousarray(intr[:, :3]), np.ascontiguousarray(intr[:, 3:]), inputs, swept
+
+
+def _contributing(si, vi, count, ac_n, ac_T, ac_p, r):
+    """Region r's contributing aircraft of models.air.band_search.regular in intruder order:
+    (si, vi, volume rows, horizons)."""
+    c = count[r]
+    order = np.argsort(ac_n[r, :c], kind="stable")
+    idx = ac_n[r, :c][order]
+    return si[idx], vi[idx], np.ascontiguousarray(ac_p[r, :c][order]), ac_T[r, :c][order]
 
 
 def _conflict(own, intr, th, lookahead):

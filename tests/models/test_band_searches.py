@@ -1,4 +1,4 @@
-"""The compiled recovery and last-time searches (models.air.recovery_search, models.air.last_time)
+"""The compiled recovery and last-time searches (models.air.band_search, models.air.last_time)
 give what the pivot-by-pivot Python searches give, bit for bit, on seeded random encounters."""
 import math
 
@@ -43,12 +43,12 @@ def _same(a, b):
     return a == b or (isinstance(a, float) and math.isnan(a) and math.isnan(b))
 
 
-def test_compiled_recovery_search_gives_the_python_bands():
+def test_compiled_band_search_gives_the_python_bands():
     fast, ref = bands.BandsSolver(PRM), bands.BandsSolver(PRM, compiled=False)
     rng = np.random.default_rng(2024)
     recovered = 0
-    for case in range(160):
-        own, intr = encounter(rng, 1 + case % 4)
+    for case in range(170):
+        own, intr = encounter(rng, 1 + case % 4 if case < 160 else 12)
         a = fast.compute(own, intr, [PHASE_I] * len(intr))
         b = ref.compute(own, intr, [PHASE_I] * len(intr))
         for dim in bands.DIMENSIONS:

@@ -1,6 +1,18 @@
-"""The recovery bands search (DAIDALUS compute_recovery_bands) of one dimension, compiled.
+"""The band searches of one kinematic dimension, compiled: every region's none set, and the
+recovery bands.
 
-Recovery bands are searched when a region at least as severe as the corrective one
+**Regular none sets** (DAIDALUS compute_none_bands per conflict region).  A region's
+contributing aircraft are its conflict aircraft (loss before the alerting time;
+horizon the lookahead) and its *peripheral* ones: candidates of the region (no such
+conflict) for which some candidate manoeuvre of the dimension gives a loss within the
+alerting time (horizon min(lookahead, alerting time)).  Candidates are tested from the
+least severe region on; one whose unchanged axis never comes close is skipped
+(``free``), and so is one a less severe region already found clear for the same volume
+over a horizon no shorter (nested windows, the same floats).  The none set is the
+intersection over the contributing aircraft of their green candidates -- for a
+peripheral aircraft its mask of the peripheral test.
+
+**Recovery.**  Recovery bands are searched when a region at least as severe as the corrective one
 has an empty none set.  From the cylinder (D, H) = minimum recovery distances down to
 the NMAC cylinder, each step shrinking both by (1 - ca_factor), the search wants the
 earliest time B after which the corrective volume can be kept while the cylinder is
@@ -17,8 +29,9 @@ red 0, green lookahead + 1, first pivot the lookahead, to 0.5 s.  The candidate
 tests are the kinematic band loops of :mod:`models.air.bands_kernels` on the
 dimension's side geometry (track, ground speed, vertical speed: left / right
 manoeuvre samples) or level-out samples (altitude), with the arguments the band
-search in Python (``BandsSolver._none_mask``) gives them, so masks and times equal
-its results bit for bit; what is compiled is the search around the loops.
+search in Python (``BandsSolver._region_aircraft``, ``_none_mask``) gives them, so
+masks and times equal its results bit for bit; what is compiled is the search around
+the loops.
 """
 from __future__ import annotations
 
@@ -50,6 +63,89 @@ def _combined(alt, rel, altg, si, vi, kind, p, B, T, rp, has_rec, lookahead, pri
         out[j] = left[maxl - j]
     out[maxl:] = right
     return out
+
+
+@nb.njit(cache=True)
+def _single(alt, rel, altg, width, si, vi, p, T, lookahead):
+    """Green candidates (width,) of one intruder (si, vi (1, 3); volume row p (1, 4), horizon T (1,))
+    over [0, T], and whether any candidate is red (``Dimension.masks``)."""
+    if alt:
+        ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel = altg
+        g, red = bk.altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel, si, vi, 0, p, 0.0,
+                                     T, 1, _NO_REC, False, lookahead, True)
+        return g[0], red[0]
+    satl, vell, tl, satr, velr, tr, tstep = rel
+    maxl = tl.shape[0] - 1
+    gl, rl = bk.kinematic_side(satl, vell, tl, tstep, si, vi, 0, p, 0.0, T, 1, _NO_REC, False, lookahead, True)
+    gr, rr = bk.kinematic_side(satr, velr, tr, tstep, si, vi, 0, p, 0.0, T, 1, _NO_REC, False, lookahead, True)
+    out = np.empty(width, dtype=np.bool_)
+    for j in range(maxl):
+        out[j] = gl[0, maxl - j]
+    out[maxl:] = gr[0]
+    return out, rl[0] or rr[0]
+
+
+@nb.njit(cache=True)
+def regular(alt, rel, altg, width, si, vi, vertical, lookahead, active, conf_off, conf_idx, conf_p, cand_off, cand_idx,
+            cand_p, cand_at, cand_free):
+    """The none set of every active region and its contributing aircraft (module docstring).
+
+    Regions 0, 1, 2 = NEAR, MID, FAR; region r's conflict aircraft are ``conf_idx[conf_off[r]:conf_off[r + 1]]``
+    (volume rows ``conf_p``), its candidates ``cand_idx[cand_off[r]:cand_off[r + 1]]`` (rows ``cand_p``,
+    horizons ``cand_at``, ``cand_free[:, 0]`` never close vertically, ``[:, 1]`` horizontally; ``vertical``:
+    this dimension leaves the vertical motion unchanged).  Returns (none (3, width), count (3,), and per
+    region and aircraft slot: intruder (3, N), horizon (3, N), volume row (3, N, 4)); slots in the order found."""
+    N = si.shape[0]
+    axis = 0 if vertical else 1
+    clear = np.zeros(N, dtype=np.bool_)
+    clear_p, clear_at = np.zeros((N, 4)), np.zeros(N)
+    ac_n = np.full((3, N), -1, dtype=np.int64)
+    ac_T, ac_p = np.zeros((3, N)), np.zeros((3, N, 4))
+    known = np.zeros((3, N), dtype=np.bool_)
+    known_mask = np.ones((3, N, width), dtype=np.bool_)
+    count = np.zeros(3, dtype=np.int64)
+    for r in (2, 1, 0):
+        if not active[r]:
+            continue
+        for j in range(conf_off[r], conf_off[r + 1]):
+            c = count[r]
+            ac_n[r, c], ac_T[r, c], ac_p[r, c] = conf_idx[j], lookahead, conf_p[j]
+            count[r] += 1
+        for j in range(cand_off[r], cand_off[r + 1]):
+            n = cand_idx[j]
+            if cand_free[j, axis]:
+                continue
+            if clear[n] and cand_at[j] <= clear_at[n] and np.all(clear_p[n] == cand_p[j]):
+                continue
+            g, red = _single(alt, rel, altg, width, si[n:n + 1], vi[n:n + 1], cand_p[j:j + 1], cand_at[j:j + 1],
+                             lookahead)
+            if red:
+                c = count[r]
+                ac_n[r, c], ac_T[r, c], ac_p[r, c] = n, cand_at[j], cand_p[j]
+                known[r, c], known_mask[r, c] = True, g
+                count[r] += 1
+            else:
+                clear[n], clear_p[n], clear_at[n] = True, cand_p[j], cand_at[j]
+    none = np.ones((3, width), dtype=np.bool_)
+    for r in range(3):
+        if not active[r]:
+            continue
+        mask = np.ones(width, dtype=np.bool_)
+        group = np.zeros(count[r], dtype=np.int64)
+        m = 0
+        for c in range(count[r]):
+            if known[r, c]:
+                mask &= known_mask[r, c]
+            else:
+                group[m] = c
+                m += 1
+        if m:
+            sel = group[:m]
+            rows = ac_n[r][sel]
+            mask = _combined(alt, rel, altg, si[rows], vi[rows], 0, ac_p[r][sel], 0.0, ac_T[r][sel], _NO_REC, False,
+                             lookahead, mask, 0)
+        none[r] = mask
+    return none, count, ac_n, ac_T, ac_p
 
 
 @nb.njit(cache=True)
