@@ -33,9 +33,9 @@ import argparse
 import sys
 from functools import lru_cache
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 import yaml
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
@@ -43,10 +43,15 @@ from omegaconf.errors import OmegaConfBaseException
 from config import air
 from config.checks import finite_everywhere
 from config.errors import ConfigError, UserError, one_line
-from formats.daa import read_encounters
 from models.fork_pool import fork_map, in_background
-from reports import alerts_table, io
+from reports import io
 from reports.io import writable_dir
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+# pandas and the modules that import it (formats.daa, reports.alerts_table) load inside the functions
+# that use them: a daa replay forks its config builder (_start_building) before that import
 
 DEFAULT = "project"  # the project's composed group (conf/), as a run gets it
 
@@ -133,6 +138,10 @@ def load_detector(path=DEFAULT) -> air.DetectorConf:
 
 def alerts(encounters, det: air.DetectorConf) -> pd.DataFrame:
     """One DWC alerts row per (case, intruder), grouped by each row's alerter."""
+    import pandas as pd
+
+    from reports import alerts_table
+
     n = len(encounters)
     frames = []
     for idx in np.unique(encounters.alerter):
@@ -181,7 +190,9 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
     if str(detector_path) == "tcas2" or _is_tcas(detector_path):
         return replay_tcas(input_path, out_dir, detector_path)
     _start_building()
+    from formats.daa import read_encounters
     from models.air import bands_kernels
+    from reports import alerts_table
 
     bands_kernels.load_type_registry()  # numba's start-up, while the config composes
     det = load_detector(detector_path)
@@ -301,7 +312,8 @@ def _safe(name: str) -> str:
 
 def replay_tcas(input_path, out_dir, solver_path=DEFAULT) -> Path:
     from config import resolvers
-    from reports import bands_table
+    from formats.daa import read_encounters
+    from reports import alerts_table, bands_table
 
     conf = load_tcas(solver_path)
     enc = read_encounters(input_path)
@@ -314,6 +326,8 @@ DESCENT_COLUMNS = ("mass_kg", "area_m2", "cd", "height_m", "vx_mps", "vy_down_mp
 
 def replay_descent(input_path, out_path, model="casex") -> Path:
     """Ballistic descent of every row: distance_m, time_s, speed_mps, angle_deg."""
+    import pandas as pd
+
     from models.ground import descent
 
     path = Path(input_path)
@@ -352,6 +366,7 @@ def replay_pdaf(measurements, out_path, meta=None) -> Path:
     """PDAF estimates for every run and scan of a measurements CSV (Stone Soup oracle format)."""
     import json
 
+    import pandas as pd
     from scipy.stats import chi2
 
     from models.sea import pdaf
