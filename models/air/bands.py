@@ -28,7 +28,12 @@ NMAC cylinder 500 ft / 100 ft) until B; bands then carry the RECOVERY colour.
 Resolutions are the none-set edges next to the current value in each
 direction (NaN without conflict, +-inf when none exists within range);
 the preferred direction is the nearer one.  The arrays are vectorised over
-candidates x intruders; no Python loop runs over band steps.
+candidates x intruders; no Python loop runs over band steps.  For a kinematic
+dimension each search -- the regions' none sets, the recovery bands, the last
+time to manoeuvre -- is one compiled call (models.air.band_search,
+models.air.last_time); the same searches in Python, group by group, are kept
+as the reference (``BandsSolver(prm, compiled=False)``) and for instantaneous
+dimensions.
 """
 from __future__ import annotations
 
@@ -105,9 +110,10 @@ class BandsSolver:
     """Bands of one ownship against intruders, all four dimensions."""
 
     def __init__(self, prm: BandsParams, compiled: bool = True):
-        """``compiled``: the recovery and last-time searches of kinematic dimensions run compiled
-        (models.air.band_search, models.air.last_time); False runs them pivot by pivot in Python,
-        the reference the compiled searches are tested against (instantaneous dimensions always)."""
+        """``compiled``: the searches of kinematic dimensions -- every region's none set, the recovery
+        bands, the last time to manoeuvre -- run compiled, one call each (models.air.band_search,
+        models.air.last_time); False runs them group by group and pivot by pivot in Python, the
+        reference the compiled searches are tested against (instantaneous dimensions always)."""
         self.prm = prm
         self.compiled = compiled
         self.dims = dimensions(prm)
@@ -149,7 +155,7 @@ class BandsSolver:
                     cands.append(n)
             conflict_acs[r] = (idx, T, ths)
             early[r] = cands
-        if self.compiled:
+        if self.compiled and not all(self.dims[d].instantaneous() for d in dims):
             self._inputs = _region_inputs(own, intr, alerters, regions, conflict_acs, early, prm.lookahead)
         return {name: self._dimension(self.dims[name], own, intr, alerters, regions, conflict_acs, early, tiov_low)
                 for name in dims}
