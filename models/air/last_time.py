@@ -25,6 +25,7 @@ from models.air import maneuvers
 from models.air.band_dimensions import alt_samples
 
 HDIR, HS, VS, ALT = 0, 1, 2, 3  # the dimension codes of :func:`last_time`
+_BLOCK = 32  # altitude targets per block of the level-out search
 
 
 @nb.njit(cache=True, error_model="numpy")
@@ -49,17 +50,24 @@ def _side_any(o, si, vi, p, T, rp, lookahead, dim, d, mx, step, rate):
 
 @nb.njit(cache=True, error_model="numpy")
 def _altitude_any(o, si, vi, p, T, rp, lookahead, tgt, rate, accel):
-    """Some level-out target is green."""
-    J = tgt.shape[0]
-    level_pos, level_vel = np.empty((J, 3)), np.empty((J, 3))
-    for j in range(J):
-        level_pos[j, 0], level_pos[j, 1], level_pos[j, 2] = o[0], o[1], tgt[j]
-        level_vel[j, 0], level_vel[j, 1], level_vel[j, 2] = o[3], o[4], 0.0
-    times, ts, used, pos, vel, p1, v1, rep = alt_samples(o, tgt, rate, accel, lookahead)
-    t1c, t2c, t3c, _, _, ok = times
-    prior = np.ones(J, dtype=np.bool_)
-    return bk.altitude_targets_all(ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, level_pos, level_vel, si, vi,
-                                   0, p, 0.0, T, 1, rp, False, lookahead, False, prior, 1).any()
+    """Some level-out target is green: the targets in blocks of ``_BLOCK`` from the lowest, each
+    block's level-out samples built only when the blocks before it had no green target (a target's
+    test does not depend on the others; a shared manoeuvre is copied within a block as within the
+    whole grid, the same result)."""
+    for a in range(0, tgt.shape[0], _BLOCK):
+        blk = tgt[a:a + _BLOCK]
+        J = blk.shape[0]
+        level_pos, level_vel = np.empty((J, 3)), np.empty((J, 3))
+        for j in range(J):
+            level_pos[j, 0], level_pos[j, 1], level_pos[j, 2] = o[0], o[1], blk[j]
+            level_vel[j, 0], level_vel[j, 1], level_vel[j, 2] = o[3], o[4], 0.0
+        times, ts, used, pos, vel, p1, v1, rep = alt_samples(o, blk, rate, accel, lookahead)
+        t1c, t2c, t3c, _, _, ok = times
+        prior = np.ones(J, dtype=np.bool_)
+        if bk.altitude_targets_all(ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, level_pos, level_vel, si, vi,
+                                   0, p, 0.0, T, 1, rp, False, lookahead, False, prior, 1).any():
+            return True
+    return False
 
 
 @nb.njit(cache=True, error_model="numpy")
