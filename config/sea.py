@@ -103,6 +103,7 @@ class EmergencyConf:
     overtaken_surge_fractions: List[float] = MISSING  # ... added while the nearest target overtakes from astern
     k_p_nm_per_rad: float = MISSING  # heading law of the escapes
     k_d_nms_per_rad: float = MISSING
+    track_sigma_k: float = MISSING  # separations taken k * (track position sigma) shorter per target (0: not)
 
 
 @dataclass
@@ -291,7 +292,8 @@ def _validate_codegen(level):
 def _validate_emergency(e: EmergencyConf, prefix="solver.emergency"):
     for name in ("horizon_s", "dt_s", "k_p_nm_per_rad"):
         _pos(f"{prefix}.{name}", getattr(e, name))
-    for name in ("trigger_margin_m", "release_margin_m", "goal_margin_m", "gain_m", "k_d_nms_per_rad"):
+    for name in ("trigger_margin_m", "release_margin_m", "goal_margin_m", "gain_m", "k_d_nms_per_rad",
+                 "track_sigma_k"):
         _nonneg(f"{prefix}.{name}", getattr(e, name))
     if e.dt_s > e.horizon_s:
         raise ConfigError(f"{prefix}.dt_s: got {e.dt_s!r}; expected at most horizon_s ({e.horizon_s})")
@@ -373,7 +375,7 @@ def emergency_of(v: USVConf, s: NMPCConf):
                            gain_m=e.gain_m, heading_offsets_deg=tuple(e.heading_offsets_deg),
                            surge_fractions=tuple(e.surge_fractions),
                            overtaken_surge_fractions=tuple(e.overtaken_surge_fractions), k_p=e.k_p_nm_per_rad, k_d=e.k_d_nms_per_rad,
-                           tau_u_max=v.tau_u_max_n, tau_r_max=v.tau_r_max_nm)
+                           tau_u_max=v.tau_u_max_n, tau_r_max=v.tau_r_max_nm, track_sigma_k=e.track_sigma_k)
 
 
 def track_window_of(d: RadarConf):

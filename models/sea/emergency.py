@@ -6,7 +6,10 @@ radius.  This layer checks every control step, over a longer horizon H, what the
 give and, when that falls short, replaces it by the best of a fan of escape manoeuvres:
 
 * the NMPC's plan (its N states, then straight on at its last velocity) is checked over H against
-  every tracked target at constant velocity: its predicted minimum separation ``d_plan``;
+  every tracked target at constant velocity: its predicted minimum separation ``d_plan``; with
+  ``track_sigma_k`` = k > 0 each target's separations count k sigma shorter, sigma the track's
+  position standard deviation along its worst axis (a k-sigma bound on the track error), here and
+  in the escapes' ranking;
 * while ``d_plan >= trigger_m`` the NMPC keeps control; once the layer has taken over it keeps
   control until ``d_plan >= release_m`` (hysteresis: no switching back and forth every step).
   Otherwise candidates are flown with the USV
@@ -56,6 +59,7 @@ class EmergencyParams:
     k_d: float
     tau_u_max: float  # N
     tau_r_max: float  # N m
+    track_sigma_k: float  # separations are taken k * (track position sigma) shorter per target (0: not)
 
 
 @dataclass(frozen=True)
@@ -71,20 +75,32 @@ def _wrap(a):
     return (a + np.pi) % (2 * np.pi) - np.pi
 
 
-def _closest(x, y, t, targets, per_target=False):
+def _closest(x, y, t, targets, per_target=False, margins=None):
     """Minimum over time and targets of the distance from (x, y)(t) (shape (..., T)) to the targets
-    at constant velocity (targets (n, 4): x, y, vx, vy at t = 0); over time only, shape (..., n),
-    with ``per_target``."""
+    at constant velocity (targets (n, 4): x, y, vx, vy at t = 0), less each target's ``margins`` (n,)
+    (m; default none); over time only, shape (..., n), with ``per_target``."""
     tg = np.asarray(targets, float).reshape(-1, 4)
     ox = tg[:, 0, None] + tg[:, 2, None] * t  # (n, T)
     oy = tg[:, 1, None] + tg[:, 3, None] * t
     d = np.hypot(x[..., None, :] - ox, y[..., None, :] - oy)  # (..., n, T)
+    if margins is not None:
+        d = d - np.asarray(margins, float)[:, None]
     return d.min(axis=-1) if per_target else d.min(axis=(-2, -1))
 
 
-def planned_separation(plan, ts, targets, e: EmergencyParams, per_target=False):
+def track_margins(covariances, k: float):
+    """Per-target margins k * sigma (m), sigma = sqrt of the largest eigenvalue of each track's
+    position covariance (the 2 x 2 block of P (n, 4, 4)): the target is taken that much closer,
+    about a k-sigma bound on the track's position error along its worst axis."""
+    P = np.asarray(covariances, float).reshape(-1, 4, 4)
+    a, b, c = P[:, 0, 0], P[:, 0, 1], P[:, 1, 1]
+    lam = 0.5 * (a + c) + np.sqrt(0.25 * (a - c) ** 2 + b * b)
+    return k * np.sqrt(np.maximum(lam, 0.0))
+
+
+def planned_separation(plan, ts, targets, e: EmergencyParams, per_target=False, margins=None):
     """Minimum separation (m) over H of the NMPC's plan (states (6, N+1) every ``ts``), continued
-    at the velocity of its last state; per target (n,) with ``per_target``."""
+    at the velocity of its last state, less the targets' ``margins``; per target (n,) with ``per_target``."""
     t_plan = ts * np.arange(plan.shape[1])
     t_more = np.arange(t_plan[-1] + e.dt_s, e.horizon_s + 1e-9, e.dt_s)
     x_end, y_end, psi, u, v = plan[0, -1], plan[1, -1], plan[2, -1], plan[3, -1], plan[4, -1]
@@ -92,7 +108,7 @@ def planned_separation(plan, ts, targets, e: EmergencyParams, per_target=False):
     dt = t_more - t_plan[-1]
     x = np.concatenate([plan[0], x_end + vx * dt])
     y = np.concatenate([plan[1], y_end + vy * dt])
-    d = _closest(x, y, np.concatenate([t_plan, t_more]), targets, per_target)
+    d = _closest(x, y, np.concatenate([t_plan, t_more]), targets, per_target, margins)
     return d if per_target else float(d)
 
 
@@ -123,14 +139,17 @@ def escapes(state, anchor, p: usv.USVParams, e: EmergencyParams, surge_fractions
     return np.array(xs).T, np.array(ys).T, e.dt_s * np.arange(steps + 1), dpsi, frac
 
 
-def decide(state, anchor, plan, ts, tau_nmpc, targets, p: usv.USVParams, e: EmergencyParams) -> Decision:
+def decide(state, anchor, plan, ts, tau_nmpc, targets, p: usv.USVParams, e: EmergencyParams,
+           covariances=None) -> Decision:
     """Keep the NMPC's input or replace it by the best escape (see the module text); ``anchor`` is the
     heading the escape headings are offsets from (the heading when the layer took over), None while
-    the NMPC has control."""
+    the NMPC has control.  ``covariances`` (n, 4, 4): the tracks' covariances; every separation is then
+    taken ``track_margins(covariances, e.track_sigma_k)`` shorter per target."""
     tau_nmpc = np.asarray(tau_nmpc, float)
     if not e.enabled or len(targets) == 0:
         return Decision(False, tau_nmpc, np.inf, np.inf)
-    per = planned_separation(plan, ts, targets, e, per_target=True)
+    margins = track_margins(covariances, e.track_sigma_k) if covariances is not None and e.track_sigma_k else None
+    per = planned_separation(plan, ts, targets, e, per_target=True, margins=margins)
     d0, near = float(per.min()), int(per.argmin())
     if d0 >= (e.trigger_m if anchor is None else e.release_m):
         return Decision(False, tau_nmpc, d0, d0, near)
@@ -139,7 +158,7 @@ def decide(state, anchor, plan, ts, tau_nmpc, targets, p: usv.USVParams, e: Emer
     if e.overtaken_surge_fractions and overtaken_by(state, np.asarray(targets, float).reshape(-1, 4)[near]):
         fracs += tuple(f for f in e.overtaken_surge_fractions if f not in fracs)
     x, y, t, dpsi, frac = escapes(state, anchor, p, e, fracs)
-    d = _closest(x, y, t, targets)
+    d = _closest(x, y, t, targets, margins=margins)
     score = np.minimum(d, e.goal_m)
     u_now = tau_nmpc[0] / e.tau_u_max
     extra = ~np.isin(frac, np.asarray(e.surge_fractions, float))  # offered only while being overtaken

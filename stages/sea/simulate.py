@@ -178,7 +178,8 @@ def run(enc: Encounter, p: usv.USVParams, settings: nmpc.NMPCSettings, avoid: co
         t0 = time.perf_counter()
         starboard = mode == 1 and avoid.starboard_only_avoidance and avoid_kind in STARBOARD_ONLY
         res = ctrl.solve(s, refs, u_ref, obstacles, starboard_only=starboard)
-        dec = emergency.decide(s, anchor, res.plan, ts, res.tau, obstacles, p, emerg)
+        dec = emergency.decide(s, anchor, res.plan, ts, res.tau, obstacles, p, emerg,
+                               np.array([tr[1] for tr in tracks]).reshape(n, 4, 4))
         rec["ms"].append((time.perf_counter() - t0) * 1e3)  # the control step: NMPC solve + last-resort check
         if dec.active and anchor is None:
             anchor = float(s[2])
