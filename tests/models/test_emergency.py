@@ -102,3 +102,25 @@ def test_full_ahead_is_offered_only_against_a_faster_target_from_astern(setup):
     near = np.array([[40.0, 0.0, -3.0, 0.0]])
     ahead = emergency.decide(own, None, _straight_plan(own, ts, n), ts, tau, near, p, e)
     assert ahead.active and ahead.tau[0] <= max(e.surge_fractions) * e.tau_u_max
+
+
+def test_an_uncertain_track_is_taken_closer_by_k_sigma_of_its_worst_axis(setup):
+    p, e, ts, n, tau = setup
+    own = np.array([0.0, 0.0, 0.0, 3.0, 0.0, 0.0])
+    # position covariance with principal standard deviations 2 m and 0.5 m, rotated 30 deg
+    c, s = np.cos(np.radians(30)), np.sin(np.radians(30))
+    R = np.array([[c, -s], [s, c]])
+    P = np.eye(4) * 0.01
+    P[:2, :2] = R @ np.diag([4.0, 0.25]) @ R.T
+    assert emergency.track_margins(P[None], 2.0) == pytest.approx([4.0])
+    assert emergency.track_margins(P[None], 0.0) == pytest.approx([0.0])
+    # a buoy passed 1.5 m outside the trigger separation: exact, the NMPC keeps control; with its
+    # track 2 m (1 sigma) uncertain and k = 2, the pass counts 4 m closer and the layer acts
+    plan = _straight_plan(own, ts, n)
+    buoy = np.array([[20.0, e.trigger_m + 1.5, 0.0, 0.0]])
+    assert e.track_sigma_k == pytest.approx(2.0)  # conf/solver/nmpc_colregs.yaml
+    assert not emergency.decide(own, None, plan, ts, tau, buoy, p, e).active
+    dec = emergency.decide(own, None, plan, ts, tau, buoy, p, e, P[None])
+    assert dec.active and dec.d_planned == pytest.approx(e.trigger_m + 1.5 - 4.0, abs=0.01)
+    exact = dataclasses.replace(e, track_sigma_k=0.0)
+    assert not emergency.decide(own, None, plan, ts, tau, buoy, p, exact, P[None]).active
