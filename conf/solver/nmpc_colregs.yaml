@@ -58,5 +58,5 @@ emergency:                 # last-resort layer (models/sea/emergency.py): escape
   overtaken_surge_fractions: [1.0]  # full ahead, only while the nearest target overtakes from abaft the beam
   k_p_nm_per_rad: 6.0e7    # heading law: about 1 rad/s natural frequency, damping 0.8 with the hull's d3
   k_d_nms_per_rad: 9.0e7
-  track_sigma_k: 2.0       # each target's separations count 2 sigma of its track position shorter (worst axis):
+  track_sigma_k: 1.0       # each target's separations count 1 sigma of its track position shorter (worst axis):
                            # the trigger and the escapes allow for the PDAF's error (0: the tracks as exact)

@@ -118,7 +118,7 @@ def test_an_uncertain_track_is_taken_closer_by_k_sigma_of_its_worst_axis(setup):
     # track 2 m (1 sigma) uncertain and k = 2, the pass counts 4 m closer and the layer acts
     plan = _straight_plan(own, ts, n)
     buoy = np.array([[20.0, e.trigger_m + 1.5, 0.0, 0.0]])
-    assert e.track_sigma_k == pytest.approx(2.0)  # conf/solver/nmpc_colregs.yaml
+    e = dataclasses.replace(e, track_sigma_k=2.0)
     assert not emergency.decide(own, None, plan, ts, tau, buoy, p, e).active
     dec = emergency.decide(own, None, plan, ts, tau, buoy, p, e, P[None])
     assert dec.active and dec.d_planned == pytest.approx(e.trigger_m + 1.5 - 4.0, abs=0.01)

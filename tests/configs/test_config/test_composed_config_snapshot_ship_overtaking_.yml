@@ -113,7 +113,7 @@ solver:
     surge_fractions:
     - 0.0
     - 0.32
-    track_sigma_k: 2.0
+    track_sigma_k: 1.0
     trigger_margin_m: 1.0
   goal_reached_m: 5.0
   horizon: 60
