@@ -1,14 +1,15 @@
 """Benchmark: closed-loop control step time (NMPC solve + last-resort check) per ship scenario.
 
 For every scenario the full closed loop runs twice (radar, PDAF, COLREGs, NMPC with warm
-start, last-resort layer): with the shipped settings (the NLP compiled to C,
-``solver.codegen``) and, as the baseline measured in the same run, with CasADi's SX
-interpreter (``solver.codegen=off``).  The table gives the per-step wall time (median,
-p95, max) of both, their ratio, and whether the two closed loops flew identical
-trajectories (they must: compiled code evaluates the same graph).  Targets on this
-2-core machine (issue: ship avoidance that generalises): median <= 10 ms, p95 <= 30 ms.
-The first compiled run of a problem also builds its library (not timed: built before
-the loop starts).
+start, last-resort layer): with the shipped settings (``solver.nlp_solver``, the NLP
+compiled to C, ``solver.codegen``) and, as the baseline measured in the same run, with
+IPOPT on the same compiled NLP (``solver.nlp_solver=ipopt``).  The table gives the
+per-step wall time (median, p95, max) of both, their ratio, how far apart the two closed
+loops flew (largest own-ship position difference, m: the solvers agree to their
+tolerance, not bit for bit) and the closest approach of each.  Targets on this 2-core
+machine (issue: ship avoidance that generalises): median <= 10 ms, p95 <= 30 ms.  The
+first compiled run of a problem also builds its library (not timed: built before the
+loop starts).
 
     python bench/nmpc.py [--scenarios ship_head_on ship_crossing ship_overtaking] [--random 5]
 
@@ -33,14 +34,19 @@ from models.sea import nmpc  # noqa: E402
 from stages.sea import simulate  # noqa: E402
 
 
-def closed_loop(cfg, codegen=None):
+def closed_loop(cfg, nlp_solver=None):
     enc = simulate.encounter_of(cfg.scenario)
     settings = sea.nmpc_of(cfg.vehicle, cfg.solver, len(enc.targets))
-    if codegen is not None:
-        settings = dataclasses.replace(settings, codegen=codegen)
+    if nlp_solver is not None:
+        settings = dataclasses.replace(settings, nlp_solver=nlp_solver)
     nmpc.NMPC(sea.usv_of(cfg.vehicle), settings)  # builds (or finds) the compiled library before timing
     return simulate.run(enc, sea.usv_of(cfg.vehicle), settings, sea.avoidance_of(cfg.vehicle, cfg.solver),
                         sea.radar_of(cfg.detector), cfg.seed, sea.emergency_of(cfg.vehicle, cfg.solver))
+
+
+def _closest(run) -> float:
+    """Closest approach of the own ship to any target over the run, m."""
+    return float(np.hypot(*(run.targets[:, :, :2] - run.own[:, None, :2]).transpose(2, 0, 1)).min())
 
 
 def main(argv=None):
@@ -53,25 +59,27 @@ def main(argv=None):
     cases += [(f"ship_random s{k} n3", ["scenario=ship_random", f"scenario.seed={k}", "scenario.random.n_targets=3"])
               for k in range(args.random)]
     print(f"{'scenario':<20} {'steps':>6} {'median ms':>10} {'p95 ms':>8} {'max ms':>8} "
-          f"{'interp. median':>15} {'interp. p95':>12} {'ratio':>6} {'same':>5}  target")
+          f"{'IPOPT median':>13} {'IPOPT p95':>10} {'ratio':>6} {'apart m':>8} {'closest m':>10}  target")
     all_c, all_i = [], []
     for label, overrides in cases:
         with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
             cfg = experiment.build(compose("config", overrides=overrides))
         run = closed_loop(cfg)
-        base = closed_loop(cfg, codegen="off")
-        same = np.array_equal(run.own, base.own) and np.array_equal(run.tau, base.tau)
+        base = closed_loop(cfg, nlp_solver="ipopt")
+        n = min(len(run.own), len(base.own))
+        apart = float(np.hypot(*(run.own[:n, :2] - base.own[:n, :2]).T).max())
+        closest = f"{_closest(run):.2f}/{_closest(base):.2f}"
         c, i = run.solve_ms, base.solve_ms
         all_c.append(c)
         all_i.append(i)
         ok = "ok" if np.median(c) <= 10 and np.percentile(c, 95) <= 30 else "MISS"
         print(f"{label:<20} {len(c):>6} {np.median(c):>10.2f} {np.percentile(c, 95):>8.2f} {c.max():>8.1f} "
-              f"{np.median(i):>15.2f} {np.percentile(i, 95):>12.2f} {np.median(i) / np.median(c):>5.2f}x "
-              f"{'yes' if same else 'NO':>5}  median<=10, p95<=30: {ok}")
+              f"{np.median(i):>13.2f} {np.percentile(i, 95):>10.2f} {np.median(i) / np.median(c):>5.2f}x "
+              f"{apart:>8.3f} {closest:>10}  median<=10, p95<=30: {ok}")
     c, i = np.concatenate(all_c), np.concatenate(all_i)
     ok = "ok" if np.median(c) <= 10 and np.percentile(c, 95) <= 30 else "MISS"
     print(f"{'all steps':<20} {len(c):>6} {np.median(c):>10.2f} {np.percentile(c, 95):>8.2f} {c.max():>8.1f} "
-          f"{np.median(i):>15.2f} {np.percentile(i, 95):>12.2f} {np.median(i) / np.median(c):>5.2f}x {'':>5}  "
+          f"{np.median(i):>13.2f} {np.percentile(i, 95):>10.2f} {np.median(i) / np.median(c):>5.2f}x {'':>8} {'':>10}  "
           f"median<=10, p95<=30: {ok}")
 
 

@@ -138,8 +138,9 @@ class NMPCConf:
     max_iter: int = MISSING
     tol: float = MISSING
     starboard_only_avoidance: bool = MISSING  # no port yaw moment while avoiding (COLREGs Rules 8, 14, 15, 17(c))
-    ipopt_mu_init: float = MISSING  # initial barrier parameter of the warm-started solves
-    ipopt_warm_start_push: float = MISSING  # warm_start_bound_push and warm_start_mult_bound_push
+    nlp_solver: str = MISSING  # fatrop | ipopt: the NMPC's NLP solver (models.sea.nmpc)
+    mu_init: float = MISSING  # initial barrier parameter of the warm-started solves (both solvers)
+    ipopt_warm_start_push: float = MISSING  # IPOPT's warm_start_bound_push and warm_start_mult_bound_push
     codegen: str = MISSING  # off | O0 | O1 | O2 | O3: the NLP's functions compiled to C at that gcc level
     emergency: EmergencyConf = MISSING  # the last-resort layer over the NMPC
 
@@ -241,11 +242,12 @@ def validate(cfg) -> None:
     if s.horizon < 2:
         raise ConfigError(f"solver.horizon: got {s.horizon!r}; expected at least 2 steps")
     if s.max_iter < 1:
-        raise ConfigError(f"solver.max_iter: got {s.max_iter!r}; expected at least 1 IPOPT iteration")
+        raise ConfigError(f"solver.max_iter: got {s.max_iter!r}; expected at least 1 solver iteration")
     _pos("solver.tol", s.tol)
     _nonneg("solver.slack_weight", s.slack_weight)
     _pos("solver.cost_scale", s.cost_scale)
     _validate_codegen(s.codegen)
+    _validate_nlp_solver(s.nlp_solver)
     _validate_tracking(d, "detector")
     _pos("detector.period_s", d.period_s)
     _validate_window(d.track_window)
@@ -258,7 +260,7 @@ def validate(cfg) -> None:
         raise ConfigError(f"detector.validation.steps: got {val.steps!r}; expected at least 1 step")
     if len(val.x0) != 4:
         raise ConfigError(f"detector.validation.x0: got {list(val.x0)}; expected 4 values (x, y, vx, vy)")
-    for name in ("ts_s", "d_cpa_m", "t_cpa_s", "stand_on_act_s", "d_th_m", "tangent_reached_m", "goal_reached_m", "ipopt_mu_init",
+    for name in ("ts_s", "d_cpa_m", "t_cpa_s", "stand_on_act_s", "d_th_m", "tangent_reached_m", "goal_reached_m", "mu_init",
                  "ipopt_warm_start_push"):
         _pos(f"solver.{name}", getattr(s, name))
     for name in ("q_u", "q_v", "q_r", "q_x", "q_y", "q_psi", "r_tau_u", "r_tau_r", "safety_boundary_m",
@@ -277,6 +279,13 @@ def _validate_window(w):
         raise ConfigError(f"detector.track_window.refine_passes: got {w.refine_passes!r}; expected at least 1")
     for name in ("restart_margin", "inlier_sigma", "max_speed_mps"):
         _pos(f"detector.track_window.{name}", getattr(w, name))
+
+
+def _validate_nlp_solver(name):
+    from models.sea import nmpc
+
+    if name not in nmpc.SOLVERS:
+        raise ConfigError(f"solver.nlp_solver: got {name!r}; expected one of {', '.join(nmpc.SOLVERS)}")
 
 
 def _validate_codegen(level):
@@ -361,8 +370,8 @@ def nmpc_of(v: USVConf, s: NMPCConf, n_obstacles: int):
                         r=(s.r_tau_u, s.r_tau_r), u_min=(v.tau_u_min_n, -v.tau_r_max_nm),
                         u_max=(v.tau_u_max_n, v.tau_r_max_nm), n_obstacles=n_obstacles,
                         clearance=clearance + s.clearance_margin_m, max_iter=s.max_iter, tol=s.tol,
-                        slack_weight=s.slack_weight, cost_scale=s.cost_scale, mu_init=s.ipopt_mu_init,
-                        warm_start_push=s.ipopt_warm_start_push, codegen=s.codegen)
+                        slack_weight=s.slack_weight, cost_scale=s.cost_scale, mu_init=s.mu_init,
+                        warm_start_push=s.ipopt_warm_start_push, codegen=s.codegen, nlp_solver=s.nlp_solver)
 
 
 def emergency_of(v: USVConf, s: NMPCConf):

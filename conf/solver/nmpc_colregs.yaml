@@ -38,8 +38,10 @@ slack_weight: 1.0e9        # soft clearance constraint (0 = hard), per m^2 of sq
 cost_scale: 1.0e-5         # multiplies every cost term: IPOPT conditioning (Q ~ 1e5), same optimum
 max_iter: 500
 tol: 1.0e-6
-ipopt_mu_init: 1.0e-4         # IPOPT options of the warm-started solves (about 5 iterations per step)
-ipopt_warm_start_push: 1.0e-6 # warm_start_bound_push and warm_start_mult_bound_push
+nlp_solver: fatrop         # the NLP solver: fatrop (Riccati-based interior point on the stage-wise problem; the
+                           # same plans as IPOPT to a few mm, in about half the time) or ipopt (MUMPS)
+mu_init: 1.0e-4            # initial barrier parameter of the warm-started solves (about 5-7 iterations per step)
+ipopt_warm_start_push: 1.0e-6 # IPOPT only: warm_start_bound_push and warm_start_mult_bound_push
 codegen: O1                # the NLP's functions compiled to C (gcc -O1, once per problem; same results as
                            # "off", CasADi's interpreter, bit for bit; about 40 % less time per solve)
 starboard_only_avoidance: true   # while avoiding, the yaw moment is bounded to [0, tau_r_max]: no turn to port

@@ -117,11 +117,12 @@ solver:
     trigger_margin_m: 1.0
   goal_reached_m: 5.0
   horizon: 60
-  ipopt_mu_init: 0.0001
   ipopt_warm_start_push: 1.0e-06
   layer_starts_avoidance: true
   max_iter: 500
+  mu_init: 0.0001
   name: nmpc_colregs
+  nlp_solver: fatrop
   q_psi: 100000.0
   q_r: 1.0
   q_u: 100000.0
