@@ -17,10 +17,11 @@ Batch rows (``--batch N``, default 3000; 0 skips): N random pairs drawn the
 way the DAIDALUS oracle's pairs are (half uniform, half placed to pass close
 at t_c), written as a pairs CSV and replayed by the whole CLI command
 ``python -m pipeline.replay daa PAIRS --bands kinematic`` (alerting, last
-times to manoeuvre, kinematic bands, resolutions) with one worker and with
-every CPU; wall seconds include start-up, and the outputs must be identical.
+times to manoeuvre, kinematic bands, resolutions) with one worker and
+(``--repeat`` times) with every CPU; wall seconds include start-up, the outputs must be
+identical, and the machine's speed (a pure-Python loop) is printed before and after.
 
-    python bench/bands.py [--cases 30] [--sizes 1 10 50] [--batch 3000]
+    python bench/bands.py [--cases 30] [--sizes 1 10 50] [--batch 3000] [--repeat 3]
 """
 from __future__ import annotations
 
@@ -158,8 +159,9 @@ def random_pairs(n, seed=7):
     return "\n".join(rows) + "\n"
 
 
-def batch_rows(n):
-    """Whole replay command on n pairs, one worker and every CPU: (jobs, wall s, ms per pair)."""
+def batch_rows(n, repeat=1):
+    """Whole replay command on n pairs: one worker once, then every CPU ``repeat`` times:
+    [(jobs, wall s)]; the outputs of every run must be identical."""
     import subprocess
     import tempfile
 
@@ -168,8 +170,8 @@ def batch_rows(n):
         src = Path(tmp) / "pairs.csv"
         src.write_text(random_pairs(n))
         texts = []
-        for jobs in (1, 0):
-            dst = Path(tmp) / f"out{jobs}"
+        for k, jobs in enumerate([1] + [0] * repeat):
+            dst = Path(tmp) / f"out{k}"
             t0 = time.perf_counter()
             subprocess.run([sys.executable, "-m", "pipeline.replay", "daa", str(src), "--out", str(dst), "--bands",
                             "kinematic", "--jobs", str(jobs)], check=True, capture_output=True,
@@ -177,8 +179,18 @@ def batch_rows(n):
             wall = time.perf_counter() - t0
             texts.append([(dst / f).read_bytes() for f in ("alerts.csv", "bands.csv", "resolutions.csv")])
             out.append((jobs, wall))
-        assert texts[0] == texts[1], "the outputs depend on the number of workers"
+        assert all(t == texts[0] for t in texts), "the outputs depend on the number of workers"
     return out
+
+
+def machine_speed() -> float:
+    """Seconds of a 10**7-step pure-Python loop: this machine's speed moves by 2x between hours,
+    so the batch rows print it beside their times."""
+    t0 = time.perf_counter()
+    s = 0
+    for i in range(10**7):
+        s += i
+    return time.perf_counter() - t0
 
 
 def main(argv=None):
@@ -187,6 +199,7 @@ def main(argv=None):
     ap.add_argument("--sizes", type=int, nargs="+", default=[1, 10, 50])
     ap.add_argument("--baseline-cases", type=int, default=10)
     ap.add_argument("--batch", type=int, default=3000, help="pairs of the whole-command batch rows (0: skip)")
+    ap.add_argument("--repeat", type=int, default=3, help="runs of the whole command with every CPU")
     args = ap.parse_args(argv)
     conf = load_bands()
     al = air.alerter_of(load_detector(), 1)
@@ -219,9 +232,12 @@ def main(argv=None):
     if args.batch:
         print(f"\nwhole command, {args.batch} pairs (alerts + last times + kinematic bands + resolutions), CLI wall s")
         print(f"{'workers':>8} {'wall s':>8} {'ms/pair':>8}")
-        for jobs, wall in batch_rows(args.batch):
+        before = machine_speed()
+        for jobs, wall in batch_rows(args.batch, args.repeat):
             name = "1" if jobs == 1 else f"all ({available_cpus()})"
             print(f"{name:>8} {wall:>8.2f} {wall / args.batch * 1e3:>8.2f}")
+        print(f"machine speed: a 10**7-step Python loop took {before:.2f} s before these runs and "
+              f"{machine_speed():.2f} s after (0.87 s in a quiet hour)")
         print("target: <= 5 s wall (DAIDALUS Java: 11.1 s on this machine kind, a figure from the issue, not re-measured)")
 
 
