@@ -184,8 +184,8 @@ def batch_rows(n, repeat=1):
 
 
 def machine_speed() -> float:
-    """Seconds of a 10**7-step pure-Python loop: this machine's speed moves by 2x between hours,
-    so the batch rows print it beside their times."""
+    """Seconds of a 10**7-step pure-Python loop (in a function: local variables): this machine's
+    speed moves by 2x between hours, so the batch rows print it beside their times."""
     t0 = time.perf_counter()
     s = 0
     for i in range(10**7):
@@ -237,7 +237,7 @@ def main(argv=None):
             name = "1" if jobs == 1 else f"all ({available_cpus()})"
             print(f"{name:>8} {wall:>8.2f} {wall / args.batch * 1e3:>8.2f}")
         print(f"machine speed: a 10**7-step Python loop took {before:.2f} s before these runs and "
-              f"{machine_speed():.2f} s after (0.87 s in a quiet hour)")
+              f"{machine_speed():.2f} s after (0.36-0.45 s in a quiet hour, about twice that in a slow one)")
         print("target: <= 5 s wall (DAIDALUS Java: 11.1 s on this machine kind, a figure from the issue, not re-measured)")
 
 
