@@ -55,7 +55,7 @@ class NMPCSettings:
     mu_init: float  # initial barrier parameter (small: the warm start is near the optimum)
     warm_start_push: float  # IPOPT warm_start_(mult_)bound_push: keep the warm start where it is
     codegen: str  # "off": CasADi's SX virtual machine; "O0".."O3": compiled C at that gcc level
-    nlp_solver: str = "fatrop"  # "fatrop" (structure-exploiting interior point) or "ipopt"
+    nlp_solver: str  # "fatrop" (structure-exploiting interior point) or "ipopt"
 
 
 @dataclass
