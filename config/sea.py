@@ -134,7 +134,7 @@ class NMPCConf:
     layer_starts_avoidance: bool = MISSING  # the last-resort layer acting on the path starts avoiding that target
     goal_reached_m: float = MISSING
     slack_weight: float = MISSING  # soft clearance constraint, cost per m^2 of shortfall
-    cost_scale: float = MISSING  # multiplies every NMPC cost term (IPOPT conditioning; the optimum is unchanged)
+    cost_scale: float = MISSING  # multiplies every NMPC cost term (the solver's conditioning; the optimum is unchanged)
     max_iter: int = MISSING
     tol: float = MISSING
     starboard_only_avoidance: bool = MISSING  # no port yaw moment while avoiding (COLREGs Rules 8, 14, 15, 17(c))

@@ -35,7 +35,7 @@ layer_starts_avoidance: true   # the last-resort layer taking over on the path i
                                # between D_cpa and the layer's trigger cannot hand control back and forth
 goal_reached_m: 5.0
 slack_weight: 1.0e9        # soft clearance constraint (0 = hard), per m^2 of squared-distance shortfall
-cost_scale: 1.0e-5         # multiplies every cost term: IPOPT conditioning (Q ~ 1e5), same optimum
+cost_scale: 1.0e-5         # multiplies every cost term: the solver's conditioning (Q ~ 1e5), same optimum
 max_iter: 500
 tol: 1.0e-6
 nlp_solver: fatrop         # the NLP solver: fatrop (Riccati-based interior point on the stage-wise problem; the
