@@ -31,7 +31,7 @@ from hydra import compose, initialize_config_dir  # noqa: E402
 
 from config import experiment, sea  # noqa: E402
 from models.sea import nmpc  # noqa: E402
-from stages.sea import simulate  # noqa: E402
+from stages.sea import score, simulate  # noqa: E402
 
 
 def closed_loop(cfg, nlp_solver=None):
@@ -45,8 +45,8 @@ def closed_loop(cfg, nlp_solver=None):
 
 
 def _closest(run) -> float:
-    """Closest approach of the own ship to any target over the run, m."""
-    return float(np.hypot(*(run.targets[:, :, :2] - run.own[:, None, :2]).transpose(2, 0, 1)).min())
+    """Closest approach of the own ship to any target over the run, m (the score stage's metric)."""
+    return float(score.metrics(run, "bench").min_distance_m.min())
 
 
 def main(argv=None):
