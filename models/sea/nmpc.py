@@ -139,7 +139,11 @@ class NMPC:
         if s.codegen != "off":
             from models.sea import nmpc_codegen
 
-            self._solver = ca.nlpsol("nmpc", plugin, nmpc_codegen.library(self._solver, s.codegen, library_dir), opts)
+            if nmpc_codegen.compiler() is None:
+                nmpc_codegen.warn_no_compiler(s.codegen)  # interpreted: the same iterates, bit for bit
+            else:
+                self._solver = ca.nlpsol("nmpc", plugin, nmpc_codegen.library(self._solver, s.codegen, library_dir),
+                                         opts)
         # where each stage's state and input sit in the decision vector
         offsets = np.cumsum([0] + [a + b for a, b in zip(nx, nu)])
         self._ix = offsets[:-1, None] + np.arange(6)

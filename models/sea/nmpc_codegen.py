@@ -25,6 +25,7 @@ import hashlib
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 from functools import lru_cache
 from pathlib import Path
@@ -38,6 +39,16 @@ def compiler() -> str | None:
         if name and shutil.which(name):
             return name
     return None
+
+
+@lru_cache(maxsize=None)
+def warn_no_compiler(level: str) -> None:
+    """One warning line per process: ``codegen`` asked for, no C compiler, so CasADi interprets.
+
+    The compiled and the interpreted functions give the same bits (module docstring), so the
+    fallback changes the speed of a solve, never its result."""
+    print(f"warning: solver.codegen={level}: no C compiler (cc/gcc on PATH or $CC); the NMPC's functions "
+          "are interpreted (same results, slower)", file=sys.stderr)
 
 
 @lru_cache(maxsize=None)
