@@ -13,10 +13,13 @@ The key of one stage call is the SHA-256 of
   anywhere in those inputs (an Imazu CSV, a GeoTIFF), so editing an input file
   recomputes the stages that read it.
 
-Entries are ``<dir>/<stage>/<key>.pkl`` written by :func:`joblib.dump` to a
-temp file and renamed, so parallel multirun jobs can share one directory.  An
-entry that cannot be read, or that holds another key, is recomputed with one
-warning line.
+Entries are ``<dir>/<stage>/<key>.pkl``: a header line (format tag and the SHA-256 of
+the payload) followed by the payload, the :func:`joblib.dump` bytes of ``{key, result}``;
+written to a temp file and renamed, so parallel multirun jobs can share one directory.
+Loading checks the payload against its digest before unpickling it: an entry whose bytes
+changed on disk (bit rot, a truncated copy), that cannot be read, or that holds another
+key is recomputed with one warning line.  An entry that cannot be written (a full disk,
+a read-only cache) is skipped with one warning line; the run goes on uncached.
 
 Location: ``cache.dir`` from the config (made absolute), overridden by the
 environment variable ``PIPELINE_CACHE_DIR``; default ``<project>/.cache/pipeline``.
@@ -25,7 +28,9 @@ from __future__ import annotations
 
 import ast
 import dataclasses
+import errno
 import hashlib
+import io
 import logging
 import os
 import re
@@ -41,6 +46,7 @@ import numpy as np
 log = logging.getLogger("pipeline")
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
 PROJECT_PACKAGES = ("models", "config", "formats", "reports", "stages", "pipeline")
+MAGIC = b"daa-cache-v2 sha256="  # entry header: MAGIC + hex digest of the payload + newline
 
 
 def cache_dir(configured: str | None) -> Path:
@@ -205,6 +211,16 @@ def value_hash(obj, h) -> None:
 # the store
 
 
+def verified_payload(data: bytes) -> bytes:
+    """The payload of an entry's bytes, after checking it against the digest in its header."""
+    head, sep, payload = data.partition(b"\n")
+    if not (sep and head.startswith(MAGIC)):
+        raise ValueError("not a cache entry of this format")
+    if hashlib.sha256(payload).hexdigest().encode() != head[len(MAGIC):]:
+        raise ValueError("content does not match its SHA-256 (changed on disk)")
+    return payload
+
+
 @dataclass
 class Record:
     """One stage call of a run: what the manifest lists."""
@@ -241,11 +257,11 @@ class Cache:
         return self.dir / re.sub(r"[^A-Za-z0-9_.-]", "_", name) / f"{key}.pkl"
 
     def _load(self, name: str, key: str, path: Path):
-        """(True, result) for a readable entry of this key; (False, None) otherwise."""
+        """(True, result) for an intact, readable entry of this key; (False, None) otherwise."""
         if not path.is_file():
             return False, None
         try:
-            entry = joblib.load(path)
+            entry = joblib.load(io.BytesIO(verified_payload(path.read_bytes())))
             if not (isinstance(entry, dict) and entry.get("key") == key and "result" in entry):
                 raise ValueError("entry holds another key")
             return True, entry["result"]
@@ -254,15 +270,29 @@ class Cache:
                         type(exc).__name__, " ".join(str(exc).split())[:120])
             return False, None
 
-    def _store(self, path: Path, key: str, result) -> None:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.stem[:16]}.", suffix=".tmp", dir=path.parent)
-        os.close(fd)
+    def _store(self, name: str, path: Path, key: str, result) -> None:
+        """Write the entry atomically; a cache that cannot take it (full, read-only) is skipped
+        with one warning, never a failed run."""
+        buf = io.BytesIO()
+        joblib.dump({"key": key, "result": result}, buf)
+        payload = buf.getvalue()
+        tmp = None
         try:
-            joblib.dump({"key": key, "result": result}, tmp)
+            path.parent.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(prefix=f".{path.stem[:16]}.", suffix=".tmp", dir=path.parent)
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(MAGIC + hashlib.sha256(payload).hexdigest().encode() + b"\n")
+                fh.write(payload)
             os.replace(tmp, path)
+        except OSError as exc:
+            if tmp is not None:
+                Path(tmp).unlink(missing_ok=True)
+            why = errno.errorcode.get(exc.errno, type(exc).__name__) if exc.errno else type(exc).__name__
+            log.warning("[%s] cache entry not written (%s: %s); the run goes on uncached", name, why,
+                        exc.strerror or exc)
         except BaseException:
-            Path(tmp).unlink(missing_ok=True)
+            if tmp is not None:
+                Path(tmp).unlink(missing_ok=True)
             raise
 
     def run(self, name: str, func, *args, **kwargs):
@@ -276,7 +306,7 @@ class Cache:
         if not hit:
             result = func(*args, **kwargs)
             if self.enabled:
-                self._store(path, key, result)
+                self._store(name, path, key, result)
         dt = time.perf_counter() - t0
         self.records.append(Record(name, key, hit, dt))
         log.info("[%s] %s in %.3f s", name, "cache hit" if hit else "computed", dt)

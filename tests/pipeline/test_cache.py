@@ -1,4 +1,7 @@
 """The stage cache: keys computed from the import graph, the inputs and the bytes of input files."""
+import errno
+import hashlib
+import io
 import json
 import shutil
 import subprocess
@@ -92,13 +95,60 @@ def test_unreadable_or_foreign_entry_is_recomputed_with_a_warning(tmp_path, capl
     (pkl,) = (tmp_path / "c" / "load").glob("*.pkl")
     if isinstance(entry, bytes):
         pkl.write_bytes(entry)
-    else:
-        joblib.dump({"key": entry, "result": "something else"}, pkl)
+    else:  # a well-formed entry (digest intact) of another key
+        buf = io.BytesIO()
+        joblib.dump({"key": entry, "result": "something else"}, buf)
+        pkl.write_bytes(cache.MAGIC + hashlib.sha256(buf.getvalue()).hexdigest().encode() + b"\n" + buf.getvalue())
     with caplog.at_level("WARNING", logger="pipeline"):
         again = store.run("load", imazu.load_case, str(path), 2, 25.0, 0.25)
     assert again == good and not store.records[-1].hit
     assert len([r for r in caplog.records if r.levelname == "WARNING"]) == 1
     assert store.run("load", imazu.load_case, str(path), 2, 25.0, 0.25) == good and store.records[-1].hit
+
+
+def test_flipped_bytes_inside_an_entry_are_never_served(tmp_path, caplog, monkeypatch):
+    """Bit rot in the array data of an entry (unpicklable or not) is caught by the entry's digest:
+    one warning, the stage recomputed, the same result as before."""
+    import numpy as np
+
+    monkeypatch.delenv("PIPELINE_CACHE_DIR", raising=False)
+    store = cache.Cache(True, str(tmp_path / "c"))
+    good = store.run("arr", np.linspace, 0.0, 1.0, 4096)
+    (pkl,) = (tmp_path / "c" / "arr").glob("*.pkl")
+    data = bytearray(pkl.read_bytes())
+    mid = len(data) // 2  # inside the float64 buffer, far from the pickle's opcodes
+    data[mid:mid + 64] = bytes(b ^ 0xFF for b in data[mid:mid + 64])
+    pkl.write_bytes(bytes(data))
+    assert joblib.load(io.BytesIO(bytes(data).partition(b"\n")[2])).get("result") is not None  # still unpickles
+    with caplog.at_level("WARNING", logger="pipeline"):
+        again = store.run("arr", np.linspace, 0.0, 1.0, 4096)
+    assert not store.records[-1].hit and np.array_equal(again, good)
+    (warning,) = [r for r in caplog.records if r.levelname == "WARNING"]
+    assert "SHA-256" in warning.getMessage()
+
+
+@pytest.mark.parametrize("fault", ["full", "read-only"])
+def test_a_cache_that_cannot_take_an_entry_is_skipped_with_one_warning(tmp_path, caplog, monkeypatch, fault):
+    import os
+
+    monkeypatch.delenv("PIPELINE_CACHE_DIR", raising=False)
+    store = cache.Cache(True, str(tmp_path / "c"))
+    if fault == "full":
+        def no_space(*_a, **_k):
+            raise OSError(errno.ENOSPC, "No space left on device")
+        monkeypatch.setattr(os, "replace", no_space)
+    else:
+        (tmp_path / "c").mkdir()
+        (tmp_path / "c").chmod(0o500)
+        if os.access(tmp_path / "c", os.W_OK):  # root ignores the mode: fail the mkdir instead
+            def read_only(*_a, **_k):
+                raise OSError(errno.EROFS, "Read-only file system")
+            monkeypatch.setattr(cache.tempfile, "mkstemp", read_only)
+    with caplog.at_level("WARNING", logger="pipeline"):
+        assert store.run("json", json.dumps, [1, 2]) == "[1, 2]"
+    (warning,) = [r for r in caplog.records if r.levelname == "WARNING"]
+    assert "not written" in warning.getMessage()
+    assert not list((tmp_path / "c").rglob("*.tmp")) and not list((tmp_path / "c").rglob("*.pkl"))
 
 
 def _log(run_dir):
