@@ -35,6 +35,8 @@ hydra:
   job:
     chdir: false
   callbacks:
+    run_dir_lock:  # a single run locks its run dir before Hydra writes .hydra/ into it
+      _target_: pipeline.app.RunDirGuard
     job_info:   # .hydra/config.pickle: python run.py --experimental-rerun RUN_DIR/.hydra/config.pickle
       _target_: pipeline.job_pickle.JobInfoPickle
     sweep_check:  # a multirun composes and validates every job before the first one runs

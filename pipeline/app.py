@@ -13,6 +13,7 @@ import shutil
 import sys
 from pathlib import Path
 
+from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
@@ -62,6 +63,8 @@ class RunDirLock:
                     pid = int(self.path.read_text().strip() or 0)
                 except (OSError, ValueError):
                     pid = 0
+                if pid == os.getpid():  # taken by RunDirGuard before Hydra wrote .hydra/
+                    return self
                 if pid and _alive(pid):
                     raise UserError(f"hydra.run.dir: {self.path.parent} is being written by process {pid}; "
                                     "expected a run dir no other run is using") from None
@@ -74,6 +77,30 @@ class RunDirLock:
 
     def __exit__(self, *exc):
         self.path.unlink(missing_ok=True)
+
+
+class RunDirGuard(Callback):
+    """Hydra callback (``hydra.callbacks.run_dir_lock``): a single run takes its run dir's
+    :class:`RunDirLock` in ``on_run_start``, before Hydra writes ``.hydra/`` there, so a run
+    refused because a live process holds the dir changes none of that process's files."""
+
+    def on_run_start(self, config: DictConfig, **kwargs) -> None:
+        run_dir = Path(os.path.abspath(str(config.hydra.run.dir)))  # as Hydra's run_job makes it
+        try:
+            RunDirLock(run_dir).__enter__()
+        except UserError as exc:
+            fail(exc)  # SystemExit: Hydra turns a callback's Exception into a warning and goes on
+        except OSError as exc:
+            fail(UserError(f"hydra.run.dir: cannot create {run_dir} ({exc.strerror or type(exc).__name__}); "
+                           "expected a writable folder"))
+
+    def on_run_end(self, config: DictConfig, **kwargs) -> None:
+        lock = Path(os.path.abspath(str(config.hydra.run.dir))) / ".run.lock"
+        try:
+            if lock.read_text().strip() == str(os.getpid()):
+                lock.unlink()
+        except OSError:
+            pass
 
 
 def _alive(pid: int) -> bool:

@@ -92,9 +92,14 @@ def test_a_run_dir_in_use_is_refused(tmp_path):
     busy = tmp_path / "run"
     busy.mkdir()
     (busy / ".run.lock").write_text(str(os.getpid()))  # this test process is alive
-    proc, _ = run_cli(tmp_path, "plot.enabled=false")
+    (busy / ".hydra").mkdir()
+    (busy / ".hydra" / "config.yaml").write_text("scenario: {name: case2_acute}\n")  # the live run's snapshot
+    proc, _ = run_cli(tmp_path, "scenario=case3_obtuse", "plot.enabled=false")
     assert proc.returncode == 2 and "being written by process" in proc.stderr, proc.stderr[-1500:]
     assert not (busy / "manifest.json").exists()
+    # refused before Hydra wrote its snapshot: the live run's files are untouched
+    assert (busy / ".hydra" / "config.yaml").read_text() == "scenario: {name: case2_acute}\n"
+    assert sorted(p.name for p in busy.rglob("*")) == [".hydra", ".run.lock", "config.yaml"]
 
 
 @pytest.mark.parametrize("overrides", [
