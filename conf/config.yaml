@@ -21,6 +21,9 @@ cache:
 
 seed: 0
 
+limits:
+  memory_gib: 8.0    # a run whose largest arrays would need more is refused before it starts (config/budget.py)
+
 plot:
   enabled: true
   dpi: 120

@@ -209,6 +209,12 @@ def validate_scenario(sc: ScenarioConf, prefix="scenario"):
         lon = [w.lon_deg for w in ac.waypoints]
         moves = np.hypot(np.diff(lat), np.diff(lon))
         _check(bool(np.all(moves > 0)), f"{p}.waypoints", "repeated position", "consecutive waypoints at different positions")
+    # a wind at or above an airspeed stalls that aircraft's progress: it never reaches its waypoint and
+    # the run would end at max_duration_s with nothing detected
+    slowest = min((wp.tas_kt, i, j) for i, ac in enumerate(sc.aircraft) for j, wp in enumerate(ac.waypoints))
+    _check(sc.wind.speed_kt < slowest[0], f"{prefix}.wind.speed_kt", sc.wind.speed_kt,
+           f"a wind slower than every true airspeed of the flight plans (the slowest: {slowest[0]:g} kt, "
+           f"{prefix}.aircraft[{slowest[1]}].waypoints[{slowest[2]}])")
 
 
 MAX_DT_S = 5.0  # s: the 1 s DAA steps and bank-limited turns of the thesis' FTS; coarser steps skip losses
@@ -342,6 +348,7 @@ def plan_of(sc: ScenarioConf) -> FlightPlans:
     return FlightPlans(ids=tuple(a.id for a in sc.aircraft), ownship=owners[0] if owners else 0,
                        count=np.array([len(a.waypoints) for a in sc.aircraft]), box=box_of(sc), dt=float(sc.dt_s),
                        t_max=float(sc.duration_s if sc.duration_s is not None else sc.max_duration_s),
+                       open_ended=sc.duration_s is None,
                        wind=wind_of(sc.wind), **arr)
 
 

@@ -109,3 +109,48 @@ def _match(value, hint, where):
         expect(isinstance(value, str), where, value, "a string")
     elif isinstance(hint, type) and issubclass(hint, enum.Enum):
         expect(isinstance(value, hint), where, value, "one of " + ", ".join(m.value for m in hint))
+
+
+# --------------------------------------------------------------------------
+# physical plausibility of states that readers and configs accept (SI)
+#
+# Beyond these no aircraft or ship in the project's scope moves; a value past them is a typo or a
+# unit error, and flown through the models it ends in a wrong verdict (a 1e20 fpm intruder has no
+# conflict band, a 1e300 kt ownship no alert), so it is refused where it is read.
+
+KT, FPM, FT = 1852.0 / 3600.0, 0.3048 / 60.0, 0.3048
+PLAUSIBLE = {
+    # quantity: (low, high, SI unit factor of the message, unit name)
+    "aircraft ground speed": (0.0, 2000.0 * KT, KT, "kt"),
+    "aircraft vertical speed": (-20000.0 * FPM, 20000.0 * FPM, FPM, "fpm"),
+    "aircraft altitude": (-2000.0 * FT, 100000.0 * FT, FT, "ft"),
+    "ship speed": (0.0, 100.0 * KT, KT, "kn"),
+    "ship position": (-100e3, 100e3, 1.0, "m"),  # from the encounter's origin: a harbour approach, not an ocean
+    "heading": (0.0, 360.0, 1.0, "deg"),
+}
+
+
+def implausible(values, quantity: str):
+    """Index of the first value outside ``PLAUSIBLE[quantity]`` (or not finite), else None."""
+    lo, hi, _, _ = PLAUSIBLE[quantity]
+    v = np.asarray(values, dtype=float)
+    bad = ~(np.isfinite(v) & (v >= lo) & (v <= hi))
+    return int(np.flatnonzero(bad)[0]) if bad.any() else None
+
+
+_SI_UNIT = {"kt": "m/s", "kn": "m/s", "fpm": "m/s", "ft": "m"}
+
+
+def plausible_range(quantity: str, si: bool = False) -> str:
+    """``"an aircraft vertical speed in [-20000, 20000] fpm"`` for error messages; ``si``: the SI
+    range first, for values given in SI (``"a ship speed in [0, 51.4444] m/s (0-100 kn)"``)."""
+    lo, hi, f, unit = PLAUSIBLE[quantity]
+    article = "an" if quantity[0] in "aeiou" else "a"
+    if si and unit in _SI_UNIT:
+        return f"{article} {quantity} in [{lo:g}, {hi:g}] {_SI_UNIT[unit]} ({lo / f:g} to {hi / f:g} {unit})"
+    return f"{article} {quantity} in [{lo / f:g}, {hi / f:g}] {unit}"
+
+
+def expect_plausible(path: str, value_si: float, quantity: str):
+    """ConfigError naming ``path`` unless the SI value is plausible for ``quantity``."""
+    expect(implausible([value_si], quantity) is None, path, value_si, plausible_range(quantity, si=True))

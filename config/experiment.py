@@ -23,6 +23,7 @@ from config.air import (
     validate_scenario,
     validate_vehicle,
 )
+from config.budget import LimitsConf
 from config.checks import expect as _check
 from config.checks import finite_everywhere, seeds_non_negative, types_match
 from config.errors import ConfigError
@@ -58,6 +59,7 @@ class Config:
     seed: int = MISSING
     cache: CacheConf = MISSING
     plot: PlotConf = MISSING
+    limits: LimitsConf = MISSING  # size budget (config.budget)
 
 
 GROUPS = ("scenario", "vehicle", "detector", "bands", "tcas", "solver", "cost", "recover")
@@ -184,11 +186,12 @@ def build(cfg) -> Config:
                 continue  # carried by the solver
             raise ConfigError(f"{name}: missing; the '{kind}' scenario kind needs a {name} config group")
         groups[name] = _merge(cls, value, name, kind)
-    check_keys({k: v for k, v in raw.items() if k in ("cache", "plot", "seed")}, Config, "", kind)
+    check_keys({k: v for k, v in raw.items() if k in ("cache", "plot", "seed", "limits")}, Config, "", kind)
     seed = raw.get("seed")
     _check(type(seed) is int and seed >= 0, "seed", seed, "a whole-number seed >= 0")
     base = Config(seed=seed, cache=_merge(CacheConf, raw["cache"], "cache", kind),
                   plot=_merge(PlotConf, raw["plot"], "plot", kind),
+                  limits=_merge(LimitsConf, raw.get("limits"), "limits", kind),
                   **{g: groups.get(g) for g in GROUPS})
     for g in GROUPS:
         types_match(getattr(base, g), g)
@@ -247,7 +250,7 @@ def tcas_of(cfg: Config):
 
 def validate(cfg: Config) -> Config:
     """Range checks on a built config object; raises ConfigError."""
-    from config import ground, resolvers, sea, traffic
+    from config import budget, ground, resolvers, sea, traffic
 
     if isinstance(cfg.scenario, ScenarioConf):
         validate_scenario(cfg.scenario)
@@ -272,6 +275,8 @@ def validate(cfg: Config) -> Config:
     elif isinstance(cfg.scenario, traffic.TrafficScenarioConf):
         traffic.validate(cfg.scenario)
         traffic.validate_mix(cfg.vehicle)
+        if cfg.scenario.flights is None:
+            traffic.traffic_of(cfg.scenario, cfg.vehicle)  # the speed range against each type's envelope
         if cfg.solver is not None:
             traffic.validate_solver(cfg.solver)
             _check(cfg.scenario.flights is None, "solver", cfg.solver.name,
@@ -281,6 +286,8 @@ def validate(cfg: Config) -> Config:
                "the DWC detector (detector=do365): traffic runs score every aircraft's WCS")
     else:
         ground.validate(cfg)
+    budget.validate(cfg.limits)
+    budget.check(cfg)
     return cfg
 
 

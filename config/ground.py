@@ -180,8 +180,11 @@ def validate(cfg) -> None:
             raise ConfigError(f"scenario.{name}.lat_deg: got {p.lat_deg!r}; expected a latitude in [-90, 90] deg")
         if not -180 <= p.lon_deg <= 180:
             raise ConfigError(f"scenario.{name}.lon_deg: got {p.lon_deg!r}; expected a longitude in [-180, 180] deg")
-    for name in ("residual_weight", "building_shelter"):
-        _non_negative(f"scenario.{name}", getattr(sc, name))
+    _non_negative("scenario.residual_weight", sc.residual_weight)
+    if not 0 <= sc.building_shelter <= 1:  # S = 1 - shelter * cover must stay a share in [0, 1]
+        raise ConfigError(f"scenario.building_shelter: got {sc.building_shelter!r}; expected a share in [0, 1]")
+    if not 1 <= sc.cell_m <= 5000:
+        raise ConfigError(f"scenario.cell_m: got {sc.cell_m!r}; expected a grid cell of 1 to 5000 m")
     b = sc.building
     _positive("scenario.building.resolution_m", b.resolution_m)
     _positive("scenario.building.correlation_m", b.correlation_m)
@@ -246,7 +249,8 @@ def route_of(r: RiskRouteConf):
     return RouteParams(time_weight=r.time_weight_per_s, fully_connected=r.fully_connected, sample_step=r.sample_step_m)
 
 
-def exposure_of(sc: GroundScenarioConf):
+def exposure_of(sc: GroundScenarioConf, max_cells: int):
+    """``max_cells``: the grid the size budget allows (config.budget.ground_max_cells)."""
     from models.ground.exposure import CoverLayer, ExposureParams, TrafficLayer
 
     b, t = sc.building, sc.traffic
@@ -261,7 +265,8 @@ def exposure_of(sc: GroundScenarioConf):
                            occupancy=t.occupancy)
     return ExposureParams(region=sc.region, census_year=sc.census_year, crs=sc.crs, cell=sc.cell_m,
                           population_path=sc.population_path, residual_weight=sc.residual_weight,
-                          building_shelter=sc.building_shelter, cover=cover, traffic=traffic)
+                          building_shelter=sc.building_shelter, cover=cover, traffic=traffic,
+                          max_cells=max_cells)
 
 
 def endpoints_of(sc: GroundScenarioConf) -> dict:

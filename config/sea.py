@@ -11,6 +11,7 @@ from typing import List, Optional
 
 from omegaconf import MISSING
 
+from config.checks import expect_plausible
 from config.checks import non_negative as _nonneg
 from config.checks import positive as _pos
 from config.errors import ConfigError
@@ -198,6 +199,14 @@ class RadarConf:
     validation: PDAFValidationConf = MISSING
 
 
+def _ship_state(where: str, ship) -> None:
+    """A ship's start: position, heading and speed a ship can have (config.checks.PLAUSIBLE)."""
+    expect_plausible(f"{where}.x_m", ship.x_m, "ship position")
+    expect_plausible(f"{where}.y_m", ship.y_m, "ship position")
+    expect_plausible(f"{where}.heading_deg", ship.heading_deg, "heading")
+    expect_plausible(f"{where}.speed_mps", ship.speed_mps, "ship speed")
+
+
 def validate(cfg) -> None:
     sc, v, s, d = cfg.scenario, cfg.vehicle, cfg.solver, cfg.detector
     _pos("scenario.duration_s", sc.duration_s)
@@ -210,6 +219,10 @@ def validate(cfg) -> None:
             raise ConfigError(f"scenario.random.n_targets: got {r.n_targets!r}; expected 1 to 5 target ships")
         for name in ("own_speed_mps", "approach_m", "beyond_m", "speed_ratio_min", "min_start_separation_m"):
             _pos(f"scenario.random.{name}", getattr(r, name))
+        expect_plausible("scenario.random.own_speed_mps", r.own_speed_mps, "ship speed")
+        expect_plausible("scenario.random.speed_ratio_max", r.own_speed_mps * r.speed_ratio_max, "ship speed")
+        for name in ("approach_m", "beyond_m", "spread_m", "miss_m"):
+            expect_plausible(f"scenario.random.{name}", getattr(r, name), "ship position")
         for name in ("spread_m", "miss_m"):
             _nonneg(f"scenario.random.{name}", getattr(r, name))
         if not r.speed_ratio_min < r.speed_ratio_max:
@@ -225,9 +238,18 @@ def validate(cfg) -> None:
         ids = [t.id for t in sc.targets]
         if len(set(ids)) != len(ids):
             raise ConfigError(f"scenario.targets: got ids {ids}; expected unique ids")
-        for k, t in enumerate(sc.targets):
-            _nonneg(f"scenario.targets[{k}].speed_mps", t.speed_mps)
-        _nonneg("scenario.own.speed_mps", sc.own.speed_mps)
+        for where, ship in [("scenario.own", sc.own)] + [(f"scenario.targets[{k}]", t) for k, t in
+                                                          enumerate(sc.targets)]:
+            _ship_state(where, ship)
+        start = (sc.own.x_m, sc.own.y_m)
+        for j, wp in enumerate(sc.own.waypoints):
+            q = f"scenario.own.waypoints[{j}]"
+            expect_plausible(f"{q}.x_m", wp.x_m, "ship position")
+            expect_plausible(f"{q}.y_m", wp.y_m, "ship position")
+            if (wp.x_m, wp.y_m) == start:
+                raise ConfigError(f"{q}: got ({wp.x_m}, {wp.y_m}); expected a waypoint away from the previous point "
+                                  "of the path")
+            start = (wp.x_m, wp.y_m)
     elif sc.case is None:
         raise ConfigError("scenario.case: missing; expected the Imazu case number to load from scenario.file")
     _pos("scenario.scale_m_per_nm", sc.scale_m_per_nm)

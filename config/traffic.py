@@ -106,6 +106,9 @@ def validate(sc: TrafficScenarioConf, prefix="scenario"):
     _check(sc.dt_s <= 5.0, f"{prefix}.dt_s", sc.dt_s, "a step of at most 5 s")
     _check(sc.detect_every_s >= sc.dt_s, f"{prefix}.detect_every_s", sc.detect_every_s,
            f"at least the step dt_s ({sc.dt_s})")
+    _check(sc.detect_every_s <= sc.duration_s / 10, f"{prefix}.detect_every_s", sc.detect_every_s,
+           f"at most a tenth of duration_s ({sc.duration_s:g} s): fewer detection steps miss losses of well "
+           "clear between them")
     if sc.flights is not None:
         for name in GENERATOR:
             _check(getattr(sc, name) is None, f"{prefix}.{name}", getattr(sc, name),
@@ -146,9 +149,15 @@ def traffic_of(sc: TrafficScenarioConf, mix: TrafficMixConf):
 
     h_mid = np.array([0.5 * (sc.fl_min + sc.fl_max) * 100 * u.FT])
     limits = []
-    for t in mix.types:
+    for k, t in enumerate(mix.types):
         lo, hi = from_openap(t.lower(), max_bank=0.4, max_accel=0.5).speed_limits(h_mid)
         limits.append((float(np.ravel(lo)[0]), float(np.ravel(hi)[0])))
+        # draws are clipped into each type's envelope; a range that misses it entirely would fly every
+        # aircraft of the type at its envelope edge instead of the speeds asked for
+        lo_kt, hi_kt = limits[-1][0] / u.KT, limits[-1][1] / u.KT
+        _check(sc.gs_min_kt < hi_kt and sc.gs_max_kt > lo_kt, "scenario.gs_min_kt",
+               (sc.gs_min_kt, sc.gs_max_kt), f"a speed range overlapping the {t} envelope at FL"
+               f"{0.5 * (sc.fl_min + sc.fl_max):.0f} ({lo_kt:.0f}-{hi_kt:.0f} kt, vehicle.types[{k}])")
     side = float(np.sqrt(sc.n_aircraft * sc.density_nmi2) * u.NMI)
     return TrafficParams(
         n_aircraft=int(sc.n_aircraft), side=side, duration=float(sc.duration_s), dt=float(sc.dt_s),

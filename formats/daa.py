@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from config.checks import PLAUSIBLE, implausible, plausible_range
 from config.errors import InputError
 from models import units as u
 from models.geo import TangentPlane, track_and_speed
@@ -46,6 +47,8 @@ _COUNT = ("none", "unitless", "unspecified", "")
 _KIND = {"lat": _ANGLE, "lon": _ANGLE, "trk": _ANGLE, "alt": _LENGTH, "sx": _LENGTH, "sy": _LENGTH, "sz": _LENGTH,
          "gs": _SPEED, "vs": _SPEED, "vx": _SPEED, "vy": _SPEED, "vz": _SPEED, "time": _TIME, "alerter": _COUNT,
          "heading": _ANGLE, "airspeed": _SPEED}
+
+PLAUSIBLE_UNIT = {q: v[2] for q, v in PLAUSIBLE.items()}  # SI factor of the unit a message shows
 
 PAIRS_COLUMNS = (
     "encounter_id", "own_x_nmi", "own_y_nmi", "own_alt_ft", "own_trk_deg", "own_gs_kt", "own_vs_fpm",
@@ -79,8 +82,8 @@ def _velocity_from_track(trk_deg, gs, vs):
 def read_pairs_csv(path: Path) -> Encounters:
     try:
         df = pd.read_csv(path)
-    except (OSError, pd.errors.ParserError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read pairs CSV ({exc})") from None
+    except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path}: cannot read pairs CSV ({' '.join(str(exc).split())[:120]})") from None
     missing = [c for c in PAIRS_COLUMNS if c not in df.columns]
     if missing:
         raise InputError(f"{path}: missing column(s) {', '.join(missing)}; expected the pairs_input.csv format")
@@ -97,11 +100,14 @@ def read_pairs_csv(path: Path) -> Encounters:
         r, c = np.argwhere(inf)[0]
         raise InputError(f"{path}: row {r + 2} column {num.columns[c]}: got {num.iat[r, c]}; expected a finite number")
     for prefix in ("own", "intr"):
-        gs = num[f"{prefix}_gs_kt"]
-        if ((gs < 0) | (gs > 2000)).any():
-            r = int(np.flatnonzero(((gs < 0) | (gs > 2000)).to_numpy())[0])
-            raise InputError(f"{path}: row {r + 2} column {prefix}_gs_kt: got {gs.iat[r]}; expected a ground speed "
-                             "in [0, 2000] kt")
+        for col, factor, quantity in (("gs_kt", u.KT, "aircraft ground speed"),
+                                      ("vs_fpm", u.FPM, "aircraft vertical speed"),
+                                      ("alt_ft", u.FT, "aircraft altitude")):
+            name = f"{prefix}_{col}"
+            r = implausible(num[name].to_numpy() * factor, quantity)
+            if r is not None:
+                raise InputError(f"{path}: row {r + 2} column {name}: got {num[name].iat[r]}; expected "
+                                 f"{plausible_range(quantity)}")
 
     def state(prefix):
         vx, vy, vz = _velocity_from_track(num[f"{prefix}_trk_deg"], num[f"{prefix}_gs_kt"] * u.KT,
@@ -210,10 +216,30 @@ def read_daa(path: Path) -> Encounters:
         vx, vy, vs = (num(c) for c in vel_cols)
         trk, gs = track_and_speed(vx, vy)
     alerter = _alerter_column(path, num("alerter"), 3) if "alerter" in col else np.ones(len(rows), int)
+    for what, vals, quantity in (("gs" if vel_cols[0] == "trk" else "vx/vy", gs, "aircraft ground speed"),
+                                 (vel_cols[2], vs, "aircraft vertical speed"),
+                                 (pos_cols[2], p[2], "aircraft altitude")):
+        k = implausible(vals, quantity)
+        if k is not None:
+            got = rows[k][col[what]] if what in col else f"{vals[k] / PLAUSIBLE_UNIT[quantity]:.6g} kt"
+            raise InputError(f"{path}: data line {k + 3} column '{what}': got {got}; expected "
+                             f"{plausible_range(quantity)}")
 
     # time blocks: consecutive rows with the same time; the first is the ownship
+    back = np.flatnonzero(t[1:] < t[:-1])
+    if back.size:
+        k = int(back[0]) + 1
+        raise InputError(f"{path}: data line {k + 3} column 'time': got {rows[k][col['time']]} after "
+                         f"{rows[k - 1][col['time']]}; expected times that never decrease")
     starts = np.flatnonzero(np.r_[True, t[1:] != t[:-1]])
     ends = np.r_[starts[1:], len(rows)]
+    for a, b in zip(starts, ends):
+        names_at = list(ident[a:b])
+        if len(set(names_at)) < len(names_at):
+            dup = next(n for n in names_at if names_at.count(n) > 1)
+            k = a + [i for i, n in enumerate(names_at) if n == dup][1]
+            raise InputError(f"{path}: data line {k + 3}: aircraft '{dup}' appears twice at time {rows[k][col['time']]} "
+                             "(a repeated time block?); expected each aircraft once per time")
     wind = np.zeros((len(rows), 2))
     if "heading" in col and "airspeed" in col:
         trk, gs, wind = air_relative(trk, gs, np.radians(num("heading")), num("airspeed"), starts, ends)

@@ -47,6 +47,13 @@ def read_flights(path) -> FlightTable:
     missing = [c for c in COLUMNS if c not in df.columns]
     if missing:
         raise UserError(f"scenario.flights: {path}: missing column(s) {', '.join(missing)}; expected {', '.join(COLUMNS)}")
+    if df.empty:
+        raise UserError(f"scenario.flights: {path}: no flight rows; expected one row per waypoint under the header")
+    ids = df["id"].fillna("").astype(str).str.strip()
+    if (ids == "").any():
+        raise UserError(f"scenario.flights: {path}: line {int(np.flatnonzero(ids == '')[0]) + 2} column id: empty; "
+                        "expected a flight id")
+    df["id"] = ids
     num = df[list(COLUMNS[2:])].apply(pd.to_numeric, errors="coerce")
     bad = ~np.isfinite(num.to_numpy(float))
     if bad.any():

@@ -46,6 +46,14 @@ def load_case(path, case: int, scale_m_per_nm: float, speed_mps_per_kn: float):
     if (num.speed_kn < 0).any() or (num.speed_kn > 60).any():
         raise InputError(f"scenario.file: case {case} has a speed outside [0, 60] kn "
                          f"({num.speed_kn.tolist()})")
+    for col, lo, hi, what in (("x_north_nm", -100, 100, "a position within 100 NM of the encounter point"),
+                              ("y_east_nm", -100, 100, "a position within 100 NM of the encounter point"),
+                              ("heading_deg", 0, 360, "a heading in [0, 360] deg")):
+        out = ~num[col].between(lo, hi)
+        if out.any():
+            i = out.to_numpy().nonzero()[0][0]
+            raise InputError(f"scenario.file: case {case} ship {rows.ship.iloc[i]} {col}: got {num[col].iloc[i]}; "
+                             f"expected {what}")
     own = rows[rows.ship == "OS"]
     if len(own) != 1:
         raise InputError(f"scenario.file: case {case} needs exactly one OS row")

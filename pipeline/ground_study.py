@@ -105,7 +105,7 @@ class ParetoReport(Callback):
 
 def risk_map(overrides):
     """(grid, risk map, exposure, uav, route params) of the composed ground config, through the cache."""
-    from config import ground
+    from config import budget, ground
     from pipeline import cache as pcache
     from pipeline.compose import project_config
     from stages.ground import detect, simulate
@@ -115,7 +115,7 @@ def risk_map(overrides):
     store = pcache.Cache(enabled=cfg.cache.enabled, configured_dir=cfg.cache.dir)
     uav, rp = ground.uav_of(cfg.vehicle), ground.route_of(cfg.solver)
     model = store.run("simulate", simulate.run, uav, ground.monte_carlo_of(sc.monte_carlo), sc.cell_m, cfg.seed)
-    exp = store.run("detect:exposure", detect.exposure, ground.exposure_of(sc))
+    exp = store.run("detect:exposure", detect.exposure, ground.exposure_of(sc, budget.ground_max_cells(cfg)))
     risk = store.run("detect:risk", detect.risk, exp, model.kernel, uav)
     return exp.grid, risk, exp, uav, rp
 

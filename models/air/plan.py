@@ -25,3 +25,4 @@ class FlightPlans:
     dt: float  # s, simulation step
     t_max: float  # s, simulated time limit
     wind: tuple  # (east, north) m/s, constant over the scenario
+    open_ended: bool = False  # t_max is a safety limit (fly until every route ends), not a fixed duration

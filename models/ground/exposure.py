@@ -77,6 +77,7 @@ class ExposureParams:
     building_shelter: float  # S = 1 - building_shelter * cover
     cover: CoverLayer
     traffic: TrafficLayer
+    max_cells: int  # the largest grid the run's size budget allows
 
 
 def zone_density_index(zone, zone_pop, zone_area):

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from config.errors import InputError
 from models import geo
 from models.air import aircraft, fts, guidance
 from models.air.plan import FlightPlans
@@ -31,6 +32,17 @@ def routes_of(plan: FlightPlans, plane: geo.PlaneProjection) -> guidance.Routes:
     return guidance.Routes(count=np.asarray(plan.count), x=x, y=y, h=np.array(plan.alt), tas=np.array(plan.tas))
 
 
+def require_routes_flown(traj: fts.Trajectories, plan: FlightPlans) -> None:
+    """An open-ended run (no ``scenario.duration_s``) that reached its time limit with aircraft still
+    short of their last waypoint is an error, not a verdict: the encounter may lie beyond the limit."""
+    steps = int(np.floor(plan.t_max / plan.dt + 1e-9))
+    flying = np.isfinite(traj.x[-1]) if len(traj.t) == steps + 1 else np.zeros(len(plan.ids), bool)
+    if flying.any():
+        names = ", ".join(np.asarray(plan.ids)[flying][:4])
+        raise InputError(f"scenario.max_duration_s: got {plan.t_max:g}; {names} still short of the last waypoint "
+                         "then; expected a limit every route ends within (or scenario.duration_s for a fixed run)")
+
+
 def plane_of(plan: FlightPlans) -> geo.PlaneProjection:
     return geo.PlaneProjection(plan.box)
 
@@ -40,5 +52,7 @@ def run(plan: FlightPlans, perf: aircraft.Performance) -> Simulation:
     routes = routes_of(plan, plane)
     ids = list(plan.ids)
     traj = fts.simulate(ids, routes, [perf] * len(ids), plan.dt, plan.t_max, plan.wind)
+    if plan.open_ended:
+        require_routes_flown(traj, plan)
     lat, lon = plane.inverse(traj.x, traj.y)
     return Simulation(traj=traj, lat=lat, lon=lon, ownship=plan.ownship)

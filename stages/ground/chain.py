@@ -5,7 +5,7 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-from config import experiment, ground
+from config import budget, experiment, ground
 from config.errors import require_finite
 from reports import ground_results, io, tables
 from stages.deferred import Deferred
@@ -23,7 +23,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     model = store.run("simulate", simulate.run, uav, ground.monte_carlo_of(sc.monte_carlo), sc.cell_m, cfg.seed)
     log.info("[simulate] %d descents (%s), kernel %dx%d cells, mean P_fat|impact %.3f", len(model.distance),
              sc.monte_carlo.model.value, *model.kernel.p_fall.shape, model.mean_p_fat)
-    exp = store.run("detect:exposure", detect.exposure, ground.exposure_of(sc))
+    exp = store.run("detect:exposure", detect.exposure, ground.exposure_of(sc, budget.ground_max_cells(cfg)))
     log.info("[detect] exposure: %d x %d cells, %.0f residents, %.0f in cars, max %.1f exposed per cell",
              *exp.grid.shape, float(exp.residents.sum()), float(exp.cars.sum()), float(exp.exposed.max()))
     risk = store.run("detect:risk", detect.risk, exp, model.kernel, uav)

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from config.errors import InputError
 from formats import geodata
 from models.ground import exposure as ex
 from models.ground import raster, riskmap
@@ -31,6 +32,13 @@ class Exposure:
 def exposure(p: ex.ExposureParams) -> Exposure:
     zones = geodata.load_zones(p.region, p.census_year, p.crs)
     grid = geodata.zones_grid(zones, p.cell, p.crs)
+    cells = grid.nrows * grid.ncols
+    if cells > p.max_cells:
+        raise InputError(f"scenario.cell_m: got {p.cell:g}; {p.region} at {p.cell:g} m is a {grid.nrows} x {grid.ncols} "
+                         f"grid, over the {p.max_cells} cells limits.memory_gib allows; expected a coarser cell")
+    if min(grid.nrows, grid.ncols) < 3:
+        raise InputError(f"scenario.cell_m: got {p.cell:g}; {p.region} at {p.cell:g} m is a {grid.nrows} x {grid.ncols} "
+                         "grid; expected a cell small enough for at least 3 x 3 cells over the region")
     zone = geodata.rasterize_zones(zones, grid)
     inside = zone > 0
     u = ex.zone_density_index(zone, zones.population, zones.area)

@@ -23,7 +23,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     prm = traffic.traffic_of(sc, cfg.vehicle)
     if sc.flights is not None:
         prm = dataclasses.replace(prm, plans=flights.planned(sc.flights, cfg.vehicle.max_bank_deg * u.DEG,
-                                                             cfg.vehicle.max_accel_mps2))
+                                                             cfg.vehicle.max_accel_mps2, float(sc.duration_s)))
     alerter = air.alerter_of(cfg.detector)
     levels = [lv.name for lv in cfg.detector.alerters[cfg.detector.alerter_index - 1].levels]
     resolver = traffic.resolver_of(cfg.solver) if cfg.solver is not None else None

@@ -109,17 +109,17 @@ def test_geotiff_with_wrong_crs_is_refused(tmp_path):
 
 
 def test_geotiff_in_the_right_crs_is_used(tmp_path, monkeypatch):
-    from config import ground
+    from config import budget, ground
     from formats import geodata
     from stages.ground import detect
 
     monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path / "c"))
     cfg = cfg_for()
-    base = detect.exposure(ground.exposure_of(cfg.scenario))
+    base = detect.exposure(ground.exposure_of(cfg.scenario, budget.ground_max_cells(cfg)))
     tif = tmp_path / "cover.tif"
     geodata.write_geotiff(tif, base.grid, np.full(base.grid.shape, 0.25))
     cfg2 = cfg_for("scenario.building.source=geotiff", f"scenario.building.path={tif}")
-    exp = detect.exposure(ground.exposure_of(cfg2.scenario))
+    exp = detect.exposure(ground.exposure_of(cfg2.scenario, budget.ground_max_cells(cfg2)))
     inside = exp.zone > 0
     assert np.allclose(exp.cover[inside], 0.25)
     # uniform cover: residents spread evenly within each zone, 75 % unsheltered
