@@ -9,6 +9,9 @@ from config import experiment
 from pipeline import app
 
 experiment.register()
+# after a Ctrl-C the joblib launcher's resource tracker (a process of its own) reports the semaphores of the
+# workers it saw stopped; the launching process already said what was interrupted, in one line
+os.environ.setdefault("PYTHONWARNINGS", "ignore::UserWarning:multiprocessing.resource_tracker")
 # launchers that start fresh interpreters for their jobs (submitit local / SLURM) import the project there too
 os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(Path(__file__).resolve().parent),
                                                        os.environ.get("PYTHONPATH")) if p)

@@ -48,14 +48,52 @@ def _runs(sweep: Path) -> list[Path]:
                   key=lambda p: (len(p.name.split("_")[0]), p.name))
 
 
-def status(sweep: Path) -> Path:
-    """``SWEEP_DIR/sweep_summary.csv``: one row per job -- run, overrides, ok or failed, the error."""
+def _status_of(run: Path) -> str:
+    from pipeline.app import INTERRUPTED
+
+    if (run / "manifest.json").is_file():
+        return "ok"
+    return "interrupted" if _error_of(run) == INTERRUPTED else "failed"
+
+
+def status(sweep: Path, not_started=()) -> Path:
+    """``SWEEP_DIR/sweep_summary.csv``: one row per job -- run, overrides, ok, failed or interrupted,
+    the error; ``not_started``: the override lists of jobs a Ctrl-C kept from starting."""
     rows = []
     for run in _runs(Path(sweep)):
-        ok = (run / "manifest.json").is_file()
-        rows.append({"run": run.name, **_overrides(run), "status": "ok" if ok else "failed",
-                     "error": "" if ok else _error_of(run)})
+        state = _status_of(run)
+        rows.append({"run": run.name, **_overrides(run), "status": state,
+                     "error": "" if state == "ok" else _error_of(run)})
+    for job in not_started:
+        pairs = dict(str(o).partition("=")[::2] for o in job)
+        rows.append({"run": "", **{k.lstrip("+~"): v for k, v in pairs.items()}, "status": "not started",
+                     "error": "the sweep was interrupted (SIGINT) first"})
     return io.write_csv(Path(sweep) / "sweep_summary.csv", pd.DataFrame(rows))
+
+
+ACTIVE_SWEEP: dict = {}  # the multirun in progress (set by SweepSummary): its dir, jobs and progress bar
+
+
+def interrupted_sweep() -> str | None:
+    """After a Ctrl-C during a multirun: mark its unfinished run dirs, write the summary with the
+    jobs that never started, and say so in one phrase; None outside a multirun."""
+    if not ACTIVE_SWEEP:
+        return None
+    from pipeline.app import mark_interrupted
+
+    sweep, jobs, progress = ACTIVE_SWEEP["dir"], ACTIVE_SWEEP["jobs"], ACTIVE_SWEEP.get("progress")
+    if progress is not None:
+        progress.stop()
+    runs = _runs(sweep) if sweep.is_dir() else []
+    for run in runs:
+        mark_interrupted(run)
+    started = {tuple(sorted(_overrides(run).items())) for run in runs}
+    waiting = [job for job in jobs if tuple(sorted(
+        (str(o).partition("=")[0].lstrip("+~"), str(o).partition("=")[2]) for o in job)) not in started]
+    sweep.mkdir(parents=True, exist_ok=True)
+    frame = pd.read_csv(status(sweep, waiting))
+    done = int((frame.status == "ok").sum())
+    return f"{done} of {len(jobs)} sweep jobs finished; {sweep / 'sweep_summary.csv'}"
 
 
 def aggregate(sweep: Path, table: str, out_name: str | None = None) -> Path:
@@ -160,11 +198,13 @@ class SweepSummary(Callback):
             for job in jobs:
                 check_job(lambda: compose(config.hydra.job.config_name, overrides=list(job)), job)
         self.progress = SweepProgress(Path(config.hydra.sweep.dir), len(jobs))
+        ACTIVE_SWEEP.update(dir=Path(config.hydra.sweep.dir), jobs=[list(j) for j in jobs], progress=self.progress)
 
     def on_multirun_end(self, config, **kwargs) -> None:
         global FAILED_JOBS
         if self.progress is not None:
             self.progress.stop()
+        ACTIVE_SWEEP.clear()
         sweep = Path(config.hydra.sweep.dir)
         if not sweep.is_dir():
             return

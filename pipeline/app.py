@@ -6,6 +6,7 @@ looks complete.  Bugs keep their traceback.
 """
 from __future__ import annotations
 
+import errno
 import logging
 import os
 import re
@@ -23,6 +24,8 @@ from pipeline import cache
 from pipeline import run as pipeline_run
 
 log = logging.getLogger("pipeline")
+_IN_FLIGHT: list = []  # run dirs a Ctrl-C stopped, for the one line main prints
+_DISK_ERRORS = {errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EACCES, errno.EPERM}
 
 
 def to_schema(cfg: DictConfig) -> experiment.Config:
@@ -124,6 +127,11 @@ def _watch_parent() -> None:
     launcher = str(HydraConfig.get().launcher.get("_target_", ""))
     if "joblib" not in launcher or getattr(_watch_parent, "started", False):
         return
+    import signal
+
+    # Ctrl-C reaches every process of the terminal's group: the launching process handles it (stops
+    # the workers, marks their run dirs, writes the summary); a worker's own traceback would only add noise
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     parent = os.getppid()
 
     def watch():
@@ -136,6 +144,18 @@ def _watch_parent() -> None:
     _watch_parent.started = True
 
 
+INTERRUPTED = "interrupted (SIGINT) before the run finished"  # error.txt of a run dir Ctrl-C stopped
+
+
+def mark_interrupted(run_dir: Path) -> None:
+    """``error.txt`` in a run dir that holds no manifest: the run was stopped, not finished."""
+    try:
+        if run_dir.is_dir() and not (run_dir / "manifest.json").is_file() and not (run_dir / "error.txt").exists():
+            (run_dir / "error.txt").write_text(INTERRUPTED + "\n")
+    except OSError:
+        pass
+
+
 def execute(cfg: DictConfig) -> str:
     run_dir = _run_dir()
     if _multirun():
@@ -143,6 +163,19 @@ def execute(cfg: DictConfig) -> str:
     try:
         with RunDirLock(run_dir):
             return _execute(cfg, run_dir)
+    except KeyboardInterrupt:
+        mark_interrupted(run_dir)
+        _IN_FLIGHT.append(run_dir)
+        raise
+    except OSError as exc:  # a full disk or an unwritable run dir: the user's to fix, one line
+        if exc.errno not in _DISK_ERRORS:
+            raise
+        err = UserError(f"hydra.run.dir: cannot write into {run_dir} ({exc.strerror or type(exc).__name__}); "
+                        "expected a writable folder with free space")
+        if _multirun():
+            return _failed_job(run_dir, err)
+        _discard(run_dir)
+        fail(err)
     except UserError as exc:
         if _multirun():
             return _failed_job(run_dir, exc)
@@ -246,7 +279,27 @@ def main(hydra_main) -> None:
 
         if aggregate.FAILED_JOBS:
             sys.exit(1)
+    except KeyboardInterrupt:
+        interrupted()
     except UserError as exc:
         fail(exc)
     except (HydraException, OmegaConfBaseException) as exc:
         fail(UserError(describe(exc)))
+
+
+def interrupted() -> None:
+    """Ctrl-C: one line, exit status 130.  Finished runs stay as they are; the run dirs in flight get
+    ``error.txt`` (no manifest: incomplete); a sweep still writes ``sweep_summary.csv``, its stopped
+    and never-started jobs as rows of their own."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the summary short
+    from pipeline import aggregate
+
+    summary = aggregate.interrupted_sweep()
+    if summary is not None:
+        sys.stderr.write(f"error: interrupted (SIGINT): {summary}\n")
+    else:
+        where = f"; {_IN_FLIGHT[-1]} is incomplete (no manifest.json)" if _IN_FLIGHT else ""
+        sys.stderr.write(f"error: interrupted (SIGINT){where}\n")
+    sys.exit(130)

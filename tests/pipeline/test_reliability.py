@@ -116,3 +116,90 @@ def test_rerun_from_the_snapshot_reproduces_the_manifest(tmp_path, overrides):
     assert rr.returncode == 0 and rr.stdout.startswith("identical"), rr.stdout + rr.stderr[-1500:]
     log = json.loads((tmp_path / "again" / "run_log.json").read_text())
     assert {s["cache"] for s in log["stages"]} == {"computed"}  # recomputed, not served from the first run
+
+
+# --------------------------------------------------------------------------
+# Ctrl-C and faults of the file system
+
+
+def _start(tmp_path, *args):
+    """``run.py ARGS`` in its own process group, as a terminal starts it (Ctrl-C reaches the group)."""
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache"), "MPLBACKEND": "Agg"}
+    env.pop("HYDRA_FULL_ERROR", None)
+    return subprocess.Popen([sys.executable, str(ROOT / "run.py"), *args], cwd=tmp_path, env=env, text=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+
+
+def _ctrl_c_when(proc, ready, timeout=120):
+    import signal
+    import time
+
+    t0 = time.monotonic()
+    while not ready() and proc.poll() is None and time.monotonic() - t0 < timeout:
+        time.sleep(0.05)
+    assert proc.poll() is None, "the run ended before it could be interrupted"
+    os.killpg(proc.pid, signal.SIGINT)
+    t1 = time.monotonic()
+    out, err = proc.communicate(timeout=60)
+    return out, err, time.monotonic() - t1
+
+
+def test_ctrl_c_stops_a_run_with_one_line_and_marks_it_incomplete(tmp_path):
+    run = tmp_path / "run"
+    proc = _start(tmp_path, f"hydra.run.dir={run}", "solver=daidalus_bands", "cache.enabled=false")
+    out, err, waited = _ctrl_c_when(proc, lambda: (run / "config_resolved.yaml").is_file())
+    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("[")]
+    assert proc.returncode == 130 and waited < 10, err[-2000:]
+    assert len(lines) == 1 and lines[0].startswith("error: interrupted (SIGINT)") and "Traceback" not in err, err
+    assert (run / "error.txt").read_text().startswith("interrupted")
+    assert not (run / "manifest.json").exists() and not (run / ".run.lock").exists()
+
+
+def test_ctrl_c_stops_a_sweep_and_still_writes_its_summary(tmp_path):
+    import pandas as pd
+
+    sweep = tmp_path / "sweep"
+    proc = _start(tmp_path, "-m", f"hydra.sweep.dir={sweep}", "solver=daidalus_bands", "cache.enabled=false",
+                  "plot.enabled=false", "vehicle.max_bank_deg=15,20,25")
+    out, err, waited = _ctrl_c_when(proc, lambda: any(sweep.glob("*/config_resolved.yaml")))
+    assert proc.returncode == 130 and waited < 10, err[-2000:]
+    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("[")]
+    assert len(lines) == 1 and "sweep jobs finished" in lines[0] and "Traceback" not in err, err
+    summary = pd.read_csv(sweep / "sweep_summary.csv")
+    assert len(summary) == 3 and set(summary.status) <= {"ok", "interrupted", "not started"}
+    assert (summary.status != "ok").any()
+    assert sorted(summary["vehicle.max_bank_deg"].astype(str)) == ["15", "20", "25"]
+    for run in sweep.iterdir():
+        if run.is_dir() and not (run / "manifest.json").is_file():
+            assert (run / "error.txt").read_text().startswith("interrupted")
+
+
+def test_a_run_dir_that_cannot_be_made_is_one_line(tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder\n")
+    proc, _ = run_cli(tmp_path, f"hydra.run.dir={blocker / 'run'}", "plot.enabled=false")
+    err = [ln for ln in proc.stderr.splitlines() if ln.startswith("error: ")]
+    assert proc.returncode == 2 and len(err) == 1 and "Traceback" not in proc.stderr, proc.stderr[-1500:]
+    assert "hydra.run.dir" in err[0]
+
+
+@pytest.mark.parametrize("code", ["ENOSPC", "EROFS"])
+def test_a_full_or_read_only_run_dir_during_a_run_is_one_line(tmp_path, monkeypatch, capsys, code):
+    import errno
+
+    from pipeline import app
+
+    run = tmp_path / "run"
+    monkeypatch.setattr(app, "_run_dir", lambda: run)
+    monkeypatch.setattr(app, "_multirun", lambda: False)
+
+    def disk_fault(cfg, run_dir):
+        (run_dir / "results").mkdir(parents=True)
+        raise OSError(getattr(errno, code), os.strerror(getattr(errno, code)), str(run_dir / "results" / "x.csv"))
+
+    monkeypatch.setattr(app, "_execute", disk_fault)
+    with pytest.raises(SystemExit) as exit_:
+        app.execute(None)
+    err = capsys.readouterr().err.strip().splitlines()
+    assert exit_.value.code == 2 and len(err) == 1 and err[0].startswith("error: hydra.run.dir: cannot write")
+    assert not (run / ".run.lock").exists()
