@@ -175,6 +175,8 @@ detector:
     method: reach
     thesis_cell_nmi: 5.0
   persistence_s: 4.0
+limits:
+  memory_gib: 8.0
 plot:
   bands_time_s: null
   dpi: 120

@@ -4,6 +4,8 @@ cache:
   enabled: true
 cost: null
 detector: null
+limits:
+  memory_gib: 8.0
 plot:
   bands_time_s: null
   dpi: 120

@@ -45,6 +45,8 @@ detector:
     - -50.0
     - 0.0
     - 2.0
+limits:
+  memory_gib: 8.0
 plot:
   bands_time_s: null
   dpi: 120
