@@ -19,7 +19,7 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from config import experiment
-from pipeline import cache
+from pipeline import cache, compile_progress
 from reports import io
 
 log = logging.getLogger("pipeline")
@@ -53,6 +53,7 @@ def run(cfg: experiment.Config, run_dir) -> Path:
     (run_dir / "manifest.json").unlink(missing_ok=True)
     files = [io.write_text(run_dir / "config_resolved.yaml", OmegaConf.to_yaml(OmegaConf.structured(cfg)))]
     store = cache.Cache(cfg.cache.enabled, cfg.cache.dir)
+    compile_progress.install()
     files += importlib.import_module(CHAINS[kind_of(cfg)]).run(cfg, store, run_dir)
     io.write_json(run_dir / "run_log.json", {
         "stages": [{"stage": r.stage, "key": r.key, "cache": "hit" if r.hit else "computed",

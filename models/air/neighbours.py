@@ -25,6 +25,10 @@ numpy reference it is tested against.
 """
 from __future__ import annotations
 
+import os
+import time
+
+import numba
 import numpy as np
 from numba import njit, prange
 
@@ -144,6 +148,53 @@ _grid_pairs_serial = njit(cache=True)(_grid_pairs_py)
 PARALLEL_FROM = 4000  # below this many aircraft the thread start-up costs more than it saves
 
 
+def usable_cpus() -> int:
+    """CPUs this process may run on (its affinity mask: taskset, a cgroup cpuset, a SLURM allocation),
+    not the machine's count that numba starts from."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+class KernelChoice:
+    """The serial or the threaded grid kernel, whichever has lately been faster per aircraft.
+
+    Both return the same pairs (sorted afterwards), so the choice changes speed only.  On a CPU of
+    its own the threaded kernel wins; next to other CPU-bound work its threads wait for each other
+    (a chunk's thread descheduled holds up the call, and GNU OpenMP's waiting threads spin), and
+    it ran 2.7x slower than the serial one beside three competing processes.  Each kernel's cost
+    is an exponential average of seconds per aircraft; every ``explore_every``-th call re-times
+    the other kernel, so a machine that becomes busy (or idle) is noticed within a few dozen steps.
+    """
+
+    def __init__(self, explore_every: int = 32, smoothing: float = 0.3):
+        self.explore_every, self.smoothing = explore_every, smoothing
+        self.cost = {"serial": None, "parallel": None}
+        self.calls = 0
+
+    def pick(self, n: int) -> str:
+        if n < PARALLEL_FROM or usable_cpus() < 2:
+            return "serial"
+        self.calls += 1
+        for name, cost in self.cost.items():
+            if cost is None:
+                return name
+        best = min(self.cost, key=self.cost.get)
+        if self.calls % self.explore_every == 0:
+            return "parallel" if best == "serial" else "serial"
+        return best
+
+    def record(self, name: str, seconds: float, n: int) -> None:
+        per = seconds / max(n, 1)
+        old = self.cost[name]
+        self.cost[name] = per if old is None else (1 - self.smoothing) * old + self.smoothing * per
+
+
+KERNELS = {"serial": _grid_pairs_serial, "parallel": _grid_pairs_parallel}
+CHOICE = KernelChoice()
+
+
 def reach(R: float, kh: float, T: float, max_speed: float) -> float:
     """Largest current horizontal range (m) from which a pair can still meet
     the criterion: R + (T + k_h) * 2 * max ground speed."""
@@ -178,10 +229,14 @@ def grid_pairs(states, R, H, T, kh=0.0, kv=0.0, cell=None, sub=2):
         cell = max(reach(R, kh, T, vmax), 1.0) / sub
     cap = max(64, 8 * len(x) // 256)
     while True:
-        kernel = _grid_pairs_parallel if len(x) >= PARALLEL_FROM else _grid_pairs_serial
-        i, j, overflow = kernel(x, y, z, vx, vy, vz, float(R), float(kh), float(H), float(kv),
-                                     float(T), float(cell), int(sub), cap)
+        name = CHOICE.pick(len(x))
+        if name == "parallel":
+            numba.set_num_threads(min(usable_cpus(), numba.config.NUMBA_NUM_THREADS))
+        t0 = time.perf_counter()
+        i, j, overflow = KERNELS[name](x, y, z, vx, vy, vz, float(R), float(kh), float(H), float(kv),
+                                       float(T), float(cell), int(sub), cap)
         if not overflow:
+            CHOICE.record(name, time.perf_counter() - t0, len(x))
             return _sorted_pairs(i, j)
         cap *= 4
 
