@@ -14,7 +14,12 @@ simulation with detection and MVP resolution at 0.16x real time at N = 5,000
 busy on this machine kind (shared/peers/bluesky.md).  Targets: N = 5,000
 busy with DWC every 1 s >= 100x real time; N = 20,000 busy >= 20x.
 
+Shared CPU (same run): N = 5,000 busy alone and beside three CPU-bound processes, for the shipped
+grid-kernel choice and for the serial and threaded kernels on their own; target: at most 3x slower
+than alone.
+
     python bench/traffic.py [--sizes 1000 5000 20000] [--duration 1800] [--duration-20k 600]
+    python bench/traffic.py --only-shared [--shared-s 600]
 """
 from __future__ import annotations
 
@@ -31,10 +36,14 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 
-def one(n, density, duration, brute, resolution=False):
-    """Run one row in this process; prints a JSON line."""
+def one(n, density, duration, brute, resolution=False, kernel="adaptive"):
+    """Run one row in this process; prints a JSON line.  ``kernel``: the grid kernel, ``adaptive``
+    (models.air.neighbours.KernelChoice, as shipped) or always ``serial`` / ``parallel``."""
     from config import air, traffic
-    from models.air import traffic_sim
+    from models.air import neighbours, traffic_sim
+
+    if kernel != "adaptive":
+        neighbours.CHOICE.pick = lambda n_aircraft: kernel if n_aircraft >= neighbours.PARALLEL_FROM else "serial"
     from pipeline import app
     from pipeline.compose import compose_raw
     from stages.traffic import simulate
@@ -58,11 +67,36 @@ def one(n, density, duration, brute, resolution=False):
                       "lowc": len(res.lowc_durations), "steps": len(res.t), "resolution": res.resolution}))
 
 
-def row(n, density, duration, brute=False, resolution=False):
-    out = subprocess.run([sys.executable, __file__, "--one", str(n), str(density), str(duration)] +
-                         (["--brute"] if brute else []) + (["--resolution"] if resolution else []),
-                         capture_output=True, text=True, check=True, cwd=ROOT)
+def row(n, density, duration, brute=False, resolution=False, kernel="adaptive", competitors=0):
+    """One row in a process of its own; ``competitors``: CPU-bound processes running beside it (a busy
+    loop each, stopped when the row ends and after 30 min at the latest)."""
+    spin = "import time\nt = time.monotonic()\nwhile time.monotonic() - t < 1800: pass"
+    others = [subprocess.Popen([sys.executable, "-c", spin]) for _ in range(competitors)]
+    try:
+        out = subprocess.run([sys.executable, __file__, "--one", str(n), str(density), str(duration),
+                              "--kernel", kernel] + (["--brute"] if brute else []) +
+                             (["--resolution"] if resolution else []),
+                             capture_output=True, text=True, check=True, cwd=ROOT)
+    finally:
+        for p in others:
+            p.kill()
+            p.wait()
     return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def shared_cpu(duration: float, competitors: int = 3):
+    """N = 5,000 busy alone and beside ``competitors`` CPU-bound processes, per grid kernel, in one run."""
+    print(f"\nshared CPU: N = 5,000 busy, {duration:.0f} s simulated, alone and beside {competitors} competing "
+          "CPU-bound processes")
+    print(f"{'grid kernel':<12} {'alone s':>8} {'busy s':>8} {'busy/alone':>10} {'grid alone':>10} {'grid busy':>9}")
+    alone_adaptive = None
+    for kernel in ("adaptive", "parallel", "serial"):
+        a = row(5000, 100.0, duration, kernel=kernel)
+        b = row(5000, 100.0, duration, kernel=kernel, competitors=competitors)
+        alone_adaptive = alone_adaptive or a["wall"]
+        print(f"{kernel:<12} {a['wall']:>8.2f} {b['wall']:>8.2f} {b['wall'] / a['wall']:>10.2f} "
+              f"{a['parts']['grid']:>10.2f} {b['parts']['grid']:>9.2f}")
+    print(f"target: busy <= 3x alone with the shipped (adaptive) kernel choice")
 
 
 def main(argv=None):
@@ -76,10 +110,16 @@ def main(argv=None):
     ap.add_argument("--resolution", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--resolution-sizes", type=int, nargs="*", default=[1000, 5000],
                     help="busy-traffic rows with solver=traffic_bands")
+    ap.add_argument("--shared-s", type=float, default=600.0,
+                    help="simulated s of the shared-CPU rows (N = 5,000 alone vs beside 3 CPU-bound processes)")
+    ap.add_argument("--only-shared", action="store_true", help="the shared-CPU rows alone")
+    ap.add_argument("--kernel", default="adaptive", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.one:
         n, d, s = args.one
-        return one(int(n), float(d), float(s), args.brute, args.resolution)
+        return one(int(n), float(d), float(s), args.brute, args.resolution, args.kernel)
+    if args.only_shared:
+        return shared_cpu(args.shared_s)
     print(f"{'traffic':<7} {'DAA':<10} {'N':>6} {'sim s':>6} {'wall s':>7} {'x real time':>11} {'peak MiB':>8} "
           f"{'dynamics':>8} {'grid':>6} {'DWC':>6} {'bands':>6} {'output':>6} {'pair rows':>9} {'LoWC':>5} "
           f"{'resolutions':>11}")
@@ -101,6 +141,7 @@ def main(argv=None):
           f"LoWC episodes equal: {base['lowc'] == ours['lowc']}")
     print("targets: N = 5,000 busy >= 100x real time (with resolution >= 20x); N = 20,000 busy >= 20x "
           "(BlueSky CD+MVP at 5,000: 0.16x)")
+    shared_cpu(args.shared_s)
 
 
 if __name__ == "__main__":
