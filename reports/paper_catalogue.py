@@ -87,7 +87,7 @@ def groundrisk_table04(paths):
     paper = f.risk_paper.direct / f.risk_paper.risk_minimised
     return "differs", (f"direct {f.risk_per_operation.direct:.3g} vs {f.risk_paper.direct:.3g}, risk-minimised "
                        f"{f.risk_per_operation.risk_minimised:.3g} vs {f.risk_paper.risk_minimised:.3g}: reduction "
-                       f"{ours:.2f}x vs {paper:.1f}x (synthetic building cover and roads; see the README)")
+                       f"{ours:.2f}x vs {paper:.1f}x (synthetic building cover and roads; see docs/results/ground.md)")
 
 
 def groundrisk_table05(paths):

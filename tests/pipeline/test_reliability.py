@@ -1,6 +1,6 @@
 """Reliability: run dirs never shared, runs reproducible from their snapshot, bad values refused.
 
-Each case of the README's reliability table is here: before, these ran silently or ended in a
+Each case of the reliability table (docs/results/reliability.md) is here: before, these ran silently or ended in a
 traceback; now they give one line naming the field (exit 2, no run dir) or a correct run.
 """
 import json
