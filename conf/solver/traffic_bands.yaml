@@ -15,4 +15,4 @@ solver:
   clear_s: 10.0                     # below the corrective level this long: return to the route
   rejoin_ahead_s: 60.0              # the return aims at the route position this far ahead
   rejoined_nmi: 0.05                # back on the route within this cross-track distance
-  margin_deg: 10.0                  # beyond the band edge on the preferred side (0: the edge itself; see README)
+  margin_deg: 10.0                  # beyond the band edge on the preferred side (0: the edge itself; see docs/results/traffic.md)
