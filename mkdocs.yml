@@ -25,6 +25,7 @@ nav:
       - Sweeps and clusters: guide/sweeps.md
   - How-to:
       - Add a scenario or a vehicle: howto/scenario.md
+      - Add an air resolver: howto/resolver.md
   - Models and choices: models.md
   - Architecture: architecture.md
   - Results:

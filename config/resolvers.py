@@ -353,6 +353,8 @@ def from_container(data: dict, cls, validator, prefix: str):
 
 def resolver_of(solver, bands: BandsParamsConf) -> ResolverParams:
     """A solver config (bands or TCAS) in SI; ``bands`` gives the value ranges of the stepping."""
+    from models.air.resolvers import BandsResolver, TCASResolver  # the band search: not for config checks
+
     st = solver.step
     steps = (("track", st.track_deg * u.DEG), ("gs", st.gs_kt * u.KT), ("vs", st.vs_fpm * u.FPM),
              ("alt", st.alt_ft * u.FT))
@@ -361,10 +363,13 @@ def resolver_of(solver, bands: BandsParamsConf) -> ResolverParams:
               ("alt", (bands.min_alt_ft * u.FT, bands.max_alt_ft * u.FT)))
     tcas = isinstance(solver, TCASConf)
     man = None if tcas else solver.manoeuvre  # the RA brings its own timing (ra.delay_initial_s)
-    return ResolverParams(name=solver.name, kind=solver.kind, bands=bands_params_of(bands),
-                          ra=(tcas_table_of(solver), ra_logic_of(solver)) if tcas else None,
+    if tcas:
+        resolver = TCASResolver(name=solver.name, table=tcas_table_of(solver), logic=ra_logic_of(solver))
+    else:
+        resolver = BandsResolver(name=solver.name, bands=bands_params_of(bands),
+                                 start_wcs=2 if man.start == ManoeuvreStart.first_corrective else 1)
+    return ResolverParams(name=solver.name, kind=solver.kind, resolver=resolver,
                           steps=steps, max_steps=int(st.max_steps), ranges=ranges,
-                          start_wcs=2 if man is not None and man.start == ManoeuvreStart.first_corrective else 1,
                           pilot_delay=float(man.pilot_delay_s) if man is not None else 0.0,
                           edge_margin_steps=float(man.edge_margin_steps) if man is not None else 0.0)
 

@@ -31,20 +31,18 @@ KINDS = ("track", "gs", "vs", "alt", "ra")
 
 @dataclass(frozen=True)
 class ResolverParams:
-    """A resolver in SI (built by ``config.resolvers.resolver_of``): the DAIDALUS band resolutions
-    (``bands``, a ``models.air.bands.BandsParams``) or the TCAS II RA (``ra`` = (TCASTable, RALogic)),
-    and how a resolution that still conflicts is stepped."""
+    """A resolver in SI (built by ``config.resolvers.resolver_of``): what proposes the resolutions
+    (``resolver``, a ``models.air.resolvers.Resolver``: the DAIDALUS bands or the TCAS II RA) and
+    how a proposed resolution that still conflicts is stepped."""
 
     name: str
-    kind: str  # "daidalus_bands" | "tcas2"
-    bands: object  # BandsParams of the candidates (bands solver) or of the value ranges (TCAS)
-    ra: object  # (TCASTable, RALogic) for the TCAS II solver, else None
+    kind: str  # the solver config's kind ("daidalus_bands" | "tcas2")
+    resolver: object  # models.air.resolvers.Resolver
     steps: tuple  # ((kind, step SI), ...) for track rad, gs m/s, vs m/s, alt m
     max_steps: int
     ranges: tuple  # ((kind, (low, high) SI), ...) the stepping stays inside, for gs, vs, alt
-    start_wcs: int  # the resolution is taken at the first step with at least this WCS that has one
-    pilot_delay: float  # s, the manoeuvre starts this long after that step
-    edge_margin_steps: float  # the first value flown is the band edge + this many steps beyond it
+    pilot_delay: float  # s, the manoeuvre starts this long after the proposal's step
+    edge_margin_steps: float  # the first value flown is the proposed value + this many steps beyond it
 
 
 @dataclass(frozen=True)

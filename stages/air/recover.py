@@ -71,7 +71,7 @@ def run(sim, resolved: res.Resolve, plan, perf, det, conflict_wcs: int, recovery
     out = []
     for c in resolved.candidates:
         flight, w = res.fly(sim, plan, perf, ctx, [c.kind] * len(offs), [c.value_si] * len(offs),
-                            ctx.t_cpa + offs, recovery.rejoin_ahead, al, ra=solver.ra)
+                            ctx.t_cpa + offs, recovery.rejoin_ahead, al, resolver=solver.resolver)
         after = w[1:]
         conflict = (after >= conflict_wcs).any(axis=0)
         visited, k = search(conflict, early, late)
@@ -88,5 +88,5 @@ def offset_flights(sim, resolved: res.Resolve, rec: Recovered, plan, perf, det, 
     """Times and WCS (T', len(offsets)) of one resolution with its return at the CPA + the given offsets."""
     ctx = resolved.ctx
     flight, w = res.fly(sim, plan, perf, ctx, [rec.kind] * len(offsets), [rec.value_si] * len(offsets),
-                        ctx.t_cpa + np.asarray(offsets, float), recovery.rejoin_ahead, det.alerter, ra=solver.ra)
+                        ctx.t_cpa + np.asarray(offsets, float), recovery.rejoin_ahead, det.alerter, resolver=solver.resolver)
     return flight.t, w

@@ -144,7 +144,7 @@ def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
     ctx = r.ctx
     assert ctx.t_cpa - ctx.t_alert == pytest.approx(35, abs=1.5)  # RA tau at SL 7 (33975 ft)
     fl, _ = resolve.fly(sim, plan, perf, ctx, ["ra"], [c.value_si], [ctx.t_cpa + 60], 60.0, det_params.alerter,
-                        ra=solver.ra)
+                        resolver=solver.resolver)
     d = np.hypot(*(fl.states[:, 0, :2] - ctx.intruders[: len(fl.t), 0, :2]).T)
     k = int(np.nanargmin(d))
     assert abs(fl.states[k, 0, 2] - ctx.intruders[k, 0, 2]) >= 600 * u.FT  # ALIM at SL 7, met at the CPA
@@ -215,3 +215,41 @@ def test_holding_until_clear_never_returns_before_the_cpa():
         assert all(off >= 0 for off, _, _ in c.tried) and c.return_offset_s >= 0
         if not searched[name].conflict and searched[name].return_offset_s <= 0:
             assert c.return_offset_s == 0  # the CPA return is conflict-free: held exactly until the CPA
+
+
+def test_a_resolver_is_anything_that_proposes_manoeuvres():
+    """The resolve stage flies what the solver's resolver proposes (models.air.resolvers.Resolver):
+    an object of no project class -- a 30 deg right turn at the first alert -- is stepped and
+    flown like the bands' resolutions, with no edit to the stage."""
+    import dataclasses
+    import math
+
+    from config import experiment, resolvers
+    from models.air.resolvers import Manoeuvre, Proposal
+    from stages.air import resolve
+    from tests.helpers import air_inputs, air_run, compose_config
+
+    class TurnRight:
+        name = "turn_right_30"
+
+        def propose(self, enc):
+            k = enc.k_alert
+            vx, vy = enc.air_states[k, enc.ownship, 3:5]
+            track = math.atan2(vx, vy) % (2 * math.pi)
+            return Proposal(step=k, manoeuvres=(Manoeuvre("track_right", "track", 1, track + math.radians(30)),))
+
+        def controller(self, intruders, t0, dt, n):
+            return None
+
+    cfg = compose_config("solver=daidalus_bands")
+    plan, perf, det_params = air_inputs(cfg)
+    sim, det = air_run(cfg)
+    solver = dataclasses.replace(resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg)), resolver=TurnRight())
+    r = resolve.run(sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs,
+                    resolvers.recovery_of(cfg.recover))
+    (c,) = r.candidates
+    own = sim.ownship
+    vx, vy = sim.traj.air_relative(sim.traj.stacked())[r.ctx.k_alert - round(solver.pilot_delay), own, 3:5]
+    first = math.degrees(math.atan2(vx, vy)) % 360 + 30 + solver.edge_margin_steps * cfg.solver.step.track_deg
+    assert c.name == "track_right" and c.attempts[0].value == pytest.approx(first % 360, abs=1e-6)
+    assert len(c.attempts) >= 1 and (c.conflict or not c.attempts[-1].conflict)
