@@ -91,6 +91,7 @@ def register() -> None:
             ("detector", "schema_detector", DetectorConf), ("detector", "schema_radar", sea.RadarConf),
             ("solver", "schema_risk_route", g.RiskRouteConf), ("solver", "schema_nmpc", sea.NMPCConf),
             ("solver", "schema_bands", daa.BandsConf), ("solver", "schema_tcas", daa.TCASConf),
+            ("solver", "schema_plugin", daa.PluginConf),
             ("cost", "schema_cost", daa.CostConf), ("recover", "schema_recover", daa.RecoverConf)):
         cs.store(group=group, name=name, node=node)
 
@@ -115,10 +116,10 @@ def kinds() -> dict:
 
 
 # air resolvers by ``solver.kind`` (optional: an air run without a solver detects only)
-AIR_SOLVERS = {"daidalus_bands": "BandsConf", "tcas2": "TCASConf"}
+AIR_SOLVERS = {"daidalus_bands": "BandsConf", "tcas2": "TCASConf", "plugin": "PluginConf"}
 TRAFFIC_SOLVERS = {"traffic_bands": "TrafficBandsConf"}  # optional: a traffic run without one detects only
 # air groups that a solver of this kind carries inside itself (composed with ``/<group>@solver``)
-CARRIED = {"daidalus_bands": "bands", "tcas2": "tcas"}
+CARRIED = {"daidalus_bands": "bands", "tcas2": "tcas", "plugin": "bands"}
 
 
 def _merge(cls, source, name: str, kind: str):
@@ -264,6 +265,8 @@ def validate(cfg: Config) -> Config:
                 resolvers.validate_tcas(cfg.solver)
             else:
                 resolvers.validate_bands(cfg.solver)
+            if isinstance(cfg.solver, resolvers.PluginConf):
+                resolvers.plugin_resolver(cfg.solver)  # importable, and has the protocol's methods
         if cfg.bands is not None:
             GROUP_CHECKS["bands"](cfg.bands, "bands")
         if cfg.tcas is not None:

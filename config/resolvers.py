@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from enum import Enum
-from typing import Dict, List
+from typing import Any, Dict, List
 
 from omegaconf import MISSING
 
@@ -104,6 +104,16 @@ class BandsConf(BandsParamsConf):
     kind: str = MISSING
     step: StepConf = MISSING
     manoeuvre: ManoeuvreConf = MISSING
+
+
+@dataclass
+class PluginConf(BandsConf):
+    """``solver.kind: plugin``: a resolver of the user's (any object with ``propose`` and
+    ``controller``, ``models.air.resolvers.Resolver``) built by Hydra's ``instantiate`` from
+    ``resolver`` (``_target_`` and its arguments), with the band parameters (the value ranges)
+    and the resolution stepping of ``solver=daidalus_bands``."""
+
+    resolver: Dict[str, Any] = MISSING
 
 
 @dataclass
@@ -351,8 +361,32 @@ def from_container(data: dict, cls, validator, prefix: str):
     return obj
 
 
+def plugin_resolver(solver: PluginConf, prefix="solver"):
+    """The user's resolver object of a ``kind: plugin`` solver; ConfigError when it cannot be built
+    or lacks the protocol's methods."""
+    from hydra.errors import InstantiationException
+    from hydra.utils import instantiate
+
+    from config.errors import ConfigError
+
+    spec = dict(solver.resolver)
+    target = spec.get("_target_")
+    expect(isinstance(target, str) and "." in target, f"{prefix}.resolver._target_", target,
+           "the dotted path of a resolver class or factory (module.Name), importable on PYTHONPATH")
+    try:
+        obj = instantiate(spec)
+    except (InstantiationException, ImportError, TypeError, ValueError) as exc:
+        raise ConfigError(f"{prefix}.resolver._target_: got {target!r}; cannot build it "
+                          f"({' '.join(str(exc).split())[:160]}); expected a resolver importable on PYTHONPATH") from None
+    missing = [m for m in ("propose", "controller") if not callable(getattr(obj, m, None))]
+    expect(not missing, f"{prefix}.resolver._target_", target,
+           f"an object with propose(encounter) and controller(...) (models.air.resolvers.Resolver; lacks "
+           f"{', '.join(missing)})")
+    return obj
+
+
 def resolver_of(solver, bands: BandsParamsConf) -> ResolverParams:
-    """A solver config (bands or TCAS) in SI; ``bands`` gives the value ranges of the stepping."""
+    """A solver config (bands, TCAS or a plug-in) in SI; ``bands`` gives the value ranges of the stepping."""
     from models.air.resolvers import BandsResolver, TCASResolver  # the band search: not for config checks
 
     st = solver.step
@@ -365,6 +399,8 @@ def resolver_of(solver, bands: BandsParamsConf) -> ResolverParams:
     man = None if tcas else solver.manoeuvre  # the RA brings its own timing (ra.delay_initial_s)
     if tcas:
         resolver = TCASResolver(name=solver.name, table=tcas_table_of(solver), logic=ra_logic_of(solver))
+    elif isinstance(solver, PluginConf):
+        resolver = plugin_resolver(solver)
     else:
         resolver = BandsResolver(name=solver.name, bands=bands_params_of(bands),
                                  start_wcs=2 if man.start == ManoeuvreStart.first_corrective else 1)

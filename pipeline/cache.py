@@ -11,7 +11,9 @@ The key of one stage call is the SHA-256 of
   one key whatever their memory layout or shared references);
 * the SHA-256 of the bytes of every existing file named by a string or path
   anywhere in those inputs (an Imazu CSV, a GeoTIFF), so editing an input file
-  recomputes the stages that read it.
+  recomputes the stages that read it;
+* the SHA-256 of the source file of any input object whose class is the user's own code
+  (a plug-in resolver, :func:`foreign_source`).
 
 Entries are ``<dir>/<stage>/<key>.pkl``: a header line (format tag and the SHA-256 of
 the payload) followed by the payload, the :func:`joblib.dump` bytes of ``{key, result}``;
@@ -34,6 +36,8 @@ import io
 import logging
 import os
 import re
+import sys
+import sysconfig
 import tempfile
 import time
 from dataclasses import dataclass, field
@@ -205,6 +209,35 @@ def value_hash(obj, h) -> None:
             h.update(joblib.hash(frame).encode())
     else:
         h.update(joblib.hash(obj).encode())
+    foreign = foreign_source(obj)
+    if foreign is not None:
+        h.update(f"src {foreign}".encode())
+
+
+_LIBRARY_ROOTS = tuple(str(Path(p).resolve()) for p in {sysconfig.get_paths()[k] for k in ("stdlib", "purelib",
+                                                                                         "platlib")})
+
+
+@lru_cache(maxsize=None)
+def _source_digest(module: str) -> str | None:
+    mod = sys.modules.get(module)
+    path = getattr(mod, "__file__", None)
+    if not path or not path.endswith(".py"):
+        return None
+    resolved = str(Path(path).resolve())
+    if resolved.startswith(_LIBRARY_ROOTS) or Path(resolved).is_relative_to(PROJECT_ROOT):
+        return None  # installed libraries: versioned; project modules: the stage's code fingerprint
+    return hashlib.sha256(Path(resolved).read_bytes()).hexdigest()
+
+
+def foreign_source(obj) -> str | None:
+    """SHA-256 of the source file of ``obj``'s class when it is the user's own code (a plug-in
+    resolver on PYTHONPATH: neither an installed library nor a project module), so that editing
+    that file changes the key of every stage it is an input of."""
+    cls = type(obj)
+    if cls.__module__ in ("builtins", "__main__") or cls.__module__.split(".")[0] in PROJECT_PACKAGES:
+        return None
+    return _source_digest(cls.__module__)
 
 
 # --------------------------------------------------------------------------

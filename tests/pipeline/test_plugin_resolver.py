@@ -1,0 +1,91 @@
+"""A resolver of the user's own, selected by config alone: one module on PYTHONPATH and one YAML in
+a ``--config-dir``, no edit to the project (docs/howto/resolver.md)."""
+import json
+import textwrap
+
+import pandas as pd
+
+from tests.helpers import run_cli
+
+PLUGIN = '''
+import math
+
+from models.air.resolvers import Manoeuvre, Proposal
+
+
+class TurnRight:
+    """Turn right by ``degrees`` at the first alert."""
+
+    def __init__(self, degrees):
+        self.name, self.degrees = "turn_right", float(degrees)
+
+    def propose(self, enc):
+        k = enc.k_alert
+        vx, vy = enc.air_states[k, enc.ownship, 3:5]
+        track = math.atan2(vx, vy) % (2 * math.pi)
+        return Proposal(step=k, manoeuvres=(Manoeuvre("track_right", "track", 1, track + math.radians(self.degrees)),))
+
+    def controller(self, intruders, t0, dt, n):
+        return None
+'''
+
+SOLVER = '''
+# @package _global_
+defaults:
+  - schema_plugin@solver
+  - /bands@solver: do365a
+  - override /bands: null
+  - _self_
+
+solver:
+  name: turn_right
+  kind: plugin
+  resolver:
+    _target_: {target}
+    degrees: 30
+  step: {{alt_ft: 100.0, track_deg: 1.0, gs_kt: 5.0, vs_fpm: 100.0, max_steps: 40}}
+  manoeuvre: {{start: first_alert, pilot_delay_s: 0.0, edge_margin_steps: 0.0}}
+'''
+
+
+def _setup(tmp_path, monkeypatch, target="my_resolvers.TurnRight"):
+    plugins, conf = tmp_path / "plugins", tmp_path / "myconf" / "solver"
+    plugins.mkdir()
+    conf.mkdir(parents=True)
+    (plugins / "my_resolvers.py").write_text(PLUGIN)
+    (conf / "turn_right.yaml").write_text(textwrap.dedent(SOLVER.format(target=target)))
+    monkeypatch.setenv("PYTHONPATH", str(plugins))
+    return plugins / "my_resolvers.py", tmp_path / "myconf"
+
+
+def _resolve_cache(run_dir):
+    return {s["stage"]: s["cache"] for s in json.loads((run_dir / "run_log.json").read_text())["stages"]}["resolve"]
+
+
+def test_a_user_resolver_from_a_config_dir_is_flown_and_keyed_by_its_source(tmp_path, monkeypatch):
+    module, conf = _setup(tmp_path, monkeypatch)
+    args = ("--config-dir", str(conf), "solver=turn_right", "plot.enabled=false")
+    proc, run = run_cli(tmp_path, *args)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    (costs,) = run.glob("tables/*_costs.csv")
+    table = pd.read_csv(costs)
+    assert len(table) == 1 and "right" in " ".join(map(str, table.iloc[0].tolist())).lower(), table
+    assert "turn_right" in (run / ".hydra" / "config.yaml").read_text()
+    assert _resolve_cache(run) == "computed"
+    import shutil
+
+    shutil.rmtree(run)
+    proc, run = run_cli(tmp_path, *args)
+    assert proc.returncode == 0 and _resolve_cache(run) == "hit"
+    shutil.rmtree(run)
+    module.write_text(module.read_text().replace("math.radians(self.degrees)", "math.radians(self.degrees + 5)"))
+    proc, run = run_cli(tmp_path, *args)
+    assert proc.returncode == 0 and _resolve_cache(run) == "computed"  # the plug-in's source is in the key
+
+
+def test_a_user_resolver_that_cannot_be_built_is_one_line(tmp_path, monkeypatch):
+    _, conf = _setup(tmp_path, monkeypatch, target="my_resolvers.NoSuchResolver")
+    proc, run = run_cli(tmp_path, "--config-dir", str(conf), "solver=turn_right", "plot.enabled=false")
+    err = [ln for ln in proc.stderr.splitlines() if ln.startswith("error: ")]
+    assert proc.returncode == 2 and len(err) == 1 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
+    assert "solver.resolver._target_" in err[0] and not run.exists()
