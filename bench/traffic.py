@@ -96,7 +96,7 @@ def shared_cpu(duration: float, competitors: int = 3):
         alone_adaptive = alone_adaptive or a["wall"]
         print(f"{kernel:<12} {a['wall']:>8.2f} {b['wall']:>8.2f} {b['wall'] / a['wall']:>10.2f} "
               f"{a['parts']['grid']:>10.2f} {b['parts']['grid']:>9.2f}")
-    print(f"target: busy <= 3x alone with the shipped (adaptive) kernel choice")
+    print("target: busy <= 3x alone with the shipped (adaptive) kernel choice")
 
 
 def main(argv=None):

@@ -8,8 +8,8 @@ import math
 import numba as nb
 import numpy as np
 
-from models.air import bands_kernels as bk
 from models.air import band_search, maneuvers
+from models.air import bands_kernels as bk
 from models.air.band_intervals import TOL, is_empty, true_runs, union_of
 from models.air.band_params import BandsParams
 from models.air.band_volumes import Check

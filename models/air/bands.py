@@ -42,9 +42,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.air import band_hysteresis, wellclear
+from models.air import band_hysteresis, last_time, wellclear
 from models.air import bands_kernels as bk
-from models.air import last_time
+from models.air.band_dimensions import dimensions
+from models.air.band_intervals import color, is_empty
+from models.air.band_params import BandsParams
+from models.air.band_volumes import WCV, Check, Cylinder
 
 REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
 CONFLICT_REGIONS = ("NEAR", "MID", "FAR")  # DAIDALUS conflict-region index 0, 1, 2
@@ -52,11 +55,6 @@ DIMENSIONS = ("hdir", "hs", "vs", "alt")
 _LAST_TIME_CODE = {"hdir": last_time.HDIR, "hs": last_time.HS, "vs": last_time.VS}
 _NO_TARGETS = np.zeros(0)
 
-
-from models.air.band_dimensions import dimensions
-from models.air.band_intervals import color, is_empty
-from models.air.band_params import BandsParams
-from models.air.band_volumes import WCV, Check, Cylinder
 
 __all__ = ["BandsParams", "BandsSolver", "Check", "Cylinder", "DIMENSIONS", "DimensionBands", "WCV", "dimensions"]
 

@@ -4,9 +4,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from pipeline.compose import project_config
 from config import sea
 from models.sea import pdaf, radar, track_window
+from pipeline.compose import project_config
 from stages.sea import detect
 
 

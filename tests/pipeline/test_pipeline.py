@@ -105,7 +105,9 @@ def test_ca_detector_runs_both_modes(tmp_path, monkeypatch):
     assert cont.wcs.max() == 1
     # every sampled alarm is also a continuous one; the continuous form alarms no later
     assert np.all(samp.wcs <= cont.wcs)
-    first = lambda d: np.flatnonzero(d.wcs[:, 0])[0]
+    def first(d):
+        return np.flatnonzero(d.wcs[:, 0])[0]
+
     assert first(cont) <= first(samp)
 
 
