@@ -42,6 +42,11 @@ def write_csv(path, frame, **kwargs) -> Path:
     return atomic_write(path, lambda p: frame.to_csv(p, index=False, **kwargs))
 
 
+def write_parquet(path, frame) -> Path:
+    """A frame as Parquet (pyarrow, no index); the same frame gives the same bytes."""
+    return atomic_write(path, lambda p: frame.to_parquet(p, index=False, engine="pyarrow"))
+
+
 def write_json(path, obj) -> Path:
     return write_text(path, json.dumps(obj, indent=2, sort_keys=True, default=str) + "\n")
 
