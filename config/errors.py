@@ -39,3 +39,16 @@ def require_finite(path: str, values) -> None:
     if not np.isfinite(arr).all():
         raise ResultError(f"{path}: got a non-finite value ({arr[~np.isfinite(arr)][:3].tolist()}); expected finite "
                           "numbers -- the inputs reached the computation unchecked")
+
+
+def cli_main(action) -> int:
+    """A command-line tool's body: print what ``action()`` returns (exit status 0); a UserError is
+    one line ``error: ...`` on stderr and exit status 2."""
+    import sys
+
+    try:
+        print(action())
+    except UserError as exc:
+        sys.stderr.write(f"error: {exc}\n")
+        return 2
+    return 0

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from config.errors import UserError
+from config.errors import UserError, cli_main
 from formats.encounter_model import UNITS, read_model
 from models.air import encounter_model as em
 from reports import io
@@ -65,12 +65,7 @@ def main(argv=None) -> int:
     s.add_argument("--out", required=True)
     s.add_argument("--alpha", type=float, default=0.0)
     args = ap.parse_args(argv)
-    try:
-        print(_sample(args))
-    except UserError as exc:
-        sys.stderr.write(f"error: {exc}\n")
-        return 2
-    return 0
+    return cli_main(lambda: _sample(args))
 
 
 if __name__ == "__main__":

@@ -274,7 +274,7 @@ def od_study(args) -> Path:
 
 
 def main(argv=None) -> int:
-    from config.errors import UserError
+    from config.errors import cli_main
 
     ap = argparse.ArgumentParser(prog="python -m pipeline.ground_study", description=__doc__.split("\n\n")[0])
     ap.add_argument("--pairs", type=int, default=100)
@@ -292,12 +292,7 @@ def main(argv=None) -> int:
         if not ok:
             sys.stderr.write(f"error: {name}: expected {want}\n")
             return 2
-    try:
-        print(f"od study: {od_study(args)}")
-    except UserError as exc:
-        sys.stderr.write(f"error: {exc}\n")
-        return 2
-    return 0
+    return cli_main(lambda: f"od study: {od_study(args)}")
 
 
 if __name__ == "__main__":
