@@ -105,3 +105,30 @@ def test_a_malformed_model_file_is_one_line(tmp_path, edit, words):
     with pytest.raises(UserError) as err:
         read_model(bad)
     assert words in str(err.value) and "\n" not in str(err.value)
+
+
+def test_tracks_fly_the_rates_within_the_named_limits(model):
+    import math
+
+    from models import units as u
+    from models.air import encounter_tracks as et
+
+    rng = np.random.default_rng(5)
+    start = em.sample_initial(model, 400, rng)
+    seq = em.sample_rates(model, start, 120, rng)
+    lim = et.TrackLimits(max_bank=math.radians(30), max_accel=1.0, max_climb=2000 * u.FPM,
+                         max_descent=2000 * u.FPM, v_min=40 * u.KT, v_max=300 * u.KT)
+    tr = et.fly(model, seq, lim, rng)
+    assert tr.x.shape == (121, 400) and np.isfinite(tr.x).all()
+    assert np.all((tr.tas >= lim.v_min - 1e-9) & (tr.tas <= lim.v_max + 1e-9))
+    assert np.all(np.abs(tr.vs) <= lim.max_climb + 1e-9)
+    turn = np.abs((np.diff(tr.trk, axis=0) + np.pi) % (2 * np.pi) - np.pi)
+    assert np.all(turn <= u.G0 * math.tan(lim.max_bank) / tr.tas[:-1] + 1e-9)  # bank-limited
+    # a track whose rates all sit in their zero bins flies straight and level at constant speed
+    level = start[:1].copy()
+    level[0, 4:] = [model.zero_bin[4], model.zero_bin[5], model.zero_bin[6]]
+    frozen = dataclasses.replace(model, resample=np.zeros(7))
+    straight = et.fly(frozen, em.sample_rates(frozen, level, 60, rng), lim, rng)
+    assert np.ptp(straight.trk) == 0 and np.ptp(straight.h) == 0 and np.ptp(straight.tas) == 0
+    step = np.hypot(np.diff(straight.x[:, 0]), np.diff(straight.y[:, 0]))
+    np.testing.assert_allclose(step, straight.tas[0, 0])
