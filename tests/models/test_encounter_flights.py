@@ -1,0 +1,52 @@
+"""Unmitigated and mitigated flights of weighted encounters (models.air.encounter_flights)."""
+import numpy as np
+
+from models import units as u
+from models.air import encounter_flights as ef
+from models.air import encounter_pairing as ep
+from models.air.encounter_tracks import TrackLimits
+from models.air.resolvers import BandsResolver
+from tests.models.test_encounter_pairing import _params, _straight
+
+
+def _setup(n=16, seed=0):
+    from config import air, resolvers
+    from tests.helpers import compose_config
+
+    cfg = compose_config()
+    alerter = air.alerter_of(cfg.detector)
+    resolver = BandsResolver(name="bands", bands=resolvers.bands_params_of(cfg.bands), start_wcs=1)
+    rng = np.random.default_rng(seed)
+    own, intr = _straight(n, 75.0, 0.0, rng, steps=161), _straight(n, 75.0, 0.0, rng, steps=161)
+    prm = _params(tca=120)
+    close = ep.PairingParams(**{**prm.__dict__, "hmd_density": np.array([0, 0, 1.0, 1.0, 0, 0]),
+                                "vmd_density": np.array([0, 0, 1.0, 1.0, 0, 0])})  # |HMD| < 500 ft, |VMD| < 100 ft
+    return ep.pair(own, intr, close, rng), resolver, alerter
+
+
+LIMITS = TrackLimits(max_bank=np.radians(30), max_accel=1.0, max_climb=2500 * u.FPM, max_descent=2500 * u.FPM,
+                     v_min=40 * u.KT, v_max=300 * u.KT)
+
+
+def test_the_unmitigated_flights_are_the_tracks_and_end_in_nmac():
+    enc, _, alerter = _setup()
+    own, intr = ef.unmitigated(enc)
+    np.testing.assert_allclose(own[:, :, 0], enc.own.x)
+    out = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    assert out.nmac.all() and out.lowc.all()  # every miss distance is inside the NMAC box
+    assert np.all(out.t_alert < out.t_lowc)  # the corrective alert comes first
+
+
+def test_the_pilot_flying_the_track_resolution_prevents_most_nmacs():
+    enc, resolver, alerter = _setup()
+    pilot = ef.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir")
+    own0, intr = ef.unmitigated(enc)
+    own = ef.mitigated(enc, resolver, pilot, LIMITS, alerter)
+    k_alert = np.argmax(ef.outcome(own0, intr, enc.own.t, alerter, 2, 1.0, 1.0).t_alert[None] == enc.own.t[:, None],
+                        axis=0)
+    for e, k in enumerate(k_alert):  # nothing changes before the pilot responds
+        np.testing.assert_allclose(own[: k + 5, e], own0[: k + 5, e])
+    base = ef.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    mit = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    assert mit.nmac.sum() <= base.nmac.sum() // 4, (mit.nmac.sum(), base.nmac.sum())
+    assert np.median(mit.min_h) > 4 * np.median(base.min_h)
