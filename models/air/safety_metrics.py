@@ -1,0 +1,48 @@
+"""Safety metrics over a weighted encounter set: probabilities, risk ratio, LoWC ratio, with CIs.
+
+With encounter weights ``w_i`` (``models.air.encounter_pairing``) an event's nominal probability
+is the self-normalised ``P = sum_i w_i e_i / sum_i w_i``.  The same encounters are flown
+unmitigated (``u_i``) and mitigated (``m_i``), so a ratio needs no normaliser:
+
+    ratio = sum_i w_i m_i / sum_i w_i u_i      (risk ratio for NMAC, LoWC ratio for loss of well clear).
+
+The 95 % confidence intervals are percentile bootstrap intervals over encounters (the pairs
+``(u_i, m_i)`` resampled together, so their correlation is kept); ``n_boot`` resamples from a
+seeded generator, so the same inputs give the same interval.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class RatioEstimate:
+    unmitigated: float  # weighted probability without the DAA
+    mitigated: float  # with it
+    ratio: float  # mitigated / unmitigated (NaN when no unmitigated event)
+    ci_low: float
+    ci_high: float
+    events_unmitigated: int  # encounters with the event (unweighted count)
+    events_mitigated: int
+
+
+def ratio_estimate(weight, unmitigated, mitigated, n_boot: int, seed: int, level: float = 0.95) -> RatioEstimate:
+    """Weighted probabilities and their ratio with a percentile-bootstrap interval."""
+    w = np.asarray(weight, dtype=float)
+    u = np.asarray(unmitigated, dtype=bool)
+    m = np.asarray(mitigated, dtype=bool)
+    if not (w.shape == u.shape == m.shape) or w.ndim != 1 or not np.isfinite(w).all() or (w < 0).any():
+        raise ValueError("weights and outcomes: equal 1-D shapes, finite non-negative weights")
+    total, wu, wm = w.sum(), (w * u).sum(), (w * m).sum()
+    ratio = wm / wu if wu > 0 else float("nan")
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, len(w), size=(n_boot, len(w)))
+    bu, bm = (w[idx] * u[idx]).sum(axis=1), (w[idx] * m[idx]).sum(axis=1)
+    ok = bu > 0
+    boot = bm[ok] / bu[ok]
+    alpha = (1 - level) / 2
+    lo, hi = (np.quantile(boot, [alpha, 1 - alpha]) if boot.size else (float("nan"), float("nan")))
+    return RatioEstimate(unmitigated=wu / total, mitigated=wm / total, ratio=float(ratio), ci_low=float(lo),
+                         ci_high=float(hi), events_unmitigated=int(u.sum()), events_mitigated=int(m.sum()))

@@ -1,0 +1,27 @@
+"""Weighted risk ratio and its bootstrap interval (models.air.safety_metrics)."""
+import numpy as np
+import pytest
+
+from models.air.safety_metrics import ratio_estimate
+
+
+def test_the_ratio_is_the_weighted_event_ratio_and_the_interval_covers_the_truth():
+    rng = np.random.default_rng(0)
+    n = 20_000
+    w = rng.exponential(1.0, n)
+    u = rng.random(n) < 0.2
+    m = u & (rng.random(n) < 0.25)  # the DAA removes 3 in 4 of the unmitigated events
+    est = ratio_estimate(w, u, m, n_boot=400, seed=1)
+    assert est.ratio == pytest.approx((w * m).sum() / (w * u).sum())
+    assert est.unmitigated == pytest.approx((w * u).sum() / w.sum())
+    assert est.ci_low < 0.25 < est.ci_high and est.ci_high - est.ci_low < 0.05
+    assert (est.events_unmitigated, est.events_mitigated) == (int(u.sum()), int(m.sum()))
+    again = ratio_estimate(w, u, m, n_boot=400, seed=1)
+    assert (again.ci_low, again.ci_high) == (est.ci_low, est.ci_high)  # seeded
+
+
+def test_no_unmitigated_event_gives_no_ratio_and_bad_weights_are_refused():
+    est = ratio_estimate(np.ones(10), np.zeros(10, bool), np.zeros(10, bool), n_boot=50, seed=0)
+    assert np.isnan(est.ratio) and np.isnan(est.ci_low)
+    with pytest.raises(ValueError):
+        ratio_estimate(np.array([1.0, np.nan]), np.ones(2, bool), np.ones(2, bool), n_boot=10, seed=0)
