@@ -44,5 +44,5 @@ def ratio_estimate(weight, unmitigated, mitigated, n_boot: int, seed: int, level
     boot = bm[ok] / bu[ok]
     alpha = (1 - level) / 2
     lo, hi = (np.quantile(boot, [alpha, 1 - alpha]) if boot.size else (float("nan"), float("nan")))
-    return RatioEstimate(unmitigated=wu / total, mitigated=wm / total, ratio=float(ratio), ci_low=float(lo),
+    return RatioEstimate(unmitigated=float(wu / total), mitigated=float(wm / total), ratio=float(ratio), ci_low=float(lo),
                          ci_high=float(hi), events_unmitigated=int(u.sum()), events_mitigated=int(m.sum()))
