@@ -97,7 +97,7 @@ def _place(tr: Tracks, k: int, turn: np.ndarray, at_x, at_y, dh) -> Tracks:
     that position to (at_x, at_y) and shift its altitude by dh."""
     x, y = tr.x - tr.x[k], tr.y - tr.y[k]
     c, s = np.cos(turn), np.sin(turn)
-    return Tracks(t=tr.t, x=x * c + y * s + at_x, y=-x * s + y * c + at_y, h=tr.h + dh,
+    return Tracks(t=tr.t, ids=tr.ids, x=x * c + y * s + at_x, y=-x * s + y * c + at_y, h=tr.h + dh,
                   trk=np.mod(tr.trk + turn, 2 * np.pi), tas=tr.tas, vs=tr.vs)
 
 

@@ -17,6 +17,7 @@ import numpy as np
 
 from models.air import encounter_model as em
 from models.air import pointmass
+from models.air.fts import Trajectories as Tracks  # (T, n) SI states; ids: the track numbers
 
 
 @dataclass(frozen=True)
@@ -29,19 +30,6 @@ class TrackLimits:
     max_descent: float  # m/s (positive)
     v_min: float  # m/s
     v_max: float  # m/s
-
-
-@dataclass(frozen=True)
-class Tracks:
-    """Flown tracks, arrays (T, n) in SI: east x, north y, altitude h (AGL), heading, airspeed, vertical speed."""
-
-    t: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    h: np.ndarray
-    trk: np.ndarray
-    tas: np.ndarray
-    vs: np.ndarray
 
 
 RATES = ("vdot", "hdot", "psidot")
@@ -77,4 +65,4 @@ def fly(model: em.EncounterModel, bins: np.ndarray, limits: TrackLimits, rng: np
             rec[name][k] = getattr(s, name)
         if k + 1 < steps:
             s = pointmass.step(s, s.trk + vals[k, :, ip], s.tas + vals[k, :, ia], vals[k, :, ih], lim, bounds, 1.0)
-    return Tracks(t=np.arange(steps, dtype=float), **rec)
+    return Tracks(t=np.arange(steps, dtype=float), ids=tuple(range(n)), **rec)

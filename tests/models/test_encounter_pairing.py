@@ -18,7 +18,7 @@ def _straight(n, speed, vs, rng, steps=121):
     y = rng.uniform(-5e3, 5e3, n) + t[:, None] * gs * np.cos(trk)
     h = rng.uniform(500, 3000, n) + t[:, None] * vs
     full = lambda v: np.broadcast_to(v, (steps, n)).copy()  # noqa: E731
-    return Tracks(t=t, x=x, y=y, h=h, trk=full(trk), tas=full(np.full(n, speed)), vs=full(np.full(n, vs)))
+    return Tracks(t=t, ids=tuple(range(n)), x=x, y=y, h=h, trk=full(trk), tas=full(np.full(n, speed)), vs=full(np.full(n, vs)))
 
 
 def _params(tca=60):
