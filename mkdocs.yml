@@ -29,7 +29,7 @@ nav:
   - Models and choices: models.md
   - Architecture: architecture.md
   - Results:
-      - results/index.md
+      - Overview: results/index.md
       - Every table and figure: results/paper.md
       - Agreement with DAIDALUS: results/daidalus.md
       - Detection at scale: results/detection.md
