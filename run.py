@@ -1,4 +1,5 @@
 """Entry point: ``python run.py [overrides]`` (``-m`` for a multirun sweep)."""
+
 import os
 from pathlib import Path
 
@@ -13,8 +14,9 @@ experiment.register()
 # workers it saw stopped; the launching process already said what was interrupted, in one line
 os.environ.setdefault("PYTHONWARNINGS", "ignore::UserWarning:multiprocessing.resource_tracker")
 # launchers that start fresh interpreters for their jobs (submitit local / SLURM) import the project there too
-os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(Path(__file__).resolve().parent),
-                                                       os.environ.get("PYTHONPATH")) if p)
+os.environ["PYTHONPATH"] = os.pathsep.join(
+    p for p in (str(Path(__file__).resolve().parent), os.environ.get("PYTHONPATH")) if p
+)
 
 
 @hydra.main(version_base="1.3", config_path="conf", config_name="config")

@@ -23,6 +23,7 @@ identical, and the machine's speed (a pure-Python loop) is printed before and af
 
     python bench/bands.py [--cases 30] [--sizes 1 10 50] [--batch 3000] [--repeat 3]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -123,9 +124,11 @@ def timed(solver, cases, al):
     return statistics.median(times), float(np.percentile(times, 95)), rec
 
 
-PAIR_COLUMNS = ("encounter_id,gen_mode,own_x_nmi,own_y_nmi,own_alt_ft,own_trk_deg,own_gs_kt,own_vs_fpm,intr_x_nmi,"
-                "intr_y_nmi,intr_alt_ft,intr_trk_deg,intr_gs_kt,intr_vs_fpm,intr_alerter,seed_tc_s,seed_hoffset_nmi,"
-                "seed_voffset_ft")
+PAIR_COLUMNS = (
+    "encounter_id,gen_mode,own_x_nmi,own_y_nmi,own_alt_ft,own_trk_deg,own_gs_kt,own_vs_fpm,intr_x_nmi,"
+    "intr_y_nmi,intr_alt_ft,intr_trk_deg,intr_gs_kt,intr_vs_fpm,intr_alerter,seed_tc_s,seed_hoffset_nmi,"
+    "seed_voffset_ft"
+)
 
 
 def random_pairs(n, seed=7):
@@ -144,11 +147,18 @@ def random_pairs(n, seed=7):
             it, ig, iv = r.uniform(0, 360), r.uniform(100, 500), r.uniform(-3000, 3000)
             if i % 2 == 0:
                 a, d = r.uniform(0, 2 * np.pi), 10 * np.sqrt(r.random())
-                ix, iy, iz, tc, ho, vo = ox + d * np.sin(a), oy + d * np.cos(a), oz + r.uniform(-2000, 2000), *[np.nan] * 3
+                ix, iy, iz, tc, ho, vo = (
+                    ox + d * np.sin(a),
+                    oy + d * np.cos(a),
+                    oz + r.uniform(-2000, 2000),
+                    *[np.nan] * 3,
+                )
                 break
             tc, a, ho, vo = r.uniform(10, 150), r.uniform(0, 2 * np.pi), 1.2 * np.sqrt(r.random()), r.uniform(-600, 600)
-            vo_, vi_ = (og / 3600 * np.array([np.sin(np.radians(ot)), np.cos(np.radians(ot))]),
-                        ig / 3600 * np.array([np.sin(np.radians(it)), np.cos(np.radians(it))]))
+            vo_, vi_ = (
+                og / 3600 * np.array([np.sin(np.radians(ot)), np.cos(np.radians(ot))]),
+                ig / 3600 * np.array([np.sin(np.radians(it)), np.cos(np.radians(it))]),
+            )
             ix, iy = np.array([ox, oy]) + tc * vo_ + ho * np.array([np.sin(a), np.cos(a)]) - tc * vi_
             iz = oz + tc * ov / 60 + vo - tc * iv / 60
             if np.hypot(ix - ox, iy - oy) <= 10 and abs(iz - oz) <= 2000:
@@ -173,9 +183,24 @@ def batch_rows(n, repeat=1):
         for k, jobs in enumerate([1] + [0] * repeat):
             dst = Path(tmp) / f"out{k}"
             t0 = time.perf_counter()
-            subprocess.run([sys.executable, "-m", "pipeline.replay", "daa", str(src), "--out", str(dst), "--bands",
-                            "kinematic", "--jobs", str(jobs)], check=True, capture_output=True,
-                           cwd=Path(__file__).resolve().parent.parent)
+            subprocess.run(
+                [
+                    sys.executable,
+                    "-m",
+                    "pipeline.replay",
+                    "daa",
+                    str(src),
+                    "--out",
+                    str(dst),
+                    "--bands",
+                    "kinematic",
+                    "--jobs",
+                    str(jobs),
+                ],
+                check=True,
+                capture_output=True,
+                cwd=Path(__file__).resolve().parent.parent,
+            )
             wall = time.perf_counter() - t0
             texts.append([(dst / f).read_bytes() for f in ("alerts.csv", "bands.csv", "resolutions.csv")])
             out.append((jobs, wall))
@@ -217,10 +242,20 @@ def main(argv=None):
             sub = cases[: args.baseline_cases]
             ours = regular_masks(solver, sub, al, lambda dim, *a: dim._side(*a, False))
             base = regular_masks(solver, sub, al, numpy_side)
-            rows.append((mode, n, med * 1e3, p95 * 1e3, rec, args.cases,
-                         f"{ours * 1e3:.2f} / {base * 1e3:.2f} ms ({base / ours:.0f}x)"))
-    print(f"{'bands':<14} {'intruders':>9} {'median ms':>10} {'p95 ms':>8} {'recovery':>9} "
-          f"{'masks compiled / numpy':>30}")
+            rows.append(
+                (
+                    mode,
+                    n,
+                    med * 1e3,
+                    p95 * 1e3,
+                    rec,
+                    args.cases,
+                    f"{ours * 1e3:.2f} / {base * 1e3:.2f} ms ({base / ours:.0f}x)",
+                )
+            )
+    print(
+        f"{'bands':<14} {'intruders':>9} {'median ms':>10} {'p95 ms':>8} {'recovery':>9} {'masks compiled / numpy':>30}"
+    )
     for mode, n, med, p95, rec, nc, ratio in rows:
         print(f"{mode:<14} {n:>9} {med:>10.2f} {p95:>8.2f} {rec:>5}/{nc:<3} {ratio:>30}")
     one = [r for r in rows if r[0] == "kinematic" and r[1] == 1]
@@ -236,9 +271,13 @@ def main(argv=None):
         for jobs, wall in batch_rows(args.batch, args.repeat):
             name = "1" if jobs == 1 else f"all ({available_cpus()})"
             print(f"{name:>8} {wall:>8.2f} {wall / args.batch * 1e3:>8.2f}")
-        print(f"machine speed: a 10**7-step Python loop took {before:.2f} s before these runs and "
-              f"{machine_speed():.2f} s after (0.36-0.45 s in a quiet hour, about twice that in a slow one)")
-        print("target: <= 5 s wall (DAIDALUS Java: 11.1 s on this machine kind, a figure from the issue, not re-measured)")
+        print(
+            f"machine speed: a 10**7-step Python loop took {before:.2f} s before these runs and "
+            f"{machine_speed():.2f} s after (0.36-0.45 s in a quiet hour, about twice that in a slow one)"
+        )
+        print(
+            "target: <= 5 s wall (DAIDALUS Java: 11.1 s on this machine kind, a figure from the issue, not re-measured)"
+        )
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ adjacent-cell grid is run too and its missed fraction reported.
 
     python bench/detect.py [--sizes 1000 5000 20000 50000] [--repeat 3]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -62,7 +63,7 @@ def dwc_brute(states, alerter, block=1_000_000):
     ii, jj = np.triu_indices(n, 1)
     keep_i, keep_j, alerts = [], [], 0
     for a in range(0, len(ii), block):
-        ci, cj, ca = dwc_eval(states, ii[a:a + block], jj[a:a + block], alerter)
+        ci, cj, ca = dwc_eval(states, ii[a : a + block], jj[a : a + block], alerter)
         keep_i.append(ci)
         keep_j.append(cj)
         alerts += ca
@@ -80,13 +81,19 @@ def main(argv=None):
 
     det = load_detector()
     alerter = air.alerter_of(det)
-    prefilter = dict(R=max(t.dthr for t in alerter.levels), H=max(t.zthr for t in alerter.levels),
-                     T=alerter.lookahead, kh=max(t.tthr for t in alerter.levels))
+    prefilter = dict(
+        R=max(t.dthr for t in alerter.levels),
+        H=max(t.zthr for t in alerter.levels),
+        T=alerter.lookahead,
+        kh=max(t.tthr for t in alerter.levels),
+    )
     nb.grid_pairs(traffic(5000), **CA)  # compile / load the kernels
     nb.grid_pairs(traffic(100), **CA)
 
-    head = (f"{'pass':<4} {'N':>7} {'grid s':>9} {'brute s':>9} {'ratio':>8} {'pairs':>7} {'alerts':>7} "
-            f"{'thesis-grid missed':>19}")
+    head = (
+        f"{'pass':<4} {'N':>7} {'grid s':>9} {'brute s':>9} {'ratio':>8} {'pairs':>7} {'alerts':>7} "
+        f"{'thesis-grid missed':>19}"
+    )
     print(f"density: 1 aircraft per {args.density:g} nmi^2; median of {args.repeat}; 2-core machine")
     print(head)
     print("-" * len(head))
@@ -113,10 +120,14 @@ def main(argv=None):
         else:
             brute, ratio = f"{'-':>9}", f"{'-':>8}"
         print(f"{'DWC':<4} {n:>7} {t_dgrid:9.4f} {brute} {ratio} {len(di):>7} {alerts:>7} {'':>19}")
-    print("pairs: CA = cylinder conflicts within 300 s; DWC = pairs with a predicted preventive-volume loss "
-          "within 180 s; alerts: DWC pairs with alert level >= 1 now.")
-    print("reference (shared/peers/bluesky.md, same machine kind): BlueSky C++ StateBased 1.06 s at 5k, "
-          "17.1 s at 20k; a quick numpy reach grid 0.40 s at 20k.")
+    print(
+        "pairs: CA = cylinder conflicts within 300 s; DWC = pairs with a predicted preventive-volume loss "
+        "within 180 s; alerts: DWC pairs with alert level >= 1 now."
+    )
+    print(
+        "reference (shared/peers/bluesky.md, same machine kind): BlueSky C++ StateBased 1.06 s at 5k, "
+        "17.1 s at 20k; a quick numpy reach grid 0.40 s at 20k."
+    )
 
 
 if __name__ == "__main__":

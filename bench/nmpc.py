@@ -15,6 +15,7 @@ loop starts).
 
 ``--random N``: also seeds 0..N-1 of ``scenario=ship_random`` with three targets.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -40,8 +41,15 @@ def closed_loop(cfg, nlp_solver=None):
     if nlp_solver is not None:
         settings = dataclasses.replace(settings, nlp_solver=nlp_solver)
     nmpc.NMPC(sea.usv_of(cfg.vehicle), settings)  # builds (or finds) the compiled library before timing
-    return simulate.run(enc, sea.usv_of(cfg.vehicle), settings, sea.avoidance_of(cfg.vehicle, cfg.solver),
-                        sea.radar_of(cfg.detector), cfg.seed, sea.emergency_of(cfg.vehicle, cfg.solver))
+    return simulate.run(
+        enc,
+        sea.usv_of(cfg.vehicle),
+        settings,
+        sea.avoidance_of(cfg.vehicle, cfg.solver),
+        sea.radar_of(cfg.detector),
+        cfg.seed,
+        sea.emergency_of(cfg.vehicle, cfg.solver),
+    )
 
 
 def _closest(run) -> float:
@@ -56,10 +64,14 @@ def main(argv=None):
     args = ap.parse_args(argv)
     experiment.register()
     cases = [(name, [f"scenario={name}"]) for name in args.scenarios]
-    cases += [(f"ship_random s{k} n3", ["scenario=ship_random", f"scenario.seed={k}", "scenario.random.n_targets=3"])
-              for k in range(args.random)]
-    print(f"{'scenario':<20} {'steps':>6} {'median ms':>10} {'p95 ms':>8} {'max ms':>8} "
-          f"{'IPOPT median':>13} {'IPOPT p95':>10} {'ratio':>6} {'apart m':>8} {'closest m':>10}  target")
+    cases += [
+        (f"ship_random s{k} n3", ["scenario=ship_random", f"scenario.seed={k}", "scenario.random.n_targets=3"])
+        for k in range(args.random)
+    ]
+    print(
+        f"{'scenario':<20} {'steps':>6} {'median ms':>10} {'p95 ms':>8} {'max ms':>8} "
+        f"{'IPOPT median':>13} {'IPOPT p95':>10} {'ratio':>6} {'apart m':>8} {'closest m':>10}  target"
+    )
     all_c, all_i = [], []
     for label, overrides in cases:
         with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
@@ -73,14 +85,18 @@ def main(argv=None):
         all_c.append(c)
         all_i.append(i)
         ok = "ok" if np.median(c) <= 10 and np.percentile(c, 95) <= 30 else "MISS"
-        print(f"{label:<20} {len(c):>6} {np.median(c):>10.2f} {np.percentile(c, 95):>8.2f} {c.max():>8.1f} "
-              f"{np.median(i):>13.2f} {np.percentile(i, 95):>10.2f} {np.median(i) / np.median(c):>5.2f}x "
-              f"{apart:>8.3f} {closest:>10}  median<=10, p95<=30: {ok}")
+        print(
+            f"{label:<20} {len(c):>6} {np.median(c):>10.2f} {np.percentile(c, 95):>8.2f} {c.max():>8.1f} "
+            f"{np.median(i):>13.2f} {np.percentile(i, 95):>10.2f} {np.median(i) / np.median(c):>5.2f}x "
+            f"{apart:>8.3f} {closest:>10}  median<=10, p95<=30: {ok}"
+        )
     c, i = np.concatenate(all_c), np.concatenate(all_i)
     ok = "ok" if np.median(c) <= 10 and np.percentile(c, 95) <= 30 else "MISS"
-    print(f"{'all steps':<20} {len(c):>6} {np.median(c):>10.2f} {np.percentile(c, 95):>8.2f} {c.max():>8.1f} "
-          f"{np.median(i):>13.2f} {np.percentile(i, 95):>10.2f} {np.median(i) / np.median(c):>5.2f}x {'':>8} {'':>10}  "
-          f"median<=10, p95<=30: {ok}")
+    print(
+        f"{'all steps':<20} {len(c):>6} {np.median(c):>10.2f} {np.percentile(c, 95):>8.2f} {c.max():>8.1f} "
+        f"{np.median(i):>13.2f} {np.percentile(i, 95):>10.2f} {np.median(i) / np.median(c):>5.2f}x {'':>8} {'':>10}  "
+        f"median<=10, p95<=30: {ok}"
+    )
 
 
 if __name__ == "__main__":

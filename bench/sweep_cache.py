@@ -12,6 +12,7 @@ Prints, per pass, the wall time and the hit/computed counts of every stage (from
 
     python bench/sweep_cache.py [--values 10] [--plots] [--no-baseline]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -37,8 +38,15 @@ def sweep(out: Path, values, plots: bool, cache_on: bool):
     t0 = time.perf_counter()
     for name in CASES:
         for w in values:
-            cfg = project_config([f"scenario={name}", "solver=daidalus_bands", f"cost.w_rank={w}",
-                                  f"plot.enabled={str(plots).lower()}", f"cache.enabled={str(cache_on).lower()}"])
+            cfg = project_config(
+                [
+                    f"scenario={name}",
+                    "solver=daidalus_bands",
+                    f"cost.w_rank={w}",
+                    f"plot.enabled={str(plots).lower()}",
+                    f"cache.enabled={str(cache_on).lower()}",
+                ]
+            )
             run_dir = out / f"{name}_w{w}"
             pipeline_run.run(cfg, run_dir)
             for s in json.loads((run_dir / "run_log.json").read_text())["stages"]:
@@ -64,14 +72,18 @@ def main(argv=None):
         rows.append(("warm", *sweep(tmp / "warm", values, args.plots, True)))
     base = rows[0][1] if not args.no_baseline else None
     jobs = len(CASES) * len(values)
-    print(f"sweep: {len(CASES)} cases x {len(values)} values of cost.w_rank = {jobs} jobs, "
-          f"plots {'on' if args.plots else 'off'}, in-process, {os.cpu_count()} cores")
+    print(
+        f"sweep: {len(CASES)} cases x {len(values)} values of cost.w_rank = {jobs} jobs, "
+        f"plots {'on' if args.plots else 'off'}, in-process, {os.cpu_count()} cores"
+    )
     stages = list(rows[-1][2])
     print(f"{'pass':<9} {'wall s':>8} {'s/job':>7} {'vs no cache':>12}  " + "  ".join(f"{s} hit/comp" for s in stages))
     for name, wall, counts in rows:
         ratio = f"{base / wall:.1f}x" if base else "-"
-        cells = "  ".join(f"{counts.get(s, Counter())['hit']:>3}/{counts.get(s, Counter())['computed']:<3}"
-                          .rjust(len(s) + 9) for s in stages)
+        cells = "  ".join(
+            f"{counts.get(s, Counter())['hit']:>3}/{counts.get(s, Counter())['computed']:<3}".rjust(len(s) + 9)
+            for s in stages
+        )
         print(f"{name:<9} {wall:>8.2f} {wall / jobs:>7.3f} {ratio:>12}  {cells}")
 
 

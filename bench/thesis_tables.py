@@ -8,6 +8,7 @@ re-running a sweep after changing nothing (or only a plot).  Targets on this
 
     python bench/thesis_tables.py [--no-plots]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -51,8 +52,10 @@ def main(argv=None):
     for name, c, w in zip(CASES, cold, warm):
         print(f"{name:<16} {c:>8.2f} {w:>8.2f} {c / w:>9.1f}x")
     print(f"{'total':<16} {sum(cold):>8.2f} {sum(warm):>8.2f} {sum(cold) / sum(warm):>9.1f}x")
-    print(f"targets: cold <= 30 s ({'met' if sum(cold) <= 30 else 'NOT met'}), "
-          f"warm <= 3 s ({'met' if sum(warm) <= 3 else 'NOT met'})")
+    print(
+        f"targets: cold <= 30 s ({'met' if sum(cold) <= 30 else 'NOT met'}), "
+        f"warm <= 3 s ({'met' if sum(warm) <= 3 else 'NOT met'})"
+    )
 
 
 if __name__ == "__main__":

@@ -21,6 +21,7 @@ than alone.
     python bench/traffic.py [--sizes 1000 5000 20000] [--duration 1800] [--duration-20k 600]
     python bench/traffic.py --only-shared [--shared-s 600]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -48,9 +49,17 @@ def one(n, density, duration, brute, resolution=False, kernel="adaptive"):
     from pipeline.compose import compose_raw
     from stages.traffic import simulate
 
-    cfg = app.to_schema(compose_raw(["scenario=traffic", f"scenario.n_aircraft={n}",
-                                     f"scenario.density_nmi2={density}", f"scenario.duration_s={duration}"] +
-                                    (["solver=traffic_bands"] if resolution else [])))
+    cfg = app.to_schema(
+        compose_raw(
+            [
+                "scenario=traffic",
+                f"scenario.n_aircraft={n}",
+                f"scenario.density_nmi2={density}",
+                f"scenario.duration_s={duration}",
+            ]
+            + (["solver=traffic_bands"] if resolution else [])
+        )
+    )
     resolver = traffic.resolver_of(cfg.solver) if resolution else None
     prm = traffic.traffic_of(cfg.scenario, cfg.vehicle)
     al = air.alerter_of(cfg.detector)
@@ -62,9 +71,23 @@ def one(n, density, duration, brute, resolution=False, kernel="adaptive"):
     data = sink.close()
     wall = time.perf_counter() - t0
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # MiB (Linux: KiB)
-    print(json.dumps({"n": n, "density": density, "duration": duration, "wall": wall, "rss_mib": rss,
-                      "parts": res.seconds, "rows": sink.rows, "parquet_kib": len(data) / 1024.0,
-                      "lowc": len(res.lowc_durations), "steps": len(res.t), "resolution": res.resolution}))
+    print(
+        json.dumps(
+            {
+                "n": n,
+                "density": density,
+                "duration": duration,
+                "wall": wall,
+                "rss_mib": rss,
+                "parts": res.seconds,
+                "rows": sink.rows,
+                "parquet_kib": len(data) / 1024.0,
+                "lowc": len(res.lowc_durations),
+                "steps": len(res.t),
+                "resolution": res.resolution,
+            }
+        )
+    )
 
 
 def row(n, density, duration, brute=False, resolution=False, kernel="adaptive", competitors=0):
@@ -73,10 +96,15 @@ def row(n, density, duration, brute=False, resolution=False, kernel="adaptive", 
     spin = "import time\nt = time.monotonic()\nwhile time.monotonic() - t < 1800: pass"
     others = [subprocess.Popen([sys.executable, "-c", spin]) for _ in range(competitors)]
     try:
-        out = subprocess.run([sys.executable, __file__, "--one", str(n), str(density), str(duration),
-                              "--kernel", kernel] + (["--brute"] if brute else []) +
-                             (["--resolution"] if resolution else []),
-                             capture_output=True, text=True, check=True, cwd=ROOT)
+        out = subprocess.run(
+            [sys.executable, __file__, "--one", str(n), str(density), str(duration), "--kernel", kernel]
+            + (["--brute"] if brute else [])
+            + (["--resolution"] if resolution else []),
+            capture_output=True,
+            text=True,
+            check=True,
+            cwd=ROOT,
+        )
     finally:
         for p in others:
             p.kill()
@@ -86,16 +114,20 @@ def row(n, density, duration, brute=False, resolution=False, kernel="adaptive", 
 
 def shared_cpu(duration: float, competitors: int = 3):
     """N = 5,000 busy alone and beside ``competitors`` CPU-bound processes, per grid kernel, in one run."""
-    print(f"\nshared CPU: N = 5,000 busy, {duration:.0f} s simulated, alone and beside {competitors} competing "
-          "CPU-bound processes")
+    print(
+        f"\nshared CPU: N = 5,000 busy, {duration:.0f} s simulated, alone and beside {competitors} competing "
+        "CPU-bound processes"
+    )
     print(f"{'grid kernel':<12} {'alone s':>8} {'busy s':>8} {'busy/alone':>10} {'grid alone':>10} {'grid busy':>9}")
     alone_adaptive = None
     for kernel in ("adaptive", "parallel", "serial"):
         a = row(5000, 100.0, duration, kernel=kernel)
         b = row(5000, 100.0, duration, kernel=kernel, competitors=competitors)
         alone_adaptive = alone_adaptive or a["wall"]
-        print(f"{kernel:<12} {a['wall']:>8.2f} {b['wall']:>8.2f} {b['wall'] / a['wall']:>10.2f} "
-              f"{a['parts']['grid']:>10.2f} {b['parts']['grid']:>9.2f}")
+        print(
+            f"{kernel:<12} {a['wall']:>8.2f} {b['wall']:>8.2f} {b['wall'] / a['wall']:>10.2f} "
+            f"{a['parts']['grid']:>10.2f} {b['parts']['grid']:>9.2f}"
+        )
     print("target: busy <= 3x alone with the shipped (adaptive) kernel choice")
 
 
@@ -108,10 +140,19 @@ def main(argv=None):
     ap.add_argument("--one", nargs=3, metavar=("N", "DENSITY", "DURATION"), help=argparse.SUPPRESS)
     ap.add_argument("--brute", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--resolution", action="store_true", help=argparse.SUPPRESS)
-    ap.add_argument("--resolution-sizes", type=int, nargs="*", default=[1000, 5000],
-                    help="busy-traffic rows with solver=traffic_bands")
-    ap.add_argument("--shared-s", type=float, default=600.0,
-                    help="simulated s of the shared-CPU rows (N = 5,000 alone vs beside 3 CPU-bound processes)")
+    ap.add_argument(
+        "--resolution-sizes",
+        type=int,
+        nargs="*",
+        default=[1000, 5000],
+        help="busy-traffic rows with solver=traffic_bands",
+    )
+    ap.add_argument(
+        "--shared-s",
+        type=float,
+        default=600.0,
+        help="simulated s of the shared-CPU rows (N = 5,000 alone vs beside 3 CPU-bound processes)",
+    )
     ap.add_argument("--only-shared", action="store_true", help="the shared-CPU rows alone")
     ap.add_argument("--kernel", default="adaptive", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
@@ -120,9 +161,11 @@ def main(argv=None):
         return one(int(n), float(d), float(s), args.brute, args.resolution, args.kernel)
     if args.only_shared:
         return shared_cpu(args.shared_s)
-    print(f"{'traffic':<7} {'DAA':<10} {'N':>6} {'sim s':>6} {'wall s':>7} {'x real time':>11} {'peak MiB':>8} "
-          f"{'dynamics':>8} {'grid':>6} {'DWC':>6} {'bands':>6} {'output':>6} {'pair rows':>9} {'LoWC':>5} "
-          f"{'resolutions':>11}")
+    print(
+        f"{'traffic':<7} {'DAA':<10} {'N':>6} {'sim s':>6} {'wall s':>7} {'x real time':>11} {'peak MiB':>8} "
+        f"{'dynamics':>8} {'grid':>6} {'DWC':>6} {'bands':>6} {'output':>6} {'pair rows':>9} {'LoWC':>5} "
+        f"{'resolutions':>11}"
+    )
     todo = [(d, name, n, False) for d, name in ((100.0, "busy"), (20.0, "dense")) for n in args.sizes]
     todo += [(100.0, "busy", n, True) for n in args.resolution_sizes]
     for density, name, n, resolution in todo:
@@ -130,17 +173,23 @@ def main(argv=None):
         r = row(n, density, dur, resolution=resolution)
         p = r["parts"]
         res = r["resolution"]["issued"] if r["resolution"] else ""
-        print(f"{name:<7} {'resolution' if resolution else 'detection':<10} {n:>6} {dur:>6.0f} {r['wall']:>7.2f} "
-              f"{dur / r['wall']:>11.1f} {r['rss_mib']:>8.0f} {p['dynamics']:>8.2f} {p['grid']:>6.2f} "
-              f"{p['dwc']:>6.2f} {p['bands']:>6.2f} {p['output']:>6.2f} {r['rows']:>9} {r['lowc']:>5} {res:>11}")
+        print(
+            f"{name:<7} {'resolution' if resolution else 'detection':<10} {n:>6} {dur:>6.0f} {r['wall']:>7.2f} "
+            f"{dur / r['wall']:>11.1f} {r['rss_mib']:>8.0f} {p['dynamics']:>8.2f} {p['grid']:>6.2f} "
+            f"{p['dwc']:>6.2f} {p['bands']:>6.2f} {p['output']:>6.2f} {r['rows']:>9} {r['lowc']:>5} {res:>11}"
+        )
     base = row(1000, 100.0, args.baseline_s, brute=True)
     ours = row(1000, 100.0, args.baseline_s)
-    print(f"\nbaseline (same run): N = 1,000 busy, {args.baseline_s:.0f} s simulated: every pair "
-          f"{base['wall']:.2f} s ({args.baseline_s / base['wall']:.1f}x real time) vs grid {ours['wall']:.2f} s "
-          f"({args.baseline_s / ours['wall']:.1f}x); grid {base['wall'] / ours['wall']:.0f}x faster; "
-          f"LoWC episodes equal: {base['lowc'] == ours['lowc']}")
-    print("targets: N = 5,000 busy >= 100x real time (with resolution >= 20x); N = 20,000 busy >= 20x "
-          "(BlueSky CD+MVP at 5,000: 0.16x)")
+    print(
+        f"\nbaseline (same run): N = 1,000 busy, {args.baseline_s:.0f} s simulated: every pair "
+        f"{base['wall']:.2f} s ({args.baseline_s / base['wall']:.1f}x real time) vs grid {ours['wall']:.2f} s "
+        f"({args.baseline_s / ours['wall']:.1f}x); grid {base['wall'] / ours['wall']:.0f}x faster; "
+        f"LoWC episodes equal: {base['lowc'] == ours['lowc']}"
+    )
+    print(
+        "targets: N = 5,000 busy >= 100x real time (with resolution >= 20x); N = 20,000 busy >= 20x "
+        "(BlueSky CD+MVP at 5,000: 0.16x)"
+    )
     shared_cpu(args.shared_s)
 
 

@@ -5,6 +5,7 @@ their range checks, and the one place where their document units become the SI o
 YAML files speak the documents' units; every field name carries its unit.  Every value lives in
 the group YAML files; the dataclasses hold types only (``MISSING``).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -184,10 +185,18 @@ def validate_scenario(sc: ScenarioConf, prefix="scenario"):
     _optional_positive(f"{prefix}.duration_s", sc.duration_s)
     _positive(f"{prefix}.max_duration_s", sc.max_duration_s)
     b = sc.projection
-    _check(-90 <= b.lat_min_deg < b.lat_max_deg <= 90, f"{prefix}.projection", (b.lat_min_deg, b.lat_max_deg),
-           "-90 <= lat_min_deg < lat_max_deg <= 90")
-    _check(-180 <= b.lon_min_deg < b.lon_max_deg <= 180, f"{prefix}.projection", (b.lon_min_deg, b.lon_max_deg),
-           "-180 <= lon_min_deg < lon_max_deg <= 180")
+    _check(
+        -90 <= b.lat_min_deg < b.lat_max_deg <= 90,
+        f"{prefix}.projection",
+        (b.lat_min_deg, b.lat_max_deg),
+        "-90 <= lat_min_deg < lat_max_deg <= 90",
+    )
+    _check(
+        -180 <= b.lon_min_deg < b.lon_max_deg <= 180,
+        f"{prefix}.projection",
+        (b.lon_min_deg, b.lon_max_deg),
+        "-180 <= lon_min_deg < lon_max_deg <= 180",
+    )
     _check(0 <= sc.wind.speed_kt <= 300, f"{prefix}.wind.speed_kt", sc.wind.speed_kt, "a wind speed in [0, 300] kt")
     _check(0 <= sc.wind.from_deg <= 360, f"{prefix}.wind.from_deg", sc.wind.from_deg, "a direction in [0, 360] deg")
     _check(len(sc.aircraft) >= 2, f"{prefix}.aircraft", len(sc.aircraft), "at least two aircraft")
@@ -208,13 +217,22 @@ def validate_scenario(sc: ScenarioConf, prefix="scenario"):
         lat = [w.lat_deg for w in ac.waypoints]
         lon = [w.lon_deg for w in ac.waypoints]
         moves = np.hypot(np.diff(lat), np.diff(lon))
-        _check(bool(np.all(moves > 0)), f"{p}.waypoints", "repeated position", "consecutive waypoints at different positions")
+        _check(
+            bool(np.all(moves > 0)),
+            f"{p}.waypoints",
+            "repeated position",
+            "consecutive waypoints at different positions",
+        )
     # a wind at or above an airspeed stalls that aircraft's progress: it never reaches its waypoint and
     # the run would end at max_duration_s with nothing detected
     slowest = min((wp.tas_kt, i, j) for i, ac in enumerate(sc.aircraft) for j, wp in enumerate(ac.waypoints))
-    _check(sc.wind.speed_kt < slowest[0], f"{prefix}.wind.speed_kt", sc.wind.speed_kt,
-           f"a wind slower than every true airspeed of the flight plans (the slowest: {slowest[0]:g} kt, "
-           f"{prefix}.aircraft[{slowest[1]}].waypoints[{slowest[2]}])")
+    _check(
+        sc.wind.speed_kt < slowest[0],
+        f"{prefix}.wind.speed_kt",
+        sc.wind.speed_kt,
+        f"a wind slower than every true airspeed of the flight plans (the slowest: {slowest[0]:g} kt, "
+        f"{prefix}.aircraft[{slowest[1]}].waypoints[{slowest[2]}])",
+    )
 
 
 MAX_DT_S = 5.0  # s: the 1 s DAA steps and bank-limited turns of the thesis' FTS; coarser steps skip losses
@@ -223,22 +241,38 @@ MAX_DT_S = 5.0  # s: the 1 s DAA steps and bank-limited turns of the thesis' FTS
 def validate_envelope(sc: ScenarioConf, v: VehicleConf, bands_time_s=None):
     """Physical plausibility of the scenario for its vehicle: the time step against the dynamics,
     waypoints inside the projection box, below the ceiling and at airspeeds the vehicle can fly."""
-    _check(sc.dt_s <= MAX_DT_S, "scenario.dt_s", sc.dt_s,
-           f"a step of at most {MAX_DT_S:g} s (DAA alerting and the turn dynamics are resolved per step)")
+    _check(
+        sc.dt_s <= MAX_DT_S,
+        "scenario.dt_s",
+        sc.dt_s,
+        f"a step of at most {MAX_DT_S:g} s (DAA alerting and the turn dynamics are resolved per step)",
+    )
     b = sc.projection
     perf = performance_of(v)
     for i, ac in enumerate(sc.aircraft):
         for j, wp in enumerate(ac.waypoints):
             q = f"scenario.aircraft[{i}].waypoints[{j}]"
-            _check(b.lat_min_deg <= wp.lat_deg <= b.lat_max_deg and b.lon_min_deg <= wp.lon_deg <= b.lon_max_deg,
-                   q, (wp.lat_deg, wp.lon_deg), f"a position inside scenario.projection ({b.lat_min_deg}..{b.lat_max_deg} N, "
-                   f"{b.lon_min_deg}..{b.lon_max_deg} E)")
-            _check(wp.alt_ft * u.FT <= perf.ceiling + 1e-6, f"{q}.alt_ft", wp.alt_ft,
-                   f"at most the {v.name} ceiling ({perf.ceiling / u.FT:.0f} ft)")
+            _check(
+                b.lat_min_deg <= wp.lat_deg <= b.lat_max_deg and b.lon_min_deg <= wp.lon_deg <= b.lon_max_deg,
+                q,
+                (wp.lat_deg, wp.lon_deg),
+                f"a position inside scenario.projection ({b.lat_min_deg}..{b.lat_max_deg} N, "
+                f"{b.lon_min_deg}..{b.lon_max_deg} E)",
+            )
+            _check(
+                wp.alt_ft * u.FT <= perf.ceiling + 1e-6,
+                f"{q}.alt_ft",
+                wp.alt_ft,
+                f"at most the {v.name} ceiling ({perf.ceiling / u.FT:.0f} ft)",
+            )
             vmin, vmax = (float(x) for x in perf.speed_limits(max(wp.alt_ft, 0.0) * u.FT))
-            _check(0.5 * vmin <= wp.tas_kt * u.KT <= 1.2 * vmax, f"{q}.tas_kt", wp.tas_kt,
-                   f"a true airspeed the {v.name} can fly at {wp.alt_ft:g} ft ({0.5 * vmin / u.KT:.0f}-"
-                   f"{1.2 * vmax / u.KT:.0f} kt: half the minimum to 1.2 x the maximum)")
+            _check(
+                0.5 * vmin <= wp.tas_kt * u.KT <= 1.2 * vmax,
+                f"{q}.tas_kt",
+                wp.tas_kt,
+                f"a true airspeed the {v.name} can fly at {wp.alt_ft:g} ft ({0.5 * vmin / u.KT:.0f}-"
+                f"{1.2 * vmax / u.KT:.0f} kt: half the minimum to 1.2 x the maximum)",
+            )
     if bands_time_s is not None:
         end = sc.duration_s if sc.duration_s is not None else sc.max_duration_s
         _check(0 <= bands_time_s <= end, "plot.bands_time_s", bands_time_s, f"a time in [0, {end:g}] s of the run")
@@ -246,8 +280,12 @@ def validate_envelope(sc: ScenarioConf, v: VehicleConf, bands_time_s=None):
 
 def validate_vehicle(v: VehicleConf, prefix="vehicle"):
     types = available_types()
-    _check(v.openap_type.lower() in types, f"{prefix}.openap_type", v.openap_type,
-           "an OpenAP aircraft type, one of " + ", ".join(types))
+    _check(
+        v.openap_type.lower() in types,
+        f"{prefix}.openap_type",
+        v.openap_type,
+        "an OpenAP aircraft type, one of " + ", ".join(types),
+    )
     _check(0 < v.max_bank_deg < 90, f"{prefix}.max_bank_deg", v.max_bank_deg, "a bank angle in (0, 90) deg")
     _positive(f"{prefix}.max_accel_mps2", v.max_accel_mps2)
     for name in ("v_min_kt", "v_max_kt", "max_climb_fpm", "max_descent_fpm", "ceiling_ft"):
@@ -260,16 +298,28 @@ def validate_detector(d: DetectorConf, prefix="detector"):
     _positive(f"{prefix}.lookahead_s", d.lookahead_s)
     _non_negative(f"{prefix}.hysteresis_s", d.hysteresis_s)
     _non_negative(f"{prefix}.persistence_s", d.persistence_s)
-    _check(1 <= d.alerting_m <= d.alerting_n, f"{prefix}.alerting_m", d.alerting_m,
-           f"an M with 1 <= M <= alerting_n ({d.alerting_n})")
+    _check(
+        1 <= d.alerting_m <= d.alerting_n,
+        f"{prefix}.alerting_m",
+        d.alerting_m,
+        f"an M with 1 <= M <= alerting_n ({d.alerting_n})",
+    )
     if d.kind == DetectorKind.dwc:
         _check(len(d.alerters) >= 1, f"{prefix}.alerters", len(d.alerters), "at least one alerter")
-        _check(1 <= d.alerter_index <= len(d.alerters), f"{prefix}.alerter_index", d.alerter_index,
-               f"an index in [1, {len(d.alerters)}]")
+        _check(
+            1 <= d.alerter_index <= len(d.alerters),
+            f"{prefix}.alerter_index",
+            d.alerter_index,
+            f"an index in [1, {len(d.alerters)}]",
+        )
         for a, al in enumerate(d.alerters):
             _check(len(al.levels) >= 1, f"{prefix}.alerters[{a}].levels", 0, "at least one level")
-            _check(1 <= d.corrective_level <= len(al.levels), f"{prefix}.corrective_level", d.corrective_level,
-                   f"a level in [1, {len(al.levels)}]")
+            _check(
+                1 <= d.corrective_level <= len(al.levels),
+                f"{prefix}.corrective_level",
+                d.corrective_level,
+                f"a level in [1, {len(al.levels)}]",
+            )
             for k, lv in enumerate(al.levels):
                 p = f"{prefix}.alerters[{a}].levels[{k}]"
                 _positive(f"{p}.dthr_nmi", lv.dthr_nmi)
@@ -278,8 +328,9 @@ def validate_detector(d: DetectorConf, prefix="detector"):
                 _non_negative(f"{p}.tcoa_s", lv.tcoa_s)
                 _positive(f"{p}.alerting_time_s", lv.alerting_time_s)
                 _positive(f"{p}.early_alerting_time_s", lv.early_alerting_time_s)
-                _check(lv.region in ("NONE", "FAR", "MID", "NEAR"), f"{p}.region", lv.region,
-                       "one of NONE, FAR, MID, NEAR")
+                _check(
+                    lv.region in ("NONE", "FAR", "MID", "NEAR"), f"{p}.region", lv.region, "one of NONE, FAR, MID, NEAR"
+                )
     _check(d.ca is not None or d.kind != DetectorKind.ca, f"{prefix}.ca", None, "the conflict-alert parameters")
     if d.ca is not None:
         ca = d.ca
@@ -330,8 +381,11 @@ def thresholds_of(lv: LevelConf) -> WCVThresholds:
 def alerter_of(d: DetectorConf, index: Optional[int] = None) -> Alerter:
     """SI alerter for the 1-based alerter index (default: the pipeline's)."""
     al = d.alerters[(index or d.alerter_index) - 1]
-    return Alerter(levels=tuple(thresholds_of(lv) for lv in al.levels), lookahead=float(d.lookahead_s),
-                   corrective_level=d.corrective_level)
+    return Alerter(
+        levels=tuple(thresholds_of(lv) for lv in al.levels),
+        lookahead=float(d.lookahead_s),
+        corrective_level=d.corrective_level,
+    )
 
 
 def plan_of(sc: ScenarioConf) -> FlightPlans:
@@ -345,11 +399,17 @@ def plan_of(sc: ScenarioConf) -> FlightPlans:
         arr["alt"][i, :k] = [p.alt_ft * u.FT for p in ac.waypoints]
         arr["tas"][i, :k] = [p.tas_kt * u.KT for p in ac.waypoints]
     owners = [i for i, a in enumerate(sc.aircraft) if a.role == Role.ownship]
-    return FlightPlans(ids=tuple(a.id for a in sc.aircraft), ownship=owners[0] if owners else 0,
-                       count=np.array([len(a.waypoints) for a in sc.aircraft]), box=box_of(sc), dt=float(sc.dt_s),
-                       t_max=float(sc.duration_s if sc.duration_s is not None else sc.max_duration_s),
-                       open_ended=sc.duration_s is None,
-                       wind=wind_of(sc.wind), **arr)
+    return FlightPlans(
+        ids=tuple(a.id for a in sc.aircraft),
+        ownship=owners[0] if owners else 0,
+        count=np.array([len(a.waypoints) for a in sc.aircraft]),
+        box=box_of(sc),
+        dt=float(sc.dt_s),
+        t_max=float(sc.duration_s if sc.duration_s is not None else sc.max_duration_s),
+        open_ended=sc.duration_s is None,
+        wind=wind_of(sc.wind),
+        **arr,
+    )
 
 
 def wind_of(w: WindConf) -> tuple:
@@ -363,12 +423,32 @@ def detector_of(d: DetectorConf) -> DetectorParams:
     """The detector's parameters in SI."""
     ca = None
     if d.ca is not None:
-        ca = CACriterion(distance=d.ca.distance_nmi * u.NMI, height=d.ca.height_ft * u.FT,
-                         horizon=float(d.ca.horizon_s), sample=float(d.ca.sample_s),
-                         sampled=d.ca.mode == CAMode.sampled)
-    filt = AlertFilter(hysteresis=float(d.hysteresis_s), persistence=float(d.persistence_s), m=int(d.alerting_m),
-                       n=int(d.alerting_n)) if d.alerting_hysteresis else None
-    return DetectorParams(name=d.name, kind=d.kind.value, alerter=alerter_of(d) if d.kind == DetectorKind.dwc else None,
-                          alerter_index=int(d.alerter_index), corrective_level=int(d.corrective_level),
-                          lowc_score=int(d.lowc_score), ca=ca, alert_filter=filt, neighbours=d.neighbours.method.value,
-                          thesis_cell=d.neighbours.thesis_cell_nmi * u.NMI)
+        ca = CACriterion(
+            distance=d.ca.distance_nmi * u.NMI,
+            height=d.ca.height_ft * u.FT,
+            horizon=float(d.ca.horizon_s),
+            sample=float(d.ca.sample_s),
+            sampled=d.ca.mode == CAMode.sampled,
+        )
+    filt = (
+        AlertFilter(
+            hysteresis=float(d.hysteresis_s),
+            persistence=float(d.persistence_s),
+            m=int(d.alerting_m),
+            n=int(d.alerting_n),
+        )
+        if d.alerting_hysteresis
+        else None
+    )
+    return DetectorParams(
+        name=d.name,
+        kind=d.kind.value,
+        alerter=alerter_of(d) if d.kind == DetectorKind.dwc else None,
+        alerter_index=int(d.alerter_index),
+        corrective_level=int(d.corrective_level),
+        lowc_score=int(d.lowc_score),
+        ca=ca,
+        alert_filter=filt,
+        neighbours=d.neighbours.method.value,
+        thesis_cell=d.neighbours.thesis_cell_nmi * u.NMI,
+    )

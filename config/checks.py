@@ -1,4 +1,5 @@
 """Range checks shared by the config schemas: each raises ConfigError naming the field."""
+
 import numpy as np
 
 from config.errors import ConfigError

@@ -37,8 +37,10 @@ def require_finite(path: str, values) -> None:
 
     arr = np.asarray(values, dtype=float)
     if not np.isfinite(arr).all():
-        raise ResultError(f"{path}: got a non-finite value ({arr[~np.isfinite(arr)][:3].tolist()}); expected finite "
-                          "numbers -- the inputs reached the computation unchecked")
+        raise ResultError(
+            f"{path}: got a non-finite value ({arr[~np.isfinite(arr)][:3].tolist()}); expected finite "
+            "numbers -- the inputs reached the computation unchecked"
+        )
 
 
 def cli_main(action) -> int:

@@ -5,6 +5,7 @@ Hydra checks keys and types while composing; :func:`build` merges each group int
 dataclass (unknown keys, types, missing values) and runs the kind's range checks, naming the
 field's full path.  A group the kind does not take must be null.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, is_dataclass
@@ -75,6 +76,7 @@ def register() -> None:
 
     from config import ground as g
     from config import resolvers as daa
+    from config import safety as sf
     from config import sea as sea
     from config import traffic as tr
 
@@ -83,16 +85,27 @@ def register() -> None:
     cs = ConfigStore.instance()
     cs.store(name="base_config", node=Config)
     for group, name, node in (
-            ("scenario", "schema_air", ScenarioConf), ("scenario", "schema_ground", g.GroundScenarioConf),
-            ("scenario", "schema_sea", sea.SeaScenarioConf), ("scenario", "schema_traffic", tr.TrafficScenarioConf),
-            ("vehicle", "schema_traffic_mix", tr.TrafficMixConf), ("solver", "schema_traffic_bands", tr.TrafficBandsConf),
-            ("vehicle", "schema_aircraft", VehicleConf), ("vehicle", "schema_uav", g.UAVConf),
-            ("vehicle", "schema_usv", sea.USVConf),
-            ("detector", "schema_detector", DetectorConf), ("detector", "schema_radar", sea.RadarConf),
-            ("solver", "schema_risk_route", g.RiskRouteConf), ("solver", "schema_nmpc", sea.NMPCConf),
-            ("solver", "schema_bands", daa.BandsConf), ("solver", "schema_tcas", daa.TCASConf),
-            ("solver", "schema_plugin", daa.PluginConf),
-            ("cost", "schema_cost", daa.CostConf), ("recover", "schema_recover", daa.RecoverConf)):
+        ("scenario", "schema_air", ScenarioConf),
+        ("scenario", "schema_ground", g.GroundScenarioConf),
+        ("scenario", "schema_sea", sea.SeaScenarioConf),
+        ("scenario", "schema_traffic", tr.TrafficScenarioConf),
+        ("scenario", "schema_safety", sf.SafetyScenarioConf),
+        ("solver", "schema_pilot_bands", sf.PilotConf),
+        ("vehicle", "schema_traffic_mix", tr.TrafficMixConf),
+        ("solver", "schema_traffic_bands", tr.TrafficBandsConf),
+        ("vehicle", "schema_aircraft", VehicleConf),
+        ("vehicle", "schema_uav", g.UAVConf),
+        ("vehicle", "schema_usv", sea.USVConf),
+        ("detector", "schema_detector", DetectorConf),
+        ("detector", "schema_radar", sea.RadarConf),
+        ("solver", "schema_risk_route", g.RiskRouteConf),
+        ("solver", "schema_nmpc", sea.NMPCConf),
+        ("solver", "schema_bands", daa.BandsConf),
+        ("solver", "schema_tcas", daa.TCASConf),
+        ("solver", "schema_plugin", daa.PluginConf),
+        ("cost", "schema_cost", daa.CostConf),
+        ("recover", "schema_recover", daa.RecoverConf),
+    ):
         cs.store(group=group, name=name, node=node)
 
 
@@ -100,18 +113,35 @@ def kinds() -> dict:
     """The groups each scenario kind takes, with their schema; a group absent here must be null."""
     from config import ground as g
     from config import resolvers as daa
+    from config import safety as sf
     from config import sea as sea
     from config import traffic as tr
 
     return {
-        "air": {"scenario": ScenarioConf, "vehicle": VehicleConf, "detector": DetectorConf,
-                "bands": daa.BandsParamsConf, "tcas": daa.TCASTableConf, "cost": daa.CostConf,
-                "recover": daa.RecoverConf, "solver": AIR_SOLVERS},
+        "air": {
+            "scenario": ScenarioConf,
+            "vehicle": VehicleConf,
+            "detector": DetectorConf,
+            "bands": daa.BandsParamsConf,
+            "tcas": daa.TCASTableConf,
+            "cost": daa.CostConf,
+            "recover": daa.RecoverConf,
+            "solver": AIR_SOLVERS,
+        },
         "ground": {"scenario": g.GroundScenarioConf, "vehicle": g.UAVConf, "solver": g.RiskRouteConf},
-        "sea": {"scenario": sea.SeaScenarioConf, "vehicle": sea.USVConf, "solver": sea.NMPCConf,
-                "detector": sea.RadarConf},
-        "traffic": {"scenario": tr.TrafficScenarioConf, "vehicle": tr.TrafficMixConf, "detector": DetectorConf,
-                    "solver": TRAFFIC_SOLVERS},
+        "sea": {
+            "scenario": sea.SeaScenarioConf,
+            "vehicle": sea.USVConf,
+            "solver": sea.NMPCConf,
+            "detector": sea.RadarConf,
+        },
+        "traffic": {
+            "scenario": tr.TrafficScenarioConf,
+            "vehicle": tr.TrafficMixConf,
+            "detector": DetectorConf,
+            "solver": TRAFFIC_SOLVERS,
+        },
+        "safety": {"scenario": sf.SafetyScenarioConf, "detector": DetectorConf, "solver": sf.PilotConf},
     }
 
 
@@ -166,23 +196,32 @@ def build(cfg) -> Config:
         value = raw.get(name)
         cls = table[kind].get(name)
         if cls is None:
-            _check(value is None, name, _label(value), f"no {name} group for the '{kind}' scenario kind "
-                   f"(it takes {', '.join(table[kind])})")
+            _check(
+                value is None,
+                name,
+                _label(value),
+                f"no {name} group for the '{kind}' scenario kind (it takes {', '.join(table[kind])})",
+            )
             continue
         if cls is AIR_SOLVERS or cls is TRAFFIC_SOLVERS:
             if value is None:
                 continue
-            _check(isinstance(value, dict) and isinstance(value.get("kind"), str) and value["kind"] in cls,
-                   "solver.kind",
-                   value.get("kind") if isinstance(value, dict) else value,
-                   "one of " + ", ".join(cls) + f" for the '{kind}' scenario kind")
+            _check(
+                isinstance(value, dict) and isinstance(value.get("kind"), str) and value["kind"] in cls,
+                "solver.kind",
+                value.get("kind") if isinstance(value, dict) else value,
+                "one of " + ", ".join(cls) + f" for the '{kind}' scenario kind",
+            )
             from config import traffic as tr
 
             cls = getattr(resolvers if cls is AIR_SOLVERS else tr, cls[value["kind"]])
         if value is None:
             solver = raw.get("solver")
-            carried = CARRIED.get(solver.get("kind")) if isinstance(solver, dict) and isinstance(
-                solver.get("kind"), str) else None
+            carried = (
+                CARRIED.get(solver.get("kind"))
+                if isinstance(solver, dict) and isinstance(solver.get("kind"), str)
+                else None
+            )
             if name in ("bands", "tcas") and carried == name:
                 continue  # carried by the solver
             raise ConfigError(f"{name}: missing; the '{kind}' scenario kind needs a {name} config group")
@@ -190,10 +229,13 @@ def build(cfg) -> Config:
     check_keys({k: v for k, v in raw.items() if k in ("cache", "plot", "seed", "limits")}, Config, "", kind)
     seed = raw.get("seed")
     _check(type(seed) is int and seed >= 0, "seed", seed, "a whole-number seed >= 0")
-    base = Config(seed=seed, cache=_merge(CacheConf, raw["cache"], "cache", kind),
-                  plot=_merge(PlotConf, raw["plot"], "plot", kind),
-                  limits=_merge(LimitsConf, raw.get("limits"), "limits", kind),
-                  **{g: groups.get(g) for g in GROUPS})
+    base = Config(
+        seed=seed,
+        cache=_merge(CacheConf, raw["cache"], "cache", kind),
+        plot=_merge(PlotConf, raw["plot"], "plot", kind),
+        limits=_merge(LimitsConf, raw.get("limits"), "limits", kind),
+        **{g: groups.get(g) for g in GROUPS},
+    )
     for g in GROUPS:
         types_match(getattr(base, g), g)
     finite_everywhere(base, "")
@@ -202,9 +244,11 @@ def build(cfg) -> Config:
     return validate(base)
 
 
-GROUP_CHECKS = {"detector": lambda c, name: validate_detector(c, prefix=name),
-                "bands": lambda c, name: _resolvers().validate_bands(c, prefix=name),
-                "tcas": lambda c, name: _resolvers().validate_tcas(c, prefix=name)}
+GROUP_CHECKS = {
+    "detector": lambda c, name: validate_detector(c, prefix=name),
+    "bands": lambda c, name: _resolvers().validate_bands(c, prefix=name),
+    "tcas": lambda c, name: _resolvers().validate_tcas(c, prefix=name),
+}
 
 
 def _resolvers():
@@ -220,8 +264,7 @@ def build_group(cfg, name: str):
     such as ``pipeline.replay``.  Equal to ``build(cfg).<name>`` (tests/configs/test_config.py)."""
     from omegaconf import OmegaConf
 
-    value = OmegaConf.to_container(cfg[name], resolve=True, enum_to_str=True) if cfg.get(name) is not None \
-        else None
+    value = OmegaConf.to_container(cfg[name], resolve=True, enum_to_str=True) if cfg.get(name) is not None else None
     if value is None:
         raise ConfigError(f"{name}: missing; the composed config has no {name} group")
     group = _merge(kinds()["air"][name], value, name, "air")
@@ -251,7 +294,7 @@ def tcas_of(cfg: Config):
 
 def validate(cfg: Config) -> Config:
     """Range checks on a built config object; raises ConfigError."""
-    from config import budget, ground, resolvers, sea, traffic
+    from config import budget, ground, resolvers, safety, sea, traffic
 
     if isinstance(cfg.scenario, ScenarioConf):
         validate_scenario(cfg.scenario)
@@ -259,8 +302,12 @@ def validate(cfg: Config) -> Config:
         validate_envelope(cfg.scenario, cfg.vehicle, cfg.plot.bands_time_s)
         GROUP_CHECKS["detector"](cfg.detector, "detector")
         if cfg.solver is not None:
-            _check(cfg.detector.kind == DetectorKind.dwc, "solver", cfg.solver.name,
-                   "a resolver only with the DWC detector (detector=do365; the resolution cost needs WCS)")
+            _check(
+                cfg.detector.kind == DetectorKind.dwc,
+                "solver",
+                cfg.solver.name,
+                "a resolver only with the DWC detector (detector=do365; the resolution cost needs WCS)",
+            )
             if isinstance(cfg.solver, resolvers.TCASConf):
                 resolvers.validate_tcas(cfg.solver)
             else:
@@ -282,11 +329,29 @@ def validate(cfg: Config) -> Config:
             traffic.traffic_of(cfg.scenario, cfg.vehicle)  # the speed range against each type's envelope
         if cfg.solver is not None:
             traffic.validate_solver(cfg.solver)
-            _check(cfg.scenario.flights is None, "solver", cfg.solver.name,
-                   "no resolver with scenario.flights (flight-plan traffic is flown as planned; use the generator)")
+            _check(
+                cfg.scenario.flights is None,
+                "solver",
+                cfg.solver.name,
+                "no resolver with scenario.flights (flight-plan traffic is flown as planned; use the generator)",
+            )
         validate_detector(cfg.detector)
-        _check(cfg.detector.kind == DetectorKind.dwc, "detector", cfg.detector.name,
-               "the DWC detector (detector=do365): traffic runs score every aircraft's WCS")
+        _check(
+            cfg.detector.kind == DetectorKind.dwc,
+            "detector",
+            cfg.detector.name,
+            "the DWC detector (detector=do365): traffic runs score every aircraft's WCS",
+        )
+    elif isinstance(cfg.scenario, safety.SafetyScenarioConf):
+        safety.validate(cfg.scenario)
+        safety.validate_pilot(cfg.solver)
+        validate_detector(cfg.detector)
+        _check(
+            cfg.detector.kind == DetectorKind.dwc,
+            "detector",
+            cfg.detector.name,
+            "the DWC detector (detector=do365): loss of well clear is the corrective volume",
+        )
     else:
         ground.validate(cfg)
     budget.validate(cfg.limits)
@@ -319,5 +384,3 @@ def check_keys(data, cls, path="", kind=None):
 def allowed_keys(node) -> list[str]:
     """Field names of a schema dataclass (for error messages)."""
     return [f.name for f in fields(node)] if is_dataclass(node) else []
-
-

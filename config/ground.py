@@ -4,6 +4,7 @@ Units are in the field names.  Range and cross-field checks are in
 :func:`validate`; conversion to model inputs happens in the stages through
 the small ``*_of`` helpers at the bottom (the values here are already SI).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -142,8 +143,9 @@ def weight_class_of(v: UAVConf) -> WeightClassConf:
     for c in classes:
         if v.mass_kg <= c.max_mass_kg:
             return c
-    raise ConfigError(f"vehicle.mass_kg: got {v.mass_kg!r}; expected at most {classes[-1].max_mass_kg} kg "
-                      "(the heaviest weight class)")
+    raise ConfigError(
+        f"vehicle.mass_kg: got {v.mass_kg!r}; expected at most {classes[-1].max_mass_kg} kg (the heaviest weight class)"
+    )
 
 
 def _crs_check(path, crs):
@@ -153,8 +155,10 @@ def _crs_check(path, crs):
     try:
         c = CRS.from_user_input(crs)
     except CRSError:
-        raise ConfigError(f"{path}: got {crs!r}; expected a coordinate reference system pyproj knows "
-                          "(a projected one in metres, e.g. EPSG:5179)") from None
+        raise ConfigError(
+            f"{path}: got {crs!r}; expected a coordinate reference system pyproj knows "
+            "(a projected one in metres, e.g. EPSG:5179)"
+        ) from None
     if not c.is_projected:
         raise ConfigError(f"{path}: got {crs!r}; expected a projected CRS in metres (e.g. EPSG:5179)")
 
@@ -168,8 +172,10 @@ def validate(cfg) -> None:
     if not 1900 <= sc.census_year <= 2100:
         raise ConfigError(f"scenario.census_year: got {sc.census_year!r}; expected a census year such as 2020")
     if (sc.start.lat_deg, sc.start.lon_deg) == (sc.goal.lat_deg, sc.goal.lon_deg):
-        raise ConfigError(f"scenario.goal: got the start position {(sc.goal.lat_deg, sc.goal.lon_deg)}; "
-                          "expected a goal away from the start")
+        raise ConfigError(
+            f"scenario.goal: got the start position {(sc.goal.lat_deg, sc.goal.lon_deg)}; "
+            "expected a goal away from the start"
+        )
     if sc.monte_carlo.kernel_half_width_m is not None:
         _positive("scenario.monte_carlo.kernel_half_width_m", sc.monte_carlo.kernel_half_width_m)
     if sc.traffic.arterials < 0:
@@ -191,8 +197,13 @@ def validate(cfg) -> None:
     _non_negative("scenario.building.river_width_m", b.river_width_m)
     if b.rivers < 0:
         raise ConfigError(f"scenario.building.rivers: got {b.rivers!r}; expected a count >= 0")
-    for name in ("cover_at_max_density", "cover_at_min_density", "max_cover", "open_at_max_density",
-                 "open_at_min_density"):
+    for name in (
+        "cover_at_max_density",
+        "cover_at_min_density",
+        "max_cover",
+        "open_at_max_density",
+        "open_at_min_density",
+    ):
         val = getattr(b, name)
         if not 0 <= val <= 1:
             raise ConfigError(f"scenario.building.{name}: got {val!r}; expected a ratio in [0, 1]")
@@ -205,8 +216,16 @@ def validate(cfg) -> None:
             raise ConfigError(f"scenario.{src}.path: missing; expected a GeoTIFF path when source is geotiff")
     if sc.monte_carlo.samples < 100:
         raise ConfigError(f"scenario.monte_carlo.samples: got {sc.monte_carlo.samples!r}; expected at least 100")
-    for name in ("mass_kg", "frontal_area_m2", "cd_mean", "cd_min", "speed_mean_mps", "height_mean_m",
-                 "fatality_alpha_per_j", "exposed_area_m2_per_kg"):
+    for name in (
+        "mass_kg",
+        "frontal_area_m2",
+        "cd_mean",
+        "cd_min",
+        "speed_mean_mps",
+        "height_mean_m",
+        "fatality_alpha_per_j",
+        "exposed_area_m2_per_kg",
+    ):
         _positive(f"vehicle.{name}", getattr(v, name))
     for name in ("cd_sd", "speed_sd_mps", "vs_sd_mps", "height_sd_m", "wind_rayleigh_sigma_mps", "fatality_e0_j"):
         _non_negative(f"vehicle.{name}", getattr(v, name))
@@ -228,19 +247,32 @@ def uav_of(v: UAVConf):
     from models.ground.fatality import exposed_area
     from models.ground.vehicle import UAV
 
-    return UAV(mass=v.mass_kg, frontal_area=v.frontal_area_m2, cd_mean=v.cd_mean, cd_sd=v.cd_sd, cd_min=v.cd_min,
-               speed_mean=v.speed_mean_mps, speed_sd=v.speed_sd_mps, vs_mean=v.vs_mean_mps, vs_sd=v.vs_sd_mps,
-               height_mean=v.height_mean_m, height_sd=v.height_sd_m, wind_sigma=v.wind_rayleigh_sigma_mps,
-               fatality_alpha=v.fatality_alpha_per_j, fatality_e0=v.fatality_e0_j,
-               exposed_area=float(exposed_area(v.mass_kg, v.exposed_area_m2_per_kg)),
-               failure_rate=weight_class_of(v).failure_rate_per_h / 3600.0)
+    return UAV(
+        mass=v.mass_kg,
+        frontal_area=v.frontal_area_m2,
+        cd_mean=v.cd_mean,
+        cd_sd=v.cd_sd,
+        cd_min=v.cd_min,
+        speed_mean=v.speed_mean_mps,
+        speed_sd=v.speed_sd_mps,
+        vs_mean=v.vs_mean_mps,
+        vs_sd=v.vs_sd_mps,
+        height_mean=v.height_mean_m,
+        height_sd=v.height_sd_m,
+        wind_sigma=v.wind_rayleigh_sigma_mps,
+        fatality_alpha=v.fatality_alpha_per_j,
+        fatality_e0=v.fatality_e0_j,
+        exposed_area=float(exposed_area(v.mass_kg, v.exposed_area_m2_per_kg)),
+        failure_rate=weight_class_of(v).failure_rate_per_h / 3600.0,
+    )
 
 
 def monte_carlo_of(mc: MonteCarloConf):
     from models.ground.impact import MonteCarlo
 
-    return MonteCarlo(samples=int(mc.samples), seed=int(mc.seed), model=mc.model.value,
-                      kernel_half_width=mc.kernel_half_width_m)
+    return MonteCarlo(
+        samples=int(mc.samples), seed=int(mc.seed), model=mc.model.value, kernel_half_width=mc.kernel_half_width_m
+    )
 
 
 def route_of(r: RiskRouteConf):
@@ -254,22 +286,48 @@ def exposure_of(sc: GroundScenarioConf, max_cells: int):
     from models.ground.exposure import CoverLayer, ExposureParams, TrafficLayer
 
     b, t = sc.building, sc.traffic
-    cover = CoverLayer(path=b.path if b.source == Source.geotiff else None, seed=b.seed, resolution=b.resolution_m,
-                       correlation=b.correlation_m, cover_at_max_density=b.cover_at_max_density,
-                       cover_at_min_density=b.cover_at_min_density, open_at_max_density=b.open_at_max_density,
-                       open_at_min_density=b.open_at_min_density, rivers=b.rivers, river_width=b.river_width_m,
-                       max_cover=b.max_cover)
-    traffic = TrafficLayer(path=t.path if t.source == Source.geotiff else None, seed=t.seed, arterials=t.arterials,
-                           collectors_per_m2_of_urban=t.collectors_per_km2_of_urban / 1e6,
-                           arterial_aadt=t.arterial_aadt, collector_aadt=t.collector_aadt, speed=t.speed_kmh / 3.6,
-                           occupancy=t.occupancy)
-    return ExposureParams(region=sc.region, census_year=sc.census_year, crs=sc.crs, cell=sc.cell_m,
-                          population_path=sc.population_path, residual_weight=sc.residual_weight,
-                          building_shelter=sc.building_shelter, cover=cover, traffic=traffic,
-                          max_cells=max_cells)
+    cover = CoverLayer(
+        path=b.path if b.source == Source.geotiff else None,
+        seed=b.seed,
+        resolution=b.resolution_m,
+        correlation=b.correlation_m,
+        cover_at_max_density=b.cover_at_max_density,
+        cover_at_min_density=b.cover_at_min_density,
+        open_at_max_density=b.open_at_max_density,
+        open_at_min_density=b.open_at_min_density,
+        rivers=b.rivers,
+        river_width=b.river_width_m,
+        max_cover=b.max_cover,
+    )
+    traffic = TrafficLayer(
+        path=t.path if t.source == Source.geotiff else None,
+        seed=t.seed,
+        arterials=t.arterials,
+        collectors_per_m2_of_urban=t.collectors_per_km2_of_urban / 1e6,
+        arterial_aadt=t.arterial_aadt,
+        collector_aadt=t.collector_aadt,
+        speed=t.speed_kmh / 3.6,
+        occupancy=t.occupancy,
+    )
+    return ExposureParams(
+        region=sc.region,
+        census_year=sc.census_year,
+        crs=sc.crs,
+        cell=sc.cell_m,
+        population_path=sc.population_path,
+        residual_weight=sc.residual_weight,
+        building_shelter=sc.building_shelter,
+        cover=cover,
+        traffic=traffic,
+        max_cells=max_cells,
+    )
 
 
 def endpoints_of(sc: GroundScenarioConf) -> dict:
     """Start and goal (deg) with the CRS and region they are checked against."""
-    return {"start": (sc.start.lat_deg, sc.start.lon_deg), "goal": (sc.goal.lat_deg, sc.goal.lon_deg),
-            "crs": sc.crs, "region": sc.region}
+    return {
+        "start": (sc.start.lat_deg, sc.start.lon_deg),
+        "goal": (sc.goal.lat_deg, sc.goal.lon_deg),
+        "crs": sc.crs,
+        "region": sc.region,
+    }

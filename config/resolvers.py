@@ -1,5 +1,6 @@
 """Schemas of the airspace resolvers: DAIDALUS bands (``solver/daidalus_bands``)
 and TCAS II (``solver/tcas2``), their range checks and their SI conversion."""
+
 from __future__ import annotations
 
 import math
@@ -223,25 +224,41 @@ def validate_recover(r: RecoverConf, prefix="recover"):
 
 
 def validate_bands(b: BandsParamsConf, prefix="solver"):
-    for name in ("lookahead_s", "step_hdir_deg", "step_hs_kt", "step_vs_fpm", "step_alt_ft",
-                 "min_horizontal_recovery_nmi", "min_vertical_recovery_ft", "horizontal_nmac_ft",
-                 "vertical_nmac_ft"):
+    for name in (
+        "lookahead_s",
+        "step_hdir_deg",
+        "step_hs_kt",
+        "step_vs_fpm",
+        "step_alt_ft",
+        "min_horizontal_recovery_nmi",
+        "min_vertical_recovery_ft",
+        "horizontal_nmac_ft",
+        "vertical_nmac_ft",
+    ):
         positive(f"{prefix}.{name}", getattr(b, name))
-    for name in ("turn_rate_deg_s", "horizontal_accel_mps2", "vertical_accel_g", "vertical_rate_fpm",
-                 "recovery_stability_time_s", "min_hs_kt"):
+    for name in (
+        "turn_rate_deg_s",
+        "horizontal_accel_mps2",
+        "vertical_accel_g",
+        "vertical_rate_fpm",
+        "recovery_stability_time_s",
+        "min_hs_kt",
+    ):
         non_negative(f"{prefix}.{name}", getattr(b, name))
     expect(0 < b.left_hdir_deg <= 180, f"{prefix}.left_hdir_deg", b.left_hdir_deg, "a value in (0, 180]")
     expect(0 < b.right_hdir_deg <= 180, f"{prefix}.right_hdir_deg", b.right_hdir_deg, "a value in (0, 180]")
     expect(b.min_hs_kt < b.max_hs_kt, f"{prefix}.min_hs_kt", b.min_hs_kt, f"less than max_hs_kt ({b.max_hs_kt})")
     expect(b.min_vs_fpm < b.max_vs_fpm, f"{prefix}.min_vs_fpm", b.min_vs_fpm, f"less than max_vs_fpm ({b.max_vs_fpm})")
-    expect(b.min_alt_ft < b.max_alt_ft, f"{prefix}.min_alt_ft", b.min_alt_ft,
-           f"less than max_alt_ft ({b.max_alt_ft})")
-    for name in ("persistence_preferred_hdir_deg", "persistence_preferred_hs_kt", "persistence_preferred_vs_fpm",
-                 "persistence_preferred_alt_ft"):
+    expect(b.min_alt_ft < b.max_alt_ft, f"{prefix}.min_alt_ft", b.min_alt_ft, f"less than max_alt_ft ({b.max_alt_ft})")
+    for name in (
+        "persistence_preferred_hdir_deg",
+        "persistence_preferred_hs_kt",
+        "persistence_preferred_vs_fpm",
+        "persistence_preferred_alt_ft",
+    ):
         non_negative(f"{prefix}.{name}", getattr(b, name))
     expect(0 <= b.ca_factor < 1, f"{prefix}.ca_factor", b.ca_factor, "a value in [0, 1)")
-    expect(b.corrective_region in REGIONS, f"{prefix}.corrective_region", b.corrective_region,
-           "one of NEAR, MID, FAR")
+    expect(b.corrective_region in REGIONS, f"{prefix}.corrective_region", b.corrective_region, "one of NEAR, MID, FAR")
     if isinstance(b, BandsConf):
         validate_step(b.step, prefix)
         non_negative(f"{prefix}.manoeuvre.pilot_delay_s", b.manoeuvre.pilot_delay_s)
@@ -256,18 +273,34 @@ def validate_tcas(t: TCASTableConf, prefix="solver"):
         p = f"{prefix}.levels[{k}]"
         expect(lv.alt_max_ft > last, f"{p}.alt_max_ft", lv.alt_max_ft, f"greater than the previous level's ({last})")
         last = lv.alt_max_ft
-        for name in ("tau_ta_s", "dmod_ta_nmi", "zthr_ta_ft", "tau_ra_s", "dmod_ra_nmi", "zthr_ra_ft", "alim_ft",
-                     "hmd_ra_ft"):
+        for name in (
+            "tau_ta_s",
+            "dmod_ta_nmi",
+            "zthr_ta_ft",
+            "tau_ra_s",
+            "dmod_ra_nmi",
+            "zthr_ra_ft",
+            "alim_ft",
+            "hmd_ra_ft",
+        ):
             non_negative(f"{p}.{name}", getattr(lv, name))
     r = t.ra
     for name in ("rate_fpm", "increase_rate_fpm", "accel_initial_g", "accel_change_g"):
         positive(f"{prefix}.ra.{name}", getattr(r, name))
     for name in ("delay_initial_s", "delay_change_s", "descend_inhibit_ft"):
         non_negative(f"{prefix}.ra.{name}", getattr(r, name))
-    expect(r.increase_rate_fpm > r.rate_fpm, f"{prefix}.ra.increase_rate_fpm", r.increase_rate_fpm,
-           f"greater than rate_fpm ({r.rate_fpm})")
-    expect(all(x >= 0 for x in r.limits_fpm) and list(r.limits_fpm) == sorted(r.limits_fpm, reverse=True),
-           f"{prefix}.ra.limits_fpm", list(r.limits_fpm), "non-negative limits, weakest (largest) first")
+    expect(
+        r.increase_rate_fpm > r.rate_fpm,
+        f"{prefix}.ra.increase_rate_fpm",
+        r.increase_rate_fpm,
+        f"greater than rate_fpm ({r.rate_fpm})",
+    )
+    expect(
+        all(x >= 0 for x in r.limits_fpm) and list(r.limits_fpm) == sorted(r.limits_fpm, reverse=True),
+        f"{prefix}.ra.limits_fpm",
+        list(r.limits_fpm),
+        "non-negative limits, weakest (largest) first",
+    )
     expect(r.max_reversals >= 0, f"{prefix}.ra.max_reversals", r.max_reversals, "a count >= 0")
     if isinstance(t, TCASConf):
         validate_step(t.step, prefix)
@@ -276,17 +309,33 @@ def validate_tcas(t: TCASTableConf, prefix="solver"):
 def bands_params_of(b: BandsConf, kinematic=None) -> BandsParams:
     """SI band parameters; ``kinematic`` overrides the config's choice."""
     prm = BandsParams(
-        lookahead=b.lookahead_s, left_hdir=b.left_hdir_deg * u.DEG, right_hdir=b.right_hdir_deg * u.DEG,
-        hs_min=b.min_hs_kt * u.KT, hs_max=b.max_hs_kt * u.KT, vs_min=b.min_vs_fpm * u.FPM, vs_max=b.max_vs_fpm * u.FPM,
-        alt_min=b.min_alt_ft * u.FT, alt_max=b.max_alt_ft * u.FT, hdir_step=b.step_hdir_deg * u.DEG,
-        hs_step=b.step_hs_kt * u.KT, vs_step=b.step_vs_fpm * u.FPM, alt_step=b.step_alt_ft * u.FT,
-        turn_rate=b.turn_rate_deg_s * u.DEG, horizontal_accel=b.horizontal_accel_mps2,
-        vertical_accel=b.vertical_accel_g * u.G0, vertical_rate=b.vertical_rate_fpm * u.FPM,
+        lookahead=b.lookahead_s,
+        left_hdir=b.left_hdir_deg * u.DEG,
+        right_hdir=b.right_hdir_deg * u.DEG,
+        hs_min=b.min_hs_kt * u.KT,
+        hs_max=b.max_hs_kt * u.KT,
+        vs_min=b.min_vs_fpm * u.FPM,
+        vs_max=b.max_vs_fpm * u.FPM,
+        alt_min=b.min_alt_ft * u.FT,
+        alt_max=b.max_alt_ft * u.FT,
+        hdir_step=b.step_hdir_deg * u.DEG,
+        hs_step=b.step_hs_kt * u.KT,
+        vs_step=b.step_vs_fpm * u.FPM,
+        alt_step=b.step_alt_ft * u.FT,
+        turn_rate=b.turn_rate_deg_s * u.DEG,
+        horizontal_accel=b.horizontal_accel_mps2,
+        vertical_accel=b.vertical_accel_g * u.G0,
+        vertical_rate=b.vertical_rate_fpm * u.FPM,
         recovery=(b.recovery_hdir, b.recovery_hs, b.recovery_vs, b.recovery_alt),
         min_horizontal_recovery=b.min_horizontal_recovery_nmi * u.NMI,
-        min_vertical_recovery=b.min_vertical_recovery_ft * u.FT, ca_bands=b.ca_bands, ca_factor=b.ca_factor,
-        horizontal_nmac=b.horizontal_nmac_ft * u.FT, vertical_nmac=b.vertical_nmac_ft * u.FT,
-        recovery_stability=b.recovery_stability_time_s, corrective_region=b.corrective_region)
+        min_vertical_recovery=b.min_vertical_recovery_ft * u.FT,
+        ca_bands=b.ca_bands,
+        ca_factor=b.ca_factor,
+        horizontal_nmac=b.horizontal_nmac_ft * u.FT,
+        vertical_nmac=b.vertical_nmac_ft * u.FT,
+        recovery_stability=b.recovery_stability_time_s,
+        corrective_region=b.corrective_region,
+    )
     use_kin = b.kinematic if kinematic is None else kinematic
     return prm if use_kin else prm.instantaneous()
 
@@ -294,27 +343,54 @@ def bands_params_of(b: BandsConf, kinematic=None) -> BandsParams:
 def band_hysteresis_of(b: BandsParamsConf, det) -> HysteresisParams:
     """Bands hysteresis (SI) from the bands group and the detector's hysteresis / M-of-N values."""
     return HysteresisParams(
-        hysteresis=float(det.hysteresis_s), persistence=float(det.persistence_s),
-        bands_persistence=bool(b.bands_persistence), m=int(det.alerting_m), n=int(det.alerting_n),
-        delta={"hdir": b.persistence_preferred_hdir_deg * u.DEG, "hs": b.persistence_preferred_hs_kt * u.KT,
-               "vs": b.persistence_preferred_vs_fpm * u.FPM, "alt": b.persistence_preferred_alt_ft * u.FT})
+        hysteresis=float(det.hysteresis_s),
+        persistence=float(det.persistence_s),
+        bands_persistence=bool(b.bands_persistence),
+        m=int(det.alerting_m),
+        n=int(det.alerting_n),
+        delta={
+            "hdir": b.persistence_preferred_hdir_deg * u.DEG,
+            "hs": b.persistence_preferred_hs_kt * u.KT,
+            "vs": b.persistence_preferred_vs_fpm * u.FPM,
+            "alt": b.persistence_preferred_alt_ft * u.FT,
+        },
+    )
 
 
 def tcas_table_of(t: TCASConf) -> TCASTable:
-    return TCASTable(levels=tuple(
-        SensitivityLevel(sl=lv.sl, alt_max=lv.alt_max_ft * u.FT, tau_ta=lv.tau_ta_s, dmod_ta=lv.dmod_ta_nmi * u.NMI,
-                         zthr_ta=lv.zthr_ta_ft * u.FT, tau_ra=lv.tau_ra_s, dmod_ra=lv.dmod_ra_nmi * u.NMI,
-                         zthr_ra=lv.zthr_ra_ft * u.FT, alim=lv.alim_ft * u.FT, hmd_ra=lv.hmd_ra_ft * u.FT)
-        for lv in t.levels), hmd_filter=t.hmd_filter)
+    return TCASTable(
+        levels=tuple(
+            SensitivityLevel(
+                sl=lv.sl,
+                alt_max=lv.alt_max_ft * u.FT,
+                tau_ta=lv.tau_ta_s,
+                dmod_ta=lv.dmod_ta_nmi * u.NMI,
+                zthr_ta=lv.zthr_ta_ft * u.FT,
+                tau_ra=lv.tau_ra_s,
+                dmod_ra=lv.dmod_ra_nmi * u.NMI,
+                zthr_ra=lv.zthr_ra_ft * u.FT,
+                alim=lv.alim_ft * u.FT,
+                hmd_ra=lv.hmd_ra_ft * u.FT,
+            )
+            for lv in t.levels
+        ),
+        hmd_filter=t.hmd_filter,
+    )
 
 
 def ra_logic_of(t: TCASConf) -> RALogic:
     r = t.ra
-    return RALogic(ra_rate=r.rate_fpm * u.FPM, increase_rate=r.increase_rate_fpm * u.FPM,
-                   limits=tuple(-x * u.FPM for x in r.limits_fpm), delay_initial=r.delay_initial_s,
-                   delay_change=r.delay_change_s, accel_initial=r.accel_initial_g * u.G0,
-                   accel_change=r.accel_change_g * u.G0, descend_inhibit_alt=r.descend_inhibit_ft * u.FT,
-                   max_reversals=r.max_reversals)
+    return RALogic(
+        ra_rate=r.rate_fpm * u.FPM,
+        increase_rate=r.increase_rate_fpm * u.FPM,
+        limits=tuple(-x * u.FPM for x in r.limits_fpm),
+        delay_initial=r.delay_initial_s,
+        delay_change=r.delay_change_s,
+        accel_initial=r.accel_initial_g * u.G0,
+        accel_change=r.accel_change_g * u.G0,
+        descend_inhibit_alt=r.descend_inhibit_ft * u.FT,
+        max_reversals=r.max_reversals,
+    )
 
 
 def load(path, cls, validator, prefix=None):
@@ -337,8 +413,9 @@ def load(path, cls, validator, prefix=None):
         data.pop("defaults", None)
         obj = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), data))
     except OmegaConfBaseException as exc:
-        raise ConfigError(f"{path.name}: {getattr(exc, 'full_key', '')}: {one_line(getattr(exc, 'msg', str(exc)))}") \
-            from None
+        raise ConfigError(
+            f"{path.name}: {getattr(exc, 'full_key', '')}: {one_line(getattr(exc, 'msg', str(exc)))}"
+        ) from None
     except (UnicodeDecodeError, ValueError) as exc:
         raise InputError(f"{path}: not a YAML file of {cls.__name__} values ({type(exc).__name__})") from None
     validator(obj, prefix=prefix or path.stem)
@@ -355,8 +432,9 @@ def from_container(data: dict, cls, validator, prefix: str):
     try:
         obj = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), data))
     except OmegaConfBaseException as exc:
-        raise ConfigError(f"{prefix}.{getattr(exc, 'full_key', '')}: {one_line(getattr(exc, 'msg', str(exc)))}") \
-            from None
+        raise ConfigError(
+            f"{prefix}.{getattr(exc, 'full_key', '')}: {one_line(getattr(exc, 'msg', str(exc)))}"
+        ) from None
     validator(obj, prefix=prefix)
     return obj
 
@@ -371,17 +449,27 @@ def plugin_resolver(solver: PluginConf, prefix="solver"):
 
     spec = dict(solver.resolver)
     target = spec.get("_target_")
-    expect(isinstance(target, str) and "." in target, f"{prefix}.resolver._target_", target,
-           "the dotted path of a resolver class or factory (module.Name), importable on PYTHONPATH")
+    expect(
+        isinstance(target, str) and "." in target,
+        f"{prefix}.resolver._target_",
+        target,
+        "the dotted path of a resolver class or factory (module.Name), importable on PYTHONPATH",
+    )
     try:
         obj = instantiate(spec)
     except (InstantiationException, ImportError, TypeError, ValueError) as exc:
-        raise ConfigError(f"{prefix}.resolver._target_: got {target!r}; cannot build it "
-                          f"({' '.join(str(exc).split())[:160]}); expected a resolver importable on PYTHONPATH") from None
+        raise ConfigError(
+            f"{prefix}.resolver._target_: got {target!r}; cannot build it "
+            f"({' '.join(str(exc).split())[:160]}); expected a resolver importable on PYTHONPATH"
+        ) from None
     missing = [m for m in ("propose", "controller") if not callable(getattr(obj, m, None))]
-    expect(not missing, f"{prefix}.resolver._target_", target,
-           f"an object with propose(encounter) and controller(...) (models.air.resolvers.Resolver; lacks "
-           f"{', '.join(missing)})")
+    expect(
+        not missing,
+        f"{prefix}.resolver._target_",
+        target,
+        f"an object with propose(encounter) and controller(...) (models.air.resolvers.Resolver; lacks "
+        f"{', '.join(missing)})",
+    )
     return obj
 
 
@@ -390,11 +478,17 @@ def resolver_of(solver, bands: BandsParamsConf) -> ResolverParams:
     from models.air.resolvers import BandsResolver, TCASResolver  # the band search: not for config checks
 
     st = solver.step
-    steps = (("track", st.track_deg * u.DEG), ("gs", st.gs_kt * u.KT), ("vs", st.vs_fpm * u.FPM),
-             ("alt", st.alt_ft * u.FT))
-    ranges = (("gs", (bands.min_hs_kt * u.KT, bands.max_hs_kt * u.KT)),
-              ("vs", (bands.min_vs_fpm * u.FPM, bands.max_vs_fpm * u.FPM)),
-              ("alt", (bands.min_alt_ft * u.FT, bands.max_alt_ft * u.FT)))
+    steps = (
+        ("track", st.track_deg * u.DEG),
+        ("gs", st.gs_kt * u.KT),
+        ("vs", st.vs_fpm * u.FPM),
+        ("alt", st.alt_ft * u.FT),
+    )
+    ranges = (
+        ("gs", (bands.min_hs_kt * u.KT, bands.max_hs_kt * u.KT)),
+        ("vs", (bands.min_vs_fpm * u.FPM, bands.max_vs_fpm * u.FPM)),
+        ("alt", (bands.min_alt_ft * u.FT, bands.max_alt_ft * u.FT)),
+    )
     tcas = isinstance(solver, TCASConf)
     man = None if tcas else solver.manoeuvre  # the RA brings its own timing (ra.delay_initial_s)
     if tcas:
@@ -402,14 +496,27 @@ def resolver_of(solver, bands: BandsParamsConf) -> ResolverParams:
     elif isinstance(solver, PluginConf):
         resolver = plugin_resolver(solver)
     else:
-        resolver = BandsResolver(name=solver.name, bands=bands_params_of(bands),
-                                 start_wcs=2 if man.start == ManoeuvreStart.first_corrective else 1)
-    return ResolverParams(name=solver.name, kind=solver.kind, resolver=resolver,
-                          steps=steps, max_steps=int(st.max_steps), ranges=ranges,
-                          pilot_delay=float(man.pilot_delay_s) if man is not None else 0.0,
-                          edge_margin_steps=float(man.edge_margin_steps) if man is not None else 0.0)
+        resolver = BandsResolver(
+            name=solver.name,
+            bands=bands_params_of(bands),
+            start_wcs=2 if man.start == ManoeuvreStart.first_corrective else 1,
+        )
+    return ResolverParams(
+        name=solver.name,
+        kind=solver.kind,
+        resolver=resolver,
+        steps=steps,
+        max_steps=int(st.max_steps),
+        ranges=ranges,
+        pilot_delay=float(man.pilot_delay_s) if man is not None else 0.0,
+        edge_margin_steps=float(man.edge_margin_steps) if man is not None else 0.0,
+    )
 
 
 def recovery_of(r: RecoverConf) -> RecoveryParams:
-    return RecoveryParams(step=float(r.step_s), max_steps=int(r.max_steps), rejoin_ahead=float(r.rejoin_ahead_s),
-                          early=r.hold == Hold.until_return)
+    return RecoveryParams(
+        step=float(r.step_s),
+        max_steps=int(r.max_steps),
+        rejoin_ahead=float(r.rejoin_ahead_s),
+        early=r.hold == Hold.until_return,
+    )

@@ -4,6 +4,7 @@ Positions in metres, x north / y east; headings in degrees clockwise from
 north; forces in N and moments in N m.  Corrections of the paper's typos are
 named fields (``v_coupling_sign``, ``q_factor``, ``clutter_center``).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -124,9 +125,13 @@ class NMPCConf:
     target_radius_m: float = MISSING
     d_cpa_m: float = MISSING
     t_cpa_s: float = MISSING
-    stand_on_act_s: float = MISSING  # Rule 17(a)(ii): a stand-on own ship acts alone this long before the clearance circle
+    stand_on_act_s: float = (
+        MISSING  # Rule 17(a)(ii): a stand-on own ship acts alone this long before the clearance circle
+    )
     d_th_m: float = MISSING
-    clearance_margin_m: float = MISSING  # NMPC plans this far outside the safety radius (tracking error, soft constraint)
+    clearance_margin_m: float = (
+        MISSING  # NMPC plans this far outside the safety radius (tracking error, soft constraint)
+    )
     tangent_margin_m: float = MISSING  # tangent circle radius = r_own + r_target + S_b + margin
     tangent_reached_m: float = MISSING  # event trigger: back to the global path inside this radius
     return_requires_diverging: bool = MISSING  # risk cleared counts only once the target is past CPA
@@ -213,8 +218,10 @@ def validate(cfg) -> None:
     if sc.random is not None:
         r = sc.random
         if sc.file is not None or sc.own is not None or sc.targets:
-            raise ConfigError("scenario.random: set with scenario.own / targets / file; expected only one source of "
-                              "ships (scenario=ship_random draws them)")
+            raise ConfigError(
+                "scenario.random: set with scenario.own / targets / file; expected only one source of "
+                "ships (scenario=ship_random draws them)"
+            )
         if not 1 <= r.n_targets <= 5:
             raise ConfigError(f"scenario.random.n_targets: got {r.n_targets!r}; expected 1 to 5 target ships")
         for name in ("own_speed_mps", "approach_m", "beyond_m", "speed_ratio_min", "min_start_separation_m"):
@@ -226,8 +233,10 @@ def validate(cfg) -> None:
         for name in ("spread_m", "miss_m"):
             _nonneg(f"scenario.random.{name}", getattr(r, name))
         if not r.speed_ratio_min < r.speed_ratio_max:
-            raise ConfigError(f"scenario.random.speed_ratio_min: got {r.speed_ratio_min!r}; expected less than "
-                              f"speed_ratio_max ({r.speed_ratio_max!r})")
+            raise ConfigError(
+                f"scenario.random.speed_ratio_min: got {r.speed_ratio_min!r}; expected less than "
+                f"speed_ratio_max ({r.speed_ratio_max!r})"
+            )
     elif sc.file is None:
         if sc.own is None:
             raise ConfigError("scenario.own: missing; expected the own ship, or an Imazu scenario.file")
@@ -238,8 +247,9 @@ def validate(cfg) -> None:
         ids = [t.id for t in sc.targets]
         if len(set(ids)) != len(ids):
             raise ConfigError(f"scenario.targets: got ids {ids}; expected unique ids")
-        for where, ship in [("scenario.own", sc.own)] + [(f"scenario.targets[{k}]", t) for k, t in
-                                                          enumerate(sc.targets)]:
+        for where, ship in [("scenario.own", sc.own)] + [
+            (f"scenario.targets[{k}]", t) for k, t in enumerate(sc.targets)
+        ]:
             _ship_state(where, ship)
         start = (sc.own.x_m, sc.own.y_m)
         for j, wp in enumerate(sc.own.waypoints):
@@ -247,18 +257,30 @@ def validate(cfg) -> None:
             expect_plausible(f"{q}.x_m", wp.x_m, "ship position")
             expect_plausible(f"{q}.y_m", wp.y_m, "ship position")
             if (wp.x_m, wp.y_m) == start:
-                raise ConfigError(f"{q}: got ({wp.x_m}, {wp.y_m}); expected a waypoint away from the previous point "
-                                  "of the path")
+                raise ConfigError(
+                    f"{q}: got ({wp.x_m}, {wp.y_m}); expected a waypoint away from the previous point of the path"
+                )
             start = (wp.x_m, wp.y_m)
     elif sc.case is None:
         raise ConfigError("scenario.case: missing; expected the Imazu case number to load from scenario.file")
     _pos("scenario.scale_m_per_nm", sc.scale_m_per_nm)
     _pos("scenario.speed_mps_per_kn", sc.speed_mps_per_kn)
-    for name in ("m1_kg", "m2_kg", "m3_kgm2", "d1_kgps", "d2_kgps", "d3_kgm2ps", "radius_m", "tau_u_max_n",
-                 "tau_r_max_nm"):
+    for name in (
+        "m1_kg",
+        "m2_kg",
+        "m3_kgm2",
+        "d1_kgps",
+        "d2_kgps",
+        "d3_kgm2ps",
+        "radius_m",
+        "tau_u_max_n",
+        "tau_r_max_nm",
+    ):
         _pos(f"vehicle.{name}", getattr(v, name))
     if v.v_coupling_sign not in (-1.0, 1.0):
-        raise ConfigError(f"vehicle.v_coupling_sign: got {v.v_coupling_sign!r}; expected -1 (standard) or +1 (as printed)")
+        raise ConfigError(
+            f"vehicle.v_coupling_sign: got {v.v_coupling_sign!r}; expected -1 (standard) or +1 (as printed)"
+        )
     if not v.tau_u_min_n < v.tau_u_max_n:
         raise ConfigError(f"vehicle.tau_u_min_n: got {v.tau_u_min_n!r}; expected less than tau_u_max_n")
     if s.horizon < 2:
@@ -282,11 +304,32 @@ def validate(cfg) -> None:
         raise ConfigError(f"detector.validation.steps: got {val.steps!r}; expected at least 1 step")
     if len(val.x0) != 4:
         raise ConfigError(f"detector.validation.x0: got {list(val.x0)}; expected 4 values (x, y, vx, vy)")
-    for name in ("ts_s", "d_cpa_m", "t_cpa_s", "stand_on_act_s", "d_th_m", "tangent_reached_m", "goal_reached_m", "mu_init",
-                 "ipopt_warm_start_push"):
+    for name in (
+        "ts_s",
+        "d_cpa_m",
+        "t_cpa_s",
+        "stand_on_act_s",
+        "d_th_m",
+        "tangent_reached_m",
+        "goal_reached_m",
+        "mu_init",
+        "ipopt_warm_start_push",
+    ):
         _pos(f"solver.{name}", getattr(s, name))
-    for name in ("q_u", "q_v", "q_r", "q_x", "q_y", "q_psi", "r_tau_u", "r_tau_r", "safety_boundary_m",
-                 "target_radius_m", "tangent_margin_m", "clearance_margin_m"):
+    for name in (
+        "q_u",
+        "q_v",
+        "q_r",
+        "q_x",
+        "q_y",
+        "q_psi",
+        "r_tau_u",
+        "r_tau_r",
+        "safety_boundary_m",
+        "target_radius_m",
+        "tangent_margin_m",
+        "clearance_margin_m",
+    ):
         _nonneg(f"solver.{name}", getattr(s, name))
     _validate_emergency(s.emergency)
 
@@ -295,8 +338,9 @@ def _validate_window(w):
     if w.scans < 3:
         raise ConfigError(f"detector.track_window.scans: got {w.scans!r}; expected at least 3 scans")
     if not 2 <= w.restart_support <= w.scans:
-        raise ConfigError(f"detector.track_window.restart_support: got {w.restart_support!r}; expected 2 to scans "
-                          f"({w.scans})")
+        raise ConfigError(
+            f"detector.track_window.restart_support: got {w.restart_support!r}; expected 2 to scans ({w.scans})"
+        )
     if w.refine_passes < 1:
         raise ConfigError(f"detector.track_window.refine_passes: got {w.refine_passes!r}; expected at least 1")
     for name in ("restart_margin", "inlier_sigma", "max_speed_mps"):
@@ -314,34 +358,44 @@ def _validate_codegen(level):
     from models.sea import nmpc_codegen
 
     if level != "off" and level not in nmpc_codegen.LEVELS:
-        raise ConfigError(f"solver.codegen: got {level!r}; expected off or a gcc level ({', '.join(nmpc_codegen.LEVELS)})")
+        raise ConfigError(
+            f"solver.codegen: got {level!r}; expected off or a gcc level ({', '.join(nmpc_codegen.LEVELS)})"
+        )
     if level != "off" and nmpc_codegen.compiler() is None:
-        raise ConfigError(f"solver.codegen: {level} compiles the NMPC to C but no C compiler was found (cc/gcc on "
-                          "PATH, or $CC); install one or set solver.codegen=off")
+        raise ConfigError(
+            f"solver.codegen: {level} compiles the NMPC to C but no C compiler was found (cc/gcc on "
+            "PATH, or $CC); install one or set solver.codegen=off"
+        )
 
 
 def _validate_emergency(e: EmergencyConf, prefix="solver.emergency"):
     for name in ("horizon_s", "dt_s", "k_p_nm_per_rad"):
         _pos(f"{prefix}.{name}", getattr(e, name))
-    for name in ("trigger_margin_m", "release_margin_m", "goal_margin_m", "gain_m", "k_d_nms_per_rad",
-                 "track_sigma_k"):
+    for name in ("trigger_margin_m", "release_margin_m", "goal_margin_m", "gain_m", "k_d_nms_per_rad", "track_sigma_k"):
         _nonneg(f"{prefix}.{name}", getattr(e, name))
     if e.dt_s > e.horizon_s:
         raise ConfigError(f"{prefix}.dt_s: got {e.dt_s!r}; expected at most horizon_s ({e.horizon_s})")
     if e.release_margin_m < e.trigger_margin_m:
-        raise ConfigError(f"{prefix}.release_margin_m: got {e.release_margin_m!r}; expected at least "
-                          f"trigger_margin_m ({e.trigger_margin_m})")
+        raise ConfigError(
+            f"{prefix}.release_margin_m: got {e.release_margin_m!r}; expected at least "
+            f"trigger_margin_m ({e.trigger_margin_m})"
+        )
     if e.goal_margin_m < e.trigger_margin_m:
-        raise ConfigError(f"{prefix}.goal_margin_m: got {e.goal_margin_m!r}; expected at least trigger_margin_m "
-                          f"({e.trigger_margin_m})")
+        raise ConfigError(
+            f"{prefix}.goal_margin_m: got {e.goal_margin_m!r}; expected at least trigger_margin_m "
+            f"({e.trigger_margin_m})"
+        )
     if not e.heading_offsets_deg or any(not -180 <= a <= 180 for a in e.heading_offsets_deg):
-        raise ConfigError(f"{prefix}.heading_offsets_deg: got {list(e.heading_offsets_deg)}; expected angles in "
-                          "[-180, 180] deg")
+        raise ConfigError(
+            f"{prefix}.heading_offsets_deg: got {list(e.heading_offsets_deg)}; expected angles in [-180, 180] deg"
+        )
     if not e.surge_fractions or any(not 0 <= f <= 1 for f in e.surge_fractions):
         raise ConfigError(f"{prefix}.surge_fractions: got {list(e.surge_fractions)}; expected fractions in [0, 1]")
     if any(not 0 <= f <= 1 for f in e.overtaken_surge_fractions):
-        raise ConfigError(f"{prefix}.overtaken_surge_fractions: got {list(e.overtaken_surge_fractions)}; expected "
-                          "fractions in [0, 1] (or an empty list)")
+        raise ConfigError(
+            f"{prefix}.overtaken_surge_fractions: got {list(e.overtaken_surge_fractions)}; expected "
+            "fractions in [0, 1] (or an empty list)"
+        )
 
 
 def _validate_tracking(p, prefix):
@@ -371,15 +425,23 @@ def usv_of(v: USVConf):
 def avoidance_of(v: USVConf, s: NMPCConf):
     from models.sea.colregs import AvoidanceParams
 
-    return AvoidanceParams(radius_m=v.radius_m, target_radius_m=s.target_radius_m,
-                           safety_boundary_m=s.safety_boundary_m, tangent_margin_m=s.tangent_margin_m,
-                           d_cpa_m=s.d_cpa_m, t_cpa_s=s.t_cpa_s, stand_on_act_s=s.stand_on_act_s, d_th_m=s.d_th_m,
-                           tangent_reached_m=s.tangent_reached_m,
-                           return_requires_diverging=s.return_requires_diverging,
-                           return_clear_range_m=s.return_clear_range_m,
-                           return_checks_course=s.return_checks_course,
-                           layer_starts_avoidance=s.layer_starts_avoidance, goal_reached_m=s.goal_reached_m,
-                           starboard_only_avoidance=s.starboard_only_avoidance)
+    return AvoidanceParams(
+        radius_m=v.radius_m,
+        target_radius_m=s.target_radius_m,
+        safety_boundary_m=s.safety_boundary_m,
+        tangent_margin_m=s.tangent_margin_m,
+        d_cpa_m=s.d_cpa_m,
+        t_cpa_s=s.t_cpa_s,
+        stand_on_act_s=s.stand_on_act_s,
+        d_th_m=s.d_th_m,
+        tangent_reached_m=s.tangent_reached_m,
+        return_requires_diverging=s.return_requires_diverging,
+        return_clear_range_m=s.return_clear_range_m,
+        return_checks_course=s.return_checks_course,
+        layer_starts_avoidance=s.layer_starts_avoidance,
+        goal_reached_m=s.goal_reached_m,
+        starboard_only_avoidance=s.starboard_only_avoidance,
+    )
 
 
 def nmpc_of(v: USVConf, s: NMPCConf, n_obstacles: int):
@@ -388,47 +450,101 @@ def nmpc_of(v: USVConf, s: NMPCConf, n_obstacles: int):
     from models.sea.nmpc import NMPCSettings
 
     clearance = avoidance_of(v, s).clearance  # r_own + r_target + S_b, defined once (AvoidanceParams)
-    return NMPCSettings(horizon=s.horizon, ts=s.ts_s, q=(s.q_x, s.q_y, s.q_psi, s.q_u, s.q_v, s.q_r),
-                        r=(s.r_tau_u, s.r_tau_r), u_min=(v.tau_u_min_n, -v.tau_r_max_nm),
-                        u_max=(v.tau_u_max_n, v.tau_r_max_nm), n_obstacles=n_obstacles,
-                        clearance=clearance + s.clearance_margin_m, max_iter=s.max_iter, tol=s.tol,
-                        slack_weight=s.slack_weight, cost_scale=s.cost_scale, mu_init=s.mu_init,
-                        warm_start_push=s.ipopt_warm_start_push, codegen=s.codegen, nlp_solver=s.nlp_solver)
+    return NMPCSettings(
+        horizon=s.horizon,
+        ts=s.ts_s,
+        q=(s.q_x, s.q_y, s.q_psi, s.q_u, s.q_v, s.q_r),
+        r=(s.r_tau_u, s.r_tau_r),
+        u_min=(v.tau_u_min_n, -v.tau_r_max_nm),
+        u_max=(v.tau_u_max_n, v.tau_r_max_nm),
+        n_obstacles=n_obstacles,
+        clearance=clearance + s.clearance_margin_m,
+        max_iter=s.max_iter,
+        tol=s.tol,
+        slack_weight=s.slack_weight,
+        cost_scale=s.cost_scale,
+        mu_init=s.mu_init,
+        warm_start_push=s.ipopt_warm_start_push,
+        codegen=s.codegen,
+        nlp_solver=s.nlp_solver,
+    )
 
 
 def emergency_of(v: USVConf, s: NMPCConf):
     from models.sea.emergency import EmergencyParams
 
     e, clearance = s.emergency, avoidance_of(v, s).clearance
-    return EmergencyParams(enabled=bool(e.enabled), horizon_s=e.horizon_s, dt_s=e.dt_s,
-                           trigger_m=clearance + e.trigger_margin_m, release_m=clearance + e.release_margin_m,
-                           goal_m=clearance + e.goal_margin_m,
-                           gain_m=e.gain_m, heading_offsets_deg=tuple(e.heading_offsets_deg),
-                           surge_fractions=tuple(e.surge_fractions),
-                           overtaken_surge_fractions=tuple(e.overtaken_surge_fractions), k_p=e.k_p_nm_per_rad, k_d=e.k_d_nms_per_rad,
-                           tau_u_max=v.tau_u_max_n, tau_r_max=v.tau_r_max_nm, track_sigma_k=e.track_sigma_k)
+    return EmergencyParams(
+        enabled=bool(e.enabled),
+        horizon_s=e.horizon_s,
+        dt_s=e.dt_s,
+        trigger_m=clearance + e.trigger_margin_m,
+        release_m=clearance + e.release_margin_m,
+        goal_m=clearance + e.goal_margin_m,
+        gain_m=e.gain_m,
+        heading_offsets_deg=tuple(e.heading_offsets_deg),
+        surge_fractions=tuple(e.surge_fractions),
+        overtaken_surge_fractions=tuple(e.overtaken_surge_fractions),
+        k_p=e.k_p_nm_per_rad,
+        k_d=e.k_d_nms_per_rad,
+        tau_u_max=v.tau_u_max_n,
+        tau_r_max=v.tau_r_max_nm,
+        track_sigma_k=e.track_sigma_k,
+    )
 
 
 def track_window_of(d: RadarConf):
     from models.sea.track_window import WindowParams
 
     w = d.track_window
-    return WindowParams(enabled=bool(w.enabled), scans=w.scans, restart_margin=w.restart_margin,
-                        restart_support=w.restart_support, refine_passes=w.refine_passes,
-                        inlier_sigma=w.inlier_sigma, max_speed_mps=w.max_speed_mps,
-                        r_sd_m=d.r_sd_m, p_detect=d.p_detect, clutter_density=d.clutter_density)
+    return WindowParams(
+        enabled=bool(w.enabled),
+        scans=w.scans,
+        restart_margin=w.restart_margin,
+        restart_support=w.restart_support,
+        refine_passes=w.refine_passes,
+        inlier_sigma=w.inlier_sigma,
+        max_speed_mps=w.max_speed_mps,
+        r_sd_m=d.r_sd_m,
+        p_detect=d.p_detect,
+        clutter_density=d.clutter_density,
+    )
 
 
 def radar_of(d: RadarConf):
     from models.sea.radar import RadarParams, ValidationRun
 
     v = d.validation
-    val = ValidationRun(ts_s=v.ts_s, steps=v.steps, x0=tuple(v.x0), p0=v.p0, accel_sd_mps2=v.accel_sd_mps2,
-                        q_factor=v.q_factor, r_sd_m=v.r_sd_m, p_detect=v.p_detect, p_gate=v.p_gate,
-                        gate_gamma=v.gate_gamma, clutter_density=v.clutter_density,
-                        clutter_half_width_m=v.clutter_half_width_m, clutter_center=v.clutter_center,
-                        truth_process_noise=v.truth_process_noise, runs=v.runs, base_seed=v.base_seed)
-    return RadarParams(period_s=d.period_s, p_detect=d.p_detect, p_gate=d.p_gate, gate_gamma=d.gate_gamma,
-                       clutter_density=d.clutter_density, clutter_half_width_m=d.clutter_half_width_m,
-                       clutter_center=d.clutter_center, r_sd_m=d.r_sd_m, accel_sd_mps2=d.accel_sd_mps2,
-                       q_factor=d.q_factor, p0=d.p0, validation=val, track_window=track_window_of(d))
+    val = ValidationRun(
+        ts_s=v.ts_s,
+        steps=v.steps,
+        x0=tuple(v.x0),
+        p0=v.p0,
+        accel_sd_mps2=v.accel_sd_mps2,
+        q_factor=v.q_factor,
+        r_sd_m=v.r_sd_m,
+        p_detect=v.p_detect,
+        p_gate=v.p_gate,
+        gate_gamma=v.gate_gamma,
+        clutter_density=v.clutter_density,
+        clutter_half_width_m=v.clutter_half_width_m,
+        clutter_center=v.clutter_center,
+        truth_process_noise=v.truth_process_noise,
+        runs=v.runs,
+        base_seed=v.base_seed,
+    )
+    return RadarParams(
+        period_s=d.period_s,
+        p_detect=d.p_detect,
+        p_gate=d.p_gate,
+        gate_gamma=d.gate_gamma,
+        clutter_density=d.clutter_density,
+        clutter_half_width_m=d.clutter_half_width_m,
+        clutter_center=d.clutter_center,
+        r_sd_m=d.r_sd_m,
+        accel_sd_mps2=d.accel_sd_mps2,
+        q_factor=d.q_factor,
+        p0=d.p0,
+        validation=val,
+        track_window=track_window_of(d),
+    )

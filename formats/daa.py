@@ -12,6 +12,7 @@ ownship and intruder state in a local East-North-Up frame, SI units.
   (:class:`models.geo.TangentPlane`); Euclidean files (sx, sy, sz) are used as
   they are.  Velocities come as trk/gs/vs or vx/vy/vz.
 """
+
 from __future__ import annotations
 
 import re
@@ -28,31 +29,105 @@ from models.geo import TangentPlane, track_and_speed
 
 # DAIDALUS' unit names and spellings (its Units table) for what a .daa column can hold, to SI
 _UNIT = {
-    "deg": 1.0, "degree": 1.0, "rad": 1.0, "radian": 1.0,  # angles handled separately
-    "ft": u.FT, "foot": u.FT, "m": 1.0, "meter": 1.0, "metre": 1.0, "nmi": u.NMI, "nm": u.NMI, "km": 1000.0,
-    "mi": 1609.344, "mile": 1609.344,
-    "knot": u.KT, "knots": u.KT, "kn": u.KT, "kts": u.KT, "kt": u.KT, "m/s": 1.0, "fpm": u.FPM, "ft/min": u.FPM,
-    "ft/s": u.FT, "fps": u.FT, "km/h": 1 / 3.6, "kph": 1 / 3.6, "mph": 1609.344 / 3600, "m/min": 1 / 60,
-    "s": 1.0, "sec": 1.0, "second": 1.0, "ms": 1e-3, "min": 60.0, "h": 3600.0, "hr": 3600.0, "hour": 3600.0,
-    "none": 1.0, "unitless": 1.0, "unspecified": 1.0, "": 1.0,
+    "deg": 1.0,
+    "degree": 1.0,
+    "rad": 1.0,
+    "radian": 1.0,  # angles handled separately
+    "ft": u.FT,
+    "foot": u.FT,
+    "m": 1.0,
+    "meter": 1.0,
+    "metre": 1.0,
+    "nmi": u.NMI,
+    "nm": u.NMI,
+    "km": 1000.0,
+    "mi": 1609.344,
+    "mile": 1609.344,
+    "knot": u.KT,
+    "knots": u.KT,
+    "kn": u.KT,
+    "kts": u.KT,
+    "kt": u.KT,
+    "m/s": 1.0,
+    "fpm": u.FPM,
+    "ft/min": u.FPM,
+    "ft/s": u.FT,
+    "fps": u.FT,
+    "km/h": 1 / 3.6,
+    "kph": 1 / 3.6,
+    "mph": 1609.344 / 3600,
+    "m/min": 1 / 60,
+    "s": 1.0,
+    "sec": 1.0,
+    "second": 1.0,
+    "ms": 1e-3,
+    "min": 60.0,
+    "h": 3600.0,
+    "hr": 3600.0,
+    "hour": 3600.0,
+    "none": 1.0,
+    "unitless": 1.0,
+    "unspecified": 1.0,
+    "": 1.0,
 }
 
 # what each column measures, and the units that measure it
 _ANGLE = ("deg", "degree", "rad", "radian", "unspecified")
 _LENGTH = ("ft", "foot", "m", "meter", "metre", "nmi", "nm", "km", "mi", "mile", "unspecified")
-_SPEED = ("knot", "knots", "kn", "kts", "kt", "m/s", "fpm", "ft/min", "ft/s", "fps", "km/h", "kph", "mph", "m/min",
-          "unspecified")
+_SPEED = (
+    "knot",
+    "knots",
+    "kn",
+    "kts",
+    "kt",
+    "m/s",
+    "fpm",
+    "ft/min",
+    "ft/s",
+    "fps",
+    "km/h",
+    "kph",
+    "mph",
+    "m/min",
+    "unspecified",
+)
 _TIME = ("s", "sec", "second", "ms", "min", "h", "hr", "hour", "unspecified")
 _COUNT = ("none", "unitless", "unspecified", "")
-_KIND = {"lat": _ANGLE, "lon": _ANGLE, "trk": _ANGLE, "alt": _LENGTH, "sx": _LENGTH, "sy": _LENGTH, "sz": _LENGTH,
-         "gs": _SPEED, "vs": _SPEED, "vx": _SPEED, "vy": _SPEED, "vz": _SPEED, "time": _TIME, "alerter": _COUNT,
-         "heading": _ANGLE, "airspeed": _SPEED}
+_KIND = {
+    "lat": _ANGLE,
+    "lon": _ANGLE,
+    "trk": _ANGLE,
+    "alt": _LENGTH,
+    "sx": _LENGTH,
+    "sy": _LENGTH,
+    "sz": _LENGTH,
+    "gs": _SPEED,
+    "vs": _SPEED,
+    "vx": _SPEED,
+    "vy": _SPEED,
+    "vz": _SPEED,
+    "time": _TIME,
+    "alerter": _COUNT,
+    "heading": _ANGLE,
+    "airspeed": _SPEED,
+}
 
 PLAUSIBLE_UNIT = {q: v[2] for q, v in PLAUSIBLE.items()}  # SI factor of the unit a message shows
 
 PAIRS_COLUMNS = (
-    "encounter_id", "own_x_nmi", "own_y_nmi", "own_alt_ft", "own_trk_deg", "own_gs_kt", "own_vs_fpm",
-    "intr_x_nmi", "intr_y_nmi", "intr_alt_ft", "intr_trk_deg", "intr_gs_kt", "intr_vs_fpm",
+    "encounter_id",
+    "own_x_nmi",
+    "own_y_nmi",
+    "own_alt_ft",
+    "own_trk_deg",
+    "own_gs_kt",
+    "own_vs_fpm",
+    "intr_x_nmi",
+    "intr_y_nmi",
+    "intr_alt_ft",
+    "intr_trk_deg",
+    "intr_gs_kt",
+    "intr_vs_fpm",
 )
 
 
@@ -100,24 +175,32 @@ def read_pairs_csv(path: Path) -> Encounters:
         r, c = np.argwhere(inf)[0]
         raise InputError(f"{path}: row {r + 2} column {num.columns[c]}: got {num.iat[r, c]}; expected a finite number")
     for prefix in ("own", "intr"):
-        for col, factor, quantity in (("gs_kt", u.KT, "aircraft ground speed"),
-                                      ("vs_fpm", u.FPM, "aircraft vertical speed"),
-                                      ("alt_ft", u.FT, "aircraft altitude")):
+        for col, factor, quantity in (
+            ("gs_kt", u.KT, "aircraft ground speed"),
+            ("vs_fpm", u.FPM, "aircraft vertical speed"),
+            ("alt_ft", u.FT, "aircraft altitude"),
+        ):
             name = f"{prefix}_{col}"
             r = implausible(num[name].to_numpy() * factor, quantity)
             if r is not None:
-                raise InputError(f"{path}: row {r + 2} column {name}: got {num[name].iat[r]}; expected "
-                                 f"{plausible_range(quantity)}")
+                raise InputError(
+                    f"{path}: row {r + 2} column {name}: got {num[name].iat[r]}; expected {plausible_range(quantity)}"
+                )
 
     def state(prefix):
-        vx, vy, vz = _velocity_from_track(num[f"{prefix}_trk_deg"], num[f"{prefix}_gs_kt"] * u.KT,
-                                          num[f"{prefix}_vs_fpm"] * u.FPM)
-        return np.column_stack([num[f"{prefix}_x_nmi"] * u.NMI, num[f"{prefix}_y_nmi"] * u.NMI,
-                                num[f"{prefix}_alt_ft"] * u.FT, vx, vy, vz])
+        vx, vy, vz = _velocity_from_track(
+            num[f"{prefix}_trk_deg"], num[f"{prefix}_gs_kt"] * u.KT, num[f"{prefix}_vs_fpm"] * u.FPM
+        )
+        return np.column_stack(
+            [num[f"{prefix}_x_nmi"] * u.NMI, num[f"{prefix}_y_nmi"] * u.NMI, num[f"{prefix}_alt_ft"] * u.FT, vx, vy, vz]
+        )
 
     n = len(df)
-    alerter = _alerter_column(path, pd.to_numeric(df["intr_alerter"], errors="coerce").to_numpy(float), 2) \
-        if "intr_alerter" in df else np.ones(n, int)
+    alerter = (
+        _alerter_column(path, pd.to_numeric(df["intr_alerter"], errors="coerce").to_numpy(float), 2)
+        if "intr_alerter" in df
+        else np.ones(n, int)
+    )
     return Encounters(
         case_id=df["encounter_id"].astype(str).to_numpy(),
         time=np.zeros(n),
@@ -185,8 +268,10 @@ def read_daa(path: Path) -> Encounters:
         if unit not in _UNIT:
             raise InputError(f"{path}: column '{name}' has unknown unit [{unit}]")
         if name in _KIND and unit not in _KIND[name]:
-            raise InputError(f"{path}: column '{name}' has unit [{unit}]; expected one of "
-                             f"{', '.join('[' + k + ']' for k in _KIND[name] if k)} for what it measures")
+            raise InputError(
+                f"{path}: column '{name}' has unit [{unit}]; expected one of "
+                f"{', '.join('[' + k + ']' for k in _KIND[name] if k)} for what it measures"
+            )
         try:
             vals = np.array([float(r[j]) for r in rows])
         except ValueError:
@@ -202,8 +287,10 @@ def read_daa(path: Path) -> Encounters:
         limit = {"lat": 90.0, "lon": 180.0}.get(name)
         if limit is not None and (np.abs(vals) > limit).any():
             k = int(np.flatnonzero(np.abs(vals) > limit)[0])
-            raise InputError(f"{path}: data line {k + 3} column '{name}': got {rows[k][j]}; expected a "
-                             f"{'latitude' if name == 'lat' else 'longitude'} in [-{limit:g}, {limit:g}] deg")
+            raise InputError(
+                f"{path}: data line {k + 3} column '{name}': got {rows[k][j]}; expected a "
+                f"{'latitude' if name == 'lat' else 'longitude'} in [-{limit:g}, {limit:g}] deg"
+            )
         return vals
 
     ident = np.array([r[col["name"]] for r in rows])
@@ -216,21 +303,26 @@ def read_daa(path: Path) -> Encounters:
         vx, vy, vs = (num(c) for c in vel_cols)
         trk, gs = track_and_speed(vx, vy)
     alerter = _alerter_column(path, num("alerter"), 3) if "alerter" in col else np.ones(len(rows), int)
-    for what, vals, quantity in (("gs" if vel_cols[0] == "trk" else "vx/vy", gs, "aircraft ground speed"),
-                                 (vel_cols[2], vs, "aircraft vertical speed"),
-                                 (pos_cols[2], p[2], "aircraft altitude")):
+    for what, vals, quantity in (
+        ("gs" if vel_cols[0] == "trk" else "vx/vy", gs, "aircraft ground speed"),
+        (vel_cols[2], vs, "aircraft vertical speed"),
+        (pos_cols[2], p[2], "aircraft altitude"),
+    ):
         k = implausible(vals, quantity)
         if k is not None:
             got = rows[k][col[what]] if what in col else f"{vals[k] / PLAUSIBLE_UNIT[quantity]:.6g} kt"
-            raise InputError(f"{path}: data line {k + 3} column '{what}': got {got}; expected "
-                             f"{plausible_range(quantity)}")
+            raise InputError(
+                f"{path}: data line {k + 3} column '{what}': got {got}; expected {plausible_range(quantity)}"
+            )
 
     # time blocks: consecutive rows with the same time; the first is the ownship
     back = np.flatnonzero(t[1:] < t[:-1])
     if back.size:
         k = int(back[0]) + 1
-        raise InputError(f"{path}: data line {k + 3} column 'time': got {rows[k][col['time']]} after "
-                         f"{rows[k - 1][col['time']]}; expected times that never decrease")
+        raise InputError(
+            f"{path}: data line {k + 3} column 'time': got {rows[k][col['time']]} after "
+            f"{rows[k - 1][col['time']]}; expected times that never decrease"
+        )
     starts = np.flatnonzero(np.r_[True, t[1:] != t[:-1]])
     ends = np.r_[starts[1:], len(rows)]
     for a, b in zip(starts, ends):
@@ -238,8 +330,10 @@ def read_daa(path: Path) -> Encounters:
         if len(set(names_at)) < len(names_at):
             dup = next(n for n in names_at if names_at.count(n) > 1)
             k = a + [i for i, n in enumerate(names_at) if n == dup][1]
-            raise InputError(f"{path}: data line {k + 3}: aircraft '{dup}' appears twice at time {rows[k][col['time']]} "
-                             "(a repeated time block?); expected each aircraft once per time")
+            raise InputError(
+                f"{path}: data line {k + 3}: aircraft '{dup}' appears twice at time {rows[k][col['time']]} "
+                "(a repeated time block?); expected each aircraft once per time"
+            )
     wind = np.zeros((len(rows), 2))
     if "heading" in col and "airspeed" in col:
         trk, gs, wind = air_relative(trk, gs, np.radians(num("heading")), num("airspeed"), starts, ends)

@@ -8,6 +8,7 @@ order, each block ``r_i x q_i`` column-major), the same four for the transition 
 others have no parents and no block).  Values are converted to SI with the unit each variable
 of the uncorrelated model is documented in (ft AGL, kt, kt/s, ft/min, deg/s).
 """
+
 from __future__ import annotations
 
 import re
@@ -19,11 +20,28 @@ from config.errors import InputError
 from models import units as u
 from models.air.encounter_model import EncounterModel, Network
 
-SECTIONS = ("labels_initial", "G_initial", "r_initial", "N_initial", "labels_transition", "G_transition",
-            "r_transition", "N_transition", "boundaries", "resample_rates")
+SECTIONS = (
+    "labels_initial",
+    "G_initial",
+    "r_initial",
+    "N_initial",
+    "labels_transition",
+    "G_transition",
+    "r_transition",
+    "N_transition",
+    "boundaries",
+    "resample_rates",
+)
 # the file's unit of each variable of the uncorrelated model, and its SI factor
-UNITS = {"G": ("category", None), "A": ("category", None), "L": ("ft", u.FT), "v": ("kt", u.KT),
-         "vdot": ("kt/s", u.KT), "hdot": ("ft/min", u.FPM), "psidot": ("deg/s", u.DEG)}
+UNITS = {
+    "G": ("category", None),
+    "A": ("category", None),
+    "L": ("ft", u.FT),
+    "v": ("kt", u.KT),
+    "vdot": ("kt/s", u.KT),
+    "hdot": ("ft/min", u.FPM),
+    "psidot": ("deg/s", u.DEG),
+}
 
 
 def _name(label: str) -> str:
@@ -47,8 +65,10 @@ def _sections(path: Path) -> dict:
             out[name].append(ln.strip())
     missing = [s for s in SECTIONS if s not in out]
     if missing:
-        raise InputError(f"{path}: missing section(s) {', '.join('# ' + s for s in missing)}; expected an MIT LL "
-                         "encounter-model parameter file")
+        raise InputError(
+            f"{path}: missing section(s) {', '.join('# ' + s for s in missing)}; expected an MIT LL "
+            "encounter-model parameter file"
+        )
     return out
 
 
@@ -77,7 +97,7 @@ def _network(path, sec, which: str, n_modelled_from: int):
         size = r[i] * q
         if pos + size > len(flat):
             raise InputError(f"{path}: N_{which} has {len(flat)} counts; the graph needs more")
-        counts.append(flat[pos:pos + size].reshape((r[i], q), order="F"))
+        counts.append(flat[pos : pos + size].reshape((r[i], q), order="F"))
         pos += size
     if pos != len(flat):
         raise InputError(f"{path}: N_{which} has {len(flat)} counts; the graph and bins need {pos}")
@@ -115,13 +135,22 @@ def read_model(path) -> EncounterModel:
             continue
         e = _numbers(path, "boundaries", line)
         if len(e) != initial.bins[i] + 1 or (np.diff(e) <= 0).any():
-            raise InputError(f"{path}: boundaries of {name}: {len(e)} increasing edges expected for "
-                             f"{initial.bins[i]} bins")
+            raise InputError(
+                f"{path}: boundaries of {name}: {len(e)} increasing edges expected for {initial.bins[i]} bins"
+            )
         edges.append(e * (factor if factor is not None else 1.0))
         z = [k for k in range(1, len(e)) if e[k - 1] < 0 < e[k]] if len(e) > 2 else []
         zero.append(z[-1] - 1 if z else -1)
     rates = _numbers(path, "resample_rates", sec["resample_rates"][0])
     if len(rates) != n or ((rates < 0) | (rates > 1)).any():
         raise InputError(f"{path}: resample_rates: {n} probabilities in [0, 1] expected")
-    return EncounterModel(labels=tuple(labels), units=tuple(units), initial=initial, transition=transition,
-                          edges=tuple(edges), zero_bin=tuple(zero), resample=rates, dynamic=tuple(dynamic))
+    return EncounterModel(
+        labels=tuple(labels),
+        units=tuple(units),
+        initial=initial,
+        transition=transition,
+        edges=tuple(edges),
+        zero_bin=tuple(zero),
+        resample=rates,
+        dynamic=tuple(dynamic),
+    )

@@ -11,6 +11,7 @@ A CSV with one row per waypoint, in route order, flights one after another::
 first waypoint) must be the same on every row of a flight.  Every flight
 needs at least two waypoints at different positions.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -46,29 +47,37 @@ def read_flights(path) -> FlightTable:
         raise UserError(f"scenario.flights: {path}: cannot read CSV ({' '.join(str(exc).split())[:120]})") from None
     missing = [c for c in COLUMNS if c not in df.columns]
     if missing:
-        raise UserError(f"scenario.flights: {path}: missing column(s) {', '.join(missing)}; expected {', '.join(COLUMNS)}")
+        raise UserError(
+            f"scenario.flights: {path}: missing column(s) {', '.join(missing)}; expected {', '.join(COLUMNS)}"
+        )
     if df.empty:
         raise UserError(f"scenario.flights: {path}: no flight rows; expected one row per waypoint under the header")
     ids = df["id"].fillna("").astype(str).str.strip()
     if (ids == "").any():
-        raise UserError(f"scenario.flights: {path}: line {int(np.flatnonzero(ids == '')[0]) + 2} column id: empty; "
-                        "expected a flight id")
+        raise UserError(
+            f"scenario.flights: {path}: line {int(np.flatnonzero(ids == '')[0]) + 2} column id: empty; "
+            "expected a flight id"
+        )
     df["id"] = ids
     num = df[list(COLUMNS[2:])].apply(pd.to_numeric, errors="coerce")
     bad = ~np.isfinite(num.to_numpy(float))
     if bad.any():
         r, c = np.argwhere(bad)[0]
         raise UserError(f"scenario.flights: {path}: line {r + 2} column {COLUMNS[2 + c]}: expected a finite number")
-    checks = (("lat_deg", lambda v: np.abs(v) <= 90, "a latitude in [-90, 90] deg"),
-              ("lon_deg", lambda v: np.abs(v) <= 180, "a longitude in [-180, 180] deg"),
-              ("alt_ft", lambda v: (v >= -2000) & (v <= 60000), "an altitude in [-2000, 60000] ft"),
-              ("tas_kt", lambda v: v > 0, "a positive true airspeed"),
-              ("t_start_s", lambda v: v >= 0, "a start time >= 0 s"))
+    checks = (
+        ("lat_deg", lambda v: np.abs(v) <= 90, "a latitude in [-90, 90] deg"),
+        ("lon_deg", lambda v: np.abs(v) <= 180, "a longitude in [-180, 180] deg"),
+        ("alt_ft", lambda v: (v >= -2000) & (v <= 60000), "an altitude in [-2000, 60000] ft"),
+        ("tas_kt", lambda v: v > 0, "a positive true airspeed"),
+        ("t_start_s", lambda v: v >= 0, "a start time >= 0 s"),
+    )
     for col, ok, what in checks:
         wrong = ~ok(num[col].to_numpy(float))
         if wrong.any():
-            raise UserError(f"scenario.flights: {path}: line {int(np.flatnonzero(wrong)[0]) + 2} column {col}: "
-                            f"got {num[col].iloc[int(np.flatnonzero(wrong)[0])]}; expected {what}")
+            raise UserError(
+                f"scenario.flights: {path}: line {int(np.flatnonzero(wrong)[0]) + 2} column {col}: "
+                f"got {num[col].iloc[int(np.flatnonzero(wrong)[0])]}; expected {what}"
+            )
     order = list(dict.fromkeys(df["id"]))
     groups = {k: g for k, g in df.assign(**num).groupby("id", sort=False)}
     w = max(len(g) for g in groups.values())
@@ -88,5 +97,13 @@ def read_flights(path) -> FlightTable:
             arr[c][f, :k] = g[c].to_numpy(float)
         t0[f], count[f] = float(g.t_start_s.iloc[0]), k
         types.append(str(g["type"].iloc[0]).lower())
-    return FlightTable(ids=tuple(order), types=tuple(types), t_start=t0, lat=arr["lat_deg"], lon=arr["lon_deg"],
-                       alt_ft=arr["alt_ft"], tas_kt=arr["tas_kt"], count=count)
+    return FlightTable(
+        ids=tuple(order),
+        types=tuple(types),
+        t_start=t0,
+        lat=arr["lat_deg"],
+        lon=arr["lon_deg"],
+        alt_ft=arr["alt_ft"],
+        tas_kt=arr["tas_kt"],
+        count=count,
+    )

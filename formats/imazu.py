@@ -5,6 +5,7 @@ speed_kn.  The own ship's goal is the origin mirrored through its start
 ((6, 0) NM for the OS at (-6, 0) NM).  Positions are scaled by
 ``scale_m_per_nm`` and speeds by ``speed_mps_per_kn``.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -44,27 +45,36 @@ def load_case(path, case: int, scale_m_per_nm: float, speed_mps_per_kn: float):
     if not np.isfinite(num.to_numpy(float)).all():
         raise InputError(f"scenario.file: case {case} has a non-numeric or non-finite position, heading or speed")
     if (num.speed_kn < 0).any() or (num.speed_kn > 60).any():
-        raise InputError(f"scenario.file: case {case} has a speed outside [0, 60] kn "
-                         f"({num.speed_kn.tolist()})")
-    for col, lo, hi, what in (("x_north_nm", -100, 100, "a position within 100 NM of the encounter point"),
-                              ("y_east_nm", -100, 100, "a position within 100 NM of the encounter point"),
-                              ("heading_deg", 0, 360, "a heading in [0, 360] deg")):
+        raise InputError(f"scenario.file: case {case} has a speed outside [0, 60] kn ({num.speed_kn.tolist()})")
+    for col, lo, hi, what in (
+        ("x_north_nm", -100, 100, "a position within 100 NM of the encounter point"),
+        ("y_east_nm", -100, 100, "a position within 100 NM of the encounter point"),
+        ("heading_deg", 0, 360, "a heading in [0, 360] deg"),
+    ):
         out = ~num[col].between(lo, hi)
         if out.any():
             i = out.to_numpy().nonzero()[0][0]
-            raise InputError(f"scenario.file: case {case} ship {rows.ship.iloc[i]} {col}: got {num[col].iloc[i]}; "
-                             f"expected {what}")
+            raise InputError(
+                f"scenario.file: case {case} ship {rows.ship.iloc[i]} {col}: got {num[col].iloc[i]}; expected {what}"
+            )
     own = rows[rows.ship == "OS"]
     if len(own) != 1:
         raise InputError(f"scenario.file: case {case} needs exactly one OS row")
     o = num.loc[own.index[0]]
     if float(o.x_north_nm) == 0.0 and float(o.y_east_nm) == 0.0:
-        raise InputError(f"scenario.file: case {case} puts the own ship at the origin; expected it away from the "
-                         "encounter point (its goal is the start mirrored through the origin)")
+        raise InputError(
+            f"scenario.file: case {case} puts the own ship at the origin; expected it away from the "
+            "encounter point (its goal is the start mirrored through the origin)"
+        )
 
     def ship(r, ident):
-        return {"id": ident, "x_m": float(r.x_north_nm) * scale_m_per_nm, "y_m": float(r.y_east_nm) * scale_m_per_nm,
-                "heading_deg": float(r.heading_deg), "speed_mps": float(r.speed_kn) * speed_mps_per_kn}
+        return {
+            "id": ident,
+            "x_m": float(r.x_north_nm) * scale_m_per_nm,
+            "y_m": float(r.y_east_nm) * scale_m_per_nm,
+            "heading_deg": float(r.heading_deg),
+            "speed_mps": float(r.speed_kn) * speed_mps_per_kn,
+        }
 
     own_ship = ship(o, "OS")
     own_ship["waypoints"] = [{"x_m": -own_ship["x_m"], "y_m": -own_ship["y_m"]}]

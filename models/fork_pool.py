@@ -6,6 +6,7 @@ kernels are not recompiled.  Results come back in item order, so the output
 does not depend on the number of workers.  ``jobs=1`` (or a platform
 without ``fork``) runs in process.
 """
+
 from __future__ import annotations
 
 import multiprocessing as mp

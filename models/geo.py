@@ -14,6 +14,7 @@ Two planes are used:
   that initial track and differencing the projected end points, as DAIDALUS
   does, so replayed ``.daa`` files see the states DAIDALUS saw.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass

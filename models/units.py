@@ -4,6 +4,7 @@ Configs speak ft, kt, fpm, deg, nmi; every model computes in metres, seconds
 and radians.  Conversion happens once, at the config boundary
 (``config/``), through the constants below.
 """
+
 import math
 
 FT = 0.3048  # m per foot (exact)

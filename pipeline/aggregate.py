@@ -6,6 +6,7 @@ Every run dir below SWEEP_DIR that has a manifest contributes its rows; a
 run dir without one (failed or unfinished) becomes a row with its error.
 The summary is written atomically next to the runs.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -18,7 +19,7 @@ from hydra.experimental.callback import Callback
 from reports import io
 
 
-def _overrides(run: Path) -> dict:
+def job_overrides(run: Path) -> dict:
     """The job's command-line overrides (Hydra's .hydra/overrides.yaml) as columns."""
     f = run / ".hydra" / "overrides.yaml"
     if not f.is_file():
@@ -32,7 +33,7 @@ def _overrides(run: Path) -> dict:
     return out
 
 
-def _error_of(run: Path) -> str:
+def error_of(run: Path) -> str:
     if (run / "error.txt").is_file():
         return (run / "error.txt").read_text().strip()
     err = "no manifest (run failed or unfinished)"
@@ -43,9 +44,11 @@ def _error_of(run: Path) -> str:
     return err
 
 
-def _runs(sweep: Path) -> list[Path]:
-    return sorted((p for p in sweep.iterdir() if p.is_dir() and not p.name.startswith(".")),
-                  key=lambda p: (len(p.name.split("_")[0]), p.name))
+def run_dirs(sweep: Path) -> list[Path]:
+    return sorted(
+        (p for p in sweep.iterdir() if p.is_dir() and not p.name.startswith(".")),
+        key=lambda p: (len(p.name.split("_")[0]), p.name),
+    )
 
 
 def _status_of(run: Path) -> str:
@@ -53,21 +56,28 @@ def _status_of(run: Path) -> str:
 
     if (run / "manifest.json").is_file():
         return "ok"
-    return "interrupted" if _error_of(run) == INTERRUPTED else "failed"
+    return "interrupted" if error_of(run) == INTERRUPTED else "failed"
 
 
 def status(sweep: Path, not_started=()) -> Path:
     """``SWEEP_DIR/sweep_summary.csv``: one row per job -- run, overrides, ok, failed or interrupted,
     the error; ``not_started``: the override lists of jobs a Ctrl-C kept from starting."""
     rows = []
-    for run in _runs(Path(sweep)):
+    for run in run_dirs(Path(sweep)):
         state = _status_of(run)
-        rows.append({"run": run.name, **_overrides(run), "status": state,
-                     "error": "" if state == "ok" else _error_of(run)})
+        rows.append(
+            {"run": run.name, **job_overrides(run), "status": state, "error": "" if state == "ok" else error_of(run)}
+        )
     for job in not_started:
         pairs = dict(str(o).partition("=")[::2] for o in job)
-        rows.append({"run": "", **{k.lstrip("+~"): v for k, v in pairs.items()}, "status": "not started",
-                     "error": "the sweep was interrupted (SIGINT) first"})
+        rows.append(
+            {
+                "run": "",
+                **{k.lstrip("+~"): v for k, v in pairs.items()},
+                "status": "not started",
+                "error": "the sweep was interrupted (SIGINT) first",
+            }
+        )
     return io.write_csv(Path(sweep) / "sweep_summary.csv", pd.DataFrame(rows))
 
 
@@ -84,12 +94,15 @@ def interrupted_sweep() -> str | None:
     sweep, jobs, progress = ACTIVE_SWEEP["dir"], ACTIVE_SWEEP["jobs"], ACTIVE_SWEEP.get("progress")
     if progress is not None:
         progress.stop()
-    runs = _runs(sweep) if sweep.is_dir() else []
+    runs = run_dirs(sweep) if sweep.is_dir() else []
     for run in runs:
         mark_interrupted(run)
-    started = {tuple(sorted(_overrides(run).items())) for run in runs}
-    waiting = [job for job in jobs if tuple(sorted(
-        (str(o).partition("=")[0].lstrip("+~"), str(o).partition("=")[2]) for o in job)) not in started]
+    started = {tuple(sorted(job_overrides(run).items())) for run in runs}
+    waiting = [
+        job
+        for job in jobs
+        if tuple(sorted((str(o).partition("=")[0].lstrip("+~"), str(o).partition("=")[2]) for o in job)) not in started
+    ]
     sweep.mkdir(parents=True, exist_ok=True)
     frame = pd.read_csv(status(sweep, waiting))
     done = int((frame.status == "ok").sum())
@@ -99,13 +112,13 @@ def interrupted_sweep() -> str | None:
 def aggregate(sweep: Path, table: str, out_name: str | None = None) -> Path:
     sweep = Path(sweep)
     frames = []
-    for run in _runs(sweep):
+    for run in run_dirs(sweep):
         f = run / table
-        extra = {"run": run.name, **_overrides(run)}
+        extra = {"run": run.name, **job_overrides(run)}
         if (run / "manifest.json").is_file() and f.is_file():
             frames.append(pd.read_csv(f).assign(**extra))
         else:
-            frames.append(pd.DataFrame([{**extra, "error": _error_of(run)}]))
+            frames.append(pd.DataFrame([{**extra, "error": error_of(run)}]))
     if not frames:
         raise SystemExit(f"error: {sweep}: no run dirs found")
     out = sweep / (out_name or Path(table).name)
@@ -133,8 +146,11 @@ class SweepProgress:
     def _finished(self) -> int:
         if not self.sweep.is_dir():
             return 0
-        return sum(1 for d in self.sweep.iterdir() if d.is_dir() and
-                   ((d / "manifest.json").is_file() or (d / "traceback.txt").is_file()))
+        return sum(
+            1
+            for d in self.sweep.iterdir()
+            if d.is_dir() and ((d / "manifest.json").is_file() or (d / "traceback.txt").is_file())
+        )
 
     def _watch(self, every_s):
         while not self.done.wait(every_s):
@@ -235,9 +251,14 @@ def sweep_main(argv, module: str, doc: str, sweep_help: str, action, **options) 
 
 
 def main(argv=None) -> int:
-    return sweep_main(argv, "pipeline.aggregate", __doc__, "a Hydra multirun dir",
-                      lambda sweep, a: f"summary: {aggregate(sweep, a.table)}",
-                      table="results/ship_encounter_metrics.csv")
+    return sweep_main(
+        argv,
+        "pipeline.aggregate",
+        __doc__,
+        "a Hydra multirun dir",
+        lambda sweep, a: f"summary: {aggregate(sweep, a.table)}",
+        table="results/ship_encounter_metrics.csv",
+    )
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@ User errors (a bad config value, a missing file) print one line naming the
 field and what was expected, exit with status 2 and leave no run dir that
 looks complete.  Bugs keep their traceback.
 """
+
 from __future__ import annotations
 
 import errno
@@ -69,8 +70,10 @@ class RunDirLock:
                 if pid == os.getpid():  # taken by RunDirGuard before Hydra wrote .hydra/
                     return self
                 if pid and _alive(pid):
-                    raise UserError(f"hydra.run.dir: {self.path.parent} is being written by process {pid}; "
-                                    "expected a run dir no other run is using") from None
+                    raise UserError(
+                        f"hydra.run.dir: {self.path.parent} is being written by process {pid}; "
+                        "expected a run dir no other run is using"
+                    ) from None
                 self.path.unlink(missing_ok=True)  # left by a killed run
                 continue
             os.write(fd, str(os.getpid()).encode())
@@ -94,8 +97,12 @@ class RunDirGuard(Callback):
         except UserError as exc:
             fail(exc)  # SystemExit: Hydra turns a callback's Exception into a warning and goes on
         except OSError as exc:
-            fail(UserError(f"hydra.run.dir: cannot create {run_dir} ({exc.strerror or type(exc).__name__}); "
-                           "expected a writable folder"))
+            fail(
+                UserError(
+                    f"hydra.run.dir: cannot create {run_dir} ({exc.strerror or type(exc).__name__}); "
+                    "expected a writable folder"
+                )
+            )
 
     def on_run_end(self, config: DictConfig, **kwargs) -> None:
         lock = Path(os.path.abspath(str(config.hydra.run.dir))) / ".run.lock"
@@ -170,8 +177,10 @@ def execute(cfg: DictConfig) -> str:
     except OSError as exc:  # a full disk or an unwritable run dir: the user's to fix, one line
         if exc.errno not in _DISK_ERRORS:
             raise
-        err = UserError(f"hydra.run.dir: cannot write into {run_dir} ({exc.strerror or type(exc).__name__}); "
-                        "expected a writable folder with free space")
+        err = UserError(
+            f"hydra.run.dir: cannot write into {run_dir} ({exc.strerror or type(exc).__name__}); "
+            "expected a writable folder with free space"
+        )
         if _multirun():
             return _failed_job(run_dir, err)
         _discard(run_dir)
@@ -217,8 +226,9 @@ def _discard(run_dir: Path):
     """Remove a run dir that holds no result yet (only Hydra's bookkeeping and
     the config snapshot); anything else stays, without a manifest."""
     keep = (".hydra", "config_resolved.yaml")
-    if run_dir.is_dir() and all(p.name in keep or p.suffix == ".log" or (p.is_dir() and not any(p.iterdir()))
-                                for p in run_dir.iterdir()):
+    if run_dir.is_dir() and all(
+        p.name in keep or p.suffix == ".log" or (p.is_dir() and not any(p.iterdir())) for p in run_dir.iterdir()
+    ):
         shutil.rmtree(run_dir, ignore_errors=True)
 
 
@@ -233,7 +243,7 @@ def _allowed_keys(object_type) -> str:
 
 
 def _of_kind(object_type) -> str:
-    """" of the 'sea' scenario kind's USVConf" for a group schema, else ""."""
+    """ " of the 'sea' scenario kind's USVConf" for a group schema, else ""."""
     if not isinstance(object_type, type):
         return ""
     for kind, groups in experiment.kinds().items():

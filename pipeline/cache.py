@@ -26,6 +26,7 @@ a read-only cache) is skipped with one warning line; the run goes on uncached.
 Location: ``cache.dir`` from the config (made absolute), overridden by the
 environment variable ``PIPELINE_CACHE_DIR``; default ``<project>/.cache/pipeline``.
 """
+
 from __future__ import annotations
 
 import ast
@@ -214,8 +215,9 @@ def value_hash(obj, h) -> None:
         h.update(f"src {foreign}".encode())
 
 
-_LIBRARY_ROOTS = tuple(str(Path(p).resolve()) for p in {sysconfig.get_paths()[k] for k in ("stdlib", "purelib",
-                                                                                         "platlib")})
+_LIBRARY_ROOTS = tuple(
+    str(Path(p).resolve()) for p in {sysconfig.get_paths()[k] for k in ("stdlib", "purelib", "platlib")}
+)
 
 
 @lru_cache(maxsize=None)
@@ -249,7 +251,7 @@ def verified_payload(data: bytes) -> bytes:
     head, sep, payload = data.partition(b"\n")
     if not (sep and head.startswith(MAGIC)):
         raise ValueError("not a cache entry of this format")
-    if hashlib.sha256(payload).hexdigest().encode() != head[len(MAGIC):]:
+    if hashlib.sha256(payload).hexdigest().encode() != head[len(MAGIC) :]:
         raise ValueError("content does not match its SHA-256 (changed on disk)")
     return payload
 
@@ -299,8 +301,13 @@ class Cache:
                 raise ValueError("entry holds another key")
             return True, entry["result"]
         except Exception as exc:  # noqa: BLE001 - any unreadable entry is recomputed
-            log.warning("[%s] cache entry %s unreadable (%s: %s); recomputing", name, path.name,
-                        type(exc).__name__, " ".join(str(exc).split())[:120])
+            log.warning(
+                "[%s] cache entry %s unreadable (%s: %s); recomputing",
+                name,
+                path.name,
+                type(exc).__name__,
+                " ".join(str(exc).split())[:120],
+            )
             return False, None
 
     def _store(self, name: str, path: Path, key: str, result) -> None:
@@ -321,8 +328,9 @@ class Cache:
             if tmp is not None:
                 Path(tmp).unlink(missing_ok=True)
             why = errno.errorcode.get(exc.errno, type(exc).__name__) if exc.errno else type(exc).__name__
-            log.warning("[%s] cache entry not written (%s: %s); the run goes on uncached", name, why,
-                        exc.strerror or exc)
+            log.warning(
+                "[%s] cache entry not written (%s: %s); the run goes on uncached", name, why, exc.strerror or exc
+            )
         except BaseException:
             if tmp is not None:
                 Path(tmp).unlink(missing_ok=True)

@@ -6,6 +6,7 @@ machine.  :func:`install` registers a listener for numba's ``numba:compile`` eve
 compilation logs one line saying what is happening and that it happens once, and a progress
 counter (tqdm on stderr, shown on a terminal only) counts the kernels built with the elapsed time.
 """
+
 from __future__ import annotations
 
 import logging
@@ -29,8 +30,10 @@ def install() -> None:
             if self.bar is None:
                 from tqdm import tqdm
 
-                log.info("compiling the numba kernels: the first run on this machine (one to two minutes on 2 cores); "
-                         "later runs load them from the cache")
+                log.info(
+                    "compiling the numba kernels: the first run on this machine (one to two minutes on 2 cores); "
+                    "later runs load them from the cache"
+                )
                 self.bar = tqdm(desc="compiling numba kernels (once)", unit="kernel", disable=None, leave=False)
 
         def on_end(self, ev):

@@ -9,6 +9,7 @@ file's units (category, category, ft AGL, kt, kt/s, ft/min, deg/s) and the same 
 counts.  ``--alpha``: a Dirichlet prior added to every count (default 0: the counts as they
 are).  The same seed gives the same bytes.
 """
+
 from __future__ import annotations
 
 import argparse

@@ -18,6 +18,7 @@
 The risk map is the one the ground run builds (same stages, through the stage cache), from the
 project config composed with the overrides (default ``scenario=daejeon_delivery``).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -37,21 +38,28 @@ from reports import io
 def pareto_frame(sweep: Path) -> pd.DataFrame:
     """One row per job of a mu sweep: mu, risk and flight time of its risk-minimised route and of
     the direct path (from the run's Tables 4 and 5)."""
-    from pipeline.aggregate import _overrides, _runs
+    from pipeline.aggregate import job_overrides, run_dirs
 
     rows = []
-    for run in _runs(Path(sweep)):
+    for run in run_dirs(Path(sweep)):
         if not (run / "manifest.json").is_file():
             continue
         t4 = pd.read_csv(run / "tables" / "groundrisk_table04_path_risk.csv").set_index("path")
         t5 = pd.read_csv(run / "tables" / "groundrisk_table05_flight_time.csv").set_index("path")
-        mu = float(_overrides(run).get("solver.time_weight_per_s", "nan"))
-        rows.append({"time_weight_per_s": mu, "risk": t4.risk_per_operation.risk_minimised,
-                     "time_s": t5.flight_time_s.risk_minimised, "direct_risk": t4.risk_per_operation.direct,
-                     "direct_time_s": t5.flight_time_s.direct, "paper_direct_risk": t4.risk_paper.direct,
-                     "paper_direct_time_s": t5.flight_time_paper_s.direct,
-                     "paper_min_risk": t4.risk_paper.risk_minimised,
-                     "paper_min_time_s": t5.flight_time_paper_s.risk_minimised})
+        mu = float(job_overrides(run).get("solver.time_weight_per_s", "nan"))
+        rows.append(
+            {
+                "time_weight_per_s": mu,
+                "risk": t4.risk_per_operation.risk_minimised,
+                "time_s": t5.flight_time_s.risk_minimised,
+                "direct_risk": t4.risk_per_operation.direct,
+                "direct_time_s": t5.flight_time_s.direct,
+                "paper_direct_risk": t4.risk_paper.direct,
+                "paper_direct_time_s": t5.flight_time_paper_s.direct,
+                "paper_min_risk": t4.risk_paper.risk_minimised,
+                "paper_min_time_s": t5.flight_time_paper_s.risk_minimised,
+            }
+        )
     frame = pd.DataFrame(rows).sort_values("time_weight_per_s", ignore_index=True)
     frame["reduction"] = frame.direct_risk / frame.risk
     frame["extra_time_pct"] = 100 * (frame.time_s / frame.direct_time_s - 1)
@@ -70,8 +78,9 @@ def pareto_figure(frame: pd.DataFrame, path: Path, dpi: int = 120) -> Path:
     for _, g in frame.groupby(same, sort=False):  # weights that give the same route share one label
         mus = g.time_weight_per_s
         label = f"{mus.iloc[0]:.0e}" if len(g) == 1 else f"{mus.min():.0e} .. {mus.max():.0e}"
-        ax.annotate(label, (g.time_s.iloc[0], g.risk.iloc[0]), textcoords="offset points", xytext=(5, 4),
-                    fontsize=7, color="C0")
+        ax.annotate(
+            label, (g.time_s.iloc[0], g.risk.iloc[0]), textcoords="offset points", xytext=(5, 4), fontsize=7, color="C0"
+        )
     d = frame.iloc[0]
     ax.plot(d.direct_time_s, d.direct_risk, "s", color="C0", ms=8, label="ours: direct path")
     ax.plot(d.paper_direct_time_s, d.paper_direct_risk, "s", color="C3", ms=8, label="paper: direct (Tables 4-5)")
@@ -141,10 +150,11 @@ def draw_pairs(grid, populated, n, length, seed):
 def _window(grid, x0, y0, x1, y1, ratio, margin):
     """Row / col slices of the cells any path of length <= ratio x |p1 - p0| can reach (+ margin)."""
     d = math.hypot(x1 - x0, y1 - y0)
-    semi_minor = 0.5 * d * math.sqrt(max(ratio ** 2 - 1.0, 0.0))
+    semi_minor = 0.5 * d * math.sqrt(max(ratio**2 - 1.0, 0.0))
     pad = semi_minor + margin
-    (ra, rb), (ca, cb) = grid.index(np.array([min(x0, x1) - pad, max(x0, x1) + pad]),
-                                    np.array([max(y0, y1) + pad, min(y0, y1) - pad]))
+    (ra, rb), (ca, cb) = grid.index(
+        np.array([min(x0, x1) - pad, max(x0, x1) + pad]), np.array([max(y0, y1) + pad, min(y0, y1) - pad])
+    )
     return slice(max(ra, 0), min(rb + 1, grid.nrows)), slice(max(ca, 0), min(cb + 1, grid.ncols))
 
 
@@ -156,8 +166,9 @@ def route_for(grid, risk, uav, rp, pair, mu, window):
     rs, cs = window
     cost = route.traversal_cost(risk[rs, cs], grid.cell, uav.speed_mean, uav.failure_rate, mu)
     (r0, r1), (c0, c1) = grid.index(np.array([x0, x1]), np.array([y0, y1]))
-    cells = route.least_cost_path(cost, (r0 - rs.start, c0 - cs.start), (r1 - rs.start, c1 - cs.start),
-                                  rp.fully_connected)
+    cells = route.least_cost_path(
+        cost, (r0 - rs.start, c0 - cs.start), (r1 - rs.start, c1 - cs.start), rp.fully_connected
+    )
     px, py = grid.centre(cells[:, 0] + rs.start, cells[:, 1] + cs.start)
     px, py = np.r_[x0, px[1:-1], x1], np.r_[y0, py[1:-1], y1]
     return route.path_risk(px, py, grid, risk, uav.speed_mean, uav.failure_rate, rp.sample_step)
@@ -168,26 +179,32 @@ def reduction_at(grid, risk, uav, rp, pair, ratio, margin, iters=14, mu_range=(1
     from models.ground import route
 
     x0, y0, x1, y1 = pair
-    direct = route.path_risk(np.array([x0, x1]), np.array([y0, y1]), grid, risk, uav.speed_mean, uav.failure_rate,
-                             rp.sample_step)
+    direct = route.path_risk(
+        np.array([x0, x1]), np.array([y0, y1]), grid, risk, uav.speed_mean, uav.failure_rate, rp.sample_step
+    )
     limit = ratio * direct.time
     window = _window(grid, *pair, ratio, margin)
     lo, hi = math.log10(mu_range[0]), math.log10(mu_range[1])
-    best = route_for(grid, risk, uav, rp, pair, 10 ** hi, window)
-    low = route_for(grid, risk, uav, rp, pair, 10 ** lo, window)
+    best = route_for(grid, risk, uav, rp, pair, 10**hi, window)
+    low = route_for(grid, risk, uav, rp, pair, 10**lo, window)
     if low.time <= limit:  # the least-risk route already fits the time budget
         best, hi = low, lo
     else:
         for _ in range(iters):
             mid = 0.5 * (lo + hi)
-            r = route_for(grid, risk, uav, rp, pair, 10 ** mid, window)
+            r = route_for(grid, risk, uav, rp, pair, 10**mid, window)
             if r.time <= limit:
                 best, hi = r, mid
             else:
                 lo = mid
-    return {"direct_risk": direct.total, "direct_time_s": direct.time, "route_risk": best.total,
-            "route_time_s": best.time, "time_weight_per_s": 10 ** hi,
-            "reduction": direct.total / best.total if best.total > 0 else math.inf}
+    return {
+        "direct_risk": direct.total,
+        "direct_time_s": direct.time,
+        "route_risk": best.total,
+        "route_time_s": best.time,
+        "time_weight_per_s": 10**hi,
+        "reduction": direct.total / best.total if best.total > 0 else math.inf,
+    }
 
 
 def od_figure(frame, grid, exp, paper_reduction, length, ratio, path, dpi=120) -> Path:
@@ -198,7 +215,11 @@ def od_figure(frame, grid, exp, paper_reduction, length, ratio, path, dpi=120) -
     from matplotlib.colors import LogNorm
 
     fig, (ah, am) = plt.subplots(1, 2, figsize=(14, 6.2), gridspec_kw={"width_ratios": [1, 1.25]})
-    bins = np.logspace(np.log10(min(1.0, float(frame.reduction.min())) * 0.95), max(np.log10(frame.reduction.max()), np.log10(paper_reduction)) + 0.1, 30)
+    bins = np.logspace(
+        np.log10(min(1.0, float(frame.reduction.min())) * 0.95),
+        max(np.log10(frame.reduction.max()), np.log10(paper_reduction)) + 0.1,
+        30,
+    )
     ah.hist(frame.reduction, bins=bins, color="C0", edgecolor="white")
     ah.axvline(paper_reduction, color="C3", ls="--", label=f"paper: {paper_reduction:.1f}x")
     ah.axvline(frame.reduction.median(), color="k", ls=":", label=f"median: {frame.reduction.median():.2f}x")
@@ -208,13 +229,22 @@ def od_figure(frame, grid, exp, paper_reduction, length, ratio, path, dpi=120) -
     ah.set_title(f"{len(frame)} seeded pairs, {length / 1000:.1f} km apart")
     ah.legend(fontsize=8)
     x0, y0, x1, y1 = grid.bounds
-    am.imshow(np.ma.masked_less_equal(exp.exposed, 0), extent=(x0, x1, y0, y1), cmap="Greys",
-              norm=LogNorm(vmin=0.01, vmax=max(float(exp.exposed.max()), 0.1)), alpha=0.6)
+    am.imshow(
+        np.ma.masked_less_equal(exp.exposed, 0),
+        extent=(x0, x1, y0, y1),
+        cmap="Greys",
+        norm=LogNorm(vmin=0.01, vmax=max(float(exp.exposed.max()), 0.1)),
+        alpha=0.6,
+    )
     norm = LogNorm(vmin=1.0, vmax=max(paper_reduction, float(frame.reduction.max())))
     cmap = plt.get_cmap("viridis")
     for r in frame.itertuples():
-        am.plot([r.x0_m / 1000, r.x1_m / 1000], [r.y0_m / 1000, r.y1_m / 1000], color=cmap(norm(r.reduction)),
-                lw=2.4 if r.reduction >= paper_reduction else 1.0)
+        am.plot(
+            [r.x0_m / 1000, r.x1_m / 1000],
+            [r.y0_m / 1000, r.y1_m / 1000],
+            color=cmap(norm(r.reduction)),
+            lw=2.4 if r.reduction >= paper_reduction else 1.0,
+        )
     am.images[0].set_extent((x0 / 1000, x1 / 1000, y0 / 1000, y1 / 1000))
     sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
     fig.colorbar(sm, ax=am, label="Risk reduction [x]")
@@ -256,17 +286,32 @@ def od_study(args) -> Path:
     global _PAIR_TASK
     _PAIR_TASK = lambda k: reduction_at(grid, risk, uav, rp, pairs[k], args.time_ratio, args.margin_m)  # noqa: E731
     rows = _progress_map(len(pairs), args.jobs or available_cpus())
-    frame = pd.DataFrame([{"pair": k, "x0_m": p[0], "y0_m": p[1], "x1_m": p[2], "y1_m": p[3], **r}
-                          for k, (p, r) in enumerate(zip(pairs, rows))])
+    frame = pd.DataFrame(
+        [
+            {"pair": k, "x0_m": p[0], "y0_m": p[1], "x1_m": p[2], "y1_m": p[3], **r}
+            for k, (p, r) in enumerate(zip(pairs, rows))
+        ]
+    )
     frame["extra_time_pct"] = 100 * (frame.route_time_s / frame.direct_time_s - 1)
     out = io.writable_dir(args.out, "--out")
     io.write_csv(out / "od_pairs.csv", frame)
     q = frame.reduction.quantile([0.1, 0.5, 0.9])
-    summary = pd.DataFrame([{"pairs": len(frame), "length_m": args.length_m, "time_ratio": args.time_ratio,
-                             "reduction_p10": q[0.1], "reduction_median": q[0.5], "reduction_p90": q[0.9],
-                             "reduction_max": frame.reduction.max(),
-                             "share_reaching_paper_pct": 100 * (frame.reduction >= paper).mean(),
-                             "paper_reduction": paper, "extra_time_median_pct": frame.extra_time_pct.median()}])
+    summary = pd.DataFrame(
+        [
+            {
+                "pairs": len(frame),
+                "length_m": args.length_m,
+                "time_ratio": args.time_ratio,
+                "reduction_p10": q[0.1],
+                "reduction_median": q[0.5],
+                "reduction_p90": q[0.9],
+                "reduction_max": frame.reduction.max(),
+                "share_reaching_paper_pct": 100 * (frame.reduction >= paper).mean(),
+                "paper_reduction": paper,
+                "extra_time_median_pct": frame.extra_time_pct.median(),
+            }
+        ]
+    )
     io.write_text(out / "od_summary.md", summary.to_markdown(index=False, floatfmt=".3g") + "\n")
     io.write_json(out / "od_study.json", {"args": {k: v for k, v in vars(args).items() if k != "func"}})
     od_figure(frame, grid, exp, paper, args.length_m, args.time_ratio, out / "od_reduction.png")
@@ -286,9 +331,13 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="outputs/ground_study")
     ap.add_argument("overrides", nargs="*", help="project config overrides (e.g. scenario.building.seed=3)")
     args = ap.parse_args(argv)
-    for name, ok, want in (("--pairs", args.pairs >= 1, "an integer >= 1"), ("--length-m", args.length_m > 0, "> 0"),
-                           ("--time-ratio", args.time_ratio >= 1.0, ">= 1"), ("--margin-m", args.margin_m >= 0, ">= 0"),
-                           ("--seed", args.seed >= 0, ">= 0")):
+    for name, ok, want in (
+        ("--pairs", args.pairs >= 1, "an integer >= 1"),
+        ("--length-m", args.length_m > 0, "> 0"),
+        ("--time-ratio", args.time_ratio >= 1.0, ">= 1"),
+        ("--margin-m", args.margin_m >= 0, ">= 0"),
+        ("--seed", args.seed >= 0, ">= 0"),
+    ):
         if not ok:
             sys.stderr.write(f"error: {name}: expected {want}\n")
             return 2

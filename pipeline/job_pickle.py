@@ -10,6 +10,7 @@ callback pickles to memory first, falls back to a plain copy of the config
 one cannot be pickled, and writes the file atomically.  ``python run.py
 --experimental-rerun RUN_DIR/.hydra/config.pickle`` reads either.
 """
+
 from __future__ import annotations
 
 import copy

@@ -10,6 +10,7 @@ catalogue in ``reports/paper_catalogue.py``) with our file, its status and ours 
 published numbers.  The folder is built next to OUT and swapped in whole, so an interrupted
 build leaves the previous index intact.
 """
+
 from __future__ import annotations
 
 import os
@@ -20,7 +21,7 @@ from pathlib import Path
 import pandas as pd
 from hydra.experimental.callback import Callback
 
-from pipeline.aggregate import _error_of, _overrides, _runs, sweep_main
+from pipeline.aggregate import error_of, job_overrides, run_dirs, sweep_main
 from reports import io, paper_catalogue
 from reports.tables import DOCS
 
@@ -30,14 +31,14 @@ STATUS_ORDER = ("reproduced", "differs", "drawn", "not reproducible", "missing")
 def job_dirs(sweep: Path) -> tuple[dict, dict]:
     """``({job: run dir}, {job: error})`` of a paper sweep, by each run's ``paper_job`` override."""
     done, failed = {}, {}
-    for run in _runs(Path(sweep)):
-        job = _overrides(run).get("paper_job")
+    for run in run_dirs(Path(sweep)):
+        job = job_overrides(run).get("paper_job")
         if job is None:
             continue
         if (run / "manifest.json").is_file():
             done[job] = run
         else:
-            failed[job] = _error_of(run)
+            failed[job] = error_of(run)
     return done, failed
 
 
@@ -62,27 +63,45 @@ def index_rows(done: dict, failed: dict) -> list[dict]:
         files = [f"{e.job}/{p.parent.name}/{p.name}" for p in found if not (e.what == "figure" and p.suffix != ".png")]
         if e.what == "table":
             files = [f"{f[:-4]}{ext}" for f in files[:1] for ext in (".csv", ".md", ".tex")]
-        rows.append({"document": e.doc, "kind": e.what, "number": e.number, "title": e.title, "status": status,
-                     "ours_vs_published": text, "files": " ".join(files)})
+        rows.append(
+            {
+                "document": e.doc,
+                "kind": e.what,
+                "number": e.number,
+                "title": e.title,
+                "status": status,
+                "ours_vs_published": text,
+                "files": " ".join(files),
+            }
+        )
     return rows
 
 
 def markdown(rows: list[dict], sweep: Path) -> str:
     frame = pd.DataFrame(rows)
-    lines = ["# The documents' tables and figures, regenerated", "",
-             f"From the sweep `{sweep}` (`python run.py -m experiment=paper`); one row per table and figure of "
-             "each document. Status: **reproduced** (our values equal the document's; a table of inputs is printed "
-             "from the config), **differs** (computed, not equal: both sides given), **drawn** (a figure of ours "
-             "from the run's data), **not reproducible** (a concept drawing or flow chart, or no counterpart: "
-             "why), **missing** (a job failed).", ""]
+    lines = [
+        "# The documents' tables and figures, regenerated",
+        "",
+        f"From the sweep `{sweep}` (`python run.py -m experiment=paper`); one row per table and figure of "
+        "each document. Status: **reproduced** (our values equal the document's; a table of inputs is printed "
+        "from the config), **differs** (computed, not equal: both sides given), **drawn** (a figure of ours "
+        "from the run's data), **not reproducible** (a concept drawing or flow chart, or no counterpart: "
+        "why), **missing** (a job failed).",
+        "",
+    ]
     counts = frame.groupby(["kind", "status"]).size()
     lines += ["| | " + " | ".join(STATUS_ORDER) + " |", "|---|" + "---|" * len(STATUS_ORDER)]
     for kind in ("table", "figure"):
         lines.append(f"| {kind}s | " + " | ".join(str(int(counts.get((kind, s), 0))) for s in STATUS_ORDER) + " |")
     for doc in DOCS:
         sub = frame[frame.document == doc]
-        lines += ["", f"## {paper_catalogue.DOC_TITLES[doc]}", "",
-                  "| | no. | title | status | ours vs published | our files |", "|---|---|---|---|---|---|"]
+        lines += [
+            "",
+            f"## {paper_catalogue.DOC_TITLES[doc]}",
+            "",
+            "| | no. | title | status | ours vs published | our files |",
+            "|---|---|---|---|---|---|",
+        ]
         for r in sub.itertuples():
             links = ", ".join(f"[{Path(f).name}]({f})" for f in r.files.split()) if r.files else "–"
             text = r.ours_vs_published.replace("|", "\\|") if r.ours_vs_published else "–"
@@ -137,8 +156,14 @@ class PaperIndex(Callback):
 
 
 def main(argv=None) -> int:
-    return sweep_main(argv, "pipeline.paper", __doc__, "the multirun dir of python run.py -m experiment=paper",
-                      lambda sweep, a: f"paper index: {build(sweep, Path(a.out))}", out="outputs/paper")
+    return sweep_main(
+        argv,
+        "pipeline.paper",
+        __doc__,
+        "the multirun dir of python run.py -m experiment=paper",
+        lambda sweep, a: f"paper index: {build(sweep, Path(a.out))}",
+        out="outputs/paper",
+    )
 
 
 if __name__ == "__main__":

@@ -27,6 +27,7 @@ height_m, vx_mps, vy_down_mps; positive vy is downward) and writes the
 impact distance, fall time, impact speed and angle of every row, with the
 closed form (default) or the coupled ODE.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -126,7 +127,9 @@ def load_detector(path=DEFAULT) -> air.DetectorConf:
         merged = OmegaConf.merge(OmegaConf.structured(air.DetectorConf), data)
         det = OmegaConf.to_object(merged)
     except OmegaConfBaseException as exc:
-        raise ConfigError(f"{path}: {getattr(exc, 'full_key', '')}: {one_line(getattr(exc, 'msg', str(exc)))}") from None
+        raise ConfigError(
+            f"{path}: {getattr(exc, 'full_key', '')}: {one_line(getattr(exc, 'msg', str(exc)))}"
+        ) from None
     except (UnicodeDecodeError, ValueError, yaml.YAMLError) as exc:
         raise ConfigError(f"--detector: {path} is not a detector YAML file ({type(exc).__name__})") from None
     finite_everywhere(det, path.name)
@@ -185,8 +188,16 @@ def load_tcas(path=DEFAULT):
     return resolvers.load(path, resolvers.TCASTableConf, resolvers.validate_tcas, prefix="--detector")
 
 
-def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, bands_mode=None,
-               solver_path=DEFAULT, plot_case=None, jobs=0) -> Path:
+def replay_daa(
+    input_path,
+    out_dir,
+    detector_path=DEFAULT,
+    hysteresis=False,
+    bands_mode=None,
+    solver_path=DEFAULT,
+    plot_case=None,
+    jobs=0,
+) -> Path:
     if str(detector_path) == "tcas2" or _is_tcas(detector_path):
         return replay_tcas(input_path, out_dir, detector_path)
     _start_building()
@@ -208,8 +219,15 @@ def replay_daa(input_path, out_dir, detector_path=DEFAULT, hysteresis=False, ban
         from models.air.alerting import filter_series
 
         frame["alert_level"], early = filter_series(
-            frame.alert_level, frame.time_s, frame.ownship + "|" + frame.traffic, det.hysteresis_s,
-            det.persistence_s, det.alerting_m, det.alerting_n, with_early=True)
+            frame.alert_level,
+            frame.time_s,
+            frame.ownship + "|" + frame.traffic,
+            det.hysteresis_s,
+            det.persistence_s,
+            det.alerting_m,
+            det.alerting_n,
+            with_early=True,
+        )
         regions = {i: alerts_table.regions_of(air.alerter_of(det, i)) for i in np.unique(frame.alerter_idx)}
         frame["alert_region"] = [regions[a][lv] for a, lv in zip(frame.alerter_idx, frame.alert_level)]
     ltm, warm_ltm = _last_times(enc, det)
@@ -234,8 +252,10 @@ def _last_times(enc, det):
 
     solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
     als = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
-    return (lambda i: solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[enc.alerter[i]]),
-            lambda: solver.warm_up(next(iter(als.values()))) if als else None)
+    return (
+        lambda i: solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[enc.alerter[i]]),
+        lambda: solver.warm_up(next(iter(als.values()))) if als else None,
+    )
 
 
 def _insert_last_times(frame, rows):
@@ -285,8 +305,16 @@ def _bands_tables(enc, frame, computed, mode):
     from reports import bands_table
 
     results, solver, als, hyst, early = computed
-    b, r = bands_table.bands_frames(enc, als, solver, mode, dwc_levels=frame.alert_level.to_numpy(), hysteresis=hyst,
-                                    early_levels=early, results=results)
+    b, r = bands_table.bands_frames(
+        enc,
+        als,
+        solver,
+        mode,
+        dwc_levels=frame.alert_level.to_numpy(),
+        hysteresis=hyst,
+        early_levels=early,
+        results=results,
+    )
     r_text = in_background(lambda: bands_table.to_csv_text(r))
     return b, r, bands_table.to_csv_text(b), r_text()
 
@@ -302,8 +330,14 @@ def _write_bands(enc, tables, out_dir, mode, plot_case):
         sel = b[b.case_id == plot_case]
         if sel.empty:
             raise UserError(f"--plot: no case {plot_case!r} in the input")
-        bands_figure(sel, r[r.case_id == plot_case], f"Bands, {plot_case} ({mode})",
-                     Path(out_dir) / f"bands_{_safe(plot_case)}.png", 120, air_frame=enc.air_frame)
+        bands_figure(
+            sel,
+            r[r.case_id == plot_case],
+            f"Bands, {plot_case} ({mode})",
+            Path(out_dir) / f"bands_{_safe(plot_case)}.png",
+            120,
+            air_frame=enc.air_frame,
+        )
 
 
 def _safe(name: str) -> str:
@@ -353,12 +387,15 @@ def replay_descent(input_path, out_path, model="casex") -> Path:
     args = [num[c].to_numpy(float) for c in DESCENT_COLUMNS]
     if model == "casex":
         if (args[4] < args[5]).any():
-            raise UserError(f"{path}: column vy_down_mps: the closed form needs vx_mps >= vy_down_mps (use --model ode)")
+            raise UserError(
+                f"{path}: column vy_down_mps: the closed form needs vx_mps >= vy_down_mps (use --model ode)"
+            )
         out = descent.closed_form(*args)
     else:
         out = descent.ode(*args)
-    frame = pd.DataFrame({"distance_m": out.distance, "time_s": out.time, "speed_mps": out.speed,
-                          "angle_deg": np.degrees(out.angle)})
+    frame = pd.DataFrame(
+        {"distance_m": out.distance, "time_s": out.time, "speed_mps": out.speed, "angle_deg": np.degrees(out.angle)}
+    )
     return io.atomic_write(Path(out_path), lambda p: frame.to_csv(p, index=False, float_format="%.10g"))
 
 
@@ -379,11 +416,22 @@ def replay_pdaf(measurements, out_path, meta=None) -> Path:
         raise UserError(f"--meta: no such file {meta_path} (the filter parameters; see pdaf_stonesoup/meta.json)")
     try:
         prm = json.loads(meta_path.read_text())["params"]
-        p = pdaf.PDAFParams(F=np.array(prm["F"], float), Q=np.array(prm["Q"], float), H=np.array(prm["H"], float),
-                            R=np.array(prm["R"], float), p_detect=float(prm["P_D"]), p_gate=float(prm["P_G"]),
-                            gate=float(chi2.ppf(prm["P_G"], np.array(prm["H"]).shape[0])),
-                            clutter_density=float(prm["clutter_density"]))
-        x0, P0, n_steps, ts = np.array(prm["x0"], float), np.array(prm["P0"], float), int(prm["n_steps"]), float(prm["Ts"])
+        p = pdaf.PDAFParams(
+            F=np.array(prm["F"], float),
+            Q=np.array(prm["Q"], float),
+            H=np.array(prm["H"], float),
+            R=np.array(prm["R"], float),
+            p_detect=float(prm["P_D"]),
+            p_gate=float(prm["P_G"]),
+            gate=float(chi2.ppf(prm["P_G"], np.array(prm["H"]).shape[0])),
+            clutter_density=float(prm["clutter_density"]),
+        )
+        x0, P0, n_steps, ts = (
+            np.array(prm["x0"], float),
+            np.array(prm["P0"], float),
+            int(prm["n_steps"]),
+            float(prm["Ts"]),
+        )
     except (KeyError, ValueError, TypeError, json.JSONDecodeError) as exc:
         raise UserError(f"{meta_path}: not a PDAF parameter file ({one_line(str(exc))})") from None
     try:
@@ -400,9 +448,24 @@ def replay_pdaf(measurements, out_path, meta=None) -> Path:
         groups = {k: g[["zx", "zy"]].to_numpy(float) for k, g in d.groupby("step")}
         scans = [groups.get(k, np.empty((0, 2))) for k in range(1, n_steps + 1)]
         for k, st in enumerate(pdaf.run(x0, P0, scans, p), start=1):
-            rows.append({"run": run_id, "step": k, "t_s": k * ts, "x": st.x[0], "y": st.x[1], "vx": st.x[2],
-                         "vy": st.x[3], "P_xx": st.P[0, 0], "P_yy": st.P[1, 1], "P_vxvx": st.P[2, 2],
-                         "P_vyvy": st.P[3, 3], "P_xy": st.P[0, 1], "n_validated": st.n_validated, "beta0": st.beta0})
+            rows.append(
+                {
+                    "run": run_id,
+                    "step": k,
+                    "t_s": k * ts,
+                    "x": st.x[0],
+                    "y": st.x[1],
+                    "vx": st.x[2],
+                    "vy": st.x[3],
+                    "P_xx": st.P[0, 0],
+                    "P_yy": st.P[1, 1],
+                    "P_vxvx": st.P[2, 2],
+                    "P_vyvy": st.P[3, 3],
+                    "P_xy": st.P[0, 1],
+                    "n_validated": st.n_validated,
+                    "beta0": st.beta0,
+                }
+            )
     frame = pd.DataFrame(rows)
     return io.atomic_write(Path(out_path), lambda q: frame.to_csv(q, index=False, float_format="%.17g"))
 
@@ -413,19 +476,33 @@ def build_parser() -> argparse.ArgumentParser:
     d = sub.add_parser("daa", help="DWC alerts for a pairs CSV or a .daa file")
     d.add_argument("input", help="pairs CSV or .daa file")
     d.add_argument("--out", required=True, help="output folder (alerts.csv is written there)")
-    d.add_argument("--detector", default=DEFAULT,
-                   help="detector YAML (default: the composed detector group, conf/detector/do365.yaml), "
-                        "or tcas2 (or a file of the tcas group's keys) for TCAS II TA/RA alerts")
-    d.add_argument("--bands", choices=["kinematic", "instantaneous"], default=None,
-                   help="also write bands.csv and resolutions.csv")
-    d.add_argument("--solver", default=DEFAULT,
-                   help="band parameters YAML (default: the composed bands group, conf/bands/do365a.yaml)")
+    d.add_argument(
+        "--detector",
+        default=DEFAULT,
+        help="detector YAML (default: the composed detector group, conf/detector/do365.yaml), "
+        "or tcas2 (or a file of the tcas group's keys) for TCAS II TA/RA alerts",
+    )
+    d.add_argument(
+        "--bands", choices=["kinematic", "instantaneous"], default=None, help="also write bands.csv and resolutions.csv"
+    )
+    d.add_argument(
+        "--solver",
+        default=DEFAULT,
+        help="band parameters YAML (default: the composed bands group, conf/bands/do365a.yaml)",
+    )
     d.add_argument("--plot", default=None, metavar="CASE", help="draw the bands of one case id (with --bands)")
-    d.add_argument("--hysteresis", action="store_true",
-                   help="apply M-of-N and persistence over each pair's steps, and the bands hysteresis with --bands "
-                        "(DAIDALUS as configured)")
-    d.add_argument("--jobs", type=int, default=0,
-                   help="worker processes for the bands and last times to manoeuvre (default 0: every CPU)")
+    d.add_argument(
+        "--hysteresis",
+        action="store_true",
+        help="apply M-of-N and persistence over each pair's steps, and the bands hysteresis with --bands "
+        "(DAIDALUS as configured)",
+    )
+    d.add_argument(
+        "--jobs",
+        type=int,
+        default=0,
+        help="worker processes for the bands and last times to manoeuvre (default 0: every CPU)",
+    )
     b = sub.add_parser("descent", help="ballistic descent of every row of a casex-format CSV")
     b.add_argument("input", help="CSV with mass_kg, area_m2, cd, height_m, vx_mps, vy_down_mps")
     b.add_argument("--out", required=True, help="output CSV (distance_m, time_s, speed_mps, angle_deg)")
@@ -452,8 +529,9 @@ def main(argv=None) -> int:
                 raise UserError("--plot: needs --bands kinematic|instantaneous")
             if args.jobs < 0:
                 raise UserError(f"--jobs: got {args.jobs}; expected 0 (every CPU) or a positive number of workers")
-            path = replay_daa(args.input, args.out, args.detector, args.hysteresis, args.bands, args.solver,
-                              args.plot, args.jobs)
+            path = replay_daa(
+                args.input, args.out, args.detector, args.hysteresis, args.bands, args.solver, args.plot, args.jobs
+            )
             print(f"alerts: {path}")
             if args.bands:
                 print(f"bands: {Path(args.out) / 'bands.csv'}, {Path(args.out) / 'resolutions.csv'}")

@@ -9,6 +9,7 @@ for byte; exit 0 when identical, 1 with the differing entries otherwise, 2 on
 bad input.  (Hydra's own ``python run.py --experimental-rerun
 RUN_DIR/.hydra/config.pickle`` re-runs in place.)
 """
+
 from __future__ import annotations
 
 import argparse

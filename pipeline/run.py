@@ -9,6 +9,7 @@ with their cache keys and every output file with its SHA-256.  A run dir
 without a manifest is incomplete; the same config and code give the same
 manifest bytes (``run_log.json`` is the one file outside that promise).
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -24,8 +25,13 @@ from reports import io
 
 log = logging.getLogger("pipeline")
 
-CHAINS = {"air": "stages.air.chain", "ground": "stages.ground.chain", "sea": "stages.sea.chain",
-          "traffic": "stages.traffic.chain"}
+CHAINS = {
+    "air": "stages.air.chain",
+    "ground": "stages.ground.chain",
+    "sea": "stages.sea.chain",
+    "traffic": "stages.traffic.chain",
+    "safety": "stages.safety.chain",
+}
 
 
 def preload() -> None:
@@ -55,10 +61,21 @@ def run(cfg: experiment.Config, run_dir) -> Path:
     store = cache.Cache(cfg.cache.enabled, cfg.cache.dir)
     compile_progress.install()
     files += importlib.import_module(CHAINS[kind_of(cfg)]).run(cfg, store, run_dir)
-    io.write_json(run_dir / "run_log.json", {
-        "stages": [{"stage": r.stage, "key": r.key, "cache": "hit" if r.hit else "computed",
-                    "seconds": round(r.seconds, 4)} for r in store.records],
-        "timings": store.timings})
+    io.write_json(
+        run_dir / "run_log.json",
+        {
+            "stages": [
+                {
+                    "stage": r.stage,
+                    "key": r.key,
+                    "cache": "hit" if r.hit else "computed",
+                    "seconds": round(r.seconds, 4),
+                }
+                for r in store.records
+            ],
+            "timings": store.timings,
+        },
+    )
     manifest = {
         "scenario": cfg.scenario.name,
         "kind": kind_of(cfg),

@@ -17,6 +17,7 @@ An encounter is collision-free when every pair keeps the safety radius.
 NMPC times: the median of the per-run medians and the 95th percentile of
 the per-run p95 (per-step times are wall clock and stay in each run log).
 """
+
 from __future__ import annotations
 
 import json
@@ -40,11 +41,19 @@ def collect(sweep: Path):
         seed = _seed(job)
         m = m.assign(job=job.name, n_targets=n_targets, seed=seed)
         pairs.append(m)
-        runs.append({"job": job.name, "n_targets": n_targets, "collision_free": bool(not m.collision.any()),
-                     "min_distance_m": float(m.min_distance_m.min()), "arrived": bool(np.isfinite(ev["arrived_t"])),
-                     "failed_solves": int(ev["nmpc_failed_solves"]), "nmpc_median_ms": log.get("median", np.nan),
-                     "last_resort": any(e["kind"] == "emergency" for e in ev["events"]),
-                     "nmpc_p95_ms": log.get("p95", np.nan)})
+        runs.append(
+            {
+                "job": job.name,
+                "n_targets": n_targets,
+                "collision_free": bool(not m.collision.any()),
+                "min_distance_m": float(m.min_distance_m.min()),
+                "arrived": bool(np.isfinite(ev["arrived_t"])),
+                "failed_solves": int(ev["nmpc_failed_solves"]),
+                "nmpc_median_ms": log.get("median", np.nan),
+                "last_resort": any(e["kind"] == "emergency" for e in ev["events"]),
+                "nmpc_p95_ms": log.get("p95", np.nan),
+            }
+        )
     failed = [p.name for p in sweep.iterdir() if p.is_dir() and (p / "traceback.txt").is_file()]
     return (pd.concat(pairs, ignore_index=True) if pairs else pd.DataFrame()), pd.DataFrame(runs), failed
 
@@ -62,39 +71,67 @@ def _seed(job: Path):
 
 def losses(pairs: pd.DataFrame) -> pd.DataFrame:
     """Pairs under the safety radius, closest first: where to look, and whether the track was off."""
-    cols = [c for c in ("job", "seed", "n_targets", "encounter", "min_distance_m", "track_error_at_cpa_m",
-                        "colregs_compliant") if c in pairs.columns]
+    cols = [
+        c
+        for c in (
+            "job",
+            "seed",
+            "n_targets",
+            "encounter",
+            "min_distance_m",
+            "track_error_at_cpa_m",
+            "colregs_compliant",
+        )
+        if c in pairs.columns
+    ]
     return pairs[pairs.collision][cols].sort_values("min_distance_m").reset_index(drop=True)
 
 
 def summary(pairs: pd.DataFrame, runs: pd.DataFrame, failed) -> pd.DataFrame:
     pairs = pairs.assign(type=pairs.encounter.str.split(": ").str[-1])
-    rows = [{"group": "all encounters", "encounters": len(runs),
-             "collision_free_pct": 100 * runs.collision_free.mean(),
-             "goal_reached_pct": 100 * runs.arrived.mean(),
-             "min_separation_p5_m": float(np.percentile(runs.min_distance_m, 5)),
-             "min_separation_median_m": float(runs.min_distance_m.median()),
-             "colregs_compliant_pct": 100 * pairs.colregs_compliant.mean(),
-             "path_deviation_median_m": float(pairs.path_deviation_m.median()),
-             "time_lost_median_s": float(pairs.time_lost_s.median()),
-             "time_lost_min_s": float(pairs.time_lost_s.min()),
-             "nmpc_median_ms": float(runs.nmpc_median_ms.median()),
-             "nmpc_p95_ms": float(np.percentile(runs.nmpc_p95_ms, 95)),
-             "failed_solves": int(runs.failed_solves.sum()), "failed_runs": len(failed),
-             "last_resort_pct": 100 * runs.last_resort.mean()}]
+    rows = [
+        {
+            "group": "all encounters",
+            "encounters": len(runs),
+            "collision_free_pct": 100 * runs.collision_free.mean(),
+            "goal_reached_pct": 100 * runs.arrived.mean(),
+            "min_separation_p5_m": float(np.percentile(runs.min_distance_m, 5)),
+            "min_separation_median_m": float(runs.min_distance_m.median()),
+            "colregs_compliant_pct": 100 * pairs.colregs_compliant.mean(),
+            "path_deviation_median_m": float(pairs.path_deviation_m.median()),
+            "time_lost_median_s": float(pairs.time_lost_s.median()),
+            "time_lost_min_s": float(pairs.time_lost_s.min()),
+            "nmpc_median_ms": float(runs.nmpc_median_ms.median()),
+            "nmpc_p95_ms": float(np.percentile(runs.nmpc_p95_ms, 95)),
+            "failed_solves": int(runs.failed_solves.sum()),
+            "failed_runs": len(failed),
+            "last_resort_pct": 100 * runs.last_resort.mean(),
+        }
+    ]
     for n, g in runs.groupby("n_targets"):
-        rows.append({"group": f"{n} target{'s' if n > 1 else ''}", "encounters": len(g),
-                     "collision_free_pct": 100 * g.collision_free.mean(), "goal_reached_pct": 100 * g.arrived.mean(),
-                     "min_separation_p5_m": float(np.percentile(g.min_distance_m, 5)),
-                     "min_separation_median_m": float(g.min_distance_m.median())})
+        rows.append(
+            {
+                "group": f"{n} target{'s' if n > 1 else ''}",
+                "encounters": len(g),
+                "collision_free_pct": 100 * g.collision_free.mean(),
+                "goal_reached_pct": 100 * g.arrived.mean(),
+                "min_separation_p5_m": float(np.percentile(g.min_distance_m, 5)),
+                "min_separation_median_m": float(g.min_distance_m.median()),
+            }
+        )
     for t, g in pairs.groupby("type"):
-        rows.append({"group": f"pair: {t}", "encounters": len(g),
-                     "collision_free_pct": 100 * (~g.collision).mean(),
-                     "min_separation_p5_m": float(np.percentile(g.min_distance_m, 5)),
-                     "min_separation_median_m": float(g.min_distance_m.median()),
-                     "colregs_compliant_pct": 100 * g.colregs_compliant.mean(),
-                     "path_deviation_median_m": float(g.path_deviation_m.median()),
-                     "time_lost_median_s": float(g.time_lost_s.median())})
+        rows.append(
+            {
+                "group": f"pair: {t}",
+                "encounters": len(g),
+                "collision_free_pct": 100 * (~g.collision).mean(),
+                "min_separation_p5_m": float(np.percentile(g.min_distance_m, 5)),
+                "min_separation_median_m": float(g.min_distance_m.median()),
+                "colregs_compliant_pct": 100 * g.colregs_compliant.mean(),
+                "path_deviation_median_m": float(g.path_deviation_m.median()),
+                "time_lost_median_s": float(g.time_lost_s.median()),
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -168,8 +205,9 @@ class BenchmarkReport(Callback):
 def main(argv=None) -> int:
     import argparse
 
-    ap = argparse.ArgumentParser(prog="python -m pipeline.ship_benchmark",
-                                 description="the ship benchmark report of one or more finished sweeps")
+    ap = argparse.ArgumentParser(
+        prog="python -m pipeline.ship_benchmark", description="the ship benchmark report of one or more finished sweeps"
+    )
     ap.add_argument("sweeps", nargs="+", type=Path, help="ship_benchmark sweep folders")
     ap.add_argument("--out", type=Path, help="where the report of several sweeps goes (default: the one sweep)")
     args = ap.parse_args(sys.argv[1:] if argv is None else argv)

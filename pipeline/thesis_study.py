@@ -24,6 +24,7 @@ against the published costs:
 Writes ``<sweep>/thesis_interpretation.csv|md`` (one row per combination, best first) and
 ``thesis_interpretation.png``.
 """
+
 from __future__ import annotations
 
 import sys
@@ -33,12 +34,17 @@ import numpy as np
 import pandas as pd
 from hydra.experimental.callback import Callback
 
-from pipeline.aggregate import _runs, sweep_main
+from pipeline.aggregate import run_dirs, sweep_main
 from reports import io
 from reports.paper_catalogue import TYPE_OF
 
-FLIGHT_KEYS = ("cost.conflict_wcs", "solver.manoeuvre.start", "solver.manoeuvre.pilot_delay_s",
-               "solver.manoeuvre.edge_margin_steps", "recover.hold")
+FLIGHT_KEYS = (
+    "cost.conflict_wcs",
+    "solver.manoeuvre.start",
+    "solver.manoeuvre.pilot_delay_s",
+    "solver.manoeuvre.edge_margin_steps",
+    "recover.hold",
+)
 CHOICES = (*FLIGHT_KEYS, "wcs_from", "wcs_until")
 TYPES = ("Altitude", "Track", "Vertical Speed", "Ground Speed")
 
@@ -48,7 +54,7 @@ def collect(sweep: Path) -> pd.DataFrame:
     from omegaconf import OmegaConf
 
     frames = []
-    for run in _runs(Path(sweep)):
+    for run in run_dirs(Path(sweep)):
         f = run / "results" / "cost_variants.csv"
         if not ((run / "manifest.json").is_file() and f.is_file()):
             continue
@@ -85,21 +91,31 @@ def score(group: pd.DataFrame) -> dict:
         v = c1_chosen[col].iloc[0] if len(c1_chosen) and col in c1_chosen else np.nan
         return None if pd.isna(v) else bool(v)
 
-    return {"cases": n_cases, "log_error": float(errs.mean()), "cells": len(cells),
-            "missing_cells": n_cases * len(TYPES) - len(cells),
-            "track_chosen_all": bool(len(chosen) == n_cases and chosen.resolution.str.startswith("track").all()),
-            "case4_alt_preventive": bool(len(c4) and (c4.n_preventive > 0).any() and alt.idxmax() == "case4"),
-            "case1_gs_reenters": bool(len(gs1) and ((gs1.n_lowc > 0) | gs1.conflict).any()),
-            "case1_return_minus5": at("conflict_at_5"), "case1_return_minus10": at("conflict_at_10"),
-            "case1_chosen": c1_chosen.resolution.iloc[0] if len(c1_chosen) else ""}
+    return {
+        "cases": n_cases,
+        "log_error": float(errs.mean()),
+        "cells": len(cells),
+        "missing_cells": n_cases * len(TYPES) - len(cells),
+        "track_chosen_all": bool(len(chosen) == n_cases and chosen.resolution.str.startswith("track").all()),
+        "case4_alt_preventive": bool(len(c4) and (c4.n_preventive > 0).any() and alt.idxmax() == "case4"),
+        "case1_gs_reenters": bool(len(gs1) and ((gs1.n_lowc > 0) | gs1.conflict).any()),
+        "case1_return_minus5": at("conflict_at_5"),
+        "case1_return_minus10": at("conflict_at_10"),
+        "case1_chosen": c1_chosen.resolution.iloc[0] if len(c1_chosen) else "",
+    }
 
 
 def report(sweep: Path) -> pd.DataFrame:
     data = collect(sweep)
     rows = [{**dict(zip(CHOICES, key)), **score(g)} for key, g in data.groupby(list(CHOICES), sort=True)]
     frame = pd.DataFrame(rows)
-    findings = ["track_chosen_all", "case4_alt_preventive", "case1_gs_reenters", "case1_return_minus5",
-                "case1_return_minus10"]
+    findings = [
+        "track_chosen_all",
+        "case4_alt_preventive",
+        "case1_gs_reenters",
+        "case1_return_minus5",
+        "case1_return_minus10",
+    ]
     frame["findings_held"] = frame[findings].apply(lambda r: int(sum(bool(v) for v in r)), axis=1)
     frame = frame.sort_values(["log_error", "findings_held"], ascending=[True, False], ignore_index=True)
     io.write_csv(sweep / "thesis_interpretation.csv", frame)
@@ -108,19 +124,27 @@ def report(sweep: Path) -> pd.DataFrame:
     return frame
 
 
-DEFAULT = {"cost.conflict_wcs": 4, "solver.manoeuvre.start": "first_alert", "solver.manoeuvre.pilot_delay_s": 0.0,
-           "solver.manoeuvre.edge_margin_steps": 3.0, "recover.hold": "until_return", "wcs_from": "manoeuvre",
-           "wcs_until": "end"}  # the shipped
+DEFAULT = {
+    "cost.conflict_wcs": 4,
+    "solver.manoeuvre.start": "first_alert",
+    "solver.manoeuvre.pilot_delay_s": 0.0,
+    "solver.manoeuvre.edge_margin_steps": 3.0,
+    "recover.hold": "until_return",
+    "wcs_from": "manoeuvre",
+    "wcs_until": "end",
+}  # the shipped
 
 
 def _label(r) -> str:
     """'C4 alert+0s m3 ret manoe-end': conflict WCS, start + delay, margin steps, hold, F_wcs window."""
     start = "corr" if r["solver.manoeuvre.start"] == "first_corrective" else "alert"
     shipped = all(str(r[k]) == str(v) or _num(r[k]) == _num(v) for k, v in DEFAULT.items())
-    return (f"C{r['cost.conflict_wcs']} {start}+{float(r['solver.manoeuvre.pilot_delay_s']):g}s "
-            f"m{float(r['solver.manoeuvre.edge_margin_steps']):g} {'clr' if 'clear' in r['recover.hold'] else 'ret'} "
-            f"{r.wcs_from[:5]}-{r.wcs_until}"
-            f"{' [shipped]' if shipped else ''}")
+    return (
+        f"C{r['cost.conflict_wcs']} {start}+{float(r['solver.manoeuvre.pilot_delay_s']):g}s "
+        f"m{float(r['solver.manoeuvre.edge_margin_steps']):g} {'clr' if 'clear' in r['recover.hold'] else 'ret'} "
+        f"{r.wcs_from[:5]}-{r.wcs_until}"
+        f"{' [shipped]' if shipped else ''}"
+    )
 
 
 def _num(v):
@@ -154,14 +178,20 @@ class InterpretationReport(Callback):
         sweep = Path(config.hydra.sweep.dir)
         if sweep.is_dir():
             best = report(sweep).iloc[0]
-            print(f"interpretation: {sweep / 'thesis_interpretation.md'} (best: {_label(best)}, "
-                  f"log error {best.log_error:.3f}, {best.findings_held}/5 findings)")
+            print(
+                f"interpretation: {sweep / 'thesis_interpretation.md'} (best: {_label(best)}, "
+                f"log error {best.log_error:.3f}, {best.findings_held}/5 findings)"
+            )
 
 
 def main(argv=None) -> int:
-    return sweep_main(argv, "pipeline.thesis_study", __doc__,
-                      "the multirun dir of python run.py -m experiment=thesis_interpretation",
-                      lambda sweep, a: report(sweep).head(10).to_markdown(index=False, floatfmt=".3g"))
+    return sweep_main(
+        argv,
+        "pipeline.thesis_study",
+        __doc__,
+        "the multirun dir of python run.py -m experiment=thesis_interpretation",
+        lambda sweep, a: report(sweep).head(10).to_markdown(index=False, floatfmt=".3g"),
+    )
 
 
 if __name__ == "__main__":

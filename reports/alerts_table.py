@@ -5,6 +5,7 @@ so a DAIDALUS user reads both the same way.  Units: nmi, ft, kt, fpm, s.
 Sentinels as DAIDALUS writes them: time_in = inf / time_out = -inf with no
 conflict, an empty cell where a value is undefined (tcoa, taumod).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -28,20 +29,22 @@ def dwc_columns(res: wellclear.DWCResult, own: np.ndarray, intr: np.ndarray, reg
         cols[f"L{k}_time_out_s"] = lv.time_out
         cols[f"L{k}_violation_now"] = lv.violation_now.astype(int)
     m = res.metrics
-    cols.update({
-        "wcv_violation": res.wcv_violation.astype(int),
-        "time_to_corrective_volume_s": res.time_to_corrective,
-        "hsep_nmi": m.hsep / u.NMI,
-        "vsep_ft": m.vsep / u.FT,
-        "hclosure_kt": m.hclosure / u.KT,
-        "vclosure_fpm": m.vclosure / u.FPM,
-        "hmd_lookahead_nmi": m.hmd_lookahead / u.NMI,
-        "vmd_lookahead_ft": m.vmd_lookahead / u.FT,
-        "tcpa_s": m.tcpa,
-        "dcpa_nmi": m.dcpa / u.NMI,
-        "tcoa_s": m.tcoa,
-        "taumod_s": m.taumod,
-    })
+    cols.update(
+        {
+            "wcv_violation": res.wcv_violation.astype(int),
+            "time_to_corrective_volume_s": res.time_to_corrective,
+            "hsep_nmi": m.hsep / u.NMI,
+            "vsep_ft": m.vsep / u.FT,
+            "hclosure_kt": m.hclosure / u.KT,
+            "vclosure_fpm": m.vclosure / u.FPM,
+            "hmd_lookahead_nmi": m.hmd_lookahead / u.NMI,
+            "vmd_lookahead_ft": m.vmd_lookahead / u.FT,
+            "tcpa_s": m.tcpa,
+            "dcpa_nmi": m.dcpa / u.NMI,
+            "tcoa_s": m.tcoa,
+            "taumod_s": m.taumod,
+        }
+    )
     for prefix, st in (("own", own), ("intr", intr)):
         cols[f"{prefix}_sx_nmi"] = st[:, 0] / u.NMI
         cols[f"{prefix}_sy_nmi"] = st[:, 1] / u.NMI

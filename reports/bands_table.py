@@ -4,6 +4,7 @@ Units: track deg (clockwise from North, [0, 360)), ground speed knot,
 vertical speed fpm, altitude ft.  ``resolution_*`` is NaN without a
 conflict and +-inf when none exists in that direction, as DAIDALUS reports.
 """
+
 from __future__ import annotations
 
 import math
@@ -47,13 +48,15 @@ def snapshots_of(enc):
     row indices, ownship name); ownship-only steps (DAIDALUS writes their all-NONE bands too) have no rows."""
     snapshots = [(cid, t, enc.own[rows[0]], rows, enc.ownship[rows[0]]) for (cid, t), rows in case_groups(enc)]
     if enc.lone:
-        snapshots = sorted(snapshots + [(cid, t, own, np.array([], int), name) for cid, t, name, own in enc.lone],
-                           key=lambda s: s[1])
+        snapshots = sorted(
+            snapshots + [(cid, t, own, np.array([], int), name) for cid, t, name, own in enc.lone], key=lambda s: s[1]
+        )
     return snapshots
 
 
-def compute_bands(enc, snapshots, alerters_of_rows, solver: bands.BandsSolver, early_levels=None, jobs=1,
-                  per_row=None, warm=None):
+def compute_bands(
+    enc, snapshots, alerters_of_rows, solver: bands.BandsSolver, early_levels=None, jobs=1, per_row=None, warm=None
+):
     """The bands of every snapshot (``snapshots_of``), and, with ``per_row`` (row index -> value), that
     value of every row in the same task as its snapshot: one pass of ``jobs`` workers
     (models.fork_pool; 0 = every CPU).  Returns (bands results, per-row values in row order or None);
@@ -82,8 +85,17 @@ def compute_bands(enc, snapshots, alerters_of_rows, solver: bands.BandsSolver, e
     return [res for res, _ in out], values
 
 
-def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc_levels=None, hysteresis=None,
-                 early_levels=None, jobs=1, results=None):
+def bands_frames(
+    enc,
+    alerters_of_rows,
+    solver: bands.BandsSolver,
+    tag: str,
+    dwc_levels=None,
+    hysteresis=None,
+    early_levels=None,
+    jobs=1,
+    results=None,
+):
     """(bands, resolutions) DataFrames for every snapshot of an Encounters table.
 
     ``alerters_of_rows`` gives the SI alerter of each row; ``dwc_levels`` (per
@@ -104,29 +116,53 @@ def bands_frames(enc, alerters_of_rows, solver: bands.BandsSolver, tag: str, dwc
         als = [alerters_of_rows[i] for i in rows]
         if hysteresis is not None:
             if ownship not in states:  # one state per ownship, as one DAIDALUS object walks a file
-                states[ownship] = {d: band_hysteresis.DimensionHysteresis(hysteresis, solver.dims[d].mod,
-                                                                      hysteresis.delta[d]) for d in bands.DIMENSIONS}
+                states[ownship] = {
+                    d: band_hysteresis.DimensionHysteresis(hysteresis, solver.dims[d].mod, hysteresis.delta[d])
+                    for d in bands.DIMENSIONS
+                }
             solver.with_hysteresis(res, states[ownship], float(t))
         lvl = int(max(dwc_levels[rows])) if dwc_levels is not None and len(rows) else 0
         in_corr = int(dwc_levels is not None and any(dwc_levels[i] >= a.corrective_level for i, a in zip(rows, als)))
         for dim, r in res.items():
             unit = UNITS[dim][0]
             for k, (lo, hi, reg) in enumerate(r.intervals):
-                b_rows.append({"tag": tag, "case_id": cid, "time_s": t, "dimension": dim, "units": unit, "index": k,
-                               "low": _conv(dim, lo), "up": _conv(dim, hi), "region": reg})
+                b_rows.append(
+                    {
+                        "tag": tag,
+                        "case_id": cid,
+                        "time_s": t,
+                        "dimension": dim,
+                        "units": unit,
+                        "index": k,
+                        "low": _conv(dim, lo),
+                        "up": _conv(dim, hi),
+                        "region": reg,
+                    }
+                )
             up, low = _conv(dim, r.resolution_up), _conv(dim, r.resolution_low)
             raw_up, raw_low = _conv(dim, r.raw_up), _conv(dim, r.raw_low)
-            r_rows.append({
-                "tag": tag, "case_id": cid, "time_s": t, "dimension": dim, "units": unit,
-                "ownship_value": _track_deg(r.own_value) if dim == "hdir" else _conv(dim, r.own_value),
-                "ownship_region": r.own_region,
-                "preferred_up_or_right": int(r.preferred_up), "resolution_up_or_right": up,
-                "resolution_down_or_left": low, "raw_resolution_up_or_right": raw_up, "raw_resolution_down_or_left": raw_low,
-                "recovery_computed": int(r.recovery_computed),
-                "recovery_saturated": int(r.recovery_computed and r.recovery_time == -math.inf),
-                "time_to_recovery_s": r.recovery_time, "recovery_n_factor": r.recovery_nfactor,
-                "alert_level_all_traffic": lvl, "in_corrective_conflict": in_corr,
-            })
+            r_rows.append(
+                {
+                    "tag": tag,
+                    "case_id": cid,
+                    "time_s": t,
+                    "dimension": dim,
+                    "units": unit,
+                    "ownship_value": _track_deg(r.own_value) if dim == "hdir" else _conv(dim, r.own_value),
+                    "ownship_region": r.own_region,
+                    "preferred_up_or_right": int(r.preferred_up),
+                    "resolution_up_or_right": up,
+                    "resolution_down_or_left": low,
+                    "raw_resolution_up_or_right": raw_up,
+                    "raw_resolution_down_or_left": raw_low,
+                    "recovery_computed": int(r.recovery_computed),
+                    "recovery_saturated": int(r.recovery_computed and r.recovery_time == -math.inf),
+                    "time_to_recovery_s": r.recovery_time,
+                    "recovery_n_factor": r.recovery_nfactor,
+                    "alert_level_all_traffic": lvl,
+                    "in_corrective_conflict": in_corr,
+                }
+            )
     return pd.DataFrame(b_rows), pd.DataFrame(r_rows)
 
 
@@ -148,15 +184,28 @@ def tcas_frame(enc, table: tcas.TCASTable, logic: tcas.RALogic, lookahead: float
             ra_kind.append("")
             ra_vs.append(np.nan)
             ra_corr.append(0)
-    return pd.DataFrame({
-        "case_id": enc.case_id, "time_s": enc.time, "ownship": enc.ownship, "traffic": enc.traffic,
-        "alerter_idx": 1, "alerter_id": "TCASII", "alert_level": res.level.astype(int),
-        "alert_region": np.where(res.level == 2, "NEAR", "NONE"),
-        "L1_violation_now": res.ta.astype(int), "L2_violation_now": res.ra.astype(int),
-        "sensitivity_level": res.sl.astype(int), "hsep_nmi": m.hsep / u.NMI, "vsep_ft": m.vsep / u.FT,
-        "tcpa_s": m.tcpa, "dcpa_nmi": m.dcpa / u.NMI,
-        "ra": ra_kind, "ra_target_vs_fpm": ra_vs, "ra_corrective": ra_corr,
-    })
+    return pd.DataFrame(
+        {
+            "case_id": enc.case_id,
+            "time_s": enc.time,
+            "ownship": enc.ownship,
+            "traffic": enc.traffic,
+            "alerter_idx": 1,
+            "alerter_id": "TCASII",
+            "alert_level": res.level.astype(int),
+            "alert_region": np.where(res.level == 2, "NEAR", "NONE"),
+            "L1_violation_now": res.ta.astype(int),
+            "L2_violation_now": res.ra.astype(int),
+            "sensitivity_level": res.sl.astype(int),
+            "hsep_nmi": m.hsep / u.NMI,
+            "vsep_ft": m.vsep / u.FT,
+            "tcpa_s": m.tcpa,
+            "dcpa_nmi": m.dcpa / u.NMI,
+            "ra": ra_kind,
+            "ra_target_vs_fpm": ra_vs,
+            "ra_corrective": ra_corr,
+        }
+    )
 
 
 def to_csv_text(frame: pd.DataFrame) -> str:

@@ -1,4 +1,5 @@
 """Ground-kind results written to the run dir: GeoTIFF maps, path samples, summary."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -27,13 +28,16 @@ def write(run_dir: Path, exp, risk, model, scores) -> list[Path]:
         "census_population": float(exp.zone_population.sum()),
         "people_in_cars": float(exp.cars.sum()),
         "exposed_max_per_cell": float(exp.exposed.max()),
-        "cars_to_residents_on_road_cells": float(exp.cars[exp.cars > 0].sum() / max(exp.residents[exp.cars > 0].sum(), 1e-9)),
+        "cars_to_residents_on_road_cells": float(
+            exp.cars[exp.cars > 0].sum() / max(exp.residents[exp.cars > 0].sum(), 1e-9)
+        ),
         "risk_map_max": float(risk.max()),
         "risk_map_mean_inside": float(risk[inside].mean()),
         "impact_distance_median_m": float(np.median(model.distance)),
         "mean_p_fat_given_impact": model.mean_p_fat,
-        "paths": {n: {"risk_per_operation": s.total, "flight_time_s": s.time, "length_m": s.length}
-                  for n, s in scores.items()},
+        "paths": {
+            n: {"risk_per_operation": s.total, "flight_time_s": s.time, "length_m": s.length} for n, s in scores.items()
+        },
     }
     d, r = scores.get("direct"), scores.get("risk_minimised")
     if d and r:

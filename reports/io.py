@@ -2,6 +2,7 @@
 
 A killed run never leaves a half-written table that looks whole.
 """
+
 from __future__ import annotations
 
 import json
@@ -53,8 +54,12 @@ def write_json(path, obj) -> Path:
 
 def write_figure(path, fig, dpi: int) -> Path:
     # fixed metadata keeps the PNG bytes identical between runs
-    return atomic_write(path, lambda p: fig.savefig(p, dpi=dpi, format="png", metadata={"Software": None},
-                                                          bbox_inches="tight", pad_inches=0.15))
+    return atomic_write(
+        path,
+        lambda p: fig.savefig(
+            p, dpi=dpi, format="png", metadata={"Software": None}, bbox_inches="tight", pad_inches=0.15
+        ),
+    )
 
 
 def save_figure(path, fig, dpi: int) -> Path:
@@ -93,7 +98,9 @@ def draw_all(tasks) -> dict:
 
 def write_pngs(folder, pngs: dict) -> list:
     """Write rendered PNG bytes (``{file name: bytes}``) atomically into ``folder``."""
-    return [atomic_write(Path(folder) / name, lambda p, d=data: p.write_bytes(d)) for name, data in sorted(pngs.items())]
+    return [
+        atomic_write(Path(folder) / name, lambda p, d=data: p.write_bytes(d)) for name, data in sorted(pngs.items())
+    ]
 
 
 def writable_dir(path, what: str) -> Path:
@@ -105,6 +112,7 @@ def writable_dir(path, what: str) -> Path:
         p.mkdir(parents=True, exist_ok=True)
         tempfile.TemporaryFile(dir=p).close()
     except OSError as exc:
-        raise InputError(f"{what}: cannot write into {p} ({exc.strerror or type(exc).__name__}); "
-                        "expected a writable folder") from None
+        raise InputError(
+            f"{what}: cannot write into {p} ({exc.strerror or type(exc).__name__}); expected a writable folder"
+        ) from None
     return p

@@ -4,6 +4,7 @@ A chain hands one to the stage cache (``store.run(name, func, ...)``) so that a 
 imports the stage's libraries (the figures' matplotlib: 0.5 s of every warm job).  The cache keys a
 call by the function's ``__module__`` / ``__qualname__`` and the module's source, so a deferred
 function has the key of the function itself."""
+
 from __future__ import annotations
 
 import importlib

@@ -79,6 +79,12 @@ def run_cli(tmp_path, *overrides):
     env.pop("HYDRA_FULL_ERROR", None)
     out = tmp_path / "run"
     flags = list(overrides[:2]) if overrides and overrides[0].startswith("--") else []
-    rest = list(overrides[len(flags):])
-    return subprocess.run([sys.executable, str(ROOT / "run.py"), *flags, f"hydra.run.dir={out}", *rest],
-                          capture_output=True, text=True, cwd=tmp_path, env=env, timeout=300), out
+    rest = list(overrides[len(flags) :])
+    return subprocess.run(
+        [sys.executable, str(ROOT / "run.py"), *flags, f"hydra.run.dir={out}", *rest],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        env=env,
+        timeout=300,
+    ), out

@@ -27,8 +27,9 @@ class ValidatingSweeperConf:
     params: Optional[Dict[str, str]] = None
 
 
-ConfigStore.instance().store(group="hydra/sweeper", name="validating", node=ValidatingSweeperConf,
-                             provider="daa_workbench")
+ConfigStore.instance().store(
+    group="hydra/sweeper", name="validating", node=ValidatingSweeperConf, provider="daa_workbench"
+)
 
 
 def _job_part(cfg):
@@ -50,8 +51,12 @@ class ValidatingSweeper(BasicSweeper):
         try:
             for batch in self.split_arguments(overrides, None):
                 for job in batch:
-                    check_job(lambda: _job_part(loader.load_sweep_config(master_config=self.config,
-                                                                         sweep_overrides=list(job))), job)
+                    check_job(
+                        lambda: _job_part(
+                            loader.load_sweep_config(master_config=self.config, sweep_overrides=list(job))
+                        ),
+                        job,
+                    )
         except SystemExit:  # a bad job: stop the workers at once rather than wait for their imports
             if warm is not None:
                 from joblib.externals.loky import reusable_executor

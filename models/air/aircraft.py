@@ -14,6 +14,7 @@ are not in OpenAP; they come from the vehicle config.  Every value above can
 be overridden there (a fixed TAS override replaces the altitude-dependent
 limit).
 """
+
 from __future__ import annotations
 
 import importlib.util
@@ -67,8 +68,17 @@ class Performance:
         return vmin, vmax
 
 
-def from_openap(type_code: str, *, max_bank: float, max_accel: float, v_min_tas=None, v_max_tas=None,
-                max_climb=None, max_descent=None, ceiling=None) -> Performance:
+def from_openap(
+    type_code: str,
+    *,
+    max_bank: float,
+    max_accel: float,
+    v_min_tas=None,
+    v_max_tas=None,
+    max_climb=None,
+    max_descent=None,
+    ceiling=None,
+) -> Performance:
     """Build the envelope of an OpenAP type, SI overrides taking precedence."""
     from openap import WRAP, aero, prop
 

@@ -10,6 +10,7 @@ Per intruder, in time order:
 * Persistence: a level raised at time t0 is held against a lower M-of-N
   output until ``persistence`` seconds have passed.
 """
+
 from __future__ import annotations
 
 from collections import deque
@@ -58,8 +59,13 @@ class AlertingHysteresis:
         filtered = self.mofn.update(level)
         if level < 0:
             self.last_alert, self.init_time = level, np.nan
-        elif (not np.isnan(self.init_time) and self.last_alert > 0 and filtered < self.last_alert
-              and t >= self.init_time and t - self.init_time < self.persistence):
+        elif (
+            not np.isnan(self.init_time)
+            and self.last_alert > 0
+            and filtered < self.last_alert
+            and t >= self.init_time
+            and t - self.init_time < self.persistence
+        ):
             pass  # persistence holds the previous alert
         else:
             if filtered > 0 and filtered > self.last_alert:

@@ -1,6 +1,7 @@
 """Band dimensions -- track, ground speed, vertical speed, altitude: each one's candidate grid
 around the ownship value, the manoeuvre that reaches a candidate, and its green mask
 (intruders x candidates) from the compiled loops."""
+
 from __future__ import annotations
 
 import math
@@ -84,8 +85,9 @@ class Dimension:
         red_exists is DAIDALUS ``any_red``: some candidate of either side predicts a loss.
         """
         maxl, maxr = self.max_steps(own)
-        (left, red_l), (right, red_r) = (self._side(own, si, vi, chk, d, mx, False)
-                                         for d, mx in ((-1, maxl), (1, maxr)))
+        (left, red_l), (right, red_r) = (
+            self._side(own, si, vi, chk, d, mx, False) for d, mx in ((-1, maxl), (1, maxr))
+        )
         return np.concatenate([left[:, :0:-1], right], axis=1), red_l | red_r
 
     def width(self, own) -> int:
@@ -129,8 +131,11 @@ class Dimension:
             pos = np.ascontiguousarray(np.broadcast_to(np.asarray(own[:3], dtype=float), vel.shape))
             return bk.instant_side_all(pos, vel, *args, prior, run) if combined else bk.instant_side(pos, vel, *args)
         ts, k, t, sat, vel = self._memo(own, ("side", d, mx), lambda: self._side_geometry(own, d, mx))
-        return bk.kinematic_side_all(sat, vel, t, ts, *args, prior, run) if combined else \
-            bk.kinematic_side(sat, vel, t, ts, *args)
+        return (
+            bk.kinematic_side_all(sat, vel, t, ts, *args, prior, run)
+            if combined
+            else bk.kinematic_side(sat, vel, t, ts, *args)
+        )
 
     def _memo(self, own, key, make):
         """Ownship-only geometry, computed once per ownship state (cleared by BandsSolver.compute)."""
@@ -156,8 +161,9 @@ class Dimension:
         """Every region's none set and contributing aircraft (models.air.band_search.regular) of the
         intruders (si, vi (N, 3)) and the region inputs of one step (``bands._region_inputs``)."""
         alt, rel, altg = self.search_geometry(own)
-        return band_search.regular(alt, rel, altg, self.width(own), si, vi, self.name in ("hdir", "hs"),
-                                   float(self.prm.lookahead), *inputs)
+        return band_search.regular(
+            alt, rel, altg, self.width(own), si, vi, self.name in ("hdir", "hs"), float(self.prm.lookahead), *inputs
+        )
 
     def recovery(self, own, si, vi, params, T):
         """Recovery of the contributing intruders (models.air.band_search.recovery):
@@ -165,9 +171,20 @@ class Dimension:
         p = self.prm
         nmac = np.array([[p.horizontal_nmac, p.vertical_nmac]], dtype=float)
         rec = np.array([[p.min_horizontal_recovery, p.min_vertical_recovery]], dtype=float)
-        mask, rt, nf, h, v = band_search.recovery(*self.search_geometry(own), self.width(own), si, vi, params, T, nmac,
-                                                  rec, float(p.ca_factor), bool(p.ca_bands),
-                                                  float(p.recovery_stability), float(p.lookahead))
+        mask, rt, nf, h, v = band_search.recovery(
+            *self.search_geometry(own),
+            self.width(own),
+            si,
+            vi,
+            params,
+            T,
+            nmac,
+            rec,
+            float(p.ca_factor),
+            bool(p.ca_bands),
+            float(p.recovery_stability),
+            float(p.lookahead),
+        )
         return mask, float(rt), int(nf), float(h), float(v)
 
     def _side_geometry(self, own, d, mx):
@@ -336,8 +353,24 @@ class AltBands(Dimension):
             return bk.instant_side_all(*args, prior, run) if combined else bk.instant_side(*args)
         times, ts, used, pos, vel, p1, v1, rep = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
         t1c, t2c, t3c, _, _, ok = times
-        args = (ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, level_pos, level_vel, si, vi,
-                *_kernel_args(chk, la))
+        args = (
+            ts,
+            used,
+            pos,
+            vel,
+            p1,
+            v1,
+            t1c,
+            t2c,
+            t3c,
+            ok,
+            rep,
+            level_pos,
+            level_vel,
+            si,
+            vi,
+            *_kernel_args(chk, la),
+        )
         return bk.altitude_targets_all(*args, prior, run) if combined else bk.altitude_targets(*args)
 
     def search_geometry(self, own):
@@ -413,9 +446,21 @@ def _level(own, tgt):
 
 # the geometry the recovery bisection does not use (the other kind of dimension's), with its types
 _NO_REL = (np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), 1.0)
-_NO_ALT = (np.zeros((1, 1)), np.zeros((1, 1), dtype=np.bool_), np.zeros((1, 1, 3)), np.zeros((1, 1, 3)),
-           np.zeros((1, 1, 3))[:, 0, :], np.zeros((1, 1, 3))[:, 0, :], np.zeros(1), np.zeros(1), np.zeros(1),
-           np.zeros(1, dtype=np.bool_), np.zeros(1, dtype=np.int64), np.zeros((1, 3)), np.zeros((1, 3)))
+_NO_ALT = (
+    np.zeros((1, 1)),
+    np.zeros((1, 1), dtype=np.bool_),
+    np.zeros((1, 1, 3)),
+    np.zeros((1, 1, 3)),
+    np.zeros((1, 1, 3))[:, 0, :],
+    np.zeros((1, 1, 3))[:, 0, :],
+    np.zeros(1),
+    np.zeros(1),
+    np.zeros(1),
+    np.zeros(1, dtype=np.bool_),
+    np.zeros(1, dtype=np.int64),
+    np.zeros((1, 3)),
+    np.zeros((1, 3)),
+)
 
 
 def _has_run(mask, run) -> bool:
@@ -426,9 +471,17 @@ def _has_run(mask, run) -> bool:
 def _kernel_args(chk: Check, lookahead: float):
     """Detector kinds and parameter rows, window and recovery volume for the compiled loops."""
     rec = chk.rec
-    return (chk.det.kind, chk.det.params, float(chk.B), np.asarray(chk.T, dtype=float),
-            rec.kind if rec is not None else 1, rec.params if rec is not None else np.zeros((1, 2)),
-            rec is not None, float(lookahead), bool(chk.los_step))
+    return (
+        chk.det.kind,
+        chk.det.params,
+        float(chk.B),
+        np.asarray(chk.T, dtype=float),
+        rec.kind if rec is not None else 1,
+        rec.params if rec is not None else np.zeros((1, 2)),
+        rec is not None,
+        float(lookahead),
+        bool(chk.los_step),
+    )
 
 
 def dimensions(prm: BandsParams):

@@ -28,6 +28,7 @@ in time order; it resets when time goes backwards or more than
   least ``delta``; it never switches to the side of the larger recovery
   factor.
 """
+
 from __future__ import annotations
 
 import math
@@ -220,6 +221,7 @@ def color_points(intervals, mod):
 
 def ranges_of(points, recovery):
     """DAIDALUS makeRangesFromColorValues: merged [(low, up, region)]; NONE is RECOVERY in recovery."""
+
     def res(reg):
         return ("RECOVERY" if recovery else "NONE") if _resolution_band(reg) else reg
 
@@ -340,8 +342,12 @@ class DimensionHysteresis:
             if math.isfinite(self.conflict_low) and math.isfinite(self.conflict_up):
                 current = region_at(points, val)
                 if _valid(current) and _conflict_band(self.conflict_region):
-                    if (not math.isnan(self.time_of_conflict) and ORDER[current] < ORDER[self.conflict_region]
-                            and t >= self.time_of_conflict and t - self.time_of_conflict < p.persistence):
+                    if (
+                        not math.isnan(self.time_of_conflict)
+                        and ORDER[current] < ORDER[self.conflict_region]
+                        and t >= self.time_of_conflict
+                        and t - self.time_of_conflict < p.persistence
+                    ):
                         insert_with_mod(points, self.conflict_low, self.conflict_up, self.mod, self.conflict_region)
                     elif _conflict_band(current) and ORDER[current] > ORDER[self.conflict_region]:
                         self.time_of_conflict = t
@@ -388,17 +394,29 @@ class DimensionHysteresis:
             self.nfactor_low = self.nfactor_up = nfactor
             self.time_of_dir = math.nan
             return
-        keep_up = (math.isfinite(self.raw_up) and math.isfinite(self.resolution_up)
-                   and _left_of(val, self.resolution_up, self.mod)
-                   and (t - self.time_of_dir < p.persistence or self.nfactor_up < nfactor
-                        or _less(_modulo(self.resolution_up - self.raw_up, self.mod), self.delta)))
+        keep_up = (
+            math.isfinite(self.raw_up)
+            and math.isfinite(self.resolution_up)
+            and _left_of(val, self.resolution_up, self.mod)
+            and (
+                t - self.time_of_dir < p.persistence
+                or self.nfactor_up < nfactor
+                or _less(_modulo(self.resolution_up - self.raw_up, self.mod), self.delta)
+            )
+        )
         idx = index_of(ranges, self.resolution_up, self.mod) if keep_up else -1
         if not (0 <= idx < len(ranges) and self._contiguous(ranges, corrective, self.preferred, iu, idx)):
             self.resolution_up, self.nfactor_up = self.raw_up, nfactor
-        keep_low = (math.isfinite(self.raw_low) and math.isfinite(self.resolution_low)
-                    and _left_of(self.resolution_low, val, self.mod)
-                    and (t - self.time_of_dir < p.persistence or self.nfactor_low < nfactor
-                         or _less(_modulo(self.raw_low - self.resolution_low, self.mod), self.delta)))
+        keep_low = (
+            math.isfinite(self.raw_low)
+            and math.isfinite(self.resolution_low)
+            and _left_of(self.resolution_low, val, self.mod)
+            and (
+                t - self.time_of_dir < p.persistence
+                or self.nfactor_low < nfactor
+                or _less(_modulo(self.raw_low - self.resolution_low, self.mod), self.delta)
+            )
+        )
         idx = index_of(ranges, self.resolution_low, self.mod) if keep_low else -1
         if not (0 <= idx < len(ranges) and self._contiguous(ranges, corrective, self.preferred, il, idx)):
             self.resolution_low, self.nfactor_low = self.raw_low, nfactor
@@ -428,8 +446,9 @@ class DimensionHysteresis:
                 self.preferred, self.time_of_dir = actual, t
             elif t - self.time_of_dir < p.persistence or abs(d_up - d_down) < self.delta:
                 pass  # persistence keeps the previous direction
-            elif (self.preferred and self.nfactor_low > self.nfactor_up) or \
-                    (not self.preferred and self.nfactor_up > self.nfactor_low):
+            elif (self.preferred and self.nfactor_low > self.nfactor_up) or (
+                not self.preferred and self.nfactor_up > self.nfactor_low
+            ):
                 pass  # never switch towards a larger recovery factor
             elif self.preferred != actual:
                 self._switch(actual, nfactor)

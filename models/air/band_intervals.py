@@ -1,5 +1,6 @@
 """Interval helpers of the bands: runs of green candidates, unions, membership, and the colouring
 of a dimension's domain by region (NONE / FAR / MID / NEAR / RECOVERY)."""
+
 from __future__ import annotations
 
 import numba as nb

@@ -1,4 +1,5 @@
 """Parameters of the DAIDALUS-style guidance bands (SI): ranges, steps, kinematics, recovery."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, replace

@@ -33,6 +33,7 @@ search in Python (``BandsSolver._region_aircraft``, ``_none_mask``) gives them, 
 masks and times equal its results bit for bit; what is compiled is the search around
 the loops.
 """
+
 from __future__ import annotations
 
 import numba as nb
@@ -50,14 +51,42 @@ def _combined(alt, rel, altg, si, vi, kind, p, B, T, rp, has_rec, lookahead, pri
     ``prior``; ``run`` > 0 stops each side at that many consecutive green ones."""
     if alt:
         ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel = altg
-        return bk.altitude_targets_all(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel, si, vi, kind, p,
-                                       B, T, 1, rp, has_rec, lookahead, True, prior, run)
+        return bk.altitude_targets_all(
+            ts,
+            used,
+            pos,
+            vel,
+            p1,
+            v1,
+            t1,
+            t2,
+            t3,
+            ok,
+            rep,
+            lpos,
+            lvel,
+            si,
+            vi,
+            kind,
+            p,
+            B,
+            T,
+            1,
+            rp,
+            has_rec,
+            lookahead,
+            True,
+            prior,
+            run,
+        )
     satl, vell, tl, satr, velr, tr, tstep = rel
     maxl = tl.shape[0] - 1
-    left = bk.kinematic_side_all(satl, vell, tl, tstep, si, vi, kind, p, B, T, 1, rp, has_rec, lookahead, True,
-                                 prior[maxl::-1].copy(), run)
-    right = bk.kinematic_side_all(satr, velr, tr, tstep, si, vi, kind, p, B, T, 1, rp, has_rec, lookahead, True,
-                                  prior[maxl:].copy(), run)
+    left = bk.kinematic_side_all(
+        satl, vell, tl, tstep, si, vi, kind, p, B, T, 1, rp, has_rec, lookahead, True, prior[maxl::-1].copy(), run
+    )
+    right = bk.kinematic_side_all(
+        satr, velr, tr, tstep, si, vi, kind, p, B, T, 1, rp, has_rec, lookahead, True, prior[maxl:].copy(), run
+    )
     out = np.empty(prior.shape[0], dtype=np.bool_)
     for j in range(maxl):
         out[j] = left[maxl - j]
@@ -71,8 +100,32 @@ def _single(alt, rel, altg, width, si, vi, p, T, lookahead):
     over [0, T], and whether any candidate is red (``Dimension.masks``)."""
     if alt:
         ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel = altg
-        g, red = bk.altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel, si, vi, 0, p, 0.0,
-                                     T, 1, _NO_REC, False, lookahead, True)
+        g, red = bk.altitude_targets(
+            ts,
+            used,
+            pos,
+            vel,
+            p1,
+            v1,
+            t1,
+            t2,
+            t3,
+            ok,
+            rep,
+            lpos,
+            lvel,
+            si,
+            vi,
+            0,
+            p,
+            0.0,
+            T,
+            1,
+            _NO_REC,
+            False,
+            lookahead,
+            True,
+        )
         return g[0], red[0]
     satl, vell, tl, satr, velr, tr, tstep = rel
     maxl = tl.shape[0] - 1
@@ -86,8 +139,25 @@ def _single(alt, rel, altg, width, si, vi, p, T, lookahead):
 
 
 @nb.njit(cache=True)
-def regular(alt, rel, altg, width, si, vi, vertical, lookahead, active, conf_off, conf_idx, conf_p, cand_off, cand_idx,
-            cand_p, cand_at, cand_free):
+def regular(
+    alt,
+    rel,
+    altg,
+    width,
+    si,
+    vi,
+    vertical,
+    lookahead,
+    active,
+    conf_off,
+    conf_idx,
+    conf_p,
+    cand_off,
+    cand_idx,
+    cand_p,
+    cand_at,
+    cand_free,
+):
     """The none set of every active region and its contributing aircraft (module docstring).
 
     Regions 0, 1, 2 = NEAR, MID, FAR; region r's conflict aircraft are ``conf_idx[conf_off[r]:conf_off[r + 1]]``
@@ -117,8 +187,9 @@ def regular(alt, rel, altg, width, si, vi, vertical, lookahead, active, conf_off
                 continue
             if clear[n] and cand_at[j] <= clear_at[n] and np.all(clear_p[n] == cand_p[j]):
                 continue
-            g, red = _single(alt, rel, altg, width, si[n:n + 1], vi[n:n + 1], cand_p[j:j + 1], cand_at[j:j + 1],
-                             lookahead)
+            g, red = _single(
+                alt, rel, altg, width, si[n : n + 1], vi[n : n + 1], cand_p[j : j + 1], cand_at[j : j + 1], lookahead
+            )
             if red:
                 c = count[r]
                 ac_n[r, c], ac_T[r, c], ac_p[r, c] = n, cand_at[j], cand_p[j]
@@ -142,8 +213,22 @@ def regular(alt, rel, altg, width, si, vi, vertical, lookahead, active, conf_off
         if m:
             sel = group[:m]
             rows = ac_n[r][sel]
-            mask = _combined(alt, rel, altg, si[rows], vi[rows], 0, ac_p[r][sel], 0.0, ac_T[r][sel], _NO_REC, False,
-                             lookahead, mask, 0)
+            mask = _combined(
+                alt,
+                rel,
+                altg,
+                si[rows],
+                vi[rows],
+                0,
+                ac_p[r][sel],
+                0.0,
+                ac_T[r][sel],
+                _NO_REC,
+                False,
+                lookahead,
+                mask,
+                0,
+            )
         none[r] = mask
     return none, count, ac_n, ac_T, ac_p
 
@@ -159,11 +244,24 @@ def _none(alt, rel, altg, width, si, vi, kind, p, T, B, rec, has_rec, lookahead,
     mask = np.ones(width, dtype=np.bool_)
     last_todo = late.shape[0] == 0 or not has_rec
     if todo.shape[0]:
-        mask = _combined(alt, rel, altg, si[todo], vi[todo], kind, p[todo] if kind == 0 else p, B, T[todo], rec,
-                         has_rec, lookahead, mask, run if last_todo else 0)
+        mask = _combined(
+            alt,
+            rel,
+            altg,
+            si[todo],
+            vi[todo],
+            kind,
+            p[todo] if kind == 0 else p,
+            B,
+            T[todo],
+            rec,
+            has_rec,
+            lookahead,
+            mask,
+            run if last_todo else 0,
+        )
     if late.shape[0] and has_rec:
-        mask = _combined(alt, rel, altg, si[late], vi[late], 1, rec, 0.0, T[late], _NO_REC, False, lookahead, mask,
-                         run)
+        mask = _combined(alt, rel, altg, si[late], vi[late], 1, rec, 0.0, T[late], _NO_REC, False, lookahead, mask, run)
     return mask
 
 

@@ -1,5 +1,6 @@
 """The volumes a band candidate is checked against, for the compiled loops (models.air.bands_kernels):
 a DWC level volume, a recovery cylinder, and one none-band evaluation over [B, T]."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass

@@ -35,6 +35,7 @@ models.air.last_time); the same searches in Python, group by group, are kept
 as the reference (``BandsSolver(prm, compiled=False)``) and for instantaneous
 dimensions.
 """
+
 from __future__ import annotations
 
 import math
@@ -143,8 +144,9 @@ class BandsSolver:
                 t_in, conf = _conflict(own, intr[n], th, prm.lookahead)
                 if conf:
                     tiov_low[r] = min(tiov_low[r], t_in)
-                horizon = th.early_alerting_time if early_levels is not None and early_levels[n] == lv \
-                    else th.alerting_time
+                horizon = (
+                    th.early_alerting_time if early_levels is not None and early_levels[n] == lv else th.alerting_time
+                )
                 if conf and t_in < min(prm.lookahead, horizon):
                     idx.append(n)
                     T.append(prm.lookahead)
@@ -155,8 +157,10 @@ class BandsSolver:
             early[r] = cands
         if self.compiled and not all(self.dims[d].instantaneous() for d in dims):
             self._inputs = _region_inputs(own, intr, alerters, regions, conflict_acs, early, prm.lookahead)
-        return {name: self._dimension(self.dims[name], own, intr, alerters, regions, conflict_acs, early, tiov_low)
-                for name in dims}
+        return {
+            name: self._dimension(self.dims[name], own, intr, alerters, regions, conflict_acs, early, tiov_low)
+            for name in dims
+        }
 
     def warm_up(self, alerter) -> None:
         """Bands (with recovery) and last times to manoeuvre of two canned head-on encounters: every
@@ -190,13 +194,43 @@ class BandsSolver:
         if dim.instantaneous() or not self.compiled:
             return self._last_time_search(dim, own, intr, det, t_in)
         if dim.name == "alt":
-            return last_time.last_time(own, intr, t_in, det.params, prm.lookahead, last_time.ALT, True, 0, 0, 0.0,
-                                       prm.vertical_rate, dim.targets(), prm.alt_min, prm.alt_max, prm.vertical_accel)
+            return last_time.last_time(
+                own,
+                intr,
+                t_in,
+                det.params,
+                prm.lookahead,
+                last_time.ALT,
+                True,
+                0,
+                0,
+                0.0,
+                prm.vertical_rate,
+                dim.targets(),
+                prm.alt_min,
+                prm.alt_max,
+                prm.vertical_accel,
+            )
         maxl, maxr = dim.max_steps(own)  # the velocity, and with it the grid, is the same at every pivot
         valid = dim.valid(own)
         dim.clear()
-        return last_time.last_time(own, intr, t_in, det.params, prm.lookahead, _LAST_TIME_CODE[dim.name], valid,
-                                   maxl, maxr, dim.step(), dim.rate(), _NO_TARGETS, 0.0, 0.0, 0.0)
+        return last_time.last_time(
+            own,
+            intr,
+            t_in,
+            det.params,
+            prm.lookahead,
+            _LAST_TIME_CODE[dim.name],
+            valid,
+            maxl,
+            maxr,
+            dim.step(),
+            dim.rate(),
+            _NO_TARGETS,
+            0.0,
+            0.0,
+            0.0,
+        )
 
     def _last_time_search(self, dim, own, intr, det, t_in) -> float:
         """The bisection of :meth:`last_time_to_maneuver`, one candidate sweep per pivot in Python."""
@@ -208,8 +242,9 @@ class BandsSolver:
             d = o - i
             red = bk.violation(d[0], d[1], d[2], d[3], d[4], d[5], *th)
             if not red and dim.valid(o):
-                red = not dim.any_green(o, i[None, :3], i[None, 3:],
-                                        Check(det, 0.0, np.array([self.prm.lookahead]), los_step=False))
+                red = not dim.any_green(
+                    o, i[None, :3], i[None, 3:], Check(det, 0.0, np.array([self.prm.lookahead]), los_step=False)
+                )
             dim.clear()
             if red:
                 red_t = pivot
@@ -228,13 +263,17 @@ class BandsSolver:
         floats the same --, so the sweep is skipped for them; the dict gains this region's clear ones."""
         idx, T, ths = (list(x) for x in conflict_acs[r])
         vertical = dim.name in ("hdir", "hs")  # the axis this dimension's manoeuvres leave unchanged
-        cand = [n for n, free in zip(cand, self._never_close(vertical, own, intr, alerters, regions[r], cand))
-                if not free]
+        cand = [
+            n for n, free in zip(cand, self._never_close(vertical, own, intr, alerters, regions[r], cand)) if not free
+        ]
         th_c = [alerters[n].levels[regions[r][n] - 1] for n in cand]
         at = [min(self.prm.lookahead, t.alerting_time) for t in th_c]
         if clear is not None:
-            keep = [j for j, n in enumerate(cand) if not (n in clear and clear[n][0] == _volume(th_c[j])
-                                                          and at[j] <= clear[n][1])]
+            keep = [
+                j
+                for j, n in enumerate(cand)
+                if not (n in clear and clear[n][0] == _volume(th_c[j]) and at[j] <= clear[n][1])
+            ]
             cand, th_c, at = [cand[j] for j in keep], [th_c[j] for j in keep], [at[j] for j in keep]
         known = {}
         if cand:
@@ -250,8 +289,12 @@ class BandsSolver:
                 elif clear is not None:
                     clear[n] = (_volume(th_c[j]), float(at[j]))
         order = np.argsort(idx, kind="stable")
-        return _Aircraft(idx=np.array(idx, dtype=int)[order], T=np.array(T, dtype=float)[order],
-                         det=WCV.of([ths[i] for i in order]) if ths else None, known=known)
+        return _Aircraft(
+            idx=np.array(idx, dtype=int)[order],
+            T=np.array(T, dtype=float)[order],
+            det=WCV.of([ths[i] for i in order]) if ths else None,
+            known=known,
+        )
 
     def _never_close(self, vertical, own, intr, alerters, levels, cand):
         """Intruders that no manoeuvre of this dimension can bring into a loss within the lookahead.
@@ -268,8 +311,9 @@ class BandsSolver:
         key = (vertical, tuple(cand), det.params.tobytes())
         if key not in self._free:
             sub = np.array(cand)
-            self._free[key] = bk.axis_never_close(own[:3] - intr[sub, :3], own[3:] - intr[sub, 3:], det.params,
-                                                  self.prm.lookahead, vertical)
+            self._free[key] = bk.axis_never_close(
+                own[:3] - intr[sub, :3], own[3:] - intr[sub, 3:], det.params, self.prm.lookahead, vertical
+            )
         return self._free[key]
 
     def _none_mask(self, dim, own, intr, acs: _Aircraft, det=None, rec=None, B=0.0):
@@ -369,8 +413,10 @@ class BandsSolver:
             recover = lambda: dim.recovery(own, *_contributing(si, vi, count, ac_n, ac_T, ac_p, corr_i))  # noqa: E731
         else:
             clear = {}  # least severe region first: its clear intruders need no sweep in a nested region
-            acs = {r: self._region_aircraft(dim, own, intr, alerters, regions, conflict_acs, early[r], r, clear)
-                   for r in reversed(active)}
+            acs = {
+                r: self._region_aircraft(dim, own, intr, alerters, regions, conflict_acs, early[r], r, clear)
+                for r in reversed(active)
+            }
             none_of = lambda i, r: self._none_mask(dim, own, intr, acs[r])  # noqa: E731
             recover = lambda: self._recovery(dim, own, intr, acs[corrective])  # noqa: E731
         none = {}
@@ -408,11 +454,21 @@ class BandsSolver:
         k = band_hysteresis.index_of(intervals, at, dim.mod)
         up, low, _, _ = band_hysteresis.raw_resolutions(intervals, k, at, dim.mod, corrective)
         return DimensionBands(
-            dimension=dim.name, intervals=intervals, own_value=val,
+            dimension=dim.name,
+            intervals=intervals,
+            own_value=val,
             own_region=_region_of(intervals, val, dim.mod),
-            preferred_up=band_hysteresis.preferred_up(up, low, at, dim.mod), resolution_up=up, resolution_low=low,
-            recovery_time=rec_info[0], recovery_nfactor=rec_info[1], recovery_h=rec_info[2], recovery_v=rec_info[3],
-            raw_up=up, raw_low=low, recovery=recovery)
+            preferred_up=band_hysteresis.preferred_up(up, low, at, dim.mod),
+            resolution_up=up,
+            resolution_low=low,
+            recovery_time=rec_info[0],
+            recovery_nfactor=rec_info[1],
+            recovery_h=rec_info[2],
+            recovery_v=rec_info[3],
+            raw_up=up,
+            raw_low=low,
+            recovery=recovery,
+        )
 
     def with_hysteresis(self, res: dict, states: dict, t: float) -> dict:
         """Each dimension's bands filtered by its hysteresis state (models.band_hysteresis), in place."""
@@ -422,9 +478,16 @@ class BandsSolver:
             mod = self.dims[name].mod
             nf = b.recovery_nfactor if b.recovery_computed else 0
             ranges, up, low, raw_up, raw_low, pref = states[name].update(
-                t, b.intervals, b.own_value, b.recovery, nf, self.prm.corrective_region)
-            b.intervals, b.resolution_up, b.resolution_low, b.raw_up, b.raw_low, b.preferred_up = \
-                ranges, up, low, raw_up, raw_low, pref
+                t, b.intervals, b.own_value, b.recovery, nf, self.prm.corrective_region
+            )
+            b.intervals, b.resolution_up, b.resolution_low, b.raw_up, b.raw_low, b.preferred_up = (
+                ranges,
+                up,
+                low,
+                raw_up,
+                raw_low,
+                pref,
+            )
             b.own_region = _region_of(ranges, b.own_value, mod)
         return res
 
@@ -455,9 +518,17 @@ def _region_inputs(own, intr, alerters, regions, conflict_acs, early, lookahead)
         free[:, 0] = bk.axis_never_close(s, v, cand_p, lookahead, True)
         free[:, 1] = bk.axis_never_close(s, v, cand_p, lookahead, False)
     active = np.array([any(regions[r]) for r in CONFLICT_REGIONS], dtype=np.bool_)
-    inputs = (active, np.array(conf_off, dtype=np.int64), np.array(conf_idx, dtype=np.int64),
-              np.array(conf_p, dtype=float).reshape(-1, 4), np.array(cand_off, dtype=np.int64), cand_idx, cand_p,
-              np.array(cand_at, dtype=float), free)
+    inputs = (
+        active,
+        np.array(conf_off, dtype=np.int64),
+        np.array(conf_idx, dtype=np.int64),
+        np.array(conf_p, dtype=float).reshape(-1, 4),
+        np.array(cand_off, dtype=np.int64),
+        cand_idx,
+        cand_p,
+        np.array(cand_at, dtype=float),
+        free,
+    )
     on = np.repeat(active, np.diff(cand_off))  # the candidates of active regions
     swept = [bool(len(conf_idx)) or bool((on & ~free[:, axis]).any()) for axis in (0, 1)]
     return np.ascontiguousarray(intr[:, :3]), np.ascontiguousarray(intr[:, 3:]), inputs, swept

@@ -18,6 +18,7 @@ ufuncs of the first two, checked against the numpy model in
 ``tests/test_bands_kernels.py``; the loops at the bottom build whole green
 masks per manoeuvre side.
 """
+
 from __future__ import annotations
 
 import math
@@ -335,8 +336,7 @@ def kinematic_side_all(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_re
     K, N = t.shape[0], si.shape[0]
     first = K
     for n in range(N):
-        first = min(first, _kin_first_los(n, sat, vel, t, ts, si, vi, kind, p, B, rkind, rp, has_rec, lookahead,
-                                          step))
+        first = min(first, _kin_first_los(n, sat, vel, t, ts, si, vi, kind, p, B, rkind, rp, has_rec, lookahead, step))
     green = np.zeros(K, dtype=np.bool_)
     count = 0
     for k in range(first):
@@ -355,9 +355,24 @@ def kinematic_side_all(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_re
 
 @nb.njit(cache=True)
 def _inst_red(n, k, pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
-    return _red_from(kind, p, rkind, rp, has_rec, n, pos[k, 0] - si[n, 0], pos[k, 1] - si[n, 1],
-                     pos[k, 2] - si[n, 2], vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1],
-                     vel[k, 2] - vi[n, 2], B, T[n], 0.0, lookahead)
+    return _red_from(
+        kind,
+        p,
+        rkind,
+        rp,
+        has_rec,
+        n,
+        pos[k, 0] - si[n, 0],
+        pos[k, 1] - si[n, 1],
+        pos[k, 2] - si[n, 2],
+        vel[k, 0] - vi[n, 0],
+        vel[k, 1] - vi[n, 1],
+        vel[k, 2] - vi[n, 2],
+        B,
+        T[n],
+        0.0,
+        lookahead,
+    )
 
 
 @nb.njit(cache=True)
@@ -395,8 +410,33 @@ def instant_side_all(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookah
 
 
 @nb.njit(cache=True)
-def _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
-             rkind, rp, has_rec, lookahead, step):
+def _alt_red(
+    n,
+    j,
+    ts,
+    used,
+    pos,
+    vel,
+    p1,
+    v1,
+    t1,
+    t2,
+    t3,
+    ok,
+    lpos,
+    lvel,
+    si,
+    vi,
+    kind,
+    p,
+    B,
+    T,
+    rkind,
+    rp,
+    has_rec,
+    lookahead,
+    step,
+):
     """Level-out target j is red for intruder n: a loss at the whole-second samples of both
     acceleration phases (each on [t_i, t_i + 1]), on the constant-rate phase from t1 to
     min(T + t1, t2), or level at the target from t3 + 1 s (horizon T + that time)."""
@@ -414,8 +454,7 @@ def _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, v
             sz = pos[j, m, 2] - (si[n, 2] + tt * vi[n, 2]) - tt * vz
             if tt >= B and _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, tt, tt + 1.0, step):
                 return True
-            if has_rec and tt <= B and _loss_on_step(rkind, rp, n, sx, sy, sz, vx, vy, vz, tt,
-                                                     min(tt + 1.0, B), step):
+            if has_rec and tt <= B and _loss_on_step(rkind, rp, n, sx, sy, sz, vx, vy, vz, tt, min(tt + 1.0, B), step):
                 return True
         t1k = max(t1[j], 0.0)
         vx, vy, vz = v1[j, 0] - vi[n, 0], v1[j, 1] - vi[n, 1], v1[j, 2] - vi[n, 2]
@@ -424,18 +463,60 @@ def _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, v
         sz = p1[j, 2] - t1[j] * v1[j, 2] - si[n, 2]
         if t2[j] >= B and _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, min(T[n] + t1k, t2[j]), t1k, lookahead):
             return True
-        if has_rec and t2[j] >= 0.0 and _det_cd(rkind, rp, n, sx, sy, sz, vx, vy, vz, 0.0, min(B, t2[j]), t1k,
-                                                lookahead):
+        if (
+            has_rec
+            and t2[j] >= 0.0
+            and _det_cd(rkind, rp, n, sx, sy, sz, vx, vy, vz, 0.0, min(B, t2[j]), t1k, lookahead)
+        ):
             return True
     t_end = max(t3[j] + 1.0, 0.0) if ok[j] else 0.0
-    return _red_from(kind, p, rkind, rp, has_rec, n, lpos[j, 0] - si[n, 0], lpos[j, 1] - si[n, 1],
-                     lpos[j, 2] - si[n, 2], lvel[j, 0] - vi[n, 0], lvel[j, 1] - vi[n, 1],
-                     lvel[j, 2] - vi[n, 2], B, T[n] + t_end, t_end, lookahead)
+    return _red_from(
+        kind,
+        p,
+        rkind,
+        rp,
+        has_rec,
+        n,
+        lpos[j, 0] - si[n, 0],
+        lpos[j, 1] - si[n, 1],
+        lpos[j, 2] - si[n, 2],
+        lvel[j, 0] - vi[n, 0],
+        lvel[j, 1] - vi[n, 1],
+        lvel[j, 2] - vi[n, 2],
+        B,
+        T[n] + t_end,
+        t_end,
+        lookahead,
+    )
 
 
 @nb.njit(cache=True)
-def altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel, si, vi, kind, p, B, T,
-                     rkind, rp, has_rec, lookahead, step):
+def altitude_targets(
+    ts,
+    used,
+    pos,
+    vel,
+    p1,
+    v1,
+    t1,
+    t2,
+    t3,
+    ok,
+    rep,
+    lpos,
+    lvel,
+    si,
+    vi,
+    kind,
+    p,
+    B,
+    T,
+    rkind,
+    rp,
+    has_rec,
+    lookahead,
+    step,
+):
     """Green level-out targets (N, J) (``_alt_red``) and whether any target is red (N,); a target
     with a representative ``rep[j] < j`` (the same manoeuvre up to the lookahead) takes its result."""
     J, N = ts.shape[0], si.shape[0]
@@ -447,16 +528,67 @@ def altitude_targets(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel
             if shared and rep[j] < j:
                 red = not green[n, rep[j]]
             else:
-                red = _alt_red(n, j, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B, T,
-                               rkind, rp, has_rec, lookahead, step)
+                red = _alt_red(
+                    n,
+                    j,
+                    ts,
+                    used,
+                    pos,
+                    vel,
+                    p1,
+                    v1,
+                    t1,
+                    t2,
+                    t3,
+                    ok,
+                    lpos,
+                    lvel,
+                    si,
+                    vi,
+                    kind,
+                    p,
+                    B,
+                    T,
+                    rkind,
+                    rp,
+                    has_rec,
+                    lookahead,
+                    step,
+                )
             red_any[n] |= red
             green[n, j] = not red
     return green, red_any
 
 
 @nb.njit(cache=True)
-def altitude_targets_all(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel, si, vi, kind, p, B, T,
-                         rkind, rp, has_rec, lookahead, step, prior, run):
+def altitude_targets_all(
+    ts,
+    used,
+    pos,
+    vel,
+    p1,
+    v1,
+    t1,
+    t2,
+    t3,
+    ok,
+    rep,
+    lpos,
+    lvel,
+    si,
+    vi,
+    kind,
+    p,
+    B,
+    T,
+    rkind,
+    rp,
+    has_rec,
+    lookahead,
+    step,
+    prior,
+    run,
+):
     """``prior & altitude_targets(...)[0].all(axis=0)`` with the early exits of ``kinematic_side_all``;
     a representative's result (``altitude_targets``) is computed once and shared."""
     J, N = ts.shape[0], si.shape[0]
@@ -472,8 +604,33 @@ def altitude_targets_all(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, 
                 good = known[r] == 1
             else:
                 for n in range(N):
-                    if _alt_red(n, r, ts, used, pos, vel, p1, v1, t1, t2, t3, ok, lpos, lvel, si, vi, kind, p, B,
-                                T, rkind, rp, has_rec, lookahead, step):
+                    if _alt_red(
+                        n,
+                        r,
+                        ts,
+                        used,
+                        pos,
+                        vel,
+                        p1,
+                        v1,
+                        t1,
+                        t2,
+                        t3,
+                        ok,
+                        lpos,
+                        lvel,
+                        si,
+                        vi,
+                        kind,
+                        p,
+                        B,
+                        T,
+                        rkind,
+                        rp,
+                        has_rec,
+                        lookahead,
+                        step,
+                    ):
                         good = False
                         break
                 known[r] = 1 if good else 0

@@ -11,6 +11,7 @@ the vertical window |s_z + v_z t| <= H; a conflict is their overlap inside
 [0, T].  Optional k_h, k_v widen the cylinder by k_h |v_h| and k_v |v_z|
 (used as a necessary prefilter for the DWC volume).
 """
+
 from __future__ import annotations
 
 import numpy as np

@@ -3,6 +3,7 @@ neighbour search prefilters pairs, and the per-pair alerting logic over time.
 
 Built once from the detector config (``config.air.detector_of``).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass

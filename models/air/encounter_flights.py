@@ -4,8 +4,8 @@ Unmitigated: both aircraft fly their tracks.  Mitigated: the ownship evaluates D
 alerting against the intruder every second (``models.air.wellclear``); ``delay`` seconds after
 the first alert at ``level`` or above, the pilot starts to fly the resolution the resolver
 proposes (``models.air.resolvers``: for the DAIDALUS bands, the preferred-direction track
-resolution) and keeps following the resolution proposed each second while alerted; once the
-alert has been below ``level`` for ``clear_s`` the ownship turns back to its track's heading and
+resolution) and holds it, asking again while alerted whenever the held track would alert itself; once
+the alert has been below ``level`` for ``clear_s`` the ownship turns back to its track's heading and
 flies its track's speed and vertical rate again.  The intruder does not respond.  Flights use
 the point-mass dynamics of ``models.air.pointmass`` inside the track limits.
 
@@ -13,6 +13,7 @@ Outcomes per encounter: NMAC (horizontal < ``nmac_h`` and vertical < ``nmac_v`` 
 loss of well clear (the corrective volume violated at some step), the first alert time and
 whether it came before the loss, for both flights.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -30,6 +31,7 @@ class PilotModel:
     level: int  # alert level that calls for the manoeuvre (2: corrective)
     clear_s: float  # s below `level` before the return to the track
     dimension: str  # the band dimension flown: "hdir" (track)
+    margin: float = 0.0  # rad flown beyond the band edge, on the preferred side
 
 
 @dataclass(frozen=True)
@@ -49,22 +51,35 @@ def _states(tr: Tracks, k) -> np.ndarray:
     return np.stack([tr.x[k], tr.y[k], tr.h[k], gs * np.sin(tr.trk[k]), gs * np.cos(tr.trk[k]), tr.vs[k]], axis=-1)
 
 
-def outcome(own: np.ndarray, intr: np.ndarray, t: np.ndarray, alerter: wellclear.Alerter, level: int,
-            nmac_h: float, nmac_v: float) -> Outcome:
+def outcome(
+    own: np.ndarray,
+    intr: np.ndarray,
+    t: np.ndarray,
+    alerter: wellclear.Alerter,
+    level: int,
+    nmac_h: float,
+    nmac_v: float,
+) -> Outcome:
     """Outcomes of flights given as states (T, n, 6)."""
     T, n = own.shape[:2]
     s = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3))
     v = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3, 6))
     res = wellclear.evaluate(s, v, alerter)
-    alert = (res.alert_level.reshape(T, n) >= level)
+    alert = res.alert_level.reshape(T, n) >= level
     lowc = res.wcv_violation.reshape(T, n)
     dh = np.hypot(own[..., 0] - intr[..., 0], own[..., 1] - intr[..., 1])
     dv = np.abs(own[..., 2] - intr[..., 2])
     nmac = ((dh < nmac_h) & (dv < nmac_v)).any(axis=0)
     k_min = np.argmin(dh, axis=0)
     first = lambda m: np.where(m.any(axis=0), t[np.argmax(m, axis=0)], np.nan)  # noqa: E731
-    return Outcome(nmac=nmac, lowc=lowc.any(axis=0), t_alert=first(alert), t_lowc=first(lowc),
-                   min_h=dh[k_min, np.arange(n)], min_v_at_min_h=dv[k_min, np.arange(n)])
+    return Outcome(
+        nmac=nmac,
+        lowc=lowc.any(axis=0),
+        t_alert=first(alert),
+        t_lowc=first(lowc),
+        min_h=dh[k_min, np.arange(n)],
+        min_v_at_min_h=dv[k_min, np.arange(n)],
+    )
 
 
 def unmitigated(enc: Encounters) -> tuple[np.ndarray, np.ndarray]:
@@ -73,10 +88,33 @@ def unmitigated(enc: Encounters) -> tuple[np.ndarray, np.ndarray]:
     return _states(enc.own, k), _states(enc.intruder, k)
 
 
-def mitigated(enc: Encounters, resolver, pilot: PilotModel, limits: TrackLimits,
-              alerter: wellclear.Alerter) -> np.ndarray:
+def _relative(own: np.ndarray, intr: np.ndarray):
+    """Relative position and velocity tuples of state rows (m, 6)."""
+    return tuple(own[:, k] - intr[:, k] for k in range(3)), tuple(own[:, k] - intr[:, k] for k in range(3, 6))
+
+
+def _rows(s: pointmass.State, idx) -> np.ndarray:
+    vx, vy, vz = s.velocity()
+    return np.stack([s.x[idx], s.y[idx], s.h[idx], vx[idx], vy[idx], vz[idx]], axis=-1)
+
+
+def _track_state(tr: Tracks, k: int) -> pointmass.State:
+    return pointmass.State(*(getattr(tr, f)[k].copy() for f in ("x", "y", "h", "trk", "tas", "vs")))
+
+
+def mitigated(
+    enc: Encounters, resolver, pilot: PilotModel, limits: TrackLimits, alerter: wellclear.Alerter
+) -> np.ndarray:
     """The ownship's states (T, n, 6) flown with the DAA and the pilot model (the intruder's are those
-    of :func:`unmitigated`).  ``resolver``: a ``models.air.resolvers.BandsResolver`` (its bands)."""
+    of :func:`unmitigated`).  ``resolver``: a ``models.air.resolvers.BandsResolver`` (its bands).
+
+    Every encounter is flown on one clock.  From ``delay`` s after the first alert at ``level`` the
+    pilot holds a commanded track: the resolution of the bands on the preferred side (``margin``
+    beyond the band edge), computed when
+    the alert is on and the held track would itself alert at ``level`` (a straight-line probe of
+    the held track at the current speed and vertical rate), so a resolution that stays clear is
+    kept rather than re-aimed every second.  Speed and vertical rate are held; after ``clear_s``
+    below ``level`` the ownship flies its track's commands again."""
     from models.air import bands
 
     solver = bands.BandsSolver(resolver.bands)
@@ -84,40 +122,51 @@ def mitigated(enc: Encounters, resolver, pilot: PilotModel, limits: TrackLimits,
     T, n = own.shape[:2]
     out = own.copy()
     tr = enc.own
-    lim = pointmass.Limits(*(np.full(1, x) for x in (limits.max_bank, limits.max_accel, limits.max_climb,
-                                                     limits.max_descent)))
-    bounds = (np.full(1, limits.v_min), np.full(1, limits.v_max))
-    for e in range(n):
-        res = wellclear.evaluate(tuple(own[:, e, k] - intr[:, e, k] for k in range(3)),
-                                 tuple(own[:, e, k] - intr[:, e, k] for k in range(3, 6)), alerter)
-        alerted = np.flatnonzero(res.alert_level >= pilot.level)
-        if not alerted.size:
-            continue
-        k0 = int(alerted[0] + round(pilot.delay))
-        if k0 >= T - 1:
-            continue
-        s = pointmass.State(*(np.array([getattr(tr, f)[k0, e]]) for f in ("x", "y", "h", "trk", "tas", "vs")))
-        target, quiet, returning = float(s.trk[0]), 0.0, False
-        for k in range(k0, T - 1):
-            vx, vy, vz = s.velocity()
-            st = np.array([s.x[0], s.y[0], s.h[0], vx[0], vy[0], vz[0]])
-            lvl = wellclear.evaluate(tuple(np.array([st[i] - intr[k, e, i]]) for i in range(3)),
-                                     tuple(np.array([st[i] - intr[k, e, i]]) for i in range(3, 6)),
-                                     alerter).alert_level[0]
-            if lvl >= pilot.level:
-                quiet, returning = 0.0, False
-                b = solver.compute(st, intr[k, e][None, :], [alerter], dims=(pilot.dimension,))[pilot.dimension]
-                pick = b.resolution_up if b.preferred_up else b.resolution_low
-                if np.isfinite(pick):
-                    target = float(pick)
-            else:
-                quiet += 1.0
-                returning = returning or quiet >= pilot.clear_s
-            if returning:
-                cmd = (tr.trk[k + 1, e], tr.tas[k + 1, e], tr.vs[k + 1, e])
-            else:
-                cmd = (target, s.tas[0], s.vs[0])  # a track resolution: speed and vertical rate held
-            s = pointmass.step(s, np.array([cmd[0]]), np.array([cmd[1]]), np.array([cmd[2]]), lim, bounds, 1.0)
-            vx, vy, vz = s.velocity()
-            out[k + 1, e] = [s.x[0], s.y[0], s.h[0], vx[0], vy[0], vz[0]]
+    alert = (
+        wellclear.evaluate(*_relative(own.reshape(T * n, 6), intr.reshape(T * n, 6)), alerter).alert_level.reshape(T, n)
+        >= pilot.level
+    )
+    k0 = np.where(alert.any(axis=0), np.argmax(alert, axis=0) + int(round(pilot.delay)), T)
+    if not (k0 < T - 1).any():
+        return out
+    lim = pointmass.Limits(
+        *(np.full(n, x) for x in (limits.max_bank, limits.max_accel, limits.max_climb, limits.max_descent))
+    )
+    bounds = (np.full(n, limits.v_min), np.full(n, limits.v_max))
+    first = int(k0.min())
+    s = _track_state(tr, first)
+    target, quiet = tr.trk[first].copy(), np.zeros(n)
+    flying, returning = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
+    for k in range(first, T - 1):
+        starting = k0 == k
+        target[starting], flying = tr.trk[k, starting], flying | starting
+        f = np.flatnonzero(flying)
+        st = _rows(s, f)
+        alerted = wellclear.evaluate(*_relative(st, intr[k, f]), alerter).alert_level >= pilot.level
+        gs = np.hypot(st[:, 3], st[:, 4])
+        held = np.column_stack([st[:, :3], gs * np.sin(target[f]), gs * np.cos(target[f]), st[:, 5]])
+        held_alerts = wellclear.evaluate(*_relative(held, intr[k, f]), alerter).alert_level >= pilot.level
+        for j in np.flatnonzero(alerted & held_alerts):
+            b = solver.compute(st[j], intr[k, f[j]][None, :], [alerter], dims=(pilot.dimension,))[pilot.dimension]
+            pick = b.resolution_up if b.preferred_up else b.resolution_low
+            if np.isfinite(pick):
+                target[f[j]] = float(pick) + (pilot.margin if b.preferred_up else -pilot.margin)
+        quiet[f] = np.where(alerted, 0.0, quiet[f] + 1.0)
+        returning[f] = ~alerted & (returning[f] | (quiet[f] >= pilot.clear_s))
+        hold = flying & ~returning  # a track resolution: speed and vertical rate held
+        s = pointmass.step(
+            s,
+            np.where(hold, target, tr.trk[k + 1]),
+            np.where(hold, s.tas, tr.tas[k + 1]),
+            np.where(hold, s.vs, tr.vs[k + 1]),
+            lim,
+            bounds,
+            1.0,
+        )
+        out[k + 1, f] = _rows(s, f)
+        on_track = ~flying  # not yet manoeuvring: exactly on the track
+        nxt = _track_state(tr, k + 1)
+        s = pointmass.State(
+            *(np.where(on_track, getattr(nxt, a), getattr(s, a)) for a in ("x", "y", "h", "trk", "tas", "vs"))
+        )
     return out

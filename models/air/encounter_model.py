@@ -15,6 +15,7 @@ except the bin that straddles zero, which gives 0 (the public sampler's reading)
 each rate is redrawn from the transition network with its own probability per second (the
 resample rates).  The file reader is ``formats.encounter_model``.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -114,8 +115,9 @@ def values_of(model: EncounterModel, bins: np.ndarray, rng: np.random.Generator)
     return out
 
 
-def sample_rates(model: EncounterModel, initial_bins: np.ndarray, seconds: int, rng: np.random.Generator,
-                 alpha: float = 0.0) -> np.ndarray:
+def sample_rates(
+    model: EncounterModel, initial_bins: np.ndarray, seconds: int, rng: np.random.Generator, alpha: float = 0.0
+) -> np.ndarray:
     """Bins (seconds + 1, n, variables) over time: the initial draw, then each second every rate is
     redrawn from the transition network with its resample probability (static variables keep
     their bins).  A redraw whose parent configuration has no counts keeps the current bin."""

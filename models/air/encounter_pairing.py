@@ -24,6 +24,7 @@ intruder at psi), the intruder placed at the miss distances, perpendicular to th
 relative velocity, and its altitude shifted by the vertical one.  A pair closer at the start
 than ``h_min`` and ``r_min`` together is drawn again (``max_tries``).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -97,8 +98,16 @@ def _place(tr: Tracks, k: int, turn: np.ndarray, at_x, at_y, dh) -> Tracks:
     that position to (at_x, at_y) and shift its altitude by dh."""
     x, y = tr.x - tr.x[k], tr.y - tr.y[k]
     c, s = np.cos(turn), np.sin(turn)
-    return Tracks(t=tr.t, ids=tr.ids, x=x * c + y * s + at_x, y=-x * s + y * c + at_y, h=tr.h + dh,
-                  trk=np.mod(tr.trk + turn, 2 * np.pi), tas=tr.tas, vs=tr.vs)
+    return Tracks(
+        t=tr.t,
+        ids=tr.ids,
+        x=x * c + y * s + at_x,
+        y=-x * s + y * c + at_y,
+        h=tr.h + dh,
+        trk=np.mod(tr.trk + turn, 2 * np.pi),
+        tas=tr.tas,
+        vs=tr.vs,
+    )
 
 
 def pair(own: Tracks, intr: Tracks, prm: PairingParams, rng: np.random.Generator) -> Encounters:

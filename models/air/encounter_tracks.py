@@ -9,6 +9,7 @@ again, uniformly inside its bin, whenever its bin changes) and flies them with
 acceleration, vertical speed by the climb and descent limits, airspeed kept inside
 [``v_min``, ``v_max``] -- all named in :class:`TrackLimits`.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -53,12 +54,21 @@ def fly(model: em.EncounterModel, bins: np.ndarray, limits: TrackLimits, rng: np
     ia, ih, ip = (names.index(r) for r in RATES)
     vals = rate_values(model, bins, rng)
     steps, n = bins.shape[:2]
-    lim = pointmass.Limits(max_bank=np.full(n, limits.max_bank), max_accel=np.full(n, limits.max_accel),
-                           max_climb=np.full(n, limits.max_climb), max_descent=np.full(n, limits.max_descent))
+    lim = pointmass.Limits(
+        max_bank=np.full(n, limits.max_bank),
+        max_accel=np.full(n, limits.max_accel),
+        max_climb=np.full(n, limits.max_climb),
+        max_descent=np.full(n, limits.max_descent),
+    )
     bounds = (np.full(n, limits.v_min), np.full(n, limits.v_max))
-    s = pointmass.State(x=np.zeros(n), y=np.zeros(n), h=vals[0, :, il].copy(), trk=rng.uniform(0, 2 * np.pi, n),
-                        tas=np.clip(vals[0, :, iv], limits.v_min, limits.v_max),
-                        vs=np.clip(vals[0, :, ih], -limits.max_descent, limits.max_climb))
+    s = pointmass.State(
+        x=np.zeros(n),
+        y=np.zeros(n),
+        h=vals[0, :, il].copy(),
+        trk=rng.uniform(0, 2 * np.pi, n),
+        tas=np.clip(vals[0, :, iv], limits.v_min, limits.v_max),
+        vs=np.clip(vals[0, :, ih], -limits.max_descent, limits.max_climb),
+    )
     rec = {k: np.empty((steps, n)) for k in ("x", "y", "h", "trk", "tas", "vs")}
     for k in range(steps):
         for name in rec:

@@ -5,6 +5,7 @@ the joint state is recorded for detection.  Aircraft start at their first
 waypoint at t = 0, heading for the second; an aircraft that reaches its last
 waypoint leaves the simulation (its later states are NaN).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -61,8 +62,9 @@ class Trajectories:
         return np.stack([self.x, self.y, self.h, vx, vy, vz], axis=-1)
 
 
-def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t_max: float,
-             wind=(0.0, 0.0)) -> Trajectories:
+def simulate(
+    ids, routes: guidance.Routes, perf: list[Performance], dt: float, t_max: float, wind=(0.0, 0.0)
+) -> Trajectories:
     """Fly every route from its first waypoint until all have finished or t_max, in a constant wind
     (east, north m/s) that drifts every aircraft; headings hold the course to the next waypoint."""
     n = len(ids)
@@ -75,8 +77,14 @@ def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t
     )
     course0 = np.mod(np.arctan2(routes.x[idx, 1] - routes.x[idx, 0], routes.y[idx, 1] - routes.y[idx, 0]), 2 * np.pi)
     trk0 = pointmass.heading_for_course(course0, routes.tas[:, 0], np.zeros(n), wind)
-    state = pointmass.State(x=routes.x[:, 0].copy(), y=routes.y[:, 0].copy(), h=routes.h[:, 0].copy(),
-                            trk=trk0, tas=routes.tas[:, 0].copy(), vs=np.zeros(n))
+    state = pointmass.State(
+        x=routes.x[:, 0].copy(),
+        y=routes.y[:, 0].copy(),
+        h=routes.h[:, 0].copy(),
+        trk=trk0,
+        tas=routes.tas[:, 0].copy(),
+        vs=np.zeros(n),
+    )
     groups = [(_speed_table(p), np.array([q == p for q in perf])) for p in dict.fromkeys(perf)]
     wp = np.ones(n, dtype=np.int64)
     alive = np.ones(n, dtype=bool)
@@ -102,8 +110,13 @@ def simulate(ids, routes: guidance.Routes, perf: list[Performance], dt: float, t
         record(i)
         last = i
     t = np.arange(last + 1) * dt
-    return Trajectories(t=t, ids=tuple(ids), wp=wps[: last + 1], wind=(float(wind[0]), float(wind[1])),
-                        **{k: v[: last + 1] for k, v in rec.items()})
+    return Trajectories(
+        t=t,
+        ids=tuple(ids),
+        wp=wps[: last + 1],
+        wind=(float(wind[0]), float(wind[1])),
+        **{k: v[: last + 1] for k, v in rec.items()},
+    )
 
 
 def envelope(perf: Performance):

@@ -14,6 +14,7 @@ radius R = V^2 / (g tan phi_max) and dchi the course change at the
 waypoint, or below one step's travel (V dt), or once the waypoint lies behind
 the aircraft along the leg.  Reaching the last waypoint ends the flight.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass

@@ -15,6 +15,7 @@ volume), on the same compiled trajectories (:mod:`models.air.maneuvers`), so the
 result equals the candidate-by-candidate search bit for bit; what is compiled here
 is the bisection around them, which a Python loop ran pivot by pivot.
 """
+
 from __future__ import annotations
 
 import numba as nb
@@ -44,8 +45,7 @@ def _side_any(o, si, vi, p, T, rp, lookahead, dim, d, mx, step, rate):
         for c in range(3):
             sat[k, c] = pos[k, c] - t[k] * vel[k, c]
     prior = np.ones(mx + 1, dtype=np.bool_)
-    return bk.kinematic_side_all(sat, vel, t, ts, si, vi, 0, p, 0.0, T, 1, rp, False, lookahead, False,
-                                 prior, 1).any()
+    return bk.kinematic_side_all(sat, vel, t, ts, si, vi, 0, p, 0.0, T, 1, rp, False, lookahead, False, prior, 1).any()
 
 
 @nb.njit(cache=True, error_model="numpy")
@@ -55,7 +55,7 @@ def _altitude_any(o, si, vi, p, T, rp, lookahead, tgt, rate, accel):
     test does not depend on the others; a shared manoeuvre is copied within a block as within the
     whole grid, the same result)."""
     for a in range(0, tgt.shape[0], _BLOCK):
-        blk = tgt[a:a + _BLOCK]
+        blk = tgt[a : a + _BLOCK]
         J = blk.shape[0]
         level_pos, level_vel = np.empty((J, 3)), np.empty((J, 3))
         for j in range(J):
@@ -64,8 +64,34 @@ def _altitude_any(o, si, vi, p, T, rp, lookahead, tgt, rate, accel):
         times, ts, used, pos, vel, p1, v1, rep = alt_samples(o, blk, rate, accel, lookahead)
         t1c, t2c, t3c, _, _, ok = times
         prior = np.ones(J, dtype=np.bool_)
-        if bk.altitude_targets_all(ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, level_pos, level_vel, si, vi,
-                                   0, p, 0.0, T, 1, rp, False, lookahead, False, prior, 1).any():
+        if bk.altitude_targets_all(
+            ts,
+            used,
+            pos,
+            vel,
+            p1,
+            v1,
+            t1c,
+            t2c,
+            t3c,
+            ok,
+            rep,
+            level_pos,
+            level_vel,
+            si,
+            vi,
+            0,
+            p,
+            0.0,
+            T,
+            1,
+            rp,
+            False,
+            lookahead,
+            False,
+            prior,
+            1,
+        ).any():
             return True
     return False
 
@@ -85,15 +111,27 @@ def last_time(own, intr, t_in, p, lookahead, dim, valid, maxl, maxr, step, rate,
         for c in range(3):
             o[c], o[c + 3] = own[c] + pivot * own[c + 3], own[c + 3]
             si[0, c], vi[0, c] = intr[c] + pivot * intr[c + 3], intr[c + 3]
-        red = bk.violation(o[0] - si[0, 0], o[1] - si[0, 1], o[2] - si[0, 2], o[3] - vi[0, 0], o[4] - vi[0, 1],
-                           o[5] - vi[0, 2], p[0, 0], p[0, 1], p[0, 2], p[0, 3])
+        red = bk.violation(
+            o[0] - si[0, 0],
+            o[1] - si[0, 1],
+            o[2] - si[0, 2],
+            o[3] - vi[0, 0],
+            o[4] - vi[0, 1],
+            o[5] - vi[0, 2],
+            p[0, 0],
+            p[0, 1],
+            p[0, 2],
+            p[0, 3],
+        )
         ok = valid if dim != ALT else alt_lo - 1e-9 <= o[2] <= alt_hi + 1e-9
         if not red and ok:
             if dim == ALT:
                 red = not _altitude_any(o, si, vi, p, T, rp, lookahead, tgt, rate, accel)
             else:
-                red = not (_side_any(o, si, vi, p, T, rp, lookahead, dim, -1, maxl, step, rate)
-                           or _side_any(o, si, vi, p, T, rp, lookahead, dim, 1, maxr, step, rate))
+                red = not (
+                    _side_any(o, si, vi, p, T, rp, lookahead, dim, -1, maxl, step, rate)
+                    or _side_any(o, si, vi, p, T, rp, lookahead, dim, 1, maxr, step, rate)
+                )
         if red:
             red_t = pivot
         else:

@@ -21,6 +21,7 @@ The band search evaluates these for every candidate of every step, on a few
 hundred samples at a time, so they are scalar loops compiled by numba
 (``error_model="numpy"``: a division by zero gives inf / NaN as in numpy).
 """
+
 from __future__ import annotations
 
 import math

@@ -23,6 +23,7 @@ separation exceeds the cell.
 The numba kernel is the fast path; :func:`brute_force_pairs` is the plain
 numpy reference it is tested against.
 """
+
 from __future__ import annotations
 
 import os
@@ -120,9 +121,19 @@ def _grid_pairs_py(x, y, z, vx, vy, vz, R, kh, H, kv, T, cell, sub, cap_chunk):
                 if lo <= pa:
                     lo = pa + 1
                 for pb in range(lo, hi):
-                    if _pair_test(xs[pa] - xs[pb], ys[pa] - ys[pb], zs[pa] - zs[pb],
-                                  us[pa] - us[pb], ws[pa] - ws[pb], vzs[pa] - vzs[pb],
-                                  R, kh, H, kv, T):
+                    if _pair_test(
+                        xs[pa] - xs[pb],
+                        ys[pa] - ys[pb],
+                        zs[pa] - zs[pb],
+                        us[pa] - us[pb],
+                        ws[pa] - ws[pb],
+                        vzs[pa] - vzs[pb],
+                        R,
+                        kh,
+                        H,
+                        kv,
+                        T,
+                    ):
                         if m < cap_chunk:
                             a = order[pa]
                             b = order[pb]
@@ -137,8 +148,8 @@ def _grid_pairs_py(x, y, z, vx, vy, vz, R, kh, H, kv, T, cell, sub, cap_chunk):
     if not overflow:
         k = 0
         for c in range(nchunk):
-            out_i[k:k + counts[c]] = buf_i[c * cap_chunk:c * cap_chunk + counts[c]]
-            out_j[k:k + counts[c]] = buf_j[c * cap_chunk:c * cap_chunk + counts[c]]
+            out_i[k : k + counts[c]] = buf_i[c * cap_chunk : c * cap_chunk + counts[c]]
+            out_j[k : k + counts[c]] = buf_j[c * cap_chunk : c * cap_chunk + counts[c]]
             k += counts[c]
     return out_i, out_j, overflow
 
@@ -233,8 +244,9 @@ def grid_pairs(states, R, H, T, kh=0.0, kv=0.0, cell=None, sub=2):
         if name == "parallel":
             numba.set_num_threads(min(usable_cpus(), numba.config.NUMBA_NUM_THREADS))
         t0 = time.perf_counter()
-        i, j, overflow = KERNELS[name](x, y, z, vx, vy, vz, float(R), float(kh), float(H), float(kv),
-                                       float(T), float(cell), int(sub), cap)
+        i, j, overflow = KERNELS[name](
+            x, y, z, vx, vy, vz, float(R), float(kh), float(H), float(kv), float(T), float(cell), int(sub), cap
+        )
         if not overflow:
             CHOICE.record(name, time.perf_counter() - t0, len(x))
             return _sorted_pairs(i, j)

@@ -3,6 +3,7 @@
 Built once from the scenario config (``config.air.plan_of``); the stages fly it.
 Positions stay geodetic (degrees, as pyproj takes them); altitudes in m, speeds in m/s.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass

@@ -16,6 +16,7 @@ flight-path angle.  One step of length dt:
 ``trk`` is the heading psi (air-relative): with no wind it is the ground track
 and the ground speed equals the horizontal true airspeed.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
@@ -73,8 +74,7 @@ def heading_for_course(course, tas, vs, wind):
     return np.mod(course - np.arcsin(np.clip(cross, -1.0, 1.0)), 2.0 * np.pi)
 
 
-def step(state: State, trk_cmd, tas_cmd, vs_cmd, limits: Limits, speed_bounds, dt: float,
-         wind=(0.0, 0.0)) -> State:
+def step(state: State, trk_cmd, tas_cmd, vs_cmd, limits: Limits, speed_bounds, dt: float, wind=(0.0, 0.0)) -> State:
     """Advance every aircraft by dt toward its commands (heading, TAS, vertical speed) within its limits."""
     rate = max_turn_rate(state.tas, limits.max_bank)
     dpsi = np.clip(wrap_pi(trk_cmd - state.trk), -rate * dt, rate * dt)

@@ -18,6 +18,7 @@ altitude, so an altitude manoeuvre returns to the pre-manoeuvre altitude) and
 then flies the rest of its route with the usual guidance.  The intruders fly
 their nominal trajectories, so only the ownship is re-simulated.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -86,13 +87,24 @@ def _rejoin_routes(nominal, routes: guidance.Routes, own: int, wp_nominal, t_joi
         arr["x"][c, 0], arr["y"][c, 0] = nominal.x[kc, own], nominal.y[kc, own]
         arr["h"][c, 0], arr["tas"][c, 0] = nominal.h[kc, own], nominal.tas[kc, own]
         for f in arr:
-            arr[f][c, 1:1 + n_rest] = getattr(routes, f)[own, rest]
+            arr[f][c, 1 : 1 + n_rest] = getattr(routes, f)[own, rest]
         count[c] = 1 + n_rest
     return guidance.Routes(count=count, **arr)
 
 
-def fly(nominal, routes: guidance.Routes, own: int, wp_nominal, k_start: int, cand: Candidates,
-        limits_one: pointmass.Limits, speed_bounds, rejoin_ahead: float, t_end: float, vs_control=None) -> Flight:
+def fly(
+    nominal,
+    routes: guidance.Routes,
+    own: int,
+    wp_nominal,
+    k_start: int,
+    cand: Candidates,
+    limits_one: pointmass.Limits,
+    speed_bounds,
+    rejoin_ahead: float,
+    t_end: float,
+    vs_control=None,
+) -> Flight:
     """Fly every candidate from step ``k_start`` of the nominal run until ``t_end``.
 
     ``wp_nominal`` is the ownship's active waypoint index per nominal step;
@@ -105,8 +117,9 @@ def fly(nominal, routes: guidance.Routes, own: int, wp_nominal, k_start: int, ca
     dt = float(nominal.t[1] - nominal.t[0])
     s0 = {f: np.full(K, getattr(nominal, f)[k_start, own]) for f in ("x", "y", "h", "trk", "tas", "vs")}
     state = pointmass.State(**s0)
-    limits = pointmass.Limits(*(np.full(K, getattr(limits_one, f)) for f in
-                                ("max_bank", "max_accel", "max_climb", "max_descent")))
+    limits = pointmass.Limits(
+        *(np.full(K, getattr(limits_one, f)) for f in ("max_bank", "max_accel", "max_climb", "max_descent"))
+    )
     t_ret = np.asarray(cand.t_return, dtype=float)
     rj = _rejoin_routes(nominal, routes, own, wp_nominal, np.minimum(t_ret, nominal.t[-1]) + rejoin_ahead)
     wp = np.zeros(K, dtype=np.int64)
@@ -134,14 +147,17 @@ def fly(nominal, routes: guidance.Routes, own: int, wp_nominal, k_start: int, ca
         if not alive.any():
             break
         trk_r, tas_r, vs_r = guidance.commands(state, rj, wp, wind)
-        gs_cmd = np.where(kind == "gs", val, np.sqrt(np.maximum(tas0 ** 2 - vs0 ** 2, 0.0)))
+        gs_cmd = np.where(kind == "gs", val, np.sqrt(np.maximum(tas0**2 - vs0**2, 0.0)))
         vs_hold = np.where(kind == "vs", val, np.where(kind == "alt", (val - state.h) / 10.0, vs0))
         if vs_control is not None:
             vx, vy, vz = state.velocity(wind)
-            vs_hold = np.where(kind == "ra", vs_control(i - 1, t - dt, np.stack(
-                [state.x, state.y, state.h, vx, vy, vz], axis=-1)), vs_hold)
+            vs_hold = np.where(
+                kind == "ra",
+                vs_control(i - 1, t - dt, np.stack([state.x, state.y, state.h, vx, vy, vz], axis=-1)),
+                vs_hold,
+            )
         trk_m = np.where(kind == "track", val, trk0)
-        tas_m = np.sqrt(gs_cmd ** 2 + vs_hold ** 2)
+        tas_m = np.sqrt(gs_cmd**2 + vs_hold**2)
         trk_cmd = np.where(back, trk_r, trk_m)
         tas_cmd = np.where(back, tas_r, tas_m)
         vs_cmd = np.where(back, vs_r, vs_hold)

@@ -9,6 +9,7 @@ flight still conflicts; one flown closed-loop (``kind == "ra"``) follows the res
 ``controller`` every step, as issued.  The stages call only this protocol; the DAIDALUS bands
 (:class:`BandsResolver`) and TCAS II (:class:`TCASResolver`) are its implementations.
 """
+
 from __future__ import annotations
 
 import math
@@ -134,8 +135,9 @@ class TCASResolver:
                 if np.isfinite(enc.states[k, j]).all() and np.isfinite(enc.states[k, own]).all():
                     ra = tracker.update(float(enc.t[k]), enc.states[k, own], enc.states[k, j])
                     if ra is not None:
-                        return Proposal(step=k, manoeuvres=(Manoeuvre("tcas_ra", "ra", int(ra.sense),
-                                                                      float(ra.target_vs)),))
+                        return Proposal(
+                            step=k, manoeuvres=(Manoeuvre("tcas_ra", "ra", int(ra.sense), float(ra.target_vs)),)
+                        )
         return Proposal(step=None, reason="no TCAS RA before the CPA")
 
     def controller(self, intruders, t0, dt, n):

@@ -10,6 +10,7 @@ The 95 % confidence intervals are percentile bootstrap intervals over encounters
 ``(u_i, m_i)`` resampled together, so their correlation is kept); ``n_boot`` resamples from a
 seeded generator, so the same inputs give the same interval.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -43,6 +44,13 @@ def ratio_estimate(weight, unmitigated, mitigated, n_boot: int, seed: int, level
     ok = bu > 0
     boot = bm[ok] / bu[ok]
     alpha = (1 - level) / 2
-    lo, hi = (np.quantile(boot, [alpha, 1 - alpha]) if boot.size else (float("nan"), float("nan")))
-    return RatioEstimate(unmitigated=float(wu / total), mitigated=float(wm / total), ratio=float(ratio), ci_low=float(lo),
-                         ci_high=float(hi), events_unmitigated=int(u.sum()), events_mitigated=int(m.sum()))
+    lo, hi = np.quantile(boot, [alpha, 1 - alpha]) if boot.size else (float("nan"), float("nan"))
+    return RatioEstimate(
+        unmitigated=float(wu / total),
+        mitigated=float(wm / total),
+        ratio=float(ratio),
+        ci_low=float(lo),
+        ci_high=float(hi),
+        events_unmitigated=int(u.sum()),
+        events_mitigated=int(m.sum()),
+    )

@@ -29,6 +29,7 @@ described in FAA, "Introduction to TCAS II Version 7.1" (2011), pp. 24-33
   falls below ALIM (the intruder does not follow or manoeuvres against it);
 * the RA ends when the RA volume is no longer violated.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
@@ -114,10 +115,15 @@ def threats(own_alt, s, v, table: TCASTable) -> ThreatResult:
     vx, vy, vz = v
     idx = table.level_of(own_alt)
     col = lambda n: table.column(n, idx)  # noqa: E731
-    ta = horizontal_ra(col("dmod_ta"), col("tau_ta"), sx, sy, vx, vy) & vertical_ra(col("zthr_ta"), col("tau_ta"), sz, vz)
+    ta = horizontal_ra(col("dmod_ta"), col("tau_ta"), sx, sy, vx, vy) & vertical_ra(
+        col("zthr_ta"), col("tau_ta"), sz, vz
+    )
     ra_ok = col("tau_ra") > 0
-    ra = ra_ok & horizontal_ra(col("dmod_ra"), col("tau_ra"), sx, sy, vx, vy) & \
-        vertical_ra(col("zthr_ra"), col("tau_ra"), sz, vz)
+    ra = (
+        ra_ok
+        & horizontal_ra(col("dmod_ra"), col("tau_ra"), sx, sy, vx, vy)
+        & vertical_ra(col("zthr_ra"), col("tau_ra"), sz, vz)
+    )
     if table.hmd_filter:
         ra &= hmd_filter(col("hmd_ra"), sx, sy, vx, vy)
     level = np.where(ra, 2, np.where(ta, 1, 0)).astype(np.int8)
@@ -226,15 +232,32 @@ def ra_types(logic: RALogic):
     """Every RA the logic can issue (SPEC Table 3): kind, sense, limit, corrective, delay, acceleration."""
     rows = []
     for sense in (1, -1):
-        for strengthen, delay, acc in ((False, logic.delay_initial, logic.accel_initial),
-                                       (True, logic.delay_change, logic.accel_change)):
-            for own_vz in ((-sense * 3000 * u.FPM, sense * 3000 * u.FPM) if not strengthen else (0.0,)):
+        for strengthen, delay, acc in (
+            (False, logic.delay_initial, logic.accel_initial),
+            (True, logic.delay_change, logic.accel_change),
+        ):
+            for own_vz in (-sense * 3000 * u.FPM, sense * 3000 * u.FPM) if not strengthen else (0.0,):
                 for limit, target, kind, corr in _candidates(sense, own_vz, logic, strengthen):
-                    rows.append({"ra": kind, "sense": "up" if sense > 0 else "down", "vs_limit_fpm": limit / u.FPM,
-                                 "corrective": corr, "pilot_delay_s": delay, "accel_g": acc / u.G0})
-        rows.append({"ra": f"Reversal {'Climb' if sense > 0 else 'Descend'}", "sense": "up" if sense > 0 else "down",
-                     "vs_limit_fpm": sense * logic.ra_rate / u.FPM, "corrective": True,
-                     "pilot_delay_s": logic.delay_change, "accel_g": logic.accel_change / u.G0})
+                    rows.append(
+                        {
+                            "ra": kind,
+                            "sense": "up" if sense > 0 else "down",
+                            "vs_limit_fpm": limit / u.FPM,
+                            "corrective": corr,
+                            "pilot_delay_s": delay,
+                            "accel_g": acc / u.G0,
+                        }
+                    )
+        rows.append(
+            {
+                "ra": f"Reversal {'Climb' if sense > 0 else 'Descend'}",
+                "sense": "up" if sense > 0 else "down",
+                "vs_limit_fpm": sense * logic.ra_rate / u.FPM,
+                "corrective": True,
+                "pilot_delay_s": logic.delay_change,
+                "accel_g": logic.accel_change / u.G0,
+            }
+        )
     seen, out = set(), []
     for r in rows:
         if r["ra"] not in seen:
@@ -243,8 +266,9 @@ def ra_types(logic: RALogic):
     return out
 
 
-def select_ra(own, intr, now: float, logic: RALogic, alim: float, current: Advisory | None = None,
-              reversals: int = 0) -> Advisory | None:
+def select_ra(
+    own, intr, now: float, logic: RALogic, alim: float, current: Advisory | None = None, reversals: int = 0
+) -> Advisory | None:
     """The RA to fly now given the active one (None = new RA).
 
     ``own``/``intr`` are (x, y, z, vx, vy, vz) SI.  A new RA picks sense and
@@ -270,8 +294,7 @@ def select_ra(own, intr, now: float, logic: RALogic, alim: float, current: Advis
             cands = [(rate, rate, f"Reversal {'Climb' if sense > 0 else 'Descend'}", True)]
         for limit, target, kind, corr in cands:
             d = sense * sep(target, delay, accel)
-            adv = Advisory(sense, limit, target, kind, corr, _crosses(sense, z, zi, vzi, tcpa),
-                           now, delay, accel, d)
+            adv = Advisory(sense, limit, target, kind, corr, _crosses(sense, z, zi, vzi, tcpa), now, delay, accel, d)
             if d >= alim:
                 return adv, True
             best = adv if best is None or d > best.separation else best

@@ -6,6 +6,7 @@ U[0, 360) deg, ground speed U[380, 500] kt, altitude U[FL300, FL400], a
 share ``climbing`` climbing or descending at 500-2500 fpm.  Rows are SI
 states x, y, z, vx, vy, vz.
 """
+
 import numpy as np
 
 from models import units as u

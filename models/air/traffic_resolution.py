@@ -19,6 +19,7 @@ resolution (saturated bands) leaves the aircraft on its course.  The extra
 distance of an episode is the distance flown minus the progress made along
 the route over the same time.
 """
+
 from __future__ import annotations
 
 import math

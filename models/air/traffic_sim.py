@@ -17,6 +17,7 @@ per-pair episodes only; the alerted pairs of every detection step are
 handed to a ``sink`` (the stage streams them to Parquet), so memory does
 not grow with N x T.
 """
+
 from __future__ import annotations
 
 import math
@@ -187,8 +188,14 @@ class PlannedTraffic:
         r = plans.routes
         n = len(r.count)
         course0 = np.mod(np.arctan2(r.x[:, 1] - r.x[:, 0], r.y[:, 1] - r.y[:, 0]), 2 * np.pi)
-        self.state = pointmass.State(x=r.x[:, 0].copy(), y=r.y[:, 0].copy(), h=r.h[:, 0].copy(), trk=course0,
-                                     tas=r.tas[:, 0].copy(), vs=np.zeros(n))
+        self.state = pointmass.State(
+            x=r.x[:, 0].copy(),
+            y=r.y[:, 0].copy(),
+            h=r.h[:, 0].copy(),
+            trk=course0,
+            tas=r.tas[:, 0].copy(),
+            vs=np.zeros(n),
+        )
         self.wp = np.ones(n, dtype=np.int64)
         self.started = np.zeros(n, dtype=bool)
         self.done = np.zeros(n, dtype=bool)
@@ -214,8 +221,12 @@ class PlannedTraffic:
             sub = pointmass.State(x=s.x[act], y=s.y[act], h=s.h[act], trk=s.trk[act], tas=s.tas[act], vs=s.vs[act])
             wp, done = guidance.advance_waypoints(sub, sub_r, self.wp[act], lim.max_bank[act], dt)
             trk, tas, vs = guidance.commands(sub, sub_r, wp)
-            sub_lim = pointmass.Limits(max_bank=lim.max_bank[act], max_accel=lim.max_accel[act],
-                                       max_climb=lim.max_climb[act], max_descent=lim.max_descent[act])
+            sub_lim = pointmass.Limits(
+                max_bank=lim.max_bank[act],
+                max_accel=lim.max_accel[act],
+                max_climb=lim.max_climb[act],
+                max_descent=lim.max_descent[act],
+            )
             nxt = pointmass.step(sub, trk, tas, vs, sub_lim, (np.zeros(act.size), np.full(act.size, np.inf)), dt)
             fields = {f: getattr(s, f).copy() for f in ("x", "y", "h", "trk", "tas", "vs")}
             for f in fields:
@@ -229,13 +240,21 @@ class PlannedTraffic:
         act = np.flatnonzero(self.started & ~self.done)
         s = self.state
         gs = np.sqrt(np.maximum(s.tas[act] ** 2 - s.vs[act] ** 2, 0.0))
-        st = np.column_stack([s.x[act], s.y[act], s.h[act], gs * np.sin(s.trk[act]), gs * np.cos(s.trk[act]),
-                              s.vs[act]])
+        st = np.column_stack(
+            [s.x[act], s.y[act], s.h[act], gs * np.sin(s.trk[act]), gs * np.cos(s.trk[act]), s.vs[act]]
+        )
         return st, self.ids[act]
 
 
-def run(prm: TrafficParams, alerter: wellclear.Alerter, sink=None, progress=None, timer=None,
-        pair_finder=None, resolver=None) -> TrafficResult:
+def run(
+    prm: TrafficParams,
+    alerter: wellclear.Alerter,
+    sink=None,
+    progress=None,
+    timer=None,
+    pair_finder=None,
+    resolver=None,
+) -> TrafficResult:
     """Fly the traffic for ``prm.duration``; ``sink(t, i_ids, j_ids, level, lowc, hsep, vsep)`` gets the
     alerted pairs of each detection step; ``progress(dt)`` is told the simulated seconds done;
     ``pair_finder`` (default: the grid, ``neighbours.grid_pairs``) gives the candidate pairs;
@@ -258,8 +277,12 @@ def run(prm: TrafficParams, alerter: wellclear.Alerter, sink=None, progress=None
         res_state = ResolutionState(resolver, src.st, 0.0)
     n_steps = int(round(prm.duration / prm.dt))
     every = max(1, int(round(prm.detect_every / prm.dt)))
-    pre = dict(R=max(t.dthr for t in alerter.levels), H=max(t.zthr for t in alerter.levels),
-               T=alerter.lookahead, kh=max(t.tthr for t in alerter.levels))
+    pre = dict(
+        R=max(t.dthr for t in alerter.levels),
+        H=max(t.zthr for t in alerter.levels),
+        T=alerter.lookahead,
+        kh=max(t.tthr for t in alerter.levels),
+    )
     bins = 40
     x0, x1, y0, y1 = src.extent
     edges_x, edges_y = np.linspace(x0, x1, bins + 1), np.linspace(y0, y1, bins + 1)
@@ -329,16 +352,31 @@ def run(prm: TrafficParams, alerter: wellclear.Alerter, sink=None, progress=None
     resolution = None
     if res_state is not None:
         res_state.close(t_end, st)
-        resolution = {"issued": res_state.issued, "saturated": res_state.saturated, "episodes": res_state.episodes,
-                      "extra_nmi": res_state.extra / u.NMI}
+        resolution = {
+            "issued": res_state.issued,
+            "saturated": res_state.saturated,
+            "episodes": res_state.episodes,
+            "extra_nmi": res_state.extra / u.NMI,
+        }
     for ep in (lowc_ep, nmac_ep, *alert_ep.values()):
         ep.close(t_end)
     min_sep_done.extend(min_sep.values())
     onsets = {L: len(ep.durations) for L, ep in alert_ep.items()}
     return TrafficResult(
-        t=np.array(rows["t"]), alerts_by_level=np.array(rows["lv"]), wcs_share=np.array(rows["wcs"]),
-        nmac_pairs=np.array(rows["nmac"]), candidates=np.array(rows["cand"]), flight_hours=airborne_s / 3600.0,
-        flights=src.flights, onsets=onsets, lowc_durations=np.array(lowc_ep.durations),
-        nmac_durations=np.array(nmac_ep.durations), min_separation=np.array(min_sep_done) / u.NMI,
-        density_hist=dens, density_edges=(edges_x / u.NMI, edges_y / u.NMI), seconds=sec, resolution=resolution,
-        airborne_max=airborne_max)
+        t=np.array(rows["t"]),
+        alerts_by_level=np.array(rows["lv"]),
+        wcs_share=np.array(rows["wcs"]),
+        nmac_pairs=np.array(rows["nmac"]),
+        candidates=np.array(rows["cand"]),
+        flight_hours=airborne_s / 3600.0,
+        flights=src.flights,
+        onsets=onsets,
+        lowc_durations=np.array(lowc_ep.durations),
+        nmac_durations=np.array(nmac_ep.durations),
+        min_separation=np.array(min_sep_done) / u.NMI,
+        density_hist=dens,
+        density_edges=(edges_x / u.NMI, edges_y / u.NMI),
+        seconds=sec,
+        resolution=resolution,
+        airborne_max=airborne_max,
+    )

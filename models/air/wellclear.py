@@ -24,6 +24,7 @@ volume is violated now, or a loss of its volume is predicted within
 part.  The thesis' Well Clear Score (WCS) is the alert level, raised to 4
 (LoWC) when the corrective volume is violated now.
 """
+
 from __future__ import annotations
 
 import math

@@ -25,6 +25,7 @@ numerically (scipy ``solve_ivp``, DOP853, ground-hit event) row by row, or
 by a vectorised fixed-step RK4 for Monte Carlo batches.  It differs from the
 closed form by a few per cent (up to about 7 % in distance and time).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -70,7 +71,7 @@ def closed_form(mass, area, cd, height, vx, vy_down, rho=RHO, g=G) -> Impact:
     down = np.maximum(vy0, 0.0)  # initial speed of the fall phase
     up = np.minimum(vy0, 0.0)  # initial climb (negative)
     H = np.arctanh(down / gam)
-    Gd = -0.5 * np.log1p(-(down / gam) ** 2)
+    Gd = -0.5 * np.log1p(-((down / gam) ** 2))
 
     def vx_drag(t, v0):
         return v0 / (1.0 + t * v0 / k)
@@ -94,15 +95,21 @@ def closed_form(mass, area, cd, height, vx, vy_down, rho=RHO, g=G) -> Impact:
         vxc = vx_drag(t_c, vx0)
         vyc = np.minimum(0.999 * gam, gam * np.tanh(g * (t_c - t_top) / gam + H))
         Hc = np.arctanh(vyc / gam)
-        Gc = -0.5 * np.log1p(-(vyc / gam) ** 2)
+        Gc = -0.5 * np.log1p(-((vyc / gam) ** 2))
         after = np.maximum(0.0, t_imp - t_c)
         x3 = vxc * np.exp(Gc) * (gam / g) * (np.arctan(np.sinh(g * after / gam + Hc)) - np.arcsin(vyc / gam))
         x3 = np.where(np.isfinite(t_c), x3, 0.0)
         vx_late = vxc * np.exp(Gc) / np.cosh(g * (t_imp - t_c) / gam + Hc)
     vx_imp = np.where(t_imp > t_c, vx_late, vx_drag(t_imp, vx0))
     vy_imp = gam * np.tanh(g * (t_imp - t_top) / gam + H)
-    return Impact(distance=x1 + x2 + x3, time=t_imp, speed=np.hypot(vx_imp, vy_imp),
-                  angle=np.arctan2(vy_imp, vx_imp), vx=vx_imp, vy=vy_imp)
+    return Impact(
+        distance=x1 + x2 + x3,
+        time=t_imp,
+        speed=np.hypot(vx_imp, vy_imp),
+        angle=np.arctan2(vy_imp, vx_imp),
+        vx=vx_imp,
+        vy=vy_imp,
+    )
 
 
 def _ode_rhs(k):
@@ -125,8 +132,16 @@ def ode_single(mass, area, cd, height, vx, vy_down, rho=RHO, rtol=1e-11, atol=1e
 
     ground.terminal = True
     ground.direction = 1
-    sol = solve_ivp(_ode_rhs(k), (0.0, 1e4), [0.0, 0.0, vx, vy_down], method="DOP853", events=ground,
-                    rtol=rtol, atol=atol, dense_output=False)
+    sol = solve_ivp(
+        _ode_rhs(k),
+        (0.0, 1e4),
+        [0.0, 0.0, vx, vy_down],
+        method="DOP853",
+        events=ground,
+        rtol=rtol,
+        atol=atol,
+        dense_output=False,
+    )
     t = sol.t_events[0][0]
     x, _, u, w = sol.y_events[0][0]
     return x, t, u, w
@@ -146,8 +161,14 @@ def ode_batch(mass, area, cd, height, vx, vy_down, rho=RHO, dt=0.01) -> Impact:
     within the last step."""
     k = np.broadcast_to(np.asarray(mass, float) / drag_constant(area, cd, rho), np.shape(vx)).astype(float)
     h = np.broadcast_to(np.asarray(height, float), np.shape(vx)).astype(float)
-    s = np.stack([np.zeros_like(h), np.zeros_like(h), np.asarray(vx, float) * np.ones_like(h),
-                  np.asarray(vy_down, float) * np.ones_like(h)])
+    s = np.stack(
+        [
+            np.zeros_like(h),
+            np.zeros_like(h),
+            np.asarray(vx, float) * np.ones_like(h),
+            np.asarray(vy_down, float) * np.ones_like(h),
+        ]
+    )
     res = {n: np.full(h.shape, np.nan) for n in ("x", "t", "u", "w")}
     live = np.ones(h.shape, bool)
     t = 0.0
@@ -188,5 +209,11 @@ def ode_batch(mass, area, cd, height, vx, vy_down, rho=RHO, dt=0.01) -> Impact:
             live[j] = False
         s[:, idx] = new
         t += dt
-    return Impact(distance=res["x"], time=res["t"], speed=np.hypot(res["u"], res["w"]),
-                  angle=np.arctan2(res["w"], res["u"]), vx=res["u"], vy=res["w"])
+    return Impact(
+        distance=res["x"],
+        time=res["t"],
+        speed=np.hypot(res["u"], res["w"]),
+        angle=np.arctan2(res["w"], res["u"]),
+        vx=res["u"],
+        vy=res["w"],
+    )

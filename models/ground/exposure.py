@@ -25,6 +25,7 @@ smooth lognormal texture; values are clipped to the legal maximum.  Synthetic ro
 ``n_arterials`` straight arterials between random points on the map edge
 and short (1 km) collectors placed in the densest zones.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -114,8 +115,21 @@ def river_mask(shape, *, seed, rivers, width_cells, meander=0.35):
     return mask
 
 
-def synthetic_cover(zone_coarse, u_coarse, *, seed, correlation_cells, cover_min, cover_max, max_cover,
-                    open_min, open_max, rivers=0, river_width_cells=2, texture_sigma=0.6):
+def synthetic_cover(
+    zone_coarse,
+    u_coarse,
+    *,
+    seed,
+    correlation_cells,
+    cover_min,
+    cover_max,
+    max_cover,
+    open_min,
+    open_max,
+    rivers=0,
+    river_width_cells=2,
+    texture_sigma=0.6,
+):
     """Building-to-land ratio on a coarse grid (see module docstring).
 
     One smooth standard-normal field z decides both where land is open (no
@@ -165,8 +179,7 @@ def car_occupants(aadt, speed_mps, cell, occupancy):
     return aadt / 86400.0 * (cell / speed_mps) * occupancy
 
 
-def synthetic_roads(inside, urban, *, seed, cell, n_arterials, collectors, arterial_occupants,
-                    collector_occupants):
+def synthetic_roads(inside, urban, *, seed, cell, n_arterials, collectors, arterial_occupants, collector_occupants):
     """People in cars per cell from a seeded synthetic road layer."""
     from skimage.draw import line
 
@@ -191,8 +204,12 @@ def synthetic_roads(inside, urban, *, seed, cell, n_arterials, collectors, arter
         ang = rng.uniform(0, np.pi)
         r0, c0 = r - half * np.cos(ang), c - half * np.sin(ang)
         r1, c1 = r + half * np.cos(ang), c + half * np.sin(ang)
-        rr, cc = line(int(np.clip(r0, 0, nr - 1)), int(np.clip(c0, 0, nc - 1)),
-                      int(np.clip(r1, 0, nr - 1)), int(np.clip(c1, 0, nc - 1)))
+        rr, cc = line(
+            int(np.clip(r0, 0, nr - 1)),
+            int(np.clip(c0, 0, nc - 1)),
+            int(np.clip(r1, 0, nr - 1)),
+            int(np.clip(c1, 0, nc - 1)),
+        )
         cars[rr, cc] += collector_occupants
     return np.where(inside, cars, 0.0)
 

@@ -16,6 +16,7 @@ k = (impact - failure point) / a,
 
 so that K_fat(k) = P_fall(k) * E[P_fat|impact | k].
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -46,8 +47,21 @@ class Draws:
     wind_speed: np.ndarray  # m/s
 
 
-def draw(rng: np.random.Generator, n: int, *, cd_mean, cd_sd, cd_min, speed_mean, speed_sd, vs_mean, vs_sd,
-         height_mean, height_sd, wind_sigma) -> Draws:
+def draw(
+    rng: np.random.Generator,
+    n: int,
+    *,
+    cd_mean,
+    cd_sd,
+    cd_min,
+    speed_mean,
+    speed_sd,
+    vs_mean,
+    vs_sd,
+    height_mean,
+    height_sd,
+    wind_sigma,
+) -> Draws:
     cd = np.maximum(rng.normal(cd_mean, cd_sd, n), cd_min)
     speed = np.abs(rng.normal(speed_mean, speed_sd, n))
     vs = rng.normal(vs_mean, vs_sd, n)

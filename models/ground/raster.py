@@ -1,4 +1,5 @@
 """A north-up raster grid in a projected CRS (metres), cell centres and indexing."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass

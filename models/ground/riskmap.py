@@ -10,6 +10,7 @@ kernel (models.impact).  That is a cross-correlation of the exposure map
 with the kernel (a convolution with the kernel flipped; the kernel is not
 symmetric under wind), computed by FFT.
 """
+
 import numpy as np
 from scipy import signal
 

@@ -10,6 +10,7 @@ Risk-minimised path: a minimum-cost path on the grid (scikit-image
 per-cell traversal cost (lambda * P_fat|event + mu) * a / V, i.e. risk plus
 mu fatalities per second of flight time; mu is the named trade-off weight.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass

@@ -2,6 +2,7 @@
 
 Built once from the vehicle config (``config.ground.uav_of``).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass

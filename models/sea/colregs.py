@@ -30,6 +30,7 @@ circle of radius R_s around the target (eqs. 22-25):
   D = |p_B - p_A|, theta = bearing A->B, alpha_t = asin(R_s / D),
   waypoint = p_A + sqrt(D^2 - R_s^2) * (cos(theta + alpha_t), sin(theta + alpha_t)).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass

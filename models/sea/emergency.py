@@ -34,6 +34,7 @@ Receding horizon: the check and the choice are made again every control step.  A
 allowed here (COLREGs Rule 2(b) / 17(b): the action that best aids to avoid collision), so such
 steps are reported as emergency steps.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -124,8 +125,12 @@ def escapes(state, anchor, p: usv.USVParams, e: EmergencyParams, surge_fractions
     """The candidate escapes flown over H: x, y (C, T+1), t (T+1,), heading offsets from ``anchor``
     (rad) and surge fractions (C,), from ``surge_fractions`` (default ``e.surge_fractions``)."""
     fracs = e.surge_fractions if surge_fractions is None else surge_fractions
-    dpsi, frac = (a.ravel() for a in np.meshgrid(np.radians(np.asarray(e.heading_offsets_deg, float)),
-                                                 np.asarray(fracs, float), indexing="ij"))
+    dpsi, frac = (
+        a.ravel()
+        for a in np.meshgrid(
+            np.radians(np.asarray(e.heading_offsets_deg, float)), np.asarray(fracs, float), indexing="ij"
+        )
+    )
     C = len(dpsi)
     s = np.tile(np.asarray(state, float)[:, None], (1, C))  # (6, C)
     psi_c, tau_u = anchor + dpsi, frac * e.tau_u_max
@@ -139,8 +144,9 @@ def escapes(state, anchor, p: usv.USVParams, e: EmergencyParams, surge_fractions
     return np.array(xs).T, np.array(ys).T, e.dt_s * np.arange(steps + 1), dpsi, frac
 
 
-def decide(state, anchor, plan, ts, tau_nmpc, targets, p: usv.USVParams, e: EmergencyParams,
-           covariances=None) -> Decision:
+def decide(
+    state, anchor, plan, ts, tau_nmpc, targets, p: usv.USVParams, e: EmergencyParams, covariances=None
+) -> Decision:
     """Keep the NMPC's input or replace it by the best escape (see the module text); ``anchor`` is the
     heading the escape headings are offsets from (the heading when the layer took over), None while
     the NMPC has control.  ``covariances`` (n, 4, 4): the tracks' covariances; every separation is then

@@ -21,6 +21,7 @@ and the target starts at P_k - v_k t_k.  Targets hold course and speed
 ``min_start_separation`` is redrawn.  Every sector is equally likely; the
 sector drawn for each target is returned with the ships.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -45,8 +46,13 @@ def random_encounter(seed: int, n_targets: int, prm: GeneratorParams, max_tries:
     """(own ship dict, target dicts, sectors) in the scenario format (x north / y east m, heading deg)."""
     rng = np.random.default_rng([int(seed), int(n_targets), 0x5EA])
     own_start = np.array([-prm.approach, 0.0])
-    own = {"x_m": float(own_start[0]), "y_m": 0.0, "heading_deg": 0.0, "speed_mps": prm.own_speed,
-           "waypoints": [{"x_m": float(prm.beyond), "y_m": 0.0}]}
+    own = {
+        "x_m": float(own_start[0]),
+        "y_m": 0.0,
+        "heading_deg": 0.0,
+        "speed_mps": prm.own_speed,
+        "waypoints": [{"x_m": float(prm.beyond), "y_m": 0.0}],
+    }
     for _ in range(max_tries):
         targets, sectors, starts = [], [], [own_start]
         for k in range(n_targets):
@@ -69,12 +75,20 @@ def random_encounter(seed: int, n_targets: int, prm: GeneratorParams, max_tries:
             p = np.array([c, rng.uniform(-prm.miss, prm.miss)])
             start = p - v * t_k
             starts.append(start)
-            targets.append({"id": f"TS{k + 1}", "x_m": float(start[0]), "y_m": float(start[1]),
-                            "heading_deg": float(rel % 360.0), "speed_mps": float(ratio * prm.own_speed)})
+            targets.append(
+                {
+                    "id": f"TS{k + 1}",
+                    "x_m": float(start[0]),
+                    "y_m": float(start[1]),
+                    "heading_deg": float(rel % 360.0),
+                    "speed_mps": float(ratio * prm.own_speed),
+                }
+            )
             sectors.append(sector)
         pts = np.array(starts)
         gaps = np.linalg.norm(pts[:, None] - pts[None], axis=-1)[np.triu_indices(len(pts), 1)]
         if (gaps >= prm.min_start_separation).all():
             return own, targets, tuple(sectors)
-    raise ValueError(f"no encounter with {n_targets} targets keeps {prm.min_start_separation} m at the start "
-                     f"in {max_tries} draws")
+    raise ValueError(
+        f"no encounter with {n_targets} targets keeps {prm.min_start_separation} m at the start in {max_tries} draws"
+    )

@@ -25,6 +25,7 @@ With ``codegen`` set (a gcc -O level), the NLP's functions are compiled to C onc
 (models.sea.nmpc_codegen) and the solver evaluates compiled code: the same iterates
 and plans, bit for bit, in less time.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -86,9 +87,9 @@ class NMPC:
         E = [ca.SX.sym(f"e{k}", n_e if k else 0) for k in range(N + 1)]
         P = ca.SX.sym("P", 6 + 6 * N + 2 + 4 * n_obs)
         x0 = P[0:6]
-        refs = ca.reshape(P[6:6 + 6 * N], 6, N)
-        uref = P[6 + 6 * N:8 + 6 * N]
-        obs = ca.reshape(P[8 + 6 * N:], 4, n_obs) if n_obs else None
+        refs = ca.reshape(P[6 : 6 + 6 * N], 6, N)
+        uref = P[6 + 6 * N : 8 + 6 * N]
+        obs = ca.reshape(P[8 + 6 * N :], 4, n_obs) if n_obs else None
         Q, R = ca.DM(list(s.q)) * s.cost_scale, ca.DM(list(s.r)) * s.cost_scale
         stack = lambda items: ca.vertcat(*items)  # noqa: E731
         w, g, lbg, ubg, lbx, ubx, J = [], [], [], [], [], [], 0
@@ -126,15 +127,29 @@ class NMPC:
         nlp = {"x": ca.vertcat(*w), "f": J, "g": ca.vertcat(*g), "p": P}
         if s.nlp_solver == "fatrop":
             plugin = "fatrop"
-            opts = {"structure_detection": "manual", "N": N, "nx": nx, "nu": nu, "ng": ng, "print_time": 0,
-                    "error_on_fail": False,
-                    "fatrop": {"print_level": 0, "max_iter": s.max_iter, "tol": s.tol, "mu_init": s.mu_init}}
+            opts = {
+                "structure_detection": "manual",
+                "N": N,
+                "nx": nx,
+                "nu": nu,
+                "ng": ng,
+                "print_time": 0,
+                "error_on_fail": False,
+                "fatrop": {"print_level": 0, "max_iter": s.max_iter, "tol": s.tol, "mu_init": s.mu_init},
+            }
         else:
             plugin = "ipopt"
-            opts = {"ipopt.print_level": 0, "print_time": 0, "ipopt.max_iter": s.max_iter, "ipopt.tol": s.tol,
-                    "ipopt.warm_start_init_point": "yes", "ipopt.mu_init": s.mu_init, "ipopt.sb": "yes",
-                    "ipopt.warm_start_bound_push": s.warm_start_push,
-                    "ipopt.warm_start_mult_bound_push": s.warm_start_push}
+            opts = {
+                "ipopt.print_level": 0,
+                "print_time": 0,
+                "ipopt.max_iter": s.max_iter,
+                "ipopt.tol": s.tol,
+                "ipopt.warm_start_init_point": "yes",
+                "ipopt.mu_init": s.mu_init,
+                "ipopt.sb": "yes",
+                "ipopt.warm_start_bound_push": s.warm_start_push,
+                "ipopt.warm_start_mult_bound_push": s.warm_start_push,
+            }
         self._solver = ca.nlpsol("nmpc", plugin, nlp, opts)
         if s.codegen != "off":
             from models.sea import nmpc_codegen
@@ -142,8 +157,9 @@ class NMPC:
             if nmpc_codegen.compiler() is None:
                 nmpc_codegen.warn_no_compiler(s.codegen)  # interpreted: the same iterates, bit for bit
             else:
-                self._solver = ca.nlpsol("nmpc", plugin, nmpc_codegen.library(self._solver, s.codegen, library_dir),
-                                         opts)
+                self._solver = ca.nlpsol(
+                    "nmpc", plugin, nmpc_codegen.library(self._solver, s.codegen, library_dir), opts
+                )
         # where each stage's state and input sit in the decision vector
         offsets = np.cumsum([0] + [a + b for a, b in zip(nx, nu)])
         self._ix = offsets[:-1, None] + np.arange(6)
@@ -221,4 +237,6 @@ class NMPC:
         else:
             tau = np.array([u_ref[0], 0.0])
         tau = np.clip(np.nan_to_num(tau), s.u_min, s.u_max)
-        return SolveResult(tau=tau, ok=False, status=status, fallback=True, plan=np.tile(np.asarray(state)[:, None], N + 1))
+        return SolveResult(
+            tau=tau, ok=False, status=status, fallback=True, plan=np.tile(np.asarray(state)[:, None], N + 1)
+        )

@@ -18,6 +18,7 @@ place).  Compile time grows with the horizon and the number of obstacles (about 
 -O1 for N = 60 and three obstacles on the 2-core reference machine; -O2 takes minutes
 for little more speed).
 """
+
 from __future__ import annotations
 
 import fcntl
@@ -47,8 +48,11 @@ def warn_no_compiler(level: str) -> None:
 
     The compiled and the interpreted functions give the same bits (module docstring), so the
     fallback changes the speed of a solve, never its result."""
-    print(f"warning: solver.codegen={level}: no C compiler (cc/gcc on PATH or $CC); the NMPC's functions "
-          "are interpreted (same results, slower)", file=sys.stderr)
+    print(
+        f"warning: solver.codegen={level}: no C compiler (cc/gcc on PATH or $CC); the NMPC's functions "
+        "are interpreted (same results, slower)",
+        file=sys.stderr,
+    )
 
 
 @lru_cache(maxsize=None)

@@ -19,6 +19,7 @@ Per scan (SPEC C, paper ch. 5):
 The clutter's validation-region volume V = c_nz gamma^(n_z/2) |S|^(1/2)
 (c_1 = 2, c_2 = pi, c_3 = 4 pi / 3) is :func:`gate_volume`.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass

@@ -7,6 +7,7 @@ its area) centred on z (``center='measurement'``) or on the true position
 (``center='truth'``).  Draw order per scan: measurement noise, detection,
 count, clutter points, then a random permutation.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass

@@ -31,6 +31,7 @@ surrounds the target (density lambda around the detection) and a seduced track
 is near clutter in most scans; the likelihood ratio weighs how near.  The PDAF
 itself (models.sea.pdaf) is unchanged.
 """
+
 from __future__ import annotations
 
 from collections import deque
@@ -73,8 +74,11 @@ class TrackWindow:
         tau, Z, m = self._stack(t)
         own = float(self._score(x[None, :2], x[None, 2:], tau, Z, m)[0])
         hyp = self._hypotheses(tau, Z, m)
-        pos, vel = (x[None, :2], x[None, 2:]) if hyp is None else \
-            (np.vstack([x[None, :2], hyp[0]]), np.vstack([x[None, 2:], hyp[1]]))
+        pos, vel = (
+            (x[None, :2], x[None, 2:])
+            if hyp is None
+            else (np.vstack([x[None, :2], hyp[0]]), np.vstack([x[None, 2:], hyp[1]]))
+        )
         for k in range(p.refine_passes):
             pos, vel, n_in = self._refine(pos, vel, tau, Z, m)
             if k == 0:  # most pairs refine onto the same few lines: keep one of each
@@ -110,7 +114,7 @@ class TrackWindow:
     def _score(self, pos, vel, tau, Z, m):
         """L(h) of each trajectory (H,)."""
         p = self.p
-        var = p.r_sd_m ** 2
+        var = p.r_sd_m**2
         lik = np.where(m[None], np.exp(-0.5 * self._d2(pos, vel, tau, Z) / var) / (2 * np.pi * var), 0.0)
         return np.log(1.0 - p.p_detect + p.p_detect / p.clutter_density * lik.sum(axis=-1)).sum(axis=-1)
 
@@ -145,22 +149,21 @@ class TrackWindow:
         a fit with fewer than two inlier times keeps the hypothesis."""
         z, w = self._inliers(pos, vel, tau, Z, m)
         w = w.astype(float)
-        s0, s1, s2 = w.sum(1), (w * tau).sum(1), (w * tau ** 2).sum(1)
+        s0, s1, s2 = w.sum(1), (w * tau).sum(1), (w * tau**2).sum(1)
         zs, zt = (w[..., None] * z).sum(1), (w[..., None] * tau[None, :, None] * z).sum(1)
-        det = s0 * s2 - s1 ** 2
+        det = s0 * s2 - s1**2
         good = det > 1e-9
         safe = np.where(good, det, 1.0)[:, None]
         p_new = (s2[:, None] * zs - s1[:, None] * zt) / safe
         v_new = (s0[:, None] * zt - s1[:, None] * zs) / safe
-        return (np.where(good[:, None], p_new, pos), np.where(good[:, None], v_new, vel),
-                w.sum(1).astype(int))
+        return (np.where(good[:, None], p_new, pos), np.where(good[:, None], v_new, vel), w.sum(1).astype(int))
 
     def _fit(self, pos, vel, tau, Z, m):
         """x = (p, v) of one trajectory's least-squares fit and P = sigma_R^2 (A^T A)^-1 per axis."""
         z, w = self._inliers(pos[None], vel[None], tau, Z, m)
         A = np.column_stack([np.ones(int(w.sum())), tau[w[0]]])
         coef, *_ = np.linalg.lstsq(A, z[0][w[0]], rcond=None)  # rows p, v; columns x, y
-        C = self.p.r_sd_m ** 2 * np.linalg.inv(A.T @ A)
+        C = self.p.r_sd_m**2 * np.linalg.inv(A.T @ A)
         P = np.zeros((4, 4))
         for ax in (0, 1):
             P[np.ix_([ax, 2 + ax], [ax, 2 + ax])] = C

@@ -13,6 +13,7 @@ inputs tau_u (surge force, N) and tau_r (yaw moment, N m):
 The same function serves numpy arrays and CasADi symbols (``lib`` supplies
 cos/sin), so the simulator and the NMPC share one model.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -46,6 +47,7 @@ def rhs(s, tau, p: USVParams, lib=np):
 
 def rk4(s, tau, p: USVParams, dt, lib=np, vstack=np.array):
     """One classical Runge-Kutta step of length dt."""
+
     def f(z):
         return vstack(rhs(z, tau, p, lib))
 

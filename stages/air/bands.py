@@ -8,6 +8,7 @@ once a wind is set: hdir is then the heading and hs the airspeed.  The bands par
 are the composed ``solver`` when it is ``daidalus_bands``, otherwise
 ``conf/solver/daidalus_bands.yaml``.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -47,16 +48,20 @@ def run(sim, wcs, det: DetectorParams, params: bands.BandsParams, at_time: Optio
     if not others or not np.isfinite(states[own_i]).all():
         return None
     n = len(others)
-    enc = Encounters(case_id=np.full(n, f"t={sim.traj.t[k]:.0f}s"), time=np.full(n, float(sim.traj.t[k])),
-                     ownship=np.full(n, sim.traj.ids[own_i]), traffic=np.array([sim.traj.ids[j] for j in others]),
-                     alerter=np.full(n, det.alerter_index), own=np.repeat(states[own_i][None, :], n, axis=0),
-                     intr=states[others])
+    enc = Encounters(
+        case_id=np.full(n, f"t={sim.traj.t[k]:.0f}s"),
+        time=np.full(n, float(sim.traj.t[k])),
+        ownship=np.full(n, sim.traj.ids[own_i]),
+        traffic=np.array([sim.traj.ids[j] for j in others]),
+        alerter=np.full(n, det.alerter_index),
+        own=np.repeat(states[own_i][None, :], n, axis=0),
+        intr=states[others],
+    )
     al = det.alerter
     s = tuple(enc.own[:, c] - enc.intr[:, c] for c in range(3))
     v = tuple(enc.own[:, c] - enc.intr[:, c] for c in range(3, 6))
     levels = wellclear.evaluate(s, v, al).alert_level
     solver = bands.BandsSolver(params)
     mode = "instantaneous" if params == params.instantaneous() else "kinematic"
-    b, r = bands_table.bands_frames(enc, [al] * n, solver, mode,
-                                    dwc_levels=levels)
+    b, r = bands_table.bands_frames(enc, [al] * n, solver, mode, dwc_levels=levels)
     return Snapshot(time_s=float(sim.traj.t[k]), bands=b, resolutions=r, air_frame=any(sim.traj.wind))

@@ -6,6 +6,7 @@ it wrote.  The config becomes SI parameter objects once, here (``config.air``,
 ``config.resolvers``); every stage call goes through the cache and receives
 only those objects and arrays it uses.
 """
+
 from __future__ import annotations
 
 import logging
@@ -31,17 +32,29 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sim = store.run("simulate", simulate.run, plan, perf)
     log.info("[simulate] %d aircraft, %d steps of %.1f s", len(sim.traj.ids), len(sim.traj.t), cfg.scenario.dt_s)
     det = store.run("detect", detect.run, sim, det_params)
-    log.info("[detect] %s: %d pair-steps evaluated, max WCS %d", cfg.detector.name, det.n_candidates,
-             int(det.wcs.max()) if det.wcs.size else 0)
+    log.info(
+        "[detect] %s: %d pair-steps evaluated, max WCS %d",
+        cfg.detector.name,
+        det.n_candidates,
+        int(det.wcs.max()) if det.wcs.size else 0,
+    )
     files = results.write(run_dir, sim, det)
     snap = None
     if cfg.detector.kind == air.DetectorKind.dwc:
-        snap = store.run("bands", abands.run, sim, det.wcs, det_params, resolvers.bands_params_of(experiment.bands_of(cfg)),
-                         cfg.plot.bands_time_s)
+        snap = store.run(
+            "bands",
+            abands.run,
+            sim,
+            det.wcs,
+            det_params,
+            resolvers.bands_params_of(experiment.bands_of(cfg)),
+            cfg.plot.bands_time_s,
+        )
         if snap is not None:
-            files += [io.write_text(run_dir / "results" / "bands.csv", bands_table.to_csv_text(snap.bands)),
-                      io.write_text(run_dir / "results" / "resolutions.csv",
-                                    bands_table.to_csv_text(snap.resolutions))]
+            files += [
+                io.write_text(run_dir / "results" / "bands.csv", bands_table.to_csv_text(snap.bands)),
+                io.write_text(run_dir / "results" / "resolutions.csv", bands_table.to_csv_text(snap.resolutions)),
+            ]
             log.info("[bands] ownship at t = %.0f s: %d intervals over 4 dimensions", snap.time_s, len(snap.bands))
     files += tables.config_tables(cfg, run_dir / "tables")
     outcome = None
@@ -51,8 +64,18 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     if cfg.plot.enabled:
         title = cfg.scenario.title or cfg.scenario.name
         figs = {k: v for k, v in (outcome or {}).items() if k != "files"}
-        pngs = store.run("plot", PLOT, sim, det, snap, figs, cfg.scenario.name, title, cfg.plot.dpi,
-                         getattr(det_params, "thesis_cell", None))
+        pngs = store.run(
+            "plot",
+            PLOT,
+            sim,
+            det,
+            snap,
+            figs,
+            cfg.scenario.name,
+            title,
+            cfg.plot.dpi,
+            getattr(det_params, "thesis_cell", None),
+        )
         files += io.write_pngs(run_dir / "figures", pngs)
     return files
 
@@ -63,30 +86,40 @@ def _resolve(cfg: experiment.Config, store, sim, det, run_dir: Path, plan, perf,
     conflict_wcs = cfg.cost.conflict_wcs  # the one cost value the flights depend on
     solver = resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg))
     recovery = resolvers.recovery_of(cfg.recover)
-    resolved = store.run("resolve", aresolve.run, sim, det.wcs, plan, perf, det_params, solver, conflict_wcs,
-                         recovery)
+    resolved = store.run("resolve", aresolve.run, sim, det.wcs, plan, perf, det_params, solver, conflict_wcs, recovery)
     if not resolved.candidates:
         log.info("[resolve] %s", resolved.reason)
         return {"files": [], "recovered": (), "resolved": resolved, "costs": None}
-    log.info("[resolve] %d candidates from t = %.0f s (CPA at %.0f s): %s", len(resolved.candidates),
-             resolved.ctx.t_alert, resolved.ctx.t_cpa,
-             ", ".join(f"{c.name} {c.value:.1f}{' (conflict)' if c.conflict else ''}" for c in resolved.candidates))
-    recovered = store.run("recover", arecover.run, sim, resolved, plan, perf, det_params, conflict_wcs, recovery,
-                          solver)
+    log.info(
+        "[resolve] %d candidates from t = %.0f s (CPA at %.0f s): %s",
+        len(resolved.candidates),
+        resolved.ctx.t_alert,
+        resolved.ctx.t_cpa,
+        ", ".join(f"{c.name} {c.value:.1f}{' (conflict)' if c.conflict else ''}" for c in resolved.candidates),
+    )
+    recovered = store.run(
+        "recover", arecover.run, sim, resolved, plan, perf, det_params, conflict_wcs, recovery, solver
+    )
     label = sc.tables.label if sc.tables is not None else None
     costs = store.run("score", ascore.run, recovered, resolved, label, cfg.cost)
     chosen = costs[costs.chosen].iloc[0]
-    log.info("[score] chosen %s (cost %.4g, return at CPA %+.0f s)", chosen.resolution, chosen.cost,
-             chosen.return_offset_s)
+    log.info(
+        "[score] chosen %s (cost %.4g, return at CPA %+.0f s)", chosen.resolution, chosen.cost, chosen.return_offset_s
+    )
     files = tables.resolution_tables(costs, recovered, sc, cfg.solver, run_dir / "tables")
-    summary = costs.assign(case=sc.name, solver=cfg.solver.name, t_alert_s=resolved.ctx.t_alert,
-                           t_cpa_s=resolved.ctx.t_cpa)
+    summary = costs.assign(
+        case=sc.name, solver=cfg.solver.name, t_alert_s=resolved.ctx.t_alert, t_cpa_s=resolved.ctx.t_cpa
+    )
     files.append(io.write_csv(run_dir / "results" / "resolution_summary.csv", summary))
     windows = store.run("score:variants", ascore.variants, recovered, resolved, label, cfg.cost)
     files.append(io.write_csv(run_dir / "results" / "cost_variants.csv", windows))
-    return {"files": files, "recovered": recovered, "resolved": resolved, "costs": costs,
-            "offsets": _offset_wcs(cfg, store, sim, resolved, recovered, costs, plan, perf, det_params, solver,
-                                   recovery)}
+    return {
+        "files": files,
+        "recovered": recovered,
+        "resolved": resolved,
+        "costs": costs,
+        "offsets": _offset_wcs(cfg, store, sim, resolved, recovered, costs, plan, perf, det_params, solver, recovery),
+    }
 
 
 def _offset_wcs(cfg, store, sim, resolved, recovered, costs, plan, perf, det_params, solver, recovery):
@@ -94,6 +127,17 @@ def _offset_wcs(cfg, store, sim, resolved, recovered, costs, plan, perf, det_par
     name = costs[costs.chosen].resolution.iloc[0]
     rec = next(r for r in recovered if r.name == name)
     offsets = [0.0, -cfg.recover.step_s, -2 * cfg.recover.step_s]
-    t, w = store.run("recover:offsets", arecover.offset_flights, sim, resolved, rec, plan, perf, det_params, recovery,
-                     offsets, solver)
+    t, w = store.run(
+        "recover:offsets",
+        arecover.offset_flights,
+        sim,
+        resolved,
+        rec,
+        plan,
+        perf,
+        det_params,
+        recovery,
+        offsets,
+        solver,
+    )
     return {"name": name, "offsets": offsets, "t": t, "wcs": w}

@@ -10,6 +10,7 @@ evaluates them, vectorised over all (step, pair) rows at once:
 
 WCS(t) of an aircraft is the highest score over its pairs at t.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -44,8 +45,13 @@ def _criterion(det: DetectorParams):
         c = det.ca
         return c.distance, c.height, c.horizon, 0.0, 0.0
     al = det.alerter
-    return (max(t.dthr for t in al.levels), max(t.zthr for t in al.levels), al.lookahead,
-            max(t.tthr for t in al.levels), max(t.tcoa for t in al.levels))
+    return (
+        max(t.dthr for t in al.levels),
+        max(t.zthr for t in al.levels),
+        al.lookahead,
+        max(t.tthr for t in al.levels),
+        max(t.tcoa for t in al.levels),
+    )
 
 
 SMALL_TRAFFIC = 64  # up to this many aircraft, all pairs of all steps are tested in one numpy pass
@@ -101,9 +107,9 @@ def run(sim, det: DetectorParams) -> Detection:
         if f is not None:
             order = np.lexsort((step, j, i))  # each pair's rows in time order
             filtered = np.empty(len(level), int)
-            filtered[order] = alerting.filter_series(level[order], traj.t[step][order],
-                                                     list(zip(i[order], j[order])), f.hysteresis,
-                                                     f.persistence, f.m, f.n)
+            filtered[order] = alerting.filter_series(
+                level[order], traj.t[step][order], list(zip(i[order], j[order])), f.hysteresis, f.persistence, f.m, f.n
+            )
             level = filtered
             cols["alert_level"] = level
         wcs = np.where(res.wcv_violation, det.lowc_score, level).astype(np.int8)
@@ -117,8 +123,15 @@ def run(sim, det: DetectorParams) -> Detection:
         if c.sampled:
             hit = conflict_alert.sampled_alert(s, v, R, H, c.horizon, c.sample)
         wcs = hit.astype(np.int8)
-        cols = {**base, "wcs": wcs, "ca_alert": hit.astype(int), "time_in_s": t_in, "time_out_s": t_out,
-                "hsep_nmi": np.hypot(s[0], s[1]) / u.NMI, "vsep_ft": np.abs(s[2]) / u.FT}
+        cols = {
+            **base,
+            "wcs": wcs,
+            "ca_alert": hit.astype(int),
+            "time_in_s": t_in,
+            "time_out_s": t_out,
+            "hsep_nmi": np.hypot(s[0], s[1]) / u.NMI,
+            "vsep_ft": np.abs(s[2]) / u.FT,
+        }
     per_ac = np.zeros(traj.x.shape, np.int8)
     np.maximum.at(per_ac, (step, i), wcs)
     np.maximum.at(per_ac, (step, j), wcs)

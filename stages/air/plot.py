@@ -5,6 +5,7 @@ speed, vertical speed and altitude, coloured by region).
 Figures are written atomically as PNG with fixed metadata, so the same
 config gives the same bytes.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -36,14 +37,25 @@ def trajectory_map(sim, det, title: str, path: Path, dpi: int):
         role = "ownship" if n == own else "intruder"
         ax.plot(sim.lon[ok, n], sim.lat[ok, n], label=f"{name} ({role})", **style)
         ax.plot(sim.lon[ok, n][0], sim.lat[ok, n][0], "o", color="k", ms=4, zorder=3)
-        ax.annotate(f"{name} start", (sim.lon[ok, n][0], sim.lat[ok, n][0]), textcoords="offset points",
-                    xytext=(6, 6 if n == own else -12), fontsize=8)
+        ax.annotate(
+            f"{name} start",
+            (sim.lon[ok, n][0], sim.lat[ok, n][0]),
+            textcoords="offset points",
+            xytext=(6, 6 if n == own else -12),
+            fontsize=8,
+        )
     alert = np.isfinite(sim.lat[:, own]) & (det.wcs[:, own] > 0)
     for s in range(1, 5):
         m = alert & (det.wcs[:, own] == s)
         if m.any():
-            ax.scatter(sim.lon[m, own], sim.lat[m, own], s=14, color=SCORE_COLOURS[s], zorder=4,
-                       label=f"ownship WCS {s} ({SCORE_NAMES[s]})")
+            ax.scatter(
+                sim.lon[m, own],
+                sim.lat[m, own],
+                s=14,
+                color=SCORE_COLOURS[s],
+                zorder=4,
+                label=f"ownship WCS {s} ({SCORE_NAMES[s]})",
+            )
     for other in range(len(traj.ids)):
         if other == own:
             continue
@@ -52,13 +64,24 @@ def trajectory_map(sim, det, title: str, path: Path, dpi: int):
             continue
         dz = abs(traj.h[k, own] - traj.h[k, other]) / u.FT
         ax.plot([sim.lon[k, own], sim.lon[k, other]], [sim.lat[k, own], sim.lat[k, other]], "k-", lw=0.8)
-        ax.scatter([sim.lon[k, own], sim.lon[k, other]], [sim.lat[k, own], sim.lat[k, other]], marker="x",
-                   color="k", s=60, zorder=5, label="CPA" if other == (1 if own == 0 else 0) else None)
-        ax.annotate(f"CPA {traj.ids[own]}-{traj.ids[other]}\nt = {traj.t[k]:.0f} s\n"
-                    f"{d / u.NMI:.2f} nmi, {dz:.0f} ft", (sim.lon[k, own], sim.lat[k, own]),
-                    textcoords="offset points", xytext=(45, -70), fontsize=8,
-                    bbox=dict(boxstyle="round", fc="white", alpha=0.85),
-                    arrowprops=dict(arrowstyle="-", color="k", lw=0.6))
+        ax.scatter(
+            [sim.lon[k, own], sim.lon[k, other]],
+            [sim.lat[k, own], sim.lat[k, other]],
+            marker="x",
+            color="k",
+            s=60,
+            zorder=5,
+            label="CPA" if other == (1 if own == 0 else 0) else None,
+        )
+        ax.annotate(
+            f"CPA {traj.ids[own]}-{traj.ids[other]}\nt = {traj.t[k]:.0f} s\n{d / u.NMI:.2f} nmi, {dz:.0f} ft",
+            (sim.lon[k, own], sim.lat[k, own]),
+            textcoords="offset points",
+            xytext=(45, -70),
+            fontsize=8,
+            bbox=dict(boxstyle="round", fc="white", alpha=0.85),
+            arrowprops=dict(arrowstyle="-", color="k", lw=0.6),
+        )
     ax.set_aspect(aspect)
     ax.set_xlabel("Longitude [deg]")
     ax.set_ylabel("Latitude [deg]")
@@ -80,8 +103,14 @@ def vertical_profile(sim, det, title: str, path: Path, dpi: int):
     for s in range(1, 5):
         m = np.isfinite(traj.h[:, own]) & (det.wcs[:, own] == s)
         if m.any():
-            ax.scatter(traj.t[m], traj.h[m, own] / u.FT, s=10, color=SCORE_COLOURS[s], zorder=4,
-                       label=f"ownship WCS {s} ({SCORE_NAMES[s]})")
+            ax.scatter(
+                traj.t[m],
+                traj.h[m, own] / u.FT,
+                s=10,
+                color=SCORE_COLOURS[s],
+                zorder=4,
+                label=f"ownship WCS {s} ({SCORE_NAMES[s]})",
+            )
     lo, hi = ax.get_ylim()
     if hi - lo < 2000.0:  # level flight: a 2,000 ft window around it, not a 0.1 ft one
         mid = 0.5 * (lo + hi)
@@ -129,8 +158,14 @@ def wcs_timeseries(sim, det, title: str, path: Path, dpi: int):
     io.save_figure(path, fig, dpi)
 
 
-REGION_COLOURS = {"NONE": "#cfe8cf", "FAR": "#f7e27a", "MID": "#f2a93b", "NEAR": "#d7301f", "RECOVERY": "#2ca25f",
-                  "UNKNOWN": "#999999"}
+REGION_COLOURS = {
+    "NONE": "#cfe8cf",
+    "FAR": "#f7e27a",
+    "MID": "#f2a93b",
+    "NEAR": "#d7301f",
+    "RECOVERY": "#2ca25f",
+    "UNKNOWN": "#999999",
+}
 BAR_DIMS = (("hs", "Ground speed [kt]"), ("vs", "Vertical speed [fpm]"), ("alt", "Altitude [ft]"))
 
 
@@ -156,15 +191,25 @@ def bands_figure(bands_rows, res_rows, title: str, path: Path, dpi: int, air_fra
         ax.fill_between(th, 0.75, 1.0, color=REGION_COLOURS.get(r.region, "#999999"), linewidth=0)
     if "hdir" in own:
         o = own["hdir"]
-        ax.annotate("", xy=(np.radians(o.ownship_value), 0.95), xytext=(0, 0),
-                    arrowprops=dict(arrowstyle="-|>", color="k", lw=2))
+        ax.annotate(
+            "",
+            xy=(np.radians(o.ownship_value), 0.95),
+            xytext=(0, 0),
+            arrowprops=dict(arrowstyle="-|>", color="k", lw=2),
+        )
         for val, style in ((o.resolution_up_or_right, "--"), (o.resolution_down_or_left, ":")):
             if np.isfinite(val):
                 ax.plot([np.radians(val)] * 2, [0.6, 1.0], style, color="#3182bd", lw=2)
     ax.set_ylim(0, 1.0)
     ax.set_yticks([])
-    ax.text(0.5, -0.14, f"{'Heading' if air_frame else 'Track'} [deg]: ownship arrow, resolutions dashed (right) / "
-            "dotted (left)", fontsize=9, ha="center", transform=ax.transAxes)
+    ax.text(
+        0.5,
+        -0.14,
+        f"{'Heading' if air_frame else 'Track'} [deg]: ownship arrow, resolutions dashed (right) / dotted (left)",
+        fontsize=9,
+        ha="center",
+        transform=ax.transAxes,
+    )
     for k, (dim, label) in enumerate(BAR_DIMS):
         if air_frame and dim == "hs":
             label = "Airspeed [kt]"
@@ -228,14 +273,24 @@ def dac_grid(sim, det, cell: float, title: str, path: Path, dpi: int) -> Path:
             ax.axvline((x0 + gx * cell) / u.NMI, color="#bbbbbb", lw=0.6)
         for gy in range(int(cy) - span, int(cy) + span + 2):
             ax.axhline((y0 + gy * cell) / u.NMI, color="#bbbbbb", lw=0.6)
-        ax.add_patch(Rectangle(((x0 + (cx - 1) * cell) / u.NMI, (y0 + (cy - 1) * cell) / u.NMI), 3 * cell / u.NMI,
-                               3 * cell / u.NMI, color="#9ecae1", alpha=0.45, lw=0, label="ownship neighbourhood (3 x 3)"))
+        ax.add_patch(
+            Rectangle(
+                ((x0 + (cx - 1) * cell) / u.NMI, (y0 + (cy - 1) * cell) / u.NMI),
+                3 * cell / u.NMI,
+                3 * cell / u.NMI,
+                color="#9ecae1",
+                alpha=0.45,
+                lw=0,
+                label="ownship neighbourhood (3 x 3)",
+            )
+        )
         trail = (t >= t[k] - 120.0) & (t <= t[k])
         for j, name in enumerate(traj.ids):
             colour = "C0" if j == own else "C3"
             ax.plot(traj.x[:, j] / u.NMI, traj.y[:, j] / u.NMI, color=colour, lw=0.6, alpha=0.5)
-            ax.plot(traj.x[trail, j] / u.NMI, traj.y[trail, j] / u.NMI, color=colour, lw=2.2,
-                    label=f"{name}, last 120 s")
+            ax.plot(
+                traj.x[trail, j] / u.NMI, traj.y[trail, j] / u.NMI, color=colour, lw=2.2, label=f"{name}, last 120 s"
+            )
             ax.plot(traj.x[k, j] / u.NMI, traj.y[k, j] / u.NMI, "o", color=colour, ms=6)
         ax.set_xlim((x0 + (cx - span) * cell) / u.NMI, (x0 + (cx + span + 1) * cell) / u.NMI)
         ax.set_ylim((y0 + (cy - span) * cell) / u.NMI, (y0 + (cy + span + 1) * cell) / u.NMI)
@@ -243,27 +298,39 @@ def dac_grid(sim, det, cell: float, title: str, path: Path, dpi: int) -> Path:
         ax.set_xlabel("East [nmi]")
         ax.set_ylabel("North [nmi]")
         inside = "in" if adjacent(k) else "outside"
-        ax.set_title(f"t = {t[k]:.0f} s ({lab})\nintruder {inside} the neighbourhood, WCS {int(det.wcs[k, own])}",
-                     fontsize=10)
+        ax.set_title(
+            f"t = {t[k]:.0f} s ({lab})\nintruder {inside} the neighbourhood, WCS {int(det.wcs[k, own])}", fontsize=10
+        )
         ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)
-    fig.suptitle(f"{title}: DAC grid, {cell / u.NMI:g} nmi cells, adjacent cells only (the thesis' setting)",
-                 y=1.03)
+    fig.suptitle(f"{title}: DAC grid, {cell / u.NMI:g} nmi cells, adjacent cells only (the thesis' setting)", y=1.03)
     return io.save_figure(path, fig, dpi)
 
 
 def render(sim, det, snap, outcome, name: str, title: str, dpi: int, dac_cell: float | None = None) -> dict:
     """Every figure of an air run as PNG bytes by file name (cached as one stage); ``dac_cell`` (m):
     also the thesis' DAC grid figure with cells of that side (drawn in forked workers: ``io.draw_all``)."""
-    tasks = [(f"{name}_trajectories.png", lambda p: trajectory_map(sim, det, title, p, dpi)),
-             (f"{name}_wcs.png", lambda p: wcs_timeseries(sim, det, title, p, dpi)),
-             (f"{name}_vertical_profile.png", lambda p: vertical_profile(sim, det, title, p, dpi))]
+    tasks = [
+        (f"{name}_trajectories.png", lambda p: trajectory_map(sim, det, title, p, dpi)),
+        (f"{name}_wcs.png", lambda p: wcs_timeseries(sim, det, title, p, dpi)),
+        (f"{name}_vertical_profile.png", lambda p: vertical_profile(sim, det, title, p, dpi)),
+    ]
     if dac_cell is not None and len(sim.traj.ids) > 1:
         tasks.append((f"{name}_dac_grid.png", lambda p: dac_grid(sim, det, dac_cell, title, p, dpi)))
     if snap is not None:
         frame = f", heading / airspeed in {_wind_label(sim.traj.wind)}" if snap.air_frame else ""
-        tasks.append((f"{name}_bands.png", lambda p: bands_figure(
-            snap.bands, snap.resolutions, f"{title}: ownship bands at t = {snap.time_s:.0f} s{frame}", p, dpi,
-            air_frame=snap.air_frame)))
+        tasks.append(
+            (
+                f"{name}_bands.png",
+                lambda p: bands_figure(
+                    snap.bands,
+                    snap.resolutions,
+                    f"{title}: ownship bands at t = {snap.time_s:.0f} s{frame}",
+                    p,
+                    dpi,
+                    air_frame=snap.air_frame,
+                ),
+            )
+        )
     if outcome and outcome.get("recovered"):
         tasks += resolution_tasks(sim, det, outcome, name, title, dpi)
     return io.draw_all(tasks)
@@ -286,8 +353,10 @@ def _encounter_window(sim, resolved, recovered, pad_nmi: float = 2.0):
     ys = np.concatenate([sim.traj.y[win].ravel()] + [r.states[r.t <= resolved.ctx.t_cpa + 120, 1] for r in recovered])
     if not np.isfinite(xs).any():
         return None
-    return ((np.nanmin(xs) / u.NMI - pad_nmi, np.nanmax(xs) / u.NMI + pad_nmi),
-            (np.nanmin(ys) / u.NMI - pad_nmi, np.nanmax(ys) / u.NMI + pad_nmi))
+    return (
+        (np.nanmin(xs) / u.NMI - pad_nmi, np.nanmax(xs) / u.NMI + pad_nmi),
+        (np.nanmin(ys) / u.NMI - pad_nmi, np.nanmax(ys) / u.NMI + pad_nmi),
+    )
 
 
 def _nominal_paths(ax, sim, coord):
@@ -295,8 +364,9 @@ def _nominal_paths(ax, sim, coord):
     own = sim.ownship
     for j, name in enumerate(sim.traj.ids):
         x, y = coord(j)
-        ax.plot(x, y, "-" if j == own else "--", color="#444444" if j == own else "#d62728", lw=1.2,
-                label=f"{name} nominal")
+        ax.plot(
+            x, y, "-" if j == own else "--", color="#444444" if j == own else "#d62728", lw=1.2, label=f"{name} nominal"
+        )
 
 
 def resolution_tasks(sim, det, outcome, name: str, title: str, dpi: int) -> list:
@@ -306,17 +376,32 @@ def resolution_tasks(sim, det, outcome, name: str, title: str, dpi: int) -> list
     recovered, costs, resolved = outcome["recovered"], outcome["costs"], outcome["resolved"]
     chosen = costs[costs.chosen].resolution.iloc[0]
     lims = _encounter_window(sim, resolved, recovered)
-    tasks = [(f"{name}_resolutions_map.png", lambda p: resolutions_map(sim, resolved, recovered, chosen, lims, title,
-                                                                       p, dpi)),
-             (f"{name}_resolutions_wcs.png", lambda p: resolutions_wcs(sim, det, resolved, recovered, chosen, title,
-                                                                       p, dpi))]
+    tasks = [
+        (
+            f"{name}_resolutions_map.png",
+            lambda p: resolutions_map(sim, resolved, recovered, chosen, lims, title, p, dpi),
+        ),
+        (
+            f"{name}_resolutions_wcs.png",
+            lambda p: resolutions_wcs(sim, det, resolved, recovered, chosen, title, p, dpi),
+        ),
+    ]
     for c, r in enumerate(recovered):
-        tasks.append((f"{name}_resolution_{r.name}.png",
-                      lambda p, c=c, r=r: resolution_panel(sim, det, resolved, lims, r, RES_COLOURS[c % len(RES_COLOURS)],
-                                                           r.name == chosen, title, p, dpi)))
+        tasks.append(
+            (
+                f"{name}_resolution_{r.name}.png",
+                lambda p, c=c, r=r: resolution_panel(
+                    sim, det, resolved, lims, r, RES_COLOURS[c % len(RES_COLOURS)], r.name == chosen, title, p, dpi
+                ),
+            )
+        )
     if outcome.get("offsets") is not None:
-        tasks.append((f"{name}_return_offsets_wcs.png",
-                      lambda p: return_offsets(sim, resolved, outcome["offsets"], title, p, dpi)))
+        tasks.append(
+            (
+                f"{name}_return_offsets_wcs.png",
+                lambda p: return_offsets(sim, resolved, outcome["offsets"], title, p, dpi),
+            )
+        )
     return tasks
 
 
@@ -356,8 +441,14 @@ def resolutions_wcs(sim, det, resolved, recovered, chosen, title, path, dpi):
     ax.step(t, det.wcs[:, sim.ownship], where="post", color="k", lw=2, label="nominal")
     spread = np.linspace(-0.25, 0.25, len(recovered)) if len(recovered) > 1 else [0.0]
     for c, r in enumerate(recovered):
-        ax.step(r.t, r.wcs + spread[c], where="post", color=RES_COLOURS[c % len(RES_COLOURS)], lw=1.3,
-                label=f"{value_label(r)}{' (chosen)' if r.name == chosen else ''}")
+        ax.step(
+            r.t,
+            r.wcs + spread[c],
+            where="post",
+            color=RES_COLOURS[c % len(RES_COLOURS)],
+            lw=1.3,
+            label=f"{value_label(r)}{' (chosen)' if r.name == chosen else ''}",
+        )
     ax.set_yticks(range(5), [f"{s} {n}" for s, n in enumerate(SCORE_NAMES)])
     ax.set_ylim(-0.4, 4.4)
     ax.set_xlabel("Time [s]")
@@ -376,8 +467,13 @@ def return_offsets(sim, resolved, off, title, path, dpi):
     fig, ax = plt.subplots(figsize=(11, 4.2))
     spread = np.linspace(-0.12, 0.12, len(off["offsets"]))
     for c, o in enumerate(off["offsets"]):
-        ax.step(off["t"], off["wcs"][:, c] + spread[c], where="post", lw=1.5,
-                label=f"return at CPA{o:+.0f} s" if o else "return at CPA")
+        ax.step(
+            off["t"],
+            off["wcs"][:, c] + spread[c],
+            where="post",
+            lw=1.5,
+            label=f"return at CPA{o:+.0f} s" if o else "return at CPA",
+        )
     ax.set_yticks(range(5), [f"{s} {n}" for s, n in enumerate(SCORE_NAMES)])
     ax.set_ylim(-0.4, 4.4)
     ax.set_xlabel("Time [s]")
@@ -421,8 +517,11 @@ def resolution_panel(sim, det, resolved, lims, r, colour: str, chosen: bool, tit
     if hi - lo < 1000.0:
         mid = 0.5 * (lo + hi)
         av.set_ylim(mid - 500.0, mid + 500.0)
-    for tv, style, lab in ((ctx.t_alert, "-", "manoeuvre start"), (r.t_return, "--", "return start"),
-                           (ctx.t_cpa, ":", "nominal CPA")):
+    for tv, style, lab in (
+        (ctx.t_alert, "-", "manoeuvre start"),
+        (r.t_return, "--", "return start"),
+        (ctx.t_cpa, ":", "nominal CPA"),
+    ):
         av.axvline(tv, color="grey", ls=style, lw=1.0, label=lab)
         aw.axvline(tv, color="grey", ls=style, lw=1.0)
     aw.step(traj.t, det.wcs[:, own], where="post", color="k", lw=1.6, label="nominal")

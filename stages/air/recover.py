@@ -10,6 +10,7 @@ or after it.  Every
 offset the search visits is kept with its conflict flag and highest WCS.
 All offsets a search may visit are flown in one vectorised batch.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -70,23 +71,53 @@ def run(sim, resolved: res.Resolve, plan, perf, det, conflict_wcs: int, recovery
     late = list(range(n_early + 1, len(offs)))
     out = []
     for c in resolved.candidates:
-        flight, w = res.fly(sim, plan, perf, ctx, [c.kind] * len(offs), [c.value_si] * len(offs),
-                            ctx.t_cpa + offs, recovery.rejoin_ahead, al, resolver=solver.resolver)
+        flight, w = res.fly(
+            sim,
+            plan,
+            perf,
+            ctx,
+            [c.kind] * len(offs),
+            [c.value_si] * len(offs),
+            ctx.t_cpa + offs,
+            recovery.rejoin_ahead,
+            al,
+            resolver=solver.resolver,
+        )
         after = w[1:]
         conflict = (after >= conflict_wcs).any(axis=0)
         visited, k = search(conflict, early, late)
-        out.append(Recovered(
-            name=c.name, kind=c.kind, value=c.value, value_si=c.value_si, return_offset_s=float(offs[k]),
-            t_return=float(ctx.t_cpa + offs[k]), conflict=bool(conflict[k]),
-            tried=tuple((float(offs[i]), bool(conflict[i]), int(after[:, i].max(initial=0))) for i in visited),
-            t=flight.t, states=np.ascontiguousarray(flight.states[:, k, :]), wcs=np.ascontiguousarray(w[:, k]),
-            attempts=c.attempts))
+        out.append(
+            Recovered(
+                name=c.name,
+                kind=c.kind,
+                value=c.value,
+                value_si=c.value_si,
+                return_offset_s=float(offs[k]),
+                t_return=float(ctx.t_cpa + offs[k]),
+                conflict=bool(conflict[k]),
+                tried=tuple((float(offs[i]), bool(conflict[i]), int(after[:, i].max(initial=0))) for i in visited),
+                t=flight.t,
+                states=np.ascontiguousarray(flight.states[:, k, :]),
+                wcs=np.ascontiguousarray(w[:, k]),
+                attempts=c.attempts,
+            )
+        )
     return tuple(out)
 
 
 def offset_flights(sim, resolved: res.Resolve, rec: Recovered, plan, perf, det, recovery, offsets, solver):
     """Times and WCS (T', len(offsets)) of one resolution with its return at the CPA + the given offsets."""
     ctx = resolved.ctx
-    flight, w = res.fly(sim, plan, perf, ctx, [rec.kind] * len(offsets), [rec.value_si] * len(offsets),
-                        ctx.t_cpa + np.asarray(offsets, float), recovery.rejoin_ahead, det.alerter, resolver=solver.resolver)
+    flight, w = res.fly(
+        sim,
+        plan,
+        perf,
+        ctx,
+        [rec.kind] * len(offsets),
+        [rec.value_si] * len(offsets),
+        ctx.t_cpa + np.asarray(offsets, float),
+        recovery.rejoin_ahead,
+        det.alerter,
+        resolver=solver.resolver,
+    )
     return flight.t, w

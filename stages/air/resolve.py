@@ -15,6 +15,7 @@ The candidates come from the solver's resolver (``models.air.resolvers.Resolver`
 ``propose`` an encounter, ``controller`` for closed-loop manoeuvres); this stage
 flies and steps whatever it proposes and never asks which resolver it is.
 """
+
 from __future__ import annotations
 
 import math
@@ -27,8 +28,13 @@ from models.air import fts, pointmass, resolution, resolvers
 from stages.air import simulate
 
 RANK_KEY = {name: name for name in resolvers.BAND_RESOLUTIONS} | {"tcas_ra": "tcas_ra"}  # conf/cost rank keys
-THESIS_TYPE = {"track": "track", "gs": "ground_speed", "vs": "vertical_speed", "alt": "altitude",
-               "ra": "vertical_speed"}
+THESIS_TYPE = {
+    "track": "track",
+    "gs": "ground_speed",
+    "vs": "vertical_speed",
+    "alt": "altitude",
+    "ra": "vertical_speed",
+}
 DOC_UNIT = {"track": 1 / u.DEG, "gs": 1 / u.KT, "vs": 1 / u.FPM, "alt": 1 / u.FT}
 
 
@@ -84,8 +90,14 @@ def context(sim, wcs) -> Context:
     worst = min(others, key=lambda j: traj.closest_approach(own, j)[1])
     k_cpa, _ = traj.closest_approach(own, worst)
     states = traj.stacked()
-    return Context(k_alert=k, t_alert=float(traj.t[k]), t_cpa=float(traj.t[k_cpa]), t_end=float(traj.t[-1]),
-                   intruders=np.array(states[k:, others], order="C"), wp=np.ascontiguousarray(traj.wp[:, own]))
+    return Context(
+        k_alert=k,
+        t_alert=float(traj.t[k]),
+        t_cpa=float(traj.t[k_cpa]),
+        t_end=float(traj.t[-1]),
+        intruders=np.array(states[k:, others], order="C"),
+        wp=np.ascontiguousarray(traj.wp[:, own]),
+    )
 
 
 def fly(sim, plan, perf, ctx: Context, kind, value, t_return, rejoin_ahead, alerter, k_start=None, resolver=None):
@@ -93,15 +105,28 @@ def fly(sim, plan, perf, ctx: Context, kind, value, t_return, rejoin_ahead, aler
 
     ``resolver`` (a ``models.air.resolvers.Resolver``) steers its closed-loop candidates (a TCAS II RA)."""
     plane_routes = simulate.routes_of(plan, simulate.plane_of(plan))
-    lim = pointmass.Limits(max_bank=perf.max_bank, max_accel=perf.max_accel, max_climb=perf.max_climb,
-                           max_descent=perf.max_descent)
-    cand = resolution.Candidates(kind=np.asarray(kind), value=np.asarray(value, float),
-                                 t_return=np.asarray(t_return, float))
+    lim = pointmass.Limits(
+        max_bank=perf.max_bank, max_accel=perf.max_accel, max_climb=perf.max_climb, max_descent=perf.max_descent
+    )
+    cand = resolution.Candidates(
+        kind=np.asarray(kind), value=np.asarray(value, float), t_return=np.asarray(t_return, float)
+    )
     k0 = ctx.k_alert if k_start is None else k_start
     dt = float(sim.traj.t[1] - sim.traj.t[0])
     control = resolver.controller(ctx.intruders, ctx.t_alert, dt, len(cand.kind)) if resolver is not None else None
-    flight = resolution.fly(sim.traj, plane_routes, sim.ownship, ctx.wp, k0, cand, lim, fts.envelope(perf),
-                            rejoin_ahead, ctx.t_end, vs_control=control)
+    flight = resolution.fly(
+        sim.traj,
+        plane_routes,
+        sim.ownship,
+        ctx.wp,
+        k0,
+        cand,
+        lim,
+        fts.envelope(perf),
+        rejoin_ahead,
+        ctx.t_end,
+        vs_control=control,
+    )
     return flight, resolution.wcs_of(flight, ctx.intruders[: len(flight.t)], alerter)
 
 
@@ -113,8 +138,16 @@ def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resol
         return Resolve(reason="no alert: the nominal flight keeps well clear")
     al = det.alerter
     states = sim.traj.stacked()
-    enc = resolvers.Encounter(t=sim.traj.t, states=states, air_states=sim.traj.air_relative(states),
-                              ownship=sim.ownship, wcs=wcs, k_alert=ctx.k_alert, t_cpa=ctx.t_cpa, alerter=al)
+    enc = resolvers.Encounter(
+        t=sim.traj.t,
+        states=states,
+        air_states=sim.traj.air_relative(states),
+        ownship=sim.ownship,
+        wcs=wcs,
+        k_alert=ctx.k_alert,
+        t_cpa=ctx.t_cpa,
+        alerter=al,
+    )
     proposal = solver.resolver.propose(enc)
     if not proposal.manoeuvres:
         return Resolve(ctx=ctx, reason=proposal.reason)
@@ -122,21 +155,36 @@ def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resol
     # the manoeuvre starts at the step the resolution is taken from, or the pilot delay after it
     dt = float(sim.traj.t[1] - sim.traj.t[0])
     k_man = min(k_res + int(round(solver.pilot_delay / dt)), len(sim.traj.t) - 2)
-    ctx = Context(k_alert=k_man, t_alert=float(sim.traj.t[k_man]), t_cpa=ctx.t_cpa, t_end=ctx.t_end,
-                  intruders=np.array(ctx.intruders[k_man - ctx.k_alert:], order="C"), wp=ctx.wp,
-                  pre_counts=_counts(wcs[ctx.k_alert:k_man, sim.ownship]))
+    ctx = Context(
+        k_alert=k_man,
+        t_alert=float(sim.traj.t[k_man]),
+        t_cpa=ctx.t_cpa,
+        t_end=ctx.t_end,
+        intruders=np.array(ctx.intruders[k_man - ctx.k_alert :], order="C"),
+        wp=ctx.wp,
+        pre_counts=_counts(wcs[ctx.k_alert : k_man, sim.ownship]),
+    )
     step, ranges = dict(solver.steps), dict(solver.ranges)
     n = solver.max_steps
     out = []
     for m in proposal.manoeuvres:
         name, kind, d, v0 = m.name, m.kind, m.direction, m.value
         if m.closed_loop:  # flown as issued: the resolver strengthens, reverses or clears it
-            flight, w = fly(sim, plan, perf, ctx, [kind], [v0], [ctx.t_cpa], recovery.rejoin_ahead, al,
-                            resolver=solver.resolver)
+            flight, w = fly(
+                sim, plan, perf, ctx, [kind], [v0], [ctx.t_cpa], recovery.rejoin_ahead, al, resolver=solver.resolver
+            )
             after = w[1:, 0]
             conf = bool((after >= conflict_wcs).any())
-            out.append(Candidate(name=name, kind=kind, value_si=v0, value=v0 / u.FPM, conflict=conf,
-                                 attempts=(Attempt(value=v0 / u.FPM, conflict=conf, counts=_counts(after)),)))
+            out.append(
+                Candidate(
+                    name=name,
+                    kind=kind,
+                    value_si=v0,
+                    value=v0 / u.FPM,
+                    conflict=conf,
+                    attempts=(Attempt(value=v0 / u.FPM, conflict=conf, counts=_counts(after)),),
+                )
+            )
             continue
         j = np.arange(n + 1)
         vals = v0 + d * (j + solver.edge_margin_steps) * step[kind]
@@ -147,14 +195,23 @@ def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resol
             vals = np.unique(np.clip(vals, lo, hi))
             vals = vals if d > 0 else vals[::-1]
             j = np.arange(len(vals))
-        flight, w = fly(sim, plan, perf, ctx, [kind] * len(j), vals, [ctx.t_cpa] * len(j),
-                        recovery.rejoin_ahead, al)
+        flight, w = fly(sim, plan, perf, ctx, [kind] * len(j), vals, [ctx.t_cpa] * len(j), recovery.rejoin_ahead, al)
         after = w[1:]
         conflict = (after >= conflict_wcs).any(axis=0)
         free = np.flatnonzero(~conflict)
         last = int(free[0]) if free.size else len(vals) - 1  # the range may end before max_steps
-        attempts = tuple(Attempt(value=float(vals[i] * DOC_UNIT[kind]), conflict=bool(conflict[i]),
-                                 counts=_counts(after[:, i])) for i in range(last + 1))
-        out.append(Candidate(name=name, kind=kind, value_si=float(vals[last]), value=float(vals[last] * DOC_UNIT[kind]),
-                             attempts=attempts, conflict=bool(conflict[last])))
+        attempts = tuple(
+            Attempt(value=float(vals[i] * DOC_UNIT[kind]), conflict=bool(conflict[i]), counts=_counts(after[:, i]))
+            for i in range(last + 1)
+        )
+        out.append(
+            Candidate(
+                name=name,
+                kind=kind,
+                value_si=float(vals[last]),
+                value=float(vals[last] * DOC_UNIT[kind]),
+                attempts=attempts,
+                conflict=bool(conflict[last]),
+            )
+        )
     return Resolve(ctx=ctx, candidates=tuple(out))

@@ -7,6 +7,7 @@ the manoeuvre start of WCS x w, w = 1 except LoWC where w = T_end - T_start.
 Selection: the first candidate is the best so far; a conflict-free candidate
 beats a conflicting one; of two conflict-free ones the lower cost wins.
 """
+
 from __future__ import annotations
 
 import pandas as pd
@@ -14,8 +15,21 @@ import pandas as pd
 from stages.air import recover as rec_stage
 from stages.air import resolve as res
 
-COLUMNS = ["resolution", "cost", "cost_thesis", "cost_rank", "cost_holding", "cost_wcs", "n_preventive",
-           "n_corrective", "n_warning", "n_lowc", "value", "return_offset_s", "chosen"]
+COLUMNS = [
+    "resolution",
+    "cost",
+    "cost_thesis",
+    "cost_rank",
+    "cost_holding",
+    "cost_wcs",
+    "n_preventive",
+    "n_corrective",
+    "n_warning",
+    "n_lowc",
+    "value",
+    "return_offset_s",
+    "chosen",
+]
 
 
 def components(r: rec_stage.Recovered, t_start: float, cost, pre_counts=(0, 0, 0, 0)) -> dict:
@@ -33,8 +47,16 @@ def components(r: rec_stage.Recovered, t_start: float, cost, pre_counts=(0, 0, 0
     c_rank = cost.w_rank * getattr(cost.rank, res.RANK_KEY[r.name])
     c_hold = cost.w_ht * hold / cost.lookahead_s
     c_wcs = cost.w_wcs * f_wcs
-    return {"cost_rank": c_rank, "cost_holding": c_hold, "cost_wcs": c_wcs, "cost": c_rank + c_hold + c_wcs,
-            "n_preventive": n[0], "n_corrective": n[1], "n_warning": n[2], "n_lowc": n[3]}
+    return {
+        "cost_rank": c_rank,
+        "cost_holding": c_hold,
+        "cost_wcs": c_wcs,
+        "cost": c_rank + c_hold + c_wcs,
+        "n_preventive": n[0],
+        "n_corrective": n[1],
+        "n_warning": n[2],
+        "n_lowc": n[3],
+    }
 
 
 def select(rows) -> int:
@@ -56,9 +78,14 @@ def run(recovered: tuple, resolved: res.Resolve, case_key: str, cost) -> pd.Data
     published = (cost.published or {}).get(case_key, {})
     rows = []
     for r in recovered:
-        row = {"resolution": r.name, **components(r, resolved.ctx.t_alert, cost, resolved.ctx.pre_counts),
-               "cost_thesis": published.get(res.THESIS_TYPE.get(r.kind, ""), float("nan")),
-               "value": r.value, "return_offset_s": r.return_offset_s, "conflict": r.conflict}
+        row = {
+            "resolution": r.name,
+            **components(r, resolved.ctx.t_alert, cost, resolved.ctx.pre_counts),
+            "cost_thesis": published.get(res.THESIS_TYPE.get(r.kind, ""), float("nan")),
+            "value": r.value,
+            "return_offset_s": r.return_offset_s,
+            "conflict": r.conflict,
+        }
         rows.append(row)
     k = select(rows)
     frame = pd.DataFrame(rows)
@@ -74,6 +101,8 @@ def variants(recovered: tuple, resolved: res.Resolve, case_key: str, cost) -> pd
     flights: what ``experiment=thesis_interpretation`` scores without flying them again."""
     from dataclasses import replace
 
-    frames = [run(recovered, resolved, case_key, replace(cost, wcs_from=f, wcs_until=t)).assign(wcs_from=f, wcs_until=t)
-              for f, t in WCS_WINDOWS]
+    frames = [
+        run(recovered, resolved, case_key, replace(cost, wcs_from=f, wcs_until=t)).assign(wcs_from=f, wcs_until=t)
+        for f, t in WCS_WINDOWS
+    ]
     return pd.concat(frames, ignore_index=True)

@@ -4,6 +4,7 @@ Waypoints are projected once onto the scenario's LCC plane; all aircraft
 then advance on one clock (models.fts).  Returns the trajectories in SI plus
 their lat/lon for maps and tables.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -39,8 +40,10 @@ def require_routes_flown(traj: fts.Trajectories, plan: FlightPlans) -> None:
     flying = np.isfinite(traj.x[-1]) if len(traj.t) == steps + 1 else np.zeros(len(plan.ids), bool)
     if flying.any():
         names = ", ".join(np.asarray(plan.ids)[flying][:4])
-        raise InputError(f"scenario.max_duration_s: got {plan.t_max:g}; {names} still short of the last waypoint "
-                         "then; expected a limit every route ends within (or scenario.duration_s for a fixed run)")
+        raise InputError(
+            f"scenario.max_duration_s: got {plan.t_max:g}; {names} still short of the last waypoint "
+            "then; expected a limit every route ends within (or scenario.duration_s for a fixed run)"
+        )
 
 
 def plane_of(plan: FlightPlans) -> geo.PlaneProjection:

@@ -1,5 +1,6 @@
 """The ground chain: simulate (descent Monte Carlo, impact kernel) -> detect (exposure, risk map)
 -> resolve (routes) -> score -> plot; called by the pipeline driver with the stage cache."""
+
 from __future__ import annotations
 
 import logging
@@ -21,11 +22,21 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     uav, rp = ground.uav_of(cfg.vehicle), ground.route_of(cfg.solver)
     ends = ground.endpoints_of(sc)
     model = store.run("simulate", simulate.run, uav, ground.monte_carlo_of(sc.monte_carlo), sc.cell_m, cfg.seed)
-    log.info("[simulate] %d descents (%s), kernel %dx%d cells, mean P_fat|impact %.3f", len(model.distance),
-             sc.monte_carlo.model.value, *model.kernel.p_fall.shape, model.mean_p_fat)
+    log.info(
+        "[simulate] %d descents (%s), kernel %dx%d cells, mean P_fat|impact %.3f",
+        len(model.distance),
+        sc.monte_carlo.model.value,
+        *model.kernel.p_fall.shape,
+        model.mean_p_fat,
+    )
     exp = store.run("detect:exposure", detect.exposure, ground.exposure_of(sc, budget.ground_max_cells(cfg)))
-    log.info("[detect] exposure: %d x %d cells, %.0f residents, %.0f in cars, max %.1f exposed per cell",
-             *exp.grid.shape, float(exp.residents.sum()), float(exp.cars.sum()), float(exp.exposed.max()))
+    log.info(
+        "[detect] exposure: %d x %d cells, %.0f residents, %.0f in cars, max %.1f exposed per cell",
+        *exp.grid.shape,
+        float(exp.residents.sum()),
+        float(exp.cars.sum()),
+        float(exp.exposed.max()),
+    )
     risk = store.run("detect:risk", detect.risk, exp, model.kernel, uav)
     paths = store.run("resolve", resolve.run, exp.grid, risk, ends, uav, rp)
     scores = store.run("score", score.run, paths, exp.grid, risk, uav, rp)
@@ -36,7 +47,6 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     files += tables.groundrisk_tables(cfg.vehicle, scores, run_dir / "tables")
     if cfg.plot.enabled:
         xy = resolve.endpoints(ends, exp.grid)
-        pngs = store.run("plot", PLOT, model, exp, risk, paths, scores, uav, xy, sc.title or sc.name,
-                         cfg.plot.dpi)
+        pngs = store.run("plot", PLOT, model, exp, risk, paths, scores, uav, xy, sc.title or sc.name, cfg.plot.dpi)
         files += io.write_pngs(run_dir / "figures", pngs)
     return files

@@ -5,6 +5,7 @@ in cars (synthetic or GeoTIFF), dasymetric residents, shelter, exposed
 people per cell (models.exposure).  ``risk``: P_fat|event per cell, the
 exposure correlated with the impact kernel (models.riskmap).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -34,11 +35,15 @@ def exposure(p: ex.ExposureParams) -> Exposure:
     grid = geodata.zones_grid(zones, p.cell, p.crs)
     cells = grid.nrows * grid.ncols
     if cells > p.max_cells:
-        raise InputError(f"scenario.cell_m: got {p.cell:g}; {p.region} at {p.cell:g} m is a {grid.nrows} x {grid.ncols} "
-                         f"grid, over the {p.max_cells} cells limits.memory_gib allows; expected a coarser cell")
+        raise InputError(
+            f"scenario.cell_m: got {p.cell:g}; {p.region} at {p.cell:g} m is a {grid.nrows} x {grid.ncols} "
+            f"grid, over the {p.max_cells} cells limits.memory_gib allows; expected a coarser cell"
+        )
     if min(grid.nrows, grid.ncols) < 3:
-        raise InputError(f"scenario.cell_m: got {p.cell:g}; {p.region} at {p.cell:g} m is a {grid.nrows} x {grid.ncols} "
-                         "grid; expected a cell small enough for at least 3 x 3 cells over the region")
+        raise InputError(
+            f"scenario.cell_m: got {p.cell:g}; {p.region} at {p.cell:g} m is a {grid.nrows} x {grid.ncols} "
+            "grid; expected a cell small enough for at least 3 x 3 cells over the region"
+        )
     zone = geodata.rasterize_zones(zones, grid)
     inside = zone > 0
     u = ex.zone_density_index(zone, zones.population, zones.area)
@@ -50,11 +55,19 @@ def exposure(p: ex.ExposureParams) -> Exposure:
         coarse = geodata.coarse_grid(grid, factor)
         zone_c = geodata.rasterize_zones(zones, coarse)
         u_c = ex.zone_density_index(zone_c, zones.population, zones.area)
-        cover_c = ex.synthetic_cover(zone_c, u_c, seed=b.seed, correlation_cells=b.correlation / coarse.cell,
-                                     cover_min=b.cover_at_min_density, cover_max=b.cover_at_max_density,
-                                     max_cover=b.max_cover, open_min=b.open_at_max_density,
-                                     open_max=b.open_at_min_density, rivers=b.rivers,
-                                     river_width_cells=max(b.river_width / coarse.cell, 1.0))
+        cover_c = ex.synthetic_cover(
+            zone_c,
+            u_c,
+            seed=b.seed,
+            correlation_cells=b.correlation / coarse.cell,
+            cover_min=b.cover_at_min_density,
+            cover_max=b.cover_at_max_density,
+            max_cover=b.max_cover,
+            open_min=b.open_at_max_density,
+            open_max=b.open_at_min_density,
+            rivers=b.rivers,
+            river_width_cells=max(b.river_width / coarse.cell, 1.0),
+        )
         cover = ex.upsample(cover_c, factor, grid.shape)
     cover = np.where(inside, cover, 0.0)
     if p.population_path:
@@ -67,13 +80,26 @@ def exposure(p: ex.ExposureParams) -> Exposure:
     else:
         urban = inside & (u > 0.75)
         n_coll = t.collectors_per_m2_of_urban * urban.sum() * p.cell**2
-        cars = ex.synthetic_roads(inside, urban, seed=t.seed, cell=p.cell, n_arterials=t.arterials,
-                                  collectors=n_coll,
-                                  arterial_occupants=ex.car_occupants(t.arterial_aadt, t.speed, p.cell, t.occupancy),
-                                  collector_occupants=ex.car_occupants(t.collector_aadt, t.speed, p.cell, t.occupancy))
+        cars = ex.synthetic_roads(
+            inside,
+            urban,
+            seed=t.seed,
+            cell=p.cell,
+            n_arterials=t.arterials,
+            collectors=n_coll,
+            arterial_occupants=ex.car_occupants(t.arterial_aadt, t.speed, p.cell, t.occupancy),
+            collector_occupants=ex.car_occupants(t.collector_aadt, t.speed, p.cell, t.occupancy),
+        )
     exposed = ex.exposed(residents, cover, cars, p.building_shelter)
-    return Exposure(grid=grid, zone=zone, residents=residents.astype(np.float32), cover=cover.astype(np.float32),
-                    cars=cars.astype(np.float32), exposed=exposed, zone_population=zones.population)
+    return Exposure(
+        grid=grid,
+        zone=zone,
+        residents=residents.astype(np.float32),
+        cover=cover.astype(np.float32),
+        cars=cars.astype(np.float32),
+        exposed=exposed,
+        zone_population=zones.population,
+    )
 
 
 def risk(exp: Exposure, kernel, uav: UAV) -> np.ndarray:

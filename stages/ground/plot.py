@@ -4,6 +4,7 @@ Fig. 4 impact PDF, Fig. 5 fatality curve, Figs. 7-11 population, building
 cover, people in cars, exposed people and the ground risk map, Fig. 12 the
 two paths, Fig. 13 the risk along each path.
 """
+
 from __future__ import annotations
 
 import matplotlib
@@ -33,12 +34,20 @@ def _scale_bar(ax, km=5.0):
     ax.text(xs + km / 2, ys + 0.015 * (y1 - y0), f"{km:g} km", ha="center", va="bottom", fontsize=8)
 
 
-def _map(grid, data, title, label, path, dpi, norm=None, cmap="viridis", mask=None, paths=None, ends=None,
-         backdrop=None):
+def _map(
+    grid, data, title, label, path, dpi, norm=None, cmap="viridis", mask=None, paths=None, ends=None, backdrop=None
+):
     fig, ax = plt.subplots(figsize=(7.2, 8.2))
     if backdrop is not None:  # the city's extent in light grey
-        ax.imshow(np.ma.masked_where(~backdrop, np.ones(backdrop.shape)), extent=_extent_km(grid), origin="upper",
-                  cmap="Greys", vmin=0, vmax=6, interpolation="nearest")
+        ax.imshow(
+            np.ma.masked_where(~backdrop, np.ones(backdrop.shape)),
+            extent=_extent_km(grid),
+            origin="upper",
+            cmap="Greys",
+            vmin=0,
+            vmax=6,
+            interpolation="nearest",
+        )
     shown = np.ma.masked_where(mask, data) if mask is not None else data
     im = ax.imshow(shown, extent=_extent_km(grid), origin="upper", cmap=cmap, norm=norm, interpolation="nearest")
     if paths is not None:
@@ -62,8 +71,13 @@ def impact_pdf(model, title, path, dpi):
     half = (k.half + 0.5) * k.cell
     fig, ax = plt.subplots(figsize=(6.4, 5.4))
     pdf = k.p_fall / (k.cell * k.cell)
-    im = ax.imshow(np.ma.masked_equal(pdf, 0), extent=[-half, half, -half, half], origin="upper", cmap="viridis",
-                   interpolation="nearest")
+    im = ax.imshow(
+        np.ma.masked_equal(pdf, 0),
+        extent=[-half, half, -half, half],
+        origin="upper",
+        cmap="viridis",
+        interpolation="nearest",
+    )
     ax.plot(0, 0, "+", color="w", ms=14, mew=2, label="failure point")
     circ = np.median(model.distance)
     t = np.linspace(0, 2 * np.pi, 200)
@@ -80,8 +94,13 @@ def fatality_curve(model, vehicle, title, path, dpi):
     e_max = max(600.0, float(np.percentile(model.energy, 99.5)))
     e = np.linspace(0, e_max, 1201)
     fig, ax = plt.subplots(figsize=(7, 4.6))
-    ax.plot(e, fatality.p_fatality(e, vehicle.fatality_alpha, vehicle.fatality_e0), "k", lw=2,
-            label=f"P_fat|impact, alpha={vehicle.fatality_alpha}/J, E0={vehicle.fatality_e0:g} J")
+    ax.plot(
+        e,
+        fatality.p_fatality(e, vehicle.fatality_alpha, vehicle.fatality_e0),
+        "k",
+        lw=2,
+        label=f"P_fat|impact, alpha={vehicle.fatality_alpha}/J, E0={vehicle.fatality_e0:g} J",
+    )
     ax.axvline(vehicle.fatality_e0, color="grey", ls=":", lw=1)
     ax2 = ax.twinx()
     ax2.hist(model.energy, bins=80, color="#ff7f0e", alpha=0.45, density=True, label="impact energies (MC)")
@@ -104,8 +123,13 @@ def risk_along(scores, title, path, dpi):
         st = PATH_STYLE.get(name, {})
         per_m = pr.risk / np.maximum(np.gradient(pr.s), 1e-9)
         a1.plot(pr.s / 1e3, per_m, color=st.get("color"), lw=1.0, label=f"{LABEL.get(name, name)}")
-        a2.plot(pr.s / 1e3, np.cumsum(pr.risk), color=st.get("color"), lw=1.6,
-                label=f"{LABEL.get(name, name)}: {pr.total:.3e} in {pr.time:.1f} s")
+        a2.plot(
+            pr.s / 1e3,
+            np.cumsum(pr.risk),
+            color=st.get("color"),
+            lw=1.6,
+            label=f"{LABEL.get(name, name)}: {pr.total:.3e} in {pr.time:.1f} s",
+        )
     a1.set_yscale("log")
     a1.set_ylabel("risk per metre flown [fatalities/m]")
     a1.set_title(f"{title}\nrisk along the path (P_event x P_fat|event)")
@@ -134,24 +158,89 @@ def tasks(model, exp, risk, paths, scores, vehicle, ends, title, dpi) -> list:
     return [
         ("groundrisk_fig04_impact_pdf.png", lambda p: impact_pdf(model, title, p, dpi)),
         ("groundrisk_fig05_fatality_curve.png", lambda p: fatality_curve(model, vehicle, title, p, dpi)),
-        ("groundrisk_fig07_population.png", lambda p: _map(
-            g, exp.residents, f"{title}\nresidents per {cell} (2020 census, dasymetric)", "people per cell", p, dpi,
-            norm=pos(exp.residents), mask=outside)),
-        ("groundrisk_fig08_building_cover.png", lambda p: _map(
-            g, exp.cover, f"{title}\nbuilding-to-land ratio (synthetic unless a GeoTIFF is given)", "cover ratio [-]",
-            p, dpi, cmap="cividis", mask=outside)),
-        ("groundrisk_fig09_traffic.png", lambda p: _map(
-            g, wide, f"{title}\npeople in cars per {cell} (synthetic road layer, drawn 5 cells wide)",
-            "people per cell", p, dpi, cmap="plasma", mask=outside | (wide <= 0), backdrop=~outside)),
-        ("groundrisk_fig10_exposure.png", lambda p: _map(
-            g, exp.exposed, f"{title}\npeople exposed to a falling UAV per {cell}", "people per cell", p, dpi,
-            norm=pos(exp.exposed), mask=outside)),
-        ("groundrisk_fig11_risk_map.png", lambda p: _map(
-            g, risk, f"{title}\nground risk map P_fat|event", "fatalities per event", p, dpi, norm=pos(risk),
-            cmap="magma", mask=outside)),
-        ("groundrisk_fig12_paths.png", lambda p: _map(
-            g, risk, f"{title}\nflight paths over the ground risk map", "P_fat|event", p, dpi, norm=pos(risk),
-            cmap="magma", mask=outside, paths=paths, ends=ends)),
+        (
+            "groundrisk_fig07_population.png",
+            lambda p: _map(
+                g,
+                exp.residents,
+                f"{title}\nresidents per {cell} (2020 census, dasymetric)",
+                "people per cell",
+                p,
+                dpi,
+                norm=pos(exp.residents),
+                mask=outside,
+            ),
+        ),
+        (
+            "groundrisk_fig08_building_cover.png",
+            lambda p: _map(
+                g,
+                exp.cover,
+                f"{title}\nbuilding-to-land ratio (synthetic unless a GeoTIFF is given)",
+                "cover ratio [-]",
+                p,
+                dpi,
+                cmap="cividis",
+                mask=outside,
+            ),
+        ),
+        (
+            "groundrisk_fig09_traffic.png",
+            lambda p: _map(
+                g,
+                wide,
+                f"{title}\npeople in cars per {cell} (synthetic road layer, drawn 5 cells wide)",
+                "people per cell",
+                p,
+                dpi,
+                cmap="plasma",
+                mask=outside | (wide <= 0),
+                backdrop=~outside,
+            ),
+        ),
+        (
+            "groundrisk_fig10_exposure.png",
+            lambda p: _map(
+                g,
+                exp.exposed,
+                f"{title}\npeople exposed to a falling UAV per {cell}",
+                "people per cell",
+                p,
+                dpi,
+                norm=pos(exp.exposed),
+                mask=outside,
+            ),
+        ),
+        (
+            "groundrisk_fig11_risk_map.png",
+            lambda p: _map(
+                g,
+                risk,
+                f"{title}\nground risk map P_fat|event",
+                "fatalities per event",
+                p,
+                dpi,
+                norm=pos(risk),
+                cmap="magma",
+                mask=outside,
+            ),
+        ),
+        (
+            "groundrisk_fig12_paths.png",
+            lambda p: _map(
+                g,
+                risk,
+                f"{title}\nflight paths over the ground risk map",
+                "P_fat|event",
+                p,
+                dpi,
+                norm=pos(risk),
+                cmap="magma",
+                mask=outside,
+                paths=paths,
+                ends=ends,
+            ),
+        ),
         ("groundrisk_fig13_risk_along_path.png", lambda p: risk_along(scores, title, p, dpi)),
     ]
 

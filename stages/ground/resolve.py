@@ -4,6 +4,7 @@ The direct path is the straight line start -> goal.  The risk-minimised
 path is the minimum-cost grid path (models.route) with cost
 (lambda * P_fat|event + mu) * a / V per cell.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -31,8 +32,10 @@ def endpoints(ends: dict, grid):
     for k, name in enumerate(("start", "goal")):
         if not inside[k]:
             xmin, ymin, xmax, ymax = grid.bounds
-            raise ConfigError(f"scenario.{name}: {ends[name]} is outside the map; expected a point inside "
-                              f"{ends['region']} ({ends['crs']} x {xmin:.0f}..{xmax:.0f}, y {ymin:.0f}..{ymax:.0f} m)")
+            raise ConfigError(
+                f"scenario.{name}: {ends[name]} is outside the map; expected a point inside "
+                f"{ends['region']} ({ends['crs']} x {xmin:.0f}..{xmax:.0f}, y {ymin:.0f}..{ymax:.0f} m)"
+            )
     return x, y
 
 

@@ -4,6 +4,7 @@ Draws the paper's Table 3 distributions (seeded), drops every sample
 (models.descent via models.impact) and histograms the impact offsets on the
 map grid: P_fall(k) and the fatality-weighted K_fat(k).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -26,11 +27,26 @@ class ImpactModel:
 
 def run(uav: UAV, mc: MonteCarlo, cell: float, seed: int) -> ImpactModel:
     rng = np.random.default_rng([seed, mc.seed])
-    d = impact.draw(rng, mc.samples, cd_mean=uav.cd_mean, cd_sd=uav.cd_sd, cd_min=uav.cd_min,
-                    speed_mean=uav.speed_mean, speed_sd=uav.speed_sd, vs_mean=uav.vs_mean, vs_sd=uav.vs_sd,
-                    height_mean=uav.height_mean, height_sd=uav.height_sd, wind_sigma=uav.wind_sigma)
+    d = impact.draw(
+        rng,
+        mc.samples,
+        cd_mean=uav.cd_mean,
+        cd_sd=uav.cd_sd,
+        cd_min=uav.cd_min,
+        speed_mean=uav.speed_mean,
+        speed_sd=uav.speed_sd,
+        vs_mean=uav.vs_mean,
+        vs_sd=uav.vs_sd,
+        height_mean=uav.height_mean,
+        height_sd=uav.height_sd,
+        wind_sigma=uav.wind_sigma,
+    )
     imp = impact.fall(d, uav.mass, uav.frontal_area, model=mc.model, alpha=uav.fatality_alpha, e0=uav.fatality_e0)
     k = impact.kernel(imp, cell, mc.kernel_half_width)
-    return ImpactModel(kernel=k, distance=np.hypot(imp.dx, imp.dy).astype(np.float32),
-                       energy=imp.energy.astype(np.float32), p_fat=imp.p_fat.astype(np.float32),
-                       mean_p_fat=float(imp.p_fat.mean()))
+    return ImpactModel(
+        kernel=k,
+        distance=np.hypot(imp.dx, imp.dy).astype(np.float32),
+        energy=imp.energy.astype(np.float32),
+        p_fat=imp.p_fat.astype(np.float32),
+        mean_p_fat=float(imp.p_fat.mean()),
+    )

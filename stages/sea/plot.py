@@ -1,6 +1,7 @@
 """plot (sea): PDAF truth vs estimate in clutter (Fig. 11), encounter trajectories with
 tangent waypoints, safety circles, trigger events and time marks (Figs. 12-14), distance to target over
 time; the steps the last-resort layer steered are marked in magenta."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -41,13 +42,30 @@ def trajectories(run, title, path, dpi):
     gp = np.vstack([run.start, run.waypoints])
     ax.plot(gp[:, 1], gp[:, 0], "k:", lw=1, label="global path")
     for j, tid in enumerate(run.target_ids):
-        ax.plot(run.tracks[:, j, 1], run.tracks[:, j, 0], color="0.35", lw=0, marker="x", ms=3, alpha=0.7,
-                markevery=max(len(run.t) // 40, 1), label=f"{tid} PDAF track (estimate)")
-        ax.plot(run.targets[:, j, 1], run.targets[:, j, 0], color=f"C{j + 1}", lw=1.6, ls="--", zorder=3,
-                label=f"{tid} (true)")
+        ax.plot(
+            run.tracks[:, j, 1],
+            run.tracks[:, j, 0],
+            color="0.35",
+            lw=0,
+            marker="x",
+            ms=3,
+            alpha=0.7,
+            markevery=max(len(run.t) // 40, 1),
+            label=f"{tid} PDAF track (estimate)",
+        )
+        ax.plot(
+            run.targets[:, j, 1],
+            run.targets[:, j, 0],
+            color=f"C{j + 1}",
+            lw=1.6,
+            ls="--",
+            zorder=3,
+            label=f"{tid} (true)",
+        )
         k = int(np.argmin(np.hypot(run.own[:, 0] - run.targets[:, j, 0], run.own[:, 1] - run.targets[:, j, 1])))
-        c = plt.Circle((run.targets[k, j, 1], run.targets[k, j, 0]), run.clearance, color=f"C{j + 1}", fill=False,
-                       lw=1, alpha=0.8)
+        c = plt.Circle(
+            (run.targets[k, j, 1], run.targets[k, j, 0]), run.clearance, color=f"C{j + 1}", fill=False, lw=1, alpha=0.8
+        )
         ax.add_patch(c)
         ax.plot([run.own[k, 1], run.targets[k, j, 1]], [run.own[k, 0], run.targets[k, j, 0]], color="grey", lw=0.8)
     first = True
@@ -102,8 +120,14 @@ def distance(run, title, path, dpi):
     if em is not None and em.any():
         edges = np.flatnonzero(np.diff(np.r_[0, em.astype(int), 0]))
         for i, (a, b) in enumerate(zip(edges[::2], edges[1::2])):
-            ax.axvspan(run.t[a], run.t[b - 1] + (run.t[1] - run.t[0]), color="m", alpha=0.2, lw=0,
-                       label=None if i else "last-resort escape")
+            ax.axvspan(
+                run.t[a],
+                run.t[b - 1] + (run.t[1] - run.t[0]),
+                color="m",
+                alpha=0.2,
+                lw=0,
+                label=None if i else "last-resort escape",
+            )
     ax.set_yscale("log")
     ax.set_xlabel("Time [s]")
     ax.set_ylabel("Distance [m]")

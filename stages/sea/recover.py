@@ -12,6 +12,7 @@ stage is run for every other target; one at risk there (the smallest t_cpa)
 takes over the avoidance instead of the return, so the own ship does not turn
 back into a target it was not yet avoiding.
 """
+
 from __future__ import annotations
 
 import numpy as np

@@ -5,6 +5,7 @@ closing from the port quarter that does not act, Rule 17) has no useful
 tangent point ahead: the waypoint then lies ``2 R_s`` ahead to starboard,
 45 deg off the own heading.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -14,8 +15,14 @@ from models.sea import colregs
 
 def encounter_of(own_pos, own_psi, own_speed, track_x) -> str:
     """The COLREGs encounter type of one tracked target (x, y, vx, vy) from the own ship's view."""
-    return colregs.classify(own_pos, own_psi, own_speed, track_x[:2], float(np.arctan2(track_x[3], track_x[2])),
-                            float(np.hypot(track_x[2], track_x[3])))
+    return colregs.classify(
+        own_pos,
+        own_psi,
+        own_speed,
+        track_x[:2],
+        float(np.arctan2(track_x[3], track_x[2])),
+        float(np.hypot(track_x[2], track_x[3])),
+    )
 
 
 def avoidance_waypoint(own_pos, own_psi, own_speed, track_x, avoid: colregs.AvoidanceParams):

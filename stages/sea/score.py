@@ -9,6 +9,7 @@ tracking error at the closest approach (distance of the PDAF track from the
 true target at that instant: a loss with a large one is the tracker's, not
 the avoidance's - the avoidance only sees tracks).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -46,8 +47,17 @@ def _starboard_turns(run, evs, tol=1e-3):
     return bool(all(cw >= ccw or ccw <= tol for cw, ccw in turns) and any(cw > tol for cw, _ in turns))
 
 
-METRICS_COLUMNS = ["scenario", "encounter", "min_distance_m", "safety_radius_m", "collision", "colregs_compliant",
-                   "path_deviation_m", "time_lost_s", "track_error_at_cpa_m"]
+METRICS_COLUMNS = [
+    "scenario",
+    "encounter",
+    "min_distance_m",
+    "safety_radius_m",
+    "collision",
+    "colregs_compliant",
+    "path_deviation_m",
+    "time_lost_s",
+    "track_error_at_cpa_m",
+]
 
 
 def metrics(run, scenario_name: str) -> pd.DataFrame:
@@ -66,18 +76,35 @@ def metrics(run, scenario_name: str) -> pd.DataFrame:
             compliant = True  # stand-on, or never at risk: keeping course is compliant
         k = int(np.argmin(d))
         track_err = float(np.hypot(*(run.tracks[k, j, :2] - run.targets[k, j, :2])))
-        rows.append({"scenario": scenario_name, "encounter": f"OS-{tid}: {enc}", "min_distance_m": float(d.min()),
-                     "safety_radius_m": run.clearance, "collision": bool(d.min() < run.clearance),
-                     "colregs_compliant": compliant, "path_deviation_m": dev, "time_lost_s": float(lost),
-                     "track_error_at_cpa_m": track_err})
+        rows.append(
+            {
+                "scenario": scenario_name,
+                "encounter": f"OS-{tid}: {enc}",
+                "min_distance_m": float(d.min()),
+                "safety_radius_m": run.clearance,
+                "collision": bool(d.min() < run.clearance),
+                "colregs_compliant": compliant,
+                "path_deviation_m": dev,
+                "time_lost_s": float(lost),
+                "track_error_at_cpa_m": track_err,
+            }
+        )
     return pd.DataFrame(rows, columns=METRICS_COLUMNS)
 
 
 def pdaf_validation_run(det, r: int):
     """One seeded run of the paper's Table 3 validation: (truth (T, 4), estimates (T, 4), scans)."""
     v = det.validation
-    params = detect.filter_params(det, v.ts_s, q_factor=v.q_factor, r_sd=v.r_sd_m, clutter=v.clutter_density,
-                                  p_detect=v.p_detect, p_gate=v.p_gate, gamma=v.gate_gamma)
+    params = detect.filter_params(
+        det,
+        v.ts_s,
+        q_factor=v.q_factor,
+        r_sd=v.r_sd_m,
+        clutter=v.clutter_density,
+        p_detect=v.p_detect,
+        p_gate=v.p_gate,
+        gamma=v.gate_gamma,
+    )
     chol_q = np.linalg.cholesky(params.Q + 1e-15 * np.eye(4))
     chol_r = np.linalg.cholesky(params.R)
     rng = np.random.default_rng(v.base_seed + r)
@@ -102,6 +129,12 @@ def pdaf_validation_rmse(det) -> pd.DataFrame:
     for r in range(det.validation.runs):
         truth, est, _ = pdaf_validation_run(det, r)
         e = est[:, :2] - truth[:, :2]
-        rows.append({"run": r, "seed": det.validation.base_seed + r, "rmse_x": float(np.sqrt(np.mean(e[:, 0] ** 2))),
-                     "rmse_y": float(np.sqrt(np.mean(e[:, 1] ** 2)))})
+        rows.append(
+            {
+                "run": r,
+                "seed": det.validation.base_seed + r,
+                "rmse_x": float(np.sqrt(np.mean(e[:, 0] ** 2))),
+                "rmse_y": float(np.sqrt(np.mean(e[:, 1] ** 2))),
+            }
+        )
     return pd.DataFrame(rows)

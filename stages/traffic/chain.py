@@ -1,6 +1,7 @@
 """The traffic chain: simulate (every aircraft's DWC on one clock, alerted pairs streamed to Parquet;
 with solver=traffic_bands every corrective alert resolved, and the same traffic flown without
 resolutions beside it) -> metrics table -> figures; called by the pipeline driver with the stage cache."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -22,8 +23,12 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
     prm = traffic.traffic_of(sc, cfg.vehicle)
     if sc.flights is not None:
-        prm = dataclasses.replace(prm, plans=flights.planned(sc.flights, cfg.vehicle.max_bank_deg * u.DEG,
-                                                             cfg.vehicle.max_accel_mps2, float(sc.duration_s)))
+        prm = dataclasses.replace(
+            prm,
+            plans=flights.planned(
+                sc.flights, cfg.vehicle.max_bank_deg * u.DEG, cfg.vehicle.max_accel_mps2, float(sc.duration_s)
+            ),
+        )
     alerter = air.alerter_of(cfg.detector)
     levels = [lv.name for lv in cfg.detector.alerters[cfg.detector.alerter_index - 1].levels]
     resolver = traffic.resolver_of(cfg.solver) if cfg.solver is not None else None
@@ -32,16 +37,27 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     if resolver is not None:  # the same traffic without resolutions, for the side-by-side metrics
         base = store.run("simulate:detection_only", simulate.run, prm, alerter, False, None)
     r = sim.result
-    log.info("[simulate] %d aircraft at most at once, %.0f s simulated, %d detection steps, %d flights, %d LoWC and "
-             "%d NMAC pair episodes", r.airborne_max, prm.duration, len(r.t), r.flights, len(r.lowc_durations),
-             len(r.nmac_durations))
+    log.info(
+        "[simulate] %d aircraft at most at once, %.0f s simulated, %d detection steps, %d flights, %d LoWC and "
+        "%d NMAC pair episodes",
+        r.airborne_max,
+        prm.duration,
+        len(r.t),
+        r.flights,
+        len(r.lowc_durations),
+        len(r.nmac_durations),
+    )
     store.timings["traffic_seconds"] = {k: round(v, 3) for k, v in r.seconds.items()}
     res = run_dir / "results"
     files = [io.write_csv(res / "traffic_alerts_over_time.csv", metrics.alerts_over_time(sim, levels))]
     if sc.record_pairs:
         files.append(io.atomic_write(res / "alerted_pairs.parquet", lambda p: p.write_bytes(sim.pairs_parquet)))
-    files += tables.write_named(metrics.table(sim, prm, levels, base), run_dir / "tables", f"{sc.name}_metrics",
-                                f"{sc.title or sc.name}: traffic DAA metrics")
+    files += tables.write_named(
+        metrics.table(sim, prm, levels, base),
+        run_dir / "tables",
+        f"{sc.name}_metrics",
+        f"{sc.title or sc.name}: traffic DAA metrics",
+    )
     if cfg.plot.enabled:
         pngs = store.run("plot", PLOT, sim, prm, levels, sc.name, sc.title or sc.name, cfg.plot.dpi)
         files += io.write_pngs(run_dir / "figures", pngs)

@@ -1,4 +1,5 @@
 """plot: the traffic density map, alerts over time and the separation histogram."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -51,8 +52,11 @@ def draw(run, prm, level_names, name: str, title: str, folder: Path, dpi: int) -
     ax.set_xlabel("smallest horizontal separation of an alert episode [nmi]")
     ax.set_ylabel("alert episodes")
     beyond = int((sep > top).sum())
-    ax.set_title(f"{title}: separation of alerted pairs ({len(sep)} episodes)"
-                 + (f"\n{beyond} beyond {top:.0f} nmi in the last bin" if beyond else ""), fontsize=11)
+    ax.set_title(
+        f"{title}: separation of alerted pairs ({len(sep)} episodes)"
+        + (f"\n{beyond} beyond {top:.0f} nmi in the last bin" if beyond else ""),
+        fontsize=11,
+    )
     ax.legend(fontsize=8)
     fig.tight_layout()
     out.append(io.save_figure(folder / f"{name}_separation.png", fig, dpi))

@@ -6,6 +6,7 @@ buffer with the metrics, so the cache holds both and memory holds the
 compressed output, never the N x T states.  A progress bar over simulated
 time (tqdm, on stderr, silent when stderr is not a terminal) shows the ETA.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -31,9 +32,17 @@ class _PairSink:
         import pyarrow.parquet as pq
 
         self.pa, self.pq = pa, pq
-        self.schema = pa.schema([("time_s", pa.float64()), ("aircraft_i", pa.int64()), ("aircraft_j", pa.int64()),
-                                 ("alert_level", pa.int8()), ("lowc", pa.bool_()), ("hsep_nmi", pa.float64()),
-                                 ("vsep_ft", pa.float64())])
+        self.schema = pa.schema(
+            [
+                ("time_s", pa.float64()),
+                ("aircraft_i", pa.int64()),
+                ("aircraft_j", pa.int64()),
+                ("alert_level", pa.int8()),
+                ("lowc", pa.bool_()),
+                ("hsep_nmi", pa.float64()),
+                ("vsep_ft", pa.float64()),
+            ]
+        )
         self.buf = pa.BufferOutputStream()
         self.writer = pq.ParquetWriter(self.buf, self.schema, compression="zstd")
         self.parts, self.pending, self.rows = [], 0, 0
@@ -64,8 +73,14 @@ def run(prm: traffic_sim.TrafficParams, alerter: wellclear.Alerter, record_pairs
 
     sink = _PairSink() if record_pairs else None
     what = "resolution" if resolver is not None else "detection"
-    with tqdm(total=prm.duration, unit="sim s", desc=f"traffic N={prm.n_aircraft} ({what})", disable=None,
-              mininterval=1.0, leave=False) as bar:
+    with tqdm(
+        total=prm.duration,
+        unit="sim s",
+        desc=f"traffic N={prm.n_aircraft} ({what})",
+        disable=None,
+        mininterval=1.0,
+        leave=False,
+    ) as bar:
         res = traffic_sim.run(prm, alerter, sink=sink, progress=bar.update, resolver=resolver)
     data = sink.close() if sink is not None else b""
     return TrafficRun(result=res, pairs_parquet=data, pair_rows=sink.rows if sink is not None else 0)

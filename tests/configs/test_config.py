@@ -29,6 +29,7 @@ SNAPSHOTS = {
     "ship_overtaking": ["scenario=ship_overtaking"],
     "imazu": ["scenario=imazu"],
     "groundrisk_daejeon": ["experiment=groundrisk_daejeon"],
+    "safety_uncor": ["scenario=safety_uncor"],
 }
 
 
@@ -40,14 +41,19 @@ def test_composed_config_snapshot(name, data_regression):
     data_regression.check(data)
 
 
-@pytest.mark.parametrize("overrides,check", [
-    (["scenario=ship_head_on", "solver.horizon=30"], lambda c: c.solver.horizon == 30),
-    (["scenario=ship_head_on", "vehicle.tau_r_max_nm=5e6"], lambda c: c.vehicle.tau_r_max_nm == 5e6),
-    (["experiment=groundrisk_daejeon", "solver.time_weight_per_s=3e-10"],
-     lambda c: c.solver.time_weight_per_s == 3e-10),
-    (["scenario=ship_head_on"], lambda c: c.cost is None and c.bands is None and c.recover is None),
-    (["solver=daidalus_bands", "solver.kinematic=false"], lambda c: c.bands is None and not c.solver.kinematic),
-])
+@pytest.mark.parametrize(
+    "overrides,check",
+    [
+        (["scenario=ship_head_on", "solver.horizon=30"], lambda c: c.solver.horizon == 30),
+        (["scenario=ship_head_on", "vehicle.tau_r_max_nm=5e6"], lambda c: c.vehicle.tau_r_max_nm == 5e6),
+        (
+            ["experiment=groundrisk_daejeon", "solver.time_weight_per_s=3e-10"],
+            lambda c: c.solver.time_weight_per_s == 3e-10,
+        ),
+        (["scenario=ship_head_on"], lambda c: c.cost is None and c.bands is None and c.recover is None),
+        (["solver=daidalus_bands", "solver.kinematic=false"], lambda c: c.bands is None and not c.solver.kinematic),
+    ],
+)
 def test_kind_groups_are_chosen_while_composing(overrides, check):
     """A scenario kind selects its groups inside Hydra's composition, so the kind's fields take overrides."""
     assert check(app.to_schema(composed(overrides)))
@@ -57,11 +63,23 @@ def test_kind_groups_are_chosen_while_composing(overrides, check):
 def test_scenarios_hold_the_thesis_waypoints(name):
     """Spot values from SPEC A8 (Tables 4-12), transcribed independently of the YAML."""
     spec = {
-        "case1_head_on": [("OWN", 0, 36.62521, 128.3375, 33975, 306, 392), ("INT", 3, 36.62521, 128.3375, 33975, 126, 392)],
+        "case1_head_on": [
+            ("OWN", 0, 36.62521, 128.3375, 33975, 306, 392),
+            ("INT", 3, 36.62521, 128.3375, 33975, 126, 392),
+        ],
         "case2_acute": [("OWN", 1, 37.25893, 129.0416, 25000, 45, 255), ("INT", 0, 36.12763, 128.1057, 25000, 0, 240)],
-        "case3_obtuse": [("OWN", 0, 36.358989, 127.4211, 25000, 45, 270), ("INT", 1, 37.20762, 127.292, 25000, 315, 240)],
-        "case4_climb": [("INT", 0, 36.54889, 129.1865, 18000, 315, 240), ("INT", 2, 37.20762, 127.292, 30000, 315, 240)],
-        "case5_descent": [("INT", 0, 36.54889, 129.1865, 30000, 315, 240), ("INT", 1, 36.85774, 128.3114, 25000, 315, 240)],
+        "case3_obtuse": [
+            ("OWN", 0, 36.358989, 127.4211, 25000, 45, 270),
+            ("INT", 1, 37.20762, 127.292, 25000, 315, 240),
+        ],
+        "case4_climb": [
+            ("INT", 0, 36.54889, 129.1865, 18000, 315, 240),
+            ("INT", 2, 37.20762, 127.292, 30000, 315, 240),
+        ],
+        "case5_descent": [
+            ("INT", 0, 36.54889, 129.1865, 30000, 315, 240),
+            ("INT", 1, 36.85774, 128.3114, 25000, 315, 240),
+        ],
     }[name]
     sc = app.to_schema(composed([f"scenario={name}"])).scenario
     by_id = {a.id: a for a in sc.aircraft}
@@ -78,8 +96,13 @@ BAD = [
     (["scenario.dt_s=fast"], ["scenario.dt_s", "fast"]),
     (["scenario.aircraft.0.waypoints.0.lat_deg=95"], ["scenario.aircraft[0].waypoints[0].lat_deg", "[-90, 90]"]),
     (["scenario.aircraft.1.waypoints.0.tas_kt=-250"], ["scenario.aircraft[1].waypoints[0].tas_kt", "positive"]),
-    (["scenario=case2_acute", "scenario.aircraft.1.waypoints=[{lat_deg:36.1,lon_deg:128.1,alt_ft:25000,track_deg:0,tas_kt:240}]"],
-     ["scenario.aircraft[1].waypoints", "at least two waypoints"]),
+    (
+        [
+            "scenario=case2_acute",
+            "scenario.aircraft.1.waypoints=[{lat_deg:36.1,lon_deg:128.1,alt_ft:25000,track_deg:0,tas_kt:240}]",
+        ],
+        ["scenario.aircraft[1].waypoints", "at least two waypoints"],
+    ),
     (["vehicle.openap_type=x999"], ["vehicle.openap_type", "x999", "b788"]),
     (["detector.neighbours.method=quadtree"], ["detector.neighbours.method", "quadtree", "reach"]),
     (["solver=tcas2", "solver.levels.2.alt_max_ft=500"], ["solver.levels[2].alt_max_ft", "greater than"]),

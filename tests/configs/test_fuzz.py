@@ -4,6 +4,7 @@ The contract: a clean user error (``UserError``: one line naming the field) or a
 every number is finite -- never another exception, never a NaN on its way to a verdict.  Runs
 stop at validation, so the suite stays fast.
 """
+
 import math
 import random
 
@@ -21,8 +22,14 @@ from pipeline.compose import compose_raw
 from tests.conftest import SHARED
 
 BASES = {
-    "air": [], "air_bands": ["solver=daidalus_bands"], "air_tcas": ["solver=tcas2"], "air_ca": ["detector=ca"],
-    "sea": ["scenario=ship_head_on"], "sea_imazu": ["scenario=imazu"], "ground": ["experiment=groundrisk_daejeon"],
+    "air": [],
+    "air_bands": ["solver=daidalus_bands"],
+    "air_tcas": ["solver=tcas2"],
+    "air_ca": ["detector=ca"],
+    "sea": ["scenario=ship_head_on"],
+    "sea_imazu": ["scenario=imazu"],
+    "ground": ["experiment=groundrisk_daejeon"],
+    "safety": ["scenario=safety_uncor"],
 }
 BAD = [math.nan, math.inf, -math.inf, 0, 0.0, -1, -1e-3, 1e30, -1e30, "x", "", None, [], True, 1.5]
 

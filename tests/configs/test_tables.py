@@ -1,4 +1,5 @@
 """Config-derived tables: regression with tolerances, and the thesis' own values."""
+
 import pandas as pd
 import pytest
 
@@ -36,8 +37,16 @@ def test_waypoint_tables(name, number, tmp_path, dataframe_regression):
     stem = f"thesis_table{number:02d}_{name.split('_')[0]}_waypoints"
     assert {p.name for p in paths} >= {f"{stem}.csv", f"{stem}.md"}
     t = pd.read_csv(tmp_path / f"{stem}.csv")
-    assert list(t.columns) == ["aircraft", "role", "waypoint", "latitude_deg", "longitude_deg", "altitude_ft",
-                               "track_deg", "tas_kt"]
+    assert list(t.columns) == [
+        "aircraft",
+        "role",
+        "waypoint",
+        "latitude_deg",
+        "longitude_deg",
+        "altitude_ft",
+        "track_deg",
+        "tas_kt",
+    ]
     dataframe_regression.check(t, default_tolerance=dict(atol=1e-9))
 
 
@@ -51,9 +60,14 @@ def test_table02_holds_spec_table2(dataframe_regression):
     t = tables.thesis_table02(cfg_for("solver=tcas2").solver)
     by_sl = t.set_index("sl")
     # SPEC A4 Table 2, transcribed independently of the YAML: SL -> tau TA/RA, DMOD TA/RA, ZTHR TA/RA, ALIM
-    spec = {3: (25, 15, 0.33, 0.20, 850, 600, 300), 4: (30, 20, 0.48, 0.35, 850, 600, 300),
-            5: (40, 25, 0.75, 0.55, 850, 600, 350), 6: (45, 30, 1.00, 0.80, 850, 600, 400),
-            7: (48, 35, 1.30, 1.10, 850, 700, 600), 8: (48, 35, 1.30, 1.10, 1200, 800, 700)}
+    spec = {
+        3: (25, 15, 0.33, 0.20, 850, 600, 300),
+        4: (30, 20, 0.48, 0.35, 850, 600, 300),
+        5: (40, 25, 0.75, 0.55, 850, 600, 350),
+        6: (45, 30, 1.00, 0.80, 850, 600, 400),
+        7: (48, 35, 1.30, 1.10, 850, 700, 600),
+        8: (48, 35, 1.30, 1.10, 1200, 800, 700),
+    }
     for sl, row in spec.items():
         r = by_sl.loc[sl]
         assert (r.tau_ta_s, r.tau_ra_s, r.dmod_ta_nmi, r.dmod_ra_nmi, r.zthr_ta_ft, r.zthr_ra_ft, r.alim_ft) == row
@@ -65,8 +79,13 @@ def test_table03_lists_the_ra_types(dataframe_regression):
     """Thesis Table 3 in its own layout (transcribed from the thesis, independently of the config)."""
     t = tables.thesis_table03(cfg_for("solver=tcas2").solver)
     assert len(t) == 12
-    assert t.upward_ra.tolist()[:5] == ["Climb", "Crossing Climb", "Crossing Maintain Climb", "Maintain Climb",
-                                        "Reduce Descent"]
+    assert t.upward_ra.tolist()[:5] == [
+        "Climb",
+        "Crossing Climb",
+        "Crossing Maintain Climb",
+        "Maintain Climb",
+        "Reduce Descent",
+    ]
     assert t.upward_rate_fpm.tolist()[:4] == ["1500 to 2000", "1500 to 2000", "1500 to 4400", "1500 to 4400"]
     assert t.downward_rate_fpm.tolist()[4:8] == ["0", "<500", "<1000", "<2000"]
     assert t.upward_rate_fpm.tolist()[8:] == [">0", ">-500", ">-1000", ">-2000"]
@@ -76,8 +95,16 @@ def test_table03_lists_the_ra_types(dataframe_regression):
 
 def test_ra_logic_lists_what_the_logic_issues(dataframe_regression):
     t = tables.tcas_ra_logic(cfg_for("solver=tcas2").solver)
-    assert {"Climb", "Descend", "Do Not Climb", "Do Not Descend", "Reduce Descent", "Reduce Climb",
-            "Increase Climb", "Reversal Climb"} <= set(t.ra)
+    assert {
+        "Climb",
+        "Descend",
+        "Do Not Climb",
+        "Do Not Descend",
+        "Reduce Descent",
+        "Reduce Climb",
+        "Increase Climb",
+        "Reversal Climb",
+    } <= set(t.ra)
     assert set(t[t.type == "preventive"].ra) >= {"Do Not Climb", "Do Not Descend", "Maintain Climb"}
     limits = sorted(t[t.ra.str.startswith("Do Not Descend")].vs_limit_fpm)
     assert limits == [-2000, -1000, -500, 0]  # SPEC Table 3: limits 0/500/1000/2000 fpm

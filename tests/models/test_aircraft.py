@@ -1,4 +1,5 @@
 """The aircraft type list a config is checked against is OpenAP's own."""
+
 from openap import prop
 
 from models.air.aircraft import available_types

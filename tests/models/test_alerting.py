@@ -1,4 +1,5 @@
 """M-of-N and persistence on constructed level series."""
+
 from models.air.alerting import AlertingHysteresis, MofN
 
 

@@ -1,5 +1,6 @@
 """The compiled recovery and last-time searches (models.air.band_search, models.air.last_time)
 give what the pivot-by-pivot Python searches give, bit for bit, on seeded random encounters."""
+
 import math
 
 import numpy as np
@@ -11,8 +12,19 @@ from pipeline.compose import project_config
 from tests.helpers import PHASE_I
 
 PRM = resolvers.bands_params_of(project_config().bands)  # DO-365A kinematic bands, conf/bands/do365a.yaml
-FIELDS = ("intervals", "own_value", "own_region", "preferred_up", "resolution_up", "resolution_low", "recovery_time",
-          "recovery_nfactor", "recovery_h", "recovery_v", "recovery")
+FIELDS = (
+    "intervals",
+    "own_value",
+    "own_region",
+    "preferred_up",
+    "resolution_up",
+    "resolution_low",
+    "recovery_time",
+    "recovery_nfactor",
+    "recovery_h",
+    "recovery_v",
+    "recovery",
+)
 
 
 def _state(rng):

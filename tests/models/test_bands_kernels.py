@@ -1,4 +1,5 @@
 """The compiled band detectors agree with the numpy DWC model (models.wellclear)."""
+
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -13,7 +14,7 @@ def _random_states(seed, n=4000):
     s = rng.uniform(-9000, 9000, (3, n)) * np.array([[1], [1], [0.05]])
     v = rng.uniform(-250, 250, (3, n)) * np.array([[1], [1], [0.1]])
     v[:, : n // 10] = 0.0  # static pairs
-    s[2, n // 10: n // 5] = 0.0  # co-altitude
+    s[2, n // 10 : n // 5] = 0.0  # co-altitude
     return tuple(s), tuple(v)
 
 
@@ -64,7 +65,9 @@ def test_green_for_every_intruder_is_the_and_of_the_masks():
     from models.air.band_intervals import is_empty
     from pipeline.replay import load_bands
 
-    spec = importlib.util.spec_from_file_location("bench_bands", Path(__file__).resolve().parents[2] / "bench" / "bands.py")
+    spec = importlib.util.spec_from_file_location(
+        "bench_bands", Path(__file__).resolve().parents[2] / "bench" / "bands.py"
+    )
     bench = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bench)
     rng = np.random.default_rng(3)
@@ -74,8 +77,10 @@ def test_green_for_every_intruder_is_the_and_of_the_masks():
         for n in (1, 2, 4, 4, 8, 12):
             own, intr = bench.encounter(rng, n)
             T = np.full(len(intr), 180.0)
-            for chk in (bands.Check(bands.WCV.of([th] * len(intr)), 0.0, T),
-                        bands.Check(bands.WCV.of([th] * len(intr)), 40.0, T, bands.Cylinder(1200.0, 137.0))):
+            for chk in (
+                bands.Check(bands.WCV.of([th] * len(intr)), 0.0, T),
+                bands.Check(bands.WCV.of([th] * len(intr)), 40.0, T, bands.Cylinder(1200.0, 137.0)),
+            ):
                 for dim in solver.dims.values():
                     dim.clear()
                     full, _ = dim.masks(own, intr[:, :3], intr[:, 3:], chk)
@@ -98,7 +103,9 @@ def test_altitude_targets_sharing_a_manoeuvre_get_the_same_result_as_tested_one_
     from models.air.band_dimensions import _kernel_args
     from pipeline.replay import load_bands
 
-    spec = importlib.util.spec_from_file_location("bench_bands", Path(__file__).resolve().parents[2] / "bench" / "bands.py")
+    spec = importlib.util.spec_from_file_location(
+        "bench_bands", Path(__file__).resolve().parents[2] / "bench" / "bands.py"
+    )
     bench = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bench)
     solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
@@ -116,11 +123,29 @@ def test_altitude_targets_sharing_a_manoeuvre_get_the_same_result_as_tested_one_
         lpos = np.stack([np.full_like(tgt, own[0]), np.full_like(tgt, own[1]), tgt], axis=-1)
         lvel = np.stack([np.full_like(tgt, own[3]), np.full_like(tgt, own[4]), np.zeros_like(tgt)], axis=-1)
         T = np.full(n, la)
-        for chk in (bands.Check(bands.WCV.of([th] * n), 0.0, T),
-                    bands.Check(bands.WCV.of([th] * n), 40.0, T, bands.Cylinder(1200.0, 137.0))):
+        for chk in (
+            bands.Check(bands.WCV.of([th] * n), 0.0, T),
+            bands.Check(bands.WCV.of([th] * n), 40.0, T, bands.Cylinder(1200.0, 137.0)),
+        ):
             for r in (rep, np.arange(len(rep))):
-                args = (ts, used, pos, vel, p1, v1, t1, t2, t3, ok, r, lpos, lvel, intr[:, :3], intr[:, 3:],
-                        *_kernel_args(chk, la))
+                args = (
+                    ts,
+                    used,
+                    pos,
+                    vel,
+                    p1,
+                    v1,
+                    t1,
+                    t2,
+                    t3,
+                    ok,
+                    r,
+                    lpos,
+                    lvel,
+                    intr[:, :3],
+                    intr[:, 3:],
+                    *_kernel_args(chk, la),
+                )
                 res = (bk.altitude_targets(*args), bk.altitude_targets_all(*args, np.ones(len(tgt), np.bool_), 0))
                 if r is rep:
                     first = res

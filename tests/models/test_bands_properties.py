@@ -1,4 +1,5 @@
 """Bands on degenerate and random inputs: finite, tiling the range, sensible (hypothesis)."""
+
 import math
 
 import numpy as np
@@ -24,8 +25,12 @@ def state(x, y, alt_ft, trk, gs_kt, vs_fpm):
 
 
 def check(res, prm=PRM):
-    domains = {"hdir": (0.0, 2 * math.pi), "hs": (prm.hs_min, prm.hs_max), "vs": (prm.vs_min, prm.vs_max),
-               "alt": (prm.alt_min, prm.alt_max)}
+    domains = {
+        "hdir": (0.0, 2 * math.pi),
+        "hs": (prm.hs_min, prm.hs_max),
+        "vs": (prm.vs_min, prm.vs_max),
+        "alt": (prm.alt_min, prm.alt_max),
+    }
     for dim, r in res.items():
         iv = r.intervals
         assert iv, dim
@@ -77,8 +82,18 @@ def test_no_intruder_threat_gives_all_none():
 
 
 @settings(max_examples=25, deadline=None)
-@given(st.floats(-8000, 8000), st.floats(-8000, 8000), st.floats(-900, 900), st.floats(0, 360), st.floats(20, 600),
-       st.floats(-4000, 4000), st.floats(0, 360), st.floats(20, 600), st.floats(-4000, 4000), st.integers(1, 3))
+@given(
+    st.floats(-8000, 8000),
+    st.floats(-8000, 8000),
+    st.floats(-900, 900),
+    st.floats(0, 360),
+    st.floats(20, 600),
+    st.floats(-4000, 4000),
+    st.floats(0, 360),
+    st.floats(20, 600),
+    st.floats(-4000, 4000),
+    st.integers(1, 3),
+)
 def test_random_encounters_give_sensible_bands(x, y, dz, trk_o, gs_o, vs_o, trk_i, gs_i, vs_i, n):
     own = state(0, 0, 10000, trk_o, gs_o, vs_o)
     intr = np.array([state(x * (k + 1) / n, y, 10000 + dz, trk_i + 20 * k, gs_i, vs_i) for k in range(n)])

@@ -1,4 +1,5 @@
 """COLREGs classification against the Imazu table's sector labels, tangent waypoint geometry, CPA risk."""
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -7,8 +8,12 @@ from models.sea import colregs
 from tests.conftest import SHARED
 
 IMAZU = SHARED / "oracle" / "maritime" / "imazu" / "imazu_cases_1_11.csv"
-LABEL = {"head-on": colregs.HEAD_ON, "crossing, OS give-way": colregs.GIVE_WAY,
-         "crossing, OS stand-on": colregs.STAND_ON, "OS overtaking": colregs.OVERTAKING}
+LABEL = {
+    "head-on": colregs.HEAD_ON,
+    "crossing, OS give-way": colregs.GIVE_WAY,
+    "crossing, OS stand-on": colregs.STAND_ON,
+    "OS overtaking": colregs.OVERTAKING,
+}
 
 
 def test_imazu_encounters_are_classified_as_labelled():
@@ -22,8 +27,14 @@ def test_imazu_encounters_are_classified_as_labelled():
         label = next((v for k, v in LABEL.items() if str(r.expected_encounter).startswith(k)), None)
         if label is None or "22.5" in str(r.note):
             continue  # on the sector boundary
-        got = colregs.classify([o.x_north_nm, o.y_east_nm], np.radians(o.heading_deg), o.speed_kn,
-                               [r.x_north_nm, r.y_east_nm], np.radians(r.heading_deg), r.speed_kn)
+        got = colregs.classify(
+            [o.x_north_nm, o.y_east_nm],
+            np.radians(o.heading_deg),
+            o.speed_kn,
+            [r.x_north_nm, r.y_east_nm],
+            np.radians(r.heading_deg),
+            r.speed_kn,
+        )
         assert got == label, (r.case, r.ship, got, label)
         checked += 1
     assert checked >= 10
@@ -62,8 +73,9 @@ def test_a_return_course_into_another_target_hands_the_avoidance_over():
     ret = goal - own
     t, d, _ = colregs.cpa(own, 3.0 * ret / np.linalg.norm(ret), cross_x[:2], cross_x[2:])
     assert d <= avoid.d_cpa_m and 0 <= t <= avoid.t_cpa_s
-    assert not colregs.at_risk(own, [3.0, 0.0], cross_x[:2], cross_x[2:], avoid.d_cpa_m, avoid.t_cpa_s,
-                               avoid.d_th_m)  # no risk on the present course (north)
+    assert not colregs.at_risk(
+        own, [3.0, 0.0], cross_x[:2], cross_x[2:], avoid.d_cpa_m, avoid.t_cpa_s, avoid.d_th_m
+    )  # no risk on the present course (north)
     tracks = [passed, (cross_x, np.eye(4))]
     assert recover.course_blocker(own, 3.0, goal, tracks, 0, avoid) == 1
     assert recover.course_blocker(own, 3.0, goal, tracks[:1], 0, avoid) is None  # only the present target

@@ -1,4 +1,5 @@
 """Ballistic descent: casex closed form (oracle), coupled ODE, physical limits."""
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -23,8 +24,12 @@ def test_closed_form_matches_casex(casex_rows, tmp_path):
     out = tmp_path / "d.csv"
     assert replay.main(["descent", str(ORACLE), "--out", str(out)]) == 0
     got = pd.read_csv(out)
-    for ours, ref in (("distance_m", "distance_m"), ("time_s", "time_s"), ("speed_mps", "speed_mps"),
-                      ("angle_deg", "angle_deg")):
+    for ours, ref in (
+        ("distance_m", "distance_m"),
+        ("time_s", "time_s"),
+        ("speed_mps", "speed_mps"),
+        ("angle_deg", "angle_deg"),
+    ):
         rel = np.abs(got[ours] - casex_rows[ref]) / np.abs(casex_rows[ref])
         assert rel.max() <= 1e-6, ours
     r = casex_rows

@@ -1,4 +1,5 @@
 """The last-resort layer over the ship NMPC: when it takes over, what it chooses, when it lets go."""
+
 import dataclasses
 
 import numpy as np

@@ -1,4 +1,5 @@
 """Unmitigated and mitigated flights of weighted encounters (models.air.encounter_flights)."""
+
 import numpy as np
 
 from models import units as u
@@ -19,13 +20,24 @@ def _setup(n=16, seed=0):
     rng = np.random.default_rng(seed)
     own, intr = _straight(n, 75.0, 0.0, rng, steps=161), _straight(n, 75.0, 0.0, rng, steps=161)
     prm = _params(tca=120)
-    close = ep.PairingParams(**{**prm.__dict__, "hmd_density": np.array([0, 0, 1.0, 1.0, 0, 0]),
-                                "vmd_density": np.array([0, 0, 1.0, 1.0, 0, 0])})  # |HMD| < 500 ft, |VMD| < 100 ft
+    close = ep.PairingParams(
+        **{
+            **prm.__dict__,
+            "hmd_density": np.array([0, 0, 1.0, 1.0, 0, 0]),
+            "vmd_density": np.array([0, 0, 1.0, 1.0, 0, 0]),
+        }
+    )  # |HMD| < 500 ft, |VMD| < 100 ft
     return ep.pair(own, intr, close, rng), resolver, alerter
 
 
-LIMITS = TrackLimits(max_bank=np.radians(30), max_accel=1.0, max_climb=2500 * u.FPM, max_descent=2500 * u.FPM,
-                     v_min=40 * u.KT, v_max=300 * u.KT)
+LIMITS = TrackLimits(
+    max_bank=np.radians(30),
+    max_accel=1.0,
+    max_climb=2500 * u.FPM,
+    max_descent=2500 * u.FPM,
+    v_min=40 * u.KT,
+    v_max=300 * u.KT,
+)
 
 
 def test_the_unmitigated_flights_are_the_tracks_and_end_in_nmac():
@@ -42,8 +54,9 @@ def test_the_pilot_flying_the_track_resolution_prevents_most_nmacs():
     pilot = ef.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir")
     own0, intr = ef.unmitigated(enc)
     own = ef.mitigated(enc, resolver, pilot, LIMITS, alerter)
-    k_alert = np.argmax(ef.outcome(own0, intr, enc.own.t, alerter, 2, 1.0, 1.0).t_alert[None] == enc.own.t[:, None],
-                        axis=0)
+    k_alert = np.argmax(
+        ef.outcome(own0, intr, enc.own.t, alerter, 2, 1.0, 1.0).t_alert[None] == enc.own.t[:, None], axis=0
+    )
     for e, k in enumerate(k_alert):  # nothing changes before the pilot responds
         np.testing.assert_allclose(own[: k + 5, e], own0[: k + 5, e])
     base = ef.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)

@@ -1,4 +1,5 @@
 """The MIT LL uncorrelated encounter model: reader, exact marginals against the oracle, sampler."""
+
 import dataclasses
 
 import numpy as np
@@ -6,26 +7,42 @@ import pandas as pd
 import pytest
 
 from config.errors import UserError
+from encounter_models import UNCOR_1200 as MODEL
 from formats.encounter_model import read_model
 from models.air import encounter_model as em
 from tests.conftest import SHARED
 
-MODEL = SHARED / "encounter_models" / "uncor_1200code_v2p1.txt"
+SHARED_MODEL = SHARED / "encounter_models" / "uncor_1200code_v2p1.txt"
 MARGINALS = SHARED / "encounter_models" / "initial_marginals.csv"
 
 
 @pytest.fixture(scope="module")
 def model():
-    if not MODEL.is_file():
-        pytest.skip("shared/encounter_models not present beside the checkout")
     return read_model(MODEL)
+
+
+def test_the_shipped_model_is_the_published_file_with_its_licence():
+    import hashlib
+
+    assert hashlib.md5(MODEL.read_bytes()).hexdigest() == "b8eb8e557fcc13797a1006a6ca1e6018"
+    assert "BSD" in (MODEL.parent / "LICENSE").read_text() or "Redistribution" in (MODEL.parent / "LICENSE").read_text()
+    assert (MODEL.parent / "DISTRIBUTION.md").is_file()
+    if SHARED_MODEL.is_file():
+        assert SHARED_MODEL.read_bytes() == MODEL.read_bytes()
 
 
 def test_the_file_reads_into_its_networks(model):
     assert model.labels == ("G", "A", "L", "v", "vdot", "hdot", "psidot")
     assert model.initial.bins == (4, 4, 4, 8, 5, 7, 7)
-    assert [c.shape for c in model.initial.counts] == [(4, 1), (4, 4), (4, 16), (8, 64), (5, 512), (7, 2560),
-                                                       (7, 17920)]
+    assert [c.shape for c in model.initial.counts] == [
+        (4, 1),
+        (4, 4),
+        (4, 16),
+        (8, 64),
+        (5, 512),
+        (7, 2560),
+        (7, 17920),
+    ]
     assert [None if c is None else c.shape[0] for c in model.transition.counts] == [None] * 7 + [5, 7, 7]
     assert model.dynamic == ((4, 7), (5, 8), (6, 9))
     assert model.zero_bin[4:] == (2, 3, 3)  # -0.25..0.25 kt/s, -250..250 ft/min, -1.5..1.5 deg/s
@@ -33,6 +50,8 @@ def test_the_file_reads_into_its_networks(model):
 
 
 def test_exact_marginals_equal_the_oracle(model):
+    if not MARGINALS.is_file():
+        pytest.skip("shared/encounter_models not present beside the checkout")
     ref = pd.read_csv(MARGINALS)
     exact = em.marginals(model)
     for i, name in enumerate(model.labels):
@@ -49,6 +68,33 @@ def test_sampled_bins_follow_the_marginals(model):
         got = np.bincount(bins[:, i], minlength=len(p)) / n
         sigma = np.sqrt(p * (1 - p) / n)
         assert np.all(np.abs(got - p) <= 5 * sigma + 1e-12), (model.labels[i], got, p)
+
+
+def test_every_variable_given_its_parents_follows_the_files_counts_chi_square_at_1e6(model):
+    """For every variable and every parent configuration drawn at least 50 times, the bins drawn
+    against the file's normalised counts for that configuration: one chi-square over all of them."""
+    from scipy.stats import chi2
+
+    n = 1_000_000
+    bins = em.sample_initial(model, n, np.random.default_rng(2024))
+    net = model.initial
+    stat, dof, tested = 0.0, 0, 0
+    for i in range(len(net.bins)):
+        cols = net.column(i, bins)
+        counts = net.counts[i]  # (bins of i, parent configurations)
+        observed = np.zeros_like(counts, dtype=float)
+        np.add.at(observed, (bins[:, i], cols), 1.0)
+        per_config = observed.sum(axis=0)
+        for j in np.flatnonzero(per_config >= 50):
+            theta = counts[:, j] / counts[:, j].sum()
+            expected = per_config[j] * theta
+            support = expected > 0
+            assert observed[~support, j].sum() == 0, (model.labels[i], j)  # never a bin the file never saw
+            stat += float(((observed[support, j] - expected[support]) ** 2 / expected[support]).sum())
+            dof += int(support.sum()) - 1
+            tested += 1
+    assert tested > 500 and dof > 2000
+    assert chi2.sf(stat, dof) > 1e-3, (stat, dof)
 
 
 def test_values_lie_in_their_bins_and_the_zero_bin_gives_zero(model):
@@ -86,20 +132,22 @@ def test_the_command_writes_the_same_bytes_for_the_same_seed(model, tmp_path):
         assert encounters.main(["sample", str(MODEL), "--n", "500", "--seed", "4", "--out", str(out)]) == 0
     assert a.read_bytes() == b.read_bytes()
     frame = pd.read_parquet(a)
-    assert list(frame.columns) == ["G", "A", "L", "v", "vdot", "hdot", "psidot"] + \
-        [f"{c}_bin" for c in ("G", "A", "L", "v", "vdot", "hdot", "psidot")]
+    assert list(frame.columns) == ["G", "A", "L", "v", "vdot", "hdot", "psidot"] + [
+        f"{c}_bin" for c in ("G", "A", "L", "v", "vdot", "hdot", "psidot")
+    ]
     assert frame.L.between(500, 12500).all() and frame.v.between(0, 300).all()
     assert frame.L_bin.between(1, 4).all() and (frame.G == frame.G_bin).all()
     assert encounters.main(["sample", str(MODEL), "--n", "0", "--seed", "4", "--out", str(a)]) == 2
 
 
-@pytest.mark.parametrize("edit,words", [
-    (lambda t: t.replace("# boundaries", "# bounds"), "missing section(s) # boundaries"),
-    (lambda t: t.replace("4 4 4 8 5 7 7 \n# N_initial", "4 4 4 8 5 7 6 \n# N_initial"), "N_initial"),
-])
+@pytest.mark.parametrize(
+    "edit,words",
+    [
+        (lambda t: t.replace("# boundaries", "# bounds"), "missing section(s) # boundaries"),
+        (lambda t: t.replace("4 4 4 8 5 7 7 \n# N_initial", "4 4 4 8 5 7 6 \n# N_initial"), "N_initial"),
+    ],
+)
 def test_a_malformed_model_file_is_one_line(tmp_path, edit, words):
-    if not MODEL.is_file():
-        pytest.skip("shared/encounter_models not present beside the checkout")
     bad = tmp_path / "bad.txt"
     bad.write_text(edit(MODEL.read_text()))
     with pytest.raises(UserError) as err:
@@ -116,8 +164,14 @@ def test_tracks_fly_the_rates_within_the_named_limits(model):
     rng = np.random.default_rng(5)
     start = em.sample_initial(model, 400, rng)
     seq = em.sample_rates(model, start, 120, rng)
-    lim = et.TrackLimits(max_bank=math.radians(30), max_accel=1.0, max_climb=2000 * u.FPM,
-                         max_descent=2000 * u.FPM, v_min=40 * u.KT, v_max=300 * u.KT)
+    lim = et.TrackLimits(
+        max_bank=math.radians(30),
+        max_accel=1.0,
+        max_climb=2000 * u.FPM,
+        max_descent=2000 * u.FPM,
+        v_min=40 * u.KT,
+        v_max=300 * u.KT,
+    )
     tr = et.fly(model, seq, lim, rng)
     assert tr.x.shape == (121, 400) and np.isfinite(tr.x).all()
     assert np.all((tr.tas >= lim.v_min - 1e-9) & (tr.tas <= lim.v_max + 1e-9))

@@ -1,4 +1,5 @@
 """Pairing two tracks into weighted uncorrelated encounters (models.air.encounter_pairing)."""
+
 import numpy as np
 import pytest
 
@@ -18,17 +19,25 @@ def _straight(n, speed, vs, rng, steps=121):
     y = rng.uniform(-5e3, 5e3, n) + t[:, None] * gs * np.cos(trk)
     h = rng.uniform(500, 3000, n) + t[:, None] * vs
     full = lambda v: np.broadcast_to(v, (steps, n)).copy()  # noqa: E731
-    return Tracks(t=t, ids=tuple(range(n)), x=x, y=y, h=h, trk=full(trk), tas=full(np.full(n, speed)), vs=full(np.full(n, vs)))
+    return Tracks(
+        t=t, ids=tuple(range(n)), x=x, y=y, h=h, trk=full(trk), tas=full(np.full(n, speed)), vs=full(np.full(n, vs))
+    )
 
 
 def _params(tca=60):
     R, H = 3 * u.NMI, 1000 * FT
-    return ep.PairingParams(tca=tca, max_hmd=R, max_vmd=H,
-                            hmd_edges=np.array([-R, -1500 * FT, -500 * FT, 0, 500 * FT, 1500 * FT, R]),
-                            hmd_density=np.array([1 / 1.5, 1 / 1.25, 1, 1, 1 / 1.25, 1 / 1.5]) * [1, 4, 16, 16, 4, 1],
-                            vmd_edges=np.array([-H, -500 * FT, -100 * FT, 0, 100 * FT, 500 * FT, H]),
-                            vmd_density=np.array([1, 3, 12, 12, 3, 1.0]),
-                            h_min=0.0, r_min=0.0, max_tries=5)
+    return ep.PairingParams(
+        tca=tca,
+        max_hmd=R,
+        max_vmd=H,
+        hmd_edges=np.array([-R, -1500 * FT, -500 * FT, 0, 500 * FT, 1500 * FT, R]),
+        hmd_density=np.array([1 / 1.5, 1 / 1.25, 1, 1, 1 / 1.25, 1 / 1.5]) * [1, 4, 16, 16, 4, 1],
+        vmd_edges=np.array([-H, -500 * FT, -100 * FT, 0, 100 * FT, 500 * FT, H]),
+        vmd_density=np.array([1, 3, 12, 12, 3, 1.0]),
+        h_min=0.0,
+        r_min=0.0,
+        max_tries=5,
+    )
 
 
 def test_the_relative_speed_norm_is_the_closed_form_of_its_integral():

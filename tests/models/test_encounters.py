@@ -1,11 +1,19 @@
 """Seeded Imazu-style encounters (models.sea.encounters): reproducible, every target on a collision course."""
+
 import numpy as np
 
 from models.sea import colregs
 from models.sea.encounters import SECTORS, GeneratorParams, random_encounter
 
-PRM = GeneratorParams(own_speed=3.0, approach=150.0, beyond=150.0, speed_ratio=(0.5, 1.5), spread=30.0, miss=5.0,
-                      min_start_separation=40.0)
+PRM = GeneratorParams(
+    own_speed=3.0,
+    approach=150.0,
+    beyond=150.0,
+    speed_ratio=(0.5, 1.5),
+    spread=30.0,
+    miss=5.0,
+    min_start_separation=40.0,
+)
 
 
 def test_the_same_seed_gives_the_same_encounter_and_another_seed_another():
@@ -32,8 +40,14 @@ def test_the_sectors_are_the_ones_the_own_ship_sees():
     for seed in range(300):
         own, targets, sectors = random_encounter(seed, 1, PRM)
         t = targets[0]
-        kind = colregs.classify(np.array([own["x_m"], 0.0]), 0.0, 3.0, np.array([t["x_m"], t["y_m"]]),
-                                np.radians(t["heading_deg"]), t["speed_mps"])
+        kind = colregs.classify(
+            np.array([own["x_m"], 0.0]),
+            0.0,
+            3.0,
+            np.array([t["x_m"], t["y_m"]]),
+            np.radians(t["heading_deg"]),
+            t["speed_mps"],
+        )
         seen.setdefault(sectors[0], []).append(kind)
     assert set(seen) == set(SECTORS)  # every sector is drawn
     for sector, kinds in seen.items():

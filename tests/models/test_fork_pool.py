@@ -1,4 +1,5 @@
 """models.fork_pool: results in item order whatever the number of workers; a closure's data is inherited."""
+
 import numpy as np
 
 from models.fork_pool import fork_map
@@ -22,7 +23,7 @@ def test_in_background_returns_the_childs_result_and_reraises_its_errors_in_proc
     parent = os.getpid()
     assert in_background(os.getpid)() != parent  # computed in the child
     assert in_background(lambda: {"a": np.arange(3).tolist()})() == {"a": [0, 1, 2]}
-    unpicklable = in_background(lambda: (lambda: os.getpid()))()  # a lambda cannot come back: rerun here
+    unpicklable = in_background(lambda: lambda: os.getpid())()  # a lambda cannot come back: rerun here
     assert unpicklable() == parent
 
     def fails():

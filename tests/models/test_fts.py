@@ -1,4 +1,5 @@
 """Fast-time simulation: point-mass limits, fly-by guidance, shared clock."""
+
 import numpy as np
 import pytest
 
@@ -15,8 +16,8 @@ def routes(*legs):
     arr = {k: np.full((n, w), np.nan) for k in "xyht"}
     for i, r in enumerate(legs):
         r = np.array(r, float)
-        arr["x"][i, :len(r)], arr["y"][i, :len(r)] = r[:, 0] * u.NMI, r[:, 1] * u.NMI
-        arr["h"][i, :len(r)], arr["t"][i, :len(r)] = r[:, 2] * u.FT, r[:, 3] * u.KT
+        arr["x"][i, : len(r)], arr["y"][i, : len(r)] = r[:, 0] * u.NMI, r[:, 1] * u.NMI
+        arr["h"][i, : len(r)], arr["t"][i, : len(r)] = r[:, 2] * u.FT, r[:, 3] * u.KT
     return guidance.Routes(x=arr["x"], y=arr["y"], h=arr["h"], tas=arr["t"], count=np.array([len(r) for r in legs]))
 
 
@@ -82,6 +83,7 @@ def test_lcc_round_trip_and_scale():
     assert np.allclose(lat, lat2, atol=1e-9) and np.allclose(lon, lon2, atol=1e-9)
     # plane distance within 0.5 % of the geodesic over 120 nmi
     from pyproj import Geod
+
     _, _, dist = Geod(ellps="WGS84").inv(lon[0], lat[0], lon[1], lat[1])
     assert np.hypot(*(np.diff(x), np.diff(y))).item() == pytest.approx(dist, rel=5e-3)
 

@@ -1,4 +1,5 @@
 """Impact kernel, exposure, risk map and routing on small constructed maps."""
+
 import numpy as np
 import pytest
 
@@ -7,9 +8,22 @@ from models.ground.raster import Grid
 
 PAPER = {"model": "casex", "alpha": 0.0397, "e0": 110.0}  # SPEC B: closed form, P_fat alpha and E0
 
+
 def _draws(n=40000, wind=0.0, seed=3):
-    return impact.draw(np.random.default_rng(seed), n, cd_mean=0.9, cd_sd=0.2, cd_min=0.05, speed_mean=18,
-                       speed_sd=2.5, vs_mean=0, vs_sd=1, height_mean=50, height_sd=5, wind_sigma=wind)
+    return impact.draw(
+        np.random.default_rng(seed),
+        n,
+        cd_mean=0.9,
+        cd_sd=0.2,
+        cd_min=0.05,
+        speed_mean=18,
+        speed_sd=2.5,
+        vs_mean=0,
+        vs_sd=1,
+        height_mean=50,
+        height_sd=5,
+        wind_sigma=wind,
+    )
 
 
 def test_kernel_is_a_probability_and_weights_fatality():
@@ -58,7 +72,7 @@ def test_risk_map_equals_direct_sum():
     direct = np.zeros_like(people)
     for dr in range(-half, half + 1):
         for dc in range(-half, half + 1):
-            direct += k[dr + half, dc + half] * pad[half + dr:half + dr + 30, half + dc:half + dc + 40]
+            direct += k[dr + half, dc + half] * pad[half + dr : half + dr + 30, half + dc : half + dc + 40]
     assert np.allclose(r, direct / 100.0, rtol=1e-9, atol=1e-12)
 
 

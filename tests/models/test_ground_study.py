@@ -1,4 +1,5 @@
 """The ground-risk trade-off study: the time-budget bisection and its routing window."""
+
 import math
 from types import SimpleNamespace
 
@@ -41,7 +42,7 @@ def test_a_tighter_budget_never_gives_more_reduction():
 
 def test_the_window_holds_every_path_the_budget_allows():
     rs, cs = gs._window(GRID, *PAIR, 1.22, 0.0)
-    b = 0.5 * 4000.0 * math.sqrt(1.22 ** 2 - 1)  # semi-minor axis of the ellipse of path length 1.22 d
+    b = 0.5 * 4000.0 * math.sqrt(1.22**2 - 1)  # semi-minor axis of the ellipse of path length 1.22 d
     rows, cols = GRID.index(np.array([1000.0, 5000.0]), np.array([2000.0 + b, 2000.0 - b]))
     assert rs.start <= rows[0] and rs.stop > rows[1]
     assert cs.start <= cols[0] and cs.stop > cols[1]

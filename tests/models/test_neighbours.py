@@ -1,4 +1,5 @@
 """Grid neighbour search == brute force; the thesis' 5 nmi grid misses pairs."""
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -25,13 +26,18 @@ def test_grid_equals_brute_force_on_random_traffic(crit, density):
 
 
 @settings(max_examples=60, deadline=None)
-@given(n=st.integers(2, 120), seed=st.integers(0, 10**6), density=st.sampled_from([5.0, 50.0, 400.0]),
-       sub=st.integers(1, 3), stacked=st.booleans())
+@given(
+    n=st.integers(2, 120),
+    seed=st.integers(0, 10**6),
+    density=st.sampled_from([5.0, 50.0, 400.0]),
+    sub=st.integers(1, 3),
+    stacked=st.booleans(),
+)
 def test_grid_equals_brute_force_property(n, seed, density, sub, stacked):
     s = traffic(n, density_nmi2=density, seed=seed, climbing=0.5)
     if stacked:  # duplicates, identical positions and zero velocities
         s[: n // 3] = s[0]
-        s[n // 3: n // 2, 3:] = 0.0
+        s[n // 3 : n // 2, 3:] = 0.0
     for crit in (CA, DWC):
         assert same(nb.grid_pairs(s, sub=sub, **crit), nb.brute_force_pairs(s, **crit))
 
@@ -41,7 +47,9 @@ def test_numba_and_numpy_pair_tests_agree():
     i, j = np.triu_indices(len(s), 1)
     d = s[i] - s[j]
     ref = nb.pair_test_numpy(d[:, :3].T, d[:, 3:].T, **CA)
-    got = np.array([nb._pair_test(*d[k, :3], *d[k, 3:], CA["R"], 0.0, CA["H"], 0.0, CA["T"]) for k in range(0, len(d), 37)])
+    got = np.array(
+        [nb._pair_test(*d[k, :3], *d[k, 3:], CA["R"], 0.0, CA["H"], 0.0, CA["T"]) for k in range(0, len(d), 37)]
+    )
     assert np.array_equal(got, ref[::37])
 
 

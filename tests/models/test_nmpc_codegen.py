@@ -1,4 +1,5 @@
 """The NMPC compiled to C gives the interpreter's solves bit for bit, and builds each problem once."""
+
 import dataclasses
 
 import numpy as np

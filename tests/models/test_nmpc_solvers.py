@@ -1,4 +1,5 @@
 """fatrop and IPOPT solve the same stage-wise NLP: the same plans to their tolerance."""
+
 import dataclasses
 
 import numpy as np

@@ -1,4 +1,5 @@
 """PDAF against Stone Soup 1.9.1 (shared/oracle/maritime/pdaf_stonesoup) and on constructed scans."""
+
 import numpy as np
 import pandas as pd
 import pytest

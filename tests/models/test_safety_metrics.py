@@ -1,4 +1,5 @@
 """Weighted risk ratio and its bootstrap interval (models.air.safety_metrics)."""
+
 import numpy as np
 import pytest
 

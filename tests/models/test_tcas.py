@@ -1,4 +1,5 @@
 """TCAS II RA selection on constructed encounters (models.tcas; FAA TCAS II v7.1 logic)."""
+
 import numpy as np
 import pytest
 
@@ -16,8 +17,16 @@ def tcas_conf():
 
 def state(x_nmi, y_nmi, alt_ft, trk_deg, gs_kt, vs_fpm):
     t = np.radians(trk_deg)
-    return np.array([x_nmi * u.NMI, y_nmi * u.NMI, alt_ft * u.FT, gs_kt * u.KT * np.sin(t),
-                     gs_kt * u.KT * np.cos(t), vs_fpm * u.FPM])
+    return np.array(
+        [
+            x_nmi * u.NMI,
+            y_nmi * u.NMI,
+            alt_ft * u.FT,
+            gs_kt * u.KT * np.sin(t),
+            gs_kt * u.KT * np.cos(t),
+            vs_fpm * u.FPM,
+        ]
+    )
 
 
 def first_ra(table, logic, own, intr):
@@ -104,6 +113,14 @@ def test_no_descend_ra_near_the_ground(tcas_conf):
 def test_ra_types_table_lists_both_senses(tcas_conf):
     _, logic = tcas_conf
     kinds = [r["ra"] for r in tcas.ra_types(logic)]
-    for k in ("Climb", "Descend", "Do Not Climb", "Do Not Descend", "Increase Climb", "Reversal Descend",
-              "Reduce Descent", "Reduce Climb to 500 fpm"):
+    for k in (
+        "Climb",
+        "Descend",
+        "Do Not Climb",
+        "Do Not Descend",
+        "Increase Climb",
+        "Reversal Descend",
+        "Reduce Descent",
+        "Reduce Climb to 500 fpm",
+    ):
         assert k in kinds

@@ -1,5 +1,6 @@
 """Track maintenance (models.sea.track_window) with the closed loop's radar: the paper's clutter
 (lambda = 0.01 m^-2 around the detection), P_D = 0.95, sigma_R = 1.2 m, one scan per second."""
+
 from functools import lru_cache
 
 import numpy as np
@@ -28,8 +29,9 @@ def _loop(seed, x0, scans=120, overrides=()):
     err = []
     for k in range(1, scans + 1):
         truth[:2] += truth[2:] * det.period_s
-        pts, _ = radar.scan(rng, truth[:2], chol, det.p_detect, det.clutter_density, det.clutter_half_width_m,
-                            det.clutter_center)
+        pts, _ = radar.scan(
+            rng, truth[:2], chol, det.p_detect, det.clutter_density, det.clutter_half_width_m, det.clutter_center
+        )
         st = pdaf.step(x, P, pts, prm)
         win.add(k * det.period_s, pts)
         x, P = win.check(st.x, st.P, k * det.period_s)
@@ -39,7 +41,7 @@ def _loop(seed, x0, scans=120, overrides=()):
 
 def _recovered_by(err):
     """First scan from which the error stays under 4 m for 5 scans (None: never)."""
-    return next((k for k in range(len(err) - 4) if (err[k:k + 5] < 4.0).all()), None)
+    return next((k for k in range(len(err) - 4) if (err[k : k + 5] < 4.0).all()), None)
 
 
 def test_a_track_started_off_its_target_is_restarted_onto_it():
@@ -62,15 +64,25 @@ def test_a_track_on_its_target_is_left_alone_and_lost_less_often():
         err, r = _loop(seed, [0.0, 0.0, 2.4, -1.1])
         restarts += len(r)
         bad_on += int((err > 4.0).sum())
-        bad_off += int((_loop(seed, [0.0, 0.0, 2.4, -1.1], overrides=["detector.track_window.enabled=false"])[0]
-                        > 4.0).sum())
+        bad_off += int(
+            (_loop(seed, [0.0, 0.0, 2.4, -1.1], overrides=["detector.track_window.enabled=false"])[0] > 4.0).sum()
+        )
     assert restarts <= 10 and bad_off > 0 and bad_on <= bad_off / 2, (restarts, bad_on, bad_off)
 
 
 def test_disabled_window_keeps_the_pdaf_track():
-    p = track_window.WindowParams(enabled=False, scans=5, restart_margin=8.0, restart_support=4, refine_passes=3,
-                                  inlier_sigma=2.5,
-                                  max_speed_mps=10.0, r_sd_m=1.2, p_detect=0.95, clutter_density=0.01)
+    p = track_window.WindowParams(
+        enabled=False,
+        scans=5,
+        restart_margin=8.0,
+        restart_support=4,
+        refine_passes=3,
+        inlier_sigma=2.5,
+        max_speed_mps=10.0,
+        r_sd_m=1.2,
+        p_detect=0.95,
+        clutter_density=0.01,
+    )
     w = track_window.TrackWindow(p)
     for t in range(1, 6):
         w.add(float(t), [[t * 1.0, 0.0]])

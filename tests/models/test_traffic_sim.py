@@ -1,4 +1,5 @@
 """Traffic-scale simulation: the grid finds every alerting pair that evaluating all pairs finds."""
+
 import numpy as np
 
 from config import air, traffic
@@ -36,8 +37,13 @@ def test_the_density_stays_constant_as_flights_leave_and_enter():
 def test_resolving_every_corrective_alert_cuts_the_losses_and_costs_distance():
     """solver=traffic_bands on dense traffic: fewer LoWC episodes than the same traffic unresolved, every
     resolution is a band edge plus the margin, and the detours are longer than the routes."""
-    cfg = compose_config("scenario=traffic", "scenario.n_aircraft=300", "scenario.duration_s=400",
-                         "scenario.density_nmi2=20", "solver=traffic_bands")
+    cfg = compose_config(
+        "scenario=traffic",
+        "scenario.n_aircraft=300",
+        "scenario.duration_s=400",
+        "scenario.density_nmi2=20",
+        "solver=traffic_bands",
+    )
     prm, al = traffic.traffic_of(cfg.scenario, cfg.vehicle), air.alerter_of(cfg.detector)
     off = traffic_sim.run(prm, al)
     on = traffic_sim.run(prm, al, resolver=traffic.resolver_of(cfg.solver))

@@ -1,4 +1,5 @@
 """Unit tests of the DWC model on constructed encounters (no oracle needed)."""
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -85,8 +86,9 @@ speed = st.floats(-300, 300, allow_nan=False)
 @settings(max_examples=300, deadline=None)
 @given(finite, finite, st.floats(-600, 600), speed, speed, st.floats(-30, 30))
 def test_levels_are_nested_and_violation_implies_conflict(sx, sy, sz, vx, vy, vz):
-    r = wc.evaluate((np.array([sx]), np.array([sy]), np.array([sz])),
-                    (np.array([vx]), np.array([vy]), np.array([vz])), PHASE_I)
+    r = wc.evaluate(
+        (np.array([sx]), np.array([sy]), np.array([sz])), (np.array([vx]), np.array([vy]), np.array([vz])), PHASE_I
+    )
     for lv in r.levels:
         assert np.isfinite(lv.time_in[0]) == bool(lv.conflict[0])
         if lv.conflict[0]:

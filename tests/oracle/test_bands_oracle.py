@@ -3,6 +3,7 @@
 Every band interval edge within one step of DAIDALUS and the same regions;
 resolutions within one step, the same preferred direction and recovery flags.
 """
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -35,8 +36,11 @@ def _check_bands(ours, ref, case_ids):
 
 def _check_resolutions(ours, ref, raw_cols=False):
     assert list(ours.case_id) == list(ref.case_id) and list(ours.dimension) == list(ref.dimension)
-    up, low = ("raw_resolution_up_or_right", "raw_resolution_down_or_left") if raw_cols else \
-        ("resolution_up_or_right", "resolution_down_or_left")
+    up, low = (
+        ("raw_resolution_up_or_right", "raw_resolution_down_or_left")
+        if raw_cols
+        else ("resolution_up_or_right", "resolution_down_or_left")
+    )
     for col in (up, low):
         a, b = ours[col].to_numpy(float), ref[col].to_numpy(float)
         assert np.array_equal(np.isnan(a), np.isnan(b)), col
@@ -45,8 +49,14 @@ def _check_resolutions(ours, ref, raw_cols=False):
         for dim in STEP:
             sel = fin & (ours.dimension.values == dim)
             assert (_angle_diff(a[sel], b[sel], dim) <= STEP[dim] * 1.0001).all(), f"{col} {dim}"
-    for col in ("preferred_up_or_right", "ownship_region", "recovery_computed", "recovery_saturated",
-                "alert_level_all_traffic", "in_corrective_conflict"):
+    for col in (
+        "preferred_up_or_right",
+        "ownship_region",
+        "recovery_computed",
+        "recovery_saturated",
+        "alert_level_all_traffic",
+        "in_corrective_conflict",
+    ):
         bad = ours.case_id[ours[col].values != ref[col].values].tolist()
         assert not bad, f"{col} differs on {bad[:5]}"
 

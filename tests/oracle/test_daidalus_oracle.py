@@ -1,4 +1,5 @@
 """DWC alerting against NASA DAIDALUS v2.0.4 (shared/oracle/daidalus), no hysteresis."""
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -7,8 +8,18 @@ from pipeline import replay
 
 TIME_COLS = [f"L{k}_{w}" for k in (1, 2, 3) for w in ("time_in_s", "time_out_s")] + ["time_to_corrective_volume_s"]
 FLAG_COLS = ["alert_level", "wcv_violation"] + [f"L{k}_{w}" for k in (1, 2, 3) for w in ("conflict", "violation_now")]
-GEOM_COLS = ["hsep_nmi", "vsep_ft", "hclosure_kt", "vclosure_fpm", "hmd_lookahead_nmi", "vmd_lookahead_ft",
-             "tcpa_s", "dcpa_nmi", "tcoa_s", "taumod_s"]
+GEOM_COLS = [
+    "hsep_nmi",
+    "vsep_ft",
+    "hclosure_kt",
+    "vclosure_fpm",
+    "hmd_lookahead_nmi",
+    "vmd_lookahead_ft",
+    "tcpa_s",
+    "dcpa_nmi",
+    "tcoa_s",
+    "taumod_s",
+]
 STATE_COLS = [f"{p}_{c}" for p in ("own", "intr") for c in ("sx_nmi", "sy_nmi", "sz_ft", "vx_kt", "vy_kt", "vz_fpm")]
 LAST_COLS = [f"last_time_to_maneuver_{d}_s" for d in ("hdir", "hs", "vs", "alt")]
 
@@ -74,8 +85,17 @@ def test_replay_writes_oracle_sentinels(oracle_dir, tmp_path):
     replay.main(["daa", str(oracle_dir / "pairs_input.csv"), "--out", str(tmp_path)])
     text = (tmp_path / "alerts.csv").read_text().splitlines()
     header = text[0].split(",")
-    for col in ("case_id", "alert_level", "wcv_violation", "time_to_corrective_volume_s", "L1_conflict",
-                "L3_time_out_s", "tcpa_s", "dcpa_nmi", "taumod_s"):
+    for col in (
+        "case_id",
+        "alert_level",
+        "wcv_violation",
+        "time_to_corrective_volume_s",
+        "L1_conflict",
+        "L3_time_out_s",
+        "tcpa_s",
+        "dcpa_nmi",
+        "taumod_s",
+    ):
         assert col in header
     row0 = dict(zip(header, text[1].split(",")))  # P0000: no conflict, diverging vertically
     assert row0["L1_time_in_s"] == "inf" and row0["L1_time_out_s"] == "-inf" and row0["tcoa_s"] == ""
@@ -137,13 +157,23 @@ def test_uncertainty_columns_are_ignored_as_without_sum(oracle_dir, tmp_path):
     units = ["[nmi]", "[nmi]", "[nmi]", "[ft]", "[knot]", "[knot]", "[knot]", "[fpm]"]
     lines = [src[0] + ", " + ", ".join(extra), src[1] + ", " + ", ".join(units)]
     for k, line in enumerate(src[2:]):
-        lines.append(line + (", " + ", ".join(f"{0.01 * (1 + (k + j) % 5):.3f}" for j in range(8)) if line.strip()
-                             and not line.lstrip().startswith("#") else ""))
+        lines.append(
+            line
+            + (
+                ", " + ", ".join(f"{0.01 * (1 + (k + j) % 5):.3f}" for j in range(8))
+                if line.strip() and not line.lstrip().startswith("#")
+                else ""
+            )
+        )
     f = tmp_path / "C1_std.daa"
     f.write_text("\n".join(lines) + "\n")
     outs = []
     for name, path in (("std", f), ("plain", oracle_dir / "scenarios" / "C1_0_120.daa")):
         assert replay.main(["daa", str(path), "--out", str(tmp_path / name), "--bands", "kinematic"]) == 0
-        outs.append([(tmp_path / name / x).read_text().replace("C1_std", "C1_0_120")
-                     for x in ("alerts.csv", "bands.csv", "resolutions.csv")])
+        outs.append(
+            [
+                (tmp_path / name / x).read_text().replace("C1_std", "C1_0_120")
+                for x in ("alerts.csv", "bands.csv", "resolutions.csv")
+            ]
+        )
     assert outs[0] == outs[1]

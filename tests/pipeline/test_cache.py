@@ -1,4 +1,5 @@
 """The stage cache: keys computed from the import graph, the inputs and the bytes of input files."""
+
 import errno
 import hashlib
 import io
@@ -36,13 +37,16 @@ print(*[cache.code_version('stages.air.' + s) for s in {AIR_STAGES!r}])
     return dict(zip(AIR_STAGES, out))
 
 
-@pytest.mark.parametrize("module,changed", [
-    ("models/air/bands_kernels.py", {"bands", "resolve", "recover", "score"}),
-    ("models/air/maneuvers.py", {"bands", "resolve", "recover", "score"}),
-    ("models/air/wellclear.py", {"detect", "bands", "resolve", "recover", "score"}),
-    ("models/air/aircraft.py", {"simulate", "detect", "resolve", "recover", "score"}),
-    ("reports/io.py", {"plot"}),
-])
+@pytest.mark.parametrize(
+    "module,changed",
+    [
+        ("models/air/bands_kernels.py", {"bands", "resolve", "recover", "score"}),
+        ("models/air/maneuvers.py", {"bands", "resolve", "recover", "score"}),
+        ("models/air/wellclear.py", {"detect", "bands", "resolve", "recover", "score"}),
+        ("models/air/aircraft.py", {"simulate", "detect", "resolve", "recover", "score"}),
+        ("reports/io.py", {"plot"}),
+    ],
+)
 def test_editing_a_module_changes_exactly_the_stages_that_import_it(tmp_path, module, changed):
     root = tmp_path / "proj"
     for pkg in PACKAGES:
@@ -117,7 +121,7 @@ def test_flipped_bytes_inside_an_entry_are_never_served(tmp_path, caplog, monkey
     (pkl,) = (tmp_path / "c" / "arr").glob("*.pkl")
     data = bytearray(pkl.read_bytes())
     mid = len(data) // 2  # inside the float64 buffer, far from the pickle's opcodes
-    data[mid:mid + 64] = bytes(b ^ 0xFF for b in data[mid:mid + 64])
+    data[mid : mid + 64] = bytes(b ^ 0xFF for b in data[mid : mid + 64])
     pkl.write_bytes(bytes(data))
     assert joblib.load(io.BytesIO(bytes(data).partition(b"\n")[2])).get("result") is not None  # still unpickles
     with caplog.at_level("WARNING", logger="pipeline"):
@@ -134,15 +138,19 @@ def test_a_cache_that_cannot_take_an_entry_is_skipped_with_one_warning(tmp_path,
     monkeypatch.delenv("PIPELINE_CACHE_DIR", raising=False)
     store = cache.Cache(True, str(tmp_path / "c"))
     if fault == "full":
+
         def no_space(*_a, **_k):
             raise OSError(errno.ENOSPC, "No space left on device")
+
         monkeypatch.setattr(os, "replace", no_space)
     else:
         (tmp_path / "c").mkdir()
         (tmp_path / "c").chmod(0o500)
         if os.access(tmp_path / "c", os.W_OK):  # root ignores the mode: fail the mkdir instead
+
             def read_only(*_a, **_k):
                 raise OSError(errno.EROFS, "Read-only file system")
+
             monkeypatch.setattr(cache.tempfile, "mkstemp", read_only)
     with caplog.at_level("WARNING", logger="pipeline"):
         assert store.run("json", json.dumps, [1, 2]) == "[1, 2]"
@@ -164,8 +172,17 @@ def test_cost_sweep_recomputes_only_the_score(tmp_path_factory, monkeypatch):
     for stage in ("simulate", "detect", "bands", "resolve", "recover"):
         assert log[stage] == "hit", (stage, log)
     assert log["score"] == "computed" and log["score:variants"] == "computed"
-    assert [s["stage"] for s in mb["stages"]] == ["simulate", "detect", "bands", "resolve", "recover", "score",
-                                                   "score:variants", "recover:offsets", "plot"]
+    assert [s["stage"] for s in mb["stages"]] == [
+        "simulate",
+        "detect",
+        "bands",
+        "resolve",
+        "recover",
+        "score",
+        "score:variants",
+        "recover:offsets",
+        "plot",
+    ]
     c, _ = run_pipeline(tmp_path_factory, "w3", "solver=daidalus_bands", "cost.w_rank=0.2", keep_cache=True)
     assert set(_log(c).values()) == {"hit"}  # figures included
 
@@ -186,8 +203,9 @@ def test_inputs_are_keyed_by_value_not_by_layout_or_sharing():
     assert store.key("s", plan.FlightPlans, (odd,), {}) == store.key("s", plan.FlightPlans, (base.reshape(3, 1),), {})
     shared = (np.ones(4), "x")
     a, b = {"attempts": shared}, [shared]
-    assert store.key("s", plan.FlightPlans, (a, b), {}) == \
-        store.key("s", plan.FlightPlans, (copy.deepcopy(a), copy.deepcopy(b)), {})
+    assert store.key("s", plan.FlightPlans, (a, b), {}) == store.key(
+        "s", plan.FlightPlans, (copy.deepcopy(a), copy.deepcopy(b)), {}
+    )
     assert store.key("s", plan.FlightPlans, (a, b), {}) != store.key("s", plan.FlightPlans, (b, a), {})
 
 

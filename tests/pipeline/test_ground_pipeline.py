@@ -1,4 +1,5 @@
 """The Daejeon ground-risk experiment end to end, its tables, and its input errors."""
+
 import json
 
 import numpy as np
@@ -17,18 +18,29 @@ def cfg_for(*overrides):
 
 @pytest.fixture(scope="module")
 def ground_run(tmp_path_factory):
-    return run_pipeline(tmp_path_factory, "ground", "experiment=groundrisk_daejeon",
-                        "scenario.monte_carlo.samples=40000", "plot.dpi=60")
+    return run_pipeline(
+        tmp_path_factory, "ground", "experiment=groundrisk_daejeon", "scenario.monte_carlo.samples=40000", "plot.dpi=60"
+    )
 
 
 def test_ground_run_dir_is_complete(ground_run):
     run_dir, manifest = ground_run
-    assert [s["stage"] for s in manifest["stages"]] == ["simulate", "detect:exposure", "detect:risk", "resolve",
-                                                         "score", "plot"]
+    assert [s["stage"] for s in manifest["stages"]] == [
+        "simulate",
+        "detect:exposure",
+        "detect:risk",
+        "resolve",
+        "score",
+        "plot",
+    ]
     assert all(len(s["key"]) == 64 for s in manifest["stages"])
-    for stem in ("groundrisk_table01_operation_categories", "groundrisk_table02_failure_rates",
-                 "groundrisk_table03_parameters", "groundrisk_table04_path_risk",
-                 "groundrisk_table05_flight_time"):
+    for stem in (
+        "groundrisk_table01_operation_categories",
+        "groundrisk_table02_failure_rates",
+        "groundrisk_table03_parameters",
+        "groundrisk_table04_path_risk",
+        "groundrisk_table05_flight_time",
+    ):
         assert f"tables/{stem}.csv" in manifest["files"] and f"tables/{stem}.md" in manifest["files"]
     figs = [f for f in manifest["files"] if f.startswith("figures/")]
     assert len(figs) == 9
@@ -70,6 +82,7 @@ def test_tables_2_and_3_from_config(ground_run):
 
 def test_weight_class_follows_mass():
     from config.ground import weight_class_of
+
     assert weight_class_of(cfg_for().vehicle).name == "Limited"
     assert weight_class_of(cfg_for("vehicle.mass_kg=1.5").vehicle).name == "Mini"
 
@@ -100,8 +113,13 @@ def test_geotiff_with_wrong_crs_is_refused(tmp_path):
 
     tif = tmp_path / "cover_wgs84.tif"
     geodata.write_geotiff(tif, Grid(127.2, 36.5, 0.001, 50, 50, "EPSG:4326"), np.full((50, 50), 0.3))
-    proc, out = run_cli(tmp_path, "experiment=groundrisk_daejeon", "plot.enabled=false",
-                        "scenario.building.source=geotiff", f"scenario.building.path={tif}")
+    proc, out = run_cli(
+        tmp_path,
+        "experiment=groundrisk_daejeon",
+        "plot.enabled=false",
+        "scenario.building.source=geotiff",
+        f"scenario.building.path={tif}",
+    )
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
     assert proc.returncode != 0 and len(lines) == 1, proc.stderr
     assert "scenario.building.path" in lines[0] and "EPSG:4326" in lines[0] and "EPSG:5179" in lines[0]
@@ -127,9 +145,16 @@ def test_geotiff_in_the_right_crs_is_used(tmp_path, monkeypatch):
     assert np.allclose(exp.residents[z], exp.residents[z].mean(), rtol=1e-5)
 
 
-@pytest.mark.parametrize("stem", ["groundrisk_table01_operation_categories", "groundrisk_table02_failure_rates",
-                                  "groundrisk_table03_parameters",
-                                  "groundrisk_table04_path_risk", "groundrisk_table05_flight_time"])
+@pytest.mark.parametrize(
+    "stem",
+    [
+        "groundrisk_table01_operation_categories",
+        "groundrisk_table02_failure_rates",
+        "groundrisk_table03_parameters",
+        "groundrisk_table04_path_risk",
+        "groundrisk_table05_flight_time",
+    ],
+)
 def test_ground_table_regression(ground_run, stem, dataframe_regression):
     """Pinned tables (40,000 descents): a changed vehicle, weight, risk or route value shows here."""
     run_dir, _ = ground_run

@@ -4,6 +4,7 @@ traceback, each now refused with one line naming the field (or run correctly).
 Config cases stop at validation (in-process, fast); reader cases feed a small file to the reader;
 the two run-level cases go through ``run.py`` for the exit status and the missing run dir.
 """
+
 import math
 
 import numpy as np
@@ -17,8 +18,10 @@ from tests.helpers import compose_config, run_cli
 CONFIG_REFUSED = [
     # a wind at or above the TAS: the aircraft never reached their waypoints, the run reported WCS 0
     (["scenario=case5_descent", "scenario.wind.speed_kt=300"], ["scenario.wind.speed_kt", "240 kt"]),
-    (["scenario.wind.speed_kt=250", "scenario.aircraft.1.waypoints.0.tas_kt=250"],
-     ["scenario.wind.speed_kt", "slower than every true airspeed", "aircraft[1].waypoints[0]"]),
+    (
+        ["scenario.wind.speed_kt=250", "scenario.aircraft.1.waypoints.0.tas_kt=250"],
+        ["scenario.wind.speed_kt", "slower than every true airspeed", "aircraft[1].waypoints[0]"],
+    ),
     (["scenario.aircraft.0.waypoints.0.tas_kt=1e300"], ["scenario.aircraft[0].waypoints[0].tas_kt", "airspeed"]),
     (["scenario.aircraft.0.waypoints.0.tas_kt=3000"], ["scenario.aircraft[0].waypoints[0].tas_kt", "airspeed"]),
     # sizes that were accepted and then ran out of memory or for days
@@ -26,18 +29,24 @@ CONFIG_REFUSED = [
     (["scenario.duration_s=1e12"], ["scenario.duration_s", "limits.memory_gib"]),
     (["scenario=traffic", "scenario.duration_s=1e12"], ["scenario.duration_s", "limits.memory_gib"]),
     (["scenario=ship_head_on", "detector.clutter_density=1e3"], ["detector.clutter_density", "limits.memory_gib"]),
-    (["scenario=ship_head_on", "detector.validation.clutter_density=1e4"],
-     ["detector.validation.clutter_density", "limits.memory_gib"]),
-    (["experiment=groundrisk_daejeon", "scenario.monte_carlo.samples=1000000000000"],
-     ["scenario.monte_carlo.samples", "limits.memory_gib"]),
+    (
+        ["scenario=ship_head_on", "detector.validation.clutter_density=1e4"],
+        ["detector.validation.clutter_density", "limits.memory_gib"],
+    ),
+    (
+        ["experiment=groundrisk_daejeon", "scenario.monte_carlo.samples=1000000000000"],
+        ["scenario.monte_carlo.samples", "limits.memory_gib"],
+    ),
     (["experiment=groundrisk_daejeon", "scenario.cell_m=0.5"], ["scenario.cell_m", "1 to 5000 m"]),
     (["experiment=groundrisk_daejeon", "scenario.cell_m=1e6"], ["scenario.cell_m", "1 to 5000 m"]),
     (["limits.memory_gib=0"], ["limits.memory_gib"]),
     (["limits.memory_gib=nan"], ["limits.memory_gib", "finite"]),
     # values whose range was not checked, giving a wrong verdict
     (["scenario=traffic", "scenario.detect_every_s=1e9"], ["scenario.detect_every_s", "a tenth of duration_s"]),
-    (["scenario=traffic", "scenario.gs_min_kt=1000", "scenario.gs_max_kt=1200"],
-     ["scenario.gs_min_kt", "a320 envelope"]),
+    (
+        ["scenario=traffic", "scenario.gs_min_kt=1000", "scenario.gs_max_kt=1200"],
+        ["scenario.gs_min_kt", "a320 envelope"],
+    ),
     (["experiment=groundrisk_daejeon", "scenario.building_shelter=5"], ["scenario.building_shelter", "[0, 1]"]),
     (["scenario=ship_head_on", "scenario.own.heading_deg=1e20"], ["scenario.own.heading_deg", "[0, 360] deg"]),
     (["scenario=ship_head_on", "scenario.targets.0.heading_deg=-90"], ["scenario.targets[0].heading_deg"]),
@@ -60,8 +69,15 @@ def test_config_values_are_refused_with_one_line(overrides, words):
 
 
 def test_the_shipped_defaults_pass_the_new_checks():
-    for overrides in ([], ["scenario=case5_descent"], ["scenario=traffic"], ["scenario=ship_random"],
-                      ["scenario=imazu"], ["experiment=groundrisk_daejeon"], ["scenario=ship_overtaking"]):
+    for overrides in (
+        [],
+        ["scenario=case5_descent"],
+        ["scenario=traffic"],
+        ["scenario=ship_random"],
+        ["scenario=imazu"],
+        ["experiment=groundrisk_daejeon"],
+        ["scenario=ship_overtaking"],
+    ):
         compose_config(*overrides)
 
 
@@ -69,17 +85,22 @@ def test_the_shipped_defaults_pass_the_new_checks():
 # readers
 
 
-PAIRS_HEAD = ("encounter_id,own_x_nmi,own_y_nmi,own_alt_ft,own_trk_deg,own_gs_kt,own_vs_fpm,"
-              "intr_x_nmi,intr_y_nmi,intr_alt_ft,intr_trk_deg,intr_gs_kt,intr_vs_fpm\n")
+PAIRS_HEAD = (
+    "encounter_id,own_x_nmi,own_y_nmi,own_alt_ft,own_trk_deg,own_gs_kt,own_vs_fpm,"
+    "intr_x_nmi,intr_y_nmi,intr_alt_ft,intr_trk_deg,intr_gs_kt,intr_vs_fpm\n"
+)
 
 
-@pytest.mark.parametrize("row,words", [
-    # the intruder 100 ft directly above, climbing at 1e20 fpm: detection said level 3, bands said NONE
-    ("P0,0,0,10000,0,250,0,0,0,10100,0,250,1e20", ["row 2", "intr_vs_fpm", "vertical speed"]),
-    ("P0,0,0,10000,0,250,-1e6,0,1,10100,0,250,0", ["own_vs_fpm"]),
-    ("P0,0,0,1e9,0,250,0,0,1,10100,0,250,0", ["own_alt_ft", "altitude"]),
-    ("P0,0,0,10000,0,3000,0,0,1,10100,0,250,0", ["own_gs_kt", "ground speed"]),
-])
+@pytest.mark.parametrize(
+    "row,words",
+    [
+        # the intruder 100 ft directly above, climbing at 1e20 fpm: detection said level 3, bands said NONE
+        ("P0,0,0,10000,0,250,0,0,0,10100,0,250,1e20", ["row 2", "intr_vs_fpm", "vertical speed"]),
+        ("P0,0,0,10000,0,250,-1e6,0,1,10100,0,250,0", ["own_vs_fpm"]),
+        ("P0,0,0,1e9,0,250,0,0,1,10100,0,250,0", ["own_alt_ft", "altitude"]),
+        ("P0,0,0,10000,0,3000,0,0,1,10100,0,250,0", ["own_gs_kt", "ground speed"]),
+    ],
+)
 def test_pairs_csv_with_implausible_states_is_refused(tmp_path, row, words):
     path = tmp_path / "pairs.csv"
     path.write_text(PAIRS_HEAD + row + "\n")
@@ -123,8 +144,10 @@ def test_daa_with_a_repeated_time_block_is_refused(tmp_path):
 
 
 def test_daa_whose_time_goes_back_is_refused(tmp_path):
-    body = ("Own, 0, 0, 10000, 0, 250, 0, 2\nIntr, 0, 5, 10000, 0, -250, 0, 2\n"
-            "Own, 0, 0, 10000, 0, 250, 0, 1\nIntr, 0, 5, 10000, 0, -250, 0, 1\n")
+    body = (
+        "Own, 0, 0, 10000, 0, 250, 0, 2\nIntr, 0, 5, 10000, 0, -250, 0, 2\n"
+        "Own, 0, 0, 10000, 0, 250, 0, 1\nIntr, 0, 5, 10000, 0, -250, 0, 1\n"
+    )
     with pytest.raises(UserError, match="never decrease"):
         daa.read_encounters(_daa(tmp_path, body))
 
@@ -132,10 +155,13 @@ def test_daa_whose_time_goes_back_is_refused(tmp_path):
 FLIGHTS_HEAD = "id,type,t_start_s,lat_deg,lon_deg,alt_ft,tas_kt\n"
 
 
-@pytest.mark.parametrize("body,words", [
-    ("", ["no flight rows"]),
-    (",a320,0,37.0,127.0,30000,450\n,a320,0,37.5,127.5,30000,450\n", ["line 2 column id", "empty"]),
-])
+@pytest.mark.parametrize(
+    "body,words",
+    [
+        ("", ["no flight rows"]),
+        (",a320,0,37.0,127.0,30000,450\n,a320,0,37.5,127.5,30000,450\n", ["line 2 column id", "empty"]),
+    ],
+)
 def test_flights_csv_without_rows_or_ids_is_refused(tmp_path, body, words):
     path = tmp_path / "flights.csv"
     path.write_text(FLIGHTS_HEAD + body)
@@ -145,17 +171,22 @@ def test_flights_csv_without_rows_or_ids_is_refused(tmp_path, body, words):
         assert w in str(err.value)
 
 
-@pytest.mark.parametrize("t_start,tas,words", [
-    (0, 3000, ["A1 waypoint 1 tas_kt", "the a320 can fly"]),
-    (0, 1e300, ["tas_kt", "the a320 can fly"]),
-    (1e300, 450, ["A1 t_start_s", "within the run"]),
-])
+@pytest.mark.parametrize(
+    "t_start,tas,words",
+    [
+        (0, 3000, ["A1 waypoint 1 tas_kt", "the a320 can fly"]),
+        (0, 1e300, ["tas_kt", "the a320 can fly"]),
+        (1e300, 450, ["A1 t_start_s", "within the run"]),
+    ],
+)
 def test_flights_out_of_the_envelope_or_the_clock_are_refused(tmp_path, t_start, tas, words):
     from stages.traffic.flights import planned
 
     path = tmp_path / "flights.csv"
-    path.write_text(FLIGHTS_HEAD + f"A1,a320,{t_start},37.0,127.0,30000,{tas}\nA1,a320,{t_start},37.5,127.5,30000,450\n"
-                    "B2,a320,0,37.5,127.0,30000,450\nB2,a320,0,37.0,127.5,30000,450\n")
+    path.write_text(
+        FLIGHTS_HEAD + f"A1,a320,{t_start},37.0,127.0,30000,{tas}\nA1,a320,{t_start},37.5,127.5,30000,450\n"
+        "B2,a320,0,37.5,127.0,30000,450\nB2,a320,0,37.0,127.5,30000,450\n"
+    )
     with pytest.raises(UserError) as err:
         planned(path, math.radians(25), 0.5, 600.0)
     for w in words:

@@ -1,5 +1,6 @@
 """Sweeps on another launcher: submitit_local (hydra-submitit-launcher) runs a two-job sweep into the same
 tables, results and sweep summary as Hydra's basic launcher."""
+
 import json
 import os
 import subprocess
@@ -13,9 +14,22 @@ JOBS = ("0_case1_head_on", "1_case2_acute")
 def _sweep(tmp_path, name, *extra):
     env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / f"cache_{name}")}
     out = tmp_path / name
-    proc = subprocess.run([sys.executable, str(ROOT / "run.py"), "-m", "scenario=case1_head_on,case2_acute",
-                           "plot.enabled=false", f"hydra.sweep.dir={out}", *extra], cwd=tmp_path, env=env,
-                          capture_output=True, text=True, timeout=600)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "run.py"),
+            "-m",
+            "scenario=case1_head_on,case2_acute",
+            "plot.enabled=false",
+            f"hydra.sweep.dir={out}",
+            *extra,
+        ],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert proc.returncode == 0, proc.stderr[-2000:]
     return out
 
@@ -44,7 +58,12 @@ def test_joblib_jobs_keep_whole_job_pickles(tmp_path):
         assert ret.cfg.scenario.name == cfg.scenario.name
         assert not list((out / job / ".hydra").glob(".*.tmp"))
     env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache_joblib")}
-    rerun = subprocess.run([sys.executable, str(ROOT / "run.py"), "--experimental-rerun",
-                            str(out / JOBS[0] / ".hydra" / "config.pickle")], cwd=tmp_path, env=env,
-                           capture_output=True, text=True, timeout=600)
+    rerun = subprocess.run(
+        [sys.executable, str(ROOT / "run.py"), "--experimental-rerun", str(out / JOBS[0] / ".hydra" / "config.pickle")],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert rerun.returncode == 0, rerun.stderr[-2000:]

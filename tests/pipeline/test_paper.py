@@ -1,4 +1,5 @@
 """experiment=paper: one multirun regenerates every table and figure of the three documents, indexed."""
+
 import os
 import shutil
 import subprocess
@@ -16,9 +17,15 @@ from tests.conftest import ROOT
 def paper_run(tmp_path_factory):
     cwd = tmp_path_factory.mktemp("paper")
     env = {**os.environ, "PIPELINE_CACHE_DIR": str(cwd / "cache")}
-    proc = subprocess.run([sys.executable, str(ROOT / "run.py"), "-m", "experiment=paper",
-                           f"hydra.sweep.dir={cwd / 'sweep'}"], capture_output=True, text=True, cwd=cwd, env=env,
-                          timeout=900, check=False)
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "run.py"), "-m", "experiment=paper", f"hydra.sweep.dir={cwd / 'sweep'}"],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        env=env,
+        timeout=900,
+        check=False,
+    )
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert "paper index: outputs/paper/index.md" in proc.stdout
     return cwd

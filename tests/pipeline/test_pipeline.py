@@ -1,4 +1,5 @@
 """End to end: Case 1 through simulate -> detect -> plot, cache behaviour, tables."""
+
 import json
 
 import numpy as np
@@ -24,10 +25,19 @@ def case1_run(tmp_path_factory):
 
 def test_run_dir_is_complete(case1_run):
     run_dir, manifest = case1_run
-    for rel in ("results/trajectories.csv", "results/pair_alerts.csv", "results/wcs.csv", "results/summary.json",
-                "tables/thesis_table01_wcs_thresholds.csv", "tables/thesis_table01_wcs_thresholds.md",
-                "tables/thesis_table04_case1_waypoints.csv", "tables/thesis_table04_case1_waypoints.md",
-                "figures/case1_head_on_trajectories.png", "figures/case1_head_on_wcs.png", "config_resolved.yaml"):
+    for rel in (
+        "results/trajectories.csv",
+        "results/pair_alerts.csv",
+        "results/wcs.csv",
+        "results/summary.json",
+        "tables/thesis_table01_wcs_thresholds.csv",
+        "tables/thesis_table01_wcs_thresholds.md",
+        "tables/thesis_table04_case1_waypoints.csv",
+        "tables/thesis_table04_case1_waypoints.md",
+        "figures/case1_head_on_trajectories.png",
+        "figures/case1_head_on_wcs.png",
+        "config_resolved.yaml",
+    ):
         assert rel in manifest["files"], rel
         assert (run_dir / rel).stat().st_size > 0
     assert [s["stage"] for s in manifest["stages"]] == ["simulate", "detect", "bands", "plot"]
@@ -48,14 +58,26 @@ def test_case1_head_on_encounter_physics(case1_run):
     w = wcs["wcs_OWN"].to_numpy()
     # scores only rise on the approach: 2 (corrective) -> 3 (warning) -> 4 (LoWC)
     first, peak = np.flatnonzero(w > 0)[0], np.argmax(w)
-    assert np.all(np.diff(w[first:peak + 1]) >= 0) and w[first] == 2
+    assert np.all(np.diff(w[first : peak + 1]) >= 0) and w[first] == 2
 
 
 def test_pair_alerts_use_daidalus_columns(case1_run):
     run_dir, _ = case1_run
     df = pd.read_csv(run_dir / "results" / "pair_alerts.csv")
-    for col in ("time_s", "ownship", "traffic", "wcs", "alert_level", "wcv_violation", "L1_time_in_s",
-                "L3_time_out_s", "tcpa_s", "dcpa_nmi", "taumod_s", "hmd_lookahead_nmi"):
+    for col in (
+        "time_s",
+        "ownship",
+        "traffic",
+        "wcs",
+        "alert_level",
+        "wcv_violation",
+        "L1_time_in_s",
+        "L3_time_out_s",
+        "tcpa_s",
+        "dcpa_nmi",
+        "taumod_s",
+        "hmd_lookahead_nmi",
+    ):
         assert col in df.columns
     assert (df.wcs == np.where(df.wcv_violation == 1, 4, df.alert_level)).all()
 
@@ -92,6 +114,7 @@ def test_neighbour_methods_agree_on_case1(method, tmp_path, monkeypatch):
     monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path))
     from config import air
     from stages.air import detect
+
     sim, got = air_run(cfg_for(f"detector.neighbours.method={method}"))
     ref = detect.run(sim, air.detector_of(cfg_for("detector.neighbours.method=brute").detector))
     assert np.array_equal(got.wcs, ref.wcs)
@@ -100,11 +123,13 @@ def test_neighbour_methods_agree_on_case1(method, tmp_path, monkeypatch):
 def test_ca_detector_runs_both_modes(tmp_path, monkeypatch):
     from config import air
     from stages.air import detect
+
     sim, cont = air_run(cfg_for("detector=ca"))
     samp = detect.run(sim, air.detector_of(cfg_for("detector=ca", "detector.ca.mode=sampled").detector))
     assert cont.wcs.max() == 1
     # every sampled alarm is also a continuous one; the continuous form alarms no later
     assert np.all(samp.wcs <= cont.wcs)
+
     def first(d):
         return np.flatnonzero(d.wcs[:, 0])[0]
 
@@ -142,14 +167,22 @@ def test_traffic_run_writes_metrics_pairs_and_figures(tmp_path_factory):
     (as many rows as the alert counts say) and the three figures; the manifest hashes them."""
     import pyarrow.parquet as pq
 
-    run, manifest = run_pipeline(tmp_path_factory, "traffic", "scenario=traffic", "scenario.n_aircraft=200",
-                                 "scenario.duration_s=120", "scenario.density_nmi2=20")
+    run, manifest = run_pipeline(
+        tmp_path_factory,
+        "traffic",
+        "scenario=traffic",
+        "scenario.n_aircraft=200",
+        "scenario.duration_s=120",
+        "scenario.density_nmi2=20",
+    )
     over = pd.read_csv(run / "results" / "traffic_alerts_over_time.csv")
     assert len(over) == 121 and over.pairs_preventive_or_above.sum() > 0
     pairs = pq.read_table(run / "results" / "alerted_pairs.parquet").to_pandas()
     assert len(pairs) == over.pairs_preventive_or_above.sum()
-    assert (pairs.groupby("time_s").size().reindex(over.time_s, fill_value=0).values
-            == over.pairs_preventive_or_above.values).all()
+    assert (
+        pairs.groupby("time_s").size().reindex(over.time_s, fill_value=0).values
+        == over.pairs_preventive_or_above.values
+    ).all()
     assert (pairs.alert_level >= 1).all() and (pairs.lowc == (pairs.alert_level >= 0) & pairs.lowc).all()
     metrics = pd.read_csv(run / "tables" / "traffic_metrics.csv").set_index("metric")
     assert metrics.loc["flight hours", "value"] == pytest.approx(200 * 120 / 3600)

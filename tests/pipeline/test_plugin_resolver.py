@@ -1,5 +1,6 @@
 """A resolver of the user's own, selected by config alone: one module on PYTHONPATH and one YAML in
 a ``--config-dir``, no edit to the project (docs/howto/resolver.md)."""
+
 import json
 import textwrap
 
@@ -29,7 +30,7 @@ class TurnRight:
         return None
 '''
 
-SOLVER = '''
+SOLVER = """
 # @package _global_
 defaults:
   - schema_plugin@solver
@@ -45,7 +46,7 @@ solver:
     degrees: 30
   step: {{alt_ft: 100.0, track_deg: 1.0, gs_kt: 5.0, vs_fpm: 100.0, max_steps: 40}}
   manoeuvre: {{start: first_alert, pilot_delay_s: 0.0, edge_margin_steps: 0.0}}
-'''
+"""
 
 
 def _setup(tmp_path, monkeypatch, target="my_resolvers.TurnRight"):

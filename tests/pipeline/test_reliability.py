@@ -3,6 +3,7 @@
 Each case of the reliability table (docs/results/reliability.md) is here: before, these ran silently or ended in a
 traceback; now they give one line naming the field (exit 2, no run dir) or a correct run.
 """
+
 import json
 import os
 import subprocess
@@ -26,15 +27,19 @@ REFUSED = [
     (["scenario=ship_head_on", "detector.clutter_density=-0.01"], ["detector.clutter_density", ">= 0"]),
     (["scenario=ship_head_on", "detector.gate_gamma=-1"], ["detector.gate_gamma", "positive"]),
     (["scenario=ship_head_on", "detector.validation.runs=0"], ["detector.validation.runs"]),
-    (["experiment=groundrisk_daejeon", "scenario.monte_carlo.kernel_half_width_m=-5"],
-     ["scenario.monte_carlo.kernel_half_width_m", "positive"]),
+    (
+        ["experiment=groundrisk_daejeon", "scenario.monte_carlo.kernel_half_width_m=-5"],
+        ["scenario.monte_carlo.kernel_half_width_m", "positive"],
+    ),
     (["experiment=groundrisk_daejeon", "scenario.crs=EPSG:99999"], ["scenario.crs", "EPSG:99999"]),
     (["experiment=groundrisk_daejeon", "vehicle.vs_mean_mps=nan"], ["vehicle.vs_mean_mps", "finite"]),
     (["experiment=groundrisk_daejeon", "scenario.monte_carlo.seed=-1"], ["scenario.monte_carlo.seed", ">= 0"]),
     (["experiment=groundrisk_daejeon", "scenario.building.seed=-1"], ["scenario.building.seed", ">= 0"]),
     (["experiment=groundrisk_daejeon", "scenario.traffic.arterials=-3"], ["scenario.traffic.arterials"]),
-    (["experiment=groundrisk_daejeon", "scenario.goal.lat_deg=36.35041", "scenario.goal.lon_deg=127.38483"],
-     ["scenario.goal", "away from the start"]),
+    (
+        ["experiment=groundrisk_daejeon", "scenario.goal.lat_deg=36.35041", "scenario.goal.lon_deg=127.38483"],
+        ["scenario.goal", "away from the start"],
+    ),
     (["scenario.aircraft.0.waypoints.0.tas_kt=1e6"], ["scenario.aircraft[0].waypoints[0].tas_kt", "airspeed"]),
     (["scenario.dt_s=1000"], ["scenario.dt_s", "at most 5"]),
     (["scenario.aircraft.0.waypoints.1.alt_ft=59000"], ["alt_ft", "ceiling"]),
@@ -75,9 +80,17 @@ def test_imazu_file_with_infinite_speed_is_refused(tmp_path):
 
 def test_runs_started_together_keep_their_own_dirs(tmp_path):
     env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache"), "MPLBACKEND": "Agg"}
-    procs = [subprocess.Popen([sys.executable, str(ROOT / "run.py"), f"vehicle.max_bank_deg={b}",
-                               "plot.enabled=false"], cwd=tmp_path, env=env, stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, text=True) for b in (10, 20, 30)]
+    procs = [
+        subprocess.Popen(
+            [sys.executable, str(ROOT / "run.py"), f"vehicle.max_bank_deg={b}", "plot.enabled=false"],
+            cwd=tmp_path,
+            env=env,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for b in (10, 20, 30)
+    ]
     outs = [p.communicate(timeout=300) for p in procs]
     assert all(p.returncode == 0 for p in procs), [o[1][-500:] for o in outs]
     manifests = [next(ln.split(": ", 1)[1] for ln in o[0].splitlines() if ln.startswith("manifest: ")) for o in outs]
@@ -102,17 +115,27 @@ def test_a_run_dir_in_use_is_refused(tmp_path):
     assert sorted(p.name for p in busy.rglob("*")) == [".hydra", ".run.lock", "config.yaml"]
 
 
-@pytest.mark.parametrize("overrides", [
-    ["plot.enabled=false"],
-    ["scenario=ship_head_on", "plot.enabled=false", "detector.validation.runs=3"],
-    ["experiment=groundrisk_daejeon", "plot.enabled=false", "scenario.monte_carlo.samples=20000"],
-], ids=["air", "sea", "ground"])
+@pytest.mark.parametrize(
+    "overrides",
+    [
+        ["plot.enabled=false"],
+        ["scenario=ship_head_on", "plot.enabled=false", "detector.validation.runs=3"],
+        ["experiment=groundrisk_daejeon", "plot.enabled=false", "scenario.monte_carlo.samples=20000"],
+    ],
+    ids=["air", "sea", "ground"],
+)
 def test_rerun_from_the_snapshot_reproduces_the_manifest(tmp_path, overrides):
     proc, run_dir = run_cli(tmp_path, *overrides)
     assert proc.returncode == 0, proc.stderr[-1500:]
     env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "fresh_cache"), "MPLBACKEND": "Agg"}
-    rr = subprocess.run([sys.executable, "-m", "pipeline.rerun", str(run_dir), "--out", str(tmp_path / "again")],
-                        cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+    rr = subprocess.run(
+        [sys.executable, "-m", "pipeline.rerun", str(run_dir), "--out", str(tmp_path / "again")],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert rr.returncode == 0 and rr.stdout.startswith("identical"), rr.stdout + rr.stderr[-1500:]
     log = json.loads((tmp_path / "again" / "run_log.json").read_text())
     assert {s["cache"] for s in log["stages"]} == {"computed"}  # recomputed, not served from the first run
@@ -126,8 +149,15 @@ def _start(tmp_path, *args):
     """``run.py ARGS`` in its own process group, as a terminal starts it (Ctrl-C reaches the group)."""
     env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache"), "MPLBACKEND": "Agg"}
     env.pop("HYDRA_FULL_ERROR", None)
-    return subprocess.Popen([sys.executable, str(ROOT / "run.py"), *args], cwd=tmp_path, env=env, text=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+    return subprocess.Popen(
+        [sys.executable, str(ROOT / "run.py"), *args],
+        cwd=tmp_path,
+        env=env,
+        text=True,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        start_new_session=True,
+    )
 
 
 def _ctrl_c_when(proc, ready, timeout=120):
@@ -159,8 +189,15 @@ def test_ctrl_c_stops_a_sweep_and_still_writes_its_summary(tmp_path):
     import pandas as pd
 
     sweep = tmp_path / "sweep"
-    proc = _start(tmp_path, "-m", f"hydra.sweep.dir={sweep}", "solver=daidalus_bands", "cache.enabled=false",
-                  "plot.enabled=false", "vehicle.max_bank_deg=15,20,25")
+    proc = _start(
+        tmp_path,
+        "-m",
+        f"hydra.sweep.dir={sweep}",
+        "solver=daidalus_bands",
+        "cache.enabled=false",
+        "plot.enabled=false",
+        "vehicle.max_bank_deg=15,20,25",
+    )
     out, err, waited = _ctrl_c_when(proc, lambda: any(sweep.glob("*/config_resolved.yaml")))
     assert proc.returncode == 130 and waited < 10, err[-2000:]
     lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("[")]

@@ -1,4 +1,5 @@
 """Ship collision avoidance end to end (crossing, give-way), the Imazu loader, and input errors."""
+
 import json
 
 import numpy as np
@@ -21,15 +22,30 @@ def cfg_for(*overrides):
 
 @pytest.fixture(scope="module")
 def crossing(tmp_path_factory):
-    return run_pipeline(tmp_path_factory, "sea", "scenario=ship_crossing", "detector=pdaf_radar",
-                        "detector.validation.runs=20", "plot.dpi=60")
+    return run_pipeline(
+        tmp_path_factory,
+        "sea",
+        "scenario=ship_crossing",
+        "detector=pdaf_radar",
+        "detector.validation.runs=20",
+        "plot.dpi=60",
+    )
 
 
 def test_crossing_gives_way_to_starboard_without_collision(crossing):
     run_dir, manifest = crossing
     m = pd.read_csv(run_dir / "results" / "ship_encounter_metrics.csv")
-    assert list(m.columns) == ["scenario", "encounter", "min_distance_m", "safety_radius_m", "collision",
-                               "colregs_compliant", "path_deviation_m", "time_lost_s", "track_error_at_cpa_m"]
+    assert list(m.columns) == [
+        "scenario",
+        "encounter",
+        "min_distance_m",
+        "safety_radius_m",
+        "collision",
+        "colregs_compliant",
+        "path_deviation_m",
+        "time_lost_s",
+        "track_error_at_cpa_m",
+    ]
     row = m.iloc[0]
     assert 0 <= row.track_error_at_cpa_m < 5  # the PDAF holds this target
     assert "crossing_give_way" in row.encounter
@@ -46,8 +62,13 @@ def test_crossing_gives_way_to_starboard_without_collision(crossing):
 
 def test_ship_tables(crossing):
     run_dir, manifest = crossing
-    for n, slug in ((1, "usv_parameters"), (2, "cnz"), (3, "pdaf_parameters"), (4, "pdaf_rmse"),
-                    (5, "simulation_parameters")):
+    for n, slug in (
+        (1, "usv_parameters"),
+        (2, "cnz"),
+        (3, "pdaf_parameters"),
+        (4, "pdaf_rmse"),
+        (5, "simulation_parameters"),
+    ):
         assert f"tables/ship_table{n:02d}_{slug}.csv" in manifest["files"]
     t4 = pd.read_csv(run_dir / "tables" / "ship_table04_pdaf_rmse.csv")
     assert t4.rmse_paper_m.tolist() == [5.78, 5.34] and (t4.runs == 20).all()
@@ -71,15 +92,22 @@ def test_imazu_scenario_config_composes():
     assert cfg.scenario.case == 5 and cfg.vehicle.name == "usv_abdelaal" and cfg.solver.name == "nmpc_colregs"
 
 
-@pytest.mark.parametrize("overrides,words", [
-    (["scenario=imazu", "scenario.case=42"], ["scenario.case", "42"]),
-    (["scenario=imazu", "scenario.file=/nonexistent/imazu.csv"], ["scenario.file", "no such file"]),
-    (["scenario=ship_head_on", "scenario.targets=[]"], ["scenario.targets", "at least one target"]),
-    (["scenario=ship_head_on", "solver.emergency.surge_fractions=[0.3,2.0]"], ["solver.emergency.surge_fractions",
-                                                                             "fractions in [0, 1]"]),
-    (["scenario=ship_head_on", "solver.emergency.release_margin_m=0.5"], ["solver.emergency.release_margin_m",
-                                                                         "trigger_margin_m"]),
-])
+@pytest.mark.parametrize(
+    "overrides,words",
+    [
+        (["scenario=imazu", "scenario.case=42"], ["scenario.case", "42"]),
+        (["scenario=imazu", "scenario.file=/nonexistent/imazu.csv"], ["scenario.file", "no such file"]),
+        (["scenario=ship_head_on", "scenario.targets=[]"], ["scenario.targets", "at least one target"]),
+        (
+            ["scenario=ship_head_on", "solver.emergency.surge_fractions=[0.3,2.0]"],
+            ["solver.emergency.surge_fractions", "fractions in [0, 1]"],
+        ),
+        (
+            ["scenario=ship_head_on", "solver.emergency.release_margin_m=0.5"],
+            ["solver.emergency.release_margin_m", "trigger_margin_m"],
+        ),
+    ],
+)
 def test_bad_sea_input_gives_one_line(tmp_path, overrides, words):
     proc, out = run_cli(tmp_path, "plot.enabled=false", *overrides)
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip() and "Ipopt" not in ln and not ln.startswith("*")]
@@ -107,8 +135,15 @@ def test_aggregate_collects_runs_and_reports_failures(tmp_path):
     assert df.min_distance_m.iloc[0] == 20.0 and "scenario.case" in df.error.iloc[1]
 
 
-@pytest.mark.parametrize("stem", ["ship_table01_usv_parameters", "ship_table02_cnz", "ship_table03_pdaf_parameters",
-                                  "ship_table05_simulation_parameters"])
+@pytest.mark.parametrize(
+    "stem",
+    [
+        "ship_table01_usv_parameters",
+        "ship_table02_cnz",
+        "ship_table03_pdaf_parameters",
+        "ship_table05_simulation_parameters",
+    ],
+)
 def test_ship_table_regression(crossing, stem, dataframe_regression):
     """Pinned config tables: a changed hull, PDAF or NMPC value (e.g. T_cpa) shows here."""
     run_dir, _ = crossing

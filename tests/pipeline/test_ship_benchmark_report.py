@@ -1,4 +1,5 @@
 """The ship benchmark report over one sweep and over several sweeps together."""
+
 import json
 
 import pandas as pd
@@ -11,14 +12,28 @@ def _job(folder, name, distances, ms, seed=0):
     job = folder / name
     (job / "results").mkdir(parents=True)
     (job / "manifest.json").write_text("{}")
-    pd.DataFrame({"scenario": "ship_random", "encounter": [f"OS-TS{i + 1}: head_on" for i in range(len(distances))],
-                  "min_distance_m": distances, "safety_radius_m": 15.0, "collision": [d < 15.0 for d in distances],
-                  "colregs_compliant": True, "path_deviation_m": 20.0, "time_lost_s": 5.0,
-                  "track_error_at_cpa_m": 1.5}).to_csv(
-        job / "results" / "ship_encounter_metrics.csv", index=False)
-    (job / "results" / "events.json").write_text(json.dumps(
-        {"arrived_t": 100.0, "events": [{"kind": "emergency"}] if min(distances) < 18 else [],
-         "nmpc_failed_solves": 0}))
+    pd.DataFrame(
+        {
+            "scenario": "ship_random",
+            "encounter": [f"OS-TS{i + 1}: head_on" for i in range(len(distances))],
+            "min_distance_m": distances,
+            "safety_radius_m": 15.0,
+            "collision": [d < 15.0 for d in distances],
+            "colregs_compliant": True,
+            "path_deviation_m": 20.0,
+            "time_lost_s": 5.0,
+            "track_error_at_cpa_m": 1.5,
+        }
+    ).to_csv(job / "results" / "ship_encounter_metrics.csv", index=False)
+    (job / "results" / "events.json").write_text(
+        json.dumps(
+            {
+                "arrived_t": 100.0,
+                "events": [{"kind": "emergency"}] if min(distances) < 18 else [],
+                "nmpc_failed_solves": 0,
+            }
+        )
+    )
     (job / "config_resolved.yaml").write_text(f"scenario:\n  seed: {seed}\n")
     (job / "run_log.json").write_text(json.dumps({"timings": {"nmpc_solve_ms": {"median": ms, "p95": 3 * ms}}}))
 

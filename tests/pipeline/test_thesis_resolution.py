@@ -1,6 +1,7 @@
 """Thesis resolution search, recovery and cost (Tables 5, 7, 9, 11, 13) on the five cases, under the
 DAIDALUS-faithful reading (every resolution at its band edge: experiment=thesis_daidalus); the shipped
 reading (3 value steps beyond the edge) is checked by tests/pipeline/test_paper.py."""
+
 import subprocess
 import sys
 
@@ -13,16 +14,30 @@ from tests.helpers import run_pipeline
 
 FAITHFUL = "solver.manoeuvre.edge_margin_steps=0"  # as experiment=thesis_daidalus
 CASES = {"case1_head_on": 5, "case2_acute": 7, "case3_obtuse": 9, "case4_climb": 11, "case5_descent": 13}
-COLUMNS = ["resolution", "cost", "cost_thesis", "cost_rank", "cost_holding", "cost_wcs", "n_preventive",
-           "n_corrective", "n_warning", "n_lowc", "value", "return_offset_s", "chosen"]
+COLUMNS = [
+    "resolution",
+    "cost",
+    "cost_thesis",
+    "cost_rank",
+    "cost_holding",
+    "cost_wcs",
+    "n_preventive",
+    "n_corrective",
+    "n_warning",
+    "n_lowc",
+    "value",
+    "return_offset_s",
+    "chosen",
+]
 
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     out = {}
     for name in CASES:
-        run_dir, manifest = run_pipeline(tmp_path_factory, name, f"scenario={name}", "solver=daidalus_bands",
-                                         FAITHFUL, "plot.enabled=false")
+        run_dir, manifest = run_pipeline(
+            tmp_path_factory, name, f"scenario={name}", "solver=daidalus_bands", FAITHFUL, "plot.enabled=false"
+        )
         out[name] = run_dir
     return out
 
@@ -39,8 +54,16 @@ def test_cost_tables(runs, name, dataframe_regression):
     assert t.chosen.sum() == 1
     # every component as defined: cost = rank + holding + wcs, rank = 0.1 x F_rank
     assert np.allclose(t.cost, t.cost_rank + t.cost_holding + t.cost_wcs)
-    ranks = {"track_right": 0, "track_left": 1, "vs_up": 2, "vs_down": 3, "gs_down": 4, "gs_up": 5, "alt_up": 2,
-             "alt_down": 3}
+    ranks = {
+        "track_right": 0,
+        "track_left": 1,
+        "vs_up": 2,
+        "vs_down": 3,
+        "gs_down": 4,
+        "gs_up": 5,
+        "alt_up": 2,
+        "alt_down": 3,
+    }
     assert np.allclose(t.cost_rank, [0.1 * ranks[r] for r in t.resolution])
     dataframe_regression.check(t, default_tolerance=dict(rtol=1e-6, atol=1e-6))
 
@@ -90,14 +113,27 @@ def _cli(tmp_path, *args):
     import os
 
     env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
-    return subprocess.run([sys.executable, str(ROOT / "run.py"), *args], capture_output=True, text=True,
-                          cwd=tmp_path, env=env, timeout=600)
+    return subprocess.run(
+        [sys.executable, str(ROOT / "run.py"), *args],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        env=env,
+        timeout=600,
+    )
 
 
 def test_sweep_writes_a_summary_per_setting(tmp_path):
     sweep = tmp_path / "sweep"
-    proc = _cli(tmp_path, "-m", "experiment=thesis_tables", "scenario=case2_acute", "cost.w_rank=0.05,0.2",
-                "plot.enabled=false", f"hydra.sweep.dir={sweep}")
+    proc = _cli(
+        tmp_path,
+        "-m",
+        "experiment=thesis_tables",
+        "scenario=case2_acute",
+        "cost.w_rank=0.05,0.2",
+        "plot.enabled=false",
+        f"hydra.sweep.dir={sweep}",
+    )
     assert proc.returncode == 0, proc.stderr
     summary = pd.read_csv(sweep / "thesis_summary.csv")
     assert sorted(summary["cost.w_rank"].unique()) == [0.05, 0.2]
@@ -108,15 +144,26 @@ def test_sweep_writes_a_summary_per_setting(tmp_path):
     assert left[0.2] == pytest.approx(4 * left[0.05])
 
 
-@pytest.mark.parametrize("bad,words", [("solver.step.track_deg=1,-2", ["solver.step.track_deg", "positive"]),
-                                       ("cost.w_rank=0.1,heavy", ["cost.w_rank", "heavy"])])
-@pytest.mark.parametrize("where", [[],  # the project's sweeper checks every job as it composes it
-                                   ["hydra/launcher=joblib"],  # ... while the launcher's workers start
-                                   ["hydra/sweeper=basic"]])  # Hydra's own sweeper: the callback checks
+@pytest.mark.parametrize(
+    "bad,words",
+    [
+        ("solver.step.track_deg=1,-2", ["solver.step.track_deg", "positive"]),
+        ("cost.w_rank=0.1,heavy", ["cost.w_rank", "heavy"]),
+    ],
+)
+@pytest.mark.parametrize(
+    "where",
+    [
+        [],  # the project's sweeper checks every job as it composes it
+        ["hydra/launcher=joblib"],  # ... while the launcher's workers start
+        ["hydra/sweeper=basic"],
+    ],
+)  # Hydra's own sweeper: the callback checks
 def test_bad_sweep_values_fail_before_any_job(tmp_path, bad, words, where):
     sweep = tmp_path / "sweep"
-    proc = _cli(tmp_path, "-m", "experiment=thesis_tables", "scenario=case1_head_on", bad, f"hydra.sweep.dir={sweep}",
-                *where)
+    proc = _cli(
+        tmp_path, "-m", "experiment=thesis_tables", "scenario=case1_head_on", bad, f"hydra.sweep.dir={sweep}", *where
+    )
     assert proc.returncode == 2
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1 and lines[0].startswith("error: ")
@@ -137,14 +184,16 @@ def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
     plan, perf, det_params = air_inputs(cfg)
     sim, det = air_run(cfg)
     solver = resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg))
-    r = resolve.run(sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs,
-                    resolvers.recovery_of(cfg.recover))
+    r = resolve.run(
+        sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs, resolvers.recovery_of(cfg.recover)
+    )
     (c,) = r.candidates
     assert c.name == "tcas_ra" and c.value == pytest.approx(1500.0)  # an initial climb or descend RA
     ctx = r.ctx
     assert ctx.t_cpa - ctx.t_alert == pytest.approx(35, abs=1.5)  # RA tau at SL 7 (33975 ft)
-    fl, _ = resolve.fly(sim, plan, perf, ctx, ["ra"], [c.value_si], [ctx.t_cpa + 60], 60.0, det_params.alerter,
-                        resolver=solver.resolver)
+    fl, _ = resolve.fly(
+        sim, plan, perf, ctx, ["ra"], [c.value_si], [ctx.t_cpa + 60], 60.0, det_params.alerter, resolver=solver.resolver
+    )
     d = np.hypot(*(fl.states[:, 0, :2] - ctx.intruders[: len(fl.t), 0, :2]).T)
     k = int(np.nanargmin(d))
     assert abs(fl.states[k, 0, 2] - ctx.intruders[k, 0, 2]) >= 600 * u.FT  # ALIM at SL 7, met at the CPA
@@ -162,8 +211,9 @@ def _flown(*overrides):
     plan, perf, det_params = air_inputs(cfg)
     sim, det = air_run(cfg)
     solver = resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg))
-    r = resolve.run(sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs,
-                    resolvers.recovery_of(cfg.recover))
+    r = resolve.run(
+        sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs, resolvers.recovery_of(cfg.recover)
+    )
     return cfg, (sim, det, plan, perf, det_params, solver), r
 
 
@@ -178,8 +228,9 @@ def test_the_unpublished_manoeuvre_choices_change_what_is_flown():
     assert base.ctx.t_alert == t[np.flatnonzero(wcs > 0)[0]] and base.ctx.pre_counts == (0, 0, 0, 0)
     late, _, _ = _resolve("solver.manoeuvre.pilot_delay_s=5")
     assert late.ctx.t_alert == base.ctx.t_alert + 5
-    assert sum(late.ctx.pre_counts) == 5 and late.ctx.pre_counts == tuple(int((wcs[(t >= base.ctx.t_alert) & (
-        t < base.ctx.t_alert + 5)] == s).sum()) for s in (1, 2, 3, 4))
+    assert sum(late.ctx.pre_counts) == 5 and late.ctx.pre_counts == tuple(
+        int((wcs[(t >= base.ctx.t_alert) & (t < base.ctx.t_alert + 5)] == s).sum()) for s in (1, 2, 3, 4)
+    )
     corr, _, _ = _resolve("solver.manoeuvre.start=first_corrective")
     assert wcs[np.searchsorted(t, corr.ctx.t_alert)] >= 2
     wide, _, _ = _resolve("solver.manoeuvre.edge_margin_steps=3")
@@ -207,8 +258,12 @@ def test_holding_until_clear_never_returns_before_the_cpa():
     out = {}
     for hold in ("until_return", "until_clear"):
         cfg, (sim, _, plan, perf, det_params, solver), r = _flown(f"recover.hold={hold}")
-        out[hold] = {c.name: c for c in recover.run(sim, r, plan, perf, det_params, cfg.cost.conflict_wcs,
-                                                     resolvers.recovery_of(cfg.recover), solver)}
+        out[hold] = {
+            c.name: c
+            for c in recover.run(
+                sim, r, plan, perf, det_params, cfg.cost.conflict_wcs, resolvers.recovery_of(cfg.recover), solver
+            )
+        }
     searched, held = out["until_return"], out["until_clear"]
     assert any(c.return_offset_s < 0 for c in searched.values())  # Case 1: the search returns early
     for name, c in held.items():
@@ -245,8 +300,9 @@ def test_a_resolver_is_anything_that_proposes_manoeuvres():
     plan, perf, det_params = air_inputs(cfg)
     sim, det = air_run(cfg)
     solver = dataclasses.replace(resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg)), resolver=TurnRight())
-    r = resolve.run(sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs,
-                    resolvers.recovery_of(cfg.recover))
+    r = resolve.run(
+        sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs, resolvers.recovery_of(cfg.recover)
+    )
     (c,) = r.candidates
     own = sim.ownship
     vx, vy = sim.traj.air_relative(sim.traj.stacked())[r.ctx.k_alert - round(solver.pilot_delay), own, 3:5]

@@ -1,0 +1,78 @@
+"""The safety chain: one batch of encounters sampled from the encounter model, flown without and with
+the ownship's DAA and pilot -> the encounter table (Parquet) -> the batch's metrics -> figures; the
+metrics over every batch of a sweep are ``pipeline.safety_study``'s."""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+from config import air, experiment, resolvers, safety
+from models import units as u
+from models.air.resolvers import BandsResolver
+from reports import io, tables
+from stages.deferred import Deferred
+from stages.safety import metrics, simulate
+
+PLOT = Deferred("stages.safety.plot", "render")  # matplotlib only when the figures are drawn
+
+log = logging.getLogger("pipeline")
+
+
+def batch_params(sc: safety.SafetyScenarioConf) -> simulate.BatchParams:
+    p = sc.own_profile
+    return simulate.BatchParams(
+        n=int(sc.n_encounters),
+        batch=int(sc.batch),
+        seed=int(sc.seed),
+        duration=int(sc.duration_s),
+        alpha=float(sc.dirichlet_alpha),
+        pairing=safety.pairing_of(sc),
+        limits=safety.limits_of(sc),
+        own_profile=None if p is None else simulate.OwnProfile(p.speed_kt * u.KT, p.vs_fpm * u.FPM, p.alt_ft * u.FT),
+        alt_scope=(sc.scope.min_alt_ft * u.FT, sc.scope.max_alt_ft * u.FT),
+        scope_tries=int(sc.scope.max_tries),
+        nmac_h=sc.nmac_horizontal_ft * u.FT,
+        nmac_v=sc.nmac_vertical_ft * u.FT,
+    )
+
+
+def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
+    sc = cfg.scenario
+    resolver = BandsResolver(name=cfg.solver.name, bands=resolvers.bands_params_of(cfg.solver.bands), start_wcs=1)
+    frame = store.run(
+        "simulate",
+        simulate.run,
+        safety.model_path(sc),
+        batch_params(sc),
+        resolver,
+        safety.pilot_of(cfg.solver),
+        air.alerter_of(cfg.detector),
+    )
+    log.info(
+        "[simulate] batch %d: %d encounters, %d NMAC unmitigated -> %d mitigated, %d LoWC -> %d",
+        sc.batch,
+        len(frame),
+        frame.nmac_unmitigated.sum(),
+        frame.nmac_mitigated.sum(),
+        frame.lowc_unmitigated.sum(),
+        frame.lowc_mitigated.sum(),
+    )
+    res = run_dir / "results"
+    files = [io.write_parquet(res / "encounters.parquet", frame)]
+    title = f"{sc.title or sc.name}, batch {sc.batch}"
+    seed = int(sc.seed) * 100_003 + int(sc.batch)
+    files += tables.write_named(
+        metrics.safety_metrics(frame, sc.n_bootstrap, seed), run_dir / "tables", "safety_metrics", title
+    )
+    files += tables.write_named(
+        metrics.weight_check(frame, sc.pairing.hmd.max_ft, sc.pairing.vmd.max_ft, sc.n_bootstrap, seed),
+        run_dir / "tables",
+        "safety_weight_check",
+        title,
+    )
+    files += tables.write_named(metrics.alerting(frame), run_dir / "tables", "safety_alerting", title)
+    if cfg.plot.enabled:
+        pngs = store.run("plot", PLOT, frame, sc.name, title, cfg.plot.dpi)
+        files += io.write_pngs(run_dir / "figures", pngs)
+    return files

@@ -1,0 +1,82 @@
+"""plot: miss distances unmitigated vs mitigated, the alert lead-time histogram, and the ratios of a
+sweep against the swept value (risk ratio vs pilot delay)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from reports import io  # noqa: E402
+
+
+def draw(frame, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
+    out = []
+    fig, ax = plt.subplots(figsize=(6.2, 5.6))
+    u, m = frame.min_h_unmitigated_ft.to_numpy(), frame.min_h_mitigated_ft.to_numpy()
+    nmac0, nmac1 = frame.nmac_unmitigated.to_numpy(), frame.nmac_mitigated.to_numpy()
+    lo = max(1.0, float(np.nanmin(np.concatenate([u, m]))) * 0.8)
+    hi = float(np.nanmax(np.concatenate([u, m]))) * 1.25
+    ax.scatter(u[~nmac0], m[~nmac0], s=5, alpha=0.45, color="#2b6cb0", label="no NMAC unmitigated")
+    ax.scatter(u[nmac0], m[nmac0], s=9, alpha=0.8, color="#c53030", label="NMAC unmitigated")
+    ax.scatter(u[nmac1], m[nmac1], s=30, facecolors="none", edgecolors="k", lw=0.8, label="NMAC mitigated")
+    ax.plot([lo, hi], [lo, hi], color="0.4", lw=0.8, ls="--", label="no change")
+    ax.axhline(500, color="#dd6b20", lw=0.8, ls=":", label="500 ft")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlim(lo, hi)
+    ax.set_ylim(lo, hi)
+    ax.set_xlabel("smallest horizontal separation, unmitigated [ft]")
+    ax.set_ylabel("smallest horizontal separation, mitigated [ft]")
+    ax.set_title(f"{title}\nmiss distances ({len(frame)} encounters)")
+    ax.legend(fontsize=8, loc="upper left")
+    out.append(io.save_figure(folder / f"{name}_miss_distances.png", fig, dpi))
+
+    fig, ax = plt.subplots(figsize=(7.0, 4.2))
+    lead = frame.alert_lead_s.dropna().to_numpy()
+    if lead.size:
+        ax.hist(lead, bins=np.arange(0, max(lead.max(), 1) + 2) - 0.5, color="#2f855a", edgecolor="white", lw=0.3)
+    ax.set_xlabel("alert lead time before the loss of well clear [s] (unmitigated flight)")
+    ax.set_ylabel("encounters (unweighted)")
+    ax.set_title(f"{title}\nalert lead time ({lead.size} encounters with an alert and a LoWC)")
+    out.append(io.save_figure(folder / f"{name}_alert_lead_time.png", fig, dpi))
+    return out
+
+
+def draw_ratios(metrics, swept: str, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
+    """Risk ratio and LoWC ratio with their 95 % intervals against the swept value (one x per group)."""
+    fig, ax = plt.subplots(figsize=(7.0, 4.4))
+    x_labels = sorted(metrics[swept].unique(), key=_order)
+    numeric = all(_order(v)[0] == 0 for v in x_labels)
+    x = np.array([float(v) for v in x_labels]) if numeric else np.arange(len(x_labels), dtype=float)
+    width = 0.012 * (np.ptp(x) if len(x) > 1 else 1.0)
+    series = (("nmac", "#c53030", "risk ratio (NMAC)", -width), ("lowc", "#2b6cb0", "LoWC ratio", width))
+    for metric, colour, label, shift in series:
+        g = metrics[metrics.metric == metric].set_index(swept).loc[x_labels]
+        err = np.vstack([g.ratio - g.ratio_ci_low, g.ratio_ci_high - g.ratio]).clip(min=0)
+        ax.errorbar(x + shift, g.ratio, yerr=err, fmt="o-", color=colour, capsize=4, label=label)
+    if not numeric:
+        ax.set_xticks(x, [str(v) for v in x_labels])
+    ax.set_xlabel(swept + (" [s]" if swept.endswith("_s") else ""))
+    ax.set_ylabel("mitigated / unmitigated probability")
+    ax.set_ylim(bottom=0)
+    ax.axhline(1.0, color="0.5", lw=0.8, ls="--")
+    n = int(metrics[metrics.metric == "nmac"].encounters.max())
+    ax.set_title(f"{title}: ratios, 95 % bootstrap intervals ({n} encounters each)")
+    ax.legend(fontsize=8)
+    return [io.save_figure(folder / f"{name}_ratios.png", fig, dpi)]
+
+
+def _order(v):
+    try:
+        return (0, float(v), "")
+    except (TypeError, ValueError):
+        return (1, 0.0, str(v))
+
+
+def render(frame, name: str, title: str, dpi: int) -> dict:
+    return io.render_pngs(draw, frame, name, title, dpi=dpi)
