@@ -3,11 +3,26 @@ site_description: Reproducible collision detect-and-avoid research for aircraft,
 docs_dir: docs
 site_dir: site
 strict: true
+exclude_docs: |
+  results/generated/
 theme:
   name: material
   features:
     - navigation.sections
     - content.code.copy
+plugins:
+  - search
+  - mkdocstrings:
+      default_handler: python
+      handlers:
+        python:
+          paths: [.]
+          options:
+            docstring_style: null   # the docstrings are prose with equations, not a sectioned style
+            show_source: false
+            show_signature_annotations: true
+            members_order: source
+            filters: ["!^_"]
 markdown_extensions:
   - tables
   - admonition
@@ -16,6 +31,8 @@ markdown_extensions:
   - pymdownx.superfences
   - pymdownx.arithmatex:
       generic: true
+  - pymdownx.snippets:
+      check_paths: true
 nav:
   - Home: index.md
   - Getting started: getting-started.md
@@ -23,10 +40,17 @@ nav:
       - Commands by kind: guide/commands.md
       - Configuration and outputs: guide/configuration.md
       - Sweeps and clusters: guide/sweeps.md
+      - DAA safety over an encounter model: guide/safety.md
   - How-to:
       - Add a scenario or a vehicle: howto/scenario.md
       - Add an air resolver: howto/resolver.md
   - Models and choices: models.md
+  - API reference:
+      - Aircraft models: reference/models-air.md
+      - Ground-risk models: reference/models-ground.md
+      - Ship models: reference/models-sea.md
+      - Config schemas and checks: reference/config.md
+      - Readers of external formats: reference/formats.md
   - Architecture: architecture.md
   - Results:
       - Overview: results/index.md
@@ -39,5 +63,6 @@ nav:
       - Ground risk: results/ground.md
       - Ships: results/sea.md
       - Traffic at scale: results/traffic.md
+      - DAA safety, encounter model: results/safety.md
       - Reliability: results/reliability.md
   - Notes and disagreements: notes.md

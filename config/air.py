@@ -1,4 +1,4 @@
-"""Config schema of the ``air`` scenario kind (SPEC A): scenario, vehicle and detector groups,
+"""Config schema of the ``air`` scenario kind (docs/models.md A): scenario, vehicle and detector groups,
 their range checks, and the one place where their document units become the SI objects of
 ``models`` (:func:`box_of`, :func:`performance_of`, :func:`alerter_of`).
 

@@ -1,4 +1,4 @@
-"""Config schema of the ``ground`` scenario kind (UAV ground risk, SPEC B).
+"""Config schema of the ``ground`` scenario kind (UAV ground risk, docs/models.md B).
 
 Units are in the field names.  Range and cross-field checks are in
 :func:`validate`; conversion to model inputs happens in the stages through

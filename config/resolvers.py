@@ -22,7 +22,7 @@ REGIONS = ("NEAR", "MID", "FAR")
 
 @dataclass
 class StepConf:
-    """How far a still-conflicting resolution is pushed per re-simulation (SPEC A6)."""
+    """How far a still-conflicting resolution is pushed per re-simulation (docs/models.md A6)."""
 
     alt_ft: float = MISSING
     track_deg: float = MISSING
@@ -48,7 +48,7 @@ class Hold(Enum):
 
 @dataclass
 class ManoeuvreConf:
-    """When the bands resolution is flown and how far beyond the band edge (SPEC A6; unpublished in the
+    """When the bands resolution is flown and how far beyond the band edge (docs/models.md A6; unpublished in the
     thesis, so named here: ``experiment=thesis_interpretation`` sweeps them)."""
 
     start: ManoeuvreStart = MISSING

@@ -1,4 +1,4 @@
-"""Config schema of the ``sea`` scenario kind (ship collision avoidance, SPEC C).
+"""Config schema of the ``sea`` scenario kind (ship collision avoidance, docs/models.md C).
 
 Positions in metres, x north / y east; headings in degrees clockwise from
 north; forces in N and moments in N m.  Corrections of the paper's typos are

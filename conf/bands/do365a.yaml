@@ -1,4 +1,4 @@
-# DAIDALUS v2.0.4 guidance bands as configured by DO_365A_no_SUM.conf (SPEC A5): ranges, steps,
+# DAIDALUS v2.0.4 guidance bands as configured by DO_365A_no_SUM.conf (docs/models.md A5): ranges, steps,
 # kinematics and recovery.  kinematic: false gives DAIDALUS' instantaneous bands.
 # The ownship's guidance bands of every air run (figure and results/bands.csv); solver=daidalus_bands
 # flies resolutions from the same parameters (composed into solver).

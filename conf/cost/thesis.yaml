@@ -1,4 +1,4 @@
-# Resolution cost of the thesis (chapter 4, SPEC A7): cost = W_rank F_rank + W_ht F_ht + W_wcs F_wcs.
+# Resolution cost of the thesis (chapter 4, docs/models.md A7): cost = W_rank F_rank + W_ht F_ht + W_wcs F_wcs.
 #   F_rank: rank of the manoeuvre type (after NASA GRACE); the thesis gives no rank for the altitude
 #           manoeuvre: ours flies it with a vertical-speed change, so it takes the vertical-speed ranks.
 #   F_ht:   (T_end - T_start) / T_lookahead, T_start = manoeuvre start, T_end = start of the return.
@@ -25,7 +25,7 @@ rank:
   alt_up: 2
   alt_down: 3
   tcas_ra: 2
-published:             # thesis Tables 5, 7, 9, 11, 13 (SPEC A9)
+published:             # thesis Tables 5, 7, 9, 11, 13 (docs/models.md A9)
   case1: {altitude: 8.70976, track: 8.41112, vertical_speed: 8.61112, ground_speed: 8.56538e5}
   case2: {altitude: 8.6223, track: 8.4250, vertical_speed: 8.6112, ground_speed: 8.6223}
   case3: {altitude: 8.6333, track: 8.4334, vertical_speed: 8.6333, ground_speed: 9.0250}

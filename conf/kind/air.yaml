@@ -1,5 +1,5 @@
 # @package _global_
-# The air kind (SPEC A): its groups are the primary defaults of conf/config.yaml; these are the values
+# The air kind (docs/models.md A): its groups are the primary defaults of conf/config.yaml; these are the values
 # every air scenario starts from (a scenario file overrides any of them).
 scenario:
   kind: air

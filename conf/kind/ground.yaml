@@ -1,5 +1,5 @@
 # @package _global_
-# The groups of a ground scenario (UAV ground risk, SPEC B).
+# The groups of a ground scenario (UAV ground risk, docs/models.md B).
 defaults:
   - override /vehicle: talon_3p75kg
   - override /detector: null

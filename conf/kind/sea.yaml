@@ -1,5 +1,5 @@
 # @package _global_
-# The groups of a sea scenario (ship collision avoidance, SPEC C); a sea scenario names this kind in its
+# The groups of a sea scenario (ship collision avoidance, docs/models.md C); a sea scenario names this kind in its
 # defaults list, so the choice is made while composing.  Any group can still be chosen on the command line.
 defaults:
   - override /vehicle: usv_abdelaal

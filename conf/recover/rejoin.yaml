@@ -1,4 +1,4 @@
-# Return to the route after a resolution (SPEC A6).
+# Return to the route after a resolution (docs/models.md A6).
 defaults:
   - schema_recover
   - _self_

@@ -1,5 +1,5 @@
 # @package _global_
-# Resolutions from DAIDALUS v2.0.4 guidance bands (SPEC A5, A6): the band parameters of bands/do365a
+# Resolutions from DAIDALUS v2.0.4 guidance bands (docs/models.md A5, A6): the band parameters of bands/do365a
 # composed into the solver (solver.kinematic=false: instantaneous bands), plus the value stepping of a
 # resolution that still conflicts.
 defaults:
@@ -11,7 +11,7 @@ defaults:
 solver:
   name: daidalus_bands
   kind: daidalus_bands
-  step:            # how far a still-conflicting resolution is pushed per re-simulation (SPEC A6)
+  step:            # how far a still-conflicting resolution is pushed per re-simulation (docs/models.md A6)
     alt_ft: 100.0
     track_deg: 1.0
     gs_kt: 5.0

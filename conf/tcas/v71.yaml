@@ -1,4 +1,4 @@
-# TCAS II v7.1 as a vertical-only resolver.  Thresholds: SPEC Table 2 (thesis chapter 3.1) as NASA
+# TCAS II v7.1 as a vertical-only resolver.  Thresholds: thesis Table 2 (thesis chapter 3.1) as NASA
 # DAIDALUS v2.0.4 TCASTable / TCAS3D.conf encodes them: a level holds up to and including alt_max_ft
 # (SL 1 is below 0 ft, SL 8 above 42000 ft, with the same tau/DMOD as SL 7); TCOA = TAU.
 # RA selection (sense, strength, strengthening, reversal) is this project's model of the v7.1 logic
@@ -19,8 +19,8 @@ levels:
 ra:
   rate_fpm: 1500              # initial climb / descend RA
   increase_rate_fpm: 2500     # strengthened (increase) RA
-  limits_fpm: [2000, 1000, 500, 0]   # preventive vertical-speed limits, weakest first (SPEC Table 3)
-  delay_initial_s: 5.0        # pilot response to the first RA (SPEC A4)
+  limits_fpm: [2000, 1000, 500, 0]   # preventive vertical-speed limits, weakest first (thesis Table 3)
+  delay_initial_s: 5.0        # pilot response to the first RA (docs/models.md A4)
   delay_change_s: 2.5         # to a strengthening or reversal
   accel_initial_g: 0.25
   accel_change_g: 0.35

@@ -1,1 +1,1 @@
-"""Air domain mathematics (SPEC A): fast-time simulation, DO-365 Well Clear, bands, TCAS II, resolution."""
+"""Air domain mathematics (docs/models.md A): fast-time simulation, DO-365 Well Clear, bands, TCAS II, resolution."""

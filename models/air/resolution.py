@@ -48,7 +48,7 @@ class ResolverParams:
 
 @dataclass(frozen=True)
 class RecoveryParams:
-    """The return-time search around the CPA and the rejoin waypoint (SPEC A6)."""
+    """The return-time search around the CPA and the rejoin waypoint (docs/models.md A6)."""
 
     step: float  # s
     max_steps: int

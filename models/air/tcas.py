@@ -1,7 +1,7 @@
 """TCAS II: sensitivity levels, TA/RA threat detection and RA selection.
 
 Threat detection follows NASA DAIDALUS ``TCAS3D`` (TCAS II v7.1 thresholds,
-SPEC Table 2): with the ownship sensitivity level SL chosen by altitude,
+thesis Table 2): with the ownship sensitivity level SL chosen by altitude,
 
 * horizontal: range <= DMOD, or closing with modified tau
   (DMOD^2 - r^2)/(s.v) <= TAU;
@@ -229,7 +229,7 @@ def _candidates(sense: int, own_vz: float, logic: RALogic, strengthen: bool):
 
 
 def ra_types(logic: RALogic):
-    """Every RA the logic can issue (SPEC Table 3): kind, sense, limit, corrective, delay, acceleration."""
+    """Every RA the logic can issue (thesis Table 3): kind, sense, limit, corrective, delay, acceleration."""
     rows = []
     for sense in (1, -1):
         for strengthen, delay, acc in (

@@ -1,1 +1,1 @@
-"""Ground-risk mathematics (SPEC B): ballistic descent, impact kernel, exposure, risk map, routing."""
+"""Ground-risk mathematics (docs/models.md B): ballistic descent, impact kernel, exposure, risk map, routing."""

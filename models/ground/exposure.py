@@ -1,4 +1,4 @@
-"""People exposed to a falling UAV, per grid cell (SPEC B, paper Figs. 7-10).
+"""People exposed to a falling UAV, per grid cell (docs/models.md B, paper Figs. 7-10).
 
 * Residents: each census zone's population spread over its cells by a
   dasymetric weight w = building cover + w0 (w0 keeps some residents in

@@ -1,4 +1,4 @@
-"""Probability of fatality given an impact, and the exposed area (SPEC B, paper eqs. 5, 7, 8).
+"""Probability of fatality given an impact, and the exposed area (docs/models.md B, paper eqs. 5, 7, 8).
 
 P_fat|impact = 1 / (1 + exp(-alpha (E - E0))),   E = 1/2 W V_impact^2
 A_exp = 0.220464 * W        (W in kg, as printed; the factor is a config value)

@@ -1,4 +1,4 @@
-"""Monte Carlo impact distribution of a failing UAV (SPEC B, paper Fig. 4).
+"""Monte Carlo impact distribution of a failing UAV (docs/models.md B, paper Fig. 4).
 
 Draws (paper Table 3): Cd ~ N, airspeed ~ N, vertical speed ~ N (positive
 down), height ~ N, flight direction ~ U(0, 2pi), wind direction ~ U(0, 2pi),

@@ -1,4 +1,4 @@
-"""Ground risk map (SPEC B, paper eq. 2, Fig. 11).
+"""Ground risk map (docs/models.md B, paper eq. 2, Fig. 11).
 
 For a failure above cell c:
 

@@ -1,4 +1,4 @@
-"""Flight paths over a ground risk map (SPEC B, paper eq. 1, Figs. 12-13, Tables 4-5).
+"""Flight paths over a ground risk map (docs/models.md B, paper eq. 1, Figs. 12-13, Tables 4-5).
 
 Risk of one operation along a path flown at speed V with failure rate
 lambda (per second):

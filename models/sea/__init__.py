@@ -1,1 +1,1 @@
-"""Ship mathematics (SPEC C): USV dynamics, NMPC, radar, PDAF, COLREGs."""
+"""Ship mathematics (docs/models.md C): USV dynamics, NMPC, radar, PDAF, COLREGs."""

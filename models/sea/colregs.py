@@ -2,7 +2,7 @@
 
 Positions x north / y east (m); headings clockwise from north (rad).
 
-Risk (SPEC C): with relative position p = p_A - p_B and velocity w = v_A - v_B,
+Risk (docs/models.md C): with relative position p = p_A - p_B and velocity w = v_A - v_B,
 t_cpa = -p.w/|w|^2, d_cpa = |p + w t_cpa|, R = |p|;
 risk iff R <= D_th or (d_cpa <= D_cpa and 0 <= t_cpa <= T_cpa).
 

@@ -3,7 +3,7 @@
 State x = [x, y, vx, vy] (m, m/s), constant-velocity model x_k = F x_{k-1} + w,
 w ~ N(0, Q); position measurements z = H x + v, v ~ N(0, R).
 
-Per scan (SPEC C, paper ch. 5):
+Per scan (docs/models.md C, paper ch. 5):
 
 * predict:  x^- = F x,  P^- = F P F^T + Q;  z^ = H x^-,  S = H P^- H^T + R,
   K = P^- H^T S^-1;

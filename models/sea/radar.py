@@ -1,4 +1,4 @@
-"""Radar detections of a target in Poisson clutter (SPEC C, paper eqs. 26-27).
+"""Radar detections of a target in Poisson clutter (docs/models.md C, paper eqs. 26-27).
 
 Per scan: the target-originated measurement z = H x + v, v ~ N(0, R), is
 drawn every scan and kept with probability P_D; the clutter count is

@@ -8,7 +8,7 @@ hold course and speed, so the last K scans (times t_i, detections Z_i) say it:
 
 * the score of a constant-velocity trajectory h(t) = p + v (t - t_K) is the
   log-likelihood ratio of "a target on h" against "clutter only" over the
-  window (the per-scan ratio of the PDA model, SPEC C):
+  window (the per-scan ratio of the PDA model, docs/models.md C):
 
       L(h) = sum_i log( 1 - P_D + (P_D / lambda) sum_{z in Z_i} N(z; h(t_i), R) );
 

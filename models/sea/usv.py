@@ -1,4 +1,4 @@
-"""Underactuated 3-DOF USV (SPEC C; the paper's printed equations corrected).
+"""Underactuated 3-DOF USV (docs/models.md C; the paper's printed equations corrected).
 
 State [x, y, psi, u, v, r] (x north, y east, psi clockwise from north),
 inputs tau_u (surge force, N) and tau_r (yaw moment, N m):

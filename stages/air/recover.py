@@ -1,4 +1,4 @@
-"""recover: the return-time search of each resolution (SPEC A6).
+"""recover: the return-time search of each resolution (docs/models.md A6).
 
 The return first starts at the nominal CPA.  If that flight is conflict-free
 the start moves earlier in ``recover.step_s`` steps while it stays

@@ -1,5 +1,5 @@
 """resolve: the candidate resolutions at the first alert, each flown in fast time and
-stepped further while it still conflicts (thesis ch. 3.3 / 5, SPEC A6).
+stepped further while it still conflicts (thesis ch. 3.3 / 5, docs/models.md A6).
 
 With ``solver/daidalus_bands`` the candidates are the band resolutions of the
 first step at which the ownship's WCS > 0 and a band resolution exists: track

@@ -1,4 +1,4 @@
-"""score: the thesis cost of every resolution and the selection (SPEC A7, A6).
+"""score: the thesis cost of every resolution and the selection (docs/models.md A7, A6).
 
 cost = W_rank F_rank + W_ht F_ht + W_wcs F_wcs with F_rank the manoeuvre's
 rank, F_ht = (T_end - T_start) / T_lookahead (T_start the manoeuvre start,

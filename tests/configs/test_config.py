@@ -61,7 +61,7 @@ def test_kind_groups_are_chosen_while_composing(overrides, check):
 
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_scenarios_hold_the_thesis_waypoints(name):
-    """Spot values from SPEC A8 (Tables 4-12), transcribed independently of the YAML."""
+    """Spot values from docs/models.md A8 (Tables 4-12), transcribed independently of the YAML."""
     spec = {
         "case1_head_on": [
             ("OWN", 0, 36.62521, 128.3375, 33975, 306, 392),

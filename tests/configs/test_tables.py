@@ -59,7 +59,7 @@ def test_table_names_follow_the_convention():
 def test_table02_holds_spec_table2(dataframe_regression):
     t = tables.thesis_table02(cfg_for("solver=tcas2").solver)
     by_sl = t.set_index("sl")
-    # SPEC A4 Table 2, transcribed independently of the YAML: SL -> tau TA/RA, DMOD TA/RA, ZTHR TA/RA, ALIM
+    # docs/models.md A4 Table 2, transcribed independently of the YAML: SL -> tau TA/RA, DMOD TA/RA, ZTHR TA/RA, ALIM
     spec = {
         3: (25, 15, 0.33, 0.20, 850, 600, 300),
         4: (30, 20, 0.48, 0.35, 850, 600, 300),
@@ -107,5 +107,5 @@ def test_ra_logic_lists_what_the_logic_issues(dataframe_regression):
     } <= set(t.ra)
     assert set(t[t.type == "preventive"].ra) >= {"Do Not Climb", "Do Not Descend", "Maintain Climb"}
     limits = sorted(t[t.ra.str.startswith("Do Not Descend")].vs_limit_fpm)
-    assert limits == [-2000, -1000, -500, 0]  # SPEC Table 3: limits 0/500/1000/2000 fpm
+    assert limits == [-2000, -1000, -500, 0]  # thesis Table 3: limits 0/500/1000/2000 fpm
     dataframe_regression.check(t, default_tolerance=dict(atol=1e-9))

@@ -6,7 +6,7 @@ import pytest
 from models.ground import exposure, fatality, impact, riskmap, route
 from models.ground.raster import Grid
 
-PAPER = {"model": "casex", "alpha": 0.0397, "e0": 110.0}  # SPEC B: closed form, P_fat alpha and E0
+PAPER = {"model": "casex", "alpha": 0.0397, "e0": 110.0}  # docs/models.md B: closed form, P_fat alpha and E0
 
 
 def _draws(n=40000, wind=0.0, seed=3):

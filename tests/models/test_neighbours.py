@@ -59,7 +59,7 @@ def test_thesis_grid_is_a_subset_that_misses_lookahead_conflicts():
     thesis = set(zip(*nb.grid_pairs(s, cell=5 * u.NMI, sub=1, **CA)))
     assert thesis <= full
     missed = 1 - len(thesis) / len(full)
-    assert 0.5 < missed < 0.9  # SPEC A2 measured about 75 %
+    assert 0.5 < missed < 0.9  # docs/models.md A2 measured about 75 %
 
 
 def test_small_inputs():
