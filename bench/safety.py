@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import resource
 import subprocess
 import sys
@@ -156,7 +157,9 @@ def _sweep() -> dict:
             f"hydra.sweep.dir={sweep}",
         ]
         t0 = time.perf_counter()
-        out = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp, env={"PIPELINE_CACHE_DIR": f"{tmp}/cache"})
+        out = subprocess.run(
+            cmd, capture_output=True, text=True, cwd=tmp, env={**os.environ, "PIPELINE_CACHE_DIR": f"{tmp}/cache"}
+        )
         seconds = time.perf_counter() - t0
         if out.returncode:
             raise SystemExit(out.stderr[-2000:])

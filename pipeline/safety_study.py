@@ -36,6 +36,12 @@ log = logging.getLogger("pipeline")
 
 BATCH = "scenario.batch"
 FRAME = "results/encounters.parquet"
+# the columns the study reads (of about 30): memory of 10^6 encounters stays near 130 MB
+COLUMNS = (
+    ["encounter", "batch", "weight", "hmd_ft", "vmd_ft", "alert_outcome", "alert_lead_s"]
+    + [f"{c}_{tag}" for c in ("nmac", "lowc") for tag in ("unmitigated", "mitigated")]
+    + ["min_h_unmitigated_ft", "min_h_mitigated_ft"]
+)
 
 
 def _scenario(job: Path) -> dict:
@@ -61,7 +67,7 @@ def collect(sweep: Path) -> dict:
     out = {}
     for value, members in sorted(groups.items(), key=lambda kv: [_order(v) for v in kv[0]]):
         label = ", ".join(f"{k}={v}" for k, v in zip(swept, value)) or "all batches"
-        frame = pd.concat([pd.read_parquet(j / FRAME) for j in members], ignore_index=True)
+        frame = pd.concat([pd.read_parquet(j / FRAME, columns=COLUMNS) for j in members], ignore_index=True)
         if frame.encounter.duplicated().any():
             raise SystemExit(f"error: {sweep}: group '{label}' has a batch twice; expected one job per batch")
         sc = _scenario(members[0])

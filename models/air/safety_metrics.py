@@ -8,7 +8,8 @@ unmitigated (``u_i``) and mitigated (``m_i``), so a ratio needs no normaliser:
 
 The 95 % confidence intervals are percentile bootstrap intervals over encounters (the pairs
 ``(u_i, m_i)`` resampled together, so their correlation is kept); ``n_boot`` resamples from a
-seeded generator, so the same inputs give the same interval.
+seeded generator, so the same inputs give the same interval.  Without a single mitigated event
+every resample's ratio is 0 and the interval says nothing: its upper end is then NaN.
 """
 
 from __future__ import annotations
@@ -45,6 +46,8 @@ def ratio_estimate(weight, unmitigated, mitigated, n_boot: int, seed: int, level
     boot = bm[ok] / bu[ok]
     alpha = (1 - level) / 2
     lo, hi = np.quantile(boot, [alpha, 1 - alpha]) if boot.size else (float("nan"), float("nan"))
+    if boot.size and not m.any():  # every resample is 0: the bootstrap bounds nothing above
+        hi = float("nan")
     return RatioEstimate(
         unmitigated=float(wu / total),
         mitigated=float(wm / total),

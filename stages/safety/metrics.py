@@ -37,6 +37,9 @@ def safety_metrics(frame: pd.DataFrame, n_boot: int, seed: int) -> pd.DataFrame:
                 "events_mitigated": r.events_mitigated,
                 "encounters": len(frame),
                 "what": what,
+                "interval": "95 % percentile bootstrap"
+                if r.events_mitigated
+                else "none: no mitigated event, the bootstrap cannot bound the ratio (more encounters)",
             }
         )
     return pd.DataFrame(rows)

@@ -26,3 +26,9 @@ def test_no_unmitigated_event_gives_no_ratio_and_bad_weights_are_refused():
     assert np.isnan(est.ratio) and np.isnan(est.ci_low)
     with pytest.raises(ValueError):
         ratio_estimate(np.array([1.0, np.nan]), np.ones(2, bool), np.ones(2, bool), n_boot=10, seed=0)
+
+
+def test_no_mitigated_event_leaves_the_upper_end_open():
+    u = np.arange(40) < 10
+    est = ratio_estimate(np.ones(40), u, np.zeros(40, bool), n_boot=100, seed=0)
+    assert est.ratio == 0.0 and est.ci_low == 0.0 and np.isnan(est.ci_high)
