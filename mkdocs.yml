@@ -44,6 +44,7 @@ nav:
   - How-to:
       - Add a scenario or a vehicle: howto/scenario.md
       - Add an air resolver: howto/resolver.md
+      - Add a sea planner: howto/planner.md
   - Models and choices: models.md
   - API reference:
       - Aircraft models: reference/models-air.md

@@ -8,7 +8,7 @@ named fields (``v_coupling_sign``, ``q_factor``, ``clutter_center``).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import List, Optional
+from typing import Any, Dict, List, Optional
 
 from omegaconf import MISSING
 
@@ -140,6 +140,7 @@ class NMPCConf:
     layer_starts_avoidance: bool = MISSING  # the last-resort layer acting on the path starts avoiding that target
     goal_reached_m: float = MISSING
     slack_weight: float = MISSING  # soft clearance constraint, cost per m^2 of shortfall
+    planner: Dict[str, Any] = MISSING  # {_target_: a planner class, _partial_: true} (stages.sea.components.Planner)
     cost_scale: float = MISSING  # multiplies every NMPC cost term (the solver's conditioning; the optimum is unchanged)
     max_iter: int = MISSING
     tol: float = MISSING
@@ -212,8 +213,44 @@ def _ship_state(where: str, ship) -> None:
     expect_plausible(f"{where}.speed_mps", ship.speed_mps, "ship speed")
 
 
+PLANNER_METHODS = ("step", "layer_acted", "starboard_only")
+
+
+def planner_of(s: NMPCConf):
+    """The planner class of the sea loop, as Hydra builds it from ``solver.planner`` (``_partial_``: the
+    loop passes the avoidance parameters, the path, the target ids and the speed); ConfigError when it
+    cannot be built or lacks a :class:`stages.sea.components.Planner` method."""
+    import functools
+
+    from hydra.errors import InstantiationException
+    from hydra.utils import instantiate
+
+    spec = dict(s.planner)
+    target = spec.get("_target_")
+    if not (isinstance(target, str) and "." in target) or spec.get("_partial_") is not True:
+        raise ConfigError(
+            f"solver.planner: got {spec!r}; expected {{_target_: module.PlannerClass, _partial_: true}} "
+            "(stages.sea.components.ColregsPlanner, or a class of your own on PYTHONPATH)"
+        )
+    try:
+        built = instantiate(spec)
+    except (InstantiationException, ImportError, TypeError, ValueError) as exc:
+        raise ConfigError(
+            f"solver.planner._target_: got {target!r}; cannot build it ({' '.join(str(exc).split())[:160]})"
+        ) from None
+    cls = built.func if isinstance(built, functools.partial) else built
+    missing = [m for m in PLANNER_METHODS if not callable(getattr(cls, m, None))]
+    if missing:
+        raise ConfigError(
+            f"solver.planner._target_: got {target!r}; expected a planner class with {', '.join(PLANNER_METHODS)} "
+            f"(stages.sea.components.Planner; lacks {', '.join(missing)})"
+        )
+    return built
+
+
 def validate(cfg) -> None:
     sc, v, s, d = cfg.scenario, cfg.vehicle, cfg.solver, cfg.detector
+    planner_of(s)
     _pos("scenario.duration_s", sc.duration_s)
     if sc.random is not None:
         r = sc.random

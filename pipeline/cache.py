@@ -233,10 +233,15 @@ def _source_digest(module: str) -> str | None:
 
 
 def foreign_source(obj) -> str | None:
-    """SHA-256 of the source file of ``obj``'s class when it is the user's own code (a plug-in
-    resolver on PYTHONPATH: neither an installed library nor a project module), so that editing
-    that file changes the key of every stage it is an input of."""
-    cls = type(obj)
+    """SHA-256 of the source file of ``obj``'s class (of ``obj`` itself when it is a class, of its
+    function when it is a ``functools.partial``) when that is the user's own code (a plug-in
+    resolver or planner on PYTHONPATH: neither an installed library nor a project module), so that
+    editing that file changes the key of every stage it is an input of."""
+    import functools
+
+    if isinstance(obj, functools.partial):  # a plug-in class or function given with its arguments
+        obj = obj.func
+    cls = obj if isinstance(obj, type) else type(obj)
     if cls.__module__ in ("builtins", "__main__") or cls.__module__.split(".")[0] in PROJECT_PACKAGES:
         return None
     return _source_digest(cls.__module__)

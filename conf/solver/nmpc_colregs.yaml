@@ -62,3 +62,6 @@ emergency:                 # last-resort layer (models/sea/emergency.py): escape
   k_d_nms_per_rad: 9.0e7
   track_sigma_k: 1.0       # each target's separations count 1 sigma of its track position shorter (worst axis):
                            # the trigger and the escapes allow for the PDAF's error (0: the tracks as exact)
+planner:                   # goal of every control step: COLREGs avoidance (stages/sea/components.py); a planner
+  _target_: stages.sea.components.ColregsPlanner   # of your own: its class path (docs/howto/planner.md)
+  _partial_: true

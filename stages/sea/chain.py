@@ -33,6 +33,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         det,
         cfg.seed,
         sea.emergency_of(cfg.vehicle, cfg.solver),
+        sea.planner_of(cfg.solver),
     )
     fails = int((~sim.solve_ok).sum())
     log.info(

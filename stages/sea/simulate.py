@@ -21,7 +21,7 @@ import numpy as np
 
 from formats import imazu
 from models.sea import colregs, emergency, nmpc, radar, track_window, usv
-from stages.sea import detect, recover, resolve
+from stages.sea import components, detect
 
 
 @dataclass
@@ -44,11 +44,6 @@ class Run:
     radar_scans: list = field(default_factory=list)  # (t, target index, (m, 2) points), first target only
     speed: float = 2.0
     clearance: float = 15.0
-
-
-# encounters whose avoidance may not turn to port: head-on (Rule 14), crossing give-way (Rules 15, 16)
-# and stand-on action (Rule 17(c)); an overtaking ship may pass on either side (Rule 13)
-STARBOARD_ONLY = (colregs.HEAD_ON, colregs.GIVE_WAY, colregs.STAND_ON)
 
 
 @dataclass(frozen=True)
@@ -123,15 +118,16 @@ def run(
     det: radar.RadarParams,
     seed: int,
     emerg: emergency.EmergencyParams,
+    planner: type = components.ColregsPlanner,
 ) -> Run:
+    """The closed loop of ``stages.sea.components`` on one clock: every radar period the tracker,
+    every control step the planner's goal, the NMPC's solve towards it and the last-resort check."""
     own, targets = enc.own, enc.targets
     n = len(targets)
     ts, N = settings.ts, settings.horizon
-    clearance = avoid.clearance
     ctrl = nmpc.NMPC(p, settings)
-    psi0 = np.radians(own["heading_deg"])
     speed = own["speed_mps"]
-    s = np.array([own["x_m"], own["y_m"], psi0, speed, 0.0, 0.0])
+    s = np.array([own["x_m"], own["y_m"], np.radians(own["heading_deg"]), speed, 0.0, 0.0])
     tgt = np.array(
         [
             [
@@ -145,15 +141,18 @@ def run(
         float,
     ).reshape(n, 4)
     wps = np.array([[w["x_m"], w["y_m"]] for w in own["waypoints"]], float)
-    rng = np.random.default_rng([seed, enc.seed])
-    params = detect.filter_params(det, det.period_s)
-    tracks = [(tgt[j].copy(), det.p0 * np.eye(4)) for j in range(n)]
-    windows = [track_window.TrackWindow(det.track_window) for _ in range(n)] if det.track_window else None
+    ids = tuple(t["id"] for t in targets)
+    tracker = components.RadarTracker(
+        det, detect.filter_params(det, det.period_s), np.random.default_rng([seed, enc.seed]), ids
+    )
+    sensed = components.TrackerState(
+        tracks=[(tgt[j].copy(), det.p0 * np.eye(4)) for j in range(n)],
+        windows=[track_window.TrackWindow(det.track_window) for _ in range(n)] if det.track_window else None,
+    )
+    plan, planned = planner(avoid, wps, ids, speed), components.PlannerState()
+    layer, held = components.LastResort(p, emerg, ts), components.LayerState()
     every = max(int(round(det.period_s / ts)), 1)
     u_ref = np.array([usv.steady_surge_force(speed, p), 0.0])
-
-    steps = int(round(enc.duration_s / ts))
-    rec = {"t": [], "own": [], "tau": [], "tg": [], "tr": [], "mode": [], "ms": [], "ok": [], "em": []}
     out = Run(
         name=enc.name,
         t=None,
@@ -161,7 +160,7 @@ def run(
         tau=None,
         targets=None,
         tracks=None,
-        target_ids=tuple(t["id"] for t in targets),
+        target_ids=ids,
         mode=None,
         emergency=None,
         solve_ms=None,
@@ -169,124 +168,67 @@ def run(
         start=s[:2].copy(),
         waypoints=wps,
         speed=speed,
-        clearance=clearance,
+        clearance=avoid.clearance,
     )
-    mode, wp_idx, avoid_wp, avoid_target, avoid_kind = 0, 0, None, -1, None
-    anchor = None  # the heading when the last-resort layer took over
+    rec = Recorder()
     from tqdm import tqdm  # progress over simulated steps, on stderr, silent off a terminal
 
-    def take_over(j, t, reason=None):
-        """Avoid target j from now on: its encounter type and tangent waypoint, logged as an event."""
-        kind, wp = resolve.avoidance_waypoint(s[:2], s[2], s[3], tracks[j][0], avoid)
-        out.events.append(
-            {
-                "t": t,
-                "kind": "avoid",
-                "target": out.target_ids[j],
-                "encounter": kind,
-                "waypoint": wp.tolist(),
-                "psi": float(s[2]),
-                **({"reason": reason} if reason else {}),
-            }
-        )
-        return j, kind, wp
-
+    steps = int(round(enc.duration_s / ts))
     for k in tqdm(range(steps + 1), desc=f"sea {enc.name}", unit="step", disable=None, mininterval=1.0, leave=False):
         t = k * ts
         if k % every == 0 and k > 0:
-            tracks, scans = detect.scan_and_track(rng, tracks, tgt, det, params, windows, t)
-            for j, w in enumerate(windows or ()):
-                if w.restarts and w.restarts[-1] == t:
-                    out.events.append(
-                        {
-                            "t": t,
-                            "kind": "track restart",
-                            "target": out.target_ids[j],
-                            "error_m": float(np.hypot(*(tracks[j][0][:2] - tgt[j, :2]))),
-                        }
-                    )
+            scans = tracker.scan(t, tgt, sensed, out.events)
             if n:
                 out.radar_scans.append((t, scans[0]))
+        tracks = sensed.tracks
         vel = np.array([s[3] * np.cos(s[2]) - s[4] * np.sin(s[2]), s[3] * np.sin(s[2]) + s[4] * np.cos(s[2])])
-        rk = detect.risks(s[:2], vel, tracks, avoid, own_psi=s[2])
-        if mode == 0:
-            at = [j for j in range(n) if rk[j][0]]
-            if at:
-                mode = 1
-                avoid_target, avoid_kind, avoid_wp = take_over(min(at, key=lambda q: rk[q][3]), t)
-        else:
-            # a closer target coming into risk takes over the avoidance
-            others = [j for j in range(n) if j != avoid_target and rk[j][0] and rk[j][3] < rk[avoid_target][3]]
-            if others:
-                avoid_target, avoid_kind, avoid_wp = take_over(min(others, key=lambda q: rk[q][3]), t)
-            why = recover.should_return(
-                s[:2], avoid_wp, rk[avoid_target][0], rk[avoid_target][1], rk[avoid_target][3], avoid
-            )
-            j = recover.course_blocker(s[:2], speed, wps[wp_idx], tracks, avoid_target, avoid) if why else None
-            if j is not None:
-                avoid_target, avoid_kind, avoid_wp = take_over(j, t, "return course")
-            elif why:
-                out.events.append(
-                    {
-                        "t": t,
-                        "kind": "return",
-                        "target": out.target_ids[avoid_target],
-                        "reason": why,
-                        "waypoint": wps[wp_idx].tolist(),
-                        "psi": float(s[2]),
-                    }
-                )
-                mode, avoid_wp, avoid_target = 0, None, -1
-        goal = avoid_wp if mode == 1 else wps[wp_idx]
-        if mode == 0 and np.linalg.norm(s[:2] - wps[wp_idx]) <= avoid.goal_reached_m:
-            if wp_idx == len(wps) - 1:
-                out.arrived_t = t
-                break
-            wp_idx += 1
-            goal = wps[wp_idx]
-        refs = reference(s, goal, speed, N, ts)
+        goal = plan.step(t, s, tracks, detect.risks(s[:2], vel, tracks, avoid, own_psi=s[2]), planned, out.events)
+        if goal is None:
+            out.arrived_t = t
+            break
         obstacles = np.array([tr[0] for tr in tracks]).reshape(n, 4)
         t0 = time.perf_counter()
-        starboard = mode == 1 and avoid.starboard_only_avoidance and avoid_kind in STARBOARD_ONLY
-        res = ctrl.solve(s, refs, u_ref, obstacles, starboard_only=starboard)
-        dec = emergency.decide(
-            s, anchor, res.plan, ts, res.tau, obstacles, p, emerg, np.array([tr[1] for tr in tracks]).reshape(n, 4, 4)
+        res = ctrl.solve(
+            s, reference(s, goal, speed, N, ts), u_ref, obstacles, starboard_only=plan.starboard_only(planned)
         )
-        rec["ms"].append((time.perf_counter() - t0) * 1e3)  # the control step: NMPC solve + last-resort check
-        if dec.active and anchor is None:
-            anchor = float(s[2])
-            out.events.append(
-                {"t": t, "kind": "emergency", "predicted_m": dec.d_planned, "escape_m": dec.d_chosen, "psi": anchor}
-            )
-            if (
-                mode == 0
-                and avoid.layer_starts_avoidance
-                and resolve.encounter_of(s[:2], s[2], s[3], tracks[dec.nearest][0]) != colregs.OVERTAKING
-            ):
-                # the layer acting on the path is a risk event: the NMPC gets that target's tangent waypoint
-                # (else a plan passing between D_cpa and the layer's trigger hands control back and forth);
-                # not for a target the own ship overtakes (Rule 13: either side; the layer's hold is enough)
-                mode = 1
-                avoid_target, avoid_kind, avoid_wp = take_over(dec.nearest, t, "last-resort layer")
-        elif not dec.active:
-            anchor = None
-        rec["em"].append(dec.active)
-        rec["ok"].append(res.ok)
-        rec["t"].append(t)
-        rec["own"].append(s.copy())
-        rec["tau"].append(dec.tau)
-        rec["tg"].append(tgt.copy())
-        rec["tr"].append(np.array([tr[0] for tr in tracks]).reshape(n, 4))
-        rec["mode"].append(mode)
+        covariances = np.array([tr[1] for tr in tracks]).reshape(n, 4, 4)
+        dec, started = layer.check(s, res, obstacles, covariances, held, t, out.events)
+        ms = (time.perf_counter() - t0) * 1e3  # the control step: NMPC solve + last-resort check
+        if started:
+            plan.layer_acted(t, s, tracks, dec.nearest, planned, out.events)
+        rec.add(t, s, dec, res.ok, ms, tgt, obstacles, planned.mode)
         s = usv.rk4(s, dec.tau, p, ts)
         tgt[:, :2] += tgt[:, 2:] * ts
-    out.t = np.array(rec["t"])
-    out.own = np.array(rec["own"])
-    out.tau = np.array(rec["tau"])
-    out.targets = np.array(rec["tg"])
-    out.tracks = np.array(rec["tr"])
-    out.mode = np.array(rec["mode"])
-    out.emergency = np.array(rec["em"], dtype=bool)
-    out.solve_ms = np.array(rec["ms"])
-    out.solve_ok = np.array(rec["ok"])
-    return out
+    return rec.into(out)
+
+
+@dataclass
+class Recorder:
+    """What every control step did, turned into the arrays of :class:`Run` at the end."""
+
+    t: list = field(default_factory=list)
+    own: list = field(default_factory=list)
+    tau: list = field(default_factory=list)
+    targets: list = field(default_factory=list)
+    tracks: list = field(default_factory=list)
+    mode: list = field(default_factory=list)
+    solve_ms: list = field(default_factory=list)
+    solve_ok: list = field(default_factory=list)
+    emergency: list = field(default_factory=list)
+
+    def add(self, t, own, dec, ok, ms, truths, estimates, mode):
+        self.t.append(t)
+        self.own.append(own.copy())
+        self.tau.append(dec.tau)
+        self.targets.append(truths.copy())
+        self.tracks.append(estimates)
+        self.mode.append(mode)
+        self.solve_ms.append(ms)
+        self.solve_ok.append(ok)
+        self.emergency.append(dec.active)
+
+    def into(self, out: Run) -> Run:
+        for name in ("t", "own", "tau", "targets", "tracks", "mode", "solve_ms", "solve_ok"):
+            setattr(out, name, np.array(getattr(self, name)))
+        out.emergency = np.array(self.emergency, dtype=bool)
+        return out

@@ -125,6 +125,9 @@ solver:
   mu_init: 0.0001
   name: nmpc_colregs
   nlp_solver: fatrop
+  planner:
+    _partial_: true
+    _target_: stages.sea.components.ColregsPlanner
   q_psi: 100000.0
   q_r: 1.0
   q_u: 100000.0

@@ -1,0 +1,71 @@
+"""A sea planner of the user's own, chosen by config alone (``solver.planner._target_``): the closed
+loop's components (stages.sea.components) take it in place of the COLREGs planner."""
+
+import json
+import os
+import subprocess
+import sys
+import textwrap
+
+from tests.conftest import ROOT
+
+PLANNER = '''
+import numpy as np
+
+
+class HoldPath:
+    """Follows the global path and never avoids (the last-resort layer is left to act alone)."""
+
+    def __init__(self, avoid, waypoints, target_ids, speed):
+        self.wps, self.reach = waypoints, avoid.goal_reached_m
+
+    def step(self, t, own, tracks, risks, st, events):
+        if np.linalg.norm(own[:2] - self.wps[st.wp_idx]) <= self.reach:
+            if st.wp_idx == len(self.wps) - 1:
+                return None
+            st.wp_idx += 1
+        return self.wps[st.wp_idx]
+
+    def layer_acted(self, t, own, tracks, nearest, st, events):
+        events.append({"t": t, "kind": "noted by HoldPath"})
+
+    def starboard_only(self, st):
+        return False
+'''
+
+
+def _run(tmp_path, name, *overrides):
+    env = {**os.environ, "PYTHONPATH": str(tmp_path), "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
+    out = tmp_path / name
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "run.py"), "scenario=ship_head_on", "scenario.duration_s=60", "plot.enabled=false"]
+        + [f"hydra.run.dir={out}", *overrides],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        env=env,
+        timeout=600,
+    )
+    return done, out
+
+
+def test_a_planner_of_ones_own_replaces_the_colregs_planner(tmp_path):
+    (tmp_path / "hold_path.py").write_text(textwrap.dedent(PLANNER))
+    done, own = _run(tmp_path, "own", "solver.planner._target_=hold_path.HoldPath")
+    assert done.returncode == 0, done.stderr[-2000:]
+    base, default = _run(tmp_path, "default")
+    assert base.returncode == 0, base.stderr[-2000:]
+    kinds = lambda run: {e["kind"] for e in json.loads((run / "results" / "events.json").read_text())["events"]}  # noqa: E731
+    assert "avoid" in kinds(default) and "avoid" not in kinds(own)
+    snapshot = (own / ".hydra" / "config.yaml").read_text()
+    assert "hold_path.HoldPath" in snapshot  # what the run did is in its snapshot
+
+
+def test_a_planner_that_cannot_be_built_is_one_line(tmp_path):
+    (tmp_path / "hold_path.py").write_text("class NotAPlanner:\n    pass\n")
+    for target, words in (("nowhere.Planner", "cannot build it"), ("hold_path.NotAPlanner", "lacks step")):
+        done, out = _run(tmp_path, "bad", f"solver.planner._target_={target}")
+        assert done.returncode == 2, done.stderr[-2000:]
+        lines = [ln for ln in done.stderr.splitlines() if ln.startswith("error:")]
+        assert len(lines) == 1 and "solver.planner._target_" in lines[0] and words in lines[0], done.stderr[-2000:]
+        assert not (out / "manifest.json").exists()
