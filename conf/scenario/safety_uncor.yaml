@@ -9,6 +9,7 @@ defaults:
   - schema_safety@scenario
   - /kind: safety
   - _self_
+  - own_profile@scenario.own_profile: null   # a named ownship instead of a sampled track: scenario/own_profile=uas_small
 
 scenario:
   name: safety_uncor
@@ -20,7 +21,7 @@ scenario:
   batch: 0
   seed: 0
   duration_s: 150           # track length; the tracks meet at pairing.tca_s
-  own_profile: null         # null: the ownship's track is sampled from the model too
+  own_profile: null         # null: the ownship's track is sampled from the model too (see defaults)
   pairing:
     tca_s: 100
     hmd:                    # nominal: uniform on [-max_ft, max_ft]; proposal: these densities per bin

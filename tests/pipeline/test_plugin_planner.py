@@ -38,7 +38,7 @@ def _run(tmp_path, name, *overrides):
     env = {**os.environ, "PYTHONPATH": str(tmp_path), "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
     out = tmp_path / name
     done = subprocess.run(
-        [sys.executable, str(ROOT / "run.py"), "scenario=ship_head_on", "scenario.duration_s=60", "plot.enabled=false"]
+        [sys.executable, str(ROOT / "run.py"), "scenario=ship_head_on", "scenario.duration_s=32", "plot.enabled=false"]
         + [f"hydra.run.dir={out}", *overrides],
         capture_output=True,
         text=True,

@@ -117,20 +117,29 @@ def test_the_weights_restore_the_nominal_box_probability():
 @pytest.mark.parametrize(
     "override,words",
     [
-        ("scenario.batch=3", "scenario.batch"),
         ("scenario.pairing.hmd.density=[1,1,0,1,1,1]", "scenario.pairing.hmd.density"),
         ("scenario.pairing.vmd.edges_ft=[-900,-450,-100,0,100,450,1000]", "scenario.pairing.vmd.edges_ft"),
         ("scenario.n_encounters=900000", "scenario.n_encounters"),
         ("solver.delay_s=-1", "solver.delay_s"),
         ("scenario.pairing.tca_s=148", "scenario.pairing.tca_s"),
+        ("scenario.model_file=nowhere.txt", "scenario.model_file"),
+        ("scenario.scope.max_alt_ft=2000", "scenario.scope.max_alt_ft"),
         ("+scenario.n_encouters=5", "n_encouters"),
     ],
 )
-def test_a_bad_safety_config_is_one_line_and_no_run(tmp_path, override, words):
-    done, run = run_cli(tmp_path, "scenario=safety_uncor", override)
+def test_a_bad_safety_value_is_one_line_naming_it(override, words):
+    from config.errors import UserError
+
+    with pytest.raises(UserError) as err:
+        compose_config("scenario=safety_uncor", override)
+    assert words in str(err.value) and "\n" not in str(err.value).strip()
+
+
+def test_a_bad_safety_config_on_the_command_line_is_one_line_and_no_run(tmp_path):
+    done, run = run_cli(tmp_path, "scenario=safety_uncor", "scenario.batch=3")
     assert done.returncode == 2, done.stderr[-2000:]
     lines = [ln for ln in done.stderr.splitlines() if ln.startswith("error:")]
-    assert len(lines) == 1 and words in lines[0], done.stderr[-2000:]
+    assert len(lines) == 1 and "scenario.batch" in lines[0], done.stderr[-2000:]
     assert not (run / "manifest.json").exists()
 
 
@@ -145,3 +154,14 @@ def test_ratio_estimates_of_the_table_match_the_model_function(sweep):
     r = sm.ratio_estimate(both.weight, both.lowc_unmitigated, both.lowc_mitigated, 200, 0)
     assert table.loc["lowc", "ratio_ci_low"] == pytest.approx(r.ci_low)
     assert table.loc["lowc", "ratio_ci_high"] == pytest.approx(r.ci_high)
+
+
+def test_a_named_uas_profile_replaces_the_sampled_ownship(tmp_path):
+    done, run = run_cli(
+        tmp_path, "scenario=safety_uncor", "scenario/own_profile=uas_small", *SMALL, "plot.enabled=false"
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    frame = pd.read_parquet(run / "results" / "encounters.parquet")
+    assert np.allclose(frame.own_speed_tca_kt, 60.0) and np.allclose(frame.own_alt_tca_ft, 2000.0)
+    assert frame.intruder_speed_tca_kt.std() > 5  # the intruders are still the model's
+    assert "uas_small" in (run / ".hydra" / "config.yaml").read_text()
