@@ -9,7 +9,12 @@ unmitigated (``u_i``) and mitigated (``m_i``), so a ratio needs no normaliser:
 The 95 % confidence intervals are percentile bootstrap intervals over encounters (the pairs
 ``(u_i, m_i)`` resampled together, so their correlation is kept); ``n_boot`` resamples from a
 seeded generator, so the same inputs give the same interval.  Without a single mitigated event
-every resample's ratio is 0 and the interval says nothing: its upper end is then NaN.
+every resample's ratio is 0, so the upper end is the zero-event binomial bound over the n_u
+encounters with the unmitigated event instead, ``-ln((1 - level) / 2) / n_u`` (3.69 / n_u at 95 %,
+the "rule of three" for a two-sided level): the ratio of a DAA whose failures among those
+encounters are as likely as that is still consistent with no failure seen.  It reads the ratio as
+the chance that the DAA fails on an encounter that has the event unmitigated, the weights of the
+failures as those of the events.
 """
 
 from __future__ import annotations
@@ -46,8 +51,8 @@ def ratio_estimate(weight, unmitigated, mitigated, n_boot: int, seed: int, level
     boot = bm[ok] / bu[ok]
     alpha = (1 - level) / 2
     lo, hi = np.quantile(boot, [alpha, 1 - alpha]) if boot.size else (float("nan"), float("nan"))
-    if boot.size and not m.any():  # every resample is 0: the bootstrap bounds nothing above
-        hi = float("nan")
+    if boot.size and not m.any():  # every resample is 0: the upper end from the zero-event binomial bound
+        hi = -np.log(alpha) / int(u.sum())
     return RatioEstimate(
         unmitigated=float(wu / total),
         mitigated=float(wm / total),

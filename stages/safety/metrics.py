@@ -39,7 +39,7 @@ def safety_metrics(frame: pd.DataFrame, n_boot: int, seed: int) -> pd.DataFrame:
                 "what": what,
                 "interval": "95 % percentile bootstrap"
                 if r.events_mitigated
-                else "none: no mitigated event, the bootstrap cannot bound the ratio (more encounters)",
+                else "no mitigated event: upper end 3.69 / events_unmitigated (zero-event binomial bound)",
             }
         )
     return pd.DataFrame(rows)

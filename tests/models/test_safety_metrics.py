@@ -28,7 +28,10 @@ def test_no_unmitigated_event_gives_no_ratio_and_bad_weights_are_refused():
         ratio_estimate(np.array([1.0, np.nan]), np.ones(2, bool), np.ones(2, bool), n_boot=10, seed=0)
 
 
-def test_no_mitigated_event_leaves_the_upper_end_open():
+def test_no_mitigated_event_bounds_the_ratio_by_the_zero_event_binomial_bound():
     u = np.arange(40) < 10
     est = ratio_estimate(np.ones(40), u, np.zeros(40, bool), n_boot=100, seed=0)
-    assert est.ratio == 0.0 and est.ci_low == 0.0 and np.isnan(est.ci_high)
+    assert est.ratio == 0.0 and est.ci_low == 0.0
+    assert est.ci_high == pytest.approx(-np.log(0.025) / 10)  # 3.69 / n_u
+    # the bound holds what it says: with a failure chance of 3.69 / n_u, no failure in n_u is a 2.5 % event
+    assert (1 - est.ci_high) ** 10 == pytest.approx(0.025, abs=0.02)

@@ -56,8 +56,9 @@ def test_one_job_per_batch_and_the_metrics_over_all_of_them(sweep):
             assert row.ratio == pytest.approx((w * m).sum() / (w * u).sum())
             if row.events_mitigated:
                 assert row.ratio_ci_low <= row.ratio <= row.ratio_ci_high
-            else:  # no mitigated event: no upper bound, said so
-                assert np.isnan(row.ratio_ci_high) and row.interval.startswith("none")
+            else:  # no mitigated event: the zero-event bound, said so
+                assert row.ratio_ci_high == pytest.approx(-np.log(0.025) / row.events_unmitigated)
+                assert row.interval.startswith("no mitigated event")
     for name in ("safety_metrics.md", "safety_metrics.tex", "safety_weight_check.csv", "safety_alerting.csv"):
         assert (sweep / name).stat().st_size > 0
     for name in ("safety_ratios.png", "safety_miss_distances.png", "safety_alert_lead_time.png"):
