@@ -49,6 +49,7 @@ def closed_loop(cfg, nlp_solver=None):
         sea.radar_of(cfg.detector),
         cfg.seed,
         sea.emergency_of(cfg.vehicle, cfg.solver),
+        sea.planner_of(cfg.solver),
     )
 
 

@@ -44,10 +44,11 @@ COLUMNS = (
 )
 
 
-def _scenario(job: Path) -> dict:
+def _config(job: Path) -> dict:
+    """The job's resolved config (``config_resolved.yaml``): every value it ran with."""
     import yaml
 
-    return (yaml.safe_load((job / "config_resolved.yaml").read_text()) or {}).get("scenario") or {}
+    return yaml.safe_load((job / "config_resolved.yaml").read_text())
 
 
 def collect(sweep: Path) -> dict:
@@ -70,11 +71,11 @@ def collect(sweep: Path) -> dict:
         frame = pd.concat([pd.read_parquet(j / FRAME, columns=COLUMNS) for j in members], ignore_index=True)
         if frame.encounter.duplicated().any():
             raise SystemExit(f"error: {sweep}: group '{label}' has a batch twice; expected one job per batch")
-        sc = _scenario(members[0])
-        missing = sorted(set(range(int(sc.get("n_batches", 1)))) - set(frame.batch.unique().tolist()))
+        cfg = _config(members[0])
+        missing = sorted(set(range(int(cfg["scenario"]["n_batches"]))) - set(frame.batch.unique().tolist()))
         if missing:
             log.warning("group '%s': batches %s not finished; reported without them", label, missing)
-        out[label] = (frame, sc, dict(zip(swept, value)))
+        out[label] = (frame, cfg, dict(zip(swept, value)))
     return out
 
 
@@ -92,17 +93,17 @@ def report(sweep: Path) -> list[Path]:
         raise SystemExit(f"error: {sweep}: no finished safety job ({FRAME}) found")
     swept = sorted({k for _, _, values in groups.values() for k in values})
     rows, checks, alerts = [], [], []
-    for label, (frame, sc, values) in groups.items():
-        seed = int(sc.get("seed", 0))
-        n_boot = int(sc.get("n_bootstrap", 2000))
+    for label, (frame, cfg, values) in groups.items():
+        sc = cfg["scenario"]
+        seed, n_boot = int(sc["seed"]), int(sc["n_bootstrap"])
         extra = {"group": label, **values, "batches": frame.batch.nunique()}
         rows.append(metrics.safety_metrics(frame, n_boot, seed).assign(**extra))
-        pairing = sc.get("pairing") or {}
-        box = metrics.weight_check(frame, pairing["hmd"]["max_ft"], pairing["vmd"]["max_ft"], n_boot, seed)
+        box = metrics.weight_check(frame, sc["pairing"]["hmd"]["max_ft"], sc["pairing"]["vmd"]["max_ft"], n_boot, seed)
         checks.append(box.assign(**extra))
         alerts.append(metrics.alerting(frame).assign(**extra))
     first = next(iter(groups.values()))
-    title = first[1].get("title") or first[1].get("name", "safety")
+    title = first[1]["scenario"]["title"] or first[1]["scenario"]["name"]
+    dpi = int(first[1]["plot"]["dpi"])
     lead = metrics.COLUMNS
     table = pd.concat(rows, ignore_index=True)
     table = table[lead + [c for c in table.columns if c not in lead]]
@@ -111,8 +112,8 @@ def report(sweep: Path) -> list[Path]:
     files += tables.write_named(pd.concat(alerts, ignore_index=True), sweep, "safety_alerting", title)
     from stages.safety import plot
 
-    files += plot.draw_ratios(table, swept[0] if len(swept) == 1 else "group", "safety", title, sweep, 120)
-    files += plot.draw(first[0], "safety", f"{title} ({next(iter(groups))})", sweep, 120)
+    files += plot.draw_ratios(table, swept[0] if len(swept) == 1 else "group", "safety", title, sweep, dpi)
+    files += plot.draw(first[0], "safety", f"{title} ({next(iter(groups))})", sweep, dpi)
     return files
 
 

@@ -31,7 +31,7 @@ class PilotModel:
     level: int  # alert level that calls for the manoeuvre (2: corrective)
     clear_s: float  # s below `level` before the return to the track
     dimension: str  # the band dimension flown: "hdir" (track)
-    margin: float = 0.0  # rad flown beyond the band edge, on the preferred side
+    margin: float  # rad flown beyond the band edge, on the preferred side
 
 
 @dataclass(frozen=True)

@@ -118,10 +118,11 @@ def run(
     det: radar.RadarParams,
     seed: int,
     emerg: emergency.EmergencyParams,
-    planner: type = components.ColregsPlanner,
+    planner,
 ) -> Run:
     """The closed loop of ``stages.sea.components`` on one clock: every radar period the tracker,
-    every control step the planner's goal, the NMPC's solve towards it and the last-resort check."""
+    every control step the planner's goal, the NMPC's solve towards it and the last-resort check.
+    ``planner``: the planner class (or ``functools.partial`` of it) that ``config.sea.planner_of`` builds."""
     own, targets = enc.own, enc.targets
     n = len(targets)
     ts, N = settings.ts, settings.horizon

@@ -51,7 +51,7 @@ def test_the_unmitigated_flights_are_the_tracks_and_end_in_nmac():
 
 def test_the_pilot_flying_the_track_resolution_prevents_most_nmacs():
     enc, resolver, alerter = _setup()
-    pilot = ef.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir")
+    pilot = ef.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir", margin=0.0)
     own0, intr = ef.unmitigated(enc)
     own = ef.mitigated(enc, resolver, pilot, LIMITS, alerter)
     k_alert = np.argmax(
