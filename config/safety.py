@@ -19,7 +19,7 @@ from config.checks import positive as _pos
 from config.resolvers import BandsParamsConf
 from models import units as u
 
-DIMENSIONS = ("hdir",)  # the band dimension the pilot flies (track); models.air.encounter_flights
+DIMENSIONS = ("hdir", "vs")  # the band dimension the pilot flies (track, vertical speed)
 
 
 @dataclass
@@ -105,8 +105,9 @@ class PilotConf:
     delay_s: float = MISSING  # from the first alert at `level` to the start of the manoeuvre
     level: int = MISSING  # alert level that calls for the manoeuvre (2: corrective)
     clear_s: float = MISSING  # below `level` this long: back to the track
-    dimension: str = MISSING  # band dimension flown: hdir (the preferred-direction track resolution)
-    margin_deg: float = MISSING  # flown beyond the band edge, on the preferred side
+    dimension: str = MISSING  # band dimension flown: hdir (track) or vs (vertical speed), preferred side
+    margin_deg: float = MISSING  # flown beyond a track band's edge, on the preferred side
+    vs_margin_fpm: float = MISSING  # flown beyond a vertical-speed band's edge
     bands: BandsParamsConf = MISSING
 
 
@@ -212,6 +213,7 @@ def validate_pilot(p: PilotConf, prefix: str = "solver") -> None:
     _check(p.level in (1, 2, 3), f"{prefix}.level", p.level, "an alert level 1, 2 or 3")
     _nonneg(f"{prefix}.clear_s", p.clear_s)
     _check(0 <= p.margin_deg <= 30, f"{prefix}.margin_deg", p.margin_deg, "a margin in [0, 30] deg")
+    _check(0 <= p.vs_margin_fpm <= 2000, f"{prefix}.vs_margin_fpm", p.vs_margin_fpm, "a margin in [0, 2000] ft/min")
     _check(p.dimension in DIMENSIONS, f"{prefix}.dimension", p.dimension, "one of " + ", ".join(DIMENSIONS))
     validate_bands(p.bands, prefix=f"{prefix}.bands")
 
@@ -266,4 +268,5 @@ def pilot_of(p: PilotConf):
         clear_s=float(p.clear_s),
         dimension=p.dimension,
         margin=p.margin_deg * u.DEG,
+        vs_margin=p.vs_margin_fpm * u.FPM,
     )

@@ -15,5 +15,6 @@ solver:
   delay_s: 5.0       # corrective alert -> manoeuvre (sweep it: solver.delay_s=0,5,10,15)
   level: 2           # corrective
   clear_s: 10.0
-  dimension: hdir    # the track resolution on the preferred side
-  margin_deg: 10.0   # beyond the band edge (0: the edge itself, which grazes the volume; as solver=traffic_bands)
+  dimension: hdir    # the track resolution on the preferred side; vs: the vertical-speed resolution
+  margin_deg: 10.0   # beyond a track band's edge (0: the edge itself, which grazes the volume; as solver=traffic_bands)
+  vs_margin_fpm: 300.0   # beyond a vertical-speed band's edge

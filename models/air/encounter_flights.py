@@ -3,8 +3,8 @@
 Unmitigated: both aircraft fly their tracks.  Mitigated: the ownship evaluates DO-365 DWC
 alerting against the intruder every second (``models.air.wellclear``); ``delay`` seconds after
 the first alert at ``level`` or above, the pilot starts to fly the resolution the resolver
-proposes (``models.air.resolvers``: for the DAIDALUS bands, the preferred-direction track
-resolution) and holds it, asking again while alerted whenever the held track would alert itself; once
+proposes (``models.air.resolvers``: for the DAIDALUS bands, the preferred-direction track or
+vertical-speed resolution) and holds it, asking again while alerted whenever the held track would alert itself; once
 the alert has been below ``level`` for ``clear_s`` the ownship turns back to its track's heading and
 flies its track's speed and vertical rate again.  The intruder does not respond.  Flights use
 the point-mass dynamics of ``models.air.pointmass`` inside the track limits.
@@ -30,8 +30,9 @@ class PilotModel:
     delay: float  # s from the first alert at `level` to the start of the manoeuvre
     level: int  # alert level that calls for the manoeuvre (2: corrective)
     clear_s: float  # s below `level` before the return to the track
-    dimension: str  # the band dimension flown: "hdir" (track)
-    margin: float  # rad flown beyond the band edge, on the preferred side
+    dimension: str  # the band dimension flown: "hdir" (track) or "vs" (vertical speed)
+    margin: float  # rad flown beyond a track band's edge, on the preferred side
+    vs_margin: float  # m/s flown beyond a vertical-speed band's edge, on the preferred side
 
 
 @dataclass(frozen=True)
@@ -109,11 +110,11 @@ def mitigated(
     of :func:`unmitigated`).  ``resolver``: a ``models.air.resolvers.BandsResolver`` (its bands).
 
     Every encounter is flown on one clock.  From ``delay`` s after the first alert at ``level`` the
-    pilot holds a commanded track: the resolution of the bands on the preferred side (``margin``
-    beyond the band edge), computed when
-    the alert is on and the held track would itself alert at ``level`` (a straight-line probe of
-    the held track at the current speed and vertical rate), so a resolution that stays clear is
-    kept rather than re-aimed every second.  Speed and vertical rate are held; after ``clear_s``
+    pilot holds the resolution of the bands on the preferred side of its dimension (``margin`` /
+    ``vs_margin`` beyond the band edge): a track (``hdir``; speed and vertical rate held) or a
+    vertical speed (``vs``; heading and speed held).  It is computed when the alert is on and the
+    held command would itself alert at ``level`` (a straight-line probe of the held velocity), so
+    a resolution that stays clear is kept rather than re-aimed every second.  After ``clear_s``
     below ``level`` the ownship flies its track's commands again."""
     from models.air import bands
 
@@ -135,30 +136,34 @@ def mitigated(
     bounds = (np.full(n, limits.v_min), np.full(n, limits.v_max))
     first = int(k0.min())
     s = _track_state(tr, first)
-    target, quiet = tr.trk[first].copy(), np.zeros(n)
+    target, target_vs, quiet = tr.trk[first].copy(), tr.vs[first].copy(), np.zeros(n)
+    vertical = pilot.dimension == "vs"
     flying, returning = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
     for k in range(first, T - 1):
         starting = k0 == k
-        target[starting], flying = tr.trk[k, starting], flying | starting
+        target[starting], target_vs[starting], flying = tr.trk[k, starting], tr.vs[k, starting], flying | starting
         f = np.flatnonzero(flying)
         st = _rows(s, f)
         alerted = wellclear.evaluate(*_relative(st, intr[k, f]), alerter).alert_level >= pilot.level
         gs = np.hypot(st[:, 3], st[:, 4])
-        held = np.column_stack([st[:, :3], gs * np.sin(target[f]), gs * np.cos(target[f]), st[:, 5]])
+        vz = target_vs[f] if vertical else st[:, 5]
+        held = np.column_stack([st[:, :3], gs * np.sin(target[f]), gs * np.cos(target[f]), vz])
         held_alerts = wellclear.evaluate(*_relative(held, intr[k, f]), alerter).alert_level >= pilot.level
         for j in np.flatnonzero(alerted & held_alerts):
             b = solver.compute(st[j], intr[k, f[j]][None, :], [alerter], dims=(pilot.dimension,))[pilot.dimension]
             pick = b.resolution_up if b.preferred_up else b.resolution_low
-            if np.isfinite(pick):
+            if np.isfinite(pick) and vertical:
+                target_vs[f[j]] = float(pick) + (pilot.vs_margin if b.preferred_up else -pilot.vs_margin)
+            elif np.isfinite(pick):
                 target[f[j]] = float(pick) + (pilot.margin if b.preferred_up else -pilot.margin)
         quiet[f] = np.where(alerted, 0.0, quiet[f] + 1.0)
         returning[f] = ~alerted & (returning[f] | (quiet[f] >= pilot.clear_s))
-        hold = flying & ~returning  # a track resolution: speed and vertical rate held
+        hold = flying & ~returning  # the resolution; the other commands held
         s = pointmass.step(
             s,
             np.where(hold, target, tr.trk[k + 1]),
             np.where(hold, s.tas, tr.tas[k + 1]),
-            np.where(hold, s.vs, tr.vs[k + 1]),
+            np.where(hold, target_vs if vertical else s.vs, tr.vs[k + 1]),
             lim,
             bounds,
             1.0,

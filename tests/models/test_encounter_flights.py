@@ -51,7 +51,7 @@ def test_the_unmitigated_flights_are_the_tracks_and_end_in_nmac():
 
 def test_the_pilot_flying_the_track_resolution_prevents_most_nmacs():
     enc, resolver, alerter = _setup()
-    pilot = ef.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir", margin=0.0)
+    pilot = ef.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir", margin=0.0, vs_margin=0.0)
     own0, intr = ef.unmitigated(enc)
     own = ef.mitigated(enc, resolver, pilot, LIMITS, alerter)
     k_alert = np.argmax(
@@ -63,3 +63,18 @@ def test_the_pilot_flying_the_track_resolution_prevents_most_nmacs():
     mit = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     assert mit.nmac.sum() <= base.nmac.sum() // 4, (mit.nmac.sum(), base.nmac.sum())
     assert np.median(mit.min_h) > 4 * np.median(base.min_h)
+
+
+def test_the_vertical_pilot_changes_the_vertical_rate_alone_and_prevents_most_nmacs():
+    enc, resolver, alerter = _setup()
+    pilot = ef.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="vs", margin=0.0, vs_margin=300 * u.FPM)
+    own0, intr = ef.unmitigated(enc)
+    own = ef.mitigated(enc, resolver, pilot, LIMITS, alerter)
+    heading0 = np.arctan2(own0[:, :, 3], own0[:, :, 4])
+    heading = np.arctan2(own[:, :, 3], own[:, :, 4])
+    np.testing.assert_allclose(np.cos(heading - heading0), 1.0, atol=1e-9)  # straight tracks: heading kept
+    assert np.abs(own[:, :, 5]).max() > 100 * u.FPM  # ... the vertical rate is what changed
+    assert np.abs(own[:, :, 5]).max() <= LIMITS.max_climb + 1e-9
+    base = ef.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    mit = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    assert mit.nmac.sum() <= base.nmac.sum() // 4, (mit.nmac.sum(), base.nmac.sum())

@@ -213,5 +213,6 @@ solver:
   level: 2
   margin_deg: 10.0
   name: pilot_bands
+  vs_margin_fpm: 300.0
 tcas: null
 vehicle: null
