@@ -33,7 +33,7 @@ def draw(frame, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
     ax.set_xlabel("smallest horizontal separation, unmitigated [ft]")
     ax.set_ylabel("smallest horizontal separation, mitigated [ft]")
     ax.set_title(f"{title}\nmiss distances ({len(frame)} encounters)")
-    ax.legend(fontsize=8, loc="upper left")
+    ax.legend(fontsize=8, loc="lower right")  # below the diagonal: nothing is drawn there
     out.append(io.save_figure(folder / f"{name}_miss_distances.png", fig, dpi))
 
     fig, ax = plt.subplots(figsize=(7.0, 4.2))
