@@ -10,8 +10,10 @@ Rows:
   run: the mitigated flights flown one encounter at a time (``--baseline-encounters``, scaled);
   target 10^4 encounters <= 180 s;
 * sweep (``--full``) -- ``python run.py -m experiment=safety_uncor`` with 10 batches of 10^4
-  encounters under the joblib launcher (2 workers), cold; target 10^5 encounters <= 1800 s; its
-  risk ratio with the 95 % interval.
+  encounters under the joblib launcher (2 workers), cold, with the default pilot (DEGAS's operator
+  model); baseline, same run: the same sweep with ``solver=pilot_bands`` (the fixed-delay pilot, on
+  the same encounters); target 10^5 encounters <= 360 s; the risk ratio (its induced part) and the
+  LoWC ratio with their 95 % intervals.
 
     python bench/safety.py [--sizes 1000 10000] [--full] [--json FILE] [--markdown FILE]
 
@@ -97,23 +99,19 @@ def _batch_child(n: int, baseline: int) -> None:
             from models.air.resolvers import BandsResolver
 
             prm = chain.batch_params(cfg.scenario)
-            enc = simulate.encounters(read_model(safety.model_path(cfg.scenario)), prm, np.random.default_rng(5))
+            enc = simulate.encounters(read_model(safety.model_path(cfg.scenario)), prm, np.random.default_rng(5)).enc
             resolver = BandsResolver("b", resolvers.bands_params_of(cfg.solver.bands), 1)
             pilot, alerter = safety.pilot_of(cfg.solver), air.alerter_of(cfg.detector)
 
-            def one(e):
-                pick = lambda tr: type(tr)(  # noqa: E731
-                    t=tr.t, ids=(0,), **{f: getattr(tr, f)[:, [e]] for f in simulate.FIELDS}
-                )
-                fields = ("hmd", "vmd", "psi", "weight", "valid")
-                return ep.Encounters(pick(enc.own), pick(enc.intruder), *(getattr(enc, f)[[e]] for f in fields))
+            def fly(e):
+                return ef.fly_mitigated(e, resolver, pilot, prm.limits, alerter, np.random.default_rng(0))
 
-            ef.mitigated(one(0), resolver, pilot, prm.limits, alerter)  # compiled before timing
+            fly(ep.subset(enc, [0]))  # compiled before timing
             t0 = time.perf_counter()
             for e in range(baseline):
-                ef.mitigated(one(e), resolver, pilot, prm.limits, alerter)
+                fly(ep.subset(enc, [e]))
             t1 = time.perf_counter()
-            ef.mitigated(enc, resolver, pilot, prm.limits, alerter)
+            fly(enc)
             lockstep = time.perf_counter() - t1
             slow = (t1 - t0) * n / baseline - lockstep + seconds  # the batch with one-at-a-time flights
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
@@ -140,7 +138,7 @@ def _batch(n: int, baseline: int) -> dict:
     }
 
 
-def _sweep() -> dict:
+def _sweep(solver: str, baseline_s: float | None = None) -> dict:
     import pandas as pd
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -150,6 +148,7 @@ def _sweep() -> dict:
             str(ROOT / "run.py"),
             "-m",
             "experiment=safety_uncor",
+            f"solver={solver}",
             "scenario.n_encounters=10000",
             "scenario.n_batches=10",
             "hydra/launcher=joblib",
@@ -164,19 +163,20 @@ def _sweep() -> dict:
         if out.returncode:
             raise SystemExit(out.stderr[-2000:])
         m = pd.read_csv(sweep / "safety_metrics.csv").set_index("metric")
-    rr, lw = m.loc["nmac"], m.loc["lowc"]
+    rr, ind, lw = m.loc["nmac"], m.loc["nmac_induced"], m.loc["lowc"]
     return {
-        "row": "sweep",
+        "row": f"sweep solver={solver}",
         "size": 100_000,
         "seconds": seconds,
-        "baseline_seconds": None,
-        "speedup": None,
-        "target_s": 1800.0,
-        "met": seconds <= 1800.0,
+        "baseline_seconds": baseline_s,
+        "speedup": baseline_s / seconds if baseline_s else None,
+        "target_s": 360.0,
+        "met": seconds <= 360.0,
         "peak_rss_mib": None,
         "note": f"10 batches x 10^4, joblib 2 workers, cold; risk ratio {rr.ratio:.4f} "
-        f"[{rr.ratio_ci_low:.4f}, {rr.ratio_ci_high:.4f}], LoWC ratio {lw.ratio:.3f} "
-        f"[{lw.ratio_ci_low:.3f}, {lw.ratio_ci_high:.3f}]",
+        f"[{rr.ratio_ci_low:.4f}, {rr.ratio_ci_high:.4f}] (induced {ind.ratio:.4f}), LoWC ratio {lw.ratio:.3f} "
+        f"[{lw.ratio_ci_low:.3f}, {lw.ratio_ci_high:.3f}]"
+        + (", baseline: solver=pilot_bands (the fixed-delay pilot) on the same encounters" if baseline_s else ""),
     }
 
 
@@ -215,7 +215,8 @@ def main(argv=None) -> int:
     for n in a.sizes:
         rows.append(_batch(n, a.baseline_encounters if n == max(a.sizes) else 0))
     if a.full:
-        rows.append(_sweep())
+        base = _sweep("pilot_bands")
+        rows += [_sweep("pilot_degas", base["seconds"]), base]
     table = _markdown(rows, machine)
     print(table)
     if a.json:

@@ -91,6 +91,7 @@ def register() -> None:
         ("scenario", "schema_traffic", tr.TrafficScenarioConf),
         ("scenario", "schema_safety", sf.SafetyScenarioConf),
         ("solver", "schema_pilot_bands", sf.PilotConf),
+        ("solver", "schema_pilot_degas", sf.OperatorConf),
         ("vehicle", "schema_traffic_mix", tr.TrafficMixConf),
         ("solver", "schema_traffic_bands", tr.TrafficBandsConf),
         ("vehicle", "schema_aircraft", VehicleConf),
@@ -141,13 +142,14 @@ def kinds() -> dict:
             "detector": DetectorConf,
             "solver": TRAFFIC_SOLVERS,
         },
-        "safety": {"scenario": sf.SafetyScenarioConf, "detector": DetectorConf, "solver": sf.PilotConf},
+        "safety": {"scenario": sf.SafetyScenarioConf, "detector": DetectorConf, "solver": SAFETY_SOLVERS},
     }
 
 
 # air resolvers by ``solver.kind`` (optional: an air run without a solver detects only)
 AIR_SOLVERS = {"daidalus_bands": "BandsConf", "tcas2": "TCASConf", "plugin": "PluginConf"}
 TRAFFIC_SOLVERS = {"traffic_bands": "TrafficBandsConf"}  # optional: a traffic run without one detects only
+SAFETY_SOLVERS = {"pilot_degas": "OperatorConf", "pilot_bands": "PilotConf"}  # the ownship's pilot (required)
 # air groups that a solver of this kind carries inside itself (composed with ``/<group>@solver``)
 CARRIED = {"daidalus_bands": "bands", "tcas2": "tcas", "plugin": "bands"}
 
@@ -203,7 +205,9 @@ def build(cfg) -> Config:
                 f"no {name} group for the '{kind}' scenario kind (it takes {', '.join(table[kind])})",
             )
             continue
-        if cls is AIR_SOLVERS or cls is TRAFFIC_SOLVERS:
+        if cls is AIR_SOLVERS or cls is TRAFFIC_SOLVERS or cls is SAFETY_SOLVERS:
+            if value is None and cls is SAFETY_SOLVERS:
+                raise ConfigError(f"{name}: missing; the '{kind}' scenario kind needs a {name} config group")
             if value is None:
                 continue
             _check(
@@ -212,9 +216,11 @@ def build(cfg) -> Config:
                 value.get("kind") if isinstance(value, dict) else value,
                 "one of " + ", ".join(cls) + f" for the '{kind}' scenario kind",
             )
+            from config import safety as sf
             from config import traffic as tr
 
-            cls = getattr(resolvers if cls is AIR_SOLVERS else tr, cls[value["kind"]])
+            module = resolvers if cls is AIR_SOLVERS else tr if cls is TRAFFIC_SOLVERS else sf
+            cls = getattr(module, cls[value["kind"]])
         if value is None:
             solver = raw.get("solver")
             carried = (

@@ -60,6 +60,8 @@ def _sections(path: Path) -> dict:
     for ln in lines:
         if ln.startswith("# "):
             name = ln[2:].strip()
+            if name in out:
+                raise InputError(f"{path}: section '# {name}' appears twice; expected each section once")
             out[name] = []
         elif name is not None and ln.strip():
             out[name].append(ln.strip())
@@ -72,11 +74,18 @@ def _sections(path: Path) -> dict:
     return out
 
 
+# plausible bin edges per unit of the file: beyond them a file is not an aircraft model
+PLAUSIBLE = {"ft": 100_000.0, "kt": 2_000.0, "kt/s": 50.0, "ft/min": 30_000.0, "deg/s": 90.0}
+
+
 def _numbers(path, section, line) -> np.ndarray:
     try:
-        return np.array([float(t) for t in line.split()])
+        out = np.array([float(t) for t in line.split()])
     except ValueError:
         raise InputError(f"{path}: section '{section}' holds a non-number") from None
+    if not np.isfinite(out).all():
+        raise InputError(f"{path}: section '{section}' holds NaN or an infinite value; expected finite numbers")
+    return out
 
 
 def _network(path, sec, which: str, n_modelled_from: int):
@@ -101,8 +110,11 @@ def _network(path, sec, which: str, n_modelled_from: int):
         pos += size
     if pos != len(flat):
         raise InputError(f"{path}: N_{which} has {len(flat)} counts; the graph and bins need {pos}")
-    if (flat < 0).any() or not np.isfinite(flat).all():
-        raise InputError(f"{path}: N_{which} holds a negative or non-finite count")
+    if (flat < 0).any():
+        raise InputError(f"{path}: N_{which} holds a negative count")
+    for i, c in enumerate(counts):
+        if c is not None and not c.sum() > 0:
+            raise InputError(f"{path}: N_{which}: variable {labels[i]} has no counts; expected a trained network")
     return labels, Network(parents=parents, bins=tuple(int(b) for b in r), counts=tuple(counts))
 
 
@@ -122,6 +134,8 @@ def read_model(path) -> EncounterModel:
             if nxt not in t_labels:
                 raise InputError(f"{path}: labels_transition has {name} but no {nxt}")
             dynamic.append((i, t_labels.index(nxt)))
+    if not dynamic:
+        raise InputError(f"{path}: labels_transition names no rate at t and t+1; expected a dynamic network")
     bounds = sec["boundaries"]
     if len(bounds) != n:
         raise InputError(f"{path}: boundaries has {len(bounds)} lines for {n} variables")
@@ -138,11 +152,16 @@ def read_model(path) -> EncounterModel:
             raise InputError(
                 f"{path}: boundaries of {name}: {len(e)} increasing edges expected for {initial.bins[i]} bins"
             )
+        limit = PLAUSIBLE.get(unit)
+        if limit is not None and np.abs(e).max() > limit:
+            raise InputError(
+                f"{path}: boundaries of {name}: got an edge of {np.abs(e).max():g} {unit}; expected at most {limit:g} {unit}"
+            )
         edges.append(e * (factor if factor is not None else 1.0))
         z = [k for k in range(1, len(e)) if e[k - 1] < 0 < e[k]] if len(e) > 2 else []
         zero.append(z[-1] - 1 if z else -1)
     rates = _numbers(path, "resample_rates", sec["resample_rates"][0])
-    if len(rates) != n or ((rates < 0) | (rates > 1)).any():
+    if len(rates) != n or not ((rates >= 0) & (rates <= 1)).all():
         raise InputError(f"{path}: resample_rates: {n} probabilities in [0, 1] expected")
     return EncounterModel(
         labels=tuple(labels),

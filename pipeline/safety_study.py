@@ -6,11 +6,14 @@ Reads each finished job's ``results/encounters.parquet`` (``experiment=safety_un
 batch), groups the jobs by their overrides other than ``scenario.batch`` (a sweep over
 ``solver.delay_s`` is one group per delay) and writes into the sweep dir:
 
-* ``safety_metrics.csv|md|tex``: per group and event (``nmac``, ``lowc``) the weighted probability
-  unmitigated and mitigated, the ratio and its 95 % percentile-bootstrap interval over all the
-  group's encounters (``stages.safety.metrics``);
-* ``safety_weight_check.csv|md|tex``: the weighted share of the 500 ft / 100 ft box at the TCA
-  against its nominal probability;
+* ``safety_metrics.csv|md|tex``: per group and metric (``nmac``, ``nmac_unresolved``,
+  ``nmac_induced``, ``lowc``, ``nmac_given_lowc``) the weighted probabilities unmitigated and
+  mitigated and their ratio, each with its 95 % percentile-bootstrap interval over all the group's
+  encounters, and the effective sample sizes (``stages.safety.metrics``);
+* ``safety_weight_check.csv|md|tex``: when the sweep holds both ``scenario.pairing.proposal``
+  values, each importance-sampled group against the nominal group of the same other values
+  (probabilities and distributions; ``agrees`` per row); otherwise one row saying so;
+* ``safety_sampling.csv|md|tex``: candidate pairs and rejections, summed over each group's jobs;
 * ``safety_alerting.csv|md|tex``: the alerting outcomes;
 * ``safety_ratios.png`` (ratios against the swept value), ``safety_miss_distances.png`` and
   ``safety_alert_lead_time.png`` (the first group's encounters).
@@ -36,9 +39,12 @@ log = logging.getLogger("pipeline")
 
 BATCH = "scenario.batch"
 FRAME = "results/encounters.parquet"
+SAMPLING = "tables/safety_sampling.csv"
+PROPOSAL = "scenario.pairing.proposal"
 # the columns the study reads (of about 30): memory of 10^6 encounters stays near 130 MB
 COLUMNS = (
     ["encounter", "batch", "weight", "hmd_ft", "vmd_ft", "alert_outcome", "alert_lead_s"]
+    + ["intruder_heading_deg", "rel_speed_tca_kt", "intruder_layer"]
     + [f"{c}_{tag}" for c in ("nmac", "lowc") for tag in ("unmitigated", "mitigated")]
     + ["min_h_unmitigated_ft", "min_h_mitigated_ft"]
 )
@@ -72,10 +78,16 @@ def collect(sweep: Path) -> dict:
         if frame.encounter.duplicated().any():
             raise SystemExit(f"error: {sweep}: group '{label}' has a batch twice; expected one job per batch")
         cfg = _config(members[0])
+        sampling = pd.concat([pd.read_csv(j / SAMPLING) for j in members]).groupby("stage", sort=False, as_index=False)
+        sampling = sampling["count"].sum()
+        cand = float(sampling["count"].iloc[0])
+        sampling["share_of_candidates"] = [
+            c / cand if "redrawn" not in st else float("nan") for st, c in zip(sampling.stage, sampling["count"])
+        ]
         missing = sorted(set(range(int(cfg["scenario"]["n_batches"]))) - set(frame.batch.unique().tolist()))
         if missing:
             log.warning("group '%s': batches %s not finished; reported without them", label, missing)
-        out[label] = (frame, cfg, dict(zip(swept, value)))
+        out[label] = (frame, cfg, dict(zip(swept, value)), sampling)
     return out
 
 
@@ -86,34 +98,68 @@ def _order(v):
         return (1, 0.0, str(v))
 
 
+def _weight_checks(groups: dict) -> pd.DataFrame:
+    """Each importance-sampled group against the nominal group with the same other swept values."""
+    by_values = {tuple(sorted(v.items())): (label, f, c) for label, (f, c, v, _) in groups.items()}
+    rows = []
+    for key, (label, frame, cfg) in by_values.items():
+        values = dict(key)
+        if values.get(PROPOSAL) != "importance":
+            continue
+        ref = by_values.get(tuple(sorted({**values, PROPOSAL: "nominal"}.items())))
+        if ref is None:
+            continue
+        sc = cfg["scenario"]
+        pr = sc["pairing"]
+        check = metrics.weight_check(
+            frame, ref[1], int(sc["n_bootstrap"]), int(sc["seed"]), pr["hmd"]["edges_ft"], pr["vmd"]["edges_ft"]
+        )
+        rows.append(check.assign(group=label, reference=ref[0]))
+    if rows:
+        return pd.concat(rows, ignore_index=True)
+    return pd.DataFrame(
+        [
+            {
+                "check": "no nominal reference in this sweep",
+                "agrees": None,
+                "how": f"sweep {PROPOSAL}=importance,nominal (the nominal run unweighted) to compare the two",
+            }
+        ]
+    )
+
+
 def report(sweep: Path) -> list[Path]:
     sweep = Path(sweep)
     groups = collect(sweep)
     if not groups:
         raise SystemExit(f"error: {sweep}: no finished safety job ({FRAME}) found")
-    swept = sorted({k for _, _, values in groups.values() for k in values})
-    rows, checks, alerts = [], [], []
-    for label, (frame, cfg, values) in groups.items():
+    swept = sorted({k for _, _, values, _ in groups.values() for k in values})
+    rows, samplings, alerts = [], [], []
+    for label, (frame, cfg, values, sampling) in groups.items():
         sc = cfg["scenario"]
         seed, n_boot = int(sc["seed"]), int(sc["n_bootstrap"])
         extra = {"group": label, **values, "batches": frame.batch.nunique()}
-        rows.append(metrics.safety_metrics(frame, n_boot, seed).assign(**extra))
-        box = metrics.weight_check(frame, sc["pairing"]["hmd"]["max_ft"], sc["pairing"]["vmd"]["max_ft"], n_boot, seed)
-        checks.append(box.assign(**extra))
+        labels = metrics.event_labels(float(sc["nmac_horizontal_ft"]), float(sc["nmac_vertical_ft"]))
+        rows.append(metrics.safety_metrics(frame, n_boot, seed, labels).assign(**extra))
+        samplings.append(sampling.assign(**extra))
         alerts.append(metrics.alerting(frame).assign(**extra))
     first = next(iter(groups.values()))
-    title = first[1]["scenario"]["title"] or first[1]["scenario"]["name"]
+    sc0 = first[1]["scenario"]
+    title = sc0["title"] or sc0["name"]
     dpi = int(first[1]["plot"]["dpi"])
     lead = metrics.COLUMNS
     table = pd.concat(rows, ignore_index=True)
     table = table[lead + [c for c in table.columns if c not in lead]]
     files = tables.write_named(table, sweep, "safety_metrics", f"{title}: risk ratio and LoWC ratio")
-    files += tables.write_named(pd.concat(checks, ignore_index=True), sweep, "safety_weight_check", title)
+    files += tables.write_named(_weight_checks(groups), sweep, "safety_weight_check", title)
+    files += tables.write_named(pd.concat(samplings, ignore_index=True), sweep, "safety_sampling", title)
     files += tables.write_named(pd.concat(alerts, ignore_index=True), sweep, "safety_alerting", title)
     from stages.safety import plot
 
     files += plot.draw_ratios(table, swept[0] if len(swept) == 1 else "group", "safety", title, sweep, dpi)
-    files += plot.draw(first[0], "safety", f"{title} ({next(iter(groups))})", sweep, dpi)
+    files += plot.draw(
+        first[0], "safety", f"{title} ({next(iter(groups))})", float(sc0["nmac_horizontal_ft"]), sweep, dpi
+    )
     return files
 
 

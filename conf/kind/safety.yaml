@@ -4,7 +4,7 @@
 # dynamics live in the scenario (scenario.track_limits), so no vehicle group.
 defaults:
   - override /vehicle: null
-  - override /solver: pilot_bands
+  - override /solver: pilot_degas
   - override /bands: null
   - override /tcas: null
   - override /cost: null

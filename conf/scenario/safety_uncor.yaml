@@ -16,37 +16,38 @@ scenario:
   title: "Uncorrelated encounters (MIT LL v2.1)"
   model_file: null          # null: encounter_models/uncor_1200code_v2p1.txt, shipped
   dirichlet_alpha: 0.0      # the file's counts as they are
+  conditioning: current     # transitions given the current rates (the network's definition); first: dbn_sample.m's fast path
+  geographic_domain: 1      # both aircraft: CONUS mainland (generateDAAEncounterSet.m's startDefault); null: sampled
+  airspace_class: 4         # both aircraft: "other" airspace (the same source); null: sampled
+  altitude_layers_ft: [500, 1200, 3000, 5000, 18000]   # UncorVsUncor.ini altLayers (the file's L edges stop at 12500)
   n_encounters: 1000        # per batch
   n_batches: 1
   batch: 0
   seed: 0
-  duration_s: 150           # track length; the tracks meet at pairing.tca_s
+  duration_s: 180           # UncorVsUncor.ini sample_time
   own_profile: null         # null: the ownship's track is sampled from the model too (see defaults)
   pairing:
-    tca_s: 100
-    hmd:                    # nominal: uniform on [-max_ft, max_ft]; proposal: these densities per bin
-      max_ft: 6076.0        # 1 NM
-      edges_ft: [-6076.0, -2000.0, -500.0, 0.0, 500.0, 2000.0, 6076.0]
-      density: [1.0, 3.0, 12.0, 12.0, 3.0, 1.0]
-    vmd:
-      max_ft: 1000.0
-      edges_ft: [-1000.0, -450.0, -100.0, 0.0, 100.0, 450.0, 1000.0]
-      density: [1.0, 3.0, 12.0, 12.0, 3.0, 1.0]
-    min_start_vertical_ft: 0.0      # a placement closer than both at the start is drawn again; 0: never
-    min_start_horizontal_nmi: 0.0   # (a redraw depends on the miss distances: it truncates the nominal)
-    max_tries: 20
-  track_limits:
+    proposal: importance    # nominal: the nominal encounters themselves (unit weights), the weight check's reference
+    tca_s: 150              # UncorVsUncor.ini tCPA
+    hmd:                    # UncorVsUncor.ini bin_edges_HMD (18240 ft: 3 NM) and desired_proportions_HMD
+      max_ft: 18240.0
+      edges_ft: [-18240.0, -1500.0, -500.0, 0.0, 500.0, 1500.0, 18240.0]
+      proportions: [0.6666667, 0.8, 1.0, 1.0, 0.8, 0.6666667]
+    vmd:                    # UncorVsUncor.ini bin_edges_VMD and desired_proportions_VMD
+      max_ft: 1500.0
+      edges_ft: [-1500.0, -500.0, -100.0, 0.0, 100.0, 500.0, 1500.0]
+      proportions: [0.5, 0.6666667, 1.0, 1.0, 0.6666667, 0.5]
+    min_start_vertical_ft: 800.0      # UncorVsUncor.ini H_min: a pair closer than both at the start is not kept
+    min_start_horizontal_nmi: 1.5     # UncorVsUncor.ini R_min
+    chunk: 4000                       # candidate pairs drawn at a time
+    max_candidates_per_encounter: 200 # beyond this many candidates per kept encounter: an error, not a hang
+  track_limits:             # the project's point-mass dynamics (assumption: MIT's run_dynamics_fast is not used)
     max_bank_deg: 30.0
     max_accel_kt_s: 2.0
     max_climb_fpm: 3000.0
     max_descent_fpm: 3000.0
     min_speed_kt: 30.0
     max_speed_kt: 300.0
-  scope:                    # the model's altitude scope: an ownship track leaving it, less the largest
-                            # VMD at both ends, is drawn again
-    min_alt_ft: 500.0
-    max_alt_ft: 18000.0
-    max_tries: 20
   nmac_horizontal_ft: 500.0
   nmac_vertical_ft: 100.0
   n_bootstrap: 2000

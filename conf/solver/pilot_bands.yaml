@@ -13,7 +13,7 @@ solver:
   name: pilot_bands
   kind: pilot_bands
   delay_s: 5.0       # corrective alert -> manoeuvre (sweep it: solver.delay_s=0,5,10,15)
-  level: 2           # corrective
+  level: 2           # corrective (the fixed-delay pilot; the default pilot is solver=pilot_degas)
   clear_s: 10.0
   dimension: hdir    # the track resolution on the preferred side; vs: the vertical-speed resolution
   margin_deg: 10.0   # beyond a track band's edge (0: the edge itself, which grazes the volume; as solver=traffic_bands)

@@ -9,6 +9,11 @@ the alert has been below ``level`` for ``clear_s`` the ownship turns back to its
 flies its track's speed and vertical rate again.  The intruder does not respond.  Flights use
 the point-mass dynamics of ``models.air.pointmass`` inside the track limits.
 
+With an :class:`models.air.operator_model.OperatorModel` (DEGAS's pilot) the ownship responds
+after the model's delays, re-evaluates at its intervals, turns or changes its vertical speed as
+the model chooses from the bands, and returns to its track only once the alert has been below the
+trigger for ``clear_s`` and the return itself would not alert (:func:`mitigated_operator`).
+
 Outcomes per encounter: NMAC (horizontal < ``nmac_h`` and vertical < ``nmac_v`` at some step),
 loss of well clear (the corrective volume violated at some step), the first alert time and
 whether it came before the loss, for both flights.
@@ -20,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from models.air import operator_model as om
 from models.air import pointmass, wellclear
 from models.air.encounter_pairing import Encounters
 from models.air.encounter_tracks import TrackLimits, Tracks
@@ -130,10 +136,7 @@ def mitigated(
     k0 = np.where(alert.any(axis=0), np.argmax(alert, axis=0) + int(round(pilot.delay)), T)
     if not (k0 < T - 1).any():
         return out
-    lim = pointmass.Limits(
-        *(np.full(n, x) for x in (limits.max_bank, limits.max_accel, limits.max_climb, limits.max_descent))
-    )
-    bounds = (np.full(n, limits.v_min), np.full(n, limits.v_max))
+    lim, bounds = _limits(limits, n)
     first = int(k0.min())
     s = _track_state(tr, first)
     target, target_vs, quiet = tr.trk[first].copy(), tr.vs[first].copy(), np.zeros(n)
@@ -145,9 +148,7 @@ def mitigated(
         f = np.flatnonzero(flying)
         st = _rows(s, f)
         alerted = wellclear.evaluate(*_relative(st, intr[k, f]), alerter).alert_level >= pilot.level
-        gs = np.hypot(st[:, 3], st[:, 4])
-        vz = target_vs[f] if vertical else st[:, 5]
-        held = np.column_stack([st[:, :3], gs * np.sin(target[f]), gs * np.cos(target[f]), vz])
+        held = _probe(st, target[f], target_vs[f] if vertical else st[:, 5])
         held_alerts = wellclear.evaluate(*_relative(held, intr[k, f]), alerter).alert_level >= pilot.level
         for j in np.flatnonzero(alerted & held_alerts):
             b = solver.compute(st[j], intr[k, f[j]][None, :], [alerter], dims=(pilot.dimension,))[pilot.dimension]
@@ -175,3 +176,117 @@ def mitigated(
             *(np.where(on_track, getattr(nxt, a), getattr(s, a)) for a in ("x", "y", "h", "trk", "tas", "vs"))
         )
     return out
+
+
+def _limits(limits: TrackLimits, n: int):
+    lim = pointmass.Limits(
+        *(np.full(n, x) for x in (limits.max_bank, limits.max_accel, limits.max_climb, limits.max_descent))
+    )
+    return lim, (np.full(n, limits.v_min), np.full(n, limits.v_max))
+
+
+def _probe(st: np.ndarray, trk: np.ndarray, vz: np.ndarray) -> np.ndarray:
+    """State rows with the horizontal velocity turned to ``trk`` (speed kept) and the vertical one ``vz``."""
+    gs = np.hypot(st[:, 3], st[:, 4])
+    return np.column_stack([st[:, :3], gs * np.sin(trk), gs * np.cos(trk), vz])
+
+
+ON_TRACK, PENDING, MANOEUVRE, RETURNING = 0, 1, 2, 3
+
+
+def mitigated_operator(
+    enc: Encounters,
+    resolver,
+    op: om.OperatorModel,
+    limits: TrackLimits,
+    alerter: wellclear.Alerter,
+    rng: np.random.Generator,
+) -> np.ndarray:
+    """The ownship's states (T, n, 6) flown with the DAA and DEGAS's operator model, every encounter
+    on one clock.  Each encounter is on its track, waiting to respond (an alert at the trigger
+    level started the response delay), manoeuvring (the chosen track or vertical speed held, asked
+    again at each re-evaluation while the held command would itself alert), or returning (its
+    track's commands, flown from where it is).  An alert while on the track or returning starts a
+    new response."""
+    from models.air import bands
+
+    solver = bands.BandsSolver(resolver.bands)
+    own, intr = unmitigated(enc)
+    T, n = own.shape[:2]
+    out = own.copy()
+    tr = enc.own
+    lim, bounds = _limits(limits, n)
+    s = _track_state(tr, 0)
+    phase = np.zeros(n, dtype=np.int8)
+    k_act, k_next, quiet = np.zeros(n), np.zeros(n), np.zeros(n)
+    target, target_vs, vertical = tr.trk[0].copy(), tr.vs[0].copy(), np.zeros(n, dtype=bool)
+    deviated = np.zeros(n, dtype=bool)  # left the track once: flown by the dynamics from then on
+    dims = tuple(op.dimensions)
+
+    def decide(j, k, st_j, level_j):
+        b = solver.compute(st_j, intr[k, j][None, :], [alerter], dims=dims)
+        pick = om.choose(op, float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi)), float(st_j[5]), level_j, b, rng)
+        if pick is None:
+            return False
+        vertical[j] = pick[0] == "vs"
+        if vertical[j]:
+            target_vs[j], target[j] = pick[1], float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi))
+        else:
+            target[j], target_vs[j] = pick[1], float(st_j[5])
+        return True
+
+    for k in range(T - 1):
+        st = _rows(s, np.arange(n))
+        res = wellclear.evaluate(*_relative(st, intr[k]), alerter)
+        level, violation = res.alert_level, res.wcv_violation
+        alerted = level >= op.level
+        start = alerted & ((phase == ON_TRACK) | (phase == RETURNING))
+        if start.any():
+            k_act[start] = k + np.round(om.response_delay(op, level[start], rng))
+            phase[start] = PENDING
+        due = np.flatnonzero((phase == PENDING) & (k_act <= k))
+        for j in due:
+            if alerted[j] and decide(j, k, st[j], int(level[j])):
+                phase[j], quiet[j] = MANOEUVRE, 0.0
+                k_next[j] = k + om.update_interval(op, level[j : j + 1], violation[j : j + 1], rng)[0]
+            elif not alerted[j]:
+                phase[j] = RETURNING if deviated[j] else ON_TRACK
+        man = phase == MANOEUVRE
+        if man.any():
+            m = np.flatnonzero(man)
+            held = _probe(st[m], target[m], np.where(vertical[m], target_vs[m], st[m, 5]))
+            held_alerts = wellclear.evaluate(*_relative(held, intr[k, m]), alerter).alert_level >= op.level
+            for i in np.flatnonzero(alerted[m] & held_alerts & (k_next[m] <= k)):
+                j = m[i]
+                decide(j, k, st[j], int(level[j]))
+                k_next[j] = k + om.update_interval(op, level[j : j + 1], violation[j : j + 1], rng)[0]
+            quiet[m] = np.where(alerted[m], 0.0, quiet[m] + 1.0)
+            back = _probe(st[m], tr.trk[k + 1, m], tr.vs[k + 1, m])
+            back_alerts = wellclear.evaluate(*_relative(back, intr[k, m]), alerter).alert_level >= op.level
+            ret = m[(quiet[m] >= op.clear_s) & ~back_alerts & ~alerted[m]]
+            phase[ret] = RETURNING
+        hold = phase == MANOEUVRE
+        deviated |= hold
+        s = pointmass.step(
+            s,
+            np.where(hold, target, tr.trk[k + 1]),
+            np.where(hold, s.tas, tr.tas[k + 1]),
+            np.where(hold & vertical, target_vs, np.where(hold, s.vs, tr.vs[k + 1])),
+            lim,
+            bounds,
+            1.0,
+        )
+        nxt = _track_state(tr, k + 1)
+        s = pointmass.State(
+            *(np.where(deviated, getattr(s, a), getattr(nxt, a)) for a in ("x", "y", "h", "trk", "tas", "vs"))
+        )
+        out[k + 1] = _rows(s, np.arange(n))
+    return out
+
+
+def fly_mitigated(enc: Encounters, resolver, pilot, limits: TrackLimits, alerter: wellclear.Alerter, rng) -> np.ndarray:
+    """The mitigated ownship for either pilot: :class:`PilotModel` (the fixed-delay pilot) or
+    :class:`models.air.operator_model.OperatorModel` (DEGAS's)."""
+    if isinstance(pilot, om.OperatorModel):
+        return mitigated_operator(enc, resolver, pilot, limits, alerter, rng)
+    return mitigated(enc, resolver, pilot, limits, alerter)

@@ -11,9 +11,19 @@ fastest.  A sample draws each variable in topological order from its column, nor
     P(x_i = k | parents = j) = (N_i[k, j] + alpha) / sum_k (N_i[k, j] + alpha)
 
 (``alpha = 0``: the counts as they are).  A bin becomes a value uniformly inside its edges,
-except the bin that straddles zero, which gives 0 (the public sampler's reading).  Over time
-each rate is redrawn from the transition network with its own probability per second (the
-resample rates).  The file reader is ``formats.encounter_model``.
+except the bin that straddles zero, which gives 0 (MIT LL's ``dediscretize.m``).
+
+Over time (MIT LL's ``dbn_sample.m``): every second each rate's bin at t + 1 is drawn from the
+transition network given the static variables and the rates' bins at t,
+
+    P(x_i(t+1) = k | parents(t)) = (N'_i[k, j(t)] + alpha) / sum_k (N'_i[k, j(t)] + alpha),
+
+and a bin change is an event that draws a new value inside the new bin.  Between bin changes a
+rate's value is drawn again inside its current bin with its *resample rate* per second
+(``resample_events.m``); a resample never changes a bin.  ``conditioning="first"`` is the public
+code's fast path (the parent configuration of the first second kept for the whole track, valid
+there because no t + 1 variable has a t + 1 parent); the default ``"current"`` is the network's
+definition.  The file reader is ``formats.encounter_model``.
 """
 
 from __future__ import annotations
@@ -89,11 +99,23 @@ def _conditional(counts: np.ndarray, cols: np.ndarray, alpha: float) -> np.ndarr
     return np.divide(table, total, out=np.zeros_like(table), where=total > 0)
 
 
-def sample_initial(model: EncounterModel, n: int, rng: np.random.Generator, alpha: float = 0.0) -> np.ndarray:
-    """0-based bins (n, variables) of ``n`` independent draws from the initial network."""
+def sample_initial(
+    model: EncounterModel, n: int, rng: np.random.Generator, alpha: float = 0.0, fixed: dict | None = None
+) -> np.ndarray:
+    """0-based bins (n, variables) of ``n`` independent draws from the initial network.
+
+    ``fixed`` maps variable indices to 0-based bins held for every draw (MIT LL's ``start``, e.g.
+    the geographic domain and the airspace class): the other variables are drawn conditioned on
+    them, which is exact when the fixed variables come first in the order (no other parents)."""
     net = model.initial
+    fixed = fixed or {}
     x = np.zeros((n, len(net.bins)), dtype=np.int64)
     for i in net.order():
+        if i in fixed:
+            if any(p not in fixed for p in net.parents[i]):
+                raise ValueError(f"variable {model.labels[i]} can be fixed only with all its parents fixed")
+            x[:, i] = int(fixed[i])
+            continue
         k = _draw(rng, _conditional(net.counts[i], net.column(i, x), alpha))
         if (k < 0).any():  # a parent configuration the counts never saw: only reachable with alpha = 0 and bad data
             raise ValueError(f"variable {model.labels[i]}: a parent configuration without counts was drawn")
@@ -115,26 +137,104 @@ def values_of(model: EncounterModel, bins: np.ndarray, rng: np.random.Generator)
     return out
 
 
+def _cumulative(counts: np.ndarray, alpha: float) -> np.ndarray:
+    """Cumulative conditional probabilities (q, r) of a count block (r, q); NaN rows where a parent
+    configuration has no counts."""
+    table = counts.T + alpha
+    total = table.sum(axis=1, keepdims=True)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.cumsum(table / total, axis=1)
+
+
 def sample_rates(
-    model: EncounterModel, initial_bins: np.ndarray, seconds: int, rng: np.random.Generator, alpha: float = 0.0
+    model: EncounterModel,
+    initial_bins: np.ndarray,
+    seconds: int,
+    rng: np.random.Generator,
+    alpha: float = 0.0,
+    conditioning: str = "current",
 ) -> np.ndarray:
-    """Bins (seconds + 1, n, variables) over time: the initial draw, then each second every rate is
-    redrawn from the transition network with its resample probability (static variables keep
-    their bins).  A redraw whose parent configuration has no counts keeps the current bin."""
+    """Bins (seconds + 1, n, variables) over time: the initial draw, then every second each rate's
+    bin at t + 1 from the transition network given the static bins and the rates' bins at t
+    (``conditioning="current"``, the definition) or at t = 0 (``"first"``, MIT's fast path).
+    Static variables keep their bins.  A parent configuration without counts keeps the bin."""
+    if conditioning not in ("current", "first"):
+        raise ValueError(f"conditioning: got {conditioning!r}; expected 'current' or 'first'")
     net = model.transition
     n_init = initial_bins.shape[1]
+    tables = {i_next: _cumulative(net.counts[i_next], alpha) for _, i_next in model.dynamic}
     out = np.empty((seconds + 1, *initial_bins.shape), dtype=np.int64)
     out[0] = initial_bins
     x = np.zeros((len(initial_bins), len(net.bins)), dtype=np.int64)
     x[:, :n_init] = initial_bins
+    cols0 = {i_next: net.column(i_next, x) for _, i_next in model.dynamic}
     for t in range(1, seconds + 1):
         for i_init, i_next in model.dynamic:
-            k = _draw(rng, _conditional(net.counts[i_next], net.column(i_next, x), alpha))
-            redraw = (rng.random(len(x)) < model.resample[i_init]) & (k >= 0)
-            x[:, i_next] = np.where(redraw, k, x[:, i_init])
+            cum = tables[i_next][cols0[i_next] if conditioning == "first" else net.column(i_next, x)]
+            k = (cum < rng.random(len(x))[:, None]).sum(axis=1)
+            seen = np.isfinite(cum[:, -1])
+            x[:, i_next] = np.where(seen, np.minimum(k, cum.shape[1] - 1), x[:, i_init])
         for i_init, i_next in model.dynamic:  # the rates at t + 1 become the rates at t
             x[:, i_init] = x[:, i_next]
         out[t] = x[:, :n_init]
+    return out
+
+
+def rate_values(
+    model: EncounterModel, bins: np.ndarray, rng: np.random.Generator, initial: np.ndarray | None = None
+) -> np.ndarray:
+    """SI values (T, n, variables) of a bin sequence (T, n, variables): drawn inside the bin at the
+    start and whenever the bin changes (an event of ``dbn_sample.m``); between changes each value
+    is drawn again inside its bin with the variable's resample rate per second
+    (``resample_events.m``), held otherwise.  ``initial``: the values at t = 0 (drawn if None)."""
+    out = np.empty(bins.shape, dtype=float)
+    out[0] = values_of(model, bins[0], rng) if initial is None else initial
+    for k in range(1, len(bins)):
+        fresh = values_of(model, bins[k], rng)
+        redraw = (bins[k] != bins[k - 1]) | (rng.random(bins[k].shape) < model.resample[None, :])
+        out[k] = np.where(redraw, fresh, out[k - 1])
+    return out
+
+
+def joint_initial(model: EncounterModel) -> np.ndarray:
+    """The exact joint distribution of the initial network's variables, an array with one axis per
+    variable (chain-structured networks, as the uncorrelated model: each variable's parents are
+    all the earlier ones, first parent fastest)."""
+    net = model.initial
+    order = net.order()
+    joint = np.ones(1)
+    seen: list[int] = []
+    for i in order:
+        if list(net.parents[i]) != seen:
+            raise ValueError(
+                "joint_initial() handles chain-structured networks (each variable's parents: all before it)"
+            )
+        cond = _conditional(net.counts[i], np.arange(net.counts[i].shape[1]), 0.0)  # (q_i, r_i)
+        joint = (joint[:, None] * cond).reshape(-1, order="F") if seen else cond[0].copy()
+        seen.append(i)
+    if order != list(range(len(net.bins))):
+        raise ValueError("joint_initial() expects the variables in their topological order")
+    return joint.reshape([net.bins[v] for v in order], order="F")
+
+
+def first_change_probability(model: EncounterModel, alpha: float = 0.0) -> dict:
+    """Per rate (initial index), the exact probability that its bin changes in the first second:
+
+        P = sum_x P0(x) (1 - P(x_i(t+1) = x_i | parents of x_i(t+1) = x)),
+
+    with P0 the initial network's joint (:func:`joint_initial`) and the transition counts read
+    from the file; what a sampler of ``dbn_sample.m``'s dynamics must reproduce."""
+    joint = joint_initial(model)
+    x = np.stack(np.unravel_index(np.arange(joint.size), joint.shape, order="F"), axis=1)
+    p0 = joint.reshape(-1, order="F")
+    net = model.transition
+    full = np.zeros((len(x), len(net.bins)), dtype=np.int64)
+    full[:, : x.shape[1]] = x
+    out = {}
+    for i_init, i_next in model.dynamic:
+        cond = _conditional(net.counts[i_next], net.column(i_next, full), alpha)  # (n, r)
+        stay = cond[np.arange(len(x)), x[:, i_init]]
+        out[i_init] = float((p0 * (1.0 - stay)).sum())
     return out
 
 

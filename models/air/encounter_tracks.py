@@ -1,13 +1,19 @@
-"""Tracks from an encounter model: rates over time flown with the project's point-mass dynamics.
+"""Tracks from an encounter model: sampled rates flown with the project's point-mass dynamics.
 
-A track starts at the origin at its sampled altitude (layer value, m AGL) and airspeed, on a
-heading drawn uniformly in [0, 2 pi) (the uncorrelated model has none).  Each second it commands
-the heading ``psi + psi_dot dt``, the airspeed ``v + v_dot dt`` and the vertical speed ``h_dot``
-from its current rates (``models.air.encounter_model.sample_rates``; a rate's value is drawn
-again, uniformly inside its bin, whenever its bin changes) and flies them with
-``models.air.pointmass.step``: turns limited by the bank angle, speed changes by the
-acceleration, vertical speed by the climb and descent limits, airspeed kept inside
-[``v_min``, ``v_max``] -- all named in :class:`TrackLimits`.
+A track's initial state is drawn from the model's initial network (``fixed`` variables held, as
+MIT LL's pairing tool holds the geographic domain and the airspace class); a draw whose vertical
+rate exceeds its airspeed is drawn again (MIT LL's ``UncorEncounterModel.sample``).  The rates'
+bins and values over time are ``models.air.encounter_model.sample_rates`` and ``rate_values``
+(per-second transitions, resampling inside a bin).  The initial altitude is uniform inside the
+altitude layer of ``layers`` (m AGL, one more edge than layers; the pairing tool's ``altLayers``,
+whose top layer reaches 18,000 ft where the file's bin edges stop at 12,500 ft).
+
+The track starts at the origin on a heading drawn uniformly in [0, 2 pi) (the model has none).
+Each second it commands the heading ``psi + psi_dot dt``, the airspeed ``v + v_dot dt`` and the
+vertical speed ``h_dot`` from its current values and flies them with ``models.air.pointmass.step``:
+turns limited by the bank angle, speed changes by the acceleration, vertical speed by the climb
+and descent limits, airspeed kept inside [``v_min``, ``v_max``] -- all named in
+:class:`TrackLimits`.
 """
 
 from __future__ import annotations
@@ -33,27 +39,60 @@ class TrackLimits:
     v_max: float  # m/s
 
 
+@dataclass(frozen=True)
+class Sampled:
+    """Rates of ``n`` tracks over ``T`` seconds: 0-based bins and SI values (T, n, variables); the
+    altitude column of ``values`` holds the initial altitude (m) drawn inside the layer."""
+
+    bins: np.ndarray
+    values: np.ndarray
+    redrawn: int  # initial draws rejected (vertical rate above the airspeed)
+
+
 RATES = ("vdot", "hdot", "psidot")
 
 
-def rate_values(model: em.EncounterModel, bins: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    """SI values (T, n, variables) of a bin sequence (T, n, variables): drawn inside the bin at the
-    start and again whenever the bin changes, held otherwise."""
-    out = np.empty(bins.shape, dtype=float)
-    out[0] = em.values_of(model, bins[0], rng)
-    for k in range(1, len(bins)):
-        fresh = em.values_of(model, bins[k], rng)
-        out[k] = np.where(bins[k] != bins[k - 1], fresh, out[k - 1])
-    return out
+def sample(
+    model: em.EncounterModel,
+    n: int,
+    seconds: int,
+    rng: np.random.Generator,
+    layers: np.ndarray,
+    alpha: float = 0.0,
+    fixed: dict | None = None,
+    conditioning: str = "current",
+) -> Sampled:
+    """``n`` tracks' rates for ``seconds`` s after the initial draw."""
+    names = list(model.labels)
+    iv, ih, il = names.index("v"), names.index("hdot"), names.index("L")
+    if len(layers) != model.initial.bins[il] + 1 or np.any(np.diff(layers) <= 0):
+        raise ValueError(f"layers: {model.initial.bins[il] + 1} increasing altitude edges expected")
+    x0 = em.sample_initial(model, n, rng, alpha, fixed)
+    v0 = em.values_of(model, x0, rng)
+    redrawn = 0
+    for _ in range(1000):
+        bad = np.flatnonzero(v0[:, iv] <= np.abs(v0[:, ih]))
+        if not bad.size:
+            break
+        redrawn += bad.size
+        x0[bad] = em.sample_initial(model, bad.size, rng, alpha, fixed)
+        v0[bad] = em.values_of(model, x0[bad], rng)
+    else:
+        raise ValueError("the model's initial draws keep a vertical rate above the airspeed")
+    bins = em.sample_rates(model, x0, seconds, rng, alpha, conditioning)
+    values = em.rate_values(model, bins, rng, v0)
+    lay = x0[:, il]
+    values[:, :, il] = (layers[lay] + rng.random(n) * (layers[lay + 1] - layers[lay]))[None, :]
+    values[:, :, iv] = v0[None, :, iv]
+    return Sampled(bins=bins, values=values, redrawn=redrawn)
 
 
-def fly(model: em.EncounterModel, bins: np.ndarray, limits: TrackLimits, rng: np.random.Generator) -> Tracks:
-    """Fly the bin sequences (T, n, variables) of ``sample_rates`` at 1 s steps."""
+def fly(model: em.EncounterModel, values: np.ndarray, limits: TrackLimits, rng: np.random.Generator) -> Tracks:
+    """Fly the rate values (T, n, variables) of :func:`sample` at 1 s steps."""
     names = list(model.labels)
     iv, il = names.index("v"), names.index("L")
     ia, ih, ip = (names.index(r) for r in RATES)
-    vals = rate_values(model, bins, rng)
-    steps, n = bins.shape[:2]
+    steps, n = values.shape[:2]
     lim = pointmass.Limits(
         max_bank=np.full(n, limits.max_bank),
         max_accel=np.full(n, limits.max_accel),
@@ -64,15 +103,16 @@ def fly(model: em.EncounterModel, bins: np.ndarray, limits: TrackLimits, rng: np
     s = pointmass.State(
         x=np.zeros(n),
         y=np.zeros(n),
-        h=vals[0, :, il].copy(),
+        h=values[0, :, il].copy(),
         trk=rng.uniform(0, 2 * np.pi, n),
-        tas=np.clip(vals[0, :, iv], limits.v_min, limits.v_max),
-        vs=np.clip(vals[0, :, ih], -limits.max_descent, limits.max_climb),
+        tas=np.clip(values[0, :, iv], limits.v_min, limits.v_max),
+        vs=np.clip(values[0, :, ih], -limits.max_descent, limits.max_climb),
     )
     rec = {k: np.empty((steps, n)) for k in ("x", "y", "h", "trk", "tas", "vs")}
     for k in range(steps):
         for name in rec:
             rec[name][k] = getattr(s, name)
         if k + 1 < steps:
-            s = pointmass.step(s, s.trk + vals[k, :, ip], s.tas + vals[k, :, ia], vals[k, :, ih], lim, bounds, 1.0)
+            v = values[k]
+            s = pointmass.step(s, s.trk + v[:, ip], s.tas + v[:, ia], v[:, ih], lim, bounds, 1.0)
     return Tracks(t=np.arange(steps, dtype=float), ids=tuple(range(n)), **rec)

@@ -7,6 +7,8 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
+import numpy as np
+
 from config import air, experiment, resolvers, safety
 from models import units as u
 from models.air.resolvers import BandsResolver
@@ -21,17 +23,21 @@ log = logging.getLogger("pipeline")
 
 def batch_params(sc: safety.SafetyScenarioConf) -> simulate.BatchParams:
     p = sc.own_profile
+    fixed = {i: v - 1 for i, v in ((0, sc.geographic_domain), (1, sc.airspace_class)) if v is not None}
     return simulate.BatchParams(
         n=int(sc.n_encounters),
         batch=int(sc.batch),
         seed=int(sc.seed),
         duration=int(sc.duration_s),
         alpha=float(sc.dirichlet_alpha),
+        conditioning=sc.conditioning,
+        fixed=fixed,
+        layers=np.asarray(sc.altitude_layers_ft, float) * u.FT,
         pairing=safety.pairing_of(sc),
         limits=safety.limits_of(sc),
         own_profile=None if p is None else simulate.OwnProfile(p.speed_kt * u.KT, p.vs_fpm * u.FPM, p.alt_ft * u.FT),
-        alt_scope=(sc.scope.min_alt_ft * u.FT, sc.scope.max_alt_ft * u.FT),
-        scope_tries=int(sc.scope.max_tries),
+        chunk=int(sc.pairing.chunk),
+        max_candidates=int(sc.pairing.max_candidates_per_encounter) * int(sc.n_encounters),
         nmac_h=sc.nmac_horizontal_ft * u.FT,
         nmac_v=sc.nmac_vertical_ft * u.FT,
     )
@@ -40,7 +46,7 @@ def batch_params(sc: safety.SafetyScenarioConf) -> simulate.BatchParams:
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
     resolver = BandsResolver(name=cfg.solver.name, bands=resolvers.bands_params_of(cfg.solver.bands), start_wcs=1)
-    frame = store.run(
+    frame, sampling = store.run(
         "simulate",
         simulate.run,
         safety.model_path(sc),
@@ -62,17 +68,13 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     files = [io.write_parquet(res / "encounters.parquet", frame)]
     title = f"{sc.title or sc.name}, batch {sc.batch}"
     seed = int(sc.seed) * 100_003 + int(sc.batch)
+    labels = metrics.event_labels(sc.nmac_horizontal_ft, sc.nmac_vertical_ft)
     files += tables.write_named(
-        metrics.safety_metrics(frame, sc.n_bootstrap, seed), run_dir / "tables", "safety_metrics", title
+        metrics.safety_metrics(frame, sc.n_bootstrap, seed, labels), run_dir / "tables", "safety_metrics", title
     )
-    files += tables.write_named(
-        metrics.weight_check(frame, sc.pairing.hmd.max_ft, sc.pairing.vmd.max_ft, sc.n_bootstrap, seed),
-        run_dir / "tables",
-        "safety_weight_check",
-        title,
-    )
+    files += tables.write_named(sampling, run_dir / "tables", "safety_sampling", title)
     files += tables.write_named(metrics.alerting(frame), run_dir / "tables", "safety_alerting", title)
     if cfg.plot.enabled:
-        pngs = store.run("plot", PLOT, frame, sc.name, title, cfg.plot.dpi)
+        pngs = store.run("plot", PLOT, frame, sc.name, title, cfg.plot.dpi, sc.nmac_horizontal_ft)
         files += io.write_pngs(run_dir / "figures", pngs)
     return files

@@ -1,73 +1,226 @@
-"""metrics: the safety table of an encounter set (one batch, or every batch of a sweep).
+"""metrics: the safety tables of an encounter set (one batch, or every batch of a sweep).
 
-``safety_metrics``: per event (``nmac``, ``lowc``) the weighted probability unmitigated and
-mitigated, their ratio (risk ratio, LoWC ratio) and its 95 % percentile-bootstrap interval
-(``models.air.safety_metrics``).  ``weight_check``: the weighted unmitigated fraction of encounters
-inside the box |HMD| < a, |VMD| < b at the TCA against the box's nominal probability
-(a / max_hmd) (b / max_vmd), with its bootstrap interval; it proves the weights.  ``alerting``: the
-alerting outcome of every encounter (its unmitigated flight), counts and weighted shares, and the
-alert lead time before the loss of well clear.
+``safety_metrics``: per event the weighted probability unmitigated and mitigated with their 95 %
+intervals, their ratio and its interval (``models.air.safety_metrics``), as DEGAS reports them:
+``nmac`` (risk ratio), ``nmac_unresolved`` (NMAC in both flights) and ``nmac_induced`` (NMAC only
+when mitigated; the two ratios add up to the risk ratio), ``lowc`` (LoWC ratio), and
+``nmac_given_lowc`` (P(NMAC | LoWC) in each flight); effective sample sizes beside them.
+
+``weight_check``: the importance-sampled encounters against the nominal ones of the same config
+(``scenario.pairing.proposal=nominal``): the unmitigated P(NMAC) and P(LoWC) must agree within
+their intervals, and the weighted distributions of relative heading, relative speed, VMD and
+intruder layer (and the HMD) must match the nominal run's (per bin, a z score of the share difference with the
+importance-sampled share's weighted variance; Bonferroni over the bins at a 1 % family level).
+
+``alerting``: the alerting outcome of every encounter (its unmitigated flight) against DO-365's
+alerting times, counts and weighted shares, and the alert lead time before the loss of well clear.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from scipy.stats import norm
 
 from models.air import safety_metrics as sm
 from stages.safety.simulate import ALERT_OUTCOMES
 
-EVENTS = {"nmac": "NMAC (500 ft / 100 ft)", "lowc": "loss of DWC (corrective volume)"}
-COLUMNS = ["metric", "unmitigated", "mitigated", "ratio", "ratio_ci_low", "ratio_ci_high"]
+COLUMNS = [
+    "metric",
+    "unmitigated",
+    "unmitigated_ci_low",
+    "unmitigated_ci_high",
+    "mitigated",
+    "mitigated_ci_low",
+    "mitigated_ci_high",
+    "ratio",
+    "ratio_ci_low",
+    "ratio_ci_high",
+]
 
 
-def safety_metrics(frame: pd.DataFrame, n_boot: int, seed: int) -> pd.DataFrame:
+def event_labels(nmac_h_ft: float, nmac_v_ft: float) -> dict:
+    """What each metric row measures, with the NMAC box of the config."""
+    box = f"NMAC ({nmac_h_ft:g} ft / {nmac_v_ft:g} ft)"
+    return {
+        "nmac": box,
+        "nmac_unresolved": f"{box} in both flights",
+        "nmac_induced": f"{box} only when mitigated",
+        "lowc": "loss of DWC (corrective volume)",
+        "nmac_given_lowc": f"P({box} | LoWC), each flight",
+    }
+
+
+def safety_metrics(frame: pd.DataFrame, n_boot: int, seed: int, labels: dict) -> pd.DataFrame:
+    w = frame.weight.to_numpy()
+    nu, nm = frame.nmac_unmitigated.to_numpy(bool), frame.nmac_mitigated.to_numpy(bool)
+    lu, lm = frame.lowc_unmitigated.to_numpy(bool), frame.lowc_mitigated.to_numpy(bool)
+    events = {
+        "nmac": (nu, nm),
+        "nmac_unresolved": (nu, nu & nm),
+        "nmac_induced": (nu, ~nu & nm),
+        "lowc": (lu, lm),
+    }
+    ess = sm.kish(w)
     rows = []
-    for name, what in EVENTS.items():
-        r = sm.ratio_estimate(frame.weight, frame[f"{name}_unmitigated"], frame[f"{name}_mitigated"], n_boot, seed)
+    for name, (u, m) in events.items():
+        r = sm.ratio_estimate(w, u, m, n_boot, seed)
         rows.append(
             {
                 "metric": name,
                 "unmitigated": r.unmitigated,
+                "unmitigated_ci_low": r.unmitigated_ci[0],
+                "unmitigated_ci_high": r.unmitigated_ci[1],
                 "mitigated": r.mitigated,
+                "mitigated_ci_low": r.mitigated_ci[0],
+                "mitigated_ci_high": r.mitigated_ci[1],
                 "ratio": r.ratio,
                 "ratio_ci_low": r.ci_low,
                 "ratio_ci_high": r.ci_high,
                 "events_unmitigated": r.events_unmitigated,
                 "events_mitigated": r.events_mitigated,
+                "ess_events_unmitigated": r.ess_unmitigated,
+                "ess_events_mitigated": r.ess_mitigated,
+                "ess_all": ess,
                 "encounters": len(frame),
-                "what": what,
-                "interval": "95 % percentile bootstrap"
-                if r.events_mitigated
-                else "no mitigated event: upper end 3.69 / events_unmitigated (zero-event binomial bound)",
+                "what": labels[name],
+                "interval": "no mitigated event: upper end 3.69 / ess_events_unmitigated (zero-event bound)"
+                if r.zero_event_bound
+                else "95 % percentile bootstrap",
             }
         )
+    est, lo, hi = sm.weighted_ratios(w, [(nu & lu, lu), (nm & lm, lm)], n_boot, seed)
+    rows.append(
+        {
+            "metric": "nmac_given_lowc",
+            "unmitigated": est[0],
+            "unmitigated_ci_low": lo[0],
+            "unmitigated_ci_high": hi[0],
+            "mitigated": est[1],
+            "mitigated_ci_low": lo[1],
+            "mitigated_ci_high": hi[1],
+            "ratio": float("nan"),
+            "ratio_ci_low": float("nan"),
+            "ratio_ci_high": float("nan"),
+            "events_unmitigated": int((nu & lu).sum()),
+            "events_mitigated": int((nm & lm).sum()),
+            "ess_events_unmitigated": sm.kish(w[lu]),
+            "ess_events_mitigated": sm.kish(w[lm]),
+            "ess_all": ess,
+            "encounters": len(frame),
+            "what": labels["nmac_given_lowc"],
+            "interval": "95 % percentile bootstrap",
+        }
+    )
     return pd.DataFrame(rows)
 
 
-def weight_check(frame: pd.DataFrame, max_hmd_ft: float, max_vmd_ft: float, n_boot: int, seed: int, box=(500, 100)):
-    """The weighted share of the box |HMD| < box[0] ft, |VMD| < box[1] ft against its nominal probability."""
-    a, b = box
-    inside = (frame.hmd_ft.abs() < a) & (frame.vmd_ft.abs() < b)
+def checked(hmd_edges_ft, vmd_edges_ft) -> dict:
+    """The distributions the weight check compares: column -> (what, bin edges; None: the nominal
+    run's deciles).  The miss distances in their proposal's own bins, where a wrong weight shows."""
+    return {
+        "intruder_heading_deg": ("relative heading of the intruder at TCA [deg]", np.arange(0, 361, 30.0)),
+        "rel_speed_tca_kt": ("relative speed at TCA [kt]", None),
+        "hmd_ft": ("HMD [ft]", np.asarray(hmd_edges_ft, float)),
+        "vmd_ft": ("VMD at TCA [ft]", np.asarray(vmd_edges_ft, float)),
+        "intruder_layer": ("intruder altitude layer", np.arange(0.5, 5.0, 1.0)),
+    }
+
+
+def _shares(frame, col, edges):
     w = frame.weight.to_numpy()
-    est = float((w * inside).sum() / w.sum())
-    rng = np.random.default_rng(seed)
-    idx = rng.integers(0, len(w), size=(n_boot, len(w)))
-    boot = (w[idx] * inside.to_numpy()[idx]).sum(axis=1) / w[idx].sum(axis=1)
-    lo, hi = np.quantile(boot, [0.025, 0.975])
-    return pd.DataFrame(
-        [
+    k = np.clip(np.searchsorted(edges, frame[col].to_numpy(), side="right") - 1, 0, len(edges) - 2)
+    ind = (k[:, None] == np.arange(len(edges) - 1)[None, :]).astype(float)
+    p = (w[:, None] * ind).sum(axis=0) / w.sum()
+    var = ((w[:, None] * (ind - p[None, :])) ** 2).sum(axis=0) / w.sum() ** 2  # delta-method variance
+    return p, var
+
+
+def weight_check(
+    importance: pd.DataFrame,
+    nominal: pd.DataFrame,
+    n_boot: int,
+    seed: int,
+    hmd_edges_ft,
+    vmd_edges_ft,
+    family: float = 0.01,
+):
+    """Rows: the unmitigated probabilities (when the frames hold flights) and the distributions of
+    :func:`checked`, each with its statistic, threshold and ``agrees``."""
+    rows = []
+    for ev in ("nmac", "lowc"):
+        col = f"{ev}_unmitigated"
+        if col not in importance or col not in nominal:
+            continue
+        est = []
+        for f in (importance, nominal):
+            one = np.ones(len(f), dtype=bool)
+            e, lo, hi = sm.weighted_ratios(f.weight.to_numpy(), [(f[col].to_numpy(bool), one)], n_boot, seed)
+            est.append((e[0], lo[0], hi[0]))
+        (a, alo, ahi), (b, blo, bhi) = est
+        se = np.hypot((ahi - alo) / (2 * 1.96), (bhi - blo) / (2 * 1.96))
+        z = abs(a - b) / se if se > 0 else (0.0 if a == b else np.inf)
+        rows.append(
             {
-                "check": f"P(abs(HMD) < {a:g} ft and abs(VMD) < {b:g} ft at TCA)",
-                "weighted_estimate": est,
-                "ci_low": float(lo),
-                "ci_high": float(hi),
-                "nominal": min(a / max_hmd_ft, 1.0) * min(b / max_vmd_ft, 1.0),
-                "encounters_inside": int(inside.sum()),
-                "encounters": len(frame),
+                "check": f"P({ev.upper()}) unmitigated",
+                "importance": a,
+                "importance_ci": f"[{alo:.3g}, {ahi:.3g}]",
+                "nominal": b,
+                "nominal_ci": f"[{blo:.3g}, {bhi:.3g}]",
+                "statistic_max_abs_z": z,
+                "threshold": float(norm.ppf(1 - family / 2)),
+                "agrees": bool(z < norm.ppf(1 - family / 2)),
+                "encounters": f"{len(importance)} / {len(nominal)}",
+                "ess_importance": sm.kish(importance.weight),
             }
-        ]
-    )
+        )
+    for col, (what, edges) in checked(hmd_edges_ft, vmd_edges_ft).items():
+        if edges is None:
+            edges = np.unique(np.quantile(nominal[col], np.linspace(0, 1, 11)))
+            edges[0], edges[-1] = -np.inf, np.inf
+        p1, v1 = _shares(importance, col, edges)
+        p2, v2 = _shares(nominal, col, edges)
+        z = np.abs(p1 - p2) / np.sqrt(np.maximum(v1 + v2, 1e-300))
+        crit = float(norm.ppf(1 - family / (2 * len(p1))))
+        worst = int(np.argmax(z))
+        rows.append(
+            {
+                "check": f"distribution of the {what} ({len(p1)} bins)",
+                "importance": p1[worst],
+                "importance_ci": f"worst bin [{edges[worst]:g}, {edges[worst + 1]:g})",
+                "nominal": p2[worst],
+                "nominal_ci": "",
+                "statistic_max_abs_z": float(z.max()),
+                "threshold": crit,
+                "agrees": bool(z.max() < crit),
+                "encounters": f"{len(importance)} / {len(nominal)}",
+                "ess_importance": sm.kish(importance.weight),
+            }
+        )
+    for col, what in (("rel_speed_tca_kt", "relative speed at TCA [kt]"), ("abs_vmd", "|VMD| at TCA [ft]")):
+        m = []
+        for f in (importance, nominal):
+            x = f.vmd_ft.abs().to_numpy() if col == "abs_vmd" else f[col].to_numpy()
+            w = f.weight.to_numpy()
+            mean = float((w * x).sum() / w.sum())
+            m.append((mean, float(((w * (x - mean)) ** 2).sum() / w.sum() ** 2)))
+        z = abs(m[0][0] - m[1][0]) / np.sqrt(m[0][1] + m[1][1])
+        crit = float(norm.ppf(1 - family / 2))
+        rows.append(
+            {
+                "check": f"mean {what}",
+                "importance": m[0][0],
+                "importance_ci": f"+- {1.96 * np.sqrt(m[0][1]):.3g}",
+                "nominal": m[1][0],
+                "nominal_ci": f"+- {1.96 * np.sqrt(m[1][1]):.3g}",
+                "statistic_max_abs_z": float(z),
+                "threshold": crit,
+                "agrees": bool(z < crit),
+                "encounters": f"{len(importance)} / {len(nominal)}",
+                "ess_importance": sm.kish(importance.weight),
+            }
+        )
+    return pd.DataFrame(rows)
 
 
 def alerting(frame: pd.DataFrame) -> pd.DataFrame:

@@ -14,7 +14,7 @@ import numpy as np  # noqa: E402
 from reports import io  # noqa: E402
 
 
-def draw(frame, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
+def draw(frame, name: str, title: str, nmac_h_ft: float, folder: Path, dpi: int) -> list[Path]:
     out = []
     fig, ax = plt.subplots(figsize=(6.2, 5.6))
     u, m = frame.min_h_unmitigated_ft.to_numpy(), frame.min_h_mitigated_ft.to_numpy()
@@ -25,7 +25,7 @@ def draw(frame, name: str, title: str, folder: Path, dpi: int) -> list[Path]:
     ax.scatter(u[nmac0], m[nmac0], s=9, alpha=0.8, color="#c53030", label="NMAC unmitigated")
     ax.scatter(u[nmac1], m[nmac1], s=30, facecolors="none", edgecolors="k", lw=0.8, label="NMAC mitigated")
     ax.plot([lo, hi], [lo, hi], color="0.4", lw=0.8, ls="--", label="no change")
-    ax.axhline(500, color="#dd6b20", lw=0.8, ls=":", label="500 ft")
+    ax.axhline(nmac_h_ft, color="#dd6b20", lw=0.8, ls=":", label=f"NMAC horizontal {nmac_h_ft:g} ft")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlim(lo, hi)
@@ -54,7 +54,11 @@ def draw_ratios(metrics, swept: str, name: str, title: str, folder: Path, dpi: i
     numeric = all(_order(v)[0] == 0 for v in x_labels)
     x = np.array([float(v) for v in x_labels]) if numeric else np.arange(len(x_labels), dtype=float)
     width = 0.012 * (np.ptp(x) if len(x) > 1 else 1.0)
-    series = (("nmac", "#c53030", "risk ratio (NMAC)", -width), ("lowc", "#2b6cb0", "LoWC ratio", width))
+    series = (
+        ("nmac", "#c53030", "risk ratio (NMAC)", -width),
+        ("nmac_induced", "#dd6b20", "induced part of the risk ratio", 0.0),
+        ("lowc", "#2b6cb0", "LoWC ratio", width),
+    )
     for metric, colour, label, shift in series:
         g = metrics[metrics.metric == metric].set_index(swept).loc[x_labels]
         err = np.vstack([g.ratio - g.ratio_ci_low, g.ratio_ci_high - g.ratio]).clip(min=0)
@@ -78,5 +82,5 @@ def _order(v):
         return (1, 0.0, str(v))
 
 
-def render(frame, name: str, title: str, dpi: int) -> dict:
-    return io.render_pngs(draw, frame, name, title, dpi=dpi)
+def render(frame, name: str, title: str, dpi: int, nmac_h_ft: float) -> dict:
+    return io.render_pngs(draw, frame, name, title, nmac_h_ft, dpi=dpi)

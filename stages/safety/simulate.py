@@ -2,8 +2,9 @@
 
 The batch's random stream is ``SeedSequence([seed, batch])``: the same seed and batch give the same
 encounters, and batches are independent.  Tracks come from ``models.air.encounter_tracks`` (or a
-straight ownship profile), pairs from ``models.air.encounter_pairing``; an ownship track that leaves
-the altitude scope is drawn again, and so is the placement of a pair that starts too close.
+straight ownship profile), pairs from ``models.air.encounter_pairing``; a candidate pair is dropped for
+nothing but what MIT LL's pairing tool rejects (a track below ground, a VMD outside the window or
+not kept by its acceptance, a pair starting too close), and every rejection is counted.
 """
 
 from __future__ import annotations
@@ -38,18 +39,22 @@ class BatchParams:
     seed: int
     duration: int  # s
     alpha: float
+    conditioning: str  # "current" (the network's definition) or "first" (MIT's fast path)
+    fixed: dict  # initial-network variable index -> 0-based bin held for both aircraft
+    layers: np.ndarray  # m AGL, altitude-layer edges (initial altitude uniform inside the layer)
     pairing: ep.PairingParams
     limits: et.TrackLimits
     own_profile: OwnProfile | None
-    alt_scope: tuple  # (min, max) m
-    scope_tries: int
+    chunk: int  # candidate pairs drawn at a time
+    max_candidates: int  # candidate pairs at most before the batch is an error
     nmac_h: float  # m
     nmac_v: float
 
 
-def _sampled(model, n, prm: BatchParams, rng) -> et.Tracks:
-    bins = em.sample_rates(model, em.sample_initial(model, n, rng, prm.alpha), prm.duration, rng, prm.alpha)
-    return et.fly(model, bins, prm.limits, rng)
+def _sampled(model, n, prm: BatchParams, rng) -> tuple[et.Tracks, np.ndarray, int]:
+    s = et.sample(model, n, prm.duration, rng, prm.layers, prm.alpha, prm.fixed, prm.conditioning)
+    layer = s.bins[0, :, list(model.labels).index("L")] + 1
+    return et.fly(model, s.values, prm.limits, rng), layer, s.redrawn
 
 
 def _profile(p: OwnProfile, n, steps, rng) -> et.Tracks:
@@ -69,74 +74,86 @@ def _profile(p: OwnProfile, n, steps, rng) -> et.Tracks:
     )
 
 
-FIELDS = ("x", "y", "h", "trk", "tas", "vs")
+@dataclass(frozen=True)
+class Batch:
+    enc: ep.Encounters
+    own_layer: np.ndarray  # (n,) 1-based altitude layer of each aircraft's initial draw
+    intruder_layer: np.ndarray
+    rejections: ep.Rejections
+    redrawn: int  # initial draws with a vertical rate above the airspeed, drawn again
 
 
-def _join(parts: list[et.Tracks]) -> et.Tracks:
-    cols = {f: np.concatenate([getattr(p, f) for p in parts], axis=1) for f in FIELDS}
-    return et.Tracks(t=parts[0].t, ids=tuple(range(cols["x"].shape[1])), **cols)
-
-
-def _take(tr: et.Tracks, idx) -> et.Tracks:
-    return et.Tracks(t=tr.t, ids=tuple(range(len(idx))), **{f: getattr(tr, f)[:, idx] for f in FIELDS})
-
-
-def _own_tracks(model, prm: BatchParams, rng) -> et.Tracks:
-    """``prm.n`` ownship tracks that stay inside the altitude scope shrunk by the largest vertical miss
-    distance at both ends (so the intruder, placed at the VMD, starts its encounter inside it too);
-    a track leaving it is drawn again, at most ``scope_tries`` times.  The rejection looks at the
-    ownship's track alone, never at the miss distances, so the weights stay exact."""
-    lo, hi = prm.alt_scope[0] + prm.pairing.max_vmd, prm.alt_scope[1] - prm.pairing.max_vmd
-    kept, need = [], prm.n
-    for _ in range(prm.scope_tries):
+def encounters(model: em.EncounterModel, prm: BatchParams, rng: np.random.Generator) -> Batch:
+    """``prm.n`` encounters: candidate pairs of independent tracks, ``prm.chunk`` at a time, placed and
+    kept as ``models.air.encounter_pairing.pair`` decides, until ``prm.n`` are kept (the first ones)."""
+    parts, own_l, intr_l, rej, redrawn, kept = [], [], [], ep.Rejections(), 0, 0
+    while kept < prm.n:
+        if rej.candidates >= prm.max_candidates:
+            raise ConfigError(
+                f"scenario.pairing: {kept} of {prm.n} encounters kept after {rej.candidates} candidate pairs "
+                f"(rejected: {rej.vmd} by the VMD, {rej.flux} by the flux, {rej.start_separation} by the start "
+                f"separation, {rej.below_ground} below ground); expected a pairing that keeps some "
+                "(raise scenario.pairing.max_candidates or widen the VMD)"
+            )
+        m = prm.chunk
         if prm.own_profile is not None:
-            own = _profile(prm.own_profile, need, prm.duration + 1, rng)
+            own = _profile(prm.own_profile, m, prm.duration + 1, rng)
+            ol = np.full(
+                m, int(np.clip(np.searchsorted(prm.layers, prm.own_profile.alt, side="right"), 1, len(prm.layers) - 1))
+            )
+            r0 = 0
         else:
-            own = _sampled(model, need, prm, rng)
-        ok = np.flatnonzero(((own.h >= lo) & (own.h <= hi)).all(axis=0))
-        kept.append(_take(own, ok))
-        need -= len(ok)
-        if need == 0:
-            return _join(kept)
-    raise ConfigError(
-        f"scenario.scope: {prm.n - need} of {prm.n} ownship tracks inside the altitude scope [{lo / u.FT:g}, "
-        f"{hi / u.FT:g}] ft (the scope less the largest VMD) after {prm.scope_tries} draws "
-        "(widen it or raise scope.max_tries)"
+            own, ol, r0 = _sampled(model, m, prm, rng)
+        intr, il, r1 = _sampled(model, m, prm, rng)
+        enc, idx, r = ep.pair(own, intr, prm.pairing, rng)
+        rej.add(r)
+        redrawn += r0 + r1
+        parts.append(enc)
+        own_l.append(ol[idx])
+        intr_l.append(il[idx])
+        kept += len(idx)
+    return Batch(
+        enc=ep.subset(ep.join(parts), np.arange(prm.n)),
+        own_layer=np.concatenate(own_l)[: prm.n],
+        intruder_layer=np.concatenate(intr_l)[: prm.n],
+        rejections=rej,
+        redrawn=redrawn,
     )
 
 
-def encounters(model: em.EncounterModel, prm: BatchParams, rng: np.random.Generator) -> ep.Encounters:
-    """``prm.n`` weighted encounters: ownship tracks inside the scope, intruder tracks as drawn."""
-    return ep.pair(_own_tracks(model, prm, rng), _sampled(model, prm.n, prm, rng), prm.pairing, rng)
+ALERT_OUTCOMES = ("timely", "early", "late or none", "unnecessary", "no alert, no LoWC")
 
 
-ALERT_OUTCOMES = ("alerted before LoWC", "late (at or after LoWC)", "missed", "alerted, no LoWC", "no alert, no LoWC")
-
-
-def alert_outcome(o: ef.Outcome) -> tuple[np.ndarray, np.ndarray]:
-    """Per encounter the alerting outcome (index into ``ALERT_OUTCOMES``) of a flight and the lead
-    time (s) of the alert before the loss of well clear (NaN without both)."""
+def alert_outcome(o: ef.Outcome, alerting_time: float, early_alerting_time: float) -> tuple[np.ndarray, np.ndarray]:
+    """Per encounter the alerting outcome (index into ``ALERT_OUTCOMES``) of a flight against DO-365's
+    alerting times of the pilot's level, and the alert lead time (s) before the loss of well clear
+    (NaN without both): *timely* at least ``alerting_time`` and at most ``early_alerting_time``
+    before the LoWC, *early* more than ``early_alerting_time`` before, *late or none* less than
+    ``alerting_time`` before it or no alert before it, *unnecessary* an alert without a LoWC."""
     alert, lowc = np.isfinite(o.t_alert), o.lowc
     lead = np.where(alert & lowc, o.t_lowc - o.t_alert, np.nan)
     kind = np.select(
-        [lowc & alert & (lead > 0), lowc & alert, lowc, alert],
-        [0, 1, 2, 3],
+        [lowc & (lead > early_alerting_time), lowc & (lead >= alerting_time), lowc, alert],
+        [1, 0, 2, 3],
         default=4,
     )
     return kind, lead
 
 
-def run(model_file, prm: BatchParams, resolver, pilot: ef.PilotModel, alerter) -> pd.DataFrame:
-    """One row per encounter: its draw (seed, batch, weight, miss distances) and both flights' outcomes."""
+def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """One row per encounter (its draw: seed, batch, weight, miss distances, layers; both flights'
+    outcomes) and the batch's sampling table (candidates and why the rejected ones were)."""
     rng = np.random.default_rng(np.random.SeedSequence([prm.seed, prm.batch]))
     model = read_model(model_file)
-    enc = encounters(model, prm, rng)
+    b = encounters(model, prm, rng)
+    enc = b.enc
     own0, intr = ef.unmitigated(enc)
-    own1 = ef.mitigated(enc, resolver, pilot, prm.limits, alerter)
+    own1 = ef.fly_mitigated(enc, resolver, pilot, prm.limits, alerter, rng)
     t = enc.own.t
     out0 = ef.outcome(own0, intr, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v)
     out1 = ef.outcome(own1, intr, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v)
-    kind, lead = alert_outcome(out0)
+    lv = alerter.levels[pilot.level - 1]
+    kind, lead = alert_outcome(out0, lv.alerting_time, lv.early_alerting_time)
     k = prm.pairing.tca
     cols = {
         "encounter": prm.batch * prm.n + np.arange(prm.n),
@@ -146,7 +163,11 @@ def run(model_file, prm: BatchParams, resolver, pilot: ef.PilotModel, alerter) -
         "hmd_ft": enc.hmd / u.FT,
         "vmd_ft": enc.vmd / u.FT,
         "intruder_heading_deg": np.degrees(enc.psi) % 360,
+        "rel_speed_tca_kt": enc.rel_speed / u.KT,
+        "own_layer": b.own_layer,
+        "intruder_layer": b.intruder_layer,
         "own_alt_tca_ft": enc.own.h[k] / u.FT,
+        "intruder_alt_tca_ft": enc.intruder.h[k] / u.FT,
         "own_speed_tca_kt": enc.own.tas[k] / u.KT,
         "intruder_speed_tca_kt": enc.intruder.tas[k] / u.KT,
         "alert_outcome": np.asarray(ALERT_OUTCOMES)[kind],
@@ -161,4 +182,30 @@ def run(model_file, prm: BatchParams, resolver, pilot: ef.PilotModel, alerter) -
             f"min_h_{tag}_ft": o.min_h / u.FT,
             f"v_at_min_h_{tag}_ft": o.min_v_at_min_h / u.FT,
         }
-    return pd.DataFrame(cols)
+    r = b.rejections
+    sampling = pd.DataFrame(
+        [
+            {"stage": "candidate pairs", "count": r.candidates, "share_of_candidates": 1.0},
+            *(
+                {"stage": f"rejected: {what}", "count": c, "share_of_candidates": c / r.candidates}
+                for what, c in (
+                    ("a track below 0 ft AGL", r.below_ground),
+                    ("VMD outside the window or not kept by its acceptance", r.vmd),
+                    ("not kept by the flux (nominal proposal)", r.flux),
+                    ("closer at the start than the minimum separation", r.start_separation),
+                )
+            ),
+            {
+                "stage": "kept (beyond the batch size: unused)",
+                "count": r.candidates - r.below_ground - r.vmd - r.flux - r.start_separation,
+                "share_of_candidates": (r.candidates - r.below_ground - r.vmd - r.flux - r.start_separation)
+                / r.candidates,
+            },
+            {
+                "stage": "initial draws redrawn: vertical rate above the airspeed",
+                "count": b.redrawn,
+                "share_of_candidates": float("nan"),
+            },
+        ]
+    )
+    return pd.DataFrame(cols), sampling

@@ -30,6 +30,8 @@ SNAPSHOTS = {
     "imazu": ["scenario=imazu"],
     "groundrisk_daejeon": ["experiment=groundrisk_daejeon"],
     "safety_uncor": ["scenario=safety_uncor"],
+    "safety_degas_deterministic": ["scenario=safety_uncor", "solver=pilot_degas_deterministic"],
+    "safety_pilot_bands": ["scenario=safety_uncor", "solver=pilot_bands"],
 }
 
 

@@ -11,6 +11,7 @@ from tests.models.test_encounter_pairing import _params, _straight
 
 
 def _setup(n=16, seed=0):
+    """Straight level encounters inside the NMAC box at TCA (|HMD| < 500 ft, |VMD| < 100 ft)."""
     from config import air, resolvers
     from tests.helpers import compose_config
 
@@ -19,15 +20,18 @@ def _setup(n=16, seed=0):
     resolver = BandsResolver(name="bands", bands=resolvers.bands_params_of(cfg.bands), start_wcs=1)
     rng = np.random.default_rng(seed)
     own, intr = _straight(n, 75.0, 0.0, rng, steps=161), _straight(n, 75.0, 0.0, rng, steps=161)
+    intr.h[:] = own.h + rng.uniform(-90, 90, n) * u.FT  # the VMD from the two altitudes
     prm = _params(tca=120)
     close = ep.PairingParams(
         **{
             **prm.__dict__,
             "hmd_density": np.array([0, 0, 1.0, 1.0, 0, 0]),
-            "vmd_density": np.array([0, 0, 1.0, 1.0, 0, 0]),
+            "vmd_proportions": np.ones(6),
         }
-    )  # |HMD| < 500 ft, |VMD| < 100 ft
-    return ep.pair(own, intr, close, rng), resolver, alerter
+    )
+    enc, idx, _ = ep.pair(own, intr, close, rng)
+    assert len(idx) == n
+    return enc, resolver, alerter
 
 
 LIMITS = TrackLimits(
@@ -44,6 +48,7 @@ def test_the_unmitigated_flights_are_the_tracks_and_end_in_nmac():
     enc, _, alerter = _setup()
     own, intr = ef.unmitigated(enc)
     np.testing.assert_allclose(own[:, :, 0], enc.own.x)
+    assert np.all(np.abs(enc.vmd) < 100 * u.FT) and np.all(np.abs(enc.hmd) < 500 * u.FT)
     out = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     assert out.nmac.all() and out.lowc.all()  # every miss distance is inside the NMAC box
     assert np.all(out.t_alert < out.t_lowc)  # the corrective alert comes first
@@ -78,3 +83,44 @@ def test_the_vertical_pilot_changes_the_vertical_rate_alone_and_prevents_most_nm
     base = ef.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     mit = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     assert mit.nmac.sum() <= base.nmac.sum() // 4, (mit.nmac.sum(), base.nmac.sum())
+
+
+def _operator(deterministic: bool, coordination_below: int = 3):
+    from config import safety
+    from tests.helpers import compose_config
+
+    name = "pilot_degas_deterministic" if deterministic else "pilot_degas"
+    cfg = compose_config(
+        "scenario=safety_uncor", f"solver={name}", f"solver.coordination_below_level={coordination_below}"
+    )
+    return safety.pilot_of(cfg.solver)
+
+
+def test_the_deterministic_operator_manoeuvres_8_s_after_a_warning_and_19_s_after_a_coordinated_alert():
+    """DEGAS R6's own unit-test timing: 5 + 3 s without ATC coordination, 5 + 11 + 3 s with it; the
+    state changes one step after the command."""
+    from models.air import wellclear
+
+    enc, resolver, alerter = _setup()
+    own0, intr = ef.unmitigated(enc)
+    T, n = own0.shape[:2]
+    lv = wellclear.evaluate(*ef._relative(own0.reshape(T * n, 6), intr.reshape(T * n, 6)), alerter).alert_level
+    lv = lv.reshape(T, n)
+    k_alert = np.argmax(lv >= 2, axis=0)
+    for coord, delay in ((3, 19), (1, 8)):  # coordination below the warning level / never
+        op = _operator(True, coord)
+        own = ef.mitigated_operator(enc, resolver, op, LIMITS, alerter, np.random.default_rng(0))
+        for e, k in enumerate(k_alert):
+            np.testing.assert_allclose(own[: k + delay + 1, e], own0[: k + delay + 1, e])
+            assert not np.allclose(own[k + delay + 1, e], own0[k + delay + 1, e]), (coord, e)
+
+
+def test_the_stochastic_operator_prevents_most_nmacs_and_returns_only_when_the_return_is_clear():
+    enc, resolver, alerter = _setup(n=24, seed=3)
+    own0, intr = ef.unmitigated(enc)
+    own = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
+    base = ef.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    mit = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    assert base.nmac.all() and mit.nmac.sum() <= base.nmac.sum() // 4, (mit.nmac.sum(), base.nmac.sum())
+    again = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
+    np.testing.assert_array_equal(own, again)  # the same stream, the same flights

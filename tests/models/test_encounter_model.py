@@ -1,7 +1,5 @@
 """The MIT LL uncorrelated encounter model: reader, exact marginals against the oracle, sampler."""
 
-import dataclasses
-
 import numpy as np
 import pandas as pd
 import pytest
@@ -111,17 +109,84 @@ def test_values_lie_in_their_bins_and_the_zero_bin_gives_zero(model):
         assert np.all((vals[~zero, i] >= lo) & (vals[~zero, i] <= hi))
 
 
-def test_rates_change_only_as_often_as_the_resample_rates_allow(model):
+def _first_second_changes(frame: pd.DataFrame) -> dict:
+    """Share of tracks whose rate bin changed from t = 0 to t = 1, per rate, from a tracks file."""
+    f = frame.sort_values(["track", "t_s"])
+    t0, t1 = f[f.t_s == 0].set_index("track"), f[f.t_s == 1].set_index("track")
+    return {r: float((t0[f"{r}_bin"] != t1[f"{r}_bin"]).mean()) for r in ("vdot", "hdot", "psidot")}
+
+
+def _within(got: dict, model, n) -> dict:
+    """Per rate: |sampled - exact| in binomial standard errors, exact from the file's counts alone."""
+    exact = em.first_change_probability(model)
+    out = {}
+    for r, share in got.items():
+        p = exact[model.labels.index(r)]
+        out[r] = abs(share - p) / np.sqrt(p * (1 - p) / n)
+    return out
+
+
+def test_the_first_seconds_bin_changes_are_the_files_transition_probabilities(model, tmp_path):
+    """``daa-encounters tracks`` over 1 s: the share of tracks whose rate bin changes equals the exact
+    probability computed from the file (the initial network's joint and the transition counts);
+    a file whose changes were gated by the resample rates (the earlier misreading) fails it."""
+    from pipeline import encounters
+
+    n = 400_000
+    out = tmp_path / "tracks.parquet"
+    assert (
+        encounters.main(["tracks", str(MODEL), "--n", str(n), "--seconds", "1", "--seed", "9", "--out", str(out)]) == 0
+    )
+    frame = pd.read_parquet(out)
+    exact = em.first_change_probability(model)
+    assert all(0.003 < exact[i] < 0.02 for i in (4, 5, 6))  # about 0.5 to 0.8 % per second
+    z = _within(_first_second_changes(frame), model, n)
+    assert max(z.values()) < 4.5, z
+    # the old reading: a change only where a resample draw (rate r) happened as well
+    gated = frame.copy()
+    rng = np.random.default_rng(1)
+    for r in ("vdot", "hdot", "psidot"):
+        rate = model.resample[model.labels.index(r)]
+        t1 = gated.t_s == 1
+        keep_old = t1 & (rng.random(len(gated)) >= rate)
+        gated.loc[keep_old, f"{r}_bin"] = gated[f"{r}_bin"].shift(1)[keep_old].astype(int)
+    assert min(_within(_first_second_changes(gated), model, n).values()) > 10
+
+
+def test_over_time_the_rates_change_as_the_network_defines(model):
+    """Bin changes per track over 100 s near what the network gives (the issue's 0.43 / 0.77 / 0.81),
+    static variables kept, and the fast path ('first') differs from the definition at later seconds."""
     rng = np.random.default_rng(11)
-    start = em.sample_initial(model, 2000, rng)
-    seq = em.sample_rates(model, start, 200, rng)
-    assert seq.shape == (201, 2000, 7)
+    start = em.sample_initial(model, 20_000, rng)
+    seq = em.sample_rates(model, start, 100, rng)
+    assert seq.shape == (101, 20_000, 7)
     assert np.all(seq[:, :, :4] == start[None, :, :4])  # G, A, L, v are static
-    changed = (seq[1:] != seq[:-1]).mean(axis=(0, 1))
+    per_track = (seq[1:] != seq[:-1]).sum(axis=0).mean(axis=0)[4:]
+    np.testing.assert_allclose(per_track, [0.43, 0.78, 0.80], atol=0.05)
+    assert 0.6 < (seq[1:] != seq[:-1]).any(axis=(0, 2)).mean() < 0.72
+    first = em.sample_rates(model, start, 100, np.random.default_rng(11), conditioning="first")
+    assert np.all(first[:, :, :4] == start[None, :, :4])
+    with pytest.raises(ValueError, match="conditioning"):
+        em.sample_rates(model, start[:5], 3, rng, conditioning="latest")
+
+
+def test_values_are_resampled_inside_their_bin_at_the_resample_rate(model):
+    rng = np.random.default_rng(12)
+    start = em.sample_initial(model, 20_000, rng)
+    seq = em.sample_rates(model, start, 60, rng)
+    vals = em.rate_values(model, seq, rng)
     for i in (4, 5, 6):
-        assert 0 < changed[i] <= model.resample[i] * 1.15, (model.labels[i], changed[i], model.resample[i])
-    frozen = dataclasses.replace(model, resample=np.zeros(7))
-    assert np.all(em.sample_rates(frozen, start[:50], 50, rng) == start[None, :50])
+        same = (seq[1:, :, i] == seq[:-1, :, i]) & (seq[1:, :, i] != model.zero_bin[i])
+        moved = vals[1:, :, i] != vals[:-1, :, i]
+        share, n = moved[same].mean(), same.sum()
+        p = model.resample[i]
+        assert abs(share - p) < 4.5 * np.sqrt(p * (1 - p) / n), (model.labels[i], share, p)
+        lo, hi = model.edges[i][seq[:, :, i]], model.edges[i][seq[:, :, i] + 1]
+        inside = (vals[:, :, i] >= lo) & (vals[:, :, i] <= hi) | (seq[:, :, i] == model.zero_bin[i])
+        assert inside.all()
+        assert np.all(vals[:, :, i][seq[:, :, i] == model.zero_bin[i]] == 0.0)
+        changed = seq[1:, :, i] != seq[:-1, :, i]
+        assert moved[changed & (seq[1:, :, i] != model.zero_bin[i])].all()  # a new bin: a new value
 
 
 def test_the_command_writes_the_same_bytes_for_the_same_seed(model, tmp_path):
@@ -140,14 +205,29 @@ def test_the_command_writes_the_same_bytes_for_the_same_seed(model, tmp_path):
     assert encounters.main(["sample", str(MODEL), "--n", "0", "--seed", "4", "--out", str(a)]) == 2
 
 
+def _zero_transition(text: str) -> str:
+    """The transition network's counts all zero (an untrained network)."""
+    head, rest = text.split("# N_transition\n", 1)
+    counts, tail = rest.split("# boundaries", 1)
+    zeros = " ".join("0" for _ in counts.split())
+    return f"{head}# N_transition\n{zeros}\n# boundaries{tail}"
+
+
 @pytest.mark.parametrize(
     "edit,words",
     [
         (lambda t: t.replace("# boundaries", "# bounds"), "missing section(s) # boundaries"),
         (lambda t: t.replace("4 4 4 8 5 7 7 \n# N_initial", "4 4 4 8 5 7 6 \n# N_initial"), "N_initial"),
+        (lambda t: t.replace("0 30 60 90 120", "0 nan 60 90 120"), "NaN or an infinite value"),
+        (lambda t: t.replace("0 30 60 90 120", "0 30 inf 90 120"), "NaN or an infinite value"),
+        (lambda t: t.replace("165 250 300", "165 250 10000"), "expected at most 2000 kt"),
+        (lambda t: t + "# boundaries\n*\n", "appears twice"),
+        (lambda t: t.replace("0 0 0 0.0127706", "0 0 0 nan"), "resample_rates"),
+        (lambda t: _zero_transition(t), "no counts"),
     ],
 )
 def test_a_malformed_model_file_is_one_line(tmp_path, edit, words):
+    """Every case ran to a result before (a NaN edge hung the pairing); now one line naming the section."""
     bad = tmp_path / "bad.txt"
     bad.write_text(edit(MODEL.read_text()))
     with pytest.raises(UserError) as err:
@@ -162,8 +242,9 @@ def test_tracks_fly_the_rates_within_the_named_limits(model):
     from models.air import encounter_tracks as et
 
     rng = np.random.default_rng(5)
-    start = em.sample_initial(model, 400, rng)
-    seq = em.sample_rates(model, start, 120, rng)
+    layers = np.array([500, 1200, 3000, 5000, 18000]) * u.FT
+    sampled = et.sample(model, 400, 120, rng, layers, fixed={0: 0, 1: 3})
+    assert np.all(sampled.bins[:, :, 0] == 0) and np.all(sampled.bins[:, :, 1] == 3)  # G = 1, A = 4 held
     lim = et.TrackLimits(
         max_bank=math.radians(30),
         max_accel=1.0,
@@ -172,17 +253,20 @@ def test_tracks_fly_the_rates_within_the_named_limits(model):
         v_min=40 * u.KT,
         v_max=300 * u.KT,
     )
-    tr = et.fly(model, seq, lim, rng)
+    tr = et.fly(model, sampled.values, lim, rng)
     assert tr.x.shape == (121, 400) and np.isfinite(tr.x).all()
+    lay = sampled.bins[0, :, 2]
+    assert np.all((tr.h[0] >= layers[lay]) & (tr.h[0] <= layers[lay + 1]))  # inside its layer, 18000 ft on top
     assert np.all((tr.tas >= lim.v_min - 1e-9) & (tr.tas <= lim.v_max + 1e-9))
     assert np.all(np.abs(tr.vs) <= lim.max_climb + 1e-9)
     turn = np.abs((np.diff(tr.trk, axis=0) + np.pi) % (2 * np.pi) - np.pi)
     assert np.all(turn <= u.G0 * math.tan(lim.max_bank) / tr.tas[:-1] + 1e-9)  # bank-limited
+    v0 = sampled.values[0]
+    assert np.all(v0[:, 3] > np.abs(v0[:, 5]))  # no initial vertical rate above the airspeed
     # a track whose rates all sit in their zero bins flies straight and level at constant speed
-    level = start[:1].copy()
-    level[0, 4:] = [model.zero_bin[4], model.zero_bin[5], model.zero_bin[6]]
-    frozen = dataclasses.replace(model, resample=np.zeros(7))
-    straight = et.fly(frozen, em.sample_rates(frozen, level, 60, rng), lim, rng)
+    values = sampled.values[:, :1].copy()
+    values[:, :, 4:] = 0.0
+    straight = et.fly(model, values, lim, rng)
     assert np.ptp(straight.trk) == 0 and np.ptp(straight.h) == 0 and np.ptp(straight.tas) == 0
     step = np.hypot(np.diff(straight.x[:, 0]), np.diff(straight.y[:, 0]))
     np.testing.assert_allclose(step, straight.tas[0, 0])

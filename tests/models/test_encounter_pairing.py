@@ -24,19 +24,21 @@ def _straight(n, speed, vs, rng, steps=121):
     )
 
 
-def _params(tca=60):
+def _params(tca=60, proposal="importance", h_min=0.0, r_min=0.0):
     R, H = 3 * u.NMI, 1000 * FT
+    edges = np.array([-R, -1500 * FT, -500 * FT, 0, 500 * FT, 1500 * FT, R])
     return ep.PairingParams(
         tca=tca,
         max_hmd=R,
+        hmd_edges=edges,
+        hmd_density=np.array([1 / 1.5, 1 / 1.25, 1, 1, 1 / 1.25, 1 / 1.5]) / np.diff(edges),
         max_vmd=H,
-        hmd_edges=np.array([-R, -1500 * FT, -500 * FT, 0, 500 * FT, 1500 * FT, R]),
-        hmd_density=np.array([1 / 1.5, 1 / 1.25, 1, 1, 1 / 1.25, 1 / 1.5]) * [1, 4, 16, 16, 4, 1],
         vmd_edges=np.array([-H, -500 * FT, -100 * FT, 0, 100 * FT, 500 * FT, H]),
-        vmd_density=np.array([1, 3, 12, 12, 3, 1.0]),
-        h_min=0.0,
-        r_min=0.0,
-        max_tries=5,
+        vmd_proportions=np.array([0.5, 2 / 3, 1, 1, 2 / 3, 0.5]),
+        h_min=h_min,
+        r_min=r_min,
+        proposal=proposal,
+        flux_cap=float(ep.vrel_norm(np.array([100.0]), np.array([100.0]), np.array([20.0]))[0]),
     )
 
 
@@ -49,39 +51,64 @@ def test_the_relative_speed_norm_is_the_closed_form_of_its_integral():
     np.testing.assert_allclose(ep.vrel_norm(v1, v2, dh), numeric, rtol=1e-6)
 
 
-def test_the_tracks_meet_at_the_sampled_miss_distances():
+def test_the_tracks_meet_at_the_sampled_miss_distances_at_their_own_altitudes():
     rng = np.random.default_rng(1)
     own, intr = _straight(300, 60.0, 2.0, rng), _straight(300, 45.0, -3.0, rng)
     prm = _params()
-    enc = ep.pair(own, intr, prm, rng)
+    enc, idx, rej = ep.pair(own, intr, prm, rng)
     k = prm.tca
+    assert rej.candidates == 300 and len(idx) == len(enc.hmd) == 300 - rej.vmd - rej.below_ground
     assert np.allclose(enc.own.x[k], 0) and np.allclose(enc.own.y[k], 0) and np.allclose(enc.own.trk[k], 0)
     dx, dy = enc.intruder.x[k] - enc.own.x[k], enc.intruder.y[k] - enc.own.y[k]
     np.testing.assert_allclose(np.hypot(dx, dy), np.abs(enc.hmd), atol=1e-6)
-    np.testing.assert_allclose(enc.intruder.h[k] - enc.own.h[k], enc.vmd, atol=1e-6)
-    # closest approach at tca: the horizontal range is smallest there
+    # altitudes are the tracks' own: the VMD is what the two altitudes give
+    np.testing.assert_array_equal(enc.own.h, own.h[:, idx])
+    np.testing.assert_array_equal(enc.intruder.h, intr.h[:, idx])
+    np.testing.assert_allclose(enc.intruder.h[k] - enc.own.h[k], enc.vmd, atol=1e-9)
+    assert np.all(np.abs(enc.vmd) <= prm.max_vmd)
     rng_h = np.hypot(enc.intruder.x - enc.own.x, enc.intruder.y - enc.own.y)
-    assert np.all(rng_h[k] <= rng_h.min(axis=0) + 1e-6)
+    assert np.all(rng_h[k] <= rng_h.min(axis=0) + 1e-6)  # closest approach at tca
     np.testing.assert_allclose(np.mod(enc.intruder.trk[k], 2 * np.pi), np.mod(enc.psi, 2 * np.pi), atol=1e-9)
 
 
-def test_the_weights_restore_the_nominal_miss_distance_box():
-    """Consistency check of issue 28: the weighted fraction of encounters with |HMD| < 500 ft and
-    |VMD| < 100 ft equals the nominal (uniform) probability of that box."""
+def _share(enc, event):
+    w = enc.weight
+    est = (w * event).sum() / w.sum()
+    return est, np.sqrt(((w * (event - est)) ** 2).sum()) / w.sum()
+
+
+def test_importance_weights_and_the_nominal_proposal_agree_and_a_dropped_weight_factor_does_not():
+    """Straight tracks, altitudes uniform in a band: the importance-sampled encounters, weighted, give
+    the shares of |HMD| < 500 ft, of |VMD| < 100 ft and of both that the nominal proposal's unweighted
+    encounters give; weights without the VMD acceptance or the HMD density miss them."""
     rng = np.random.default_rng(2)
     n = 60_000
-    own, intr = _straight(n, 60.0, 0.0, rng, steps=61), _straight(n, 50.0, 0.0, rng, steps=61)
+    runs = {}
+    for proposal in ("importance", "nominal"):
+        own, intr = _straight(n, 60.0, 0.0, rng, steps=61), _straight(n, 45.0, 0.0, rng, steps=61)
+        runs[proposal] = ep.pair(own, intr, _params(tca=30, proposal=proposal), rng)
+    (imp, _, _), (nom, _, rej) = runs["importance"], runs["nominal"]
+    assert np.all(nom.weight == 1.0) and rej.flux > 0
+    events = {
+        "hmd": lambda e: np.abs(e.hmd) < 500 * FT,
+        "vmd": lambda e: np.abs(e.vmd) < 100 * FT,
+        "box": lambda e: (np.abs(e.hmd) < 500 * FT) & (np.abs(e.vmd) < 100 * FT),
+    }
+    assert events["hmd"](imp).mean() > 5 * events["hmd"](nom).mean()  # close pairs oversampled
+    z = {}
+    for name, ev in events.items():
+        (a, sa), (b, sb) = _share(imp, ev(imp)), _share(nom, ev(nom))
+        z[name] = abs(a - b) / np.hypot(sa, sb)
+    assert max(z.values()) < 4, z
     prm = _params(tca=30)
-    enc = ep.pair(own, intr, prm, rng)
-    box = (np.abs(enc.hmd) < 500 * FT) & (np.abs(enc.vmd) < 100 * FT)
-    w = enc.weight
-    estimate = (w * box).sum() / w.sum()
-    nominal = (500 * FT / prm.max_hmd) * (100 * FT / prm.max_vmd)
-    sampled = box.mean()
-    assert sampled > 5 * nominal  # the proposal oversamples close encounters
-    # standard error of the self-normalised estimate
-    se = np.sqrt(((w * (box - estimate)) ** 2).sum()) / w.sum()
-    assert abs(estimate - nominal) <= 4 * se, (estimate, nominal, se)
+    k = np.clip(np.searchsorted(prm.hmd_edges, imp.hmd, side="right") - 1, 0, len(prm.hmd_density) - 1)
+    broken = {
+        "vmd": ep.Encounters(**{**imp.__dict__, "weight": imp.weight * ep.vmd_acceptance(prm, imp.vmd)}),
+        "hmd": ep.Encounters(**{**imp.__dict__, "weight": imp.weight * prm.hmd_density[k]}),
+    }
+    for name, bad in broken.items():
+        (a, sa), (b, sb) = _share(bad, events[name](bad)), _share(nom, events[name](nom))
+        assert abs(a - b) / np.hypot(sa, sb) > 4, (name, a, b)
 
 
 def test_headings_follow_the_relative_speed_flux():
@@ -92,12 +119,13 @@ def test_headings_follow_the_relative_speed_flux():
     assert np.mean(np.cos(psi)) == pytest.approx(-1 / 3, abs=0.01)
 
 
-def test_pairs_too_close_at_the_start_are_drawn_again():
+def test_pairs_too_close_at_the_start_or_below_ground_are_not_kept_and_are_counted():
     rng = np.random.default_rng(4)
     own, intr = _straight(500, 60.0, 0.0, rng), _straight(500, 45.0, 0.0, rng)
-    prm = _params(tca=5)  # five seconds before tca: many pairs start close
-    strict = ep.PairingParams(**{**prm.__dict__, "h_min": 300 * FT, "r_min": 1 * u.NMI, "max_tries": 20})
-    enc = ep.pair(own, intr, strict, rng)
+    intr.h[:, :20] -= 5000.0  # 20 intruders below ground
+    strict = _params(tca=5, h_min=300 * FT, r_min=1 * u.NMI)  # five seconds before tca: many start close
+    enc, idx, rej = ep.pair(own, intr, strict, rng)
     o, i = enc.own, enc.intruder
     apart = (np.abs(i.h[0] - o.h[0]) >= strict.h_min) | (np.hypot(i.x[0] - o.x[0], i.y[0] - o.y[0]) >= strict.r_min)
-    assert np.array_equal(apart, enc.valid) and enc.valid.mean() > 0.5
+    assert apart.all() and rej.start_separation > 0 and rej.below_ground == 20 and not np.isin(np.arange(20), idx).any()
+    assert rej.candidates == len(idx) + rej.start_separation + rej.below_ground + rej.vmd + rej.flux

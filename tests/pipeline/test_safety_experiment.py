@@ -10,6 +10,7 @@ import pandas as pd
 import pytest
 
 from models.air import safety_metrics as sm
+from stages.safety import metrics
 from tests.conftest import ROOT
 from tests.helpers import compose_config, run_cli
 
@@ -44,21 +45,41 @@ def test_one_job_per_batch_and_the_metrics_over_all_of_them(sweep):
     assert [f.batch.unique().tolist() for f in frames] == [[0], [1]]
     assert not frames[0].hmd_ft.equals(frames[1].hmd_ft)  # the batch index seeds its own stream
     table = pd.read_csv(sweep / "safety_metrics.csv")
-    assert list(table.columns[:6]) == ["metric", "unmitigated", "mitigated", "ratio", "ratio_ci_low", "ratio_ci_high"]
-    assert table.metric.tolist() == ["nmac", "lowc"]
+    assert list(table.columns[:10]) == metrics.COLUMNS
+    assert table.metric.tolist() == ["nmac", "nmac_unresolved", "nmac_induced", "lowc", "nmac_given_lowc"]
+    assert table.what.iloc[0] == "NMAC (500 ft / 100 ft)"
     both = pd.concat(frames, ignore_index=True)
-    for row in table.itertuples():
-        w, u, m = both.weight, both[f"{row.metric}_unmitigated"], both[f"{row.metric}_mitigated"]
+    w = both.weight
+    nu, nm = both.nmac_unmitigated, both.nmac_mitigated
+    flights = {
+        "nmac": (nu, nm),
+        "nmac_unresolved": (nu, nu & nm),
+        "nmac_induced": (nu, ~nu & nm),
+        "lowc": (both.lowc_unmitigated, both.lowc_mitigated),
+    }
+    for row in table[table.metric != "nmac_given_lowc"].itertuples():
+        u, m = flights[row.metric]
         assert row.unmitigated == pytest.approx((w * u).sum() / w.sum())
         assert row.mitigated == pytest.approx((w * m).sum() / w.sum())
+        assert row.unmitigated_ci_low <= row.unmitigated <= row.unmitigated_ci_high
         assert row.encounters == 80 and row.batches == 2
+        assert row.ess_all == pytest.approx(w.sum() ** 2 / (w**2).sum())
         if (w * u).sum() > 0:
             assert row.ratio == pytest.approx((w * m).sum() / (w * u).sum())
             if row.events_mitigated:
                 assert row.ratio_ci_low <= row.ratio <= row.ratio_ci_high
-            else:  # no mitigated event: the zero-event bound, said so
-                assert row.ratio_ci_high == pytest.approx(-np.log(0.025) / row.events_unmitigated)
+            else:  # no mitigated event: the zero-event bound over the effective sample size, said so
+                wu = w[u]
+                assert row.ratio_ci_high == pytest.approx(-np.log(0.025) / (wu.sum() ** 2 / (wu**2).sum()))
                 assert row.interval.startswith("no mitigated event")
+    r = table.set_index("metric").ratio
+    if np.isfinite(r["nmac"]):
+        assert r["nmac_unresolved"] + r["nmac_induced"] == pytest.approx(r["nmac"])
+    alerting = pd.read_csv(sweep / "safety_alerting.csv")
+    assert alerting.outcome.tolist() == ["timely", "early", "late or none", "unnecessary", "no alert, no LoWC"]
+    assert alerting.encounters.sum() == 80
+    sampling = pd.read_csv(sweep / "safety_sampling.csv")
+    assert sampling["count"].iloc[0] >= 80 and "below 0 ft" in sampling.stage.iloc[1]
     for name in ("safety_metrics.md", "safety_metrics.tex", "safety_weight_check.csv", "safety_alerting.csv"):
         assert (sweep / name).stat().st_size > 0
     for name in ("safety_ratios.png", "safety_miss_distances.png", "safety_alert_lead_time.png"):
@@ -87,7 +108,7 @@ def test_the_same_seed_gives_the_same_encounter_bytes(tmp_path):
 
 
 def test_a_delay_sweep_is_one_group_per_delay_on_the_same_encounters(tmp_path):
-    sweep, _ = _multirun(tmp_path, *SMALL, "scenario.n_batches=1", "solver.delay_s=0,30")
+    sweep, _ = _multirun(tmp_path, *SMALL, "scenario.n_batches=1", "solver=pilot_bands", "solver.delay_s=0,30")
     table = pd.read_csv(sweep / "safety_metrics.csv")
     assert sorted(table["solver.delay_s"].unique().tolist()) == [0, 30]
     lowc = table[table.metric == "lowc"].set_index("solver.delay_s")
@@ -96,35 +117,74 @@ def test_a_delay_sweep_is_one_group_per_delay_on_the_same_encounters(tmp_path):
     assert (sweep / "safety_ratios.png").is_file()
 
 
-def test_the_weights_restore_the_nominal_box_probability():
-    """The weighted share of |HMD| < 500 ft, |VMD| < 100 ft at the TCA is the box's nominal probability
-    (500 / 6076) (100 / 1000), inside its bootstrap interval, over 6,000 encounters of the shipped config."""
+def _pairs(proposal, n, seed):
+    """Encounters of the shipped config (no flights), as the weight check reads them."""
     from config import safety
     from formats.encounter_model import read_model
-    from stages.safety import chain, metrics, simulate
+    from models import units as u
+    from stages.safety import chain, simulate
 
-    cfg = compose_config("scenario=safety_uncor", "scenario.n_encounters=6000")
+    cfg = compose_config("scenario=safety_uncor", f"scenario.pairing.proposal={proposal}", f"scenario.n_encounters={n}")
     prm = chain.batch_params(cfg.scenario)
-    enc = simulate.encounters(read_model(safety.model_path(cfg.scenario)), prm, np.random.default_rng(11))
-    frame = pd.DataFrame({"weight": enc.weight, "hmd_ft": enc.hmd / 0.3048, "vmd_ft": enc.vmd / 0.3048})
-    check = metrics.weight_check(frame, 6076.0, 1000.0, 2000, 0).iloc[0]
-    assert check.nominal == pytest.approx(500 / 6076 * 0.1)
-    assert check.ci_low <= check.nominal <= check.ci_high, check.to_dict()
-    assert check.encounters_inside > 500  # the proposal puts about a sixth of the encounters in the box
-    unweighted = float(((frame.hmd_ft.abs() < 500) & (frame.vmd_ft.abs() < 100)).mean())
-    assert unweighted > 10 * check.nominal  # so the weights, not the draw, bring it back
+    b = simulate.encounters(read_model(safety.model_path(cfg.scenario)), prm, np.random.default_rng(seed))
+    e, k = b.enc, prm.pairing.tca
+    v1 = np.sqrt(np.maximum(e.own.tas[k] ** 2 - e.own.vs[k] ** 2, 0.01))
+    v2 = np.sqrt(np.maximum(e.intruder.tas[k] ** 2 - e.intruder.vs[k] ** 2, 0.01))
+    frame = pd.DataFrame(
+        {
+            "weight": e.weight,
+            "hmd_ft": e.hmd / u.FT,
+            "vmd_ft": e.vmd / u.FT,
+            "intruder_heading_deg": np.degrees(e.psi) % 360,
+            "rel_speed_tca_kt": e.rel_speed / u.KT,
+            "intruder_layer": b.intruder_layer,
+        }
+    )
+    flux = __import__("models.air.encounter_pairing", fromlist=["vrel_norm"]).vrel_norm(
+        v1, v2, e.intruder.vs[k] - e.own.vs[k]
+    )
+    return frame, cfg, prm, flux
+
+
+def test_the_weight_check_passes_with_the_weights_and_fails_with_a_factor_dropped():
+    """Importance-sampled encounters of the shipped config against the nominal proposal's (unit
+    weights): the distributions agree; without the VMD acceptance or the flux factor they do not."""
+    from models import units as u
+    from models.air import encounter_pairing as ep
+
+    imp, cfg, prm, flux = _pairs("importance", 6000, 11)
+    nom, *_ = _pairs("nominal", 6000, 12)
+    assert (nom.weight == 1).all() and imp.weight.std() > 0
+    he, ve = cfg.scenario.pairing.hmd.edges_ft, cfg.scenario.pairing.vmd.edges_ft
+    good = metrics.weight_check(imp, nom, 200, 0, he, ve)
+    assert good.agrees.all(), good.to_string()
+    assert len(good) == 7 and good.ess_importance.iloc[0] < 0.6 * len(imp)  # the weights cost samples
+    no_vmd = imp.assign(weight=imp.weight * ep.vmd_acceptance(prm.pairing, imp.vmd_ft.to_numpy() * u.FT))
+    bad = metrics.weight_check(no_vmd, nom, 200, 0, he, ve).set_index("check")
+    assert not bad.loc["mean |VMD| at TCA [ft]", "agrees"]
+    no_flux = metrics.weight_check(imp.assign(weight=imp.weight / flux), nom, 200, 0, he, ve).set_index("check")
+    assert not no_flux.loc["mean relative speed at TCA [kt]", "agrees"]
 
 
 @pytest.mark.parametrize(
     "override,words",
     [
-        ("scenario.pairing.hmd.density=[1,1,0,1,1,1]", "scenario.pairing.hmd.density"),
-        ("scenario.pairing.vmd.edges_ft=[-900,-450,-100,0,100,450,1000]", "scenario.pairing.vmd.edges_ft"),
+        ("scenario.pairing.hmd.proportions=[1,1,0,1,1,1]", "scenario.pairing.hmd.proportions"),
+        ("scenario.pairing.vmd.edges_ft=[-900,-450,-100,0,100,450,1500]", "scenario.pairing.vmd.edges_ft"),
+        ("scenario.pairing.proposal=uniform", "scenario.pairing.proposal"),
+        ("scenario.pairing.min_start_horizontal_nmi=1000", "scenario.pairing.min_start_horizontal_nmi"),
+        ("scenario.nmac_horizontal_ft=1e300", "scenario.nmac_horizontal_ft"),
+        ("scenario.track_limits.max_climb_fpm=1e300", "scenario.track_limits.max_climb_fpm"),
+        ("scenario.altitude_layers_ft=[500,1200,3000,18000]", "scenario.altitude_layers_ft"),
+        ("scenario.geographic_domain=7", "scenario.geographic_domain"),
+        ("scenario.conditioning=latest", "scenario.conditioning"),
+        ("solver.prob_turn=[[1.0,1.0],[1.0,1.0]]", "solver.prob_turn"),
+        ("solver.coordination_delay_k=-1", "solver.coordination_delay_k"),
+        ("solver.dimensions=[hdir,alt]", "solver.dimensions"),
+        ("solver=pilot_bands solver.delay_s=-1", "solver.delay_s"),
         ("scenario.n_encounters=900000", "scenario.n_encounters"),
-        ("solver.delay_s=-1", "solver.delay_s"),
-        ("scenario.pairing.tca_s=148", "scenario.pairing.tca_s"),
+        ("scenario.pairing.tca_s=178", "scenario.pairing.tca_s"),
         ("scenario.model_file=nowhere.txt", "scenario.model_file"),
-        ("scenario.scope.max_alt_ft=2000", "scenario.scope.max_alt_ft"),
         ("+scenario.n_encouters=5", "n_encouters"),
     ],
 )
@@ -132,7 +192,7 @@ def test_a_bad_safety_value_is_one_line_naming_it(override, words):
     from config.errors import UserError
 
     with pytest.raises(UserError) as err:
-        compose_config("scenario=safety_uncor", override)
+        compose_config("scenario=safety_uncor", *override.split())
     assert words in str(err.value) and "\n" not in str(err.value).strip()
 
 

@@ -104,9 +104,18 @@ plot:
   enabled: true
 recover: null
 scenario:
+  airspace_class: 4
+  altitude_layers_ft:
+  - 500.0
+  - 1200.0
+  - 3000.0
+  - 5000.0
+  - 18000.0
   batch: 0
+  conditioning: current
   dirichlet_alpha: 0.0
-  duration_s: 150
+  duration_s: 180
+  geographic_domain: 1
   kind: safety
   model_file: null
   n_batches: 1
@@ -117,48 +126,46 @@ scenario:
   nmac_vertical_ft: 100.0
   own_profile: null
   pairing:
+    chunk: 4000
     hmd:
-      density:
-      - 1.0
-      - 3.0
-      - 12.0
-      - 12.0
-      - 3.0
-      - 1.0
       edges_ft:
-      - -6076.0
-      - -2000.0
+      - -18240.0
+      - -1500.0
       - -500.0
       - 0.0
       - 500.0
-      - 2000.0
-      - 6076.0
-      max_ft: 6076.0
-    max_tries: 20
-    min_start_horizontal_nmi: 0.0
-    min_start_vertical_ft: 0.0
-    tca_s: 100
+      - 1500.0
+      - 18240.0
+      max_ft: 18240.0
+      proportions:
+      - 0.6666667
+      - 0.8
+      - 1.0
+      - 1.0
+      - 0.8
+      - 0.6666667
+    max_candidates_per_encounter: 200
+    min_start_horizontal_nmi: 1.5
+    min_start_vertical_ft: 800.0
+    proposal: importance
+    tca_s: 150
     vmd:
-      density:
-      - 1.0
-      - 3.0
-      - 12.0
-      - 12.0
-      - 3.0
-      - 1.0
       edges_ft:
-      - -1000.0
-      - -450.0
+      - -1500.0
+      - -500.0
       - -100.0
       - 0.0
       - 100.0
-      - 450.0
-      - 1000.0
-      max_ft: 1000.0
-  scope:
-    max_alt_ft: 18000.0
-    max_tries: 20
-    min_alt_ft: 500.0
+      - 500.0
+      - 1500.0
+      max_ft: 1500.0
+      proportions:
+      - 0.5
+      - 0.6666667
+      - 1.0
+      - 1.0
+      - 0.6666667
+      - 0.5
   seed: 0
   title: Uncorrelated encounters (MIT LL v2.1)
   track_limits:
@@ -206,13 +213,50 @@ solver:
     vertical_accel_g: 0.25
     vertical_nmac_ft: 100.0
     vertical_rate_fpm: 500.0
-  clear_s: 10.0
-  delay_s: 5.0
-  dimension: hdir
-  kind: pilot_bands
+  clear_s: 4.0
+  coordination_below_level: 3
+  coordination_delay_k: 5.5
+  coordination_delay_min_s: 0.0
+  coordination_delay_theta_s: 2.0
+  dimensions:
+  - hdir
+  - vs
+  execution_delay_mean_s: 3.0
+  execution_delay_min_s: 0.0
+  initial_delay_mean_s: 5.0
+  initial_delay_min_s: 0.0
+  kind: pilot_degas
   level: 2
-  margin_deg: 10.0
-  name: pilot_bands
+  max_relative_turn_deg: 40.0
+  name: pilot_degas
+  p_follow_min: 0.8
+  prob_turn:
+  - - 0.5
+    - 1.0
+    - 1.0
+  - - 0.0
+    - 0.5
+    - 0.65
+  - - 0.0
+    - 0.5
+    - 0.4
+  turn_k: 6.21
+  turn_offset_deg: -30.0
+  turn_theta_deg: 9.67
+  update_mean_s:
+  - 12.0
+  - 12.0
+  - 6.0
+  - 3.0
+  - 3.0
+  - 3.0
+  update_min_s:
+  - 12.0
+  - 12.0
+  - 9.0
+  - 6.0
+  - 6.0
+  - 0.0
   vs_margin_fpm: 300.0
 tcas: null
 vehicle: null

@@ -1,0 +1,37 @@
+# @package _global_
+# Safety runs (scenario=safety_uncor): DEGAS's stochastic UAS operator model (MIT LL degas-pilotmodel,
+# HeuristicOperatorModelR6.m, R6 defaults) flying the DAIDALUS bands (bands/do365a); models.air.operator_model.
+# Deterministic timing (8 s / 19 s): solver=pilot_degas_deterministic.  The fixed-delay pilot: solver=pilot_bands.
+defaults:
+  - schema_pilot_degas@solver
+  - /bands@solver.bands: do365a
+  - override /bands: null
+  - _self_
+
+solver:
+  name: pilot_degas
+  kind: pilot_degas
+  level: 2                     # corrective alert (DAIDALUS numbering) calls for the response
+  coordination_below_level: 3  # preventive and corrective alerts coordinated with ATC; warnings act at once (DO-365 procedure; assumption)
+  initial_delay_min_s: 0.0     # initialDelayMin
+  initial_delay_mean_s: 5.0    # initialDelayMu (exponential)
+  coordination_delay_min_s: 0.0   # coordDelayMin
+  coordination_delay_k: 5.5       # coordDelayK (gamma shape)
+  coordination_delay_theta_s: 2.0 # coordDelayTheta (gamma scale)
+  execution_delay_min_s: 0.0   # executionDelayMin
+  execution_delay_mean_s: 3.0  # executionDelayMu (exponential)
+  #               none, prox, prev, corr, warn, violation
+  update_min_s:  [12.0, 12.0, 9.0, 6.0, 6.0, 0.0]    # minUpdateTimes
+  update_mean_s: [12.0, 12.0, 6.0, 3.0, 3.0, 3.0]    # meanUpdateTimes (exponential)
+  p_follow_min: 0.8            # probFollowMinDev
+  max_relative_turn_deg: 40.0  # maxRelativeHdg
+  prob_turn:                   # probTurn; rows: own vertical rate <= 0, <= 1000 ft/min, above;
+    - [0.5, 1.0, 1.0]          # columns: not documented in the public source, read here as alert level 1..3 (assumption)
+    - [0.0, 0.5, 0.65]
+    - [0.0, 0.5, 0.4]
+  turn_k: 6.21                 # turnK: turn beyond the minimum, Gamma(k, theta) + offset
+  turn_theta_deg: 9.67         # turnTheta
+  turn_offset_deg: -30.0       # turnOffset
+  vs_margin_fpm: 300.0         # beyond a vertical-speed band's edge (assumption: R6 flies altitude bands at 500 ft/min)
+  dimensions: [hdir, vs]
+  clear_s: 4.0                 # alertHoldTime: below the trigger this long, and the return itself clear, then back
