@@ -9,6 +9,9 @@ Rows:
   (no stage cache), each size in its own process so its peak memory is its own; baseline, same
   run: the mitigated flights flown one encounter at a time (``--baseline-encounters``, scaled);
   target 10^4 encounters <= 180 s;
+* study metrics -- ``stages.safety.metrics.safety_metrics`` over 10^6 synthetic encounters with
+  2,000 bootstrap resamples, in its own process; target peak RSS <= 2 GiB (the documented 10^6
+  SLURM study);
 * sweep (``--full``) -- ``python run.py -m experiment=safety_uncor`` with 10 batches of 10^4
   encounters under the joblib launcher (2 workers), cold, with the default pilot (DEGAS's operator
   model); baseline, same run: the same sweep with ``solver=pilot_bands`` (the fixed-delay pilot, on
@@ -118,6 +121,48 @@ def _batch_child(n: int, baseline: int) -> None:
     print(json.dumps({"seconds": seconds, "baseline_seconds": slow, "peak_rss_mib": rss}))
 
 
+def _study_child(n: int) -> None:
+    """The study's metrics over ``n`` synthetic encounters in this process; prints a JSON line."""
+    import numpy as np
+    import pandas as pd
+
+    from stages.safety import metrics
+
+    rng = np.random.default_rng(0)
+    frame = pd.DataFrame(
+        {
+            "weight": rng.exponential(1.0, n),
+            "nmac_unmitigated": rng.random(n) < 0.01,
+            "nmac_mitigated": rng.random(n) < 0.001,
+            "lowc_unmitigated": rng.random(n) < 0.2,
+            "lowc_mitigated": rng.random(n) < 0.07,
+        }
+    )
+    t0 = time.perf_counter()
+    metrics.safety_metrics(frame, 2000, 0, metrics.event_labels(500, 100))
+    seconds = time.perf_counter() - t0
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(json.dumps({"seconds": seconds, "peak_rss_mib": rss}))
+
+
+def _study(n: int) -> dict:
+    out = subprocess.run([sys.executable, __file__, "--study-child", str(n)], capture_output=True, text=True, cwd=ROOT)
+    if out.returncode:
+        raise SystemExit(out.stderr[-2000:])
+    r = json.loads(out.stdout.strip().splitlines()[-1])
+    return {
+        "row": "study metrics",
+        "size": n,
+        "seconds": r["seconds"],
+        "baseline_seconds": None,
+        "speedup": None,
+        "target_s": None,
+        "met": r["peak_rss_mib"] <= 2048,
+        "peak_rss_mib": r["peak_rss_mib"],
+        "note": "safety_metrics, 2000 bootstrap resamples, synthetic encounters; target peak RSS <= 2048 MiB",
+    }
+
+
 def _batch(n: int, baseline: int) -> dict:
     out = subprocess.run(
         [sys.executable, __file__, "--child", str(n), str(baseline)], capture_output=True, text=True, cwd=ROOT
@@ -203,9 +248,13 @@ def main(argv=None) -> int:
     ap.add_argument("--json")
     ap.add_argument("--markdown")
     ap.add_argument("--child", nargs=2, type=int, help=argparse.SUPPRESS)
+    ap.add_argument("--study-child", type=int, help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
     if a.child:
         _batch_child(*a.child)
+        return 0
+    if a.study_child:
+        _study_child(a.study_child)
         return 0
     import os
     import platform
@@ -214,6 +263,7 @@ def main(argv=None) -> int:
     rows = _sampler(a.sampler_n, a.baseline_n)
     for n in a.sizes:
         rows.append(_batch(n, a.baseline_encounters if n == max(a.sizes) else 0))
+    rows.append(_study(1_000_000))
     if a.full:
         base = _sweep("pilot_bands")
         rows += [_sweep("pilot_degas", base["seconds"]), base]

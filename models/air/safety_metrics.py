@@ -75,30 +75,47 @@ class RatioEstimate:
     zero_event_bound: bool  # the upper end is the zero-event bound (no mitigated event)
 
 
-def ratio_estimate(weight, unmitigated, mitigated, n_boot: int, seed: int, level: float = 0.95) -> RatioEstimate:
-    """Weighted probabilities and their ratio with percentile-bootstrap intervals."""
+def ratio_estimates(weight, events: dict, n_boot: int, seed: int, level: float = 0.95, extra=()):
+    """:class:`RatioEstimate` per event (``{name: (unmitigated, mitigated)}`` boolean arrays), all from
+    one bootstrap (the same resamples), and the estimates of ``extra`` pairs (see
+    :func:`weighted_ratios`) from it too: ``({name: RatioEstimate}, (est, low, high))``."""
     w = np.asarray(weight, dtype=float)
-    u = np.asarray(unmitigated, dtype=bool)
-    m = np.asarray(mitigated, dtype=bool)
-    if not (w.shape == u.shape == m.shape) or w.ndim != 1 or not np.isfinite(w).all() or (w < 0).any():
+    if w.ndim != 1 or not np.isfinite(w).all() or (w < 0).any():
         raise ValueError("weights and outcomes: equal 1-D shapes, finite non-negative weights")
     one = np.ones(len(w), dtype=bool)
-    est, lo, hi = weighted_ratios(w, [(u, one), (m, one), (m, u)], n_boot, seed, level)
-    zero = bool(u.any() and not m.any())
-    ess_u = kish(w[u])
-    if zero:  # every resample is 0: the upper end from the zero-event binomial bound
-        hi[2] = -np.log((1 - level) / 2) / ess_u
-    return RatioEstimate(
-        unmitigated=float(est[0]),
-        unmitigated_ci=(float(lo[0]), float(hi[0])),
-        mitigated=float(est[1]),
-        mitigated_ci=(float(lo[1]), float(hi[1])),
-        ratio=float(est[2]),
-        ci_low=float(lo[2]),
-        ci_high=float(hi[2]),
-        events_unmitigated=int(u.sum()),
-        events_mitigated=int(m.sum()),
-        ess_unmitigated=ess_u,
-        ess_mitigated=kish(w[m]),
-        zero_event_bound=zero,
-    )
+    pairs, flights = [], {}
+    for name, (unmitigated, mitigated) in events.items():
+        u, m = np.asarray(unmitigated, dtype=bool), np.asarray(mitigated, dtype=bool)
+        if not (w.shape == u.shape == m.shape):
+            raise ValueError("weights and outcomes: equal 1-D shapes, finite non-negative weights")
+        flights[name] = (u, m)
+        pairs += [(u, one), (m, one), (m, u)]
+    est, lo, hi = weighted_ratios(w, pairs + list(extra), n_boot, seed, level)
+    out = {}
+    for j, (name, (u, m)) in enumerate(flights.items()):
+        e, a, b = est[3 * j : 3 * j + 3], lo[3 * j : 3 * j + 3], hi[3 * j : 3 * j + 3].copy()
+        zero = bool(u.any() and not m.any())
+        ess_u = kish(w[u])
+        if zero:  # every resample is 0: the upper end from the zero-event binomial bound
+            b[2] = -np.log((1 - level) / 2) / ess_u
+        out[name] = RatioEstimate(
+            unmitigated=float(e[0]),
+            unmitigated_ci=(float(a[0]), float(b[0])),
+            mitigated=float(e[1]),
+            mitigated_ci=(float(a[1]), float(b[1])),
+            ratio=float(e[2]),
+            ci_low=float(a[2]),
+            ci_high=float(b[2]),
+            events_unmitigated=int(u.sum()),
+            events_mitigated=int(m.sum()),
+            ess_unmitigated=ess_u,
+            ess_mitigated=kish(w[m]),
+            zero_event_bound=zero,
+        )
+    k = 3 * len(flights)
+    return out, (est[k:], lo[k:], hi[k:])
+
+
+def ratio_estimate(weight, unmitigated, mitigated, n_boot: int, seed: int, level: float = 0.95) -> RatioEstimate:
+    """Weighted probabilities and their ratio with percentile-bootstrap intervals."""
+    return ratio_estimates(weight, {"event": (unmitigated, mitigated)}, n_boot, seed, level)[0]["event"]

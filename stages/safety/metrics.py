@@ -63,8 +63,8 @@ def safety_metrics(frame: pd.DataFrame, n_boot: int, seed: int, labels: dict) ->
     }
     ess = sm.kish(w)
     rows = []
-    for name, (u, m) in events.items():
-        r = sm.ratio_estimate(w, u, m, n_boot, seed)
+    estimates, (est, lo, hi) = sm.ratio_estimates(w, events, n_boot, seed, extra=[(nu & lu, lu), (nm & lm, lm)])
+    for name, r in estimates.items():
         rows.append(
             {
                 "metric": name,
@@ -89,7 +89,6 @@ def safety_metrics(frame: pd.DataFrame, n_boot: int, seed: int, labels: dict) ->
                 else "95 % percentile bootstrap",
             }
         )
-    est, lo, hi = sm.weighted_ratios(w, [(nu & lu, lu), (nm & lm, lm)], n_boot, seed)
     rows.append(
         {
             "metric": "nmac_given_lowc",

@@ -1,0 +1,99 @@
+"""Old against new defaults of the safety evaluation: the same study, before and after the encounter
+model was flown as MIT LL defines it and the pilot became DEGAS's.
+
+Rows, each ``python run.py -m experiment=safety_uncor`` with ``--batches`` x ``--n`` encounters
+(joblib, 2 workers), every table computed by this tree's ``stages.safety.metrics`` from the
+encounter files:
+
+* the defaults of commit ``--old`` (a git worktree of it, run as it was): rates redrawn only with the
+  resample probability, VMD uniform on +-1000 ft, 1 NM / 1000 ft, no start separation, the ownship
+  kept in [1500, 17000] ft, the fixed-delay pilot (5 s, back 10 s after the alert);
+* this tree with ``solver=pilot_bands``: the encounters as MIT LL places them, the same fixed-delay pilot;
+* this tree's defaults (``solver=pilot_degas``) and ``solver=pilot_degas_deterministic``.
+
+    python bench/safety_defaults.py [--n 10000] [--batches 2] [--old 867a7c0] [--markdown FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+
+def _sweep(tree: Path, overrides: list[str], n: int, batches: int, tmp: Path):
+    import pandas as pd
+
+    sweep = tmp / f"sweep_{len(list(tmp.iterdir()))}"
+    cmd = [sys.executable, str(tree / "run.py"), "-m", "experiment=safety_uncor", *overrides]
+    cmd += [f"scenario.n_encounters={n}", f"scenario.n_batches={batches}", "hydra/launcher=joblib"]
+    cmd += ["hydra.launcher.n_jobs=2", f"hydra.sweep.dir={sweep}"]
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp / "cache"), "PYTHONPATH": str(tree)}
+    out = subprocess.run(cmd, capture_output=True, text=True, cwd=tree, env=env)
+    if out.returncode:
+        raise SystemExit(out.stderr[-3000:])
+    frames = [pd.read_parquet(p) for p in sorted(sweep.glob("*/results/encounters.parquet"))]
+    return pd.concat(frames, ignore_index=True)
+
+
+def _row(label: str, frame, n_boot: int) -> dict:
+    from stages.safety import metrics
+
+    m = metrics.safety_metrics(frame, n_boot, 0, metrics.event_labels(500, 100)).set_index("metric")
+    ci = lambda r: f"{m.loc[r, 'ratio']:.3f} [{m.loc[r, 'ratio_ci_low']:.3f}, {m.loc[r, 'ratio_ci_high']:.3f}]"  # noqa: E731
+    return {
+        "defaults": label,
+        "encounters": len(frame),
+        "P(NMAC) unmitigated": f"{m.loc['nmac', 'unmitigated']:.2e}",
+        "risk ratio": ci("nmac"),
+        "unresolved": ci("nmac_unresolved"),
+        "induced": ci("nmac_induced"),
+        "P(LoWC) unmitigated": f"{m.loc['lowc', 'unmitigated']:.3f}",
+        "LoWC ratio": ci("lowc"),
+        "Kish ESS": f"{m.loc['nmac', 'ess_all']:.0f}",
+    }
+
+
+def main(argv=None) -> int:
+    import pandas as pd
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--n", type=int, default=10_000)
+    ap.add_argument("--batches", type=int, default=2)
+    ap.add_argument("--old", default="867a7c0")
+    ap.add_argument("--n-boot", type=int, default=2000)
+    ap.add_argument("--markdown")
+    a = ap.parse_args(argv)
+    rows = []
+    with tempfile.TemporaryDirectory() as t:
+        tmp = Path(t)
+        old = tmp / "old"
+        subprocess.run(
+            ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(old), a.old], check=True, capture_output=True
+        )
+        try:
+            rows.append(_row(f"commit {a.old} (before)", _sweep(old, [], a.n, a.batches, tmp), a.n_boot))
+        finally:
+            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(old)], check=False)
+        for label, over in (
+            ("MIT LL encounters, fixed-delay pilot (solver=pilot_bands)", ["solver=pilot_bands"]),
+            ("MIT LL encounters, DEGAS pilot (default)", []),
+            ("MIT LL encounters, DEGAS pilot deterministic", ["solver=pilot_degas_deterministic"]),
+        ):
+            rows.append(_row(label, _sweep(ROOT, over, a.n, a.batches, tmp), a.n_boot))
+    table = pd.DataFrame(rows).to_markdown(index=False)
+    text = f"Written by `python bench/safety_defaults.py --n {a.n} --batches {a.batches} --old {a.old}`; ratios with 95 % bootstrap intervals.\n\n{table}\n"
+    print(text)
+    if a.markdown:
+        Path(a.markdown).write_text(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
