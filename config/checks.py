@@ -155,3 +155,27 @@ def plausible_range(quantity: str, si: bool = False) -> str:
 def expect_plausible(path: str, value_si: float, quantity: str):
     """ConfigError naming ``path`` unless the SI value is plausible for ``quantity``."""
     expect(implausible([value_si], quantity) is None, path, value_si, plausible_range(quantity, si=True))
+
+
+def no_nested_targets(spec, prefix: str) -> None:
+    """Refuse a ``_target_`` anywhere below the plug-in's own: Hydra would instantiate it (any
+    importable callable, ``builtins.open`` included) while the config is validated.  Configs are
+    code only where a plug-in is expected; its arguments are plain values."""
+    from collections.abc import Mapping
+
+    from config.errors import ConfigError
+
+    def walk(node, path):
+        if isinstance(node, Mapping):
+            for k, v in node.items():
+                if k == "_target_" and path != prefix:
+                    raise ConfigError(
+                        f"{path}._target_: got {v!r}; expected plain values below {prefix} "
+                        f"(only {prefix}._target_ is instantiated)"
+                    )
+                walk(v, f"{path}.{k}")
+        elif isinstance(node, (list, tuple)) or type(node).__name__ == "ListConfig":
+            for i, v in enumerate(node):
+                walk(v, f"{path}.{i}")
+
+    walk(spec, prefix)

@@ -445,9 +445,11 @@ def plugin_resolver(solver: PluginConf, prefix="solver"):
     from hydra.errors import InstantiationException
     from hydra.utils import instantiate
 
+    from config.checks import no_nested_targets
     from config.errors import ConfigError
 
     spec = dict(solver.resolver)
+    no_nested_targets(spec, f"{prefix}.resolver")
     target = spec.get("_target_")
     expect(
         isinstance(target, str) and "." in target,

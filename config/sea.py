@@ -225,7 +225,10 @@ def planner_of(s: NMPCConf):
     from hydra.errors import InstantiationException
     from hydra.utils import instantiate
 
+    from config.checks import no_nested_targets
+
     spec = dict(s.planner)
+    no_nested_targets(spec, "solver.planner")
     target = spec.get("_target_")
     if not (isinstance(target, str) and "." in target) or spec.get("_partial_") is not True:
         raise ConfigError(

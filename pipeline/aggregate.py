@@ -235,18 +235,27 @@ class SweepSummary(Callback):
             sys.stderr.write(f"error: {failed} of {len(frame)} sweep jobs failed (see {sweep / 'sweep_summary.csv'})\n")
 
 
-def sweep_main(argv, module: str, doc: str, sweep_help: str, action, **options) -> int:
+def sweep_main(argv, module: str, doc: str, sweep_help: str, action, flags=(), **options) -> int:
     """The command line of a tool over a finished sweep: ``python -m MODULE SWEEP_DIR [--option ...]``;
-    ``options`` are ``--name`` defaults; ``action(sweep, args)`` returns the line to print."""
+    ``options`` are ``--name`` defaults, ``flags`` ``--name`` switches; ``action(sweep, args)`` returns
+    the line to print."""
     ap = argparse.ArgumentParser(prog=f"python -m {module}", description=doc.split("\n\n")[0])
     ap.add_argument("sweep", help=sweep_help)
     for name, default in options.items():
         ap.add_argument(f"--{name}", default=default)
+    for name in flags:
+        ap.add_argument(f"--{name}", action="store_true")
     args = ap.parse_args(argv)
     if not Path(args.sweep).is_dir():
         sys.stderr.write(f"error: {args.sweep}: no such folder\n")
         return 2
-    print(action(Path(args.sweep), args))
+    try:
+        print(action(Path(args.sweep), args))
+    except SystemExit as exc:  # a refused input: its one line, status 2
+        if not isinstance(exc.code, str):
+            raise
+        sys.stderr.write(exc.code.rstrip() + "\n")
+        return 2
     return 0
 
 

@@ -54,8 +54,9 @@ class RunDirLock:
     """``RUN_DIR/.run.lock`` holding the writer's pid: a second run aimed at a dir that a live
     process is writing refuses (one line, exit 2) instead of mixing its files in."""
 
-    def __init__(self, run_dir: Path):
-        self.path = run_dir / ".run.lock"
+    def __init__(self, run_dir: Path, name: str = ".run.lock", field: str = "hydra.run.dir"):
+        self.path = run_dir / name
+        self.field = field
 
     def __enter__(self):
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -71,15 +72,15 @@ class RunDirLock:
                     return self
                 if pid and _alive(pid):
                     raise UserError(
-                        f"hydra.run.dir: {self.path.parent} is being written by process {pid}; "
-                        "expected a run dir no other run is using"
+                        f"{self.field}: {self.path.parent} is being written by process {pid}; "
+                        "expected a dir no other run is using"
                     ) from None
                 self.path.unlink(missing_ok=True)  # left by a killed run
                 continue
             os.write(fd, str(os.getpid()).encode())
             os.close(fd)
             return self
-        raise UserError(f"hydra.run.dir: cannot lock {self.path.parent}; expected a run dir no other run is using")
+        raise UserError(f"{self.field}: cannot lock {self.path.parent}; expected a dir no other run is using")
 
     def __exit__(self, *exc):
         self.path.unlink(missing_ok=True)

@@ -15,12 +15,15 @@ The key of one stage call is the SHA-256 of
 * the SHA-256 of the source file of any input object whose class is the user's own code
   (a plug-in resolver, :func:`foreign_source`).
 
-Entries are ``<dir>/<stage>/<key>.pkl``: a header line (format tag and the SHA-256 of
-the payload) followed by the payload, the :func:`joblib.dump` bytes of ``{key, result}``;
-written to a temp file and renamed, so parallel multirun jobs can share one directory.
-Loading checks the payload against its digest before unpickling it: an entry whose bytes
-changed on disk (bit rot, a truncated copy), that cannot be read, or that holds another
-key is recomputed with one warning line.  An entry that cannot be written (a full disk,
+Entries are ``<dir>/<stage>/<key>.pkl``: a header line (format tag and the HMAC-SHA256 of the
+payload under the user's cache key) followed by the payload, the :func:`joblib.dump` bytes of
+``{key, result}``; written to a temp file and renamed, so parallel multirun jobs can share one
+directory.  Loading checks the payload's HMAC before unpickling it, so an entry written by anyone
+without the key (a forged pickle in a shared cache, an entry of the older, hash-only format) is
+never unpickled: it, an entry whose bytes changed on disk (bit rot, a truncated copy), one that
+cannot be read, or one that holds another key is recomputed with one warning line.  The key is
+32 random bytes in ``$DAA_CACHE_KEY_FILE`` or ``~/.config/daa-workbench/cache.key``, created
+with mode 0600 on first use: users share a cache only when they share that file.  An entry that cannot be written (a full disk,
 a read-only cache) is skipped with one warning line; the run goes on uncached.
 
 Location: ``cache.dir`` from the config (made absolute), overridden by the
@@ -51,7 +54,7 @@ import numpy as np
 log = logging.getLogger("pipeline")
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
 PROJECT_PACKAGES = ("models", "config", "formats", "reports", "stages", "pipeline")
-MAGIC = b"daa-cache-v2 sha256="  # entry header: MAGIC + hex digest of the payload + newline
+MAGIC = b"daa-cache-v3 hmac-sha256="  # entry header: MAGIC + hex HMAC of the payload + newline
 
 
 def cache_dir(configured: str | None) -> Path:
@@ -251,13 +254,54 @@ def foreign_source(obj) -> str | None:
 # the store
 
 
+def key_file() -> Path:
+    """Where the user's cache key lives: ``$DAA_CACHE_KEY_FILE``, else the user's config dir."""
+    env = os.environ.get("DAA_CACHE_KEY_FILE")
+    if env:
+        return Path(env).expanduser()
+    base = os.environ.get("XDG_CONFIG_HOME") or str(Path.home() / ".config")
+    return Path(base) / "daa-workbench" / "cache.key"
+
+
+def secret() -> bytes:
+    """The user's cache key (32 random bytes, hex), created with mode 0600 when missing."""
+    path = key_file()
+    try:
+        text = path.read_text().strip()
+    except FileNotFoundError:
+        path.parent.mkdir(parents=True, exist_ok=True, mode=0o700)
+        text = os.urandom(32).hex()
+        fd, tmp = tempfile.mkstemp(prefix=".cache.key.", dir=path.parent)  # mode 0600
+        try:
+            with os.fdopen(fd, "w") as fh:
+                fh.write(text + "\n")
+            os.link(tmp, path)  # atomic, and never over a key another job made first
+        except FileExistsError:
+            text = path.read_text().strip()
+        finally:
+            os.unlink(tmp)
+    if len(text) < 32:
+        from config.errors import InputError
+
+        raise InputError(f"{path}: a cache key of {len(text)} characters; expected the 64 hex digits it was made with")
+    return text.encode()
+
+
+def signature(payload: bytes) -> bytes:
+    import hmac
+
+    return hmac.new(secret(), payload, hashlib.sha256).hexdigest().encode()
+
+
 def verified_payload(data: bytes) -> bytes:
-    """The payload of an entry's bytes, after checking it against the digest in its header."""
+    """The payload of an entry's bytes, after checking its HMAC under the user's key."""
+    import hmac
+
     head, sep, payload = data.partition(b"\n")
     if not (sep and head.startswith(MAGIC)):
-        raise ValueError("not a cache entry of this format")
-    if hashlib.sha256(payload).hexdigest().encode() != head[len(MAGIC) :]:
-        raise ValueError("content does not match its SHA-256 (changed on disk)")
+        raise ValueError("not a cache entry of this format (never unpickled)")
+    if not hmac.compare_digest(signature(payload), head[len(MAGIC) :]):
+        raise ValueError("HMAC does not match (changed on disk, or not written with this user's key; never unpickled)")
     return payload
 
 
@@ -326,7 +370,7 @@ class Cache:
             path.parent.mkdir(parents=True, exist_ok=True)
             fd, tmp = tempfile.mkstemp(prefix=f".{path.stem[:16]}.", suffix=".tmp", dir=path.parent)
             with os.fdopen(fd, "wb") as fh:
-                fh.write(MAGIC + hashlib.sha256(payload).hexdigest().encode() + b"\n")
+                fh.write(MAGIC + signature(payload) + b"\n")
                 fh.write(payload)
             os.replace(tmp, path)
         except OSError as exc:

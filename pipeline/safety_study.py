@@ -18,8 +18,11 @@ batch), groups the jobs by their overrides other than ``scenario.batch`` (a swee
 * ``safety_ratios.png`` (ratios against the swept value), ``safety_miss_distances.png`` and
   ``safety_alert_lead_time.png`` (the first group's encounters).
 
-A group whose batches are not all finished is reported with the batches it has and named in a
-warning; a batch appearing twice is an error.
+Every file the study reads is checked against its job's ``manifest.json`` (SHA-256): an edited or
+truncated file is one line naming the job and the file, and nothing is written.  A job that failed
+or did not finish, or a batch missing from a group, is one line too, unless the partial result is
+asked for (``--allow-partial``; the table's ``batches_in`` column then lists the batches in it); a
+batch appearing twice is an error.
 """
 
 from __future__ import annotations
@@ -57,14 +60,41 @@ def _config(job: Path) -> dict:
     return yaml.safe_load((job / "config_resolved.yaml").read_text())
 
 
-def collect(sweep: Path) -> dict:
-    """``{group label: (frame of its encounters, scenario config of its first job, its swept values)}``;
+def _verified(job: Path) -> None:
+    """Every file the study reads from ``job`` has the SHA-256 its manifest recorded."""
+    import hashlib
+    import json
+
+    try:
+        recorded = json.loads((job / "manifest.json").read_text())["files"]
+    except (OSError, ValueError, KeyError, TypeError):
+        raise SystemExit(f"error: {job}: manifest.json unreadable; expected the manifest of a finished job") from None
+    for name in (FRAME, SAMPLING, "config_resolved.yaml"):
+        f = job / name
+        if name not in recorded:
+            raise SystemExit(f"error: {job}: {name} is not in its manifest; expected a finished safety job")
+        if not f.is_file() or hashlib.sha256(f.read_bytes()).hexdigest() != recorded[name]:
+            raise SystemExit(
+                f"error: {f}: differs from the SHA-256 its manifest recorded; expected the file the job wrote"
+            )
+
+
+def collect(sweep: Path, allow_partial: bool = False) -> dict:
+    """``{group label: (frame of its encounters, config of its first job, its swept values, sampling)}``;
     the groups are the jobs' values of the overrides that vary across the sweep, ``scenario.batch``
     aside."""
     jobs = []
     for job in run_dirs(sweep):
-        if (job / "manifest.json").is_file() and (job / FRAME).is_file():
-            jobs.append((job, {k: v for k, v in job_overrides(job).items() if k != BATCH}))
+        if not (job / "manifest.json").is_file():
+            if not allow_partial:
+                raise SystemExit(
+                    f"error: {job}: failed or unfinished (no manifest); expected every job finished "
+                    "(re-run it, or ask for a partial result with --allow-partial)"
+                )
+            log.warning("%s: failed or unfinished; left out", job)
+            continue
+        _verified(job)
+        jobs.append((job, {k: v for k, v in job_overrides(job).items() if k != BATCH}))
     keys = sorted({k for _, over in jobs for k in over})
     swept = [k for k in keys if len({over.get(k) for _, over in jobs}) > 1]
     groups: dict = {}
@@ -85,6 +115,11 @@ def collect(sweep: Path) -> dict:
             c / cand if "redrawn" not in st else float("nan") for st, c in zip(sampling.stage, sampling["count"])
         ]
         missing = sorted(set(range(int(cfg["scenario"]["n_batches"]))) - set(frame.batch.unique().tolist()))
+        if missing and not allow_partial:
+            raise SystemExit(
+                f"error: {sweep}: group '{label}' lacks batches {missing}; expected all "
+                f"{cfg['scenario']['n_batches']} (or ask for a partial result with --allow-partial)"
+            )
         if missing:
             log.warning("group '%s': batches %s not finished; reported without them", label, missing)
         out[label] = (frame, cfg, dict(zip(swept, value)), sampling)
@@ -128,9 +163,9 @@ def _weight_checks(groups: dict) -> pd.DataFrame:
     )
 
 
-def report(sweep: Path) -> list[Path]:
+def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
     sweep = Path(sweep)
-    groups = collect(sweep)
+    groups = collect(sweep, allow_partial)
     if not groups:
         raise SystemExit(f"error: {sweep}: no finished safety job ({FRAME}) found")
     swept = sorted({k for _, _, values, _ in groups.values() for k in values})
@@ -139,6 +174,8 @@ def report(sweep: Path) -> list[Path]:
         sc = cfg["scenario"]
         seed, n_boot = int(sc["seed"]), int(sc["n_bootstrap"])
         extra = {"group": label, **values, "batches": frame.batch.nunique()}
+        if allow_partial:
+            extra["batches_in"] = " ".join(str(b) for b in sorted(frame.batch.unique()))
         labels = metrics.event_labels(float(sc["nmac_horizontal_ft"]), float(sc["nmac_vertical_ft"]))
         rows.append(metrics.safety_metrics(frame, n_boot, seed, labels).assign(**extra))
         samplings.append(sampling.assign(**extra))
@@ -186,7 +223,8 @@ def main(argv=None) -> int:
         "pipeline.safety_study",
         __doc__,
         "a Hydra multirun dir of experiment=safety_uncor",
-        lambda sweep, a: f"safety: {report(sweep)[0]}",
+        lambda sweep, a: f"safety: {report(sweep, a.allow_partial)[0]}",
+        flags=("allow-partial",),
     )
 
 

@@ -66,7 +66,30 @@ class ValidatingSweeper(BasicSweeper):
             raise
         if warm is not None:
             warm.join()
-        return super().sweep(arguments)
+        with self._sweep_lock():
+            return super().sweep(arguments)
+
+    def _sweep_lock(self):
+        """``SWEEP_DIR/.sweep.lock`` (the launching process's pid), taken before any job writes there:
+        a second sweep into a live sweep dir stops with one line and touches none of its jobs."""
+        import os
+        from pathlib import Path
+
+        from config.errors import UserError
+        from pipeline.app import RunDirLock, fail
+
+        lock = RunDirLock(Path(os.path.abspath(str(self.config.hydra.sweep.dir))), ".sweep.lock", "hydra.sweep.dir")
+        try:
+            lock.__enter__()
+        except UserError as exc:
+            fail(exc)
+        except OSError as exc:
+            fail(
+                UserError(
+                    f"hydra.sweep.dir: cannot create it ({exc.strerror or type(exc).__name__}); expected a writable folder"
+                )
+            )
+        return lock
 
     def _start_workers(self):
         """With the joblib launcher: start its worker processes, each importing the project

@@ -102,7 +102,7 @@ def test_unreadable_or_foreign_entry_is_recomputed_with_a_warning(tmp_path, capl
     else:  # a well-formed entry (digest intact) of another key
         buf = io.BytesIO()
         joblib.dump({"key": entry, "result": "something else"}, buf)
-        pkl.write_bytes(cache.MAGIC + hashlib.sha256(buf.getvalue()).hexdigest().encode() + b"\n" + buf.getvalue())
+        pkl.write_bytes(cache.MAGIC + cache.signature(buf.getvalue()) + b"\n" + buf.getvalue())
     with caplog.at_level("WARNING", logger="pipeline"):
         again = store.run("load", imazu.load_case, str(path), 2, 25.0, 0.25)
     assert again == good and not store.records[-1].hit
@@ -228,3 +228,37 @@ store = cache.Cache(True, {str(tmp_path)!r})
 assert store.key('plot', chain.PLOT, (1,), {{}}) == store.key('plot', plot.render, (1,), {{}})
 """
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_a_forged_entry_is_never_unpickled(tmp_path, caplog, monkeypatch):
+    """A pickle whose ``__reduce__`` runs code, with a valid SHA-256 header (the old format) or signed
+    with another user's key: nothing runs, one warning, the stage recomputed."""
+    import numpy as np
+
+    monkeypatch.delenv("PIPELINE_CACHE_DIR", raising=False)
+    store = cache.Cache(True, str(tmp_path / "c"))
+    good = store.run("arr", np.linspace, 0.0, 1.0, 16)
+    (pkl,) = (tmp_path / "c" / "arr").glob("*.pkl")
+    marker = tmp_path / "ran"
+
+    class Evil:
+        def __reduce__(self):
+            return (open, (str(marker), "w"))
+
+    buf = io.BytesIO()
+    joblib.dump({"key": pkl.stem, "result": Evil()}, buf)
+    payload = buf.getvalue()
+    other = tmp_path / "other.key"
+    other.write_text("ab" * 32)
+    with monkeypatch.context() as m:
+        m.setenv("DAA_CACHE_KEY_FILE", str(other))
+        foreign = cache.signature(payload)
+    for head in (b"daa-cache-v2 sha256=" + hashlib.sha256(payload).hexdigest().encode(), cache.MAGIC + foreign):
+        pkl.write_bytes(head + b"\n" + payload)
+        caplog.clear()
+        with caplog.at_level("WARNING", logger="pipeline"):
+            again = store.run("arr", np.linspace, 0.0, 1.0, 16)
+        assert not marker.exists()  # the forged pickle never ran
+        assert np.array_equal(again, good) and not store.records[-1].hit
+        assert len([r for r in caplog.records if r.levelname == "WARNING"]) == 1
+    assert oct(cache.key_file().stat().st_mode & 0o777) == "0o600"

@@ -7,6 +7,8 @@ import subprocess
 import sys
 import textwrap
 
+import pytest
+
 from tests.conftest import ROOT
 
 PLANNER = '''
@@ -69,3 +71,22 @@ def test_a_planner_that_cannot_be_built_is_one_line(tmp_path):
         lines = [ln for ln in done.stderr.splitlines() if ln.startswith("error:")]
         assert len(lines) == 1 and "solver.planner._target_" in lines[0] and words in lines[0], done.stderr[-2000:]
         assert not (out / "manifest.json").exists()
+
+
+def test_a_target_below_the_plugin_is_refused_before_anything_is_built(tmp_path):
+    """``+solver.planner.hook._target_=builtins.open`` used to truncate a file while the config was
+    validated: now one line naming the key, and the file is untouched."""
+    from config.errors import UserError
+    from tests.helpers import compose_config
+
+    victim = tmp_path / "victim.txt"
+    victim.write_text("precious")
+    with pytest.raises(UserError) as err:
+        compose_config(
+            "scenario=ship_head_on",
+            "+solver.planner.hook._target_=builtins.open",
+            f"+solver.planner.hook.file={victim}",
+            "+solver.planner.hook.mode=w",
+        )
+    assert "solver.planner.hook._target_" in str(err.value) and "\n" not in str(err.value).strip()
+    assert victim.read_text() == "precious"

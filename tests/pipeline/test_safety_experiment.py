@@ -226,3 +226,37 @@ def test_a_named_uas_profile_replaces_the_sampled_ownship(tmp_path):
     assert np.allclose(frame.own_speed_tca_kt, 60.0) and np.allclose(frame.own_alt_tca_ft, 2000.0)
     assert frame.intruder_speed_tca_kt.std() > 5  # the intruders are still the model's
     assert "uas_small" in (run / ".hydra" / "config.yaml").read_text()
+
+
+def test_the_study_refuses_an_edited_or_missing_job_and_reports_a_partial_one_only_when_asked(sweep, tmp_path, capsys):
+    """An encounter file edited after its job (the manifest's SHA-256 differs) or a job without a
+    manifest is one line and no table; ``--allow-partial`` reports the batches there are, named."""
+    import shutil
+
+    from pipeline import safety_study
+
+    src, _ = sweep
+    edited = tmp_path / "edited"
+    shutil.copytree(src, edited)
+    for f in edited.glob("safety_*"):
+        f.unlink()
+    job = next(p for p in edited.iterdir() if p.name.startswith("0_"))
+    frame = pd.read_parquet(job / "results" / "encounters.parquet")
+    frame.assign(lowc_mitigated=False).to_parquet(job / "results" / "encounters.parquet")
+    assert safety_study.main([str(edited)]) == 2
+    err = capsys.readouterr().err
+    assert "encounters.parquet" in err and "SHA-256" in err and len(err.strip().splitlines()) == 1
+    assert not (edited / "safety_metrics.csv").exists()
+
+    partial = tmp_path / "partial"
+    shutil.copytree(src, partial)
+    for f in partial.glob("safety_*"):
+        f.unlink()
+    job = next(p for p in partial.iterdir() if p.name.startswith("1_"))
+    (job / "manifest.json").unlink()
+    assert safety_study.main([str(partial)]) == 2
+    assert "failed or unfinished" in capsys.readouterr().err
+    assert not (partial / "safety_metrics.csv").exists()
+    assert safety_study.main([str(partial), "--allow-partial"]) == 0
+    table = pd.read_csv(partial / "safety_metrics.csv")
+    assert (table.batches_in.astype(str) == "0").all() and (table.encounters == 40).all()
