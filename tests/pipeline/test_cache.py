@@ -111,7 +111,7 @@ def test_unreadable_or_foreign_entry_is_recomputed_with_a_warning(tmp_path, capl
 
 
 def test_flipped_bytes_inside_an_entry_are_never_served(tmp_path, caplog, monkeypatch):
-    """Bit rot in the array data of an entry (unpicklable or not) is caught by the entry's digest:
+    """Bit rot in the array data of an entry (unpicklable or not) is caught by the entry's HMAC:
     one warning, the stage recomputed, the same result as before."""
     import numpy as np
 
@@ -128,7 +128,7 @@ def test_flipped_bytes_inside_an_entry_are_never_served(tmp_path, caplog, monkey
         again = store.run("arr", np.linspace, 0.0, 1.0, 4096)
     assert not store.records[-1].hit and np.array_equal(again, good)
     (warning,) = [r for r in caplog.records if r.levelname == "WARNING"]
-    assert "SHA-256" in warning.getMessage()
+    assert "HMAC does not match" in warning.getMessage()
 
 
 @pytest.mark.parametrize("fault", ["full", "read-only"])
