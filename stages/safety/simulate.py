@@ -140,6 +140,25 @@ def alert_outcome(o: ef.Outcome, alerting_time: float, early_alerting_time: floa
     return kind, lead
 
 
+def draw_columns(b: Batch, k: int) -> dict:
+    """The encounter table's columns of the draw itself (weight, miss distances, relative heading and
+    speed, layers, states at the TCA step ``k``), in the file's units."""
+    enc = b.enc
+    return {
+        "weight": enc.weight,
+        "hmd_ft": enc.hmd / u.FT,
+        "vmd_ft": enc.vmd / u.FT,
+        "intruder_heading_deg": np.degrees(enc.psi) % 360,
+        "rel_speed_tca_kt": enc.rel_speed / u.KT,
+        "own_layer": b.own_layer,
+        "intruder_layer": b.intruder_layer,
+        "own_alt_tca_ft": enc.own.h[k] / u.FT,
+        "intruder_alt_tca_ft": enc.intruder.h[k] / u.FT,
+        "own_speed_tca_kt": enc.own.tas[k] / u.KT,
+        "intruder_speed_tca_kt": enc.intruder.tas[k] / u.KT,
+    }
+
+
 def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.DataFrame, pd.DataFrame]:
     """One row per encounter (its draw: seed, batch, weight, miss distances, layers; both flights'
     outcomes) and the batch's sampling table (candidates and why the rejected ones were)."""
@@ -154,22 +173,11 @@ def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.Data
     out1 = ef.outcome(own1, intr, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v)
     lv = alerter.levels[pilot.level - 1]
     kind, lead = alert_outcome(out0, lv.alerting_time, lv.early_alerting_time)
-    k = prm.pairing.tca
     cols = {
         "encounter": prm.batch * prm.n + np.arange(prm.n),
         "batch": np.full(prm.n, prm.batch),
         "seed": np.full(prm.n, prm.seed),
-        "weight": enc.weight,
-        "hmd_ft": enc.hmd / u.FT,
-        "vmd_ft": enc.vmd / u.FT,
-        "intruder_heading_deg": np.degrees(enc.psi) % 360,
-        "rel_speed_tca_kt": enc.rel_speed / u.KT,
-        "own_layer": b.own_layer,
-        "intruder_layer": b.intruder_layer,
-        "own_alt_tca_ft": enc.own.h[k] / u.FT,
-        "intruder_alt_tca_ft": enc.intruder.h[k] / u.FT,
-        "own_speed_tca_kt": enc.own.tas[k] / u.KT,
-        "intruder_speed_tca_kt": enc.intruder.tas[k] / u.KT,
+        **draw_columns(b, prm.pairing.tca),
         "alert_outcome": np.asarray(ALERT_OUTCOMES)[kind],
         "alert_lead_s": lead,
     }

@@ -121,7 +121,7 @@ def _pairs(proposal, n, seed):
     """Encounters of the shipped config (no flights), as the weight check reads them."""
     from config import safety
     from formats.encounter_model import read_model
-    from models import units as u
+    from models.air import encounter_pairing as ep
     from stages.safety import chain, simulate
 
     cfg = compose_config("scenario=safety_uncor", f"scenario.pairing.proposal={proposal}", f"scenario.n_encounters={n}")
@@ -130,20 +130,8 @@ def _pairs(proposal, n, seed):
     e, k = b.enc, prm.pairing.tca
     v1 = np.sqrt(np.maximum(e.own.tas[k] ** 2 - e.own.vs[k] ** 2, 0.01))
     v2 = np.sqrt(np.maximum(e.intruder.tas[k] ** 2 - e.intruder.vs[k] ** 2, 0.01))
-    frame = pd.DataFrame(
-        {
-            "weight": e.weight,
-            "hmd_ft": e.hmd / u.FT,
-            "vmd_ft": e.vmd / u.FT,
-            "intruder_heading_deg": np.degrees(e.psi) % 360,
-            "rel_speed_tca_kt": e.rel_speed / u.KT,
-            "intruder_layer": b.intruder_layer,
-        }
-    )
-    flux = __import__("models.air.encounter_pairing", fromlist=["vrel_norm"]).vrel_norm(
-        v1, v2, e.intruder.vs[k] - e.own.vs[k]
-    )
-    return frame, cfg, prm, flux
+    flux = ep.vrel_norm(v1, v2, e.intruder.vs[k] - e.own.vs[k])
+    return pd.DataFrame(simulate.draw_columns(b, k)), cfg, prm, flux
 
 
 def test_the_weight_check_passes_with_the_weights_and_fails_with_a_factor_dropped():
