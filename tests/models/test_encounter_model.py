@@ -116,9 +116,41 @@ def _first_second_changes(frame: pd.DataFrame) -> dict:
     return {r: float((t0[f"{r}_bin"] != t1[f"{r}_bin"]).mean()) for r in ("vdot", "hdot", "psidot")}
 
 
+def _exact_first_change(model) -> dict:
+    """Per rate index, P(its bin changes in the first second), from the file's counts alone: the last
+    initial block (psi-dot given all six others) holds the joint counts of all seven variables
+    (the counts are nested-consistent, see shared/encounter_models/README.md), and each t + 1
+    variable's block its transition counts (parents column-major, first parent fastest)."""
+    net, tr = model.initial, model.transition
+    last = net.counts[6]
+    joint = (last / last.sum()).ravel(order="F")  # psi-dot fastest, then its parents' configuration
+    n = joint.size
+    idx, x, stride = np.arange(n), np.zeros((n, 7), dtype=np.int64), 1
+    for i in (6, 0, 1, 2, 3, 4, 5):  # the order of the flattened block
+        x[:, i] = (idx // stride) % net.bins[i]
+        stride *= net.bins[i]
+    out = {}
+    for i_init, i_next in model.dynamic:
+        col, stride = np.zeros(n, dtype=np.int64), 1
+        for p in tr.parents[i_next]:
+            col += x[:, p] * stride
+            stride *= tr.bins[p]
+        counts = tr.counts[i_next][:, col]  # (bins, n)
+        total = counts.sum(axis=0)
+        stay = np.divide(counts[x[:, i_init], idx], total, out=np.ones(n), where=total > 0)
+        out[i_init] = float((joint * (1 - stay)).sum())
+    return out
+
+
+def test_the_exact_first_change_probability_from_the_file_alone_equals_the_models(model):
+    exact = _exact_first_change(model)
+    for i, p in em.first_change_probability(model).items():
+        assert p == pytest.approx(exact[i], rel=1e-5)  # the counts are nested-consistent to about 1e-6
+
+
 def _within(got: dict, model, n) -> dict:
     """Per rate: |sampled - exact| in binomial standard errors, exact from the file's counts alone."""
-    exact = em.first_change_probability(model)
+    exact = _exact_first_change(model)
     out = {}
     for r, share in got.items():
         p = exact[model.labels.index(r)]
@@ -138,7 +170,7 @@ def test_the_first_seconds_bin_changes_are_the_files_transition_probabilities(mo
         encounters.main(["tracks", str(MODEL), "--n", str(n), "--seconds", "1", "--seed", "9", "--out", str(out)]) == 0
     )
     frame = pd.read_parquet(out)
-    exact = em.first_change_probability(model)
+    exact = _exact_first_change(model)
     assert all(0.003 < exact[i] < 0.02 for i in (4, 5, 6))  # about 0.5 to 0.8 % per second
     z = _within(_first_second_changes(frame), model, n)
     assert max(z.values()) < 4.5, z
