@@ -163,6 +163,13 @@ def _weight_checks(groups: dict) -> pd.DataFrame:
     )
 
 
+def _alerting(cfg: dict) -> tuple:
+    """The pilot level's alerting and early alerting times (s) of a job's resolved config."""
+    det = cfg["detector"]
+    level = det["alerters"][int(det["alerter_index"]) - 1]["levels"][int(cfg["solver"]["level"]) - 1]
+    return float(level["alerting_time_s"]), float(level["early_alerting_time_s"])
+
+
 def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
     sweep = Path(sweep)
     groups = collect(sweep, allow_partial)
@@ -195,7 +202,13 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
 
     files += plot.draw_ratios(table, swept[0] if len(swept) == 1 else "group", "safety", title, sweep, dpi)
     files += plot.draw(
-        first[0], "safety", f"{title} ({next(iter(groups))})", float(sc0["nmac_horizontal_ft"]), sweep, dpi
+        first[0],
+        "safety",
+        f"{title} ({next(iter(groups))})",
+        float(sc0["nmac_horizontal_ft"]),
+        _alerting(first[1]),
+        sweep,
+        dpi,
     )
     return files
 

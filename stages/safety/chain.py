@@ -75,6 +75,8 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     files += tables.write_named(sampling, run_dir / "tables", "safety_sampling", title)
     files += tables.write_named(metrics.alerting(frame), run_dir / "tables", "safety_alerting", title)
     if cfg.plot.enabled:
-        pngs = store.run("plot", PLOT, frame, sc.name, title, cfg.plot.dpi, sc.nmac_horizontal_ft)
+        lv = air.alerter_of(cfg.detector).levels[cfg.solver.level - 1]
+        times = (lv.alerting_time, lv.early_alerting_time)
+        pngs = store.run("plot", PLOT, frame, sc.name, title, cfg.plot.dpi, sc.nmac_horizontal_ft, times)
         files += io.write_pngs(run_dir / "figures", pngs)
     return files

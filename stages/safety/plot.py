@@ -14,7 +14,9 @@ import numpy as np  # noqa: E402
 from reports import io  # noqa: E402
 
 
-def draw(frame, name: str, title: str, nmac_h_ft: float, folder: Path, dpi: int) -> list[Path]:
+def draw(frame, name: str, title: str, nmac_h_ft: float, alerting_s: tuple, folder: Path, dpi: int) -> list[Path]:
+    """The miss-distance scatter (``nmac_h_ft`` marked) and the lead-time histogram (the pilot level's
+    alerting and early alerting times, ``alerting_s``, marked)."""
     out = []
     fig, ax = plt.subplots(figsize=(6.2, 5.6))
     u, m = frame.min_h_unmitigated_ft.to_numpy(), frame.min_h_mitigated_ft.to_numpy()
@@ -40,6 +42,9 @@ def draw(frame, name: str, title: str, nmac_h_ft: float, folder: Path, dpi: int)
     lead = frame.alert_lead_s.dropna().to_numpy()
     if lead.size:
         ax.hist(lead, bins=np.arange(0, max(lead.max(), 1) + 2) - 0.5, color="#2f855a", edgecolor="white", lw=0.3)
+    for t, what, style in ((alerting_s[0], "alerting time", "--"), (alerting_s[1], "early alerting time", ":")):
+        ax.axvline(t, color="0.3", lw=0.9, ls=style, label=f"{what} {t:g} s")
+    ax.legend(fontsize=8)
     ax.set_xlabel("alert lead time before the loss of well clear [s] (unmitigated flight)")
     ax.set_ylabel("encounters (unweighted)")
     ax.set_title(f"{title}\nalert lead time ({lead.size} encounters with an alert and a LoWC)")
@@ -82,5 +87,5 @@ def _order(v):
         return (1, 0.0, str(v))
 
 
-def render(frame, name: str, title: str, dpi: int, nmac_h_ft: float) -> dict:
-    return io.render_pngs(draw, frame, name, title, nmac_h_ft, dpi=dpi)
+def render(frame, name: str, title: str, dpi: int, nmac_h_ft: float, alerting_s: tuple) -> dict:
+    return io.render_pngs(draw, frame, name, title, nmac_h_ft, alerting_s, dpi=dpi)
