@@ -75,6 +75,35 @@ class Resolve:
     reason: str = ""
 
 
+def checked_proposal(resolver, proposal, steps: int):
+    """The resolver's proposal, or one line naming the resolver and what is wrong with it: a
+    :class:`models.air.resolvers.Proposal` whose step indexes the encounter (0 .. steps - 2) and
+    whose manoeuvres have a known kind, a direction of +1 or -1 and a finite start value."""
+    from config.errors import InputError
+
+    who = f"solver.resolver ({getattr(resolver, 'name', type(resolver).__name__)})"
+    if not isinstance(proposal, resolvers.Proposal):
+        raise InputError(
+            f"{who}: propose() returned {type(proposal).__name__}; expected a models.air.resolvers.Proposal"
+        )
+    if not proposal.manoeuvres:
+        return proposal
+    step = proposal.step
+    if not (isinstance(step, (int, np.integer)) and not isinstance(step, bool) and 0 <= step <= steps - 2):
+        raise InputError(f"{who}: propose() returned step {step!r}; expected a step index in [0, {steps - 2}]")
+    for m in proposal.manoeuvres:
+        if not isinstance(m, resolvers.Manoeuvre) or m.kind not in resolution.KINDS:
+            raise InputError(
+                f"{who}: propose() returned manoeuvre {m!r}; expected a Manoeuvre of kind {resolution.KINDS}"
+            )
+        if m.direction not in (1, -1) or not math.isfinite(float(m.value)):
+            raise InputError(
+                f"{who}: manoeuvre {m.name!r} has direction {m.direction!r} and value {m.value!r}; "
+                "expected a direction of +1 or -1 and a finite value"
+            )
+    return proposal
+
+
 def _counts(w):
     return tuple(int((w == s).sum()) for s in (1, 2, 3, 4))
 
@@ -148,7 +177,7 @@ def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resol
         t_cpa=ctx.t_cpa,
         alerter=al,
     )
-    proposal = solver.resolver.propose(enc)
+    proposal = checked_proposal(solver.resolver, solver.resolver.propose(enc), len(sim.traj.t))
     if not proposal.manoeuvres:
         return Resolve(ctx=ctx, reason=proposal.reason)
     k_res = proposal.step

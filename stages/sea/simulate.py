@@ -94,6 +94,26 @@ def encounter_of(sc) -> Encounter:
     return Encounter(name=sc.name, duration_s=float(sc.duration_s), seed=int(sc.seed), own=own, targets=tuple(targets))
 
 
+GOAL_RANGE_M = 200_000.0  # a goal this far from the own ship is not a waypoint of a harbour encounter
+
+
+def checked_goal(plan, goal, own) -> np.ndarray:
+    """The planner's goal as a finite 2-vector within ``GOAL_RANGE_M`` of the own ship, or one line
+    naming the planner and the value."""
+    from config.errors import InputError
+
+    who = f"solver.planner ({type(plan).__name__})"
+    try:
+        g = np.asarray(goal, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise InputError(f"{who}: step() returned {goal!r}; expected an (x, y) goal in m or None") from None
+    if g.shape != (2,) or not np.isfinite(g).all() or np.hypot(*(g - own[:2])) > GOAL_RANGE_M:
+        raise InputError(
+            f"{who}: step() returned {goal!r}; expected a finite (x, y) goal within {GOAL_RANGE_M:g} m of the own ship"
+        )
+    return g
+
+
 def reference(state, target_pt, speed, N, ts):
     """Line-of-sight reference: advance at ``speed`` toward ``target_pt``, stopping there."""
     d = target_pt - state[:2]
@@ -187,6 +207,7 @@ def run(
         if goal is None:
             out.arrived_t = t
             break
+        goal = checked_goal(plan, goal, s)
         obstacles = np.array([tr[0] for tr in tracks]).reshape(n, 4)
         t0 = time.perf_counter()
         res = ctrl.solve(

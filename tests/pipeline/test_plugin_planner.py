@@ -90,3 +90,16 @@ def test_a_target_below_the_plugin_is_refused_before_anything_is_built(tmp_path)
         )
     assert "solver.planner.hook._target_" in str(err.value) and "\n" not in str(err.value).strip()
     assert victim.read_text() == "precious"
+
+
+def test_a_planner_goal_that_is_not_finite_or_far_away_is_one_line(tmp_path):
+    """A goal of (1e300, -1e300) m used to end in "collision False, COLREGs True"; a NaN goal hung."""
+    for name, goal in (("far", "np.array([1e300, -1e300])"), ("nan", "np.array([np.nan, 0.0])")):
+        source = textwrap.dedent(PLANNER)
+        assert source.count("return self.wps[st.wp_idx]") == 1
+        (tmp_path / f"goal_{name}.py").write_text(source.replace("return self.wps[st.wp_idx]", f"return {goal}"))
+        done, out = _run(tmp_path, name, f"solver.planner._target_=goal_{name}.HoldPath")
+        assert done.returncode == 2, done.stderr[-2000:]
+        lines = [ln for ln in done.stderr.splitlines() if ln.startswith("error:")]
+        assert len(lines) == 1 and "solver.planner (HoldPath)" in lines[0] and "finite (x, y) goal" in lines[0]
+        assert not (out / "manifest.json").exists()

@@ -90,3 +90,20 @@ def test_a_user_resolver_that_cannot_be_built_is_one_line(tmp_path, monkeypatch)
     err = [ln for ln in proc.stderr.splitlines() if ln.startswith("error: ")]
     assert proc.returncode == 2 and len(err) == 1 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
     assert "solver.resolver._target_" in err[0] and not run.exists()
+
+
+def test_a_user_resolver_returning_a_bad_proposal_is_one_line(tmp_path, monkeypatch):
+    """A negative step (it used to wrap to the end of the encounter, chosen with cost -1.8) or a NaN
+    start value (it used to be chosen with 0 alerts): one line naming the resolver and the value."""
+    module, conf = _setup(tmp_path, monkeypatch)
+    text = module.read_text()
+    for bad, words in (
+        (text.replace("Proposal(step=k,", "Proposal(step=-5,"), "step -5"),
+        (text.replace("track + math.radians(self.degrees)", "float('nan')"), "finite value"),
+    ):
+        module.write_text(bad)
+        proc, run = run_cli(tmp_path, "--config-dir", str(conf), "solver=turn_right", "plot.enabled=false")
+        err = [ln for ln in proc.stderr.splitlines() if ln.startswith("error: ")]
+        assert proc.returncode == 2 and len(err) == 1 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
+        assert "solver.resolver (turn_right)" in err[0] and words in err[0], err
+        assert not (run / "manifest.json").exists()
