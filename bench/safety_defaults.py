@@ -9,7 +9,9 @@ encounter files:
   resample probability, VMD uniform on +-1000 ft, 1 NM / 1000 ft, no start separation, the ownship
   kept in [1500, 17000] ft, the fixed-delay pilot (5 s, back 10 s after the alert);
 * this tree with ``solver=pilot_bands``: the encounters as MIT LL places them, the same fixed-delay pilot;
-* this tree's defaults (``solver=pilot_degas``) and ``solver=pilot_degas_deterministic``.
+* this tree's defaults (``solver=pilot_degas``), ``solver=pilot_degas_deterministic``, and the
+  defaults against an intruder with TCAS II (``scenario/intruder_equipage=tcas2``: the whole system,
+  DAA and the intruder's RAs, against the unmitigated, unequipped encounter).
 
     python bench/safety_defaults.py [--n 10000] [--batches 2] [--old 867a7c0] [--markdown FILE]
 """
@@ -85,6 +87,7 @@ def main(argv=None) -> int:
             ("MIT LL encounters, fixed-delay pilot (solver=pilot_bands)", ["solver=pilot_bands"]),
             ("MIT LL encounters, DEGAS pilot (default)", []),
             ("MIT LL encounters, DEGAS pilot deterministic", ["solver=pilot_degas_deterministic"]),
+            ("MIT LL encounters, DEGAS pilot, TCAS II intruder", ["scenario/intruder_equipage=tcas2"]),
         ):
             rows.append(_row(label, _sweep(ROOT, over, a.n, a.batches, tmp), a.n_boot))
     table = pd.DataFrame(rows).to_markdown(index=False)

@@ -351,6 +351,12 @@ def validate(cfg: Config) -> Config:
     elif isinstance(cfg.scenario, safety.SafetyScenarioConf):
         safety.validate(cfg.scenario)
         safety.validate_pilot(cfg.solver)
+        _check(
+            cfg.scenario.intruder_equipage.name == "none" or isinstance(cfg.solver, safety.OperatorConf),
+            "scenario.intruder_equipage",
+            cfg.scenario.intruder_equipage.name,
+            "none with solver=pilot_bands (an intruder that responds is flown with solver=pilot_degas)",
+        )
         validate_detector(cfg.detector)
         _check(
             cfg.detector.kind == DetectorKind.dwc,

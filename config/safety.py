@@ -16,13 +16,14 @@ from omegaconf import MISSING
 from config.checks import expect as _check
 from config.checks import non_negative as _nonneg
 from config.checks import positive as _pos
-from config.resolvers import BandsParamsConf
+from config.resolvers import BandsParamsConf, TCASTableConf
 from models import units as u
 
 DIMENSIONS = ("hdir", "vs")  # the band dimension the pilot flies (track, vertical speed)
 
 
 PROPOSALS = ("importance", "nominal")
+EQUIPAGE = ("none", "tcas2")
 CONDITIONING = ("current", "first")
 
 
@@ -74,6 +75,15 @@ class OwnProfileConf:
 
 
 @dataclass
+class IntruderEquipageConf:
+    """``scenario/intruder_equipage``: ``none`` (on its track) or ``tcas2`` (it carries TCAS II and its
+    pilot flies the RAs)."""
+
+    name: str = MISSING
+    tcas: Optional[TCASTableConf] = MISSING  # tcas2 only
+
+
+@dataclass
 class SafetyScenarioConf:
     name: str = MISSING
     kind: str = MISSING
@@ -90,6 +100,7 @@ class SafetyScenarioConf:
     seed: int = MISSING  # with the batch index: the batch's random stream
     duration_s: int = MISSING  # length of every track (1 s steps)
     own_profile: Optional[OwnProfileConf] = MISSING  # null: the ownship's track is sampled from the model too
+    intruder_equipage: IntruderEquipageConf = MISSING  # none: unequipped, on its track; tcas2
     pairing: PairingConf = MISSING
     track_limits: TrackLimitsConf = MISSING
     nmac_horizontal_ft: float = MISSING
@@ -254,6 +265,18 @@ def validate(sc: SafetyScenarioConf) -> None:
             o.alt_ft,
             f"an altitude inside the layers [{lay[0]:g}, {lay[-1]:g}] ft",
         )
+    eq = sc.intruder_equipage
+    _check(eq.name in EQUIPAGE, "scenario.intruder_equipage.name", eq.name, "one of " + ", ".join(EQUIPAGE))
+    _check(
+        (eq.tcas is not None) == (eq.name == "tcas2"),
+        "scenario.intruder_equipage.tcas",
+        "a TCAS table" if eq.tcas is not None else None,
+        "the TCAS table with tcas2 only (scenario/intruder_equipage=tcas2)",
+    )
+    if eq.tcas is not None:
+        from config.resolvers import validate_tcas
+
+        validate_tcas(eq.tcas, prefix="scenario.intruder_equipage.tcas")
     _check(0 < sc.nmac_horizontal_ft <= 5000, "scenario.nmac_horizontal_ft", sc.nmac_horizontal_ft, "(0, 5000] ft")
     _check(0 < sc.nmac_vertical_ft <= 2000, "scenario.nmac_vertical_ft", sc.nmac_vertical_ft, "(0, 2000] ft")
     _check(100 <= sc.n_bootstrap <= 100_000, "scenario.n_bootstrap", sc.n_bootstrap, "100 to 100000 resamples")
@@ -409,6 +432,22 @@ def limits_of(sc: SafetyScenarioConf):
         v_min=lim.min_speed_kt * u.KT,
         v_max=lim.max_speed_kt * u.KT,
     )
+
+
+def intruder_tcas_of(sc: SafetyScenarioConf):
+    """The intruder's TCAS II (models.air.intruder_response.IntruderTCAS), or None when unequipped."""
+    if sc.intruder_equipage.name != "tcas2":
+        return None
+    from config.resolvers import ra_logic_of, tcas_table_of
+    from models.air.intruder_response import IntruderTCAS
+
+    t = sc.intruder_equipage.tcas
+    return IntruderTCAS(table=tcas_table_of(t), logic=ra_logic_of(t))
+
+
+def system_label(solver_name: str, equipped: bool) -> str:
+    """Which system a safety run measures, for its tables."""
+    return f"ownship DAA ({solver_name}) against {'a TCAS II' if equipped else 'an unequipped'} intruder"
 
 
 def pilot_of(p):

@@ -34,6 +34,7 @@ from pathlib import Path
 import pandas as pd
 from hydra.experimental.callback import Callback
 
+from config import safety
 from pipeline.aggregate import job_overrides, run_dirs
 from reports import tables
 from stages.safety import metrics
@@ -184,7 +185,8 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
         if allow_partial:
             extra["batches_in"] = " ".join(str(b) for b in sorted(frame.batch.unique()))
         labels = metrics.event_labels(float(sc["nmac_horizontal_ft"]), float(sc["nmac_vertical_ft"]))
-        rows.append(metrics.safety_metrics(frame, n_boot, seed, labels).assign(**extra))
+        system = safety.system_label(cfg["solver"]["name"], sc["intruder_equipage"]["name"] == "tcas2")
+        rows.append(metrics.safety_metrics(frame, n_boot, seed, labels).assign(system=system, **extra))
         samplings.append(sampling.assign(**extra))
         alerts.append(metrics.alerting(frame).assign(**extra))
     first = next(iter(groups.values()))

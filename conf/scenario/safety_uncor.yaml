@@ -10,6 +10,7 @@ defaults:
   - /kind: safety
   - _self_
   - own_profile@scenario.own_profile: null   # a named ownship instead of a sampled track: scenario/own_profile=uas_small
+  - intruder_equipage@scenario.intruder_equipage: none   # the intruder does not respond; scenario/intruder_equipage=tcas2
 
 scenario:
   name: safety_uncor

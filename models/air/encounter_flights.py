@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from models.air import intruder_response as ir
 from models.air import operator_model as om
 from models.air import pointmass, wellclear
 from models.air.encounter_pairing import Encounters
@@ -201,13 +202,16 @@ def mitigated_operator(
     limits: TrackLimits,
     alerter: wellclear.Alerter,
     rng: np.random.Generator,
-) -> np.ndarray:
-    """The ownship's states (T, n, 6) flown with the DAA and DEGAS's operator model, every encounter
-    on one clock.  Each encounter is on its track, waiting to respond (an alert at the trigger
-    level started the response delay), manoeuvring (the chosen track or vertical speed held, asked
-    again at each re-evaluation while the held command would itself alert), or returning (its
-    track's commands, flown from where it is).  An alert while on the track or returning starts a
-    new response."""
+    intruder_tcas: ir.IntruderTCAS | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The ownship's and the intruder's states (T, n, 6) and each intruder's first RA time (s, NaN
+    without one) flown with the DAA and DEGAS's operator
+    model, every encounter on one clock.  Each encounter is on its track, waiting to respond (an
+    alert at the trigger level started the response delay), manoeuvring (the chosen track or
+    vertical speed held, asked again at each re-evaluation while the held command would itself
+    alert), or returning (its track's commands, flown from where it is).  An alert while on the
+    track or returning starts a new response.  With ``intruder_tcas`` the intruder flies its TCAS
+    II RAs against the ownship as it is (``models.air.intruder_response``); otherwise its track."""
     from models.air import bands
 
     solver = bands.BandsSolver(resolver.bands)
@@ -222,9 +226,13 @@ def mitigated_operator(
     target, target_vs, vertical = tr.trk[0].copy(), tr.vs[0].copy(), np.zeros(n, dtype=bool)
     deviated = np.zeros(n, dtype=bool)  # left the track once: flown by the dynamics from then on
     dims = tuple(op.dimensions)
+    intr_out = intr.copy()
+    ti = enc.intruder
+    si, intr_off = _track_state(ti, 0), np.zeros(n, dtype=bool)  # the intruder: on its track until an RA
+    response = None if intruder_tcas is None else ir.RAResponse(intruder_tcas, n)
 
     def decide(j, k, st_j, level_j):
-        b = solver.compute(st_j, intr[k, j][None, :], [alerter], dims=dims)
+        b = solver.compute(st_j, it[j][None, :], [alerter], dims=dims)
         pick = om.choose(op, float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi)), float(st_j[5]), level_j, b, rng)
         if pick is None:
             return False
@@ -237,7 +245,8 @@ def mitigated_operator(
 
     for k in range(T - 1):
         st = _rows(s, np.arange(n))
-        res = wellclear.evaluate(*_relative(st, intr[k]), alerter)
+        it = intr_out[k]
+        res = wellclear.evaluate(*_relative(st, it), alerter)
         level, violation = res.alert_level, res.wcv_violation
         alerted = level >= op.level
         start = alerted & ((phase == ON_TRACK) | (phase == RETURNING))
@@ -255,14 +264,14 @@ def mitigated_operator(
         if man.any():
             m = np.flatnonzero(man)
             held = _probe(st[m], target[m], np.where(vertical[m], target_vs[m], st[m, 5]))
-            held_alerts = wellclear.evaluate(*_relative(held, intr[k, m]), alerter).alert_level >= op.level
+            held_alerts = wellclear.evaluate(*_relative(held, it[m]), alerter).alert_level >= op.level
             for i in np.flatnonzero(alerted[m] & held_alerts & (k_next[m] <= k)):
                 j = m[i]
                 decide(j, k, st[j], int(level[j]))
                 k_next[j] = k + om.update_interval(op, level[j : j + 1], violation[j : j + 1], rng)[0]
             quiet[m] = np.where(alerted[m], 0.0, quiet[m] + 1.0)
             back = _probe(st[m], tr.trk[k + 1, m], tr.vs[k + 1, m])
-            back_alerts = wellclear.evaluate(*_relative(back, intr[k, m]), alerter).alert_level >= op.level
+            back_alerts = wellclear.evaluate(*_relative(back, it[m]), alerter).alert_level >= op.level
             ret = m[(quiet[m] >= op.clear_s) & ~back_alerts & ~alerted[m]]
             phase[ret] = RETURNING
         hold = phase == MANOEUVRE
@@ -281,12 +290,40 @@ def mitigated_operator(
             *(np.where(deviated, getattr(s, a), getattr(nxt, a)) for a in ("x", "y", "h", "trk", "tas", "vs"))
         )
         out[k + 1] = _rows(s, np.arange(n))
-    return out
+        if response is not None:
+            flying, vs_cmd = response.command(float(tr.t[k]), it, st, si.vs, 1.0)
+            intr_off |= flying
+            # off the track after an RA: back to the track's vertical rate at the first RA's acceleration
+            a = intruder_tcas.logic.accel_initial
+            back_vs = si.vs + np.clip(ti.vs[k + 1] - si.vs, -a, a)
+            si = pointmass.step(
+                si,
+                np.where(flying, si.trk, ti.trk[k + 1]),
+                np.where(flying, si.tas, ti.tas[k + 1]),
+                np.where(flying, vs_cmd, np.where(intr_off, back_vs, ti.vs[k + 1])),
+                lim,
+                bounds,
+                1.0,
+            )
+            nxt_i = _track_state(ti, k + 1)
+            si = pointmass.State(
+                *(np.where(intr_off, getattr(si, a), getattr(nxt_i, a)) for a in ("x", "y", "h", "trk", "tas", "vs"))
+            )
+            intr_out[k + 1] = _rows(si, np.arange(n))
+    first_ra = np.full(n, np.nan) if response is None else response.first_ra
+    return out, intr_out, first_ra
 
 
-def fly_mitigated(enc: Encounters, resolver, pilot, limits: TrackLimits, alerter: wellclear.Alerter, rng) -> np.ndarray:
-    """The mitigated ownship for either pilot: :class:`PilotModel` (the fixed-delay pilot) or
-    :class:`models.air.operator_model.OperatorModel` (DEGAS's)."""
+def fly_mitigated(
+    enc: Encounters, resolver, pilot, limits: TrackLimits, alerter: wellclear.Alerter, rng, intruder_tcas=None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The mitigated flights (ownship, intruder states (T, n, 6), the intruders' first RA times) for
+    either pilot: :class:`PilotModel` (the fixed-delay pilot; intruders on their tracks) or
+    :class:`models.air.operator_model.OperatorModel` (DEGAS's; intruders with ``intruder_tcas``
+    respond)."""
     if isinstance(pilot, om.OperatorModel):
-        return mitigated_operator(enc, resolver, pilot, limits, alerter, rng)
-    return mitigated(enc, resolver, pilot, limits, alerter)
+        return mitigated_operator(enc, resolver, pilot, limits, alerter, rng, intruder_tcas)
+    if intruder_tcas is not None:
+        raise ValueError("an intruder with TCAS II is flown with the operator model (solver=pilot_degas)")
+    _, intr = unmitigated(enc)
+    return mitigated(enc, resolver, pilot, limits, alerter), intr, np.full(intr.shape[1], np.nan)

@@ -36,6 +36,7 @@ def batch_params(sc: safety.SafetyScenarioConf) -> simulate.BatchParams:
         pairing=safety.pairing_of(sc),
         limits=safety.limits_of(sc),
         own_profile=None if p is None else simulate.OwnProfile(p.speed_kt * u.KT, p.vs_fpm * u.FPM, p.alt_ft * u.FT),
+        intruder_tcas=safety.intruder_tcas_of(sc),
         chunk=int(sc.pairing.chunk),
         max_candidates=int(sc.pairing.max_candidates_per_encounter) * int(sc.n_encounters),
         nmac_h=sc.nmac_horizontal_ft * u.FT,
@@ -69,9 +70,10 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     title = f"{sc.title or sc.name}, batch {sc.batch}"
     seed = int(sc.seed) * 100_003 + int(sc.batch)
     labels = metrics.event_labels(sc.nmac_horizontal_ft, sc.nmac_vertical_ft)
-    files += tables.write_named(
-        metrics.safety_metrics(frame, sc.n_bootstrap, seed, labels), run_dir / "tables", "safety_metrics", title
+    table = metrics.safety_metrics(frame, sc.n_bootstrap, seed, labels).assign(
+        system=safety.system_label(cfg.solver.name, sc.intruder_equipage.name == "tcas2")
     )
+    files += tables.write_named(table, run_dir / "tables", "safety_metrics", title)
     files += tables.write_named(sampling, run_dir / "tables", "safety_sampling", title)
     files += tables.write_named(metrics.alerting(frame), run_dir / "tables", "safety_alerting", title)
     if cfg.plot.enabled:

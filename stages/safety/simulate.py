@@ -45,6 +45,7 @@ class BatchParams:
     pairing: ep.PairingParams
     limits: et.TrackLimits
     own_profile: OwnProfile | None
+    intruder_tcas: object  # models.air.intruder_response.IntruderTCAS, or None: the intruder on its track
     chunk: int  # candidate pairs drawn at a time
     max_candidates: int  # candidate pairs at most before the batch is an error
     nmac_h: float  # m
@@ -167,10 +168,10 @@ def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.Data
     b = encounters(model, prm, rng)
     enc = b.enc
     own0, intr = ef.unmitigated(enc)
-    own1 = ef.fly_mitigated(enc, resolver, pilot, prm.limits, alerter, rng)
+    own1, intr1, first_ra = ef.fly_mitigated(enc, resolver, pilot, prm.limits, alerter, rng, prm.intruder_tcas)
     t = enc.own.t
     out0 = ef.outcome(own0, intr, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v)
-    out1 = ef.outcome(own1, intr, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v)
+    out1 = ef.outcome(own1, intr1, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v)
     lv = alerter.levels[pilot.level - 1]
     kind, lead = alert_outcome(out0, lv.alerting_time, lv.early_alerting_time)
     cols = {
@@ -180,6 +181,7 @@ def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.Data
         **draw_columns(b, prm.pairing.tca),
         "alert_outcome": np.asarray(ALERT_OUTCOMES)[kind],
         "alert_lead_s": lead,
+        "t_intruder_ra_s": first_ra,  # the equipped intruder's first RA in the mitigated flight (NaN: none)
     }
     for tag, o in (("unmitigated", out0), ("mitigated", out1)):
         cols |= {

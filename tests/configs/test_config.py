@@ -32,6 +32,7 @@ SNAPSHOTS = {
     "safety_uncor": ["scenario=safety_uncor"],
     "safety_degas_deterministic": ["scenario=safety_uncor", "solver=pilot_degas_deterministic"],
     "safety_pilot_bands": ["scenario=safety_uncor", "solver=pilot_bands"],
+    "safety_tcas_intruder": ["scenario=safety_uncor", "scenario/intruder_equipage=tcas2"],
 }
 
 

@@ -109,7 +109,7 @@ def test_the_deterministic_operator_manoeuvres_8_s_after_a_warning_and_19_s_afte
     k_alert = np.argmax(lv >= 2, axis=0)
     for coord, delay in ((3, 19), (1, 8)):  # coordination below the warning level / never
         op = _operator(True, coord)
-        own = ef.mitigated_operator(enc, resolver, op, LIMITS, alerter, np.random.default_rng(0))
+        own, _, _ = ef.mitigated_operator(enc, resolver, op, LIMITS, alerter, np.random.default_rng(0))
         for e, k in enumerate(k_alert):
             np.testing.assert_allclose(own[: k + delay + 1, e], own0[: k + delay + 1, e])
             assert not np.allclose(own[k + delay + 1, e], own0[k + delay + 1, e]), (coord, e)
@@ -118,9 +118,45 @@ def test_the_deterministic_operator_manoeuvres_8_s_after_a_warning_and_19_s_afte
 def test_the_stochastic_operator_prevents_most_nmacs_and_returns_only_when_the_return_is_clear():
     enc, resolver, alerter = _setup(n=24, seed=3)
     own0, intr = ef.unmitigated(enc)
-    own = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
+    own, _, _ = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
     base = ef.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     mit = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     assert base.nmac.all() and mit.nmac.sum() <= base.nmac.sum() // 4, (mit.nmac.sum(), base.nmac.sum())
-    again = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
+    again, _, _ = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
     np.testing.assert_array_equal(own, again)  # the same stream, the same flights
+
+
+def _intruder_tcas():
+    from config import safety
+    from tests.helpers import compose_config
+
+    cfg = compose_config("scenario=safety_uncor", "scenario/intruder_equipage=tcas2")
+    return safety.intruder_tcas_of(cfg.scenario)
+
+
+def test_an_intruder_with_tcas_flies_its_ras_with_the_standard_response_and_prevents_nmacs():
+    """The ownship's DAA held off (a response after the encounter): only the intruder's TCAS II acts.
+    Its heading is kept; its vertical speed leaves the track's no earlier than 5 s after
+    its first RA and changes by at most 0.35 g a second; most NMACs are gone."""
+    import dataclasses
+
+    enc, resolver, alerter = _setup(n=20, seed=5)
+    own0, intr0 = ef.unmitigated(enc)
+    asleep = dataclasses.replace(_operator(True), initial_delay=(1000.0, 0.0))
+    equip = _intruder_tcas()
+    own, intr, first_ra = ef.fly_mitigated(enc, resolver, asleep, LIMITS, alerter, np.random.default_rng(0), equip)
+    np.testing.assert_allclose(own, own0)  # the ownship never manoeuvred
+    turn = np.arctan2(intr[:, :, 3], intr[:, :, 4]) - np.arctan2(intr0[:, :, 3], intr0[:, :, 4])
+    np.testing.assert_allclose(np.cos(turn), 1.0, atol=1e-9)  # the heading kept: TCAS is vertical only
+    assert np.isfinite(first_ra).all()
+    dvs = np.abs(np.diff(intr[:, :, 5], axis=0))
+    assert dvs.max() <= equip.logic.accel_change + 1e-9 and dvs.max() > 0
+    for e, t_ra in enumerate(first_ra):
+        k = int(t_ra + equip.logic.delay_initial)
+        np.testing.assert_allclose(intr[: k + 1, e, 5], intr0[: k + 1, e, 5])
+    base = ef.outcome(own0, intr0, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    mit = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    assert base.nmac.all() and mit.nmac.sum() <= base.nmac.sum() // 2, (mit.nmac.sum(), base.nmac.sum())
+    with np.testing.assert_raises(ValueError):  # the fixed-delay pilot does not fly against a responding intruder
+        pilot = ef.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir", margin=0.0, vs_margin=0.0)
+        ef.fly_mitigated(enc, resolver, pilot, LIMITS, alerter, np.random.default_rng(0), equip)

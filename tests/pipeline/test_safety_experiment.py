@@ -170,6 +170,8 @@ def test_the_weight_check_passes_with_the_weights_and_fails_with_a_factor_droppe
         ("solver.coordination_delay_k=-1", "solver.coordination_delay_k"),
         ("solver.dimensions=[hdir,alt]", "solver.dimensions"),
         ("solver=pilot_bands solver.delay_s=-1", "solver.delay_s"),
+        ("scenario/intruder_equipage=tcas2 solver=pilot_bands", "scenario.intruder_equipage"),
+        ("scenario/intruder_equipage=tcas2 scenario.intruder_equipage.tcas.lookahead_s=-1", "lookahead_s"),
         ("scenario.n_encounters=900000", "scenario.n_encounters"),
         ("scenario.pairing.tca_s=178", "scenario.pairing.tca_s"),
         ("scenario.model_file=nowhere.txt", "scenario.model_file"),

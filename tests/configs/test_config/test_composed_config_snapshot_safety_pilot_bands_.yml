@@ -116,6 +116,9 @@ scenario:
   dirichlet_alpha: 0.0
   duration_s: 180
   geographic_domain: 1
+  intruder_equipage:
+    name: none
+    tcas: null
   kind: safety
   model_file: null
   n_batches: 1
