@@ -192,6 +192,16 @@ def _probe(st: np.ndarray, trk: np.ndarray, vz: np.ndarray) -> np.ndarray:
     return np.column_stack([st[:, :3], gs * np.sin(trk), gs * np.cos(trk), vz])
 
 
+def _advance(s: pointmass.State, tr: Tracks, k: int, off: np.ndarray, cmds: tuple, lim, bounds) -> pointmass.State:
+    """One 1 s step towards ``cmds`` (track, airspeed, vertical speed) with the point-mass dynamics for
+    the aircraft ``off`` their track; the others are put exactly on their track at step k + 1."""
+    s = pointmass.step(s, *cmds, lim, bounds, 1.0)
+    nxt = _track_state(tr, k + 1)
+    return pointmass.State(
+        *(np.where(off, getattr(s, a), getattr(nxt, a)) for a in ("x", "y", "h", "trk", "tas", "vs"))
+    )
+
+
 ON_TRACK, PENDING, MANOEUVRE, RETURNING = 0, 1, 2, 3
 
 
@@ -276,39 +286,25 @@ def mitigated_operator(
             phase[ret] = RETURNING
         hold = phase == MANOEUVRE
         deviated |= hold
-        s = pointmass.step(
-            s,
+        cmds = (
             np.where(hold, target, tr.trk[k + 1]),
             np.where(hold, s.tas, tr.tas[k + 1]),
             np.where(hold & vertical, target_vs, np.where(hold, s.vs, tr.vs[k + 1])),
-            lim,
-            bounds,
-            1.0,
         )
-        nxt = _track_state(tr, k + 1)
-        s = pointmass.State(
-            *(np.where(deviated, getattr(s, a), getattr(nxt, a)) for a in ("x", "y", "h", "trk", "tas", "vs"))
-        )
+        s = _advance(s, tr, k, deviated, cmds, lim, bounds)
         out[k + 1] = _rows(s, np.arange(n))
         if response is not None:
             flying, vs_cmd = response.command(float(tr.t[k]), it, st, si.vs, 1.0)
             intr_off |= flying
             # off the track after an RA: back to the track's vertical rate at the first RA's acceleration
-            a = intruder_tcas.logic.accel_initial
-            back_vs = si.vs + np.clip(ti.vs[k + 1] - si.vs, -a, a)
-            si = pointmass.step(
-                si,
+            acc = intruder_tcas.logic.accel_initial
+            back_vs = si.vs + np.clip(ti.vs[k + 1] - si.vs, -acc, acc)
+            cmds = (
                 np.where(flying, si.trk, ti.trk[k + 1]),
                 np.where(flying, si.tas, ti.tas[k + 1]),
                 np.where(flying, vs_cmd, np.where(intr_off, back_vs, ti.vs[k + 1])),
-                lim,
-                bounds,
-                1.0,
             )
-            nxt_i = _track_state(ti, k + 1)
-            si = pointmass.State(
-                *(np.where(intr_off, getattr(si, a), getattr(nxt_i, a)) for a in ("x", "y", "h", "trk", "tas", "vs"))
-            )
+            si = _advance(si, ti, k, intr_off, cmds, lim, bounds)
             intr_out[k + 1] = _rows(si, np.arange(n))
     first_ra = np.full(n, np.nan) if response is None else response.first_ra
     return out, intr_out, first_ra
