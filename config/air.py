@@ -23,6 +23,7 @@ from models import units as u
 from models.air.aircraft import Performance, available_types, from_openap
 from models.air.detection import AlertFilter, CACriterion, DetectorParams
 from models.air.plan import FlightPlans
+from models.air.sensor_uncertainty import SUMScores
 from models.air.wellclear import Alerter, WCVThresholds
 from models.geo import Box
 
@@ -159,6 +160,18 @@ class CAConf:
 
 
 @dataclass
+class SUMConf:
+    """DAIDALUS WCV_TAUMOD_SUM z-scores (its configuration keys without the units suffix)."""
+
+    h_pos_z_score: float = MISSING
+    h_vel_z_score_min: float = MISSING
+    h_vel_z_score_max: float = MISSING
+    h_vel_z_distance_nmi: float = MISSING
+    v_pos_z_score: float = MISSING
+    v_vel_z_score: float = MISSING
+
+
+@dataclass
 class DetectorConf:
     name: str = MISSING
     kind: DetectorKind = MISSING
@@ -174,6 +187,7 @@ class DetectorConf:
     alerters: List[AlerterConf] = MISSING
     ca: Optional[CAConf] = MISSING  # detector=ca
     neighbours: NeighbourConf = MISSING
+    sum: Optional[SUMConf] = MISSING  # sensor uncertainty mitigation: every level's detector is WCV_TAUMOD_SUM
 
 
 # --------------------------------------------------------------------------
@@ -339,6 +353,17 @@ def validate_detector(d: DetectorConf, prefix="detector"):
         _positive(f"{prefix}.ca.horizon_s", ca.horizon_s)
         _positive(f"{prefix}.ca.sample_s", ca.sample_s)
     _positive(f"{prefix}.neighbours.thesis_cell_nmi", d.neighbours.thesis_cell_nmi)
+    if d.sum is not None:
+        _check(
+            d.kind == DetectorKind.dwc,
+            f"{prefix}.sum",
+            "set",
+            "null with a detector of kind ca (SUM is a DWC detector)",
+        )
+        for key in ("h_pos_z_score", "h_vel_z_score_min", "h_vel_z_score_max", "v_pos_z_score", "v_vel_z_score"):
+            z = getattr(d.sum, key)
+            _check(0.0 <= z <= 10.0, f"{prefix}.sum.{key}", z, "a z-score in [0, 10]")
+        _non_negative(f"{prefix}.sum.h_vel_z_distance_nmi", d.sum.h_vel_z_distance_nmi)
 
 
 # --------------------------------------------------------------------------
@@ -385,6 +410,21 @@ def alerter_of(d: DetectorConf, index: Optional[int] = None) -> Alerter:
         levels=tuple(thresholds_of(lv) for lv in al.levels),
         lookahead=float(d.lookahead_s),
         corrective_level=d.corrective_level,
+        sum=sum_scores_of(d.sum),
+    )
+
+
+def sum_scores_of(c: Optional[SUMConf]) -> Optional[SUMScores]:
+    """The SI z-scores of a detector's ``sum`` block (None: no SUM)."""
+    if c is None:
+        return None
+    return SUMScores(
+        h_pos=float(c.h_pos_z_score),
+        h_vel_min=float(c.h_vel_z_score_min),
+        h_vel_max=float(c.h_vel_z_score_max),
+        h_vel_distance=float(c.h_vel_z_distance_nmi) * u.NMI,
+        v_pos=float(c.v_pos_z_score),
+        v_vel=float(c.v_vel_z_score),
     )
 
 

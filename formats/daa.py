@@ -25,6 +25,7 @@ import pandas as pd
 from config.checks import PLAUSIBLE, implausible, plausible_range
 from config.errors import InputError
 from models import units as u
+from models.air import sensor_uncertainty
 from models.geo import TangentPlane, track_and_speed
 
 # DAIDALUS' unit names and spellings (its Units table) for what a .daa column can hold, to SI
@@ -53,6 +54,7 @@ _UNIT = {
     "ft/min": u.FPM,
     "ft/s": u.FT,
     "fps": u.FT,
+    "nmi/s": u.NMI,
     "km/h": 1 / 3.6,
     "kph": 1 / 3.6,
     "mph": 1609.344 / 3600,
@@ -89,6 +91,7 @@ _SPEED = (
     "kph",
     "mph",
     "m/min",
+    "nmi/s",
     "unspecified",
 )
 _TIME = ("s", "sec", "second", "ms", "min", "h", "hr", "hour", "unspecified")
@@ -110,6 +113,8 @@ _KIND = {
     "alerter": _COUNT,
     "heading": _ANGLE,
     "airspeed": _SPEED,
+    **{c: _LENGTH for c in ("s_ew_std", "s_ns_std", "s_en_std", "sz_std")},
+    **{c: _SPEED for c in ("v_ew_std", "v_ns_std", "v_en_std", "vz_std")},
 }
 
 PLAUSIBLE_UNIT = {q: v[2] for q, v in PLAUSIBLE.items()}  # SI factor of the unit a message shows
@@ -129,6 +134,18 @@ PAIRS_COLUMNS = (
     "intr_gs_kt",
     "intr_vs_fpm",
 )
+# the standard deviations of a pairs CSV, own_ / intr_ + name (SUMData's order) and their SI factor
+SIGMA_PAIRS_COLUMNS = (
+    ("s_EW_std_nmi", u.NMI),
+    ("s_NS_std_nmi", u.NMI),
+    ("s_EN_std_nmi", u.NMI),
+    ("sz_std_ft", u.FT),
+    ("v_EW_std_kt", u.KT),
+    ("v_NS_std_kt", u.KT),
+    ("v_EN_std_kt", u.KT),
+    ("vz_std_fpm", u.FPM),
+)
+SIGMA_DAA_COLUMNS = ("s_ew_std", "s_ns_std", "s_en_std", "sz_std", "v_ew_std", "v_ns_std", "v_en_std", "vz_std")
 
 
 @dataclass(frozen=True)
@@ -144,6 +161,8 @@ class Encounters:
     intr: np.ndarray  # (n, 6)
     lone: tuple = ()  # steps with the ownship only: (case_id, time, ownship id, state (6,)); DAIDALUS bands them
     air_frame: bool = False  # velocities are air-relative (a wind from heading/airspeed columns)
+    own_std: np.ndarray = None  # (n, 8) standard deviations, SI, SUMData order (None: not given)
+    intr_std: np.ndarray = None
 
     def __len__(self):
         return len(self.case_id)
@@ -201,6 +220,7 @@ def read_pairs_csv(path: Path) -> Encounters:
         if "intr_alerter" in df
         else np.ones(n, int)
     )
+    own_std, intr_std = _pairs_sigmas(path, df)
     return Encounters(
         case_id=df["encounter_id"].astype(str).to_numpy(),
         time=np.zeros(n),
@@ -209,7 +229,35 @@ def read_pairs_csv(path: Path) -> Encounters:
         alerter=alerter,
         own=state("own"),
         intr=state("intr"),
+        own_std=own_std,
+        intr_std=intr_std,
     )
+
+
+def _pairs_sigmas(path, df):
+    """The (n, 8) standard deviations of both aircraft (SI), or (None, None) when the CSV has none."""
+    names = [f"{p}_{c}" for p in ("own", "intr") for c, _ in SIGMA_PAIRS_COLUMNS]
+    have = [c for c in names if c in df.columns]
+    if not have:
+        return None, None
+    if len(have) < len(names):
+        missing = [c for c in names if c not in df.columns]
+        raise InputError(
+            f"{path}: missing column(s) {', '.join(missing)}; expected all 16 standard-deviation columns or none"
+        )
+    num = df[names].apply(pd.to_numeric, errors="coerce")
+    vals = num.to_numpy(float)
+    factors = np.array([f for _ in range(2) for _, f in SIGMA_PAIRS_COLUMNS])
+    out = []
+    for k in range(2):
+        std = vals[:, 8 * k : 8 * k + 8] * factors[8 * k : 8 * k + 8]
+        bad = sensor_uncertainty.invalid_sigma(std)
+        if bad is not None:
+            r, c, expected = bad
+            name = names[8 * k + c]
+            raise InputError(f"{path}: row {r + 2} column {name}: got {df[name].iat[r]}; expected {expected}")
+        out.append(std)
+    return out[0], out[1]
 
 
 def _alerter_column(path, vals, first_line: int) -> np.ndarray:
@@ -337,7 +385,8 @@ def read_daa(path: Path) -> Encounters:
     wind = np.zeros((len(rows), 2))
     if "heading" in col and "airspeed" in col:
         trk, gs, wind = air_relative(trk, gs, np.radians(num("heading")), num("airspeed"), starts, ends)
-    recs = {k: [] for k in ("case", "time", "own_id", "intr_id", "alerter", "own", "intr")}
+    std = _daa_sigmas(path, col, num, rows)
+    recs = {k: [] for k in ("case", "time", "own_id", "intr_id", "alerter", "own", "intr", "own_std", "intr_std")}
     stem = Path(path).name
     lone = []
     for step, (a, b) in enumerate(zip(starts, ends)):
@@ -360,6 +409,9 @@ def read_daa(path: Path) -> Encounters:
             recs["alerter"].append(alerter[a + k])
             recs["own"].append(st[0])
             recs["intr"].append(st[k])
+            if std is not None:
+                recs["own_std"].append(std[a])
+                recs["intr_std"].append(std[a + k])
     if not recs["case"]:
         raise InputError(f"{path}: no time step holds an ownship and at least one intruder")
     return Encounters(
@@ -372,7 +424,26 @@ def read_daa(path: Path) -> Encounters:
         intr=np.array(recs["intr"]),
         lone=tuple(lone),
         air_frame=bool(np.any(wind != 0.0)),
+        own_std=None if std is None else np.array(recs["own_std"]),
+        intr_std=None if std is None else np.array(recs["intr_std"]),
     )
+
+
+def _daa_sigmas(path, col, num, rows):
+    """The (rows, 8) standard deviations of a .daa file's uncertainty columns (SI), or None without them."""
+    have = [c for c in SIGMA_DAA_COLUMNS if c in col]
+    if not have:
+        return None
+    if len(have) < len(SIGMA_DAA_COLUMNS):
+        missing = [c for c in SIGMA_DAA_COLUMNS if c not in col]
+        raise InputError(f"{path}: missing column(s) {', '.join(missing)}; expected all 8 uncertainty columns or none")
+    std = np.column_stack([num(c) for c in SIGMA_DAA_COLUMNS])
+    bad = sensor_uncertainty.invalid_sigma(std)
+    if bad is not None:
+        r, c, expected = bad
+        name = SIGMA_DAA_COLUMNS[c]
+        raise InputError(f"{path}: data line {r + 3} column '{name}': got {rows[r][col[name]]}; expected {expected}")
+    return std
 
 
 def read_encounters(path) -> Encounters:

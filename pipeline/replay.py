@@ -45,6 +45,7 @@ from config import air
 from config.checks import finite_everywhere
 from config.errors import ConfigError, UserError, one_line
 from models.fork_pool import fork_map, in_background
+from pipeline.compose import CONF_DIR
 from reports import io
 from reports.io import writable_dir
 
@@ -114,11 +115,17 @@ def _composed_here():
 
 
 def load_detector(path=DEFAULT) -> air.DetectorConf:
+    """The detector: the composed group, a group option by name (``do365a_sum``) or a YAML file."""
     if str(path) == DEFAULT:
         return _project("detector")
     path = Path(path)
+    if not path.is_file() and _named_detector(str(path)):
+        return _detector_option(str(path))
     if not path.is_file():
-        raise UserError(f"--detector: no such file {path}")
+        options = ", ".join(
+            sorted(p.stem for p in (CONF_DIR / "detector").glob("*.yaml") if not p.stem.startswith("pdaf"))
+        )
+        raise UserError(f"--detector: no such file {path}; expected a detector YAML file or one of {options}, tcas2")
     try:
         data = OmegaConf.load(path)
         if not OmegaConf.is_dict(data):
@@ -139,21 +146,65 @@ def load_detector(path=DEFAULT) -> air.DetectorConf:
     return det
 
 
+def _named_detector(name: str) -> bool:
+    return "/" not in name and (CONF_DIR / "detector" / f"{name}.yaml").is_file() and not name.startswith("pdaf")
+
+
+@lru_cache(maxsize=None)
+def _detector_option(name: str) -> air.DetectorConf:
+    """The project's ``detector=NAME`` group option, composed and checked."""
+    from config import experiment
+    from pipeline.compose import compose_raw
+
+    try:
+        det = experiment.build_group(compose_raw([f"detector={name}"]), "detector")
+    except OmegaConfBaseException as exc:
+        raise UserError(f"detector={name}: {one_line(getattr(exc, 'msg', str(exc)))}") from None
+    if det.kind != air.DetectorKind.dwc:
+        raise ConfigError(f"--detector {name}: kind: got {det.kind.value!r}; expected 'dwc' for the daa replay")
+    return det
+
+
+def pair_alerters(encounters, det: air.DetectorConf) -> list:
+    """Row i's alerter: its alerter index's, with the row's error terms when the detector has SUM and the
+    input carries standard deviations (a detector without SUM ignores them, as DAIDALUS does)."""
+    from models.air import sensor_uncertainty as su
+
+    for idx in np.unique(encounters.alerter):
+        if not 1 <= idx <= len(det.alerters):
+            raise UserError(f"alerter index {idx} in the input; the detector defines 1..{len(det.alerters)}")
+    base = {i: air.alerter_of(det, int(i)) for i in np.unique(encounters.alerter)}
+    if det.sum is None or encounters.own_std is None:
+        return [base[a] for a in encounters.alerter]
+    scores = air.sum_scores_of(det.sum)
+    terms = su.pair_terms(scores, su.aircraft_sigmas(encounters.own_std), su.aircraft_sigmas(encounters.intr_std))
+    return [su.for_pair(base[a], t) for a, t in zip(encounters.alerter, terms)]
+
+
 def alerts(encounters, det: air.DetectorConf) -> pd.DataFrame:
     """One DWC alerts row per (case, intruder), grouped by each row's alerter."""
     import pandas as pd
 
+    from models.air import sensor_uncertainty as su
     from reports import alerts_table
 
     n = len(encounters)
     frames = []
+    per_row = pair_alerters(encounters, det)
     for idx in np.unique(encounters.alerter):
-        if not 1 <= idx <= len(det.alerters):
-            raise UserError(f"alerter index {idx} in the input; the detector defines 1..{len(det.alerters)}")
         rows = np.flatnonzero(encounters.alerter == idx)
         alerter = air.alerter_of(det, int(idx))
         own, intr = encounters.own[rows], encounters.intr[rows]
-        res = alerts_table.evaluate_states(own, intr, alerter)
+        if per_row[rows[0]].levels[0].uncertainty:
+            terms = np.array([per_row[r].levels[0].uncertainty for r in rows])
+            res = su.evaluate(
+                tuple((own - intr)[:, k] for k in range(3)),
+                tuple((own - intr)[:, k] for k in range(3, 6)),
+                alerter,
+                terms,
+            )
+        else:
+            res = alerts_table.evaluate_states(own, intr, alerter)
         cols = {
             "row": rows,
             "case_id": encounters.case_id[rows],
@@ -251,10 +302,10 @@ def _last_times(enc, det):
     from models.air import bands
 
     solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
-    als = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
+    als = pair_alerters(enc, det)
     return (
-        lambda i: solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[enc.alerter[i]]),
-        lambda: solver.warm_up(next(iter(als.values()))) if als else None,
+        lambda i: solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[i]),
+        lambda: solver.warm_up(als[0]) if als else None,
     )
 
 
@@ -291,8 +342,7 @@ def _bands(enc, det, mode, solver_path, early, jobs, per_row, warm):
 
     conf = load_bands(solver_path)
     solver = bands.BandsSolver(resolvers.bands_params_of(conf, kinematic=(mode == "kinematic")))
-    al = {i: air.alerter_of(det, int(i)) for i in np.unique(enc.alerter)}
-    als = [al[a] for a in enc.alerter]
+    als = pair_alerters(enc, det)
     hyst = resolvers.band_hysteresis_of(conf, det) if early is not None else None
     snapshots = bands_table.snapshots_of(enc)
     results, rows = bands_table.compute_bands(enc, snapshots, als, solver, early, jobs, per_row, warm)

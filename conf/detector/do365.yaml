@@ -37,3 +37,4 @@ neighbours:
   method: reach           # reach (exact grid) | thesis (5 nmi cells, adjacent only) | brute
   thesis_cell_nmi: 5.0
 ca: null                  # the conflict-alert parameters (detector=ca)
+sum: null                 # sensor uncertainty mitigation (detector=do365a_sum / do365b_sum): WCV_TAUMOD_SUM z-scores

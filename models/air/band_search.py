@@ -164,13 +164,13 @@ def regular(
     (volume rows ``conf_p``), its candidates ``cand_idx[cand_off[r]:cand_off[r + 1]]`` (rows ``cand_p``,
     horizons ``cand_at``, ``cand_free[:, 0]`` never close vertically, ``[:, 1]`` horizontally; ``vertical``:
     this dimension leaves the vertical motion unchanged).  Returns (none (3, width), count (3,), and per
-    region and aircraft slot: intruder (3, N), horizon (3, N), volume row (3, N, 4)); slots in the order found."""
+    region and aircraft slot: intruder (3, N), horizon (3, N), volume row (3, N, ROW)); slots in the order found."""
     N = si.shape[0]
     axis = 0 if vertical else 1
     clear = np.zeros(N, dtype=np.bool_)
-    clear_p, clear_at = np.zeros((N, 4)), np.zeros(N)
+    clear_p, clear_at = np.zeros((N, cand_p.shape[1])), np.zeros(N)
     ac_n = np.full((3, N), -1, dtype=np.int64)
-    ac_T, ac_p = np.zeros((3, N)), np.zeros((3, N, 4))
+    ac_T, ac_p = np.zeros((3, N)), np.zeros((3, N, cand_p.shape[1]))
     known = np.zeros((3, N), dtype=np.bool_)
     known_mask = np.ones((3, N, width), dtype=np.bool_)
     count = np.zeros(3, dtype=np.int64)
@@ -269,7 +269,7 @@ def _none(alt, rel, altg, width, si, vi, kind, p, T, B, rec, has_rec, lookahead,
 def recovery(alt, rel, altg, width, si, vi, p, T, nmac, min_recovery, ca_factor, ca_bands, stability, lookahead):
     """Recovery of one dimension (BandsSolver._recovery): (none mask, recovery time, n factor, D, H).
 
-    The contributing intruders: si, vi (N, 3), corrective-volume rows p (N, 4), horizons T (N,).
+    The contributing intruders: si, vi (N, 3), corrective-volume rows p (N, ROW), horizons T (N,).
     Nothing when even the NMAC cylinder ``nmac`` (1, 2) cannot be kept out of; else from the
     cylinder ``min_recovery`` (D, H) down, shrunk by (1 - ca_factor) per step to the NMAC one (with
     ``ca_bands``; without, only the first): a cylinder some candidates keep out of gets the

@@ -7,7 +7,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from models.air.wcv_sum import PLAIN, ROW
 from models.air.wellclear import WCVThresholds
+
+
+def row(th: WCVThresholds) -> tuple:
+    """A level's volume row (models.air.wcv_sum.ROW values): its thresholds dthr, zthr, tthr, tcoa and
+    the pair's sensor-uncertainty terms (zeros without them: WCV_TAUMOD)."""
+    return (th.dthr, th.zthr, th.tthr, th.tcoa) + (tuple(th.uncertainty) or (0.0,) * (ROW - PLAIN))
 
 
 class WCV:
@@ -18,12 +25,11 @@ class WCV:
 
     def __init__(self, th: WCVThresholds):
         self.th = th
-        cols = (th.dthr, th.zthr, th.tthr, th.tcoa)
-        self.params = np.column_stack(np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, float)) for x in cols)))
+        self.params = np.column_stack(np.broadcast_arrays(*(np.atleast_1d(np.asarray(x, float)) for x in row(th))))
 
     @classmethod
     def rows(cls, params: np.ndarray) -> "WCV":
-        """The volume of parameter rows (N, 4): dthr, zthr, tthr, tcoa per intruder."""
+        """The volume of parameter rows (N, ROW) per intruder (:func:`row`)."""
         obj = cls.__new__(cls)
         obj.th, obj.params = None, params
         return obj
@@ -31,7 +37,7 @@ class WCV:
     @classmethod
     def of(cls, ths) -> "WCV":
         """One row per WCVThresholds of ``ths`` (scalar thresholds, one per intruder)."""
-        return cls.rows(np.array([(t.dthr, t.zthr, t.tthr, t.tcoa) for t in ths], dtype=float).reshape(-1, 4))
+        return cls.rows(np.array([row(t) for t in ths], dtype=float).reshape(-1, ROW))
 
     def take(self, sel) -> "WCV":
         """The rows of the intruders selected by ``sel`` (index or mask)."""

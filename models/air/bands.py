@@ -49,6 +49,8 @@ from models.air.band_dimensions import dimensions
 from models.air.band_intervals import color, is_empty
 from models.air.band_params import BandsParams
 from models.air.band_volumes import WCV, Check, Cylinder
+from models.air.band_volumes import row as _volume
+from models.air.wcv_sum import ROW
 
 REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
 CONFLICT_REGIONS = ("NEAR", "MID", "FAR")  # DAIDALUS conflict-region index 0, 1, 2
@@ -240,7 +242,7 @@ class BandsSolver:
             o = np.concatenate([own[:3] + pivot * own[3:], own[3:]])
             i = np.concatenate([intr[:3] + pivot * intr[3:], intr[3:]])
             d = o - i
-            red = bk.violation(d[0], d[1], d[2], d[3], d[4], d[5], *th)
+            red = bk.violation(d[0], d[1], d[2], d[3], d[4], d[5], th)
             if not red and dim.valid(o):
                 red = not dim.any_green(
                     o, i[None, :3], i[None, 3:], Check(det, 0.0, np.array([self.prm.lookahead]), los_step=False)
@@ -408,7 +410,7 @@ class BandsSolver:
                 masks, count, ac_n, ac_T, ac_p = dim.regular(own, si, vi, inputs)
             else:  # no conflict aircraft, no candidate that can come close: every candidate is green
                 masks, count = np.ones((3, dim.width(own)), dtype=bool), np.zeros(3, dtype=int)
-                ac_n, ac_T, ac_p = np.zeros((3, 0), dtype=int), np.zeros((3, 0)), np.zeros((3, 0, 4))
+                ac_n, ac_T, ac_p = np.zeros((3, 0), dtype=int), np.zeros((3, 0)), np.zeros((3, 0, ROW))
             none_of = lambda i, r: masks[i]  # noqa: E731
             recover = lambda: dim.recovery(own, *_contributing(si, vi, count, ac_n, ac_T, ac_p, corr_i))  # noqa: E731
         else:
@@ -476,7 +478,7 @@ class BandsSolver:
             if b.own_region == "UNKNOWN":
                 continue
             mod = self.dims[name].mod
-            nf = b.recovery_nfactor if b.recovery_computed else 0
+            nf = b.recovery_nfactor  # -1 without recovery bands (DaidalusRealBands.recovery_nfactor_)
             ranges, up, low, raw_up, raw_low, pref = states[name].update(
                 t, b.intervals, b.own_value, b.recovery, nf, self.prm.corrective_region
             )
@@ -511,7 +513,7 @@ def _region_inputs(own, intr, alerters, regions, conflict_acs, early, lookahead)
             cand_at.append(min(lookahead, th.alerting_time))
         cand_off.append(len(cand_idx))
     cand_idx = np.array(cand_idx, dtype=np.int64)
-    cand_p = np.array(cand_p, dtype=float).reshape(-1, 4)
+    cand_p = np.array(cand_p, dtype=float).reshape(-1, ROW)
     free = np.zeros((len(cand_idx), 2), dtype=np.bool_)
     if len(cand_idx):
         s, v = own[:3] - intr[cand_idx, :3], own[3:] - intr[cand_idx, 3:]
@@ -522,7 +524,7 @@ def _region_inputs(own, intr, alerters, regions, conflict_acs, early, lookahead)
         active,
         np.array(conf_off, dtype=np.int64),
         np.array(conf_idx, dtype=np.int64),
-        np.array(conf_p, dtype=float).reshape(-1, 4),
+        np.array(conf_p, dtype=float).reshape(-1, ROW),
         np.array(cand_off, dtype=np.int64),
         cand_idx,
         cand_p,
@@ -546,12 +548,7 @@ def _contributing(si, vi, count, ac_n, ac_T, ac_p, r):
 def _conflict(own, intr, th, lookahead):
     """(time_in, conflict) of one pair over [0, lookahead]."""
     d = own - intr
-    return bk.loss_start(d[0], d[1], d[2], d[3], d[4], d[5], th.dthr, th.zthr, th.tthr, th.tcoa, lookahead)
-
-
-def _volume(th) -> tuple:
-    """The parameters of a level's volume (the candidate sweep's test; the horizon aside)."""
-    return th.dthr, th.zthr, th.tthr, th.tcoa
+    return bk.loss_start(d[0], d[1], d[2], d[3], d[4], d[5], np.array(_volume(th)), lookahead)
 
 
 def _region_of(intervals, val, mod) -> str:

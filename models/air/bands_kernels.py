@@ -26,89 +26,15 @@ import math
 import numba as nb
 import numpy as np
 
-_ULPS = 16348.0
-
-
-@nb.njit(cache=True)
-def almost_equals(a, b):
-    """a ~= b within 16348 units in the last place (DAIDALUS PRECISION13)."""
-    if a == b:
-        return True
-    if (a == 0.0 or b == 0.0) and abs(a) < 1e-13 and abs(b) < 1e-13:
-        return True
-    if not (math.isfinite(a) and math.isfinite(b)) or (a < 0.0) != (b < 0.0):
-        return False
-    m, e = math.frexp(max(abs(a), abs(b)))
-    return abs(a - b) <= _ULPS * math.ldexp(1.0, e - 53)
-
-
-@nb.njit(cache=True)
-def _h_violation(sx, sy, vx, vy, dthr, tthr):
-    if math.hypot(sx, sy) <= dthr:
-        return True
-    sdotv = sx * vx + sy * vy
-    if sdotv >= 0.0:
-        return False
-    tm = (dthr * dthr - (sx * sx + sy * sy)) / sdotv
-    vv = vx * vx + vy * vy
-    t = -sdotv / vv if vv != 0.0 else 0.0
-    return math.hypot(sx + t * vx, sy + t * vy) <= dthr and 0.0 <= tm <= tthr
-
-
-@nb.njit(cache=True)
-def _v_violation(sz, vz, zthr, tcoa):
-    if abs(sz) <= zthr:
-        return True
-    if almost_equals(vz, 0.0):
-        return False
-    return sz * vz <= 0.0 and -sz / vz <= tcoa
-
-
-@nb.njit(cache=True)
-def _wcv_interval(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
-    """(time_in, time_out) of the loss within [B, T]; empty is (T, B)."""
-    # vertical
-    if almost_equals(vz, 0.0):
-        if abs(sz) <= zthr:
-            v_in, v_out = B, T
-        else:
-            return T, B
-    else:
-        act_h = max(zthr, abs(vz) * tcoa)
-        sign = 1.0 if vz >= 0.0 else -1.0
-        t_entry = (-sign * act_h - sz) / vz
-        t_exit = (sign * zthr - sz) / vz
-        if T < t_entry or t_exit < B:
-            return T, B
-        v_in, v_out = max(B, t_entry), min(T, t_exit)
-    if v_in > v_out:
-        return T, B
-    stx, sty = sx + v_in * vx, sy + v_in * vy
-    if almost_equals(v_in, v_out):
-        if _h_violation(stx, sty, vx, vy, dthr, tthr):
-            return v_in, v_out
-        return T, B
-    # horizontal within [0, v_out - v_in] from the vertical entry
-    Th = v_out - v_in
-    sqs = stx * stx + sty * sty
-    sdotv = stx * vx + sty * vy
-    sq_d = dthr * dthr
-    a = vx * vx + vy * vy
-    cross = stx * vy - sty * vx
-    delta = sq_d * a - cross * cross
-    t_exit_h = (-sdotv + math.sqrt(delta)) / a if (delta >= 0.0 and a != 0.0) else math.nan
-    if almost_equals(a, 0.0) and sqs <= sq_d:
-        return v_in, v_in + Th
-    if sqs <= sq_d:
-        return v_in, v_in + min(Th, t_exit_h)
-    b = 2.0 * sdotv + tthr * a
-    c = sqs + tthr * sdotv - sq_d
-    discr = b * b - 4.0 * a * c
-    if sdotv < 0.0 and discr >= 0.0 and delta >= 0.0:
-        t_ent = (-b - math.sqrt(max(discr, 0.0))) / (2.0 * a) if a != 0.0 else math.inf
-        if t_ent <= Th:
-            return v_in + max(0.0, t_ent), v_in + min(Th, t_exit_h)
-    return T, B
+from models.air import wcv_sum
+from models.air.wcv_kernels import (
+    _h_interval,
+    _h_violation,
+    _v_interval,
+    _v_violation,
+    _wcv_interval,
+    almost_equals,
+)
 
 
 @nb.vectorize(cache=True)
@@ -158,71 +84,32 @@ def cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T):
 
 
 @nb.njit(cache=True)
-def violation(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa):
-    """Inside the DWC volume now (WCV_TAUMOD and WCV_TCOA), one pair."""
-    return _h_violation(sx, sy, vx, vy, dthr, tthr) and _v_violation(sz, vz, zthr, tcoa)
+def violation(sx, sy, sz, vx, vy, vz, q):
+    """Inside the DWC volume row q now (WCV_TAUMOD and WCV_TCOA, with uncertainty WCV_TAUMOD_SUM), one pair."""
+    return wcv_sum.violation_at(q, sx, sy, sz, vx, vy, vz, 0.0)
 
 
 @nb.njit(cache=True)
-def loss_start(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, T):
-    """(time_in, conflict) of the loss of the DWC volume within [0, T], one pair."""
-    t_in, t_out = _wcv_interval(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, 0.0, T)
+def loss_start(sx, sy, sz, vx, vy, vz, q, T):
+    """(time_in, conflict) of the loss of the DWC volume row q within [0, T], one pair."""
+    if wcv_sum.has_errors(q):
+        t_in, t_out = wcv_sum.interval(q, sx, sy, sz, vx, vy, vz, 0.0, T)
+    else:
+        t_in, t_out = _wcv_interval(sx, sy, sz, vx, vy, vz, q[0], q[1], q[2], q[3], 0.0, T)
     return t_in, t_in < t_out and not almost_equals(t_in, t_out)
-
-
-@nb.njit(cache=True)
-def _nan_min(a, b):
-    """numpy's minimum: NaN when either is NaN."""
-    return math.nan if (math.isnan(a) or math.isnan(b)) else min(a, b)
-
-
-@nb.njit(cache=True)
-def _v_interval(B, T, sz, vz, zthr, tcoa):
-    """Vertical (WCV_TCOA) loss interval within [B, T]; empty is (T, B)
-    (models.wellclear.vertical_interval)."""
-    if almost_equals(vz, 0.0):
-        return (B, T) if abs(sz) <= zthr else (T, B)
-    act_h = max(zthr, abs(vz) * tcoa)
-    sign = 1.0 if vz >= 0.0 else -1.0
-    t_entry = (-sign * act_h - sz) / vz
-    t_exit = (sign * zthr - sz) / vz
-    if T < t_entry or t_exit < B:
-        return T, B
-    return max(B, t_entry), min(T, t_exit)
-
-
-@nb.njit(cache=True)
-def _h_interval(T, sx, sy, vx, vy, dthr, tthr):
-    """Horizontal (WCV_TAUMOD) loss interval within [0, T]; empty is (T, 0)
-    (models.wellclear.horizontal_interval)."""
-    sqs = sx * sx + sy * sy
-    sdotv = sx * vx + sy * vy
-    sq_d = dthr * dthr
-    a = vx * vx + vy * vy
-    cross = sx * vy - sy * vx
-    delta = sq_d * a - cross * cross
-    t_exit = ((-sdotv + math.sqrt(delta)) / a if a != 0.0 else math.nan) if delta >= 0.0 else math.nan
-    if sqs <= sq_d:
-        return (0.0, T) if almost_equals(a, 0.0) else (0.0, _nan_min(T, t_exit))
-    b = 2.0 * sdotv + tthr * a
-    c = sqs + tthr * sdotv - sq_d
-    discr = b * b - 4.0 * a * c
-    if sdotv < 0.0 and discr >= 0.0 and delta >= 0.0:
-        t_entry = (-b - math.sqrt(max(discr, 0.0))) / (2.0 * a) if a != 0.0 else math.inf
-        if t_entry <= T:
-            return max(0.0, t_entry), _nan_min(T, t_exit)
-    return T, 0.0
 
 
 @nb.njit(cache=True)
 def axis_never_close(s, v, params, lookahead, vertical):
     """Per intruder: the vertical (``vertical``) or the horizontal relative motion never enters
-    its volume over [0, lookahead] (empty or point interval); params rows (dthr, zthr, tthr, tcoa)."""
+    its volume over [0, lookahead] (empty or point interval); params: volume rows (models.air.wcv_sum.ROW)."""
     n = s.shape[0]
     out = np.empty(n, dtype=np.bool_)
     for i in range(n):
         q = params[min(i, params.shape[0] - 1)]
-        if vertical:
+        if wcv_sum.has_errors(q):  # the error radii at the current range (unchanged on that axis)
+            t_in, t_out = wcv_sum.axis_interval(q, s[i], v[i], lookahead, vertical)
+        elif vertical:
             t_in, t_out = _v_interval(0.0, lookahead, s[i, 2], v[i, 2], q[1], q[3])
         else:
             t_in, t_out = _h_interval(lookahead, s[i, 0], s[i, 1], v[i, 0], v[i, 1], q[0], q[2])
@@ -236,17 +123,21 @@ def axis_never_close(s, v, params, lookahead, vertical):
 
 
 @nb.njit(cache=True)
-def _det_violation(kind, p, n, sx, sy, sz, vx, vy, vz):
+def _det_violation_at(kind, p, n, sx, sy, sz, vx, vy, vz, t):
+    """Intruder n's volume violated at time t (state given at 0; models.air.wcv_sum.violation_at)."""
     q = p[min(n, p.shape[0] - 1)]
     if kind == 0:
-        return _h_violation(sx, sy, vx, vy, q[0], q[2]) and _v_violation(sz, vz, q[1], q[3])
-    return sx * sx + sy * sy < q[0] * q[0] and abs(sz) < q[1]
+        return wcv_sum.violation_at(q, sx, sy, sz, vx, vy, vz, t)
+    px, py, pz = sx + t * vx, sy + t * vy, sz + t * vz
+    return px * px + py * py < q[0] * q[0] and abs(pz) < q[1]
 
 
 @nb.njit(cache=True)
 def _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, B, T):
     q = p[min(n, p.shape[0] - 1)]
     if kind == 0:
+        if wcv_sum.has_errors(q):
+            return wcv_sum.conflict(q, sx, sy, sz, vx, vy, vz, B, T)
         return _wcv_conflict(sx, sy, sz, vx, vy, vz, q[0], q[1], q[2], q[3], B, T)
     return _cyl_conflict(sx, sy, sz, vx, vy, vz, q[0], q[1], B, T)
 
@@ -258,7 +149,7 @@ def _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
         return False
     lo = max(B, tsk)
     if almost_equals(lo, T):
-        return _det_violation(kind, p, n, sx + lo * vx, sy + lo * vy, sz + lo * vz, vx, vy, vz)
+        return _det_violation_at(kind, p, n, sx, sy, sz, vx, vy, vz, lo)
     return _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, lo, T)
 
 
@@ -269,7 +160,7 @@ def _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, t0, t1, step):
     last-time-to-manoeuvre shows)."""
     if step:
         return _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, t0, t1)
-    return _det_violation(kind, p, n, sx + t0 * vx, sy + t0 * vy, sz + t0 * vz, vx, vy, vz)
+    return _det_violation_at(kind, p, n, sx, sy, sz, vx, vy, vz, t0)
 
 
 @nb.njit(cache=True)
@@ -644,4 +535,4 @@ def altitude_targets_all(
 def load_type_registry() -> None:
     """Numba's first call of any compiled function loads its type registry (about 0.4 s, scipy.linalg
     included); one scalar call lets a caller do that while other work runs elsewhere."""
-    loss_start(0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 1.0)
+    loss_start(0.0, 1.0, 0.0, 0.0, 0.0, 0.0, np.array([1.0, 1.0, 1.0, 0.0]), 1.0)

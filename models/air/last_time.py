@@ -101,8 +101,8 @@ def last_time(own, intr, t_in, p, lookahead, dim, valid, maxl, maxr, step, rate,
     """Last time to manoeuvre (s) of dimension ``dim`` (HDIR, HS, VS: ``maxl`` / ``maxr`` steps of
     ``step`` at ``rate``, ``valid`` the ownship value in range -- both fixed, the velocity does not
     change with t; ALT: level-outs to ``tgt`` at climb rate ``rate`` and acceleration ``accel``, the
-    altitude valid in [alt_lo, alt_hi]).  ``p`` (1, 4): the corrective volume's dthr, zthr, tthr,
-    tcoa; ``t_in`` > 0 the time the loss starts.  -inf when it is already too late."""
+    altitude valid in [alt_lo, alt_hi]).  ``p`` (1, ROW): the corrective volume's row
+    (models.air.wcv_sum); ``t_in`` > 0 the time the loss starts.  -inf when it is already too late."""
     T = np.full(1, lookahead)
     rp = np.zeros((1, 2))
     o, si, vi = np.empty(6), np.empty((1, 3)), np.empty((1, 3))
@@ -118,10 +118,7 @@ def last_time(own, intr, t_in, p, lookahead, dim, valid, maxl, maxr, step, rate,
             o[3] - vi[0, 0],
             o[4] - vi[0, 1],
             o[5] - vi[0, 2],
-            p[0, 0],
-            p[0, 1],
-            p[0, 2],
-            p[0, 3],
+            p[0],
         )
         ok = valid if dim != ALT else alt_lo - 1e-9 <= o[2] <= alt_hi + 1e-9
         if not red and ok:

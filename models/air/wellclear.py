@@ -50,6 +50,9 @@ class WCVThresholds:
     alerting_time: float  # s
     early_alerting_time: float  # s (hysteresis only)
     region: str = "NONE"  # band region of this level (NONE/FAR/MID/NEAR)
+    # one pair's sensor-uncertainty terms (models.air.wcv_sum: s_err, sz_err, v_sigma_sum, vz_err, z_min,
+    # z_max, z_dist; SI); empty: none (WCV_TAUMOD)
+    uncertainty: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -59,6 +62,7 @@ class Alerter:
     levels: tuple[WCVThresholds, ...]
     lookahead: float  # s
     corrective_level: int = 2  # 1-based level whose volume defines LoWC
+    sum: object = None  # models.air.sensor_uncertainty.SUMScores: the levels' detector is WCV_TAUMOD_SUM
 
     @property
     def corrective(self) -> WCVThresholds:

@@ -50,7 +50,9 @@ def test_interval_kernels_match_numpy_model():
     for i in range(0, len(s[0]), 7):
         assert bk._h_interval(180.0, s[0][i], s[1][i], v[0][i], v[1][i], th.dthr, th.tthr) == (h_in[i], h_out[i])
         assert bk._v_interval(0.0, 180.0, s[2][i], v[2][i], th.zthr, th.tcoa) == (v_in[i], v_out[i])
-        t, c = bk.loss_start(*(x[i] for x in s), *(x[i] for x in v), th.dthr, th.zthr, th.tthr, th.tcoa, 180.0)
+        t, c = bk.loss_start(
+            *(x[i] for x in s), *(x[i] for x in v), np.array([th.dthr, th.zthr, th.tthr, th.tcoa]), 180.0
+        )
         assert c == conf[i] and (not c or t == t_in[i])
 
 
