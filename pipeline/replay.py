@@ -566,6 +566,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
+    made = args.tool == "daa" and not Path(args.out).exists()  # a folder this call makes goes again on an error
     try:
         if args.tool == "daa":
             writable_dir(args.out, "--out")
@@ -591,6 +592,8 @@ def main(argv=None) -> int:
             print(f"estimates: {replay_pdaf(args.input, args.out, args.meta)}")
     except UserError as exc:
         sys.stderr.write(f"error: {one_line(str(exc))}\n")
+        if made and Path(args.out).is_dir() and not any(Path(args.out).iterdir()):
+            Path(args.out).rmdir()
         return exc.exit_code
     return 0
 

@@ -160,7 +160,7 @@ def test_uncertainty_columns_are_ignored_as_without_sum(oracle_dir, tmp_path):
         lines.append(
             line
             + (
-                ", " + ", ".join(f"{0.01 * (1 + (k + j) % 5):.3f}" for j in range(8))
+                ", " + ", ".join(f"{0.01 * (1 + (k + j) % 5) * (0.1 if j in (2, 6) else 1):.4f}" for j in range(8))
                 if line.strip() and not line.lstrip().startswith("#")
                 else ""
             )

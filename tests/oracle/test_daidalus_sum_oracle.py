@@ -1,0 +1,187 @@
+"""Sensor uncertainty mitigation against NASA DAIDALUS v2.0.4 (shared/oracle/daidalus_sum).
+
+``--detector do365a_sum`` / ``do365b_sum`` on the 40 public pairs with standard deviations and on
+H1_SUM.daa (every step, with and without hysteresis): every alert level equal, every band edge and
+resolution within one band step with the same regions and preferred direction, every last time to
+manoeuvre within the 0.5 s bisection.  The same comparison fails for the detector without SUM.
+"""
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import SHARED
+from formats.daa import read_encounters
+from models.air import sensor_uncertainty as su
+from models.air import wellclear
+from pipeline import replay
+
+SUM_DIR = SHARED / "oracle" / "daidalus_sum"
+STEP = {"hdir": 1.0, "hs": 5.0, "vs": 100.0, "alt": 100.0}
+
+
+@pytest.fixture(scope="module")
+def sum_dir():
+    if not SUM_DIR.is_dir():
+        pytest.skip("shared/oracle/daidalus_sum not present beside the checkout")
+    return SUM_DIR
+
+
+def _replay(src, out, detector, *extra):
+    assert (
+        replay.main(["daa", str(src), "--out", str(out), "--bands", "kinematic", "--detector", detector, *extra]) == 0
+    )
+    return (pd.read_csv(out / f) for f in ("alerts.csv", "bands.csv", "resolutions.csv"))
+
+
+def _close(x, y, dim):
+    if math.isnan(y) or math.isinf(y):
+        return (math.isnan(x) and math.isnan(y)) or x == y
+    d = abs(x - y)
+    return math.isfinite(x) and (min(d, 360.0 - d) if dim == "hdir" else d) <= STEP[dim] * 1.0001
+
+
+def _mismatches(alerts, bands, res, ref, keys):
+    """(alert rows, band (case, dimension) groups, resolution rows, last times) that differ from ref."""
+    key = keys[0] if len(keys) == 1 else "time_s"
+    ra = ref[ref.record == "alert"]
+    m = alerts.merge(ra[[*keys, "alert_level"]], on=keys, suffixes=("", "_ref"), validate="one_to_one")
+    assert len(m) == len(ra)
+    bad_alerts = m[m.alert_level != m.alert_level_ref][keys[0]].tolist()
+    bad_bands = []
+    for (k, dim), b in ref[ref.record == "band"].groupby([key, "dimension"]):
+        a = bands[(bands[key] == k) & (bands.dimension == dim)]
+        same = len(a) == len(b) and list(a.region) == list(b.region)
+        same = same and all(_close(x, y, dim) for c in ("low", "up") for x, y in zip(a[c], b[c]))
+        if not same:
+            bad_bands.append((k, dim))
+    bad_res, bad_last = [], []
+    for r in ref[ref.record == "res"].itertuples():
+        a = res[(res[key] == getattr(r, key)) & (res.dimension == r.dimension)].iloc[0]
+        ok = all(
+            _close(float(a[c]), float(getattr(r, c)), r.dimension)
+            for c in ("resolution_up_or_right", "resolution_down_or_left")
+        )
+        if not ok or int(a.preferred_up_or_right) != int(r.preferred_up_or_right):
+            bad_res.append((getattr(r, key), r.dimension))
+        if hasattr(r, "last_time_to_maneuver_s"):
+            ours = float(alerts[alerts[key] == getattr(r, key)][f"last_time_to_maneuver_{r.dimension}_s"].iloc[0])
+            want = float(r.last_time_to_maneuver_s)
+            if not (ours == want if not math.isfinite(want) else abs(ours - want) <= 0.5001):
+                bad_last.append((getattr(r, key), r.dimension, ours, want))
+    return bad_alerts, bad_bands, bad_res, bad_last
+
+
+@pytest.mark.parametrize("detector,prefix", [("do365a_sum", "pairs_sum"), ("do365b_sum", "pairs_sum365b")])
+def test_pairs_with_uncertainty_match_daidalus_sum(sum_dir, tmp_path, detector, prefix):
+    alerts, bands, res = _replay(sum_dir / f"{prefix}_input.csv", tmp_path / detector, detector)
+    ref = pd.read_csv(sum_dir / f"{prefix}_oracle.csv")
+    assert _mismatches(alerts, bands, res, ref, ["case_id"]) == ([], [], [], [])
+    if detector == "do365b_sum":  # the non-cooperative alerter is exercised
+        assert (alerts.alerter_id == "DWC_Non_Coop_SUM").sum() >= 5
+
+
+@pytest.mark.parametrize("variant", ["nohyst", "conf"])
+def test_h1_sum_every_step_matches_daidalus(sum_dir, tmp_path, variant):
+    extra = ["--hysteresis"] if variant == "conf" else []
+    alerts, bands, res = _replay(sum_dir / "scenarios" / "H1_SUM.daa", tmp_path / variant, "do365a_sum", *extra)
+    ref = pd.read_csv(sum_dir / "scenarios" / f"H1_SUM_{variant}.csv")
+    assert _mismatches(alerts, bands, res, ref, ["time_s", "traffic"]) == ([], [], [], [])
+    assert alerts.alert_level.max() >= 2
+
+
+def test_the_comparison_fails_without_sum(sum_dir, tmp_path):
+    """The detector without SUM on the same states: the check above finds what SUM changes."""
+    alerts, bands, res = _replay(sum_dir / "pairs_sum_input.csv", tmp_path / "plain", "project")
+    bad_alerts, bad_bands, bad_res, bad_last = _mismatches(
+        alerts, bands, res, pd.read_csv(sum_dir / "pairs_sum_oracle.csv"), ["case_id"]
+    )
+    assert len(bad_alerts) >= 5 and bad_bands and bad_res and bad_last
+
+
+def test_zero_uncertainty_detects_as_wcv_taumod(oracle_dir):
+    """WCV_TAUMOD_SUM with every sigma zero: the loss intervals of WCV_TAUMOD, bit for bit, on the public pairs."""
+    enc = read_encounters(oracle_dir / "pairs_input.csv")
+    s, v = enc.own[:, :3] - enc.intr[:, :3], enc.own[:, 3:] - enc.intr[:, 3:]
+    alerter = replay.air.alerter_of(replay.load_detector("do365a_sum"), 1)
+    zero = su.pair_terms(alerter.sum, np.zeros((len(s), 4)), np.zeros((len(s), 4)))
+    with_sum = su.alert_levels(s, v, alerter, zero)
+    for k, th in enumerate(alerter.levels):
+        t_in, t_out, conflict = wellclear.loss_interval(tuple(s.T), tuple(v.T), th, alerter.lookahead)
+        assert np.array_equal(with_sum.conflict[k], conflict)
+        assert np.array_equal(with_sum.time_in[k][conflict], t_in[conflict])
+        assert np.array_equal(with_sum.time_out[k][conflict], t_out[conflict])
+    # and some uncertainty changes them
+    some = su.pair_terms(alerter.sum, np.full((len(s), 4), 30.0), np.zeros((len(s), 4)))
+    assert not np.array_equal(su.alert_levels(s, v, alerter, some).time_in, with_sum.time_in)
+
+
+def test_horizontal_sigma_is_the_largest_eigenvalue():
+    rng = np.random.default_rng(4)
+    for _ in range(50):
+        x, y = rng.uniform(0.0, 3.0, 2)
+        c = rng.uniform(-1.0, 1.0) * x * y
+        want = math.sqrt(np.linalg.eigvalsh([[x * x, c], [c, y * y]]).max())
+        got = su.horizontal_sigma(x, y, math.copysign(math.sqrt(abs(c)), c))
+        assert got == pytest.approx(want, rel=1e-12)
+
+
+BAD = [
+    ("intr_s_EW_std_nmi", "-0.01", "a standard deviation >= 0"),
+    ("own_vz_std_fpm", "nan", "a finite standard deviation"),
+    ("intr_s_NS_std_nmi", "12", "at most 10 NM"),
+    ("own_v_EW_std_kt", "600", "at most 500 kt"),
+    ("intr_s_EN_std_nmi", "0.5", "positive semi-definite"),
+]
+
+
+@pytest.mark.parametrize("column,value,expected", BAD)
+def test_bad_standard_deviations_are_one_line_and_nothing_is_written(
+    sum_dir, tmp_path, capsys, column, value, expected
+):
+    df = pd.read_csv(sum_dir / "pairs_sum_input.csv")
+    df[column] = df[column].astype(object)
+    df.loc[3, column] = value
+    src = tmp_path / "bad.csv"
+    df.to_csv(src, index=False)
+    out = tmp_path / "out"
+    assert replay.main(["daa", str(src), "--out", str(out), "--detector", "do365a_sum"]) != 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and column in err[0] and "row 5" in err[0] and expected in err[0], err
+    assert not out.exists()
+
+
+def test_some_standard_deviation_columns_missing_is_an_error(sum_dir, tmp_path, capsys):
+    df = pd.read_csv(sum_dir / "pairs_sum_input.csv").drop(columns=["own_vz_std_fpm"])
+    src = tmp_path / "partial.csv"
+    df.to_csv(src, index=False)
+    assert replay.main(["daa", str(src), "--out", str(tmp_path / "o"), "--detector", "do365a_sum"]) != 0
+    err = capsys.readouterr().err
+    assert "own_vz_std_fpm" in err and not (tmp_path / "o").exists()
+
+
+def test_unknown_detector_name_lists_the_options(sum_dir, tmp_path, capsys):
+    assert (
+        replay.main(["daa", str(sum_dir / "pairs_sum_input.csv"), "--out", str(tmp_path / "o"), "--detector", "do365c"])
+        != 0
+    )
+    err = capsys.readouterr().err
+    assert "do365a_sum" in err and "do365b_sum" in err
+
+
+@pytest.mark.parametrize(
+    "override,field",
+    [
+        ("detector.sum.h_pos_z_score=-1", "detector.sum.h_pos_z_score"),
+        ("detector.sum.h_vel_z_distance_nmi=-2", "detector.sum.h_vel_z_distance_nmi"),
+    ],
+)
+def test_bad_z_scores_name_the_field(override, field):
+    from config.errors import ConfigError
+    from pipeline.compose import project_config
+
+    with pytest.raises(ConfigError, match=field.replace(".", r"\.")):
+        project_config(["detector=do365a_sum", override])
+    assert project_config(["detector=do365a_sum"]).detector.sum.h_pos_z_score == 1.5
