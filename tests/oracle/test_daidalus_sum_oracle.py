@@ -11,15 +11,15 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-
 from conftest import SHARED
+
 from formats.daa import read_encounters
 from models.air import sensor_uncertainty as su
 from models.air import wellclear
 from pipeline import replay
+from reports.sum_agreement import mismatches
 
 SUM_DIR = SHARED / "oracle" / "daidalus_sum"
-STEP = {"hdir": 1.0, "hs": 5.0, "vs": 100.0, "alt": 100.0}
 
 
 @pytest.fixture(scope="module")
@@ -36,49 +36,11 @@ def _replay(src, out, detector, *extra):
     return (pd.read_csv(out / f) for f in ("alerts.csv", "bands.csv", "resolutions.csv"))
 
 
-def _close(x, y, dim):
-    if math.isnan(y) or math.isinf(y):
-        return (math.isnan(x) and math.isnan(y)) or x == y
-    d = abs(x - y)
-    return math.isfinite(x) and (min(d, 360.0 - d) if dim == "hdir" else d) <= STEP[dim] * 1.0001
-
-
-def _mismatches(alerts, bands, res, ref, keys):
-    """(alert rows, band (case, dimension) groups, resolution rows, last times) that differ from ref."""
-    key = keys[0] if len(keys) == 1 else "time_s"
-    ra = ref[ref.record == "alert"]
-    m = alerts.merge(ra[[*keys, "alert_level"]], on=keys, suffixes=("", "_ref"), validate="one_to_one")
-    assert len(m) == len(ra)
-    bad_alerts = m[m.alert_level != m.alert_level_ref][keys[0]].tolist()
-    bad_bands = []
-    for (k, dim), b in ref[ref.record == "band"].groupby([key, "dimension"]):
-        a = bands[(bands[key] == k) & (bands.dimension == dim)]
-        same = len(a) == len(b) and list(a.region) == list(b.region)
-        same = same and all(_close(x, y, dim) for c in ("low", "up") for x, y in zip(a[c], b[c]))
-        if not same:
-            bad_bands.append((k, dim))
-    bad_res, bad_last = [], []
-    for r in ref[ref.record == "res"].itertuples():
-        a = res[(res[key] == getattr(r, key)) & (res.dimension == r.dimension)].iloc[0]
-        ok = all(
-            _close(float(a[c]), float(getattr(r, c)), r.dimension)
-            for c in ("resolution_up_or_right", "resolution_down_or_left")
-        )
-        if not ok or int(a.preferred_up_or_right) != int(r.preferred_up_or_right):
-            bad_res.append((getattr(r, key), r.dimension))
-        if hasattr(r, "last_time_to_maneuver_s"):
-            ours = float(alerts[alerts[key] == getattr(r, key)][f"last_time_to_maneuver_{r.dimension}_s"].iloc[0])
-            want = float(r.last_time_to_maneuver_s)
-            if not (ours == want if not math.isfinite(want) else abs(ours - want) <= 0.5001):
-                bad_last.append((getattr(r, key), r.dimension, ours, want))
-    return bad_alerts, bad_bands, bad_res, bad_last
-
-
 @pytest.mark.parametrize("detector,prefix", [("do365a_sum", "pairs_sum"), ("do365b_sum", "pairs_sum365b")])
 def test_pairs_with_uncertainty_match_daidalus_sum(sum_dir, tmp_path, detector, prefix):
     alerts, bands, res = _replay(sum_dir / f"{prefix}_input.csv", tmp_path / detector, detector)
     ref = pd.read_csv(sum_dir / f"{prefix}_oracle.csv")
-    assert _mismatches(alerts, bands, res, ref, ["case_id"]) == ([], [], [], [])
+    assert mismatches(alerts, bands, res, ref, ["case_id"]) == ([], [], [], [])
     if detector == "do365b_sum":  # the non-cooperative alerter is exercised
         assert (alerts.alerter_id == "DWC_Non_Coop_SUM").sum() >= 5
 
@@ -88,14 +50,14 @@ def test_h1_sum_every_step_matches_daidalus(sum_dir, tmp_path, variant):
     extra = ["--hysteresis"] if variant == "conf" else []
     alerts, bands, res = _replay(sum_dir / "scenarios" / "H1_SUM.daa", tmp_path / variant, "do365a_sum", *extra)
     ref = pd.read_csv(sum_dir / "scenarios" / f"H1_SUM_{variant}.csv")
-    assert _mismatches(alerts, bands, res, ref, ["time_s", "traffic"]) == ([], [], [], [])
+    assert mismatches(alerts, bands, res, ref, ["time_s", "traffic"]) == ([], [], [], [])
     assert alerts.alert_level.max() >= 2
 
 
 def test_the_comparison_fails_without_sum(sum_dir, tmp_path):
     """The detector without SUM on the same states: the check above finds what SUM changes."""
     alerts, bands, res = _replay(sum_dir / "pairs_sum_input.csv", tmp_path / "plain", "project")
-    bad_alerts, bad_bands, bad_res, bad_last = _mismatches(
+    bad_alerts, bad_bands, bad_res, bad_last = mismatches(
         alerts, bands, res, pd.read_csv(sum_dir / "pairs_sum_oracle.csv"), ["case_id"]
     )
     assert len(bad_alerts) >= 5 and bad_bands and bad_res and bad_last

@@ -96,6 +96,7 @@ detector:
     method: reach
     thesis_cell_nmi: 5.0
   persistence_s: 4.0
+  sum: null
 limits:
   memory_gib: 8.0
 plot:
