@@ -7,6 +7,7 @@ manoeuvre within the 0.5 s bisection.  The same comparison fails for the detecto
 """
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -147,3 +148,20 @@ def test_bad_z_scores_name_the_field(override, field):
     with pytest.raises(ConfigError, match=field.replace(".", r"\.")):
         project_config(["detector=do365a_sum", override])
     assert project_config(["detector=do365a_sum"]).detector.sum.h_pos_z_score == 1.5
+
+
+DEV = Path(__file__).resolve().parents[1] / "data" / "daidalus_sum_dev"
+
+
+@pytest.mark.parametrize("name,detector", [("dev_a", "do365a_sum"), ("dev_b", "do365b_sum")])
+def test_seeded_development_pairs_match_daidalus(tmp_path, name, detector):
+    """DAIDALUS on 787 pairs drawn here (tests/data/daidalus_sum_dev/README.md): every alert level and
+    last time to manoeuvre, at least 99.5 % of band sets and resolutions (the known exceptions listed there)."""
+    alerts, bands, res = _replay(DEV / f"{name}_input.csv", tmp_path / name, detector)
+    ref = pd.read_csv(DEV / f"{name}_oracle.csv")
+    bad_alerts, bad_bands, bad_res, bad_last = mismatches(alerts, bands, res, ref, ["case_id"])
+    n = (ref.record == "res").sum()
+    assert bad_alerts == [] and bad_last == []
+    assert len(bad_bands) <= 0.005 * n and len(bad_res) <= 0.005 * n, (bad_bands, bad_res)
+    assert set(bad_bands) <= {("D0013", "hdir"), ("D0148", "alt")} and set(bad_res) <= {("D0148", "alt")}
+    assert (ref[ref.record == "alert"].alert_level > 0).sum() > 100  # the set alerts, often
