@@ -10,6 +10,7 @@ defaults:
   - solver: null       # resolver: daidalus_bands | tcas2 (air), chosen by the kind for sea / ground
   - cost: thesis
   - recover: rejoin
+  - surveillance: null   # the safety kind's sensor and tracker (conf/kind/safety.yaml: perfect)
   - scenario: case1_head_on
   - _self_
   - experiment: null

@@ -57,13 +57,14 @@ class Config:
     solver: Any = None
     cost: Any = None  # air resolution: resolvers.CostConf (group cost/)
     recover: Any = None  # air resolution: resolvers.RecoverConf (group recover/)
+    surveillance: Any = None  # safety: the sensor and tracker the DAA sees the intruder with (surveillance/)
     seed: int = MISSING
     cache: CacheConf = MISSING
     plot: PlotConf = MISSING
     limits: LimitsConf = MISSING  # size budget (config.budget)
 
 
-GROUPS = ("scenario", "vehicle", "detector", "bands", "tcas", "solver", "cost", "recover")
+GROUPS = ("scenario", "vehicle", "detector", "bands", "tcas", "solver", "cost", "recover", "surveillance")
 
 
 def register() -> None:
@@ -78,6 +79,7 @@ def register() -> None:
     from config import resolvers as daa
     from config import safety as sf
     from config import sea as sea
+    from config import surveillance as sv
     from config import traffic as tr
 
     if not OmegaConf.has_resolver("pid"):  # run dirs: ${now:...}_${pid:} is unique per process
@@ -106,6 +108,7 @@ def register() -> None:
         ("solver", "schema_plugin", daa.PluginConf),
         ("cost", "schema_cost", daa.CostConf),
         ("recover", "schema_recover", daa.RecoverConf),
+        ("surveillance", "schema_surveillance", sv.SurveillanceConf),
     ):
         cs.store(group=group, name=name, node=node)
 
@@ -116,6 +119,7 @@ def kinds() -> dict:
     from config import resolvers as daa
     from config import safety as sf
     from config import sea as sea
+    from config import surveillance as sv
     from config import traffic as tr
 
     return {
@@ -142,7 +146,12 @@ def kinds() -> dict:
             "detector": DetectorConf,
             "solver": TRAFFIC_SOLVERS,
         },
-        "safety": {"scenario": sf.SafetyScenarioConf, "detector": DetectorConf, "solver": SAFETY_SOLVERS},
+        "safety": {
+            "scenario": sf.SafetyScenarioConf,
+            "detector": DetectorConf,
+            "solver": SAFETY_SOLVERS,
+            "surveillance": sv.SurveillanceConf,
+        },
     }
 
 
@@ -364,6 +373,9 @@ def validate(cfg: Config) -> Config:
             cfg.detector.name,
             "the DWC detector (detector=do365): loss of well clear is the corrective volume",
         )
+        from config import surveillance
+
+        surveillance.validate(cfg.surveillance, len(cfg.detector.alerters))
     else:
         ground.validate(cfg)
     budget.validate(cfg.limits)

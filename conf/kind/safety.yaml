@@ -9,6 +9,7 @@ defaults:
   - override /tcas: null
   - override /cost: null
   - override /recover: null
+  - override /surveillance: perfect
 
 scenario:
   kind: safety

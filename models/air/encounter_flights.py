@@ -67,14 +67,18 @@ def outcome(
     level: int,
     nmac_h: float,
     nmac_v: float,
+    view=None,
 ) -> Outcome:
-    """Outcomes of flights given as states (T, n, 6)."""
+    """Outcomes of flights given as states (T, n, 6); with ``view`` (a ``models.air.tracking.TrackView``)
+    the alerts are the DAA's on its track of the intruder, the loss of well clear always the true one."""
     T, n = own.shape[:2]
     s = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3))
     v = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3, 6))
     res = wellclear.evaluate(s, v, alerter)
-    alert = res.alert_level.reshape(T, n) >= level
     lowc = res.wcv_violation.reshape(T, n)
+    if view is not None:
+        res = _dwc(own.reshape(T * n, 6), intr.reshape(T * n, 6), alerter, view, *_all_steps(T, n))
+    alert = res.alert_level.reshape(T, n) >= level
     dh = np.hypot(own[..., 0] - intr[..., 0], own[..., 1] - intr[..., 1])
     dv = np.abs(own[..., 2] - intr[..., 2])
     nmac = ((dh < nmac_h) & (dv < nmac_v)).any(axis=0)
@@ -101,6 +105,26 @@ def _relative(own: np.ndarray, intr: np.ndarray):
     return tuple(own[:, k] - intr[:, k] for k in range(3)), tuple(own[:, k] - intr[:, k] for k in range(3, 6))
 
 
+def _all_steps(T: int, n: int):
+    """Step and encounter index of every row of (T, n) states flattened to (T * n, 6)."""
+    return np.repeat(np.arange(T), n), np.tile(np.arange(n), T)
+
+
+def _dwc(own_rows, intr_rows, alerter, view, k, idx) -> wellclear.DWCResult:
+    """DWC alerting as the DAA sees it: on the true intruder without a ``view``, on its track otherwise
+    (rows at steps ``k`` of encounters ``idx``)."""
+    if view is None:
+        return wellclear.evaluate(*_relative(own_rows, intr_rows), alerter)
+    return view.evaluate(own_rows, intr_rows, alerter, k, idx)
+
+
+def _bands(solver, own_row, intr_row, alerter, view, k, j, dims):
+    """The ownship's bands against the intruder as the DAA sees it (its track and the track's sigmas)."""
+    if view is not None:
+        intr_row, alerter = view.seen(intr_row, k, j), view.alerter_for(alerter, k, j)
+    return solver.compute(own_row, intr_row[None, :], [alerter], dims=dims)
+
+
 def _rows(s: pointmass.State, idx) -> np.ndarray:
     vx, vy, vz = s.velocity()
     return np.stack([s.x[idx], s.y[idx], s.h[idx], vx[idx], vy[idx], vz[idx]], axis=-1)
@@ -111,7 +135,7 @@ def _track_state(tr: Tracks, k: int) -> pointmass.State:
 
 
 def mitigated(
-    enc: Encounters, resolver, pilot: PilotModel, limits: TrackLimits, alerter: wellclear.Alerter
+    enc: Encounters, resolver, pilot: PilotModel, limits: TrackLimits, alerter: wellclear.Alerter, view=None
 ) -> np.ndarray:
     """The ownship's states (T, n, 6) flown with the DAA and the pilot model (the intruder's are those
     of :func:`unmitigated`).  ``resolver``: a ``models.air.resolvers.BandsResolver`` (its bands).
@@ -131,7 +155,7 @@ def mitigated(
     out = own.copy()
     tr = enc.own
     alert = (
-        wellclear.evaluate(*_relative(own.reshape(T * n, 6), intr.reshape(T * n, 6)), alerter).alert_level.reshape(T, n)
+        _dwc(own.reshape(T * n, 6), intr.reshape(T * n, 6), alerter, view, *_all_steps(T, n)).alert_level.reshape(T, n)
         >= pilot.level
     )
     k0 = np.where(alert.any(axis=0), np.argmax(alert, axis=0) + int(round(pilot.delay)), T)
@@ -148,11 +172,11 @@ def mitigated(
         target[starting], target_vs[starting], flying = tr.trk[k, starting], tr.vs[k, starting], flying | starting
         f = np.flatnonzero(flying)
         st = _rows(s, f)
-        alerted = wellclear.evaluate(*_relative(st, intr[k, f]), alerter).alert_level >= pilot.level
+        alerted = _dwc(st, intr[k, f], alerter, view, k, f).alert_level >= pilot.level
         held = _probe(st, target[f], target_vs[f] if vertical else st[:, 5])
-        held_alerts = wellclear.evaluate(*_relative(held, intr[k, f]), alerter).alert_level >= pilot.level
+        held_alerts = _dwc(held, intr[k, f], alerter, view, k, f).alert_level >= pilot.level
         for j in np.flatnonzero(alerted & held_alerts):
-            b = solver.compute(st[j], intr[k, f[j]][None, :], [alerter], dims=(pilot.dimension,))[pilot.dimension]
+            b = _bands(solver, st[j], intr[k, f[j]], alerter, view, k, f[j], (pilot.dimension,))[pilot.dimension]
             pick = b.resolution_up if b.preferred_up else b.resolution_low
             if np.isfinite(pick) and vertical:
                 target_vs[f[j]] = float(pick) + (pilot.vs_margin if b.preferred_up else -pilot.vs_margin)
@@ -213,6 +237,7 @@ def mitigated_operator(
     alerter: wellclear.Alerter,
     rng: np.random.Generator,
     intruder_tcas: ir.IntruderTCAS | None = None,
+    view=None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The ownship's and the intruder's states (T, n, 6) and each intruder's first RA time (s, NaN
     without one) flown with the DAA and DEGAS's operator
@@ -221,7 +246,8 @@ def mitigated_operator(
     vertical speed held, asked again at each re-evaluation while the held command would itself
     alert), or returning (its track's commands, flown from where it is).  An alert while on the
     track or returning starts a new response.  With ``intruder_tcas`` the intruder flies its TCAS
-    II RAs against the ownship as it is (``models.air.intruder_response``); otherwise its track."""
+    II RAs against the ownship as it is (``models.air.intruder_response``); otherwise its track.  With
+    ``view`` the DAA alerts and bands on its track of the intruder (``models.air.tracking``)."""
     from models.air import bands
 
     solver = bands.BandsSolver(resolver.bands)
@@ -242,7 +268,7 @@ def mitigated_operator(
     response = None if intruder_tcas is None else ir.RAResponse(intruder_tcas, n)
 
     def decide(j, k, st_j, level_j):
-        b = solver.compute(st_j, it[j][None, :], [alerter], dims=dims)
+        b = _bands(solver, st_j, it[j], alerter, view, k, j, dims)
         pick = om.choose(op, float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi)), float(st_j[5]), level_j, b, rng)
         if pick is None:
             return False
@@ -256,7 +282,7 @@ def mitigated_operator(
     for k in range(T - 1):
         st = _rows(s, np.arange(n))
         it = intr_out[k]
-        res = wellclear.evaluate(*_relative(st, it), alerter)
+        res = _dwc(st, it, alerter, view, k, slice(None))
         level, violation = res.alert_level, res.wcv_violation
         alerted = level >= op.level
         start = alerted & ((phase == ON_TRACK) | (phase == RETURNING))
@@ -274,14 +300,14 @@ def mitigated_operator(
         if man.any():
             m = np.flatnonzero(man)
             held = _probe(st[m], target[m], np.where(vertical[m], target_vs[m], st[m, 5]))
-            held_alerts = wellclear.evaluate(*_relative(held, it[m]), alerter).alert_level >= op.level
+            held_alerts = _dwc(held, it[m], alerter, view, k, m).alert_level >= op.level
             for i in np.flatnonzero(alerted[m] & held_alerts & (k_next[m] <= k)):
                 j = m[i]
                 decide(j, k, st[j], int(level[j]))
                 k_next[j] = k + om.update_interval(op, level[j : j + 1], violation[j : j + 1], rng)[0]
             quiet[m] = np.where(alerted[m], 0.0, quiet[m] + 1.0)
             back = _probe(st[m], tr.trk[k + 1, m], tr.vs[k + 1, m])
-            back_alerts = wellclear.evaluate(*_relative(back, it[m]), alerter).alert_level >= op.level
+            back_alerts = _dwc(back, it[m], alerter, view, k, m).alert_level >= op.level
             ret = m[(quiet[m] >= op.clear_s) & ~back_alerts & ~alerted[m]]
             phase[ret] = RETURNING
         hold = phase == MANOEUVRE
@@ -311,15 +337,22 @@ def mitigated_operator(
 
 
 def fly_mitigated(
-    enc: Encounters, resolver, pilot, limits: TrackLimits, alerter: wellclear.Alerter, rng, intruder_tcas=None
+    enc: Encounters,
+    resolver,
+    pilot,
+    limits: TrackLimits,
+    alerter: wellclear.Alerter,
+    rng,
+    intruder_tcas=None,
+    view=None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The mitigated flights (ownship, intruder states (T, n, 6), the intruders' first RA times) for
     either pilot: :class:`PilotModel` (the fixed-delay pilot; intruders on their tracks) or
     :class:`models.air.operator_model.OperatorModel` (DEGAS's; intruders with ``intruder_tcas``
     respond)."""
     if isinstance(pilot, om.OperatorModel):
-        return mitigated_operator(enc, resolver, pilot, limits, alerter, rng, intruder_tcas)
+        return mitigated_operator(enc, resolver, pilot, limits, alerter, rng, intruder_tcas, view)
     if intruder_tcas is not None:
         raise ValueError("an intruder with TCAS II is flown with the operator model (solver=pilot_degas)")
     _, intr = unmitigated(enc)
-    return mitigated(enc, resolver, pilot, limits, alerter), intr, np.full(intr.shape[1], np.nan)
+    return mitigated(enc, resolver, pilot, limits, alerter, view), intr, np.full(intr.shape[1], np.nan)

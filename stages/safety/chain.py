@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from config import air, experiment, resolvers, safety
+from config import air, experiment, resolvers, safety, surveillance
 from models import units as u
 from models.air.resolvers import BandsResolver
 from reports import io, tables
@@ -21,7 +21,8 @@ PLOT = Deferred("stages.safety.plot", "render")  # matplotlib only when the figu
 log = logging.getLogger("pipeline")
 
 
-def batch_params(sc: safety.SafetyScenarioConf) -> simulate.BatchParams:
+def batch_params(sc: safety.SafetyScenarioConf, sv=None) -> simulate.BatchParams:
+    """The batch's SI parameters; ``sv`` the surveillance group (None or perfect: the true states)."""
     p = sc.own_profile
     fixed = {i: v - 1 for i, v in ((0, sc.geographic_domain), (1, sc.airspace_class)) if v is not None}
     return simulate.BatchParams(
@@ -41,7 +42,16 @@ def batch_params(sc: safety.SafetyScenarioConf) -> simulate.BatchParams:
         max_candidates=int(sc.pairing.max_candidates_per_encounter) * int(sc.n_encounters),
         nmac_h=sc.nmac_horizontal_ft * u.FT,
         nmac_v=sc.nmac_vertical_ft * u.FT,
+        surveillance=None
+        if sv is None or surveillance.sensor_of(sv) is None
+        else (surveillance.sensor_of(sv), surveillance.tracker_of(sv)),
     )
+
+
+def alerter(cfg: experiment.Config):
+    """The ownship's alerter against this surveillance's intruders (radar-only: the non-cooperative one)."""
+    sv = cfg.surveillance
+    return air.alerter_of(cfg.detector, None if sv is None else sv.alerter_index)
 
 
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
@@ -51,10 +61,10 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         "simulate",
         simulate.run,
         safety.model_path(sc),
-        batch_params(sc),
+        batch_params(sc, cfg.surveillance),
         resolver,
         safety.pilot_of(cfg.solver),
-        air.alerter_of(cfg.detector),
+        alerter(cfg),
     )
     log.info(
         "[simulate] batch %d: %d encounters, %d NMAC unmitigated -> %d mitigated, %d LoWC -> %d",
@@ -71,13 +81,14 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     seed = int(sc.seed) * 100_003 + int(sc.batch)
     labels = metrics.event_labels(sc.nmac_horizontal_ft, sc.nmac_vertical_ft)
     table = metrics.safety_metrics(frame, sc.n_bootstrap, seed, labels).assign(
-        system=safety.system_label(cfg.solver.name, sc.intruder_equipage.name == "tcas2")
+        system=safety.system_label(cfg.solver.name, sc.intruder_equipage.name == "tcas2"),
+        surveillance=cfg.surveillance.name,
     )
     files += tables.write_named(table, run_dir / "tables", "safety_metrics", title)
     files += tables.write_named(sampling, run_dir / "tables", "safety_sampling", title)
     files += tables.write_named(metrics.alerting(frame), run_dir / "tables", "safety_alerting", title)
     if cfg.plot.enabled:
-        lv = air.alerter_of(cfg.detector).levels[cfg.solver.level - 1]
+        lv = alerter(cfg).levels[cfg.solver.level - 1]
         times = (lv.alerting_time, lv.early_alerting_time)
         pngs = store.run("plot", PLOT, frame, sc.name, title, cfg.plot.dpi, sc.nmac_horizontal_ft, times)
         files += io.write_pngs(run_dir / "figures", pngs)

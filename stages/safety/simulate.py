@@ -21,6 +21,7 @@ from models.air import encounter_flights as ef
 from models.air import encounter_model as em
 from models.air import encounter_pairing as ep
 from models.air import encounter_tracks as et
+from models.air import tracking
 
 
 @dataclass(frozen=True)
@@ -50,6 +51,7 @@ class BatchParams:
     max_candidates: int  # candidate pairs at most before the batch is an error
     nmac_h: float  # m
     nmac_v: float
+    surveillance: tuple | None = None  # (models.air.surveillance.Sensor, models.air.tracking.Tracker); None: perfect
 
 
 def _sampled(model, n, prm: BatchParams, rng) -> tuple[et.Tracks, np.ndarray, int]:
@@ -160,6 +162,30 @@ def draw_columns(b: Batch, k: int) -> dict:
     }
 
 
+def track_columns(view, t_alert: np.ndarray, n: int) -> dict:
+    """Per encounter: the first declaration of the intruder's track and its errors at the first
+    (unmitigated) alert at the pilot's level -- horizontal and vertical position, horizontal and vertical
+    velocity, in ft, kt and fpm (NaN without an alert; 0 with perfect surveillance)."""
+    if view is None:
+        zero = np.where(np.isfinite(t_alert), 0.0, np.nan)
+        return {"t_declared_s": np.zeros(n), **{c: zero for c in TRACK_ERROR_COLUMNS}}
+    k = np.where(np.isfinite(t_alert), t_alert, 0).astype(int)
+    e = view.err[k, np.arange(n)]
+    vals = (
+        np.hypot(e[:, 0], e[:, 1]) / u.FT,
+        np.abs(e[:, 2]) / u.FT,
+        np.hypot(e[:, 3], e[:, 4]) / u.KT,
+        np.abs(e[:, 5]) / u.FPM,
+    )
+    return {
+        "t_declared_s": view.t_declared,
+        **{c: np.where(np.isfinite(t_alert), x, np.nan) for c, x in zip(TRACK_ERROR_COLUMNS, vals)},
+    }
+
+
+TRACK_ERROR_COLUMNS = ("track_err_h_ft", "track_err_v_ft", "track_err_hvel_kt", "track_err_vz_fpm")
+
+
 def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.DataFrame, pd.DataFrame]:
     """One row per encounter (its draw: seed, batch, weight, miss distances, layers; both flights'
     outcomes) and the batch's sampling table (candidates and why the rejected ones were)."""
@@ -168,10 +194,14 @@ def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.Data
     b = encounters(model, prm, rng)
     enc = b.enc
     own0, intr = ef.unmitigated(enc)
-    own1, intr1, first_ra = ef.fly_mitigated(enc, resolver, pilot, prm.limits, alerter, rng, prm.intruder_tcas)
+    view = None
+    if prm.surveillance is not None:  # its own random stream: the same encounters under every sensor
+        srng = np.random.default_rng(np.random.SeedSequence([prm.seed, prm.batch, 1]))
+        view = tracking.view(*prm.surveillance, own0, intr, 1.0, srng)
+    own1, intr1, first_ra = ef.fly_mitigated(enc, resolver, pilot, prm.limits, alerter, rng, prm.intruder_tcas, view)
     t = enc.own.t
-    out0 = ef.outcome(own0, intr, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v)
-    out1 = ef.outcome(own1, intr1, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v)
+    out0 = ef.outcome(own0, intr, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v, view)
+    out1 = ef.outcome(own1, intr1, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v, view)
     lv = alerter.levels[pilot.level - 1]
     kind, lead = alert_outcome(out0, lv.alerting_time, lv.early_alerting_time)
     cols = {
@@ -182,6 +212,7 @@ def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.Data
         "alert_outcome": np.asarray(ALERT_OUTCOMES)[kind],
         "alert_lead_s": lead,
         "t_intruder_ra_s": first_ra,  # the equipped intruder's first RA in the mitigated flight (NaN: none)
+        **track_columns(view, out0.t_alert, prm.n),
     }
     for tag, o in (("unmitigated", out0), ("mitigated", out1)):
         cols |= {

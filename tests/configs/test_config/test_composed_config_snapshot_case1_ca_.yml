@@ -261,6 +261,7 @@ scenario:
     speed_kt: 0.0
 seed: 0
 solver: null
+surveillance: null
 tcas:
   hmd_filter: true
   levels:

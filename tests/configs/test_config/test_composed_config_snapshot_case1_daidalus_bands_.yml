@@ -268,6 +268,7 @@ solver:
   vertical_accel_g: 0.25
   vertical_nmac_ft: 100.0
   vertical_rate_fpm: 500.0
+surveillance: null
 tcas:
   hmd_filter: true
   levels:

@@ -363,6 +363,7 @@ solver:
     max_steps: 40
     track_deg: 1.0
     vs_fpm: 100.0
+surveillance: null
 tcas: null
 vehicle:
   ceiling_ft: null

@@ -62,6 +62,7 @@ solver:
   name: risk_route
   sample_step_m: 1.0
   time_weight_per_s: 1.0e-10
+surveillance: null
 tcas: null
 vehicle:
   cd_mean: 0.9

@@ -225,5 +225,22 @@ solver:
   margin_deg: 10.0
   name: pilot_bands
   vs_margin_fpm: 300.0
+surveillance:
+  alerter_index: null
+  altitude_sd_ft: null
+  azimuth_sd_deg: null
+  elevation_sd_deg: null
+  field_of_regard_az_deg: null
+  field_of_regard_el_deg: null
+  kind: perfect
+  latency_s: null
+  nacp: null
+  nacv: null
+  name: perfect
+  p_detect: null
+  range_nmi: null
+  range_sd_ft: null
+  tracker: null
+  update_s: null
 tcas: null
 vehicle: null

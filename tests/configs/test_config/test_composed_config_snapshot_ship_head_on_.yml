@@ -149,6 +149,7 @@ solver:
   target_radius_m: 5.0
   tol: 1.0e-06
   ts_s: 0.1
+surveillance: null
 tcas: null
 vehicle:
   d1_kgps: 21500.0

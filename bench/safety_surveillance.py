@@ -1,0 +1,108 @@
+"""Safety by surveillance: one batch of encounters flown with each sensor (the same encounters: the
+sensors draw from their own random stream), its risk and LoWC ratios, the track's declaration time
+and errors at the first alert, and what the batch costs against perfect surveillance in the same run.
+
+    python bench/safety_surveillance.py [--n 10000] [--detector do365b_sum] [--markdown FILE]
+
+Each row is ``stages.safety.simulate.run`` in this process (no cache), timed; the sensors' values are
+the ``conf/surveillance/`` options' (radar: the non-cooperative alerter 3 of the detector).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+SENSORS = ("perfect", "adsb", "radar", "active")
+
+
+def _assumptions(sv) -> str:
+    if sv.kind.value == "perfect":
+        return "the true states"
+    parts = [
+        f"{sv.update_s:g} s, {sv.range_nmi:g} NM, FOR {sv.field_of_regard_az_deg:g}x{sv.field_of_regard_el_deg:g} deg"
+    ]
+    if sv.kind.value == "adsb":
+        parts.append(f"NACp {sv.nacp}, NACv {sv.nacv}, latency {sv.latency_s:g} s")
+    else:
+        parts.append(f"range {sv.range_sd_ft:g} ft, bearing {sv.azimuth_sd_deg:g} deg")
+        if sv.elevation_sd_deg is not None:
+            parts.append(f"elevation {sv.elevation_sd_deg:g} deg")
+    parts.append(f"Pd {sv.p_detect:g}, alerter {sv.alerter_index}")
+    return "; ".join(parts)
+
+
+def main(argv=None) -> int:
+    import pandas as pd
+
+    from config import resolvers, safety
+    from models.air.resolvers import BandsResolver
+    from pipeline import app
+    from pipeline.compose import compose_raw
+    from stages.safety import chain, metrics, simulate
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--n", type=int, default=10_000)
+    ap.add_argument("--detector", default="do365b_sum")
+    ap.add_argument("--n-boot", type=int, default=1000)
+    ap.add_argument("--markdown")
+    a = ap.parse_args(argv)
+    rows, base = [], None
+    for name in SENSORS:
+        over = [
+            "scenario=safety_uncor",
+            f"scenario.n_encounters={a.n}",
+            f"detector={a.detector}",
+            f"surveillance={name}",
+        ]
+        cfg = app.to_schema(compose_raw(over))
+        sc = cfg.scenario
+        resolver = BandsResolver(name=cfg.solver.name, bands=resolvers.bands_params_of(cfg.solver.bands), start_wcs=1)
+        args = (safety.model_path(sc), chain.batch_params(sc, cfg.surveillance), resolver, safety.pilot_of(cfg.solver))
+        if base is None:  # numba's kernels compiled before any timing
+            small = dataclasses.replace(args[1], n=20, max_candidates=20 * 400)
+            simulate.run(args[0], small, *args[2:], chain.alerter(cfg))
+        t0 = time.perf_counter()
+        frame, _ = simulate.run(*args, chain.alerter(cfg))
+        seconds = time.perf_counter() - t0
+        base = base or seconds
+        m = metrics.safety_metrics(frame, a.n_boot, 0, metrics.event_labels(500, 100)).set_index("metric")
+        ci = lambda r: f"{m.loc[r, 'ratio']:.3f} [{m.loc[r, 'ratio_ci_low']:.3f}, {m.loc[r, 'ratio_ci_high']:.3f}]"  # noqa: E731
+        alerted = frame.t_alert_unmitigated_s.notna()
+        rows.append(
+            {
+                "surveillance": name,
+                "encounters": len(frame),
+                "risk ratio": ci("nmac"),
+                "LoWC ratio": ci("lowc"),
+                "P(LoWC) unmitigated": f"{m.loc['lowc', 'unmitigated']:.3f}",
+                "declared (median s)": f"{np.nanmedian(frame.t_declared_s):.0f}",
+                "track error at alert, median h ft / hvel kt": f"{frame.track_err_h_ft[alerted].median():.0f} / {frame.track_err_hvel_kt[alerted].median():.1f}",
+                "seconds": f"{seconds:.1f}",
+                "x perfect": f"{seconds / base:.2f}",
+                "assumptions": _assumptions(cfg.surveillance),
+            }
+        )
+        print(rows[-1], flush=True)
+    table = pd.DataFrame(rows).to_markdown(index=False)
+    text = (
+        f"Written by `python bench/safety_surveillance.py --n {a.n} --detector {a.detector}` on this machine "
+        f"(one batch per sensor, the same encounters; ratios with 95 % bootstrap intervals; seconds: the batch "
+        f"flown and tracked, x perfect: against the perfect-surveillance batch of the same run).\n\n{table}\n"
+    )
+    print(text)
+    if a.markdown:
+        Path(a.markdown).write_text(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,21 @@
+# The DAA sees the true states: no sensor, no tracker (the safety results before surveillance models).
+defaults:
+  - schema_surveillance
+  - _self_
+
+name: perfect
+kind: perfect
+alerter_index: null
+update_s: null
+latency_s: null
+range_nmi: null
+field_of_regard_az_deg: null
+field_of_regard_el_deg: null
+p_detect: null
+nacp: null
+nacv: null
+altitude_sd_ft: null
+range_sd_ft: null
+azimuth_sd_deg: null
+elevation_sd_deg: null
+tracker: null

@@ -1,0 +1,126 @@
+"""Surveillance sensors: what the ownship measures of an intruder, when, and how well.
+
+A sensor reports the intruder every ``update`` seconds (each report kept with ``p_detect``) while it
+is inside the sensor's coverage: within ``range_max`` of the ownship and, for a sensor on the
+ownship, inside its field of regard (azimuth relative to the ownship's track within +-``az_half``,
+elevation within +-``el_half``).  Reports are Gaussian, and each carries its covariance R:
+
+* ``adsb`` -- the intruder's own position and velocity (ENU), errors from its NACp / NACv
+  categories: a 95 % horizontal bound B gives sigma = B / 2.4477 per axis (the 95 % radius of a
+  circular normal, sqrt(-2 ln 0.05) sigma); altitude and vertical rate with their own sigmas; the
+  report describes the state ``latency`` s earlier (x(t - L) = x(t) - L v(t), not compensated).
+* ``radar`` -- an air-to-air radar on the ownship: slant range, azimuth and elevation with sigmas
+  (sigma_r, sigma_az, sigma_el), converted to an ENU relative position; R = J diag(sigma^2) J^T,
+  J the Jacobian of the conversion at the report.
+* ``active`` -- active (transponder) surveillance: slant range (good), bearing (poor) and the
+  intruder's reported altitude; the horizontal range from the slant range and the altitude
+  difference; R as for the radar in the horizontal plane, the altitude sigma vertically.
+
+The ownship's own navigation is taken as exact.  Reports are (T, n, m) arrays, NaN where there is
+none.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+SIGMA_95 = float(np.sqrt(-2.0 * np.log(0.05)))  # 95 % radius of a circular normal, in sigmas (2.4477)
+
+
+@dataclass(frozen=True)
+class Sensor:
+    """One sensor, SI (m, m/s, rad, s)."""
+
+    kind: str  # adsb | radar | active
+    update: float  # s between reports
+    latency: float  # s (adsb: the report's age, not compensated)
+    range_max: float  # m, coverage (inf: unlimited)
+    az_half: float  # rad, half width of the field of regard about the ownship's track (pi: all round)
+    el_half: float  # rad, half height of the field of regard (pi/2: all)
+    p_detect: float  # probability that a due report arrives
+    sigma_pos_h: float = 0.0  # adsb, per horizontal axis
+    sigma_pos_v: float = 0.0  # adsb altitude; active: the reported altitude
+    sigma_vel_h: float = 0.0  # adsb, per horizontal axis
+    sigma_vel_v: float = 0.0  # adsb vertical rate
+    sigma_range: float = 0.0  # radar, active (slant range)
+    sigma_az: float = 0.0  # radar, active (bearing)
+    sigma_el: float = 0.0  # radar
+
+    @property
+    def measures_velocity(self) -> bool:
+        return self.kind == "adsb"
+
+    @property
+    def dim(self) -> int:
+        return 6 if self.measures_velocity else 3
+
+
+def covered(s: Sensor, own: np.ndarray, intr: np.ndarray) -> np.ndarray:
+    """(T, n) the intruder inside the sensor's coverage (range and field of regard)."""
+    d = intr[..., :3] - own[..., :3]
+    horiz = np.hypot(d[..., 0], d[..., 1])
+    ok = np.hypot(horiz, d[..., 2]) <= s.range_max
+    if s.az_half < np.pi:
+        bearing = np.arctan2(d[..., 0], d[..., 1])
+        track = np.arctan2(own[..., 3], own[..., 4])
+        rel = (bearing - track + np.pi) % (2 * np.pi) - np.pi
+        ok &= np.abs(rel) <= s.az_half
+    if s.el_half < np.pi / 2:
+        ok &= np.abs(np.arctan2(d[..., 2], horiz)) <= s.el_half
+    return ok
+
+
+def _polar_to_enu(r, az, el):
+    ce = np.cos(el)
+    return np.stack([r * ce * np.sin(az), r * ce * np.cos(az), r * np.sin(el)], axis=-1)
+
+
+def _polar_jacobian(r, az, el) -> np.ndarray:
+    """d(east, north, up)/d(r, az, el), (..., 3, 3)."""
+    ce, se, ca, sa = np.cos(el), np.sin(el), np.cos(az), np.sin(az)
+    J = np.empty(r.shape + (3, 3))
+    J[..., 0, :] = np.stack([ce * sa, r * ce * ca, -r * se * sa], axis=-1)
+    J[..., 1, :] = np.stack([ce * ca, -r * ce * sa, -r * se * ca], axis=-1)
+    J[..., 2, :] = np.stack([se, np.zeros_like(r), r * ce], axis=-1)
+    return J
+
+
+def measure(s: Sensor, own: np.ndarray, intr: np.ndarray, dt: float, rng: np.random.Generator):
+    """Reports of the intruder states ``intr`` (T, n, 6) seen from ``own`` (T, n, 6) at steps of ``dt`` s:
+    (z (T, n, dim) NaN without a report, R (T, n, dim, dim))."""
+    T, n = intr.shape[:2]
+    every = max(1, int(round(s.update / dt)))
+    due = (np.arange(T) % every == 0)[:, None] & covered(s, own, intr)
+    due &= rng.random((T, n)) < s.p_detect
+    if s.kind == "adsb":
+        truth = intr.copy()
+        truth[..., :3] -= s.latency * intr[..., 3:]
+        sig = np.array([s.sigma_pos_h, s.sigma_pos_h, s.sigma_pos_v, s.sigma_vel_h, s.sigma_vel_h, s.sigma_vel_v])
+        z = truth + rng.standard_normal((T, n, 6)) * sig
+        R = np.broadcast_to(np.diag(sig**2), (T, n, 6, 6)).copy()
+    else:
+        d = intr[..., :3] - own[..., :3]
+        horiz = np.hypot(d[..., 0], d[..., 1])
+        r = np.hypot(horiz, d[..., 2]) + s.sigma_range * rng.standard_normal((T, n))
+        az = np.arctan2(d[..., 0], d[..., 1]) + s.sigma_az * rng.standard_normal((T, n))
+        if s.kind == "radar":
+            el = np.arctan2(d[..., 2], horiz) + s.sigma_el * rng.standard_normal((T, n))
+            rel = _polar_to_enu(r, az, el)
+            J = _polar_jacobian(r, az, el)
+            R = J @ (np.diag([s.sigma_range**2, s.sigma_az**2, s.sigma_el**2]) @ np.swapaxes(J, -1, -2))
+        else:  # active: the reported altitude gives the vertical, the slant range the horizontal
+            alt = intr[..., 2] + s.sigma_pos_v * rng.standard_normal((T, n))
+            dz = alt - own[..., 2]
+            rh = np.sqrt(np.maximum(r * r - dz * dz, 0.0))
+            rel = np.stack([rh * np.sin(az), rh * np.cos(az), dz], axis=-1)
+            J2 = np.empty((T, n, 2, 2))
+            J2[..., 0, 0], J2[..., 0, 1] = np.sin(az), rh * np.cos(az)
+            J2[..., 1, 0], J2[..., 1, 1] = np.cos(az), -rh * np.sin(az)
+            R = np.zeros((T, n, 3, 3))
+            R[..., :2, :2] = J2 @ (np.diag([s.sigma_range**2, s.sigma_az**2]) @ np.swapaxes(J2, -1, -2))
+            R[..., 2, 2] = s.sigma_pos_v**2
+        z = own[..., :3] + rel
+    z = np.where(due[..., None], z, np.nan)
+    return z, R
