@@ -43,14 +43,42 @@ def require_finite(path: str, values) -> None:
         )
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (what SLURM and most schedulers send first), handled as Ctrl-C is: exit status 143."""
+
+    signal_name, exit_code = "SIGTERM", 143
+
+
+def signal_of(exc: BaseException | None) -> tuple[str, int]:
+    """The signal behind an interruption and its exit status: (SIGTERM, 143) or (SIGINT, 130)."""
+    return (exc.signal_name, exc.exit_code) if isinstance(exc, Terminated) else ("SIGINT", 130)
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated()
+
+
+def terminate_as_interrupt() -> None:
+    """SIGTERM raises :class:`Terminated` in this process (the main thread), so it unwinds as Ctrl-C does."""
+    import signal
+
+    signal.signal(signal.SIGTERM, _raise_terminated)
+
+
 def cli_main(action) -> int:
     """A command-line tool's body: print what ``action()`` returns (exit status 0); a UserError is
-    one line ``error: ...`` on stderr and exit status 2."""
+    one line ``error: ...`` on stderr and exit status 2; Ctrl-C or SIGTERM one line and 130 / 143
+    (outputs are written atomically: a stopped tool leaves none half-written)."""
     import sys
 
+    terminate_as_interrupt()
     try:
         print(action())
     except UserError as exc:
         sys.stderr.write(f"error: {exc}\n")
         return 2
+    except KeyboardInterrupt as exc:
+        name, code = signal_of(exc)
+        sys.stderr.write(f"error: interrupted ({name}); nothing was written\n")
+        return code
     return 0

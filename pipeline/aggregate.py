@@ -16,6 +16,7 @@ from pathlib import Path
 import pandas as pd
 from hydra.experimental.callback import Callback
 
+from config.errors import signal_of, terminate_as_interrupt
 from reports import io
 
 
@@ -52,11 +53,11 @@ def run_dirs(sweep: Path) -> list[Path]:
 
 
 def _status_of(run: Path) -> str:
-    from pipeline.app import INTERRUPTED
+    from pipeline.app import is_interrupted_text
 
     if (run / "manifest.json").is_file():
         return "ok"
-    return "interrupted" if error_of(run) == INTERRUPTED else "failed"
+    return "interrupted" if is_interrupted_text(error_of(run)) else "failed"
 
 
 def status(sweep: Path, not_started=()) -> Path:
@@ -75,7 +76,7 @@ def status(sweep: Path, not_started=()) -> Path:
                 "run": "",
                 **{k.lstrip("+~"): v for k, v in pairs.items()},
                 "status": "not started",
-                "error": "the sweep was interrupted (SIGINT) first",
+                "error": "the sweep was interrupted first",
             }
         )
     return io.write_csv(Path(sweep) / "sweep_summary.csv", pd.DataFrame(rows))
@@ -84,7 +85,7 @@ def status(sweep: Path, not_started=()) -> Path:
 ACTIVE_SWEEP: dict = {}  # the multirun in progress (set by SweepSummary): its dir, jobs and progress bar
 
 
-def interrupted_sweep() -> str | None:
+def interrupted_sweep(signal_name: str = "SIGINT") -> str | None:
     """After a Ctrl-C during a multirun: mark its unfinished run dirs, write the summary with the
     jobs that never started, and say so in one phrase; None outside a multirun."""
     if not ACTIVE_SWEEP:
@@ -96,7 +97,7 @@ def interrupted_sweep() -> str | None:
         progress.stop()
     runs = run_dirs(sweep) if sweep.is_dir() else []
     for run in runs:
-        mark_interrupted(run)
+        mark_interrupted(run, signal_name)
     started = {tuple(sorted(job_overrides(run).items())) for run in runs}
     waiting = [
         job
@@ -249,6 +250,7 @@ def sweep_main(argv, module: str, doc: str, sweep_help: str, action, flags=(), *
     if not Path(args.sweep).is_dir():
         sys.stderr.write(f"error: {args.sweep}: no such folder\n")
         return 2
+    terminate_as_interrupt()
     try:
         print(action(Path(args.sweep), args))
     except SystemExit as exc:  # a refused input: its one line, status 2
@@ -256,6 +258,10 @@ def sweep_main(argv, module: str, doc: str, sweep_help: str, action, flags=(), *
             raise
         sys.stderr.write(exc.code.rstrip() + "\n")
         return 2
+    except KeyboardInterrupt as exc:  # the tables are written atomically: none is half-written
+        name, code = signal_of(exc)
+        sys.stderr.write(f"error: interrupted ({name}); the tables written so far are whole, the rest not written\n")
+        return code
     return 0
 
 

@@ -20,7 +20,7 @@ from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
 from config import experiment
-from config.errors import UserError, one_line
+from config.errors import UserError, one_line, signal_of, terminate_as_interrupt
 from pipeline import cache
 from pipeline import run as pipeline_run
 
@@ -155,11 +155,25 @@ def _watch_parent() -> None:
 INTERRUPTED = "interrupted (SIGINT) before the run finished"  # error.txt of a run dir Ctrl-C stopped
 
 
-def mark_interrupted(run_dir: Path) -> None:
+def interrupted_text(signal_name: str = "SIGINT") -> str:
+    return INTERRUPTED.replace("SIGINT", signal_name)
+
+
+def is_interrupted_text(text: str) -> bool:
+    return text in (interrupted_text("SIGINT"), interrupted_text("SIGTERM"))
+
+
+def _interrupt_behind(exc: BaseException):
+    """The Ctrl-C / SIGTERM that surfaced inside a compiled (numba) function as a SystemError."""
+    cause = exc.__cause__ or exc.__context__
+    return cause if isinstance(exc, SystemError) and isinstance(cause, KeyboardInterrupt) else None
+
+
+def mark_interrupted(run_dir: Path, signal_name: str = "SIGINT") -> None:
     """``error.txt`` in a run dir that holds no manifest: the run was stopped, not finished."""
     try:
         if run_dir.is_dir() and not (run_dir / "manifest.json").is_file() and not (run_dir / "error.txt").exists():
-            (run_dir / "error.txt").write_text(INTERRUPTED + "\n")
+            (run_dir / "error.txt").write_text(interrupted_text(signal_name) + "\n")
     except OSError:
         pass
 
@@ -171,8 +185,8 @@ def execute(cfg: DictConfig) -> str:
     try:
         with RunDirLock(run_dir):
             return _execute(cfg, run_dir)
-    except KeyboardInterrupt:
-        mark_interrupted(run_dir)
+    except KeyboardInterrupt as exc:
+        mark_interrupted(run_dir, signal_of(exc)[0])
         _IN_FLIGHT.append(run_dir)
         raise
     except OSError as exc:  # a full disk or an unwritable run dir: the user's to fix, one line
@@ -192,6 +206,11 @@ def execute(cfg: DictConfig) -> str:
         _discard(run_dir)
         fail(exc)
     except Exception as exc:  # a bug: in a sweep a row with its error, else the traceback
+        stop = _interrupt_behind(exc)
+        if stop is not None:  # Ctrl-C inside a compiled loop: an interruption, not a failed job
+            mark_interrupted(run_dir, signal_of(stop)[0])
+            _IN_FLIGHT.append(run_dir)
+            raise stop from None
         if _multirun():
             import traceback
 
@@ -284,33 +303,36 @@ def main(hydra_main) -> None:
     os.environ.setdefault("HYDRA_FULL_ERROR", "1")
     from hydra.errors import HydraException
 
+    terminate_as_interrupt()
     try:
         hydra_main()
         from pipeline import aggregate
 
         if aggregate.FAILED_JOBS:
             sys.exit(1)
-    except KeyboardInterrupt:
-        interrupted()
+    except KeyboardInterrupt as exc:
+        interrupted(exc)
     except UserError as exc:
         fail(exc)
     except (HydraException, OmegaConfBaseException) as exc:
         fail(UserError(describe(exc)))
 
 
-def interrupted() -> None:
-    """Ctrl-C: one line, exit status 130.  Finished runs stay as they are; the run dirs in flight get
-    ``error.txt`` (no manifest: incomplete); a sweep still writes ``sweep_summary.csv``, its stopped
-    and never-started jobs as rows of their own."""
+def interrupted(exc: BaseException | None = None) -> None:
+    """Ctrl-C (exit status 130) or SIGTERM (143): one line.  Finished runs stay as they are; the run
+    dirs in flight get ``error.txt`` (no manifest: incomplete) and lose their lock; a sweep still
+    writes ``sweep_summary.csv``, its stopped and never-started jobs as rows of their own."""
     import signal
 
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C must not cut the summary short
+    name, code = signal_of(exc)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second signal must not cut the summary short
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
     from pipeline import aggregate
 
-    summary = aggregate.interrupted_sweep()
+    summary = aggregate.interrupted_sweep(name)
     if summary is not None:
-        sys.stderr.write(f"error: interrupted (SIGINT): {summary}\n")
+        sys.stderr.write(f"error: interrupted ({name}): {summary}\n")
     else:
         where = f"; {_IN_FLIGHT[-1]} is incomplete (no manifest.json)" if _IN_FLIGHT else ""
-        sys.stderr.write(f"error: interrupted (SIGINT){where}\n")
-    sys.exit(130)
+        sys.stderr.write(f"error: interrupted ({name}){where}\n")
+    sys.exit(code)

@@ -132,7 +132,6 @@ def evaluate(s, v, alerter: Alerter, terms) -> DWCResult:
     volume entered at 0) and WCS from WCV_TAUMOD_SUM; the geometry columns from the nominal states."""
     s3 = np.column_stack([np.asarray(c, dtype=float) for c in s])
     v3 = np.column_stack([np.asarray(c, dtype=float) for c in v])
-    nominal = wellclear.evaluate(s, v, alerter)
     a = alert_levels(s3, v3, alerter, terms)
     levels = [
         LevelResult(
@@ -151,7 +150,12 @@ def evaluate(s, v, alerter: Alerter, terms) -> DWCResult:
         wcv_violation=corr.violation_now,
         time_to_corrective=np.where(corr.violation_now, 0.0, corr.time_in),
         wcs=wellclear.well_clear_score(a.alert_level, corr.violation_now),
-        metrics=nominal.metrics,
+        metrics=wellclear.pair_metrics(
+            tuple(np.asarray(c, dtype=float) for c in s),
+            tuple(np.asarray(c, dtype=float) for c in v),
+            alerter.lookahead,
+            alerter.corrective.dthr,
+        ),
     )
 
 

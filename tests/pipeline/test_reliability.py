@@ -160,15 +160,16 @@ def _start(tmp_path, *args):
     )
 
 
-def _ctrl_c_when(proc, ready, timeout=120):
+def _ctrl_c_when(proc, ready, timeout=120, sig=None):
     import signal
     import time
 
+    sig = signal.SIGINT if sig is None else sig
     t0 = time.monotonic()
     while not ready() and proc.poll() is None and time.monotonic() - t0 < timeout:
         time.sleep(0.05)
     assert proc.poll() is None, "the run ended before it could be interrupted"
-    os.killpg(proc.pid, signal.SIGINT)
+    os.killpg(proc.pid, sig)
     t1 = time.monotonic()
     out, err = proc.communicate(timeout=60)
     return out, err, time.monotonic() - t1
@@ -182,6 +183,20 @@ def test_ctrl_c_stops_a_run_with_one_line_and_marks_it_incomplete(tmp_path):
     assert proc.returncode == 130 and waited < 10, err[-2000:]
     assert len(lines) == 1 and lines[0].startswith("error: interrupted (SIGINT)") and "Traceback" not in err, err
     assert (run / "error.txt").read_text().startswith("interrupted")
+    assert not (run / "manifest.json").exists() and not (run / ".run.lock").exists()
+
+
+def test_sigterm_stops_a_run_as_ctrl_c_does_with_status_143(tmp_path):
+    """What SLURM sends first: one line, exit 143, the run dir marked incomplete and unlocked."""
+    import signal
+
+    run = tmp_path / "run"
+    proc = _start(tmp_path, f"hydra.run.dir={run}", "solver=daidalus_bands", "cache.enabled=false")
+    out, err, waited = _ctrl_c_when(proc, lambda: (run / "config_resolved.yaml").is_file(), sig=signal.SIGTERM)
+    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("[")]
+    assert proc.returncode == 143 and waited < 10, err[-2000:]
+    assert len(lines) == 1 and lines[0].startswith("error: interrupted (SIGTERM)") and "Traceback" not in err, err
+    assert (run / "error.txt").read_text().startswith("interrupted (SIGTERM)")
     assert not (run / "manifest.json").exists() and not (run / ".run.lock").exists()
 
 
