@@ -316,6 +316,17 @@ def main(hydra_main) -> None:
         fail(exc)
     except (HydraException, OmegaConfBaseException) as exc:
         fail(UserError(describe(exc)))
+    except ValueError as exc:  # Hydra's composition: a group given null on the command line
+        if "Config group override must be" not in str(exc):
+            raise
+        groups = [a.partition("=")[0] for a in sys.argv[1:] if a.partition("=")[2].lower() in ("null", "none", "~")]
+        name = groups[0] if groups else "GROUP"
+        fail(
+            UserError(
+                f"{name}=null: a config group takes the name of one of its options (python run.py --info defaults "
+                f"lists them); to leave a group out use ~{name}, where the scenario kind has no use for it"
+            )
+        )
 
 
 def interrupted(exc: BaseException | None = None) -> None:

@@ -78,6 +78,15 @@ def _common(args) -> None:
         raise UserError(f"--alpha: got {args.alpha}; expected a prior count >= 0")
 
 
+def _out_file(path) -> Path:
+    """``--out``: a file name in a writable folder (not an existing folder)."""
+    out = Path(path)
+    if out.is_dir():
+        raise UserError(f"--out: {out} is a folder; expected the output Parquet file name")
+    io.writable_dir(out.parent if str(out.parent) else Path("."), "--out")
+    return out
+
+
 def _tracks(args) -> str:
     _common(args)
     if not 1 <= args.seconds <= 3600:
@@ -85,8 +94,7 @@ def _tracks(args) -> str:
     if args.n * (args.seconds + 1) > 20_000_000:
         raise UserError(f"--n: got {args.n} tracks of {args.seconds} s; expected at most 20000000 rows in all")
     model = read_model(args.model)
-    out = Path(args.out)
-    io.writable_dir(out.parent if str(out.parent) else Path("."), "--out")
+    out = _out_file(args.out)
     frame = track_frame(model, args.n, args.seconds, args.seed, args.alpha, args.conditioning)
     path = io.write_parquet(out, frame)
     return f"tracks: {path} ({args.n} tracks of {args.seconds} s, seed {args.seed})"
@@ -95,8 +103,7 @@ def _tracks(args) -> str:
 def _sample(args) -> str:
     _common(args)
     model = read_model(args.model)
-    out = Path(args.out)
-    io.writable_dir(out.parent if str(out.parent) else Path("."), "--out")
+    out = _out_file(args.out)
     path = io.write_parquet(out, initial_frame(model, args.n, args.seed, args.alpha))
     return f"samples: {path} ({args.n} initial states, seed {args.seed})"
 

@@ -32,6 +32,20 @@ ConfigStore.instance().store(
 )
 
 
+def _subdir_of(cfg, num: int, job) -> str:
+    """The job's ``hydra.sweep.subdir`` as the launcher will resolve it (job number ``num``)."""
+    from omegaconf import OmegaConf
+
+    with open_dict(cfg):
+        cfg.hydra.job.num = num
+        if cfg.hydra.job.get("override_dirname") in (None, "", "???"):
+            cfg.hydra.job.override_dirname = ",".join(sorted(str(o) for o in job))
+    try:
+        return str(OmegaConf.select(cfg, "hydra.sweep.subdir", throw_on_resolution_failure=True))
+    except Exception:  # noqa: BLE001 - what Hydra itself will report when the job starts
+        return f"<job {num}>"
+
+
 def _job_part(cfg):
     """The job's config without its ``hydra`` node (as ``hydra.compose`` returns it; the launcher
     fills ``hydra.job.num`` and friends later)."""
@@ -44,19 +58,34 @@ class ValidatingSweeper(BasicSweeper):
     def sweep(self, arguments: List[str]) -> Any:
         from pipeline.aggregate import check_job
 
+        self._check_launcher()
         warm = self._start_workers()
         loader = self.hydra_context.config_loader
         parser = OverridesParser.create(config_loader=loader)
         overrides = parser.parse_overrides(self._parse_config() + list(arguments))  # as BasicSweeper.sweep
+        subdirs: Dict[str, List[str]] = {}
         try:
             for batch in self.split_arguments(overrides, None):
                 for job in batch:
-                    check_job(
-                        lambda: _job_part(
-                            loader.load_sweep_config(master_config=self.config, sweep_overrides=list(job))
-                        ),
-                        job,
-                    )
+                    composed = {}
+
+                    def compose(job=job, composed=composed):
+                        composed["cfg"] = loader.load_sweep_config(master_config=self.config, sweep_overrides=list(job))
+                        return _job_part(composed["cfg"].copy())
+
+                    check_job(compose, job)
+                    subdir = _subdir_of(composed["cfg"], len(subdirs), job)
+                    if subdir in subdirs:
+                        from config.errors import UserError
+                        from pipeline.app import fail
+
+                        fail(
+                            UserError(
+                                f"hydra.sweep.subdir: jobs {' '.join(subdirs[subdir])} and {' '.join(job)} both write "
+                                f"into {subdir!r}; expected one folder per job (the default ${{hydra.job.num}})"
+                            )
+                        )
+                    subdirs[subdir] = list(job)
         except SystemExit:  # a bad job: stop the workers at once rather than wait for their imports
             if warm is not None:
                 from joblib.externals.loky import reusable_executor
@@ -67,7 +96,20 @@ class ValidatingSweeper(BasicSweeper):
         if warm is not None:
             warm.join()
         with self._sweep_lock():
-            return super().sweep(arguments)
+            try:
+                return super().sweep(arguments)
+            except Exception as exc:  # noqa: BLE001 - the scheduler refusing the jobs is the user's to fix
+                if type(exc).__name__ != "FailedJobError":
+                    raise
+                from config.errors import UserError, one_line
+                from pipeline.app import fail
+
+                fail(
+                    UserError(
+                        f"hydra/launcher: the scheduler refused the jobs ({one_line(str(exc))[:200]}); "
+                        "expected a reachable SLURM controller"
+                    )
+                )
 
     def _sweep_lock(self):
         """``SWEEP_DIR/.sweep.lock`` (the launching process's pid), taken before any job writes there:
@@ -90,6 +132,33 @@ class ValidatingSweeper(BasicSweeper):
                 )
             )
         return lock
+
+    def _check_launcher(self):
+        """The launcher's own settings, before anything starts: joblib's ``n_jobs`` within what this
+        machine can run, and a SLURM launcher only where SLURM is installed."""
+        import os
+        import shutil
+
+        from config.errors import UserError
+        from pipeline.app import fail
+
+        name = type(self.launcher).__name__
+        if name == "JoblibLauncher":
+            n = self.launcher.joblib.get("n_jobs")
+            cpus = os.cpu_count() or 1
+            if not (isinstance(n, int) and (n == -1 or 1 <= n <= 4 * cpus)):
+                fail(
+                    UserError(
+                        f"hydra.launcher.n_jobs: got {n}; expected 1..{4 * cpus} workers (at most 4 per CPU) or -1 (one per CPU)"
+                    )
+                )
+        elif "Slurm" in name and shutil.which("sbatch") is None:
+            fail(
+                UserError(
+                    "hydra/launcher: got submitit_slurm; expected a machine with SLURM (no sbatch on PATH): "
+                    "use hydra/launcher=joblib or basic here"
+                )
+            )
 
     def _start_workers(self):
         """With the joblib launcher: start its worker processes, each importing the project

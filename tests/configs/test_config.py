@@ -131,6 +131,8 @@ BAD = [
     (["experiment=groundrisk_daejeon", "detector.lookahead_s=-5"], ["detector"]),
     (["scenario=ship_head_on", "cost.w_rank=0.2"], ["cost"]),
     (["scenario=ship_head_on", "vehicle=b788"], ["vehicle", "'sea'"]),
+    (["detector=null"], ["detector=null", "~detector"]),  # Hydra's ValueError, not a traceback
+    (["surveillance=radar"], ["surveillance", "'air'"]),  # the air kind takes no surveillance group
 ]
 
 

@@ -235,6 +235,11 @@ def test_the_command_writes_the_same_bytes_for_the_same_seed(model, tmp_path):
     assert frame.L.between(500, 12500).all() and frame.v.between(0, 300).all()
     assert frame.L_bin.between(1, 4).all() and (frame.G == frame.G_bin).all()
     assert encounters.main(["sample", str(MODEL), "--n", "0", "--seed", "4", "--out", str(a)]) == 2
+    folder = tmp_path / "a_folder"
+    folder.mkdir()
+    for cmd in (["sample"], ["tracks", "--seconds", "5"]):  # an existing folder as --out: one line, not a traceback
+        assert encounters.main([cmd[0], str(MODEL), *cmd[1:], "--n", "5", "--seed", "4", "--out", str(folder)]) == 2
+    assert list(folder.iterdir()) == []
 
 
 def _zero_transition(text: str) -> str:

@@ -290,3 +290,41 @@ def test_a_sweep_dir_in_use_is_refused_before_any_job_writes(tmp_path):
     assert proc.returncode == 2 and len(errors) == 1 and "hydra.sweep.dir" in errors[0], proc.stderr[-1500:]
     assert (job / ".hydra" / "overrides.yaml").read_text() == "- plot.dpi=80\n"
     assert sorted(p.name for p in live.iterdir()) == [".sweep.lock", "0_case1_head_on"]
+
+
+@pytest.mark.parametrize(
+    "overrides,field",
+    [
+        (["hydra.sweep.subdir=same"], "hydra.sweep.subdir"),  # both jobs into one folder
+        (["hydra/launcher=joblib", "hydra.launcher.n_jobs=1000"], "hydra.launcher.n_jobs"),
+        (["hydra/launcher=joblib", "hydra.launcher.n_jobs=0"], "hydra.launcher.n_jobs"),
+    ],
+)
+def test_a_sweep_that_cannot_run_as_asked_stops_before_any_job(tmp_path, overrides, field):
+    import subprocess
+    import sys
+
+    from tests.conftest import ROOT
+
+    sweep = tmp_path / "sweep"
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
+    proc = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "run.py"),
+            "-m",
+            "plot.dpi=90,100",
+            f"hydra.sweep.dir={sweep}",
+            "plot.enabled=false",
+            *overrides,
+        ],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        env=env,
+        timeout=600,
+    )
+    errors = [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
+    assert proc.returncode == 2 and len(errors) == 1 and field in errors[0], proc.stderr[-1500:]
+    assert "Traceback" not in proc.stderr
+    assert not sweep.exists() or not any(p.name.endswith("head_on") or p.name == "same" for p in sweep.iterdir())
