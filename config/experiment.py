@@ -50,7 +50,7 @@ class Config:
     kind choosing its own options in ``conf/kind/<kind>.yaml``."""
 
     scenario: Any = MISSING
-    vehicle: Any = MISSING
+    vehicle: Any = None  # the safety kind has none (the tracks carry their own dynamics)
     detector: Any = None
     bands: Any = None  # air: guidance band parameters (resolvers.BandsParamsConf)
     tcas: Any = None  # air: TCAS II table for Tables 2-3 (resolvers.TCASTableConf)
@@ -372,6 +372,12 @@ def validate(cfg: Config) -> Config:
             "detector",
             cfg.detector.name,
             "the DWC detector (detector=do365): loss of well clear is the corrective volume",
+        )
+        _check(
+            not cfg.detector.alerting_hysteresis,
+            "detector.alerting_hysteresis",
+            True,
+            "false for the safety kind (its pilot and outcomes use each second's alert level as computed)",
         )
         from config import surveillance
 

@@ -223,6 +223,9 @@ def validate_recover(r: RecoverConf, prefix="recover"):
     expect(r.max_steps >= 0, f"{prefix}.max_steps", r.max_steps, "a count >= 0")
 
 
+MAX_BAND_CANDIDATES = 100_000  # per band dimension: a grid finer than that is refused (memory and time)
+
+
 def validate_bands(b: BandsParamsConf, prefix="solver"):
     for name in (
         "lookahead_s",
@@ -245,6 +248,36 @@ def validate_bands(b: BandsParamsConf, prefix="solver"):
         "min_hs_kt",
     ):
         non_negative(f"{prefix}.{name}", getattr(b, name))
+    for name, low, high, unit in (  # the bands' ranges: what an aircraft can fly
+        ("min_hs_kt", 0.0, 2000.0, "kt"),
+        ("max_hs_kt", 0.0, 2000.0, "kt"),
+        ("min_vs_fpm", -30000.0, 30000.0, "fpm"),
+        ("max_vs_fpm", -30000.0, 30000.0, "fpm"),
+        ("min_alt_ft", -2000.0, 100000.0, "ft"),
+        ("max_alt_ft", -2000.0, 100000.0, "ft"),
+    ):
+        x = getattr(b, name)
+        expect(low <= x <= high, f"{prefix}.{name}", x, f"a value in [{low:g}, {high:g}] {unit}")
+    for name, low, high, unit in (  # 0 is DAIDALUS's instantaneous bands; a tiny rate never reaches a candidate
+        ("turn_rate_deg_s", 0.1, 30.0, "deg/s"),
+        ("horizontal_accel_mps2", 0.01, 20.0, "m/s^2"),
+        ("vertical_accel_g", 0.001, 2.0, "g"),
+    ):
+        x = getattr(b, name)
+        expect(x == 0 or low <= x <= high, f"{prefix}.{name}", x, f"0 (instantaneous) or a value in [{low:g}, {high:g}] {unit}")
+    for name, span in (  # the size budget of a band grid: candidates per dimension
+        ("step_hdir_deg", 360.0),
+        ("step_hs_kt", b.max_hs_kt - b.min_hs_kt),
+        ("step_vs_fpm", b.max_vs_fpm - b.min_vs_fpm),
+        ("step_alt_ft", b.max_alt_ft - b.min_alt_ft),
+    ):
+        step = getattr(b, name)
+        expect(
+            step <= 0 or span / step <= MAX_BAND_CANDIDATES,
+            f"{prefix}.{name}",
+            step,
+            f"a step of at least {span / MAX_BAND_CANDIDATES:.3g} (at most {MAX_BAND_CANDIDATES} candidates over the range)",
+        )
     expect(0 < b.left_hdir_deg <= 180, f"{prefix}.left_hdir_deg", b.left_hdir_deg, "a value in (0, 180]")
     expect(0 < b.right_hdir_deg <= 180, f"{prefix}.right_hdir_deg", b.right_hdir_deg, "a value in (0, 180]")
     expect(b.min_hs_kt < b.max_hs_kt, f"{prefix}.min_hs_kt", b.min_hs_kt, f"less than max_hs_kt ({b.max_hs_kt})")

@@ -14,4 +14,3 @@ defaults:
 scenario:
   kind: safety
   title: ""
-vehicle: null

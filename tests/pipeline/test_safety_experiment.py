@@ -176,6 +176,13 @@ def test_the_weight_check_passes_with_the_weights_and_fails_with_a_factor_droppe
         ("scenario.pairing.tca_s=178", "scenario.pairing.tca_s"),
         ("scenario.model_file=nowhere.txt", "scenario.model_file"),
         ("+scenario.n_encouters=5", "n_encouters"),
+        ("vehicle=b788", "vehicle"),  # the safety kind has no vehicle: refused, not ignored
+        ("detector.alerting_hysteresis=true", "detector.alerting_hysteresis"),  # not flown here: refused
+        ("solver.bands.turn_rate_deg_s=1e-300", "solver.bands.turn_rate_deg_s"),
+        ("solver.bands.step_vs_fpm=1e-9", "solver.bands.step_vs_fpm"),  # a 43 TiB band grid
+        ("solver.bands.step_hdir_deg=1e-9", "solver.bands.step_hdir_deg"),
+        ("solver.bands.max_vs_fpm=1e300", "solver.bands.max_vs_fpm"),
+        ("surveillance=radar surveillance.field_of_regard_az_deg=400", "surveillance"),
     ],
 )
 def test_a_bad_safety_value_is_one_line_naming_it(override, words):
