@@ -97,36 +97,28 @@ def _avg(ax, ay, bx, by):
 
 @nb.njit(cache=True)
 def _optimal_pair(v1x, v1y, v2x, v2y, w1x, w1y, w2x, w2y):
-    """DAIDALUS optimal_pair: the two closest directions of the cones (v1, v2) and (w1, w2)."""
+    """DAIDALUS optimal_pair: the two closest directions of the cones (v1, v2) and (w1, w2) -- one cone
+    inside the other (its mean direction), the cones overlapping (the mean of the two edges inside the
+    other cone, tried v1/w1, v1/w2, v2/w1, v2/w2), else the two edges with the largest dot product."""
     if _sumof(v1x, v1y, v2x, v2y, w1x, w1y) and _sumof(v1x, v1y, v2x, v2y, w2x, w2y):
         ax, ay = _avg(w1x, w1y, w2x, w2y)
         return ax, ay, ax, ay
     if _sumof(w1x, w1y, w2x, w2y, v1x, v1y) and _sumof(w1x, w1y, w2x, w2y, v2x, v2y):
         ax, ay = _avg(v1x, v1y, v2x, v2y)
         return ax, ay, ax, ay
-    if _sumof(w1x, w1y, w2x, w2y, v1x, v1y) and _sumof(v1x, v1y, v2x, v2y, w1x, w1y):
-        ax, ay = _avg(v1x, v1y, w1x, w1y)
-        return ax, ay, ax, ay
-    if _sumof(w1x, w1y, w2x, w2y, v1x, v1y) and _sumof(v1x, v1y, v2x, v2y, w2x, w2y):
-        ax, ay = _avg(v1x, v1y, w2x, w2y)
-        return ax, ay, ax, ay
-    if _sumof(w1x, w1y, w2x, w2y, v2x, v2y) and _sumof(v1x, v1y, v2x, v2y, w1x, w1y):
-        ax, ay = _avg(v2x, v2y, w1x, w1y)
-        return ax, ay, ax, ay
-    if _sumof(w1x, w1y, w2x, w2y, v2x, v2y) and _sumof(v1x, v1y, v2x, v2y, w2x, w2y):
-        ax, ay = _avg(v2x, v2y, w2x, w2y)
-        return ax, ay, ax, ay
-    d11 = v1x * w1x + v1y * w1y
-    d12 = v1x * w2x + v1y * w2y
-    d21 = v2x * w1x + v2y * w1y
-    d22 = v2x * w2x + v2y * w2y
-    if d11 >= d12 and d11 >= d21 and d11 >= d22:
-        return v1x, v1y, w1x, w1y
-    if d12 >= d11 and d12 >= d21 and d12 >= d22:
-        return v1x, v1y, w2x, w2y
-    if d21 >= d11 and d21 >= d12 and d21 >= d22:
-        return v2x, v2y, w1x, w1y
-    return v2x, v2y, w2x, w2y
+    vs, ws = ((v1x, v1y), (v2x, v2y)), ((w1x, w1y), (w2x, w2y))
+    for v in vs:
+        for w in ws:
+            if _sumof(w1x, w1y, w2x, w2y, v[0], v[1]) and _sumof(v1x, v1y, v2x, v2y, w[0], w[1]):
+                ax, ay = _avg(v[0], v[1], w[0], w[1])
+                return ax, ay, ax, ay
+    best, bv, bw = -math.inf, vs[0], ws[0]
+    for v in vs:
+        for w in ws:
+            d = v[0] * w[0] + v[1] * w[1]
+            if d > best:  # the first of equal dot products, as DAIDALUS's >= chain picks it
+                best, bv, bw = d, v, w
+    return bv[0], bv[1], bw[0], bw[1]
 
 
 @nb.njit(cache=True)
