@@ -264,7 +264,12 @@ def validate_bands(b: BandsParamsConf, prefix="solver"):
         ("vertical_accel_g", 0.001, 2.0, "g"),
     ):
         x = getattr(b, name)
-        expect(x == 0 or low <= x <= high, f"{prefix}.{name}", x, f"0 (instantaneous) or a value in [{low:g}, {high:g}] {unit}")
+        expect(
+            x == 0 or low <= x <= high,
+            f"{prefix}.{name}",
+            x,
+            f"0 (instantaneous) or a value in [{low:g}, {high:g}] {unit}",
+        )
     for name, span in (  # the size budget of a band grid: candidates per dimension
         ("step_hdir_deg", 360.0),
         ("step_hs_kt", b.max_hs_kt - b.min_hs_kt),
