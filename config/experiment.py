@@ -132,6 +132,7 @@ def kinds() -> dict:
             "cost": daa.CostConf,
             "recover": daa.RecoverConf,
             "solver": AIR_SOLVERS,
+            "surveillance": sv.SurveillanceConf,  # optional: null, the true states
         },
         "ground": {"scenario": g.GroundScenarioConf, "vehicle": g.UAVConf, "solver": g.RiskRouteConf},
         "sea": {
@@ -230,6 +231,8 @@ def build(cfg) -> Config:
 
             module = resolvers if cls is AIR_SOLVERS else tr if cls is TRAFFIC_SOLVERS else sf
             cls = getattr(module, cls[value["kind"]])
+        if value is None and name == "surveillance" and kind == "air":
+            continue  # the air kind's DAA sees the true states unless a sensor is named
         if value is None:
             solver = raw.get("solver")
             carried = (
@@ -316,6 +319,16 @@ def validate(cfg: Config) -> Config:
         validate_vehicle(cfg.vehicle)
         validate_envelope(cfg.scenario, cfg.vehicle, cfg.plot.bands_time_s)
         GROUP_CHECKS["detector"](cfg.detector, "detector")
+        if cfg.surveillance is not None:
+            from config import surveillance
+
+            _check(
+                cfg.detector.kind == DetectorKind.dwc,
+                "surveillance",
+                cfg.surveillance.name,
+                "null with the conflict alert (detector=ca): a sensor feeds the DWC detector",
+            )
+            surveillance.validate(cfg.surveillance, len(cfg.detector.alerters))
         if cfg.solver is not None:
             _check(
                 cfg.detector.kind == DetectorKind.dwc,

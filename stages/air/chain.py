@@ -9,10 +9,11 @@ only those objects and arrays it uses.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from pathlib import Path
 
-from config import air, experiment, resolvers
+from config import air, experiment, resolvers, surveillance
 from reports import bands_table, io, results, tables
 from stages.air import bands as abands
 from stages.air import detect, simulate
@@ -29,9 +30,17 @@ log = logging.getLogger("pipeline")
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     plan, perf = air.plan_of(cfg.scenario), air.performance_of(cfg.vehicle)
     det_params = air.detector_of(cfg.detector)
+    sv = cfg.surveillance
+    sensing = None
+    if sv is not None and surveillance.sensor_of(sv) is not None:
+        sensing = (surveillance.sensor_of(sv), surveillance.tracker_of(sv))
+        if sv.alerter_index is not None:  # the alerter of this sensor's intruders (radar-only: non-cooperative)
+            det_params = dataclasses.replace(
+                det_params, alerter=air.alerter_of(cfg.detector, sv.alerter_index), alerter_index=sv.alerter_index
+            )
     sim = store.run("simulate", simulate.run, plan, perf)
     log.info("[simulate] %d aircraft, %d steps of %.1f s", len(sim.traj.ids), len(sim.traj.t), cfg.scenario.dt_s)
-    det = store.run("detect", detect.run, sim, det_params)
+    det = store.run("detect", detect.run, sim, det_params, sensing, int(cfg.seed))
     log.info(
         "[detect] %s: %d pair-steps evaluated, max WCS %d",
         cfg.detector.name,

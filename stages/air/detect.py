@@ -8,11 +8,18 @@ evaluates them, vectorised over all (step, pair) rows at once:
   levels 1-3, times in/out, LoWC, tau_mod, t_CPA, HMD; WCS 0-4.
 * ``ca``: the thesis' conflict alert, continuous or sampled; WCS 0/1.
 
+With a surveillance sensor (``surveillance``: ``models.air.surveillance.Sensor`` and
+``models.air.tracking.Tracker``) each pair row's ownship sees its traffic through the sensor: the
+pair's whole flight is measured and tracked, and the row's alert level is the DAA's on that track
+(SUM with the track's covariance when the alerter has it; none while no track is declared); the loss
+of well clear, the geometry columns and every later stage keep the true states.
+
 WCS(t) of an aircraft is the highest score over its pairs at t.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -91,7 +98,26 @@ def candidate_rows(traj: fts.Trajectories, det: DetectorParams):
     return np.concatenate(steps), np.concatenate(ii), np.concatenate(jj)
 
 
-def run(sim, det: DetectorParams) -> Detection:
+def tracked(traj: fts.Trajectories, step, i, j, alerter, surveillance, seed: int):
+    """The DWC result of rows (step, i, j) as each row's ownship i sees its traffic j through the sensor,
+    and per row the horizontal track error (m; NaN while no track is declared)."""
+    from models.air import tracking
+
+    full = traj.stacked()
+    pairs, p = np.unique(np.column_stack([i, j]), axis=0, return_inverse=True)
+    p = p.ravel()
+    dt = float(traj.t[1] - traj.t[0]) if len(traj.t) > 1 else 1.0
+    rng = np.random.default_rng(np.random.SeedSequence([seed, 2]))
+    view = tracking.view(*surveillance, full[:, pairs[:, 0]], full[:, pairs[:, 1]], dt, rng)
+    own, intr = full[step, i], full[step, j]
+    res = view.evaluate(own, intr, alerter, step, p)
+    lowc = alerts_table.evaluate_states(own, intr, alerter).wcv_violation  # the true loss of well clear
+    err = view.err[step, p]
+    declared = view.declared[step, p]
+    return res, lowc, np.where(declared, np.hypot(err[:, 0], err[:, 1]), np.nan)
+
+
+def run(sim, det: DetectorParams, surveillance=None, seed: int = 0) -> Detection:
     traj = sim.traj
     step, i, j = candidate_rows(traj, det)
     full = traj.stacked()
@@ -100,8 +126,14 @@ def run(sim, det: DetectorParams) -> Detection:
     base = {"step": step, "time_s": traj.t[step], "ownship": ids[i], "traffic": ids[j]}
     if det.kind == "dwc":
         alerter = det.alerter
-        res = alerts_table.evaluate_states(own, intr, alerter)
+        if surveillance is None:
+            res = alerts_table.evaluate_states(own, intr, alerter)
+        else:
+            res, lowc, err_h = tracked(traj, step, i, j, alerter, surveillance, seed)
+            res = dataclasses.replace(res, wcv_violation=lowc)
         cols = {**base, **alerts_table.dwc_columns(res, own, intr, alerts_table.regions_of(alerter))}
+        if surveillance is not None:
+            cols["track_err_h_nmi"] = err_h / u.NMI
         level = res.alert_level
         f = det.alert_filter
         if f is not None:

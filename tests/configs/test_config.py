@@ -132,7 +132,8 @@ BAD = [
     (["scenario=ship_head_on", "cost.w_rank=0.2"], ["cost"]),
     (["scenario=ship_head_on", "vehicle=b788"], ["vehicle", "'sea'"]),
     (["detector=null"], ["detector=null", "~detector"]),  # Hydra's ValueError, not a traceback
-    (["surveillance=radar"], ["surveillance", "'air'"]),  # the air kind takes no surveillance group
+    (["scenario=traffic", "surveillance=adsb"], ["surveillance", "'traffic'"]),  # not flown there: refused
+    (["surveillance=radar"], ["surveillance.alerter_index", "do365b"]),  # radar-only: the non-cooperative alerter
 ]
 
 

@@ -159,8 +159,38 @@ def test_bad_surveillance_values_name_the_field(overrides, field):
 
 
 def test_surveillance_is_refused_where_it_is_not_flown():
+    for kind in ("scenario=traffic", "scenario=ship_head_on"):
+        with pytest.raises(ConfigError, match="surveillance"):
+            project_config([kind, "surveillance=adsb"])
     with pytest.raises(ConfigError, match="surveillance"):
-        project_config(["surveillance=adsb"])  # the air kind
+        project_config(["detector=ca", "surveillance=adsb"])  # the conflict alert takes no sensor
+
+
+def test_the_air_kind_alerts_through_the_sensor():
+    """Case 1 (head-on): with ADS-B the pair rows and the true LoWC are those of the true states and the
+    first corrective alert within a few seconds of theirs; a radar, declaring at 6.7 NM, alerts later."""
+    from config import air, surveillance
+    from stages.air import detect, simulate
+
+    def rows(overrides):
+        cfg = project_config(overrides)
+        sim = simulate.run(air.plan_of(cfg.scenario), air.performance_of(cfg.vehicle))
+        dp = air.detector_of(cfg.detector)
+        sv = cfg.surveillance
+        sensing = None if sv is None else (surveillance.sensor_of(sv), surveillance.tracker_of(sv))
+        if sv is not None and sv.alerter_index is not None:
+            import dataclasses
+
+            dp = dataclasses.replace(dp, alerter=air.alerter_of(cfg.detector, sv.alerter_index))
+        return detect.run(sim, dp, sensing, 0).pairs
+
+    truth, adsb = rows([]), rows(["surveillance=adsb"])
+    assert truth[["step", "ownship", "traffic"]].equals(adsb[["step", "ownship", "traffic"]])
+    assert (truth.wcv_violation == adsb.wcv_violation).all() and truth.wcv_violation.any()
+    first = lambda d: d[d.alert_level >= 2].time_s.min()  # noqa: E731
+    assert abs(first(adsb) - first(truth)) <= 5.0 and (adsb.track_err_h_nmi.dropna() > 0).all()
+    radar = rows(["surveillance=radar", "detector=do365b"])
+    assert first(radar) > first(truth) + 20.0
 
 
 def _batch(overrides, n=60):
