@@ -150,6 +150,7 @@ class OperatorConf:
     vs_margin_fpm: float = MISSING
     dimensions: List[str] = MISSING  # hdir, vs
     clear_s: float = MISSING
+    responds: bool = MISSING  # false: the ownship has no DAA (solver=unequipped), the intruder's TCAS II alone
     bands: BandsParamsConf = MISSING
 
 
@@ -383,6 +384,7 @@ def operator_of(p: OperatorConf):
         vs_margin=p.vs_margin_fpm * u.FPM,
         dimensions=tuple(p.dimensions),
         clear_s=float(p.clear_s),
+        responds=bool(p.responds),
     )
 
 
@@ -445,9 +447,10 @@ def intruder_tcas_of(sc: SafetyScenarioConf):
     return IntruderTCAS(table=tcas_table_of(t), logic=ra_logic_of(t))
 
 
-def system_label(solver_name: str, equipped: bool) -> str:
+def system_label(solver_name: str, equipped: bool, responds: bool = True) -> str:
     """Which system a safety run measures, for its tables."""
-    return f"ownship DAA ({solver_name}) against {'a TCAS II' if equipped else 'an unequipped'} intruder"
+    own = f"ownship DAA ({solver_name})" if responds else "unequipped ownship"
+    return f"{own} against {'a TCAS II' if equipped else 'an unequipped'} intruder"
 
 
 def pilot_of(p):

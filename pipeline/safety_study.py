@@ -185,7 +185,9 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
         if allow_partial:
             extra["batches_in"] = " ".join(str(b) for b in sorted(frame.batch.unique()))
         labels = metrics.event_labels(float(sc["nmac_horizontal_ft"]), float(sc["nmac_vertical_ft"]))
-        system = safety.system_label(cfg["solver"]["name"], sc["intruder_equipage"]["name"] == "tcas2")
+        system = safety.system_label(
+            cfg["solver"]["name"], sc["intruder_equipage"]["name"] == "tcas2", cfg["solver"].get("responds", True)
+        )
         sv = (cfg.get("surveillance") or {}).get("name", "perfect")
         rows.append(
             metrics.safety_metrics(frame, n_boot, seed, labels).assign(system=system, **{"surveillance": sv, **extra})

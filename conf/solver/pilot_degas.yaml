@@ -11,6 +11,7 @@ defaults:
 solver:
   name: pilot_degas
   kind: pilot_degas
+  responds: true               # the ownship flies its DAA's guidance (false: solver=unequipped)
   level: 2                     # corrective alert (DAIDALUS numbering) calls for the response
   coordination_below_level: 3  # preventive and corrective alerts coordinated with ATC; warnings act at once (DO-365 procedure; assumption)
   initial_delay_min_s: 0.0     # initialDelayMin

@@ -284,7 +284,7 @@ def mitigated_operator(
         it = intr_out[k]
         res = _dwc(st, it, alerter, view, k, slice(None))
         level, violation = res.alert_level, res.wcv_violation
-        alerted = level >= op.level
+        alerted = (level >= op.level) & op.responds  # an ownship without DAA never starts a response
         start = alerted & ((phase == ON_TRACK) | (phase == RETURNING))
         if start.any():
             k_act[start] = k + np.round(om.response_delay(op, level[start], rng))

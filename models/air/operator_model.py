@@ -46,6 +46,7 @@ class OperatorModel:
     vs_margin: float  # m/s beyond a vertical-speed band's edge
     dimensions: tuple  # band dimensions the pilot may fly: "hdir", "vs"
     clear_s: float  # below the trigger this long (and the return itself clear) before the return
+    responds: bool  # False: an ownship without DAA (its alerts recorded, never flown): TCAS-only systems
     vs_class: tuple = (0.0, 1000 * 0.3048 / 60)  # m/s, row edges of prob_turn
 
 

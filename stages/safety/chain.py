@@ -81,7 +81,9 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     seed = int(sc.seed) * 100_003 + int(sc.batch)
     labels = metrics.event_labels(sc.nmac_horizontal_ft, sc.nmac_vertical_ft)
     table = metrics.safety_metrics(frame, sc.n_bootstrap, seed, labels).assign(
-        system=safety.system_label(cfg.solver.name, sc.intruder_equipage.name == "tcas2"),
+        system=safety.system_label(
+            cfg.solver.name, sc.intruder_equipage.name == "tcas2", getattr(cfg.solver, "responds", True)
+        ),
         surveillance=cfg.surveillance.name,
     )
     files += tables.write_named(table, run_dir / "tables", "safety_metrics", title)

@@ -237,3 +237,21 @@ def test_radar_batch_reports_declaration_and_track_errors():
     assert (f.t_declared_s > 0).any() and alerted.any()
     assert np.isfinite(f.track_err_h_ft[alerted]).all() and (f.track_err_h_ft[alerted] > 0).all()
     assert f.track_err_h_ft[~alerted].isna().all()
+
+
+def test_an_unequipped_ownship_changes_nothing_unless_the_intruder_has_tcas():
+    """solver=unequipped: the ownship never manoeuvres (its alerts still recorded), so without TCAS the
+    mitigated flight is the unmitigated one; with a TCAS II intruder its RAs alone resolve encounters."""
+    alone = _batch(["solver=unequipped"], n=80)
+    for c in ("nmac", "lowc", "min_h"):
+        a, b = (
+            alone[f"{c}_unmitigated" if c != "min_h" else "min_h_unmitigated_ft"],
+            alone[f"{c}_mitigated" if c != "min_h" else "min_h_mitigated_ft"],
+        )
+        assert np.array_equal(a.to_numpy(), b.to_numpy()), c
+    assert alone.t_alert_unmitigated_s.notna().any()
+    tcas = _batch(["solver=unequipped", "scenario/intruder_equipage=tcas2"], n=80)
+    assert tcas.t_intruder_ra_s.notna().any()
+    assert (tcas.min_h_mitigated_ft != tcas.min_h_unmitigated_ft).any() or (
+        tcas.v_at_min_h_mitigated_ft != tcas.v_at_min_h_unmitigated_ft
+    ).any()

@@ -244,6 +244,7 @@ solver:
   - - 1.0
     - 1.0
     - 1.0
+  responds: true
   turn_k: 0.0
   turn_offset_deg: 30.0
   turn_theta_deg: 0.0

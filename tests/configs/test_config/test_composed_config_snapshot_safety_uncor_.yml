@@ -244,6 +244,7 @@ solver:
   - - 0.0
     - 0.5
     - 0.4
+  responds: true
   turn_k: 6.21
   turn_offset_deg: -30.0
   turn_theta_deg: 9.67
