@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from models import units as u
+
 
 def table(run, prm, level_names, base=None) -> pd.DataFrame:
     """One row per metric: name, value, unit, what it counts; with ``base`` (the same traffic without
@@ -71,7 +73,12 @@ def _rows(run, prm, level_names) -> pd.DataFrame:
         ("LoWC pair episodes", len(r.lowc_durations), "", "corrective volume violated (WCS 4)"),
         ("LoWC mean duration", float(r.lowc_durations.mean()) if len(r.lowc_durations) else 0.0, "s", ""),
         ("LoWC per flight hour", 2 * len(r.lowc_durations) / fh, "1/h", "each involves both aircraft"),
-        ("NMAC pair episodes", len(r.nmac_durations), "", "< 500 ft horizontally and < 100 ft vertically"),
+        (
+            "NMAC pair episodes",
+            len(r.nmac_durations),
+            "",
+            f"< {prm.nmac[0] / u.FT:g} ft horizontally and < {prm.nmac[1] / u.FT:g} ft vertically",
+        ),
         ("NMAC mean duration", float(r.nmac_durations.mean()) if len(r.nmac_durations) else 0.0, "s", ""),
         (
             "min separation of alerted pairs (median)",

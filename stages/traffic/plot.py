@@ -10,6 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from models import units as u  # noqa: E402
 from reports import io  # noqa: E402
 
 LEVEL_COLOURS = ("#f2c94c", "#f2994a", "#d7301f", "#6a1b9a")
@@ -48,7 +49,7 @@ def draw(run, prm, level_names, name: str, title: str, folder: Path, dpi: int) -
     if len(sep):
         ax.hist(np.minimum(sep, top), bins=np.linspace(0.0, top, 61), color="#3182bd")
     ax.axvline(0.66, color="#d7301f", ls="--", lw=1.2, label="DTHR 0.66 nmi")
-    ax.axvline(500 / 6076.12, color="k", ls=":", lw=1.2, label="NMAC 500 ft")
+    ax.axvline(prm.nmac[0] / u.NMI, color="k", ls=":", lw=1.2, label=f"NMAC {prm.nmac[0] / u.FT:g} ft")
     ax.set_xlabel("smallest horizontal separation of an alert episode [nmi]")
     ax.set_ylabel("alert episodes")
     beyond = int((sep > top).sum())

@@ -9,26 +9,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from stages.air.score import COLUMNS  # the cost table's columns, defined once
 from tests.conftest import ROOT
 from tests.helpers import run_pipeline
 
 FAITHFUL = "solver.manoeuvre.edge_margin_steps=0"  # as experiment=thesis_daidalus
 CASES = {"case1_head_on": 5, "case2_acute": 7, "case3_obtuse": 9, "case4_climb": 11, "case5_descent": 13}
-COLUMNS = [
-    "resolution",
-    "cost",
-    "cost_thesis",
-    "cost_rank",
-    "cost_holding",
-    "cost_wcs",
-    "n_preventive",
-    "n_corrective",
-    "n_warning",
-    "n_lowc",
-    "value",
-    "return_offset_s",
-    "chosen",
-]
 
 
 @pytest.fixture(scope="module")
