@@ -2,51 +2,15 @@
 a ``--config-dir``, no edit to the project (docs/howto/resolver.md)."""
 
 import json
-import textwrap
 
 import pandas as pd
 
+from tests.conftest import ROOT
 from tests.helpers import run_cli
 
-PLUGIN = '''
-import math
-
-from models.air.resolvers import Manoeuvre, Proposal
-
-
-class TurnRight:
-    """Turn right by ``degrees`` at the first alert."""
-
-    def __init__(self, degrees):
-        self.name, self.degrees = "turn_right", float(degrees)
-
-    def propose(self, enc):
-        k = enc.k_alert
-        vx, vy = enc.air_states[k, enc.ownship, 3:5]
-        track = math.atan2(vx, vy) % (2 * math.pi)
-        return Proposal(step=k, manoeuvres=(Manoeuvre("track_right", "track", 1, track + math.radians(self.degrees)),))
-
-    def controller(self, intruders, t0, dt, n):
-        return None
-'''
-
-SOLVER = """
-# @package _global_
-defaults:
-  - schema_plugin@solver
-  - /bands@solver: do365a
-  - override /bands: null
-  - _self_
-
-solver:
-  name: turn_right
-  kind: plugin
-  resolver:
-    _target_: {target}
-    degrees: 30
-  step: {{alt_ft: 100.0, track_deg: 1.0, gs_kt: 5.0, vs_fpm: 100.0, max_steps: 40}}
-  manoeuvre: {{start: first_alert, pilot_delay_s: 0.0, edge_margin_steps: 0.0}}
-"""
+EXAMPLE = ROOT / "docs" / "howto" / "examples" / "resolver"  # the how-to's files, included in its page
+PLUGIN = (EXAMPLE / "plugins" / "my_resolvers.py").read_text()
+SOLVER = (EXAMPLE / "myconf" / "solver" / "turn_right.yaml").read_text()
 
 
 def _setup(tmp_path, monkeypatch, target="my_resolvers.TurnRight"):
@@ -54,7 +18,7 @@ def _setup(tmp_path, monkeypatch, target="my_resolvers.TurnRight"):
     plugins.mkdir()
     conf.mkdir(parents=True)
     (plugins / "my_resolvers.py").write_text(PLUGIN)
-    (conf / "turn_right.yaml").write_text(textwrap.dedent(SOLVER.format(target=target)))
+    (conf / "turn_right.yaml").write_text(SOLVER.replace("my_resolvers.TurnRight", target, 1))
     monkeypatch.setenv("PYTHONPATH", str(plugins))
     return plugins / "my_resolvers.py", tmp_path / "myconf"
 
