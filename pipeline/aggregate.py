@@ -53,7 +53,7 @@ def run_dirs(sweep: Path) -> list[Path]:
 
 
 def _status_of(run: Path) -> str:
-    from pipeline.app import is_interrupted_text
+    from pipeline.run_dirs import is_interrupted_text
 
     if (run / "manifest.json").is_file():
         return "ok"
@@ -90,7 +90,7 @@ def interrupted_sweep(signal_name: str = "SIGINT") -> str | None:
     jobs that never started, and say so in one phrase; None outside a multirun."""
     if not ACTIVE_SWEEP:
         return None
-    from pipeline.app import mark_interrupted
+    from pipeline.run_dirs import mark_interrupted
 
     sweep, jobs, progress = ACTIVE_SWEEP["dir"], ACTIVE_SWEEP["jobs"], ACTIVE_SWEEP.get("progress")
     if progress is not None:
@@ -164,23 +164,6 @@ class SweepProgress:
         self.bar.close()
 
 
-def check_job(composed, job) -> None:
-    """Validate one sweep job's config, ``composed()``, against the schema; a bad one stops the
-    process with one line naming the job."""
-    from hydra.errors import HydraException
-    from omegaconf.errors import OmegaConfBaseException
-
-    from config.errors import UserError
-    from pipeline import app
-
-    try:
-        app.to_schema(composed())
-    except UserError as exc:
-        app.fail(UserError(f"{exc} (sweep job {' '.join(job)})"))
-    except (HydraException, OmegaConfBaseException) as exc:
-        app.fail(UserError(f"{app.describe(exc)} (sweep job {' '.join(job)})"))
-
-
 class SweepSummary(Callback):
     """Hydra callback.  Without ``table`` (``sweep_check`` in conf/config.yaml): check every job's
     config before the sweep starts (a bad value stops it with one line) and, at the end, write
@@ -210,10 +193,11 @@ class SweepSummary(Callback):
         task += [f"{k}={v}" for k, v in params.items() if k not in given]
         jobs = [job for batch in BasicSweeper.split_arguments(parser.parse_overrides(task), None) for job in batch]
         from hydra_plugins.daa_workbench.sweeper import TARGET
+        from pipeline.describe import check_job
 
         if config.hydra.sweeper.get("_target_") != TARGET:  # the project's sweeper checks while composing
             for job in jobs:
-                check_job(lambda: compose(config.hydra.job.config_name, overrides=list(job)), job)
+                check_job(lambda: compose(config.hydra.job.config_name, overrides=list(job)), job)  # noqa: B023
         self.progress = SweepProgress(Path(config.hydra.sweep.dir), len(jobs))
         ACTIVE_SWEEP.update(dir=Path(config.hydra.sweep.dir), jobs=[list(j) for j in jobs], progress=self.progress)
 

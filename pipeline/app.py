@@ -10,7 +10,6 @@ from __future__ import annotations
 import errno
 import logging
 import os
-import re
 import shutil
 import sys
 from pathlib import Path
@@ -19,22 +18,21 @@ from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
-from config import experiment
 from config.errors import UserError, one_line, signal_of, terminate_as_interrupt
 from pipeline import cache
 from pipeline import run as pipeline_run
+from pipeline.describe import describe, fail, to_schema  # noqa: F401 - the driver's names of old
+from pipeline.run_dirs import (  # noqa: F401 - the driver's names of old
+    INTERRUPTED,
+    RunDirLock,
+    interrupted_text,
+    is_interrupted_text,
+    mark_interrupted,
+)
 
 log = logging.getLogger("pipeline")
 _IN_FLIGHT: list = []  # run dirs a Ctrl-C stopped, for the one line main prints
 _DISK_ERRORS = {errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EACCES, errno.EPERM}
-
-
-def to_schema(cfg: DictConfig) -> experiment.Config:
-    """DictConfig -> validated plain dataclasses (the stages never see DictConfig)."""
-    try:
-        return experiment.build(cfg)
-    except OmegaConfBaseException as exc:
-        raise UserError(describe(exc)) from None
 
 
 def _run_dir() -> Path:
@@ -48,42 +46,6 @@ def _multirun() -> bool:
     from hydra.types import RunMode
 
     return HydraConfig.get().mode == RunMode.MULTIRUN
-
-
-class RunDirLock:
-    """``RUN_DIR/.run.lock`` holding the writer's pid: a second run aimed at a dir that a live
-    process is writing refuses (one line, exit 2) instead of mixing its files in."""
-
-    def __init__(self, run_dir: Path, name: str = ".run.lock", field: str = "hydra.run.dir"):
-        self.path = run_dir / name
-        self.field = field
-
-    def __enter__(self):
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        for _ in range(2):
-            try:
-                fd = os.open(self.path, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
-            except FileExistsError:
-                try:
-                    pid = int(self.path.read_text().strip() or 0)
-                except (OSError, ValueError):
-                    pid = 0
-                if pid == os.getpid():  # taken by RunDirGuard before Hydra wrote .hydra/
-                    return self
-                if pid and _alive(pid):
-                    raise UserError(
-                        f"{self.field}: {self.path.parent} is being written by process {pid}; "
-                        "expected a dir no other run is using"
-                    ) from None
-                self.path.unlink(missing_ok=True)  # left by a killed run
-                continue
-            os.write(fd, str(os.getpid()).encode())
-            os.close(fd)
-            return self
-        raise UserError(f"{self.field}: cannot lock {self.path.parent}; expected a dir no other run is using")
-
-    def __exit__(self, *exc):
-        self.path.unlink(missing_ok=True)
 
 
 class RunDirGuard(Callback):
@@ -114,16 +76,6 @@ class RunDirGuard(Callback):
             pass
 
 
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
-
-
 def _watch_parent() -> None:
     """In a worker of a parallel sweep (joblib/loky launcher): exit as soon as the process that
     started the sweep is gone, instead of idling for minutes after a killed sweep."""
@@ -152,30 +104,10 @@ def _watch_parent() -> None:
     _watch_parent.started = True
 
 
-INTERRUPTED = "interrupted (SIGINT) before the run finished"  # error.txt of a run dir Ctrl-C stopped
-
-
-def interrupted_text(signal_name: str = "SIGINT") -> str:
-    return INTERRUPTED.replace("SIGINT", signal_name)
-
-
-def is_interrupted_text(text: str) -> bool:
-    return text in (interrupted_text("SIGINT"), interrupted_text("SIGTERM"))
-
-
 def _interrupt_behind(exc: BaseException):
     """The Ctrl-C / SIGTERM that surfaced inside a compiled (numba) function as a SystemError."""
     cause = exc.__cause__ or exc.__context__
     return cause if isinstance(exc, SystemError) and isinstance(cause, KeyboardInterrupt) else None
-
-
-def mark_interrupted(run_dir: Path, signal_name: str = "SIGINT") -> None:
-    """``error.txt`` in a run dir that holds no manifest: the run was stopped, not finished."""
-    try:
-        if run_dir.is_dir() and not (run_dir / "manifest.json").is_file() and not (run_dir / "error.txt").exists():
-            (run_dir / "error.txt").write_text(interrupted_text(signal_name) + "\n")
-    except OSError:
-        pass
 
 
 def execute(cfg: DictConfig) -> str:
@@ -250,52 +182,6 @@ def _discard(run_dir: Path):
         p.name in keep or p.suffix == ".log" or (p.is_dir() and not any(p.iterdir())) for p in run_dir.iterdir()
     ):
         shutil.rmtree(run_dir, ignore_errors=True)
-
-
-def fail(exc: BaseException, code: int = 2):
-    sys.stderr.write(f"error: {one_line(str(exc))}\n")
-    sys.exit(code)
-
-
-def _allowed_keys(object_type) -> str:
-    keys = experiment.allowed_keys(object_type) if isinstance(object_type, type) else []
-    return f"; allowed keys: {', '.join(keys)}" if keys else ""
-
-
-def _of_kind(object_type) -> str:
-    """ " of the 'sea' scenario kind's USVConf" for a group schema, else ""."""
-    if not isinstance(object_type, type):
-        return ""
-    for kind, groups in experiment.kinds().items():
-        for cls in groups.values():
-            if cls is object_type:
-                return f" of the '{kind}' scenario kind's {object_type.__name__}"
-    return ""
-
-
-def describe(exc: BaseException) -> str:
-    """One line naming the field and what was expected, from Hydra/OmegaConf errors."""
-    chain = []
-    e = exc
-    while e is not None and e not in chain:
-        chain.append(e)
-        e = e.__cause__ or e.__context__
-    for e in chain:
-        if isinstance(e, OmegaConfBaseException) and getattr(e, "full_key", None):
-            msg = getattr(e, "msg", None) or str(e).splitlines()[0]
-            msg = msg.splitlines()[0]
-            if "not in" in msg:  # "Key 'x' not in 'ScenarioConf'" / "... is not in struct"
-                obj = getattr(e, "object_type", None)
-                return f"{e.full_key}: unknown key{_of_kind(obj)}{_allowed_keys(obj)}"
-            return f"{e.full_key}: {msg}"
-    text = str(exc)
-    m = re.search(r"Could not find '([^']+)'", text)
-    if m:
-        group, _, option = m.group(1).rpartition("/")
-        opts = re.findall(r"^\s+(\S+)\s*$", text.split("Available options", 1)[-1], flags=re.M)
-        allowed = f"; available: {', '.join(opts)}" if opts else ""
-        return f"{group or 'config'}={option}: no such config option{allowed}"
-    return one_line(text)
 
 
 def main(hydra_main) -> None:

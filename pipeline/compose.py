@@ -28,7 +28,7 @@ def project_config(overrides=()):
     from omegaconf.errors import OmegaConfBaseException
 
     from config.errors import UserError
-    from pipeline import app
+    from pipeline.describe import describe, to_schema
 
     try:
         raw = compose_raw(overrides)
@@ -38,6 +38,6 @@ def project_config(overrides=()):
         from hydra.errors import HydraException
 
         if isinstance(exc, (HydraException, OmegaConfBaseException)):
-            raise UserError(app.describe(exc)) from None
+            raise UserError(describe(exc)) from None
         raise
-    return app.to_schema(raw)
+    return to_schema(raw)

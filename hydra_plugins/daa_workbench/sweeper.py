@@ -56,7 +56,7 @@ def _job_part(cfg):
 
 class ValidatingSweeper(BasicSweeper):
     def sweep(self, arguments: List[str]) -> Any:
-        from pipeline.aggregate import check_job
+        from pipeline.describe import check_job
 
         self._check_launcher()
         warm = self._start_workers()
@@ -77,7 +77,7 @@ class ValidatingSweeper(BasicSweeper):
                     subdir = _subdir_of(composed["cfg"], len(subdirs), job)
                     if subdir in subdirs:
                         from config.errors import UserError
-                        from pipeline.app import fail
+                        from pipeline.describe import fail
 
                         fail(
                             UserError(
@@ -102,7 +102,7 @@ class ValidatingSweeper(BasicSweeper):
                 if type(exc).__name__ != "FailedJobError":
                     raise
                 from config.errors import UserError, one_line
-                from pipeline.app import fail
+                from pipeline.describe import fail
 
                 fail(
                     UserError(
@@ -118,7 +118,8 @@ class ValidatingSweeper(BasicSweeper):
         from pathlib import Path
 
         from config.errors import UserError
-        from pipeline.app import RunDirLock, fail
+        from pipeline.describe import fail
+        from pipeline.run_dirs import RunDirLock
 
         lock = RunDirLock(Path(os.path.abspath(str(self.config.hydra.sweep.dir))), ".sweep.lock", "hydra.sweep.dir")
         try:
@@ -140,7 +141,7 @@ class ValidatingSweeper(BasicSweeper):
         import shutil
 
         from config.errors import UserError
-        from pipeline.app import fail
+        from pipeline.describe import fail
 
         name = type(self.launcher).__name__
         if name == "JoblibLauncher":

@@ -18,7 +18,7 @@ from formats.daa import read_encounters
 from models.air import sensor_uncertainty as su
 from models.air import wellclear
 from pipeline import replay
-from reports.sum_agreement import mismatches
+from pipeline.sum_agreement import mismatches
 
 SUM_DIR = SHARED / "oracle" / "daidalus_sum"
 

@@ -1,6 +1,6 @@
 """Agreement of a daa replay with DAIDALUS's SUM outputs (``shared/oracle/daidalus_sum`` record format).
 
-``python -m reports.sum_agreement --markdown FILE`` replays the oracle's inputs with ``do365a_sum`` /
+``python -m pipeline.sum_agreement --markdown FILE`` replays the oracle's inputs with ``do365a_sum`` /
 ``do365b_sum`` and writes one row per check (compared, agreeing); the tests use :func:`mismatches`.
 An alert level must be equal; a band set agrees when its regions are the same and every edge is within
 one band step; a resolution pair within one step with the same preferred direction; a last time to

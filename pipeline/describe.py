@@ -1,0 +1,83 @@
+"""The one line a user error becomes: a Hydra / OmegaConf composition error named by its field
+(:func:`describe`), a composed config turned into the validated objects (:func:`to_schema`), and the
+exit with that line (:func:`fail`).  Used by the driver (``pipeline.app``), the sweep tools
+(``pipeline.aggregate``), the project's sweeper and ``pipeline.compose``; it imports none of them."""
+
+from __future__ import annotations
+
+import re
+import sys
+
+from omegaconf import DictConfig
+from omegaconf.errors import OmegaConfBaseException
+
+from config import experiment
+from config.errors import UserError, one_line
+
+
+def to_schema(cfg: DictConfig) -> experiment.Config:
+    """DictConfig -> validated plain dataclasses (the stages never see DictConfig)."""
+    try:
+        return experiment.build(cfg)
+    except OmegaConfBaseException as exc:
+        raise UserError(describe(exc)) from None
+
+
+def fail(exc: BaseException, code: int = 2):
+    sys.stderr.write(f"error: {one_line(str(exc))}\n")
+    sys.exit(code)
+
+
+def _allowed_keys(object_type) -> str:
+    keys = experiment.allowed_keys(object_type) if isinstance(object_type, type) else []
+    return f"; allowed keys: {', '.join(keys)}" if keys else ""
+
+
+def _of_kind(object_type) -> str:
+    """ " of the 'sea' scenario kind's USVConf" for a group schema, else ""."""
+    if not isinstance(object_type, type):
+        return ""
+    for kind, groups in experiment.kinds().items():
+        for cls in groups.values():
+            if cls is object_type:
+                return f" of the '{kind}' scenario kind's {object_type.__name__}"
+    return ""
+
+
+def describe(exc: BaseException) -> str:
+    """One line naming the field and what was expected, from Hydra/OmegaConf errors."""
+    chain = []
+    e = exc
+    while e is not None and e not in chain:
+        chain.append(e)
+        e = e.__cause__ or e.__context__
+    for e in chain:
+        if isinstance(e, OmegaConfBaseException) and getattr(e, "full_key", None):
+            msg = getattr(e, "msg", None) or str(e).splitlines()[0]
+            msg = msg.splitlines()[0]
+            if "not in" in msg:  # "Key 'x' not in 'ScenarioConf'" / "... is not in struct"
+                obj = getattr(e, "object_type", None)
+                return f"{e.full_key}: unknown key{_of_kind(obj)}{_allowed_keys(obj)}"
+            return f"{e.full_key}: {msg}"
+    text = str(exc)
+    m = re.search(r"Could not find '([^']+)'", text)
+    if m:
+        group, _, option = m.group(1).rpartition("/")
+        opts = re.findall(r"^\s+(\S+)\s*$", text.split("Available options", 1)[-1], flags=re.M)
+        allowed = f"; available: {', '.join(opts)}" if opts else ""
+        return f"{group or 'config'}={option}: no such config option{allowed}"
+    return one_line(text)
+
+
+def check_job(composed, job) -> None:
+    """Validate one sweep job's config, ``composed()``, against the schema; a bad one stops the
+    process with one line naming the job."""
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    try:
+        to_schema(composed())
+    except UserError as exc:
+        fail(UserError(f"{exc} (sweep job {' '.join(job)})"))
+    except (HydraException, OmegaConfBaseException) as exc:
+        fail(UserError(f"{describe(exc)} (sweep job {' '.join(job)})"))
