@@ -23,7 +23,6 @@ from models.air import wcv_sum, wellclear
 from models.air.wcv_sum import PLAIN, ROW
 from models.air.wellclear import Alerter, DWCResult, LevelResult, almost_equals
 
-SIGMA_COLUMNS = ("s_EW", "s_NS", "s_EN", "sz", "v_EW", "v_NS", "v_EN", "vz")  # SUMData's order
 
 
 @dataclass(frozen=True)
