@@ -24,7 +24,6 @@ from models.air.wcv_sum import PLAIN, ROW
 from models.air.wellclear import Alerter, DWCResult, LevelResult, almost_equals
 
 
-
 @dataclass(frozen=True)
 class SUMScores:
     """The z-scores of WCV_TAUMOD_SUM (DAIDALUS parameters ``h_pos_z_score`` ... ``v_vel_z_score``)."""
