@@ -32,6 +32,14 @@ def rerun(run_dir, out_dir=None) -> tuple[Path, list[str]]:
     for p in (snap, old):
         if not p.is_file():
             raise InputError(f"{p}: no such file; expected a complete run dir (Hydra snapshot and manifest)")
+    try:  # read before the rerun: a broken manifest is found in a second, not after the whole run
+        a = json.loads(old.read_text())
+        if not isinstance(a, dict):
+            raise ValueError("not an object")
+    except (ValueError, UnicodeDecodeError):
+        raise InputError(
+            f"{old}: not a manifest (truncated or not JSON); expected the manifest.json a finished run wrote"
+        ) from None
     out = Path(out_dir) if out_dir else run_dir / "rerun"
     if (out / "manifest.json").exists():
         raise InputError(f"--out: {out} holds a finished run already; expected a new folder")
@@ -42,7 +50,7 @@ def rerun(run_dir, out_dir=None) -> tuple[Path, list[str]]:
     new = pipeline_run.run(cfg, out)
     if new.read_bytes() == old.read_bytes():
         return new, []
-    a, b = json.loads(old.read_text()), json.loads(new.read_text())
+    b = json.loads(new.read_text())
     diff = [f"stage {x['stage']}" for x, y in zip(a.get("stages", []), b.get("stages", [])) if x != y]
     files = set(a.get("files", {})) | set(b.get("files", {}))
     diff += [f for f in sorted(files) if a.get("files", {}).get(f) != b.get("files", {}).get(f)]

@@ -86,6 +86,10 @@ def checked_proposal(resolver, proposal, steps: int):
         raise InputError(
             f"{who}: propose() returned {type(proposal).__name__}; expected a models.air.resolvers.Proposal"
         )
+    if not isinstance(proposal.manoeuvres, (tuple, list)):
+        raise InputError(
+            f"{who}: propose() returned manoeuvres {type(proposal.manoeuvres).__name__}; expected a tuple of Manoeuvre"
+        )
     if not proposal.manoeuvres:
         return proposal
     step = proposal.step
@@ -96,7 +100,11 @@ def checked_proposal(resolver, proposal, steps: int):
             raise InputError(
                 f"{who}: propose() returned manoeuvre {m!r}; expected a Manoeuvre of kind {resolution.KINDS}"
             )
-        if m.direction not in (1, -1) or not math.isfinite(float(m.value)):
+        try:
+            value = float(m.value)
+        except (TypeError, ValueError):
+            value = math.nan
+        if m.direction not in (1, -1) or not math.isfinite(value):
             raise InputError(
                 f"{who}: manoeuvre {m.name!r} has direction {m.direction!r} and value {m.value!r}; "
                 "expected a direction of +1 or -1 and a finite value"

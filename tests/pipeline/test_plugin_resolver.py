@@ -64,6 +64,9 @@ def test_a_user_resolver_returning_a_bad_proposal_is_one_line(tmp_path, monkeypa
     for bad, words in (
         (text.replace("Proposal(step=k,", "Proposal(step=-5,"), "step -5"),
         (text.replace("track + math.radians(self.degrees)", "float('nan')"), "finite value"),
+        (text.replace("track + math.radians(self.degrees)", "'north'"), "finite value"),  # a string value
+        (text.replace("return Proposal(", "return None and Proposal("), "returned NoneType"),
+        (text.replace("manoeuvres=(Manoeuvre(", "manoeuvres=None if k else (Manoeuvre("), "manoeuvres NoneType"),
     ):
         module.write_text(bad)
         proc, run = run_cli(tmp_path, "--config-dir", str(conf), "solver=turn_right", "plot.enabled=false")

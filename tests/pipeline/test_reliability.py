@@ -139,6 +139,20 @@ def test_rerun_from_the_snapshot_reproduces_the_manifest(tmp_path, overrides):
     assert rr.returncode == 0 and rr.stdout.startswith("identical"), rr.stdout + rr.stderr[-1500:]
     log = json.loads((tmp_path / "again" / "run_log.json").read_text())
     assert {s["cache"] for s in log["stages"]} == {"computed"}  # recomputed, not served from the first run
+    if overrides == ["plot.enabled=false"]:  # a truncated manifest: one line at once, nothing rerun
+        manifest = run_dir / "manifest.json"
+        manifest.write_text(manifest.read_text()[:300])
+        bad = subprocess.run(
+            [sys.executable, "-m", "pipeline.rerun", str(run_dir), "--out", str(tmp_path / "third")],
+            cwd=ROOT,
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
+        errors = [ln for ln in bad.stderr.splitlines() if ln.startswith("error:")]
+        assert bad.returncode == 2 and len(errors) == 1 and "manifest.json" in errors[0], bad.stderr[-1500:]
+        assert "Traceback" not in bad.stderr and not (tmp_path / "third").exists()
 
 
 # --------------------------------------------------------------------------
