@@ -1,7 +1,7 @@
 """The wait for numba's first compilation, shown.
 
-The compiled kernels (``cache=True``) are built on a machine's first run and loaded from
-``__pycache__`` afterwards; that first build takes one to two minutes on the 2-core reference
+The compiled kernels (``cache=True``) are built on a machine's first run and loaded from numba's
+cache afterwards (a folder per version of the numba sources, ``models/__init__.py``); that first build takes one to two minutes on the 2-core reference
 machine.  :func:`install` registers a listener for numba's ``numba:compile`` events: the first
 compilation logs one line saying what is happening and that it happens once, and a progress
 counter (tqdm on stderr, shown on a terminal only) counts the kernels built with the elapsed time.
