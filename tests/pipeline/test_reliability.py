@@ -274,33 +274,13 @@ def test_a_full_or_read_only_run_dir_during_a_run_is_one_line(tmp_path, monkeypa
 def test_a_sweep_dir_in_use_is_refused_before_any_job_writes(tmp_path):
     """A second sweep into a live sweep dir (its lock held by a live process) stops with one line;
     the live sweep's job dirs are untouched (no other .hydra snapshot written into them)."""
-    import subprocess
-    import sys
-
-    from tests.conftest import ROOT
 
     live = tmp_path / "sweep"
     job = live / "0_case1_head_on"
     (job / ".hydra").mkdir(parents=True)
     (job / ".hydra" / "overrides.yaml").write_text("- plot.dpi=80\n")
     (live / ".sweep.lock").write_text(str(os.getpid()))  # this test process is alive
-    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
-    proc = subprocess.run(
-        [
-            sys.executable,
-            str(ROOT / "run.py"),
-            "-m",
-            "plot.dpi=90,100",
-            f"hydra.sweep.dir={live}",
-            "plot.enabled=false",
-        ],
-        capture_output=True,
-        text=True,
-        cwd=tmp_path,
-        env=env,
-        timeout=600,
-    )
-    errors = [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
+    proc, errors = _two_job_sweep(tmp_path, live)
     assert proc.returncode == 2 and len(errors) == 1 and "hydra.sweep.dir" in errors[0], proc.stderr[-1500:]
     assert (job / ".hydra" / "overrides.yaml").read_text() == "- plot.dpi=80\n"
     assert sorted(p.name for p in live.iterdir()) == [".sweep.lock", "0_case1_head_on"]
@@ -315,12 +295,20 @@ def test_a_sweep_dir_in_use_is_refused_before_any_job_writes(tmp_path):
     ],
 )
 def test_a_sweep_that_cannot_run_as_asked_stops_before_any_job(tmp_path, overrides, field):
+    sweep = tmp_path / "sweep"
+    proc, errors = _two_job_sweep(tmp_path, sweep, *overrides)
+    assert proc.returncode == 2 and len(errors) == 1 and field in errors[0], proc.stderr[-1500:]
+    assert "Traceback" not in proc.stderr
+    assert not sweep.exists() or not any(p.name.endswith("head_on") or p.name == "same" for p in sweep.iterdir())
+
+
+def _two_job_sweep(tmp_path, sweep, *overrides):
+    """``run.py -m plot.dpi=90,100`` into ``sweep`` with ``overrides``: (the process, its error lines)."""
     import subprocess
     import sys
 
     from tests.conftest import ROOT
 
-    sweep = tmp_path / "sweep"
     env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
     proc = subprocess.run(
         [
@@ -330,15 +318,12 @@ def test_a_sweep_that_cannot_run_as_asked_stops_before_any_job(tmp_path, overrid
             "plot.dpi=90,100",
             f"hydra.sweep.dir={sweep}",
             "plot.enabled=false",
-            *overrides,
-        ],
+        ]
+        + list(overrides),
         capture_output=True,
         text=True,
         cwd=tmp_path,
         env=env,
         timeout=600,
     )
-    errors = [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
-    assert proc.returncode == 2 and len(errors) == 1 and field in errors[0], proc.stderr[-1500:]
-    assert "Traceback" not in proc.stderr
-    assert not sweep.exists() or not any(p.name.endswith("head_on") or p.name == "same" for p in sweep.iterdir())
+    return proc, [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
