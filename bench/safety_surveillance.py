@@ -2,7 +2,7 @@
 sensors draw from their own random stream), its risk and LoWC ratios, the track's declaration time
 and errors at the first alert, and what the batch costs against perfect surveillance in the same run.
 
-    python bench/safety_surveillance.py [--n 10000] [--detector do365b_sum] [--markdown FILE]
+    python bench/safety_surveillance.py [--n 10000] [--detector do365b_sum] [--markdown FILE] [--figure-dir DIR]
 
 Each row is ``stages.safety.simulate.run`` in this process (no cache), timed; the sensors' values are
 the ``conf/surveillance/`` options' (radar: the non-cooperative alerter 3 of the detector).
@@ -54,8 +54,9 @@ def main(argv=None) -> int:
     ap.add_argument("--detector", default="do365b_sum")
     ap.add_argument("--n-boot", type=int, default=1000)
     ap.add_argument("--markdown")
+    ap.add_argument("--figure-dir", help="folder for safety_surveillance_ratios.png (the ratios by sensor)")
     a = ap.parse_args(argv)
-    rows, base = [], None
+    rows, base, tables = [], None, []
     for name in SENSORS:
         over = [
             "scenario=safety_uncor",
@@ -74,7 +75,9 @@ def main(argv=None) -> int:
         frame, _ = simulate.run(*args, chain.alerter(cfg))
         seconds = time.perf_counter() - t0
         base = base or seconds
-        m = metrics.safety_metrics(frame, a.n_boot, 0, metrics.event_labels(500, 100)).set_index("metric")
+        full = metrics.safety_metrics(frame, a.n_boot, 0, metrics.event_labels(500, 100))
+        tables.append(full.assign(surveillance=name))
+        m = full.set_index("metric")
         ci = lambda r: f"{m.loc[r, 'ratio']:.3f} [{m.loc[r, 'ratio_ci_low']:.3f}, {m.loc[r, 'ratio_ci_high']:.3f}]"  # noqa: E731
         alerted = frame.t_alert_unmitigated_s.notna()
         rows.append(
@@ -101,6 +104,13 @@ def main(argv=None) -> int:
     print(text)
     if a.markdown:
         Path(a.markdown).write_text(text)
+    if a.figure_dir:
+        from stages.safety import plot
+
+        title = f"By surveillance ({a.detector})"
+        plot.draw_ratios(
+            pd.concat(tables, ignore_index=True), "surveillance", "safety_surveillance", title, Path(a.figure_dir), 120
+        )
     return 0
 
 
