@@ -115,6 +115,13 @@ def test_a_run_dir_in_use_is_refused(tmp_path):
     assert sorted(p.name for p in busy.rglob("*")) == [".hydra", ".run.lock", "config.yaml"]
 
 
+def _rerun(tmp_path, run_dir, out: str):
+    """``python -m pipeline.rerun RUN_DIR --out TMP/out`` with a cache of its own."""
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "fresh_cache"), "MPLBACKEND": "Agg"}
+    cmd = [sys.executable, "-m", "pipeline.rerun", str(run_dir), "--out", str(tmp_path / out)]
+    return subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+
+
 @pytest.mark.parametrize(
     "overrides",
     [
@@ -127,29 +134,14 @@ def test_a_run_dir_in_use_is_refused(tmp_path):
 def test_rerun_from_the_snapshot_reproduces_the_manifest(tmp_path, overrides):
     proc, run_dir = run_cli(tmp_path, *overrides)
     assert proc.returncode == 0, proc.stderr[-1500:]
-    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "fresh_cache"), "MPLBACKEND": "Agg"}
-    rr = subprocess.run(
-        [sys.executable, "-m", "pipeline.rerun", str(run_dir), "--out", str(tmp_path / "again")],
-        cwd=ROOT,
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
+    rr = _rerun(tmp_path, run_dir, "again")
     assert rr.returncode == 0 and rr.stdout.startswith("identical"), rr.stdout + rr.stderr[-1500:]
     log = json.loads((tmp_path / "again" / "run_log.json").read_text())
     assert {s["cache"] for s in log["stages"]} == {"computed"}  # recomputed, not served from the first run
     if overrides == ["plot.enabled=false"]:  # a truncated manifest: one line at once, nothing rerun
         manifest = run_dir / "manifest.json"
         manifest.write_text(manifest.read_text()[:300])
-        bad = subprocess.run(
-            [sys.executable, "-m", "pipeline.rerun", str(run_dir), "--out", str(tmp_path / "third")],
-            cwd=ROOT,
-            env=env,
-            capture_output=True,
-            text=True,
-            timeout=120,
-        )
+        bad = _rerun(tmp_path, run_dir, "third")
         errors = [ln for ln in bad.stderr.splitlines() if ln.startswith("error:")]
         assert bad.returncode == 2 and len(errors) == 1 and "manifest.json" in errors[0], bad.stderr[-1500:]
         assert "Traceback" not in bad.stderr and not (tmp_path / "third").exists()
