@@ -43,15 +43,19 @@ def finite_everywhere(obj, path: str, allow_inf=("alt_max_ft",)):
             raise ConfigError(f"{path}: got {obj!r}; expected a finite number")
 
 
+MAX_SEED = 2**32 - 1  # the 32-bit range every numpy generator (and an int64 parquet column, after mixing) takes
+
+
 def seeds_non_negative(obj, path: str):
-    """Every integer field named ``seed`` / ``*_seed`` is >= 0 (numpy seeds must be)."""
+    """Every integer field named ``seed`` / ``*_seed`` is in [0, MAX_SEED] (numpy seeds must be >= 0; a seed of
+    2**64 used to run the whole job and then overflow the int64 ``seed`` column of the results)."""
     import dataclasses
 
     if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
         for f in dataclasses.fields(obj):
             value, where = getattr(obj, f.name), f"{path}.{f.name}" if path else f.name
             if (f.name == "seed" or f.name.endswith("_seed")) and isinstance(value, int):
-                expect(value >= 0, where, value, "a seed >= 0")
+                expect(0 <= value <= MAX_SEED, where, value, f"a seed >= 0 and <= {MAX_SEED}")
             else:
                 seeds_non_negative(value, where)
 

@@ -65,6 +65,56 @@ def terminate_as_interrupt() -> None:
     signal.signal(signal.SIGTERM, _raise_terminated)
 
 
+class DeferredInterrupts:
+    """SIGINT and SIGTERM held while a library's compiled code runs, raised between its calls.
+
+    A solver that polls Python's signals itself (CasADi's interrupt check during an NLP solve) turns
+    Ctrl-C into a failed solve and clears it, so the loop around it went on as if nothing had been
+    pressed.  Inside ``with DeferredInterrupts() as stop:`` a signal is only recorded; ``stop.check()``
+    (between two solves, and on leaving the block) raises it as ``KeyboardInterrupt`` / :class:`Terminated`.
+    A second signal before the check raises at once (a solve that never returns can still be stopped).
+    Outside the main thread (where handlers cannot be set) the block changes nothing.
+    """
+
+    def __init__(self):
+        self.pending = None  # the signal number received and not yet raised
+
+    def _record(self, signum, frame):
+        if self.pending is not None:
+            self.check()
+        self.pending = signum
+
+    def check(self) -> None:
+        """Raise the signal received since the last check, if any."""
+        import signal
+
+        signum, self.pending = self.pending, None
+        if signum == signal.SIGTERM:
+            raise Terminated()
+        if signum is not None:
+            raise KeyboardInterrupt()
+
+    def __enter__(self):
+        import signal
+        import threading
+
+        self._old = {}
+        if threading.current_thread() is threading.main_thread():
+            for s in (signal.SIGINT, signal.SIGTERM):
+                self._old[s] = signal.getsignal(s)
+                signal.signal(s, self._record)
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        import signal
+
+        for s, handler in self._old.items():
+            signal.signal(s, handler)
+        if kind is None:
+            self.check()
+        return False
+
+
 def cli_main(action) -> int:
     """A command-line tool's body: print what ``action()`` returns (exit status 0); a UserError is
     one line ``error: ...`` on stderr and exit status 2; Ctrl-C or SIGTERM one line and 130 / 143

@@ -25,8 +25,8 @@ from config.air import (
     validate_vehicle,
 )
 from config.budget import LimitsConf
+from config.checks import MAX_SEED, finite_everywhere, seeds_non_negative, types_match
 from config.checks import expect as _check
-from config.checks import finite_everywhere, seeds_non_negative, types_match
 from config.errors import ConfigError
 
 
@@ -246,7 +246,7 @@ def build(cfg) -> Config:
         groups[name] = _merge(cls, value, name, kind)
     check_keys({k: v for k, v in raw.items() if k in ("cache", "plot", "seed", "limits")}, Config, "", kind)
     seed = raw.get("seed")
-    _check(type(seed) is int and seed >= 0, "seed", seed, "a whole-number seed >= 0")
+    _check(type(seed) is int and 0 <= seed <= MAX_SEED, "seed", seed, f"a whole-number seed >= 0 and <= {MAX_SEED}")
     base = Config(
         seed=seed,
         cache=_merge(CacheConf, raw["cache"], "cache", kind),

@@ -155,17 +155,19 @@ def _failed_job(run_dir: Path, exc: BaseException) -> str:
     """One failed job of a sweep: ``error.txt`` for the summary, the sweep goes on."""
     text = one_line(str(exc)) if isinstance(exc, UserError) else f"{type(exc).__name__}: {one_line(str(exc))}"
     sys.stderr.write(f"error: {text}\n")
-    run_dir.mkdir(parents=True, exist_ok=True)
-    (run_dir / "error.txt").write_text(text + "\n")
+    try:
+        run_dir.mkdir(parents=True, exist_ok=True)
+        (run_dir / "error.txt").write_text(text + "\n")
+    except OSError as exc:  # the full disk that failed the job refuses its note too: the summary says "no manifest"
+        if exc.errno not in _DISK_ERRORS:
+            raise
     return str(run_dir)
 
 
 def _execute(cfg: DictConfig, run_dir: Path) -> str:
     obj = to_schema(cfg)
     if obj.cache.enabled:
-        from reports.io import writable_dir
-
-        writable_dir(cache.cache_dir(obj.cache.dir), "cache dir (PIPELINE_CACHE_DIR or cache.dir)")
+        cache.usable_dir(obj.cache.dir)
     manifest = pipeline_run.run(obj, run_dir)
     print(f"results: {run_dir / 'results'}")
     print(f"tables:  {run_dir / 'tables'}")

@@ -23,8 +23,9 @@ without the key (a forged pickle in a shared cache, an entry of the older, hash-
 never unpickled: it, an entry whose bytes changed on disk (bit rot, a truncated copy), one that
 cannot be read, or one that holds another key is recomputed with one warning line.  The key is
 32 random bytes in ``$DAA_CACHE_KEY_FILE`` or ``~/.config/daa-workbench/cache.key``, created
-with mode 0600 on first use: users share a cache only when they share that file.  An entry that cannot be written (a full disk,
-a read-only cache) is skipped with one warning line; the run goes on uncached.
+with mode 0600 on first use: users share a cache only when they share that file.  An entry that cannot be written (a full
+disk) is skipped with one warning line; the run goes on uncached.  A cache folder the user may read but not write (a
+read-only shared cache, :func:`usable_dir`) serves its hits and takes no entries: one warning at the start of the run.
 
 Location: ``cache.dir`` from the config (made absolute), overridden by the
 environment variable ``PIPELINE_CACHE_DIR``; default ``<project>/.cache/pipeline``.
@@ -64,6 +65,30 @@ def cache_dir(configured: str | None) -> Path:
     home = PROJECT_ROOT if (PROJECT_ROOT / "pyproject.toml").is_file() else Path.cwd()
     raw = env or configured or str(home / ".cache" / "pipeline")
     return Path(raw).expanduser().resolve()
+
+
+_READ_ONLY: set[Path] = set()  # cache folders found readable but not writable in this process
+
+
+def usable_dir(configured: str | None) -> Path:
+    """The cache folder of a run: one it can write into (made if missing).  An existing folder it can
+    read but not write is used for its hits alone, with one warning; a file, or a folder that can be
+    neither made nor read, is a one-line error naming the setting."""
+    from config.errors import InputError
+    from reports.io import writable_dir
+
+    d = cache_dir(configured)
+    what = "cache dir (PIPELINE_CACHE_DIR or cache.dir)"
+    existed = d.is_dir()
+    try:
+        return writable_dir(d, what)
+    except InputError:
+        if not (existed and os.access(d, os.R_OK | os.X_OK)):
+            raise
+    if d not in _READ_ONLY:
+        _READ_ONLY.add(d)
+        log.warning("cache dir %s is read-only: its entries are read, no new ones are written", d)
+    return d
 
 
 # --------------------------------------------------------------------------
@@ -361,7 +386,9 @@ class Cache:
 
     def _store(self, name: str, path: Path, key: str, result) -> None:
         """Write the entry atomically; a cache that cannot take it (full, read-only) is skipped
-        with one warning, never a failed run."""
+        with one warning, never a failed run; a read-only cache (:func:`usable_dir`) warned once already."""
+        if self.dir in _READ_ONLY:
+            return
         buf = io.BytesIO()
         joblib.dump({"key": key, "result": result}, buf)
         payload = buf.getvalue()

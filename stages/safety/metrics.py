@@ -84,9 +84,7 @@ def safety_metrics(frame: pd.DataFrame, n_boot: int, seed: int, labels: dict) ->
                 "ess_all": ess,
                 "encounters": len(frame),
                 "what": labels[name],
-                "interval": "no mitigated event: upper end 3.69 / ess_events_unmitigated (zero-event bound)"
-                if r.zero_event_bound
-                else "95 % percentile bootstrap",
+                "interval": _interval(r),
             }
         )
     rows.append(
@@ -112,6 +110,16 @@ def safety_metrics(frame: pd.DataFrame, n_boot: int, seed: int, labels: dict) ->
         }
     )
     return pd.DataFrame(rows)
+
+
+def _interval(r) -> str:
+    """What the ratio's interval is: undefined without an unmitigated event (the ratio is 0 / 0 and
+    written NaN: too few encounters, not a safe DAA), the zero-event bound without a mitigated one."""
+    if r.events_unmitigated == 0:
+        return "undefined: no unmitigated event (0 / 0), the ratio is NaN; fly more encounters"
+    if r.zero_event_bound:
+        return "no mitigated event: upper end 3.69 / ess_events_unmitigated (zero-event bound)"
+    return "95 % percentile bootstrap"
 
 
 def checked(hmd_edges_ft, vmd_edges_ft) -> dict:

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from config.errors import DeferredInterrupts
 from formats import imazu
 from models.sea import colregs, emergency, nmpc, radar, track_window, usv
 from stages.sea import components, detect
@@ -195,32 +196,36 @@ def run(
     from tqdm import tqdm  # progress over simulated steps, on stderr, silent off a terminal
 
     steps = int(round(enc.duration_s / ts))
-    for k in tqdm(range(steps + 1), desc=f"sea {enc.name}", unit="step", disable=None, mininterval=1.0, leave=False):
-        t = k * ts
-        if k % every == 0 and k > 0:
-            scans = tracker.scan(t, tgt, sensed, out.events)
-            if n:
-                out.radar_scans.append((t, scans[0]))
-        tracks = sensed.tracks
-        vel = np.array([s[3] * np.cos(s[2]) - s[4] * np.sin(s[2]), s[3] * np.sin(s[2]) + s[4] * np.cos(s[2])])
-        goal = plan.step(t, s, tracks, detect.risks(s[:2], vel, tracks, avoid, own_psi=s[2]), planned, out.events)
-        if goal is None:
-            out.arrived_t = t
-            break
-        goal = checked_goal(plan, goal, s)
-        obstacles = np.array([tr[0] for tr in tracks]).reshape(n, 4)
-        t0 = time.perf_counter()
-        res = ctrl.solve(
-            s, reference(s, goal, speed, N, ts), u_ref, obstacles, starboard_only=plan.starboard_only(planned)
-        )
-        covariances = np.array([tr[1] for tr in tracks]).reshape(n, 4, 4)
-        dec, started = layer.check(s, res, obstacles, covariances, held, t, out.events)
-        ms = (time.perf_counter() - t0) * 1e3  # the control step: NMPC solve + last-resort check
-        if started:
-            plan.layer_acted(t, s, tracks, dec.nearest, planned, out.events)
-        rec.add(t, s, dec, res.ok, ms, tgt, obstacles, planned.mode)
-        s = usv.rk4(s, dec.tau, p, ts)
-        tgt[:, :2] += tgt[:, 2:] * ts
+    with DeferredInterrupts() as stop:  # CasADi's solver would swallow Ctrl-C: raised between steps
+        for k in tqdm(
+            range(steps + 1), desc=f"sea {enc.name}", unit="step", disable=None, mininterval=1.0, leave=False
+        ):
+            stop.check()
+            t = k * ts
+            if k % every == 0 and k > 0:
+                scans = tracker.scan(t, tgt, sensed, out.events)
+                if n:
+                    out.radar_scans.append((t, scans[0]))
+            tracks = sensed.tracks
+            vel = np.array([s[3] * np.cos(s[2]) - s[4] * np.sin(s[2]), s[3] * np.sin(s[2]) + s[4] * np.cos(s[2])])
+            goal = plan.step(t, s, tracks, detect.risks(s[:2], vel, tracks, avoid, own_psi=s[2]), planned, out.events)
+            if goal is None:
+                out.arrived_t = t
+                break
+            goal = checked_goal(plan, goal, s)
+            obstacles = np.array([tr[0] for tr in tracks]).reshape(n, 4)
+            t0 = time.perf_counter()
+            res = ctrl.solve(
+                s, reference(s, goal, speed, N, ts), u_ref, obstacles, starboard_only=plan.starboard_only(planned)
+            )
+            covariances = np.array([tr[1] for tr in tracks]).reshape(n, 4, 4)
+            dec, started = layer.check(s, res, obstacles, covariances, held, t, out.events)
+            ms = (time.perf_counter() - t0) * 1e3  # the control step: NMPC solve + last-resort check
+            if started:
+                plan.layer_acted(t, s, tracks, dec.nearest, planned, out.events)
+            rec.add(t, s, dec, res.ok, ms, tgt, obstacles, planned.mode)
+            s = usv.rk4(s, dec.tau, p, ts)
+            tgt[:, :2] += tgt[:, 2:] * ts
     return rec.into(out)
 
 

@@ -134,6 +134,9 @@ BAD = [
     (["detector=null"], ["detector=null", "~detector"]),  # Hydra's ValueError, not a traceback
     (["scenario=traffic", "surveillance=adsb"], ["surveillance", "'traffic'"]),  # not flown there: refused
     (["surveillance=radar"], ["surveillance.alerter_index", "do365b"]),  # radar-only: the non-cooperative alerter
+    # a seed past 32 bits used to run the whole job, then overflow the results' int64 seed column
+    (["seed=18446744073709551616"], ["seed", "<= 4294967295"]),
+    (["experiment=safety_uncor", "scenario.seed=18446744073709551616"], ["scenario.seed", "<= 4294967295"]),
 ]
 
 

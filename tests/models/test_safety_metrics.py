@@ -35,3 +35,19 @@ def test_no_mitigated_event_bounds_the_ratio_by_the_zero_event_binomial_bound():
     assert est.ci_high == pytest.approx(-np.log(0.025) / 10)  # 3.69 / n_u
     # the bound holds what it says: with a failure chance of 3.69 / n_u, no failure in n_u is a 2.5 % event
     assert (1 - est.ci_high) ** 10 == pytest.approx(0.025, abs=0.02)
+
+
+def test_the_table_says_an_undefined_ratio_is_undefined_not_safe():
+    """One encounter without an unmitigated NMAC: the risk ratio is 0 / 0 — NaN, and its row says why."""
+    import pandas as pd
+
+    from stages.safety.metrics import safety_metrics
+
+    one = pd.DataFrame(
+        {"weight": [1.0], "nmac_unmitigated": [False], "nmac_mitigated": [False]}
+        | {"lowc_unmitigated": [True], "lowc_mitigated": [False]}
+    )
+    labels = dict.fromkeys(["nmac", "nmac_unresolved", "nmac_induced", "lowc", "nmac_given_lowc"], "x")
+    t = safety_metrics(one, 50, 1, labels).set_index("metric")
+    assert np.isnan(t.loc["nmac", "ratio"]) and t.loc["nmac", "interval"].startswith("undefined")
+    assert t.loc["lowc", "ratio"] == 0.0 and "zero-event" in t.loc["lowc", "interval"]

@@ -159,6 +159,41 @@ def test_a_cache_that_cannot_take_an_entry_is_skipped_with_one_warning(tmp_path,
     assert not list((tmp_path / "c").rglob("*.tmp")) and not list((tmp_path / "c").rglob("*.pkl"))
 
 
+def test_a_read_only_cache_serves_its_hits_and_takes_nothing(tmp_path, caplog, monkeypatch):
+    """An existing cache folder the user may read but not write: one warning, hits served, no entry
+    written; a cache path that is a file stays a one-line error."""
+    import tempfile
+
+    from config.errors import UserError
+    from reports import io as rio
+
+    monkeypatch.delenv("PIPELINE_CACHE_DIR", raising=False)
+    d = tmp_path / "shared"
+    cache.Cache(True, str(d)).run("json", json.dumps, [1, 2])  # a colleague's entry
+    before = sorted(p.name for p in d.rglob("*"))
+
+    def read_only(*_a, **_k):
+        raise OSError(errno.EROFS, "Read-only file system")
+
+    monkeypatch.setattr(rio.tempfile, "TemporaryFile", read_only)
+    monkeypatch.setattr(tempfile, "mkstemp", read_only)
+    monkeypatch.setattr(cache, "_READ_ONLY", set())
+    with caplog.at_level("WARNING", logger="pipeline"):
+        assert cache.usable_dir(str(d)) == d.resolve()
+        cache.usable_dir(str(d))  # a second stage of the same process: no second warning
+        store = cache.Cache(True, str(d))
+        assert store.run("json", json.dumps, [1, 2]) == "[1, 2]" and store.records[-1].hit
+        assert store.run("json", json.dumps, [3]) == "[3]" and not store.records[-1].hit
+    (warning,) = [r for r in caplog.records if r.levelname == "WARNING"]
+    assert "read-only" in warning.getMessage()
+    assert sorted(p.name for p in d.rglob("*")) == before
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(UserError, match="is a file; expected a folder"):
+        cache.usable_dir(str(tmp_path / "file"))
+    with pytest.raises(UserError, match="cannot write into"):
+        cache.usable_dir(str(tmp_path / "missing" / "deeper"))  # made now, then not writable: no one's cache
+
+
 def _log(run_dir):
     return {s["stage"]: s["cache"] for s in json.loads((run_dir / "run_log.json").read_text())["stages"]}
 

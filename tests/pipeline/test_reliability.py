@@ -206,6 +206,28 @@ def test_sigterm_stops_a_run_as_ctrl_c_does_with_status_143(tmp_path):
     assert not (run / "manifest.json").exists() and not (run / ".run.lock").exists()
 
 
+def test_ctrl_c_stops_the_nmpc_loop_that_casadi_runs(tmp_path):
+    """CasADi's solver polls Python's signals and turned Ctrl-C into a failed solve: the ship run went
+    on to the end (exit 0).  Held during the solve, the signal now stops it between two control steps."""
+    import time
+
+    run = tmp_path / "run"
+    proc = _start(tmp_path, f"hydra.run.dir={run}", "scenario=ship_head_on", "cache.enabled=false")
+    t_cfg = []
+
+    def in_the_loop():  # the loop starts about a second after the config is written; it runs for several
+        if not t_cfg and (run / "config_resolved.yaml").is_file():
+            t_cfg.append(time.monotonic())
+        return bool(t_cfg) and time.monotonic() - t_cfg[0] > 3.0
+
+    out, err, waited = _ctrl_c_when(proc, in_the_loop)
+    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("[")]
+    assert proc.returncode == 130 and waited < 10, err[-2000:]
+    assert len(lines) == 1 and lines[0].startswith("error: interrupted (SIGINT)") and "Traceback" not in err, err
+    assert (run / "error.txt").read_text().startswith("interrupted")
+    assert not (run / "manifest.json").exists() and not (run / ".run.lock").exists()
+
+
 def test_ctrl_c_stops_a_sweep_and_still_writes_its_summary(tmp_path):
     import pandas as pd
 
