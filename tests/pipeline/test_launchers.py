@@ -67,3 +67,61 @@ def test_joblib_jobs_keep_whole_job_pickles(tmp_path):
         timeout=600,
     )
     assert rerun.returncode == 0, rerun.stderr[-2000:]
+
+
+def _children(pid: int) -> set[int]:
+    """The processes whose parent is ``pid`` (from /proc)."""
+    out = set()
+    for stat in os.listdir("/proc"):
+        if stat.isdigit():
+            try:
+                fields = open(f"/proc/{stat}/stat").read().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid:
+                out.add(int(stat))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def test_kill_9_of_a_joblib_sweep_leaves_no_worker_and_no_shared_memory(tmp_path):
+    """Workers watch the process that started them: ``kill -9`` of the sweep's driver leaves none of
+    them alive a few seconds later (they used to idle for minutes), and nothing new in /dev/shm."""
+    import signal
+    import time
+
+    shm = set(os.listdir("/dev/shm")) if os.path.isdir("/dev/shm") else set()
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
+    sweep = tmp_path / "sweep"
+    proc = subprocess.Popen(
+        [sys.executable, str(ROOT / "run.py"), "-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2"]
+        + ["solver=daidalus_bands", "cache.enabled=false", "plot.enabled=false", "vehicle.max_bank_deg=15,20,25"]
+        + [f"hydra.sweep.dir={sweep}"],
+        cwd=tmp_path,
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+    t0 = time.monotonic()
+    while not any(sweep.glob("*/config_resolved.yaml")) and proc.poll() is None and time.monotonic() - t0 < 300:
+        time.sleep(0.1)
+    workers = {c for c in _children(proc.pid) for c in {c} | _children(c)}
+    assert proc.poll() is None and workers, "the sweep ended before its workers could be seen"
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    t1 = time.monotonic()
+    while any(_alive(w) for w in workers) and time.monotonic() - t1 < 10:
+        time.sleep(0.1)
+    left = [w for w in workers if _alive(w)]
+    for w in left:  # do not leave them to the next test
+        os.kill(w, signal.SIGKILL)
+    assert not left, f"{len(left)} of {len(workers)} worker processes alive 10 s after kill -9"
+    new = {n for n in (os.listdir("/dev/shm") if os.path.isdir("/dev/shm") else ()) if "loky" in n} - shm
+    assert not new, sorted(new)
