@@ -19,7 +19,10 @@ batch), groups the jobs by their overrides other than ``scenario.batch`` (a swee
   ``safety_alert_lead_time.png`` (the first group's encounters).
 
 Every file the study reads is checked against its job's ``manifest.json`` (SHA-256): an edited or
-truncated file is one line naming the job and the file, and nothing is written.  A job that failed
+truncated file is one line naming the job and the file, and nothing is written.  What the manifest
+vouches for is read with care too (a file hashed again after a hand or a bug wrote it): unreadable
+YAML or parquet, a missing column, a NaN or negative weight, outcomes that are not true / false,
+an empty sampling table — each is one line naming the file.  A job that failed
 or did not finish, or a batch missing from a group, is one line too, unless the partial result is
 asked for (``--allow-partial``; the table's ``batches_in`` column then lists the batches in it); a
 batch appearing twice is an error.
@@ -54,11 +57,59 @@ COLUMNS = (
 )
 
 
+def _refuse(f: Path, why: str, expected: str):
+    raise SystemExit(f"error: {f}: {' '.join(str(why).split())[:200]}; expected {expected}")
+
+
 def _config(job: Path) -> dict:
     """The job's resolved config (``config_resolved.yaml``): every value it ran with."""
     import yaml
 
-    return yaml.safe_load((job / "config_resolved.yaml").read_text())
+    f = job / "config_resolved.yaml"
+    try:
+        cfg = yaml.safe_load(f.read_text())
+        int(cfg["scenario"]["n_batches"])
+    except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as exc:
+        _refuse(f, f"cannot read it ({type(exc).__name__}: {exc})", "the resolved config of a safety job")
+    return cfg
+
+
+def _frame(job: Path) -> pd.DataFrame:
+    """The job's encounters, the columns the study reads, each of the kind it needs: a file the job's
+    manifest vouches for can still be one that a bug or a hand wrote badly (and hashed again)."""
+    import numpy as np
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    f = job / FRAME
+    try:
+        lacking = [c for c in COLUMNS if c not in pq.ParquetFile(f).schema_arrow.names]
+        if lacking:
+            _refuse(f, f"lacks the columns {lacking}", "every column of a safety job's encounter table")
+        frame = pd.read_parquet(f, columns=list(COLUMNS))
+    except (OSError, ValueError, pa.ArrowException) as exc:
+        _refuse(f, f"cannot read it ({type(exc).__name__}: {exc})", "the encounter table its job wrote")
+    w = pd.to_numeric(frame.weight, errors="coerce").to_numpy(float)
+    if not (np.isfinite(w).all() and (w >= 0).all()):
+        bad = int(np.flatnonzero(~(np.isfinite(w) & (w >= 0)))[0])
+        _refuse(f, f"row {bad} has weight {w[bad]}", "finite, non-negative encounter weights")
+    for c in COLUMNS:
+        if c.startswith(("nmac_", "lowc_")) and frame[c].dtype != bool:
+            _refuse(f, f"column {c} holds {frame[c].dtype} values", "true / false outcomes")
+    return frame
+
+
+def _sampling(job: Path) -> pd.DataFrame:
+    f = job / SAMPLING
+    try:
+        table = pd.read_csv(f)
+        counts = pd.to_numeric(table["count"], errors="raise")
+        table["stage"].astype(str)
+    except (OSError, ValueError, KeyError, pd.errors.ParserError) as exc:
+        _refuse(f, f"cannot read it ({type(exc).__name__}: {exc})", "the sampling table its job wrote")
+    if table.empty or not (counts >= 0).all():
+        _refuse(f, "no rows, or a negative count", "the candidate and rejection counts of its job")
+    return table
 
 
 def _verified(job: Path) -> None:
@@ -95,7 +146,13 @@ def collect(sweep: Path, allow_partial: bool = False) -> dict:
             log.warning("%s: failed or unfinished; left out", job)
             continue
         _verified(job)
-        jobs.append((job, {k: v for k, v in job_overrides(job).items() if k != BATCH}))
+        if not (job / ".hydra" / "overrides.yaml").is_file():
+            _refuse(job / ".hydra" / "overrides.yaml", "missing", "the overrides Hydra wrote for the job")
+        try:
+            over = job_overrides(job)
+        except Exception as exc:  # OmegaConf / YAML errors of a file no manifest vouches for
+            _refuse(job / ".hydra" / "overrides.yaml", f"cannot read it ({type(exc).__name__})", "a list of overrides")
+        jobs.append((job, {k: v for k, v in over.items() if k != BATCH}))
     keys = sorted({k for _, over in jobs for k in over})
     swept = [k for k in keys if len({over.get(k) for _, over in jobs}) > 1]
     groups: dict = {}
@@ -105,11 +162,11 @@ def collect(sweep: Path, allow_partial: bool = False) -> dict:
     out = {}
     for value, members in sorted(groups.items(), key=lambda kv: [_order(v) for v in kv[0]]):
         label = ", ".join(f"{k}={v}" for k, v in zip(swept, value)) or "all batches"
-        frame = pd.concat([pd.read_parquet(j / FRAME, columns=COLUMNS) for j in members], ignore_index=True)
+        frame = pd.concat([_frame(j) for j in members], ignore_index=True)
         if frame.encounter.duplicated().any():
             raise SystemExit(f"error: {sweep}: group '{label}' has a batch twice; expected one job per batch")
         cfg = _config(members[0])
-        sampling = pd.concat([pd.read_csv(j / SAMPLING) for j in members]).groupby("stage", sort=False, as_index=False)
+        sampling = pd.concat([_sampling(j) for j in members]).groupby("stage", sort=False, as_index=False)
         sampling = sampling["count"].sum()
         cand = float(sampling["count"].iloc[0])
         sampling["share_of_candidates"] = [

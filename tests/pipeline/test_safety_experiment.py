@@ -257,3 +257,71 @@ def test_the_study_refuses_an_edited_or_missing_job_and_reports_a_partial_one_on
     assert safety_study.main([str(partial), "--allow-partial"]) == 0
     table = pd.read_csv(partial / "safety_metrics.csv")
     assert (table.batches_in.astype(str) == "0").all() and (table.encounters == 40).all()
+
+
+def _rehash(job, rel):
+    """A file the job's manifest vouches for, rewritten and hashed again (a bug's or a hand's)."""
+    import hashlib
+    import json
+
+    m = json.loads((job / "manifest.json").read_text())
+    m["files"][rel] = hashlib.sha256((job / rel).read_bytes()).hexdigest()
+    (job / "manifest.json").write_text(json.dumps(m))
+
+
+def _frame_edit(edit):
+    def apply(job):
+        f = job / "results" / "encounters.parquet"
+        edit(pd.read_parquet(f)).to_parquet(f)
+        _rehash(job, "results/encounters.parquet")
+
+    return apply
+
+
+def _write(rel, data, rehash=True):
+    def apply(job):
+        (job / rel).write_bytes(data)
+        if rehash:
+            _rehash(job, rel)
+
+    return apply
+
+
+def _nan_weight(f):
+    f.loc[0, "weight"] = float("nan")
+    return f
+
+
+STUDY_INPUTS = {
+    "no weight column": (_frame_edit(lambda f: f.drop(columns=["weight"])), "lacks the columns ['weight']"),
+    "NaN weight": (_frame_edit(_nan_weight), "has weight nan"),
+    "outcomes as integers": (
+        _frame_edit(lambda f: f.assign(nmac_mitigated=f.nmac_mitigated.astype(int) * 3)),
+        "nmac_mitigated holds int64",
+    ),
+    "zero-byte parquet": (_write("results/encounters.parquet", b""), "cannot read it"),
+    "truncated parquet": (_write("results/encounters.parquet", b"PAR1" + b"\0" * 64), "cannot read it"),
+    "empty sampling table": (_write("tables/safety_sampling.csv", b""), "cannot read it"),
+    "garbage config": (_write("config_resolved.yaml", b"{{{: [\n"), "config_resolved.yaml: cannot read it"),
+    "garbage overrides": (_write(".hydra/overrides.yaml", b"{{{: [\n", rehash=False), "overrides.yaml: cannot read"),
+}
+
+
+@pytest.mark.parametrize("case", list(STUDY_INPUTS))
+def test_the_study_reads_what_a_manifest_vouches_for_with_care(sweep, tmp_path, capsys, case):
+    """Files a manifest vouches for but that a bug or a hand wrote badly (and hashed again): one line
+    naming the file, status 2, no table — they used to be tracebacks (or a NaN-weighted ratio)."""
+    import shutil
+
+    from pipeline import safety_study
+
+    edit, words = STUDY_INPUTS[case]
+    copy = tmp_path / "copy"
+    shutil.copytree(sweep[0], copy)
+    for f in copy.glob("safety_*"):
+        f.unlink()
+    edit(next(p for p in copy.iterdir() if p.name.startswith("0_")))
+    assert safety_study.main([str(copy)]) == 2
+    err = [ln for ln in capsys.readouterr().err.splitlines() if ln.strip()]
+    assert len(err) == 1 and err[0].startswith("error: ") and words in err[0], err
+    assert not (copy / "safety_metrics.csv").exists()
