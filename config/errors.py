@@ -65,6 +65,42 @@ def terminate_as_interrupt() -> None:
     signal.signal(signal.SIGTERM, _raise_terminated)
 
 
+PROJECT_PACKAGES = ("models", "config", "formats", "reports", "stages", "pipeline")  # the project's own code
+
+
+class PluginError(UserError):
+    """A user's plug-in (a resolver, a planner) raised: one line naming it, the exception and where."""
+
+
+def plugin_call(who: str, obj, method: str, *args):
+    """``obj.method(*args)`` for a plug-in named ``who`` in the config (``solver.resolver``).  When the
+    object is the user's own code, an exception it raises becomes one line — the plug-in, the method,
+    the exception and the innermost three frames as file:line — instead of the driver's traceback; the
+    project's own resolvers and planners keep their tracebacks (a bug of ours is a bug)."""
+    import os
+    import traceback
+
+    fn = getattr(obj, method)
+    target = getattr(obj, "func", obj)  # a functools.partial of a plug-in class: the class
+    own = str(getattr(target, "__module__", None) or type(target).__module__).split(".")[0] in PROJECT_PACKAGES
+    name = getattr(target, "name", None)  # a resolver's own name, as its proposal checks call it
+    name = target.__name__ if isinstance(target, type) else name if isinstance(name, str) else type(target).__name__
+    what = "building it" if isinstance(target, type) else f"{method}()"
+    try:
+        return fn(*args)
+    except (UserError, KeyboardInterrupt):
+        raise
+    except Exception as exc:
+        if own:
+            raise
+        frames = traceback.extract_tb(exc.__traceback__)[1:]  # from the plug-in's method inwards
+        at = " <- ".join(f"{os.path.basename(f.filename)}:{f.lineno} in {f.name}" for f in reversed(frames[-3:]))
+        raise PluginError(
+            f"{who} ({name}): {what} raised {type(exc).__name__}: {exc}"
+            f"{' at ' + at if at else ''}; expected it to return normally (the error is in the plug-in)"
+        ) from exc
+
+
 class DeferredInterrupts:
     """SIGINT and SIGTERM held while a library's compiled code runs, raised between its calls.
 

@@ -52,9 +52,10 @@ from pathlib import Path
 import joblib
 import numpy as np
 
+from config.errors import PROJECT_PACKAGES
+
 log = logging.getLogger("pipeline")
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
-PROJECT_PACKAGES = ("models", "config", "formats", "reports", "stages", "pipeline")
 MAGIC = b"daa-cache-v3 hmac-sha256="  # entry header: MAGIC + hex HMAC of the payload + newline
 
 

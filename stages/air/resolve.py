@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from config.errors import plugin_call
 from models import units as u
 from models.air import fts, pointmass, resolution, resolvers
 from stages.air import simulate
@@ -150,7 +151,10 @@ def fly(sim, plan, perf, ctx: Context, kind, value, t_return, rejoin_ahead, aler
     )
     k0 = ctx.k_alert if k_start is None else k_start
     dt = float(sim.traj.t[1] - sim.traj.t[0])
-    control = resolver.controller(ctx.intruders, ctx.t_alert, dt, len(cand.kind)) if resolver is not None else None
+    control = None
+    if resolver is not None:
+        own = plugin_call("solver.resolver", resolver, "controller", ctx.intruders, ctx.t_alert, dt, len(cand.kind))
+        control = (lambda *a: plugin_call("solver.resolver", own, "__call__", *a)) if own is not None else None
     flight = resolution.fly(
         sim.traj,
         plane_routes,
@@ -185,7 +189,9 @@ def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resol
         t_cpa=ctx.t_cpa,
         alerter=al,
     )
-    proposal = checked_proposal(solver.resolver, solver.resolver.propose(enc), len(sim.traj.t))
+    proposal = checked_proposal(
+        solver.resolver, plugin_call("solver.resolver", solver.resolver, "propose", enc), len(sim.traj.t)
+    )
     if not proposal.manoeuvres:
         return Resolve(ctx=ctx, reason=proposal.reason)
     k_res = proposal.step

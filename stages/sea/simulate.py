@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from config.errors import DeferredInterrupts
+from config.errors import DeferredInterrupts, plugin_call
 from formats import imazu
 from models.sea import colregs, emergency, nmpc, radar, track_window, usv
 from stages.sea import components, detect
@@ -171,7 +171,10 @@ def run(
         tracks=[(tgt[j].copy(), det.p0 * np.eye(4)) for j in range(n)],
         windows=[track_window.TrackWindow(det.track_window) for _ in range(n)] if det.track_window else None,
     )
-    plan, planned = planner(avoid, wps, ids, speed), components.PlannerState()
+    plan, planned = (
+        plugin_call("solver.planner", planner, "__call__", avoid, wps, ids, speed),
+        components.PlannerState(),
+    )
     layer, held = components.LastResort(p, emerg, ts), components.LayerState()
     every = max(int(round(det.period_s / ts)), 1)
     u_ref = np.array([usv.steady_surge_force(speed, p), 0.0])
@@ -208,7 +211,8 @@ def run(
                     out.radar_scans.append((t, scans[0]))
             tracks = sensed.tracks
             vel = np.array([s[3] * np.cos(s[2]) - s[4] * np.sin(s[2]), s[3] * np.sin(s[2]) + s[4] * np.cos(s[2])])
-            goal = plan.step(t, s, tracks, detect.risks(s[:2], vel, tracks, avoid, own_psi=s[2]), planned, out.events)
+            risks = detect.risks(s[:2], vel, tracks, avoid, own_psi=s[2])
+            goal = plugin_call("solver.planner", plan, "step", t, s, tracks, risks, planned, out.events)
             if goal is None:
                 out.arrived_t = t
                 break
@@ -216,13 +220,17 @@ def run(
             obstacles = np.array([tr[0] for tr in tracks]).reshape(n, 4)
             t0 = time.perf_counter()
             res = ctrl.solve(
-                s, reference(s, goal, speed, N, ts), u_ref, obstacles, starboard_only=plan.starboard_only(planned)
+                s,
+                reference(s, goal, speed, N, ts),
+                u_ref,
+                obstacles,
+                starboard_only=plugin_call("solver.planner", plan, "starboard_only", planned),
             )
             covariances = np.array([tr[1] for tr in tracks]).reshape(n, 4, 4)
             dec, started = layer.check(s, res, obstacles, covariances, held, t, out.events)
             ms = (time.perf_counter() - t0) * 1e3  # the control step: NMPC solve + last-resort check
             if started:
-                plan.layer_acted(t, s, tracks, dec.nearest, planned, out.events)
+                plugin_call("solver.planner", plan, "layer_acted", t, s, tracks, dec.nearest, planned, out.events)
             rec.add(t, s, dec, res.ok, ms, tgt, obstacles, planned.mode)
             s = usv.rk4(s, dec.tau, p, ts)
             tgt[:, :2] += tgt[:, 2:] * ts

@@ -26,3 +26,22 @@ def test_the_scenario_howto_runs_and_its_crossing_alerts(tmp_path):
     summary = json.loads((run / "results" / "summary.json").read_text())
     (enc,) = summary["encounters"]
     assert enc["max_wcs"] == 4 and enc["cpa_hsep_nmi"] < 0.66 and enc["first_alert_time_s"] < enc["cpa_time_s"]
+
+
+def test_every_snippet_include_of_the_docs_is_whole_and_names_a_file():
+    """A page's code comes from files (pymdownx.snippets ``--8<-- "path"``).  A formatter once rewrote
+    one include as the Python expression ``--8 < --"path"``, and the resolver how-to showed that line
+    instead of its code: every line that looks like an include is one, and its file exists."""
+    import re
+
+    pattern = re.compile(r'^--8<-- "([^"]+)"$')
+    looks = re.compile(r"^-\s*-\s*8\s*<\s*-\s*-")
+    found = 0
+    for page in (ROOT / "docs").rglob("*.md"):
+        for n, line in enumerate(page.read_text().splitlines(), 1):
+            if looks.match(line.strip()):
+                m = pattern.match(line.strip())
+                assert m, f"{page.relative_to(ROOT)}:{n}: {line!r} is not a snippet include"
+                assert (ROOT / m.group(1)).is_file(), f"{page.relative_to(ROOT)}:{n}: {m.group(1)} is missing"
+                found += 1
+    assert found >= 4

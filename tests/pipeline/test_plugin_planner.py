@@ -103,3 +103,29 @@ def test_a_planner_goal_that_is_not_finite_or_far_away_is_one_line(tmp_path):
         lines = [ln for ln in done.stderr.splitlines() if ln.startswith("error:")]
         assert len(lines) == 1 and "solver.planner (HoldPath)" in lines[0] and "finite (x, y) goal" in lines[0]
         assert not (out / "manifest.json").exists()
+
+
+def test_a_planner_that_raises_is_one_line_with_where(tmp_path):
+    """A planner raising in ``__init__`` or ``step``: one line naming the planner, the exception and its
+    file:line (it was the driver's traceback); the project's own planner keeps its tracebacks."""
+    source = textwrap.dedent(PLANNER)
+    for name, old, new, words in (
+        ("init", "self.wps, self.reach", "self.wps, self.reach = [][0]\n        _", "building it raised IndexError"),
+        ("step", "if np.linalg.norm(", "if undefined_name or np.linalg.norm(", "step() raised NameError"),
+    ):
+        assert source.count(old) == 1
+        (tmp_path / f"raise_{name}.py").write_text(source.replace(old, new))
+        done, out = _run(tmp_path, name, f"solver.planner._target_=raise_{name}.HoldPath")
+        lines = [ln for ln in done.stderr.splitlines() if ln.startswith("error:")]
+        assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr[-2000:]
+        assert len(lines) == 1 and "solver.planner (HoldPath)" in lines[0] and words in lines[0], lines
+        assert f"raise_{name}.py:" in lines[0]
+        assert not (out / "manifest.json").exists()
+
+
+def test_the_projects_own_planner_keeps_its_traceback():
+    from config.errors import plugin_call
+    from models.sea.colregs import AvoidanceParams
+
+    with pytest.raises(TypeError):  # a bug of ours stays a bug with its traceback, not a plug-in's one line
+        plugin_call("solver.planner", AvoidanceParams, "__call__", *range(99))

@@ -67,6 +67,9 @@ def test_a_user_resolver_returning_a_bad_proposal_is_one_line(tmp_path, monkeypa
         (text.replace("track + math.radians(self.degrees)", "'north'"), "finite value"),  # a string value
         (text.replace("return Proposal(", "return None and Proposal("), "returned NoneType"),
         (text.replace("manoeuvres=(Manoeuvre(", "manoeuvres=None if k else (Manoeuvre("), "manoeuvres NoneType"),
+        # a plug-in that raises: one line with the exception and where, not the driver's traceback
+        (text.replace("k = enc.k_alert", "k = enc.k_alert / 0"), "propose() raised ZeroDivisionError"),
+        (text.replace("        return None", "        return {}[n]"), "controller() raised KeyError"),
     ):
         module.write_text(bad)
         proc, run = run_cli(tmp_path, "--config-dir", str(conf), "solver=turn_right", "plot.enabled=false")
