@@ -2,39 +2,13 @@
 no two modules of pipeline/ and hydra_plugins/ import each other in a circle -- every import counted,
 those inside functions too (docs/architecture.md)."""
 
-import ast
-
+from scripts import import_graph
+from scripts.import_graph import LAYERS
 from tests.conftest import ROOT
-
-LAYERS = {"models": 0, "config": 1, "formats": 2, "reports": 3, "stages": 4, "pipeline": 5, "hydra_plugins": 5}
-TOP = ("models", "config", "formats", "reports", "stages", "pipeline", "hydra_plugins")
-
-
-def _module_of(path):
-    rel = path.relative_to(ROOT).with_suffix("")
-    parts = list(rel.parts)
-    if parts[-1] == "__init__":
-        parts = parts[:-1]
-    return ".".join(parts)
-
-
-def _imports(path):
-    """Every project module ``path`` imports (``from a import b``: ``a.b`` when that is a module)."""
-    tree = ast.parse(path.read_text())
-    out = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            out |= {a.name for a in node.names}
-        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            out.add(node.module)
-            out |= {f"{node.module}.{a.name}" for a in node.names}
-    return {m for m in out if m.split(".")[0] in TOP}
 
 
 def _graph():
-    files = [p for top in TOP for p in (ROOT / top).rglob("*.py")]
-    mods = {_module_of(p): p for p in files}
-    return {m: {i for i in _imports(p) if i in mods and i != m} for m, p in mods.items()}
+    return import_graph.graph()
 
 
 def test_no_layer_imports_a_layer_above_it():
@@ -86,3 +60,16 @@ def test_the_cycle_check_finds_a_cycle():
     """The check can fail: a graph with a circle through three modules is reported."""
     g = {"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}
     assert _cycles(g, set(g)) == [["a", "b", "c"]]
+
+
+def test_the_architecture_figure_is_drawn_from_todays_imports():
+    """docs/figures/architecture.svg and its CSV are written together by scripts/import_graph.py: the
+    committed CSV equals today's graph, so an import that changes the picture fails here until the
+    figure is drawn again."""
+    sizes, edges = import_graph.group_edges(_graph())
+    committed = (ROOT / "docs" / "figures" / "architecture_edges.csv").read_text()
+    assert committed == import_graph.edges_csv(sizes, edges), "run: python scripts/import_graph.py"
+    assert (ROOT / "docs" / "figures" / "architecture.svg").stat().st_size > 10_000
+    moved = edges.copy()
+    moved[("models.air", "stages.air")] += 1  # the check can fail: one more import, another CSV
+    assert import_graph.edges_csv(sizes, moved) != committed
