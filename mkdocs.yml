@@ -18,7 +18,7 @@ plugins:
         python:
           paths: [.]
           options:
-            docstring_style: null   # the docstrings are prose with equations, not a sectioned style
+            docstring_style: numpy   # Parameters / Returns / Attributes sections; prose with equations elsewhere
             show_source: false
             show_signature_annotations: true
             members_order: source

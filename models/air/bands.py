@@ -45,10 +45,12 @@ import numpy as np
 
 from models.air import band_hysteresis, last_time, wellclear
 from models.air import bands_kernels as bk
-from models.air.band_dimensions import dimensions
+from models.air.band_dimensions import dimensions as dimensions  # re-exported: documented where defined
 from models.air.band_intervals import color, is_empty
-from models.air.band_params import BandsParams
-from models.air.band_volumes import WCV, Check, Cylinder
+from models.air.band_params import BandsParams as BandsParams
+from models.air.band_volumes import WCV as WCV
+from models.air.band_volumes import Check as Check
+from models.air.band_volumes import Cylinder as Cylinder
 from models.air.band_volumes import row as _volume
 from models.air.wcv_sum import ROW
 
@@ -59,7 +61,9 @@ _LAST_TIME_CODE = {"hdir": last_time.HDIR, "hs": last_time.HS, "vs": last_time.V
 _NO_TARGETS = np.zeros(0)
 
 
-__all__ = ["BandsParams", "BandsSolver", "Check", "Cylinder", "DIMENSIONS", "DimensionBands", "WCV", "dimensions"]
+# this module's own public names (the API reference lists them once, here); the names imported
+# "as themselves" above are re-exports for ``from models.air.bands import BandsParams``
+__all__ = ["BandsSolver", "DIMENSIONS", "DimensionBands"]
 
 
 # --------------------------------------------------------------------------

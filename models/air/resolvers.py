@@ -35,7 +35,28 @@ BAND_RESOLUTIONS = {
 
 @dataclass(frozen=True)
 class Encounter:
-    """An air encounter as a resolver sees it (SI)."""
+    """An air encounter as a resolver sees it, SI units throughout.
+
+    Attributes
+    ----------
+    t : numpy.ndarray, shape (T,)
+        Time of each step, s.
+    states : numpy.ndarray, shape (T, n, 6)
+        Ground-relative state of every aircraft per step: x, y (m, east / north of the projection
+        origin), h (m), vx, vy, vz (m/s).  NaN where an aircraft is not flying.
+    air_states : numpy.ndarray, shape (T, n, 6)
+        The same relative to the air mass (the velocity is heading / airspeed under wind).
+    ownship : int
+        Index of the ownship in the aircraft axis.
+    wcs : numpy.ndarray, shape (T, n)
+        Well-clear state (alert level, 0 = none) of every aircraft per step.
+    k_alert : int
+        First step at which the ownship's WCS is above 0.
+    t_cpa : float
+        Time of the nominal closest approach to the worst intruder, s.
+    alerter : models.air.wellclear.Alerter
+        The detector's alert levels and their thresholds.
+    """
 
     t: np.ndarray  # (T,) s
     states: np.ndarray  # (T, n, 6) ground-relative x, y, h, vx, vy, vz
@@ -49,6 +70,23 @@ class Encounter:
 
 @dataclass(frozen=True)
 class Manoeuvre:
+    """One candidate resolution.
+
+    Attributes
+    ----------
+    name : str
+        Its rank key in ``conf/cost`` (``track_right``, ``vs_up``, ``tcas_ra``, ...).
+    kind : str
+        One of ``models.air.resolution.KINDS``: ``track``, ``gs``, ``vs``, ``alt`` (flown open-loop,
+        stepped while the flight still conflicts) or ``ra`` (flown closed-loop by the resolver's
+        controller).
+    direction : int
+        +1 or -1: the side to which stepping pushes the value further.
+    value : float
+        Start value in SI: track in rad (clockwise from north), ground speed in m/s, vertical
+        speed in m/s, altitude in m.
+    """
+
     name: str  # the rank key of conf/cost (track_right, vs_up, tcas_ra, ...)
     kind: str  # one of models.air.resolution.KINDS
     direction: int  # +1 / -1: the side the stepping pushes it further
@@ -62,6 +100,24 @@ class Manoeuvre:
 
 @dataclass(frozen=True)
 class Proposal:
+    """What a resolver proposes for an encounter.
+
+    Attributes
+    ----------
+    step : int or None
+        Index of the step the resolutions are taken from, in ``[0, T - 2]``; None when there is none.
+    manoeuvres : tuple of Manoeuvre
+        The candidates (empty when there is none).
+    reason : str
+        Why there is none (shown in the run's tables).
+
+    Notes
+    -----
+    The resolve stage checks a plug-in's proposal (``stages.air.resolve.checked_proposal``): a step
+    outside the encounter, an unknown kind, a direction other than ±1 or a non-finite value is one
+    line naming the resolver and the value.
+    """
+
     step: int | None  # index of the step the resolutions are taken from (None: none)
     manoeuvres: tuple = ()
     reason: str = ""  # why there is none
@@ -73,12 +129,41 @@ class Resolver(Protocol):
     name: str
 
     def propose(self, enc: Encounter) -> Proposal:
-        """The resolutions at the first step of the encounter that has any."""
+        """The resolutions at the first step of the encounter that has any.
+
+        Parameters
+        ----------
+        enc : Encounter
+            The nominal flights from their start, with every aircraft's WCS and the first alert.
+
+        Returns
+        -------
+        Proposal
+            The step and the candidate manoeuvres, or ``Proposal(step=None, reason=...)``.
+        """
 
     def controller(self, intruders: np.ndarray, t0: float, dt: float, n: int) -> Callable | None:
-        """For ``n`` closed-loop candidates flown from ``t0`` against ``intruders`` (T', m, 6): the
-        vertical-speed control ``f(i, t, states (n, 6)) -> (n,)`` of ``models.air.resolution.fly``;
-        None for a resolver whose manoeuvres are all open-loop."""
+        """The vertical-speed control of closed-loop candidates.
+
+        Parameters
+        ----------
+        intruders : numpy.ndarray, shape (T', m, 6)
+            The intruders' states (as in :class:`Encounter`) from the manoeuvre's start on.
+        t0 : float
+            Time the candidates start from, s.
+        dt : float
+            Time step, s.
+        n : int
+            Number of candidates flown together.
+
+        Returns
+        -------
+        callable or None
+            ``f(i, t, states) -> vz``: at step ``i`` (time ``t``, s) the commanded vertical speed
+            (m/s, shape (n,)) of each candidate from its state (shape (n, 6)), as
+            ``models.air.resolution.fly`` calls it; None for a resolver whose manoeuvres are all
+            open-loop.
+        """
 
 
 @dataclass(frozen=True)

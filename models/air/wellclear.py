@@ -157,7 +157,23 @@ def vertical_violation(sz, vz, th: WCVThresholds):
 
 
 def violation(s, v, th: WCVThresholds):
-    """3-D well-clear violation now; s, v are (sx, sy, sz) / (vx, vy, vz) tuples."""
+    """3-D well-clear violation now: the horizontal (WCV_TAUMOD) and the vertical (WCV_TCOA) volume.
+
+    Parameters
+    ----------
+    s : tuple of numpy.ndarray
+        Relative position ``(sx, sy, sz)`` = own - intruder, m; equally shaped arrays, one element
+        per (pair, time) row.
+    v : tuple of numpy.ndarray
+        Relative velocity ``(vx, vy, vz)`` = own - intruder, m/s, shaped as ``s``.
+    th : WCVThresholds
+        The volume (DTHR, ZTHR, TTHR, TCOA).
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        True where the pair is inside the volume now.
+    """
     return horizontal_violation(s[0], s[1], v[0], v[1], th) & vertical_violation(s[2], v[2], th)
 
 
@@ -228,10 +244,25 @@ def vertical_interval(B, T, sz, vz, th: WCVThresholds):
 
 
 def loss_interval(s, v, th: WCVThresholds, T, B=0.0):
-    """3-D loss-of-well-clear interval within [B, T] (DAIDALUS WCV_interval).
+    """3-D loss-of-well-clear interval within [B, T] (DAIDALUS WCV_interval), straight-line flight.
 
-    Returns (time_in, time_out, conflict) where ``conflict`` is the DAIDALUS
-    LossData test ``time_in < time_out and not almost_equal``.
+    Parameters
+    ----------
+    s, v : tuple of numpy.ndarray
+        Relative position (m) and velocity (m/s), own - intruder, as in :func:`violation`.
+    th : WCVThresholds
+        The volume.
+    T : float or numpy.ndarray
+        End of the search window, s from now (the lookahead or an alerting time).
+    B : float or numpy.ndarray, optional
+        Start of the window, s from now (default 0).
+
+    Returns
+    -------
+    time_in, time_out : numpy.ndarray
+        Entry and exit times of the loss, s from now (``T`` / ``B`` where there is none).
+    conflict : numpy.ndarray of bool
+        DAIDALUS' ``LossData`` test: ``time_in < time_out`` and the two not almost equal.
     """
     sx, sy, sz = s
     vx, vy, vz = v
@@ -356,7 +387,24 @@ class DWCResult:
 
 
 def evaluate(s, v, alerter: Alerter) -> DWCResult:
-    """Full DWC evaluation of every row: per-level intervals, alert level, WCS."""
+    """DO-365 DAA Well Clear of every row: each level's loss interval, the alert level and the WCS.
+
+    Parameters
+    ----------
+    s, v : tuple of array_like
+        Relative position (m) and velocity (m/s), own - intruder, per (pair, time) row, as in
+        :func:`violation`.
+    alerter : Alerter
+        The alert levels (index 0 = level 1), the lookahead and the corrective level.
+
+    Returns
+    -------
+    DWCResult
+        ``alert_level`` (0 = none, the most severe level whose alert condition holds),
+        ``wcv_violation`` (the corrective volume violated now: a loss of well clear), ``wcs`` (the
+        thesis' Well Clear Score: the alert level, 4 at LoWC), ``time_to_corrective`` (s, 0 at LoWC,
+        inf without a predicted loss), each level's :class:`LevelResult` and the pair metrics.
+    """
     s = tuple(np.asarray(c, dtype=float) for c in s)
     v = tuple(np.asarray(c, dtype=float) for c in v)
     levels = [evaluate_level(s, v, th, alerter.lookahead) for th in alerter.levels]
