@@ -42,8 +42,6 @@ import numpy as np
 from models.air import bands_kernels as bk
 from models.air.band_intervals import has_pair
 
-_NO_REC = np.zeros((1, 2))
-
 
 @nb.njit(cache=True)
 def _combined(alt, rel, altg, si, vi, kind, p, B, T, rp, has_rec, lookahead, prior, run):
@@ -71,21 +69,53 @@ def _combined(alt, rel, altg, si, vi, kind, p, B, T, rp, has_rec, lookahead, pri
             p,
             B,
             T,
-            1,
+            np.int64(1),
             rp,
             has_rec,
             lookahead,
-            True,
+            np.bool_(True),
             prior,
             run,
         )
     satl, vell, tl, satr, velr, tr, tstep = rel
     maxl = tl.shape[0] - 1
     left = bk.kinematic_side_all(
-        satl, vell, tl, tstep, si, vi, kind, p, B, T, 1, rp, has_rec, lookahead, True, prior[maxl::-1].copy(), run
+        satl,
+        vell,
+        tl,
+        tstep,
+        si,
+        vi,
+        kind,
+        p,
+        B,
+        T,
+        np.int64(1),
+        rp,
+        has_rec,
+        lookahead,
+        np.bool_(True),
+        prior[maxl::-1].copy(),
+        run,
     )
     right = bk.kinematic_side_all(
-        satr, velr, tr, tstep, si, vi, kind, p, B, T, 1, rp, has_rec, lookahead, True, prior[maxl:].copy(), run
+        satr,
+        velr,
+        tr,
+        tstep,
+        si,
+        vi,
+        kind,
+        p,
+        B,
+        T,
+        np.int64(1),
+        rp,
+        has_rec,
+        lookahead,
+        np.bool_(True),
+        prior[maxl:].copy(),
+        run,
     )
     out = np.empty(prior.shape[0], dtype=np.bool_)
     for j in range(maxl):
@@ -116,21 +146,53 @@ def _single(alt, rel, altg, width, si, vi, p, T, lookahead):
             lvel,
             si,
             vi,
-            0,
+            np.int64(0),
             p,
             0.0,
             T,
-            1,
-            _NO_REC,
-            False,
+            np.int64(1),
+            np.zeros((1, 2)),
+            np.bool_(False),
             lookahead,
-            True,
+            np.bool_(True),
         )
         return g[0], red[0]
     satl, vell, tl, satr, velr, tr, tstep = rel
     maxl = tl.shape[0] - 1
-    gl, rl = bk.kinematic_side(satl, vell, tl, tstep, si, vi, 0, p, 0.0, T, 1, _NO_REC, False, lookahead, True)
-    gr, rr = bk.kinematic_side(satr, velr, tr, tstep, si, vi, 0, p, 0.0, T, 1, _NO_REC, False, lookahead, True)
+    gl, rl = bk.kinematic_side(
+        satl,
+        vell,
+        tl,
+        tstep,
+        si,
+        vi,
+        np.int64(0),
+        p,
+        0.0,
+        T,
+        np.int64(1),
+        np.zeros((1, 2)),
+        np.bool_(False),
+        lookahead,
+        np.bool_(True),
+    )
+    gr, rr = bk.kinematic_side(
+        satr,
+        velr,
+        tr,
+        tstep,
+        si,
+        vi,
+        np.int64(0),
+        p,
+        0.0,
+        T,
+        np.int64(1),
+        np.zeros((1, 2)),
+        np.bool_(False),
+        lookahead,
+        np.bool_(True),
+    )
     out = np.empty(width, dtype=np.bool_)
     for j in range(maxl):
         out[j] = gl[0, maxl - j]
@@ -219,15 +281,15 @@ def regular(
                 altg,
                 si[rows],
                 vi[rows],
-                0,
+                np.int64(0),
                 ac_p[r][sel],
                 0.0,
                 ac_T[r][sel],
-                _NO_REC,
-                False,
+                np.zeros((1, 2)),
+                np.bool_(False),
                 lookahead,
                 mask,
-                0,
+                np.int64(0),
             )
         none[r] = mask
     return none, count, ac_n, ac_T, ac_p
@@ -261,7 +323,22 @@ def _none(alt, rel, altg, width, si, vi, kind, p, T, B, rec, has_rec, lookahead,
             run if last_todo else 0,
         )
     if late.shape[0] and has_rec:
-        mask = _combined(alt, rel, altg, si[late], vi[late], 1, rec, 0.0, T[late], _NO_REC, False, lookahead, mask, run)
+        mask = _combined(
+            alt,
+            rel,
+            altg,
+            si[late],
+            vi[late],
+            np.int64(1),
+            rec,
+            0.0,
+            T[late],
+            np.zeros((1, 2)),
+            np.bool_(False),
+            lookahead,
+            mask,
+            run,
+        )
     return mask
 
 
@@ -277,27 +354,80 @@ def recovery(alt, rel, altg, width, si, vi, p, T, nmac, min_recovery, ca_factor,
     green) gives the none mask; the first with a none interval is the answer.  ``alt`` selects the
     altitude geometry ``altg``, else the sides ``rel``."""
     red = np.zeros(width, dtype=np.bool_)
-    if not has_pair(_none(alt, rel, altg, width, si, vi, 1, nmac, T, 0.0, _NO_REC, False, lookahead, 2)):
+    if not has_pair(
+        _none(
+            alt,
+            rel,
+            altg,
+            width,
+            si,
+            vi,
+            np.int64(1),
+            nmac,
+            T,
+            0.0,
+            np.zeros((1, 2)),
+            np.bool_(False),
+            lookahead,
+            np.int64(2),
+        )
+    ):
         return red, -np.inf, 0, -np.inf, -np.inf
     D, H = min_recovery[0, 0], min_recovery[0, 1]
     nfactor = 0
     factor = 1.0 - ca_factor
     while D > nmac[0, 0] or H > nmac[0, 1]:
         cyl = np.array([[D, H]])
-        solid = not has_pair(_none(alt, rel, altg, width, si, vi, 1, cyl, T, 0.0, _NO_REC, False, lookahead, 2))
+        solid = not has_pair(
+            _none(
+                alt,
+                rel,
+                altg,
+                width,
+                si,
+                vi,
+                np.int64(1),
+                cyl,
+                T,
+                0.0,
+                np.zeros((1, 2)),
+                np.bool_(False),
+                lookahead,
+                np.int64(2),
+            )
+        )
         if solid and not ca_bands:
             break
         if not solid:
             red_t, green_t = 0.0, lookahead + 1.0
             pivot = green_t - 1.0
             while green_t - red_t > 0.5:
-                if has_pair(_none(alt, rel, altg, width, si, vi, 0, p, T, pivot, cyl, True, lookahead, 2)):
+                if has_pair(
+                    _none(
+                        alt,
+                        rel,
+                        altg,
+                        width,
+                        si,
+                        vi,
+                        np.int64(0),
+                        p,
+                        T,
+                        pivot,
+                        cyl,
+                        np.bool_(True),
+                        lookahead,
+                        np.int64(2),
+                    )
+                ):
                     green_t = pivot
                 else:
                     red_t = pivot
                 pivot = 0.5 * (red_t + green_t)
             rt = min(lookahead, green_t + stability) if green_t <= lookahead else red_t
-            mask = _none(alt, rel, altg, width, si, vi, 0, p, T, rt, cyl, True, lookahead, 0)
+            mask = _none(
+                alt, rel, altg, width, si, vi, np.int64(0), p, T, rt, cyl, np.bool_(True), lookahead, np.int64(0)
+            )
             if has_pair(mask):
                 return mask, rt, nfactor, D, H
             if not ca_bands:

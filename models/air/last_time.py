@@ -45,7 +45,25 @@ def _side_any(o, si, vi, p, T, rp, lookahead, dim, d, mx, step, rate):
         for c in range(3):
             sat[k, c] = pos[k, c] - t[k] * vel[k, c]
     prior = np.ones(mx + 1, dtype=np.bool_)
-    return bk.kinematic_side_all(sat, vel, t, ts, si, vi, 0, p, 0.0, T, 1, rp, False, lookahead, False, prior, 1).any()
+    return bk.kinematic_side_all(
+        sat,
+        vel,
+        t,
+        ts,
+        si,
+        vi,
+        np.int64(0),
+        p,
+        0.0,
+        T,
+        np.int64(1),
+        rp,
+        np.bool_(False),
+        lookahead,
+        np.bool_(False),
+        prior,
+        np.int64(1),
+    ).any()
 
 
 @nb.njit(cache=True, error_model="numpy")
@@ -80,17 +98,17 @@ def _altitude_any(o, si, vi, p, T, rp, lookahead, tgt, rate, accel):
             level_vel,
             si,
             vi,
-            0,
+            np.int64(0),
             p,
             0.0,
             T,
-            1,
+            np.int64(1),
             rp,
-            False,
+            np.bool_(False),
             lookahead,
-            False,
+            np.bool_(False),
             prior,
-            1,
+            np.int64(1),
         ).any():
             return True
     return False
@@ -127,7 +145,7 @@ def last_time(own, intr, t_in, p, lookahead, dim, valid, maxl, maxr, step, rate,
             else:
                 red = not (
                     _side_any(o, si, vi, p, T, rp, lookahead, dim, -1, maxl, step, rate)
-                    or _side_any(o, si, vi, p, T, rp, lookahead, dim, 1, maxr, step, rate)
+                    or _side_any(o, si, vi, p, T, rp, lookahead, dim, np.int64(1), maxr, step, rate)
                 )
         if red:
             red_t = pivot
