@@ -116,3 +116,23 @@ def test_the_shipped_thesis_reading_holds_its_findings(paper_run):
         if n == 4:
             assert (alt.n_preventive > 0).all()
     assert max(altitude, key=altitude.get) == 4, altitude
+
+
+def test_the_results_pages_figures_are_drawn_by_the_experiment(paper_run):
+    """Every figure the results pages show (scripts/docs_figures.py) is drawn by this multirun, and the
+    committed copy has its size in pixels; every figure a results page includes is committed."""
+    import re
+
+    from matplotlib.image import imread
+
+    from scripts import docs_figures
+
+    for name in docs_figures.FIGURES:
+        drawn = docs_figures.source(paper_run / "sweep", name)
+        assert drawn.is_file(), f"experiment=paper no longer draws {name}"
+        assert imread(drawn).shape == imread(docs_figures.OUT / name).shape, (
+            f"run: python scripts/docs_figures.py ({name})"
+        )
+    for page in (ROOT / "docs" / "results").glob("*.md"):
+        for ref in re.findall(r"\]\((figures/[^)]+\.png)\)", page.read_text()):
+            assert (ROOT / "docs" / "results" / ref).is_file(), (page.name, ref)
