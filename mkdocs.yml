@@ -5,6 +5,8 @@ site_dir: site
 strict: true
 exclude_docs: |
   results/generated/
+extra_css:
+  - stylesheets/extra.css
 theme:
   name: material
   features:
