@@ -164,7 +164,14 @@ def cli_main(action) -> int:
         sys.stderr.write(f"error: {exc}\n")
         return 2
     except KeyboardInterrupt as exc:
-        name, code = signal_of(exc)
-        sys.stderr.write(f"error: interrupted ({name}); nothing was written\n")
-        return code
+        return stopped(exc, "nothing was written")
     return 0
+
+
+def stopped(exc: BaseException, what_is_left: str) -> int:
+    """The one line of a tool that Ctrl-C or SIGTERM stopped, and its exit status (130 / 143)."""
+    import sys
+
+    name, code = signal_of(exc)
+    sys.stderr.write(f"error: interrupted ({name}); {what_is_left}\n")
+    return code

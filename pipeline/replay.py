@@ -43,7 +43,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 from config import air
 from config.checks import finite_everywhere
-from config.errors import ConfigError, UserError, one_line
+from config.errors import ConfigError, UserError, one_line, stopped, terminate_as_interrupt
 from models.fork_pool import fork_map, in_background
 from pipeline.compose import CONF_DIR
 from reports import io
@@ -566,6 +566,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
+    terminate_as_interrupt()
     made = args.tool == "daa" and not Path(args.out).exists()  # a folder this call makes goes again on an error
     try:
         if args.tool == "daa":
@@ -595,6 +596,8 @@ def main(argv=None) -> int:
         if made and Path(args.out).is_dir() and not any(Path(args.out).iterdir()):
             Path(args.out).rmdir()
         return exc.exit_code
+    except KeyboardInterrupt as exc:  # each output is written whole (a temporary file, then renamed)
+        return stopped(exc, "the files written so far are whole, the rest not written")
     return 0
 
 

@@ -19,7 +19,7 @@ from pathlib import Path
 
 from omegaconf import OmegaConf
 
-from config.errors import InputError, UserError, one_line
+from config.errors import InputError, UserError, one_line, signal_of, stopped, terminate_as_interrupt
 
 
 def rerun(run_dir, out_dir=None) -> tuple[Path, list[str]]:
@@ -62,11 +62,18 @@ def main(argv=None) -> int:
     p.add_argument("run_dir")
     p.add_argument("--out", default=None, help="folder of the rerun (default: RUN_DIR/rerun)")
     args = p.parse_args(argv)
+    terminate_as_interrupt()
     try:
         new, diff = rerun(args.run_dir, args.out)
     except UserError as exc:
         sys.stderr.write(f"error: {one_line(str(exc))}\n")
         return exc.exit_code
+    except KeyboardInterrupt as exc:
+        from pipeline.run_dirs import mark_interrupted
+
+        out = Path(args.out) if args.out else Path(args.run_dir) / "rerun"
+        mark_interrupted(out, signal_of(exc)[0])
+        return stopped(exc, f"{out} is incomplete (no manifest.json)")
     if diff:
         print(f"differs: {new} ({len(diff)} entries: {', '.join(diff[:10])})")
         return 1

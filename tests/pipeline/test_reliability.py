@@ -228,6 +228,29 @@ def test_ctrl_c_stops_the_nmpc_loop_that_casadi_runs(tmp_path):
     assert not (run / "manifest.json").exists() and not (run / ".run.lock").exists()
 
 
+def test_ctrl_c_stops_a_rerun_with_one_line_and_marks_it_incomplete(tmp_path):
+    """``python -m pipeline.rerun`` stopped by Ctrl-C: one line (it was a traceback), status 130, the
+    rerun's folder marked incomplete."""
+    proc, run = run_cli(tmp_path, "solver=daidalus_bands", "plot.enabled=false")
+    assert proc.returncode == 0, proc.stderr[-1500:]
+    out = tmp_path / "again"
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "fresh_cache"), "MPLBACKEND": "Agg"}
+    rerun = subprocess.Popen(
+        [sys.executable, "-m", "pipeline.rerun", str(run), "--out", str(out)],
+        cwd=ROOT,
+        env=env,
+        text=True,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        start_new_session=True,
+    )
+    _, err, waited = _ctrl_c_when(rerun, lambda: (out / "config_resolved.yaml").is_file())
+    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("[")]
+    assert rerun.returncode == 130 and waited < 10, err[-2000:]
+    assert len(lines) == 1 and lines[0].startswith("error: interrupted (SIGINT)") and "Traceback" not in err, err
+    assert (out / "error.txt").read_text().startswith("interrupted") and not (out / "manifest.json").exists()
+
+
 def test_ctrl_c_stops_a_sweep_and_still_writes_its_summary(tmp_path):
     import pandas as pd
 
