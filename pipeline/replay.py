@@ -46,6 +46,7 @@ from config.checks import finite_everywhere
 from config.errors import ConfigError, UserError, one_line, stopped, terminate_as_interrupt
 from models.fork_pool import fork_map, in_background
 from pipeline.compose import CONF_DIR
+from pipeline.replay_references import replay_descent, replay_pdaf
 from reports import io
 from reports.io import writable_dir
 
@@ -403,121 +404,6 @@ def replay_tcas(input_path, out_dir, solver_path=DEFAULT) -> Path:
     enc = read_encounters(input_path)
     frame = bands_table.tcas_frame(enc, resolvers.tcas_table_of(conf), resolvers.ra_logic_of(conf), conf.lookahead_s)
     return io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
-
-
-DESCENT_COLUMNS = ("mass_kg", "area_m2", "cd", "height_m", "vx_mps", "vy_down_mps")
-
-
-def replay_descent(input_path, out_path, model="casex") -> Path:
-    """Ballistic descent of every row: distance_m, time_s, speed_mps, angle_deg."""
-    import pandas as pd
-
-    from models.ground import descent
-
-    path = Path(input_path)
-    if not path.is_file():
-        raise UserError(f"{path}: no such file")
-    try:
-        df = pd.read_csv(path)
-    except (pd.errors.ParserError, UnicodeDecodeError, pd.errors.EmptyDataError) as exc:
-        raise UserError(f"{path}: cannot read CSV ({one_line(str(exc))})") from None
-    missing = [c for c in DESCENT_COLUMNS if c not in df.columns]
-    if missing:
-        raise UserError(f"{path}: missing column(s) {', '.join(missing)}; expected {', '.join(DESCENT_COLUMNS)}")
-    num = df[list(DESCENT_COLUMNS)].apply(pd.to_numeric, errors="coerce")
-    if num.isna().values.any():
-        r, c = np.argwhere(num.isna().values)[0]
-        raise UserError(f"{path}: row {r + 2} column {DESCENT_COLUMNS[c]}: expected a number")
-    for col in ("mass_kg", "area_m2", "cd", "height_m"):
-        bad = num[col] <= 0
-        if bad.any():
-            raise UserError(f"{path}: row {int(np.flatnonzero(bad)[0]) + 2} column {col}: expected a positive number")
-    if (num.vx_mps < 0).any():
-        raise UserError(f"{path}: column vx_mps: expected horizontal speeds >= 0")
-    args = [num[c].to_numpy(float) for c in DESCENT_COLUMNS]
-    if model == "casex":
-        if (args[4] < args[5]).any():
-            raise UserError(
-                f"{path}: column vy_down_mps: the closed form needs vx_mps >= vy_down_mps (use --model ode)"
-            )
-        out = descent.closed_form(*args)
-    else:
-        out = descent.ode(*args)
-    frame = pd.DataFrame(
-        {"distance_m": out.distance, "time_s": out.time, "speed_mps": out.speed, "angle_deg": np.degrees(out.angle)}
-    )
-    return io.atomic_write(Path(out_path), lambda p: frame.to_csv(p, index=False, float_format="%.10g"))
-
-
-def replay_pdaf(measurements, out_path, meta=None) -> Path:
-    """PDAF estimates for every run and scan of a measurements CSV (Stone Soup oracle format)."""
-    import json
-
-    import pandas as pd
-    from scipy.stats import chi2
-
-    from models.sea import pdaf
-
-    mpath = Path(measurements)
-    if not mpath.is_file():
-        raise UserError(f"{mpath}: no such file")
-    meta_path = Path(meta) if meta else mpath.with_name("meta.json")
-    if not meta_path.is_file():
-        raise UserError(f"--meta: no such file {meta_path} (the filter parameters; see pdaf_stonesoup/meta.json)")
-    try:
-        prm = json.loads(meta_path.read_text())["params"]
-        p = pdaf.PDAFParams(
-            F=np.array(prm["F"], float),
-            Q=np.array(prm["Q"], float),
-            H=np.array(prm["H"], float),
-            R=np.array(prm["R"], float),
-            p_detect=float(prm["P_D"]),
-            p_gate=float(prm["P_G"]),
-            gate=float(chi2.ppf(prm["P_G"], np.array(prm["H"]).shape[0])),
-            clutter_density=float(prm["clutter_density"]),
-        )
-        x0, P0, n_steps, ts = (
-            np.array(prm["x0"], float),
-            np.array(prm["P0"], float),
-            int(prm["n_steps"]),
-            float(prm["Ts"]),
-        )
-    except (KeyError, ValueError, TypeError, json.JSONDecodeError) as exc:
-        raise UserError(f"{meta_path}: not a PDAF parameter file ({one_line(str(exc))})") from None
-    try:
-        df = pd.read_csv(mpath)
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise UserError(f"{mpath}: cannot read CSV ({one_line(str(exc))})") from None
-    need = ("run", "step", "zx", "zy")
-    missing = [c for c in need if c not in df.columns]
-    if missing:
-        raise UserError(f"{mpath}: missing column(s) {', '.join(missing)}; expected run, step, t_s, idx, zx, zy")
-    rows = []
-    for run_id in sorted(df.run.unique()):
-        d = df[df.run == run_id]
-        groups = {k: g[["zx", "zy"]].to_numpy(float) for k, g in d.groupby("step")}
-        scans = [groups.get(k, np.empty((0, 2))) for k in range(1, n_steps + 1)]
-        for k, st in enumerate(pdaf.run(x0, P0, scans, p), start=1):
-            rows.append(
-                {
-                    "run": run_id,
-                    "step": k,
-                    "t_s": k * ts,
-                    "x": st.x[0],
-                    "y": st.x[1],
-                    "vx": st.x[2],
-                    "vy": st.x[3],
-                    "P_xx": st.P[0, 0],
-                    "P_yy": st.P[1, 1],
-                    "P_vxvx": st.P[2, 2],
-                    "P_vyvy": st.P[3, 3],
-                    "P_xy": st.P[0, 1],
-                    "n_validated": st.n_validated,
-                    "beta0": st.beta0,
-                }
-            )
-    frame = pd.DataFrame(rows)
-    return io.atomic_write(Path(out_path), lambda q: frame.to_csv(q, index=False, float_format="%.17g"))
 
 
 def build_parser() -> argparse.ArgumentParser:
