@@ -1,17 +1,12 @@
-"""score: the thesis cost of every resolution and the selection (docs/models.md A7, A6).
-
-cost = W_rank F_rank + W_ht F_ht + W_wcs F_wcs with F_rank the manoeuvre's
-rank, F_ht = (T_end - T_start) / T_lookahead (T_start the manoeuvre start,
-T_end the start of the return) and F_wcs = sum over the flight's steps after
-the manoeuvre start of WCS x w, w = 1 except LoWC where w = T_end - T_start.
-Selection: the first candidate is the best so far; a conflict-free candidate
-beats a conflicting one; of two conflict-free ones the lower cost wins.
+"""score: the thesis cost of every flown resolution and the chosen one; the formula and the selection
+rule are ``models.air.thesis_cost`` (docs/models.md A7, A6), this stage counts the steps they take.
 """
 
 from __future__ import annotations
 
 import pandas as pd
 
+from models.air import thesis_cost
 from stages.air import recover as rec_stage
 from stages.air import resolve as res
 
@@ -43,15 +38,13 @@ def components(r: rec_stage.Recovered, t_start: float, cost, pre_counts=(0, 0, 0
     n = [int((w == s).sum()) for s in (1, 2, 3, 4)]
     if cost.wcs_from == "alert":
         n = [a + b for a, b in zip(n, pre_counts)]
-    f_wcs = n[0] * 1 + n[1] * 2 + n[2] * 3 + n[3] * 4 * hold
-    c_rank = cost.w_rank * getattr(cost.rank, res.RANK_KEY[r.name])
-    c_hold = cost.w_ht * hold / cost.lookahead_s
-    c_wcs = cost.w_wcs * f_wcs
+    rank = getattr(cost.rank, res.RANK_KEY[r.name])
+    terms = thesis_cost.cost(rank, hold, n, cost.w_rank, cost.w_ht, cost.w_wcs, cost.lookahead_s)
     return {
-        "cost_rank": c_rank,
-        "cost_holding": c_hold,
-        "cost_wcs": c_wcs,
-        "cost": c_rank + c_hold + c_wcs,
+        "cost_rank": terms.rank,
+        "cost_holding": terms.holding,
+        "cost_wcs": terms.wcs,
+        "cost": terms.total,
         "n_preventive": n[0],
         "n_corrective": n[1],
         "n_warning": n[2],
@@ -59,17 +52,7 @@ def components(r: rec_stage.Recovered, t_start: float, cost, pre_counts=(0, 0, 0
     }
 
 
-def select(rows) -> int:
-    """Index of the chosen row (the thesis' three rules)."""
-    best = None
-    for i, r in enumerate(rows):
-        if best is None:
-            best = i
-        elif rows[best]["conflict"] and not r["conflict"]:
-            best = i
-        elif not rows[best]["conflict"] and not r["conflict"] and r["cost"] < rows[best]["cost"]:
-            best = i
-    return best
+select = thesis_cost.select  # the thesis' three rules (models.air.thesis_cost)
 
 
 def run(recovered: tuple, resolved: res.Resolve, case_key: str, cost) -> pd.DataFrame:

@@ -364,3 +364,37 @@ def _two_job_sweep(tmp_path, sweep, *overrides):
         timeout=600,
     )
     return proc, [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
+
+
+def _rows(text):
+    import re
+
+    out = {}
+    for line in text.splitlines():
+        if line.startswith("| `"):
+            cells = [c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", line)[1:-1]]
+            out[(cells[0].strip("`"), cells[1].strip("`"))] = (cells[2], cells[3])
+    return out
+
+
+def test_the_reliability_page_lists_every_refused_case_of_the_tests():
+    """docs/results/generated/reliability_cases.md (scripts/reliability_cases.py, included in the
+    reliability page) holds exactly the cases of the tests' tables, each with a non-zero exit and a
+    line holding the words its test expects: a case added, removed or reworded fails here until the
+    page is written again."""
+    from pathlib import Path
+
+    from scripts import reliability_cases as rc
+
+    rows = _rows(rc.OUT.read_text())
+    expected = {(Path(src).name, rc.case_key(o)): words for src, table in rc.tables().items() for o, words in table}
+    assert set(rows) == set(expected), "run: python scripts/reliability_cases.py"
+    for key, words in expected.items():
+        code, line = rows[key]
+        assert code != "0" and line.startswith("error: "), (key, code, line)
+        for w in words:
+            assert w.replace("{user_conf}", "TMP") in line, (key, w, line)
+    broken = dict(rows)
+    broken[next(iter(broken))] = ("2", "error: something else")  # the check can fail: a line without its words
+    key = next(iter(broken))
+    assert not all(w in broken[key][1] for w in expected[key])
