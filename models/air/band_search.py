@@ -47,6 +47,9 @@ from models.air.band_intervals import has_pair
 def _combined(alt, rel, altg, si, vi, kind, p, B, T, rp, has_rec, lookahead, prior, run):
     """Candidates (both sides, signed step order; or altitude targets) green for the group and in
     ``prior``; ``run`` > 0 stops each side at that many consecutive green ones."""
+    # typed values, not literals: numba compiles a callee once per literal it is passed
+    one = np.int64(1)
+    yes = np.bool_(True)
     if alt:
         ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel = altg
         return bk.altitude_targets_all(
@@ -69,53 +72,21 @@ def _combined(alt, rel, altg, si, vi, kind, p, B, T, rp, has_rec, lookahead, pri
             p,
             B,
             T,
-            np.int64(1),
+            one,
             rp,
             has_rec,
             lookahead,
-            np.bool_(True),
+            yes,
             prior,
             run,
         )
     satl, vell, tl, satr, velr, tr, tstep = rel
     maxl = tl.shape[0] - 1
     left = bk.kinematic_side_all(
-        satl,
-        vell,
-        tl,
-        tstep,
-        si,
-        vi,
-        kind,
-        p,
-        B,
-        T,
-        np.int64(1),
-        rp,
-        has_rec,
-        lookahead,
-        np.bool_(True),
-        prior[maxl::-1].copy(),
-        run,
+        satl, vell, tl, tstep, si, vi, kind, p, B, T, one, rp, has_rec, lookahead, yes, prior[maxl::-1].copy(), run
     )
     right = bk.kinematic_side_all(
-        satr,
-        velr,
-        tr,
-        tstep,
-        si,
-        vi,
-        kind,
-        p,
-        B,
-        T,
-        np.int64(1),
-        rp,
-        has_rec,
-        lookahead,
-        np.bool_(True),
-        prior[maxl:].copy(),
-        run,
+        satr, velr, tr, tstep, si, vi, kind, p, B, T, one, rp, has_rec, lookahead, yes, prior[maxl:].copy(), run
     )
     out = np.empty(prior.shape[0], dtype=np.bool_)
     for j in range(maxl):
@@ -128,6 +99,12 @@ def _combined(alt, rel, altg, si, vi, kind, p, B, T, rp, has_rec, lookahead, pri
 def _single(alt, rel, altg, width, si, vi, p, T, lookahead):
     """Green candidates (width,) of one intruder (si, vi (1, 3); volume row p (1, 4), horizon T (1,))
     over [0, T], and whether any candidate is red (``Dimension.masks``)."""
+    # typed values, not literals: numba compiles a callee once per literal it is passed
+    zero = np.int64(0)
+    one = np.int64(1)
+    no = np.bool_(False)
+    yes = np.bool_(True)
+    no_rec = np.zeros((1, 2))
     if alt:
         ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel = altg
         g, red = bk.altitude_targets(
@@ -146,53 +123,21 @@ def _single(alt, rel, altg, width, si, vi, p, T, lookahead):
             lvel,
             si,
             vi,
-            np.int64(0),
+            zero,
             p,
             0.0,
             T,
-            np.int64(1),
-            np.zeros((1, 2)),
-            np.bool_(False),
+            one,
+            no_rec,
+            no,
             lookahead,
-            np.bool_(True),
+            yes,
         )
         return g[0], red[0]
     satl, vell, tl, satr, velr, tr, tstep = rel
     maxl = tl.shape[0] - 1
-    gl, rl = bk.kinematic_side(
-        satl,
-        vell,
-        tl,
-        tstep,
-        si,
-        vi,
-        np.int64(0),
-        p,
-        0.0,
-        T,
-        np.int64(1),
-        np.zeros((1, 2)),
-        np.bool_(False),
-        lookahead,
-        np.bool_(True),
-    )
-    gr, rr = bk.kinematic_side(
-        satr,
-        velr,
-        tr,
-        tstep,
-        si,
-        vi,
-        np.int64(0),
-        p,
-        0.0,
-        T,
-        np.int64(1),
-        np.zeros((1, 2)),
-        np.bool_(False),
-        lookahead,
-        np.bool_(True),
-    )
+    gl, rl = bk.kinematic_side(satl, vell, tl, tstep, si, vi, zero, p, 0.0, T, one, no_rec, no, lookahead, yes)
+    gr, rr = bk.kinematic_side(satr, velr, tr, tstep, si, vi, zero, p, 0.0, T, one, no_rec, no, lookahead, yes)
     out = np.empty(width, dtype=np.bool_)
     for j in range(maxl):
         out[j] = gl[0, maxl - j]
@@ -227,6 +172,10 @@ def regular(
     horizons ``cand_at``, ``cand_free[:, 0]`` never close vertically, ``[:, 1]`` horizontally; ``vertical``:
     this dimension leaves the vertical motion unchanged).  Returns (none (3, width), count (3,), and per
     region and aircraft slot: intruder (3, N), horizon (3, N), volume row (3, N, ROW)); slots in the order found."""
+    # typed values, not literals: numba compiles a callee once per literal it is passed
+    zero = np.int64(0)
+    no = np.bool_(False)
+    no_rec = np.zeros((1, 2))
     N = si.shape[0]
     axis = 0 if vertical else 1
     clear = np.zeros(N, dtype=np.bool_)
@@ -281,15 +230,15 @@ def regular(
                 altg,
                 si[rows],
                 vi[rows],
-                np.int64(0),
+                zero,
                 ac_p[r][sel],
                 0.0,
                 ac_T[r][sel],
-                np.zeros((1, 2)),
-                np.bool_(False),
+                no_rec,
+                no,
                 lookahead,
                 mask,
-                np.int64(0),
+                zero,
             )
         none[r] = mask
     return none, count, ac_n, ac_T, ac_p
@@ -301,6 +250,10 @@ def _none(alt, rel, altg, width, si, vi, kind, p, T, B, rec, has_rec, lookahead,
     not before B (volume ``kind`` / ``p`` over [B, T_n]; with ``has_rec``, cylinder ``rec`` over [0, B]),
     then, with ``has_rec``, for those with T_n < B (``rec`` over [0, T_n]).  ``run`` > 0: the last group
     stops at that many consecutive green candidates (only whether such a run exists is then known)."""
+    # typed values, not literals: numba compiles a callee once per literal it is passed
+    one = np.int64(1)
+    no = np.bool_(False)
+    no_rec = np.zeros((1, 2))
     late = np.flatnonzero(B > T)
     todo = np.flatnonzero(~(B > T))
     mask = np.ones(width, dtype=np.bool_)
@@ -323,22 +276,7 @@ def _none(alt, rel, altg, width, si, vi, kind, p, T, B, rec, has_rec, lookahead,
             run if last_todo else 0,
         )
     if late.shape[0] and has_rec:
-        mask = _combined(
-            alt,
-            rel,
-            altg,
-            si[late],
-            vi[late],
-            np.int64(1),
-            rec,
-            0.0,
-            T[late],
-            np.zeros((1, 2)),
-            np.bool_(False),
-            lookahead,
-            mask,
-            run,
-        )
+        mask = _combined(alt, rel, altg, si[late], vi[late], one, rec, 0.0, T[late], no_rec, no, lookahead, mask, run)
     return mask
 
 
@@ -353,81 +291,35 @@ def recovery(alt, rel, altg, width, si, vi, p, T, nmac, min_recovery, ca_factor,
     bisection, and the recovery time t_r = min(lookahead, green + stability) (red when no pivot was
     green) gives the none mask; the first with a none interval is the answer.  ``alt`` selects the
     altitude geometry ``altg``, else the sides ``rel``."""
+    # typed values, not literals: numba compiles a callee once per literal it is passed
+    zero = np.int64(0)
+    one = np.int64(1)
+    two = np.int64(2)
+    no = np.bool_(False)
+    yes = np.bool_(True)
+    no_rec = np.zeros((1, 2))
     red = np.zeros(width, dtype=np.bool_)
-    if not has_pair(
-        _none(
-            alt,
-            rel,
-            altg,
-            width,
-            si,
-            vi,
-            np.int64(1),
-            nmac,
-            T,
-            0.0,
-            np.zeros((1, 2)),
-            np.bool_(False),
-            lookahead,
-            np.int64(2),
-        )
-    ):
+    if not has_pair(_none(alt, rel, altg, width, si, vi, one, nmac, T, 0.0, no_rec, no, lookahead, two)):
         return red, -np.inf, 0, -np.inf, -np.inf
     D, H = min_recovery[0, 0], min_recovery[0, 1]
     nfactor = 0
     factor = 1.0 - ca_factor
     while D > nmac[0, 0] or H > nmac[0, 1]:
         cyl = np.array([[D, H]])
-        solid = not has_pair(
-            _none(
-                alt,
-                rel,
-                altg,
-                width,
-                si,
-                vi,
-                np.int64(1),
-                cyl,
-                T,
-                0.0,
-                np.zeros((1, 2)),
-                np.bool_(False),
-                lookahead,
-                np.int64(2),
-            )
-        )
+        solid = not has_pair(_none(alt, rel, altg, width, si, vi, one, cyl, T, 0.0, no_rec, no, lookahead, two))
         if solid and not ca_bands:
             break
         if not solid:
             red_t, green_t = 0.0, lookahead + 1.0
             pivot = green_t - 1.0
             while green_t - red_t > 0.5:
-                if has_pair(
-                    _none(
-                        alt,
-                        rel,
-                        altg,
-                        width,
-                        si,
-                        vi,
-                        np.int64(0),
-                        p,
-                        T,
-                        pivot,
-                        cyl,
-                        np.bool_(True),
-                        lookahead,
-                        np.int64(2),
-                    )
-                ):
+                if has_pair(_none(alt, rel, altg, width, si, vi, zero, p, T, pivot, cyl, yes, lookahead, two)):
                     green_t = pivot
                 else:
                     red_t = pivot
                 pivot = 0.5 * (red_t + green_t)
             rt = min(lookahead, green_t + stability) if green_t <= lookahead else red_t
-            mask = _none(
-                alt, rel, altg, width, si, vi, np.int64(0), p, T, rt, cyl, np.bool_(True), lookahead, np.int64(0)
-            )
+            mask = _none(alt, rel, altg, width, si, vi, zero, p, T, rt, cyl, yes, lookahead, zero)
             if has_pair(mask):
                 return mask, rt, nfactor, D, H
             if not ca_bands:

@@ -32,6 +32,10 @@ _BLOCK = 32  # altitude targets per block of the level-out search
 @nb.njit(cache=True, error_model="numpy")
 def _side_any(o, si, vi, p, T, rp, lookahead, dim, d, mx, step, rate):
     """Some candidate of one side (d = -1 left/down, +1 right/up; mx steps) is green."""
+    # typed values, not literals: numba compiles a callee once per literal it is passed
+    zero = np.int64(0)
+    one = np.int64(1)
+    no = np.bool_(False)
     ts = step / rate
     t = np.arange(mx + 1) * ts
     if dim == HDIR:
@@ -45,25 +49,7 @@ def _side_any(o, si, vi, p, T, rp, lookahead, dim, d, mx, step, rate):
         for c in range(3):
             sat[k, c] = pos[k, c] - t[k] * vel[k, c]
     prior = np.ones(mx + 1, dtype=np.bool_)
-    return bk.kinematic_side_all(
-        sat,
-        vel,
-        t,
-        ts,
-        si,
-        vi,
-        np.int64(0),
-        p,
-        0.0,
-        T,
-        np.int64(1),
-        rp,
-        np.bool_(False),
-        lookahead,
-        np.bool_(False),
-        prior,
-        np.int64(1),
-    ).any()
+    return bk.kinematic_side_all(sat, vel, t, ts, si, vi, zero, p, 0.0, T, one, rp, no, lookahead, no, prior, one).any()
 
 
 @nb.njit(cache=True, error_model="numpy")
@@ -72,6 +58,10 @@ def _altitude_any(o, si, vi, p, T, rp, lookahead, tgt, rate, accel):
     block's level-out samples built only when the blocks before it had no green target (a target's
     test does not depend on the others; a shared manoeuvre is copied within a block as within the
     whole grid, the same result)."""
+    # typed values, not literals: numba compiles a callee once per literal it is passed
+    zero = np.int64(0)
+    one = np.int64(1)
+    no = np.bool_(False)
     for a in range(0, tgt.shape[0], _BLOCK):
         blk = tgt[a : a + _BLOCK]
         J = blk.shape[0]
@@ -98,17 +88,17 @@ def _altitude_any(o, si, vi, p, T, rp, lookahead, tgt, rate, accel):
             level_vel,
             si,
             vi,
-            np.int64(0),
+            zero,
             p,
             0.0,
             T,
-            np.int64(1),
+            one,
             rp,
-            np.bool_(False),
+            no,
             lookahead,
-            np.bool_(False),
+            no,
             prior,
-            np.int64(1),
+            one,
         ).any():
             return True
     return False
@@ -121,8 +111,11 @@ def last_time(own, intr, t_in, p, lookahead, dim, valid, maxl, maxr, step, rate,
     change with t; ALT: level-outs to ``tgt`` at climb rate ``rate`` and acceleration ``accel``, the
     altitude valid in [alt_lo, alt_hi]).  ``p`` (1, ROW): the corrective volume's row
     (models.air.wcv_sum); ``t_in`` > 0 the time the loss starts.  -inf when it is already too late."""
+    # typed values, not literals: numba compiles a callee once per literal it is passed
+    one = np.int64(1)
+    no_rec = np.zeros((1, 2))
     T = np.full(1, lookahead)
-    rp = np.zeros((1, 2))
+    rp = no_rec
     o, si, vi = np.empty(6), np.empty((1, 3)), np.empty((1, 3))
     red_t, green_t, pivot = t_in, 0.0, 0.0
     while red_t - green_t > 0.5:
@@ -130,13 +123,7 @@ def last_time(own, intr, t_in, p, lookahead, dim, valid, maxl, maxr, step, rate,
             o[c], o[c + 3] = own[c] + pivot * own[c + 3], own[c + 3]
             si[0, c], vi[0, c] = intr[c] + pivot * intr[c + 3], intr[c + 3]
         red = bk.violation(
-            o[0] - si[0, 0],
-            o[1] - si[0, 1],
-            o[2] - si[0, 2],
-            o[3] - vi[0, 0],
-            o[4] - vi[0, 1],
-            o[5] - vi[0, 2],
-            p[0],
+            o[0] - si[0, 0], o[1] - si[0, 1], o[2] - si[0, 2], o[3] - vi[0, 0], o[4] - vi[0, 1], o[5] - vi[0, 2], p[0]
         )
         ok = valid if dim != ALT else alt_lo - 1e-9 <= o[2] <= alt_hi + 1e-9
         if not red and ok:
@@ -145,7 +132,7 @@ def last_time(own, intr, t_in, p, lookahead, dim, valid, maxl, maxr, step, rate,
             else:
                 red = not (
                     _side_any(o, si, vi, p, T, rp, lookahead, dim, -1, maxl, step, rate)
-                    or _side_any(o, si, vi, p, T, rp, lookahead, dim, np.int64(1), maxr, step, rate)
+                    or _side_any(o, si, vi, p, T, rp, lookahead, dim, one, maxr, step, rate)
                 )
         if red:
             red_t = pivot
