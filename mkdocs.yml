@@ -35,6 +35,7 @@ markdown_extensions:
       generic: true
   - pymdownx.snippets:
       check_paths: true
+      dedent_subsections: true   # a section of a file (--8<-- "file:name") shown from its own indentation
 nav:
   - Home: index.md
   - Getting started: getting-started.md
@@ -47,6 +48,7 @@ nav:
       - Add a scenario or a vehicle: howto/scenario.md
       - Add an air resolver: howto/resolver.md
       - Add a sea planner: howto/planner.md
+      - Add a table to the paper index: howto/paper_table.md
   - Models and choices: models.md
   - API reference:
       - Aircraft models: reference/models-air.md

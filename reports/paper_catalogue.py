@@ -352,6 +352,7 @@ def _ground() -> list[Entry]:
             ("groundrisk_table03_parameters",),
             from_config("conf/vehicle/talon_3p75kg.yaml"),
         ),
+        # --8<-- [start:howto_entry]
         Entry(
             "groundrisk",
             "table",
@@ -361,6 +362,7 @@ def _ground() -> list[Entry]:
             ("groundrisk_table04_path_risk",),
             groundrisk_table04,
         ),
+        # --8<-- [end:howto_entry]
         Entry(
             "groundrisk",
             "table",

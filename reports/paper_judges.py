@@ -58,6 +58,7 @@ def thesis_table01(paths):
     )
 
 
+# --8<-- [start:howto_judge]
 def groundrisk_table04(paths):
     f = pd.read_csv(paths[0]).set_index("path")
     ours = f.risk_per_operation.direct / f.risk_per_operation.risk_minimised
@@ -67,6 +68,9 @@ def groundrisk_table04(paths):
         f"{f.risk_per_operation.risk_minimised:.3g} vs {f.risk_paper.risk_minimised:.3g}: reduction "
         f"{ours:.2f}x vs {paper:.1f}x (synthetic building cover and roads; see docs/results/ground.md)"
     )
+
+
+# --8<-- [end:howto_judge]
 
 
 def groundrisk_table05(paths):

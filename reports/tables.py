@@ -376,19 +376,23 @@ def groundrisk_tables(vehicle, scores, folder: Path) -> list[Path]:
     out += write_table(
         groundrisk_table03(vehicle), folder, "groundrisk", 3, "parameters", "Table 3: vehicle and mission parameters"
     )
+    # --8<-- [start:howto_frame]
     t4 = pd.DataFrame(
         [
             {"path": n, "risk_per_operation": s.total, "risk_paper": GROUNDRISK_PAPER[n]["risk"]}
             for n, s in scores.items()
         ]
     )
+    # --8<-- [end:howto_frame]
     t5 = pd.DataFrame(
         [
             {"path": n, "flight_time_s": round(s.time, 3), "flight_time_paper_s": GROUNDRISK_PAPER[n]["time_s"]}
             for n, s in scores.items()
         ]
     )
+    # --8<-- [start:howto_write]
     out += write_table(t4, folder, "groundrisk", 4, "path_risk", "Table 4: ground risk per operation (fatalities)")
+    # --8<-- [end:howto_write]
     out += write_table(t5, folder, "groundrisk", 5, "flight_time", "Table 5: flight time")
     return out
 

@@ -34,7 +34,7 @@ def test_every_snippet_include_of_the_docs_is_whole_and_names_a_file():
     instead of its code: every line that looks like an include is one, and its file exists."""
     import re
 
-    pattern = re.compile(r'^--8<-- "([^"]+)"$')
+    pattern = re.compile(r'^--8<-- "([^":]+)(?::([A-Za-z0-9_]+))?"$')
     looks = re.compile(r"^-\s*-\s*8\s*<\s*-\s*-")
     found = 0
     for page in (ROOT / "docs").rglob("*.md"):
@@ -43,5 +43,9 @@ def test_every_snippet_include_of_the_docs_is_whole_and_names_a_file():
                 m = pattern.match(line.strip())
                 assert m, f"{page.relative_to(ROOT)}:{n}: {line!r} is not a snippet include"
                 assert (ROOT / m.group(1)).is_file(), f"{page.relative_to(ROOT)}:{n}: {m.group(1)} is missing"
+                if m.group(2):  # a section of the file: both its markers are there
+                    text = (ROOT / m.group(1)).read_text()
+                    for mark in ("start", "end"):
+                        assert f"--8<-- [{mark}:{m.group(2)}]" in text, (page.name, n, m.group(2), mark)
                 found += 1
     assert found >= 4
