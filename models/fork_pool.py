@@ -4,13 +4,16 @@ The work function and its data are inherited by ``fork``: nothing but the
 item indices and the results cross process boundaries, and the compiled
 kernels are not recompiled.  Results come back in item order, so the output
 does not depend on the number of workers.  ``jobs=1`` (or a platform
-without ``fork``) runs in process.
+without ``fork``) runs in process.  A worker that dies (killed, out of memory) does not hang the map
+(``multiprocessing.Pool`` waits for it forever): the map runs again in process, with one warning.
 """
 
 from __future__ import annotations
 
 import multiprocessing as mp
 import os
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 
 _TASK = None  # the function of the running map, inherited by the forked workers
 
@@ -75,8 +78,13 @@ def fork_map(fn, n_items: int, jobs: int = 0, min_per_job: int = 50, warm=None) 
     chunks = [range(a, min(a + size, n_items)) for a in range(0, n_items, size)]
     _TASK = fn
     try:
-        with mp.get_context("fork").Pool(jobs) as pool:
-            parts = pool.map(_run, chunks)
+        with ProcessPoolExecutor(jobs, mp_context=mp.get_context("fork")) as pool:
+            parts = list(pool.map(_run, chunks))
+    except BrokenProcessPool:  # a worker died (killed, out of memory): the map again, in process
+        import logging
+
+        logging.getLogger("pipeline").warning("a forked worker died; %d items computed again in process", n_items)
+        parts = [[fn(i) for i in range(n_items)]]
     finally:
         _TASK = None
     return [r for part in parts for r in part]

@@ -31,3 +31,21 @@ def test_in_background_returns_the_childs_result_and_reraises_its_errors_in_proc
 
     with pytest.raises(ValueError, match="bad config"):
         in_background(fails)()
+
+
+def test_a_worker_that_dies_does_not_hang_the_map(caplog):
+    """multiprocessing.Pool waited forever for a worker killed mid-map (seen once as a hung test run);
+    now the map is computed again in process, with one warning, and gives the same results."""
+    import os
+    import signal
+
+    parent = os.getpid()
+
+    def item(i):
+        if os.getpid() != parent and i == 7:
+            os.kill(os.getpid(), signal.SIGKILL)  # this worker dies
+        return i * 3
+
+    with caplog.at_level("WARNING", logger="pipeline"):
+        assert fork_map(item, 100, jobs=2, min_per_job=1) == [i * 3 for i in range(100)]
+    assert any("worker died" in r.getMessage() for r in caplog.records)
