@@ -22,6 +22,7 @@ project config composed with the overrides (default ``scenario=daejeon_delivery`
 from __future__ import annotations
 
 import argparse
+import logging
 import math
 import sys
 from pathlib import Path
@@ -31,6 +32,8 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 
 from reports import io
+
+log = logging.getLogger("pipeline")
 
 # ------------------------------------------------------------------------------------------- (a)
 
@@ -271,8 +274,15 @@ def _progress_map(n: int, jobs: int) -> list:
     bar = dict(total=n, desc="od pairs", unit="pair", disable=None)
     if jobs <= 1 or "fork" not in mp.get_all_start_methods():
         return [_pair_task(k) for k in tqdm(range(n), **bar)]
-    with mp.get_context("fork").Pool(jobs) as pool:
-        return list(tqdm(pool.imap(_pair_task, range(n)), **bar))
+    from concurrent.futures import ProcessPoolExecutor
+    from concurrent.futures.process import BrokenProcessPool
+
+    try:  # a worker that dies breaks the pool (multiprocessing.Pool would wait for it forever)
+        with ProcessPoolExecutor(jobs, mp_context=mp.get_context("fork")) as pool:
+            return list(tqdm(pool.map(_pair_task, range(n)), **bar))
+    except BrokenProcessPool:
+        log.warning("a forked worker died; the %d pairs computed again in process", n)
+        return [_pair_task(k) for k in tqdm(range(n), **bar)]
 
 
 def od_study(args) -> Path:
