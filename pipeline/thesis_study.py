@@ -36,7 +36,7 @@ from hydra.experimental.callback import Callback
 
 from pipeline.aggregate import run_dirs, sweep_main
 from reports import io
-from reports.paper_catalogue import TYPE_OF
+from reports.paper_judges import TYPE_OF
 
 FLIGHT_KEYS = (
     "cost.conflict_wcs",
