@@ -181,15 +181,23 @@ def _ctrl_c_when(proc, ready, timeout=120, sig=None):
     return out, err, time.monotonic() - t1
 
 
+def _assert_stopped(proc, err, waited, run, code, signal_name):
+    """Stopped within 10 s of the signal with its status, one ``error: interrupted (SIGNAL)`` line and no
+    traceback; ``run`` marked incomplete (``error.txt`` naming the signal), without manifest or lock."""
+    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("[")]
+    assert proc.returncode == code and waited < 10, err[-2000:]
+    assert len(lines) == 1 and lines[0].startswith(f"error: interrupted ({signal_name})") and "Traceback" not in err, (
+        err
+    )
+    assert (run / "error.txt").read_text().startswith(f"interrupted ({signal_name})")
+    assert not (run / "manifest.json").exists() and not (run / ".run.lock").exists()
+
+
 def test_ctrl_c_stops_a_run_with_one_line_and_marks_it_incomplete(tmp_path):
     run = tmp_path / "run"
     proc = _start(tmp_path, f"hydra.run.dir={run}", "solver=daidalus_bands", "cache.enabled=false")
     out, err, waited = _ctrl_c_when(proc, lambda: (run / "config_resolved.yaml").is_file())
-    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("[")]
-    assert proc.returncode == 130 and waited < 10, err[-2000:]
-    assert len(lines) == 1 and lines[0].startswith("error: interrupted (SIGINT)") and "Traceback" not in err, err
-    assert (run / "error.txt").read_text().startswith("interrupted")
-    assert not (run / "manifest.json").exists() and not (run / ".run.lock").exists()
+    _assert_stopped(proc, err, waited, run, 130, "SIGINT")
 
 
 def test_sigterm_stops_a_run_as_ctrl_c_does_with_status_143(tmp_path):
@@ -199,11 +207,7 @@ def test_sigterm_stops_a_run_as_ctrl_c_does_with_status_143(tmp_path):
     run = tmp_path / "run"
     proc = _start(tmp_path, f"hydra.run.dir={run}", "solver=daidalus_bands", "cache.enabled=false")
     out, err, waited = _ctrl_c_when(proc, lambda: (run / "config_resolved.yaml").is_file(), sig=signal.SIGTERM)
-    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("[")]
-    assert proc.returncode == 143 and waited < 10, err[-2000:]
-    assert len(lines) == 1 and lines[0].startswith("error: interrupted (SIGTERM)") and "Traceback" not in err, err
-    assert (run / "error.txt").read_text().startswith("interrupted (SIGTERM)")
-    assert not (run / "manifest.json").exists() and not (run / ".run.lock").exists()
+    _assert_stopped(proc, err, waited, run, 143, "SIGTERM")
 
 
 def test_ctrl_c_stops_the_nmpc_loop_that_casadi_runs(tmp_path):
@@ -221,11 +225,7 @@ def test_ctrl_c_stops_the_nmpc_loop_that_casadi_runs(tmp_path):
         return bool(t_cfg) and time.monotonic() - t_cfg[0] > 3.0
 
     out, err, waited = _ctrl_c_when(proc, in_the_loop)
-    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("[")]
-    assert proc.returncode == 130 and waited < 10, err[-2000:]
-    assert len(lines) == 1 and lines[0].startswith("error: interrupted (SIGINT)") and "Traceback" not in err, err
-    assert (run / "error.txt").read_text().startswith("interrupted")
-    assert not (run / "manifest.json").exists() and not (run / ".run.lock").exists()
+    _assert_stopped(proc, err, waited, run, 130, "SIGINT")
 
 
 def test_ctrl_c_stops_a_rerun_with_one_line_and_marks_it_incomplete(tmp_path):
@@ -245,10 +245,7 @@ def test_ctrl_c_stops_a_rerun_with_one_line_and_marks_it_incomplete(tmp_path):
         start_new_session=True,
     )
     _, err, waited = _ctrl_c_when(rerun, lambda: (out / "config_resolved.yaml").is_file())
-    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("[")]
-    assert rerun.returncode == 130 and waited < 10, err[-2000:]
-    assert len(lines) == 1 and lines[0].startswith("error: interrupted (SIGINT)") and "Traceback" not in err, err
-    assert (out / "error.txt").read_text().startswith("interrupted") and not (out / "manifest.json").exists()
+    _assert_stopped(rerun, err, waited, out, 130, "SIGINT")
 
 
 def test_ctrl_c_stops_a_sweep_and_still_writes_its_summary(tmp_path):
