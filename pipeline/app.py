@@ -79,9 +79,6 @@ class RunDirGuard(Callback):
 def _watch_parent() -> None:
     """In a worker of a parallel sweep (joblib/loky launcher): exit as soon as the process that
     started the sweep is gone, instead of idling for minutes after a killed sweep."""
-    import threading
-    import time
-
     from hydra.core.hydra_config import HydraConfig
 
     launcher = str(HydraConfig.get().launcher.get("_target_", ""))
@@ -92,15 +89,7 @@ def _watch_parent() -> None:
     # Ctrl-C reaches every process of the terminal's group: the launching process handles it (stops
     # the workers, marks their run dirs, writes the summary); a worker's own traceback would only add noise
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    parent = os.getppid()
-
-    def watch():
-        while True:
-            time.sleep(1.0)
-            if os.getppid() != parent:
-                os._exit(1)
-
-    threading.Thread(target=watch, name="parent-watch", daemon=True).start()
+    pipeline_run.exit_with_parent(os.getppid())
     _watch_parent.started = True
 
 

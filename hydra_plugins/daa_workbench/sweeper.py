@@ -168,6 +168,7 @@ class ValidatingSweeper(BasicSweeper):
         launcher = self.launcher
         if type(launcher).__name__ != "JoblibLauncher":
             return None
+        import os
         import threading
 
         from hydra_plugins.hydra_joblib_launcher._core import process_joblib_cfg
@@ -180,9 +181,11 @@ class ValidatingSweeper(BasicSweeper):
         process_joblib_cfg(params)
         n = effective_n_jobs(params.get("n_jobs"))
 
+        driver = os.getpid()  # the workers end with it, even before their first job
+
         def warm():
             try:
-                Parallel(**params)(delayed(preload)() for _ in range(n))
+                Parallel(**params)(delayed(preload)(driver) for _ in range(n))
             except Exception:  # a head start only: the launcher's own Parallel reports what is wrong
                 pass
 

@@ -83,6 +83,13 @@ def _children(pid: int) -> set[int]:
     return out
 
 
+def _cmdline(pid: int) -> str:
+    try:
+        return open(f"/proc/{pid}/cmdline").read().replace("\0", " ")[:160]
+    except OSError:
+        return "?"
+
+
 def _alive(pid: int) -> bool:
     try:
         return open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0] != "Z"
@@ -91,8 +98,9 @@ def _alive(pid: int) -> bool:
 
 
 def test_kill_9_of_a_joblib_sweep_leaves_no_worker_and_no_shared_memory(tmp_path):
-    """Workers watch the process that started them: ``kill -9`` of the sweep's driver leaves none of
-    them alive a few seconds later (they used to idle for minutes), and nothing new in /dev/shm."""
+    """Workers watch the process that started them from the moment they are started (not only once
+    they run a job): ``kill -9`` of the sweep's driver leaves none of them alive a few seconds later
+    (an idle one used to linger for minutes), and nothing new in /dev/shm."""
     import signal
     import time
 
@@ -100,8 +108,9 @@ def test_kill_9_of_a_joblib_sweep_leaves_no_worker_and_no_shared_memory(tmp_path
     env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
     sweep = tmp_path / "sweep"
     proc = subprocess.Popen(
-        [sys.executable, str(ROOT / "run.py"), "-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2"]
-        + ["solver=daidalus_bands", "cache.enabled=false", "plot.enabled=false", "vehicle.max_bank_deg=15,20,25"]
+        # three workers for two jobs: one worker is idle (preloaded, no job) when the driver is killed
+        [sys.executable, str(ROOT / "run.py"), "-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=3"]
+        + ["solver=daidalus_bands", "cache.enabled=false", "plot.enabled=false", "vehicle.max_bank_deg=15,20"]
         + [f"hydra.sweep.dir={sweep}"],
         cwd=tmp_path,
         env=env,
@@ -119,9 +128,9 @@ def test_kill_9_of_a_joblib_sweep_leaves_no_worker_and_no_shared_memory(tmp_path
     t1 = time.monotonic()
     while any(_alive(w) for w in workers) and time.monotonic() - t1 < 10:
         time.sleep(0.1)
-    left = [w for w in workers if _alive(w)]
+    left = {w: _cmdline(w) for w in workers if _alive(w)}
     for w in left:  # do not leave them to the next test
         os.kill(w, signal.SIGKILL)
-    assert not left, f"{len(left)} of {len(workers)} worker processes alive 10 s after kill -9"
+    assert not left, f"{len(left)} of {len(workers)} worker processes alive 10 s after kill -9: {left}"
     new = {n for n in (os.listdir("/dev/shm") if os.path.isdir("/dev/shm") else ()) if "loky" in n} - shm
     assert not new, sorted(new)
