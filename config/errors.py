@@ -137,6 +137,8 @@ class DeferredInterrupts:
         self._old = {}
         if threading.current_thread() is threading.main_thread():
             for s in (signal.SIGINT, signal.SIGTERM):
+                if signal.getsignal(s) is signal.SIG_IGN:  # ignored here (a sweep's worker): stays ignored
+                    continue
                 self._old[s] = signal.getsignal(s)
                 signal.signal(s, self._record)
         return self

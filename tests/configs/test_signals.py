@@ -36,3 +36,15 @@ def test_sigterm_is_terminated_and_a_second_signal_raises_at_once():
             stop.pending = "not reached"
     with DeferredInterrupts() as stop:  # nothing received: nothing raised
         stop.check()
+
+
+def test_an_ignored_signal_stays_ignored():
+    """A sweep's worker ignores Ctrl-C (its driver handles it): the block must not start raising it."""
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        with DeferredInterrupts() as stop:
+            _deliver(signal.SIGINT)
+            assert stop.pending is None
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, old)
