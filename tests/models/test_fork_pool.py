@@ -33,19 +33,27 @@ def test_in_background_returns_the_childs_result_and_reraises_its_errors_in_proc
         in_background(fails)()
 
 
-def test_a_worker_that_dies_does_not_hang_the_map(caplog):
+def test_a_worker_that_dies_does_not_hang_the_map():
     """multiprocessing.Pool waited forever for a worker killed mid-map (seen once as a hung test run);
-    now the map is computed again in process, with one warning, and gives the same results."""
-    import os
-    import signal
+    now the map is computed again in process, with one warning, and gives the same results.  Run in
+    a process of its own, so the killed worker's pool is no fork of a test runner's worker."""
+    import subprocess
+    import sys
 
-    parent = os.getpid()
+    from tests.conftest import ROOT
 
-    def item(i):
-        if os.getpid() != parent and i == 7:
-            os.kill(os.getpid(), signal.SIGKILL)  # this worker dies
-        return i * 3
-
-    with caplog.at_level("WARNING", logger="pipeline"):
-        assert fork_map(item, 100, jobs=2, min_per_job=1) == [i * 3 for i in range(100)]
-    assert any("worker died" in r.getMessage() for r in caplog.records)
+    code = """
+import logging, os, signal, sys
+sys.path.insert(0, sys.argv[1])
+logging.basicConfig(level=logging.WARNING)
+from models.fork_pool import fork_map
+parent = os.getpid()
+def item(i):
+    if os.getpid() != parent and i == 7:
+        os.kill(os.getpid(), signal.SIGKILL)  # this worker dies
+    return i * 3
+print(fork_map(item, 100, jobs=2, min_per_job=1) == [i * 3 for i in range(100)])
+"""
+    done = subprocess.run([sys.executable, "-c", code, str(ROOT)], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0 and done.stdout.strip() == "True", done.stderr[-1500:]
+    assert "worker died" in done.stderr
