@@ -9,8 +9,8 @@ import math
 import numba as nb
 import numpy as np
 
+from models.air import band_loops as bl
 from models.air import band_search, maneuvers
-from models.air import bands_kernels as bk
 from models.air.band_intervals import TOL, is_empty, true_runs, union_of
 from models.air.band_params import BandsParams
 from models.air.band_volumes import Check
@@ -124,17 +124,19 @@ class Dimension:
         return self.has_run(own, si, vi, chk, run=1)
 
     def _side(self, own, si, vi, chk: Check, d, mx, combined, prior=None, run=0):
-        args = (si, vi, *_kernel_args(chk, self.prm.lookahead))
+        test = green_test(chk, self.prm.lookahead)
         if self.instantaneous():
             k = np.arange(mx + 1)
             vel = np.ascontiguousarray(self.instant_velocity(own, d * k * self.step()))
             pos = np.ascontiguousarray(np.broadcast_to(np.asarray(own[:3], dtype=float), vel.shape))
-            return bk.instant_side_all(pos, vel, *args, prior, run) if combined else bk.instant_side(pos, vel, *args)
-        ts, k, t, sat, vel = self._memo(own, ("side", d, mx), lambda: self._side_geometry(own, d, mx))
+            return (
+                bl.instant_side_all(pos, vel, si, vi, test, prior, run)
+                if combined
+                else bl.instant_side(pos, vel, si, vi, test)
+            )
+        side = self._memo(own, ("side", d, mx), lambda: self._side_geometry(own, d, mx))
         return (
-            bk.kinematic_side_all(sat, vel, t, ts, *args, prior, run)
-            if combined
-            else bk.kinematic_side(sat, vel, t, ts, *args)
+            bl.kinematic_side_all(side, si, vi, test, prior, run) if combined else bl.kinematic_side(side, si, vi, test)
         )
 
     def _memo(self, own, key, make):
@@ -153,9 +155,9 @@ class Dimension:
         """(is altitude, side samples, level-out samples) for models.air.band_search: both sides'
         manoeuvre samples (left, right) here."""
         maxl, maxr = self.max_steps(own)
-        ts, _, tl, satl, vell = self._memo(own, ("side", -1, maxl), lambda: self._side_geometry(own, -1, maxl))
-        _, _, tr, satr, velr = self._memo(own, ("side", 1, maxr), lambda: self._side_geometry(own, 1, maxr))
-        return False, (satl, vell, tl, satr, velr, tr, ts), _NO_ALT
+        left = self._memo(own, ("side", -1, maxl), lambda: self._side_geometry(own, -1, maxl))
+        right = self._memo(own, ("side", 1, maxr), lambda: self._side_geometry(own, 1, maxr))
+        return False, (left, right), _NO_ALT
 
     def regular(self, own, si, vi, inputs):
         """Every region's none set and contributing aircraft (models.air.band_search.regular) of the
@@ -187,12 +189,12 @@ class Dimension:
         )
         return mask, float(rt), int(nf), float(h), float(v)
 
-    def _side_geometry(self, own, d, mx):
+    def _side_geometry(self, own, d, mx) -> bl.Side:
+        """Samples of side d (mx steps): candidate k flown for t_k = k * step / rate."""
         ts = self.step() / self.rate()
-        k = np.arange(mx + 1)
-        t = k * ts
+        t = np.arange(mx + 1) * ts
         pos, vel = self.trajectory(own, t, d)
-        return ts, k, t, pos - t[:, None] * vel, vel
+        return bl.Side(pos - t[:, None] * vel, vel, t, ts)
 
     # values -------------------------------------------------------------------
     def none_intervals(self, own, mask):
@@ -347,40 +349,26 @@ class AltBands(Dimension):
             prior = np.ones(tgt.shape[0], dtype=np.bool_)
         own = np.asarray(own, dtype=float)
         la = self.prm.lookahead
-        level_pos, level_vel = _level(own, tgt)
         if self.instantaneous():
-            args = (level_pos, level_vel, si, vi, *_kernel_args(chk, la))
-            return bk.instant_side_all(*args, prior, run) if combined else bk.instant_side(*args)
-        times, ts, used, pos, vel, p1, v1, rep = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
-        t1c, t2c, t3c, _, _, ok = times
-        args = (
-            ts,
-            used,
-            pos,
-            vel,
-            p1,
-            v1,
-            t1c,
-            t2c,
-            t3c,
-            ok,
-            rep,
-            level_pos,
-            level_vel,
-            si,
-            vi,
-            *_kernel_args(chk, la),
+            level_pos, level_vel = _level(own, tgt)
+            args = (level_pos, level_vel, si, vi, green_test(chk, la))
+            return bl.instant_side_all(*args, prior, run) if combined else bl.instant_side(*args)
+        lv, test = self._level_out(own, tgt), green_test(chk, la)
+        return (
+            bl.altitude_targets_all(lv, si, vi, test, prior, run) if combined else bl.altitude_targets(lv, si, vi, test)
         )
-        return bk.altitude_targets_all(*args, prior, run) if combined else bk.altitude_targets(*args)
 
     def search_geometry(self, own):
         """(is altitude, side samples, level-out samples) for models.air.band_search: the level-out
         samples here."""
-        tgt = self.targets()
         own = np.asarray(own, dtype=float)
+        return True, _NO_REL, self._level_out(own, self.targets())
+
+    def _level_out(self, own, tgt) -> bl.LevelOut:
+        """The level-out samples of every target (``alt_samples``, once per ownship state) and the level states."""
         times, ts, used, pos, vel, p1, v1, rep = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
         t1c, t2c, t3c, _, _, ok = times
-        return True, _NO_REL, (ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, *_level(own, tgt))
+        return bl.LevelOut(ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, *_level(own, tgt))
 
     def _alt_geometry(self, own, tgt):
         p = self.prm
@@ -412,7 +400,10 @@ def alt_samples(own, tgt, rate, accel, lookahead):
     t1, t2, t3, a1, a2 = maneuvers.level_out_times(own[2], own[5], rate, tgt, accel)
     J = tgt.shape[0]
     ok = t1 >= 0
-    t1c, t2c, t3c = np.where(ok, t1, 0.0), np.where(ok, t2, 0.0), np.where(ok, t3, 0.0)
+    t1c, t2c, t3c = np.zeros(J), np.zeros(J), np.zeros(J)
+    for j in range(J):
+        if ok[j]:
+            t1c[j], t2c[j], t3c[j] = t1[j], t2[j], t3[j]
     n_a = np.floor(t1c).astype(np.int64) + 1
     c_lo = np.ceil(t2c).astype(np.int64)
     n_c = np.maximum(np.floor(t3c + 1.0).astype(np.int64) - c_lo + 1, 0)
@@ -445,8 +436,8 @@ def _level(own, tgt):
 
 
 # the geometry the recovery bisection does not use (the other kind of dimension's), with its types
-_NO_REL = (np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), 1.0)
-_NO_ALT = (
+_NO_REL = (bl.Side(np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), 1.0),) * 2
+_NO_ALT = bl.LevelOut(
     np.zeros((1, 1)),
     np.zeros((1, 1), dtype=np.bool_),
     np.zeros((1, 1, 3)),
@@ -468,10 +459,11 @@ def _has_run(mask, run) -> bool:
     return bool(mask.any()) if run == 1 else not is_empty(mask)
 
 
-def _kernel_args(chk: Check, lookahead: float):
-    """Detector kinds and parameter rows, window and recovery volume for the compiled loops."""
+def green_test(chk: Check, lookahead: float) -> bl.GreenTest:
+    """The compiled loops' test of a check: its detector kind and parameter rows, window and
+    recovery volume (kind 1 cylinder; none: has_rec False)."""
     rec = chk.rec
-    return (
+    return bl.GreenTest(
         chk.det.kind,
         chk.det.params,
         float(chk.B),

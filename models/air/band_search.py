@@ -26,7 +26,7 @@ being the candidates green for
 intersected in that order (DAIDALUS' order of aircraft groups), "not empty" meaning
 two adjacent green candidates (models.air.band_intervals.is_empty).  Bisection from
 red 0, green lookahead + 1, first pivot the lookahead, to 0.5 s.  The candidate
-tests are the kinematic band loops of :mod:`models.air.bands_kernels` on the
+tests are the band loops of :mod:`models.air.band_loops` on the
 dimension's side geometry (track, ground speed, vertical speed: left / right
 manoeuvre samples) or level-out samples (altitude), with the arguments the band
 search in Python (``BandsSolver._region_aircraft``, ``_none_mask``) gives them, so
@@ -39,109 +39,48 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from models.air import bands_kernels as bk
+from models.air import band_loops as bl
 from models.air.band_intervals import has_pair
 
 
 @nb.njit(cache=True)
-def _combined(alt, rel, altg, si, vi, kind, p, B, T, rp, has_rec, lookahead, prior, run):
-    """Candidates (both sides, signed step order; or altitude targets) green for the group and in
-    ``prior``; ``run`` > 0 stops each side at that many consecutive green ones."""
-    # typed values, not literals: numba compiles a callee once per literal it is passed
-    one = np.int64(1)
-    yes = np.bool_(True)
+def _combined(alt, rel, altg, si, vi, test, prior, run):
+    """Candidates (both sides, signed step order; or altitude targets) green for the group under
+    ``test`` (models.air.band_loops.GreenTest) and in ``prior``; ``run`` > 0 stops each side at
+    that many consecutive green ones."""
     if alt:
-        ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel = altg
-        return bk.altitude_targets_all(
-            ts,
-            used,
-            pos,
-            vel,
-            p1,
-            v1,
-            t1,
-            t2,
-            t3,
-            ok,
-            rep,
-            lpos,
-            lvel,
-            si,
-            vi,
-            kind,
-            p,
-            B,
-            T,
-            one,
-            rp,
-            has_rec,
-            lookahead,
-            yes,
-            prior,
-            run,
-        )
-    satl, vell, tl, satr, velr, tr, tstep = rel
-    maxl = tl.shape[0] - 1
-    left = bk.kinematic_side_all(
-        satl, vell, tl, tstep, si, vi, kind, p, B, T, one, rp, has_rec, lookahead, yes, prior[maxl::-1].copy(), run
-    )
-    right = bk.kinematic_side_all(
-        satr, velr, tr, tstep, si, vi, kind, p, B, T, one, rp, has_rec, lookahead, yes, prior[maxl:].copy(), run
-    )
+        return bl.altitude_targets_all(altg, si, vi, test, prior, run)
+    left, right = rel
+    maxl = left.t.shape[0] - 1
+    green_l = bl.kinematic_side_all(left, si, vi, test, prior[maxl::-1].copy(), run)
+    green_r = bl.kinematic_side_all(right, si, vi, test, prior[maxl:].copy(), run)
     out = np.empty(prior.shape[0], dtype=np.bool_)
     for j in range(maxl):
-        out[j] = left[maxl - j]
-    out[maxl:] = right
+        out[j] = green_l[maxl - j]
+    for j in range(green_r.shape[0]):
+        out[maxl + j] = green_r[j]
     return out
 
 
 @nb.njit(cache=True)
 def _single(alt, rel, altg, width, si, vi, p, T, lookahead):
-    """Green candidates (width,) of one intruder (si, vi (1, 3); volume row p (1, 4), horizon T (1,))
+    """Green candidates (width,) of one intruder (si, vi (1, 3); volume row p (1, ROW), horizon T (1,))
     over [0, T], and whether any candidate is red (``Dimension.masks``)."""
-    # typed values, not literals: numba compiles a callee once per literal it is passed
-    zero = np.int64(0)
-    one = np.int64(1)
-    no = np.bool_(False)
-    yes = np.bool_(True)
-    no_rec = np.zeros((1, 2))
+    test = bl.GreenTest(
+        np.int64(0), p, 0.0, T, np.int64(1), np.zeros((1, 2)), np.bool_(False), lookahead, np.bool_(True)
+    )
     if alt:
-        ts, used, pos, vel, p1, v1, t1, t2, t3, ok, rep, lpos, lvel = altg
-        g, red = bk.altitude_targets(
-            ts,
-            used,
-            pos,
-            vel,
-            p1,
-            v1,
-            t1,
-            t2,
-            t3,
-            ok,
-            rep,
-            lpos,
-            lvel,
-            si,
-            vi,
-            zero,
-            p,
-            0.0,
-            T,
-            one,
-            no_rec,
-            no,
-            lookahead,
-            yes,
-        )
+        g, red = bl.altitude_targets(altg, si, vi, test)
         return g[0], red[0]
-    satl, vell, tl, satr, velr, tr, tstep = rel
-    maxl = tl.shape[0] - 1
-    gl, rl = bk.kinematic_side(satl, vell, tl, tstep, si, vi, zero, p, 0.0, T, one, no_rec, no, lookahead, yes)
-    gr, rr = bk.kinematic_side(satr, velr, tr, tstep, si, vi, zero, p, 0.0, T, one, no_rec, no, lookahead, yes)
+    left, right = rel
+    maxl = left.t.shape[0] - 1
+    gl, rl = bl.kinematic_side(left, si, vi, test)
+    gr, rr = bl.kinematic_side(right, si, vi, test)
     out = np.empty(width, dtype=np.bool_)
     for j in range(maxl):
         out[j] = gl[0, maxl - j]
-    out[maxl:] = gr[0]
+    for j in range(gr.shape[1]):
+        out[maxl + j] = gr[0, j]
     return out, rl[0] or rr[0]
 
 
@@ -173,8 +112,8 @@ def regular(
     this dimension leaves the vertical motion unchanged).  Returns (none (3, width), count (3,), and per
     region and aircraft slot: intruder (3, N), horizon (3, N), volume row (3, N, ROW)); slots in the order found."""
     # typed values, not literals: numba compiles a callee once per literal it is passed
-    zero = np.int64(0)
-    no = np.bool_(False)
+    zero, one = np.int64(0), np.int64(1)
+    no, yes = np.bool_(False), np.bool_(True)
     no_rec = np.zeros((1, 2))
     N = si.shape[0]
     axis = 0 if vertical else 1
@@ -224,24 +163,29 @@ def regular(
         if m:
             sel = group[:m]
             rows = ac_n[r][sel]
-            mask = _combined(
-                alt,
-                rel,
-                altg,
-                si[rows],
-                vi[rows],
-                zero,
-                ac_p[r][sel],
-                0.0,
-                ac_T[r][sel],
-                no_rec,
-                no,
-                lookahead,
-                mask,
-                zero,
-            )
+            test = bl.GreenTest(zero, ac_p[r][sel], 0.0, ac_T[r][sel], one, no_rec, no, lookahead, yes)
+            mask = _combined(alt, rel, altg, si[rows], vi[rows], test, mask, zero)
         none[r] = mask
     return none, count, ac_n, ac_T, ac_p
+
+
+@nb.njit(cache=True)
+def _split_at(B, T):
+    """Indices of the horizons before B (``late``) and of the others (``todo``), each in order."""
+    n_late = 0
+    for i in range(T.shape[0]):
+        if B > T[i]:
+            n_late += 1
+    late, todo = np.empty(n_late, dtype=np.int64), np.empty(T.shape[0] - n_late, dtype=np.int64)
+    a = b = 0
+    for i in range(T.shape[0]):
+        if B > T[i]:
+            late[a] = i
+            a += 1
+        else:
+            todo[b] = i
+            b += 1
+    return late, todo
 
 
 @nb.njit(cache=True)
@@ -252,31 +196,16 @@ def _none(alt, rel, altg, width, si, vi, kind, p, T, B, rec, has_rec, lookahead,
     stops at that many consecutive green candidates (only whether such a run exists is then known)."""
     # typed values, not literals: numba compiles a callee once per literal it is passed
     one = np.int64(1)
-    no = np.bool_(False)
-    no_rec = np.zeros((1, 2))
-    late = np.flatnonzero(B > T)
-    todo = np.flatnonzero(~(B > T))
+    no, yes = np.bool_(False), np.bool_(True)
+    late, todo = _split_at(B, T)
     mask = np.ones(width, dtype=np.bool_)
     last_todo = late.shape[0] == 0 or not has_rec
     if todo.shape[0]:
-        mask = _combined(
-            alt,
-            rel,
-            altg,
-            si[todo],
-            vi[todo],
-            kind,
-            p[todo] if kind == 0 else p,
-            B,
-            T[todo],
-            rec,
-            has_rec,
-            lookahead,
-            mask,
-            run if last_todo else 0,
-        )
+        test = bl.GreenTest(kind, p[todo] if kind == 0 else p, B, T[todo], one, rec, has_rec, lookahead, yes)
+        mask = _combined(alt, rel, altg, si[todo], vi[todo], test, mask, run if last_todo else 0)
     if late.shape[0] and has_rec:
-        mask = _combined(alt, rel, altg, si[late], vi[late], one, rec, 0.0, T[late], no_rec, no, lookahead, mask, run)
+        test = bl.GreenTest(one, rec, 0.0, T[late], one, np.zeros((1, 2)), no, lookahead, yes)
+        mask = _combined(alt, rel, altg, si[late], vi[late], test, mask, run)
     return mask
 
 
@@ -305,7 +234,8 @@ def recovery(alt, rel, altg, width, si, vi, p, T, nmac, min_recovery, ca_factor,
     nfactor = 0
     factor = 1.0 - ca_factor
     while D > nmac[0, 0] or H > nmac[0, 1]:
-        cyl = np.array([[D, H]])
+        cyl = np.empty((1, 2))
+        cyl[0, 0], cyl[0, 1] = D, H
         solid = not has_pair(_none(alt, rel, altg, width, si, vi, one, cyl, T, 0.0, no_rec, no, lookahead, two))
         if solid and not ca_bands:
             break

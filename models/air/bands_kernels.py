@@ -1,4 +1,4 @@
-"""Compiled detectors and green-mask loops of the band search (numba).
+"""Compiled detectors of the band search (numba).
 
 The band search evaluates a detector on candidate x intruder states many
 times per step; numpy's per-operation overhead dominates at those sizes, so
@@ -15,8 +15,8 @@ relative state (own - intruder) at t = 0 and the volume:
 
 ``wcv_violation``, ``wcv_conflict`` and ``cyl_conflict`` are broadcasting
 ufuncs of the first two, checked against the numpy model in
-``tests/test_bands_kernels.py``; the loops at the bottom build whole green
-masks per manoeuvre side.
+``tests/models/test_bands_kernels.py``; the detectors by kind at the bottom are what the
+green-mask loops of :mod:`models.air.band_loops` call.
 """
 
 from __future__ import annotations
@@ -118,7 +118,7 @@ def axis_never_close(s, v, params, lookahead, vertical):
 
 
 # --------------------------------------------------------------------------
-# whole green-mask loops (one call per side / dimension): detectors by kind,
+# detectors by kind for the green-mask loops (models.air.band_loops):
 # 0 = DWC volume with per-intruder rows (dthr, zthr, tthr, tcoa), 1 = cylinder (D, H)
 
 
@@ -143,7 +143,8 @@ def _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, B, T):
 
 
 @nb.njit(cache=True)
-def _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
+def det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
+    """DAIDALUS ``CD_future_traj`` of intruder n's volume from manoeuvre time tsk (module docstring)."""
     T = min(T, lookahead)
     if tsk > T or B > T:
         return False
@@ -154,382 +155,13 @@ def _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
 
 
 @nb.njit(cache=True)
-def _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, t0, t1, step):
+def loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, t0, t1, step):
     """DAIDALUS LOS_at a manoeuvre sample: a loss anywhere on [t0, t1] of the projection from the
     sample (``step``; what the oracle's bands show) or a violation at t0 itself (what its
     last-time-to-manoeuvre shows)."""
     if step:
         return _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, t0, t1)
     return _det_violation_at(kind, p, n, sx, sy, sz, vx, vy, vz, t0)
-
-
-@nb.njit(cache=True)
-def _red_from(kind, p, rkind, rp, has_rec, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
-    """Negation of DAIDALUS no_CD_future_traj: the conflict volume over [max(B, tsk), T] or,
-    with a recovery volume, that one over [tsk, B]."""
-    if _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
-        return True
-    return has_rec and _det_cd(rkind, rp, n, sx, sy, sz, vx, vy, vz, 0.0, B, tsk, lookahead)
-
-
-@nb.njit(cache=True)
-def _kin_first_los(n, sat, vel, t, ts, si, vi, kind, p, B, rkind, rp, has_rec, lookahead, step):
-    """First sample of a kinematic side with a loss on the manoeuvre path (K: none)."""
-    K = t.shape[0]
-    for k in range(K):
-        tk = t[k]
-        if tk >= lookahead:
-            break
-        sx, sy, sz = sat[k, 0] - si[n, 0], sat[k, 1] - si[n, 1], sat[k, 2] - si[n, 2]
-        vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
-        if tk >= B and _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, tk, tk + ts, step):
-            return k
-        if has_rec and tk <= B and _loss_on_step(rkind, rp, n, sx, sy, sz, vx, vy, vz, tk, min(tk + ts, B), step):
-            return k
-    return K
-
-
-@nb.njit(cache=True)
-def _kin_red(n, k, sat, vel, t, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
-    """Candidate k of a kinematic side is red for intruder n from its manoeuvre point on."""
-    tk = t[k]
-    sx, sy, sz = sat[k, 0] - si[n, 0], sat[k, 1] - si[n, 1], sat[k, 2] - si[n, 2]
-    vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
-    return _red_from(kind, p, rkind, rp, has_rec, n, sx, sy, sz, vx, vy, vz, B, T[n] + tk, tk, lookahead)
-
-
-@nb.njit(cache=True)
-def kinematic_side(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step):
-    """Green candidates (N, K) of one manoeuvre side and whether any candidate is red (N,).
-
-    Candidate k is flown for t[k]; from there the state (sat[k], vel[k]) is
-    projected linearly (sat is back-projected to t = 0) over [max(B, t_k), T + t_k];
-    a loss on the path itself at any sample up to k (``_loss_on_step``) closes the rest of the side.
-    """
-    K, N = t.shape[0], si.shape[0]
-    green = np.zeros((N, K), dtype=np.bool_)
-    red_any = np.zeros(N, dtype=np.bool_)
-    for n in range(N):
-        first_los = _kin_first_los(n, sat, vel, t, ts, si, vi, kind, p, B, rkind, rp, has_rec, lookahead, step)
-        for k in range(K):
-            red = _kin_red(n, k, sat, vel, t, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead)
-            red_any[n] |= red
-            green[n, k] = k < first_los and not red
-    return green, red_any
-
-
-@nb.njit(cache=True)
-def kinematic_side_all(sat, vel, t, ts, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step, prior, run):
-    """Candidates (K,) green for every intruder and in ``prior`` (K,):
-    ``prior & kinematic_side(...)[0].all(axis=0)``, each candidate tested only until the first
-    intruder that makes it red.  ``run`` > 0: the loop ends once ``run`` consecutive candidates
-    are green (the mask then only answers whether such a run exists)."""
-    K, N = t.shape[0], si.shape[0]
-    first = K
-    for n in range(N):
-        first = min(first, _kin_first_los(n, sat, vel, t, ts, si, vi, kind, p, B, rkind, rp, has_rec, lookahead, step))
-    green = np.zeros(K, dtype=np.bool_)
-    count = 0
-    for k in range(first):
-        ok = prior[k]
-        if ok:
-            for n in range(N):
-                if _kin_red(n, k, sat, vel, t, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
-                    ok = False
-                    break
-        green[k] = ok
-        count = count + 1 if ok else 0
-        if run and count >= run:
-            break
-    return green
-
-
-@nb.njit(cache=True)
-def _inst_red(n, k, pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
-    return _red_from(
-        kind,
-        p,
-        rkind,
-        rp,
-        has_rec,
-        n,
-        pos[k, 0] - si[n, 0],
-        pos[k, 1] - si[n, 1],
-        pos[k, 2] - si[n, 2],
-        vel[k, 0] - vi[n, 0],
-        vel[k, 1] - vi[n, 1],
-        vel[k, 2] - vi[n, 2],
-        B,
-        T[n],
-        0.0,
-        lookahead,
-    )
-
-
-@nb.njit(cache=True)
-def instant_side(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step):
-    """Green candidates (N, K) of instantaneous velocity changes vel[k] from pos."""
-    K, N = vel.shape[0], si.shape[0]
-    green = np.zeros((N, K), dtype=np.bool_)
-    red_any = np.zeros(N, dtype=np.bool_)
-    for n in range(N):
-        for k in range(K):
-            red = _inst_red(n, k, pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead)
-            red_any[n] |= red
-            green[n, k] = not red
-    return green, red_any
-
-
-@nb.njit(cache=True)
-def instant_side_all(pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead, step, prior, run):
-    """``prior & instant_side(...)[0].all(axis=0)`` with the early exits of ``kinematic_side_all``."""
-    K, N = vel.shape[0], si.shape[0]
-    green = np.zeros(K, dtype=np.bool_)
-    count = 0
-    for k in range(K):
-        ok = prior[k]
-        if ok:
-            for n in range(N):
-                if _inst_red(n, k, pos, vel, si, vi, kind, p, B, T, rkind, rp, has_rec, lookahead):
-                    ok = False
-                    break
-        green[k] = ok
-        count = count + 1 if ok else 0
-        if run and count >= run:
-            break
-    return green
-
-
-@nb.njit(cache=True)
-def _alt_red(
-    n,
-    j,
-    ts,
-    used,
-    pos,
-    vel,
-    p1,
-    v1,
-    t1,
-    t2,
-    t3,
-    ok,
-    lpos,
-    lvel,
-    si,
-    vi,
-    kind,
-    p,
-    B,
-    T,
-    rkind,
-    rp,
-    has_rec,
-    lookahead,
-    step,
-):
-    """Level-out target j is red for intruder n: a loss at the whole-second samples of both
-    acceleration phases (each on [t_i, t_i + 1]), on the constant-rate phase from t1 to
-    min(T + t1, t2), or level at the target from t3 + 1 s (horizon T + that time)."""
-    M = ts.shape[1]
-    if ok[j]:
-        for m in range(M):
-            if not used[j, m]:
-                continue
-            tt = ts[j, m]
-            if tt >= lookahead:
-                continue
-            vx, vy, vz = vel[j, m, 0] - vi[n, 0], vel[j, m, 1] - vi[n, 1], vel[j, m, 2] - vi[n, 2]
-            sx = pos[j, m, 0] - (si[n, 0] + tt * vi[n, 0]) - tt * vx
-            sy = pos[j, m, 1] - (si[n, 1] + tt * vi[n, 1]) - tt * vy
-            sz = pos[j, m, 2] - (si[n, 2] + tt * vi[n, 2]) - tt * vz
-            if tt >= B and _loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, tt, tt + 1.0, step):
-                return True
-            if has_rec and tt <= B and _loss_on_step(rkind, rp, n, sx, sy, sz, vx, vy, vz, tt, min(tt + 1.0, B), step):
-                return True
-        t1k = max(t1[j], 0.0)
-        vx, vy, vz = v1[j, 0] - vi[n, 0], v1[j, 1] - vi[n, 1], v1[j, 2] - vi[n, 2]
-        sx = p1[j, 0] - t1[j] * v1[j, 0] - si[n, 0]
-        sy = p1[j, 1] - t1[j] * v1[j, 1] - si[n, 1]
-        sz = p1[j, 2] - t1[j] * v1[j, 2] - si[n, 2]
-        if t2[j] >= B and _det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, min(T[n] + t1k, t2[j]), t1k, lookahead):
-            return True
-        if (
-            has_rec
-            and t2[j] >= 0.0
-            and _det_cd(rkind, rp, n, sx, sy, sz, vx, vy, vz, 0.0, min(B, t2[j]), t1k, lookahead)
-        ):
-            return True
-    t_end = max(t3[j] + 1.0, 0.0) if ok[j] else 0.0
-    return _red_from(
-        kind,
-        p,
-        rkind,
-        rp,
-        has_rec,
-        n,
-        lpos[j, 0] - si[n, 0],
-        lpos[j, 1] - si[n, 1],
-        lpos[j, 2] - si[n, 2],
-        lvel[j, 0] - vi[n, 0],
-        lvel[j, 1] - vi[n, 1],
-        lvel[j, 2] - vi[n, 2],
-        B,
-        T[n] + t_end,
-        t_end,
-        lookahead,
-    )
-
-
-@nb.njit(cache=True)
-def altitude_targets(
-    ts,
-    used,
-    pos,
-    vel,
-    p1,
-    v1,
-    t1,
-    t2,
-    t3,
-    ok,
-    rep,
-    lpos,
-    lvel,
-    si,
-    vi,
-    kind,
-    p,
-    B,
-    T,
-    rkind,
-    rp,
-    has_rec,
-    lookahead,
-    step,
-):
-    """Green level-out targets (N, J) (``_alt_red``) and whether any target is red (N,); a target
-    with a representative ``rep[j] < j`` (the same manoeuvre up to the lookahead) takes its result."""
-    J, N = ts.shape[0], si.shape[0]
-    green = np.zeros((N, J), dtype=np.bool_)
-    red_any = np.zeros(N, dtype=np.bool_)
-    shared = B <= lookahead  # the representatives' premise: no window reaches past the lookahead
-    for n in range(N):
-        for j in range(J):
-            if shared and rep[j] < j:
-                red = not green[n, rep[j]]
-            else:
-                red = _alt_red(
-                    n,
-                    j,
-                    ts,
-                    used,
-                    pos,
-                    vel,
-                    p1,
-                    v1,
-                    t1,
-                    t2,
-                    t3,
-                    ok,
-                    lpos,
-                    lvel,
-                    si,
-                    vi,
-                    kind,
-                    p,
-                    B,
-                    T,
-                    rkind,
-                    rp,
-                    has_rec,
-                    lookahead,
-                    step,
-                )
-            red_any[n] |= red
-            green[n, j] = not red
-    return green, red_any
-
-
-@nb.njit(cache=True)
-def altitude_targets_all(
-    ts,
-    used,
-    pos,
-    vel,
-    p1,
-    v1,
-    t1,
-    t2,
-    t3,
-    ok,
-    rep,
-    lpos,
-    lvel,
-    si,
-    vi,
-    kind,
-    p,
-    B,
-    T,
-    rkind,
-    rp,
-    has_rec,
-    lookahead,
-    step,
-    prior,
-    run,
-):
-    """``prior & altitude_targets(...)[0].all(axis=0)`` with the early exits of ``kinematic_side_all``;
-    a representative's result (``altitude_targets``) is computed once and shared."""
-    J, N = ts.shape[0], si.shape[0]
-    green = np.zeros(J, dtype=np.bool_)
-    known = np.full(J, -1, dtype=np.int8)  # a representative's result for every intruder: 1 green, 0 red
-    shared = B <= lookahead
-    count = 0
-    for j in range(J):
-        good = prior[j]
-        if good:
-            r = rep[j] if shared else j
-            if known[r] >= 0:
-                good = known[r] == 1
-            else:
-                for n in range(N):
-                    if _alt_red(
-                        n,
-                        r,
-                        ts,
-                        used,
-                        pos,
-                        vel,
-                        p1,
-                        v1,
-                        t1,
-                        t2,
-                        t3,
-                        ok,
-                        lpos,
-                        lvel,
-                        si,
-                        vi,
-                        kind,
-                        p,
-                        B,
-                        T,
-                        rkind,
-                        rp,
-                        has_rec,
-                        lookahead,
-                        step,
-                    ):
-                        good = False
-                        break
-                known[r] = 1 if good else 0
-        green[j] = good
-        count = count + 1 if good else 0
-        if run and count >= run:
-            break
-    return green
 
 
 def load_type_registry() -> None:

@@ -9,7 +9,7 @@ manoeuvre from t) is green against the intruder over [0, lookahead].  Bisection 
 t in [0, time in] to 0.5 s: start red = time in, green = 0, pivot = 0; the result
 is the last green pivot, -inf when no pivot was green.
 
-The candidate tests are the band loops of :mod:`models.air.bands_kernels` with the
+The candidate tests are the band loops of :mod:`models.air.band_loops` with the
 same arguments the Python band search gives them (``los_step`` off, no recovery
 volume), on the same compiled trajectories (:mod:`models.air.maneuvers`), so the
 result equals the candidate-by-candidate search bit for bit; what is compiled here
@@ -21,6 +21,7 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
+from models.air import band_loops as bl
 from models.air import bands_kernels as bk
 from models.air import maneuvers
 from models.air.band_dimensions import alt_samples
@@ -32,10 +33,6 @@ _BLOCK = 32  # altitude targets per block of the level-out search
 @nb.njit(cache=True, error_model="numpy")
 def _side_any(o, si, vi, p, T, rp, lookahead, dim, d, mx, step, rate):
     """Some candidate of one side (d = -1 left/down, +1 right/up; mx steps) is green."""
-    # typed values, not literals: numba compiles a callee once per literal it is passed
-    zero = np.int64(0)
-    one = np.int64(1)
-    no = np.bool_(False)
     ts = step / rate
     t = np.arange(mx + 1) * ts
     if dim == HDIR:
@@ -49,7 +46,16 @@ def _side_any(o, si, vi, p, T, rp, lookahead, dim, d, mx, step, rate):
         for c in range(3):
             sat[k, c] = pos[k, c] - t[k] * vel[k, c]
     prior = np.ones(mx + 1, dtype=np.bool_)
-    return bk.kinematic_side_all(sat, vel, t, ts, si, vi, zero, p, 0.0, T, one, rp, no, lookahead, no, prior, one).any()
+    return bl.kinematic_side_all(bl.Side(sat, vel, t, ts), si, vi, _test(p, T, rp, lookahead), prior, np.int64(1)).any()
+
+
+@nb.njit(cache=True)
+def _test(p, T, rp, lookahead):
+    """The band loops' test here: the corrective volume rows p over [0, T], no recovery volume, a
+    violation at each manoeuvre sample (``los_step`` off)."""
+    # typed values, not literals: numba compiles a callee once per literal it is passed
+    no = np.bool_(False)
+    return bl.GreenTest(np.int64(0), p, 0.0, T, np.int64(1), rp, no, lookahead, no)
 
 
 @nb.njit(cache=True, error_model="numpy")
@@ -58,10 +64,7 @@ def _altitude_any(o, si, vi, p, T, rp, lookahead, tgt, rate, accel):
     block's level-out samples built only when the blocks before it had no green target (a target's
     test does not depend on the others; a shared manoeuvre is copied within a block as within the
     whole grid, the same result)."""
-    # typed values, not literals: numba compiles a callee once per literal it is passed
-    zero = np.int64(0)
-    one = np.int64(1)
-    no = np.bool_(False)
+    test = _test(p, T, rp, lookahead)
     for a in range(0, tgt.shape[0], _BLOCK):
         blk = tgt[a : a + _BLOCK]
         J = blk.shape[0]
@@ -72,34 +75,8 @@ def _altitude_any(o, si, vi, p, T, rp, lookahead, tgt, rate, accel):
         times, ts, used, pos, vel, p1, v1, rep = alt_samples(o, blk, rate, accel, lookahead)
         t1c, t2c, t3c, _, _, ok = times
         prior = np.ones(J, dtype=np.bool_)
-        if bk.altitude_targets_all(
-            ts,
-            used,
-            pos,
-            vel,
-            p1,
-            v1,
-            t1c,
-            t2c,
-            t3c,
-            ok,
-            rep,
-            level_pos,
-            level_vel,
-            si,
-            vi,
-            zero,
-            p,
-            0.0,
-            T,
-            one,
-            rp,
-            no,
-            lookahead,
-            no,
-            prior,
-            one,
-        ).any():
+        lv = bl.LevelOut(ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, level_pos, level_vel)
+        if bl.altitude_targets_all(lv, si, vi, test, prior, np.int64(1)).any():
             return True
     return False
 

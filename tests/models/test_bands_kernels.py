@@ -101,8 +101,9 @@ def test_altitude_targets_sharing_a_manoeuvre_get_the_same_result_as_tested_one_
     from pathlib import Path
 
     from config import resolvers
+    from models.air import band_loops as bl
     from models.air import bands
-    from models.air.band_dimensions import _kernel_args
+    from models.air.band_dimensions import green_test
     from pipeline.replay import load_bands
 
     spec = importlib.util.spec_from_file_location(
@@ -130,25 +131,9 @@ def test_altitude_targets_sharing_a_manoeuvre_get_the_same_result_as_tested_one_
             bands.Check(bands.WCV.of([th] * n), 40.0, T, bands.Cylinder(1200.0, 137.0)),
         ):
             for r in (rep, np.arange(len(rep))):
-                args = (
-                    ts,
-                    used,
-                    pos,
-                    vel,
-                    p1,
-                    v1,
-                    t1,
-                    t2,
-                    t3,
-                    ok,
-                    r,
-                    lpos,
-                    lvel,
-                    intr[:, :3],
-                    intr[:, 3:],
-                    *_kernel_args(chk, la),
-                )
-                res = (bk.altitude_targets(*args), bk.altitude_targets_all(*args, np.ones(len(tgt), np.bool_), 0))
+                lv = bl.LevelOut(ts, used, pos, vel, p1, v1, t1, t2, t3, ok, r, lpos, lvel)
+                args = (lv, intr[:, :3], intr[:, 3:], green_test(chk, la))
+                res = (bl.altitude_targets(*args), bl.altitude_targets_all(*args, np.ones(len(tgt), np.bool_), 0))
                 if r is rep:
                     first = res
                 else:
