@@ -157,7 +157,7 @@ def _execute(cfg: DictConfig, run_dir: Path) -> str:
     obj = to_schema(cfg)
     if obj.cache.enabled:
         cache.usable_dir(obj.cache.dir)
-    manifest = pipeline_run.run(obj, run_dir)
+    manifest = pipeline_run.run(obj, run_dir, compile_ahead=not _multirun())
     print(f"results: {run_dir / 'results'}")
     print(f"tables:  {run_dir / 'tables'}")
     print(f"figures: {run_dir / 'figures'}")

@@ -21,6 +21,7 @@ from omegaconf import OmegaConf
 
 from config import experiment
 from pipeline import cache, compile_progress
+from pipeline import compile_ahead as ahead
 from reports import io
 
 log = logging.getLogger("pipeline")
@@ -78,14 +79,22 @@ def kind_of(cfg: experiment.Config) -> str:
     return getattr(kind, "value", kind)
 
 
-def run(cfg: experiment.Config, run_dir) -> Path:
-    """Run the chain for ``cfg`` into ``run_dir``; returns the manifest path."""
+def run(cfg: experiment.Config, run_dir, compile_ahead: bool = False) -> Path:
+    """Run the chain for ``cfg`` into ``run_dir``; returns the manifest path.  ``compile_ahead``: a
+    single run on a machine without the compiled kernels builds some of them in a second process
+    (:mod:`pipeline.compile_ahead`; a sweep's jobs already share the cores)."""
     run_dir = Path(run_dir)
     (run_dir / "manifest.json").unlink(missing_ok=True)
     files = [io.write_text(run_dir / "config_resolved.yaml", OmegaConf.to_yaml(OmegaConf.structured(cfg)))]
     store = cache.Cache(cfg.cache.enabled, cfg.cache.dir)
     compile_progress.install()
-    files += importlib.import_module(CHAINS[kind_of(cfg)]).run(cfg, store, run_dir)
+    helper = ahead.start(kind_of(cfg)) if compile_ahead else None
+    try:
+        files += importlib.import_module(CHAINS[kind_of(cfg)]).run(cfg, store, run_dir)
+    finally:
+        if helper is not None:
+            helper.kill()
+            helper.wait()
     io.write_json(
         run_dir / "run_log.json",
         {

@@ -404,10 +404,14 @@ def alt_samples(own, tgt, rate, accel, lookahead):
     for j in range(J):
         if ok[j]:
             t1c[j], t2c[j], t3c[j] = t1[j], t2[j], t3[j]
-    n_a = np.floor(t1c).astype(np.int64) + 1
-    c_lo = np.ceil(t2c).astype(np.int64)
-    n_c = np.maximum(np.floor(t3c + 1.0).astype(np.int64) - c_lo + 1, 0)
-    m = max(max(n_a.max(), 1) + n_c.max(), 1) if J else 1
+    n_a, c_lo, n_c = np.empty(J, dtype=np.int64), np.empty(J, dtype=np.int64), np.empty(J, dtype=np.int64)
+    a_max, c_max = 1, 0
+    for j in range(J):
+        n_a[j] = np.int64(math.floor(t1c[j])) + 1
+        c_lo[j] = np.int64(math.ceil(t2c[j]))
+        n_c[j] = max(np.int64(math.floor(t3c[j] + 1.0)) - c_lo[j] + 1, 0)
+        a_max, c_max = max(a_max, n_a[j]), max(c_max, n_c[j])
+    m = max(a_max + c_max, 1) if J else 1
     ts = np.zeros((J, m))
     used = np.zeros((J, m), dtype=np.bool_)
     for j in range(J):

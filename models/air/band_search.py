@@ -85,6 +85,22 @@ def _single(alt, rel, altg, width, si, vi, p, T, lookahead):
 
 
 @nb.njit(cache=True)
+def _put(dst, src):
+    """dst[:] = src for two volume rows (a loop: no shape-check error path to compile)."""
+    for i in range(src.shape[0]):
+        dst[i] = src[i]
+
+
+@nb.njit(cache=True)
+def _same(a, b):
+    """Two volume rows are equal value by value."""
+    for i in range(a.shape[0]):
+        if a[i] != b[i]:
+            return False
+    return True
+
+
+@nb.njit(cache=True)
 def regular(
     alt,
     rel,
@@ -129,24 +145,28 @@ def regular(
             continue
         for j in range(conf_off[r], conf_off[r + 1]):
             c = count[r]
-            ac_n[r, c], ac_T[r, c], ac_p[r, c] = conf_idx[j], lookahead, conf_p[j]
+            ac_n[r, c], ac_T[r, c] = conf_idx[j], lookahead
+            _put(ac_p[r, c], conf_p[j])
             count[r] += 1
         for j in range(cand_off[r], cand_off[r + 1]):
             n = cand_idx[j]
             if cand_free[j, axis]:
                 continue
-            if clear[n] and cand_at[j] <= clear_at[n] and np.all(clear_p[n] == cand_p[j]):
+            if clear[n] and cand_at[j] <= clear_at[n] and _same(clear_p[n], cand_p[j]):
                 continue
             g, red = _single(
                 alt, rel, altg, width, si[n : n + 1], vi[n : n + 1], cand_p[j : j + 1], cand_at[j : j + 1], lookahead
             )
             if red:
                 c = count[r]
-                ac_n[r, c], ac_T[r, c], ac_p[r, c] = n, cand_at[j], cand_p[j]
-                known[r, c], known_mask[r, c] = True, g
+                ac_n[r, c], ac_T[r, c], known[r, c] = n, cand_at[j], True
+                _put(ac_p[r, c], cand_p[j])
+                for k in range(width):
+                    known_mask[r, c, k] = g[k]
                 count[r] += 1
             else:
-                clear[n], clear_p[n], clear_at[n] = True, cand_p[j], cand_at[j]
+                clear[n], clear_at[n] = True, cand_at[j]
+                _put(clear_p[n], cand_p[j])
     none = np.ones((3, width), dtype=np.bool_)
     for r in range(3):
         if not active[r]:
@@ -156,7 +176,8 @@ def regular(
         m = 0
         for c in range(count[r]):
             if known[r, c]:
-                mask &= known_mask[r, c]
+                for k in range(width):
+                    mask[k] = mask[k] and known_mask[r, c, k]
             else:
                 group[m] = c
                 m += 1
@@ -165,7 +186,8 @@ def regular(
             rows = ac_n[r][sel]
             test = bl.GreenTest(zero, ac_p[r][sel], 0.0, ac_T[r][sel], one, no_rec, no, lookahead, yes)
             mask = _combined(alt, rel, altg, si[rows], vi[rows], test, mask, zero)
-        none[r] = mask
+        for k in range(width):
+            none[r, k] = mask[k]
     return none, count, ac_n, ac_T, ac_p
 
 
