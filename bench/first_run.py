@@ -1,7 +1,7 @@
 """A newcomer's first run: ``python run.py`` (Case 1, two aircraft, the bands figure) with an empty numba
 cache and an empty stage cache, for this checkout and for a baseline commit in the same run.
 
-    python bench/first_run.py [--baseline REV] [--repeat 1]
+    python bench/first_run.py [--baseline REV] [--repeat 1] [--markdown FILE]
 
 The baseline is checked out with ``git worktree`` into a temporary folder (removed afterwards); both run
 from a fresh cache folder each time, so every numba kernel the job needs is compiled.  The table gives the
@@ -48,6 +48,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--baseline", default="e9fccff", help="the commit to compare with (default: before the cut)")
     ap.add_argument("--repeat", type=int, default=1, help="runs of each, from an empty cache every time")
+    ap.add_argument("--markdown", type=Path, help="also write the table to this file (the docs include it)")
     args = ap.parse_args(argv)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -66,11 +67,16 @@ def main(argv=None) -> int:
             subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(base)], check=False)
     base_wall = min(w for lab, w, _, _ in rows if lab.startswith("baseline"))
     base_files = rows[0][3]
-    print("| checkout | first run, wall s | kernels compiled | vs baseline | same result files |")
-    print("|---|---|---|---|---|")
+    lines = [
+        "| checkout | first run, wall s | kernels compiled | vs baseline | same result files |",
+        "|---|---|---|---|---|",
+    ]
     for label, wall, kernels, files in rows:
         same = "yes" if files == base_files else f"no ({sum(files.get(k) != v for k, v in base_files.items())} differ)"
-        print(f"| {label} | {wall:.1f} | {kernels} | {wall / base_wall:.2f}x | {same} |")
+        lines.append(f"| {label} | {wall:.1f} | {kernels} | {wall / base_wall:.2f}x | {same} |")
+    print("\n".join(lines))
+    if args.markdown:
+        args.markdown.write_text("\n".join(lines) + "\n")
     return 0
 
 

@@ -2,7 +2,8 @@
 
 The compiled kernels (``cache=True``) are built on a machine's first run and loaded from numba's
 cache afterwards (a folder per version of the numba sources, ``models/__init__.py``); that first build takes about
-35 s on the 2-core reference machine (``bench/first_run.py``).  :func:`install` registers a listener for numba's ``numba:compile`` events: the first
+26 s for the default job on the 2-core reference machine, a helper process building part of it
+(:mod:`pipeline.compile_ahead`; ``bench/first_run.py``).  :func:`install` registers a listener for numba's ``numba:compile`` events: the first
 compilation logs one line saying what is happening and that it happens once, and a progress
 counter (tqdm on stderr, shown on a terminal only) counts the kernels built with the elapsed time.
 """
@@ -31,7 +32,7 @@ def install() -> None:
                 from tqdm import tqdm
 
                 log.info(
-                    "compiling the numba kernels: the first run on this machine (about 35 s for the default job on 2 cores); "
+                    "compiling the numba kernels: the first run on this machine (about 26 s for the default job on 2 cores); "
                     "later runs load them from the cache"
                 )
                 self.bar = tqdm(desc="compiling numba kernels (once)", unit="kernel", disable=None, leave=False)

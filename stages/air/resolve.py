@@ -194,11 +194,22 @@ def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resol
     )
     if not proposal.manoeuvres:
         return Resolve(ctx=ctx, reason=proposal.reason)
-    k_res = proposal.step
-    # the manoeuvre starts at the step the resolution is taken from, or the pilot delay after it
+    ctx = _from_manoeuvre(ctx, sim, wcs, proposal.step, solver.pilot_delay)
+    out = []
+    for m in proposal.manoeuvres:
+        if m.closed_loop:  # flown as issued: the resolver strengthens, reverses or clears it
+            out.append(_closed_loop(m, sim, plan, perf, ctx, solver, conflict_wcs, recovery, al))
+        else:
+            out.append(_stepped(m, sim, plan, perf, ctx, solver, conflict_wcs, recovery, al))
+    return Resolve(ctx=ctx, candidates=tuple(out))
+
+
+def _from_manoeuvre(ctx: Context, sim, wcs, k_res: int, pilot_delay: float) -> Context:
+    """The context from the manoeuvre's start: the step the resolution is taken from, or the pilot
+    delay after it (never past the second-last step); the alert's WCS counts up to it."""
     dt = float(sim.traj.t[1] - sim.traj.t[0])
-    k_man = min(k_res + int(round(solver.pilot_delay / dt)), len(sim.traj.t) - 2)
-    ctx = Context(
+    k_man = min(k_res + int(round(pilot_delay / dt)), len(sim.traj.t) - 2)
+    return Context(
         k_alert=k_man,
         t_alert=float(sim.traj.t[k_man]),
         t_cpa=ctx.t_cpa,
@@ -207,54 +218,46 @@ def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resol
         wp=ctx.wp,
         pre_counts=_counts(wcs[ctx.k_alert : k_man, sim.ownship]),
     )
-    step, ranges = dict(solver.steps), dict(solver.ranges)
-    n = solver.max_steps
-    out = []
-    for m in proposal.manoeuvres:
-        name, kind, d, v0 = m.name, m.kind, m.direction, m.value
-        if m.closed_loop:  # flown as issued: the resolver strengthens, reverses or clears it
-            flight, w = fly(
-                sim, plan, perf, ctx, [kind], [v0], [ctx.t_cpa], recovery.rejoin_ahead, al, resolver=solver.resolver
-            )
-            after = w[1:, 0]
-            conf = bool((after >= conflict_wcs).any())
-            out.append(
-                Candidate(
-                    name=name,
-                    kind=kind,
-                    value_si=v0,
-                    value=v0 / u.FPM,
-                    conflict=conf,
-                    attempts=(Attempt(value=v0 / u.FPM, conflict=conf, counts=_counts(after)),),
-                )
-            )
-            continue
-        j = np.arange(n + 1)
-        vals = v0 + d * (j + solver.edge_margin_steps) * step[kind]
-        if kind == "track":
-            vals = np.mod(vals, 2 * math.pi)
-        else:  # stepping stops at the end of the range
-            lo, hi = ranges[kind]
-            vals = np.unique(np.clip(vals, lo, hi))
-            vals = vals if d > 0 else vals[::-1]
-            j = np.arange(len(vals))
-        flight, w = fly(sim, plan, perf, ctx, [kind] * len(j), vals, [ctx.t_cpa] * len(j), recovery.rejoin_ahead, al)
-        after = w[1:]
-        conflict = (after >= conflict_wcs).any(axis=0)
-        free = np.flatnonzero(~conflict)
-        last = int(free[0]) if free.size else len(vals) - 1  # the range may end before max_steps
-        attempts = tuple(
-            Attempt(value=float(vals[i] * DOC_UNIT[kind]), conflict=bool(conflict[i]), counts=_counts(after[:, i]))
-            for i in range(last + 1)
-        )
-        out.append(
-            Candidate(
-                name=name,
-                kind=kind,
-                value_si=float(vals[last]),
-                value=float(vals[last] * DOC_UNIT[kind]),
-                attempts=attempts,
-                conflict=bool(conflict[last]),
-            )
-        )
-    return Resolve(ctx=ctx, candidates=tuple(out))
+
+
+def _closed_loop(m, sim, plan, perf, ctx, solver, conflict_wcs, recovery, al) -> Candidate:
+    """A manoeuvre flown as issued, the resolver in the loop: one attempt."""
+    v0 = m.value
+    _, w = fly(sim, plan, perf, ctx, [m.kind], [v0], [ctx.t_cpa], recovery.rejoin_ahead, al, resolver=solver.resolver)
+    after = w[1:, 0]
+    conf = bool((after >= conflict_wcs).any())
+    attempt = Attempt(value=v0 / u.FPM, conflict=conf, counts=_counts(after))
+    return Candidate(name=m.name, kind=m.kind, value_si=v0, value=v0 / u.FPM, conflict=conf, attempts=(attempt,))
+
+
+def _stepped(m, sim, plan, perf, ctx, solver, conflict_wcs, recovery, al) -> Candidate:
+    """A manoeuvre stepped from its value in its direction (``solver.steps``, after the edge margin;
+    a track wraps, the other kinds stop at the end of their range) until a flight no longer reaches
+    ``conflict_wcs`` or ``solver.max_steps`` are flown: the first such value, else the last."""
+    kind, d = m.kind, m.direction
+    j = np.arange(solver.max_steps + 1)
+    vals = m.value + d * (j + solver.edge_margin_steps) * dict(solver.steps)[kind]
+    if kind == "track":
+        vals = np.mod(vals, 2 * math.pi)
+    else:
+        lo, hi = dict(solver.ranges)[kind]
+        vals = np.unique(np.clip(vals, lo, hi))
+        vals = vals if d > 0 else vals[::-1]
+        j = np.arange(len(vals))
+    _, w = fly(sim, plan, perf, ctx, [kind] * len(j), vals, [ctx.t_cpa] * len(j), recovery.rejoin_ahead, al)
+    after = w[1:]
+    conflict = (after >= conflict_wcs).any(axis=0)
+    free = np.flatnonzero(~conflict)
+    last = int(free[0]) if free.size else len(vals) - 1  # the range may end before max_steps
+    attempts = tuple(
+        Attempt(value=float(vals[i] * DOC_UNIT[kind]), conflict=bool(conflict[i]), counts=_counts(after[:, i]))
+        for i in range(last + 1)
+    )
+    return Candidate(
+        name=m.name,
+        kind=kind,
+        value_si=float(vals[last]),
+        value=float(vals[last] * DOC_UNIT[kind]),
+        attempts=attempts,
+        conflict=bool(conflict[last]),
+    )

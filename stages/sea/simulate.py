@@ -46,6 +46,14 @@ class Run:
     speed: float = 2.0
     clearance: float = 15.0
 
+    @classmethod
+    def begun(cls, name, ids, start, waypoints, speed, clearance) -> Run:
+        """A run before its first step: what the loop records is filled in by ``Recorder.into``."""
+        none = dict.fromkeys(("t", "own", "tau", "targets", "tracks", "mode", "emergency", "solve_ms", "solve_ok"))
+        return cls(
+            name=name, target_ids=ids, start=start, waypoints=waypoints, speed=speed, clearance=clearance, **none
+        )
+
 
 @dataclass(frozen=True)
 class Encounter:
@@ -144,26 +152,11 @@ def run(
     """The closed loop of ``stages.sea.components`` on one clock: every radar period the tracker,
     every control step the planner's goal, the NMPC's solve towards it and the last-resort check.
     ``planner``: the planner class (or ``functools.partial`` of it) that ``config.sea.planner_of`` builds."""
-    own, targets = enc.own, enc.targets
-    n = len(targets)
+    n = len(enc.targets)
     ts, N = settings.ts, settings.horizon
     ctrl = nmpc.NMPC(p, settings)
-    speed = own["speed_mps"]
-    s = np.array([own["x_m"], own["y_m"], np.radians(own["heading_deg"]), speed, 0.0, 0.0])
-    tgt = np.array(
-        [
-            [
-                t["x_m"],
-                t["y_m"],
-                t["speed_mps"] * np.cos(np.radians(t["heading_deg"])),
-                t["speed_mps"] * np.sin(np.radians(t["heading_deg"])),
-            ]
-            for t in targets
-        ],
-        float,
-    ).reshape(n, 4)
-    wps = np.array([[w["x_m"], w["y_m"]] for w in own["waypoints"]], float)
-    ids = tuple(t["id"] for t in targets)
+    s, tgt, wps, ids = initial_states(enc)
+    speed = enc.own["speed_mps"]
     tracker = components.RadarTracker(
         det, detect.filter_params(det, det.period_s), np.random.default_rng([seed, enc.seed]), ids
     )
@@ -178,23 +171,7 @@ def run(
     layer, held = components.LastResort(p, emerg, ts), components.LayerState()
     every = max(int(round(det.period_s / ts)), 1)
     u_ref = np.array([usv.steady_surge_force(speed, p), 0.0])
-    out = Run(
-        name=enc.name,
-        t=None,
-        own=None,
-        tau=None,
-        targets=None,
-        tracks=None,
-        target_ids=ids,
-        mode=None,
-        emergency=None,
-        solve_ms=None,
-        solve_ok=None,
-        start=s[:2].copy(),
-        waypoints=wps,
-        speed=speed,
-        clearance=avoid.clearance,
-    )
+    out = Run.begun(enc.name, ids, s[:2].copy(), wps, speed, avoid.clearance)
     rec = Recorder()
     from tqdm import tqdm  # progress over simulated steps, on stderr, silent off a terminal
 
@@ -235,6 +212,28 @@ def run(
             s = usv.rk4(s, dec.tau, p, ts)
             tgt[:, :2] += tgt[:, 2:] * ts
     return rec.into(out)
+
+
+def initial_states(enc: Encounter):
+    """The encounter's start: the ownship state (x, y, psi, u, v, r; m, rad, m/s, rad/s), the targets'
+    (x, y, vx, vy) (n, 4) in m and m/s from their speed and heading, the ownship's waypoints (m) and
+    the target ids."""
+    own, targets = enc.own, enc.targets
+    s = np.array([own["x_m"], own["y_m"], np.radians(own["heading_deg"]), own["speed_mps"], 0.0, 0.0])
+    tgt = np.array(
+        [
+            [
+                t["x_m"],
+                t["y_m"],
+                t["speed_mps"] * np.cos(np.radians(t["heading_deg"])),
+                t["speed_mps"] * np.sin(np.radians(t["heading_deg"])),
+            ]
+            for t in targets
+        ],
+        float,
+    ).reshape(len(targets), 4)
+    wps = np.array([[w["x_m"], w["y_m"]] for w in own["waypoints"]], float)
+    return s, tgt, wps, tuple(t["id"] for t in targets)
 
 
 @dataclass
