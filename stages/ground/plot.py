@@ -155,94 +155,34 @@ def tasks(model, exp, risk, paths, scores, vehicle, ends, title, dpi) -> list:
 
     wide = ndimage.maximum_filter(exp.cars, size=5)  # roads are one cell wide: drawn 5 cells wide
     cell = f"{g.cell:g} m cell"
+    risk_map = dict(norm=pos(risk), cmap="magma", mask=outside)
+    maps = (  # (figure, cells, what they show, colour-bar label, how drawn)
+        ("fig07_population", exp.residents, f"residents per {cell} (2020 census, dasymetric)", "people per cell",
+         dict(norm=pos(exp.residents), mask=outside)),
+        ("fig08_building_cover", exp.cover, "building-to-land ratio (synthetic unless a GeoTIFF is given)",
+         "cover ratio [-]", dict(cmap="cividis", mask=outside)),
+        ("fig09_traffic", wide, f"people in cars per {cell} (synthetic road layer, drawn 5 cells wide)",
+         "people per cell", dict(cmap="plasma", mask=outside | (wide <= 0), backdrop=~outside)),
+        ("fig10_exposure", exp.exposed, f"people exposed to a falling UAV per {cell}", "people per cell",
+         dict(norm=pos(exp.exposed), mask=outside)),
+        ("fig11_risk_map", risk, "ground risk map P_fat|event", "fatalities per event", risk_map),
+        ("fig12_paths", risk, "flight paths over the ground risk map", "P_fat|event",
+         dict(risk_map, paths=paths, ends=ends)),
+    )  # fmt: skip
     return [
         ("groundrisk_fig04_impact_pdf.png", lambda p: impact_pdf(model, title, p, dpi)),
         ("groundrisk_fig05_fatality_curve.png", lambda p: fatality_curve(model, vehicle, title, p, dpi)),
-        (
-            "groundrisk_fig07_population.png",
-            lambda p: _map(
-                g,
-                exp.residents,
-                f"{title}\nresidents per {cell} (2020 census, dasymetric)",
-                "people per cell",
-                p,
-                dpi,
-                norm=pos(exp.residents),
-                mask=outside,
-            ),
-        ),
-        (
-            "groundrisk_fig08_building_cover.png",
-            lambda p: _map(
-                g,
-                exp.cover,
-                f"{title}\nbuilding-to-land ratio (synthetic unless a GeoTIFF is given)",
-                "cover ratio [-]",
-                p,
-                dpi,
-                cmap="cividis",
-                mask=outside,
-            ),
-        ),
-        (
-            "groundrisk_fig09_traffic.png",
-            lambda p: _map(
-                g,
-                wide,
-                f"{title}\npeople in cars per {cell} (synthetic road layer, drawn 5 cells wide)",
-                "people per cell",
-                p,
-                dpi,
-                cmap="plasma",
-                mask=outside | (wide <= 0),
-                backdrop=~outside,
-            ),
-        ),
-        (
-            "groundrisk_fig10_exposure.png",
-            lambda p: _map(
-                g,
-                exp.exposed,
-                f"{title}\npeople exposed to a falling UAV per {cell}",
-                "people per cell",
-                p,
-                dpi,
-                norm=pos(exp.exposed),
-                mask=outside,
-            ),
-        ),
-        (
-            "groundrisk_fig11_risk_map.png",
-            lambda p: _map(
-                g,
-                risk,
-                f"{title}\nground risk map P_fat|event",
-                "fatalities per event",
-                p,
-                dpi,
-                norm=pos(risk),
-                cmap="magma",
-                mask=outside,
-            ),
-        ),
-        (
-            "groundrisk_fig12_paths.png",
-            lambda p: _map(
-                g,
-                risk,
-                f"{title}\nflight paths over the ground risk map",
-                "P_fat|event",
-                p,
-                dpi,
-                norm=pos(risk),
-                cmap="magma",
-                mask=outside,
-                paths=paths,
-                ends=ends,
-            ),
+        *(
+            (f"groundrisk_{fig}.png", _map_task(g, a, f"{title}\n{what}", label, dpi, kw))
+            for fig, a, what, label, kw in maps
         ),
         ("groundrisk_fig13_risk_along_path.png", lambda p: risk_along(scores, title, p, dpi)),
     ]
+
+
+def _map_task(g, cells, title, label, dpi, how: dict):
+    """draw(path) of one map figure (:func:`_map` with ``how`` as its keywords)."""
+    return lambda path: _map(g, cells, title, label, path, dpi, **how)
 
 
 def render(model, exp, risk, paths, scores, vehicle, ends, title: str, dpi: int) -> dict:
