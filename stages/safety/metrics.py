@@ -152,35 +152,59 @@ def weight_check(
     vmd_edges_ft,
     family: float = 0.01,
 ):
-    """Rows: the unmitigated probabilities (when the frames hold flights) and the distributions of
-    :func:`checked`, each with its statistic, threshold and ``agrees``."""
+    """Rows: the unmitigated probabilities (when the frames hold flights), the distributions of
+    :func:`checked` and two weighted means, each with its statistic, threshold and ``agrees`` (the
+    family-wise level ``family`` split over each check's bins)."""
+    frames = (importance, nominal)
+    rows = _probability_rows(frames, n_boot, seed, family)
+    rows += _distribution_rows(frames, hmd_edges_ft, vmd_edges_ft, family)
+    rows += _mean_rows(frames, family)
+    return pd.DataFrame(rows)
+
+
+def _row(frames, check, est, est_ci, nom, nom_ci, z, crit) -> dict:
+    importance, nominal = frames
+    return {
+        "check": check,
+        "importance": est,
+        "importance_ci": est_ci,
+        "nominal": nom,
+        "nominal_ci": nom_ci,
+        "statistic_max_abs_z": z,
+        "threshold": crit,
+        "agrees": bool(z < crit),
+        "encounters": f"{len(importance)} / {len(nominal)}",
+        "ess_importance": sm.kish(importance.weight),
+    }
+
+
+def _probability_rows(frames, n_boot, seed, family) -> list:
+    """P(NMAC) and P(LoWC) unmitigated, weighted, in both sets: |a - b| over the standard errors of
+    their bootstrap intervals (two-sided normal threshold at ``family``)."""
     rows = []
     for ev in ("nmac", "lowc"):
         col = f"{ev}_unmitigated"
-        if col not in importance or col not in nominal:
+        if any(col not in f for f in frames):
             continue
         est = []
-        for f in (importance, nominal):
+        for f in frames:
             one = np.ones(len(f), dtype=bool)
             e, lo, hi = sm.weighted_ratios(f.weight.to_numpy(), [(f[col].to_numpy(bool), one)], n_boot, seed)
             est.append((e[0], lo[0], hi[0]))
         (a, alo, ahi), (b, blo, bhi) = est
         se = np.hypot((ahi - alo) / (2 * 1.96), (bhi - blo) / (2 * 1.96))
         z = abs(a - b) / se if se > 0 else (0.0 if a == b else np.inf)
-        rows.append(
-            {
-                "check": f"P({ev.upper()}) unmitigated",
-                "importance": a,
-                "importance_ci": f"[{alo:.3g}, {ahi:.3g}]",
-                "nominal": b,
-                "nominal_ci": f"[{blo:.3g}, {bhi:.3g}]",
-                "statistic_max_abs_z": z,
-                "threshold": float(norm.ppf(1 - family / 2)),
-                "agrees": bool(z < norm.ppf(1 - family / 2)),
-                "encounters": f"{len(importance)} / {len(nominal)}",
-                "ess_importance": sm.kish(importance.weight),
-            }
-        )
+        crit = float(norm.ppf(1 - family / 2))
+        ci = (f"[{alo:.3g}, {ahi:.3g}]", f"[{blo:.3g}, {bhi:.3g}]")
+        rows.append(_row(frames, f"P({ev.upper()}) unmitigated", a, ci[0], b, ci[1], z, crit))
+    return rows
+
+
+def _distribution_rows(frames, hmd_edges_ft, vmd_edges_ft, family) -> list:
+    """Each :func:`checked` variable's weighted bin shares against the nominal ones: the largest
+    |z| over the bins (nominal deciles where no edges are given; Bonferroni over the bins)."""
+    importance, nominal = frames
+    rows = []
     for col, (what, edges) in checked(hmd_edges_ft, vmd_edges_ft).items():
         if edges is None:
             edges = np.unique(np.quantile(nominal[col], np.linspace(0, 1, 11)))
@@ -190,44 +214,27 @@ def weight_check(
         z = np.abs(p1 - p2) / np.sqrt(np.maximum(v1 + v2, 1e-300))
         crit = float(norm.ppf(1 - family / (2 * len(p1))))
         worst = int(np.argmax(z))
-        rows.append(
-            {
-                "check": f"distribution of the {what} ({len(p1)} bins)",
-                "importance": p1[worst],
-                "importance_ci": f"worst bin [{edges[worst]:g}, {edges[worst + 1]:g})",
-                "nominal": p2[worst],
-                "nominal_ci": "",
-                "statistic_max_abs_z": float(z.max()),
-                "threshold": crit,
-                "agrees": bool(z.max() < crit),
-                "encounters": f"{len(importance)} / {len(nominal)}",
-                "ess_importance": sm.kish(importance.weight),
-            }
-        )
+        span = f"worst bin [{edges[worst]:g}, {edges[worst + 1]:g})"
+        check = f"distribution of the {what} ({len(p1)} bins)"
+        rows.append(_row(frames, check, p1[worst], span, p2[worst], "", float(z.max()), crit))
+    return rows
+
+
+def _mean_rows(frames, family) -> list:
+    """The weighted means of the relative speed and |VMD| at TCA against the nominal ones."""
+    rows = []
     for col, what in (("rel_speed_tca_kt", "relative speed at TCA [kt]"), ("abs_vmd", "|VMD| at TCA [ft]")):
         m = []
-        for f in (importance, nominal):
+        for f in frames:
             x = f.vmd_ft.abs().to_numpy() if col == "abs_vmd" else f[col].to_numpy()
             w = f.weight.to_numpy()
             mean = float((w * x).sum() / w.sum())
             m.append((mean, float(((w * (x - mean)) ** 2).sum() / w.sum() ** 2)))
         z = abs(m[0][0] - m[1][0]) / np.sqrt(m[0][1] + m[1][1])
         crit = float(norm.ppf(1 - family / 2))
-        rows.append(
-            {
-                "check": f"mean {what}",
-                "importance": m[0][0],
-                "importance_ci": f"+- {1.96 * np.sqrt(m[0][1]):.3g}",
-                "nominal": m[1][0],
-                "nominal_ci": f"+- {1.96 * np.sqrt(m[1][1]):.3g}",
-                "statistic_max_abs_z": float(z),
-                "threshold": crit,
-                "agrees": bool(z < crit),
-                "encounters": f"{len(importance)} / {len(nominal)}",
-                "ess_importance": sm.kish(importance.weight),
-            }
-        )
-    return pd.DataFrame(rows)
+        ci = (f"+- {1.96 * np.sqrt(m[0][1]):.3g}", f"+- {1.96 * np.sqrt(m[1][1]):.3g}")
+        rows.append(_row(frames, f"mean {what}", m[0][0], ci[0], m[1][0], ci[1], float(z), crit))
+    return rows
 
 
 def alerting(frame: pd.DataFrame) -> pd.DataFrame:
