@@ -30,25 +30,25 @@ sys.path.insert(0, str(ROOT))
 
 from hydra import compose, initialize_config_dir  # noqa: E402
 
-from config import experiment, sea  # noqa: E402
+from config import experiment, sea, sea_models  # noqa: E402
 from models.sea import nmpc  # noqa: E402
 from stages.sea import score, simulate  # noqa: E402
 
 
 def closed_loop(cfg, nlp_solver=None):
     enc = simulate.encounter_of(cfg.scenario)
-    settings = sea.nmpc_of(cfg.vehicle, cfg.solver, len(enc.targets))
+    settings = sea_models.nmpc_of(cfg.vehicle, cfg.solver, len(enc.targets))
     if nlp_solver is not None:
         settings = dataclasses.replace(settings, nlp_solver=nlp_solver)
-    nmpc.NMPC(sea.usv_of(cfg.vehicle), settings)  # builds (or finds) the compiled library before timing
+    nmpc.NMPC(sea_models.usv_of(cfg.vehicle), settings)  # builds (or finds) the compiled library before timing
     return simulate.run(
         enc,
-        sea.usv_of(cfg.vehicle),
+        sea_models.usv_of(cfg.vehicle),
         settings,
-        sea.avoidance_of(cfg.vehicle, cfg.solver),
-        sea.radar_of(cfg.detector),
+        sea_models.avoidance_of(cfg.vehicle, cfg.solver),
+        sea_models.radar_of(cfg.detector),
         cfg.seed,
-        sea.emergency_of(cfg.vehicle, cfg.solver),
+        sea_models.emergency_of(cfg.vehicle, cfg.solver),
         sea.planner_of(cfg.solver),
     )
 

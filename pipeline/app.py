@@ -22,6 +22,7 @@ from config.errors import UserError, one_line, signal_of, terminate_as_interrupt
 from pipeline import cache
 from pipeline import run as pipeline_run
 from pipeline.describe import describe, fail, to_schema  # noqa: F401 - the driver's names of old
+from pipeline.parent_watch import exit_with_parent
 from pipeline.run_dirs import (  # noqa: F401 - the driver's names of old
     INTERRUPTED,
     RunDirLock,
@@ -89,7 +90,7 @@ def _watch_parent() -> None:
     # Ctrl-C reaches every process of the terminal's group: the launching process handles it (stops
     # the workers, marks their run dirs, writes the summary); a worker's own traceback would only add noise
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    pipeline_run.exit_with_parent(os.getppid())
+    exit_with_parent(os.getppid())
     _watch_parent.started = True
 
 

@@ -75,7 +75,7 @@ def build() -> None:
 
 
 if __name__ == "__main__":
-    from pipeline.run import exit_with_parent
+    from pipeline.parent_watch import exit_with_parent
 
     job = int(sys.argv[1])
     exit_with_parent(job)  # watches from here on; a job already gone is caught below

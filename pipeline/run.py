@@ -22,6 +22,7 @@ from omegaconf import OmegaConf
 from config import experiment
 from pipeline import cache, compile_progress
 from pipeline import compile_ahead as ahead
+from pipeline.parent_watch import exit_with_parent
 from reports import io
 
 log = logging.getLogger("pipeline")
@@ -35,31 +36,10 @@ CHAINS = {
 }
 
 
-def exit_with_parent(parent: int) -> None:
-    """In a worker process started by ``parent``: exit as soon as ``parent`` is gone (a killed sweep's
-    workers used to idle for minutes), checked every second by a daemon thread; once per process, and
-    never in ``parent`` itself."""
-    import os
-    import threading
-    import time
-
-    if os.getpid() == parent or os.getppid() != parent or getattr(exit_with_parent, "watching", False):
-        return
-
-    def watch():
-        while True:
-            time.sleep(1.0)
-            if os.getppid() != parent:
-                os._exit(1)
-
-    threading.Thread(target=watch, name="parent-watch", daemon=True).start()
-    exit_with_parent.watching = True
-
-
 def preload(parent: int | None = None) -> None:
     """Import the chains of every kind and OpenAP's aircraft list: what a fresh job process spends
     its first seconds on (a launcher's workers call it while the sweep's jobs are being checked).
-    ``parent``: the sweep's process, whose death ends this worker (:func:`exit_with_parent`) even
+    ``parent``: the sweep's process, whose death ends this worker (:func:`pipeline.parent_watch.exit_with_parent`) even
     before it runs a job."""
     if parent is not None:
         exit_with_parent(parent)

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from config import experiment, sea
+from config import experiment, sea, sea_models
 from reports import io, tables
 from stages.deferred import Deferred
 from stages.sea import score, simulate
@@ -22,17 +22,17 @@ log = logging.getLogger("pipeline")
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
     enc = simulate.encounter_of(sc)
-    det = sea.radar_of(cfg.detector)
+    det = sea_models.radar_of(cfg.detector)
     sim = store.run(
         "simulate",
         simulate.run,
         enc,
-        sea.usv_of(cfg.vehicle),
-        sea.nmpc_of(cfg.vehicle, cfg.solver, len(enc.targets)),
-        sea.avoidance_of(cfg.vehicle, cfg.solver),
+        sea_models.usv_of(cfg.vehicle),
+        sea_models.nmpc_of(cfg.vehicle, cfg.solver, len(enc.targets)),
+        sea_models.avoidance_of(cfg.vehicle, cfg.solver),
         det,
         cfg.seed,
-        sea.emergency_of(cfg.vehicle, cfg.solver),
+        sea_models.emergency_of(cfg.vehicle, cfg.solver),
         sea.planner_of(cfg.solver),
     )
     fails = int((~sim.solve_ok).sum())

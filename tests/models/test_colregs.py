@@ -59,12 +59,12 @@ def test_cpa_risk():
 def test_a_return_course_into_another_target_hands_the_avoidance_over():
     import dataclasses
 
-    from config import sea
+    from config import sea_models
     from stages.sea import recover
     from tests.helpers import compose_config
 
     cfg = compose_config("scenario=ship_head_on")
-    avoid = sea.avoidance_of(cfg.vehicle, cfg.solver)
+    avoid = sea_models.avoidance_of(cfg.vehicle, cfg.solver)
     own, goal = np.array([0.0, 40.0]), np.array([40.0, 0.0])  # 40 m east of the path, heading back to it
     passed = (np.array([-40.0, 40.0, -3.0, 0.0]), np.eye(4))  # the target just avoided, behind and opening
     # a target crossing from the west that the return course (toward the goal) meets in 17 s, the

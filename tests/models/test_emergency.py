@@ -5,7 +5,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from config import sea
+from config import sea_models
 from models.sea import emergency, usv
 from tests.helpers import compose_config
 
@@ -13,8 +13,8 @@ from tests.helpers import compose_config
 @pytest.fixture(scope="module")
 def setup():
     cfg = compose_config("scenario=ship_head_on")
-    p = sea.usv_of(cfg.vehicle)
-    e = sea.emergency_of(cfg.vehicle, cfg.solver)
+    p = sea_models.usv_of(cfg.vehicle)
+    e = sea_models.emergency_of(cfg.vehicle, cfg.solver)
     ts = cfg.solver.ts_s
     n = cfg.solver.horizon
     tau = np.array([usv.steady_surge_force(3.0, p), 0.0])

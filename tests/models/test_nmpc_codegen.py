@@ -5,7 +5,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from config import sea
+from config import sea_models
 from models.sea import nmpc, nmpc_codegen, usv
 from tests.helpers import compose_config
 
@@ -32,8 +32,8 @@ def _closed_loop(ctrl, p, steps=25):
 
 def test_compiled_solves_equal_the_interpreted_ones(tmp_path):
     cfg = compose_config("scenario=ship_head_on", "solver.horizon=12")
-    p = sea.usv_of(cfg.vehicle)
-    s = sea.nmpc_of(cfg.vehicle, cfg.solver, 1)
+    p = sea_models.usv_of(cfg.vehicle)
+    s = sea_models.nmpc_of(cfg.vehicle, cfg.solver, 1)
     assert s.codegen != "off"  # the shipped setting compiles
     compiled = nmpc.NMPC(p, s, tmp_path)
     interpreted = nmpc.NMPC(p, dataclasses.replace(s, codegen="off"))
@@ -47,7 +47,7 @@ def test_compiled_solves_equal_the_interpreted_ones(tmp_path):
     nmpc.NMPC(p, s, tmp_path)
     assert [f.stat().st_mtime_ns for f in tmp_path.glob("nmpc_*.so")] == [stamp]
     # another problem (two obstacles) is another library
-    nmpc.NMPC(p, sea.nmpc_of(cfg.vehicle, cfg.solver, 2), tmp_path)
+    nmpc.NMPC(p, sea_models.nmpc_of(cfg.vehicle, cfg.solver, 2), tmp_path)
     assert len(list(tmp_path.glob("nmpc_*.so"))) == 2
 
 

@@ -5,7 +5,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from config import sea
+from config import sea_models
 from config.errors import ConfigError
 from models.sea import nmpc
 from tests.helpers import compose_config
@@ -14,8 +14,8 @@ from tests.models.test_nmpc_codegen import _closed_loop
 
 def test_fatrop_and_ipopt_fly_the_same_closed_loop():
     cfg = compose_config("scenario=ship_head_on", "solver.horizon=12", "solver.codegen=off")
-    p = sea.usv_of(cfg.vehicle)
-    s = sea.nmpc_of(cfg.vehicle, cfg.solver, 1)
+    p = sea_models.usv_of(cfg.vehicle)
+    s = sea_models.nmpc_of(cfg.vehicle, cfg.solver, 1)
     assert s.nlp_solver == "fatrop"  # the shipped solver
     t_f, p_f = _closed_loop(nmpc.NMPC(p, s), p)
     t_i, p_i = _closed_loop(nmpc.NMPC(p, dataclasses.replace(s, nlp_solver="ipopt")), p)

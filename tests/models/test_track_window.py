@@ -5,7 +5,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from config import sea
+from config import sea_models
 from models.sea import pdaf, radar, track_window
 from pipeline.compose import project_config
 from stages.sea import detect
@@ -13,7 +13,7 @@ from stages.sea import detect
 
 @lru_cache(maxsize=None)
 def _radar(overrides):
-    return sea.radar_of(project_config(["scenario=ship_head_on", *overrides]).detector)
+    return sea_models.radar_of(project_config(["scenario=ship_head_on", *overrides]).detector)
 
 
 def _loop(seed, x0, scans=120, overrides=()):
