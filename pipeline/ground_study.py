@@ -287,7 +287,7 @@ def _progress_map(n: int, jobs: int) -> list:
 
 def od_study(args) -> Path:
     from models.fork_pool import available_cpus
-    from reports.tables import GROUNDRISK_PAPER
+    from reports.groundrisk_tables import GROUNDRISK_PAPER
 
     grid, risk, exp, uav, rp = risk_map(args.overrides)
     pairs = draw_pairs(grid, exp.residents > 0, args.pairs, args.length_m, args.seed)

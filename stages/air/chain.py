@@ -14,7 +14,7 @@ import logging
 from pathlib import Path
 
 from config import air, experiment, resolvers, surveillance
-from reports import bands_table, io, results, tables
+from reports import bands_table, io, results, thesis_tables
 from stages.air import bands as abands
 from stages.air import detect, simulate
 from stages.air import recover as arecover
@@ -65,7 +65,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
                 io.write_text(run_dir / "results" / "resolutions.csv", bands_table.to_csv_text(snap.resolutions)),
             ]
             log.info("[bands] ownship at t = %.0f s: %d intervals over 4 dimensions", snap.time_s, len(snap.bands))
-    files += tables.config_tables(cfg, run_dir / "tables")
+    files += thesis_tables.config_tables(cfg, run_dir / "tables")
     outcome = None
     if cfg.solver is not None:
         outcome = _resolve(cfg, store, sim, det, run_dir, plan, perf, det_params)
@@ -115,7 +115,7 @@ def _resolve(cfg: experiment.Config, store, sim, det, run_dir: Path, plan, perf,
     log.info(
         "[score] chosen %s (cost %.4g, return at CPA %+.0f s)", chosen.resolution, chosen.cost, chosen.return_offset_s
     )
-    files = tables.resolution_tables(costs, recovered, sc, cfg.solver, run_dir / "tables")
+    files = thesis_tables.resolution_tables(costs, recovered, sc, cfg.solver, run_dir / "tables")
     summary = costs.assign(
         case=sc.name, solver=cfg.solver.name, t_alert_s=resolved.ctx.t_alert, t_cpa_s=resolved.ctx.t_cpa
     )

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from config import budget, experiment, ground
 from config.errors import require_finite
-from reports import ground_results, io, tables
+from reports import ground_results, groundrisk_tables, io
 from stages.deferred import Deferred
 from stages.ground import detect, resolve, score, simulate
 
@@ -44,7 +44,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         require_finite(f"results.{name} path risk", [s.total, s.time, s.length])
         log.info("[score] %s: %.4e fatalities per operation, %.1f s, %.0f m", name, s.total, s.time, s.length)
     files = ground_results.write(run_dir, exp, risk, model, scores)
-    files += tables.groundrisk_tables(cfg.vehicle, scores, run_dir / "tables")
+    files += groundrisk_tables.groundrisk_tables(cfg.vehicle, scores, run_dir / "tables")
     if cfg.plot.enabled:
         xy = resolve.endpoints(ends, exp.grid)
         pngs = store.run("plot", PLOT, model, exp, risk, paths, scores, uav, xy, sc.title or sc.name, cfg.plot.dpi)

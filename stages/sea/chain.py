@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from config import experiment, sea, sea_models
-from reports import io, tables
+from reports import io, ship_tables
 from stages.deferred import Deferred
 from stages.sea import score, simulate
 
@@ -73,7 +73,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
             res / "events.json", {"events": sim.events, "arrived_t": sim.arrived_t, "nmpc_failed_solves": fails}
         ),
     ]
-    files += tables.ship_tables(cfg, rmse, run_dir / "tables")
+    files += ship_tables.ship_tables(cfg, rmse, run_dir / "tables")
     if cfg.plot.enabled:
         name, title = sc.name, sc.title or sc.name
         if sc.file is not None:

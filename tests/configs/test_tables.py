@@ -4,7 +4,7 @@ import pandas as pd
 import pytest
 
 from config import experiment
-from reports import tables
+from reports import tables, thesis_tables
 from tests.helpers import compose_config
 
 experiment.register()
@@ -16,7 +16,7 @@ def cfg_for(*overrides):
 
 
 def test_table01_matches_thesis_table1(dataframe_regression):
-    t = tables.thesis_table01(cfg_for().detector)
+    t = thesis_tables.thesis_table01(cfg_for().detector)
     assert list(t.alert) == ["Preventive", "Corrective", "Warning", "LoWC"]
     assert list(t.score) == [1, 2, 3, 4]
     assert list(t.level) == ["Caution", "Caution", "Warning", "Warning"]
@@ -33,7 +33,7 @@ def test_table01_matches_thesis_table1(dataframe_regression):
 @pytest.mark.parametrize("name,number", CASES.items())
 def test_waypoint_tables(name, number, tmp_path, dataframe_regression):
     cfg = cfg_for(f"scenario={name}")
-    paths = tables.config_tables(cfg, tmp_path)
+    paths = thesis_tables.config_tables(cfg, tmp_path)
     stem = f"thesis_table{number:02d}_{name.split('_')[0]}_waypoints"
     assert {p.name for p in paths} >= {f"{stem}.csv", f"{stem}.md"}
     t = pd.read_csv(tmp_path / f"{stem}.csv")
@@ -57,7 +57,7 @@ def test_table_names_follow_the_convention():
 
 
 def test_table02_holds_spec_table2(dataframe_regression):
-    t = tables.thesis_table02(cfg_for("solver=tcas2").solver)
+    t = thesis_tables.thesis_table02(cfg_for("solver=tcas2").solver)
     by_sl = t.set_index("sl")
     # docs/models.md A4 Table 2, transcribed independently of the YAML: SL -> tau TA/RA, DMOD TA/RA, ZTHR TA/RA, ALIM
     spec = {
@@ -77,7 +77,7 @@ def test_table02_holds_spec_table2(dataframe_regression):
 
 def test_table03_lists_the_ra_types(dataframe_regression):
     """Thesis Table 3 in its own layout (transcribed from the thesis, independently of the config)."""
-    t = tables.thesis_table03(cfg_for("solver=tcas2").solver)
+    t = thesis_tables.thesis_table03(cfg_for("solver=tcas2").solver)
     assert len(t) == 12
     assert t.upward_ra.tolist()[:5] == [
         "Climb",
@@ -94,7 +94,7 @@ def test_table03_lists_the_ra_types(dataframe_regression):
 
 
 def test_ra_logic_lists_what_the_logic_issues(dataframe_regression):
-    t = tables.tcas_ra_logic(cfg_for("solver=tcas2").solver)
+    t = thesis_tables.tcas_ra_logic(cfg_for("solver=tcas2").solver)
     assert {
         "Climb",
         "Descend",
