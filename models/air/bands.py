@@ -43,7 +43,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.air import band_hysteresis, last_time, wellclear
+from models.air import band_hysteresis, maneuver_time, wellclear
 from models.air import bands_kernels as bk
 from models.air.band_dimensions import dimensions as dimensions  # re-exported: documented where defined
 from models.air.band_intervals import color, is_empty
@@ -57,8 +57,6 @@ from models.air.wcv_sum import ROW
 REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
 CONFLICT_REGIONS = ("NEAR", "MID", "FAR")  # DAIDALUS conflict-region index 0, 1, 2
 DIMENSIONS = ("hdir", "hs", "vs", "alt")
-_LAST_TIME_CODE = {"hdir": last_time.HDIR, "hs": last_time.HS, "vs": last_time.VS}
-_NO_TARGETS = np.zeros(0)
 
 
 # this module's own public names (the API reference lists them once, here); the names imported
@@ -191,73 +189,10 @@ class BandsSolver:
         if t_in == 0.0:
             return {d: -math.inf for d in dims}
         det = WCV.of([th])
-        return {name: self._last_time(self.dims[name], own, intr, det, t_in) for name in dims}
-
-    def _last_time(self, dim, own, intr, det, t_in) -> float:
-        """One dimension's last time to manoeuvre: the compiled search (models.air.last_time) for a
-        kinematic dimension, the pivot-by-pivot one for an instantaneous dimension."""
-        prm = self.prm
-        if dim.instantaneous() or not self.compiled:
-            return self._last_time_search(dim, own, intr, det, t_in)
-        if dim.name == "alt":
-            return last_time.last_time(
-                own,
-                intr,
-                t_in,
-                det.params,
-                prm.lookahead,
-                last_time.ALT,
-                True,
-                0,
-                0,
-                0.0,
-                prm.vertical_rate,
-                dim.targets(),
-                prm.alt_min,
-                prm.alt_max,
-                prm.vertical_accel,
-            )
-        maxl, maxr = dim.max_steps(own)  # the velocity, and with it the grid, is the same at every pivot
-        valid = dim.valid(own)
-        dim.clear()
-        return last_time.last_time(
-            own,
-            intr,
-            t_in,
-            det.params,
-            prm.lookahead,
-            _LAST_TIME_CODE[dim.name],
-            valid,
-            maxl,
-            maxr,
-            dim.step(),
-            dim.rate(),
-            _NO_TARGETS,
-            0.0,
-            0.0,
-            0.0,
-        )
-
-    def _last_time_search(self, dim, own, intr, det, t_in) -> float:
-        """The bisection of :meth:`last_time_to_maneuver`, one candidate sweep per pivot in Python."""
-        th = det.params[0]
-        red_t, green_t, pivot = t_in, 0.0, 0.0
-        while red_t - green_t > 0.5:
-            o = np.concatenate([own[:3] + pivot * own[3:], own[3:]])
-            i = np.concatenate([intr[:3] + pivot * intr[3:], intr[3:]])
-            d = o - i
-            red = bk.violation(d[0], d[1], d[2], d[3], d[4], d[5], th)
-            if not red and dim.valid(o):
-                red = not dim.any_green(
-                    o, i[None, :3], i[None, 3:], Check(det, 0.0, np.array([self.prm.lookahead]), los_step=False)
-                )
-            dim.clear()
-            if red:
-                red_t = pivot
-            else:
-                green_t = pivot
-            pivot = 0.5 * (red_t + green_t)
-        return -math.inf if green_t == 0.0 else green_t
+        return {
+            name: maneuver_time.last_time(self.prm, self.dims[name], own, intr, det, t_in, self.compiled)
+            for name in dims
+        }
 
     # ------------------------------------------------------------------
     def _region_aircraft(self, dim, own, intr, alerters, regions, conflict_acs, cand, r, clear=None):
