@@ -36,7 +36,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from config import air, resolvers  # noqa: E402
+from config import air, resolver_models  # noqa: E402
 from models import units as u  # noqa: E402
 from models.air import (
     bands,  # noqa: E402
@@ -232,7 +232,7 @@ def main(argv=None):
     warm = encounter(rng, 2)
     rows = []
     for mode in ("kinematic", "instantaneous"):
-        prm = resolvers.bands_params_of(conf, kinematic=(mode == "kinematic"))
+        prm = resolver_models.bands_params_of(conf, kinematic=(mode == "kinematic"))
         solver = bands.BandsSolver(prm)
         solver.compute(warm[0], warm[1], [al, al])  # compile the kernels
         base = None

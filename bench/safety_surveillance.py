@@ -43,7 +43,7 @@ def _assumptions(sv) -> str:
 def main(argv=None) -> int:
     import pandas as pd
 
-    from config import resolvers, safety
+    from config import resolver_models, safety
     from models.air.resolvers import BandsResolver
     from pipeline import app
     from pipeline.compose import compose_raw
@@ -66,7 +66,9 @@ def main(argv=None) -> int:
         ]
         cfg = app.to_schema(compose_raw(over))
         sc = cfg.scenario
-        resolver = BandsResolver(name=cfg.solver.name, bands=resolvers.bands_params_of(cfg.solver.bands), start_wcs=1)
+        resolver = BandsResolver(
+            name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1
+        )
         args = (safety.model_path(sc), chain.batch_params(sc, cfg.surveillance), resolver, safety.pilot_of(cfg.solver))
         if base is None:  # numba's kernels compiled before any timing
             small = dataclasses.replace(args[1], n=20, max_candidates=20 * 400)

@@ -312,7 +312,7 @@ def tcas_of(cfg: Config):
 
 def validate(cfg: Config) -> Config:
     """Range checks on a built config object; raises ConfigError."""
-    from config import budget, ground, resolvers, safety, sea, traffic
+    from config import budget, ground, resolver_models, resolvers, safety, sea, traffic
 
     if isinstance(cfg.scenario, ScenarioConf):
         validate_scenario(cfg.scenario)
@@ -341,7 +341,7 @@ def validate(cfg: Config) -> Config:
             else:
                 resolvers.validate_bands(cfg.solver)
             if isinstance(cfg.solver, resolvers.PluginConf):
-                resolvers.plugin_resolver(cfg.solver)  # importable, and has the protocol's methods
+                resolver_models.plugin_resolver(cfg.solver)  # importable, and has the protocol's methods
         if cfg.bands is not None:
             GROUP_CHECKS["bands"](cfg.bands, "bands")
         if cfg.tcas is not None:

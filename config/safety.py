@@ -440,7 +440,7 @@ def intruder_tcas_of(sc: SafetyScenarioConf):
     """The intruder's TCAS II (models.air.intruder_response.IntruderTCAS), or None when unequipped."""
     if sc.intruder_equipage.name != "tcas2":
         return None
-    from config.resolvers import ra_logic_of, tcas_table_of
+    from config.resolver_models import ra_logic_of, tcas_table_of
     from models.air.intruder_response import IntruderTCAS
 
     t = sc.intruder_equipage.tcas

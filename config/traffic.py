@@ -78,7 +78,7 @@ def validate_solver(s: TrafficBandsConf, prefix="solver"):
 
 def resolver_of(s: TrafficBandsConf):
     """SI resolution policy of a traffic run (models.air.traffic_resolution)."""
-    from config.resolvers import bands_params_of
+    from config.resolver_models import bands_params_of
     from models.air.traffic_resolution import TrafficResolver
 
     return TrafficResolver(

@@ -60,13 +60,13 @@ def build() -> None:
     detectors the job has written most of them (measured: this order beat recovery first)."""
     import numpy as np
 
-    from config import resolvers
+    from config import resolver_models
     from models.air.band_volumes import row
     from models.air.bands import BandsSolver
     from models.air.wellclear import WCVThresholds
     from pipeline.replay import load_bands
 
-    solver = BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
+    solver = BandsSolver(resolver_models.bands_params_of(load_bands(), kinematic=True))
     own = np.array([0.0, 0.0, 3000.0, 0.0, 128.0, 0.0])
     si, vi = np.array([[0.0, 1500.0, 3000.0]]), np.array([[0.0, -128.0, 0.0]])
     params = np.array([row(WCVThresholds(1219.2, 137.16, 35.0, 0.0, 55.0, 75.0))], dtype=float)

@@ -299,10 +299,10 @@ def replay_daa(
 def _last_times(enc, det):
     """Row i -> DAIDALUS' last_time_to_maneuver of each dimension (kinematic bands), and the warm-up
     of its kernels."""
-    from config import resolvers
+    from config import resolver_models
     from models.air import bands
 
-    solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
+    solver = bands.BandsSolver(resolver_models.bands_params_of(load_bands(), kinematic=True))
     als = pair_alerters(enc, det)
     return (
         lambda i: solver.last_time_to_maneuver(enc.own[i], enc.intr[i], als[i]),
@@ -337,14 +337,14 @@ def _bands(enc, det, mode, solver_path, early, jobs, per_row, warm):
     alert hysteresis, the bands get DAIDALUS' hysteresis and persistence too) and ``per_row`` of every row,
     in one pass; returns ((results, solver, alerters, hysteresis, early) for :func:`_bands_tables`,
     per-row values)."""
-    from config import resolvers
+    from config import resolver_models
     from models.air import bands
     from reports import bands_table
 
     conf = load_bands(solver_path)
-    solver = bands.BandsSolver(resolvers.bands_params_of(conf, kinematic=(mode == "kinematic")))
+    solver = bands.BandsSolver(resolver_models.bands_params_of(conf, kinematic=(mode == "kinematic")))
     als = pair_alerters(enc, det)
-    hyst = resolvers.band_hysteresis_of(conf, det) if early is not None else None
+    hyst = resolver_models.band_hysteresis_of(conf, det) if early is not None else None
     snapshots = bands_table.snapshots_of(enc)
     results, rows = bands_table.compute_bands(enc, snapshots, als, solver, early, jobs, per_row, warm)
     return (results, solver, als, hyst, early), rows
@@ -396,13 +396,15 @@ def _safe(name: str) -> str:
 
 
 def replay_tcas(input_path, out_dir, solver_path=DEFAULT) -> Path:
-    from config import resolvers
+    from config import resolver_models
     from formats.daa import read_encounters
     from reports import alerts_table, bands_table
 
     conf = load_tcas(solver_path)
     enc = read_encounters(input_path)
-    frame = bands_table.tcas_frame(enc, resolvers.tcas_table_of(conf), resolvers.ra_logic_of(conf), conf.lookahead_s)
+    frame = bands_table.tcas_frame(
+        enc, resolver_models.tcas_table_of(conf), resolver_models.ra_logic_of(conf), conf.lookahead_s
+    )
     return io.write_text(Path(out_dir) / "alerts.csv", alerts_table.to_csv_text(frame))
 
 

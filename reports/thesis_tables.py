@@ -166,7 +166,7 @@ def thesis_table03(t) -> pd.DataFrame:
 
 def tcas_ra_logic(t) -> pd.DataFrame:
     """Every RA this project's TCAS II logic issues: sense, vertical-speed limit, pilot delay, acceleration."""
-    from config.resolvers import ra_logic_of
+    from config.resolver_models import ra_logic_of
     from models.air.tcas import ra_types
 
     frame = pd.DataFrame(ra_types(ra_logic_of(t)))

@@ -8,7 +8,7 @@ from dataclasses import dataclass, replace
 @dataclass(frozen=True)
 class BandsParams:
     """Band ranges, steps and kinematics (SI: m, m/s, m/s^2, rad, s); built from config by
-    ``config.resolvers.bands_params_of`` -- no values here."""
+    ``config.resolver_models.bands_params_of`` -- no values here."""
 
     lookahead: float
     left_hdir: float

@@ -32,7 +32,7 @@ KINDS = ("track", "gs", "vs", "alt", "ra")
 
 @dataclass(frozen=True)
 class ResolverParams:
-    """A resolver in SI (built by ``config.resolvers.resolver_of``): what proposes the resolutions
+    """A resolver in SI (built by ``config.resolver_models.resolver_of``): what proposes the resolutions
     (``resolver``, a ``models.air.resolvers.Resolver``: the DAIDALUS bands or the TCAS II RA) and
     how a proposed resolution that still conflicts is stepped."""
 

@@ -136,7 +136,7 @@ def threats(own_alt, s, v, table: TCASTable) -> ThreatResult:
 
 @dataclass(frozen=True)
 class RALogic:
-    """Pilot-response model and RA rates (SI; built by ``config.resolvers.ra_logic_of``)."""
+    """Pilot-response model and RA rates (SI; built by ``config.resolver_models.ra_logic_of``)."""
 
     ra_rate: float  # m/s, initial climb / descend RA
     increase_rate: float  # m/s, strengthened RA

@@ -13,7 +13,7 @@ import dataclasses
 import logging
 from pathlib import Path
 
-from config import air, experiment, resolvers, surveillance
+from config import air, experiment, resolver_models, surveillance
 from reports import bands_table, io, results, thesis_tables
 from stages.air import bands as abands
 from stages.air import detect, simulate
@@ -56,7 +56,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
             sim,
             det.wcs,
             det_params,
-            resolvers.bands_params_of(experiment.bands_of(cfg)),
+            resolver_models.bands_params_of(experiment.bands_of(cfg)),
             cfg.plot.bands_time_s,
         )
         if snap is not None:
@@ -93,8 +93,8 @@ def _resolve(cfg: experiment.Config, store, sim, det, run_dir: Path, plan, perf,
     """resolve -> recover -> score for an air run with a solver; the cost tables."""
     sc = cfg.scenario
     conflict_wcs = cfg.cost.conflict_wcs  # the one cost value the flights depend on
-    solver = resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg))
-    recovery = resolvers.recovery_of(cfg.recover)
+    solver = resolver_models.resolver_of(cfg.solver, experiment.bands_of(cfg))
+    recovery = resolver_models.recovery_of(cfg.recover)
     resolved = store.run("resolve", aresolve.run, sim, det.wcs, plan, perf, det_params, solver, conflict_wcs, recovery)
     if not resolved.candidates:
         log.info("[resolve] %s", resolved.reason)

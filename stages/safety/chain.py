@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from config import air, experiment, resolvers, safety, surveillance
+from config import air, experiment, resolver_models, safety, surveillance
 from models import units as u
 from models.air.resolvers import BandsResolver
 from reports import io, tables
@@ -56,7 +56,7 @@ def alerter(cfg: experiment.Config):
 
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
-    resolver = BandsResolver(name=cfg.solver.name, bands=resolvers.bands_params_of(cfg.solver.bands), start_wcs=1)
+    resolver = BandsResolver(name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1)
     frame, sampling = store.run(
         "simulate",
         simulate.run,

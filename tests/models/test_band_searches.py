@@ -5,13 +5,13 @@ import math
 
 import numpy as np
 
-from config import resolvers
+from config import resolver_models
 from models import units as u
 from models.air import bands
 from pipeline.compose import project_config
 from tests.helpers import PHASE_I
 
-PRM = resolvers.bands_params_of(project_config().bands)  # DO-365A kinematic bands, conf/bands/do365a.yaml
+PRM = resolver_models.bands_params_of(project_config().bands)  # DO-365A kinematic bands, conf/bands/do365a.yaml
 FIELDS = (
     "intervals",
     "own_value",

@@ -62,7 +62,7 @@ def test_green_for_every_intruder_is_the_and_of_the_masks():
     import importlib.util
     from pathlib import Path
 
-    from config import resolvers
+    from config import resolver_models
     from models.air import bands
     from models.air.band_intervals import is_empty
     from pipeline.replay import load_bands
@@ -75,7 +75,7 @@ def test_green_for_every_intruder_is_the_and_of_the_masks():
     rng = np.random.default_rng(3)
     th = PHASE_I.levels[1]
     for kinematic in (True, False):
-        solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=kinematic))
+        solver = bands.BandsSolver(resolver_models.bands_params_of(load_bands(), kinematic=kinematic))
         for n in (1, 2, 4, 4, 8, 12):
             own, intr = bench.encounter(rng, n)
             T = np.full(len(intr), 180.0)
@@ -100,7 +100,7 @@ def test_altitude_targets_sharing_a_manoeuvre_get_the_same_result_as_tested_one_
     import importlib.util
     from pathlib import Path
 
-    from config import resolvers
+    from config import resolver_models
     from models.air import band_loops as bl
     from models.air import bands
     from models.air.band_dimensions import green_test
@@ -111,7 +111,7 @@ def test_altitude_targets_sharing_a_manoeuvre_get_the_same_result_as_tested_one_
     )
     bench = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bench)
-    solver = bands.BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
+    solver = bands.BandsSolver(resolver_models.bands_params_of(load_bands(), kinematic=True))
     dim, la = solver.dims["alt"], solver.prm.lookahead
     rng = np.random.default_rng(5)
     th = PHASE_I.levels[1]

@@ -7,13 +7,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from config import resolvers
+from config import resolver_models
 from models import units as u
 from models.air import bands
 from pipeline.compose import project_config
 from tests.helpers import PHASE_I
 
-PRM = resolvers.bands_params_of(project_config().bands)  # DO-365A bands, conf/bands/do365a.yaml
+PRM = resolver_models.bands_params_of(project_config().bands)  # DO-365A bands, conf/bands/do365a.yaml
 KIN = bands.BandsSolver(PRM)
 INST = bands.BandsSolver(PRM.instantaneous())
 REGIONS = {"NONE", "FAR", "MID", "NEAR", "RECOVERY"}

@@ -194,12 +194,12 @@ def test_the_air_kind_alerts_through_the_sensor():
 
 
 def _batch(overrides, n=60):
-    from config import resolvers, safety
+    from config import resolver_models, safety
     from models.air.resolvers import BandsResolver
     from stages.safety import chain, simulate
 
     cfg = project_config(["scenario=safety_uncor", f"scenario.n_encounters={n}", *overrides])
-    resolver = BandsResolver(name=cfg.solver.name, bands=resolvers.bands_params_of(cfg.solver.bands), start_wcs=1)
+    resolver = BandsResolver(name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1)
     prm = chain.batch_params(cfg.scenario, cfg.surveillance)
     return simulate.run(
         safety.model_path(cfg.scenario), prm, resolver, safety.pilot_of(cfg.solver), chain.alerter(cfg)

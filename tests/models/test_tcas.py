@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from config import resolvers
+from config import resolver_models
 from models import units as u
 from models.air import tcas
 from pipeline.compose import project_config
@@ -12,7 +12,7 @@ from pipeline.compose import project_config
 @pytest.fixture(scope="module")
 def tcas_conf():
     conf = project_config().tcas
-    return resolvers.tcas_table_of(conf), resolvers.ra_logic_of(conf)
+    return resolver_models.tcas_table_of(conf), resolver_models.ra_logic_of(conf)
 
 
 def state(x_nmi, y_nmi, alt_ft, trk_deg, gs_kt, vs_fpm):

@@ -20,7 +20,7 @@ JOB = """
 import json, sys
 import numpy as np
 from numba.core import event
-from config import resolvers
+from config import resolver_models
 from config.air import alerter_of
 from models.air.bands import BandsSolver
 from pipeline.replay import load_bands, load_detector
@@ -31,7 +31,7 @@ class Seen(event.Listener):
     def on_end(self, ev):
         pass
 event.register("numba:compile", Seen())
-solver = BandsSolver(resolvers.bands_params_of(load_bands(), kinematic=True))
+solver = BandsSolver(resolver_models.bands_params_of(load_bands(), kinematic=True))
 own = np.array([0.0, 0.0, 3000.0, 0.0, 128.0, 0.0])
 intr = np.array([[0.0, 1500.0, 3000.0, 0.0, -128.0, 0.0]])
 res = solver.compute(own, intr, [alerter_of(load_detector())])

@@ -161,7 +161,7 @@ def test_bad_sweep_values_fail_before_any_job(tmp_path, bad, words, where):
 
 
 def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
-    from config import experiment, resolvers
+    from config import experiment, resolver_models
     from models import units as u
     from stages.air import resolve
     from tests.helpers import air_inputs, air_run, compose_config
@@ -169,9 +169,9 @@ def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
     cfg = compose_config("solver=tcas2")
     plan, perf, det_params = air_inputs(cfg)
     sim, det = air_run(cfg)
-    solver = resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg))
+    solver = resolver_models.resolver_of(cfg.solver, experiment.bands_of(cfg))
     r = resolve.run(
-        sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs, resolvers.recovery_of(cfg.recover)
+        sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs, resolver_models.recovery_of(cfg.recover)
     )
     (c,) = r.candidates
     assert c.name == "tcas_ra" and c.value == pytest.approx(1500.0)  # an initial climb or descend RA
@@ -189,16 +189,16 @@ def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
 
 def _flown(*overrides):
     """The config, nominal run and resolve stage of Case 1 with ``overrides``."""
-    from config import experiment, resolvers
+    from config import experiment, resolver_models
     from stages.air import resolve
     from tests.helpers import air_inputs, air_run, compose_config
 
     cfg = compose_config("solver=daidalus_bands", FAITHFUL, *overrides)
     plan, perf, det_params = air_inputs(cfg)
     sim, det = air_run(cfg)
-    solver = resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg))
+    solver = resolver_models.resolver_of(cfg.solver, experiment.bands_of(cfg))
     r = resolve.run(
-        sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs, resolvers.recovery_of(cfg.recover)
+        sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs, resolver_models.recovery_of(cfg.recover)
     )
     return cfg, (sim, det, plan, perf, det_params, solver), r
 
@@ -238,7 +238,7 @@ def test_the_wcs_window_variants_score_the_same_flights(runs):
 
 
 def test_holding_until_clear_never_returns_before_the_cpa():
-    from config import resolvers
+    from config import resolver_models
     from stages.air import recover
 
     out = {}
@@ -247,7 +247,7 @@ def test_holding_until_clear_never_returns_before_the_cpa():
         out[hold] = {
             c.name: c
             for c in recover.run(
-                sim, r, plan, perf, det_params, cfg.cost.conflict_wcs, resolvers.recovery_of(cfg.recover), solver
+                sim, r, plan, perf, det_params, cfg.cost.conflict_wcs, resolver_models.recovery_of(cfg.recover), solver
             )
         }
     searched, held = out["until_return"], out["until_clear"]
@@ -265,7 +265,7 @@ def test_a_resolver_is_anything_that_proposes_manoeuvres():
     import dataclasses
     import math
 
-    from config import experiment, resolvers
+    from config import experiment, resolver_models
     from models.air.resolvers import Manoeuvre, Proposal
     from stages.air import resolve
     from tests.helpers import air_inputs, air_run, compose_config
@@ -285,9 +285,11 @@ def test_a_resolver_is_anything_that_proposes_manoeuvres():
     cfg = compose_config("solver=daidalus_bands")
     plan, perf, det_params = air_inputs(cfg)
     sim, det = air_run(cfg)
-    solver = dataclasses.replace(resolvers.resolver_of(cfg.solver, experiment.bands_of(cfg)), resolver=TurnRight())
+    solver = dataclasses.replace(
+        resolver_models.resolver_of(cfg.solver, experiment.bands_of(cfg)), resolver=TurnRight()
+    )
     r = resolve.run(
-        sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs, resolvers.recovery_of(cfg.recover)
+        sim, det.wcs, plan, perf, det_params, solver, cfg.cost.conflict_wcs, resolver_models.recovery_of(cfg.recover)
     )
     (c,) = r.candidates
     own = sim.ownship
