@@ -36,7 +36,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from config import air, resolver_models  # noqa: E402
+from config import air_models, resolver_models  # noqa: E402
 from models import units as u  # noqa: E402
 from models.air import (
     bands,  # noqa: E402
@@ -227,7 +227,7 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=3, help="runs of the whole command with every CPU")
     args = ap.parse_args(argv)
     conf = load_bands()
-    al = air.alerter_of(load_detector(), 1)
+    al = air_models.alerter_of(load_detector(), 1)
     rng = np.random.default_rng(365)
     warm = encounter(rng, 2)
     rows = []

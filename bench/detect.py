@@ -27,7 +27,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from config import air  # noqa: E402
+from config import air_models  # noqa: E402
 from models import units as u  # noqa: E402
 from models.air import neighbours as nb  # noqa: E402
 from models.air import wellclear as wc  # noqa: E402
@@ -80,7 +80,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
 
     det = load_detector()
-    alerter = air.alerter_of(det)
+    alerter = air_models.alerter_of(det)
     prefilter = dict(
         R=max(t.dthr for t in alerter.levels),
         H=max(t.zthr for t in alerter.levels),

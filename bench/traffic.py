@@ -40,7 +40,7 @@ sys.path.insert(0, str(ROOT))
 def one(n, density, duration, brute, resolution=False, kernel="adaptive"):
     """Run one row in this process; prints a JSON line.  ``kernel``: the grid kernel, ``adaptive``
     (models.air.neighbours.KernelChoice, as shipped) or always ``serial`` / ``parallel``."""
-    from config import air, traffic
+    from config import air_models, traffic
     from models.air import neighbours, traffic_sim
 
     if kernel != "adaptive":
@@ -62,7 +62,7 @@ def one(n, density, duration, brute, resolution=False, kernel="adaptive"):
     )
     resolver = traffic.resolver_of(cfg.solver) if resolution else None
     prm = traffic.traffic_of(cfg.scenario, cfg.vehicle)
-    al = air.alerter_of(cfg.detector)
+    al = air_models.alerter_of(cfg.detector)
     warm = dataclasses.replace(prm, n_aircraft=200, duration=5.0)
     traffic_sim.run(warm, al)  # load the compiled kernels
     sink = simulate._PairSink()

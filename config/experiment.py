@@ -20,10 +20,10 @@ from config.air import (
     ScenarioConf,
     VehicleConf,
     validate_detector,
-    validate_envelope,
     validate_scenario,
     validate_vehicle,
 )
+from config.air_models import validate_envelope
 from config.budget import LimitsConf
 from config.checks import MAX_SEED, finite_everywhere, seeds_non_negative, types_match
 from config.checks import expect as _check

@@ -41,7 +41,7 @@ import yaml
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from config import air
+from config import air, air_models
 from config.checks import finite_everywhere
 from config.errors import ConfigError, UserError, one_line, stopped, terminate_as_interrupt
 from models.fork_pool import fork_map, in_background
@@ -174,10 +174,10 @@ def pair_alerters(encounters, det: air.DetectorConf) -> list:
     for idx in np.unique(encounters.alerter):
         if not 1 <= idx <= len(det.alerters):
             raise UserError(f"alerter index {idx} in the input; the detector defines 1..{len(det.alerters)}")
-    base = {i: air.alerter_of(det, int(i)) for i in np.unique(encounters.alerter)}
+    base = {i: air_models.alerter_of(det, int(i)) for i in np.unique(encounters.alerter)}
     if det.sum is None or encounters.own_std is None:
         return [base[a] for a in encounters.alerter]
-    scores = air.sum_scores_of(det.sum)
+    scores = air_models.sum_scores_of(det.sum)
     terms = su.pair_terms(scores, su.aircraft_sigmas(encounters.own_std), su.aircraft_sigmas(encounters.intr_std))
     return [su.for_pair(base[a], t) for a, t in zip(encounters.alerter, terms)]
 
@@ -194,7 +194,7 @@ def alerts(encounters, det: air.DetectorConf) -> pd.DataFrame:
     per_row = pair_alerters(encounters, det)
     for idx in np.unique(encounters.alerter):
         rows = np.flatnonzero(encounters.alerter == idx)
-        alerter = air.alerter_of(det, int(idx))
+        alerter = air_models.alerter_of(det, int(idx))
         own, intr = encounters.own[rows], encounters.intr[rows]
         if per_row[rows[0]].levels[0].uncertainty:
             terms = np.array([per_row[r].levels[0].uncertainty for r in rows])
@@ -280,7 +280,7 @@ def replay_daa(
             det.alerting_n,
             with_early=True,
         )
-        regions = {i: alerts_table.regions_of(air.alerter_of(det, i)) for i in np.unique(frame.alerter_idx)}
+        regions = {i: alerts_table.regions_of(air_models.alerter_of(det, i)) for i in np.unique(frame.alerter_idx)}
         frame["alert_region"] = [regions[a][lv] for a, lv in zip(frame.alerter_idx, frame.alert_level)]
     ltm, warm_ltm = _last_times(enc, det)
     if bands_mode:  # one worker pass: each snapshot's bands and its rows' last times to manoeuvre

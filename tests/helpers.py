@@ -24,9 +24,13 @@ def compose_config(*overrides):
 
 def air_inputs(cfg):
     """(plan, performance, detector parameters) in SI, as the air chain builds them."""
-    from config import air
+    from config import air_models
 
-    return air.plan_of(cfg.scenario), air.performance_of(cfg.vehicle), air.detector_of(cfg.detector)
+    return (
+        air_models.plan_of(cfg.scenario),
+        air_models.performance_of(cfg.vehicle),
+        air_models.detector_of(cfg.detector),
+    )
 
 
 def air_run(cfg):

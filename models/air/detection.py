@@ -1,7 +1,7 @@
 """Detector parameters in SI: which pairwise criterion the detect stage evaluates, how the
 neighbour search prefilters pairs, and the per-pair alerting logic over time.
 
-Built once from the detector config (``config.air.detector_of``).
+Built once from the detector config (``config.air_models.detector_of``).
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """An air scenario in SI: every aircraft's route and the simulation clock.
 
-Built once from the scenario config (``config.air.plan_of``); the stages fly it.
+Built once from the scenario config (``config.air_models.plan_of``); the stages fly it.
 Positions stay geodetic (degrees, as pyproj takes them); altitudes in m, speeds in m/s.
 """
 

@@ -13,7 +13,7 @@ import dataclasses
 import logging
 from pathlib import Path
 
-from config import air, experiment, resolver_models, surveillance
+from config import air, air_models, experiment, resolver_models, surveillance
 from reports import bands_table, io, results, thesis_tables
 from stages.air import bands as abands
 from stages.air import detect, simulate
@@ -28,15 +28,17 @@ log = logging.getLogger("pipeline")
 
 
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
-    plan, perf = air.plan_of(cfg.scenario), air.performance_of(cfg.vehicle)
-    det_params = air.detector_of(cfg.detector)
+    plan, perf = air_models.plan_of(cfg.scenario), air_models.performance_of(cfg.vehicle)
+    det_params = air_models.detector_of(cfg.detector)
     sv = cfg.surveillance
     sensing = None
     if sv is not None and surveillance.sensor_of(sv) is not None:
         sensing = (surveillance.sensor_of(sv), surveillance.tracker_of(sv))
         if sv.alerter_index is not None:  # the alerter of this sensor's intruders (radar-only: non-cooperative)
             det_params = dataclasses.replace(
-                det_params, alerter=air.alerter_of(cfg.detector, sv.alerter_index), alerter_index=sv.alerter_index
+                det_params,
+                alerter=air_models.alerter_of(cfg.detector, sv.alerter_index),
+                alerter_index=sv.alerter_index,
             )
     sim = store.run("simulate", simulate.run, plan, perf)
     log.info("[simulate] %d aircraft, %d steps of %.1f s", len(sim.traj.ids), len(sim.traj.t), cfg.scenario.dt_s)

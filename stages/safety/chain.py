@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from config import air, experiment, resolver_models, safety, surveillance
+from config import air_models, experiment, resolver_models, safety, surveillance
 from models import units as u
 from models.air.resolvers import BandsResolver
 from reports import io, tables
@@ -51,7 +51,7 @@ def batch_params(sc: safety.SafetyScenarioConf, sv=None) -> simulate.BatchParams
 def alerter(cfg: experiment.Config):
     """The ownship's alerter against this surveillance's intruders (radar-only: the non-cooperative one)."""
     sv = cfg.surveillance
-    return air.alerter_of(cfg.detector, None if sv is None else sv.alerter_index)
+    return air_models.alerter_of(cfg.detector, None if sv is None else sv.alerter_index)
 
 
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:

@@ -8,7 +8,7 @@ import dataclasses
 import logging
 from pathlib import Path
 
-from config import air, experiment, traffic
+from config import air_models, experiment, traffic
 from models import units as u
 from reports import io, tables
 from stages.deferred import Deferred
@@ -29,7 +29,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
                 sc.flights, cfg.vehicle.max_bank_deg * u.DEG, cfg.vehicle.max_accel_mps2, float(sc.duration_s)
             ),
         )
-    alerter = air.alerter_of(cfg.detector)
+    alerter = air_models.alerter_of(cfg.detector)
     levels = [lv.name for lv in cfg.detector.alerters[cfg.detector.alerter_index - 1].levels]
     resolver = traffic.resolver_of(cfg.solver) if cfg.solver is not None else None
     sim = store.run("simulate", simulate.run, prm, alerter, sc.record_pairs, resolver)

@@ -12,11 +12,11 @@ from tests.models.test_encounter_pairing import _params, _straight
 
 def _setup(n=16, seed=0):
     """Straight level encounters inside the NMAC box at TCA (|HMD| < 500 ft, |VMD| < 100 ft)."""
-    from config import air, resolver_models
+    from config import air_models, resolver_models
     from tests.helpers import compose_config
 
     cfg = compose_config()
-    alerter = air.alerter_of(cfg.detector)
+    alerter = air_models.alerter_of(cfg.detector)
     resolver = BandsResolver(name="bands", bands=resolver_models.bands_params_of(cfg.bands), start_wcs=1)
     rng = np.random.default_rng(seed)
     own, intr = _straight(n, 75.0, 0.0, rng, steps=161), _straight(n, 75.0, 0.0, rng, steps=161)

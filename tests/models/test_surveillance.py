@@ -122,10 +122,10 @@ def test_radar_track_declared_when_the_intruder_enters_range():
 
 
 def test_no_track_means_no_alert():
-    from config import air
+    from config import air_models
 
     own, intr = _straight(n=50, gap=3000.0)  # close: every pair alerts on the truth
-    alerter = air.alerter_of(project_config(["scenario=safety_uncor"]).detector)
+    alerter = air_models.alerter_of(project_config(["scenario=safety_uncor"]).detector)
     tr = tracking.Tracker(1.0, 0.5, 3, 5.0)
     v = tracking.view(_adsb(p_detect=1e-9), tr, own, intr, 1.0, np.random.default_rng(5))  # nothing arrives
     k = np.zeros(50, dtype=int)
@@ -169,19 +169,19 @@ def test_surveillance_is_refused_where_it_is_not_flown():
 def test_the_air_kind_alerts_through_the_sensor():
     """Case 1 (head-on): with ADS-B the pair rows and the true LoWC are those of the true states and the
     first corrective alert within a few seconds of theirs; a radar, declaring at 6.7 NM, alerts later."""
-    from config import air, surveillance
+    from config import air_models, surveillance
     from stages.air import detect, simulate
 
     def rows(overrides):
         cfg = project_config(overrides)
-        sim = simulate.run(air.plan_of(cfg.scenario), air.performance_of(cfg.vehicle))
-        dp = air.detector_of(cfg.detector)
+        sim = simulate.run(air_models.plan_of(cfg.scenario), air_models.performance_of(cfg.vehicle))
+        dp = air_models.detector_of(cfg.detector)
         sv = cfg.surveillance
         sensing = None if sv is None else (surveillance.sensor_of(sv), surveillance.tracker_of(sv))
         if sv is not None and sv.alerter_index is not None:
             import dataclasses
 
-            dp = dataclasses.replace(dp, alerter=air.alerter_of(cfg.detector, sv.alerter_index))
+            dp = dataclasses.replace(dp, alerter=air_models.alerter_of(cfg.detector, sv.alerter_index))
         return detect.run(sim, dp, sensing, 0).pairs
 
     truth, adsb = rows([]), rows(["surveillance=adsb"])

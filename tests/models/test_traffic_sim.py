@@ -2,14 +2,14 @@
 
 import numpy as np
 
-from config import air, traffic
+from config import air_models, traffic
 from models.air import traffic_sim
 from tests.helpers import compose_config
 
 
 def _params(*overrides):
     cfg = compose_config("scenario=traffic", *overrides)
-    return traffic.traffic_of(cfg.scenario, cfg.vehicle), air.alerter_of(cfg.detector)
+    return traffic.traffic_of(cfg.scenario, cfg.vehicle), air_models.alerter_of(cfg.detector)
 
 
 def test_grid_and_all_pairs_give_the_same_traffic_metrics():
@@ -44,7 +44,7 @@ def test_resolving_every_corrective_alert_cuts_the_losses_and_costs_distance():
         "scenario.density_nmi2=20",
         "solver=traffic_bands",
     )
-    prm, al = traffic.traffic_of(cfg.scenario, cfg.vehicle), air.alerter_of(cfg.detector)
+    prm, al = traffic.traffic_of(cfg.scenario, cfg.vehicle), air_models.alerter_of(cfg.detector)
     off = traffic_sim.run(prm, al)
     on = traffic_sim.run(prm, al, resolver=traffic.resolver_of(cfg.solver))
     assert on.resolution["issued"] >= on.resolution["episodes"] > 0

@@ -21,7 +21,7 @@ import json, sys
 import numpy as np
 from numba.core import event
 from config import resolver_models
-from config.air import alerter_of
+from config.air_models import alerter_of
 from models.air.bands import BandsSolver
 from pipeline.replay import load_bands, load_detector
 built = []

@@ -112,20 +112,20 @@ def test_cache_dir_from_env_wins(monkeypatch, tmp_path):
 @pytest.mark.parametrize("method", ["reach", "brute"])
 def test_neighbour_methods_agree_on_case1(method, tmp_path, monkeypatch):
     monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path))
-    from config import air
+    from config import air_models
     from stages.air import detect
 
     sim, got = air_run(cfg_for(f"detector.neighbours.method={method}"))
-    ref = detect.run(sim, air.detector_of(cfg_for("detector.neighbours.method=brute").detector))
+    ref = detect.run(sim, air_models.detector_of(cfg_for("detector.neighbours.method=brute").detector))
     assert np.array_equal(got.wcs, ref.wcs)
 
 
 def test_ca_detector_runs_both_modes(tmp_path, monkeypatch):
-    from config import air
+    from config import air_models
     from stages.air import detect
 
     sim, cont = air_run(cfg_for("detector=ca"))
-    samp = detect.run(sim, air.detector_of(cfg_for("detector=ca", "detector.ca.mode=sampled").detector))
+    samp = detect.run(sim, air_models.detector_of(cfg_for("detector=ca", "detector.ca.mode=sampled").detector))
     assert cont.wcs.max() == 1
     # every sampled alarm is also a continuous one; the continuous form alarms no later
     assert np.all(samp.wcs <= cont.wcs)
@@ -137,11 +137,11 @@ def test_ca_detector_runs_both_modes(tmp_path, monkeypatch):
 
 
 def test_alerting_hysteresis_option_delays_onset_by_m_of_n():
-    from config import air
+    from config import air_models
     from stages.air import detect
 
     sim, raw = air_run(cfg_for())
-    hyst = detect.run(sim, air.detector_of(cfg_for("detector.alerting_hysteresis=true").detector))
+    hyst = detect.run(sim, air_models.detector_of(cfg_for("detector.alerting_hysteresis=true").detector))
     first = lambda d: int(np.flatnonzero(d.wcs[:, 0] > 0)[0])  # noqa: E731
     assert first(hyst) == first(raw) + 1  # 2 of 4: the second alerting step raises it
     assert hyst.wcs.max() == 4  # LoWC is a current violation, not filtered
