@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import math
 
-import numba as nb
 import numpy as np
 
 from models.air import band_loops as bl
@@ -365,14 +364,14 @@ class AltBands(Dimension):
         return True, _NO_REL, self._level_out(own, self.targets())
 
     def _level_out(self, own, tgt) -> bl.LevelOut:
-        """The level-out samples of every target (``alt_samples``, once per ownship state) and the level states."""
+        """The level-out samples of every target (``maneuvers.alt_samples``, once per ownship state) and the level states."""
         times, ts, used, pos, vel, p1, v1, rep = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
         t1c, t2c, t3c, _, _, ok = times
         return bl.LevelOut(ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, *_level(own, tgt))
 
     def _alt_geometry(self, own, tgt):
         p = self.prm
-        return alt_samples(own, tgt, p.vertical_rate, p.vertical_accel, p.lookahead)
+        return maneuvers.alt_samples(own, tgt, p.vertical_rate, p.vertical_accel, p.lookahead)
 
     def none_intervals(self, own, mask):
         st, lo, hi = self.prm.alt_step, self.prm.alt_min, self.prm.alt_max
@@ -380,56 +379,6 @@ class AltBands(Dimension):
         for a, b in true_runs(mask):
             out.extend(self._clip(lo + a * st, lo + b * st, lo, hi))
         return union_of(out)
-
-
-@nb.njit(cache=True, error_model="numpy")
-def alt_samples(own, tgt, rate, accel, lookahead):
-    """Level-out phase times, the whole-second samples of both acceleration phases and
-    their states, and the state at the start of the constant-rate phase, per target; and
-    each target's representative ``rep``.
-
-    A target without a level-out time (t1 < 0 or NaN) is not ``ok``: DAIDALUS jumps to
-    the level state; its times are 0.  Target j samples t = 0, 1, ..., floor(t1) (first
-    acceleration) and ceil(t2), ..., floor(t3 + 1) (deceleration).
-
-    Targets whose constant-rate phase lasts to the lookahead (t2 >= lookahead) fly, up to
-    the lookahead, the same manoeuvre whenever their first phase is the same (bit-equal t1
-    and a1): the deceleration samples and the level phase lie beyond the lookahead, where
-    no loss is tested, so the band loops test the first such target (``rep[j]``, else j
-    itself) and copy its result: the same mask, one test per climb or descent."""
-    t1, t2, t3, a1, a2 = maneuvers.level_out_times(own[2], own[5], rate, tgt, accel)
-    J = tgt.shape[0]
-    ok = t1 >= 0
-    t1c, t2c, t3c = np.zeros(J), np.zeros(J), np.zeros(J)
-    for j in range(J):
-        if ok[j]:
-            t1c[j], t2c[j], t3c[j] = t1[j], t2[j], t3[j]
-    n_a, c_lo, n_c = np.empty(J, dtype=np.int64), np.empty(J, dtype=np.int64), np.empty(J, dtype=np.int64)
-    a_max, c_max = 1, 0
-    for j in range(J):
-        n_a[j] = np.int64(math.floor(t1c[j])) + 1
-        c_lo[j] = np.int64(math.ceil(t2c[j]))
-        n_c[j] = max(np.int64(math.floor(t3c[j] + 1.0)) - c_lo[j] + 1, 0)
-        a_max, c_max = max(a_max, n_a[j]), max(c_max, n_c[j])
-    m = max(a_max + c_max, 1) if J else 1
-    ts = np.zeros((J, m))
-    used = np.zeros((J, m), dtype=np.bool_)
-    for j in range(J):
-        for c in range(m):
-            if c < n_a[j]:
-                ts[j, c], used[j, c] = c, ok[j]
-            elif c < n_a[j] + n_c[j]:
-                ts[j, c], used[j, c] = c_lo[j] + c - n_a[j], ok[j]
-    pos, vel = maneuvers.level_out(own, ts, tgt, t1c, t2c, t3c, a1, a2)
-    p1, v1 = maneuvers.level_out(own, t1c.reshape(J, 1), tgt, t1c, t2c, t3c, a1, a2)
-    rep = np.arange(J)
-    for j in range(J):
-        if ok[j] and t2c[j] >= lookahead:
-            for i in range(j):
-                if rep[i] == i and ok[i] and t2c[i] >= lookahead and t1c[i] == t1c[j] and a1[i] == a1[j]:
-                    rep[j] = i
-                    break
-    return (t1c, t2c, t3c, a1, a2, ok), ts, used, pos, vel, p1[:, 0, :], v1[:, 0, :], rep
 
 
 def _level(own, tgt):

@@ -12,7 +12,7 @@ in Python and in compiled callers):
 * :class:`Side` -- a kinematic side's samples: candidate k is flown for ``t[k]``, then projected
   linearly from (``sat[k]`` back-projected to t = 0, ``vel[k]``); ``ts`` the time between samples;
 * :class:`LevelOut` -- the level-out samples of the altitude targets
-  (:func:`models.air.band_dimensions.alt_samples`) and the level states ``lpos``, ``lvel``.
+  (:func:`models.air.maneuvers.alt_samples`) and the level states ``lpos``, ``lvel``.
 
 Each loop has two forms: per intruder (green (N, K) and whether any candidate is red (N,)), and
 ``*_all``: ``prior & green.all(axis=0)`` testing a candidate only until its first red intruder,

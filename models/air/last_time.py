@@ -24,7 +24,6 @@ import numpy as np
 from models.air import band_loops as bl
 from models.air import bands_kernels as bk
 from models.air import maneuvers
-from models.air.band_dimensions import alt_samples
 
 HDIR, HS, VS, ALT = 0, 1, 2, 3  # the dimension codes of :func:`last_time`
 _BLOCK = 32  # altitude targets per block of the level-out search
@@ -72,7 +71,7 @@ def _altitude_any(o, si, vi, p, T, rp, lookahead, tgt, rate, accel):
         for j in range(J):
             level_pos[j, 0], level_pos[j, 1], level_pos[j, 2] = o[0], o[1], blk[j]
             level_vel[j, 0], level_vel[j, 1], level_vel[j, 2] = o[3], o[4], 0.0
-        times, ts, used, pos, vel, p1, v1, rep = alt_samples(o, blk, rate, accel, lookahead)
+        times, ts, used, pos, vel, p1, v1, rep = maneuvers.alt_samples(o, blk, rate, accel, lookahead)
         t1c, t2c, t3c, _, _, ok = times
         prior = np.ones(J, dtype=np.bool_)
         lv = bl.LevelOut(ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, level_pos, level_vel)

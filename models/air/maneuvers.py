@@ -12,7 +12,8 @@ velocities, shape ``(len(t), 3)``, of the manoeuvre begun at ``t = 0``:
 * :func:`vs_accel` -- constant vertical acceleration d a: z0 + vz0 t + d a t^2/2.
 * :func:`level_out` -- climb/descent to a target altitude: accelerate with
   +-a to the climb rate, hold it, decelerate to level (the three phase ends come
-  from :func:`level_out_times`).
+  from :func:`level_out_times`); :func:`alt_samples` gives the band loops every altitude
+  target's level-out sampled at whole seconds.
 
 d = +1 is right / faster / up, d = -1 left / slower / down.  Source: NASA
 DAIDALUS v2 ``Kinematics`` (turn, gsAccel, vsAccel, vsLevelOut), re-derived.
@@ -193,3 +194,53 @@ def level_out(own, t, target, t1, t2, t3, a1, a2):
             pos[j, m, 0], pos[j, m, 1], pos[j, m, 2] = own[0] + own[3] * tt, own[1] + own[4] * tt, z
             vel[j, m, 0], vel[j, m, 1], vel[j, m, 2] = own[3], own[4], vz
     return pos, vel
+
+
+@nb.njit(cache=True, error_model="numpy")
+def alt_samples(own, tgt, rate, accel, lookahead):
+    """Level-out phase times, the whole-second samples of both acceleration phases and
+    their states, and the state at the start of the constant-rate phase, per target; and
+    each target's representative ``rep``.
+
+    A target without a level-out time (t1 < 0 or NaN) is not ``ok``: DAIDALUS jumps to
+    the level state; its times are 0.  Target j samples t = 0, 1, ..., floor(t1) (first
+    acceleration) and ceil(t2), ..., floor(t3 + 1) (deceleration).
+
+    Targets whose constant-rate phase lasts to the lookahead (t2 >= lookahead) fly, up to
+    the lookahead, the same manoeuvre whenever their first phase is the same (bit-equal t1
+    and a1): the deceleration samples and the level phase lie beyond the lookahead, where
+    no loss is tested, so the band loops test the first such target (``rep[j]``, else j
+    itself) and copy its result: the same mask, one test per climb or descent."""
+    t1, t2, t3, a1, a2 = level_out_times(own[2], own[5], rate, tgt, accel)
+    J = tgt.shape[0]
+    ok = t1 >= 0
+    t1c, t2c, t3c = np.zeros(J), np.zeros(J), np.zeros(J)
+    for j in range(J):
+        if ok[j]:
+            t1c[j], t2c[j], t3c[j] = t1[j], t2[j], t3[j]
+    n_a, c_lo, n_c = np.empty(J, dtype=np.int64), np.empty(J, dtype=np.int64), np.empty(J, dtype=np.int64)
+    a_max, c_max = 1, 0
+    for j in range(J):
+        n_a[j] = np.int64(math.floor(t1c[j])) + 1
+        c_lo[j] = np.int64(math.ceil(t2c[j]))
+        n_c[j] = max(np.int64(math.floor(t3c[j] + 1.0)) - c_lo[j] + 1, 0)
+        a_max, c_max = max(a_max, n_a[j]), max(c_max, n_c[j])
+    m = max(a_max + c_max, 1) if J else 1
+    ts = np.zeros((J, m))
+    used = np.zeros((J, m), dtype=np.bool_)
+    for j in range(J):
+        for c in range(m):
+            if c < n_a[j]:
+                ts[j, c], used[j, c] = c, ok[j]
+            elif c < n_a[j] + n_c[j]:
+                ts[j, c], used[j, c] = c_lo[j] + c - n_a[j], ok[j]
+    pos, vel = level_out(own, ts, tgt, t1c, t2c, t3c, a1, a2)
+    p1, v1 = level_out(own, t1c.reshape(J, 1), tgt, t1c, t2c, t3c, a1, a2)
+    rep = np.arange(J)
+    for j in range(J):
+        if ok[j] and t2c[j] >= lookahead:
+            for i in range(j):
+                if rep[i] == i and ok[i] and t2c[i] >= lookahead and t1c[i] == t1c[j] and a1[i] == a1[j]:
+                    rep[j] = i
+                    break
+    return (t1c, t2c, t3c, a1, a2, ok), ts, used, pos, vel, p1[:, 0, :], v1[:, 0, :], rep
