@@ -11,7 +11,7 @@ import sys
 import joblib
 import pytest
 
-from pipeline import cache
+from pipeline import cache, cache_keys
 from tests.conftest import ROOT, SHARED
 from tests.helpers import run_pipeline
 
@@ -20,18 +20,18 @@ PACKAGES = ("models", "config", "formats", "reports", "stages", "pipeline")
 
 
 def test_import_closure_is_transitive_and_sees_lazy_imports():
-    score = cache.import_closure("stages.air.score")
+    score = cache_keys.import_closure("stages.air.score")
     assert "models.air.bands_kernels" in score  # score -> recover -> resolve -> models.air.bands -> kernels
     assert "models.air.maneuvers" in score and "models.geo" in score and "models.air.aircraft" in score
-    sim = cache.import_closure("stages.air.simulate")
+    sim = cache_keys.import_closure("stages.air.simulate")
     assert "models.air.bands" not in sim and "models.air.wellclear" not in sim and "config.air" not in sim
 
 
 def _versions(root):
     code = f"""
 import sys; sys.path.insert(0, {str(root)!r})
-from pipeline import cache
-print(*[cache.code_version('stages.air.' + s) for s in {AIR_STAGES!r}])
+from pipeline import cache_keys
+print(*[cache_keys.code_version('stages.air.' + s) for s in {AIR_STAGES!r}])
 """
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
     return dict(zip(AIR_STAGES, out))
