@@ -17,7 +17,7 @@ from typing import Optional
 import numpy as np
 import pandas as pd
 
-from formats.daa import Encounters
+from formats.encounters import Encounters
 from models.air import bands, wellclear
 from models.air.detection import DetectorParams
 from reports import bands_table
