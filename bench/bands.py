@@ -43,7 +43,7 @@ from models.air import (
     wellclear,  # noqa: E402
 )
 from models.fork_pool import available_cpus  # noqa: E402
-from pipeline.replay import load_bands, load_detector  # noqa: E402
+from pipeline.replay_inputs import load_bands, load_detector  # noqa: E402
 
 
 def encounter(rng, n):

@@ -32,7 +32,7 @@ from models import units as u  # noqa: E402
 from models.air import neighbours as nb  # noqa: E402
 from models.air import wellclear as wc  # noqa: E402
 from models.air.traffic import random_traffic as traffic  # noqa: E402
-from pipeline.replay import load_detector  # noqa: E402
+from pipeline.replay_inputs import load_detector  # noqa: E402
 
 CA = dict(R=5 * u.NMI, H=1000 * u.FT, T=300.0)
 

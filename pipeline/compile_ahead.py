@@ -64,7 +64,7 @@ def build() -> None:
     from models.air.band_volumes import row
     from models.air.bands import BandsSolver
     from models.air.wellclear import WCVThresholds
-    from pipeline.replay import load_bands
+    from pipeline.replay_inputs import load_bands
 
     solver = BandsSolver(resolver_models.bands_params_of(load_bands(), kinematic=True))
     own = np.array([0.0, 0.0, 3000.0, 0.0, 128.0, 0.0])

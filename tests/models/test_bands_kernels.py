@@ -65,7 +65,7 @@ def test_green_for_every_intruder_is_the_and_of_the_masks():
     from config import resolver_models
     from models.air import bands
     from models.air.band_intervals import is_empty
-    from pipeline.replay import load_bands
+    from pipeline.replay_inputs import load_bands
 
     spec = importlib.util.spec_from_file_location(
         "bench_bands", Path(__file__).resolve().parents[2] / "bench" / "bands.py"
@@ -104,7 +104,7 @@ def test_altitude_targets_sharing_a_manoeuvre_get_the_same_result_as_tested_one_
     from models.air import band_loops as bl
     from models.air import bands
     from models.air.band_dimensions import green_test
-    from pipeline.replay import load_bands
+    from pipeline.replay_inputs import load_bands
 
     spec = importlib.util.spec_from_file_location(
         "bench_bands", Path(__file__).resolve().parents[2] / "bench" / "bands.py"

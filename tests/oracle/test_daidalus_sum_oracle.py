@@ -18,7 +18,7 @@ from config.air_models import alerter_of
 from formats.daa import read_encounters
 from models.air import sensor_uncertainty as su
 from models.air import wellclear
-from pipeline import replay
+from pipeline import replay, replay_inputs
 from pipeline.sum_agreement import mismatches
 
 SUM_DIR = SHARED / "oracle" / "daidalus_sum"
@@ -69,7 +69,7 @@ def test_zero_uncertainty_detects_as_wcv_taumod(oracle_dir):
     """WCV_TAUMOD_SUM with every sigma zero: the loss intervals of WCV_TAUMOD, bit for bit, on the public pairs."""
     enc = read_encounters(oracle_dir / "pairs_input.csv")
     s, v = enc.own[:, :3] - enc.intr[:, :3], enc.own[:, 3:] - enc.intr[:, 3:]
-    alerter = alerter_of(replay.load_detector("do365a_sum"), 1)
+    alerter = alerter_of(replay_inputs.load_detector("do365a_sum"), 1)
     zero = su.pair_terms(alerter.sum, np.zeros((len(s), 4)), np.zeros((len(s), 4)))
     with_sum = su.alert_levels(s, v, alerter, zero)
     for k, th in enumerate(alerter.levels):

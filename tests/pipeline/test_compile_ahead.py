@@ -23,7 +23,7 @@ from numba.core import event
 from config import resolver_models
 from config.air_models import alerter_of
 from models.air.bands import BandsSolver
-from pipeline.replay import load_bands, load_detector
+from pipeline.replay_inputs import load_bands, load_detector
 built = []
 class Seen(event.Listener):
     def on_start(self, ev):
