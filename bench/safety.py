@@ -95,7 +95,7 @@ def _batch_child(n: int, baseline: int) -> None:
         seconds = time.perf_counter() - t0
         slow = None
         if baseline:
-            from config import air_models, resolver_models, safety
+            from config import air_models, resolver_models, safety, safety_models
             from formats.encounter_model import read_model
             from models.air import encounter_flights as ef
             from models.air import encounter_pairing as ep
@@ -104,7 +104,7 @@ def _batch_child(n: int, baseline: int) -> None:
             prm = chain.batch_params(cfg.scenario)
             enc = simulate.encounters(read_model(safety.model_path(cfg.scenario)), prm, np.random.default_rng(5)).enc
             resolver = BandsResolver("b", resolver_models.bands_params_of(cfg.solver.bands), 1)
-            pilot, alerter = safety.pilot_of(cfg.solver), air_models.alerter_of(cfg.detector)
+            pilot, alerter = safety_models.pilot_of(cfg.solver), air_models.alerter_of(cfg.detector)
 
             def fly(e):
                 return ef.fly_mitigated(e, resolver, pilot, prm.limits, alerter, np.random.default_rng(0))

@@ -43,7 +43,7 @@ def _assumptions(sv) -> str:
 def main(argv=None) -> int:
     import pandas as pd
 
-    from config import resolver_models, safety
+    from config import resolver_models, safety, safety_models
     from models.air.resolvers import BandsResolver
     from pipeline import app
     from pipeline.compose import compose_raw
@@ -69,7 +69,12 @@ def main(argv=None) -> int:
         resolver = BandsResolver(
             name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1
         )
-        args = (safety.model_path(sc), chain.batch_params(sc, cfg.surveillance), resolver, safety.pilot_of(cfg.solver))
+        args = (
+            safety.model_path(sc),
+            chain.batch_params(sc, cfg.surveillance),
+            resolver,
+            safety_models.pilot_of(cfg.solver),
+        )
         if base is None:  # numba's kernels compiled before any timing
             small = dataclasses.replace(args[1], n=20, max_candidates=20 * 400)
             simulate.run(args[0], small, *args[2:], chain.alerter(cfg))

@@ -37,7 +37,7 @@ from pathlib import Path
 import pandas as pd
 from hydra.experimental.callback import Callback
 
-from config import safety
+from config import safety_models
 from pipeline.aggregate import job_overrides, run_dirs
 from reports import tables
 from stages.safety import metrics
@@ -242,7 +242,7 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
         if allow_partial:
             extra["batches_in"] = " ".join(str(b) for b in sorted(frame.batch.unique()))
         labels = metrics.event_labels(float(sc["nmac_horizontal_ft"]), float(sc["nmac_vertical_ft"]))
-        system = safety.system_label(
+        system = safety_models.system_label(
             cfg["solver"]["name"], sc["intruder_equipage"]["name"] == "tcas2", cfg["solver"].get("responds", True)
         )
         sv = (cfg.get("surveillance") or {}).get("name", "perfect")

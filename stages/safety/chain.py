@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from config import air_models, experiment, resolver_models, safety, surveillance
+from config import air_models, experiment, resolver_models, safety, safety_models, surveillance
 from models import units as u
 from models.air.resolvers import BandsResolver
 from reports import io, tables
@@ -34,10 +34,10 @@ def batch_params(sc: safety.SafetyScenarioConf, sv=None) -> simulate.BatchParams
         conditioning=sc.conditioning,
         fixed=fixed,
         layers=np.asarray(sc.altitude_layers_ft, float) * u.FT,
-        pairing=safety.pairing_of(sc),
-        limits=safety.limits_of(sc),
+        pairing=safety_models.pairing_of(sc),
+        limits=safety_models.limits_of(sc),
         own_profile=None if p is None else simulate.OwnProfile(p.speed_kt * u.KT, p.vs_fpm * u.FPM, p.alt_ft * u.FT),
-        intruder_tcas=safety.intruder_tcas_of(sc),
+        intruder_tcas=safety_models.intruder_tcas_of(sc),
         chunk=int(sc.pairing.chunk),
         max_candidates=int(sc.pairing.max_candidates_per_encounter) * int(sc.n_encounters),
         nmac_h=sc.nmac_horizontal_ft * u.FT,
@@ -63,7 +63,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         safety.model_path(sc),
         batch_params(sc, cfg.surveillance),
         resolver,
-        safety.pilot_of(cfg.solver),
+        safety_models.pilot_of(cfg.solver),
         alerter(cfg),
     )
     log.info(
@@ -81,7 +81,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     seed = int(sc.seed) * 100_003 + int(sc.batch)
     labels = metrics.event_labels(sc.nmac_horizontal_ft, sc.nmac_vertical_ft)
     table = metrics.safety_metrics(frame, sc.n_bootstrap, seed, labels).assign(
-        system=safety.system_label(
+        system=safety_models.system_label(
             cfg.solver.name, sc.intruder_equipage.name == "tcas2", getattr(cfg.solver, "responds", True)
         ),
         surveillance=cfg.surveillance.name,

@@ -86,14 +86,14 @@ def test_the_vertical_pilot_changes_the_vertical_rate_alone_and_prevents_most_nm
 
 
 def _operator(deterministic: bool, coordination_below: int = 3):
-    from config import safety
+    from config import safety_models
     from tests.helpers import compose_config
 
     name = "pilot_degas_deterministic" if deterministic else "pilot_degas"
     cfg = compose_config(
         "scenario=safety_uncor", f"solver={name}", f"solver.coordination_below_level={coordination_below}"
     )
-    return safety.pilot_of(cfg.solver)
+    return safety_models.pilot_of(cfg.solver)
 
 
 def test_the_deterministic_operator_manoeuvres_8_s_after_a_warning_and_19_s_after_a_coordinated_alert():
@@ -127,11 +127,11 @@ def test_the_stochastic_operator_prevents_most_nmacs_and_returns_only_when_the_r
 
 
 def _intruder_tcas():
-    from config import safety
+    from config import safety_models
     from tests.helpers import compose_config
 
     cfg = compose_config("scenario=safety_uncor", "scenario/intruder_equipage=tcas2")
-    return safety.intruder_tcas_of(cfg.scenario)
+    return safety_models.intruder_tcas_of(cfg.scenario)
 
 
 def test_an_intruder_with_tcas_flies_its_ras_with_the_standard_response_and_prevents_nmacs():

@@ -194,7 +194,7 @@ def test_the_air_kind_alerts_through_the_sensor():
 
 
 def _batch(overrides, n=60):
-    from config import resolver_models, safety
+    from config import resolver_models, safety, safety_models
     from models.air.resolvers import BandsResolver
     from stages.safety import chain, simulate
 
@@ -202,7 +202,7 @@ def _batch(overrides, n=60):
     resolver = BandsResolver(name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1)
     prm = chain.batch_params(cfg.scenario, cfg.surveillance)
     return simulate.run(
-        safety.model_path(cfg.scenario), prm, resolver, safety.pilot_of(cfg.solver), chain.alerter(cfg)
+        safety.model_path(cfg.scenario), prm, resolver, safety_models.pilot_of(cfg.solver), chain.alerter(cfg)
     )[0]
 
 
