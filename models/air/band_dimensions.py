@@ -1,6 +1,6 @@
-"""Band dimensions -- track, ground speed, vertical speed, altitude: each one's candidate grid
-around the ownship value, the manoeuvre that reaches a candidate, and its green mask
-(intruders x candidates) from the compiled loops."""
+"""Band dimensions -- track, ground speed, vertical speed (altitude: :mod:`models.air.band_altitude`):
+each one's candidate grid around the ownship value, the manoeuvre that reaches a candidate, and its
+green mask (intruders x candidates) from the compiled loops."""
 
 from __future__ import annotations
 
@@ -112,11 +112,11 @@ class Dimension:
         if prior is None:
             prior = np.ones(maxl + maxr + 1, dtype=np.bool_)
         left = self._side(own, si, vi, chk, -1, maxl, True, np.ascontiguousarray(prior[maxl::-1]), run)
-        if _has_run(left, run):
+        if has_run(left, run):
             return True
         right = self._side(own, si, vi, chk, 1, maxr, True, np.ascontiguousarray(prior[maxl:]), run)
         # no early exit in the left side: its mask is whole, and a run may span both sides
-        return _has_run(np.concatenate([left[:0:-1], right]), run)
+        return has_run(np.concatenate([left[:0:-1], right]), run)
 
     def any_green(self, own, si, vi, chk: Check) -> bool:
         """Some candidate is green for every intruder (``green_all(...).any()``, stopping at the first)."""
@@ -156,7 +156,7 @@ class Dimension:
         maxl, maxr = self.max_steps(own)
         left = self._memo(own, ("side", -1, maxl), lambda: self._side_geometry(own, -1, maxl))
         right = self._memo(own, ("side", 1, maxr), lambda: self._side_geometry(own, 1, maxr))
-        return False, (left, right), _NO_ALT
+        return False, (left, right), NO_ALT
 
     def regular(self, own, si, vi, inputs):
         """Every region's none set and contributing aircraft (models.air.band_search.regular) of the
@@ -304,93 +304,9 @@ class VsBands(Dimension):
         return np.stack([np.full_like(delta, own[3]), np.full_like(delta, own[4]), own[5] + delta], axis=-1)
 
 
-class AltBands(Dimension):
-    """Absolute altitude grid min + j*step; a level-out at the vertical rate per target."""
-
-    name, index_of_recovery = "alt", 3
-
-    def own_value(self, own):
-        return float(own[2])
-
-    def value_range(self, own):
-        return self.prm.alt_min, self.prm.alt_max
-
-    def step(self):
-        return self.prm.alt_step
-
-    def instantaneous(self):
-        return self.prm.vertical_rate == 0.0 or self.prm.vertical_accel == 0.0
-
-    def n_targets(self):
-        return int(math.floor((self.prm.alt_max - self.prm.alt_min) / self.prm.alt_step + 1e-9)) + 1
-
-    def targets(self):
-        return self.prm.alt_min + np.arange(self.n_targets() + 1) * self.prm.alt_step
-
-    def masks(self, own, si, vi, chk: Check):
-        return self._targets(own, si, vi, chk, False)
-
-    def width(self, own) -> int:
-        return self.n_targets() + 1
-
-    def green_all(self, own, si, vi, chk: Check, prior=None, run=0):
-        return self._targets(own, si, vi, chk, True, prior, run)
-
-    def has_run(self, own, si, vi, chk: Check, prior=None, run=2) -> bool:
-        return _has_run(self._targets(own, si, vi, chk, True, prior, run), run)
-
-    def any_green(self, own, si, vi, chk: Check) -> bool:
-        return self.has_run(own, si, vi, chk, run=1)
-
-    def _targets(self, own, si, vi, chk: Check, combined, prior=None, run=0):
-        tgt = self.targets()
-        if combined and prior is None:
-            prior = np.ones(tgt.shape[0], dtype=np.bool_)
-        own = np.asarray(own, dtype=float)
-        la = self.prm.lookahead
-        if self.instantaneous():
-            level_pos, level_vel = _level(own, tgt)
-            args = (level_pos, level_vel, si, vi, green_test(chk, la))
-            return bl.instant_side_all(*args, prior, run) if combined else bl.instant_side(*args)
-        lv, test = self._level_out(own, tgt), green_test(chk, la)
-        return (
-            bl.altitude_targets_all(lv, si, vi, test, prior, run) if combined else bl.altitude_targets(lv, si, vi, test)
-        )
-
-    def search_geometry(self, own):
-        """(is altitude, side samples, level-out samples) for models.air.band_search: the level-out
-        samples here."""
-        own = np.asarray(own, dtype=float)
-        return True, _NO_REL, self._level_out(own, self.targets())
-
-    def _level_out(self, own, tgt) -> bl.LevelOut:
-        """The level-out samples of every target (``maneuvers.alt_samples``, once per ownship state) and the level states."""
-        times, ts, used, pos, vel, p1, v1, rep = self._memo(own, "alt", lambda: self._alt_geometry(own, tgt))
-        t1c, t2c, t3c, _, _, ok = times
-        return bl.LevelOut(ts, used, pos, vel, p1, v1, t1c, t2c, t3c, ok, rep, *_level(own, tgt))
-
-    def _alt_geometry(self, own, tgt):
-        p = self.prm
-        return maneuvers.alt_samples(own, tgt, p.vertical_rate, p.vertical_accel, p.lookahead)
-
-    def none_intervals(self, own, mask):
-        st, lo, hi = self.prm.alt_step, self.prm.alt_min, self.prm.alt_max
-        out = []
-        for a, b in true_runs(mask):
-            out.extend(self._clip(lo + a * st, lo + b * st, lo, hi))
-        return union_of(out)
-
-
-def _level(own, tgt):
-    """Positions and velocities (J, 3) of the ownship level at each target altitude, now."""
-    level_pos = np.stack([np.full_like(tgt, own[0]), np.full_like(tgt, own[1]), tgt], axis=-1)
-    level_vel = np.stack([np.full_like(tgt, own[3]), np.full_like(tgt, own[4]), np.zeros_like(tgt)], axis=-1)
-    return level_pos, level_vel
-
-
 # the geometry the recovery bisection does not use (the other kind of dimension's), with its types
-_NO_REL = (bl.Side(np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), 1.0),) * 2
-_NO_ALT = bl.LevelOut(
+NO_REL = (bl.Side(np.zeros((1, 3)), np.zeros((1, 3)), np.zeros(1), 1.0),) * 2
+NO_ALT = bl.LevelOut(
     np.zeros((1, 1)),
     np.zeros((1, 1), dtype=np.bool_),
     np.zeros((1, 1, 3)),
@@ -407,7 +323,7 @@ _NO_ALT = bl.LevelOut(
 )
 
 
-def _has_run(mask, run) -> bool:
+def has_run(mask, run) -> bool:
     """``run`` consecutive True values in ``mask`` (run 1: any; run 2: a none interval, band_intervals.is_empty)."""
     return bool(mask.any()) if run == 1 else not is_empty(mask)
 
@@ -427,7 +343,3 @@ def green_test(chk: Check, lookahead: float) -> bl.GreenTest:
         float(lookahead),
         bool(chk.los_step),
     )
-
-
-def dimensions(prm: BandsParams):
-    return {"hdir": DirBands(prm), "hs": HsBands(prm), "vs": VsBands(prm), "alt": AltBands(prm)}

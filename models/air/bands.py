@@ -45,7 +45,8 @@ import numpy as np
 
 from models.air import band_hysteresis, maneuver_time, wellclear
 from models.air import bands_kernels as bk
-from models.air.band_dimensions import dimensions as dimensions  # re-exported: documented where defined
+from models.air.band_altitude import AltBands
+from models.air.band_dimensions import DirBands, HsBands, VsBands
 from models.air.band_intervals import color, is_empty
 from models.air.band_params import BandsParams as BandsParams
 from models.air.band_volumes import WCV as WCV
@@ -57,6 +58,11 @@ from models.air.wcv_sum import ROW
 REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
 CONFLICT_REGIONS = ("NEAR", "MID", "FAR")  # DAIDALUS conflict-region index 0, 1, 2
 DIMENSIONS = ("hdir", "hs", "vs", "alt")
+
+
+def dimensions(prm: BandsParams) -> dict:
+    """The four band dimensions by name (:data:`DIMENSIONS`)."""
+    return {"hdir": DirBands(prm), "hs": HsBands(prm), "vs": VsBands(prm), "alt": AltBands(prm)}
 
 
 # this module's own public names (the API reference lists them once, here); the names imported
