@@ -58,10 +58,7 @@ def replay_descent(input_path, out_path, model="casex") -> Path:
 
 def replay_pdaf(measurements, out_path, meta=None) -> Path:
     """PDAF estimates for every run and scan of a measurements CSV (Stone Soup oracle format)."""
-    import json
-
     import pandas as pd
-    from scipy.stats import chi2
 
     from models.sea import pdaf
 
@@ -71,26 +68,7 @@ def replay_pdaf(measurements, out_path, meta=None) -> Path:
     meta_path = Path(meta) if meta else mpath.with_name("meta.json")
     if not meta_path.is_file():
         raise UserError(f"--meta: no such file {meta_path} (the filter parameters; see pdaf_stonesoup/meta.json)")
-    try:
-        prm = json.loads(meta_path.read_text())["params"]
-        p = pdaf.PDAFParams(
-            F=np.array(prm["F"], float),
-            Q=np.array(prm["Q"], float),
-            H=np.array(prm["H"], float),
-            R=np.array(prm["R"], float),
-            p_detect=float(prm["P_D"]),
-            p_gate=float(prm["P_G"]),
-            gate=float(chi2.ppf(prm["P_G"], np.array(prm["H"]).shape[0])),
-            clutter_density=float(prm["clutter_density"]),
-        )
-        x0, P0, n_steps, ts = (
-            np.array(prm["x0"], float),
-            np.array(prm["P0"], float),
-            int(prm["n_steps"]),
-            float(prm["Ts"]),
-        )
-    except (KeyError, ValueError, TypeError, json.JSONDecodeError) as exc:
-        raise UserError(f"{meta_path}: not a PDAF parameter file ({one_line(str(exc))})") from None
+    p, x0, P0, n_steps, ts = _pdaf_meta(meta_path)
     try:
         df = pd.read_csv(mpath)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
@@ -104,24 +82,45 @@ def replay_pdaf(measurements, out_path, meta=None) -> Path:
         d = df[df.run == run_id]
         groups = {k: g[["zx", "zy"]].to_numpy(float) for k, g in d.groupby("step")}
         scans = [groups.get(k, np.empty((0, 2))) for k in range(1, n_steps + 1)]
-        for k, st in enumerate(pdaf.run(x0, P0, scans, p), start=1):
-            rows.append(
-                {
-                    "run": run_id,
-                    "step": k,
-                    "t_s": k * ts,
-                    "x": st.x[0],
-                    "y": st.x[1],
-                    "vx": st.x[2],
-                    "vy": st.x[3],
-                    "P_xx": st.P[0, 0],
-                    "P_yy": st.P[1, 1],
-                    "P_vxvx": st.P[2, 2],
-                    "P_vyvy": st.P[3, 3],
-                    "P_xy": st.P[0, 1],
-                    "n_validated": st.n_validated,
-                    "beta0": st.beta0,
-                }
-            )
+        rows += [_estimate_row(run_id, k, k * ts, st) for k, st in enumerate(pdaf.run(x0, P0, scans, p), start=1)]
     frame = pd.DataFrame(rows)
     return io.atomic_write(Path(out_path), lambda q: frame.to_csv(q, index=False, float_format="%.17g"))
+
+
+def _pdaf_meta(meta_path: Path):
+    """The filter of a Stone Soup oracle's ``meta.json``: (PDAFParams, x0, P0, scans, scan period s)."""
+    import json
+
+    from scipy.stats import chi2
+
+    from models.sea import pdaf
+
+    try:
+        prm = json.loads(meta_path.read_text())["params"]
+        p = pdaf.PDAFParams(
+            F=np.array(prm["F"], float),
+            Q=np.array(prm["Q"], float),
+            H=np.array(prm["H"], float),
+            R=np.array(prm["R"], float),
+            p_detect=float(prm["P_D"]),
+            p_gate=float(prm["P_G"]),
+            gate=float(chi2.ppf(prm["P_G"], np.array(prm["H"]).shape[0])),
+            clutter_density=float(prm["clutter_density"]),
+        )
+        return p, np.array(prm["x0"], float), np.array(prm["P0"], float), int(prm["n_steps"]), float(prm["Ts"])
+    except (KeyError, ValueError, TypeError, json.JSONDecodeError) as exc:
+        raise UserError(f"{meta_path}: not a PDAF parameter file ({one_line(str(exc))})") from None
+
+
+def _estimate_row(run_id, k: int, t: float, st) -> dict:
+    """One scan's estimate in the oracle's columns (state, variances, validated count, beta0)."""
+    P = st.P
+    return {
+        "run": run_id,
+        "step": k,
+        "t_s": t,
+        **dict(zip(("x", "y", "vx", "vy"), st.x[:4])),
+        **{"P_xx": P[0, 0], "P_yy": P[1, 1], "P_vxvx": P[2, 2], "P_vyvy": P[3, 3], "P_xy": P[0, 1]},
+        "n_validated": st.n_validated,
+        "beta0": st.beta0,
+    }
