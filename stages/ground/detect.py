@@ -47,49 +47,12 @@ def exposure(p: ex.ExposureParams) -> Exposure:
     zone = geodata.rasterize_zones(zones, grid)
     inside = zone > 0
     u = ex.zone_density_index(zone, zones.population, zones.area)
-    b = p.cover
-    if b.path is not None:
-        cover = np.clip(geodata.read_geotiff(b.path, grid, "scenario.building.path"), 0.0, 1.0)
-    else:
-        factor = max(int(round(b.resolution / p.cell)), 1)
-        coarse = geodata.coarse_grid(grid, factor)
-        zone_c = geodata.rasterize_zones(zones, coarse)
-        u_c = ex.zone_density_index(zone_c, zones.population, zones.area)
-        cover_c = ex.synthetic_cover(
-            zone_c,
-            u_c,
-            seed=b.seed,
-            correlation_cells=b.correlation / coarse.cell,
-            cover_min=b.cover_at_min_density,
-            cover_max=b.cover_at_max_density,
-            max_cover=b.max_cover,
-            open_min=b.open_at_max_density,
-            open_max=b.open_at_min_density,
-            rivers=b.rivers,
-            river_width_cells=max(b.river_width / coarse.cell, 1.0),
-        )
-        cover = ex.upsample(cover_c, factor, grid.shape)
-    cover = np.where(inside, cover, 0.0)
+    cover = np.where(inside, _cover(p, zones, grid), 0.0)
     if p.population_path:
         residents = geodata.read_geotiff(p.population_path, grid, "scenario.population_path")
     else:
         residents = ex.dasymetric(zone, zones.population, cover + p.residual_weight)
-    t = p.traffic
-    if t.path is not None:
-        cars = geodata.read_geotiff(t.path, grid, "scenario.traffic.path")
-    else:
-        urban = inside & (u > 0.75)
-        n_coll = t.collectors_per_m2_of_urban * urban.sum() * p.cell**2
-        cars = ex.synthetic_roads(
-            inside,
-            urban,
-            seed=t.seed,
-            cell=p.cell,
-            n_arterials=t.arterials,
-            collectors=n_coll,
-            arterial_occupants=ex.car_occupants(t.arterial_aadt, t.speed, p.cell, t.occupancy),
-            collector_occupants=ex.car_occupants(t.collector_aadt, t.speed, p.cell, t.occupancy),
-        )
+    cars = _cars(p, grid, inside, u)
     exposed = ex.exposed(residents, cover, cars, p.building_shelter)
     return Exposure(
         grid=grid,
@@ -99,6 +62,52 @@ def exposure(p: ex.ExposureParams) -> Exposure:
         cars=cars.astype(np.float32),
         exposed=exposed,
         zone_population=zones.population,
+    )
+
+
+def _cover(p: ex.ExposureParams, zones, grid) -> np.ndarray:
+    """Building-to-land ratio per cell: the user's GeoTIFF, or the synthetic cover drawn on a coarser
+    grid (cells of ``cover.resolution``) from each zone's density index and upsampled."""
+    b = p.cover
+    if b.path is not None:
+        return np.clip(geodata.read_geotiff(b.path, grid, "scenario.building.path"), 0.0, 1.0)
+    factor = max(int(round(b.resolution / p.cell)), 1)
+    coarse = geodata.coarse_grid(grid, factor)
+    zone_c = geodata.rasterize_zones(zones, coarse)
+    u_c = ex.zone_density_index(zone_c, zones.population, zones.area)
+    cover_c = ex.synthetic_cover(
+        zone_c,
+        u_c,
+        seed=b.seed,
+        correlation_cells=b.correlation / coarse.cell,
+        cover_min=b.cover_at_min_density,
+        cover_max=b.cover_at_max_density,
+        max_cover=b.max_cover,
+        open_min=b.open_at_max_density,
+        open_max=b.open_at_min_density,
+        rivers=b.rivers,
+        river_width_cells=max(b.river_width / coarse.cell, 1.0),
+    )
+    return ex.upsample(cover_c, factor, grid.shape)
+
+
+def _cars(p: ex.ExposureParams, grid, inside, density_index) -> np.ndarray:
+    """People in cars per cell: the user's GeoTIFF, or synthetic arterials and collectors (these in
+    proportion to the urban area, density index > 0.75) with occupants from AADT, speed and occupancy."""
+    t = p.traffic
+    if t.path is not None:
+        return geodata.read_geotiff(t.path, grid, "scenario.traffic.path")
+    urban = inside & (density_index > 0.75)
+    n_coll = t.collectors_per_m2_of_urban * urban.sum() * p.cell**2
+    return ex.synthetic_roads(
+        inside,
+        urban,
+        seed=t.seed,
+        cell=p.cell,
+        n_arterials=t.arterials,
+        collectors=n_coll,
+        arterial_occupants=ex.car_occupants(t.arterial_aadt, t.speed, p.cell, t.occupancy),
+        collector_occupants=ex.car_occupants(t.collector_aadt, t.speed, p.cell, t.occupancy),
     )
 
 
