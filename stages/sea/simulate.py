@@ -157,13 +157,7 @@ def run(
     ctrl = nmpc.NMPC(p, settings)
     s, tgt, wps, ids = initial_states(enc)
     speed = enc.own["speed_mps"]
-    tracker = components.RadarTracker(
-        det, detect.filter_params(det, det.period_s), np.random.default_rng([seed, enc.seed]), ids
-    )
-    sensed = components.TrackerState(
-        tracks=[(tgt[j].copy(), det.p0 * np.eye(4)) for j in range(n)],
-        windows=[track_window.TrackWindow(det.track_window) for _ in range(n)] if det.track_window else None,
-    )
+    tracker, sensed = _tracker(det, np.random.default_rng([seed, enc.seed]), ids, tgt)
     plan, planned = (
         plugin_call("solver.planner", planner, "__call__", avoid, wps, ids, speed),
         components.PlannerState(),
@@ -212,6 +206,18 @@ def run(
             s = usv.rk4(s, dec.tau, p, ts)
             tgt[:, :2] += tgt[:, 2:] * ts
     return rec.into(out)
+
+
+def _tracker(det: radar.RadarParams, rng, ids, tgt):
+    """The radar tracker of the loop and its state: one track per target, started at the true state
+    with covariance ``p0``, each with its track window when the radar has one."""
+    n = len(ids)
+    tracker = components.RadarTracker(det, detect.filter_params(det, det.period_s), rng, ids)
+    sensed = components.TrackerState(
+        tracks=[(tgt[j].copy(), det.p0 * np.eye(4)) for j in range(n)],
+        windows=[track_window.TrackWindow(det.track_window) for _ in range(n)] if det.track_window else None,
+    )
+    return tracker, sensed
 
 
 def initial_states(enc: Encounter):
