@@ -32,12 +32,12 @@ in time order; it resets when time goes backwards or more than
 from __future__ import annotations
 
 import math
-import struct
 from collections import deque
 from dataclasses import dataclass
 
+from models.air import ulps
+
 WRAP = 1e-9  # rad: a track this close to 0 / 2 pi is on the wrap edge (see index_of)
-ULPS = 1 << 40  # DAIDALUS' ALMOST_ (Util.PRECISION5), in units in the last place of a double
 
 ORDER = {"NONE": 0, "FAR": 1, "MID": 2, "NEAR": 3, "RECOVERY": 4, "UNKNOWN": -1}  # DAIDALUS orderOfRegion
 REGION = {v: k for k, v in ORDER.items()}
@@ -68,18 +68,9 @@ def _conflict_band(reg):
     return _valid(reg) and not _resolution_band(reg)
 
 
-def _ordered_bits(x: float) -> int:
-    i = struct.unpack("<q", struct.pack("<d", x))[0]
-    return i if i >= 0 else -(i & 0x7FFFFFFFFFFFFFFF)
-
-
 def _eq(a, b):
     """DAIDALUS almost_equals at PRECISION5: within 2**40 units in the last place (about 2.4e-4 relative)."""
-    if a == b:
-        return True
-    if not (math.isfinite(a) and math.isfinite(b)):
-        return False
-    return abs(_ordered_bits(a) - _ordered_bits(b)) <= ULPS
+    return ulps.almost_equal(a, b, ulps.PRECISION5, near_zero=False)
 
 
 def _less(a, b):

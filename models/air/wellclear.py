@@ -27,16 +27,13 @@ part.  The thesis' Well Clear Score (WCS) is the alert level, raised to 4
 
 from __future__ import annotations
 
-import math
-import struct
 from dataclasses import dataclass
 
 import numpy as np
 
-_ULPS = 16348  # DAIDALUS PRECISION13: about 13 significant digits
-_ZERO_TOL = 1.0e-13
-_INT64_MIN = np.int64(-(2**63))
-_INT64_MIN_PY = -(2**63)
+from models.air import ulps
+
+_INT64_MIN = np.int64(ulps.INT64_MIN)
 
 
 @dataclass(frozen=True)
@@ -83,10 +80,10 @@ def almost_equals(a, b):
     b = np.asarray(b, dtype=float)
     if a.size == 1 and b.size == 1:  # one pair: the same test on Python floats, without array overhead
         shape = np.broadcast_shapes(a.shape, b.shape)
-        return np.full(shape, _almost_equal_scalar(float(a.flat[0]), float(b.flat[0])))
+        return np.full(shape, ulps.almost_equal(float(a.flat[0]), float(b.flat[0])))
     a, b = np.broadcast_arrays(a, b)
     same = a == b
-    zero_case = ((a == 0.0) | (b == 0.0)) & (np.abs(a) < _ZERO_TOL) & (np.abs(b) < _ZERO_TOL)
+    zero_case = ((a == 0.0) | (b == 0.0)) & (np.abs(a) < ulps.ZERO_TOL) & (np.abs(b) < ulps.ZERO_TOL)
     finite = np.isfinite(a) & np.isfinite(b)
     with np.errstate(over="ignore"):
         ai = np.ascontiguousarray(a).view(np.int64).copy()
@@ -94,23 +91,8 @@ def almost_equals(a, b):
         ai = np.where(ai < 0, _INT64_MIN - ai, ai)
         bi = np.where(bi < 0, _INT64_MIN - bi, bi)
         diff = np.abs(ai - bi)
-    ulp_close = finite & (diff >= 0) & (diff <= _ULPS)
+    ulp_close = finite & (diff >= 0) & (diff <= ulps.PRECISION13)
     return same | zero_case | ulp_close
-
-
-def _ordered_int(x: float) -> int:
-    i = struct.unpack("<q", struct.pack("<d", x))[0]
-    return _INT64_MIN_PY - i if i < 0 else i
-
-
-def _almost_equal_scalar(a: float, b: float) -> bool:
-    if a == b:
-        return True
-    if (a == 0.0 or b == 0.0) and abs(a) < _ZERO_TOL and abs(b) < _ZERO_TOL:
-        return True
-    if not (math.isfinite(a) and math.isfinite(b)):
-        return False
-    return abs(_ordered_int(a) - _ordered_int(b)) <= _ULPS
 
 
 def _safe_div(num, den, fill):
