@@ -6,7 +6,7 @@
 Each job of the sweep is one ``conf/paper_job/<job>.yaml`` (a scenario with its solver).  At the end
 the callback copies every job's ``tables/`` and ``figures/`` to ``OUT/<job>/`` and writes
 ``OUT/index.md`` and ``OUT/index.csv``: one row per table and figure of each document (the
-catalogue in ``reports/paper_catalogue.py``) with our file, its status and ours beside the
+catalogue in ``reports/paper_catalogue.py``, the thesis' part in ``reports/thesis_catalogue.py``) with our file, its status and ours beside the
 published numbers.  The folder is built next to OUT and swapped in whole, so an interrupted
 build leaves the previous index intact.
 """
@@ -22,7 +22,7 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 
 from pipeline.aggregate import error_of, job_overrides, run_dirs, sweep_main
-from reports import io, paper_catalogue
+from reports import io, paper_catalogue, paper_entries
 from reports.tables import DOCS
 
 STATUS_ORDER = ("reproduced", "differs", "drawn", "not reproducible", "missing")
@@ -42,7 +42,7 @@ def job_dirs(sweep: Path) -> tuple[dict, dict]:
     return done, failed
 
 
-def judge(entry: paper_catalogue.Entry, found: list[Path], failed: dict) -> tuple[str, str]:
+def judge(entry: paper_entries.Entry, found: list[Path], failed: dict) -> tuple[str, str]:
     if entry.job is None:
         return "not reproducible", entry.note
     if entry.job in failed:
@@ -58,7 +58,7 @@ def judge(entry: paper_catalogue.Entry, found: list[Path], failed: dict) -> tupl
 def index_rows(done: dict, failed: dict) -> list[dict]:
     rows = []
     for e in paper_catalogue.catalogue():
-        found = paper_catalogue.locate(e, done)
+        found = paper_entries.locate(e, done)
         status, text = judge(e, found, failed)
         files = [f"{e.job}/{p.parent.name}/{p.name}" for p in found if not (e.what == "figure" and p.suffix != ".png")]
         if e.what == "table":
@@ -97,7 +97,7 @@ def markdown(rows: list[dict], sweep: Path) -> str:
         sub = frame[frame.document == doc]
         lines += [
             "",
-            f"## {paper_catalogue.DOC_TITLES[doc]}",
+            f"## {paper_entries.DOC_TITLES[doc]}",
             "",
             "| | no. | title | status | ours vs published | our files |",
             "|---|---|---|---|---|---|",
