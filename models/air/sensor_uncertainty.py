@@ -20,8 +20,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from models.air import wcv_sum, wellclear
+from models.air.ulps import almost_equals
 from models.air.wcv_sum import PLAIN, ROW
-from models.air.wellclear import Alerter, DWCResult, LevelResult, almost_equals
+from models.air.wellclear import Alerter, DWCResult, LevelResult
 
 
 @dataclass(frozen=True)

@@ -33,8 +33,6 @@ import numpy as np
 
 from models.air import ulps
 
-_INT64_MIN = np.int64(ulps.INT64_MIN)
-
 
 @dataclass(frozen=True)
 class WCVThresholds:
@@ -68,31 +66,6 @@ class Alerter:
 
 # --------------------------------------------------------------------------
 # numerics
-
-
-def almost_equals(a, b):
-    """Element-wise a ~= b within 16348 units in the last place.
-
-    Two exact zeros-or-tiny values (|x| < 1e-13, one of them exactly 0) are
-    equal; infinities and NaN never compare almost-equal unless identical.
-    """
-    a = np.asarray(a, dtype=float)
-    b = np.asarray(b, dtype=float)
-    if a.size == 1 and b.size == 1:  # one pair: the same test on Python floats, without array overhead
-        shape = np.broadcast_shapes(a.shape, b.shape)
-        return np.full(shape, ulps.almost_equal(float(a.flat[0]), float(b.flat[0])))
-    a, b = np.broadcast_arrays(a, b)
-    same = a == b
-    zero_case = ((a == 0.0) | (b == 0.0)) & (np.abs(a) < ulps.ZERO_TOL) & (np.abs(b) < ulps.ZERO_TOL)
-    finite = np.isfinite(a) & np.isfinite(b)
-    with np.errstate(over="ignore"):
-        ai = np.ascontiguousarray(a).view(np.int64).copy()
-        bi = np.ascontiguousarray(b).view(np.int64).copy()
-        ai = np.where(ai < 0, _INT64_MIN - ai, ai)
-        bi = np.where(bi < 0, _INT64_MIN - bi, bi)
-        diff = np.abs(ai - bi)
-    ulp_close = finite & (diff >= 0) & (diff <= ulps.PRECISION13)
-    return same | zero_case | ulp_close
 
 
 def _safe_div(num, den, fill):
@@ -133,7 +106,7 @@ def horizontal_violation(sx, sy, vx, vy, th: WCVThresholds):
 
 def vertical_violation(sz, vz, th: WCVThresholds):
     """Vertical WCV_TCOA test at the current time."""
-    moving = ~almost_equals(vz, 0.0)
+    moving = ~ulps.almost_equals(vz, 0.0)
     tcoa = _safe_div(-sz, vz, np.inf)
     return (np.abs(sz) <= th.zthr) | (moving & (sz * vz <= 0) & (tcoa <= th.tcoa))
 
@@ -187,7 +160,7 @@ def horizontal_interval(T, sx, sy, vx, vy, th: WCVThresholds):
     time_in = T.copy()
     time_out = np.zeros_like(T)
 
-    static_inside = almost_equals(a, 0.0) & (sqs <= sq_d)
+    static_inside = ulps.almost_equals(a, 0.0) & (sqs <= sq_d)
     inside_now = ~static_inside & (sqs <= sq_d)
     discr = b * b - 4.0 * a * c
     approaching = ~static_inside & ~inside_now & (sdotv < 0) & (discr >= 0)
@@ -209,7 +182,7 @@ def vertical_interval(B, T, sz, vz, th: WCVThresholds):
     shape = np.shape(sz)
     B = np.broadcast_to(np.asarray(B, dtype=float), shape)
     T = np.broadcast_to(np.asarray(T, dtype=float), shape)
-    level = almost_equals(vz, 0.0)
+    level = ulps.almost_equals(vz, 0.0)
     level_inside = level & (np.abs(sz) <= th.zthr)
     act_h = np.maximum(th.zthr, np.abs(vz) * th.tcoa)
     sign = np.where(vz >= 0, 1.0, -1.0)
@@ -258,7 +231,7 @@ def loss_interval(s, v, th: WCVThresholds, T, B=0.0):
     sty = sy + lo * vy
 
     # vertical interval reduced to a point: test the horizontal volume there
-    point = ~v_empty & almost_equals(v_in, v_out)
+    point = ~v_empty & ulps.almost_equals(v_in, v_out)
     point_hit = point & horizontal_violation(stx, sty, vx, vy, th)
 
     h_in, h_out = horizontal_interval(np.where(v_empty, 0.0, v_out - v_in), stx, sty, vx, vy, th)
@@ -266,7 +239,7 @@ def loss_interval(s, v, th: WCVThresholds, T, B=0.0):
     time_out = np.where(v_empty, B, h_out + lo)
     time_in = np.where(point, np.where(point_hit, v_in, T), time_in)
     time_out = np.where(point, np.where(point_hit, v_out, B), time_out)
-    conflict = (time_in < time_out) & ~almost_equals(time_in, time_out)
+    conflict = (time_in < time_out) & ~ulps.almost_equals(time_in, time_out)
     return time_in, time_out, conflict
 
 
@@ -337,7 +310,7 @@ def pair_metrics(s, v, lookahead: float, dthr: float) -> PairMetrics:
     dcpa = np.where(converging, np.hypot(sx + t * vx, sy + t * vy), hsep)
     tl = np.minimum(tc, lookahead)
     hmd_la = np.where(converging, np.hypot(sx + tl * vx, sy + tl * vy), hsep)
-    closing_v = (sz * vz < 0) & ~almost_equals(vz, 0.0)
+    closing_v = (sz * vz < 0) & ~ulps.almost_equals(vz, 0.0)
     tcoa = np.where(closing_v, _safe_div(-sz, vz, np.nan), np.nan)
     tcoa = np.where(tcoa >= 0, tcoa, np.nan)
     tv = np.where(closing_v, np.minimum(np.nan_to_num(tcoa, nan=0.0), lookahead), 0.0)

@@ -6,6 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from models import units as u
+from models.air import ulps
 from models.air import wellclear as wc
 from tests.helpers import PHASE_I
 
@@ -73,10 +74,28 @@ def test_vertical_only_closure():
 
 
 def test_almost_equals_follows_ulps():
-    assert wc.almost_equals(1.0, 1.0 + 1e-15)
-    assert not wc.almost_equals(1.0, 1.0 + 1e-9)
-    assert wc.almost_equals(0.0, 1e-14) and not wc.almost_equals(0.0, 1e-12)
-    assert not wc.almost_equals(np.inf, 1e308) and not wc.almost_equals(np.nan, np.nan)
+    assert ulps.almost_equals(1.0, 1.0 + 1e-15)
+    assert not ulps.almost_equals(1.0, 1.0 + 1e-9)
+    assert ulps.almost_equals(0.0, 1e-14) and not ulps.almost_equals(0.0, 1e-12)
+    assert not ulps.almost_equals(np.inf, 1e308) and not ulps.almost_equals(np.nan, np.nan)
+    # PRECISION5 (the band hysteresis'): about 2.4e-4 relative, no near-zero rule
+    assert ulps.almost_equal(1.0, 1.0 + 1e-5, ulps.PRECISION5, near_zero=False)
+    assert not ulps.almost_equal(1.0, 1.001, ulps.PRECISION5, near_zero=False)
+    assert not ulps.almost_equal(0.0, 1e-14, ulps.PRECISION5, near_zero=False)
+    assert ulps.almost_equal(-5e-324, 5e-324, 2, near_zero=False)  # the count runs through zero: 2 ULPs apart
+    assert not ulps.almost_equal(-5e-324, 5e-324, 1, near_zero=False)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.floats(allow_nan=True, allow_infinity=True), st.integers(-20000, 20000))
+def test_the_array_and_the_scalar_almost_equals_agree(x, step):
+    y = float(np.nextafter(x, np.inf)) if step > 0 else x
+    for _ in range(min(abs(step), 3)):
+        y = float(np.nextafter(y, np.inf))
+    z = float(np.float64(x) + step * np.spacing(np.float64(x))) if np.isfinite(x) else x
+    for b in (y, z, -x, 0.0):
+        arr = ulps.almost_equals(np.array([x, x]), np.array([b, b]))
+        assert bool(arr[0]) == bool(arr[1]) == ulps.almost_equal(x, b)
 
 
 finite = st.floats(-2e4, 2e4, allow_nan=False)
