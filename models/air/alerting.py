@@ -19,9 +19,22 @@ import numpy as np
 
 
 class MofN:
+    """DAIDALUS' M-of-N filter: the last N values (alert levels, band region orders); the output is the
+    highest value held by at least M of them (the input unfiltered unless 0 < M <= N)."""
+
     def __init__(self, m: int, n: int, value: int = -1):
         self.m, self.n = m, n
         self.reset(value)
+
+    def copy(self) -> MofN:
+        c = MofN.__new__(MofN)
+        c.m, c.n, c.max, c.queue = self.m, self.n, self.max, deque(self.queue, maxlen=self.n)
+        return c
+
+    def same_as(self, other: MofN) -> bool:
+        if self.max != other.max and len(self.queue) != len(other.queue):
+            return False
+        return list(self.queue) == list(other.queue)
 
     def reset(self, value: int = -1):
         self.max = value

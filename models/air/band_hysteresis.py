@@ -32,10 +32,10 @@ in time order; it resets when time goes backwards or more than
 from __future__ import annotations
 
 import math
-from collections import deque
 from dataclasses import dataclass
 
 from models.air import ulps
+from models.air.alerting import MofN
 
 WRAP = 1e-9  # rad: a track this close to 0 / 2 pi is on the wrap edge (see index_of)
 
@@ -164,34 +164,6 @@ def index_of(ranges, val, mod):
 
 def _modulo(x, mod):
     return x % mod if mod > 0 else x
-
-
-class MofN:
-    """The last N region orders; the output is the highest order held by at least M of them."""
-
-    def __init__(self, m, n, value=-1):
-        self.m, self.n, self.max = m, n, value
-        self.queue = deque([value if i < m else -1 for i in range(n)], maxlen=n)
-
-    def copy(self):
-        c = MofN.__new__(MofN)
-        c.m, c.n, c.max, c.queue = self.m, self.n, self.max, deque(self.queue, maxlen=self.n)
-        return c
-
-    def update(self, value: int) -> int:
-        self.max = max(self.max, value)
-        self.queue.append(value)
-        if self.max < 0:
-            return self.max
-        for level in range(self.max, -1, -1):
-            if sum(1 for v in self.queue if v >= level) >= self.m:
-                return level
-        return -1
-
-    def same_as(self, other) -> bool:
-        if self.max != other.max and len(self.queue) != len(other.queue):
-            return False
-        return list(self.queue) == list(other.queue)
 
 
 class _EdgeMofN:
