@@ -48,44 +48,15 @@ def last_time(prm: BandsParams, dim, own, intr, det: WCV, t_in: float, compiled:
     """
     if dim.instantaneous() or not compiled:
         return pivot_search(prm, dim, own, intr, det, t_in)
-    if dim.name == "alt":
-        return compiled_search.last_time(
-            own,
-            intr,
-            t_in,
-            det.params,
-            prm.lookahead,
-            compiled_search.ALT,
-            True,
-            0,
-            0,
-            0.0,
-            prm.vertical_rate,
-            dim.targets(),
-            prm.alt_min,
-            prm.alt_max,
-            prm.vertical_accel,
-        )
-    maxl, maxr = dim.max_steps(own)  # the velocity, and with it the grid, is the same at every pivot
-    valid = dim.valid(own)
-    dim.clear()
-    return compiled_search.last_time(
-        own,
-        intr,
-        t_in,
-        det.params,
-        prm.lookahead,
-        _CODE[dim.name],
-        valid,
-        maxl,
-        maxr,
-        dim.step(),
-        dim.rate(),
-        _NO_TARGETS,
-        0.0,
-        0.0,
-        0.0,
-    )
+    if dim.name == "alt":  # level-outs to every target; the altitude valid in [alt_min, alt_max]
+        grid = (compiled_search.ALT, True, 0, 0, 0.0, prm.vertical_rate, dim.targets())
+        grid += (prm.alt_min, prm.alt_max, prm.vertical_accel)
+    else:
+        maxl, maxr = dim.max_steps(own)  # the velocity, and with it the grid, is the same at every pivot
+        valid = dim.valid(own)
+        dim.clear()
+        grid = (_CODE[dim.name], valid, maxl, maxr, dim.step(), dim.rate(), _NO_TARGETS, 0.0, 0.0, 0.0)
+    return compiled_search.last_time(own, intr, t_in, det.params, prm.lookahead, *grid)
 
 
 def pivot_search(prm: BandsParams, dim, own, intr, det: WCV, t_in: float) -> float:
