@@ -34,6 +34,8 @@ from models.air.encounter_tracks import TrackLimits, Tracks
 
 @dataclass(frozen=True)
 class PilotModel:
+    """The fixed-delay pilot of :func:`mitigated` (SI)."""
+
     delay: float  # s from the first alert at `level` to the start of the manoeuvre
     level: int  # alert level that calls for the manoeuvre (2: corrective)
     clear_s: float  # s below `level` before the return to the track
@@ -70,7 +72,29 @@ def outcome(
     view=None,
 ) -> Outcome:
     """Outcomes of flights given as states (T, n, 6); with ``view`` (a ``models.air.tracking.TrackView``)
-    the alerts are the DAA's on its track of the intruder, the loss of well clear always the true one."""
+    the alerts are the DAA's on its track of the intruder, the loss of well clear always the true one.
+
+    Parameters
+    ----------
+    own, intr : numpy.ndarray
+        float (T, n, 6): x, y, z (m) and vx, vy, vz (m/s) of each aircraft at each step.
+    t : numpy.ndarray
+        float (T,): the step times (s).
+    alerter : models.air.wellclear.Alerter
+        The DWC alerter whose corrective volume defines the loss of well clear.
+    level : int
+        The alert level counted in ``t_alert`` (2: corrective).
+    nmac_h, nmac_v : float
+        The NMAC cylinder: horizontal and vertical separation (m) below both of which a step is an NMAC.
+    view : models.air.tracking.TrackView, optional
+        The DAA's surveillance; None: the true intruder.
+
+    Returns
+    -------
+    Outcome
+        Per encounter: NMAC, LoWC, first alert and LoWC times (s, NaN: none), closest horizontal
+        separation and the vertical one there (m).
+    """
     T, n = own.shape[:2]
     s = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3))
     v = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3, 6))
@@ -95,7 +119,18 @@ def outcome(
 
 
 def unmitigated(enc: Encounters) -> tuple[np.ndarray, np.ndarray]:
-    """Both aircraft on their tracks: states (T, n, 6) of the ownship and the intruder."""
+    """Both aircraft on their tracks: states (T, n, 6) of the ownship and the intruder.
+
+    Parameters
+    ----------
+    enc : Encounters
+        Paired encounters (:func:`models.air.encounter_pairing.pair`).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        float (T, n, 6) each: x, y, z (m), vx, vy, vz (m/s) of the ownship, then of the intruder.
+    """
     k = np.arange(len(enc.own.t))
     return _states(enc.own, k), _states(enc.intruder, k)
 
@@ -349,7 +384,32 @@ def fly_mitigated(
     """The mitigated flights (ownship, intruder states (T, n, 6), the intruders' first RA times) for
     either pilot: :class:`PilotModel` (the fixed-delay pilot; intruders on their tracks) or
     :class:`models.air.operator_model.OperatorModel` (DEGAS's; intruders with ``intruder_tcas``
-    respond)."""
+    respond).
+
+    Parameters
+    ----------
+    enc : Encounters
+        Paired encounters.
+    resolver : models.air.resolvers.BandsResolver
+        The ownship's DAA bands.
+    pilot : PilotModel or models.air.operator_model.OperatorModel
+        Who flies the ownship's resolution.
+    limits : TrackLimits
+        The aircraft dynamics (SI).
+    alerter : models.air.wellclear.Alerter
+        The DWC alerter.
+    rng : numpy.random.Generator
+        The operator model's random delays and update intervals.
+    intruder_tcas : optional
+        The intruders' TCAS II (operator model only); None: unequipped intruders.
+    view : models.air.tracking.TrackView, optional
+        The DAA's surveillance; None: the true intruder.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Ownship and intruder states (T, n, 6) (m, m/s) and each intruder's first RA time (n,) (s, NaN: none).
+    """
     if isinstance(pilot, om.OperatorModel):
         return mitigated_operator(enc, resolver, pilot, limits, alerter, rng, intruder_tcas, view)
     if intruder_tcas is not None:

@@ -106,7 +106,26 @@ def sample_initial(
 
     ``fixed`` maps variable indices to 0-based bins held for every draw (MIT LL's ``start``, e.g.
     the geographic domain and the airspace class): the other variables are drawn conditioned on
-    them, which is exact when the fixed variables come first in the order (no other parents)."""
+    them, which is exact when the fixed variables come first in the order (no other parents).
+
+    Parameters
+    ----------
+    model : EncounterModel
+        The encounter model (:func:`formats.encounter_model.read_model`).
+    n : int
+        Number of draws.
+    rng : numpy.random.Generator
+        The random stream (seeded by the caller).
+    alpha : float
+        Dirichlet prior added to every count (0: the counts as given, MIT LL's default).
+    fixed : dict, optional
+        ``{variable index: 0-based bin}`` held for every draw.
+
+    Returns
+    -------
+    numpy.ndarray
+        int64 (n, variables): each draw's 0-based bin of every initial variable.
+    """
     net = model.initial
     fixed = fixed or {}
     x = np.zeros((n, len(net.bins)), dtype=np.int64)
@@ -125,7 +144,22 @@ def sample_initial(
 
 def values_of(model: EncounterModel, bins: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     """SI values (n, variables) of 0-based ``bins``: uniform inside the bin's edges, 0 in the bin
-    that straddles zero, the 1-based bin itself for a categorical variable."""
+    that straddles zero, the 1-based bin itself for a categorical variable.
+
+    Parameters
+    ----------
+    model : EncounterModel
+        The model whose bin edges (SI) give the values.
+    bins : numpy.ndarray
+        int (n, variables), 0-based bins (:func:`sample_initial`).
+    rng : numpy.random.Generator
+        The random stream of the uniform draws.
+
+    Returns
+    -------
+    numpy.ndarray
+        float (n, variables): m, m/s, rad, rad/s, m/s^2 as each variable's unit, or the category.
+    """
     out = np.zeros(bins.shape, dtype=float)
     for i, edges in enumerate(model.edges):
         b = bins[:, i]
@@ -157,7 +191,28 @@ def sample_rates(
     """Bins (seconds + 1, n, variables) over time: the initial draw, then every second each rate's
     bin at t + 1 from the transition network given the static bins and the rates' bins at t
     (``conditioning="current"``, the definition) or at t = 0 (``"first"``, MIT's fast path).
-    Static variables keep their bins.  A parent configuration without counts keeps the bin."""
+    Static variables keep their bins.  A parent configuration without counts keeps the bin.
+
+    Parameters
+    ----------
+    model : EncounterModel
+        The model (its transition network and the rates' initial / next indices).
+    initial_bins : numpy.ndarray
+        int (n, variables) from :func:`sample_initial`.
+    seconds : int
+        Length of the sequence (s; one transition per second).
+    rng : numpy.random.Generator
+        The random stream.
+    alpha : float
+        Dirichlet prior added to every transition count.
+    conditioning : {"current", "first"}
+        What the transitions are conditioned on (above).
+
+    Returns
+    -------
+    numpy.ndarray
+        int64 (seconds + 1, n, variables): the bins at t = 0, 1, ..., ``seconds`` s.
+    """
     if conditioning not in ("current", "first"):
         raise ValueError(f"conditioning: got {conditioning!r}; expected 'current' or 'first'")
     net = model.transition
@@ -186,7 +241,24 @@ def rate_values(
     """SI values (T, n, variables) of a bin sequence (T, n, variables): drawn inside the bin at the
     start and whenever the bin changes (an event of ``dbn_sample.m``); between changes each value
     is drawn again inside its bin with the variable's resample rate per second
-    (``resample_events.m``), held otherwise.  ``initial``: the values at t = 0 (drawn if None)."""
+    (``resample_events.m``), held otherwise.
+
+    Parameters
+    ----------
+    model : EncounterModel
+        The model (bin edges and per-variable resample rates, 1/s).
+    bins : numpy.ndarray
+        int (T, n, variables) from :func:`sample_rates`.
+    rng : numpy.random.Generator
+        The random stream.
+    initial : numpy.ndarray, optional
+        float (n, variables): the values at t = 0 (drawn with :func:`values_of` if None).
+
+    Returns
+    -------
+    numpy.ndarray
+        float (T, n, variables), SI.
+    """
     out = np.empty(bins.shape, dtype=float)
     out[0] = values_of(model, bins[0], rng) if initial is None else initial
     for k in range(1, len(bins)):

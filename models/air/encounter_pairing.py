@@ -80,6 +80,8 @@ class Rejections:
 
 @dataclass(frozen=True)
 class Encounters:
+    """Paired encounters (n of them), each with its weight against the nominal encounter model."""
+
     own: Tracks  # rotated and shifted, (T, n)
     intruder: Tracks
     hmd: np.ndarray  # (n,) m, signed
@@ -158,7 +160,27 @@ def pair(
     own: Tracks, intr: Tracks, prm: PairingParams, rng: np.random.Generator
 ) -> tuple[Encounters, np.ndarray, Rejections]:
     """Candidate encounters, one per column of the two track sets (the same shape): the kept ones,
-    the indices of their columns, and the rejections."""
+    the indices of their columns, and the rejections (module docstring: the placement, the
+    proposal and the weights).
+
+    Parameters
+    ----------
+    own, intr : Tracks
+        Ownship and intruder tracks (T, n) from :func:`models.air.encounter_tracks.fly`.
+    prm : PairingParams
+        Time of closest approach ``tca`` (s), HMD / VMD limits and proposal (SI).
+    rng : numpy.random.Generator
+        The random stream of the VMD acceptance, the flux test, the heading and the HMD.
+
+    Returns
+    -------
+    Encounters
+        The kept encounters: rotated tracks, HMD, VMD, heading, relative speed at tca and weight.
+    numpy.ndarray
+        Their column indices in ``own`` / ``intr``.
+    Rejections
+        How many candidates each test rejected.
+    """
     if prm.proposal not in PROPOSALS:
         raise ValueError(f"proposal: got {prm.proposal!r}; expected one of {PROPOSALS}")
     k = prm.tca

@@ -62,7 +62,35 @@ def sample(
     fixed: dict | None = None,
     conditioning: str = "current",
 ) -> Sampled:
-    """``n`` tracks' rates for ``seconds`` s after the initial draw."""
+    """``n`` tracks' rates for ``seconds`` s after the initial draw.
+
+    An initial draw whose vertical rate exceeds its airspeed is drawn again (counted in
+    ``redrawn``); the altitude is drawn uniformly inside the layer of its altitude bin.
+
+    Parameters
+    ----------
+    model : EncounterModel
+        MIT LL's uncorrelated model (:func:`formats.encounter_model.read_model`).
+    n : int
+        Number of tracks.
+    seconds : int
+        Duration after the initial draw (s).
+    rng : numpy.random.Generator
+        The random stream.
+    layers : numpy.ndarray
+        Altitude layer edges (m), one more than the altitude variable's bins, increasing.
+    alpha : float
+        Dirichlet prior of :func:`models.air.encounter_model.sample_initial` and ``sample_rates``.
+    fixed : dict, optional
+        ``{variable index: 0-based bin}`` held for every draw (domain, airspace class).
+    conditioning : {"current", "first"}
+        The transitions' conditioning (:func:`models.air.encounter_model.sample_rates`).
+
+    Returns
+    -------
+    Sampled
+        Bins and SI values (seconds + 1, n, variables), and the count of redrawn initial states.
+    """
     names = list(model.labels)
     iv, ih, il = names.index("v"), names.index("hdot"), names.index("L")
     if len(layers) != model.initial.bins[il] + 1 or np.any(np.diff(layers) <= 0):
@@ -88,7 +116,26 @@ def sample(
 
 
 def fly(model: em.EncounterModel, values: np.ndarray, limits: TrackLimits, rng: np.random.Generator) -> Tracks:
-    """Fly the rate values (T, n, variables) of :func:`sample` at 1 s steps."""
+    """Fly the rate values (T, n, variables) of :func:`sample` at 1 s steps: a point-mass aircraft
+    (:mod:`models.air.pointmass`) turning, accelerating and climbing at the sampled rates within
+    ``limits``, from a random track (uniform on [0, 2 pi)) at the origin.
+
+    Parameters
+    ----------
+    model : EncounterModel
+        The model the values were sampled from (its variable labels).
+    values : numpy.ndarray
+        float (T, n, variables), SI (``Sampled.values``).
+    limits : TrackLimits
+        Bank, acceleration, climb / descent and speed limits (SI).
+    rng : numpy.random.Generator
+        The random stream of the initial tracks.
+
+    Returns
+    -------
+    Tracks
+        States (T, n) at t = 0, 1, ..., T - 1 s: x, y, h (m), track (rad), airspeed, vertical speed (m/s).
+    """
     names = list(model.labels)
     iv, il = names.index("v"), names.index("L")
     ia, ih, ip = (names.index(r) for r in RATES)
