@@ -29,7 +29,7 @@ red 0, green lookahead + 1, first pivot the lookahead, to 0.5 s.  The candidate
 tests are the band loops of :mod:`models.air.band_loops` on the
 dimension's side geometry (track, ground speed, vertical speed: left / right
 manoeuvre samples) or level-out samples (altitude), with the arguments the band
-search in Python (``BandsSolver._region_aircraft``, ``_none_mask``) gives them, so
+search in Python (``models.air.band_reference.ReferenceSearch.region_aircraft``, ``none_mask``) gives them, so
 masks and times equal its results bit for bit; what is compiled is the search around
 the loops.
 """
@@ -212,7 +212,7 @@ def _split_at(B, T):
 
 @nb.njit(cache=True)
 def _none(alt, rel, altg, width, si, vi, kind, p, T, B, rec, has_rec, lookahead, run):
-    """The none set (BandsSolver._none_mask): the candidates green for the intruders whose horizon is
+    """The none set (ReferenceSearch.none_mask): the candidates green for the intruders whose horizon is
     not before B (volume ``kind`` / ``p`` over [B, T_n]; with ``has_rec``, cylinder ``rec`` over [0, B]),
     then, with ``has_rec``, for those with T_n < B (``rec`` over [0, T_n]).  ``run`` > 0: the last group
     stops at that many consecutive green candidates (only whether such a run exists is then known)."""
@@ -233,7 +233,7 @@ def _none(alt, rel, altg, width, si, vi, kind, p, T, B, rec, has_rec, lookahead,
 
 @nb.njit(cache=True)
 def recovery(alt, rel, altg, width, si, vi, p, T, nmac, min_recovery, ca_factor, ca_bands, stability, lookahead):
-    """Recovery of one dimension (BandsSolver._recovery): (none mask, recovery time, n factor, D, H).
+    """Recovery of one dimension (ReferenceSearch.recovery): (none mask, recovery time, n factor, D, H).
 
     The contributing intruders: si, vi (N, 3), corrective-volume rows p (N, ROW), horizons T (N,).
     Nothing when even the NMAC cylinder ``nmac`` (1, 2) cannot be kept out of; else from the
