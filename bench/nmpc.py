@@ -30,7 +30,7 @@ sys.path.insert(0, str(ROOT))
 
 from hydra import compose, initialize_config_dir  # noqa: E402
 
-from config import experiment, sea, sea_models  # noqa: E402
+from config import experiment, sea_checks, sea_models  # noqa: E402
 from models.sea import nmpc  # noqa: E402
 from stages.sea import score, simulate  # noqa: E402
 
@@ -49,7 +49,7 @@ def closed_loop(cfg, nlp_solver=None):
         sea_models.radar_of(cfg.detector),
         cfg.seed,
         sea_models.emergency_of(cfg.vehicle, cfg.solver),
-        sea.planner_of(cfg.solver),
+        sea_checks.planner_of(cfg.solver),
     )
 
 

@@ -312,7 +312,7 @@ def tcas_of(cfg: Config):
 
 def validate(cfg: Config) -> Config:
     """Range checks on a built config object; raises ConfigError."""
-    from config import budget, ground, resolver_models, resolvers, safety, sea, traffic
+    from config import budget, ground, resolver_models, resolvers, safety, sea, sea_checks, traffic
 
     if isinstance(cfg.scenario, ScenarioConf):
         validate_scenario(cfg.scenario)
@@ -349,7 +349,7 @@ def validate(cfg: Config) -> Config:
         resolvers.validate_cost(cfg.cost)
         resolvers.validate_recover(cfg.recover)
     elif isinstance(cfg.scenario, sea.SeaScenarioConf):
-        sea.validate(cfg)
+        sea_checks.validate(cfg)
     elif isinstance(cfg.scenario, traffic.TrafficScenarioConf):
         traffic.validate(cfg.scenario)
         traffic.validate_mix(cfg.vehicle)

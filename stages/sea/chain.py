@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from config import experiment, sea, sea_models
+from config import experiment, sea_checks, sea_models
 from reports import io, ship_tables
 from stages.deferred import Deferred
 from stages.sea import score, simulate
@@ -33,7 +33,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         det,
         cfg.seed,
         sea_models.emergency_of(cfg.vehicle, cfg.solver),
-        sea.planner_of(cfg.solver),
+        sea_checks.planner_of(cfg.solver),
     )
     fails = int((~sim.solve_ok).sum())
     log.info(
