@@ -34,14 +34,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from models.air import ulps
+from models.air import band_colors as bc
 from models.air.alerting import MofN
 
 WRAP = 1e-9  # rad: a track this close to 0 / 2 pi is on the wrap edge (see index_of)
-
-ORDER = {"NONE": 0, "FAR": 1, "MID": 2, "NEAR": 3, "RECOVERY": 4, "UNKNOWN": -1}  # DAIDALUS orderOfRegion
-REGION = {v: k for k, v in ORDER.items()}
-CONFLICT_ORDER = {"NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3, "UNKNOWN": -1}  # orderOfConflictRegion
 
 
 @dataclass(frozen=True)
@@ -56,40 +52,19 @@ class HysteresisParams:
     delta: dict  # dimension -> rad / m/s / m/s / m
 
 
-def _valid(reg):
-    return reg != "UNKNOWN"
-
-
-def _resolution_band(reg):
-    return reg in ("NONE", "RECOVERY")
-
-
-def _conflict_band(reg):
-    return _valid(reg) and not _resolution_band(reg)
-
-
-def _eq(a, b):
-    """DAIDALUS almost_equals at PRECISION5: within 2**40 units in the last place (about 2.4e-4 relative)."""
-    return ulps.almost_equal(a, b, ulps.PRECISION5, near_zero=False)
-
-
-def _less(a, b):
-    return a < b and not _eq(a, b)
-
-
 def wrap_value(val, mod):
     """``val`` modulo ``mod``; a circular value within ``WRAP`` of the wrap is 0 (see index_of)."""
-    val = _modulo(val, mod)
+    val = bc.modulo(val, mod)
     return 0.0 if mod > 0 and (val < WRAP or mod - val < WRAP) else val
 
 
 def _left_of(a, b, mod):
     """a is to the left of b (modulo mod; an almost equal a is to the left)."""
-    if _eq(a, b):
+    if bc.eq(a, b):
         return True
     if mod == 0:
-        return _less(a, b)
-    return _less(_modulo(b - a, mod), mod / 2)
+        return bc.less(a, b)
+    return bc.less(bc.modulo(b - a, mod), mod / 2)
 
 
 def raw_resolutions(ranges, idx, val, mod, corrective):
@@ -97,7 +72,10 @@ def raw_resolutions(ranges, idx, val, mod, corrective):
     side of the band ``idx`` when that band is a conflict at or above it (DAIDALUS bandsHysteresis,
     adjacent conflict bands walked over); NaN without a conflict, +-inf when the walk runs out."""
     n = len(ranges)
-    up_from = lambda i: _conflict_band(ranges[i][2]) and CONFLICT_ORDER[ranges[i][2]] >= CONFLICT_ORDER[corrective]  # noqa
+
+    def up_from(i):
+        return bc.conflict_band(ranges[i][2]) and bc.CONFLICT_ORDER[ranges[i][2]] >= bc.CONFLICT_ORDER[corrective]
+
     il = iu = idx
     if not (0 <= idx < n and up_from(idx)):
         return math.nan, math.nan, iu, il
@@ -106,14 +84,14 @@ def raw_resolutions(ranges, idx, val, mod, corrective):
         il = (n - 1 if (il == 0 and mod > 0) else il - 1) if _left_of(ranges[il][0], val, mod) else -1
         if il == idx:
             il = -1
-    if il >= 0 and _valid(ranges[il][2]):
+    if il >= 0 and bc.valid(ranges[il][2]):
         low = 0.0 if (il == n - 1 and mod > 0) else ranges[il][1]
     up = math.inf
     while iu <= n - 1 and up_from(iu):
         iu = (0 if (iu == n - 1 and mod > 0) else iu + 1) if _left_of(val, ranges[iu][1], mod) else n
         if iu == idx:
             iu = n
-    if iu <= n - 1 and _valid(ranges[iu][2]):
+    if iu <= n - 1 and bc.valid(ranges[iu][2]):
         up = ranges[iu][0]
     return up, low, iu, il
 
@@ -124,8 +102,8 @@ def preferred_up(up, low, val, mod) -> bool:
         return False
     if not math.isfinite(low):
         return True
-    d_up, d_down = _modulo(up - val, mod), _modulo(val - low, mod)
-    return d_up <= d_down or _eq(d_up, d_down)
+    d_up, d_down = bc.modulo(up - val, mod), bc.modulo(val - low, mod)
+    return d_up <= d_down or bc.eq(d_up, d_down)
 
 
 def index_of(ranges, val, mod):
@@ -141,113 +119,30 @@ def index_of(ranges, val, mod):
     val = wrap_value(val, mod)
     last = len(ranges) - 1
     for i, (lo, up, reg) in enumerate(ranges):
-        inside = (_less(lo, val) or _eq(lo, val)) and (_less(val, up) or _eq(val, up))
-        if not (inside or (i == last and _eq(_modulo(up - val, mod), 0.0))):
+        inside = (bc.less(lo, val) or bc.eq(lo, val)) and (bc.less(val, up) or bc.eq(val, up))
+        if not (inside or (i == last and bc.eq(bc.modulo(up - val, mod), 0.0))):
             continue
-        if _resolution_band(reg):
+        if bc.resolution_band(reg):
             return i
-        if _eq(val, lo):
+        if bc.eq(val, lo):
             prev = i - 1 if i > 0 else (last if mod > 0 else -1)
-            if prev > 0 and _valid(reg):
+            if prev > 0 and bc.valid(reg):
                 p = ranges[prev][2]
-                return i if (not _valid(p) or CONFLICT_ORDER[reg] <= CONFLICT_ORDER[p]) else prev
+                return i if (not bc.valid(p) or bc.CONFLICT_ORDER[reg] <= bc.CONFLICT_ORDER[p]) else prev
             return prev
-        if _less(val, up):
+        if bc.less(val, up):
             return i
         nxt = i + 1 if i < last else (0 if mod > 0 else -1)
-        if nxt > 0 and _valid(reg):
+        if nxt > 0 and bc.valid(reg):
             q = ranges[nxt][2]
-            return i if (not _valid(q) or CONFLICT_ORDER[reg] <= CONFLICT_ORDER[q]) else nxt
+            return i if (not bc.valid(q) or bc.CONFLICT_ORDER[reg] <= bc.CONFLICT_ORDER[q]) else nxt
         return nxt
     return -1
-
-
-def _modulo(x, mod):
-    return x % mod if mod > 0 else x
 
 
 class _EdgeMofN:
     def __init__(self, val, left: MofN, right: MofN):
         self.val, self.left, self.right = val, left, right
-
-
-def color_points(intervals, mod):
-    """[(low, up, region)] tiling the domain -> colour points [left, value, right]."""
-    first, last = intervals[0][2], intervals[-1][2]
-    circular = mod > 0 and _eq(intervals[0][0], 0.0) and _eq(intervals[-1][1], mod)
-    pts = [[last if circular else "UNKNOWN", intervals[0][0], first]]
-    for k, (lo, hi, reg) in enumerate(intervals):
-        right = intervals[k + 1][2] if k + 1 < len(intervals) else (first if circular else "UNKNOWN")
-        pts.append([reg, hi, right])
-    return pts
-
-
-def ranges_of(points, recovery):
-    """DAIDALUS makeRangesFromColorValues: merged [(low, up, region)]; NONE is RECOVERY in recovery."""
-
-    def res(reg):
-        return ("RECOVERY" if recovery else "NONE") if _resolution_band(reg) else reg
-
-    out, nxt = [], 0
-    for i in range(1, len(points)):
-        left, right = res(points[i][0]), res(points[i][2])
-        if left != right or i == len(points) - 1:
-            out.append((points[nxt][1], points[i][1], left))
-            nxt = i
-    return out
-
-
-def region_at(points, val):
-    """DAIDALUS ColorValue.region_of: the colour at a value; on a point the resolution side first."""
-    i = 0
-    while i < len(points) and _less(points[i][1], val):
-        i += 1
-    if i == len(points):
-        return "UNKNOWN"
-    left, v, right = points[i]
-    if not _eq(v, val):
-        return left
-    if _resolution_band(right) or not _valid(left):
-        return right
-    if _resolution_band(left) or not _valid(right) or CONFLICT_ORDER[left] < CONFLICT_ORDER[right]:
-        return left
-    return right
-
-
-def _insert(points, lb, ub, color):
-    """Paint (lb, ub) with ``color`` over weaker colours (DAIDALUS ColorValue.insert)."""
-    if not points or not _less(lb, ub) or not _less(points[0][1], ub) or not _less(lb, points[-1][1]):
-        return
-    lb, ub = max(lb, points[0][1]), min(ub, points[-1][1])
-    i = 0
-    while i + 1 < len(points) and not _less(lb, points[i + 1][1]):
-        i += 1
-    weaker = lambda c: c != "UNKNOWN" and ORDER[c] < ORDER[color]  # noqa: E731
-    if i < len(points) - 1 and not _eq(points[i][1], lb) and weaker(points[i][2]):
-        ext = points[i][2]
-        points.insert(i + 1, [ext, lb, ext])
-        i += 1
-    while i < len(points) - 1 and not _less(ub, points[i + 1][1]):
-        if weaker(points[i][2]):
-            points[i][2] = color
-            points[i + 1][0] = color
-        i += 1
-    if i < len(points) - 1 and not _eq(points[i][1], ub) and weaker(points[i][2]):
-        ext = points[i][2]
-        points[i][2] = color
-        points.insert(i + 1, [color, ub, ext])
-    if points[0][0] != "UNKNOWN":
-        points[0][0] = points[-1][0]
-    if points[-1][2] != "UNKNOWN":
-        points[-1][2] = points[0][2]
-
-
-def insert_with_mod(points, lb, ub, mod, color):
-    if lb < ub:
-        _insert(points, lb, ub, color)
-    elif mod > 0:
-        _insert(points, 0.0, ub, color)
-        _insert(points, lb, mod, color)
 
 
 class DimensionHysteresis:
@@ -276,16 +171,18 @@ class DimensionHysteresis:
         if not (p.hysteresis > 0 and 0 < p.m <= p.n):
             return
         if not self.edges:
-            self.edges = [_EdgeMofN(v, MofN(p.m, p.n, ORDER[lc]), MofN(p.m, p.n, ORDER[rc])) for lc, v, rc in points]
+            self.edges = [
+                _EdgeMofN(v, MofN(p.m, p.n, bc.ORDER[lc]), MofN(p.m, p.n, bc.ORDER[rc])) for lc, v, rc in points
+            ]
         i = j = 0
         while i < len(self.edges) and j < len(points):
             e = self.edges[i]
-            if _eq(e.val, points[j][1]):
-                points[j][0] = REGION[e.left.update(ORDER[points[j][0]])]
-                points[j][2] = REGION[e.right.update(ORDER[points[j][2]])]
+            if bc.eq(e.val, points[j][1]):
+                points[j][0] = bc.REGION[e.left.update(bc.ORDER[points[j][0]])]
+                points[j][2] = bc.REGION[e.right.update(bc.ORDER[points[j][2]])]
                 i += 1
                 j += 1
-            elif _less(e.val, points[j][1]):
+            elif bc.less(e.val, points[j][1]):
                 c = points[j][0]
                 points.insert(j, [c, e.val, c])
             else:
@@ -303,20 +200,20 @@ class DimensionHysteresis:
         p, t = self.prm, self.last_time
         if p.hysteresis > 0 and p.persistence > 0 and p.bands_persistence:
             if math.isfinite(self.conflict_low) and math.isfinite(self.conflict_up):
-                current = region_at(points, val)
-                if _valid(current) and _conflict_band(self.conflict_region):
+                current = bc.region_at(points, val)
+                if bc.valid(current) and bc.conflict_band(self.conflict_region):
                     if (
                         not math.isnan(self.time_of_conflict)
-                        and ORDER[current] < ORDER[self.conflict_region]
+                        and bc.ORDER[current] < bc.ORDER[self.conflict_region]
                         and t >= self.time_of_conflict
                         and t - self.time_of_conflict < p.persistence
                     ):
-                        insert_with_mod(points, self.conflict_low, self.conflict_up, self.mod, self.conflict_region)
-                    elif _conflict_band(current) and ORDER[current] > ORDER[self.conflict_region]:
+                        bc.insert_with_mod(points, self.conflict_low, self.conflict_up, self.mod, self.conflict_region)
+                    elif bc.conflict_band(current) and bc.ORDER[current] > bc.ORDER[self.conflict_region]:
                         self.time_of_conflict = t
             else:
                 self.time_of_conflict = t
-        ranges = ranges_of(points, recovery)
+        ranges = bc.ranges_of(points, recovery)
         idx = index_of(ranges, val, self.mod)
         if not math.isnan(self.time_of_conflict):
             self._remember_conflict(ranges, idx)
@@ -324,7 +221,7 @@ class DimensionHysteresis:
 
     def _remember_conflict(self, ranges, idx):
         n = len(ranges)
-        if 0 <= idx < n and _conflict_band(ranges[idx][2]):
+        if 0 <= idx < n and bc.conflict_band(ranges[idx][2]):
             self.conflict_region = ranges[idx][2]
             lo, up = ranges[idx][0], ranges[idx][1]
             if self.mod > 0 and idx == 0 and ranges[0][2] == ranges[-1][2]:
@@ -339,7 +236,7 @@ class DimensionHysteresis:
 
     # -- resolutions and preferred direction ----------------------------
     def _below_corrective(self, reg, corrective):
-        return _valid(reg) and CONFLICT_ORDER[reg] < CONFLICT_ORDER[corrective]
+        return bc.valid(reg) and bc.CONFLICT_ORDER[reg] < bc.CONFLICT_ORDER[corrective]
 
     def _contiguous(self, ranges, corrective, up, i_from, i_to):
         """Every band from i_from to i_to (walking in the preferred direction) below the corrective region."""
@@ -364,7 +261,7 @@ class DimensionHysteresis:
             and (
                 t - self.time_of_dir < p.persistence
                 or self.nfactor_up < nfactor
-                or _less(_modulo(self.resolution_up - self.raw_up, self.mod), self.delta)
+                or bc.less(bc.modulo(self.resolution_up - self.raw_up, self.mod), self.delta)
             )
         )
         idx = index_of(ranges, self.resolution_up, self.mod) if keep_up else -1
@@ -377,7 +274,7 @@ class DimensionHysteresis:
             and (
                 t - self.time_of_dir < p.persistence
                 or self.nfactor_low < nfactor
-                or _less(_modulo(self.raw_low - self.resolution_low, self.mod), self.delta)
+                or bc.less(bc.modulo(self.raw_low - self.resolution_low, self.mod), self.delta)
             )
         )
         idx = index_of(ranges, self.resolution_low, self.mod) if keep_low else -1
@@ -403,7 +300,7 @@ class DimensionHysteresis:
             if not self.preferred:
                 self._switch(True, nfactor)
         else:
-            d_up, d_down = _modulo(self.raw_up - val, self.mod), _modulo(val - self.raw_low, self.mod)
+            d_up, d_down = bc.modulo(self.raw_up - val, self.mod), bc.modulo(val - self.raw_low, self.mod)
             actual = preferred_up(self.raw_up, self.raw_low, val, self.mod)
             if p.hysteresis <= 0 or math.isnan(self.time_of_dir) or t < self.time_of_dir or self.delta <= 0:
                 self.preferred, self.time_of_dir = actual, t
@@ -424,7 +321,7 @@ class DimensionHysteresis:
             self._reset()
         self.last_time = t
         val = wrap_value(val, self.mod)
-        points = color_points(intervals, self.mod)
+        points = bc.color_points(intervals, self.mod)
         self._m_of_n(points)
         ranges, idx = self._persistence(points, val, recovery)
         self.raw_up, self.raw_low, iu, il = raw_resolutions(ranges, idx, val, self.mod, corrective)

@@ -46,6 +46,7 @@ import numpy as np
 from models.air import band_hysteresis, maneuver_time, wellclear
 from models.air import bands_kernels as bk
 from models.air.band_altitude import AltBands
+from models.air.band_colors import CONFLICT_ORDER
 from models.air.band_dimensions import DirBands, HsBands, VsBands
 from models.air.band_intervals import color, is_empty
 from models.air.band_params import BandsParams as BandsParams
@@ -56,7 +57,6 @@ from models.air.band_volumes import Cylinder as Cylinder
 from models.air.band_volumes import row as _volume
 from models.air.wcv_sum import ROW
 
-REGION_ORDER = {"UNKNOWN": -1, "NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3}
 CONFLICT_REGIONS = ("NEAR", "MID", "FAR")  # DAIDALUS conflict-region index 0, 1, 2
 DIMENSIONS = ("hdir", "hs", "vs", "alt")
 
@@ -353,6 +353,6 @@ def _region_of(intervals, val, mod) -> str:
     best = None
     for lo, hi, reg in intervals:
         if lo - 1e-9 <= val <= hi + 1e-9 or (mod and lo - 1e-9 <= val + mod <= hi + 1e-9):
-            if best is None or REGION_ORDER[reg] < REGION_ORDER[best]:
+            if best is None or CONFLICT_ORDER[reg] < CONFLICT_ORDER[best]:
                 best = reg
     return best or "UNKNOWN"
