@@ -1,4 +1,8 @@
-"""Range checks shared by the config schemas: each raises ConfigError naming the field."""
+"""Checks shared by the config schemas -- ranges, finiteness, types and unknown keys: each raises
+ConfigError naming the field."""
+
+from dataclasses import fields, is_dataclass
+from typing import List, get_args, get_origin, get_type_hints
 
 import numpy as np
 
@@ -183,3 +187,30 @@ def no_nested_targets(spec, prefix: str) -> None:
                 walk(v, f"{path}.{i}")
 
     walk(spec, prefix)
+
+
+def check_keys(data, cls, path="", kind=None):
+    """Reject keys that the schema does not define (also ones added with ``+``)."""
+    if not (isinstance(data, dict) and is_dataclass(cls)):
+        return
+    hints = get_type_hints(cls)
+    names = [f.name for f in fields(cls)]
+    for key, value in data.items():
+        where = f"{path}.{key}" if path else str(key)
+        if key not in names:
+            of = f" of the '{kind}' scenario kind's {cls.__name__}" if kind else ""
+            raise ConfigError(f"{where}: unknown key{of}; allowed keys: {', '.join(names)}")
+        hint = hints[key]
+        args = [a for a in get_args(hint) if a is not type(None)]
+        if is_dataclass(hint):
+            check_keys(value, hint, where, kind)
+        elif get_origin(hint) in (list, List) and args and is_dataclass(args[0]) and isinstance(value, list):
+            for i, item in enumerate(value):
+                check_keys(item, args[0], f"{where}[{i}]", kind)
+        elif args and is_dataclass(args[0]):
+            check_keys(value, args[0], where, kind)
+
+
+def allowed_keys(node) -> list[str]:
+    """Field names of a schema dataclass (for error messages)."""
+    return [f.name for f in fields(node)] if is_dataclass(node) else []

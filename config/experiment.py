@@ -8,8 +8,8 @@ field's full path.  A group the kind does not take must be null.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, is_dataclass
-from typing import Any, List, Optional, get_args, get_origin, get_type_hints
+from dataclasses import dataclass, fields
+from typing import Any, Optional
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
@@ -25,7 +25,7 @@ from config.air import (
 )
 from config.air_models import validate_envelope
 from config.budget import LimitsConf
-from config.checks import MAX_SEED, finite_everywhere, seeds_non_negative, types_match
+from config.checks import MAX_SEED, check_keys, finite_everywhere, seeds_non_negative, types_match
 from config.checks import expect as _check
 from config.errors import ConfigError
 
@@ -400,30 +400,3 @@ def validate(cfg: Config) -> Config:
     budget.validate(cfg.limits)
     budget.check(cfg)
     return cfg
-
-
-def check_keys(data, cls, path="", kind=None):
-    """Reject keys that the schema does not define (also ones added with ``+``)."""
-    if not (isinstance(data, dict) and is_dataclass(cls)):
-        return
-    hints = get_type_hints(cls)
-    names = [f.name for f in fields(cls)]
-    for key, value in data.items():
-        where = f"{path}.{key}" if path else str(key)
-        if key not in names:
-            of = f" of the '{kind}' scenario kind's {cls.__name__}" if kind else ""
-            raise ConfigError(f"{where}: unknown key{of}; allowed keys: {', '.join(names)}")
-        hint = hints[key]
-        args = [a for a in get_args(hint) if a is not type(None)]
-        if is_dataclass(hint):
-            check_keys(value, hint, where, kind)
-        elif get_origin(hint) in (list, List) and args and is_dataclass(args[0]) and isinstance(value, list):
-            for i, item in enumerate(value):
-                check_keys(item, args[0], f"{where}[{i}]", kind)
-        elif args and is_dataclass(args[0]):
-            check_keys(value, args[0], where, kind)
-
-
-def allowed_keys(node) -> list[str]:
-    """Field names of a schema dataclass (for error messages)."""
-    return [f.name for f in fields(node)] if is_dataclass(node) else []

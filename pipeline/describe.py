@@ -11,7 +11,7 @@ import sys
 from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
-from config import experiment
+from config import checks, experiment
 from config.errors import UserError, one_line
 
 
@@ -29,7 +29,7 @@ def fail(exc: BaseException, code: int = 2):
 
 
 def _allowed_keys(object_type) -> str:
-    keys = experiment.allowed_keys(object_type) if isinstance(object_type, type) else []
+    keys = checks.allowed_keys(object_type) if isinstance(object_type, type) else []
     return f"; allowed keys: {', '.join(keys)}" if keys else ""
 
 
