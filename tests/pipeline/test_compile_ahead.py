@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -24,6 +25,7 @@ from config import resolver_models
 from config.air_models import alerter_of
 from models.air.bands import BandsSolver
 from pipeline.replay_inputs import load_bands, load_detector
+import numba
 built = []
 class Seen(event.Listener):
     def on_start(self, ev):
@@ -35,6 +37,7 @@ solver = BandsSolver(resolver_models.bands_params_of(load_bands(), kinematic=Tru
 own = np.array([0.0, 0.0, 3000.0, 0.0, 128.0, 0.0])
 intr = np.array([[0.0, 1500.0, 3000.0, 0.0, -128.0, 0.0]])
 res = solver.compute(own, intr, [alerter_of(load_detector())])
+numba.njit(lambda x: x + 1)(1)  # a compilation the listener must see
 print(json.dumps({"built": built, "recovery": bool(res["alt"].recovery_computed)}))
 """
 
@@ -43,11 +46,28 @@ def _env(cache: Path) -> dict:
     return {**os.environ, "NUMBA_CACHE_DIR": str(cache), "PYTHONPATH": str(ROOT)}
 
 
+def _cache_without_the_helpers_kernels(dest: Path) -> None:
+    """This checkout's numba cache (as warm as the run has made it) less the recovery search and the
+    level-out samples, so the helper builds those two and the job compiles only what the cache lacks."""
+    import models  # noqa: F401  the versioned cache folder, in the environment
+
+    dest.mkdir()
+    src = Path(os.environ.get("NUMBA_CACHE_DIR", dest))
+    for f in src.rglob("*") if src != dest else ():
+        if f.is_file() and not f.name.startswith(("band_search.recovery-", "maneuvers.alt_samples-")):
+            target = dest / f.relative_to(src)
+            target.parent.mkdir(parents=True, exist_ok=True)
+            try:
+                shutil.copy2(f, target)
+            except OSError:  # replaced by another worker meanwhile: compiled again if needed
+                pass
+
+
 def test_the_helper_builds_what_the_job_then_loads(tmp_path):
     """After the helper, a job that needs recovery bands compiles neither the recovery search nor the
     level-out samples: the helper built the very specialisations the job calls (same types)."""
     cache = tmp_path / "numba"
-    cache.mkdir()
+    _cache_without_the_helpers_kernels(cache)
     assert compile_ahead.cold(str(cache))
     subprocess.run(
         [sys.executable, "-m", "pipeline.compile_ahead", str(os.getpid())],
@@ -65,7 +85,7 @@ def test_the_helper_builds_what_the_job_then_loads(tmp_path):
 
     out = json.loads(done.stdout.strip().splitlines()[-1])
     assert out["recovery"], "the canned job must reach the recovery search, or this test shows nothing"
-    assert "regular" in out["built"]  # the job compiled its own part: the listener sees compilations
+    assert "<lambda>" in out["built"]  # the listener sees the job's compilations
     assert "recovery" not in out["built"] and "alt_samples" not in out["built"], out["built"]
 
 
