@@ -16,7 +16,7 @@ computation, kinematic): 1 intruder <= 2 ms, 50 intruders <= 25 ms.
 Batch rows (``--batch N``, default 3000; 0 skips): N random pairs drawn the
 way the DAIDALUS oracle's pairs are (half uniform, half placed to pass close
 at t_c), written as a pairs CSV and replayed by the whole CLI command
-``python -m pipeline.replay daa PAIRS --bands kinematic`` (alerting, last
+``python -m pipeline.replay.cli daa PAIRS --bands kinematic`` (alerting, last
 times to manoeuvre, kinematic bands, resolutions) with one worker and
 (``--repeat`` times) with every CPU; wall seconds include start-up, the outputs must be
 identical, and the machine's speed (a pure-Python loop) is printed before and after.
@@ -36,14 +36,13 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from config import air_models, resolver_models  # noqa: E402
+from config.air import models as air_models
+from config.resolvers import models as resolver_models  # noqa: E402
 from models import units as u  # noqa: E402
-from models.air import (
-    bands,  # noqa: E402
-    wellclear,  # noqa: E402
-)
+from models.air.bands import solver as bands
+from models.air.wellclear import dwc as wellclear
 from models.fork_pool import available_cpus  # noqa: E402
-from pipeline.replay_inputs import load_bands, load_detector  # noqa: E402
+from pipeline.replay.inputs import load_bands, load_detector  # noqa: E402
 
 
 def encounter(rng, n):
@@ -187,7 +186,7 @@ def batch_rows(n, repeat=1):
                 [
                     sys.executable,
                     "-m",
-                    "pipeline.replay",
+                    "pipeline.replay.cli",
                     "daa",
                     str(src),
                     "--out",

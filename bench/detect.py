@@ -27,12 +27,12 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from config import air_models  # noqa: E402
+from config.air import models as air_models  # noqa: E402
 from models import units as u  # noqa: E402
-from models.air import neighbours as nb  # noqa: E402
-from models.air import wellclear as wc  # noqa: E402
-from models.air.traffic import random_traffic as traffic  # noqa: E402
-from pipeline.replay_inputs import load_detector  # noqa: E402
+from models.air.traffic.generator import random_traffic as traffic  # noqa: E402
+from models.air.wellclear import dwc as wc  # noqa: E402
+from models.air.wellclear import neighbours as nb  # noqa: E402
+from pipeline.replay.inputs import load_detector  # noqa: E402
 
 CA = dict(R=5 * u.NMI, H=1000 * u.FT, T=300.0)
 

@@ -30,7 +30,9 @@ sys.path.insert(0, str(ROOT))
 
 from hydra import compose, initialize_config_dir  # noqa: E402
 
-from config import experiment, sea_checks, sea_models  # noqa: E402
+from config import experiment
+from config.sea import checks as sea_checks
+from config.sea import models as sea_models  # noqa: E402
 from models.sea import nmpc  # noqa: E402
 from stages.sea import score, simulate  # noqa: E402
 

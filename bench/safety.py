@@ -2,7 +2,7 @@
 
 Rows:
 
-* sampler -- 10^6 initial states from the initial network (``models.air.encounter_model``);
+* sampler -- 10^6 initial states from the initial network (``models.air.safety.encounter_model``);
   baseline, same run: the same network sampled one state at a time in Python (``--baseline-n``
   states, scaled to 10^6); target <= 5 s;
 * batch -- one job of ``scenario=safety_uncor`` (draw, pair, both flights, outcomes, tables), cold
@@ -44,7 +44,7 @@ def _sampler(n: int, baseline_n: int) -> list[dict]:
 
     from encounter_models import UNCOR_1200
     from formats.encounter_model import read_model
-    from models.air import encounter_model as em
+    from models.air.safety import encounter_model as em
 
     model = read_model(UNCOR_1200)
     t0 = time.perf_counter()
@@ -95,11 +95,14 @@ def _batch_child(n: int, baseline: int) -> None:
         seconds = time.perf_counter() - t0
         slow = None
         if baseline:
-            from config import air_models, resolver_models, safety, safety_models
+            from config.air import models as air_models
+            from config.resolvers import models as resolver_models
+            from config.safety import models as safety_models
+            from config.safety import schema as safety
             from formats.encounter_model import read_model
-            from models.air import encounter_flights as ef
-            from models.air import encounter_pairing as ep
-            from models.air.resolvers import BandsResolver
+            from models.air.resolution.resolvers import BandsResolver
+            from models.air.safety import flights as ef
+            from models.air.safety import pairing as ep
 
             prm = chain.batch_params(cfg.scenario)
             enc = simulate.encounters(read_model(safety.model_path(cfg.scenario)), prm, np.random.default_rng(5)).enc

@@ -43,8 +43,10 @@ def _assumptions(sv) -> str:
 def main(argv=None) -> int:
     import pandas as pd
 
-    from config import resolver_models, safety, safety_models
-    from models.air.resolvers import BandsResolver
+    from config.resolvers import models as resolver_models
+    from config.safety import models as safety_models
+    from config.safety import schema as safety
+    from models.air.resolution.resolvers import BandsResolver
     from pipeline import app
     from pipeline.compose import compose_raw
     from stages.safety import chain, metrics, simulate

@@ -39,9 +39,11 @@ sys.path.insert(0, str(ROOT))
 
 def one(n, density, duration, brute, resolution=False, kernel="adaptive"):
     """Run one row in this process; prints a JSON line.  ``kernel``: the grid kernel, ``adaptive``
-    (models.air.neighbours.KernelChoice, as shipped) or always ``serial`` / ``parallel``."""
-    from config import air_models, traffic
-    from models.air import neighbours, traffic_sim
+    (models.air.wellclear.neighbours.KernelChoice, as shipped) or always ``serial`` / ``parallel``."""
+    from config.air import models as air_models
+    from config.traffic import schema as traffic
+    from models.air.traffic import sim as traffic_sim
+    from models.air.wellclear import neighbours
 
     if kernel != "adaptive":
         neighbours.CHOICE.pick = lambda n_aircraft: kernel if n_aircraft >= neighbours.PARALLEL_FROM else "serial"

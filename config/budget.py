@@ -51,8 +51,11 @@ def _refuse(field: str, value, need: float, what: str, limit_gib: float):
 
 def check(cfg) -> None:
     """ConfigError naming the field that makes the run too large for ``cfg.limits.memory_gib``."""
-    from config import ground, safety, sea, traffic
-    from config.air import ScenarioConf
+    from config.air.schema import ScenarioConf
+    from config.ground import schema as ground
+    from config.safety import schema as safety
+    from config.sea import schema as sea
+    from config.traffic import schema as traffic
 
     limit = cfg.limits.memory_gib * GIB
     sc = cfg.scenario

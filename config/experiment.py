@@ -14,7 +14,8 @@ from typing import Any, Optional
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
-from config.air import (
+from config.air.models import validate_envelope
+from config.air.schema import (
     DetectorConf,
     DetectorKind,
     ScenarioConf,
@@ -23,7 +24,6 @@ from config.air import (
     validate_scenario,
     validate_vehicle,
 )
-from config.air_models import validate_envelope
 from config.budget import LimitsConf
 from config.checks import MAX_SEED, check_keys, finite_everywhere, seeds_non_negative, types_match
 from config.checks import expect as _check
@@ -75,12 +75,12 @@ def register() -> None:
 
     from omegaconf import OmegaConf
 
-    from config import ground as g
-    from config import resolvers as daa
-    from config import safety as sf
-    from config import sea as sea
-    from config import surveillance as sv
-    from config import traffic as tr
+    from config.ground import schema as g
+    from config.resolvers import schema as daa
+    from config.safety import schema as sf
+    from config.sea import schema as sea
+    from config.surveillance import schema as sv
+    from config.traffic import schema as tr
 
     if not OmegaConf.has_resolver("pid"):  # run dirs: ${now:...}_${pid:} is unique per process
         OmegaConf.register_new_resolver("pid", os.getpid)
@@ -115,12 +115,12 @@ def register() -> None:
 
 def kinds() -> dict:
     """The groups each scenario kind takes, with their schema; a group absent here must be null."""
-    from config import ground as g
-    from config import resolvers as daa
-    from config import safety as sf
-    from config import sea as sea
-    from config import surveillance as sv
-    from config import traffic as tr
+    from config.ground import schema as g
+    from config.resolvers import schema as daa
+    from config.safety import schema as sf
+    from config.sea import schema as sea
+    from config.surveillance import schema as sv
+    from config.traffic import schema as tr
 
     return {
         "air": {
@@ -192,7 +192,7 @@ def build(cfg) -> Config:
     """
     from omegaconf import OmegaConf
 
-    from config import resolvers
+    from config.resolvers import schema as resolvers
 
     raw = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
     unknown = sorted(set(raw) - {f.name for f in fields(Config)})
@@ -226,8 +226,8 @@ def build(cfg) -> Config:
                 value.get("kind") if isinstance(value, dict) else value,
                 "one of " + ", ".join(cls) + f" for the '{kind}' scenario kind",
             )
-            from config import safety as sf
-            from config import traffic as tr
+            from config.safety import schema as sf
+            from config.traffic import schema as tr
 
             module = resolvers if cls is AIR_SOLVERS else tr if cls is TRAFFIC_SOLVERS else sf
             cls = getattr(module, cls[value["kind"]])
@@ -270,7 +270,7 @@ GROUP_CHECKS = {
 
 
 def _resolvers():
-    from config import resolvers
+    from config.resolvers import schema as resolvers
 
     return resolvers
 
@@ -279,7 +279,7 @@ def build_group(cfg, name: str):
     """One air group (``detector``, ``bands``, ``tcas``) of a composed DictConfig, merged into its
     schema and range-checked as :func:`build` checks it, without the whole-config checks (the
     scenario's envelope needs OpenAP's performance model): for tools that use that group alone,
-    such as ``pipeline.replay``.  Equal to ``build(cfg).<name>`` (tests/configs/test_config.py)."""
+    such as ``pipeline.replay.cli``.  Equal to ``build(cfg).<name>`` (tests/configs/test_config.py)."""
     from omegaconf import OmegaConf
 
     value = OmegaConf.to_container(cfg[name], resolve=True, enum_to_str=True) if cfg.get(name) is not None else None
@@ -298,21 +298,28 @@ def _label(value):
 
 def bands_of(cfg: Config):
     """The band parameters of an air run: the solver's when it is the bands solver, else group ``bands``."""
-    from config import resolvers
+    from config.resolvers import schema as resolvers
 
     return cfg.solver if isinstance(cfg.solver, resolvers.BandsConf) else cfg.bands
 
 
 def tcas_of(cfg: Config):
     """The TCAS II table of an air run: the solver's when it is TCAS, else group ``tcas``."""
-    from config import resolvers
+    from config.resolvers import schema as resolvers
 
     return cfg.solver if isinstance(cfg.solver, resolvers.TCASConf) else cfg.tcas
 
 
 def validate(cfg: Config) -> Config:
     """Range checks on a built config object; raises ConfigError."""
-    from config import budget, ground, resolver_models, resolvers, safety, sea, sea_checks, traffic
+    from config import budget
+    from config.ground import schema as ground
+    from config.resolvers import models as resolver_models
+    from config.resolvers import schema as resolvers
+    from config.safety import schema as safety
+    from config.sea import checks as sea_checks
+    from config.sea import schema as sea
+    from config.traffic import schema as traffic
 
     if isinstance(cfg.scenario, ScenarioConf):
         validate_scenario(cfg.scenario)
@@ -320,7 +327,7 @@ def validate(cfg: Config) -> Config:
         validate_envelope(cfg.scenario, cfg.vehicle, cfg.plot.bands_time_s)
         GROUP_CHECKS["detector"](cfg.detector, "detector")
         if cfg.surveillance is not None:
-            from config import surveillance
+            from config.surveillance import schema as surveillance
 
             _check(
                 cfg.detector.kind == DetectorKind.dwc,
@@ -392,7 +399,7 @@ def validate(cfg: Config) -> Config:
             True,
             "false for the safety kind (its pilot and outcomes use each second's alert level as computed)",
         )
-        from config import surveillance
+        from config.surveillance import schema as surveillance
 
         surveillance.validate(cfg.surveillance, len(cfg.detector.alerters))
     else:

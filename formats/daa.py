@@ -20,7 +20,7 @@ from config.errors import InputError
 from formats.encounters import Encounters, alerter_column
 from formats.pairs_csv import read_pairs_csv
 from models import units as u
-from models.air import sensor_uncertainty
+from models.air.wellclear import uncertainty as sensor_uncertainty
 from models.geo import TangentPlane, track_and_speed
 
 # DAIDALUS' unit names and spellings (its Units table) for what a .daa column can hold, to SI

@@ -18,7 +18,7 @@ import numpy as np
 
 from config.errors import InputError
 from models import units as u
-from models.air.encounter_model import EncounterModel, Network
+from models.air.safety.encounter_model import EncounterModel, Network
 
 SECTIONS = (
     "labels_initial",
@@ -119,7 +119,7 @@ def _network(path, sec, which: str, n_modelled_from: int):
 
 
 def read_model(path) -> EncounterModel:
-    """The encounter model of ``path`` in SI (models.air.encounter_model.EncounterModel)."""
+    """The encounter model of ``path`` in SI (models.air.safety.encounter_model.EncounterModel)."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"{path}: no such file")

@@ -13,7 +13,7 @@ from config.checks import implausible, plausible_range
 from config.errors import InputError
 from formats.encounters import Encounters, alerter_column, velocity_from_track
 from models import units as u
-from models.air import sensor_uncertainty
+from models.air.wellclear import uncertainty as sensor_uncertainty
 
 PAIRS_COLUMNS = (
     "encounter_id",

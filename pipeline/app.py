@@ -19,8 +19,8 @@ from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
 from config.errors import UserError, one_line, signal_of, terminate_as_interrupt
-from pipeline import cache
 from pipeline import run as pipeline_run
+from pipeline.cache import store as cache
 from pipeline.describe import describe, fail, to_schema  # noqa: F401 - the driver's names of old
 from pipeline.parent_watch import exit_with_parent
 from pipeline.run_dirs import (  # noqa: F401 - the driver's names of old

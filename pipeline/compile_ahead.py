@@ -20,7 +20,7 @@ import sys
 from pathlib import Path
 
 KINDS = ("air", "safety")  # the job kinds that compute bands with recovery
-_MARK = "band_search.recovery-"  # the file-name prefix of the recovery search's cache index
+_MARK = "search.recovery-"  # the file-name prefix of the recovery search's cache index (in its bands_* folder)
 
 
 def cold(cache_dir: str | None = None) -> bool:
@@ -29,7 +29,10 @@ def cold(cache_dir: str | None = None) -> bool:
     if not folder:
         return False  # numba's own __pycache__ placement: nothing to share reliably
     root = Path(folder)
-    return not any(p.name.startswith(_MARK) and p.suffix == ".nbi" for p in root.rglob("*.nbi"))
+    return not any(
+        p.name.startswith(_MARK) and p.parent.name.startswith("bands_") and p.suffix == ".nbi"
+        for p in root.rglob("*.nbi")
+    )
 
 
 def start(kind: str) -> subprocess.Popen | None:
@@ -60,11 +63,11 @@ def build() -> None:
     detectors the job has written most of them (measured: this order beat recovery first)."""
     import numpy as np
 
-    from config import resolver_models
-    from models.air.band_volumes import row
-    from models.air.bands import BandsSolver
-    from models.air.wellclear import WCVThresholds
-    from pipeline.replay_inputs import load_bands
+    from config.resolvers import models as resolver_models
+    from models.air.bands.solver import BandsSolver
+    from models.air.bands.volumes import row
+    from models.air.wellclear.dwc import WCVThresholds
+    from pipeline.replay.inputs import load_bands
 
     solver = BandsSolver(resolver_models.bands_params_of(load_bands(), kinematic=True))
     own = np.array([0.0, 0.0, 3000.0, 0.0, 128.0, 0.0])

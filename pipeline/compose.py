@@ -1,5 +1,5 @@
 """The project's configuration as Hydra composes it, for tools that are not Hydra apps
-(``pipeline.replay``, the benchmarks, the tests): no project YAML is read any other way."""
+(``pipeline.replay.cli``, the benchmarks, the tests): no project YAML is read any other way."""
 
 from __future__ import annotations
 

@@ -20,8 +20,9 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from config import experiment
-from pipeline import cache, compile_progress
 from pipeline import compile_ahead as ahead
+from pipeline import compile_progress
+from pipeline.cache import store as cache
 from pipeline.parent_watch import exit_with_parent
 from reports import io
 
@@ -43,7 +44,7 @@ def preload(parent: int | None = None) -> None:
     before it runs a job."""
     if parent is not None:
         exit_with_parent(parent)
-    from models.air.aircraft import available_types
+    from models.air.flight.aircraft import available_types
 
     for module in CHAINS.values():
         importlib.import_module(module)

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from models import units as u
-from models.air import wellclear
+from models.air.wellclear import dwc as wellclear
 
 LEVEL_COLUMNS = ("conflict", "time_in_s", "time_out_s", "violation_now")
 

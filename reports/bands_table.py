@@ -13,7 +13,10 @@ import numpy as np
 import pandas as pd
 
 from models import units as u
-from models.air import band_hysteresis, bands, tcas, wellclear
+from models.air.bands import hysteresis as band_hysteresis
+from models.air.bands import solver as bands
+from models.air.tcas import logic as tcas
+from models.air.wellclear import dwc as wellclear
 from models.fork_pool import fork_map
 
 UNITS = {"hdir": ("deg", 1 / u.DEG), "hs": ("knot", 1 / u.KT), "vs": ("fpm", 1 / u.FPM), "alt": ("ft", 1 / u.FT)}

@@ -7,7 +7,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from config import air, experiment
+from config import experiment
+from config.air import schema as air
 from models import units as u
 from reports import io
 from reports.tables import write_named, write_table
@@ -166,8 +167,8 @@ def thesis_table03(t) -> pd.DataFrame:
 
 def tcas_ra_logic(t) -> pd.DataFrame:
     """Every RA this project's TCAS II logic issues: sense, vertical-speed limit, pilot delay, acceleration."""
-    from config.resolver_models import ra_logic_of
-    from models.air.tcas import ra_types
+    from config.resolvers.models import ra_logic_of
+    from models.air.tcas.logic import ra_types
 
     frame = pd.DataFrame(ra_types(ra_logic_of(t)))
     frame["vs_limit_fpm"] = frame.vs_limit_fpm.round(0) + 0.0
@@ -194,7 +195,7 @@ def config_tables(cfg: experiment.Config, folder: Path) -> list[Path]:
         tcas_ra_logic(tcas_conf),
         folder,
         "tcas_ra_logic",
-        "The RAs this project's TCAS II logic issues (models/air/tcas.py)",
+        "The RAs this project's TCAS II logic issues (models/air/tcas/logic.py)",
     )
     if cfg.detector.kind == air.DetectorKind.dwc:
         out += write_table(

@@ -1,7 +1,7 @@
 """Shared test helpers: DWC thresholds as DAIDALUS ships them, config composition, traffic."""
 
 from models import units as u
-from models.air.wellclear import Alerter, WCVThresholds
+from models.air.wellclear.dwc import Alerter, WCVThresholds
 
 D = 0.66 * u.NMI
 PHASE_I = Alerter(
@@ -24,7 +24,7 @@ def compose_config(*overrides):
 
 def air_inputs(cfg):
     """(plan, performance, detector parameters) in SI, as the air chain builds them."""
-    from config import air_models
+    from config.air import models as air_models
 
     return (
         air_models.plan_of(cfg.scenario),
@@ -43,7 +43,7 @@ def air_run(cfg):
 
 
 def traffic(n, density_nmi2=100.0, seed=0, climbing=0.2):
-    from models.air.traffic import random_traffic
+    from models.air.traffic.generator import random_traffic
 
     return random_traffic(n, density_nmi2, seed, climbing)
 

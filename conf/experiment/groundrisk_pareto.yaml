@@ -16,4 +16,4 @@ hydra:
       solver.time_weight_per_s: 1e-14,1e-13,3e-13,1e-12,3e-12,1e-11,3e-11,1e-10,3e-10,1e-9,1e-8
   callbacks:
     pareto:
-      _target_: pipeline.ground_study.ParetoReport
+      _target_: pipeline.studies.ground.ParetoReport

@@ -7,8 +7,8 @@
 #   python run.py -m experiment=safety_uncor solver=unequipped scenario/intruder_equipage=tcas2   # TCAS II alone
 #   python run.py -m experiment=safety_uncor hydra/launcher=submitit_slurm  # on a SLURM cluster
 # Each job flies its batch (seeds from scenario.seed and the batch index); at the end the sweep dir gets
-# safety_metrics.csv|md|tex and the figures over every batch (pipeline.safety_study; python -m
-# pipeline.safety_study SWEEP_DIR re-runs that step).
+# safety_metrics.csv|md|tex and the figures over every batch (pipeline.studies.safety; python -m
+# pipeline.studies.safety SWEEP_DIR re-runs that step).
 defaults:
   - override /scenario: safety_uncor
 
@@ -24,4 +24,4 @@ hydra:
       scenario.batch: range(0,${scenario.n_batches})
   callbacks:
     safety:
-      _target_: pipeline.safety_study.SafetyReport
+      _target_: pipeline.studies.safety.SafetyReport

@@ -2,7 +2,7 @@
 # The ship-avoidance benchmark: 300 seeded encounters (seeds 0-99 x 1, 2, 3 targets) as one multirun:
 #   python run.py -m experiment=ship_benchmark [solver.t_cpa_s=10] [hydra.launcher.n_jobs=2]
 # Each job is one scenario=ship_random run; at the end <sweep>/ship_benchmark.csv|md and
-# ship_benchmark.png aggregate them (python -m pipeline.ship_benchmark SWEEP_DIR re-runs that step).
+# ship_benchmark.png aggregate them (python -m pipeline.studies.ship_benchmark SWEEP_DIR re-runs that step).
 defaults:
   - override /scenario: ship_random
   - override /hydra/launcher: joblib
@@ -19,4 +19,4 @@ hydra:
       scenario.random.n_targets: 1,2,3
   callbacks:
     benchmark:
-      _target_: pipeline.ship_benchmark.BenchmarkReport
+      _target_: pipeline.studies.ship_benchmark.BenchmarkReport

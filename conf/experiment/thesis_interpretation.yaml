@@ -27,4 +27,4 @@ hydra:
   # is corrective already (add "solver.manoeuvre.start=first_alert,first_corrective" to sweep it too)
   callbacks:
     interpretation:
-      _target_: pipeline.thesis_study.InterpretationReport
+      _target_: pipeline.studies.thesis.InterpretationReport

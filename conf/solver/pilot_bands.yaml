@@ -2,7 +2,7 @@
 # Safety runs (scenario=safety_uncor): the ownship's pilot flies the preferred-direction track
 # resolution of the DAIDALUS bands (bands/do365a) delay_s after the first alert at `level`, holds it
 # (asking again while alerted when the held track would alert itself), and returns to the track once
-# below `level` for clear_s (models.air.encounter_flights).
+# below `level` for clear_s (models.air.safety.flights).
 defaults:
   - schema_pilot_bands@solver
   - /bands@solver.bands: do365a

@@ -1,6 +1,6 @@
 # @package _global_
 # Safety runs (scenario=safety_uncor): DEGAS's stochastic UAS operator model (MIT LL degas-pilotmodel,
-# HeuristicOperatorModelR6.m, R6 defaults) flying the DAIDALUS bands (bands/do365a); models.air.operator_model.
+# HeuristicOperatorModelR6.m, R6 defaults) flying the DAIDALUS bands (bands/do365a); models.air.safety.pilot.
 # Deterministic timing (8 s / 19 s): solver=pilot_degas_deterministic.  The fixed-delay pilot: solver=pilot_bands.
 defaults:
   - schema_pilot_degas@solver

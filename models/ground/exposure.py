@@ -67,7 +67,7 @@ class TrafficLayer:
 
 @dataclass(frozen=True)
 class ExposureParams:
-    """Everything the exposure map is built from (``config.ground.exposure_of``)."""
+    """Everything the exposure map is built from (``config.ground.schema.exposure_of``)."""
 
     region: str  # census ADM1 name
     census_year: int

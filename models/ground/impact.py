@@ -28,7 +28,7 @@ from models.ground import descent, fatality
 
 @dataclass(frozen=True)
 class MonteCarlo:
-    """How the impact PDF is sampled (built by ``config.ground.monte_carlo_of``)."""
+    """How the impact PDF is sampled (built by ``config.ground.schema.monte_carlo_of``)."""
 
     samples: int
     seed: int

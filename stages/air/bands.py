@@ -18,8 +18,9 @@ import numpy as np
 import pandas as pd
 
 from formats.encounters import Encounters
-from models.air import bands, wellclear
-from models.air.detection import DetectorParams
+from models.air.bands import solver as bands
+from models.air.wellclear import dwc as wellclear
+from models.air.wellclear.detector import DetectorParams
 from reports import bands_table
 
 

@@ -2,8 +2,8 @@
 
 ``run`` is called by the pipeline driver with the validated config, the stage
 cache (``store.run(name, func, *args)``) and the run dir; it returns the files
-it wrote.  The config becomes SI parameter objects once, here (``config.air``,
-``config.resolvers``); every stage call goes through the cache and receives
+it wrote.  The config becomes SI parameter objects once, here (``config.air.schema``,
+``config.resolvers.schema``); every stage call goes through the cache and receives
 only those objects and arrays it uses.
 """
 
@@ -13,7 +13,11 @@ import dataclasses
 import logging
 from pathlib import Path
 
-from config import air, air_models, experiment, resolver_models, surveillance
+from config import experiment
+from config.air import models as air_models
+from config.air import schema as air
+from config.resolvers import models as resolver_models
+from config.surveillance import schema as surveillance
 from reports import bands_table, io, results, thesis_tables
 from stages.air import bands as abands
 from stages.air import detect, simulate

@@ -8,8 +8,8 @@ evaluates them, vectorised over all (step, pair) rows at once:
   levels 1-3, times in/out, LoWC, tau_mod, t_CPA, HMD; WCS 0-4.
 * ``ca``: the thesis' conflict alert, continuous or sampled; WCS 0/1.
 
-With a surveillance sensor (``surveillance``: ``models.air.surveillance.Sensor`` and
-``models.air.tracking.Tracker``) each pair row's ownship sees its traffic through the sensor: the
+With a surveillance sensor (``surveillance``: ``models.air.surveillance.sensors.Sensor`` and
+``models.air.surveillance.tracking.Tracker``) each pair row's ownship sees its traffic through the sensor: the
 pair's whole flight is measured and tracked, and the row's alert level is the DAA's on that track
 (SUM with the track's covariance when the alerter has it; none while no track is declared); the loss
 of well clear, the geometry columns and every later stage keep the true states.
@@ -26,8 +26,9 @@ import numpy as np
 import pandas as pd
 
 from models import units as u
-from models.air import alerting, conflict_alert, fts, neighbours
-from models.air.detection import DetectorParams
+from models.air.flight import fts
+from models.air.wellclear import alerting, conflict_alert, neighbours
+from models.air.wellclear.detector import DetectorParams
 from reports import alerts_table
 
 
@@ -101,7 +102,7 @@ def candidate_rows(traj: fts.Trajectories, det: DetectorParams):
 def tracked(traj: fts.Trajectories, step, i, j, alerter, surveillance, seed: int):
     """The DWC result of rows (step, i, j) as each row's ownship i sees its traffic j through the sensor,
     and per row the horizontal track error (m; NaN while no track is declared)."""
-    from models.air import tracking
+    from models.air.surveillance import tracking
 
     full = traj.stacked()
     pairs, p = np.unique(np.column_stack([i, j]), axis=0, return_inverse=True)

@@ -11,7 +11,7 @@ and re-flown, up to ``solver.step.max_steps`` times (all steps are flown in
 one vectorised batch).  With ``solver/tcas2`` the candidate is the RA
 (vertical speed) the TCAS logic issues at its first RA, flown closed-loop.
 
-The candidates come from the solver's resolver (``models.air.resolvers.Resolver``:
+The candidates come from the solver's resolver (``models.air.resolution.resolvers.Resolver``:
 ``propose`` an encounter, ``controller`` for closed-loop manoeuvres); this stage
 flies and steps whatever it proposes and never asks which resolver it is.
 """
@@ -25,7 +25,9 @@ import numpy as np
 
 from config.errors import plugin_call
 from models import units as u
-from models.air import fts, pointmass, resolution, resolvers
+from models.air.flight import fts, pointmass
+from models.air.resolution import flight as resolution
+from models.air.resolution import resolvers
 from stages.air import simulate
 
 RANK_KEY = {name: name for name in resolvers.BAND_RESOLUTIONS} | {"tcas_ra": "tcas_ra"}  # conf/cost rank keys
@@ -78,14 +80,14 @@ class Resolve:
 
 def checked_proposal(resolver, proposal, steps: int):
     """The resolver's proposal, or one line naming the resolver and what is wrong with it: a
-    :class:`models.air.resolvers.Proposal` whose step indexes the encounter (0 .. steps - 2) and
+    :class:`models.air.resolution.resolvers.Proposal` whose step indexes the encounter (0 .. steps - 2) and
     whose manoeuvres have a known kind, a direction of +1 or -1 and a finite start value."""
     from config.errors import InputError
 
     who = f"solver.resolver ({getattr(resolver, 'name', type(resolver).__name__)})"
     if not isinstance(proposal, resolvers.Proposal):
         raise InputError(
-            f"{who}: propose() returned {type(proposal).__name__}; expected a models.air.resolvers.Proposal"
+            f"{who}: propose() returned {type(proposal).__name__}; expected a models.air.resolution.resolvers.Proposal"
         )
     if not isinstance(proposal.manoeuvres, (tuple, list)):
         raise InputError(
@@ -141,7 +143,7 @@ def context(sim, wcs) -> Context:
 def fly(sim, plan, perf, ctx: Context, kind, value, t_return, rejoin_ahead, alerter, k_start=None, resolver=None):
     """Flights and their WCS (T', K) for candidate arrays, from the alert step.
 
-    ``resolver`` (a ``models.air.resolvers.Resolver``) steers its closed-loop candidates (a TCAS II RA)."""
+    ``resolver`` (a ``models.air.resolution.resolvers.Resolver``) steers its closed-loop candidates (a TCAS II RA)."""
     plane_routes = simulate.routes_of(plan, simulate.plane_of(plan))
     lim = pointmass.Limits(
         max_bank=perf.max_bank, max_accel=perf.max_accel, max_climb=perf.max_climb, max_descent=perf.max_descent
@@ -172,7 +174,7 @@ def fly(sim, plan, perf, ctx: Context, kind, value, t_return, rejoin_ahead, aler
 
 
 def run(sim, wcs, plan, perf, det, solver, conflict_wcs: int, recovery) -> Resolve:
-    """Candidates of the solver (``models.air.resolution.ResolverParams``) at the first alert, each
+    """Candidates of the solver (``models.air.resolution.flight.ResolverParams``) at the first alert, each
     stepped while its flight still reaches ``conflict_wcs``; ``det`` a ``DetectorParams``."""
     ctx = context(sim, wcs)
     if ctx is None:

@@ -1,12 +1,12 @@
 """score: the thesis cost of every flown resolution and the chosen one; the formula and the selection
-rule are ``models.air.thesis_cost`` (docs/models.md A7, A6), this stage counts the steps they take.
+rule are ``models.air.resolution.thesis_cost`` (docs/models.md A7, A6), this stage counts the steps they take.
 """
 
 from __future__ import annotations
 
 import pandas as pd
 
-from models.air import thesis_cost
+from models.air.resolution import thesis_cost
 from stages.air import recover as rec_stage
 from stages.air import resolve as res
 
@@ -52,7 +52,7 @@ def components(r: rec_stage.Recovered, t_start: float, cost, pre_counts=(0, 0, 0
     }
 
 
-select = thesis_cost.select  # the thesis' three rules (models.air.thesis_cost)
+select = thesis_cost.select  # the thesis' three rules (models.air.resolution.thesis_cost)
 
 
 def run(recovered: tuple, resolved: res.Resolve, case_key: str, cost) -> pd.DataFrame:

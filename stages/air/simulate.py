@@ -13,8 +13,8 @@ import numpy as np
 
 from config.errors import InputError
 from models import geo
-from models.air import aircraft, fts, guidance
-from models.air.plan import FlightPlans
+from models.air.flight import aircraft, fts, guidance
+from models.air.flight.plan import FlightPlans
 
 
 @dataclass(frozen=True)

@@ -6,8 +6,9 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-from config import budget, experiment, ground
+from config import budget, experiment
 from config.errors import require_finite
+from config.ground import schema as ground
 from reports import ground_results, groundrisk_tables, io
 from stages.deferred import Deferred
 from stages.ground import detect, resolve, score, simulate

@@ -1,6 +1,6 @@
 """The safety chain: one batch of encounters sampled from the encounter model, flown without and with
 the ownship's DAA and pilot -> the encounter table (Parquet) -> the batch's metrics -> figures; the
-metrics over every batch of a sweep are ``pipeline.safety_study``'s."""
+metrics over every batch of a sweep are ``pipeline.studies.safety``'s."""
 
 from __future__ import annotations
 
@@ -9,9 +9,14 @@ from pathlib import Path
 
 import numpy as np
 
-from config import air_models, experiment, resolver_models, safety, safety_models, surveillance
+from config import experiment
+from config.air import models as air_models
+from config.resolvers import models as resolver_models
+from config.safety import models as safety_models
+from config.safety import schema as safety
+from config.surveillance import schema as surveillance
 from models import units as u
-from models.air.resolvers import BandsResolver
+from models.air.resolution.resolvers import BandsResolver
 from reports import io, tables
 from stages.deferred import Deferred
 from stages.safety import metrics, simulate

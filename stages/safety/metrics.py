@@ -1,7 +1,7 @@
 """metrics: the safety tables of an encounter set (one batch, or every batch of a sweep).
 
 ``safety_metrics``: per event the weighted probability unmitigated and mitigated with their 95 %
-intervals, their ratio and its interval (``models.air.safety_metrics``), as DEGAS reports them:
+intervals, their ratio and its interval (``models.air.safety.metrics``), as DEGAS reports them:
 ``nmac`` (risk ratio), ``nmac_unresolved`` (NMAC in both flights) and ``nmac_induced`` (NMAC only
 when mitigated; the two ratios add up to the risk ratio), ``lowc`` (LoWC ratio), and
 ``nmac_given_lowc`` (P(NMAC | LoWC) in each flight); effective sample sizes beside them.
@@ -22,7 +22,7 @@ import numpy as np
 import pandas as pd
 from scipy.stats import norm
 
-from models.air import safety_metrics as sm
+from models.air.safety import metrics as sm
 from stages.safety.simulate import ALERT_OUTCOMES
 
 COLUMNS = [

@@ -1,8 +1,8 @@
 """simulate: one batch of weighted encounters, each flown unmitigated and mitigated, as a table.
 
 The batch's random stream is ``SeedSequence([seed, batch])``: the same seed and batch give the same
-encounters, and batches are independent.  Tracks come from ``models.air.encounter_tracks`` (or a
-straight ownship profile), pairs from ``models.air.encounter_pairing``; a candidate pair is dropped for
+encounters, and batches are independent.  Tracks come from ``models.air.safety.tracks`` (or a
+straight ownship profile), pairs from ``models.air.safety.pairing``; a candidate pair is dropped for
 nothing but what MIT LL's pairing tool rejects (a track below ground, a VMD outside the window or
 not kept by its acceptance, a pair starting too close), and every rejection is counted.
 """
@@ -17,11 +17,11 @@ import pandas as pd
 from config.errors import ConfigError
 from formats.encounter_model import read_model
 from models import units as u
-from models.air import encounter_flights as ef
-from models.air import encounter_model as em
-from models.air import encounter_pairing as ep
-from models.air import encounter_tracks as et
-from models.air import tracking
+from models.air.safety import encounter_model as em
+from models.air.safety import flights as ef
+from models.air.safety import pairing as ep
+from models.air.safety import tracks as et
+from models.air.surveillance import tracking
 
 
 @dataclass(frozen=True)
@@ -46,12 +46,14 @@ class BatchParams:
     pairing: ep.PairingParams
     limits: et.TrackLimits
     own_profile: OwnProfile | None
-    intruder_tcas: object  # models.air.intruder_response.IntruderTCAS, or None: the intruder on its track
+    intruder_tcas: object  # models.air.tcas.intruder_response.IntruderTCAS, or None: the intruder on its track
     chunk: int  # candidate pairs drawn at a time
     max_candidates: int  # candidate pairs at most before the batch is an error
     nmac_h: float  # m
     nmac_v: float
-    surveillance: tuple | None = None  # (models.air.surveillance.Sensor, models.air.tracking.Tracker); None: perfect
+    surveillance: tuple | None = (
+        None  # (models.air.surveillance.sensors.Sensor, models.air.surveillance.tracking.Tracker); None: perfect
+    )
 
 
 def _sampled(model, n, prm: BatchParams, rng) -> tuple[et.Tracks, np.ndarray, int]:
@@ -88,7 +90,7 @@ class Batch:
 
 def encounters(model: em.EncounterModel, prm: BatchParams, rng: np.random.Generator) -> Batch:
     """``prm.n`` encounters: candidate pairs of independent tracks, ``prm.chunk`` at a time, placed and
-    kept as ``models.air.encounter_pairing.pair`` decides, until ``prm.n`` are kept (the first ones)."""
+    kept as ``models.air.safety.pairing.pair`` decides, until ``prm.n`` are kept (the first ones)."""
     parts, own_l, intr_l, rej, redrawn, kept = [], [], [], ep.Rejections(), 0, 0
     while kept < prm.n:
         if rej.candidates >= prm.max_candidates:

@@ -9,7 +9,9 @@ from pathlib import Path
 
 import numpy as np
 
-from config import experiment, sea_checks, sea_models
+from config import experiment
+from config.sea import checks as sea_checks
+from config.sea import models as sea_models
 from reports import io, ship_tables
 from stages.deferred import Deferred
 from stages.sea import score, simulate

@@ -151,7 +151,7 @@ def run(
 ) -> Run:
     """The closed loop of ``stages.sea.components`` on one clock: every radar period the tracker,
     every control step the planner's goal, the NMPC's solve towards it and the last-resort check.
-    ``planner``: the planner class (or ``functools.partial`` of it) that ``config.sea_checks.planner_of`` builds."""
+    ``planner``: the planner class (or ``functools.partial`` of it) that ``config.sea.checks.planner_of`` builds."""
     n = len(enc.targets)
     ts, N = settings.ts, settings.horizon
     ctrl = nmpc.NMPC(p, settings)

@@ -8,7 +8,9 @@ import dataclasses
 import logging
 from pathlib import Path
 
-from config import air_models, experiment, traffic
+from config import experiment
+from config.air import models as air_models
+from config.traffic import schema as traffic
 from models import units as u
 from reports import io, tables
 from stages.deferred import Deferred

@@ -1,5 +1,5 @@
 """flights: a flight-plan table (formats.flights) on an LCC plane over its waypoints, in SI, for
-models.air.traffic_sim.PlannedTraffic; every type must be an OpenAP type."""
+models.air.traffic.sim.PlannedTraffic; every type must be an OpenAP type."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ import numpy as np
 from config.errors import UserError
 from formats.flights import read_flights
 from models import units as u
-from models.air import guidance, pointmass
-from models.air.aircraft import available_types, from_openap
-from models.air.traffic_sim import PlannedFlights
+from models.air.flight import guidance, pointmass
+from models.air.flight.aircraft import available_types, from_openap
+from models.air.traffic.sim import PlannedFlights
 from models.geo import Box, PlaneProjection
 
 

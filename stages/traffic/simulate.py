@@ -1,4 +1,4 @@
-"""simulate: the traffic run (models.air.traffic_sim) with its alerted pairs streamed to Parquet.
+"""simulate: the traffic run (models.air.traffic.sim) with its alerted pairs streamed to Parquet.
 
 The pairs go through a ``pyarrow.parquet.ParquetWriter`` in row groups of
 ``CHUNK_ROWS`` into an in-memory, compressed buffer; the stage returns that
@@ -14,7 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from models import units as u
-from models.air import traffic_sim, wellclear
+from models.air.traffic import sim as traffic_sim
+from models.air.wellclear import dwc as wellclear
 
 CHUNK_ROWS = 200_000
 
@@ -68,7 +69,7 @@ class _PairSink:
 
 
 def run(prm: traffic_sim.TrafficParams, alerter: wellclear.Alerter, record_pairs: bool, resolver=None) -> TrafficRun:
-    """The traffic run; ``resolver`` (models.air.traffic_resolution.TrafficResolver) or None: detection only."""
+    """The traffic run; ``resolver`` (models.air.traffic.resolution.TrafficResolver) or None: detection only."""
     from tqdm import tqdm
 
     sink = _PairSink() if record_pairs else None

@@ -2,7 +2,7 @@
 
 from openap import prop
 
-from models.air.aircraft import available_types
+from models.air.flight.aircraft import available_types
 
 
 def test_type_list_equals_openap():

@@ -1,6 +1,6 @@
 """M-of-N and persistence on constructed level series."""
 
-from models.air.alerting import AlertingHysteresis, MofN
+from models.air.wellclear.alerting import AlertingHysteresis, MofN
 
 
 def test_m_of_n_needs_m_occurrences():

@@ -2,7 +2,7 @@
 
 import math
 
-from models.air.band_hysteresis import DimensionHysteresis, HysteresisParams, index_of, wrap_value
+from models.air.bands.hysteresis import DimensionHysteresis, HysteresisParams, index_of, wrap_value
 
 PRM = HysteresisParams(hysteresis=5.0, persistence=4.0, bands_persistence=True, m=2, n=4, delta={"hs": 10.0})
 WITH = [(0.0, 40.0, "NONE"), (40.0, 60.0, "MID"), (60.0, 100.0, "NONE")]

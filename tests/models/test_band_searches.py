@@ -1,13 +1,13 @@
-"""The compiled recovery and last-time searches (models.air.band_search, models.air.last_time)
+"""The compiled recovery and last-time searches (models.air.bands.search, models.air.bands.last_time)
 give what the pivot-by-pivot Python searches give, bit for bit, on seeded random encounters."""
 
 import math
 
 import numpy as np
 
-from config import resolver_models
+from config.resolvers import models as resolver_models
 from models import units as u
-from models.air import bands
+from models.air.bands import solver as bands
 from pipeline.compose import project_config
 from tests.helpers import PHASE_I
 

@@ -4,8 +4,8 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from models.air import bands_kernels as bk
-from models.air import wellclear
+from models.air.bands import kernels as bk
+from models.air.wellclear import dwc as wellclear
 from tests.helpers import PHASE_I
 
 
@@ -62,10 +62,10 @@ def test_green_for_every_intruder_is_the_and_of_the_masks():
     import importlib.util
     from pathlib import Path
 
-    from config import resolver_models
-    from models.air import bands
-    from models.air.band_intervals import is_empty
-    from pipeline.replay_inputs import load_bands
+    from config.resolvers import models as resolver_models
+    from models.air.bands import solver as bands
+    from models.air.bands.intervals import is_empty
+    from pipeline.replay.inputs import load_bands
 
     spec = importlib.util.spec_from_file_location(
         "bench_bands", Path(__file__).resolve().parents[2] / "bench" / "bands.py"
@@ -100,11 +100,11 @@ def test_altitude_targets_sharing_a_manoeuvre_get_the_same_result_as_tested_one_
     import importlib.util
     from pathlib import Path
 
-    from config import resolver_models
-    from models.air import band_loops as bl
-    from models.air import bands
-    from models.air.band_dimensions import green_test
-    from pipeline.replay_inputs import load_bands
+    from config.resolvers import models as resolver_models
+    from models.air.bands import loops as bl
+    from models.air.bands import solver as bands
+    from models.air.bands.dimensions import green_test
+    from pipeline.replay.inputs import load_bands
 
     spec = importlib.util.spec_from_file_location(
         "bench_bands", Path(__file__).resolve().parents[2] / "bench" / "bands.py"

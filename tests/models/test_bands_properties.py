@@ -7,9 +7,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from config import resolver_models
+from config.resolvers import models as resolver_models
 from models import units as u
-from models.air import bands
+from models.air.bands import solver as bands
 from pipeline.compose import project_config
 from tests.helpers import PHASE_I
 

@@ -59,7 +59,7 @@ def test_cpa_risk():
 def test_a_return_course_into_another_target_hands_the_avoidance_over():
     import dataclasses
 
-    from config import sea_models
+    from config.sea import models as sea_models
     from stages.sea import recover
     from tests.helpers import compose_config
 

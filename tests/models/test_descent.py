@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from models.ground import descent
-from pipeline import replay
+from pipeline.replay import cli as replay
 from tests.conftest import SHARED
 
 ORACLE = SHARED / "oracle" / "ground_risk" / "casex_ballistic.csv"

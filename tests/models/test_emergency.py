@@ -5,7 +5,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from config import sea_models
+from config.sea import models as sea_models
 from models.sea import emergency, usv
 from tests.helpers import compose_config
 

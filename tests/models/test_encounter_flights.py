@@ -1,18 +1,19 @@
-"""Unmitigated and mitigated flights of weighted encounters (models.air.encounter_flights)."""
+"""Unmitigated and mitigated flights of weighted encounters (models.air.safety.flights)."""
 
 import numpy as np
 
 from models import units as u
-from models.air import encounter_flights as ef
-from models.air import encounter_pairing as ep
-from models.air.encounter_tracks import TrackLimits
-from models.air.resolvers import BandsResolver
+from models.air.resolution.resolvers import BandsResolver
+from models.air.safety import flights as ef
+from models.air.safety import pairing as ep
+from models.air.safety.tracks import TrackLimits
 from tests.models.test_encounter_pairing import _params, _straight
 
 
 def _setup(n=16, seed=0):
     """Straight level encounters inside the NMAC box at TCA (|HMD| < 500 ft, |VMD| < 100 ft)."""
-    from config import air_models, resolver_models
+    from config.air import models as air_models
+    from config.resolvers import models as resolver_models
     from tests.helpers import compose_config
 
     cfg = compose_config()
@@ -86,7 +87,7 @@ def test_the_vertical_pilot_changes_the_vertical_rate_alone_and_prevents_most_nm
 
 
 def _operator(deterministic: bool, coordination_below: int = 3):
-    from config import safety_models
+    from config.safety import models as safety_models
     from tests.helpers import compose_config
 
     name = "pilot_degas_deterministic" if deterministic else "pilot_degas"
@@ -99,7 +100,7 @@ def _operator(deterministic: bool, coordination_below: int = 3):
 def test_the_deterministic_operator_manoeuvres_8_s_after_a_warning_and_19_s_after_a_coordinated_alert():
     """DEGAS R6's own unit-test timing: 5 + 3 s without ATC coordination, 5 + 11 + 3 s with it; the
     state changes one step after the command."""
-    from models.air import wellclear
+    from models.air.wellclear import dwc as wellclear
 
     enc, resolver, alerter = _setup()
     own0, intr = ef.unmitigated(enc)
@@ -127,7 +128,7 @@ def test_the_stochastic_operator_prevents_most_nmacs_and_returns_only_when_the_r
 
 
 def _intruder_tcas():
-    from config import safety_models
+    from config.safety import models as safety_models
     from tests.helpers import compose_config
 
     cfg = compose_config("scenario=safety_uncor", "scenario/intruder_equipage=tcas2")

@@ -7,7 +7,7 @@ import pytest
 from config.errors import UserError
 from encounter_models import UNCOR_1200 as MODEL
 from formats.encounter_model import read_model
-from models.air import encounter_model as em
+from models.air.safety import encounter_model as em
 from tests.conftest import SHARED
 
 SHARED_MODEL = SHARED / "encounter_models" / "uncor_1200code_v2p1.txt"
@@ -162,7 +162,7 @@ def test_the_first_seconds_bin_changes_are_the_files_transition_probabilities(mo
     """``daa-encounters tracks`` over 1 s: the share of tracks whose rate bin changes equals the exact
     probability computed from the file (the initial network's joint and the transition counts);
     a file whose changes were gated by the resample rates (the earlier misreading) fails it."""
-    from pipeline import encounters
+    from pipeline.encounters import cli as encounters
 
     n = 400_000
     out = tmp_path / "tracks.parquet"
@@ -222,7 +222,7 @@ def test_values_are_resampled_inside_their_bin_at_the_resample_rate(model):
 
 
 def test_the_command_writes_the_same_bytes_for_the_same_seed(model, tmp_path):
-    from pipeline import encounters
+    from pipeline.encounters import cli as encounters
 
     a, b = tmp_path / "a.parquet", tmp_path / "b.parquet"
     for out in (a, b):
@@ -276,7 +276,7 @@ def test_tracks_fly_the_rates_within_the_named_limits(model):
     import math
 
     from models import units as u
-    from models.air import encounter_tracks as et
+    from models.air.safety import tracks as et
 
     rng = np.random.default_rng(5)
     layers = np.array([500, 1200, 3000, 5000, 18000]) * u.FT

@@ -1,11 +1,11 @@
-"""Pairing two tracks into weighted uncorrelated encounters (models.air.encounter_pairing)."""
+"""Pairing two tracks into weighted uncorrelated encounters (models.air.safety.pairing)."""
 
 import numpy as np
 import pytest
 
 from models import units as u
-from models.air import encounter_pairing as ep
-from models.air.encounter_tracks import Tracks
+from models.air.safety import pairing as ep
+from models.air.safety.tracks import Tracks
 
 FT = u.FT
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from models import units as u
-from models.air import aircraft, fts, guidance
+from models.air.flight import aircraft, fts, guidance
 from models.geo import Box, PlaneProjection, TangentPlane
 
 PERF = aircraft.from_openap("b788", max_bank=25 * u.DEG, max_accel=0.5)

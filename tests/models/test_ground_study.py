@@ -8,7 +8,7 @@ import pytest
 
 from models.ground.raster import Grid
 from models.ground.route import RouteParams
-from pipeline import ground_study as gs
+from pipeline.studies import ground as gs
 
 GRID = Grid(x0=0.0, y0=4000.0, cell=20.0, nrows=200, ncols=300, crs="EPSG:5179")
 UAV = SimpleNamespace(speed_mean=18.0, failure_rate=1e-4 / 3600)

@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from models import units as u
-from models.air import neighbours as nb
+from models.air.wellclear import neighbours as nb
 from tests.helpers import traffic
 
 CA = dict(R=5 * u.NMI, H=1000 * u.FT, T=300.0)

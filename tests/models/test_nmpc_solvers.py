@@ -5,8 +5,8 @@ import dataclasses
 import numpy as np
 import pytest
 
-from config import sea_models
 from config.errors import ConfigError
+from config.sea import models as sea_models
 from models.sea import nmpc
 from tests.helpers import compose_config
 from tests.models.test_nmpc_codegen import _closed_loop

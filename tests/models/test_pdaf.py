@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 
 from models.sea import pdaf
-from pipeline import replay
+from pipeline.replay import cli as replay
 from tests.conftest import SHARED
 
 ORACLE = SHARED / "oracle" / "maritime" / "pdaf_stonesoup"

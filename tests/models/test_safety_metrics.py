@@ -1,9 +1,9 @@
-"""Weighted risk ratio and its bootstrap interval (models.air.safety_metrics)."""
+"""Weighted risk ratio and its bootstrap interval (models.air.safety.metrics)."""
 
 import numpy as np
 import pytest
 
-from models.air.safety_metrics import ratio_estimate
+from models.air.safety.metrics import ratio_estimate
 
 
 def test_the_ratio_is_the_weighted_event_ratio_and_the_interval_covers_the_truth():

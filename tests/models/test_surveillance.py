@@ -1,4 +1,4 @@
-"""Surveillance sensors and the tracker (models.air.surveillance, models.air.tracking) and the safety
+"""Surveillance sensors and the tracker (models.air.surveillance.sensors, models.air.surveillance.tracking) and the safety
 kind's ``surveillance`` group."""
 
 import math
@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from config.errors import ConfigError
-from models.air import tracking
-from models.air.surveillance import SIGMA_95, Sensor, covered, measure
+from models.air.surveillance import tracking
+from models.air.surveillance.sensors import SIGMA_95, Sensor, covered, measure
 from pipeline.compose import project_config
 
 T, N = 121, 4000
@@ -122,7 +122,7 @@ def test_radar_track_declared_when_the_intruder_enters_range():
 
 
 def test_no_track_means_no_alert():
-    from config import air_models
+    from config.air import models as air_models
 
     own, intr = _straight(n=50, gap=3000.0)  # close: every pair alerts on the truth
     alerter = air_models.alerter_of(project_config(["scenario=safety_uncor"]).detector)
@@ -169,7 +169,8 @@ def test_surveillance_is_refused_where_it_is_not_flown():
 def test_the_air_kind_alerts_through_the_sensor():
     """Case 1 (head-on): with ADS-B the pair rows and the true LoWC are those of the true states and the
     first corrective alert within a few seconds of theirs; a radar, declaring at 6.7 NM, alerts later."""
-    from config import air_models, surveillance
+    from config.air import models as air_models
+    from config.surveillance import schema as surveillance
     from stages.air import detect, simulate
 
     def rows(overrides):
@@ -194,8 +195,10 @@ def test_the_air_kind_alerts_through_the_sensor():
 
 
 def _batch(overrides, n=60):
-    from config import resolver_models, safety, safety_models
-    from models.air.resolvers import BandsResolver
+    from config.resolvers import models as resolver_models
+    from config.safety import models as safety_models
+    from config.safety import schema as safety
+    from models.air.resolution.resolvers import BandsResolver
     from stages.safety import chain, simulate
 
     cfg = project_config(["scenario=safety_uncor", f"scenario.n_encounters={n}", *overrides])

@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from config import resolver_models
+from config.resolvers import models as resolver_models
 from models import units as u
-from models.air import tcas
+from models.air.tcas import logic as tcas
 from pipeline.compose import project_config
 
 

@@ -1,8 +1,8 @@
-"""The thesis cost and its selection rule (models.air.thesis_cost), by hand-worked examples."""
+"""The thesis cost and its selection rule (models.air.resolution.thesis_cost), by hand-worked examples."""
 
 import pytest
 
-from models.air import thesis_cost
+from models.air.resolution import thesis_cost
 
 
 def test_the_cost_adds_the_weighted_rank_holding_and_wcs_terms():

@@ -5,7 +5,7 @@ import math
 import pandas as pd
 import pytest
 
-from pipeline import thesis_study
+from pipeline.studies import thesis as thesis_study
 
 
 def _rows(case, costs, chosen, thesis, **extra):

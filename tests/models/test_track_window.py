@@ -5,7 +5,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from config import sea_models
+from config.sea import models as sea_models
 from models.sea import pdaf, radar, track_window
 from pipeline.compose import project_config
 from stages.sea import detect

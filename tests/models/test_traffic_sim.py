@@ -2,8 +2,9 @@
 
 import numpy as np
 
-from config import air_models, traffic
-from models.air import traffic_sim
+from config.air import models as air_models
+from config.traffic import schema as traffic
+from models.air.traffic import sim as traffic_sim
 from tests.helpers import compose_config
 
 

@@ -6,8 +6,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from models import units as u
-from models.air import ulps
-from models.air import wellclear as wc
+from models.air.wellclear import dwc as wc
+from models.air.wellclear import ulps
 from tests.helpers import PHASE_I
 
 

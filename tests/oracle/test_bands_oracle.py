@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline import replay
+from pipeline.replay import cli as replay
 
 STEP = {"hdir": 1.0, "hs": 5.0, "vs": 100.0, "alt": 100.0}
 

@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline import replay
+from pipeline.replay import cli as replay
 
 TIME_COLS = [f"L{k}_{w}" for k in (1, 2, 3) for w in ("time_in_s", "time_out_s")] + ["time_to_corrective_volume_s"]
 FLAG_COLS = ["alert_level", "wcv_violation"] + [f"L{k}_{w}" for k in (1, 2, 3) for w in ("conflict", "violation_now")]

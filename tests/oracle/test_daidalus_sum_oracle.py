@@ -14,12 +14,13 @@ import pandas as pd
 import pytest
 from conftest import SHARED
 
-from config.air_models import alerter_of
+from config.air.models import alerter_of
 from formats.daa import read_encounters
-from models.air import sensor_uncertainty as su
-from models.air import wellclear
-from pipeline import replay, replay_inputs
-from pipeline.sum_agreement import mismatches
+from models.air.wellclear import dwc as wellclear
+from models.air.wellclear import uncertainty as su
+from pipeline.replay import cli as replay
+from pipeline.replay import inputs as replay_inputs
+from pipeline.studies.sum_agreement import mismatches
 
 SUM_DIR = SHARED / "oracle" / "daidalus_sum"
 

@@ -11,7 +11,8 @@ import sys
 import joblib
 import pytest
 
-from pipeline import cache, cache_keys
+from pipeline.cache import keys as cache_keys
+from pipeline.cache import store as cache
 from tests.conftest import ROOT, SHARED
 from tests.helpers import run_pipeline
 
@@ -21,16 +22,20 @@ PACKAGES = ("models", "config", "formats", "reports", "stages", "pipeline")
 
 def test_import_closure_is_transitive_and_sees_lazy_imports():
     score = cache_keys.import_closure("stages.air.score")
-    assert "models.air.bands_kernels" in score  # score -> recover -> resolve -> models.air.bands -> kernels
-    assert "models.air.maneuvers" in score and "models.geo" in score and "models.air.aircraft" in score
+    assert "models.air.bands.kernels" in score  # score -> recover -> resolve -> models.air.bands.solver -> kernels
+    assert "models.air.bands.maneuvers" in score and "models.geo" in score and "models.air.flight.aircraft" in score
     sim = cache_keys.import_closure("stages.air.simulate")
-    assert "models.air.bands" not in sim and "models.air.wellclear" not in sim and "config.air" not in sim
+    assert (
+        "models.air.bands.solver" not in sim
+        and "models.air.wellclear.dwc" not in sim
+        and "config.air.schema" not in sim
+    )
 
 
 def _versions(root):
     code = f"""
 import sys; sys.path.insert(0, {str(root)!r})
-from pipeline import cache_keys
+from pipeline.cache import keys as cache_keys
 print(*[cache_keys.code_version('stages.air.' + s) for s in {AIR_STAGES!r}])
 """
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
@@ -40,10 +45,10 @@ print(*[cache_keys.code_version('stages.air.' + s) for s in {AIR_STAGES!r}])
 @pytest.mark.parametrize(
     "module,changed",
     [
-        ("models/air/bands_kernels.py", {"bands", "resolve", "recover", "score"}),
-        ("models/air/maneuvers.py", {"bands", "resolve", "recover", "score"}),
-        ("models/air/wellclear.py", {"detect", "bands", "resolve", "recover", "score"}),
-        ("models/air/aircraft.py", {"simulate", "detect", "resolve", "recover", "score"}),
+        ("models/air/bands/kernels.py", {"bands", "resolve", "recover", "score"}),
+        ("models/air/bands/maneuvers.py", {"bands", "resolve", "recover", "score"}),
+        ("models/air/wellclear/dwc.py", {"detect", "bands", "resolve", "recover", "score"}),
+        ("models/air/flight/aircraft.py", {"simulate", "detect", "resolve", "recover", "score"}),
         ("reports/io.py", {"plot"}),
     ],
 )
@@ -230,7 +235,7 @@ def test_inputs_are_keyed_by_value_not_by_layout_or_sharing():
     import numpy as np
     from numpy.lib.stride_tricks import as_strided
 
-    from models.air import plan
+    from models.air.flight import plan
 
     store = cache.Cache(False, None)
     base = np.arange(3.0)
@@ -255,7 +260,7 @@ def test_a_deferred_stage_has_the_function_s_key_and_imports_nothing_until_calle
     # deferred plot stage keys like the plot function itself
     code = f"""
 import sys; sys.path.insert(0, {str(ROOT)!r})
-from pipeline import cache
+from pipeline.cache import store as cache
 from stages.air import chain
 assert 'matplotlib' not in sys.modules, 'the air chain imports matplotlib'
 from stages.air import plot

@@ -21,10 +21,10 @@ JOB = """
 import json, sys
 import numpy as np
 from numba.core import event
-from config import resolver_models
-from config.air_models import alerter_of
-from models.air.bands import BandsSolver
-from pipeline.replay_inputs import load_bands, load_detector
+from config.resolvers import models as resolver_models
+from config.air.models import alerter_of
+from models.air.bands.solver import BandsSolver
+from pipeline.replay.inputs import load_bands, load_detector
 import numba
 built = []
 class Seen(event.Listener):
@@ -54,7 +54,7 @@ def _cache_without_the_helpers_kernels(dest: Path) -> None:
     dest.mkdir()
     src = Path(os.environ.get("NUMBA_CACHE_DIR", dest))
     for f in src.rglob("*") if src != dest else ():
-        if f.is_file() and not f.name.startswith(("band_search.recovery-", "maneuvers.alt_samples-")):
+        if f.is_file() and not f.name.startswith(("search.recovery-", "maneuvers.alt_samples-")):
             target = dest / f.relative_to(src)
             target.parent.mkdir(parents=True, exist_ok=True)
             try:

@@ -81,7 +81,7 @@ def test_tables_2_and_3_from_config(ground_run):
 
 
 def test_weight_class_follows_mass():
-    from config.ground import weight_class_of
+    from config.ground.schema import weight_class_of
 
     assert weight_class_of(cfg_for().vehicle).name == "Limited"
     assert weight_class_of(cfg_for("vehicle.mass_kg=1.5").vehicle).name == "Mini"
@@ -127,7 +127,8 @@ def test_geotiff_with_wrong_crs_is_refused(tmp_path):
 
 
 def test_geotiff_in_the_right_crs_is_used(tmp_path, monkeypatch):
-    from config import budget, ground
+    from config import budget
+    from config.ground import schema as ground
     from formats import geodata
     from stages.ground import detect
 

@@ -222,7 +222,8 @@ def test_an_open_ended_run_that_hits_its_time_limit_is_an_error_not_a_verdict(tm
 
 
 def test_the_ground_grid_is_checked_against_the_budget_before_it_is_allocated(tmp_path, monkeypatch):
-    from config import budget, ground
+    from config import budget
+    from config.ground import schema as ground
     from stages.ground import detect
 
     monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path / "c"))

@@ -8,7 +8,7 @@ import sys
 import pandas as pd
 import pytest
 
-from pipeline import paper
+from pipeline.studies import paper
 from reports import paper_catalogue
 from tests.conftest import ROOT
 

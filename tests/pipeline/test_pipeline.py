@@ -7,8 +7,8 @@ import pandas as pd
 import pytest
 
 from config import experiment
-from pipeline import cache
 from pipeline import run as pipeline_run
+from pipeline.cache import store as cache
 from tests.helpers import air_run, compose_config, run_pipeline
 
 experiment.register()
@@ -112,7 +112,7 @@ def test_cache_dir_from_env_wins(monkeypatch, tmp_path):
 @pytest.mark.parametrize("method", ["reach", "brute"])
 def test_neighbour_methods_agree_on_case1(method, tmp_path, monkeypatch):
     monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path))
-    from config import air_models
+    from config.air import models as air_models
     from stages.air import detect
 
     sim, got = air_run(cfg_for(f"detector.neighbours.method={method}"))
@@ -121,7 +121,7 @@ def test_neighbour_methods_agree_on_case1(method, tmp_path, monkeypatch):
 
 
 def test_ca_detector_runs_both_modes(tmp_path, monkeypatch):
-    from config import air_models
+    from config.air import models as air_models
     from stages.air import detect
 
     sim, cont = air_run(cfg_for("detector=ca"))
@@ -137,7 +137,7 @@ def test_ca_detector_runs_both_modes(tmp_path, monkeypatch):
 
 
 def test_alerting_hysteresis_option_delays_onset_by_m_of_n():
-    from config import air_models
+    from config.air import models as air_models
     from stages.air import detect
 
     sim, raw = air_run(cfg_for())

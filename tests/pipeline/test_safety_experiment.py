@@ -1,5 +1,5 @@
 """DAA safety over the uncorrelated encounter model as a Hydra experiment: one job per batch, the
-metrics over every batch under the sweep dir (experiment=safety_uncor, pipeline.safety_study)."""
+metrics over every batch under the sweep dir (experiment=safety_uncor, pipeline.studies.safety)."""
 
 import os
 import subprocess
@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from models.air import safety_metrics as sm
+from models.air.safety import metrics as sm
 from stages.safety import metrics
 from tests.conftest import ROOT
 from tests.helpers import compose_config, run_cli
@@ -119,9 +119,9 @@ def test_a_delay_sweep_is_one_group_per_delay_on_the_same_encounters(tmp_path):
 
 def _pairs(proposal, n, seed):
     """Encounters of the shipped config (no flights), as the weight check reads them."""
-    from config import safety
+    from config.safety import schema as safety
     from formats.encounter_model import read_model
-    from models.air import encounter_pairing as ep
+    from models.air.safety import pairing as ep
     from stages.safety import chain, simulate
 
     cfg = compose_config("scenario=safety_uncor", f"scenario.pairing.proposal={proposal}", f"scenario.n_encounters={n}")
@@ -138,7 +138,7 @@ def test_the_weight_check_passes_with_the_weights_and_fails_with_a_factor_droppe
     """Importance-sampled encounters of the shipped config against the nominal proposal's (unit
     weights): the distributions agree; without the VMD acceptance or the flux factor they do not."""
     from models import units as u
-    from models.air import encounter_pairing as ep
+    from models.air.safety import pairing as ep
 
     imp, cfg, prm, flux = _pairs("importance", 6000, 11)
     nom, *_ = _pairs("nominal", 6000, 12)
@@ -202,7 +202,7 @@ def test_a_bad_safety_config_on_the_command_line_is_one_line_and_no_run(tmp_path
 
 
 def test_ratio_estimates_of_the_table_match_the_model_function(sweep):
-    """The sweep's table is models.air.safety_metrics over the concatenated batches, bootstrap included."""
+    """The sweep's table is models.air.safety.metrics over the concatenated batches, bootstrap included."""
     sweep, _ = sweep
     both = pd.concat(
         [pd.read_parquet(p / "results" / "encounters.parquet") for p in sorted(sweep.glob("[0-9]_*"))],
@@ -230,7 +230,7 @@ def test_the_study_refuses_an_edited_or_missing_job_and_reports_a_partial_one_on
     manifest is one line and no table; ``--allow-partial`` reports the batches there are, named."""
     import shutil
 
-    from pipeline import safety_study
+    from pipeline.studies import safety as safety_study
 
     src, _ = sweep
     edited = tmp_path / "edited"
@@ -313,7 +313,7 @@ def test_the_study_reads_what_a_manifest_vouches_for_with_care(sweep, tmp_path, 
     naming the file, status 2, no table — they used to be tracebacks (or a NaN-weighted ratio)."""
     import shutil
 
-    from pipeline import safety_study
+    from pipeline.studies import safety as safety_study
 
     edit, words = STUDY_INPUTS[case]
     copy = tmp_path / "copy"

@@ -5,7 +5,7 @@ import json
 import pandas as pd
 import pytest
 
-from pipeline import ship_benchmark
+from pipeline.studies import ship_benchmark
 
 
 def _job(folder, name, distances, ms, seed=0):

@@ -161,7 +161,8 @@ def test_bad_sweep_values_fail_before_any_job(tmp_path, bad, words, where):
 
 
 def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
-    from config import experiment, resolver_models
+    from config import experiment
+    from config.resolvers import models as resolver_models
     from models import units as u
     from stages.air import resolve
     from tests.helpers import air_inputs, air_run, compose_config
@@ -189,7 +190,8 @@ def test_tcas_resolution_flies_the_ra_closed_loop_to_alim():
 
 def _flown(*overrides):
     """The config, nominal run and resolve stage of Case 1 with ``overrides``."""
-    from config import experiment, resolver_models
+    from config import experiment
+    from config.resolvers import models as resolver_models
     from stages.air import resolve
     from tests.helpers import air_inputs, air_run, compose_config
 
@@ -238,7 +240,7 @@ def test_the_wcs_window_variants_score_the_same_flights(runs):
 
 
 def test_holding_until_clear_never_returns_before_the_cpa():
-    from config import resolver_models
+    from config.resolvers import models as resolver_models
     from stages.air import recover
 
     out = {}
@@ -259,14 +261,15 @@ def test_holding_until_clear_never_returns_before_the_cpa():
 
 
 def test_a_resolver_is_anything_that_proposes_manoeuvres():
-    """The resolve stage flies what the solver's resolver proposes (models.air.resolvers.Resolver):
+    """The resolve stage flies what the solver's resolver proposes (models.air.resolution.resolvers.Resolver):
     an object of no project class -- a 30 deg right turn at the first alert -- is stepped and
     flown like the bands' resolutions, with no edit to the stage."""
     import dataclasses
     import math
 
-    from config import experiment, resolver_models
-    from models.air.resolvers import Manoeuvre, Proposal
+    from config import experiment
+    from config.resolvers import models as resolver_models
+    from models.air.resolution.resolvers import Manoeuvre, Proposal
     from stages.air import resolve
     from tests.helpers import air_inputs, air_run, compose_config
 

@@ -1,6 +1,6 @@
 import math
 
-from models.air.resolvers import Manoeuvre, Proposal
+from models.air.resolution.resolvers import Manoeuvre, Proposal
 
 
 class TurnRight:

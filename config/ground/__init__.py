@@ -1,0 +1,1 @@
+"""The ground kind's configuration: the schema, its checks, and its conversion to models.ground objects."""

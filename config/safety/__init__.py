@@ -1,0 +1,1 @@
+"""The safety kind's configuration: the schema, its checks, and its conversion to models.air.safety objects."""

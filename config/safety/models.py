@@ -1,0 +1,107 @@
+"""The ``safety`` kind's config turned into the SI parameter objects of the models: the pairing of
+encounters, the track limits, the intruders' TCAS II, the pilot or operator model, and the system
+labels of the results; the schema and its checks are :mod:`config.safety.schema`."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from config.safety.schema import OperatorConf, SafetyScenarioConf
+from models import units as u
+
+
+def operator_of(p: OperatorConf):
+    from models.air.safety.pilot import OperatorModel
+
+    return OperatorModel(
+        level=int(p.level),
+        coordination_below=int(p.coordination_below_level),
+        initial_delay=(float(p.initial_delay_min_s), float(p.initial_delay_mean_s)),
+        coordination_delay=(
+            float(p.coordination_delay_min_s),
+            float(p.coordination_delay_k),
+            float(p.coordination_delay_theta_s),
+        ),
+        execution_delay=(float(p.execution_delay_min_s), float(p.execution_delay_mean_s)),
+        update_min=tuple(float(v) for v in p.update_min_s),
+        update_mean=tuple(float(v) for v in p.update_mean_s),
+        p_follow_min=float(p.p_follow_min),
+        max_relative_turn=p.max_relative_turn_deg * u.DEG,
+        prob_turn=np.asarray(p.prob_turn, float),
+        turn_gamma=(float(p.turn_k), p.turn_theta_deg * u.DEG, p.turn_offset_deg * u.DEG),
+        vs_margin=p.vs_margin_fpm * u.FPM,
+        dimensions=tuple(p.dimensions),
+        clear_s=float(p.clear_s),
+        responds=bool(p.responds),
+    )
+
+
+def pairing_of(sc: SafetyScenarioConf):
+    from models.air.safety.pairing import PairingParams, vrel_norm
+
+    p, lim = sc.pairing, sc.track_limits
+    edges = np.asarray(p.hmd.edges_ft, float) * u.FT
+    top = lim.max_speed_kt * u.KT
+    return PairingParams(
+        tca=int(p.tca_s),
+        max_hmd=p.hmd.max_ft * u.FT,
+        hmd_edges=edges,
+        hmd_density=np.asarray(p.hmd.proportions, float) / np.diff(edges),
+        max_vmd=p.vmd.max_ft * u.FT,
+        vmd_edges=np.asarray(p.vmd.edges_ft, float) * u.FT,
+        vmd_proportions=np.asarray(p.vmd.proportions, float),
+        h_min=p.min_start_vertical_ft * u.FT,
+        r_min=p.min_start_horizontal_nmi * u.NMI,
+        proposal=p.proposal,
+        flux_cap=float(
+            vrel_norm(np.array([top]), np.array([top]), np.array([(lim.max_climb_fpm + lim.max_descent_fpm) * u.FPM]))[
+                0
+            ]
+        ),
+    )
+
+
+def limits_of(sc: SafetyScenarioConf):
+    from models.air.safety.tracks import TrackLimits
+
+    lim = sc.track_limits
+    return TrackLimits(
+        max_bank=lim.max_bank_deg * u.DEG,
+        max_accel=lim.max_accel_kt_s * u.KT,
+        max_climb=lim.max_climb_fpm * u.FPM,
+        max_descent=lim.max_descent_fpm * u.FPM,
+        v_min=lim.min_speed_kt * u.KT,
+        v_max=lim.max_speed_kt * u.KT,
+    )
+
+
+def intruder_tcas_of(sc: SafetyScenarioConf):
+    """The intruder's TCAS II (models.air.tcas.intruder_response.IntruderTCAS), or None when unequipped."""
+    if sc.intruder_equipage.name != "tcas2":
+        return None
+    from config.resolvers.models import ra_logic_of, tcas_table_of
+    from models.air.tcas.intruder_response import IntruderTCAS
+
+    t = sc.intruder_equipage.tcas
+    return IntruderTCAS(table=tcas_table_of(t), logic=ra_logic_of(t))
+
+
+def system_label(solver_name: str, equipped: bool, responds: bool = True) -> str:
+    """Which system a safety run measures, for its tables."""
+    own = f"ownship DAA ({solver_name})" if responds else "unequipped ownship"
+    return f"{own} against {'a TCAS II' if equipped else 'an unequipped'} intruder"
+
+
+def pilot_of(p):
+    from models.air.safety.flights import PilotModel
+
+    if isinstance(p, OperatorConf):
+        return operator_of(p)
+    return PilotModel(
+        delay=float(p.delay_s),
+        level=int(p.level),
+        clear_s=float(p.clear_s),
+        dimension=p.dimension,
+        margin=p.margin_deg * u.DEG,
+        vs_margin=p.vs_margin_fpm * u.FPM,
+    )

@@ -1,0 +1,1 @@
+"""DAA safety over an encounter model: MIT LL's Bayesian networks, sampled tracks, paired encounters with their weights, the two flights and their outcomes (NMAC, loss of well clear), the pilot and the metrics."""

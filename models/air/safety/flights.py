@@ -1,0 +1,419 @@
+"""Each encounter flown twice: unmitigated, and with the ownship's DAA and a pilot model.
+
+Unmitigated: both aircraft fly their tracks.  Mitigated: the ownship evaluates DO-365 DWC
+alerting against the intruder every second (``models.air.wellclear.dwc``); ``delay`` seconds after
+the first alert at ``level`` or above, the pilot starts to fly the resolution the resolver
+proposes (``models.air.resolution.resolvers``: for the DAIDALUS bands, the preferred-direction track or
+vertical-speed resolution) and holds it, asking again while alerted whenever the held track would alert itself; once
+the alert has been below ``level`` for ``clear_s`` the ownship turns back to its track's heading and
+flies its track's speed and vertical rate again.  The intruder does not respond.  Flights use
+the point-mass dynamics of ``models.air.flight.pointmass`` inside the track limits.
+
+With an :class:`models.air.safety.pilot.OperatorModel` (DEGAS's pilot) the ownship responds
+after the model's delays, re-evaluates at its intervals, turns or changes its vertical speed as
+the model chooses from the bands, and returns to its track only once the alert has been below the
+trigger for ``clear_s`` and the return itself would not alert (:func:`mitigated_operator`).
+
+Outcomes per encounter: NMAC (horizontal < ``nmac_h`` and vertical < ``nmac_v`` at some step),
+loss of well clear (the corrective volume violated at some step), the first alert time and
+whether it came before the loss, for both flights.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from models.air.flight import pointmass
+from models.air.safety import pilot as om
+from models.air.safety.pairing import Encounters
+from models.air.safety.tracks import TrackLimits, Tracks
+from models.air.tcas import intruder_response as ir
+from models.air.wellclear import dwc as wellclear
+
+
+@dataclass(frozen=True)
+class PilotModel:
+    """The fixed-delay pilot of :func:`mitigated` (SI)."""
+
+    delay: float  # s from the first alert at `level` to the start of the manoeuvre
+    level: int  # alert level that calls for the manoeuvre (2: corrective)
+    clear_s: float  # s below `level` before the return to the track
+    dimension: str  # the band dimension flown: "hdir" (track) or "vs" (vertical speed)
+    margin: float  # rad flown beyond a track band's edge, on the preferred side
+    vs_margin: float  # m/s flown beyond a vertical-speed band's edge, on the preferred side
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """Per encounter (n,)."""
+
+    nmac: np.ndarray  # bool
+    lowc: np.ndarray  # bool
+    t_alert: np.ndarray  # s, first step at the pilot's level (NaN: none)
+    t_lowc: np.ndarray  # s, first step in loss of well clear (NaN: none)
+    min_h: np.ndarray  # m, smallest horizontal separation
+    min_v_at_min_h: np.ndarray  # m, vertical separation there
+
+
+def _states(tr: Tracks, k) -> np.ndarray:
+    gs = np.sqrt(np.maximum(tr.tas[k] ** 2 - tr.vs[k] ** 2, 0.0))
+    return np.stack([tr.x[k], tr.y[k], tr.h[k], gs * np.sin(tr.trk[k]), gs * np.cos(tr.trk[k]), tr.vs[k]], axis=-1)
+
+
+def outcome(
+    own: np.ndarray,
+    intr: np.ndarray,
+    t: np.ndarray,
+    alerter: wellclear.Alerter,
+    level: int,
+    nmac_h: float,
+    nmac_v: float,
+    view=None,
+) -> Outcome:
+    """Outcomes of flights given as states (T, n, 6); with ``view`` (a ``models.air.surveillance.tracking.TrackView``)
+    the alerts are the DAA's on its track of the intruder, the loss of well clear always the true one.
+
+    Parameters
+    ----------
+    own, intr : numpy.ndarray
+        float (T, n, 6): x, y, z (m) and vx, vy, vz (m/s) of each aircraft at each step.
+    t : numpy.ndarray
+        float (T,): the step times (s).
+    alerter : models.air.wellclear.dwc.Alerter
+        The DWC alerter whose corrective volume defines the loss of well clear.
+    level : int
+        The alert level counted in ``t_alert`` (2: corrective).
+    nmac_h, nmac_v : float
+        The NMAC cylinder: horizontal and vertical separation (m) below both of which a step is an NMAC.
+    view : models.air.surveillance.tracking.TrackView, optional
+        The DAA's surveillance; None: the true intruder.
+
+    Returns
+    -------
+    Outcome
+        Per encounter: NMAC, LoWC, first alert and LoWC times (s, NaN: none), closest horizontal
+        separation and the vertical one there (m).
+    """
+    T, n = own.shape[:2]
+    s = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3))
+    v = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3, 6))
+    res = wellclear.evaluate(s, v, alerter)
+    lowc = res.wcv_violation.reshape(T, n)
+    if view is not None:
+        res = _dwc(own.reshape(T * n, 6), intr.reshape(T * n, 6), alerter, view, *_all_steps(T, n))
+    alert = res.alert_level.reshape(T, n) >= level
+    dh = np.hypot(own[..., 0] - intr[..., 0], own[..., 1] - intr[..., 1])
+    dv = np.abs(own[..., 2] - intr[..., 2])
+    nmac = ((dh < nmac_h) & (dv < nmac_v)).any(axis=0)
+    k_min = np.argmin(dh, axis=0)
+    first = lambda m: np.where(m.any(axis=0), t[np.argmax(m, axis=0)], np.nan)  # noqa: E731
+    return Outcome(
+        nmac=nmac,
+        lowc=lowc.any(axis=0),
+        t_alert=first(alert),
+        t_lowc=first(lowc),
+        min_h=dh[k_min, np.arange(n)],
+        min_v_at_min_h=dv[k_min, np.arange(n)],
+    )
+
+
+def unmitigated(enc: Encounters) -> tuple[np.ndarray, np.ndarray]:
+    """Both aircraft on their tracks: states (T, n, 6) of the ownship and the intruder.
+
+    Parameters
+    ----------
+    enc : Encounters
+        Paired encounters (:func:`models.air.safety.pairing.pair`).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        float (T, n, 6) each: x, y, z (m), vx, vy, vz (m/s) of the ownship, then of the intruder.
+    """
+    k = np.arange(len(enc.own.t))
+    return _states(enc.own, k), _states(enc.intruder, k)
+
+
+def _relative(own: np.ndarray, intr: np.ndarray):
+    """Relative position and velocity tuples of state rows (m, 6)."""
+    return tuple(own[:, k] - intr[:, k] for k in range(3)), tuple(own[:, k] - intr[:, k] for k in range(3, 6))
+
+
+def _all_steps(T: int, n: int):
+    """Step and encounter index of every row of (T, n) states flattened to (T * n, 6)."""
+    return np.repeat(np.arange(T), n), np.tile(np.arange(n), T)
+
+
+def _dwc(own_rows, intr_rows, alerter, view, k, idx) -> wellclear.DWCResult:
+    """DWC alerting as the DAA sees it: on the true intruder without a ``view``, on its track otherwise
+    (rows at steps ``k`` of encounters ``idx``)."""
+    if view is None:
+        return wellclear.evaluate(*_relative(own_rows, intr_rows), alerter)
+    return view.evaluate(own_rows, intr_rows, alerter, k, idx)
+
+
+def _bands(solver, own_row, intr_row, alerter, view, k, j, dims):
+    """The ownship's bands against the intruder as the DAA sees it (its track and the track's sigmas)."""
+    if view is not None:
+        intr_row, alerter = view.seen(intr_row, k, j), view.alerter_for(alerter, k, j)
+    return solver.compute(own_row, intr_row[None, :], [alerter], dims=dims)
+
+
+def _rows(s: pointmass.State, idx) -> np.ndarray:
+    vx, vy, vz = s.velocity()
+    return np.stack([s.x[idx], s.y[idx], s.h[idx], vx[idx], vy[idx], vz[idx]], axis=-1)
+
+
+def _track_state(tr: Tracks, k: int) -> pointmass.State:
+    return pointmass.State(*(getattr(tr, f)[k].copy() for f in ("x", "y", "h", "trk", "tas", "vs")))
+
+
+def mitigated(
+    enc: Encounters, resolver, pilot: PilotModel, limits: TrackLimits, alerter: wellclear.Alerter, view=None
+) -> np.ndarray:
+    """The ownship's states (T, n, 6) flown with the DAA and the pilot model (the intruder's are those
+    of :func:`unmitigated`).  ``resolver``: a ``models.air.resolution.resolvers.BandsResolver`` (its bands).
+
+    Every encounter is flown on one clock.  From ``delay`` s after the first alert at ``level`` the
+    pilot holds the resolution of the bands on the preferred side of its dimension (``margin`` /
+    ``vs_margin`` beyond the band edge): a track (``hdir``; speed and vertical rate held) or a
+    vertical speed (``vs``; heading and speed held).  It is computed when the alert is on and the
+    held command would itself alert at ``level`` (a straight-line probe of the held velocity), so
+    a resolution that stays clear is kept rather than re-aimed every second.  After ``clear_s``
+    below ``level`` the ownship flies its track's commands again."""
+    from models.air.bands import solver as bands
+
+    solver = bands.BandsSolver(resolver.bands)
+    own, intr = unmitigated(enc)
+    T, n = own.shape[:2]
+    out = own.copy()
+    tr = enc.own
+    alert = (
+        _dwc(own.reshape(T * n, 6), intr.reshape(T * n, 6), alerter, view, *_all_steps(T, n)).alert_level.reshape(T, n)
+        >= pilot.level
+    )
+    k0 = np.where(alert.any(axis=0), np.argmax(alert, axis=0) + int(round(pilot.delay)), T)
+    if not (k0 < T - 1).any():
+        return out
+    lim, bounds = _limits(limits, n)
+    first = int(k0.min())
+    s = _track_state(tr, first)
+    target, target_vs, quiet = tr.trk[first].copy(), tr.vs[first].copy(), np.zeros(n)
+    vertical = pilot.dimension == "vs"
+    flying, returning = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
+    for k in range(first, T - 1):
+        starting = k0 == k
+        target[starting], target_vs[starting], flying = tr.trk[k, starting], tr.vs[k, starting], flying | starting
+        f = np.flatnonzero(flying)
+        st = _rows(s, f)
+        alerted = _dwc(st, intr[k, f], alerter, view, k, f).alert_level >= pilot.level
+        held = _probe(st, target[f], target_vs[f] if vertical else st[:, 5])
+        held_alerts = _dwc(held, intr[k, f], alerter, view, k, f).alert_level >= pilot.level
+        for j in np.flatnonzero(alerted & held_alerts):
+            b = _bands(solver, st[j], intr[k, f[j]], alerter, view, k, f[j], (pilot.dimension,))[pilot.dimension]
+            pick = b.resolution_up if b.preferred_up else b.resolution_low
+            if np.isfinite(pick) and vertical:
+                target_vs[f[j]] = float(pick) + (pilot.vs_margin if b.preferred_up else -pilot.vs_margin)
+            elif np.isfinite(pick):
+                target[f[j]] = float(pick) + (pilot.margin if b.preferred_up else -pilot.margin)
+        quiet[f] = np.where(alerted, 0.0, quiet[f] + 1.0)
+        returning[f] = ~alerted & (returning[f] | (quiet[f] >= pilot.clear_s))
+        hold = flying & ~returning  # the resolution; the other commands held
+        s = pointmass.step(
+            s,
+            np.where(hold, target, tr.trk[k + 1]),
+            np.where(hold, s.tas, tr.tas[k + 1]),
+            np.where(hold, target_vs if vertical else s.vs, tr.vs[k + 1]),
+            lim,
+            bounds,
+            1.0,
+        )
+        out[k + 1, f] = _rows(s, f)
+        on_track = ~flying  # not yet manoeuvring: exactly on the track
+        nxt = _track_state(tr, k + 1)
+        s = pointmass.State(
+            *(np.where(on_track, getattr(nxt, a), getattr(s, a)) for a in ("x", "y", "h", "trk", "tas", "vs"))
+        )
+    return out
+
+
+def _limits(limits: TrackLimits, n: int):
+    lim = pointmass.Limits(
+        *(np.full(n, x) for x in (limits.max_bank, limits.max_accel, limits.max_climb, limits.max_descent))
+    )
+    return lim, (np.full(n, limits.v_min), np.full(n, limits.v_max))
+
+
+def _probe(st: np.ndarray, trk: np.ndarray, vz: np.ndarray) -> np.ndarray:
+    """State rows with the horizontal velocity turned to ``trk`` (speed kept) and the vertical one ``vz``."""
+    gs = np.hypot(st[:, 3], st[:, 4])
+    return np.column_stack([st[:, :3], gs * np.sin(trk), gs * np.cos(trk), vz])
+
+
+def _advance(s: pointmass.State, tr: Tracks, k: int, off: np.ndarray, cmds: tuple, lim, bounds) -> pointmass.State:
+    """One 1 s step towards ``cmds`` (track, airspeed, vertical speed) with the point-mass dynamics for
+    the aircraft ``off`` their track; the others are put exactly on their track at step k + 1."""
+    s = pointmass.step(s, *cmds, lim, bounds, 1.0)
+    nxt = _track_state(tr, k + 1)
+    return pointmass.State(
+        *(np.where(off, getattr(s, a), getattr(nxt, a)) for a in ("x", "y", "h", "trk", "tas", "vs"))
+    )
+
+
+ON_TRACK, PENDING, MANOEUVRE, RETURNING = 0, 1, 2, 3
+
+
+def mitigated_operator(
+    enc: Encounters,
+    resolver,
+    op: om.OperatorModel,
+    limits: TrackLimits,
+    alerter: wellclear.Alerter,
+    rng: np.random.Generator,
+    intruder_tcas: ir.IntruderTCAS | None = None,
+    view=None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The ownship's and the intruder's states (T, n, 6) and each intruder's first RA time (s, NaN
+    without one) flown with the DAA and DEGAS's operator
+    model, every encounter on one clock.  Each encounter is on its track, waiting to respond (an
+    alert at the trigger level started the response delay), manoeuvring (the chosen track or
+    vertical speed held, asked again at each re-evaluation while the held command would itself
+    alert), or returning (its track's commands, flown from where it is).  An alert while on the
+    track or returning starts a new response.  With ``intruder_tcas`` the intruder flies its TCAS
+    II RAs against the ownship as it is (``models.air.tcas.intruder_response``); otherwise its track.  With
+    ``view`` the DAA alerts and bands on its track of the intruder (``models.air.surveillance.tracking``)."""
+    from models.air.bands import solver as bands
+
+    solver = bands.BandsSolver(resolver.bands)
+    own, intr = unmitigated(enc)
+    T, n = own.shape[:2]
+    out = own.copy()
+    tr = enc.own
+    lim, bounds = _limits(limits, n)
+    s = _track_state(tr, 0)
+    phase = np.zeros(n, dtype=np.int8)
+    k_act, k_next, quiet = np.zeros(n), np.zeros(n), np.zeros(n)
+    target, target_vs, vertical = tr.trk[0].copy(), tr.vs[0].copy(), np.zeros(n, dtype=bool)
+    deviated = np.zeros(n, dtype=bool)  # left the track once: flown by the dynamics from then on
+    dims = tuple(op.dimensions)
+    intr_out = intr.copy()
+    ti = enc.intruder
+    si, intr_off = _track_state(ti, 0), np.zeros(n, dtype=bool)  # the intruder: on its track until an RA
+    response = None if intruder_tcas is None else ir.RAResponse(intruder_tcas, n)
+
+    def decide(j, k, st_j, level_j):
+        b = _bands(solver, st_j, it[j], alerter, view, k, j, dims)
+        pick = om.choose(op, float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi)), float(st_j[5]), level_j, b, rng)
+        if pick is None:
+            return False
+        vertical[j] = pick[0] == "vs"
+        if vertical[j]:
+            target_vs[j], target[j] = pick[1], float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi))
+        else:
+            target[j], target_vs[j] = pick[1], float(st_j[5])
+        return True
+
+    for k in range(T - 1):
+        st = _rows(s, np.arange(n))
+        it = intr_out[k]
+        res = _dwc(st, it, alerter, view, k, slice(None))
+        level, violation = res.alert_level, res.wcv_violation
+        alerted = (level >= op.level) & op.responds  # an ownship without DAA never starts a response
+        start = alerted & ((phase == ON_TRACK) | (phase == RETURNING))
+        if start.any():
+            k_act[start] = k + np.round(om.response_delay(op, level[start], rng))
+            phase[start] = PENDING
+        due = np.flatnonzero((phase == PENDING) & (k_act <= k))
+        for j in due:
+            if alerted[j] and decide(j, k, st[j], int(level[j])):
+                phase[j], quiet[j] = MANOEUVRE, 0.0
+                k_next[j] = k + om.update_interval(op, level[j : j + 1], violation[j : j + 1], rng)[0]
+            elif not alerted[j]:
+                phase[j] = RETURNING if deviated[j] else ON_TRACK
+        man = phase == MANOEUVRE
+        if man.any():
+            m = np.flatnonzero(man)
+            held = _probe(st[m], target[m], np.where(vertical[m], target_vs[m], st[m, 5]))
+            held_alerts = _dwc(held, it[m], alerter, view, k, m).alert_level >= op.level
+            for i in np.flatnonzero(alerted[m] & held_alerts & (k_next[m] <= k)):
+                j = m[i]
+                decide(j, k, st[j], int(level[j]))
+                k_next[j] = k + om.update_interval(op, level[j : j + 1], violation[j : j + 1], rng)[0]
+            quiet[m] = np.where(alerted[m], 0.0, quiet[m] + 1.0)
+            back = _probe(st[m], tr.trk[k + 1, m], tr.vs[k + 1, m])
+            back_alerts = _dwc(back, it[m], alerter, view, k, m).alert_level >= op.level
+            ret = m[(quiet[m] >= op.clear_s) & ~back_alerts & ~alerted[m]]
+            phase[ret] = RETURNING
+        hold = phase == MANOEUVRE
+        deviated |= hold
+        cmds = (
+            np.where(hold, target, tr.trk[k + 1]),
+            np.where(hold, s.tas, tr.tas[k + 1]),
+            np.where(hold & vertical, target_vs, np.where(hold, s.vs, tr.vs[k + 1])),
+        )
+        s = _advance(s, tr, k, deviated, cmds, lim, bounds)
+        out[k + 1] = _rows(s, np.arange(n))
+        if response is not None:
+            flying, vs_cmd = response.command(float(tr.t[k]), it, st, si.vs, 1.0)
+            intr_off |= flying
+            # off the track after an RA: back to the track's vertical rate at the first RA's acceleration
+            acc = intruder_tcas.logic.accel_initial
+            back_vs = si.vs + np.clip(ti.vs[k + 1] - si.vs, -acc, acc)
+            cmds = (
+                np.where(flying, si.trk, ti.trk[k + 1]),
+                np.where(flying, si.tas, ti.tas[k + 1]),
+                np.where(flying, vs_cmd, np.where(intr_off, back_vs, ti.vs[k + 1])),
+            )
+            si = _advance(si, ti, k, intr_off, cmds, lim, bounds)
+            intr_out[k + 1] = _rows(si, np.arange(n))
+    first_ra = np.full(n, np.nan) if response is None else response.first_ra
+    return out, intr_out, first_ra
+
+
+def fly_mitigated(
+    enc: Encounters,
+    resolver,
+    pilot,
+    limits: TrackLimits,
+    alerter: wellclear.Alerter,
+    rng,
+    intruder_tcas=None,
+    view=None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The mitigated flights (ownship, intruder states (T, n, 6), the intruders' first RA times) for
+    either pilot: :class:`PilotModel` (the fixed-delay pilot; intruders on their tracks) or
+    :class:`models.air.safety.pilot.OperatorModel` (DEGAS's; intruders with ``intruder_tcas``
+    respond).
+
+    Parameters
+    ----------
+    enc : Encounters
+        Paired encounters.
+    resolver : models.air.resolution.resolvers.BandsResolver
+        The ownship's DAA bands.
+    pilot : PilotModel or models.air.safety.pilot.OperatorModel
+        Who flies the ownship's resolution.
+    limits : TrackLimits
+        The aircraft dynamics (SI).
+    alerter : models.air.wellclear.dwc.Alerter
+        The DWC alerter.
+    rng : numpy.random.Generator
+        The operator model's random delays and update intervals.
+    intruder_tcas : optional
+        The intruders' TCAS II (operator model only); None: unequipped intruders.
+    view : models.air.surveillance.tracking.TrackView, optional
+        The DAA's surveillance; None: the true intruder.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Ownship and intruder states (T, n, 6) (m, m/s) and each intruder's first RA time (n,) (s, NaN: none).
+    """
+    if isinstance(pilot, om.OperatorModel):
+        return mitigated_operator(enc, resolver, pilot, limits, alerter, rng, intruder_tcas, view)
+    if intruder_tcas is not None:
+        raise ValueError("an intruder with TCAS II is flown with the operator model (solver=pilot_degas)")
+    _, intr = unmitigated(enc)
+    return mitigated(enc, resolver, pilot, limits, alerter, view), intr, np.full(intr.shape[1], np.nan)

@@ -1,0 +1,1 @@
+"""Detection: DO-365 DAA Well Clear with DAIDALUS v2 semantics, its compiled kernels, sensor uncertainty mitigation (SUM), alert hysteresis, the thesis' conflict alert, the detector's parameters and the neighbour search."""

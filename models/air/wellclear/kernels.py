@@ -1,0 +1,139 @@
+"""The DWC volume's primitives, compiled (numba): the DAIDALUS v2.0.4 WCV_TAUMOD horizontal and WCV_TCOA
+vertical tests and loss intervals of one relative state (own - intruder, SI), the same equations as the
+vectorised numpy model :mod:`models.air.wellclear.dwc`.  The band search (:mod:`models.air.bands.kernels`) and
+the sensor-uncertainty detector (:mod:`models.air.wellclear.sum`) are built on them.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+
+_ULPS = 16348.0
+
+
+@nb.njit(cache=True)
+def almost_equals(a, b):
+    """a ~= b within 16348 units in the last place (DAIDALUS PRECISION13)."""
+    if a == b:
+        return True
+    if (a == 0.0 or b == 0.0) and abs(a) < 1e-13 and abs(b) < 1e-13:
+        return True
+    if not (math.isfinite(a) and math.isfinite(b)) or (a < 0.0) != (b < 0.0):
+        return False
+    m, e = math.frexp(max(abs(a), abs(b)))
+    return abs(a - b) <= _ULPS * math.ldexp(1.0, e - 53)
+
+
+@nb.njit(cache=True)
+def _h_violation(sx, sy, vx, vy, dthr, tthr):
+    if math.hypot(sx, sy) <= dthr:
+        return True
+    sdotv = sx * vx + sy * vy
+    if sdotv >= 0.0:
+        return False
+    tm = (dthr * dthr - (sx * sx + sy * sy)) / sdotv
+    vv = vx * vx + vy * vy
+    t = -sdotv / vv if vv != 0.0 else 0.0
+    return math.hypot(sx + t * vx, sy + t * vy) <= dthr and 0.0 <= tm <= tthr
+
+
+@nb.njit(cache=True)
+def _v_violation(sz, vz, zthr, tcoa):
+    if abs(sz) <= zthr:
+        return True
+    if almost_equals(vz, 0.0):
+        return False
+    return sz * vz <= 0.0 and -sz / vz <= tcoa
+
+
+@nb.njit(cache=True)
+def _wcv_interval(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
+    """(time_in, time_out) of the loss within [B, T]; empty is (T, B)."""
+    # vertical
+    if almost_equals(vz, 0.0):
+        if abs(sz) <= zthr:
+            v_in, v_out = B, T
+        else:
+            return T, B
+    else:
+        act_h = max(zthr, abs(vz) * tcoa)
+        sign = 1.0 if vz >= 0.0 else -1.0
+        t_entry = (-sign * act_h - sz) / vz
+        t_exit = (sign * zthr - sz) / vz
+        if T < t_entry or t_exit < B:
+            return T, B
+        v_in, v_out = max(B, t_entry), min(T, t_exit)
+    if v_in > v_out:
+        return T, B
+    stx, sty = sx + v_in * vx, sy + v_in * vy
+    if almost_equals(v_in, v_out):
+        if _h_violation(stx, sty, vx, vy, dthr, tthr):
+            return v_in, v_out
+        return T, B
+    # horizontal within [0, v_out - v_in] from the vertical entry
+    Th = v_out - v_in
+    sqs = stx * stx + sty * sty
+    sdotv = stx * vx + sty * vy
+    sq_d = dthr * dthr
+    a = vx * vx + vy * vy
+    cross = stx * vy - sty * vx
+    delta = sq_d * a - cross * cross
+    t_exit_h = (-sdotv + math.sqrt(delta)) / a if (delta >= 0.0 and a != 0.0) else math.nan
+    if almost_equals(a, 0.0) and sqs <= sq_d:
+        return v_in, v_in + Th
+    if sqs <= sq_d:
+        return v_in, v_in + min(Th, t_exit_h)
+    b = 2.0 * sdotv + tthr * a
+    c = sqs + tthr * sdotv - sq_d
+    discr = b * b - 4.0 * a * c
+    if sdotv < 0.0 and discr >= 0.0 and delta >= 0.0:
+        t_ent = (-b - math.sqrt(max(discr, 0.0))) / (2.0 * a) if a != 0.0 else math.inf
+        if t_ent <= Th:
+            return v_in + max(0.0, t_ent), v_in + min(Th, t_exit_h)
+    return T, B
+
+
+@nb.njit(cache=True)
+def _nan_min(a, b):
+    """numpy's minimum: NaN when either is NaN."""
+    return math.nan if (math.isnan(a) or math.isnan(b)) else min(a, b)
+
+
+@nb.njit(cache=True)
+def _v_interval(B, T, sz, vz, zthr, tcoa):
+    """Vertical (WCV_TCOA) loss interval within [B, T]; empty is (T, B)
+    (models.wellclear.vertical_interval)."""
+    if almost_equals(vz, 0.0):
+        return (B, T) if abs(sz) <= zthr else (T, B)
+    act_h = max(zthr, abs(vz) * tcoa)
+    sign = 1.0 if vz >= 0.0 else -1.0
+    t_entry = (-sign * act_h - sz) / vz
+    t_exit = (sign * zthr - sz) / vz
+    if T < t_entry or t_exit < B:
+        return T, B
+    return max(B, t_entry), min(T, t_exit)
+
+
+@nb.njit(cache=True)
+def _h_interval(T, sx, sy, vx, vy, dthr, tthr):
+    """Horizontal (WCV_TAUMOD) loss interval within [0, T]; empty is (T, 0)
+    (models.wellclear.horizontal_interval)."""
+    sqs = sx * sx + sy * sy
+    sdotv = sx * vx + sy * vy
+    sq_d = dthr * dthr
+    a = vx * vx + vy * vy
+    cross = sx * vy - sy * vx
+    delta = sq_d * a - cross * cross
+    t_exit = ((-sdotv + math.sqrt(delta)) / a if a != 0.0 else math.nan) if delta >= 0.0 else math.nan
+    if sqs <= sq_d:
+        return (0.0, T) if almost_equals(a, 0.0) else (0.0, _nan_min(T, t_exit))
+    b = 2.0 * sdotv + tthr * a
+    c = sqs + tthr * sdotv - sq_d
+    discr = b * b - 4.0 * a * c
+    if sdotv < 0.0 and discr >= 0.0 and delta >= 0.0:
+        t_entry = (-b - math.sqrt(max(discr, 0.0))) / (2.0 * a) if a != 0.0 else math.inf
+        if t_entry <= T:
+            return max(0.0, t_entry), _nan_min(T, t_exit)
+    return T, 0.0

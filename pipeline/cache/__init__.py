@@ -1,0 +1,1 @@
+"""The stage cache: the signed store and what a stage's key covers."""

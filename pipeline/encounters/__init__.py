@@ -1,0 +1,1 @@
+"""The daa-encounters command: encounter-model sampling and tracks from the command line."""

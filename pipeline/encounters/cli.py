@@ -1,0 +1,133 @@
+"""``daa-encounters``: encounter-model tools on the command line.
+
+    daa-encounters sample MODEL_FILE --n N --seed S --out FILE.parquet [--alpha A]
+    daa-encounters tracks MODEL_FILE --n N --seconds T --seed S --out FILE.parquet [--alpha A] [--conditioning current|first]
+
+``sample`` draws ``N`` independent initial states from the model's initial network
+(models.air.safety.encounter_model) and writes one row each: ``G, A, L, v, vdot, hdot, psidot`` in the
+file's units (category, category, ft AGL, kt, kt/s, ft/min, deg/s) and the same names with
+``_bin``, the 1-based bin of the file, so that anyone can check the draw against the file's
+counts.  ``--alpha``: a Dirichlet prior added to every count (default 0: the counts as they
+are).  The same seed gives the same bytes.
+
+``tracks`` draws ``N`` tracks of ``T`` seconds after the initial state (``T + 1`` rows each) with the
+model's dynamics (models.air.safety.encounter_model: the transition network every second, values
+resampled inside their bins) and writes one row per track and second: ``track, t_s``, the static
+bins ``G_bin, A_bin, L_bin, v_bin``, the rate bins ``vdot_bin, hdot_bin, psidot_bin`` (1-based)
+and the model's values ``v_kt, vdot_kt_s, hdot_fpm, psidot_deg_s`` -- before any dynamics limit,
+so that the file alone can be held to the model's transition counts.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from config.errors import UserError, cli_main
+from formats.encounter_model import UNITS, read_model
+from models.air.safety import encounter_model as em
+from reports import io
+
+
+def initial_frame(model: em.EncounterModel, n: int, seed: int, alpha: float = 0.0) -> pd.DataFrame:
+    """``n`` initial draws in the file's units with their 1-based bins."""
+    rng = np.random.default_rng(seed)
+    bins = em.sample_initial(model, n, rng, alpha)
+    values = em.values_of(model, bins, rng)
+    cols = {}
+    for i, name in enumerate(model.labels):
+        factor = UNITS.get(name, ("", None))[1]
+        if model.edges[i] is None:  # categorical: the 1-based category
+            cols[name] = bins[:, i] + 1
+        else:
+            cols[name] = values[:, i] / (factor if factor is not None else 1.0)
+    for i, name in enumerate(model.labels):
+        cols[f"{name}_bin"] = bins[:, i] + 1
+    return pd.DataFrame(cols)
+
+
+def track_frame(
+    model: em.EncounterModel, n: int, seconds: int, seed: int, alpha: float = 0.0, conditioning: str = "current"
+) -> pd.DataFrame:
+    """``n`` tracks of ``seconds`` s: bins (1-based) and values in the file's units, one row per track
+    and second."""
+    rng = np.random.default_rng(seed)
+    bins = em.sample_rates(model, em.sample_initial(model, n, rng, alpha), seconds, rng, alpha, conditioning)
+    values = em.rate_values(model, bins, rng)
+    T = seconds + 1
+    cols = {"track": np.tile(np.arange(n), T), "t_s": np.repeat(np.arange(T), n)}
+    for i, name in enumerate(model.labels):
+        cols[f"{name}_bin"] = bins[:, :, i].ravel() + 1
+    for name, col in (("v", "v_kt"), ("vdot", "vdot_kt_s"), ("hdot", "hdot_fpm"), ("psidot", "psidot_deg_s")):
+        i = model.labels.index(name)
+        cols[col] = values[:, :, i].ravel() / UNITS[name][1]
+    frame = pd.DataFrame(cols)
+    return frame.sort_values(["track", "t_s"], kind="stable", ignore_index=True)
+
+
+def _common(args) -> None:
+    if args.n < 1 or args.n > 10_000_000:
+        raise UserError(f"--n: got {args.n}; expected 1 to 10000000 samples")
+    if args.seed < 0:
+        raise UserError(f"--seed: got {args.seed}; expected a seed >= 0")
+    if not (np.isfinite(args.alpha) and args.alpha >= 0):
+        raise UserError(f"--alpha: got {args.alpha}; expected a prior count >= 0")
+
+
+def _out_file(path) -> Path:
+    """``--out``: a file name in a writable folder (not an existing folder)."""
+    out = Path(path)
+    if out.is_dir():
+        raise UserError(f"--out: {out} is a folder; expected the output Parquet file name")
+    io.writable_dir(out.parent if str(out.parent) else Path("."), "--out")
+    return out
+
+
+def _tracks(args) -> str:
+    _common(args)
+    if not 1 <= args.seconds <= 3600:
+        raise UserError(f"--seconds: got {args.seconds}; expected 1 to 3600 s")
+    if args.n * (args.seconds + 1) > 20_000_000:
+        raise UserError(f"--n: got {args.n} tracks of {args.seconds} s; expected at most 20000000 rows in all")
+    model = read_model(args.model)
+    out = _out_file(args.out)
+    frame = track_frame(model, args.n, args.seconds, args.seed, args.alpha, args.conditioning)
+    path = io.write_parquet(out, frame)
+    return f"tracks: {path} ({args.n} tracks of {args.seconds} s, seed {args.seed})"
+
+
+def _sample(args) -> str:
+    _common(args)
+    model = read_model(args.model)
+    out = _out_file(args.out)
+    path = io.write_parquet(out, initial_frame(model, args.n, args.seed, args.alpha))
+    return f"samples: {path} ({args.n} initial states, seed {args.seed})"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="daa-encounters", description=__doc__.split("\n\n")[0])
+    sub = ap.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("sample", help="initial states from the initial network, as Parquet")
+    s.add_argument("model", help="encounter-model parameter file (e.g. uncor_1200code_v2p1.txt)")
+    s.add_argument("--n", type=int, required=True)
+    s.add_argument("--seed", type=int, required=True)
+    s.add_argument("--out", required=True)
+    s.add_argument("--alpha", type=float, default=0.0)
+    t = sub.add_parser("tracks", help="tracks (bins and values per second) from the model's dynamics, as Parquet")
+    t.add_argument("model", help="encounter-model parameter file")
+    t.add_argument("--n", type=int, required=True)
+    t.add_argument("--seconds", type=int, required=True)
+    t.add_argument("--seed", type=int, required=True)
+    t.add_argument("--out", required=True)
+    t.add_argument("--alpha", type=float, default=0.0)
+    t.add_argument("--conditioning", choices=("current", "first"), default="current")
+    args = ap.parse_args(argv)
+    return cli_main(lambda: _tracks(args) if args.command == "tracks" else _sample(args))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
