@@ -9,8 +9,8 @@ parameters (conf/solver/daidalus_bands.yaml), kinematic and instantaneous.
 Baseline, measured in the same run on the first --baseline-cases snapshots:
 the regular (corrective-region) green masks of track, ground speed and
 vertical speed, both sides, computed by the compiled loops
-(models.bands_kernels) and by plain numpy over candidates x intruders with
-the DWC model of models.wellclear.  Targets (median of the whole band
+(models.air.bands.kernels) and by plain numpy over candidates x intruders with
+the DWC model of models.air.wellclear.dwc.  Targets (median of the whole band
 computation, kinematic): 1 intruder <= 2 ms, 50 intruders <= 25 ms.
 
 Batch rows (``--batch N``, default 3000; 0 skips): N random pairs drawn the

@@ -98,14 +98,15 @@ def _batch_child(n: int, baseline: int) -> None:
             from config.air import models as air_models
             from config.resolvers import models as resolver_models
             from config.safety import models as safety_models
-            from config.safety import schema as safety
             from formats.encounter_model import read_model
             from models.air.resolution.resolvers import BandsResolver
             from models.air.safety import flights as ef
             from models.air.safety import pairing as ep
 
             prm = chain.batch_params(cfg.scenario)
-            enc = simulate.encounters(read_model(safety.model_path(cfg.scenario)), prm, np.random.default_rng(5)).enc
+            enc = simulate.encounters(
+                read_model(safety_models.model_path(cfg.scenario)), prm, np.random.default_rng(5)
+            ).enc
             resolver = BandsResolver("b", resolver_models.bands_params_of(cfg.solver.bands), 1)
             pilot, alerter = safety_models.pilot_of(cfg.solver), air_models.alerter_of(cfg.detector)
 

@@ -45,7 +45,6 @@ def main(argv=None) -> int:
 
     from config.resolvers import models as resolver_models
     from config.safety import models as safety_models
-    from config.safety import schema as safety
     from models.air.resolution.resolvers import BandsResolver
     from pipeline import app
     from pipeline.compose import compose_raw
@@ -72,7 +71,7 @@ def main(argv=None) -> int:
             name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1
         )
         args = (
-            safety.model_path(sc),
+            safety_models.model_path(sc),
             chain.batch_params(sc, cfg.surveillance),
             resolver,
             safety_models.pilot_of(cfg.solver),

@@ -41,7 +41,7 @@ def one(n, density, duration, brute, resolution=False, kernel="adaptive"):
     """Run one row in this process; prints a JSON line.  ``kernel``: the grid kernel, ``adaptive``
     (models.air.wellclear.neighbours.KernelChoice, as shipped) or always ``serial`` / ``parallel``."""
     from config.air import models as air_models
-    from config.traffic import schema as traffic
+    from config.traffic import models as traffic_models
     from models.air.traffic import sim as traffic_sim
     from models.air.wellclear import neighbours
 
@@ -62,8 +62,8 @@ def one(n, density, duration, brute, resolution=False, kernel="adaptive"):
             + (["solver=traffic_bands"] if resolution else [])
         )
     )
-    resolver = traffic.resolver_of(cfg.solver) if resolution else None
-    prm = traffic.traffic_of(cfg.scenario, cfg.vehicle)
+    resolver = traffic_models.resolver_of(cfg.solver) if resolution else None
+    prm = traffic_models.traffic_of(cfg.scenario, cfg.vehicle)
     al = air_models.alerter_of(cfg.detector)
     warm = dataclasses.replace(prm, n_aircraft=200, duration=5.0)
     traffic_sim.run(warm, al)  # load the compiled kernels

@@ -14,16 +14,9 @@ from typing import Any, Optional
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
+from config.air.checks import validate_detector, validate_scenario, validate_vehicle
 from config.air.models import validate_envelope
-from config.air.schema import (
-    DetectorConf,
-    DetectorKind,
-    ScenarioConf,
-    VehicleConf,
-    validate_detector,
-    validate_scenario,
-    validate_vehicle,
-)
+from config.air.schema import DetectorConf, DetectorKind, ScenarioConf, VehicleConf
 from config.budget import LimitsConf
 from config.checks import MAX_SEED, check_keys, finite_everywhere, seeds_non_negative, types_match
 from config.checks import expect as _check
@@ -313,12 +306,16 @@ def tcas_of(cfg: Config):
 def validate(cfg: Config) -> Config:
     """Range checks on a built config object; raises ConfigError."""
     from config import budget
-    from config.ground import schema as ground
+    from config.ground import checks as ground_checks
+    from config.resolvers import checks as resolver_checks
     from config.resolvers import models as resolver_models
     from config.resolvers import schema as resolvers
+    from config.safety import checks as safety_checks
     from config.safety import schema as safety
     from config.sea import checks as sea_checks
     from config.sea import schema as sea
+    from config.traffic import checks as traffic_checks
+    from config.traffic import models as traffic_models
     from config.traffic import schema as traffic
 
     if isinstance(cfg.scenario, ScenarioConf):
@@ -327,7 +324,7 @@ def validate(cfg: Config) -> Config:
         validate_envelope(cfg.scenario, cfg.vehicle, cfg.plot.bands_time_s)
         GROUP_CHECKS["detector"](cfg.detector, "detector")
         if cfg.surveillance is not None:
-            from config.surveillance import schema as surveillance
+            from config.surveillance import checks as surveillance_checks
 
             _check(
                 cfg.detector.kind == DetectorKind.dwc,
@@ -335,7 +332,7 @@ def validate(cfg: Config) -> Config:
                 cfg.surveillance.name,
                 "null with the conflict alert (detector=ca): a sensor feeds the DWC detector",
             )
-            surveillance.validate(cfg.surveillance, len(cfg.detector.alerters))
+            surveillance_checks.validate(cfg.surveillance, len(cfg.detector.alerters))
         if cfg.solver is not None:
             _check(
                 cfg.detector.kind == DetectorKind.dwc,
@@ -344,26 +341,26 @@ def validate(cfg: Config) -> Config:
                 "a resolver only with the DWC detector (detector=do365; the resolution cost needs WCS)",
             )
             if isinstance(cfg.solver, resolvers.TCASConf):
-                resolvers.validate_tcas(cfg.solver)
+                resolver_checks.validate_tcas(cfg.solver)
             else:
-                resolvers.validate_bands(cfg.solver)
+                resolver_checks.validate_bands(cfg.solver)
             if isinstance(cfg.solver, resolvers.PluginConf):
                 resolver_models.plugin_resolver(cfg.solver)  # importable, and has the protocol's methods
         if cfg.bands is not None:
             GROUP_CHECKS["bands"](cfg.bands, "bands")
         if cfg.tcas is not None:
             GROUP_CHECKS["tcas"](cfg.tcas, "tcas")
-        resolvers.validate_cost(cfg.cost)
-        resolvers.validate_recover(cfg.recover)
+        resolver_checks.validate_cost(cfg.cost)
+        resolver_checks.validate_recover(cfg.recover)
     elif isinstance(cfg.scenario, sea.SeaScenarioConf):
         sea_checks.validate(cfg)
     elif isinstance(cfg.scenario, traffic.TrafficScenarioConf):
-        traffic.validate(cfg.scenario)
-        traffic.validate_mix(cfg.vehicle)
+        traffic_checks.validate(cfg.scenario)
+        traffic_checks.validate_mix(cfg.vehicle)
         if cfg.scenario.flights is None:
-            traffic.traffic_of(cfg.scenario, cfg.vehicle)  # the speed range against each type's envelope
+            traffic_models.traffic_of(cfg.scenario, cfg.vehicle)  # the speed range against each type's envelope
         if cfg.solver is not None:
-            traffic.validate_solver(cfg.solver)
+            traffic_checks.validate_solver(cfg.solver)
             _check(
                 cfg.scenario.flights is None,
                 "solver",
@@ -378,8 +375,8 @@ def validate(cfg: Config) -> Config:
             "the DWC detector (detector=do365): traffic runs score every aircraft's WCS",
         )
     elif isinstance(cfg.scenario, safety.SafetyScenarioConf):
-        safety.validate(cfg.scenario)
-        safety.validate_pilot(cfg.solver)
+        safety_checks.validate(cfg.scenario)
+        safety_checks.validate_pilot(cfg.solver)
         _check(
             cfg.scenario.intruder_equipage.name == "none" or isinstance(cfg.solver, safety.OperatorConf),
             "scenario.intruder_equipage",
@@ -399,11 +396,11 @@ def validate(cfg: Config) -> Config:
             True,
             "false for the safety kind (its pilot and outcomes use each second's alert level as computed)",
         )
-        from config.surveillance import schema as surveillance
+        from config.surveillance import checks as surveillance_checks
 
-        surveillance.validate(cfg.surveillance, len(cfg.detector.alerters))
+        surveillance_checks.validate(cfg.surveillance, len(cfg.detector.alerters))
     else:
-        ground.validate(cfg)
+        ground_checks.validate(cfg)
     budget.validate(cfg.limits)
     budget.check(cfg)
     return cfg

@@ -192,8 +192,8 @@ class SweepSummary(Callback):
         params = config.hydra.sweeper.get("params") or {}
         task += [f"{k}={v}" for k, v in params.items() if k not in given]
         jobs = [job for batch in BasicSweeper.split_arguments(parser.parse_overrides(task), None) for job in batch]
-        from hydra_plugins.daa_workbench.sweeper import TARGET
         from pipeline.describe import check_job
+        from pipeline.sweeper_name import TARGET
 
         if config.hydra.sweeper.get("_target_") != TARGET:  # the project's sweeper checks while composing
             for job in jobs:

@@ -55,12 +55,6 @@ def dwc_columns(res: wellclear.DWCResult, own: np.ndarray, intr: np.ndarray, reg
     return cols
 
 
-def evaluate_states(own: np.ndarray, intr: np.ndarray, alerter: wellclear.Alerter) -> wellclear.DWCResult:
-    s = tuple(own[:, k] - intr[:, k] for k in range(3))
-    v = tuple(own[:, k] - intr[:, k] for k in range(3, 6))
-    return wellclear.evaluate(s, v, alerter)
-
-
 def regions_of(alerter: wellclear.Alerter) -> list[str]:
     return ["NONE"] + [lv.region for lv in alerter.levels]
 

@@ -20,7 +20,6 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 LAYERS = {"models": 0, "config": 1, "formats": 2, "reports": 3, "stages": 4, "pipeline": 5, "hydra_plugins": 5}
 TOP = tuple(LAYERS)
-SPLIT = ("models", "stages")  # packages drawn by their sub-packages (models.air, stages.sea, ...)
 
 
 def module_of(path: Path) -> str:
@@ -48,13 +47,101 @@ def graph() -> dict[str, set[str]]:
     return {m: {i for i in imports(p) if i in mods and i != m} for m, p in mods.items()}
 
 
-def group_of(module: str) -> str:
-    """The box a module is drawn in: ``models.air``, ``stages.sea``, ``config``, ... (a module directly
-    in ``models/`` or ``stages/`` is in the box of the package itself)."""
+# The families of each package, lowest first: a family may import only the families of the rows below
+# its own (tests/pipeline/test_import_graph.py).  A family is a folder (``models.air.bands``, ``config.air``,
+# ``pipeline.studies``) or a module directly in its package (``config.checks``, ``pipeline.run``);
+# ``models`` is the package's own modules (units, geo, fork_pool) and its numba cache set-up.
+FAMILIES = {
+    "models": [
+        ["models"],
+        ["models.air.flight", "models.air.wellclear", "models.air.tcas", "models.ground", "models.sea"],
+        ["models.air.surveillance", "models.air.bands"],
+        ["models.air.resolution", "models.air.traffic", "models.air.safety"],
+    ],
+    "config": [
+        ["config.errors"],
+        ["config.checks"],
+        ["config.air", "config.resolvers", "config.ground", "config.sea", "config.surveillance"],
+        ["config.traffic", "config.safety"],
+        ["config.budget"],
+        ["config.experiment"],
+    ],
+    "pipeline": [
+        [
+            "pipeline.sweeper_name",
+            "pipeline.parent_watch",
+            "pipeline.compile_progress",
+            "pipeline.job_pickle",
+            "pipeline.run_dirs",
+            "pipeline.describe",
+            "pipeline.cache",
+        ],
+        ["pipeline.compose"],
+        ["pipeline.replay", "pipeline.encounters"],  # compile_ahead builds its canned encounter from replay's inputs
+        ["pipeline.compile_ahead", "pipeline.aggregate"],
+        ["pipeline.run"],
+        ["pipeline.app", "pipeline.studies"],
+        ["pipeline.rerun"],
+    ],
+}
+
+
+def family_of(module: str) -> str:
+    """The family of a module of a package in :data:`FAMILIES`: its folder below ``models/air`` or the
+    package (``models.air.bands``, ``models.ground``, ``config.safety``, ``pipeline.cache``), else the
+    module directly in the package (``config.checks``); ``models`` for models' own modules."""
     parts = module.split(".")
-    if parts[0] in SPLIT and len(parts) > 2:
+    if parts[0] == "models":
+        if len(parts) > 2 and parts[1] == "air" and (ROOT / "models" / "air" / parts[2]).is_dir():
+            return ".".join(parts[:3])
+        if len(parts) > 1 and (ROOT / "models" / parts[1]).is_dir() and parts[1] != "air":
+            return ".".join(parts[:2])
+        return "models"
+    return ".".join(parts[:2])
+
+
+def family_rank(family: str) -> int | None:
+    """The row of ``family`` in its package's :data:`FAMILIES` (0 lowest); None when not listed."""
+    for rank, row in enumerate(FAMILIES.get(family.split(".")[0], [])):
+        if family in row:
+            return rank
+    return None
+
+
+def is_package(module: str) -> bool:
+    return (ROOT / module.replace(".", "/") / "__init__.py").is_file()
+
+
+def family_violations(g: dict[str, set[str]]) -> list[tuple[str, str]]:
+    """Every import (importer, imported) inside one package of :data:`FAMILIES` whose imported family is
+    not in a row below the importer's, or whose family is not listed; a folder's ``__init__`` (imported
+    with each of its modules) aside."""
+    bad = []
+    for m, deps in g.items():
+        top = m.split(".")[0]
+        if top not in FAMILIES:
+            continue
+        for d in deps:
+            if d.split(".")[0] != top or is_package(d):
+                continue
+            a, b = family_of(m), family_of(d)
+            if a == b:
+                continue
+            ra, rb = family_rank(a), family_rank(b)
+            if ra is None or rb is None or rb >= ra:
+                bad.append((m, d))
+    return sorted(bad)
+
+
+def group_of(module: str) -> str:
+    """The box a module is drawn in: the families of ``models`` (``models.air.bands``, ``models.sea``,
+    ...), the kinds of ``stages`` (``stages.sea``), else the package (``config``, ``pipeline``)."""
+    parts = module.split(".")
+    if parts[0] == "models":
+        return family_of(module)
+    if parts[0] == "stages" and len(parts) > 2:
         return ".".join(parts[:2])
-    if parts[0] in SPLIT and len(parts) == 2 and (ROOT / parts[0] / parts[1]).is_dir():
+    if parts[0] == "stages" and len(parts) == 2 and (ROOT / parts[0] / parts[1]).is_dir():
         return module
     return parts[0]
 
@@ -81,14 +168,17 @@ def draw(sizes: Counter, edges: Counter, path: Path) -> None:
     import matplotlib.pyplot as plt
     from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
 
-    rows: dict[int, list[str]] = {}
+    # one row per layer, the models' families in rows of their own by rank (lowest at the bottom)
+    model_rows = len(FAMILIES["models"])
+    rows: dict[float, list[str]] = {}
     for box in sorted(sizes):
-        rows.setdefault(LAYERS[box.split(".")[0]], []).append(box)
-    width, height = 12.0, 7.5
+        layer = LAYERS[box.split(".")[0]]
+        y = 0.6 + family_rank(box) * 1.0 if layer == 0 else 0.6 + (model_rows - 1) * 1.0 + layer * 1.25
+        rows.setdefault(y, []).append(box)
+    width, height = 13.0, 9.5
     fig, ax = plt.subplots(figsize=(width, height))
-    pos, bw, bh = {}, 1.55, 0.52
-    for layer, boxes in rows.items():
-        y = 0.6 + layer * 1.25
+    pos, bw, bh = {}, 1.75, 0.52
+    for y, boxes in rows.items():
         for k, box in enumerate(boxes):
             pos[box] = ((k + 1) * width / (len(boxes) + 1), y)
     top = max(edges.values()) if edges else 1
@@ -124,12 +214,13 @@ def draw(sizes: Counter, edges: Counter, path: Path) -> None:
                 zorder=2,
             )
         )
-        ax.text(x, y + 0.07, box, ha="center", va="center", fontsize=9, fontweight="bold", zorder=3)
+        ax.text(x, y + 0.07, box, ha="center", va="center", fontsize=8, fontweight="bold", zorder=3)
         ax.text(x, y - 0.13, f"{sizes[box]} modules", ha="center", va="center", fontsize=7, zorder=3)
     for layer, name in enumerate(("models", "config", "formats", "reports", "stages", "drivers")):
-        ax.text(0.05, 0.6 + layer * 1.25, name, ha="left", va="center", fontsize=8, color="#566573", style="italic")
+        y = 0.6 + (model_rows - 1) * 1.0 + layer * 1.25
+        ax.text(0.05, y, name, ha="left", va="center", fontsize=8, color="#566573", style="italic")
     ax.set_xlim(0, width)
-    ax.set_ylim(0, 0.6 + 5 * 1.25 + 0.7)
+    ax.set_ylim(0, 0.6 + (model_rows - 1) * 1.0 + 5 * 1.25 + 0.7)
     ax.axis("off")
     n_imports = sum(edges.values())
     ax.set_title(

@@ -1,6 +1,6 @@
 """The resolver configs turned into the SI objects of ``models.air``: the band parameters and their
 hysteresis, the TCAS II table and RA logic, a plug-in resolver, the resolution search and the
-recovery; the schemas and their checks are :mod:`config.resolvers.schema`."""
+recovery; the schemas are :mod:`config.resolvers.schema`, their checks :mod:`config.resolvers.checks`."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """The ``safety`` kind's config turned into the SI parameter objects of the models: the pairing of
 encounters, the track limits, the intruders' TCAS II, the pilot or operator model, and the system
-labels of the results; the schema and its checks are :mod:`config.safety.schema`."""
+labels of the results; the schema is :mod:`config.safety.schema`, its checks :mod:`config.safety.checks`."""
 
 from __future__ import annotations
 
@@ -93,7 +93,7 @@ def system_label(solver_name: str, equipped: bool, responds: bool = True) -> str
 
 
 def pilot_of(p):
-    from models.air.safety.flights import PilotModel
+    from models.air.safety.pilot import PilotModel
 
     if isinstance(p, OperatorConf):
         return operator_of(p)
@@ -105,3 +105,12 @@ def pilot_of(p):
         margin=p.margin_deg * u.DEG,
         vs_margin=p.vs_margin_fpm * u.FPM,
     )
+
+
+def model_path(sc: SafetyScenarioConf):
+    """The encounter-model file of the scenario (the shipped one when ``model_file`` is null)."""
+    from pathlib import Path
+
+    from encounter_models import UNCOR_1200
+
+    return UNCOR_1200 if sc.model_file is None else Path(sc.model_file)

@@ -25,7 +25,7 @@ PLANNER_METHODS = ("step", "layer_acted", "starboard_only")
 def planner_of(s: NMPCConf):
     """The planner class of the sea loop, as Hydra builds it from ``solver.planner`` (``_partial_``: the
     loop passes the avoidance parameters, the path, the target ids and the speed); ConfigError when it
-    cannot be built or lacks a :class:`stages.sea.components.Planner` method."""
+    cannot be built or lacks a :class:`models.sea.planner.Planner` method."""
     import functools
 
     from hydra.errors import InstantiationException
@@ -52,7 +52,7 @@ def planner_of(s: NMPCConf):
     if missing:
         raise ConfigError(
             f"solver.planner._target_: got {target!r}; expected a planner class with {', '.join(PLANNER_METHODS)} "
-            f"(stages.sea.components.Planner; lacks {', '.join(missing)})"
+            f"(models.sea.planner.Planner; lacks {', '.join(missing)})"
         )
     return built
 

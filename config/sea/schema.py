@@ -136,7 +136,7 @@ class NMPCConf:
     layer_starts_avoidance: bool = MISSING  # the last-resort layer acting on the path starts avoiding that target
     goal_reached_m: float = MISSING
     slack_weight: float = MISSING  # soft clearance constraint, cost per m^2 of shortfall
-    planner: Dict[str, Any] = MISSING  # {_target_: a planner class, _partial_: true} (stages.sea.components.Planner)
+    planner: Dict[str, Any] = MISSING  # {_target_: a planner class, _partial_: true} (models.sea.planner.Planner)
     cost_scale: float = MISSING  # multiplies every NMPC cost term (the solver's conditioning; the optimum is unchanged)
     max_iter: int = MISSING
     tol: float = MISSING

@@ -17,7 +17,7 @@ from hydra.core.config_store import ConfigStore
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from omegaconf import open_dict
 
-TARGET = f"{__name__}.ValidatingSweeper"
+from pipeline.sweeper_name import TARGET
 
 
 @dataclass

@@ -12,7 +12,7 @@
 
 No open building-cover or traffic raster exists for this city here, so both
 have seeded synthetic generators (documented below); real rasters can be
-passed instead (GeoTIFF, see pipeline.geodata).
+passed instead (GeoTIFF, see formats.geodata).
 
 Synthetic building cover (at the paper's 100 m): a share of every zone is
 open land (no buildings), from ``open_max`` of the sparsest zone down to
@@ -67,7 +67,7 @@ class TrafficLayer:
 
 @dataclass(frozen=True)
 class ExposureParams:
-    """Everything the exposure map is built from (``config.ground.schema.exposure_of``)."""
+    """Everything the exposure map is built from (``config.ground.models.exposure_of``)."""
 
     region: str  # census ADM1 name
     census_year: int

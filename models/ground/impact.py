@@ -3,7 +3,7 @@
 Draws (paper Table 3): Cd ~ N, airspeed ~ N, vertical speed ~ N (positive
 down), height ~ N, flight direction ~ U(0, 2pi), wind direction ~ U(0, 2pi),
 wind speed ~ Rayleigh(sigma).  Each sample falls ballistically in the
-air-relative frame (models.descent) along its heading; the wind then drifts
+air-relative frame (models.ground.descent) along its heading; the wind then drifts
 the whole fall: impact offset = d_air * (sin psi, cos psi) + w * t_fall.
 Impact speed for the energy is ground-relative (air-relative impact velocity
 plus the wind).
@@ -28,7 +28,7 @@ from models.ground import descent, fatality
 
 @dataclass(frozen=True)
 class MonteCarlo:
-    """How the impact PDF is sampled (built by ``config.ground.schema.monte_carlo_of``)."""
+    """How the impact PDF is sampled (built by ``config.ground.models.monte_carlo_of``)."""
 
     samples: int
     seed: int

@@ -6,7 +6,7 @@ For a failure above cell c:
                    = A_exp * sum_o K_fat(o) rho_exp(c + o)
 
 with rho_exp = exposed people per m^2 and K_fat the fatality-weighted impact
-kernel (models.impact).  That is a cross-correlation of the exposure map
+kernel (models.ground.impact).  That is a cross-correlation of the exposure map
 with the kernel (a convolution with the kernel flipped; the kernel is not
 symmetric under wind), computed by FFT.
 """

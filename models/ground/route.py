@@ -20,7 +20,7 @@ import numpy as np
 
 @dataclass(frozen=True)
 class RouteParams:
-    """The routing trade-off (built by ``config.ground.schema.route_of``)."""
+    """The routing trade-off (built by ``config.ground.models.route_of``)."""
 
     time_weight: float  # fatalities one second of flight is worth
     fully_connected: bool  # 8-connected grid moves

@@ -1,6 +1,6 @@
 """The UAV of a ground-risk study in SI (paper Table 3 and its Table 2 failure rate).
 
-Built once from the vehicle config (``config.ground.schema.uav_of``).
+Built once from the vehicle config (``config.ground.models.uav_of``).
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Nonlinear MPC of the USV with moving-obstacle constraints (CasADi; fatrop or IPOPT).
 
-Multiple shooting over N steps of Ts (RK4 of models.usv):
+Multiple shooting over N steps of Ts (RK4 of models.sea.usv):
 
     min  sum_k ||x_{k+1} - x_ref,k||^2_Q + ||u_k - u_ref||^2_R
     s.t. x_0 = x(t),  x_{k+1} = RK4(x_k, u_k),  u_min <= u_k <= u_max,

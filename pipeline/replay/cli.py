@@ -10,7 +10,7 @@ plane at the ownship, as DAIDALUS does).  ``DIR/alerts.csv`` gets one row per
 (case, intruder) with DAIDALUS' column names, units and sentinels, without
 hysteresis (each step evaluated on its own, as DAIDALUS with hysteresis,
 persistence and M-of-N off); ``--hysteresis`` filters each pair's levels in
-time order with DAIDALUS' M-of-N and persistence logic (models.alerting) and,
+time order with DAIDALUS' M-of-N and persistence logic (models.air.wellclear.alerting) and,
 with ``--bands``, each case's bands with its bands M-of-N, bands persistence
 and resolution / preferred-direction hysteresis (models.air.bands.hysteresis);
 ``raw_resolution_*`` are then the resolutions before that filter.
@@ -74,6 +74,7 @@ def alerts(encounters, det: air.DetectorConf) -> pd.DataFrame:
     """One DWC alerts row per (case, intruder), grouped by each row's alerter."""
     import pandas as pd
 
+    from models.air.wellclear import dwc as wellclear
     from models.air.wellclear import uncertainty as su
     from reports import alerts_table
 
@@ -93,7 +94,7 @@ def alerts(encounters, det: air.DetectorConf) -> pd.DataFrame:
                 terms,
             )
         else:
-            res = alerts_table.evaluate_states(own, intr, alerter)
+            res = wellclear.evaluate_states(own, intr, alerter)
         cols = {
             "row": rows,
             "case_id": encounters.case_id[rows],
@@ -205,37 +206,31 @@ def _is_tcas(path) -> bool:
 def _bands(enc, det, mode, solver_path, early, jobs, per_row, warm):
     """Bands of every snapshot (with ``early``, the alert levels raised before each row's step from the
     alert hysteresis, the bands get DAIDALUS' hysteresis and persistence too) and ``per_row`` of every row,
-    in one pass; returns ((results, solver, alerters, hysteresis, early) for :func:`_bands_tables`,
+    in one pass; returns ((snapshots, results, solver, alerters, hysteresis) for :func:`_bands_tables`,
     per-row values)."""
     from config.resolvers import models as resolver_models
+    from models.air.bands import snapshots as band_snapshots
     from models.air.bands import solver as bands
-    from reports import bands_table
 
     conf = load_bands(solver_path)
     solver = bands.BandsSolver(resolver_models.bands_params_of(conf, kinematic=(mode == "kinematic")))
     als = pair_alerters(enc, det)
     hyst = resolver_models.band_hysteresis_of(conf, det) if early is not None else None
-    snapshots = bands_table.snapshots_of(enc)
-    results, rows = bands_table.compute_bands(enc, snapshots, als, solver, early, jobs, per_row, warm)
-    return (results, solver, als, hyst, early), rows
+    snapshots = band_snapshots.snapshots_of(enc)
+    results, rows = band_snapshots.compute_bands(enc, snapshots, als, solver, early, jobs, per_row, warm)
+    return (snapshots, results, solver, als, hyst), rows
 
 
 def _bands_tables(enc, frame, computed, mode):
     """(bands, resolutions) frames after the bands hysteresis (in time order) and their CSV texts
     (the resolutions' in a forked process while the parent formats the bands')."""
+    from models.air.bands import snapshots as band_snapshots
     from reports import bands_table
 
-    results, solver, als, hyst, early = computed
-    b, r = bands_table.bands_frames(
-        enc,
-        als,
-        solver,
-        mode,
-        dwc_levels=frame.alert_level.to_numpy(),
-        hysteresis=hyst,
-        early_levels=early,
-        results=results,
-    )
+    snapshots, results, solver, als, hyst = computed
+    if hyst is not None:
+        band_snapshots.filter_in_time(snapshots, results, solver, hyst)
+    b, r = bands_table.bands_frames(snapshots, results, als, mode, dwc_levels=frame.alert_level.to_numpy())
     r_text = in_background(lambda: bands_table.to_csv_text(r))
     return b, r, bands_table.to_csv_text(b), r_text()
 

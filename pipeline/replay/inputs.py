@@ -12,6 +12,7 @@ import yaml
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from config.air import checks as air_checks
 from config.air import schema as air
 from config.checks import finite_everywhere
 from config.errors import ConfigError, UserError, one_line
@@ -103,7 +104,7 @@ def load_detector(path=DEFAULT) -> air.DetectorConf:
     except (UnicodeDecodeError, ValueError, yaml.YAMLError) as exc:
         raise ConfigError(f"--detector: {path} is not a detector YAML file ({type(exc).__name__})") from None
     finite_everywhere(det, path.name)
-    air.validate_detector(det, prefix=f"{path.name}")
+    air_checks.validate_detector(det, prefix=f"{path.name}")
     if det.kind != air.DetectorKind.dwc:
         raise ConfigError(f"{path.name}: kind: got {det.kind.value!r}; expected 'dwc' for the daa replay")
     return det
@@ -130,17 +131,19 @@ def _detector_option(name: str) -> air.DetectorConf:
 
 def load_bands(path=DEFAULT):
     """Band parameters: the composed ``bands`` group, or a user's file of the same keys."""
+    from config.resolvers import checks as resolver_checks
     from config.resolvers import schema as resolvers
 
     if str(path) == DEFAULT:
         return _project("bands")
-    return resolvers.load(path, resolvers.BandsParamsConf, resolvers.validate_bands, prefix="--solver")
+    return resolver_checks.load(path, resolvers.BandsParamsConf, resolver_checks.validate_bands, prefix="--solver")
 
 
 def load_tcas(path=DEFAULT):
     """TCAS II table: the composed ``tcas`` group, or a user's file of the same keys."""
+    from config.resolvers import checks as resolver_checks
     from config.resolvers import schema as resolvers
 
     if str(path) in (DEFAULT, "tcas2"):
         return _project("tcas")
-    return resolvers.load(path, resolvers.TCASTableConf, resolvers.validate_tcas, prefix="--detector")
+    return resolver_checks.load(path, resolvers.TCASTableConf, resolver_checks.validate_tcas, prefix="--detector")

@@ -118,7 +118,7 @@ class ParetoReport(Callback):
 def risk_map(overrides):
     """(grid, risk map, exposure, uav, route params) of the composed ground config, through the cache."""
     from config import budget
-    from config.ground import schema as ground
+    from config.ground import models as ground_models
     from pipeline.cache import store as pcache
     from pipeline.compose import project_config
     from stages.ground import detect, simulate
@@ -126,9 +126,9 @@ def risk_map(overrides):
     cfg = project_config(["scenario=daejeon_delivery", *overrides])
     sc = cfg.scenario
     store = pcache.Cache(enabled=cfg.cache.enabled, configured_dir=cfg.cache.dir)
-    uav, rp = ground.uav_of(cfg.vehicle), ground.route_of(cfg.solver)
-    model = store.run("simulate", simulate.run, uav, ground.monte_carlo_of(sc.monte_carlo), sc.cell_m, cfg.seed)
-    exp = store.run("detect:exposure", detect.exposure, ground.exposure_of(sc, budget.ground_max_cells(cfg)))
+    uav, rp = ground_models.uav_of(cfg.vehicle), ground_models.route_of(cfg.solver)
+    model = store.run("simulate", simulate.run, uav, ground_models.monte_carlo_of(sc.monte_carlo), sc.cell_m, cfg.seed)
+    exp = store.run("detect:exposure", detect.exposure, ground_models.exposure_of(sc, budget.ground_max_cells(cfg)))
     risk = store.run("detect:risk", detect.risk, exp, model.kernel, uav)
     return exp.grid, risk, exp, uav, rp
 

@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 
 from formats.encounters import Encounters
+from models.air.bands import snapshots as band_snapshots
 from models.air.bands import solver as bands
 from models.air.wellclear import dwc as wellclear
 from models.air.wellclear.detector import DetectorParams
@@ -64,5 +65,7 @@ def run(sim, wcs, det: DetectorParams, params: bands.BandsParams, at_time: Optio
     levels = wellclear.evaluate(s, v, al).alert_level
     solver = bands.BandsSolver(params)
     mode = "instantaneous" if params == params.instantaneous() else "kinematic"
-    b, r = bands_table.bands_frames(enc, [al] * n, solver, mode, dwc_levels=levels)
+    snapshots = band_snapshots.snapshots_of(enc)
+    results, _ = band_snapshots.compute_bands(enc, snapshots, [al] * n, solver)
+    b, r = bands_table.bands_frames(snapshots, results, [al] * n, mode, dwc_levels=levels)
     return Snapshot(time_s=float(sim.traj.t[k]), bands=b, resolutions=r, air_frame=any(sim.traj.wind))

@@ -17,7 +17,7 @@ from config import experiment
 from config.air import models as air_models
 from config.air import schema as air
 from config.resolvers import models as resolver_models
-from config.surveillance import schema as surveillance
+from config.surveillance import models as surveillance_models
 from reports import bands_table, io, results, thesis_tables
 from stages.air import bands as abands
 from stages.air import detect, simulate
@@ -36,8 +36,8 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     det_params = air_models.detector_of(cfg.detector)
     sv = cfg.surveillance
     sensing = None
-    if sv is not None and surveillance.sensor_of(sv) is not None:
-        sensing = (surveillance.sensor_of(sv), surveillance.tracker_of(sv))
+    if sv is not None and surveillance_models.sensor_of(sv) is not None:
+        sensing = (surveillance_models.sensor_of(sv), surveillance_models.tracker_of(sv))
         if sv.alerter_index is not None:  # the alerter of this sensor's intruders (radar-only: non-cooperative)
             det_params = dataclasses.replace(
                 det_params,

@@ -1,10 +1,10 @@
 """detect: pairwise detection on the joint state at every step.
 
-For each step the neighbour search (models.neighbours) proposes the pairs
+For each step the neighbour search (models.air.wellclear.neighbours) proposes the pairs
 that can meet the detector's criterion within its horizon; the detector then
 evaluates them, vectorised over all (step, pair) rows at once:
 
-* ``dwc``: DO-365 DAA Well Clear with DAIDALUS semantics (models.wellclear):
+* ``dwc``: DO-365 DAA Well Clear with DAIDALUS semantics (models.air.wellclear.dwc):
   levels 1-3, times in/out, LoWC, tau_mod, t_CPA, HMD; WCS 0-4.
 * ``ca``: the thesis' conflict alert, continuous or sampled; WCS 0/1.
 
@@ -28,6 +28,7 @@ import pandas as pd
 from models import units as u
 from models.air.flight import fts
 from models.air.wellclear import alerting, conflict_alert, neighbours
+from models.air.wellclear import dwc as wellclear
 from models.air.wellclear.detector import DetectorParams
 from reports import alerts_table
 
@@ -112,7 +113,7 @@ def tracked(traj: fts.Trajectories, step, i, j, alerter, surveillance, seed: int
     view = tracking.view(*surveillance, full[:, pairs[:, 0]], full[:, pairs[:, 1]], dt, rng)
     own, intr = full[step, i], full[step, j]
     res = view.evaluate(own, intr, alerter, step, p)
-    lowc = alerts_table.evaluate_states(own, intr, alerter).wcv_violation  # the true loss of well clear
+    lowc = wellclear.evaluate_states(own, intr, alerter).wcv_violation  # the true loss of well clear
     err = view.err[step, p]
     declared = view.declared[step, p]
     return res, lowc, np.where(declared, np.hypot(err[:, 0], err[:, 1]), np.nan)
@@ -128,7 +129,7 @@ def run(sim, det: DetectorParams, surveillance=None, seed: int = 0) -> Detection
     if det.kind == "dwc":
         alerter = det.alerter
         if surveillance is None:
-            res = alerts_table.evaluate_states(own, intr, alerter)
+            res = wellclear.evaluate_states(own, intr, alerter)
         else:
             res, lowc, err_h = tracked(traj, step, i, j, alerter, surveillance, seed)
             res = dataclasses.replace(res, wcv_violation=lowc)

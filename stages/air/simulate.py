@@ -1,7 +1,7 @@
 """simulate: fast-time simulation of every aircraft of an air scenario.
 
 Waypoints are projected once onto the scenario's LCC plane; all aircraft
-then advance on one clock (models.fts).  Returns the trajectories in SI plus
+then advance on one clock (models.air.flight.fts).  Returns the trajectories in SI plus
 their lat/lon for maps and tables.
 """
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from config import budget, experiment
 from config.errors import require_finite
-from config.ground import schema as ground
+from config.ground import models as ground_models
 from reports import ground_results, groundrisk_tables, io
 from stages.deferred import Deferred
 from stages.ground import detect, resolve, score, simulate
@@ -20,9 +20,9 @@ log = logging.getLogger("pipeline")
 
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
-    uav, rp = ground.uav_of(cfg.vehicle), ground.route_of(cfg.solver)
-    ends = ground.endpoints_of(sc)
-    model = store.run("simulate", simulate.run, uav, ground.monte_carlo_of(sc.monte_carlo), sc.cell_m, cfg.seed)
+    uav, rp = ground_models.uav_of(cfg.vehicle), ground_models.route_of(cfg.solver)
+    ends = ground_models.endpoints_of(sc)
+    model = store.run("simulate", simulate.run, uav, ground_models.monte_carlo_of(sc.monte_carlo), sc.cell_m, cfg.seed)
     log.info(
         "[simulate] %d descents (%s), kernel %dx%d cells, mean P_fat|impact %.3f",
         len(model.distance),
@@ -30,7 +30,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         *model.kernel.p_fall.shape,
         model.mean_p_fat,
     )
-    exp = store.run("detect:exposure", detect.exposure, ground.exposure_of(sc, budget.ground_max_cells(cfg)))
+    exp = store.run("detect:exposure", detect.exposure, ground_models.exposure_of(sc, budget.ground_max_cells(cfg)))
     log.info(
         "[detect] exposure: %d x %d cells, %.0f residents, %.0f in cars, max %.1f exposed per cell",
         *exp.grid.shape,

@@ -2,8 +2,8 @@
 
 ``exposure``: census zones rasterised on the grid, building cover and people
 in cars (synthetic or GeoTIFF), dasymetric residents, shelter, exposed
-people per cell (models.exposure).  ``risk``: P_fat|event per cell, the
-exposure correlated with the impact kernel (models.riskmap).
+people per cell (models.ground.exposure).  ``risk``: P_fat|event per cell, the
+exposure correlated with the impact kernel (models.ground.riskmap).
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """resolve (ground): the direct path and the risk-minimised path.
 
 The direct path is the straight line start -> goal.  The risk-minimised
-path is the minimum-cost grid path (models.route) with cost
+path is the minimum-cost grid path (models.ground.route) with cost
 (lambda * P_fat|event + mu) * a / V per cell.
 """
 

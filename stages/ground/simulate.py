@@ -1,7 +1,7 @@
 """simulate (ground): Monte Carlo of the ballistic descent -> impact kernel.
 
 Draws the paper's Table 3 distributions (seeded), drops every sample
-(models.descent via models.impact) and histograms the impact offsets on the
+(models.ground.descent via models.ground.impact) and histograms the impact offsets on the
 map grid: P_fall(k) and the fatality-weighted K_fat(k).
 """
 

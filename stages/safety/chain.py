@@ -14,7 +14,7 @@ from config.air import models as air_models
 from config.resolvers import models as resolver_models
 from config.safety import models as safety_models
 from config.safety import schema as safety
-from config.surveillance import schema as surveillance
+from config.surveillance import models as surveillance_models
 from models import units as u
 from models.air.resolution.resolvers import BandsResolver
 from reports import io, tables
@@ -48,8 +48,8 @@ def batch_params(sc: safety.SafetyScenarioConf, sv=None) -> simulate.BatchParams
         nmac_h=sc.nmac_horizontal_ft * u.FT,
         nmac_v=sc.nmac_vertical_ft * u.FT,
         surveillance=None
-        if sv is None or surveillance.sensor_of(sv) is None
-        else (surveillance.sensor_of(sv), surveillance.tracker_of(sv)),
+        if sv is None or surveillance_models.sensor_of(sv) is None
+        else (surveillance_models.sensor_of(sv), surveillance_models.tracker_of(sv)),
     )
 
 
@@ -65,7 +65,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     frame, sampling = store.run(
         "simulate",
         simulate.run,
-        safety.model_path(sc),
+        safety_models.model_path(sc),
         batch_params(sc, cfg.surveillance),
         resolver,
         safety_models.pilot_of(cfg.solver),

@@ -19,6 +19,7 @@ from formats.encounter_model import read_model
 from models import units as u
 from models.air.safety import encounter_model as em
 from models.air.safety import flights as ef
+from models.air.safety import outcomes
 from models.air.safety import pairing as ep
 from models.air.safety import tracks as et
 from models.air.surveillance import tracking
@@ -129,7 +130,9 @@ def encounters(model: em.EncounterModel, prm: BatchParams, rng: np.random.Genera
 ALERT_OUTCOMES = ("timely", "early", "late or none", "unnecessary", "no alert, no LoWC")
 
 
-def alert_outcome(o: ef.Outcome, alerting_time: float, early_alerting_time: float) -> tuple[np.ndarray, np.ndarray]:
+def alert_outcome(
+    o: outcomes.Outcome, alerting_time: float, early_alerting_time: float
+) -> tuple[np.ndarray, np.ndarray]:
     """Per encounter the alerting outcome (index into ``ALERT_OUTCOMES``) of a flight against DO-365's
     alerting times of the pilot's level, and the alert lead time (s) before the loss of well clear
     (NaN without both): *timely* at least ``alerting_time`` and at most ``early_alerting_time``
@@ -202,8 +205,8 @@ def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.Data
         view = tracking.view(*prm.surveillance, own0, intr, 1.0, srng)
     own1, intr1, first_ra = ef.fly_mitigated(enc, resolver, pilot, prm.limits, alerter, rng, prm.intruder_tcas, view)
     t = enc.own.t
-    out0 = ef.outcome(own0, intr, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v, view)
-    out1 = ef.outcome(own1, intr1, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v, view)
+    out0 = outcomes.outcome(own0, intr, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v, view)
+    out1 = outcomes.outcome(own1, intr1, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v, view)
     lv = alerter.levels[pilot.level - 1]
     kind, lead = alert_outcome(out0, lv.alerting_time, lv.early_alerting_time)
     cols = {

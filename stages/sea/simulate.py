@@ -2,7 +2,7 @@
 
 Every control step (Ts): the own ship follows its reference - the global
 waypoint, or the tangent waypoint while avoiding - with the NMPC
-(models.nmpc) under moving-obstacle constraints on every tracked target;
+(models.sea.nmpc) under moving-obstacle constraints on every tracked target;
 target ships move at constant velocity.  The last-resort layer
 (models.sea.emergency) checks the NMPC's plan over a longer horizon every
 control step and replaces its input by an escape when the plan runs short of
@@ -22,6 +22,7 @@ import numpy as np
 from config.errors import DeferredInterrupts, plugin_call
 from formats import imazu
 from models.sea import colregs, emergency, nmpc, radar, track_window, usv
+from models.sea import planner as sea_planner
 from stages.sea import components, detect
 
 
@@ -160,7 +161,7 @@ def run(
     tracker, sensed = _tracker(det, np.random.default_rng([seed, enc.seed]), ids, tgt)
     plan, planned = (
         plugin_call("solver.planner", planner, "__call__", avoid, wps, ids, speed),
-        components.PlannerState(),
+        sea_planner.PlannerState(),
     )
     layer, held = components.LastResort(p, emerg, ts), components.LayerState()
     every = max(int(round(det.period_s / ts)), 1)

@@ -10,7 +10,7 @@ from pathlib import Path
 
 from config import experiment
 from config.air import models as air_models
-from config.traffic import schema as traffic
+from config.traffic import models as traffic_models
 from models import units as u
 from reports import io, tables
 from stages.deferred import Deferred
@@ -23,7 +23,7 @@ log = logging.getLogger("pipeline")
 
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
-    prm = traffic.traffic_of(sc, cfg.vehicle)
+    prm = traffic_models.traffic_of(sc, cfg.vehicle)
     if sc.flights is not None:
         prm = dataclasses.replace(
             prm,
@@ -33,7 +33,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         )
     alerter = air_models.alerter_of(cfg.detector)
     levels = [lv.name for lv in cfg.detector.alerters[cfg.detector.alerter_index - 1].levels]
-    resolver = traffic.resolver_of(cfg.solver) if cfg.solver is not None else None
+    resolver = traffic_models.resolver_of(cfg.solver) if cfg.solver is not None else None
     sim = store.run("simulate", simulate.run, prm, alerter, sc.record_pairs, resolver)
     base = None
     if resolver is not None:  # the same traffic without resolutions, for the side-by-side metrics

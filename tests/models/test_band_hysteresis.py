@@ -1,4 +1,4 @@
-"""Bands hysteresis (models.band_hysteresis): M-of-N per edge, resets, preferred-direction persistence."""
+"""Bands hysteresis (models.air.bands.hysteresis): M-of-N per edge, resets, preferred-direction persistence."""
 
 import math
 

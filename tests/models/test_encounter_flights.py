@@ -5,7 +5,9 @@ import numpy as np
 from models import units as u
 from models.air.resolution.resolvers import BandsResolver
 from models.air.safety import flights as ef
+from models.air.safety import outcomes
 from models.air.safety import pairing as ep
+from models.air.safety import pilot as pilot_models
 from models.air.safety.tracks import TrackLimits
 from tests.models.test_encounter_pairing import _params, _straight
 
@@ -50,30 +52,30 @@ def test_the_unmitigated_flights_are_the_tracks_and_end_in_nmac():
     own, intr = ef.unmitigated(enc)
     np.testing.assert_allclose(own[:, :, 0], enc.own.x)
     assert np.all(np.abs(enc.vmd) < 100 * u.FT) and np.all(np.abs(enc.hmd) < 500 * u.FT)
-    out = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    out = outcomes.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     assert out.nmac.all() and out.lowc.all()  # every miss distance is inside the NMAC box
     assert np.all(out.t_alert < out.t_lowc)  # the corrective alert comes first
 
 
 def test_the_pilot_flying_the_track_resolution_prevents_most_nmacs():
     enc, resolver, alerter = _setup()
-    pilot = ef.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir", margin=0.0, vs_margin=0.0)
+    pilot = pilot_models.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir", margin=0.0, vs_margin=0.0)
     own0, intr = ef.unmitigated(enc)
     own = ef.mitigated(enc, resolver, pilot, LIMITS, alerter)
     k_alert = np.argmax(
-        ef.outcome(own0, intr, enc.own.t, alerter, 2, 1.0, 1.0).t_alert[None] == enc.own.t[:, None], axis=0
+        outcomes.outcome(own0, intr, enc.own.t, alerter, 2, 1.0, 1.0).t_alert[None] == enc.own.t[:, None], axis=0
     )
     for e, k in enumerate(k_alert):  # nothing changes before the pilot responds
         np.testing.assert_allclose(own[: k + 5, e], own0[: k + 5, e])
-    base = ef.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
-    mit = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    base = outcomes.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    mit = outcomes.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     assert mit.nmac.sum() <= base.nmac.sum() // 4, (mit.nmac.sum(), base.nmac.sum())
     assert np.median(mit.min_h) > 4 * np.median(base.min_h)
 
 
 def test_the_vertical_pilot_changes_the_vertical_rate_alone_and_prevents_most_nmacs():
     enc, resolver, alerter = _setup()
-    pilot = ef.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="vs", margin=0.0, vs_margin=300 * u.FPM)
+    pilot = pilot_models.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="vs", margin=0.0, vs_margin=300 * u.FPM)
     own0, intr = ef.unmitigated(enc)
     own = ef.mitigated(enc, resolver, pilot, LIMITS, alerter)
     heading0 = np.arctan2(own0[:, :, 3], own0[:, :, 4])
@@ -81,8 +83,8 @@ def test_the_vertical_pilot_changes_the_vertical_rate_alone_and_prevents_most_nm
     np.testing.assert_allclose(np.cos(heading - heading0), 1.0, atol=1e-9)  # straight tracks: heading kept
     assert np.abs(own[:, :, 5]).max() > 100 * u.FPM  # ... the vertical rate is what changed
     assert np.abs(own[:, :, 5]).max() <= LIMITS.max_climb + 1e-9
-    base = ef.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
-    mit = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    base = outcomes.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    mit = outcomes.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     assert mit.nmac.sum() <= base.nmac.sum() // 4, (mit.nmac.sum(), base.nmac.sum())
 
 
@@ -105,7 +107,7 @@ def test_the_deterministic_operator_manoeuvres_8_s_after_a_warning_and_19_s_afte
     enc, resolver, alerter = _setup()
     own0, intr = ef.unmitigated(enc)
     T, n = own0.shape[:2]
-    lv = wellclear.evaluate(*ef._relative(own0.reshape(T * n, 6), intr.reshape(T * n, 6)), alerter).alert_level
+    lv = wellclear.evaluate(*outcomes._relative(own0.reshape(T * n, 6), intr.reshape(T * n, 6)), alerter).alert_level
     lv = lv.reshape(T, n)
     k_alert = np.argmax(lv >= 2, axis=0)
     for coord, delay in ((3, 19), (1, 8)):  # coordination below the warning level / never
@@ -120,8 +122,8 @@ def test_the_stochastic_operator_prevents_most_nmacs_and_returns_only_when_the_r
     enc, resolver, alerter = _setup(n=24, seed=3)
     own0, intr = ef.unmitigated(enc)
     own, _, _ = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
-    base = ef.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
-    mit = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    base = outcomes.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    mit = outcomes.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     assert base.nmac.all() and mit.nmac.sum() <= base.nmac.sum() // 4, (mit.nmac.sum(), base.nmac.sum())
     again, _, _ = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
     np.testing.assert_array_equal(own, again)  # the same stream, the same flights
@@ -155,9 +157,9 @@ def test_an_intruder_with_tcas_flies_its_ras_with_the_standard_response_and_prev
     for e, t_ra in enumerate(first_ra):
         k = int(t_ra + equip.logic.delay_initial)
         np.testing.assert_allclose(intr[: k + 1, e, 5], intr0[: k + 1, e, 5])
-    base = ef.outcome(own0, intr0, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
-    mit = ef.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    base = outcomes.outcome(own0, intr0, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
+    mit = outcomes.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     assert base.nmac.all() and mit.nmac.sum() <= base.nmac.sum() // 2, (mit.nmac.sum(), base.nmac.sum())
     with np.testing.assert_raises(ValueError):  # the fixed-delay pilot does not fly against a responding intruder
-        pilot = ef.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir", margin=0.0, vs_margin=0.0)
+        pilot = pilot_models.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir", margin=0.0, vs_margin=0.0)
         ef.fly_mitigated(enc, resolver, pilot, LIMITS, alerter, np.random.default_rng(0), equip)

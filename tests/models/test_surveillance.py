@@ -170,7 +170,7 @@ def test_the_air_kind_alerts_through_the_sensor():
     """Case 1 (head-on): with ADS-B the pair rows and the true LoWC are those of the true states and the
     first corrective alert within a few seconds of theirs; a radar, declaring at 6.7 NM, alerts later."""
     from config.air import models as air_models
-    from config.surveillance import schema as surveillance
+    from config.surveillance import models as surveillance_models
     from stages.air import detect, simulate
 
     def rows(overrides):
@@ -178,7 +178,7 @@ def test_the_air_kind_alerts_through_the_sensor():
         sim = simulate.run(air_models.plan_of(cfg.scenario), air_models.performance_of(cfg.vehicle))
         dp = air_models.detector_of(cfg.detector)
         sv = cfg.surveillance
-        sensing = None if sv is None else (surveillance.sensor_of(sv), surveillance.tracker_of(sv))
+        sensing = None if sv is None else (surveillance_models.sensor_of(sv), surveillance_models.tracker_of(sv))
         if sv is not None and sv.alerter_index is not None:
             import dataclasses
 
@@ -197,7 +197,6 @@ def test_the_air_kind_alerts_through_the_sensor():
 def _batch(overrides, n=60):
     from config.resolvers import models as resolver_models
     from config.safety import models as safety_models
-    from config.safety import schema as safety
     from models.air.resolution.resolvers import BandsResolver
     from stages.safety import chain, simulate
 
@@ -205,7 +204,7 @@ def _batch(overrides, n=60):
     resolver = BandsResolver(name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1)
     prm = chain.batch_params(cfg.scenario, cfg.surveillance)
     return simulate.run(
-        safety.model_path(cfg.scenario), prm, resolver, safety_models.pilot_of(cfg.solver), chain.alerter(cfg)
+        safety_models.model_path(cfg.scenario), prm, resolver, safety_models.pilot_of(cfg.solver), chain.alerter(cfg)
     )[0]
 
 

@@ -1,4 +1,4 @@
-"""TCAS II RA selection on constructed encounters (models.tcas; FAA TCAS II v7.1 logic)."""
+"""TCAS II RA selection on constructed encounters (models.air.tcas.logic; FAA TCAS II v7.1 logic)."""
 
 import numpy as np
 import pytest

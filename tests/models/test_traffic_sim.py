@@ -3,14 +3,14 @@
 import numpy as np
 
 from config.air import models as air_models
-from config.traffic import schema as traffic
+from config.traffic import models as traffic_models
 from models.air.traffic import sim as traffic_sim
 from tests.helpers import compose_config
 
 
 def _params(*overrides):
     cfg = compose_config("scenario=traffic", *overrides)
-    return traffic.traffic_of(cfg.scenario, cfg.vehicle), air_models.alerter_of(cfg.detector)
+    return traffic_models.traffic_of(cfg.scenario, cfg.vehicle), air_models.alerter_of(cfg.detector)
 
 
 def test_grid_and_all_pairs_give_the_same_traffic_metrics():
@@ -45,9 +45,9 @@ def test_resolving_every_corrective_alert_cuts_the_losses_and_costs_distance():
         "scenario.density_nmi2=20",
         "solver=traffic_bands",
     )
-    prm, al = traffic.traffic_of(cfg.scenario, cfg.vehicle), air_models.alerter_of(cfg.detector)
+    prm, al = traffic_models.traffic_of(cfg.scenario, cfg.vehicle), air_models.alerter_of(cfg.detector)
     off = traffic_sim.run(prm, al)
-    on = traffic_sim.run(prm, al, resolver=traffic.resolver_of(cfg.solver))
+    on = traffic_sim.run(prm, al, resolver=traffic_models.resolver_of(cfg.solver))
     assert on.resolution["issued"] >= on.resolution["episodes"] > 0
     assert len(on.lowc_durations) < len(off.lowc_durations)
     assert on.resolution["extra_nmi"] > 0

@@ -81,7 +81,7 @@ def test_tables_2_and_3_from_config(ground_run):
 
 
 def test_weight_class_follows_mass():
-    from config.ground.schema import weight_class_of
+    from config.ground.models import weight_class_of
 
     assert weight_class_of(cfg_for().vehicle).name == "Limited"
     assert weight_class_of(cfg_for("vehicle.mass_kg=1.5").vehicle).name == "Mini"
@@ -128,17 +128,17 @@ def test_geotiff_with_wrong_crs_is_refused(tmp_path):
 
 def test_geotiff_in_the_right_crs_is_used(tmp_path, monkeypatch):
     from config import budget
-    from config.ground import schema as ground
+    from config.ground import models as ground_models
     from formats import geodata
     from stages.ground import detect
 
     monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path / "c"))
     cfg = cfg_for()
-    base = detect.exposure(ground.exposure_of(cfg.scenario, budget.ground_max_cells(cfg)))
+    base = detect.exposure(ground_models.exposure_of(cfg.scenario, budget.ground_max_cells(cfg)))
     tif = tmp_path / "cover.tif"
     geodata.write_geotiff(tif, base.grid, np.full(base.grid.shape, 0.25))
     cfg2 = cfg_for("scenario.building.source=geotiff", f"scenario.building.path={tif}")
-    exp = detect.exposure(ground.exposure_of(cfg2.scenario, budget.ground_max_cells(cfg2)))
+    exp = detect.exposure(ground_models.exposure_of(cfg2.scenario, budget.ground_max_cells(cfg2)))
     inside = exp.zone > 0
     assert np.allclose(exp.cover[inside], 0.25)
     # uniform cover: residents spread evenly within each zone, 75 % unsheltered

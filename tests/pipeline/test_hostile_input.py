@@ -223,14 +223,14 @@ def test_an_open_ended_run_that_hits_its_time_limit_is_an_error_not_a_verdict(tm
 
 def test_the_ground_grid_is_checked_against_the_budget_before_it_is_allocated(tmp_path, monkeypatch):
     from config import budget
-    from config.ground import schema as ground
+    from config.ground import models as ground_models
     from stages.ground import detect
 
     monkeypatch.setenv("PIPELINE_CACHE_DIR", str(tmp_path / "c"))
     cfg = compose_config("experiment=groundrisk_daejeon", "scenario.cell_m=2", "limits.memory_gib=0.05")
     assert budget.ground_max_cells(cfg) == int(0.05 * 1024**3 / budget.GROUND_BYTES_PER_CELL)
     with pytest.raises(UserError, match=r"scenario.cell_m: got 2; .* grid, over the \d+ cells"):
-        detect.exposure(ground.exposure_of(cfg.scenario, budget.ground_max_cells(cfg)))
+        detect.exposure(ground_models.exposure_of(cfg.scenario, budget.ground_max_cells(cfg)))
 
 
 def test_plausibility_limits_hold_every_oracle_state(oracle_dir):

@@ -1,6 +1,7 @@
-"""Imports point down: models <- config <- formats <- reports <- stages <- pipeline / hydra_plugins, and
-no two modules of pipeline/ and hydra_plugins/ import each other in a circle -- every import counted,
-those inside functions too (docs/architecture.md)."""
+"""Imports point down: models <- config <- formats <- reports <- stages <- pipeline / hydra_plugins; inside
+models/, config/ and pipeline/ each family (a folder, or a module directly in the package) imports only
+the families below it (scripts/import_graph.FAMILIES); no two modules of pipeline/ and hydra_plugins/
+import each other in a circle -- every import counted, those inside functions too (docs/architecture.md)."""
 
 from scripts import import_graph
 from scripts.import_graph import LAYERS
@@ -50,8 +51,48 @@ def _cycles(graph, nodes):
     return out
 
 
+def test_each_family_imports_only_the_families_below_it():
+    assert import_graph.family_violations(_graph()) == []
+
+
+def test_every_family_is_placed_in_a_row():
+    """A new folder or module of models/, config/ or pipeline/ must be given its row."""
+    g = _graph()
+    families = {import_graph.family_of(m) for m in g if m.split(".")[0] in import_graph.FAMILIES}
+    families -= {m for m in g if m.count(".") == 0}  # the packages themselves
+    assert {f for f in families if import_graph.family_rank(f) is None} == set()
+
+
+def test_the_family_check_finds_an_upward_and_a_sideways_import():
+    """The check can fail: bands importing safety (a row above), traffic importing safety (the same
+    row) and an unlisted family are each reported; bands importing wellclear (below) is not."""
+    g = {
+        "models.air.bands.solver": {"models.air.safety.flights", "models.air.wellclear.dwc"},
+        "models.air.traffic.sim": {"models.air.safety.outcomes"},
+        "config.checks": {"config.nowhere"},
+    }
+    assert import_graph.family_violations(g) == [
+        ("config.checks", "config.nowhere"),
+        ("models.air.bands.solver", "models.air.safety.flights"),
+        ("models.air.traffic.sim", "models.air.safety.outcomes"),
+    ]
+
+
+def test_the_sweeper_is_named_where_the_driver_reads_it():
+    """pipeline.sweeper_name.TARGET is the class Hydra builds for hydra/sweeper=validating."""
+    from hydra.utils import get_class
+
+    from hydra_plugins.daa_workbench.sweeper import ValidatingSweeper
+    from pipeline.sweeper_name import TARGET
+
+    assert get_class(TARGET) is ValidatingSweeper
+
+
 def test_the_driver_the_sweep_tools_and_the_sweeper_import_in_one_direction():
     g = _graph()
+    assert not [
+        (m, i) for m, deps in g.items() if m.startswith("pipeline.") for i in deps if i.startswith("hydra_plugins")
+    ]
     nodes = {m for m in g if m.split(".")[0] in ("pipeline", "hydra_plugins")}
     assert _cycles(g, nodes) == []
 
@@ -71,5 +112,20 @@ def test_the_architecture_figure_is_drawn_from_todays_imports():
     assert committed == import_graph.edges_csv(sizes, edges), "run: python scripts/import_graph.py"
     assert (ROOT / "docs" / "figures" / "architecture.svg").stat().st_size > 10_000
     moved = edges.copy()
-    moved[("models.air", "stages.air")] += 1  # the check can fail: one more import, another CSV
+    moved[("models.air.bands", "stages.air")] += 1  # the check can fail: one more import, another CSV
     assert import_graph.edges_csv(sizes, moved) != committed
+
+
+def test_the_api_reference_lists_every_module_by_family(tmp_path, monkeypatch):
+    """docs/reference/*.md are what scripts/api_reference.py writes from today's tree; the check fails
+    on a page that is missing or stale."""
+    from scripts import api_reference
+
+    assert api_reference.main(["--check"]) == 0, "run: python scripts/api_reference.py"
+    text = "".join(api_reference.page(t, f) for t, f in api_reference.PAGES.values())
+    for folder in ("models/air", "models/ground", "models/sea", "config", "formats"):
+        for p in (ROOT / folder).rglob("*.py"):
+            if p.name != "__init__.py":
+                assert f"::: {'.'.join(p.relative_to(ROOT).with_suffix('').parts)}\n" in text, p
+    monkeypatch.setattr(api_reference, "OUT", tmp_path)
+    assert api_reference.main(["--check"]) == 1

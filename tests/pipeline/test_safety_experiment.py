@@ -119,14 +119,14 @@ def test_a_delay_sweep_is_one_group_per_delay_on_the_same_encounters(tmp_path):
 
 def _pairs(proposal, n, seed):
     """Encounters of the shipped config (no flights), as the weight check reads them."""
-    from config.safety import schema as safety
+    from config.safety import models as safety_models
     from formats.encounter_model import read_model
     from models.air.safety import pairing as ep
     from stages.safety import chain, simulate
 
     cfg = compose_config("scenario=safety_uncor", f"scenario.pairing.proposal={proposal}", f"scenario.n_encounters={n}")
     prm = chain.batch_params(cfg.scenario)
-    b = simulate.encounters(read_model(safety.model_path(cfg.scenario)), prm, np.random.default_rng(seed))
+    b = simulate.encounters(read_model(safety_models.model_path(cfg.scenario)), prm, np.random.default_rng(seed))
     e, k = b.enc, prm.pairing.tca
     v1 = np.sqrt(np.maximum(e.own.tas[k] ** 2 - e.own.vs[k] ** 2, 0.01))
     v2 = np.sqrt(np.maximum(e.intruder.tas[k] ** 2 - e.intruder.vs[k] ** 2, 0.01))

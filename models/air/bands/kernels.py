@@ -2,7 +2,7 @@
 
 The band search evaluates a detector on candidate x intruder states many
 times per step; numpy's per-operation overhead dominates at those sizes, so
-the same equations as :mod:`models.wellclear` (DWC, WCV_TAUMOD + WCV_TCOA)
+the same equations as :mod:`models.air.wellclear.dwc` (DWC, WCV_TAUMOD + WCV_TCOA)
 and a cylinder (DAIDALUS CD3D) are compiled here.  The detectors take the
 relative state (own - intruder) at t = 0 and the volume:
 

@@ -270,7 +270,7 @@ class BandsSolver:
         )
 
     def with_hysteresis(self, res: dict, states: dict, t: float) -> dict:
-        """Each dimension's bands filtered by its hysteresis state (models.band_hysteresis), in place."""
+        """Each dimension's bands filtered by its hysteresis state (models.air.bands.hysteresis), in place."""
         for name, b in res.items():
             if b.own_region == "UNKNOWN":
                 continue

@@ -231,7 +231,7 @@ class TCASResolver:
 
 
 class RAControl:
-    """Closed-loop TCAS II RA per candidate: each step the RA logic (models.tcas.RATracker)
+    """Closed-loop TCAS II RA per candidate: each step the RA logic (models.air.tcas.logic.RATracker)
     against the nearest intruder; the pilot follows the RA's target vertical speed after its
     delay at its acceleration, and levels off once the RA clears."""
 

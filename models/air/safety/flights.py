@@ -14,109 +14,27 @@ after the model's delays, re-evaluates at its intervals, turns or changes its ve
 the model chooses from the bands, and returns to its track only once the alert has been below the
 trigger for ``clear_s`` and the return itself would not alert (:func:`mitigated_operator`).
 
-Outcomes per encounter: NMAC (horizontal < ``nmac_h`` and vertical < ``nmac_v`` at some step),
-loss of well clear (the corrective volume violated at some step), the first alert time and
-whether it came before the loss, for both flights.
+The pilots' parameters are :mod:`models.air.safety.pilot`; what each flight ends in (NMAC, loss of
+well clear, first alert) is :mod:`models.air.safety.outcomes`.
 """
 
 from __future__ import annotations
-
-from dataclasses import dataclass
 
 import numpy as np
 
 from models.air.flight import pointmass
 from models.air.safety import pilot as om
+from models.air.safety.outcomes import all_steps, daa_alerts
 from models.air.safety.pairing import Encounters
+from models.air.safety.pilot import PilotModel
 from models.air.safety.tracks import TrackLimits, Tracks
 from models.air.tcas import intruder_response as ir
 from models.air.wellclear import dwc as wellclear
 
 
-@dataclass(frozen=True)
-class PilotModel:
-    """The fixed-delay pilot of :func:`mitigated` (SI)."""
-
-    delay: float  # s from the first alert at `level` to the start of the manoeuvre
-    level: int  # alert level that calls for the manoeuvre (2: corrective)
-    clear_s: float  # s below `level` before the return to the track
-    dimension: str  # the band dimension flown: "hdir" (track) or "vs" (vertical speed)
-    margin: float  # rad flown beyond a track band's edge, on the preferred side
-    vs_margin: float  # m/s flown beyond a vertical-speed band's edge, on the preferred side
-
-
-@dataclass(frozen=True)
-class Outcome:
-    """Per encounter (n,)."""
-
-    nmac: np.ndarray  # bool
-    lowc: np.ndarray  # bool
-    t_alert: np.ndarray  # s, first step at the pilot's level (NaN: none)
-    t_lowc: np.ndarray  # s, first step in loss of well clear (NaN: none)
-    min_h: np.ndarray  # m, smallest horizontal separation
-    min_v_at_min_h: np.ndarray  # m, vertical separation there
-
-
 def _states(tr: Tracks, k) -> np.ndarray:
     gs = np.sqrt(np.maximum(tr.tas[k] ** 2 - tr.vs[k] ** 2, 0.0))
     return np.stack([tr.x[k], tr.y[k], tr.h[k], gs * np.sin(tr.trk[k]), gs * np.cos(tr.trk[k]), tr.vs[k]], axis=-1)
-
-
-def outcome(
-    own: np.ndarray,
-    intr: np.ndarray,
-    t: np.ndarray,
-    alerter: wellclear.Alerter,
-    level: int,
-    nmac_h: float,
-    nmac_v: float,
-    view=None,
-) -> Outcome:
-    """Outcomes of flights given as states (T, n, 6); with ``view`` (a ``models.air.surveillance.tracking.TrackView``)
-    the alerts are the DAA's on its track of the intruder, the loss of well clear always the true one.
-
-    Parameters
-    ----------
-    own, intr : numpy.ndarray
-        float (T, n, 6): x, y, z (m) and vx, vy, vz (m/s) of each aircraft at each step.
-    t : numpy.ndarray
-        float (T,): the step times (s).
-    alerter : models.air.wellclear.dwc.Alerter
-        The DWC alerter whose corrective volume defines the loss of well clear.
-    level : int
-        The alert level counted in ``t_alert`` (2: corrective).
-    nmac_h, nmac_v : float
-        The NMAC cylinder: horizontal and vertical separation (m) below both of which a step is an NMAC.
-    view : models.air.surveillance.tracking.TrackView, optional
-        The DAA's surveillance; None: the true intruder.
-
-    Returns
-    -------
-    Outcome
-        Per encounter: NMAC, LoWC, first alert and LoWC times (s, NaN: none), closest horizontal
-        separation and the vertical one there (m).
-    """
-    T, n = own.shape[:2]
-    s = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3))
-    v = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3, 6))
-    res = wellclear.evaluate(s, v, alerter)
-    lowc = res.wcv_violation.reshape(T, n)
-    if view is not None:
-        res = _dwc(own.reshape(T * n, 6), intr.reshape(T * n, 6), alerter, view, *_all_steps(T, n))
-    alert = res.alert_level.reshape(T, n) >= level
-    dh = np.hypot(own[..., 0] - intr[..., 0], own[..., 1] - intr[..., 1])
-    dv = np.abs(own[..., 2] - intr[..., 2])
-    nmac = ((dh < nmac_h) & (dv < nmac_v)).any(axis=0)
-    k_min = np.argmin(dh, axis=0)
-    first = lambda m: np.where(m.any(axis=0), t[np.argmax(m, axis=0)], np.nan)  # noqa: E731
-    return Outcome(
-        nmac=nmac,
-        lowc=lowc.any(axis=0),
-        t_alert=first(alert),
-        t_lowc=first(lowc),
-        min_h=dh[k_min, np.arange(n)],
-        min_v_at_min_h=dv[k_min, np.arange(n)],
-    )
 
 
 def unmitigated(enc: Encounters) -> tuple[np.ndarray, np.ndarray]:
@@ -134,24 +52,6 @@ def unmitigated(enc: Encounters) -> tuple[np.ndarray, np.ndarray]:
     """
     k = np.arange(len(enc.own.t))
     return _states(enc.own, k), _states(enc.intruder, k)
-
-
-def _relative(own: np.ndarray, intr: np.ndarray):
-    """Relative position and velocity tuples of state rows (m, 6)."""
-    return tuple(own[:, k] - intr[:, k] for k in range(3)), tuple(own[:, k] - intr[:, k] for k in range(3, 6))
-
-
-def _all_steps(T: int, n: int):
-    """Step and encounter index of every row of (T, n) states flattened to (T * n, 6)."""
-    return np.repeat(np.arange(T), n), np.tile(np.arange(n), T)
-
-
-def _dwc(own_rows, intr_rows, alerter, view, k, idx) -> wellclear.DWCResult:
-    """DWC alerting as the DAA sees it: on the true intruder without a ``view``, on its track otherwise
-    (rows at steps ``k`` of encounters ``idx``)."""
-    if view is None:
-        return wellclear.evaluate(*_relative(own_rows, intr_rows), alerter)
-    return view.evaluate(own_rows, intr_rows, alerter, k, idx)
 
 
 def _bands(solver, own_row, intr_row, alerter, view, k, j, dims):
@@ -191,7 +91,9 @@ def mitigated(
     out = own.copy()
     tr = enc.own
     alert = (
-        _dwc(own.reshape(T * n, 6), intr.reshape(T * n, 6), alerter, view, *_all_steps(T, n)).alert_level.reshape(T, n)
+        daa_alerts(own.reshape(T * n, 6), intr.reshape(T * n, 6), alerter, view, *all_steps(T, n)).alert_level.reshape(
+            T, n
+        )
         >= pilot.level
     )
     k0 = np.where(alert.any(axis=0), np.argmax(alert, axis=0) + int(round(pilot.delay)), T)
@@ -208,9 +110,9 @@ def mitigated(
         target[starting], target_vs[starting], flying = tr.trk[k, starting], tr.vs[k, starting], flying | starting
         f = np.flatnonzero(flying)
         st = _rows(s, f)
-        alerted = _dwc(st, intr[k, f], alerter, view, k, f).alert_level >= pilot.level
+        alerted = daa_alerts(st, intr[k, f], alerter, view, k, f).alert_level >= pilot.level
         held = _probe(st, target[f], target_vs[f] if vertical else st[:, 5])
-        held_alerts = _dwc(held, intr[k, f], alerter, view, k, f).alert_level >= pilot.level
+        held_alerts = daa_alerts(held, intr[k, f], alerter, view, k, f).alert_level >= pilot.level
         for j in np.flatnonzero(alerted & held_alerts):
             b = _bands(solver, st[j], intr[k, f[j]], alerter, view, k, f[j], (pilot.dimension,))[pilot.dimension]
             pick = b.resolution_up if b.preferred_up else b.resolution_low
@@ -318,7 +220,7 @@ def mitigated_operator(
     for k in range(T - 1):
         st = _rows(s, np.arange(n))
         it = intr_out[k]
-        res = _dwc(st, it, alerter, view, k, slice(None))
+        res = daa_alerts(st, it, alerter, view, k, slice(None))
         level, violation = res.alert_level, res.wcv_violation
         alerted = (level >= op.level) & op.responds  # an ownship without DAA never starts a response
         start = alerted & ((phase == ON_TRACK) | (phase == RETURNING))
@@ -336,14 +238,14 @@ def mitigated_operator(
         if man.any():
             m = np.flatnonzero(man)
             held = _probe(st[m], target[m], np.where(vertical[m], target_vs[m], st[m, 5]))
-            held_alerts = _dwc(held, it[m], alerter, view, k, m).alert_level >= op.level
+            held_alerts = daa_alerts(held, it[m], alerter, view, k, m).alert_level >= op.level
             for i in np.flatnonzero(alerted[m] & held_alerts & (k_next[m] <= k)):
                 j = m[i]
                 decide(j, k, st[j], int(level[j]))
                 k_next[j] = k + om.update_interval(op, level[j : j + 1], violation[j : j + 1], rng)[0]
             quiet[m] = np.where(alerted[m], 0.0, quiet[m] + 1.0)
             back = _probe(st[m], tr.trk[k + 1, m], tr.vs[k + 1, m])
-            back_alerts = _dwc(back, it[m], alerter, view, k, m).alert_level >= op.level
+            back_alerts = daa_alerts(back, it[m], alerter, view, k, m).alert_level >= op.level
             ret = m[(quiet[m] >= op.clear_s) & ~back_alerts & ~alerted[m]]
             phase[ret] = RETURNING
         hold = phase == MANOEUVRE

@@ -19,6 +19,9 @@ side of the smaller change.  A turn is preferred with probability ``prob_turn[ro
 vertical rate <= 0, <= 1000 ft/min, above; column: the alert level 1..3), and is taken when preferred
 and its side is at least as clear as the vertical one, or when only it is available
 (``chooseBetweenHorzAndVert``).  The flights are ``models.air.safety.flights``.
+
+:class:`PilotModel` is the simpler fixed-delay pilot (``solver=pilot_bands``): a band edge flown
+``delay`` seconds after the first alert at its level.
 """
 
 from __future__ import annotations
@@ -116,3 +119,15 @@ def choose(op: OperatorModel, track: float, vs: float, level: int, bands: dict, 
     if pick != 0 and np.sign(size) != np.sign(pick):
         size = pick
     return "hdir", float(np.mod(track + size, 2 * np.pi))
+
+
+@dataclass(frozen=True)
+class PilotModel:
+    """The fixed-delay pilot of :func:`mitigated` (SI)."""
+
+    delay: float  # s from the first alert at `level` to the start of the manoeuvre
+    level: int  # alert level that calls for the manoeuvre (2: corrective)
+    clear_s: float  # s below `level` before the return to the track
+    dimension: str  # the band dimension flown: "hdir" (track) or "vs" (vertical speed)
+    margin: float  # rad flown beyond a track band's edge, on the preferred side
+    vs_margin: float  # m/s flown beyond a vertical-speed band's edge, on the preferred side

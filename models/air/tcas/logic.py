@@ -357,3 +357,34 @@ class RATracker:
         self.active = new
         self.history.append((t, new))
         return new
+
+
+def advisories(own: np.ndarray, intr: np.ndarray, time: np.ndarray, table: TCASTable, logic: RALogic):
+    """The threat levels of independent (ownship, intruder) rows and the RA each would get as a new one.
+
+    Parameters
+    ----------
+    own, intr : numpy.ndarray, shape (n, 6)
+        Ownship and intruder states per row: x, y, z (m), vx, vy, vz (m/s).
+    time : numpy.ndarray, shape (n,)
+        Each row's time (s).
+    table, logic : TCASTable, RALogic
+        The sensitivity-level table and the RA selection logic.
+
+    Returns
+    -------
+    ThreatResult, list of Advisory or None
+        :func:`threats` of the rows, and per row the RA :func:`select_ra` issues at the row's
+        ALIM (None where the row is no RA threat).
+    """
+    s = tuple(own[:, k] - intr[:, k] for k in range(3))
+    v = tuple(own[:, k + 3] - intr[:, k + 3] for k in range(3))
+    res = threats(own[:, 2], s, v, table)
+    out = []
+    for i in range(len(own)):
+        if res.ra[i]:
+            alim = float(table.column("alim", table.level_of(own[i, 2])))
+            out.append(select_ra(own[i], intr[i], float(time[i]), logic, alim))
+        else:
+            out.append(None)
+    return res, out

@@ -32,7 +32,7 @@ from models.air.wellclear import neighbours as nb
 
 @dataclass(frozen=True)
 class TrafficParams:
-    """SI traffic definition (built by ``config.traffic.schema.traffic_of``)."""
+    """SI traffic definition (built by ``config.traffic.models.traffic_of``)."""
 
     n_aircraft: int
     side: float  # m, square side

@@ -375,3 +375,23 @@ def evaluate(s, v, alerter: Alerter) -> DWCResult:
         wcs=well_clear_score(level, lowc),
         metrics=pair_metrics(s, v, alerter.lookahead, alerter.corrective.dthr),
     )
+
+
+def evaluate_states(own: np.ndarray, intr: np.ndarray, alerter: Alerter) -> DWCResult:
+    """:func:`evaluate` of rows of absolute states.
+
+    Parameters
+    ----------
+    own, intr : numpy.ndarray, shape (n, 6)
+        Ownship and intruder states per row: position x, y, z (m) and velocity vx, vy, vz (m/s).
+    alerter : Alerter
+        As in :func:`evaluate`.
+
+    Returns
+    -------
+    DWCResult
+        :func:`evaluate` of the relative states ``own - intr``.
+    """
+    s = tuple(own[:, k] - intr[:, k] for k in range(3))
+    v = tuple(own[:, k] - intr[:, k] for k in range(3, 6))
+    return evaluate(s, v, alerter)

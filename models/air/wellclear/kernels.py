@@ -104,7 +104,7 @@ def _nan_min(a, b):
 @nb.njit(cache=True)
 def _v_interval(B, T, sz, vz, zthr, tcoa):
     """Vertical (WCV_TCOA) loss interval within [B, T]; empty is (T, B)
-    (models.wellclear.vertical_interval)."""
+    (models.air.wellclear.dwc.vertical_interval)."""
     if almost_equals(vz, 0.0):
         return (B, T) if abs(sz) <= zthr else (T, B)
     act_h = max(zthr, abs(vz) * tcoa)
@@ -119,7 +119,7 @@ def _v_interval(B, T, sz, vz, zthr, tcoa):
 @nb.njit(cache=True)
 def _h_interval(T, sx, sy, vx, vy, dthr, tthr):
     """Horizontal (WCV_TAUMOD) loss interval within [0, T]; empty is (T, 0)
-    (models.wellclear.horizontal_interval)."""
+    (models.air.wellclear.dwc.horizontal_interval)."""
     sqs = sx * sx + sy * sy
     sdotv = sx * vx + sy * vy
     sq_d = dthr * dthr

@@ -1,0 +1,228 @@
+"""Range checks of the ``safety`` kind (:mod:`config.safety.schema`): the pairing proposals, the
+track limits, the ownship profile, the intruders' equipage, the pilot and the operator model."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from config.checks import expect as _check
+from config.checks import non_negative as _nonneg
+from config.checks import positive as _pos
+from config.safety.models import model_path
+from config.safety.schema import (
+    CONDITIONING,
+    DIMENSIONS,
+    EQUIPAGE,
+    PROPOSALS,
+    OperatorConf,
+    ProposalConf,
+    SafetyScenarioConf,
+)
+
+
+def _proposal(p: ProposalConf, prefix: str):
+    _pos(f"{prefix}.max_ft", p.max_ft)
+    e, d = np.asarray(p.edges_ft, float), np.asarray(p.proportions, float)
+    _check(
+        len(e) >= 2 and np.all(np.diff(e) > 0), f"{prefix}.edges_ft", p.edges_ft, "at least two increasing bin edges"
+    )
+    _check(
+        np.isclose(e[0], -p.max_ft) and np.isclose(e[-1], p.max_ft),
+        f"{prefix}.edges_ft",
+        p.edges_ft,
+        f"edges from -max_ft to max_ft ({-p.max_ft:g} to {p.max_ft:g})",
+    )
+    _check(
+        len(d) == len(e) - 1 and np.all(np.isfinite(d)) and np.all(d > 0),
+        f"{prefix}.proportions",
+        p.proportions,
+        f"{len(e) - 1} positive proportions (one per bin; a zero would leave part of the nominal range unsampled)",
+    )
+
+
+def validate(sc: SafetyScenarioConf) -> None:
+    _check(1 <= sc.n_encounters <= 1_000_000, "scenario.n_encounters", sc.n_encounters, "1 to 1000000 per batch")
+    _check(1 <= sc.n_batches <= 100_000, "scenario.n_batches", sc.n_batches, "1 to 100000 batches")
+    _check(0 <= sc.batch < sc.n_batches, "scenario.batch", sc.batch, f"a batch index in [0, n_batches={sc.n_batches})")
+    _check(20 <= sc.duration_s <= 3600, "scenario.duration_s", sc.duration_s, "a track length of 20 to 3600 s")
+    _nonneg("scenario.dirichlet_alpha", sc.dirichlet_alpha)
+    _check(
+        sc.conditioning in CONDITIONING, "scenario.conditioning", sc.conditioning, "one of " + ", ".join(CONDITIONING)
+    )
+    for name, top in (("geographic_domain", 4), ("airspace_class", 4)):
+        v = getattr(sc, name)
+        _check(v is None or 1 <= v <= top, f"scenario.{name}", v, f"null or a 1-based category 1 to {top}")
+    lay = np.asarray(sc.altitude_layers_ft, float)
+    _check(
+        len(lay) == 5 and np.all(np.isfinite(lay)) and np.all(np.diff(lay) > 0) and lay[0] >= 0 and lay[-1] <= 60_000,
+        "scenario.altitude_layers_ft",
+        sc.altitude_layers_ft,
+        "5 increasing edges in [0, 60000] ft AGL (one layer per bin of L)",
+    )
+    _check(
+        model_path(sc).is_file(),
+        "scenario.model_file",
+        sc.model_file,
+        "an encounter-model parameter file (null: the shipped uncor_1200code_v2p1.txt)",
+    )
+    p = sc.pairing
+    _check(
+        10 <= p.tca_s < sc.duration_s - 5,
+        "scenario.pairing.tca_s",
+        p.tca_s,
+        f"a TCA at least 10 s after the start and 5 s before the end (duration_s={sc.duration_s})",
+    )
+    _check(p.proposal in PROPOSALS, "scenario.pairing.proposal", p.proposal, "one of " + ", ".join(PROPOSALS))
+    _proposal(p.hmd, "scenario.pairing.hmd")
+    _proposal(p.vmd, "scenario.pairing.vmd")
+    _check(p.hmd.max_ft <= 10 * 6076.12, "scenario.pairing.hmd.max_ft", p.hmd.max_ft, "an HMD of at most 10 NM")
+    _check(p.vmd.max_ft <= 10_000, "scenario.pairing.vmd.max_ft", p.vmd.max_ft, "a VMD of at most 10000 ft")
+    _check(
+        0 <= p.min_start_vertical_ft <= 5000,
+        "scenario.pairing.min_start_vertical_ft",
+        p.min_start_vertical_ft,
+        "0 to 5000 ft",
+    )
+    _check(
+        0 <= p.min_start_horizontal_nmi <= 10,
+        "scenario.pairing.min_start_horizontal_nmi",
+        p.min_start_horizontal_nmi,
+        "0 to 10 NM (a larger start separation leaves no encounter that meets at the TCA)",
+    )
+    _check(100 <= p.chunk <= 100_000, "scenario.pairing.chunk", p.chunk, "100 to 100000 candidate pairs")
+    _check(
+        1 <= p.max_candidates_per_encounter <= 10_000,
+        "scenario.pairing.max_candidates_per_encounter",
+        p.max_candidates_per_encounter,
+        "1 to 10000",
+    )
+    lim = sc.track_limits
+    _check(0 < lim.max_bank_deg < 80, "scenario.track_limits.max_bank_deg", lim.max_bank_deg, "a bank in (0, 80) deg")
+    for name, top in (
+        ("max_accel_kt_s", 20),
+        ("max_climb_fpm", 20_000),
+        ("max_descent_fpm", 20_000),
+        ("min_speed_kt", 1000),
+    ):
+        v = getattr(lim, name)
+        _check(0 < v <= top, f"scenario.track_limits.{name}", v, f"a value in (0, {top}]")
+    _check(
+        lim.min_speed_kt < lim.max_speed_kt <= 2000,
+        "scenario.track_limits.max_speed_kt",
+        lim.max_speed_kt,
+        f"above min_speed_kt={lim.min_speed_kt:g} and at most 2000 kt",
+    )
+    if sc.own_profile is not None:
+        o = sc.own_profile
+        _check(
+            lim.min_speed_kt <= o.speed_kt <= lim.max_speed_kt,
+            "scenario.own_profile.speed_kt",
+            o.speed_kt,
+            f"a speed inside the track limits [{lim.min_speed_kt:g}, {lim.max_speed_kt:g}] kt",
+        )
+        _check(
+            -lim.max_descent_fpm <= o.vs_fpm <= lim.max_climb_fpm,
+            "scenario.own_profile.vs_fpm",
+            o.vs_fpm,
+            f"a vertical rate inside [-{lim.max_descent_fpm:g}, {lim.max_climb_fpm:g}] ft/min",
+        )
+        _check(
+            lay[0] <= o.alt_ft <= lay[-1],
+            "scenario.own_profile.alt_ft",
+            o.alt_ft,
+            f"an altitude inside the layers [{lay[0]:g}, {lay[-1]:g}] ft",
+        )
+    eq = sc.intruder_equipage
+    _check(eq.name in EQUIPAGE, "scenario.intruder_equipage.name", eq.name, "one of " + ", ".join(EQUIPAGE))
+    _check(
+        (eq.tcas is not None) == (eq.name == "tcas2"),
+        "scenario.intruder_equipage.tcas",
+        "a TCAS table" if eq.tcas is not None else None,
+        "the TCAS table with tcas2 only (scenario/intruder_equipage=tcas2)",
+    )
+    if eq.tcas is not None:
+        from config.resolvers.checks import validate_tcas
+
+        validate_tcas(eq.tcas, prefix="scenario.intruder_equipage.tcas")
+    _check(0 < sc.nmac_horizontal_ft <= 5000, "scenario.nmac_horizontal_ft", sc.nmac_horizontal_ft, "(0, 5000] ft")
+    _check(0 < sc.nmac_vertical_ft <= 2000, "scenario.nmac_vertical_ft", sc.nmac_vertical_ft, "(0, 2000] ft")
+    _check(100 <= sc.n_bootstrap <= 100_000, "scenario.n_bootstrap", sc.n_bootstrap, "100 to 100000 resamples")
+
+
+def validate_pilot(p, prefix: str = "solver") -> None:
+    from config.resolvers.checks import validate_bands
+
+    if isinstance(p, OperatorConf):
+        return validate_operator(p, prefix)
+    _check(p.kind == "pilot_bands", f"{prefix}.kind", p.kind, "pilot_bands")
+    _nonneg(f"{prefix}.delay_s", p.delay_s)
+    _check(p.delay_s <= 120, f"{prefix}.delay_s", p.delay_s, "a delay of at most 120 s")
+    _check(p.level in (1, 2, 3), f"{prefix}.level", p.level, "an alert level 1, 2 or 3")
+    _nonneg(f"{prefix}.clear_s", p.clear_s)
+    _check(0 <= p.margin_deg <= 30, f"{prefix}.margin_deg", p.margin_deg, "a margin in [0, 30] deg")
+    _check(0 <= p.vs_margin_fpm <= 2000, f"{prefix}.vs_margin_fpm", p.vs_margin_fpm, "a margin in [0, 2000] ft/min")
+    _check(p.dimension in DIMENSIONS, f"{prefix}.dimension", p.dimension, "one of " + ", ".join(DIMENSIONS))
+    validate_bands(p.bands, prefix=f"{prefix}.bands")
+
+
+def validate_operator(p: OperatorConf, prefix: str = "solver") -> None:
+    from config.resolvers.checks import validate_bands
+
+    _check(p.level in (1, 2, 3), f"{prefix}.level", p.level, "an alert level 1, 2 or 3")
+    _check(
+        p.coordination_below_level in (1, 2, 3, 4),
+        f"{prefix}.coordination_below_level",
+        p.coordination_below_level,
+        "1 to 4 (1: never coordinate, 4: always)",
+    )
+    for name in (
+        "initial_delay_min_s",
+        "initial_delay_mean_s",
+        "coordination_delay_min_s",
+        "coordination_delay_k",
+        "coordination_delay_theta_s",
+        "execution_delay_min_s",
+        "execution_delay_mean_s",
+    ):
+        v = getattr(p, name)
+        _check(np.isfinite(v) and 0 <= v <= 120, f"{prefix}.{name}", v, "a value in [0, 120]")
+    for name in ("update_min_s", "update_mean_s"):
+        v = np.asarray(getattr(p, name), float)
+        _check(
+            v.shape == (6,) and np.all(np.isfinite(v)) and np.all((v >= 0) & (v <= 120)),
+            f"{prefix}.{name}",
+            getattr(p, name),
+            "6 values in [0, 120] s (none, proximate, preventive, corrective, warning, violation)",
+        )
+    _check(
+        all(m + e > 0 for m, e in zip(p.update_min_s, p.update_mean_s)),
+        f"{prefix}.update_min_s",
+        p.update_min_s,
+        "a positive interval per alert state (min or mean above 0)",
+    )
+    _check(0 <= p.p_follow_min <= 1, f"{prefix}.p_follow_min", p.p_follow_min, "a probability in [0, 1]")
+    _check(
+        0 <= p.max_relative_turn_deg <= 180,
+        f"{prefix}.max_relative_turn_deg",
+        p.max_relative_turn_deg,
+        "0 to 180 deg",
+    )
+    pt = np.asarray(p.prob_turn, float)
+    _check(
+        pt.shape == (3, 3) and np.all((pt >= 0) & (pt <= 1)),
+        f"{prefix}.prob_turn",
+        p.prob_turn,
+        "a 3 x 3 matrix of probabilities",
+    )
+    _check(0 <= p.turn_k <= 100, f"{prefix}.turn_k", p.turn_k, "a gamma shape in [0, 100]")
+    _check(0 <= p.turn_theta_deg <= 90, f"{prefix}.turn_theta_deg", p.turn_theta_deg, "a gamma scale in [0, 90] deg")
+    _check(-90 <= p.turn_offset_deg <= 90, f"{prefix}.turn_offset_deg", p.turn_offset_deg, "-90 to 90 deg")
+    _check(0 <= p.vs_margin_fpm <= 2000, f"{prefix}.vs_margin_fpm", p.vs_margin_fpm, "a margin in [0, 2000] ft/min")
+    _check(
+        len(p.dimensions) >= 1 and set(p.dimensions) <= set(DIMENSIONS) and len(set(p.dimensions)) == len(p.dimensions),
+        f"{prefix}.dimensions",
+        p.dimensions,
+        "one or both of " + ", ".join(DIMENSIONS),
+    )
+    _check(0 <= p.clear_s <= 120, f"{prefix}.clear_s", p.clear_s, "0 to 120 s")
+    validate_bands(p.bands, prefix=f"{prefix}.bands")

@@ -1,0 +1,44 @@
+"""The ``surveillance`` group turned into the SI objects of ``models.air.surveillance``: the sensor
+(:func:`sensor_of`) and the tracker (:func:`tracker_of`)."""
+
+from __future__ import annotations
+
+import math
+
+from config.surveillance.schema import NACP_EPU_M, NACV_H_MPS, NACV_V_MPS, SurveillanceConf, SurveillanceKind
+from models import units as u
+
+
+def sensor_of(c: SurveillanceConf):
+    """The SI sensor (None: perfect surveillance)."""
+    from models.air.surveillance.sensors import SIGMA_95, Sensor
+
+    if c.kind == SurveillanceKind.perfect:
+        return None
+    sd = lambda v, f: 0.0 if v is None else float(v) * f  # noqa: E731
+    adsb = c.kind == SurveillanceKind.adsb
+    return Sensor(
+        kind=c.kind.value,
+        update=float(c.update_s),
+        latency=float(c.latency_s),
+        range_max=float(c.range_nmi) * u.NMI,
+        az_half=math.radians(c.field_of_regard_az_deg) / 2,
+        el_half=math.radians(c.field_of_regard_el_deg) / 2,
+        p_detect=float(c.p_detect),
+        sigma_pos_h=NACP_EPU_M[c.nacp] / SIGMA_95 if adsb else 0.0,
+        sigma_pos_v=sd(c.altitude_sd_ft, u.FT),
+        sigma_vel_h=NACV_H_MPS[c.nacv] / SIGMA_95 if adsb else 0.0,
+        sigma_vel_v=NACV_V_MPS[c.nacv] / 1.96 if adsb else 0.0,
+        sigma_range=sd(c.range_sd_ft, u.FT),
+        sigma_az=sd(c.azimuth_sd_deg, u.DEG),
+        sigma_el=sd(c.elevation_sd_deg, u.DEG),
+    )
+
+
+def tracker_of(c: SurveillanceConf):
+    from models.air.surveillance.tracking import Tracker
+
+    if c.kind == SurveillanceKind.perfect:
+        return None
+    t = c.tracker
+    return Tracker(float(t.accel_sd_h_mps2), float(t.accel_sd_v_mps2), int(t.confirm_reports), float(t.coast_s))

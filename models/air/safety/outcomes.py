@@ -1,0 +1,102 @@
+"""What a flown encounter ends in, per encounter and flight: NMAC, loss of well clear, the first alert.
+
+NMAC: at some step the horizontal separation is below ``nmac_h`` and the vertical below ``nmac_v``
+(the safety kind's default cylinder: 500 ft and 100 ft, ``scenario.nmac_horizontal_ft`` /
+``nmac_vertical_ft``).  Loss of well clear: the alerter's corrective volume is violated at some step,
+always on the true states.  First alert: the first step at the pilot's level or above, as the DAA
+sees the intruder (its surveillance track with a ``view``, the true intruder without)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from models.air.wellclear import dwc as wellclear
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """Per encounter (n,)."""
+
+    nmac: np.ndarray  # bool
+    lowc: np.ndarray  # bool
+    t_alert: np.ndarray  # s, first step at the pilot's level (NaN: none)
+    t_lowc: np.ndarray  # s, first step in loss of well clear (NaN: none)
+    min_h: np.ndarray  # m, smallest horizontal separation
+    min_v_at_min_h: np.ndarray  # m, vertical separation there
+
+
+def outcome(
+    own: np.ndarray,
+    intr: np.ndarray,
+    t: np.ndarray,
+    alerter: wellclear.Alerter,
+    level: int,
+    nmac_h: float,
+    nmac_v: float,
+    view=None,
+) -> Outcome:
+    """Outcomes of flights given as states (T, n, 6); with ``view`` (a ``models.air.surveillance.tracking.TrackView``)
+    the alerts are the DAA's on its track of the intruder, the loss of well clear always the true one.
+
+    Parameters
+    ----------
+    own, intr : numpy.ndarray
+        float (T, n, 6): x, y, z (m) and vx, vy, vz (m/s) of each aircraft at each step.
+    t : numpy.ndarray
+        float (T,): the step times (s).
+    alerter : models.air.wellclear.dwc.Alerter
+        The DWC alerter whose corrective volume defines the loss of well clear.
+    level : int
+        The alert level counted in ``t_alert`` (2: corrective).
+    nmac_h, nmac_v : float
+        The NMAC cylinder: horizontal and vertical separation (m) below both of which a step is an NMAC.
+    view : models.air.surveillance.tracking.TrackView, optional
+        The DAA's surveillance; None: the true intruder.
+
+    Returns
+    -------
+    Outcome
+        Per encounter: NMAC, LoWC, first alert and LoWC times (s, NaN: none), closest horizontal
+        separation and the vertical one there (m).
+    """
+    T, n = own.shape[:2]
+    s = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3))
+    v = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3, 6))
+    res = wellclear.evaluate(s, v, alerter)
+    lowc = res.wcv_violation.reshape(T, n)
+    if view is not None:
+        res = daa_alerts(own.reshape(T * n, 6), intr.reshape(T * n, 6), alerter, view, *all_steps(T, n))
+    alert = res.alert_level.reshape(T, n) >= level
+    dh = np.hypot(own[..., 0] - intr[..., 0], own[..., 1] - intr[..., 1])
+    dv = np.abs(own[..., 2] - intr[..., 2])
+    nmac = ((dh < nmac_h) & (dv < nmac_v)).any(axis=0)
+    k_min = np.argmin(dh, axis=0)
+    first = lambda m: np.where(m.any(axis=0), t[np.argmax(m, axis=0)], np.nan)  # noqa: E731
+    return Outcome(
+        nmac=nmac,
+        lowc=lowc.any(axis=0),
+        t_alert=first(alert),
+        t_lowc=first(lowc),
+        min_h=dh[k_min, np.arange(n)],
+        min_v_at_min_h=dv[k_min, np.arange(n)],
+    )
+
+
+def relative(own: np.ndarray, intr: np.ndarray):
+    """Relative position and velocity tuples of state rows (m, 6)."""
+    return tuple(own[:, k] - intr[:, k] for k in range(3)), tuple(own[:, k] - intr[:, k] for k in range(3, 6))
+
+
+def all_steps(T: int, n: int):
+    """Step and encounter index of every row of (T, n) states flattened to (T * n, 6)."""
+    return np.repeat(np.arange(T), n), np.tile(np.arange(n), T)
+
+
+def daa_alerts(own_rows, intr_rows, alerter, view, k, idx) -> wellclear.DWCResult:
+    """DWC alerting as the DAA sees it: on the true intruder without a ``view``, on its track otherwise
+    (rows at steps ``k`` of encounters ``idx``)."""
+    if view is None:
+        return wellclear.evaluate(*relative(own_rows, intr_rows), alerter)
+    return view.evaluate(own_rows, intr_rows, alerter, k, idx)
