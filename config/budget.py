@@ -23,7 +23,12 @@ from dataclasses import dataclass
 
 from omegaconf import MISSING
 
+from config.air.schema import ScenarioConf
 from config.errors import ConfigError
+from config.ground import schema as ground
+from config.safety import schema as safety
+from config.sea import schema as sea
+from config.traffic import schema as traffic
 
 GIB = 1024.0**3
 GROUND_BYTES_PER_CELL = 160  # zone, residents, cars, cover, exposure, risk and the FFT's padded planes
@@ -51,11 +56,6 @@ def _refuse(field: str, value, need: float, what: str, limit_gib: float):
 
 def check(cfg) -> None:
     """ConfigError naming the field that makes the run too large for ``cfg.limits.memory_gib``."""
-    from config.air.schema import ScenarioConf
-    from config.ground import schema as ground
-    from config.safety import schema as safety
-    from config.sea import schema as sea
-    from config.traffic import schema as traffic
 
     limit = cfg.limits.memory_gib * GIB
     sc = cfg.scenario

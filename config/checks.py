@@ -1,6 +1,11 @@
 """Checks shared by the config schemas -- ranges, finiteness, types and unknown keys: each raises
 ConfigError naming the field."""
 
+import dataclasses
+import enum
+import math
+import typing
+from collections.abc import Mapping
 from dataclasses import fields, is_dataclass
 from typing import List, get_args, get_origin, get_type_hints
 
@@ -30,8 +35,6 @@ def optional_positive(path, value):
 def finite_everywhere(obj, path: str, allow_inf=("alt_max_ft",)):
     """Every float of a config object (dataclasses, lists) is finite -- NaN never passes a range
     check into a verdict; ``+inf`` only where a field means 'no upper bound' (``allow_inf``)."""
-    import dataclasses
-    import math
 
     if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
         for f in dataclasses.fields(obj):
@@ -53,7 +56,6 @@ MAX_SEED = 2**32 - 1  # the 32-bit range every numpy generator (and an int64 par
 def seeds_non_negative(obj, path: str):
     """Every integer field named ``seed`` / ``*_seed`` is in [0, MAX_SEED] (numpy seeds must be >= 0; a seed of
     2**64 used to run the whole job and then overflow the int64 ``seed`` column of the results)."""
-    import dataclasses
 
     if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
         for f in dataclasses.fields(obj):
@@ -72,8 +74,6 @@ def types_match(obj, path: str):
     """Every field holds a value of its declared type (numbers, strings, booleans, lists of them):
     OmegaConf leaves a few through -- a list inside a ``List[float]`` -- that the range checks
     would then trip over."""
-    import dataclasses
-    import typing
 
     if not (dataclasses.is_dataclass(obj) and not isinstance(obj, type)):
         return
@@ -84,9 +84,6 @@ def types_match(obj, path: str):
 
 
 def _match(value, hint, where):
-    import dataclasses
-    import enum
-    import typing
 
     origin, args = typing.get_origin(hint), [a for a in typing.get_args(hint) if a is not type(None)]
     if origin is typing.Union:
@@ -169,9 +166,6 @@ def no_nested_targets(spec, prefix: str) -> None:
     """Refuse a ``_target_`` anywhere below the plug-in's own: Hydra would instantiate it (any
     importable callable, ``builtins.open`` included) while the config is validated.  Configs are
     code only where a plug-in is expected; its arguments are plain values."""
-    from collections.abc import Mapping
-
-    from config.errors import ConfigError
 
     def walk(node, path):
         if isinstance(node, Mapping):

@@ -5,6 +5,12 @@ a malformed input file).  Bugs raise ordinary exceptions and keep their
 traceback.
 """
 
+import os
+import signal
+import sys
+import threading
+import traceback
+
 
 class UserError(Exception):
     """An error in the user's input; its message is one line (whitespace runs folded)."""
@@ -33,7 +39,7 @@ class ResultError(UserError):
 
 def require_finite(path: str, values) -> None:
     """Raise ResultError unless every value is finite (a NaN distance is never 'no collision')."""
-    import numpy as np
+    import numpy as np  # lazy: start-up (numpy about 0.1 s to import), only this path needs it
 
     arr = np.asarray(values, dtype=float)
     if not np.isfinite(arr).all():
@@ -60,7 +66,6 @@ def _raise_terminated(signum, frame):
 
 def terminate_as_interrupt() -> None:
     """SIGTERM raises :class:`Terminated` in this process (the main thread), so it unwinds as Ctrl-C does."""
-    import signal
 
     signal.signal(signal.SIGTERM, _raise_terminated)
 
@@ -77,8 +82,6 @@ def plugin_call(who: str, obj, method: str, *args):
     object is the user's own code, an exception it raises becomes one line — the plug-in, the method,
     the exception and the innermost three frames as file:line — instead of the driver's traceback; the
     project's own resolvers and planners keep their tracebacks (a bug of ours is a bug)."""
-    import os
-    import traceback
 
     fn = getattr(obj, method)
     target = getattr(obj, "func", obj)  # a functools.partial of a plug-in class: the class
@@ -122,7 +125,6 @@ class DeferredInterrupts:
 
     def check(self) -> None:
         """Raise the signal received since the last check, if any."""
-        import signal
 
         signum, self.pending = self.pending, None
         if signum == signal.SIGTERM:
@@ -131,8 +133,6 @@ class DeferredInterrupts:
             raise KeyboardInterrupt()
 
     def __enter__(self):
-        import signal
-        import threading
 
         self._old = {}
         if threading.current_thread() is threading.main_thread():
@@ -144,7 +144,6 @@ class DeferredInterrupts:
         return self
 
     def __exit__(self, kind, exc, tb):
-        import signal
 
         for s, handler in self._old.items():
             signal.signal(s, handler)
@@ -157,7 +156,6 @@ def cli_main(action) -> int:
     """A command-line tool's body: print what ``action()`` returns (exit status 0); a UserError is
     one line ``error: ...`` on stderr and exit status 2; Ctrl-C or SIGTERM one line and 130 / 143
     (outputs are written atomically: a stopped tool leaves none half-written)."""
-    import sys
 
     terminate_as_interrupt()
     try:
@@ -172,7 +170,6 @@ def cli_main(action) -> int:
 
 def stopped(exc: BaseException, what_is_left: str) -> int:
     """The one line of a tool that Ctrl-C or SIGTERM stopped, and its exit status (130 / 143)."""
-    import sys
 
     name, code = signal_of(exc)
     sys.stderr.write(f"error: interrupted ({name}); {what_is_left}\n")

@@ -8,12 +8,14 @@ field's full path.  A group the kind does not take must be null.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, fields
 from typing import Any, Optional
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
+from config import budget
 from config.air.checks import validate_detector, validate_scenario, validate_vehicle
 from config.air.models import validate_envelope
 from config.air.schema import DetectorConf, DetectorKind, ScenarioConf, VehicleConf
@@ -21,6 +23,22 @@ from config.budget import LimitsConf
 from config.checks import MAX_SEED, check_keys, finite_everywhere, seeds_non_negative, types_match
 from config.checks import expect as _check
 from config.errors import ConfigError
+from config.ground import checks as ground_checks
+from config.resolvers import checks as resolver_checks
+from config.resolvers import models as resolver_models
+from config.resolvers import schema as daa
+from config.resolvers import schema as resolvers
+from config.safety import checks as safety_checks
+from config.safety import schema as safety
+from config.safety import schema as sf
+from config.sea import checks as sea_checks
+from config.sea import schema as sea
+from config.surveillance import checks as surveillance_checks
+from config.surveillance import schema as sv
+from config.traffic import checks as traffic_checks
+from config.traffic import models as traffic_models
+from config.traffic import schema as tr
+from config.traffic import schema as traffic
 
 
 @dataclass
@@ -64,16 +82,10 @@ def register() -> None:
     """Root schema plus one schema per group option kind; every group YAML starts
     from its schema (``defaults: [<schema>, _self_]``) so Hydra type-checks
     keys and values while composing."""
-    import os
 
-    from omegaconf import OmegaConf
+    from omegaconf import OmegaConf  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
 
-    from config.ground import schema as g
-    from config.resolvers import schema as daa
-    from config.safety import schema as sf
-    from config.sea import schema as sea
-    from config.surveillance import schema as sv
-    from config.traffic import schema as tr
+    from config.ground import schema as g  # lazy: the name is bound otherwise in this module
 
     if not OmegaConf.has_resolver("pid"):  # run dirs: ${now:...}_${pid:} is unique per process
         OmegaConf.register_new_resolver("pid", os.getpid)
@@ -108,12 +120,7 @@ def register() -> None:
 
 def kinds() -> dict:
     """The groups each scenario kind takes, with their schema; a group absent here must be null."""
-    from config.ground import schema as g
-    from config.resolvers import schema as daa
-    from config.safety import schema as sf
-    from config.sea import schema as sea
-    from config.surveillance import schema as sv
-    from config.traffic import schema as tr
+    from config.ground import schema as g  # lazy: the name is bound otherwise in this module
 
     return {
         "air": {
@@ -158,8 +165,10 @@ CARRIED = {"daidalus_bands": "bands", "tcas2": "tcas", "plugin": "bands"}
 
 
 def _merge(cls, source, name: str, kind: str):
-    from omegaconf import OmegaConf
-    from omegaconf.errors import OmegaConfBaseException
+    from omegaconf import OmegaConf  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
+    from omegaconf.errors import (
+        OmegaConfBaseException,  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
+    )
 
     _check(isinstance(source, dict), name, source, f"a mapping of {cls.__name__} values (a {name} config group)")
     check_keys(source, cls, name, kind)
@@ -183,9 +192,7 @@ def build(cfg) -> Config:
     ``validate_*``; a group the kind does not use must be null.  A problem
     raises ConfigError naming the full key.
     """
-    from omegaconf import OmegaConf
-
-    from config.resolvers import schema as resolvers
+    from omegaconf import OmegaConf  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
 
     raw = OmegaConf.to_container(cfg, resolve=True, enum_to_str=True)
     unknown = sorted(set(raw) - {f.name for f in fields(Config)})
@@ -219,8 +226,6 @@ def build(cfg) -> Config:
                 value.get("kind") if isinstance(value, dict) else value,
                 "one of " + ", ".join(cls) + f" for the '{kind}' scenario kind",
             )
-            from config.safety import schema as sf
-            from config.traffic import schema as tr
 
             module = resolvers if cls is AIR_SOLVERS else tr if cls is TRAFFIC_SOLVERS else sf
             cls = getattr(module, cls[value["kind"]])
@@ -263,7 +268,6 @@ GROUP_CHECKS = {
 
 
 def _resolvers():
-    from config.resolvers import schema as resolvers
 
     return resolvers
 
@@ -273,7 +277,7 @@ def build_group(cfg, name: str):
     schema and range-checked as :func:`build` checks it, without the whole-config checks (the
     scenario's envelope needs OpenAP's performance model): for tools that use that group alone,
     such as ``pipeline.replay.cli``.  Equal to ``build(cfg).<name>`` (tests/configs/test_config.py)."""
-    from omegaconf import OmegaConf
+    from omegaconf import OmegaConf  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
 
     value = OmegaConf.to_container(cfg[name], resolve=True, enum_to_str=True) if cfg.get(name) is not None else None
     if value is None:
@@ -291,32 +295,18 @@ def _label(value):
 
 def bands_of(cfg: Config):
     """The band parameters of an air run: the solver's when it is the bands solver, else group ``bands``."""
-    from config.resolvers import schema as resolvers
 
     return cfg.solver if isinstance(cfg.solver, resolvers.BandsConf) else cfg.bands
 
 
 def tcas_of(cfg: Config):
     """The TCAS II table of an air run: the solver's when it is TCAS, else group ``tcas``."""
-    from config.resolvers import schema as resolvers
 
     return cfg.solver if isinstance(cfg.solver, resolvers.TCASConf) else cfg.tcas
 
 
 def validate(cfg: Config) -> Config:
     """Range checks on a built config object; raises ConfigError."""
-    from config import budget
-    from config.ground import checks as ground_checks
-    from config.resolvers import checks as resolver_checks
-    from config.resolvers import models as resolver_models
-    from config.resolvers import schema as resolvers
-    from config.safety import checks as safety_checks
-    from config.safety import schema as safety
-    from config.sea import checks as sea_checks
-    from config.sea import schema as sea
-    from config.traffic import checks as traffic_checks
-    from config.traffic import models as traffic_models
-    from config.traffic import schema as traffic
 
     if isinstance(cfg.scenario, ScenarioConf):
         validate_scenario(cfg.scenario)
@@ -324,8 +314,6 @@ def validate(cfg: Config) -> Config:
         validate_envelope(cfg.scenario, cfg.vehicle, cfg.plot.bands_time_s)
         GROUP_CHECKS["detector"](cfg.detector, "detector")
         if cfg.surveillance is not None:
-            from config.surveillance import checks as surveillance_checks
-
             _check(
                 cfg.detector.kind == DetectorKind.dwc,
                 "surveillance",
@@ -396,7 +384,6 @@ def validate(cfg: Config) -> Config:
             True,
             "false for the safety kind (its pilot and outcomes use each second's alert level as computed)",
         )
-        from config.surveillance import checks as surveillance_checks
 
         surveillance_checks.validate(cfg.surveillance, len(cfg.detector.alerters))
     else:

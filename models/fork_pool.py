@@ -10,6 +10,7 @@ without ``fork``) runs in process.  A worker that dies (killed, out of memory) d
 
 from __future__ import annotations
 
+import logging
 import multiprocessing as mp
 import os
 from concurrent.futures import ProcessPoolExecutor
@@ -81,8 +82,6 @@ def fork_map(fn, n_items: int, jobs: int = 0, min_per_job: int = 50, warm=None) 
         with ProcessPoolExecutor(jobs, mp_context=mp.get_context("fork")) as pool:
             parts = list(pool.map(_run, chunks))
     except BrokenProcessPool:  # a worker died (killed, out of memory): the map again, in process
-        import logging
-
         logging.getLogger("pipeline").warning("a forked worker died; %d items computed again in process", n_items)
         parts = [[fn(i) for i in range(n_items)]]
     finally:

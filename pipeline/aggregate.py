@@ -11,12 +11,16 @@ from __future__ import annotations
 
 import argparse
 import sys
+import threading
 from pathlib import Path
 
 import pandas as pd
 from hydra.experimental.callback import Callback
 
 from config.errors import signal_of, terminate_as_interrupt
+from pipeline.describe import check_job
+from pipeline.run_dirs import is_interrupted_text, mark_interrupted
+from pipeline.sweeper_name import TARGET
 from reports import io
 
 
@@ -25,7 +29,7 @@ def job_overrides(run: Path) -> dict:
     f = run / ".hydra" / "overrides.yaml"
     if not f.is_file():
         return {}
-    from omegaconf import OmegaConf
+    from omegaconf import OmegaConf  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
 
     out = {}
     for item in OmegaConf.load(f):
@@ -53,7 +57,6 @@ def run_dirs(sweep: Path) -> list[Path]:
 
 
 def _status_of(run: Path) -> str:
-    from pipeline.run_dirs import is_interrupted_text
 
     if (run / "manifest.json").is_file():
         return "ok"
@@ -90,7 +93,6 @@ def interrupted_sweep(signal_name: str = "SIGINT") -> str | None:
     jobs that never started, and say so in one phrase; None outside a multirun."""
     if not ACTIVE_SWEEP:
         return None
-    from pipeline.run_dirs import mark_interrupted
 
     sweep, jobs, progress = ACTIVE_SWEEP["dir"], ACTIVE_SWEEP["jobs"], ACTIVE_SWEEP.get("progress")
     if progress is not None:
@@ -135,9 +137,8 @@ class SweepProgress:
     (``manifest.json``) or a failure (``traceback.txt``)."""
 
     def __init__(self, sweep: Path, n_jobs: int, every_s: float = 1.0):
-        import threading
 
-        from tqdm import tqdm
+        from tqdm import tqdm  # lazy: start-up (tqdm about 0.1 s to import), only this path needs it
 
         self.sweep, self.bar = sweep, tqdm(total=n_jobs, desc="sweep", unit="job", disable=None, leave=False)
         self.done = threading.Event()
@@ -180,9 +181,13 @@ class SweepSummary(Callback):
     def on_multirun_start(self, config, **kwargs) -> None:
         if self.table:  # the table collector of an experiment; the config's sweep_check validates
             return
-        from hydra import compose
-        from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
-        from hydra.core.override_parser.overrides_parser import OverridesParser
+        from hydra import compose  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
+        from hydra._internal.core_plugins.basic_sweeper import (
+            BasicSweeper,  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
+        )
+        from hydra.core.override_parser.overrides_parser import (
+            OverridesParser,  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
+        )
 
         parser = OverridesParser.create()
         task = [str(o) for o in config.hydra.overrides.task]
@@ -192,8 +197,6 @@ class SweepSummary(Callback):
         params = config.hydra.sweeper.get("params") or {}
         task += [f"{k}={v}" for k, v in params.items() if k not in given]
         jobs = [job for batch in BasicSweeper.split_arguments(parser.parse_overrides(task), None) for job in batch]
-        from pipeline.describe import check_job
-        from pipeline.sweeper_name import TARGET
 
         if config.hydra.sweeper.get("_target_") != TARGET:  # the project's sweeper checks while composing
             for job in jobs:

@@ -11,7 +11,9 @@ import errno
 import logging
 import os
 import shutil
+import signal
 import sys
+import traceback
 from pathlib import Path
 
 from hydra.experimental.callback import Callback
@@ -19,6 +21,7 @@ from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
 from config.errors import UserError, one_line, signal_of, terminate_as_interrupt
+from pipeline import aggregate
 from pipeline import run as pipeline_run
 from pipeline.cache import store as cache
 from pipeline.describe import describe, fail, to_schema  # noqa: F401 - the driver's names of old
@@ -37,14 +40,18 @@ _DISK_ERRORS = {errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EACCES, errno.EPE
 
 
 def _run_dir() -> Path:
-    from hydra.core.hydra_config import HydraConfig
+    from hydra.core.hydra_config import (
+        HydraConfig,  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
+    )
 
     return Path(HydraConfig.get().runtime.output_dir)
 
 
 def _multirun() -> bool:
-    from hydra.core.hydra_config import HydraConfig
-    from hydra.types import RunMode
+    from hydra.core.hydra_config import (
+        HydraConfig,  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
+    )
+    from hydra.types import RunMode  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
 
     return HydraConfig.get().mode == RunMode.MULTIRUN
 
@@ -80,12 +87,13 @@ class RunDirGuard(Callback):
 def _watch_parent() -> None:
     """In a worker of a parallel sweep (joblib/loky launcher): exit as soon as the process that
     started the sweep is gone, instead of idling for minutes after a killed sweep."""
-    from hydra.core.hydra_config import HydraConfig
+    from hydra.core.hydra_config import (
+        HydraConfig,  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
+    )
 
     launcher = str(HydraConfig.get().launcher.get("_target_", ""))
     if "joblib" not in launcher or getattr(_watch_parent, "started", False):
         return
-    import signal
 
     # Ctrl-C reaches every process of the terminal's group: the launching process handles it (stops
     # the workers, marks their run dirs, writes the summary); a worker's own traceback would only add noise
@@ -134,8 +142,6 @@ def execute(cfg: DictConfig) -> str:
             _IN_FLIGHT.append(run_dir)
             raise stop from None
         if _multirun():
-            import traceback
-
             (run_dir / "traceback.txt").write_text(traceback.format_exc())
             return _failed_job(run_dir, exc)
         raise
@@ -179,12 +185,11 @@ def _discard(run_dir: Path):
 def main(hydra_main) -> None:
     """Run the Hydra entry point, turning config/composition errors into one line."""
     os.environ.setdefault("HYDRA_FULL_ERROR", "1")
-    from hydra.errors import HydraException
+    from hydra.errors import HydraException  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
 
     terminate_as_interrupt()
     try:
         hydra_main()
-        from pipeline import aggregate
 
         if aggregate.FAILED_JOBS:
             sys.exit(1)
@@ -211,12 +216,10 @@ def interrupted(exc: BaseException | None = None) -> None:
     """Ctrl-C (exit status 130) or SIGTERM (143): one line.  Finished runs stay as they are; the run
     dirs in flight get ``error.txt`` (no manifest: incomplete) and lose their lock; a sweep still
     writes ``sweep_summary.csv``, its stopped and never-started jobs as rows of their own."""
-    import signal
 
     name, code = signal_of(exc)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second signal must not cut the summary short
     signal.signal(signal.SIGTERM, signal.SIG_IGN)
-    from pipeline import aggregate
 
     summary = aggregate.interrupted_sweep(name)
     if summary is not None:

@@ -19,6 +19,13 @@ import subprocess
 import sys
 from pathlib import Path
 
+from config.errors import UserError
+from config.resolvers import models as resolver_models
+from models.air.bands.solver import BandsSolver
+from models.air.bands.volumes import row
+from models.air.wellclear.dwc import WCVThresholds
+from pipeline.replay.inputs import load_bands
+
 KINDS = ("air", "safety")  # the job kinds that compute bands with recovery
 _MARK = "search.recovery-"  # the file-name prefix of the recovery search's cache index (in its bands_* folder)
 
@@ -42,8 +49,6 @@ def start(kind: str) -> subprocess.Popen | None:
 
     switch = os.environ.get("DAA_COMPILE_AHEAD", "1")
     if switch not in ("0", "1"):
-        from config.errors import UserError
-
         raise UserError(f"DAA_COMPILE_AHEAD: expected 0 (off) or 1 (on, the default), got {switch!r}")
     if kind not in KINDS or switch == "0" or not cold():
         return None
@@ -61,13 +66,7 @@ def build() -> None:
     every dimension), for a canned head-on pair 1500 m apart at the same altitude: the level-out
     samples need nothing the job compiles first, so by the time the recovery search reaches the
     detectors the job has written most of them (measured: this order beat recovery first)."""
-    import numpy as np
-
-    from config.resolvers import models as resolver_models
-    from models.air.bands.solver import BandsSolver
-    from models.air.bands.volumes import row
-    from models.air.wellclear.dwc import WCVThresholds
-    from pipeline.replay.inputs import load_bands
+    import numpy as np  # lazy: start-up (numpy about 0.1 s to import), only this path needs it
 
     solver = BandsSolver(resolver_models.bands_params_of(load_bands(), kinematic=True))
     own = np.array([0.0, 0.0, 3000.0, 0.0, 128.0, 0.0])

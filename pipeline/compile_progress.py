@@ -20,7 +20,7 @@ def install() -> None:
     """Register the listener once per process (forked workers inherit it)."""
     if _INSTALLED:
         return
-    from numba.core import event
+    from numba.core import event  # lazy: start-up (numba about 0.6 s to import), only this path needs it
 
     class CompileProgress(event.Listener):
         def __init__(self):
@@ -29,7 +29,7 @@ def install() -> None:
         def on_start(self, ev):
             self.depth += 1
             if self.bar is None:
-                from tqdm import tqdm
+                from tqdm import tqdm  # lazy: start-up (tqdm about 0.1 s to import), only this path needs it
 
                 log.info(
                     "compiling the numba kernels: the first run on this machine (about 26 s for the default job on 2 cores); "

@@ -72,8 +72,7 @@ def describe(exc: BaseException) -> str:
 def check_job(composed, job) -> None:
     """Validate one sweep job's config, ``composed()``, against the schema; a bad one stops the
     process with one line naming the job."""
-    from hydra.errors import HydraException
-    from omegaconf.errors import OmegaConfBaseException
+    from hydra.errors import HydraException  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
 
     try:
         to_schema(composed())

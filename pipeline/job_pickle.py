@@ -28,7 +28,7 @@ def _plain(cfg):
     (what ``--experimental-rerun`` asserts), its launcher and sweeper as plain mappings."""
     if not isinstance(cfg, DictConfig):
         return cfg
-    from hydra.conf import HydraConf
+    from hydra.conf import HydraConf  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
 
     data = OmegaConf.to_container(cfg, resolve=False)
     hydra = data.pop("hydra", None)

@@ -3,14 +3,15 @@ compile helper): without it, a killed driver's children idled on for minutes."""
 
 from __future__ import annotations
 
+import os
+import threading
+import time
+
 
 def exit_with_parent(parent: int) -> None:
     """In a worker process started by ``parent``: exit as soon as ``parent`` is gone (a killed sweep's
     workers used to idle for minutes), checked every second by a daemon thread; once per process, and
     never in ``parent`` itself."""
-    import os
-    import threading
-    import time
 
     if os.getpid() == parent or os.getppid() != parent or getattr(exit_with_parent, "watching", False):
         return

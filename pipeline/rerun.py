@@ -19,13 +19,15 @@ from pathlib import Path
 
 from omegaconf import OmegaConf
 
+from config import experiment
 from config.errors import InputError, UserError, one_line, signal_of, stopped, terminate_as_interrupt
+from pipeline import app
+from pipeline import run as pipeline_run
+from pipeline.run_dirs import mark_interrupted
 
 
 def rerun(run_dir, out_dir=None) -> tuple[Path, list[str]]:
     """(new manifest, differing manifest entries) of a rerun of ``run_dir``."""
-    from pipeline import app
-    from pipeline import run as pipeline_run
 
     run_dir = Path(run_dir)
     snap, old = run_dir / ".hydra" / "config.yaml", run_dir / "manifest.json"
@@ -43,7 +45,6 @@ def rerun(run_dir, out_dir=None) -> tuple[Path, list[str]]:
     out = Path(out_dir) if out_dir else run_dir / "rerun"
     if (out / "manifest.json").exists():
         raise InputError(f"--out: {out} holds a finished run already; expected a new folder")
-    from config import experiment
 
     experiment.register()
     cfg = app.to_schema(OmegaConf.load(snap))
@@ -69,8 +70,6 @@ def main(argv=None) -> int:
         sys.stderr.write(f"error: {one_line(str(exc))}\n")
         return exc.exit_code
     except KeyboardInterrupt as exc:
-        from pipeline.run_dirs import mark_interrupted
-
         out = Path(args.out) if args.out else Path(args.run_dir) / "rerun"
         mark_interrupted(out, signal_of(exc)[0])
         return stopped(exc, f"{out} is incomplete (no manifest.json)")

@@ -20,6 +20,7 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from config import experiment
+from models.air.flight.aircraft import available_types
 from pipeline import compile_ahead as ahead
 from pipeline import compile_progress
 from pipeline.cache import store as cache
@@ -44,7 +45,6 @@ def preload(parent: int | None = None) -> None:
     before it runs a job."""
     if parent is not None:
         exit_with_parent(parent)
-    from models.air.flight.aircraft import available_types
 
     for module in CHAINS.values():
         importlib.import_module(module)

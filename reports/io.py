@@ -11,6 +11,7 @@ import tempfile
 from pathlib import Path
 
 from config.errors import InputError
+from models.fork_pool import fork_map
 
 
 def _umask() -> int:
@@ -64,7 +65,7 @@ def write_figure(path, fig, dpi: int) -> Path:
 
 def save_figure(path, fig, dpi: int) -> Path:
     """Lay out, write atomically and close a matplotlib figure."""
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
 
     fig.tight_layout()
     try:
@@ -84,7 +85,6 @@ def render_pngs(draw, *args, dpi: int) -> dict:
 def draw_all(tasks) -> dict:
     """``{file name: PNG bytes}`` of ``tasks`` = [(file name, draw(path)), ...], drawn in forked workers
     (``models.fork_pool``; the figures are independent and the bytes do not depend on the worker)."""
-    from models.fork_pool import fork_map
 
     def drawn(i):
         name, draw = tasks[i]

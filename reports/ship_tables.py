@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from models.sea.pdaf import UNIT_BALL
 from reports.tables import write_table
 
 # Table 5 values of the ship paper where ours differ (named in conf/solver/nmpc_colregs.yaml)
@@ -16,7 +17,6 @@ SHIP_PAPER_RMSE = {"x": 5.78, "y": 5.34}  # paper Table 4 (one run)
 
 
 def ship_tables(cfg, rmse: pd.DataFrame, folder: Path) -> list[Path]:
-    from models.sea.pdaf import UNIT_BALL
 
     v, s, d = cfg.vehicle, cfg.solver, cfg.detector
     val = d.validation

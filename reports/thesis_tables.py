@@ -9,7 +9,9 @@ import pandas as pd
 
 from config import experiment
 from config.air import schema as air
+from config.resolvers.models import ra_logic_of
 from models import units as u
+from models.air.tcas.logic import ra_types
 from reports import io
 from reports.tables import write_named, write_table
 
@@ -167,8 +169,6 @@ def thesis_table03(t) -> pd.DataFrame:
 
 def tcas_ra_logic(t) -> pd.DataFrame:
     """Every RA this project's TCAS II logic issues: sense, vertical-speed limit, pilot delay, acceleration."""
-    from config.resolvers.models import ra_logic_of
-    from models.air.tcas.logic import ra_types
 
     frame = pd.DataFrame(ra_types(ra_logic_of(t)))
     frame["vs_limit_fpm"] = frame.vs_limit_fpm.round(0) + 0.0

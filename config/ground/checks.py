@@ -11,8 +11,8 @@ from config.ground.schema import GroundScenarioConf, RiskRouteConf, Source, UAVC
 
 
 def _crs_check(path, crs):
-    from pyproj import CRS
-    from pyproj.exceptions import CRSError
+    from pyproj import CRS  # lazy: start-up (pyproj about 0.2 s to import), only this path needs it
+    from pyproj.exceptions import CRSError  # lazy: start-up (pyproj about 0.2 s to import), only this path needs it
 
     try:
         c = CRS.from_user_input(crs)

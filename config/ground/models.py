@@ -5,6 +5,11 @@ from __future__ import annotations
 
 from config.errors import ConfigError
 from config.ground.schema import GroundScenarioConf, MonteCarloConf, RiskRouteConf, Source, UAVConf, WeightClassConf
+from models.ground.exposure import CoverLayer, ExposureParams, TrafficLayer
+from models.ground.fatality import exposed_area
+from models.ground.impact import MonteCarlo
+from models.ground.route import RouteParams
+from models.ground.vehicle import UAV
 
 
 def weight_class_of(v: UAVConf) -> WeightClassConf:
@@ -23,8 +28,6 @@ def weight_class_of(v: UAVConf) -> WeightClassConf:
 
 
 def uav_of(v: UAVConf):
-    from models.ground.fatality import exposed_area
-    from models.ground.vehicle import UAV
 
     return UAV(
         mass=v.mass_kg,
@@ -47,7 +50,6 @@ def uav_of(v: UAVConf):
 
 
 def monte_carlo_of(mc: MonteCarloConf):
-    from models.ground.impact import MonteCarlo
 
     return MonteCarlo(
         samples=int(mc.samples), seed=int(mc.seed), model=mc.model.value, kernel_half_width=mc.kernel_half_width_m
@@ -55,14 +57,12 @@ def monte_carlo_of(mc: MonteCarloConf):
 
 
 def route_of(r: RiskRouteConf):
-    from models.ground.route import RouteParams
 
     return RouteParams(time_weight=r.time_weight_per_s, fully_connected=r.fully_connected, sample_step=r.sample_step_m)
 
 
 def exposure_of(sc: GroundScenarioConf, max_cells: int):
     """``max_cells``: the grid the size budget allows (config.budget.ground_max_cells)."""
-    from models.ground.exposure import CoverLayer, ExposureParams, TrafficLayer
 
     b, t = sc.building, sc.traffic
     cover = CoverLayer(

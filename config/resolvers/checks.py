@@ -4,8 +4,10 @@ recovery) and the loading of a user's parameter file into one of them, validated
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 from config.checks import expect, non_negative, positive
+from config.errors import ConfigError, InputError, one_line
 from config.resolvers.schema import (
     REGIONS,
     BandsConf,
@@ -163,12 +165,11 @@ def validate_tcas(t: TCASTableConf, prefix="solver"):
 def load(path, cls, validator, prefix=None):
     """A user's parameter file (YAML of one group's values, e.g. ``replay daa --solver``) merged
     into ``cls`` and validated.  Project configs are composed by Hydra, never read here."""
-    from pathlib import Path
 
-    from omegaconf import OmegaConf
-    from omegaconf.errors import OmegaConfBaseException
-
-    from config.errors import ConfigError, InputError, one_line
+    from omegaconf import OmegaConf  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
+    from omegaconf.errors import (
+        OmegaConfBaseException,  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
+    )
 
     path = Path(path)
     if not path.is_file():
@@ -191,10 +192,10 @@ def load(path, cls, validator, prefix=None):
 
 def from_container(data: dict, cls, validator, prefix: str):
     """A composed group (plain dict) as a validated ``cls`` instance."""
-    from omegaconf import OmegaConf
-    from omegaconf.errors import OmegaConfBaseException
-
-    from config.errors import ConfigError, one_line
+    from omegaconf import OmegaConf  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
+    from omegaconf.errors import (
+        OmegaConfBaseException,  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
+    )
 
     try:
         obj = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(cls), data))

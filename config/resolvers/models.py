@@ -4,7 +4,8 @@ recovery; the schemas are :mod:`config.resolvers.schema`, their checks :mod:`con
 
 from __future__ import annotations
 
-from config.checks import expect
+from config.checks import expect, no_nested_targets
+from config.errors import ConfigError
 from config.resolvers.schema import BandsConf, BandsParamsConf, Hold, ManoeuvreStart, PluginConf, RecoverConf, TCASConf
 from models import units as u
 from models.air.bands.hysteresis import HysteresisParams
@@ -103,11 +104,10 @@ def ra_logic_of(t: TCASConf) -> RALogic:
 def plugin_resolver(solver: PluginConf, prefix="solver"):
     """The user's resolver object of a ``kind: plugin`` solver; ConfigError when it cannot be built
     or lacks the protocol's methods."""
-    from hydra.errors import InstantiationException
-    from hydra.utils import instantiate
-
-    from config.checks import no_nested_targets
-    from config.errors import ConfigError
+    from hydra.errors import (
+        InstantiationException,  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
+    )
+    from hydra.utils import instantiate  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
 
     spec = dict(solver.resolver)
     no_nested_targets(spec, f"{prefix}.resolver")

@@ -8,6 +8,7 @@ import numpy as np
 from config.checks import expect as _check
 from config.checks import non_negative as _nonneg
 from config.checks import positive as _pos
+from config.resolvers.checks import validate_bands, validate_tcas
 from config.safety.models import model_path
 from config.safety.schema import (
     CONDITIONING,
@@ -141,8 +142,6 @@ def validate(sc: SafetyScenarioConf) -> None:
         "the TCAS table with tcas2 only (scenario/intruder_equipage=tcas2)",
     )
     if eq.tcas is not None:
-        from config.resolvers.checks import validate_tcas
-
         validate_tcas(eq.tcas, prefix="scenario.intruder_equipage.tcas")
     _check(0 < sc.nmac_horizontal_ft <= 5000, "scenario.nmac_horizontal_ft", sc.nmac_horizontal_ft, "(0, 5000] ft")
     _check(0 < sc.nmac_vertical_ft <= 2000, "scenario.nmac_vertical_ft", sc.nmac_vertical_ft, "(0, 2000] ft")
@@ -150,7 +149,6 @@ def validate(sc: SafetyScenarioConf) -> None:
 
 
 def validate_pilot(p, prefix: str = "solver") -> None:
-    from config.resolvers.checks import validate_bands
 
     if isinstance(p, OperatorConf):
         return validate_operator(p, prefix)
@@ -166,7 +164,6 @@ def validate_pilot(p, prefix: str = "solver") -> None:
 
 
 def validate_operator(p: OperatorConf, prefix: str = "solver") -> None:
-    from config.resolvers.checks import validate_bands
 
     _check(p.level in (1, 2, 3), f"{prefix}.level", p.level, "an alert level 1, 2 or 3")
     _check(

@@ -4,14 +4,21 @@ labels of the results; the schema is :mod:`config.safety.schema`, its checks :mo
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
+from config.resolvers.models import ra_logic_of, tcas_table_of
 from config.safety.schema import OperatorConf, SafetyScenarioConf
+from encounter_models import UNCOR_1200
 from models import units as u
+from models.air.safety.pairing import PairingParams, vrel_norm
+from models.air.safety.pilot import OperatorModel, PilotModel
+from models.air.safety.tracks import TrackLimits
+from models.air.tcas.intruder_response import IntruderTCAS
 
 
 def operator_of(p: OperatorConf):
-    from models.air.safety.pilot import OperatorModel
 
     return OperatorModel(
         level=int(p.level),
@@ -37,7 +44,6 @@ def operator_of(p: OperatorConf):
 
 
 def pairing_of(sc: SafetyScenarioConf):
-    from models.air.safety.pairing import PairingParams, vrel_norm
 
     p, lim = sc.pairing, sc.track_limits
     edges = np.asarray(p.hmd.edges_ft, float) * u.FT
@@ -62,7 +68,6 @@ def pairing_of(sc: SafetyScenarioConf):
 
 
 def limits_of(sc: SafetyScenarioConf):
-    from models.air.safety.tracks import TrackLimits
 
     lim = sc.track_limits
     return TrackLimits(
@@ -79,8 +84,6 @@ def intruder_tcas_of(sc: SafetyScenarioConf):
     """The intruder's TCAS II (models.air.tcas.intruder_response.IntruderTCAS), or None when unequipped."""
     if sc.intruder_equipage.name != "tcas2":
         return None
-    from config.resolvers.models import ra_logic_of, tcas_table_of
-    from models.air.tcas.intruder_response import IntruderTCAS
 
     t = sc.intruder_equipage.tcas
     return IntruderTCAS(table=tcas_table_of(t), logic=ra_logic_of(t))
@@ -93,7 +96,6 @@ def system_label(solver_name: str, equipped: bool, responds: bool = True) -> str
 
 
 def pilot_of(p):
-    from models.air.safety.pilot import PilotModel
 
     if isinstance(p, OperatorConf):
         return operator_of(p)
@@ -109,8 +111,5 @@ def pilot_of(p):
 
 def model_path(sc: SafetyScenarioConf):
     """The encounter-model file of the scenario (the shipped one when ``model_file`` is null)."""
-    from pathlib import Path
-
-    from encounter_models import UNCOR_1200
 
     return UNCOR_1200 if sc.model_file is None else Path(sc.model_file)

@@ -4,11 +4,14 @@ its track window and the PDAF validation; each failure one line naming the field
 
 from __future__ import annotations
 
-from config.checks import expect_plausible
+import functools
+
+from config.checks import expect_plausible, no_nested_targets
 from config.checks import non_negative as _nonneg
 from config.checks import positive as _pos
 from config.errors import ConfigError
 from config.sea.schema import EmergencyConf, NMPCConf
+from models.sea import nmpc, nmpc_codegen
 
 
 def _ship_state(where: str, ship) -> None:
@@ -26,12 +29,11 @@ def planner_of(s: NMPCConf):
     """The planner class of the sea loop, as Hydra builds it from ``solver.planner`` (``_partial_``: the
     loop passes the avoidance parameters, the path, the target ids and the speed); ConfigError when it
     cannot be built or lacks a :class:`models.sea.planner.Planner` method."""
-    import functools
 
-    from hydra.errors import InstantiationException
-    from hydra.utils import instantiate
-
-    from config.checks import no_nested_targets
+    from hydra.errors import (
+        InstantiationException,  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
+    )
+    from hydra.utils import instantiate  # lazy: start-up (hydra about 0.3 s to import), only this path needs it
 
     spec = dict(s.planner)
     no_nested_targets(spec, "solver.planner")
@@ -194,14 +196,12 @@ def _validate_window(w):
 
 
 def _validate_nlp_solver(name):
-    from models.sea import nmpc
 
     if name not in nmpc.SOLVERS:
         raise ConfigError(f"solver.nlp_solver: got {name!r}; expected one of {', '.join(nmpc.SOLVERS)}")
 
 
 def _validate_codegen(level):
-    from models.sea import nmpc_codegen
 
     if level != "off" and level not in nmpc_codegen.LEVELS:
         raise ConfigError(

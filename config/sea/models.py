@@ -5,16 +5,20 @@ avoidance, last-resort layer, radar and its track window); the schema and its ch
 from __future__ import annotations
 
 from config.sea.schema import NMPCConf, RadarConf, USVConf
+from models.sea.colregs import AvoidanceParams
+from models.sea.emergency import EmergencyParams
+from models.sea.nmpc import NMPCSettings
+from models.sea.radar import RadarParams, ValidationRun
+from models.sea.track_window import WindowParams
+from models.sea.usv import USVParams
 
 
 def usv_of(v: USVConf):
-    from models.sea.usv import USVParams
 
     return USVParams(v.m1_kg, v.m2_kg, v.m3_kgm2, v.d1_kgps, v.d2_kgps, v.d3_kgm2ps, v.v_coupling_sign)
 
 
 def avoidance_of(v: USVConf, s: NMPCConf):
-    from models.sea.colregs import AvoidanceParams
 
     return AvoidanceParams(
         radius_m=v.radius_m,
@@ -38,7 +42,6 @@ def avoidance_of(v: USVConf, s: NMPCConf):
 def nmpc_of(v: USVConf, s: NMPCConf, n_obstacles: int):
     """The NMPC problem: horizon, weights, input bounds, IPOPT options; plans outside the clearance plus
     ``clearance_margin_m``."""
-    from models.sea.nmpc import NMPCSettings
 
     clearance = avoidance_of(v, s).clearance  # r_own + r_target + S_b, defined once (AvoidanceParams)
     return NMPCSettings(
@@ -62,7 +65,6 @@ def nmpc_of(v: USVConf, s: NMPCConf, n_obstacles: int):
 
 
 def emergency_of(v: USVConf, s: NMPCConf):
-    from models.sea.emergency import EmergencyParams
 
     e, clearance = s.emergency, avoidance_of(v, s).clearance
     return EmergencyParams(
@@ -85,7 +87,6 @@ def emergency_of(v: USVConf, s: NMPCConf):
 
 
 def track_window_of(d: RadarConf):
-    from models.sea.track_window import WindowParams
 
     w = d.track_window
     return WindowParams(
@@ -103,7 +104,6 @@ def track_window_of(d: RadarConf):
 
 
 def radar_of(d: RadarConf):
-    from models.sea.radar import RadarParams, ValidationRun
 
     v = d.validation
     val = ValidationRun(

@@ -7,11 +7,12 @@ import math
 
 from config.surveillance.schema import NACP_EPU_M, NACV_H_MPS, NACV_V_MPS, SurveillanceConf, SurveillanceKind
 from models import units as u
+from models.air.surveillance.sensors import SIGMA_95, Sensor
+from models.air.surveillance.tracking import Tracker
 
 
 def sensor_of(c: SurveillanceConf):
     """The SI sensor (None: perfect surveillance)."""
-    from models.air.surveillance.sensors import SIGMA_95, Sensor
 
     if c.kind == SurveillanceKind.perfect:
         return None
@@ -36,7 +37,6 @@ def sensor_of(c: SurveillanceConf):
 
 
 def tracker_of(c: SurveillanceConf):
-    from models.air.surveillance.tracking import Tracker
 
     if c.kind == SurveillanceKind.perfect:
         return None

@@ -5,11 +5,12 @@ from __future__ import annotations
 
 from config.checks import expect as _check
 from config.checks import positive as _pos
+from config.resolvers.checks import validate_bands
 from config.traffic.schema import POLICIES, TrafficBandsConf, TrafficMixConf, TrafficScenarioConf
+from models.air.flight.aircraft import available_types
 
 
 def validate_solver(s: TrafficBandsConf, prefix="solver"):
-    from config.resolvers.checks import validate_bands
 
     _check(s.traffic_policy in POLICIES, f"{prefix}.traffic_policy", s.traffic_policy, "one of " + ", ".join(POLICIES))
     for name in ("clear_s", "rejoin_ahead_s", "rejoined_nmi"):
@@ -19,7 +20,6 @@ def validate_solver(s: TrafficBandsConf, prefix="solver"):
 
 
 def validate_mix(mix: TrafficMixConf, prefix="vehicle"):
-    from models.air.flight.aircraft import available_types
 
     _check(0 < mix.max_bank_deg < 90, f"{prefix}.max_bank_deg", mix.max_bank_deg, "a bank angle in (0, 90) deg")
     _pos(f"{prefix}.max_accel_mps2", mix.max_accel_mps2)

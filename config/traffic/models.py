@@ -4,14 +4,16 @@ parameters and the resolver of every alert."""
 from __future__ import annotations
 
 from config.checks import expect as _check
+from config.resolvers.models import bands_params_of
 from config.traffic.schema import TrafficBandsConf, TrafficMixConf, TrafficScenarioConf
 from models import units as u
+from models.air.flight.aircraft import from_openap
+from models.air.traffic.resolution import TrafficResolver
+from models.air.traffic.sim import TrafficParams
 
 
 def resolver_of(s: TrafficBandsConf):
     """SI resolution policy of a traffic run (models.air.traffic.resolution)."""
-    from config.resolvers.models import bands_params_of
-    from models.air.traffic.resolution import TrafficResolver
 
     return TrafficResolver(
         bands=bands_params_of(s.bands),
@@ -27,10 +29,7 @@ def resolver_of(s: TrafficBandsConf):
 def traffic_of(sc: TrafficScenarioConf, mix: TrafficMixConf):
     """SI traffic parameters; each type's TAS envelope at the mid flight level from OpenAP (with
     ``scenario.flights`` the clock and NMAC volume only; the chain adds the flights)."""
-    import numpy as np
-
-    from models.air.flight.aircraft import from_openap
-    from models.air.traffic.sim import TrafficParams
+    import numpy as np  # lazy: start-up (numpy about 0.1 s to import), only this path needs it
 
     if sc.flights is not None:  # the flights themselves are read by the chain (stages.traffic.flights)
         return TrafficParams(

@@ -9,7 +9,11 @@ the sweep is checked before the sweep folder is created or the first job runs (a
 the sweep with one line naming the job).  With the joblib launcher its workers are started, and
 import the project, while the jobs are checked (another 2-3 s of a warm ``experiment=paper``)."""
 
+import os
+import shutil
+import threading
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Dict, List, Optional
 
 from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
@@ -34,7 +38,7 @@ ConfigStore.instance().store(
 
 def _subdir_of(cfg, num: int, job) -> str:
     """The job's ``hydra.sweep.subdir`` as the launcher will resolve it (job number ``num``)."""
-    from omegaconf import OmegaConf
+    from omegaconf import OmegaConf  # lazy: Hydra imports the plug-in at every start
 
     with open_dict(cfg):
         cfg.hydra.job.num = num
@@ -56,7 +60,7 @@ def _job_part(cfg):
 
 class ValidatingSweeper(BasicSweeper):
     def sweep(self, arguments: List[str]) -> Any:
-        from pipeline.describe import check_job
+        from pipeline.describe import check_job  # lazy: Hydra imports the plug-in at every start
 
         self._check_launcher()
         warm = self._start_workers()
@@ -76,8 +80,8 @@ class ValidatingSweeper(BasicSweeper):
                     check_job(compose, job)
                     subdir = _subdir_of(composed["cfg"], len(subdirs), job)
                     if subdir in subdirs:
-                        from config.errors import UserError
-                        from pipeline.describe import fail
+                        from config.errors import UserError  # lazy: Hydra imports the plug-in at every start
+                        from pipeline.describe import fail  # lazy: Hydra imports the plug-in at every start
 
                         fail(
                             UserError(
@@ -88,7 +92,7 @@ class ValidatingSweeper(BasicSweeper):
                     subdirs[subdir] = list(job)
         except SystemExit:  # a bad job: stop the workers at once rather than wait for their imports
             if warm is not None:
-                from joblib.externals.loky import reusable_executor
+                from joblib.externals.loky import reusable_executor  # lazy: Hydra imports the plug-in at every start
 
                 if reusable_executor._executor is not None:  # the one the thread's Parallel started
                     reusable_executor._executor.shutdown(wait=False, kill_workers=True)
@@ -101,8 +105,8 @@ class ValidatingSweeper(BasicSweeper):
             except Exception as exc:  # noqa: BLE001 - the scheduler refusing the jobs is the user's to fix
                 if type(exc).__name__ != "FailedJobError":
                     raise
-                from config.errors import UserError, one_line
-                from pipeline.describe import fail
+                from config.errors import UserError, one_line  # lazy: Hydra imports the plug-in at every start
+                from pipeline.describe import fail  # lazy: Hydra imports the plug-in at every start
 
                 fail(
                     UserError(
@@ -114,12 +118,10 @@ class ValidatingSweeper(BasicSweeper):
     def _sweep_lock(self):
         """``SWEEP_DIR/.sweep.lock`` (the launching process's pid), taken before any job writes there:
         a second sweep into a live sweep dir stops with one line and touches none of its jobs."""
-        import os
-        from pathlib import Path
 
-        from config.errors import UserError
-        from pipeline.describe import fail
-        from pipeline.run_dirs import RunDirLock
+        from config.errors import UserError  # lazy: Hydra imports the plug-in at every start
+        from pipeline.describe import fail  # lazy: Hydra imports the plug-in at every start
+        from pipeline.run_dirs import RunDirLock  # lazy: Hydra imports the plug-in at every start
 
         lock = RunDirLock(Path(os.path.abspath(str(self.config.hydra.sweep.dir))), ".sweep.lock", "hydra.sweep.dir")
         try:
@@ -137,11 +139,9 @@ class ValidatingSweeper(BasicSweeper):
     def _check_launcher(self):
         """The launcher's own settings, before anything starts: joblib's ``n_jobs`` within what this
         machine can run, and a SLURM launcher only where SLURM is installed."""
-        import os
-        import shutil
 
-        from config.errors import UserError
-        from pipeline.describe import fail
+        from config.errors import UserError  # lazy: Hydra imports the plug-in at every start
+        from pipeline.describe import fail  # lazy: Hydra imports the plug-in at every start
 
         name = type(self.launcher).__name__
         if name == "JoblibLauncher":
@@ -168,13 +168,13 @@ class ValidatingSweeper(BasicSweeper):
         launcher = self.launcher
         if type(launcher).__name__ != "JoblibLauncher":
             return None
-        import os
-        import threading
 
-        from hydra_plugins.hydra_joblib_launcher._core import process_joblib_cfg
-        from joblib import Parallel, delayed, effective_n_jobs
+        from hydra_plugins.hydra_joblib_launcher._core import (
+            process_joblib_cfg,  # lazy: Hydra imports the plug-in at every start
+        )
+        from joblib import Parallel, delayed, effective_n_jobs  # lazy: Hydra imports the plug-in at every start
 
-        from pipeline.run import preload
+        from pipeline.run import preload  # lazy: Hydra imports the plug-in at every start
 
         params = dict(launcher.joblib)
         params["backend"] = "loky"  # as the launcher does

@@ -123,7 +123,7 @@ def _ode_rhs(k):
 
 def ode_single(mass, area, cd, height, vx, vy_down, rho=RHO, rtol=1e-11, atol=1e-11):
     """One coupled-ODE descent (scipy DOP853 with a ground event)."""
-    from scipy.integrate import solve_ivp
+    from scipy.integrate import solve_ivp  # lazy: start-up (scipy about 0.3 s to import), only this path needs it
 
     k = mass / drag_constant(area, cd, rho)
 

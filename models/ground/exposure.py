@@ -92,7 +92,7 @@ def zone_density_index(zone, zone_pop, zone_area):
 
 def river_mask(shape, *, seed, rivers, width_cells, meander=0.35):
     """Open corridors of ``rivers`` meandering streams crossing the map south to north."""
-    from skimage.draw import line
+    from skimage.draw import line  # lazy: start-up (skimage about 0.1 s to import), only this path needs it
 
     rng = np.random.default_rng(seed)
     nr, nc = shape
@@ -137,7 +137,7 @@ def synthetic_cover(
     open-land quantile of their zone's density - and the cover of built
     cells, mean(u) * exp(sigma z' - sigma^2/2) with an independent smooth z'.
     """
-    from scipy.special import ndtri
+    from scipy.special import ndtri  # lazy: start-up (scipy about 0.3 s to import), only this path needs it
 
     rng = np.random.default_rng(seed)
 
@@ -181,7 +181,7 @@ def car_occupants(aadt, speed_mps, cell, occupancy):
 
 def synthetic_roads(inside, urban, *, seed, cell, n_arterials, collectors, arterial_occupants, collector_occupants):
     """People in cars per cell from a seeded synthetic road layer."""
-    from skimage.draw import line
+    from skimage.draw import line  # lazy: start-up (skimage about 0.1 s to import), only this path needs it
 
     rng = np.random.default_rng(seed)
     nr, nc = inside.shape

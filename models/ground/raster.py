@@ -26,7 +26,9 @@ class Grid:
         return (self.x0, self.y0 - self.nrows * self.cell, self.x0 + self.ncols * self.cell, self.y0)
 
     def transform(self):
-        from rasterio.transform import from_origin
+        from rasterio.transform import (
+            from_origin,  # lazy: start-up (rasterio about 0.4 s to import), only this path needs it
+        )
 
         return from_origin(self.x0, self.y0, self.cell, self.cell)
 

@@ -29,7 +29,7 @@ class RouteParams:
 
 def least_cost_path(cost, start, goal, fully_connected):
     """Cells (row, col) of the minimum-cost path from ``start`` to ``goal``."""
-    from skimage.graph import MCP_Geometric
+    from skimage.graph import MCP_Geometric  # lazy: start-up (skimage about 0.1 s to import), only this path needs it
 
     mcp = MCP_Geometric(cost, fully_connected=fully_connected)
     mcp.find_costs(starts=[tuple(start)], ends=[tuple(goal)])

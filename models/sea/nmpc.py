@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.sea import usv
+from models.sea import nmpc_codegen, usv
 
 SOLVERS = ("fatrop", "ipopt")  # the NLP solvers a config may name
 
@@ -74,7 +74,7 @@ class NMPC:
     def __init__(self, params: usv.USVParams, s: NMPCSettings, library_dir=None):
         """``library_dir``: where compiled NLP libraries are kept (``codegen`` on; default: a
         folder in the temporary directory)."""
-        import casadi as ca
+        import casadi as ca  # lazy: start-up (casadi about 0.4 s to import), only this path needs it
 
         if s.nlp_solver not in SOLVERS:
             raise ValueError(f"NLP solver {s.nlp_solver!r}: expected one of {', '.join(SOLVERS)}")
@@ -152,8 +152,6 @@ class NMPC:
             }
         self._solver = ca.nlpsol("nmpc", plugin, nlp, opts)
         if s.codegen != "off":
-            from models.sea import nmpc_codegen
-
             if nmpc_codegen.compiler() is None:
                 nmpc_codegen.warn_no_compiler(s.codegen)  # interpreted: the same iterates, bit for bit
             else:

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import ast
 import dataclasses
+import functools
 import hashlib
 import re
 import sys
@@ -206,7 +207,6 @@ def foreign_source(obj) -> str | None:
     function when it is a ``functools.partial``) when that is the user's own code (a plug-in
     resolver or planner on PYTHONPATH: neither an installed library nor a project module), so that
     editing that file changes the key of every stage it is an input of."""
-    import functools
 
     if isinstance(obj, functools.partial):  # a plug-in class or function given with its arguments
         obj = obj.func

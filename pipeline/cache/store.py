@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import errno
 import hashlib
+import hmac
 import io
 import logging
 import os
@@ -46,7 +47,9 @@ from pathlib import Path
 
 import joblib
 
+from config.errors import InputError
 from pipeline.cache.keys import PROJECT_ROOT, stage_key
+from reports.io import writable_dir
 
 log = logging.getLogger("pipeline")
 MAGIC = b"daa-cache-v3 hmac-sha256="  # entry header: MAGIC + hex HMAC of the payload + newline
@@ -68,8 +71,6 @@ def usable_dir(configured: str | None) -> Path:
     """The cache folder of a run: one it can write into (made if missing).  An existing folder it can
     read but not write is used for its hits alone, with one warning; a file, or a folder that can be
     neither made nor read, is a one-line error naming the setting."""
-    from config.errors import InputError
-    from reports.io import writable_dir
 
     d = cache_dir(configured)
     what = "cache dir (PIPELINE_CACHE_DIR or cache.dir)"
@@ -116,21 +117,17 @@ def secret() -> bytes:
         finally:
             os.unlink(tmp)
     if len(text) < 32:
-        from config.errors import InputError
-
         raise InputError(f"{path}: a cache key of {len(text)} characters; expected the 64 hex digits it was made with")
     return text.encode()
 
 
 def signature(payload: bytes) -> bytes:
-    import hmac
 
     return hmac.new(secret(), payload, hashlib.sha256).hexdigest().encode()
 
 
 def verified_payload(data: bytes) -> bytes:
     """The payload of an entry's bytes, after checking its HMAC under the user's key."""
-    import hmac
 
     head, sep, payload = data.partition(b"\n")
     if not (sep and head.startswith(MAGIC)):

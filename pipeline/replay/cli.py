@@ -41,11 +41,20 @@ from omegaconf import OmegaConf
 from config.air import models as air_models
 from config.air import schema as air
 from config.errors import UserError, one_line, stopped, terminate_as_interrupt
+from config.resolvers import models as resolver_models
+from formats.daa import read_encounters
+from models.air.bands import kernels as bands_kernels
+from models.air.bands import snapshots as band_snapshots
+from models.air.bands import solver as bands
+from models.air.wellclear import dwc as wellclear
+from models.air.wellclear import uncertainty as su
+from models.air.wellclear.alerting import filter_series
 from models.fork_pool import fork_map, in_background
 from pipeline.replay.inputs import DEFAULT, load_bands, load_detector, load_tcas, start_building
 from pipeline.replay.references import replay_descent, replay_pdaf
-from reports import io
+from reports import alerts_table, bands_table, io
 from reports.io import writable_dir
+from stages.air.plot import bands_figure
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -57,7 +66,6 @@ if TYPE_CHECKING:
 def pair_alerters(encounters, det: air.DetectorConf) -> list:
     """Row i's alerter: its alerter index's, with the row's error terms when the detector has SUM and the
     input carries standard deviations (a detector without SUM ignores them, as DAIDALUS does)."""
-    from models.air.wellclear import uncertainty as su
 
     for idx in np.unique(encounters.alerter):
         if not 1 <= idx <= len(det.alerters):
@@ -72,11 +80,7 @@ def pair_alerters(encounters, det: air.DetectorConf) -> list:
 
 def alerts(encounters, det: air.DetectorConf) -> pd.DataFrame:
     """One DWC alerts row per (case, intruder), grouped by each row's alerter."""
-    import pandas as pd
-
-    from models.air.wellclear import dwc as wellclear
-    from models.air.wellclear import uncertainty as su
-    from reports import alerts_table
+    import pandas as pd  # lazy: start-up (pandas about 0.8 s to import), only this path needs it
 
     n = len(encounters)
     frames = []
@@ -124,9 +128,6 @@ def replay_daa(
     if str(detector_path) == "tcas2" or _is_tcas(detector_path):
         return replay_tcas(input_path, out_dir, detector_path)
     start_building()
-    from formats.daa import read_encounters
-    from models.air.bands import kernels as bands_kernels
-    from reports import alerts_table
 
     bands_kernels.load_type_registry()  # numba's start-up, while the config composes
     det = load_detector(detector_path)
@@ -139,8 +140,6 @@ def replay_daa(
     early = None
     hysteresis = hysteresis or det.alerting_hysteresis
     if hysteresis:
-        from models.air.wellclear.alerting import filter_series
-
         frame["alert_level"], early = filter_series(
             frame.alert_level,
             frame.time_s,
@@ -170,8 +169,6 @@ def replay_daa(
 def _last_times(enc, det):
     """Row i -> DAIDALUS' last_time_to_maneuver of each dimension (kinematic bands), and the warm-up
     of its kernels."""
-    from config.resolvers import models as resolver_models
-    from models.air.bands import solver as bands
 
     solver = bands.BandsSolver(resolver_models.bands_params_of(load_bands(), kinematic=True))
     als = pair_alerters(enc, det)
@@ -183,7 +180,6 @@ def _last_times(enc, det):
 
 def _insert_last_times(frame, rows):
     """last_time_to_maneuver_{hdir,hs,vs,alt}_s columns after taumod_s."""
-    from models.air.bands import solver as bands
 
     at = list(frame.columns).index("taumod_s") + 1
     for k, dim in enumerate(bands.DIMENSIONS):
@@ -208,9 +204,6 @@ def _bands(enc, det, mode, solver_path, early, jobs, per_row, warm):
     alert hysteresis, the bands get DAIDALUS' hysteresis and persistence too) and ``per_row`` of every row,
     in one pass; returns ((snapshots, results, solver, alerters, hysteresis) for :func:`_bands_tables`,
     per-row values)."""
-    from config.resolvers import models as resolver_models
-    from models.air.bands import snapshots as band_snapshots
-    from models.air.bands import solver as bands
 
     conf = load_bands(solver_path)
     solver = bands.BandsSolver(resolver_models.bands_params_of(conf, kinematic=(mode == "kinematic")))
@@ -224,8 +217,6 @@ def _bands(enc, det, mode, solver_path, early, jobs, per_row, warm):
 def _bands_tables(enc, frame, computed, mode):
     """(bands, resolutions) frames after the bands hysteresis (in time order) and their CSV texts
     (the resolutions' in a forked process while the parent formats the bands')."""
-    from models.air.bands import snapshots as band_snapshots
-    from reports import bands_table
 
     snapshots, results, solver, als, hyst = computed
     if hyst is not None:
@@ -241,8 +232,6 @@ def _write_bands(enc, tables, out_dir, mode, plot_case):
     io.write_text(Path(out_dir) / "bands.csv", b_text)
     io.write_text(Path(out_dir) / "resolutions.csv", r_text)
     if plot_case is not None:
-        from stages.air.plot import bands_figure
-
         sel = b[b.case_id == plot_case]
         if sel.empty:
             raise UserError(f"--plot: no case {plot_case!r} in the input")
@@ -261,9 +250,6 @@ def _safe(name: str) -> str:
 
 
 def replay_tcas(input_path, out_dir, solver_path=DEFAULT) -> Path:
-    from config.resolvers import models as resolver_models
-    from formats.daa import read_encounters
-    from reports import alerts_table, bands_table
 
     conf = load_tcas(solver_path)
     enc = read_encounters(input_path)

@@ -12,12 +12,15 @@ import yaml
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from config import experiment
 from config.air import checks as air_checks
 from config.air import schema as air
 from config.checks import finite_everywhere
 from config.errors import ConfigError, UserError, one_line
+from config.resolvers import checks as resolver_checks
+from config.resolvers import schema as resolvers
 from models.fork_pool import in_background
-from pipeline.compose import CONF_DIR
+from pipeline.compose import CONF_DIR, compose_raw
 
 DEFAULT = "project"  # the project's composed group (conf/), as a run gets it
 
@@ -29,8 +32,6 @@ _BUILDING = None  # those groups being composed and built in a forked process (s
 def _build_groups():
     """Each group of :data:`_GROUPS` composed and built, or None where that raised (the group is then
     built again in process, where its error is reported)."""
-    from config import experiment
-    from pipeline.compose import compose_raw
 
     cfg = compose_raw()
     out = {}
@@ -61,7 +62,6 @@ def _built_in_background():
 @lru_cache(maxsize=None)
 def _project(group: str):
     """The project's composed ``group`` (conf/config.yaml's defaults), schema- and range-checked."""
-    from config import experiment
 
     if _built_in_background().get(group) is not None:
         return _built_in_background()[group]
@@ -73,7 +73,6 @@ def _project(group: str):
 
 @lru_cache(maxsize=None)
 def _composed_here():
-    from pipeline.compose import compose_raw
 
     return compose_raw()
 
@@ -117,8 +116,6 @@ def _named_detector(name: str) -> bool:
 @lru_cache(maxsize=None)
 def _detector_option(name: str) -> air.DetectorConf:
     """The project's ``detector=NAME`` group option, composed and checked."""
-    from config import experiment
-    from pipeline.compose import compose_raw
 
     try:
         det = experiment.build_group(compose_raw([f"detector={name}"]), "detector")
@@ -131,8 +128,6 @@ def _detector_option(name: str) -> air.DetectorConf:
 
 def load_bands(path=DEFAULT):
     """Band parameters: the composed ``bands`` group, or a user's file of the same keys."""
-    from config.resolvers import checks as resolver_checks
-    from config.resolvers import schema as resolvers
 
     if str(path) == DEFAULT:
         return _project("bands")
@@ -141,8 +136,6 @@ def load_bands(path=DEFAULT):
 
 def load_tcas(path=DEFAULT):
     """TCAS II table: the composed ``tcas`` group, or a user's file of the same keys."""
-    from config.resolvers import checks as resolver_checks
-    from config.resolvers import schema as resolvers
 
     if str(path) in (DEFAULT, "tcas2"):
         return _project("tcas")

@@ -5,11 +5,14 @@ against casex's rows and the PDAF against Stone Soup's scans (``python -m pipeli
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
 
 from config.errors import UserError, one_line
+from models.ground import descent
+from models.sea import pdaf
 from reports import io
 
 DESCENT_COLUMNS = ("mass_kg", "area_m2", "cd", "height_m", "vx_mps", "vy_down_mps")
@@ -17,9 +20,7 @@ DESCENT_COLUMNS = ("mass_kg", "area_m2", "cd", "height_m", "vx_mps", "vy_down_mp
 
 def replay_descent(input_path, out_path, model="casex") -> Path:
     """Ballistic descent of every row: distance_m, time_s, speed_mps, angle_deg."""
-    import pandas as pd
-
-    from models.ground import descent
+    import pandas as pd  # lazy: start-up (pandas about 0.8 s to import), only this path needs it
 
     path = Path(input_path)
     if not path.is_file():
@@ -58,9 +59,7 @@ def replay_descent(input_path, out_path, model="casex") -> Path:
 
 def replay_pdaf(measurements, out_path, meta=None) -> Path:
     """PDAF estimates for every run and scan of a measurements CSV (Stone Soup oracle format)."""
-    import pandas as pd
-
-    from models.sea import pdaf
+    import pandas as pd  # lazy: start-up (pandas about 0.8 s to import), only this path needs it
 
     mpath = Path(measurements)
     if not mpath.is_file():
@@ -89,11 +88,8 @@ def replay_pdaf(measurements, out_path, meta=None) -> Path:
 
 def _pdaf_meta(meta_path: Path):
     """The filter of a Stone Soup oracle's ``meta.json``: (PDAFParams, x0, P0, scans, scan period s)."""
-    import json
 
-    from scipy.stats import chi2
-
-    from models.sea import pdaf
+    from scipy.stats import chi2  # lazy: start-up (scipy about 0.3 s to import), only this path needs it
 
     try:
         prm = json.loads(meta_path.read_text())["params"]

@@ -24,14 +24,27 @@ from __future__ import annotations
 import argparse
 import logging
 import math
+import multiprocessing as mp
 import sys
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from hydra.experimental.callback import Callback
 
+from config import budget
+from config.errors import cli_main
+from config.ground import models as ground_models
+from models.fork_pool import available_cpus
+from models.ground import route
+from pipeline.aggregate import job_overrides, run_dirs
+from pipeline.cache import store as pcache
+from pipeline.compose import project_config
 from reports import io
+from reports.groundrisk_tables import GROUNDRISK_PAPER
+from stages.ground import detect, simulate
 
 log = logging.getLogger("pipeline")
 
@@ -41,7 +54,6 @@ log = logging.getLogger("pipeline")
 def pareto_frame(sweep: Path) -> pd.DataFrame:
     """One row per job of a mu sweep: mu, risk and flight time of its risk-minimised route and of
     the direct path (from the run's Tables 4 and 5)."""
-    from pipeline.aggregate import job_overrides, run_dirs
 
     rows = []
     for run in run_dirs(Path(sweep)):
@@ -70,10 +82,10 @@ def pareto_frame(sweep: Path) -> pd.DataFrame:
 
 
 def pareto_figure(frame: pd.DataFrame, path: Path, dpi: int = 120) -> Path:
-    import matplotlib
+    import matplotlib  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
 
     fig, ax = plt.subplots(figsize=(8.5, 5.2))
     ax.plot(frame.time_s, frame.risk, "o-", color="C0", label="ours: risk-minimised route for each mu")
@@ -117,11 +129,6 @@ class ParetoReport(Callback):
 
 def risk_map(overrides):
     """(grid, risk map, exposure, uav, route params) of the composed ground config, through the cache."""
-    from config import budget
-    from config.ground import models as ground_models
-    from pipeline.cache import store as pcache
-    from pipeline.compose import project_config
-    from stages.ground import detect, simulate
 
     cfg = project_config(["scenario=daejeon_delivery", *overrides])
     sc = cfg.scenario
@@ -164,7 +171,6 @@ def _window(grid, x0, y0, x1, y1, ratio, margin):
 
 def route_for(grid, risk, uav, rp, pair, mu, window):
     """The risk-minimised route for weight ``mu`` inside ``window``, scored on the full map."""
-    from models.ground import route
 
     x0, y0, x1, y1 = pair
     rs, cs = window
@@ -180,7 +186,6 @@ def route_for(grid, risk, uav, rp, pair, mu, window):
 
 def reduction_at(grid, risk, uav, rp, pair, ratio, margin, iters=14, mu_range=(1e-14, 1e-6)):
     """Direct risk / risk of the least-mu route within ``ratio`` x the direct time (bisection)."""
-    from models.ground import route
 
     x0, y0, x1, y1 = pair
     direct = route.path_risk(
@@ -212,11 +217,11 @@ def reduction_at(grid, risk, uav, rp, pair, ratio, margin, iters=14, mu_range=(1
 
 
 def od_figure(frame, grid, exp, paper_reduction, length, ratio, path, dpi=120) -> Path:
-    import matplotlib
+    import matplotlib  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.colors import LogNorm
+    import matplotlib.pyplot as plt  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
+    from matplotlib.colors import LogNorm  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
 
     fig, (ah, am) = plt.subplots(1, 2, figsize=(14, 6.2), gridspec_kw={"width_ratios": [1, 1.25]})
     bins = np.logspace(
@@ -268,15 +273,12 @@ def _pair_task(k):
 
 def _progress_map(n: int, jobs: int) -> list:
     """[_PAIR_TASK(0), ...] over forked workers, in order, with a progress bar (stderr, with ETA)."""
-    import multiprocessing as mp
 
-    from tqdm import tqdm
+    from tqdm import tqdm  # lazy: start-up (tqdm about 0.1 s to import), only this path needs it
 
     bar = dict(total=n, desc="od pairs", unit="pair", disable=None)
     if jobs <= 1 or "fork" not in mp.get_all_start_methods():
         return [_pair_task(k) for k in tqdm(range(n), **bar)]
-    from concurrent.futures import ProcessPoolExecutor
-    from concurrent.futures.process import BrokenProcessPool
 
     try:  # a worker that dies breaks the pool (multiprocessing.Pool would wait for it forever)
         with ProcessPoolExecutor(jobs, mp_context=mp.get_context("fork")) as pool:
@@ -287,8 +289,6 @@ def _progress_map(n: int, jobs: int) -> list:
 
 
 def od_study(args) -> Path:
-    from models.fork_pool import available_cpus
-    from reports.groundrisk_tables import GROUNDRISK_PAPER
 
     grid, risk, exp, uav, rp = risk_map(args.overrides)
     pairs = draw_pairs(grid, exp.residents > 0, args.pairs, args.length_m, args.seed)
@@ -330,7 +330,6 @@ def od_study(args) -> Path:
 
 
 def main(argv=None) -> int:
-    from config.errors import cli_main
 
     ap = argparse.ArgumentParser(prog="python -m pipeline.studies.ground", description=__doc__.split("\n\n")[0])
     ap.add_argument("--pairs", type=int, default=100)

@@ -30,6 +30,8 @@ batch appearing twice is an error.
 
 from __future__ import annotations
 
+import hashlib
+import json
 import logging
 import sys
 from pathlib import Path
@@ -38,9 +40,9 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 
 from config.safety import models as safety_models
-from pipeline.aggregate import job_overrides, run_dirs
+from pipeline.aggregate import job_overrides, run_dirs, sweep_main
 from reports import tables
-from stages.safety import metrics
+from stages.safety import metrics, plot
 
 log = logging.getLogger("pipeline")
 
@@ -63,7 +65,7 @@ def _refuse(f: Path, why: str, expected: str):
 
 def _config(job: Path) -> dict:
     """The job's resolved config (``config_resolved.yaml``): every value it ran with."""
-    import yaml
+    import yaml  # lazy: start-up (yaml about 0.05 s to import), only this path needs it
 
     f = job / "config_resolved.yaml"
     try:
@@ -77,9 +79,9 @@ def _config(job: Path) -> dict:
 def _frame(job: Path) -> pd.DataFrame:
     """The job's encounters, the columns the study reads, each of the kind it needs: a file the job's
     manifest vouches for can still be one that a bug or a hand wrote badly (and hashed again)."""
-    import numpy as np
-    import pyarrow as pa
-    import pyarrow.parquet as pq
+    import numpy as np  # lazy: start-up (numpy about 0.1 s to import), only this path needs it
+    import pyarrow as pa  # lazy: start-up (pyarrow about 0.3 s to import), only this path needs it
+    import pyarrow.parquet as pq  # lazy: start-up (pyarrow about 0.3 s to import), only this path needs it
 
     f = job / FRAME
     try:
@@ -114,8 +116,6 @@ def _sampling(job: Path) -> pd.DataFrame:
 
 def _verified(job: Path) -> None:
     """Every file the study reads from ``job`` has the SHA-256 its manifest recorded."""
-    import hashlib
-    import json
 
     try:
         recorded = json.loads((job / "manifest.json").read_text())["files"]
@@ -262,7 +262,6 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
     files += tables.write_named(_weight_checks(groups), sweep, "safety_weight_check", title)
     files += tables.write_named(pd.concat(samplings, ignore_index=True), sweep, "safety_sampling", title)
     files += tables.write_named(pd.concat(alerts, ignore_index=True), sweep, "safety_alerting", title)
-    from stages.safety import plot
 
     files += plot.draw_ratios(table, swept[0] if len(swept) == 1 else "group", "safety", title, sweep, dpi)
     files += plot.draw(
@@ -293,7 +292,6 @@ class SafetyReport(Callback):
 
 
 def main(argv=None) -> int:
-    from pipeline.aggregate import sweep_main
 
     return sweep_main(
         argv,

@@ -20,6 +20,7 @@ the per-run p95 (per-step times are wall clock and stay in each run log).
 
 from __future__ import annotations
 
+import argparse
 import json
 import sys
 from pathlib import Path
@@ -60,7 +61,7 @@ def collect(sweep: Path):
 
 def _seed(job: Path):
     """The job's scenario.seed, from its resolved config (None when absent)."""
-    import yaml
+    import yaml  # lazy: start-up (yaml about 0.05 s to import), only this path needs it
 
     path = job / "config_resolved.yaml"
     if not path.is_file():
@@ -136,10 +137,10 @@ def summary(pairs: pd.DataFrame, runs: pd.DataFrame, failed) -> pd.DataFrame:
 
 
 def figure(pairs, runs, table, path: Path, dpi=120) -> Path:
-    import matplotlib
+    import matplotlib  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
 
     fig, (a, b) = plt.subplots(1, 2, figsize=(12, 4.6))
     safety = float(pairs.safety_radius_m.iloc[0]) if len(pairs) else 15.0
@@ -203,7 +204,6 @@ class BenchmarkReport(Callback):
 
 
 def main(argv=None) -> int:
-    import argparse
 
     ap = argparse.ArgumentParser(
         prog="python -m pipeline.studies.ship_benchmark",

@@ -16,6 +16,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from pipeline.replay import cli as replay
+
 STEP = {"hdir": 1.0, "hs": 5.0, "vs": 100.0, "alt": 100.0}  # the oracle configurations' band steps
 
 
@@ -88,7 +90,6 @@ CASES = (  # (label, input, detector, oracle, extra replay flags, join keys)
 
 def table(oracle_dir: Path) -> str:
     """The markdown table of every case of :data:`CASES`."""
-    from pipeline.replay import cli as replay
 
     lines = [
         "| input | detector | alert levels equal | band sets within one step | resolutions within one step | last times within 0.5 s |",

@@ -51,7 +51,7 @@ TYPES = ("Altitude", "Track", "Vertical Speed", "Ground Speed")
 
 def collect(sweep: Path) -> pd.DataFrame:
     """Every job's cost variants with its case and flight choices (from the job's own config)."""
-    from omegaconf import OmegaConf
+    from omegaconf import OmegaConf  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
 
     frames = []
     for run in run_dirs(Path(sweep)):
@@ -155,10 +155,10 @@ def _num(v):
 
 
 def figure(frame: pd.DataFrame, path: Path, dpi: int = 120) -> Path:
-    import matplotlib
+    import matplotlib  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
 
     fig, ax = plt.subplots(figsize=(9, 0.28 * len(frame) + 1.6))
     y = np.arange(len(frame))[::-1]

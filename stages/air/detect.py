@@ -27,6 +27,7 @@ import pandas as pd
 
 from models import units as u
 from models.air.flight import fts
+from models.air.surveillance import tracking
 from models.air.wellclear import alerting, conflict_alert, neighbours
 from models.air.wellclear import dwc as wellclear
 from models.air.wellclear.detector import DetectorParams
@@ -103,7 +104,6 @@ def candidate_rows(traj: fts.Trajectories, det: DetectorParams):
 def tracked(traj: fts.Trajectories, step, i, j, alerter, surveillance, seed: int):
     """The DWC result of rows (step, i, j) as each row's ownship i sees its traffic j through the sensor,
     and per row the horizontal track error (m; NaN while no track is declared)."""
-    from models.air.surveillance import tracking
 
     full = traj.stacked()
     pairs, p = np.unique(np.column_stack([i, j]), axis=0, return_inverse=True)

@@ -170,7 +170,7 @@ def _wind_label(wind) -> str:
 def bands_figure(bands_rows, res_rows, title: str, path: Path, dpi: int, air_frame: bool = False) -> Path:
     """Bands of one snapshot from the bands/resolutions tables (deg, kt, fpm, ft); ``air_frame``: the
     bands were computed under wind, so the direction is the heading and the speed the airspeed."""
-    from matplotlib.patches import Patch
+    from matplotlib.patches import Patch  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
 
     fig = plt.figure(figsize=(11, 5.2))
     ax = fig.add_subplot(1, 2, 1, projection="polar")
@@ -233,7 +233,9 @@ def dac_grid(sim, det, cell: float, title: str, path: Path, dpi: int) -> Path:
     the traffic's south-west corner at each step, each compared only with its own and the 8 adjacent
     cells.  Three snapshots (the first alert, the first step the intruder enters the ownship's
     neighbourhood, the CPA): cells, the ownship's 3 x 3 neighbourhood, positions and the last 120 s."""
-    from matplotlib.patches import Rectangle
+    from matplotlib.patches import (
+        Rectangle,  # lazy: start-up (matplotlib about 0.9 s to import), only this path needs it
+    )
 
     traj, own = sim.traj, sim.ownship
     t = traj.t

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from config.errors import plugin_call
+from config.errors import InputError, plugin_call
 from models import units as u
 from models.air.flight import fts, pointmass
 from models.air.resolution import flight as resolution
@@ -82,7 +82,6 @@ def checked_proposal(resolver, proposal, steps: int):
     """The resolver's proposal, or one line naming the resolver and what is wrong with it: a
     :class:`models.air.resolution.resolvers.Proposal` whose step indexes the encounter (0 .. steps - 2) and
     whose manoeuvres have a known kind, a direction of +1 or -1 and a finite start value."""
-    from config.errors import InputError
 
     who = f"solver.resolver ({getattr(resolver, 'name', type(resolver).__name__)})"
     if not isinstance(proposal, resolvers.Proposal):

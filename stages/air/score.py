@@ -4,6 +4,8 @@ rule are ``models.air.resolution.thesis_cost`` (docs/models.md A7, A6), this sta
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pandas as pd
 
 from models.air.resolution import thesis_cost
@@ -82,7 +84,6 @@ WCS_WINDOWS = (("manoeuvre", "end"), ("manoeuvre", "return"), ("alert", "end"), 
 def variants(recovered: tuple, resolved: res.Resolve, case_key: str, cost) -> pd.DataFrame:
     """The cost table under every F_wcs window (``cost.wcs_from`` x ``cost.wcs_until``) for the same
     flights: what ``experiment=thesis_interpretation`` scores without flying them again."""
-    from dataclasses import replace
 
     frames = [
         run(recovered, resolved, case_key, replace(cost, wcs_from=f, wcs_until=t)).assign(wcs_from=f, wcs_until=t)

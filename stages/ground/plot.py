@@ -144,7 +144,7 @@ def risk_along(scores, title, path, dpi):
 
 def tasks(model, exp, risk, paths, scores, vehicle, ends, title, dpi) -> list:
     """(file name, draw(path)) of every ground figure (Figs. 4, 5, 7-13)."""
-    from scipy import ndimage
+    from scipy import ndimage  # lazy: start-up (scipy about 0.3 s to import), only this path needs it
 
     g = exp.grid
     outside = exp.zone == 0

@@ -8,6 +8,8 @@ from pathlib import Path
 
 import matplotlib
 
+from stages.sea import score
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
@@ -160,7 +162,6 @@ def run(sim, name, title, folder, dpi) -> list[Path]:
 
 
 def _all(sim, detector, name, title, folder, dpi) -> list[Path]:
-    from stages.sea import score
 
     out = run(sim, name, title, folder, dpi)
     truth, est, scans = score.pdaf_validation_run(detector, 0)

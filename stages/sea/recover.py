@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from stages.sea import detect
+
 
 def should_return(own_pos, waypoint, risk_now, t_cpa, rng, avoid) -> str | None:
     if np.linalg.norm(np.asarray(own_pos) - waypoint) <= avoid.tangent_reached_m:
@@ -29,7 +31,6 @@ def should_return(own_pos, waypoint, risk_now, t_cpa, rng, avoid) -> str | None:
 def course_blocker(own_pos, own_speed, goal, tracks, current, avoid) -> int | None:
     """The target (index) other than ``current`` at risk on the course toward ``goal`` at
     ``own_speed`` (the smallest t_cpa), None when that course is clear or the check is off."""
-    from stages.sea import detect
 
     if not avoid.return_checks_course:
         return None

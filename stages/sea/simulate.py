@@ -19,10 +19,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from config.errors import DeferredInterrupts, plugin_call
+from config.errors import DeferredInterrupts, InputError, plugin_call
 from formats import imazu
 from models.sea import colregs, emergency, nmpc, radar, track_window, usv
 from models.sea import planner as sea_planner
+from models.sea.encounters import GeneratorParams, random_encounter
 from stages.sea import components, detect
 
 
@@ -71,8 +72,6 @@ def encounter_of(sc) -> Encounter:
     """The scenario's ships, from its own/targets, its Imazu file (read here, once) or drawn by the
     seeded generator (``scenario.random``)."""
     if sc.random is not None:
-        from models.sea.encounters import GeneratorParams, random_encounter
-
         r = sc.random
         own, targets, _ = random_encounter(
             sc.seed,
@@ -110,7 +109,6 @@ GOAL_RANGE_M = 200_000.0  # a goal this far from the own ship is not a waypoint 
 def checked_goal(plan, goal, own) -> np.ndarray:
     """The planner's goal as a finite 2-vector within ``GOAL_RANGE_M`` of the own ship, or one line
     naming the planner and the value."""
-    from config.errors import InputError
 
     who = f"solver.planner ({type(plan).__name__})"
     try:

@@ -29,8 +29,8 @@ class TrafficRun:
 
 class _PairSink:
     def __init__(self):
-        import pyarrow as pa
-        import pyarrow.parquet as pq
+        import pyarrow as pa  # lazy: start-up (pyarrow about 0.3 s to import), only this path needs it
+        import pyarrow.parquet as pq  # lazy: start-up (pyarrow about 0.3 s to import), only this path needs it
 
         self.pa, self.pq = pa, pq
         self.schema = pa.schema(
@@ -70,7 +70,7 @@ class _PairSink:
 
 def run(prm: traffic_sim.TrafficParams, alerter: wellclear.Alerter, record_pairs: bool, resolver=None) -> TrafficRun:
     """The traffic run; ``resolver`` (models.air.traffic.resolution.TrafficResolver) or None: detection only."""
-    from tqdm import tqdm
+    from tqdm import tqdm  # lazy: start-up (tqdm about 0.1 s to import), only this path needs it
 
     sink = _PairSink() if record_pairs else None
     what = "resolution" if resolver is not None else "detection"

@@ -56,7 +56,7 @@ class Performance:
 
     def speed_limits(self, h):
         """(V_min, V_max) true airspeed (m/s) at altitude h (m)."""
-        from openap import aero
+        from openap import aero  # lazy: start-up (openap about 2.5 s to import), only this path needs it
 
         h = np.asarray(h, dtype=float)
         vmax = np.minimum(aero.cas2tas(self.vmo_cas, h), aero.mach2tas(self.mmo, h))
@@ -80,7 +80,7 @@ def from_openap(
     ceiling=None,
 ) -> Performance:
     """Build the envelope of an OpenAP type, SI overrides taking precedence."""
-    from openap import WRAP, aero, prop
+    from openap import WRAP, aero, prop  # lazy: start-up (openap about 2.5 s to import), only this path needs it
 
     code = type_code.lower()
     if code not in available_types():

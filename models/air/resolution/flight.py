@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from models.air.flight import guidance, pointmass
+from models.air.wellclear import dwc as wellclear
 
 KINDS = ("track", "gs", "vs", "alt", "ra")
 
@@ -172,7 +173,6 @@ def wcs_of(flight: Flight, intruders: np.ndarray, alerter) -> np.ndarray:
 
     The highest score over intruders per step; 0 where either aircraft is inactive.
     """
-    from models.air.wellclear import dwc as wellclear
 
     own = flight.states[:, :, None, :]  # (T, K, 1, 6)
     intr = intruders[:, None, :, :]  # (T, 1, m, 6)

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from models.air.bands import solver as bands
 from models.air.flight import pointmass
 from models.air.safety import pilot as om
 from models.air.safety.outcomes import all_steps, daa_alerts
@@ -83,7 +84,6 @@ def mitigated(
     held command would itself alert at ``level`` (a straight-line probe of the held velocity), so
     a resolution that stays clear is kept rather than re-aimed every second.  After ``clear_s``
     below ``level`` the ownship flies its track's commands again."""
-    from models.air.bands import solver as bands
 
     solver = bands.BandsSolver(resolver.bands)
     own, intr = unmitigated(enc)
@@ -186,7 +186,6 @@ def mitigated_operator(
     track or returning starts a new response.  With ``intruder_tcas`` the intruder flies its TCAS
     II RAs against the ownship as it is (``models.air.tcas.intruder_response``); otherwise its track.  With
     ``view`` the DAA alerts and bands on its track of the intruder (``models.air.surveillance.tracking``)."""
-    from models.air.bands import solver as bands
 
     solver = bands.BandsSolver(resolver.bands)
     own, intr = unmitigated(enc)

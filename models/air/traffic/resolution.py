@@ -23,6 +23,7 @@ the route over the same time.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -87,7 +88,6 @@ class ResolutionState:
 
     def update(self, t, st, i, j, level, corrective: int, alerter):
         """After a detection step: start, hold, end resolutions; returns nothing, changes st in place."""
-        import time
 
         n = len(st)
         worst = np.zeros(n, dtype=np.int64)

@@ -21,11 +21,14 @@ not grow with N x T.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+import time
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from models import units as u
+from models.air.flight import guidance, pointmass
+from models.air.traffic.resolution import ResolutionState
 from models.air.wellclear import dwc as wellclear
 from models.air.wellclear import neighbours as nb
 
@@ -182,7 +185,6 @@ class PlannedTraffic:
     leaves at its last waypoint."""
 
     def __init__(self, plans):
-        from models.air.flight import pointmass
 
         self.plans = plans
         r = plans.routes
@@ -209,9 +211,6 @@ class PlannedTraffic:
         self.flights += int(new.sum())
 
     def step(self, t, dt, res_state=None):
-        from dataclasses import replace
-
-        from models.air.flight import guidance, pointmass
 
         act = np.flatnonzero(self.started & ~self.done)
         if act.size:
@@ -259,7 +258,6 @@ def run(
     alerted pairs of each detection step; ``progress(dt)`` is told the simulated seconds done;
     ``pair_finder`` (default: the grid, ``neighbours.grid_pairs``) gives the candidate pairs;
     ``resolver`` (``models.air.traffic.resolution.TrafficResolver``) resolves every corrective alert."""
-    import time
 
     clock = timer or time.perf_counter
     rng = np.random.default_rng(prm.seed)
@@ -272,8 +270,6 @@ def run(
         src = GeneratedTraffic(prm, rng)
     res_state = None
     if resolver is not None:
-        from models.air.traffic.resolution import ResolutionState
-
         res_state = ResolutionState(resolver, src.st, 0.0)
     n_steps = int(round(prm.duration / prm.dt))
     every = max(1, int(round(prm.detect_every / prm.dt)))
