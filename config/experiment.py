@@ -26,18 +26,15 @@ from config.errors import ConfigError
 from config.ground import checks as ground_checks
 from config.resolvers import checks as resolver_checks
 from config.resolvers import models as resolver_models
-from config.resolvers import schema as daa
 from config.resolvers import schema as resolvers
 from config.safety import checks as safety_checks
 from config.safety import schema as safety
-from config.safety import schema as sf
 from config.sea import checks as sea_checks
 from config.sea import schema as sea
 from config.surveillance import checks as surveillance_checks
 from config.surveillance import schema as sv
 from config.traffic import checks as traffic_checks
 from config.traffic import models as traffic_models
-from config.traffic import schema as tr
 from config.traffic import schema as traffic
 
 
@@ -85,7 +82,7 @@ def register() -> None:
 
     from omegaconf import OmegaConf  # lazy: start-up (omegaconf about 0.1 s to import), only this path needs it
 
-    from config.ground import schema as g  # lazy: the name is bound otherwise in this module
+    from config.ground import schema as g  # lazy: `g` is a loop variable elsewhere in this module
 
     if not OmegaConf.has_resolver("pid"):  # run dirs: ${now:...}_${pid:} is unique per process
         OmegaConf.register_new_resolver("pid", os.getpid)
@@ -95,12 +92,12 @@ def register() -> None:
         ("scenario", "schema_air", ScenarioConf),
         ("scenario", "schema_ground", g.GroundScenarioConf),
         ("scenario", "schema_sea", sea.SeaScenarioConf),
-        ("scenario", "schema_traffic", tr.TrafficScenarioConf),
-        ("scenario", "schema_safety", sf.SafetyScenarioConf),
-        ("solver", "schema_pilot_bands", sf.PilotConf),
-        ("solver", "schema_pilot_degas", sf.OperatorConf),
-        ("vehicle", "schema_traffic_mix", tr.TrafficMixConf),
-        ("solver", "schema_traffic_bands", tr.TrafficBandsConf),
+        ("scenario", "schema_traffic", traffic.TrafficScenarioConf),
+        ("scenario", "schema_safety", safety.SafetyScenarioConf),
+        ("solver", "schema_pilot_bands", safety.PilotConf),
+        ("solver", "schema_pilot_degas", safety.OperatorConf),
+        ("vehicle", "schema_traffic_mix", traffic.TrafficMixConf),
+        ("solver", "schema_traffic_bands", traffic.TrafficBandsConf),
         ("vehicle", "schema_aircraft", VehicleConf),
         ("vehicle", "schema_uav", g.UAVConf),
         ("vehicle", "schema_usv", sea.USVConf),
@@ -108,11 +105,11 @@ def register() -> None:
         ("detector", "schema_radar", sea.RadarConf),
         ("solver", "schema_risk_route", g.RiskRouteConf),
         ("solver", "schema_nmpc", sea.NMPCConf),
-        ("solver", "schema_bands", daa.BandsConf),
-        ("solver", "schema_tcas", daa.TCASConf),
-        ("solver", "schema_plugin", daa.PluginConf),
-        ("cost", "schema_cost", daa.CostConf),
-        ("recover", "schema_recover", daa.RecoverConf),
+        ("solver", "schema_bands", resolvers.BandsConf),
+        ("solver", "schema_tcas", resolvers.TCASConf),
+        ("solver", "schema_plugin", resolvers.PluginConf),
+        ("cost", "schema_cost", resolvers.CostConf),
+        ("recover", "schema_recover", resolvers.RecoverConf),
         ("surveillance", "schema_surveillance", sv.SurveillanceConf),
     ):
         cs.store(group=group, name=name, node=node)
@@ -120,17 +117,17 @@ def register() -> None:
 
 def kinds() -> dict:
     """The groups each scenario kind takes, with their schema; a group absent here must be null."""
-    from config.ground import schema as g  # lazy: the name is bound otherwise in this module
+    from config.ground import schema as g  # lazy: `g` is a loop variable elsewhere in this module
 
     return {
         "air": {
             "scenario": ScenarioConf,
             "vehicle": VehicleConf,
             "detector": DetectorConf,
-            "bands": daa.BandsParamsConf,
-            "tcas": daa.TCASTableConf,
-            "cost": daa.CostConf,
-            "recover": daa.RecoverConf,
+            "bands": resolvers.BandsParamsConf,
+            "tcas": resolvers.TCASTableConf,
+            "cost": resolvers.CostConf,
+            "recover": resolvers.RecoverConf,
             "solver": AIR_SOLVERS,
             "surveillance": sv.SurveillanceConf,  # optional: null, the true states
         },
@@ -142,13 +139,13 @@ def kinds() -> dict:
             "detector": sea.RadarConf,
         },
         "traffic": {
-            "scenario": tr.TrafficScenarioConf,
-            "vehicle": tr.TrafficMixConf,
+            "scenario": traffic.TrafficScenarioConf,
+            "vehicle": traffic.TrafficMixConf,
             "detector": DetectorConf,
             "solver": TRAFFIC_SOLVERS,
         },
         "safety": {
-            "scenario": sf.SafetyScenarioConf,
+            "scenario": safety.SafetyScenarioConf,
             "detector": DetectorConf,
             "solver": SAFETY_SOLVERS,
             "surveillance": sv.SurveillanceConf,
@@ -227,7 +224,7 @@ def build(cfg) -> Config:
                 "one of " + ", ".join(cls) + f" for the '{kind}' scenario kind",
             )
 
-            module = resolvers if cls is AIR_SOLVERS else tr if cls is TRAFFIC_SOLVERS else sf
+            module = resolvers if cls is AIR_SOLVERS else traffic if cls is TRAFFIC_SOLVERS else safety
             cls = getattr(module, cls[value["kind"]])
         if value is None and name == "surveillance" and kind == "air":
             continue  # the air kind's DAA sees the true states unless a sensor is named
@@ -262,14 +259,9 @@ def build(cfg) -> Config:
 
 GROUP_CHECKS = {
     "detector": lambda c, name: validate_detector(c, prefix=name),
-    "bands": lambda c, name: _resolvers().validate_bands(c, prefix=name),
-    "tcas": lambda c, name: _resolvers().validate_tcas(c, prefix=name),
+    "bands": lambda c, name: resolver_checks.validate_bands(c, prefix=name),
+    "tcas": lambda c, name: resolver_checks.validate_tcas(c, prefix=name),
 }
-
-
-def _resolvers():
-
-    return resolvers
 
 
 def build_group(cfg, name: str):

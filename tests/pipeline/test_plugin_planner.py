@@ -11,29 +11,7 @@ import pytest
 
 from tests.conftest import ROOT
 
-PLANNER = '''
-import numpy as np
-
-
-class HoldPath:
-    """Follows the global path and never avoids (the last-resort layer is left to act alone)."""
-
-    def __init__(self, avoid, waypoints, target_ids, speed):
-        self.wps, self.reach = waypoints, avoid.goal_reached_m
-
-    def step(self, t, own, tracks, risks, st, events):
-        if np.linalg.norm(own[:2] - self.wps[st.wp_idx]) <= self.reach:
-            if st.wp_idx == len(self.wps) - 1:
-                return None
-            st.wp_idx += 1
-        return self.wps[st.wp_idx]
-
-    def layer_acted(self, t, own, tracks, nearest, st, events):
-        events.append({"t": t, "kind": "noted by HoldPath"})
-
-    def starboard_only(self, st):
-        return False
-'''
+PLANNER = (ROOT / "docs" / "howto" / "examples" / "planner" / "my_planners.py").read_text()  # the how-to's file
 
 
 def _run(tmp_path, name, *overrides):
@@ -52,7 +30,7 @@ def _run(tmp_path, name, *overrides):
 
 
 def test_a_planner_of_ones_own_replaces_the_colregs_planner(tmp_path):
-    (tmp_path / "hold_path.py").write_text(textwrap.dedent(PLANNER))
+    (tmp_path / "hold_path.py").write_text(PLANNER)
     done, own = _run(tmp_path, "own", "solver.planner._target_=hold_path.HoldPath")
     assert done.returncode == 0, done.stderr[-2000:]
     base, default = _run(tmp_path, "default")
