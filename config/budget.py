@@ -37,7 +37,8 @@ SAFETY_FLOATS_PER_STEP = 100  # per encounter and second: two tracks, rate bins 
 
 @dataclass
 class LimitsConf:
-    memory_gib: float = MISSING  # the largest arrays a run may plan for
+    memory_gib: float = MISSING
+    """the largest arrays a run may plan for"""
 
 
 def validate(limits: LimitsConf) -> None:

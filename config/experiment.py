@@ -41,14 +41,16 @@ from config.traffic import schema as traffic
 @dataclass
 class CacheConf:
     enabled: bool = MISSING
-    dir: Optional[str] = MISSING  # absolute; None -> <project>/.cache/pipeline; env PIPELINE_CACHE_DIR wins
+    dir: Optional[str] = MISSING
+    """absolute; None -> <project>/.cache/pipeline; env PIPELINE_CACHE_DIR wins"""
 
 
 @dataclass
 class PlotConf:
     enabled: bool = MISSING
     dpi: int = MISSING
-    bands_time_s: Optional[float] = MISSING  # air runs: bands at this time (default: first corrective alert)
+    bands_time_s: Optional[float] = MISSING
+    """air runs: bands at this time (default: first corrective alert)"""
 
 
 @dataclass
@@ -58,18 +60,25 @@ class Config:
     kind choosing its own options in ``conf/kind/<kind>.yaml``."""
 
     scenario: Any = MISSING
-    vehicle: Any = None  # the safety kind has none (the tracks carry their own dynamics)
+    vehicle: Any = None
+    """the safety kind has none (the tracks carry their own dynamics)"""
     detector: Any = None
-    bands: Any = None  # air: guidance band parameters (resolvers.BandsParamsConf)
-    tcas: Any = None  # air: TCAS II table for Tables 2-3 (resolvers.TCASTableConf)
+    bands: Any = None
+    """air: guidance band parameters (resolvers.BandsParamsConf)"""
+    tcas: Any = None
+    """air: TCAS II table for Tables 2-3 (resolvers.TCASTableConf)"""
     solver: Any = None
-    cost: Any = None  # air resolution: resolvers.CostConf (group cost/)
-    recover: Any = None  # air resolution: resolvers.RecoverConf (group recover/)
-    surveillance: Any = None  # safety: the sensor and tracker the DAA sees the intruder with (surveillance/)
+    cost: Any = None
+    """air resolution: resolvers.CostConf (group cost/)"""
+    recover: Any = None
+    """air resolution: resolvers.RecoverConf (group recover/)"""
+    surveillance: Any = None
+    """safety: the sensor and tracker the DAA sees the intruder with (surveillance/)"""
     seed: int = MISSING
     cache: CacheConf = MISSING
     plot: PlotConf = MISSING
-    limits: LimitsConf = MISSING  # size budget (config.budget)
+    limits: LimitsConf = MISSING
+    """size budget (config.budget)"""
 
 
 GROUPS = ("scenario", "vehicle", "detector", "bands", "tcas", "solver", "cost", "recover", "surveillance")

@@ -69,17 +69,22 @@ class WindConf:
     """A constant wind over the whole scenario (the same for every aircraft)."""
 
     speed_kt: float = MISSING
-    from_deg: float = MISSING  # where it blows from, clockwise from true north (meteorological)
+    from_deg: float = MISSING
+    """where it blows from, clockwise from true north (meteorological)"""
 
 
 @dataclass
 class TablesConf:
     """Which document tables a scenario reproduces (names and titles of its table files)."""
 
-    doc: str = MISSING  # thesis
-    label: str = MISSING  # the document's name of the case, e.g. case1
-    waypoints: int = MISSING  # table number of the waypoint table
-    costs: int = MISSING  # table number of the resolution cost table (solver=daidalus_bands)
+    doc: str = MISSING
+    """thesis"""
+    label: str = MISSING
+    """the document's name of the case, e.g. case1"""
+    waypoints: int = MISSING
+    """table number of the waypoint table"""
+    costs: int = MISSING
+    """table number of the resolution cost table (solver=daidalus_bands)"""
 
 
 @dataclass
@@ -87,12 +92,15 @@ class ScenarioConf:
     name: str = MISSING
     kind: ScenarioKind = MISSING
     title: str = MISSING
-    tables: Optional[TablesConf] = MISSING  # None: tables named by the scenario's own name
+    tables: Optional[TablesConf] = MISSING
+    """None: tables named by the scenario's own name"""
     dt_s: float = MISSING
-    duration_s: Optional[float] = MISSING  # None: until every aircraft has finished
+    duration_s: Optional[float] = MISSING
+    """None: until every aircraft has finished"""
     max_duration_s: float = MISSING
     projection: BoxConf = MISSING
-    wind: WindConf = MISSING  # speed 0: still air (ground track = heading, ground speed = TAS)
+    wind: WindConf = MISSING
+    """speed 0: still air (ground track = heading, ground speed = TAS)"""
     aircraft: List[AircraftConf] = MISSING
 
 
@@ -101,27 +109,39 @@ class VehicleConf:
     name: str = MISSING
     openap_type: str = MISSING
     max_bank_deg: float = MISSING
+    """(shipped value, conf/vehicle/b788.yaml) airliner bank limit (not in OpenAP)"""
     max_accel_mps2: float = MISSING
-    v_min_kt: Optional[float] = MISSING  # None: from OpenAP
+    """(shipped value, conf/vehicle/b788.yaml) longitudinal acceleration limit (not in OpenAP)"""
+    v_min_kt: Optional[float] = MISSING
+    """None: from OpenAP"""
     v_max_kt: Optional[float] = MISSING
+    """(shipped value, conf/vehicle/b788.yaml) TAS; OpenAP: min(VMO, MMO) converted at altitude"""
     max_climb_fpm: Optional[float] = MISSING
+    """(shipped value, conf/vehicle/b788.yaml) OpenAP WRAP climb_vs_concas maximum"""
     max_descent_fpm: Optional[float] = MISSING
+    """(shipped value, conf/vehicle/b788.yaml) OpenAP WRAP descent_vs_concas minimum (magnitude)"""
     ceiling_ft: Optional[float] = MISSING
+    """(shipped value, conf/vehicle/b788.yaml) OpenAP ceiling"""
 
 
 @dataclass
 class LevelConf:
-    name: str = MISSING  # Preventive / Corrective / Warning
-    score: int = MISSING  # thesis WCS
-    severity: str = MISSING  # Caution / Warning
-    region: str = MISSING  # DAIDALUS band region NONE / MID / NEAR
+    name: str = MISSING
+    """Preventive / Corrective / Warning"""
+    score: int = MISSING
+    """thesis WCS"""
+    severity: str = MISSING
+    """Caution / Warning"""
+    region: str = MISSING
+    """DAIDALUS band region NONE / MID / NEAR"""
     dthr_nmi: float = MISSING
     zthr_ft: float = MISSING
     tthr_s: float = MISSING
     tcoa_s: float = MISSING
     alerting_time_s: float = MISSING
     early_alerting_time_s: float = MISSING
-    table1_late_s: Optional[float] = MISSING  # thesis Table 1 values, for the table only
+    table1_late_s: Optional[float] = MISSING
+    """thesis Table 1 values, for the table only"""
     table1_early_s: Optional[float] = MISSING
 
 
@@ -134,6 +154,7 @@ class AlerterConf:
 @dataclass
 class NeighbourConf:
     method: NeighbourMethod = MISSING
+    """(shipped value, conf/detector/do365.yaml) reach (exact grid) | thesis (5 nmi cells, adjacent only) | brute"""
     thesis_cell_nmi: float = MISSING
 
 
@@ -163,18 +184,23 @@ class DetectorConf:
     name: str = MISSING
     kind: DetectorKind = MISSING
     lookahead_s: float = MISSING
-    alerter_index: int = MISSING  # 1-based index into alerters used by the pipeline
+    alerter_index: int = MISSING
+    """1-based index into alerters used by the pipeline"""
     corrective_level: int = MISSING
+    """(shipped value, conf/detector/do365.yaml) its volume, violated now, is the thesis' LoWC"""
     lowc_score: int = MISSING
-    alerting_hysteresis: bool = MISSING  # M-of-N + persistence on each pair's level series (DAIDALUS conf)
+    alerting_hysteresis: bool = MISSING
+    """M-of-N + persistence on each pair's level series (DAIDALUS conf)"""
     hysteresis_s: float = MISSING
     persistence_s: float = MISSING
     alerting_m: int = MISSING
     alerting_n: int = MISSING
     alerters: List[AlerterConf] = MISSING
-    ca: Optional[CAConf] = MISSING  # detector=ca
+    ca: Optional[CAConf] = MISSING
+    """detector=ca"""
     neighbours: NeighbourConf = MISSING
-    sum: Optional[SUMConf] = MISSING  # sensor uncertainty mitigation: every level's detector is WCV_TAUMOD_SUM
+    sum: Optional[SUMConf] = MISSING
+    """sensor uncertainty mitigation: every level's detector is WCV_TAUMOD_SUM"""
 
 
 # --------------------------------------------------------------------------

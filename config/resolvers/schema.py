@@ -45,8 +45,11 @@ class ManoeuvreConf:
     thesis, so named here: ``experiment=thesis_interpretation`` sweeps them)."""
 
     start: ManoeuvreStart = MISSING
-    pilot_delay_s: float = MISSING  # the manoeuvre starts this long after the step it is taken from
-    edge_margin_steps: float = MISSING  # the first value flown: band edge + this many ``step`` increments
+    """(shipped value, conf/solver/daidalus_bands.yaml) first_alert | first_corrective: the alerted step the band resolution is taken from"""
+    pilot_delay_s: float = MISSING
+    """the manoeuvre starts this long after the step it is taken from"""
+    edge_margin_steps: float = MISSING
+    """the first value flown: band edge + this many ``step`` increments"""
 
 
 @dataclass
@@ -83,7 +86,8 @@ class BandsParamsConf:
     vertical_nmac_ft: float = MISSING
     recovery_stability_time_s: float = MISSING
     corrective_region: str = MISSING
-    bands_persistence: bool = MISSING  # with alert hysteresis: bands persistence + resolution hysteresis
+    bands_persistence: bool = MISSING
+    """with alert hysteresis: bands persistence + resolution hysteresis"""
     persistence_preferred_hdir_deg: float = MISSING
     persistence_preferred_hs_kt: float = MISSING
     persistence_preferred_vs_fpm: float = MISSING
@@ -97,7 +101,9 @@ class BandsConf(BandsParamsConf):
     name: str = MISSING
     kind: str = MISSING
     step: StepConf = MISSING
+    """(shipped value, conf/solver/daidalus_bands.yaml) how far a still-conflicting resolution is pushed per re-simulation (docs/models.md A6)"""
     manoeuvre: ManoeuvreConf = MISSING
+    """(shipped value, conf/solver/daidalus_bands.yaml) unpublished in the thesis (experiment=thesis_interpretation sweeps them)"""
 
 
 @dataclass
@@ -134,8 +140,10 @@ class RAConf:
     accel_initial_g: float = MISSING
     accel_change_g: float = MISSING
     descend_inhibit_ft: float = MISSING
-    table3_climb_max_fpm: float = MISSING  # thesis Table 3: upper end of the climb / descend RA rate
-    table3_maintain_max_fpm: float = MISSING  # thesis Table 3: upper end of the maintain RA rate
+    table3_climb_max_fpm: float = MISSING
+    """thesis Table 3: upper end of the climb / descend RA rate"""
+    table3_maintain_max_fpm: float = MISSING
+    """thesis Table 3: upper end of the maintain RA rate"""
     max_reversals: int = MISSING
 
 
@@ -179,17 +187,26 @@ class CostConf:
     w_rank: float = MISSING
     w_ht: float = MISSING
     w_wcs: float = MISSING
-    lookahead_s: float = MISSING  # T_lookahead of F_ht
-    conflict_wcs: int = MISSING  # a flight "still conflicts" when its WCS reaches this score after the alert
-    wcs_from: str = MISSING  # F_wcs counted from the manoeuvre start ("manoeuvre") or the first alert ("alert")
-    wcs_until: str = MISSING  # ... to the end of the flight ("end") or to the start of the return ("return")
+    lookahead_s: float = MISSING
+    """T_lookahead of F_ht"""
+    conflict_wcs: int = MISSING
+    """a flight "still conflicts" when its WCS reaches this score after the alert"""
+    wcs_from: str = MISSING
+    """F_wcs counted from the manoeuvre start ("manoeuvre") or the first alert ("alert")"""
+    wcs_until: str = MISSING
+    """... to the end of the flight ("end") or to the start of the return ("return")"""
     rank: RankConf = MISSING
-    published: Dict[str, Dict[str, float]] = MISSING  # thesis Tables 5-13 costs
+    published: Dict[str, Dict[str, float]] = MISSING
+    """thesis Tables 5-13 costs"""
 
 
 @dataclass
 class RecoverConf:
-    step_s: float = MISSING  # return-time search step around the CPA
-    max_steps: int = MISSING  # bound of the search in each direction
-    rejoin_ahead_s: float = MISSING  # rejoin waypoint: the route position this long after the return starts
-    hold: Hold = MISSING  # until_return: search around the CPA (earlier while clear); until_clear: not before it
+    step_s: float = MISSING
+    """return-time search step around the CPA"""
+    max_steps: int = MISSING
+    """bound of the search in each direction"""
+    rejoin_ahead_s: float = MISSING
+    """rejoin waypoint: the route position this long after the return starts"""
+    hold: Hold = MISSING
+    """until_return: search around the CPA (earlier while clear); until_clear: not before it"""

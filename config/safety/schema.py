@@ -35,14 +35,22 @@ class ProposalConf:
 
 @dataclass
 class PairingConf:
-    proposal: str = MISSING  # importance (weighted) or nominal (the nominal encounters themselves, unit weights)
-    tca_s: int = MISSING  # s from the start of the tracks to the time of closest approach
+    proposal: str = MISSING
+    """importance (weighted) or nominal (the nominal encounters themselves, unit weights)"""
+    tca_s: int = MISSING
+    """s from the start of the tracks to the time of closest approach"""
     hmd: ProposalConf = MISSING
+    """(shipped value, conf/scenario/safety_uncor.yaml) UncorVsUncor.ini bin_edges_HMD (18240 ft: 3 NM) and desired_proportions_HMD"""
     vmd: ProposalConf = MISSING
-    min_start_vertical_ft: float = MISSING  # a pair closer than both of these at the start is not kept
+    """(shipped value, conf/scenario/safety_uncor.yaml) UncorVsUncor.ini bin_edges_VMD and desired_proportions_VMD"""
+    min_start_vertical_ft: float = MISSING
+    """a pair closer than both of these at the start is not kept"""
     min_start_horizontal_nmi: float = MISSING
-    chunk: int = MISSING  # candidate pairs drawn at a time
-    max_candidates_per_encounter: int = MISSING  # candidates per encounter at most, else an error
+    """(shipped value, conf/scenario/safety_uncor.yaml) UncorVsUncor.ini R_min"""
+    chunk: int = MISSING
+    """candidate pairs drawn at a time"""
+    max_candidates_per_encounter: int = MISSING
+    """candidates per encounter at most, else an error"""
 
 
 @dataclass
@@ -65,7 +73,8 @@ class OwnProfileConf:
     name: str = MISSING
     speed_kt: float = MISSING
     vs_fpm: float = MISSING
-    alt_ft: float = MISSING  # AGL at the start
+    alt_ft: float = MISSING
+    """AGL at the start"""
 
 
 @dataclass
@@ -74,7 +83,8 @@ class IntruderEquipageConf:
     pilot flies the RAs)."""
 
     name: str = MISSING
-    tcas: Optional[TCASTableConf] = MISSING  # tcas2 only
+    tcas: Optional[TCASTableConf] = MISSING
+    """tcas2 only"""
 
 
 @dataclass
@@ -82,24 +92,38 @@ class SafetyScenarioConf:
     name: str = MISSING
     kind: str = MISSING
     title: str = MISSING
-    model_file: Optional[str] = MISSING  # null: the shipped uncor_1200code_v2p1.txt (encounter_models/)
-    dirichlet_alpha: float = MISSING  # prior count added to every bin count (0: the counts as they are)
-    conditioning: str = MISSING  # current: transitions given the current rates (the definition); first: MIT's fast path
-    geographic_domain: Optional[int] = MISSING  # 1-based G held for both aircraft (null: sampled)
-    airspace_class: Optional[int] = MISSING  # 1-based A held for both aircraft (null: sampled)
-    altitude_layers_ft: List[float] = MISSING  # AGL edges of the layers L (initial altitude uniform inside)
-    n_encounters: int = MISSING  # per batch (one job)
-    n_batches: int = MISSING  # experiment=safety_uncor sweeps scenario.batch over range(n_batches)
+    model_file: Optional[str] = MISSING
+    """null: the shipped uncor_1200code_v2p1.txt (encounter_models/)"""
+    dirichlet_alpha: float = MISSING
+    """prior count added to every bin count (0: the counts as they are)"""
+    conditioning: str = MISSING
+    """current: transitions given the current rates (the definition); first: MIT's fast path"""
+    geographic_domain: Optional[int] = MISSING
+    """1-based G held for both aircraft (null: sampled)"""
+    airspace_class: Optional[int] = MISSING
+    """1-based A held for both aircraft (null: sampled)"""
+    altitude_layers_ft: List[float] = MISSING
+    """AGL edges of the layers L (initial altitude uniform inside)"""
+    n_encounters: int = MISSING
+    """per batch (one job)"""
+    n_batches: int = MISSING
+    """experiment=safety_uncor sweeps scenario.batch over range(n_batches)"""
     batch: int = MISSING
-    seed: int = MISSING  # with the batch index: the batch's random stream
-    duration_s: int = MISSING  # length of every track (1 s steps)
-    own_profile: Optional[OwnProfileConf] = MISSING  # null: the ownship's track is sampled from the model too
-    intruder_equipage: IntruderEquipageConf = MISSING  # none: unequipped, on its track; tcas2
+    seed: int = MISSING
+    """with the batch index: the batch's random stream"""
+    duration_s: int = MISSING
+    """length of every track (1 s steps)"""
+    own_profile: Optional[OwnProfileConf] = MISSING
+    """null: the ownship's track is sampled from the model too"""
+    intruder_equipage: IntruderEquipageConf = MISSING
+    """none: unequipped, on its track; tcas2"""
     pairing: PairingConf = MISSING
     track_limits: TrackLimitsConf = MISSING
+    """(shipped value, conf/scenario/safety_uncor.yaml) the project's point-mass dynamics (assumption: MIT's run_dynamics_fast is not used)"""
     nmac_horizontal_ft: float = MISSING
     nmac_vertical_ft: float = MISSING
-    n_bootstrap: int = MISSING  # resamples of the ratios' 95 % percentile-bootstrap intervals
+    n_bootstrap: int = MISSING
+    """resamples of the ratios' 95 % percentile-bootstrap intervals"""
 
 
 @dataclass
@@ -108,12 +132,18 @@ class PilotConf:
 
     name: str = MISSING
     kind: str = MISSING
-    delay_s: float = MISSING  # from the first alert at `level` to the start of the manoeuvre
-    level: int = MISSING  # alert level that calls for the manoeuvre (2: corrective)
-    clear_s: float = MISSING  # below `level` this long: back to the track
-    dimension: str = MISSING  # band dimension flown: hdir (track) or vs (vertical speed), preferred side
-    margin_deg: float = MISSING  # flown beyond a track band's edge, on the preferred side
-    vs_margin_fpm: float = MISSING  # flown beyond a vertical-speed band's edge
+    delay_s: float = MISSING
+    """from the first alert at `level` to the start of the manoeuvre"""
+    level: int = MISSING
+    """alert level that calls for the manoeuvre (2: corrective)"""
+    clear_s: float = MISSING
+    """below `level` this long: back to the track"""
+    dimension: str = MISSING
+    """band dimension flown: hdir (track) or vs (vertical speed), preferred side"""
+    margin_deg: float = MISSING
+    """flown beyond a track band's edge, on the preferred side"""
+    vs_margin_fpm: float = MISSING
+    """flown beyond a vertical-speed band's edge"""
     bands: BandsParamsConf = MISSING
 
 
@@ -124,25 +154,46 @@ class OperatorConf:
 
     name: str = MISSING
     kind: str = MISSING
-    level: int = MISSING  # alert level that calls for a response (2: corrective)
-    coordination_below_level: int = MISSING  # alerts below it are coordinated with ATC (3: warnings act at once)
+    level: int = MISSING
+    """alert level that calls for a response (2: corrective)"""
+    coordination_below_level: int = MISSING
+    """alerts below it are coordinated with ATC (3: warnings act at once)"""
     initial_delay_min_s: float = MISSING
-    initial_delay_mean_s: float = MISSING  # exponential part
+    """(shipped value, conf/solver/pilot_degas.yaml) initialDelayMin"""
+    initial_delay_mean_s: float = MISSING
+    """exponential part"""
     coordination_delay_min_s: float = MISSING
-    coordination_delay_k: float = MISSING  # gamma shape
-    coordination_delay_theta_s: float = MISSING  # gamma scale
+    """(shipped value, conf/solver/pilot_degas.yaml) coordDelayMin"""
+    coordination_delay_k: float = MISSING
+    """gamma shape"""
+    coordination_delay_theta_s: float = MISSING
+    """gamma scale"""
     execution_delay_min_s: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) executionDelayMin"""
     execution_delay_mean_s: float = MISSING
-    update_min_s: List[float] = MISSING  # none, proximate, preventive, corrective, warning, violation
+    """(shipped value, conf/solver/pilot_degas.yaml) executionDelayMu (exponential)"""
+    update_min_s: List[float] = MISSING
+    """none, proximate, preventive, corrective, warning, violation"""
     update_mean_s: List[float] = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) meanUpdateTimes (exponential)"""
     p_follow_min: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) probFollowMinDev"""
     max_relative_turn_deg: float = MISSING
-    prob_turn: List[List[float]] = MISSING  # rows: own vertical rate <= 0, <= 1000 ft/min, above; columns: level 1..3
+    """(shipped value, conf/solver/pilot_degas.yaml) maxRelativeHdg"""
+    prob_turn: List[List[float]] = MISSING
+    """rows: own vertical rate <= 0, <= 1000 ft/min, above; columns: level 1..3"""
     turn_k: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) turnK: turn beyond the minimum, Gamma(k, theta) + offset"""
     turn_theta_deg: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) turnTheta"""
     turn_offset_deg: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) turnOffset"""
     vs_margin_fpm: float = MISSING
-    dimensions: List[str] = MISSING  # hdir, vs
+    """(shipped value, conf/solver/pilot_degas.yaml) beyond a vertical-speed band's edge (assumption: R6 flies altitude bands at 500 ft/min)"""
+    dimensions: List[str] = MISSING
+    """hdir, vs"""
     clear_s: float = MISSING
-    responds: bool = MISSING  # false: the ownship has no DAA (solver=unequipped), the intruder's TCAS II alone
+    """(shipped value, conf/solver/pilot_degas.yaml) alertHoldTime: below the trigger this long, and the return itself clear, then back"""
+    responds: bool = MISSING
+    """false: the ownship has no DAA (solver=unequipped), the intruder's TCAS II alone"""
     bands: BandsParamsConf = MISSING

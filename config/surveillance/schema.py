@@ -28,29 +28,45 @@ class SurveillanceKind(Enum):
 
 @dataclass
 class TrackerConf:
-    accel_sd_h_mps2: float = MISSING  # white-noise acceleration of the constant-velocity filter
+    accel_sd_h_mps2: float = MISSING
+    """white-noise acceleration of the constant-velocity filter"""
     accel_sd_v_mps2: float = MISSING
-    confirm_reports: int = MISSING  # reports before the track is declared
-    coast_s: float = MISSING  # a declared track's life without reports
+    confirm_reports: int = MISSING
+    """reports before the track is declared"""
+    coast_s: float = MISSING
+    """a declared track's life without reports"""
 
 
 @dataclass
 class SurveillanceConf:
     name: str = MISSING
     kind: SurveillanceKind = MISSING
-    alerter_index: Optional[int] = MISSING  # the detector's alerter for this sensor's intruders (null: the detector's)
+    alerter_index: Optional[int] = MISSING
+    """the detector's alerter for this sensor's intruders (null: the detector's)"""
     update_s: Optional[float] = MISSING
+    """(shipped value, conf/surveillance/active.yaml) DO-185B: one surveillance update a second"""
     latency_s: Optional[float] = MISSING
-    range_nmi: Optional[float] = MISSING  # coverage / declaration range
-    field_of_regard_az_deg: Optional[float] = MISSING  # full width about the ownship's track, [0, 360]
-    field_of_regard_el_deg: Optional[float] = MISSING  # full height, [0, 180]
+    """(shipped value, conf/surveillance/adsb.yaml) assumption: uncompensated latency (report age), within DO-260B / DO-317B budgets"""
+    range_nmi: Optional[float] = MISSING
+    """coverage / declaration range"""
+    field_of_regard_az_deg: Optional[float] = MISSING
+    """full width about the ownship's track, [0, 360]"""
+    field_of_regard_el_deg: Optional[float] = MISSING
+    """full height, [0, 180]"""
     p_detect: Optional[float] = MISSING
-    nacp: Optional[int] = MISSING  # adsb
-    nacv: Optional[int] = MISSING  # adsb
-    altitude_sd_ft: Optional[float] = MISSING  # adsb / active: the reported altitude
-    range_sd_ft: Optional[float] = MISSING  # radar / active
-    azimuth_sd_deg: Optional[float] = MISSING  # radar / active
-    elevation_sd_deg: Optional[float] = MISSING  # radar
+    """(shipped value, conf/surveillance/active.yaml) assumption"""
+    nacp: Optional[int] = MISSING
+    """adsb"""
+    nacv: Optional[int] = MISSING
+    """adsb"""
+    altitude_sd_ft: Optional[float] = MISSING
+    """adsb / active: the reported altitude"""
+    range_sd_ft: Optional[float] = MISSING
+    """radar / active"""
+    azimuth_sd_deg: Optional[float] = MISSING
+    """radar / active"""
+    elevation_sd_deg: Optional[float] = MISSING
+    """radar"""
     tracker: Optional[TrackerConf] = MISSING
 
 

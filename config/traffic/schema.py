@@ -20,24 +20,30 @@ class TrafficScenarioConf:
     name: str = MISSING
     kind: str = MISSING
     title: str = MISSING
-    flights: Optional[str] = MISSING  # flight-plan CSV (formats.flights); null: the generator below
+    flights: Optional[str] = MISSING
+    """flight-plan CSV (formats.flights); null: the generator below"""
     duration_s: float = MISSING
     dt_s: float = MISSING
-    detect_every_s: float = MISSING  # DWC over every pair this often
+    detect_every_s: float = MISSING
+    """DWC over every pair this often"""
     seed: int = MISSING
     # the generator (all null with a flights file)
     n_aircraft: Optional[int] = MISSING
-    density_nmi2: Optional[float] = MISSING  # square area per aircraft
+    density_nmi2: Optional[float] = MISSING
+    """square area per aircraft"""
     climbing_share: Optional[float] = MISSING
     gs_min_kt: Optional[float] = MISSING
     gs_max_kt: Optional[float] = MISSING
-    fl_min: Optional[float] = MISSING  # flight levels (100 ft)
+    fl_min: Optional[float] = MISSING
+    """flight levels (100 ft)"""
     fl_max: Optional[float] = MISSING
-    vs_min_fpm: Optional[float] = MISSING  # magnitude of a climb / descent
+    vs_min_fpm: Optional[float] = MISSING
+    """magnitude of a climb / descent"""
     vs_max_fpm: Optional[float] = MISSING
     nmac_horizontal_ft: float = MISSING
     nmac_vertical_ft: float = MISSING
-    record_pairs: bool = MISSING  # stream every alerted pair of every detection step to results/alerted_pairs.parquet
+    record_pairs: bool = MISSING
+    """stream every alerted pair of every detection step to results/alerted_pairs.parquet"""
 
 
 @dataclass
@@ -45,8 +51,10 @@ class TrafficMixConf:
     """The traffic's aircraft (group ``vehicle`` of the traffic kind): OpenAP types, one drawn per flight."""
 
     name: str = MISSING
-    types: List[str] = MISSING  # speeds are clipped into each type's envelope
-    max_bank_deg: float = MISSING  # flight-plan traffic: the turn limit of every flight
+    types: List[str] = MISSING
+    """speeds are clipped into each type's envelope"""
+    max_bank_deg: float = MISSING
+    """flight-plan traffic: the turn limit of every flight"""
     max_accel_mps2: float = MISSING
 
 
@@ -56,9 +64,14 @@ class TrafficBandsConf:
 
     name: str = MISSING
     kind: str = MISSING
-    traffic_policy: str = MISSING  # one of POLICIES
+    traffic_policy: str = MISSING
+    """one of POLICIES"""
     clear_s: float = MISSING
+    """(shipped value, conf/solver/traffic_bands.yaml) below the corrective level this long: return to the route"""
     rejoin_ahead_s: float = MISSING
+    """(shipped value, conf/solver/traffic_bands.yaml) the return aims at the route position this far ahead"""
     rejoined_nmi: float = MISSING
-    margin_deg: float = MISSING  # flown beyond the band edge, on the preferred side
+    """(shipped value, conf/solver/traffic_bands.yaml) back on the route within this cross-track distance"""
+    margin_deg: float = MISSING
+    """flown beyond the band edge, on the preferred side"""
     bands: BandsParamsConf = MISSING

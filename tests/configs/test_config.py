@@ -140,6 +140,7 @@ BAD = [
 ]
 
 
+@pytest.mark.slow  # one python run.py per case
 @pytest.mark.parametrize("overrides,words", BAD, ids=[b[0][-1][:40] for b in BAD])
 def test_bad_input_gives_one_clear_line(tmp_path, overrides, words):
     user_conf = tmp_path / "user_conf" / "scenario"

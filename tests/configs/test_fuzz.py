@@ -21,6 +21,8 @@ from formats import daa, imazu
 from pipeline.compose import compose_raw
 from tests.conftest import SHARED
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 BASES = {
     "air": [],
     "air_bands": ["solver=daidalus_bands"],

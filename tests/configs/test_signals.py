@@ -7,6 +7,8 @@ import pytest
 
 from config.errors import DeferredInterrupts, Terminated
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 
 def _deliver(signum):
     os.kill(os.getpid(), signum)

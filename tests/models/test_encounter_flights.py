@@ -107,7 +107,7 @@ def test_the_deterministic_operator_manoeuvres_8_s_after_a_warning_and_19_s_afte
     enc, resolver, alerter = _setup()
     own0, intr = ef.unmitigated(enc)
     T, n = own0.shape[:2]
-    lv = wellclear.evaluate(*outcomes._relative(own0.reshape(T * n, 6), intr.reshape(T * n, 6)), alerter).alert_level
+    lv = wellclear.evaluate(*outcomes.relative(own0.reshape(T * n, 6), intr.reshape(T * n, 6)), alerter).alert_level
     lv = lv.reshape(T, n)
     k_alert = np.argmax(lv >= 2, axis=0)
     for coord, delay in ((3, 19), (1, 8)):  # coordination below the warning level / never

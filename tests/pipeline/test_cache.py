@@ -16,6 +16,8 @@ from pipeline.cache import store as cache
 from tests.conftest import ROOT, SHARED
 from tests.helpers import run_pipeline
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 AIR_STAGES = ["simulate", "detect", "bands", "resolve", "recover", "score", "plot"]
 PACKAGES = ("models", "config", "formats", "reports", "stages", "pipeline")
 

@@ -14,6 +14,8 @@ import pytest
 from config.errors import UserError
 from pipeline import compile_ahead
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 ROOT = Path(__file__).resolve().parents[2]
 
 # a job's band computation that needs recovery bands: which kernels does it still compile?

@@ -9,6 +9,8 @@ import pytest
 from config import experiment
 from tests.helpers import compose_config, run_cli, run_pipeline
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 experiment.register()
 
 

@@ -15,6 +15,8 @@ from formats import daa, flights, imazu
 from tests.conftest import SHARED
 from tests.helpers import compose_config, run_cli
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 CONFIG_REFUSED = [
     # a wind at or above the TAS: the aircraft never reached their waypoints, the run reported WCS 0
     (["scenario=case5_descent", "scenario.wind.speed_kt=300"], ["scenario.wind.speed_kt", "240 kt"]),

@@ -5,7 +5,11 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 from tests.conftest import ROOT
+
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
 
 EXAMPLES = ROOT / "docs" / "howto" / "examples"
 

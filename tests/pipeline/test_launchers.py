@@ -6,7 +6,11 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 from tests.conftest import ROOT
+
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
 
 JOBS = ("0_case1_head_on", "1_case2_acute")
 

@@ -1,4 +1,7 @@
-"""experiment=paper: one multirun regenerates every table and figure of the three documents, indexed."""
+"""experiment=paper: one multirun regenerates every table and figure of the three documents, indexed.
+
+The catalogue is checked without a run (the first test); the run itself, and what its index holds, are
+the ``slow`` tests (the whole paper, about 4 min on 2 cores)."""
 
 import os
 import shutil
@@ -11,6 +14,28 @@ import pytest
 from pipeline.studies import paper
 from reports import paper_catalogue
 from tests.conftest import ROOT
+
+
+def test_the_catalogue_names_every_table_and_figure_once_and_a_job_that_exists():
+    """Without a run: each document's tables are numbered 1..n and the thesis' figures 1..79, no entry
+    twice; an entry names a job of experiment=paper (conf/paper_job/, in the sweep) and its files, or
+    says why it has none."""
+    import yaml
+
+    cat = paper_catalogue.catalogue()
+    keys = [(e.doc, e.what, e.number) for e in cat]
+    assert len(keys) == len(set(keys))
+    for doc, n in (("thesis", 13), ("groundrisk", 5), ("ship", 5)):
+        assert sorted(e.number for e in cat if e.doc == doc and e.what == "table") == list(range(1, n + 1))
+    assert sorted(e.number for e in cat if e.doc == "thesis" and e.what == "figure") == list(range(1, 80))
+    swept = yaml.safe_load((ROOT / "conf" / "experiment" / "paper.yaml").read_text())["hydra"]["sweeper"]["params"]
+    jobs = set(swept["+paper_job"].split(","))
+    assert jobs == {p.stem for p in (ROOT / "conf" / "paper_job").glob("*.yaml")}
+    for e in cat:
+        if e.job is None:
+            assert e.note, e
+        else:
+            assert e.job in jobs and (e.files or e.note), e
 
 
 @pytest.fixture(scope="module")
@@ -31,6 +56,7 @@ def paper_run(tmp_path_factory):
     return cwd
 
 
+@pytest.mark.slow
 def test_every_document_table_and_figure_has_a_row(paper_run):
     index = pd.read_csv(paper_run / "outputs" / "paper" / "index.csv")
     cat = paper_catalogue.catalogue()
@@ -46,6 +72,7 @@ def test_every_document_table_and_figure_has_a_row(paper_run):
     assert (figures.status == "drawn").sum() >= 60
 
 
+@pytest.mark.slow
 def test_every_linked_file_exists_and_tables_come_in_three_formats(paper_run):
     out = paper_run / "outputs" / "paper"
     index = pd.read_csv(out / "index.csv").fillna({"files": ""})
@@ -63,6 +90,7 @@ def test_every_linked_file_exists_and_tables_come_in_three_formats(paper_run):
             assert "\\toprule" in tex and "\\bottomrule" in tex and "\\begin{tabular}" in tex
 
 
+@pytest.mark.slow
 def test_cost_tables_are_compared_cell_by_cell(paper_run):
     out = paper_run / "outputs" / "paper"
     index = pd.read_csv(out / "index.csv")
@@ -79,6 +107,7 @@ def test_cost_tables_are_compared_cell_by_cell(paper_run):
     assert f"{t4.risk_paper.direct / t4.risk_paper.risk_minimised:.1f}x" in ground.ours_vs_published
 
 
+@pytest.mark.slow
 def test_a_failed_job_marks_its_rows_missing_and_a_failed_build_keeps_the_old_index(paper_run, tmp_path, monkeypatch):
     sweep = tmp_path / "sweep"
     shutil.copytree(paper_run / "sweep", sweep)
@@ -103,6 +132,7 @@ def test_a_failed_job_marks_its_rows_missing_and_a_failed_build_keeps_the_old_in
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".paper")]
 
 
+@pytest.mark.slow
 def test_the_shipped_thesis_reading_holds_its_findings(paper_run):
     # the default reading (solver.manoeuvre.edge_margin_steps: 3, the best fit of the interpretation
     # study): track chosen in all five cases, Case 4's altitude resolution the costliest altitude row
@@ -118,6 +148,7 @@ def test_the_shipped_thesis_reading_holds_its_findings(paper_run):
     assert max(altitude, key=altitude.get) == 4, altitude
 
 
+@pytest.mark.slow
 def test_the_results_pages_figures_are_drawn_by_the_experiment(paper_run):
     """Every figure the results pages show (scripts/docs_figures.py) is drawn by this multirun, and the
     committed copy has its size in pixels; every figure a results page includes is committed."""

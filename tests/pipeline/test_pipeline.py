@@ -11,6 +11,8 @@ from pipeline import run as pipeline_run
 from pipeline.cache import store as cache
 from tests.helpers import air_run, compose_config, run_pipeline
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 experiment.register()
 
 

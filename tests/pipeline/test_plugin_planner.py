@@ -11,6 +11,8 @@ import pytest
 
 from tests.conftest import ROOT
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 PLANNER = (ROOT / "docs" / "howto" / "examples" / "planner" / "my_planners.py").read_text()  # the how-to's file
 
 

@@ -4,9 +4,12 @@ a ``--config-dir``, no edit to the project (docs/howto/resolver.md)."""
 import json
 
 import pandas as pd
+import pytest
 
 from tests.conftest import ROOT
 from tests.helpers import run_cli
+
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
 
 EXAMPLE = ROOT / "docs" / "howto" / "examples" / "resolver"  # the how-to's files, included in its page
 PLUGIN = (EXAMPLE / "plugins" / "my_resolvers.py").read_text()

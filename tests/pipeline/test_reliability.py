@@ -15,6 +15,8 @@ import pytest
 from tests.conftest import ROOT, SHARED
 from tests.helpers import run_cli
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 IMAZU = SHARED / "oracle" / "maritime" / "imazu" / "imazu_cases_1_11.csv"
 
 REFUSED = [

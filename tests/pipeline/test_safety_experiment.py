@@ -14,6 +14,8 @@ from stages.safety import metrics
 from tests.conftest import ROOT
 from tests.helpers import compose_config, run_cli
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 SMALL = ("scenario.n_encounters=40", "scenario.duration_s=90", "scenario.pairing.tca_s=60", "scenario.n_bootstrap=200")
 
 

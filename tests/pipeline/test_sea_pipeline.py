@@ -12,6 +12,8 @@ from formats import imazu
 from tests.conftest import SHARED
 from tests.helpers import compose_config, run_cli, run_pipeline
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 experiment.register()
 IMAZU = SHARED / "oracle" / "maritime" / "imazu" / "imazu_cases_1_11.csv"
 

@@ -16,6 +16,8 @@ import pytest
 from tests.conftest import ROOT
 from tests.pipeline.test_safety_experiment import SMALL
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 SCRIPT = ROOT / "scripts" / "slurm-local.sh"
 
 

@@ -13,6 +13,8 @@ from stages.air.score import COLUMNS  # the cost table's columns, defined once
 from tests.conftest import ROOT
 from tests.helpers import run_pipeline
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 FAITHFUL = "solver.manoeuvre.edge_margin_steps=0"  # as experiment=thesis_daidalus
 CASES = {"case1_head_on": 5, "case2_acute": 7, "case3_obtuse": 9, "case4_climb": 11, "case5_descent": 13}
 

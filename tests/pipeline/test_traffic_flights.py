@@ -6,6 +6,8 @@ import pytest
 
 from tests.helpers import run_cli, run_pipeline
 
+pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
+
 FLIGHTS = """id,type,t_start_s,lat_deg,lon_deg,alt_ft,tas_kt
 A1,b738,0,36.0,127.0,33000,450
 A1,b738,0,36.0,128.0,33000,450
