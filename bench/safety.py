@@ -103,7 +103,7 @@ def _batch_child(n: int, baseline: int) -> None:
             from models.air.safety import flights as ef
             from models.air.safety import pairing as ep
 
-            prm = chain.batch_params(cfg.scenario)
+            prm = chain.batch_params(cfg)
             enc = simulate.encounters(
                 read_model(safety_models.model_path(cfg.scenario)), prm, np.random.default_rng(5)
             ).enc
@@ -111,7 +111,9 @@ def _batch_child(n: int, baseline: int) -> None:
             pilot, alerter = safety_models.pilot_of(cfg.solver), air_models.alerter_of(cfg.detector)
 
             def fly(e):
-                return ef.fly_mitigated(e, resolver, pilot, prm.limits, alerter, np.random.default_rng(0))
+                return ef.fly_mitigated(
+                    e, resolver, pilot, prm.limits, alerter, np.random.default_rng(0), own_limits=prm.own_limits
+                )
 
             fly(ep.subset(enc, [0]))  # compiled before timing
             t0 = time.perf_counter()

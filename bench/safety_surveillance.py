@@ -72,7 +72,7 @@ def main(argv=None) -> int:
         )
         args = (
             safety_models.model_path(sc),
-            chain.batch_params(sc, cfg.surveillance),
+            chain.batch_params(cfg),
             resolver,
             safety_models.pilot_of(cfg.solver),
         )

@@ -9,6 +9,7 @@ defaults:
   - schema_safety@scenario
   - /kind: safety
   - _self_
+  - ownship@scenario.ownship: manned   # the ownship's performance (conf/scenario/ownship/)
   - own_profile@scenario.own_profile: null   # a named ownship instead of a sampled track: scenario/own_profile=uas_small
   - intruder_equipage@scenario.intruder_equipage: none   # the intruder does not respond; scenario/intruder_equipage=tcas2
 

@@ -26,8 +26,8 @@ solver:
   update_mean_s: [12.0, 12.0, 6.0, 3.0, 3.0, 3.0]    # meanUpdateTimes (exponential)
   p_follow_min: 0.8            # probFollowMinDev
   max_relative_turn_deg: 40.0  # maxRelativeHdg
-  prob_turn:                   # probTurn; rows: own vertical rate <= 0, <= 1000 ft/min, above;
-    - [0.5, 1.0, 1.0]          # columns: not documented in the public source, read here as alert level 1..3 (assumption)
+  prob_turn:                   # probTurn, indexed as uas_pilot_model_r6.slx's lookups index it: rows by the ownship's
+    - [0.5, 1.0, 1.0]          # maximum vertical rate (0, <= 1000 ft/min, above), columns by its maximum turn rate (0, <= 2 deg/s, above)
     - [0.0, 0.5, 0.65]
     - [0.0, 0.5, 0.4]
   turn_k: 6.21                 # turnK: turn beyond the minimum, Gamma(k, theta) + offset

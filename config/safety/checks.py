@@ -41,7 +41,30 @@ def _proposal(p: ProposalConf, prefix: str):
     )
 
 
+OWNSHIP_RANGES = {  # the performance an ownship can have (a limit of 0 cannot fly its own bands)
+    "turn_rate_deg_s": (30.0, "deg/s"),
+    "vertical_accel_g": (2.0, "g"),
+    "horizontal_accel_mps2": (20.0, "m/s^2"),
+    "max_climb_fpm": (10000.0, "ft/min"),
+    "max_descent_fpm": (10000.0, "ft/min"),
+}
+
+
+def validate_ownship(sc: SafetyScenarioConf) -> None:
+    """Each performance value the ownship sets: positive and within what an aircraft flies."""
+    for name, (top, unit) in OWNSHIP_RANGES.items():
+        v = getattr(sc.ownship, name)
+        if v is not None:
+            _check(
+                0 < v <= top,
+                f"scenario.ownship.{name}",
+                v,
+                f"a value in (0, {top:g}] {unit} (null: the bands' or the track limits' value)",
+            )
+
+
 def validate(sc: SafetyScenarioConf) -> None:
+    validate_ownship(sc)
     _check(1 <= sc.n_encounters <= 1_000_000, "scenario.n_encounters", sc.n_encounters, "1 to 1000000 per batch")
     _check(1 <= sc.n_batches <= 100_000, "scenario.n_batches", sc.n_batches, "1 to 100000 batches")
     _check(0 <= sc.batch < sc.n_batches, "scenario.batch", sc.batch, f"a batch index in [0, n_batches={sc.n_batches})")

@@ -80,6 +80,54 @@ def limits_of(sc: SafetyScenarioConf):
     )
 
 
+# the ownship's fields a null takes from the bands (solver.bands) and from the track limits, by name
+OWN_FROM_BANDS = {name: name for name in ("turn_rate_deg_s", "vertical_accel_g", "horizontal_accel_mps2")}
+OWN_FROM_TRACKS = {name: name for name in ("max_climb_fpm", "max_descent_fpm")}
+
+
+def ownship_values(sc: SafetyScenarioConf, bands) -> dict:
+    """The ownship's performance in the config's units, each null taken from the bands
+    (``solver.bands``) or the track limits."""
+    own = sc.ownship
+    out = {}
+    for name, src in OWN_FROM_BANDS.items():
+        v = getattr(own, name)
+        out[name] = getattr(bands, src) if v is None else v
+    for name, src in OWN_FROM_TRACKS.items():
+        v = getattr(own, name)
+        out[name] = getattr(sc.track_limits, src) if v is None else v
+    return out
+
+
+def own_limits_of(sc: SafetyScenarioConf, bands) -> TrackLimits:
+    """The ownship's dynamics (SI): the track limits' bank and speed range, with its own turn-rate
+    limit, vertical acceleration, speed-change acceleration and climb / descent limits."""
+    v = ownship_values(sc, bands)
+    lim = sc.track_limits
+    return TrackLimits(
+        max_bank=lim.max_bank_deg * u.DEG,
+        max_accel=float(v["horizontal_accel_mps2"]),
+        max_climb=v["max_climb_fpm"] * u.FPM,
+        max_descent=v["max_descent_fpm"] * u.FPM,
+        v_min=lim.min_speed_kt * u.KT,
+        v_max=lim.max_speed_kt * u.KT,
+        max_turn_rate=v["turn_rate_deg_s"] * u.DEG,
+        max_vs_accel=v["vertical_accel_g"] * u.G0,
+    )
+
+
+def ownship_label(own: dict, bands: dict) -> str:
+    """The ``ownship`` of a metrics row from the composed ``scenario.ownship`` and ``solver.bands``
+    (as dicts: a run's config or a job's resolved YAML): its name, and the fields flown apart from the
+    bands' values."""
+    apart = [
+        f"{name}={own[name]:g}"
+        for name, src in OWN_FROM_BANDS.items()
+        if own.get(name) is not None and own[name] != bands[src]
+    ]
+    return own["name"] + (f" (flown apart from its bands: {', '.join(apart)})" if apart else "")
+
+
 def intruder_tcas_of(sc: SafetyScenarioConf):
     """The intruder's TCAS II (models.air.tcas.intruder_response.IntruderTCAS), or None when unequipped."""
     if sc.intruder_equipage.name != "tcas2":

@@ -55,7 +55,8 @@ class PairingConf:
 
 @dataclass
 class TrackLimitsConf:
-    """Dynamics every sampled track is flown with (and the mitigated ownship)."""
+    """Dynamics every sampled intruder track is flown with; the ownship's are these with its performance
+    (:class:`OwnshipConf`) on top."""
 
     max_bank_deg: float = MISSING
     max_accel_kt_s: float = MISSING
@@ -63,6 +64,27 @@ class TrackLimitsConf:
     max_descent_fpm: float = MISSING
     min_speed_kt: float = MISSING
     max_speed_kt: float = MISSING
+
+
+@dataclass
+class OwnshipConf:
+    """The ownship's performance: its sampled track and every mitigated manoeuvre are flown within it.
+    A null takes the value the DAA's bands assume (``solver.bands``) or, for the climb and descent
+    rates, the intruders' ``track_limits``: bands and flight read the same values unless set apart."""
+
+    name: str = MISSING
+    """the name the metrics rows carry (scenario/ownship=<name>)"""
+    turn_rate_deg_s: Optional[float] = MISSING
+    """the turn rate it turns at, at most (null: solver.bands.turn_rate_deg_s); the bank limit of
+    track_limits applies too"""
+    vertical_accel_g: Optional[float] = MISSING
+    """the vertical acceleration a vertical-speed change is flown at (null: solver.bands.vertical_accel_g)"""
+    horizontal_accel_mps2: Optional[float] = MISSING
+    """the acceleration of a speed change (null: solver.bands.horizontal_accel_mps2)"""
+    max_climb_fpm: Optional[float] = MISSING
+    """its climb limit, also R6's maximum vertical rate (null: track_limits.max_climb_fpm)"""
+    max_descent_fpm: Optional[float] = MISSING
+    """its descent limit (null: track_limits.max_descent_fpm)"""
 
 
 @dataclass
@@ -113,6 +135,7 @@ class SafetyScenarioConf:
     """with the batch index: the batch's random stream"""
     duration_s: int = MISSING
     """length of every track (1 s steps)"""
+    ownship: OwnshipConf = MISSING
     own_profile: Optional[OwnProfileConf] = MISSING
     """null: the ownship's track is sampled from the model too"""
     intruder_equipage: IntruderEquipageConf = MISSING

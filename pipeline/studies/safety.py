@@ -246,8 +246,11 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
             cfg["solver"]["name"], sc["intruder_equipage"]["name"] == "tcas2", cfg["solver"].get("responds", True)
         )
         sv = (cfg.get("surveillance") or {}).get("name", "perfect")
+        own = safety_models.ownship_label(sc["ownship"], cfg["solver"]["bands"])
         rows.append(
-            metrics.safety_metrics(frame, n_boot, seed, labels).assign(system=system, **{"surveillance": sv, **extra})
+            metrics.safety_metrics(frame, n_boot, seed, labels).assign(
+                system=system, **{"surveillance": sv, "ownship": own, **extra}
+            )
         )
         samplings.append(sampling.assign(**extra))
         alerts.append(metrics.alerting(frame).assign(**extra))

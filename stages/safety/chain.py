@@ -4,6 +4,7 @@ metrics over every batch of a sweep are ``pipeline.studies.safety``'s."""
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from pathlib import Path
 
@@ -13,7 +14,6 @@ from config import experiment
 from config.air import models as air_models
 from config.resolvers import models as resolver_models
 from config.safety import models as safety_models
-from config.safety import schema as safety
 from config.surveillance import models as surveillance_models
 from models import units as u
 from models.air.resolution.resolvers import BandsResolver
@@ -26,8 +26,10 @@ PLOT = Deferred("stages.safety.plot", "render")  # matplotlib only when the figu
 log = logging.getLogger("pipeline")
 
 
-def batch_params(sc: safety.SafetyScenarioConf, sv=None) -> simulate.BatchParams:
-    """The batch's SI parameters; ``sv`` the surveillance group (None or perfect: the true states)."""
+def batch_params(cfg: experiment.Config) -> simulate.BatchParams:
+    """The batch's SI parameters: the scenario, its ownship's performance against the pilot's bands
+    (``solver.bands``) and the surveillance group (None or perfect: the true states)."""
+    sc, sv = cfg.scenario, cfg.surveillance
     p = sc.own_profile
     fixed = {i: v - 1 for i, v in ((0, sc.geographic_domain), (1, sc.airspace_class)) if v is not None}
     return simulate.BatchParams(
@@ -41,6 +43,7 @@ def batch_params(sc: safety.SafetyScenarioConf, sv=None) -> simulate.BatchParams
         layers=np.asarray(sc.altitude_layers_ft, float) * u.FT,
         pairing=safety_models.pairing_of(sc),
         limits=safety_models.limits_of(sc),
+        own_limits=safety_models.own_limits_of(sc, cfg.solver.bands),
         own_profile=None if p is None else simulate.OwnProfile(p.speed_kt * u.KT, p.vs_fpm * u.FPM, p.alt_ft * u.FT),
         intruder_tcas=safety_models.intruder_tcas_of(sc),
         chunk=int(sc.pairing.chunk),
@@ -66,7 +69,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         "simulate",
         simulate.run,
         safety_models.model_path(sc),
-        batch_params(sc, cfg.surveillance),
+        batch_params(cfg),
         resolver,
         safety_models.pilot_of(cfg.solver),
         alerter(cfg),
@@ -90,6 +93,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
             cfg.solver.name, sc.intruder_equipage.name == "tcas2", getattr(cfg.solver, "responds", True)
         ),
         surveillance=cfg.surveillance.name,
+        ownship=safety_models.ownship_label(dataclasses.asdict(sc.ownship), dataclasses.asdict(cfg.solver.bands)),
     )
     files += tables.write_named(table, run_dir / "tables", "safety_metrics", title)
     files += tables.write_named(sampling, run_dir / "tables", "safety_sampling", title)

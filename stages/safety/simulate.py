@@ -45,7 +45,8 @@ class BatchParams:
     fixed: dict  # initial-network variable index -> 0-based bin held for both aircraft
     layers: np.ndarray  # m AGL, altitude-layer edges (initial altitude uniform inside the layer)
     pairing: ep.PairingParams
-    limits: et.TrackLimits
+    limits: et.TrackLimits  # the intruders' dynamics
+    own_limits: et.TrackLimits  # the ownship's: its sampled track and its manoeuvres
     own_profile: OwnProfile | None
     intruder_tcas: object  # models.air.tcas.intruder_response.IntruderTCAS, or None: the intruder on its track
     chunk: int  # candidate pairs drawn at a time
@@ -57,10 +58,10 @@ class BatchParams:
     )
 
 
-def _sampled(model, n, prm: BatchParams, rng) -> tuple[et.Tracks, np.ndarray, int]:
+def _sampled(model, n, prm: BatchParams, rng, limits: et.TrackLimits) -> tuple[et.Tracks, np.ndarray, int]:
     s = et.sample(model, n, prm.duration, rng, prm.layers, prm.alpha, prm.fixed, prm.conditioning)
     layer = s.bins[0, :, list(model.labels).index("L")] + 1
-    return et.fly(model, s.values, prm.limits, rng), layer, s.redrawn
+    return et.fly(model, s.values, limits, rng), layer, s.redrawn
 
 
 def _profile(p: OwnProfile, n, steps, rng) -> et.Tracks:
@@ -109,8 +110,8 @@ def encounters(model: em.EncounterModel, prm: BatchParams, rng: np.random.Genera
             )
             r0 = 0
         else:
-            own, ol, r0 = _sampled(model, m, prm, rng)
-        intr, il, r1 = _sampled(model, m, prm, rng)
+            own, ol, r0 = _sampled(model, m, prm, rng, prm.own_limits)
+        intr, il, r1 = _sampled(model, m, prm, rng, prm.limits)
         enc, idx, r = ep.pair(own, intr, prm.pairing, rng)
         rej.add(r)
         redrawn += r0 + r1
@@ -203,7 +204,9 @@ def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.Data
     if prm.surveillance is not None:  # its own random stream: the same encounters under every sensor
         srng = np.random.default_rng(np.random.SeedSequence([prm.seed, prm.batch, 1]))
         view = tracking.view(*prm.surveillance, own0, intr, 1.0, srng)
-    own1, intr1, first_ra = ef.fly_mitigated(enc, resolver, pilot, prm.limits, alerter, rng, prm.intruder_tcas, view)
+    own1, intr1, first_ra, first_man = ef.fly_mitigated(
+        enc, resolver, pilot, prm.limits, alerter, rng, prm.intruder_tcas, view, prm.own_limits
+    )
     t = enc.own.t
     out0 = outcomes.outcome(own0, intr, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v, view)
     out1 = outcomes.outcome(own1, intr1, t, alerter, pilot.level, prm.nmac_h, prm.nmac_v, view)
@@ -218,6 +221,8 @@ def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.Data
         "alert_lead_s": lead,
         "t_intruder_ra_s": first_ra,  # the equipped intruder's first RA in the mitigated flight (NaN: none)
         **track_columns(view, out0.t_alert, prm.n),
+        "first_manoeuvre": np.asarray(ef.MANOEUVRES)[first_man],
+        **{f"own_{k}_mitigated_{unit}": v for (k, unit), v in outcomes.flown_extremes(own1, t).items()},
     }
     for tag, o in (("unmitigated", out0), ("mitigated", out1)):
         cols |= {

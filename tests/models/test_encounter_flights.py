@@ -61,7 +61,7 @@ def test_the_pilot_flying_the_track_resolution_prevents_most_nmacs():
     enc, resolver, alerter = _setup()
     pilot = pilot_models.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir", margin=0.0, vs_margin=0.0)
     own0, intr = ef.unmitigated(enc)
-    own = ef.mitigated(enc, resolver, pilot, LIMITS, alerter)
+    own, _ = ef.mitigated(enc, resolver, pilot, LIMITS, alerter)
     k_alert = np.argmax(
         outcomes.outcome(own0, intr, enc.own.t, alerter, 2, 1.0, 1.0).t_alert[None] == enc.own.t[:, None], axis=0
     )
@@ -77,7 +77,7 @@ def test_the_vertical_pilot_changes_the_vertical_rate_alone_and_prevents_most_nm
     enc, resolver, alerter = _setup()
     pilot = pilot_models.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="vs", margin=0.0, vs_margin=300 * u.FPM)
     own0, intr = ef.unmitigated(enc)
-    own = ef.mitigated(enc, resolver, pilot, LIMITS, alerter)
+    own, _ = ef.mitigated(enc, resolver, pilot, LIMITS, alerter)
     heading0 = np.arctan2(own0[:, :, 3], own0[:, :, 4])
     heading = np.arctan2(own[:, :, 3], own[:, :, 4])
     np.testing.assert_allclose(np.cos(heading - heading0), 1.0, atol=1e-9)  # straight tracks: heading kept
@@ -112,7 +112,7 @@ def test_the_deterministic_operator_manoeuvres_8_s_after_a_warning_and_19_s_afte
     k_alert = np.argmax(lv >= 2, axis=0)
     for coord, delay in ((3, 19), (1, 8)):  # coordination below the warning level / never
         op = _operator(True, coord)
-        own, _, _ = ef.mitigated_operator(enc, resolver, op, LIMITS, alerter, np.random.default_rng(0))
+        own, _, _, _ = ef.mitigated_operator(enc, resolver, op, LIMITS, alerter, np.random.default_rng(0))
         for e, k in enumerate(k_alert):
             np.testing.assert_allclose(own[: k + delay + 1, e], own0[: k + delay + 1, e])
             assert not np.allclose(own[k + delay + 1, e], own0[k + delay + 1, e]), (coord, e)
@@ -121,11 +121,11 @@ def test_the_deterministic_operator_manoeuvres_8_s_after_a_warning_and_19_s_afte
 def test_the_stochastic_operator_prevents_most_nmacs_and_returns_only_when_the_return_is_clear():
     enc, resolver, alerter = _setup(n=24, seed=3)
     own0, intr = ef.unmitigated(enc)
-    own, _, _ = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
+    own, _, _, _ = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
     base = outcomes.outcome(own0, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     mit = outcomes.outcome(own, intr, enc.own.t, alerter, 2, 500 * u.FT, 100 * u.FT)
     assert base.nmac.all() and mit.nmac.sum() <= base.nmac.sum() // 4, (mit.nmac.sum(), base.nmac.sum())
-    again, _, _ = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
+    again, _, _, _ = ef.fly_mitigated(enc, resolver, _operator(False), LIMITS, alerter, np.random.default_rng(1))
     np.testing.assert_array_equal(own, again)  # the same stream, the same flights
 
 
@@ -147,7 +147,7 @@ def test_an_intruder_with_tcas_flies_its_ras_with_the_standard_response_and_prev
     own0, intr0 = ef.unmitigated(enc)
     asleep = dataclasses.replace(_operator(True), initial_delay=(1000.0, 0.0))
     equip = _intruder_tcas()
-    own, intr, first_ra = ef.fly_mitigated(enc, resolver, asleep, LIMITS, alerter, np.random.default_rng(0), equip)
+    own, intr, first_ra, _ = ef.fly_mitigated(enc, resolver, asleep, LIMITS, alerter, np.random.default_rng(0), equip)
     np.testing.assert_allclose(own, own0)  # the ownship never manoeuvred
     turn = np.arctan2(intr[:, :, 3], intr[:, :, 4]) - np.arctan2(intr0[:, :, 3], intr0[:, :, 4])
     np.testing.assert_allclose(np.cos(turn), 1.0, atol=1e-9)  # the heading kept: TCAS is vertical only
@@ -163,3 +163,48 @@ def test_an_intruder_with_tcas_flies_its_ras_with_the_standard_response_and_prev
     with np.testing.assert_raises(ValueError):  # the fixed-delay pilot does not fly against a responding intruder
         pilot = pilot_models.PilotModel(delay=5.0, level=2, clear_s=10.0, dimension="hdir", margin=0.0, vs_margin=0.0)
         ef.fly_mitigated(enc, resolver, pilot, LIMITS, alerter, np.random.default_rng(0), equip)
+
+
+OWN = TrackLimits(**{**LIMITS.__dict__, "max_turn_rate": np.radians(3.0), "max_vs_accel": 0.25 * u.G0})
+
+
+def test_the_ownship_flies_its_manoeuvres_within_its_own_performance():
+    """With a turn-rate limit (3 deg/s) and a vertical acceleration (0.25 g) every mitigated flight
+    stays within them; the same flights with the bank alone (30 deg at 146 kt: 4 deg/s) turn faster,
+    so the check can fail."""
+    enc, resolver, alerter = _setup()
+    for pilot in (_operator(False), _operator(True)):
+        own, _, _, first = ef.fly_mitigated(
+            enc, resolver, pilot, LIMITS, alerter, np.random.default_rng(3), None, None, OWN
+        )
+        ext = outcomes.flown_extremes(own, enc.own.t)
+        assert (ext[("max_turn_rate", "deg_s")] <= 3.0 + 1e-6).all()
+        assert (ext[("max_vertical_accel", "g")] <= 0.25 + 1e-6).all()
+        assert (first > 0).all() and set(np.asarray(ef.MANOEUVRES)[first]) <= set(ef.MANOEUVRES[1:5])
+        bank_only, _, _, _ = ef.fly_mitigated(enc, resolver, pilot, LIMITS, alerter, np.random.default_rng(3))
+        assert outcomes.flown_extremes(bank_only, enc.own.t)[("max_turn_rate", "deg_s")].max() > 3.5
+
+
+def test_flown_extremes_read_the_turn_and_the_vertical_acceleration_of_the_states():
+    t = np.arange(4.0)
+    trk = np.radians([350.0, 355.0, 1.0, 1.0])  # 5 deg/s, then 6 deg/s across north, then none
+    vz = np.array([0.0, 1.0, 3.0, 3.0])  # 2 m/s^2 at most
+    st = np.zeros((4, 1, 6))
+    st[:, 0, 3], st[:, 0, 4], st[:, 0, 5] = 50 * np.sin(trk), 50 * np.cos(trk), vz
+    ext = outcomes.flown_extremes(st, t)
+    assert np.isclose(ext[("max_turn_rate", "deg_s")][0], 6.0)
+    assert np.isclose(ext[("max_vertical_accel", "g")][0], 2.0 / u.G0)
+
+
+def test_r6_prefers_a_turn_by_the_ownship_maximum_rates_as_its_simulink_lookups_index_prob_turn():
+    """uas_pilot_model_r6.slx: rows by |max vertical rate| (-1, 1e-6, 1000 + 1e-6 ft/min), columns by
+    |max turn rate| (-1, 1e-6, 2 + 1e-6 deg/s), flat lookups; R6's default table."""
+    op = _operator(False)
+    fpm, dps = u.FPM, np.radians(1.0)
+    assert pilot_models.turn_preference(op, 3 * dps, 3000 * fpm) == 0.4
+    assert pilot_models.turn_preference(op, 3 * dps, 1000 * fpm) == 0.65  # 1000 is not above 1000 + 1e-6
+    assert pilot_models.turn_preference(op, 3 * dps, 500 * fpm) == 0.65
+    assert pilot_models.turn_preference(op, 2 * dps, 500 * fpm) == 0.5  # 2 deg/s: the middle column
+    assert pilot_models.turn_preference(op, 3 * dps, 0.0) == 1.0  # cannot climb: always turn
+    assert pilot_models.turn_preference(op, 0.0, 500 * fpm) == 0.0  # cannot turn: never
+    assert pilot_models.turn_preference(op, -3 * dps, -3000 * fpm) == 0.4  # magnitudes (R6's Abs)

@@ -117,3 +117,20 @@ def test_a_headwind_slows_the_ground_speed_and_still_reaches_the_end():
     head = fts.simulate(["A"], r, [PERF], 1.0, 1200.0, (-60 * u.KT, 0.0))
     assert len(head.t) > len(calm.t)  # later at the end of the leg
     assert len(head.t) * 340 == pytest.approx(len(calm.t) * 400, rel=0.02)
+
+
+def test_a_turn_rate_limit_and_a_vertical_acceleration_bound_the_point_mass():
+    """pointmass.step: the turn at min(bank-limited rate, turn-rate limit), the vertical speed moving
+    at the vertical acceleration; without them the bank alone limits the turn and vs is flown at once."""
+    import numpy as np
+
+    from models.air.flight import pointmass
+
+    s = pointmass.State(*(np.zeros(1) for _ in range(3)), np.zeros(1), np.full(1, 60.0), np.zeros(1))
+    one = lambda x: np.array([x])  # noqa: E731
+    base = dict(max_bank=np.radians(one(30.0)), max_accel=one(1.0), max_climb=one(20.0), max_descent=one(20.0))
+    free = pointmass.step(s, np.radians([90.0]), [60.0], [10.0], pointmass.Limits(**base), ([30.0], [100.0]), 1.0)
+    assert np.isclose(free.trk[0], pointmass.max_turn_rate(60.0, np.radians(30.0))) and free.vs[0] == 10.0
+    lim = pointmass.Limits(**base, max_turn_rate=np.radians(one(3.0)), max_vs_accel=one(2.0))
+    cap = pointmass.step(s, np.radians([90.0]), [60.0], [10.0], lim, ([30.0], [100.0]), 1.0)
+    assert np.isclose(cap.trk[0], np.radians(3.0)) and np.isclose(cap.vs[0], 2.0)

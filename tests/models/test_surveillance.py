@@ -202,7 +202,7 @@ def _batch(overrides, n=60):
 
     cfg = project_config(["scenario=safety_uncor", f"scenario.n_encounters={n}", *overrides])
     resolver = BandsResolver(name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1)
-    prm = chain.batch_params(cfg.scenario, cfg.surveillance)
+    prm = chain.batch_params(cfg)
     return simulate.run(
         safety_models.model_path(cfg.scenario), prm, resolver, safety_models.pilot_of(cfg.solver), chain.alerter(cfg)
     )[0]

@@ -127,7 +127,7 @@ def _pairs(proposal, n, seed):
     from stages.safety import chain, simulate
 
     cfg = compose_config("scenario=safety_uncor", f"scenario.pairing.proposal={proposal}", f"scenario.n_encounters={n}")
-    prm = chain.batch_params(cfg.scenario)
+    prm = chain.batch_params(cfg)
     b = simulate.encounters(read_model(safety_models.model_path(cfg.scenario)), prm, np.random.default_rng(seed))
     e, k = b.enc, prm.pairing.tca
     v1 = np.sqrt(np.maximum(e.own.tas[k] ** 2 - e.own.vs[k] ** 2, 0.01))
@@ -185,6 +185,9 @@ def test_the_weight_check_passes_with_the_weights_and_fails_with_a_factor_droppe
         ("solver.bands.step_hdir_deg=1e-9", "solver.bands.step_hdir_deg"),
         ("solver.bands.max_vs_fpm=1e300", "solver.bands.max_vs_fpm"),
         ("surveillance=radar surveillance.field_of_regard_az_deg=400", "surveillance"),
+        ("scenario.ownship.turn_rate_deg_s=0", "scenario.ownship.turn_rate_deg_s"),  # cannot fly its bands
+        ("scenario.ownship.vertical_accel_g=-0.1", "scenario.ownship.vertical_accel_g"),
+        ("scenario.ownship.max_climb_fpm=1e300", "scenario.ownship.max_climb_fpm"),
     ],
 )
 def test_a_bad_safety_value_is_one_line_naming_it(override, words):
@@ -327,3 +330,29 @@ def test_the_study_reads_what_a_manifest_vouches_for_with_care(sweep, tmp_path, 
     err = [ln for ln in capsys.readouterr().err.splitlines() if ln.strip()]
     assert len(err) == 1 and err[0].startswith("error: ") and words in err[0], err
     assert not (copy / "safety_metrics.csv").exists()
+
+
+def test_a_batch_flies_the_ownship_within_its_performance_and_names_it(tmp_path_factory):
+    """Every encounter's mitigated ownship turns at most at its 3 deg/s and changes vertical speed at
+    most at 0.25 g (the bands'); set apart (2 deg/s), the limit moves and the row says so; the first
+    manoeuvres are of the documented kinds, turns among them near R6's preference (0.4)."""
+    from tests.helpers import run_pipeline
+
+    shares = {}
+    for rate in (None, 2.0):
+        extra = () if rate is None else (f"scenario.ownship.turn_rate_deg_s={rate}",)
+        run, _ = run_pipeline(
+            tmp_path_factory, "own", "scenario=safety_uncor", "scenario.n_encounters=300", "plot.enabled=false", *extra
+        )
+        frame = pd.read_parquet(run / "results" / "encounters.parquet")
+        limit = 3.0 if rate is None else rate
+        assert (frame.own_max_turn_rate_mitigated_deg_s <= limit + 1e-6).all()
+        assert frame.own_max_turn_rate_mitigated_deg_s.max() > limit - 0.01  # the limit is reached, not idle
+        assert (frame.own_max_vertical_accel_mitigated_g <= 0.25 + 1e-6).all()
+        assert set(frame.first_manoeuvre) <= {"none", "turn_left", "turn_right", "climb", "descend", "speed"}
+        acted = frame[frame.first_manoeuvre != "none"]
+        shares[rate] = acted.first_manoeuvre.str.startswith("turn").mean()
+        table = pd.read_csv(run / "tables" / "safety_metrics.csv")
+        named = "manned" if rate is None else "manned (flown apart from its bands: turn_rate_deg_s=2)"
+        assert (table.ownship == named).all()
+    assert 0.25 <= shares[None] <= 0.6, shares

@@ -4,11 +4,14 @@ Lateral and longitudinal motion are decoupled and linked through bank and
 flight-path angle.  One step of length dt:
 
 * turn:  psi_dot = g tan(phi) / V, |phi| <= phi_max, so the track moves
-  toward the commanded track by at most g tan(phi_max) / V * dt;
+  toward the commanded track by at most g tan(phi_max) / V * dt, and by at most
+  ``max_turn_rate`` * dt where the aircraft has a turn-rate limit (a UAS flying rate turns);
 * speed: V moves toward the commanded TAS by at most a_max * dt and stays
   inside the envelope [V_min(h), V_max(h)];
 * vertical: the commanded vertical speed is clipped to
-  [-max_descent, max_climb]; gamma = asin(vs / V);
+  [-max_descent, max_climb] and, where the aircraft has a vertical acceleration ``max_vs_accel``,
+  reached at that rate (vs moves by at most max_vs_accel * dt); without one it is flown at once;
+  gamma = asin(vs / V);
 * position: x += (V cos(gamma) sin(psi) + w_e) dt (east), y += (V cos(gamma)
   cos(psi) + w_n) dt (north), h += vs dt, using the updated heading, speed and
   vertical speed; (w_e, w_n) is a constant wind, the same for every aircraft.
@@ -45,12 +48,16 @@ class State:
 
 @dataclass(frozen=True)
 class Limits:
-    """Per-aircraft limits as (n,) arrays (SI)."""
+    """Per-aircraft limits as (n,) arrays (SI): bank (rad), longitudinal acceleration (m/s^2), climb and
+    descent rates (m/s); optionally a turn-rate limit (rad/s) and a vertical acceleration (m/s^2), None
+    where the aircraft has none (the bank alone limits its turns; its vertical speed changes at once)."""
 
     max_bank: np.ndarray
     max_accel: np.ndarray
     max_climb: np.ndarray
     max_descent: np.ndarray
+    max_turn_rate: np.ndarray | None = None
+    max_vs_accel: np.ndarray | None = None
 
 
 def wrap_pi(a):
@@ -77,6 +84,8 @@ def heading_for_course(course, tas, vs, wind):
 def step(state: State, trk_cmd, tas_cmd, vs_cmd, limits: Limits, speed_bounds, dt: float, wind=(0.0, 0.0)) -> State:
     """Advance every aircraft by dt toward its commands (heading, TAS, vertical speed) within its limits."""
     rate = max_turn_rate(state.tas, limits.max_bank)
+    if limits.max_turn_rate is not None:
+        rate = np.minimum(rate, limits.max_turn_rate)
     dpsi = np.clip(wrap_pi(trk_cmd - state.trk), -rate * dt, rate * dt)
     trk = np.mod(state.trk + dpsi, 2.0 * np.pi)
     vmin, vmax = speed_bounds
@@ -84,6 +93,8 @@ def step(state: State, trk_cmd, tas_cmd, vs_cmd, limits: Limits, speed_bounds, d
     dv = np.clip(target - state.tas, -limits.max_accel * dt, limits.max_accel * dt)
     tas = state.tas + dv
     vs = np.clip(vs_cmd, -limits.max_descent, limits.max_climb)
+    if limits.max_vs_accel is not None:
+        vs = state.vs + np.clip(vs - state.vs, -limits.max_vs_accel * dt, limits.max_vs_accel * dt)
     vs = np.clip(vs, -tas, tas)
     gs = np.sqrt(np.maximum(tas**2 - vs**2, 0.0))
     return replace(

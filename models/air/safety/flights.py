@@ -32,6 +32,16 @@ from models.air.safety.tracks import TrackLimits, Tracks
 from models.air.tcas import intruder_response as ir
 from models.air.wellclear import dwc as wellclear
 
+MANOEUVRES = ("none", "turn_left", "turn_right", "climb", "descend", "speed")  # first_manoeuvre's values
+
+
+def manoeuvre_code(track: float, vs: float, new_track: float, new_vs: float, vertical: bool) -> int:
+    """The index in :data:`MANOEUVRES` of a command away from (track rad, vs m/s): a turn to the
+    right is clockwise (the track from north grows), a climb a larger vertical speed."""
+    if vertical:
+        return 3 if new_vs > vs else 4
+    return 2 if pointmass.wrap_pi(new_track - track) > 0 else 1
+
 
 def _states(tr: Tracks, k) -> np.ndarray:
     gs = np.sqrt(np.maximum(tr.tas[k] ** 2 - tr.vs[k] ** 2, 0.0))
@@ -73,9 +83,11 @@ def _track_state(tr: Tracks, k: int) -> pointmass.State:
 
 def mitigated(
     enc: Encounters, resolver, pilot: PilotModel, limits: TrackLimits, alerter: wellclear.Alerter, view=None
-) -> np.ndarray:
+) -> tuple[np.ndarray, np.ndarray]:
     """The ownship's states (T, n, 6) flown with the DAA and the pilot model (the intruder's are those
-    of :func:`unmitigated`).  ``resolver``: a ``models.air.resolution.resolvers.BandsResolver`` (its bands).
+    of :func:`unmitigated`), and each encounter's first manoeuvre (an index in :data:`MANOEUVRES`).
+    ``resolver``: a ``models.air.resolution.resolvers.BandsResolver`` (its bands); ``limits``: the
+    ownship's performance (its turn-rate limit and vertical acceleration, where it has them).
 
     Every encounter is flown on one clock.  From ``delay`` s after the first alert at ``level`` the
     pilot holds the resolution of the bands on the preferred side of its dimension (``margin`` /
@@ -97,8 +109,9 @@ def mitigated(
         >= pilot.level
     )
     k0 = np.where(alert.any(axis=0), np.argmax(alert, axis=0) + int(round(pilot.delay)), T)
+    first_man = np.zeros(n, dtype=np.int8)
     if not (k0 < T - 1).any():
-        return out
+        return out, first_man
     lim, bounds = _limits(limits, n)
     first = int(k0.min())
     s = _track_state(tr, first)
@@ -120,6 +133,9 @@ def mitigated(
                 target_vs[f[j]] = float(pick) + (pilot.vs_margin if b.preferred_up else -pilot.vs_margin)
             elif np.isfinite(pick):
                 target[f[j]] = float(pick) + (pilot.margin if b.preferred_up else -pilot.margin)
+            if np.isfinite(pick) and first_man[f[j]] == 0:
+                trk_j = float(np.arctan2(st[j, 3], st[j, 4]))
+                first_man[f[j]] = manoeuvre_code(trk_j, float(st[j, 5]), target[f[j]], target_vs[f[j]], vertical)
         quiet[f] = np.where(alerted, 0.0, quiet[f] + 1.0)
         returning[f] = ~alerted & (returning[f] | (quiet[f] >= pilot.clear_s))
         hold = flying & ~returning  # the resolution; the other commands held
@@ -138,14 +154,11 @@ def mitigated(
         s = pointmass.State(
             *(np.where(on_track, getattr(nxt, a), getattr(s, a)) for a in ("x", "y", "h", "trk", "tas", "vs"))
         )
-    return out
+    return out, first_man
 
 
 def _limits(limits: TrackLimits, n: int):
-    lim = pointmass.Limits(
-        *(np.full(n, x) for x in (limits.max_bank, limits.max_accel, limits.max_climb, limits.max_descent))
-    )
-    return lim, (np.full(n, limits.v_min), np.full(n, limits.v_max))
+    return limits.per_aircraft(n), (np.full(n, limits.v_min), np.full(n, limits.v_max))
 
 
 def _probe(st: np.ndarray, trk: np.ndarray, vz: np.ndarray) -> np.ndarray:
@@ -176,10 +189,13 @@ def mitigated_operator(
     rng: np.random.Generator,
     intruder_tcas: ir.IntruderTCAS | None = None,
     view=None,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The ownship's and the intruder's states (T, n, 6) and each intruder's first RA time (s, NaN
-    without one) flown with the DAA and DEGAS's operator
-    model, every encounter on one clock.  Each encounter is on its track, waiting to respond (an
+    own_limits: TrackLimits | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The ownship's and the intruder's states (T, n, 6), each intruder's first RA time (s, NaN
+    without one) and each encounter's first manoeuvre (an index in :data:`MANOEUVRES`) flown with the
+    DAA and DEGAS's operator model, every encounter on one clock.  ``limits``: the intruder's dynamics;
+    ``own_limits`` (default ``limits``): the ownship's, which also set R6's turn preference
+    (:func:`models.air.safety.pilot.turn_preference`).  Each encounter is on its track, waiting to respond (an
     alert at the trigger level started the response delay), manoeuvring (the chosen track or
     vertical speed held, asked again at each re-evaluation while the held command would itself
     alert), or returning (its track's commands, flown from where it is).  An alert while on the
@@ -192,7 +208,11 @@ def mitigated_operator(
     T, n = own.shape[:2]
     out = own.copy()
     tr = enc.own
+    own_limits = limits if own_limits is None else own_limits
     lim, bounds = _limits(limits, n)
+    own_lim, own_bounds = _limits(own_limits, n)
+    p_turn = om.turn_preference(op, own_limits.turn_rate_limit(), own_limits.max_climb)
+    first_man = np.zeros(n, dtype=np.int8)
     s = _track_state(tr, 0)
     phase = np.zeros(n, dtype=np.int8)
     k_act, k_next, quiet = np.zeros(n), np.zeros(n), np.zeros(n)
@@ -206,10 +226,13 @@ def mitigated_operator(
 
     def decide(j, k, st_j, level_j):
         b = _bands(solver, st_j, it[j], alerter, view, k, j, dims)
-        pick = om.choose(op, float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi)), float(st_j[5]), level_j, b, rng)
+        trk_j = float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi))
+        pick = om.choose(op, trk_j, float(st_j[5]), p_turn, b, rng)
         if pick is None:
             return False
         vertical[j] = pick[0] == "vs"
+        if first_man[j] == 0:
+            first_man[j] = manoeuvre_code(trk_j, float(st_j[5]), pick[1], pick[1], vertical[j])
         if vertical[j]:
             target_vs[j], target[j] = pick[1], float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi))
         else:
@@ -254,7 +277,7 @@ def mitigated_operator(
             np.where(hold, s.tas, tr.tas[k + 1]),
             np.where(hold & vertical, target_vs, np.where(hold, s.vs, tr.vs[k + 1])),
         )
-        s = _advance(s, tr, k, deviated, cmds, lim, bounds)
+        s = _advance(s, tr, k, deviated, cmds, own_lim, own_bounds)
         out[k + 1] = _rows(s, np.arange(n))
         if response is not None:
             flying, vs_cmd = response.command(float(tr.t[k]), it, st, si.vs, 1.0)
@@ -270,7 +293,7 @@ def mitigated_operator(
             si = _advance(si, ti, k, intr_off, cmds, lim, bounds)
             intr_out[k + 1] = _rows(si, np.arange(n))
     first_ra = np.full(n, np.nan) if response is None else response.first_ra
-    return out, intr_out, first_ra
+    return out, intr_out, first_ra, first_man
 
 
 def fly_mitigated(
@@ -282,8 +305,10 @@ def fly_mitigated(
     rng,
     intruder_tcas=None,
     view=None,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The mitigated flights (ownship, intruder states (T, n, 6), the intruders' first RA times) for
+    own_limits: TrackLimits | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The mitigated flights (ownship, intruder states (T, n, 6), the intruders' first RA times, the
+    ownship's first manoeuvres) for
     either pilot: :class:`PilotModel` (the fixed-delay pilot; intruders on their tracks) or
     :class:`models.air.safety.pilot.OperatorModel` (DEGAS's; intruders with ``intruder_tcas``
     respond).
@@ -297,7 +322,7 @@ def fly_mitigated(
     pilot : PilotModel or models.air.safety.pilot.OperatorModel
         Who flies the ownship's resolution.
     limits : TrackLimits
-        The aircraft dynamics (SI).
+        The intruder's dynamics (SI).
     alerter : models.air.wellclear.dwc.Alerter
         The DWC alerter.
     rng : numpy.random.Generator
@@ -306,15 +331,21 @@ def fly_mitigated(
         The intruders' TCAS II (operator model only); None: unequipped intruders.
     view : models.air.surveillance.tracking.TrackView, optional
         The DAA's surveillance; None: the true intruder.
+    own_limits : TrackLimits, optional
+        The ownship's performance, every manoeuvre flown within it (turn-rate limit, vertical
+        acceleration); None: ``limits``.
 
     Returns
     -------
     tuple of numpy.ndarray
-        Ownship and intruder states (T, n, 6) (m, m/s) and each intruder's first RA time (n,) (s, NaN: none).
+        Ownship and intruder states (T, n, 6) (m, m/s), each intruder's first RA time (n,) (s, NaN:
+        none) and each encounter's first manoeuvre (n,) (an index in :data:`MANOEUVRES`).
     """
+    own_limits = limits if own_limits is None else own_limits
     if isinstance(pilot, om.OperatorModel):
-        return mitigated_operator(enc, resolver, pilot, limits, alerter, rng, intruder_tcas, view)
+        return mitigated_operator(enc, resolver, pilot, limits, alerter, rng, intruder_tcas, view, own_limits)
     if intruder_tcas is not None:
         raise ValueError("an intruder with TCAS II is flown with the operator model (solver=pilot_degas)")
     _, intr = unmitigated(enc)
-    return mitigated(enc, resolver, pilot, limits, alerter, view), intr, np.full(intr.shape[1], np.nan)
+    own, first = mitigated(enc, resolver, pilot, own_limits, alerter, view)
+    return own, intr, np.full(intr.shape[1], np.nan), first

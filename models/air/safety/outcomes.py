@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from models.air.wellclear import dwc as wellclear
+from models.units import G0
 
 
 @dataclass(frozen=True)
@@ -100,3 +101,30 @@ def daa_alerts(own_rows, intr_rows, alerter, view, k, idx) -> wellclear.DWCResul
     if view is None:
         return wellclear.evaluate(*relative(own_rows, intr_rows), alerter)
     return view.evaluate(own_rows, intr_rows, alerter, k, idx)
+
+
+def flown_extremes(states: np.ndarray, t: np.ndarray) -> dict:
+    """The largest turn rate and vertical acceleration of flights given as states, over the flight.
+
+    Parameters
+    ----------
+    states : numpy.ndarray
+        float (T, n, 6): x, y, z (m) and vx, vy, vz (m/s) of each aircraft at each step.
+    t : numpy.ndarray
+        float (T,): the step times (s).
+
+    Returns
+    -------
+    dict
+        ``{("max_turn_rate", "deg_s"): (n,), ("max_vertical_accel", "g"): (n,)}``: the largest
+        |change of the ground track| per second (deg/s) and |change of the vertical speed| per
+        second in units of standard gravity, between consecutive steps.
+    """
+    dt = np.diff(t)[:, None]
+    trk = np.arctan2(states[..., 3], states[..., 4])
+    dtrk = np.abs(np.pi - np.mod(np.pi - np.diff(trk, axis=0), 2.0 * np.pi))
+    dvz = np.abs(np.diff(states[..., 5], axis=0))
+    return {
+        ("max_turn_rate", "deg_s"): np.degrees(dtrk / dt).max(axis=0),
+        ("max_vertical_accel", "g"): (dvz / dt).max(axis=0) / G0,
+    }

@@ -15,10 +15,12 @@ Manoeuvre.  From the guidance bands at the time it acts: the smallest turn to th
 right that leaves the conflict bands, the one with the smaller deviation taken with probability
 ``p_follow_min`` (always when the two differ by more than ``max_relative_turn``), enlarged by
 ``Gamma(k_turn, theta_turn) + offset_turn`` (never reversed); or a vertical-speed resolution on the
-side of the smaller change.  A turn is preferred with probability ``prob_turn[row, col]`` (row: own
-vertical rate <= 0, <= 1000 ft/min, above; column: the alert level 1..3), and is taken when preferred
-and its side is at least as clear as the vertical one, or when only it is available
-(``chooseBetweenHorzAndVert``).  The flights are ``models.air.safety.flights``.
+side of the smaller change.  A turn is preferred with probability ``prob_turn[row, col]``, indexed as
+R6's Simulink model indexes it (``uas_pilot_model_r6.slx``: two flat 1-D lookups feeding a selector,
+not the alert level the ``.m`` comments suggest): the row by the ownship's maximum vertical rate
+(breakpoints -1, 0 + 1e-6, 1000 + 1e-6 ft/min), the column by its maximum turn rate (-1, 0 + 1e-6,
+2 + 1e-6 deg/s) -- 0.4 for an ownship that turns 3 deg/s and climbs above 1000 ft/min, 0.65 at or
+below (:func:`turn_preference`).  The turn is taken when preferred, or when only it is available.  The flights are ``models.air.safety.flights``.
 
 :class:`PilotModel` is the simpler fixed-delay pilot (``solver=pilot_bands``): a band edge flown
 ``delay`` seconds after the first alert at its level.
@@ -29,6 +31,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
+from models import units as u
 
 
 @dataclass(frozen=True)
@@ -44,13 +48,12 @@ class OperatorModel:
     update_mean: tuple
     p_follow_min: float
     max_relative_turn: float  # rad
-    prob_turn: np.ndarray  # (3, 3)
+    prob_turn: np.ndarray  # (3, 3): rows by the ownship's maximum vertical rate, columns by its maximum turn rate
     turn_gamma: tuple  # (k, theta in rad, offset in rad)
     vs_margin: float  # m/s beyond a vertical-speed band's edge
     dimensions: tuple  # band dimensions the pilot may fly: "hdir", "vs"
     clear_s: float  # below the trigger this long (and the return itself clear) before the return
     responds: bool  # False: an ownship without DAA (its alerts recorded, never flown): TCAS-only systems
-    vs_class: tuple = (0.0, 1000 * 0.3048 / 60)  # m/s, row edges of prob_turn
 
 
 def _gamma(rng, k, theta, n):
@@ -82,9 +85,43 @@ def wrap(a):
     return (a + np.pi) % (2 * np.pi) - np.pi
 
 
-def choose(op: OperatorModel, track: float, vs: float, level: int, bands: dict, rng) -> tuple[str, float] | None:
+VERTICAL_RATE_BREAKPOINTS_FPM = (-1.0, 0.0 + 1e-6, 1000.0 + 1e-6)  # uas_pilot_model_r6.slx, "1-D Lookup Table1"
+TURN_RATE_BREAKPOINTS_DEG_S = (-1.0, 0.0 + 1e-6, 2.0 + 1e-6)  # uas_pilot_model_r6.slx, "1-D Lookup Table"
+
+
+def _flat_index(breakpoints, x: float) -> int:
+    """Simulink's flat 1-D lookup of the table (1, 2, 3), 0-based: the last breakpoint at or below x."""
+    return int(np.clip(np.searchsorted(breakpoints, x, side="right") - 1, 0, len(breakpoints) - 1))
+
+
+def turn_preference(op: OperatorModel, max_turn_rate: float, max_vertical_rate: float) -> float:
+    """R6's probability of preferring a turn, from the ownship's maximum rates.
+
+    Parameters
+    ----------
+    op : OperatorModel
+        Its ``prob_turn`` table.
+    max_turn_rate : float
+        The ownship's maximum turn rate (rad/s); its magnitude is looked up, as R6 takes ``Abs``.
+    max_vertical_rate : float
+        The ownship's maximum vertical rate (m/s).
+
+    Returns
+    -------
+    float
+        ``prob_turn[row, col]``: the row by |max vertical rate| in ft/min against
+        :data:`VERTICAL_RATE_BREAKPOINTS_FPM`, the column by |max turn rate| in deg/s against
+        :data:`TURN_RATE_BREAKPOINTS_DEG_S` (flat lookups, as the Simulink model's).
+    """
+    row = _flat_index(VERTICAL_RATE_BREAKPOINTS_FPM, abs(max_vertical_rate) / u.FPM)
+    col = _flat_index(TURN_RATE_BREAKPOINTS_DEG_S, float(np.degrees(abs(max_turn_rate))))
+    return float(op.prob_turn[row, col])
+
+
+def choose(op: OperatorModel, track: float, vs: float, p_turn: float, bands: dict, rng) -> tuple[str, float] | None:
     """The manoeuvre at one alert: ("hdir", target track in rad) or ("vs", target vertical speed in
-    m/s), or None when no dimension offers a resolution.  ``bands``: dimension -> DimensionBands."""
+    m/s), or None when no dimension offers a resolution.  ``bands``: dimension -> DimensionBands;
+    ``p_turn``: the probability of preferring a turn (:func:`turn_preference`)."""
     turns = []
     if "hdir" in bands:
         b = bands["hdir"]
@@ -99,8 +136,7 @@ def choose(op: OperatorModel, track: float, vs: float, level: int, bands: dict, 
                 climbs.append(float(res) + side * op.vs_margin - vs)
     if not turns and not climbs:
         return None
-    row = int(np.searchsorted(op.vs_class, vs, side="left"))
-    prefer_turn = rng.random() < op.prob_turn[min(row, 2), int(np.clip(level, 1, 3)) - 1]
+    prefer_turn = rng.random() < p_turn
     turn = bool(turns) and (prefer_turn or not climbs)
     options = turns if turn else climbs
     if len(options) == 2 and abs(abs(options[0]) - abs(options[1])) > 0:

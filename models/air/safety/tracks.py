@@ -29,7 +29,8 @@ from models.air.safety import encounter_model as em
 
 @dataclass(frozen=True)
 class TrackLimits:
-    """Dynamics of a sampled track, SI."""
+    """Dynamics of a sampled track, SI; an ownship's performance adds a turn-rate limit and a
+    vertical acceleration (None: the bank alone limits its turns, its vertical speed changes at once)."""
 
     max_bank: float  # rad
     max_accel: float  # m/s^2
@@ -37,6 +38,26 @@ class TrackLimits:
     max_descent: float  # m/s (positive)
     v_min: float  # m/s
     v_max: float  # m/s
+    max_turn_rate: float | None = None  # rad/s
+    max_vs_accel: float | None = None  # m/s^2
+
+    def per_aircraft(self, n: int) -> pointmass.Limits:
+        """The point-mass limits of ``n`` aircraft flying these dynamics."""
+        full = lambda x: None if x is None else np.full(n, x)  # noqa: E731
+        return pointmass.Limits(
+            max_bank=full(self.max_bank),
+            max_accel=full(self.max_accel),
+            max_climb=full(self.max_climb),
+            max_descent=full(self.max_descent),
+            max_turn_rate=full(self.max_turn_rate),
+            max_vs_accel=full(self.max_vs_accel),
+        )
+
+    def turn_rate_limit(self) -> float:
+        """The largest turn rate these dynamics allow at any speed (rad/s): the turn-rate limit, or the
+        bank-limited rate at ``v_min`` without one."""
+        bank = float(pointmass.max_turn_rate(np.float64(self.v_min), self.max_bank))
+        return bank if self.max_turn_rate is None else min(bank, self.max_turn_rate)
 
 
 @dataclass(frozen=True)
@@ -140,12 +161,7 @@ def fly(model: em.EncounterModel, values: np.ndarray, limits: TrackLimits, rng: 
     iv, il = names.index("v"), names.index("L")
     ia, ih, ip = (names.index(r) for r in RATES)
     steps, n = values.shape[:2]
-    lim = pointmass.Limits(
-        max_bank=np.full(n, limits.max_bank),
-        max_accel=np.full(n, limits.max_accel),
-        max_climb=np.full(n, limits.max_climb),
-        max_descent=np.full(n, limits.max_descent),
-    )
+    lim = limits.per_aircraft(n)
     bounds = (np.full(n, limits.v_min), np.full(n, limits.v_max))
     s = pointmass.State(
         x=np.zeros(n),

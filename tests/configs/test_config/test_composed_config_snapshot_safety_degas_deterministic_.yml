@@ -129,6 +129,13 @@ scenario:
   nmac_horizontal_ft: 500.0
   nmac_vertical_ft: 100.0
   own_profile: null
+  ownship:
+    horizontal_accel_mps2: null
+    max_climb_fpm: null
+    max_descent_fpm: null
+    name: manned
+    turn_rate_deg_s: null
+    vertical_accel_g: null
   pairing:
     chunk: 4000
     hmd:
