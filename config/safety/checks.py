@@ -43,7 +43,7 @@ def _proposal(p: ProposalConf, prefix: str):
 
 OWNSHIP_RANGES = {  # the performance an ownship can have (a limit of 0 cannot fly its own bands)
     "turn_rate_deg_s": (30.0, "deg/s"),
-    "vertical_accel_g": (2.0, "g"),
+    "vertical_accel_g": (4.0, "g"),
     "horizontal_accel_mps2": (20.0, "m/s^2"),
     "max_climb_fpm": (10000.0, "ft/min"),
     "max_descent_fpm": (10000.0, "ft/min"),
