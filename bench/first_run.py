@@ -22,6 +22,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from bench.checkout import checkout  # noqa: E402
 
 
 def _first_run(checkout: Path, work: Path) -> tuple[float, int, dict]:
@@ -52,19 +55,13 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        base = Path(tmp) / "baseline"
-        subprocess.run(
-            ["git", "-C", str(ROOT), "worktree", "add", "-q", "--detach", str(base), args.baseline], check=True
-        )
-        try:
-            for label, checkout in ((f"baseline {args.baseline}", base), ("this checkout", ROOT)):
+        with checkout(ROOT, args.baseline, Path(tmp) / "baseline") as base:
+            for label, tree in ((f"baseline {args.baseline}", base), ("this checkout", ROOT)):
                 for k in range(args.repeat):
                     work = Path(tmp) / f"{label.split()[0]}_{k}"
-                    wall, kernels, files = _first_run(checkout, work)
+                    wall, kernels, files = _first_run(tree, work)
                     rows.append((label, wall, kernels, files))
                     print(f"  {label} #{k + 1}: {wall:.1f} s, {kernels} kernels", file=sys.stderr)
-        finally:
-            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(base)], check=False)
     base_wall = min(w for lab, w, _, _ in rows if lab.startswith("baseline"))
     base_files = rows[0][3]
     lines = [

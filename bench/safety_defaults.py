@@ -28,6 +28,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from bench.checkout import checkout  # noqa: E402
+
 
 def _sweep(tree: Path, overrides: list[str], n: int, batches: int, tmp: Path):
     import pandas as pd
@@ -75,14 +77,8 @@ def main(argv=None) -> int:
     rows = []
     with tempfile.TemporaryDirectory() as t:
         tmp = Path(t)
-        old = tmp / "old"
-        subprocess.run(
-            ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(old), a.old], check=True, capture_output=True
-        )
-        try:
+        with checkout(ROOT, a.old, tmp / "old") as old:
             rows.append(_row(f"commit {a.old} (before)", _sweep(old, [], a.n, a.batches, tmp), a.n_boot))
-        finally:
-            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(old)], check=False)
         for label, over in (
             ("MIT LL encounters, fixed-delay pilot (solver=pilot_bands)", ["solver=pilot_bands"]),
             ("MIT LL encounters, DEGAS pilot (default)", []),

@@ -32,6 +32,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from bench.checkout import checkout  # noqa: E402
 from bench.safety_defaults import _row, _sweep  # noqa: E402
 
 AS_BEFORE = [
@@ -88,16 +89,8 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     with tempfile.TemporaryDirectory() as t:
         tmp = Path(t)
-        old = tmp / "old"
-        import subprocess
-
-        subprocess.run(
-            ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(old), a.old], check=True, capture_output=True
-        )
-        try:
+        with checkout(ROOT, a.old, tmp / "old") as old:
             before = _sweep(old, [], a.n, a.batches, tmp)
-        finally:
-            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(old)], check=False)
         as_before = _sweep(ROOT, AS_BEFORE, a.n, a.batches, tmp)
         new = _sweep(ROOT, [], a.n, a.batches, tmp)
     rows = []

@@ -23,6 +23,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from bench.checkout import checkout  # noqa: E402
 
 JOBS = {
     "air: thesis Case 1": [],
@@ -68,11 +71,7 @@ def main(argv=None) -> int:
     ]
     bad = 0
     with tempfile.TemporaryDirectory() as tmp:
-        base = Path(tmp) / "baseline"
-        subprocess.run(
-            ["git", "-C", str(ROOT), "worktree", "add", "-q", "--detach", str(base), args.baseline], check=True
-        )
-        try:
+        with checkout(ROOT, args.baseline, Path(tmp) / "baseline") as base:
             for k, (label, overrides) in enumerate(JOBS.items()):
                 t_base, f_base = run_job(base, Path(tmp) / f"b{k}", overrides)
                 t_this, f_this = run_job(ROOT, Path(tmp) / f"t{k}", overrides)
@@ -81,8 +80,6 @@ def main(argv=None) -> int:
                 shown = "none" if not diff else ", ".join(diff[:5]) + (" ..." if len(diff) > 5 else "")
                 lines.append(f"| {label} | {len(f_base)} | {t_base:.1f} | {t_this:.1f} | {shown} |")
                 print(lines[-1], file=sys.stderr)
-        finally:
-            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(base)], check=False)
     print("\n".join(lines))
     if args.markdown:
         args.markdown.write_text("\n".join(lines) + "\n")
