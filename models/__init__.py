@@ -18,7 +18,18 @@ KEEP = 4  # kernel-cache versions kept per user
 
 
 def numba_sources_digest(root: Path) -> str:
-    """The SHA-256 (16 hex digits) of the paths and bytes of every ``.py`` under ``root`` that uses numba."""
+    """The SHA-256 (16 hex digits) of the paths and bytes of every ``.py`` under ``root`` that uses numba.
+
+    Parameters
+    ----------
+    root : pathlib.Path
+        The folder whose sources name the kernel cache's version.
+
+    Returns
+    -------
+    str
+        16 hex digits; another source of any numba module gives another folder.
+    """
     h = hashlib.sha256()
     for p in sorted(root.rglob("*.py")):
         text = p.read_bytes()

@@ -20,10 +20,18 @@ _TASK = None  # the function of the running map, inherited by the forked workers
 
 
 def available_cpus() -> int:
+    """The CPUs this process may run on: its affinity mask (taskset, a cgroup cpuset, a SLURM
+    allocation), not the machine's count that numba and ``os.cpu_count`` start from.
+
+    Returns
+    -------
+    int
+        The size of the scheduler's affinity set (Linux), else ``os.cpu_count()``; at least 1.
+    """
     try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:  # not Linux
-        return os.cpu_count() or 1
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):  # not Linux
+        return max(1, os.cpu_count() or 1)
 
 
 def _run(chunk):
@@ -34,7 +42,18 @@ def in_background(fn):
     """Start ``fn()`` in a forked process while the caller goes on; returns a function that waits for
     and returns its result (pickled back).  If the child fails, or cannot pickle its result, or the
     platform has no ``fork``, ``fn`` runs again in process when the result is asked for, so its errors
-    are raised where they would be without the background."""
+    are raised where they would be without the background.
+
+    Parameters
+    ----------
+    fn : callable
+        A function of no arguments whose result can be pickled.
+
+    Returns
+    -------
+    callable
+        A function of no arguments that waits for ``fn``'s result and returns it.
+    """
     if "fork" not in mp.get_all_start_methods():
         return fn
     ctx = mp.get_context("fork")
@@ -67,7 +86,27 @@ def fork_map(fn, n_items: int, jobs: int = 0, min_per_job: int = 50, warm=None) 
 
     ``warm`` (no arguments) runs in the parent before the workers fork, so that what it loads
     (numba kernels from their cache, lazily on first call) is loaded once and inherited, not once
-    per worker."""
+    per worker.
+
+    Parameters
+    ----------
+    fn : callable
+        ``fn(i)`` for each item index; its results are pickled back.
+    n_items : int
+        How many items.
+    jobs : int
+        Worker processes (0: every available CPU); fewer when there are less than ``min_per_job``
+        items per worker; 1, or a platform without ``fork``, runs in process.
+    min_per_job : int
+        Items a worker gets at least.
+    warm : callable, optional
+        Run in the parent before the workers fork.
+
+    Returns
+    -------
+    list
+        ``[fn(0), ..., fn(n_items - 1)]``, in order.
+    """
     global _TASK
     jobs = jobs or available_cpus()
     jobs = max(1, min(jobs, n_items // max(1, min_per_job)))

@@ -69,7 +69,22 @@ def _unit_vectors(lat, lon):
 
 def great_circle_destination(lat, lon, track, distance):
     """Point reached from (lat, lon) flying ``distance`` m along a great circle
-    with initial ``track`` (all angles rad) on the sphere of SPHERE_RADIUS."""
+    with initial ``track`` (all angles rad) on the sphere of SPHERE_RADIUS.
+
+    Parameters
+    ----------
+    lat, lon : float or numpy.ndarray
+        The start (rad).
+    track : float or numpy.ndarray
+        The initial track (rad, clockwise from north).
+    distance : float or numpy.ndarray
+        The distance flown (m).
+
+    Returns
+    -------
+    tuple
+        (lat, lon) reached (rad).
+    """
     d = np.asarray(distance, float) / SPHERE_RADIUS
     lat2 = np.arcsin(np.sin(lat) * np.cos(d) + np.cos(lat) * np.sin(d) * np.cos(track))
     lon2 = lon + np.arctan2(np.sin(track) * np.sin(d) * np.cos(lat), np.cos(d) - np.sin(lat) * np.sin(lat2))
@@ -96,10 +111,32 @@ class TangentPlane:
 
 
 def track_and_speed(vx, vy):
-    """Track (rad, clockwise from north, [0, 2pi)) and ground speed of (east, north)."""
+    """Track (rad, clockwise from north, [0, 2pi)) and ground speed of (east, north).
+
+    Parameters
+    ----------
+    vx, vy : float or numpy.ndarray
+        East and north velocity (m/s).
+
+    Returns
+    -------
+    tuple
+        The track (rad) and the ground speed (m/s).
+    """
     return np.mod(np.arctan2(vx, vy), 2 * np.pi), np.hypot(vx, vy)
 
 
 def bearing(x0, y0, x1, y1):
-    """Plane bearing (rad, clockwise from north) from point 0 to point 1."""
+    """Plane bearing (rad, clockwise from north) from point 0 to point 1.
+
+    Parameters
+    ----------
+    x0, y0, x1, y1 : float or numpy.ndarray
+        East and north coordinates of the two points (m).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The bearing in [0, 2 pi) (rad).
+    """
     return np.mod(np.arctan2(np.asarray(x1) - x0, np.asarray(y1) - y0), 2 * np.pi)

@@ -16,20 +16,64 @@ G0 = 9.80665  # standard gravity, m/s^2
 
 
 def ft(value):
-    """feet -> metres"""
+    """feet -> metres
+
+    Parameters
+    ----------
+    value : float or numpy.ndarray
+        A value in ft.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The same value in m.
+    """
     return value * FT
 
 
 def nmi(value):
-    """nautical miles -> metres"""
+    """nautical miles -> metres
+
+    Parameters
+    ----------
+    value : float or numpy.ndarray
+        A value in NM.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The same value in m.
+    """
     return value * NMI
 
 
 def kt(value):
-    """knots -> m/s"""
+    """knots -> m/s
+
+    Parameters
+    ----------
+    value : float or numpy.ndarray
+        A value in kt.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The same value in m/s.
+    """
     return value * KT
 
 
 def fpm(value):
-    """feet per minute -> m/s"""
+    """feet per minute -> m/s
+
+    Parameters
+    ----------
+    value : float or numpy.ndarray
+        A value in ft/min.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The same value in m/s.
+    """
     return value * FPM

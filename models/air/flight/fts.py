@@ -66,7 +66,29 @@ def simulate(
     ids, routes: guidance.Routes, perf: list[Performance], dt: float, t_max: float, wind=(0.0, 0.0)
 ) -> Trajectories:
     """Fly every route from its first waypoint until all have finished or t_max, in a constant wind
-    (east, north m/s) that drifts every aircraft; headings hold the course to the next waypoint."""
+    (east, north m/s) that drifts every aircraft; headings hold the course to the next waypoint.
+
+    Parameters
+    ----------
+    ids : sequence of str
+        The aircraft's names, in the order of ``routes`` and ``perf``.
+    routes : guidance.Routes
+        Each aircraft's waypoints (m, m/s).
+    perf : list of Performance
+        Each aircraft's envelope (SI): bank, acceleration, climb / descent and speed limits.
+    dt : float
+        Step of the shared clock (s).
+    t_max : float
+        Longest simulated time (s).
+    wind : tuple of float
+        (w_e, w_n), a constant wind (m/s).
+
+    Returns
+    -------
+    Trajectories
+        States (T, n) at t = 0, dt, ... until the last aircraft finished (or t_max): position (m),
+        heading (rad), airspeed and vertical speed (m/s).
+    """
     n = len(ids)
     idx = np.arange(n)
     limits = pointmass.Limits(
@@ -120,7 +142,18 @@ def simulate(
 
 
 def envelope(perf: Performance):
-    """h (array) -> (TAS min, TAS max) of one aircraft type's envelope."""
+    """The speed envelope of one aircraft type as a function of altitude.
+
+    Parameters
+    ----------
+    perf : Performance
+        The type's envelope (OpenAP's CAS / Mach limits converted to TAS, SI).
+
+    Returns
+    -------
+    callable
+        ``h`` (array of altitudes, m) -> (TAS min, TAS max) arrays (m/s).
+    """
     table = _speed_table(perf)
     return lambda h: _speed_bounds([(table, np.ones(len(h), dtype=bool))], h)
 

@@ -43,7 +43,30 @@ class Routes:
 
 
 def advance_waypoints(state: State, routes: Routes, active_wp, max_bank, dt):
-    """Return the active waypoint index after fly-by switching, and a done flag."""
+    """The active waypoint after fly-by switching, and whether each aircraft has finished its route.
+
+    A waypoint is passed when the aircraft is within the turn anticipation distance of it (the
+    fly-by turn radius V^2 / (g tan(phi_max)) times tan(turn / 2)), within one step's travel, or
+    behind it along the leg; at most two switches per step, for short legs.
+
+    Parameters
+    ----------
+    state : State
+        Every aircraft's state (n,) arrays, SI.
+    routes : Routes
+        The routes' waypoints (x, y in m, the ENU frame of the plan).
+    active_wp : numpy.ndarray
+        int (n,): each aircraft's active waypoint index.
+    max_bank : numpy.ndarray
+        Bank limit per aircraft (rad), for the turn radius.
+    dt : float
+        Step (s).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        The new active waypoint indices (n,) and a done flag (n,): the last waypoint reached.
+    """
     n = np.arange(len(routes.count))
     k = active_wp.copy()
     for _ in range(2):  # at most two switches per step on short legs
@@ -69,6 +92,23 @@ def commands(state: State, routes: Routes, active_wp, wind=(0.0, 0.0)):
 
     The course to the active waypoint is made good in the wind (heading from the
     wind triangle); the time to go uses the TAS plus the wind along that course.
+
+    Parameters
+    ----------
+    state : State
+        Every aircraft's state (n,) arrays, SI.
+    routes : Routes
+        The routes' waypoints: position (m), altitude (m) and the TAS (m/s) to fly towards each.
+    active_wp : numpy.ndarray
+        int (n,): each aircraft's active waypoint index.
+    wind : tuple of float
+        (w_e, w_n), the wind (m/s).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        The heading (rad from north), the waypoint's TAS (m/s) and the vertical speed that reaches
+        the waypoint's altitude in the time to go (m/s), each (n,).
     """
     n = np.arange(len(routes.count))
     dx = routes.x[n, active_wp] - state.x

@@ -61,19 +61,59 @@ class Limits:
 
 
 def wrap_pi(a):
-    """Angle difference folded into (-pi, pi]."""
+    """Angle difference folded into (-pi, pi].
+
+    Parameters
+    ----------
+    a : float or numpy.ndarray
+        Angle differences (rad).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        ``a`` plus a multiple of 2 pi, in (-pi, pi] (rad).
+    """
     return np.pi - np.mod(np.pi - a, 2.0 * np.pi)
 
 
 def max_turn_rate(tas, max_bank):
-    """Bank-limited turn rate g tan(phi_max) / V (rad/s)."""
+    """Bank-limited turn rate g tan(phi_max) / V (rad/s).
+
+    Parameters
+    ----------
+    tas : float or numpy.ndarray
+        True airspeed V (m/s); below 1 m/s it counts as 1 m/s.
+    max_bank : float or numpy.ndarray
+        Bank limit phi_max (rad).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The largest turn rate of a coordinated turn at that bank and speed (rad/s).
+    """
     return G0 * np.tan(max_bank) / np.maximum(tas, 1.0)
 
 
 def heading_for_course(course, tas, vs, wind):
     """Heading that makes good ``course`` in a wind (wind triangle, rad):
     psi = chi - asin((w_e cos chi - w_n sin chi) / V_h), V_h the horizontal airspeed; a crosswind
-    stronger than V_h is met with a 90 deg crab."""
+    stronger than V_h is met with a 90 deg crab.
+
+    Parameters
+    ----------
+    course : float or numpy.ndarray
+        The course chi to make good (rad from north).
+    tas, vs : float or numpy.ndarray
+        True airspeed and vertical speed (m/s): the horizontal airspeed V_h is their difference in
+        quadrature.
+    wind : tuple of float
+        (w_e, w_n), the wind towards east and north (m/s).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The heading psi (rad from north, in [0, 2 pi)); ``course`` itself without wind.
+    """
     if wind[0] == 0.0 and wind[1] == 0.0:
         return course
     vh = np.sqrt(np.maximum(tas**2 - vs**2, 1.0))
@@ -82,7 +122,30 @@ def heading_for_course(course, tas, vs, wind):
 
 
 def step(state: State, trk_cmd, tas_cmd, vs_cmd, limits: Limits, speed_bounds, dt: float, wind=(0.0, 0.0)) -> State:
-    """Advance every aircraft by dt toward its commands (heading, TAS, vertical speed) within its limits."""
+    """Advance every aircraft by dt toward its commands (heading, TAS, vertical speed) within its limits.
+
+    Parameters
+    ----------
+    state : State
+        Every aircraft's state (n,) arrays, SI.
+    trk_cmd, tas_cmd, vs_cmd : numpy.ndarray
+        Commanded heading (rad), true airspeed (m/s) and vertical speed (m/s) per aircraft.
+    limits : Limits
+        Bank, acceleration, climb and descent limits, and the optional turn-rate limit and vertical
+        acceleration (the module docstring's equations).
+    speed_bounds : tuple of numpy.ndarray
+        (V_min, V_max) per aircraft (m/s): the commanded airspeed is clipped into it.
+    dt : float
+        Step (s).
+    wind : tuple of float
+        (w_e, w_n), a constant wind (m/s) added to every ground velocity.
+
+    Returns
+    -------
+    State
+        The states after dt: heading, airspeed and vertical speed moved towards the commands, the
+        position advanced with the new velocity plus the wind.
+    """
     rate = max_turn_rate(state.tas, limits.max_bank)
     if limits.max_turn_rate is not None:
         rate = np.minimum(rate, limits.max_turn_rate)

@@ -113,6 +113,37 @@ def fly(
     ownship's limits (broadcast to every candidate).  Candidates of kind
     ``vs_control`` take their vertical speed from ``vs_control(i, t, states)``
     (states (K, 6) at step i) during the manoeuvre -- a closed-loop RA.
+
+    Parameters
+    ----------
+    nominal : Trajectories
+        The run without resolution (every aircraft, SI).
+    routes : guidance.Routes
+        The routes of the run.
+    own : int
+        The ownship's index.
+    wp_nominal : numpy.ndarray
+        int (T,): the ownship's active waypoint per nominal step.
+    k_start : int
+        The step the manoeuvres start at.
+    cand : Candidates
+        The candidates: kind, value (rad, m/s or m) and the time of the return (s).
+    limits_one : pointmass.Limits
+        The ownship's limits, one aircraft.
+    speed_bounds : callable
+        ``h`` (m) -> (TAS min, TAS max) (m/s).
+    rejoin_ahead : float
+        How far ahead on the nominal route the return rejoins it (s).
+    t_end : float
+        Last simulated time (s).
+    vs_control : callable, optional
+        ``(i, t, states (K, 6)) -> vertical speeds (K,)`` (m/s) that the candidates of kind ``ra``
+        fly during the manoeuvre (a closed-loop TCAS II RA); None: every candidate flies its value.
+
+    Returns
+    -------
+    Flight
+        The candidates' states (T, K, 6) from ``k_start`` to ``t_end`` (NaN once a route is finished).
     """
     K = len(cand.kind)
     dt = float(nominal.t[1] - nominal.t[0])
@@ -172,6 +203,20 @@ def wcs_of(flight: Flight, intruders: np.ndarray, alerter) -> np.ndarray:
     """WCS (T, K) of every candidate against the intruders' states (T, m, 6) at the same steps.
 
     The highest score over intruders per step; 0 where either aircraft is inactive.
+
+    Parameters
+    ----------
+    flight : Flight
+        The candidates' states (T, K, 6) (m, m/s; NaN: inactive).
+    intruders : numpy.ndarray
+        float (T, m, 6): the intruders' states at the same steps.
+    alerter : models.air.wellclear.dwc.Alerter
+        The DWC alerter.
+
+    Returns
+    -------
+    numpy.ndarray
+        int8 (T, K): the thesis' Well Clear Score (0-4) of each candidate at each step.
     """
 
     own = flight.states[:, :, None, :]  # (T, K, 1, 6)

@@ -28,7 +28,20 @@ class CostTerms:
 
 
 def wcs_sum(counts, hold_s: float) -> float:
-    """F_wcs from the counted steps at WCS 1, 2, 3 and 4 (``counts``); a LoWC step weighs ``hold_s``."""
+    """F_wcs from the counted steps at WCS 1, 2, 3 and 4 (``counts``); a LoWC step weighs ``hold_s``.
+
+    Parameters
+    ----------
+    counts : sequence of int
+        Steps of the flight at WCS 1, 2, 3 and 4.
+    hold_s : float
+        The weight of a LoWC step beyond its score (s).
+
+    Returns
+    -------
+    float
+        n1 + 2 n2 + 3 n3 + 4 n4 hold_s.
+    """
     n1, n2, n3, n4 = counts
     return n1 * 1 + n2 * 2 + n3 * 3 + n4 * 4 * hold_s
 
@@ -60,7 +73,18 @@ def cost(rank: float, hold_s: float, counts, w_rank: float, w_ht: float, w_wcs: 
 
 
 def select(rows) -> int:
-    """Index of the chosen row of ``rows`` (mappings with ``conflict`` and ``cost``), by the thesis' rules."""
+    """Index of the chosen row of ``rows`` (mappings with ``conflict`` and ``cost``), by the thesis' rules.
+
+    Parameters
+    ----------
+    rows : sequence of mapping
+        The resolutions, each with ``conflict`` (bool: still in conflict) and ``cost``.
+
+    Returns
+    -------
+    int
+        A conflict-free row of least cost; without any, the first row.
+    """
     best = None
     for i, r in enumerate(rows):
         if best is None:

@@ -58,7 +58,21 @@ class Sensor:
 
 
 def covered(s: Sensor, own: np.ndarray, intr: np.ndarray) -> np.ndarray:
-    """(T, n) the intruder inside the sensor's coverage (range and field of regard)."""
+    """Whether the intruder is inside the sensor's coverage: its range and its field of regard.
+
+    Parameters
+    ----------
+    s : Sensor
+        The sensor: its range (m) and half-angles of the field of regard in azimuth, from the
+        ownship's track, and elevation (rad; pi and pi / 2 cover everything).
+    own, intr : numpy.ndarray
+        float (T, n, 6): x, y, z (m) and vx, vy, vz (m/s) of the ownship and the intruder.
+
+    Returns
+    -------
+    numpy.ndarray
+        bool (T, n): the intruder within range, azimuth and elevation.
+    """
     d = intr[..., :3] - own[..., :3]
     horiz = np.hypot(d[..., 0], d[..., 1])
     ok = np.hypot(horiz, d[..., 2]) <= s.range_max
@@ -88,8 +102,30 @@ def _polar_jacobian(r, az, el) -> np.ndarray:
 
 
 def measure(s: Sensor, own: np.ndarray, intr: np.ndarray, dt: float, rng: np.random.Generator):
-    """Reports of the intruder states ``intr`` (T, n, 6) seen from ``own`` (T, n, 6) at steps of ``dt`` s:
-    (z (T, n, dim) NaN without a report, R (T, n, dim, dim))."""
+    """Reports of the intruder states ``intr`` (T, n, 6) seen from ``own`` (T, n, 6) at steps of ``dt`` s.
+
+    A report is due every ``s.update`` s inside the coverage (:func:`covered`) and is received with
+    probability ``s.p_detect``; its errors are the sensor's (ADS-B: the intruder's own position and
+    velocity, delayed by its latency, with Gaussian errors; radar and active surveillance: range,
+    bearing and elevation errors mapped to east / north / up).
+
+    Parameters
+    ----------
+    s : Sensor
+        The sensor (SI).
+    own, intr : numpy.ndarray
+        float (T, n, 6): the true states of the ownship and the intruder (m, m/s).
+    dt : float
+        Step of the states (s).
+    rng : numpy.random.Generator
+        The random stream of the detections and the errors.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        z (T, n, dim): the reported states (m, m/s; NaN without a report; dim 6 with velocity, 3
+        without) and R (T, n, dim, dim): their error covariances.
+    """
     T, n = intr.shape[:2]
     every = max(1, int(round(s.update / dt)))
     due = (np.arange(T) % every == 0)[:, None] & covered(s, own, intr)

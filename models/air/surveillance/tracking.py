@@ -50,8 +50,25 @@ def _model(tr: Tracker, dt: float):
 
 
 def track(tr: Tracker, z: np.ndarray, R: np.ndarray, dt: float):
-    """Filtered estimates (T, n, 6), covariances (T, n, 6, 6) and the declared mask (T, n) from reports
-    z (T, n, m) (NaN: none) with covariances R (T, n, m, m); m = 6 (position and velocity) or 3."""
+    """A constant-velocity Kalman filter per encounter over the sensor's reports.
+
+    Parameters
+    ----------
+    tr : Tracker
+        The tracker: process noise, reports to confirm a track, coast time (s).
+    z : numpy.ndarray
+        float (T, n, m): reports (m, m/s; NaN: none); m = 6 (position and velocity) or 3.
+    R : numpy.ndarray
+        float (T, n, m, m): their error covariances.
+    dt : float
+        Step (s).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        The filtered estimates (T, n, 6), their covariances (T, n, 6, 6) and the declared mask (T, n):
+        confirmed by ``tr.confirm`` reports and not coasting longer than ``tr.coast``.
+    """
     T, n, m = z.shape
     F, Q = _model(tr, dt)
     H = np.eye(6)[:m][None]
@@ -73,7 +90,20 @@ def track(tr: Tracker, z: np.ndarray, R: np.ndarray, dt: float):
 
 
 def sigmas_of(P: np.ndarray) -> np.ndarray:
-    """(..., 8) standard deviations in SUMData's order from covariances (..., 6, 6)."""
+    """The standard deviations DAIDALUS' SUM reads from a track's covariances.
+
+    Parameters
+    ----------
+    P : numpy.ndarray
+        float (..., 6, 6): covariances of (x, y, z, vx, vy, vz) (m, m/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        float (..., 8), in SUMData's order: the standard deviations of x and y and the signed square
+        root of their covariance, the standard deviation of z, then the same for vx, vy and vz
+        (m, m/s).
+    """
 
     def root(c):
         return np.sign(c) * np.sqrt(np.abs(c))
@@ -128,7 +158,27 @@ class TrackView:
 
 
 def view(sensor: Sensor, tracker: Tracker, own: np.ndarray, intr: np.ndarray, dt: float, rng) -> TrackView:
-    """The DAA's view of intruders ``intr`` (T, n, 6) seen from ``own`` (T, n, 6) through ``sensor``."""
+    """The DAA's view of intruders ``intr`` (T, n, 6) seen from ``own`` (T, n, 6) through ``sensor``.
+
+    Parameters
+    ----------
+    sensor : Sensor
+        What measures the intruder (:func:`models.air.surveillance.sensors.measure`).
+    tracker : Tracker
+        The filter over its reports (:func:`track`).
+    own, intr : numpy.ndarray
+        float (T, n, 6): the true states (m, m/s).
+    dt : float
+        Step (s).
+    rng : numpy.random.Generator
+        The sensor's random stream.
+
+    Returns
+    -------
+    TrackView
+        The track's errors against the truth, its declared mask, its SUM sigmas and the first
+        declared time per encounter (s, NaN: never).
+    """
     z, R = measure(sensor, own, intr, dt, rng)
     est, P, declared = track(tracker, z, R, dt)
     t = np.arange(intr.shape[0]) * dt

@@ -77,14 +77,44 @@ def _tau_mod(dmod, sx, sy, vx, vy):
 
 
 def horizontal_ra(dmod, tau, sx, sy, vx, vy):
-    """Range within DMOD, or converging with modified tau <= TAU (DAIDALUS TCAS2D)."""
+    """Range within DMOD, or converging with modified tau <= TAU (DAIDALUS TCAS2D).
+
+    Parameters
+    ----------
+    dmod : float or numpy.ndarray
+        The distance modification DMOD (m).
+    tau : float or numpy.ndarray
+        The time threshold TAU (s).
+    sx, sy, vx, vy : numpy.ndarray
+        Horizontal relative position (m) and velocity (m/s), own - intruder.
+
+    Returns
+    -------
+    numpy.ndarray
+        bool: the horizontal condition of a TA or RA holds.
+    """
     r = np.hypot(sx, sy)
     converging = sx * vx + sy * vy < 0
     return (r <= dmod) | (converging & (_tau_mod(dmod, sx, sy, vx, vy) <= tau))
 
 
 def vertical_ra(zthr, tcoa, sz, vz):
-    """|dz| <= ZTHR or closing with time to co-altitude in [0, TCOA]."""
+    """|dz| <= ZTHR or closing with time to co-altitude in [0, TCOA].
+
+    Parameters
+    ----------
+    zthr : float or numpy.ndarray
+        The altitude threshold ZTHR (m).
+    tcoa : float or numpy.ndarray
+        The time threshold to co-altitude (s).
+    sz, vz : numpy.ndarray
+        Relative altitude (m) and vertical speed (m/s), own - intruder.
+
+    Returns
+    -------
+    numpy.ndarray
+        bool: the vertical condition holds.
+    """
     moving = np.abs(vz) > 1e-12
     with np.errstate(divide="ignore", invalid="ignore"):
         t = np.where(moving, -sz / np.where(moving, vz, 1.0), np.inf)
@@ -92,7 +122,21 @@ def vertical_ra(zthr, tcoa, sz, vz):
 
 
 def hmd_filter(hmd, sx, sy, vx, vy):
-    """Projected horizontal miss distance <= HMD and the HMD disc not yet exited."""
+    """Projected horizontal miss distance <= HMD and the HMD disc not yet exited.
+
+    Parameters
+    ----------
+    hmd : float or numpy.ndarray
+        The horizontal miss distance filter's radius (m).
+    sx, sy, vx, vy : numpy.ndarray
+        Horizontal relative position (m) and velocity (m/s), own - intruder.
+
+    Returns
+    -------
+    numpy.ndarray
+        bool: the straight-line relative track passes within ``hmd`` and has not left that disc yet
+        (without relative motion: inside the disc now).
+    """
     vv = vx * vx + vy * vy
     static = vv < 1e-12
     delta = hmd * hmd * vv - (sx * vy - sy * vx) ** 2
@@ -110,7 +154,22 @@ class ThreatResult:
 
 
 def threats(own_alt, s, v, table: TCASTable) -> ThreatResult:
-    """TA/RA detection now for relative states s = own - intruder, v likewise (arrays)."""
+    """TA/RA detection now for relative states s = own - intruder, v likewise (arrays).
+
+    Parameters
+    ----------
+    own_alt : numpy.ndarray
+        The ownship's altitude (m), which picks the sensitivity level of ``table``.
+    s, v : tuple of numpy.ndarray
+        Relative position (m) and velocity (m/s), own - intruder.
+    table : TCASTable
+        The sensitivity levels and their TA and RA thresholds (SI).
+
+    Returns
+    -------
+    ThreatResult
+        The threat level (0 none, 1 TA, 2 RA), the TA and RA flags and the sensitivity level.
+    """
     sx, sy, sz = s
     vx, vy, vz = v
     idx = table.level_of(own_alt)
@@ -170,7 +229,18 @@ class Advisory:
 
 
 def time_to_cpa(s, v) -> float:
-    """Horizontal time to closest approach (0 when diverging)."""
+    """Horizontal time to closest approach (0 when diverging).
+
+    Parameters
+    ----------
+    s, v : sequence of float
+        Relative position (m) and velocity (m/s), own - intruder; x and y are read.
+
+    Returns
+    -------
+    float
+        -(s . v) / |v|^2 (s), at least 0; 0 without relative motion.
+    """
     vv = v[0] ** 2 + v[1] ** 2
     if vv < 1e-12:
         return 0.0
@@ -195,7 +265,26 @@ def _own_alt_at(z0, vz0, target, delay, accel, t):
 
 
 def projected_separation(own_z, own_vz, intr_z, intr_vz, target_vs, tcpa, delay, accel) -> float:
-    """Signed own-minus-intruder altitude at the horizontal CPA."""
+    """Signed own-minus-intruder altitude at the horizontal CPA.
+
+    Parameters
+    ----------
+    own_z, own_vz : float
+        The ownship's altitude (m) and vertical speed (m/s) now.
+    intr_z, intr_vz : float
+        The intruder's, flown straight.
+    target_vs : float
+        The vertical speed the ownship's RA asks for (m/s).
+    tcpa : float
+        Time to the horizontal CPA (s).
+    delay, accel : float
+        The pilot's delay (s) and the acceleration (m/s^2) towards ``target_vs``.
+
+    Returns
+    -------
+    float
+        The ownship's altitude at ``tcpa`` (after the delay and the acceleration) less the intruder's (m).
+    """
     return _own_alt_at(own_z, own_vz, target_vs, delay, accel, tcpa) - (intr_z + intr_vz * tcpa)
 
 
@@ -229,7 +318,19 @@ def _candidates(sense: int, own_vz: float, logic: RALogic, strengthen: bool):
 
 
 def ra_types(logic: RALogic):
-    """Every RA the logic can issue (thesis Table 3): kind, sense, limit, corrective, delay, acceleration."""
+    """Every RA the logic can issue (thesis Table 3): kind, sense, limit, corrective, delay, acceleration.
+
+    Parameters
+    ----------
+    logic : RALogic
+        The RA selection logic (its vertical-speed limits, delays and accelerations, SI).
+
+    Returns
+    -------
+    list of dict
+        One row per RA: ``ra``, ``sense`` (up / down), ``vs_limit_fpm``, ``corrective``,
+        ``pilot_delay_s`` and ``accel_g``.
+    """
     rows = []
     for sense in (1, -1):
         for strengthen, delay, acc in (
@@ -275,6 +376,27 @@ def select_ra(
     the weakest sufficient strength; an active one is kept while its projected
     separation meets ALIM, else strengthened, else reversed (up to
     ``logic.max_reversals``).
+
+    Parameters
+    ----------
+    own, intr : array_like
+        (x, y, z, vx, vy, vz) of the ownship and the intruder (m, m/s).
+    now : float
+        The time (s).
+    logic : RALogic
+        The RA selection logic.
+    alim : float
+        The altitude limit ALIM of the sensitivity level (m).
+    current : Advisory, optional
+        The active RA; None: a new one is selected.
+    reversals : int
+        Reversals already flown.
+
+    Returns
+    -------
+    Advisory or None
+        The RA to fly: its sense, vertical-speed limit, the target vertical speed the pilot flies,
+        its kind, whether it is corrective or crossing, and when it was issued; None when none is.
     """
     own = np.asarray(own, dtype=float)
     intr = np.asarray(intr, dtype=float)

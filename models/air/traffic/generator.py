@@ -13,6 +13,24 @@ from models import units as u
 
 
 def random_traffic(n, density_nmi2=100.0, seed=0, climbing=0.2):
+    """``n`` aircraft of the module's generator, one seeded draw.
+
+    Parameters
+    ----------
+    n : int
+        Number of aircraft.
+    density_nmi2 : float
+        Square area per aircraft (nmi^2): the square's side is sqrt(n * density) NM.
+    seed : int
+        Seed of the draw.
+    climbing : float
+        Share of aircraft climbing or descending (500-2500 ft/min).
+
+    Returns
+    -------
+    numpy.ndarray
+        float (n, 6): x, y, z (m) and vx, vy, vz (m/s).
+    """
     rng = np.random.default_rng(seed)
     side = np.sqrt(n * density_nmi2) * u.NMI
     x, y = rng.uniform(0, side, n), rng.uniform(0, side, n)

@@ -121,6 +121,21 @@ def _draw(rng, n, prm: TrafficParams):
 
 
 def initial_states(prm: TrafficParams, rng):
+    """The generator's traffic at t = 0: every aircraft uniform in the square, its heading, ground
+    speed, altitude and vertical speed drawn as :class:`TrafficParams` says.
+
+    Parameters
+    ----------
+    prm : TrafficParams
+        The traffic's size, square and draws (SI).
+    rng : numpy.random.Generator
+        The random stream.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        States (n, 6): x, y, z (m), vx, vy, vz (m/s); and each aircraft's type index (n,).
+    """
     n = prm.n_aircraft
     hdg, gs, z, vs, kind = _draw(rng, n, prm)
     x, y = rng.uniform(0, prm.side, n), rng.uniform(0, prm.side, n)
@@ -140,7 +155,18 @@ def _entering(prm: TrafficParams, rng, n):
 
 
 def all_pairs(states, **_):
-    """Every pair i < j (the brute-force baseline of the grid)."""
+    """Every pair i < j (the brute-force baseline of the grid).
+
+    Parameters
+    ----------
+    states : numpy.ndarray
+        float (n, 6): the aircraft's states (only their number is read).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        The indices (i, j) of every pair with i < j, as ``numpy.triu_indices``.
+    """
     return np.triu_indices(len(states), 1)
 
 
@@ -257,7 +283,32 @@ def run(
     """Fly the traffic for ``prm.duration``; ``sink(t, i_ids, j_ids, level, lowc, hsep, vsep)`` gets the
     alerted pairs of each detection step; ``progress(dt)`` is told the simulated seconds done;
     ``pair_finder`` (default: the grid, ``neighbours.grid_pairs``) gives the candidate pairs;
-    ``resolver`` (``models.air.traffic.resolution.TrafficResolver``) resolves every corrective alert."""
+    ``resolver`` (``models.air.traffic.resolution.TrafficResolver``) resolves every corrective alert.
+
+    Parameters
+    ----------
+    prm : TrafficParams
+        The traffic, its duration and its steps (SI).
+    alerter : models.air.wellclear.dwc.Alerter
+        The DWC alerter every pair is evaluated with.
+    sink : callable, optional
+        Receives the alerted pairs of each detection step (ids, alert level, LoWC, separations in m).
+    progress : callable, optional
+        Receives the simulated seconds of each step.
+    timer : callable, optional
+        The clock of the phase timings (default ``time.perf_counter``).
+    pair_finder : callable, optional
+        ``(states, ...) -> (i, j)``: the candidate pairs (default the neighbour grid).
+    resolver : TrafficResolver, optional
+        Resolves every corrective alert; None: detection only.
+
+    Returns
+    -------
+    TrafficResult
+        Per detection step the pairs alerted at each level and in LoWC, the WCS shares, the NMAC
+        pairs and the candidates evaluated; the episode statistics (flight hours, alert onsets, LoWC
+        and NMAC durations, smallest separations, the density over the square).
+    """
 
     clock = timer or time.perf_counter
     rng = np.random.default_rng(prm.seed)

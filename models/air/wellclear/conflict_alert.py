@@ -18,7 +18,25 @@ import numpy as np
 
 
 def cylinder_interval(s, v, R, H, T, kh=0.0, kv=0.0):
-    """(t_in, t_out, conflict) of the straight-line pair in the (R, H) cylinder."""
+    """(t_in, t_out, conflict) of the straight-line pair in the (R, H) cylinder.
+
+    Parameters
+    ----------
+    s, v : tuple of array_like
+        Relative position (m) and velocity (m/s), own - intruder.
+    R, H : float
+        The cylinder's radius and half height (m).
+    T : float
+        The horizon searched (s).
+    kh, kv : float
+        Growth of the radius with the horizontal closure speed and of the half height with the
+        vertical one (s): R + kh |v_h|, H + kv |v_z|.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        The entry and exit times within [0, T] (s; inf / -inf without a conflict) and the conflict flag.
+    """
     sx, sy, sz = (np.asarray(c, float) for c in s)
     vx, vy, vz = (np.asarray(c, float) for c in v)
     vh2 = vx * vx + vy * vy
@@ -47,7 +65,22 @@ def cylinder_interval(s, v, R, H, T, kh=0.0, kv=0.0):
 
 
 def sampled_alert(s, v, R, H, horizon, sample):
-    """Thesis CA: True where any sample t = 0, sample, ..., horizon is inside (R, H)."""
+    """Thesis CA: True where any sample t = 0, sample, ..., horizon is inside (R, H).
+
+    Parameters
+    ----------
+    s, v : tuple of array_like
+        Relative position (m) and velocity (m/s), own - intruder.
+    R, H : float
+        The cylinder's radius and half height (m).
+    horizon, sample : float
+        The look-ahead and the step of its samples (s).
+
+    Returns
+    -------
+    numpy.ndarray
+        bool: some sample of the straight-line relative track is inside the cylinder.
+    """
     sx, sy, sz = (np.asarray(c, float)[..., None] for c in s)
     vx, vy, vz = (np.asarray(c, float)[..., None] for c in v)
     t = np.arange(0.0, horizon + 1e-9, sample)

@@ -79,25 +79,74 @@ def _safe_div(num, den, fill):
 
 
 def horizontal_tcpa(sx, sy, vx, vy):
-    """t_cpa = -(s.v)/|v|^2, 0 when |v| = 0 (not clipped)."""
+    """t_cpa = -(s.v)/|v|^2, 0 when |v| = 0 (not clipped).
+
+    Parameters
+    ----------
+    sx, sy, vx, vy : numpy.ndarray
+        Horizontal relative position (m) and velocity (m/s), own - intruder, one element per row.
+
+    Returns
+    -------
+    numpy.ndarray
+        The horizontal time of closest approach (s); negative when diverging.
+    """
     vv = vx * vx + vy * vy
     return _safe_div(-(sx * vx + sy * vy), vv, 0.0)
 
 
 def horizontal_dcpa(sx, sy, vx, vy):
-    """HMD = |s + t_cpa v| with the unclipped t_cpa."""
+    """HMD = |s + t_cpa v| with the unclipped t_cpa.
+
+    Parameters
+    ----------
+    sx, sy, vx, vy : numpy.ndarray
+        Horizontal relative position (m) and velocity (m/s), own - intruder, one element per row.
+
+    Returns
+    -------
+    numpy.ndarray
+        The horizontal miss distance of the straight-line relative track (m).
+    """
     t = horizontal_tcpa(sx, sy, vx, vy)
     return np.hypot(sx + t * vx, sy + t * vy)
 
 
 def tau_mod(sx, sy, vx, vy, dthr):
-    """Modified tau (DTHR^2 - |s|^2)/(s.v) for s.v < 0, else -1."""
+    """Modified tau (DTHR^2 - |s|^2)/(s.v) for s.v < 0, else -1.
+
+    Parameters
+    ----------
+    sx, sy, vx, vy : numpy.ndarray
+        Horizontal relative position (m) and velocity (m/s), own - intruder, one element per row.
+    dthr : float
+        The distance modifier DTHR (m).
+
+    Returns
+    -------
+    numpy.ndarray
+        The modified tau (s); -1 when the pair is not converging.
+    """
     sdotv = sx * vx + sy * vy
     return np.where(sdotv < 0, _safe_div(dthr * dthr - (sx * sx + sy * sy), sdotv, -1.0), -1.0)
 
 
 def horizontal_violation(sx, sy, vx, vy, th: WCVThresholds):
-    """Horizontal WCV_TAUMOD test at the current time."""
+    """Horizontal WCV_TAUMOD test at the current time: within DTHR, or converging with the HMD
+    within DTHR and the modified tau in [0, TTHR].
+
+    Parameters
+    ----------
+    sx, sy, vx, vy : numpy.ndarray
+        Horizontal relative position (m) and velocity (m/s), own - intruder, one element per row.
+    th : WCVThresholds
+        The volume.
+
+    Returns
+    -------
+    numpy.ndarray
+        bool: the horizontal condition of a violation holds now.
+    """
     inside = np.hypot(sx, sy) <= th.dthr
     tm = tau_mod(sx, sy, vx, vy, th.dthr)
     tau_ok = (horizontal_dcpa(sx, sy, vx, vy) <= th.dthr) & (tm >= 0) & (tm <= th.tthr)
@@ -105,7 +154,21 @@ def horizontal_violation(sx, sy, vx, vy, th: WCVThresholds):
 
 
 def vertical_violation(sz, vz, th: WCVThresholds):
-    """Vertical WCV_TCOA test at the current time."""
+    """Vertical WCV_TCOA test at the current time: within ZTHR, or closing with the time to
+    co-altitude within TCOA (a vertical speed that DAIDALUS' almost_equals calls 0 is level).
+
+    Parameters
+    ----------
+    sz, vz : numpy.ndarray
+        Relative altitude (m) and vertical speed (m/s), own - intruder.
+    th : WCVThresholds
+        The volume.
+
+    Returns
+    -------
+    numpy.ndarray
+        bool: the vertical condition of a violation holds now.
+    """
     moving = ~ulps.almost_equals(vz, 0.0)
     tcoa = _safe_div(-sz, vz, np.inf)
     return (np.abs(sz) <= th.zthr) | (moving & (sz * vz <= 0) & (tcoa <= th.tcoa))
@@ -147,6 +210,20 @@ def horizontal_interval(T, sx, sy, vx, vy, th: WCVThresholds):
 
     Returns (time_in, time_out); an empty interval has time_in = T, time_out = 0
     (DAIDALUS' convention), to be tested with :func:`is_conflict`.
+
+    Parameters
+    ----------
+    T : float or numpy.ndarray
+        The end of the interval searched (s).
+    sx, sy, vx, vy : numpy.ndarray
+        Horizontal relative position (m) and velocity (m/s), own - intruder, one element per row.
+    th : WCVThresholds
+        The volume.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (time_in, time_out) (s) of the horizontal loss within [0, T].
     """
     T = np.broadcast_to(np.asarray(T, dtype=float), np.shape(sx))
     sqs = sx * sx + sy * sy
@@ -178,7 +255,22 @@ def horizontal_interval(T, sx, sy, vx, vy, th: WCVThresholds):
 
 
 def vertical_interval(B, T, sz, vz, th: WCVThresholds):
-    """Vertical loss interval within [B, T]; empty is (T, B)."""
+    """Vertical loss interval within [B, T]; empty is (T, B).
+
+    Parameters
+    ----------
+    B, T : float or numpy.ndarray
+        The interval searched (s).
+    sz, vz : numpy.ndarray
+        Relative altitude (m) and vertical speed (m/s), own - intruder.
+    th : WCVThresholds
+        The volume.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (time_in, time_out, conflict): the vertical loss interval (s) and whether it is non-empty.
+    """
     shape = np.shape(sz)
     B = np.broadcast_to(np.asarray(B, dtype=float), shape)
     T = np.broadcast_to(np.asarray(T, dtype=float), shape)
@@ -257,7 +349,23 @@ class LevelResult:
 
 
 def evaluate_level(s, v, th: WCVThresholds, lookahead: float) -> LevelResult:
-    """One level's detector output over the lookahead and its alert condition."""
+    """One level's detector output over the lookahead and its alert condition.
+
+    Parameters
+    ----------
+    s, v : tuple of numpy.ndarray
+        Relative position (m) and velocity (m/s), own - intruder, per row.
+    th : WCVThresholds
+        The level's volume and alerting time.
+    lookahead : float
+        The detector's lookahead (s).
+
+    Returns
+    -------
+    LevelResult
+        The predicted loss within the lookahead (its interval: inf / -inf without one), the
+        violation now, and the alert condition: a violation now or a loss before the alerting time.
+    """
     t_in, t_out, conflict = loss_interval(s, v, th, lookahead)
     viol = violation(s, v, th)
     alert_T = min(lookahead, th.alerting_time)
@@ -272,7 +380,18 @@ def evaluate_level(s, v, th: WCVThresholds, lookahead: float) -> LevelResult:
 
 
 def alert_levels(levels: list[LevelResult]) -> np.ndarray:
-    """Most severe level whose alert condition holds (0 = none)."""
+    """Most severe level whose alert condition holds (0 = none).
+
+    Parameters
+    ----------
+    levels : list of LevelResult
+        The alerter's levels, least severe first.
+
+    Returns
+    -------
+    numpy.ndarray
+        int8 per row: the 1-based index of the most severe alerting level, 0 without one.
+    """
     level = np.zeros(levels[0].alerting.shape, dtype=np.int8)
     for k, res in enumerate(levels, start=1):  # increasing severity: later wins
         level = np.where(res.alerting, np.int8(k), level)
@@ -280,7 +399,20 @@ def alert_levels(levels: list[LevelResult]) -> np.ndarray:
 
 
 def well_clear_score(alert_level, lowc):
-    """Thesis' WCS: the alert level, 4 when the corrective volume is violated now."""
+    """Thesis' WCS: the alert level, 4 when the corrective volume is violated now.
+
+    Parameters
+    ----------
+    alert_level : numpy.ndarray
+        The alert level per row (0-3).
+    lowc : numpy.ndarray
+        bool: the corrective volume violated now.
+
+    Returns
+    -------
+    numpy.ndarray
+        int8 per row: the Well Clear Score, 0-4.
+    """
     return np.where(lowc, np.int8(4), np.asarray(alert_level, dtype=np.int8))
 
 
@@ -301,6 +433,24 @@ class PairMetrics:
 
 
 def pair_metrics(s, v, lookahead: float, dthr: float) -> PairMetrics:
+    """The geometry DAIDALUS reports beside its alerts.
+
+    Parameters
+    ----------
+    s, v : tuple of numpy.ndarray
+        Relative position (m) and velocity (m/s), own - intruder, per row.
+    lookahead : float
+        The lookahead the miss distances are taken within (s).
+    dthr : float
+        The DTHR of the modified tau (m).
+
+    Returns
+    -------
+    PairMetrics
+        Separations, closure rates, t_cpa (>= 0), the range at t_cpa and at min(t_cpa, lookahead),
+        the vertical miss within the lookahead, the time to co-altitude and the modified tau (NaN
+        where undefined).
+    """
     sx, sy, sz = s
     vx, vy, vz = v
     hsep = np.hypot(sx, sy)

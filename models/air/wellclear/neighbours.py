@@ -26,7 +26,6 @@ numpy reference it is tested against.
 
 from __future__ import annotations
 
-import os
 import time
 
 import numba
@@ -34,6 +33,7 @@ import numpy as np
 from numba import njit, prange
 
 from models.air.wellclear.conflict_alert import cylinder_interval
+from models.fork_pool import available_cpus
 
 
 @njit(cache=True)
@@ -159,15 +159,6 @@ _grid_pairs_serial = njit(cache=True)(_grid_pairs_py)
 PARALLEL_FROM = 4000  # below this many aircraft the thread start-up costs more than it saves
 
 
-def usable_cpus() -> int:
-    """CPUs this process may run on (its affinity mask: taskset, a cgroup cpuset, a SLURM allocation),
-    not the machine's count that numba starts from."""
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except (AttributeError, OSError):
-        return max(1, os.cpu_count() or 1)
-
-
 class KernelChoice:
     """The serial or the threaded grid kernel, whichever has lately been faster per aircraft.
 
@@ -185,7 +176,7 @@ class KernelChoice:
         self.calls = 0
 
     def pick(self, n: int) -> str:
-        if n < PARALLEL_FROM or usable_cpus() < 2:
+        if n < PARALLEL_FROM or available_cpus() < 2:
             return "serial"
         self.calls += 1
         for name, cost in self.cost.items():
@@ -208,7 +199,24 @@ CHOICE = KernelChoice()
 
 def reach(R: float, kh: float, T: float, max_speed: float) -> float:
     """Largest current horizontal range (m) from which a pair can still meet
-    the criterion: R + (T + k_h) * 2 * max ground speed."""
+    the criterion: R + (T + k_h) * 2 * max ground speed.
+
+    Parameters
+    ----------
+    R : float
+        The criterion's radius (m).
+    kh : float
+        Its growth with the closure speed (s).
+    T : float
+        Its horizon (s).
+    max_speed : float
+        The largest ground speed of the traffic (m/s).
+
+    Returns
+    -------
+    float
+        The reach (m): two aircraft farther apart cannot meet the criterion within T.
+    """
     return R + (T + kh) * 2.0 * max_speed
 
 
@@ -231,6 +239,22 @@ def grid_pairs(states, R, H, T, kh=0.0, kv=0.0, cell=None, sub=2):
     cells each way, so the neighbourhood covers the exact reach of the
     current traffic.  Pass ``cell`` (and ``sub=1``) to run a fixed grid, e.g.
     the thesis' 5 nmi cells with adjacent cells only.
+
+    Parameters
+    ----------
+    states : array_like
+        float (n, 6): x, y, z (m), vx, vy, vz (m/s) of every aircraft.
+    R, H, T, kh, kv : float
+        The pair criterion (:func:`models.air.wellclear.conflict_alert.cylinder_interval`).
+    cell : float, optional
+        The grid's cell (m); default ``reach / sub``.
+    sub : int
+        Cells searched each way.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        int64 (i, j) of every pair meeting the criterion, i < j, sorted by i then j.
     """
     x, y, z, vx, vy, vz = _as_arrays(states)
     if len(x) < 2:
@@ -242,7 +266,7 @@ def grid_pairs(states, R, H, T, kh=0.0, kv=0.0, cell=None, sub=2):
     while True:
         name = CHOICE.pick(len(x))
         if name == "parallel":
-            numba.set_num_threads(min(usable_cpus(), numba.config.NUMBA_NUM_THREADS))
+            numba.set_num_threads(min(available_cpus(), numba.config.NUMBA_NUM_THREADS))
         t0 = time.perf_counter()
         i, j, overflow = KERNELS[name](
             x, y, z, vx, vy, vz, float(R), float(kh), float(H), float(kv), float(T), float(cell), int(sub), cap
@@ -254,12 +278,40 @@ def grid_pairs(states, R, H, T, kh=0.0, kv=0.0, cell=None, sub=2):
 
 
 def pair_test_numpy(s, v, R, H, T, kh=0.0, kv=0.0):
-    """Vectorised numpy form of the pair criterion (reference implementation)."""
+    """Vectorised numpy form of the pair criterion (reference implementation).
+
+    Parameters
+    ----------
+    s, v : tuple of array_like
+        Relative position (m) and velocity (m/s) of the pairs.
+    R, H, T, kh, kv : float
+        The criterion (:func:`models.air.wellclear.conflict_alert.cylinder_interval`).
+
+    Returns
+    -------
+    numpy.ndarray
+        bool per pair: the criterion is met.
+    """
     return cylinder_interval(s, v, R, H, T, kh, kv)[2]
 
 
 def brute_force_pairs(states, R, H, T, kh=0.0, kv=0.0, block=512):
-    """All-pairs O(N^2) search in numpy blocks: the reference for the grid."""
+    """All-pairs O(N^2) search in numpy blocks: the reference for the grid.
+
+    Parameters
+    ----------
+    states : array_like
+        float (n, 6): every aircraft's state (m, m/s).
+    R, H, T, kh, kv : float
+        The criterion.
+    block : int
+        Aircraft per block of the search (memory).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (i, j) of every pair meeting the criterion, i < j, sorted as :func:`grid_pairs` sorts them.
+    """
     st = np.asarray(states, dtype=np.float64)
     n = len(st)
     out_i, out_j = [], []
