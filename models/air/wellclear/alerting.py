@@ -96,6 +96,28 @@ def filter_series(levels, times, keys, hysteresis, persistence, m, n, with_early
     time the bands use for their conflict aircraft (DAIDALUS
     DaidalusCore.conflict_aircraft: init time < current time and last value
     equal to the region's level).
+
+    Parameters
+    ----------
+    levels : array_like
+        The raw alert level of each row.
+    times : array_like
+        Each row's time (s), non-decreasing per key.
+    keys : sequence
+        The key of each row's state (an ownship and intruder pair).
+    hysteresis, persistence : float
+        DAIDALUS' alerting hysteresis and persistence times (s).
+    m, n : int
+        The M-of-N filter (:class:`MofN`): the highest level held by at least m of the last n rows
+        (unfiltered unless 0 < m <= n).
+    with_early : bool
+        Also return the early levels.
+
+    Returns
+    -------
+    numpy.ndarray or tuple of numpy.ndarray
+        The filtered level of each row; with ``with_early`` also the level raised before each
+        row's time (0 otherwise).
     """
     out = np.empty(len(levels), dtype=int)
     early = np.zeros(len(levels), dtype=int)

@@ -15,7 +15,19 @@ _ULPS = 16348.0
 
 @nb.njit(cache=True)
 def almost_equals(a, b):
-    """a ~= b within 16348 units in the last place (DAIDALUS PRECISION13)."""
+    """a ~= b within 16348 units in the last place (DAIDALUS PRECISION13), compiled.
+
+    Parameters
+    ----------
+    a, b : float
+        The two doubles.
+
+    Returns
+    -------
+    bool
+        Equal; or both within 1e-13 of 0 with one exactly 0; or finite, of one sign, and within
+        16348 ulps of the larger.
+    """
     if a == b:
         return True
     if (a == 0.0 or b == 0.0) and abs(a) < 1e-13 and abs(b) < 1e-13:

@@ -261,7 +261,18 @@ def _v_uncertain(B, T, sz, vz, zthr, tcoa, sz_err, vz_err):
 
 @nb.njit(cache=True)
 def has_errors(q):
-    """The row carries uncertainty (any of its four error terms non-zero)."""
+    """The row carries uncertainty (any of its four error terms non-zero).
+
+    Parameters
+    ----------
+    q : numpy.ndarray
+        float (ROW,): a volume row (the module docstring).
+
+    Returns
+    -------
+    bool
+        True when the row is a WCV_TAUMOD_SUM volume, False for a plain WCV_TAUMOD one.
+    """
     return q.shape[0] > PLAIN and (q[4] != 0.0 or q[5] != 0.0 or q[6] != 0.0 or q[7] != 0.0)
 
 
@@ -281,7 +292,22 @@ def _errors(q, sx, sy):
 @nb.njit(cache=True)
 def interval(q, sx, sy, sz, vx, vy, vz, B, T):
     """(time_in, time_out) of the loss of row q's volume within [B, T]
-    (``WCV_TAUMOD_SUM.conflictDetectionWithTrafficState``); empty: time_in > time_out."""
+    (``WCV_TAUMOD_SUM.conflictDetectionWithTrafficState``); empty: time_in > time_out.
+
+    Parameters
+    ----------
+    q : numpy.ndarray
+        float (ROW,): a volume row (the module docstring).
+    sx, sy, sz, vx, vy, vz : float
+        Relative position (m) and velocity (m/s), own - intruder, at time 0.
+    B, T : float
+        The interval searched (s).
+
+    Returns
+    -------
+    tuple of float
+        (time_in, time_out) (s).
+    """
     s_err, sz_err, v_err, vz_err = _errors(q, sx, sy)
     if s_err == 0.0 and sz_err == 0.0 and v_err == 0.0 and vz_err == 0.0:
         return _wcv_interval(sx, sy, sz, vx, vy, vz, q[0], q[1], q[2], q[3], B, T)
@@ -298,7 +324,22 @@ def interval(q, sx, sy, sz, vx, vy, vz, B, T):
 
 @nb.njit(cache=True)
 def conflict(q, sx, sy, sz, vx, vy, vz, B, T):
-    """A loss of row q's volume within [B, T] (DAIDALUS ``LossData.conflict``)."""
+    """A loss of row q's volume within [B, T] (DAIDALUS ``LossData.conflict``).
+
+    Parameters
+    ----------
+    q : numpy.ndarray
+        float (ROW,): a volume row (the module docstring).
+    sx, sy, sz, vx, vy, vz : float
+        Relative position (m) and velocity (m/s), own - intruder, at time 0.
+    B, T : float
+        The interval searched (s).
+
+    Returns
+    -------
+    bool
+        time_in < time_out, the two not almost equal (DAIDALUS' PRECISION13).
+    """
     t_in, t_out = interval(q, sx, sy, sz, vx, vy, vz, B, T)
     return t_in < t_out and not almost_equals(t_in, t_out)
 
@@ -307,7 +348,22 @@ def conflict(q, sx, sy, sz, vx, vy, vz, B, T):
 def violation_at(q, sx, sy, sz, vx, vy, vz, t):
     """Row q's volume violated at time t (the pair's state given at 0): DAIDALUS
     ``violationAtWithTrafficState``.  Without uncertainty, the WCV_TAUMOD/WCV_TCOA test of the state
-    projected to t; with it, a loss over [t, t + 1] entered at t."""
+    projected to t; with it, a loss over [t, t + 1] entered at t.
+
+    Parameters
+    ----------
+    q : numpy.ndarray
+        float (ROW,): a volume row (the module docstring).
+    sx, sy, sz, vx, vy, vz : float
+        Relative position (m) and velocity (m/s), own - intruder, at time 0.
+    t : float
+        The time of the test (s).
+
+    Returns
+    -------
+    bool
+        The volume is violated at t.
+    """
     if not has_errors(q):
         px, py, pz = sx + t * vx, sy + t * vy, sz + t * vz
         return _h_violation(px, py, vx, vy, q[0], q[2]) and _v_violation(pz, vz, q[1], q[3])
@@ -317,7 +373,24 @@ def violation_at(q, sx, sy, sz, vx, vy, vz, t):
 
 @nb.njit(cache=True)
 def axis_interval(q, s, v, T, vertical):
-    """The vertical (``vertical``) or the horizontal loss interval alone over [0, T] of row q, state s, v (3,)."""
+    """The vertical (``vertical``) or the horizontal loss interval alone over [0, T] of row q, state s, v (3,).
+
+    Parameters
+    ----------
+    q : numpy.ndarray
+        float (ROW,): a volume row (the module docstring).
+    s, v : numpy.ndarray
+        float (3,): relative position (m) and velocity (m/s).
+    T : float
+        The end of the interval (s).
+    vertical : bool
+        The vertical interval (True) or the horizontal one.
+
+    Returns
+    -------
+    tuple of float
+        (time_in, time_out) (s); empty: time_in > time_out.
+    """
     s_err, sz_err, v_err, vz_err = _errors(q, s[0], s[1])
     if vertical:
         return _v_uncertain(0.0, T, s[2], v[2], q[1], q[3], sz_err, vz_err)
@@ -327,7 +400,22 @@ def axis_interval(q, s, v, T, vertical):
 @nb.njit(cache=True)
 def intervals(rows, s, v, T):
     """Per row i: (time_in, time_out) of the loss of volume rows[i] over [0, T[i]] for relative
-    states s, v (N, 3)."""
+    states s, v (N, 3).
+
+    Parameters
+    ----------
+    rows : numpy.ndarray
+        float (N, ROW): one volume row per pair.
+    s, v : numpy.ndarray
+        float (N, 3): relative positions (m) and velocities (m/s).
+    T : numpy.ndarray
+        float (N,): each pair's lookahead (s).
+
+    Returns
+    -------
+    numpy.ndarray
+        float (N, 2): time_in, time_out (s) per pair.
+    """
     n = s.shape[0]
     out = np.empty((n, 2))
     for i in range(n):

@@ -18,14 +18,41 @@ INT64_MIN = -(2**63)
 
 
 def ordered_int(x: float) -> int:
-    """The bits of double ``x`` as an integer that orders like the doubles (negatives mirrored)."""
+    """The bits of double ``x`` as an integer that orders like the doubles (negatives mirrored).
+
+    Parameters
+    ----------
+    x : float
+        A double.
+
+    Returns
+    -------
+    int
+        Its IEEE 754 bits as a signed 64-bit integer, negatives mirrored so that the integers order
+        as the doubles and their difference counts the doubles between them.
+    """
     i = struct.unpack("<q", struct.pack("<d", x))[0]
     return INT64_MIN - i if i < 0 else i
 
 
 def almost_equal(a: float, b: float, ulps: int = PRECISION13, near_zero: bool = True) -> bool:
     """a ~= b within ``ulps`` units in the last place; infinities and NaN only when identical;
-    ``near_zero``: also two values within :data:`ZERO_TOL` of 0, one of them exactly 0."""
+    ``near_zero``: also two values within :data:`ZERO_TOL` of 0, one of them exactly 0.
+
+    Parameters
+    ----------
+    a, b : float
+        The two doubles.
+    ulps : int
+        The tolerance in units in the last place (:data:`PRECISION13` or :data:`PRECISION5`).
+    near_zero : bool
+        Whether DAIDALUS' near-zero rule applies.
+
+    Returns
+    -------
+    bool
+        DAIDALUS' ``Util.almost_equals``.
+    """
     if a == b:
         return True
     if near_zero and (a == 0.0 or b == 0.0) and abs(a) < ZERO_TOL and abs(b) < ZERO_TOL:
@@ -40,6 +67,16 @@ def almost_equals(a, b):
 
     Two exact zeros-or-tiny values (|x| < 1e-13, one of them exactly 0) are
     equal; infinities and NaN never compare almost-equal unless identical.
+
+    Parameters
+    ----------
+    a, b : array_like
+        Doubles, broadcast against each other.
+
+    Returns
+    -------
+    numpy.ndarray
+        bool, of the broadcast shape.
     """
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)

@@ -42,7 +42,20 @@ def horizontal_sigma(x_std, y_std, xy_std):
     """sqrt of the largest eigenvalue of [[x^2, c], [c, y^2]], c = sign(xy) xy^2 (SUMData.horizontal_uncertainty).
 
     lambda_max = m + sqrt(max(m^2 - det, 0)), m = (x^2 + y^2)/2, det = x^2 y^2 - c^2; the square
-    roots taken of max(., 0) (DAIDALUS sqrt_safe)."""
+    roots taken of max(., 0) (DAIDALUS sqrt_safe).
+
+    Parameters
+    ----------
+    x_std, y_std : numpy.ndarray
+        Standard deviations along east and north (m or m/s).
+    xy_std : numpy.ndarray
+        The signed square root of their covariance.
+
+    Returns
+    -------
+    numpy.ndarray
+        The horizontal sigma (the units of the inputs).
+    """
     vx, vy = np.square(x_std), np.square(y_std)
     cov = np.where(np.asarray(xy_std) >= 0, 1.0, -1.0) * np.square(xy_std)
     m = 0.5 * (vx + vy)
@@ -52,7 +65,18 @@ def horizontal_sigma(x_std, y_std, xy_std):
 
 def aircraft_sigmas(std: np.ndarray) -> np.ndarray:
     """(N, 8) standard deviations in SUMData's order (SI) -> (N, 4): horizontal position, vertical
-    position, horizontal velocity, vertical speed sigma."""
+    position, horizontal velocity, vertical speed sigma.
+
+    Parameters
+    ----------
+    std : numpy.ndarray
+        float (N, 8): s_E, s_N, s_EN, s_U, v_E, v_N, v_EN, v_U (m, m/s; the EN terms signed roots).
+
+    Returns
+    -------
+    numpy.ndarray
+        float (N, 4): :func:`horizontal_sigma` of the position, |s_U|, that of the velocity, |v_U|.
+    """
     std = np.asarray(std, dtype=float).reshape(-1, 8)
     return np.column_stack(
         [
@@ -65,7 +89,21 @@ def aircraft_sigmas(std: np.ndarray) -> np.ndarray:
 
 
 def pair_terms(scores: SUMScores, own: np.ndarray, intr: np.ndarray) -> np.ndarray:
-    """(N, 7) error terms of volume rows (models.air.wellclear.sum) from the two aircraft's (N, 4) sigmas."""
+    """(N, 7) error terms of volume rows (models.air.wellclear.sum) from the two aircraft's (N, 4) sigmas.
+
+    Parameters
+    ----------
+    scores : SUMScores
+        The z-scores.
+    own, intr : numpy.ndarray
+        float (N, 4) or (4,): each aircraft's :func:`aircraft_sigmas`.
+
+    Returns
+    -------
+    numpy.ndarray
+        float (N, 7): s_err, sz_err, the velocity sigma sum, vz_err, then the velocity z-score's
+        minimum, maximum and distance (the volume row's columns after its four thresholds).
+    """
     own, intr = np.broadcast_arrays(np.asarray(own, float).reshape(-1, 4), np.asarray(intr, float).reshape(-1, 4))
     tot = own + intr
     n = tot.shape[0]
@@ -83,7 +121,20 @@ def pair_terms(scores: SUMScores, own: np.ndarray, intr: np.ndarray) -> np.ndarr
 
 
 def for_pair(alerter: Alerter, terms) -> Alerter:
-    """The alerter of one pair: every level carries the pair's error terms (7,)."""
+    """The alerter of one pair: every level carries the pair's error terms (7,).
+
+    Parameters
+    ----------
+    alerter : Alerter
+        The alerter without uncertainty.
+    terms : sequence of float
+        The pair's :func:`pair_terms` row.
+
+    Returns
+    -------
+    Alerter
+        A copy whose every level has ``uncertainty`` = ``terms``.
+    """
     t = tuple(float(x) for x in terms)
     return replace(alerter, levels=tuple(replace(lv, uncertainty=t) for lv in alerter.levels))
 
@@ -108,7 +159,23 @@ class SUMAlerts:
 
 
 def alert_levels(s: np.ndarray, v: np.ndarray, alerter: Alerter, terms: np.ndarray) -> SUMAlerts:
-    """Alert levels of relative states s, v (N, 3) with per-row error terms (N, 7)."""
+    """Alert levels of relative states s, v (N, 3) with per-row error terms (N, 7).
+
+    Parameters
+    ----------
+    s, v : numpy.ndarray
+        float (N, 3): relative positions (m) and velocities (m/s), own - intruder.
+    alerter : Alerter
+        The alerter (its levels' volumes, alerting times and lookahead).
+    terms : numpy.ndarray
+        float (N, 7): each pair's :func:`pair_terms`.
+
+    Returns
+    -------
+    SUMAlerts
+        Per row the alert level; per level and row the loss interval over the lookahead, the
+        conflict flag and the level's alert condition.
+    """
     s = np.ascontiguousarray(s, dtype=float).reshape(-1, 3)
     v = np.ascontiguousarray(v, dtype=float).reshape(-1, 3)
     terms = np.asarray(terms, dtype=float).reshape(-1, ROW - PLAIN)
@@ -129,7 +196,22 @@ def alert_levels(s: np.ndarray, v: np.ndarray, alerter: Alerter, terms: np.ndarr
 
 def evaluate(s, v, alerter: Alerter, terms) -> DWCResult:
     """:func:`models.air.wellclear.dwc.evaluate` with uncertainty: the levels, alert level, LoWC (the corrective
-    volume entered at 0) and WCS from WCV_TAUMOD_SUM; the geometry columns from the nominal states."""
+    volume entered at 0) and WCS from WCV_TAUMOD_SUM; the geometry columns from the nominal states.
+
+    Parameters
+    ----------
+    s, v : tuple of array_like
+        Relative position (m) and velocity (m/s), own - intruder, per row.
+    alerter : Alerter
+        The alerter.
+    terms : numpy.ndarray
+        float (N, 7): each row's :func:`pair_terms`.
+
+    Returns
+    -------
+    models.air.wellclear.dwc.DWCResult
+        As :func:`models.air.wellclear.dwc.evaluate` returns it.
+    """
     s3 = np.column_stack([np.asarray(c, dtype=float) for c in s])
     v3 = np.column_stack([np.asarray(c, dtype=float) for c in v])
     a = alert_levels(s3, v3, alerter, terms)
@@ -167,7 +249,18 @@ def invalid_sigma(std: np.ndarray):
     """The first bad entry of (N, 8) standard deviations (SI, SUMData order) as (row, column, expected),
     or None: NaN or infinite, negative (the signed covariance roots s_EN, v_EN aside), a position sigma
     above 10 NM or a velocity sigma above 500 kt, or a horizontal covariance that is not positive
-    semi-definite (cov^2 > var_x var_y, cov = sign(s_EN) s_EN^2)."""
+    semi-definite (cov^2 > var_x var_y, cov = sign(s_EN) s_EN^2).
+
+    Parameters
+    ----------
+    std : numpy.ndarray
+        float (N, 8): standard deviations in SUMData's order (m, m/s).
+
+    Returns
+    -------
+    tuple or None
+        (row, column, what was expected) of the first bad entry; None when every entry is valid.
+    """
     std = np.asarray(std, dtype=float).reshape(-1, 8)
     for r, row in enumerate(std):
         for c, x in enumerate(row):
