@@ -46,7 +46,19 @@ GIVE_WAY_TYPES = (HEAD_ON, OVERTAKING, GIVE_WAY)
 
 
 def cpa(pa, va, pb, vb):
-    """(t_cpa, d_cpa, range) of ships A and B (2-vectors)."""
+    """(t_cpa, d_cpa, range) of ships A and B (2-vectors).
+
+    Parameters
+    ----------
+    pa, va, pb, vb : array_like
+        Positions (m) and velocities (m/s) of ships A and B (2-vectors, x north, y east).
+
+    Returns
+    -------
+    tuple of float
+        The time of closest approach on straight courses (s; negative when past, 0 without relative
+        motion), the distance then (m) and the range now (m).
+    """
     p = np.asarray(pa, float) - np.asarray(pb, float)
     w = np.asarray(va, float) - np.asarray(vb, float)
     ww = float(w @ w)
@@ -56,7 +68,20 @@ def cpa(pa, va, pb, vb):
 
 def time_to_range(pa, va, pb, vb, radius):
     """First time (s) at which ships A and B come within ``radius`` on straight courses: 0 when already
-    inside, inf when they never do (|p + w t| = radius, the earlier root)."""
+    inside, inf when they never do (|p + w t| = radius, the earlier root).
+
+    Parameters
+    ----------
+    pa, va, pb, vb : array_like
+        Positions (m) and velocities (m/s) of ships A and B (2-vectors, x north, y east).
+    radius : float
+        The range (m).
+
+    Returns
+    -------
+    float
+        The time (s): 0 inside, inf never.
+    """
     p = np.asarray(pa, float) - np.asarray(pb, float)
     w = np.asarray(va, float) - np.asarray(vb, float)
     c = float(p @ p) - radius * radius
@@ -70,6 +95,25 @@ def time_to_range(pa, va, pb, vb, radius):
 
 
 def at_risk(pa, va, pb, vb, d_cpa_max, t_cpa_max, d_th):
+    """The collision-risk test of the own ship A against target B (paper eqs.): the range within
+    ``d_th``, or a closest approach within ``d_cpa_max`` that is ahead and within ``t_cpa_max``.
+
+    Parameters
+    ----------
+    pa, va, pb, vb : array_like
+        Positions (m) and velocities (m/s) of ships A and B (2-vectors, x north, y east).
+    d_cpa_max : float
+        The DCPA limit (m).
+    t_cpa_max : float
+        The TCPA limit (s).
+    d_th : float
+        The range that is a risk in any case (m).
+
+    Returns
+    -------
+    bool
+        The pair is at risk.
+    """
     t, d, r = cpa(pa, va, pb, vb)
     return r <= d_th or (d <= d_cpa_max and 0.0 <= t <= t_cpa_max)
 
@@ -84,10 +128,43 @@ def _deg360(a):
 
 
 def relative_bearing(p_own, psi_own, p_tgt):
+    """The bearing of the target from the own ship's bow.
+
+    Parameters
+    ----------
+    p_own, p_tgt : array_like
+        Positions (m, x north, y east).
+    psi_own : float
+        The own ship's heading (rad, clockwise from north).
+
+    Returns
+    -------
+    float
+        The relative bearing in [0, 360) deg, clockwise from the bow.
+    """
     return _deg360(_bearing(p_own, p_tgt) - psi_own)
 
 
 def classify(p_own, psi_own, speed_own, p_tgt, psi_tgt, speed_tgt) -> str:
+    """The COLREGs encounter of the own ship with a target, from the two relative bearings: head-on
+    (each within 22.5 deg of the other's bow, Rule 14), overtaking or overtaken (abaft the beam,
+    112.5-247.5 deg, and the faster ship astern, Rule 13), give-way (the target on the starboard
+    side forward of the beam, Rule 15), else stand-on (Rule 17).
+
+    Parameters
+    ----------
+    p_own, p_tgt : array_like
+        Positions (m, x north, y east).
+    psi_own, psi_tgt : float
+        Headings (rad, clockwise from north).
+    speed_own, speed_tgt : float
+        Speeds (m/s).
+
+    Returns
+    -------
+    str
+        One of :data:`HEAD_ON`, :data:`OVERTAKING`, :data:`OVERTAKEN`, :data:`GIVE_WAY`, :data:`STAND_ON`.
+    """
     beta = relative_bearing(p_own, psi_own, p_tgt)
     alpha = relative_bearing(p_tgt, psi_tgt, p_own)
     fold = lambda a: min(a, 360.0 - a)  # noqa: E731
@@ -103,7 +180,20 @@ def classify(p_own, psi_own, speed_own, p_tgt, psi_tgt, speed_tgt) -> str:
 
 
 def starboard_tangent(p_own, p_tgt, radius):
-    """Right tangent point from the own ship to the circle around the target."""
+    """Right tangent point from the own ship to the circle around the target.
+
+    Parameters
+    ----------
+    p_own, p_tgt : array_like
+        Positions (m, x north, y east).
+    radius : float
+        The safety radius around the target (m).
+
+    Returns
+    -------
+    numpy.ndarray
+        The tangent point (2,) (m); inside the circle, a point ``radius`` abeam to starboard.
+    """
     p_own, p_tgt = np.asarray(p_own, float), np.asarray(p_tgt, float)
     D = float(np.linalg.norm(p_tgt - p_own))
     theta = _bearing(p_own, p_tgt)

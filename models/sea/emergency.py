@@ -92,7 +92,20 @@ def _closest(x, y, t, targets, per_target=False, margins=None):
 def track_margins(covariances, k: float):
     """Per-target margins k * sigma (m), sigma = sqrt of the largest eigenvalue of each track's
     position covariance (the 2 x 2 block of P (n, 4, 4)): the target is taken that much closer,
-    about a k-sigma bound on the track's position error along its worst axis."""
+    about a k-sigma bound on the track's position error along its worst axis.
+
+    Parameters
+    ----------
+    covariances : array_like
+        float (n, 4, 4): the tracks' covariances of (x, y, vx, vy).
+    k : float
+        The number of sigmas.
+
+    Returns
+    -------
+    numpy.ndarray
+        float (n,): the margins (m).
+    """
     P = np.asarray(covariances, float).reshape(-1, 4, 4)
     a, b, c = P[:, 0, 0], P[:, 0, 1], P[:, 1, 1]
     lam = 0.5 * (a + c) + np.sqrt(0.25 * (a - c) ** 2 + b * b)
@@ -101,7 +114,28 @@ def track_margins(covariances, k: float):
 
 def planned_separation(plan, ts, targets, e: EmergencyParams, per_target=False, margins=None):
     """Minimum separation (m) over H of the NMPC's plan (states (6, N+1) every ``ts``), continued
-    at the velocity of its last state, less the targets' ``margins``; per target (n,) with ``per_target``."""
+    at the velocity of its last state, less the targets' ``margins``; per target (n,) with ``per_target``.
+
+    Parameters
+    ----------
+    plan : numpy.ndarray
+        float (6, N+1): the NMPC's planned states.
+    ts : float
+        The plan's step (s).
+    targets : array_like
+        float (n, 4): the targets' x, y (m) and vx, vy (m/s), flown straight.
+    e : EmergencyParams
+        The layer's horizon and step.
+    per_target : bool
+        One separation per target instead of the smallest.
+    margins : array_like, optional
+        float (n,): how much closer each target is taken (m).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The smallest separation over the horizon (m), or one per target.
+    """
     t_plan = ts * np.arange(plan.shape[1])
     t_more = np.arange(t_plan[-1] + e.dt_s, e.horizon_s + 1e-9, e.dt_s)
     x_end, y_end, psi, u, v = plan[0, -1], plan[1, -1], plan[2, -1], plan[3, -1], plan[4, -1]
@@ -115,7 +149,20 @@ def planned_separation(plan, ts, targets, e: EmergencyParams, per_target=False, 
 
 def overtaken_by(state, target) -> bool:
     """The target (x, y, vx, vy) lies abaft the own ship's beam (relative bearing in [112.5, 247.5]
-    deg from the bow, the Rule 13 sector) and is faster over ground than the own ship."""
+    deg from the bow, the Rule 13 sector) and is faster over ground than the own ship.
+
+    Parameters
+    ----------
+    state : array_like
+        The own ship's state x, y (m), psi (rad), u, v (m/s), r (rad/s).
+    target : array_like
+        The target's x, y (m), vx, vy (m/s).
+
+    Returns
+    -------
+    bool
+        The own ship is being overtaken by the target.
+    """
     x, y, psi, u, v = state[:5]
     beta = np.degrees(np.arctan2(target[1] - y, target[0] - x) - psi) % 360.0
     return bool(112.5 <= beta <= 247.5 and np.hypot(target[2], target[3]) > np.hypot(u, v))
@@ -123,7 +170,26 @@ def overtaken_by(state, target) -> bool:
 
 def escapes(state, anchor, p: usv.USVParams, e: EmergencyParams, surge_fractions=None):
     """The candidate escapes flown over H: x, y (C, T+1), t (T+1,), heading offsets from ``anchor``
-    (rad) and surge fractions (C,), from ``surge_fractions`` (default ``e.surge_fractions``)."""
+    (rad) and surge fractions (C,), from ``surge_fractions`` (default ``e.surge_fractions``).
+
+    Parameters
+    ----------
+    state : array_like
+        The own ship's state (6,).
+    anchor : float
+        The heading the escape headings are offsets from (rad).
+    p : usv.USVParams
+        The ship, flown with :func:`models.sea.usv.rk4` and a PD heading controller.
+    e : EmergencyParams
+        The layer: heading offsets, horizon, step, gains and limits.
+    surge_fractions : sequence of float, optional
+        The surge forces tried, as fractions of ``e.tau_u_max``.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        x, y (C, T+1) (m), t (T+1,) (s), the heading offsets (C,) (rad) and the surge fractions (C,).
+    """
     fracs = e.surge_fractions if surge_fractions is None else surge_fractions
     dpsi, frac = (
         a.ravel()
@@ -150,7 +216,35 @@ def decide(
     """Keep the NMPC's input or replace it by the best escape (see the module text); ``anchor`` is the
     heading the escape headings are offsets from (the heading when the layer took over), None while
     the NMPC has control.  ``covariances`` (n, 4, 4): the tracks' covariances; every separation is then
-    taken ``track_margins(covariances, e.track_sigma_k)`` shorter per target."""
+    taken ``track_margins(covariances, e.track_sigma_k)`` shorter per target.
+
+    Parameters
+    ----------
+    state : array_like
+        The own ship's state (6,).
+    anchor : float or None
+        The heading of the take-over (rad), None while the NMPC has control.
+    plan : numpy.ndarray
+        float (6, N+1): the NMPC's planned states.
+    ts : float
+        The plan's step (s).
+    tau_nmpc : array_like
+        The NMPC's input (tau_u N, tau_r N m).
+    targets : array_like
+        float (n, 4): the targets' tracked x, y, vx, vy (m, m/s).
+    p : usv.USVParams
+        The ship.
+    e : EmergencyParams
+        The layer.
+    covariances : array_like, optional
+        float (n, 4, 4): the tracks' covariances.
+
+    Returns
+    -------
+    Decision
+        Whether the layer acts, the input to apply, the planned and the escape's separation (m) and
+        the nearest target's index.
+    """
     tau_nmpc = np.asarray(tau_nmpc, float)
     if not e.enabled or len(targets) == 0:
         return Decision(False, tau_nmpc, np.inf, np.inf)

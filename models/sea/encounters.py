@@ -43,7 +43,27 @@ class GeneratorParams:
 
 
 def random_encounter(seed: int, n_targets: int, prm: GeneratorParams, max_tries: int = 1000):
-    """(own ship dict, target dicts, sectors) in the scenario format (x north / y east m, heading deg)."""
+    """(own ship dict, target dicts, sectors) in the scenario format (x north / y east m, heading deg).
+
+    Parameters
+    ----------
+    seed : int
+        The encounter's seed (with ``n_targets``, the random stream).
+    n_targets : int
+        How many target ships.
+    prm : GeneratorParams
+        The generator: approach distance, speeds, CPA spread and miss, minimum start separation (SI).
+    max_tries : int
+        Draws of the whole set of targets before the encounter is an error (every pair of ships
+        must start ``prm.min_start_separation`` apart).
+
+    Returns
+    -------
+    tuple
+        The own ship's dict (``x_m``, ``y_m``, ``heading_deg``, ``speed_mps``, ``waypoints``), the
+        targets' dicts (``id`` and the same state keys) and each target's sector (head-on, crossing
+        give-way or stand-on, overtaking, overtaken).
+    """
     rng = np.random.default_rng([int(seed), int(n_targets), 0x5EA])
     own_start = np.array([-prm.approach, 0.0])
     own = {

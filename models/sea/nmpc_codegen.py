@@ -35,7 +35,13 @@ LEVELS = ("O0", "O1", "O2", "O3")  # gcc -O levels a config may name; "off" inte
 
 
 def compiler() -> str | None:
-    """The C compiler: ``$CC``, else ``cc``/``gcc`` found on PATH; None when there is none."""
+    """The C compiler: ``$CC``, else ``cc``/``gcc`` found on PATH; None when there is none.
+
+    Returns
+    -------
+    str or None
+        The compiler's command.
+    """
     for name in (os.environ.get("CC"), "cc", "gcc"):
         if name and shutil.which(name):
             return name
@@ -47,7 +53,18 @@ def warn_no_compiler(level: str) -> None:
     """One warning line per process: ``codegen`` asked for, no C compiler, so CasADi interprets.
 
     The compiled and the interpreted functions give the same bits (module docstring), so the
-    fallback changes the speed of a solve, never its result."""
+    fallback changes the speed of a solve, never its result.
+
+    Parameters
+    ----------
+    level : str
+        The code generation level the config asked for.
+
+    Returns
+    -------
+    None
+        The warning is written to standard error, once per level and process.
+    """
     print(
         f"warning: solver.codegen={level}: no C compiler (cc/gcc on PATH or $CC); the NMPC's functions "
         "are interpreted (same results, slower)",
@@ -62,11 +79,33 @@ def _version(cc: str) -> str:
 
 
 def default_dir() -> Path:
+    """Where the compiled libraries are kept by default: one folder per user under the temporary folder.
+
+    Returns
+    -------
+    pathlib.Path
+        ``$TMPDIR/casadi-nmpc-<uid>``.
+    """
     return Path(tempfile.gettempdir()) / f"casadi-nmpc-{os.getuid() if hasattr(os, 'getuid') else 'user'}"
 
 
 def library(solver, level: str, library_dir=None) -> str:
-    """Path of the compiled shared library of ``solver``'s NLP functions (built if absent)."""
+    """Path of the compiled shared library of ``solver``'s NLP functions (built if absent).
+
+    Parameters
+    ----------
+    solver : casadi.Function
+        The NLP solver whose functions are generated.
+    level : str
+        The gcc optimisation level, one of :data:`LEVELS`.
+    library_dir : path-like, optional
+        The folder of the libraries (default :func:`default_dir`).
+
+    Returns
+    -------
+    str
+        The shared library's path.
+    """
     if level not in LEVELS:
         raise ValueError(f"code generation level {level!r}: expected one of {', '.join(LEVELS)}")
     cc = compiler()

@@ -50,18 +50,65 @@ class Step:
 
 
 def cv_model(ts: float, accel_sd, factor: float = 1.0):
-    """F and Q = factor * G diag(sd^2) G^T of the constant-velocity model [x, y, vx, vy]."""
+    """F and Q = factor * G diag(sd^2) G^T of the constant-velocity model [x, y, vx, vy].
+
+    Parameters
+    ----------
+    ts : float
+        The scan period (s).
+    accel_sd : array_like
+        The white acceleration's standard deviation per axis (m/s^2).
+    factor : float
+        A scale of Q.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        F (4, 4) and Q (4, 4).
+    """
     F = np.array([[1, 0, ts, 0], [0, 1, 0, ts], [0, 0, 1, 0], [0, 0, 0, 1]], float)
     G = np.array([[ts**2 / 2, 0], [0, ts**2 / 2], [ts, 0], [0, ts]], float)
     return F, factor * G @ np.diag(np.square(accel_sd)) @ G.T
 
 
 def gate_volume(S, gamma, nz=2):
+    """The volume of the validation gate {nu : nu' S^-1 nu <= gamma}: c_nz gamma^(nz/2) sqrt(det S).
+
+    Parameters
+    ----------
+    S : numpy.ndarray
+        The innovation covariance (nz, nz) (m^2).
+    gamma : float
+        The gate's squared Mahalanobis threshold.
+    nz : int
+        The measurement's dimension (c_nz the unit ball's volume).
+
+    Returns
+    -------
+    float
+        The gate's area (m^2 for nz = 2).
+    """
     return UNIT_BALL[nz] * gamma ** (nz / 2.0) * np.sqrt(np.linalg.det(S))
 
 
 def step(x, P, Z, p: PDAFParams) -> Step:
-    """One predict + PDA update with the scan's measurements Z (m, 2)."""
+    """One predict + PDA update with the scan's measurements Z (m, 2).
+
+    Parameters
+    ----------
+    x, P : numpy.ndarray
+        The estimate (4,) (m, m/s) and its covariance (4, 4).
+    Z : array_like
+        float (m, 2): the scan's detections (m).
+    p : PDAFParams
+        The filter: model, measurement noise, detection and gate probabilities, gate, clutter density.
+
+    Returns
+    -------
+    Step
+        The updated estimate and covariance, the validated detections and beta0 (the probability
+        that none is the target's); without a validated detection, the prediction.
+    """
     xp = p.F @ x
     Pp = p.F @ P @ p.F.T + p.Q
     S = p.H @ Pp @ p.H.T + p.R
@@ -89,7 +136,22 @@ def step(x, P, Z, p: PDAFParams) -> Step:
 
 
 def run(x0, P0, scans, p: PDAFParams) -> list[Step]:
-    """Filter a sequence of scans (list of (m, 2) arrays)."""
+    """Filter a sequence of scans (list of (m, 2) arrays).
+
+    Parameters
+    ----------
+    x0, P0 : array_like
+        The initial estimate (4,) and covariance (4, 4).
+    scans : list of numpy.ndarray
+        One (m, 2) array of detections per scan (m).
+    p : PDAFParams
+        The filter.
+
+    Returns
+    -------
+    list of Step
+        One :func:`step` per scan.
+    """
     x, P = np.asarray(x0, float), np.asarray(P0, float)
     out = []
     for Z in scans:

@@ -16,7 +16,30 @@ import numpy as np
 
 
 def scan(rng: np.random.Generator, pos, R_chol, p_detect, clutter_density, half, center="measurement"):
-    """(m, 2) detections of one scan and the index of the target's (-1 if missed)."""
+    """(m, 2) detections of one scan and the index of the target's (-1 if missed).
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        The random stream.
+    pos : array_like
+        The target's true position (2,) (m).
+    R_chol : numpy.ndarray
+        The Cholesky factor (2, 2) of the measurement noise (m).
+    p_detect : float
+        The probability that the target is detected.
+    clutter_density : float
+        Poisson clutter per m^2.
+    half : float
+        Half the side of the square the clutter falls in (m).
+    center : str
+        ``measurement`` (the square around the target's measurement) or the true position.
+
+    Returns
+    -------
+    tuple
+        The detections (m, 2) in random order and the index of the target's among them (-1: missed).
+    """
     z = np.asarray(pos, float) + R_chol @ rng.standard_normal(2)
     detected = rng.random() < p_detect
     n = rng.poisson(clutter_density * (2 * half) ** 2)

@@ -33,6 +33,24 @@ class USVParams:
 
 
 def rhs(s, tau, p: USVParams, lib=np):
+    """The 3-DOF equations of motion (the module docstring, the paper's printed form corrected).
+
+    Parameters
+    ----------
+    s : array_like
+        The state x, y (m), psi (rad), u, v (m/s), r (rad/s).
+    tau : array_like
+        The surge force tau_u (N) and the yaw moment tau_r (N m).
+    p : USVParams
+        The ship's masses and damping.
+    lib : module
+        ``numpy`` or ``casadi``: the functions the expressions are built with.
+
+    Returns
+    -------
+    list
+        The six state derivatives.
+    """
     x, y, psi, u, v, r = (s[k] for k in range(6))
     tu, tr = tau[0], tau[1]
     return [
@@ -46,7 +64,26 @@ def rhs(s, tau, p: USVParams, lib=np):
 
 
 def rk4(s, tau, p: USVParams, dt, lib=np, vstack=np.array):
-    """One classical Runge-Kutta step of length dt."""
+    """One classical Runge-Kutta step of length dt.
+
+    Parameters
+    ----------
+    s : array_like
+        The state x, y (m), psi (rad), u, v (m/s), r (rad/s).
+    tau : array_like
+        The surge force tau_u (N) and the yaw moment tau_r (N m).
+    p : USVParams
+        The ship's masses and damping.
+    dt : float
+        The step (s).
+    lib, vstack : module, callable
+        ``numpy`` / ``numpy.array`` or CasADi's, for the NMPC's symbolic model.
+
+    Returns
+    -------
+    array_like
+        The state after dt.
+    """
 
     def f(z):
         return vstack(rhs(z, tau, p, lib))
@@ -59,5 +96,18 @@ def rk4(s, tau, p: USVParams, dt, lib=np, vstack=np.array):
 
 
 def steady_surge_force(u, p: USVParams):
-    """tau_u holding surge speed u on a straight course (v = r = 0)."""
+    """tau_u holding surge speed u on a straight course (v = r = 0).
+
+    Parameters
+    ----------
+    u : float
+        The surge speed (m/s).
+    p : USVParams
+        The ship (its surge damping d1).
+
+    Returns
+    -------
+    float
+        d1 u (N).
+    """
     return p.d1 * u
