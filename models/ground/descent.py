@@ -51,15 +51,63 @@ class Impact:
 
 
 def drag_constant(area, cd, rho=RHO):
+    """c = rho A C_d / 2, the drag force per squared speed.
+
+    Parameters
+    ----------
+    area, cd : array_like
+        The frontal area (m^2) and the drag coefficient.
+    rho : float
+        The air density (kg/m^3).
+
+    Returns
+    -------
+    numpy.ndarray
+        c (kg/m).
+    """
     return 0.5 * rho * np.asarray(area, float) * np.asarray(cd, float)
 
 
 def terminal_speed(mass, area, cd, rho=RHO, g=G):
+    """Gamma = sqrt(m g / c), the speed at which drag balances weight.
+
+    Parameters
+    ----------
+    mass, area, cd : array_like
+        Mass (kg), frontal area (m^2), drag coefficient.
+    rho, g : float
+        Air density (kg/m^3) and gravity (m/s^2).
+
+    Returns
+    -------
+    numpy.ndarray
+        The terminal speed (m/s).
+    """
     return np.sqrt(np.asarray(mass, float) * g / drag_constant(area, cd, rho))
 
 
 def closed_form(mass, area, cd, height, vx, vy_down, rho=RHO, g=G) -> Impact:
-    """la Cour-Harbo's closed form, vectorised; requires v_x0 >= v_y0 >= -Gamma."""
+    """la Cour-Harbo's closed form, vectorised; requires v_x0 >= v_y0 >= -Gamma.
+
+    Parameters
+    ----------
+    mass, area, cd : array_like
+        The vehicle's mass (kg), frontal area (m^2) and drag coefficient.
+    height : array_like
+        The height of the failure above the ground (m).
+    vx, vy_down : array_like
+        The horizontal and the downward vertical speed at the failure (m/s).
+    rho : float
+        The air density (kg/m^3).
+    g : float
+        Gravity (m/s^2).
+
+    Returns
+    -------
+    Impact
+        Distance along the heading (m), fall time (s), impact speed (m/s) and angle (rad from the
+        horizontal), and the impact velocity components.
+    """
     m = np.asarray(mass, float)
     c = drag_constant(area, cd, rho)
     gam = np.sqrt(m * g / c)
@@ -122,7 +170,22 @@ def _ode_rhs(k):
 
 
 def ode_single(mass, area, cd, height, vx, vy_down, rho=RHO, rtol=1e-11, atol=1e-11):
-    """One coupled-ODE descent (scipy DOP853 with a ground event)."""
+    """One coupled-ODE descent (scipy DOP853 with a ground event).
+
+    Parameters
+    ----------
+    mass, area, cd, height, vx, vy_down : float
+        As :func:`closed_form`, one sample.
+    rho : float
+        Air density (kg/m^3).
+    rtol, atol : float
+        The integrator's tolerances.
+
+    Returns
+    -------
+    tuple of float
+        Distance (m), fall time (s), horizontal and vertical impact speed (m/s).
+    """
     from scipy.integrate import solve_ivp  # lazy: start-up (scipy about 0.3 s to import), only this path needs it
 
     k = mass / drag_constant(area, cd, rho)
@@ -148,7 +211,24 @@ def ode_single(mass, area, cd, height, vx, vy_down, rho=RHO, rtol=1e-11, atol=1e
 
 
 def ode(mass, area, cd, height, vx, vy_down, rho=RHO) -> Impact:
-    """Coupled-ODE descent for every row (row-wise adaptive integration)."""
+    """Coupled-ODE descent for every row (row-wise adaptive integration).
+
+    Parameters
+    ----------
+    mass, area, cd : array_like
+        The vehicle's mass (kg), frontal area (m^2) and drag coefficient.
+    height : array_like
+        The height of the failure above the ground (m).
+    vx, vy_down : array_like
+        The horizontal and the downward vertical speed at the failure (m/s).
+    rho : float
+        The air density (kg/m^3).
+
+    Returns
+    -------
+    Impact
+        As :func:`closed_form`, from the integrated descent.
+    """
     rows = np.broadcast_arrays(*(np.asarray(a, float) for a in (mass, area, cd, height, vx, vy_down)))
     out = np.array([ode_single(*r, rho=rho) for r in zip(*(a.ravel() for a in rows))]).reshape(-1, 4)
     x, t, u, w = out.T
@@ -158,7 +238,26 @@ def ode(mass, area, cd, height, vx, vy_down, rho=RHO) -> Impact:
 def ode_batch(mass, area, cd, height, vx, vy_down, rho=RHO, dt=0.01) -> Impact:
     """Coupled-ODE descent for a Monte Carlo batch: vectorised RK4 with a
     fixed step; the ground crossing is found by cubic Hermite interpolation
-    within the last step."""
+    within the last step.
+
+    Parameters
+    ----------
+    mass, area, cd : array_like
+        The vehicle's mass (kg), frontal area (m^2) and drag coefficient.
+    height : array_like
+        The height of the failure above the ground (m).
+    vx, vy_down : array_like
+        The horizontal and the downward vertical speed at the failure (m/s).
+    rho : float
+        The air density (kg/m^3).
+    dt : float
+        The integration step (s).
+
+    Returns
+    -------
+    Impact
+        As :func:`closed_form`, one row per sample.
+    """
     k = np.broadcast_to(np.asarray(mass, float) / drag_constant(area, cd, rho), np.shape(vx)).astype(float)
     h = np.broadcast_to(np.asarray(height, float), np.shape(vx)).astype(float)
     s = np.stack(

@@ -82,7 +82,20 @@ class ExposureParams:
 
 
 def zone_density_index(zone, zone_pop, zone_area):
-    """Per cell, the zone's log population density scaled to [0, 1] (0 outside zones)."""
+    """Per cell, the zone's log population density scaled to [0, 1] (0 outside zones).
+
+    Parameters
+    ----------
+    zone : numpy.ndarray
+        int per cell: the census zone (0 outside every zone).
+    zone_pop, zone_area : numpy.ndarray
+        Per zone its residents and area (m^2); index 0 is outside.
+
+    Returns
+    -------
+    numpy.ndarray
+        The density index per cell.
+    """
     dens = np.log(np.maximum(zone_pop / np.maximum(zone_area, 1.0), 1e-9))
     lo, hi = dens[1:].min(), dens[1:].max()
     u = (dens - lo) / max(hi - lo, 1e-12)
@@ -91,7 +104,26 @@ def zone_density_index(zone, zone_pop, zone_area):
 
 
 def river_mask(shape, *, seed, rivers, width_cells, meander=0.35):
-    """Open corridors of ``rivers`` meandering streams crossing the map south to north."""
+    """Open corridors of ``rivers`` meandering streams crossing the map south to north.
+
+    Parameters
+    ----------
+    shape : tuple of int
+        The grid's (rows, cols).
+    seed : int
+        The streams' seed.
+    rivers : int
+        How many streams.
+    width_cells : int
+        Their width (cells).
+    meander : float
+        How far a stream drifts sideways per row (cells).
+
+    Returns
+    -------
+    numpy.ndarray
+        bool per cell: on a stream.
+    """
     from skimage.draw import line  # lazy: start-up (skimage about 0.1 s to import), only this path needs it
 
     rng = np.random.default_rng(seed)
@@ -136,6 +168,28 @@ def synthetic_cover(
     buildings: parks, rivers, fields) - the cells whose z falls below the
     open-land quantile of their zone's density - and the cover of built
     cells, mean(u) * exp(sigma z' - sigma^2/2) with an independent smooth z'.
+
+    Parameters
+    ----------
+    zone_coarse, u_coarse : numpy.ndarray
+        The coarse grid's zones and density index (:func:`zone_density_index`).
+    seed : int
+        The fields' seed.
+    correlation_cells : float
+        The fields' correlation length (coarse cells).
+    cover_min, cover_max, max_cover : float
+        The mean cover at density index 0 and 1, and the cover's cap.
+    open_min, open_max : float
+        The share of open land at density index 1 and 0.
+    rivers, river_width_cells : int
+        Streams made open land (:func:`river_mask`).
+    texture_sigma : float
+        The lognormal spread of built cells' cover.
+
+    Returns
+    -------
+    numpy.ndarray
+        The building-to-land ratio per coarse cell (0 on open land and outside zones).
     """
     from scipy.special import ndtri  # lazy: start-up (scipy about 0.3 s to import), only this path needs it
 
@@ -156,7 +210,22 @@ def synthetic_cover(
 
 
 def upsample(coarse, factor: int, shape):
-    """Nearest-neighbour refinement of a coarse raster onto the fine grid."""
+    """Nearest-neighbour refinement of a coarse raster onto the fine grid.
+
+    Parameters
+    ----------
+    coarse : numpy.ndarray
+        The coarse raster.
+    factor : int
+        Fine cells per coarse cell along each axis.
+    shape : tuple of int
+        The fine grid's shape (cut or padded with zeros).
+
+    Returns
+    -------
+    numpy.ndarray
+        The fine raster.
+    """
     fine = np.repeat(np.repeat(coarse, factor, axis=0), factor, axis=1)
     out = np.zeros(shape, dtype=fine.dtype)
     r, c = min(shape[0], fine.shape[0]), min(shape[1], fine.shape[1])
@@ -165,7 +234,22 @@ def upsample(coarse, factor: int, shape):
 
 
 def dasymetric(zone, zone_pop, weight):
-    """Residents per cell: zone populations spread in proportion to ``weight``."""
+    """Residents per cell: zone populations spread in proportion to ``weight``.
+
+    Parameters
+    ----------
+    zone : numpy.ndarray
+        int per cell: the census zone (0 outside).
+    zone_pop : numpy.ndarray
+        Residents per zone.
+    weight : numpy.ndarray
+        Per cell, the share of its zone's people it receives (e.g. the building cover).
+
+    Returns
+    -------
+    numpy.ndarray
+        Residents per cell; a zone's cells sum to its population where its weights are not all 0.
+    """
     nz = len(zone_pop)
     total = np.bincount(zone.ravel(), weights=weight.ravel(), minlength=nz)
     share = np.where(total > 0, zone_pop / np.where(total > 0, total, 1.0), 0.0)
@@ -175,12 +259,49 @@ def dasymetric(zone, zone_pop, weight):
 
 
 def car_occupants(aadt, speed_mps, cell, occupancy):
-    """People in cars in one road cell at any moment."""
+    """People in cars in one road cell at any moment.
+
+    Parameters
+    ----------
+    aadt : float
+        The road's annual average daily traffic (vehicles per day).
+    speed_mps : float
+        Their speed (m/s).
+    cell : float
+        The cell's side (m).
+    occupancy : float
+        People per car.
+
+    Returns
+    -------
+    float
+        AADT / 86400 x the time to cross the cell x the occupancy.
+    """
     return aadt / 86400.0 * (cell / speed_mps) * occupancy
 
 
 def synthetic_roads(inside, urban, *, seed, cell, n_arterials, collectors, arterial_occupants, collector_occupants):
-    """People in cars per cell from a seeded synthetic road layer."""
+    """People in cars per cell from a seeded synthetic road layer.
+
+    Parameters
+    ----------
+    inside, urban : numpy.ndarray
+        bool per cell: inside the study area, and urban.
+    seed : int
+        The layer's seed.
+    cell : float
+        The cell's side (m).
+    n_arterials, collectors : int
+        How many arterial roads cross the area edge to edge, and how many 1-km collector segments
+        lie in urban cells.
+    arterial_occupants, collector_occupants : float
+        People in cars per road cell of each class.
+
+    Returns
+    -------
+    numpy.ndarray
+        People in cars per cell (0 outside the area).
+    """
     from skimage.draw import line  # lazy: start-up (skimage about 0.1 s to import), only this path needs it
 
     rng = np.random.default_rng(seed)
@@ -215,6 +336,19 @@ def synthetic_roads(inside, urban, *, seed, cell, n_arterials, collectors, arter
 
 
 def exposed(residents, cover, cars, building_shelter):
-    """N_exp = S * N_res + N_car with S = 1 - s_b * cover."""
+    """N_exp = S * N_res + N_car with S = 1 - s_b * cover.
+
+    Parameters
+    ----------
+    residents, cover, cars : numpy.ndarray
+        Per cell the residents, the building cover and the people in cars.
+    building_shelter : float
+        s_b: the share of a building's people it shelters.
+
+    Returns
+    -------
+    numpy.ndarray
+        The people exposed per cell.
+    """
     shelter = np.clip(1.0 - building_shelter * cover, 0.0, 1.0)
     return shelter * residents + cars

@@ -62,6 +62,30 @@ def draw(
     height_sd,
     wind_sigma,
 ) -> Draws:
+    """The Monte Carlo's draws of a failure (paper Table 3's distributions).
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        The random stream.
+    n : int
+        Number of draws.
+    cd_mean, cd_sd, cd_min : float
+        The drag coefficient: normal, at least ``cd_min``.
+    speed_mean, speed_sd : float
+        The horizontal airspeed (m/s): |normal|, at least the vertical speed.
+    vs_mean, vs_sd : float
+        The downward vertical speed (m/s): normal.
+    height_mean, height_sd : float
+        The height of the failure (m): normal, at least 0.1 m.
+    wind_sigma : float
+        The wind speed's Rayleigh parameter (m/s; 0: no wind); its direction and the heading uniform.
+
+    Returns
+    -------
+    Draws
+        One row per draw.
+    """
     cd = np.maximum(rng.normal(cd_mean, cd_sd, n), cd_min)
     speed = np.abs(rng.normal(speed_mean, speed_sd, n))
     vs = rng.normal(vs_mean, vs_sd, n)
@@ -83,7 +107,25 @@ class Impacts:
 
 
 def fall(d: Draws, mass, area, *, model: str, alpha: float, e0: float) -> Impacts:
-    """Impact point, speed and fatality probability of every draw."""
+    """Impact point, speed and fatality probability of every draw.
+
+    Parameters
+    ----------
+    d : Draws
+        The failures.
+    mass, area : float
+        The vehicle's mass (kg) and frontal area (m^2).
+    model : str
+        ``casex`` (the closed form) or the integrated descent (``models.ground.descent``).
+    alpha, e0 : float
+        The fatality logistic's slope (1/J) and midpoint (J).
+
+    Returns
+    -------
+    Impacts
+        Per draw the impact's east and north offset from the failure point (m, the wind's drift
+        included), fall time (s), ground-relative speed (m/s), energy (J) and P_fat|impact.
+    """
     if model == "casex":
         out = descent.closed_form(mass, area, d.cd, d.height, d.speed, d.vs_down)
     else:
@@ -111,7 +153,23 @@ class Kernel:
 
 
 def kernel(imp: Impacts, cell: float, half_width: float | None) -> Kernel:
-    """Histogram the impact offsets into grid cells centred on the failure cell."""
+    """Histogram the impact offsets into grid cells centred on the failure cell.
+
+    Parameters
+    ----------
+    imp : Impacts
+        The Monte Carlo's impacts.
+    cell : float
+        The grid's cell (m).
+    half_width : float, optional
+        The kernel's reach (m); None: the farthest impact.
+
+    Returns
+    -------
+    Kernel
+        P(fall in the offset cell) and that probability weighted by P_fat|impact, each (2 half + 1)
+        square, rows growing southward.
+    """
     reach = np.max(np.abs(np.concatenate([imp.dx, imp.dy]))) if half_width is None else half_width
     half = int(np.ceil(reach / cell - 0.5))
     col = np.rint(imp.dx / cell).astype(int) + half

@@ -47,7 +47,22 @@ class Grid:
 
 
 def covering(xmin, ymin, xmax, ymax, cell, crs) -> Grid:
-    """Smallest grid of the given cell, snapped to multiples of the cell, covering the box."""
+    """Smallest grid of the given cell, snapped to multiples of the cell, covering the box.
+
+    Parameters
+    ----------
+    xmin, ymin, xmax, ymax : float
+        The box in the projected CRS (m).
+    cell : float
+        The cell's side (m).
+    crs : str
+        The CRS the grid is in.
+
+    Returns
+    -------
+    Grid
+        A north-up grid whose corner lies on multiples of ``cell``.
+    """
     x0 = np.floor(xmin / cell) * cell
     y0 = np.ceil(ymax / cell) * cell
     ncols = int(np.ceil((xmax - x0) / cell))

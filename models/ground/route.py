@@ -28,7 +28,22 @@ class RouteParams:
 
 
 def least_cost_path(cost, start, goal, fully_connected):
-    """Cells (row, col) of the minimum-cost path from ``start`` to ``goal``."""
+    """Cells (row, col) of the minimum-cost path from ``start`` to ``goal``.
+
+    Parameters
+    ----------
+    cost : numpy.ndarray
+        The cost of crossing each cell.
+    start, goal : tuple of int
+        (row, col) of the end points.
+    fully_connected : bool
+        8-neighbour moves (else 4).
+
+    Returns
+    -------
+    numpy.ndarray
+        int (k, 2): the path's cells from start to goal (scikit-image's geometric MCP).
+    """
     from skimage.graph import MCP_Geometric  # lazy: start-up (skimage about 0.1 s to import), only this path needs it
 
     mcp = MCP_Geometric(cost, fully_connected=fully_connected)
@@ -37,6 +52,26 @@ def least_cost_path(cost, start, goal, fully_connected):
 
 
 def traversal_cost(risk, cell, speed, rate_per_s, time_weight_per_s):
+    """The cost of crossing a cell: (failure rate x risk + time weight) x the time in the cell.
+
+    Parameters
+    ----------
+    risk : numpy.ndarray
+        P_fat|event per cell.
+    cell : float
+        The cell's side (m).
+    speed : float
+        The ground speed (m/s).
+    rate_per_s : float
+        The failure rate (events per second of flight).
+    time_weight_per_s : float
+        Fatalities one second of flight is worth.
+
+    Returns
+    -------
+    numpy.ndarray
+        Expected fatalities plus the time's worth, per cell crossed.
+    """
     return (rate_per_s * risk + time_weight_per_s) * cell / speed
 
 
@@ -52,7 +87,20 @@ class PathRisk:
 
 
 def along(xs, ys, step):
-    """Points every ``step`` metres (sample midpoints) along a polyline."""
+    """Points every ``step`` metres (sample midpoints) along a polyline.
+
+    Parameters
+    ----------
+    xs, ys : numpy.ndarray
+        The polyline's vertices (m).
+    step : float
+        The sample spacing (m), shortened to divide the length evenly.
+
+    Returns
+    -------
+    tuple
+        The samples' distances along the path, x, y (m), the spacing used and the length (m).
+    """
     seg = np.hypot(np.diff(xs), np.diff(ys))
     cum = np.r_[0.0, np.cumsum(seg)]
     length = cum[-1]
@@ -63,6 +111,29 @@ def along(xs, ys, step):
 
 
 def path_risk(xs, ys, grid, risk, speed, rate_per_s, step) -> PathRisk:
+    """The fatalities a flight along the polyline expects: the risk map sampled along it, each sample
+    weighted by the failure rate times its time of flight.
+
+    Parameters
+    ----------
+    xs, ys : array_like
+        The path's vertices in the grid's CRS (m).
+    grid : Grid
+        The risk map's grid.
+    risk : numpy.ndarray
+        P_fat|event per cell (0 outside the grid).
+    speed : float
+        Ground speed (m/s).
+    rate_per_s : float
+        Failure rate per second of flight.
+    step : float
+        Sample spacing (m).
+
+    Returns
+    -------
+    PathRisk
+        Per sample its place and risk; the total, the length (m) and the time (s).
+    """
     s, x, y, ds, length = along(np.asarray(xs, float), np.asarray(ys, float), step)
     r, c = grid.index(x, y)
     inside = (r >= 0) & (r < grid.nrows) & (c >= 0) & (c < grid.ncols)
