@@ -271,7 +271,18 @@ def rate_values(
 def joint_initial(model: EncounterModel) -> np.ndarray:
     """The exact joint distribution of the initial network's variables, an array with one axis per
     variable (chain-structured networks, as the uncorrelated model: each variable's parents are
-    all the earlier ones, first parent fastest)."""
+    all the earlier ones, first parent fastest).
+
+    Parameters
+    ----------
+    model : EncounterModel
+        The model; its initial network must be chain-structured (else ValueError).
+
+    Returns
+    -------
+    numpy.ndarray
+        P(x_1, ..., x_k) with one axis per initial variable, in their topological order.
+    """
     net = model.initial
     order = net.order()
     joint = np.ones(1)
@@ -295,7 +306,20 @@ def first_change_probability(model: EncounterModel, alpha: float = 0.0) -> dict:
         P = sum_x P0(x) (1 - P(x_i(t+1) = x_i | parents of x_i(t+1) = x)),
 
     with P0 the initial network's joint (:func:`joint_initial`) and the transition counts read
-    from the file; what a sampler of ``dbn_sample.m``'s dynamics must reproduce."""
+    from the file; what a sampler of ``dbn_sample.m``'s dynamics must reproduce.
+
+    Parameters
+    ----------
+    model : EncounterModel
+        The model.
+    alpha : float
+        The Dirichlet prior count added to the transition counts.
+
+    Returns
+    -------
+    dict
+        Initial index of each rate -> the probability that its bin changes in the first second.
+    """
     joint = joint_initial(model)
     x = np.stack(np.unravel_index(np.arange(joint.size), joint.shape, order="F"), axis=1)
     p0 = joint.reshape(-1, order="F")
@@ -312,7 +336,18 @@ def first_change_probability(model: EncounterModel, alpha: float = 0.0) -> dict:
 
 def marginals(model: EncounterModel) -> list[np.ndarray]:
     """Exact marginal probability of every bin of each initial variable, by the chain rule over the
-    network (enumerating parent configurations in topological order)."""
+    network (enumerating parent configurations in topological order).
+
+    Parameters
+    ----------
+    model : EncounterModel
+        The model; its initial network must be chain-structured (else ValueError).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Per initial variable, the probability of each of its bins.
+    """
     net = model.initial
     order = net.order()
     # joint over all variables is too large; propagate the distribution of each variable's parents

@@ -37,7 +37,22 @@ MANOEUVRES = ("none", "turn_left", "turn_right", "climb", "descend", "speed")  #
 
 def manoeuvre_code(track: float, vs: float, new_track: float, new_vs: float, vertical: bool) -> int:
     """The index in :data:`MANOEUVRES` of a command away from (track rad, vs m/s): a turn to the
-    right is clockwise (the track from north grows), a climb a larger vertical speed."""
+    right is clockwise (the track from north grows), a climb a larger vertical speed.
+
+    Parameters
+    ----------
+    track, vs : float
+        The ownship's track (rad) and vertical speed (m/s) before the command.
+    new_track, new_vs : float
+        The command's track (rad) and vertical speed (m/s).
+    vertical : bool
+        The command is a vertical-speed change (else a turn).
+
+    Returns
+    -------
+    int
+        1 turn_left, 2 turn_right, 3 climb, 4 descend.
+    """
     if vertical:
         return 3 if new_vs > vs else 4
     return 2 if pointmass.wrap_pi(new_track - track) > 0 else 1
@@ -87,7 +102,8 @@ def mitigated(
     """The ownship's states (T, n, 6) flown with the DAA and the pilot model (the intruder's are those
     of :func:`unmitigated`), and each encounter's first manoeuvre (an index in :data:`MANOEUVRES`).
     ``resolver``: a ``models.air.resolution.resolvers.BandsResolver`` (its bands); ``limits``: the
-    ownship's performance (its turn-rate limit and vertical acceleration, where it has them).
+    ownship's performance (its turn-rate limit and vertical acceleration, where it has them);
+    ``view``: the DAA's surveillance (None: the true intruder).
 
     Every encounter is flown on one clock.  From ``delay`` s after the first alert at ``level`` the
     pilot holds the resolution of the bands on the preferred side of its dimension (``margin`` /

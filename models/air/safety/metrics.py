@@ -25,7 +25,18 @@ import numpy as np
 
 
 def kish(weight) -> float:
-    """Kish's effective sample size (sum w)^2 / sum w^2 (0 for an empty set)."""
+    """Kish's effective sample size (sum w)^2 / sum w^2 (0 for an empty set).
+
+    Parameters
+    ----------
+    weight : array_like
+        The encounters' importance weights.
+
+    Returns
+    -------
+    float
+        The effective number of encounters.
+    """
     w = np.asarray(weight, dtype=float)
     s2 = float((w * w).sum())
     return float(w.sum() ** 2 / s2) if s2 > 0 else 0.0
@@ -34,7 +45,28 @@ def kish(weight) -> float:
 def weighted_ratios(weight, pairs, n_boot: int, seed: int, level: float = 0.95, chunk: int = 4_000_000):
     """Estimates ``sum w a / sum w b`` for each (a, b) of ``pairs`` and their percentile-bootstrap
     intervals: arrays (estimate, low, high), NaN where a denominator is 0.  Resamples are drawn
-    ``chunk // n`` at a time as counts per encounter."""
+    ``chunk // n`` at a time as counts per encounter.
+
+    Parameters
+    ----------
+    weight : array_like
+        float (n,): the encounters' weights.
+    pairs : sequence of tuple
+        (a, b) pairs of bool or float (n,) arrays: numerator and denominator events.
+    n_boot : int
+        Bootstrap resamples of the encounters.
+    seed : int
+        The resamples' seed.
+    level : float
+        The intervals' level.
+    chunk : int
+        Resample counts held in memory at a time.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        The estimates, the lower and the upper ends, one per pair.
+    """
     w = np.asarray(weight, dtype=float)
     n = len(w)
     mat = np.column_stack([w * np.asarray(x, dtype=float) for ab in pairs for x in ab])  # (n, 2k)
@@ -78,7 +110,26 @@ class RatioEstimate:
 def ratio_estimates(weight, events: dict, n_boot: int, seed: int, level: float = 0.95, extra=()):
     """:class:`RatioEstimate` per event (``{name: (unmitigated, mitigated)}`` boolean arrays), all from
     one bootstrap (the same resamples), and the estimates of ``extra`` pairs (see
-    :func:`weighted_ratios`) from it too: ``({name: RatioEstimate}, (est, low, high))``."""
+    :func:`weighted_ratios`) from it too: ``({name: RatioEstimate}, (est, low, high))``.
+
+    Parameters
+    ----------
+    weight : array_like
+        float (n,): finite, non-negative weights (else ValueError).
+    events : dict
+        Name -> (unmitigated, mitigated) bool arrays (n,).
+    n_boot, seed : int
+        Bootstrap resamples and their seed.
+    level : float
+        The intervals' level.
+    extra : sequence of tuple
+        More (a, b) ratio pairs.
+
+    Returns
+    -------
+    tuple
+        ``{name: RatioEstimate}`` and the extra pairs' (estimates, low, high).
+    """
     w = np.asarray(weight, dtype=float)
     if w.ndim != 1 or not np.isfinite(w).all() or (w < 0).any():
         raise ValueError("weights and outcomes: equal 1-D shapes, finite non-negative weights")
@@ -117,5 +168,22 @@ def ratio_estimates(weight, events: dict, n_boot: int, seed: int, level: float =
 
 
 def ratio_estimate(weight, unmitigated, mitigated, n_boot: int, seed: int, level: float = 0.95) -> RatioEstimate:
-    """Weighted probabilities and their ratio with percentile-bootstrap intervals."""
+    """Weighted probabilities and their ratio with percentile-bootstrap intervals.
+
+    Parameters
+    ----------
+    weight : array_like
+        float (n,): the encounters' weights.
+    unmitigated, mitigated : array_like
+        bool (n,): the event in each flight.
+    n_boot, seed : int
+        Bootstrap resamples and their seed.
+    level : float
+        The intervals' level.
+
+    Returns
+    -------
+    RatioEstimate
+        Both probabilities, the ratio, their intervals, event counts and effective sample sizes.
+    """
     return ratio_estimates(weight, {"event": (unmitigated, mitigated)}, n_boot, seed, level)[0]["event"]

@@ -86,18 +86,57 @@ def outcome(
 
 
 def relative(own: np.ndarray, intr: np.ndarray):
-    """Relative position and velocity tuples of state rows (m, 6)."""
+    """Relative position and velocity tuples of state rows (m, 6).
+
+    Parameters
+    ----------
+    own, intr : numpy.ndarray
+        float (m, 6): state rows (m, m/s).
+
+    Returns
+    -------
+    tuple
+        (sx, sy, sz) and (vx, vy, vz), own - intruder.
+    """
     return tuple(own[:, k] - intr[:, k] for k in range(3)), tuple(own[:, k] - intr[:, k] for k in range(3, 6))
 
 
 def all_steps(T: int, n: int):
-    """Step and encounter index of every row of (T, n) states flattened to (T * n, 6)."""
+    """Step and encounter index of every row of (T, n) states flattened to (T * n, 6).
+
+    Parameters
+    ----------
+    T, n : int
+        Steps and encounters.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        int (T * n,) each: the step and the encounter of each flattened row.
+    """
     return np.repeat(np.arange(T), n), np.tile(np.arange(n), T)
 
 
 def daa_alerts(own_rows, intr_rows, alerter, view, k, idx) -> wellclear.DWCResult:
     """DWC alerting as the DAA sees it: on the true intruder without a ``view``, on its track otherwise
-    (rows at steps ``k`` of encounters ``idx``)."""
+    (rows at steps ``k`` of encounters ``idx``).
+
+    Parameters
+    ----------
+    own_rows, intr_rows : numpy.ndarray
+        float (m, 6): true state rows of the ownship and the intruder.
+    alerter : models.air.wellclear.dwc.Alerter
+        The DWC alerter.
+    view : models.air.surveillance.tracking.TrackView or None
+        The DAA's surveillance.
+    k, idx : array_like
+        The rows' steps and encounters (the view's indices).
+
+    Returns
+    -------
+    models.air.wellclear.dwc.DWCResult
+        The alerting of every row.
+    """
     if view is None:
         return wellclear.evaluate(*relative(own_rows, intr_rows), alerter)
     return view.evaluate(own_rows, intr_rows, alerter, k, idx)

@@ -92,7 +92,22 @@ class Encounters:
 
 
 def vrel_norm(v1, v2, dh) -> np.ndarray:
-    """n = (1 / 2 pi) int |v_rel(psi)| dpsi (m/s), closed form with the elliptic integral E(m)."""
+    """n = (1 / 2 pi) int |v_rel(psi)| dpsi (m/s), closed form with the elliptic integral E(m).
+
+    Parameters
+    ----------
+    v1, v2 : numpy.ndarray
+        The two aircraft's horizontal speeds (m/s).
+    dh : numpy.ndarray
+        Their vertical speeds' difference (m/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        The mean relative speed over a uniform relative heading (m/s): 4 sqrt(a + b) E(m) / 2 pi with
+        a = v1^2 + v2^2 + dh^2, b = 2 v1 v2 and the parameter m = 2b / (a + b) (scipy's ``ellipe``
+        takes m, not the modulus k).
+    """
     a = v1 * v1 + v2 * v2 + dh * dh
     b = 2.0 * v1 * v2
     return 4.0 * np.sqrt(a + b) * ellipe(np.divide(2 * b, a + b, out=np.zeros_like(a), where=a + b > 0)) / (2 * np.pi)
@@ -141,7 +156,20 @@ def _place(tr: Tracks, k: int, turn: np.ndarray, at_x, at_y) -> Tracks:
 
 def vmd_acceptance(prm: PairingParams, vmd: np.ndarray) -> np.ndarray:
     """Probability that a candidate with this VMD is kept: 0 outside [-H, H]; inside, 1 for the
-    nominal proposal and the bin's proportion over the largest for the importance proposal."""
+    nominal proposal and the bin's proportion over the largest for the importance proposal.
+
+    Parameters
+    ----------
+    prm : PairingParams
+        The pairing: its VMD bins, proportions and proposal.
+    vmd : numpy.ndarray
+        The candidates' VMD (m, intruder minus ownship at the TCA).
+
+    Returns
+    -------
+    numpy.ndarray
+        The acceptance probability per candidate.
+    """
     inside = (vmd >= prm.vmd_edges[0]) & (vmd <= prm.vmd_edges[-1])
     if prm.proposal == "nominal":
         return inside.astype(float)
@@ -236,7 +264,18 @@ def pair(
 
 
 def join(parts: list[Encounters]) -> Encounters:
-    """Encounters of several candidate chunks as one set (columns in order)."""
+    """Encounters of several candidate chunks as one set (columns in order).
+
+    Parameters
+    ----------
+    parts : list of Encounters
+        The chunks' kept encounters.
+
+    Returns
+    -------
+    Encounters
+        Their concatenation along the encounter axis.
+    """
     cat = lambda f: np.concatenate([getattr(p, f) for p in parts])  # noqa: E731
     tracks = {
         side: Tracks(
@@ -254,7 +293,20 @@ def join(parts: list[Encounters]) -> Encounters:
 
 
 def subset(enc: Encounters, idx) -> Encounters:
-    """The encounters ``idx`` (indices, in that order)."""
+    """The encounters ``idx`` (indices, in that order).
+
+    Parameters
+    ----------
+    enc : Encounters
+        A set of encounters.
+    idx : array_like
+        int: the encounters to keep.
+
+    Returns
+    -------
+    Encounters
+        Those encounters, tracks and columns alike.
+    """
     idx = np.asarray(idx)
     return Encounters(
         own=_take(enc.own, idx),

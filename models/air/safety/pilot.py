@@ -65,7 +65,22 @@ def _exp(rng, mean, n):
 
 
 def response_delay(op: OperatorModel, alert_level: np.ndarray, rng) -> np.ndarray:
-    """Seconds from the alert to the manoeuvre, one per alert (levels as DAIDALUS numbers them)."""
+    """Seconds from the alert to the manoeuvre, one per alert (levels as DAIDALUS numbers them).
+
+    Parameters
+    ----------
+    op : OperatorModel
+        The delays' distributions.
+    alert_level : numpy.ndarray
+        int per alert: the level that started the response.
+    rng : numpy.random.Generator
+        The random stream.
+
+    Returns
+    -------
+    numpy.ndarray
+        Initial + coordination (levels below ``coordination_below``) + execution delay (s).
+    """
     n = len(alert_level)
     t = op.initial_delay[0] + _exp(rng, op.initial_delay[1], n)
     coord = op.coordination_delay[0] + _gamma(rng, op.coordination_delay[1], op.coordination_delay[2], n)
@@ -75,13 +90,42 @@ def response_delay(op: OperatorModel, alert_level: np.ndarray, rng) -> np.ndarra
 
 def update_interval(op: OperatorModel, alert_level: np.ndarray, violation: np.ndarray, rng) -> np.ndarray:
     """Seconds to the next re-evaluation, per alert (index: level + 1, proximate having no DAIDALUS
-    level; a violation: the last entry)."""
+    level; a violation: the last entry).
+
+    Parameters
+    ----------
+    op : OperatorModel
+        The update intervals per alert state (minimum and exponential mean).
+    alert_level : numpy.ndarray
+        int per alert: the current level.
+    violation : numpy.ndarray
+        bool per alert: the corrective volume violated now.
+    rng : numpy.random.Generator
+        The random stream.
+
+    Returns
+    -------
+    numpy.ndarray
+        The seconds to the next re-evaluation.
+    """
     idx = np.where(violation, len(op.update_min) - 1, np.clip(alert_level, 0, 3) + np.where(alert_level > 0, 1, 0))
     mins, means = np.asarray(op.update_min, float)[idx], np.asarray(op.update_mean, float)[idx]
     return mins + np.where(means > 0, rng.exponential(np.where(means > 0, means, 1.0)), 0.0)
 
 
 def wrap(a):
+    """An angle folded into [-pi, pi).
+
+    Parameters
+    ----------
+    a : float or numpy.ndarray
+        An angle (rad).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        ``a`` plus a multiple of 2 pi in [-pi, pi) (rad).
+    """
     return (a + np.pi) % (2 * np.pi) - np.pi
 
 
@@ -121,7 +165,27 @@ def turn_preference(op: OperatorModel, max_turn_rate: float, max_vertical_rate: 
 def choose(op: OperatorModel, track: float, vs: float, p_turn: float, bands: dict, rng) -> tuple[str, float] | None:
     """The manoeuvre at one alert: ("hdir", target track in rad) or ("vs", target vertical speed in
     m/s), or None when no dimension offers a resolution.  ``bands``: dimension -> DimensionBands;
-    ``p_turn``: the probability of preferring a turn (:func:`turn_preference`)."""
+    ``p_turn``: the probability of preferring a turn (:func:`turn_preference`).
+
+    Parameters
+    ----------
+    op : OperatorModel
+        The pilot's choice parameters.
+    track, vs : float
+        The ownship's track (rad) and vertical speed (m/s) now.
+    p_turn : float
+        The probability of preferring a turn.
+    bands : dict
+        Band dimension (``hdir``, ``vs``) -> its DimensionBands (resolutions on each side).
+    rng : numpy.random.Generator
+        The random stream.
+
+    Returns
+    -------
+    tuple or None
+        (``"hdir"``, target track rad) or (``"vs"``, target vertical speed m/s); None without any
+        resolution.
+    """
     turns = []
     if "hdir" in bands:
         b = bands["hdir"]
