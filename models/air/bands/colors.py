@@ -13,32 +13,112 @@ CONFLICT_ORDER = {"NONE": 0, "RECOVERY": 0, "FAR": 1, "MID": 2, "NEAR": 3, "UNKN
 
 
 def valid(reg):
+    """A region DAIDALUS knows (not ``UNKNOWN``).
+
+    Parameters
+    ----------
+    reg : str
+        A region's name (``NONE``, ``FAR``, ``MID``, ``NEAR``, ``RECOVERY``, ``UNKNOWN``).
+
+    Returns
+    -------
+    bool
+    """
     return reg != "UNKNOWN"
 
 
 def resolution_band(reg):
+    """A band the ownship may fly: ``NONE`` or ``RECOVERY``.
+
+    Parameters
+    ----------
+    reg : str
+        A region's name (``NONE``, ``FAR``, ``MID``, ``NEAR``, ``RECOVERY``, ``UNKNOWN``).
+
+    Returns
+    -------
+    bool
+    """
     return reg in ("NONE", "RECOVERY")
 
 
 def conflict_band(reg):
+    """A known region that is not a resolution band.
+
+    Parameters
+    ----------
+    reg : str
+        A region's name (``NONE``, ``FAR``, ``MID``, ``NEAR``, ``RECOVERY``, ``UNKNOWN``).
+
+    Returns
+    -------
+    bool
+    """
     return valid(reg) and not resolution_band(reg)
 
 
 def eq(a, b):
-    """DAIDALUS almost_equals at PRECISION5: within 2**40 units in the last place (about 2.4e-4 relative)."""
+    """DAIDALUS almost_equals at PRECISION5: within 2**40 units in the last place (about 2.4e-4 relative).
+
+    Parameters
+    ----------
+    a, b : float
+        Two band edges or values.
+
+    Returns
+    -------
+    bool
+    """
     return ulps.almost_equal(a, b, ulps.PRECISION5, near_zero=False)
 
 
 def less(a, b):
+    """a < b and the two not :func:`eq`.
+
+    Parameters
+    ----------
+    a, b : float
+        Two band edges or values.
+
+    Returns
+    -------
+    bool
+    """
     return a < b and not eq(a, b)
 
 
 def modulo(x, mod):
+    """``x`` modulo ``mod`` for a circular dimension (mod > 0), else ``x``.
+
+    Parameters
+    ----------
+    x : float
+        A value (SI).
+    mod : float
+        The dimension's period (2 pi for track), 0 when it is not circular.
+
+    Returns
+    -------
+    float
+    """
     return x % mod if mod > 0 else x
 
 
 def color_points(intervals, mod):
-    """[(low, up, region)] tiling the domain -> colour points [left, value, right]."""
+    """[(low, up, region)] tiling the domain -> colour points [left, value, right].
+
+    Parameters
+    ----------
+    intervals : list of tuple
+        (low, up, region) tiling the dimension's domain.
+    mod : float
+        Its period (0: not circular; a circular domain joins its ends).
+
+    Returns
+    -------
+    list of list
+        [left region, value, right region] at each edge (DAIDALUS ColorValue).
+    """
     first, last = intervals[0][2], intervals[-1][2]
     circular = mod > 0 and eq(intervals[0][0], 0.0) and eq(intervals[-1][1], mod)
     pts = [[last if circular else "UNKNOWN", intervals[0][0], first]]
@@ -49,7 +129,20 @@ def color_points(intervals, mod):
 
 
 def ranges_of(points, recovery):
-    """DAIDALUS makeRangesFromColorValues: merged [(low, up, region)]; NONE is RECOVERY in recovery."""
+    """DAIDALUS makeRangesFromColorValues: merged [(low, up, region)]; NONE is RECOVERY in recovery.
+
+    Parameters
+    ----------
+    points : list of list
+        Colour points [left, value, right].
+    recovery : bool
+        The bands are recovery bands (their resolution bands are ``RECOVERY``).
+
+    Returns
+    -------
+    list of tuple
+        (low, up, region) with adjacent equal regions merged.
+    """
 
     def res(reg):
         return ("RECOVERY" if recovery else "NONE") if resolution_band(reg) else reg
@@ -64,7 +157,20 @@ def ranges_of(points, recovery):
 
 
 def region_at(points, val):
-    """DAIDALUS ColorValue.region_of: the colour at a value; on a point the resolution side first."""
+    """DAIDALUS ColorValue.region_of: the colour at a value; on a point the resolution side first.
+
+    Parameters
+    ----------
+    points : list of list
+        Colour points [left, value, right].
+    val : float
+        A value of the dimension (SI).
+
+    Returns
+    -------
+    str
+        The region at ``val`` (``UNKNOWN`` beyond the last point).
+    """
     i = 0
     while i < len(points) and less(points[i][1], val):
         i += 1
@@ -109,6 +215,24 @@ def _insert(points, lb, ub, color):
 
 
 def insert_with_mod(points, lb, ub, mod, color):
+    """Paint (lb, ub) with ``color`` over weaker colours; on a circular dimension an interval with
+    lb >= ub wraps through 0.
+
+    Parameters
+    ----------
+    points : list of list
+        Colour points, changed in place.
+    lb, ub : float
+        The interval (SI).
+    mod : float
+        The period (0: not circular).
+    color : str
+        The region painted.
+
+    Returns
+    -------
+    None
+    """
     if lb < ub:
         _insert(points, lb, ub, color)
     elif mod > 0:

@@ -53,7 +53,19 @@ class HysteresisParams:
 
 
 def wrap_value(val, mod):
-    """``val`` modulo ``mod``; a circular value within ``WRAP`` of the wrap is 0 (see index_of)."""
+    """``val`` modulo ``mod``; a circular value within ``WRAP`` of the wrap is 0 (see index_of).
+
+    Parameters
+    ----------
+    val : float
+        A value (SI).
+    mod : float
+        The period (0: not circular).
+
+    Returns
+    -------
+    float
+    """
     val = bc.modulo(val, mod)
     return 0.0 if mod > 0 and (val < WRAP or mod - val < WRAP) else val
 
@@ -70,7 +82,26 @@ def _left_of(a, b, mod):
 def raw_resolutions(ranges, idx, val, mod, corrective):
     """(up, low, index up, index low): the edge of the first band below the corrective region on each
     side of the band ``idx`` when that band is a conflict at or above it (DAIDALUS bandsHysteresis,
-    adjacent conflict bands walked over); NaN without a conflict, +-inf when the walk runs out."""
+    adjacent conflict bands walked over); NaN without a conflict, +-inf when the walk runs out.
+
+    Parameters
+    ----------
+    ranges : list of tuple
+        (low, up, region) of the dimension's bands.
+    idx : int
+        The band holding the ownship's value (:func:`index_of`).
+    val : float
+        The ownship's value (SI).
+    mod : float
+        The period (0: not circular).
+    corrective : str
+        The corrective region.
+
+    Returns
+    -------
+    tuple
+        (up, low, index up, index low).
+    """
     n = len(ranges)
 
     def up_from(i):
@@ -97,7 +128,22 @@ def raw_resolutions(ranges, idx, val, mod, corrective):
 
 
 def preferred_up(up, low, val, mod) -> bool:
-    """The nearer raw resolution is up / right (DAIDALUS' actual direction)."""
+    """The nearer raw resolution is up / right (DAIDALUS' actual direction).
+
+    Parameters
+    ----------
+    up, low : float
+        The raw resolutions (SI; +-inf or NaN: none).
+    val : float
+        The ownship's value.
+    mod : float
+        The period (0: not circular).
+
+    Returns
+    -------
+    bool
+        Up when it is at least as near as low (or low does not exist).
+    """
     if not math.isfinite(up):
         return False
     if not math.isfinite(low):
@@ -115,6 +161,20 @@ def index_of(ranges, val, mod):
     noise whose sign decides the band in DAIDALUS too (-eps lands on the 360
     edge, +eps strictly inside the first band); on the edge is the reading
     that does not depend on that noise.
+
+    Parameters
+    ----------
+    ranges : list of tuple
+        (low, up, region) of the dimension's bands.
+    val : float
+        The ownship's value (SI).
+    mod : float
+        The period (0: not circular).
+
+    Returns
+    -------
+    int
+        The band's index, -1 when none holds ``val``.
     """
     val = wrap_value(val, mod)
     last = len(ranges) - 1

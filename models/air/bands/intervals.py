@@ -26,13 +26,35 @@ def _runs(mask):
 
 
 def true_runs(mask):
-    """(start, end) of runs of True with at least two elements."""
+    """(start, end) of runs of True with at least two elements.
+
+    Parameters
+    ----------
+    mask : array_like
+        bool per candidate of a band grid: the candidate is free of conflict.
+
+    Returns
+    -------
+    list of tuple of int
+        The first and last index of each run.
+    """
     return [(int(a), int(b)) for a, b in _runs(np.asarray(mask, dtype=np.bool_))]
 
 
 @nb.njit(cache=True)
 def has_pair(mask):
-    """Two adjacent True values (a none interval of at least two candidates)."""
+    """Two adjacent True values (a none interval of at least two candidates).
+
+    Parameters
+    ----------
+    mask : array_like
+        bool per candidate of a band grid: the candidate is free of conflict.
+
+    Returns
+    -------
+    bool
+        Some two neighbours are both True.
+    """
     for k in range(mask.shape[0] - 1):
         if mask[k] and mask[k + 1]:
             return True
@@ -40,11 +62,34 @@ def has_pair(mask):
 
 
 def is_empty(mask) -> bool:
-    """True when no none interval survives (DAIDALUS drops single-candidate runs)."""
+    """True when no none interval survives (DAIDALUS drops single-candidate runs).
+
+    Parameters
+    ----------
+    mask : array_like
+        bool per candidate of a band grid: the candidate is free of conflict.
+
+    Returns
+    -------
+    bool
+        No two neighbours are both True.
+    """
     return not has_pair(np.asarray(mask, dtype=np.bool_))
 
 
 def union_of(intervals):
+    """The union of intervals, those within :data:`TOL` of each other merged.
+
+    Parameters
+    ----------
+    intervals : iterable of tuple
+        (low, up) pairs (the band's unit, SI).
+
+    Returns
+    -------
+    list of tuple
+        Disjoint (low, up) pairs in increasing order.
+    """
     out = []
     for lo, hi in sorted(intervals):
         if out and lo <= out[-1][1] + TOL:
@@ -55,6 +100,20 @@ def union_of(intervals):
 
 
 def inside_any(x, intervals):
+    """Whether ``x`` lies in one of the intervals, their edges widened by :data:`TOL`.
+
+    Parameters
+    ----------
+    x : float
+        A value of the band's dimension (SI).
+    intervals : iterable of tuple
+        (low, up) pairs.
+
+    Returns
+    -------
+    bool
+        ``x`` is inside (or on the edge of) some interval.
+    """
     return any(lo - TOL <= x <= hi + TOL for lo, hi in intervals)
 
 
@@ -64,6 +123,22 @@ def color(domain, none_sets, green, recovery_set=None):
     ``none_sets`` is a list of (region, intervals) from most to least severe;
     a ``recovery_set`` is painted RECOVERY over every colour.  Returns
     [(low, up, region)] with adjacent equal colours merged.
+
+    Parameters
+    ----------
+    domain : tuple of float
+        The dimension's (low, up) range (SI).
+    none_sets : list of tuple
+        (region, intervals free of that region's conflicts), most severe region first.
+    green : list of tuple
+        The intervals free of every conflict.
+    recovery_set : list of tuple, optional
+        The recovery intervals.
+
+    Returns
+    -------
+    list of tuple
+        (low, up, region) tiling the domain.
     """
     lo, hi = domain
     pts = [lo, hi]

@@ -64,7 +64,18 @@ DIMENSIONS = ("hdir", "hs", "vs", "alt")
 
 
 def dimensions(prm: BandsParams) -> dict:
-    """The four band dimensions by name (:data:`DIMENSIONS`)."""
+    """The four band dimensions by name (:data:`DIMENSIONS`).
+
+    Parameters
+    ----------
+    prm : BandsParams
+        The bands' ranges, steps and kinematics (SI).
+
+    Returns
+    -------
+    dict
+        ``hdir``, ``hs``, ``vs`` and ``alt`` -> their dimension objects.
+    """
     return {"hdir": DirBands(prm), "hs": HsBands(prm), "vs": VsBands(prm), "alt": AltBands(prm)}
 
 
