@@ -40,13 +40,41 @@ def _track(vx, vy):
 
 
 def track_of(own) -> float:
-    """Compass track in [0, 2 pi) of the horizontal velocity."""
+    """Compass track in [0, 2 pi) of the horizontal velocity.
+
+    Parameters
+    ----------
+    own : numpy.ndarray
+        The ownship's state (6,): x, y, z (m), vx, vy, vz (m/s).
+
+    Returns
+    -------
+    float
+        The track (rad, clockwise from north).
+    """
     return math.atan2(own[3], own[4]) % TWO_PI
 
 
 @nb.njit(**_JIT)
 def turn(own, t, omega, d):
-    """Turn at rate omega (rad/s) to the right (d=+1) or left (d=-1)."""
+    """Turn at rate omega (rad/s) to the right (d=+1) or left (d=-1).
+
+    Parameters
+    ----------
+    own : numpy.ndarray
+        The ownship's state (6,): x, y, z (m), vx, vy, vz (m/s).
+    t : numpy.ndarray
+        float (n,): times from the start of the turn (s).
+    omega : float
+        The turn rate (rad/s); 0 (or no ground speed): straight on.
+    d : float
+        +1 right, -1 left.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Positions (n, 3) (m) and velocities (n, 3) (m/s) at the times ``t``.
+    """
     n = t.shape[0]
     pos, vel = np.empty((n, 3)), np.empty((n, 3))
     gs = math.hypot(own[3], own[4])
@@ -67,7 +95,24 @@ def turn(own, t, omega, d):
 
 @nb.njit(**_JIT)
 def gs_accel(own, t, accel, d):
-    """Ground-speed change at d*accel (m/s^2) along the current track."""
+    """Ground-speed change at d*accel (m/s^2) along the current track.
+
+    Parameters
+    ----------
+    own : numpy.ndarray
+        The ownship's state (6,): x, y, z (m), vx, vy, vz (m/s).
+    t : numpy.ndarray
+        float (n,): times (s).
+    accel : float
+        The acceleration's magnitude (m/s^2).
+    d : float
+        +1 faster, -1 slower.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Positions (n, 3) (m) and velocities (n, 3) (m/s) at the times ``t``.
+    """
     n = t.shape[0]
     pos, vel = np.empty((n, 3)), np.empty((n, 3))
     gs = math.hypot(own[3], own[4])
@@ -84,7 +129,24 @@ def gs_accel(own, t, accel, d):
 
 @nb.njit(**_JIT)
 def vs_accel(own, t, accel, d):
-    """Vertical-speed change at d*accel (m/s^2); horizontal motion unchanged."""
+    """Vertical-speed change at d*accel (m/s^2); horizontal motion unchanged.
+
+    Parameters
+    ----------
+    own : numpy.ndarray
+        The ownship's state (6,): x, y, z (m), vx, vy, vz (m/s).
+    t : numpy.ndarray
+        float (n,): times (s).
+    accel : float
+        The vertical acceleration's magnitude (m/s^2).
+    d : float
+        +1 up, -1 down.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Positions (n, 3) (m) and velocities (n, 3) (m/s) at the times ``t``.
+    """
     n = t.shape[0]
     pos, vel = np.empty((n, 3)), np.empty((n, 3))
     for k in range(n):

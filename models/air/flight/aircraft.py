@@ -79,7 +79,29 @@ def from_openap(
     max_descent=None,
     ceiling=None,
 ) -> Performance:
-    """Build the envelope of an OpenAP type, SI overrides taking precedence."""
+    """Build the envelope of an OpenAP type, SI overrides taking precedence.
+
+    Parameters
+    ----------
+    type_code : str
+        The OpenAP type (ICAO code, any case); KeyError when OpenAP has none.
+    max_bank : float
+        Bank limit (rad; not in OpenAP).
+    max_accel : float
+        Longitudinal acceleration limit (m/s^2; not in OpenAP).
+    v_min_tas, v_max_tas : float, optional
+        TAS limits (m/s); None: OpenAP's minimum final-approach CAS and min(VMO, MMO), converted
+        at each altitude.
+    max_climb, max_descent : float, optional
+        Vertical-rate limits (m/s); None: OpenAP WRAP's climb / descent maxima.
+    ceiling : float, optional
+        Ceiling (m); None: OpenAP's.
+
+    Returns
+    -------
+    Performance
+        The type's envelope (SI).
+    """
     from openap import WRAP, aero, prop  # lazy: start-up (openap about 2.5 s to import), only this path needs it
 
     code = type_code.lower()
