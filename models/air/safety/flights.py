@@ -111,7 +111,28 @@ def mitigated(
     vertical speed (``vs``; heading and speed held).  It is computed when the alert is on and the
     held command would itself alert at ``level`` (a straight-line probe of the held velocity), so
     a resolution that stays clear is kept rather than re-aimed every second.  After ``clear_s``
-    below ``level`` the ownship flies its track's commands again."""
+    below ``level`` the ownship flies its track's commands again.
+
+    Parameters
+    ----------
+    enc : Encounters
+        Paired encounters.
+    resolver : models.air.resolution.resolvers.BandsResolver
+        The ownship's DAA bands.
+    pilot : PilotModel
+        The fixed-delay pilot.
+    limits : TrackLimits
+        The ownship's performance.
+    alerter : models.air.wellclear.dwc.Alerter
+        The DWC alerter.
+    view : models.air.surveillance.tracking.TrackView, optional
+        The DAA's surveillance; None: the true intruder.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        The ownship's states (T, n, 6) (m, m/s) and each encounter's first manoeuvre (n,).
+    """
 
     solver = bands.BandsSolver(resolver.bands)
     own, intr = unmitigated(enc)
@@ -217,7 +238,35 @@ def mitigated_operator(
     alert), or returning (its track's commands, flown from where it is).  An alert while on the
     track or returning starts a new response.  With ``intruder_tcas`` the intruder flies its TCAS
     II RAs against the ownship as it is (``models.air.tcas.intruder_response``); otherwise its track.  With
-    ``view`` the DAA alerts and bands on its track of the intruder (``models.air.surveillance.tracking``)."""
+    ``view`` the DAA alerts and bands on its track of the intruder (``models.air.surveillance.tracking``).
+
+    Parameters
+    ----------
+    enc : Encounters
+        Paired encounters.
+    resolver : models.air.resolution.resolvers.BandsResolver
+        The ownship's DAA bands.
+    op : models.air.safety.pilot.OperatorModel
+        DEGAS's operator model.
+    limits : TrackLimits
+        The intruder's dynamics.
+    alerter : models.air.wellclear.dwc.Alerter
+        The DWC alerter.
+    rng : numpy.random.Generator
+        The operator model's delays, intervals and choices.
+    intruder_tcas : models.air.tcas.intruder_response.IntruderTCAS, optional
+        The intruder's TCAS II; None: the intruder on its track.
+    view : models.air.surveillance.tracking.TrackView, optional
+        The DAA's surveillance; None: the true intruder.
+    own_limits : TrackLimits, optional
+        The ownship's performance; None: ``limits``.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Ownship and intruder states (T, n, 6) (m, m/s), each intruder's first RA time (n,) (s) and
+        each encounter's first manoeuvre (n,).
+    """
 
     solver = bands.BandsSolver(resolver.bands)
     own, intr = unmitigated(enc)
