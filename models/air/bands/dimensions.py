@@ -325,13 +325,38 @@ NO_ALT = bl.LevelOut(
 
 
 def has_run(mask, run) -> bool:
-    """``run`` consecutive True values in ``mask`` (run 1: any; run 2: a none interval, band_intervals.is_empty)."""
+    """``run`` consecutive True values in ``mask`` (run 1: any; run 2: a none interval, band_intervals.is_empty).
+
+    Parameters
+    ----------
+    mask : numpy.ndarray
+        bool per candidate.
+    run : int
+        1 or 2.
+
+    Returns
+    -------
+    bool
+    """
     return bool(mask.any()) if run == 1 else not is_empty(mask)
 
 
 def green_test(chk: Check, lookahead: float) -> bl.GreenTest:
     """The compiled loops' test of a check: its detector kind and parameter rows, window and
-    recovery volume (kind 1 cylinder; none: has_rec False)."""
+    recovery volume (kind 1 cylinder; none: has_rec False).
+
+    Parameters
+    ----------
+    chk : Check
+        The check: its detector, window [B, T] and recovery volume.
+    lookahead : float
+        The lookahead (s).
+
+    Returns
+    -------
+    GreenTest
+        The compiled loops' description of the test.
+    """
     rec = chk.rec
     return bl.GreenTest(
         chk.det.kind,

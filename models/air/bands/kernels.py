@@ -39,6 +39,19 @@ from models.air.wellclear.kernels import (
 
 @nb.vectorize(cache=True)
 def wcv_violation(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa):
+    """WCV_TAUMOD and WCV_TCOA violated now, one pair, compiled.
+
+    Parameters
+    ----------
+    sx, sy, sz, vx, vy, vz : float
+        Relative position (m) and velocity (m/s), own - intruder, one pair.
+    dthr, zthr, tthr, tcoa : float
+        The volume (m, m, s, s).
+
+    Returns
+    -------
+    bool
+    """
     return _h_violation(sx, sy, vx, vy, dthr, tthr) and _v_violation(sz, vz, zthr, tcoa)
 
 
@@ -50,6 +63,21 @@ def _wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
 
 @nb.vectorize(cache=True)
 def wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
+    """A loss of the WCV_TAUMOD volume within [B, T], one pair, compiled.
+
+    Parameters
+    ----------
+    sx, sy, sz, vx, vy, vz : float
+        Relative position (m) and velocity (m/s), own - intruder, one pair.
+    dthr, zthr, tthr, tcoa : float
+        The volume (m, m, s, s).
+    B, T : float
+        The interval searched (s).
+
+    Returns
+    -------
+    bool
+    """
     return _wcv_conflict(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T)
 
 
@@ -80,18 +108,60 @@ def _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T):
 
 @nb.vectorize(cache=True)
 def cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T):
+    """A loss of the (D, H) cylinder within [B, T], one pair, compiled (the recovery bands' volume).
+
+    Parameters
+    ----------
+    sx, sy, sz, vx, vy, vz : float
+        Relative position (m) and velocity (m/s), own - intruder, one pair.
+    D, H : float
+        The cylinder's radius and half height (m).
+    B, T : float
+        The interval searched (s).
+
+    Returns
+    -------
+    bool
+    """
     return _cyl_conflict(sx, sy, sz, vx, vy, vz, D, H, B, T)
 
 
 @nb.njit(cache=True)
 def violation(sx, sy, sz, vx, vy, vz, q):
-    """Inside the DWC volume row q now (WCV_TAUMOD and WCV_TCOA, with uncertainty WCV_TAUMOD_SUM), one pair."""
+    """Inside the DWC volume row q now (WCV_TAUMOD and WCV_TCOA, with uncertainty WCV_TAUMOD_SUM), one pair.
+
+    Parameters
+    ----------
+    sx, sy, sz, vx, vy, vz : float
+        Relative position (m) and velocity (m/s), own - intruder, one pair.
+    q : numpy.ndarray
+        A volume row (``models.air.wellclear.sum.ROW``).
+
+    Returns
+    -------
+    bool
+    """
     return wcv_sum.violation_at(q, sx, sy, sz, vx, vy, vz, 0.0)
 
 
 @nb.njit(cache=True)
 def loss_start(sx, sy, sz, vx, vy, vz, q, T):
-    """(time_in, conflict) of the loss of the DWC volume row q within [0, T], one pair."""
+    """(time_in, conflict) of the loss of the DWC volume row q within [0, T], one pair.
+
+    Parameters
+    ----------
+    sx, sy, sz, vx, vy, vz : float
+        Relative position (m) and velocity (m/s), own - intruder, one pair.
+    q : numpy.ndarray
+        A volume row.
+    T : float
+        The end of the interval (s).
+
+    Returns
+    -------
+    tuple
+        The loss's entry time (s) and whether there is a loss.
+    """
     if wcv_sum.has_errors(q):
         t_in, t_out = wcv_sum.interval(q, sx, sy, sz, vx, vy, vz, 0.0, T)
     else:
@@ -102,7 +172,24 @@ def loss_start(sx, sy, sz, vx, vy, vz, q, T):
 @nb.njit(cache=True)
 def axis_never_close(s, v, params, lookahead, vertical):
     """Per intruder: the vertical (``vertical``) or the horizontal relative motion never enters
-    its volume over [0, lookahead] (empty or point interval); params: volume rows (models.air.wellclear.sum.ROW)."""
+    its volume over [0, lookahead] (empty or point interval); params: volume rows (models.air.wellclear.sum.ROW).
+
+    Parameters
+    ----------
+    s, v : numpy.ndarray
+        float (N, 3): relative positions (m) and velocities (m/s).
+    params : numpy.ndarray
+        float (N or 1, ROW): the intruders' volume rows.
+    lookahead : float
+        The lookahead (s).
+    vertical : bool
+        The vertical axis (True) or the horizontal one.
+
+    Returns
+    -------
+    numpy.ndarray
+        bool (N,).
+    """
     n = s.shape[0]
     out = np.empty(n, dtype=np.bool_)
     for i in range(n):
@@ -166,5 +253,10 @@ def loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, t0, t1, step):
 
 def load_type_registry() -> None:
     """Numba's first call of any compiled function loads its type registry (about 0.4 s, scipy.linalg
-    included); one scalar call lets a caller do that while other work runs elsewhere."""
+    included); one scalar call lets a caller do that while other work runs elsewhere.
+
+    Returns
+    -------
+    None
+    """
     loss_start(0.0, 1.0, 0.0, 0.0, 0.0, 0.0, np.array([1.0, 1.0, 1.0, 0.0]), 1.0)

@@ -13,7 +13,18 @@ from models.air.wellclear.sum import PLAIN, ROW
 
 def row(th: WCVThresholds) -> tuple:
     """A level's volume row (models.air.wellclear.sum.ROW values): its thresholds dthr, zthr, tthr, tcoa and
-    the pair's sensor-uncertainty terms (zeros without them: WCV_TAUMOD)."""
+    the pair's sensor-uncertainty terms (zeros without them: WCV_TAUMOD).
+
+    Parameters
+    ----------
+    th : WCVThresholds
+        The level's volume, with the pair's uncertainty terms if it has them.
+
+    Returns
+    -------
+    tuple of float
+        The ROW values.
+    """
     return (th.dthr, th.zthr, th.tthr, th.tcoa) + (tuple(th.uncertainty) or (0.0,) * (ROW - PLAIN))
 
 
