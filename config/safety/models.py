@@ -159,5 +159,18 @@ def pilot_of(p):
 
 def model_path(sc: SafetyScenarioConf):
     """The encounter-model file of the scenario (the shipped one when ``model_file`` is null)."""
-
     return UNCOR_1200 if sc.model_file is None else Path(sc.model_file)
+
+
+def row_labels(sc: dict, solver: dict, surveillance: dict | None) -> dict:
+    """What a metrics row was flown with, from the composed groups as dicts (a run's config or a job's
+    resolved YAML): the ownship (:func:`ownship_label`), the intruders' encounter model (its file's
+    name), the model's conditioning, the pilot and the surveillance."""
+    model = UNCOR_1200 if sc.get("model_file") is None else Path(sc["model_file"])
+    return {
+        "ownship": ownship_label(sc["ownship"], solver["bands"]),
+        "intruder_model": Path(model).stem,
+        "conditioning": sc["conditioning"],
+        "pilot": solver["name"],
+        "surveillance": (surveillance or {}).get("name", "perfect"),
+    }

@@ -245,13 +245,8 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
         system = safety_models.system_label(
             cfg["solver"]["name"], sc["intruder_equipage"]["name"] == "tcas2", cfg["solver"].get("responds", True)
         )
-        sv = (cfg.get("surveillance") or {}).get("name", "perfect")
-        own = safety_models.ownship_label(sc["ownship"], cfg["solver"]["bands"])
-        rows.append(
-            metrics.safety_metrics(frame, n_boot, seed, labels).assign(
-                system=system, **{"surveillance": sv, "ownship": own, **extra}
-            )
-        )
+        row = safety_models.row_labels(sc, cfg["solver"], cfg.get("surveillance"))
+        rows.append(metrics.safety_metrics(frame, n_boot, seed, labels).assign(system=system, **{**row, **extra}))
         samplings.append(sampling.assign(**extra))
         alerts.append(metrics.alerting(frame).assign(**extra))
     first = next(iter(groups.values()))

@@ -92,8 +92,9 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         system=safety_models.system_label(
             cfg.solver.name, sc.intruder_equipage.name == "tcas2", getattr(cfg.solver, "responds", True)
         ),
-        surveillance=cfg.surveillance.name,
-        ownship=safety_models.ownship_label(dataclasses.asdict(sc.ownship), dataclasses.asdict(cfg.solver.bands)),
+        **safety_models.row_labels(
+            dataclasses.asdict(sc), dataclasses.asdict(cfg.solver), dataclasses.asdict(cfg.surveillance)
+        ),
     )
     files += tables.write_named(table, run_dir / "tables", "safety_metrics", title)
     files += tables.write_named(sampling, run_dir / "tables", "safety_sampling", title)

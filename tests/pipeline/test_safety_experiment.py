@@ -355,4 +355,6 @@ def test_a_batch_flies_the_ownship_within_its_performance_and_names_it(tmp_path_
         table = pd.read_csv(run / "tables" / "safety_metrics.csv")
         named = "manned" if rate is None else "manned (flown apart from its bands: turn_rate_deg_s=2)"
         assert (table.ownship == named).all()
+        labels = table[["intruder_model", "conditioning", "pilot", "surveillance"]].drop_duplicates()
+        assert labels.values.tolist() == [["uncor_1200code_v2p1", "current", "pilot_degas", "perfect"]]
     assert 0.25 <= shares[None] <= 0.6, shares
