@@ -60,14 +60,33 @@ def signal_of(exc: BaseException | None) -> tuple[str, int]:
     return (exc.signal_name, exc.exit_code) if isinstance(exc, Terminated) else ("SIGINT", 130)
 
 
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C (SIGINT) as this project's tools raise it: exit status 130.
+
+    A subclass, not KeyboardInterrupt itself: CPython marks an interpreter for death by SIGINT when a
+    KeyboardInterrupt -- that exact type -- leaves code run from a source string (``exec`` of a
+    string, as numba and other libraries run generated code), even when the tool catches it further
+    up; the tool then printed its one line and was still killed with status -2 instead of exiting
+    with 130.  A subclass unwinds the same way and is caught by every ``except KeyboardInterrupt``."""
+
+    signal_name, exit_code = "SIGINT", 130
+
+
 def _raise_terminated(signum, frame):
     raise Terminated()
 
 
+def _raise_interrupted(signum, frame):
+    raise Interrupted()
+
+
 def terminate_as_interrupt() -> None:
-    """SIGTERM raises :class:`Terminated` in this process (the main thread), so it unwinds as Ctrl-C does."""
+    """SIGTERM raises :class:`Terminated` and SIGINT :class:`Interrupted` in this process (the main
+    thread), so both unwind as Ctrl-C does; a SIGINT that is ignored here (a sweep's worker) stays so."""
 
     signal.signal(signal.SIGTERM, _raise_terminated)
+    if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
+        signal.signal(signal.SIGINT, _raise_interrupted)
 
 
 PROJECT_PACKAGES = ("models", "config", "formats", "reports", "stages", "pipeline")  # the project's own code
@@ -130,7 +149,7 @@ class DeferredInterrupts:
         if signum == signal.SIGTERM:
             raise Terminated()
         if signum is not None:
-            raise KeyboardInterrupt()
+            raise Interrupted()
 
     def __enter__(self):
 
@@ -168,8 +187,20 @@ def cli_main(action) -> int:
     return 0
 
 
+def ignore_further_interrupts() -> None:
+    """From now on SIGINT and SIGTERM are ignored: a tool that is already stopping must not be cut
+    short by a second signal, nor by the first one delivered late.  One Ctrl-C reaches the whole
+    process group: a forked worker can hand its KeyboardInterrupt back before the tool's own signal
+    is handled, and a second KeyboardInterrupt raised while the tool exits killed it with SIGINT
+    (status -2) after its one line was written."""
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+
+
 def stopped(exc: BaseException, what_is_left: str) -> int:
     """The one line of a tool that Ctrl-C or SIGTERM stopped, and its exit status (130 / 143)."""
+    ignore_further_interrupts()
 
     name, code = signal_of(exc)
     sys.stderr.write(f"error: interrupted ({name}); {what_is_left}\n")

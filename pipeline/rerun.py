@@ -20,7 +20,15 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from config import experiment
-from config.errors import InputError, UserError, one_line, signal_of, stopped, terminate_as_interrupt
+from config.errors import (
+    InputError,
+    UserError,
+    ignore_further_interrupts,
+    one_line,
+    signal_of,
+    stopped,
+    terminate_as_interrupt,
+)
 from pipeline import app
 from pipeline import run as pipeline_run
 from pipeline.run_dirs import mark_interrupted
@@ -70,6 +78,7 @@ def main(argv=None) -> int:
         sys.stderr.write(f"error: {one_line(str(exc))}\n")
         return exc.exit_code
     except KeyboardInterrupt as exc:
+        ignore_further_interrupts()  # before marking the run: a late second interrupt must not cut it short
         out = Path(args.out) if args.out else Path(args.run_dir) / "rerun"
         mark_interrupted(out, signal_of(exc)[0])
         return stopped(exc, f"{out} is incomplete (no manifest.json)")
