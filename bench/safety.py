@@ -105,7 +105,7 @@ def _batch_child(n: int, baseline: int) -> None:
 
             prm = chain.batch_params(cfg)
             enc = simulate.encounters(
-                read_model(safety_models.model_path(cfg.scenario)), prm, np.random.default_rng(5)
+                read_model(safety_models.intruder_source(cfg.scenario).path), prm, np.random.default_rng(5)
             ).enc
             resolver = BandsResolver("b", resolver_models.bands_params_of(cfg.solver.bands), 1)
             pilot, alerter = safety_models.pilot_of(cfg.solver), air_models.alerter_of(cfg.detector)

@@ -9,12 +9,16 @@ Rows, each ``python run.py -m experiment=safety_uncor`` with ``--batches`` x ``-
   vertical rate and the alert level;
 * this tree with the ownship set apart to fly as before (``scenario.ownship``: 30 deg/s, 4 g, 1.03 m/s^2,
   so the bank and the climb limits bind as they did): R6's turn preference alone changed;
-* this tree's defaults (``scenario/ownship=manned``: the bands' 3 deg/s, 0.25 g, 2 m/s^2).
+* this tree's defaults (``scenario/ownship=manned``: the bands' 3 deg/s, 0.25 g, 2 m/s^2);
+* and each further change alone on top of the defaults (:data:`CHANGES`): MIT's fast-path
+  conditioning, the pairing tool's placement check, a MALE ownship (its own model and limits), a
+  LEPR ownship, and the MALE against the ADS-B-trained FWSE intruders.
 
 The first two fly the same encounters (the same draws and, the dynamics being the same, the same
 tracks; checked encounter by encounter): their difference is paired, with a bootstrap interval over
 the encounters.  The third flies the ownship's track with other dynamics, so its encounters are other
-ones: its difference is unpaired (both intervals given).  The share of first manoeuvres that are turns
+ones: its difference is unpaired (both intervals given), and so are the further changes' against the
+defaults.  The share of first manoeuvres that are turns
 is given beside R6's preference for that ownship.
 
     python bench/safety_ownship.py [--n 10000] [--batches 2] [--old 7b93fec] [--markdown FILE]
@@ -39,6 +43,23 @@ AS_BEFORE = [
     "scenario.ownship.turn_rate_deg_s=30",
     "scenario.ownship.vertical_accel_g=4",  # 39 m/s^2: more than any step between the climb limits
     "scenario.ownship.horizontal_accel_mps2=1.0289",  # 2 kt/s, the track limits'
+]
+
+
+CHANGES = [  # (label, overrides, R6's preference for that ownship)
+    ("conditioning=first (MIT's fast path since v1.4.0)", ["scenario.conditioning=first"], "0.40"),
+    (
+        "pairing.reject_placement_miss=true (the tool's 500 ft / 20 ft check)",
+        ["scenario.pairing.reject_placement_miss=true"],
+        "0.40",
+    ),
+    ("scenario/ownship=male: a MALE UAS, its own model and limits", ["scenario/ownship=male"], "0.40"),
+    ("scenario/ownship=lepr: a LEPR UAS (500 ft/min)", ["scenario/ownship=lepr"], "0.65"),
+    (
+        "scenario/ownship=male against uncor_1200only_fwse_v1p2 intruders",
+        ["scenario/ownship=male", "scenario.intruder_model=uncor_1200only_fwse_v1p2"],
+        "0.40",
+    ),
 ]
 
 
@@ -93,11 +114,13 @@ def main(argv=None) -> int:
             before = _sweep(old, [], a.n, a.batches, tmp)
         as_before = _sweep(ROOT, AS_BEFORE, a.n, a.batches, tmp)
         new = _sweep(ROOT, [], a.n, a.batches, tmp)
+        further = [(label, _sweep(ROOT, over, a.n, a.batches, tmp), r6) for label, over, r6 in CHANGES]
     rows = []
     for label, frame, r6 in (
         (f"commit {a.old}: the track limits' dynamics, prob_turn by vertical rate and alert level", before, "-"),
         ("the same dynamics, R6's prob_turn by the ownship's maximum rates", as_before, "0.40"),
         ("scenario/ownship=manned (default): the bands' 3 deg/s, 0.25 g, 2 m/s^2", new, "0.40"),
+        *further,
     ):
         row = _row(label, frame, a.n_boot)
         row["first manoeuvres that are turns"] = _turn_share(frame)
@@ -124,6 +147,9 @@ def main(argv=None) -> int:
     lines.append(
         f"| the ownship's dynamics (row 3 - row 2) | other tracks: unpaired | {unp['nmac']:+.3f} | {unp['lowc']:+.3f} |"
     )
+    for label, frame, _ in further:
+        d = {e: _ratio(frame, "mitigated", e) - _ratio(new, "mitigated", e) for e in ("nmac", "lowc")}
+        lines.append(f"| {label} (against row 3) | other encounters: unpaired | {d['nmac']:+.3f} | {d['lowc']:+.3f} |")
     text = "\n".join(lines) + "\n"
     print(text)
     if a.markdown:

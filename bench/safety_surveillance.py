@@ -71,7 +71,7 @@ def main(argv=None) -> int:
             name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1
         )
         args = (
-            safety_models.model_path(sc),
+            safety_models.intruder_source(sc).path,
             chain.batch_params(cfg),
             resolver,
             safety_models.pilot_of(cfg.solver),

@@ -364,7 +364,7 @@ def validate(cfg: Config) -> Config:
             "the DWC detector (detector=do365): traffic runs score every aircraft's WCS",
         )
     elif isinstance(cfg.scenario, safety.SafetyScenarioConf):
-        safety_checks.validate(cfg.scenario)
+        safety_checks.validate(cfg.scenario, getattr(cfg.solver, "bands", None))
         safety_checks.validate_pilot(cfg.solver)
         _check(
             cfg.scenario.intruder_equipage.name == "none" or isinstance(cfg.solver, safety.OperatorConf),

@@ -4,13 +4,17 @@ Sections, each after a ``# name`` line: ``labels_initial``, ``G_initial`` (adjac
 row = parent), ``r_initial`` (bins per variable), ``N_initial`` (every variable's counts, in
 order, each block ``r_i x q_i`` column-major), the same four for the transition network,
 ``boundaries`` (one line of bin edges per initial variable, ``*`` for a categorical one) and
-``resample_rates``.  The transition network's counts cover only the variables at t + 1 (the
+``resample_rates``; optionally ``zero_bins`` (one line per initial variable: the 1-based bin whose
+value is 0, or ``*``; MIT's MATLAB variables files carry them, its text files leave them to be
+inferred as the bin that straddles zero, which is what a file without the section gets).  A name
+ending in ``.gz`` is read through gzip.  The transition network's counts cover only the variables at t + 1 (the
 others have no parents and no block).  Values are converted to SI with the unit each variable
 of the uncorrelated model is documented in (ft AGL, kt, kt/s, ft/min, deg/s).
 """
 
 from __future__ import annotations
 
+import gzip
 import re
 from pathlib import Path
 
@@ -53,8 +57,9 @@ def _name(label: str) -> str:
 
 def _sections(path: Path) -> dict:
     try:
-        lines = path.read_text().splitlines()
-    except (OSError, UnicodeDecodeError) as exc:
+        raw = gzip.decompress(path.read_bytes()) if path.name.endswith(".gz") else path.read_bytes()
+        lines = raw.decode().splitlines()
+    except (OSError, UnicodeDecodeError, EOFError, gzip.BadGzipFile) as exc:
         raise InputError(f"{path}: cannot read the encounter model ({exc})") from None
     out, name = {}, None
     for ln in lines:
@@ -118,6 +123,22 @@ def _network(path, sec, which: str, n_modelled_from: int):
     return labels, Network(parents=parents, bins=tuple(int(b) for b in r), counts=tuple(counts))
 
 
+def _zero_bins(path, lines: list, bins: tuple) -> list:
+    """The 0-based zero bin of each variable from a ``zero_bins`` section (-1: none)."""
+    if len(lines) != len(bins):
+        raise InputError(f"{path}: zero_bins has {len(lines)} lines for {len(bins)} variables")
+    out = []
+    for line, r in zip(lines, bins):
+        if line.strip() == "*":
+            out.append(-1)
+            continue
+        z = _numbers(path, "zero_bins", line)
+        if len(z) != 1 or z[0] != int(z[0]) or not 1 <= z[0] <= r:
+            raise InputError(f"{path}: zero_bins: '{line}'; expected '*' or one 1-based bin of at most {r}")
+        out.append(int(z[0]) - 1)
+    return out
+
+
 def read_model(path) -> EncounterModel:
     """The encounter model of ``path`` in SI (models.air.safety.encounter_model.EncounterModel)."""
     path = Path(path)
@@ -160,6 +181,8 @@ def read_model(path) -> EncounterModel:
         edges.append(e * (factor if factor is not None else 1.0))
         z = [k for k in range(1, len(e)) if e[k - 1] < 0 < e[k]] if len(e) > 2 else []
         zero.append(z[-1] - 1 if z else -1)
+    if "zero_bins" in sec:
+        zero = _zero_bins(path, sec["zero_bins"], initial.bins)
     rates = _numbers(path, "resample_rates", sec["resample_rates"][0])
     if len(rates) != n or not ((rates >= 0) & (rates <= 1)).all():
         raise InputError(f"{path}: resample_rates: {n} probabilities in [0, 1] expected")

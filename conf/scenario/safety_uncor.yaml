@@ -16,12 +16,12 @@ defaults:
 scenario:
   name: safety_uncor
   title: "Uncorrelated encounters (MIT LL v2.1)"
-  model_file: null          # null: encounter_models/uncor_1200code_v2p1.txt, shipped
+  intruder_model: uncor_1200code_v2p1   # a shipped model (encounter_models/__init__.py: MODELS) or a parameter file's path
   dirichlet_alpha: 0.0      # the file's counts as they are
   conditioning: current     # transitions given the current rates (the network's definition); first: dbn_sample.m's fast path
-  geographic_domain: 1      # both aircraft: CONUS mainland (generateDAAEncounterSet.m's startDefault); null: sampled
-  airspace_class: 4         # both aircraft: "other" airspace (the same source); null: sampled
-  altitude_layers_ft: [500, 1200, 3000, 5000, 18000]   # UncorVsUncor.ini altLayers (the file's L edges stop at 12500)
+  geographic_domain: 1      # aircraft from a manned model: CONUS mainland (generateDAAEncounterSet.m's startDefault); null: sampled
+  airspace_class: 4         # the same aircraft: "other" airspace (the same source); null: sampled
+  altitude_layers_ft: null  # null: the intruder model's own (v2.1: UncorVsUncor.ini altLayers 500-18000 ft; the file's L edges stop at 12500)
   n_encounters: 1000        # per batch
   n_batches: 1
   batch: 0
@@ -41,6 +41,7 @@ scenario:
       proportions: [0.5, 0.6666667, 1.0, 1.0, 0.6666667, 0.5]
     min_start_vertical_ft: 800.0      # UncorVsUncor.ini H_min: a pair closer than both at the start is not kept
     min_start_horizontal_nmi: 1.5     # UncorVsUncor.ini R_min
+    reject_placement_miss: false      # true: generateDAAEncounterSet.m's 500 ft / 20 ft check of the placed pair (docs/notes.md)
     chunk: 4000                       # candidate pairs drawn at a time
     max_candidates_per_encounter: 200 # beyond this many candidates per kept encounter: an error, not a hang
   track_limits:             # the project's point-mass dynamics (assumption: MIT's run_dynamics_fast is not used)

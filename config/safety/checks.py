@@ -9,7 +9,7 @@ from config.checks import expect as _check
 from config.checks import non_negative as _nonneg
 from config.checks import positive as _pos
 from config.resolvers.checks import validate_bands, validate_tcas
-from config.safety.models import model_path
+from config.safety.models import ownship_values
 from config.safety.schema import (
     CONDITIONING,
     DIMENSIONS,
@@ -19,6 +19,9 @@ from config.safety.schema import (
     ProposalConf,
     SafetyScenarioConf,
 )
+from encounter_models import MODELS, path_of, shipped
+from models import units as u
+from models.air.flight.pointmass import max_turn_rate
 
 
 def _proposal(p: ProposalConf, prefix: str):
@@ -47,11 +50,71 @@ OWNSHIP_RANGES = {  # the performance an ownship can have (a limit of 0 cannot f
     "horizontal_accel_mps2": (20.0, "m/s^2"),
     "max_climb_fpm": (10000.0, "ft/min"),
     "max_descent_fpm": (10000.0, "ft/min"),
+    "max_bank_deg": (80.0, "deg"),
+    "min_speed_kt": (1000.0, "kt"),
+    "max_speed_kt": (2000.0, "kt"),
 }
 
 
-def validate_ownship(sc: SafetyScenarioConf) -> None:
-    """Each performance value the ownship sets: positive and within what an aircraft flies."""
+def _model(field: str, name, layers, layers_field: str) -> np.ndarray:
+    """One aircraft's encounter model (a shipped name or an existing file) and its layers (null: the
+    shipped model's own; a shipped model's count of layers): the layers' AGL edges in ft.  What only
+    the file can tell (a path's layer count, the variables held) is checked when the batch reads it
+    (``stages.safety.chain.check_models``), before anything is written."""
+    _check(
+        isinstance(name, str) and (shipped(name) is not None or path_of(name).is_file()),
+        field,
+        name,
+        "a shipped encounter model (" + ", ".join(MODELS) + ") or a parameter file's path",
+    )
+    m = shipped(name)
+    if layers is None:
+        _check(m is not None, layers_field, None, f"the AGL layer edges of {name}'s L (not a shipped model)")
+        layers = m.layers_ft
+    lay = np.asarray(layers, float)
+    count = f"{len(m.layers_ft)} " if m is not None else ""
+    _check(
+        (m is None or len(lay) == len(m.layers_ft))
+        and len(lay) >= 2
+        and np.all(np.isfinite(lay))
+        and np.all(np.diff(lay) > 0)
+        and lay[0] >= 0
+        and lay[-1] <= 60_000,
+        layers_field,
+        layers,
+        f"{count}increasing edges in [0, 60000] ft AGL (one layer per bin of {name}'s L), or null",
+    )
+    return lay
+
+
+def validate_models(sc: SafetyScenarioConf) -> np.ndarray:
+    """Both aircraft's encounter models and layers; the ownship's altitude-layer edges (ft)."""
+    for field in ("geographic_domain", "airspace_class"):
+        v = getattr(sc, field)
+        _check(v is None or (isinstance(v, int) and 1 <= v <= 9), f"scenario.{field}", v, "null or a 1-based category")
+    lay = _model("scenario.intruder_model", sc.intruder_model, sc.altitude_layers_ft, "scenario.altitude_layers_ft")
+    own = sc.ownship
+    if own.model is None:
+        _check(
+            own.altitude_layers_ft is None,
+            "scenario.ownship.altitude_layers_ft",
+            own.altitude_layers_ft,
+            "null without a model of its own (scenario.ownship.model: the ownship flies the intruders' layers)",
+        )
+        return lay
+    _check(
+        sc.own_profile is None,
+        "scenario.ownship.model",
+        own.model,
+        "null with an own_profile (the profile is the ownship's track; scenario/own_profile=null draws it from a model)",
+    )
+    return _model("scenario.ownship.model", own.model, own.altitude_layers_ft, "scenario.ownship.altitude_layers_ft")
+
+
+def validate_ownship(sc: SafetyScenarioConf, bands=None) -> None:
+    """Each performance value the ownship sets: positive and within what an aircraft flies; its speed
+    range not empty; and, where its speed is declared (``own_profile.speed_kt``,
+    ``ownship.max_speed_kt``), a bank that turns at the bands' rate at it (``solver.bands``)."""
     for name, (top, unit) in OWNSHIP_RANGES.items():
         v = getattr(sc.ownship, name)
         if v is not None:
@@ -61,10 +124,32 @@ def validate_ownship(sc: SafetyScenarioConf) -> None:
                 v,
                 f"a value in (0, {top:g}] {unit} (null: the bands' or the track limits' value)",
             )
+    if bands is None:
+        return
+    v = ownship_values(sc, bands)
+    _check(
+        v["min_speed_kt"] < v["max_speed_kt"],
+        "scenario.ownship.max_speed_kt",
+        v["max_speed_kt"],
+        f"above its min_speed_kt={v['min_speed_kt']:g} kt",
+    )
+    declared = [("scenario.own_profile.speed_kt", sc.own_profile.speed_kt)] if sc.own_profile is not None else []
+    if sc.ownship.max_speed_kt is not None:
+        declared.append(("scenario.ownship.max_speed_kt", sc.ownship.max_speed_kt))
+    for field, kt in declared:
+        rate = np.degrees(float(max_turn_rate(np.float64(kt * u.KT), v["max_bank_deg"] * u.DEG)))
+        _check(
+            rate >= v["turn_rate_deg_s"] - 1e-9,
+            field,
+            kt,
+            f"a speed at which its {v['max_bank_deg']:g} deg bank turns at the bands' {v['turn_rate_deg_s']:g} deg/s "
+            f"(it gives {rate:.2f} deg/s; raise scenario.ownship.max_bank_deg)",
+        )
 
 
-def validate(sc: SafetyScenarioConf) -> None:
-    validate_ownship(sc)
+def validate(sc: SafetyScenarioConf, bands=None) -> None:
+    """The scenario's ranges, its models and its ownship (against the pilot's ``solver.bands`` when given)."""
+    validate_ownship(sc, bands)
     _check(1 <= sc.n_encounters <= 1_000_000, "scenario.n_encounters", sc.n_encounters, "1 to 1000000 per batch")
     _check(1 <= sc.n_batches <= 100_000, "scenario.n_batches", sc.n_batches, "1 to 100000 batches")
     _check(0 <= sc.batch < sc.n_batches, "scenario.batch", sc.batch, f"a batch index in [0, n_batches={sc.n_batches})")
@@ -73,22 +158,7 @@ def validate(sc: SafetyScenarioConf) -> None:
     _check(
         sc.conditioning in CONDITIONING, "scenario.conditioning", sc.conditioning, "one of " + ", ".join(CONDITIONING)
     )
-    for name, top in (("geographic_domain", 4), ("airspace_class", 4)):
-        v = getattr(sc, name)
-        _check(v is None or 1 <= v <= top, f"scenario.{name}", v, f"null or a 1-based category 1 to {top}")
-    lay = np.asarray(sc.altitude_layers_ft, float)
-    _check(
-        len(lay) == 5 and np.all(np.isfinite(lay)) and np.all(np.diff(lay) > 0) and lay[0] >= 0 and lay[-1] <= 60_000,
-        "scenario.altitude_layers_ft",
-        sc.altitude_layers_ft,
-        "5 increasing edges in [0, 60000] ft AGL (one layer per bin of L)",
-    )
-    _check(
-        model_path(sc).is_file(),
-        "scenario.model_file",
-        sc.model_file,
-        "an encounter-model parameter file (null: the shipped uncor_1200code_v2p1.txt)",
-    )
+    lay = validate_models(sc)
     p = sc.pairing
     _check(
         10 <= p.tca_s < sc.duration_s - 5,

@@ -4,13 +4,14 @@ labels of the results; the schema is :mod:`config.safety.schema`, its checks :mo
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from config.resolvers.models import ra_logic_of, tcas_table_of
 from config.safety.schema import OperatorConf, SafetyScenarioConf
-from encounter_models import UNCOR_1200
+from encounter_models import path_of, shipped
 from models import units as u
 from models.air.safety.pairing import PairingParams, vrel_norm
 from models.air.safety.pilot import OperatorModel, PilotModel
@@ -59,6 +60,7 @@ def pairing_of(sc: SafetyScenarioConf):
         h_min=p.min_start_vertical_ft * u.FT,
         r_min=p.min_start_horizontal_nmi * u.NMI,
         proposal=p.proposal,
+        reject_placement_miss=bool(p.reject_placement_miss),
         flux_cap=float(
             vrel_norm(np.array([top]), np.array([top]), np.array([(lim.max_climb_fpm + lim.max_descent_fpm) * u.FPM]))[
                 0
@@ -82,7 +84,9 @@ def limits_of(sc: SafetyScenarioConf):
 
 # the ownship's fields a null takes from the bands (solver.bands) and from the track limits, by name
 OWN_FROM_BANDS = {name: name for name in ("turn_rate_deg_s", "vertical_accel_g", "horizontal_accel_mps2")}
-OWN_FROM_TRACKS = {name: name for name in ("max_climb_fpm", "max_descent_fpm")}
+OWN_FROM_TRACKS = {
+    name: name for name in ("max_climb_fpm", "max_descent_fpm", "max_bank_deg", "min_speed_kt", "max_speed_kt")
+}
 
 
 def ownship_values(sc: SafetyScenarioConf, bands) -> dict:
@@ -100,17 +104,16 @@ def ownship_values(sc: SafetyScenarioConf, bands) -> dict:
 
 
 def own_limits_of(sc: SafetyScenarioConf, bands) -> TrackLimits:
-    """The ownship's dynamics (SI): the track limits' bank and speed range, with its own turn-rate
-    limit, vertical acceleration, speed-change acceleration and climb / descent limits."""
+    """The ownship's dynamics (SI): its turn-rate limit, vertical acceleration, speed-change
+    acceleration, climb / descent limits, bank limit and speed range."""
     v = ownship_values(sc, bands)
-    lim = sc.track_limits
     return TrackLimits(
-        max_bank=lim.max_bank_deg * u.DEG,
+        max_bank=v["max_bank_deg"] * u.DEG,
         max_accel=float(v["horizontal_accel_mps2"]),
         max_climb=v["max_climb_fpm"] * u.FPM,
         max_descent=v["max_descent_fpm"] * u.FPM,
-        v_min=lim.min_speed_kt * u.KT,
-        v_max=lim.max_speed_kt * u.KT,
+        v_min=v["min_speed_kt"] * u.KT,
+        v_max=v["max_speed_kt"] * u.KT,
         max_turn_rate=v["turn_rate_deg_s"] * u.DEG,
         max_vs_accel=v["vertical_accel_g"] * u.G0,
     )
@@ -118,14 +121,15 @@ def own_limits_of(sc: SafetyScenarioConf, bands) -> TrackLimits:
 
 def ownship_label(own: dict, bands: dict) -> str:
     """The ``ownship`` of a metrics row from the composed ``scenario.ownship`` and ``solver.bands``
-    (as dicts: a run's config or a job's resolved YAML): its name, and the fields flown apart from the
-    bands' values."""
+    (as dicts: a run's config or a job's resolved YAML): its name, the model its track is drawn from
+    when not the intruders' (``male [male_uncor]``), and the fields flown apart from the bands' values."""
     apart = [
         f"{name}={own[name]:g}"
         for name, src in OWN_FROM_BANDS.items()
         if own.get(name) is not None and own[name] != bands[src]
     ]
-    return own["name"] + (f" (flown apart from its bands: {', '.join(apart)})" if apart else "")
+    model = f" [{model_label(own['model'])}]" if own.get("model") is not None else ""
+    return own["name"] + model + (f" (flown apart from its bands: {', '.join(apart)})" if apart else "")
 
 
 def intruder_tcas_of(sc: SafetyScenarioConf):
@@ -157,19 +161,58 @@ def pilot_of(p):
     )
 
 
-def model_path(sc: SafetyScenarioConf):
-    """The encounter-model file of the scenario (the shipped one when ``model_file`` is null)."""
-    return UNCOR_1200 if sc.model_file is None else Path(sc.model_file)
+@dataclass(frozen=True)
+class ModelSource:
+    """Where one aircraft's tracks are drawn from: the model file, its layers' AGL edges (m) and the
+    initial variables held (label -> 0-based bin)."""
+
+    path: Path
+    layers: np.ndarray
+    fixed: dict
+
+
+def _held(sc: SafetyScenarioConf, name: str) -> dict:
+    """The initial variables held for an aircraft drawn from model ``name``: the scenario's geographic
+    domain and airspace class for a manned model or a user's file, none for a UAS statistics model
+    (MIT's pairing tool fixes none of those)."""
+    m = shipped(name)
+    if m is not None and not m.start:
+        return {}
+    return {lab: v - 1 for lab, v in (("G", sc.geographic_domain), ("A", sc.airspace_class)) if v is not None}
+
+
+def _layers(name: str, given) -> np.ndarray:
+    m = shipped(name)
+    edges = m.layers_ft if given is None else given
+    return np.asarray(edges, float) * u.FT
+
+
+def intruder_source(sc: SafetyScenarioConf) -> ModelSource:
+    """The intruders' model (``scenario.intruder_model``) and its layers."""
+    name = sc.intruder_model
+    return ModelSource(path_of(name), _layers(name, sc.altitude_layers_ft), _held(sc, name))
+
+
+def own_source(sc: SafetyScenarioConf) -> ModelSource:
+    """The ownship's model (``scenario.ownship.model``; null: the intruders')."""
+    name = sc.ownship.model
+    if name is None:
+        return intruder_source(sc)
+    return ModelSource(path_of(name), _layers(name, sc.ownship.altitude_layers_ft), _held(sc, name))
+
+
+def model_label(name: str) -> str:
+    """A model's name in a metrics row: the shipped name, or a path's file name without suffixes."""
+    return name if shipped(name) is not None else Path(name).name.split(".")[0]
 
 
 def row_labels(sc: dict, solver: dict, surveillance: dict | None) -> dict:
     """What a metrics row was flown with, from the composed groups as dicts (a run's config or a job's
-    resolved YAML): the ownship (:func:`ownship_label`), the intruders' encounter model (its file's
-    name), the model's conditioning, the pilot and the surveillance."""
-    model = UNCOR_1200 if sc.get("model_file") is None else Path(sc["model_file"])
+    resolved YAML): the ownship (:func:`ownship_label`), the intruders' encounter model, the model's
+    conditioning, the pilot and the surveillance."""
     return {
         "ownship": ownship_label(sc["ownship"], solver["bands"]),
-        "intruder_model": Path(model).stem,
+        "intruder_model": model_label(sc["intruder_model"]),
         "conditioning": sc["conditioning"],
         "pilot": solver["name"],
         "surveillance": (surveillance or {}).get("name", "perfect"),

@@ -47,6 +47,9 @@ class PairingConf:
     """a pair closer than both of these at the start is not kept"""
     min_start_horizontal_nmi: float = MISSING
     """(shipped value, conf/scenario/safety_uncor.yaml) UncorVsUncor.ini R_min"""
+    reject_placement_miss: bool = MISSING
+    """the pairing tool's check: a placed pair whose actual HMD / VMD (over the whole tracks) misses the
+    drawn one by 500 ft / 20 ft or more is not kept (false: every placed pair is, the nominal model's set)"""
     chunk: int = MISSING
     """candidate pairs drawn at a time"""
     max_candidates_per_encounter: int = MISSING
@@ -74,6 +77,12 @@ class OwnshipConf:
 
     name: str = MISSING
     """the name the metrics rows carry (scenario/ownship=<name>)"""
+    model: Optional[str] = MISSING
+    """the encounter model its track is drawn from: a shipped model's name (encounter_models.MODELS,
+    e.g. male_uncor) or a parameter file's path (null: the intruders' scenario.intruder_model, a manned track)"""
+    altitude_layers_ft: Optional[List[float]] = MISSING
+    """AGL edges of its model's layers (null: the shipped model's own; a path's model needs them);
+    only with a model of its own"""
     turn_rate_deg_s: Optional[float] = MISSING
     """the turn rate it turns at, at most (null: solver.bands.turn_rate_deg_s); the bank limit of
     track_limits applies too"""
@@ -85,6 +94,12 @@ class OwnshipConf:
     """its climb limit, also R6's maximum vertical rate (null: track_limits.max_climb_fpm)"""
     max_descent_fpm: Optional[float] = MISSING
     """its descent limit (null: track_limits.max_descent_fpm)"""
+    max_bank_deg: Optional[float] = MISSING
+    """its bank limit (null: track_limits.max_bank_deg)"""
+    min_speed_kt: Optional[float] = MISSING
+    """its slowest airspeed (null: track_limits.min_speed_kt)"""
+    max_speed_kt: Optional[float] = MISSING
+    """its fastest airspeed (null: track_limits.max_speed_kt)"""
 
 
 @dataclass
@@ -114,18 +129,20 @@ class SafetyScenarioConf:
     name: str = MISSING
     kind: str = MISSING
     title: str = MISSING
-    model_file: Optional[str] = MISSING
-    """null: the shipped uncor_1200code_v2p1.txt (encounter_models/)"""
+    intruder_model: str = MISSING
+    """the intruders' encounter model: a shipped model's name (encounter_models.MODELS) or a parameter file's path"""
     dirichlet_alpha: float = MISSING
     """prior count added to every bin count (0: the counts as they are)"""
     conditioning: str = MISSING
     """current: transitions given the current rates (the definition); first: MIT's fast path"""
     geographic_domain: Optional[int] = MISSING
-    """1-based G held for both aircraft (null: sampled)"""
+    """1-based G held for every aircraft drawn from a manned model (null: sampled); MIT holds none of a
+    UAS model built from statistics"""
     airspace_class: Optional[int] = MISSING
-    """1-based A held for both aircraft (null: sampled)"""
-    altitude_layers_ft: List[float] = MISSING
-    """AGL edges of the layers L (initial altitude uniform inside)"""
+    """1-based A held as geographic_domain is (null: sampled)"""
+    altitude_layers_ft: Optional[List[float]] = MISSING
+    """AGL edges of the intruder model's layers L, initial altitude uniform inside (null: the shipped
+    model's own; a path's model needs them)"""
     n_encounters: int = MISSING
     """per batch (one job)"""
     n_batches: int = MISSING

@@ -1,7 +1,10 @@
 """``daa-encounters``: encounter-model tools on the command line.
 
-    daa-encounters sample MODEL_FILE --n N --seed S --out FILE.parquet [--alpha A]
-    daa-encounters tracks MODEL_FILE --n N --seconds T --seed S --out FILE.parquet [--alpha A] [--conditioning current|first]
+    daa-encounters sample MODEL --n N --seed S --out FILE.parquet [--alpha A]
+    daa-encounters tracks MODEL --n N --seconds T --seed S --out FILE.parquet [--alpha A] [--conditioning current|first]
+
+``MODEL`` (or ``--model MODEL``) is a shipped model's name (``encounter_models.MODELS``: the manned
+intruder models and the HALE / MALE / LEPR ownship models) or a parameter file's path.
 
 ``sample`` draws ``N`` independent initial states from the model's initial network
 (models.air.safety.encounter_model) and writes one row each: ``G, A, L, v, vdot, hdot, psidot`` in the
@@ -28,6 +31,7 @@ import numpy as np
 import pandas as pd
 
 from config.errors import UserError, cli_main
+from encounter_models import MODELS, path_of
 from formats.encounter_model import UNITS, read_model
 from models.air.safety import encounter_model as em
 from reports import io
@@ -87,13 +91,26 @@ def _out_file(path) -> Path:
     return out
 
 
+def _model(args) -> em.EncounterModel:
+    """The model named by the positional argument or ``--model`` (exactly one): a shipped model's name
+    (encounter_models.MODELS) or a parameter file's path."""
+    given = [m for m in (args.model, args.model_opt) if m is not None]
+    if len(given) != 1:
+        raise UserError(
+            f"model: got {len(given)} ({', '.join(given) or 'none'}); expected one, a shipped model ("
+            + ", ".join(MODELS)
+            + ") or a parameter file's path"
+        )
+    return read_model(path_of(given[0]))
+
+
 def _tracks(args) -> str:
     _common(args)
     if not 1 <= args.seconds <= 3600:
         raise UserError(f"--seconds: got {args.seconds}; expected 1 to 3600 s")
     if args.n * (args.seconds + 1) > 20_000_000:
         raise UserError(f"--n: got {args.n} tracks of {args.seconds} s; expected at most 20000000 rows in all")
-    model = read_model(args.model)
+    model = _model(args)
     out = _out_file(args.out)
     frame = track_frame(model, args.n, args.seconds, args.seed, args.alpha, args.conditioning)
     path = io.write_parquet(out, frame)
@@ -102,23 +119,28 @@ def _tracks(args) -> str:
 
 def _sample(args) -> str:
     _common(args)
-    model = read_model(args.model)
+    model = _model(args)
     out = _out_file(args.out)
     path = io.write_parquet(out, initial_frame(model, args.n, args.seed, args.alpha))
     return f"samples: {path} ({args.n} initial states, seed {args.seed})"
+
+
+MODEL_HELP = "a shipped encounter model's name (e.g. uncor_1200code_v2p1, male_uncor) or a parameter file's path"
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="daa-encounters", description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="command", required=True)
     s = sub.add_parser("sample", help="initial states from the initial network, as Parquet")
-    s.add_argument("model", help="encounter-model parameter file (e.g. uncor_1200code_v2p1.txt)")
+    s.add_argument("model", nargs="?", help=MODEL_HELP)
+    s.add_argument("--model", dest="model_opt", metavar="MODEL", help="the same, as an option")
     s.add_argument("--n", type=int, required=True)
     s.add_argument("--seed", type=int, required=True)
     s.add_argument("--out", required=True)
     s.add_argument("--alpha", type=float, default=0.0)
     t = sub.add_parser("tracks", help="tracks (bins and values per second) from the model's dynamics, as Parquet")
-    t.add_argument("model", help="encounter-model parameter file")
+    t.add_argument("model", nargs="?", help=MODEL_HELP)
+    t.add_argument("--model", dest="model_opt", metavar="MODEL", help="the same, as an option")
     t.add_argument("--n", type=int, required=True)
     t.add_argument("--seconds", type=int, required=True)
     t.add_argument("--seed", type=int, required=True)

@@ -8,13 +8,13 @@ import dataclasses
 import logging
 from pathlib import Path
 
-import numpy as np
-
 from config import experiment
 from config.air import models as air_models
+from config.errors import ConfigError, InputError
 from config.resolvers import models as resolver_models
 from config.safety import models as safety_models
 from config.surveillance import models as surveillance_models
+from formats.encounter_model import read_model
 from models import units as u
 from models.air.resolution.resolvers import BandsResolver
 from reports import io, tables
@@ -31,7 +31,7 @@ def batch_params(cfg: experiment.Config) -> simulate.BatchParams:
     (``solver.bands``) and the surveillance group (None or perfect: the true states)."""
     sc, sv = cfg.scenario, cfg.surveillance
     p = sc.own_profile
-    fixed = {i: v - 1 for i, v in ((0, sc.geographic_domain), (1, sc.airspace_class)) if v is not None}
+    intr, own = safety_models.intruder_source(sc), safety_models.own_source(sc)
     return simulate.BatchParams(
         n=int(sc.n_encounters),
         batch=int(sc.batch),
@@ -39,8 +39,8 @@ def batch_params(cfg: experiment.Config) -> simulate.BatchParams:
         duration=int(sc.duration_s),
         alpha=float(sc.dirichlet_alpha),
         conditioning=sc.conditioning,
-        fixed=fixed,
-        layers=np.asarray(sc.altitude_layers_ft, float) * u.FT,
+        intruder=simulate.TrackSource(layers=intr.layers, fixed=intr.fixed),
+        own=simulate.TrackSource(layers=own.layers, fixed=own.fixed),
         pairing=safety_models.pairing_of(sc),
         limits=safety_models.limits_of(sc),
         own_limits=safety_models.own_limits_of(sc, cfg.solver.bands),
@@ -56,6 +56,58 @@ def batch_params(cfg: experiment.Config) -> simulate.BatchParams:
     )
 
 
+def check_models(sc) -> None:
+    """What only the model files tell, before the batch writes anything: each aircraft's layers are one
+    more than its model's L has bins, and each variable held (``geographic_domain`` G,
+    ``airspace_class`` A) is one the model has, a category of it, with no parent that is drawn."""
+    aircraft = [
+        ("scenario.intruder_model", sc.intruder_model, "scenario.altitude_layers_ft", safety_models.intruder_source(sc))
+    ]
+    if own_model_file(sc) is not None:
+        aircraft.append(
+            (
+                "scenario.ownship.model",
+                sc.ownship.model,
+                "scenario.ownship.altitude_layers_ft",
+                safety_models.own_source(sc),
+            )
+        )
+    fields = {"G": "scenario.geographic_domain", "A": "scenario.airspace_class"}
+    for field, name, layers_field, src in aircraft:
+        try:
+            model = read_model(src.path)
+        except InputError as exc:
+            raise InputError(f"{field}: {exc}") from None
+        if "L" not in model.labels:
+            raise ConfigError(f"{field}: {name} has no altitude-layer variable L; expected an aircraft model")
+        bins = model.initial.bins[model.labels.index("L")]
+        if len(src.layers) != bins + 1:
+            raise ConfigError(
+                f"{layers_field}: got {len(src.layers)} edges; expected {bins + 1} for the {bins} layers of {name}"
+            )
+        for label, k in src.fixed.items():
+            if label not in model.labels:
+                raise ConfigError(f"{fields[label]}: got {k + 1}; expected null: {name} has no variable {label}")
+            i = model.labels.index(label)
+            if not k < model.initial.bins[i]:
+                raise ConfigError(
+                    f"{fields[label]}: got {k + 1}; expected null or a 1-based category 1 to {model.initial.bins[i]} of {name}"
+                )
+            drawn = [model.labels[p] for p in model.initial.parents[i] if model.labels[p] not in src.fixed]
+            if drawn:
+                raise ConfigError(
+                    f"{fields[label]}: got {k + 1}; expected null: {label} of {name} depends on {', '.join(drawn)}, which are drawn"
+                )
+
+
+def own_model_file(sc):
+    """The ownship's model file when it is not the intruders' (None: drawn from the same model, or a
+    scripted profile)."""
+    if sc.own_profile is not None or sc.ownship.model is None:
+        return None
+    return safety_models.own_source(sc).path
+
+
 def alerter(cfg: experiment.Config):
     """The ownship's alerter against this surveillance's intruders (radar-only: the non-cooperative one)."""
     sv = cfg.surveillance
@@ -64,15 +116,17 @@ def alerter(cfg: experiment.Config):
 
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
+    check_models(sc)
     resolver = BandsResolver(name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1)
     frame, sampling = store.run(
         "simulate",
         simulate.run,
-        safety_models.model_path(sc),
+        safety_models.intruder_source(sc).path,
         batch_params(cfg),
         resolver,
         safety_models.pilot_of(cfg.solver),
         alerter(cfg),
+        own_model_file(sc),
     )
     log.info(
         "[simulate] batch %d: %d encounters, %d NMAC unmitigated -> %d mitigated, %d LoWC -> %d",

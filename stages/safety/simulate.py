@@ -35,6 +35,15 @@ class OwnProfile:
 
 
 @dataclass(frozen=True)
+class TrackSource:
+    """How one aircraft's tracks are drawn from its model: the AGL edges (m) of the model's altitude
+    layers (initial altitude uniform inside) and the initial variables held (label -> 0-based bin)."""
+
+    layers: np.ndarray
+    fixed: dict
+
+
+@dataclass(frozen=True)
 class BatchParams:
     n: int
     batch: int
@@ -42,8 +51,8 @@ class BatchParams:
     duration: int  # s
     alpha: float
     conditioning: str  # "current" (the network's definition) or "first" (MIT's fast path)
-    fixed: dict  # initial-network variable index -> 0-based bin held for both aircraft
-    layers: np.ndarray  # m AGL, altitude-layer edges (initial altitude uniform inside the layer)
+    intruder: TrackSource
+    own: TrackSource  # the ownship's (unused with own_profile)
     pairing: ep.PairingParams
     limits: et.TrackLimits  # the intruders' dynamics
     own_limits: et.TrackLimits  # the ownship's: its sampled track and its manoeuvres
@@ -58,8 +67,9 @@ class BatchParams:
     )
 
 
-def _sampled(model, n, prm: BatchParams, rng, limits: et.TrackLimits) -> tuple[et.Tracks, np.ndarray, int]:
-    s = et.sample(model, n, prm.duration, rng, prm.layers, prm.alpha, prm.fixed, prm.conditioning)
+def _sampled(model, src: TrackSource, n, prm: BatchParams, rng, limits) -> tuple[et.Tracks, np.ndarray, int]:
+    fixed = {model.labels.index(label): k for label, k in src.fixed.items()}  # checked: chain.check_models
+    s = et.sample(model, n, prm.duration, rng, src.layers, prm.alpha, fixed, prm.conditioning)
     layer = s.bins[0, :, list(model.labels).index("L")] + 1
     return et.fly(model, s.values, limits, rng), layer, s.redrawn
 
@@ -90,9 +100,13 @@ class Batch:
     redrawn: int  # initial draws with a vertical rate above the airspeed, drawn again
 
 
-def encounters(model: em.EncounterModel, prm: BatchParams, rng: np.random.Generator) -> Batch:
-    """``prm.n`` encounters: candidate pairs of independent tracks, ``prm.chunk`` at a time, placed and
-    kept as ``models.air.safety.pairing.pair`` decides, until ``prm.n`` are kept (the first ones)."""
+def encounters(
+    model: em.EncounterModel, prm: BatchParams, rng: np.random.Generator, own_model: em.EncounterModel | None = None
+) -> Batch:
+    """``prm.n`` encounters: candidate pairs of independent tracks (the ownship's from ``own_model``,
+    default the intruders' ``model``), ``prm.chunk`` at a time, placed and kept as
+    ``models.air.safety.pairing.pair`` decides, until ``prm.n`` are kept (the first ones)."""
+    own_model = model if own_model is None else own_model
     parts, own_l, intr_l, rej, redrawn, kept = [], [], [], ep.Rejections(), 0, 0
     while kept < prm.n:
         if rej.candidates >= prm.max_candidates:
@@ -105,13 +119,12 @@ def encounters(model: em.EncounterModel, prm: BatchParams, rng: np.random.Genera
         m = prm.chunk
         if prm.own_profile is not None:
             own = _profile(prm.own_profile, m, prm.duration + 1, rng)
-            ol = np.full(
-                m, int(np.clip(np.searchsorted(prm.layers, prm.own_profile.alt, side="right"), 1, len(prm.layers) - 1))
-            )
+            lay = prm.own.layers
+            ol = np.full(m, int(np.clip(np.searchsorted(lay, prm.own_profile.alt, side="right"), 1, len(lay) - 1)))
             r0 = 0
         else:
-            own, ol, r0 = _sampled(model, m, prm, rng, prm.own_limits)
-        intr, il, r1 = _sampled(model, m, prm, rng, prm.limits)
+            own, ol, r0 = _sampled(own_model, prm.own, m, prm, rng, prm.own_limits)
+        intr, il, r1 = _sampled(model, prm.intruder, m, prm, rng, prm.limits)
         enc, idx, r = ep.pair(own, intr, prm.pairing, rng)
         rej.add(r)
         redrawn += r0 + r1
@@ -192,12 +205,16 @@ def track_columns(view, t_alert: np.ndarray, n: int) -> dict:
 TRACK_ERROR_COLUMNS = ("track_err_h_ft", "track_err_v_ft", "track_err_hvel_kt", "track_err_vz_fpm")
 
 
-def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.DataFrame, pd.DataFrame]:
+def run(
+    model_file, prm: BatchParams, resolver, pilot, alerter, own_model_file=None
+) -> tuple[pd.DataFrame, pd.DataFrame]:
     """One row per encounter (its draw: seed, batch, weight, miss distances, layers; both flights'
-    outcomes) and the batch's sampling table (candidates and why the rejected ones were)."""
+    outcomes) and the batch's sampling table (candidates and why the rejected ones were).  The
+    intruders are drawn from ``model_file``, the ownship from ``own_model_file`` (None: the same)."""
     rng = np.random.default_rng(np.random.SeedSequence([prm.seed, prm.batch]))
     model = read_model(model_file)
-    b = encounters(model, prm, rng)
+    own_model = None if own_model_file is None else read_model(own_model_file)
+    b = encounters(model, prm, rng, own_model)
     enc = b.enc
     own0, intr = ef.unmitigated(enc)
     view = None
@@ -244,12 +261,19 @@ def run(model_file, prm: BatchParams, resolver, pilot, alerter) -> tuple[pd.Data
                     ("VMD outside the window or not kept by its acceptance", r.vmd),
                     ("not kept by the flux (nominal proposal)", r.flux),
                     ("closer at the start than the minimum separation", r.start_separation),
+                    *(
+                        [("actual HMD / VMD miss the drawn ones (reject_placement_miss)", r.placement_miss)]
+                        if prm.pairing.reject_placement_miss
+                        else []
+                    ),
                 )
             ),
             {
                 "stage": "kept (beyond the batch size: unused)",
-                "count": r.candidates - r.below_ground - r.vmd - r.flux - r.start_separation,
-                "share_of_candidates": (r.candidates - r.below_ground - r.vmd - r.flux - r.start_separation)
+                "count": r.candidates - r.below_ground - r.vmd - r.flux - r.start_separation - r.placement_miss,
+                "share_of_candidates": (
+                    r.candidates - r.below_ground - r.vmd - r.flux - r.start_separation - r.placement_miss
+                )
                 / r.candidates,
             },
             {

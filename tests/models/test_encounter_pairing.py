@@ -129,3 +129,56 @@ def test_pairs_too_close_at_the_start_or_below_ground_are_not_kept_and_are_count
     apart = (np.abs(i.h[0] - o.h[0]) >= strict.h_min) | (np.hypot(i.x[0] - o.x[0], i.y[0] - o.y[0]) >= strict.r_min)
     assert apart.all() and rej.start_separation > 0 and rej.below_ground == 20 and not np.isin(np.arange(20), idx).any()
     assert rej.candidates == len(idx) + rej.start_separation + rej.below_ground + rej.vmd + rej.flux
+
+
+def _line(x, y, h):
+    """Tracks (T, n) through the given positions (columns), 1 s apart."""
+    x, y, h = (np.asarray(a, float) for a in (x, y, h))
+    z = np.zeros_like(x)
+    return Tracks(
+        t=np.arange(len(x), dtype=float), ids=tuple(range(x.shape[1])), x=x, y=y, h=h, trk=z, tas=z + 50, vs=z
+    )
+
+
+def test_a_placed_pair_whose_actual_closest_approach_misses_the_drawn_one_is_found():
+    """The tool's check (getCPAMetrics + 500 ft / 20 ft): pair 0 meets as drawn; pair 1 swerves after the
+    TCA to 200 ft (HMD 1000 ft drawn); pair 2 is 30 ft off the drawn VMD at its closest, pair 3 10 ft."""
+    t = np.arange(21.0)[:, None]
+    own = _line(np.zeros((21, 4)), np.broadcast_to(50.0 * (t - 10), (21, 4)), np.full((21, 4), 1000.0))
+    ix = np.full((21, 4), 1000 * FT)
+    iy = np.broadcast_to(-50.0 * (t - 10), (21, 4)).copy()
+    ix[11, 1], iy[11, 1] = 200 * FT, 50.0  # the swerve: beside the ownship one second after the TCA
+    ih = np.full((21, 4), 1000.0 + 100 * FT)
+    ih[10, 2] += 30 * FT
+    ih[10, 3] += 10 * FT
+    miss = ep.placement_miss(own, _line(ix, iy, ih), np.full(4, 1000 * FT), np.full(4, 100 * FT))
+    assert miss.tolist() == [False, True, True, False]
+
+
+def test_the_placement_check_keeps_straight_pairs_and_drops_and_counts_turning_ones():
+    prm, on = _params(), None
+    prm_on = ep.PairingParams(**{**prm.__dict__, "reject_placement_miss": True})
+    for make in ("straight", "turning"):
+        rng = np.random.default_rng(4)
+        own, intr = _straight(400, 60.0, 0.0, rng), _straight(400, 45.0, 0.0, rng)
+        if make == "turning":  # the intruder circles at 6 deg/s: its closest approach is rarely where it was placed
+            t = intr.t[:, None]
+            trk = intr.trk[0] + np.radians(6.0) * t
+            r = 45.0 / np.radians(6.0)
+            intr = Tracks(
+                t=intr.t,
+                ids=intr.ids,
+                x=r * (np.cos(intr.trk[0]) - np.cos(trk)),
+                y=r * (np.sin(trk) - np.sin(intr.trk[0])),
+                h=intr.h,
+                trk=trk,
+                tas=intr.tas,
+                vs=intr.vs,
+            )
+        off = ep.pair(own, intr, prm, np.random.default_rng(9))
+        on = ep.pair(own, intr, prm_on, np.random.default_rng(9))
+        if make == "straight":
+            assert on[2].placement_miss == 0 and on[1].tolist() == off[1].tolist()
+        else:
+            assert on[2].placement_miss > 0
+            assert set(on[1]) < set(off[1]) and len(off[1]) - len(on[1]) == on[2].placement_miss

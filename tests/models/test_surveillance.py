@@ -204,7 +204,11 @@ def _batch(overrides, n=60):
     resolver = BandsResolver(name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1)
     prm = chain.batch_params(cfg)
     return simulate.run(
-        safety_models.model_path(cfg.scenario), prm, resolver, safety_models.pilot_of(cfg.solver), chain.alerter(cfg)
+        safety_models.intruder_source(cfg.scenario).path,
+        prm,
+        resolver,
+        safety_models.pilot_of(cfg.solver),
+        chain.alerter(cfg),
     )[0]
 
 

@@ -128,7 +128,9 @@ def _pairs(proposal, n, seed):
 
     cfg = compose_config("scenario=safety_uncor", f"scenario.pairing.proposal={proposal}", f"scenario.n_encounters={n}")
     prm = chain.batch_params(cfg)
-    b = simulate.encounters(read_model(safety_models.model_path(cfg.scenario)), prm, np.random.default_rng(seed))
+    b = simulate.encounters(
+        read_model(safety_models.intruder_source(cfg.scenario).path), prm, np.random.default_rng(seed)
+    )
     e, k = b.enc, prm.pairing.tca
     v1 = np.sqrt(np.maximum(e.own.tas[k] ** 2 - e.own.vs[k] ** 2, 0.01))
     v2 = np.sqrt(np.maximum(e.intruder.tas[k] ** 2 - e.intruder.vs[k] ** 2, 0.01))
@@ -166,7 +168,7 @@ def test_the_weight_check_passes_with_the_weights_and_fails_with_a_factor_droppe
         ("scenario.nmac_horizontal_ft=1e300", "scenario.nmac_horizontal_ft"),
         ("scenario.track_limits.max_climb_fpm=1e300", "scenario.track_limits.max_climb_fpm"),
         ("scenario.altitude_layers_ft=[500,1200,3000,18000]", "scenario.altitude_layers_ft"),
-        ("scenario.geographic_domain=7", "scenario.geographic_domain"),
+        ("scenario.geographic_domain=0", "scenario.geographic_domain"),
         ("scenario.conditioning=latest", "scenario.conditioning"),
         ("solver.prob_turn=[[1.0,1.0],[1.0,1.0]]", "solver.prob_turn"),
         ("solver.coordination_delay_k=-1", "solver.coordination_delay_k"),
@@ -176,7 +178,7 @@ def test_the_weight_check_passes_with_the_weights_and_fails_with_a_factor_droppe
         ("scenario/intruder_equipage=tcas2 scenario.intruder_equipage.tcas.lookahead_s=-1", "lookahead_s"),
         ("scenario.n_encounters=900000", "scenario.n_encounters"),
         ("scenario.pairing.tca_s=178", "scenario.pairing.tca_s"),
-        ("scenario.model_file=nowhere.txt", "scenario.model_file"),
+        ("scenario.intruder_model=nowhere.txt", "scenario.intruder_model"),
         ("+scenario.n_encouters=5", "n_encouters"),
         ("vehicle=b788", "vehicle"),  # the safety kind has no vehicle: refused, not ignored
         ("detector.alerting_hysteresis=true", "detector.alerting_hysteresis"),  # not flown here: refused
@@ -188,6 +190,24 @@ def test_the_weight_check_passes_with_the_weights_and_fails_with_a_factor_droppe
         ("scenario.ownship.turn_rate_deg_s=0", "scenario.ownship.turn_rate_deg_s"),  # cannot fly its bands
         ("scenario.ownship.vertical_accel_g=-0.1", "scenario.ownship.vertical_accel_g"),
         ("scenario.ownship.max_climb_fpm=1e300", "scenario.ownship.max_climb_fpm"),
+        # the ownship's own model and dynamics
+        ("scenario.ownship.model=nowhere.txt", "scenario.ownship.model"),
+        ("scenario.ownship.altitude_layers_ft=[500,1200,3000,5000,18000]", "scenario.ownship.altitude_layers_ft"),
+        (
+            "scenario/ownship=male scenario.ownship.altitude_layers_ft=[500,1200,3000]",
+            "scenario.ownship.altitude_layers_ft",
+        ),
+        ("scenario/ownship=male scenario/own_profile=uas_small", "scenario.ownship.model"),
+        (
+            "scenario/ownship=male scenario.ownship.max_bank_deg=25",
+            "scenario.ownship.max_speed_kt",
+        ),  # 2.5 deg/s at 250 kt
+        ("scenario/own_profile=uas_medium scenario.ownship.max_bank_deg=5", "scenario.own_profile.speed_kt"),
+        ("scenario.ownship.min_speed_kt=200 scenario.ownship.max_speed_kt=150", "scenario.ownship.max_speed_kt"),
+        ("scenario.ownship.max_bank_deg=0", "scenario.ownship.max_bank_deg"),
+        # the intruders' model
+        ("scenario.intruder_model=uncor_1200code_v1 scenario.altitude_layers_ft=[1,2]", "scenario.altitude_layers_ft"),
+        ("scenario.intruder_model=male_uncor scenario.altitude_layers_ft=[50,500]", "scenario.altitude_layers_ft"),
     ],
 )
 def test_a_bad_safety_value_is_one_line_naming_it(override, words):
@@ -332,6 +352,47 @@ def test_the_study_reads_what_a_manifest_vouches_for_with_care(sweep, tmp_path, 
     assert not (copy / "safety_metrics.csv").exists()
 
 
+@pytest.mark.parametrize(
+    "overrides,words",
+    [
+        (
+            ["scenario.intruder_model=uncor_1200code_v1"],
+            "scenario.geographic_domain: got 1; expected null: uncor_1200code_v1 has no variable G",
+        ),
+        (["scenario.intruder_model=uncor_1200only_fwse_v1p2", "scenario.geographic_domain=6"], "1 to 5 of"),
+        (
+            ["scenario.intruder_model={male}", "scenario.altitude_layers_ft=[500,1200,3000,5000,18000]"],
+            "scenario.airspace_class: got 4; expected null: A of",
+        ),  # a user's file: held, but A depends on L
+        (
+            ["scenario.intruder_model={male}", "scenario.altitude_layers_ft=[0,1,2]"],
+            "scenario.altitude_layers_ft: got 3 edges; expected 5",
+        ),
+        (
+            ["scenario.geographic_domain=7"],
+            "scenario.geographic_domain: got 7; expected null or a 1-based category 1 to 4",
+        ),
+        (["scenario.intruder_model={broken}", "scenario.altitude_layers_ft=[0,1]"], "scenario.intruder_model: "),
+    ],
+)
+def test_what_only_the_model_file_tells_is_one_line_before_anything_is_written(tmp_path, overrides, words):
+    from config.errors import UserError
+    from encounter_models import path_of
+    from pipeline import run as pipeline_run
+
+    male = tmp_path / "my_model.txt"
+    male.write_text(path_of("male_uncor").read_text())
+    broken = tmp_path / "broken.txt"
+    broken.write_text("# labels_initial\n")
+    cfg = compose_config(
+        "scenario=safety_uncor", "scenario.n_encounters=20", *(o.format(male=male, broken=broken) for o in overrides)
+    )
+    with pytest.raises(UserError) as err:
+        pipeline_run.run(cfg, tmp_path / "run")
+    assert words in str(err.value) and "\n" not in str(err.value), err.value
+    assert not (tmp_path / "run" / "results").exists()
+
+
 def test_a_batch_flies_the_ownship_within_its_performance_and_names_it(tmp_path_factory):
     """Every encounter's mitigated ownship turns at most at its 3 deg/s and changes vertical speed at
     most at 0.25 g (the bands'); set apart (2 deg/s), the limit moves and the row says so; the first
@@ -358,3 +419,35 @@ def test_a_batch_flies_the_ownship_within_its_performance_and_names_it(tmp_path_
         labels = table[["intruder_model", "conditioning", "pilot", "surveillance"]].drop_duplicates()
         assert labels.values.tolist() == [["uncor_1200code_v2p1", "current", "pilot_degas", "perfect"]]
     assert 0.25 <= shares[None] <= 0.6, shares
+
+
+@pytest.mark.slow
+def test_a_uas_ownship_flies_its_own_model_and_r6_reads_its_limits(tmp_path_factory):
+    """The issue's command: a MALE ownship against the ADS-B-trained FWSE intruders.  The ownship's
+    track is drawn from its own model (its speeds, its layers), every mitigated manoeuvre stays within
+    its limits, the rows name both models, and R6's probTurn reads the ownship's maximum rates: a
+    LEPR (500 ft/min at most, row <= 1000 ft/min) turns first with 0.65, a MALE (4500 ft/min) with 0.4."""
+    from tests.helpers import run_pipeline
+
+    shares = {}
+    for own, lo, hi in (("male", 50.0, 250.0), ("lepr", 40.0, 100.0)):
+        run, _ = run_pipeline(
+            tmp_path_factory,
+            own,
+            "scenario=safety_uncor",
+            f"scenario/ownship={own}",
+            "scenario.intruder_model=uncor_1200only_fwse_v1p2",
+            "scenario.n_encounters=400",
+            "plot.enabled=false",
+        )
+        frame = pd.read_parquet(run / "results" / "encounters.parquet")
+        assert frame.own_speed_tca_kt.between(lo - 1e-6, hi + 1e-6).all()
+        assert frame.intruder_alt_tca_ft.max() > 0 and frame.intruder_layer.isin([1, 2, 3, 4]).all()
+        assert (frame.own_max_turn_rate_mitigated_deg_s <= 3.0 + 1e-6).all()
+        assert (frame.own_max_vertical_accel_mitigated_g <= 0.25 + 1e-6).all()
+        acted = frame[frame.first_manoeuvre != "none"]
+        shares[own] = acted.first_manoeuvre.str.startswith("turn").mean()
+        table = pd.read_csv(run / "tables" / "safety_metrics.csv")
+        assert (table.ownship == f"{own} [{own}_uncor]").all()
+        assert (table.intruder_model == "uncor_1200only_fwse_v1p2").all()
+    assert 0.25 <= shares["male"] <= 0.55 and 0.5 <= shares["lepr"] <= 0.8, shares

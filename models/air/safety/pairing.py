@@ -32,6 +32,14 @@ weights -- the reference that the importance-sampled estimates must agree with.
 The tracks are rotated about their tca positions (ownship heading 0 at tca, the intruder at psi)
 and the intruder placed at the HMD, perpendicular to the horizontal relative velocity; altitudes
 are never moved.
+
+``reject_placement_miss`` applies the tool's check of the placed pair (``generateDAAEncounterSet.m``
+after ``computeEncProperties.m`` / ``getCPAMetrics.m``): the actual HMD is the smallest horizontal
+distance over the whole tracks and the actual VMD the vertical distance at that time; a pair whose
+actual HMD differs from |hmd| by ``PLACEMENT_MISS_H`` (500 ft) or more, or whose actual VMD differs
+from |vmd| by ``PLACEMENT_MISS_V`` (20 ft) or more, is not kept.  It is a rejection conditioned on
+the tracks' own manoeuvres and the weights do not undo it, so the kept set is no longer the nominal
+encounter model's; off by default (docs/notes.md: its measured effect).
 """
 
 from __future__ import annotations
@@ -61,6 +69,11 @@ class PairingParams:
     r_min: float  # m
     proposal: str  # "importance" or "nominal"
     flux_cap: float  # m/s, an upper bound of n (nominal proposal's acceptance n / flux_cap)
+    reject_placement_miss: bool = False  # the tool's actual-against-designed HMD / VMD check
+
+
+PLACEMENT_MISS_H = 500 * 0.3048  # m, generateDAAEncounterSet.m: |actual HMD - |hmd|| < 500 ft
+PLACEMENT_MISS_V = 20 * 0.3048  # m, and |actual VMD - |vmd|| < 20 ft
 
 
 @dataclass
@@ -72,9 +85,10 @@ class Rejections:
     flux: int = 0  # nominal proposal: not kept by n / n_cap
     start_separation: int = 0
     below_ground: int = 0  # a track below 0 ft AGL (the tool rejects these)
+    placement_miss: int = 0  # reject_placement_miss: the placed pair's actual HMD / VMD miss the drawn ones
 
     def add(self, other: "Rejections") -> None:
-        for k in ("candidates", "vmd", "flux", "start_separation", "below_ground"):
+        for k in ("candidates", "vmd", "flux", "start_separation", "below_ground", "placement_miss"):
             setattr(self, k, getattr(self, k) + getattr(other, k))
 
 
@@ -246,7 +260,12 @@ def pair(
     close = (np.abs(i.h[0] - o.h[0]) < prm.h_min) & (np.hypot(i.x[0] - o.x[0], i.y[0] - o.y[0]) < prm.r_min)
     ok = ~ground & keep_v & keep_f
     rej.start_separation = int((ok & close).sum())
-    idx = np.flatnonzero(ok & ~close)
+    kept = ok & ~close
+    if prm.reject_placement_miss:
+        miss = placement_miss(o, i, hmd, vmd)
+        rej.placement_miss = int((kept & miss).sum())
+        kept &= ~miss
+    idx = np.flatnonzero(kept)
     if prm.proposal == "nominal":
         weight = np.ones(idx.size)
     else:
@@ -261,6 +280,31 @@ def pair(
         weight=weight,
     )
     return enc, idx, rej
+
+
+def placement_miss(own: Tracks, intr: Tracks, hmd: np.ndarray, vmd: np.ndarray) -> np.ndarray:
+    """Per placed pair, whether its actual closest approach misses the drawn one (module docstring):
+    the smallest horizontal distance over the tracks against |hmd| (``PLACEMENT_MISS_H``) and the
+    vertical distance at that time against |vmd| (``PLACEMENT_MISS_V``).
+
+    Parameters
+    ----------
+    own, intr : Tracks
+        The placed tracks (T, n), 1 s steps.
+    hmd, vmd : numpy.ndarray
+        (n,) the drawn horizontal and vertical miss distances (m, signed).
+
+    Returns
+    -------
+    numpy.ndarray
+        bool (n,): True where the pair would not be kept.
+    """
+    horizontal = np.hypot(intr.x - own.x, intr.y - own.y)
+    at = np.argmin(horizontal, axis=0)
+    cols = np.arange(horizontal.shape[1])
+    actual_h = horizontal[at, cols]
+    actual_v = np.abs(intr.h - own.h)[at, cols]
+    return (np.abs(actual_h - np.abs(hmd)) >= PLACEMENT_MISS_H) | (np.abs(actual_v - np.abs(vmd)) >= PLACEMENT_MISS_V)
 
 
 def join(parts: list[Encounters]) -> Encounters:

@@ -106,12 +106,7 @@ plot:
 recover: null
 scenario:
   airspace_class: 4
-  altitude_layers_ft:
-  - 500.0
-  - 1200.0
-  - 3000.0
-  - 5000.0
-  - 18000.0
+  altitude_layers_ft: null
   batch: 0
   conditioning: current
   dirichlet_alpha: 0.0
@@ -120,8 +115,8 @@ scenario:
   intruder_equipage:
     name: none
     tcas: null
+  intruder_model: uncor_1200code_v2p1
   kind: safety
-  model_file: null
   n_batches: 1
   n_bootstrap: 2000
   n_encounters: 1000
@@ -130,9 +125,14 @@ scenario:
   nmac_vertical_ft: 100.0
   own_profile: null
   ownship:
+    altitude_layers_ft: null
     horizontal_accel_mps2: null
+    max_bank_deg: null
     max_climb_fpm: null
     max_descent_fpm: null
+    max_speed_kt: null
+    min_speed_kt: null
+    model: null
     name: manned
     turn_rate_deg_s: null
     vertical_accel_g: null
@@ -159,6 +159,7 @@ scenario:
     min_start_horizontal_nmi: 1.5
     min_start_vertical_ft: 800.0
     proposal: importance
+    reject_placement_miss: false
     tca_s: 150
     vmd:
       edges_ft:

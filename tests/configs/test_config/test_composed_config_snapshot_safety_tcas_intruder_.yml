@@ -106,12 +106,7 @@ plot:
 recover: null
 scenario:
   airspace_class: 4
-  altitude_layers_ft:
-  - 500.0
-  - 1200.0
-  - 3000.0
-  - 5000.0
-  - 18000.0
+  altitude_layers_ft: null
   batch: 0
   conditioning: current
   dirichlet_alpha: 0.0
@@ -219,8 +214,8 @@ scenario:
         rate_fpm: 1500.0
         table3_climb_max_fpm: 2000.0
         table3_maintain_max_fpm: 4400.0
+  intruder_model: uncor_1200code_v2p1
   kind: safety
-  model_file: null
   n_batches: 1
   n_bootstrap: 2000
   n_encounters: 1000
@@ -229,9 +224,14 @@ scenario:
   nmac_vertical_ft: 100.0
   own_profile: null
   ownship:
+    altitude_layers_ft: null
     horizontal_accel_mps2: null
+    max_bank_deg: null
     max_climb_fpm: null
     max_descent_fpm: null
+    max_speed_kt: null
+    min_speed_kt: null
+    model: null
     name: manned
     turn_rate_deg_s: null
     vertical_accel_g: null
@@ -258,6 +258,7 @@ scenario:
     min_start_horizontal_nmi: 1.5
     min_start_vertical_ft: 800.0
     proposal: importance
+    reject_placement_miss: false
     tca_s: 150
     vmd:
       edges_ft:
