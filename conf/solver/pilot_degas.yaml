@@ -24,7 +24,11 @@ solver:
   #               none, prox, prev, corr, warn, violation
   update_min_s:  [12.0, 12.0, 9.0, 6.0, 6.0, 0.0]    # minUpdateTimes
   update_mean_s: [12.0, 12.0, 6.0, 3.0, 3.0, 3.0]    # meanUpdateTimes (exponential)
+  by_alert_level: true         # R6's choice: each option's alert level weighs (getMinimumTurns, chooseMinimumManeuver,
+                               # chooseBetweenHorzAndVert); false: only the conflict-free band edges, a turn when preferred
   p_follow_min: 0.8            # probFollowMinDev
+  prob_left_turn: 0.6          # probLeftTurn: a left turn when the two sides give no choice
+  prob_descend: 0.5            # probDescend: a descent when the two vertical options give no choice
   max_relative_turn_deg: 40.0  # maxRelativeHdg
   prob_turn:                   # probTurn, indexed as uas_pilot_model_r6.slx's lookups index it: rows by the ownship's
     - [0.5, 1.0, 1.0]          # maximum vertical rate (0, <= 1000 ft/min, above), columns by its maximum turn rate (0, <= 2 deg/s, above)
@@ -33,6 +37,15 @@ solver:
   turn_k: 6.21                 # turnK: turn beyond the minimum, Gamma(k, theta) + offset
   turn_theta_deg: 9.67         # turnTheta
   turn_offset_deg: -30.0       # turnOffset
+  turn_k_alt: 6.21             # turnK_alt for a turn that does not follow the minimum: 6.21, not the property's 5.47,
+                               # because R6's constructor defaults the parameter to obj.turnK (addOptional(p, 'turnK_alt', obj.turnK))
+  turn_theta_alt_deg: 8.25     # turnTheta_alt
+  turn_offset_alt_deg: -30.0   # turnOffset_alt
   vs_margin_fpm: 300.0         # beyond a vertical-speed band's edge (assumption: R6 flies altitude bands at 500 ft/min)
   dimensions: [hdir, vs]
   clear_s: 4.0                 # alertHoldTime: below the trigger this long, and the return itself clear, then back
+  alert_filter:                # what the pilot sees: DAAEncounterClass.m runs the alert through MofNFilter, then HysteresisFilter
+    samples: 4                 # MofNFilter numSamples
+    upgrade: 2                 # numSamplesUp
+    downgrade: 2               # numSamplesDown
+    hold_s: 4                  # HysteresisFilter signalHoldTime (samples of the 1 Hz logic)

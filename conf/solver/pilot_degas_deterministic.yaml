@@ -23,3 +23,8 @@ solver:
   turn_k: 0.0
   turn_theta_deg: 0.0
   turn_offset_deg: 30.0
+  prob_left_turn: 1.0
+  prob_descend: 0.0
+  turn_k_alt: 0.0
+  turn_theta_alt_deg: 0.0
+  turn_offset_alt_deg: 15.0

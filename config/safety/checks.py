@@ -304,9 +304,15 @@ def validate_operator(p: OperatorConf, prefix: str = "solver") -> None:
         p.prob_turn,
         "a 3 x 3 matrix of probabilities",
     )
-    _check(0 <= p.turn_k <= 100, f"{prefix}.turn_k", p.turn_k, "a gamma shape in [0, 100]")
-    _check(0 <= p.turn_theta_deg <= 90, f"{prefix}.turn_theta_deg", p.turn_theta_deg, "a gamma scale in [0, 90] deg")
-    _check(-90 <= p.turn_offset_deg <= 90, f"{prefix}.turn_offset_deg", p.turn_offset_deg, "-90 to 90 deg")
+    for suffix in ("", "_alt"):
+        k = getattr(p, f"turn_k{suffix}")
+        theta, off = getattr(p, f"turn_theta{suffix}_deg"), getattr(p, f"turn_offset{suffix}_deg")
+        _check(0 <= k <= 100, f"{prefix}.turn_k{suffix}", k, "a gamma shape in [0, 100]")
+        _check(0 <= theta <= 90, f"{prefix}.turn_theta{suffix}_deg", theta, "a gamma scale in [0, 90] deg")
+        _check(-90 <= off <= 90, f"{prefix}.turn_offset{suffix}_deg", off, "-90 to 90 deg")
+    for name in ("prob_left_turn", "prob_descend"):
+        v = getattr(p, name)
+        _check(0 <= v <= 1, f"{prefix}.{name}", v, "a probability in [0, 1]")
     _check(0 <= p.vs_margin_fpm <= 2000, f"{prefix}.vs_margin_fpm", p.vs_margin_fpm, "a margin in [0, 2000] ft/min")
     _check(
         len(p.dimensions) >= 1 and set(p.dimensions) <= set(DIMENSIONS) and len(set(p.dimensions)) == len(p.dimensions),
@@ -315,4 +321,11 @@ def validate_operator(p: OperatorConf, prefix: str = "solver") -> None:
         "one or both of " + ", ".join(DIMENSIONS),
     )
     _check(0 <= p.clear_s <= 120, f"{prefix}.clear_s", p.clear_s, "0 to 120 s")
+    f = p.alert_filter
+    if f is not None:
+        _check(1 <= f.samples <= 60, f"{prefix}.alert_filter.samples", f.samples, "a window of 1 to 60 samples")
+        for name in ("upgrade", "downgrade"):
+            v = getattr(f, name)
+            _check(1 <= v <= f.samples, f"{prefix}.alert_filter.{name}", v, f"1 to samples={f.samples}")
+        _check(0 <= f.hold_s <= 60, f"{prefix}.alert_filter.hold_s", f.hold_s, "0 to 60 s")
     validate_bands(p.bands, prefix=f"{prefix}.bands")

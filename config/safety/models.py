@@ -13,6 +13,7 @@ from config.resolvers.models import ra_logic_of, tcas_table_of
 from config.safety.schema import OperatorConf, SafetyScenarioConf
 from encounter_models import path_of, shipped
 from models import units as u
+from models.air.safety.alert_filter import AlertFilter
 from models.air.safety.pairing import PairingParams, vrel_norm
 from models.air.safety.pilot import OperatorModel, PilotModel
 from models.air.safety.tracks import TrackLimits
@@ -37,6 +38,18 @@ def operator_of(p: OperatorConf):
         max_relative_turn=p.max_relative_turn_deg * u.DEG,
         prob_turn=np.asarray(p.prob_turn, float),
         turn_gamma=(float(p.turn_k), p.turn_theta_deg * u.DEG, p.turn_offset_deg * u.DEG),
+        turn_gamma_alt=(float(p.turn_k_alt), p.turn_theta_alt_deg * u.DEG, p.turn_offset_alt_deg * u.DEG),
+        prob_left_turn=float(p.prob_left_turn),
+        prob_descend=float(p.prob_descend),
+        by_alert_level=bool(p.by_alert_level),
+        alert_filter=None
+        if p.alert_filter is None
+        else AlertFilter(
+            samples=int(p.alert_filter.samples),
+            up=int(p.alert_filter.upgrade),
+            down=int(p.alert_filter.downgrade),
+            hold=int(p.alert_filter.hold_s),
+        ),
         vs_margin=p.vs_margin_fpm * u.FPM,
         dimensions=tuple(p.dimensions),
         clear_s=float(p.clear_s),

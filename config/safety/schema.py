@@ -188,6 +188,21 @@ class PilotConf:
 
 
 @dataclass
+class AlertFilterConf:
+    """DEGAS's processing of the alert before the pilot (models.air.safety.alert_filter): an M-of-N
+    filter, then a hysteresis filter, at 1 Hz."""
+
+    samples: int = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) MofNFilter numSamples: the window"""
+    upgrade: int = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) numSamplesUp: samples at a higher level that raise it"""
+    downgrade: int = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) numSamplesDown: samples at a lower level that lower it"""
+    hold_s: int = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) HysteresisFilter signalHoldTime: a level held this long before it may fall"""
+
+
+@dataclass
 class OperatorConf:
     """``solver=pilot_degas``: DEGAS's stochastic operator model flying the DAIDALUS bands
     (models.air.safety.pilot; values of HeuristicOperatorModelR6)."""
@@ -221,19 +236,34 @@ class OperatorConf:
     max_relative_turn_deg: float = MISSING
     """(shipped value, conf/solver/pilot_degas.yaml) maxRelativeHdg"""
     prob_turn: List[List[float]] = MISSING
-    """rows: own vertical rate <= 0, <= 1000 ft/min, above; columns: level 1..3"""
+    """rows by the ownship's maximum vertical rate (0, <= 1000 ft/min, above), columns by its maximum
+    turn rate (0, <= 2 deg/s, above), as uas_pilot_model_r6.slx's lookups index it"""
+    by_alert_level: bool = MISSING
+    """R6's choice weighing each option's alert level (false: the conflict-free band edges only)"""
+    prob_left_turn: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) probLeftTurn: a left turn when nothing tells the sides apart"""
+    prob_descend: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) probDescend: a descent when nothing tells the vertical options apart"""
     turn_k: float = MISSING
     """(shipped value, conf/solver/pilot_degas.yaml) turnK: turn beyond the minimum, Gamma(k, theta) + offset"""
     turn_theta_deg: float = MISSING
     """(shipped value, conf/solver/pilot_degas.yaml) turnTheta"""
     turn_offset_deg: float = MISSING
     """(shipped value, conf/solver/pilot_degas.yaml) turnOffset"""
+    turn_k_alt: float = MISSING
+    """gamma shape of a turn that does not follow the minimum deviation (R6 as constructed: turnK's 6.21)"""
+    turn_theta_alt_deg: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) turnTheta_alt"""
+    turn_offset_alt_deg: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) turnOffset_alt"""
     vs_margin_fpm: float = MISSING
     """(shipped value, conf/solver/pilot_degas.yaml) beyond a vertical-speed band's edge (assumption: R6 flies altitude bands at 500 ft/min)"""
     dimensions: List[str] = MISSING
     """hdir, vs"""
     clear_s: float = MISSING
     """(shipped value, conf/solver/pilot_degas.yaml) alertHoldTime: below the trigger this long, and the return itself clear, then back"""
+    alert_filter: Optional[AlertFilterConf] = MISSING
+    """DEGAS's M-of-N and hysteresis filters on the alert the pilot sees (null: the raw alert)"""
     responds: bool = MISSING
     """false: the ownship has no DAA (solver=unequipped), the intruder's TCAS II alone"""
     bands: BandsParamsConf = MISSING

@@ -101,7 +101,10 @@ def _operator(deterministic: bool, coordination_below: int = 3):
 
 def test_the_deterministic_operator_manoeuvres_8_s_after_a_warning_and_19_s_after_a_coordinated_alert():
     """DEGAS R6's own unit-test timing: 5 + 3 s without ATC coordination, 5 + 11 + 3 s with it; the
-    state changes one step after the command."""
+    state changes one step after the command.  The unit test drives the pilot model alone; inside
+    DEGAS the alert reaches it through the M-of-N filter, which raises it one sample later."""
+    import dataclasses
+
     from models.air.wellclear import dwc as wellclear
 
     enc, resolver, alerter = _setup()
@@ -110,8 +113,10 @@ def test_the_deterministic_operator_manoeuvres_8_s_after_a_warning_and_19_s_afte
     lv = wellclear.evaluate(*outcomes.relative(own0.reshape(T * n, 6), intr.reshape(T * n, 6)), alerter).alert_level
     lv = lv.reshape(T, n)
     k_alert = np.argmax(lv >= 2, axis=0)
-    for coord, delay in ((3, 19), (1, 8)):  # coordination below the warning level / never
+    for coord, delay, filtered in ((3, 19, False), (1, 8, False), (1, 9, True)):  # coordinated / never / filtered
         op = _operator(True, coord)
+        assert op.alert_filter is not None
+        op = op if filtered else dataclasses.replace(op, alert_filter=None)
         own, _, _, _ = ef.mitigated_operator(enc, resolver, op, LIMITS, alerter, np.random.default_rng(0))
         for e, k in enumerate(k_alert):
             np.testing.assert_allclose(own[: k + delay + 1, e], own0[: k + delay + 1, e])

@@ -24,6 +24,7 @@ import numpy as np
 
 from models.air.bands import solver as bands
 from models.air.flight import pointmass
+from models.air.safety import alert_filter as af
 from models.air.safety import pilot as om
 from models.air.safety.outcomes import all_steps, daa_alerts
 from models.air.safety.pairing import Encounters
@@ -304,11 +305,14 @@ def mitigated_operator(
             target[j], target_vs[j] = pick[1], float(st_j[5])
         return True
 
+    seen = None if op.alert_filter is None else af.FilterState(op.alert_filter, n)
     for k in range(T - 1):
         st = _rows(s, np.arange(n))
         it = intr_out[k]
         res = daa_alerts(st, it, alerter, view, k, slice(None))
         level, violation = res.alert_level, res.wcv_violation
+        if seen is not None:  # DEGAS's M-of-N and hysteresis filters between the alerter and the pilot
+            level = seen.step(level)
         alerted = (level >= op.level) & op.responds  # an ownship without DAA never starts a response
         start = alerted & ((phase == ON_TRACK) | (phase == RETURNING))
         if start.any():

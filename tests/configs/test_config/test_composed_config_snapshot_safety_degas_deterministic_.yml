@@ -189,6 +189,11 @@ scenario:
     min_speed_kt: 30.0
 seed: 0
 solver:
+  alert_filter:
+    downgrade: 2
+    hold_s: 4
+    samples: 4
+    upgrade: 2
   bands:
     bands_persistence: true
     ca_bands: true
@@ -225,6 +230,7 @@ solver:
     vertical_accel_g: 0.25
     vertical_nmac_ft: 100.0
     vertical_rate_fpm: 500.0
+  by_alert_level: true
   clear_s: 4.0
   coordination_below_level: 3
   coordination_delay_k: 0.0
@@ -242,6 +248,8 @@ solver:
   max_relative_turn_deg: 40.0
   name: pilot_degas_deterministic
   p_follow_min: 1.0
+  prob_descend: 0.0
+  prob_left_turn: 1.0
   prob_turn:
   - - 1.0
     - 1.0
@@ -254,7 +262,10 @@ solver:
     - 1.0
   responds: true
   turn_k: 0.0
+  turn_k_alt: 0.0
+  turn_offset_alt_deg: 15.0
   turn_offset_deg: 30.0
+  turn_theta_alt_deg: 0.0
   turn_theta_deg: 0.0
   update_mean_s:
   - 12.0

@@ -288,6 +288,11 @@ scenario:
     min_speed_kt: 30.0
 seed: 0
 solver:
+  alert_filter:
+    downgrade: 2
+    hold_s: 4
+    samples: 4
+    upgrade: 2
   bands:
     bands_persistence: true
     ca_bands: true
@@ -324,6 +329,7 @@ solver:
     vertical_accel_g: 0.25
     vertical_nmac_ft: 100.0
     vertical_rate_fpm: 500.0
+  by_alert_level: true
   clear_s: 4.0
   coordination_below_level: 3
   coordination_delay_k: 5.5
@@ -341,6 +347,8 @@ solver:
   max_relative_turn_deg: 40.0
   name: pilot_degas
   p_follow_min: 0.8
+  prob_descend: 0.5
+  prob_left_turn: 0.6
   prob_turn:
   - - 0.5
     - 1.0
@@ -353,7 +361,10 @@ solver:
     - 0.4
   responds: true
   turn_k: 6.21
+  turn_k_alt: 6.21
+  turn_offset_alt_deg: -30.0
   turn_offset_deg: -30.0
+  turn_theta_alt_deg: 8.25
   turn_theta_deg: 9.67
   update_mean_s:
   - 12.0
