@@ -41,8 +41,16 @@ solver:
                                # because R6's constructor defaults the parameter to obj.turnK (addOptional(p, 'turnK_alt', obj.turnK))
   turn_theta_alt_deg: 8.25     # turnTheta_alt
   turn_offset_alt_deg: -30.0   # turnOffset_alt
-  vs_margin_fpm: 300.0         # beyond a vertical-speed band's edge (assumption: R6 flies altitude bands at 500 ft/min)
-  dimensions: [hdir, vs]
+  vs_margin_fpm: 300.0         # with dimension vs only: beyond a vertical-speed band's edge (not R6's)
+  dimensions: [hdir, alt]      # turns and R6's altitude targets (vs: a vertical-speed band edge instead, solver.altitude=null)
+  heading_bin_deg: 5.0         # User's Guide V6, release 5.0: "horizontal maneuvers discretized into 5 deg heading bins"
+  altitude:                    # R6's vertical manoeuvre: getMinimumAltitudes on the altitude bands (pairs 500 ft apart)
+    k: 9.73                    # altitudeK
+    theta_ft: 207.98           # altitudeTheta
+    offset_ft: -1500.0         # altitudeOffset
+    bin_ft: 100.0              # release 5.0: "vertical maneuvers discretized into 100-ft altitude bins"
+    floor_ft: 500.0            # release 6.0: "safeguards against descent to altitudes less than 500 feet"
+    rate_fpm: 500.0            # desiredVertRate_ftpm
   clear_s: 4.0                 # alertHoldTime: below the trigger this long, and the return itself clear, then back
   alert_filter:                # what the pilot sees: DAAEncounterClass.m runs the alert through MofNFilter, then HysteresisFilter
     samples: 4                 # MofNFilter numSamples

@@ -28,3 +28,7 @@ solver:
   turn_k_alt: 0.0
   turn_theta_alt_deg: 0.0
   turn_offset_alt_deg: 15.0
+  altitude:                    # prepareProperties: altitudeK = altitudeTheta = 0, altitudeOffset = 500
+    k: 0.0
+    theta_ft: 0.0
+    offset_ft: 500.0

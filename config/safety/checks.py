@@ -14,6 +14,7 @@ from config.safety.schema import (
     CONDITIONING,
     DIMENSIONS,
     EQUIPAGE,
+    OPERATOR_DIMENSIONS,
     PROPOSALS,
     OperatorConf,
     ProposalConf,
@@ -314,12 +315,37 @@ def validate_operator(p: OperatorConf, prefix: str = "solver") -> None:
         v = getattr(p, name)
         _check(0 <= v <= 1, f"{prefix}.{name}", v, "a probability in [0, 1]")
     _check(0 <= p.vs_margin_fpm <= 2000, f"{prefix}.vs_margin_fpm", p.vs_margin_fpm, "a margin in [0, 2000] ft/min")
+    dims = list(p.dimensions)
     _check(
-        len(p.dimensions) >= 1 and set(p.dimensions) <= set(DIMENSIONS) and len(set(p.dimensions)) == len(p.dimensions),
+        len(dims) >= 1
+        and set(dims) <= set(OPERATOR_DIMENSIONS)
+        and len(set(dims)) == len(dims)
+        and not {"vs", "alt"} <= set(dims),
         f"{prefix}.dimensions",
         p.dimensions,
-        "one or both of " + ", ".join(DIMENSIONS),
+        "hdir and / or one vertical dimension, alt (R6's altitude targets) or vs",
     )
+    _check(
+        (p.altitude is not None) == ("alt" in dims),
+        f"{prefix}.altitude",
+        "set" if p.altitude is not None else None,
+        "R6's altitude manoeuvre with the alt dimension only (null without it)",
+    )
+    _check(
+        p.by_alert_level or "alt" not in dims,
+        f"{prefix}.dimensions",
+        p.dimensions,
+        "hdir and vs with by_alert_level=false (the altitude targets are R6's choice by alert level)",
+    )
+    _check(0 <= p.heading_bin_deg <= 30, f"{prefix}.heading_bin_deg", p.heading_bin_deg, "0 to 30 deg")
+    a = p.altitude
+    if a is not None:
+        _check(0 <= a.k <= 100, f"{prefix}.altitude.k", a.k, "a gamma shape in [0, 100]")
+        _check(0 <= a.theta_ft <= 5000, f"{prefix}.altitude.theta_ft", a.theta_ft, "a gamma scale in [0, 5000] ft")
+        _check(-5000 <= a.offset_ft <= 5000, f"{prefix}.altitude.offset_ft", a.offset_ft, "-5000 to 5000 ft")
+        _check(0 <= a.bin_ft <= 1000, f"{prefix}.altitude.bin_ft", a.bin_ft, "0 to 1000 ft")
+        _check(0 <= a.floor_ft <= 5000, f"{prefix}.altitude.floor_ft", a.floor_ft, "0 to 5000 ft AGL")
+        _check(0 < a.rate_fpm <= 10000, f"{prefix}.altitude.rate_fpm", a.rate_fpm, "a rate in (0, 10000] ft/min")
     _check(0 <= p.clear_s <= 120, f"{prefix}.clear_s", p.clear_s, "0 to 120 s")
     f = p.alert_filter
     if f is not None:

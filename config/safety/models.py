@@ -15,7 +15,7 @@ from encounter_models import path_of, shipped
 from models import units as u
 from models.air.safety.alert_filter import AlertFilter
 from models.air.safety.pairing import PairingParams, vrel_norm
-from models.air.safety.pilot import OperatorModel, PilotModel
+from models.air.safety.pilot import AltitudeManoeuvre, OperatorModel, PilotModel
 from models.air.safety.tracks import TrackLimits
 from models.air.tcas.intruder_response import IntruderTCAS
 
@@ -52,6 +52,17 @@ def operator_of(p: OperatorConf):
         ),
         vs_margin=p.vs_margin_fpm * u.FPM,
         dimensions=tuple(p.dimensions),
+        heading_bin=p.heading_bin_deg * u.DEG,
+        altitude=None
+        if p.altitude is None
+        else AltitudeManoeuvre(
+            k=float(p.altitude.k),
+            theta=p.altitude.theta_ft * u.FT,
+            offset=p.altitude.offset_ft * u.FT,
+            bin=p.altitude.bin_ft * u.FT,
+            floor=p.altitude.floor_ft * u.FT,
+            rate=p.altitude.rate_fpm * u.FPM,
+        ),
         clear_s=float(p.clear_s),
         responds=bool(p.responds),
     )

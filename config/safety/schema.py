@@ -14,6 +14,7 @@ from omegaconf import MISSING
 from config.resolvers.schema import BandsParamsConf, TCASTableConf
 
 DIMENSIONS = ("hdir", "vs")  # the band dimension the pilot flies (track, vertical speed)
+OPERATOR_DIMENSIONS = ("hdir", "vs", "alt")  # the operator's: track, vertical speed or R6's altitude targets
 
 
 PROPOSALS = ("importance", "nominal")
@@ -203,6 +204,25 @@ class AlertFilterConf:
 
 
 @dataclass
+class AltitudeManoeuvreConf:
+    """R6's vertical manoeuvre (the operator's ``alt`` dimension): an altitude target from the altitude
+    bands beyond the minimum suggestion, flown at a vertical rate (models.air.safety.pilot)."""
+
+    k: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) altitudeK: gamma shape of the change beyond the minimum"""
+    theta_ft: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) altitudeTheta"""
+    offset_ft: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) altitudeOffset"""
+    bin_ft: float = MISSING
+    """the altitude bins targets are rounded to (R6 release 5.0: 100 ft; 0: not rounded)"""
+    floor_ft: float = MISSING
+    """no target below this AGL (R6 release 6.0: 500 ft)"""
+    rate_fpm: float = MISSING
+    """(shipped value, conf/solver/pilot_degas.yaml) desiredVertRate_ftpm: the rate a target is flown at"""
+
+
+@dataclass
 class OperatorConf:
     """``solver=pilot_degas``: DEGAS's stochastic operator model flying the DAIDALUS bands
     (models.air.safety.pilot; values of HeuristicOperatorModelR6)."""
@@ -259,7 +279,11 @@ class OperatorConf:
     vs_margin_fpm: float = MISSING
     """(shipped value, conf/solver/pilot_degas.yaml) beyond a vertical-speed band's edge (assumption: R6 flies altitude bands at 500 ft/min)"""
     dimensions: List[str] = MISSING
-    """hdir, vs"""
+    """hdir (turns) and one vertical: alt (R6's altitude targets) or vs (a vertical-speed band edge)"""
+    altitude: Optional[AltitudeManoeuvreConf] = MISSING
+    """R6's altitude manoeuvre, with the alt dimension only (null otherwise)"""
+    heading_bin_deg: float = MISSING
+    """turn targets rounded to this heading bin (R6 release 5.0: 5 deg; 0: not rounded)"""
     clear_s: float = MISSING
     """(shipped value, conf/solver/pilot_degas.yaml) alertHoldTime: below the trigger this long, and the return itself clear, then back"""
     alert_filter: Optional[AlertFilterConf] = MISSING

@@ -213,3 +213,18 @@ def test_r6_prefers_a_turn_by_the_ownship_maximum_rates_as_its_simulink_lookups_
     assert pilot_models.turn_preference(op, 3 * dps, 0.0) == 1.0  # cannot climb: always turn
     assert pilot_models.turn_preference(op, 0.0, 500 * fpm) == 0.0  # cannot turn: never
     assert pilot_models.turn_preference(op, -3 * dps, -3000 * fpm) == 0.4  # magnitudes (R6's Abs)
+
+
+def test_r6s_altitude_manoeuvre_climbs_or_descends_at_500_fpm_to_a_target_and_levels():
+    """solver.dimensions=[alt]: every manoeuvre is an altitude target flown at R6's 500 ft/min (the
+    level tracks of _setup have no vertical speed of their own) and held once reached."""
+    import dataclasses
+
+    enc, resolver, alerter = _setup(n=12, seed=2)
+    op = dataclasses.replace(_operator(False), dimensions=("alt",))
+    own, _, _, first = ef.mitigated_operator(enc, resolver, op, LIMITS, alerter, np.random.default_rng(1))
+    vz = own[:, :, 5]
+    assert np.abs(vz).max() <= 500 * u.FPM + 1e-9
+    moved = np.abs(own[-1, :, 2] - own[0, :, 2]) > 100 * u.FT
+    assert moved.sum() >= 6 and set(np.asarray(ef.MANOEUVRES)[first[moved]]) <= {"climb", "descend"}
+    assert np.abs(vz[-1, moved]).max() < 50 * u.FPM  # level again at the end

@@ -52,10 +52,10 @@ def test_the_minimum_deviation_reaches_the_lowest_level_of_each_side():
     devs, levels = pm.minimum_deviations(b, 0.0, np.pi, DEG, True)
     assert np.degrees(devs) == pytest.approx([-50, 30])
     assert levels.tolist() == [0, 0]
-    # the left side offers FAR at best: its minimum FAR turn, level 1
+    # the left side offers FAR at best: its minimum FAR turn, band value 2 (R6: 0 none, 1 recovery, 2.. conflicts)
     b = _hdir((0, 30, "MID"), (30, 180, "NONE"), (180, 340, "FAR"), (340, 360, "MID"))
     devs, levels = pm.minimum_deviations(b, 0.0, pm.R6_TURN_SPAN, DEG, True)
-    assert np.degrees(devs[0]) == pytest.approx(-20) and levels.tolist() == [1, 0]
+    assert np.degrees(devs[0]) == pytest.approx(-20) and levels.tolist() == [2, 0]
     # within 180 deg the left side reaches NONE at -180; R6 looks 135 deg each way
     devs, levels = pm.minimum_deviations(b, 0.0, np.pi, DEG, True)
     assert np.degrees(devs[0]) == pytest.approx(-180) and levels.tolist() == [0, 0]
@@ -117,3 +117,43 @@ def test_degas_alert_filter_passes_a_held_alert_late_and_drops_a_blip():
     assert got[:, 0].tolist() == [0, 0, 0, 2, 2, 2, 2, 0, 0, 0]  # raised at the 2nd sample, held 4 s, then lowered
     assert got[:, 1].tolist() == [0] * 10  # one sample at 3: never seen
     assert af.filtered(af.AlertFilter(samples=1, up=1, down=1, hold=0), raw).tolist() == raw.tolist()  # a pass-through
+
+
+def _alt(values_by_ft):
+    """Altitude bands (m AGL) from {(low ft, up ft): region}."""
+    iv = [(lo * u.FT, up * u.FT, r) for (lo, up), r in values_by_ft.items()]
+    return DimensionBands("alt", iv, 0.0, "MID", True, float("nan"), float("nan"))
+
+
+def test_r6s_altitude_guidance_and_minimum_altitudes_worked_by_hand():
+    ft = u.FT
+    b = _alt({(0, 1700): "NONE", (1700, 2800): "MID", (2800, 20000): "NONE"})
+    alts, values = pm.altitude_guidance(b, 2100 * ft)
+    assert np.round(alts / ft).tolist() == [1000, 1500, 2000, 2500, 3000, 3500] and values.tolist() == [
+        0,
+        0,
+        3,
+        3,
+        0,
+        0,
+    ]
+    targets, flags = pm.minimum_altitudes(alts, values, 2100 * ft)
+    assert np.round(targets / ft).tolist() == [1500, 3000] and flags.tolist() == [0, 0]
+    # a worse band just below the chosen descent: held at the rounded altitude (R6's overwrite)
+    targets, flags = pm.minimum_altitudes(alts, np.array([4.0, 0, 3, 3, 3, 3]), 2100 * ft)
+    assert np.round(targets / ft).tolist() == [2000, 2100] and flags.tolist() == [0, 3]
+
+
+def test_the_altitude_target_is_drawn_beyond_the_minimum_never_reversed_rounded_and_floored():
+    ft = u.FT
+    a = pm.AltitudeManoeuvre(k=0.0, theta=0.0, offset=500 * ft, bin=100 * ft, floor=500 * ft, rate=500 * u.FPM)
+    assert pm.altitude_target(a, 2100 * ft, 0.0, -600 * ft, Always(0.0)) / ft == pytest.approx(1000)
+    back = dataclasses.replace(a, offset=-1500 * ft)  # would reverse the descent: the minimum itself
+    assert pm.altitude_target(back, 2100 * ft, 0.0, -600 * ft, Always(0.0)) / ft == pytest.approx(1500)
+    assert pm.altitude_target(a, 700 * ft, 0.0, -600 * ft, Always(0.0)) / ft == pytest.approx(500)  # the floor
+    assert pm.altitude_target(a, 2130 * ft, 0.0, 0.0, Always(0.0)) / ft == pytest.approx(
+        2130
+    )  # a level hold: not rounded
+    assert pm.altitude_target(a, 2130 * ft, 2.0, 420 * ft, Always(0.0)) / ft == pytest.approx(
+        3100
+    )  # 2130 + 920, rounded

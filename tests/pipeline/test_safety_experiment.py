@@ -172,7 +172,9 @@ def test_the_weight_check_passes_with_the_weights_and_fails_with_a_factor_droppe
         ("scenario.conditioning=latest", "scenario.conditioning"),
         ("solver.prob_turn=[[1.0,1.0],[1.0,1.0]]", "solver.prob_turn"),
         ("solver.coordination_delay_k=-1", "solver.coordination_delay_k"),
-        ("solver.dimensions=[hdir,alt]", "solver.dimensions"),
+        ("solver.dimensions=[hdir,vs,alt]", "solver.dimensions"),
+        ("solver.dimensions=[hdir,vs]", "solver.altitude"),  # R6's altitude manoeuvre without its dimension
+        ("solver.by_alert_level=false", "solver.dimensions"),
         ("solver=pilot_bands solver.delay_s=-1", "solver.delay_s"),
         ("scenario/intruder_equipage=tcas2 solver=pilot_bands", "scenario.intruder_equipage"),
         ("scenario/intruder_equipage=tcas2 scenario.intruder_equipage.tcas.lookahead_s=-1", "lookahead_s"),
@@ -396,12 +398,14 @@ def test_what_only_the_model_file_tells_is_one_line_before_anything_is_written(t
 def test_a_batch_flies_the_ownship_within_its_performance_and_names_it(tmp_path_factory):
     """Every encounter's mitigated ownship turns at most at its 3 deg/s and changes vertical speed at
     most at 0.25 g (the bands'); set apart (2 deg/s), the limit moves and the row says so; the first
-    manoeuvres are of the documented kinds, turns among them near R6's preference (0.4)."""
+    manoeuvres are of the documented kinds, turns among them near R6's preference (0.4) when the
+    choice does not weigh the options' alert levels (solver.by_alert_level=false)."""
     from tests.helpers import run_pipeline
 
     shares = {}
+    edges = ("solver.by_alert_level=false", "solver.dimensions=[hdir,vs]", "solver.altitude=null")
     for rate in (None, 2.0):
-        extra = () if rate is None else (f"scenario.ownship.turn_rate_deg_s={rate}",)
+        extra = edges if rate is None else (f"scenario.ownship.turn_rate_deg_s={rate}",)
         run, _ = run_pipeline(
             tmp_path_factory, "own", "scenario=safety_uncor", "scenario.n_encounters=300", "plot.enabled=false", *extra
         )
@@ -426,10 +430,12 @@ def test_a_uas_ownship_flies_its_own_model_and_r6_reads_its_limits(tmp_path_fact
     """The issue's command: a MALE ownship against the ADS-B-trained FWSE intruders.  The ownship's
     track is drawn from its own model (its speeds, its layers), every mitigated manoeuvre stays within
     its limits, the rows name both models, and R6's probTurn reads the ownship's maximum rates: a
-    LEPR (500 ft/min at most, row <= 1000 ft/min) turns first with 0.65, a MALE (4500 ft/min) with 0.4."""
+    LEPR (500 ft/min at most, row <= 1000 ft/min) prefers a turn with 0.65, a MALE (4500 ft/min) with 0.4:
+    the shares of first manoeuvres that are turns when the choice does not weigh alert levels."""
     from tests.helpers import run_pipeline
 
     shares = {}
+    edges = ("solver.by_alert_level=false", "solver.dimensions=[hdir,vs]", "solver.altitude=null")
     for own, lo, hi in (("male", 50.0, 250.0), ("lepr", 40.0, 100.0)):
         run, _ = run_pipeline(
             tmp_path_factory,
@@ -439,6 +445,7 @@ def test_a_uas_ownship_flies_its_own_model_and_r6_reads_its_limits(tmp_path_fact
             "scenario.intruder_model=uncor_1200only_fwse_v1p2",
             "scenario.n_encounters=400",
             "plot.enabled=false",
+            *edges,
         )
         frame = pd.read_parquet(run / "results" / "encounters.parquet")
         assert frame.own_speed_tca_kt.between(lo - 1e-6, hi + 1e-6).all()

@@ -218,6 +218,11 @@ def _advance(s: pointmass.State, tr: Tracks, k: int, off: np.ndarray, cmds: tupl
 ON_TRACK, PENDING, MANOEUVRE, RETURNING = 0, 1, 2, 3
 
 
+def _to_altitude(target, h, rate):
+    """The vertical speed (m/s) that closes on an altitude target within one second at ``rate`` at most."""
+    return np.clip(np.asarray(target, float) - h, -rate, rate)
+
+
 def mitigated_operator(
     enc: Encounters,
     resolver,
@@ -283,6 +288,8 @@ def mitigated_operator(
     phase = np.zeros(n, dtype=np.int8)
     k_act, k_next, quiet = np.zeros(n), np.zeros(n), np.zeros(n)
     target, target_vs, vertical = tr.trk[0].copy(), tr.vs[0].copy(), np.zeros(n, dtype=bool)
+    target_alt = np.full(n, np.nan)  # R6's altitude target (m AGL): flown at its rate, then held
+    alt_rate = np.inf if op.altitude is None else min(op.altitude.rate, own_limits.max_climb, own_limits.max_descent)
     deviated = np.zeros(n, dtype=bool)  # left the track once: flown by the dynamics from then on
     dims = tuple(op.dimensions)
     intr_out = intr.copy()
@@ -293,14 +300,16 @@ def mitigated_operator(
     def decide(j, k, st_j, level_j):
         b = _bands(solver, st_j, it[j], alerter, view, k, j, dims)
         trk_j = float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi))
-        pick = om.choose(op, trk_j, float(st_j[5]), p_turn, b, rng)
+        pick = om.choose(op, trk_j, float(st_j[5]), p_turn, b, rng, float(st_j[2]))
         if pick is None:
             return False
-        vertical[j] = pick[0] == "vs"
+        vertical[j] = pick[0] in ("vs", "alt")
+        target_alt[j] = pick[1] if pick[0] == "alt" else np.nan
+        new_vs = _to_altitude(pick[1], float(st_j[2]), alt_rate) if pick[0] == "alt" else pick[1]
         if first_man[j] == 0:
-            first_man[j] = manoeuvre_code(trk_j, float(st_j[5]), pick[1], pick[1], vertical[j])
+            first_man[j] = manoeuvre_code(trk_j, float(st_j[5]), pick[1], new_vs, vertical[j])
         if vertical[j]:
-            target_vs[j], target[j] = pick[1], float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi))
+            target_vs[j], target[j] = new_vs, float(np.arctan2(st_j[3], st_j[4]) % (2 * np.pi))
         else:
             target[j], target_vs[j] = pick[1], float(st_j[5])
         return True
@@ -340,6 +349,9 @@ def mitigated_operator(
             ret = m[(quiet[m] >= op.clear_s) & ~back_alerts & ~alerted[m]]
             phase[ret] = RETURNING
         hold = phase == MANOEUVRE
+        to_alt = hold & np.isfinite(target_alt)
+        if to_alt.any():  # towards the altitude target at R6's vertical rate, level once there
+            target_vs[to_alt] = _to_altitude(target_alt[to_alt], s.h[to_alt], alt_rate)
         deviated |= hold
         cmds = (
             np.where(hold, target, tr.trk[k + 1]),

@@ -69,6 +69,21 @@ class OperatorModel:
     clear_s: float  # below the trigger this long (and the return itself clear) before the return
     responds: bool  # False: an ownship without DAA (its alerts recorded, never flown): TCAS-only systems
     alert_filter: object = None  # models.air.safety.alert_filter.AlertFilter: what the pilot sees; None: the raw alert
+    altitude: object = None  # AltitudeManoeuvre: R6's altitude targets (the "alt" dimension)
+    heading_bin: float = 0.0  # rad: targets rounded to this heading bin (R6: 5 deg; 0: not rounded)
+
+
+@dataclass(frozen=True)
+class AltitudeManoeuvre:
+    """R6's vertical manoeuvre (SI): an altitude target beyond the minimum suggestion by
+    ``Gamma(k, theta) + offset``, rounded to ``bin``, never below ``floor`` AGL, flown at ``rate``."""
+
+    k: float  # altitudeK
+    theta: float  # m, altitudeTheta
+    offset: float  # m, altitudeOffset
+    bin: float  # m: the altitude bins the target is rounded to (R6 5.0: 100 ft)
+    floor: float  # m AGL: no target below it (R6 6.0: 500 ft)
+    rate: float  # m/s: the vertical rate the target is flown at (desiredVertRate_ftpm)
 
 
 def _gamma(rng, k, theta, n):
@@ -177,10 +192,9 @@ def turn_preference(op: OperatorModel, max_turn_rate: float, max_vertical_rate: 
     return float(op.prob_turn[row, col])
 
 
-# the alert level an option's band stands for (R6 reads DAIDALUS' band values 0 none .. 3 near);
-# RECOVERY, where the guidance points when every direction is in conflict, counts as preventive
-# (assumption: below the corrective level that R6's choice weighs)
-REGION_LEVEL = {"NONE": 0, "FAR": 1, "MID": 2, "NEAR": 3, "RECOVERY": 1}
+# R6's band values (User's Guide V6, A.1 Guidance): 0 no conflict, 1 recovery, above 1 a conflict,
+# increasing with severity (getMinimumTurns reads 0 to 4)
+REGION_LEVEL = {"NONE": 0, "RECOVERY": 1, "FAR": 2, "MID": 3, "NEAR": 4}
 # getMinimumTurns reads 271 one-degree track bands: -135 to +135 deg from the current track
 R6_TURN_SPAN = np.radians(135.0)
 
@@ -262,7 +276,115 @@ def choose_minimum(options, levels, p_min: float, p_first: float, max_diff: floa
     return (0 if first else 1), True
 
 
-def _choose_by_level(op: OperatorModel, track: float, vs: float, p_turn: float, bands: dict, rng):
+R6_ALT_STEP = 500 * u.FT  # the guidance's altitude pairs: 500 ft apart, 2 below the rounded altitude, 3 above
+R6_ALT_FLOOR = 500 * u.FT  # getMinimumAltitudes: a pair at or below 500 ft is always a descent candidate
+
+
+def altitude_guidance(b, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """R6's altitude guidance from altitude bands: six altitudes 500 ft apart around the rounded
+    altitude (two below, one at it, three above) and the band value at each (inf outside the bands).
+
+    Parameters
+    ----------
+    b : DimensionBands
+        The altitude bands (m AGL, coloured intervals).
+    h : float
+        The ownship's altitude (m AGL).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Altitudes (6,) (m) and band values (6,) (``REGION_LEVEL``).
+    """
+    alts = np.round(h / R6_ALT_STEP) * R6_ALT_STEP + R6_ALT_STEP * np.arange(-2, 4)
+    values = np.full(6, np.inf)
+    for lo, up, region in b.intervals:
+        inside = (alts >= lo - 1e-6) & (alts <= up + 1e-6)
+        values = np.where(inside, np.minimum(values, REGION_LEVEL[region]), values)
+    return alts, values
+
+
+def minimum_altitudes(alts: np.ndarray, values: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """R6's ``getMinimumAltitudes``: the descent and climb altitudes (2,) that reach the lowest band value
+    below and above the rounded altitude, and those values (2,), as the function computes them (a
+    pair at or below 500 ft always taken as the descent; a target next to a worse band held at the
+    rounded altitude; both at the current altitude when they tie).
+
+    Parameters
+    ----------
+    alts, values : numpy.ndarray
+        The six guidance pairs (:func:`altitude_guidance`), in increasing altitude.
+    h : float
+        The ownship's altitude (m AGL).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (descent, climb) altitudes (m) and their band values.
+    """
+    rounded = float(np.round(h / R6_ALT_STEP) * R6_ALT_STEP)
+    best_down = best_up = 5.0
+    i_down = i_up = 0
+    for i in range(len(alts)):
+        if alts[i] <= rounded + 1e-6 and (values[i] <= best_down or alts[i] <= R6_ALT_FLOOR + 1e-6):
+            best_down, i_down = values[i], i
+        if alts[i] >= rounded - 1e-6 and values[i] < best_up:
+            best_up, i_up = values[i], i
+    out = np.array([alts[i_down], alts[i_up]], float)
+    flags = np.array([values[i_down], values[i_up]], float)
+    if i_down > 0 and values[i_down - 1] > values[i_down]:
+        out[0] = rounded
+    if i_up < len(alts) - 1 and values[i_up + 1] > values[i_up]:
+        out[1] = rounded
+    if out[0] == out[1] and flags[0] == flags[1]:
+        out[:] = h
+    else:
+        out[0], out[1] = min(out[0], h), max(out[1], h)
+    return out, flags
+
+
+def _altitude_option(op: OperatorModel, h: float, vs: float, b, rng):
+    """R6's vertical choice on altitude bands: (change of altitude, its band value), or None."""
+    alts, values = altitude_guidance(b, h)
+    if not np.isfinite(values).any():
+        return None
+    targets, flags = minimum_altitudes(alts, values, h)
+    i, _ = choose_minimum(targets - h, flags, op.p_follow_min, op.prob_descend, 1e6, rng)
+    return float(targets[i] - h), float(flags[i])
+
+
+def altitude_target(a: AltitudeManoeuvre, h: float, vs: float, change: float, rng) -> float:
+    """The altitude R6 flies to for a chosen change (``drawManeuverMagnitude`` with the altitude
+    parameters, never reversed; rounded to ``a.bin`` unless it holds a level altitude; not below
+    ``a.floor``).
+
+    Parameters
+    ----------
+    a : AltitudeManoeuvre
+        The magnitude, rounding and floor.
+    h, vs : float
+        The ownship's altitude (m AGL) and vertical speed (m/s).
+    change : float
+        The chosen minimum change (m, signed; 0: hold).
+    rng : numpy.random.Generator
+        The magnitude's random stream.
+
+    Returns
+    -------
+    float
+        The target altitude (m AGL).
+    """
+    extra = (rng.gamma(a.k, a.theta) if a.k > 0 and a.theta > 0 else 0.0) + a.offset
+    size = change + np.sign(change) * extra
+    if change != 0 and np.sign(size) != np.sign(change):
+        size = change
+    target = h + size
+    if a.bin > 0 and not (size == 0 and vs == 0):
+        target = float(np.round(target / a.bin) * a.bin)
+    return max(target, a.floor)
+
+
+def _choose_by_level(op: OperatorModel, track: float, vs: float, p_turn: float, bands: dict, rng, h: float = 0.0):
     """R6's choice (``getMinimumTurns``, ``chooseMinimumManeuver``, ``chooseBetweenHorzAndVert``):
     (turn or not, the chosen deviation, follows the minimum), or None without any option."""
     turn = vert = None
@@ -279,6 +401,8 @@ def _choose_by_level(op: OperatorModel, track: float, vs: float, p_turn: float, 
             devs = devs + np.sign(devs) * op.vs_margin
             i, _ = choose_minimum(devs, lv, op.p_follow_min, op.prob_descend, 1e6, rng)
             vert = (float(devs[i]), float(lv[i]))
+    elif "alt" in bands:
+        vert = _altitude_option(op, h, vs, bands["alt"], rng)
     if turn is None and vert is None:
         return None
     prefer_turn = rng.random() < p_turn
@@ -322,10 +446,13 @@ def _choose_by_edges(op: OperatorModel, track: float, vs: float, p_turn: float, 
     return turn, pick, follows
 
 
-def choose(op: OperatorModel, track: float, vs: float, p_turn: float, bands: dict, rng) -> tuple[str, float] | None:
-    """The manoeuvre at one alert: ("hdir", target track in rad) or ("vs", target vertical speed in
-    m/s), or None when no dimension offers a resolution.  ``bands``: dimension -> DimensionBands;
-    ``p_turn``: the probability of preferring a turn (:func:`turn_preference`).
+def choose(
+    op: OperatorModel, track: float, vs: float, p_turn: float, bands: dict, rng, h: float = 0.0
+) -> tuple[str, float] | None:
+    """The manoeuvre at one alert: ("hdir", target track in rad), ("vs", target vertical speed in
+    m/s) or ("alt", target altitude in m AGL), or None when no dimension offers a resolution.
+    ``bands``: dimension -> DimensionBands; ``p_turn``: the probability of preferring a turn
+    (:func:`turn_preference`); ``h``: the ownship's altitude (the "alt" dimension).
 
     Parameters
     ----------
@@ -336,28 +463,38 @@ def choose(op: OperatorModel, track: float, vs: float, p_turn: float, bands: dic
     p_turn : float
         The probability of preferring a turn.
     bands : dict
-        Band dimension (``hdir``, ``vs``) -> its DimensionBands (resolutions on each side).
+        Band dimension (``hdir``, ``vs``, ``alt``) -> its DimensionBands.
     rng : numpy.random.Generator
         The random stream.
+    h : float
+        The ownship's altitude (m AGL).
 
     Returns
     -------
     tuple or None
-        (``"hdir"``, target track rad) or (``"vs"``, target vertical speed m/s); None without any
-        resolution.
+        (``"hdir"``, target track rad), (``"vs"``, target vertical speed m/s) or (``"alt"``, target
+        altitude m AGL); None without any resolution.
     """
-    chosen = (_choose_by_level if op.by_alert_level else _choose_by_edges)(op, track, vs, p_turn, bands, rng)
+    if op.by_alert_level:
+        chosen = _choose_by_level(op, track, vs, p_turn, bands, rng, h)
+    else:
+        chosen = _choose_by_edges(op, track, vs, p_turn, bands, rng)
     if chosen is None:
         return None
     turn, pick, follows = chosen
     if not turn:
+        if "alt" in bands:
+            return "alt", altitude_target(op.altitude, h, vs, pick, rng)
         return "vs", vs + pick
     k, theta, offset = op.turn_gamma if follows else op.turn_gamma_alt
     extra = (rng.gamma(k, theta) if k > 0 and theta > 0 else 0.0) + offset
     size = pick + np.sign(pick) * extra
     if pick != 0 and np.sign(size) != np.sign(pick):
         size = pick
-    return "hdir", float(np.mod(track + size, 2 * np.pi))
+    target = track + size
+    if op.heading_bin > 0:  # R6 5.0: horizontal manoeuvres in 5 deg heading bins
+        target = np.round(target / op.heading_bin) * op.heading_bin
+    return "hdir", float(np.mod(target, 2 * np.pi))
 
 
 @dataclass(frozen=True)

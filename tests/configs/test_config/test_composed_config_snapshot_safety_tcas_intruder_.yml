@@ -293,6 +293,13 @@ solver:
     hold_s: 4
     samples: 4
     upgrade: 2
+  altitude:
+    bin_ft: 100.0
+    floor_ft: 500.0
+    k: 9.73
+    offset_ft: -1500.0
+    rate_fpm: 500.0
+    theta_ft: 207.98
   bands:
     bands_persistence: true
     ca_bands: true
@@ -337,9 +344,10 @@ solver:
   coordination_delay_theta_s: 2.0
   dimensions:
   - hdir
-  - vs
+  - alt
   execution_delay_mean_s: 3.0
   execution_delay_min_s: 0.0
+  heading_bin_deg: 5.0
   initial_delay_mean_s: 5.0
   initial_delay_min_s: 0.0
   kind: pilot_degas
