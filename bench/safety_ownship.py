@@ -1,27 +1,26 @@
-"""The ownship before and after it flew as its bands assume, and R6's turn preference read from its
-Simulink model: risk ratio and LoWC ratio of one study in each of three settings.
+"""The ownship before and after it flew as its bands assume, and the pilot before and after it decided as
+R6 does: risk ratio and LoWC ratio of one study per setting, each change alone.
 
 Rows, each ``python run.py -m experiment=safety_uncor`` with ``--batches`` x ``--n`` encounters (joblib,
 2 workers), every table computed by this tree's ``stages.safety.metrics`` from the encounter files:
 
-* commit ``--old`` (a git worktree of it, run as it was): the ownship flown with the intruders' track
-  limits (30 deg bank, vertical speed changed in one step, 2 kt/s), ``prob_turn`` read by the current
-  vertical rate and the alert level;
-* this tree with the ownship set apart to fly as before (``scenario.ownship``: 30 deg/s, 4 g, 1.03 m/s^2,
-  so the bank and the climb limits bind as they did): R6's turn preference alone changed;
-* this tree's defaults (``scenario/ownship=manned``: the bands' 3 deg/s, 0.25 g, 2 m/s^2);
-* and each further change alone on top of the defaults (:data:`CHANGES`): MIT's fast-path
-  conditioning, the pairing tool's placement check, a MALE ownship (its own model and limits), a
-  LEPR ownship, and the MALE against the ADS-B-trained FWSE intruders.
+1. commit ``--old`` (a git worktree of it, run as it was): the ownship flown with the intruders' track
+   limits (30 deg bank, vertical speed changed in one step, 2 kt/s), ``prob_turn`` read by the current
+   vertical rate and the alert level;
+2. this tree with the ownship set apart to fly as before (:data:`AS_BEFORE`) and the earlier pilot
+   (:data:`EARLIER_PILOT`): R6's turn preference alone changed;
+3. the ownship's own dynamics (``scenario/ownship=manned``) with the earlier pilot;
+4. to 8. each part of R6's decision alone on top of row 3 (:data:`R6_PARTS`);
+9. this tree's defaults (all of R6);
+10. and further changes on top of the defaults (:data:`CHANGES`): MIT's fast-path conditioning, the
+    pairing tool's placement check, UAS ownships.
 
-The first two fly the same encounters (the same draws and, the dynamics being the same, the same
-tracks; checked encounter by encounter): their difference is paired, with a bootstrap interval over
-the encounters.  The third flies the ownship's track with other dynamics, so its encounters are other
-ones: its difference is unpaired (both intervals given), and so are the further changes' against the
-defaults.  The share of first manoeuvres that are turns
-is given beside R6's preference for that ownship.
+Rows 1 and 2 fly the same encounters, and so do rows 3 to 9 (the pilot alone changes): those
+differences are paired, with a bootstrap interval over the encounters.  Row 3 against row 2 and the
+further changes fly other tracks or other encounters: unpaired.  The share of first manoeuvres that
+are turns is given beside R6's preference for that ownship.
 
-    python bench/safety_ownship.py [--n 10000] [--batches 2] [--old 7b93fec] [--markdown FILE]
+    python bench/safety_ownship.py [--n 5000] [--batches 2] [--old 7b93fec] [--markdown FILE]
 """
 
 from __future__ import annotations
@@ -44,6 +43,35 @@ AS_BEFORE = [
     "scenario.ownship.vertical_accel_g=4",  # 39 m/s^2: more than any step between the climb limits
     "scenario.ownship.horizontal_accel_mps2=1.0289",  # 2 kt/s, the track limits'
 ]
+
+
+EARLIER_PILOT = [  # the operator before R6's decision (bit-identical to commit d73efd5's, checked)
+    "solver.by_alert_level=false",
+    "solver.dimensions=[hdir,vs]",
+    "solver.altitude=null",
+    "solver.alert_filter=null",
+    "solver.heading_bin_deg=0",
+    "solver.turn_theta_alt_deg=9.67",
+]
+R6_PARTS = [  # (label, the overrides of EARLIER_PILOT it drops or replaces)
+    ("+ choice by the options' alert levels", ["solver.by_alert_level=true"]),
+    (
+        "+ R6's altitude targets (with the choice by levels)",
+        ["solver.by_alert_level=true", "solver.dimensions=[hdir,alt]", "solver.altitude.k=9.73"],
+    ),
+    ("+ DEGAS's M-of-N and hysteresis alert filter", ["solver.alert_filter.samples=4"]),
+    ("+ 5 deg heading bins", ["solver.heading_bin_deg=5"]),
+    ("+ the alternate gamma for a turn not following the minimum", ["solver.turn_theta_alt_deg=8.25"]),
+]
+
+
+def with_part(part: list[str]) -> list[str]:
+    """EARLIER_PILOT with one part of R6 in: its overrides replace those of the same field, and a group
+    it names (solver.altitude, solver.alert_filter) is composed from the defaults instead of nulled."""
+    groups = {o.split("=")[0].rsplit(".", 1)[0] for o in part if o.split("=")[0].count(".") > 1}
+    fields = {o.split("=")[0] for o in part}
+    keep = [o for o in EARLIER_PILOT if o.split("=")[0] not in fields | groups]
+    return keep + [o for o in part if o.split("=")[0].rsplit(".", 1)[0] not in groups]
 
 
 CHANGES = [  # (label, overrides, R6's preference for that ownship)
@@ -112,14 +140,18 @@ def main(argv=None) -> int:
         tmp = Path(t)
         with checkout(ROOT, a.old, tmp / "old") as old:
             before = _sweep(old, [], a.n, a.batches, tmp)
-        as_before = _sweep(ROOT, AS_BEFORE, a.n, a.batches, tmp)
+        as_before = _sweep(ROOT, AS_BEFORE + EARLIER_PILOT, a.n, a.batches, tmp)
+        earlier = _sweep(ROOT, EARLIER_PILOT, a.n, a.batches, tmp)
+        parts = [(label, _sweep(ROOT, with_part(p), a.n, a.batches, tmp), "0.40") for label, p in R6_PARTS]
         new = _sweep(ROOT, [], a.n, a.batches, tmp)
         further = [(label, _sweep(ROOT, over, a.n, a.batches, tmp), r6) for label, over, r6 in CHANGES]
     rows = []
     for label, frame, r6 in (
         (f"commit {a.old}: the track limits' dynamics, prob_turn by vertical rate and alert level", before, "-"),
-        ("the same dynamics, R6's prob_turn by the ownship's maximum rates", as_before, "0.40"),
-        ("scenario/ownship=manned (default): the bands' 3 deg/s, 0.25 g, 2 m/s^2", new, "0.40"),
+        ("the same dynamics, R6's prob_turn by the ownship's maximum rates (earlier pilot)", as_before, "0.40"),
+        ("scenario/ownship=manned: the bands' 3 deg/s, 0.25 g, 2 m/s^2 (earlier pilot)", earlier, "0.40"),
+        *parts,
+        ("defaults: scenario/ownship=manned and R6's decision in full", new, "0.40"),
         *further,
     ):
         row = _row(label, frame, a.n_boot)
@@ -143,13 +175,20 @@ def main(argv=None) -> int:
         lines.append(f"| R6's prob_turn alone (row 2 - row 1) | the same, paired | {cell('nmac')} | {cell('lowc')} |")
     else:
         lines.append("| R6's prob_turn alone (row 2 - row 1) | not the same encounters: not paired | - | - |")
-    unp = {e: _ratio(new, "mitigated", e) - _ratio(as_before, "mitigated", e) for e in ("nmac", "lowc")}
+    unp = {e: _ratio(earlier, "mitigated", e) - _ratio(as_before, "mitigated", e) for e in ("nmac", "lowc")}
     lines.append(
         f"| the ownship's dynamics (row 3 - row 2) | other tracks: unpaired | {unp['nmac']:+.3f} | {unp['lowc']:+.3f} |"
     )
+    for label, frame in [(label, frame) for label, frame, _ in parts] + [("R6's decision in full (row 9)", new)]:
+        if same_encounters(earlier, frame):
+            d = {e: paired_difference(earlier, frame, e, a.n_boot) for e in ("nmac", "lowc")}
+            cell = lambda e: f"{d[e][0]:+.3f} [{d[e][1]:+.3f}, {d[e][2]:+.3f}]"  # noqa: E731
+            lines.append(f"| {label} (against row 3) | the same, paired | {cell('nmac')} | {cell('lowc')} |")
+        else:
+            lines.append(f"| {label} (against row 3) | not the same encounters: not paired | - | - |")
     for label, frame, _ in further:
         d = {e: _ratio(frame, "mitigated", e) - _ratio(new, "mitigated", e) for e in ("nmac", "lowc")}
-        lines.append(f"| {label} (against row 3) | other encounters: unpaired | {d['nmac']:+.3f} | {d['lowc']:+.3f} |")
+        lines.append(f"| {label} (against row 9) | other encounters: unpaired | {d['nmac']:+.3f} | {d['lowc']:+.3f} |")
     text = "\n".join(lines) + "\n"
     print(text)
     if a.markdown:

@@ -157,3 +157,11 @@ def test_the_altitude_target_is_drawn_beyond_the_minimum_never_reversed_rounded_
     assert pm.altitude_target(a, 2130 * ft, 2.0, 420 * ft, Always(0.0)) / ft == pytest.approx(
         3100
     )  # 2130 + 920, rounded
+
+
+def test_a_value_outside_the_bands_range_is_no_option():
+    b = _hdir((0, 30, "MID"), (30, 90, "UNKNOWN"), (90, 330, "NONE"), (330, 360, "MID"))
+    devs, levels = pm.minimum_deviations(b, 0.0, pm.R6_TURN_SPAN, DEG, True)
+    assert np.degrees(devs).tolist() == pytest.approx([-30, 90]) and levels.tolist() == [0, 0]
+    alts, values = pm.altitude_guidance(_alt({(0, 1900): "UNKNOWN", (1900, 20000): "MID"}), 2100 * u.FT)
+    assert values.tolist() == [np.inf, np.inf, 3, 3, 3, 3]

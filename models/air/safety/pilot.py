@@ -193,8 +193,8 @@ def turn_preference(op: OperatorModel, max_turn_rate: float, max_vertical_rate: 
 
 
 # R6's band values (User's Guide V6, A.1 Guidance): 0 no conflict, 1 recovery, above 1 a conflict,
-# increasing with severity (getMinimumTurns reads 0 to 4)
-REGION_LEVEL = {"NONE": 0, "RECOVERY": 1, "FAR": 2, "MID": 3, "NEAR": 4}
+# increasing with severity (getMinimumTurns reads 0 to 4); UNKNOWN (outside the bands' range) is no option
+REGION_LEVEL = {"NONE": 0, "RECOVERY": 1, "FAR": 2, "MID": 3, "NEAR": 4, "UNKNOWN": np.inf}
 # getMinimumTurns reads 271 one-degree track bands: -135 to +135 deg from the current track
 R6_TURN_SPAN = np.radians(135.0)
 
@@ -350,7 +350,7 @@ def _altitude_option(op: OperatorModel, h: float, vs: float, b, rng):
         return None
     targets, flags = minimum_altitudes(alts, values, h)
     i, _ = choose_minimum(targets - h, flags, op.p_follow_min, op.prob_descend, 1e6, rng)
-    return float(targets[i] - h), float(flags[i])
+    return None if not np.isfinite(flags[i]) else (float(targets[i] - h), float(flags[i]))
 
 
 def altitude_target(a: AltitudeManoeuvre, h: float, vs: float, change: float, rng) -> float:
