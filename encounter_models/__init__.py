@@ -6,6 +6,9 @@ All come from MIT Lincoln Laboratory's public repositories and keep their licenc
   55bcfd688e5abe7c0288db6fa5cda91edb308cb2, BSD 2-Clause (``LICENSE``), distribution statement in
   ``DISTRIBUTION.md``.  ``uncor_1200code_v2p1.txt`` is kept as it is; the others are the same bytes
   gzip-compressed (the MD5 below is the uncompressed file's).
+* **Trajectory sets**: ``trajectories/em_pairing_example`` is em-pairing-uncor-importancesampling's
+  ``Example_Trajectory_Encounters/`` (100 trajectories, ``metadata.csv`` as it is, each CSV
+  gzip-compressed), X11 (``LICENSE-em-pairing``).
 * **UAS ownship models** (HALE, MALE, LEPR), Airspace-Encounter-Models/em-pairing-uncor-importancesampling
   ``Example_Inputs/`` at commit e9f470ca645fd02c926a9cb3d8fb3e0e42fbc901, X11 (``LICENSE-em-pairing``):
   MATLAB statistics and variables files, written in the parameter-file format by
@@ -153,6 +156,10 @@ OWNSHIP_SOURCES = {
     for name, m in MODELS.items()
     if m.role == "ownship"
 }
+# recorded trajectory sets (ownship tracks cut by models.air.safety.trajectory_tracks): name -> folder
+TRAJECTORY_SETS = {
+    "em_pairing_example": "trajectories/em_pairing_example",  # PAIRING Example_Trajectory_Encounters/, gzip
+}
 DEFAULT = "uncor_1200code_v2p1"
 UNCOR_1200 = HERE / MODELS[DEFAULT].file
 
@@ -161,6 +168,12 @@ def path_of(name_or_path: str) -> Path:
     """The file of a shipped model's name, or ``name_or_path`` itself as a path."""
     m = MODELS.get(str(name_or_path))
     return HERE / m.file if m is not None else Path(name_or_path).expanduser()
+
+
+def trajectory_folder(name_or_path: str) -> Path:
+    """The folder of a shipped trajectory set's name, or ``name_or_path`` itself as a folder."""
+    rel = TRAJECTORY_SETS.get(str(name_or_path))
+    return HERE / rel if rel is not None else Path(name_or_path).expanduser()
 
 
 def shipped(name_or_path: str) -> ShippedModel | None:

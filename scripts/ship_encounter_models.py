@@ -4,6 +4,8 @@ public repositories, so that every shipped byte can be made again.
 * The intruder models of em-model-manned-bayes ``model/`` are copied byte for byte, gzip-compressed
   (``mtime`` 0, so the same input gives the same bytes); the MD5 of each uncompressed file is in the
   catalogue (``encounter_models/__init__.py``) and checked by the tests.
+* The example trajectory set of em-pairing-uncor-importancesampling (``Example_Trajectory_Encounters/``):
+  ``metadata.csv`` as it is, each trajectory gzip-compressed.
 * The UAS ownship models of em-pairing-uncor-importancesampling ``Example_Inputs/`` are MATLAB
   functions (``{hale,male,lepr}_uncor_statistics.m`` give the counts, ``uncor_variables*.m`` the
   graph, bins, zero bins and resample rates): they are parsed here and written in the parameter-file
@@ -30,7 +32,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from encounter_models import MODELS, OWNSHIP_SOURCES  # noqa: E402
+from encounter_models import MODELS, OWNSHIP_SOURCES, TRAJECTORY_SETS  # noqa: E402
 
 OUT = ROOT / "encounter_models"
 
@@ -178,6 +180,15 @@ def main(argv=None) -> int:
         )
         (OUT / MODELS[name].file).write_text(text)
         print(f"{MODELS[name].file}: from {stats} and {varfile}")
+    folder = OUT / TRAJECTORY_SETS["em_pairing_example"]
+    folder.mkdir(parents=True, exist_ok=True)
+    meta = read_text(args.pairing, "Example_Trajectory_Encounters/metadata.csv")
+    (folder / "metadata.csv").write_text(meta)
+    names = [ln.split(",")[0] for ln in meta.splitlines()[1:] if ln.strip()]
+    for name in names:
+        raw = read_text(args.pairing, f"Example_Trajectory_Encounters/{name}").encode()
+        (folder / f"{name}.gz").write_bytes(gzip.compress(raw, compresslevel=9, mtime=0))
+    print(f"{folder}: metadata.csv and {len(names)} trajectories")
     return 0
 
 

@@ -20,7 +20,7 @@ from config.safety.schema import (
     ProposalConf,
     SafetyScenarioConf,
 )
-from encounter_models import MODELS, path_of, shipped
+from encounter_models import MODELS, TRAJECTORY_SETS, path_of, shipped, trajectory_folder
 from models import units as u
 from models.air.flight.pointmass import max_turn_rate
 
@@ -95,6 +95,35 @@ def validate_models(sc: SafetyScenarioConf) -> np.ndarray:
         _check(v is None or (isinstance(v, int) and 1 <= v <= 9), f"scenario.{field}", v, "null or a 1-based category")
     lay = _model("scenario.intruder_model", sc.intruder_model, sc.altitude_layers_ft, "scenario.altitude_layers_ft")
     own = sc.ownship
+    _check(
+        own.trajectories is not None or not own.sample_by_duration,
+        "scenario.ownship.sample_by_duration",
+        own.sample_by_duration,
+        "false without trajectories (scenario.ownship.trajectories)",
+    )
+    if own.trajectories is not None:
+        _check(
+            own.model is None and own.altitude_layers_ft is None,
+            "scenario.ownship.model" if own.model is not None else "scenario.ownship.altitude_layers_ft",
+            own.model if own.model is not None else own.altitude_layers_ft,
+            "null with trajectories (the ownship's tracks are cut from them)",
+        )
+        _check(
+            sc.own_profile is None,
+            "scenario.ownship.trajectories",
+            own.trajectories,
+            "null with an own_profile (the profile is the ownship's track)",
+        )
+        folder = trajectory_folder(own.trajectories)
+        _check(
+            isinstance(own.trajectories, str) and (folder / "metadata.csv").is_file(),
+            "scenario.ownship.trajectories",
+            own.trajectories,
+            "a shipped trajectory set ("
+            + ", ".join(TRAJECTORY_SETS)
+            + ") or a folder with metadata.csv (em-pairing format)",
+        )
+        return lay
     if own.model is None:
         _check(
             own.altitude_layers_ft is None,

@@ -11,7 +11,7 @@ import numpy as np
 
 from config.resolvers.models import ra_logic_of, tcas_table_of
 from config.safety.schema import OperatorConf, SafetyScenarioConf
-from encounter_models import path_of, shipped
+from encounter_models import path_of, shipped, trajectory_folder
 from models import units as u
 from models.air.safety.alert_filter import AlertFilter
 from models.air.safety.pairing import PairingParams, vrel_norm
@@ -152,7 +152,8 @@ def ownship_label(own: dict, bands: dict) -> str:
         for name, src in OWN_FROM_BANDS.items()
         if own.get(name) is not None and own[name] != bands[src]
     ]
-    model = f" [{model_label(own['model'])}]" if own.get("model") is not None else ""
+    source = own.get("model") or own.get("trajectories")
+    model = f" [{model_label(source)}]" if source is not None else ""
     return own["name"] + model + (f" (flown apart from its bands: {', '.join(apart)})" if apart else "")
 
 
@@ -223,6 +224,12 @@ def own_source(sc: SafetyScenarioConf) -> ModelSource:
     if name is None:
         return intruder_source(sc)
     return ModelSource(path_of(name), _layers(name, sc.ownship.altitude_layers_ft), _held(sc, name))
+
+
+def own_trajectory_folder(sc: SafetyScenarioConf) -> Path | None:
+    """The folder of the ownship's trajectory set (None: its track is drawn from a model or scripted)."""
+    t = sc.ownship.trajectories
+    return None if t is None else trajectory_folder(t)
 
 
 def model_label(name: str) -> str:

@@ -84,6 +84,11 @@ class OwnshipConf:
     altitude_layers_ft: Optional[List[float]] = MISSING
     """AGL edges of its model's layers (null: the shipped model's own; a path's model needs them);
     only with a model of its own"""
+    trajectories: Optional[str] = MISSING
+    """its tracks cut from recorded trajectories instead of a model: a folder in em-pairing's format
+    (metadata.csv and one CSV per trajectory) or a shipped set's name (em_pairing_example)"""
+    sample_by_duration: bool = MISSING
+    """trajectories drawn in proportion to their length (sampleByDurationOwnship); false: uniformly"""
     turn_rate_deg_s: Optional[float] = MISSING
     """the turn rate it turns at, at most (null: solver.bands.turn_rate_deg_s); the bank limit of
     track_limits applies too"""

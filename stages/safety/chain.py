@@ -14,9 +14,11 @@ from config.errors import ConfigError, InputError
 from config.resolvers import models as resolver_models
 from config.safety import models as safety_models
 from config.surveillance import models as surveillance_models
+from formats import trajectory_set
 from formats.encounter_model import read_model
 from models import units as u
 from models.air.resolution.resolvers import BandsResolver
+from models.air.safety.trajectory_tracks import usable
 from reports import io, tables
 from stages.deferred import Deferred
 from stages.safety import metrics, simulate
@@ -45,6 +47,7 @@ def batch_params(cfg: experiment.Config) -> simulate.BatchParams:
         limits=safety_models.limits_of(sc),
         own_limits=safety_models.own_limits_of(sc, cfg.solver.bands),
         own_profile=None if p is None else simulate.OwnProfile(p.speed_kt * u.KT, p.vs_fpm * u.FPM, p.alt_ft * u.FT),
+        own_by_duration=bool(sc.ownship.sample_by_duration),
         intruder_tcas=safety_models.intruder_tcas_of(sc),
         chunk=int(sc.pairing.chunk),
         max_candidates=int(sc.pairing.max_candidates_per_encounter) * int(sc.n_encounters),
@@ -56,7 +59,7 @@ def batch_params(cfg: experiment.Config) -> simulate.BatchParams:
     )
 
 
-def check_models(sc) -> None:
+def check_models(sc, bands) -> None:
     """What only the model files tell, before the batch writes anything: each aircraft's layers are one
     more than its model's L has bins, and each variable held (``geographic_domain`` G,
     ``airspace_class`` A) is one the model has, a category of it, with no parent that is drawn."""
@@ -72,6 +75,19 @@ def check_models(sc) -> None:
                 safety_models.own_source(sc),
             )
         )
+    folder = safety_models.own_trajectory_folder(sc)
+    if folder is not None:  # every trajectory read and checked against the ownship's speed range
+        v = safety_models.ownship_values(sc, bands)
+        try:
+            meta, trajs = trajectory_set.read_set(folder, (v["min_speed_kt"], v["max_speed_kt"]))
+        except InputError as exc:
+            raise InputError(f"scenario.ownship.trajectories: {exc}") from None
+        steps = int(sc.duration_s) + 1
+        if not any(len(t.x) - 1 - steps >= 1 for t, ok in zip(trajs, usable(meta)) if ok):
+            raise ConfigError(
+                f"scenario.ownship.trajectories: no usable trajectory of {folder} lasts more than {steps} s; "
+                f"expected at least one longer than scenario.duration_s={sc.duration_s} + 1"
+            )
     fields = {"G": "scenario.geographic_domain", "A": "scenario.airspace_class"}
     for field, name, layers_field, src in aircraft:
         try:
@@ -101,9 +117,9 @@ def check_models(sc) -> None:
 
 
 def own_model_file(sc):
-    """The ownship's model file when it is not the intruders' (None: drawn from the same model, or a
-    scripted profile)."""
-    if sc.own_profile is not None or sc.ownship.model is None:
+    """The ownship's model file when it is not the intruders' (None: drawn from the same model, cut from
+    trajectories, or a scripted profile)."""
+    if sc.own_profile is not None or sc.ownship.model is None or sc.ownship.trajectories is not None:
         return None
     return safety_models.own_source(sc).path
 
@@ -116,7 +132,8 @@ def alerter(cfg: experiment.Config):
 
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
-    check_models(sc)
+    check_models(sc, cfg.solver.bands)
+    folder = safety_models.own_trajectory_folder(sc)
     resolver = BandsResolver(name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1)
     frame, sampling = store.run(
         "simulate",
@@ -127,6 +144,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
         safety_models.pilot_of(cfg.solver),
         alerter(cfg),
         own_model_file(sc),
+        None if folder is None else trajectory_set.files_of(folder),
     )
     log.info(
         "[simulate] batch %d: %d encounters, %d NMAC unmitigated -> %d mitigated, %d LoWC -> %d",

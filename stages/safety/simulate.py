@@ -10,16 +10,18 @@ not kept by its acceptance, a pair starting too close), and every rejection is c
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from config.errors import ConfigError
+from formats import trajectory_set
 from formats.encounter_model import read_model
 from models import units as u
 from models.air.safety import encounter_model as em
 from models.air.safety import flights as ef
-from models.air.safety import outcomes
+from models.air.safety import outcomes, trajectory_tracks
 from models.air.safety import pairing as ep
 from models.air.safety import tracks as et
 from models.air.surveillance import tracking
@@ -57,6 +59,7 @@ class BatchParams:
     limits: et.TrackLimits  # the intruders' dynamics
     own_limits: et.TrackLimits  # the ownship's: its sampled track and its manoeuvres
     own_profile: OwnProfile | None
+    own_by_duration: bool  # trajectories drawn in proportion to their length (with a trajectory set)
     intruder_tcas: object  # models.air.tcas.intruder_response.IntruderTCAS, or None: the intruder on its track
     chunk: int  # candidate pairs drawn at a time
     max_candidates: int  # candidate pairs at most before the batch is an error
@@ -101,11 +104,16 @@ class Batch:
 
 
 def encounters(
-    model: em.EncounterModel, prm: BatchParams, rng: np.random.Generator, own_model: em.EncounterModel | None = None
+    model: em.EncounterModel,
+    prm: BatchParams,
+    rng: np.random.Generator,
+    own_model: em.EncounterModel | None = None,
+    own_set: tuple | None = None,
 ) -> Batch:
     """``prm.n`` encounters: candidate pairs of independent tracks (the ownship's from ``own_model``,
-    default the intruders' ``model``), ``prm.chunk`` at a time, placed and kept as
-    ``models.air.safety.pairing.pair`` decides, until ``prm.n`` are kept (the first ones)."""
+    default the intruders' ``model``, or cut from the trajectory set ``own_set`` = (metadata,
+    trajectories)), ``prm.chunk`` at a time, placed and kept as ``models.air.safety.pairing.pair``
+    decides, until ``prm.n`` are kept (the first ones)."""
     own_model = model if own_model is None else own_model
     parts, own_l, intr_l, rej, redrawn, kept = [], [], [], ep.Rejections(), 0, 0
     while kept < prm.n:
@@ -117,7 +125,12 @@ def encounters(
                 "(raise scenario.pairing.max_candidates or widen the VMD)"
             )
         m = prm.chunk
-        if prm.own_profile is not None:
+        if own_set is not None:
+            own = trajectory_tracks.segments(*own_set, m, prm.duration + 1, rng, prm.own_by_duration)
+            lay = prm.own.layers
+            ol = np.clip(np.searchsorted(lay, own.h[0], side="right"), 1, len(lay) - 1)
+            r0 = 0
+        elif prm.own_profile is not None:
             own = _profile(prm.own_profile, m, prm.duration + 1, rng)
             lay = prm.own.layers
             ol = np.full(m, int(np.clip(np.searchsorted(lay, prm.own_profile.alt, side="right"), 1, len(lay) - 1)))
@@ -206,15 +219,17 @@ TRACK_ERROR_COLUMNS = ("track_err_h_ft", "track_err_v_ft", "track_err_hvel_kt", 
 
 
 def run(
-    model_file, prm: BatchParams, resolver, pilot, alerter, own_model_file=None
+    model_file, prm: BatchParams, resolver, pilot, alerter, own_model_file=None, own_trajectories=None
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """One row per encounter (its draw: seed, batch, weight, miss distances, layers; both flights'
     outcomes) and the batch's sampling table (candidates and why the rejected ones were).  The
-    intruders are drawn from ``model_file``, the ownship from ``own_model_file`` (None: the same)."""
+    intruders are drawn from ``model_file``, the ownship from ``own_model_file`` (None: the same) or
+    cut from the trajectory set whose files are ``own_trajectories`` (its ``metadata.csv`` first)."""
     rng = np.random.default_rng(np.random.SeedSequence([prm.seed, prm.batch]))
     model = read_model(model_file)
     own_model = None if own_model_file is None else read_model(own_model_file)
-    b = encounters(model, prm, rng, own_model)
+    own_set = None if own_trajectories is None else trajectory_set.read_set(Path(own_trajectories[0]).parent)
+    b = encounters(model, prm, rng, own_model, own_set)
     enc = b.enc
     own0, intr = ef.unmitigated(enc)
     view = None

@@ -5,6 +5,8 @@
 # bands' 3 deg/s and 0.25 g; R6's probTurn reads its 500 ft/min as a maximum vertical rate <= 1000 ft/min.
 name: lepr
 model: lepr_uncor
+trajectories: null
+sample_by_duration: false
 altitude_layers_ft: null   # the model's own: 500-1200, 1200-3000, 3000-5000, 5000-18000 ft AGL
 turn_rate_deg_s: null
 vertical_accel_g: null

@@ -4,6 +4,8 @@
 # those variables: 50-250 KTAS, -2500 to +4500 ft/min.  Manoeuvres at the bands' 3 deg/s and 0.25 g.
 name: male
 model: male_uncor
+trajectories: null
+sample_by_duration: false
 altitude_layers_ft: null   # the model's own: 500-1200, 1200-3000, 3000-5000, 5000-18000 ft AGL
 turn_rate_deg_s: null
 vertical_accel_g: null

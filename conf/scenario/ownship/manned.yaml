@@ -5,6 +5,8 @@
 # rates (desiredTurnRate_dps = 3).  Set a field to fly the ownship apart from its bands.
 name: manned
 model: null
+trajectories: null
+sample_by_duration: false
 altitude_layers_ft: null
 turn_rate_deg_s: null
 vertical_accel_g: null

@@ -134,6 +134,8 @@ scenario:
     min_speed_kt: null
     model: null
     name: manned
+    sample_by_duration: false
+    trajectories: null
     turn_rate_deg_s: null
     vertical_accel_g: null
   pairing:
