@@ -82,7 +82,9 @@ CHANGES = [  # (label, overrides, R6's preference for that ownship)
         "0.40",
     ),
     ("scenario/ownship=male: a MALE UAS, its own model and limits", ["scenario/ownship=male"], "0.40"),
+    ("scenario/ownship=hale: a HALE UAS, its own model and limits", ["scenario/ownship=hale"], "0.40"),
     ("scenario/ownship=lepr: a LEPR UAS (500 ft/min)", ["scenario/ownship=lepr"], "0.65"),
+    ("scenario/ownship=trajectory: em-pairing's 100 example trajectories", ["scenario/ownship=trajectory"], "0.40"),
     (
         "scenario/ownship=male against uncor_1200only_fwse_v1p2 intruders",
         ["scenario/ownship=male", "scenario.intruder_model=uncor_1200only_fwse_v1p2"],

@@ -3,6 +3,13 @@
     daa-encounters sample MODEL --n N --seed S --out FILE.parquet [--alpha A]
     daa-encounters tracks MODEL --n N --seconds T --seed S --out FILE.parquet [--alpha A] [--conditioning current|first]
 
+``degas-metrics NOMINAL.mat MITIGATED.mat WEIGHTS.mat --out DIR`` reads DEGAS's per-encounter
+results (``formats.degas_results``) and writes this project's study tables for them:
+``DIR/safety_metrics.csv`` (the columns of a study's: ratios, unresolved / induced, intervals, ESS)
+and ``DIR/safety_alerting.csv`` (DO-365's corrective alerting times, ``--alerting-time``,
+``--early-alerting-time``); the LoWC is DEGAS's ``wcv``.  Files not in DEGAS's format: one line naming
+the file and field, exit 2, no table.
+
 ``MODEL`` (or ``--model MODEL``) is a shipped model's name (``encounter_models.MODELS``: the manned
 intruder models and the HALE / MALE / LEPR ownship models) or a parameter file's path.
 
@@ -26,15 +33,19 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
 
 from config.errors import UserError, cli_main
 from encounter_models import MODELS, path_of
+from formats import degas_results
 from formats.encounter_model import UNITS, read_model
 from models.air.safety import encounter_model as em
-from reports import io
+from reports import io, tables
+from stages.safety import degas, metrics
+from stages.safety.simulate import ALERT_OUTCOMES, alert_outcome
 
 
 def initial_frame(model: em.EncounterModel, n: int, seed: int, alpha: float = 0.0) -> pd.DataFrame:
@@ -125,6 +136,44 @@ def _sample(args) -> str:
     return f"samples: {path} ({args.n} initial states, seed {args.seed})"
 
 
+def _degas_metrics(args) -> str:
+    """DEGAS's three results files -> this project's study tables (safety_metrics, safety_alerting)."""
+    if not 0 <= args.early_alerting_time >= args.alerting_time > 0:
+        raise UserError(
+            f"--alerting-time / --early-alerting-time: got {args.alerting_time:g} / {args.early_alerting_time:g}; "
+            "expected 0 < alerting time <= early alerting time"
+        )
+    if not 0 <= args.n_boot <= 100_000:
+        raise UserError(f"--n-boot: got {args.n_boot}; expected 0 to 100000 resamples")
+    nom, mit, w = degas_results.read_study(args.nominal, args.mitigated, args.weights)
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise UserError(f"--out: {out} is a file; expected a folder for the tables")
+    io.writable_dir(out if out.is_dir() else (out.parent if str(out.parent) else Path(".")), "--out")
+    frame = degas.frame_of(nom, mit, w)
+    table = metrics.safety_metrics(frame, args.n_boot, args.seed, metrics.event_labels(500, 100)).assign(
+        source="DEGAS results: " + ", ".join(Path(p).name for p in (args.nominal, args.mitigated, args.weights))
+    )
+    kind, lead = alert_outcome(
+        SimpleNamespace(
+            t_alert=frame.t_alert_unmitigated_s.to_numpy(),
+            lowc=frame.lowc_unmitigated.to_numpy(),
+            t_lowc=frame.t_lowc_unmitigated_s.to_numpy(),
+        ),
+        args.alerting_time,
+        args.early_alerting_time,
+    )
+    frame = frame.assign(alert_outcome=np.asarray(ALERT_OUTCOMES)[kind], alert_lead_s=lead)
+    title = f"DEGAS results {Path(args.nominal).parent}"
+    files = tables.write_named(table, out, "safety_metrics", title)
+    files += tables.write_named(metrics.alerting(frame), out, "safety_alerting", title)
+    r = table.set_index("metric")
+    return (
+        f"safety: {out / 'safety_metrics.csv'} ({len(frame)} encounters; risk ratio {r.loc['nmac', 'ratio']:.4f}, "
+        f"LoWC ratio {r.loc['lowc', 'ratio']:.4f})"
+    )
+
+
 MODEL_HELP = "a shipped encounter model's name (e.g. uncor_1200code_v2p1, male_uncor) or a parameter file's path"
 
 
@@ -147,8 +196,20 @@ def main(argv=None) -> int:
     t.add_argument("--out", required=True)
     t.add_argument("--alpha", type=float, default=0.0)
     t.add_argument("--conditioning", choices=("current", "first"), default="current")
+    d = sub.add_parser(
+        "degas-metrics", help="DEGAS's results files (nominal, mitigated, weights) -> this project's study tables"
+    )
+    d.add_argument("nominal", help="DEGAS's results_nom.mat")
+    d.add_argument("mitigated", help="DEGAS's results_mit.mat")
+    d.add_argument("weights", help="DEGAS's weights.mat")
+    d.add_argument("--out", required=True, help="the folder of safety_metrics.csv and safety_alerting.csv")
+    d.add_argument("--n-boot", type=int, default=2000, help="bootstrap resamples of the intervals")
+    d.add_argument("--seed", type=int, default=0)
+    d.add_argument("--alerting-time", type=float, default=55.0, help="s: DO-365's corrective alerting time")
+    d.add_argument("--early-alerting-time", type=float, default=75.0, help="s: DO-365's corrective early alerting time")
     args = ap.parse_args(argv)
-    return cli_main(lambda: _tracks(args) if args.command == "tracks" else _sample(args))
+    run = {"tracks": _tracks, "sample": _sample, "degas-metrics": _degas_metrics}[args.command]
+    return cli_main(lambda: run(args))
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ from models.air.resolution.resolvers import BandsResolver
 from models.air.safety.trajectory_tracks import usable
 from reports import io, tables
 from stages.deferred import Deferred
-from stages.safety import metrics, simulate
+from stages.safety import degas, metrics, simulate
 
 PLOT = Deferred("stages.safety.plot", "render")  # matplotlib only when the figures are drawn
 
@@ -157,6 +157,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     )
     res = run_dir / "results"
     files = [io.write_parquet(res / "encounters.parquet", frame)]
+    files += degas.write(frame, res / "degas")  # DEGAS's three files: its RUN_metrics_code.m reads them
     title = f"{sc.title or sc.name}, batch {sc.batch}"
     seed = int(sc.seed) * 100_003 + int(sc.batch)
     labels = metrics.event_labels(sc.nmac_horizontal_ft, sc.nmac_vertical_ft)

@@ -254,6 +254,7 @@ def run(
         "t_intruder_ra_s": first_ra,  # the equipped intruder's first RA in the mitigated flight (NaN: none)
         **track_columns(view, out0.t_alert, prm.n),
         "first_manoeuvre": np.asarray(ef.MANOEUVRES)[first_man],
+        "t_first_departure_s": outcomes.first_departure(own0, own1, t),  # the first manoeuvre's first effect
         **{f"own_{k}_mitigated_{unit}": v for (k, unit), v in outcomes.flown_extremes(own1, t).items()},
     }
     for tag, o in (("unmitigated", out0), ("mitigated", out1)):
@@ -264,6 +265,8 @@ def run(
             f"t_lowc_{tag}_s": o.t_lowc,
             f"min_h_{tag}_ft": o.min_h / u.FT,
             f"v_at_min_h_{tag}_ft": o.min_v_at_min_h / u.FT,
+            f"t_min_h_{tag}_s": o.t_min_h,
+            f"lowc_duration_{tag}_s": o.lowc_s,
         }
     r = b.rejections
     sampling = pd.DataFrame(

@@ -26,6 +26,8 @@ class Outcome:
     t_lowc: np.ndarray  # s, first step in loss of well clear (NaN: none)
     min_h: np.ndarray  # m, smallest horizontal separation
     min_v_at_min_h: np.ndarray  # m, vertical separation there
+    t_min_h: np.ndarray  # s, when it is smallest (the first such step)
+    lowc_s: np.ndarray  # s spent in loss of well clear (steps in it times the step)
 
 
 def outcome(
@@ -60,7 +62,7 @@ def outcome(
     -------
     Outcome
         Per encounter: NMAC, LoWC, first alert and LoWC times (s, NaN: none), closest horizontal
-        separation and the vertical one there (m).
+        separation, the vertical one there (m) and its time (s), and the time spent in LoWC (s).
     """
     T, n = own.shape[:2]
     s = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3))
@@ -82,7 +84,31 @@ def outcome(
         t_lowc=first(lowc),
         min_h=dh[k_min, np.arange(n)],
         min_v_at_min_h=dv[k_min, np.arange(n)],
+        t_min_h=t[k_min],
+        lowc_s=lowc.sum(axis=0) * (float(t[1] - t[0]) if len(t) > 1 else 1.0),
     )
+
+
+def first_departure(track: np.ndarray, flown: np.ndarray, t: np.ndarray, tol: float = 1e-6) -> np.ndarray:
+    """Per encounter, the first time the flown states leave the track's (NaN: never), the manoeuvre's
+    first effect one step after its command.
+
+    Parameters
+    ----------
+    track, flown : numpy.ndarray
+        float (T, n, 6): the unmitigated and the mitigated states.
+    t : numpy.ndarray
+        float (T,): the step times (s).
+    tol : float
+        The largest difference (m, m/s) still on the track.
+
+    Returns
+    -------
+    numpy.ndarray
+        float (n,): seconds.
+    """
+    off = (np.abs(flown - track) > tol).any(axis=2)
+    return np.where(off.any(axis=0), t[np.argmax(off, axis=0)], np.nan)
 
 
 def relative(own: np.ndarray, intr: np.ndarray):
