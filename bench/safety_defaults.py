@@ -31,11 +31,11 @@ sys.path.insert(0, str(ROOT))
 from bench.checkout import checkout  # noqa: E402
 
 
-def _sweep(tree: Path, overrides: list[str], n: int, batches: int, tmp: Path):
+def _sweep(tree: Path, overrides: list[str], n: int, batches: int, tmp: Path, experiment: str = "safety_uncor"):
     import pandas as pd
 
     sweep = tmp / f"sweep_{len(list(tmp.iterdir()))}"
-    cmd = [sys.executable, str(tree / "run.py"), "-m", "experiment=safety_uncor", *overrides]
+    cmd = [sys.executable, str(tree / "run.py"), "-m", f"experiment={experiment}", *overrides]
     cmd += [f"scenario.n_encounters={n}", f"scenario.n_batches={batches}", "hydra/launcher=joblib"]
     cmd += ["hydra.launcher.n_jobs=2", f"hydra.sweep.dir={sweep}"]
     env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp / "cache"), "PYTHONPATH": str(tree)}
