@@ -125,3 +125,18 @@ def test_every_batch_writes_degas_files_that_give_its_ratios(tmp_path_factory):
     assert np.isnan(_row(nom, "tFirstManeuver")).all() and np.isfinite(_row(mit, "tFirstManeuver")).any()
     for f in ("results_nom.mat", "results_mit.mat", "weights.mat"):
         assert (folder / f).read_bytes() == (runs[1] / "results" / "degas" / f).read_bytes()
+
+
+def test_degas_example_experiment_sets_up_what_its_yaml_says():
+    """Perfect surveillance, the non-cooperative 2,200 ft / 450 ft volume, turns only, the filters, R6."""
+    from config.air import models as air_models
+    from stages.safety import chain
+    from tests.helpers import compose_config
+
+    cfg = compose_config("experiment=safety_degas_example")
+    assert cfg.surveillance.name == "perfect" and cfg.solver.name == "pilot_degas"
+    assert list(cfg.solver.dimensions) == ["hdir"] and cfg.solver.altitude is None
+    assert cfg.solver.alert_filter is not None and cfg.solver.by_alert_level
+    corrective = chain.alerter(cfg).levels[cfg.solver.level - 1]
+    assert corrective.dthr == pytest.approx(2200 * 0.3048) and corrective.zthr == pytest.approx(450 * 0.3048)
+    assert air_models.alerter_of(cfg.detector).levels[1].dthr != corrective.dthr  # not the cooperative volume
