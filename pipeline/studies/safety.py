@@ -55,7 +55,7 @@ COLUMNS = (
     ["encounter", "batch", "weight", "hmd_ft", "vmd_ft", "alert_outcome", "alert_lead_s"]
     + ["intruder_heading_deg", "rel_speed_tca_kt", "intruder_layer"]
     + [f"{c}_{tag}" for c in ("nmac", "lowc") for tag in ("unmitigated", "mitigated")]
-    + ["min_h_unmitigated_ft", "min_h_mitigated_ft"]
+    + ["min_h_unmitigated_ft", "min_h_mitigated_ft", "slowc_unmitigated", "slowc_mitigated"]
 )
 
 
@@ -234,7 +234,7 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
     if not groups:
         raise SystemExit(f"error: {sweep}: no finished safety job ({FRAME}) found")
     swept = sorted({k for _, _, values, _ in groups.values() for k in values})
-    rows, samplings, alerts = [], [], []
+    rows, samplings, alerts, severities = [], [], [], []
     for label, (frame, cfg, values, sampling) in groups.items():
         sc = cfg["scenario"]
         seed, n_boot = int(sc["seed"]), int(sc["n_bootstrap"])
@@ -249,6 +249,7 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
         rows.append(metrics.safety_metrics(frame, n_boot, seed, labels).assign(system=system, **{**row, **extra}))
         samplings.append(sampling.assign(**extra))
         alerts.append(metrics.alerting(frame).assign(**extra))
+        severities.append(metrics.slowc_table(frame).assign(**extra))
     first = next(iter(groups.values()))
     sc0 = first[1]["scenario"]
     title = sc0["title"] or sc0["name"]
@@ -260,6 +261,7 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
     files += tables.write_named(_weight_checks(groups), sweep, "safety_weight_check", title)
     files += tables.write_named(pd.concat(samplings, ignore_index=True), sweep, "safety_sampling", title)
     files += tables.write_named(pd.concat(alerts, ignore_index=True), sweep, "safety_alerting", title)
+    files += tables.write_named(pd.concat(severities, ignore_index=True), sweep, "safety_slowc", title)
 
     files += plot.draw_ratios(table, swept[0] if len(swept) == 1 else "group", "safety", title, sweep, dpi)
     files += plot.draw(

@@ -172,6 +172,7 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     files += tables.write_named(table, run_dir / "tables", "safety_metrics", title)
     files += tables.write_named(sampling, run_dir / "tables", "safety_sampling", title)
     files += tables.write_named(metrics.alerting(frame), run_dir / "tables", "safety_alerting", title)
+    files += tables.write_named(metrics.slowc_table(frame), run_dir / "tables", "safety_slowc", title)
     if cfg.plot.enabled:
         lv = alerter(cfg).levels[cfg.solver.level - 1]
         times = (lv.alerting_time, lv.early_alerting_time)

@@ -253,3 +253,33 @@ def alerting(frame: pd.DataFrame) -> pd.DataFrame:
             }
         )
     return pd.DataFrame(rows)
+
+
+SLOWC_LEVELS = (10.0, 25.0, 50.0, 75.0)  # the severities whose weighted exceedance the table gives
+
+
+def _weighted_quantile(x: np.ndarray, w: np.ndarray, q: float) -> float:
+    order = np.argsort(x)
+    cum = np.cumsum(w[order]) / w.sum()
+    return float(x[order][min(np.searchsorted(cum, q), len(x) - 1)])
+
+
+def slowc_table(frame: pd.DataFrame) -> pd.DataFrame:
+    """The weighted distribution of the severity of loss of well clear (``slowc_*``, DEGAS's SLoWC,
+    0 to 100) over the encounters with a LoWC, per flight: their weighted share, the weighted mean,
+    median and 90th percentile, and the weighted share at or above each of :data:`SLOWC_LEVELS`."""
+    w = frame.weight.to_numpy(float)
+    rows = []
+    for tag in ("unmitigated", "mitigated"):
+        lowc = frame[f"lowc_{tag}"].to_numpy(bool)
+        x, wl = frame[f"slowc_{tag}"].to_numpy(float)[lowc], w[lowc]
+        row = {"flight": tag, "encounters_with_lowc": int(lowc.sum()), "p_lowc": float(wl.sum() / w.sum())}
+        if lowc.any():
+            row |= {
+                "slowc_mean": float((wl * x).sum() / wl.sum()),
+                "slowc_median": _weighted_quantile(x, wl, 0.5),
+                "slowc_p90": _weighted_quantile(x, wl, 0.9),
+                **{f"share_slowc_ge_{v:g}": float(wl[x >= v].sum() / wl.sum()) for v in SLOWC_LEVELS},
+            }
+        rows.append(row)
+    return pd.DataFrame(rows)

@@ -257,7 +257,9 @@ def run(
         "t_first_departure_s": outcomes.first_departure(own0, own1, t),  # the first manoeuvre's first effect
         **{f"own_{k}_mitigated_{unit}": v for (k, unit), v in outcomes.flown_extremes(own1, t).items()},
     }
-    for tag, o in (("unmitigated", out0), ("mitigated", out1)):
+    corrective = alerter.levels[pilot.level - 1]
+    for tag, o, own_f, intr_f in (("unmitigated", out0, own0, intr), ("mitigated", out1, own1, intr1)):
+        cols[f"slowc_{tag}"] = outcomes.slowc(own_f, intr_f, corrective).max(axis=0)  # the worst step
         cols |= {
             f"nmac_{tag}": o.nmac,
             f"lowc_{tag}": o.lowc,

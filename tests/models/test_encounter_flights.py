@@ -1,6 +1,7 @@
 """Unmitigated and mitigated flights of weighted encounters (models.air.safety.flights)."""
 
 import numpy as np
+import pytest
 
 from models import units as u
 from models.air.resolution.resolvers import BandsResolver
@@ -228,3 +229,23 @@ def test_r6s_altitude_manoeuvre_climbs_or_descends_at_500_fpm_to_a_target_and_le
     moved = np.abs(own[-1, :, 2] - own[0, :, 2]) > 100 * u.FT
     assert moved.sum() >= 6 and set(np.asarray(ef.MANOEUVRES)[first[moved]]) <= {"climb", "descend"}
     assert np.abs(vz[-1, moved]).max() < 50 * u.FPM  # level again at the end
+
+
+def test_slowc_is_degas_formula_on_a_geometry_zero_outside_and_100_at_coincidence():
+    """DEGAS's SLoWC unit test formula (DMOD 4000 ft, tau_mod 35 s, h* 450 ft) on states: at the
+    closest point of a head-on pass (rdot 0) 100 ft apart and 100 ft above, r = HMD = 100 ft."""
+    from types import SimpleNamespace
+
+    ft = u.FT
+    th = SimpleNamespace(dthr=4000 * ft, tthr=35.0, zthr=450 * ft)
+    own = np.array([[[0.0, 0.0, 1000.0, 0.0, 50.0, 0.0]]])
+    intr = np.array([[[100 * ft, 0.0, 1000.0 + 100 * ft, 0.0, -50.0, 0.0]]])
+    hp = rp = 100 / 4000
+    vp = 100 / 450
+    fg1 = np.sqrt(hp**2 + (1 - hp**2) * vp**2)
+    want = (1 - np.sqrt(fg1**2 + (1 - fg1**2) * rp**2)) * 100
+    assert outcomes.slowc(own, intr, th)[0, 0] == pytest.approx(want)
+    assert outcomes.slowc(own, own.copy(), th)[0, 0] == pytest.approx(100.0)
+    far = intr.copy()
+    far[..., 2] += 500 * ft  # 600 ft apart vertically: outside h*
+    assert outcomes.slowc(own, far, th)[0, 0] == 0.0

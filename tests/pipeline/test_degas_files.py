@@ -123,6 +123,12 @@ def test_every_batch_writes_degas_files_that_give_its_ratios(tmp_path_factory):
     np.testing.assert_array_equal(_row(nom, "encId"), frame.encounter + 1)
     np.testing.assert_allclose(_row(mit, "hmd_ft"), frame.min_h_mitigated_ft)
     assert np.isnan(_row(nom, "tFirstManeuver")).all() and np.isfinite(_row(mit, "tFirstManeuver")).any()
+    # SLoWC: positive exactly in the encounters with a LoWC of the same flight, and its table
+    for tag in ("unmitigated", "mitigated"):
+        assert ((frame[f"slowc_{tag}"] > 0) == frame[f"lowc_{tag}"]).all()
+        assert frame[f"slowc_{tag}"].between(0, 100).all()
+    sev = pd.read_csv(runs[0] / "tables" / "safety_slowc.csv").set_index("flight")
+    assert sev.loc["mitigated", "slowc_mean"] < sev.loc["unmitigated", "slowc_mean"]
     for f in ("results_nom.mat", "results_mit.mat", "weights.mat"):
         assert (folder / f).read_bytes() == (runs[1] / "results" / "degas" / f).read_bytes()
 

@@ -89,6 +89,42 @@ def outcome(
     )
 
 
+def slowc(own: np.ndarray, intr: np.ndarray, th) -> np.ndarray:
+    """The severity of loss of well clear (DEGAS ``metricsLib/SLoWC``, its unit test's formula), per
+    step, of states (T, n, 6), against the thresholds ``th`` (DMOD and HMD* = ``th.dthr``, tau_mod =
+    ``th.tthr``, h* = ``th.zthr``):
+
+        S = max(DMOD, (sqrt((rdot tau_mod)^2 + 4 DMOD^2) - rdot tau_mod) / 2)
+        rp = min(r / S, 1),  hp = min(HMD / DMOD, 1),  vp = min(|dh| / h*, 1)
+        SLoWC = 100 (1 - FG(FG(hp, vp), rp)),   FG(a, b) = sqrt(a^2 + (1 - a^2) b^2)
+
+    with r the horizontal range, rdot its rate, HMD the projected horizontal miss distance and dh the
+    vertical separation: 0 outside any of the three volumes, 100 at coincidence.
+
+    Parameters
+    ----------
+    own, intr : numpy.ndarray
+        float (T, n, 6): states (m, m/s).
+    th : models.air.wellclear.dwc level thresholds
+        ``dthr``, ``tthr``, ``zthr`` (m, s, m).
+
+    Returns
+    -------
+    numpy.ndarray
+        float (T, n): SLoWC in [0, 100].
+    """
+    sx, sy, sz = (own[..., k] - intr[..., k] for k in range(3))
+    vx, vy = own[..., 3] - intr[..., 3], own[..., 4] - intr[..., 4]
+    r = np.hypot(sx, sy)
+    rdot = np.divide(sx * vx + sy * vy, r, out=np.zeros_like(r), where=r > 0)
+    big = np.maximum(th.dthr, 0.5 * (np.sqrt((rdot * th.tthr) ** 2 + 4 * th.dthr**2) - rdot * th.tthr))
+    rp = np.minimum(r / big, 1.0)
+    hp = np.minimum(wellclear.horizontal_dcpa(sx, sy, vx, vy) / th.dthr, 1.0)
+    vp = np.minimum(np.abs(sz) / th.zthr, 1.0)
+    fg = lambda a, b: np.sqrt(a * a + (1 - a * a) * b * b)  # noqa: E731
+    return 100.0 * (1.0 - fg(fg(hp, vp), rp))
+
+
 def first_departure(track: np.ndarray, flown: np.ndarray, t: np.ndarray, tol: float = 1e-6) -> np.ndarray:
     """Per encounter, the first time the flown states leave the track's (NaN: never), the manoeuvre's
     first effect one step after its command.
