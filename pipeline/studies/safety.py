@@ -56,6 +56,7 @@ COLUMNS = (
     + ["intruder_heading_deg", "rel_speed_tca_kt", "intruder_layer"]
     + [f"{c}_{tag}" for c in ("nmac", "lowc") for tag in ("unmitigated", "mitigated")]
     + ["min_h_unmitigated_ft", "min_h_mitigated_ft", "slowc_unmitigated", "slowc_mitigated"]
+    + ["intruder_turn_before_tca", "intruder_vertical_before_tca"]
 )
 
 
@@ -234,7 +235,7 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
     if not groups:
         raise SystemExit(f"error: {sweep}: no finished safety job ({FRAME}) found")
     swept = sorted({k for _, _, values, _ in groups.values() for k in values})
-    rows, samplings, alerts, severities = [], [], [], []
+    rows, samplings, alerts, severities, classes = [], [], [], [], []
     for label, (frame, cfg, values, sampling) in groups.items():
         sc = cfg["scenario"]
         seed, n_boot = int(sc["seed"]), int(sc["n_bootstrap"])
@@ -250,6 +251,7 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
         samplings.append(sampling.assign(**extra))
         alerts.append(metrics.alerting(frame).assign(**extra))
         severities.append(metrics.slowc_table(frame).assign(**extra))
+        classes.append(metrics.by_class(frame, n_boot, seed, labels).assign(**extra))
     first = next(iter(groups.values()))
     sc0 = first[1]["scenario"]
     title = sc0["title"] or sc0["name"]
@@ -262,6 +264,7 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
     files += tables.write_named(pd.concat(samplings, ignore_index=True), sweep, "safety_sampling", title)
     files += tables.write_named(pd.concat(alerts, ignore_index=True), sweep, "safety_alerting", title)
     files += tables.write_named(pd.concat(severities, ignore_index=True), sweep, "safety_slowc", title)
+    files += tables.write_named(pd.concat(classes, ignore_index=True), sweep, "safety_by_class", title)
 
     files += plot.draw_ratios(table, swept[0] if len(swept) == 1 else "group", "safety", title, sweep, dpi)
     files += plot.draw(

@@ -283,3 +283,51 @@ def slowc_table(frame: pd.DataFrame) -> pd.DataFrame:
             }
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+VMD_BINS_FT = (0.0, 100.0, 500.0, float("inf"))  # |VMD| at TCA: the pairing's inner VMD bins
+CLOSURE_BINS_KT = (0.0, 100.0, 200.0, 300.0, float("inf"))  # relative speed at TCA
+
+
+def _bin_labels(edges, unit: str) -> list[str]:
+    return [
+        f"{lo:g}-{hi:g} {unit}" if np.isfinite(hi) else f">= {lo:g} {unit}" for lo, hi in zip(edges[:-1], edges[1:])
+    ]
+
+
+def by_class(frame: pd.DataFrame, n_boot: int, seed: int, labels: dict) -> pd.DataFrame:
+    """Risk and LoWC ratios with their intervals by encounter class: whether the intruder manoeuvres
+    (turns or climbs / descends) before TCA (MIT LL's ``getNominalManeuvers.m``), the |VMD| bin and the
+    closure-rate bin at TCA.  A class without an unmitigated event has NaN ratios."""
+    classes = {
+        "intruder manoeuvre before TCA": np.where(
+            frame.intruder_turn_before_tca.to_numpy(bool) | frame.intruder_vertical_before_tca.to_numpy(bool),
+            "yes",
+            "no",
+        ),
+        "VMD at TCA (absolute)": pd.cut(frame.vmd_ft.abs(), VMD_BINS_FT, right=False, labels=_bin_labels(VMD_BINS_FT, "ft")),
+        "closure rate at TCA": pd.cut(
+            frame.rel_speed_tca_kt, CLOSURE_BINS_KT, right=False, labels=_bin_labels(CLOSURE_BINS_KT, "kt")
+        ),
+    }
+    rows = []
+    for cls, values in classes.items():
+        values = np.asarray(values, dtype=object)
+        for v in pd.unique(values[pd.notna(values)]):
+            part = frame[values == v]
+            m = safety_metrics(part, n_boot, seed, labels).set_index("metric")
+            row = {
+                "class": cls,
+                "value": str(v),
+                "encounters": len(part),
+                "weighted_share": float(part.weight.sum() / frame.weight.sum()),
+            }
+            for name in ("nmac", "lowc"):
+                row |= {
+                    f"{name}_events_unmitigated": int(m.loc[name, "events_unmitigated"]),
+                    f"{name}_ratio": m.loc[name, "ratio"],
+                    f"{name}_ratio_ci_low": m.loc[name, "ratio_ci_low"],
+                    f"{name}_ratio_ci_high": m.loc[name, "ratio_ci_high"],
+                }
+            rows.append(row)
+    return pd.DataFrame(rows).sort_values(["class", "value"], kind="stable").reset_index(drop=True)

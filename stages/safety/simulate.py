@@ -179,8 +179,11 @@ def draw_columns(b: Batch, k: int) -> dict:
     """The encounter table's columns of the draw itself (weight, miss distances, relative heading and
     speed, layers, states at the TCA step ``k``), in the file's units."""
     enc = b.enc
+    turns, vertical = outcomes.manoeuvres_before(enc.intruder, k)
     return {
         "weight": enc.weight,
+        "intruder_turn_before_tca": turns,  # getNominalManeuvers.m: a turn starts or stops before TCA
+        "intruder_vertical_before_tca": vertical,
         "hmd_ft": enc.hmd / u.FT,
         "vmd_ft": enc.vmd / u.FT,
         "intruder_heading_deg": np.degrees(enc.psi) % 360,

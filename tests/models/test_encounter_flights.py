@@ -249,3 +249,20 @@ def test_slowc_is_degas_formula_on_a_geometry_zero_outside_and_100_at_coincidenc
     far = intr.copy()
     far[..., 2] += 500 * ft  # 600 ft apart vertically: outside h*
     assert outcomes.slowc(own, far, th)[0, 0] == 0.0
+
+
+def test_an_intruder_manoeuvres_before_tca_when_a_turn_or_a_climb_starts_or_stops_before_it():
+    """getNominalManeuvers.m: a change of the turning (climbing) state before TCA."""
+    from models.air.safety.tracks import Tracks
+
+    T, k = 181, 150
+    t = np.arange(T, dtype=float)
+    trk = np.zeros((T, 4))
+    trk[50:, 1] = np.radians(2.0) * (t[50:] - 49)  # turns from 50 s on: before TCA
+    trk[160:, 2] = np.radians(2.0) * (t[160:] - 159)  # turns from 160 s on: after TCA
+    h = np.full((T, 4), 1000.0)
+    h[100:, 3] = 1000.0 + 2.0 * (t[100:] - 99)  # climbs from 100 s on
+    z = np.zeros((T, 4))
+    tr = Tracks(t=t, ids=(0, 1, 2, 3), x=z, y=z, h=h, trk=trk, tas=z + 50, vs=z)
+    turns, vertical = outcomes.manoeuvres_before(tr, k)
+    assert turns.tolist() == [False, True, False, False] and vertical.tolist() == [False, False, False, True]

@@ -39,6 +39,24 @@ def sweep(tmp_path_factory):
     return _multirun(tmp_path_factory.mktemp("safety"), *SMALL, "scenario.n_batches=2")
 
 
+def test_the_study_gives_ratios_by_encounter_class_and_the_severity_distribution(sweep):
+    """safety_by_class.csv: each class splits every encounter once (weighted shares sum to 1) and a
+    class's ratios are its encounters' own (recomputed here from the batches' files)."""
+    sweep, _ = sweep
+    jobs = sorted(p for p in sweep.iterdir() if (p / "manifest.json").is_file())
+    both = pd.concat([pd.read_parquet(j / "results" / "encounters.parquet") for j in jobs], ignore_index=True)
+    table = pd.read_csv(sweep / "safety_by_class.csv")
+    assert set(table["class"]) == {"intruder manoeuvre before TCA", "VMD at TCA (absolute)", "closure rate at TCA"}
+    for _, part in table.groupby("class"):
+        assert part.weighted_share.sum() == pytest.approx(1.0) and part.encounters.sum() == len(both)
+    row = table[(table["class"] == "intruder manoeuvre before TCA") & (table.value == "yes")].iloc[0]
+    sel = both[both.intruder_turn_before_tca | both.intruder_vertical_before_tca]
+    w = sel.weight
+    assert row.lowc_ratio == pytest.approx((w * sel.lowc_mitigated).sum() / (w * sel.lowc_unmitigated).sum())
+    sev = pd.read_csv(sweep / "safety_slowc.csv")
+    assert set(sev.flight) == {"unmitigated", "mitigated"} and (sev.slowc_mean.dropna().between(0, 100)).all()
+
+
 def test_one_job_per_batch_and_the_metrics_over_all_of_them(sweep):
     sweep, done = sweep
     jobs = sorted(p for p in sweep.iterdir() if (p / "manifest.json").is_file())

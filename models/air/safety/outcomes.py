@@ -125,6 +125,32 @@ def slowc(own: np.ndarray, intr: np.ndarray, th) -> np.ndarray:
     return 100.0 * (1.0 - fg(fg(hp, vp), rp))
 
 
+def manoeuvres_before(tr, k: int, tol: float = 1e-6) -> tuple[np.ndarray, np.ndarray]:
+    """Whether each track starts or stops a turn, and a climb or descent, before step ``k`` (MIT LL's
+    ``getNominalManeuvers.m``: a manoeuvre time is a change of the turning -- or climbing -- state
+    between seconds, and the aircraft manoeuvres before TCA when one comes before it).
+
+    Parameters
+    ----------
+    tr : Tracks
+        The tracks (T, n): their track angle (rad) and altitude (m).
+    k : int
+        The TCA step.
+    tol : float
+        The change per second still counted as none (rad, m).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        bool (n,) each: a horizontal and a vertical manoeuvre before the TCA.
+    """
+    turning = np.abs(np.angle(np.exp(1j * np.diff(tr.trk, axis=0)))) > tol  # (T - 1, n)
+    climbing = np.abs(np.diff(tr.h, axis=0)) > tol
+    # the state changes between its entries j and j + 1: MATLAB's time j + 1 against the 1-based TCA k + 1
+    before = lambda state: (np.diff(state.astype(np.int8), axis=0) != 0)[:k].any(axis=0)  # noqa: E731
+    return before(turning), before(climbing)
+
+
 def first_departure(track: np.ndarray, flown: np.ndarray, t: np.ndarray, tol: float = 1e-6) -> np.ndarray:
     """Per encounter, the first time the flown states leave the track's (NaN: never), the manoeuvre's
     first effect one step after its command.
