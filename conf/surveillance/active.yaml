@@ -21,6 +21,10 @@ altitude_sd_ft: 29.0         # Mode C replies in 100 ft steps: 100 / sqrt(12)
 range_sd_ft: 50.0            # assumption
 azimuth_sd_deg: 9.0          # assumption: TCAS bearing error of about 9 deg rms
 elevation_sd_deg: null
+error_tau_s: null
+altitude_quantum_ft: null
+near_range_nmi: null
+p_detect_far: null
 tracker:
   accel_sd_h_mps2: 1.0
   accel_sd_v_mps2: 0.5

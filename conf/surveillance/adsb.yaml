@@ -20,6 +20,10 @@ altitude_sd_ft: 25.0         # assumption: 25 ft pressure-altitude reporting and
 range_sd_ft: null
 azimuth_sd_deg: null
 elevation_sd_deg: null
+error_tau_s: null           # white errors, drawn anew at every report
+altitude_quantum_ft: null
+near_range_nmi: null
+p_detect_far: null
 tracker:
   accel_sd_h_mps2: 1.0       # assumption: manoeuvre noise of the constant-velocity filter
   accel_sd_v_mps2: 0.5

@@ -18,4 +18,8 @@ altitude_sd_ft: null
 range_sd_ft: null
 azimuth_sd_deg: null
 elevation_sd_deg: null
+error_tau_s: null
+altitude_quantum_ft: null
+near_range_nmi: null
+p_detect_far: null
 tracker: null

@@ -20,6 +20,10 @@ altitude_sd_ft: null
 range_sd_ft: 50.0             # assumption
 azimuth_sd_deg: 1.0           # assumption
 elevation_sd_deg: 1.0         # assumption
+error_tau_s: null
+altitude_quantum_ft: null
+near_range_nmi: null
+p_detect_far: null
 tracker:
   accel_sd_h_mps2: 1.0
   accel_sd_v_mps2: 0.5

@@ -6,7 +6,7 @@ from __future__ import annotations
 from config.checks import expect as _check
 from config.checks import non_negative as _non_negative
 from config.checks import positive as _positive
-from config.surveillance.schema import _NEEDS, NACP_EPU_M, NACV_H_MPS, SurveillanceConf, SurveillanceKind
+from config.surveillance.schema import _ADSB_ONLY, _NEEDS, NACP_EPU_M, NACV_H_MPS, SurveillanceConf, SurveillanceKind
 
 
 def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance") -> None:
@@ -32,6 +32,43 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance")
         "a field of regard in [0, 180] deg",
     )
     _check(0.0 < c.p_detect <= 1.0, f"{prefix}.p_detect", c.p_detect, "a probability in (0, 1]")
+    if c.kind != SurveillanceKind.adsb:
+        for key in _ADSB_ONLY:
+            _check(
+                getattr(c, key) is None,
+                f"{prefix}.{key}",
+                getattr(c, key),
+                f"null: surveillance kind {c.kind.value} has no such error",
+            )
+    else:
+        if c.error_tau_s is not None:
+            _check(
+                0 < c.error_tau_s <= 3600,
+                f"{prefix}.error_tau_s",
+                c.error_tau_s,
+                "a correlation time in (0, 3600] s (null: white)",
+            )
+        if c.altitude_quantum_ft is not None:
+            _check(
+                0 < c.altitude_quantum_ft <= 500,
+                f"{prefix}.altitude_quantum_ft",
+                c.altitude_quantum_ft,
+                "a step in (0, 500] ft (null: none)",
+            )
+        _check(
+            (c.near_range_nmi is None) == (c.p_detect_far is None),
+            f"{prefix}.p_detect_far" if c.near_range_nmi is not None else f"{prefix}.near_range_nmi",
+            c.p_detect_far if c.near_range_nmi is not None else c.near_range_nmi,
+            "near_range_nmi and p_detect_far together (or both null)",
+        )
+        if c.near_range_nmi is not None:
+            _check(
+                0 < c.near_range_nmi <= c.range_nmi,
+                f"{prefix}.near_range_nmi",
+                c.near_range_nmi,
+                f"a range in (0, range_nmi={c.range_nmi:g}] NM",
+            )
+            _check(0 < c.p_detect_far <= 1, f"{prefix}.p_detect_far", c.p_detect_far, "a probability in (0, 1]")
     if c.kind == SurveillanceKind.adsb:
         _check(c.nacp in NACP_EPU_M, f"{prefix}.nacp", c.nacp, f"a NACp category in {sorted(NACP_EPU_M)}")
         _check(c.nacv in NACV_H_MPS, f"{prefix}.nacv", c.nacv, f"a NACv category in {sorted(NACV_H_MPS)}")

@@ -33,6 +33,10 @@ def sensor_of(c: SurveillanceConf):
         sigma_range=sd(c.range_sd_ft, u.FT),
         sigma_az=sd(c.azimuth_sd_deg, u.DEG),
         sigma_el=sd(c.elevation_sd_deg, u.DEG),
+        tau=0.0 if c.error_tau_s is None else float(c.error_tau_s),
+        alt_quantum=sd(c.altitude_quantum_ft, u.FT),
+        near_range=math.inf if c.near_range_nmi is None else float(c.near_range_nmi) * u.NMI,
+        p_detect_far=float(c.p_detect) if c.p_detect_far is None else float(c.p_detect_far),
     )
 
 

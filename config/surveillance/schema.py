@@ -67,9 +67,19 @@ class SurveillanceConf:
     """radar / active"""
     elevation_sd_deg: Optional[float] = MISSING
     """radar"""
+    error_tau_s: Optional[float] = MISSING
+    """adsb: correlation time of the horizontal position and velocity errors, a first-order Gauss-Markov
+    process (DO-365 Appendix Q: 300 s; null: white, drawn anew at every report)"""
+    altitude_quantum_ft: Optional[float] = MISSING
+    """adsb: the reported altitude rounded to this step (DO-365 Appendix Q: 25 ft; null: not rounded)"""
+    near_range_nmi: Optional[float] = MISSING
+    """adsb: p_detect within this range, p_detect_far beyond it (null: p_detect everywhere)"""
+    p_detect_far: Optional[float] = MISSING
+    """adsb: the probability of a due report beyond near_range_nmi"""
     tracker: Optional[TrackerConf] = MISSING
 
 
+_ADSB_ONLY = ("error_tau_s", "altitude_quantum_ft", "near_range_nmi", "p_detect_far")  # null for the other kinds
 _NEEDS = {
     SurveillanceKind.adsb: ("nacp", "nacv", "altitude_sd_ft"),
     SurveillanceKind.radar: ("range_sd_ft", "azimuth_sd_deg", "elevation_sd_deg"),

@@ -10,6 +10,11 @@ and ``DIR/safety_alerting.csv`` (DO-365's corrective alerting times, ``--alertin
 ``--early-alerting-time``); the LoWC is DEGAS's ``wcv``.  Files not in DEGAS's format: one line naming
 the file and field, exit 2, no table.
 
+``sensor NAME --n N --seconds S --seed K --out FILE.parquet`` writes the raw measurement errors the
+surveillance group ``NAME`` draws along straight tracks (:func:`sensor_frame`): columns ``track,
+t_s, err_e_m, err_n_m, err_u_m, err_ve_mps, err_vn_mps, err_vu_mps``, NaN where no report (and for
+velocities a sensor does not measure).
+
 ``MODEL`` (or ``--model MODEL``) is a shipped model's name (``encounter_models.MODELS``: the manned
 intruder models and the HALE / MALE / LEPR ownship models) or a parameter file's path.
 
@@ -174,6 +179,51 @@ def _degas_metrics(args) -> str:
     )
 
 
+SENSOR_COLUMNS = ("err_e_m", "err_n_m", "err_u_m", "err_ve_mps", "err_vn_mps", "err_vu_mps")
+SENSOR_GEOMETRY = (100 * 1852 / 3600, 5 * 1852.0)  # ownship 100 kt north; intruder 5 NM east, the same velocity
+
+
+def sensor_frame(sensor, n: int, seconds: int, seed: int) -> pd.DataFrame:
+    """The raw measurement errors (report less truth, ENU, SI) a sensor draws on ``n`` pairs of straight
+    tracks: the ownship flying north at 100 kt, the intruder 5 NM to its east on the same velocity
+    (inside every shipped sensor's coverage), one row per track and second, NaN where no report."""
+    from models.air.surveillance.sensors import measure  # lazy: start-up, only this command needs it
+
+    speed, east = SENSOR_GEOMETRY
+    t = np.arange(seconds + 1, dtype=float)
+    own = np.zeros((len(t), n, 6))
+    own[..., 1], own[..., 2], own[..., 4] = speed * t[:, None], 1000.0, speed
+    intr = own.copy()
+    intr[..., 0] = east
+    z, _ = measure(sensor, own, intr, 1.0, np.random.default_rng(seed))
+    err = np.full((len(t), n, 6), np.nan)
+    err[..., : z.shape[-1]] = z - intr[..., : z.shape[-1]]
+    frame = {"track": np.tile(np.arange(n), len(t)), "t_s": np.repeat(t, n)}
+    frame |= {c: err[..., k].ravel() for k, c in enumerate(SENSOR_COLUMNS)}
+    return pd.DataFrame(frame).sort_values(["track", "t_s"], kind="stable").reset_index(drop=True)
+
+
+def _sensor(args) -> str:
+    """``daa-encounters sensor NAME``: a surveillance group's raw errors as Parquet."""
+    from config.surveillance.models import sensor_of  # lazy: start-up, only this command needs it
+    from pipeline.compose import project_config  # lazy: start-up (hydra), only this command needs it
+
+    if not 1 <= args.n <= 100_000:
+        raise UserError(f"--n: got {args.n}; expected 1 to 100000 tracks")
+    if not 1 <= args.seconds <= 3600:
+        raise UserError(f"--seconds: got {args.seconds}; expected 1 to 3600 s")
+    if args.n * (args.seconds + 1) > 20_000_000:
+        raise UserError(f"--n: got {args.n} tracks of {args.seconds} s; expected at most 20000000 rows in all")
+    if args.seed < 0:
+        raise UserError(f"--seed: got {args.seed}; expected a seed >= 0")
+    sensor = sensor_of(project_config(["scenario=safety_uncor", "detector=do365b", f"surveillance={args.name}"]).surveillance)
+    if sensor is None:
+        raise UserError(f"name: got {args.name!r} (perfect surveillance draws no error); expected a sensor")
+    out = _out_file(args.out)
+    path = io.write_parquet(out, sensor_frame(sensor, args.n, args.seconds, args.seed))
+    return f"sensor errors: {path} ({args.n} tracks of {args.seconds} s, surveillance={args.name}, seed {args.seed})"
+
+
 MODEL_HELP = "a shipped encounter model's name (e.g. uncor_1200code_v2p1, male_uncor) or a parameter file's path"
 
 
@@ -207,8 +257,16 @@ def main(argv=None) -> int:
     d.add_argument("--seed", type=int, default=0)
     d.add_argument("--alerting-time", type=float, default=55.0, help="s: DO-365's corrective alerting time")
     d.add_argument("--early-alerting-time", type=float, default=75.0, help="s: DO-365's corrective early alerting time")
+    z = sub.add_parser(
+        "sensor", help="the raw measurement errors of a surveillance group on straight tracks, as Parquet"
+    )
+    z.add_argument("name", help="a surveillance group (conf/surveillance/: adsb, adsb_sc228, radar, active)")
+    z.add_argument("--n", type=int, required=True)
+    z.add_argument("--seconds", type=int, required=True)
+    z.add_argument("--seed", type=int, required=True)
+    z.add_argument("--out", required=True)
     args = ap.parse_args(argv)
-    run = {"tracks": _tracks, "sample": _sample, "degas-metrics": _degas_metrics}[args.command]
+    run = {"tracks": _tracks, "sample": _sample, "degas-metrics": _degas_metrics, "sensor": _sensor}[args.command]
     return cli_main(lambda: run(args))
 
 

@@ -305,7 +305,9 @@ def by_class(frame: pd.DataFrame, n_boot: int, seed: int, labels: dict) -> pd.Da
             "yes",
             "no",
         ),
-        "VMD at TCA (absolute)": pd.cut(frame.vmd_ft.abs(), VMD_BINS_FT, right=False, labels=_bin_labels(VMD_BINS_FT, "ft")),
+        "VMD at TCA (absolute)": pd.cut(
+            frame.vmd_ft.abs(), VMD_BINS_FT, right=False, labels=_bin_labels(VMD_BINS_FT, "ft")
+        ),
         "closure rate at TCA": pd.cut(
             frame.rel_speed_tca_kt, CLOSURE_BINS_KT, right=False, labels=_bin_labels(CLOSURE_BINS_KT, "kt")
         ),

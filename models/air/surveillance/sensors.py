@@ -9,6 +9,11 @@ elevation within +-``el_half``).  Reports are Gaussian, and each carries its cov
   categories: a 95 % horizontal bound B gives sigma = B / 2.4477 per axis (the 95 % radius of a
   circular normal, sqrt(-2 ln 0.05) sigma); altitude and vertical rate with their own sigmas; the
   report describes the state ``latency`` s earlier (x(t - L) = x(t) - L v(t), not compensated).
+  With ``tau`` the horizontal errors are a first-order Gauss-Markov process, e(t + dt) = phi e(t) +
+  sqrt(1 - phi^2) sigma w, phi = exp(-dt / tau), stationary from the first step (DO-365 Appendix Q
+  as DEGAS's ``SC228_AdsbModel`` flies it: tau 300 s, so that over an encounter the error is nearly a
+  bias); with ``alt_quantum`` the reported altitude is rounded to it (R: its q^2 / 12); a due report
+  arrives with ``p_detect`` within ``near_range`` and ``p_detect_far`` beyond.
 * ``radar`` -- an air-to-air radar on the ownship: slant range, azimuth and elevation with sigmas
   (sigma_r, sigma_az, sigma_el), converted to an ENU relative position; R = J diag(sigma^2) J^T,
   J the Jacobian of the conversion at the report.
@@ -47,6 +52,10 @@ class Sensor:
     sigma_range: float = 0.0  # radar, active (slant range)
     sigma_az: float = 0.0  # radar, active (bearing)
     sigma_el: float = 0.0  # radar
+    tau: float = 0.0  # adsb: s, Gauss-Markov correlation of the horizontal errors (0: white)
+    alt_quantum: float = 0.0  # adsb: m, the reported altitude's step (0: not rounded)
+    near_range: float = float("inf")  # adsb: m, p_detect within it, p_detect_far beyond
+    p_detect_far: float = 1.0
 
     @property
     def measures_velocity(self) -> bool:
@@ -129,13 +138,27 @@ def measure(s: Sensor, own: np.ndarray, intr: np.ndarray, dt: float, rng: np.ran
     T, n = intr.shape[:2]
     every = max(1, int(round(s.update / dt)))
     due = (np.arange(T) % every == 0)[:, None] & covered(s, own, intr)
-    due &= rng.random((T, n)) < s.p_detect
+    if np.isfinite(s.near_range):
+        near = np.linalg.norm(intr[..., :3] - own[..., :3], axis=-1) <= s.near_range
+        due &= rng.random((T, n)) < np.where(near, s.p_detect, s.p_detect_far)
+    else:
+        due &= rng.random((T, n)) < s.p_detect
     if s.kind == "adsb":
         truth = intr.copy()
         truth[..., :3] -= s.latency * intr[..., 3:]
         sig = np.array([s.sigma_pos_h, s.sigma_pos_h, s.sigma_pos_v, s.sigma_vel_h, s.sigma_vel_h, s.sigma_vel_v])
-        z = truth + rng.standard_normal((T, n, 6)) * sig
-        R = np.broadcast_to(np.diag(sig**2), (T, n, 6, 6)).copy()
+        noise = rng.standard_normal((T, n, 6))
+        if s.tau > 0:  # horizontal errors Gauss-Markov along each track, stationary from its first step
+            phi, kick = np.exp(-dt / s.tau), np.sqrt(1 - np.exp(-2 * dt / s.tau))
+            h = [0, 1, 3, 4]
+            for k in range(1, T):
+                noise[k, :, h] = phi * noise[k - 1, :, h] + kick * noise[k, :, h]
+        z = truth + noise * sig
+        var = sig**2
+        if s.alt_quantum > 0:
+            z[..., 2] = np.round(z[..., 2] / s.alt_quantum) * s.alt_quantum
+            var[2] += s.alt_quantum**2 / 12
+        R = np.broadcast_to(np.diag(var), (T, n, 6, 6)).copy()
     else:
         d = intr[..., :3] - own[..., :3]
         horiz = np.hypot(d[..., 0], d[..., 1])

@@ -294,9 +294,11 @@ solver:
   vs_margin_fpm: 300.0
 surveillance:
   alerter_index: null
+  altitude_quantum_ft: null
   altitude_sd_ft: null
   azimuth_sd_deg: null
   elevation_sd_deg: null
+  error_tau_s: null
   field_of_regard_az_deg: null
   field_of_regard_el_deg: null
   kind: perfect
@@ -304,7 +306,9 @@ surveillance:
   nacp: null
   nacv: null
   name: perfect
+  near_range_nmi: null
   p_detect: null
+  p_detect_far: null
   range_nmi: null
   range_sd_ft: null
   tracker: null
