@@ -21,6 +21,10 @@ altitude_sd_ft: 29.0         # Mode C replies in 100 ft steps: 100 / sqrt(12)
 range_sd_ft: 50.0            # assumption
 azimuth_sd_deg: 9.0          # assumption: TCAS bearing error of about 9 deg rms
 elevation_sd_deg: null
+range_bias_sd_ft: null
+azimuth_bias_sd_deg: null
+elevation_bias_sd_deg: null
+min_range_ft: null
 error_tau_s: null
 altitude_quantum_ft: null
 near_range_nmi: null

@@ -20,6 +20,10 @@ altitude_sd_ft: null
 range_sd_ft: 50.0             # assumption
 azimuth_sd_deg: 1.0           # assumption
 elevation_sd_deg: 1.0         # assumption
+range_bias_sd_ft: null
+azimuth_bias_sd_deg: null
+elevation_bias_sd_deg: null
+min_range_ft: null
 error_tau_s: null
 altitude_quantum_ft: null
 near_range_nmi: null

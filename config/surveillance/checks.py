@@ -6,7 +6,15 @@ from __future__ import annotations
 from config.checks import expect as _check
 from config.checks import non_negative as _non_negative
 from config.checks import positive as _positive
-from config.surveillance.schema import _ADSB_ONLY, _NEEDS, NACP_EPU_M, NACV_H_MPS, SurveillanceConf, SurveillanceKind
+from config.surveillance.schema import (
+    _ADSB_ONLY,
+    _NEEDS,
+    _RANGING_ONLY,
+    NACP_EPU_M,
+    NACV_H_MPS,
+    SurveillanceConf,
+    SurveillanceKind,
+)
 
 
 def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance") -> None:
@@ -69,6 +77,15 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance")
                 f"a range in (0, range_nmi={c.range_nmi:g}] NM",
             )
             _check(0 < c.p_detect_far <= 1, f"{prefix}.p_detect_far", c.p_detect_far, "a probability in (0, 1]")
+    ranging = c.kind in (SurveillanceKind.radar, SurveillanceKind.active)
+    for key in _RANGING_ONLY + ("elevation_bias_sd_deg",):
+        v = getattr(c, key)
+        usable = ranging and (key != "elevation_bias_sd_deg" or c.kind == SurveillanceKind.radar)
+        if not usable:
+            _check(v is None, f"{prefix}.{key}", v, f"null: surveillance kind {c.kind.value} has no such error")
+        elif v is not None:
+            top = 6076.0 if key.endswith("_ft") else 45.0
+            _check(0 <= v <= top, f"{prefix}.{key}", v, f"a value in [0, {top:g}] (null: none)")
     if c.kind == SurveillanceKind.adsb:
         _check(c.nacp in NACP_EPU_M, f"{prefix}.nacp", c.nacp, f"a NACp category in {sorted(NACP_EPU_M)}")
         _check(c.nacv in NACV_H_MPS, f"{prefix}.nacv", c.nacv, f"a NACv category in {sorted(NACV_H_MPS)}")

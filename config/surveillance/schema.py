@@ -67,6 +67,14 @@ class SurveillanceConf:
     """radar / active"""
     elevation_sd_deg: Optional[float] = MISSING
     """radar"""
+    range_bias_sd_ft: Optional[float] = MISSING
+    """radar / active: sigma of a range bias drawn once per encounter (null: none)"""
+    azimuth_bias_sd_deg: Optional[float] = MISSING
+    """radar / active: the same for the bearing"""
+    elevation_bias_sd_deg: Optional[float] = MISSING
+    """radar: the same for the elevation"""
+    min_range_ft: Optional[float] = MISSING
+    """radar / active: no report closer than this (null: none)"""
     error_tau_s: Optional[float] = MISSING
     """adsb: correlation time of the horizontal position and velocity errors, a first-order Gauss-Markov
     process (DO-365 Appendix Q: 300 s; null: white, drawn anew at every report)"""
@@ -80,6 +88,7 @@ class SurveillanceConf:
 
 
 _ADSB_ONLY = ("error_tau_s", "altitude_quantum_ft", "near_range_nmi", "p_detect_far")  # null for the other kinds
+_RANGING_ONLY = ("range_bias_sd_ft", "azimuth_bias_sd_deg", "min_range_ft")  # radar and active; null otherwise
 _NEEDS = {
     SurveillanceKind.adsb: ("nacp", "nacv", "altitude_sd_ft"),
     SurveillanceKind.radar: ("range_sd_ft", "azimuth_sd_deg", "elevation_sd_deg"),

@@ -216,7 +216,9 @@ def _sensor(args) -> str:
         raise UserError(f"--n: got {args.n} tracks of {args.seconds} s; expected at most 20000000 rows in all")
     if args.seed < 0:
         raise UserError(f"--seed: got {args.seed}; expected a seed >= 0")
-    sensor = sensor_of(project_config(["scenario=safety_uncor", "detector=do365b", f"surveillance={args.name}"]).surveillance)
+    sensor = sensor_of(
+        project_config(["scenario=safety_uncor", "detector=do365b", f"surveillance={args.name}"]).surveillance
+    )
     if sensor is None:
         raise UserError(f"name: got {args.name!r} (perfect surveillance draws no error); expected a sensor")
     out = _out_file(args.out)

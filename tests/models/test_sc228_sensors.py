@@ -69,3 +69,35 @@ def test_an_adsb_error_field_on_another_sensor_is_refused():
     with pytest.raises(UserError) as err:
         compose_config("scenario=safety_uncor", "detector=do365b", "surveillance=radar", "surveillance.error_tau_s=300")
     assert "surveillance.error_tau_s" in str(err.value)
+
+
+def test_a_radar_bias_stays_within_an_encounter_and_differs_between_them(tmp_path):
+    """radar_sc228 (SC228_RadarModel): the intruder 5 NM abeam, so the range error lies east; per
+    encounter the mean error is its bias (sigma 15.24 m), the spread about it the random error
+    (21.34 m); the radar without biases has encounter means near 0."""
+    means = {}
+    for name in ("radar_sc228", "radar"):
+        f = tmp_path / f"{name}.parquet"
+        assert main(["sensor", name, "--n", "400", "--seconds", "120", "--seed", "5", "--out", str(f)]) == 0
+        frame = pd.read_parquet(f)
+        by = frame.groupby("track").err_e_m
+        means[name] = by.mean()
+        if name == "radar_sc228":
+            assert by.std().median() == pytest.approx(21.34, rel=0.1)
+            assert means[name].std() == pytest.approx(15.24, rel=0.15)
+    assert means["radar"].std() < 3.0  # 50 ft of white noise over 121 reports: about 1.4 m
+
+
+def test_the_sc228_radar_sees_nothing_closer_than_4000_ft():
+    from config.surveillance.models import sensor_of
+    from models.air.surveillance.sensors import measure
+    from pipeline.compose import project_config
+
+    s = sensor_of(project_config(["scenario=safety_uncor", "detector=do365b", "surveillance=radar_sc228"]).surveillance)
+    own = np.zeros((30, 50, 6))
+    own[..., 4] = 50.0
+    intr = own.copy()
+    for east_ft, seen in ((3000.0, False), (5000.0, True)):
+        intr[..., 0] = east_ft * 0.3048
+        z, _ = measure(s, own, intr, 1.0, np.random.default_rng(0))
+        assert np.isfinite(z).any() == seen

@@ -21,6 +21,11 @@ elevation within +-``el_half``).  Reports are Gaussian, and each carries its cov
   intruder's reported altitude; the horizontal range from the slant range and the altitude
   difference; R as for the radar in the horizontal plane, the altitude sigma vertically.
 
+Radar and active reports may carry biases (DO-365 Appendix Q as DEGAS's ``SC228_RadarModel`` draws
+them): a range, bearing and elevation error drawn once per encounter with ``bias_range``,
+``bias_az``, ``bias_el``, added to every report of it; R then holds sigma^2 + bias^2 (DEGAS's
+reported covariance).  No report comes closer than ``min_range``.
+
 The ownship's own navigation is taken as exact.  Reports are (T, n, m) arrays, NaN where there is
 none.
 """
@@ -56,6 +61,10 @@ class Sensor:
     alt_quantum: float = 0.0  # adsb: m, the reported altitude's step (0: not rounded)
     near_range: float = float("inf")  # adsb: m, p_detect within it, p_detect_far beyond
     p_detect_far: float = 1.0
+    bias_range: float = 0.0  # radar, active: m, sigma of a range bias drawn once per encounter
+    bias_az: float = 0.0  # radar, active: rad, the same for the bearing
+    bias_el: float = 0.0  # radar: rad, the same for the elevation
+    min_range: float = 0.0  # radar, active: m, no report closer (DEGAS's RCPR range)
 
     @property
     def measures_velocity(self) -> bool:
@@ -162,13 +171,25 @@ def measure(s: Sensor, own: np.ndarray, intr: np.ndarray, dt: float, rng: np.ran
     else:
         d = intr[..., :3] - own[..., :3]
         horiz = np.hypot(d[..., 0], d[..., 1])
-        r = np.hypot(horiz, d[..., 2]) + s.sigma_range * rng.standard_normal((T, n))
+        slant = np.hypot(horiz, d[..., 2])
+        if s.min_range > 0:
+            due &= slant >= s.min_range
+        r = slant + s.sigma_range * rng.standard_normal((T, n))
         az = np.arctan2(d[..., 0], d[..., 1]) + s.sigma_az * rng.standard_normal((T, n))
+        el = np.arctan2(d[..., 2], horiz) + (s.sigma_el * rng.standard_normal((T, n)) if s.kind == "radar" else 0.0)
+        if s.bias_range > 0 or s.bias_az > 0 or s.bias_el > 0:  # one draw per encounter, on every report
+            r = r + s.bias_range * rng.standard_normal(n)
+            az = az + s.bias_az * rng.standard_normal(n)
+            el = el + s.bias_el * rng.standard_normal(n)
+        var_r, var_az, var_el = (
+            s.sigma_range**2 + s.bias_range**2,
+            s.sigma_az**2 + s.bias_az**2,
+            s.sigma_el**2 + s.bias_el**2,
+        )
         if s.kind == "radar":
-            el = np.arctan2(d[..., 2], horiz) + s.sigma_el * rng.standard_normal((T, n))
             rel = _polar_to_enu(r, az, el)
             J = _polar_jacobian(r, az, el)
-            R = J @ (np.diag([s.sigma_range**2, s.sigma_az**2, s.sigma_el**2]) @ np.swapaxes(J, -1, -2))
+            R = J @ (np.diag([var_r, var_az, var_el]) @ np.swapaxes(J, -1, -2))
         else:  # active: the reported altitude gives the vertical, the slant range the horizontal
             alt = intr[..., 2] + s.sigma_pos_v * rng.standard_normal((T, n))
             dz = alt - own[..., 2]
@@ -178,7 +199,7 @@ def measure(s: Sensor, own: np.ndarray, intr: np.ndarray, dt: float, rng: np.ran
             J2[..., 0, 0], J2[..., 0, 1] = np.sin(az), rh * np.cos(az)
             J2[..., 1, 0], J2[..., 1, 1] = np.cos(az), -rh * np.sin(az)
             R = np.zeros((T, n, 3, 3))
-            R[..., :2, :2] = J2 @ (np.diag([s.sigma_range**2, s.sigma_az**2]) @ np.swapaxes(J2, -1, -2))
+            R[..., :2, :2] = J2 @ (np.diag([var_r, var_az]) @ np.swapaxes(J2, -1, -2))
             R[..., 2, 2] = s.sigma_pos_v**2
         z = own[..., :3] + rel
     z = np.where(due[..., None], z, np.nan)

@@ -239,19 +239,23 @@ surveillance:
   alerter_index: null
   altitude_quantum_ft: null
   altitude_sd_ft: null
+  azimuth_bias_sd_deg: null
   azimuth_sd_deg: null
+  elevation_bias_sd_deg: null
   elevation_sd_deg: null
   error_tau_s: null
   field_of_regard_az_deg: null
   field_of_regard_el_deg: null
   kind: perfect
   latency_s: null
+  min_range_ft: null
   nacp: null
   nacv: null
   name: perfect
   near_range_nmi: null
   p_detect: null
   p_detect_far: null
+  range_bias_sd_ft: null
   range_nmi: null
   range_sd_ft: null
   tracker: null
