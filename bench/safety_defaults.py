@@ -46,6 +46,14 @@ def _sweep(tree: Path, overrides: list[str], n: int, batches: int, tmp: Path, ex
     return pd.concat(frames, ignore_index=True)
 
 
+def emit(text: str, markdown: str | None) -> int:
+    """Print a bench's table and write it to ``markdown`` when given; the exit status 0."""
+    print(text)
+    if markdown:
+        Path(markdown).write_text(text)
+    return 0
+
+
 def _row(label: str, frame, n_boot: int) -> dict:
     from stages.safety import metrics
 
@@ -88,10 +96,7 @@ def main(argv=None) -> int:
             rows.append(_row(label, _sweep(ROOT, over, a.n, a.batches, tmp), a.n_boot))
     table = pd.DataFrame(rows).to_markdown(index=False)
     text = f"Written by `python bench/safety_defaults.py --n {a.n} --batches {a.batches} --old {a.old}`; ratios with 95 % bootstrap intervals.\n\n{table}\n"
-    print(text)
-    if a.markdown:
-        Path(a.markdown).write_text(text)
-    return 0
+    return emit(text, a.markdown)
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from bench.safety_defaults import _row, _sweep  # noqa: E402
+from bench.safety_defaults import _row, _sweep, emit  # noqa: E402
 
 SAMPLE = ROOT.parent / "shared" / "degas_sample"
 
@@ -52,10 +52,7 @@ def main(argv=None) -> int:
         f"Written by `python bench/safety_degas.py --n {a.n} --batches {a.batches}`; ratios with 95 % "
         "bootstrap intervals, both rows by the same code.\n\n" + table + "\n"
     )
-    print(text)
-    if a.markdown:
-        Path(a.markdown).write_text(text)
-    return 0
+    return emit(text, a.markdown)
 
 
 if __name__ == "__main__":

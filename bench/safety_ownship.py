@@ -36,7 +36,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from bench.checkout import checkout  # noqa: E402
-from bench.safety_defaults import _row, _sweep  # noqa: E402
+from bench.safety_defaults import _row, _sweep, emit  # noqa: E402
 
 AS_BEFORE = [
     "scenario.ownship.turn_rate_deg_s=30",
@@ -192,10 +192,7 @@ def main(argv=None) -> int:
         d = {e: _ratio(frame, "mitigated", e) - _ratio(new, "mitigated", e) for e in ("nmac", "lowc")}
         lines.append(f"| {label} (against row 9) | other encounters: unpaired | {d['nmac']:+.3f} | {d['lowc']:+.3f} |")
     text = "\n".join(lines) + "\n"
-    print(text)
-    if a.markdown:
-        Path(a.markdown).write_text(text)
-    return 0
+    return emit(text, a.markdown)
 
 
 if __name__ == "__main__":

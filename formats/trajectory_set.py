@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import gzip
 import io as _io
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -25,6 +24,7 @@ import pandas as pd
 
 from config.errors import InputError
 from models import units as u
+from models.air.flight.pointmass import State
 
 METADATA_COLUMNS = (
     "filename",
@@ -38,20 +38,6 @@ METADATA_COLUMNS = (
     "trackId",
 )
 TRAJECTORY_COLUMNS = ("ID", "Time", "lat", "lon", "alt_AGL_ft", "speed_kts", "heading_deg", "dh_fpm", "alt_MSL_ft")
-
-
-@dataclass(frozen=True)
-class Trajectory:
-    """One trajectory, SI, 1 s apart: east / north (m) about its first point, altitude AGL (m), true
-    heading (rad), airspeed and vertical speed (m/s)."""
-
-    name: str
-    x: np.ndarray
-    y: np.ndarray
-    h: np.ndarray
-    trk: np.ndarray
-    tas: np.ndarray
-    vs: np.ndarray
 
 
 def _csv(path: Path, what: str) -> pd.DataFrame:
@@ -114,9 +100,11 @@ def files_of(folder) -> tuple[Path, ...]:
     return (folder / "metadata.csv", *(trajectory_file(folder, str(n)) for n in meta.filename))
 
 
-def read_trajectory(path: Path, speed_range_kt: tuple | None = None) -> Trajectory:
+def read_trajectory(path: Path, speed_range_kt: tuple | None = None) -> State:
     """One trajectory file, checked: its columns, finite numbers, time increasing by 1 s, a positive
-    airspeed (inside ``speed_range_kt`` when given) and a vertical speed below the airspeed."""
+    airspeed (inside ``speed_range_kt`` when given) and a vertical speed below the airspeed.  Its
+    states (SI, 1 s apart): east / north (m) about its first point, altitude AGL (m), true heading
+    (rad), airspeed and vertical speed (m/s)."""
     from pyproj import Transformer  # lazy: start-up (pyproj about 0.2 s to import), only this path needs it
 
     frame = _csv(path, "trajectory")
@@ -146,8 +134,7 @@ def read_trajectory(path: Path, speed_range_kt: tuple | None = None) -> Trajecto
         f"+step +proj=topocentric +ellps=WGS84 +lat_0={lat[0]!r} +lon_0={lon[0]!r} +h_0=0"
     )
     x, y, _ = enu.transform(lon, lat, np.zeros_like(lat))
-    return Trajectory(
-        name=path.name,
+    return State(
         x=np.asarray(x, float),
         y=np.asarray(y, float),
         h=frame.alt_AGL_ft.to_numpy() * u.FT,
@@ -157,7 +144,7 @@ def read_trajectory(path: Path, speed_range_kt: tuple | None = None) -> Trajecto
     )
 
 
-def read_set(folder, speed_range_kt: tuple | None = None) -> tuple[pd.DataFrame, list[Trajectory]]:
+def read_set(folder, speed_range_kt: tuple | None = None) -> tuple[pd.DataFrame, list[State]]:
     """The metadata and every trajectory of a set (each checked by :func:`read_trajectory`)."""
     folder = Path(folder)
     meta = read_metadata(folder)

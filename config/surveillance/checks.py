@@ -49,20 +49,13 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance")
                 f"null: surveillance kind {c.kind.value} has no such error",
             )
     else:
-        if c.error_tau_s is not None:
-            _check(
-                0 < c.error_tau_s <= 3600,
-                f"{prefix}.error_tau_s",
-                c.error_tau_s,
-                "a correlation time in (0, 3600] s (null: white)",
-            )
-        if c.altitude_quantum_ft is not None:
-            _check(
-                0 < c.altitude_quantum_ft <= 500,
-                f"{prefix}.altitude_quantum_ft",
-                c.altitude_quantum_ft,
-                "a step in (0, 500] ft (null: none)",
-            )
+        for key, top, what in (
+            ("error_tau_s", 3600, "a correlation time in (0, 3600] s (null: white)"),
+            ("altitude_quantum_ft", 500, "a step in (0, 500] ft (null: none)"),
+        ):
+            v = getattr(c, key)
+            if v is not None:
+                _check(0 < v <= top, f"{prefix}.{key}", v, what)
         _check(
             (c.near_range_nmi is None) == (c.p_detect_far is None),
             f"{prefix}.p_detect_far" if c.near_range_nmi is not None else f"{prefix}.near_range_nmi",

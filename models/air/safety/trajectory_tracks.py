@@ -41,8 +41,8 @@ def segments(meta, trajectories: list, n: int, steps: int, rng: np.random.Genera
     ----------
     meta : pandas.DataFrame
         The set's metadata, one row per trajectory in ``trajectories``' order.
-    trajectories : list of formats.trajectory_set.Trajectory
-        The trajectories (SI).
+    trajectories : list of models.air.flight.pointmass.State
+        The trajectories (SI, 1 s apart; ``formats.trajectory_set.read_set``).
     n, steps : int
         Tracks to cut and samples per track.
     rng : numpy.random.Generator
