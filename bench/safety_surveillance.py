@@ -21,7 +21,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-SENSORS = ("perfect", "adsb", "radar", "active")
+from bench.safety_defaults import emit  # noqa: E402
+
+SENSORS = ("perfect", "adsb", "adsb_sc228", "radar", "radar_sc228", "active")
 
 
 def _assumptions(sv) -> str:
@@ -32,10 +34,16 @@ def _assumptions(sv) -> str:
     ]
     if sv.kind.value == "adsb":
         parts.append(f"NACp {sv.nacp}, NACv {sv.nacv}, latency {sv.latency_s:g} s")
+        if sv.error_tau_s is not None:
+            parts.append(f"Gauss-Markov {sv.error_tau_s:g} s, altitude in {sv.altitude_quantum_ft:g} ft steps")
     else:
         parts.append(f"range {sv.range_sd_ft:g} ft, bearing {sv.azimuth_sd_deg:g} deg")
         if sv.elevation_sd_deg is not None:
             parts.append(f"elevation {sv.elevation_sd_deg:g} deg")
+        if sv.range_bias_sd_ft is not None:
+            parts.append(
+                f"biases {sv.range_bias_sd_ft:g} ft, {sv.azimuth_bias_sd_deg:g} deg; min range {sv.min_range_ft:g} ft"
+            )
     parts.append(f"Pd {sv.p_detect:g}, alerter {sv.alerter_index}")
     return "; ".join(parts)
 
@@ -109,9 +117,7 @@ def main(argv=None) -> int:
         f"(one batch per sensor, the same encounters; ratios with 95 % bootstrap intervals; seconds: the batch "
         f"flown and tracked, x perfect: against the perfect-surveillance batch of the same run).\n\n{table}\n"
     )
-    print(text)
-    if a.markdown:
-        Path(a.markdown).write_text(text)
+    emit(text, a.markdown)
     if a.figure_dir:
         from stages.safety import plot
 
