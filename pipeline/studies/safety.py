@@ -93,9 +93,9 @@ def _frame(job: Path) -> pd.DataFrame:
     except (OSError, ValueError, pa.ArrowException) as exc:
         _refuse(f, f"cannot read it ({type(exc).__name__}: {exc})", "the encounter table its job wrote")
     w = pd.to_numeric(frame.weight, errors="coerce").to_numpy(float)
-    if not (np.isfinite(w).all() and (w >= 0).all()):
-        bad = int(np.flatnonzero(~(np.isfinite(w) & (w >= 0)))[0])
-        _refuse(f, f"row {bad} has weight {w[bad]}", "finite, non-negative encounter weights")
+    if not (np.isfinite(w).all() and (w > 0).all()):  # the pairing's weights are positive (unit when nominal)
+        bad = int(np.flatnonzero(~(np.isfinite(w) & (w > 0)))[0])
+        _refuse(f, f"row {bad} has weight {w[bad]}", "finite, positive encounter weights")
     for c in COLUMNS:
         if c.startswith(("nmac_", "lowc_")) and frame[c].dtype != bool:
             _refuse(f, f"column {c} holds {frame[c].dtype} values", "true / false outcomes")
@@ -167,6 +167,8 @@ def collect(sweep: Path, allow_partial: bool = False) -> dict:
         if frame.encounter.duplicated().any():
             raise SystemExit(f"error: {sweep}: group '{label}' has a batch twice; expected one job per batch")
         cfg = _config(members[0])
+        _same_config(members, cfg, label)
+        _plausible_weights(frame, members, label)
         sampling = pd.concat([_sampling(j) for j in members]).groupby("stage", sort=False, as_index=False)
         sampling = sampling["count"].sum()
         cand = float(sampling["count"].iloc[0])
@@ -183,6 +185,43 @@ def collect(sweep: Path, allow_partial: bool = False) -> dict:
             log.warning("group '%s': batches %s not finished; reported without them", label, missing)
         out[label] = (frame, cfg, dict(zip(swept, value)), sampling)
     return out
+
+
+MAX_WEIGHT = 1e9  # the pairing's importance weights stay far below (its proposal ratios are O(10), flux O(100) m/s)
+
+
+def _flat(d: dict, prefix: str = "") -> dict:
+    out = {}
+    for k, v in d.items():
+        key = f"{prefix}{k}"
+        out |= _flat(v, key + ".") if isinstance(v, dict) else {key: v}
+    return out
+
+
+def _same_config(members: list, first: dict, label: str) -> None:
+    """Every job of a group ran with the first one's config, its batch aside: a group pools batches of
+    one study, never jobs run with other values."""
+    ref = {k: v for k, v in _flat(first).items() if k != BATCH}
+    for job in members[1:]:
+        other = {k: v for k, v in _flat(_config(job)).items() if k != BATCH}
+        if other != ref:
+            key = next(k for k in sorted(set(ref) | set(other)) if ref.get(k) != other.get(k))
+            _refuse(
+                job / "config_resolved.yaml",
+                f"group '{label}' pools it with {members[0].name}, run with {key}={ref.get(key)!r} against {other.get(key)!r}",
+                "one config per group, the batch aside (re-run the sweep, or study the jobs apart)",
+            )
+
+
+def _plausible_weights(frame: pd.DataFrame, members: list, label: str) -> None:
+    """The group's weights can give probabilities: a positive finite sum, none implausibly large."""
+    import numpy as np  # lazy: start-up (numpy about 0.1 s to import), only this path needs it
+
+    w = frame.weight.to_numpy(float)
+    total = float(np.sum(w))
+    if not (np.isfinite(total) and total > 0) or w.max() > MAX_WEIGHT:
+        why = "weights summing to 0" if total == 0 else f"a weight of {w.max():g} (weights sum to {total:g})"
+        _refuse(members[0] / FRAME, f"group '{label}' has {why}", f"positive encounter weights below {MAX_WEIGHT:g}")
 
 
 def _order(v):

@@ -337,7 +337,24 @@ def _nan_weight(f):
     return f
 
 
+def _huge_weight(f):
+    f.loc[0, "weight"] = 1e300
+    return f
+
+
+def _another_seed(job):
+    import yaml
+
+    cfg = yaml.safe_load((job / "config_resolved.yaml").read_text())
+    cfg["scenario"]["seed"] = 7
+    (job / "config_resolved.yaml").write_text(yaml.safe_dump(cfg))
+    _rehash(job, "config_resolved.yaml")
+
+
 STUDY_INPUTS = {
+    "one weight of 1e300": (_frame_edit(_huge_weight), "has a weight of 1e+300"),
+    "all weights zero": (_frame_edit(lambda f: f.assign(weight=0.0)), "row 0 has weight 0.0"),
+    "a job run with another config": (_another_seed, "run with scenario.seed=7 against 0"),
     "no weight column": (_frame_edit(lambda f: f.drop(columns=["weight"])), "lacks the columns ['weight']"),
     "NaN weight": (_frame_edit(_nan_weight), "has weight nan"),
     "outcomes as integers": (
