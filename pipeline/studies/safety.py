@@ -55,7 +55,8 @@ COLUMNS = (
     ["encounter", "batch", "weight", "hmd_ft", "vmd_ft", "alert_outcome", "alert_lead_s"]
     + ["intruder_heading_deg", "rel_speed_tca_kt", "intruder_layer"]
     + [f"{c}_{tag}" for c in ("nmac", "lowc") for tag in ("unmitigated", "mitigated")]
-    + ["min_h_unmitigated_ft", "min_h_mitigated_ft", "slowc_unmitigated", "slowc_mitigated"]
+    + ["min_h_unmitigated_ft", "min_h_mitigated_ft", "v_at_min_h_unmitigated_ft", "v_at_min_h_mitigated_ft"]
+    + ["slowc_unmitigated", "slowc_mitigated"]
     + ["intruder_turn_before_tca", "intruder_vertical_before_tca"]
 )
 
@@ -312,6 +313,7 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
         f"{title} ({next(iter(groups))})",
         float(sc0["nmac_horizontal_ft"]),
         _alerting(first[1]),
+        float(sc0["nmac_vertical_ft"]),
         sweep,
         dpi,
     )

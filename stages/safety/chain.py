@@ -176,6 +176,8 @@ def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     if cfg.plot.enabled:
         lv = alerter(cfg).levels[cfg.solver.level - 1]
         times = (lv.alerting_time, lv.early_alerting_time)
-        pngs = store.run("plot", PLOT, frame, sc.name, title, cfg.plot.dpi, sc.nmac_horizontal_ft, times)
+        pngs = store.run(
+            "plot", PLOT, frame, sc.name, title, cfg.plot.dpi, sc.nmac_horizontal_ft, times, sc.nmac_vertical_ft
+        )
         files += io.write_pngs(run_dir / "figures", pngs)
     return files

@@ -14,9 +14,62 @@ import numpy as np  # noqa: E402
 from reports import io  # noqa: E402
 
 
-def draw(frame, name: str, title: str, nmac_h_ft: float, alerting_s: tuple, folder: Path, dpi: int) -> list[Path]:
-    """The miss-distance scatter (``nmac_h_ft`` marked) and the lead-time histogram (the pilot level's
-    alerting and early alerting times, ``alerting_s``, marked)."""
+def _annotate_spikes(ax, counts: np.ndarray, alerting: float) -> None:
+    """Name the lead-time histogram's two spikes where they stand out (three times the median bin):
+    0 s, an alert in the very second of the loss (the intruder's vertical-rate bin jumps of the
+    encounter model bring it into the volume at once); and the alerting time itself, the corrective
+    alert raised by the volume's own time threshold as the intruder closes at a steady rate."""
+    base = max(float(np.median(counts[counts > 0])) if (counts > 0).any() else 0.0, 1.0)
+    spikes = ((0, "0 s: alert and LoWC in one second\n(vertical-rate jumps of the model)"),)
+    k = int(round(alerting))
+    if 0 < k < len(counts):
+        spikes += ((k, f"{k} s: the corrective alert's own\nalerting time on a steady closure"),)
+    for k, text in spikes:
+        if counts[k] >= 3 * base:
+            ax.annotate(
+                text,
+                xy=(k, counts[k]),
+                xytext=(k + 6, counts[k] * 0.9),
+                fontsize=7.5,
+                arrowprops={"arrowstyle": "->", "lw": 0.7, "color": "0.3"},
+            )
+
+
+def _miss_distances_3d(frame, name: str, title: str, nmac_h_ft: float, nmac_v_ft: float, folder: Path, dpi: int):
+    """Horizontal against vertical miss distance at the closest horizontal approach, unmitigated and
+    mitigated side by side, each encounter coloured by its importance weight (log scale), the NMAC
+    cylinder drawn."""
+    from matplotlib.colors import LogNorm
+    from matplotlib.patches import Rectangle
+
+    fig, axes = plt.subplots(1, 3, figsize=(11.0, 4.6), gridspec_kw={"width_ratios": [1, 1, 0.05]})
+    axes, cax = axes[:2], axes[2]
+    axes[1].sharex(axes[0])
+    axes[1].sharey(axes[0])
+    w = frame.weight.to_numpy(float)
+    norm = LogNorm(vmin=max(w.min(), 1e-12), vmax=max(w.max(), w.min() * 10))
+    for ax, tag in zip(axes, ("unmitigated", "mitigated")):
+        h, v = frame[f"min_h_{tag}_ft"].to_numpy(), frame[f"v_at_min_h_{tag}_ft"].to_numpy()
+        order = np.argsort(w)  # the heaviest on top
+        sc = ax.scatter(h[order], v[order], c=w[order], s=6, cmap="viridis", norm=norm, alpha=0.8, lw=0)
+        ax.add_patch(Rectangle((0, 0), nmac_h_ft, nmac_v_ft, fill=False, ec="#c53030", lw=1.0, label="NMAC cylinder"))
+        ax.set_xscale("symlog", linthresh=100)
+        ax.set_yscale("symlog", linthresh=10)
+        ax.set_xlabel(f"horizontal miss distance, {tag} [ft]")
+        ax.set_title(f"{tag}")
+    axes[0].set_ylabel("vertical separation at it [ft]")
+    axes[0].legend(fontsize=8, loc="upper left")
+    fig.colorbar(sc, cax=cax, label="importance weight (log scale)")
+    fig.suptitle(f"{title}: miss distances at the closest horizontal approach ({len(frame)} encounters)", fontsize=10)
+    return io.save_figure(folder / f"{name}_miss_distances_3d.png", fig, dpi)
+
+
+def draw(
+    frame, name: str, title: str, nmac_h_ft: float, alerting_s: tuple, nmac_v_ft: float, folder: Path, dpi: int
+) -> list[Path]:
+    """The miss-distance scatter (``nmac_h_ft`` marked), the weighted horizontal-against-vertical miss
+    distances (the NMAC cylinder ``nmac_h_ft`` x ``nmac_v_ft`` drawn) and the lead-time histogram (the
+    pilot level's alerting and early alerting times, ``alerting_s``, marked; its spikes named)."""
     out = []
     fig, ax = plt.subplots(figsize=(6.2, 5.6))
     u, m = frame.min_h_unmitigated_ft.to_numpy(), frame.min_h_mitigated_ft.to_numpy()
@@ -37,11 +90,15 @@ def draw(frame, name: str, title: str, nmac_h_ft: float, alerting_s: tuple, fold
     ax.set_title(f"{title}\nmiss distances ({len(frame)} encounters)")
     ax.legend(fontsize=8, loc="lower right")  # below the diagonal: nothing is drawn there
     out.append(io.save_figure(folder / f"{name}_miss_distances.png", fig, dpi))
+    out.append(_miss_distances_3d(frame, name, title, nmac_h_ft, nmac_v_ft, folder, dpi))
 
     fig, ax = plt.subplots(figsize=(7.0, 4.2))
     lead = frame.alert_lead_s.dropna().to_numpy()
     if lead.size:
-        ax.hist(lead, bins=np.arange(0, max(lead.max(), 1) + 2) - 0.5, color="#2f855a", edgecolor="white", lw=0.3)
+        counts, _, _ = ax.hist(
+            lead, bins=np.arange(0, max(lead.max(), 1) + 2) - 0.5, color="#2f855a", edgecolor="white", lw=0.3
+        )
+        _annotate_spikes(ax, counts, alerting_s[0])
     for t, what, style in ((alerting_s[0], "alerting time", "--"), (alerting_s[1], "early alerting time", ":")):
         ax.axvline(t, color="0.3", lw=0.9, ls=style, label=f"{what} {t:g} s")
     ax.legend(fontsize=8)
@@ -87,5 +144,5 @@ def _order(v):
         return (1, 0.0, str(v))
 
 
-def render(frame, name: str, title: str, dpi: int, nmac_h_ft: float, alerting_s: tuple) -> dict:
-    return io.render_pngs(draw, frame, name, title, nmac_h_ft, alerting_s, dpi=dpi)
+def render(frame, name: str, title: str, dpi: int, nmac_h_ft: float, alerting_s: tuple, nmac_v_ft: float) -> dict:
+    return io.render_pngs(draw, frame, name, title, nmac_h_ft, alerting_s, nmac_v_ft, dpi=dpi)

@@ -102,7 +102,12 @@ def test_one_job_per_batch_and_the_metrics_over_all_of_them(sweep):
     assert sampling["count"].iloc[0] >= 80 and "below 0 ft" in sampling.stage.iloc[1]
     for name in ("safety_metrics.md", "safety_metrics.tex", "safety_weight_check.csv", "safety_alerting.csv"):
         assert (sweep / name).stat().st_size > 0
-    for name in ("safety_ratios.png", "safety_miss_distances.png", "safety_alert_lead_time.png"):
+    for name in (
+        "safety_ratios.png",
+        "safety_miss_distances.png",
+        "safety_miss_distances_3d.png",
+        "safety_alert_lead_time.png",
+    ):
         assert (sweep / name).read_bytes()[:4] == b"\x89PNG"
     assert "safety: " in done.stdout
 
