@@ -48,6 +48,7 @@ AS_BEFORE = [
 EARLIER_PILOT = [  # the operator before R6's decision (bit-identical to commit d73efd5's, checked)
     "solver.by_alert_level=false",
     "solver.dimensions=[hdir,vs]",
+    "solver.vs_margin_fpm=300",
     "solver.altitude=null",
     "solver.alert_filter=null",
     "solver.heading_bin_deg=0",

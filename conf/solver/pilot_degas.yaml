@@ -41,7 +41,7 @@ solver:
                                # because R6's constructor defaults the parameter to obj.turnK (addOptional(p, 'turnK_alt', obj.turnK))
   turn_theta_alt_deg: 8.25     # turnTheta_alt
   turn_offset_alt_deg: -30.0   # turnOffset_alt
-  vs_margin_fpm: 300.0         # with dimension vs only: beyond a vertical-speed band's edge (not R6's)
+  vs_margin_fpm: null          # with dimension vs only (300: beyond a vertical-speed band's edge, not R6's)
   dimensions: [hdir, alt]      # turns and R6's altitude targets (vs: a vertical-speed band edge instead, solver.altitude=null)
   heading_bin_deg: 5.0         # User's Guide V6, release 5.0: "horizontal maneuvers discretized into 5 deg heading bins"
   altitude:                    # R6's vertical manoeuvre: getMinimumAltitudes on the altitude bands (pairs 500 ft apart)

@@ -343,7 +343,6 @@ def validate_operator(p: OperatorConf, prefix: str = "solver") -> None:
     for name in ("prob_left_turn", "prob_descend"):
         v = getattr(p, name)
         _check(0 <= v <= 1, f"{prefix}.{name}", v, "a probability in [0, 1]")
-    _check(0 <= p.vs_margin_fpm <= 2000, f"{prefix}.vs_margin_fpm", p.vs_margin_fpm, "a margin in [0, 2000] ft/min")
     dims = list(p.dimensions)
     _check(
         len(dims) >= 1
@@ -354,6 +353,14 @@ def validate_operator(p: OperatorConf, prefix: str = "solver") -> None:
         p.dimensions,
         "hdir and / or one vertical dimension, alt (R6's altitude targets) or vs",
     )
+    _check(
+        (p.vs_margin_fpm is not None) == ("vs" in dims),
+        f"{prefix}.vs_margin_fpm",
+        p.vs_margin_fpm,
+        "a margin with the vs dimension only (null without it: R6's altitude targets have none)",
+    )
+    if p.vs_margin_fpm is not None:
+        _check(0 <= p.vs_margin_fpm <= 2000, f"{prefix}.vs_margin_fpm", p.vs_margin_fpm, "a margin in [0, 2000] ft/min")
     _check(
         (p.altitude is not None) == ("alt" in dims),
         f"{prefix}.altitude",

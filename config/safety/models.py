@@ -50,7 +50,7 @@ def operator_of(p: OperatorConf):
             down=int(p.alert_filter.downgrade),
             hold=int(p.alert_filter.hold_s),
         ),
-        vs_margin=p.vs_margin_fpm * u.FPM,
+        vs_margin=0.0 if p.vs_margin_fpm is None else p.vs_margin_fpm * u.FPM,
         dimensions=tuple(p.dimensions),
         heading_bin=p.heading_bin_deg * u.DEG,
         altitude=None

@@ -281,8 +281,8 @@ class OperatorConf:
     """(shipped value, conf/solver/pilot_degas.yaml) turnTheta_alt"""
     turn_offset_alt_deg: float = MISSING
     """(shipped value, conf/solver/pilot_degas.yaml) turnOffset_alt"""
-    vs_margin_fpm: float = MISSING
-    """(shipped value, conf/solver/pilot_degas.yaml) beyond a vertical-speed band's edge (assumption: R6 flies altitude bands at 500 ft/min)"""
+    vs_margin_fpm: Optional[float] = MISSING
+    """with the vs dimension only: flown beyond a vertical-speed band's edge (null otherwise)"""
     dimensions: List[str] = MISSING
     """hdir (turns) and one vertical: alt (R6's altitude targets) or vs (a vertical-speed band edge)"""
     altitude: Optional[AltitudeManoeuvreConf] = MISSING

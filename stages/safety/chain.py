@@ -82,6 +82,12 @@ def check_models(sc, bands) -> None:
             meta, trajs = trajectory_set.read_set(folder, (v["min_speed_kt"], v["max_speed_kt"]))
         except InputError as exc:
             raise InputError(f"scenario.ownship.trajectories: {exc}") from None
+        lengths = meta.Track_length[usable(meta)]
+        if sc.ownship.sample_by_duration and lengths.nunique() == 1:
+            raise ConfigError(
+                f"scenario.ownship.sample_by_duration: got true; expected false: every usable trajectory of "
+                f"{folder} has the same length ({lengths.iloc[0]:g} s), so drawing by length changes nothing"
+            )
         steps = int(sc.duration_s) + 1
         if not any(len(t.x) - 1 - steps >= 1 for t, ok in zip(trajs, usable(meta)) if ok):
             raise ConfigError(

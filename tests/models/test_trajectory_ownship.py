@@ -123,6 +123,12 @@ def test_a_batch_flies_the_ownship_along_the_set_and_a_damaged_set_is_refused_be
         pipeline_run.run(bad, tmp_path / "bad")
     assert "scenario.ownship.trajectories" in str(err.value) and "7.csv" in str(err.value)
     assert not (tmp_path / "bad" / "results").exists()
+    # drawing by length on a set whose trajectories all last 183 s cannot act: refused, not ignored
+    same = compose_config(
+        "scenario=safety_uncor", "scenario/ownship=trajectory", "scenario.ownship.sample_by_duration=true"
+    )
+    with pytest.raises(UserError, match="scenario.ownship.sample_by_duration: got true"):
+        pipeline_run.run(same, tmp_path / "same")
 
 
 @pytest.mark.parametrize(

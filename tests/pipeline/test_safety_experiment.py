@@ -196,7 +196,8 @@ def test_the_weight_check_passes_with_the_weights_and_fails_with_a_factor_droppe
         ("solver.prob_turn=[[1.0,1.0],[1.0,1.0]]", "solver.prob_turn"),
         ("solver.coordination_delay_k=-1", "solver.coordination_delay_k"),
         ("solver.dimensions=[hdir,vs,alt]", "solver.dimensions"),
-        ("solver.dimensions=[hdir,vs]", "solver.altitude"),  # R6's altitude manoeuvre without its dimension
+        ("solver.dimensions=[hdir,vs] solver.vs_margin_fpm=300", "solver.altitude"),
+        ("solver.vs_margin_fpm=300", "solver.vs_margin_fpm"),  # no vs dimension: it cannot act
         ("solver.by_alert_level=false", "solver.dimensions"),
         ("solver=pilot_bands solver.delay_s=-1", "solver.delay_s"),
         ("scenario/intruder_equipage=tcas2 solver=pilot_bands", "scenario.intruder_equipage"),
@@ -443,7 +444,12 @@ def test_a_batch_flies_the_ownship_within_its_performance_and_names_it(tmp_path_
     from tests.helpers import run_pipeline
 
     shares = {}
-    edges = ("solver.by_alert_level=false", "solver.dimensions=[hdir,vs]", "solver.altitude=null")
+    edges = (
+        "solver.by_alert_level=false",
+        "solver.dimensions=[hdir,vs]",
+        "solver.altitude=null",
+        "solver.vs_margin_fpm=300",
+    )
     for rate in (None, 2.0):
         extra = edges if rate is None else (f"scenario.ownship.turn_rate_deg_s={rate}",)
         run, _ = run_pipeline(
@@ -475,7 +481,12 @@ def test_a_uas_ownship_flies_its_own_model_and_r6_reads_its_limits(tmp_path_fact
     from tests.helpers import run_pipeline
 
     shares = {}
-    edges = ("solver.by_alert_level=false", "solver.dimensions=[hdir,vs]", "solver.altitude=null")
+    edges = (
+        "solver.by_alert_level=false",
+        "solver.dimensions=[hdir,vs]",
+        "solver.altitude=null",
+        "solver.vs_margin_fpm=300",
+    )
     for own, lo, hi in (("male", 50.0, 250.0), ("lepr", 40.0, 100.0)):
         run, _ = run_pipeline(
             tmp_path_factory,

@@ -390,7 +390,7 @@ solver:
   - 6.0
   - 6.0
   - 0.0
-  vs_margin_fpm: 300.0
+  vs_margin_fpm: null
 surveillance:
   alerter_index: null
   altitude_quantum_ft: null
