@@ -23,7 +23,7 @@ sys.path.insert(0, str(ROOT))
 
 from bench.safety_defaults import emit  # noqa: E402
 
-SENSORS = ("perfect", "adsb", "adsb_sc228", "radar", "radar_sc228", "active")
+SENSORS = ("perfect", "adsb", "adsb_sc228", "radar", "radar_sc228", "active", "active_sc228")
 
 
 def _assumptions(sv) -> str:
@@ -35,15 +35,24 @@ def _assumptions(sv) -> str:
     if sv.kind.value == "adsb":
         parts.append(f"NACp {sv.nacp}, NACv {sv.nacv}, latency {sv.latency_s:g} s")
         if sv.error_tau_s is not None:
-            parts.append(f"Gauss-Markov {sv.error_tau_s:g} s, altitude in {sv.altitude_quantum_ft:g} ft steps")
+            parts.append(f"Gauss-Markov {sv.error_tau_s:g} s")
     else:
-        parts.append(f"range {sv.range_sd_ft:g} ft, bearing {sv.azimuth_sd_deg:g} deg")
+        bearing = f"bearing {sv.azimuth_sd_deg:g} deg"
+        if sv.azimuth_sd_nose_deg is not None:
+            bearing += f" ({sv.azimuth_sd_nose_deg:g} within +-{sv.nose_half_width_deg:g} deg of the nose)"
+        parts.append(f"range {sv.range_sd_ft:g} ft, {bearing}")
         if sv.elevation_sd_deg is not None:
             parts.append(f"elevation {sv.elevation_sd_deg:g} deg")
-        if sv.range_bias_sd_ft is not None:
+        if sv.range_bias_max_ft is not None:
             parts.append(
-                f"biases {sv.range_bias_sd_ft:g} ft, {sv.azimuth_bias_sd_deg:g} deg; min range {sv.min_range_ft:g} ft"
+                f"uniform biases +-{sv.range_bias_max_ft:g} ft, +-{sv.azimuth_bias_max_deg:g} deg; min range {sv.min_range_ft:g} ft"
             )
+        if sv.range_offset_ft is not None:
+            parts.append(f"range offset {sv.range_offset_ft:g} ft, Gauss-Markov {sv.error_tau_s:g} s")
+    if sv.kind.value != "radar" and sv.altitude_quantum_ft is not None:
+        parts.append(f"altitude in {sv.altitude_quantum_ft:g} ft steps")
+    if sv.kind.value != "radar" and sv.altimetry_error is not None:
+        parts.append(f"altimetry {sv.altimetry_error}")
     parts.append(f"Pd {sv.p_detect:g}, alerter {sv.alerter_index}")
     return "; ".join(parts)
 

@@ -12,6 +12,7 @@ defaults:
   - ownship@scenario.ownship: manned   # the ownship's performance (conf/scenario/ownship/)
   - own_profile@scenario.own_profile: null   # a named ownship instead of a sampled track: scenario/own_profile=uas_small
   - intruder_equipage@scenario.intruder_equipage: none   # the intruder does not respond; scenario/intruder_equipage=tcas2
+  - altimetry@scenario.altimetry: null   # P(NMAC) under altimetry error too: scenario/altimetry=icao_annex10
 
 scenario:
   name: safety_uncor
@@ -53,4 +54,5 @@ scenario:
     max_speed_kt: 300.0
   nmac_horizontal_ft: 500.0
   nmac_vertical_ft: 100.0
+  altimetry: null           # null: NMAC on the true altitudes only (see defaults)
   n_bootstrap: 2000

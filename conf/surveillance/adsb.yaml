@@ -20,10 +20,16 @@ altitude_sd_ft: 25.0         # assumption: 25 ft pressure-altitude reporting and
 range_sd_ft: null
 azimuth_sd_deg: null
 elevation_sd_deg: null
-range_bias_sd_ft: null
-azimuth_bias_sd_deg: null
-elevation_bias_sd_deg: null
+range_bias_max_ft: null
+azimuth_bias_max_deg: null
+elevation_bias_max_deg: null
 min_range_ft: null
+range_offset_ft: null
+azimuth_sd_nose_deg: null
+nose_half_width_deg: null
+azimuth_clip_sigmas: null
+field_of_regard_el_tilt_deg: null
+altimetry_error: null
 error_tau_s: null           # white errors, drawn anew at every report
 altitude_quantum_ft: null
 near_range_nmi: null

@@ -19,10 +19,16 @@ p_detect_far: 0.3481864846   # probOneHit_7sec = 1 - 0.05^(1/7): P(>= 1 report i
 nacp: 7                      # N / E_random_stddev 75.6 m = NACp 7's 185.2 m / 2.4477
 nacv: 2                      # N / Edot_random_stddev 1.22 m/s = NACv 2's 3 m/s / 2.4477; its vertical 4.57 m/s bound / 1.96 as the
                              # vertical-rate sigma (white): Appendix Q's Laplacian (Ddot_random_stddev_ftps) is not wired in the block
-range_bias_sd_ft: null
-azimuth_bias_sd_deg: null
-elevation_bias_sd_deg: null
+range_bias_max_ft: null
+azimuth_bias_max_deg: null
+elevation_bias_max_deg: null
 min_range_ft: null
+range_offset_ft: null
+azimuth_sd_nose_deg: null
+nose_half_width_deg: null
+azimuth_clip_sigmas: null
+field_of_regard_el_tilt_deg: null
+altimetry_error: icao_annex10   # usePerfectAlt = false: the TSAA altitude model (ICAO Annex 10 4.4.2.4), intruder and ownship (OwnshipError)
 error_tau_s: 300.0           # N_tau_s, E_tau_s, Ndot_tau_s, Edot_tau_s = 300 s (Gauss-Markov)
 altitude_sd_ft: 0.0          # D_random_stddev_ft = 0: the altitude as reported, then quantised
 altitude_quantum_ft: 25.0    # altQuant_ft = 25

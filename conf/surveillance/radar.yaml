@@ -20,10 +20,16 @@ altitude_sd_ft: null
 range_sd_ft: 50.0             # assumption
 azimuth_sd_deg: 1.0           # assumption
 elevation_sd_deg: 1.0         # assumption
-range_bias_sd_ft: null
-azimuth_bias_sd_deg: null
-elevation_bias_sd_deg: null
+range_bias_max_ft: null
+azimuth_bias_max_deg: null
+elevation_bias_max_deg: null
 min_range_ft: null
+range_offset_ft: null
+azimuth_sd_nose_deg: null
+nose_half_width_deg: null
+azimuth_clip_sigmas: null
+field_of_regard_el_tilt_deg: null
+altimetry_error: null
 error_tau_s: null
 altitude_quantum_ft: null
 near_range_nmi: null

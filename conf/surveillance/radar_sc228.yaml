@@ -22,10 +22,16 @@ altitude_sd_ft: null
 range_sd_ft: 70.01            # rng_random_stddev = 21.34 m
 azimuth_sd_deg: 1.0           # az_random_stddev = 1 deg
 elevation_sd_deg: 1.0         # el_random_stddev = 1 deg
-range_bias_sd_ft: 50.0        # rng_bias_stddev = 15.24 m
-azimuth_bias_sd_deg: 0.5      # az_bias_stddev = 0.5 deg
-elevation_bias_sd_deg: 0.5    # el_bias_stddev = 0.5 deg
+range_bias_max_ft: 50.0       # rng_bias_stddev = 15.24 m, drawn as b(2u - 1) in prepareProperties
+azimuth_bias_max_deg: 0.5     # az_bias_stddev = 0.5 deg, the same
+elevation_bias_max_deg: 0.5   # el_bias_stddev = 0.5 deg, the same
 min_range_ft: 4000.0          # RCPR_Mode with RCPR_Range_ft = 4000: no detection closer
+range_offset_ft: null
+azimuth_sd_nose_deg: null
+nose_half_width_deg: null
+azimuth_clip_sigmas: null
+field_of_regard_el_tilt_deg: null
+altimetry_error: null
 error_tau_s: null
 altitude_quantum_ft: null
 near_range_nmi: null

@@ -20,9 +20,11 @@ from config.safety.schema import (
     ProposalConf,
     SafetyScenarioConf,
 )
+from config.surveillance.schema import ALTIMETRY_MODELS
 from encounter_models import MODELS, TRAJECTORY_SETS, path_of, shipped, trajectory_folder
 from models import units as u
 from models.air.flight.pointmass import max_turn_rate
+from models.air.surveillance.altimetry import TRANSPONDERS
 
 
 def _proposal(p: ProposalConf, prefix: str):
@@ -266,6 +268,16 @@ def validate(sc: SafetyScenarioConf, bands=None) -> None:
     )
     if eq.tcas is not None:
         validate_tcas(eq.tcas, prefix="scenario.intruder_equipage.tcas")
+    if sc.altimetry is not None:
+        _check(
+            sc.altimetry.name in ALTIMETRY_MODELS,
+            "scenario.altimetry.name",
+            sc.altimetry.name,
+            "one of " + ", ".join(ALTIMETRY_MODELS),
+        )
+        for who in ("own_transponder", "intruder_transponder"):
+            v = getattr(sc.altimetry, who)
+            _check(v in TRANSPONDERS, f"scenario.altimetry.{who}", v, "one of " + ", ".join(TRANSPONDERS))
     _check(0 < sc.nmac_horizontal_ft <= 5000, "scenario.nmac_horizontal_ft", sc.nmac_horizontal_ft, "(0, 5000] ft")
     _check(0 < sc.nmac_vertical_ft <= 2000, "scenario.nmac_vertical_ft", sc.nmac_vertical_ft, "(0, 2000] ft")
     _check(100 <= sc.n_bootstrap <= 100_000, "scenario.n_bootstrap", sc.n_bootstrap, "100 to 100000 resamples")

@@ -17,6 +17,7 @@ from models.air.safety.alert_filter import AlertFilter
 from models.air.safety.pairing import PairingParams, vrel_norm
 from models.air.safety.pilot import AltitudeManoeuvre, OperatorModel, PilotModel
 from models.air.safety.tracks import TrackLimits
+from models.air.surveillance import altimetry
 from models.air.tcas.intruder_response import IntruderTCAS
 
 
@@ -248,3 +249,12 @@ def row_labels(sc: dict, solver: dict, surveillance: dict | None) -> dict:
         "pilot": solver["name"],
         "surveillance": (surveillance or {}).get("name", "perfect"),
     }
+
+
+def altimetry_of(sc):
+    """``scenario.altimetry`` as (table, own good, intruder good) for
+    :func:`models.air.surveillance.altimetry.p_nmac` (None: not computed)."""
+    a = sc.altimetry
+    if a is None:
+        return None
+    return altimetry.icao_annex10(), a.own_transponder == "mode_s", a.intruder_transponder == "mode_s"

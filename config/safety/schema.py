@@ -131,6 +131,20 @@ class IntruderEquipageConf:
 
 
 @dataclass
+class AltimetryConf:
+    """``scenario/altimetry``: each encounter's P(NMAC) under barometric altimetry error besides its
+    NMAC (models.air.surveillance.altimetry, DEGAS's CommonMetrics.compute_pNMAC), a column per flight
+    and a row of the study."""
+
+    name: str = MISSING
+    """the error table: icao_annex10 (ICAO Annex 10 Vol. IV 4.4.2.4)"""
+    own_transponder: str = MISSING
+    """mode_s (a good altimeter: lambda_1), mode_c or none (the table's mixture)"""
+    intruder_transponder: str = MISSING
+    """the same for the intruder"""
+
+
+@dataclass
 class SafetyScenarioConf:
     name: str = MISSING
     kind: str = MISSING
@@ -168,6 +182,8 @@ class SafetyScenarioConf:
     """(shipped value, conf/scenario/safety_uncor.yaml) the project's point-mass dynamics (assumption: MIT's run_dynamics_fast is not used)"""
     nmac_horizontal_ft: float = MISSING
     nmac_vertical_ft: float = MISSING
+    altimetry: Optional[AltimetryConf] = MISSING
+    """null: the NMAC on the true altitudes only; scenario/altimetry=icao_annex10 adds P(NMAC) under altimetry error"""
     n_bootstrap: int = MISSING
     """resamples of the ratios' 95 % percentile-bootstrap intervals"""
 

@@ -10,11 +10,21 @@ from config.surveillance.schema import (
     _ADSB_ONLY,
     _NEEDS,
     _RANGING_ONLY,
+    _REPORTED_ALTITUDE,
+    ALTIMETRY_MODELS,
     NACP_EPU_M,
     NACV_H_MPS,
     SurveillanceConf,
     SurveillanceKind,
 )
+
+
+def _null_unless(c: SurveillanceConf, keys, usable: bool, prefix: str) -> None:
+    """Each of ``keys`` null unless the sensor's kind uses it: an error the kind has not is refused."""
+    if not usable:
+        for key in keys:
+            v = getattr(c, key)
+            _check(v is None, f"{prefix}.{key}", v, f"null: surveillance kind {c.kind.value} has no such error")
 
 
 def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance") -> None:
@@ -40,22 +50,33 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance")
         "a field of regard in [0, 180] deg",
     )
     _check(0.0 < c.p_detect <= 1.0, f"{prefix}.p_detect", c.p_detect, "a probability in (0, 1]")
-    if c.kind != SurveillanceKind.adsb:
-        for key in _ADSB_ONLY:
-            _check(
-                getattr(c, key) is None,
-                f"{prefix}.{key}",
-                getattr(c, key),
-                f"null: surveillance kind {c.kind.value} has no such error",
-            )
-    else:
-        for key, top, what in (
-            ("error_tau_s", 3600, "a correlation time in (0, 3600] s (null: white)"),
-            ("altitude_quantum_ft", 500, "a step in (0, 500] ft (null: none)"),
-        ):
-            v = getattr(c, key)
-            if v is not None:
-                _check(0 < v <= top, f"{prefix}.{key}", v, what)
+    _null_unless(c, _ADSB_ONLY, c.kind == SurveillanceKind.adsb, prefix)
+    ranging = c.kind in (SurveillanceKind.radar, SurveillanceKind.active)
+    _null_unless(c, _RANGING_ONLY, ranging, prefix)
+    _null_unless(c, ("elevation_bias_max_deg",), c.kind == SurveillanceKind.radar, prefix)
+    _null_unless(c, _REPORTED_ALTITUDE, c.kind in (SurveillanceKind.adsb, SurveillanceKind.active), prefix)
+    if c.error_tau_s is not None:
+        _check(
+            0 < c.error_tau_s <= 3600,
+            f"{prefix}.error_tau_s",
+            c.error_tau_s,
+            "a correlation time in (0, 3600] s (null: white)",
+        )
+    if c.altitude_quantum_ft is not None:
+        _check(
+            0 < c.altitude_quantum_ft <= 500,
+            f"{prefix}.altitude_quantum_ft",
+            c.altitude_quantum_ft,
+            "a step in (0, 500] ft (null: none)",
+        )
+    if c.altimetry_error is not None:
+        _check(
+            c.altimetry_error in ALTIMETRY_MODELS,
+            f"{prefix}.altimetry_error",
+            c.altimetry_error,
+            "one of " + ", ".join(ALTIMETRY_MODELS) + " (null: exact altitudes)",
+        )
+    if c.kind == SurveillanceKind.adsb:
         _check(
             (c.near_range_nmi is None) == (c.p_detect_far is None),
             f"{prefix}.p_detect_far" if c.near_range_nmi is not None else f"{prefix}.near_range_nmi",
@@ -70,15 +91,38 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance")
                 f"a range in (0, range_nmi={c.range_nmi:g}] NM",
             )
             _check(0 < c.p_detect_far <= 1, f"{prefix}.p_detect_far", c.p_detect_far, "a probability in (0, 1]")
-    ranging = c.kind in (SurveillanceKind.radar, SurveillanceKind.active)
-    for key in _RANGING_ONLY + ("elevation_bias_sd_deg",):
+    for key, lo, top, what in (
+        ("range_bias_max_ft", 0.0, 6076.0, "a half-width in [0, 6076] ft (null: none)"),
+        ("azimuth_bias_max_deg", 0.0, 45.0, "a half-width in [0, 45] deg (null: none)"),
+        ("elevation_bias_max_deg", 0.0, 45.0, "a half-width in [0, 45] deg (null: none)"),
+        ("range_offset_ft", -6076.0, 6076.0, "an offset in [-6076, 6076] ft (null: none)"),
+        ("min_range_ft", 0.0, 6076.0 * 10, "a range in [0, 60760] ft (null: none)"),
+        ("azimuth_sd_nose_deg", 0.0, 45.0, "a standard deviation in [0, 45] deg (null: azimuth_sd_deg everywhere)"),
+        ("nose_half_width_deg", 0.0, 180.0, "a half-width in (0, 180] deg"),
+        ("azimuth_clip_sigmas", 0.0, 10.0, "a count of sigmas in (0, 10] (null: not clipped)"),
+        ("field_of_regard_el_tilt_deg", -90.0, 90.0, "an elevation in [-90, 90] deg (null: 0)"),
+    ):
         v = getattr(c, key)
-        usable = ranging and (key != "elevation_bias_sd_deg" or c.kind == SurveillanceKind.radar)
-        if not usable:
-            _check(v is None, f"{prefix}.{key}", v, f"null: surveillance kind {c.kind.value} has no such error")
-        elif v is not None:
-            top = 6076.0 if key.endswith("_ft") else 45.0
-            _check(0 <= v <= top, f"{prefix}.{key}", v, f"a value in [0, {top:g}] (null: none)")
+        if v is not None:
+            _check(lo <= v <= top, f"{prefix}.{key}", v, what)
+    for key in ("nose_half_width_deg", "azimuth_clip_sigmas"):
+        v = getattr(c, key)
+        if v is not None:
+            _check(v > 0, f"{prefix}.{key}", v, "a value above 0 (null: none)")
+    if ranging:
+        _check(
+            (c.azimuth_sd_nose_deg is None) == (c.nose_half_width_deg is None),
+            f"{prefix}.nose_half_width_deg" if c.azimuth_sd_nose_deg is not None else f"{prefix}.azimuth_sd_nose_deg",
+            c.nose_half_width_deg if c.azimuth_sd_nose_deg is not None else c.azimuth_sd_nose_deg,
+            "azimuth_sd_nose_deg and nose_half_width_deg together (or both null)",
+        )
+        if c.field_of_regard_el_tilt_deg is not None:
+            _check(
+                abs(c.field_of_regard_el_tilt_deg) + c.field_of_regard_el_deg / 2 <= 90.0,
+                f"{prefix}.field_of_regard_el_tilt_deg",
+                c.field_of_regard_el_tilt_deg,
+                f"a tilt that keeps the field of regard ({c.field_of_regard_el_deg:g} deg high) within +-90 deg",
+            )
     if c.kind == SurveillanceKind.adsb:
         _check(c.nacp in NACP_EPU_M, f"{prefix}.nacp", c.nacp, f"a NACp category in {sorted(NACP_EPU_M)}")
         _check(c.nacv in NACV_H_MPS, f"{prefix}.nacv", c.nacv, f"a NACv category in {sorted(NACV_H_MPS)}")

@@ -7,6 +7,7 @@ import math
 
 from config.surveillance.schema import NACP_EPU_M, NACV_H_MPS, NACV_V_MPS, SurveillanceConf, SurveillanceKind
 from models import units as u
+from models.air.surveillance import altimetry
 from models.air.surveillance.sensors import SIGMA_95, Sensor
 from models.air.surveillance.tracking import Tracker
 
@@ -34,10 +35,16 @@ def sensor_of(c: SurveillanceConf):
         sigma_az=sd(c.azimuth_sd_deg, u.DEG),
         sigma_el=sd(c.elevation_sd_deg, u.DEG),
         tau=0.0 if c.error_tau_s is None else float(c.error_tau_s),
-        bias_range=sd(c.range_bias_sd_ft, u.FT),
-        bias_az=sd(c.azimuth_bias_sd_deg, u.DEG),
-        bias_el=sd(c.elevation_bias_sd_deg, u.DEG),
+        bias_range=sd(c.range_bias_max_ft, u.FT),
+        bias_az=sd(c.azimuth_bias_max_deg, u.DEG),
+        bias_el=sd(c.elevation_bias_max_deg, u.DEG),
         min_range=sd(c.min_range_ft, u.FT),
+        range_offset=sd(c.range_offset_ft, u.FT),
+        sigma_az_nose=-1.0 if c.azimuth_sd_nose_deg is None else float(c.azimuth_sd_nose_deg) * u.DEG,
+        nose_half=sd(c.nose_half_width_deg, u.DEG),
+        az_clip=0.0 if c.azimuth_clip_sigmas is None else float(c.azimuth_clip_sigmas),
+        el_tilt=sd(c.field_of_regard_el_tilt_deg, u.DEG),
+        altimetry=None if c.altimetry_error is None else altimetry.icao_annex10(),
         alt_quantum=sd(c.altitude_quantum_ft, u.FT),
         near_range=math.inf if c.near_range_nmi is None else float(c.near_range_nmi) * u.NMI,
         p_detect_far=float(c.p_detect) if c.p_detect_far is None else float(c.p_detect_far),

@@ -67,19 +67,36 @@ class SurveillanceConf:
     """radar / active"""
     elevation_sd_deg: Optional[float] = MISSING
     """radar"""
-    range_bias_sd_ft: Optional[float] = MISSING
-    """radar / active: sigma of a range bias drawn once per encounter (null: none)"""
-    azimuth_bias_sd_deg: Optional[float] = MISSING
+    range_bias_max_ft: Optional[float] = MISSING
+    """radar / active: half-width b of a range bias drawn once per encounter, uniform on [-b, b] (DEGAS's
+    b (2u - 1); its reported variance sigma^2 + b^2; null: none)"""
+    azimuth_bias_max_deg: Optional[float] = MISSING
     """radar / active: the same for the bearing"""
-    elevation_bias_sd_deg: Optional[float] = MISSING
+    elevation_bias_max_deg: Optional[float] = MISSING
     """radar: the same for the elevation"""
+    range_offset_ft: Optional[float] = MISSING
+    """radar / active: a fixed error added to every range (DEGAS's Mode S active surveillance: 125 ft; null: none)"""
     min_range_ft: Optional[float] = MISSING
     """radar / active: no report closer than this (null: none)"""
+    azimuth_sd_nose_deg: Optional[float] = MISSING
+    """radar / active: the bearing error's sigma for an intruder within +-nose_half_width_deg of the
+    ownship's track (azimuth_sd_deg elsewhere; null: azimuth_sd_deg everywhere)"""
+    nose_half_width_deg: Optional[float] = MISSING
+    """radar / active, with azimuth_sd_nose_deg: the sector [-w, w) of relative bearings it holds in"""
+    azimuth_clip_sigmas: Optional[float] = MISSING
+    """radar / active: the bearing error clipped to this many of its sigmas (DEGAS's active
+    surveillance: 27 deg of 9, 45 of 15, i.e. 3; null: not clipped)"""
+    field_of_regard_el_tilt_deg: Optional[float] = MISSING
+    """radar / active: the elevation of the field of regard's centre (negative: below the horizon; null: 0)"""
+    altimetry_error: Optional[str] = MISSING
+    """adsb / active: icao_annex10, a barometric bias on the reported altitude of each aircraft, drawn
+    once per encounter (models.air.surveillance.altimetry; DEGAS's TSAA altitude model); null: exact"""
     error_tau_s: Optional[float] = MISSING
-    """adsb: correlation time of the horizontal position and velocity errors, a first-order Gauss-Markov
-    process (DO-365 Appendix Q: 300 s; null: white, drawn anew at every report)"""
+    """correlation time of a first-order Gauss-Markov error: adsb, of the horizontal position and
+    velocity errors (DO-365 Appendix Q: 300 s); radar / active, of the range error (DEGAS's active
+    surveillance: 1 s); null: white, drawn anew at every report"""
     altitude_quantum_ft: Optional[float] = MISSING
-    """adsb: the reported altitude rounded to this step (DO-365 Appendix Q: 25 ft; null: not rounded)"""
+    """adsb / active: the reported altitude rounded to this step (DO-365 Appendix Q: 25 ft, Mode S; null: not rounded)"""
     near_range_nmi: Optional[float] = MISSING
     """adsb: p_detect within this range, p_detect_far beyond it (null: p_detect everywhere)"""
     p_detect_far: Optional[float] = MISSING
@@ -87,8 +104,19 @@ class SurveillanceConf:
     tracker: Optional[TrackerConf] = MISSING
 
 
-_ADSB_ONLY = ("error_tau_s", "altitude_quantum_ft", "near_range_nmi", "p_detect_far")  # null for the other kinds
-_RANGING_ONLY = ("range_bias_sd_ft", "azimuth_bias_sd_deg", "min_range_ft")  # radar and active; null otherwise
+ALTIMETRY_MODELS = ("icao_annex10",)
+_ADSB_ONLY = ("near_range_nmi", "p_detect_far")  # null for the other kinds
+_RANGING_ONLY = (  # radar and active; null otherwise
+    "range_bias_max_ft",
+    "azimuth_bias_max_deg",
+    "range_offset_ft",
+    "min_range_ft",
+    "azimuth_sd_nose_deg",
+    "nose_half_width_deg",
+    "azimuth_clip_sigmas",
+    "field_of_regard_el_tilt_deg",
+)
+_REPORTED_ALTITUDE = ("altitude_quantum_ft", "altimetry_error")  # adsb and active; null for radar
 _NEEDS = {
     SurveillanceKind.adsb: ("nacp", "nacv", "altitude_sd_ft"),
     SurveillanceKind.radar: ("range_sd_ft", "azimuth_sd_deg", "elevation_sd_deg"),

@@ -262,7 +262,10 @@ def main(argv=None) -> int:
     z = sub.add_parser(
         "sensor", help="the raw measurement errors of a surveillance group on straight tracks, as Parquet"
     )
-    z.add_argument("name", help="a surveillance group (conf/surveillance/: adsb, adsb_sc228, radar, active)")
+    z.add_argument(
+        "name",
+        help="a surveillance group (conf/surveillance/: adsb, adsb_sc228, radar, radar_sc228, active, active_sc228)",
+    )
     z.add_argument("--n", type=int, required=True)
     z.add_argument("--seconds", type=int, required=True)
     z.add_argument("--seed", type=int, required=True)

@@ -56,6 +56,7 @@ def batch_params(cfg: experiment.Config) -> simulate.BatchParams:
         surveillance=None
         if sv is None or surveillance_models.sensor_of(sv) is None
         else (surveillance_models.sensor_of(sv), surveillance_models.tracker_of(sv)),
+        altimetry=safety_models.altimetry_of(sc),
     )
 
 

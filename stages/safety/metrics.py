@@ -48,6 +48,7 @@ def event_labels(nmac_h_ft: float, nmac_v_ft: float) -> dict:
         "nmac_induced": f"{box} only when mitigated",
         "lowc": "loss of DWC (corrective volume)",
         "nmac_given_lowc": f"P({box} | LoWC), each flight",
+        "nmac_altimetry": f"{box} under altimetry error (ICAO Annex 10), the mean of each encounter's chance",
     }
 
 
@@ -109,7 +110,33 @@ def safety_metrics(frame: pd.DataFrame, n_boot: int, seed: int, labels: dict) ->
             "interval": "95 % percentile bootstrap",
         }
     )
+    if "p_nmac_altimetry_unmitigated" in frame:
+        rows.append(_expected_row(frame, w, "nmac_altimetry", "p_nmac_altimetry", n_boot, seed, labels, ess))
     return pd.DataFrame(rows)
+
+
+def _expected_row(frame, w, name: str, column: str, n_boot: int, seed: int, labels: dict, ess: float) -> dict:
+    """A row of probabilities that are each encounter's own (a chance, not an event): their weighted
+    means in both flights and the ratio, intervals from the same resamples as the other rows."""
+    pu, pm = frame[f"{column}_unmitigated"].to_numpy(float), frame[f"{column}_mitigated"].to_numpy(float)
+    one = np.ones(len(w))
+    est, lo, hi = sm.weighted_ratios(w, [(pu, one), (pm, one), (pm, pu)], n_boot, seed)
+    return {
+        "metric": name,
+        **{
+            f"{k}{tail}": v[j]
+            for j, k in enumerate(("unmitigated", "mitigated", "ratio"))
+            for tail, v in (("", est), ("_ci_low", lo), ("_ci_high", hi))
+        },
+        "events_unmitigated": int((pu > 0).sum()),
+        "events_mitigated": int((pm > 0).sum()),
+        "ess_events_unmitigated": sm.kish(w[pu > 0]),
+        "ess_events_mitigated": sm.kish(w[pm > 0]),
+        "ess_all": ess,
+        "encounters": len(frame),
+        "what": labels[name],
+        "interval": "95 % percentile bootstrap",
+    }
 
 
 def _interval(r) -> str:

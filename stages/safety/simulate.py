@@ -24,7 +24,7 @@ from models.air.safety import flights as ef
 from models.air.safety import outcomes, trajectory_tracks
 from models.air.safety import pairing as ep
 from models.air.safety import tracks as et
-from models.air.surveillance import tracking
+from models.air.surveillance import altimetry, tracking
 
 
 @dataclass(frozen=True)
@@ -68,6 +68,17 @@ class BatchParams:
     surveillance: tuple | None = (
         None  # (models.air.surveillance.sensors.Sensor, models.air.surveillance.tracking.Tracker); None: perfect
     )
+    altimetry: tuple | None = None  # (AltimetryTable, own good, intruder good): P(NMAC) under altimetry error
+
+
+def p_nmac_altimetry(prm: BatchParams, o: outcomes.Outcome, own: np.ndarray, intr: np.ndarray, t: np.ndarray):
+    """Each encounter's P(NMAC) under altimetry error (:func:`models.air.surveillance.altimetry.p_nmac`)
+    at its smallest horizontal separation, in the layer of the two aircraft's mean altitude then."""
+    table, own_good, intr_good = prm.altimetry
+    k = np.searchsorted(t, o.t_min_h)
+    cols = np.arange(own.shape[1])
+    alt = 0.5 * (own[k, cols, 2] + intr[k, cols, 2])
+    return altimetry.p_nmac(table, o.min_h, o.min_v_at_min_h, alt, prm.nmac_h, prm.nmac_v, own_good, intr_good)
 
 
 def _sampled(model, src: TrackSource, n, prm: BatchParams, rng, limits) -> tuple[et.Tracks, np.ndarray, int]:
@@ -273,6 +284,8 @@ def run(
             f"t_min_h_{tag}_s": o.t_min_h,
             f"lowc_duration_{tag}_s": o.lowc_s,
         }
+        if prm.altimetry is not None:
+            cols[f"p_nmac_altimetry_{tag}"] = p_nmac_altimetry(prm, o, own_f, intr_f, t)
     r = b.rejections
     sampling = pd.DataFrame(
         [

@@ -4,6 +4,7 @@ kind's ``surveillance`` group."""
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from config.errors import ConfigError
@@ -261,3 +262,27 @@ def test_an_unequipped_ownship_changes_nothing_unless_the_intruder_has_tcas():
     assert (tcas.min_h_mitigated_ft != tcas.min_h_unmitigated_ft).any() or (
         tcas.v_at_min_h_mitigated_ft != tcas.v_at_min_h_unmitigated_ft
     ).any()
+
+
+def test_p_nmac_under_altimetry_error_is_a_chance_per_encounter_and_a_study_row():
+    """scenario/altimetry=icao_annex10: each flight's P(NMAC) under altimetry error, 0 where the HMD is
+    outside the cylinder, near 1 for a small vertical miss, small for a large one; the study's row is
+    the weighted mean and its ratio; without the group there is no such column (the field acts)."""
+    from stages.safety.metrics import event_labels, safety_metrics
+
+    plain = _batch([], n=150)
+    frame = _batch(["scenario/altimetry=icao_annex10"], n=150)
+    assert "p_nmac_altimetry_unmitigated" not in plain
+    pd.testing.assert_frame_equal(
+        plain, frame.drop(columns=["p_nmac_altimetry_unmitigated", "p_nmac_altimetry_mitigated"])
+    )
+    for tag in ("unmitigated", "mitigated"):
+        p, h, v = frame[f"p_nmac_altimetry_{tag}"], frame[f"min_h_{tag}_ft"], frame[f"v_at_min_h_{tag}_ft"].abs()
+        assert ((p >= 0) & (p <= 1)).all()
+        assert (p[h >= 500] == 0).all() and (h < 500).any()
+        assert (p[(h < 500) & (v < 20)] > 0.6).all() and (p[(h < 500) & (v > 400)] < 0.01).all()
+    rows = safety_metrics(frame, 200, 0, event_labels(500, 100)).set_index("metric")
+    w = frame.weight
+    want = (w * frame.p_nmac_altimetry_mitigated).sum() / (w * frame.p_nmac_altimetry_unmitigated).sum()
+    assert rows.loc["nmac_altimetry", "ratio"] == pytest.approx(want)
+    assert rows.loc["nmac_altimetry", "ratio_ci_low"] <= want <= rows.loc["nmac_altimetry", "ratio_ci_high"]

@@ -21,10 +21,23 @@ elevation within +-``el_half``).  Reports are Gaussian, and each carries its cov
   intruder's reported altitude; the horizontal range from the slant range and the altitude
   difference; R as for the radar in the horizontal plane, the altitude sigma vertically.
 
-Radar and active reports may carry biases (DO-365 Appendix Q as DEGAS's ``SC228_RadarModel`` draws
-them): a range, bearing and elevation error drawn once per encounter with ``bias_range``,
-``bias_az``, ``bias_el``, added to every report of it; R then holds sigma^2 + bias^2 (DEGAS's
-reported covariance).  No report comes closer than ``min_range``.
+Radar and active reports may carry biases (DO-365 Appendix Q as DEGAS's ``SC228_RadarModel`` and
+``SC228_ActiveSurveillanceModel`` draw them in ``prepareProperties``): a range, bearing and elevation
+error drawn once per encounter uniformly on [-b, b] (b(2u - 1), u uniform) with b = ``bias_range``,
+``bias_az``, ``bias_el``, and a fixed ``range_offset``, added to every report of it; R then holds
+sigma^2 + b^2 (DEGAS's reported covariance).  No report comes closer than ``min_range``.  With
+``tau`` the range error is a first-order Gauss-Markov process as the ADS-B errors are (DEGAS's
+coloured noise).  The bearing error's sigma may depend on where the intruder is (DEGAS's active
+surveillance: ``sigma_az_nose`` for a relative bearing in [-``nose_half``, ``nose_half``), ``sigma_az``
+elsewhere), and with ``az_clip`` it is clipped to +-``az_clip`` sigmas.  The field of regard in
+elevation may be tilted: +-``el_half`` about ``el_tilt`` (negative: below the horizon).
+
+With ``altimetry`` (ADS-B and active surveillance) the intruder's reported altitude carries a
+barometric bias drawn once per encounter, and the ownship's own altitude one (folded into the
+report: the DAA sees relative altitudes), both from ICAO Annex 10's table as DEGAS's TSAA altitude
+model draws them (:mod:`models.air.surveillance.altimetry`: the layer of each aircraft's first
+altitude, lambda_1 for the ownship, the p_1 mixture for the intruder), before the report is
+rounded to ``alt_quantum``.
 
 The ownship's own navigation is taken as exact.  Reports are (T, n, m) arrays, NaN where there is
 none.
@@ -35,6 +48,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
+from models.air.surveillance import altimetry
 
 SIGMA_95 = float(np.sqrt(-2.0 * np.log(0.05)))  # 95 % radius of a circular normal, in sigmas (2.4477)
 
@@ -61,10 +76,16 @@ class Sensor:
     alt_quantum: float = 0.0  # adsb: m, the reported altitude's step (0: not rounded)
     near_range: float = float("inf")  # adsb: m, p_detect within it, p_detect_far beyond
     p_detect_far: float = 1.0
-    bias_range: float = 0.0  # radar, active: m, sigma of a range bias drawn once per encounter
+    bias_range: float = 0.0  # radar, active: m, half-width of a uniform range bias drawn once per encounter
     bias_az: float = 0.0  # radar, active: rad, the same for the bearing
     bias_el: float = 0.0  # radar: rad, the same for the elevation
     min_range: float = 0.0  # radar, active: m, no report closer (DEGAS's RCPR range)
+    range_offset: float = 0.0  # radar, active: m, added to every range (DEGAS's Mode S active: 125 ft)
+    sigma_az_nose: float = -1.0  # radar, active: rad, the bearing sigma within +-nose_half (< 0: sigma_az)
+    nose_half: float = 0.0  # radar, active: rad
+    az_clip: float = 0.0  # radar, active: the bearing error clipped to this many sigmas (0: not clipped)
+    el_tilt: float = 0.0  # radar, active: rad, the elevation of the field of regard's centre
+    altimetry: object = None  # adsb, active: an altimetry.AltimetryTable (None: exact altitudes)
 
     @property
     def measures_velocity(self) -> bool:
@@ -89,7 +110,7 @@ def covered(s: Sensor, own: np.ndarray, intr: np.ndarray) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        bool (T, n): the intruder within range, azimuth and elevation.
+        bool (T, n): the intruder within range, azimuth and elevation (about the tilt).
     """
     d = intr[..., :3] - own[..., :3]
     horiz = np.hypot(d[..., 0], d[..., 1])
@@ -99,8 +120,8 @@ def covered(s: Sensor, own: np.ndarray, intr: np.ndarray) -> np.ndarray:
         track = np.arctan2(own[..., 3], own[..., 4])
         rel = (bearing - track + np.pi) % (2 * np.pi) - np.pi
         ok &= np.abs(rel) <= s.az_half
-    if s.el_half < np.pi / 2:
-        ok &= np.abs(np.arctan2(d[..., 2], horiz)) <= s.el_half
+    if s.el_half < np.pi / 2 or s.el_tilt != 0.0:
+        ok &= np.abs(np.arctan2(d[..., 2], horiz) - s.el_tilt) <= s.el_half
     return ok
 
 
@@ -117,6 +138,39 @@ def _polar_jacobian(r, az, el) -> np.ndarray:
     J[..., 1, :] = np.stack([ce * ca, -r * ce * sa, -r * se * ca], axis=-1)
     J[..., 2, :] = np.stack([se, np.zeros_like(r), r * ce], axis=-1)
     return J
+
+
+ALT_VAR_FLOOR = 0.3048**2  # m^2: DEGAS's floor on a reported altitude variance (1 ft^2)
+
+
+def _gauss_markov(noise: np.ndarray, axes, dt: float, tau: float) -> None:
+    """Turn white unit draws (T, n, k) into a first-order Gauss-Markov process along T, in place, on
+    ``axes``: e_k = phi e_k-1 + sqrt(1 - phi^2) w_k, phi = exp(-dt / tau), stationary from e_0 = w_0."""
+    phi, kick = np.exp(-dt / tau), np.sqrt(1 - np.exp(-2 * dt / tau))
+    for k in range(1, noise.shape[0]):
+        noise[k, :, axes] = phi * noise[k - 1, :, axes] + kick * noise[k, :, axes]
+
+
+def _bearing_sigma(s: Sensor, bearing: np.ndarray, own: np.ndarray):
+    """The bearing error's sigma (rad) at each report: ``sigma_az_nose`` for a relative bearing in
+    [-nose_half, nose_half) from the ownship's track (DEGAS's lookup), ``sigma_az`` elsewhere."""
+    if s.sigma_az_nose < 0:
+        return s.sigma_az
+    rel = (bearing - np.arctan2(own[..., 3], own[..., 4]) + np.pi) % (2 * np.pi) - np.pi
+    return np.where((rel >= -s.nose_half) & (rel < s.nose_half), s.sigma_az_nose, s.sigma_az)
+
+
+def _reported_altitude(s: Sensor, alt: np.ndarray, own: np.ndarray, intr: np.ndarray, rng) -> np.ndarray:
+    """The intruder's reported altitude (T, n) relative to the ownship's exact one: with altimetry
+    error, max(h + e_intruder, 0) - e_own (each bias drawn once per encounter), then rounded to the
+    sensor's altitude step."""
+    if s.altimetry is not None:
+        e_own = altimetry.draw_bias(s.altimetry, own[0, :, 2], True, rng)
+        e_int = altimetry.draw_bias(s.altimetry, intr[0, :, 2], False, rng)
+        alt = np.maximum(alt + e_int, 0.0)
+    if s.alt_quantum > 0:
+        alt = np.round(alt / s.alt_quantum) * s.alt_quantum
+    return alt - e_own if s.altimetry is not None else alt
 
 
 def measure(s: Sensor, own: np.ndarray, intr: np.ndarray, dt: float, rng: np.random.Generator):
@@ -158,14 +212,11 @@ def measure(s: Sensor, own: np.ndarray, intr: np.ndarray, dt: float, rng: np.ran
         sig = np.array([s.sigma_pos_h, s.sigma_pos_h, s.sigma_pos_v, s.sigma_vel_h, s.sigma_vel_h, s.sigma_vel_v])
         noise = rng.standard_normal((T, n, 6))
         if s.tau > 0:  # horizontal errors Gauss-Markov along each track, stationary from its first step
-            phi, kick = np.exp(-dt / s.tau), np.sqrt(1 - np.exp(-2 * dt / s.tau))
-            h = [0, 1, 3, 4]
-            for k in range(1, T):
-                noise[k, :, h] = phi * noise[k - 1, :, h] + kick * noise[k, :, h]
+            _gauss_markov(noise, [0, 1, 3, 4], dt, s.tau)
         z = truth + noise * sig
         var = sig**2
+        z[..., 2] = _reported_altitude(s, z[..., 2], own, intr, rng)
         if s.alt_quantum > 0:
-            z[..., 2] = np.round(z[..., 2] / s.alt_quantum) * s.alt_quantum
             var[2] += s.alt_quantum**2 / 12
         R = np.broadcast_to(np.diag(var), (T, n, 6, 6)).copy()
     else:
@@ -174,33 +225,42 @@ def measure(s: Sensor, own: np.ndarray, intr: np.ndarray, dt: float, rng: np.ran
         slant = np.hypot(horiz, d[..., 2])
         if s.min_range > 0:
             due &= slant >= s.min_range
-        r = slant + s.sigma_range * rng.standard_normal((T, n))
-        az = np.arctan2(d[..., 0], d[..., 1]) + s.sigma_az * rng.standard_normal((T, n))
+        w_r = rng.standard_normal((T, n))
+        if s.tau > 0:
+            _gauss_markov(w_r[..., None], [0], dt, s.tau)
+        r = slant + s.sigma_range * w_r
+        if s.range_offset != 0.0:
+            r = r + s.range_offset
+        bearing = np.arctan2(d[..., 0], d[..., 1])
+        sig_az = _bearing_sigma(s, bearing, own)
+        e_az = sig_az * rng.standard_normal((T, n))
+        if s.az_clip > 0:
+            e_az = np.clip(e_az, -s.az_clip * sig_az, s.az_clip * sig_az)
+        az = bearing + e_az
         el = np.arctan2(d[..., 2], horiz) + (s.sigma_el * rng.standard_normal((T, n)) if s.kind == "radar" else 0.0)
         if s.bias_range > 0 or s.bias_az > 0 or s.bias_el > 0:  # one draw per encounter, on every report
-            r = r + s.bias_range * rng.standard_normal(n)
-            az = az + s.bias_az * rng.standard_normal(n)
-            el = el + s.bias_el * rng.standard_normal(n)
-        var_r, var_az, var_el = (
-            s.sigma_range**2 + s.bias_range**2,
-            s.sigma_az**2 + s.bias_az**2,
-            s.sigma_el**2 + s.bias_el**2,
-        )
+            r = r + s.bias_range * (2.0 * rng.random(n) - 1.0)
+            az = az + s.bias_az * (2.0 * rng.random(n) - 1.0)
+            el = el + s.bias_el * (2.0 * rng.random(n) - 1.0)
+        D = np.zeros((T, n, 3, 3))
+        D[..., 0, 0] = s.sigma_range**2 + s.bias_range**2 + s.range_offset**2  # DEGAS reports the offset's too
+        D[..., 1, 1] = sig_az**2 + s.bias_az**2
+        D[..., 2, 2] = s.sigma_el**2 + s.bias_el**2
         if s.kind == "radar":
             rel = _polar_to_enu(r, az, el)
             J = _polar_jacobian(r, az, el)
-            R = J @ (np.diag([var_r, var_az, var_el]) @ np.swapaxes(J, -1, -2))
+            R = J @ (D @ np.swapaxes(J, -1, -2))
         else:  # active: the reported altitude gives the vertical, the slant range the horizontal
             alt = intr[..., 2] + s.sigma_pos_v * rng.standard_normal((T, n))
-            dz = alt - own[..., 2]
+            dz = _reported_altitude(s, alt, own, intr, rng) - own[..., 2]
             rh = np.sqrt(np.maximum(r * r - dz * dz, 0.0))
             rel = np.stack([rh * np.sin(az), rh * np.cos(az), dz], axis=-1)
             J2 = np.empty((T, n, 2, 2))
             J2[..., 0, 0], J2[..., 0, 1] = np.sin(az), rh * np.cos(az)
             J2[..., 1, 0], J2[..., 1, 1] = np.cos(az), -rh * np.sin(az)
             R = np.zeros((T, n, 3, 3))
-            R[..., :2, :2] = J2 @ (np.diag([var_r, var_az]) @ np.swapaxes(J2, -1, -2))
-            R[..., 2, 2] = s.sigma_pos_v**2
+            R[..., :2, :2] = J2 @ (D[..., :2, :2] @ np.swapaxes(J2, -1, -2))
+            R[..., 2, 2] = max(s.sigma_pos_v**2 + s.alt_quantum**2 / 12, ALT_VAR_FLOOR)
         z = own[..., :3] + rel
     z = np.where(due[..., None], z, np.nan)
     return z, R

@@ -106,6 +106,7 @@ plot:
 recover: null
 scenario:
   airspace_class: 4
+  altimetry: null
   altitude_layers_ft: null
   batch: 0
   conditioning: current
@@ -294,15 +295,19 @@ solver:
   vs_margin_fpm: null
 surveillance:
   alerter_index: null
+  altimetry_error: null
   altitude_quantum_ft: null
   altitude_sd_ft: null
-  azimuth_bias_sd_deg: null
+  azimuth_bias_max_deg: null
+  azimuth_clip_sigmas: null
   azimuth_sd_deg: null
-  elevation_bias_sd_deg: null
+  azimuth_sd_nose_deg: null
+  elevation_bias_max_deg: null
   elevation_sd_deg: null
   error_tau_s: null
   field_of_regard_az_deg: null
   field_of_regard_el_deg: null
+  field_of_regard_el_tilt_deg: null
   kind: perfect
   latency_s: null
   min_range_ft: null
@@ -310,10 +315,12 @@ surveillance:
   nacv: null
   name: perfect
   near_range_nmi: null
+  nose_half_width_deg: null
   p_detect: null
   p_detect_far: null
-  range_bias_sd_ft: null
+  range_bias_max_ft: null
   range_nmi: null
+  range_offset_ft: null
   range_sd_ft: null
   tracker: null
   update_s: null
