@@ -95,7 +95,6 @@ def _batch_child(n: int, baseline: int) -> None:
         seconds = time.perf_counter() - t0
         slow = None
         if baseline:
-            from config.air import models as air_models
             from config.resolvers import models as resolver_models
             from config.safety import models as safety_models
             from formats.encounter_model import read_model
@@ -108,7 +107,7 @@ def _batch_child(n: int, baseline: int) -> None:
                 read_model(safety_models.intruder_source(cfg.scenario).path), prm, np.random.default_rng(5)
             ).enc
             resolver = BandsResolver("b", resolver_models.bands_params_of(cfg.solver.bands), 1)
-            pilot, alerter = safety_models.pilot_of(cfg.solver), air_models.alerter_of(cfg.detector)
+            pilot, alerter = safety_models.pilot_of(cfg.solver), chain.alerter(cfg)
 
             def fly(e):
                 return ef.fly_mitigated(

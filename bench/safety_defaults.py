@@ -46,6 +46,28 @@ def _sweep(tree: Path, overrides: list[str], n: int, batches: int, tmp: Path, ex
     return pd.concat(frames, ignore_index=True)
 
 
+def batch_call(overrides: list[str]):
+    """One in-process safety batch of the composed config: (cfg, args of ``stages.safety.simulate.run``
+    up to the alerter), for benches that time the batch itself."""
+    from config.resolvers import models as resolver_models
+    from config.safety import models as safety_models
+    from models.air.resolution.resolvers import BandsResolver
+    from pipeline import app
+    from pipeline.compose import compose_raw
+    from stages.safety import chain
+
+    cfg = app.to_schema(compose_raw(overrides))
+    resolver = BandsResolver(name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1)
+    args = (
+        safety_models.intruder_source(cfg.scenario).path,
+        chain.batch_params(cfg),
+        resolver,
+        safety_models.pilot_of(cfg.solver),
+        chain.alerter(cfg),
+    )
+    return cfg, args
+
+
 def emit(text: str, markdown: str | None) -> int:
     """Print a bench's table and write it to ``markdown`` when given; the exit status 0."""
     print(text)

@@ -8,7 +8,10 @@ Two rows, every metric computed by this tree's ``stages.safety.metrics``:
   2 workers): perfect surveillance, LoWC on the 2,200 ft / 450 ft volume, turns only, DEGAS's alert
   filters and R6 (conf/experiment/safety_degas_example.yaml says what it cannot express).
 
-    python bench/safety_degas.py [--n 5000] [--batches 2] [--markdown FILE]
+A second table: what writing DEGAS's three files costs a batch (``stages.safety.degas.write``,
+which every batch calls) against the batch's simulation measured in the same run.
+
+    python bench/safety_degas.py [--n 5000] [--batches 2] [--export-n 2000] [--markdown FILE]
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from bench.safety_defaults import _row, _sweep, emit  # noqa: E402
+from bench.safety_defaults import _row, _sweep, batch_call, emit  # noqa: E402
 
 SAMPLE = ROOT.parent / "shared" / "degas_sample"
 
@@ -37,6 +40,7 @@ def main(argv=None) -> int:
     ap.add_argument("--batches", type=int, default=2)
     ap.add_argument("--n-boot", type=int, default=2000)
     ap.add_argument("--sample", type=Path, default=SAMPLE)
+    ap.add_argument("--export-n", type=int, default=2000, help="encounters of the batch the export is timed on")
     ap.add_argument("--markdown")
     a = ap.parse_args(argv)
     files = [a.sample / n for n in ("results_nom.mat", "results_mit.mat", "weights.mat")]
@@ -49,10 +53,49 @@ def main(argv=None) -> int:
     ]
     table = pd.DataFrame(rows).rename(columns={"defaults": "study"}).to_markdown(index=False)
     text = (
-        f"Written by `python bench/safety_degas.py --n {a.n} --batches {a.batches}`; ratios with 95 % "
-        "bootstrap intervals, both rows by the same code.\n\n" + table + "\n"
+        f"Written by `python bench/safety_degas.py --n {a.n} --batches {a.batches} --export-n {a.export_n}`; "
+        "ratios with 95 % bootstrap intervals, both rows by the same code.\n\n"
+        + table
+        + "\n\n"
+        + _export_cost(a.export_n)
     )
     return emit(text, a.markdown)
+
+
+def _export_cost(n: int) -> str:
+    """The DEGAS export's share of a batch: the batch simulated once (kernels compiled first), its
+    three files written five times (the median kept)."""
+    import dataclasses
+    import statistics
+    import time
+
+    import pandas as pd
+
+    from stages.safety import degas, simulate
+
+    _, args = batch_call(["scenario=safety_uncor", f"scenario.n_encounters={n}"])
+    simulate.run(args[0], dataclasses.replace(args[1], n=20, max_candidates=20 * 400), *args[2:])
+    t0 = time.perf_counter()
+    frame, _ = simulate.run(*args)
+    batch_s = time.perf_counter() - t0
+    times = []
+    with tempfile.TemporaryDirectory() as t:
+        for k in range(5):
+            t0 = time.perf_counter()
+            degas.write(frame, Path(t) / str(k))
+            times.append(time.perf_counter() - t0)
+    export_s = statistics.median(times)
+    row = {
+        "encounters": n,
+        "batch simulated (s)": f"{batch_s:.2f}",
+        "DEGAS files written (s)": f"{export_s:.4f}",
+        "share of the batch": f"{100 * export_s / batch_s:.2f} %",
+    }
+    return (
+        "The DEGAS export's cost (scenario=safety_uncor, one batch):\n\n"
+        + pd.DataFrame([row]).to_markdown(index=False)
+        + "\n"
+    )
 
 
 if __name__ == "__main__":

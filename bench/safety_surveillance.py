@@ -21,7 +21,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from bench.safety_defaults import emit  # noqa: E402
+from bench.safety_defaults import batch_call, emit  # noqa: E402
 
 SENSORS = ("perfect", "adsb", "adsb_sc228", "radar", "radar_sc228", "active", "active_sc228")
 
@@ -60,12 +60,7 @@ def _assumptions(sv) -> str:
 def main(argv=None) -> int:
     import pandas as pd
 
-    from config.resolvers import models as resolver_models
-    from config.safety import models as safety_models
-    from models.air.resolution.resolvers import BandsResolver
-    from pipeline import app
-    from pipeline.compose import compose_raw
-    from stages.safety import chain, metrics, simulate
+    from stages.safety import metrics, simulate
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--n", type=int, default=10_000)
@@ -82,22 +77,12 @@ def main(argv=None) -> int:
             f"detector={a.detector}",
             f"surveillance={name}",
         ]
-        cfg = app.to_schema(compose_raw(over))
-        sc = cfg.scenario
-        resolver = BandsResolver(
-            name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1
-        )
-        args = (
-            safety_models.intruder_source(sc).path,
-            chain.batch_params(cfg),
-            resolver,
-            safety_models.pilot_of(cfg.solver),
-        )
+        cfg, args = batch_call(over)
         if base is None:  # numba's kernels compiled before any timing
             small = dataclasses.replace(args[1], n=20, max_candidates=20 * 400)
-            simulate.run(args[0], small, *args[2:], chain.alerter(cfg))
+            simulate.run(args[0], small, *args[2:])
         t0 = time.perf_counter()
-        frame, _ = simulate.run(*args, chain.alerter(cfg))
+        frame, _ = simulate.run(*args)
         seconds = time.perf_counter() - t0
         base = base or seconds
         full = metrics.safety_metrics(frame, a.n_boot, 0, metrics.event_labels(500, 100))

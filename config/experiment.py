@@ -321,7 +321,7 @@ def validate(cfg: Config) -> Config:
                 cfg.surveillance.name,
                 "null with the conflict alert (detector=ca): a sensor feeds the DWC detector",
             )
-            surveillance_checks.validate(cfg.surveillance, len(cfg.detector.alerters))
+            surveillance_checks.validate(cfg.surveillance, len(cfg.detector.alerters), step_s=cfg.scenario.dt_s)
         if cfg.solver is not None:
             _check(
                 cfg.detector.kind == DetectorKind.dwc,
@@ -372,7 +372,7 @@ def validate(cfg: Config) -> Config:
             cfg.scenario.intruder_equipage.name,
             "none with solver=pilot_bands (an intruder that responds is flown with solver=pilot_degas)",
         )
-        validate_detector(cfg.detector)
+        validate_detector(cfg.detector, detection=False)
         _check(
             cfg.detector.kind == DetectorKind.dwc,
             "detector",

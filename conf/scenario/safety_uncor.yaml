@@ -56,3 +56,15 @@ scenario:
   nmac_vertical_ft: 100.0
   altimetry: null           # null: NMAC on the true altitudes only (see defaults)
   n_bootstrap: 2000
+
+# The detector's fields that only the air and traffic kinds' detection stage reads are null here
+# (set, they are refused): the safety kind alerts on each second's level (solver.alert_filter filters
+# it), counts LoWC on the corrective volume, pairs are given, and its sensor names the alerter.
+detector:
+  alerter_index: null
+  lowc_score: null
+  hysteresis_s: null
+  persistence_s: null
+  alerting_m: null
+  alerting_n: null
+  neighbours: null

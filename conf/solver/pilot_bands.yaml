@@ -18,3 +18,9 @@ solver:
   dimension: hdir    # the track resolution on the preferred side; vs: the vertical-speed resolution
   margin_deg: 10.0   # beyond a track band's edge (0: the edge itself, which grazes the volume; as solver=traffic_bands)
   vs_margin_fpm: 300.0   # beyond a vertical-speed band's edge
+  bands:                       # the bands' persistence acts only with the detector's alert hysteresis, which the safety kind has not
+    bands_persistence: false
+    persistence_preferred_hdir_deg: null
+    persistence_preferred_hs_kt: null
+    persistence_preferred_vs_fpm: null
+    persistence_preferred_alt_ft: null

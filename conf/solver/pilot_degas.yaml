@@ -57,3 +57,9 @@ solver:
     upgrade: 2                 # numSamplesUp
     downgrade: 2               # numSamplesDown
     hold_s: 4                  # HysteresisFilter signalHoldTime (samples of the 1 Hz logic)
+  bands:                       # the bands' persistence acts only with the detector's alert hysteresis, which the safety kind has not
+    bands_persistence: false
+    persistence_preferred_hdir_deg: null
+    persistence_preferred_hs_kt: null
+    persistence_preferred_vs_fpm: null
+    persistence_preferred_alt_ft: null

@@ -10,7 +10,7 @@ name: active
 kind: active
 alerter_index: 1
 update_s: 1.0                # DO-185B: one surveillance update a second
-latency_s: 0.0
+latency_s: null             # ADS-B only: the report age of the intruder's own message
 range_nmi: 14.0              # DO-185B: at least 14 NM forward
 field_of_regard_az_deg: 360
 field_of_regard_el_deg: 180

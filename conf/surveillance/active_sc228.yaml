@@ -12,7 +12,7 @@ kind: active
 alerter_index: 1
 update_s: 1.0                 # 1 Hz while the block's tau <= tauThreshold_sec = 60 -- its tau, (r - 9/r) / max(6, -rdot)
                               # with r in NM and rdot in kt, is in hours, so the 5-s rate never engages
-latency_s: 0.0
+latency_s: null             # ADS-B only: the report age of the intruder's own message
 range_nmi: 15.6               # Mode S: sns_max_front / side / rear_range_ft = 15.6 NM
 field_of_regard_az_deg: 360
 field_of_regard_el_deg: 35    # FOR_elev_min_deg = -15, FOR_elev_max_deg = 20, the elevation positive downwards:

@@ -5,7 +5,7 @@ defaults:
 
 name: perfect
 kind: perfect
-alerter_index: null
+alerter_index: 1              # the detector's first (cooperative) alerter: the safety kind's sensor names it
 update_s: null
 latency_s: null
 range_nmi: null

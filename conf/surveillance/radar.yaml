@@ -9,7 +9,7 @@ name: radar
 kind: radar
 alerter_index: 3
 update_s: 1.0                 # assumption: one track update a second
-latency_s: 0.0
+latency_s: null             # ADS-B only: the report age of the intruder's own message
 range_nmi: 6.7                # assumption: declaration range for a small intruder
 field_of_regard_az_deg: 220   # DO-366 (as cited): +-110 deg about the ownship's track
 field_of_regard_el_deg: 30    # DO-366 (as cited): +-15 deg

@@ -11,7 +11,7 @@ name: radar_sc228
 kind: radar
 alerter_index: 3
 update_s: 1.0                 # assumption: one track update a second
-latency_s: 0.0
+latency_s: null             # ADS-B only: the report age of the intruder's own message
 range_nmi: 6.7                # assumption (SC228_RadarModel gives no maximum range): a small intruder's declaration range
 field_of_regard_az_deg: 220   # sns_for_azimuth_deg = 110 (+-)
 field_of_regard_el_deg: 30    # sns_for_elevation_deg = 15 (+-)

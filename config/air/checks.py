@@ -84,24 +84,46 @@ def validate_vehicle(v: VehicleConf, prefix="vehicle"):
         _check(v.v_min_kt < v.v_max_kt, f"{prefix}.v_min_kt", v.v_min_kt, f"less than v_max_kt ({v.v_max_kt})")
 
 
-def validate_detector(d: DetectorConf, prefix="detector"):
+DETECTION_FIELDS = (
+    "alerter_index",
+    "lowc_score",
+    "hysteresis_s",
+    "persistence_s",
+    "alerting_m",
+    "alerting_n",
+    "neighbours",
+)
+"""The detector's fields that the air and traffic kinds' detection stage reads and the safety kind does not."""
+
+
+def validate_detector(d: DetectorConf, prefix="detector", detection: bool = True):
+    """The detector's values; ``detection`` False (the safety kind): :data:`DETECTION_FIELDS` null."""
+    for key in DETECTION_FIELDS:
+        v = getattr(d, key)
+        if detection:
+            _check(v is not None, f"{prefix}.{key}", None, "a value (the detection stage reads it)")
+        else:
+            shown = "set" if key == "neighbours" and v is not None else v
+            _check(v is None, f"{prefix}.{key}", shown, "null in the safety kind (its batch never reads it)")
     _positive(f"{prefix}.lookahead_s", d.lookahead_s)
-    _non_negative(f"{prefix}.hysteresis_s", d.hysteresis_s)
-    _non_negative(f"{prefix}.persistence_s", d.persistence_s)
-    _check(
-        1 <= d.alerting_m <= d.alerting_n,
-        f"{prefix}.alerting_m",
-        d.alerting_m,
-        f"an M with 1 <= M <= alerting_n ({d.alerting_n})",
-    )
+    if detection:
+        _non_negative(f"{prefix}.hysteresis_s", d.hysteresis_s)
+        _non_negative(f"{prefix}.persistence_s", d.persistence_s)
+        _check(
+            1 <= d.alerting_m <= d.alerting_n,
+            f"{prefix}.alerting_m",
+            d.alerting_m,
+            f"an M with 1 <= M <= alerting_n ({d.alerting_n})",
+        )
     if d.kind == DetectorKind.dwc:
         _check(len(d.alerters) >= 1, f"{prefix}.alerters", len(d.alerters), "at least one alerter")
-        _check(
-            1 <= d.alerter_index <= len(d.alerters),
-            f"{prefix}.alerter_index",
-            d.alerter_index,
-            f"an index in [1, {len(d.alerters)}]",
-        )
+        if detection:
+            _check(
+                1 <= d.alerter_index <= len(d.alerters),
+                f"{prefix}.alerter_index",
+                d.alerter_index,
+                f"an index in [1, {len(d.alerters)}]",
+            )
         for a, al in enumerate(d.alerters):
             _check(len(al.levels) >= 1, f"{prefix}.alerters[{a}].levels", 0, "at least one level")
             _check(
@@ -128,7 +150,8 @@ def validate_detector(d: DetectorConf, prefix="detector"):
         _positive(f"{prefix}.ca.height_ft", ca.height_ft)
         _positive(f"{prefix}.ca.horizon_s", ca.horizon_s)
         _positive(f"{prefix}.ca.sample_s", ca.sample_s)
-    _positive(f"{prefix}.neighbours.thesis_cell_nmi", d.neighbours.thesis_cell_nmi)
+    if d.neighbours is not None:
+        _positive(f"{prefix}.neighbours.thesis_cell_nmi", d.neighbours.thesis_cell_nmi)
     if d.sum is not None:
         _check(
             d.kind == DetectorKind.dwc,

@@ -184,21 +184,27 @@ class DetectorConf:
     name: str = MISSING
     kind: DetectorKind = MISSING
     lookahead_s: float = MISSING
-    alerter_index: int = MISSING
-    """1-based index into alerters used by the pipeline"""
+    alerter_index: Optional[int] = MISSING
+    """1-based index into alerters used by the pipeline (the safety kind: null, its sensor names the alerter)"""
     corrective_level: int = MISSING
     """(shipped value, conf/detector/do365.yaml) its volume, violated now, is the thesis' LoWC"""
-    lowc_score: int = MISSING
+    lowc_score: Optional[int] = MISSING
+    """the WCS a pair row counts as a loss of well clear (air and traffic kinds; the safety kind: null)"""
     alerting_hysteresis: bool = MISSING
     """M-of-N + persistence on each pair's level series (DAIDALUS conf)"""
-    hysteresis_s: float = MISSING
-    persistence_s: float = MISSING
-    alerting_m: int = MISSING
-    alerting_n: int = MISSING
+    hysteresis_s: Optional[float] = MISSING
+    """air and traffic kinds (the safety kind: null, its alert filter is solver.alert_filter)"""
+    persistence_s: Optional[float] = MISSING
+    """air and traffic kinds (the safety kind: null)"""
+    alerting_m: Optional[int] = MISSING
+    """air and traffic kinds (the safety kind: null)"""
+    alerting_n: Optional[int] = MISSING
+    """air and traffic kinds (the safety kind: null)"""
     alerters: List[AlerterConf] = MISSING
     ca: Optional[CAConf] = MISSING
     """detector=ca"""
-    neighbours: NeighbourConf = MISSING
+    neighbours: Optional[NeighbourConf] = MISSING
+    """the pair search of the air and traffic kinds (the safety kind: null, its pairs are given)"""
     sum: Optional[SUMConf] = MISSING
     """sensor uncertainty mitigation: every level's detector is WCV_TAUMOD_SUM"""
 

@@ -106,13 +106,9 @@ def validate_bands(b: BandsParamsConf, prefix="solver"):
     expect(b.min_hs_kt < b.max_hs_kt, f"{prefix}.min_hs_kt", b.min_hs_kt, f"less than max_hs_kt ({b.max_hs_kt})")
     expect(b.min_vs_fpm < b.max_vs_fpm, f"{prefix}.min_vs_fpm", b.min_vs_fpm, f"less than max_vs_fpm ({b.max_vs_fpm})")
     expect(b.min_alt_ft < b.max_alt_ft, f"{prefix}.min_alt_ft", b.min_alt_ft, f"less than max_alt_ft ({b.max_alt_ft})")
-    for name in (
-        "persistence_preferred_hdir_deg",
-        "persistence_preferred_hs_kt",
-        "persistence_preferred_vs_fpm",
-        "persistence_preferred_alt_ft",
-    ):
-        non_negative(f"{prefix}.{name}", getattr(b, name))
+    for name in PERSISTENCE_FIELDS:
+        if getattr(b, name) is not None or b.bands_persistence:
+            non_negative(f"{prefix}.{name}", getattr(b, name))
     expect(0 <= b.ca_factor < 1, f"{prefix}.ca_factor", b.ca_factor, "a value in [0, 1)")
     expect(b.corrective_region in REGIONS, f"{prefix}.corrective_region", b.corrective_region, "one of NEAR, MID, FAR")
     if isinstance(b, BandsConf):
@@ -121,8 +117,34 @@ def validate_bands(b: BandsParamsConf, prefix="solver"):
         non_negative(f"{prefix}.manoeuvre.edge_margin_steps", b.manoeuvre.edge_margin_steps)
 
 
-def validate_tcas(t: TCASTableConf, prefix="solver"):
+PERSISTENCE_FIELDS = (
+    "persistence_preferred_hdir_deg",
+    "persistence_preferred_hs_kt",
+    "persistence_preferred_vs_fpm",
+    "persistence_preferred_alt_ft",
+)
+INTRUDER_UNREAD = ("lookahead_s", "ra.table3_climb_max_fpm", "ra.table3_maintain_max_fpm")
+"""The TCAS table's fields an intruder's TCAS (the safety kind) does not read."""
+
+
+def validate_tcas(t: TCASTableConf, prefix="solver", intruder: bool = False):
+    """A TCAS table; ``intruder`` (an intruder's TCAS in the safety kind): :data:`INTRUDER_UNREAD` null."""
+    for key in INTRUDER_UNREAD:
+        v = t
+        for part in key.split("."):
+            v = getattr(v, part)
+        if intruder:
+            expect(v is None, f"{prefix}.{key}", v, "null for an intruder's TCAS (it never reads it)")
+        else:
+            expect(v is not None, f"{prefix}.{key}", None, "a value")
+    if intruder:
+        _validate_tcas_logic(t, prefix)
+        return
     positive(f"{prefix}.lookahead_s", t.lookahead_s)
+    _validate_tcas_logic(t, prefix)
+
+
+def _validate_tcas_logic(t: TCASTableConf, prefix: str):
     expect(len(t.levels) >= 1, f"{prefix}.levels", len(t.levels), "at least one sensitivity level")
     last = -math.inf
     for k, lv in enumerate(t.levels):

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import Enum
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Optional
 
 from omegaconf import MISSING
 
@@ -88,10 +88,10 @@ class BandsParamsConf:
     corrective_region: str = MISSING
     bands_persistence: bool = MISSING
     """with alert hysteresis: bands persistence + resolution hysteresis"""
-    persistence_preferred_hdir_deg: float = MISSING
-    persistence_preferred_hs_kt: float = MISSING
-    persistence_preferred_vs_fpm: float = MISSING
-    persistence_preferred_alt_ft: float = MISSING
+    persistence_preferred_hdir_deg: Optional[float] = MISSING
+    persistence_preferred_hs_kt: Optional[float] = MISSING
+    persistence_preferred_vs_fpm: Optional[float] = MISSING
+    persistence_preferred_alt_ft: Optional[float] = MISSING
 
 
 @dataclass
@@ -140,10 +140,10 @@ class RAConf:
     accel_initial_g: float = MISSING
     accel_change_g: float = MISSING
     descend_inhibit_ft: float = MISSING
-    table3_climb_max_fpm: float = MISSING
-    """thesis Table 3: upper end of the climb / descend RA rate"""
-    table3_maintain_max_fpm: float = MISSING
-    """thesis Table 3: upper end of the maintain RA rate"""
+    table3_climb_max_fpm: Optional[float] = MISSING
+    """thesis Table 3: upper end of the climb / descend RA rate (the thesis tables; an intruder's TCAS: null)"""
+    table3_maintain_max_fpm: Optional[float] = MISSING
+    """thesis Table 3: upper end of the maintain RA rate (the same)"""
     max_reversals: int = MISSING
 
 
@@ -151,7 +151,8 @@ class RAConf:
 class TCASTableConf:
     """TCAS II thresholds and RA logic (group ``tcas``; composed into ``solver=tcas2`` too)."""
 
-    lookahead_s: float = MISSING
+    lookahead_s: Optional[float] = MISSING
+    """the horizon of the air kind's TCAS advisories (an intruder's TCAS in the safety kind: null, it runs every step)"""
     hmd_filter: bool = MISSING
     levels: List[SLConf] = MISSING
     ra: RAConf = MISSING

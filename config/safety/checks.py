@@ -8,7 +8,7 @@ import numpy as np
 from config.checks import expect as _check
 from config.checks import non_negative as _nonneg
 from config.checks import positive as _pos
-from config.resolvers.checks import validate_bands, validate_tcas
+from config.resolvers.checks import PERSISTENCE_FIELDS, validate_bands, validate_tcas
 from config.safety.models import ownship_values
 from config.safety.schema import (
     CONDITIONING,
@@ -267,7 +267,7 @@ def validate(sc: SafetyScenarioConf, bands=None) -> None:
         "the TCAS table with tcas2 only (scenario/intruder_equipage=tcas2)",
     )
     if eq.tcas is not None:
-        validate_tcas(eq.tcas, prefix="scenario.intruder_equipage.tcas")
+        validate_tcas(eq.tcas, prefix="scenario.intruder_equipage.tcas", intruder=True)
     if sc.altimetry is not None:
         _check(
             sc.altimetry.name in ALTIMETRY_MODELS,
@@ -295,7 +295,7 @@ def validate_pilot(p, prefix: str = "solver") -> None:
     _check(0 <= p.margin_deg <= 30, f"{prefix}.margin_deg", p.margin_deg, "a margin in [0, 30] deg")
     _check(0 <= p.vs_margin_fpm <= 2000, f"{prefix}.vs_margin_fpm", p.vs_margin_fpm, "a margin in [0, 2000] ft/min")
     _check(p.dimension in DIMENSIONS, f"{prefix}.dimension", p.dimension, "one of " + ", ".join(DIMENSIONS))
-    validate_bands(p.bands, prefix=f"{prefix}.bands")
+    _validate_pilot_bands(p.bands, f"{prefix}.bands")
 
 
 def validate_operator(p: OperatorConf, prefix: str = "solver") -> None:
@@ -402,4 +402,16 @@ def validate_operator(p: OperatorConf, prefix: str = "solver") -> None:
             v = getattr(f, name)
             _check(1 <= v <= f.samples, f"{prefix}.alert_filter.{name}", v, f"1 to samples={f.samples}")
         _check(0 <= f.hold_s <= 60, f"{prefix}.alert_filter.hold_s", f.hold_s, "0 to 60 s")
-    validate_bands(p.bands, prefix=f"{prefix}.bands")
+    _validate_pilot_bands(p.bands, f"{prefix}.bands")
+
+
+def _validate_pilot_bands(b, prefix: str) -> None:
+    """The pilot's bands: their values, and no persistence (it acts only with the detector's alert
+    hysteresis, which the safety kind has not)."""
+    _check(
+        not b.bands_persistence, f"{prefix}.bands_persistence", True, "false in the safety kind (no alert hysteresis)"
+    )
+    for name in PERSISTENCE_FIELDS:
+        v = getattr(b, name)
+        _check(v is None, f"{prefix}.{name}", v, "null in the safety kind (no bands persistence)")
+    validate_bands(b, prefix=prefix)

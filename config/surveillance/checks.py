@@ -3,6 +3,8 @@ fields, and the alerter the tracker's uncertainty is read by."""
 
 from __future__ import annotations
 
+from dataclasses import fields
+
 from config.checks import expect as _check
 from config.checks import non_negative as _non_negative
 from config.checks import positive as _positive
@@ -27,15 +29,37 @@ def _null_unless(c: SurveillanceConf, keys, usable: bool, prefix: str) -> None:
             _check(v is None, f"{prefix}.{key}", v, f"null: surveillance kind {c.kind.value} has no such error")
 
 
-def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance") -> None:
-    if c.kind == SurveillanceKind.perfect:
+def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance", step_s: float = 1.0) -> None:
+    """``step_s``: the time step the sensor is flown at (the safety kind's 1 s, the air kind's
+    scenario.dt_s): a report interval that is not a whole number of steps is refused, not rounded."""
+    if c.kind == SurveillanceKind.perfect:  # no sensor: every field but its alerter null
+        for f in fields(c):
+            if f.name not in ("name", "kind", "alerter_index"):
+                v = getattr(c, f.name)
+                _check(
+                    v is None,
+                    f"{prefix}.{f.name}",
+                    "set" if f.name == "tracker" else v,
+                    "null: perfect surveillance has no sensor",
+                )
+        _check_alerter(c, n_alerters, prefix)
         return
-    for key in ("update_s", "latency_s", "range_nmi", "field_of_regard_az_deg", "field_of_regard_el_deg", "p_detect"):
+    for key in ("update_s", "range_nmi", "field_of_regard_az_deg", "field_of_regard_el_deg", "p_detect"):
         _check(getattr(c, key) is not None, f"{prefix}.{key}", None, f"a value for surveillance kind {c.kind.value}")
     for key in _NEEDS[c.kind]:
         _check(getattr(c, key) is not None, f"{prefix}.{key}", None, f"a value for surveillance kind {c.kind.value}")
     _positive(f"{prefix}.update_s", c.update_s)
-    _check(0.0 <= c.latency_s <= 10.0, f"{prefix}.latency_s", c.latency_s, "a latency in [0, 10] s")
+    steps = c.update_s / step_s
+    _check(
+        steps >= 1 - 1e-9 and abs(steps - round(steps)) < 1e-9,
+        f"{prefix}.update_s",
+        c.update_s,
+        f"a whole number of the {step_s:g} s steps the sensor is flown at",
+    )
+    _null_unless(c, ("latency_s",), c.kind == SurveillanceKind.adsb, prefix)
+    if c.kind == SurveillanceKind.adsb:
+        _check(c.latency_s is not None, f"{prefix}.latency_s", None, "a value for surveillance kind adsb")
+        _check(0.0 <= c.latency_s <= 10.0, f"{prefix}.latency_s", c.latency_s, "a latency in [0, 10] s")
     _check(0.0 < c.range_nmi <= 100.0, f"{prefix}.range_nmi", c.range_nmi, "a range in (0, 100] NM")
     _check(
         0.0 <= c.field_of_regard_az_deg <= 360.0,
@@ -50,7 +74,10 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance")
         "a field of regard in [0, 180] deg",
     )
     _check(0.0 < c.p_detect <= 1.0, f"{prefix}.p_detect", c.p_detect, "a probability in (0, 1]")
-    _null_unless(c, _ADSB_ONLY, c.kind == SurveillanceKind.adsb, prefix)
+    _null_unless(c, _ADSB_ONLY + ("nacp", "nacv"), c.kind == SurveillanceKind.adsb, prefix)
+    _null_unless(c, ("range_sd_ft", "azimuth_sd_deg"), c.kind != SurveillanceKind.adsb, prefix)
+    _null_unless(c, ("elevation_sd_deg",), c.kind == SurveillanceKind.radar, prefix)
+    _null_unless(c, ("altitude_sd_ft",), c.kind != SurveillanceKind.radar, prefix)
     ranging = c.kind in (SurveillanceKind.radar, SurveillanceKind.active)
     _null_unless(c, _RANGING_ONLY, ranging, prefix)
     _null_unless(c, ("elevation_bias_max_deg",), c.kind == SurveillanceKind.radar, prefix)
@@ -137,6 +164,22 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance")
     _non_negative(f"{prefix}.tracker.accel_sd_v_mps2", t.accel_sd_v_mps2)
     _check(1 <= t.confirm_reports <= 100, f"{prefix}.tracker.confirm_reports", t.confirm_reports, "a count in [1, 100]")
     _positive(f"{prefix}.tracker.coast_s", t.coast_s)
+    _check(
+        abs(t.coast_s / step_s - round(t.coast_s / step_s)) < 1e-9,
+        f"{prefix}.tracker.coast_s",
+        t.coast_s,
+        f"a whole number of the {step_s:g} s steps (a report's age is counted in steps)",
+    )
+    _check_alerter(c, n_alerters, prefix)
+
+
+def _check_alerter(c: SurveillanceConf, n_alerters: int, prefix: str) -> None:
+    _check(
+        c.alerter_index is not None,
+        f"{prefix}.alerter_index",
+        None,
+        "the detector's alerter for this sensor's intruders",
+    )
     if c.alerter_index is not None:
         _check(
             1 <= c.alerter_index <= n_alerters,

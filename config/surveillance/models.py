@@ -22,7 +22,7 @@ def sensor_of(c: SurveillanceConf):
     return Sensor(
         kind=c.kind.value,
         update=float(c.update_s),
-        latency=float(c.latency_s),
+        latency=0.0 if c.latency_s is None else float(c.latency_s),
         range_max=float(c.range_nmi) * u.NMI,
         az_half=math.radians(c.field_of_regard_az_deg) / 2,
         el_half=math.radians(c.field_of_regard_el_deg) / 2,

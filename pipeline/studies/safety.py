@@ -264,8 +264,9 @@ def _weight_checks(groups: dict) -> pd.DataFrame:
 
 def _alerting(cfg: dict) -> tuple:
     """The pilot level's alerting and early alerting times (s) of a job's resolved config."""
-    det = cfg["detector"]
-    level = det["alerters"][int(det["alerter_index"]) - 1]["levels"][int(cfg["solver"]["level"]) - 1]
+    det, sv = cfg["detector"], cfg.get("surveillance") or {}
+    index = sv.get("alerter_index") or det["alerter_index"]  # the sensor names the alerter (radar: 3)
+    level = det["alerters"][int(index) - 1]["levels"][int(cfg["solver"]["level"]) - 1]
     return float(level["alerting_time_s"]), float(level["early_alerting_time_s"])
 
 

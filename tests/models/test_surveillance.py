@@ -123,10 +123,10 @@ def test_radar_track_declared_when_the_intruder_enters_range():
 
 
 def test_no_track_means_no_alert():
-    from config.air import models as air_models
+    from stages.safety import chain
 
     own, intr = _straight(n=50, gap=3000.0)  # close: every pair alerts on the truth
-    alerter = air_models.alerter_of(project_config(["scenario=safety_uncor"]).detector)
+    alerter = chain.alerter(project_config(["scenario=safety_uncor"]))
     tr = tracking.Tracker(1.0, 0.5, 3, 5.0)
     v = tracking.view(_adsb(p_detect=1e-9), tr, own, intr, 1.0, np.random.default_rng(5))  # nothing arrives
     k = np.zeros(50, dtype=int)

@@ -145,4 +145,4 @@ def test_degas_example_experiment_sets_up_what_its_yaml_says():
     assert cfg.solver.alert_filter is not None and cfg.solver.by_alert_level
     corrective = chain.alerter(cfg).levels[cfg.solver.level - 1]
     assert corrective.dthr == pytest.approx(2200 * 0.3048) and corrective.zthr == pytest.approx(450 * 0.3048)
-    assert air_models.alerter_of(cfg.detector).levels[1].dthr != corrective.dthr  # not the cooperative volume
+    assert air_models.alerter_of(cfg.detector, 1).levels[1].dthr != corrective.dthr  # not the cooperative volume

@@ -6,3 +6,8 @@ defaults:
   - _self_
 
 name: tcas2
+tcas:                 # the air kind's fields an intruder's TCAS does not read (set, they are refused)
+  lookahead_s: null   # it runs at every step of the encounter
+  ra:
+    table3_climb_max_fpm: null     # the thesis's Table 3
+    table3_maintain_max_fpm: null

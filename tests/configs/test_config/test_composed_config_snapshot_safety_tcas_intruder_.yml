@@ -4,7 +4,7 @@ cache:
   enabled: true
 cost: null
 detector:
-  alerter_index: 1
+  alerter_index: null
   alerters:
   - levels:
     - alerting_time_s: 55.0
@@ -83,19 +83,17 @@ detector:
       zthr_ft: 450.0
     name: DWC_Phase_II
   alerting_hysteresis: false
-  alerting_m: 2
-  alerting_n: 4
+  alerting_m: null
+  alerting_n: null
   ca: null
   corrective_level: 2
-  hysteresis_s: 5.0
+  hysteresis_s: null
   kind: dwc
   lookahead_s: 180.0
-  lowc_score: 4
+  lowc_score: null
   name: do365
-  neighbours:
-    method: reach
-    thesis_cell_nmi: 5.0
-  persistence_s: 4.0
+  neighbours: null
+  persistence_s: null
   sum: null
 limits:
   memory_gib: 8.0
@@ -198,7 +196,7 @@ scenario:
         tau_ta_s: 48.0
         zthr_ra_ft: 800.0
         zthr_ta_ft: 1200.0
-      lookahead_s: 60.0
+      lookahead_s: null
       ra:
         accel_change_g: 0.35
         accel_initial_g: 0.25
@@ -213,8 +211,8 @@ scenario:
         - 0.0
         max_reversals: 1
         rate_fpm: 1500.0
-        table3_climb_max_fpm: 2000.0
-        table3_maintain_max_fpm: 4400.0
+        table3_climb_max_fpm: null
+        table3_maintain_max_fpm: null
   intruder_model: uncor_1200code_v2p1
   kind: safety
   n_batches: 1
@@ -304,7 +302,7 @@ solver:
     rate_fpm: 500.0
     theta_ft: 207.98
   bands:
-    bands_persistence: true
+    bands_persistence: false
     ca_bands: true
     ca_factor: 0.1
     corrective_region: MID
@@ -321,10 +319,10 @@ solver:
     min_hs_kt: 10.0
     min_vertical_recovery_ft: 450.0
     min_vs_fpm: -6000.0
-    persistence_preferred_alt_ft: 250.0
-    persistence_preferred_hdir_deg: 15.0
-    persistence_preferred_hs_kt: 100.0
-    persistence_preferred_vs_fpm: 250.0
+    persistence_preferred_alt_ft: null
+    persistence_preferred_hdir_deg: null
+    persistence_preferred_hs_kt: null
+    persistence_preferred_vs_fpm: null
     recovery_alt: true
     recovery_hdir: true
     recovery_hs: true
@@ -393,7 +391,7 @@ solver:
   - 0.0
   vs_margin_fpm: null
 surveillance:
-  alerter_index: null
+  alerter_index: 1
   altimetry_error: null
   altitude_quantum_ft: null
   altitude_sd_ft: null

@@ -4,7 +4,7 @@ cache:
   enabled: true
 cost: null
 detector:
-  alerter_index: 1
+  alerter_index: null
   alerters:
   - levels:
     - alerting_time_s: 55.0
@@ -83,19 +83,17 @@ detector:
       zthr_ft: 450.0
     name: DWC_Phase_II
   alerting_hysteresis: false
-  alerting_m: 2
-  alerting_n: 4
+  alerting_m: null
+  alerting_n: null
   ca: null
   corrective_level: 2
-  hysteresis_s: 5.0
+  hysteresis_s: null
   kind: dwc
   lookahead_s: 180.0
-  lowc_score: 4
+  lowc_score: null
   name: do365
-  neighbours:
-    method: reach
-    thesis_cell_nmi: 5.0
-  persistence_s: 4.0
+  neighbours: null
+  persistence_s: null
   sum: null
 limits:
   memory_gib: 8.0
@@ -205,7 +203,7 @@ solver:
     rate_fpm: 500.0
     theta_ft: 207.98
   bands:
-    bands_persistence: true
+    bands_persistence: false
     ca_bands: true
     ca_factor: 0.1
     corrective_region: MID
@@ -222,10 +220,10 @@ solver:
     min_hs_kt: 10.0
     min_vertical_recovery_ft: 450.0
     min_vs_fpm: -6000.0
-    persistence_preferred_alt_ft: 250.0
-    persistence_preferred_hdir_deg: 15.0
-    persistence_preferred_hs_kt: 100.0
-    persistence_preferred_vs_fpm: 250.0
+    persistence_preferred_alt_ft: null
+    persistence_preferred_hdir_deg: null
+    persistence_preferred_hs_kt: null
+    persistence_preferred_vs_fpm: null
     recovery_alt: true
     recovery_hdir: true
     recovery_hs: true
@@ -294,7 +292,7 @@ solver:
   - 0.0
   vs_margin_fpm: null
 surveillance:
-  alerter_index: null
+  alerter_index: 1
   altimetry_error: null
   altitude_quantum_ft: null
   altitude_sd_ft: null
