@@ -70,6 +70,11 @@ def _sections(path: Path) -> dict:
             out[name] = []
         elif name is not None and ln.strip():
             out[name].append(ln.strip())
+    empty = [s for s in SECTIONS if s in out and not out[s]]
+    if empty:
+        raise InputError(
+            f"{path}: section(s) {', '.join('# ' + s for s in empty)} empty; expected its values below the header"
+        )
     missing = [s for s in SECTIONS if s not in out]
     if missing:
         raise InputError(
@@ -77,6 +82,22 @@ def _sections(path: Path) -> dict:
             "encounter-model parameter file"
         )
     return out
+
+
+MAX_COUNT = 1e15  # a count above it is no observation count (MIT's largest are about 1e6), and its sums lose precision
+
+TRACK_LABELS = ("L", "v", "vdot", "hdot", "psidot")  # what a model must name to be flown as tracks
+
+
+def require_track_labels(path, model) -> None:
+    """A model flown as tracks (``daa-encounters tracks``, the safety kind) names the altitude layer,
+    the airspeed and the three rates; InputError naming the missing ones."""
+    missing = [x for x in TRACK_LABELS if x not in model.labels]
+    if missing:
+        raise InputError(
+            f"{path}: labels_initial lacks {', '.join(missing)} (has {', '.join(model.labels)}); "
+            f"expected the variables {', '.join(TRACK_LABELS)} of an MIT LL encounter model"
+        )
 
 
 # plausible bin edges per unit of the file: beyond them a file is not an aircraft model
@@ -96,6 +117,9 @@ def _numbers(path, section, line) -> np.ndarray:
 def _network(path, sec, which: str, n_modelled_from: int):
     labels = [_name(t) for t in sec[f"labels_{which}"][0].split(",")]
     n = len(labels)
+    twice = sorted({x for x in labels if labels.count(x) > 1})
+    if twice:
+        raise InputError(f"{path}: labels_{which} names {', '.join(twice)} more than once; expected each variable once")
     G = np.array([_numbers(path, f"G_{which}", ln) for ln in sec[f"G_{which}"]])
     r = _numbers(path, f"r_{which}", sec[f"r_{which}"][0]).astype(int)
     if G.shape != (n, n) or len(r) != n:
@@ -117,6 +141,10 @@ def _network(path, sec, which: str, n_modelled_from: int):
         raise InputError(f"{path}: N_{which} has {len(flat)} counts; the graph and bins need {pos}")
     if (flat < 0).any():
         raise InputError(f"{path}: N_{which} holds a negative count")
+    if not np.isfinite(flat.sum()) or flat.max(initial=0.0) > MAX_COUNT:
+        raise InputError(
+            f"{path}: N_{which} holds a count of {flat.max():g}; expected counts below {MAX_COUNT:g} (their sums overflow)"
+        )
     for i, c in enumerate(counts):
         if c is not None and not c.sum() > 0:
             raise InputError(f"{path}: N_{which}: variable {labels[i]} has no counts; expected a trained network")

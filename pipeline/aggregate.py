@@ -129,6 +129,7 @@ def aggregate(sweep: Path, table: str, out_name: str | None = None) -> Path:
 
 
 FAILED_JOBS = 0  # set by SweepSummary at the end of a multirun: the process exits non-zero when > 0
+FAILED_STUDIES: list = []  # the end-of-sweep studies that refused the sweep: the process exits non-zero too
 
 
 class SweepProgress:

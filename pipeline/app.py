@@ -24,7 +24,7 @@ from config.errors import UserError, one_line, signal_of, terminate_as_interrupt
 from pipeline import aggregate
 from pipeline import run as pipeline_run
 from pipeline.cache import store as cache
-from pipeline.describe import describe, fail, to_schema  # noqa: F401 - the driver's names of old
+from pipeline.describe import describe, fail, null_parent, to_schema  # noqa: F401 - the driver's names of old
 from pipeline.parent_watch import exit_with_parent
 from pipeline.run_dirs import (  # noqa: F401 - the driver's names of old
     INTERRUPTED,
@@ -189,9 +189,11 @@ def main(hydra_main) -> None:
 
     terminate_as_interrupt()
     try:
+        check_logging_overrides(sys.argv[1:])
+        check_user_config_dirs(sys.argv[1:])
         hydra_main()
 
-        if aggregate.FAILED_JOBS:
+        if aggregate.FAILED_JOBS or aggregate.FAILED_STUDIES:
             sys.exit(1)
     except KeyboardInterrupt as exc:
         interrupted(exc)
@@ -199,6 +201,11 @@ def main(hydra_main) -> None:
         fail(exc)
     except (HydraException, OmegaConfBaseException) as exc:
         fail(UserError(describe(exc)))
+    except AssertionError as exc:  # OmegaConf.update under a node that is null (a +key below an unset group)
+        err = null_parent(exc, sys.argv[1:])
+        if err is None:
+            raise
+        fail(err)
     except ValueError as exc:  # Hydra's composition: a group given null on the command line
         if "Config group override must be" not in str(exc):
             raise
@@ -210,6 +217,63 @@ def main(hydra_main) -> None:
                 f"lists them); to leave a group out use ~{name}, where the scenario kind has no use for it"
             )
         )
+
+
+MAX_YAML_NODES = 1_000_000  # a config that expands beyond this many nodes is no config (a YAML alias bomb)
+
+
+def check_user_config_dirs(argv) -> None:
+    """The YAML files of a user's ``--config-dir`` (``-cd``) are read as node graphs before Hydra
+    composes them: one whose aliases expand past :data:`MAX_YAML_NODES` nodes (a "billion laughs")
+    is refused with one line, instead of minutes of CPU that ignore Ctrl-C."""
+    import yaml  # lazy: start-up, only a user config dir needs it
+
+    dirs = [argv[k + 1] for k, a in enumerate(argv[:-1]) if a in ("--config-dir", "-cd")]
+    dirs += [a.split("=", 1)[1] for a in argv if a.startswith("--config-dir=")]
+    for d in dirs:
+        for f in sorted(Path(d).rglob("*.yaml")) if Path(d).is_dir() else []:
+            try:
+                root = yaml.compose(f.read_text(), Loader=yaml.SafeLoader)
+            except (OSError, UnicodeDecodeError, yaml.YAMLError):
+                continue  # Hydra's own error names the file
+            if root is not None and _expanded_size(root, {}) > MAX_YAML_NODES:
+                raise UserError(
+                    f"--config-dir: {f} expands to more than {MAX_YAML_NODES} YAML nodes through its aliases; "
+                    "expected a config (a YAML alias bomb is refused)"
+                )
+
+
+def _expanded_size(node, memo: dict) -> int:
+    """How many nodes ``node`` becomes once every alias is copied out (each shared node counted once
+    per reference, computed once)."""
+    import yaml  # lazy: start-up, only a user config dir needs it
+
+    key = id(node)
+    if key in memo:
+        return memo[key]
+    memo[key] = 1  # a cycle counts once
+    if isinstance(node, yaml.SequenceNode):
+        size = 1 + sum(_expanded_size(c, memo) for c in node.value)
+    elif isinstance(node, yaml.MappingNode):
+        size = 1 + sum(_expanded_size(k, memo) + _expanded_size(v, memo) for k, v in node.value)
+    else:
+        size = 1
+    memo[key] = min(size, MAX_YAML_NODES + 1)
+    return memo[key]
+
+
+def check_logging_overrides(argv) -> None:
+    """A logging level given on the command line (``hydra.job_logging.root.level=X``, any handler or
+    logger below ``hydra.job_logging`` / ``hydra.hydra_logging``) must be one logging knows: Hydra
+    configures logging after making the run dir, so a bad one used to leave a traceback and a dir."""
+    for arg in argv:
+        key, eq, value = arg.lstrip("+~").partition("=")
+        if not eq or not key.endswith(".level") or not key.startswith(("hydra.job_logging.", "hydra.hydra_logging.")):
+            continue
+        name = value.strip().strip("'\"")
+        known = [lv for lv in ("CRITICAL", "ERROR", "WARNING", "INFO", "DEBUG", "NOTSET")]
+        if name not in known and not name.isdigit():
+            raise UserError(f"{key}: got {name!r}; expected a logging level, one of {', '.join(known)}")
 
 
 def interrupted(exc: BaseException | None = None) -> None:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from config import experiment
 from config.errors import UserError
-from pipeline.describe import describe, to_schema
+from pipeline.describe import describe, null_parent, to_schema
 
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
 
@@ -26,7 +26,13 @@ def compose_raw(overrides=()):
     if GlobalHydra.instance().is_initialized():
         GlobalHydra.instance().clear()
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
-        return compose("config", overrides=list(overrides))
+        try:
+            return compose("config", overrides=list(overrides))
+        except AssertionError as exc:
+            err = null_parent(exc, overrides)
+            if err is None:
+                raise
+            raise err from None
 
 
 def project_config(overrides=()):

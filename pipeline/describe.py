@@ -23,6 +23,20 @@ def to_schema(cfg: DictConfig) -> experiment.Config:
         raise UserError(describe(exc)) from None
 
 
+def null_parent(exc: BaseException, overrides) -> UserError | None:
+    """The one line for OmegaConf's assertion when an override sets a key below a null node (``+a.b=1``
+    with ``a`` null); None for any other assertion."""
+    if not isinstance(exc, AssertionError) or "Unexpected type for root: NoneType" not in str(exc):
+        return None
+    keys = [o.partition("=")[0] for o in overrides if "=" in o and "." in o.partition("=")[0]]
+    keys = [k for k in keys if k.startswith("+")] or keys
+    key = keys[0].lstrip("+~") if keys else "KEY"
+    return UserError(
+        f"{key}: its parent is null here, so it has no field to set; choose the option first "
+        "(python run.py --info defaults lists the groups, e.g. scenario/own_profile=uas_small)"
+    )
+
+
 def fail(exc: BaseException, code: int = 2):
     sys.stderr.write(f"error: {one_line(str(exc))}\n")
     sys.exit(code)

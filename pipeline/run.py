@@ -51,6 +51,9 @@ def preload(parent: int | None = None) -> None:
     available_types()
 
 
+INPUTS = (".hydra/overrides.yaml",)
+
+
 def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
@@ -97,5 +100,7 @@ def run(cfg: experiment.Config, run_dir, compile_ahead: bool = False) -> Path:
         "stages": [{"stage": r.stage, "key": r.key} for r in store.records],
         "run_log": "run_log.json (cache hits and wall-clock times; not covered by the hashes)",
         "files": {str(p.relative_to(run_dir)): _sha256(p) for p in sorted(set(files))},
+        # what a study reads of the job besides its outputs: Hydra's overrides, which group and label it
+        "inputs": {rel: _sha256(run_dir / rel) for rel in INPUTS if (run_dir / rel).is_file()},
     }
     return io.write_json(run_dir / "manifest.json", manifest)

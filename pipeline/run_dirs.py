@@ -68,9 +68,12 @@ def is_interrupted_text(text: str) -> bool:
 
 
 def mark_interrupted(run_dir: Path, signal_name: str = "SIGINT") -> None:
-    """``error.txt`` in a run dir that holds no manifest: the run was stopped, not finished."""
+    """``error.txt`` in a run dir that holds no manifest: the run was stopped, not finished; its lock
+    goes (the writer, a sweep's worker, is being stopped with the sweep)."""
     try:
-        if run_dir.is_dir() and not (run_dir / "manifest.json").is_file() and not (run_dir / "error.txt").exists():
-            (run_dir / "error.txt").write_text(interrupted_text(signal_name) + "\n")
+        if run_dir.is_dir() and not (run_dir / "manifest.json").is_file():
+            if not (run_dir / "error.txt").exists():
+                (run_dir / "error.txt").write_text(interrupted_text(signal_name) + "\n")
+            (run_dir / ".run.lock").unlink(missing_ok=True)
     except OSError:
         pass

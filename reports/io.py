@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import os
+import stat
 import tempfile
 from pathlib import Path
 
@@ -21,8 +22,14 @@ def _umask() -> int:
 
 
 def atomic_write(path, write) -> Path:
-    """Call ``write(tmp_path)`` and move the result onto ``path`` atomically."""
+    """Call ``write(tmp_path)`` and move the result onto ``path`` atomically.  A ``path`` that exists and
+    is not a regular file (a device, a FIFO, a socket, a folder, a link) is refused, untouched: the
+    rename would replace the node itself."""
     path = Path(path)
+    if os.path.lexists(path) and not stat.S_ISREG(os.lstat(path).st_mode):
+        raise InputError(
+            f"{path}: exists and is not a regular file (a device, FIFO, link or folder); expected a file name to write"
+        )
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)

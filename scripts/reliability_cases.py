@@ -36,6 +36,49 @@ def tables() -> dict[str, list]:
     }
 
 
+TESTS_OUT = ROOT / "docs" / "results" / "generated" / "reliability_tests.md"
+# the hostile-input tests that are not run.py overrides (outputs, model files, the cache key, sweeps,
+# studies, the fields that must act): one row each, from the test's own name and docstring
+TEST_FILES = (
+    "tests/pipeline/test_hostile_input.py",
+    "tests/pipeline/test_cache.py",
+    "tests/pipeline/test_reliability.py",
+    "tests/configs/test_fields_act.py",
+)
+TEST_WORDS = ("refused", "one_line", "untouched", "uncached", "ignored", "acts", "fail", "stops", "twice")
+
+
+def hostile_tests() -> list[tuple[str, str, str]]:
+    """(file, test, its docstring's first sentence) of every test in TEST_FILES whose name says it
+    refuses or stops something and that has a docstring."""
+    import ast
+
+    rows = []
+    for rel in TEST_FILES:
+        tree = ast.parse((ROOT / rel).read_text())
+        for node in tree.body:
+            if isinstance(node, ast.FunctionDef) and node.name.startswith("test_"):
+                doc = ast.get_docstring(node)
+                if (
+                    doc
+                    and any(w in node.name for w in TEST_WORDS)
+                    and not node.name.startswith("test_the_reliability_page")
+                ):
+                    first = " ".join(doc.split("\n\n")[0].split())
+                    rows.append((Path(rel).name, node.name, first))
+    return rows
+
+
+def tests_table() -> str:
+    rows = hostile_tests()
+    lines = ["| test file | test | what it holds |", "|---|---|---|"]
+    lines += [f"| `{f}` | `{name}` | {_cell(doc)} |" for f, name, doc in rows]
+    return (
+        f"Written by `python scripts/reliability_cases.py`: the {len(rows)} hostile-input tests that are not "
+        "`run.py` overrides, each with its docstring.\n\n" + "\n".join(lines) + "\n"
+    )
+
+
 def case_key(overrides) -> str:
     return " ".join(overrides)
 
@@ -63,7 +106,13 @@ def _cell(text: str) -> str:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python scripts/reliability_cases.py", description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default=str(OUT))
+    ap.add_argument("--tests-out", default=str(TESTS_OUT))
+    ap.add_argument("--tests-only", action="store_true", help="only the table of tests (no run.py cases)")
     args = ap.parse_args(argv)
+    _write(Path(args.tests_out), tests_table())
+    if args.tests_only:
+        print(f"reliability tests: {args.tests_out}")
+        return 0
     from tqdm import tqdm
 
     rows = ["| test table | `python run.py …` | exit | the line printed |", "|---|---|---|---|"]
@@ -76,13 +125,16 @@ def main(argv=None) -> int:
         f"Written by `python scripts/reliability_cases.py`: every refused input of the tests' tables "
         f"({len(cases)} cases), run as a user runs it.\n\n" + "\n".join(rows) + "\n"
     )
-    out = Path(args.out)
+    _write(Path(args.out), text)
+    print(f"reliability cases: {args.out} ({len(cases)} cases)")
+    return 0
+
+
+def _write(out: Path, text: str) -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp_out = out.with_suffix(".tmp")
     tmp_out.write_text(text)
     tmp_out.replace(out)
-    print(f"reliability cases: {out} ({len(cases)} cases)")
-    return 0
 
 
 if __name__ == "__main__":

@@ -50,6 +50,14 @@ def _subdir_of(cfg, num: int, job) -> str:
         return f"<job {num}>"
 
 
+def _refuse(line: str) -> None:
+    """Stop the sweep before any job runs: one line, status 2."""
+    from config.errors import UserError  # lazy: Hydra imports the plug-in at every start
+    from pipeline.describe import fail  # lazy: Hydra imports the plug-in at every start
+
+    fail(UserError(line))
+
+
 def _job_part(cfg):
     """The job's config without its ``hydra`` node (as ``hydra.compose`` returns it; the launcher
     fills ``hydra.job.num`` and friends later)."""
@@ -68,9 +76,17 @@ class ValidatingSweeper(BasicSweeper):
         parser = OverridesParser.create(config_loader=loader)
         overrides = parser.parse_overrides(self._parse_config() + list(arguments))  # as BasicSweeper.sweep
         subdirs: Dict[str, List[str]] = {}
+        seen: Dict[tuple, int] = {}
         try:
             for batch in self.split_arguments(overrides, None):
                 for job in batch:
+                    same = tuple(sorted(str(o) for o in job))
+                    if same in seen:
+                        _refuse(
+                            f"{' '.join(job) or 'the sweep'}: jobs {seen[same]} and {len(subdirs)} are the same job "
+                            "(a value given twice); expected each job once"
+                        )
+                    seen[same] = len(subdirs)
                     composed = {}
 
                     def compose(job=job, composed=composed):
@@ -79,15 +95,17 @@ class ValidatingSweeper(BasicSweeper):
 
                     check_job(compose, job)
                     subdir = _subdir_of(composed["cfg"], len(subdirs), job)
+                    if not subdir.startswith("<job") and (
+                        os.path.isabs(subdir) or os.path.normpath(subdir).split(os.sep)[0] in ("..", ".")
+                    ):
+                        _refuse(
+                            f"hydra.sweep.subdir: job {' '.join(job)} would write into {subdir!r}, outside the sweep "
+                            "folder; expected a relative folder inside it (the default ${hydra.job.num}_${scenario.name})"
+                        )
                     if subdir in subdirs:
-                        from config.errors import UserError  # lazy: Hydra imports the plug-in at every start
-                        from pipeline.describe import fail  # lazy: Hydra imports the plug-in at every start
-
-                        fail(
-                            UserError(
-                                f"hydra.sweep.subdir: jobs {' '.join(subdirs[subdir])} and {' '.join(job)} both write "
-                                f"into {subdir!r}; expected one folder per job (the default ${{hydra.job.num}})"
-                            )
+                        _refuse(
+                            f"hydra.sweep.subdir: jobs {' '.join(subdirs[subdir])} and {' '.join(job)} both write "
+                            f"into {subdir!r}; expected one folder per job (the default ${{hydra.job.num}})"
                         )
                     subdirs[subdir] = list(job)
         except SystemExit:  # a bad job: stop the workers at once rather than wait for their imports

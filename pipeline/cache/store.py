@@ -40,6 +40,7 @@ import io
 import logging
 import os
 import re
+import stat
 import tempfile
 import time
 from dataclasses import dataclass, field
@@ -91,33 +92,88 @@ def usable_dir(configured: str | None) -> Path:
 
 
 def key_file() -> Path:
-    """Where the user's cache key lives: ``$DAA_CACHE_KEY_FILE``, else the user's config dir."""
+    """Where the user's cache key lives: ``$DAA_CACHE_KEY_FILE``, else the user's config dir
+    (``$XDG_CONFIG_HOME`` when it is absolute, as the XDG spec asks; else ``~/.config``)."""
     env = os.environ.get("DAA_CACHE_KEY_FILE")
     if env:
         return Path(env).expanduser()
-    base = os.environ.get("XDG_CONFIG_HOME") or str(Path.home() / ".config")
-    return Path(base) / "daa-workbench" / "cache.key"
+    xdg = os.environ.get("XDG_CONFIG_HOME")
+    base = Path(xdg) if xdg and Path(xdg).is_absolute() else Path.home() / ".config"
+    return base / "daa-workbench" / "cache.key"
+
+
+class CacheKeyError(InputError):
+    """The user's cache key cannot be used safely: the run goes on uncached, with one warning naming it."""
+
+
+KEY_MAX_BYTES = 4096
+
+
+def _key_refused(path: Path, why: str) -> CacheKeyError:
+    return CacheKeyError(f"cache key {path}: {why}")
+
+
+def _checked_key_file(path: Path, st: os.stat_result) -> None:
+    """A key is used only when it is the user's own regular file, readable by nobody else, in a folder
+    nobody else may write: anyone who can read it can sign entries that run code when loaded."""
+    if stat.S_ISLNK(st.st_mode):
+        raise _key_refused(path, "is a symbolic link; expected the key file itself")
+    if not stat.S_ISREG(st.st_mode):
+        raise _key_refused(path, "is not a regular file (a folder, device or FIFO)")
+    if st.st_uid != os.getuid():
+        raise _key_refused(path, f"is owned by uid {st.st_uid}, not by you ({os.getuid()})")
+    if st.st_mode & 0o077:
+        raise _key_refused(path, f"mode {stat.S_IMODE(st.st_mode):04o} lets others read or write it; chmod 600 it")
+    _checked_key_folder(path)
+
+
+def _checked_key_folder(path: Path) -> None:
+    parent = path.parent
+    pst = os.stat(parent)
+    if pst.st_mode & 0o022:
+        raise _key_refused(path, f"its folder {parent} (mode {stat.S_IMODE(pst.st_mode):04o}) lets others write it")
 
 
 def secret() -> bytes:
-    """The user's cache key (32 random bytes, hex), created with mode 0600 when missing."""
+    """The user's cache key (32 random bytes, hex), created with mode 0600 when missing; a key that
+    cannot be used safely (:func:`_checked_key_file`), read or decoded raises :class:`CacheKeyError`."""
     path = key_file()
     try:
-        text = path.read_text().strip()
-    except FileNotFoundError:
-        path.parent.mkdir(parents=True, exist_ok=True, mode=0o700)
-        text = os.urandom(32).hex()
-        fd, tmp = tempfile.mkstemp(prefix=".cache.key.", dir=path.parent)  # mode 0600
         try:
-            with os.fdopen(fd, "w") as fh:
-                fh.write(text + "\n")
-            os.link(tmp, path)  # atomic, and never over a key another job made first
-        except FileExistsError:
-            text = path.read_text().strip()
-        finally:
-            os.unlink(tmp)
-    if len(text) < 32:
-        raise InputError(f"{path}: a cache key of {len(text)} characters; expected the 64 hex digits it was made with")
+            st = os.lstat(path)
+        except FileNotFoundError:
+            return _new_key(path)
+        _checked_key_file(path, st)
+        with open(path, "rb") as fh:
+            raw = fh.read(KEY_MAX_BYTES + 1)
+    except CacheKeyError:
+        raise
+    except OSError as exc:
+        raise _key_refused(path, f"cannot be used ({exc.strerror or exc})") from None
+    if len(raw) > KEY_MAX_BYTES:
+        raise _key_refused(path, f"holds more than {KEY_MAX_BYTES} bytes; expected the 64 hex digits it was made with")
+    try:
+        text = raw.decode("ascii").strip()
+    except UnicodeDecodeError:
+        raise _key_refused(path, "is not text; expected the 64 hex digits it was made with") from None
+    if len(text) < 32 or any(c not in "0123456789abcdefABCDEF" for c in text):
+        raise _key_refused(path, f"a key of {len(text)} characters; expected the 64 hex digits it was made with")
+    return text.encode()
+
+
+def _new_key(path: Path) -> bytes:
+    path.parent.mkdir(parents=True, exist_ok=True, mode=0o700)
+    _checked_key_folder(path)
+    text = os.urandom(32).hex()
+    fd, tmp = tempfile.mkstemp(prefix=".cache.key.", dir=path.parent)  # mode 0600
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text + "\n")
+        os.link(tmp, path)  # atomic, and never over a key another job made first
+    except FileExistsError:
+        return secret()
+    finally:
+        os.unlink(tmp)
     return text.encode()
 
 
@@ -135,6 +191,22 @@ def verified_payload(data: bytes) -> bytes:
     if not hmac.compare_digest(signature(payload), head[len(MAGIC) :]):
         raise ValueError("HMAC does not match (changed on disk, or not written with this user's key; never unpickled)")
     return payload
+
+
+_KEY_WARNED: set = set()
+
+
+def _key_usable() -> bool:
+    """Whether the user's cache key can be used; if not, one warning naming it (once per key file and
+    process) and the run goes on uncached."""
+    try:
+        secret()
+        return True
+    except CacheKeyError as exc:
+        if str(exc) not in _KEY_WARNED:
+            _KEY_WARNED.add(str(exc))
+            log.warning("%s; the run goes on uncached", exc)
+        return False
 
 
 @dataclass
@@ -218,12 +290,13 @@ class Cache:
         t0 = time.perf_counter()
         key = self.key(name, func, args, kwargs)
         hit, result = False, None
-        if self.enabled:
+        use = self.enabled and _key_usable()
+        if use:
             path = self._path(name, key)
             hit, result = self._load(name, key, path)
         if not hit:
             result = func(*args, **kwargs)
-            if self.enabled:
+            if use:
                 self._store(name, path, key, result)
         dt = time.perf_counter() - t0
         self.records.append(Record(name, key, hit, dt))

@@ -46,7 +46,7 @@ import pandas as pd
 from config.errors import UserError, cli_main
 from encounter_models import MODELS, path_of
 from formats import degas_results
-from formats.encounter_model import UNITS, read_model
+from formats.encounter_model import UNITS, read_model, require_track_labels
 from models.air.safety import encounter_model as em
 from reports import io, tables
 from stages.safety import degas, metrics
@@ -127,6 +127,7 @@ def _tracks(args) -> str:
     if args.n * (args.seconds + 1) > 20_000_000:
         raise UserError(f"--n: got {args.n} tracks of {args.seconds} s; expected at most 20000000 rows in all")
     model = _model(args)
+    require_track_labels(path_of(args.model or args.model_opt), model)
     out = _out_file(args.out)
     frame = track_frame(model, args.n, args.seconds, args.seed, args.alpha, args.conditioning)
     path = io.write_parquet(out, frame)

@@ -40,6 +40,7 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 
 from config.safety import models as safety_models
+from pipeline import aggregate
 from pipeline.aggregate import job_overrides, run_dirs, sweep_main
 from reports import tables
 from stages.safety import metrics, plot
@@ -116,14 +117,18 @@ def _sampling(job: Path) -> pd.DataFrame:
     return table
 
 
+OVERRIDES = ".hydra/overrides.yaml"  # the job's overrides: they group and label it
+
+
 def _verified(job: Path) -> None:
     """Every file the study reads from ``job`` has the SHA-256 its manifest recorded."""
 
     try:
-        recorded = json.loads((job / "manifest.json").read_text())["files"]
-    except (OSError, ValueError, KeyError, TypeError):
+        manifest = json.loads((job / "manifest.json").read_text())
+        recorded = {**manifest["files"], **manifest.get("inputs", {})}
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
         raise SystemExit(f"error: {job}: manifest.json unreadable; expected the manifest of a finished job") from None
-    for name in (FRAME, SAMPLING, "config_resolved.yaml"):
+    for name in (FRAME, SAMPLING, "config_resolved.yaml", OVERRIDES):
         f = job / name
         if name not in recorded:
             raise SystemExit(f"error: {job}: {name} is not in its manifest; expected a finished safety job")
@@ -262,6 +267,26 @@ def _weight_checks(groups: dict) -> pd.DataFrame:
     )
 
 
+def _nmac_inside_lowc(sweep: Path, label: str, frame, cfg: dict) -> None:
+    """An NMAC cylinder inside the loss-of-well-clear volume makes every NMAC a LoWC: a group whose
+    encounters say otherwise was not written by this pipeline's definitions, and is refused."""
+    det, sv, sc = cfg["detector"], cfg.get("surveillance") or {}, cfg["scenario"]
+    index = sv.get("alerter_index") or det["alerter_index"]
+    lv = det["alerters"][int(index) - 1]["levels"][int(det["corrective_level"]) - 1]
+    if float(sc["nmac_horizontal_ft"]) > float(lv["dthr_nmi"]) * 6076.12 or float(sc["nmac_vertical_ft"]) > float(
+        lv["zthr_ft"]
+    ):
+        return  # a box beyond the volume (the config warned): an NMAC may lie outside it
+    for tag in ("unmitigated", "mitigated"):
+        bad = frame.encounter[frame[f"nmac_{tag}"].astype(bool) & ~frame[f"lowc_{tag}"].astype(bool)]
+        if len(bad):
+            raise SystemExit(
+                f"error: {sweep}: group '{label}': encounter {int(bad.iloc[0])} ({len(bad)} in all) has an NMAC "
+                f"without a loss of well clear in its {tag} flight; expected none (the NMAC cylinder lies inside "
+                "the corrective volume)"
+            )
+
+
 def _alerting(cfg: dict) -> tuple:
     """The pilot level's alerting and early alerting times (s) of a job's resolved config."""
     det, sv = cfg["detector"], cfg.get("surveillance") or {}
@@ -284,6 +309,7 @@ def report(sweep: Path, allow_partial: bool = False) -> list[Path]:
         if allow_partial:
             extra["batches_in"] = " ".join(str(b) for b in sorted(frame.batch.unique()))
         labels = metrics.event_labels(float(sc["nmac_horizontal_ft"]), float(sc["nmac_vertical_ft"]))
+        _nmac_inside_lowc(sweep, label, frame, cfg)
         system = safety_models.system_label(
             cfg["solver"]["name"], sc["intruder_equipage"]["name"] == "tcas2", cfg["solver"].get("responds", True)
         )
@@ -330,8 +356,9 @@ class SafetyReport(Callback):
             return
         try:
             files = report(sweep)
-        except SystemExit as exc:
+        except SystemExit as exc:  # a refused study: its line, and the sweep's status is not 0
             sys.stderr.write(f"{exc}\n")
+            aggregate.FAILED_STUDIES.append("safety")
             return
         print(f"safety: {sweep / 'safety_metrics.csv'} ({len(files)} files)")
 

@@ -15,7 +15,7 @@ from config.resolvers import models as resolver_models
 from config.safety import models as safety_models
 from config.surveillance import models as surveillance_models
 from formats import trajectory_set
-from formats.encounter_model import read_model
+from formats.encounter_model import read_model, require_track_labels
 from models import units as u
 from models.air.resolution.resolvers import BandsResolver
 from models.air.safety.trajectory_tracks import usable
@@ -99,10 +99,9 @@ def check_models(sc, bands) -> None:
     for field, name, layers_field, src in aircraft:
         try:
             model = read_model(src.path)
+            require_track_labels(src.path, model)
         except InputError as exc:
             raise InputError(f"{field}: {exc}") from None
-        if "L" not in model.labels:
-            raise ConfigError(f"{field}: {name} has no altitude-layer variable L; expected an aircraft model")
         bins = model.initial.bins[model.labels.index("L")]
         if len(src.layers) != bins + 1:
             raise ConfigError(
@@ -137,9 +136,27 @@ def alerter(cfg: experiment.Config):
     return air_models.alerter_of(cfg.detector, None if sv is None else sv.alerter_index)
 
 
+def warn_box_beyond_volume(cfg: experiment.Config) -> bool:
+    """One warning when the NMAC cylinder reaches beyond the corrective (LoWC) volume: an NMAC is then
+    no longer always a LoWC, and P(NMAC | LoWC) is no longer a share of the LoWCs.  True when it does."""
+    sc, lv = cfg.scenario, alerter(cfg).levels[cfg.detector.corrective_level - 1]
+    if sc.nmac_horizontal_ft * u.FT <= lv.dthr and sc.nmac_vertical_ft * u.FT <= lv.zthr:
+        return False
+    log.warning(
+        "scenario.nmac_horizontal_ft / nmac_vertical_ft (%g ft / %g ft) reach beyond the LoWC volume "
+        "(%.0f ft / %.0f ft): an NMAC may then be no loss of well clear",
+        sc.nmac_horizontal_ft,
+        sc.nmac_vertical_ft,
+        lv.dthr / u.FT,
+        lv.zthr / u.FT,
+    )
+    return True
+
+
 def run(cfg: experiment.Config, store, run_dir: Path) -> list[Path]:
     sc = cfg.scenario
     check_models(sc, cfg.solver.bands)
+    warn_box_beyond_volume(cfg)
     folder = safety_models.own_trajectory_folder(sc)
     resolver = BandsResolver(name=cfg.solver.name, bands=resolver_models.bands_params_of(cfg.solver.bands), start_wcs=1)
     frame, sampling = store.run(

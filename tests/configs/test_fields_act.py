@@ -252,6 +252,8 @@ def _idle_fields(overrides, groups):
 
 @pytest.mark.parametrize("name", list(SETS))
 def test_every_field_acts_or_is_refused(name):
+    """Each leaf of the option set moved once: refused with one line naming it, or a change in what the
+    batch is built from (the sensor judged by what it senses); labels and study fields listed apart."""
     idle, untried = _idle_fields(*SETS[name])
     assert not untried, f"fields with no move (add a choice to CHOICES or a reason to ELSEWHERE): {untried}"
     assert not idle, "\n".join(idle)

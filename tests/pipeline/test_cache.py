@@ -7,6 +7,7 @@ import json
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import joblib
 import pytest
@@ -292,6 +293,7 @@ def test_a_forged_entry_is_never_unpickled(tmp_path, caplog, monkeypatch):
     payload = buf.getvalue()
     other = tmp_path / "other.key"
     other.write_text("ab" * 32)
+    other.chmod(0o600)
     with monkeypatch.context() as m:
         m.setenv("DAA_CACHE_KEY_FILE", str(other))
         foreign = cache.signature(payload)
@@ -304,3 +306,83 @@ def test_a_forged_entry_is_never_unpickled(tmp_path, caplog, monkeypatch):
         assert np.array_equal(again, good) and not store.records[-1].hit
         assert len([r for r in caplog.records if r.levelname == "WARNING"]) == 1
     assert oct(cache.key_file().stat().st_mode & 0o777) == "0o600"
+
+
+@pytest.mark.parametrize(
+    "case",
+    ["mode_644", "mode_666", "symlink", "open_folder", "folder", "below_a_file", "binary", "dev_zero", "fifo", "huge"],
+)
+def test_a_cache_key_others_could_read_or_that_cannot_be_used_is_refused_naming_it(tmp_path, monkeypatch, caplog, case):
+    """Anyone who can read the key can sign entries that run code when loaded: a key readable by
+    others, a link, a key in a folder others may write, or one that is not a small text file is not
+    used; the run goes on uncached with one warning that names the key, and nothing is stored."""
+    import os
+
+    import numpy as np
+
+    monkeypatch.delenv("PIPELINE_CACHE_DIR", raising=False)
+    home = tmp_path / "keys"
+    home.mkdir(mode=0o700)
+    key = home / "cache.key"
+    good = "cd" * 32 + "\n"
+    if case in ("mode_644", "mode_666"):
+        key.write_text(good)
+        key.chmod(0o644 if case == "mode_644" else 0o666)
+    elif case == "symlink":
+        (home / "real.key").write_text(good)
+        (home / "real.key").chmod(0o600)
+        key.symlink_to(home / "real.key")
+    elif case == "open_folder":
+        home.chmod(0o777)
+        key.write_text(good)
+        key.chmod(0o600)
+    elif case == "folder":
+        key.mkdir()
+    elif case == "below_a_file":
+        (home / "file").write_text("x")
+        key = home / "file" / "cache.key"
+    elif case == "binary":
+        key.write_bytes(b"\xff\xfe" * 40)
+        key.chmod(0o600)
+    elif case == "dev_zero":
+        key = Path("/dev/zero")
+    elif case == "fifo":
+        os.mkfifo(key, 0o600)
+    else:
+        key.write_text("a" * 10_000_000)
+        key.chmod(0o600)
+    monkeypatch.setenv("DAA_CACHE_KEY_FILE", str(key))
+    monkeypatch.setattr(cache, "_KEY_WARNED", set())
+    store = cache.Cache(True, str(tmp_path / "c"))
+    with caplog.at_level("WARNING", logger="pipeline"):
+        out = store.run("arr", np.linspace, 0.0, 1.0, 16)
+        store.run("arr", np.linspace, 0.0, 1.0, 16)
+    assert np.array_equal(out, np.linspace(0.0, 1.0, 16)) and not store.records[-1].hit
+    warned = [r.getMessage() for r in caplog.records if r.levelname == "WARNING"]
+    assert len(warned) == 1 and str(key) in warned[0] and "uncached" in warned[0], warned
+    assert not list((tmp_path / "c").rglob("*.pkl"))
+    if case == "open_folder":
+        home.chmod(0o700)
+
+
+def test_a_relative_xdg_config_home_is_ignored(tmp_path, monkeypatch):
+    """XDG_CONFIG_HOME only when absolute (the XDG spec): a relative one gave each working folder its own key."""
+    monkeypatch.delenv("DAA_CACHE_KEY_FILE", raising=False)
+    monkeypatch.setenv("XDG_CONFIG_HOME", "rel/config")
+    monkeypatch.chdir(tmp_path)
+    assert cache.key_file() == Path.home() / ".config" / "daa-workbench" / "cache.key"
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "abs"))
+    assert cache.key_file() == tmp_path / "abs" / "daa-workbench" / "cache.key"
+
+
+def test_a_usable_key_is_made_with_mode_600_and_serves_hits(tmp_path, monkeypatch):
+    import numpy as np
+
+    monkeypatch.delenv("PIPELINE_CACHE_DIR", raising=False)
+    monkeypatch.setenv("DAA_CACHE_KEY_FILE", str(tmp_path / "new" / "cache.key"))
+    store = cache.Cache(True, str(tmp_path / "c"))
+    store.run("arr", np.linspace, 0.0, 1.0, 16)
+    store.run("arr", np.linspace, 0.0, 1.0, 16)
+    assert store.records[-1].hit
+    assert oct((tmp_path / "new" / "cache.key").stat().st_mode & 0o777) == "0o600"
+    assert oct((tmp_path / "new").stat().st_mode & 0o777) == "0o700"

@@ -6,6 +6,7 @@ the two run-level cases go through ``run.py`` for the exit status and the missin
 """
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -57,6 +58,63 @@ CONFIG_REFUSED = [
     (["scenario=ship_random", "scenario.random.own_speed_mps=1e6"], ["scenario.random.own_speed_mps"]),
     # a sea own-ship waypoint equal to its start: was a TypeError in the chain
     (["scenario=ship_head_on", "scenario.own.waypoints.0.x_m=-150"], ["scenario.own.waypoints[0]", "away from"]),
+    # safety fields that were accepted and changed nothing (every field acts or is refused)
+    (
+        ["scenario=safety_uncor", "surveillance=adsb", "surveillance.update_s=1.4"],
+        ["surveillance.update_s", "whole number"],
+    ),
+    (
+        ["scenario=safety_uncor", "surveillance=adsb", "surveillance.update_s=0.5"],
+        ["surveillance.update_s", "whole number"],
+    ),
+    (
+        ["scenario=safety_uncor", "detector=do365b", "surveillance=radar", "surveillance.latency_s=10"],
+        ["surveillance.latency_s", "no such error"],
+    ),
+    (
+        ["scenario=safety_uncor", "surveillance=active", "surveillance.latency_s=10"],
+        ["surveillance.latency_s", "no such error"],
+    ),
+    (
+        ["scenario=safety_uncor", "surveillance=adsb", "surveillance.range_sd_ft=-5"],
+        ["surveillance.range_sd_ft", "no such error"],
+    ),
+    (
+        ["scenario=safety_uncor", "surveillance=adsb", "surveillance.azimuth_sd_deg=1e9"],
+        ["surveillance.azimuth_sd_deg"],
+    ),
+    (
+        ["scenario=safety_uncor", "surveillance=adsb", "surveillance.elevation_sd_deg=-3"],
+        ["surveillance.elevation_sd_deg"],
+    ),
+    (
+        ["scenario=safety_uncor", "detector=do365b", "surveillance=radar", "surveillance.altitude_sd_ft=-100"],
+        ["surveillance.altitude_sd_ft", "no such error"],
+    ),
+    (
+        ["scenario=safety_uncor", "detector=do365b", "surveillance=radar", "surveillance.nacp=99"],
+        ["surveillance.nacp", "no such error"],
+    ),
+    (["scenario=safety_uncor", "surveillance.nacp=7"], ["surveillance.nacp", "perfect surveillance has no sensor"]),
+    (
+        ["scenario=safety_uncor", "surveillance=adsb", "surveillance.tracker.coast_s=5.5"],
+        ["surveillance.tracker.coast_s", "whole number"],
+    ),
+    (["scenario=safety_uncor", "detector.persistence_s=2"], ["detector.persistence_s", "null in the safety kind"]),
+    (["scenario=safety_uncor", "detector.alerter_index=3"], ["detector.alerter_index", "null in the safety kind"]),
+    (
+        ["scenario=safety_uncor", "solver.bands.bands_persistence=true"],
+        ["solver.bands.bands_persistence", "false in the safety kind"],
+    ),
+    (
+        ["scenario=safety_uncor", "scenario/intruder_equipage=tcas2", "scenario.intruder_equipage.tcas.lookahead_s=30"],
+        ["scenario.intruder_equipage.tcas.lookahead_s", "never reads it"],
+    ),
+    # a key below a group left null: was an AssertionError from OmegaConf
+    (
+        ["scenario=safety_uncor", "+scenario.own_profile.speed_kt=60"],
+        ["scenario.own_profile.speed_kt", "parent is null"],
+    ),
 ]
 
 
@@ -240,3 +298,115 @@ def test_plausibility_limits_hold_every_oracle_state(oracle_dir):
     for path in [*sorted((oracle_dir / "scenarios").glob("*.daa")), oracle_dir / "pairs_input.csv"]:
         enc = daa.read_encounters(path)
         assert len(enc) > 0 and np.isfinite(enc.own).all()
+
+
+# --------------------------------------------------------------------------
+# outputs
+
+
+@pytest.mark.parametrize("kind", ["fifo", "char-device", "symlink", "folder"])
+def test_an_output_that_is_not_a_regular_file_is_left_untouched(tmp_path, kind, capsys):
+    """``--out`` onto a FIFO, a character device, a link or a folder: one line, exit 2, the node as it was
+    (the atomic rename used to replace it by a Parquet file; as root, /dev/null itself)."""
+    import os
+    import stat
+
+    from pipeline.encounters.cli import main
+
+    if kind == "fifo":
+        out = tmp_path / "pipe"
+        os.mkfifo(out)
+    elif kind == "char-device":
+        out = Path("/dev/null")
+    elif kind == "symlink":
+        (tmp_path / "target.parquet").write_bytes(b"keep")
+        out = tmp_path / "link.parquet"
+        out.symlink_to(tmp_path / "target.parquet")
+    else:
+        out = tmp_path / "dir.parquet"
+        out.mkdir()
+    before = os.lstat(out)
+    assert main(["sample", "uncor_1200code_v2p1", "--n", "3", "--seed", "1", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and str(out) in err[0], err
+    after = os.lstat(out)
+    assert stat.S_IFMT(after.st_mode) == stat.S_IFMT(before.st_mode) and after.st_ino == before.st_ino
+    if kind == "symlink":
+        assert (tmp_path / "target.parquet").read_bytes() == b"keep"
+
+
+# --------------------------------------------------------------------------
+# encounter-model files
+
+
+def _model_text() -> str:
+    import gzip
+
+    from encounter_models import path_of
+
+    src = Path(path_of("uncor_1200code_v2p1"))
+    return gzip.decompress(src.read_bytes()).decode() if src.name.endswith(".gz") else src.read_text()
+
+
+def _edited(text: str, section: str, edit) -> str:
+    lines = text.splitlines()
+    i = lines.index(f"# {section}")
+    j = next((k for k in range(i + 1, len(lines)) if lines[k].startswith("# ")), len(lines))
+    return "\n".join(lines[: i + 1] + edit(lines[i + 1 : j]) + lines[j:]) + "\n"
+
+
+@pytest.mark.parametrize(
+    "case,words",
+    [
+        ("repeated", ["labels_initial", "more than once"]),
+        ("renamed", ["lacks L", "expected the variables"]),
+        ("headers", ["empty", "expected its values"]),
+        ("overflow", ["N_initial", "expected counts below"]),
+    ],
+)
+def test_a_damaged_model_file_is_one_line_for_tracks(tmp_path, capsys, case, words):
+    """Labels that repeat (tracks used to drop a column and fill G_bin with A's bins), a renamed label,
+    a file of headers only, counts whose sums overflow: one line naming the file, exit 2, no output."""
+    from pipeline.encounters.cli import main
+
+    text = _model_text()
+    if case == "repeated":
+        text = _edited(text, "labels_initial", lambda b: [b[0].replace('"A"', '"G"', 1)])
+    elif case == "renamed":
+        text = _edited(text, "labels_initial", lambda b: [b[0].replace('"L"', '"Q"', 1)])
+        text = _edited(text, "labels_transition", lambda b: [b[0].replace('"L"', '"Q"', 1)])
+    elif case == "headers":
+        text = "\n".join(ln for ln in text.splitlines() if ln.startswith("# ")) + "\n"
+    else:
+        text = _edited(text, "N_initial", lambda b: ["1e308 " + b[0].split(" ", 1)[1], *b[1:]])
+    f = tmp_path / "model.txt"
+    f.write_text(text)
+    out = tmp_path / "tracks.parquet"
+    assert main(["tracks", str(f), "--n", "3", "--seconds", "5", "--seed", "1", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and str(f) in err[0], err
+    for w in words:
+        assert w in err[0], (w, err[0])
+    assert not out.exists()
+
+
+def test_a_yaml_alias_bomb_in_a_user_config_dir_is_refused_at_once(tmp_path):
+    """Nine levels of ten aliases (10^9 nodes once expanded) in a user's ``--config-dir``: it took 3
+    minutes of CPU, ignored the first Ctrl-C and printed an internal error at the second; now one line,
+    exit 2, before Hydra reads it."""
+    import subprocess
+    import sys
+    import time
+
+    from tests.conftest import ROOT
+
+    (tmp_path / "conf" / "scenario").mkdir(parents=True)
+    lines = ['a0: &a0 ["x","x","x","x","x","x","x","x","x","x"]']
+    lines += [f"a{i}: &a{i} [" + ",".join([f"*a{i - 1}"] * 10) + "]" for i in range(1, 9)]
+    (tmp_path / "conf" / "scenario" / "bomb.yaml").write_text("\n".join(lines) + "\nname: bomb\n")
+    t0 = time.perf_counter()
+    cmd = [sys.executable, str(ROOT / "run.py"), "--config-dir", str(tmp_path / "conf"), "scenario=bomb"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path, timeout=120)
+    errors = [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
+    assert proc.returncode == 2 and len(errors) == 1 and "alias bomb" in errors[0], proc.stderr[-1500:]
+    assert time.perf_counter() - t0 < 60

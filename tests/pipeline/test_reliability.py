@@ -50,6 +50,8 @@ REFUSED = [
     (["plot.bands_time_s=nan"], ["plot.bands_time_s", "finite"]),
     (["plot.bands_time_s=1e9"], ["plot.bands_time_s"]),
     (["plot.dpi=0"], ["plot.dpi"]),
+    # Hydra configures logging after making the run dir: a bad level left a traceback and the dir
+    (["hydra.job_logging.root.level=NOTALEVEL"], ["hydra.job_logging.root.level", "logging level"]),
 ]
 
 
@@ -276,6 +278,29 @@ def test_ctrl_c_stops_a_sweep_and_still_writes_its_summary(tmp_path):
             assert (run / "error.txt").read_text().startswith("interrupted")
 
 
+def test_sigterm_stops_a_joblib_sweep_and_its_jobs_lose_their_locks(tmp_path):
+    """SIGTERM to a sweep on the joblib launcher: status 143, the summary, and no ``.run.lock`` left in
+    the jobs that were in flight (they stayed, so a rerun into the dir had to wait for a dead pid)."""
+    import signal
+
+    sweep = tmp_path / "sweep"
+    proc = _start(
+        tmp_path,
+        "-m",
+        "hydra/launcher=joblib",
+        "hydra.launcher.n_jobs=2",
+        f"hydra.sweep.dir={sweep}",
+        "solver=daidalus_bands",
+        "cache.enabled=false",
+        "plot.enabled=false",
+        "vehicle.max_bank_deg=15,20,25,30",
+    )
+    out, err, waited = _ctrl_c_when(proc, lambda: any(sweep.glob("*/.run.lock")), sig=signal.SIGTERM)
+    assert proc.returncode == 143 and waited < 20, err[-2000:]
+    assert (sweep / "sweep_summary.csv").is_file()
+    assert not list(sweep.glob("*/.run.lock")), list(sweep.glob("*/.run.lock"))
+
+
 def test_a_run_dir_that_cannot_be_made_is_one_line(tmp_path):
     blocker = tmp_path / "a_file"
     blocker.write_text("not a folder\n")
@@ -326,16 +351,55 @@ def test_a_sweep_dir_in_use_is_refused_before_any_job_writes(tmp_path):
     "overrides,field",
     [
         (["hydra.sweep.subdir=same"], "hydra.sweep.subdir"),  # both jobs into one folder
+        (["hydra.sweep.subdir=../x_${hydra.job.num}"], "outside the sweep folder"),  # jobs beside the sweep
+        (["hydra.sweep.subdir=/tmp/abs_${hydra.job.num}"], "outside the sweep folder"),
         (["hydra/launcher=joblib", "hydra.launcher.n_jobs=1000"], "hydra.launcher.n_jobs"),
         (["hydra/launcher=joblib", "hydra.launcher.n_jobs=0"], "hydra.launcher.n_jobs"),
     ],
 )
 def test_a_sweep_that_cannot_run_as_asked_stops_before_any_job(tmp_path, overrides, field):
+    """Two jobs into one folder, jobs outside the sweep folder (a ``../`` or absolute subdir wrote beside
+    it, the study then failed and the status was 0), a launcher asked for 0 or 1000 workers: one line,
+    exit 2, no job folder."""
     sweep = tmp_path / "sweep"
     proc, errors = _two_job_sweep(tmp_path, sweep, *overrides)
     assert proc.returncode == 2 and len(errors) == 1 and field in errors[0], proc.stderr[-1500:]
     assert "Traceback" not in proc.stderr
     assert not sweep.exists() or not any(p.name.endswith("head_on") or p.name == "same" for p in sweep.iterdir())
+
+
+def test_a_sweep_that_names_one_job_twice_stops_before_any_job(tmp_path):
+    """``scenario.batch=0,0``: both jobs ran and the study then said "has a batch twice", exit 0."""
+    import subprocess
+    import sys
+
+    from tests.conftest import ROOT
+
+    sweep = tmp_path / "sweep"
+    env = {**os.environ, "PIPELINE_CACHE_DIR": str(tmp_path / "cache")}
+    cmd = [sys.executable, str(ROOT / "run.py"), "-m", "scenario=safety_uncor", "scenario.batch=0,0"]
+    proc = subprocess.run(
+        cmd + [f"hydra.sweep.dir={sweep}"], capture_output=True, text=True, cwd=tmp_path, env=env, timeout=600
+    )
+    errors = [ln for ln in proc.stderr.splitlines() if ln.startswith("error:")]
+    assert proc.returncode == 2 and len(errors) == 1 and "the same job" in errors[0], proc.stderr[-1500:]
+    assert not sweep.exists()
+
+
+def test_a_study_that_refuses_its_sweep_makes_the_sweep_fail(tmp_path, capsys):
+    """The safety study at the end of a sweep refusing it (here: a sweep dir with no finished job) used to
+    print its line and leave the exit status 0."""
+    from types import SimpleNamespace
+
+    from pipeline import aggregate
+    from pipeline.studies.safety import SafetyReport
+
+    (tmp_path / "0_safety_uncor").mkdir()
+    aggregate.FAILED_STUDIES.clear()
+    SafetyReport().on_multirun_end(SimpleNamespace(hydra=SimpleNamespace(sweep=SimpleNamespace(dir=str(tmp_path)))))
+    assert aggregate.FAILED_STUDIES == ["safety"]
+    assert "error" in capsys.readouterr().err
+    aggregate.FAILED_STUDIES.clear()
 
 
 def _two_job_sweep(tmp_path, sweep, *overrides):
@@ -397,3 +461,15 @@ def test_the_reliability_page_lists_every_refused_case_of_the_tests():
     broken[next(iter(broken))] = ("2", "error: something else")  # the check can fail: a line without its words
     key = next(iter(broken))
     assert not all(w in broken[key][1] for w in expected[key])
+
+
+def test_the_reliability_page_lists_every_hostile_input_test():
+    """docs/results/generated/reliability_tests.md holds exactly the hostile-input tests of the listed
+    files with their docstrings: a test added or its docstring changed fails here until the page is
+    written again (python scripts/reliability_cases.py --tests-only)."""
+    from scripts import reliability_cases as rc
+
+    assert rc.TESTS_OUT.read_text() == rc.tests_table(), "run: python scripts/reliability_cases.py --tests-only"
+    names = {name for _, name, _ in rc.hostile_tests()}
+    assert "test_an_output_that_is_not_a_regular_file_is_left_untouched" in names
+    assert "test_a_cache_key_others_could_read_or_that_cannot_be_used_is_refused_naming_it" in names

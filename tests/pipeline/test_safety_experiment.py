@@ -316,7 +316,7 @@ def _rehash(job, rel):
     import json
 
     m = json.loads((job / "manifest.json").read_text())
-    m["files"][rel] = hashlib.sha256((job / rel).read_bytes()).hexdigest()
+    m["inputs" if rel in m.get("inputs", {}) else "files"][rel] = hashlib.sha256((job / rel).read_bytes()).hexdigest()
     (job / "manifest.json").write_text(json.dumps(m))
 
 
@@ -348,6 +348,12 @@ def _huge_weight(f):
     return f
 
 
+def _nmac_without_lowc(f):
+    f.loc[0, "nmac_unmitigated"] = True
+    f.loc[0, "lowc_unmitigated"] = False
+    return f
+
+
 def _another_seed(job):
     import yaml
 
@@ -371,7 +377,13 @@ STUDY_INPUTS = {
     "truncated parquet": (_write("results/encounters.parquet", b"PAR1" + b"\0" * 64), "cannot read it"),
     "empty sampling table": (_write("tables/safety_sampling.csv", b""), "cannot read it"),
     "garbage config": (_write("config_resolved.yaml", b"{{{: [\n"), "config_resolved.yaml: cannot read it"),
-    "garbage overrides": (_write(".hydra/overrides.yaml", b"{{{: [\n", rehash=False), "overrides.yaml: cannot read"),
+    "garbage overrides": (_write(".hydra/overrides.yaml", b"{{{: [\n"), "overrides.yaml: cannot read"),
+    # the overrides group and label the jobs: edited, two importance batches made a passing weight check
+    "edited overrides": (
+        _write(".hydra/overrides.yaml", b"- scenario.pairing.proposal=nominal\n", rehash=False),
+        "overrides.yaml: differs from the SHA-256",
+    ),
+    "an NMAC without LoWC": (_frame_edit(_nmac_without_lowc), "has an NMAC without a loss of well clear"),
 }
 
 
