@@ -4,9 +4,9 @@
 
 Reads ``RUN_DIR/.hydra/config.yaml`` (the composed config Hydra saved: every
 value the run used), runs the same chain into ``NEW_DIR`` (default
-``RUN_DIR/rerun``) and compares the new ``manifest.json`` with the old one byte
-for byte; exit 0 when identical, 1 with the differing entries otherwise, 2 on
-bad input.  (Hydra's own ``python run.py --experimental-rerun
+``RUN_DIR/rerun``) and compares the new ``manifest.json`` with the old one (every
+entry but ``inputs``, the overrides file Hydra wrote for the original job); exit 0 when
+identical, 1 with the differing entries otherwise, 2 on bad input.  (Hydra's own ``python run.py --experimental-rerun
 RUN_DIR/.hydra/config.pickle`` re-runs in place.)
 """
 
@@ -63,7 +63,10 @@ def rerun(run_dir, out_dir=None) -> tuple[Path, list[str]]:
     diff = [f"stage {x['stage']}" for x, y in zip(a.get("stages", []), b.get("stages", [])) if x != y]
     files = set(a.get("files", {})) | set(b.get("files", {}))
     diff += [f for f in sorted(files) if a.get("files", {}).get(f) != b.get("files", {}).get(f)]
-    return new, diff or ["manifest.json"]
+    # "inputs" are the Hydra files of the original job (its overrides), which a rerun from the snapshot
+    # does not write: every other entry must be the same
+    rest = {k for k in set(a) | set(b) if k not in ("stages", "files", "inputs") and a.get(k) != b.get(k)}
+    return new, diff + sorted(rest) if (diff or rest) else []
 
 
 def main(argv=None) -> int:
