@@ -11,7 +11,7 @@ Two rows, every metric computed by this tree's ``stages.safety.metrics``:
 A second table: what writing DEGAS's three files costs a batch (``stages.safety.degas.write``,
 which every batch calls) against the batch's simulation measured in the same run.
 
-    python bench/safety_degas.py [--n 5000] [--batches 2] [--export-n 2000] [--markdown FILE]
+    python bench/safety_degas.py [--n 5000] [--batches 2] [--export-n 5000] [--markdown FILE]
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ def main(argv=None) -> int:
     ap.add_argument("--batches", type=int, default=2)
     ap.add_argument("--n-boot", type=int, default=2000)
     ap.add_argument("--sample", type=Path, default=SAMPLE)
-    ap.add_argument("--export-n", type=int, default=2000, help="encounters of the batch the export is timed on")
+    ap.add_argument("--export-n", type=int, default=5000, help="encounters of the batch the export is timed on")
     ap.add_argument("--markdown")
     a = ap.parse_args(argv)
     files = [a.sample / n for n in ("results_nom.mat", "results_mit.mat", "weights.mat")]
@@ -71,9 +71,9 @@ def _export_cost(n: int) -> str:
 
     import pandas as pd
 
-    from stages.safety import degas, simulate
+    from stages.safety import degas, metrics, simulate
 
-    _, args = batch_call(["scenario=safety_uncor", f"scenario.n_encounters={n}"])
+    _, args = batch_call(["scenario=safety_uncor", f"scenario.n_encounters={n}", "scenario/altimetry=icao_annex10"])
     simulate.run(args[0], dataclasses.replace(args[1], n=20, max_candidates=20 * 400), *args[2:])
     t0 = time.perf_counter()
     frame, _ = simulate.run(*args)
@@ -91,10 +91,25 @@ def _export_cost(n: int) -> str:
         "DEGAS files written (s)": f"{export_s:.4f}",
         "share of the batch": f"{100 * export_s / batch_s:.2f} %",
     }
+    m = metrics.safety_metrics(frame, 2000, 0, metrics.event_labels(500, 100)).set_index("metric")
+    ci = lambda r: f"{m.loc[r, 'ratio']:.3f} [{m.loc[r, 'ratio_ci_low']:.3f}, {m.loc[r, 'ratio_ci_high']:.3f}]"  # noqa: E731
+    alt = [
+        {
+            "NMAC": what,
+            "P(NMAC) unmitigated": f"{m.loc[r, 'unmitigated']:.5f}",
+            "P(NMAC) mitigated": f"{m.loc[r, 'mitigated']:.5f}",
+            "risk ratio": ci(r),
+        }
+        for r, what in (
+            ("nmac", "on the true altitudes"),
+            ("nmac_altimetry", "under ICAO altimetry error (compute_pNMAC)"),
+        )
+    ]
     return (
-        "The DEGAS export's cost (scenario=safety_uncor, one batch):\n\n"
+        "The DEGAS export's cost (scenario=safety_uncor scenario/altimetry=icao_annex10, one batch):\n\n"
         + pd.DataFrame([row]).to_markdown(index=False)
-        + "\n"
+        + "\n\nThe same batch's P(NMAC) on the true altitudes and under altimetry error (a Mode S ownship,"
+        " a Mode C intruder):\n\n" + pd.DataFrame(alt).to_markdown(index=False) + "\n"
     )
 
 

@@ -115,7 +115,7 @@ def draw_ratios(metrics, swept: str, name: str, title: str, folder: Path, dpi: i
     x_labels = sorted(metrics[swept].unique(), key=_order)
     numeric = all(_order(v)[0] == 0 for v in x_labels)
     x = np.array([float(v) for v in x_labels]) if numeric else np.arange(len(x_labels), dtype=float)
-    width = 0.012 * (np.ptp(x) if len(x) > 1 else 1.0)
+    width = 0.012 * (np.ptp(x) if len(x) > 1 else 1.0) if numeric else 0.12
     series = (
         ("nmac", "#c53030", "risk ratio (NMAC)", -width),
         ("nmac_induced", "#dd6b20", "induced part of the risk ratio", 0.0),
@@ -124,7 +124,8 @@ def draw_ratios(metrics, swept: str, name: str, title: str, folder: Path, dpi: i
     for metric, colour, label, shift in series:
         g = metrics[metrics.metric == metric].set_index(swept).loc[x_labels]
         err = np.vstack([g.ratio - g.ratio_ci_low, g.ratio_ci_high - g.ratio]).clip(min=0)
-        ax.errorbar(x + shift, g.ratio, yerr=err, fmt="o-", color=colour, capsize=4, label=label)
+        # a numeric sweep is joined by lines; categories (sensors, pilots) are not an order to join
+        ax.errorbar(x + shift, g.ratio, yerr=err, fmt="o-" if numeric else "o", color=colour, capsize=4, label=label)
     if not numeric:
         ax.set_xticks(x, [str(v) for v in x_labels])
     ax.set_xlabel(swept + (" [s]" if swept.endswith("_s") else ""))
