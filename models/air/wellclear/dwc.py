@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.air.wellclear import ulps
+from models.air.wellclear import kernels, ulps
 
 
 @dataclass(frozen=True)
@@ -291,7 +291,23 @@ def vertical_interval(B, T, sz, vz, th: WCVThresholds):
 
 
 def loss_interval(s, v, th: WCVThresholds, T, B=0.0):
-    """3-D loss-of-well-clear interval within [B, T] (DAIDALUS WCV_interval), straight-line flight.
+    """3-D loss-of-well-clear interval within [B, T] (DAIDALUS WCV_interval), straight-line flight:
+    :func:`loss_interval_numpy`'s results bit for bit, one compiled loop over the rows
+    (:func:`models.air.wellclear.kernels.loss_intervals`) instead of some forty array passes.
+
+    Parameters and returns as :func:`loss_interval_numpy`.
+    """
+    shape = np.broadcast_shapes(*(np.shape(x) for x in (*s, *v)), np.shape(T), np.shape(B))
+    rows = [np.ascontiguousarray(np.broadcast_to(np.asarray(x, dtype=float), shape)).ravel() for x in (*s, *v, B, T)]
+    t_in, t_out, conflict = kernels.loss_intervals(
+        *rows[:6], float(th.dthr), float(th.zthr), float(th.tthr), float(th.tcoa), rows[6], rows[7]
+    )
+    return t_in.reshape(shape), t_out.reshape(shape), conflict.reshape(shape)
+
+
+def loss_interval_numpy(s, v, th: WCVThresholds, T, B=0.0):
+    """3-D loss-of-well-clear interval within [B, T] (DAIDALUS WCV_interval), straight-line flight:
+    the vectorised reference of :func:`loss_interval`.
 
     Parameters
     ----------
