@@ -30,8 +30,11 @@ class ProposalConf:
     its bin's proportion over the largest (nominal: what the two altitudes give, inside [-max, max])."""
 
     max_ft: float = MISSING
+    """largest miss distance drawn (ft)"""
     edges_ft: List[float] = MISSING
+    """bin edges of the proposal (ft), symmetric about 0"""
     proportions: List[float] = MISSING
+    """the proposal's relative density per bin (weighted back to the nominal uniform one)"""
 
 
 @dataclass
@@ -63,11 +66,17 @@ class TrackLimitsConf:
     (:class:`OwnshipConf`) on top."""
 
     max_bank_deg: float = MISSING
+    """the tracks' bank limit (their turn rate at their speed)"""
     max_accel_kt_s: float = MISSING
+    """airspeed change per second at most"""
     max_climb_fpm: float = MISSING
+    """vertical rate limit upwards"""
     max_descent_fpm: float = MISSING
+    """vertical rate limit downwards"""
     min_speed_kt: float = MISSING
+    """slowest airspeed of a track"""
     max_speed_kt: float = MISSING
+    """fastest airspeed of a track"""
 
 
 @dataclass
@@ -114,8 +123,11 @@ class OwnProfileConf:
     instead of a track sampled from the model."""
 
     name: str = MISSING
+    """the profile's name (a label)"""
     speed_kt: float = MISSING
+    """constant airspeed"""
     vs_fpm: float = MISSING
+    """constant vertical rate"""
     alt_ft: float = MISSING
     """AGL at the start"""
 
@@ -126,6 +138,7 @@ class IntruderEquipageConf:
     pilot flies the RAs)."""
 
     name: str = MISSING
+    """none or tcas2"""
     tcas: Optional[TCASTableConf] = MISSING
     """tcas2 only"""
 
@@ -147,8 +160,11 @@ class AltimetryConf:
 @dataclass
 class SafetyScenarioConf:
     name: str = MISSING
+    """the scenario's name (run folders, labels)"""
     kind: str = MISSING
+    """safety"""
     title: str = MISSING
+    """the figures' title"""
     intruder_model: str = MISSING
     """the intruders' encounter model: a shipped model's name (encounter_models.MODELS) or a parameter file's path"""
     dirichlet_alpha: float = MISSING
@@ -168,20 +184,25 @@ class SafetyScenarioConf:
     n_batches: int = MISSING
     """experiment=safety_uncor sweeps scenario.batch over range(n_batches)"""
     batch: int = MISSING
+    """this job's batch index (a sweep sets it)"""
     seed: int = MISSING
     """with the batch index: the batch's random stream"""
     duration_s: int = MISSING
     """length of every track (1 s steps)"""
     ownship: OwnshipConf = MISSING
+    """the ownship's model and performance (scenario/ownship)"""
     own_profile: Optional[OwnProfileConf] = MISSING
     """null: the ownship's track is sampled from the model too"""
     intruder_equipage: IntruderEquipageConf = MISSING
     """none: unequipped, on its track; tcas2"""
     pairing: PairingConf = MISSING
+    """how the two tracks are placed and weighted (models.air.safety.pairing)"""
     track_limits: TrackLimitsConf = MISSING
     """(shipped value, conf/scenario/safety_uncor.yaml) the project's point-mass dynamics (assumption: MIT's run_dynamics_fast is not used)"""
     nmac_horizontal_ft: float = MISSING
+    """the NMAC cylinder's radius"""
     nmac_vertical_ft: float = MISSING
+    """the NMAC cylinder's half height"""
     altimetry: Optional[AltimetryConf] = MISSING
     """null: the NMAC on the true altitudes only; scenario/altimetry=icao_annex10 adds P(NMAC) under altimetry error"""
     n_bootstrap: int = MISSING
@@ -193,7 +214,9 @@ class PilotConf:
     """``solver=pilot_bands``: the ownship's pilot flying the DAIDALUS bands (models.air.safety.flights)."""
 
     name: str = MISSING
+    """the pilot's name (a label of the tables)"""
     kind: str = MISSING
+    """pilot_bands"""
     delay_s: float = MISSING
     """from the first alert at `level` to the start of the manoeuvre"""
     level: int = MISSING
@@ -207,6 +230,7 @@ class PilotConf:
     vs_margin_fpm: float = MISSING
     """flown beyond a vertical-speed band's edge"""
     bands: BandsParamsConf = MISSING
+    """the DAIDALUS bands the pilot reads (bands/do365a; no persistence in the safety kind)"""
 
 
 @dataclass
@@ -249,7 +273,9 @@ class OperatorConf:
     (models.air.safety.pilot; values of HeuristicOperatorModelR6)."""
 
     name: str = MISSING
+    """the pilot's name (a label of the tables)"""
     kind: str = MISSING
+    """pilot_degas"""
     level: int = MISSING
     """alert level that calls for a response (2: corrective)"""
     coordination_below_level: int = MISSING
@@ -312,3 +338,4 @@ class OperatorConf:
     responds: bool = MISSING
     """false: the ownship has no DAA (solver=unequipped), the intruder's TCAS II alone"""
     bands: BandsParamsConf = MISSING
+    """the DAIDALUS bands R6 reads (bands/do365a; no persistence in the safety kind)"""

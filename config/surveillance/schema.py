@@ -31,6 +31,7 @@ class TrackerConf:
     accel_sd_h_mps2: float = MISSING
     """white-noise acceleration of the constant-velocity filter"""
     accel_sd_v_mps2: float = MISSING
+    """white-noise vertical acceleration of the filter"""
     confirm_reports: int = MISSING
     """reports before the track is declared"""
     coast_s: float = MISSING
@@ -40,7 +41,9 @@ class TrackerConf:
 @dataclass
 class SurveillanceConf:
     name: str = MISSING
+    """the option's name (a label of the tables)"""
     kind: SurveillanceKind = MISSING
+    """perfect (the true states), adsb, radar or active"""
     alerter_index: Optional[int] = MISSING
     """the detector's alerter for this sensor's intruders (null: the detector's)"""
     update_s: Optional[float] = MISSING
@@ -102,6 +105,7 @@ class SurveillanceConf:
     p_detect_far: Optional[float] = MISSING
     """adsb: the probability of a due report beyond near_range_nmi"""
     tracker: Optional[TrackerConf] = MISSING
+    """the constant-velocity Kalman filter over the reports (perfect: null)"""
 
 
 ALTIMETRY_MODELS = ("icao_annex10",)
