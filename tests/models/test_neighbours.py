@@ -25,6 +25,23 @@ def test_grid_equals_brute_force_on_random_traffic(crit, density):
     assert len(b[0]) > 50 and same(g, b)
 
 
+@pytest.mark.parametrize("crit", [CA, DWC], ids=["ca", "dwc-prefilter"])
+@pytest.mark.parametrize("levels", ["continuous", "flight levels"])
+def test_level_aircraft_paired_by_altitude_bins_give_the_one_pass_pairs(crit, levels, monkeypatch):
+    """With enough level aircraft (vz exactly 0) those are paired by altitude bins, not on the one
+    grid pass: the same pairs as brute force and as the one pass, whether the altitudes are
+    continuous or stacked on flight levels (many aircraft in one bin, bins H apart)."""
+    s = traffic(5000, density_nmi2=20.0, seed=11, climbing=0.2)
+    if levels == "flight levels":
+        level = s[:, 5] == 0.0
+        s[level, 2] = np.round(s[level, 2] / (1000 * u.FT)) * (1000 * u.FT)
+    assert (s[:, 5] == 0.0).sum() >= nb.LEVEL_SPLIT_FROM
+    split = nb.grid_pairs(s, **crit)
+    assert same(split, nb.brute_force_pairs(s, **crit)) and len(split[0]) > 100
+    monkeypatch.setattr(nb, "LEVEL_SPLIT_FROM", 10**9)
+    assert same(split, nb.grid_pairs(s, **crit))
+
+
 @settings(max_examples=60, deadline=None)
 @given(
     n=st.integers(2, 120),

@@ -95,8 +95,9 @@ def _bin(x, y, cell, sub):
     return order, key[order], start, stride
 
 
-def _grid_pairs_py(x, y, z, vx, vy, vz, R, kh, H, kv, T, cell, sub, cap_chunk):
-    """Pairs from cells within ``sub`` cells of each other on both axes.
+def _grid_pairs_py(x, y, z, vx, vy, vz, R, kh, H, kv, T, cell, sub, cap_chunk, skip):
+    """Pairs from cells within ``sub`` cells of each other on both axes; a pair of aircraft both
+    marked in ``skip`` is not tested (the caller finds those pairs another way).
 
     Work is split into chunks of sorted positions run in parallel; each chunk
     writes into its own slice of the output.  Returns (i, j, overflowed).
@@ -105,6 +106,7 @@ def _grid_pairs_py(x, y, z, vx, vy, vz, R, kh, H, kv, T, cell, sub, cap_chunk):
     order, skey, start, stride = _bin(x, y, cell, sub)
     xs, ys, zs = x[order], y[order], z[order]
     us, ws, vzs = vx[order], vy[order], vz[order]
+    sk = skip[order]
     nchunk = 256
     size = (n + nchunk - 1) // nchunk
     buf_i = np.empty(nchunk * cap_chunk, np.int64)
@@ -121,6 +123,8 @@ def _grid_pairs_py(x, y, z, vx, vy, vz, R, kh, H, kv, T, cell, sub, cap_chunk):
                 if lo <= pa:
                     lo = pa + 1
                 for pb in range(lo, hi):
+                    if sk[pa] and sk[pb]:
+                        continue
                     if _pair_test(
                         xs[pa] - xs[pb],
                         ys[pa] - ys[pb],
@@ -262,19 +266,69 @@ def grid_pairs(states, R, H, T, kh=0.0, kv=0.0, cell=None, sub=2):
     if cell is None:
         vmax = float(np.sqrt((vx * vx + vy * vy).max()))
         cell = max(reach(R, kh, T, vmax), 1.0) / sub
-    cap = max(64, 8 * len(x) // 256)
+    name = CHOICE.pick(len(x))
+    if name == "parallel":
+        numba.set_num_threads(min(available_cpus(), numba.config.NUMBA_NUM_THREADS))
+    t0 = time.perf_counter()
+    crit = (float(R), float(kh), float(H), float(kv), float(T), float(cell), int(sub))
+    level = vz == 0.0
+    if int(level.sum()) < LEVEL_SPLIT_FROM or not H > 0.0:
+        i, j = _kernel_pairs(name, (x, y, z, vx, vy, vz), crit, np.zeros(len(x), dtype=np.bool_))
+    else:  # pairs with a climbing or descending aircraft on the grid, the level ones by altitude bins
+        i0, j0 = _kernel_pairs(name, (x, y, z, vx, vy, vz), crit, level)
+        i1, j1 = _level_pairs(name, (x, y, z, vx, vy, vz), crit, np.flatnonzero(level), float(H))
+        i, j = np.concatenate([i0, i1]), np.concatenate([j0, j1])
+    CHOICE.record(name, time.perf_counter() - t0, len(x))
+    return _sorted_pairs(i, j)
+
+
+LEVEL_SPLIT_FROM = 2000  # level aircraft from which they are paired by altitude bins (fewer: one grid pass)
+
+
+def _kernel_pairs(name, cols, crit, skip):
+    """(i, j) of the grid kernel over the aircraft ``cols``, its output buffer grown until it holds them."""
+    cap = max(64, 8 * len(cols[0]) // 256)
     while True:
-        name = CHOICE.pick(len(x))
-        if name == "parallel":
-            numba.set_num_threads(min(available_cpus(), numba.config.NUMBA_NUM_THREADS))
-        t0 = time.perf_counter()
-        i, j, overflow = KERNELS[name](
-            x, y, z, vx, vy, vz, float(R), float(kh), float(H), float(kv), float(T), float(cell), int(sub), cap
-        )
+        i, j, overflow = KERNELS[name](*cols, *crit, cap, skip)
         if not overflow:
-            CHOICE.record(name, time.perf_counter() - t0, len(x))
-            return _sorted_pairs(i, j)
+            return i, j
         cap *= 4
+
+
+def _level_pairs(name, cols, crit, idx, H):
+    """Pairs of level aircraft (vz exactly 0: the relative vertical speed is 0, so the pair test keeps a
+    pair only with |dz| <= H).  They are binned by altitude in bins of H, so such a pair lies in one bin
+    or two adjacent ones. The grid runs over each bin with the one above it. A pair with both aircraft
+    in the upper bin is left to that bin's own pass, so every pair is found once; the pairs are those of
+    the one-pass grid, tested by the same ``_pair_test``."""
+    if len(idx) < 2:
+        return np.empty(0, np.int64), np.empty(0, np.int64)
+    z = cols[2][idx]
+    b = np.floor((z - z.min()) / H).astype(np.int64)
+    order = np.argsort(b, kind="stable")
+    bs = b[order]
+    edges = np.flatnonzero(np.diff(bs)) + 1
+    starts = np.concatenate([[0], edges])
+    ends = np.concatenate([edges, [len(bs)]])
+    out_i, out_j = [], []
+    for k, (lo, hi) in enumerate(zip(starts, ends)):
+        upper = k + 1 < len(starts) and bs[starts[k + 1]] == bs[lo] + 1
+        stop = ends[k + 1] if upper else hi
+        members = idx[order[lo:stop]]
+        if len(members) < 2:
+            continue
+        sub_cols = tuple(c[members] for c in cols)
+        i, j = _kernel_pairs(name, sub_cols, crit, np.zeros(len(members), dtype=np.bool_))
+        gi, gj = members[i], members[j]
+        if upper:  # both in the upper bin: its own pass finds them
+            top = hi - lo
+            keep = ~((i >= top) & (j >= top))
+            gi, gj = gi[keep], gj[keep]
+        out_i.append(np.minimum(gi, gj))
+        out_j.append(np.maximum(gi, gj))
+    if not out_i:
+        return np.empty(0, np.int64), np.empty(0, np.int64)
+    return np.concatenate(out_i), np.concatenate(out_j)
 
 
 def pair_test_numpy(s, v, R, H, T, kh=0.0, kv=0.0):
