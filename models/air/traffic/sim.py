@@ -370,15 +370,19 @@ def run(
         if res_state is not None:
             res_state.update(t, st, i, j, lv, alerter.corrective_level, alerter)
         t3 = clock()
-        pid = list(zip(ids[i].tolist(), ids[j].tolist()))
         alerted = lv > 0
         if sink is not None and alerted.any():
             sink(t, ids[i][alerted], ids[j][alerted], lv[alerted], lowc[alerted], hsep[alerted], vsep[alerted])
+        # the episodes need only the pairs with an event: the others, most of the candidates, are never
+        # turned into Python tuples (the same pairs in the same order as filtering them all)
+        sel = np.flatnonzero(alerted | lowc | nmac)
+        pid = list(zip(ids[i[sel]].tolist(), ids[j[sel]].tolist()))
+        lv_s, lowc_s, nmac_s, hsep_s, alerted_s = lv[sel], lowc[sel], nmac[sel], hsep[sel], alerted[sel]
         for L, ep in alert_ep.items():
-            ep.update([p for p, a in zip(pid, lv >= L) if a], t)
-        lowc_ep.update([p for p, a in zip(pid, lowc) if a], t)
-        nmac_ep.update([p for p, a in zip(pid, nmac) if a], t)
-        for p, h, a in zip(pid, hsep, alerted):
+            ep.update([p for p, a in zip(pid, lv_s >= L) if a], t)
+        lowc_ep.update([p for p, a in zip(pid, lowc_s) if a], t)
+        nmac_ep.update([p for p, a in zip(pid, nmac_s) if a], t)
+        for p, h, a in zip(pid, hsep_s, alerted_s):
             if a:
                 min_sep[p] = min(min_sep.get(p, math.inf), h)
         for p in [p for p in min_sep if p not in alert_ep[1].open]:
