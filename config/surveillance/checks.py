@@ -82,20 +82,6 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance",
     _null_unless(c, _RANGING_ONLY, ranging, prefix)
     _null_unless(c, ("elevation_bias_max_deg",), c.kind == SurveillanceKind.radar, prefix)
     _null_unless(c, _REPORTED_ALTITUDE, c.kind in (SurveillanceKind.adsb, SurveillanceKind.active), prefix)
-    if c.error_tau_s is not None:
-        _check(
-            0 < c.error_tau_s <= 3600,
-            f"{prefix}.error_tau_s",
-            c.error_tau_s,
-            "a correlation time in (0, 3600] s (null: white)",
-        )
-    if c.altitude_quantum_ft is not None:
-        _check(
-            0 < c.altitude_quantum_ft <= 500,
-            f"{prefix}.altitude_quantum_ft",
-            c.altitude_quantum_ft,
-            "a step in (0, 500] ft (null: none)",
-        )
     if c.altimetry_error is not None:
         _check(
             c.altimetry_error in ALTIMETRY_MODELS,
@@ -119,6 +105,8 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance",
             )
             _check(0 < c.p_detect_far <= 1, f"{prefix}.p_detect_far", c.p_detect_far, "a probability in (0, 1]")
     for key, lo, top, what in (
+        ("error_tau_s", 0.0, 3600.0, "a correlation time in (0, 3600] s (null: white)"),
+        ("altitude_quantum_ft", 0.0, 500.0, "a step in (0, 500] ft (null: none)"),
         ("range_bias_max_ft", 0.0, 6076.0, "a half-width in [0, 6076] ft (null: none)"),
         ("azimuth_bias_max_deg", 0.0, 45.0, "a half-width in [0, 45] deg (null: none)"),
         ("elevation_bias_max_deg", 0.0, 45.0, "a half-width in [0, 45] deg (null: none)"),
@@ -132,7 +120,7 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance",
         v = getattr(c, key)
         if v is not None:
             _check(lo <= v <= top, f"{prefix}.{key}", v, what)
-    for key in ("nose_half_width_deg", "azimuth_clip_sigmas"):
+    for key in ("error_tau_s", "altitude_quantum_ft", "nose_half_width_deg", "azimuth_clip_sigmas"):
         v = getattr(c, key)
         if v is not None:
             _check(v > 0, f"{prefix}.{key}", v, "a value above 0 (null: none)")
