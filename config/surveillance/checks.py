@@ -29,6 +29,13 @@ def _null_unless(c: SurveillanceConf, keys, usable: bool, prefix: str) -> None:
             _check(v is None, f"{prefix}.{key}", v, f"null: surveillance kind {c.kind.value} has no such error")
 
 
+def _together(c: SurveillanceConf, first: str, second: str, prefix: str) -> None:
+    """Two fields that act only as a pair: both set or both null (the null one is named)."""
+    a, b = getattr(c, first), getattr(c, second)
+    missing = second if a is not None else first
+    _check((a is None) == (b is None), f"{prefix}.{missing}", None, f"{first} and {second} together (or both null)")
+
+
 def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance", step_s: float = 1.0) -> None:
     """``step_s``: the time step the sensor is flown at (the safety kind's 1 s, the air kind's
     scenario.dt_s): a report interval that is not a whole number of steps is refused, not rounded."""
@@ -90,12 +97,7 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance",
             "one of " + ", ".join(ALTIMETRY_MODELS) + " (null: exact altitudes)",
         )
     if c.kind == SurveillanceKind.adsb:
-        _check(
-            (c.near_range_nmi is None) == (c.p_detect_far is None),
-            f"{prefix}.p_detect_far" if c.near_range_nmi is not None else f"{prefix}.near_range_nmi",
-            c.p_detect_far if c.near_range_nmi is not None else c.near_range_nmi,
-            "near_range_nmi and p_detect_far together (or both null)",
-        )
+        _together(c, "near_range_nmi", "p_detect_far", prefix)
         if c.near_range_nmi is not None:
             _check(
                 0 < c.near_range_nmi <= c.range_nmi,
@@ -125,12 +127,7 @@ def validate(c: SurveillanceConf, n_alerters: int, prefix: str = "surveillance",
         if v is not None:
             _check(v > 0, f"{prefix}.{key}", v, "a value above 0 (null: none)")
     if ranging:
-        _check(
-            (c.azimuth_sd_nose_deg is None) == (c.nose_half_width_deg is None),
-            f"{prefix}.nose_half_width_deg" if c.azimuth_sd_nose_deg is not None else f"{prefix}.azimuth_sd_nose_deg",
-            c.nose_half_width_deg if c.azimuth_sd_nose_deg is not None else c.azimuth_sd_nose_deg,
-            "azimuth_sd_nose_deg and nose_half_width_deg together (or both null)",
-        )
+        _together(c, "azimuth_sd_nose_deg", "nose_half_width_deg", prefix)
         if c.field_of_regard_el_tilt_deg is not None:
             _check(
                 abs(c.field_of_regard_el_tilt_deg) + c.field_of_regard_el_deg / 2 <= 90.0,
