@@ -21,15 +21,16 @@ from pipeline.replay import cli as replay
 STEP = {"hdir": 1.0, "hs": 5.0, "vs": 100.0, "alt": 100.0}  # the oracle configurations' band steps
 
 
-def _close(x, y, dim):
+def _close(x, y, dim, steps=1.0):
     if math.isnan(y) or math.isinf(y):
         return (math.isnan(x) and math.isnan(y)) or x == y
     d = abs(x - y)
-    return math.isfinite(x) and (min(d, 360.0 - d) if dim == "hdir" else d) <= STEP[dim] * 1.0001
+    return math.isfinite(x) and (min(d, 360.0 - d) if dim == "hdir" else d) <= STEP[dim] * steps * 1.0001
 
 
-def mismatches(alerts, bands, res, ref, keys):
-    """(alert rows, band (case, dimension) groups, resolution rows, last times) that differ from ref."""
+def mismatches(alerts, bands, res, ref, keys, steps=1.0):
+    """(alert rows, band (case, dimension) groups, resolution rows, last times) that differ from ref: band
+    edges and resolutions within ``steps`` band steps (1: the oracle's tolerance; 0.01: the same grid value)."""
     key = keys[0] if len(keys) == 1 else "time_s"
     ra = ref[ref.record == "alert"]
     m = alerts.merge(ra[[*keys, "alert_level"]], on=keys, suffixes=("", "_ref"), validate="one_to_one")
@@ -39,14 +40,14 @@ def mismatches(alerts, bands, res, ref, keys):
     for (k, dim), b in ref[ref.record == "band"].groupby([key, "dimension"]):
         a = bands[(bands[key] == k) & (bands.dimension == dim)]
         same = len(a) == len(b) and list(a.region) == list(b.region)
-        same = same and all(_close(x, y, dim) for c in ("low", "up") for x, y in zip(a[c], b[c]))
+        same = same and all(_close(x, y, dim, steps) for c in ("low", "up") for x, y in zip(a[c], b[c]))
         if not same:
             bad_bands.append((k, dim))
     bad_res, bad_last = [], []
     for r in ref[ref.record == "res"].itertuples():
         a = res[(res[key] == getattr(r, key)) & (res.dimension == r.dimension)].iloc[0]
         ok = all(
-            _close(float(a[c]), float(getattr(r, c)), r.dimension)
+            _close(float(a[c]), float(getattr(r, c)), r.dimension, steps)
             for c in ("resolution_up_or_right", "resolution_down_or_left")
         )
         if not ok or int(a.preferred_up_or_right) != int(r.preferred_up_or_right):

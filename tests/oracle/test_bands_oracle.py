@@ -4,11 +4,15 @@ Every band interval edge within one step of DAIDALUS and the same regions;
 resolutions within one step, the same preferred direction and recovery flags.
 """
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
+from omegaconf import OmegaConf
 
 from pipeline.replay import cli as replay
+from pipeline.studies.sum_agreement import mismatches
 
 STEP = {"hdir": 1.0, "hs": 5.0, "vs": 100.0, "alt": 100.0}
 
@@ -153,3 +157,47 @@ def test_ownship_only_steps_get_all_none_bands(oracle_dir, tmp_path):
     later = b[b.time_s >= 3].reset_index(drop=True)
     ref = full_b[full_b.time_s >= 3].reset_index(drop=True)
     assert later.drop(columns="case_id").equals(ref.drop(columns="case_id"))
+
+
+DEV = Path(__file__).resolve().parents[1] / "data" / "daidalus_dev"
+CONFLICT_COLS = [f"L{k}_time_{s}_s" for k in (1, 2, 3) for s in ("in", "out")] + ["time_to_corrective_volume_s"]
+RECOVERY_COLS = ["recovery_computed", "recovery_saturated", "time_to_recovery_s", "recovery_n_factor"]
+
+
+def _dev_replay(tmp_path, *extra):
+    out = tmp_path / "dev"
+    assert replay.main(["daa", str(DEV / "pairs_input.csv"), "--out", str(out), "--bands", "kinematic", *extra]) == 0
+    return (pd.read_csv(out / f) for f in ("alerts.csv", "bands.csv", "resolutions.csv"))
+
+
+def _same(ours, ref, cols):
+    """Columns equal within 1e-5 (the six printed decimals), sentinels in the same places."""
+    for c in cols:
+        a, b = ours[c].to_numpy(float), ref[c].to_numpy(float)
+        assert np.array_equal(np.isnan(a), np.isnan(b)) and np.array_equal(np.isinf(a), np.isinf(b)), c
+        fin = np.isfinite(b)
+        assert np.array_equal(a[~fin], b[~fin], equal_nan=True) and np.abs(a[fin] - b[fin]).max(initial=0) <= 1e-5, c
+
+
+def test_development_pairs_match_daidalus_on_the_grid(tmp_path):
+    """DAIDALUS Java on 400 pairs drawn here (tests/data/daidalus_dev/README.md), DO_365A_no_SUM: every alert
+    level, conflict interval and last time; every band edge and resolution on DAIDALUS' own grid value (a
+    hundredth of a step, not the oracle's one step); the recovery information.  30 of the pairs had altitude
+    bands one step off when the level-out's acceleration samples were tested over a step instead of at
+    their instant."""
+    alerts, bands, res = _dev_replay(tmp_path)
+    ref = pd.read_csv(DEV / "pairs_oracle.csv")
+    assert mismatches(alerts, bands, res, ref, ["case_id"], steps=0.01) == ([], [], [], [])
+    _same(alerts, ref[ref.record == "alert"].reset_index(drop=True), CONFLICT_COLS)
+    _same(res, ref[ref.record == "res"].reset_index(drop=True), RECOVERY_COLS)
+    assert (ref[ref.record == "alert"].alert_level > 0).sum() > 100 and (ref.recovery_computed == 1).sum() > 50
+
+
+def test_development_comparison_finds_a_changed_climb_rate(tmp_path):
+    """The comparison above on a solver whose level-out climbs at 600 fpm instead of 500: altitude bands differ."""
+    conf = OmegaConf.load(Path(__file__).resolve().parents[2] / "conf" / "bands" / "do365a.yaml")
+    conf.vertical_rate_fpm = 600.0
+    OmegaConf.save(conf, tmp_path / "solver.yaml")
+    alerts, bands, res = _dev_replay(tmp_path, "--solver", str(tmp_path / "solver.yaml"))
+    _, bad_bands, _, _ = mismatches(alerts, bands, res, pd.read_csv(DEV / "pairs_oracle.csv"), ["case_id"], steps=0.01)
+    assert len(bad_bands) >= 20 and {dim for _, dim in bad_bands} == {"alt"}

@@ -43,15 +43,15 @@ def _red_from(test, n, sx, sy, sz, vx, vy, vz, T, tsk):
 
 
 @nb.njit(cache=True)
-def _path_red(test, n, sx, sy, sz, vx, vy, vz, t0, t1):
-    """A loss on the manoeuvre path between samples t0 and t1 (the conflict volume from B on, the
-    recovery volume up to B)."""
-    if t0 >= test.B and loss_on_step(test.kind, test.p, n, sx, sy, sz, vx, vy, vz, t0, t1, test.step):
+def _path_red(test, n, sx, sy, sz, vx, vy, vz, t0, t1, step):
+    """A loss on the manoeuvre path between samples t0 and t1 (``step``; else a violation at t0): the
+    conflict volume from B on, the recovery volume up to B."""
+    if t0 >= test.B and loss_on_step(test.kind, test.p, n, sx, sy, sz, vx, vy, vz, t0, t1, step):
         return True
     return (
         test.has_rec
         and t0 <= test.B
-        and loss_on_step(test.rkind, test.rp, n, sx, sy, sz, vx, vy, vz, t0, min(t1, test.B), test.step)
+        and loss_on_step(test.rkind, test.rp, n, sx, sy, sz, vx, vy, vz, t0, min(t1, test.B), step)
     )
 
 
@@ -70,7 +70,7 @@ def _kin_first_los(n, side, si, vi, test):
             break
         sx, sy, sz = sat[k, 0] - si[n, 0], sat[k, 1] - si[n, 1], sat[k, 2] - si[n, 2]
         vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
-        if _path_red(test, n, sx, sy, sz, vx, vy, vz, tk, tk + side.ts):
+        if _path_red(test, n, sx, sy, sz, vx, vy, vz, tk, tk + side.ts, test.step):
             return k
     return K
 
@@ -174,8 +174,9 @@ def instant_side_all(pos, vel, si, vi, test, prior, run):
 
 @nb.njit(cache=True)
 def _alt_red(n, j, lv, si, vi, test):
-    """Level-out target j is red for intruder n: a loss at the whole-second samples of both
-    acceleration phases (each on [t_i, t_i + 1]), on the constant-rate phase from t1 to
+    """Level-out target j is red for intruder n: a violation at the whole-second samples of both
+    acceleration phases (at each sample's instant, as DAIDALUS' altitude bands test them with ``LOS_at``;
+    the other kinematic dimensions test each step's interval), on the constant-rate phase from t1 to
     min(T + t1, t2), or level at the target from t3 + 1 s (horizon T + that time)."""
     B, lookahead = test.B, test.lookahead
     ts, pos, vel = lv.ts, lv.pos, lv.vel
@@ -190,7 +191,7 @@ def _alt_red(n, j, lv, si, vi, test):
             sx = pos[j, m, 0] - (si[n, 0] + tt * vi[n, 0]) - tt * vx
             sy = pos[j, m, 1] - (si[n, 1] + tt * vi[n, 1]) - tt * vy
             sz = pos[j, m, 2] - (si[n, 2] + tt * vi[n, 2]) - tt * vz
-            if _path_red(test, n, sx, sy, sz, vx, vy, vz, tt, tt + 1.0):
+            if _path_red(test, n, sx, sy, sz, vx, vy, vz, tt, tt, False):  # DAIDALUS' LOS_at: the sample instant
                 return True
         p1, v1, t1, t2 = lv.p1, lv.v1, lv.t1[j], lv.t2[j]
         t1k = max(t1, 0.0)
