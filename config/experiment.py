@@ -41,6 +41,7 @@ from config.traffic import schema as traffic
 @dataclass
 class CacheConf:
     enabled: bool = MISSING
+    """reuse stage results whose key (code, input bytes, config) matches"""
     dir: Optional[str] = MISSING
     """absolute; None -> <project>/.cache/pipeline; env PIPELINE_CACHE_DIR wins"""
 
@@ -48,7 +49,9 @@ class CacheConf:
 @dataclass
 class PlotConf:
     enabled: bool = MISSING
+    """draw the run's figures"""
     dpi: int = MISSING
+    """resolution of the PNG figures"""
     bands_time_s: Optional[float] = MISSING
     """air runs: bands at this time (default: first corrective alert)"""
 
@@ -60,14 +63,17 @@ class Config:
     kind choosing its own options in ``conf/kind/<kind>.yaml``."""
 
     scenario: Any = MISSING
+    """what is simulated: its kind (air, ground, sea, traffic, safety) picks every other group's schema"""
     vehicle: Any = None
     """the safety kind has none (the tracks carry their own dynamics)"""
     detector: Any = None
+    """the alerting logic (air, traffic, safety: DWC or CA; sea: the radar and PDAF)"""
     bands: Any = None
     """air: guidance band parameters (resolvers.BandsParamsConf)"""
     tcas: Any = None
     """air: TCAS II table for Tables 2-3 (resolvers.TCASTableConf)"""
     solver: Any = None
+    """what resolves a conflict (air: bands, TCAS II, a plug-in; sea: the NMPC; ground: the risk route; safety: the pilot)"""
     cost: Any = None
     """air resolution: resolvers.CostConf (group cost/)"""
     recover: Any = None
@@ -75,8 +81,11 @@ class Config:
     surveillance: Any = None
     """safety: the sensor and tracker the DAA sees the intruder with (surveillance/)"""
     seed: int = MISSING
+    """the run's seed: every random draw that no group seeds itself"""
     cache: CacheConf = MISSING
+    """the stage cache"""
     plot: PlotConf = MISSING
+    """the figures"""
     limits: LimitsConf = MISSING
     """size budget (config.budget)"""
 

@@ -193,8 +193,11 @@ class ModelSource:
     initial variables held (label -> 0-based bin)."""
 
     path: Path
+    """the encounter-model file"""
     layers: np.ndarray
+    """its altitude layers' AGL edges (m)"""
     fixed: dict
+    """initial variables held at a bin: label -> 0-based bin"""
 
 
 def _held(sc: SafetyScenarioConf, name: str) -> dict:

@@ -231,7 +231,30 @@ def _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, B, T):
 
 @nb.njit(cache=True)
 def det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
-    """DAIDALUS ``CD_future_traj`` of intruder n's volume from manoeuvre time tsk (module docstring)."""
+    """DAIDALUS ``CD_future_traj`` of intruder n's volume from manoeuvre time tsk (module docstring).
+
+    Parameters
+    ----------
+    kind : int
+        The volume: 0 DWC (``p`` rows of models.air.wellclear.sum.ROW per intruder), 1 a cylinder (``p`` (1, 2): D, H in m).
+    p : numpy.ndarray
+        The volume's parameter rows.
+    n : int
+        The intruder's row of ``p`` (DWC).
+    sx, sy, sz, vx, vy, vz : float
+        The relative state (own - intruder) at t = 0: position (m) and velocity (m/s).
+    B, T : float
+        The detection window (s); T is clipped to the lookahead.
+    tsk : float
+        The manoeuvre time (s): the window starts at max(B, tsk).
+    lookahead : float
+        The band lookahead (s).
+
+    Returns
+    -------
+    bool
+        A loss of the volume within the window (false when tsk > T or B > T).
+    """
     T = min(T, lookahead)
     if tsk > T or B > T:
         return False
@@ -245,7 +268,28 @@ def det_cd(kind, p, n, sx, sy, sz, vx, vy, vz, B, T, tsk, lookahead):
 def loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, t0, t1, step):
     """DAIDALUS LOS_at a manoeuvre sample: a loss anywhere on [t0, t1] of the projection from the
     sample (``step``; what the oracle's bands show) or a violation at t0 itself (what its
-    last-time-to-manoeuvre shows)."""
+    last-time-to-manoeuvre shows).
+
+    Parameters
+    ----------
+    kind : int
+        The volume: 0 DWC (``p`` rows of models.air.wellclear.sum.ROW per intruder), 1 a cylinder (``p`` (1, 2): D, H in m).
+    p : numpy.ndarray
+        The volume's parameter rows.
+    n : int
+        The intruder's row of ``p`` (DWC).
+    sx, sy, sz, vx, vy, vz : float
+        The relative state (own - intruder) at t = 0: position (m) and velocity (m/s).
+    t0, t1 : float
+        The sample's time and the next sample's (s).
+    step : bool
+        Test the whole step [t0, t1] (else the instant t0).
+
+    Returns
+    -------
+    bool
+        A loss on the step, or a violation at t0.
+    """
     if step:
         return _det_conflict(kind, p, n, sx, sy, sz, vx, vy, vz, t0, t1)
     return _det_violation_at(kind, p, n, sx, sy, sz, vx, vy, vz, t0)

@@ -86,7 +86,39 @@ def last_time(own, intr, t_in, p, lookahead, dim, valid, maxl, maxr, step, rate,
     ``step`` at ``rate``, ``valid`` the ownship value in range -- both fixed, the velocity does not
     change with t; ALT: level-outs to ``tgt`` at climb rate ``rate`` and acceleration ``accel``, the
     altitude valid in [alt_lo, alt_hi]).  ``p`` (1, ROW): the corrective volume's row
-    (models.air.wellclear.sum); ``t_in`` > 0 the time the loss starts.  -inf when it is already too late."""
+    (models.air.wellclear.sum); ``t_in`` > 0 the time the loss starts.  -inf when it is already too late.
+
+    Parameters
+    ----------
+    own, intr : numpy.ndarray
+        (6,) each: position (m) and velocity (m/s) now.
+    t_in : float
+        When the corrective volume's loss starts (s, > 0).
+    p : numpy.ndarray
+        (1, ROW) the corrective volume's row.
+    lookahead : float
+        The band lookahead (s).
+    dim : int
+        The dimension (HDIR, HS, VS, ALT).
+    valid : bool
+        The ownship's value is in the dimension's range (HDIR, HS, VS).
+    maxl, maxr : int
+        Candidate steps to the left / down and right / up (HDIR, HS, VS).
+    step, rate : float
+        The candidate step and the manoeuvre rate (SI: rad, m/s, m/s per step; rad/s, m/s^2; ALT: the climb rate in m/s).
+    tgt : numpy.ndarray
+        (J,) altitude targets (m; ALT).
+    alt_lo, alt_hi : float
+        The altitude range (m; ALT).
+    accel : float
+        The vertical acceleration (m/s^2; ALT).
+
+    Returns
+    -------
+    float
+        The last time (s) at which a manoeuvre of the dimension still keeps out of the volume; -inf
+        when none does now.
+    """
     # typed values, not literals: numba compiles a callee once per literal it is passed
     one = np.int64(1)
     no_rec = np.zeros((1, 2))

@@ -61,7 +61,26 @@ def last_time(prm: BandsParams, dim, own, intr, det: WCV, t_in: float, compiled:
 
 def pivot_search(prm: BandsParams, dim, own, intr, det: WCV, t_in: float) -> float:
     """The bisection of :func:`last_time`, one candidate sweep per pivot in Python (an instantaneous
-    dimension, or the band search run uncompiled)."""
+    dimension, or the band search run uncompiled).
+
+    Parameters
+    ----------
+    prm : BandsParams
+        The band parameters.
+    dim : Dimension
+        The dimension searched.
+    own, intr : numpy.ndarray
+        (6,) each: position (m) and velocity (m/s) now.
+    det : WCV
+        The corrective volume.
+    t_in : float
+        When its loss starts (s, > 0).
+
+    Returns
+    -------
+    float
+        The last time to manoeuvre (s); -inf when it is already too late.
+    """
     th = det.params[0]
     red_t, green_t, pivot = t_in, 0.0, 0.0
     while red_t - green_t > 0.5:

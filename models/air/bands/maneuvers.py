@@ -205,6 +205,23 @@ def level_out_times(z0, vz0, rate, target, accel):
     (then level at the target).  A vertical speed away from the target, or one
     that would overshoot it, is first brought to zero and the manoeuvre starts
     from there.
+
+    Parameters
+    ----------
+    z0, vz0 : float
+        The ownship's altitude (m) and vertical speed (m/s).
+    rate : float
+        The climb / descent rate (m/s, magnitude; a faster current rate is kept).
+    target : numpy.ndarray
+        (J,) target altitudes (m).
+    accel : float
+        The vertical acceleration (m/s^2, magnitude).
+
+    Returns
+    -------
+    t1, t2, t3, a1, a2 : numpy.ndarray
+        (J,) each: the phase ends (s) and the two accelerations (m/s^2, signed); t1 < 0 or NaN when
+        the target cannot be levelled at.
     """
     a_up, a_dn = accel, -accel
     n = target.shape[0]
@@ -235,7 +252,22 @@ def level_out_times(z0, vz0, rate, target, accel):
 def level_out(own, t, target, t1, t2, t3, a1, a2):
     """States at times t (shape (J, M)) of level-outs to ``target`` (J,) with phase ends and
     accelerations from :func:`level_out_times` (each (J,)); past t3 the aircraft is level at
-    the target.  Horizontal motion is unchanged.  Returns positions and velocities (J, M, 3)."""
+    the target.  Horizontal motion is unchanged.  Returns positions and velocities (J, M, 3).
+
+    Parameters
+    ----------
+    own : numpy.ndarray
+        (6,) the ownship's position (m) and velocity (m/s).
+    t : numpy.ndarray
+        (J, M) sample times (s).
+    target, t1, t2, t3, a1, a2 : numpy.ndarray
+        (J,) each: the targets (m), phase ends (s) and accelerations (m/s^2) of :func:`level_out_times`.
+
+    Returns
+    -------
+    pos, vel : numpy.ndarray
+        (J, M, 3) each: positions (m) and velocities (m/s).
+    """
     J, M = t.shape
     pos, vel = np.empty((J, M, 3)), np.empty((J, M, 3))
     z0, vz0 = own[2], own[5]
@@ -272,7 +304,25 @@ def alt_samples(own, tgt, rate, accel, lookahead):
     the lookahead, the same manoeuvre whenever their first phase is the same (bit-equal t1
     and a1): the deceleration samples and the level phase lie beyond the lookahead, where
     no loss is tested, so the band loops test the first such target (``rep[j]``, else j
-    itself) and copy its result: the same mask, one test per climb or descent."""
+    itself) and copy its result: the same mask, one test per climb or descent.
+
+    Parameters
+    ----------
+    own : numpy.ndarray
+        (6,) the ownship's position (m) and velocity (m/s).
+    tgt : numpy.ndarray
+        (J,) target altitudes (m).
+    rate, accel : float
+        Climb rate (m/s) and vertical acceleration (m/s^2), magnitudes.
+    lookahead : float
+        The band lookahead (s).
+
+    Returns
+    -------
+    tuple
+        ((t1, t2, t3, a1, a2, ok) per target, sample times ts (J, M), used (J, M), their positions and
+        velocities (J, M, 3), the constant-rate phase's start state p1, v1 (J, 3), rep (J,)).
+    """
     t1, t2, t3, a1, a2 = level_out_times(own[2], own[5], rate, tgt, accel)
     J = tgt.shape[0]
     ok = t1 >= 0

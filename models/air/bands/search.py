@@ -126,7 +126,34 @@ def regular(
     (volume rows ``conf_p``), its candidates ``cand_idx[cand_off[r]:cand_off[r + 1]]`` (rows ``cand_p``,
     horizons ``cand_at``, ``cand_free[:, 0]`` never close vertically, ``[:, 1]`` horizontally; ``vertical``:
     this dimension leaves the vertical motion unchanged).  Returns (none (3, width), count (3,), and per
-    region and aircraft slot: intruder (3, N), horizon (3, N), volume row (3, N, ROW)); slots in the order found."""
+    region and aircraft slot: intruder (3, N), horizon (3, N), volume row (3, N, ROW)); slots in the order found.
+
+    Parameters
+    ----------
+    alt : bool
+        The altitude dimension (``altg`` holds its level-outs), else the sides ``rel``.
+    rel, altg : tuple
+        The manoeuvre sides (Side each) and the altitude level-outs (LevelOut).
+    width : int
+        Candidates of the dimension.
+    si, vi : numpy.ndarray
+        (N, 3) the intruders' positions (m) and velocities (m/s).
+    vertical : bool
+        The dimension leaves the vertical motion unchanged.
+    lookahead : float
+        The band lookahead (s).
+    active : numpy.ndarray
+        (3,) bool: the regions to compute.
+    conf_off, conf_idx, conf_p : numpy.ndarray
+        Each region's conflict aircraft and their volume rows.
+    cand_off, cand_idx, cand_p, cand_at, cand_free : numpy.ndarray
+        Each region's candidate aircraft, rows, horizons (s) and never-close flags.
+
+    Returns
+    -------
+    tuple
+        (none (3, width) bool, count (3,), intruder (3, N), horizon (3, N), volume row (3, N, ROW)).
+    """
     # typed values, not literals: numba compiles a callee once per literal it is passed
     zero, one = np.int64(0), np.int64(1)
     no, yes = np.bool_(False), np.bool_(True)
@@ -241,7 +268,36 @@ def recovery(alt, rel, altg, width, si, vi, p, T, nmac, min_recovery, ca_factor,
     ``ca_bands``; without, only the first): a cylinder some candidates keep out of gets the
     bisection, and the recovery time t_r = min(lookahead, green + stability) (red when no pivot was
     green) gives the none mask; the first with a none interval is the answer.  ``alt`` selects the
-    altitude geometry ``altg``, else the sides ``rel``."""
+    altitude geometry ``altg``, else the sides ``rel``.
+
+    Parameters
+    ----------
+    alt : bool
+        The altitude dimension (``altg``), else the sides ``rel``.
+    rel, altg : tuple
+        The manoeuvre sides and the altitude level-outs.
+    width : int
+        Candidates of the dimension.
+    si, vi : numpy.ndarray
+        (N, 3) the contributing intruders' positions (m) and velocities (m/s).
+    p, T : numpy.ndarray
+        (N, ROW) corrective-volume rows and (N,) horizons (s).
+    nmac, min_recovery : numpy.ndarray
+        (1, 2) each: the NMAC cylinder and the first recovery cylinder (D, H in m).
+    ca_factor : float
+        The shrink fraction per step.
+    ca_bands : bool
+        Shrink down to the NMAC cylinder (else only the first cylinder).
+    stability : float
+        The recovery stability time (s).
+    lookahead : float
+        The band lookahead (s).
+
+    Returns
+    -------
+    tuple
+        (none mask (width,), recovery time (s), n factor, D (m), H (m)).
+    """
     # typed values, not literals: numba compiles a callee once per literal it is passed
     zero = np.int64(0)
     one = np.int64(1)

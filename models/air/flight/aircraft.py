@@ -30,7 +30,13 @@ def available_types() -> tuple[str, ...]:
     """The aircraft types OpenAP has a performance file for (``openap/data/aircraft/*.yml``, the
     list ``openap.prop.available_aircraft()`` gives), read without importing the ``openap``
     package: its import (scipy.signal, its filters) costs seconds that checking a config must not
-    pay (``tests/models/test_aircraft.py`` keeps the two lists equal)."""
+    pay (``tests/models/test_aircraft.py`` keeps the two lists equal).
+
+    Returns
+    -------
+    tuple of str
+        The type codes, sorted.
+    """
     spec = importlib.util.find_spec("openap")
     if spec is None or not spec.submodule_search_locations:
         raise ImportError("openap is not installed (pip install -e .)")

@@ -50,7 +50,13 @@ class AltimetryTable:
 
 
 def icao_annex10() -> AltimetryTable:
-    """:data:`ICAO_ANNEX10` in metres."""
+    """:data:`ICAO_ANNEX10` in metres.
+
+    Returns
+    -------
+    AltimetryTable
+        The layers' upper edges (m) and the Laplace scales lambda_1, lambda_2 (m) with the mixture weight p_1.
+    """
     t = ICAO_ANNEX10
     return AltimetryTable(
         top=np.asarray(t["top_ft"]) * u.FT,
@@ -62,14 +68,46 @@ def icao_annex10() -> AltimetryTable:
 
 def layer(table: AltimetryTable, alt: np.ndarray, inclusive: bool) -> np.ndarray:
     """0-based layer of each altitude (m): upper edges inclusive (``compute_pNMAC``) or exclusive
-    (``degradeAlt``)."""
+    (``degradeAlt``).
+
+    Parameters
+    ----------
+    table : AltimetryTable
+        The error table.
+    alt : numpy.ndarray
+        Altitudes (m).
+    inclusive : bool
+        Upper edges inclusive.
+
+    Returns
+    -------
+    numpy.ndarray
+        int, like ``alt``.
+    """
     return np.searchsorted(table.top, np.asarray(alt, dtype=float), side="left" if inclusive else "right")
 
 
 def draw_bias(table: AltimetryTable, alt0: np.ndarray, good: bool, rng: np.random.Generator) -> np.ndarray:
     """One bias (m) per aircraft at initial altitudes ``alt0`` (m): lambda_1 for a good altimeter,
     else lambda_1 with probability p_1 and lambda_2 otherwise (``degradeAlt``: a uniform draw for the
-    scale, then -lambda sgn(v) ln(1 - 2|v|), v uniform on [-1/2, 1/2))."""
+    scale, then -lambda sgn(v) ln(1 - 2|v|), v uniform on [-1/2, 1/2)).
+
+    Parameters
+    ----------
+    table : AltimetryTable
+        The error table.
+    alt0 : numpy.ndarray
+        Initial altitudes (m), one per aircraft.
+    good : bool
+        A good altimeter (lambda_1 always).
+    rng : numpy.random.Generator
+        The draws' generator.
+
+    Returns
+    -------
+    numpy.ndarray
+        Biases (m), like ``alt0``.
+    """
     k = layer(table, alt0, inclusive=False)
     pick = rng.random(k.shape)
     lam = table.lambda1[k] if good else np.where(pick <= table.p1[k], table.lambda1[k], table.lambda2[k])
@@ -78,7 +116,20 @@ def draw_bias(table: AltimetryTable, alt0: np.ndarray, good: bool, rng: np.rando
 
 
 def difference_sf(x: np.ndarray, l1: np.ndarray, l2: np.ndarray) -> np.ndarray:
-    """P(e_1 - e_2 > x) for independent Laplace biases of scales ``l1``, ``l2`` (m)."""
+    """P(e_1 - e_2 > x) for independent Laplace biases of scales ``l1``, ``l2`` (m).
+
+    Parameters
+    ----------
+    x : numpy.ndarray
+        Thresholds (m).
+    l1, l2 : numpy.ndarray
+        The two Laplace scales (m), broadcast with ``x``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The survival function of e_1 - e_2 at ``x``.
+    """
     x, l1, l2 = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (x, l1, l2)))
     a = np.abs(x)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
@@ -90,7 +141,22 @@ def difference_sf(x: np.ndarray, l1: np.ndarray, l2: np.ndarray) -> np.ndarray:
 
 def p_within(v: np.ndarray, half: float, l1, l2) -> np.ndarray:
     """P(|v + e_1 - e_2| <= half): the chance that the true vertical separation is inside +-``half``
-    given the reported one ``v`` (m)."""
+    given the reported one ``v`` (m).
+
+    Parameters
+    ----------
+    v : numpy.ndarray
+        Reported vertical separations (m).
+    half : float
+        The half-height of the band (m).
+    l1, l2 : array_like
+        The two Laplace scales (m).
+
+    Returns
+    -------
+    numpy.ndarray
+        Probabilities, like ``v``.
+    """
     v = np.asarray(v, dtype=float)
     return difference_sf(-half - v, l1, l2) - difference_sf(half - v, l1, l2)
 
@@ -100,7 +166,26 @@ def p_nmac(
 ) -> np.ndarray:
     """P(NMAC) of each encounter under altimetry error (``compute_pNMAC``): 0 unless the horizontal
     miss distance is below ``nmac_h``; else P(|v + e_own - e_intruder| <= ``nmac_v``), each bias's
-    scale lambda_1 for a good altimeter and the p_1 mixture otherwise, in the layer of ``alt`` (m)."""
+    scale lambda_1 for a good altimeter and the p_1 mixture otherwise, in the layer of ``alt`` (m).
+
+    Parameters
+    ----------
+    table : AltimetryTable
+        The error table.
+    h_miss, v_miss : array_like
+        Each encounter's horizontal and vertical miss distances (m).
+    alt : array_like
+        The altitude whose layer gives the scales (m).
+    nmac_h, nmac_v : float
+        The NMAC cylinder's radius and half-height (m).
+    own_good, intruder_good : bool
+        Each aircraft's altimeter is good (lambda_1 only).
+
+    Returns
+    -------
+    numpy.ndarray
+        P(NMAC) of each encounter.
+    """
     k = layer(table, alt, inclusive=True)
     l1, l2, p1 = table.lambda1[k], table.lambda2[k], table.p1[k]
     own = [(1.0, l1)] if own_good else [(p1, l1), (1.0 - p1, l2)]

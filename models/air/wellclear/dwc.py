@@ -295,7 +295,15 @@ def loss_interval(s, v, th: WCVThresholds, T, B=0.0):
     :func:`loss_interval_numpy`'s results bit for bit, one compiled loop over the rows
     (:func:`models.air.wellclear.kernels.loss_intervals`) instead of some forty array passes.
 
-    Parameters and returns as :func:`loss_interval_numpy`.
+    Parameters
+    ----------
+    s, v, th, T, B
+        As :func:`loss_interval_numpy`.
+
+    Returns
+    -------
+    time_in, time_out, conflict : numpy.ndarray
+        As :func:`loss_interval_numpy`, bit for bit.
     """
     shape = np.broadcast_shapes(*(np.shape(x) for x in (*s, *v)), np.shape(T), np.shape(B))
     rows = [np.ascontiguousarray(np.broadcast_to(np.asarray(x, dtype=float), shape)).ravel() for x in (*s, *v, B, T)]

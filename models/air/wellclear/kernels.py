@@ -255,7 +255,24 @@ def _loss_row(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T, fb, ib):
 @nb.njit(cache=True, error_model="numpy")
 def loss_intervals(sx, sy, sz, vx, vy, vz, dthr, zthr, tthr, tcoa, B, T):
     """(time_in, time_out, conflict) of every row, as :func:`models.air.wellclear.dwc.loss_interval_numpy`
-    computes them (1-D float64 arrays of one length; the volume's four thresholds)."""
+    computes them (1-D float64 arrays of one length; the volume's four thresholds).
+
+    Parameters
+    ----------
+    sx, sy, sz, vx, vy, vz : numpy.ndarray
+        (n,) the relative positions (m) and velocities (m/s), own - intruder.
+    dthr, zthr, tthr, tcoa : float
+        The volume's thresholds (m, m, s, s).
+    B, T : numpy.ndarray
+        (n,) each row's window (s from now).
+
+    Returns
+    -------
+    time_in, time_out : numpy.ndarray
+        (n,) entry and exit times (s).
+    conflict : numpy.ndarray
+        (n,) bool.
+    """
     n = sx.shape[0]
     fb = np.empty(1)
     ib = fb.view(np.int64)
