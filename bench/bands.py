@@ -17,11 +17,14 @@ Batch rows (``--batch N``, default 3000; 0 skips): N random pairs drawn the
 way the DAIDALUS oracle's pairs are (half uniform, half placed to pass close
 at t_c), written as a pairs CSV and replayed by the whole CLI command
 ``python -m pipeline.replay.cli daa PAIRS --bands kinematic`` (alerting, last
-times to manoeuvre, kinematic bands, resolutions) with one worker and
-(``--repeat`` times) with every CPU; wall seconds include start-up, the outputs must be
-identical, and the machine's speed (a pure-Python loop) is printed before and after.
+times to manoeuvre, kinematic bands, resolutions) with one worker and with every CPU,
+``--repeat`` times each, interleaved with DAIDALUS Java on the same pairs (``--daidalus-jar``:
+bench/java/PairsReplay.java does the same work per pair, JVM start included); wall seconds include
+start-up, our outputs must be identical, the one-worker output is compared with DAIDALUS' on the grid
+value, and the machine's speed (a pure-Python loop) is printed before and after.  The target: one
+worker >= 5x DAIDALUS Java.
 
-    python bench/bands.py [--cases 30] [--sizes 1 10 50] [--batch 3000] [--repeat 3]
+    python bench/bands.py [--cases 30] [--sizes 1 10 50] [--batch 3000] [--repeat 3] [--daidalus-jar JAR]
 """
 
 from __future__ import annotations
@@ -34,13 +37,16 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+ROOT = Path(__file__).resolve().parent.parent
+JAVA_DRIVER = ROOT / "bench" / "java" / "PairsReplay.java"
+sys.path.insert(0, str(ROOT))
 
 from config.air import models as air_models
 from config.resolvers import models as resolver_models  # noqa: E402
 from models import units as u  # noqa: E402
 from models.air.bands import solver as bands
 from models.air.wellclear import dwc as wellclear
+from models.air.wellclear import ulps
 from models.fork_pool import available_cpus  # noqa: E402
 from pipeline.replay.inputs import load_bands, load_detector  # noqa: E402
 
@@ -72,7 +78,7 @@ def _np_cd(th, s, v, B, T, tsk, lookahead):
     T = np.broadcast_to(T, shape)
     at = wellclear.violation(tuple(a + lo * b for a, b in zip(s, v)), v, th)
     win = wellclear.loss_interval(s, v, th, T, lo)[2]
-    return (tsk <= T) & (B <= T) & np.where(wellclear.almost_equals(lo, T), at, win)
+    return (tsk <= T) & (B <= T) & np.where(ulps.almost_equals(lo, T), at, win)
 
 
 def numpy_side(dim, own, si, vi, chk, d, mx):
@@ -168,43 +174,56 @@ def random_pairs(n, seed=7):
     return "\n".join(rows) + "\n"
 
 
-def batch_rows(n, repeat=1):
-    """Whole replay command on n pairs: one worker once, then every CPU ``repeat`` times:
-    [(jobs, wall s)]; the outputs of every run must be identical."""
+def _replay(src, dst, jobs):
+    """Wall seconds of the whole replay command on ``src`` into ``dst``."""
     import subprocess
+
+    cmd = [sys.executable, "-m", "pipeline.replay.cli", "daa", str(src), "--out", str(dst)]
+    t0 = time.perf_counter()
+    subprocess.run([*cmd, "--bands", "kinematic", "--jobs", str(jobs)], check=True, capture_output=True, cwd=ROOT)
+    return time.perf_counter() - t0
+
+
+def _java(jar, src, dst, classes):
+    """Wall seconds of DAIDALUS Java (bench/java/PairsReplay.java, compiled into ``classes`` once) on
+    ``src``, JVM start included, with the oracle's DO_365A_no_SUM.conf."""
+    import subprocess
+
+    if not (classes / "PairsReplay.class").is_file():
+        subprocess.run(["javac", "-cp", str(jar), "-d", str(classes), str(JAVA_DRIVER)], check=True)
+    conf = ROOT.parent / "shared" / "oracle" / "daidalus" / "DO_365A_no_SUM.conf"
+    t0 = time.perf_counter()
+    subprocess.run(["java", "-cp", f"{jar}:{classes}", "PairsReplay", str(conf), str(src), str(dst)], check=True)
+    return time.perf_counter() - t0
+
+
+def batch_rows(n, repeat=1, jar=None):
+    """Whole replay command on n pairs: one worker ``repeat`` times, then every CPU ``repeat`` times, and
+    (with a DAIDALUS jar) DAIDALUS Java ``repeat`` times, interleaved: [(who, wall s)] and, with the jar,
+    the mismatches of the one-worker output against DAIDALUS' (band edges and resolutions on the grid
+    value). The outputs of every run of ours must be identical."""
     import tempfile
 
-    out = []
+    import pandas as pd
+
+    from pipeline.studies.sum_agreement import mismatches
+
+    out, texts, bad = [], [], None
     with tempfile.TemporaryDirectory() as tmp:
         src = Path(tmp) / "pairs.csv"
         src.write_text(random_pairs(n))
-        texts = []
-        for k, jobs in enumerate([1] + [0] * repeat):
-            dst = Path(tmp) / f"out{k}"
-            t0 = time.perf_counter()
-            subprocess.run(
-                [
-                    sys.executable,
-                    "-m",
-                    "pipeline.replay.cli",
-                    "daa",
-                    str(src),
-                    "--out",
-                    str(dst),
-                    "--bands",
-                    "kinematic",
-                    "--jobs",
-                    str(jobs),
-                ],
-                check=True,
-                capture_output=True,
-                cwd=Path(__file__).resolve().parent.parent,
-            )
-            wall = time.perf_counter() - t0
-            texts.append([(dst / f).read_bytes() for f in ("alerts.csv", "bands.csv", "resolutions.csv")])
-            out.append((jobs, wall))
+        for k in range(repeat):
+            for jobs in (1, 0):
+                dst = Path(tmp) / f"out{k}_{jobs}"
+                out.append(("1" if jobs == 1 else f"all ({available_cpus()})", _replay(src, dst, jobs)))
+                texts.append([(dst / f).read_bytes() for f in ("alerts.csv", "bands.csv", "resolutions.csv")])
+            if jar is not None:
+                out.append(("DAIDALUS Java", _java(jar, src, Path(tmp) / "java.csv", Path(tmp) / "classes")))
         assert all(t == texts[0] for t in texts), "the outputs depend on the number of workers"
-    return out
+        if jar is not None:
+            ours = (pd.read_csv(Path(tmp) / "out0_1" / f) for f in ("alerts.csv", "bands.csv", "resolutions.csv"))
+            bad = [len(m) for m in mismatches(*ours, pd.read_csv(Path(tmp) / "java.csv"), ["case_id"], steps=0.01)]
+    return out, bad
 
 
 def machine_speed() -> float:
@@ -223,7 +242,12 @@ def main(argv=None):
     ap.add_argument("--sizes", type=int, nargs="+", default=[1, 10, 50])
     ap.add_argument("--baseline-cases", type=int, default=10)
     ap.add_argument("--batch", type=int, default=3000, help="pairs of the whole-command batch rows (0: skip)")
-    ap.add_argument("--repeat", type=int, default=3, help="runs of the whole command with every CPU")
+    ap.add_argument("--repeat", type=int, default=3, help="runs of each whole command")
+    ap.add_argument(
+        "--daidalus-jar",
+        type=Path,
+        help="DAIDALUSv2.0.4.jar (nasa/daidalus Java: make lib): DAIDALUS Java on the same pairs, same run",
+    )
     args = ap.parse_args(argv)
     conf = load_bands()
     al = air_models.alerter_of(load_detector(), 1)
@@ -264,19 +288,25 @@ def main(argv=None):
     if fifty:
         print(f"target: 50 intruders <= 25 ms (kinematic median {fifty[0][2]:.2f} ms)")
     if args.batch:
-        print(f"\nwhole command, {args.batch} pairs (alerts + last times + kinematic bands + resolutions), CLI wall s")
-        print(f"{'workers':>8} {'wall s':>8} {'ms/pair':>8}")
+        print(f"\nwhole command, {args.batch} pairs (alerts + last times + kinematic bands + resolutions), wall s")
         before = machine_speed()
-        for jobs, wall in batch_rows(args.batch, args.repeat):
-            name = "1" if jobs == 1 else f"all ({available_cpus()})"
-            print(f"{name:>8} {wall:>8.2f} {wall / args.batch * 1e3:>8.2f}")
+        rows, bad = batch_rows(args.batch, args.repeat, args.daidalus_jar)
+        print(f"{'who':>14} {'wall s':>8} {'ms/pair':>8}")
+        for who, wall in rows:
+            print(f"{who:>14} {wall:>8.2f} {wall / args.batch * 1e3:>8.2f}")
         print(
             f"machine speed: a 10**7-step Python loop took {before:.2f} s before these runs and "
             f"{machine_speed():.2f} s after (0.36-0.45 s in a quiet hour, about twice that in a slow one)"
         )
-        print(
-            "target: <= 5 s wall (DAIDALUS Java: 11.1 s on this machine kind, a figure from the issue, not re-measured)"
-        )
+        one = statistics.median(w for who, w in rows if who == "1")
+        if bad is None:
+            print("target: one worker >= 5x DAIDALUS Java (--daidalus-jar JAR to measure it in this run)")
+        else:
+            java = statistics.median(w for who, w in rows if who == "DAIDALUS Java")
+            print(
+                f"DAIDALUS Java / one worker (medians): {java:.2f} / {one:.2f} s = {java / one:.2f}x (target >= 5x); "
+                f"differences from DAIDALUS (alert levels, band sets, resolutions, last times): {bad}"
+            )
 
 
 if __name__ == "__main__":

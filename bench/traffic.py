@@ -20,6 +20,11 @@ than alone.
 
     python bench/traffic.py [--sizes 1000 5000 20000] [--duration 1800] [--duration-20k 600]
     python bench/traffic.py --only-shared [--shared-s 600]
+    python bench/traffic.py --only-baseline [--baseline-commit b767ed3]
+
+Baseline of an earlier commit (last, or ``--only-baseline``): dense 20,000 (600 s) and busy 20,000
+(1,800 s) run by a git worktree of ``--baseline-commit`` and by this tree in the same run, with the
+profile split of both and a check that the pair rows and LoWC episodes are the same.
 """
 
 from __future__ import annotations
@@ -92,20 +97,22 @@ def one(n, density, duration, brute, resolution=False, kernel="adaptive"):
     )
 
 
-def row(n, density, duration, brute=False, resolution=False, kernel="adaptive", competitors=0):
-    """One row in a process of its own; ``competitors``: CPU-bound processes running beside it (a busy
-    loop each, stopped when the row ends and after 30 min at the latest)."""
+def row(n, density, duration, brute=False, resolution=False, kernel="adaptive", competitors=0, tree=ROOT):
+    """One row in a process of its own, run by ``tree``'s copy of this bench (a baseline's worktree);
+    ``competitors``: CPU-bound processes running beside it (a busy loop each, stopped when the row ends
+    and after 30 min at the latest)."""
     spin = "import time\nt = time.monotonic()\nwhile time.monotonic() - t < 1800: pass"
     others = [subprocess.Popen([sys.executable, "-c", spin]) for _ in range(competitors)]
     try:
         out = subprocess.run(
-            [sys.executable, __file__, "--one", str(n), str(density), str(duration), "--kernel", kernel]
+            [sys.executable, str(tree / "bench" / "traffic.py"), "--one", str(n), str(density), str(duration)]
+            + (["--kernel", kernel] if kernel != "adaptive" else [])
             + (["--brute"] if brute else [])
             + (["--resolution"] if resolution else []),
             capture_output=True,
             text=True,
             check=True,
-            cwd=ROOT,
+            cwd=tree,
         )
     finally:
         for p in others:
@@ -133,6 +140,31 @@ def shared_cpu(duration: float, competitors: int = 3):
     print("target: busy <= 3x alone with the shipped (adaptive) kernel choice")
 
 
+def against_baseline(rev: str, rows) -> None:
+    """``rows`` ((name, N, density, simulated s)) run by commit ``rev`` (a git worktree) and by this tree,
+    one after the other in the same run; the pair rows and LoWC episodes must be the same."""
+    import tempfile
+
+    from bench.checkout import checkout
+
+    print(f"\nbaseline (same run): commit {rev} against this tree, detection only")
+    print(
+        f"{'traffic':<7} {'N':>6} {'sim s':>6} {'before s':>8} {'now s':>7} {'speed-up':>8} {'x real time':>11} "
+        f"{'grid before / now':>17} {'DWC before / now':>16} {'output before / now':>19} {'same pairs, LoWC':>16}"
+    )
+    with tempfile.TemporaryDirectory() as tmp, checkout(ROOT, rev, Path(tmp) / "baseline") as tree:
+        for name, n, density, dur in rows:
+            b, a = row(n, density, dur, tree=tree), row(n, density, dur)
+            pb, pa = b["parts"], a["parts"]
+            same = b["rows"] == a["rows"] and b["lowc"] == a["lowc"]
+            print(
+                f"{name:<7} {n:>6} {dur:>6.0f} {b['wall']:>8.2f} {a['wall']:>7.2f} {b['wall'] / a['wall']:>7.2f}x "
+                f"{dur / a['wall']:>11.1f} {pb['grid']:>8.2f} / {pa['grid']:<6.2f} {pb['dwc']:>7.2f} / {pa['dwc']:<6.2f} "
+                f"{pb['output']:>9.2f} / {pa['output']:<7.2f} {str(same):>16}"
+            )
+    print("targets: dense 20,000 (600 s) >= 20x real time; busy 20,000 (1,800 s) >= 60x")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--sizes", type=int, nargs="+", default=[1000, 5000, 20000])
@@ -156,6 +188,12 @@ def main(argv=None):
         help="simulated s of the shared-CPU rows (N = 5,000 alone vs beside 3 CPU-bound processes)",
     )
     ap.add_argument("--only-shared", action="store_true", help="the shared-CPU rows alone")
+    ap.add_argument(
+        "--baseline-commit",
+        default="b767ed3",
+        help="the commit before the speed work (issue 45): its dense and busy 20,000 rows in the same run",
+    )
+    ap.add_argument("--only-baseline", action="store_true", help="the baseline rows alone")
     ap.add_argument("--kernel", default="adaptive", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.one:
@@ -163,6 +201,9 @@ def main(argv=None):
         return one(int(n), float(d), float(s), args.brute, args.resolution, args.kernel)
     if args.only_shared:
         return shared_cpu(args.shared_s)
+    headline = [("dense", 20000, 20.0, args.duration_20k), ("busy", 20000, 100.0, args.duration)]
+    if args.only_baseline:
+        return against_baseline(args.baseline_commit, headline)
     print(
         f"{'traffic':<7} {'DAA':<10} {'N':>6} {'sim s':>6} {'wall s':>7} {'x real time':>11} {'peak MiB':>8} "
         f"{'dynamics':>8} {'grid':>6} {'DWC':>6} {'bands':>6} {'output':>6} {'pair rows':>9} {'LoWC':>5} "
@@ -193,6 +234,7 @@ def main(argv=None):
         "(BlueSky CD+MVP at 5,000: 0.16x)"
     )
     shared_cpu(args.shared_s)
+    against_baseline(args.baseline_commit, headline)
 
 
 if __name__ == "__main__":

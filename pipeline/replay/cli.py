@@ -54,7 +54,6 @@ from pipeline.replay.inputs import DEFAULT, load_bands, load_detector, load_tcas
 from pipeline.replay.references import replay_descent, replay_pdaf
 from reports import alerts_table, bands_table, io
 from reports.io import writable_dir
-from stages.air.plot import bands_figure
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -235,6 +234,8 @@ def _write_bands(enc, tables, out_dir, mode, plot_case):
         sel = b[b.case_id == plot_case]
         if sel.empty:
             raise UserError(f"--plot: no case {plot_case!r} in the input")
+        from stages.air.plot import bands_figure  # start-up: matplotlib (0.3 s) for --plot only
+
         bands_figure(
             sel,
             r[r.case_id == plot_case],

@@ -12,7 +12,6 @@ import yaml
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from config import experiment
 from config.air import checks as air_checks
 from config.air import schema as air
 from config.checks import finite_everywhere
@@ -32,6 +31,8 @@ _BUILDING = None  # those groups being composed and built in a forked process (s
 def _build_groups():
     """Each group of :data:`_GROUPS` composed and built, or None where that raised (the group is then
     built again in process, where its error is reported)."""
+
+    from config import experiment  # start-up: 0.2 s of imports (the ground schemas too), here in the fork
 
     cfg = compose_raw()
     out = {}
@@ -65,6 +66,8 @@ def _project(group: str):
 
     if _built_in_background().get(group) is not None:
         return _built_in_background()[group]
+    from config import experiment  # start-up: only when the forked build failed (its error is reported here)
+
     try:
         return experiment.build_group(_composed_here(), group)
     except OmegaConfBaseException as exc:
@@ -118,6 +121,8 @@ def _detector_option(name: str) -> air.DetectorConf:
     """The project's ``detector=NAME`` group option, composed and checked."""
 
     try:
+        from config import experiment  # start-up: a named detector option only
+
         det = experiment.build_group(compose_raw([f"detector={name}"]), "detector")
     except OmegaConfBaseException as exc:
         raise UserError(f"detector={name}: {one_line(getattr(exc, 'msg', str(exc)))}") from None

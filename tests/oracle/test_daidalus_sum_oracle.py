@@ -165,5 +165,5 @@ def test_seeded_development_pairs_match_daidalus(tmp_path, name, detector):
     n = (ref.record == "res").sum()
     assert bad_alerts == [] and bad_last == []
     assert len(bad_bands) <= 0.005 * n and len(bad_res) <= 0.005 * n, (bad_bands, bad_res)
-    assert set(bad_bands) <= {("D0013", "hdir"), ("D0148", "alt")} and set(bad_res) <= {("D0148", "alt")}
+    assert set(bad_bands) <= {("D0013", "hdir")} and bad_res == []
     assert (ref[ref.record == "alert"].alert_level > 0).sum() > 100  # the set alerts, often

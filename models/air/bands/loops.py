@@ -33,7 +33,7 @@ Side = namedtuple("Side", "sat vel t ts")
 LevelOut = namedtuple("LevelOut", "ts used pos vel p1 v1 t1 t2 t3 ok rep lpos lvel")
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _red_from(test, n, sx, sy, sz, vx, vy, vz, T, tsk):
     """Negation of DAIDALUS no_CD_future_traj from manoeuvre time tsk: the conflict volume over
     [max(B, tsk), T] or, with a recovery volume, that one over [tsk, B]."""
@@ -42,24 +42,11 @@ def _red_from(test, n, sx, sy, sz, vx, vy, vz, T, tsk):
     return test.has_rec and det_cd(test.rkind, test.rp, n, sx, sy, sz, vx, vy, vz, 0.0, test.B, tsk, test.lookahead)
 
 
-@nb.njit(cache=True)
-def _path_red(test, n, sx, sy, sz, vx, vy, vz, t0, t1, step):
-    """A loss on the manoeuvre path between samples t0 and t1 (``step``; else a violation at t0): the
-    conflict volume from B on, the recovery volume up to B."""
-    if t0 >= test.B and loss_on_step(test.kind, test.p, n, sx, sy, sz, vx, vy, vz, t0, t1, step):
-        return True
-    return (
-        test.has_rec
-        and t0 <= test.B
-        and loss_on_step(test.rkind, test.rp, n, sx, sy, sz, vx, vy, vz, t0, min(t1, test.B), step)
-    )
-
-
 # --------------------------------------------------------------------------
 # kinematic sides
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _kin_first_los(n, side, si, vi, test):
     """First sample of a kinematic side with a loss on the manoeuvre path (K: none)."""
     sat, vel, t = side.sat, side.vel, side.t
@@ -70,12 +57,20 @@ def _kin_first_los(n, side, si, vi, test):
             break
         sx, sy, sz = sat[k, 0] - si[n, 0], sat[k, 1] - si[n, 1], sat[k, 2] - si[n, 2]
         vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
-        if _path_red(test, n, sx, sy, sz, vx, vy, vz, tk, tk + side.ts, test.step):
+        # a loss on the path over the step (the conflict volume from B on, the recovery volume up to B);
+        # tested here, not in a helper: a call per sample doubles the loop's time
+        if tk >= test.B and loss_on_step(test.kind, test.p, n, sx, sy, sz, vx, vy, vz, tk, tk + side.ts, test.step):
+            return k
+        if (
+            test.has_rec
+            and tk <= test.B
+            and loss_on_step(test.rkind, test.rp, n, sx, sy, sz, vx, vy, vz, tk, min(tk + side.ts, test.B), test.step)
+        ):
             return k
     return K
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _kin_red(n, k, side, si, vi, test):
     """Candidate k of a kinematic side is red for intruder n from its manoeuvre point on."""
     sat, vel, tk = side.sat, side.vel, side.t[k]
@@ -87,7 +82,24 @@ def _kin_red(n, k, side, si, vi, test):
 @nb.njit(cache=True)
 def kinematic_side(side, si, vi, test):
     """Green candidates (N, K) of one manoeuvre side and whether any candidate is red (N,); a loss
-    on the path itself at any sample up to k closes the rest of the side."""
+    on the path itself at any sample up to k closes the rest of the side.
+
+    Parameters
+    ----------
+    side : Side
+        The side's K samples (module docstring).
+    si, vi : numpy.ndarray
+        The intruders' positions (m) and velocities (m/s) at t = 0, (N, 3).
+    test : GreenTest
+        What makes a candidate red (module docstring).
+
+    Returns
+    -------
+    green : numpy.ndarray
+        (N, K) bool: candidate k is green for intruder n.
+    red_any : numpy.ndarray
+        (N,) bool: some candidate is red for intruder n.
+    """
     K, N = side.t.shape[0], si.shape[0]
     green = np.zeros((N, K), dtype=np.bool_)
     red_any = np.zeros(N, dtype=np.bool_)
@@ -102,7 +114,26 @@ def kinematic_side(side, si, vi, test):
 
 @nb.njit(cache=True)
 def kinematic_side_all(side, si, vi, test, prior, run):
-    """Candidates (K,) green for every intruder and in ``prior`` (K,) (module docstring)."""
+    """Candidates (K,) green for every intruder and in ``prior`` (K,) (module docstring).
+
+    Parameters
+    ----------
+    side : Side
+        The side's K samples.
+    si, vi : numpy.ndarray
+        The intruders' positions (m) and velocities (m/s), (N, 3).
+    test : GreenTest
+        What makes a candidate red (module docstring).
+    prior : numpy.ndarray
+        (K,) bool: the candidates still in play.
+    run : int
+        Stop once this many consecutive candidates are green (0: test them all).
+
+    Returns
+    -------
+    numpy.ndarray
+        (K,) bool: green for every intruder and in ``prior`` (beyond an early stop: False).
+    """
     K, N = side.t.shape[0], si.shape[0]
     first = K
     for n in range(N):
@@ -127,7 +158,7 @@ def kinematic_side_all(side, si, vi, test, prior, run):
 # instantaneous velocity changes
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _inst_red(n, k, pos, vel, si, vi, test):
     sx, sy, sz = pos[k, 0] - si[n, 0], pos[k, 1] - si[n, 1], pos[k, 2] - si[n, 2]
     vx, vy, vz = vel[k, 0] - vi[n, 0], vel[k, 1] - vi[n, 1], vel[k, 2] - vi[n, 2]
@@ -136,7 +167,24 @@ def _inst_red(n, k, pos, vel, si, vi, test):
 
 @nb.njit(cache=True)
 def instant_side(pos, vel, si, vi, test):
-    """Green candidates (N, K) of instantaneous velocity changes vel[k] from pos (K, 3)."""
+    """Green candidates (N, K) of instantaneous velocity changes vel[k] from pos (K, 3).
+
+    Parameters
+    ----------
+    pos, vel : numpy.ndarray
+        The ownship's position (m) and each candidate velocity (m/s), (K, 3).
+    si, vi : numpy.ndarray
+        The intruders' positions (m) and velocities (m/s), (N, 3).
+    test : GreenTest
+        What makes a candidate red (module docstring).
+
+    Returns
+    -------
+    green : numpy.ndarray
+        (N, K) bool.
+    red_any : numpy.ndarray
+        (N,) bool: some candidate is red for intruder n.
+    """
     K, N = vel.shape[0], si.shape[0]
     green = np.zeros((N, K), dtype=np.bool_)
     red_any = np.zeros(N, dtype=np.bool_)
@@ -150,7 +198,26 @@ def instant_side(pos, vel, si, vi, test):
 
 @nb.njit(cache=True)
 def instant_side_all(pos, vel, si, vi, test, prior, run):
-    """``prior & instant_side(...)[0].all(axis=0)`` with the early exits of ``kinematic_side_all``."""
+    """``prior & instant_side(...)[0].all(axis=0)`` with the early exits of ``kinematic_side_all``.
+
+    Parameters
+    ----------
+    pos, vel : numpy.ndarray
+        The ownship's position (m) and each candidate velocity (m/s), (K, 3).
+    si, vi : numpy.ndarray
+        The intruders' positions (m) and velocities (m/s), (N, 3).
+    test : GreenTest
+        What makes a candidate red (module docstring).
+    prior : numpy.ndarray
+        (K,) bool: the candidates still in play.
+    run : int
+        Stop once this many consecutive candidates are green (0: test them all).
+
+    Returns
+    -------
+    numpy.ndarray
+        (K,) bool.
+    """
     K, N = vel.shape[0], si.shape[0]
     green = np.zeros(K, dtype=np.bool_)
     count = 0
@@ -172,7 +239,7 @@ def instant_side_all(pos, vel, si, vi, test, prior, run):
 # level-out targets (altitude)
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def _alt_red(n, j, lv, si, vi, test):
     """Level-out target j is red for intruder n: a violation at the whole-second samples of both
     acceleration phases (at each sample's instant, as DAIDALUS' altitude bands test them with ``LOS_at``;
@@ -191,7 +258,15 @@ def _alt_red(n, j, lv, si, vi, test):
             sx = pos[j, m, 0] - (si[n, 0] + tt * vi[n, 0]) - tt * vx
             sy = pos[j, m, 1] - (si[n, 1] + tt * vi[n, 1]) - tt * vy
             sz = pos[j, m, 2] - (si[n, 2] + tt * vi[n, 2]) - tt * vz
-            if _path_red(test, n, sx, sy, sz, vx, vy, vz, tt, tt, False):  # DAIDALUS' LOS_at: the sample instant
+            # DAIDALUS' LOS_at: a violation at the sample's instant (the conflict volume from B on, the
+            # recovery volume up to B); tested here, not in a helper: a call per sample doubles the loop's time
+            if tt >= test.B and loss_on_step(test.kind, test.p, n, sx, sy, sz, vx, vy, vz, tt, tt, False):
+                return True
+            if (
+                test.has_rec
+                and tt <= test.B
+                and loss_on_step(test.rkind, test.rp, n, sx, sy, sz, vx, vy, vz, tt, tt, False)
+            ):
                 return True
         p1, v1, t1, t2 = lv.p1, lv.v1, lv.t1[j], lv.t2[j]
         t1k = max(t1, 0.0)
@@ -219,7 +294,24 @@ def _alt_red(n, j, lv, si, vi, test):
 @nb.njit(cache=True)
 def altitude_targets(lv, si, vi, test):
     """Green level-out targets (N, J) (``_alt_red``) and whether any target is red (N,); a target
-    with a representative ``rep[j] < j`` (the same manoeuvre up to the lookahead) takes its result."""
+    with a representative ``rep[j] < j`` (the same manoeuvre up to the lookahead) takes its result.
+
+    Parameters
+    ----------
+    lv : LevelOut
+        The J targets' level-out samples (module docstring).
+    si, vi : numpy.ndarray
+        The intruders' positions (m) and velocities (m/s), (N, 3).
+    test : GreenTest
+        What makes a candidate red (module docstring).
+
+    Returns
+    -------
+    green : numpy.ndarray
+        (N, J) bool.
+    red_any : numpy.ndarray
+        (N,) bool: some target is red for intruder n.
+    """
     J, N = lv.ts.shape[0], si.shape[0]
     rep = lv.rep
     green = np.zeros((N, J), dtype=np.bool_)
@@ -236,7 +328,26 @@ def altitude_targets(lv, si, vi, test):
 @nb.njit(cache=True)
 def altitude_targets_all(lv, si, vi, test, prior, run):
     """``prior & altitude_targets(...)[0].all(axis=0)`` with the early exits of ``kinematic_side_all``;
-    a representative's result (``altitude_targets``) is computed once and shared."""
+    a representative's result (``altitude_targets``) is computed once and shared.
+
+    Parameters
+    ----------
+    lv : LevelOut
+        The J targets' level-out samples.
+    si, vi : numpy.ndarray
+        The intruders' positions (m) and velocities (m/s), (N, 3).
+    test : GreenTest
+        What makes a candidate red (module docstring).
+    prior : numpy.ndarray
+        (J,) bool: the targets still in play.
+    run : int
+        Stop once this many consecutive targets are green (0: test them all).
+
+    Returns
+    -------
+    numpy.ndarray
+        (J,) bool.
+    """
     J, N = lv.ts.shape[0], si.shape[0]
     green = np.zeros(J, dtype=np.bool_)
     known = np.full(J, -1, dtype=np.int8)  # a representative's result for every intruder: 1 green, 0 red
