@@ -248,7 +248,16 @@ def main(argv=None):
         type=Path,
         help="DAIDALUSv2.0.4.jar (nasa/daidalus Java: make lib): DAIDALUS Java on the same pairs, same run",
     )
+    ap.add_argument("--markdown", type=Path, help="also write the tables as Markdown to this file")
     args = ap.parse_args(argv)
+    md = [
+        f"Written by `python bench/bands.py --cases {args.cases} --batch {args.batch} --repeat {args.repeat}"
+        + (" --daidalus-jar DAIDALUSv2.0.4.jar" if args.daidalus_jar else "")
+        + "` on this machine.",
+        "",
+        "| bands | intruders | median ms | p95 ms | snapshots with recovery | masks compiled / numpy |",
+        "|---|---|---|---|---|---|",
+    ]
     conf = load_bands()
     al = air_models.alerter_of(load_detector(), 1)
     rng = np.random.default_rng(365)
@@ -281,6 +290,7 @@ def main(argv=None):
     )
     for mode, n, med, p95, rec, nc, ratio in rows:
         print(f"{mode:<14} {n:>9} {med:>10.2f} {p95:>8.2f} {rec:>5}/{nc:<3} {ratio:>30}")
+        md.append(f"| {mode} | {n} | {med:.2f} | {p95:.2f} | {rec}/{nc} | {ratio.replace('x)', '×)')} |")
     one = [r for r in rows if r[0] == "kinematic" and r[1] == 1]
     if one:
         print(f"target: 1 intruder, all four dimensions <= 2 ms (kinematic median {one[0][2]:.2f} ms)")
@@ -291,22 +301,33 @@ def main(argv=None):
         print(f"\nwhole command, {args.batch} pairs (alerts + last times + kinematic bands + resolutions), wall s")
         before = machine_speed()
         rows, bad = batch_rows(args.batch, args.repeat, args.daidalus_jar)
+        after = machine_speed()
         print(f"{'who':>14} {'wall s':>8} {'ms/pair':>8}")
         for who, wall in rows:
             print(f"{who:>14} {wall:>8.2f} {wall / args.batch * 1e3:>8.2f}")
-        print(
-            f"machine speed: a 10**7-step Python loop took {before:.2f} s before these runs and "
-            f"{machine_speed():.2f} s after (0.36-0.45 s in a quiet hour, about twice that in a slow one)"
+        speed = (
+            f"a 10**7-step Python loop took {before:.2f} s before these runs and {after:.2f} s after "
+            "(0.36-0.45 s in a quiet hour, about twice that in a slow one)"
         )
+        print(f"machine speed: {speed}")
+        md += ["", f"Whole command, {args.batch} pairs, wall s, in run order ({speed}):", ""]
+        md += ["| run | who | wall s | ms / pair |", "|---|---|---|---|"]
+        md += [
+            f"| {k + 1} | {who} | {wall:.2f} | {wall / args.batch * 1e3:.2f} |" for k, (who, wall) in enumerate(rows)
+        ]
         one = statistics.median(w for who, w in rows if who == "1")
         if bad is None:
-            print("target: one worker >= 5x DAIDALUS Java (--daidalus-jar JAR to measure it in this run)")
+            line = "target: one worker >= 5x DAIDALUS Java (--daidalus-jar JAR to measure it in this run)"
         else:
             java = statistics.median(w for who, w in rows if who == "DAIDALUS Java")
-            print(
+            line = (
                 f"DAIDALUS Java / one worker (medians): {java:.2f} / {one:.2f} s = {java / one:.2f}x (target >= 5x); "
                 f"differences from DAIDALUS (alert levels, band sets, resolutions, last times): {bad}"
             )
+        print(line)
+        md += ["", line.replace("x (target", "× (target")]
+    if args.markdown:
+        args.markdown.write_text("\n".join(md) + "\n")
 
 
 if __name__ == "__main__":

@@ -70,6 +70,58 @@ def run_pipeline(tmp_path_factory, name, *overrides, keep_cache=False):
     return d / "run", json.loads(manifest.read_text())
 
 
+def run_cli_here(tmp_path, *overrides):
+    """``run.py``'s command line run in this process (no interpreter start-up, no second import of the
+    project): ``cli()`` with ``sys.argv`` set as ``python run.py [--flag value] hydra.run.dir=TMP/run
+    overrides...`` in ``tmp_path`` with its own cache; its stdout, stderr and exit status captured as a
+    :class:`subprocess.CompletedProcess`, and what it changes in this process (signal handlers, the
+    environment, the working folder, the root logger, Hydra's global state) put back.  (completed
+    process, run dir).  For what a run writes or refuses; :func:`run_cli` for what needs a process of
+    its own (signals, exit of a sweep's workers, a second run's determinism)."""
+    import contextlib
+    import io
+    import logging
+    import os
+    import runpy
+    import signal
+    import subprocess
+    import sys
+
+    from hydra.core.global_hydra import GlobalHydra
+
+    from tests.conftest import ROOT
+
+    out = tmp_path / "run"
+    flags = list(overrides[:2]) if overrides and overrides[0].startswith("--") else []
+    argv = [str(ROOT / "run.py"), *flags, f"hydra.run.dir={out}", *overrides[len(flags) :]]
+    saved_env, saved_argv, saved_cwd = dict(os.environ), sys.argv, os.getcwd()
+    saved_signals = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    root = logging.getLogger()
+    saved_log = (root.level, list(root.handlers))
+    stdout, stderr, code = io.StringIO(), io.StringIO(), 0
+    os.environ["PIPELINE_CACHE_DIR"] = str(tmp_path / "cache")
+    os.environ.pop("HYDRA_FULL_ERROR", None)
+    os.chdir(tmp_path)
+    sys.argv = argv
+    try:
+        with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(stderr):
+            try:
+                runpy.run_path(str(ROOT / "run.py"), run_name="__main__")
+            except SystemExit as exc:
+                code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+    finally:
+        sys.argv = saved_argv
+        os.chdir(saved_cwd)
+        os.environ.clear()
+        os.environ.update(saved_env)
+        for s, h in saved_signals.items():
+            signal.signal(s, h)
+        root.setLevel(saved_log[0])
+        root.handlers[:] = saved_log[1]
+        GlobalHydra.instance().clear()
+    return subprocess.CompletedProcess(argv, code, stdout.getvalue(), stderr.getvalue()), out
+
+
 def run_cli(tmp_path, *overrides):
     """``python run.py [--flag value] hydra.run.dir=TMP/run overrides...`` in ``tmp_path`` with its own
     cache; (completed process, run dir)."""

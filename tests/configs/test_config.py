@@ -7,7 +7,7 @@ from omegaconf import OmegaConf
 from config import experiment
 from pipeline import app
 from tests.conftest import ROOT
-from tests.helpers import run_cli
+from tests.helpers import run_cli, run_cli_here
 
 SCENARIOS = ["case1_head_on", "case2_acute", "case3_obtuse", "case4_climb", "case5_descent"]
 experiment.register()
@@ -140,14 +140,13 @@ BAD = [
 ]
 
 
-@pytest.mark.slow  # one python run.py per case
 @pytest.mark.parametrize("overrides,words", BAD, ids=[b[0][-1][:40] for b in BAD])
 def test_bad_input_gives_one_clear_line(tmp_path, overrides, words):
     user_conf = tmp_path / "user_conf" / "scenario"
     user_conf.mkdir(parents=True)
     (user_conf / "typo.yaml").write_text("name: typo\naircrafts: []\n")
     overrides = [o.replace("{user_conf}", str(user_conf.parent)) for o in overrides]
-    proc, out = run_cli(tmp_path, *overrides)
+    proc, out = run_cli_here(tmp_path, *overrides)
     assert proc.returncode != 0
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1, proc.stderr
@@ -157,6 +156,18 @@ def test_bad_input_gives_one_clear_line(tmp_path, overrides, words):
     assert "Traceback" not in proc.stderr
     assert not (out / "manifest.json").exists()
     assert not out.exists()  # nothing left behind that looks like a run
+
+
+def test_the_in_process_command_line_answers_as_the_process_does(tmp_path):
+    """run_cli_here (the cases above) against run.py in a process of its own: the same exit status and
+    the same one line, for a refused value and for a wrong key."""
+    for k, bad in enumerate(("plot.dpi=0", "+scenario.nope=1")):
+        (tmp_path / f"p{k}").mkdir()
+        (tmp_path / f"h{k}").mkdir()
+        proc, _ = run_cli(tmp_path / f"p{k}", bad)
+        here, _ = run_cli_here(tmp_path / f"h{k}", bad)
+        assert proc.returncode == here.returncode == 2
+        assert proc.stderr == here.stderr and proc.stderr.startswith("error: ")
 
 
 @pytest.mark.parametrize("group", ["detector", "bands", "tcas"])

@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from config import experiment
-from tests.helpers import compose_config, run_cli, run_pipeline
+from tests.helpers import compose_config, run_cli_here, run_pipeline
 
 pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
 
@@ -100,7 +100,7 @@ BAD = [
 
 @pytest.mark.parametrize("overrides,words", BAD, ids=[b[0][0] for b in BAD])
 def test_bad_ground_input_gives_one_line(tmp_path, overrides, words):
-    proc, out = run_cli(tmp_path, "experiment=groundrisk_daejeon", "plot.enabled=false", *overrides)
+    proc, out = run_cli_here(tmp_path, "experiment=groundrisk_daejeon", "plot.enabled=false", *overrides)
     assert proc.returncode != 0
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1 and lines[0].startswith("error: "), proc.stderr
@@ -115,7 +115,7 @@ def test_geotiff_with_wrong_crs_is_refused(tmp_path):
 
     tif = tmp_path / "cover_wgs84.tif"
     geodata.write_geotiff(tif, Grid(127.2, 36.5, 0.001, 50, 50, "EPSG:4326"), np.full((50, 50), 0.3))
-    proc, out = run_cli(
+    proc, out = run_cli_here(
         tmp_path,
         "experiment=groundrisk_daejeon",
         "plot.enabled=false",

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from tests.conftest import ROOT, SHARED
-from tests.helpers import run_cli
+from tests.helpers import run_cli, run_cli_here
 
 pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
 
@@ -57,7 +57,7 @@ REFUSED = [
 
 @pytest.mark.parametrize("overrides,words", REFUSED, ids=[" ".join(r[0])[-48:] for r in REFUSED])
 def test_unchecked_values_are_refused(tmp_path, overrides, words):
-    proc, out = run_cli(tmp_path, *overrides)
+    proc, out = run_cli_here(tmp_path, *overrides)
     err = [ln for ln in proc.stderr.splitlines() if ln.startswith("error: ")]
     assert proc.returncode == 2, proc.stderr[-2000:]
     assert len(err) == 1 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
@@ -77,7 +77,7 @@ def test_imazu_file_with_infinite_speed_is_refused(tmp_path):
     bad = tmp_path / "bad.csv"
     bad.write_text("\n".join(lines) + "\n")
     case = lines[1].split(",")[lines[0].split(",").index("case")]
-    proc, out = run_cli(tmp_path, "scenario=imazu", f"scenario.file={bad}", f"scenario.case={case}")
+    proc, out = run_cli_here(tmp_path, "scenario=imazu", f"scenario.file={bad}", f"scenario.case={case}")
     assert proc.returncode == 2 and "scenario.file" in proc.stderr and "finite" in proc.stderr, proc.stderr[-1500:]
     assert not out.exists()
 

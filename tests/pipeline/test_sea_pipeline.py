@@ -10,7 +10,7 @@ from config import experiment
 from config.errors import InputError
 from formats import imazu
 from tests.conftest import SHARED
-from tests.helpers import compose_config, run_cli, run_pipeline
+from tests.helpers import compose_config, run_cli_here, run_pipeline
 
 pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
 
@@ -111,7 +111,7 @@ def test_imazu_scenario_config_composes():
     ],
 )
 def test_bad_sea_input_gives_one_line(tmp_path, overrides, words):
-    proc, out = run_cli(tmp_path, "plot.enabled=false", *overrides)
+    proc, out = run_cli_here(tmp_path, "plot.enabled=false", *overrides)
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip() and "Ipopt" not in ln and not ln.startswith("*")]
     assert proc.returncode != 0
     err = [ln for ln in lines if ln.startswith("error: ")]

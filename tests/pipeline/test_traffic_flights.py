@@ -4,7 +4,7 @@ flights alert, and a malformed file is one line naming what is wrong."""
 import pandas as pd
 import pytest
 
-from tests.helpers import run_cli, run_pipeline
+from tests.helpers import run_cli_here, run_pipeline
 
 pytestmark = pytest.mark.slow  # runs the pipeline (python run.py or in-process): not in the fast subset
 
@@ -47,7 +47,7 @@ def test_crossing_flight_plans_lose_well_clear_and_the_late_one_starts_late(tmp_
 def test_a_bad_flights_file_is_one_line(tmp_path, text, words):
     path = tmp_path / "bad.csv"
     path.write_text(text)
-    proc, out = run_cli(tmp_path, "scenario=traffic_flights", f"scenario.flights={path}")
+    proc, out = run_cli_here(tmp_path, "scenario=traffic_flights", f"scenario.flights={path}")
     assert proc.returncode == 2
     line = proc.stderr.strip().splitlines()[-1]
     assert line.startswith("error:") and all(w in line for w in words), line

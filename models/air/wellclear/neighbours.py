@@ -99,14 +99,18 @@ def _grid_pairs_py(x, y, z, vx, vy, vz, R, kh, H, kv, T, cell, sub, cap_chunk, s
     """Pairs from cells within ``sub`` cells of each other on both axes; a pair of aircraft both
     marked in ``skip`` is not tested (the caller finds those pairs another way).
 
-    Work is split into chunks of sorted positions run in parallel; each chunk
-    writes into its own slice of the output.  Returns (i, j, overflowed).
+    With some aircraft marked, the search is bipartite: only the unmarked ones walk their
+    neighbourhood, each testing every marked neighbour and the unmarked ones after it in the sorted
+    order (so each pair once); a marked aircraft's own walk would find nothing new.  Without marks,
+    every aircraft tests the ones after it.  Work is split into chunks of sorted positions run in
+    parallel; each chunk writes into its own slice of the output.  Returns (i, j, overflowed).
     """
     n = x.shape[0]
     order, skey, start, stride = _bin(x, y, cell, sub)
     xs, ys, zs = x[order], y[order], z[order]
     us, ws, vzs = vx[order], vy[order], vz[order]
     sk = skip[order]
+    bipartite = sk.any()
     nchunk = 256
     size = (n + nchunk - 1) // nchunk
     buf_i = np.empty(nchunk * cap_chunk, np.int64)
@@ -116,14 +120,16 @@ def _grid_pairs_py(x, y, z, vx, vy, vz, R, kh, H, kv, T, cell, sub, cap_chunk, s
         m = 0
         base = c * cap_chunk
         for pa in range(c * size, min(n, (c + 1) * size)):
+            if sk[pa]:
+                continue
             ka = skey[pa]
             for dx in range(-sub, sub + 1):
                 lo = start[ka + dx * stride - sub]
                 hi = start[ka + dx * stride + sub + 1]
-                if lo <= pa:
+                if not bipartite and lo <= pa:
                     lo = pa + 1
                 for pb in range(lo, hi):
-                    if sk[pa] and sk[pb]:
+                    if bipartite and not sk[pb] and pb <= pa:
                         continue
                     if _pair_test(
                         xs[pa] - xs[pb],
