@@ -58,7 +58,13 @@ R6_PARTS = [  # (label, the overrides of EARLIER_PILOT it drops or replaces)
     ("+ choice by the options' alert levels", ["solver.by_alert_level=true"]),
     (
         "+ R6's altitude targets (with the choice by levels)",
-        ["solver.by_alert_level=true", "solver.dimensions=[hdir,alt]", "solver.altitude.k=9.73"],
+        # vs_margin_fpm acts with the vs dimension only (refused otherwise): null with the altitude targets
+        [
+            "solver.by_alert_level=true",
+            "solver.dimensions=[hdir,alt]",
+            "solver.vs_margin_fpm=null",
+            "solver.altitude.k=9.73",
+        ],
     ),
     ("+ DEGAS's M-of-N and hysteresis alert filter", ["solver.alert_filter.samples=4"]),
     ("+ 5 deg heading bins", ["solver.heading_bin_deg=5"]),
