@@ -56,7 +56,7 @@ def _rows(run, prm, level_names) -> pd.DataFrame:
             "candidate pairs per step (mean)",
             float(r.candidates.mean()) if len(r.candidates) else 0.0,
             "",
-            "grid pairs whose reach allows a loss within the lookahead",
+            "grid pairs whose reach allows a loss within the longest alerting time (with resolution: the lookahead)",
         ),
     ]
     for level, n in r.onsets.items():

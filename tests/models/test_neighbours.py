@@ -84,3 +84,45 @@ def test_small_inputs():
     two = np.array([[0, 0, 0, 100, 0, 0], [1000, 0, 0, -100, 0, 0]], float)
     i, j = nb.grid_pairs(two, **CA)
     assert list(i) == [0] and list(j) == [1]
+
+
+def _all_pairs_alerts(s, alerter):
+    """Alert level and LoWC of every pair (i < j) of the states, evaluated without any pre-filter."""
+    from models.air.wellclear import dwc
+
+    i, j = np.triu_indices(len(s), 1)
+    d = s[i] - s[j]
+    res = dwc.alerts(tuple(d[:, k] for k in range(3)), tuple(d[:, k] for k in range(3, 6)), alerter)
+    return i, j, res
+
+
+def test_the_alert_horizon_grid_keeps_every_alerted_pair():
+    """The traffic kind's grid over wellclear.alert_horizon (55 s, not the 180 s lookahead) keeps every
+    pair that alerts or is in LoWC when all pairs are evaluated; over a horizon of 10 s it would not."""
+    from models.air.wellclear import dwc
+    from tests.helpers import PHASE_I
+
+    s = traffic(1500, density_nmi2=20.0, seed=3)
+    i, j, res = _all_pairs_alerts(s, PHASE_I)
+    event = (res.alert_level > 0) | res.wcv_violation
+    wanted = set(zip(i[event].tolist(), j[event].tolist()))
+    crit = dict(R=0.66 * u.NMI, H=700 * u.FT, kh=35.0)
+    assert dwc.alert_horizon(PHASE_I) == 55.0 and len(wanted) > 30
+    kept = nb.grid_pairs(s, T=dwc.alert_horizon(PHASE_I), **crit)
+    assert wanted <= set(zip(kept[0].tolist(), kept[1].tolist()))
+    assert len(kept[0]) < 0.6 * len(nb.grid_pairs(s, T=PHASE_I.lookahead, **crit)[0])  # fewer candidates
+    short = nb.grid_pairs(s, T=10.0, **crit)
+    assert not wanted <= set(zip(short[0].tolist(), short[1].tolist()))
+
+
+def test_alerts_are_evaluate_bit_for_bit():
+    from models.air.wellclear import dwc
+    from tests.helpers import PHASE_I
+
+    s = traffic(800, density_nmi2=5.0, seed=5)
+    i, j, res = _all_pairs_alerts(s, PHASE_I)
+    d = s[i] - s[j]
+    full = dwc.evaluate(tuple(d[:, k] for k in range(3)), tuple(d[:, k] for k in range(3, 6)), PHASE_I)
+    assert np.array_equal(res.alert_level, full.alert_level) and (full.alert_level == 3).sum() > 5
+    assert np.array_equal(res.wcv_violation, full.wcv_violation) and full.wcv_violation.sum() > 0
+    assert np.array_equal(res.wcs, full.wcs)

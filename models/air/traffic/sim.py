@@ -324,10 +324,14 @@ def run(
         res_state = ResolutionState(resolver, src.st, 0.0)
     n_steps = int(round(prm.duration / prm.dt))
     every = max(1, int(round(prm.detect_every / prm.dt)))
+    # the grid's pair criterion over the horizon the results need: an alert looks at most
+    # wellclear.alert_horizon ahead (55 s under DO-365, against its 180 s lookahead: a reach half as
+    # long, a quarter of the area searched); the bands of a resolution see every aircraft the grid
+    # reaches within their lookahead
     pre = dict(
         R=max(t.dthr for t in alerter.levels),
         H=max(t.zthr for t in alerter.levels),
-        T=alerter.lookahead,
+        T=alerter.lookahead if resolver is not None else wellclear.alert_horizon(alerter),
         kh=max(t.tthr for t in alerter.levels),
     )
     bins = 40
@@ -359,7 +363,7 @@ def run(
         t1 = clock()
         d = st[i] - st[j]
         s3, v3 = (d[:, 0], d[:, 1], d[:, 2]), (d[:, 3], d[:, 4], d[:, 5])
-        res = wellclear.evaluate(s3, v3, alerter)
+        res = wellclear.alerts(s3, v3, alerter)
         lv, lowc = res.alert_level, res.wcv_violation
         hsep, vsep = np.hypot(d[:, 0], d[:, 1]), np.abs(d[:, 2])
         wcs = np.zeros(n_air, dtype=np.int8)

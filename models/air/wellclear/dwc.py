@@ -551,6 +551,60 @@ def evaluate(s, v, alerter: Alerter) -> DWCResult:
     )
 
 
+@dataclass(frozen=True)
+class AlertResult:
+    alert_level: np.ndarray
+    wcv_violation: np.ndarray  # corrective volume violated now (LoWC)
+    wcs: np.ndarray
+
+
+def alert_horizon(alerter: Alerter) -> float:
+    """The longest time ahead an alert looks: a pair whose every level's volume stays unentered for
+    this long raises no alert (each level alerts on a loss within min(lookahead, its alerting time)).
+
+    Parameters
+    ----------
+    alerter : Alerter
+        The alert levels and the lookahead.
+
+    Returns
+    -------
+    float
+        max over the levels of min(lookahead, alerting time) (s).
+    """
+    return max(min(alerter.lookahead, th.alerting_time) for th in alerter.levels)
+
+
+def alerts(s, v, alerter: Alerter) -> AlertResult:
+    """The alert level, the LoWC and the WCS of :func:`evaluate`, bit for bit, without what only its other
+    fields need (each level's loss over the whole lookahead, the pair metrics): a level alerts when its
+    volume is violated now or entered within min(lookahead, its alerting time).
+
+    Parameters
+    ----------
+    s, v : tuple of array_like
+        Relative position (m) and velocity (m/s), own - intruder, as in :func:`evaluate`.
+    alerter : Alerter
+        As in :func:`evaluate`.
+
+    Returns
+    -------
+    AlertResult
+        ``alert_level``, ``wcv_violation`` and ``wcs`` as :func:`evaluate` gives them.
+    """
+    s = tuple(np.asarray(c, dtype=float) for c in s)
+    v = tuple(np.asarray(c, dtype=float) for c in v)
+    level = np.zeros(np.broadcast_shapes(*(c.shape for c in (*s, *v))), dtype=np.int8)
+    lowc = None
+    for k, th in enumerate(alerter.levels, start=1):  # increasing severity: later wins
+        viol = violation(s, v, th)
+        _, _, conflict = loss_interval(s, v, th, min(alerter.lookahead, th.alerting_time))
+        level[viol | conflict] = k
+        if k == alerter.corrective_level:
+            lowc = viol
+    return AlertResult(alert_level=level, wcv_violation=lowc, wcs=well_clear_score(level, lowc))
+
+
 def evaluate_states(own: np.ndarray, intr: np.ndarray, alerter: Alerter) -> DWCResult:
     """:func:`evaluate` of rows of absolute states.
 
