@@ -67,7 +67,7 @@ def outcome(
     T, n = own.shape[:2]
     s = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3))
     v = tuple((own[..., k] - intr[..., k]).ravel() for k in range(3, 6))
-    res = wellclear.evaluate(s, v, alerter)
+    res = wellclear.alerts(s, v, alerter)
     lowc = res.wcv_violation.reshape(T, n)
     if view is not None:
         res = daa_alerts(own.reshape(T * n, 6), intr.reshape(T * n, 6), alerter, view, *all_steps(T, n))
@@ -205,7 +205,7 @@ def all_steps(T: int, n: int):
     return np.repeat(np.arange(T), n), np.tile(np.arange(n), T)
 
 
-def daa_alerts(own_rows, intr_rows, alerter, view, k, idx) -> wellclear.DWCResult:
+def daa_alerts(own_rows, intr_rows, alerter, view, k, idx) -> wellclear.AlertResult | wellclear.DWCResult:
     """DWC alerting as the DAA sees it: on the true intruder without a ``view``, on its track otherwise
     (rows at steps ``k`` of encounters ``idx``).
 
@@ -222,11 +222,12 @@ def daa_alerts(own_rows, intr_rows, alerter, view, k, idx) -> wellclear.DWCResul
 
     Returns
     -------
-    models.air.wellclear.dwc.DWCResult
-        The alerting of every row.
+    models.air.wellclear.dwc.AlertResult or models.air.wellclear.dwc.DWCResult
+        The alerting of every row: ``alert_level``, ``wcv_violation`` and ``wcs`` (the track's
+        :class:`DWCResult` with a ``view``).
     """
     if view is None:
-        return wellclear.evaluate(*relative(own_rows, intr_rows), alerter)
+        return wellclear.alerts(*relative(own_rows, intr_rows), alerter)  # what the callers read, bit for bit
     return view.evaluate(own_rows, intr_rows, alerter, k, idx)
 
 
