@@ -391,16 +391,22 @@ def evaluate_level(s, v, th: WCVThresholds, lookahead: float) -> LevelResult:
         violation now, and the alert condition: a violation now or a loss before the alerting time.
     """
     t_in, t_out, conflict = loss_interval(s, v, th, lookahead)
-    viol = violation(s, v, th)
-    alert_T = min(lookahead, th.alerting_time)
-    _, _, alert_conflict = loss_interval(s, v, th, alert_T)
+    viol, alerting = _alert_condition(s, v, th, lookahead)
     return LevelResult(
         conflict=conflict,
         time_in=np.where(conflict, t_in, np.inf),
         time_out=np.where(conflict, t_out, -np.inf),
         violation_now=viol,
-        alerting=viol | alert_conflict,
+        alerting=alerting,
     )
+
+
+def _alert_condition(s, v, th: WCVThresholds, lookahead: float):
+    """(violated now, alerting): a level alerts when its volume is violated now or entered within
+    min(lookahead, its alerting time)."""
+    viol = violation(s, v, th)
+    _, _, alert_conflict = loss_interval(s, v, th, min(lookahead, th.alerting_time))
+    return viol, viol | alert_conflict
 
 
 def alert_levels(levels: list[LevelResult]) -> np.ndarray:
@@ -597,9 +603,8 @@ def alerts(s, v, alerter: Alerter) -> AlertResult:
     level = np.zeros(np.broadcast_shapes(*(c.shape for c in (*s, *v))), dtype=np.int8)
     lowc = None
     for k, th in enumerate(alerter.levels, start=1):  # increasing severity: later wins
-        viol = violation(s, v, th)
-        _, _, conflict = loss_interval(s, v, th, min(alerter.lookahead, th.alerting_time))
-        level[viol | conflict] = k
+        viol, alerting = _alert_condition(s, v, th, alerter.lookahead)
+        level[alerting] = k
         if k == alerter.corrective_level:
             lowc = viol
     return AlertResult(alert_level=level, wcv_violation=lowc, wcs=well_clear_score(level, lowc))
