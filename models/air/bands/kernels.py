@@ -272,14 +272,8 @@ def loss_on_step(kind, p, n, sx, sy, sz, vx, vy, vz, t0, t1, step):
 
     Parameters
     ----------
-    kind : int
-        The volume: 0 DWC (``p`` rows of models.air.wellclear.sum.ROW per intruder), 1 a cylinder (``p`` (1, 2): D, H in m).
-    p : numpy.ndarray
-        The volume's parameter rows.
-    n : int
-        The intruder's row of ``p`` (DWC).
-    sx, sy, sz, vx, vy, vz : float
-        The relative state (own - intruder) at t = 0: position (m) and velocity (m/s).
+    kind, p, n, sx, sy, sz, vx, vy, vz
+        The volume, its rows, the intruder's row and the relative state, as :func:`det_cd`.
     t0, t1 : float
         The sample's time and the next sample's (s).
     step : bool

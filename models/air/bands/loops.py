@@ -173,10 +173,8 @@ def instant_side(pos, vel, si, vi, test):
     ----------
     pos, vel : numpy.ndarray
         The ownship's position (m) and each candidate velocity (m/s), (K, 3).
-    si, vi : numpy.ndarray
-        The intruders' positions (m) and velocities (m/s), (N, 3).
-    test : GreenTest
-        What makes a candidate red (module docstring).
+    si, vi, test
+        As :func:`kinematic_side`.
 
     Returns
     -------
@@ -204,14 +202,8 @@ def instant_side_all(pos, vel, si, vi, test, prior, run):
     ----------
     pos, vel : numpy.ndarray
         The ownship's position (m) and each candidate velocity (m/s), (K, 3).
-    si, vi : numpy.ndarray
-        The intruders' positions (m) and velocities (m/s), (N, 3).
-    test : GreenTest
-        What makes a candidate red (module docstring).
-    prior : numpy.ndarray
-        (K,) bool: the candidates still in play.
-    run : int
-        Stop once this many consecutive candidates are green (0: test them all).
+    si, vi, test, prior, run
+        As :func:`kinematic_side_all` (``prior`` and the result over this loop's candidates).
 
     Returns
     -------
@@ -300,10 +292,8 @@ def altitude_targets(lv, si, vi, test):
     ----------
     lv : LevelOut
         The J targets' level-out samples (module docstring).
-    si, vi : numpy.ndarray
-        The intruders' positions (m) and velocities (m/s), (N, 3).
-    test : GreenTest
-        What makes a candidate red (module docstring).
+    si, vi, test
+        As :func:`kinematic_side`.
 
     Returns
     -------
@@ -334,14 +324,8 @@ def altitude_targets_all(lv, si, vi, test, prior, run):
     ----------
     lv : LevelOut
         The J targets' level-out samples.
-    si, vi : numpy.ndarray
-        The intruders' positions (m) and velocities (m/s), (N, 3).
-    test : GreenTest
-        What makes a candidate red (module docstring).
-    prior : numpy.ndarray
-        (J,) bool: the targets still in play.
-    run : int
-        Stop once this many consecutive targets are green (0: test them all).
+    si, vi, test, prior, run
+        As :func:`kinematic_side_all` (``prior`` and the result over this loop's candidates).
 
     Returns
     -------
